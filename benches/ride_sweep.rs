@@ -10,18 +10,16 @@ mod timing;
 use timing::{ms, time};
 
 use railride::models::rajdhani37;
+use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
-use railride::runtime::ride::{PsdSweep, displacement_psd_direct};
+use railride::runtime::response::{FrequencyResponse, Method};
 use railride::runtime::spectra::TrackSpectrum;
-use railride::runtime::{Direction, LinearModel};
 
 fn main() {
-    let model = rajdhani37::Model::default();
-    let info = model.info();
-    let matrices = model.matrices();
-    let speed = model.params.speed;
-    let temporal = TrackSpectrum::default().at_speed(speed).unwrap();
-    let psd = |d: Direction, f: f64| temporal.psd(d, f);
+    let model = Model::new(&rajdhani37::DEFINITION);
+    let (info, matrices) = (model.info(), model.matrices());
+    let speed = model.speed().expect("rajdhani37 has a running speed");
+    let track = TrackSpectrum::default().at_speed(speed).unwrap();
     let frequencies = log_spaced(0.5, 100.0, 2000).unwrap();
     println!(
         "rajdhani37: {} coordinates, {} inputs, {} outputs, {} frequencies",
@@ -30,30 +28,29 @@ fn main() {
         matrices.co.nrows(),
         frequencies.len()
     );
+    let run = |response: &FrequencyResponse| {
+        let swept = response.sweep(black_box(&frequencies)).unwrap();
+        black_box(swept.displacement_psd(&track).unwrap());
+    };
 
-    let sweep = PsdSweep::new(info, &matrices, speed).unwrap();
-    let (min, median) = time(50, || {
-        black_box(sweep.displacement_psd(black_box(&frequencies), psd));
-    });
+    let modal = FrequencyResponse::new(info, &matrices, speed, Method::Auto).unwrap();
+    assert!(modal.is_modal());
+    let (min, median) = time(50, || run(&modal));
     println!(
-        "modal sweep only:                 min {:7.3} ms, median {:7.3} ms",
+        "modal sweep only:                  min {:7.3} ms, median {:7.3} ms",
         ms(min),
         ms(median)
     );
     let (min, median) = time(20, || {
-        let sweep = PsdSweep::new(info, &matrices, speed).unwrap();
-        black_box(sweep.displacement_psd(black_box(&frequencies), psd));
+        run(&FrequencyResponse::new(info, &matrices, speed, Method::Auto).unwrap())
     });
     println!(
         "eigen-decomposition + modal sweep: min {:7.3} ms, median {:7.3} ms",
         ms(min),
         ms(median)
     );
-    let (min, median) = time(5, || {
-        black_box(
-            displacement_psd_direct(info, &matrices, speed, black_box(&frequencies), psd).unwrap(),
-        );
-    });
+    let direct = FrequencyResponse::new(info, &matrices, speed, Method::Direct).unwrap();
+    let (min, median) = time(5, || run(&direct));
     println!(
         "baseline, direct LU per frequency: min {:7.3} ms, median {:7.3} ms",
         ms(min),

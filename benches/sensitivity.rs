@@ -9,30 +9,26 @@ mod timing;
 use timing::{ms, time};
 
 use railride::models::rajdhani37;
-use railride::runtime::LinearModel;
+use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
 use railride::runtime::sensitivity::{StudySpec, psd_derivatives, step_figures};
 use railride::runtime::spectra::TrackSpectrum;
 
-const PARAMETERS: [&str; 13] = [
-    "m_c", "i_cx", "i_cy", "i_cz", "k_bbf_z", "c_bbf_z", "k_bbf_y", "c_bbf_y", "k_bfwa_z",
-    "c_bfwa_z", "k_bfwa_y", "c_bfwa_y", "x46",
-];
-
 fn main() {
-    let model = rajdhani37::Model::default();
+    let model = Model::new(&rajdhani37::DEFINITION);
     let info = model.info();
+    // The default study: every parameter of the model's groups.
     let spec = StudySpec {
-        parameters: PARAMETERS
+        parameters: info
+            .groups
             .iter()
-            .map(|p| info.parameter_index(p).unwrap())
+            .flat_map(|g| g.parameters.iter().copied())
             .collect(),
         steps: vec![-0.2, -0.1, 0.0, 0.1, 0.2],
         outputs: vec![0, 1],
-        speed: model.params.speed,
+        speed: model.speed().unwrap(),
         track: TrackSpectrum::default(),
         frequencies: log_spaced(1.1, 15.0, 2000).unwrap(),
-        speed_parameter: info.parameter_index("speed"),
     };
     let threads = rayon::current_num_threads();
     println!(
@@ -63,9 +59,8 @@ fn main() {
         ms(min),
         ms(median)
     );
-    let values = model.parameter_values();
     let (min, median) = time(5, || {
-        black_box(psd_derivatives(&model, &values, black_box(&spec)).unwrap());
+        black_box(psd_derivatives(&model, black_box(&spec)).unwrap());
     });
     println!(
         "exact elasticities, all cores: min {:7.2} ms, median {:7.2} ms",

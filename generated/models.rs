@@ -20,21 +20,10 @@ pub mod wheelset {
     generated!("wheelset.rs");
 }
 /// Every compiled model, sorted by name.
-pub static ALL: [&runtime::ModelInfo; 5] = [
-    &one_dof::INFO,
-    &pendulum::INFO,
-    &quarter_car::INFO,
-    &rajdhani37::INFO,
-    &wheelset::INFO,
+pub static ALL: [&runtime::Definition; 5] = [
+    &one_dof::DEFINITION,
+    &pendulum::DEFINITION,
+    &quarter_car::DEFINITION,
+    &rajdhani37::DEFINITION,
+    &wheelset::DEFINITION,
 ];
-/// The named model with its default parameter values.
-pub fn by_name(name: &str) -> Option<Box<dyn runtime::LinearModel>> {
-    match name {
-        "one_dof" => Some(Box::new(one_dof::Model::default())),
-        "pendulum" => Some(Box::new(pendulum::Model::default())),
-        "quarter_car" => Some(Box::new(quarter_car::Model::default())),
-        "rajdhani37" => Some(Box::new(rajdhani37::Model::default())),
-        "wheelset" => Some(Box::new(wheelset::Model::default())),
-        _ => None,
-    }
-}

@@ -1,415 +1,434 @@
 // @generated from models/wheelset.lag by railride's codegen — do not edit
-use runtime::nalgebra::{DMatrix, DVector};
 use runtime::{
-    CoordinateInfo, Derivatives, Direction, InputInfo, LinearModel, Matrices, ModelInfo,
-    Motion, OutputInfo, ParameterError, ParameterInfo, SymbolicEntry,
+    CoordinateInfo, Definition, Derivatives, Direction, InputInfo, Interval, Matrices,
+    MatrixKind, ModelInfo, Motion, OutputInfo, ParameterInfo, SymbolicEntry,
 };
-/// The generalised coordinates, in matrix order.
-pub static COORDINATES: [CoordinateInfo; 4] = [
-    CoordinateInfo {
-        name: "y",
-        description: "axle lateral displacement",
-        body: "wheel axle",
-        motion: Motion::Lateral,
+/// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
+pub static DEFINITION: Definition = Definition {
+    info: ModelInfo {
+        name: "wheelset",
+        description: "One wheel axle on primary springs to a fixed frame, with linear creep",
+        coordinates: &[
+            CoordinateInfo {
+                name: "y",
+                description: "axle lateral displacement",
+                body: "wheel axle",
+                motion: Motion::Lateral,
+            },
+            CoordinateInfo {
+                name: "z",
+                description: "axle vertical displacement",
+                body: "wheel axle",
+                motion: Motion::Vertical,
+            },
+            CoordinateInfo {
+                name: "th",
+                description: "axle roll angle",
+                body: "wheel axle",
+                motion: Motion::Roll,
+            },
+            CoordinateInfo {
+                name: "ps",
+                description: "axle yaw angle",
+                body: "wheel axle",
+                motion: Motion::Yaw,
+            },
+        ],
+        inputs: &[
+            InputInfo {
+                name: "zr",
+                description: "vertical track irregularity",
+                direction: Direction::Vertical,
+            },
+            InputInfo {
+                name: "yr",
+                description: "lateral track irregularity (alignment)",
+                direction: Direction::Lateral,
+            },
+        ],
+        outputs: &[
+            OutputInfo {
+                name: "axle_lateral",
+                description: "axle lateral displacement",
+                direction: Direction::Lateral,
+            },
+            OutputInfo {
+                name: "axle_vertical",
+                description: "axle vertical displacement",
+                direction: Direction::Vertical,
+            },
+        ],
+        parameters: &[
+            ParameterInfo {
+                name: "m_w",
+                default: 1600.0,
+                unit: "kg",
+                written: "1600 kg",
+                range: Interval::new(0.0, false, f64::INFINITY, false),
+                description: "wheel axle mass",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "i_wx",
+                default: 1271.0,
+                unit: "kg*m^2",
+                written: "1271 kg*m^2",
+                range: Interval::new(0.0, false, f64::INFINITY, false),
+                description: "wheel axle roll inertia",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "i_wy",
+                default: 117.0,
+                unit: "kg*m^2",
+                written: "117 kg*m^2",
+                range: Interval::new(0.0, false, f64::INFINITY, false),
+                description: "wheel axle spin inertia",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "i_wz",
+                default: 1271.0,
+                unit: "kg*m^2",
+                written: "1271 kg*m^2",
+                range: Interval::new(0.0, false, f64::INFINITY, false),
+                description: "wheel axle yaw inertia",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "k_z",
+                default: 264540.0,
+                unit: "N/m",
+                written: "0.26454 MN/m",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "primary vertical stiffness, each of four",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "c_z",
+                default: 20600.0,
+                unit: "N*s/m",
+                written: "0.0206 MN*s/m",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "primary vertical damping, each of four",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "k_y",
+                default: 11500000.0,
+                unit: "N/m",
+                written: "11.5 MN/m",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "primary lateral stiffness, each of two",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "c_y",
+                default: 500000.0,
+                unit: "N*s/m",
+                written: "0.5 MN*s/m",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "primary lateral damping, each of two",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "k_x",
+                default: 11500000.0,
+                unit: "N/m",
+                written: "11.5 MN/m",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "primary longitudinal stiffness, each of two",
+                source: "assumed: coil springs shear alike in x and y",
+            },
+            ParameterInfo {
+                name: "t_w",
+                default: 1.079,
+                unit: "m",
+                written: "1.079 m",
+                range: Interval::new(0.0, false, f64::INFINITY, false),
+                description: "lateral arm of the primary springs",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "a",
+                default: 0.871,
+                unit: "m",
+                written: "0.871 m",
+                range: Interval::new(0.0, false, f64::INFINITY, false),
+                description: "half contact-point spacing",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "r0",
+                default: 0.4575,
+                unit: "m",
+                written: "0.4575 m",
+                range: Interval::new(0.0, false, f64::INFINITY, false),
+                description: "rolling radius",
+                source: "assumed: new 915 mm wheel",
+            },
+            ParameterInfo {
+                name: "conicity",
+                default: 0.15,
+                unit: "",
+                written: "0.15",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "effective conicity",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "f11",
+                default: 7584800.0,
+                unit: "N",
+                written: "7.5848e6 N",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "lateral creep coefficient",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "f12",
+                default: 15334.0,
+                unit: "N*m",
+                written: "1.5334e4 N*m",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "lateral/spin creep coefficient",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "f22",
+                default: 61.56,
+                unit: "N*m^2",
+                written: "61.56 N*m^2",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "spin creep coefficient",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "f33",
+                default: 8660500.0,
+                unit: "N",
+                written: "8.6605e6 N",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "longitudinal creep coefficient",
+                source: "Table 1",
+            },
+            ParameterInfo {
+                name: "k_t",
+                default: 31200000.0,
+                unit: "N/m",
+                written: "31.2 MN/m",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "track vertical stiffness under one wheel",
+                source: "assumed: pad, ballast and subgrade in series",
+            },
+            ParameterInfo {
+                name: "c_t",
+                default: 14100.0,
+                unit: "N*s/m",
+                written: "14.1 kN*s/m",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "track vertical damping under one wheel",
+                source: "assumed: pad, ballast and subgrade in series",
+            },
+            ParameterInfo {
+                name: "axle_load",
+                default: 113000.0,
+                unit: "N",
+                written: "113 kN",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "vertical load on the axle",
+                source: "assumed: a quarter of the Rajdhani coach",
+            },
+            ParameterInfo {
+                name: "speed",
+                default: 36.111111111111114,
+                unit: "m/s",
+                written: "130 km/h",
+                range: Interval::new(0.0, false, f64::INFINITY, false),
+                description: "running speed",
+                source: "the paper's running speed",
+            },
+            ParameterInfo {
+                name: "g",
+                default: 9.81,
+                unit: "m/s^2",
+                written: "9.81 m/s^2",
+                range: Interval::new(0.0, true, f64::INFINITY, false),
+                description: "gravitational acceleration",
+                source: "standard gravity",
+            },
+        ],
+        running_speed: Some(20),
+        groups: &[],
+        places: &[],
+        reports: &[],
+        symbolic: &[
+            SymbolicEntry {
+                matrix: MatrixKind::M,
+                row: 0,
+                col: 0,
+                expression: "m_w",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::M,
+                row: 1,
+                col: 1,
+                expression: "m_w",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::M,
+                row: 2,
+                col: 2,
+                expression: "i_wx",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::M,
+                row: 3,
+                col: 3,
+                expression: "i_wz",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::C,
+                row: 0,
+                col: 0,
+                expression: "2*c_y + 2*f11/speed",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::C,
+                row: 0,
+                col: 3,
+                expression: "2*f12/speed",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::C,
+                row: 1,
+                col: 1,
+                expression: "2*c_t + 4*c_z",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::C,
+                row: 2,
+                col: 2,
+                expression: "2*c_t*a^2 + 4*c_z*t_w^2",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::C,
+                row: 2,
+                col: 3,
+                expression: "-i_wy*speed/r0",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::C,
+                row: 3,
+                col: 0,
+                expression: "-2*f12/speed",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::C,
+                row: 3,
+                col: 2,
+                expression: "i_wy*speed/r0",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::C,
+                row: 3,
+                col: 3,
+                expression: "2*f22/speed + 2*f33*a^2/speed",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::K,
+                row: 0,
+                col: 0,
+                expression: "2*k_y + conicity*axle_load/a",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::K,
+                row: 0,
+                col: 3,
+                expression: "-2*f11",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::K,
+                row: 1,
+                col: 1,
+                expression: "2*k_t + 4*k_z",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::K,
+                row: 2,
+                col: 2,
+                expression: "2*k_t*a^2 + 4*k_z*t_w^2",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::K,
+                row: 3,
+                col: 0,
+                expression: "2*a*conicity*f33/r0",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::K,
+                row: 3,
+                col: 3,
+                expression: "-a*conicity*axle_load + 2*k_x*t_w^2 + 2*f12",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::Ku,
+                row: 0,
+                col: 1,
+                expression: "conicity*axle_load/a",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::Ku,
+                row: 1,
+                col: 0,
+                expression: "2*k_t",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::Ku,
+                row: 3,
+                col: 1,
+                expression: "2*a*conicity*f33/r0",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::Cu,
+                row: 0,
+                col: 1,
+                expression: "2*f11/speed",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::Cu,
+                row: 1,
+                col: 0,
+                expression: "2*c_t",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::Cu,
+                row: 3,
+                col: 1,
+                expression: "-2*f12/speed",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::StaticLoad,
+                row: 1,
+                col: 0,
+                expression: "m_w*g",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::Co,
+                row: 0,
+                col: 0,
+                expression: "1",
+            },
+            SymbolicEntry {
+                matrix: MatrixKind::Co,
+                row: 1,
+                col: 1,
+                expression: "1",
+            },
+        ],
     },
-    CoordinateInfo {
-        name: "z",
-        description: "axle vertical displacement",
-        body: "wheel axle",
-        motion: Motion::Vertical,
-    },
-    CoordinateInfo {
-        name: "th",
-        description: "axle roll angle",
-        body: "wheel axle",
-        motion: Motion::Roll,
-    },
-    CoordinateInfo {
-        name: "ps",
-        description: "axle yaw angle",
-        body: "wheel axle",
-        motion: Motion::Yaw,
-    },
-];
-/// The track inputs, in the column order of Ku and Cu.
-pub static INPUTS: [InputInfo; 2] = [
-    InputInfo {
-        name: "zr",
-        description: "vertical track irregularity",
-        direction: Direction::Vertical,
-    },
-    InputInfo {
-        name: "yr",
-        description: "lateral track irregularity (alignment)",
-        direction: Direction::Lateral,
-    },
-];
-/// The outputs, in the row order of Co.
-pub static OUTPUTS: [OutputInfo; 2] = [
-    OutputInfo {
-        name: "axle_lateral",
-        description: "axle lateral displacement",
-        direction: Direction::Lateral,
-    },
-    OutputInfo {
-        name: "axle_vertical",
-        description: "axle vertical displacement",
-        direction: Direction::Vertical,
-    },
-];
-/// The parameters with their default values in SI units.
-pub static PARAMETERS: [ParameterInfo; 22] = [
-    ParameterInfo {
-        name: "m_w",
-        default: 1600.0,
-        unit: "kg",
-        written: "1600 kg",
-        description: "wheel axle mass",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "i_wx",
-        default: 1271.0,
-        unit: "kg*m^2",
-        written: "1271 kg*m^2",
-        description: "wheel axle roll inertia",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "i_wy",
-        default: 117.0,
-        unit: "kg*m^2",
-        written: "117 kg*m^2",
-        description: "wheel axle spin inertia",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "i_wz",
-        default: 1271.0,
-        unit: "kg*m^2",
-        written: "1271 kg*m^2",
-        description: "wheel axle yaw inertia",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "k_z",
-        default: 264540.0,
-        unit: "N/m",
-        written: "0.26454 MN/m",
-        description: "primary vertical stiffness, each of four",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "c_z",
-        default: 20600.0,
-        unit: "N*s/m",
-        written: "0.0206 MN*s/m",
-        description: "primary vertical damping, each of four",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "k_y",
-        default: 11500000.0,
-        unit: "N/m",
-        written: "11.5 MN/m",
-        description: "primary lateral stiffness, each of two",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "c_y",
-        default: 500000.0,
-        unit: "N*s/m",
-        written: "0.5 MN*s/m",
-        description: "primary lateral damping, each of two",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "k_x",
-        default: 11500000.0,
-        unit: "N/m",
-        written: "11.5 MN/m",
-        description: "primary longitudinal stiffness, each of two",
-        source: "assumed: coil springs shear alike in x and y",
-    },
-    ParameterInfo {
-        name: "t_w",
-        default: 1.079,
-        unit: "m",
-        written: "1.079 m",
-        description: "lateral arm of the primary springs",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "a",
-        default: 0.871,
-        unit: "m",
-        written: "0.871 m",
-        description: "half contact-point spacing",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "r0",
-        default: 0.4575,
-        unit: "m",
-        written: "0.4575 m",
-        description: "rolling radius",
-        source: "assumed: new 915 mm wheel",
-    },
-    ParameterInfo {
-        name: "conicity",
-        default: 0.15,
-        unit: "",
-        written: "0.15",
-        description: "effective conicity",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "f11",
-        default: 7584800.0,
-        unit: "N",
-        written: "7.5848e6 N",
-        description: "lateral creep coefficient",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "f12",
-        default: 15334.0,
-        unit: "N*m",
-        written: "1.5334e4 N*m",
-        description: "lateral/spin creep coefficient",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "f22",
-        default: 61.56,
-        unit: "N*m^2",
-        written: "61.56 N*m^2",
-        description: "spin creep coefficient",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "f33",
-        default: 8660500.0,
-        unit: "N",
-        written: "8.6605e6 N",
-        description: "longitudinal creep coefficient",
-        source: "Table 1",
-    },
-    ParameterInfo {
-        name: "k_t",
-        default: 31200000.0,
-        unit: "N/m",
-        written: "31.2 MN/m",
-        description: "track vertical stiffness under one wheel",
-        source: "assumed: pad, ballast and subgrade in series",
-    },
-    ParameterInfo {
-        name: "c_t",
-        default: 14100.0,
-        unit: "N*s/m",
-        written: "14.1 kN*s/m",
-        description: "track vertical damping under one wheel",
-        source: "assumed: pad, ballast and subgrade in series",
-    },
-    ParameterInfo {
-        name: "axle_load",
-        default: 113000.0,
-        unit: "N",
-        written: "113 kN",
-        description: "vertical load on the axle",
-        source: "assumed: a quarter of the Rajdhani coach",
-    },
-    ParameterInfo {
-        name: "speed",
-        default: 36.111111111111114,
-        unit: "m/s",
-        written: "130 km/h",
-        description: "running speed",
-        source: "the paper's running speed",
-    },
-    ParameterInfo {
-        name: "g",
-        default: 9.81,
-        unit: "m/s^2",
-        written: "9.81 m/s^2",
-        description: "gravitational acceleration",
-        source: "standard gravity",
-    },
-];
-/// The non-zero entries of every matrix, symbolically.
-pub static SYMBOLIC: [SymbolicEntry; 27] = [
-    SymbolicEntry {
-        matrix: "M",
-        row: 0,
-        col: 0,
-        expression: "m_w",
-    },
-    SymbolicEntry {
-        matrix: "M",
-        row: 1,
-        col: 1,
-        expression: "m_w",
-    },
-    SymbolicEntry {
-        matrix: "M",
-        row: 2,
-        col: 2,
-        expression: "i_wx",
-    },
-    SymbolicEntry {
-        matrix: "M",
-        row: 3,
-        col: 3,
-        expression: "i_wz",
-    },
-    SymbolicEntry {
-        matrix: "C",
-        row: 0,
-        col: 0,
-        expression: "2*c_y + 2*f11/speed",
-    },
-    SymbolicEntry {
-        matrix: "C",
-        row: 0,
-        col: 3,
-        expression: "2*f12/speed",
-    },
-    SymbolicEntry {
-        matrix: "C",
-        row: 1,
-        col: 1,
-        expression: "2*c_t + 4*c_z",
-    },
-    SymbolicEntry {
-        matrix: "C",
-        row: 2,
-        col: 2,
-        expression: "2*c_t*a^2 + 4*c_z*t_w^2",
-    },
-    SymbolicEntry {
-        matrix: "C",
-        row: 2,
-        col: 3,
-        expression: "-i_wy*speed/r0",
-    },
-    SymbolicEntry {
-        matrix: "C",
-        row: 3,
-        col: 0,
-        expression: "-2*f12/speed",
-    },
-    SymbolicEntry {
-        matrix: "C",
-        row: 3,
-        col: 2,
-        expression: "i_wy*speed/r0",
-    },
-    SymbolicEntry {
-        matrix: "C",
-        row: 3,
-        col: 3,
-        expression: "2*f22/speed + 2*f33*a^2/speed",
-    },
-    SymbolicEntry {
-        matrix: "K",
-        row: 0,
-        col: 0,
-        expression: "2*k_y + conicity*axle_load/a",
-    },
-    SymbolicEntry {
-        matrix: "K",
-        row: 0,
-        col: 3,
-        expression: "-2*f11",
-    },
-    SymbolicEntry {
-        matrix: "K",
-        row: 1,
-        col: 1,
-        expression: "2*k_t + 4*k_z",
-    },
-    SymbolicEntry {
-        matrix: "K",
-        row: 2,
-        col: 2,
-        expression: "2*k_t*a^2 + 4*k_z*t_w^2",
-    },
-    SymbolicEntry {
-        matrix: "K",
-        row: 3,
-        col: 0,
-        expression: "2*a*conicity*f33/r0",
-    },
-    SymbolicEntry {
-        matrix: "K",
-        row: 3,
-        col: 3,
-        expression: "-a*conicity*axle_load + 2*k_x*t_w^2 + 2*f12",
-    },
-    SymbolicEntry {
-        matrix: "Ku",
-        row: 0,
-        col: 1,
-        expression: "conicity*axle_load/a",
-    },
-    SymbolicEntry {
-        matrix: "Ku",
-        row: 1,
-        col: 0,
-        expression: "2*k_t",
-    },
-    SymbolicEntry {
-        matrix: "Ku",
-        row: 3,
-        col: 1,
-        expression: "2*a*conicity*f33/r0",
-    },
-    SymbolicEntry {
-        matrix: "Cu",
-        row: 0,
-        col: 1,
-        expression: "2*f11/speed",
-    },
-    SymbolicEntry {
-        matrix: "Cu",
-        row: 1,
-        col: 0,
-        expression: "2*c_t",
-    },
-    SymbolicEntry {
-        matrix: "Cu",
-        row: 3,
-        col: 1,
-        expression: "-2*f12/speed",
-    },
-    SymbolicEntry {
-        matrix: "static_load",
-        row: 1,
-        col: 0,
-        expression: "m_w*g",
-    },
-    SymbolicEntry {
-        matrix: "Co",
-        row: 0,
-        col: 0,
-        expression: "1",
-    },
-    SymbolicEntry {
-        matrix: "Co",
-        row: 1,
-        col: 1,
-        expression: "1",
-    },
-];
-/// Everything about the model that does not depend on parameter values.
-pub static INFO: ModelInfo = ModelInfo {
-    name: "wheelset",
-    description: "One wheel axle on primary springs to a fixed frame, with linear creep",
-    coordinates: &COORDINATES,
-    inputs: &INPUTS,
-    outputs: &OUTPUTS,
-    parameters: &PARAMETERS,
-    symbolic: &SYMBOLIC,
+    matrices: |values| matrices(&Params::from_values(values)),
+    derivatives: |values, index| derivatives(&Params::from_values(values), index),
 };
 /// Parameter values in SI units; `Default` holds the values of the model file.
 #[derive(Clone, Debug, PartialEq)]
@@ -488,76 +507,7 @@ impl Default for Params {
     }
 }
 impl Params {
-    /// The value of the named parameter, SI units.
-    pub fn get(&self, name: &str) -> Option<f64> {
-        match name {
-            "m_w" => Some(self.m_w),
-            "i_wx" => Some(self.i_wx),
-            "i_wy" => Some(self.i_wy),
-            "i_wz" => Some(self.i_wz),
-            "k_z" => Some(self.k_z),
-            "c_z" => Some(self.c_z),
-            "k_y" => Some(self.k_y),
-            "c_y" => Some(self.c_y),
-            "k_x" => Some(self.k_x),
-            "t_w" => Some(self.t_w),
-            "a" => Some(self.a),
-            "r0" => Some(self.r0),
-            "conicity" => Some(self.conicity),
-            "f11" => Some(self.f11),
-            "f12" => Some(self.f12),
-            "f22" => Some(self.f22),
-            "f33" => Some(self.f33),
-            "k_t" => Some(self.k_t),
-            "c_t" => Some(self.c_t),
-            "axle_load" => Some(self.axle_load),
-            "speed" => Some(self.speed),
-            "g" => Some(self.g),
-            _ => None,
-        }
-    }
-    /// Sets the named parameter, SI units.
-    pub fn set(&mut self, name: &str, value: f64) -> Result<(), ParameterError> {
-        if !value.is_finite() {
-            return Err(ParameterError::NotFinite {
-                name: name.to_string(),
-                value,
-            });
-        }
-        let slot = match name {
-            "m_w" => &mut self.m_w,
-            "i_wx" => &mut self.i_wx,
-            "i_wy" => &mut self.i_wy,
-            "i_wz" => &mut self.i_wz,
-            "k_z" => &mut self.k_z,
-            "c_z" => &mut self.c_z,
-            "k_y" => &mut self.k_y,
-            "c_y" => &mut self.c_y,
-            "k_x" => &mut self.k_x,
-            "t_w" => &mut self.t_w,
-            "a" => &mut self.a,
-            "r0" => &mut self.r0,
-            "conicity" => &mut self.conicity,
-            "f11" => &mut self.f11,
-            "f12" => &mut self.f12,
-            "f22" => &mut self.f22,
-            "f33" => &mut self.f33,
-            "k_t" => &mut self.k_t,
-            "c_t" => &mut self.c_t,
-            "axle_load" => &mut self.axle_load,
-            "speed" => &mut self.speed,
-            "g" => &mut self.g,
-            _ => {
-                return Err(ParameterError::Unknown {
-                    model: "wheelset",
-                    name: name.to_string(),
-                });
-            }
-        };
-        *slot = value;
-        Ok(())
-    }
-    /// All values, in the order of [`PARAMETERS`].
+    /// The values in the order of the model's parameters, as `runtime::Model` takes them.
     pub fn values(&self) -> Vec<f64> {
         vec![
             self.m_w, self.i_wx, self.i_wy, self.i_wz, self.k_z, self.c_z, self.k_y, self
@@ -565,85 +515,76 @@ impl Params {
             self.f22, self.f33, self.k_t, self.c_t, self.axle_load, self.speed, self.g
         ]
     }
-    /// Parameters from values in the order of [`PARAMETERS`]; missing ones keep their default.
-    pub fn from_values(values: &[f64]) -> Params {
-        let mut p = Params::default();
-        for (info, &value) in PARAMETERS.iter().zip(values) {
-            let _ = p.set(info.name, value);
+    /// The parameters from one value per parameter, in the model's order.
+    fn from_values(values: &[f64]) -> Params {
+        Params {
+            m_w: values[0],
+            i_wx: values[1],
+            i_wy: values[2],
+            i_wz: values[3],
+            k_z: values[4],
+            c_z: values[5],
+            k_y: values[6],
+            c_y: values[7],
+            k_x: values[8],
+            t_w: values[9],
+            a: values[10],
+            r0: values[11],
+            conicity: values[12],
+            f11: values[13],
+            f12: values[14],
+            f22: values[15],
+            f33: values[16],
+            k_t: values[17],
+            c_t: values[18],
+            axle_load: values[19],
+            speed: values[20],
+            g: values[21],
         }
-        p
     }
 }
-/// Mass matrix M (4 × 4) at the parameter values `p`.
-pub fn mass(p: &Params) -> DMatrix<f64> {
-    let mut out = DMatrix::zeros(4, 4);
-    out[(0, 0)] = p.m_w;
-    out[(1, 1)] = p.m_w;
-    out[(2, 2)] = p.i_wx;
-    out[(3, 3)] = p.i_wz;
+/// M, C, K, Ku, Cu, the static load, Co and the input positions at `p`.
+pub fn matrices(p: &Params) -> Matrices {
+    let t0 = 2.0 * p.f11 / p.speed;
+    let t1 = 2.0 * p.c_t;
+    let t2 = f64::powi(p.a, 2);
+    let t3 = f64::powi(p.t_w, 2);
+    let t4 = -(2.0 * p.f12 / p.speed);
+    let t5 = p.conicity * p.axle_load / p.a;
+    let t6 = 2.0 * p.k_t;
+    let t7 = 2.0 * p.a * p.conicity * p.f33 / p.r0;
+    let mut out = Matrices::zeros(4, 2, 2);
+    out.m[(0, 0)] = p.m_w;
+    out.m[(1, 1)] = p.m_w;
+    out.m[(2, 2)] = p.i_wx;
+    out.m[(3, 3)] = p.i_wz;
+    out.c[(0, 0)] = 2.0 * p.c_y + t0;
+    out.c[(0, 3)] = 2.0 * p.f12 / p.speed;
+    out.c[(1, 1)] = t1 + 4.0 * p.c_z;
+    out.c[(2, 2)] = 2.0 * p.c_t * t2 + 4.0 * p.c_z * t3;
+    out.c[(2, 3)] = -(p.i_wy * p.speed / p.r0);
+    out.c[(3, 0)] = t4;
+    out.c[(3, 2)] = p.i_wy * p.speed / p.r0;
+    out.c[(3, 3)] = 2.0 * p.f22 / p.speed + 2.0 * p.f33 * t2 / p.speed;
+    out.k[(0, 0)] = 2.0 * p.k_y + t5;
+    out.k[(0, 3)] = -(2.0 * p.f11);
+    out.k[(1, 1)] = t6 + 4.0 * p.k_z;
+    out.k[(2, 2)] = 2.0 * p.k_t * t2 + 4.0 * p.k_z * t3;
+    out.k[(3, 0)] = t7;
+    out.k[(3, 3)] = -p.a * p.conicity * p.axle_load + 2.0 * p.k_x * t3 + 2.0 * p.f12;
+    out.ku[(0, 1)] = t5;
+    out.ku[(1, 0)] = t6;
+    out.ku[(3, 1)] = t7;
+    out.cu[(0, 1)] = t0;
+    out.cu[(1, 0)] = t1;
+    out.cu[(3, 1)] = t4;
+    out.static_load[1] = p.m_w * p.g;
+    out.co[(0, 0)] = 1.0;
+    out.co[(1, 1)] = 1.0;
     out
-}
-/// Damping matrix C (4 × 4) at the parameter values `p`.
-pub fn damping(p: &Params) -> DMatrix<f64> {
-    let t0 = f64::powi(p.a, 2);
-    let mut out = DMatrix::zeros(4, 4);
-    out[(0, 0)] = 2.0 * p.c_y + 2.0 * p.f11 / p.speed;
-    out[(0, 3)] = 2.0 * p.f12 / p.speed;
-    out[(1, 1)] = 2.0 * p.c_t + 4.0 * p.c_z;
-    out[(2, 2)] = 2.0 * p.c_t * t0 + 4.0 * p.c_z * f64::powi(p.t_w, 2);
-    out[(2, 3)] = -(p.i_wy * p.speed / p.r0);
-    out[(3, 0)] = -(2.0 * p.f12 / p.speed);
-    out[(3, 2)] = p.i_wy * p.speed / p.r0;
-    out[(3, 3)] = 2.0 * p.f22 / p.speed + 2.0 * p.f33 * t0 / p.speed;
-    out
-}
-/// Stiffness matrix K (4 × 4) at the parameter values `p`.
-pub fn stiffness(p: &Params) -> DMatrix<f64> {
-    let t0 = f64::powi(p.t_w, 2);
-    let mut out = DMatrix::zeros(4, 4);
-    out[(0, 0)] = 2.0 * p.k_y + p.conicity * p.axle_load / p.a;
-    out[(0, 3)] = -(2.0 * p.f11);
-    out[(1, 1)] = 2.0 * p.k_t + 4.0 * p.k_z;
-    out[(2, 2)] = 2.0 * p.k_t * f64::powi(p.a, 2) + 4.0 * p.k_z * t0;
-    out[(3, 0)] = 2.0 * p.a * p.conicity * p.f33 / p.r0;
-    out[(3, 3)] = -p.a * p.conicity * p.axle_load + 2.0 * p.k_x * t0 + 2.0 * p.f12;
-    out
-}
-/// Input stiffness matrix Ku (4 × 2) at the parameter values `p`.
-pub fn input_stiffness(p: &Params) -> DMatrix<f64> {
-    let mut out = DMatrix::zeros(4, 2);
-    out[(0, 1)] = p.conicity * p.axle_load / p.a;
-    out[(1, 0)] = 2.0 * p.k_t;
-    out[(3, 1)] = 2.0 * p.a * p.conicity * p.f33 / p.r0;
-    out
-}
-/// Input damping matrix Cu (4 × 2) at the parameter values `p`.
-pub fn input_damping(p: &Params) -> DMatrix<f64> {
-    let mut out = DMatrix::zeros(4, 2);
-    out[(0, 1)] = 2.0 * p.f11 / p.speed;
-    out[(1, 0)] = 2.0 * p.c_t;
-    out[(3, 1)] = -(2.0 * p.f12 / p.speed);
-    out
-}
-/// Output matrix Co (2 × 4) at the parameter values `p`.
-pub fn output_matrix(_p: &Params) -> DMatrix<f64> {
-    let mut out = DMatrix::zeros(2, 4);
-    out[(0, 0)] = 1.0;
-    out[(1, 1)] = 1.0;
-    out
-}
-/// Generalised forces at rest (gravity), which shift the equilibrium only.
-pub fn static_load(p: &Params) -> DVector<f64> {
-    let mut out = DVector::zeros(4);
-    out[1] = p.m_w * p.g;
-    out
-}
-/// Longitudinal position of each input, m, forward positive.
-pub fn input_positions(_p: &Params) -> Vec<f64> {
-    vec![0.0, 0.0]
 }
 /// ∂M/∂p, ∂C/∂p, ∂K/∂p, ∂Ku/∂p, ∂Cu/∂p, ∂Co/∂p and ∂(input positions)/∂p at `p` for
-/// parameter `index` (order of [`PARAMETERS`]), derived symbolically.
+/// the parameter of the given index (the model's order), derived symbolically.
 pub fn derivatives(p: &Params, index: usize) -> Derivatives {
     let mut d = Derivatives::zeros(4, 2, 2);
     match index {
@@ -765,45 +706,4 @@ pub fn derivatives(p: &Params, index: usize) -> Derivatives {
         _ => {}
     }
     d
-}
-/// All matrices at `p`.
-pub fn matrices(p: &Params) -> Matrices {
-    Matrices {
-        m: mass(p),
-        c: damping(p),
-        k: stiffness(p),
-        ku: input_stiffness(p),
-        cu: input_damping(p),
-        static_load: static_load(p),
-        co: output_matrix(p),
-        input_positions: input_positions(p),
-    }
-}
-/// The model with its current parameter values.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Model {
-    pub params: Params,
-}
-impl LinearModel for Model {
-    fn info(&self) -> &'static ModelInfo {
-        &INFO
-    }
-    fn parameter_values(&self) -> Vec<f64> {
-        self.params.values()
-    }
-    fn set_parameter(&mut self, name: &str, value: f64) -> Result<(), ParameterError> {
-        self.params.set(name, value)
-    }
-    fn matrices(&self) -> Matrices {
-        matrices(&self.params)
-    }
-    fn derivatives(&self, index: usize) -> Derivatives {
-        derivatives(&self.params, index)
-    }
-    fn matrices_at(&self, values: &[f64]) -> Matrices {
-        matrices(&Params::from_values(values))
-    }
-    fn derivatives_at(&self, values: &[f64], index: usize) -> Derivatives {
-        derivatives(&Params::from_values(values), index)
-    }
 }

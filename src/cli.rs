@@ -1,5 +1,7 @@
-//! What the subcommands share: choosing a model, `--set NAME=VALUE` parameter changes, and the
-//! two kinds of failure (bad input, exit code 2; failed run, exit code 1).
+//! What the subcommands share: the command-line options several of them take (defined once and
+//! flattened into each), loading a model with `--set NAME=VALUE` changes checked against the
+//! parameters' ranges, the frequency grid, writing files, and the two kinds of failure (bad
+//! input, exit code 2; failed run, exit code 1).
 
 pub mod matrices;
 pub mod models;
@@ -10,14 +12,18 @@ pub mod sensitivity;
 use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
+use anyhow::Context;
 use railride::models as compiled;
-use railride::runtime::LinearModel;
+use railride::runtime::bands::log_spaced;
+use railride::runtime::spectra::TrackSpectrum;
+use railride::runtime::{Definition, Model};
+use serde::Serialize;
 
 /// km/h per m/s.
 pub const KMH: f64 = 3.6;
-/// The frequencies of the paper's Table 2, Hz: vertical and lateral.
-pub const TABLE2_VERTICAL: [f64; 5] = [1.1, 3.0, 5.0, 8.0, 10.0];
-pub const TABLE2_LATERAL: [f64; 5] = [2.5, 4.0, 7.0, 10.0, 15.0];
+
+/// The running speed of a model without a running-speed parameter, km/h.
+pub const DEFAULT_SPEED_KMH: f64 = 130.0;
 
 /// Why a command failed.
 pub enum Failure {
@@ -59,66 +65,179 @@ impl FromStr for Setting {
     }
 }
 
-/// Which parameter values a command accepts.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Values {
-    /// Any finite value: matrices and modes of any parameter set, springs removed included.
-    Any,
-    /// Strictly positive, as the ride analysis needs.
-    Positive,
+/// A positive, finite number (a speed or a frequency).
+fn positive(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v > 0.0 && v.is_finite() => Ok(v),
+        Ok(v) => Err(format!("must be a positive number, not {v}")),
+        Err(_) => Err(format!("`{text}` is not a number")),
+    }
 }
 
-/// The named model with the settings applied.
-pub fn load_model(
-    name: &str,
-    settings: &[Setting],
-    values: Values,
-) -> Result<Box<dyn LinearModel>, Failure> {
-    let Some(mut model) = compiled::by_name(name) else {
-        let known: Vec<&str> = compiled::ALL.iter().map(|m| m.name).collect();
-        return Err(Failure::Usage(format!(
-            "unknown model `{name}`; the compiled models are {}",
-            known.join(", ")
-        )));
-    };
-    for s in settings {
-        let Some(index) = model.info().parameter_index(&s.name) else {
+/// The model and its parameter changes.
+#[derive(clap::Args)]
+pub struct ModelArgs {
+    /// The model (see `railride models`).
+    #[arg(long, default_value = "rajdhani37")]
+    pub model: String,
+    /// Change a parameter: NAME=VALUE in SI units or with a unit (`c_bbf_z=50kN*s/m`); each
+    /// value is checked against the parameter's range. Repeatable.
+    #[arg(long = "set", value_name = "PARAM=VALUE")]
+    pub set: Vec<Setting>,
+}
+
+/// The running speed.
+#[derive(clap::Args)]
+pub struct SpeedArgs {
+    /// Running speed in km/h; default: the model's running speed, else 130.
+    #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
+    pub speed: Option<f64>,
+}
+
+pub const TRACK_HELP: &str = "Track irregularity spectrum: `default` (power law S(Ω) = Csp·Ω^-N \
+with Csp = 8.475e-7 m²·rad/m, N = 2, assumed), `power:CSP:N` (e.g. power:8.475e-7:2, Csp in \
+m²·rad/m), `fra:1` … `fra:6` (US FRA classes), `erri:low` or `erri:high` (ERRI B176)";
+
+/// The speed and the track of a ride analysis.
+#[derive(clap::Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub speed: SpeedArgs,
+    #[arg(long, value_name = "SPEC", default_value = "default", help = TRACK_HELP)]
+    pub track: TrackSpectrum,
+}
+
+/// The analysis frequencies; each command has its own default band.
+#[derive(clap::Args)]
+pub struct GridArgs {
+    /// Lowest analysis frequency, Hz [default: ride 0.5, sensitivity 1.1 (the paper's)].
+    #[arg(long, value_name = "HZ", value_parser = positive)]
+    pub fmin: Option<f64>,
+    /// Highest analysis frequency, Hz [default: ride 100 (the 80 Hz band ends at 89.1 Hz),
+    /// sensitivity 15 (the paper's)].
+    #[arg(long, value_name = "HZ", value_parser = positive)]
+    pub fmax: Option<f64>,
+    /// Number of log-spaced analysis frequencies.
+    #[arg(long, value_name = "N", default_value_t = 2000,
+          value_parser = clap::value_parser!(u32).range(16..=1_000_000))]
+    pub points: u32,
+}
+
+impl GridArgs {
+    /// The log-spaced frequencies, Hz, with `defaults` (fmin, fmax) for the bounds not given.
+    pub fn frequencies(&self, defaults: (f64, f64)) -> Result<Vec<f64>, Failure> {
+        let (fmin, fmax) = (
+            self.fmin.unwrap_or(defaults.0),
+            self.fmax.unwrap_or(defaults.1),
+        );
+        if fmin >= fmax {
             return Err(Failure::Usage(format!(
-                "unknown parameter `{}` of model {name}; `railride models` lists them",
-                s.name
-            )));
-        };
-        let unit = model.info().parameters[index].unit;
-        let (bad, rule) = match values {
-            Values::Any => (false, "finite"),
-            Values::Positive => (s.value <= 0.0, "positive"),
-        };
-        if bad || !s.value.is_finite() {
-            return Err(Failure::Usage(format!(
-                "parameter `{}` must be {rule}, not {} {unit}",
-                s.name, s.value
+                "--fmin ({fmin} Hz) must be below --fmax ({fmax} Hz)"
             )));
         }
-        model
-            .set_parameter(&s.name, s.value)
-            .map_err(|e| Failure::Usage(e.to_string()))?;
+        log_spaced(fmin, fmax, self.points as usize).map_err(|e| Failure::Usage(e.to_string()))
+    }
+}
+
+/// Where the results go besides the text report.
+#[derive(clap::Args)]
+pub struct OutputArgs {
+    /// Also write CSV files and SVG plots into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// One JSON object on standard output instead of the text report.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl OutputArgs {
+    /// Creates the output folder, if any, and checks that a file can be written there, before
+    /// any work.
+    pub fn folder(&self) -> Result<Option<&Path>, Failure> {
+        let Some(dir) = self.out.as_deref() else {
+            return Ok(None);
+        };
+        let unwritable =
+            |e: std::io::Error| Failure::Usage(format!("--out {}: {e}", dir.display()));
+        std::fs::create_dir_all(dir).map_err(unwritable)?;
+        let probe = dir.join(".railride-write-test");
+        std::fs::write(&probe, b"").map_err(unwritable)?;
+        std::fs::remove_file(&probe).map_err(unwritable)?;
+        Ok(Some(dir))
+    }
+
+    /// Prints `report` as JSON with `--json`, else as text, and names the folder written.
+    pub fn print<R: Serialize + std::fmt::Display>(&self, report: &R) -> Result<(), Failure> {
+        if self.json {
+            print_json(report)
+        } else {
+            print!("{report}");
+            if let Some(dir) = &self.out {
+                println!("\nwrote {}", dir.display());
+            }
+            Ok(())
+        }
+    }
+}
+
+/// Prints one JSON object.
+pub fn print_json(value: &impl Serialize) -> Result<(), Failure> {
+    let text = serde_json::to_string_pretty(value).context("cannot write JSON")?;
+    println!("{text}");
+    Ok(())
+}
+
+/// Writes one file of `dir`.
+pub fn write_file(dir: &Path, name: &str, contents: &[u8]) -> Result<(), Failure> {
+    let path = dir.join(name);
+    std::fs::write(&path, contents).with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
+/// The compiled model called `name`.
+pub fn definition(name: &str) -> Result<&'static Definition, Failure> {
+    compiled::by_name(name).ok_or_else(|| {
+        let known: Vec<&str> = compiled::ALL.iter().map(|d| d.info.name).collect();
+        Failure::Usage(format!(
+            "unknown model `{name}`; the compiled models are {}",
+            known.join(", ")
+        ))
+    })
+}
+
+/// The model of `args` with its settings applied, each checked against its parameter's range.
+pub fn load_model(args: &ModelArgs) -> Result<Model, Failure> {
+    let mut model = Model::new(definition(&args.model)?);
+    for s in &args.set {
+        model.set(&s.name, s.value).map_err(|e| {
+            Failure::Usage(format!(
+                "--set {}: {e}; `railride models` lists them",
+                s.name
+            ))
+        })?;
     }
     Ok(model)
 }
 
-/// Creates the output folder and checks that a file can be written there, before any work.
-pub fn output_dir(dir: &Path) -> Result<PathBuf, Failure> {
-    let unwritable = |e: std::io::Error| Failure::Usage(format!("--out {}: {e}", dir.display()));
-    std::fs::create_dir_all(dir).map_err(unwritable)?;
-    let probe = dir.join(".railride-write-test");
-    std::fs::write(&probe, b"").map_err(unwritable)?;
-    std::fs::remove_file(&probe).map_err(unwritable)?;
-    Ok(dir.to_path_buf())
+/// Sets the running speed from `--speed` (km/h) and returns the speed of the analysis, m/s: the
+/// model's running speed, or 130 km/h for a model without one.
+pub fn apply_speed(model: &mut Model, speed: &SpeedArgs) -> Result<f64, Failure> {
+    match (speed.speed, model.speed()) {
+        (Some(kmh), Some(_)) => {
+            model
+                .set_speed(kmh / KMH)
+                .map_err(|e| Failure::Usage(format!("--speed: {e}")))?;
+            Ok(kmh / KMH)
+        }
+        (Some(kmh), None) => Ok(kmh / KMH),
+        (None, Some(v)) => Ok(v),
+        (None, None) => Ok(DEFAULT_SPEED_KMH / KMH),
+    }
 }
 
 #[cfg(test)]
 mod tests {
-    use super::Setting;
+    use super::{Setting, positive};
 
     #[test]
     fn settings_take_si_values_or_units() {
@@ -127,5 +246,12 @@ mod tests {
         assert!("k_s".parse::<Setting>().is_err());
         assert!("=3".parse::<Setting>().is_err());
         assert!("k=3 parsecs".parse::<Setting>().is_err());
+    }
+
+    #[test]
+    fn positive_numbers_only() {
+        assert_eq!(positive("12.5"), Ok(12.5));
+        assert!(positive("0").is_err() && positive("-3").is_err());
+        assert!(positive("inf").is_err() && positive("fast").is_err());
     }
 }

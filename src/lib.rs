@@ -3,6 +3,5 @@
 //! here as [`runtime`].
 
 pub mod models;
-pub mod plot;
 
 pub use runtime;

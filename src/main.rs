@@ -2,8 +2,8 @@
 //! analyses of the runtime on them. Bad command-line input exits with code 2, a failed
 //! analysis with code 1; neither panics.
 
+mod charts;
 mod cli;
-mod report;
 
 use std::process::ExitCode;
 

@@ -1,7 +1,7 @@
 //! The compiled models, one module per file in models/, generated from the energy DSL by
 //! codegen at build time (or, without the `codegen` feature, taken from the committed snapshot
-//! in generated/). Each module has `Params`, `INFO`, the matrix functions and a `Model` that
-//! implements [`runtime::LinearModel`].
+//! in generated/). Each module has a typed `Params`, the functions `matrices` and `derivatives`,
+//! and the static `DEFINITION` that [`runtime::Model`] works from.
 
 /// Includes a generated file from wherever this build takes generated code from.
 #[cfg(feature = "codegen")]
@@ -20,3 +20,8 @@ macro_rules! generated {
 }
 
 generated!("models.rs");
+
+/// The definition of the compiled model called `name`.
+pub fn by_name(name: &str) -> Option<&'static runtime::Definition> {
+    ALL.iter().copied().find(|d| d.info.name == name)
+}

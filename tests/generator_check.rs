@@ -4,6 +4,7 @@
 //! agree entry by entry.
 
 use railride::models;
+use railride::runtime::Model;
 use railride::runtime::nalgebra::DMatrix;
 
 /// A small deterministic generator (xorshift64*), so failures reproduce.
@@ -43,24 +44,25 @@ fn generated_matrices_equal_the_numeric_linearisation() {
     let root = env!("CARGO_MANIFEST_DIR");
     let mut rng = Rng(0x5eed_1234_abcd_0001);
     assert!(!models::ALL.is_empty());
-    for info in models::ALL {
+    for definition in models::ALL {
+        let info = &definition.info;
         let path = format!("{root}/models/{}.lag", info.name);
         let source = std::fs::read_to_string(&path).unwrap();
         let parsed = model_dsl::parse_model(&path, &source).unwrap();
         for point in 0..3 {
-            let mut model = models::by_name(info.name).unwrap();
-            let mut values = Vec::new();
-            for p in info.parameters {
-                // The defaults first, then each parameter scaled by a random factor in [0.5, 1.5].
-                let v = if point == 0 {
-                    p.default
-                } else {
-                    p.default * (0.5 + rng.uniform())
-                };
-                model.set_parameter(p.name, v).unwrap();
-                values.push(v);
-            }
-            let g = model.matrices();
+            // The defaults first, then each parameter scaled by a random factor in [0.5, 1.5].
+            let values: Vec<f64> = info
+                .parameters
+                .iter()
+                .map(|p| {
+                    if point == 0 {
+                        p.default
+                    } else {
+                        p.default * (0.5 + rng.uniform())
+                    }
+                })
+                .collect();
+            let g = Model::with_values(definition, &values).unwrap().matrices();
             let n = model_dsl::numeric::linearise(&parsed, &values);
             let m = info.name;
             compare(m, "M", &g.m, &n.m);

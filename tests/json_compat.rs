@@ -46,7 +46,11 @@ fn compare(path: &str, expected: &Value, actual: &Value, scale: f64, problems: &
         }
         (Value::Array(e), Value::Array(a)) => {
             if e.len() != a.len() {
-                problems.push(format!("{path}: {} elements, expected {}", a.len(), e.len()));
+                problems.push(format!(
+                    "{path}: {} elements, expected {}",
+                    a.len(),
+                    e.len()
+                ));
                 return;
             }
             let largest = e
@@ -58,7 +62,10 @@ fn compare(path: &str, expected: &Value, actual: &Value, scale: f64, problems: &
             }
         }
         (Value::Number(e), Value::Number(a)) => {
-            let (e, a) = (e.as_f64().unwrap_or(f64::NAN), a.as_f64().unwrap_or(f64::NAN));
+            let (e, a) = (
+                e.as_f64().unwrap_or(f64::NAN),
+                a.as_f64().unwrap_or(f64::NAN),
+            );
             let bound = TOLERANCE * e.abs().max(a.abs()).max(scale);
             if (e - a).abs() > bound || e.is_nan() || a.is_nan() {
                 problems.push(format!("{path}: {a}, expected {e}"));

@@ -65,7 +65,7 @@ fn close(actual: f64, expected: f64, what: &str) {
 
 #[test]
 fn names_and_order_are_the_interface() {
-    let info = &rajdhani37::INFO;
+    let info = &rajdhani37::DEFINITION.info;
     let names: Vec<&str> = info.coordinates.iter().map(|c| c.name).collect();
     assert_eq!(names, COORDINATES.split_whitespace().collect::<Vec<_>>());
     let inputs: Vec<&str> = info.inputs.iter().map(|c| c.name).collect();

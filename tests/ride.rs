@@ -7,29 +7,31 @@ use std::process::{Command, Output};
 
 use railride::models::{one_dof, rajdhani37};
 use railride::runtime::bands::log_spaced;
-use railride::runtime::ride::{self, PsdSweep, displacement_psd_direct};
-use railride::runtime::spectra::TrackSpectrum;
-use railride::runtime::{Direction, LinearModel};
+use railride::runtime::response::{Method, sweep};
+use railride::runtime::ride;
+use railride::runtime::spectra::{FraClass, TrackSpectrum};
+use railride::runtime::{Direction, Model};
 
 #[test]
 fn modal_sweep_equals_the_direct_solve_on_the_coach() {
-    let model = rajdhani37::Model::default();
-    let (info, matrices, speed) = (model.info(), model.matrices(), model.params.speed);
-    let temporal = TrackSpectrum::Fra(railride::runtime::spectra::FraClass::new(4).unwrap())
+    let model = Model::new(&rajdhani37::DEFINITION);
+    let (info, matrices) = (model.info(), model.matrices());
+    let speed = model.speed().unwrap();
+    let temporal = TrackSpectrum::Fra(FraClass::new(4).unwrap())
         .at_speed(speed)
         .unwrap();
-    let psd = |d: Direction, f: f64| temporal.psd(d, f);
     let frequencies = log_spaced(0.3, 100.0, 400).unwrap();
-    let fast = PsdSweep::new(info, &matrices, speed)
-        .unwrap()
-        .displacement_psd(&frequencies, psd);
-    let direct = displacement_psd_direct(info, &matrices, speed, &frequencies, psd).unwrap();
-    let o = info.outputs.len();
-    for k in 0..o {
-        let column: Vec<f64> = (0..frequencies.len()).map(|i| direct[i * o + k]).collect();
+    let psd = |method| {
+        let swept = sweep(info, &matrices, speed, &frequencies, method, None).unwrap();
+        assert_eq!(swept.is_modal(), method == Method::Auto);
+        swept.displacement_psd(&temporal).unwrap()
+    };
+    let (fast, direct) = (psd(Method::Auto), psd(Method::Direct));
+    for k in 0..info.outputs.len() {
+        let column = direct.output(k);
         let scale = column.iter().fold(0.0_f64, |m, v| m.max(*v));
         for (i, &d) in column.iter().enumerate() {
-            let a = fast[i * o + k];
+            let a = fast.output(k)[i];
             assert!(
                 (a - d).abs() <= 1e-9 * scale + 1e-7 * d,
                 "output {k} at {} Hz: modal {a}, direct {d}",
@@ -41,13 +43,19 @@ fn modal_sweep_equals_the_direct_solve_on_the_coach() {
 
 #[test]
 fn one_dof_acceleration_psd_has_the_closed_form() {
-    let model = one_dof::Model::default();
-    let p = &model.params;
-    let (info, matrices) = (model.info(), model.matrices());
+    let p = one_dof::Params {
+        m: 120.0,
+        k: 9e3,
+        c: 150.0,
+        g: 9.81,
+    };
+    let model = Model::with_values(&one_dof::DEFINITION, &p.values()).unwrap();
     let track = TrackSpectrum::default();
     let speed = 30.0;
     let frequencies = [0.3, 1.0, 1.59, 3.0, 10.0, 40.0];
-    let (values, _) = ride::acceleration_psd(info, &matrices, speed, &track, &frequencies).unwrap();
+    let (spectra, modal) = ride::acceleration_psd(&model, speed, &track, &frequencies).unwrap();
+    assert!(modal);
+    let values = spectra.output(0);
     let temporal = track.at_speed(speed).unwrap();
     for (i, &f) in frequencies.iter().enumerate() {
         let w = 2.0 * PI * f;
@@ -163,8 +171,9 @@ fn bad_ride_input_is_a_one_line_error_with_exit_code_2() {
     for args in [
         vec!["ride", "--model", "nonesuch"],
         vec!["ride", "--set", "nonesuch=3"],
-        vec!["ride", "--set", "k_bbf_z=0"],
+        vec!["ride", "--set", "m_c=0"],
         vec!["ride", "--set", "m_c=-5"],
+        vec!["ride", "--set", "k_bbf_z=-1"],
         vec!["ride", "--speed", "0"],
         vec!["ride", "--speed", "-100"],
         vec!["ride", "--fmin", "20", "--fmax", "10"],

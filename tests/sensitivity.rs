@@ -2,29 +2,28 @@
 //! with central finite differences of the ride analysis, and the 0 % step is the ride analysis.
 
 use railride::models::rajdhani37;
-use railride::runtime::LinearModel;
+use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
 use railride::runtime::ride;
 use railride::runtime::sensitivity::{StudySpec, one_at_a_time};
 use railride::runtime::spectra::TrackSpectrum;
 
-fn spec(model: &dyn LinearModel, parameters: &[&str], steps: Vec<f64>) -> StudySpec {
+fn spec(model: &Model, parameters: &[&str], steps: Vec<f64>) -> StudySpec {
     let info = model.info();
     let index = |name: &str| info.parameter_index(name).unwrap();
     StudySpec {
         parameters: parameters.iter().map(|p| index(p)).collect(),
         steps,
         outputs: vec![0, 1],
-        speed: model.parameter("speed").unwrap(),
+        speed: model.speed().unwrap(),
         track: TrackSpectrum::default(),
         frequencies: log_spaced(1.1, 15.0, 600).unwrap(),
-        speed_parameter: Some(index("speed")),
     }
 }
 
 #[test]
 fn exact_elasticities_agree_with_central_differences() {
-    let model = rajdhani37::Model::default();
+    let model = Model::new(&rajdhani37::DEFINITION);
     let names = [
         "m_c", "k_bbf_z", "c_bbf_y", "k_bfwa_y", "x46", "i_cz", "speed",
     ];
@@ -55,17 +54,10 @@ fn exact_elasticities_agree_with_central_differences() {
 
 #[test]
 fn the_zero_step_is_the_ride_analysis() {
-    let model = rajdhani37::Model::default();
+    let model = Model::new(&rajdhani37::DEFINITION);
     let spec = spec(&model, &["k_bbf_z"], vec![-0.2, 0.0, 0.2]);
     let study = one_at_a_time(&model, &spec).unwrap();
-    let analysis = ride::analyse(
-        model.info(),
-        &model.matrices(),
-        spec.speed,
-        &spec.track,
-        &spec.frequencies,
-    )
-    .unwrap();
+    let analysis = ride::analyse(&model, spec.speed, &spec.track, &spec.frequencies).unwrap();
     let zero = &study.studies[0].steps[1];
     assert_eq!(zero.relative, 0.0);
     for o in 0..2 {

@@ -2,7 +2,7 @@
 //! the model item responsible: every coordinate has inertia, and the mass matrix is symmetric
 //! and positive definite at the model's default parameter values.
 
-use model_dsl::{Diagnostic, EnergyKind, Model};
+use model_dsl::{Diagnostic, EnergyKind, MatrixKind, Model};
 
 use crate::derive::Linear;
 
@@ -19,8 +19,9 @@ pub fn check(model: &Model, linear: &Linear) -> Vec<Diagnostic> {
         Some(e) => d.with_note(Some(e.span), "the kinetic energy starts here"),
         None => d.with_note(None, "the model has no `kinetic` energy"),
     };
+    let mass = linear.entries(MatrixKind::M);
     for (i, coord) in model.coords.iter().enumerate() {
-        if !(0..n).any(|j| linear.m.contains_key(&(i, j))) {
+        if !(0..n).any(|j| mass.contains_key(&(i, j))) {
             problems.push(kinetic_note(
                 Diagnostic::new(
                     coord.span,
@@ -34,7 +35,7 @@ pub fn check(model: &Model, linear: &Linear) -> Vec<Diagnostic> {
         return problems;
     }
     let mut m = vec![vec![0.0; n]; n];
-    for (&(i, j), t) in &linear.m {
+    for (&(i, j), t) in mass {
         m[i][j] = t.eval(&params);
     }
     for i in 0..n {

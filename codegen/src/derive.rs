@@ -14,79 +14,55 @@
 
 use std::collections::BTreeMap;
 
-use model_dsl::{EnergyKind, Model};
+use model_dsl::{EnergyKind, MatrixKind, Model};
 use symbolica::atom::{Atom, AtomCore, AtomView};
 
 use crate::lower::{Role, Symbols, lower};
-use crate::term::{Func, Rational, Term};
+use crate::term::{Func, Number, Term};
+use symbolica::coefficient::Coefficient;
 
 /// Sparse symbolic entries of one matrix, keyed by (row, column).
 pub type Entries = BTreeMap<(usize, usize), Term>;
 
 /// The linear model as symbolic expressions of the parameters.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Linear {
-    pub m: Entries,
-    pub c: Entries,
-    pub k: Entries,
-    pub ku: Entries,
-    pub cu: Entries,
-    /// Static load, keyed by (row, 0).
-    pub static_load: Entries,
-    /// Output rows Co, keyed by (output, coordinate).
-    pub co: Entries,
+    /// The non-zero entries of each kind of matrix; the static load is keyed by (row, 0).
+    pub matrices: BTreeMap<MatrixKind, Entries>,
     pub input_positions: Vec<Term>,
     /// The derivatives of every matrix with respect to each parameter, in parameter order.
     pub derivatives: Vec<Derivatives>,
 }
 
-/// ∂/∂p of the matrices, the output rows and the input positions for one parameter p; only
-/// non-zero entries are present.
+impl Linear {
+    /// The non-zero entries of one kind of matrix.
+    pub fn entries(&self, kind: MatrixKind) -> &Entries {
+        static EMPTY: Entries = Entries::new();
+        self.matrices.get(&kind).unwrap_or(&EMPTY)
+    }
+}
+
+/// ∂/∂p of the matrices (all but the static load), the output rows and the input positions for
+/// one parameter p; only non-zero entries are present.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Derivatives {
-    pub m: Entries,
-    pub c: Entries,
-    pub k: Entries,
-    pub ku: Entries,
-    pub cu: Entries,
-    pub co: Entries,
+    pub matrices: BTreeMap<MatrixKind, Entries>,
     /// Keyed by (input, 0).
     pub input_positions: Entries,
 }
 
 impl Derivatives {
     pub fn is_empty(&self) -> bool {
-        [
-            &self.m,
-            &self.c,
-            &self.k,
-            &self.ku,
-            &self.cu,
-            &self.co,
-            &self.input_positions,
-        ]
-        .iter()
-        .all(|e| e.is_empty())
+        self.matrices.values().all(BTreeMap::is_empty) && self.input_positions.is_empty()
     }
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-enum Matrix {
-    M,
-    C,
-    K,
-    Ku,
-    Cu,
-    StaticLoad,
-    Co,
 }
 
 /// Contributions to each entry, summed and simplified at the end.
 #[derive(Default)]
-struct Accumulator(BTreeMap<(Matrix, usize, usize), Vec<Atom>>);
+struct Accumulator(BTreeMap<(MatrixKind, usize, usize), Vec<Atom>>);
 
 impl Accumulator {
-    fn add(&mut self, matrix: Matrix, i: usize, j: usize, value: Atom) {
+    fn add(&mut self, matrix: MatrixKind, i: usize, j: usize, value: Atom) {
         self.0.entry((matrix, i, j)).or_default().push(value);
     }
 }
@@ -107,11 +83,11 @@ pub fn derive(model: &Model) -> Result<Linear, String> {
             };
             match (energy.kind, a) {
                 (EnergyKind::Kinetic, Role::Q(i)) => {
-                    acc.add(Matrix::StaticLoad, i, 0, -coefficient)
+                    acc.add(MatrixKind::StaticLoad, i, 0, -coefficient)
                 }
                 (EnergyKind::Gravity | EnergyKind::Spring, Role::Q(i))
                 | (EnergyKind::Dissipation, Role::V(i)) => {
-                    acc.add(Matrix::StaticLoad, i, 0, coefficient)
+                    acc.add(MatrixKind::StaticLoad, i, 0, coefficient)
                 }
                 _ => {}
             }
@@ -128,16 +104,20 @@ pub fn derive(model: &Model) -> Result<Linear, String> {
             };
             for (x, y, h) in pairs {
                 let (matrix, i, j, negate) = match (energy.kind, x, y) {
-                    (EnergyKind::Kinetic, Role::V(i), Role::V(j)) => (Matrix::M, i, j, false),
-                    (EnergyKind::Kinetic, Role::V(i), Role::Q(j)) => (Matrix::C, i, j, false),
-                    (EnergyKind::Kinetic, Role::Q(i), Role::V(j)) => (Matrix::C, i, j, true),
-                    (EnergyKind::Kinetic, Role::Q(i), Role::Q(j)) => (Matrix::K, i, j, true),
+                    (EnergyKind::Kinetic, Role::V(i), Role::V(j)) => (MatrixKind::M, i, j, false),
+                    (EnergyKind::Kinetic, Role::V(i), Role::Q(j)) => (MatrixKind::C, i, j, false),
+                    (EnergyKind::Kinetic, Role::Q(i), Role::V(j)) => (MatrixKind::C, i, j, true),
+                    (EnergyKind::Kinetic, Role::Q(i), Role::Q(j)) => (MatrixKind::K, i, j, true),
                     (EnergyKind::Gravity | EnergyKind::Spring, Role::Q(i), Role::Q(j)) => {
-                        (Matrix::K, i, j, false)
+                        (MatrixKind::K, i, j, false)
                     }
-                    (EnergyKind::Spring, Role::Q(i), Role::U(j)) => (Matrix::Ku, i, j, true),
-                    (EnergyKind::Dissipation, Role::V(i), Role::V(j)) => (Matrix::C, i, j, false),
-                    (EnergyKind::Dissipation, Role::V(i), Role::W(j)) => (Matrix::Cu, i, j, true),
+                    (EnergyKind::Spring, Role::Q(i), Role::U(j)) => (MatrixKind::Ku, i, j, true),
+                    (EnergyKind::Dissipation, Role::V(i), Role::V(j)) => {
+                        (MatrixKind::C, i, j, false)
+                    }
+                    (EnergyKind::Dissipation, Role::V(i), Role::W(j)) => {
+                        (MatrixKind::Cu, i, j, true)
+                    }
                     _ => continue,
                 };
                 acc.add(matrix, i, j, if negate { -h } else { h });
@@ -147,17 +127,17 @@ pub fn derive(model: &Model) -> Result<Linear, String> {
     for force in &model.forces {
         let i = force.coord;
         let e = lower(&force.value, &s);
-        acc.add(Matrix::StaticLoad, i, 0, -at_rest(&e, &s));
+        acc.add(MatrixKind::StaticLoad, i, 0, -at_rest(&e, &s));
         let linear = at_rest(&e.derivative(s.eps), &s).expand();
         for (vars, coefficient) in monomials(&linear)? {
             let [a] = vars[..] else {
                 return Err(format!("a linear force term of degree {}", vars.len()));
             };
             match a {
-                Role::Q(j) => acc.add(Matrix::K, i, j, -coefficient),
-                Role::V(j) => acc.add(Matrix::C, i, j, -coefficient),
-                Role::U(j) => acc.add(Matrix::Ku, i, j, coefficient),
-                Role::W(j) => acc.add(Matrix::Cu, i, j, coefficient),
+                Role::Q(j) => acc.add(MatrixKind::K, i, j, -coefficient),
+                Role::V(j) => acc.add(MatrixKind::C, i, j, -coefficient),
+                Role::U(j) => acc.add(MatrixKind::Ku, i, j, coefficient),
+                Role::W(j) => acc.add(MatrixKind::Cu, i, j, coefficient),
                 Role::Eps | Role::Param(_) => {}
             }
         }
@@ -167,7 +147,7 @@ pub fn derive(model: &Model) -> Result<Linear, String> {
         let linear = at_rest(&e.derivative(s.eps), &s).expand();
         for (vars, coefficient) in monomials(&linear)? {
             if let [Role::Q(j)] = vars[..] {
-                acc.add(Matrix::Co, o, j, coefficient);
+                acc.add(MatrixKind::Co, o, j, coefficient);
             }
         }
     }
@@ -181,15 +161,9 @@ pub fn derive(model: &Model) -> Result<Linear, String> {
         }
     }
     let mut linear = Linear {
-        m: Entries::new(),
-        c: Entries::new(),
-        k: Entries::new(),
-        ku: Entries::new(),
-        cu: Entries::new(),
-        static_load: Entries::new(),
-        co: Entries::new(),
         input_positions,
         derivatives,
+        ..Linear::default()
     };
     for ((matrix, i, j), parts) in acc.0 {
         let sum = Atom::add_many(parts.iter()).expand();
@@ -197,30 +171,17 @@ pub fn derive(model: &Model) -> Result<Linear, String> {
             continue;
         }
         let term = to_term(sum.as_view())?.canonical();
-        if matrix != Matrix::StaticLoad {
+        if matrix != MatrixKind::StaticLoad {
             for (index, d) in parameter_derivatives(&sum, &s)? {
                 let set = &mut linear.derivatives[index];
-                let target = match matrix {
-                    Matrix::M => &mut set.m,
-                    Matrix::C => &mut set.c,
-                    Matrix::K => &mut set.k,
-                    Matrix::Ku => &mut set.ku,
-                    Matrix::Cu => &mut set.cu,
-                    Matrix::Co | Matrix::StaticLoad => &mut set.co,
-                };
-                target.insert((i, j), d);
+                set.matrices.entry(matrix).or_default().insert((i, j), d);
             }
         }
-        let target = match matrix {
-            Matrix::M => &mut linear.m,
-            Matrix::C => &mut linear.c,
-            Matrix::K => &mut linear.k,
-            Matrix::Ku => &mut linear.ku,
-            Matrix::Cu => &mut linear.cu,
-            Matrix::StaticLoad => &mut linear.static_load,
-            Matrix::Co => &mut linear.co,
-        };
-        target.insert((i, j), term);
+        linear
+            .matrices
+            .entry(matrix)
+            .or_default()
+            .insert((i, j), term);
     }
     Ok(linear)
 }
@@ -299,7 +260,7 @@ fn state_power(f: AtomView<'_>) -> Option<(Role, usize)> {
         AtomView::Pow(p) => {
             let (base, exp) = p.get_base_exp();
             let role = state(base)?;
-            let n: usize = exp.to_plain_string().parse().ok()?;
+            let n = usize::try_from(number(exp).ok()?.as_i32()?).ok()?;
             Some((role, n))
         }
         _ => None,
@@ -323,13 +284,7 @@ fn contains_state(v: AtomView<'_>) -> bool {
 /// Converts a Symbolica expression of the parameters to a [`Term`].
 fn to_term(v: AtomView<'_>) -> Result<Term, String> {
     Ok(match v {
-        AtomView::Num(_) => {
-            let text = v.to_plain_string();
-            Term::Num(
-                Rational::parse(&text)
-                    .ok_or_else(|| format!("the number {text} is not a rational"))?,
-            )
-        }
+        AtomView::Num(_) => Term::Num(number(v)?),
         AtomView::Var(var) => match Symbols::role(var.get_symbol()) {
             Some(Role::Param(i)) => Term::Param(i),
             _ => {
@@ -359,4 +314,21 @@ fn to_term(v: AtomView<'_>) -> Result<Term, String> {
         AtomView::Mul(m) => Term::Mul(m.iter().map(to_term).collect::<Result<_, _>>()?),
         AtomView::Add(a) => Term::Add(a.iter().map(to_term).collect::<Result<_, _>>()?),
     })
+}
+
+/// The exact real rational of a Symbolica number, read through its coefficient.
+fn number(v: AtomView<'_>) -> Result<Number, String> {
+    let AtomView::Num(n) = v else {
+        return Err(format!("{} is not a number", v.to_plain_string()));
+    };
+    match n.get_coeff_view().normalize() {
+        Coefficient::Complex(c) if c.im.is_zero() => Ok(Number::new(c.re)),
+        Coefficient::Complex(_) => Err(format!("the complex number {}", v.to_plain_string())),
+        Coefficient::Indeterminate => Err("an indeterminate number (such as 0/0)".to_string()),
+        Coefficient::Infinity(_) => Err("an infinite number (such as 1/0)".to_string()),
+        _ => Err(format!(
+            "the number {}, which is not rational",
+            v.to_plain_string()
+        )),
+    }
 }

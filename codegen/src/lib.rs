@@ -16,7 +16,7 @@ pub mod term;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use model_dsl::{Diagnostic, Diagnostics, Model};
+use model_dsl::{Axis, Diagnostic, Diagnostics, MatrixKind, Model};
 
 pub use derive::Linear;
 
@@ -126,15 +126,15 @@ pub fn generate(file: &str, source: &str) -> Result<Generated, Error> {
     })
 }
 
-/// Names the row or column `i` of a matrix in a report.
-type Namer<'a> = &'a dyn Fn(usize) -> String;
-
 /// The readable list of the non-zero symbolic entries of a generated model.
 pub fn report(g: &Generated) -> String {
     let names: Vec<String> = g.model.params.iter().map(|p| p.name.clone()).collect();
-    let coord = |i: usize| g.model.coords[i].name.clone();
-    let input = |i: usize| g.model.inputs[i].name.clone();
-    let output = |i: usize| g.model.outputs[i].name.clone();
+    let label = |axis: Axis, i: usize| match axis {
+        Axis::Coordinates => g.model.coords[i].name.clone(),
+        Axis::Inputs => g.model.inputs[i].name.clone(),
+        Axis::Outputs => g.model.outputs[i].name.clone(),
+        Axis::One => String::new(),
+    };
     let mut out = format!(
         "model {}: {} coordinates, {} inputs, {} outputs, {} parameters\n",
         g.model.name,
@@ -143,32 +143,26 @@ pub fn report(g: &Generated) -> String {
         g.model.outputs.len(),
         g.model.params.len()
     );
-    let sections: [(&str, &derive::Entries, Namer<'_>, Namer<'_>); 7] = [
-        ("M", &g.linear.m, &coord, &coord),
-        ("C", &g.linear.c, &coord, &coord),
-        ("K", &g.linear.k, &coord, &coord),
-        ("Ku", &g.linear.ku, &coord, &input),
-        ("Cu", &g.linear.cu, &coord, &input),
-        ("static_load", &g.linear.static_load, &coord, &|_| {
-            String::new()
-        }),
-        ("Co", &g.linear.co, &output, &coord),
-    ];
-    for (name, entries, row, col) in sections {
+    for kind in MatrixKind::ALL {
+        let (rows, cols) = kind.axes();
+        let entries = g.linear.entries(kind);
+        let name = kind.symbol();
         out.push_str(&format!("\n{name}: {} non-zero\n", entries.len()));
         for (&(i, j), t) in entries {
-            let col = col(j);
-            let at = if col.is_empty() {
-                row(i)
-            } else {
-                format!("{}, {col}", row(i))
+            let at = match cols {
+                Axis::One => label(rows, i),
+                _ => format!("{}, {}", label(rows, i), label(cols, j)),
             };
             out.push_str(&format!("  {name}[{at}] = {}\n", t.display(&names)));
         }
     }
     out.push_str("\ninput positions:\n");
     for (i, t) in g.linear.input_positions.iter().enumerate() {
-        out.push_str(&format!("  {} at {} m\n", input(i), t.display(&names)));
+        out.push_str(&format!(
+            "  {} at {} m\n",
+            label(Axis::Inputs, i),
+            t.display(&names)
+        ));
     }
     out
 }

@@ -2,7 +2,11 @@
 //! canonically ordered (so output is deterministic), evaluable, printable as readable maths and
 //! as Rust.
 
-use std::fmt::Write as _;
+use std::cmp::Ordering;
+use std::fmt::{self, Write as _};
+
+use symbolica::domains::InternalOrdering;
+use symbolica::domains::rational::Rational;
 
 /// Elementary functions that can remain in a linearised entry (of parameters only).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -24,35 +28,97 @@ impl Func {
     }
 }
 
-/// An exact rational number `num/den`, `den > 0`.
-#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct Rational {
-    pub num: i128,
-    pub den: i128,
-}
+/// An exact rational number, as Symbolica holds it: numerator and denominator of any size.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub struct Number(Rational);
 
-impl Rational {
+impl Number {
+    pub fn new(value: Rational) -> Number {
+        Number(value)
+    }
+
+    pub fn integer(value: i64) -> Number {
+        Number(Rational::new(value, 1))
+    }
+
+    /// The nearest `f64`; infinite when the number is beyond the range of `f64`.
     pub fn value(&self) -> f64 {
-        self.num as f64 / self.den as f64
+        self.0.to_f64()
+    }
+
+    pub fn is_negative(&self) -> bool {
+        self.0.is_negative()
     }
 
     pub fn is_integer(&self) -> bool {
-        self.den == 1
+        self.0.is_integer()
     }
 
-    /// Parses `n` or `n/d` as Symbolica prints rationals.
-    pub fn parse(text: &str) -> Option<Rational> {
-        let (n, d) = text.split_once('/').unwrap_or((text, "1"));
-        let num: i128 = n.trim().parse().ok()?;
-        let den: i128 = d.trim().parse().ok()?;
-        (den > 0).then_some(Rational { num, den })
+    pub fn is_one(&self) -> bool {
+        self.0.is_one()
+    }
+
+    pub fn neg(&self) -> Number {
+        Number(self.0.neg())
+    }
+
+    pub fn abs(&self) -> Number {
+        Number(self.0.abs())
+    }
+
+    /// 1/x.
+    pub fn inverse(&self) -> Number {
+        Number(self.0.inv())
+    }
+
+    /// The number as an `i32`, when it is an integer in its range.
+    pub fn as_i32(&self) -> Option<i32> {
+        if !self.is_integer() {
+            return None;
+        }
+        self.0
+            .numerator()
+            .to_i64()
+            .and_then(|i| i32::try_from(i).ok())
+    }
+
+    /// Whether the number is p/q for the given small integers.
+    pub fn equals(&self, p: i64, q: i64) -> bool {
+        self.0 == Rational::new(p, q)
+    }
+
+    pub fn numerator(&self) -> Number {
+        Number(self.0.numerator().to_rational())
+    }
+
+    pub fn denominator(&self) -> Number {
+        Number(self.0.denominator().to_rational())
+    }
+}
+
+impl PartialOrd for Number {
+    fn partial_cmp(&self, other: &Number) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Number {
+    /// Symbolica's own canonical order: any fixed total order makes the output deterministic.
+    fn cmp(&self, other: &Number) -> Ordering {
+        self.0.internal_cmp(&other.0)
+    }
+}
+
+impl fmt::Display for Number {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}", self.0)
     }
 }
 
 /// An entry of a generated matrix: an expression of the parameters.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Term {
-    Num(Rational),
+    Num(Number),
     /// Index into the model's parameters.
     Param(usize),
     Add(Vec<Term>),
@@ -72,8 +138,8 @@ impl Term {
             Term::Pow(b, e) => {
                 let b = b.eval(params);
                 match &**e {
-                    Term::Num(r) if r.is_integer() => b.powi(r.num as i32),
-                    Term::Num(r) if *r == (Rational { num: 1, den: 2 }) => b.sqrt(),
+                    Term::Num(r) if r.as_i32().is_some() => b.powi(r.as_i32().unwrap_or(1)),
+                    Term::Num(r) if r.equals(1, 2) => b.sqrt(),
                     e => b.powf(e.eval(params)),
                 }
             }
@@ -151,30 +217,22 @@ fn write_product(t: &Term, names: &[String], out: &mut String) {
     for f in factors {
         match f {
             Term::Num(r) => {
-                let mut r = r.clone();
-                if r.num < 0 {
+                if r.is_negative() {
                     negative = !negative;
-                    r.num = -r.num;
                 }
-                if r.num != 1 {
-                    numerator.push(r.num.to_string());
+                let (num, den) = (r.numerator().abs(), r.denominator());
+                if !num.is_one() {
+                    numerator.push(num.to_string());
                 }
-                if r.den != 1 {
-                    denominator.push(r.den.to_string());
+                if !den.is_one() {
+                    denominator.push(den.to_string());
                 }
             }
-            Term::Pow(b, e) if matches!(&**e, Term::Num(r) if r.num < 0) => {
-                let Term::Num(r) = &**e else { unreachable!() };
-                let flipped = if r.num == -1 && r.den == 1 {
-                    (**b).clone()
-                } else {
-                    Term::Pow(
-                        b.clone(),
-                        Box::new(Term::Num(Rational {
-                            num: -r.num,
-                            den: r.den,
-                        })),
-                    )
+            Term::Pow(b, e) if matches!(&**e, Term::Num(r) if r.is_negative()) => {
+                let flipped = match &**e {
+                    Term::Num(r) if r.equals(-1, 1) => (**b).clone(),
+                    Term::Num(r) => Term::Pow(b.clone(), Box::new(Term::Num(r.neg()))),
+                    _ => (**b).clone(),
                 };
                 denominator.push(atom_text(&flipped, names));
             }
@@ -204,17 +262,17 @@ fn write_product(t: &Term, names: &[String], out: &mut String) {
 fn atom_text(t: &Term, names: &[String]) -> String {
     match t {
         Term::Param(i) => names[*i].clone(),
-        Term::Num(r) if r.den == 1 && r.num >= 0 => r.num.to_string(),
+        Term::Num(r) if r.is_integer() && !r.is_negative() => r.to_string(),
         Term::Fun(f, a) => format!("{}({})", f.name(), a.display(names)),
         Term::Pow(b, e) => {
             if let Term::Num(r) = &**e
-                && *r == (Rational { num: 1, den: 2 })
+                && r.equals(1, 2)
             {
                 return format!("sqrt({})", b.display(names));
             }
             let base = atom_text(b, names);
             let exp = match &**e {
-                Term::Num(r) if r.den == 1 && r.num >= 0 => r.num.to_string(),
+                Term::Num(r) if r.is_integer() && !r.is_negative() => r.to_string(),
                 other => format!("({})", other.display(names)),
             };
             format!("{base}^{exp}")
@@ -227,8 +285,23 @@ fn atom_text(t: &Term, names: &[String]) -> String {
 mod tests {
     use super::*;
 
-    fn n(num: i128, den: i128) -> Term {
-        Term::Num(Rational { num, den })
+    fn n(num: i64, den: i64) -> Term {
+        Term::Num(Number::new(Rational::new(num, den)))
+    }
+
+    #[test]
+    fn numbers_of_any_size_stay_exact() {
+        let big = Number::new(Rational::new(
+            symbolica::domains::integer::Integer::new(10).pow(40),
+            1.into(),
+        ));
+        assert_eq!(big.to_string(), format!("1{}", "0".repeat(40)));
+        assert_eq!(big.as_i32(), None);
+        assert!((big.value() - 1e40).abs() <= 1e25);
+        assert_eq!(Number::integer(-7).as_i32(), Some(-7));
+        let half = Number::new(Rational::new(-1, 2));
+        assert!(half.equals(-1, 2) && half.is_negative() && !half.is_integer());
+        assert_eq!(half.denominator().to_string(), "2");
     }
 
     #[test]

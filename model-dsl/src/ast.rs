@@ -68,7 +68,7 @@ impl EnergyKind {
 pub enum Item {
     /// `model NAME "description"`
     Model { name: Name, description: Text },
-    /// `param NAME = VALUE UNIT "description" [source "note"]`
+    /// `param NAME = VALUE UNIT [in INTERVAL] "description" [source "note"]`
     Param {
         name: Name,
         value: f64,
@@ -76,8 +76,32 @@ pub enum Item {
         written: String,
         value_span: Span,
         unit: Option<Unit>,
+        /// The admissible values, in the unit of the value.
+        range: Option<Range>,
         description: Text,
         source: Option<Text>,
+    },
+    /// `running_speed NAME`: the parameter that is the vehicle's running speed.
+    RunningSpeed { keyword: Span, name: Name },
+    /// `group NAME = P1, P2, ... "description"`: parameters studied together.
+    Group {
+        name: Name,
+        members: Vec<Name>,
+        description: Text,
+    },
+    /// `place NAME = OUT1, OUT2 "description"`: outputs that belong to one point of the vehicle.
+    Place {
+        name: Name,
+        members: Vec<Name>,
+        description: Text,
+    },
+    /// `report OUTPUT at F1, F2, ... UNIT "description"`: frequencies at which analyses print the
+    /// output's spectrum.
+    Report {
+        output: Name,
+        frequencies: Vec<(f64, Span)>,
+        unit: Option<Unit>,
+        description: Text,
     },
     /// `let NAME = EXPR`
     Let { name: Name, value: Expr },
@@ -144,6 +168,23 @@ pub enum Iter {
 pub enum Value {
     Expr(Expr),
     Text(Text),
+}
+
+/// An interval as written, `(0, inf)` or `[0, 1]`; bounds in the unit of the value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Range {
+    pub lower: Bound,
+    pub upper: Bound,
+    pub span: Span,
+}
+
+/// One end of an interval: a number, or `inf` (infinite, then `value` is ±∞).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bound {
+    pub value: f64,
+    /// `[` or `]` rather than `(` or `)`.
+    pub closed: bool,
+    pub span: Span,
 }
 
 /// A unit as written: factors multiplied or divided, each with an integer power.

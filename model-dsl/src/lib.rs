@@ -16,11 +16,13 @@ pub mod parser;
 pub mod resolve;
 pub mod span;
 pub mod units;
+pub mod vocabulary;
 
 pub use ast::EnergyKind;
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use model::*;
 pub use span::Span;
+pub use vocabulary::{Axis, Direction, Interval, MatrixKind, Motion};
 
 /// Parses and resolves one model file; `file` is the name used in diagnostics.
 pub fn parse_model(file: &str, source: &str) -> Result<Model, Diagnostics> {

@@ -4,6 +4,7 @@
 
 use crate::ast::EnergyKind;
 use crate::span::Span;
+use crate::vocabulary::{Direction, Interval, Motion};
 
 /// A model with all names resolved.
 #[derive(Clone, Debug, PartialEq)]
@@ -19,6 +20,11 @@ pub struct Model {
     pub outputs: Vec<Output>,
     pub energies: Vec<Energy>,
     pub forces: Vec<Force>,
+    /// Index into [`Model::params`] of the running speed (`running_speed`), if declared.
+    pub running_speed: Option<usize>,
+    pub groups: Vec<Group>,
+    pub places: Vec<Place>,
+    pub reports: Vec<Report>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -30,8 +36,42 @@ pub struct Param {
     pub unit: String,
     /// Value and unit as written, e.g. `0.4571 MN/m`.
     pub written: String,
+    /// The admissible values in SI units; [`Interval::ANY`] when the file states none.
+    pub range: Interval,
     pub description: String,
     pub source: Option<String>,
+    pub span: Span,
+}
+
+/// Parameters studied together (`group`), e.g. the secondary suspension.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Group {
+    pub name: String,
+    pub description: String,
+    /// Indices into [`Model::params`], in the order written.
+    pub params: Vec<usize>,
+    pub span: Span,
+}
+
+/// Outputs that belong to one point of the vehicle (`place`), at most one per direction; the
+/// EN 12299 mean comfort index combines them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Place {
+    pub name: String,
+    pub description: String,
+    /// Indices into [`Model::outputs`], in the order written.
+    pub outputs: Vec<usize>,
+    pub span: Span,
+}
+
+/// Frequencies at which analyses print an output's spectrum (`report`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Report {
+    /// Index into [`Model::outputs`].
+    pub output: usize,
+    /// Hz, as written (positive).
+    pub frequencies: Vec<f64>,
+    pub description: String,
     pub span: Span,
 }
 
@@ -40,37 +80,6 @@ pub struct Body {
     pub name: String,
     pub description: String,
     pub span: Span,
-}
-
-/// The kind of motion a coordinate describes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Motion {
-    Longitudinal,
-    Lateral,
-    Vertical,
-    Roll,
-    Pitch,
-    Yaw,
-    Other,
-}
-
-impl Motion {
-    pub const WORDS: &[(&str, Motion)] = &[
-        ("longitudinal", Motion::Longitudinal),
-        ("lateral", Motion::Lateral),
-        ("vertical", Motion::Vertical),
-        ("roll", Motion::Roll),
-        ("pitch", Motion::Pitch),
-        ("yaw", Motion::Yaw),
-        ("other", Motion::Other),
-    ];
-}
-
-/// Vertical or lateral: chooses the track spectrum of an input and the comfort curve of an output.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Direction {
-    Vertical,
-    Lateral,
 }
 
 #[derive(Clone, Debug, PartialEq)]

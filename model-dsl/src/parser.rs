@@ -11,6 +11,10 @@ use crate::span::Span;
 const ITEM_KEYWORDS: &[&str] = &[
     "model",
     "param",
+    "running_speed",
+    "group",
+    "place",
+    "report",
     "let",
     "def",
     "body",
@@ -25,29 +29,13 @@ const ITEM_KEYWORDS: &[&str] = &[
     "for",
 ];
 
-/// Words that cannot be used as names.
-pub const KEYWORDS: &[&str] = &[
-    "model",
-    "param",
-    "let",
-    "def",
-    "body",
-    "coord",
-    "input",
-    "output",
-    "kinetic",
-    "gravity",
-    "spring",
-    "dissipation",
-    "force",
-    "for",
-    "in",
-    "at",
-    "of",
-    "source",
-    "sum",
-    "der",
-];
+/// Words inside items that cannot be used as names either.
+const OTHER_KEYWORDS: &[&str] = &["in", "at", "of", "source", "sum", "der"];
+
+/// Whether `word` is reserved by the language and so cannot be used as a name.
+pub fn is_keyword(word: &str) -> bool {
+    ITEM_KEYWORDS.contains(&word) || OTHER_KEYWORDS.contains(&word)
+}
 
 /// Deepest nesting of parentheses and loops accepted; deeper input is an error, not a stack overflow.
 const MAX_DEPTH: usize = 64;
@@ -230,6 +218,41 @@ impl Parser<'_> {
                 Ok(Item::Model { name, description })
             }
             "param" => self.param(),
+            "running_speed" => {
+                let keyword = self.bump().span;
+                let name = self.name("the name of the speed parameter")?;
+                Ok(Item::RunningSpeed { keyword, name })
+            }
+            "group" | "place" => {
+                self.bump();
+                let name = self.label(&format!("a {word} name"))?;
+                self.expect(TokenKind::Eq, "`=`")?;
+                let what = if word == "group" {
+                    "a parameter name"
+                } else {
+                    "an output name"
+                };
+                let mut members = vec![self.name(what)?];
+                while self.at(&TokenKind::Comma) {
+                    self.bump();
+                    members.push(self.name(what)?);
+                }
+                let description = self.text("`,` or a description string")?;
+                Ok(if word == "group" {
+                    Item::Group {
+                        name,
+                        members,
+                        description,
+                    }
+                } else {
+                    Item::Place {
+                        name,
+                        members,
+                        description,
+                    }
+                })
+            }
+            "report" => self.report(),
             "let" => {
                 self.bump();
                 let name = self.name("a name")?;
@@ -347,13 +370,19 @@ impl Parser<'_> {
         };
         self.bump();
         let value = if negative { -v } else { v };
-        let unit = if matches!(self.peek().kind, TokenKind::Str(_)) {
+        let unit = if matches!(self.peek().kind, TokenKind::Str(_)) || self.at_keyword("in") {
             None
         } else {
             Some(self.unit()?)
         };
         let value_span = start.to(unit.as_ref().map_or(t.span, |u| u.span));
         let written = self.source_text(value_span);
+        let range = if self.at_keyword("in") {
+            self.bump();
+            Some(self.range()?)
+        } else {
+            None
+        };
         let description = self.text("a description string")?;
         let source = if self.at_keyword("source") {
             self.bump();
@@ -367,8 +396,100 @@ impl Parser<'_> {
             written,
             value_span,
             unit,
+            range,
             description,
             source,
+        })
+    }
+
+    /// `(a, b)`, `[a, b]`, `(a, b]` or `[a, b)`, each bound a number or `inf`, possibly negated.
+    fn range(&mut self) -> PResult<Range> {
+        let open = self.peek().clone();
+        let lower_closed = match open.kind {
+            TokenKind::LParen => false,
+            TokenKind::LBracket => true,
+            _ => return self.expected("an interval such as `(0, inf)` or `[0, 1]`"),
+        };
+        self.bump();
+        let (lower, lower_span) = self.bound()?;
+        self.expect(TokenKind::Comma, "`,` between the bounds")?;
+        let (upper, upper_span) = self.bound()?;
+        let close = self.peek().clone();
+        let upper_closed = match close.kind {
+            TokenKind::RParen => false,
+            TokenKind::RBracket => true,
+            _ => return self.expected("`)` or `]` to close the interval"),
+        };
+        self.bump();
+        let span = open.span.to(close.span);
+        if lower > upper || (lower == upper && !(lower_closed && upper_closed)) {
+            return self.error(
+                span,
+                "the interval is empty",
+                "the lower bound must be below the upper bound",
+            );
+        }
+        Ok(Range {
+            lower: Bound {
+                value: lower,
+                closed: lower_closed && lower.is_finite(),
+                span: lower_span,
+            },
+            upper: Bound {
+                value: upper,
+                closed: upper_closed && upper.is_finite(),
+                span: upper_span,
+            },
+            span,
+        })
+    }
+
+    fn bound(&mut self) -> PResult<(f64, Span)> {
+        let start = self.peek().span;
+        let negative = self.at(&TokenKind::Minus);
+        if negative {
+            self.bump();
+        }
+        let t = self.peek().clone();
+        let magnitude = match &t.kind {
+            TokenKind::Number(v, _) => *v,
+            _ if t.plain_name() == Some("inf") => f64::INFINITY,
+            _ => return self.expected("a number or `inf`"),
+        };
+        self.bump();
+        let span = start.to(t.span);
+        Ok((if negative { -magnitude } else { magnitude }, span))
+    }
+
+    /// `report OUTPUT at F1, F2, ... [UNIT] "description"`
+    fn report(&mut self) -> PResult<Item> {
+        self.bump();
+        let output = self.name("an output name")?;
+        self.expect_keyword("at")?;
+        let mut frequencies = Vec::new();
+        loop {
+            let t = self.peek().clone();
+            let TokenKind::Number(v, _) = t.kind else {
+                return self.expected("a frequency");
+            };
+            self.bump();
+            frequencies.push((v, t.span));
+            if !self.at(&TokenKind::Comma) {
+                break;
+            }
+            self.bump();
+        }
+        let unit = if matches!(self.peek().kind, TokenKind::Str(_)) {
+            None
+        } else {
+            Some(self.unit()?)
+        };
+        let description = self.text("a description string")?;
+        Ok(Item::Report {
+            output,
+            frequencies,
+            unit,
+            description,
         })
     }
 
@@ -569,7 +690,7 @@ impl Parser<'_> {
         match &t.kind {
             TokenKind::Name(parts) => {
                 if let Some(word) = t.plain_name()
-                    && KEYWORDS.contains(&word)
+                    && is_keyword(word)
                 {
                     return self.error(
                         t.span,
@@ -587,10 +708,26 @@ impl Parser<'_> {
         }
     }
 
+    /// The name of a group or place: any plain identifier, keywords included, since these names
+    /// have a namespace of their own (`place body = ...`).
+    fn label(&mut self, what: &str) -> PResult<Name> {
+        let t = self.peek().clone();
+        match &t.kind {
+            TokenKind::Name(parts) if !parts.is_empty() => {
+                self.bump();
+                Ok(Name {
+                    parts: parts.clone(),
+                    span: t.span,
+                })
+            }
+            _ => self.expected(what),
+        }
+    }
+
     fn word(&mut self, what: &str) -> PResult<Word> {
         let t = self.peek().clone();
         match t.plain_name() {
-            Some(w) if !KEYWORDS.contains(&w) => {
+            Some(w) if !is_keyword(w) => {
                 self.bump();
                 Ok(Word {
                     text: w.to_string(),
@@ -738,7 +875,7 @@ impl Parser<'_> {
                 match t.plain_name() {
                     Some("der") => return self.der(),
                     Some("sum") => return self.sum(),
-                    Some(w) if KEYWORDS.contains(&w) => {
+                    Some(w) if is_keyword(w) => {
                         return self.expected("an expression");
                     }
                     _ => {}

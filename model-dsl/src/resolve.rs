@@ -11,6 +11,7 @@ use crate::lexer::NamePart;
 use crate::model::*;
 use crate::span::Span;
 use crate::units;
+use crate::vocabulary::{Direction, Interval, Motion};
 
 /// Most iterations one loop or sum may make; guards against `1..=1000000000` typos.
 const MAX_ITERATIONS: i64 = 10_000;
@@ -27,7 +28,7 @@ enum Global {
     Body(usize),
     Coord(usize),
     Input(usize),
-    Output,
+    Output(usize),
 }
 
 impl Global {
@@ -40,7 +41,7 @@ impl Global {
             Global::Body(_) => "a body",
             Global::Coord(_) => "a coordinate",
             Global::Input(_) => "an input",
-            Global::Output => "an output",
+            Global::Output(_) => "an output",
         }
     }
 }
@@ -99,6 +100,10 @@ pub fn resolve(file: &ast::File, diagnostics: &mut Vec<Diagnostic>) -> Model {
             outputs: Vec::new(),
             energies: Vec::new(),
             forces: Vec::new(),
+            running_speed: None,
+            groups: Vec::new(),
+            places: Vec::new(),
+            reports: Vec::new(),
         },
         has_model_line: false,
         globals: HashMap::new(),
@@ -246,6 +251,7 @@ impl Resolver {
                 written,
                 value_span,
                 unit,
+                range,
                 description,
                 source,
             } => {
@@ -273,6 +279,32 @@ impl Resolver {
                     );
                     return;
                 }
+                let interval = match range {
+                    None => Interval::ANY,
+                    Some(r) => Interval::new(
+                        r.lower.value * conversion.scale,
+                        r.lower.closed,
+                        r.upper.value * conversion.scale,
+                        r.upper.closed,
+                    ),
+                };
+                let unit = if conversion.si == "1" {
+                    String::new()
+                } else {
+                    conversion.si
+                };
+                if let Some(r) = range
+                    && !interval.contains(si)
+                {
+                    self.diagnostics.push(
+                        Diagnostic::new(
+                            *value_span,
+                            format!("the value of `{n}` is outside its range"),
+                        )
+                        .with_label(format!("`{n}` must be {}", interval.describe(&unit)))
+                        .with_note(Some(r.span), "the range is given here"),
+                    );
+                }
                 let index = self.model.params.len();
                 if self.declare(n.clone(), Global::Param(index), name.span) {
                     let description = self.text(description);
@@ -280,18 +312,32 @@ impl Resolver {
                     self.model.params.push(Param {
                         name: n,
                         value: si,
-                        unit: if conversion.si == "1" {
-                            String::new()
-                        } else {
-                            conversion.si
-                        },
+                        unit,
                         written: written.clone(),
+                        range: interval,
                         description,
                         source,
                         span: name.span,
                     });
                 }
             }
+            Item::RunningSpeed { keyword, name } => self.running_speed(*keyword, name),
+            Item::Group {
+                name,
+                members,
+                description,
+            } => self.group(name, members, description),
+            Item::Place {
+                name,
+                members,
+                description,
+            } => self.place(name, members, description),
+            Item::Report {
+                output,
+                frequencies,
+                unit,
+                description,
+            } => self.report(output, frequencies, unit.as_ref(), description),
             Item::Let { name, value } => {
                 let Some(n) = self.name(name) else { return };
                 let ctx = Context::plain();
@@ -373,7 +419,8 @@ impl Resolver {
                 let (Some(direction), Some(value)) = (direction, value) else {
                     return;
                 };
-                if self.declare(n.clone(), Global::Output, name.span) {
+                let index = self.model.outputs.len();
+                if self.declare(n.clone(), Global::Output(index), name.span) {
                     let description = self.text(description);
                     self.model.outputs.push(Output {
                         name: n,
@@ -459,12 +506,8 @@ impl Resolver {
         description: &ast::Text,
     ) {
         let Some(n) = self.name(name) else { return };
-        let m = Motion::WORDS
-            .iter()
-            .find(|(w, _)| *w == motion.text)
-            .map(|(_, m)| *m);
-        let Some(m) = m else {
-            let words: Vec<&str> = Motion::WORDS.iter().map(|(w, _)| *w).collect();
+        let Some(m) = Motion::from_word(&motion.text) else {
+            let words: Vec<&str> = Motion::ALL.iter().map(|m| m.word()).collect();
             self.error(
                 motion.span,
                 format!("unknown motion `{}`", motion.text),
@@ -503,18 +546,240 @@ impl Resolver {
     }
 
     fn direction(&mut self, word: &ast::Word) -> Option<Direction> {
-        match word.text.as_str() {
-            "vertical" => Some(Direction::Vertical),
-            "lateral" => Some(Direction::Lateral),
-            other => {
-                self.error(
-                    word.span,
-                    format!("unknown direction `{other}`"),
-                    "expected `vertical` or `lateral`",
-                );
+        let direction = Direction::from_word(&word.text);
+        if direction.is_none() {
+            let words: Vec<&str> = Direction::ALL.iter().map(|d| d.word()).collect();
+            self.error(
+                word.span,
+                format!("unknown direction `{}`", word.text),
+                format!("expected one of {}", words.join(", ")),
+            );
+        }
+        direction
+    }
+
+    /// The index of the declared item `name` if it is of the kind `pick` accepts; otherwise
+    /// an error saying what it is instead, or that it is unknown.
+    fn lookup(
+        &mut self,
+        name: &ast::Name,
+        wanted: &str,
+        pick: fn(&Global) -> Option<usize>,
+    ) -> Option<usize> {
+        let n = self.name(name)?;
+        match self.globals.get(&n) {
+            Some((global, _)) => match pick(global) {
+                Some(index) => Some(index),
+                None => {
+                    let what = global.what();
+                    self.error(name.span, format!("`{n}` is {what}, not {wanted}"), "");
+                    None
+                }
+            },
+            None => {
+                self.unknown(&n, name.span);
                 None
             }
         }
+    }
+
+    fn running_speed(&mut self, keyword: Span, name: &ast::Name) {
+        let Some(index) = self.lookup(name, "a parameter", |g| match g {
+            Global::Param(i) => Some(*i),
+            _ => None,
+        }) else {
+            return;
+        };
+        let param = &self.model.params[index];
+        if param.unit != "m/s" {
+            let message = format!(
+                "the running speed `{}` must be a speed, but its unit is `{}`",
+                param.name,
+                if param.unit.is_empty() {
+                    "1"
+                } else {
+                    &param.unit
+                }
+            );
+            self.error(name.span, message, "give its value in km/h or m/s");
+            return;
+        }
+        if self.model.running_speed.is_some() {
+            self.error(
+                keyword.to(name.span),
+                "a second `running_speed`",
+                "a model has one running speed",
+            );
+            return;
+        }
+        self.model.running_speed = Some(index);
+    }
+
+    /// The indices of a `group`'s or `place`'s members, each declared once in it.
+    fn members(
+        &mut self,
+        members: &[ast::Name],
+        wanted: &str,
+        pick: fn(&Global) -> Option<usize>,
+    ) -> Option<Vec<usize>> {
+        let mut indices = Vec::new();
+        let mut ok = true;
+        for member in members {
+            match self.lookup(member, wanted, pick) {
+                Some(i) if indices.contains(&i) => {
+                    self.error(member.span, "listed twice", "each member once");
+                    ok = false;
+                }
+                Some(i) => indices.push(i),
+                None => ok = false,
+            }
+        }
+        ok.then_some(indices)
+    }
+
+    /// Whether the group or place name `name` is a valid identifier not declared before (at
+    /// `first`); groups and places each have a namespace of their own.
+    fn label_is_new(&mut self, name: &str, span: Span, first: Option<Span>) -> bool {
+        if let Some(first) = first {
+            self.diagnostics.push(
+                Diagnostic::new(span, format!("duplicate name `{name}`"))
+                    .with_label("declared again here")
+                    .with_note(Some(first), "first declared here"),
+            );
+            return false;
+        }
+        if !is_identifier(name) {
+            self.error(
+                span,
+                format!("`{name}` is not a valid name"),
+                "names are letters, digits and `_`, not starting with a digit",
+            );
+            return false;
+        }
+        true
+    }
+
+    fn group(&mut self, name: &ast::Name, members: &[ast::Name], description: &ast::Text) {
+        let Some(n) = self.name(name) else { return };
+        let pick = |g: &Global| match g {
+            Global::Param(i) => Some(*i),
+            _ => None,
+        };
+        let Some(params) = self.members(members, "a parameter", pick) else {
+            return;
+        };
+        let first = self
+            .model
+            .groups
+            .iter()
+            .find(|g| g.name == n)
+            .map(|g| g.span);
+        if self.label_is_new(&n, name.span, first) {
+            let description = self.text(description);
+            self.model.groups.push(Group {
+                name: n,
+                description,
+                params,
+                span: name.span,
+            });
+        }
+    }
+
+    fn place(&mut self, name: &ast::Name, members: &[ast::Name], description: &ast::Text) {
+        let Some(n) = self.name(name) else { return };
+        let pick = |g: &Global| match g {
+            Global::Output(i) => Some(*i),
+            _ => None,
+        };
+        let Some(outputs) = self.members(members, "an output", pick) else {
+            return;
+        };
+        for (k, &o) in outputs.iter().enumerate() {
+            let direction = self.model.outputs[o].direction;
+            if outputs[..k]
+                .iter()
+                .any(|&p| self.model.outputs[p].direction == direction)
+            {
+                self.error(
+                    members[k].span,
+                    format!("a second {direction} output in place `{n}`"),
+                    "a place has at most one output per direction",
+                );
+                return;
+            }
+        }
+        let first = self
+            .model
+            .places
+            .iter()
+            .find(|p| p.name == n)
+            .map(|p| p.span);
+        if self.label_is_new(&n, name.span, first) {
+            let description = self.text(description);
+            self.model.places.push(Place {
+                name: n,
+                description,
+                outputs,
+                span: name.span,
+            });
+        }
+    }
+
+    fn report(
+        &mut self,
+        output: &ast::Name,
+        frequencies: &[(f64, Span)],
+        unit: Option<&ast::Unit>,
+        description: &ast::Text,
+    ) {
+        let pick = |g: &Global| match g {
+            Global::Output(i) => Some(*i),
+            _ => None,
+        };
+        let Some(index) = self.lookup(output, "an output", pick) else {
+            return;
+        };
+        let scale = match unit.map(units::convert) {
+            None => 1.0,
+            Some(Ok(c)) if c.si == "Hz" || c.si == "1/s" => c.scale,
+            Some(Ok(c)) => {
+                let span = unit.map_or(output.span, |u| u.span);
+                self.error(
+                    span,
+                    format!("report frequencies are in Hz, not `{}`", c.si),
+                    "",
+                );
+                return;
+            }
+            Some(Err(mut errors)) => {
+                self.diagnostics.append(&mut errors);
+                return;
+            }
+        };
+        let mut values = Vec::new();
+        for &(f, span) in frequencies {
+            let hz = f * scale;
+            if !(hz > 0.0 && hz.is_finite()) {
+                self.error(span, "a report frequency must be positive", "");
+                return;
+            }
+            values.push(hz);
+        }
+        if self.model.reports.iter().any(|r| r.output == index) {
+            self.error(
+                output.span,
+                "a second `report` of this output",
+                "one list per output",
+            );
+            return;
+        }
+        let description = self.text(description);
+        self.model.reports.push(Report {
+            output: index,
+            frequencies: values,
+            description,
+            span: output.span,
+        });
     }
 
     fn unknown(&mut self, name: &str, span: Span) {

@@ -1,8 +1,9 @@
 //! railride's numeric runtime: everything after the generated matrices. It knows no particular
-//! model; it works from [`LinearModel`] and [`Matrices`].
+//! model; it works from the generic [`Model`] over each generated module's [`Definition`].
 
 pub mod bands;
 pub mod comfort;
+pub mod linalg;
 pub mod model;
 pub mod modes;
 pub mod response;
@@ -11,8 +12,9 @@ pub mod sensitivity;
 pub mod spectra;
 
 pub use model::{
-    CoordinateInfo, Derivatives, Direction, InputInfo, LinearModel, Matrices, ModelInfo, Motion,
-    OutputInfo, ParameterError, ParameterInfo, SymbolicEntry,
+    Axis, CoordinateInfo, Definition, Derivatives, Direction, GroupInfo, InputInfo, Interval,
+    Matrices, MatrixKind, Model, ModelInfo, Motion, OutputInfo, ParameterError, ParameterInfo,
+    PlaceInfo, ReportInfo, SymbolicEntry,
 };
 /// Re-exported so generated model code needs no dependency of its own.
 pub use nalgebra;

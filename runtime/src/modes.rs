@@ -1,14 +1,16 @@
 //! Eigenmodes of a linear model: the eigen-decomposition of its first-order state matrix
-//! `A = [[0, I], [−M⁻¹K, −M⁻¹C]]` (computed with faer, since nalgebra has no eigenvectors for
+//! `A = [[0, I], [−M⁻¹K, −M⁻¹C]]` (by faer, since nalgebra has no eigenvectors for
 //! non-symmetric matrices), turned into natural frequencies, damping ratios, mode shapes with
-//! their dominant coordinates, and the critical speed at which a mode first becomes unstable.
+//! their dominant coordinates and a name a ride engineer reads ("car body bounce"), and the
+//! critical speed at which a mode first becomes unstable.
 
 use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, DVector, Dyn, LU};
 use num_complex::Complex64;
 
-use crate::model::Matrices;
+use crate::linalg::{self, DecompositionError};
+use crate::model::{Matrices, ModelInfo};
 
 /// Relative tolerance of the stability test: a mode is stable when Re λ ≤ `STABILITY_TOLERANCE`·|λ|
 /// (or when λ is a zero eigenvalue, see [`ZERO_EIGENVALUE_TOLERANCE`]).
@@ -52,14 +54,12 @@ pub enum ModeError {
     NoConvergence,
 }
 
-/// The eigen-decomposition `A = Φ·diag(λ)·Φ⁻¹` of the first-order state matrix of a model.
-#[derive(Clone, Debug, PartialEq)]
-pub struct StateEigen {
-    /// The 2n eigenvalues λ, 1/s; complex ones come in adjacent, exactly conjugate pairs.
-    pub values: Vec<Complex64>,
-    /// The right eigenvectors Φ as columns (2n × 2n), each of unit Euclidean norm; rows 0..n are
-    /// the coordinates q, rows n..2n their velocities q̇ = λ·q.
-    pub vectors: DMatrix<Complex64>,
+impl From<DecompositionError> for ModeError {
+    fn from(e: DecompositionError) -> ModeError {
+        match e {
+            DecompositionError::NoConvergence => ModeError::NoConvergence,
+        }
+    }
 }
 
 /// One coordinate's part in a mode.
@@ -150,21 +150,10 @@ pub fn state_matrix(matrices: &Matrices) -> Result<DMatrix<f64>, ModeError> {
     Ok(a)
 }
 
-/// Computes the eigenvalues λ and right eigenvectors Φ of the state matrix A, so A·Φ = Φ·diag(λ).
-pub fn state_eigen(matrices: &Matrices) -> Result<StateEigen, ModeError> {
-    let a = state_matrix(matrices)?;
-    let size = a.nrows();
-    let a_faer = faer::Mat::<f64>::from_fn(size, size, |i, j| a[(i, j)]);
-    let eigen = faer::linalg::solvers::Eigen::new_from_real(a_faer.as_ref())
-        .map_err(|_| ModeError::NoConvergence)?;
-    let u = eigen.U();
-    let s = eigen.S().column_vector();
-    let values: Vec<Complex64> = (0..size).map(|j| s[j]).collect();
-    let vectors = DMatrix::from_fn(size, size, |i, j| u[(i, j)]);
-    if values.iter().any(|v| !v.is_finite()) || vectors.iter().any(|v| !v.is_finite()) {
-        return Err(ModeError::NoConvergence);
-    }
-    Ok(StateEigen { values, vectors })
+/// The eigenvalues λ and right eigenvectors Φ of the state matrix A, so A·Φ = Φ·diag(λ); rows
+/// 0..n of Φ are the coordinates q, rows n..2n their velocities q̇ = λ·q.
+pub fn state_eigen(matrices: &Matrices) -> Result<linalg::Eigen, ModeError> {
+    Ok(linalg::eigen(&state_matrix(matrices)?)?)
 }
 
 /// Whether Re λ ≤ [`STABILITY_TOLERANCE`]·|λ| or |λ| ≤ [`ZERO_EIGENVALUE_TOLERANCE`]·ρ, ρ the
@@ -258,6 +247,44 @@ fn mode_from(
         stable: is_stable(lambda, spectral_radius),
         shape,
         dominant,
+    }
+}
+
+impl Mode {
+    /// "car body bounce", "front bogie frame yaw with wheel axle 1 lateral": the body and motion
+    /// of the dominant coordinate, and of the second one when it carries at least half as much
+    /// energy; "—" for a mode without shape.
+    pub fn name(&self, info: &ModelInfo) -> String {
+        let describe = |i: usize| {
+            let c = &info.coordinates[i];
+            format!("{} {}", c.body, c.motion.mode_word())
+        };
+        let Some(first) = self.dominant.first() else {
+            return "—".to_string();
+        };
+        let mut name = describe(first.coordinate);
+        if let Some(second) = self.dominant.get(1)
+            && second.share >= 0.5 * first.share
+        {
+            let c1 = &info.coordinates[first.coordinate];
+            let c2 = &info.coordinates[second.coordinate];
+            if c1.body == c2.body {
+                name = format!(
+                    "{} {} and {}",
+                    c1.body,
+                    c1.motion.mode_word(),
+                    c2.motion.mode_word()
+                );
+            } else {
+                name = format!("{name} with {}", describe(second.coordinate));
+            }
+        }
+        name
+    }
+
+    /// Whether λ is real to rounding: the mode decays (or grows) without oscillating.
+    pub fn is_aperiodic(&self) -> bool {
+        self.eigenvalue.im.abs() <= 1e-9 * self.eigenvalue.norm()
     }
 }
 

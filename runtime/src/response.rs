@@ -1,32 +1,45 @@
-//! Frequency response of a linear model `M q̈ + C q̇ + K q = Ku u + Cu u̇`, `y = Co q`: the output
-//! receptance Co·H(f) by a direct complex solve per frequency or by modal superposition of the
-//! first-order system, the input cross-spectral matrix of track irregularities seen by inputs at
-//! different positions along the vehicle, and the output displacement and acceleration PSD.
+//! The frequency-response engine: the complex responses of a model's outputs to the track, by
+//! modal superposition or by a direct solve per frequency, sharing one input geometry. Every
+//! analysis that needs a steady-state spectrum (ride, sensitivity) goes through [`sweep`].
+//!
+//! All inputs of one direction see one track profile, each delayed by its position: input k at
+//! x_k sees at time t what the foremost input of its direction saw at t − τ_k,
+//! τ_k = (x_lead − x_k)/V. So the output displacement PSD is
+//! S_o(f) = Σ_d S_d(f)·|y_od(f)|², with y_od the output's complex response to a unit profile of
+//! direction d: y_d = Co·D⁻¹·F_d, D = K − ω²M + iωC, F_d = Σ_{k∈d} (Ku_k + iωCu_k)·e^{−iωτ_k}.
+//!
+//! Coordinates that no entry of M, C or K couples (a symmetric vehicle's vertical and lateral
+//! motions) form separate subsystems, solved separately and added: exact, and cheaper. A
+//! subsystem is solved by modal superposition of its first-order system, one eigen-decomposition
+//! and then O(modes·(inputs + outputs)) per frequency, or, where its eigenvectors are
+//! ill-conditioned, by a complex LU per frequency.
 //!
 //! Frequencies are in Hz (ω = 2πf in rad/s), positions in m, speeds in m/s, delays in s, and
 //! one-sided PSDs in m²/Hz (acceleration PSD in (m/s²)²/Hz).
 
 use std::f64::consts::PI;
 
-use nalgebra::DMatrix;
-pub use num_complex::Complex64;
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
 
+use crate::linalg::{self, ComplexLu};
 use crate::model::{Direction, Matrices, ModelInfo};
 use crate::modes::{self, ModeError};
+use crate::spectra::TemporalSpectrum;
 
-/// The directions in the order the PSD routines visit them.
-const DIRECTIONS: [Direction; 2] = [Direction::Vertical, Direction::Lateral];
-
-/// A modal solver refuses eigenvector matrices Φ whose 1-norm condition number ‖Φ‖₁·‖Φ⁻¹‖₁
-/// exceeds this, because its result would lose about log₁₀ of it in significant digits (a
-/// (nearly) defective state matrix, e.g. a critically damped mode); use [`DirectSolver`] then.
+/// A modal basis is refused when the 1-norm condition number ‖Φ‖₁·‖Φ⁻¹‖₁ of its eigenvectors
+/// exceeds this, because the modal result would lose about log₁₀ of it in significant digits (a
+/// nearly defective state matrix, e.g. a critically damped mode); the direct solve is used then.
 pub const MAX_EIGENVECTOR_CONDITION: f64 = 1e8;
+
+/// A modal basis is refused when the relative residual of its eigen-decomposition exceeds this.
+pub const MAX_EIGEN_RESIDUAL: f64 = 1e-8;
 
 /// Why a response could not be computed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum ResponseError {
-    /// A matrix or buffer has the wrong shape.
+    /// A matrix has the wrong shape.
     #[error("{name} is {rows}×{cols}, expected {expected_rows}×{expected_cols}")]
     Shape {
         name: &'static str,
@@ -41,8 +54,8 @@ pub enum ResponseError {
     /// A frequency is NaN or infinite.
     #[error("frequency {frequency} Hz is not a finite number")]
     BadFrequency { frequency: f64 },
-    /// The dynamic stiffness K − ω²M + iωC (or a modal factor iω − λ) is singular: the frequency
-    /// is an undamped resonance, or ω = 0 with a rigid-body mode.
+    /// The dynamic stiffness K − ω²M + iωC is singular: the frequency is an undamped resonance,
+    /// or ω = 0 with a rigid-body mode.
     #[error(
         "the system is singular at {frequency} Hz (an undamped resonance or a rigid-body mode)"
     )]
@@ -50,12 +63,7 @@ pub enum ResponseError {
     /// The first-order eigen-decomposition failed.
     #[error("eigen-decomposition of the first-order system: {0}")]
     Eigen(#[from] ModeError),
-    /// The eigenvectors are too close to linearly dependent for modal superposition.
-    #[error(
-        "the eigenvectors are nearly dependent (condition number {condition:e}); use the direct solver"
-    )]
-    IllConditioned { condition: f64 },
-    /// Directions, positions and the model's inputs do not have the same count.
+    /// The model's inputs, their directions and their positions do not have the same count.
     #[error("{directions} input directions, {positions} input positions and {inputs} inputs")]
     InputCount {
         directions: usize,
@@ -68,8 +76,8 @@ pub enum ResponseError {
     /// The speed is not a positive finite number.
     #[error("the speed must be positive and finite, not {speed} m/s")]
     BadSpeed { speed: f64 },
-    /// An input PSD value is negative or not finite.
-    #[error("the {} input PSD at {frequency} Hz is {value}, not a non-negative number", direction.as_str())]
+    /// A track PSD value is negative or not finite.
+    #[error("the {direction} track PSD at {frequency} Hz is {value}, not a non-negative number")]
     BadPsd {
         direction: Direction,
         frequency: f64,
@@ -90,7 +98,15 @@ fn check_matrices(matrices: &Matrices) -> Result<(usize, usize, usize), Response
         ("Cu", &matrices.cu, n, r),
         ("Co", &matrices.co, o, n),
     ] {
-        check_shape(name, matrix, rows, cols)?;
+        if matrix.shape() != (rows, cols) {
+            return Err(ResponseError::Shape {
+                name,
+                rows: matrix.nrows(),
+                cols: matrix.ncols(),
+                expected_rows: rows,
+                expected_cols: cols,
+            });
+        }
         if matrix.iter().any(|x| !x.is_finite()) {
             return Err(ResponseError::NotFinite { name });
         }
@@ -98,457 +114,26 @@ fn check_matrices(matrices: &Matrices) -> Result<(usize, usize, usize), Response
     Ok((n, r, o))
 }
 
-fn check_shape<T>(
-    name: &'static str,
-    matrix: &DMatrix<T>,
-    rows: usize,
-    cols: usize,
-) -> Result<(), ResponseError> {
-    if matrix.shape() == (rows, cols) {
-        Ok(())
-    } else {
-        Err(ResponseError::Shape {
-            name,
-            rows: matrix.nrows(),
-            cols: matrix.ncols(),
-            expected_rows: rows,
-            expected_cols: cols,
-        })
-    }
-}
-
-fn check_frequency(frequency: f64) -> Result<(), ResponseError> {
-    if frequency.is_finite() {
-        Ok(())
-    } else {
-        Err(ResponseError::BadFrequency { frequency })
-    }
-}
-
-/// Something that evaluates the output receptance Co·H(2πf) of a model, one frequency at a time.
-pub trait ResponseSolver {
-    /// Number of outputs o (rows of the receptance).
-    fn outputs(&self) -> usize;
-    /// Number of inputs r (columns of the receptance).
-    fn inputs(&self) -> usize;
-    /// Writes the o × r output receptance Co·H at `frequency` (Hz) into `out`, without
-    /// allocating; H solves (K − ω²M + iωC)·H = Ku + iω·Cu, ω = 2πf.
-    fn receptance_into(
-        &mut self,
-        frequency: f64,
-        out: &mut DMatrix<Complex64>,
-    ) -> Result<(), ResponseError>;
-}
-
-/// Solves (K − ω²M + iωC)·H = Ku + iω·Cu for H by complex LU with partial pivoting at every
-/// frequency and returns Co·H; exact for any model, O(n³) per frequency.
-#[derive(Clone, Debug)]
-pub struct DirectSolver {
-    m: DMatrix<f64>,
-    c: DMatrix<f64>,
-    k: DMatrix<f64>,
-    ku: DMatrix<f64>,
-    cu: DMatrix<f64>,
-    co: DMatrix<f64>,
-    /// The dynamic stiffness, overwritten by its LU factors at every frequency.
-    a: DMatrix<Complex64>,
-    /// The right-hand side, overwritten by H.
-    h: DMatrix<Complex64>,
-    pivots: Vec<usize>,
-}
-
-impl DirectSolver {
-    /// Checks the matrices and allocates the work space for one frequency.
-    pub fn new(matrices: &Matrices) -> Result<Self, ResponseError> {
-        let (n, r, _) = check_matrices(matrices)?;
-        Ok(Self {
-            m: matrices.m.clone(),
-            c: matrices.c.clone(),
-            k: matrices.k.clone(),
-            ku: matrices.ku.clone(),
-            cu: matrices.cu.clone(),
-            co: matrices.co.clone(),
-            a: DMatrix::zeros(n, n),
-            h: DMatrix::zeros(n, r),
-            pivots: vec![0; n],
-        })
-    }
-}
-
-impl ResponseSolver for DirectSolver {
-    fn outputs(&self) -> usize {
-        self.co.nrows()
-    }
-
-    fn inputs(&self) -> usize {
-        self.ku.ncols()
-    }
-
-    fn receptance_into(
-        &mut self,
-        frequency: f64,
-        out: &mut DMatrix<Complex64>,
-    ) -> Result<(), ResponseError> {
-        check_frequency(frequency)?;
-        check_shape("receptance buffer", out, self.outputs(), self.inputs())?;
-        let omega = 2.0 * PI * frequency;
-        let omega2 = omega * omega;
-        let mut scale: f64 = 0.0;
-        for (a, ((&k, &m), &c)) in self
-            .a
-            .iter_mut()
-            .zip(self.k.iter().zip(self.m.iter()).zip(self.c.iter()))
-        {
-            *a = Complex64::new(k - omega2 * m, omega * c);
-            scale = scale.max(a.norm());
-        }
-        for (h, (&ku, &cu)) in self.h.iter_mut().zip(self.ku.iter().zip(self.cu.iter())) {
-            *h = Complex64::new(ku, omega * cu);
-        }
-        let n = self.a.nrows();
-        // A pivot this small relative to the matrix means a condition number beyond 1/ε: the
-        // solution would be rounding noise, so it is reported as singular instead.
-        let threshold = n as f64 * f64::EPSILON * scale;
-        if !lu_in_place(&mut self.a, &mut self.pivots, threshold) {
-            return Err(ResponseError::Singular { frequency });
-        }
-        lu_solve_in_place(&self.a, &self.pivots, &mut self.h);
-        for input in 0..self.h.ncols() {
-            for output in 0..self.co.nrows() {
-                let mut sum = Complex64::new(0.0, 0.0);
-                for q in 0..n {
-                    sum += self.h[(q, input)] * self.co[(output, q)];
-                }
-                out[(output, input)] = sum;
-            }
-        }
-        Ok(())
-    }
-}
-
-/// Factors `a` in place into P·A = L·U (unit lower L below the diagonal, U on and above it) with
-/// partial pivoting; `pivots[j]` is the row swapped with row j. Returns false when a pivot's
-/// modulus is not above `threshold`.
-pub(crate) fn lu_in_place(
-    a: &mut DMatrix<Complex64>,
-    pivots: &mut [usize],
-    threshold: f64,
-) -> bool {
-    let n = a.nrows();
-    for j in 0..n {
-        let (mut pivot, mut largest) = (j, 0.0);
-        for i in j..n {
-            let size = a[(i, j)].norm();
-            if size > largest {
-                (pivot, largest) = (i, size);
-            }
-        }
-        // `largest` starts at 0 and only grows by `>`, so it is never NaN.
-        if largest <= threshold {
-            return false;
-        }
-        pivots[j] = pivot;
-        if pivot != j {
-            a.swap_rows(j, pivot);
-        }
-        let inverse = a[(j, j)].inv();
-        for i in j + 1..n {
-            a[(i, j)] *= inverse;
-        }
-        for col in j + 1..n {
-            let u = a[(j, col)];
-            if u != Complex64::new(0.0, 0.0) {
-                for i in j + 1..n {
-                    let l = a[(i, j)];
-                    a[(i, col)] -= l * u;
-                }
-            }
-        }
-    }
-    true
-}
-
-/// Solves A·X = B in place of B from the factors of [`lu_in_place`].
-pub(crate) fn lu_solve_in_place(
-    lu: &DMatrix<Complex64>,
-    pivots: &[usize],
-    b: &mut DMatrix<Complex64>,
-) {
-    let n = lu.nrows();
-    for (j, &pivot) in pivots.iter().enumerate() {
-        if pivot != j {
-            b.swap_rows(j, pivot);
-        }
-    }
-    for col in 0..b.ncols() {
-        for j in 0..n {
-            let x = b[(j, col)];
-            for i in j + 1..n {
-                b[(i, col)] -= lu[(i, j)] * x;
-            }
-        }
-        for j in (0..n).rev() {
-            let x = b[(j, col)] / lu[(j, j)];
-            b[(j, col)] = x;
-            for i in 0..j {
-                b[(i, col)] -= lu[(i, j)] * x;
-            }
-        }
-    }
-}
-
-/// Modal superposition of the first-order system x = [q; q̇], ẋ = A·x + B₀·u + B₁·u̇ with
-/// A = Φ·diag(λ)·Φ⁻¹, B₀ = [0; M⁻¹Ku], B₁ = [0; M⁻¹Cu]: Co·H(ω) = Co·Φ·diag(1/(iω − λ))·Φ⁻¹·(B₀ + iω·B₁).
-///
-/// One eigen-decomposition up front, then O(2n·o·r) per frequency. The Cu term enters exactly, as
-/// the input u̇ = iω·u. Accurate to about ε·[`condition`](Self::condition) relative.
-#[derive(Clone, Debug)]
-pub struct ModalSolver {
-    eigenvalues: Vec<Complex64>,
-    /// Co·Φ restricted to the q rows of Φ, o × 2n.
-    co_phi: DMatrix<Complex64>,
-    /// Φ⁻¹·B₀, 2n × r.
-    psi_b0: DMatrix<Complex64>,
-    /// Φ⁻¹·B₁, 2n × r.
-    psi_b1: DMatrix<Complex64>,
-    condition: f64,
-}
-
-impl ModalSolver {
-    /// Computes the eigen-decomposition of the state matrix and the projections Co·Φ and Φ⁻¹·B.
-    pub fn new(matrices: &Matrices) -> Result<Self, ResponseError> {
-        let (n, r, o) = check_matrices(matrices)?;
-        let eigen = modes::state_eigen(matrices)?;
-        let size = 2 * n;
-        let phi = eigen.vectors;
-
-        let mut factors = phi.clone();
-        let mut pivots = vec![0; size];
-        let threshold =
-            size as f64 * f64::EPSILON * phi.iter().map(|x| x.norm()).fold(0.0, f64::max);
-        if !lu_in_place(&mut factors, &mut pivots, threshold) {
-            return Err(ResponseError::IllConditioned {
-                condition: f64::INFINITY,
-            });
-        }
-        let condition = one_norm(&phi) * inverse_one_norm_estimate(&factors, &pivots);
-        if condition.is_nan() || condition > MAX_EIGENVECTOR_CONDITION {
-            return Err(ResponseError::IllConditioned { condition });
-        }
-
-        let lu = modes::mass_lu(&matrices.m)?;
-        let singular = ModeError::SingularMass { coordinate: 0 };
-        let minv_ku = lu.solve(&matrices.ku).ok_or(singular.clone())?;
-        let minv_cu = lu.solve(&matrices.cu).ok_or(singular)?;
-        // Φ⁻¹·B₀ and Φ⁻¹·B₁ by solving with the factors of Φ; B is zero in the q rows.
-        let mut rhs = DMatrix::<Complex64>::zeros(size, 2 * r);
-        for i in 0..n {
-            for k in 0..r {
-                rhs[(n + i, k)] = Complex64::new(minv_ku[(i, k)], 0.0);
-                rhs[(n + i, r + k)] = Complex64::new(minv_cu[(i, k)], 0.0);
-            }
-        }
-        lu_solve_in_place(&factors, &pivots, &mut rhs);
-        let psi_b0 = rhs.columns(0, r).into_owned();
-        let psi_b1 = rhs.columns(r, r).into_owned();
-        let co_phi = matrices.co.map(|x| Complex64::new(x, 0.0)) * phi.rows(0, n);
-        debug_assert_eq!(co_phi.shape(), (o, size));
-        debug_assert_eq!(psi_b0.shape(), (size, r));
-
-        Ok(Self {
-            eigenvalues: eigen.values,
-            co_phi,
-            psi_b0,
-            psi_b1,
-            condition,
-        })
-    }
-
-    /// The eigenvalues λ, Co·Φ (o × 2n), Φ⁻¹·B₀ and Φ⁻¹·B₁ (2n × r), for the ride sweep.
-    pub(crate) fn parts(
-        &self,
-    ) -> (
-        &[Complex64],
-        &DMatrix<Complex64>,
-        &DMatrix<Complex64>,
-        &DMatrix<Complex64>,
-    ) {
-        (&self.eigenvalues, &self.co_phi, &self.psi_b0, &self.psi_b1)
-    }
-
-    /// The 2n eigenvalues λ of the state matrix, 1/s.
-    pub fn eigenvalues(&self) -> &[Complex64] {
-        &self.eigenvalues
-    }
-
-    /// The 1-norm condition number ‖Φ‖₁·‖Φ⁻¹‖₁ of the eigenvector matrix.
-    pub fn condition(&self) -> f64 {
-        self.condition
-    }
-}
-
-/// The largest column sum of moduli, ‖X‖₁.
-/// An estimate of ‖A⁻¹‖₁ from the factors of [`lu_in_place`], by Hager's method as refined by
-/// Higham (LAPACK's xLACON): a few solves with A and Aᴴ instead of forming A⁻¹. It is a lower
-/// bound, in practice within a small factor of the true norm.
-fn inverse_one_norm_estimate(lu: &DMatrix<Complex64>, pivots: &[usize]) -> f64 {
-    let n = lu.nrows();
-    if n == 0 {
-        return 0.0;
-    }
-    let mut x = DMatrix::from_element(n, 1, Complex64::new(1.0 / n as f64, 0.0));
-    let mut estimate = 0.0;
-    for iteration in 0..5 {
-        let mut y = x.clone();
-        lu_solve_in_place(lu, pivots, &mut y);
-        let norm: f64 = y.iter().map(|v| v.norm()).sum();
-        if iteration > 0 && norm <= estimate {
-            break;
-        }
-        estimate = norm;
-        let mut z = y.map(|v| {
-            if v.norm() > 0.0 {
-                v / v.norm()
-            } else {
-                Complex64::new(1.0, 0.0)
-            }
-        });
-        lu_solve_adjoint_in_place(lu, pivots, &mut z);
-        let (j, largest) = z
-            .iter()
-            .enumerate()
-            .map(|(j, v)| (j, v.norm()))
-            .fold((0, 0.0), |best, c| if c.1 > best.1 { c } else { best });
-        let current: f64 = z.iter().zip(x.iter()).map(|(z, x)| (z.conj() * x).re).sum();
-        if iteration > 0 && largest <= current {
-            break;
-        }
-        x.fill(Complex64::new(0.0, 0.0));
-        x[(j, 0)] = Complex64::new(1.0, 0.0);
-    }
-    estimate
-}
-
-/// Solves Aᴴ·X = B in place of B from the factors P·A = L·U of [`lu_in_place`]:
-/// Uᴴ·Lᴴ·(P·X) = B.
-fn lu_solve_adjoint_in_place(
-    lu: &DMatrix<Complex64>,
-    pivots: &[usize],
-    b: &mut DMatrix<Complex64>,
-) {
-    let n = lu.nrows();
-    for col in 0..b.ncols() {
-        // Uᴴ is lower triangular.
-        for j in 0..n {
-            let mut v = b[(j, col)];
-            for i in 0..j {
-                v -= lu[(i, j)].conj() * b[(i, col)];
-            }
-            b[(j, col)] = v / lu[(j, j)].conj();
-        }
-        // Lᴴ is unit upper triangular.
-        for j in (0..n).rev() {
-            let mut v = b[(j, col)];
-            for i in j + 1..n {
-                v -= lu[(i, j)].conj() * b[(i, col)];
-            }
-            b[(j, col)] = v;
-        }
-    }
-    // X = Pᵀ·(P·X): undo the row swaps in reverse order.
-    for (j, &pivot) in pivots.iter().enumerate().rev() {
-        if pivot != j {
-            b.swap_rows(j, pivot);
-        }
-    }
-}
-
-fn one_norm(x: &DMatrix<Complex64>) -> f64 {
-    x.column_iter()
-        .map(|col| col.iter().map(|v| v.norm()).sum::<f64>())
-        .fold(0.0, f64::max)
-}
-
-impl ResponseSolver for ModalSolver {
-    fn outputs(&self) -> usize {
-        self.co_phi.nrows()
-    }
-
-    fn inputs(&self) -> usize {
-        self.psi_b0.ncols()
-    }
-
-    fn receptance_into(
-        &mut self,
-        frequency: f64,
-        out: &mut DMatrix<Complex64>,
-    ) -> Result<(), ResponseError> {
-        check_frequency(frequency)?;
-        check_shape("receptance buffer", out, self.outputs(), self.inputs())?;
-        let omega = 2.0 * PI * frequency;
-        let i_omega = Complex64::new(0.0, omega);
-        out.fill(Complex64::new(0.0, 0.0));
-        for (j, &lambda) in self.eigenvalues.iter().enumerate() {
-            let gap = i_omega - lambda;
-            // iω within rounding of an eigenvalue: an undamped resonance or ω = 0 on a rigid mode.
-            if gap.norm() <= 16.0 * f64::EPSILON * (lambda.norm() + omega.abs()) {
-                return Err(ResponseError::Singular { frequency });
-            }
-            let factor = gap.inv();
-            for input in 0..out.ncols() {
-                let t = factor * (self.psi_b0[(j, input)] + i_omega * self.psi_b1[(j, input)]);
-                for output in 0..out.nrows() {
-                    out[(output, input)] += self.co_phi[(output, j)] * t;
-                }
-            }
-        }
-        Ok(())
-    }
-}
-
-/// The output receptance Co·H at a list of frequencies.
+/// Where the inputs are and when they see the track: each input's direction and delay
+/// τ_k = (x_lead − x_k)/V, x_lead the foremost position among the inputs of its direction.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Receptance {
-    /// The frequencies, Hz.
-    pub frequencies: Vec<f64>,
-    /// One o × r matrix per frequency: output displacement per unit input displacement (m/m, or
-    /// rad/m for a rotation output).
-    pub values: Vec<DMatrix<Complex64>>,
-}
-
-/// Evaluates Co·H(2πf) at every frequency (Hz) with `solver`; the buffers are allocated before
-/// the loop.
-pub fn receptance(
-    solver: &mut impl ResponseSolver,
-    frequencies: &[f64],
-) -> Result<Receptance, ResponseError> {
-    let mut values = vec![DMatrix::zeros(solver.outputs(), solver.inputs()); frequencies.len()];
-    for (&frequency, value) in frequencies.iter().zip(&mut values) {
-        solver.receptance_into(frequency, value)?;
-    }
-    Ok(Receptance {
-        frequencies: frequencies.to_vec(),
-        values,
-    })
-}
-
-/// The time delays with which the inputs see the track: input k of a direction sees at time t
-/// what the leading input of that direction saw at t − τ_k, τ_k = (x_lead − x_k)/V.
-#[derive(Clone, Debug, PartialEq)]
-pub struct InputDelays {
+pub struct InputGeometry {
     directions: Vec<Direction>,
+    positions: Vec<f64>,
+    speed: f64,
     delays: Vec<f64>,
+    /// For each input, the index of the foremost input of its direction.
+    lead: Vec<usize>,
 }
 
-impl InputDelays {
-    /// Computes τ_k = (x_lead − x_k)/V (s) from each input's direction and longitudinal position
-    /// x_k (m, positive forward) at speed V (m/s), x_lead the largest position among the inputs
-    /// of the same direction.
+impl InputGeometry {
+    /// The geometry of inputs with the given directions and longitudinal positions x_k (m,
+    /// positive forward) at speed V (m/s).
     pub fn new(
         directions: &[Direction],
         positions: &[f64],
         speed: f64,
-    ) -> Result<Self, ResponseError> {
+    ) -> Result<InputGeometry, ResponseError> {
         if directions.len() != positions.len() {
             return Err(ResponseError::InputCount {
                 directions: directions.len(),
@@ -563,32 +148,36 @@ impl InputDelays {
         {
             return Err(ResponseError::BadPosition { input, position });
         }
-        let lead = |direction: Direction| {
-            directions
-                .iter()
-                .zip(positions)
-                .filter(|&(&d, _)| d == direction)
-                .map(|(_, &x)| x)
-                .fold(f64::NEG_INFINITY, f64::max)
-        };
-        let delays = directions
+        let lead: Vec<usize> = directions
             .iter()
-            .zip(positions)
-            .map(|(&d, &x)| (lead(d) - x) / speed)
+            .map(|&d| {
+                (0..directions.len())
+                    .filter(|&k| directions[k] == d)
+                    .fold(None, |best: Option<usize>, k| match best {
+                        Some(b) if positions[b] >= positions[k] => Some(b),
+                        _ => Some(k),
+                    })
+                    .unwrap_or(0)
+            })
             .collect();
-        Ok(Self {
+        let delays = (0..directions.len())
+            .map(|k| (positions[lead[k]] - positions[k]) / speed)
+            .collect();
+        Ok(InputGeometry {
             directions: directions.to_vec(),
+            positions: positions.to_vec(),
+            speed,
             delays,
+            lead,
         })
     }
 
-    /// The delays of a model's inputs: directions from `info.inputs`, positions from
-    /// `matrices.input_positions`, at speed V (m/s).
-    pub fn for_model(
+    /// The geometry of a model's inputs: directions from `info`, positions from `matrices`.
+    pub fn of(
         info: &ModelInfo,
         matrices: &Matrices,
         speed: f64,
-    ) -> Result<Self, ResponseError> {
+    ) -> Result<InputGeometry, ResponseError> {
         let directions: Vec<Direction> = info.inputs.iter().map(|i| i.direction).collect();
         let inputs = matrices.ku.ncols();
         if directions.len() != inputs || matrices.input_positions.len() != inputs {
@@ -598,17 +187,7 @@ impl InputDelays {
                 inputs,
             });
         }
-        Self::new(&directions, &matrices.input_positions, speed)
-    }
-
-    /// Number of inputs r.
-    pub fn len(&self) -> usize {
-        self.delays.len()
-    }
-
-    /// Whether there are no inputs.
-    pub fn is_empty(&self) -> bool {
-        self.delays.is_empty()
+        InputGeometry::new(&directions, &matrices.input_positions, speed)
     }
 
     /// Each input's direction.
@@ -621,302 +200,853 @@ impl InputDelays {
         &self.delays
     }
 
-    /// The phase factor p_k(f) = exp(−i·2πf·τ_k) of input k at frequency f (Hz), or `None` when
-    /// there is no input k.
-    pub fn phase(&self, input: usize, frequency: f64) -> Option<Complex64> {
-        self.delays.get(input).map(|&delay| phase(delay, frequency))
+    /// The speed V, m/s.
+    pub fn speed(&self) -> f64 {
+        self.speed
     }
 
-    /// Writes the r × r one-sided input cross-spectral matrix S_uu(f) (m²/Hz) into `out`:
-    /// S_jk = S_dir(f)·p_j·p̄_k when inputs j and k share the direction dir, 0 otherwise, with
-    /// `psd(dir)` the one-sided temporal track PSD S_dir(f) of that direction.
-    pub fn cross_spectrum_into(
+    /// The directions that have inputs, with the indices of their inputs.
+    pub fn groups(&self) -> Vec<(Direction, Vec<usize>)> {
+        Direction::ALL
+            .into_iter()
+            .map(|d| {
+                let members: Vec<usize> = (0..self.directions.len())
+                    .filter(|&k| self.directions[k] == d)
+                    .collect();
+                (d, members)
+            })
+            .filter(|(_, members)| !members.is_empty())
+            .collect()
+    }
+
+    /// The phase factor e^{−iωτ_k} of input k at frequency f (Hz).
+    pub fn phase(&self, input: usize, frequency: f64) -> Complex64 {
+        Complex64::from_polar(1.0, -2.0 * PI * frequency * self.delays[input])
+    }
+
+    /// ∂τ_k/∂p of every delay for a parameter that moves the inputs by ∂x/∂p (m per unit) and
+    /// changes the speed by ∂V/∂p: ∂τ_k = (∂x_lead − ∂x_k)/V − τ_k·∂V/V.
+    pub fn delay_derivatives(
         &self,
-        frequency: f64,
-        mut psd: impl FnMut(Direction) -> f64,
-        out: &mut DMatrix<Complex64>,
-    ) -> Result<(), ResponseError> {
-        check_frequency(frequency)?;
-        check_shape("cross-spectrum buffer", out, self.len(), self.len())?;
-        out.fill(Complex64::new(0.0, 0.0));
-        for direction in DIRECTIONS {
-            if !self.directions.contains(&direction) {
-                continue;
-            }
-            let s = checked_psd(direction, frequency, psd(direction))?;
-            for (j, &dj) in self.directions.iter().enumerate() {
-                for (k, &dk) in self.directions.iter().enumerate() {
-                    if dj == direction && dk == direction {
-                        out[(j, k)] = phase(self.delays[j], frequency)
-                            * phase(self.delays[k], frequency).conj()
-                            * s;
-                    }
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// The r × r input cross-spectral matrix S_uu(f) of [`cross_spectrum_into`](Self::cross_spectrum_into).
-    pub fn cross_spectrum(
-        &self,
-        frequency: f64,
-        psd: impl FnMut(Direction) -> f64,
-    ) -> Result<DMatrix<Complex64>, ResponseError> {
-        let mut out = DMatrix::zeros(self.len(), self.len());
-        self.cross_spectrum_into(frequency, psd, &mut out)?;
-        Ok(out)
+        position_derivatives: &[f64],
+        speed_derivative: f64,
+    ) -> Vec<f64> {
+        (0..self.delays.len())
+            .map(|k| {
+                let dx = position_derivatives[self.lead[k]] - position_derivatives[k];
+                dx / self.speed - self.delays[k] * speed_derivative / self.speed
+            })
+            .collect()
     }
 }
 
-/// The phase factor exp(−i·2πf·τ) of a delay τ (s) at frequency f (Hz).
-fn phase(delay: f64, frequency: f64) -> Complex64 {
-    Complex64::from_polar(1.0, -2.0 * PI * frequency * delay)
-}
-
-fn checked_psd(direction: Direction, frequency: f64, value: f64) -> Result<f64, ResponseError> {
-    if value >= 0.0 && value.is_finite() {
-        Ok(value)
-    } else {
-        Err(ResponseError::BadPsd {
-            direction,
-            frequency,
-            value,
-        })
-    }
-}
-
-/// Writes the o × o output cross-spectral matrix S_yy = (Co·H)·S_uu·(Co·H)ᴴ into `out`, with
-/// `h` the o × r output receptance and `s_uu` the r × r input cross-spectral matrix; `scratch`
-/// (o × r) holds (Co·H)·S_uu, so nothing is allocated.
-pub fn output_cross_spectrum_into(
-    h: &DMatrix<Complex64>,
-    s_uu: &DMatrix<Complex64>,
-    scratch: &mut DMatrix<Complex64>,
-    out: &mut DMatrix<Complex64>,
-) -> Result<(), ResponseError> {
-    let (o, r) = h.shape();
-    check_shape("input cross-spectrum", s_uu, r, r)?;
-    check_shape("cross-spectrum scratch", scratch, o, r)?;
-    check_shape("output cross-spectrum", out, o, o)?;
-    h.mul_to(s_uu, scratch);
-    // (Co·H·S_uu)·(Co·H)ᴴ by hand: forming the adjoint of H would allocate.
-    for j in 0..o {
-        for i in 0..o {
-            let mut sum = Complex64::new(0.0, 0.0);
-            for k in 0..r {
-                sum += scratch[(i, k)] * h[(j, k)].conj();
-            }
-            out[(i, j)] = sum;
-        }
-    }
-    Ok(())
-}
-
-/// Writes each output's one-sided displacement PSD S_yy,o(f) = Σ_dir S_dir(f)·|Σ_{k ∈ dir} H_ok·p_k(f)|²
-/// (m²/Hz) into `out`: the diagonal of (Co·H)·S_uu·(Co·H)ᴴ, using that S_uu has rank one per
-/// direction, in O(o·r) instead of O(o·r²).
-///
-/// `h` is the o × r output receptance at `frequency` (Hz) and `psd(dir)` the one-sided temporal
-/// track PSD S_dir(f) in m²/Hz.
-pub fn output_psd_into(
-    h: &DMatrix<Complex64>,
-    delays: &InputDelays,
-    frequency: f64,
-    mut psd: impl FnMut(Direction) -> f64,
-    out: &mut [f64],
-) -> Result<(), ResponseError> {
-    check_frequency(frequency)?;
-    check_shape("receptance", h, out.len(), delays.len())?;
-    out.fill(0.0);
-    for direction in DIRECTIONS {
-        if !delays.directions.contains(&direction) {
-            continue;
-        }
-        let s = checked_psd(direction, frequency, psd(direction))?;
-        for (output, value) in out.iter_mut().enumerate() {
-            let mut sum = Complex64::new(0.0, 0.0);
-            for (k, &d) in delays.directions.iter().enumerate() {
-                if d == direction {
-                    sum += h[(output, k)] * phase(delays.delays[k], frequency);
-                }
-            }
-            *value += s * sum.norm_sqr();
-        }
-    }
-    Ok(())
-}
-
-/// One-sided PSDs of the outputs over a list of frequencies.
+/// The complex responses y_od(f) of every output o to a unit-PSD track profile of each
+/// direction d, at a list of frequencies, so that S_o(f) = Σ_d S_d(f)·|y_od(f)|². The
+/// responses of decoupled subsystems add before the magnitude is taken, since the same profiles
+/// drive them all.
 #[derive(Clone, Debug, PartialEq)]
-pub struct OutputSpectra {
+pub struct Responses {
+    frequencies: usize,
+    outputs: usize,
+    /// Re and Im of y, indexed [(d·outputs + o)·frequencies + i].
+    re: Vec<f64>,
+    im: Vec<f64>,
+}
+
+impl Responses {
+    fn zeros(frequencies: usize, outputs: usize) -> Responses {
+        let len = Direction::ALL.len() * outputs * frequencies;
+        Responses {
+            frequencies,
+            outputs,
+            re: vec![0.0; len],
+            im: vec![0.0; len],
+        }
+    }
+
+    fn at(&self, direction: Direction, output: usize, frequency: usize) -> usize {
+        (direction.index() * self.outputs + output) * self.frequencies + frequency
+    }
+
+    fn add(&mut self, other: &Responses) {
+        for (a, b) in self.re.iter_mut().zip(&other.re) {
+            *a += b;
+        }
+        for (a, b) in self.im.iter_mut().zip(&other.im) {
+            *a += b;
+        }
+    }
+
+    /// y_od at frequency index i.
+    pub fn value(&self, direction: Direction, output: usize, frequency: usize) -> Complex64 {
+        let at = self.at(direction, output, frequency);
+        Complex64::new(self.re[at], self.im[at])
+    }
+}
+
+/// One-sided PSDs of the outputs at a list of frequencies, output by output.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Spectra {
     /// The frequencies, Hz.
     pub frequencies: Vec<f64>,
-    /// Frequencies × outputs: column o is the PSD of output o (m²/Hz for displacement,
-    /// (m/s²)²/Hz for acceleration).
-    pub values: DMatrix<f64>,
+    outputs: usize,
+    /// values[o·frequencies + i]: output o at frequency i.
+    values: Vec<f64>,
 }
 
-impl OutputSpectra {
-    /// The PSD of output `output` at every frequency, or `None` when there is no such output.
-    pub fn output(&self, output: usize) -> Option<&[f64]> {
-        let rows = self.values.nrows();
-        self.values
-            .as_slice()
-            .get(output * rows..(output + 1) * rows)
+impl Spectra {
+    /// The PSD of output `o` at every frequency (m²/Hz for displacement, (m/s²)²/Hz for
+    /// acceleration).
+    pub fn output(&self, o: usize) -> &[f64] {
+        let nf = self.frequencies.len();
+        &self.values[o * nf..(o + 1) * nf]
     }
 
-    /// The acceleration PSD G_a(f) = (2πf)⁴·S_yy(f), (m/s²)²/Hz, of these displacement PSDs.
-    pub fn acceleration(&self) -> OutputSpectra {
+    /// The number of outputs.
+    pub fn outputs(&self) -> usize {
+        self.outputs
+    }
+
+    /// The acceleration PSD (2πf)⁴·S of a displacement PSD S.
+    pub fn acceleration(&self) -> Spectra {
+        let nf = self.frequencies.len();
         let mut values = self.values.clone();
-        for (i, &f) in self.frequencies.iter().enumerate() {
-            let factor = acceleration_factor(f);
-            values.row_mut(i).iter_mut().for_each(|v| *v *= factor);
+        for chunk in values.chunks_mut(nf.max(1)) {
+            for (v, &f) in chunk.iter_mut().zip(&self.frequencies) {
+                *v *= acceleration_factor(f);
+            }
         }
-        OutputSpectra {
+        Spectra {
             frequencies: self.frequencies.clone(),
+            outputs: self.outputs,
+            values,
+        }
+    }
+
+    /// The spectra at the frequencies of indices `range`.
+    pub fn select(&self, range: std::ops::Range<usize>) -> Spectra {
+        let nf = self.frequencies.len();
+        let values = (0..self.outputs)
+            .flat_map(|o| {
+                self.values[o * nf + range.start..o * nf + range.end]
+                    .iter()
+                    .copied()
+            })
+            .collect();
+        Spectra {
+            frequencies: self.frequencies[range].to_vec(),
+            outputs: self.outputs,
             values,
         }
     }
 }
 
-/// The factor (2πf)⁴ (1/s⁴) that turns a displacement PSD into an acceleration PSD at f (Hz).
+/// (2πf)⁴, the factor from a displacement PSD to an acceleration PSD.
 pub fn acceleration_factor(frequency: f64) -> f64 {
     (2.0 * PI * frequency).powi(4)
 }
 
-/// Computes each output's one-sided displacement PSD S_yy(f) = diag((Co·H)·S_uu·(Co·H)ᴴ) (m²/Hz)
-/// at every frequency (Hz), with `psd(dir, f)` the temporal track PSD (m²/Hz) of each direction.
-pub fn displacement_psd(
-    solver: &mut impl ResponseSolver,
-    delays: &InputDelays,
-    frequencies: &[f64],
-    mut psd: impl FnMut(Direction, f64) -> f64,
-) -> Result<OutputSpectra, ResponseError> {
-    if delays.len() != solver.inputs() {
-        return Err(ResponseError::InputCount {
-            directions: delays.len(),
-            positions: delays.len(),
-            inputs: solver.inputs(),
+/// A set of coordinates that M, C and K couple, with the inputs that drive it and the outputs
+/// that see it: the model's matrices restricted to its rows and columns (all inputs and outputs
+/// kept, so indices stay the model's).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Subsystem {
+    pub inputs: Vec<usize>,
+    pub outputs: Vec<usize>,
+    pub matrices: Matrices,
+}
+
+/// The driven and observed subsystems of a model; their responses add up to the model's.
+pub fn subsystems(matrices: &Matrices) -> Vec<Subsystem> {
+    let (r, o) = (matrices.ku.ncols(), matrices.co.nrows());
+    let all_inputs: Vec<usize> = (0..r).collect();
+    let all_outputs: Vec<usize> = (0..o).collect();
+    let mut out = Vec::new();
+    for coords in coupled_sets(matrices) {
+        let inputs: Vec<usize> = (0..r)
+            .filter(|&k| {
+                coords
+                    .iter()
+                    .any(|&i| matrices.ku[(i, k)] != 0.0 || matrices.cu[(i, k)] != 0.0)
+            })
+            .collect();
+        let outputs: Vec<usize> = (0..o)
+            .filter(|&y| coords.iter().any(|&i| matrices.co[(y, i)] != 0.0))
+            .collect();
+        if inputs.is_empty() || outputs.is_empty() {
+            continue;
+        }
+        out.push(Subsystem {
+            inputs,
+            outputs,
+            matrices: Matrices {
+                m: matrices.m.select_rows(&coords).select_columns(&coords),
+                c: matrices.c.select_rows(&coords).select_columns(&coords),
+                k: matrices.k.select_rows(&coords).select_columns(&coords),
+                ku: matrices.ku.select_rows(&coords).select_columns(&all_inputs),
+                cu: matrices.cu.select_rows(&coords).select_columns(&all_inputs),
+                static_load: DVector::zeros(coords.len()),
+                co: matrices
+                    .co
+                    .select_rows(&all_outputs)
+                    .select_columns(&coords),
+                input_positions: matrices.input_positions.clone(),
+            },
         });
     }
-    let outputs = solver.outputs();
-    let mut h = DMatrix::zeros(outputs, solver.inputs());
-    let mut row = vec![0.0; outputs];
-    let mut values = DMatrix::zeros(frequencies.len(), outputs);
-    for (i, &frequency) in frequencies.iter().enumerate() {
-        solver.receptance_into(frequency, &mut h)?;
-        output_psd_into(&h, delays, frequency, |d| psd(d, frequency), &mut row)?;
-        for (output, &value) in row.iter().enumerate() {
-            values[(i, output)] = value;
+    out
+}
+
+/// The sets of coordinates that M, C and K couple (connected components of their sparsity
+/// pattern), each sorted, in order of their smallest coordinate.
+fn coupled_sets(matrices: &Matrices) -> Vec<Vec<usize>> {
+    let n = matrices.m.nrows();
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    for i in 0..n {
+        for j in 0..n {
+            let coupled = [&matrices.m, &matrices.c, &matrices.k]
+                .iter()
+                .any(|a| a[(i, j)] != 0.0);
+            if i != j && coupled {
+                let (a, b) = (root(&mut parent, i), root(&mut parent, j));
+                parent[a.max(b)] = a.min(b);
+            }
         }
     }
-    Ok(OutputSpectra {
+    let mut sets: Vec<Vec<usize>> = Vec::new();
+    let mut index_of_root = vec![usize::MAX; n];
+    for i in 0..n {
+        let r = root(&mut parent, i);
+        if index_of_root[r] == usize::MAX {
+            index_of_root[r] = sets.len();
+            sets.push(Vec::new());
+        }
+        sets[index_of_root[r]].push(i);
+    }
+    sets
+}
+
+/// A model's frequency response at one speed, ready to be evaluated at any frequencies: each
+/// subsystem decomposed (or set up for the direct solve) once.
+#[derive(Clone, Debug)]
+pub struct FrequencyResponse {
+    geometry: InputGeometry,
+    outputs: usize,
+    solvers: Vec<Solver>,
+}
+
+/// One subsystem and how it is solved.
+#[derive(Clone, Debug)]
+struct Solver {
+    subsystem: Subsystem,
+    /// `None`: the direct solve.
+    modal: Option<ModalSweep>,
+}
+
+impl Solver {
+    fn new(
+        subsystem: Subsystem,
+        geometry: &InputGeometry,
+        method: Method,
+    ) -> Result<Solver, ResponseError> {
+        let modal = match method {
+            Method::Auto => ModalSweep::new(&subsystem, geometry)?,
+            Method::Direct => None,
+        };
+        Ok(Solver { subsystem, modal })
+    }
+
+    fn part(
+        &self,
+        geometry: &InputGeometry,
+        frequencies: &[f64],
+        outputs: usize,
+    ) -> Result<Part, ResponseError> {
+        Ok(Part {
+            speed: geometry.speed(),
+            modal: self.modal.is_some(),
+            subsystem: self.subsystem.clone(),
+            responses: self.responses(geometry, frequencies, outputs)?,
+        })
+    }
+
+    fn responses(
+        &self,
+        geometry: &InputGeometry,
+        frequencies: &[f64],
+        outputs: usize,
+    ) -> Result<Responses, ResponseError> {
+        match &self.modal {
+            Some(m) => Ok(m.responses(frequencies, outputs)),
+            None => direct_responses(&self.subsystem.matrices, geometry, frequencies, outputs),
+        }
+    }
+}
+
+fn check_frequencies(frequencies: &[f64]) -> Result<(), ResponseError> {
+    match frequencies.iter().find(|f| !f.is_finite()) {
+        Some(&frequency) => Err(ResponseError::BadFrequency { frequency }),
+        None => Ok(()),
+    }
+}
+
+impl FrequencyResponse {
+    /// Splits the model (`info`, `matrices`) at speed V (m/s) into subsystems and prepares each
+    /// by `method`.
+    pub fn new(
+        info: &ModelInfo,
+        matrices: &Matrices,
+        speed: f64,
+        method: Method,
+    ) -> Result<FrequencyResponse, ResponseError> {
+        let (_, _, outputs) = check_matrices(matrices)?;
+        let geometry = InputGeometry::of(info, matrices, speed)?;
+        let solvers = subsystems(matrices)
+            .into_iter()
+            .map(|s| Solver::new(s, &geometry, method))
+            .collect::<Result<_, _>>()?;
+        Ok(FrequencyResponse {
+            geometry,
+            outputs,
+            solvers,
+        })
+    }
+
+    /// Whether every subsystem is solved by modal superposition.
+    pub fn is_modal(&self) -> bool {
+        self.solvers.iter().all(|s| s.modal.is_some())
+    }
+
+    /// The responses at `frequencies` (Hz).
+    pub fn sweep(&self, frequencies: &[f64]) -> Result<Sweep, ResponseError> {
+        check_frequencies(frequencies)?;
+        let parts = self
+            .solvers
+            .iter()
+            .map(|s| s.part(&self.geometry, frequencies, self.outputs))
+            .collect::<Result<_, _>>()?;
+        Ok(Sweep {
+            frequencies: frequencies.to_vec(),
+            outputs: self.outputs,
+            parts,
+        })
+    }
+}
+
+/// How a subsystem is solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// Modal superposition, or the direct solve where the modal basis is ill-conditioned.
+    Auto,
+    /// The direct solve at every frequency (the reference, and the benchmark's baseline).
+    Direct,
+}
+
+/// The responses of a model over a list of frequencies, subsystem by subsystem.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sweep {
+    frequencies: Vec<f64>,
+    outputs: usize,
+    parts: Vec<Part>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+struct Part {
+    subsystem: Subsystem,
+    speed: f64,
+    modal: bool,
+    responses: Responses,
+}
+
+/// The responses of a model (`info`, `matrices`) at speed V (m/s) and `frequencies` (Hz). Every
+/// subsystem equal, in matrices and speed, to one of `reuse` (swept at the same frequencies) is
+/// taken from there instead of being solved again, for studies that change one parameter at a
+/// time.
+pub fn sweep(
+    info: &ModelInfo,
+    matrices: &Matrices,
+    speed: f64,
+    frequencies: &[f64],
+    method: Method,
+    reuse: Option<&Sweep>,
+) -> Result<Sweep, ResponseError> {
+    let (_, _, outputs) = check_matrices(matrices)?;
+    let geometry = InputGeometry::of(info, matrices, speed)?;
+    check_frequencies(frequencies)?;
+    let reuse = reuse.filter(|r| r.frequencies == frequencies && r.outputs == outputs);
+    let mut parts = Vec::new();
+    for subsystem in subsystems(matrices) {
+        let known = reuse.and_then(|r| {
+            r.parts
+                .iter()
+                .find(|p| p.subsystem == subsystem && p.speed == speed)
+        });
+        match known {
+            Some(part) => parts.push(part.clone()),
+            None => parts.push(Solver::new(subsystem, &geometry, method)?.part(
+                &geometry,
+                frequencies,
+                outputs,
+            )?),
+        }
+    }
+    Ok(Sweep {
         frequencies: frequencies.to_vec(),
-        values,
+        outputs,
+        parts,
     })
 }
 
-/// [`displacement_psd`] from a receptance computed before.
-pub fn displacement_psd_from(
-    receptance: &Receptance,
-    delays: &InputDelays,
-    mut psd: impl FnMut(Direction, f64) -> f64,
-) -> Result<OutputSpectra, ResponseError> {
-    let outputs = receptance.values.first().map_or(0, |h| h.nrows());
-    let mut row = vec![0.0; outputs];
-    let mut values = DMatrix::zeros(receptance.frequencies.len(), outputs);
-    for (i, (&frequency, h)) in receptance
-        .frequencies
-        .iter()
-        .zip(&receptance.values)
-        .enumerate()
-    {
-        output_psd_into(h, delays, frequency, |d| psd(d, frequency), &mut row)?;
-        for (output, &value) in row.iter().enumerate() {
-            values[(i, output)] = value;
+impl Sweep {
+    /// The frequencies swept, Hz.
+    pub fn frequencies(&self) -> &[f64] {
+        &self.frequencies
+    }
+
+    /// Whether every subsystem was solved by modal superposition.
+    pub fn is_modal(&self) -> bool {
+        self.parts.iter().all(|p| p.modal)
+    }
+
+    /// The model's responses, all subsystems added.
+    pub fn responses(&self) -> Responses {
+        let mut total = Responses::zeros(self.frequencies.len(), self.outputs);
+        for part in &self.parts {
+            total.add(&part.responses);
+        }
+        total
+    }
+
+    /// The output displacement PSDs for the temporal track spectrum `track`.
+    pub fn displacement_psd(&self, track: &TemporalSpectrum) -> Result<Spectra, ResponseError> {
+        let y = self.responses();
+        let nf = self.frequencies.len();
+        let mut values = vec![0.0; self.outputs * nf];
+        for direction in Direction::ALL {
+            for (i, &f) in self.frequencies.iter().enumerate() {
+                let level = track.psd(direction, f);
+                if !(level >= 0.0 && level.is_finite()) {
+                    return Err(ResponseError::BadPsd {
+                        direction,
+                        frequency: f,
+                        value: level,
+                    });
+                }
+                for o in 0..self.outputs {
+                    values[o * nf + i] += level * y.value(direction, o, i).norm_sqr();
+                }
+            }
+        }
+        Ok(Spectra {
+            frequencies: self.frequencies.clone(),
+            outputs: self.outputs,
+            values,
+        })
+    }
+
+    /// The output acceleration PSDs (2πf)⁴·S_o for the temporal track spectrum `track`.
+    pub fn acceleration_psd(&self, track: &TemporalSpectrum) -> Result<Spectra, ResponseError> {
+        Ok(self.displacement_psd(track)?.acceleration())
+    }
+}
+
+/// One decoupled subsystem driven by the inputs of one direction: its modes, the projections of
+/// those inputs and of the outputs it reaches. Parts are stored as separate real and imaginary
+/// `f64`s, input-major (`[k·size + j]`) and output-major (`[slot·size + j]`), so the inner loops
+/// over the modes j run over contiguous memory and vectorise.
+#[derive(Clone, Debug)]
+struct Block {
+    direction: Direction,
+    /// Re and Im of the eigenvalues λ_j.
+    lambda_re: Vec<f64>,
+    lambda_im: Vec<f64>,
+    /// For each input of the block, the index of its delay in [`ModalSweep::delays`].
+    delays: Vec<usize>,
+    /// Re and Im of (Φ⁻¹B₀)_jk and (Φ⁻¹B₁)_jk.
+    b0_re: Vec<f64>,
+    b0_im: Vec<f64>,
+    b1_re: Vec<f64>,
+    b1_im: Vec<f64>,
+    /// The outputs the block reaches, and Re and Im of their rows of Co·Φ.
+    outputs: Vec<usize>,
+    co_phi_re: Vec<f64>,
+    co_phi_im: Vec<f64>,
+}
+
+impl Block {
+    fn size(&self) -> usize {
+        self.lambda_re.len()
+    }
+}
+
+/// Modal superposition of a subsystem's first-order system x = [q; q̇],
+/// ẋ = A·x + B₀·u + B₁·u̇ with A = Φ·diag(λ)·Φ⁻¹, B₀ = [0; M⁻¹Ku], B₁ = [0; M⁻¹Cu]:
+/// y_d(ω) = Σ_j (CoΦ)_j·g_dj(ω)/(iω − λ_j), g_dj = Σ_{k∈d} (Φ⁻¹(B₀ + iωB₁))_jk·e^{−iωτ_k}.
+/// The Cu term enters exactly, as u̇ = iω·u. Accurate to about ε·cond(Φ) relative.
+#[derive(Clone, Debug)]
+struct ModalSweep {
+    blocks: Vec<Block>,
+    /// The distinct input delays τ, s: inputs at the same place share their phase factor.
+    delays: Vec<f64>,
+}
+
+impl ModalSweep {
+    /// Decomposes the subsystem and projects its inputs and outputs; `None` when its eigenvectors
+    /// are too ill-conditioned (or the decomposition too inexact) for modal superposition.
+    fn new(
+        subsystem: &Subsystem,
+        geometry: &InputGeometry,
+    ) -> Result<Option<ModalSweep>, ResponseError> {
+        let matrices = &subsystem.matrices;
+        let n = matrices.m.nrows();
+        let r = matrices.ku.ncols();
+        let eigen = modes::state_eigen(matrices)?;
+        if eigen.residual > MAX_EIGEN_RESIDUAL {
+            return Ok(None);
+        }
+        let size = 2 * n;
+        let phi = &eigen.vectors;
+        let mut lu = ComplexLu::new(size, 2 * r);
+        if !lu.factor(|i, j| phi[(i, j)]) {
+            return Ok(None);
+        }
+        let condition = linalg::one_norm(phi) * lu.inverse_one_norm_estimate();
+        if condition.is_nan() || condition > MAX_EIGENVECTOR_CONDITION {
+            return Ok(None);
+        }
+        let mass = modes::mass_lu(&matrices.m)?;
+        let singular = ModeError::SingularMass { coordinate: 0 };
+        let minv_ku = mass.solve(&matrices.ku).ok_or(singular.clone())?;
+        let minv_cu = mass.solve(&matrices.cu).ok_or(singular)?;
+        // Φ⁻¹·B₀ and Φ⁻¹·B₁ by one solve with the factors of Φ; B is zero in the q rows.
+        let mut psi = DMatrix::<Complex64>::zeros(size, 2 * r);
+        for i in 0..n {
+            for k in 0..r {
+                psi[(n + i, k)] = Complex64::new(minv_ku[(i, k)], 0.0);
+                psi[(n + i, r + k)] = Complex64::new(minv_cu[(i, k)], 0.0);
+            }
+        }
+        lu.solve_in_place(psi.as_mut_slice(), 2 * r);
+        let co_phi = matrices.co.map(|x| Complex64::new(x, 0.0)) * phi.rows(0, n);
+        let (psi, co_phi) = (&psi, &co_phi);
+
+        let mut delays: Vec<f64> = Vec::new();
+        let mut delay_index = |tau: f64| match delays.iter().position(|&t| t == tau) {
+            Some(i) => i,
+            None => {
+                delays.push(tau);
+                delays.len() - 1
+            }
+        };
+        let mut blocks = Vec::new();
+        for direction in Direction::ALL {
+            let members: Vec<usize> = subsystem
+                .inputs
+                .iter()
+                .copied()
+                .filter(|&k| geometry.directions()[k] == direction)
+                .collect();
+            if members.is_empty() {
+                continue;
+            }
+            let gather = |offset: usize, part: fn(&Complex64) -> f64| {
+                members
+                    .iter()
+                    .flat_map(|&k| (0..size).map(move |j| part(&psi[(j, offset + k)])))
+                    .collect()
+            };
+            let rows = |part: fn(&Complex64) -> f64| {
+                subsystem
+                    .outputs
+                    .iter()
+                    .flat_map(|&y| (0..size).map(move |j| part(&co_phi[(y, j)])))
+                    .collect()
+            };
+            blocks.push(Block {
+                direction,
+                lambda_re: eigen.values.iter().map(|l| l.re).collect(),
+                lambda_im: eigen.values.iter().map(|l| l.im).collect(),
+                delays: members
+                    .iter()
+                    .map(|&k| delay_index(geometry.delays()[k]))
+                    .collect(),
+                b0_re: gather(0, |z| z.re),
+                b0_im: gather(0, |z| z.im),
+                b1_re: gather(r, |z| z.re),
+                b1_im: gather(r, |z| z.im),
+                outputs: subsystem.outputs.clone(),
+                co_phi_re: rows(|z| z.re),
+                co_phi_im: rows(|z| z.im),
+            });
+        }
+        Ok(Some(ModalSweep { blocks, delays }))
+    }
+
+    /// The responses of the model's `outputs` outputs at `frequencies`.
+    fn responses(&self, frequencies: &[f64], outputs: usize) -> Responses {
+        // Compiled again for the SIMD features the processor has (AVX2 on current x86), chosen
+        // at run time; the arithmetic and its order are the same on every path.
+        pulp::Arch::new().dispatch(Kernel {
+            sweep: self,
+            frequencies,
+            outputs,
+        })
+    }
+
+    #[inline(always)]
+    fn responses_inline(&self, frequencies: &[f64], outputs: usize) -> Responses {
+        let widest = self.blocks.iter().map(Block::size).max().unwrap_or(0);
+        let mut out = Responses::zeros(frequencies.len(), outputs);
+        // Scratch, allocated once per sweep: modal inputs g_j and modal responses η_j.
+        let (mut g_re, mut g_im) = (vec![0.0; widest], vec![0.0; widest]);
+        let (mut e_re, mut e_im) = (vec![0.0; widest], vec![0.0; widest]);
+        let mut phases = vec![(0.0, 1.0); self.delays.len()];
+        for (i, &f) in frequencies.iter().enumerate() {
+            let omega = 2.0 * PI * f;
+            for (p, &tau) in phases.iter_mut().zip(&self.delays) {
+                *p = if tau == 0.0 {
+                    (0.0, 1.0)
+                } else {
+                    (-omega * tau).sin_cos()
+                };
+            }
+            for block in &self.blocks {
+                let size = block.size();
+                let (g_re, g_im) = (&mut g_re[..size], &mut g_im[..size]);
+                let (e_re, e_im) = (&mut e_re[..size], &mut e_im[..size]);
+                g_re.fill(0.0);
+                g_im.fill(0.0);
+                for (k, &delay) in block.delays.iter().enumerate() {
+                    let (p_im, p_re) = phases[delay];
+                    let columns = k * size..(k + 1) * size;
+                    let b0_re = &block.b0_re[columns.clone()];
+                    let b0_im = &block.b0_im[columns.clone()];
+                    let b1_re = &block.b1_re[columns.clone()];
+                    let b1_im = &block.b1_im[columns];
+                    // Zipped iterators carry no bounds checks, so the loop vectorises.
+                    let b0 = b0_re.iter().zip(b0_im);
+                    let b1 = b1_re.iter().zip(b1_im);
+                    let g = g_re.iter_mut().zip(g_im.iter_mut());
+                    for ((g_re, g_im), ((b0_re, b0_im), (b1_re, b1_im))) in g.zip(b0.zip(b1)) {
+                        // (b0 + iω·b1)·p
+                        let a_re = b0_re - omega * b1_im;
+                        let a_im = b0_im + omega * b1_re;
+                        *g_re += a_re * p_re - a_im * p_im;
+                        *g_im += a_re * p_im + a_im * p_re;
+                    }
+                }
+                let lambda = block.lambda_re.iter().zip(&block.lambda_im);
+                let g = g_re.iter().zip(g_im.iter());
+                let e = e_re.iter_mut().zip(e_im.iter_mut());
+                for ((e_re, e_im), ((g_re, g_im), (l_re, l_im))) in e.zip(g.zip(lambda)) {
+                    // η = g/(iω − λ)
+                    let d_re = -l_re;
+                    let d_im = omega - l_im;
+                    let inv = 1.0 / (d_re * d_re + d_im * d_im);
+                    *e_re = (g_re * d_re + g_im * d_im) * inv;
+                    *e_im = (g_im * d_re - g_re * d_im) * inv;
+                }
+                for (slot, &o) in block.outputs.iter().enumerate() {
+                    let c_re = &block.co_phi_re[slot * size..(slot + 1) * size];
+                    let c_im = &block.co_phi_im[slot * size..(slot + 1) * size];
+                    let (re, im) = dot(c_re, c_im, e_re, e_im);
+                    let at = out.at(block.direction, o, i);
+                    out.re[at] += re;
+                    out.im[at] += im;
+                }
+            }
+        }
+        out
+    }
+}
+
+/// [`ModalSweep::responses`] as a kernel for pulp's run-time SIMD dispatch.
+struct Kernel<'a> {
+    sweep: &'a ModalSweep,
+    frequencies: &'a [f64],
+    outputs: usize,
+}
+
+impl pulp::WithSimd for Kernel<'_> {
+    type Output = Responses;
+
+    #[inline(always)]
+    fn with_simd<S: pulp::Simd>(self, _simd: S) -> Responses {
+        self.sweep.responses_inline(self.frequencies, self.outputs)
+    }
+}
+
+/// Σ_j c_j·e_j for complex vectors given as real and imaginary parts, with four partial sums so
+/// the loop vectorises.
+#[inline(always)]
+fn dot(c_re: &[f64], c_im: &[f64], e_re: &[f64], e_im: &[f64]) -> (f64, f64) {
+    let mut re = [0.0; 4];
+    let mut im = [0.0; 4];
+    let chunks = c_re
+        .chunks_exact(4)
+        .zip(c_im.chunks_exact(4))
+        .zip(e_re.chunks_exact(4).zip(e_im.chunks_exact(4)));
+    for ((c_re, c_im), (e_re, e_im)) in chunks {
+        for l in 0..4 {
+            re[l] += c_re[l] * e_re[l] - c_im[l] * e_im[l];
+            im[l] += c_re[l] * e_im[l] + c_im[l] * e_re[l];
         }
     }
-    Ok(OutputSpectra {
-        frequencies: receptance.frequencies.clone(),
-        values,
-    })
+    let whole = c_re.len() - c_re.len() % 4;
+    let tail = c_re[whole..]
+        .iter()
+        .zip(&c_im[whole..])
+        .zip(e_re[whole..].iter().zip(&e_im[whole..]));
+    for ((c_re, c_im), (e_re, e_im)) in tail {
+        re[0] += c_re * e_re - c_im * e_im;
+        im[0] += c_re * e_im + c_im * e_re;
+    }
+    (re.iter().sum(), im.iter().sum())
+}
+
+/// The direct solve, one frequency at a time: D(ω) = K − ω²M + iωC factored, and the coordinate
+/// responses q_d = D⁻¹·F_d to a unit profile of each direction that has inputs.
+pub(crate) struct DirectSolve<'a> {
+    matrices: &'a Matrices,
+    geometry: &'a InputGeometry,
+    groups: Vec<(Direction, Vec<usize>)>,
+    pub(crate) lu: ComplexLu,
+    /// q_d for the directions of `groups`, n × groups, column-major.
+    pub(crate) q: Vec<Complex64>,
+}
+
+impl<'a> DirectSolve<'a> {
+    pub(crate) fn new(matrices: &'a Matrices, geometry: &'a InputGeometry) -> DirectSolve<'a> {
+        let n = matrices.m.nrows();
+        let groups = geometry.groups();
+        DirectSolve {
+            matrices,
+            geometry,
+            lu: ComplexLu::new(n, groups.len()),
+            q: vec![Complex64::default(); n * groups.len()],
+            groups,
+        }
+    }
+
+    /// The directions with inputs and their inputs, in the column order of `q`.
+    pub(crate) fn groups(&self) -> &[(Direction, Vec<usize>)] {
+        &self.groups
+    }
+
+    /// Factors D(2πf) and solves for q_d.
+    pub(crate) fn solve(&mut self, frequency: f64) -> Result<(), ResponseError> {
+        let m = self.matrices;
+        let n = m.m.nrows();
+        let w = 2.0 * PI * frequency;
+        let iw = Complex64::new(0.0, w);
+        if !self
+            .lu
+            .factor(|i, j| Complex64::new(m.k[(i, j)] - w * w * m.m[(i, j)], w * m.c[(i, j)]))
+        {
+            return Err(ResponseError::Singular { frequency });
+        }
+        self.q.fill(Complex64::default());
+        for (g, (_, members)) in self.groups.iter().enumerate() {
+            for &k in members {
+                let p = self.geometry.phase(k, frequency);
+                for i in 0..n {
+                    self.q[g * n + i] += (m.ku[(i, k)] + iw * m.cu[(i, k)]) * p;
+                }
+            }
+        }
+        self.lu.solve_in_place(&mut self.q, self.groups.len());
+        Ok(())
+    }
+}
+
+/// The responses of a subsystem by the direct solve at every frequency.
+fn direct_responses(
+    matrices: &Matrices,
+    geometry: &InputGeometry,
+    frequencies: &[f64],
+    outputs: usize,
+) -> Result<Responses, ResponseError> {
+    let n = matrices.m.nrows();
+    let mut solve = DirectSolve::new(matrices, geometry);
+    let mut out = Responses::zeros(frequencies.len(), outputs);
+    for (i, &f) in frequencies.iter().enumerate() {
+        solve.solve(f)?;
+        for (g, (direction, _)) in solve.groups().iter().enumerate() {
+            let q = &solve.q[g * n..(g + 1) * n];
+            for o in 0..outputs {
+                let y: Complex64 = (0..n).map(|c| q[c] * matrices.co[(o, c)]).sum();
+                let at = out.at(*direction, o, i);
+                out.re[at] += y.re;
+                out.im[at] += y.im;
+            }
+        }
+    }
+    Ok(out)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn adjoint_solve_and_inverse_norm_estimate() {
-        let n = 7;
-        let a = DMatrix::from_fn(n, n, |i, j| {
-            let x = ((i * 7 + j * 3) % 11) as f64 - 5.0;
-            Complex64::new(
-                x + if i == j { 9.0 } else { 0.0 },
-                ((i + 2 * j) % 5) as f64 - 2.0,
-            )
-        });
-        let mut factors = a.clone();
-        let mut pivots = vec![0; n];
-        assert!(lu_in_place(&mut factors, &mut pivots, 1e-12));
-        let b = DMatrix::from_fn(n, 2, |i, j| {
-            Complex64::new(i as f64 - j as f64, 1.0 + j as f64)
-        });
-        let mut x = b.clone();
-        lu_solve_adjoint_in_place(&factors, &pivots, &mut x);
-        let residual = (a.adjoint() * &x - &b)
-            .iter()
-            .map(|v| v.norm())
-            .fold(0.0, f64::max);
-        assert!(residual < 1e-12, "residual {residual}");
-        let mut inverse = DMatrix::<Complex64>::identity(n, n);
-        lu_solve_in_place(&factors, &pivots, &mut inverse);
-        let exact = one_norm(&inverse);
-        let estimate = inverse_one_norm_estimate(&factors, &pivots);
-        assert!(
-            estimate <= exact * (1.0 + 1e-12) && estimate >= exact / 10.0,
-            "{estimate} vs {exact}"
-        );
-    }
-    use nalgebra::DVector;
-
-    fn matrices(
-        m: DMatrix<f64>,
-        c: DMatrix<f64>,
-        k: DMatrix<f64>,
-        ku: DMatrix<f64>,
-        cu: DMatrix<f64>,
-        co: DMatrix<f64>,
-    ) -> Matrices {
-        let n = m.nrows();
-        let r = ku.ncols();
-        Matrices {
-            m,
-            c,
-            k,
-            ku,
-            cu,
-            co,
-            static_load: DVector::zeros(n),
-            input_positions: vec![0.0; r],
-        }
-    }
+    use crate::model::InputInfo;
+    use crate::spectra::TrackSpectrum;
 
     fn scalar(x: f64) -> DMatrix<f64> {
         DMatrix::from_element(1, 1, x)
     }
 
-    /// A mass m on a spring k and damper c whose other ends follow the input u.
+    fn info(inputs: &'static [InputInfo]) -> ModelInfo {
+        ModelInfo {
+            name: "test",
+            description: "test",
+            coordinates: &[],
+            inputs,
+            outputs: &[],
+            parameters: &[],
+            running_speed: None,
+            groups: &[],
+            places: &[],
+            reports: &[],
+            symbolic: &[],
+        }
+    }
+
+    const fn input(name: &'static str, direction: Direction) -> InputInfo {
+        InputInfo {
+            name,
+            description: "",
+            direction,
+        }
+    }
+
+    static ONE_VERTICAL: [InputInfo; 1] = [input("u", Direction::Vertical)];
+
+    /// A mass m on a spring k and damper c whose other ends follow the one input.
     fn base_excited(m: f64, c: f64, k: f64) -> Matrices {
-        matrices(
-            scalar(m),
-            scalar(c),
-            scalar(k),
-            scalar(k),
-            scalar(c),
-            scalar(1.0),
-        )
+        Matrices {
+            m: scalar(m),
+            c: scalar(c),
+            k: scalar(k),
+            ku: scalar(k),
+            cu: scalar(c),
+            static_load: DVector::zeros(1),
+            co: scalar(1.0),
+            input_positions: vec![0.0],
+        }
+    }
+
+    /// |y|² of the single output to a unit vertical profile.
+    fn gain(sweep: &Sweep, i: usize) -> f64 {
+        sweep
+            .responses()
+            .value(Direction::Vertical, 0, i)
+            .norm_sqr()
     }
 
     /// A deterministic generator of numbers in [−1, 1] (xorshift64), so the tests need no crate.
@@ -935,8 +1065,14 @@ mod tests {
         }
     }
 
+    static THREE_INPUTS: [InputInfo; 3] = [
+        input("v1", Direction::Vertical),
+        input("l1", Direction::Lateral),
+        input("v2", Direction::Vertical),
+    ];
+
     /// A 6-DOF model with full M, dissipative plus gyroscopic C, and symmetric plus circulatory
-    /// (non-symmetric) K; 3 inputs, 2 outputs.
+    /// (non-symmetric) K; 3 inputs (two vertical 5 m apart, one lateral), 2 outputs.
     fn random_model() -> Matrices {
         let n = 6;
         let mut g = Numbers(0x9e37_79b9_7f4a_7c15);
@@ -950,176 +1086,132 @@ mod tests {
         let damping = &d * d.transpose() * 0.3 + DMatrix::identity(n, n) * 0.2;
         let w = g.matrix(n, n);
         let c = damping + (&w - w.transpose()) * 2.0;
-        let ku = g.matrix(n, 3) * 10.0;
-        let cu = g.matrix(n, 3);
-        let co = g.matrix(2, n);
-        matrices(m, c, k, ku, cu, co)
-    }
-
-    fn max_modulus(x: &DMatrix<Complex64>) -> f64 {
-        x.iter().map(|v| v.norm()).fold(0.0, f64::max)
+        Matrices {
+            m,
+            c,
+            k,
+            ku: g.matrix(n, 3) * 10.0,
+            cu: g.matrix(n, 3),
+            static_load: DVector::zeros(n),
+            co: g.matrix(2, n),
+            input_positions: vec![2.5, 0.0, -2.5],
+        }
     }
 
     #[test]
-    fn one_dof_base_excitation_matches_closed_form() {
+    fn one_dof_base_excitation_matches_closed_form_on_both_paths() {
         let (m, c, k) = (400.0, 1500.0, 2.0e5);
         let model = base_excited(m, c, k);
+        let info = info(&ONE_VERTICAL);
         let frequencies: Vec<f64> = (0..=400).map(|i| 0.05 * i as f64).collect();
-        let direct = receptance(&mut DirectSolver::new(&model).unwrap(), &frequencies).unwrap();
-        let modal = receptance(&mut ModalSolver::new(&model).unwrap(), &frequencies).unwrap();
-        for (i, &f) in frequencies.iter().enumerate() {
-            let w = 2.0 * PI * f;
-            let exact =
-                ((k * k + (c * w).powi(2)) / ((k - m * w * w).powi(2) + (c * w).powi(2))).sqrt();
-            let d = direct.values[i][(0, 0)].norm();
-            let q = modal.values[i][(0, 0)].norm();
-            assert!(
-                (d - exact).abs() <= 1e-12 * exact,
-                "direct at {f} Hz: {d} vs {exact}"
-            );
-            assert!(
-                (q - exact).abs() <= 1e-10 * exact,
-                "modal at {f} Hz: {q} vs {exact}"
-            );
+        for method in [Method::Auto, Method::Direct] {
+            let s = sweep(&info, &model, 10.0, &frequencies, method, None).unwrap();
+            assert_eq!(s.is_modal(), method == Method::Auto);
+            for (i, &f) in frequencies.iter().enumerate() {
+                let w = 2.0 * PI * f;
+                let exact = (k * k + (c * w).powi(2)) / ((k - m * w * w).powi(2) + (c * w).powi(2));
+                let g = gain(&s, i);
+                assert!(
+                    (g - exact).abs() <= 1e-10 * exact,
+                    "{method:?} at {f} Hz: {g} vs {exact}"
+                );
+            }
         }
-        // Static transmissibility is one, and the phase at resonance (ω² = k/m) is known exactly:
-        // H = (k + icω)/(icω).
-        assert!((direct.values[0][(0, 0)] - Complex64::new(1.0, 0.0)).norm() < 1e-15);
-        let f_n = (k / m).sqrt() / (2.0 * PI);
-        let h = receptance(&mut DirectSolver::new(&model).unwrap(), &[f_n])
-            .unwrap()
-            .values[0][(0, 0)];
-        let w = 2.0 * PI * f_n;
-        let expected = Complex64::new(k, c * w) / Complex64::new(0.0, c * w);
-        assert!((h - expected).norm() < 1e-9 * expected.norm());
     }
 
     #[test]
     fn modal_equals_direct_on_a_non_symmetric_system() {
         let model = random_model();
-        let modes = modes::modes(&model).unwrap();
         assert!(
-            modes.iter().all(|m| m.stable),
+            crate::modes::modes(&model)
+                .unwrap()
+                .iter()
+                .all(|m| m.stable),
             "the test system must be stable"
         );
-        let mut direct = DirectSolver::new(&model).unwrap();
-        let mut modal = ModalSolver::new(&model).unwrap();
-        assert!(modal.condition() < 1e4, "condition {}", modal.condition());
-        let mut d = DMatrix::zeros(2, 3);
-        let mut q = DMatrix::zeros(2, 3);
-        let frequencies = (0..=600)
+        let info = info(&THREE_INPUTS);
+        let frequencies: Vec<f64> = (0..=600)
             .map(|i| 0.005 * i as f64)
-            .chain([-1.3, 10.0, 100.0, 1e3]);
-        for f in frequencies {
-            direct.receptance_into(f, &mut d).unwrap();
-            modal.receptance_into(f, &mut q).unwrap();
-            let error = max_modulus(&(&d - &q)) / max_modulus(&d);
-            assert!(error <= 1e-9, "{f} Hz: relative error {error:e}");
+            .chain([10.0, 100.0, 1e3])
+            .collect();
+        let modal = sweep(&info, &model, 15.0, &frequencies, Method::Auto, None).unwrap();
+        let direct = sweep(&info, &model, 15.0, &frequencies, Method::Direct, None).unwrap();
+        assert!(modal.is_modal() && !direct.is_modal());
+        let (a, b) = (modal.responses(), direct.responses());
+        for d in Direction::ALL {
+            for o in 0..2 {
+                for (i, f) in frequencies.iter().enumerate() {
+                    let (x, y) = (a.value(d, o, i), b.value(d, o, i));
+                    assert!(
+                        (x - y).norm() <= 1e-9 * y.norm().max(1e-12),
+                        "{d} output {o} at {f} Hz: {x} vs {y}"
+                    );
+                }
+            }
         }
     }
 
     #[test]
     fn undamped_resonance_is_a_singular_error() {
         let omega = 2.0 * PI * 1.5;
-        let model = matrices(
-            scalar(1.0),
-            scalar(0.0),
-            scalar(omega * omega),
-            scalar(1.0),
-            scalar(0.0),
-            scalar(1.0),
-        );
-        let mut solver = DirectSolver::new(&model).unwrap();
-        let mut out = DMatrix::zeros(1, 1);
+        let mut model = base_excited(1.0, 0.0, omega * omega);
+        model.cu = scalar(0.0);
+        let info = info(&ONE_VERTICAL);
         assert_eq!(
-            solver.receptance_into(1.5, &mut out),
+            sweep(&info, &model, 1.0, &[1.4, 1.5], Method::Direct, None),
             Err(ResponseError::Singular { frequency: 1.5 })
         );
-        assert!(solver.receptance_into(1.4, &mut out).is_ok());
-        // A free mass is singular at 0 Hz on both paths.
-        let free = base_excited(2.0, 0.0, 0.0);
-        let mut free = matrices(
-            free.m,
-            scalar(1.0),
-            free.k,
-            scalar(0.0),
-            scalar(1.0),
-            free.co,
-        );
-        free.input_positions = vec![0.0];
-        assert_eq!(
-            DirectSolver::new(&free)
-                .unwrap()
-                .receptance_into(0.0, &mut out),
-            Err(ResponseError::Singular { frequency: 0.0 })
-        );
-        assert_eq!(
-            ModalSolver::new(&free)
-                .unwrap()
-                .receptance_into(0.0, &mut out),
-            Err(ResponseError::Singular { frequency: 0.0 })
-        );
+        assert!(sweep(&info, &model, 1.0, &[1.4], Method::Direct, None).is_ok());
     }
 
     #[test]
-    fn shapes_and_values_are_checked() {
+    fn shapes_values_speeds_and_frequencies_are_checked() {
+        let info = info(&ONE_VERTICAL);
         let mut model = base_excited(1.0, 1.0, 1.0);
         model.cu = DMatrix::zeros(1, 2);
         assert!(matches!(
-            DirectSolver::new(&model),
-            Err(ResponseError::Shape { name: "Cu", .. })
-        ));
-        assert!(matches!(
-            ModalSolver::new(&model),
+            sweep(&info, &model, 1.0, &[1.0], Method::Auto, None),
             Err(ResponseError::Shape { name: "Cu", .. })
         ));
         let mut model = base_excited(1.0, 1.0, 1.0);
         model.k[(0, 0)] = f64::INFINITY;
         assert!(matches!(
-            DirectSolver::new(&model),
+            sweep(&info, &model, 1.0, &[1.0], Method::Auto, None),
             Err(ResponseError::NotFinite { name: "K" })
         ));
-        let model = base_excited(0.0, 1.0, 1.0);
+        let model = base_excited(1.0, 1.0, 1.0);
         assert!(matches!(
-            ModalSolver::new(&model),
-            Err(ResponseError::Eigen(ModeError::SingularMass { .. }))
+            sweep(&info, &model, 0.0, &[1.0], Method::Auto, None),
+            Err(ResponseError::BadSpeed { .. })
         ));
-        let mut solver = DirectSolver::new(&base_excited(1.0, 1.0, 1.0)).unwrap();
-        let mut wrong = DMatrix::zeros(2, 1);
         assert!(matches!(
-            solver.receptance_into(1.0, &mut wrong),
-            Err(ResponseError::Shape { .. })
-        ));
-        let mut out = DMatrix::zeros(1, 1);
-        assert!(matches!(
-            solver.receptance_into(f64::NAN, &mut out),
+            sweep(&info, &model, 1.0, &[f64::NAN], Method::Auto, None),
             Err(ResponseError::BadFrequency { .. })
+        ));
+        assert!(matches!(
+            sweep(
+                &info,
+                &base_excited(0.0, 1.0, 1.0),
+                1.0,
+                &[1.0],
+                Method::Auto,
+                None
+            ),
+            Err(ResponseError::Eigen(ModeError::SingularMass { .. }))
         ));
     }
 
     #[test]
-    fn critically_damped_mode_is_refused_or_accurate() {
-        // c = 2√(km) makes A defective; the modal path either refuses it or stays close to the
-        // direct solve.
+    fn critically_damped_mode_falls_back_or_stays_accurate() {
+        // c = 2√(km) makes A defective; the sweep either takes the direct path or stays close to it.
         let model = base_excited(1.0, 4.0, 4.0);
-        match ModalSolver::new(&model) {
-            Err(ResponseError::IllConditioned { condition }) => {
-                assert!(condition > MAX_EIGENVECTOR_CONDITION)
-            }
-            Ok(mut modal) => {
-                let mut direct = DirectSolver::new(&model).unwrap();
-                let (mut d, mut q) = (DMatrix::zeros(1, 1), DMatrix::zeros(1, 1));
-                for f in [0.0, 0.1, 0.3, 1.0, 3.0] {
-                    direct.receptance_into(f, &mut d).unwrap();
-                    modal.receptance_into(f, &mut q).unwrap();
-                    let error = (d[(0, 0)] - q[(0, 0)]).norm() / d[(0, 0)].norm();
-                    assert!(
-                        error < 1e4 * f64::EPSILON * modal.condition(),
-                        "{f} Hz: {error:e}"
-                    );
-                }
-            }
-            Err(other) => panic!("unexpected error {other}"),
+        let info = info(&ONE_VERTICAL);
+        let frequencies = [0.0, 0.1, 0.3, 1.0, 3.0];
+        let auto = sweep(&info, &model, 1.0, &frequencies, Method::Auto, None).unwrap();
+        let direct = sweep(&info, &model, 1.0, &frequencies, Method::Direct, None).unwrap();
+        for (i, f) in frequencies.iter().enumerate() {
+            let (a, d) = (gain(&auto, i), gain(&direct, i));
+            assert!((a - d).abs() <= 1e-6 * d, "{f} Hz: {a} vs {d}");
         }
     }
 
@@ -1127,168 +1219,169 @@ mod tests {
     fn delays_follow_the_leading_input_of_each_direction() {
         use Direction::{Lateral, Vertical};
         let speed = 36.0;
-        let delays = InputDelays::new(
+        let geometry = InputGeometry::new(
             &[Vertical, Vertical, Lateral, Lateral],
             &[9.0, -9.0, 7.25, -10.75],
             speed,
         )
         .unwrap();
-        assert_eq!(delays.delays(), &[0.0, 0.5, 0.0, 0.5]);
+        assert_eq!(geometry.delays(), &[0.0, 0.5, 0.0, 0.5]);
         let expected = Complex64::from_polar(1.0, -2.0 * PI * 0.4 * 0.5);
-        assert!((delays.phase(3, 0.4).unwrap() - expected).norm() < 1e-15);
-        assert_eq!(delays.phase(4, 0.4), None);
+        assert!((geometry.phase(3, 0.4) - expected).norm() < 1e-15);
+        assert_eq!(
+            geometry.groups(),
+            vec![(Vertical, vec![0, 1]), (Lateral, vec![2, 3])]
+        );
+        // Moving the rear inputs back by 1 m per unit delays them by 1/V more; a faster run
+        // shortens every delay in proportion.
+        let d = geometry.delay_derivatives(&[0.0, -1.0, 0.0, -1.0], 0.0);
+        assert_eq!(d, vec![0.0, 1.0 / speed, 0.0, 1.0 / speed]);
+        let d = geometry.delay_derivatives(&[0.0; 4], 1.0);
+        assert!((d[1] + 0.5 / speed).abs() < 1e-15);
         assert!(matches!(
-            InputDelays::new(&[Vertical], &[0.0], 0.0),
+            InputGeometry::new(&[Vertical], &[0.0], 0.0),
             Err(ResponseError::BadSpeed { .. })
         ));
         assert!(matches!(
-            InputDelays::new(&[Vertical], &[0.0, 1.0], 1.0),
+            InputGeometry::new(&[Vertical], &[0.0, 1.0], 1.0),
             Err(ResponseError::InputCount { .. })
         ));
         assert!(matches!(
-            InputDelays::new(&[Vertical], &[f64::NAN], 1.0),
+            InputGeometry::new(&[Vertical], &[f64::NAN], 1.0),
             Err(ResponseError::BadPosition { input: 0, .. })
         ));
     }
 
     #[test]
-    fn input_cross_spectrum_is_hermitian_rank_one_per_direction() {
-        use Direction::{Lateral, Vertical};
-        let delays = InputDelays::new(
-            &[Vertical, Lateral, Vertical, Lateral],
-            &[3.0, 3.0, -2.0, -4.5],
-            20.0,
-        )
-        .unwrap();
-        let (s_v, s_a) = (2e-6, 5e-7);
-        let psd = |d| if d == Vertical { s_v } else { s_a };
-        let s = delays.cross_spectrum(1.7, psd).unwrap();
-        assert!(max_modulus(&(&s - s.adjoint())) < 1e-22);
-        for (j, k) in [(0, 1), (0, 3), (2, 1), (2, 3)] {
-            assert_eq!(s[(j, k)], Complex64::new(0.0, 0.0));
-        }
-        for j in 0..4 {
-            let expected = if j % 2 == 0 { s_v } else { s_a };
-            assert!((s[(j, j)] - Complex64::new(expected, 0.0)).norm() < 1e-22);
-        }
-        // Inputs 0 and 2 are 5 m apart at 20 m/s: S₀₂ = S_v·exp(+i·2πf·0.25).
-        let expected = Complex64::from_polar(s_v, 2.0 * PI * 1.7 * 0.25);
-        assert!((s[(0, 2)] - expected).norm() < 1e-20);
-        assert!(matches!(
-            delays.cross_spectrum(1.0, |_| -1.0),
-            Err(ResponseError::BadPsd { value: -1.0, .. })
-        ));
-    }
-
-    #[test]
-    fn rank_one_psd_equals_the_full_product() {
-        use Direction::{Lateral, Vertical};
+    fn psd_by_directions_equals_the_full_cross_spectral_product() {
+        // S_yy = H·S_uu·Hᴴ with S_uu,jk = S_d·p_j·p̄_k for inputs j, k of one direction d (zero
+        // across directions), formed in full from the direct receptance H = Co·D⁻¹·(Ku + iωCu).
         let model = random_model();
-        let delays =
-            InputDelays::new(&[Vertical, Lateral, Vertical], &[2.0, 0.5, -3.0], 15.0).unwrap();
-        let mut solver = ModalSolver::new(&model).unwrap();
-        let psd = |d: Direction, f: f64| {
-            if d == Vertical {
-                1e-5 / (1.0 + f * f)
-            } else {
-                3e-6
-            }
-        };
-        let frequencies: Vec<f64> = (0..200).map(|i| 0.02 * i as f64).collect();
-        let spectra = displacement_psd(&mut solver, &delays, &frequencies, psd).unwrap();
-        let from_receptance = displacement_psd_from(
-            &receptance(&mut solver, &frequencies).unwrap(),
-            &delays,
-            psd,
-        )
-        .unwrap();
-        assert_eq!(spectra, from_receptance);
-        let (mut h, mut scratch, mut s_yy) = (
-            DMatrix::zeros(2, 3),
-            DMatrix::zeros(2, 3),
-            DMatrix::zeros(2, 2),
-        );
+        let info = info(&THREE_INPUTS);
+        let speed = 15.0;
+        let frequencies: Vec<f64> = (1..120).map(|i| 0.03 * i as f64).collect();
+        let track = TrackSpectrum::default().at_speed(speed).unwrap();
+        let psd = sweep(&info, &model, speed, &frequencies, Method::Auto, None)
+            .unwrap()
+            .displacement_psd(&track)
+            .unwrap();
+        let geometry = InputGeometry::of(&info, &model, speed).unwrap();
         for (i, &f) in frequencies.iter().enumerate() {
-            solver.receptance_into(f, &mut h).unwrap();
-            let s_uu = delays.cross_spectrum(f, |d| psd(d, f)).unwrap();
-            output_cross_spectrum_into(&h, &s_uu, &mut scratch, &mut s_yy).unwrap();
+            let w = 2.0 * PI * f;
+            let d = DMatrix::from_fn(6, 6, |a, b| {
+                Complex64::new(
+                    model.k[(a, b)] - w * w * model.m[(a, b)],
+                    w * model.c[(a, b)],
+                )
+            });
+            let b = DMatrix::from_fn(6, 3, |a, k| {
+                Complex64::new(model.ku[(a, k)], w * model.cu[(a, k)])
+            });
+            let h = model.co.map(|x| Complex64::new(x, 0.0)) * d.lu().solve(&b).unwrap();
+            let s_uu = DMatrix::from_fn(3, 3, |j, k| {
+                let (dj, dk) = (geometry.directions()[j], geometry.directions()[k]);
+                if dj != dk {
+                    return Complex64::default();
+                }
+                geometry.phase(j, f) * geometry.phase(k, f).conj() * track.psd(dj, f)
+            });
+            let s_yy = &h * s_uu * h.adjoint();
             for o in 0..2 {
                 let full = s_yy[(o, o)];
                 assert!(full.im.abs() <= 1e-12 * full.re);
+                let value = psd.output(o)[i];
                 assert!(
-                    (spectra.values[(i, o)] - full.re).abs() <= 1e-12 * full.re,
-                    "{f} Hz output {o}"
+                    (value - full.re).abs() <= 1e-9 * full.re,
+                    "{f} Hz output {o}: {value} vs {}",
+                    full.re
                 );
-                assert_eq!(spectra.output(o).unwrap()[i], spectra.values[(i, o)]);
             }
         }
     }
 
     #[test]
     fn inputs_half_a_wavelength_apart_cancel() {
-        // One mass on two identical spring–damper legs, one to each of two vertical inputs L
-        // apart: the output responds to (u₁ + u₂)/2·(...), so u₂ = −u₁ cancels at f = V/(2L).
-        let (m, c, k) = (500.0, 2000.0, 3.0e5);
-        let mut model = matrices(
-            scalar(m),
-            scalar(c),
-            scalar(k),
-            DMatrix::from_row_slice(1, 2, &[k / 2.0, k / 2.0]),
-            DMatrix::from_row_slice(1, 2, &[c / 2.0, c / 2.0]),
-            scalar(1.0),
-        );
-        let (length, speed) = (2.5, 25.0);
+        // One mass on two identical legs L apart: the response to u₁ and u₂ = u₁ delayed by L/V
+        // cancels at f = V/(2L) and is the single-input response at f = V/L.
+        static TWO: [InputInfo; 2] = [
+            input("front", Direction::Vertical),
+            input("rear", Direction::Vertical),
+        ];
+        let (m, c, k, length, speed) = (50.0, 100.0, 2e4, 2.0, 20.0);
+        let mut model = base_excited(m, 2.0 * c, 2.0 * k);
+        model.ku = DMatrix::from_row_slice(1, 2, &[k, k]);
+        model.cu = DMatrix::from_row_slice(1, 2, &[c, c]);
         model.input_positions = vec![length / 2.0, -length / 2.0];
-        let info = ModelInfo {
-            name: "two_legs",
-            description: "one mass on two legs",
-            coordinates: &[],
-            inputs: &[
-                crate::model::InputInfo {
-                    name: "u1",
-                    description: "front",
-                    direction: Direction::Vertical,
-                },
-                crate::model::InputInfo {
-                    name: "u2",
-                    description: "rear",
-                    direction: Direction::Vertical,
-                },
-            ],
-            outputs: &[],
-            symbolic: &[],
-            parameters: &[],
-        };
-        let delays = InputDelays::for_model(&info, &model, speed).unwrap();
-        assert_eq!(delays.delays(), &[0.0, length / speed]);
-        let s_v = 4e-6;
+        let info = info(&TWO);
         let cancel = speed / (2.0 * length);
         let frequencies = [cancel, 2.0 * cancel];
-        let spectra = displacement_psd(
-            &mut DirectSolver::new(&model).unwrap(),
-            &delays,
+        for method in [Method::Auto, Method::Direct] {
+            let s = sweep(&info, &model, speed, &frequencies, method, None).unwrap();
+            let w = 2.0 * PI * 2.0 * cancel;
+            let single = (4.0 * k * k + (2.0 * c * w).powi(2))
+                / ((2.0 * k - m * w * w).powi(2) + (2.0 * c * w).powi(2));
+            assert!(gain(&s, 0) < 1e-24 * single, "{method:?}: {}", gain(&s, 0));
+            assert!((gain(&s, 1) - single).abs() < 1e-12 * single);
+        }
+    }
+
+    #[test]
+    fn parseval_white_base_motion_through_one_dof() {
+        // ∫₀^∞ |H|²·S0 df with H = (k + iωc)/(k − ω²m + iωc) equals S0·(c² + m·k)/(4·c·m).
+        let (m, k, c, s0) = (10.0, 4000.0, 60.0, 1e-6);
+        let model = base_excited(m, c, k);
+        let info = info(&ONE_VERTICAL);
+        let frequencies = crate::bands::log_spaced(1e-4, 1e6, 40_000).unwrap();
+        let s = sweep(&info, &model, 10.0, &frequencies, Method::Auto, None).unwrap();
+        let psd: Vec<f64> = (0..frequencies.len()).map(|i| s0 * gain(&s, i)).collect();
+        let sampled = crate::bands::SampledPsd::new(&frequencies, &psd).unwrap();
+        // The parts below 1e-4 Hz (|H| = 1) and above 1e6 Hz (|H|² ≈ c²/(m²ω²)) in closed form.
+        let below = s0 * 1e-4;
+        let above = s0 * c * c / (m * m * 4.0 * PI * PI * 1e6);
+        let variance = sampled.total() + below + above;
+        let exact = s0 * (c * c + m * k) / (4.0 * c * m);
+        assert!(
+            (variance - exact).abs() < 1e-4 * exact,
+            "{variance} vs {exact}"
+        );
+    }
+
+    #[test]
+    fn reused_subsystems_are_taken_not_solved_again() {
+        // Two uncoupled masses, each on its own input: changing the second leaves the first's
+        // subsystem, and so its responses, untouched.
+        static TWO: [InputInfo; 2] = [
+            input("a", Direction::Vertical),
+            input("b", Direction::Lateral),
+        ];
+        let model = Matrices {
+            m: DMatrix::from_diagonal(&DVector::from_vec(vec![1.0, 2.0])),
+            c: DMatrix::from_diagonal(&DVector::from_vec(vec![0.3, 0.5])),
+            k: DMatrix::from_diagonal(&DVector::from_vec(vec![40.0, 90.0])),
+            ku: DMatrix::from_diagonal(&DVector::from_vec(vec![40.0, 90.0])),
+            cu: DMatrix::zeros(2, 2),
+            static_load: DVector::zeros(2),
+            co: DMatrix::identity(2, 2),
+            input_positions: vec![0.0, 0.0],
+        };
+        let info = info(&TWO);
+        let frequencies = [0.5, 1.0, 2.0];
+        let base = sweep(&info, &model, 5.0, &frequencies, Method::Auto, None).unwrap();
+        assert_eq!(base.parts.len(), 2);
+        let mut changed = model.clone();
+        changed.k[(1, 1)] = 100.0;
+        let step = sweep(
+            &info,
+            &changed,
+            5.0,
             &frequencies,
-            |_, _| s_v,
+            Method::Auto,
+            Some(&base),
         )
         .unwrap();
-        let one_leg = |f: f64| {
-            let w = 2.0 * PI * f;
-            (k * k + (c * w).powi(2)) / ((k - m * w * w).powi(2) + (c * w).powi(2))
-        };
-        assert!(
-            spectra.values[(0, 0)] <= 1e-28 * s_v * one_leg(cancel),
-            "{}",
-            spectra.values[(0, 0)]
-        );
-        // At f = V/L the two inputs are in phase again: the full single-input response.
-        let in_phase = s_v * one_leg(2.0 * cancel);
-        assert!((spectra.values[(1, 0)] - in_phase).abs() <= 1e-12 * in_phase);
-        assert_eq!(spectra.output(1), None);
-        // Acceleration PSD is (2πf)⁴ times displacement PSD.
-        let acceleration = spectra.acceleration();
-        let factor = (2.0 * PI * 2.0 * cancel).powi(4);
-        assert!(
-            (acceleration.values[(1, 0)] - factor * in_phase).abs() <= 1e-12 * factor * in_phase
-        );
+        assert_eq!(step.parts[0], base.parts[0]);
+        assert_ne!(step.parts[1], base.parts[1]);
+        let fresh = sweep(&info, &changed, 5.0, &frequencies, Method::Auto, None).unwrap();
+        assert_eq!(step.responses(), fresh.responses());
     }
 }

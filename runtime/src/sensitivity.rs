@@ -9,16 +9,38 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::DMatrix;
 use num_complex::Complex64;
 use rayon::prelude::*;
 
 use crate::bands::SampledPsd;
 use crate::comfort::{sperling_index, sperling_weight};
-use crate::model::{Direction, LinearModel};
-use crate::response::{ResponseError, acceleration_factor, lu_in_place, lu_solve_in_place};
-use crate::ride::{ResponseCache, RideError, acceleration_psd_reusing};
+use crate::model::{Model, ParameterError};
+use crate::response::{
+    DirectSolve, InputGeometry, Method, ResponseError, Sweep, acceleration_factor, sweep,
+};
+use crate::ride::{RideError, acceleration, with_reports};
 use crate::spectra::TrackSpectrum;
+
+/// Why a study could not be made.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum StudyError {
+    #[error(transparent)]
+    Ride(#[from] RideError),
+    /// A step takes a parameter outside its range.
+    #[error("step {step:+} % of {source}")]
+    Step {
+        step: f64,
+        #[source]
+        source: ParameterError,
+    },
+}
+
+impl From<ResponseError> for StudyError {
+    fn from(e: ResponseError) -> StudyError {
+        StudyError::Ride(RideError::Response(e))
+    }
+}
 
 /// What to study.
 #[derive(Clone, Debug, PartialEq)]
@@ -29,14 +51,18 @@ pub struct StudySpec {
     pub steps: Vec<f64>,
     /// Indices of the outputs to judge.
     pub outputs: Vec<usize>,
-    /// Running speed, m/s.
+    /// Running speed, m/s, for a model without a running-speed parameter; a model with one runs
+    /// at its parameter's value (which a step of that parameter changes).
     pub speed: f64,
     pub track: TrackSpectrum,
     /// Analysis frequencies, Hz, strictly increasing.
     pub frequencies: Vec<f64>,
-    /// The index of the model's speed parameter, if it has one: varying it also changes the
-    /// speed of the analysis.
-    pub speed_parameter: Option<usize>,
+}
+
+impl StudySpec {
+    fn speed_of(&self, model: &Model) -> f64 {
+        model.speed().unwrap_or(self.speed)
+    }
 }
 
 /// The ride figures of the studied outputs at one parameter set.
@@ -44,6 +70,9 @@ pub struct StudySpec {
 pub struct Figures {
     /// Acceleration PSD of each studied output, (m/s²)²/Hz, at the study frequencies.
     pub psd: Vec<Vec<f64>>,
+    /// Acceleration PSD of each studied output at its report frequencies (empty when the model
+    /// reports none for it), computed exactly there.
+    pub report_psd: Vec<Vec<f64>>,
     /// rms acceleration over the study range, m/s².
     pub rms: Vec<f64>,
     pub sperling_wz: Vec<f64>,
@@ -75,52 +104,64 @@ pub struct Study {
     pub studies: Vec<ParameterStudy>,
 }
 
-/// The ride figures of the studied outputs at parameter values `values`.
-/// The ride figures of the studied outputs at parameter values `values`, reusing the
-/// responses in `cache` of subsystems the values leave unchanged; also returns the responses
-/// it computed.
+/// The ride figures of the studied outputs of `model`, taking the responses of every subsystem
+/// it leaves unchanged from `reuse`; also returns its sweep, for reuse by later calls.
 fn figures(
-    model: &dyn LinearModel,
-    values: &[f64],
+    model: &Model,
     spec: &StudySpec,
-    cache: &ResponseCache,
-) -> Result<(Figures, ResponseCache), RideError> {
-    let speed = match spec.speed_parameter {
-        Some(i) => values[i],
-        None => spec.speed,
-    };
+    reuse: Option<&Sweep>,
+) -> Result<(Figures, Sweep), StudyError> {
+    let info = model.info();
+    let speed = spec.speed_of(model);
     // Only the studied outputs' rows of Co, so the sweep computes nothing else.
-    let mut matrices = model.matrices_at(values);
+    let mut matrices = model.matrices();
     matrices.co = matrices.co.select_rows(&spec.outputs);
     let f = &spec.frequencies;
-    let (psd, _, computed) =
-        acceleration_psd_reusing(model.info(), &matrices, speed, &spec.track, f, cache)?;
-    let o = spec.outputs.len();
+    let (all, reports) = with_reports(info, &spec.outputs, f);
+    let swept = sweep(info, &matrices, speed, &all, Method::Auto, reuse)?;
+    let spectra = acceleration(&swept, &spec.track, speed)?;
     let mut out = Figures {
         psd: Vec::new(),
+        report_psd: Vec::new(),
         rms: Vec::new(),
         sperling_wz: Vec::new(),
     };
     for (slot, &k) in spec.outputs.iter().enumerate() {
-        let column: Vec<f64> = (0..f.len()).map(|i| psd[i * o + slot]).collect();
-        let sampled = SampledPsd::new(f, &column)?;
+        let column = spectra.output(slot)[..f.len()].to_vec();
+        let sampled = SampledPsd::new(f, &column).map_err(RideError::from)?;
         out.rms.push(sampled.overall_rms());
         out.sperling_wz
-            .push(sperling_index(&sampled, model.info().outputs[k].direction));
+            .push(sperling_index(&sampled, info.outputs[k].direction));
         out.psd.push(column);
+        let report = reports
+            .iter()
+            .find(|(index, _)| info.reports[*index].output == k)
+            .map(|(_, range)| spectra.output(slot)[range.clone()].to_vec());
+        out.report_psd.push(report.unwrap_or_default());
     }
-    Ok((out, computed))
+    Ok((out, swept))
+}
+
+/// The model with parameter `p` moved by the relative `step`.
+fn stepped(model: &Model, p: usize, step: f64) -> Result<Model, StudyError> {
+    let mut moved = model.clone();
+    moved
+        .set_index(p, model.values()[p] * (1.0 + step))
+        .map_err(|source| StudyError::Step {
+            step: step * 100.0,
+            source,
+        })?;
+    Ok(moved)
 }
 
 /// The figures of every parameter at every step, `[parameter][step]`: the base (every 0 %
 /// step) once, then the other steps in parallel over all cores, each reusing the base's
 /// responses of the subsystems its parameter does not touch.
 pub fn step_figures(
-    model: &dyn LinearModel,
+    model: &Model,
     spec: &StudySpec,
-) -> Result<(Figures, Vec<Vec<Figures>>), RideError> {
-    let base_values = model.parameter_values();
-    let (base, cache) = figures(model, &base_values, spec, &ResponseCache::new())?;
+) -> Result<(Figures, Vec<Vec<Figures>>), StudyError> {
+    let (base, swept) = figures(model, spec, None)?;
     let tasks: Vec<(usize, f64)> = spec
         .parameters
         .iter()
@@ -134,9 +175,8 @@ pub fn step_figures(
     let results: Vec<Figures> = tasks
         .par_iter()
         .map(|&(p, step)| {
-            let mut values = base_values.clone();
-            values[p] *= 1.0 + step;
-            figures(model, &values, spec, &cache).map(|(figures, _)| figures)
+            let moved = stepped(model, p, step)?;
+            figures(&moved, spec, Some(&swept)).map(|(figures, _)| figures)
         })
         .collect::<Result<_, _>>()?;
     let mut next = results.into_iter();
@@ -160,10 +200,9 @@ pub fn step_figures(
 }
 
 /// Runs the one-at-a-time study: [`step_figures`] plus the exact elasticities at the base values.
-pub fn one_at_a_time(model: &dyn LinearModel, spec: &StudySpec) -> Result<Study, RideError> {
-    let base_values = model.parameter_values();
+pub fn one_at_a_time(model: &Model, spec: &StudySpec) -> Result<Study, StudyError> {
     let (base, per_parameter) = step_figures(model, spec)?;
-    let derivatives = psd_derivatives(model, &base_values, spec)?;
+    let derivatives = psd_derivatives(model, spec)?;
     let mut studies = Vec::new();
     for ((index, &p), figures) in spec.parameters.iter().enumerate().zip(per_parameter) {
         let steps = spec
@@ -172,7 +211,7 @@ pub fn one_at_a_time(model: &dyn LinearModel, spec: &StudySpec) -> Result<Study,
             .zip(figures)
             .map(|(&relative, figures)| Step { relative, figures })
             .collect();
-        let value = base_values[p];
+        let value = model.values()[p];
         let mut elasticity_rms = Vec::new();
         let mut elasticity_wz = Vec::new();
         for (slot, &k) in spec.outputs.iter().enumerate() {
@@ -201,6 +240,13 @@ pub fn one_at_a_time(model: &dyn LinearModel, spec: &StudySpec) -> Result<Study,
     Ok(Study { base, studies })
 }
 
+/// ∫ y df by the trapezoid rule, y given by sample index; the rule of [`SampledPsd`].
+fn trapezoid(f: &[f64], y: impl Fn(usize) -> f64) -> f64 {
+    (1..f.len())
+        .map(|i| 0.5 * (y(i - 1) + y(i)) * (f[i] - f[i - 1]))
+        .sum()
+}
+
 /// A non-zero entry (i, j) of ∂K/∂p, ∂M/∂p and ∂C/∂p.
 struct SparseEntry {
     i: usize,
@@ -210,70 +256,33 @@ struct SparseEntry {
     c: f64,
 }
 
-/// ∫ y df by the trapezoid rule, y given by sample index; the rule of [`SampledPsd`].
-fn trapezoid(f: &[f64], y: impl Fn(usize) -> f64) -> f64 {
-    (1..f.len())
-        .map(|i| 0.5 * (y(i - 1) + y(i)) * (f[i] - f[i - 1]))
-        .sum()
-}
-
 /// Exact ∂G_o/∂p of the acceleration PSD of each studied output for each studied parameter,
-/// `[parameter][output][frequency]`, in (m/s²)²/Hz per unit of the parameter.
-pub fn psd_derivatives(
-    model: &dyn LinearModel,
-    values: &[f64],
-    spec: &StudySpec,
-) -> Result<Vec<Vec<Vec<f64>>>, RideError> {
+/// `[parameter][output][frequency]`, in (m/s²)²/Hz per unit of the parameter, at the model's
+/// values.
+pub fn psd_derivatives(model: &Model, spec: &StudySpec) -> Result<Vec<Vec<Vec<f64>>>, StudyError> {
     let info = model.info();
-    let matrices = model.matrices_at(values);
+    let matrices = model.matrices();
+    let speed = spec.speed_of(model);
+    let geometry = InputGeometry::of(info, &matrices, speed)?;
     let derivatives: Vec<_> = spec
         .parameters
         .iter()
-        .map(|&p| model.derivatives_at(values, p))
+        .map(|&p| model.derivatives(p))
         .collect();
-    let temporal = spec.track.at_speed(spec.speed)?;
-    let n = matrices.m.nrows();
-    let directions: Vec<Direction> = info.inputs.iter().map(|i| i.direction).collect();
-    let groups: Vec<(Direction, Vec<usize>)> = [Direction::Vertical, Direction::Lateral]
-        .into_iter()
-        .map(|d| {
-            (
-                d,
-                (0..directions.len())
-                    .filter(|&k| directions[k] == d)
-                    .collect::<Vec<_>>(),
-            )
-        })
-        .filter(|(_, members)| !members.is_empty())
-        .collect();
-    let speed = spec.speed;
-    // Delays τ_k = (x_lead − x_k)/V and their derivatives, the lead being the foremost input
-    // of each direction.
-    let lead = |members: &[usize], x: &[f64]| {
-        members
-            .iter()
-            .copied()
-            .fold(members[0], |best, k| if x[k] > x[best] { k } else { best })
-    };
-    let x = &matrices.input_positions;
-    let mut tau = vec![0.0; directions.len()];
-    let mut dtau = vec![vec![0.0; directions.len()]; spec.parameters.len()];
-    for (_, members) in &groups {
-        let l = lead(members, x);
-        for &k in members {
-            tau[k] = (x[l] - x[k]) / speed;
-            for (a, d) in derivatives.iter().enumerate() {
-                let dx = d.input_positions[l] - d.input_positions[k];
-                dtau[a][k] = dx / speed;
-                if spec.speed_parameter == Some(spec.parameters[a]) {
-                    dtau[a][k] -= tau[k] / speed;
-                }
-            }
+    // ∂V/∂p is one for the running speed itself.
+    let speed_derivative = |a: usize| {
+        if info.running_speed == Some(spec.parameters[a]) {
+            1.0
+        } else {
+            0.0
         }
-    }
-    let o = spec.outputs.len();
-    let frequencies = &spec.frequencies;
-    let columns = groups.len() * derivatives.len();
+    };
+    let dtau: Vec<Vec<f64>> = derivatives
+        .iter()
+        .enumerate()
+        .map(|(a, d)| geometry.delay_derivatives(&d.input_positions, speed_derivative(a)))
+        .collect();
+    let n = matrices.m.nrows();
     // The derivatives are sparse: keep each parameter's non-zero entries of K, M and C.
     let sparse: Vec<Vec<SparseEntry>> = derivatives
         .iter()
@@ -290,101 +299,77 @@ pub fn psd_derivatives(
             entries
         })
         .collect();
+    let temporal = spec.track.at_speed(speed).map_err(RideError::from)?;
+    let o = spec.outputs.len();
     let zero = Complex64::new(0.0, 0.0);
-    // Scratch per worker thread, reused for every frequency it takes.
-    let scratch = || {
-        (
-            DMatrix::<Complex64>::zeros(n, n),
-            vec![0usize; n],
-            DMatrix::<Complex64>::zeros(n, groups.len()),
-            DMatrix::<Complex64>::zeros(n, columns),
-        )
-    };
-    let per_frequency: Vec<Vec<f64>> = frequencies
+    let per_frequency: Vec<Vec<f64>> = spec
+        .frequencies
         .par_iter()
-        .map_init(scratch, |(d, pivots, q, rhs), &f| {
-            let w = 2.0 * PI * f;
-            let iw = Complex64::new(0.0, w);
-            for i in 0..n {
-                for j in 0..n {
-                    d[(i, j)] = Complex64::new(
-                        matrices.k[(i, j)] - w * w * matrices.m[(i, j)],
-                        w * matrices.c[(i, j)],
-                    );
-                }
-            }
-            let scale = d.iter().map(|z| z.norm()).fold(0.0, f64::max);
-            if !lu_in_place(d, pivots, n as f64 * f64::EPSILON * scale) {
-                return Err(ResponseError::Singular { frequency: f });
-            }
-            // q_d for every direction, then the right-hand sides ∂F − ∂D·q for every (p, d).
-            let phase = |k: usize| Complex64::from_polar(1.0, -w * tau[k]);
-            q.fill(zero);
-            for (g, (_, members)) in groups.iter().enumerate() {
-                for &k in members {
-                    let p = phase(k);
-                    for i in 0..n {
-                        q[(i, g)] += (matrices.ku[(i, k)] + iw * matrices.cu[(i, k)]) * p;
-                    }
-                }
-            }
-            lu_solve_in_place(d, pivots, q);
-            rhs.fill(zero);
-            for (a, der) in derivatives.iter().enumerate() {
-                for (g, (_, members)) in groups.iter().enumerate() {
-                    let column = a * groups.len() + g;
-                    for &k in members {
-                        let p = phase(k);
-                        let dphase = -iw * dtau[a][k] * p;
-                        for i in 0..n {
-                            let b = matrices.ku[(i, k)] + iw * matrices.cu[(i, k)];
-                            let db = der.ku[(i, k)] + iw * der.cu[(i, k)];
-                            rhs[(i, column)] += db * p + b * dphase;
+        .map_init(
+            || (DirectSolve::new(&matrices, &geometry), Vec::new()),
+            |(solve, rhs), &f| {
+                solve.solve(f)?;
+                let w = 2.0 * PI * f;
+                let iw = Complex64::new(0.0, w);
+                let groups = solve.groups().to_vec();
+                let columns = groups.len() * derivatives.len();
+                // The right-hand sides ∂F − ∂D·q for every (parameter, direction).
+                rhs.clear();
+                rhs.resize(n * columns, zero);
+                for (a, der) in derivatives.iter().enumerate() {
+                    for (g, (_, members)) in groups.iter().enumerate() {
+                        let column = &mut rhs[(a * groups.len() + g) * n..][..n];
+                        for &k in members {
+                            let p = geometry.phase(k, f);
+                            let dphase = -iw * dtau[a][k] * p;
+                            for (i, value) in column.iter_mut().enumerate() {
+                                let b = matrices.ku[(i, k)] + iw * matrices.cu[(i, k)];
+                                let db = der.ku[(i, k)] + iw * der.cu[(i, k)];
+                                *value += db * p + b * dphase;
+                            }
+                        }
+                        for e in &sparse[a] {
+                            column[e.i] -=
+                                Complex64::new(e.k - w * w * e.m, w * e.c) * solve.q[g * n + e.j];
                         }
                     }
-                    for e in &sparse[a] {
-                        rhs[(e.i, column)] -=
-                            Complex64::new(e.k - w * w * e.m, w * e.c) * q[(e.j, g)];
-                    }
                 }
-            }
-            lu_solve_in_place(d, pivots, rhs);
-            let factor = acceleration_factor(f);
-            let mut out = vec![0.0; derivatives.len() * o];
-            for (a, der) in derivatives.iter().enumerate() {
-                for (g, (direction, _)) in groups.iter().enumerate() {
-                    let level = temporal.psd(*direction, f);
-                    let d_level = if spec.speed_parameter == Some(spec.parameters[a]) {
-                        // The track PSD depends on the speed too; central difference of its closed form.
-                        let h = 1e-6 * speed;
-                        let up = spec
-                            .track
-                            .temporal_psd(*direction, f, speed + h)
-                            .unwrap_or(level);
-                        let down = spec
-                            .track
-                            .temporal_psd(*direction, f, speed - h)
-                            .unwrap_or(level);
-                        (up - down) / (2.0 * h)
-                    } else {
-                        0.0
-                    };
-                    let column = a * groups.len() + g;
-                    for (slot, &out_index) in spec.outputs.iter().enumerate() {
-                        let mut y = zero;
-                        let mut dy = zero;
-                        for i in 0..n {
-                            y += matrices.co[(out_index, i)] * q[(i, g)];
-                            dy += der.co[(out_index, i)] * q[(i, g)]
-                                + matrices.co[(out_index, i)] * rhs[(i, column)];
+                solve.lu.solve_in_place(rhs, columns);
+                let factor = acceleration_factor(f);
+                let mut out = vec![0.0; derivatives.len() * o];
+                for (a, der) in derivatives.iter().enumerate() {
+                    for (g, (direction, _)) in groups.iter().enumerate() {
+                        let level = temporal.psd(*direction, f);
+                        let d_level = if speed_derivative(a) != 0.0 {
+                            // The track PSD depends on the speed too; central difference of its
+                            // closed form.
+                            let h = 1e-6 * speed;
+                            let at = |v: f64| spec.track.temporal_psd(*direction, f, v);
+                            match (at(speed + h), at(speed - h)) {
+                                (Ok(up), Ok(down)) => (up - down) / (2.0 * h),
+                                _ => 0.0,
+                            }
+                        } else {
+                            0.0
+                        };
+                        let q = &solve.q[g * n..(g + 1) * n];
+                        let dq = &rhs[(a * groups.len() + g) * n..][..n];
+                        for (slot, &out_index) in spec.outputs.iter().enumerate() {
+                            let mut y = zero;
+                            let mut dy = zero;
+                            for i in 0..n {
+                                y += matrices.co[(out_index, i)] * q[i];
+                                dy += der.co[(out_index, i)] * q[i]
+                                    + matrices.co[(out_index, i)] * dq[i];
+                            }
+                            let ds = d_level * y.norm_sqr() + 2.0 * level * (y.conj() * dy).re;
+                            out[a * o + slot] += factor * ds;
                         }
-                        let ds = d_level * y.norm_sqr() + 2.0 * level * (y.conj() * dy).re;
-                        out[a * o + slot] += factor * ds;
                     }
                 }
-            }
-            Ok(out)
-        })
+                Ok(out)
+            },
+        )
         .collect::<Result<_, ResponseError>>()?;
     Ok((0..derivatives.len())
         .map(|a| {

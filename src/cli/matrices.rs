@@ -2,12 +2,15 @@
 //! list of non-zero entries, JSON or CSV; with `--symbolic`, the entries as the generator
 //! derived them, in the parameters' names.
 
-use clap::ValueEnum;
-use railride::runtime::nalgebra::DMatrix;
-use railride::runtime::{LinearModel, Matrices, ModelInfo};
-use serde_json::{Value, json};
+use std::collections::BTreeMap;
+use std::fmt;
 
-use super::{Failure, Setting, Values, load_model};
+use anyhow::Context;
+use clap::ValueEnum;
+use railride::runtime::{Axis, MatrixKind, Model, ModelInfo};
+use serde::Serialize;
+
+use super::{Failure, ModelArgs, load_model, print_json};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Format {
@@ -21,12 +24,8 @@ pub enum Format {
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The model (see `railride models`).
-    #[arg(long)]
-    model: String,
-    /// Change a parameter: NAME=VALUE in SI units or with a unit (`k_s=25kN/m`). Repeatable.
-    #[arg(long = "set", value_name = "PARAM=VALUE")]
-    set: Vec<Setting>,
+    #[command(flatten)]
+    model: ModelArgs,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     format: Format,
@@ -35,15 +34,9 @@ pub struct Args {
     symbolic: bool,
 }
 
-/// A matrix with the names of its rows and columns, numeric or symbolic.
-struct Named<'a> {
-    name: &'static str,
-    rows: Vec<&'a str>,
-    cols: Vec<&'a str>,
-    cells: Vec<Vec<Cell>>,
-}
-
-#[derive(Clone)]
+/// A matrix entry: its value, or its symbolic expression.
+#[derive(Clone, Debug, Serialize)]
+#[serde(untagged)]
 enum Cell {
     Number(f64),
     Symbol(String),
@@ -56,93 +49,65 @@ impl Cell {
             Cell::Symbol(s) => s == "0",
         }
     }
+}
 
-    fn text(&self) -> String {
+impl fmt::Display for Cell {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Cell::Number(v) => format!("{v}"),
-            Cell::Symbol(s) => s.clone(),
+            Cell::Number(v) => write!(f, "{v}"),
+            Cell::Symbol(s) => f.write_str(s),
         }
     }
+}
 
-    fn json(&self) -> Value {
-        match self {
-            Cell::Number(v) => json!(v),
-            Cell::Symbol(s) => json!(s),
-        }
-    }
+/// One matrix with the names of its rows and columns.
+struct Table {
+    kind: MatrixKind,
+    rows: Vec<&'static str>,
+    cols: Vec<&'static str>,
+    cells: Vec<Vec<Cell>>,
 }
 
 pub fn run(args: &Args) -> Result<(), Failure> {
-    let model = load_model(&args.model, &args.set, Values::Any)?;
-    let info = model.info();
-    let matrices = model.matrices();
-    let tables = if args.symbolic {
-        symbolic_tables(info)
-    } else {
-        numeric_tables(info, &matrices)
-    };
-    let text = match args.format {
-        Format::Text => text(info, &tables, args.symbolic),
-        Format::Json => json(model.as_ref(), &tables, &matrices),
-        Format::Csv => csv(&tables),
-    };
-    print!("{text}");
+    let model = load_model(&args.model)?;
+    let tables = tables(&model, args.symbolic);
+    match args.format {
+        Format::Text => print!(
+            "{}",
+            Listing {
+                info: model.info(),
+                tables: &tables,
+                symbolic: args.symbolic
+            }
+        ),
+        Format::Json => print_json(&Export::of(&model, &tables))?,
+        Format::Csv => print!("{}", csv(&tables)?),
+    }
     Ok(())
 }
 
-fn names(info: &ModelInfo) -> (Vec<&str>, Vec<&str>, Vec<&str>) {
-    (
-        info.coordinates.iter().map(|c| c.name).collect(),
-        info.inputs.iter().map(|i| i.name).collect(),
-        info.outputs.iter().map(|o| o.name).collect(),
-    )
-}
-
-/// The layout of every exported matrix: name, rows, columns.
-fn layout(info: &ModelInfo) -> Vec<(&'static str, Vec<&str>, Vec<&str>)> {
-    let (q, u, y) = names(info);
-    vec![
-        ("M", q.clone(), q.clone()),
-        ("C", q.clone(), q.clone()),
-        ("K", q.clone(), q.clone()),
-        ("Ku", q.clone(), u.clone()),
-        ("Cu", q.clone(), u),
-        ("static_load", q.clone(), vec!["value"]),
-        ("Co", y, q),
-    ]
-}
-
-fn numeric_tables<'a>(info: &'a ModelInfo, m: &Matrices) -> Vec<Named<'a>> {
-    let load = DMatrix::from_column_slice(m.static_load.len(), 1, m.static_load.as_slice());
-    let values = [&m.m, &m.c, &m.k, &m.ku, &m.cu, &load, &m.co];
-    layout(info)
+fn tables(model: &Model, symbolic: bool) -> Vec<Table> {
+    let info = model.info();
+    let matrices = model.matrices();
+    MatrixKind::ALL
         .into_iter()
-        .zip(values)
-        .map(|((name, rows, cols), matrix)| Named {
-            name,
-            cells: (0..rows.len())
-                .map(|i| {
-                    (0..cols.len())
-                        .map(|j| Cell::Number(matrix[(i, j)]))
-                        .collect()
-                })
-                .collect(),
-            rows,
-            cols,
-        })
-        .collect()
-}
-
-fn symbolic_tables(info: &ModelInfo) -> Vec<Named<'_>> {
-    layout(info)
-        .into_iter()
-        .map(|(name, rows, cols)| {
+        .map(|kind| {
+            let (row_axis, col_axis) = kind.axes();
+            let (rows, cols) = (info.axis_names(row_axis), info.axis_names(col_axis));
             let mut cells = vec![vec![Cell::Symbol("0".into()); cols.len()]; rows.len()];
-            for e in info.symbolic.iter().filter(|e| e.matrix == name) {
-                cells[e.row][e.col] = Cell::Symbol(e.expression.to_string());
+            if symbolic {
+                for e in info.symbolic.iter().filter(|e| e.matrix == kind) {
+                    cells[e.row][e.col] = Cell::Symbol(e.expression.to_string());
+                }
+            } else {
+                for (i, row) in cells.iter_mut().enumerate() {
+                    for (j, cell) in row.iter_mut().enumerate() {
+                        *cell = Cell::Number(matrices.entry(kind, i, j));
+                    }
+                }
             }
-            Named {
-                name,
+            Table {
+                kind,
                 rows,
                 cols,
                 cells,
@@ -151,101 +116,135 @@ fn symbolic_tables(info: &ModelInfo) -> Vec<Named<'_>> {
         .collect()
 }
 
-fn text(info: &ModelInfo, tables: &[Named<'_>], symbolic: bool) -> String {
-    let mut out = format!(
-        "{} — {}\n{} coordinates, {} inputs, {} outputs; {}\n",
-        info.name,
-        info.description,
-        info.coordinates.len(),
-        info.inputs.len(),
-        info.outputs.len(),
-        if symbolic {
-            "symbolic entries in the parameters' names"
-        } else {
-            "SI units"
-        }
-    );
-    for t in tables {
-        let nonzero: Vec<(usize, usize)> = (0..t.rows.len())
-            .flat_map(|i| (0..t.cols.len()).map(move |j| (i, j)))
-            .filter(|&(i, j)| !t.cells[i][j].is_zero())
-            .collect();
-        out.push_str(&format!(
-            "\n{} ({} × {}), {} non-zero:\n",
-            t.name,
-            t.rows.len(),
-            t.cols.len(),
-            nonzero.len()
-        ));
-        for (i, j) in nonzero {
-            let at = if t.name == "static_load" {
-                t.rows[i].to_string()
+/// The text listing of the non-zero entries.
+struct Listing<'a> {
+    info: &'static ModelInfo,
+    tables: &'a [Table],
+    symbolic: bool,
+}
+
+impl fmt::Display for Listing<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let info = self.info;
+        writeln!(f, "{} — {}", info.name, info.description)?;
+        writeln!(
+            f,
+            "{} coordinates, {} inputs, {} outputs; {}",
+            info.coordinates.len(),
+            info.inputs.len(),
+            info.outputs.len(),
+            if self.symbolic {
+                "symbolic entries in the parameters' names"
             } else {
-                format!("{}, {}", t.rows[i], t.cols[j])
-            };
-            out.push_str(&format!("  {}[{at}] = {}\n", t.name, t.cells[i][j].text()));
+                "SI units"
+            }
+        )?;
+        for t in self.tables {
+            let nonzero: Vec<(usize, usize)> = (0..t.rows.len())
+                .flat_map(|i| (0..t.cols.len()).map(move |j| (i, j)))
+                .filter(|&(i, j)| !t.cells[i][j].is_zero())
+                .collect();
+            let name = t.kind.symbol();
+            writeln!(
+                f,
+                "\n{name} ({} × {}), {} non-zero:",
+                t.rows.len(),
+                t.cols.len(),
+                nonzero.len()
+            )?;
+            for (i, j) in nonzero {
+                let at = match t.kind.axes().1 {
+                    Axis::One => t.rows[i].to_string(),
+                    _ => format!("{}, {}", t.rows[i], t.cols[j]),
+                };
+                writeln!(f, "  {name}[{at}] = {}", t.cells[i][j])?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The JSON object of `matrices --format json`.
+#[derive(Serialize)]
+struct Export {
+    model: &'static str,
+    coordinates: Vec<&'static str>,
+    inputs: Vec<&'static str>,
+    outputs: Vec<&'static str>,
+    /// Name → SI value.
+    parameters: BTreeMap<&'static str, f64>,
+    #[serde(rename = "M")]
+    m: Vec<Vec<Cell>>,
+    #[serde(rename = "C")]
+    c: Vec<Vec<Cell>>,
+    #[serde(rename = "K")]
+    k: Vec<Vec<Cell>>,
+    #[serde(rename = "Ku")]
+    ku: Vec<Vec<Cell>>,
+    #[serde(rename = "Cu")]
+    cu: Vec<Vec<Cell>>,
+    static_load: Vec<Cell>,
+    #[serde(rename = "Co")]
+    co: Vec<Vec<Cell>>,
+    input_positions_m: Vec<f64>,
+}
+
+impl Export {
+    fn of(model: &Model, tables: &[Table]) -> Export {
+        let info = model.info();
+        let cells = |kind: MatrixKind| {
+            tables
+                .iter()
+                .find(|t| t.kind == kind)
+                .map(|t| t.cells.clone())
+                .unwrap_or_default()
+        };
+        Export {
+            model: info.name,
+            coordinates: info.axis_names(Axis::Coordinates),
+            inputs: info.axis_names(Axis::Inputs),
+            outputs: info.axis_names(Axis::Outputs),
+            parameters: info
+                .parameters
+                .iter()
+                .zip(model.values())
+                .map(|(p, &v)| (p.name, v))
+                .collect(),
+            m: cells(MatrixKind::M),
+            c: cells(MatrixKind::C),
+            k: cells(MatrixKind::K),
+            ku: cells(MatrixKind::Ku),
+            cu: cells(MatrixKind::Cu),
+            static_load: cells(MatrixKind::StaticLoad)
+                .into_iter()
+                .flatten()
+                .collect(),
+            co: cells(MatrixKind::Co),
+            input_positions_m: model.matrices().input_positions,
         }
     }
-    out
 }
 
-fn json(model: &dyn LinearModel, tables: &[Named<'_>], m: &Matrices) -> String {
-    let info = model.info();
-    let (q, u, y) = names(info);
-    let parameters: serde_json::Map<String, Value> = info
-        .parameters
-        .iter()
-        .zip(model.parameter_values())
-        .map(|(p, v)| (p.name.to_string(), json!(v)))
-        .collect();
-    let mut object = serde_json::Map::new();
-    object.insert("model".into(), json!(info.name));
-    object.insert("coordinates".into(), json!(q));
-    object.insert("inputs".into(), json!(u));
-    object.insert("outputs".into(), json!(y));
-    object.insert("parameters".into(), Value::Object(parameters));
-    for t in tables {
-        let value = if t.name == "static_load" {
-            Value::Array(t.cells.iter().map(|row| row[0].json()).collect())
-        } else {
-            Value::Array(
-                t.cells
-                    .iter()
-                    .map(|row| Value::Array(row.iter().map(Cell::json).collect()))
-                    .collect(),
-            )
-        };
-        object.insert(t.name.into(), value);
-    }
-    object.insert("input_positions_m".into(), json!(m.input_positions));
-    let mut text = serde_json::to_string_pretty(&Value::Object(object)).unwrap_or_default();
-    text.push('\n');
-    text
-}
-
-fn csv(tables: &[Named<'_>]) -> String {
+/// Each matrix as a CSV block: a `# NAME` line, a header of column names, one row per row name;
+/// blocks separated by a blank line.
+fn csv(tables: &[Table]) -> Result<String, Failure> {
     let mut out = String::new();
     for (k, t) in tables.iter().enumerate() {
         if k > 0 {
             out.push('\n');
         }
-        out.push_str(&format!("# {}\n{}", t.name, t.name));
-        for c in &t.cols {
-            out.push_str(&format!(",{c}"));
+        let name = t.kind.symbol();
+        out.push_str(&format!("# {name}\n"));
+        let mut writer = csv::Writer::from_writer(Vec::new());
+        let header = std::iter::once(name).chain(t.cols.iter().copied());
+        writer.write_record(header).context("CSV")?;
+        for (row, cells) in t.rows.iter().zip(&t.cells) {
+            let record =
+                std::iter::once(row.to_string()).chain(cells.iter().map(|c| c.to_string()));
+            writer.write_record(record).context("CSV")?;
         }
-        out.push('\n');
-        for (i, row) in t.cells.iter().enumerate() {
-            out.push_str(t.rows[i]);
-            for cell in row {
-                let text = cell.text();
-                if text.contains(',') {
-                    out.push_str(&format!(",\"{text}\""));
-                } else {
-                    out.push_str(&format!(",{text}"));
-                }
-            }
-            out.push('\n');
-        }
+        let bytes = writer.into_inner().context("CSV")?;
+        out.push_str(&String::from_utf8_lossy(&bytes));
     }
-    out
+    Ok(out)
 }

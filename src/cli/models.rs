@@ -1,11 +1,14 @@
-//! `railride models`: every compiled model with its coordinates, inputs, outputs and
-//! parameters (value, unit, description and source).
+//! `railride models`: every compiled model with its coordinates, inputs, outputs, parameters
+//! (value, unit, range, description and source), study groups, output places and report
+//! frequencies.
+
+use std::fmt;
 
 use railride::models;
 use railride::runtime::ModelInfo;
-use serde_json::json;
+use serde::Serialize;
 
-use super::Failure;
+use super::{Failure, definition, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -18,101 +21,219 @@ pub struct Args {
 }
 
 pub fn run(args: &Args) -> Result<(), Failure> {
-    let chosen: Vec<&ModelInfo> = match &args.model {
-        None => models::ALL.to_vec(),
-        Some(name) => match models::ALL.iter().find(|m| m.name == name) {
-            Some(m) => vec![*m],
-            None => {
-                let known: Vec<&str> = models::ALL.iter().map(|m| m.name).collect();
-                return Err(Failure::Usage(format!(
-                    "unknown model `{name}`; the compiled models are {}",
-                    known.join(", ")
-                )));
-            }
-        },
+    let chosen: Vec<&'static ModelInfo> = match &args.model {
+        None => models::ALL.iter().map(|d| &d.info).collect(),
+        Some(name) => vec![&definition(name)?.info],
     };
     if args.json {
-        let list: Vec<_> = chosen.iter().map(|m| as_json(m)).collect();
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&list).unwrap_or_default()
-        );
-    } else {
-        for (k, m) in chosen.iter().enumerate() {
-            if k > 0 {
-                println!();
-            }
-            print!("{}", as_text(m));
+        let list: Vec<Listing> = chosen.into_iter().map(Listing::of).collect();
+        return print_json(&list);
+    }
+    for (k, info) in chosen.into_iter().enumerate() {
+        if k > 0 {
+            println!();
         }
+        print!("{}", Listing::of(info));
     }
     Ok(())
 }
 
-fn as_text(m: &ModelInfo) -> String {
-    let mut out = format!("{} — {}\n", m.name, m.description);
-    out.push_str(&format!("  coordinates ({}):\n", m.coordinates.len()));
-    for c in m.coordinates {
-        out.push_str(&format!(
-            "    {:<8} {:<12} {} ({})\n",
-            c.name,
-            format!("{:?}", c.motion).to_lowercase(),
-            c.description,
-            c.body
-        ));
-    }
-    out.push_str(&format!("  inputs ({}):\n", m.inputs.len()));
-    for i in m.inputs {
-        out.push_str(&format!(
-            "    {:<8} {:<12} {}\n",
-            i.name,
-            i.direction.as_str(),
-            i.description
-        ));
-    }
-    out.push_str(&format!("  outputs ({}):\n", m.outputs.len()));
-    for o in m.outputs {
-        out.push_str(&format!(
-            "    {:<22} {:<9} {}\n",
-            o.name,
-            o.direction.as_str(),
-            o.description
-        ));
-    }
-    out.push_str(&format!(
-        "  parameters ({}), SI value and unit, as written:\n",
-        m.parameters.len()
-    ));
-    for p in m.parameters {
-        let si = format!("{} {}", p.default, p.unit);
-        out.push_str(&format!(
-            "    {:<12} {:<22} {:<18} {} [{}]\n",
-            p.name,
-            si.trim(),
-            p.written,
-            p.description,
-            p.source
-        ));
-    }
-    out
+/// One model as `models` shows it.
+#[derive(Serialize)]
+struct Listing {
+    model: &'static str,
+    description: &'static str,
+    coordinates: Vec<Coordinate>,
+    inputs: Vec<Signal>,
+    outputs: Vec<Signal>,
+    parameters: Vec<Parameter>,
+    /// The name of the running-speed parameter, if any.
+    running_speed: Option<&'static str>,
+    groups: Vec<Members>,
+    places: Vec<Members>,
+    reports: Vec<Report>,
 }
 
-fn as_json(m: &ModelInfo) -> serde_json::Value {
-    json!({
-        "model": m.name,
-        "description": m.description,
-        "coordinates": m.coordinates.iter().map(|c| json!({
-            "name": c.name, "description": c.description, "body": c.body,
-            "motion": format!("{:?}", c.motion).to_lowercase(),
-        })).collect::<Vec<_>>(),
-        "inputs": m.inputs.iter().map(|i| json!({
-            "name": i.name, "description": i.description, "direction": i.direction.as_str(),
-        })).collect::<Vec<_>>(),
-        "outputs": m.outputs.iter().map(|o| json!({
-            "name": o.name, "description": o.description, "direction": o.direction.as_str(),
-        })).collect::<Vec<_>>(),
-        "parameters": m.parameters.iter().map(|p| json!({
-            "name": p.name, "value": p.default, "unit": p.unit, "written": p.written,
-            "description": p.description, "source": p.source,
-        })).collect::<Vec<_>>(),
-    })
+#[derive(Serialize)]
+struct Coordinate {
+    name: &'static str,
+    description: &'static str,
+    body: &'static str,
+    motion: &'static str,
+}
+
+#[derive(Serialize)]
+struct Signal {
+    name: &'static str,
+    description: &'static str,
+    direction: &'static str,
+}
+
+#[derive(Serialize)]
+struct Parameter {
+    name: &'static str,
+    /// SI.
+    value: f64,
+    unit: &'static str,
+    written: &'static str,
+    /// The admissible values, e.g. `> 0 kg`.
+    range: String,
+    description: &'static str,
+    source: &'static str,
+}
+
+#[derive(Serialize)]
+struct Members {
+    name: &'static str,
+    description: &'static str,
+    members: Vec<&'static str>,
+}
+
+#[derive(Serialize)]
+struct Report {
+    output: &'static str,
+    frequencies_hz: &'static [f64],
+    description: &'static str,
+}
+
+impl Listing {
+    fn of(m: &'static ModelInfo) -> Listing {
+        Listing {
+            model: m.name,
+            description: m.description,
+            coordinates: m
+                .coordinates
+                .iter()
+                .map(|c| Coordinate {
+                    name: c.name,
+                    description: c.description,
+                    body: c.body,
+                    motion: c.motion.word(),
+                })
+                .collect(),
+            inputs: m
+                .inputs
+                .iter()
+                .map(|i| Signal {
+                    name: i.name,
+                    description: i.description,
+                    direction: i.direction.word(),
+                })
+                .collect(),
+            outputs: m
+                .outputs
+                .iter()
+                .map(|o| Signal {
+                    name: o.name,
+                    description: o.description,
+                    direction: o.direction.word(),
+                })
+                .collect(),
+            parameters: m
+                .parameters
+                .iter()
+                .map(|p| Parameter {
+                    name: p.name,
+                    value: p.default,
+                    unit: p.unit,
+                    written: p.written,
+                    range: p.range.describe(p.unit),
+                    description: p.description,
+                    source: p.source,
+                })
+                .collect(),
+            running_speed: m.running_speed.map(|i| m.parameters[i].name),
+            groups: m
+                .groups
+                .iter()
+                .map(|g| Members {
+                    name: g.name,
+                    description: g.description,
+                    members: g.parameters.iter().map(|&i| m.parameters[i].name).collect(),
+                })
+                .collect(),
+            places: m
+                .places
+                .iter()
+                .map(|p| Members {
+                    name: p.name,
+                    description: p.description,
+                    members: p.outputs.iter().map(|&i| m.outputs[i].name).collect(),
+                })
+                .collect(),
+            reports: m
+                .reports
+                .iter()
+                .map(|r| Report {
+                    output: m.outputs[r.output].name,
+                    frequencies_hz: r.frequencies,
+                    description: r.description,
+                })
+                .collect(),
+        }
+    }
+}
+
+impl fmt::Display for Listing {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(f, "{} — {}", self.model, self.description)?;
+        writeln!(f, "  coordinates ({}):", self.coordinates.len())?;
+        for c in &self.coordinates {
+            writeln!(
+                f,
+                "    {:<8} {:<12} {} ({})",
+                c.name, c.motion, c.description, c.body
+            )?;
+        }
+        for (what, list) in [("inputs", &self.inputs), ("outputs", &self.outputs)] {
+            writeln!(f, "  {what} ({}):", list.len())?;
+            for s in list {
+                writeln!(f, "    {:<22} {:<9} {}", s.name, s.direction, s.description)?;
+            }
+        }
+        writeln!(
+            f,
+            "  parameters ({}), SI value and unit, range, as written:",
+            self.parameters.len()
+        )?;
+        for p in &self.parameters {
+            let si = format!("{} {}", p.value, p.unit);
+            writeln!(
+                f,
+                "    {:<12} {:<22} {:<14} {:<18} {} [{}]",
+                p.name,
+                si.trim(),
+                p.range,
+                p.written,
+                p.description,
+                p.source
+            )?;
+        }
+        if let Some(speed) = self.running_speed {
+            writeln!(f, "  running speed: {speed}")?;
+        }
+        for (what, list) in [("groups", &self.groups), ("places", &self.places)] {
+            if !list.is_empty() {
+                writeln!(f, "  {what}:")?;
+            }
+            for g in list {
+                let members = g.members.join(", ");
+                writeln!(f, "    {:<12} {members} ({})", g.name, g.description)?;
+            }
+        }
+        if !self.reports.is_empty() {
+            writeln!(f, "  report frequencies, Hz:")?;
+        }
+        for r in &self.reports {
+            let list: Vec<String> = r.frequencies_hz.iter().map(|v| v.to_string()).collect();
+            writeln!(
+                f,
+                "    {:<22} {} ({})",
+                r.output,
+                list.join(", "),
+                r.description
+            )?;
+        }
+        Ok(())
+    }
 }

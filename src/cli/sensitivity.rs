@@ -1,103 +1,102 @@
 //! `railride sensitivity`: the paper's Section 4 study. Each parameter is moved one at a time by
-//! relative steps (default −20 % … +20 %) and the car body's vertical and lateral acceleration
-//! spectra recomputed; exact elasticities from the symbolic derivatives rank the parameters and
-//! tell which way to move each to improve the ride.
+//! relative steps (default −20 % … +20 %) and the first vertical and first lateral outputs'
+//! acceleration spectra recomputed; exact elasticities from the symbolic derivatives rank the
+//! parameters and tell which way to move each to improve the ride. The parameters come from
+//! `--params`, a `--group` of the model file, or by default every group of the model (every
+//! parameter when it declares none).
 
+use std::collections::BTreeMap;
+use std::fmt;
 use std::path::Path;
 
 use anyhow::{Context, anyhow};
-use railride::plot::{Bar, Chart, Scale, Series, Style, line_chart, tornado_chart};
-use railride::runtime::Direction;
-use railride::runtime::sensitivity::{ParameterStudy, Study, StudySpec, one_at_a_time};
-use serde_json::json;
+use railride::runtime::sensitivity::{ParameterStudy, Step, Study, StudySpec, one_at_a_time};
+use railride::runtime::{Direction, ModelInfo};
+use serde::Serialize;
 
-use super::ride::{Setup, TRACK_HELP, setup};
-use super::{Failure, KMH, Setting, TABLE2_LATERAL, TABLE2_VERTICAL, output_dir};
+use super::ride::csv_writer;
+use super::{
+    Failure, GridArgs, KMH, ModelArgs, OutputArgs, RunArgs, apply_speed, load_model, write_file,
+};
+use crate::charts::{self, Bar, Series, Style};
+
+/// The study band of the paper unless `--fmin`/`--fmax` say otherwise, Hz.
+const BAND: (f64, f64) = (1.1, 15.0);
 
 /// An elasticity below this is reported as negligible.
 const NEGLIGIBLE: f64 = 0.005;
 
-/// The paper's parameter groups.
-const GROUPS: [(&str, &[&str]); 4] = [
-    ("car_body", &["m_c", "i_cx", "i_cy", "i_cz"]),
-    ("secondary", &["k_bbf_z", "c_bbf_z", "k_bbf_y", "c_bbf_y"]),
-    ("primary", &["k_bfwa_z", "c_bfwa_z", "k_bfwa_y", "c_bfwa_y"]),
-    ("wheelbase", &["x46"]),
-];
-
 #[derive(clap::Args)]
 pub struct Args {
-    /// The model (see `railride models`).
-    #[arg(long, default_value = "rajdhani37")]
-    model: String,
-    /// Parameters to vary, comma-separated (default: the paper's four groups).
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Parameters to vary, comma-separated (default: every group of the model file).
     #[arg(long, value_delimiter = ',', conflicts_with = "group")]
     params: Vec<String>,
-    /// A group of the paper: car_body, secondary, primary or wheelbase.
+    /// One parameter group of the model file (`railride models` lists them).
     #[arg(long)]
     group: Option<String>,
-    /// Relative steps in percent, comma-separated.
+    /// Relative steps in percent, comma-separated, each above −100 and at most 1000.
     #[arg(
         long,
         value_delimiter = ',',
         allow_hyphen_values = true,
-        default_value = "-20,-10,0,10,20"
+        default_value = "-20,-10,0,10,20",
+        value_parser = step_percent
     )]
     steps: Vec<f64>,
-    /// Running speed in km/h; default: the model's `speed` parameter, else 130.
-    #[arg(long, value_name = "KMH", allow_negative_numbers = true)]
-    speed: Option<f64>,
-    #[arg(long, value_name = "SPEC", default_value = "default", help = TRACK_HELP)]
-    track: String,
-    /// Change a parameter before the study: NAME=VALUE in SI units or with a unit. Repeatable.
-    #[arg(long = "set", value_name = "PARAM=VALUE")]
-    set: Vec<Setting>,
-    /// Lowest study frequency, Hz (the paper: 1.1 Hz).
-    #[arg(long, value_name = "HZ", default_value_t = 1.1)]
-    fmin: f64,
-    /// Highest study frequency, Hz (the paper: 15 Hz).
-    #[arg(long, value_name = "HZ", default_value_t = 15.0)]
-    fmax: f64,
-    /// Number of log-spaced study frequencies.
-    #[arg(long, value_name = "N", default_value_t = 2000)]
-    points: usize,
-    /// Write CSV files and SVG plots (PSD of every step per parameter, tornado charts) here.
-    #[arg(long, value_name = "DIR")]
-    out: Option<std::path::PathBuf>,
-    /// One JSON object on standard output instead of the report.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    run: RunArgs,
+    #[command(flatten)]
+    grid: GridArgs,
+    #[command(flatten)]
+    output: OutputArgs,
 }
 
-pub fn run(args: &Args) -> Result<(), Failure> {
-    let Setup {
-        model,
-        speed,
-        track,
-        frequencies,
-    } = setup(
-        &args.model,
-        args.speed,
-        &args.track,
-        &args.set,
-        (args.fmin, args.fmax, args.points),
-    )?;
-    let info = model.info();
+fn step_percent(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v > -100.0 && v <= 1000.0 => Ok(v),
+        Ok(v) => Err(format!(
+            "a step must be above -100 % and at most 1000 %, not {v}"
+        )),
+        Err(_) => Err(format!("`{text}` is not a percentage")),
+    }
+}
+
+/// The indices of the parameters to study, from `--params`, `--group` or the model's groups.
+fn chosen_parameters(info: &ModelInfo, args: &Args) -> Result<Vec<usize>, Failure> {
     let names: Vec<String> = match (&args.group, args.params.is_empty()) {
-        (Some(group), _) => match GROUPS.iter().find(|(g, _)| g == group) {
-            Some((_, members)) => members.iter().map(|m| m.to_string()).collect(),
+        (Some(group), _) => match info.group(group) {
+            Some(g) => g
+                .parameters
+                .iter()
+                .map(|&i| info.parameters[i].name.to_string())
+                .collect(),
             None => {
-                let known: Vec<&str> = GROUPS.iter().map(|(g, _)| *g).collect();
-                return Err(Failure::Usage(format!(
-                    "unknown group `{group}`; the groups are {}",
-                    known.join(", ")
-                )));
+                let known: Vec<&str> = info.groups.iter().map(|g| g.name).collect();
+                return Err(Failure::Usage(if known.is_empty() {
+                    format!("model {} declares no parameter groups", info.name)
+                } else {
+                    format!(
+                        "unknown group `{group}` of model {}; its groups are {}",
+                        info.name,
+                        known.join(", ")
+                    )
+                }));
             }
         },
         (None, false) => args.params.iter().map(|p| p.trim().to_string()).collect(),
-        (None, true) => GROUPS
+        (None, true) if info.groups.is_empty() => {
+            info.parameters.iter().map(|p| p.name.to_string()).collect()
+        }
+        (None, true) => info
+            .groups
             .iter()
-            .flat_map(|(_, m)| m.iter().map(|n| n.to_string()))
+            .flat_map(|g| {
+                g.parameters
+                    .iter()
+                    .map(|&i| info.parameters[i].name.to_string())
+            })
             .collect(),
     };
     let mut parameters = Vec::new();
@@ -115,21 +114,19 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     if parameters.is_empty() {
         return Err(Failure::Usage("no parameters to study".into()));
     }
-    if args.steps.is_empty()
-        || args
-            .steps
-            .iter()
-            .any(|s| !s.is_finite() || *s <= -100.0 || *s > 1000.0)
-    {
-        return Err(Failure::Usage(format!(
-            "--steps are percentages above -100 and at most 1000, not {:?}",
-            args.steps
-        )));
-    }
+    Ok(parameters)
+}
+
+pub fn run(args: &Args) -> Result<(), Failure> {
+    let mut model = load_model(&args.model)?;
+    let speed = apply_speed(&mut model, &args.run.speed)?;
+    let frequencies = args.grid.frequencies(BAND)?;
+    let info = model.info();
+    let parameters = chosen_parameters(info, args)?;
     let mut steps: Vec<f64> = args.steps.iter().map(|s| s / 100.0).collect();
     steps.sort_by(f64::total_cmp);
     steps.dedup();
-    let outputs: Vec<usize> = [Direction::Vertical, Direction::Lateral]
+    let outputs: Vec<usize> = Direction::ALL
         .iter()
         .filter_map(|d| info.outputs.iter().position(|o| o.direction == *d))
         .collect();
@@ -139,42 +136,32 @@ pub fn run(args: &Args) -> Result<(), Failure> {
             info.name
         )));
     }
-    let out_dir = args.out.as_deref().map(output_dir).transpose()?;
+    let dir = args.output.folder()?;
     let spec = StudySpec {
         parameters,
         steps,
         outputs,
         speed,
-        track,
+        track: args.run.track,
         frequencies,
-        speed_parameter: info.parameter_index("speed"),
     };
-    let study = one_at_a_time(model.as_ref(), &spec)
-        .map_err(|e| anyhow!("sensitivity study of {}: {e}", info.name))?;
-    let context = Report {
+    let study = one_at_a_time(&model, &spec).map_err(|e| match e {
+        railride::runtime::sensitivity::StudyError::Step { .. } => Failure::Usage(e.to_string()),
+        other => Failure::Run(anyhow!("sensitivity study of {}: {other}", info.name)),
+    })?;
+    let report = Report {
         info,
         spec: &spec,
         study: &study,
     };
-    if let Some(dir) = &out_dir {
-        context.write_files(dir)?;
+    if let Some(dir) = dir {
+        report.write_files(dir)?;
     }
-    if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&context.json()).unwrap_or_default()
-        );
-    } else {
-        print!("{}", context.human());
-        if let Some(dir) = &out_dir {
-            println!("\nwrote {}", dir.display());
-        }
-    }
-    Ok(())
+    args.output.print(&report)
 }
 
 struct Report<'a> {
-    info: &'static railride::runtime::ModelInfo,
+    info: &'static ModelInfo,
     spec: &'a StudySpec,
     study: &'a Study,
 }
@@ -192,101 +179,17 @@ impl Report<'_> {
         self.info.parameters[s.parameter].name
     }
 
-    /// log–log interpolation of a PSD at `f` on the study grid.
-    fn psd_at(&self, psd: &[f64], f: f64) -> Option<f64> {
-        let x = &self.spec.frequencies;
-        let i = x.partition_point(|&v| v < f);
-        if i == 0 || i >= x.len() {
-            return (i < x.len() && x[i] == f).then(|| psd[i]);
-        }
-        let (f0, f1, p0, p1) = (x[i - 1], x[i], psd[i - 1], psd[i]);
-        if p0 <= 0.0 || p1 <= 0.0 {
-            return Some(p0 + (p1 - p0) * (f - f0) / (f1 - f0));
-        }
-        let t = (f / f0).ln() / (f1 / f0).ln();
-        Some((p0.ln() + t * (p1 / p0).ln()).exp())
+    /// The report frequencies of a studied output, Hz (none when the model reports none).
+    fn report_frequencies(&self, slot: usize) -> &'static [f64] {
+        let output = self.spec.outputs[slot];
+        self.info
+            .reports
+            .iter()
+            .find(|r| r.output == output)
+            .map_or(&[], |r| r.frequencies)
     }
 
-    fn human(&self) -> String {
-        let s = self.spec;
-        let names: Vec<&str> = (0..s.outputs.len()).map(|k| self.output_name(k)).collect();
-        let mut out = format!(
-            "{} at {:.1} km/h on {}\nstudy {:.2}–{:.1} Hz, {} frequencies; outputs {}; steps {}\n",
-            self.info.name,
-            s.speed * KMH,
-            s.track.describe(),
-            s.frequencies[0],
-            s.frequencies[s.frequencies.len() - 1],
-            s.frequencies.len(),
-            names.join(", "),
-            s.steps
-                .iter()
-                .map(|v| format!("{:+.0} %", v * 100.0))
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
-        for p in &self.study.studies {
-            let info = &self.info.parameters[p.parameter];
-            out.push_str(&format!(
-                "\n{} — {} (base {} {})\n",
-                info.name, info.description, p.base_value, info.unit
-            ));
-            for (slot, name) in names.iter().enumerate() {
-                let table = match self.direction(slot) {
-                    Direction::Vertical => TABLE2_VERTICAL,
-                    Direction::Lateral => TABLE2_LATERAL,
-                };
-                out.push_str(&format!("  {name}: acceleration PSD, (m/s²)²/Hz, at"));
-                for f in table {
-                    out.push_str(&format!(" {f:>9}"));
-                }
-                out.push_str(" Hz;    Δrms     ΔWz\n");
-                let base = &self.study.base;
-                for step in &p.steps {
-                    out.push_str(&format!(
-                        "    {:>+6.0} %                              ",
-                        step.relative * 100.0
-                    ));
-                    for f in table {
-                        let v = self.psd_at(&step.figures.psd[slot], f);
-                        out.push_str(&v.map_or(format!(" {:>9}", "—"), |v| format!(" {v:>9.3e}")));
-                    }
-                    let d_rms = 100.0 * (step.figures.rms[slot] / base.rms[slot] - 1.0);
-                    let d_wz = step.figures.sperling_wz[slot] - base.sperling_wz[slot];
-                    out.push_str(&format!("     {d_rms:>+6.2} % {d_wz:>+7.3}\n"));
-                }
-                out.push_str(&format!(
-                    "    elasticity: rms {:+.4}, Wz {:+.4}\n",
-                    p.elasticity_rms[slot], p.elasticity_wz[slot]
-                ));
-            }
-        }
-        for (slot, name) in names.iter().enumerate() {
-            out.push_str(&format!(
-                "\nRanking by influence on {} ride ({name}), by |elasticity of the rms acceleration|:\n",
-                self.direction(slot).as_str()
-            ));
-            for (rank, p) in self.ranking(slot).iter().enumerate() {
-                let e = p.elasticity_rms[slot];
-                let advice = if e.abs() < NEGLIGIBLE {
-                    "negligible".to_string()
-                } else if e > 0.0 {
-                    "decrease it to improve".to_string()
-                } else {
-                    "increase it to improve".to_string()
-                };
-                out.push_str(&format!(
-                    "  {:>2}. {:<10} {e:>+8.4}  (Wz {:>+8.4})  {advice}\n",
-                    rank + 1,
-                    self.parameter_name(p),
-                    p.elasticity_wz[slot]
-                ));
-            }
-        }
-        out.push_str("\nelasticity: % change of the output's rms acceleration (or Wz) per % change of the parameter, exact at the base values\n");
-        out
-    }
-
+    /// The studies by |elasticity of the rms| of output `slot`, largest first.
     fn ranking(&self, slot: usize) -> Vec<&ParameterStudy> {
         let mut ranked: Vec<&ParameterStudy> = self.study.studies.iter().collect();
         ranked.sort_by(|a, b| {
@@ -297,101 +200,52 @@ impl Report<'_> {
         ranked
     }
 
-    fn json(&self) -> serde_json::Value {
-        let s = self.spec;
-        let names: Vec<&str> = (0..s.outputs.len()).map(|k| self.output_name(k)).collect();
-        let per_output = |values: &[f64]| -> serde_json::Map<String, serde_json::Value> {
-            names
-                .iter()
-                .zip(values)
-                .map(|(n, v)| (n.to_string(), json!(v)))
-                .collect()
-        };
-        let studies: Vec<_> = self
-            .study
-            .studies
-            .iter()
-            .map(|p| {
-                let steps: Vec<_> = p
-                    .steps
-                    .iter()
-                    .map(|step| {
-                        let psd: serde_json::Map<String, serde_json::Value> = names
-                            .iter()
-                            .zip(&step.figures.psd)
-                            .map(|(n, v)| (n.to_string(), json!(v)))
-                            .collect();
-                        json!({
-                            "relative": step.relative,
-                            "psd": psd,
-                            "rms": per_output(&step.figures.rms),
-                            "sperling_wz": per_output(&step.figures.sperling_wz),
-                        })
-                    })
-                    .collect();
-                json!({
-                    "parameter": self.parameter_name(p),
-                    "base_value": p.base_value,
-                    "steps": steps,
-                    "elasticity": per_output(&p.elasticity_rms),
-                    "elasticity_wz": per_output(&p.elasticity_wz),
-                })
-            })
-            .collect();
-        json!({
-            "model": self.info.name,
-            "speed_kmh": s.speed * KMH,
-            "track": s.track.to_string(),
-            "outputs": names,
-            "frequencies_hz": s.frequencies,
-            "studies": studies,
-        })
-    }
-
     fn write_files(&self, dir: &Path) -> Result<(), Failure> {
-        let write = |name: String, text: String| {
-            let path = dir.join(&name);
-            std::fs::write(&path, text).with_context(|| format!("cannot write {}", path.display()))
-        };
-        let mut summary = String::from(
-            "parameter,relative,output,rms_m_s2,sperling_wz,elasticity_rms,elasticity_wz\n",
-        );
+        let outputs = self.spec.outputs.len();
+        let mut summary = csv_writer();
         for p in &self.study.studies {
             let name = self.parameter_name(p);
-            let mut csv = String::from("frequency_hz");
-            for slot in 0..self.spec.outputs.len() {
+            let mut csv = csv_writer();
+            let mut header = vec!["frequency_hz".to_string()];
+            for slot in 0..outputs {
                 for step in &p.steps {
-                    csv.push_str(&format!(
-                        ",{}_{:+.0}%",
+                    header.push(format!(
+                        "{}_{:+.0}%",
                         self.output_name(slot),
                         step.relative * 100.0
                     ));
                 }
             }
-            csv.push('\n');
+            csv.write_record(&header).context("CSV")?;
             for (i, f) in self.spec.frequencies.iter().enumerate() {
-                csv.push_str(&format!("{f}"));
-                for slot in 0..self.spec.outputs.len() {
+                let mut row = vec![f.to_string()];
+                for slot in 0..outputs {
                     for step in &p.steps {
-                        csv.push_str(&format!(",{:e}", step.figures.psd[slot][i]));
+                        row.push(format!("{:e}", step.figures.psd[slot][i]));
                     }
                 }
-                csv.push('\n');
+                csv.write_record(&row).context("CSV")?;
             }
-            write(format!("{name}_psd.csv"), csv)?;
-            for slot in 0..self.spec.outputs.len() {
+            write_file(
+                dir,
+                &format!("{name}_psd.csv"),
+                &csv.into_inner().context("CSV")?,
+            )?;
+            for slot in 0..outputs {
                 for step in &p.steps {
-                    summary.push_str(&format!(
-                        "{name},{},{},{:e},{},{},{}\n",
-                        step.relative,
-                        self.output_name(slot),
-                        step.figures.rms[slot],
-                        step.figures.sperling_wz[slot],
-                        p.elasticity_rms[slot],
-                        p.elasticity_wz[slot]
-                    ));
+                    summary
+                        .serialize(SummaryRow {
+                            parameter: name,
+                            relative: step.relative,
+                            output: self.output_name(slot),
+                            rms_m_s2: step.figures.rms[slot],
+                            sperling_wz: step.figures.sperling_wz[slot],
+                            elasticity_rms: p.elasticity_rms[slot],
+                            elasticity_wz: p.elasticity_wz[slot],
+                        })
+                        .context("summary.csv")?;
                 }
-                let series = p
+                let series: Vec<Series> = p
                     .steps
                     .iter()
                     .map(|step| Series {
@@ -410,50 +264,229 @@ impl Report<'_> {
                         },
                     })
                     .collect();
-                let direction = self.direction(slot).as_str();
-                let chart = line_chart(&Chart {
-                    title: format!("sensitivity of the {direction} acceleration PSD to {name}"),
-                    x_label: "frequency (Hz)".into(),
-                    y_label: format!("{} PSD ((m/s²)²/Hz)", self.output_name(slot)),
-                    x_scale: Scale::Log,
-                    y_scale: Scale::Log,
-                    series,
-                });
-                write(format!("{name}_{direction}.svg"), chart)?;
+                let direction = self.direction(slot).word();
+                let chart = charts::log_log(
+                    &format!("sensitivity of the {direction} acceleration PSD to {name}"),
+                    "frequency (Hz)",
+                    &format!("{} PSD ((m/s²)²/Hz)", self.output_name(slot)),
+                    &series,
+                )?;
+                write_file(dir, &format!("{name}_{direction}.svg"), chart.as_bytes())?;
             }
         }
-        write("summary.csv".into(), summary)?;
-        for slot in 0..self.spec.outputs.len() {
+        write_file(dir, "summary.csv", &summary.into_inner().context("CSV")?)?;
+        let steps = &self.spec.steps;
+        let (lo, hi) = (steps[0] * 100.0, steps[steps.len() - 1] * 100.0);
+        for slot in 0..outputs {
             let base = self.study.base.rms[slot];
+            let change = |step: Option<&Step>| {
+                step.map_or(0.0, |s| 100.0 * (s.figures.rms[slot] / base - 1.0))
+            };
             let bars: Vec<Bar> = self
                 .ranking(slot)
                 .iter()
-                .map(|p| {
-                    let change = |step: Option<&railride::runtime::sensitivity::Step>| {
-                        step.map_or(0.0, |s| 100.0 * (s.figures.rms[slot] / base - 1.0))
-                    };
-                    Bar {
-                        label: self.parameter_name(p).to_string(),
-                        low: change(p.steps.first()),
-                        high: change(p.steps.last()),
-                    }
+                .map(|p| Bar {
+                    label: self.parameter_name(p).to_string(),
+                    low: change(p.steps.first()),
+                    high: change(p.steps.last()),
                 })
                 .collect();
-            let (lo, hi) = (
-                self.spec.steps[0] * 100.0,
-                self.spec.steps[self.spec.steps.len() - 1] * 100.0,
-            );
-            let direction = self.direction(slot).as_str();
-            let chart = tornado_chart(
+            let direction = self.direction(slot).word();
+            let chart = charts::tornado(
                 &format!(
                     "{direction} ride: change of {} rms, steps {lo:+.0} % (blue) and {hi:+.0} % (orange)",
                     self.output_name(slot)
                 ),
                 "change of rms acceleration (%)",
                 &bars,
-            );
-            write(format!("tornado_{direction}.svg"), chart)?;
+            )?;
+            write_file(dir, &format!("tornado_{direction}.svg"), chart.as_bytes())?;
         }
         Ok(())
+    }
+}
+
+/// One row of summary.csv.
+#[derive(Serialize)]
+struct SummaryRow<'a> {
+    parameter: &'a str,
+    relative: f64,
+    output: &'a str,
+    rms_m_s2: f64,
+    sperling_wz: f64,
+    elasticity_rms: f64,
+    elasticity_wz: f64,
+}
+
+/// The JSON of `sensitivity --json`.
+#[derive(Serialize)]
+struct StudyJson<'a> {
+    model: &'static str,
+    speed_kmh: f64,
+    track: String,
+    outputs: Vec<&'static str>,
+    frequencies_hz: &'a [f64],
+    studies: Vec<ParameterJson<'a>>,
+}
+
+#[derive(Serialize)]
+struct ParameterJson<'a> {
+    parameter: &'static str,
+    base_value: f64,
+    steps: Vec<StepJson<'a>>,
+    /// Output → exact elasticity of its rms acceleration.
+    elasticity: BTreeMap<&'static str, f64>,
+    elasticity_wz: BTreeMap<&'static str, f64>,
+}
+
+#[derive(Serialize)]
+struct StepJson<'a> {
+    relative: f64,
+    psd: BTreeMap<&'static str, &'a [f64]>,
+    /// Output → PSD at its report frequencies (absent for outputs without a report).
+    report_psd: BTreeMap<&'static str, &'a [f64]>,
+    rms: BTreeMap<&'static str, f64>,
+    sperling_wz: BTreeMap<&'static str, f64>,
+}
+
+impl Serialize for Report<'_> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let names: Vec<&'static str> = (0..self.spec.outputs.len())
+            .map(|k| self.output_name(k))
+            .collect();
+        let per_output = |values: &[f64]| -> BTreeMap<&'static str, f64> {
+            names.iter().copied().zip(values.iter().copied()).collect()
+        };
+        let studies = self
+            .study
+            .studies
+            .iter()
+            .map(|p| ParameterJson {
+                parameter: self.parameter_name(p),
+                base_value: p.base_value,
+                steps: p
+                    .steps
+                    .iter()
+                    .map(|step| StepJson {
+                        relative: step.relative,
+                        psd: names
+                            .iter()
+                            .copied()
+                            .zip(step.figures.psd.iter().map(Vec::as_slice))
+                            .collect(),
+                        report_psd: names
+                            .iter()
+                            .copied()
+                            .zip(step.figures.report_psd.iter().map(Vec::as_slice))
+                            .filter(|(_, v)| !v.is_empty())
+                            .collect(),
+                        rms: per_output(&step.figures.rms),
+                        sperling_wz: per_output(&step.figures.sperling_wz),
+                    })
+                    .collect(),
+                elasticity: per_output(&p.elasticity_rms),
+                elasticity_wz: per_output(&p.elasticity_wz),
+            })
+            .collect();
+        StudyJson {
+            model: self.info.name,
+            speed_kmh: self.spec.speed * KMH,
+            track: self.spec.track.to_string(),
+            outputs: names.clone(),
+            frequencies_hz: &self.spec.frequencies,
+            studies,
+        }
+        .serialize(serializer)
+    }
+}
+
+impl fmt::Display for Report<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = self.spec;
+        let names: Vec<&str> = (0..s.outputs.len()).map(|k| self.output_name(k)).collect();
+        let steps: Vec<String> = s
+            .steps
+            .iter()
+            .map(|v| format!("{:+.0} %", v * 100.0))
+            .collect();
+        writeln!(
+            f,
+            "{} at {:.1} km/h on {}",
+            self.info.name,
+            s.speed * KMH,
+            s.track.describe()
+        )?;
+        writeln!(
+            f,
+            "study {:.2}–{:.1} Hz, {} frequencies; outputs {}; steps {}",
+            s.frequencies[0],
+            s.frequencies[s.frequencies.len() - 1],
+            s.frequencies.len(),
+            names.join(", "),
+            steps.join(", ")
+        )?;
+        for p in &self.study.studies {
+            let info = &self.info.parameters[p.parameter];
+            writeln!(
+                f,
+                "\n{} — {} (base {} {})",
+                info.name, info.description, p.base_value, info.unit
+            )?;
+            for (slot, name) in names.iter().enumerate() {
+                let table = self.report_frequencies(slot);
+                if table.is_empty() {
+                    writeln!(f, "  {name}:{:>52}    Δrms     ΔWz", "")?;
+                } else {
+                    write!(f, "  {name}: acceleration PSD, (m/s²)²/Hz, at")?;
+                    for freq in table {
+                        write!(f, " {freq:>9}")?;
+                    }
+                    writeln!(f, " Hz;    Δrms     ΔWz")?;
+                }
+                let base = &self.study.base;
+                for step in &p.steps {
+                    write!(f, "    {:>+6.0} %{:30}", step.relative * 100.0, "")?;
+                    for v in &step.figures.report_psd[slot] {
+                        write!(f, " {v:>9.3e}")?;
+                    }
+                    let d_rms = 100.0 * (step.figures.rms[slot] / base.rms[slot] - 1.0);
+                    let d_wz = step.figures.sperling_wz[slot] - base.sperling_wz[slot];
+                    writeln!(f, "     {d_rms:>+6.2} % {d_wz:>+7.3}")?;
+                }
+                writeln!(
+                    f,
+                    "    elasticity: rms {:+.4}, Wz {:+.4}",
+                    p.elasticity_rms[slot], p.elasticity_wz[slot]
+                )?;
+            }
+        }
+        for (slot, name) in names.iter().enumerate() {
+            writeln!(
+                f,
+                "\nRanking by influence on {} ride ({name}), by |elasticity of the rms acceleration|:",
+                self.direction(slot)
+            )?;
+            for (rank, p) in self.ranking(slot).iter().enumerate() {
+                let e = p.elasticity_rms[slot];
+                let advice = if e.abs() < NEGLIGIBLE {
+                    "negligible"
+                } else if e > 0.0 {
+                    "decrease it to improve"
+                } else {
+                    "increase it to improve"
+                };
+                writeln!(
+                    f,
+                    "  {:>2}. {:<10} {e:>+8.4}  (Wz {:>+8.4})  {advice}",
+                    rank + 1,
+                    self.parameter_name(p),
+                    p.elasticity_wz[slot]
+                )?;
+            }
+        }
+        writeln!(
+            f,
+            "\nelasticity: % change of the output's rms acceleration (or Wz) per % change of the parameter, exact at the base values"
+        )
     }
 }
