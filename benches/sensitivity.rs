@@ -20,6 +20,7 @@ fn main() {
     // The default study: every parameter of the model's groups.
     let spec = StudySpec {
         parameters: info
+            .declarations
             .groups
             .iter()
             .flat_map(|g| g.parameters.iter().copied())

@@ -1,13 +1,22 @@
 // @generated from models/one_dof.lag by railride's codegen — do not edit
-use runtime::{
-    CoordinateInfo, Definition, Derivatives, Direction, InputInfo, Interval, Matrices,
-    MatrixKind, ModelInfo, Motion, OutputInfo, ParameterInfo, SymbolicEntry,
-};
+use runtime::CoordinateInfo;
+use runtime::Definition;
+use runtime::Direction;
+use runtime::InputInfo;
+use runtime::Interval;
+use runtime::Matrices;
+use runtime::ModelInfo;
+use runtime::Declarations;
+use runtime::Motion;
+use runtime::OutputInfo;
 /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
 pub static DEFINITION: Definition = Definition {
+    matrices,
+    derivative_functions: &[],
     info: ModelInfo {
         name: "one_dof",
         description: "Mass on a spring and damper over a moving base",
+        declarations: Declarations::NONE,
         coordinates: &[
             CoordinateInfo {
                 name: "z",
@@ -30,97 +39,49 @@ pub static DEFINITION: Definition = Definition {
                 direction: Direction::Vertical,
             },
         ],
-        parameters: &[
-            ParameterInfo {
-                name: "m",
-                default: 100.0,
-                unit: "kg",
-                written: "100 kg",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "mass",
-                source: "validation model",
-            },
-            ParameterInfo {
-                name: "k",
-                default: 10000.0,
-                unit: "N/m",
-                written: "10 kN/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "spring stiffness",
-                source: "validation model",
-            },
-            ParameterInfo {
-                name: "c",
-                default: 200.0,
-                unit: "N*s/m",
-                written: "200 N*s/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "damping coefficient",
-                source: "validation model",
-            },
-            ParameterInfo {
-                name: "g",
-                default: 9.81,
-                unit: "m/s^2",
-                written: "9.81 m/s^2",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "gravitational acceleration",
-                source: "standard gravity",
-            },
+        symbolic_text: &[
+            "M 0 0 m",
+            "C 0 0 c",
+            "K 0 0 k",
+            "Ku 0 0 k",
+            "Cu 0 0 c",
+            "static_load 0 0 m*g",
+            "Co 0 0 1",
         ],
-        running_speed: None,
-        groups: &[],
-        places: &[],
-        reports: &[],
-        symbolic: &[
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 0,
-                col: 0,
-                expression: "m",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 0,
-                col: 0,
-                expression: "c",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 0,
-                col: 0,
-                expression: "k",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 0,
-                col: 0,
-                expression: "k",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 0,
-                col: 0,
-                expression: "c",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::StaticLoad,
-                row: 0,
-                col: 0,
-                expression: "m*g",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 0,
-                col: 0,
-                expression: "1",
-            },
+        parameter_data: &[
+            (
+                "validation model",
+                (0, "m"),
+                (100.0, "kg"),
+                Interval::POSITIVE,
+                ("100 kg", "mass"),
+            ),
+            (
+                "validation model",
+                (1, "k"),
+                (10000.0, "N/m"),
+                Interval::NON_NEGATIVE,
+                ("10 kN/m", "spring stiffness"),
+            ),
+            (
+                "validation model",
+                (2, "c"),
+                (200.0, "N*s/m"),
+                Interval::NON_NEGATIVE,
+                ("200 N*s/m", "damping coefficient"),
+            ),
+            (
+                "standard gravity",
+                (3, "g"),
+                (9.81, "m/s^2"),
+                Interval::NON_NEGATIVE,
+                ("9.81 m/s^2", "gravitational acceleration"),
+            ),
         ],
     },
-    matrices: |values| matrices(&Params::from_values(values)),
-    derivatives: |values, index| derivatives(&Params::from_values(values), index),
+    derivative_constants: &["M 0 0 1", "K 0 0 1; Ku 0 0 1", "C 0 0 1; Cu 0 0 1", ""],
 };
-/// Parameter values in SI units; `Default` holds the values of the model file.
+/// Parameter values in SI units, for tests and programs that set them by name.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
     /// mass, kg (model file: 100 kg; validation model)
@@ -132,60 +93,26 @@ pub struct Params {
     /// gravitational acceleration, m/s^2 (model file: 9.81 m/s^2; standard gravity)
     pub g: f64,
 }
-impl Default for Params {
-    fn default() -> Params {
-        Params {
-            m: 100.0,
-            k: 10000.0,
-            c: 200.0,
-            g: 9.81,
-        }
-    }
-}
 impl Params {
-    /// The values in the order of the model's parameters, as `runtime::Model` takes them.
+    /// The values of the model file.
+    pub const DEFAULTS: Params = Params {
+        m: 100.0,
+        k: 10000.0,
+        c: 200.0,
+        g: 9.81,
+    };
+    /// The values in the model's order, as `runtime::Model::with_values` takes them.
     pub fn values(&self) -> Vec<f64> {
         vec![self.m, self.k, self.c, self.g]
     }
-    /// The parameters from one value per parameter, in the model's order.
-    fn from_values(values: &[f64]) -> Params {
-        Params {
-            m: values[0],
-            k: values[1],
-            c: values[2],
-            g: values[3],
-        }
-    }
 }
-/// M, C, K, Ku, Cu, the static load, Co and the input positions at `p`.
-pub fn matrices(p: &Params) -> Matrices {
-    let mut out = Matrices::zeros(1, 1, 1);
-    out.m[(0, 0)] = p.m;
-    out.c[(0, 0)] = p.c;
-    out.k[(0, 0)] = p.k;
-    out.ku[(0, 0)] = p.k;
-    out.cu[(0, 0)] = p.c;
-    out.static_load[0] = p.m * p.g;
+/// Sets the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 1), the static load, Co (1 × 1) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
+pub fn matrices(p: &[f64], out: &mut Matrices) {
+    out.static_load[0] = p[0] * p[3];
     out.co[(0, 0)] = 1.0;
-    out
-}
-/// ∂M/∂p, ∂C/∂p, ∂K/∂p, ∂Ku/∂p, ∂Cu/∂p, ∂Co/∂p and ∂(input positions)/∂p at `p` for
-/// the parameter of the given index (the model's order), derived symbolically.
-pub fn derivatives(_p: &Params, index: usize) -> Derivatives {
-    let mut d = Derivatives::zeros(1, 1, 1);
-    match index {
-        0 => {
-            d.m[(0, 0)] = 1.0;
-        }
-        1 => {
-            d.k[(0, 0)] = 1.0;
-            d.ku[(0, 0)] = 1.0;
-        }
-        2 => {
-            d.c[(0, 0)] = 1.0;
-            d.cu[(0, 0)] = 1.0;
-        }
-        _ => {}
-    }
-    d
+    out.m[(0, 0)] = p[0];
+    out.c[(0, 0)] = p[2];
+    out.k[(0, 0)] = p[1];
+    out.ku[(0, 0)] = p[1];
+    out.cu[(0, 0)] = p[2];
 }

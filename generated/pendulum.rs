@@ -1,13 +1,23 @@
 // @generated from models/pendulum.lag by railride's codegen — do not edit
-use runtime::{
-    CoordinateInfo, Definition, Derivatives, Direction, Interval, Matrices, MatrixKind,
-    ModelInfo, Motion, OutputInfo, ParameterInfo, SymbolicEntry,
-};
+use runtime::CoordinateInfo;
+use runtime::Definition;
+use runtime::Derivatives;
+use runtime::Direction;
+use runtime::Interval;
+use runtime::Matrices;
+use runtime::MatrixKind;
+use runtime::ModelInfo;
+use runtime::Declarations;
+use runtime::Motion;
+use runtime::OutputInfo;
 /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
 pub static DEFINITION: Definition = Definition {
+    matrices,
+    derivative_functions: &[Some(d_m), Some(d_l), None, Some(d_g)],
     info: ModelInfo {
         name: "pendulum",
         description: "Pendulum under gravity",
+        declarations: Declarations::NONE,
         coordinates: &[
             CoordinateInfo {
                 name: "th",
@@ -24,79 +34,41 @@ pub static DEFINITION: Definition = Definition {
                 direction: Direction::Lateral,
             },
         ],
-        parameters: &[
-            ParameterInfo {
-                name: "m",
-                default: 2.0,
-                unit: "kg",
-                written: "2 kg",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "bob mass",
-                source: "validation model",
-            },
-            ParameterInfo {
-                name: "l",
-                default: 0.5,
-                unit: "m",
-                written: "0.5 m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "pendulum length",
-                source: "validation model",
-            },
-            ParameterInfo {
-                name: "c",
-                default: 0.05,
-                unit: "N*m*s",
-                written: "0.05 N*m*s",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "rotational damping at the pivot",
-                source: "validation model",
-            },
-            ParameterInfo {
-                name: "g",
-                default: 9.81,
-                unit: "m/s^2",
-                written: "9.81 m/s^2",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "gravitational acceleration",
-                source: "standard gravity",
-            },
-        ],
-        running_speed: None,
-        groups: &[],
-        places: &[],
-        reports: &[],
-        symbolic: &[
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 0,
-                col: 0,
-                expression: "m*l^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 0,
-                col: 0,
-                expression: "c",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 0,
-                col: 0,
-                expression: "m*l*g",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 0,
-                col: 0,
-                expression: "l",
-            },
+        symbolic_text: &["M 0 0 m*l^2", "C 0 0 c", "K 0 0 m*l*g", "Co 0 0 l"],
+        parameter_data: &[
+            (
+                "validation model",
+                (0, "m"),
+                (2.0, "kg"),
+                Interval::POSITIVE,
+                ("2 kg", "bob mass"),
+            ),
+            (
+                "validation model",
+                (1, "l"),
+                (0.5, "m"),
+                Interval::POSITIVE,
+                ("0.5 m", "pendulum length"),
+            ),
+            (
+                "validation model",
+                (2, "c"),
+                (0.05, "N*m*s"),
+                Interval::NON_NEGATIVE,
+                ("0.05 N*m*s", "rotational damping at the pivot"),
+            ),
+            (
+                "standard gravity",
+                (3, "g"),
+                (9.81, "m/s^2"),
+                Interval::NON_NEGATIVE,
+                ("9.81 m/s^2", "gravitational acceleration"),
+            ),
         ],
     },
-    matrices: |values| matrices(&Params::from_values(values)),
-    derivatives: |values, index| derivatives(&Params::from_values(values), index),
+    derivative_constants: &["", "Co 0 0 1", "C 0 0 1", ""],
 };
-/// Parameter values in SI units; `Default` holds the values of the model file.
+/// Parameter values in SI units, for tests and programs that set them by name.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
     /// bob mass, kg (model file: 2 kg; validation model)
@@ -108,61 +80,39 @@ pub struct Params {
     /// gravitational acceleration, m/s^2 (model file: 9.81 m/s^2; standard gravity)
     pub g: f64,
 }
-impl Default for Params {
-    fn default() -> Params {
-        Params {
-            m: 2.0,
-            l: 0.5,
-            c: 0.05,
-            g: 9.81,
-        }
-    }
-}
 impl Params {
-    /// The values in the order of the model's parameters, as `runtime::Model` takes them.
+    /// The values of the model file.
+    pub const DEFAULTS: Params = Params {
+        m: 2.0,
+        l: 0.5,
+        c: 0.05,
+        g: 9.81,
+    };
+    /// The values in the model's order, as `runtime::Model::with_values` takes them.
     pub fn values(&self) -> Vec<f64> {
         vec![self.m, self.l, self.c, self.g]
     }
-    /// The parameters from one value per parameter, in the model's order.
-    fn from_values(values: &[f64]) -> Params {
-        Params {
-            m: values[0],
-            l: values[1],
-            c: values[2],
-            g: values[3],
-        }
-    }
 }
-/// M, C, K, Ku, Cu, the static load, Co and the input positions at `p`.
-pub fn matrices(p: &Params) -> Matrices {
-    let mut out = Matrices::zeros(1, 0, 1);
-    out.m[(0, 0)] = p.m * f64::powi(p.l, 2);
-    out.c[(0, 0)] = p.c;
-    out.k[(0, 0)] = p.m * p.l * p.g;
-    out.co[(0, 0)] = p.l;
-    out
+/// The entries of ∂/∂m that depend on the parameters, at `p`.
+pub fn d_m(p: &[f64], d: &mut Derivatives) {
+    d.set(
+        &[(MatrixKind::M, 0, 0, f64::powi(p[1], 2)), (MatrixKind::K, 0, 0, p[1] * p[3])],
+    );
 }
-/// ∂M/∂p, ∂C/∂p, ∂K/∂p, ∂Ku/∂p, ∂Cu/∂p, ∂Co/∂p and ∂(input positions)/∂p at `p` for
-/// the parameter of the given index (the model's order), derived symbolically.
-pub fn derivatives(p: &Params, index: usize) -> Derivatives {
-    let mut d = Derivatives::zeros(1, 0, 1);
-    match index {
-        0 => {
-            d.m[(0, 0)] = f64::powi(p.l, 2);
-            d.k[(0, 0)] = p.l * p.g;
-        }
-        1 => {
-            d.m[(0, 0)] = 2.0 * p.m * p.l;
-            d.k[(0, 0)] = p.m * p.g;
-            d.co[(0, 0)] = 1.0;
-        }
-        2 => {
-            d.c[(0, 0)] = 1.0;
-        }
-        3 => {
-            d.k[(0, 0)] = p.m * p.l;
-        }
-        _ => {}
-    }
-    d
+/// The entries of ∂/∂l that depend on the parameters, at `p`.
+pub fn d_l(p: &[f64], d: &mut Derivatives) {
+    d.set(
+        &[(MatrixKind::M, 0, 0, 2.0 * p[0] * p[1]), (MatrixKind::K, 0, 0, p[0] * p[3])],
+    );
+}
+/// The entries of ∂/∂g that depend on the parameters, at `p`.
+pub fn d_g(p: &[f64], d: &mut Derivatives) {
+    d.set(&[(MatrixKind::K, 0, 0, p[0] * p[1])]);
+}
+/// Sets the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 0), the static load, Co (1 × 1) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
+pub fn matrices(p: &[f64], out: &mut Matrices) {
+    out.co[(0, 0)] = p[1];
+    out.m[(0, 0)] = p[0] * f64::powi(p[1], 2);
+    out.c[(0, 0)] = p[2];
+    out.k[(0, 0)] = p[0] * p[1] * p[3];
 }

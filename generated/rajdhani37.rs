@@ -1,14 +1,131 @@
 // @generated from models/rajdhani37.lag by railride's codegen — do not edit
-use runtime::{
-    CoordinateInfo, Definition, Derivatives, Direction, GroupInfo, InputInfo, Interval,
-    Matrices, MatrixKind, ModelInfo, Motion, OutputInfo, ParameterInfo, PlaceInfo,
-    ReportInfo, SymbolicEntry,
-};
+use runtime::CoordinateInfo;
+use runtime::Definition;
+use runtime::Derivatives;
+use runtime::Direction;
+use runtime::GroupInfo;
+use runtime::InputInfo;
+use runtime::Interval;
+use runtime::Matrices;
+use runtime::MatrixKind;
+use runtime::ModelInfo;
+use runtime::Declarations;
+use runtime::Motion;
+use runtime::OutputInfo;
+use runtime::PlaceInfo;
+use runtime::ReportInfo;
 /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
 pub static DEFINITION: Definition = Definition {
+    matrices,
+    derivative_functions: &[
+        Some(d_m_c),
+        Some(d_m_b),
+        Some(d_m_bf),
+        Some(d_m_w),
+        None,
+        None,
+        None,
+        None,
+        None,
+        None,
+        None,
+        None,
+        Some(d_i_wy),
+        None,
+        Some(d_k_cb_z),
+        Some(d_k_cb_y),
+        Some(d_c_cb_z),
+        Some(d_c_cb_y),
+        Some(d_k_bbf_z),
+        Some(d_k_bbf_y),
+        Some(d_c_bbf_z),
+        Some(d_c_bbf_y),
+        Some(d_k_bfwa_z),
+        Some(d_k_bfwa_y),
+        Some(d_c_bfwa_z),
+        Some(d_c_bfwa_y),
+        Some(d_t_c),
+        Some(d_t_b),
+        Some(d_t_w),
+        Some(d_z12),
+        Some(d_z24),
+        Some(d_z46),
+        Some(d_x12),
+        Some(d_x46),
+        Some(d_l_a),
+        Some(d_a),
+        Some(d_conicity),
+        Some(d_f11),
+        Some(d_f12),
+        Some(d_f22),
+        Some(d_f33),
+        Some(d_speed),
+        Some(d_r0),
+        Some(d_g),
+        Some(d_k_pad),
+        Some(d_k_ballast),
+        Some(d_k_subgrade),
+        Some(d_c_pad),
+        Some(d_c_ballast),
+        Some(d_c_subgrade),
+    ],
     info: ModelInfo {
         name: "rajdhani37",
         description: "Rajdhani coach, 37 degrees of freedom, on a flexible track with linear creep",
+        declarations: Declarations {
+            running_speed: Some(41),
+            groups: &[
+                GroupInfo {
+                    name: "car_body",
+                    description: "car body mass and inertias",
+                    parameters: &[0, 4, 5, 6],
+                },
+                GroupInfo {
+                    name: "secondary",
+                    description: "secondary suspension",
+                    parameters: &[18, 20, 19, 21],
+                },
+                GroupInfo {
+                    name: "primary",
+                    description: "primary suspension",
+                    parameters: &[22, 24, 23, 25],
+                },
+                GroupInfo {
+                    name: "wheelbase",
+                    description: "bogie wheelbase",
+                    parameters: &[33],
+                },
+            ],
+            places: &[
+                PlaceInfo {
+                    name: "body",
+                    description: "car body at the c.g.",
+                    outputs: &[1, 0],
+                },
+                PlaceInfo {
+                    name: "front_pivot",
+                    description: "car body above the front bogie pivot",
+                    outputs: &[3, 2],
+                },
+                PlaceInfo {
+                    name: "rear_pivot",
+                    description: "car body above the rear bogie pivot",
+                    outputs: &[5, 4],
+                },
+            ],
+            reports: &[
+                ReportInfo {
+                    output: 0,
+                    frequencies: &[1.1, 3.0, 5.0, 8.0, 10.0],
+                    description: "the paper's Table 2",
+                },
+                ReportInfo {
+                    output: 1,
+                    frequencies: &[2.5, 4.0, 7.0, 10.0, 15.0],
+                    description: "the paper's Table 2",
+                },
+            ],
+        },
         coordinates: &[
             CoordinateInfo {
                 name: "y1",
@@ -307,2785 +424,820 @@ pub static DEFINITION: Definition = Definition {
                 direction: Direction::Lateral,
             },
         ],
-        parameters: &[
-            ParameterInfo {
-                name: "m_c",
-                default: 33740.0,
-                unit: "kg",
-                written: "33740 kg",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "car body mass",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "m_b",
-                default: 400.0,
-                unit: "kg",
-                written: "400 kg",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "bolster mass",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "m_bf",
-                default: 2600.0,
-                unit: "kg",
-                written: "2600 kg",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "bogie frame mass",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "m_w",
-                default: 1600.0,
-                unit: "kg",
-                written: "1600 kg",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "wheel axle mass",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_cx",
-                default: 56932.0,
-                unit: "kg*m^2",
-                written: "56932 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "car body roll inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_cy",
-                default: 1307220.0,
-                unit: "kg*m^2",
-                written: "1307220 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "car body pitch inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_cz",
-                default: 1309744.0,
-                unit: "kg*m^2",
-                written: "1309744 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "car body yaw inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_bx",
-                default: 307.0,
-                unit: "kg*m^2",
-                written: "307 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "bolster roll inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_bfx",
-                default: 1713.0,
-                unit: "kg*m^2",
-                written: "1713 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "bogie frame roll inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_bfy",
-                default: 3206.0,
-                unit: "kg*m^2",
-                written: "3206 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "bogie frame pitch inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_bfz",
-                default: 4763.0,
-                unit: "kg*m^2",
-                written: "4763 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "bogie frame yaw inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_wx",
-                default: 1271.0,
-                unit: "kg*m^2",
-                written: "1271 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "wheel axle roll inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_wy",
-                default: 117.0,
-                unit: "kg*m^2",
-                written: "117 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "wheel axle spin inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_wz",
-                default: 1271.0,
-                unit: "kg*m^2",
-                written: "1271 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "wheel axle yaw inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "k_cb_z",
-                default: 35000000.0,
-                unit: "N/m",
-                written: "35 MN/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "car body-bolster vertical stiffness, each of 2 side bearers per bolster",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "k_cb_y",
-                default: 17500000.0,
-                unit: "N/m",
-                written: "17.5 MN/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "car body-bolster lateral stiffness, each of 2 per bolster",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "c_cb_z",
-                default: 31100.0,
-                unit: "N*s/m",
-                written: "0.0311 MN*s/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "car body-bolster vertical damping, each of 2 side bearers per bolster",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "c_cb_y",
-                default: 15600.0,
-                unit: "N*s/m",
-                written: "0.0156 MN*s/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "car body-bolster lateral damping, each of 2 per bolster",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "k_bbf_z",
-                default: 457100.0,
-                unit: "N/m",
-                written: "0.4571 MN/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "secondary vertical stiffness, each of 4 springs per bogie",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "k_bbf_y",
-                default: 206600.0,
-                unit: "N/m",
-                written: "0.2066 MN/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "secondary lateral stiffness, each of 2 per bogie (also longitudinal, per side)",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "c_bbf_z",
-                default: 58900.0,
-                unit: "N*s/m",
-                written: "0.0589 MN*s/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "secondary vertical damping, each of 2 dampers per bogie",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "c_bbf_y",
-                default: 1000000.0,
-                unit: "N*s/m",
-                written: "1 MN*s/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "secondary lateral damping, each of 2 per bogie",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "k_bfwa_z",
-                default: 264540.0,
-                unit: "N/m",
-                written: "0.26454 MN/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "primary vertical stiffness, each of 4 springs per axle",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "k_bfwa_y",
-                default: 11500000.0,
-                unit: "N/m",
-                written: "11.5 MN/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "primary lateral stiffness, each of 2 per axle (also longitudinal)",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "c_bfwa_z",
-                default: 20600.0,
-                unit: "N*s/m",
-                written: "0.0206 MN*s/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "primary vertical damping, each of 4 per axle",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "c_bfwa_y",
-                default: 500000.0,
-                unit: "N*s/m",
-                written: "0.5 MN*s/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "primary lateral damping, each of 2 per axle",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "t_c",
-                default: 0.8,
-                unit: "m",
-                written: "0.8 m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "lateral arm of the side bearers",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "t_b",
-                default: 1.127,
-                unit: "m",
-                written: "1.127 m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "lateral arm of the secondary springs",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "t_w",
-                default: 1.079,
-                unit: "m",
-                written: "1.079 m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "lateral arm of the primary springs",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "z12",
-                default: 1.286,
-                unit: "m",
-                written: "1.286 m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "vertical distance car body c.g. to bolster c.g.",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "z24",
-                default: 0.1435,
-                unit: "m",
-                written: "0.1435 m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "vertical distance bolster c.g. to bogie frame c.g.",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "z46",
-                default: 0.209,
-                unit: "m",
-                written: "0.209 m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "vertical distance bogie frame c.g. to axle centre",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "x12",
-                default: 7.3915,
-                unit: "m",
-                written: "7.3915 m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "half distance between bogie centres",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "x46",
-                default: 1.448,
-                unit: "m",
-                written: "1.448 m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "half wheelbase of a bogie",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "l_a",
-                default: 0.285,
-                unit: "m",
-                written: "0.285 m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "longitudinal offset of the primary springs from the axle",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "a",
-                default: 0.871,
-                unit: "m",
-                written: "0.871 m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "half contact-point spacing",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "conicity",
-                default: 0.15,
-                unit: "",
-                written: "0.15",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "effective conicity",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "f11",
-                default: 7584800.0,
-                unit: "N",
-                written: "7.5848e6 N",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "lateral creep coefficient",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "f12",
-                default: 15334.0,
-                unit: "N*m",
-                written: "1.5334e4 N*m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "lateral/spin creep coefficient",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "f22",
-                default: 61.56,
-                unit: "N*m^2",
-                written: "61.56 N*m^2",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "spin creep coefficient",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "f33",
-                default: 8660500.0,
-                unit: "N",
-                written: "8.6605e6 N",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "longitudinal creep coefficient",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "speed",
-                default: 36.111111111111114,
-                unit: "m/s",
-                written: "130 km/h",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "running speed",
-                source: "assumed: the paper's running speed",
-            },
-            ParameterInfo {
-                name: "r0",
-                default: 0.4575,
-                unit: "m",
-                written: "0.4575 m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "wheel rolling radius",
-                source: "assumed: new ICF wheel, 915 mm diameter",
-            },
-            ParameterInfo {
-                name: "g",
-                default: 9.81,
-                unit: "m/s^2",
-                written: "9.81 m/s^2",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "gravitational acceleration",
-                source: "assumed: standard gravity",
-            },
-            ParameterInfo {
-                name: "k_pad",
-                default: 60000000.0,
-                unit: "N/m",
-                written: "60 MN/m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "rail pad stiffness under one wheel",
-                source: "assumed: standard ballasted-track values (Zhai)",
-            },
-            ParameterInfo {
-                name: "k_ballast",
-                default: 240000000.0,
-                unit: "N/m",
-                written: "240 MN/m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "ballast stiffness under one wheel",
-                source: "assumed: standard ballasted-track values (Zhai)",
-            },
-            ParameterInfo {
-                name: "k_subgrade",
-                default: 65000000.0,
-                unit: "N/m",
-                written: "65 MN/m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "subgrade stiffness under one wheel",
-                source: "assumed: standard ballasted-track values (Zhai)",
-            },
-            ParameterInfo {
-                name: "c_pad",
-                default: 50000.0,
-                unit: "N*s/m",
-                written: "50 kN*s/m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "rail pad damping under one wheel",
-                source: "assumed: standard ballasted-track values (Zhai)",
-            },
-            ParameterInfo {
-                name: "c_ballast",
-                default: 58800.0,
-                unit: "N*s/m",
-                written: "58.8 kN*s/m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "ballast damping under one wheel",
-                source: "assumed: standard ballasted-track values (Zhai)",
-            },
-            ParameterInfo {
-                name: "c_subgrade",
-                default: 31000.0,
-                unit: "N*s/m",
-                written: "31 kN*s/m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "subgrade damping under one wheel",
-                source: "assumed: standard ballasted-track values (Zhai)",
-            },
+        symbolic_text: &[
+            "M 0 0 m_c",
+            "M 1 1 m_c",
+            "M 2 2 i_cx",
+            "M 3 3 i_cy",
+            "M 4 4 i_cz",
+            "M 5 5 m_b",
+            "M 6 6 m_b",
+            "M 7 7 i_bx",
+            "M 8 8 m_b",
+            "M 9 9 m_b",
+            "M 10 10 i_bx",
+            "M 11 11 m_bf",
+            "M 12 12 m_bf",
+            "M 13 13 i_bfx",
+            "M 14 14 i_bfy",
+            "M 15 15 i_bfz",
+            "M 16 16 m_bf",
+            "M 17 17 m_bf",
+            "M 18 18 i_bfx",
+            "M 19 19 i_bfy",
+            "M 20 20 i_bfz",
+            "M 21 21 m_w",
+            "M 22 22 m_w",
+            "M 23 23 i_wx",
+            "M 24 24 i_wz",
+            "M 25 25 m_w",
+            "M 26 26 m_w",
+            "M 27 27 i_wx",
+            "M 28 28 i_wz",
+            "M 29 29 m_w",
+            "M 30 30 m_w",
+            "M 31 31 i_wx",
+            "M 32 32 i_wz",
+            "M 33 33 m_w",
+            "M 34 34 m_w",
+            "M 35 35 i_wx",
+            "M 36 36 i_wz",
+            "C 0 0 4*c_cb_y",
+            "C 0 2 4*c_cb_y*z12",
+            "C 0 5 -2*c_cb_y",
+            "C 0 8 -2*c_cb_y",
+            "C 1 1 4*c_cb_z",
+            "C 1 6 -2*c_cb_z",
+            "C 1 9 -2*c_cb_z",
+            "C 2 0 4*c_cb_y*z12",
+            "C 2 2 4*c_cb_z*t_c^2 + 4*c_cb_y*z12^2",
+            "C 2 5 -2*c_cb_y*z12",
+            "C 2 7 -2*c_cb_z*t_c^2",
+            "C 2 8 -2*c_cb_y*z12",
+            "C 2 10 -2*c_cb_z*t_c^2",
+            "C 3 3 4*c_cb_z*x12^2",
+            "C 3 6 2*c_cb_z*x12",
+            "C 3 9 -2*c_cb_z*x12",
+            "C 4 4 4*c_cb_y*x12^2",
+            "C 4 5 -2*c_cb_y*x12",
+            "C 4 8 2*c_cb_y*x12",
+            "C 5 0 -2*c_cb_y",
+            "C 5 2 -2*c_cb_y*z12",
+            "C 5 4 -2*c_cb_y*x12",
+            "C 5 5 2*c_cb_y + 2*c_bbf_y",
+            "C 5 11 -2*c_bbf_y",
+            "C 5 13 2*c_bbf_y*z24",
+            "C 6 1 -2*c_cb_z",
+            "C 6 3 2*c_cb_z*x12",
+            "C 6 6 2*c_cb_z + 2*c_bbf_z",
+            "C 6 12 -2*c_bbf_z",
+            "C 7 2 -2*c_cb_z*t_c^2",
+            "C 7 7 2*c_cb_z*t_c^2 + 2*c_bbf_z*t_b^2",
+            "C 7 13 -2*c_bbf_z*t_b^2",
+            "C 8 0 -2*c_cb_y",
+            "C 8 2 -2*c_cb_y*z12",
+            "C 8 4 2*c_cb_y*x12",
+            "C 8 8 2*c_cb_y + 2*c_bbf_y",
+            "C 8 16 -2*c_bbf_y",
+            "C 8 18 2*c_bbf_y*z24",
+            "C 9 1 -2*c_cb_z",
+            "C 9 3 -2*c_cb_z*x12",
+            "C 9 9 2*c_cb_z + 2*c_bbf_z",
+            "C 9 17 -2*c_bbf_z",
+            "C 10 2 -2*c_cb_z*t_c^2",
+            "C 10 10 2*c_cb_z*t_c^2 + 2*c_bbf_z*t_b^2",
+            "C 10 18 -2*c_bbf_z*t_b^2",
+            "C 11 5 -2*c_bbf_y",
+            "C 11 11 2*c_bbf_y + 4*c_bfwa_y",
+            "C 11 13 -2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
+            "C 11 21 -2*c_bfwa_y",
+            "C 11 25 -2*c_bfwa_y",
+            "C 12 6 -2*c_bbf_z",
+            "C 12 12 2*c_bbf_z + 8*c_bfwa_z",
+            "C 12 22 -4*c_bfwa_z",
+            "C 12 26 -4*c_bfwa_z",
+            "C 13 5 2*c_bbf_y*z24",
+            "C 13 7 -2*c_bbf_z*t_b^2",
+            "C 13 11 -2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
+            "C 13 13 2*c_bbf_z*t_b^2 + 2*c_bbf_y*z24^2 + 4*c_bfwa_y*z46^2 + 8*c_bfwa_z*t_w^2",
+            "C 13 21 -2*c_bfwa_y*z46",
+            "C 13 23 -4*c_bfwa_z*t_w^2",
+            "C 13 25 -2*c_bfwa_y*z46",
+            "C 13 27 -4*c_bfwa_z*t_w^2",
+            "C 14 14 8*c_bfwa_z*x46^2 + 8*c_bfwa_z*l_a^2",
+            "C 14 22 4*c_bfwa_z*x46",
+            "C 14 26 -4*c_bfwa_z*x46",
+            "C 15 15 4*c_bfwa_y*x46^2",
+            "C 15 21 -2*c_bfwa_y*x46",
+            "C 15 25 2*c_bfwa_y*x46",
+            "C 16 8 -2*c_bbf_y",
+            "C 16 16 2*c_bbf_y + 4*c_bfwa_y",
+            "C 16 18 -2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
+            "C 16 29 -2*c_bfwa_y",
+            "C 16 33 -2*c_bfwa_y",
+            "C 17 9 -2*c_bbf_z",
+            "C 17 17 2*c_bbf_z + 8*c_bfwa_z",
+            "C 17 30 -4*c_bfwa_z",
+            "C 17 34 -4*c_bfwa_z",
+            "C 18 8 2*c_bbf_y*z24",
+            "C 18 10 -2*c_bbf_z*t_b^2",
+            "C 18 16 -2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
+            "C 18 18 2*c_bbf_z*t_b^2 + 2*c_bbf_y*z24^2 + 4*c_bfwa_y*z46^2 + 8*c_bfwa_z*t_w^2",
+            "C 18 29 -2*c_bfwa_y*z46",
+            "C 18 31 -4*c_bfwa_z*t_w^2",
+            "C 18 33 -2*c_bfwa_y*z46",
+            "C 18 35 -4*c_bfwa_z*t_w^2",
+            "C 19 19 8*c_bfwa_z*x46^2 + 8*c_bfwa_z*l_a^2",
+            "C 19 30 4*c_bfwa_z*x46",
+            "C 19 34 -4*c_bfwa_z*x46",
+            "C 20 20 4*c_bfwa_y*x46^2",
+            "C 20 29 -2*c_bfwa_y*x46",
+            "C 20 33 2*c_bfwa_y*x46",
+            "C 21 11 -2*c_bfwa_y",
+            "C 21 13 -2*c_bfwa_y*z46",
+            "C 21 15 -2*c_bfwa_y*x46",
+            "C 21 21 2*c_bfwa_y + 2*f11/speed",
+            "C 21 24 2*f12/speed",
+            "C 22 12 -4*c_bfwa_z",
+            "C 22 14 4*c_bfwa_z*x46",
+            "C 22 22 2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
+            "C 23 13 -4*c_bfwa_z*t_w^2",
+            "C 23 23 2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
+            "C 23 24 -i_wy*speed/r0",
+            "C 24 21 -2*f12/speed",
+            "C 24 23 i_wy*speed/r0",
+            "C 24 24 2*f22/speed + 2*f33*a^2/speed",
+            "C 25 11 -2*c_bfwa_y",
+            "C 25 13 -2*c_bfwa_y*z46",
+            "C 25 15 2*c_bfwa_y*x46",
+            "C 25 25 2*c_bfwa_y + 2*f11/speed",
+            "C 25 28 2*f12/speed",
+            "C 26 12 -4*c_bfwa_z",
+            "C 26 14 -4*c_bfwa_z*x46",
+            "C 26 26 2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
+            "C 27 13 -4*c_bfwa_z*t_w^2",
+            "C 27 27 2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
+            "C 27 28 -i_wy*speed/r0",
+            "C 28 25 -2*f12/speed",
+            "C 28 27 i_wy*speed/r0",
+            "C 28 28 2*f22/speed + 2*f33*a^2/speed",
+            "C 29 16 -2*c_bfwa_y",
+            "C 29 18 -2*c_bfwa_y*z46",
+            "C 29 20 -2*c_bfwa_y*x46",
+            "C 29 29 2*c_bfwa_y + 2*f11/speed",
+            "C 29 32 2*f12/speed",
+            "C 30 17 -4*c_bfwa_z",
+            "C 30 19 4*c_bfwa_z*x46",
+            "C 30 30 2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
+            "C 31 18 -4*c_bfwa_z*t_w^2",
+            "C 31 31 2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
+            "C 31 32 -i_wy*speed/r0",
+            "C 32 29 -2*f12/speed",
+            "C 32 31 i_wy*speed/r0",
+            "C 32 32 2*f22/speed + 2*f33*a^2/speed",
+            "C 33 16 -2*c_bfwa_y",
+            "C 33 18 -2*c_bfwa_y*z46",
+            "C 33 20 2*c_bfwa_y*x46",
+            "C 33 33 2*c_bfwa_y + 2*f11/speed",
+            "C 33 36 2*f12/speed",
+            "C 34 17 -4*c_bfwa_z",
+            "C 34 19 -4*c_bfwa_z*x46",
+            "C 34 34 2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
+            "C 35 18 -4*c_bfwa_z*t_w^2",
+            "C 35 35 2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
+            "C 35 36 -i_wy*speed/r0",
+            "C 36 33 -2*f12/speed",
+            "C 36 35 i_wy*speed/r0",
+            "C 36 36 2*f22/speed + 2*f33*a^2/speed",
+            "K 0 0 4*k_cb_y",
+            "K 0 2 4*k_cb_y*z12",
+            "K 0 5 -2*k_cb_y",
+            "K 0 8 -2*k_cb_y",
+            "K 1 1 4*k_cb_z",
+            "K 1 6 -2*k_cb_z",
+            "K 1 9 -2*k_cb_z",
+            "K 2 0 4*k_cb_y*z12",
+            "K 2 2 4*k_cb_z*t_c^2 + 4*k_cb_y*z12^2",
+            "K 2 5 -2*k_cb_y*z12",
+            "K 2 7 -2*k_cb_z*t_c^2",
+            "K 2 8 -2*k_cb_y*z12",
+            "K 2 10 -2*k_cb_z*t_c^2",
+            "K 3 3 4*k_cb_z*x12^2",
+            "K 3 6 2*k_cb_z*x12",
+            "K 3 9 -2*k_cb_z*x12",
+            "K 4 4 4*k_cb_y*x12^2 + 4*k_bbf_y*t_b^2",
+            "K 4 5 -2*k_cb_y*x12",
+            "K 4 8 2*k_cb_y*x12",
+            "K 4 15 -2*k_bbf_y*t_b^2",
+            "K 4 20 -2*k_bbf_y*t_b^2",
+            "K 5 0 -2*k_cb_y",
+            "K 5 2 -2*k_cb_y*z12",
+            "K 5 4 -2*k_cb_y*x12",
+            "K 5 5 2*k_cb_y + 2*k_bbf_y",
+            "K 5 11 -2*k_bbf_y",
+            "K 5 13 2*k_bbf_y*z24",
+            "K 6 1 -2*k_cb_z",
+            "K 6 3 2*k_cb_z*x12",
+            "K 6 6 2*k_cb_z + 4*k_bbf_z",
+            "K 6 12 -4*k_bbf_z",
+            "K 7 2 -2*k_cb_z*t_c^2",
+            "K 7 7 2*k_cb_z*t_c^2 + 4*k_bbf_z*t_b^2",
+            "K 7 13 -4*k_bbf_z*t_b^2",
+            "K 8 0 -2*k_cb_y",
+            "K 8 2 -2*k_cb_y*z12",
+            "K 8 4 2*k_cb_y*x12",
+            "K 8 8 2*k_cb_y + 2*k_bbf_y",
+            "K 8 16 -2*k_bbf_y",
+            "K 8 18 2*k_bbf_y*z24",
+            "K 9 1 -2*k_cb_z",
+            "K 9 3 -2*k_cb_z*x12",
+            "K 9 9 2*k_cb_z + 4*k_bbf_z",
+            "K 9 17 -4*k_bbf_z",
+            "K 10 2 -2*k_cb_z*t_c^2",
+            "K 10 10 2*k_cb_z*t_c^2 + 4*k_bbf_z*t_b^2",
+            "K 10 18 -4*k_bbf_z*t_b^2",
+            "K 11 5 -2*k_bbf_y",
+            "K 11 11 2*k_bbf_y + 4*k_bfwa_y",
+            "K 11 13 -2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
+            "K 11 21 -2*k_bfwa_y",
+            "K 11 25 -2*k_bfwa_y",
+            "K 12 6 -4*k_bbf_z",
+            "K 12 12 4*k_bbf_z + 8*k_bfwa_z",
+            "K 12 22 -4*k_bfwa_z",
+            "K 12 26 -4*k_bfwa_z",
+            "K 13 5 2*k_bbf_y*z24",
+            "K 13 7 -4*k_bbf_z*t_b^2",
+            "K 13 11 -2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
+            "K 13 13 2*k_bbf_y*z24^2 + 4*k_bbf_z*t_b^2 + 4*k_bfwa_y*z46^2 + 8*k_bfwa_z*t_w^2",
+            "K 13 21 -2*k_bfwa_y*z46",
+            "K 13 23 -4*k_bfwa_z*t_w^2",
+            "K 13 25 -2*k_bfwa_y*z46",
+            "K 13 27 -4*k_bfwa_z*t_w^2",
+            "K 14 14 8*k_bfwa_z*x46^2 + 8*k_bfwa_z*l_a^2",
+            "K 14 22 4*k_bfwa_z*x46",
+            "K 14 26 -4*k_bfwa_z*x46",
+            "K 15 4 -2*k_bbf_y*t_b^2",
+            "K 15 15 2*k_bbf_y*t_b^2 + 4*k_bfwa_y*t_w^2 + 4*k_bfwa_y*x46^2",
+            "K 15 21 -2*k_bfwa_y*x46",
+            "K 15 24 -2*k_bfwa_y*t_w^2",
+            "K 15 25 2*k_bfwa_y*x46",
+            "K 15 28 -2*k_bfwa_y*t_w^2",
+            "K 16 8 -2*k_bbf_y",
+            "K 16 16 2*k_bbf_y + 4*k_bfwa_y",
+            "K 16 18 -2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
+            "K 16 29 -2*k_bfwa_y",
+            "K 16 33 -2*k_bfwa_y",
+            "K 17 9 -4*k_bbf_z",
+            "K 17 17 4*k_bbf_z + 8*k_bfwa_z",
+            "K 17 30 -4*k_bfwa_z",
+            "K 17 34 -4*k_bfwa_z",
+            "K 18 8 2*k_bbf_y*z24",
+            "K 18 10 -4*k_bbf_z*t_b^2",
+            "K 18 16 -2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
+            "K 18 18 2*k_bbf_y*z24^2 + 4*k_bbf_z*t_b^2 + 4*k_bfwa_y*z46^2 + 8*k_bfwa_z*t_w^2",
+            "K 18 29 -2*k_bfwa_y*z46",
+            "K 18 31 -4*k_bfwa_z*t_w^2",
+            "K 18 33 -2*k_bfwa_y*z46",
+            "K 18 35 -4*k_bfwa_z*t_w^2",
+            "K 19 19 8*k_bfwa_z*x46^2 + 8*k_bfwa_z*l_a^2",
+            "K 19 30 4*k_bfwa_z*x46",
+            "K 19 34 -4*k_bfwa_z*x46",
+            "K 20 4 -2*k_bbf_y*t_b^2",
+            "K 20 20 2*k_bbf_y*t_b^2 + 4*k_bfwa_y*t_w^2 + 4*k_bfwa_y*x46^2",
+            "K 20 29 -2*k_bfwa_y*x46",
+            "K 20 32 -2*k_bfwa_y*t_w^2",
+            "K 20 33 2*k_bfwa_y*x46",
+            "K 20 36 -2*k_bfwa_y*t_w^2",
+            "K 21 11 -2*k_bfwa_y",
+            "K 21 13 -2*k_bfwa_y*z46",
+            "K 21 15 -2*k_bfwa_y*x46",
+            "K 21 21 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
+            "K 21 24 -2*f11",
+            "K 22 12 -4*k_bfwa_z",
+            "K 22 14 4*k_bfwa_z*x46",
+            "K 22 22 2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
+            "K 23 13 -4*k_bfwa_z*t_w^2",
+            "K 23 23 2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
+            "K 24 15 -2*k_bfwa_y*t_w^2",
+            "K 24 21 2*a*conicity*f33/r0",
+            "K 24 24 -m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
+            "K 25 11 -2*k_bfwa_y",
+            "K 25 13 -2*k_bfwa_y*z46",
+            "K 25 15 2*k_bfwa_y*x46",
+            "K 25 25 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
+            "K 25 28 -2*f11",
+            "K 26 12 -4*k_bfwa_z",
+            "K 26 14 -4*k_bfwa_z*x46",
+            "K 26 26 2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
+            "K 27 13 -4*k_bfwa_z*t_w^2",
+            "K 27 27 2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
+            "K 28 15 -2*k_bfwa_y*t_w^2",
+            "K 28 25 2*a*conicity*f33/r0",
+            "K 28 28 -m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
+            "K 29 16 -2*k_bfwa_y",
+            "K 29 18 -2*k_bfwa_y*z46",
+            "K 29 20 -2*k_bfwa_y*x46",
+            "K 29 29 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
+            "K 29 32 -2*f11",
+            "K 30 17 -4*k_bfwa_z",
+            "K 30 19 4*k_bfwa_z*x46",
+            "K 30 30 2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
+            "K 31 18 -4*k_bfwa_z*t_w^2",
+            "K 31 31 2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
+            "K 32 20 -2*k_bfwa_y*t_w^2",
+            "K 32 29 2*a*conicity*f33/r0",
+            "K 32 32 -m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
+            "K 33 16 -2*k_bfwa_y",
+            "K 33 18 -2*k_bfwa_y*z46",
+            "K 33 20 2*k_bfwa_y*x46",
+            "K 33 33 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
+            "K 33 36 -2*f11",
+            "K 34 17 -4*k_bfwa_z",
+            "K 34 19 -4*k_bfwa_z*x46",
+            "K 34 34 2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
+            "K 35 18 -4*k_bfwa_z*t_w^2",
+            "K 35 35 2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
+            "K 36 20 -2*k_bfwa_y*t_w^2",
+            "K 36 33 2*a*conicity*f33/r0",
+            "K 36 36 -m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
+            "Ku 21 4 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 22 0 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 24 4 2*a*conicity*f33/r0",
+            "Ku 25 5 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 26 1 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 28 5 2*a*conicity*f33/r0",
+            "Ku 29 6 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 30 2 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 32 6 2*a*conicity*f33/r0",
+            "Ku 33 7 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 34 3 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 36 7 2*a*conicity*f33/r0",
+            "Cu 21 4 2*f11/speed",
+            "Cu 22 0 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 24 4 -2*f12/speed",
+            "Cu 25 5 2*f11/speed",
+            "Cu 26 1 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 28 5 -2*f12/speed",
+            "Cu 29 6 2*f11/speed",
+            "Cu 30 2 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 32 6 -2*f12/speed",
+            "Cu 33 7 2*f11/speed",
+            "Cu 34 3 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 36 7 -2*f12/speed",
+            "static_load 1 0 m_c*g",
+            "static_load 6 0 m_b*g",
+            "static_load 9 0 m_b*g",
+            "static_load 12 0 m_bf*g",
+            "static_load 17 0 m_bf*g",
+            "static_load 22 0 m_w*g",
+            "static_load 26 0 m_w*g",
+            "static_load 30 0 m_w*g",
+            "static_load 34 0 m_w*g",
+            "Co 0 1 1",
+            "Co 1 0 1",
+            "Co 2 1 1",
+            "Co 2 3 -x12",
+            "Co 3 0 1",
+            "Co 3 4 x12",
+            "Co 4 1 1",
+            "Co 4 3 x12",
+            "Co 5 0 1",
+            "Co 5 4 -x12",
         ],
-        running_speed: Some(41),
-        groups: &[
-            GroupInfo {
-                name: "car_body",
-                description: "car body mass and inertias",
-                parameters: &[0, 4, 5, 6],
-            },
-            GroupInfo {
-                name: "secondary",
-                description: "secondary suspension",
-                parameters: &[18, 20, 19, 21],
-            },
-            GroupInfo {
-                name: "primary",
-                description: "primary suspension",
-                parameters: &[22, 24, 23, 25],
-            },
-            GroupInfo {
-                name: "wheelbase",
-                description: "bogie wheelbase",
-                parameters: &[33],
-            },
-        ],
-        places: &[
-            PlaceInfo {
-                name: "body",
-                description: "car body at the c.g.",
-                outputs: &[1, 0],
-            },
-            PlaceInfo {
-                name: "front_pivot",
-                description: "car body above the front bogie pivot",
-                outputs: &[3, 2],
-            },
-            PlaceInfo {
-                name: "rear_pivot",
-                description: "car body above the rear bogie pivot",
-                outputs: &[5, 4],
-            },
-        ],
-        reports: &[
-            ReportInfo {
-                output: 0,
-                frequencies: &[1.1, 3.0, 5.0, 8.0, 10.0],
-                description: "the paper's Table 2",
-            },
-            ReportInfo {
-                output: 1,
-                frequencies: &[2.5, 4.0, 7.0, 10.0, 15.0],
-                description: "the paper's Table 2",
-            },
-        ],
-        symbolic: &[
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 0,
-                col: 0,
-                expression: "m_c",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 1,
-                col: 1,
-                expression: "m_c",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 2,
-                col: 2,
-                expression: "i_cx",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 3,
-                col: 3,
-                expression: "i_cy",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 4,
-                col: 4,
-                expression: "i_cz",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 5,
-                col: 5,
-                expression: "m_b",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 6,
-                col: 6,
-                expression: "m_b",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 7,
-                col: 7,
-                expression: "i_bx",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 8,
-                col: 8,
-                expression: "m_b",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 9,
-                col: 9,
-                expression: "m_b",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 10,
-                col: 10,
-                expression: "i_bx",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 11,
-                col: 11,
-                expression: "m_bf",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 12,
-                col: 12,
-                expression: "m_bf",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 13,
-                col: 13,
-                expression: "i_bfx",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 14,
-                col: 14,
-                expression: "i_bfy",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 15,
-                col: 15,
-                expression: "i_bfz",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 16,
-                col: 16,
-                expression: "m_bf",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 17,
-                col: 17,
-                expression: "m_bf",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 18,
-                col: 18,
-                expression: "i_bfx",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 19,
-                col: 19,
-                expression: "i_bfy",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 20,
-                col: 20,
-                expression: "i_bfz",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 21,
-                col: 21,
-                expression: "m_w",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 22,
-                col: 22,
-                expression: "m_w",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 23,
-                col: 23,
-                expression: "i_wx",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 24,
-                col: 24,
-                expression: "i_wz",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 25,
-                col: 25,
-                expression: "m_w",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 26,
-                col: 26,
-                expression: "m_w",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 27,
-                col: 27,
-                expression: "i_wx",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 28,
-                col: 28,
-                expression: "i_wz",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 29,
-                col: 29,
-                expression: "m_w",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 30,
-                col: 30,
-                expression: "m_w",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 31,
-                col: 31,
-                expression: "i_wx",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 32,
-                col: 32,
-                expression: "i_wz",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 33,
-                col: 33,
-                expression: "m_w",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 34,
-                col: 34,
-                expression: "m_w",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 35,
-                col: 35,
-                expression: "i_wx",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 36,
-                col: 36,
-                expression: "i_wz",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 0,
-                col: 0,
-                expression: "4*c_cb_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 0,
-                col: 2,
-                expression: "4*c_cb_y*z12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 0,
-                col: 5,
-                expression: "-2*c_cb_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 0,
-                col: 8,
-                expression: "-2*c_cb_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 1,
-                col: 1,
-                expression: "4*c_cb_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 1,
-                col: 6,
-                expression: "-2*c_cb_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 1,
-                col: 9,
-                expression: "-2*c_cb_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 2,
-                col: 0,
-                expression: "4*c_cb_y*z12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 2,
-                col: 2,
-                expression: "4*c_cb_z*t_c^2 + 4*c_cb_y*z12^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 2,
-                col: 5,
-                expression: "-2*c_cb_y*z12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 2,
-                col: 7,
-                expression: "-2*c_cb_z*t_c^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 2,
-                col: 8,
-                expression: "-2*c_cb_y*z12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 2,
-                col: 10,
-                expression: "-2*c_cb_z*t_c^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 3,
-                col: 3,
-                expression: "4*c_cb_z*x12^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 3,
-                col: 6,
-                expression: "2*c_cb_z*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 3,
-                col: 9,
-                expression: "-2*c_cb_z*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 4,
-                col: 4,
-                expression: "4*c_cb_y*x12^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 4,
-                col: 5,
-                expression: "-2*c_cb_y*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 4,
-                col: 8,
-                expression: "2*c_cb_y*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 5,
-                col: 0,
-                expression: "-2*c_cb_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 5,
-                col: 2,
-                expression: "-2*c_cb_y*z12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 5,
-                col: 4,
-                expression: "-2*c_cb_y*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 5,
-                col: 5,
-                expression: "2*c_cb_y + 2*c_bbf_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 5,
-                col: 11,
-                expression: "-2*c_bbf_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 5,
-                col: 13,
-                expression: "2*c_bbf_y*z24",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 6,
-                col: 1,
-                expression: "-2*c_cb_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 6,
-                col: 3,
-                expression: "2*c_cb_z*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 6,
-                col: 6,
-                expression: "2*c_cb_z + 2*c_bbf_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 6,
-                col: 12,
-                expression: "-2*c_bbf_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 7,
-                col: 2,
-                expression: "-2*c_cb_z*t_c^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 7,
-                col: 7,
-                expression: "2*c_cb_z*t_c^2 + 2*c_bbf_z*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 7,
-                col: 13,
-                expression: "-2*c_bbf_z*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 8,
-                col: 0,
-                expression: "-2*c_cb_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 8,
-                col: 2,
-                expression: "-2*c_cb_y*z12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 8,
-                col: 4,
-                expression: "2*c_cb_y*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 8,
-                col: 8,
-                expression: "2*c_cb_y + 2*c_bbf_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 8,
-                col: 16,
-                expression: "-2*c_bbf_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 8,
-                col: 18,
-                expression: "2*c_bbf_y*z24",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 9,
-                col: 1,
-                expression: "-2*c_cb_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 9,
-                col: 3,
-                expression: "-2*c_cb_z*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 9,
-                col: 9,
-                expression: "2*c_cb_z + 2*c_bbf_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 9,
-                col: 17,
-                expression: "-2*c_bbf_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 10,
-                col: 2,
-                expression: "-2*c_cb_z*t_c^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 10,
-                col: 10,
-                expression: "2*c_cb_z*t_c^2 + 2*c_bbf_z*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 10,
-                col: 18,
-                expression: "-2*c_bbf_z*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 11,
-                col: 5,
-                expression: "-2*c_bbf_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 11,
-                col: 11,
-                expression: "2*c_bbf_y + 4*c_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 11,
-                col: 13,
-                expression: "-2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 11,
-                col: 21,
-                expression: "-2*c_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 11,
-                col: 25,
-                expression: "-2*c_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 12,
-                col: 6,
-                expression: "-2*c_bbf_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 12,
-                col: 12,
-                expression: "2*c_bbf_z + 8*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 12,
-                col: 22,
-                expression: "-4*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 12,
-                col: 26,
-                expression: "-4*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 13,
-                col: 5,
-                expression: "2*c_bbf_y*z24",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 13,
-                col: 7,
-                expression: "-2*c_bbf_z*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 13,
-                col: 11,
-                expression: "-2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 13,
-                col: 13,
-                expression: "2*c_bbf_z*t_b^2 + 2*c_bbf_y*z24^2 + 4*c_bfwa_y*z46^2 + 8*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 13,
-                col: 21,
-                expression: "-2*c_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 13,
-                col: 23,
-                expression: "-4*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 13,
-                col: 25,
-                expression: "-2*c_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 13,
-                col: 27,
-                expression: "-4*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 14,
-                col: 14,
-                expression: "8*c_bfwa_z*x46^2 + 8*c_bfwa_z*l_a^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 14,
-                col: 22,
-                expression: "4*c_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 14,
-                col: 26,
-                expression: "-4*c_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 15,
-                col: 15,
-                expression: "4*c_bfwa_y*x46^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 15,
-                col: 21,
-                expression: "-2*c_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 15,
-                col: 25,
-                expression: "2*c_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 16,
-                col: 8,
-                expression: "-2*c_bbf_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 16,
-                col: 16,
-                expression: "2*c_bbf_y + 4*c_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 16,
-                col: 18,
-                expression: "-2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 16,
-                col: 29,
-                expression: "-2*c_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 16,
-                col: 33,
-                expression: "-2*c_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 17,
-                col: 9,
-                expression: "-2*c_bbf_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 17,
-                col: 17,
-                expression: "2*c_bbf_z + 8*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 17,
-                col: 30,
-                expression: "-4*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 17,
-                col: 34,
-                expression: "-4*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 18,
-                col: 8,
-                expression: "2*c_bbf_y*z24",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 18,
-                col: 10,
-                expression: "-2*c_bbf_z*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 18,
-                col: 16,
-                expression: "-2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 18,
-                col: 18,
-                expression: "2*c_bbf_z*t_b^2 + 2*c_bbf_y*z24^2 + 4*c_bfwa_y*z46^2 + 8*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 18,
-                col: 29,
-                expression: "-2*c_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 18,
-                col: 31,
-                expression: "-4*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 18,
-                col: 33,
-                expression: "-2*c_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 18,
-                col: 35,
-                expression: "-4*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 19,
-                col: 19,
-                expression: "8*c_bfwa_z*x46^2 + 8*c_bfwa_z*l_a^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 19,
-                col: 30,
-                expression: "4*c_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 19,
-                col: 34,
-                expression: "-4*c_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 20,
-                col: 20,
-                expression: "4*c_bfwa_y*x46^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 20,
-                col: 29,
-                expression: "-2*c_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 20,
-                col: 33,
-                expression: "2*c_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 21,
-                col: 11,
-                expression: "-2*c_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 21,
-                col: 13,
-                expression: "-2*c_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 21,
-                col: 15,
-                expression: "-2*c_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 21,
-                col: 21,
-                expression: "2*c_bfwa_y + 2*f11/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 21,
-                col: 24,
-                expression: "2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 22,
-                col: 12,
-                expression: "-4*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 22,
-                col: 14,
-                expression: "4*c_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 22,
-                col: 22,
-                expression: "2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 23,
-                col: 13,
-                expression: "-4*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 23,
-                col: 23,
-                expression: "2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 23,
-                col: 24,
-                expression: "-i_wy*speed/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 24,
-                col: 21,
-                expression: "-2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 24,
-                col: 23,
-                expression: "i_wy*speed/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 24,
-                col: 24,
-                expression: "2*f22/speed + 2*f33*a^2/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 25,
-                col: 11,
-                expression: "-2*c_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 25,
-                col: 13,
-                expression: "-2*c_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 25,
-                col: 15,
-                expression: "2*c_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 25,
-                col: 25,
-                expression: "2*c_bfwa_y + 2*f11/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 25,
-                col: 28,
-                expression: "2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 26,
-                col: 12,
-                expression: "-4*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 26,
-                col: 14,
-                expression: "-4*c_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 26,
-                col: 26,
-                expression: "2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 27,
-                col: 13,
-                expression: "-4*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 27,
-                col: 27,
-                expression: "2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 27,
-                col: 28,
-                expression: "-i_wy*speed/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 28,
-                col: 25,
-                expression: "-2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 28,
-                col: 27,
-                expression: "i_wy*speed/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 28,
-                col: 28,
-                expression: "2*f22/speed + 2*f33*a^2/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 29,
-                col: 16,
-                expression: "-2*c_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 29,
-                col: 18,
-                expression: "-2*c_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 29,
-                col: 20,
-                expression: "-2*c_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 29,
-                col: 29,
-                expression: "2*c_bfwa_y + 2*f11/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 29,
-                col: 32,
-                expression: "2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 30,
-                col: 17,
-                expression: "-4*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 30,
-                col: 19,
-                expression: "4*c_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 30,
-                col: 30,
-                expression: "2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 31,
-                col: 18,
-                expression: "-4*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 31,
-                col: 31,
-                expression: "2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 31,
-                col: 32,
-                expression: "-i_wy*speed/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 32,
-                col: 29,
-                expression: "-2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 32,
-                col: 31,
-                expression: "i_wy*speed/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 32,
-                col: 32,
-                expression: "2*f22/speed + 2*f33*a^2/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 33,
-                col: 16,
-                expression: "-2*c_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 33,
-                col: 18,
-                expression: "-2*c_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 33,
-                col: 20,
-                expression: "2*c_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 33,
-                col: 33,
-                expression: "2*c_bfwa_y + 2*f11/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 33,
-                col: 36,
-                expression: "2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 34,
-                col: 17,
-                expression: "-4*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 34,
-                col: 19,
-                expression: "-4*c_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 34,
-                col: 34,
-                expression: "2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 35,
-                col: 18,
-                expression: "-4*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 35,
-                col: 35,
-                expression: "2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 35,
-                col: 36,
-                expression: "-i_wy*speed/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 36,
-                col: 33,
-                expression: "-2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 36,
-                col: 35,
-                expression: "i_wy*speed/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 36,
-                col: 36,
-                expression: "2*f22/speed + 2*f33*a^2/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 0,
-                col: 0,
-                expression: "4*k_cb_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 0,
-                col: 2,
-                expression: "4*k_cb_y*z12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 0,
-                col: 5,
-                expression: "-2*k_cb_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 0,
-                col: 8,
-                expression: "-2*k_cb_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 1,
-                col: 1,
-                expression: "4*k_cb_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 1,
-                col: 6,
-                expression: "-2*k_cb_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 1,
-                col: 9,
-                expression: "-2*k_cb_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 2,
-                col: 0,
-                expression: "4*k_cb_y*z12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 2,
-                col: 2,
-                expression: "4*k_cb_z*t_c^2 + 4*k_cb_y*z12^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 2,
-                col: 5,
-                expression: "-2*k_cb_y*z12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 2,
-                col: 7,
-                expression: "-2*k_cb_z*t_c^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 2,
-                col: 8,
-                expression: "-2*k_cb_y*z12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 2,
-                col: 10,
-                expression: "-2*k_cb_z*t_c^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 3,
-                col: 3,
-                expression: "4*k_cb_z*x12^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 3,
-                col: 6,
-                expression: "2*k_cb_z*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 3,
-                col: 9,
-                expression: "-2*k_cb_z*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 4,
-                col: 4,
-                expression: "4*k_cb_y*x12^2 + 4*k_bbf_y*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 4,
-                col: 5,
-                expression: "-2*k_cb_y*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 4,
-                col: 8,
-                expression: "2*k_cb_y*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 4,
-                col: 15,
-                expression: "-2*k_bbf_y*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 4,
-                col: 20,
-                expression: "-2*k_bbf_y*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 5,
-                col: 0,
-                expression: "-2*k_cb_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 5,
-                col: 2,
-                expression: "-2*k_cb_y*z12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 5,
-                col: 4,
-                expression: "-2*k_cb_y*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 5,
-                col: 5,
-                expression: "2*k_cb_y + 2*k_bbf_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 5,
-                col: 11,
-                expression: "-2*k_bbf_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 5,
-                col: 13,
-                expression: "2*k_bbf_y*z24",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 6,
-                col: 1,
-                expression: "-2*k_cb_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 6,
-                col: 3,
-                expression: "2*k_cb_z*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 6,
-                col: 6,
-                expression: "2*k_cb_z + 4*k_bbf_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 6,
-                col: 12,
-                expression: "-4*k_bbf_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 7,
-                col: 2,
-                expression: "-2*k_cb_z*t_c^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 7,
-                col: 7,
-                expression: "2*k_cb_z*t_c^2 + 4*k_bbf_z*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 7,
-                col: 13,
-                expression: "-4*k_bbf_z*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 8,
-                col: 0,
-                expression: "-2*k_cb_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 8,
-                col: 2,
-                expression: "-2*k_cb_y*z12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 8,
-                col: 4,
-                expression: "2*k_cb_y*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 8,
-                col: 8,
-                expression: "2*k_cb_y + 2*k_bbf_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 8,
-                col: 16,
-                expression: "-2*k_bbf_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 8,
-                col: 18,
-                expression: "2*k_bbf_y*z24",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 9,
-                col: 1,
-                expression: "-2*k_cb_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 9,
-                col: 3,
-                expression: "-2*k_cb_z*x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 9,
-                col: 9,
-                expression: "2*k_cb_z + 4*k_bbf_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 9,
-                col: 17,
-                expression: "-4*k_bbf_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 10,
-                col: 2,
-                expression: "-2*k_cb_z*t_c^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 10,
-                col: 10,
-                expression: "2*k_cb_z*t_c^2 + 4*k_bbf_z*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 10,
-                col: 18,
-                expression: "-4*k_bbf_z*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 11,
-                col: 5,
-                expression: "-2*k_bbf_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 11,
-                col: 11,
-                expression: "2*k_bbf_y + 4*k_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 11,
-                col: 13,
-                expression: "-2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 11,
-                col: 21,
-                expression: "-2*k_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 11,
-                col: 25,
-                expression: "-2*k_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 12,
-                col: 6,
-                expression: "-4*k_bbf_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 12,
-                col: 12,
-                expression: "4*k_bbf_z + 8*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 12,
-                col: 22,
-                expression: "-4*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 12,
-                col: 26,
-                expression: "-4*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 13,
-                col: 5,
-                expression: "2*k_bbf_y*z24",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 13,
-                col: 7,
-                expression: "-4*k_bbf_z*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 13,
-                col: 11,
-                expression: "-2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 13,
-                col: 13,
-                expression: "2*k_bbf_y*z24^2 + 4*k_bbf_z*t_b^2 + 4*k_bfwa_y*z46^2 + 8*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 13,
-                col: 21,
-                expression: "-2*k_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 13,
-                col: 23,
-                expression: "-4*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 13,
-                col: 25,
-                expression: "-2*k_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 13,
-                col: 27,
-                expression: "-4*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 14,
-                col: 14,
-                expression: "8*k_bfwa_z*x46^2 + 8*k_bfwa_z*l_a^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 14,
-                col: 22,
-                expression: "4*k_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 14,
-                col: 26,
-                expression: "-4*k_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 15,
-                col: 4,
-                expression: "-2*k_bbf_y*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 15,
-                col: 15,
-                expression: "2*k_bbf_y*t_b^2 + 4*k_bfwa_y*t_w^2 + 4*k_bfwa_y*x46^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 15,
-                col: 21,
-                expression: "-2*k_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 15,
-                col: 24,
-                expression: "-2*k_bfwa_y*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 15,
-                col: 25,
-                expression: "2*k_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 15,
-                col: 28,
-                expression: "-2*k_bfwa_y*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 16,
-                col: 8,
-                expression: "-2*k_bbf_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 16,
-                col: 16,
-                expression: "2*k_bbf_y + 4*k_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 16,
-                col: 18,
-                expression: "-2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 16,
-                col: 29,
-                expression: "-2*k_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 16,
-                col: 33,
-                expression: "-2*k_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 17,
-                col: 9,
-                expression: "-4*k_bbf_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 17,
-                col: 17,
-                expression: "4*k_bbf_z + 8*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 17,
-                col: 30,
-                expression: "-4*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 17,
-                col: 34,
-                expression: "-4*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 18,
-                col: 8,
-                expression: "2*k_bbf_y*z24",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 18,
-                col: 10,
-                expression: "-4*k_bbf_z*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 18,
-                col: 16,
-                expression: "-2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 18,
-                col: 18,
-                expression: "2*k_bbf_y*z24^2 + 4*k_bbf_z*t_b^2 + 4*k_bfwa_y*z46^2 + 8*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 18,
-                col: 29,
-                expression: "-2*k_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 18,
-                col: 31,
-                expression: "-4*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 18,
-                col: 33,
-                expression: "-2*k_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 18,
-                col: 35,
-                expression: "-4*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 19,
-                col: 19,
-                expression: "8*k_bfwa_z*x46^2 + 8*k_bfwa_z*l_a^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 19,
-                col: 30,
-                expression: "4*k_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 19,
-                col: 34,
-                expression: "-4*k_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 20,
-                col: 4,
-                expression: "-2*k_bbf_y*t_b^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 20,
-                col: 20,
-                expression: "2*k_bbf_y*t_b^2 + 4*k_bfwa_y*t_w^2 + 4*k_bfwa_y*x46^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 20,
-                col: 29,
-                expression: "-2*k_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 20,
-                col: 32,
-                expression: "-2*k_bfwa_y*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 20,
-                col: 33,
-                expression: "2*k_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 20,
-                col: 36,
-                expression: "-2*k_bfwa_y*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 21,
-                col: 11,
-                expression: "-2*k_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 21,
-                col: 13,
-                expression: "-2*k_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 21,
-                col: 15,
-                expression: "-2*k_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 21,
-                col: 21,
-                expression: "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 21,
-                col: 24,
-                expression: "-2*f11",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 22,
-                col: 12,
-                expression: "-4*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 22,
-                col: 14,
-                expression: "4*k_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 22,
-                col: 22,
-                expression: "2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 23,
-                col: 13,
-                expression: "-4*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 23,
-                col: 23,
-                expression: "2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 24,
-                col: 15,
-                expression: "-2*k_bfwa_y*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 24,
-                col: 21,
-                expression: "2*a*conicity*f33/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 24,
-                col: 24,
-                expression: "-m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 25,
-                col: 11,
-                expression: "-2*k_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 25,
-                col: 13,
-                expression: "-2*k_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 25,
-                col: 15,
-                expression: "2*k_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 25,
-                col: 25,
-                expression: "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 25,
-                col: 28,
-                expression: "-2*f11",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 26,
-                col: 12,
-                expression: "-4*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 26,
-                col: 14,
-                expression: "-4*k_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 26,
-                col: 26,
-                expression: "2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 27,
-                col: 13,
-                expression: "-4*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 27,
-                col: 27,
-                expression: "2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 28,
-                col: 15,
-                expression: "-2*k_bfwa_y*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 28,
-                col: 25,
-                expression: "2*a*conicity*f33/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 28,
-                col: 28,
-                expression: "-m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 29,
-                col: 16,
-                expression: "-2*k_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 29,
-                col: 18,
-                expression: "-2*k_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 29,
-                col: 20,
-                expression: "-2*k_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 29,
-                col: 29,
-                expression: "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 29,
-                col: 32,
-                expression: "-2*f11",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 30,
-                col: 17,
-                expression: "-4*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 30,
-                col: 19,
-                expression: "4*k_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 30,
-                col: 30,
-                expression: "2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 31,
-                col: 18,
-                expression: "-4*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 31,
-                col: 31,
-                expression: "2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 32,
-                col: 20,
-                expression: "-2*k_bfwa_y*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 32,
-                col: 29,
-                expression: "2*a*conicity*f33/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 32,
-                col: 32,
-                expression: "-m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 33,
-                col: 16,
-                expression: "-2*k_bfwa_y",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 33,
-                col: 18,
-                expression: "-2*k_bfwa_y*z46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 33,
-                col: 20,
-                expression: "2*k_bfwa_y*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 33,
-                col: 33,
-                expression: "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 33,
-                col: 36,
-                expression: "-2*f11",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 34,
-                col: 17,
-                expression: "-4*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 34,
-                col: 19,
-                expression: "-4*k_bfwa_z*x46",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 34,
-                col: 34,
-                expression: "2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 35,
-                col: 18,
-                expression: "-4*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 35,
-                col: 35,
-                expression: "2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 36,
-                col: 20,
-                expression: "-2*k_bfwa_y*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 36,
-                col: 33,
-                expression: "2*a*conicity*f33/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 36,
-                col: 36,
-                expression: "-m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 21,
-                col: 4,
-                expression: "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 22,
-                col: 0,
-                expression: "2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 24,
-                col: 4,
-                expression: "2*a*conicity*f33/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 25,
-                col: 5,
-                expression: "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 26,
-                col: 1,
-                expression: "2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 28,
-                col: 5,
-                expression: "2*a*conicity*f33/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 29,
-                col: 6,
-                expression: "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 30,
-                col: 2,
-                expression: "2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 32,
-                col: 6,
-                expression: "2*a*conicity*f33/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 33,
-                col: 7,
-                expression: "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 34,
-                col: 3,
-                expression: "2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 36,
-                col: 7,
-                expression: "2*a*conicity*f33/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 21,
-                col: 4,
-                expression: "2*f11/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 22,
-                col: 0,
-                expression: "2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 24,
-                col: 4,
-                expression: "-2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 25,
-                col: 5,
-                expression: "2*f11/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 26,
-                col: 1,
-                expression: "2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 28,
-                col: 5,
-                expression: "-2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 29,
-                col: 6,
-                expression: "2*f11/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 30,
-                col: 2,
-                expression: "2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 32,
-                col: 6,
-                expression: "-2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 33,
-                col: 7,
-                expression: "2*f11/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 34,
-                col: 3,
-                expression: "2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 36,
-                col: 7,
-                expression: "-2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::StaticLoad,
-                row: 1,
-                col: 0,
-                expression: "m_c*g",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::StaticLoad,
-                row: 6,
-                col: 0,
-                expression: "m_b*g",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::StaticLoad,
-                row: 9,
-                col: 0,
-                expression: "m_b*g",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::StaticLoad,
-                row: 12,
-                col: 0,
-                expression: "m_bf*g",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::StaticLoad,
-                row: 17,
-                col: 0,
-                expression: "m_bf*g",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::StaticLoad,
-                row: 22,
-                col: 0,
-                expression: "m_w*g",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::StaticLoad,
-                row: 26,
-                col: 0,
-                expression: "m_w*g",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::StaticLoad,
-                row: 30,
-                col: 0,
-                expression: "m_w*g",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::StaticLoad,
-                row: 34,
-                col: 0,
-                expression: "m_w*g",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 0,
-                col: 1,
-                expression: "1",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 1,
-                col: 0,
-                expression: "1",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 2,
-                col: 1,
-                expression: "1",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 2,
-                col: 3,
-                expression: "-x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 3,
-                col: 0,
-                expression: "1",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 3,
-                col: 4,
-                expression: "x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 4,
-                col: 1,
-                expression: "1",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 4,
-                col: 3,
-                expression: "x12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 5,
-                col: 0,
-                expression: "1",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 5,
-                col: 4,
-                expression: "-x12",
-            },
+        parameter_data: &[
+            (
+                "Table 1",
+                (0, "m_c"),
+                (33740.0, "kg"),
+                Interval::POSITIVE,
+                ("33740 kg", "car body mass"),
+            ),
+            (
+                "Table 1",
+                (1, "m_b"),
+                (400.0, "kg"),
+                Interval::POSITIVE,
+                ("400 kg", "bolster mass"),
+            ),
+            (
+                "Table 1",
+                (2, "m_bf"),
+                (2600.0, "kg"),
+                Interval::POSITIVE,
+                ("2600 kg", "bogie frame mass"),
+            ),
+            (
+                "Table 1",
+                (3, "m_w"),
+                (1600.0, "kg"),
+                Interval::POSITIVE,
+                ("1600 kg", "wheel axle mass"),
+            ),
+            (
+                "Table 1",
+                (4, "i_cx"),
+                (56932.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("56932 kg*m^2", "car body roll inertia"),
+            ),
+            (
+                "Table 1",
+                (5, "i_cy"),
+                (1307220.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("1307220 kg*m^2", "car body pitch inertia"),
+            ),
+            (
+                "Table 1",
+                (6, "i_cz"),
+                (1309744.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("1309744 kg*m^2", "car body yaw inertia"),
+            ),
+            (
+                "Table 1",
+                (7, "i_bx"),
+                (307.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("307 kg*m^2", "bolster roll inertia"),
+            ),
+            (
+                "Table 1",
+                (8, "i_bfx"),
+                (1713.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("1713 kg*m^2", "bogie frame roll inertia"),
+            ),
+            (
+                "Table 1",
+                (9, "i_bfy"),
+                (3206.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("3206 kg*m^2", "bogie frame pitch inertia"),
+            ),
+            (
+                "Table 1",
+                (10, "i_bfz"),
+                (4763.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("4763 kg*m^2", "bogie frame yaw inertia"),
+            ),
+            (
+                "Table 1",
+                (11, "i_wx"),
+                (1271.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("1271 kg*m^2", "wheel axle roll inertia"),
+            ),
+            (
+                "Table 1",
+                (12, "i_wy"),
+                (117.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("117 kg*m^2", "wheel axle spin inertia"),
+            ),
+            (
+                "Table 1",
+                (13, "i_wz"),
+                (1271.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("1271 kg*m^2", "wheel axle yaw inertia"),
+            ),
+            (
+                "Table 1",
+                (14, "k_cb_z"),
+                (35000000.0, "N/m"),
+                Interval::NON_NEGATIVE,
+                (
+                    "35 MN/m",
+                    "car body-bolster vertical stiffness, each of 2 side bearers per bolster",
+                ),
+            ),
+            (
+                "Table 1",
+                (15, "k_cb_y"),
+                (17500000.0, "N/m"),
+                Interval::NON_NEGATIVE,
+                (
+                    "17.5 MN/m",
+                    "car body-bolster lateral stiffness, each of 2 per bolster",
+                ),
+            ),
+            (
+                "Table 1",
+                (16, "c_cb_z"),
+                (31100.0, "N*s/m"),
+                Interval::NON_NEGATIVE,
+                (
+                    "0.0311 MN*s/m",
+                    "car body-bolster vertical damping, each of 2 side bearers per bolster",
+                ),
+            ),
+            (
+                "Table 1",
+                (17, "c_cb_y"),
+                (15600.0, "N*s/m"),
+                Interval::NON_NEGATIVE,
+                (
+                    "0.0156 MN*s/m",
+                    "car body-bolster lateral damping, each of 2 per bolster",
+                ),
+            ),
+            (
+                "Table 1",
+                (18, "k_bbf_z"),
+                (457100.0, "N/m"),
+                Interval::NON_NEGATIVE,
+                (
+                    "0.4571 MN/m",
+                    "secondary vertical stiffness, each of 4 springs per bogie",
+                ),
+            ),
+            (
+                "Table 1",
+                (19, "k_bbf_y"),
+                (206600.0, "N/m"),
+                Interval::NON_NEGATIVE,
+                (
+                    "0.2066 MN/m",
+                    "secondary lateral stiffness, each of 2 per bogie (also longitudinal, per side)",
+                ),
+            ),
+            (
+                "Table 1",
+                (20, "c_bbf_z"),
+                (58900.0, "N*s/m"),
+                Interval::NON_NEGATIVE,
+                (
+                    "0.0589 MN*s/m",
+                    "secondary vertical damping, each of 2 dampers per bogie",
+                ),
+            ),
+            (
+                "Table 1",
+                (21, "c_bbf_y"),
+                (1000000.0, "N*s/m"),
+                Interval::NON_NEGATIVE,
+                ("1 MN*s/m", "secondary lateral damping, each of 2 per bogie"),
+            ),
+            (
+                "Table 1",
+                (22, "k_bfwa_z"),
+                (264540.0, "N/m"),
+                Interval::NON_NEGATIVE,
+                (
+                    "0.26454 MN/m",
+                    "primary vertical stiffness, each of 4 springs per axle",
+                ),
+            ),
+            (
+                "Table 1",
+                (23, "k_bfwa_y"),
+                (11500000.0, "N/m"),
+                Interval::NON_NEGATIVE,
+                (
+                    "11.5 MN/m",
+                    "primary lateral stiffness, each of 2 per axle (also longitudinal)",
+                ),
+            ),
+            (
+                "Table 1",
+                (24, "c_bfwa_z"),
+                (20600.0, "N*s/m"),
+                Interval::NON_NEGATIVE,
+                ("0.0206 MN*s/m", "primary vertical damping, each of 4 per axle"),
+            ),
+            (
+                "Table 1",
+                (25, "c_bfwa_y"),
+                (500000.0, "N*s/m"),
+                Interval::NON_NEGATIVE,
+                ("0.5 MN*s/m", "primary lateral damping, each of 2 per axle"),
+            ),
+            (
+                "Table 1",
+                (26, "t_c"),
+                (0.8, "m"),
+                Interval::POSITIVE,
+                ("0.8 m", "lateral arm of the side bearers"),
+            ),
+            (
+                "Table 1",
+                (27, "t_b"),
+                (1.127, "m"),
+                Interval::POSITIVE,
+                ("1.127 m", "lateral arm of the secondary springs"),
+            ),
+            (
+                "Table 1",
+                (28, "t_w"),
+                (1.079, "m"),
+                Interval::POSITIVE,
+                ("1.079 m", "lateral arm of the primary springs"),
+            ),
+            (
+                "Table 1",
+                (29, "z12"),
+                (1.286, "m"),
+                Interval::NON_NEGATIVE,
+                ("1.286 m", "vertical distance car body c.g. to bolster c.g."),
+            ),
+            (
+                "Table 1",
+                (30, "z24"),
+                (0.1435, "m"),
+                Interval::NON_NEGATIVE,
+                ("0.1435 m", "vertical distance bolster c.g. to bogie frame c.g."),
+            ),
+            (
+                "Table 1",
+                (31, "z46"),
+                (0.209, "m"),
+                Interval::NON_NEGATIVE,
+                ("0.209 m", "vertical distance bogie frame c.g. to axle centre"),
+            ),
+            (
+                "Table 1",
+                (32, "x12"),
+                (7.3915, "m"),
+                Interval::POSITIVE,
+                ("7.3915 m", "half distance between bogie centres"),
+            ),
+            (
+                "Table 1",
+                (33, "x46"),
+                (1.448, "m"),
+                Interval::POSITIVE,
+                ("1.448 m", "half wheelbase of a bogie"),
+            ),
+            (
+                "Table 1",
+                (34, "l_a"),
+                (0.285, "m"),
+                Interval::NON_NEGATIVE,
+                ("0.285 m", "longitudinal offset of the primary springs from the axle"),
+            ),
+            (
+                "Table 1",
+                (35, "a"),
+                (0.871, "m"),
+                Interval::POSITIVE,
+                ("0.871 m", "half contact-point spacing"),
+            ),
+            (
+                "Table 1",
+                (36, "conicity"),
+                (0.15, ""),
+                Interval::NON_NEGATIVE,
+                ("0.15", "effective conicity"),
+            ),
+            (
+                "Table 1",
+                (37, "f11"),
+                (7584800.0, "N"),
+                Interval::NON_NEGATIVE,
+                ("7.5848e6 N", "lateral creep coefficient"),
+            ),
+            (
+                "Table 1",
+                (38, "f12"),
+                (15334.0, "N*m"),
+                Interval::NON_NEGATIVE,
+                ("1.5334e4 N*m", "lateral/spin creep coefficient"),
+            ),
+            (
+                "Table 1",
+                (39, "f22"),
+                (61.56, "N*m^2"),
+                Interval::NON_NEGATIVE,
+                ("61.56 N*m^2", "spin creep coefficient"),
+            ),
+            (
+                "Table 1",
+                (40, "f33"),
+                (8660500.0, "N"),
+                Interval::NON_NEGATIVE,
+                ("8.6605e6 N", "longitudinal creep coefficient"),
+            ),
+            (
+                "assumed: the paper's running speed",
+                (41, "speed"),
+                (36.111111111111114, "m/s"),
+                Interval::POSITIVE,
+                ("130 km/h", "running speed"),
+            ),
+            (
+                "assumed: new ICF wheel, 915 mm diameter",
+                (42, "r0"),
+                (0.4575, "m"),
+                Interval::POSITIVE,
+                ("0.4575 m", "wheel rolling radius"),
+            ),
+            (
+                "assumed: standard gravity",
+                (43, "g"),
+                (9.81, "m/s^2"),
+                Interval::NON_NEGATIVE,
+                ("9.81 m/s^2", "gravitational acceleration"),
+            ),
+            (
+                "assumed: standard ballasted-track values (Zhai)",
+                (44, "k_pad"),
+                (60000000.0, "N/m"),
+                Interval::POSITIVE,
+                ("60 MN/m", "rail pad stiffness under one wheel"),
+            ),
+            (
+                "assumed: standard ballasted-track values (Zhai)",
+                (45, "k_ballast"),
+                (240000000.0, "N/m"),
+                Interval::POSITIVE,
+                ("240 MN/m", "ballast stiffness under one wheel"),
+            ),
+            (
+                "assumed: standard ballasted-track values (Zhai)",
+                (46, "k_subgrade"),
+                (65000000.0, "N/m"),
+                Interval::POSITIVE,
+                ("65 MN/m", "subgrade stiffness under one wheel"),
+            ),
+            (
+                "assumed: standard ballasted-track values (Zhai)",
+                (47, "c_pad"),
+                (50000.0, "N*s/m"),
+                Interval::POSITIVE,
+                ("50 kN*s/m", "rail pad damping under one wheel"),
+            ),
+            (
+                "assumed: standard ballasted-track values (Zhai)",
+                (48, "c_ballast"),
+                (58800.0, "N*s/m"),
+                Interval::POSITIVE,
+                ("58.8 kN*s/m", "ballast damping under one wheel"),
+            ),
+            (
+                "assumed: standard ballasted-track values (Zhai)",
+                (49, "c_subgrade"),
+                (31000.0, "N*s/m"),
+                Interval::POSITIVE,
+                ("31 kN*s/m", "subgrade damping under one wheel"),
+            ),
         ],
     },
-    matrices: |values| matrices(&Params::from_values(values)),
-    derivatives: |values, index| derivatives(&Params::from_values(values), index),
+    derivative_constants: &[
+        "M 0 0 1; M 1 1 1",
+        "M 5 5 1; M 6 6 1; M 8 8 1; M 9 9 1",
+        "M 11 11 1; M 12 12 1; M 16 16 1; M 17 17 1",
+        "M 21 21 1; M 22 22 1; M 25 25 1; M 26 26 1; M 29 29 1; M 30 30 1; M 33 33 1; M 34 34 1",
+        "M 2 2 1",
+        "M 3 3 1",
+        "M 4 4 1",
+        "M 7 7 1; M 10 10 1",
+        "M 13 13 1; M 18 18 1",
+        "M 14 14 1; M 19 19 1",
+        "M 15 15 1; M 20 20 1",
+        "M 23 23 1; M 27 27 1; M 31 31 1; M 35 35 1",
+        "",
+        "M 24 24 1; M 28 28 1; M 32 32 1; M 36 36 1",
+        "K 1 1 4; K 1 6 -2; K 1 9 -2; K 6 1 -2; K 6 6 2; K 9 1 -2; K 9 9 2",
+        "K 0 0 4; K 0 5 -2; K 0 8 -2; K 5 0 -2; K 5 5 2; K 8 0 -2; K 8 8 2",
+        "C 1 1 4; C 1 6 -2; C 1 9 -2; C 6 1 -2; C 6 6 2; C 9 1 -2; C 9 9 2",
+        "C 0 0 4; C 0 5 -2; C 0 8 -2; C 5 0 -2; C 5 5 2; C 8 0 -2; C 8 8 2",
+        "K 6 6 4; K 6 12 -4; K 9 9 4; K 9 17 -4; K 12 6 -4; K 12 12 4; K 17 9 -4; K 17 17 4",
+        "K 5 5 2; K 5 11 -2; K 8 8 2; K 8 16 -2; K 11 5 -2; K 11 11 2; K 16 8 -2; K 16 16 2",
+        "C 6 6 2; C 6 12 -2; C 9 9 2; C 9 17 -2; C 12 6 -2; C 12 12 2; C 17 9 -2; C 17 17 2",
+        "C 5 5 2; C 5 11 -2; C 8 8 2; C 8 16 -2; C 11 5 -2; C 11 11 2; C 16 8 -2; C 16 16 2",
+        "K 12 12 8; K 12 22 -4; K 12 26 -4; K 17 17 8; K 17 30 -4; K 17 34 -4; K 22 12 -4; K 22 22 4; K 26 12 -4; K 26 26 4; K 30 17 -4; K 30 30 4; K 34 17 -4; K 34 34 4",
+        "K 11 11 4; K 11 21 -2; K 11 25 -2; K 16 16 4; K 16 29 -2; K 16 33 -2; K 21 11 -2; K 21 21 2; K 25 11 -2; K 25 25 2; K 29 16 -2; K 29 29 2; K 33 16 -2; K 33 33 2",
+        "C 12 12 8; C 12 22 -4; C 12 26 -4; C 17 17 8; C 17 30 -4; C 17 34 -4; C 22 12 -4; C 22 22 4; C 26 12 -4; C 26 26 4; C 30 17 -4; C 30 30 4; C 34 17 -4; C 34 34 4",
+        "C 11 11 4; C 11 21 -2; C 11 25 -2; C 16 16 4; C 16 29 -2; C 16 33 -2; C 21 11 -2; C 21 21 2; C 25 11 -2; C 25 25 2; C 29 16 -2; C 29 29 2; C 33 16 -2; C 33 33 2",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "Co 2 3 -1; Co 3 4 1; Co 4 3 1; Co 5 4 -1; x 0 0 1; x 1 0 1; x 2 0 -1; x 3 0 -1; x 4 0 1; x 5 0 1; x 6 0 -1; x 7 0 -1",
+        "x 0 0 1; x 1 0 -1; x 2 0 1; x 3 0 -1; x 4 0 1; x 5 0 -1; x 6 0 1; x 7 0 -1",
+        "",
+        "",
+        "",
+        "K 21 24 -2; K 25 28 -2; K 29 32 -2; K 33 36 -2",
+        "K 24 24 2; K 28 28 2; K 32 32 2; K 36 36 2",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "",
+    ],
 };
-/// Parameter values in SI units; `Default` holds the values of the model file.
+/// Parameter values in SI units, for tests and programs that set them by name.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
     /// car body mass, kg (model file: 33740 kg; Table 1)
@@ -3189,64 +1341,61 @@ pub struct Params {
     /// subgrade damping under one wheel, N*s/m (model file: 31 kN*s/m; assumed: standard ballasted-track values (Zhai))
     pub c_subgrade: f64,
 }
-impl Default for Params {
-    fn default() -> Params {
-        Params {
-            m_c: 33740.0,
-            m_b: 400.0,
-            m_bf: 2600.0,
-            m_w: 1600.0,
-            i_cx: 56932.0,
-            i_cy: 1307220.0,
-            i_cz: 1309744.0,
-            i_bx: 307.0,
-            i_bfx: 1713.0,
-            i_bfy: 3206.0,
-            i_bfz: 4763.0,
-            i_wx: 1271.0,
-            i_wy: 117.0,
-            i_wz: 1271.0,
-            k_cb_z: 35000000.0,
-            k_cb_y: 17500000.0,
-            c_cb_z: 31100.0,
-            c_cb_y: 15600.0,
-            k_bbf_z: 457100.0,
-            k_bbf_y: 206600.0,
-            c_bbf_z: 58900.0,
-            c_bbf_y: 1000000.0,
-            k_bfwa_z: 264540.0,
-            k_bfwa_y: 11500000.0,
-            c_bfwa_z: 20600.0,
-            c_bfwa_y: 500000.0,
-            t_c: 0.8,
-            t_b: 1.127,
-            t_w: 1.079,
-            z12: 1.286,
-            z24: 0.1435,
-            z46: 0.209,
-            x12: 7.3915,
-            x46: 1.448,
-            l_a: 0.285,
-            a: 0.871,
-            conicity: 0.15,
-            f11: 7584800.0,
-            f12: 15334.0,
-            f22: 61.56,
-            f33: 8660500.0,
-            speed: 36.111111111111114,
-            r0: 0.4575,
-            g: 9.81,
-            k_pad: 60000000.0,
-            k_ballast: 240000000.0,
-            k_subgrade: 65000000.0,
-            c_pad: 50000.0,
-            c_ballast: 58800.0,
-            c_subgrade: 31000.0,
-        }
-    }
-}
 impl Params {
-    /// The values in the order of the model's parameters, as `runtime::Model` takes them.
+    /// The values of the model file.
+    pub const DEFAULTS: Params = Params {
+        m_c: 33740.0,
+        m_b: 400.0,
+        m_bf: 2600.0,
+        m_w: 1600.0,
+        i_cx: 56932.0,
+        i_cy: 1307220.0,
+        i_cz: 1309744.0,
+        i_bx: 307.0,
+        i_bfx: 1713.0,
+        i_bfy: 3206.0,
+        i_bfz: 4763.0,
+        i_wx: 1271.0,
+        i_wy: 117.0,
+        i_wz: 1271.0,
+        k_cb_z: 35000000.0,
+        k_cb_y: 17500000.0,
+        c_cb_z: 31100.0,
+        c_cb_y: 15600.0,
+        k_bbf_z: 457100.0,
+        k_bbf_y: 206600.0,
+        c_bbf_z: 58900.0,
+        c_bbf_y: 1000000.0,
+        k_bfwa_z: 264540.0,
+        k_bfwa_y: 11500000.0,
+        c_bfwa_z: 20600.0,
+        c_bfwa_y: 500000.0,
+        t_c: 0.8,
+        t_b: 1.127,
+        t_w: 1.079,
+        z12: 1.286,
+        z24: 0.1435,
+        z46: 0.209,
+        x12: 7.3915,
+        x46: 1.448,
+        l_a: 0.285,
+        a: 0.871,
+        conicity: 0.15,
+        f11: 7584800.0,
+        f12: 15334.0,
+        f22: 61.56,
+        f33: 8660500.0,
+        speed: 36.111111111111114,
+        r0: 0.4575,
+        g: 9.81,
+        k_pad: 60000000.0,
+        k_ballast: 240000000.0,
+        k_subgrade: 65000000.0,
+        c_pad: 50000.0,
+        c_ballast: 58800.0,
+        c_subgrade: 31000.0,
+    };
+    /// The values in the model's order, as `runtime::Model::with_values` takes them.
     pub fn values(&self) -> Vec<f64> {
         vec![
             self.m_c, self.m_b, self.m_bf, self.m_w, self.i_cx, self.i_cy, self.i_cz,
@@ -3259,598 +1408,1764 @@ impl Params {
             .k_ballast, self.k_subgrade, self.c_pad, self.c_ballast, self.c_subgrade
         ]
     }
-    /// The parameters from one value per parameter, in the model's order.
-    fn from_values(values: &[f64]) -> Params {
-        Params {
-            m_c: values[0],
-            m_b: values[1],
-            m_bf: values[2],
-            m_w: values[3],
-            i_cx: values[4],
-            i_cy: values[5],
-            i_cz: values[6],
-            i_bx: values[7],
-            i_bfx: values[8],
-            i_bfy: values[9],
-            i_bfz: values[10],
-            i_wx: values[11],
-            i_wy: values[12],
-            i_wz: values[13],
-            k_cb_z: values[14],
-            k_cb_y: values[15],
-            c_cb_z: values[16],
-            c_cb_y: values[17],
-            k_bbf_z: values[18],
-            k_bbf_y: values[19],
-            c_bbf_z: values[20],
-            c_bbf_y: values[21],
-            k_bfwa_z: values[22],
-            k_bfwa_y: values[23],
-            c_bfwa_z: values[24],
-            c_bfwa_y: values[25],
-            t_c: values[26],
-            t_b: values[27],
-            t_w: values[28],
-            z12: values[29],
-            z24: values[30],
-            z46: values[31],
-            x12: values[32],
-            x46: values[33],
-            l_a: values[34],
-            a: values[35],
-            conicity: values[36],
-            f11: values[37],
-            f12: values[38],
-            f22: values[39],
-            f33: values[40],
-            speed: values[41],
-            r0: values[42],
-            g: values[43],
-            k_pad: values[44],
-            k_ballast: values[45],
-            k_subgrade: values[46],
-            c_pad: values[47],
-            c_ballast: values[48],
-            c_subgrade: values[49],
-        }
-    }
 }
-/// M, C, K, Ku, Cu, the static load, Co and the input positions at `p`.
-pub fn matrices(p: &Params) -> Matrices {
-    let t0 = 4.0 * p.c_cb_y * p.z12;
-    let t1 = 2.0 * p.c_cb_y;
+/// The entries of ∂/∂m_c that depend on the parameters, at `p`.
+pub fn d_m_c(p: &[f64], d: &mut Derivatives) {
+    let t0 = p[36] * p[43] / 4.0 / p[35];
+    let t1 = -(p[35] * p[36] * p[43] / 4.0);
+    d.set(
+        &[
+            (MatrixKind::K, 21, 21, t0),
+            (MatrixKind::K, 24, 24, t1),
+            (MatrixKind::K, 25, 25, t0),
+            (MatrixKind::K, 28, 28, t1),
+            (MatrixKind::K, 29, 29, t0),
+            (MatrixKind::K, 32, 32, t1),
+            (MatrixKind::K, 33, 33, t0),
+            (MatrixKind::K, 36, 36, t1),
+            (MatrixKind::Ku, 21, 4, t0),
+            (MatrixKind::Ku, 25, 5, t0),
+            (MatrixKind::Ku, 29, 6, t0),
+            (MatrixKind::Ku, 33, 7, t0),
+        ],
+    );
+}
+/// The entries of ∂/∂m_b that depend on the parameters, at `p`.
+pub fn d_m_b(p: &[f64], d: &mut Derivatives) {
+    let t0 = p[36] * p[43] / 2.0 / p[35];
+    let t1 = -(p[35] * p[36] * p[43] / 2.0);
+    d.set(
+        &[
+            (MatrixKind::K, 21, 21, t0),
+            (MatrixKind::K, 24, 24, t1),
+            (MatrixKind::K, 25, 25, t0),
+            (MatrixKind::K, 28, 28, t1),
+            (MatrixKind::K, 29, 29, t0),
+            (MatrixKind::K, 32, 32, t1),
+            (MatrixKind::K, 33, 33, t0),
+            (MatrixKind::K, 36, 36, t1),
+            (MatrixKind::Ku, 21, 4, t0),
+            (MatrixKind::Ku, 25, 5, t0),
+            (MatrixKind::Ku, 29, 6, t0),
+            (MatrixKind::Ku, 33, 7, t0),
+        ],
+    );
+}
+/// The entries of ∂/∂m_bf that depend on the parameters, at `p`.
+pub fn d_m_bf(p: &[f64], d: &mut Derivatives) {
+    let t0 = p[36] * p[43] / 2.0 / p[35];
+    let t1 = -(p[35] * p[36] * p[43] / 2.0);
+    d.set(
+        &[
+            (MatrixKind::K, 21, 21, t0),
+            (MatrixKind::K, 24, 24, t1),
+            (MatrixKind::K, 25, 25, t0),
+            (MatrixKind::K, 28, 28, t1),
+            (MatrixKind::K, 29, 29, t0),
+            (MatrixKind::K, 32, 32, t1),
+            (MatrixKind::K, 33, 33, t0),
+            (MatrixKind::K, 36, 36, t1),
+            (MatrixKind::Ku, 21, 4, t0),
+            (MatrixKind::Ku, 25, 5, t0),
+            (MatrixKind::Ku, 29, 6, t0),
+            (MatrixKind::Ku, 33, 7, t0),
+        ],
+    );
+}
+/// The entries of ∂/∂m_w that depend on the parameters, at `p`.
+pub fn d_m_w(p: &[f64], d: &mut Derivatives) {
+    let t0 = p[36] * p[43] / p[35];
+    let t1 = -(p[35] * p[36] * p[43]);
+    d.set(
+        &[
+            (MatrixKind::K, 21, 21, t0),
+            (MatrixKind::K, 24, 24, t1),
+            (MatrixKind::K, 25, 25, t0),
+            (MatrixKind::K, 28, 28, t1),
+            (MatrixKind::K, 29, 29, t0),
+            (MatrixKind::K, 32, 32, t1),
+            (MatrixKind::K, 33, 33, t0),
+            (MatrixKind::K, 36, 36, t1),
+            (MatrixKind::Ku, 21, 4, t0),
+            (MatrixKind::Ku, 25, 5, t0),
+            (MatrixKind::Ku, 29, 6, t0),
+            (MatrixKind::Ku, 33, 7, t0),
+        ],
+    );
+}
+/// The entries of ∂/∂i_wy that depend on the parameters, at `p`.
+pub fn d_i_wy(p: &[f64], d: &mut Derivatives) {
+    let t0 = p[41] / p[42];
+    let t1 = -t0;
+    d.set(
+        &[
+            (MatrixKind::C, 23, 24, t1),
+            (MatrixKind::C, 24, 23, t0),
+            (MatrixKind::C, 27, 28, t1),
+            (MatrixKind::C, 28, 27, t0),
+            (MatrixKind::C, 31, 32, t1),
+            (MatrixKind::C, 32, 31, t0),
+            (MatrixKind::C, 35, 36, t1),
+            (MatrixKind::C, 36, 35, t0),
+        ],
+    );
+}
+/// The entries of ∂/∂k_cb_z that depend on the parameters, at `p`.
+pub fn d_k_cb_z(p: &[f64], d: &mut Derivatives) {
+    let t0 = f64::powi(p[26], 2);
+    let t1 = 2.0 * t0;
     let t2 = -t1;
-    let t3 = 2.0 * p.c_cb_z;
+    let t3 = 2.0 * p[32];
     let t4 = -t3;
-    let t5 = f64::powi(p.t_c, 2);
-    let t6 = f64::powi(p.z12, 2);
-    let t7 = -(2.0 * p.c_cb_y * p.z12);
-    let t8 = 2.0 * p.c_cb_z * t5;
-    let t9 = -t8;
-    let t10 = f64::powi(p.x12, 2);
-    let t11 = 2.0 * p.c_cb_z * p.x12;
+    d.set(
+        &[
+            (MatrixKind::K, 2, 2, 4.0 * t0),
+            (MatrixKind::K, 2, 7, t2),
+            (MatrixKind::K, 2, 10, t2),
+            (MatrixKind::K, 3, 3, 4.0 * f64::powi(p[32], 2)),
+            (MatrixKind::K, 3, 6, t3),
+            (MatrixKind::K, 3, 9, t4),
+            (MatrixKind::K, 6, 3, t3),
+            (MatrixKind::K, 7, 2, t2),
+            (MatrixKind::K, 7, 7, t1),
+            (MatrixKind::K, 9, 3, t4),
+            (MatrixKind::K, 10, 2, t2),
+            (MatrixKind::K, 10, 10, t1),
+        ],
+    );
+}
+/// The entries of ∂/∂k_cb_y that depend on the parameters, at `p`.
+pub fn d_k_cb_y(p: &[f64], d: &mut Derivatives) {
+    let t0 = 4.0 * p[29];
+    let t1 = -(2.0 * p[29]);
+    let t2 = 2.0 * p[32];
+    let t3 = -t2;
+    d.set(
+        &[
+            (MatrixKind::K, 0, 2, t0),
+            (MatrixKind::K, 2, 0, t0),
+            (MatrixKind::K, 2, 2, 4.0 * f64::powi(p[29], 2)),
+            (MatrixKind::K, 2, 5, t1),
+            (MatrixKind::K, 2, 8, t1),
+            (MatrixKind::K, 4, 4, 4.0 * f64::powi(p[32], 2)),
+            (MatrixKind::K, 4, 5, t3),
+            (MatrixKind::K, 4, 8, t2),
+            (MatrixKind::K, 5, 2, t1),
+            (MatrixKind::K, 5, 4, t3),
+            (MatrixKind::K, 8, 2, t1),
+            (MatrixKind::K, 8, 4, t2),
+        ],
+    );
+}
+/// The entries of ∂/∂c_cb_z that depend on the parameters, at `p`.
+pub fn d_c_cb_z(p: &[f64], d: &mut Derivatives) {
+    let t0 = f64::powi(p[26], 2);
+    let t1 = 2.0 * t0;
+    let t2 = -t1;
+    let t3 = 2.0 * p[32];
+    let t4 = -t3;
+    d.set(
+        &[
+            (MatrixKind::C, 2, 2, 4.0 * t0),
+            (MatrixKind::C, 2, 7, t2),
+            (MatrixKind::C, 2, 10, t2),
+            (MatrixKind::C, 3, 3, 4.0 * f64::powi(p[32], 2)),
+            (MatrixKind::C, 3, 6, t3),
+            (MatrixKind::C, 3, 9, t4),
+            (MatrixKind::C, 6, 3, t3),
+            (MatrixKind::C, 7, 2, t2),
+            (MatrixKind::C, 7, 7, t1),
+            (MatrixKind::C, 9, 3, t4),
+            (MatrixKind::C, 10, 2, t2),
+            (MatrixKind::C, 10, 10, t1),
+        ],
+    );
+}
+/// The entries of ∂/∂c_cb_y that depend on the parameters, at `p`.
+pub fn d_c_cb_y(p: &[f64], d: &mut Derivatives) {
+    let t0 = 4.0 * p[29];
+    let t1 = -(2.0 * p[29]);
+    let t2 = 2.0 * p[32];
+    let t3 = -t2;
+    d.set(
+        &[
+            (MatrixKind::C, 0, 2, t0),
+            (MatrixKind::C, 2, 0, t0),
+            (MatrixKind::C, 2, 2, 4.0 * f64::powi(p[29], 2)),
+            (MatrixKind::C, 2, 5, t1),
+            (MatrixKind::C, 2, 8, t1),
+            (MatrixKind::C, 4, 4, 4.0 * f64::powi(p[32], 2)),
+            (MatrixKind::C, 4, 5, t3),
+            (MatrixKind::C, 4, 8, t2),
+            (MatrixKind::C, 5, 2, t1),
+            (MatrixKind::C, 5, 4, t3),
+            (MatrixKind::C, 8, 2, t1),
+            (MatrixKind::C, 8, 4, t2),
+        ],
+    );
+}
+/// The entries of ∂/∂k_bbf_z that depend on the parameters, at `p`.
+pub fn d_k_bbf_z(p: &[f64], d: &mut Derivatives) {
+    let t0 = f64::powi(p[27], 2);
+    let t1 = 4.0 * t0;
+    let t2 = -t1;
+    d.set(
+        &[
+            (MatrixKind::K, 7, 7, t1),
+            (MatrixKind::K, 7, 13, t2),
+            (MatrixKind::K, 10, 10, t1),
+            (MatrixKind::K, 10, 18, t2),
+            (MatrixKind::K, 13, 7, t2),
+            (MatrixKind::K, 13, 13, t1),
+            (MatrixKind::K, 18, 10, t2),
+            (MatrixKind::K, 18, 18, t1),
+        ],
+    );
+}
+/// The entries of ∂/∂k_bbf_y that depend on the parameters, at `p`.
+pub fn d_k_bbf_y(p: &[f64], d: &mut Derivatives) {
+    let t0 = f64::powi(p[27], 2);
+    let t1 = 2.0 * t0;
+    let t2 = -t1;
+    let t3 = 2.0 * p[30];
+    let t4 = -t3;
+    let t5 = f64::powi(p[30], 2);
+    let t6 = 2.0 * t5;
+    d.set(
+        &[
+            (MatrixKind::K, 4, 4, 4.0 * t0),
+            (MatrixKind::K, 4, 15, t2),
+            (MatrixKind::K, 4, 20, t2),
+            (MatrixKind::K, 5, 13, t3),
+            (MatrixKind::K, 8, 18, t3),
+            (MatrixKind::K, 11, 13, t4),
+            (MatrixKind::K, 13, 5, t3),
+            (MatrixKind::K, 13, 11, t4),
+            (MatrixKind::K, 13, 13, t6),
+            (MatrixKind::K, 15, 4, t2),
+            (MatrixKind::K, 15, 15, t1),
+            (MatrixKind::K, 16, 18, t4),
+            (MatrixKind::K, 18, 8, t3),
+            (MatrixKind::K, 18, 16, t4),
+            (MatrixKind::K, 18, 18, t6),
+            (MatrixKind::K, 20, 4, t2),
+            (MatrixKind::K, 20, 20, t1),
+        ],
+    );
+}
+/// The entries of ∂/∂c_bbf_z that depend on the parameters, at `p`.
+pub fn d_c_bbf_z(p: &[f64], d: &mut Derivatives) {
+    let t0 = f64::powi(p[27], 2);
+    let t1 = 2.0 * t0;
+    let t2 = -t1;
+    d.set(
+        &[
+            (MatrixKind::C, 7, 7, t1),
+            (MatrixKind::C, 7, 13, t2),
+            (MatrixKind::C, 10, 10, t1),
+            (MatrixKind::C, 10, 18, t2),
+            (MatrixKind::C, 13, 7, t2),
+            (MatrixKind::C, 13, 13, t1),
+            (MatrixKind::C, 18, 10, t2),
+            (MatrixKind::C, 18, 18, t1),
+        ],
+    );
+}
+/// The entries of ∂/∂c_bbf_y that depend on the parameters, at `p`.
+pub fn d_c_bbf_y(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 * p[30];
+    let t1 = -t0;
+    let t2 = f64::powi(p[30], 2);
+    let t3 = 2.0 * t2;
+    d.set(
+        &[
+            (MatrixKind::C, 5, 13, t0),
+            (MatrixKind::C, 8, 18, t0),
+            (MatrixKind::C, 11, 13, t1),
+            (MatrixKind::C, 13, 5, t0),
+            (MatrixKind::C, 13, 11, t1),
+            (MatrixKind::C, 13, 13, t3),
+            (MatrixKind::C, 16, 18, t1),
+            (MatrixKind::C, 18, 8, t0),
+            (MatrixKind::C, 18, 16, t1),
+            (MatrixKind::C, 18, 18, t3),
+        ],
+    );
+}
+/// The entries of ∂/∂k_bfwa_z that depend on the parameters, at `p`.
+pub fn d_k_bfwa_z(p: &[f64], d: &mut Derivatives) {
+    let t0 = f64::powi(p[28], 2);
+    let t1 = 8.0 * t0;
+    let t2 = 4.0 * t0;
+    let t3 = -t2;
+    let t4 = f64::powi(p[33], 2);
+    let t5 = 8.0 * t4;
+    let t6 = f64::powi(p[34], 2);
+    let t7 = 8.0 * t6;
+    let t8 = t5 + t7;
+    let t9 = 4.0 * p[33];
+    let t10 = -t9;
+    d.set(
+        &[
+            (MatrixKind::K, 13, 13, t1),
+            (MatrixKind::K, 13, 23, t3),
+            (MatrixKind::K, 13, 27, t3),
+            (MatrixKind::K, 14, 14, t8),
+            (MatrixKind::K, 14, 22, t9),
+            (MatrixKind::K, 14, 26, t10),
+            (MatrixKind::K, 18, 18, t1),
+            (MatrixKind::K, 18, 31, t3),
+            (MatrixKind::K, 18, 35, t3),
+            (MatrixKind::K, 19, 19, t8),
+            (MatrixKind::K, 19, 30, t9),
+            (MatrixKind::K, 19, 34, t10),
+            (MatrixKind::K, 22, 14, t9),
+            (MatrixKind::K, 23, 13, t3),
+            (MatrixKind::K, 23, 23, t2),
+            (MatrixKind::K, 26, 14, t10),
+            (MatrixKind::K, 27, 13, t3),
+            (MatrixKind::K, 27, 27, t2),
+            (MatrixKind::K, 30, 19, t9),
+            (MatrixKind::K, 31, 18, t3),
+            (MatrixKind::K, 31, 31, t2),
+            (MatrixKind::K, 34, 19, t10),
+            (MatrixKind::K, 35, 18, t3),
+            (MatrixKind::K, 35, 35, t2),
+        ],
+    );
+}
+/// The entries of ∂/∂k_bfwa_y that depend on the parameters, at `p`.
+pub fn d_k_bfwa_y(p: &[f64], d: &mut Derivatives) {
+    let t0 = 4.0 * p[31];
+    let t1 = f64::powi(p[31], 2);
+    let t2 = 4.0 * t1;
+    let t3 = -(2.0 * p[31]);
+    let t4 = f64::powi(p[28], 2);
+    let t5 = 4.0 * t4;
+    let t6 = f64::powi(p[33], 2);
+    let t7 = 4.0 * t6;
+    let t8 = t5 + t7;
+    let t9 = 2.0 * p[33];
+    let t10 = -t9;
+    let t11 = 2.0 * t4;
     let t12 = -t11;
-    let t13 = 2.0 * p.c_cb_y * p.x12;
-    let t14 = -t13;
-    let t15 = 2.0 * p.c_bbf_y;
-    let t16 = t1 + t15;
-    let t17 = -t15;
-    let t18 = 2.0 * p.c_bbf_y * p.z24;
-    let t19 = 2.0 * p.c_bbf_z;
-    let t20 = t3 + t19;
+    d.set(
+        &[
+            (MatrixKind::K, 11, 13, t0),
+            (MatrixKind::K, 13, 11, t0),
+            (MatrixKind::K, 13, 13, t2),
+            (MatrixKind::K, 13, 21, t3),
+            (MatrixKind::K, 13, 25, t3),
+            (MatrixKind::K, 15, 15, t8),
+            (MatrixKind::K, 15, 21, t10),
+            (MatrixKind::K, 15, 24, t12),
+            (MatrixKind::K, 15, 25, t9),
+            (MatrixKind::K, 15, 28, t12),
+            (MatrixKind::K, 16, 18, t0),
+            (MatrixKind::K, 18, 16, t0),
+            (MatrixKind::K, 18, 18, t2),
+            (MatrixKind::K, 18, 29, t3),
+            (MatrixKind::K, 18, 33, t3),
+            (MatrixKind::K, 20, 20, t8),
+            (MatrixKind::K, 20, 29, t10),
+            (MatrixKind::K, 20, 32, t12),
+            (MatrixKind::K, 20, 33, t9),
+            (MatrixKind::K, 20, 36, t12),
+            (MatrixKind::K, 21, 13, t3),
+            (MatrixKind::K, 21, 15, t10),
+            (MatrixKind::K, 24, 15, t12),
+            (MatrixKind::K, 24, 24, t11),
+            (MatrixKind::K, 25, 13, t3),
+            (MatrixKind::K, 25, 15, t9),
+            (MatrixKind::K, 28, 15, t12),
+            (MatrixKind::K, 28, 28, t11),
+            (MatrixKind::K, 29, 18, t3),
+            (MatrixKind::K, 29, 20, t10),
+            (MatrixKind::K, 32, 20, t12),
+            (MatrixKind::K, 32, 32, t11),
+            (MatrixKind::K, 33, 18, t3),
+            (MatrixKind::K, 33, 20, t9),
+            (MatrixKind::K, 36, 20, t12),
+            (MatrixKind::K, 36, 36, t11),
+        ],
+    );
+}
+/// The entries of ∂/∂c_bfwa_z that depend on the parameters, at `p`.
+pub fn d_c_bfwa_z(p: &[f64], d: &mut Derivatives) {
+    let t0 = f64::powi(p[28], 2);
+    let t1 = 8.0 * t0;
+    let t2 = 4.0 * t0;
+    let t3 = -t2;
+    let t4 = f64::powi(p[33], 2);
+    let t5 = 8.0 * t4;
+    let t6 = f64::powi(p[34], 2);
+    let t7 = 8.0 * t6;
+    let t8 = t5 + t7;
+    let t9 = 4.0 * p[33];
+    let t10 = -t9;
+    d.set(
+        &[
+            (MatrixKind::C, 13, 13, t1),
+            (MatrixKind::C, 13, 23, t3),
+            (MatrixKind::C, 13, 27, t3),
+            (MatrixKind::C, 14, 14, t8),
+            (MatrixKind::C, 14, 22, t9),
+            (MatrixKind::C, 14, 26, t10),
+            (MatrixKind::C, 18, 18, t1),
+            (MatrixKind::C, 18, 31, t3),
+            (MatrixKind::C, 18, 35, t3),
+            (MatrixKind::C, 19, 19, t8),
+            (MatrixKind::C, 19, 30, t9),
+            (MatrixKind::C, 19, 34, t10),
+            (MatrixKind::C, 22, 14, t9),
+            (MatrixKind::C, 23, 13, t3),
+            (MatrixKind::C, 23, 23, t2),
+            (MatrixKind::C, 26, 14, t10),
+            (MatrixKind::C, 27, 13, t3),
+            (MatrixKind::C, 27, 27, t2),
+            (MatrixKind::C, 30, 19, t9),
+            (MatrixKind::C, 31, 18, t3),
+            (MatrixKind::C, 31, 31, t2),
+            (MatrixKind::C, 34, 19, t10),
+            (MatrixKind::C, 35, 18, t3),
+            (MatrixKind::C, 35, 35, t2),
+        ],
+    );
+}
+/// The entries of ∂/∂c_bfwa_y that depend on the parameters, at `p`.
+pub fn d_c_bfwa_y(p: &[f64], d: &mut Derivatives) {
+    let t0 = 4.0 * p[31];
+    let t1 = f64::powi(p[31], 2);
+    let t2 = 4.0 * t1;
+    let t3 = -(2.0 * p[31]);
+    let t4 = f64::powi(p[33], 2);
+    let t5 = 4.0 * t4;
+    let t6 = 2.0 * p[33];
+    let t7 = -t6;
+    d.set(
+        &[
+            (MatrixKind::C, 11, 13, t0),
+            (MatrixKind::C, 13, 11, t0),
+            (MatrixKind::C, 13, 13, t2),
+            (MatrixKind::C, 13, 21, t3),
+            (MatrixKind::C, 13, 25, t3),
+            (MatrixKind::C, 15, 15, t5),
+            (MatrixKind::C, 15, 21, t7),
+            (MatrixKind::C, 15, 25, t6),
+            (MatrixKind::C, 16, 18, t0),
+            (MatrixKind::C, 18, 16, t0),
+            (MatrixKind::C, 18, 18, t2),
+            (MatrixKind::C, 18, 29, t3),
+            (MatrixKind::C, 18, 33, t3),
+            (MatrixKind::C, 20, 20, t5),
+            (MatrixKind::C, 20, 29, t7),
+            (MatrixKind::C, 20, 33, t6),
+            (MatrixKind::C, 21, 13, t3),
+            (MatrixKind::C, 21, 15, t7),
+            (MatrixKind::C, 25, 13, t3),
+            (MatrixKind::C, 25, 15, t6),
+            (MatrixKind::C, 29, 18, t3),
+            (MatrixKind::C, 29, 20, t7),
+            (MatrixKind::C, 33, 18, t3),
+            (MatrixKind::C, 33, 20, t6),
+        ],
+    );
+}
+/// The entries of ∂/∂t_c that depend on the parameters, at `p`.
+pub fn d_t_c(p: &[f64], d: &mut Derivatives) {
+    let t0 = 4.0 * p[16] * p[26];
+    let t1 = -t0;
+    let t2 = 4.0 * p[14] * p[26];
+    let t3 = -t2;
+    d.set(
+        &[
+            (MatrixKind::C, 2, 2, 8.0 * p[16] * p[26]),
+            (MatrixKind::C, 2, 7, t1),
+            (MatrixKind::C, 2, 10, t1),
+            (MatrixKind::C, 7, 2, t1),
+            (MatrixKind::C, 7, 7, t0),
+            (MatrixKind::C, 10, 2, t1),
+            (MatrixKind::C, 10, 10, t0),
+            (MatrixKind::K, 2, 2, 8.0 * p[14] * p[26]),
+            (MatrixKind::K, 2, 7, t3),
+            (MatrixKind::K, 2, 10, t3),
+            (MatrixKind::K, 7, 2, t3),
+            (MatrixKind::K, 7, 7, t2),
+            (MatrixKind::K, 10, 2, t3),
+            (MatrixKind::K, 10, 10, t2),
+        ],
+    );
+}
+/// The entries of ∂/∂t_b that depend on the parameters, at `p`.
+pub fn d_t_b(p: &[f64], d: &mut Derivatives) {
+    let t0 = 4.0 * p[20] * p[27];
+    let t1 = -t0;
+    let t2 = 4.0 * p[19] * p[27];
+    let t3 = -t2;
+    let t4 = 8.0 * p[18] * p[27];
+    let t5 = -t4;
+    d.set(
+        &[
+            (MatrixKind::C, 7, 7, t0),
+            (MatrixKind::C, 7, 13, t1),
+            (MatrixKind::C, 10, 10, t0),
+            (MatrixKind::C, 10, 18, t1),
+            (MatrixKind::C, 13, 7, t1),
+            (MatrixKind::C, 13, 13, t0),
+            (MatrixKind::C, 18, 10, t1),
+            (MatrixKind::C, 18, 18, t0),
+            (MatrixKind::K, 4, 4, 8.0 * p[19] * p[27]),
+            (MatrixKind::K, 4, 15, t3),
+            (MatrixKind::K, 4, 20, t3),
+            (MatrixKind::K, 7, 7, t4),
+            (MatrixKind::K, 7, 13, t5),
+            (MatrixKind::K, 10, 10, t4),
+            (MatrixKind::K, 10, 18, t5),
+            (MatrixKind::K, 13, 7, t5),
+            (MatrixKind::K, 13, 13, t4),
+            (MatrixKind::K, 15, 4, t3),
+            (MatrixKind::K, 15, 15, t2),
+            (MatrixKind::K, 18, 10, t5),
+            (MatrixKind::K, 18, 18, t4),
+            (MatrixKind::K, 20, 4, t3),
+            (MatrixKind::K, 20, 20, t2),
+        ],
+    );
+}
+/// The entries of ∂/∂t_w that depend on the parameters, at `p`.
+pub fn d_t_w(p: &[f64], d: &mut Derivatives) {
+    let t0 = 16.0 * p[24] * p[28];
+    let t1 = 8.0 * p[24] * p[28];
+    let t2 = -t1;
+    let t3 = 16.0 * p[22] * p[28];
+    let t4 = 8.0 * p[22] * p[28];
+    let t5 = -t4;
+    let t6 = 8.0 * p[23] * p[28];
+    let t7 = 4.0 * p[23] * p[28];
+    let t8 = -t7;
+    d.set(
+        &[
+            (MatrixKind::C, 13, 13, t0),
+            (MatrixKind::C, 13, 23, t2),
+            (MatrixKind::C, 13, 27, t2),
+            (MatrixKind::C, 18, 18, t0),
+            (MatrixKind::C, 18, 31, t2),
+            (MatrixKind::C, 18, 35, t2),
+            (MatrixKind::C, 23, 13, t2),
+            (MatrixKind::C, 23, 23, t1),
+            (MatrixKind::C, 27, 13, t2),
+            (MatrixKind::C, 27, 27, t1),
+            (MatrixKind::C, 31, 18, t2),
+            (MatrixKind::C, 31, 31, t1),
+            (MatrixKind::C, 35, 18, t2),
+            (MatrixKind::C, 35, 35, t1),
+            (MatrixKind::K, 13, 13, t3),
+            (MatrixKind::K, 13, 23, t5),
+            (MatrixKind::K, 13, 27, t5),
+            (MatrixKind::K, 15, 15, t6),
+            (MatrixKind::K, 15, 24, t8),
+            (MatrixKind::K, 15, 28, t8),
+            (MatrixKind::K, 18, 18, t3),
+            (MatrixKind::K, 18, 31, t5),
+            (MatrixKind::K, 18, 35, t5),
+            (MatrixKind::K, 20, 20, t6),
+            (MatrixKind::K, 20, 32, t8),
+            (MatrixKind::K, 20, 36, t8),
+            (MatrixKind::K, 23, 13, t5),
+            (MatrixKind::K, 23, 23, t4),
+            (MatrixKind::K, 24, 15, t8),
+            (MatrixKind::K, 24, 24, t7),
+            (MatrixKind::K, 27, 13, t5),
+            (MatrixKind::K, 27, 27, t4),
+            (MatrixKind::K, 28, 15, t8),
+            (MatrixKind::K, 28, 28, t7),
+            (MatrixKind::K, 31, 18, t5),
+            (MatrixKind::K, 31, 31, t4),
+            (MatrixKind::K, 32, 20, t8),
+            (MatrixKind::K, 32, 32, t7),
+            (MatrixKind::K, 35, 18, t5),
+            (MatrixKind::K, 35, 35, t4),
+            (MatrixKind::K, 36, 20, t8),
+            (MatrixKind::K, 36, 36, t7),
+        ],
+    );
+}
+/// The entries of ∂/∂z12 that depend on the parameters, at `p`.
+pub fn d_z12(p: &[f64], d: &mut Derivatives) {
+    let t0 = 4.0 * p[17];
+    let t1 = -(2.0 * p[17]);
+    let t2 = 4.0 * p[15];
+    let t3 = -(2.0 * p[15]);
+    d.set(
+        &[
+            (MatrixKind::C, 0, 2, t0),
+            (MatrixKind::C, 2, 0, t0),
+            (MatrixKind::C, 2, 2, 8.0 * p[17] * p[29]),
+            (MatrixKind::C, 2, 5, t1),
+            (MatrixKind::C, 2, 8, t1),
+            (MatrixKind::C, 5, 2, t1),
+            (MatrixKind::C, 8, 2, t1),
+            (MatrixKind::K, 0, 2, t2),
+            (MatrixKind::K, 2, 0, t2),
+            (MatrixKind::K, 2, 2, 8.0 * p[15] * p[29]),
+            (MatrixKind::K, 2, 5, t3),
+            (MatrixKind::K, 2, 8, t3),
+            (MatrixKind::K, 5, 2, t3),
+            (MatrixKind::K, 8, 2, t3),
+        ],
+    );
+}
+/// The entries of ∂/∂z24 that depend on the parameters, at `p`.
+pub fn d_z24(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 * p[21];
+    let t1 = -t0;
+    let t2 = 4.0 * p[21] * p[30];
+    let t3 = 2.0 * p[19];
+    let t4 = -t3;
+    let t5 = 4.0 * p[19] * p[30];
+    d.set(
+        &[
+            (MatrixKind::C, 5, 13, t0),
+            (MatrixKind::C, 8, 18, t0),
+            (MatrixKind::C, 11, 13, t1),
+            (MatrixKind::C, 13, 5, t0),
+            (MatrixKind::C, 13, 11, t1),
+            (MatrixKind::C, 13, 13, t2),
+            (MatrixKind::C, 16, 18, t1),
+            (MatrixKind::C, 18, 8, t0),
+            (MatrixKind::C, 18, 16, t1),
+            (MatrixKind::C, 18, 18, t2),
+            (MatrixKind::K, 5, 13, t3),
+            (MatrixKind::K, 8, 18, t3),
+            (MatrixKind::K, 11, 13, t4),
+            (MatrixKind::K, 13, 5, t3),
+            (MatrixKind::K, 13, 11, t4),
+            (MatrixKind::K, 13, 13, t5),
+            (MatrixKind::K, 16, 18, t4),
+            (MatrixKind::K, 18, 8, t3),
+            (MatrixKind::K, 18, 16, t4),
+            (MatrixKind::K, 18, 18, t5),
+        ],
+    );
+}
+/// The entries of ∂/∂z46 that depend on the parameters, at `p`.
+pub fn d_z46(p: &[f64], d: &mut Derivatives) {
+    let t0 = 4.0 * p[25];
+    let t1 = 8.0 * p[25] * p[31];
+    let t2 = -(2.0 * p[25]);
+    let t3 = 4.0 * p[23];
+    let t4 = 8.0 * p[23] * p[31];
+    let t5 = -(2.0 * p[23]);
+    d.set(
+        &[
+            (MatrixKind::C, 11, 13, t0),
+            (MatrixKind::C, 13, 11, t0),
+            (MatrixKind::C, 13, 13, t1),
+            (MatrixKind::C, 13, 21, t2),
+            (MatrixKind::C, 13, 25, t2),
+            (MatrixKind::C, 16, 18, t0),
+            (MatrixKind::C, 18, 16, t0),
+            (MatrixKind::C, 18, 18, t1),
+            (MatrixKind::C, 18, 29, t2),
+            (MatrixKind::C, 18, 33, t2),
+            (MatrixKind::C, 21, 13, t2),
+            (MatrixKind::C, 25, 13, t2),
+            (MatrixKind::C, 29, 18, t2),
+            (MatrixKind::C, 33, 18, t2),
+            (MatrixKind::K, 11, 13, t3),
+            (MatrixKind::K, 13, 11, t3),
+            (MatrixKind::K, 13, 13, t4),
+            (MatrixKind::K, 13, 21, t5),
+            (MatrixKind::K, 13, 25, t5),
+            (MatrixKind::K, 16, 18, t3),
+            (MatrixKind::K, 18, 16, t3),
+            (MatrixKind::K, 18, 18, t4),
+            (MatrixKind::K, 18, 29, t5),
+            (MatrixKind::K, 18, 33, t5),
+            (MatrixKind::K, 21, 13, t5),
+            (MatrixKind::K, 25, 13, t5),
+            (MatrixKind::K, 29, 18, t5),
+            (MatrixKind::K, 33, 18, t5),
+        ],
+    );
+}
+/// The entries of ∂/∂x12 that depend on the parameters, at `p`.
+pub fn d_x12(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 * p[16];
+    let t1 = -t0;
+    let t2 = 2.0 * p[17];
+    let t3 = -t2;
+    let t4 = 2.0 * p[14];
+    let t5 = -t4;
+    let t6 = 2.0 * p[15];
+    let t7 = -t6;
+    d.set(
+        &[
+            (MatrixKind::C, 3, 3, 8.0 * p[16] * p[32]),
+            (MatrixKind::C, 3, 6, t0),
+            (MatrixKind::C, 3, 9, t1),
+            (MatrixKind::C, 4, 4, 8.0 * p[17] * p[32]),
+            (MatrixKind::C, 4, 5, t3),
+            (MatrixKind::C, 4, 8, t2),
+            (MatrixKind::C, 5, 4, t3),
+            (MatrixKind::C, 6, 3, t0),
+            (MatrixKind::C, 8, 4, t2),
+            (MatrixKind::C, 9, 3, t1),
+            (MatrixKind::K, 3, 3, 8.0 * p[14] * p[32]),
+            (MatrixKind::K, 3, 6, t4),
+            (MatrixKind::K, 3, 9, t5),
+            (MatrixKind::K, 4, 4, 8.0 * p[15] * p[32]),
+            (MatrixKind::K, 4, 5, t7),
+            (MatrixKind::K, 4, 8, t6),
+            (MatrixKind::K, 5, 4, t7),
+            (MatrixKind::K, 6, 3, t4),
+            (MatrixKind::K, 8, 4, t6),
+            (MatrixKind::K, 9, 3, t5),
+        ],
+    );
+}
+/// The entries of ∂/∂x46 that depend on the parameters, at `p`.
+pub fn d_x46(p: &[f64], d: &mut Derivatives) {
+    let t0 = 16.0 * p[24] * p[33];
+    let t1 = 4.0 * p[24];
+    let t2 = -t1;
+    let t3 = 8.0 * p[25] * p[33];
+    let t4 = 2.0 * p[25];
+    let t5 = -t4;
+    let t6 = 16.0 * p[22] * p[33];
+    let t7 = 4.0 * p[22];
+    let t8 = -t7;
+    let t9 = 8.0 * p[23] * p[33];
+    let t10 = 2.0 * p[23];
+    let t11 = -t10;
+    d.set(
+        &[
+            (MatrixKind::C, 14, 14, t0),
+            (MatrixKind::C, 14, 22, t1),
+            (MatrixKind::C, 14, 26, t2),
+            (MatrixKind::C, 15, 15, t3),
+            (MatrixKind::C, 15, 21, t5),
+            (MatrixKind::C, 15, 25, t4),
+            (MatrixKind::C, 19, 19, t0),
+            (MatrixKind::C, 19, 30, t1),
+            (MatrixKind::C, 19, 34, t2),
+            (MatrixKind::C, 20, 20, t3),
+            (MatrixKind::C, 20, 29, t5),
+            (MatrixKind::C, 20, 33, t4),
+            (MatrixKind::C, 21, 15, t5),
+            (MatrixKind::C, 22, 14, t1),
+            (MatrixKind::C, 25, 15, t4),
+            (MatrixKind::C, 26, 14, t2),
+            (MatrixKind::C, 29, 20, t5),
+            (MatrixKind::C, 30, 19, t1),
+            (MatrixKind::C, 33, 20, t4),
+            (MatrixKind::C, 34, 19, t2),
+            (MatrixKind::K, 14, 14, t6),
+            (MatrixKind::K, 14, 22, t7),
+            (MatrixKind::K, 14, 26, t8),
+            (MatrixKind::K, 15, 15, t9),
+            (MatrixKind::K, 15, 21, t11),
+            (MatrixKind::K, 15, 25, t10),
+            (MatrixKind::K, 19, 19, t6),
+            (MatrixKind::K, 19, 30, t7),
+            (MatrixKind::K, 19, 34, t8),
+            (MatrixKind::K, 20, 20, t9),
+            (MatrixKind::K, 20, 29, t11),
+            (MatrixKind::K, 20, 33, t10),
+            (MatrixKind::K, 21, 15, t11),
+            (MatrixKind::K, 22, 14, t7),
+            (MatrixKind::K, 25, 15, t10),
+            (MatrixKind::K, 26, 14, t8),
+            (MatrixKind::K, 29, 20, t11),
+            (MatrixKind::K, 30, 19, t7),
+            (MatrixKind::K, 33, 20, t10),
+            (MatrixKind::K, 34, 19, t8),
+        ],
+    );
+}
+/// The entries of ∂/∂l_a that depend on the parameters, at `p`.
+pub fn d_l_a(p: &[f64], d: &mut Derivatives) {
+    let t0 = 16.0 * p[24] * p[34];
+    let t1 = 16.0 * p[22] * p[34];
+    d.set(
+        &[
+            (MatrixKind::C, 14, 14, t0),
+            (MatrixKind::C, 19, 19, t0),
+            (MatrixKind::K, 14, 14, t1),
+            (MatrixKind::K, 19, 19, t1),
+        ],
+    );
+}
+/// The entries of ∂/∂a that depend on the parameters, at `p`.
+pub fn d_a(p: &[f64], d: &mut Derivatives) {
+    let t0 = 1.0 / f64::powi(p[47], 1);
+    let t1 = 1.0 / f64::powi(p[48], 1);
+    let t2 = 1.0 / f64::powi(p[49], 1);
+    let t3 = t0 + t1 + t2;
+    let t4 = 4.0 * p[35] / t3;
+    let t5 = 4.0 * p[35] * p[40] / p[41];
+    let t6 = -p[3] * p[36] * p[43] / f64::powi(p[35], 2)
+        - p[1] * p[36] * p[43] / 2.0 / f64::powi(p[35], 2)
+        - p[2] * p[36] * p[43] / 2.0 / f64::powi(p[35], 2)
+        - p[0] * p[36] * p[43] / 4.0 / f64::powi(p[35], 2);
+    let t7 = 1.0 / f64::powi(p[44], 1);
+    let t8 = 1.0 / f64::powi(p[45], 1);
+    let t9 = 1.0 / f64::powi(p[46], 1);
+    let t10 = t7 + t8 + t9;
+    let t11 = 4.0 * p[35] / t10;
+    let t12 = 2.0 * p[36] * p[40] / p[42];
+    let t13 = -p[3] * p[36] * p[43] - p[1] * p[36] * p[43] / 2.0
+        - p[2] * p[36] * p[43] / 2.0 - p[0] * p[36] * p[43] / 4.0;
+    d.set(
+        &[
+            (MatrixKind::C, 23, 23, t4),
+            (MatrixKind::C, 24, 24, t5),
+            (MatrixKind::C, 27, 27, t4),
+            (MatrixKind::C, 28, 28, t5),
+            (MatrixKind::C, 31, 31, t4),
+            (MatrixKind::C, 32, 32, t5),
+            (MatrixKind::C, 35, 35, t4),
+            (MatrixKind::C, 36, 36, t5),
+            (MatrixKind::K, 21, 21, t6),
+            (MatrixKind::K, 23, 23, t11),
+            (MatrixKind::K, 24, 21, t12),
+            (MatrixKind::K, 24, 24, t13),
+            (MatrixKind::K, 25, 25, t6),
+            (MatrixKind::K, 27, 27, t11),
+            (MatrixKind::K, 28, 25, t12),
+            (MatrixKind::K, 28, 28, t13),
+            (MatrixKind::K, 29, 29, t6),
+            (MatrixKind::K, 31, 31, t11),
+            (MatrixKind::K, 32, 29, t12),
+            (MatrixKind::K, 32, 32, t13),
+            (MatrixKind::K, 33, 33, t6),
+            (MatrixKind::K, 35, 35, t11),
+            (MatrixKind::K, 36, 33, t12),
+            (MatrixKind::K, 36, 36, t13),
+            (MatrixKind::Ku, 21, 4, t6),
+            (MatrixKind::Ku, 24, 4, t12),
+            (MatrixKind::Ku, 25, 5, t6),
+            (MatrixKind::Ku, 28, 5, t12),
+            (MatrixKind::Ku, 29, 6, t6),
+            (MatrixKind::Ku, 32, 6, t12),
+            (MatrixKind::Ku, 33, 7, t6),
+            (MatrixKind::Ku, 36, 7, t12),
+        ],
+    );
+}
+/// The entries of ∂/∂conicity that depend on the parameters, at `p`.
+pub fn d_conicity(p: &[f64], d: &mut Derivatives) {
+    let t0 = p[1] * p[43] / 2.0 / p[35];
+    let t1 = p[2] * p[43] / 2.0 / p[35];
+    let t2 = p[0] * p[43] / 4.0 / p[35];
+    let t3 = p[3] * p[43] / p[35];
+    let t4 = t0 + t1 + t2 + t3;
+    let t5 = 2.0 * p[35] * p[40] / p[42];
+    let t6 = -p[3] * p[35] * p[43] - p[1] * p[35] * p[43] / 2.0
+        - p[2] * p[35] * p[43] / 2.0 - p[0] * p[35] * p[43] / 4.0;
+    d.set(
+        &[
+            (MatrixKind::K, 21, 21, t4),
+            (MatrixKind::K, 24, 21, t5),
+            (MatrixKind::K, 24, 24, t6),
+            (MatrixKind::K, 25, 25, t4),
+            (MatrixKind::K, 28, 25, t5),
+            (MatrixKind::K, 28, 28, t6),
+            (MatrixKind::K, 29, 29, t4),
+            (MatrixKind::K, 32, 29, t5),
+            (MatrixKind::K, 32, 32, t6),
+            (MatrixKind::K, 33, 33, t4),
+            (MatrixKind::K, 36, 33, t5),
+            (MatrixKind::K, 36, 36, t6),
+            (MatrixKind::Ku, 21, 4, t4),
+            (MatrixKind::Ku, 24, 4, t5),
+            (MatrixKind::Ku, 25, 5, t4),
+            (MatrixKind::Ku, 28, 5, t5),
+            (MatrixKind::Ku, 29, 6, t4),
+            (MatrixKind::Ku, 32, 6, t5),
+            (MatrixKind::Ku, 33, 7, t4),
+            (MatrixKind::Ku, 36, 7, t5),
+        ],
+    );
+}
+/// The entries of ∂/∂f11 that depend on the parameters, at `p`.
+pub fn d_f11(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 / p[41];
+    d.set(
+        &[
+            (MatrixKind::C, 21, 21, t0),
+            (MatrixKind::C, 25, 25, t0),
+            (MatrixKind::C, 29, 29, t0),
+            (MatrixKind::C, 33, 33, t0),
+            (MatrixKind::Cu, 21, 4, t0),
+            (MatrixKind::Cu, 25, 5, t0),
+            (MatrixKind::Cu, 29, 6, t0),
+            (MatrixKind::Cu, 33, 7, t0),
+        ],
+    );
+}
+/// The entries of ∂/∂f12 that depend on the parameters, at `p`.
+pub fn d_f12(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 / p[41];
+    let t1 = -t0;
+    d.set(
+        &[
+            (MatrixKind::C, 21, 24, t0),
+            (MatrixKind::C, 24, 21, t1),
+            (MatrixKind::C, 25, 28, t0),
+            (MatrixKind::C, 28, 25, t1),
+            (MatrixKind::C, 29, 32, t0),
+            (MatrixKind::C, 32, 29, t1),
+            (MatrixKind::C, 33, 36, t0),
+            (MatrixKind::C, 36, 33, t1),
+            (MatrixKind::Cu, 24, 4, t1),
+            (MatrixKind::Cu, 28, 5, t1),
+            (MatrixKind::Cu, 32, 6, t1),
+            (MatrixKind::Cu, 36, 7, t1),
+        ],
+    );
+}
+/// The entries of ∂/∂f22 that depend on the parameters, at `p`.
+pub fn d_f22(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 / p[41];
+    d.set(
+        &[
+            (MatrixKind::C, 24, 24, t0),
+            (MatrixKind::C, 28, 28, t0),
+            (MatrixKind::C, 32, 32, t0),
+            (MatrixKind::C, 36, 36, t0),
+        ],
+    );
+}
+/// The entries of ∂/∂f33 that depend on the parameters, at `p`.
+pub fn d_f33(p: &[f64], d: &mut Derivatives) {
+    let t0 = f64::powi(p[35], 2);
+    let t1 = 2.0 * t0 / p[41];
+    let t2 = 2.0 * p[35] * p[36] / p[42];
+    d.set(
+        &[
+            (MatrixKind::C, 24, 24, t1),
+            (MatrixKind::C, 28, 28, t1),
+            (MatrixKind::C, 32, 32, t1),
+            (MatrixKind::C, 36, 36, t1),
+            (MatrixKind::K, 24, 21, t2),
+            (MatrixKind::K, 28, 25, t2),
+            (MatrixKind::K, 32, 29, t2),
+            (MatrixKind::K, 36, 33, t2),
+            (MatrixKind::Ku, 24, 4, t2),
+            (MatrixKind::Ku, 28, 5, t2),
+            (MatrixKind::Ku, 32, 6, t2),
+            (MatrixKind::Ku, 36, 7, t2),
+        ],
+    );
+}
+/// The entries of ∂/∂speed that depend on the parameters, at `p`.
+pub fn d_speed(p: &[f64], d: &mut Derivatives) {
+    let t0 = -(2.0 * p[37] / f64::powi(p[41], 2));
+    let t1 = 2.0 * p[38] / f64::powi(p[41], 2);
+    let t2 = -t1;
+    let t3 = p[12] / p[42];
+    let t4 = -t3;
+    let t5 = f64::powi(p[35], 2);
+    let t6 = -2.0 * p[39] / f64::powi(p[41], 2) - 2.0 * p[40] * t5 / f64::powi(p[41], 2);
+    d.set(
+        &[
+            (MatrixKind::C, 21, 21, t0),
+            (MatrixKind::C, 21, 24, t2),
+            (MatrixKind::C, 23, 24, t4),
+            (MatrixKind::C, 24, 21, t1),
+            (MatrixKind::C, 24, 23, t3),
+            (MatrixKind::C, 24, 24, t6),
+            (MatrixKind::C, 25, 25, t0),
+            (MatrixKind::C, 25, 28, t2),
+            (MatrixKind::C, 27, 28, t4),
+            (MatrixKind::C, 28, 25, t1),
+            (MatrixKind::C, 28, 27, t3),
+            (MatrixKind::C, 28, 28, t6),
+            (MatrixKind::C, 29, 29, t0),
+            (MatrixKind::C, 29, 32, t2),
+            (MatrixKind::C, 31, 32, t4),
+            (MatrixKind::C, 32, 29, t1),
+            (MatrixKind::C, 32, 31, t3),
+            (MatrixKind::C, 32, 32, t6),
+            (MatrixKind::C, 33, 33, t0),
+            (MatrixKind::C, 33, 36, t2),
+            (MatrixKind::C, 35, 36, t4),
+            (MatrixKind::C, 36, 33, t1),
+            (MatrixKind::C, 36, 35, t3),
+            (MatrixKind::C, 36, 36, t6),
+            (MatrixKind::Cu, 21, 4, t0),
+            (MatrixKind::Cu, 24, 4, t1),
+            (MatrixKind::Cu, 25, 5, t0),
+            (MatrixKind::Cu, 28, 5, t1),
+            (MatrixKind::Cu, 29, 6, t0),
+            (MatrixKind::Cu, 32, 6, t1),
+            (MatrixKind::Cu, 33, 7, t0),
+            (MatrixKind::Cu, 36, 7, t1),
+        ],
+    );
+}
+/// The entries of ∂/∂r0 that depend on the parameters, at `p`.
+pub fn d_r0(p: &[f64], d: &mut Derivatives) {
+    let t0 = p[12] * p[41] / f64::powi(p[42], 2);
+    let t1 = -t0;
+    let t2 = -(2.0 * p[35] * p[36] * p[40] / f64::powi(p[42], 2));
+    d.set(
+        &[
+            (MatrixKind::C, 23, 24, t0),
+            (MatrixKind::C, 24, 23, t1),
+            (MatrixKind::C, 27, 28, t0),
+            (MatrixKind::C, 28, 27, t1),
+            (MatrixKind::C, 31, 32, t0),
+            (MatrixKind::C, 32, 31, t1),
+            (MatrixKind::C, 35, 36, t0),
+            (MatrixKind::C, 36, 35, t1),
+            (MatrixKind::K, 24, 21, t2),
+            (MatrixKind::K, 28, 25, t2),
+            (MatrixKind::K, 32, 29, t2),
+            (MatrixKind::K, 36, 33, t2),
+            (MatrixKind::Ku, 24, 4, t2),
+            (MatrixKind::Ku, 28, 5, t2),
+            (MatrixKind::Ku, 32, 6, t2),
+            (MatrixKind::Ku, 36, 7, t2),
+        ],
+    );
+}
+/// The entries of ∂/∂g that depend on the parameters, at `p`.
+pub fn d_g(p: &[f64], d: &mut Derivatives) {
+    let t0 = p[1] * p[36] / 2.0 / p[35];
+    let t1 = p[2] * p[36] / 2.0 / p[35];
+    let t2 = p[0] * p[36] / 4.0 / p[35];
+    let t3 = p[3] * p[36] / p[35];
+    let t4 = t0 + t1 + t2 + t3;
+    let t5 = -p[3] * p[35] * p[36] - p[1] * p[35] * p[36] / 2.0
+        - p[2] * p[35] * p[36] / 2.0 - p[0] * p[35] * p[36] / 4.0;
+    d.set(
+        &[
+            (MatrixKind::K, 21, 21, t4),
+            (MatrixKind::K, 24, 24, t5),
+            (MatrixKind::K, 25, 25, t4),
+            (MatrixKind::K, 28, 28, t5),
+            (MatrixKind::K, 29, 29, t4),
+            (MatrixKind::K, 32, 32, t5),
+            (MatrixKind::K, 33, 33, t4),
+            (MatrixKind::K, 36, 36, t5),
+            (MatrixKind::Ku, 21, 4, t4),
+            (MatrixKind::Ku, 25, 5, t4),
+            (MatrixKind::Ku, 29, 6, t4),
+            (MatrixKind::Ku, 33, 7, t4),
+        ],
+    );
+}
+/// The entries of ∂/∂k_pad that depend on the parameters, at `p`.
+pub fn d_k_pad(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 / p[44] / p[45];
+    let t1 = 2.0 / p[44] / p[46];
+    let t2 = 2.0 / p[45] / p[46];
+    let t3 = 1.0 / f64::powi(p[44], 2);
+    let t4 = 1.0 / f64::powi(p[45], 2);
+    let t5 = 1.0 / f64::powi(p[46], 2);
+    let t6 = t0 + t1 + t2 + t3 + t4 + t5;
+    let t7 = 2.0 / f64::powi(p[44], 2) / t6;
+    let t8 = f64::powi(p[35], 2);
+    let t9 = 2.0 * t8 / f64::powi(p[44], 2) / t6;
+    d.set(
+        &[
+            (MatrixKind::K, 22, 22, t7),
+            (MatrixKind::K, 23, 23, t9),
+            (MatrixKind::K, 26, 26, t7),
+            (MatrixKind::K, 27, 27, t9),
+            (MatrixKind::K, 30, 30, t7),
+            (MatrixKind::K, 31, 31, t9),
+            (MatrixKind::K, 34, 34, t7),
+            (MatrixKind::K, 35, 35, t9),
+            (MatrixKind::Ku, 22, 0, t7),
+            (MatrixKind::Ku, 26, 1, t7),
+            (MatrixKind::Ku, 30, 2, t7),
+            (MatrixKind::Ku, 34, 3, t7),
+        ],
+    );
+}
+/// The entries of ∂/∂k_ballast that depend on the parameters, at `p`.
+pub fn d_k_ballast(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 / p[44] / p[45];
+    let t1 = 2.0 / p[44] / p[46];
+    let t2 = 2.0 / p[45] / p[46];
+    let t3 = 1.0 / f64::powi(p[44], 2);
+    let t4 = 1.0 / f64::powi(p[45], 2);
+    let t5 = 1.0 / f64::powi(p[46], 2);
+    let t6 = t0 + t1 + t2 + t3 + t4 + t5;
+    let t7 = 2.0 / f64::powi(p[45], 2) / t6;
+    let t8 = f64::powi(p[35], 2);
+    let t9 = 2.0 * t8 / f64::powi(p[45], 2) / t6;
+    d.set(
+        &[
+            (MatrixKind::K, 22, 22, t7),
+            (MatrixKind::K, 23, 23, t9),
+            (MatrixKind::K, 26, 26, t7),
+            (MatrixKind::K, 27, 27, t9),
+            (MatrixKind::K, 30, 30, t7),
+            (MatrixKind::K, 31, 31, t9),
+            (MatrixKind::K, 34, 34, t7),
+            (MatrixKind::K, 35, 35, t9),
+            (MatrixKind::Ku, 22, 0, t7),
+            (MatrixKind::Ku, 26, 1, t7),
+            (MatrixKind::Ku, 30, 2, t7),
+            (MatrixKind::Ku, 34, 3, t7),
+        ],
+    );
+}
+/// The entries of ∂/∂k_subgrade that depend on the parameters, at `p`.
+pub fn d_k_subgrade(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 / p[44] / p[45];
+    let t1 = 2.0 / p[44] / p[46];
+    let t2 = 2.0 / p[45] / p[46];
+    let t3 = 1.0 / f64::powi(p[44], 2);
+    let t4 = 1.0 / f64::powi(p[45], 2);
+    let t5 = 1.0 / f64::powi(p[46], 2);
+    let t6 = t0 + t1 + t2 + t3 + t4 + t5;
+    let t7 = 2.0 / f64::powi(p[46], 2) / t6;
+    let t8 = f64::powi(p[35], 2);
+    let t9 = 2.0 * t8 / f64::powi(p[46], 2) / t6;
+    d.set(
+        &[
+            (MatrixKind::K, 22, 22, t7),
+            (MatrixKind::K, 23, 23, t9),
+            (MatrixKind::K, 26, 26, t7),
+            (MatrixKind::K, 27, 27, t9),
+            (MatrixKind::K, 30, 30, t7),
+            (MatrixKind::K, 31, 31, t9),
+            (MatrixKind::K, 34, 34, t7),
+            (MatrixKind::K, 35, 35, t9),
+            (MatrixKind::Ku, 22, 0, t7),
+            (MatrixKind::Ku, 26, 1, t7),
+            (MatrixKind::Ku, 30, 2, t7),
+            (MatrixKind::Ku, 34, 3, t7),
+        ],
+    );
+}
+/// The entries of ∂/∂c_pad that depend on the parameters, at `p`.
+pub fn d_c_pad(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 / p[47] / p[48];
+    let t1 = 2.0 / p[47] / p[49];
+    let t2 = 2.0 / p[48] / p[49];
+    let t3 = 1.0 / f64::powi(p[47], 2);
+    let t4 = 1.0 / f64::powi(p[48], 2);
+    let t5 = 1.0 / f64::powi(p[49], 2);
+    let t6 = t0 + t1 + t2 + t3 + t4 + t5;
+    let t7 = 2.0 / f64::powi(p[47], 2) / t6;
+    let t8 = f64::powi(p[35], 2);
+    let t9 = 2.0 * t8 / f64::powi(p[47], 2) / t6;
+    d.set(
+        &[
+            (MatrixKind::C, 22, 22, t7),
+            (MatrixKind::C, 23, 23, t9),
+            (MatrixKind::C, 26, 26, t7),
+            (MatrixKind::C, 27, 27, t9),
+            (MatrixKind::C, 30, 30, t7),
+            (MatrixKind::C, 31, 31, t9),
+            (MatrixKind::C, 34, 34, t7),
+            (MatrixKind::C, 35, 35, t9),
+            (MatrixKind::Cu, 22, 0, t7),
+            (MatrixKind::Cu, 26, 1, t7),
+            (MatrixKind::Cu, 30, 2, t7),
+            (MatrixKind::Cu, 34, 3, t7),
+        ],
+    );
+}
+/// The entries of ∂/∂c_ballast that depend on the parameters, at `p`.
+pub fn d_c_ballast(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 / p[47] / p[48];
+    let t1 = 2.0 / p[47] / p[49];
+    let t2 = 2.0 / p[48] / p[49];
+    let t3 = 1.0 / f64::powi(p[47], 2);
+    let t4 = 1.0 / f64::powi(p[48], 2);
+    let t5 = 1.0 / f64::powi(p[49], 2);
+    let t6 = t0 + t1 + t2 + t3 + t4 + t5;
+    let t7 = 2.0 / f64::powi(p[48], 2) / t6;
+    let t8 = f64::powi(p[35], 2);
+    let t9 = 2.0 * t8 / f64::powi(p[48], 2) / t6;
+    d.set(
+        &[
+            (MatrixKind::C, 22, 22, t7),
+            (MatrixKind::C, 23, 23, t9),
+            (MatrixKind::C, 26, 26, t7),
+            (MatrixKind::C, 27, 27, t9),
+            (MatrixKind::C, 30, 30, t7),
+            (MatrixKind::C, 31, 31, t9),
+            (MatrixKind::C, 34, 34, t7),
+            (MatrixKind::C, 35, 35, t9),
+            (MatrixKind::Cu, 22, 0, t7),
+            (MatrixKind::Cu, 26, 1, t7),
+            (MatrixKind::Cu, 30, 2, t7),
+            (MatrixKind::Cu, 34, 3, t7),
+        ],
+    );
+}
+/// The entries of ∂/∂c_subgrade that depend on the parameters, at `p`.
+pub fn d_c_subgrade(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 / p[47] / p[48];
+    let t1 = 2.0 / p[47] / p[49];
+    let t2 = 2.0 / p[48] / p[49];
+    let t3 = 1.0 / f64::powi(p[47], 2);
+    let t4 = 1.0 / f64::powi(p[48], 2);
+    let t5 = 1.0 / f64::powi(p[49], 2);
+    let t6 = t0 + t1 + t2 + t3 + t4 + t5;
+    let t7 = 2.0 / f64::powi(p[49], 2) / t6;
+    let t8 = f64::powi(p[35], 2);
+    let t9 = 2.0 * t8 / f64::powi(p[49], 2) / t6;
+    d.set(
+        &[
+            (MatrixKind::C, 22, 22, t7),
+            (MatrixKind::C, 23, 23, t9),
+            (MatrixKind::C, 26, 26, t7),
+            (MatrixKind::C, 27, 27, t9),
+            (MatrixKind::C, 30, 30, t7),
+            (MatrixKind::C, 31, 31, t9),
+            (MatrixKind::C, 34, 34, t7),
+            (MatrixKind::C, 35, 35, t9),
+            (MatrixKind::Cu, 22, 0, t7),
+            (MatrixKind::Cu, 26, 1, t7),
+            (MatrixKind::Cu, 30, 2, t7),
+            (MatrixKind::Cu, 34, 3, t7),
+        ],
+    );
+}
+/// Sets the non-zero entries of M, C, K (37 × 37), Ku, Cu (37 × 8), the static load, Co (6 × 37) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
+pub fn matrices(p: &[f64], out: &mut Matrices) {
+    let t0 = p[1] * p[43];
+    let t1 = p[2] * p[43];
+    let t2 = p[3] * p[43];
+    let t3 = -p[32];
+    let t4 = 4.0 * p[17] * p[29];
+    let t5 = 2.0 * p[17];
+    let t6 = -t5;
+    let t7 = 2.0 * p[16];
+    let t8 = -t7;
+    let t9 = f64::powi(p[26], 2);
+    let t10 = f64::powi(p[29], 2);
+    let t11 = -(2.0 * p[17] * p[29]);
+    let t12 = 2.0 * p[16] * t9;
+    let t13 = -t12;
+    let t14 = f64::powi(p[32], 2);
+    let t15 = 2.0 * p[16] * p[32];
+    let t16 = -t15;
+    let t17 = 2.0 * p[17] * p[32];
+    let t18 = -t17;
+    let t19 = 2.0 * p[21];
+    let t20 = t5 + t19;
     let t21 = -t19;
-    let t22 = f64::powi(p.t_b, 2);
-    let t23 = 2.0 * p.c_bbf_z * t22;
-    let t24 = t8 + t23;
+    let t22 = 2.0 * p[21] * p[30];
+    let t23 = 2.0 * p[20];
+    let t24 = t7 + t23;
     let t25 = -t23;
-    let t26 = 4.0 * p.c_bfwa_y;
-    let t27 = t15 + t26;
-    let t28 = 4.0 * p.c_bfwa_y * p.z46;
-    let t29 = -t18 + t28;
-    let t30 = 2.0 * p.c_bfwa_y;
-    let t31 = -t30;
-    let t32 = 8.0 * p.c_bfwa_z;
-    let t33 = t19 + t32;
-    let t34 = 4.0 * p.c_bfwa_z;
+    let t26 = f64::powi(p[27], 2);
+    let t27 = 2.0 * p[20] * t26;
+    let t28 = t12 + t27;
+    let t29 = -t27;
+    let t30 = 4.0 * p[25];
+    let t31 = t19 + t30;
+    let t32 = 4.0 * p[25] * p[31];
+    let t33 = -t22 + t32;
+    let t34 = 2.0 * p[25];
     let t35 = -t34;
-    let t36 = f64::powi(p.z24, 2);
-    let t37 = 2.0 * p.c_bbf_y * t36;
-    let t38 = f64::powi(p.z46, 2);
-    let t39 = 4.0 * p.c_bfwa_y * t38;
-    let t40 = f64::powi(p.t_w, 2);
-    let t41 = 8.0 * p.c_bfwa_z * t40;
-    let t42 = t23 + t37 + t39 + t41;
-    let t43 = -(2.0 * p.c_bfwa_y * p.z46);
-    let t44 = 4.0 * p.c_bfwa_z * t40;
-    let t45 = -t44;
-    let t46 = f64::powi(p.x46, 2);
-    let t47 = 8.0 * p.c_bfwa_z * t46;
-    let t48 = f64::powi(p.l_a, 2);
-    let t49 = 8.0 * p.c_bfwa_z * t48;
-    let t50 = t47 + t49;
-    let t51 = 4.0 * p.c_bfwa_z * p.x46;
-    let t52 = -t51;
-    let t53 = 4.0 * p.c_bfwa_y * t46;
-    let t54 = 2.0 * p.c_bfwa_y * p.x46;
-    let t55 = -t54;
-    let t56 = 2.0 * p.f11 / p.speed;
-    let t57 = t30 + t56;
-    let t58 = 2.0 * p.f12 / p.speed;
-    let t59 = 1.0 / f64::powi(p.c_pad, 1);
-    let t60 = 1.0 / f64::powi(p.c_ballast, 1);
-    let t61 = 1.0 / f64::powi(p.c_subgrade, 1);
-    let t62 = t59 + t60 + t61;
-    let t63 = 2.0 / t62;
-    let t64 = t63 + t34;
-    let t65 = f64::powi(p.a, 2);
-    let t66 = 2.0 * t65 / t62;
-    let t67 = t66 + t44;
-    let t68 = p.i_wy * p.speed / p.r0;
-    let t69 = -t68;
-    let t70 = -t58;
-    let t71 = 2.0 * p.f22 / p.speed;
-    let t72 = 2.0 * p.f33 * t65 / p.speed;
-    let t73 = t71 + t72;
-    let t74 = 4.0 * p.k_cb_y * p.z12;
-    let t75 = 2.0 * p.k_cb_y;
-    let t76 = -t75;
-    let t77 = 2.0 * p.k_cb_z;
-    let t78 = -t77;
-    let t79 = -(2.0 * p.k_cb_y * p.z12);
-    let t80 = 2.0 * p.k_cb_z * t5;
-    let t81 = -t80;
-    let t82 = 2.0 * p.k_cb_z * p.x12;
-    let t83 = -t82;
-    let t84 = 2.0 * p.k_cb_y * p.x12;
+    let t36 = 8.0 * p[24];
+    let t37 = t23 + t36;
+    let t38 = 4.0 * p[24];
+    let t39 = -t38;
+    let t40 = f64::powi(p[30], 2);
+    let t41 = 2.0 * p[21] * t40;
+    let t42 = f64::powi(p[31], 2);
+    let t43 = 4.0 * p[25] * t42;
+    let t44 = f64::powi(p[28], 2);
+    let t45 = 8.0 * p[24] * t44;
+    let t46 = t27 + t41 + t43 + t45;
+    let t47 = -(2.0 * p[25] * p[31]);
+    let t48 = 4.0 * p[24] * t44;
+    let t49 = -t48;
+    let t50 = f64::powi(p[33], 2);
+    let t51 = 8.0 * p[24] * t50;
+    let t52 = f64::powi(p[34], 2);
+    let t53 = 8.0 * p[24] * t52;
+    let t54 = t51 + t53;
+    let t55 = 4.0 * p[24] * p[33];
+    let t56 = -t55;
+    let t57 = 4.0 * p[25] * t50;
+    let t58 = 2.0 * p[25] * p[33];
+    let t59 = -t58;
+    let t60 = 2.0 * p[37] / p[41];
+    let t61 = t34 + t60;
+    let t62 = 2.0 * p[38] / p[41];
+    let t63 = 1.0 / f64::powi(p[47], 1);
+    let t64 = 1.0 / f64::powi(p[48], 1);
+    let t65 = 1.0 / f64::powi(p[49], 1);
+    let t66 = t63 + t64 + t65;
+    let t67 = 2.0 / t66;
+    let t68 = t67 + t38;
+    let t69 = f64::powi(p[35], 2);
+    let t70 = 2.0 * t69 / t66;
+    let t71 = t70 + t48;
+    let t72 = p[12] * p[41] / p[42];
+    let t73 = -t72;
+    let t74 = -t62;
+    let t75 = 2.0 * p[39] / p[41];
+    let t76 = 2.0 * p[40] * t69 / p[41];
+    let t77 = t75 + t76;
+    let t78 = 4.0 * p[15] * p[29];
+    let t79 = 2.0 * p[15];
+    let t80 = -t79;
+    let t81 = 2.0 * p[14];
+    let t82 = -t81;
+    let t83 = -(2.0 * p[15] * p[29]);
+    let t84 = 2.0 * p[14] * t9;
     let t85 = -t84;
-    let t86 = 2.0 * p.k_bbf_y * t22;
+    let t86 = 2.0 * p[14] * p[32];
     let t87 = -t86;
-    let t88 = 2.0 * p.k_bbf_y;
-    let t89 = t75 + t88;
-    let t90 = -t88;
-    let t91 = 2.0 * p.k_bbf_y * p.z24;
-    let t92 = 4.0 * p.k_bbf_z;
-    let t93 = t77 + t92;
+    let t88 = 2.0 * p[15] * p[32];
+    let t89 = -t88;
+    let t90 = 2.0 * p[19] * t26;
+    let t91 = -t90;
+    let t92 = 2.0 * p[19];
+    let t93 = t79 + t92;
     let t94 = -t92;
-    let t95 = 4.0 * p.k_bbf_z * t22;
-    let t96 = t80 + t95;
-    let t97 = -t95;
-    let t98 = 4.0 * p.k_bfwa_y;
-    let t99 = t88 + t98;
-    let t100 = 4.0 * p.k_bfwa_y * p.z46;
-    let t101 = -t91 + t100;
-    let t102 = 2.0 * p.k_bfwa_y;
-    let t103 = -t102;
-    let t104 = 8.0 * p.k_bfwa_z;
-    let t105 = t92 + t104;
-    let t106 = 4.0 * p.k_bfwa_z;
+    let t95 = 2.0 * p[19] * p[30];
+    let t96 = 4.0 * p[18];
+    let t97 = t81 + t96;
+    let t98 = -t96;
+    let t99 = 4.0 * p[18] * t26;
+    let t100 = t84 + t99;
+    let t101 = -t99;
+    let t102 = 4.0 * p[23];
+    let t103 = t92 + t102;
+    let t104 = 4.0 * p[23] * p[31];
+    let t105 = -t95 + t104;
+    let t106 = 2.0 * p[23];
     let t107 = -t106;
-    let t108 = 2.0 * p.k_bbf_y * t36;
-    let t109 = 4.0 * p.k_bfwa_y * t38;
-    let t110 = 8.0 * p.k_bfwa_z * t40;
-    let t111 = t108 + t95 + t109 + t110;
-    let t112 = -(2.0 * p.k_bfwa_y * p.z46);
-    let t113 = 4.0 * p.k_bfwa_z * t40;
-    let t114 = -t113;
-    let t115 = 8.0 * p.k_bfwa_z * t46;
-    let t116 = 8.0 * p.k_bfwa_z * t48;
-    let t117 = t115 + t116;
-    let t118 = 4.0 * p.k_bfwa_z * p.x46;
-    let t119 = -t118;
-    let t120 = 4.0 * p.k_bfwa_y * t40;
-    let t121 = 4.0 * p.k_bfwa_y * t46;
-    let t122 = t86 + t120 + t121;
-    let t123 = 2.0 * p.k_bfwa_y * p.x46;
-    let t124 = -t123;
-    let t125 = 2.0 * p.k_bfwa_y * t40;
-    let t126 = -t125;
-    let t127 = p.m_b * p.conicity * p.g / 2.0 / p.a;
-    let t128 = p.m_bf * p.conicity * p.g / 2.0 / p.a;
-    let t129 = p.m_c * p.conicity * p.g / 4.0 / p.a;
-    let t130 = p.m_w * p.conicity * p.g / p.a;
-    let t131 = t127 + t128 + t129 + t102 + t130;
-    let t132 = -(2.0 * p.f11);
-    let t133 = 1.0 / f64::powi(p.k_pad, 1);
-    let t134 = 1.0 / f64::powi(p.k_ballast, 1);
-    let t135 = 1.0 / f64::powi(p.k_subgrade, 1);
-    let t136 = t133 + t134 + t135;
-    let t137 = 2.0 / t136;
-    let t138 = t137 + t106;
-    let t139 = 2.0 * t65 / t136;
-    let t140 = t139 + t113;
-    let t141 = 2.0 * p.a * p.conicity * p.f33 / p.r0;
-    let t142 = 2.0 * p.f12;
-    let t143 = -p.m_w * p.a * p.conicity * p.g - p.m_b * p.a * p.conicity * p.g / 2.0
-        - p.m_bf * p.a * p.conicity * p.g / 2.0 - p.m_c * p.a * p.conicity * p.g / 4.0
-        + t125 + t142;
-    let t144 = t127 + t128 + t129 + t130;
-    let t145 = p.m_b * p.g;
-    let t146 = p.m_bf * p.g;
-    let t147 = p.m_w * p.g;
-    let t148 = -p.x12;
-    let t149 = p.x12 + p.x46;
-    let t150 = p.x12 - p.x46;
-    let t151 = p.x46 - p.x12;
-    let t152 = -p.x12 - p.x46;
-    let mut out = Matrices::zeros(37, 8, 6);
-    out.m[(0, 0)] = p.m_c;
-    out.m[(1, 1)] = p.m_c;
-    out.m[(2, 2)] = p.i_cx;
-    out.m[(3, 3)] = p.i_cy;
-    out.m[(4, 4)] = p.i_cz;
-    out.m[(5, 5)] = p.m_b;
-    out.m[(6, 6)] = p.m_b;
-    out.m[(7, 7)] = p.i_bx;
-    out.m[(8, 8)] = p.m_b;
-    out.m[(9, 9)] = p.m_b;
-    out.m[(10, 10)] = p.i_bx;
-    out.m[(11, 11)] = p.m_bf;
-    out.m[(12, 12)] = p.m_bf;
-    out.m[(13, 13)] = p.i_bfx;
-    out.m[(14, 14)] = p.i_bfy;
-    out.m[(15, 15)] = p.i_bfz;
-    out.m[(16, 16)] = p.m_bf;
-    out.m[(17, 17)] = p.m_bf;
-    out.m[(18, 18)] = p.i_bfx;
-    out.m[(19, 19)] = p.i_bfy;
-    out.m[(20, 20)] = p.i_bfz;
-    out.m[(21, 21)] = p.m_w;
-    out.m[(22, 22)] = p.m_w;
-    out.m[(23, 23)] = p.i_wx;
-    out.m[(24, 24)] = p.i_wz;
-    out.m[(25, 25)] = p.m_w;
-    out.m[(26, 26)] = p.m_w;
-    out.m[(27, 27)] = p.i_wx;
-    out.m[(28, 28)] = p.i_wz;
-    out.m[(29, 29)] = p.m_w;
-    out.m[(30, 30)] = p.m_w;
-    out.m[(31, 31)] = p.i_wx;
-    out.m[(32, 32)] = p.i_wz;
-    out.m[(33, 33)] = p.m_w;
-    out.m[(34, 34)] = p.m_w;
-    out.m[(35, 35)] = p.i_wx;
-    out.m[(36, 36)] = p.i_wz;
-    out.c[(0, 0)] = 4.0 * p.c_cb_y;
-    out.c[(0, 2)] = t0;
-    out.c[(0, 5)] = t2;
-    out.c[(0, 8)] = t2;
-    out.c[(1, 1)] = 4.0 * p.c_cb_z;
-    out.c[(1, 6)] = t4;
-    out.c[(1, 9)] = t4;
-    out.c[(2, 0)] = t0;
-    out.c[(2, 2)] = 4.0 * p.c_cb_z * t5 + 4.0 * p.c_cb_y * t6;
-    out.c[(2, 5)] = t7;
-    out.c[(2, 7)] = t9;
-    out.c[(2, 8)] = t7;
-    out.c[(2, 10)] = t9;
-    out.c[(3, 3)] = 4.0 * p.c_cb_z * t10;
-    out.c[(3, 6)] = t11;
-    out.c[(3, 9)] = t12;
-    out.c[(4, 4)] = 4.0 * p.c_cb_y * t10;
-    out.c[(4, 5)] = t14;
-    out.c[(4, 8)] = t13;
-    out.c[(5, 0)] = t2;
-    out.c[(5, 2)] = t7;
-    out.c[(5, 4)] = t14;
-    out.c[(5, 5)] = t16;
-    out.c[(5, 11)] = t17;
-    out.c[(5, 13)] = t18;
-    out.c[(6, 1)] = t4;
-    out.c[(6, 3)] = t11;
-    out.c[(6, 6)] = t20;
-    out.c[(6, 12)] = t21;
-    out.c[(7, 2)] = t9;
-    out.c[(7, 7)] = t24;
-    out.c[(7, 13)] = t25;
-    out.c[(8, 0)] = t2;
-    out.c[(8, 2)] = t7;
-    out.c[(8, 4)] = t13;
-    out.c[(8, 8)] = t16;
-    out.c[(8, 16)] = t17;
-    out.c[(8, 18)] = t18;
-    out.c[(9, 1)] = t4;
-    out.c[(9, 3)] = t12;
-    out.c[(9, 9)] = t20;
-    out.c[(9, 17)] = t21;
-    out.c[(10, 2)] = t9;
-    out.c[(10, 10)] = t24;
-    out.c[(10, 18)] = t25;
-    out.c[(11, 5)] = t17;
-    out.c[(11, 11)] = t27;
-    out.c[(11, 13)] = t29;
-    out.c[(11, 21)] = t31;
-    out.c[(11, 25)] = t31;
-    out.c[(12, 6)] = t21;
-    out.c[(12, 12)] = t33;
-    out.c[(12, 22)] = t35;
-    out.c[(12, 26)] = t35;
-    out.c[(13, 5)] = t18;
-    out.c[(13, 7)] = t25;
-    out.c[(13, 11)] = t29;
-    out.c[(13, 13)] = t42;
-    out.c[(13, 21)] = t43;
-    out.c[(13, 23)] = t45;
-    out.c[(13, 25)] = t43;
-    out.c[(13, 27)] = t45;
-    out.c[(14, 14)] = t50;
-    out.c[(14, 22)] = t51;
-    out.c[(14, 26)] = t52;
-    out.c[(15, 15)] = t53;
-    out.c[(15, 21)] = t55;
-    out.c[(15, 25)] = t54;
-    out.c[(16, 8)] = t17;
-    out.c[(16, 16)] = t27;
-    out.c[(16, 18)] = t29;
-    out.c[(16, 29)] = t31;
-    out.c[(16, 33)] = t31;
-    out.c[(17, 9)] = t21;
-    out.c[(17, 17)] = t33;
-    out.c[(17, 30)] = t35;
-    out.c[(17, 34)] = t35;
-    out.c[(18, 8)] = t18;
-    out.c[(18, 10)] = t25;
-    out.c[(18, 16)] = t29;
-    out.c[(18, 18)] = t42;
-    out.c[(18, 29)] = t43;
-    out.c[(18, 31)] = t45;
-    out.c[(18, 33)] = t43;
-    out.c[(18, 35)] = t45;
-    out.c[(19, 19)] = t50;
-    out.c[(19, 30)] = t51;
-    out.c[(19, 34)] = t52;
-    out.c[(20, 20)] = t53;
-    out.c[(20, 29)] = t55;
-    out.c[(20, 33)] = t54;
-    out.c[(21, 11)] = t31;
-    out.c[(21, 13)] = t43;
-    out.c[(21, 15)] = t55;
-    out.c[(21, 21)] = t57;
-    out.c[(21, 24)] = t58;
-    out.c[(22, 12)] = t35;
-    out.c[(22, 14)] = t51;
-    out.c[(22, 22)] = t64;
-    out.c[(23, 13)] = t45;
-    out.c[(23, 23)] = t67;
-    out.c[(23, 24)] = t69;
-    out.c[(24, 21)] = t70;
-    out.c[(24, 23)] = t68;
-    out.c[(24, 24)] = t73;
-    out.c[(25, 11)] = t31;
-    out.c[(25, 13)] = t43;
-    out.c[(25, 15)] = t54;
-    out.c[(25, 25)] = t57;
-    out.c[(25, 28)] = t58;
-    out.c[(26, 12)] = t35;
-    out.c[(26, 14)] = t52;
-    out.c[(26, 26)] = t64;
-    out.c[(27, 13)] = t45;
-    out.c[(27, 27)] = t67;
-    out.c[(27, 28)] = t69;
-    out.c[(28, 25)] = t70;
-    out.c[(28, 27)] = t68;
-    out.c[(28, 28)] = t73;
-    out.c[(29, 16)] = t31;
-    out.c[(29, 18)] = t43;
-    out.c[(29, 20)] = t55;
-    out.c[(29, 29)] = t57;
-    out.c[(29, 32)] = t58;
-    out.c[(30, 17)] = t35;
-    out.c[(30, 19)] = t51;
-    out.c[(30, 30)] = t64;
-    out.c[(31, 18)] = t45;
-    out.c[(31, 31)] = t67;
-    out.c[(31, 32)] = t69;
-    out.c[(32, 29)] = t70;
-    out.c[(32, 31)] = t68;
-    out.c[(32, 32)] = t73;
-    out.c[(33, 16)] = t31;
-    out.c[(33, 18)] = t43;
-    out.c[(33, 20)] = t54;
-    out.c[(33, 33)] = t57;
-    out.c[(33, 36)] = t58;
-    out.c[(34, 17)] = t35;
-    out.c[(34, 19)] = t52;
-    out.c[(34, 34)] = t64;
-    out.c[(35, 18)] = t45;
-    out.c[(35, 35)] = t67;
-    out.c[(35, 36)] = t69;
-    out.c[(36, 33)] = t70;
-    out.c[(36, 35)] = t68;
-    out.c[(36, 36)] = t73;
-    out.k[(0, 0)] = 4.0 * p.k_cb_y;
-    out.k[(0, 2)] = t74;
-    out.k[(0, 5)] = t76;
-    out.k[(0, 8)] = t76;
-    out.k[(1, 1)] = 4.0 * p.k_cb_z;
-    out.k[(1, 6)] = t78;
-    out.k[(1, 9)] = t78;
-    out.k[(2, 0)] = t74;
-    out.k[(2, 2)] = 4.0 * p.k_cb_z * t5 + 4.0 * p.k_cb_y * t6;
-    out.k[(2, 5)] = t79;
-    out.k[(2, 7)] = t81;
-    out.k[(2, 8)] = t79;
-    out.k[(2, 10)] = t81;
-    out.k[(3, 3)] = 4.0 * p.k_cb_z * t10;
-    out.k[(3, 6)] = t82;
-    out.k[(3, 9)] = t83;
-    out.k[(4, 4)] = 4.0 * p.k_cb_y * t10 + 4.0 * p.k_bbf_y * t22;
-    out.k[(4, 5)] = t85;
-    out.k[(4, 8)] = t84;
-    out.k[(4, 15)] = t87;
-    out.k[(4, 20)] = t87;
-    out.k[(5, 0)] = t76;
-    out.k[(5, 2)] = t79;
-    out.k[(5, 4)] = t85;
-    out.k[(5, 5)] = t89;
-    out.k[(5, 11)] = t90;
-    out.k[(5, 13)] = t91;
-    out.k[(6, 1)] = t78;
-    out.k[(6, 3)] = t82;
-    out.k[(6, 6)] = t93;
-    out.k[(6, 12)] = t94;
-    out.k[(7, 2)] = t81;
-    out.k[(7, 7)] = t96;
-    out.k[(7, 13)] = t97;
-    out.k[(8, 0)] = t76;
-    out.k[(8, 2)] = t79;
-    out.k[(8, 4)] = t84;
-    out.k[(8, 8)] = t89;
-    out.k[(8, 16)] = t90;
-    out.k[(8, 18)] = t91;
-    out.k[(9, 1)] = t78;
-    out.k[(9, 3)] = t83;
-    out.k[(9, 9)] = t93;
-    out.k[(9, 17)] = t94;
-    out.k[(10, 2)] = t81;
-    out.k[(10, 10)] = t96;
-    out.k[(10, 18)] = t97;
-    out.k[(11, 5)] = t90;
-    out.k[(11, 11)] = t99;
-    out.k[(11, 13)] = t101;
-    out.k[(11, 21)] = t103;
-    out.k[(11, 25)] = t103;
-    out.k[(12, 6)] = t94;
-    out.k[(12, 12)] = t105;
-    out.k[(12, 22)] = t107;
-    out.k[(12, 26)] = t107;
-    out.k[(13, 5)] = t91;
-    out.k[(13, 7)] = t97;
-    out.k[(13, 11)] = t101;
-    out.k[(13, 13)] = t111;
-    out.k[(13, 21)] = t112;
-    out.k[(13, 23)] = t114;
-    out.k[(13, 25)] = t112;
-    out.k[(13, 27)] = t114;
-    out.k[(14, 14)] = t117;
-    out.k[(14, 22)] = t118;
-    out.k[(14, 26)] = t119;
-    out.k[(15, 4)] = t87;
-    out.k[(15, 15)] = t122;
-    out.k[(15, 21)] = t124;
-    out.k[(15, 24)] = t126;
-    out.k[(15, 25)] = t123;
-    out.k[(15, 28)] = t126;
-    out.k[(16, 8)] = t90;
-    out.k[(16, 16)] = t99;
-    out.k[(16, 18)] = t101;
-    out.k[(16, 29)] = t103;
-    out.k[(16, 33)] = t103;
-    out.k[(17, 9)] = t94;
-    out.k[(17, 17)] = t105;
-    out.k[(17, 30)] = t107;
-    out.k[(17, 34)] = t107;
-    out.k[(18, 8)] = t91;
-    out.k[(18, 10)] = t97;
-    out.k[(18, 16)] = t101;
-    out.k[(18, 18)] = t111;
-    out.k[(18, 29)] = t112;
-    out.k[(18, 31)] = t114;
-    out.k[(18, 33)] = t112;
-    out.k[(18, 35)] = t114;
-    out.k[(19, 19)] = t117;
-    out.k[(19, 30)] = t118;
-    out.k[(19, 34)] = t119;
-    out.k[(20, 4)] = t87;
-    out.k[(20, 20)] = t122;
-    out.k[(20, 29)] = t124;
-    out.k[(20, 32)] = t126;
-    out.k[(20, 33)] = t123;
-    out.k[(20, 36)] = t126;
-    out.k[(21, 11)] = t103;
-    out.k[(21, 13)] = t112;
-    out.k[(21, 15)] = t124;
-    out.k[(21, 21)] = t131;
-    out.k[(21, 24)] = t132;
-    out.k[(22, 12)] = t107;
-    out.k[(22, 14)] = t118;
-    out.k[(22, 22)] = t138;
-    out.k[(23, 13)] = t114;
-    out.k[(23, 23)] = t140;
-    out.k[(24, 15)] = t126;
-    out.k[(24, 21)] = t141;
-    out.k[(24, 24)] = t143;
-    out.k[(25, 11)] = t103;
-    out.k[(25, 13)] = t112;
-    out.k[(25, 15)] = t123;
-    out.k[(25, 25)] = t131;
-    out.k[(25, 28)] = t132;
-    out.k[(26, 12)] = t107;
-    out.k[(26, 14)] = t119;
-    out.k[(26, 26)] = t138;
-    out.k[(27, 13)] = t114;
-    out.k[(27, 27)] = t140;
-    out.k[(28, 15)] = t126;
-    out.k[(28, 25)] = t141;
-    out.k[(28, 28)] = t143;
-    out.k[(29, 16)] = t103;
-    out.k[(29, 18)] = t112;
-    out.k[(29, 20)] = t124;
-    out.k[(29, 29)] = t131;
-    out.k[(29, 32)] = t132;
-    out.k[(30, 17)] = t107;
-    out.k[(30, 19)] = t118;
-    out.k[(30, 30)] = t138;
-    out.k[(31, 18)] = t114;
-    out.k[(31, 31)] = t140;
-    out.k[(32, 20)] = t126;
-    out.k[(32, 29)] = t141;
-    out.k[(32, 32)] = t143;
-    out.k[(33, 16)] = t103;
-    out.k[(33, 18)] = t112;
-    out.k[(33, 20)] = t123;
-    out.k[(33, 33)] = t131;
-    out.k[(33, 36)] = t132;
-    out.k[(34, 17)] = t107;
-    out.k[(34, 19)] = t119;
-    out.k[(34, 34)] = t138;
-    out.k[(35, 18)] = t114;
-    out.k[(35, 35)] = t140;
-    out.k[(36, 20)] = t126;
-    out.k[(36, 33)] = t141;
-    out.k[(36, 36)] = t143;
-    out.ku[(21, 4)] = t144;
-    out.ku[(22, 0)] = t137;
-    out.ku[(24, 4)] = t141;
-    out.ku[(25, 5)] = t144;
-    out.ku[(26, 1)] = t137;
-    out.ku[(28, 5)] = t141;
-    out.ku[(29, 6)] = t144;
-    out.ku[(30, 2)] = t137;
-    out.ku[(32, 6)] = t141;
-    out.ku[(33, 7)] = t144;
-    out.ku[(34, 3)] = t137;
-    out.ku[(36, 7)] = t141;
-    out.cu[(21, 4)] = t56;
-    out.cu[(22, 0)] = t63;
-    out.cu[(24, 4)] = t70;
-    out.cu[(25, 5)] = t56;
-    out.cu[(26, 1)] = t63;
-    out.cu[(28, 5)] = t70;
-    out.cu[(29, 6)] = t56;
-    out.cu[(30, 2)] = t63;
-    out.cu[(32, 6)] = t70;
-    out.cu[(33, 7)] = t56;
-    out.cu[(34, 3)] = t63;
-    out.cu[(36, 7)] = t70;
-    out.static_load[1] = p.m_c * p.g;
-    out.static_load[6] = t145;
-    out.static_load[9] = t145;
-    out.static_load[12] = t146;
-    out.static_load[17] = t146;
-    out.static_load[22] = t147;
-    out.static_load[26] = t147;
-    out.static_load[30] = t147;
-    out.static_load[34] = t147;
+    let t108 = 8.0 * p[22];
+    let t109 = t96 + t108;
+    let t110 = 4.0 * p[22];
+    let t111 = -t110;
+    let t112 = 2.0 * p[19] * t40;
+    let t113 = 4.0 * p[23] * t42;
+    let t114 = 8.0 * p[22] * t44;
+    let t115 = t112 + t99 + t113 + t114;
+    let t116 = -(2.0 * p[23] * p[31]);
+    let t117 = 4.0 * p[22] * t44;
+    let t118 = -t117;
+    let t119 = 8.0 * p[22] * t50;
+    let t120 = 8.0 * p[22] * t52;
+    let t121 = t119 + t120;
+    let t122 = 4.0 * p[22] * p[33];
+    let t123 = -t122;
+    let t124 = 4.0 * p[23] * t44;
+    let t125 = 4.0 * p[23] * t50;
+    let t126 = t90 + t124 + t125;
+    let t127 = 2.0 * p[23] * p[33];
+    let t128 = -t127;
+    let t129 = 2.0 * p[23] * t44;
+    let t130 = -t129;
+    let t131 = p[1] * p[36] * p[43] / 2.0 / p[35];
+    let t132 = p[2] * p[36] * p[43] / 2.0 / p[35];
+    let t133 = p[0] * p[36] * p[43] / 4.0 / p[35];
+    let t134 = p[3] * p[36] * p[43] / p[35];
+    let t135 = t131 + t132 + t133 + t106 + t134;
+    let t136 = -(2.0 * p[37]);
+    let t137 = 1.0 / f64::powi(p[44], 1);
+    let t138 = 1.0 / f64::powi(p[45], 1);
+    let t139 = 1.0 / f64::powi(p[46], 1);
+    let t140 = t137 + t138 + t139;
+    let t141 = 2.0 / t140;
+    let t142 = t141 + t110;
+    let t143 = 2.0 * t69 / t140;
+    let t144 = t143 + t117;
+    let t145 = 2.0 * p[35] * p[36] * p[40] / p[42];
+    let t146 = 2.0 * p[38];
+    let t147 = -p[3] * p[35] * p[36] * p[43] - p[1] * p[35] * p[36] * p[43] / 2.0
+        - p[2] * p[35] * p[36] * p[43] / 2.0 - p[0] * p[35] * p[36] * p[43] / 4.0 + t129
+        + t146;
+    let t148 = t131 + t132 + t133 + t134;
+    let t149 = p[32] + p[33];
+    let t150 = p[32] - p[33];
+    let t151 = p[33] - p[32];
+    let t152 = -p[32] - p[33];
+    out.static_load[1] = p[0] * p[43];
+    out.static_load[6] = t0;
+    out.static_load[9] = t0;
+    out.static_load[12] = t1;
+    out.static_load[17] = t1;
+    out.static_load[22] = t2;
+    out.static_load[26] = t2;
+    out.static_load[30] = t2;
+    out.static_load[34] = t2;
     out.co[(0, 1)] = 1.0;
     out.co[(1, 0)] = 1.0;
     out.co[(2, 1)] = 1.0;
-    out.co[(2, 3)] = t148;
+    out.co[(2, 3)] = t3;
     out.co[(3, 0)] = 1.0;
-    out.co[(3, 4)] = p.x12;
+    out.co[(3, 4)] = p[32];
     out.co[(4, 1)] = 1.0;
-    out.co[(4, 3)] = p.x12;
+    out.co[(4, 3)] = p[32];
     out.co[(5, 0)] = 1.0;
-    out.co[(5, 4)] = t148;
+    out.co[(5, 4)] = t3;
+    out.m[(0, 0)] = p[0];
+    out.m[(1, 1)] = p[0];
+    out.m[(2, 2)] = p[4];
+    out.m[(3, 3)] = p[5];
+    out.m[(4, 4)] = p[6];
+    out.m[(5, 5)] = p[1];
+    out.m[(6, 6)] = p[1];
+    out.m[(7, 7)] = p[7];
+    out.m[(8, 8)] = p[1];
+    out.m[(9, 9)] = p[1];
+    out.m[(10, 10)] = p[7];
+    out.m[(11, 11)] = p[2];
+    out.m[(12, 12)] = p[2];
+    out.m[(13, 13)] = p[8];
+    out.m[(14, 14)] = p[9];
+    out.m[(15, 15)] = p[10];
+    out.m[(16, 16)] = p[2];
+    out.m[(17, 17)] = p[2];
+    out.m[(18, 18)] = p[8];
+    out.m[(19, 19)] = p[9];
+    out.m[(20, 20)] = p[10];
+    out.m[(21, 21)] = p[3];
+    out.m[(22, 22)] = p[3];
+    out.m[(23, 23)] = p[11];
+    out.m[(24, 24)] = p[13];
+    out.m[(25, 25)] = p[3];
+    out.m[(26, 26)] = p[3];
+    out.m[(27, 27)] = p[11];
+    out.m[(28, 28)] = p[13];
+    out.m[(29, 29)] = p[3];
+    out.m[(30, 30)] = p[3];
+    out.m[(31, 31)] = p[11];
+    out.m[(32, 32)] = p[13];
+    out.m[(33, 33)] = p[3];
+    out.m[(34, 34)] = p[3];
+    out.m[(35, 35)] = p[11];
+    out.m[(36, 36)] = p[13];
+    out.c[(0, 0)] = 4.0 * p[17];
+    out.c[(0, 2)] = t4;
+    out.c[(0, 5)] = t6;
+    out.c[(0, 8)] = t6;
+    out.c[(1, 1)] = 4.0 * p[16];
+    out.c[(1, 6)] = t8;
+    out.c[(1, 9)] = t8;
+    out.c[(2, 0)] = t4;
+    out.c[(2, 2)] = 4.0 * p[16] * t9 + 4.0 * p[17] * t10;
+    out.c[(2, 5)] = t11;
+    out.c[(2, 7)] = t13;
+    out.c[(2, 8)] = t11;
+    out.c[(2, 10)] = t13;
+    out.c[(3, 3)] = 4.0 * p[16] * t14;
+    out.c[(3, 6)] = t15;
+    out.c[(3, 9)] = t16;
+    out.c[(4, 4)] = 4.0 * p[17] * t14;
+    out.c[(4, 5)] = t18;
+    out.c[(4, 8)] = t17;
+    out.c[(5, 0)] = t6;
+    out.c[(5, 2)] = t11;
+    out.c[(5, 4)] = t18;
+    out.c[(5, 5)] = t20;
+    out.c[(5, 11)] = t21;
+    out.c[(5, 13)] = t22;
+    out.c[(6, 1)] = t8;
+    out.c[(6, 3)] = t15;
+    out.c[(6, 6)] = t24;
+    out.c[(6, 12)] = t25;
+    out.c[(7, 2)] = t13;
+    out.c[(7, 7)] = t28;
+    out.c[(7, 13)] = t29;
+    out.c[(8, 0)] = t6;
+    out.c[(8, 2)] = t11;
+    out.c[(8, 4)] = t17;
+    out.c[(8, 8)] = t20;
+    out.c[(8, 16)] = t21;
+    out.c[(8, 18)] = t22;
+    out.c[(9, 1)] = t8;
+    out.c[(9, 3)] = t16;
+    out.c[(9, 9)] = t24;
+    out.c[(9, 17)] = t25;
+    out.c[(10, 2)] = t13;
+    out.c[(10, 10)] = t28;
+    out.c[(10, 18)] = t29;
+    out.c[(11, 5)] = t21;
+    out.c[(11, 11)] = t31;
+    out.c[(11, 13)] = t33;
+    out.c[(11, 21)] = t35;
+    out.c[(11, 25)] = t35;
+    out.c[(12, 6)] = t25;
+    out.c[(12, 12)] = t37;
+    out.c[(12, 22)] = t39;
+    out.c[(12, 26)] = t39;
+    out.c[(13, 5)] = t22;
+    out.c[(13, 7)] = t29;
+    out.c[(13, 11)] = t33;
+    out.c[(13, 13)] = t46;
+    out.c[(13, 21)] = t47;
+    out.c[(13, 23)] = t49;
+    out.c[(13, 25)] = t47;
+    out.c[(13, 27)] = t49;
+    out.c[(14, 14)] = t54;
+    out.c[(14, 22)] = t55;
+    out.c[(14, 26)] = t56;
+    out.c[(15, 15)] = t57;
+    out.c[(15, 21)] = t59;
+    out.c[(15, 25)] = t58;
+    out.c[(16, 8)] = t21;
+    out.c[(16, 16)] = t31;
+    out.c[(16, 18)] = t33;
+    out.c[(16, 29)] = t35;
+    out.c[(16, 33)] = t35;
+    out.c[(17, 9)] = t25;
+    out.c[(17, 17)] = t37;
+    out.c[(17, 30)] = t39;
+    out.c[(17, 34)] = t39;
+    out.c[(18, 8)] = t22;
+    out.c[(18, 10)] = t29;
+    out.c[(18, 16)] = t33;
+    out.c[(18, 18)] = t46;
+    out.c[(18, 29)] = t47;
+    out.c[(18, 31)] = t49;
+    out.c[(18, 33)] = t47;
+    out.c[(18, 35)] = t49;
+    out.c[(19, 19)] = t54;
+    out.c[(19, 30)] = t55;
+    out.c[(19, 34)] = t56;
+    out.c[(20, 20)] = t57;
+    out.c[(20, 29)] = t59;
+    out.c[(20, 33)] = t58;
+    out.c[(21, 11)] = t35;
+    out.c[(21, 13)] = t47;
+    out.c[(21, 15)] = t59;
+    out.c[(21, 21)] = t61;
+    out.c[(21, 24)] = t62;
+    out.c[(22, 12)] = t39;
+    out.c[(22, 14)] = t55;
+    out.c[(22, 22)] = t68;
+    out.c[(23, 13)] = t49;
+    out.c[(23, 23)] = t71;
+    out.c[(23, 24)] = t73;
+    out.c[(24, 21)] = t74;
+    out.c[(24, 23)] = t72;
+    out.c[(24, 24)] = t77;
+    out.c[(25, 11)] = t35;
+    out.c[(25, 13)] = t47;
+    out.c[(25, 15)] = t58;
+    out.c[(25, 25)] = t61;
+    out.c[(25, 28)] = t62;
+    out.c[(26, 12)] = t39;
+    out.c[(26, 14)] = t56;
+    out.c[(26, 26)] = t68;
+    out.c[(27, 13)] = t49;
+    out.c[(27, 27)] = t71;
+    out.c[(27, 28)] = t73;
+    out.c[(28, 25)] = t74;
+    out.c[(28, 27)] = t72;
+    out.c[(28, 28)] = t77;
+    out.c[(29, 16)] = t35;
+    out.c[(29, 18)] = t47;
+    out.c[(29, 20)] = t59;
+    out.c[(29, 29)] = t61;
+    out.c[(29, 32)] = t62;
+    out.c[(30, 17)] = t39;
+    out.c[(30, 19)] = t55;
+    out.c[(30, 30)] = t68;
+    out.c[(31, 18)] = t49;
+    out.c[(31, 31)] = t71;
+    out.c[(31, 32)] = t73;
+    out.c[(32, 29)] = t74;
+    out.c[(32, 31)] = t72;
+    out.c[(32, 32)] = t77;
+    out.c[(33, 16)] = t35;
+    out.c[(33, 18)] = t47;
+    out.c[(33, 20)] = t58;
+    out.c[(33, 33)] = t61;
+    out.c[(33, 36)] = t62;
+    out.c[(34, 17)] = t39;
+    out.c[(34, 19)] = t56;
+    out.c[(34, 34)] = t68;
+    out.c[(35, 18)] = t49;
+    out.c[(35, 35)] = t71;
+    out.c[(35, 36)] = t73;
+    out.c[(36, 33)] = t74;
+    out.c[(36, 35)] = t72;
+    out.c[(36, 36)] = t77;
+    out.k[(0, 0)] = 4.0 * p[15];
+    out.k[(0, 2)] = t78;
+    out.k[(0, 5)] = t80;
+    out.k[(0, 8)] = t80;
+    out.k[(1, 1)] = 4.0 * p[14];
+    out.k[(1, 6)] = t82;
+    out.k[(1, 9)] = t82;
+    out.k[(2, 0)] = t78;
+    out.k[(2, 2)] = 4.0 * p[14] * t9 + 4.0 * p[15] * t10;
+    out.k[(2, 5)] = t83;
+    out.k[(2, 7)] = t85;
+    out.k[(2, 8)] = t83;
+    out.k[(2, 10)] = t85;
+    out.k[(3, 3)] = 4.0 * p[14] * t14;
+    out.k[(3, 6)] = t86;
+    out.k[(3, 9)] = t87;
+    out.k[(4, 4)] = 4.0 * p[15] * t14 + 4.0 * p[19] * t26;
+    out.k[(4, 5)] = t89;
+    out.k[(4, 8)] = t88;
+    out.k[(4, 15)] = t91;
+    out.k[(4, 20)] = t91;
+    out.k[(5, 0)] = t80;
+    out.k[(5, 2)] = t83;
+    out.k[(5, 4)] = t89;
+    out.k[(5, 5)] = t93;
+    out.k[(5, 11)] = t94;
+    out.k[(5, 13)] = t95;
+    out.k[(6, 1)] = t82;
+    out.k[(6, 3)] = t86;
+    out.k[(6, 6)] = t97;
+    out.k[(6, 12)] = t98;
+    out.k[(7, 2)] = t85;
+    out.k[(7, 7)] = t100;
+    out.k[(7, 13)] = t101;
+    out.k[(8, 0)] = t80;
+    out.k[(8, 2)] = t83;
+    out.k[(8, 4)] = t88;
+    out.k[(8, 8)] = t93;
+    out.k[(8, 16)] = t94;
+    out.k[(8, 18)] = t95;
+    out.k[(9, 1)] = t82;
+    out.k[(9, 3)] = t87;
+    out.k[(9, 9)] = t97;
+    out.k[(9, 17)] = t98;
+    out.k[(10, 2)] = t85;
+    out.k[(10, 10)] = t100;
+    out.k[(10, 18)] = t101;
+    out.k[(11, 5)] = t94;
+    out.k[(11, 11)] = t103;
+    out.k[(11, 13)] = t105;
+    out.k[(11, 21)] = t107;
+    out.k[(11, 25)] = t107;
+    out.k[(12, 6)] = t98;
+    out.k[(12, 12)] = t109;
+    out.k[(12, 22)] = t111;
+    out.k[(12, 26)] = t111;
+    out.k[(13, 5)] = t95;
+    out.k[(13, 7)] = t101;
+    out.k[(13, 11)] = t105;
+    out.k[(13, 13)] = t115;
+    out.k[(13, 21)] = t116;
+    out.k[(13, 23)] = t118;
+    out.k[(13, 25)] = t116;
+    out.k[(13, 27)] = t118;
+    out.k[(14, 14)] = t121;
+    out.k[(14, 22)] = t122;
+    out.k[(14, 26)] = t123;
+    out.k[(15, 4)] = t91;
+    out.k[(15, 15)] = t126;
+    out.k[(15, 21)] = t128;
+    out.k[(15, 24)] = t130;
+    out.k[(15, 25)] = t127;
+    out.k[(15, 28)] = t130;
+    out.k[(16, 8)] = t94;
+    out.k[(16, 16)] = t103;
+    out.k[(16, 18)] = t105;
+    out.k[(16, 29)] = t107;
+    out.k[(16, 33)] = t107;
+    out.k[(17, 9)] = t98;
+    out.k[(17, 17)] = t109;
+    out.k[(17, 30)] = t111;
+    out.k[(17, 34)] = t111;
+    out.k[(18, 8)] = t95;
+    out.k[(18, 10)] = t101;
+    out.k[(18, 16)] = t105;
+    out.k[(18, 18)] = t115;
+    out.k[(18, 29)] = t116;
+    out.k[(18, 31)] = t118;
+    out.k[(18, 33)] = t116;
+    out.k[(18, 35)] = t118;
+    out.k[(19, 19)] = t121;
+    out.k[(19, 30)] = t122;
+    out.k[(19, 34)] = t123;
+    out.k[(20, 4)] = t91;
+    out.k[(20, 20)] = t126;
+    out.k[(20, 29)] = t128;
+    out.k[(20, 32)] = t130;
+    out.k[(20, 33)] = t127;
+    out.k[(20, 36)] = t130;
+    out.k[(21, 11)] = t107;
+    out.k[(21, 13)] = t116;
+    out.k[(21, 15)] = t128;
+    out.k[(21, 21)] = t135;
+    out.k[(21, 24)] = t136;
+    out.k[(22, 12)] = t111;
+    out.k[(22, 14)] = t122;
+    out.k[(22, 22)] = t142;
+    out.k[(23, 13)] = t118;
+    out.k[(23, 23)] = t144;
+    out.k[(24, 15)] = t130;
+    out.k[(24, 21)] = t145;
+    out.k[(24, 24)] = t147;
+    out.k[(25, 11)] = t107;
+    out.k[(25, 13)] = t116;
+    out.k[(25, 15)] = t127;
+    out.k[(25, 25)] = t135;
+    out.k[(25, 28)] = t136;
+    out.k[(26, 12)] = t111;
+    out.k[(26, 14)] = t123;
+    out.k[(26, 26)] = t142;
+    out.k[(27, 13)] = t118;
+    out.k[(27, 27)] = t144;
+    out.k[(28, 15)] = t130;
+    out.k[(28, 25)] = t145;
+    out.k[(28, 28)] = t147;
+    out.k[(29, 16)] = t107;
+    out.k[(29, 18)] = t116;
+    out.k[(29, 20)] = t128;
+    out.k[(29, 29)] = t135;
+    out.k[(29, 32)] = t136;
+    out.k[(30, 17)] = t111;
+    out.k[(30, 19)] = t122;
+    out.k[(30, 30)] = t142;
+    out.k[(31, 18)] = t118;
+    out.k[(31, 31)] = t144;
+    out.k[(32, 20)] = t130;
+    out.k[(32, 29)] = t145;
+    out.k[(32, 32)] = t147;
+    out.k[(33, 16)] = t107;
+    out.k[(33, 18)] = t116;
+    out.k[(33, 20)] = t127;
+    out.k[(33, 33)] = t135;
+    out.k[(33, 36)] = t136;
+    out.k[(34, 17)] = t111;
+    out.k[(34, 19)] = t123;
+    out.k[(34, 34)] = t142;
+    out.k[(35, 18)] = t118;
+    out.k[(35, 35)] = t144;
+    out.k[(36, 20)] = t130;
+    out.k[(36, 33)] = t145;
+    out.k[(36, 36)] = t147;
+    out.ku[(21, 4)] = t148;
+    out.ku[(22, 0)] = t141;
+    out.ku[(24, 4)] = t145;
+    out.ku[(25, 5)] = t148;
+    out.ku[(26, 1)] = t141;
+    out.ku[(28, 5)] = t145;
+    out.ku[(29, 6)] = t148;
+    out.ku[(30, 2)] = t141;
+    out.ku[(32, 6)] = t145;
+    out.ku[(33, 7)] = t148;
+    out.ku[(34, 3)] = t141;
+    out.ku[(36, 7)] = t145;
+    out.cu[(21, 4)] = t60;
+    out.cu[(22, 0)] = t67;
+    out.cu[(24, 4)] = t74;
+    out.cu[(25, 5)] = t60;
+    out.cu[(26, 1)] = t67;
+    out.cu[(28, 5)] = t74;
+    out.cu[(29, 6)] = t60;
+    out.cu[(30, 2)] = t67;
+    out.cu[(32, 6)] = t74;
+    out.cu[(33, 7)] = t60;
+    out.cu[(34, 3)] = t67;
+    out.cu[(36, 7)] = t74;
     out.input_positions[0] = t149;
     out.input_positions[1] = t150;
     out.input_positions[2] = t151;
@@ -3859,1231 +3174,4 @@ pub fn matrices(p: &Params) -> Matrices {
     out.input_positions[5] = t150;
     out.input_positions[6] = t151;
     out.input_positions[7] = t152;
-    out
-}
-/// ∂M/∂p, ∂C/∂p, ∂K/∂p, ∂Ku/∂p, ∂Cu/∂p, ∂Co/∂p and ∂(input positions)/∂p at `p` for
-/// the parameter of the given index (the model's order), derived symbolically.
-pub fn derivatives(p: &Params, index: usize) -> Derivatives {
-    let mut d = Derivatives::zeros(37, 8, 6);
-    match index {
-        0 => {
-            let t0 = p.conicity * p.g / 4.0 / p.a;
-            let t1 = -(p.a * p.conicity * p.g / 4.0);
-            d.m[(0, 0)] = 1.0;
-            d.m[(1, 1)] = 1.0;
-            d.k[(21, 21)] = t0;
-            d.k[(24, 24)] = t1;
-            d.k[(25, 25)] = t0;
-            d.k[(28, 28)] = t1;
-            d.k[(29, 29)] = t0;
-            d.k[(32, 32)] = t1;
-            d.k[(33, 33)] = t0;
-            d.k[(36, 36)] = t1;
-            d.ku[(21, 4)] = t0;
-            d.ku[(25, 5)] = t0;
-            d.ku[(29, 6)] = t0;
-            d.ku[(33, 7)] = t0;
-        }
-        1 => {
-            let t0 = p.conicity * p.g / 2.0 / p.a;
-            let t1 = -(p.a * p.conicity * p.g / 2.0);
-            d.m[(5, 5)] = 1.0;
-            d.m[(6, 6)] = 1.0;
-            d.m[(8, 8)] = 1.0;
-            d.m[(9, 9)] = 1.0;
-            d.k[(21, 21)] = t0;
-            d.k[(24, 24)] = t1;
-            d.k[(25, 25)] = t0;
-            d.k[(28, 28)] = t1;
-            d.k[(29, 29)] = t0;
-            d.k[(32, 32)] = t1;
-            d.k[(33, 33)] = t0;
-            d.k[(36, 36)] = t1;
-            d.ku[(21, 4)] = t0;
-            d.ku[(25, 5)] = t0;
-            d.ku[(29, 6)] = t0;
-            d.ku[(33, 7)] = t0;
-        }
-        2 => {
-            let t0 = p.conicity * p.g / 2.0 / p.a;
-            let t1 = -(p.a * p.conicity * p.g / 2.0);
-            d.m[(11, 11)] = 1.0;
-            d.m[(12, 12)] = 1.0;
-            d.m[(16, 16)] = 1.0;
-            d.m[(17, 17)] = 1.0;
-            d.k[(21, 21)] = t0;
-            d.k[(24, 24)] = t1;
-            d.k[(25, 25)] = t0;
-            d.k[(28, 28)] = t1;
-            d.k[(29, 29)] = t0;
-            d.k[(32, 32)] = t1;
-            d.k[(33, 33)] = t0;
-            d.k[(36, 36)] = t1;
-            d.ku[(21, 4)] = t0;
-            d.ku[(25, 5)] = t0;
-            d.ku[(29, 6)] = t0;
-            d.ku[(33, 7)] = t0;
-        }
-        3 => {
-            let t0 = p.conicity * p.g / p.a;
-            let t1 = -(p.a * p.conicity * p.g);
-            d.m[(21, 21)] = 1.0;
-            d.m[(22, 22)] = 1.0;
-            d.m[(25, 25)] = 1.0;
-            d.m[(26, 26)] = 1.0;
-            d.m[(29, 29)] = 1.0;
-            d.m[(30, 30)] = 1.0;
-            d.m[(33, 33)] = 1.0;
-            d.m[(34, 34)] = 1.0;
-            d.k[(21, 21)] = t0;
-            d.k[(24, 24)] = t1;
-            d.k[(25, 25)] = t0;
-            d.k[(28, 28)] = t1;
-            d.k[(29, 29)] = t0;
-            d.k[(32, 32)] = t1;
-            d.k[(33, 33)] = t0;
-            d.k[(36, 36)] = t1;
-            d.ku[(21, 4)] = t0;
-            d.ku[(25, 5)] = t0;
-            d.ku[(29, 6)] = t0;
-            d.ku[(33, 7)] = t0;
-        }
-        4 => {
-            d.m[(2, 2)] = 1.0;
-        }
-        5 => {
-            d.m[(3, 3)] = 1.0;
-        }
-        6 => {
-            d.m[(4, 4)] = 1.0;
-        }
-        7 => {
-            d.m[(7, 7)] = 1.0;
-            d.m[(10, 10)] = 1.0;
-        }
-        8 => {
-            d.m[(13, 13)] = 1.0;
-            d.m[(18, 18)] = 1.0;
-        }
-        9 => {
-            d.m[(14, 14)] = 1.0;
-            d.m[(19, 19)] = 1.0;
-        }
-        10 => {
-            d.m[(15, 15)] = 1.0;
-            d.m[(20, 20)] = 1.0;
-        }
-        11 => {
-            d.m[(23, 23)] = 1.0;
-            d.m[(27, 27)] = 1.0;
-            d.m[(31, 31)] = 1.0;
-            d.m[(35, 35)] = 1.0;
-        }
-        12 => {
-            let t0 = p.speed / p.r0;
-            let t1 = -t0;
-            d.c[(23, 24)] = t1;
-            d.c[(24, 23)] = t0;
-            d.c[(27, 28)] = t1;
-            d.c[(28, 27)] = t0;
-            d.c[(31, 32)] = t1;
-            d.c[(32, 31)] = t0;
-            d.c[(35, 36)] = t1;
-            d.c[(36, 35)] = t0;
-        }
-        13 => {
-            d.m[(24, 24)] = 1.0;
-            d.m[(28, 28)] = 1.0;
-            d.m[(32, 32)] = 1.0;
-            d.m[(36, 36)] = 1.0;
-        }
-        14 => {
-            let t0 = f64::powi(p.t_c, 2);
-            let t1 = 2.0 * t0;
-            let t2 = -t1;
-            let t3 = 2.0 * p.x12;
-            let t4 = -t3;
-            d.k[(1, 1)] = 4.0;
-            d.k[(1, 6)] = -2.0;
-            d.k[(1, 9)] = -2.0;
-            d.k[(2, 2)] = 4.0 * t0;
-            d.k[(2, 7)] = t2;
-            d.k[(2, 10)] = t2;
-            d.k[(3, 3)] = 4.0 * f64::powi(p.x12, 2);
-            d.k[(3, 6)] = t3;
-            d.k[(3, 9)] = t4;
-            d.k[(6, 1)] = -2.0;
-            d.k[(6, 3)] = t3;
-            d.k[(6, 6)] = 2.0;
-            d.k[(7, 2)] = t2;
-            d.k[(7, 7)] = t1;
-            d.k[(9, 1)] = -2.0;
-            d.k[(9, 3)] = t4;
-            d.k[(9, 9)] = 2.0;
-            d.k[(10, 2)] = t2;
-            d.k[(10, 10)] = t1;
-        }
-        15 => {
-            let t0 = 4.0 * p.z12;
-            let t1 = -(2.0 * p.z12);
-            let t2 = 2.0 * p.x12;
-            let t3 = -t2;
-            d.k[(0, 0)] = 4.0;
-            d.k[(0, 2)] = t0;
-            d.k[(0, 5)] = -2.0;
-            d.k[(0, 8)] = -2.0;
-            d.k[(2, 0)] = t0;
-            d.k[(2, 2)] = 4.0 * f64::powi(p.z12, 2);
-            d.k[(2, 5)] = t1;
-            d.k[(2, 8)] = t1;
-            d.k[(4, 4)] = 4.0 * f64::powi(p.x12, 2);
-            d.k[(4, 5)] = t3;
-            d.k[(4, 8)] = t2;
-            d.k[(5, 0)] = -2.0;
-            d.k[(5, 2)] = t1;
-            d.k[(5, 4)] = t3;
-            d.k[(5, 5)] = 2.0;
-            d.k[(8, 0)] = -2.0;
-            d.k[(8, 2)] = t1;
-            d.k[(8, 4)] = t2;
-            d.k[(8, 8)] = 2.0;
-        }
-        16 => {
-            let t0 = f64::powi(p.t_c, 2);
-            let t1 = 2.0 * t0;
-            let t2 = -t1;
-            let t3 = 2.0 * p.x12;
-            let t4 = -t3;
-            d.c[(1, 1)] = 4.0;
-            d.c[(1, 6)] = -2.0;
-            d.c[(1, 9)] = -2.0;
-            d.c[(2, 2)] = 4.0 * t0;
-            d.c[(2, 7)] = t2;
-            d.c[(2, 10)] = t2;
-            d.c[(3, 3)] = 4.0 * f64::powi(p.x12, 2);
-            d.c[(3, 6)] = t3;
-            d.c[(3, 9)] = t4;
-            d.c[(6, 1)] = -2.0;
-            d.c[(6, 3)] = t3;
-            d.c[(6, 6)] = 2.0;
-            d.c[(7, 2)] = t2;
-            d.c[(7, 7)] = t1;
-            d.c[(9, 1)] = -2.0;
-            d.c[(9, 3)] = t4;
-            d.c[(9, 9)] = 2.0;
-            d.c[(10, 2)] = t2;
-            d.c[(10, 10)] = t1;
-        }
-        17 => {
-            let t0 = 4.0 * p.z12;
-            let t1 = -(2.0 * p.z12);
-            let t2 = 2.0 * p.x12;
-            let t3 = -t2;
-            d.c[(0, 0)] = 4.0;
-            d.c[(0, 2)] = t0;
-            d.c[(0, 5)] = -2.0;
-            d.c[(0, 8)] = -2.0;
-            d.c[(2, 0)] = t0;
-            d.c[(2, 2)] = 4.0 * f64::powi(p.z12, 2);
-            d.c[(2, 5)] = t1;
-            d.c[(2, 8)] = t1;
-            d.c[(4, 4)] = 4.0 * f64::powi(p.x12, 2);
-            d.c[(4, 5)] = t3;
-            d.c[(4, 8)] = t2;
-            d.c[(5, 0)] = -2.0;
-            d.c[(5, 2)] = t1;
-            d.c[(5, 4)] = t3;
-            d.c[(5, 5)] = 2.0;
-            d.c[(8, 0)] = -2.0;
-            d.c[(8, 2)] = t1;
-            d.c[(8, 4)] = t2;
-            d.c[(8, 8)] = 2.0;
-        }
-        18 => {
-            let t0 = f64::powi(p.t_b, 2);
-            let t1 = 4.0 * t0;
-            let t2 = -t1;
-            d.k[(6, 6)] = 4.0;
-            d.k[(6, 12)] = -4.0;
-            d.k[(7, 7)] = t1;
-            d.k[(7, 13)] = t2;
-            d.k[(9, 9)] = 4.0;
-            d.k[(9, 17)] = -4.0;
-            d.k[(10, 10)] = t1;
-            d.k[(10, 18)] = t2;
-            d.k[(12, 6)] = -4.0;
-            d.k[(12, 12)] = 4.0;
-            d.k[(13, 7)] = t2;
-            d.k[(13, 13)] = t1;
-            d.k[(17, 9)] = -4.0;
-            d.k[(17, 17)] = 4.0;
-            d.k[(18, 10)] = t2;
-            d.k[(18, 18)] = t1;
-        }
-        19 => {
-            let t0 = f64::powi(p.t_b, 2);
-            let t1 = 2.0 * t0;
-            let t2 = -t1;
-            let t3 = 2.0 * p.z24;
-            let t4 = -t3;
-            let t5 = f64::powi(p.z24, 2);
-            let t6 = 2.0 * t5;
-            d.k[(4, 4)] = 4.0 * t0;
-            d.k[(4, 15)] = t2;
-            d.k[(4, 20)] = t2;
-            d.k[(5, 5)] = 2.0;
-            d.k[(5, 11)] = -2.0;
-            d.k[(5, 13)] = t3;
-            d.k[(8, 8)] = 2.0;
-            d.k[(8, 16)] = -2.0;
-            d.k[(8, 18)] = t3;
-            d.k[(11, 5)] = -2.0;
-            d.k[(11, 11)] = 2.0;
-            d.k[(11, 13)] = t4;
-            d.k[(13, 5)] = t3;
-            d.k[(13, 11)] = t4;
-            d.k[(13, 13)] = t6;
-            d.k[(15, 4)] = t2;
-            d.k[(15, 15)] = t1;
-            d.k[(16, 8)] = -2.0;
-            d.k[(16, 16)] = 2.0;
-            d.k[(16, 18)] = t4;
-            d.k[(18, 8)] = t3;
-            d.k[(18, 16)] = t4;
-            d.k[(18, 18)] = t6;
-            d.k[(20, 4)] = t2;
-            d.k[(20, 20)] = t1;
-        }
-        20 => {
-            let t0 = f64::powi(p.t_b, 2);
-            let t1 = 2.0 * t0;
-            let t2 = -t1;
-            d.c[(6, 6)] = 2.0;
-            d.c[(6, 12)] = -2.0;
-            d.c[(7, 7)] = t1;
-            d.c[(7, 13)] = t2;
-            d.c[(9, 9)] = 2.0;
-            d.c[(9, 17)] = -2.0;
-            d.c[(10, 10)] = t1;
-            d.c[(10, 18)] = t2;
-            d.c[(12, 6)] = -2.0;
-            d.c[(12, 12)] = 2.0;
-            d.c[(13, 7)] = t2;
-            d.c[(13, 13)] = t1;
-            d.c[(17, 9)] = -2.0;
-            d.c[(17, 17)] = 2.0;
-            d.c[(18, 10)] = t2;
-            d.c[(18, 18)] = t1;
-        }
-        21 => {
-            let t0 = 2.0 * p.z24;
-            let t1 = -t0;
-            let t2 = f64::powi(p.z24, 2);
-            let t3 = 2.0 * t2;
-            d.c[(5, 5)] = 2.0;
-            d.c[(5, 11)] = -2.0;
-            d.c[(5, 13)] = t0;
-            d.c[(8, 8)] = 2.0;
-            d.c[(8, 16)] = -2.0;
-            d.c[(8, 18)] = t0;
-            d.c[(11, 5)] = -2.0;
-            d.c[(11, 11)] = 2.0;
-            d.c[(11, 13)] = t1;
-            d.c[(13, 5)] = t0;
-            d.c[(13, 11)] = t1;
-            d.c[(13, 13)] = t3;
-            d.c[(16, 8)] = -2.0;
-            d.c[(16, 16)] = 2.0;
-            d.c[(16, 18)] = t1;
-            d.c[(18, 8)] = t0;
-            d.c[(18, 16)] = t1;
-            d.c[(18, 18)] = t3;
-        }
-        22 => {
-            let t0 = f64::powi(p.t_w, 2);
-            let t1 = 8.0 * t0;
-            let t2 = 4.0 * t0;
-            let t3 = -t2;
-            let t4 = f64::powi(p.x46, 2);
-            let t5 = 8.0 * t4;
-            let t6 = f64::powi(p.l_a, 2);
-            let t7 = 8.0 * t6;
-            let t8 = t5 + t7;
-            let t9 = 4.0 * p.x46;
-            let t10 = -t9;
-            d.k[(12, 12)] = 8.0;
-            d.k[(12, 22)] = -4.0;
-            d.k[(12, 26)] = -4.0;
-            d.k[(13, 13)] = t1;
-            d.k[(13, 23)] = t3;
-            d.k[(13, 27)] = t3;
-            d.k[(14, 14)] = t8;
-            d.k[(14, 22)] = t9;
-            d.k[(14, 26)] = t10;
-            d.k[(17, 17)] = 8.0;
-            d.k[(17, 30)] = -4.0;
-            d.k[(17, 34)] = -4.0;
-            d.k[(18, 18)] = t1;
-            d.k[(18, 31)] = t3;
-            d.k[(18, 35)] = t3;
-            d.k[(19, 19)] = t8;
-            d.k[(19, 30)] = t9;
-            d.k[(19, 34)] = t10;
-            d.k[(22, 12)] = -4.0;
-            d.k[(22, 14)] = t9;
-            d.k[(22, 22)] = 4.0;
-            d.k[(23, 13)] = t3;
-            d.k[(23, 23)] = t2;
-            d.k[(26, 12)] = -4.0;
-            d.k[(26, 14)] = t10;
-            d.k[(26, 26)] = 4.0;
-            d.k[(27, 13)] = t3;
-            d.k[(27, 27)] = t2;
-            d.k[(30, 17)] = -4.0;
-            d.k[(30, 19)] = t9;
-            d.k[(30, 30)] = 4.0;
-            d.k[(31, 18)] = t3;
-            d.k[(31, 31)] = t2;
-            d.k[(34, 17)] = -4.0;
-            d.k[(34, 19)] = t10;
-            d.k[(34, 34)] = 4.0;
-            d.k[(35, 18)] = t3;
-            d.k[(35, 35)] = t2;
-        }
-        23 => {
-            let t0 = 4.0 * p.z46;
-            let t1 = f64::powi(p.z46, 2);
-            let t2 = 4.0 * t1;
-            let t3 = -(2.0 * p.z46);
-            let t4 = f64::powi(p.t_w, 2);
-            let t5 = 4.0 * t4;
-            let t6 = f64::powi(p.x46, 2);
-            let t7 = 4.0 * t6;
-            let t8 = t5 + t7;
-            let t9 = 2.0 * p.x46;
-            let t10 = -t9;
-            let t11 = 2.0 * t4;
-            let t12 = -t11;
-            d.k[(11, 11)] = 4.0;
-            d.k[(11, 13)] = t0;
-            d.k[(11, 21)] = -2.0;
-            d.k[(11, 25)] = -2.0;
-            d.k[(13, 11)] = t0;
-            d.k[(13, 13)] = t2;
-            d.k[(13, 21)] = t3;
-            d.k[(13, 25)] = t3;
-            d.k[(15, 15)] = t8;
-            d.k[(15, 21)] = t10;
-            d.k[(15, 24)] = t12;
-            d.k[(15, 25)] = t9;
-            d.k[(15, 28)] = t12;
-            d.k[(16, 16)] = 4.0;
-            d.k[(16, 18)] = t0;
-            d.k[(16, 29)] = -2.0;
-            d.k[(16, 33)] = -2.0;
-            d.k[(18, 16)] = t0;
-            d.k[(18, 18)] = t2;
-            d.k[(18, 29)] = t3;
-            d.k[(18, 33)] = t3;
-            d.k[(20, 20)] = t8;
-            d.k[(20, 29)] = t10;
-            d.k[(20, 32)] = t12;
-            d.k[(20, 33)] = t9;
-            d.k[(20, 36)] = t12;
-            d.k[(21, 11)] = -2.0;
-            d.k[(21, 13)] = t3;
-            d.k[(21, 15)] = t10;
-            d.k[(21, 21)] = 2.0;
-            d.k[(24, 15)] = t12;
-            d.k[(24, 24)] = t11;
-            d.k[(25, 11)] = -2.0;
-            d.k[(25, 13)] = t3;
-            d.k[(25, 15)] = t9;
-            d.k[(25, 25)] = 2.0;
-            d.k[(28, 15)] = t12;
-            d.k[(28, 28)] = t11;
-            d.k[(29, 16)] = -2.0;
-            d.k[(29, 18)] = t3;
-            d.k[(29, 20)] = t10;
-            d.k[(29, 29)] = 2.0;
-            d.k[(32, 20)] = t12;
-            d.k[(32, 32)] = t11;
-            d.k[(33, 16)] = -2.0;
-            d.k[(33, 18)] = t3;
-            d.k[(33, 20)] = t9;
-            d.k[(33, 33)] = 2.0;
-            d.k[(36, 20)] = t12;
-            d.k[(36, 36)] = t11;
-        }
-        24 => {
-            let t0 = f64::powi(p.t_w, 2);
-            let t1 = 8.0 * t0;
-            let t2 = 4.0 * t0;
-            let t3 = -t2;
-            let t4 = f64::powi(p.x46, 2);
-            let t5 = 8.0 * t4;
-            let t6 = f64::powi(p.l_a, 2);
-            let t7 = 8.0 * t6;
-            let t8 = t5 + t7;
-            let t9 = 4.0 * p.x46;
-            let t10 = -t9;
-            d.c[(12, 12)] = 8.0;
-            d.c[(12, 22)] = -4.0;
-            d.c[(12, 26)] = -4.0;
-            d.c[(13, 13)] = t1;
-            d.c[(13, 23)] = t3;
-            d.c[(13, 27)] = t3;
-            d.c[(14, 14)] = t8;
-            d.c[(14, 22)] = t9;
-            d.c[(14, 26)] = t10;
-            d.c[(17, 17)] = 8.0;
-            d.c[(17, 30)] = -4.0;
-            d.c[(17, 34)] = -4.0;
-            d.c[(18, 18)] = t1;
-            d.c[(18, 31)] = t3;
-            d.c[(18, 35)] = t3;
-            d.c[(19, 19)] = t8;
-            d.c[(19, 30)] = t9;
-            d.c[(19, 34)] = t10;
-            d.c[(22, 12)] = -4.0;
-            d.c[(22, 14)] = t9;
-            d.c[(22, 22)] = 4.0;
-            d.c[(23, 13)] = t3;
-            d.c[(23, 23)] = t2;
-            d.c[(26, 12)] = -4.0;
-            d.c[(26, 14)] = t10;
-            d.c[(26, 26)] = 4.0;
-            d.c[(27, 13)] = t3;
-            d.c[(27, 27)] = t2;
-            d.c[(30, 17)] = -4.0;
-            d.c[(30, 19)] = t9;
-            d.c[(30, 30)] = 4.0;
-            d.c[(31, 18)] = t3;
-            d.c[(31, 31)] = t2;
-            d.c[(34, 17)] = -4.0;
-            d.c[(34, 19)] = t10;
-            d.c[(34, 34)] = 4.0;
-            d.c[(35, 18)] = t3;
-            d.c[(35, 35)] = t2;
-        }
-        25 => {
-            let t0 = 4.0 * p.z46;
-            let t1 = f64::powi(p.z46, 2);
-            let t2 = 4.0 * t1;
-            let t3 = -(2.0 * p.z46);
-            let t4 = f64::powi(p.x46, 2);
-            let t5 = 4.0 * t4;
-            let t6 = 2.0 * p.x46;
-            let t7 = -t6;
-            d.c[(11, 11)] = 4.0;
-            d.c[(11, 13)] = t0;
-            d.c[(11, 21)] = -2.0;
-            d.c[(11, 25)] = -2.0;
-            d.c[(13, 11)] = t0;
-            d.c[(13, 13)] = t2;
-            d.c[(13, 21)] = t3;
-            d.c[(13, 25)] = t3;
-            d.c[(15, 15)] = t5;
-            d.c[(15, 21)] = t7;
-            d.c[(15, 25)] = t6;
-            d.c[(16, 16)] = 4.0;
-            d.c[(16, 18)] = t0;
-            d.c[(16, 29)] = -2.0;
-            d.c[(16, 33)] = -2.0;
-            d.c[(18, 16)] = t0;
-            d.c[(18, 18)] = t2;
-            d.c[(18, 29)] = t3;
-            d.c[(18, 33)] = t3;
-            d.c[(20, 20)] = t5;
-            d.c[(20, 29)] = t7;
-            d.c[(20, 33)] = t6;
-            d.c[(21, 11)] = -2.0;
-            d.c[(21, 13)] = t3;
-            d.c[(21, 15)] = t7;
-            d.c[(21, 21)] = 2.0;
-            d.c[(25, 11)] = -2.0;
-            d.c[(25, 13)] = t3;
-            d.c[(25, 15)] = t6;
-            d.c[(25, 25)] = 2.0;
-            d.c[(29, 16)] = -2.0;
-            d.c[(29, 18)] = t3;
-            d.c[(29, 20)] = t7;
-            d.c[(29, 29)] = 2.0;
-            d.c[(33, 16)] = -2.0;
-            d.c[(33, 18)] = t3;
-            d.c[(33, 20)] = t6;
-            d.c[(33, 33)] = 2.0;
-        }
-        26 => {
-            let t0 = 4.0 * p.c_cb_z * p.t_c;
-            let t1 = -t0;
-            let t2 = 4.0 * p.k_cb_z * p.t_c;
-            let t3 = -t2;
-            d.c[(2, 2)] = 8.0 * p.c_cb_z * p.t_c;
-            d.c[(2, 7)] = t1;
-            d.c[(2, 10)] = t1;
-            d.c[(7, 2)] = t1;
-            d.c[(7, 7)] = t0;
-            d.c[(10, 2)] = t1;
-            d.c[(10, 10)] = t0;
-            d.k[(2, 2)] = 8.0 * p.k_cb_z * p.t_c;
-            d.k[(2, 7)] = t3;
-            d.k[(2, 10)] = t3;
-            d.k[(7, 2)] = t3;
-            d.k[(7, 7)] = t2;
-            d.k[(10, 2)] = t3;
-            d.k[(10, 10)] = t2;
-        }
-        27 => {
-            let t0 = 4.0 * p.c_bbf_z * p.t_b;
-            let t1 = -t0;
-            let t2 = 4.0 * p.k_bbf_y * p.t_b;
-            let t3 = -t2;
-            let t4 = 8.0 * p.k_bbf_z * p.t_b;
-            let t5 = -t4;
-            d.c[(7, 7)] = t0;
-            d.c[(7, 13)] = t1;
-            d.c[(10, 10)] = t0;
-            d.c[(10, 18)] = t1;
-            d.c[(13, 7)] = t1;
-            d.c[(13, 13)] = t0;
-            d.c[(18, 10)] = t1;
-            d.c[(18, 18)] = t0;
-            d.k[(4, 4)] = 8.0 * p.k_bbf_y * p.t_b;
-            d.k[(4, 15)] = t3;
-            d.k[(4, 20)] = t3;
-            d.k[(7, 7)] = t4;
-            d.k[(7, 13)] = t5;
-            d.k[(10, 10)] = t4;
-            d.k[(10, 18)] = t5;
-            d.k[(13, 7)] = t5;
-            d.k[(13, 13)] = t4;
-            d.k[(15, 4)] = t3;
-            d.k[(15, 15)] = t2;
-            d.k[(18, 10)] = t5;
-            d.k[(18, 18)] = t4;
-            d.k[(20, 4)] = t3;
-            d.k[(20, 20)] = t2;
-        }
-        28 => {
-            let t0 = 16.0 * p.c_bfwa_z * p.t_w;
-            let t1 = 8.0 * p.c_bfwa_z * p.t_w;
-            let t2 = -t1;
-            let t3 = 16.0 * p.k_bfwa_z * p.t_w;
-            let t4 = 8.0 * p.k_bfwa_z * p.t_w;
-            let t5 = -t4;
-            let t6 = 8.0 * p.k_bfwa_y * p.t_w;
-            let t7 = 4.0 * p.k_bfwa_y * p.t_w;
-            let t8 = -t7;
-            d.c[(13, 13)] = t0;
-            d.c[(13, 23)] = t2;
-            d.c[(13, 27)] = t2;
-            d.c[(18, 18)] = t0;
-            d.c[(18, 31)] = t2;
-            d.c[(18, 35)] = t2;
-            d.c[(23, 13)] = t2;
-            d.c[(23, 23)] = t1;
-            d.c[(27, 13)] = t2;
-            d.c[(27, 27)] = t1;
-            d.c[(31, 18)] = t2;
-            d.c[(31, 31)] = t1;
-            d.c[(35, 18)] = t2;
-            d.c[(35, 35)] = t1;
-            d.k[(13, 13)] = t3;
-            d.k[(13, 23)] = t5;
-            d.k[(13, 27)] = t5;
-            d.k[(15, 15)] = t6;
-            d.k[(15, 24)] = t8;
-            d.k[(15, 28)] = t8;
-            d.k[(18, 18)] = t3;
-            d.k[(18, 31)] = t5;
-            d.k[(18, 35)] = t5;
-            d.k[(20, 20)] = t6;
-            d.k[(20, 32)] = t8;
-            d.k[(20, 36)] = t8;
-            d.k[(23, 13)] = t5;
-            d.k[(23, 23)] = t4;
-            d.k[(24, 15)] = t8;
-            d.k[(24, 24)] = t7;
-            d.k[(27, 13)] = t5;
-            d.k[(27, 27)] = t4;
-            d.k[(28, 15)] = t8;
-            d.k[(28, 28)] = t7;
-            d.k[(31, 18)] = t5;
-            d.k[(31, 31)] = t4;
-            d.k[(32, 20)] = t8;
-            d.k[(32, 32)] = t7;
-            d.k[(35, 18)] = t5;
-            d.k[(35, 35)] = t4;
-            d.k[(36, 20)] = t8;
-            d.k[(36, 36)] = t7;
-        }
-        29 => {
-            let t0 = 4.0 * p.c_cb_y;
-            let t1 = -(2.0 * p.c_cb_y);
-            let t2 = 4.0 * p.k_cb_y;
-            let t3 = -(2.0 * p.k_cb_y);
-            d.c[(0, 2)] = t0;
-            d.c[(2, 0)] = t0;
-            d.c[(2, 2)] = 8.0 * p.c_cb_y * p.z12;
-            d.c[(2, 5)] = t1;
-            d.c[(2, 8)] = t1;
-            d.c[(5, 2)] = t1;
-            d.c[(8, 2)] = t1;
-            d.k[(0, 2)] = t2;
-            d.k[(2, 0)] = t2;
-            d.k[(2, 2)] = 8.0 * p.k_cb_y * p.z12;
-            d.k[(2, 5)] = t3;
-            d.k[(2, 8)] = t3;
-            d.k[(5, 2)] = t3;
-            d.k[(8, 2)] = t3;
-        }
-        30 => {
-            let t0 = 2.0 * p.c_bbf_y;
-            let t1 = -t0;
-            let t2 = 4.0 * p.c_bbf_y * p.z24;
-            let t3 = 2.0 * p.k_bbf_y;
-            let t4 = -t3;
-            let t5 = 4.0 * p.k_bbf_y * p.z24;
-            d.c[(5, 13)] = t0;
-            d.c[(8, 18)] = t0;
-            d.c[(11, 13)] = t1;
-            d.c[(13, 5)] = t0;
-            d.c[(13, 11)] = t1;
-            d.c[(13, 13)] = t2;
-            d.c[(16, 18)] = t1;
-            d.c[(18, 8)] = t0;
-            d.c[(18, 16)] = t1;
-            d.c[(18, 18)] = t2;
-            d.k[(5, 13)] = t3;
-            d.k[(8, 18)] = t3;
-            d.k[(11, 13)] = t4;
-            d.k[(13, 5)] = t3;
-            d.k[(13, 11)] = t4;
-            d.k[(13, 13)] = t5;
-            d.k[(16, 18)] = t4;
-            d.k[(18, 8)] = t3;
-            d.k[(18, 16)] = t4;
-            d.k[(18, 18)] = t5;
-        }
-        31 => {
-            let t0 = 4.0 * p.c_bfwa_y;
-            let t1 = 8.0 * p.c_bfwa_y * p.z46;
-            let t2 = -(2.0 * p.c_bfwa_y);
-            let t3 = 4.0 * p.k_bfwa_y;
-            let t4 = 8.0 * p.k_bfwa_y * p.z46;
-            let t5 = -(2.0 * p.k_bfwa_y);
-            d.c[(11, 13)] = t0;
-            d.c[(13, 11)] = t0;
-            d.c[(13, 13)] = t1;
-            d.c[(13, 21)] = t2;
-            d.c[(13, 25)] = t2;
-            d.c[(16, 18)] = t0;
-            d.c[(18, 16)] = t0;
-            d.c[(18, 18)] = t1;
-            d.c[(18, 29)] = t2;
-            d.c[(18, 33)] = t2;
-            d.c[(21, 13)] = t2;
-            d.c[(25, 13)] = t2;
-            d.c[(29, 18)] = t2;
-            d.c[(33, 18)] = t2;
-            d.k[(11, 13)] = t3;
-            d.k[(13, 11)] = t3;
-            d.k[(13, 13)] = t4;
-            d.k[(13, 21)] = t5;
-            d.k[(13, 25)] = t5;
-            d.k[(16, 18)] = t3;
-            d.k[(18, 16)] = t3;
-            d.k[(18, 18)] = t4;
-            d.k[(18, 29)] = t5;
-            d.k[(18, 33)] = t5;
-            d.k[(21, 13)] = t5;
-            d.k[(25, 13)] = t5;
-            d.k[(29, 18)] = t5;
-            d.k[(33, 18)] = t5;
-        }
-        32 => {
-            let t0 = 2.0 * p.c_cb_z;
-            let t1 = -t0;
-            let t2 = 2.0 * p.c_cb_y;
-            let t3 = -t2;
-            let t4 = 2.0 * p.k_cb_z;
-            let t5 = -t4;
-            let t6 = 2.0 * p.k_cb_y;
-            let t7 = -t6;
-            d.c[(3, 3)] = 8.0 * p.c_cb_z * p.x12;
-            d.c[(3, 6)] = t0;
-            d.c[(3, 9)] = t1;
-            d.c[(4, 4)] = 8.0 * p.c_cb_y * p.x12;
-            d.c[(4, 5)] = t3;
-            d.c[(4, 8)] = t2;
-            d.c[(5, 4)] = t3;
-            d.c[(6, 3)] = t0;
-            d.c[(8, 4)] = t2;
-            d.c[(9, 3)] = t1;
-            d.k[(3, 3)] = 8.0 * p.k_cb_z * p.x12;
-            d.k[(3, 6)] = t4;
-            d.k[(3, 9)] = t5;
-            d.k[(4, 4)] = 8.0 * p.k_cb_y * p.x12;
-            d.k[(4, 5)] = t7;
-            d.k[(4, 8)] = t6;
-            d.k[(5, 4)] = t7;
-            d.k[(6, 3)] = t4;
-            d.k[(8, 4)] = t6;
-            d.k[(9, 3)] = t5;
-            d.co[(2, 3)] = -1.0;
-            d.co[(3, 4)] = 1.0;
-            d.co[(4, 3)] = 1.0;
-            d.co[(5, 4)] = -1.0;
-            d.input_positions[0] = 1.0;
-            d.input_positions[1] = 1.0;
-            d.input_positions[2] = -1.0;
-            d.input_positions[3] = -1.0;
-            d.input_positions[4] = 1.0;
-            d.input_positions[5] = 1.0;
-            d.input_positions[6] = -1.0;
-            d.input_positions[7] = -1.0;
-        }
-        33 => {
-            let t0 = 16.0 * p.c_bfwa_z * p.x46;
-            let t1 = 4.0 * p.c_bfwa_z;
-            let t2 = -t1;
-            let t3 = 8.0 * p.c_bfwa_y * p.x46;
-            let t4 = 2.0 * p.c_bfwa_y;
-            let t5 = -t4;
-            let t6 = 16.0 * p.k_bfwa_z * p.x46;
-            let t7 = 4.0 * p.k_bfwa_z;
-            let t8 = -t7;
-            let t9 = 8.0 * p.k_bfwa_y * p.x46;
-            let t10 = 2.0 * p.k_bfwa_y;
-            let t11 = -t10;
-            d.c[(14, 14)] = t0;
-            d.c[(14, 22)] = t1;
-            d.c[(14, 26)] = t2;
-            d.c[(15, 15)] = t3;
-            d.c[(15, 21)] = t5;
-            d.c[(15, 25)] = t4;
-            d.c[(19, 19)] = t0;
-            d.c[(19, 30)] = t1;
-            d.c[(19, 34)] = t2;
-            d.c[(20, 20)] = t3;
-            d.c[(20, 29)] = t5;
-            d.c[(20, 33)] = t4;
-            d.c[(21, 15)] = t5;
-            d.c[(22, 14)] = t1;
-            d.c[(25, 15)] = t4;
-            d.c[(26, 14)] = t2;
-            d.c[(29, 20)] = t5;
-            d.c[(30, 19)] = t1;
-            d.c[(33, 20)] = t4;
-            d.c[(34, 19)] = t2;
-            d.k[(14, 14)] = t6;
-            d.k[(14, 22)] = t7;
-            d.k[(14, 26)] = t8;
-            d.k[(15, 15)] = t9;
-            d.k[(15, 21)] = t11;
-            d.k[(15, 25)] = t10;
-            d.k[(19, 19)] = t6;
-            d.k[(19, 30)] = t7;
-            d.k[(19, 34)] = t8;
-            d.k[(20, 20)] = t9;
-            d.k[(20, 29)] = t11;
-            d.k[(20, 33)] = t10;
-            d.k[(21, 15)] = t11;
-            d.k[(22, 14)] = t7;
-            d.k[(25, 15)] = t10;
-            d.k[(26, 14)] = t8;
-            d.k[(29, 20)] = t11;
-            d.k[(30, 19)] = t7;
-            d.k[(33, 20)] = t10;
-            d.k[(34, 19)] = t8;
-            d.input_positions[0] = 1.0;
-            d.input_positions[1] = -1.0;
-            d.input_positions[2] = 1.0;
-            d.input_positions[3] = -1.0;
-            d.input_positions[4] = 1.0;
-            d.input_positions[5] = -1.0;
-            d.input_positions[6] = 1.0;
-            d.input_positions[7] = -1.0;
-        }
-        34 => {
-            let t0 = 16.0 * p.c_bfwa_z * p.l_a;
-            let t1 = 16.0 * p.k_bfwa_z * p.l_a;
-            d.c[(14, 14)] = t0;
-            d.c[(19, 19)] = t0;
-            d.k[(14, 14)] = t1;
-            d.k[(19, 19)] = t1;
-        }
-        35 => {
-            let t0 = 1.0 / f64::powi(p.c_pad, 1);
-            let t1 = 1.0 / f64::powi(p.c_ballast, 1);
-            let t2 = 1.0 / f64::powi(p.c_subgrade, 1);
-            let t3 = t0 + t1 + t2;
-            let t4 = 4.0 * p.a / t3;
-            let t5 = 4.0 * p.a * p.f33 / p.speed;
-            let t6 = -p.m_w * p.conicity * p.g / f64::powi(p.a, 2)
-                - p.m_b * p.conicity * p.g / 2.0 / f64::powi(p.a, 2)
-                - p.m_bf * p.conicity * p.g / 2.0 / f64::powi(p.a, 2)
-                - p.m_c * p.conicity * p.g / 4.0 / f64::powi(p.a, 2);
-            let t7 = 1.0 / f64::powi(p.k_pad, 1);
-            let t8 = 1.0 / f64::powi(p.k_ballast, 1);
-            let t9 = 1.0 / f64::powi(p.k_subgrade, 1);
-            let t10 = t7 + t8 + t9;
-            let t11 = 4.0 * p.a / t10;
-            let t12 = 2.0 * p.conicity * p.f33 / p.r0;
-            let t13 = -p.m_w * p.conicity * p.g - p.m_b * p.conicity * p.g / 2.0
-                - p.m_bf * p.conicity * p.g / 2.0 - p.m_c * p.conicity * p.g / 4.0;
-            d.c[(23, 23)] = t4;
-            d.c[(24, 24)] = t5;
-            d.c[(27, 27)] = t4;
-            d.c[(28, 28)] = t5;
-            d.c[(31, 31)] = t4;
-            d.c[(32, 32)] = t5;
-            d.c[(35, 35)] = t4;
-            d.c[(36, 36)] = t5;
-            d.k[(21, 21)] = t6;
-            d.k[(23, 23)] = t11;
-            d.k[(24, 21)] = t12;
-            d.k[(24, 24)] = t13;
-            d.k[(25, 25)] = t6;
-            d.k[(27, 27)] = t11;
-            d.k[(28, 25)] = t12;
-            d.k[(28, 28)] = t13;
-            d.k[(29, 29)] = t6;
-            d.k[(31, 31)] = t11;
-            d.k[(32, 29)] = t12;
-            d.k[(32, 32)] = t13;
-            d.k[(33, 33)] = t6;
-            d.k[(35, 35)] = t11;
-            d.k[(36, 33)] = t12;
-            d.k[(36, 36)] = t13;
-            d.ku[(21, 4)] = t6;
-            d.ku[(24, 4)] = t12;
-            d.ku[(25, 5)] = t6;
-            d.ku[(28, 5)] = t12;
-            d.ku[(29, 6)] = t6;
-            d.ku[(32, 6)] = t12;
-            d.ku[(33, 7)] = t6;
-            d.ku[(36, 7)] = t12;
-        }
-        36 => {
-            let t0 = p.m_b * p.g / 2.0 / p.a;
-            let t1 = p.m_bf * p.g / 2.0 / p.a;
-            let t2 = p.m_c * p.g / 4.0 / p.a;
-            let t3 = p.m_w * p.g / p.a;
-            let t4 = t0 + t1 + t2 + t3;
-            let t5 = 2.0 * p.a * p.f33 / p.r0;
-            let t6 = -p.m_w * p.a * p.g - p.m_b * p.a * p.g / 2.0
-                - p.m_bf * p.a * p.g / 2.0 - p.m_c * p.a * p.g / 4.0;
-            d.k[(21, 21)] = t4;
-            d.k[(24, 21)] = t5;
-            d.k[(24, 24)] = t6;
-            d.k[(25, 25)] = t4;
-            d.k[(28, 25)] = t5;
-            d.k[(28, 28)] = t6;
-            d.k[(29, 29)] = t4;
-            d.k[(32, 29)] = t5;
-            d.k[(32, 32)] = t6;
-            d.k[(33, 33)] = t4;
-            d.k[(36, 33)] = t5;
-            d.k[(36, 36)] = t6;
-            d.ku[(21, 4)] = t4;
-            d.ku[(24, 4)] = t5;
-            d.ku[(25, 5)] = t4;
-            d.ku[(28, 5)] = t5;
-            d.ku[(29, 6)] = t4;
-            d.ku[(32, 6)] = t5;
-            d.ku[(33, 7)] = t4;
-            d.ku[(36, 7)] = t5;
-        }
-        37 => {
-            let t0 = 2.0 / p.speed;
-            d.c[(21, 21)] = t0;
-            d.c[(25, 25)] = t0;
-            d.c[(29, 29)] = t0;
-            d.c[(33, 33)] = t0;
-            d.k[(21, 24)] = -2.0;
-            d.k[(25, 28)] = -2.0;
-            d.k[(29, 32)] = -2.0;
-            d.k[(33, 36)] = -2.0;
-            d.cu[(21, 4)] = t0;
-            d.cu[(25, 5)] = t0;
-            d.cu[(29, 6)] = t0;
-            d.cu[(33, 7)] = t0;
-        }
-        38 => {
-            let t0 = 2.0 / p.speed;
-            let t1 = -t0;
-            d.c[(21, 24)] = t0;
-            d.c[(24, 21)] = t1;
-            d.c[(25, 28)] = t0;
-            d.c[(28, 25)] = t1;
-            d.c[(29, 32)] = t0;
-            d.c[(32, 29)] = t1;
-            d.c[(33, 36)] = t0;
-            d.c[(36, 33)] = t1;
-            d.k[(24, 24)] = 2.0;
-            d.k[(28, 28)] = 2.0;
-            d.k[(32, 32)] = 2.0;
-            d.k[(36, 36)] = 2.0;
-            d.cu[(24, 4)] = t1;
-            d.cu[(28, 5)] = t1;
-            d.cu[(32, 6)] = t1;
-            d.cu[(36, 7)] = t1;
-        }
-        39 => {
-            let t0 = 2.0 / p.speed;
-            d.c[(24, 24)] = t0;
-            d.c[(28, 28)] = t0;
-            d.c[(32, 32)] = t0;
-            d.c[(36, 36)] = t0;
-        }
-        40 => {
-            let t0 = f64::powi(p.a, 2);
-            let t1 = 2.0 * t0 / p.speed;
-            let t2 = 2.0 * p.a * p.conicity / p.r0;
-            d.c[(24, 24)] = t1;
-            d.c[(28, 28)] = t1;
-            d.c[(32, 32)] = t1;
-            d.c[(36, 36)] = t1;
-            d.k[(24, 21)] = t2;
-            d.k[(28, 25)] = t2;
-            d.k[(32, 29)] = t2;
-            d.k[(36, 33)] = t2;
-            d.ku[(24, 4)] = t2;
-            d.ku[(28, 5)] = t2;
-            d.ku[(32, 6)] = t2;
-            d.ku[(36, 7)] = t2;
-        }
-        41 => {
-            let t0 = -(2.0 * p.f11 / f64::powi(p.speed, 2));
-            let t1 = 2.0 * p.f12 / f64::powi(p.speed, 2);
-            let t2 = -t1;
-            let t3 = p.i_wy / p.r0;
-            let t4 = -t3;
-            let t5 = f64::powi(p.a, 2);
-            let t6 = -2.0 * p.f22 / f64::powi(p.speed, 2)
-                - 2.0 * p.f33 * t5 / f64::powi(p.speed, 2);
-            d.c[(21, 21)] = t0;
-            d.c[(21, 24)] = t2;
-            d.c[(23, 24)] = t4;
-            d.c[(24, 21)] = t1;
-            d.c[(24, 23)] = t3;
-            d.c[(24, 24)] = t6;
-            d.c[(25, 25)] = t0;
-            d.c[(25, 28)] = t2;
-            d.c[(27, 28)] = t4;
-            d.c[(28, 25)] = t1;
-            d.c[(28, 27)] = t3;
-            d.c[(28, 28)] = t6;
-            d.c[(29, 29)] = t0;
-            d.c[(29, 32)] = t2;
-            d.c[(31, 32)] = t4;
-            d.c[(32, 29)] = t1;
-            d.c[(32, 31)] = t3;
-            d.c[(32, 32)] = t6;
-            d.c[(33, 33)] = t0;
-            d.c[(33, 36)] = t2;
-            d.c[(35, 36)] = t4;
-            d.c[(36, 33)] = t1;
-            d.c[(36, 35)] = t3;
-            d.c[(36, 36)] = t6;
-            d.cu[(21, 4)] = t0;
-            d.cu[(24, 4)] = t1;
-            d.cu[(25, 5)] = t0;
-            d.cu[(28, 5)] = t1;
-            d.cu[(29, 6)] = t0;
-            d.cu[(32, 6)] = t1;
-            d.cu[(33, 7)] = t0;
-            d.cu[(36, 7)] = t1;
-        }
-        42 => {
-            let t0 = p.i_wy * p.speed / f64::powi(p.r0, 2);
-            let t1 = -t0;
-            let t2 = -(2.0 * p.a * p.conicity * p.f33 / f64::powi(p.r0, 2));
-            d.c[(23, 24)] = t0;
-            d.c[(24, 23)] = t1;
-            d.c[(27, 28)] = t0;
-            d.c[(28, 27)] = t1;
-            d.c[(31, 32)] = t0;
-            d.c[(32, 31)] = t1;
-            d.c[(35, 36)] = t0;
-            d.c[(36, 35)] = t1;
-            d.k[(24, 21)] = t2;
-            d.k[(28, 25)] = t2;
-            d.k[(32, 29)] = t2;
-            d.k[(36, 33)] = t2;
-            d.ku[(24, 4)] = t2;
-            d.ku[(28, 5)] = t2;
-            d.ku[(32, 6)] = t2;
-            d.ku[(36, 7)] = t2;
-        }
-        43 => {
-            let t0 = p.m_b * p.conicity / 2.0 / p.a;
-            let t1 = p.m_bf * p.conicity / 2.0 / p.a;
-            let t2 = p.m_c * p.conicity / 4.0 / p.a;
-            let t3 = p.m_w * p.conicity / p.a;
-            let t4 = t0 + t1 + t2 + t3;
-            let t5 = -p.m_w * p.a * p.conicity - p.m_b * p.a * p.conicity / 2.0
-                - p.m_bf * p.a * p.conicity / 2.0 - p.m_c * p.a * p.conicity / 4.0;
-            d.k[(21, 21)] = t4;
-            d.k[(24, 24)] = t5;
-            d.k[(25, 25)] = t4;
-            d.k[(28, 28)] = t5;
-            d.k[(29, 29)] = t4;
-            d.k[(32, 32)] = t5;
-            d.k[(33, 33)] = t4;
-            d.k[(36, 36)] = t5;
-            d.ku[(21, 4)] = t4;
-            d.ku[(25, 5)] = t4;
-            d.ku[(29, 6)] = t4;
-            d.ku[(33, 7)] = t4;
-        }
-        44 => {
-            let t0 = 2.0 / p.k_pad / p.k_ballast;
-            let t1 = 2.0 / p.k_pad / p.k_subgrade;
-            let t2 = 2.0 / p.k_ballast / p.k_subgrade;
-            let t3 = 1.0 / f64::powi(p.k_pad, 2);
-            let t4 = 1.0 / f64::powi(p.k_ballast, 2);
-            let t5 = 1.0 / f64::powi(p.k_subgrade, 2);
-            let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-            let t7 = 2.0 / f64::powi(p.k_pad, 2) / t6;
-            let t8 = f64::powi(p.a, 2);
-            let t9 = 2.0 * t8 / f64::powi(p.k_pad, 2) / t6;
-            d.k[(22, 22)] = t7;
-            d.k[(23, 23)] = t9;
-            d.k[(26, 26)] = t7;
-            d.k[(27, 27)] = t9;
-            d.k[(30, 30)] = t7;
-            d.k[(31, 31)] = t9;
-            d.k[(34, 34)] = t7;
-            d.k[(35, 35)] = t9;
-            d.ku[(22, 0)] = t7;
-            d.ku[(26, 1)] = t7;
-            d.ku[(30, 2)] = t7;
-            d.ku[(34, 3)] = t7;
-        }
-        45 => {
-            let t0 = 2.0 / p.k_pad / p.k_ballast;
-            let t1 = 2.0 / p.k_pad / p.k_subgrade;
-            let t2 = 2.0 / p.k_ballast / p.k_subgrade;
-            let t3 = 1.0 / f64::powi(p.k_pad, 2);
-            let t4 = 1.0 / f64::powi(p.k_ballast, 2);
-            let t5 = 1.0 / f64::powi(p.k_subgrade, 2);
-            let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-            let t7 = 2.0 / f64::powi(p.k_ballast, 2) / t6;
-            let t8 = f64::powi(p.a, 2);
-            let t9 = 2.0 * t8 / f64::powi(p.k_ballast, 2) / t6;
-            d.k[(22, 22)] = t7;
-            d.k[(23, 23)] = t9;
-            d.k[(26, 26)] = t7;
-            d.k[(27, 27)] = t9;
-            d.k[(30, 30)] = t7;
-            d.k[(31, 31)] = t9;
-            d.k[(34, 34)] = t7;
-            d.k[(35, 35)] = t9;
-            d.ku[(22, 0)] = t7;
-            d.ku[(26, 1)] = t7;
-            d.ku[(30, 2)] = t7;
-            d.ku[(34, 3)] = t7;
-        }
-        46 => {
-            let t0 = 2.0 / p.k_pad / p.k_ballast;
-            let t1 = 2.0 / p.k_pad / p.k_subgrade;
-            let t2 = 2.0 / p.k_ballast / p.k_subgrade;
-            let t3 = 1.0 / f64::powi(p.k_pad, 2);
-            let t4 = 1.0 / f64::powi(p.k_ballast, 2);
-            let t5 = 1.0 / f64::powi(p.k_subgrade, 2);
-            let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-            let t7 = 2.0 / f64::powi(p.k_subgrade, 2) / t6;
-            let t8 = f64::powi(p.a, 2);
-            let t9 = 2.0 * t8 / f64::powi(p.k_subgrade, 2) / t6;
-            d.k[(22, 22)] = t7;
-            d.k[(23, 23)] = t9;
-            d.k[(26, 26)] = t7;
-            d.k[(27, 27)] = t9;
-            d.k[(30, 30)] = t7;
-            d.k[(31, 31)] = t9;
-            d.k[(34, 34)] = t7;
-            d.k[(35, 35)] = t9;
-            d.ku[(22, 0)] = t7;
-            d.ku[(26, 1)] = t7;
-            d.ku[(30, 2)] = t7;
-            d.ku[(34, 3)] = t7;
-        }
-        47 => {
-            let t0 = 2.0 / p.c_pad / p.c_ballast;
-            let t1 = 2.0 / p.c_pad / p.c_subgrade;
-            let t2 = 2.0 / p.c_ballast / p.c_subgrade;
-            let t3 = 1.0 / f64::powi(p.c_pad, 2);
-            let t4 = 1.0 / f64::powi(p.c_ballast, 2);
-            let t5 = 1.0 / f64::powi(p.c_subgrade, 2);
-            let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-            let t7 = 2.0 / f64::powi(p.c_pad, 2) / t6;
-            let t8 = f64::powi(p.a, 2);
-            let t9 = 2.0 * t8 / f64::powi(p.c_pad, 2) / t6;
-            d.c[(22, 22)] = t7;
-            d.c[(23, 23)] = t9;
-            d.c[(26, 26)] = t7;
-            d.c[(27, 27)] = t9;
-            d.c[(30, 30)] = t7;
-            d.c[(31, 31)] = t9;
-            d.c[(34, 34)] = t7;
-            d.c[(35, 35)] = t9;
-            d.cu[(22, 0)] = t7;
-            d.cu[(26, 1)] = t7;
-            d.cu[(30, 2)] = t7;
-            d.cu[(34, 3)] = t7;
-        }
-        48 => {
-            let t0 = 2.0 / p.c_pad / p.c_ballast;
-            let t1 = 2.0 / p.c_pad / p.c_subgrade;
-            let t2 = 2.0 / p.c_ballast / p.c_subgrade;
-            let t3 = 1.0 / f64::powi(p.c_pad, 2);
-            let t4 = 1.0 / f64::powi(p.c_ballast, 2);
-            let t5 = 1.0 / f64::powi(p.c_subgrade, 2);
-            let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-            let t7 = 2.0 / f64::powi(p.c_ballast, 2) / t6;
-            let t8 = f64::powi(p.a, 2);
-            let t9 = 2.0 * t8 / f64::powi(p.c_ballast, 2) / t6;
-            d.c[(22, 22)] = t7;
-            d.c[(23, 23)] = t9;
-            d.c[(26, 26)] = t7;
-            d.c[(27, 27)] = t9;
-            d.c[(30, 30)] = t7;
-            d.c[(31, 31)] = t9;
-            d.c[(34, 34)] = t7;
-            d.c[(35, 35)] = t9;
-            d.cu[(22, 0)] = t7;
-            d.cu[(26, 1)] = t7;
-            d.cu[(30, 2)] = t7;
-            d.cu[(34, 3)] = t7;
-        }
-        49 => {
-            let t0 = 2.0 / p.c_pad / p.c_ballast;
-            let t1 = 2.0 / p.c_pad / p.c_subgrade;
-            let t2 = 2.0 / p.c_ballast / p.c_subgrade;
-            let t3 = 1.0 / f64::powi(p.c_pad, 2);
-            let t4 = 1.0 / f64::powi(p.c_ballast, 2);
-            let t5 = 1.0 / f64::powi(p.c_subgrade, 2);
-            let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-            let t7 = 2.0 / f64::powi(p.c_subgrade, 2) / t6;
-            let t8 = f64::powi(p.a, 2);
-            let t9 = 2.0 * t8 / f64::powi(p.c_subgrade, 2) / t6;
-            d.c[(22, 22)] = t7;
-            d.c[(23, 23)] = t9;
-            d.c[(26, 26)] = t7;
-            d.c[(27, 27)] = t9;
-            d.c[(30, 30)] = t7;
-            d.c[(31, 31)] = t9;
-            d.c[(34, 34)] = t7;
-            d.c[(35, 35)] = t9;
-            d.cu[(22, 0)] = t7;
-            d.cu[(26, 1)] = t7;
-            d.cu[(30, 2)] = t7;
-            d.cu[(34, 3)] = t7;
-        }
-        _ => {}
-    }
-    d
 }

@@ -1,13 +1,50 @@
 // @generated from models/wheelset.lag by railride's codegen — do not edit
-use runtime::{
-    CoordinateInfo, Definition, Derivatives, Direction, InputInfo, Interval, Matrices,
-    MatrixKind, ModelInfo, Motion, OutputInfo, ParameterInfo, SymbolicEntry,
-};
+use runtime::CoordinateInfo;
+use runtime::Definition;
+use runtime::Derivatives;
+use runtime::Direction;
+use runtime::InputInfo;
+use runtime::Interval;
+use runtime::Matrices;
+use runtime::MatrixKind;
+use runtime::ModelInfo;
+use runtime::Declarations;
+use runtime::Motion;
+use runtime::OutputInfo;
 /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
 pub static DEFINITION: Definition = Definition {
+    matrices,
+    derivative_functions: &[
+        None,
+        None,
+        Some(d_i_wy),
+        None,
+        Some(d_k_z),
+        Some(d_c_z),
+        None,
+        None,
+        Some(d_k_x),
+        Some(d_t_w),
+        Some(d_a),
+        Some(d_r0),
+        Some(d_conicity),
+        Some(d_f11),
+        Some(d_f12),
+        Some(d_f22),
+        Some(d_f33),
+        Some(d_k_t),
+        Some(d_c_t),
+        Some(d_axle_load),
+        Some(d_speed),
+        None,
+    ],
     info: ModelInfo {
         name: "wheelset",
         description: "One wheel axle on primary springs to a fixed frame, with linear creep",
+        declarations: Declarations {
+            running_speed: Some(20),
+            ..Declarations::NONE
+        },
         coordinates: &[
             CoordinateInfo {
                 name: "y",
@@ -58,379 +95,218 @@ pub static DEFINITION: Definition = Definition {
                 direction: Direction::Vertical,
             },
         ],
-        parameters: &[
-            ParameterInfo {
-                name: "m_w",
-                default: 1600.0,
-                unit: "kg",
-                written: "1600 kg",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "wheel axle mass",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_wx",
-                default: 1271.0,
-                unit: "kg*m^2",
-                written: "1271 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "wheel axle roll inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_wy",
-                default: 117.0,
-                unit: "kg*m^2",
-                written: "117 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "wheel axle spin inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "i_wz",
-                default: 1271.0,
-                unit: "kg*m^2",
-                written: "1271 kg*m^2",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "wheel axle yaw inertia",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "k_z",
-                default: 264540.0,
-                unit: "N/m",
-                written: "0.26454 MN/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "primary vertical stiffness, each of four",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "c_z",
-                default: 20600.0,
-                unit: "N*s/m",
-                written: "0.0206 MN*s/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "primary vertical damping, each of four",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "k_y",
-                default: 11500000.0,
-                unit: "N/m",
-                written: "11.5 MN/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "primary lateral stiffness, each of two",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "c_y",
-                default: 500000.0,
-                unit: "N*s/m",
-                written: "0.5 MN*s/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "primary lateral damping, each of two",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "k_x",
-                default: 11500000.0,
-                unit: "N/m",
-                written: "11.5 MN/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "primary longitudinal stiffness, each of two",
-                source: "assumed: coil springs shear alike in x and y",
-            },
-            ParameterInfo {
-                name: "t_w",
-                default: 1.079,
-                unit: "m",
-                written: "1.079 m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "lateral arm of the primary springs",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "a",
-                default: 0.871,
-                unit: "m",
-                written: "0.871 m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "half contact-point spacing",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "r0",
-                default: 0.4575,
-                unit: "m",
-                written: "0.4575 m",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "rolling radius",
-                source: "assumed: new 915 mm wheel",
-            },
-            ParameterInfo {
-                name: "conicity",
-                default: 0.15,
-                unit: "",
-                written: "0.15",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "effective conicity",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "f11",
-                default: 7584800.0,
-                unit: "N",
-                written: "7.5848e6 N",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "lateral creep coefficient",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "f12",
-                default: 15334.0,
-                unit: "N*m",
-                written: "1.5334e4 N*m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "lateral/spin creep coefficient",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "f22",
-                default: 61.56,
-                unit: "N*m^2",
-                written: "61.56 N*m^2",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "spin creep coefficient",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "f33",
-                default: 8660500.0,
-                unit: "N",
-                written: "8.6605e6 N",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "longitudinal creep coefficient",
-                source: "Table 1",
-            },
-            ParameterInfo {
-                name: "k_t",
-                default: 31200000.0,
-                unit: "N/m",
-                written: "31.2 MN/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "track vertical stiffness under one wheel",
-                source: "assumed: pad, ballast and subgrade in series",
-            },
-            ParameterInfo {
-                name: "c_t",
-                default: 14100.0,
-                unit: "N*s/m",
-                written: "14.1 kN*s/m",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "track vertical damping under one wheel",
-                source: "assumed: pad, ballast and subgrade in series",
-            },
-            ParameterInfo {
-                name: "axle_load",
-                default: 113000.0,
-                unit: "N",
-                written: "113 kN",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "vertical load on the axle",
-                source: "assumed: a quarter of the Rajdhani coach",
-            },
-            ParameterInfo {
-                name: "speed",
-                default: 36.111111111111114,
-                unit: "m/s",
-                written: "130 km/h",
-                range: Interval::new(0.0, false, f64::INFINITY, false),
-                description: "running speed",
-                source: "the paper's running speed",
-            },
-            ParameterInfo {
-                name: "g",
-                default: 9.81,
-                unit: "m/s^2",
-                written: "9.81 m/s^2",
-                range: Interval::new(0.0, true, f64::INFINITY, false),
-                description: "gravitational acceleration",
-                source: "standard gravity",
-            },
+        symbolic_text: &[
+            "M 0 0 m_w",
+            "M 1 1 m_w",
+            "M 2 2 i_wx",
+            "M 3 3 i_wz",
+            "C 0 0 2*c_y + 2*f11/speed",
+            "C 0 3 2*f12/speed",
+            "C 1 1 2*c_t + 4*c_z",
+            "C 2 2 2*c_t*a^2 + 4*c_z*t_w^2",
+            "C 2 3 -i_wy*speed/r0",
+            "C 3 0 -2*f12/speed",
+            "C 3 2 i_wy*speed/r0",
+            "C 3 3 2*f22/speed + 2*f33*a^2/speed",
+            "K 0 0 2*k_y + conicity*axle_load/a",
+            "K 0 3 -2*f11",
+            "K 1 1 2*k_t + 4*k_z",
+            "K 2 2 2*k_t*a^2 + 4*k_z*t_w^2",
+            "K 3 0 2*a*conicity*f33/r0",
+            "K 3 3 -a*conicity*axle_load + 2*k_x*t_w^2 + 2*f12",
+            "Ku 0 1 conicity*axle_load/a",
+            "Ku 1 0 2*k_t",
+            "Ku 3 1 2*a*conicity*f33/r0",
+            "Cu 0 1 2*f11/speed",
+            "Cu 1 0 2*c_t",
+            "Cu 3 1 -2*f12/speed",
+            "static_load 1 0 m_w*g",
+            "Co 0 0 1",
+            "Co 1 1 1",
         ],
-        running_speed: Some(20),
-        groups: &[],
-        places: &[],
-        reports: &[],
-        symbolic: &[
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 0,
-                col: 0,
-                expression: "m_w",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 1,
-                col: 1,
-                expression: "m_w",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 2,
-                col: 2,
-                expression: "i_wx",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::M,
-                row: 3,
-                col: 3,
-                expression: "i_wz",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 0,
-                col: 0,
-                expression: "2*c_y + 2*f11/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 0,
-                col: 3,
-                expression: "2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 1,
-                col: 1,
-                expression: "2*c_t + 4*c_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 2,
-                col: 2,
-                expression: "2*c_t*a^2 + 4*c_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 2,
-                col: 3,
-                expression: "-i_wy*speed/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 3,
-                col: 0,
-                expression: "-2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 3,
-                col: 2,
-                expression: "i_wy*speed/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::C,
-                row: 3,
-                col: 3,
-                expression: "2*f22/speed + 2*f33*a^2/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 0,
-                col: 0,
-                expression: "2*k_y + conicity*axle_load/a",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 0,
-                col: 3,
-                expression: "-2*f11",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 1,
-                col: 1,
-                expression: "2*k_t + 4*k_z",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 2,
-                col: 2,
-                expression: "2*k_t*a^2 + 4*k_z*t_w^2",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 3,
-                col: 0,
-                expression: "2*a*conicity*f33/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::K,
-                row: 3,
-                col: 3,
-                expression: "-a*conicity*axle_load + 2*k_x*t_w^2 + 2*f12",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 0,
-                col: 1,
-                expression: "conicity*axle_load/a",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 1,
-                col: 0,
-                expression: "2*k_t",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 3,
-                col: 1,
-                expression: "2*a*conicity*f33/r0",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 0,
-                col: 1,
-                expression: "2*f11/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 1,
-                col: 0,
-                expression: "2*c_t",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Cu,
-                row: 3,
-                col: 1,
-                expression: "-2*f12/speed",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::StaticLoad,
-                row: 1,
-                col: 0,
-                expression: "m_w*g",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 0,
-                col: 0,
-                expression: "1",
-            },
-            SymbolicEntry {
-                matrix: MatrixKind::Co,
-                row: 1,
-                col: 1,
-                expression: "1",
-            },
+        parameter_data: &[
+            (
+                "Table 1",
+                (0, "m_w"),
+                (1600.0, "kg"),
+                Interval::POSITIVE,
+                ("1600 kg", "wheel axle mass"),
+            ),
+            (
+                "Table 1",
+                (1, "i_wx"),
+                (1271.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("1271 kg*m^2", "wheel axle roll inertia"),
+            ),
+            (
+                "Table 1",
+                (2, "i_wy"),
+                (117.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("117 kg*m^2", "wheel axle spin inertia"),
+            ),
+            (
+                "Table 1",
+                (3, "i_wz"),
+                (1271.0, "kg*m^2"),
+                Interval::POSITIVE,
+                ("1271 kg*m^2", "wheel axle yaw inertia"),
+            ),
+            (
+                "Table 1",
+                (4, "k_z"),
+                (264540.0, "N/m"),
+                Interval::NON_NEGATIVE,
+                ("0.26454 MN/m", "primary vertical stiffness, each of four"),
+            ),
+            (
+                "Table 1",
+                (5, "c_z"),
+                (20600.0, "N*s/m"),
+                Interval::NON_NEGATIVE,
+                ("0.0206 MN*s/m", "primary vertical damping, each of four"),
+            ),
+            (
+                "Table 1",
+                (6, "k_y"),
+                (11500000.0, "N/m"),
+                Interval::NON_NEGATIVE,
+                ("11.5 MN/m", "primary lateral stiffness, each of two"),
+            ),
+            (
+                "Table 1",
+                (7, "c_y"),
+                (500000.0, "N*s/m"),
+                Interval::NON_NEGATIVE,
+                ("0.5 MN*s/m", "primary lateral damping, each of two"),
+            ),
+            (
+                "assumed: coil springs shear alike in x and y",
+                (8, "k_x"),
+                (11500000.0, "N/m"),
+                Interval::NON_NEGATIVE,
+                ("11.5 MN/m", "primary longitudinal stiffness, each of two"),
+            ),
+            (
+                "Table 1",
+                (9, "t_w"),
+                (1.079, "m"),
+                Interval::POSITIVE,
+                ("1.079 m", "lateral arm of the primary springs"),
+            ),
+            (
+                "Table 1",
+                (10, "a"),
+                (0.871, "m"),
+                Interval::POSITIVE,
+                ("0.871 m", "half contact-point spacing"),
+            ),
+            (
+                "assumed: new 915 mm wheel",
+                (11, "r0"),
+                (0.4575, "m"),
+                Interval::POSITIVE,
+                ("0.4575 m", "rolling radius"),
+            ),
+            (
+                "Table 1",
+                (12, "conicity"),
+                (0.15, ""),
+                Interval::NON_NEGATIVE,
+                ("0.15", "effective conicity"),
+            ),
+            (
+                "Table 1",
+                (13, "f11"),
+                (7584800.0, "N"),
+                Interval::NON_NEGATIVE,
+                ("7.5848e6 N", "lateral creep coefficient"),
+            ),
+            (
+                "Table 1",
+                (14, "f12"),
+                (15334.0, "N*m"),
+                Interval::NON_NEGATIVE,
+                ("1.5334e4 N*m", "lateral/spin creep coefficient"),
+            ),
+            (
+                "Table 1",
+                (15, "f22"),
+                (61.56, "N*m^2"),
+                Interval::NON_NEGATIVE,
+                ("61.56 N*m^2", "spin creep coefficient"),
+            ),
+            (
+                "Table 1",
+                (16, "f33"),
+                (8660500.0, "N"),
+                Interval::NON_NEGATIVE,
+                ("8.6605e6 N", "longitudinal creep coefficient"),
+            ),
+            (
+                "assumed: pad, ballast and subgrade in series",
+                (17, "k_t"),
+                (31200000.0, "N/m"),
+                Interval::NON_NEGATIVE,
+                ("31.2 MN/m", "track vertical stiffness under one wheel"),
+            ),
+            (
+                "assumed: pad, ballast and subgrade in series",
+                (18, "c_t"),
+                (14100.0, "N*s/m"),
+                Interval::NON_NEGATIVE,
+                ("14.1 kN*s/m", "track vertical damping under one wheel"),
+            ),
+            (
+                "assumed: a quarter of the Rajdhani coach",
+                (19, "axle_load"),
+                (113000.0, "N"),
+                Interval::NON_NEGATIVE,
+                ("113 kN", "vertical load on the axle"),
+            ),
+            (
+                "the paper's running speed",
+                (20, "speed"),
+                (36.111111111111114, "m/s"),
+                Interval::POSITIVE,
+                ("130 km/h", "running speed"),
+            ),
+            (
+                "standard gravity",
+                (21, "g"),
+                (9.81, "m/s^2"),
+                Interval::NON_NEGATIVE,
+                ("9.81 m/s^2", "gravitational acceleration"),
+            ),
         ],
     },
-    matrices: |values| matrices(&Params::from_values(values)),
-    derivatives: |values, index| derivatives(&Params::from_values(values), index),
+    derivative_constants: &[
+        "M 0 0 1; M 1 1 1",
+        "M 2 2 1",
+        "",
+        "M 3 3 1",
+        "K 1 1 4",
+        "C 1 1 4",
+        "K 0 0 2",
+        "C 0 0 2",
+        "",
+        "",
+        "",
+        "",
+        "",
+        "K 0 3 -2",
+        "K 3 3 2",
+        "",
+        "",
+        "K 1 1 2; Ku 1 0 2",
+        "C 1 1 2; Cu 1 0 2",
+        "",
+        "",
+        "",
+    ],
 };
-/// Parameter values in SI units; `Default` holds the values of the model file.
+/// Parameter values in SI units, for tests and programs that set them by name.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
     /// wheel axle mass, kg (model file: 1600 kg; Table 1)
@@ -478,36 +354,33 @@ pub struct Params {
     /// gravitational acceleration, m/s^2 (model file: 9.81 m/s^2; standard gravity)
     pub g: f64,
 }
-impl Default for Params {
-    fn default() -> Params {
-        Params {
-            m_w: 1600.0,
-            i_wx: 1271.0,
-            i_wy: 117.0,
-            i_wz: 1271.0,
-            k_z: 264540.0,
-            c_z: 20600.0,
-            k_y: 11500000.0,
-            c_y: 500000.0,
-            k_x: 11500000.0,
-            t_w: 1.079,
-            a: 0.871,
-            r0: 0.4575,
-            conicity: 0.15,
-            f11: 7584800.0,
-            f12: 15334.0,
-            f22: 61.56,
-            f33: 8660500.0,
-            k_t: 31200000.0,
-            c_t: 14100.0,
-            axle_load: 113000.0,
-            speed: 36.111111111111114,
-            g: 9.81,
-        }
-    }
-}
 impl Params {
-    /// The values in the order of the model's parameters, as `runtime::Model` takes them.
+    /// The values of the model file.
+    pub const DEFAULTS: Params = Params {
+        m_w: 1600.0,
+        i_wx: 1271.0,
+        i_wy: 117.0,
+        i_wz: 1271.0,
+        k_z: 264540.0,
+        c_z: 20600.0,
+        k_y: 11500000.0,
+        c_y: 500000.0,
+        k_x: 11500000.0,
+        t_w: 1.079,
+        a: 0.871,
+        r0: 0.4575,
+        conicity: 0.15,
+        f11: 7584800.0,
+        f12: 15334.0,
+        f22: 61.56,
+        f33: 8660500.0,
+        k_t: 31200000.0,
+        c_t: 14100.0,
+        axle_load: 113000.0,
+        speed: 36.111111111111114,
+        g: 9.81,
+    };
+    /// The values in the model's order, as `runtime::Model::with_values` takes them.
     pub fn values(&self) -> Vec<f64> {
         vec![
             self.m_w, self.i_wx, self.i_wy, self.i_wz, self.k_z, self.c_z, self.k_y, self
@@ -515,195 +388,186 @@ impl Params {
             self.f22, self.f33, self.k_t, self.c_t, self.axle_load, self.speed, self.g
         ]
     }
-    /// The parameters from one value per parameter, in the model's order.
-    fn from_values(values: &[f64]) -> Params {
-        Params {
-            m_w: values[0],
-            i_wx: values[1],
-            i_wy: values[2],
-            i_wz: values[3],
-            k_z: values[4],
-            c_z: values[5],
-            k_y: values[6],
-            c_y: values[7],
-            k_x: values[8],
-            t_w: values[9],
-            a: values[10],
-            r0: values[11],
-            conicity: values[12],
-            f11: values[13],
-            f12: values[14],
-            f22: values[15],
-            f33: values[16],
-            k_t: values[17],
-            c_t: values[18],
-            axle_load: values[19],
-            speed: values[20],
-            g: values[21],
-        }
-    }
 }
-/// M, C, K, Ku, Cu, the static load, Co and the input positions at `p`.
-pub fn matrices(p: &Params) -> Matrices {
-    let t0 = 2.0 * p.f11 / p.speed;
-    let t1 = 2.0 * p.c_t;
-    let t2 = f64::powi(p.a, 2);
-    let t3 = f64::powi(p.t_w, 2);
-    let t4 = -(2.0 * p.f12 / p.speed);
-    let t5 = p.conicity * p.axle_load / p.a;
-    let t6 = 2.0 * p.k_t;
-    let t7 = 2.0 * p.a * p.conicity * p.f33 / p.r0;
-    let mut out = Matrices::zeros(4, 2, 2);
-    out.m[(0, 0)] = p.m_w;
-    out.m[(1, 1)] = p.m_w;
-    out.m[(2, 2)] = p.i_wx;
-    out.m[(3, 3)] = p.i_wz;
-    out.c[(0, 0)] = 2.0 * p.c_y + t0;
-    out.c[(0, 3)] = 2.0 * p.f12 / p.speed;
-    out.c[(1, 1)] = t1 + 4.0 * p.c_z;
-    out.c[(2, 2)] = 2.0 * p.c_t * t2 + 4.0 * p.c_z * t3;
-    out.c[(2, 3)] = -(p.i_wy * p.speed / p.r0);
+/// The entries of ∂/∂i_wy that depend on the parameters, at `p`.
+pub fn d_i_wy(p: &[f64], d: &mut Derivatives) {
+    d.set(
+        &[(MatrixKind::C, 2, 3, -(p[20] / p[11])), (MatrixKind::C, 3, 2, p[20] / p[11])],
+    );
+}
+/// The entries of ∂/∂k_z that depend on the parameters, at `p`.
+pub fn d_k_z(p: &[f64], d: &mut Derivatives) {
+    d.set(&[(MatrixKind::K, 2, 2, 4.0 * f64::powi(p[9], 2))]);
+}
+/// The entries of ∂/∂c_z that depend on the parameters, at `p`.
+pub fn d_c_z(p: &[f64], d: &mut Derivatives) {
+    d.set(&[(MatrixKind::C, 2, 2, 4.0 * f64::powi(p[9], 2))]);
+}
+/// The entries of ∂/∂k_x that depend on the parameters, at `p`.
+pub fn d_k_x(p: &[f64], d: &mut Derivatives) {
+    d.set(&[(MatrixKind::K, 3, 3, 2.0 * f64::powi(p[9], 2))]);
+}
+/// The entries of ∂/∂t_w that depend on the parameters, at `p`.
+pub fn d_t_w(p: &[f64], d: &mut Derivatives) {
+    d.set(
+        &[
+            (MatrixKind::C, 2, 2, 8.0 * p[5] * p[9]),
+            (MatrixKind::K, 2, 2, 8.0 * p[4] * p[9]),
+            (MatrixKind::K, 3, 3, 4.0 * p[8] * p[9]),
+        ],
+    );
+}
+/// The entries of ∂/∂a that depend on the parameters, at `p`.
+pub fn d_a(p: &[f64], d: &mut Derivatives) {
+    let t0 = -(p[12] * p[19] / f64::powi(p[10], 2));
+    let t1 = 2.0 * p[12] * p[16] / p[11];
+    d.set(
+        &[
+            (MatrixKind::C, 2, 2, 4.0 * p[10] * p[18]),
+            (MatrixKind::C, 3, 3, 4.0 * p[10] * p[16] / p[20]),
+            (MatrixKind::K, 0, 0, t0),
+            (MatrixKind::K, 2, 2, 4.0 * p[10] * p[17]),
+            (MatrixKind::K, 3, 0, t1),
+            (MatrixKind::K, 3, 3, -(p[12] * p[19])),
+            (MatrixKind::Ku, 0, 1, t0),
+            (MatrixKind::Ku, 3, 1, t1),
+        ],
+    );
+}
+/// The entries of ∂/∂r0 that depend on the parameters, at `p`.
+pub fn d_r0(p: &[f64], d: &mut Derivatives) {
+    let t0 = -(2.0 * p[10] * p[12] * p[16] / f64::powi(p[11], 2));
+    d.set(
+        &[
+            (MatrixKind::C, 2, 3, p[2] * p[20] / f64::powi(p[11], 2)),
+            (MatrixKind::C, 3, 2, -(p[2] * p[20] / f64::powi(p[11], 2))),
+            (MatrixKind::K, 3, 0, t0),
+            (MatrixKind::Ku, 3, 1, t0),
+        ],
+    );
+}
+/// The entries of ∂/∂conicity that depend on the parameters, at `p`.
+pub fn d_conicity(p: &[f64], d: &mut Derivatives) {
+    let t0 = p[19] / p[10];
+    let t1 = 2.0 * p[10] * p[16] / p[11];
+    d.set(
+        &[
+            (MatrixKind::K, 0, 0, t0),
+            (MatrixKind::K, 3, 0, t1),
+            (MatrixKind::K, 3, 3, -(p[10] * p[19])),
+            (MatrixKind::Ku, 0, 1, t0),
+            (MatrixKind::Ku, 3, 1, t1),
+        ],
+    );
+}
+/// The entries of ∂/∂f11 that depend on the parameters, at `p`.
+pub fn d_f11(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 / p[20];
+    d.set(&[(MatrixKind::C, 0, 0, t0), (MatrixKind::Cu, 0, 1, t0)]);
+}
+/// The entries of ∂/∂f12 that depend on the parameters, at `p`.
+pub fn d_f12(p: &[f64], d: &mut Derivatives) {
+    let t0 = -(2.0 / p[20]);
+    d.set(
+        &[
+            (MatrixKind::C, 0, 3, 2.0 / p[20]),
+            (MatrixKind::C, 3, 0, t0),
+            (MatrixKind::Cu, 3, 1, t0),
+        ],
+    );
+}
+/// The entries of ∂/∂f22 that depend on the parameters, at `p`.
+pub fn d_f22(p: &[f64], d: &mut Derivatives) {
+    d.set(&[(MatrixKind::C, 3, 3, 2.0 / p[20])]);
+}
+/// The entries of ∂/∂f33 that depend on the parameters, at `p`.
+pub fn d_f33(p: &[f64], d: &mut Derivatives) {
+    let t0 = 2.0 * p[10] * p[12] / p[11];
+    d.set(
+        &[
+            (MatrixKind::C, 3, 3, 2.0 * f64::powi(p[10], 2) / p[20]),
+            (MatrixKind::K, 3, 0, t0),
+            (MatrixKind::Ku, 3, 1, t0),
+        ],
+    );
+}
+/// The entries of ∂/∂k_t that depend on the parameters, at `p`.
+pub fn d_k_t(p: &[f64], d: &mut Derivatives) {
+    d.set(&[(MatrixKind::K, 2, 2, 2.0 * f64::powi(p[10], 2))]);
+}
+/// The entries of ∂/∂c_t that depend on the parameters, at `p`.
+pub fn d_c_t(p: &[f64], d: &mut Derivatives) {
+    d.set(&[(MatrixKind::C, 2, 2, 2.0 * f64::powi(p[10], 2))]);
+}
+/// The entries of ∂/∂axle_load that depend on the parameters, at `p`.
+pub fn d_axle_load(p: &[f64], d: &mut Derivatives) {
+    let t0 = p[12] / p[10];
+    d.set(
+        &[
+            (MatrixKind::K, 0, 0, t0),
+            (MatrixKind::K, 3, 3, -(p[10] * p[12])),
+            (MatrixKind::Ku, 0, 1, t0),
+        ],
+    );
+}
+/// The entries of ∂/∂speed that depend on the parameters, at `p`.
+pub fn d_speed(p: &[f64], d: &mut Derivatives) {
+    let t0 = -(2.0 * p[13] / f64::powi(p[20], 2));
+    let t1 = 2.0 * p[14] / f64::powi(p[20], 2);
+    d.set(
+        &[
+            (MatrixKind::C, 0, 0, t0),
+            (MatrixKind::C, 0, 3, -t1),
+            (MatrixKind::C, 2, 3, -(p[2] / p[11])),
+            (MatrixKind::C, 3, 0, t1),
+            (MatrixKind::C, 3, 2, p[2] / p[11]),
+            (
+                MatrixKind::C,
+                3,
+                3,
+                -2.0 * p[15] / f64::powi(p[20], 2)
+                    - 2.0 * p[16] * f64::powi(p[10], 2) / f64::powi(p[20], 2),
+            ),
+            (MatrixKind::Cu, 0, 1, t0),
+            (MatrixKind::Cu, 3, 1, t1),
+        ],
+    );
+}
+/// Sets the non-zero entries of M, C, K (4 × 4), Ku, Cu (4 × 2), the static load, Co (2 × 4) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
+pub fn matrices(p: &[f64], out: &mut Matrices) {
+    let t0 = 2.0 * p[13] / p[20];
+    let t1 = 2.0 * p[18];
+    let t2 = f64::powi(p[10], 2);
+    let t3 = f64::powi(p[9], 2);
+    let t4 = -(2.0 * p[14] / p[20]);
+    let t5 = p[12] * p[19] / p[10];
+    let t6 = 2.0 * p[17];
+    let t7 = 2.0 * p[10] * p[12] * p[16] / p[11];
+    out.static_load[1] = p[0] * p[21];
+    out.co[(0, 0)] = 1.0;
+    out.co[(1, 1)] = 1.0;
+    out.m[(0, 0)] = p[0];
+    out.m[(1, 1)] = p[0];
+    out.m[(2, 2)] = p[1];
+    out.m[(3, 3)] = p[3];
+    out.c[(0, 0)] = 2.0 * p[7] + t0;
+    out.c[(0, 3)] = 2.0 * p[14] / p[20];
+    out.c[(1, 1)] = t1 + 4.0 * p[5];
+    out.c[(2, 2)] = 2.0 * p[18] * t2 + 4.0 * p[5] * t3;
+    out.c[(2, 3)] = -(p[2] * p[20] / p[11]);
     out.c[(3, 0)] = t4;
-    out.c[(3, 2)] = p.i_wy * p.speed / p.r0;
-    out.c[(3, 3)] = 2.0 * p.f22 / p.speed + 2.0 * p.f33 * t2 / p.speed;
-    out.k[(0, 0)] = 2.0 * p.k_y + t5;
-    out.k[(0, 3)] = -(2.0 * p.f11);
-    out.k[(1, 1)] = t6 + 4.0 * p.k_z;
-    out.k[(2, 2)] = 2.0 * p.k_t * t2 + 4.0 * p.k_z * t3;
+    out.c[(3, 2)] = p[2] * p[20] / p[11];
+    out.c[(3, 3)] = 2.0 * p[15] / p[20] + 2.0 * p[16] * t2 / p[20];
+    out.k[(0, 0)] = 2.0 * p[6] + t5;
+    out.k[(0, 3)] = -(2.0 * p[13]);
+    out.k[(1, 1)] = t6 + 4.0 * p[4];
+    out.k[(2, 2)] = 2.0 * p[17] * t2 + 4.0 * p[4] * t3;
     out.k[(3, 0)] = t7;
-    out.k[(3, 3)] = -p.a * p.conicity * p.axle_load + 2.0 * p.k_x * t3 + 2.0 * p.f12;
+    out.k[(3, 3)] = -p[10] * p[12] * p[19] + 2.0 * p[8] * t3 + 2.0 * p[14];
     out.ku[(0, 1)] = t5;
     out.ku[(1, 0)] = t6;
     out.ku[(3, 1)] = t7;
     out.cu[(0, 1)] = t0;
     out.cu[(1, 0)] = t1;
     out.cu[(3, 1)] = t4;
-    out.static_load[1] = p.m_w * p.g;
-    out.co[(0, 0)] = 1.0;
-    out.co[(1, 1)] = 1.0;
-    out
-}
-/// ∂M/∂p, ∂C/∂p, ∂K/∂p, ∂Ku/∂p, ∂Cu/∂p, ∂Co/∂p and ∂(input positions)/∂p at `p` for
-/// the parameter of the given index (the model's order), derived symbolically.
-pub fn derivatives(p: &Params, index: usize) -> Derivatives {
-    let mut d = Derivatives::zeros(4, 2, 2);
-    match index {
-        0 => {
-            d.m[(0, 0)] = 1.0;
-            d.m[(1, 1)] = 1.0;
-        }
-        1 => {
-            d.m[(2, 2)] = 1.0;
-        }
-        2 => {
-            d.c[(2, 3)] = -(p.speed / p.r0);
-            d.c[(3, 2)] = p.speed / p.r0;
-        }
-        3 => {
-            d.m[(3, 3)] = 1.0;
-        }
-        4 => {
-            d.k[(1, 1)] = 4.0;
-            d.k[(2, 2)] = 4.0 * f64::powi(p.t_w, 2);
-        }
-        5 => {
-            d.c[(1, 1)] = 4.0;
-            d.c[(2, 2)] = 4.0 * f64::powi(p.t_w, 2);
-        }
-        6 => {
-            d.k[(0, 0)] = 2.0;
-        }
-        7 => {
-            d.c[(0, 0)] = 2.0;
-        }
-        8 => {
-            d.k[(3, 3)] = 2.0 * f64::powi(p.t_w, 2);
-        }
-        9 => {
-            d.c[(2, 2)] = 8.0 * p.c_z * p.t_w;
-            d.k[(2, 2)] = 8.0 * p.k_z * p.t_w;
-            d.k[(3, 3)] = 4.0 * p.k_x * p.t_w;
-        }
-        10 => {
-            let t0 = -(p.conicity * p.axle_load / f64::powi(p.a, 2));
-            let t1 = 2.0 * p.conicity * p.f33 / p.r0;
-            d.c[(2, 2)] = 4.0 * p.a * p.c_t;
-            d.c[(3, 3)] = 4.0 * p.a * p.f33 / p.speed;
-            d.k[(0, 0)] = t0;
-            d.k[(2, 2)] = 4.0 * p.a * p.k_t;
-            d.k[(3, 0)] = t1;
-            d.k[(3, 3)] = -(p.conicity * p.axle_load);
-            d.ku[(0, 1)] = t0;
-            d.ku[(3, 1)] = t1;
-        }
-        11 => {
-            let t0 = -(2.0 * p.a * p.conicity * p.f33 / f64::powi(p.r0, 2));
-            d.c[(2, 3)] = p.i_wy * p.speed / f64::powi(p.r0, 2);
-            d.c[(3, 2)] = -(p.i_wy * p.speed / f64::powi(p.r0, 2));
-            d.k[(3, 0)] = t0;
-            d.ku[(3, 1)] = t0;
-        }
-        12 => {
-            let t0 = p.axle_load / p.a;
-            let t1 = 2.0 * p.a * p.f33 / p.r0;
-            d.k[(0, 0)] = t0;
-            d.k[(3, 0)] = t1;
-            d.k[(3, 3)] = -(p.a * p.axle_load);
-            d.ku[(0, 1)] = t0;
-            d.ku[(3, 1)] = t1;
-        }
-        13 => {
-            let t0 = 2.0 / p.speed;
-            d.c[(0, 0)] = t0;
-            d.k[(0, 3)] = -2.0;
-            d.cu[(0, 1)] = t0;
-        }
-        14 => {
-            let t0 = -(2.0 / p.speed);
-            d.c[(0, 3)] = 2.0 / p.speed;
-            d.c[(3, 0)] = t0;
-            d.k[(3, 3)] = 2.0;
-            d.cu[(3, 1)] = t0;
-        }
-        15 => {
-            d.c[(3, 3)] = 2.0 / p.speed;
-        }
-        16 => {
-            let t0 = 2.0 * p.a * p.conicity / p.r0;
-            d.c[(3, 3)] = 2.0 * f64::powi(p.a, 2) / p.speed;
-            d.k[(3, 0)] = t0;
-            d.ku[(3, 1)] = t0;
-        }
-        17 => {
-            d.k[(1, 1)] = 2.0;
-            d.k[(2, 2)] = 2.0 * f64::powi(p.a, 2);
-            d.ku[(1, 0)] = 2.0;
-        }
-        18 => {
-            d.c[(1, 1)] = 2.0;
-            d.c[(2, 2)] = 2.0 * f64::powi(p.a, 2);
-            d.cu[(1, 0)] = 2.0;
-        }
-        19 => {
-            let t0 = p.conicity / p.a;
-            d.k[(0, 0)] = t0;
-            d.k[(3, 3)] = -(p.a * p.conicity);
-            d.ku[(0, 1)] = t0;
-        }
-        20 => {
-            let t0 = -(2.0 * p.f11 / f64::powi(p.speed, 2));
-            let t1 = 2.0 * p.f12 / f64::powi(p.speed, 2);
-            d.c[(0, 0)] = t0;
-            d.c[(0, 3)] = -t1;
-            d.c[(2, 3)] = -(p.i_wy / p.r0);
-            d.c[(3, 0)] = t1;
-            d.c[(3, 2)] = p.i_wy / p.r0;
-            d.c[(3, 3)] = -2.0 * p.f22 / f64::powi(p.speed, 2)
-                - 2.0 * p.f33 * f64::powi(p.a, 2) / f64::powi(p.speed, 2);
-            d.cu[(0, 1)] = t0;
-            d.cu[(3, 1)] = t1;
-        }
-        _ => {}
-    }
-    d
 }

@@ -139,6 +139,19 @@ impl GridArgs {
     }
 }
 
+/// What every analysis of a ride takes: the model, speed and track, frequencies and outputs.
+#[derive(clap::Args)]
+pub struct AnalysisArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub run: RunArgs,
+    #[command(flatten)]
+    pub grid: GridArgs,
+    #[command(flatten)]
+    pub output: OutputArgs,
+}
+
 /// Where the results go besides the text report.
 #[derive(clap::Args)]
 pub struct OutputArgs {
@@ -171,11 +184,11 @@ impl OutputArgs {
         if self.json {
             print_json(report)
         } else {
-            print!("{report}");
-            if let Some(dir) = &self.out {
-                println!("\nwrote {}", dir.display());
+            emit(report)?;
+            match &self.out {
+                Some(dir) => emit(format!("\nwrote {}\n", dir.display())),
+                None => Ok(()),
             }
-            Ok(())
         }
     }
 }
@@ -183,8 +196,20 @@ impl OutputArgs {
 /// Prints one JSON object.
 pub fn print_json(value: &impl Serialize) -> Result<(), Failure> {
     let text = serde_json::to_string_pretty(value).context("cannot write JSON")?;
-    println!("{text}");
-    Ok(())
+    emit(format!("{text}\n"))
+}
+
+/// Writes `text` to standard output; a closed pipe (`railride ride | head`) ends the output
+/// quietly instead of failing.
+pub fn emit(text: impl std::fmt::Display) -> Result<(), Failure> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match write!(out, "{text}").and_then(|()| out.flush()) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure::Run(anyhow::anyhow!(
+            "cannot write the output: {e}"
+        ))),
+        _ => Ok(()),
+    }
 }
 
 /// Writes one file of `dir`.

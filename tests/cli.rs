@@ -1,28 +1,9 @@
 //! The `railride` command line as a user runs it: outputs of `models`, `matrices` and `modes`,
 //! and exit code 2 with a one-line message for bad input.
 
-use std::process::{Command, Output};
-
-fn railride(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_railride"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn stdout(args: &[&str]) -> String {
-    let out = railride(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    serde_json::from_str(&stdout(args)).unwrap()
-}
+#[path = "support/cli.rs"]
+mod support;
+use support::{json, stdout, usage_error};
 
 #[test]
 fn matrices_json_has_the_documented_shape() {
@@ -140,10 +121,74 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
         vec!["modes", "--speeds", "a:b"],
         vec!["frobnicate"],
     ] {
-        let out = railride(&args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}");
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains("error"), "{args:?}: {err}");
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        usage_error(&args);
     }
+}
+
+#[test]
+fn every_command_refuses_a_value_outside_the_parameters_range() {
+    for command in ["matrices", "modes", "ride", "sensitivity"] {
+        for value in ["m_c=0", "m_c=-1", "m_c=-1t"] {
+            let err = usage_error(&[command, "--model", "rajdhani37", "--set", value]);
+            assert!(
+                err.contains("`m_c` must be > 0 kg"),
+                "{command} {value}: {err}"
+            );
+        }
+        let err = usage_error(&[command, "--model", "rajdhani37", "--set", "k_bbf_z=-5"]);
+        assert!(err.contains("≥ 0 N/m"), "{command}: {err}");
+    }
+}
+
+#[test]
+fn springs_and_dampers_can_be_removed() {
+    // Zero is inside the range of a stiffness or a damping.
+    let v = json(&[
+        "matrices",
+        "--model",
+        "rajdhani37",
+        "--set",
+        "k_bbf_z=0",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["parameters"]["k_bbf_z"], 0.0);
+    let with = json(&["matrices", "--model", "rajdhani37", "--format", "json"]);
+    assert_ne!(v["K"], with["K"]);
+    let text = stdout(&[
+        "matrices", "--model", "wheelset", "--set", "k_y=0", "--set", "k_x=0",
+    ]);
+    assert!(text.contains("K (4 × 4)"), "{text}");
+}
+
+#[test]
+fn models_lists_ranges_groups_places_and_reports() {
+    let v = json(&["models", "--model", "rajdhani37", "--json"]);
+    let model = &v[0];
+    assert_eq!(model["running_speed"], "speed");
+    let m_c = &model["parameters"][0];
+    assert_eq!(
+        (m_c["name"].as_str(), m_c["range"].as_str()),
+        (Some("m_c"), Some("> 0 kg"))
+    );
+    let groups: Vec<&str> = model["groups"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|g| g["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(groups, ["car_body", "secondary", "primary", "wheelbase"]);
+    assert_eq!(
+        model["places"][0]["members"],
+        serde_json::json!(["body_lateral", "body_vertical"])
+    );
+    assert_eq!(
+        model["reports"][1]["frequencies_hz"],
+        serde_json::json!([2.5, 4.0, 7.0, 10.0, 15.0])
+    );
+    let text = stdout(&["models", "--model", "quarter_car"]);
+    assert!(
+        text.contains("> 0 kg") && text.contains("≥ 0 N/m"),
+        "{text}"
+    );
 }

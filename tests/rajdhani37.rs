@@ -4,6 +4,14 @@
 
 use railride::models::rajdhani37::{self, Params};
 use railride::runtime::modes::modes;
+use railride::runtime::{Matrices, Model};
+
+/// The coach's matrices at `p`.
+fn matrices(p: &Params) -> Matrices {
+    Model::with_values(&rajdhani37::DEFINITION, &p.values())
+        .expect("test values inside the ranges")
+        .matrices()
+}
 
 const COORDINATES: &str = "y1 z1 th1 ph1 ps1 y2 z2 th2 y3 z3 th3 y4 z4 th4 ph4 ps4 y5 z5 th5 ph5 ps5 \
      y6 z6 th6 ps6 y7 z7 th7 ps7 y8 z8 th8 ps8 y9 z9 th9 ps9";
@@ -52,7 +60,7 @@ fn params() -> Params {
         c_pad: 40e3,
         c_ballast: 60e3,
         c_subgrade: 30e3,
-        ..Params::default()
+        ..Params::DEFAULTS
     }
 }
 
@@ -72,7 +80,7 @@ fn names_and_order_are_the_interface() {
     assert_eq!(inputs, INPUTS.split_whitespace().collect::<Vec<_>>());
     let outputs: Vec<&str> = info.outputs.iter().map(|c| c.name).collect();
     assert_eq!(outputs, OUTPUTS.split_whitespace().collect::<Vec<_>>());
-    let x = rajdhani37::matrices(&Params::default());
+    let x = matrices(&Params::DEFAULTS);
     assert_eq!(
         (x.m.shape(), x.k.shape(), x.ku.shape(), x.co.shape()),
         ((37, 37), (37, 37), (37, 8), (6, 37))
@@ -82,7 +90,7 @@ fn names_and_order_are_the_interface() {
 #[test]
 fn mass_matrix_is_diagonal_with_the_body_inertias() {
     let p = params();
-    let x = rajdhani37::matrices(&p);
+    let x = matrices(&p);
     let expected = |name: &str| match name {
         "y1" | "z1" => p.m_c,
         "th1" => p.i_cx,
@@ -109,7 +117,7 @@ fn mass_matrix_is_diagonal_with_the_body_inertias() {
 #[test]
 fn hand_derived_stiffness_and_damping_entries() {
     let p = params();
-    let x = rajdhani37::matrices(&p);
+    let x = matrices(&p);
     let (k, c) = (&x.k, &x.c);
     let at = |name: &str| index(name);
     // Two side bearers on each of two bolsters.
@@ -212,7 +220,7 @@ fn hand_derived_stiffness_and_damping_entries() {
 
 #[test]
 fn creep_makes_k_and_c_non_symmetric() {
-    let x = rajdhani37::matrices(&Params::default());
+    let x = matrices(&Params::DEFAULTS);
     assert!((&x.k - x.k.transpose()).amax() > 1e3);
     assert!((&x.c - x.c.transpose()).amax() > 1e2);
     assert_eq!(&x.m, &x.m.transpose());
@@ -221,7 +229,7 @@ fn creep_makes_k_and_c_non_symmetric() {
 #[test]
 fn inputs_sit_at_the_axles() {
     let p = params();
-    let x = rajdhani37::matrices(&p);
+    let x = matrices(&p);
     let axles = [p.x12 + p.x46, p.x12 - p.x46, -p.x12 + p.x46, -p.x12 - p.x46];
     for (k, position) in x.input_positions.iter().enumerate() {
         close(*position, axles[k % 4], &format!("input {k} position"));
@@ -253,16 +261,16 @@ fn gravity_changes_no_matrix() {
 
 #[test]
 fn klingel_wavelength_of_the_wheels() {
-    let p = Params::default();
+    let p = Params::DEFAULTS;
     let wavelength = 2.0 * std::f64::consts::PI * (p.r0 * p.a / p.conicity).sqrt();
     assert!((wavelength - 10.2).abs() < 0.05, "{wavelength} m");
 }
 
 #[test]
 fn stable_at_130_kmh_with_body_bounce_near_the_rough_estimate() {
-    let p = Params::default();
+    let p = Params::DEFAULTS;
     assert!((p.speed * 3.6 - 130.0).abs() < 1e-9);
-    let found = modes(&rajdhani37::matrices(&p)).unwrap();
+    let found = modes(&matrices(&p)).unwrap();
     assert!(found.iter().all(|m| m.stable), "unstable mode at 130 km/h");
     // 8 secondary and 16 primary springs in series carry the sprung mass.
     let k_series = 1.0 / (1.0 / (8.0 * p.k_bbf_z) + 1.0 / (16.0 * p.k_bfwa_z));

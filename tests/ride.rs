@@ -3,7 +3,10 @@
 //! runs it, including its refusals of bad input.
 
 use std::f64::consts::PI;
-use std::process::{Command, Output};
+
+#[path = "support/cli.rs"]
+mod support;
+use support::{json, scratch_dir, stdout, usage_error};
 
 use railride::models::{one_dof, rajdhani37};
 use railride::runtime::bands::log_spaced;
@@ -70,22 +73,9 @@ fn one_dof_acceleration_psd_has_the_closed_form() {
     }
 }
 
-fn railride(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_railride"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
 #[test]
 fn ride_prints_the_table_bands_and_indices() {
-    let out = railride(&["ride"]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = stdout(&["ride"]);
     for needle in [
         "rajdhani37 at 130.0 km/h",
         "Table 2",
@@ -103,21 +93,9 @@ fn ride_prints_the_table_bands_and_indices() {
 
 #[test]
 fn ride_writes_csv_and_svg_files() {
-    let dir = std::env::temp_dir().join(format!("railride-ride-test-{}", std::process::id()));
-    let out = railride(&[
-        "ride",
-        "--track",
-        "fra:5",
-        "--points",
-        "300",
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let dir = scratch_dir("ride-files");
+    let path = dir.to_str().unwrap();
+    stdout(&["ride", "--track", "fra:5", "--points", "300", "--out", path]);
     for file in [
         "psd.csv",
         "bands.csv",
@@ -134,20 +112,23 @@ fn ride_writes_csv_and_svg_files() {
     }
     let psd = std::fs::read_to_string(dir.join("psd.csv")).unwrap();
     assert_eq!(psd.lines().count(), 301);
+    assert!(
+        psd.starts_with("frequency_hz,body_vertical_psd_m2s4_per_hz,"),
+        "{psd}"
+    );
+    let bands = std::fs::read_to_string(dir.join("bands.csv")).unwrap();
+    assert!(
+        bands.starts_with("output,direction,fc_hz,nominal_hz,rms_m_s2,limit_8h_m_s2,exceeds\n"),
+        "{bands}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn ride_json_has_the_documented_shape() {
-    let out = railride(&[
+    let v = json(&[
         "ride", "--json", "--points", "200", "--track", "erri:low", "--speed", "110",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["model"], "rajdhani37");
     assert!((v["speed_kmh"].as_f64().unwrap() - 110.0).abs() < 1e-9);
     assert_eq!(v["track"], "erri:low");
@@ -161,11 +142,44 @@ fn ride_json_has_the_documented_shape() {
     for key in ["fc_hz", "rms", "limit_8h", "exceeds"] {
         assert!(!band[key].is_null(), "band without {key}");
     }
+    // The report frequencies come from the model file, evaluated exactly there.
+    let report = &v["reports"][0];
+    assert_eq!(report["output"], "body_vertical");
+    assert_eq!(report["description"], "the paper's Table 2");
+    assert_eq!(
+        report["frequencies_hz"],
+        serde_json::json!([1.1, 3.0, 5.0, 8.0, 10.0])
+    );
+    assert!(v["en12299_n_mv_estimate"]["front_pivot"].as_f64().unwrap() > 0.0);
+    assert_eq!(v["modal"], true);
+}
+
+#[test]
+fn a_removed_damper_rides_and_changes_the_lateral_ride() {
+    let base = json(&["ride", "--json", "--points", "200"]);
+    let without = json(&["ride", "--json", "--points", "200", "--set", "c_bbf_y=0"]);
+    let rms = |v: &serde_json::Value| v["outputs"]["body_lateral"]["rms"].as_f64().unwrap();
+    assert!(rms(&without).is_finite() && rms(&without) != rms(&base));
+}
+
+#[test]
+fn a_model_without_report_frequencies_or_places_rides() {
+    let v = json(&[
+        "ride",
+        "--model",
+        "quarter_car",
+        "--json",
+        "--points",
+        "200",
+    ]);
+    assert_eq!(v["reports"], serde_json::json!([]));
+    assert!(v["table2"]["vertical"].is_null());
+    assert!(v["outputs"]["body_vertical"]["rms"].as_f64().unwrap() > 0.0);
 }
 
 #[test]
 fn bad_ride_input_is_a_one_line_error_with_exit_code_2() {
-    let file = std::env::temp_dir().join(format!("railride-not-a-dir-{}", std::process::id()));
+    let file = scratch_dir("not-a-dir");
     std::fs::write(&file, "x").unwrap();
     let unwritable = file.join("sub");
     for args in [
@@ -184,16 +198,7 @@ fn bad_ride_input_is_a_one_line_error_with_exit_code_2() {
         vec!["ride", "--track", "bumpy"],
         vec!["ride", "--out", unwritable.to_str().unwrap()],
     ] {
-        let out = railride(&args);
-        assert_eq!(
-            out.status.code(),
-            Some(2),
-            "{args:?}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-        assert!(!err.contains("panicked"), "{args:?}: {err}");
+        usage_error(&args);
     }
     std::fs::remove_file(&file).unwrap();
 }

@@ -8,6 +8,10 @@ use railride::runtime::ride;
 use railride::runtime::sensitivity::{StudySpec, one_at_a_time};
 use railride::runtime::spectra::TrackSpectrum;
 
+#[path = "support/cli.rs"]
+mod support;
+use support::{json, scratch_dir, stdout, usage_error};
+
 fn spec(model: &Model, parameters: &[&str], steps: Vec<f64>) -> StudySpec {
     let info = model.info();
     let index = |name: &str| info.parameter_index(name).unwrap();
@@ -30,7 +34,7 @@ fn exact_elasticities_agree_with_central_differences() {
     let h = 1e-4;
     let study = one_at_a_time(&model, &spec(&model, &names, vec![-h, 0.0, h])).unwrap();
     for s in &study.studies {
-        let name = model.info().parameters[s.parameter].name;
+        let name = model.info().parameter(s.parameter).name;
         for o in 0..2 {
             let (down, base, up) = (
                 &s.steps[0].figures,
@@ -76,18 +80,10 @@ fn the_zero_step_is_the_ride_analysis() {
     assert!((up.rms[0] - zero.figures.rms[0]).abs() > 1e-6 * zero.figures.rms[0]);
 }
 
-fn railride(args: &[&str]) -> std::process::Output {
-    std::process::Command::new(env!("CARGO_BIN_EXE_railride"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
 #[test]
 fn sensitivity_prints_the_ranking_and_writes_plots() {
-    let dir =
-        std::env::temp_dir().join(format!("railride-sensitivity-test-{}", std::process::id()));
-    let out = railride(&[
+    let dir = scratch_dir("sensitivity-files");
+    let text = stdout(&[
         "sensitivity",
         "--group",
         "secondary",
@@ -96,21 +92,14 @@ fn sensitivity_prints_the_ranking_and_writes_plots() {
         "--out",
         dir.to_str().unwrap(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
-    assert!(
-        text.contains("Ranking by influence on vertical ride"),
-        "{text}"
-    );
-    assert!(
-        text.contains("Ranking by influence on lateral ride"),
-        "{text}"
-    );
-    assert!(text.contains("to improve"), "{text}");
+    for needle in [
+        "Ranking by influence on vertical ride",
+        "Ranking by influence on lateral ride",
+        "to improve",
+        "at       1.1         3         5         8        10 Hz",
+    ] {
+        assert!(text.contains(needle), "no `{needle}` in\n{text}");
+    }
     for file in [
         "summary.csv",
         "k_bbf_z_psd.csv",
@@ -126,7 +115,7 @@ fn sensitivity_prints_the_ranking_and_writes_plots() {
 
 #[test]
 fn sensitivity_json_has_the_documented_shape() {
-    let out = railride(&[
+    let v = json(&[
         "sensitivity",
         "--params",
         "m_c,x46",
@@ -136,12 +125,6 @@ fn sensitivity_json_has_the_documented_shape() {
         "100",
         "--json",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(
         v["outputs"],
         serde_json::json!(["body_vertical", "body_lateral"])
@@ -151,12 +134,11 @@ fn sensitivity_json_has_the_documented_shape() {
     assert_eq!(study["parameter"], "x46");
     assert_eq!(study["base_value"], 1.448);
     assert_eq!(study["steps"][0]["relative"], -0.1);
+    let step = &study["steps"][0];
+    assert_eq!(step["psd"]["body_lateral"].as_array().unwrap().len(), 100);
     assert_eq!(
-        study["steps"][0]["psd"]["body_lateral"]
-            .as_array()
-            .unwrap()
-            .len(),
-        100
+        step["report_psd"]["body_lateral"].as_array().unwrap().len(),
+        5
     );
     assert!(study["steps"][2]["rms"]["body_vertical"].as_f64().unwrap() > 0.0);
     assert!(
@@ -169,18 +151,42 @@ fn sensitivity_json_has_the_documented_shape() {
 }
 
 #[test]
+fn a_model_without_groups_studies_every_parameter() {
+    let v = json(&[
+        "sensitivity",
+        "--model",
+        "quarter_car",
+        "--points",
+        "100",
+        "--json",
+    ]);
+    let studied: Vec<&str> = v["studies"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["parameter"].as_str().unwrap())
+        .collect();
+    assert_eq!(studied, ["m_s", "m_u", "k_s", "c_s", "k_t", "c_t", "g"]);
+    assert_eq!(v["outputs"], serde_json::json!(["body_vertical"]));
+}
+
+#[test]
 fn bad_sensitivity_input_is_a_one_line_error_with_exit_code_2() {
     for args in [
         vec!["sensitivity", "--params", "m_c,nonesuch"],
         vec!["sensitivity", "--group", "wheels"],
+        vec![
+            "sensitivity",
+            "--model",
+            "quarter_car",
+            "--group",
+            "secondary",
+        ],
         vec!["sensitivity", "--steps", "-20,abc"],
         vec!["sensitivity", "--steps", "-150,0"],
         vec!["sensitivity", "--params", "m_c", "--group", "primary"],
         vec!["sensitivity", "--fmin", "15", "--fmax", "1"],
     ] {
-        let out = railride(&args);
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-        assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+        usage_error(&args);
     }
 }

@@ -5,6 +5,14 @@
 use railride::models::{one_dof, pendulum, quarter_car, wheelset};
 use railride::runtime::modes::modes;
 use railride::runtime::nalgebra::DMatrix;
+use railride::runtime::{Definition, Matrices, Model};
+
+/// The matrices of a model at the given values (SI, in the model's order).
+fn at(definition: &'static Definition, values: Vec<f64>) -> Matrices {
+    Model::with_values(definition, &values)
+        .expect("test values inside the ranges")
+        .matrices()
+}
 
 /// Asserts every entry of `actual` equals `expected` to a relative tolerance.
 fn assert_matrix(name: &str, actual: &DMatrix<f64>, expected: &[&[f64]]) {
@@ -26,7 +34,7 @@ fn assert_matrix(name: &str, actual: &DMatrix<f64>, expected: &[&[f64]]) {
 fn one_dof_on_a_moving_base() {
     let (m, k, c, g) = (3.0, 7.0, 0.4, 2.0);
     let p = one_dof::Params { m, k, c, g };
-    let x = one_dof::matrices(&p);
+    let x = at(&one_dof::DEFINITION, p.values());
     assert_matrix("M", &x.m, &[&[m]]);
     assert_matrix("C", &x.c, &[&[c]]);
     assert_matrix("K", &x.k, &[&[k]]);
@@ -48,7 +56,7 @@ fn quarter_car_on_a_road() {
         c_t: 80.0,
         g: 9.7,
     };
-    let x = quarter_car::matrices(&p);
+    let x = at(&quarter_car::DEFINITION, p.values());
     assert_matrix("M", &x.m, &[&[p.m_s, 0.0], &[0.0, p.m_u]]);
     assert_matrix("C", &x.c, &[&[p.c_s, -p.c_s], &[-p.c_s, p.c_s + p.c_t]]);
     assert_matrix("K", &x.k, &[&[p.k_s, -p.k_s], &[-p.k_s, p.k_s + p.k_t]]);
@@ -66,7 +74,7 @@ fn pendulum_stiffness_comes_from_linearising_the_cosine() {
         c: 0.02,
         g: 9.7,
     };
-    let x = pendulum::matrices(&p);
+    let x = at(&pendulum::DEFINITION, p.values());
     assert_matrix("M", &x.m, &[&[p.m * p.l * p.l]]);
     assert_matrix("C", &x.c, &[&[p.c]]);
     // V_g = −m·g·l·cos θ ≈ −m·g·l + m·g·l·θ²/2, so K = m·g·l and no static load.
@@ -106,7 +114,7 @@ fn wheelset_params() -> wheelset::Params {
 #[test]
 fn wheelset_with_creep_and_spin() {
     let p = wheelset_params();
-    let x = wheelset::matrices(&p);
+    let x = at(&wheelset::DEFINITION, p.values());
     let v = p.speed;
     let gyro = p.i_wy * v / p.r0;
     let lambda = p.conicity;
@@ -201,9 +209,9 @@ fn free_wheelset_hunts_at_the_kinematic_frequency() {
         k_x: 0.0,
         c_y: 0.0,
         speed: 5.0,
-        ..Default::default()
+        ..wheelset::Params::DEFAULTS
     };
-    let x = wheelset::matrices(&p);
+    let x = at(&wheelset::DEFINITION, p.values());
     let wavelength = 2.0 * std::f64::consts::PI * (p.r0 * p.a / p.conicity).sqrt();
     let kinematic = p.speed / wavelength;
     assert!(

@@ -21,18 +21,19 @@ pub fn header(source_path: &str) -> String {
 
 /// The module text for one model; `source_path` is how the header names the model file.
 pub fn model_module(model: &Model, linear: &Linear, source_path: &str) -> Result<String, String> {
-    let definition = definition(model, linear);
     let params = params_struct(model);
     let matrices = matrices_fn(model, linear)?;
-    let derivatives = derivatives_fn(model, linear)?;
+    let (derivatives, functions, constants) = derivative_parts(model, linear)?;
     let imports = imports(model, linear);
+    let definition = definition(model, linear, functions, constants);
+    // One `use` per name: each line then reads as an import, not as code.
     let tokens = quote! {
-        use runtime::{#(#imports),*};
+        #(use runtime::#imports;)*
 
         #definition
         #params
-        #matrices
         #derivatives
+        #matrices
     };
     pretty(tokens, source_path)
 }
@@ -72,13 +73,17 @@ fn pretty(tokens: TokenStream, source_path: &str) -> Result<String, String> {
 
 /// The runtime's names that the module uses (importing one it does not use would warn).
 fn imports(model: &Model, linear: &Linear) -> Vec<Ident> {
-    let symbolic = MatrixKind::ALL
-        .iter()
-        .any(|&kind| !linear.entries(kind).is_empty());
+    // Derivatives and MatrixKind appear in the functions of derivatives that are not constant.
+    let varying = linear.derivatives.iter().any(|d| {
+        d.matrices
+            .values()
+            .flat_map(|e| e.values())
+            .any(|t| !matches!(t, Term::Num(_)))
+    });
     [
         ("CoordinateInfo", !model.coords.is_empty()),
         ("Definition", true),
-        ("Derivatives", true),
+        ("Derivatives", varying),
         (
             "Direction",
             !model.inputs.is_empty() || !model.outputs.is_empty(),
@@ -87,14 +92,13 @@ fn imports(model: &Model, linear: &Linear) -> Vec<Ident> {
         ("InputInfo", !model.inputs.is_empty()),
         ("Interval", !model.params.is_empty()),
         ("Matrices", true),
-        ("MatrixKind", symbolic),
+        ("MatrixKind", varying),
         ("ModelInfo", true),
+        ("Declarations", true),
         ("Motion", !model.coords.is_empty()),
         ("OutputInfo", !model.outputs.is_empty()),
-        ("ParameterInfo", !model.params.is_empty()),
         ("PlaceInfo", !model.places.is_empty()),
         ("ReportInfo", !model.reports.is_empty()),
-        ("SymbolicEntry", symbolic),
     ]
     .into_iter()
     .filter(|(_, used)| *used)
@@ -103,7 +107,12 @@ fn imports(model: &Model, linear: &Linear) -> Vec<Ident> {
 }
 
 /// `pub static DEFINITION`: the model's metadata and its two functions.
-fn definition(model: &Model, linear: &Linear) -> TokenStream {
+fn definition(
+    model: &Model,
+    linear: &Linear,
+    functions: TokenStream,
+    constants: TokenStream,
+) -> TokenStream {
     let (name, description) = (&model.name, &model.description);
     let coordinates = model.coords.iter().map(|c| {
         let (name, description) = (&c.name, &c.description);
@@ -121,25 +130,21 @@ fn definition(model: &Model, linear: &Linear) -> TokenStream {
         let direction = variant(&format!("{:?}", o.direction));
         quote! { OutputInfo { name: #name, description: #description, direction: Direction::#direction } }
     });
-    let parameters = model.params.iter().map(|p| {
+    // One compact tuple per parameter, (source, (index, name), (default, unit), range,
+    // (written, description)): the index shows which `p[i]` the functions read.
+    let parameters = model.params.iter().enumerate().map(|(i, p)| {
         let (name, unit, written, description) = (&p.name, &p.unit, &p.written, &p.description);
         let source = p.source.clone().unwrap_or_default();
         let default = float(p.value);
         let range = interval(&p.range);
-        quote! {
-            ParameterInfo {
-                name: #name, default: #default, unit: #unit, written: #written, range: #range,
-                description: #description, source: #source,
-            }
-        }
+        let i = Literal::usize_unsuffixed(i);
+        quote! { (#source, (#i, #name), (#default, #unit), #range, (#written, #description)) }
     });
-    let running_speed = match model.running_speed {
-        Some(i) => {
-            let i = Literal::usize_unsuffixed(i);
-            quote! { Some(#i) }
-        }
-        None => quote! { None },
-    };
+    let mut declared = Vec::new();
+    if let Some(i) = model.running_speed {
+        let i = Literal::usize_unsuffixed(i);
+        declared.push(quote! { running_speed: Some(#i), });
+    }
     let groups = model.groups.iter().map(|g| {
         let (name, description) = (&g.name, &g.description);
         let members = g.params.iter().map(|&i| Literal::usize_unsuffixed(i));
@@ -156,46 +161,51 @@ fn definition(model: &Model, linear: &Linear) -> TokenStream {
         let frequencies = r.frequencies.iter().map(|&f| float(f));
         quote! { ReportInfo { output: #output, frequencies: &[#(#frequencies),*], description: #description } }
     });
+    // Each entry as `MATRIX ROW COL EXPRESSION`, the text `ModelInfo::symbolic` reads.
     let names: Vec<String> = model.params.iter().map(|p| p.name.clone()).collect();
     let symbolic = MatrixKind::ALL.into_iter().flat_map(|kind| {
-        let matrix = variant(&format!("{kind:?}"));
         let names = &names;
         linear.entries(kind).iter().map(move |(&(row, col), t)| {
-            let text = t.display(names);
-            let (row, col) = (Literal::usize_unsuffixed(row), Literal::usize_unsuffixed(col));
-            quote! { SymbolicEntry { matrix: MatrixKind::#matrix, row: #row, col: #col, expression: #text } }
+            format!("{} {row} {col} {}", kind.symbol(), t.display(names))
         })
     });
-    // Without parameters the struct is empty and `from_values` reads nothing.
-    let values = if model.params.is_empty() {
-        quote! { _ }
-    } else {
-        quote! { values }
+    if !model.groups.is_empty() {
+        declared.push(quote! { groups: &[#(#groups),*], });
+    }
+    if !model.places.is_empty() {
+        declared.push(quote! { places: &[#(#places),*], });
+    }
+    if !model.reports.is_empty() {
+        declared.push(quote! { reports: &[#(#reports),*], });
+    }
+    // What the model does not declare stays at `Declarations::NONE`.
+    let declarations = match declared.len() {
+        0 => quote! { Declarations::NONE },
+        4 => quote! { Declarations { #(#declared)* } },
+        _ => quote! { Declarations { #(#declared)* ..Declarations::NONE } },
     };
     quote! {
         /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
         pub static DEFINITION: Definition = Definition {
+            matrices,
+            derivative_functions: #functions,
             info: ModelInfo {
                 name: #name,
                 description: #description,
+                declarations: #declarations,
                 coordinates: &[#(#coordinates),*],
                 inputs: &[#(#inputs),*],
                 outputs: &[#(#outputs),*],
-                parameters: &[#(#parameters),*],
-                running_speed: #running_speed,
-                groups: &[#(#groups),*],
-                places: &[#(#places),*],
-                reports: &[#(#reports),*],
-                symbolic: &[#(#symbolic),*],
+                symbolic_text: &[#(#symbolic),*],
+                parameter_data: &[#(#parameters),*],
             },
-            matrices: |#values| matrices(&Params::from_values(#values)),
-            derivatives: |#values, index| derivatives(&Params::from_values(#values), index),
+            derivative_constants: #constants,
         };
     }
 }
 
-/// The typed parameter struct: a documented field per parameter in SI units, `Default` = the
-/// model file's values, and the conversions to and from the runtime's list of values.
+/// The typed parameter struct: a documented field per parameter in SI units, `DEFAULTS` = the
+/// model file's values, and the list of values the runtime's `Model` takes.
 fn params_struct(model: &Model) -> TokenStream {
     let fields = model.params.iter().map(|p| {
         let ident = ident(&p.name);
@@ -216,38 +226,20 @@ fn params_struct(model: &Model) -> TokenStream {
         let ident = ident(&p.name);
         quote! { self.#ident }
     });
-    let setters = model.params.iter().enumerate().map(|(i, p)| {
-        let ident = ident(&p.name);
-        let i = Literal::usize_unsuffixed(i);
-        quote! { #ident: values[#i] }
-    });
-    let values = if model.params.is_empty() {
-        quote! { _values }
-    } else {
-        quote! { values }
-    };
     quote! {
-        /// Parameter values in SI units; `Default` holds the values of the model file.
+        /// Parameter values in SI units, for tests and programs that set them by name.
         #[derive(Clone, Debug, PartialEq)]
         pub struct Params {
             #(#fields),*
         }
 
-        impl Default for Params {
-            fn default() -> Params {
-                Params { #(#defaults),* }
-            }
-        }
-
         impl Params {
-            /// The values in the order of the model's parameters, as `runtime::Model` takes them.
+            /// The values of the model file.
+            pub const DEFAULTS: Params = Params { #(#defaults),* };
+
+            /// The values in the model's order, as `runtime::Model::with_values` takes them.
             pub fn values(&self) -> Vec<f64> {
                 vec![#(#getters),*]
-            }
-
-            /// The parameters from one value per parameter, in the model's order.
-            fn from_values(#values: &[f64]) -> Params {
-                Params { #(#setters),* }
             }
         }
     }
@@ -255,8 +247,10 @@ fn params_struct(model: &Model) -> TokenStream {
 
 /// `matrices(p)`: every non-zero entry of every matrix and the input positions.
 fn matrices_fn(model: &Model, linear: &Linear) -> Result<TokenStream, String> {
-    let (n, r, o) = sizes(model);
-    let kinds: Vec<(MatrixKind, &Entries)> = MatrixKind::ALL
+    // The static load and the output rows first, then the matrices of the motion.
+    let mut order = MatrixKind::ALL.to_vec();
+    order.sort_by_key(|&kind| !matches!(kind, MatrixKind::StaticLoad | MatrixKind::Co));
+    let kinds: Vec<(MatrixKind, &Entries)> = order
         .into_iter()
         .map(|kind| (kind, linear.entries(kind)))
         .collect();
@@ -265,7 +259,7 @@ fn matrices_fn(model: &Model, linear: &Linear) -> Result<TokenStream, String> {
         .flat_map(|(_, e)| e.values())
         .chain(&linear.input_positions)
         .collect();
-    let mut emitter = Emitter::new(&terms, &model.params);
+    let mut emitter = Emitter::new(&terms);
     let mut assignments = Vec::new();
     for (kind, entries) in kinds {
         for (&(i, j), t) in entries {
@@ -284,80 +278,105 @@ fn matrices_fn(model: &Model, linear: &Linear) -> Result<TokenStream, String> {
     }
     let lets = emitter.finish()?;
     let p = emitter.param_ident();
+    let doc = format!(
+        " Sets the non-zero entries of M, C, K ({n} × {n}), Ku, Cu ({n} × {r}), the static load, Co \
+         ({o} × {n}) and the input positions in zeroed `out`, at the parameter values `p` (SI, in \
+         the order of `Params`).",
+        n = model.coords.len(),
+        r = model.inputs.len(),
+        o = model.outputs.len()
+    );
     Ok(quote! {
-        /// M, C, K, Ku, Cu, the static load, Co and the input positions at `p`.
-        pub fn matrices(#p: &Params) -> Matrices {
+        #[doc = #doc]
+        pub fn matrices(#p: &[f64], out: &mut Matrices) {
             #(#lets)*
-            let mut out = Matrices::zeros(#n, #r, #o);
             #(#assignments)*
-            out
         }
     })
 }
 
-/// `derivatives(p, index)`: one match arm per parameter that any entry depends on.
-fn derivatives_fn(model: &Model, linear: &Linear) -> Result<TokenStream, String> {
-    let (n, r, o) = sizes(model);
-    let mut uses_params = false;
-    let mut arms = Vec::new();
+/// The derivatives with respect to each parameter, in two parts: its constant entries as text
+/// (`KIND ROW COL VALUE`, `;`-separated, `x` for an input position; the pattern in which the
+/// parameter enters, most derivatives being ±1 or ±2), and a function for its entries that
+/// depend on the parameters. Returns the functions, the table of them (`&[]` when there are
+/// none) and the table of constant texts.
+fn derivative_parts(
+    model: &Model,
+    linear: &Linear,
+) -> Result<(TokenStream, TokenStream, TokenStream), String> {
+    let mut functions = Vec::new();
+    let mut table = Vec::new();
+    let mut constants = Vec::new();
     for (index, d) in linear.derivatives.iter().enumerate() {
-        if d.is_empty() {
+        let mut text = Vec::new();
+        let mut varying: Vec<(Option<MatrixKind>, (usize, usize), &Term)> = Vec::new();
+        let entries = d
+            .matrices
+            .iter()
+            .flat_map(|(&kind, e)| e.iter().map(move |(&at, t)| (Some(kind), at, t)))
+            .chain(d.input_positions.iter().map(|(&at, t)| (None, at, t)));
+        for (kind, (i, j), t) in entries {
+            let symbol = kind.map_or("x", MatrixKind::symbol);
+            match t {
+                Term::Num(r) if r.value().is_finite() => {
+                    text.push(format!("{symbol} {i} {j} {}", r.value()))
+                }
+                Term::Num(r) => return Err(format!("the number {r} is beyond the range of f64")),
+                _ => varying.push((kind, (i, j), t)),
+            }
+        }
+        constants.push(text.join("; "));
+        if varying.is_empty() {
+            table.push(quote! { None });
             continue;
         }
-        let terms: Vec<&Term> = d
-            .matrices
-            .values()
-            .flat_map(|e| e.values())
-            .chain(d.input_positions.values())
-            .collect();
-        let mut emitter = Emitter::new(&terms, &model.params);
-        let mut assignments = Vec::new();
-        for (&kind, entries) in &d.matrices {
-            for (&(i, j), t) in entries {
-                let value = emitter.expr(t, Prec::Sum, false);
-                assignments.push(assignment(quote! { d }, kind, (i, j), value));
-            }
-        }
-        for (&(k, _), t) in &d.input_positions {
+        let terms: Vec<&Term> = varying.iter().map(|(_, _, t)| *t).collect();
+        let mut emitter = Emitter::new(&terms);
+        let (mut entries, mut positions) = (Vec::new(), Vec::new());
+        for (kind, (i, j), t) in varying {
             let value = emitter.expr(t, Prec::Sum, false);
-            let k = Literal::usize_unsuffixed(k);
-            assignments.push(quote! { d.input_positions[#k] = #value; });
+            let (i, j) = (Literal::usize_unsuffixed(i), Literal::usize_unsuffixed(j));
+            match kind {
+                Some(kind) => {
+                    let kind = variant(&format!("{kind:?}"));
+                    entries.push(quote! { (MatrixKind::#kind, #i, #j, #value) });
+                }
+                None => positions.push(quote! { (#i, #value) }),
+            }
         }
         let lets = emitter.finish()?;
-        uses_params |= emitter.uses_params;
-        let index = Literal::usize_unsuffixed(index);
-        arms.push(quote! { #index => { #(#lets)* #(#assignments)* } });
-    }
-    let p = format_ident!("{}", if uses_params { "p" } else { "_p" });
-    let (body, index) = if arms.is_empty() {
-        (quote! { Derivatives::zeros(#n, #r, #o) }, quote! { _index })
-    } else {
-        let body = quote! {
-            let mut d = Derivatives::zeros(#n, #r, #o);
-            match index {
-                #(#arms)*
-                _ => {}
-            }
-            d
-        };
-        (body, quote! { index })
-    };
-    Ok(quote! {
-        /// ∂M/∂p, ∂C/∂p, ∂K/∂p, ∂Ku/∂p, ∂Cu/∂p, ∂Co/∂p and ∂(input positions)/∂p at `p` for
-        /// the parameter of the given index (the model's order), derived symbolically.
-        pub fn derivatives(#p: &Params, #index: usize) -> Derivatives {
-            #body
+        let p = emitter.param_ident();
+        let mut calls = Vec::new();
+        if !entries.is_empty() {
+            calls.push(quote! { d.set(&[#(#entries),*]); });
         }
-    })
-}
-
-/// The numbers of coordinates, inputs and outputs, as literals.
-fn sizes(model: &Model) -> (Literal, Literal, Literal) {
-    (
-        Literal::usize_unsuffixed(model.coords.len()),
-        Literal::usize_unsuffixed(model.inputs.len()),
-        Literal::usize_unsuffixed(model.outputs.len()),
-    )
+        if !positions.is_empty() {
+            calls.push(quote! { d.set_positions(&[#(#positions),*]); });
+        }
+        let name = format_ident!("d_{}", model.params[index].name);
+        let doc = format!(
+            " The entries of ∂/∂{} that depend on the parameters, at `p`.",
+            model.params[index].name
+        );
+        functions.push(quote! {
+            #[doc = #doc]
+            pub fn #name(#p: &[f64], d: &mut Derivatives) {
+                #(#lets)*
+                #(#calls)*
+            }
+        });
+        table.push(quote! { Some(#name) });
+    }
+    let table = if functions.is_empty() {
+        quote! { &[] }
+    } else {
+        quote! { &[#(#table),*] }
+    };
+    Ok((
+        quote! { #(#functions)* },
+        table,
+        quote! { &[#(#constants),*] },
+    ))
 }
 
 /// `target.m[(i, j)] = value;`, or `target.static_load[i] = value;`.
@@ -416,6 +435,16 @@ fn float(v: f64) -> TokenStream {
 }
 
 fn interval(i: &Interval) -> TokenStream {
+    for (name, known) in [
+        ("ANY", Interval::ANY),
+        ("POSITIVE", Interval::POSITIVE),
+        ("NON_NEGATIVE", Interval::NON_NEGATIVE),
+    ] {
+        if *i == known {
+            let name = variant(name);
+            return quote! { Interval::#name };
+        }
+    }
     let (lower, upper) = (float(i.lower), float(i.upper));
     let (lower_closed, upper_closed) = (i.lower_closed, i.upper_closed);
     quote! { Interval::new(#lower, #lower_closed, #upper, #upper_closed) }
@@ -431,8 +460,7 @@ enum Prec {
 }
 
 /// Emits the entries of one function, hoisting repeated subexpressions into `let t<k>`.
-struct Emitter<'a> {
-    params: &'a [model_dsl::Param],
+struct Emitter {
     /// How many subexpressions have been hoisted, and the index of each.
     index: HashMap<Term, usize>,
     /// Shared subexpressions.
@@ -443,8 +471,8 @@ struct Emitter<'a> {
     problems: Vec<String>,
 }
 
-impl<'a> Emitter<'a> {
-    fn new(terms: &[&Term], params: &'a [model_dsl::Param]) -> Emitter<'a> {
+impl Emitter {
+    fn new(terms: &[&Term]) -> Emitter {
         let mut counts: HashMap<&Term, usize> = HashMap::new();
         for t in terms {
             count(t, &mut counts);
@@ -455,7 +483,6 @@ impl<'a> Emitter<'a> {
             .map(|(t, _)| t.clone())
             .collect();
         Emitter {
-            params,
             index: HashMap::new(),
             shared,
             definitions: Vec::new(),
@@ -472,6 +499,7 @@ impl<'a> Emitter<'a> {
         }
     }
 
+    /// The name of the parameter slice: `p`, or `_p` when no entry reads it.
     fn param_ident(&self) -> Ident {
         format_ident!("{}", if self.uses_params { "p" } else { "_p" })
     }
@@ -523,8 +551,8 @@ impl<'a> Emitter<'a> {
             }
             Term::Param(i) => {
                 self.uses_params = true;
-                let ident = ident(&self.params[*i].name);
-                (quote! { p.#ident }, Prec::Atom)
+                let i = Literal::usize_unsuffixed(*i);
+                (quote! { p[#i] }, Prec::Atom)
             }
             Term::Add(ts) => {
                 let mut out = TokenStream::new();

@@ -69,18 +69,7 @@ pub enum Item {
     /// `model NAME "description"`
     Model { name: Name, description: Text },
     /// `param NAME = VALUE UNIT [in INTERVAL] "description" [source "note"]`
-    Param {
-        name: Name,
-        value: f64,
-        /// The value and unit exactly as written.
-        written: String,
-        value_span: Span,
-        unit: Option<Unit>,
-        /// The admissible values, in the unit of the value.
-        range: Option<Range>,
-        description: Text,
-        source: Option<Text>,
-    },
+    Param(Param),
     /// `running_speed NAME`: the parameter that is the vehicle's running speed.
     RunningSpeed { keyword: Span, name: Name },
     /// `group NAME = P1, P2, ... "description"`: parameters studied together.
@@ -149,6 +138,21 @@ pub enum Item {
         body: Vec<Item>,
         span: Span,
     },
+}
+
+/// A `param` declaration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Param {
+    pub name: Name,
+    pub value: f64,
+    /// The value and unit exactly as written.
+    pub written: String,
+    pub value_span: Span,
+    pub unit: Option<Unit>,
+    /// The admissible values, in the unit of the value.
+    pub range: Option<Range>,
+    pub description: Text,
+    pub source: Option<Text>,
 }
 
 /// What a loop or a sum runs over.

@@ -390,7 +390,7 @@ impl Parser<'_> {
         } else {
             None
         };
-        Ok(Item::Param {
+        Ok(Item::Param(Param {
             name,
             value,
             written,
@@ -399,7 +399,7 @@ impl Parser<'_> {
             range,
             description,
             source,
-        })
+        }))
     }
 
     /// `(a, b)`, `[a, b]`, `(a, b]` or `[a, b)`, each bound a number or `inf`, possibly negated.

@@ -245,18 +245,16 @@ impl Resolver {
                     self.declare(n, Global::Model, name.span);
                 }
             }
-            Item::Param {
-                name,
-                value,
-                written,
-                value_span,
-                unit,
-                range,
-                description,
-                source,
-            } => {
+            Item::Param(param) => {
+                let ast::Param {
+                    name,
+                    value,
+                    written,
+                    value_span,
+                    ..
+                } = param;
                 let Some(n) = self.name(name) else { return };
-                let conversion = match unit {
+                let conversion = match &param.unit {
                     None => Ok(units::Conversion {
                         scale: 1.0,
                         si: String::new(),
@@ -279,7 +277,7 @@ impl Resolver {
                     );
                     return;
                 }
-                let interval = match range {
+                let interval = match &param.range {
                     None => Interval::ANY,
                     Some(r) => Interval::new(
                         r.lower.value * conversion.scale,
@@ -293,7 +291,7 @@ impl Resolver {
                 } else {
                     conversion.si
                 };
-                if let Some(r) = range
+                if let Some(r) = &param.range
                     && !interval.contains(si)
                 {
                     self.diagnostics.push(
@@ -307,8 +305,8 @@ impl Resolver {
                 }
                 let index = self.model.params.len();
                 if self.declare(n.clone(), Global::Param(index), name.span) {
-                    let description = self.text(description);
-                    let source = source.as_ref().map(|s| self.text(s));
+                    let description = self.text(&param.description);
+                    let source = param.source.as_ref().map(|s| self.text(s));
                     self.model.params.push(Param {
                         name: n,
                         value: si,

@@ -182,6 +182,10 @@ pub struct Interval {
 impl Interval {
     /// Every finite number.
     pub const ANY: Interval = Interval::new(f64::NEG_INFINITY, false, f64::INFINITY, false);
+    /// (0, ∞): a mass, an inertia, a length that must not vanish.
+    pub const POSITIVE: Interval = Interval::new(0.0, false, f64::INFINITY, false);
+    /// [0, ∞): a stiffness, a damping, a conicity.
+    pub const NON_NEGATIVE: Interval = Interval::new(0.0, true, f64::INFINITY, false);
 
     pub const fn new(lower: f64, lower_closed: bool, upper: f64, upper_closed: bool) -> Interval {
         Interval {

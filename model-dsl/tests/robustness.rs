@@ -52,71 +52,27 @@ fn truncations_of_every_model() {
 
 #[test]
 fn random_files_of_words_and_symbols() {
-    const WORDS: &[&str] = &[
-        "model",
-        "param",
-        "let",
-        "def",
-        "body",
-        "coord",
-        "input",
-        "output",
-        "kinetic",
-        "gravity",
-        "spring",
-        "dissipation",
-        "force",
-        "for",
-        "in",
-        "at",
-        "of",
-        "source",
-        "sum",
-        "der",
-        "vertical",
-        "lateral",
-        "roll",
-        "x",
-        "y{k}",
-        "k",
-        "m",
-        "kg",
-        "MN/m",
-        "1",
-        "0.5",
-        "1e3",
-        "-",
-        "+",
-        "*",
-        "/",
-        "^",
-        "(",
-        ")",
-        "[",
-        "]",
-        "{",
-        "}",
-        ",",
-        "=",
-        "..=",
-        "\"text\"",
-        "\"{k}\"",
-        "\n",
-        " ",
-        "//",
-        "é",
-        "$",
-        "\"",
-        "9999999999999999",
-        "1..=3",
-        "sqrt",
-        "cos",
-    ];
+    // The language's words and symbols, written out here rather than taken from the parser, so
+    // the test does not share the parser's idea of what they are. Whitespace-separated, with
+    // `␤`, `␠` and `⍽` standing for a line break, a space and an empty string literal's quote.
+    const WORDS: &str = "model param running_speed group place report let def body coord input \
+        output kinetic gravity spring dissipation force for in at of source sum der inf vertical \
+        lateral roll x y{k} k m kg MN/m 1 0.5 1e3 - + * / ^ ( ) [ ] { } , = ..= \"text\" \"{k}\" \
+        ␤ ␠ // é $ ⍽ 9999999999999999 1..=3 sqrt cos";
+    let words: Vec<&str> = WORDS
+        .split_whitespace()
+        .map(|w| match w {
+            "␤" => "\n",
+            "␠" => " ",
+            "⍽" => "\"",
+            other => other,
+        })
+        .collect();
     let mut rng = Rng(0x0dd_ba11_cafe_f00d);
     for _ in 0..3000 {
         let mut source = String::new();
         for _ in 0..rng.below(60) {
-            source.push_str(WORDS[rng.below(WORDS.len())]);
+            source.push_str(words[rng.below(words.len())]);
             if rng.below(3) == 0 {
                 source.push(' ');
             }

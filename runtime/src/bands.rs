@@ -340,13 +340,7 @@ impl<'a> SampledPsd<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn assert_rel(a: f64, b: f64, rel: f64) {
-        assert!(
-            (a - b).abs() <= rel * b.abs(),
-            "{a:e} differs from {b:e} by more than {rel} relative"
-        );
-    }
+    use crate::testing::assert_rel;
 
     #[test]
     fn band_centres_edges_and_labels() {

@@ -10,11 +10,13 @@ pub mod response;
 pub mod ride;
 pub mod sensitivity;
 pub mod spectra;
+#[cfg(test)]
+mod testing;
 
 pub use model::{
-    Axis, CoordinateInfo, Definition, Derivatives, Direction, GroupInfo, InputInfo, Interval,
-    Matrices, MatrixKind, Model, ModelInfo, Motion, OutputInfo, ParameterError, ParameterInfo,
-    PlaceInfo, ReportInfo, SymbolicEntry,
+    Axis, CoordinateInfo, Declarations, Definition, Derivatives, Direction, GroupInfo, InputInfo,
+    Interval, Matrices, MatrixError, MatrixKind, Model, ModelInfo, Motion, OutputInfo,
+    ParameterData, ParameterError, ParameterInfo, PlaceInfo, ReportInfo, SymbolicEntry,
 };
 /// Re-exported so generated model code needs no dependency of its own.
 pub use nalgebra;

@@ -35,8 +35,19 @@ pub struct OutputInfo {
     pub direction: Direction,
 }
 
+/// A model parameter as generated code lists it, compactly: (source, (index, name),
+/// (default in SI, SI unit), range, (value as written, description)). [`ModelInfo::parameter`]
+/// gives it as a [`ParameterInfo`].
+pub type ParameterData = (
+    &'static str,
+    (usize, &'static str),
+    (f64, &'static str),
+    Interval,
+    (&'static str, &'static str),
+);
+
 /// A model parameter as written in the model file.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParameterInfo {
     pub name: &'static str,
     /// The value converted to SI units.
@@ -80,6 +91,42 @@ pub struct ReportInfo {
     pub description: &'static str,
 }
 
+impl ParameterInfo {
+    fn of(data: &ParameterData) -> ParameterInfo {
+        let &(source, (_, name), (default, unit), range, (written, description)) = data;
+        ParameterInfo {
+            name,
+            default,
+            unit,
+            written,
+            range,
+            description,
+            source,
+        }
+    }
+}
+
+/// What a model file declares for the analyses besides its physics: the running speed, study
+/// groups, output places and report frequencies; each may be absent.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Declarations {
+    /// Index of the running-speed parameter (m/s), if the model has one.
+    pub running_speed: Option<usize>,
+    pub groups: &'static [GroupInfo],
+    pub places: &'static [PlaceInfo],
+    pub reports: &'static [ReportInfo],
+}
+
+impl Declarations {
+    /// A model that declares none of them.
+    pub const NONE: Declarations = Declarations {
+        running_speed: None,
+        groups: &[],
+        places: &[],
+        reports: &[],
+    };
+}
+
 /// One non-zero entry of a generated matrix as a symbolic expression of the parameters.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SymbolicEntry {
@@ -91,33 +138,79 @@ pub struct SymbolicEntry {
     pub expression: &'static str,
 }
 
+impl SymbolicEntry {
+    /// Reads an entry as generated code lists it, `MATRIX ROW COL EXPRESSION` (`K 0 1 -k_s`).
+    fn parse(text: &'static str) -> Option<SymbolicEntry> {
+        let mut parts = text.splitn(4, ' ');
+        let symbol = parts.next()?;
+        let matrix = MatrixKind::ALL.into_iter().find(|k| k.symbol() == symbol)?;
+        let row = parts.next()?.parse().ok()?;
+        let col = parts.next()?.parse().ok()?;
+        let expression = parts.next()?;
+        Some(SymbolicEntry {
+            matrix,
+            row,
+            col,
+            expression,
+        })
+    }
+}
+
 /// Everything about a model that does not depend on its parameter values.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ModelInfo {
     pub name: &'static str,
     pub description: &'static str,
+    pub declarations: Declarations,
     pub coordinates: &'static [CoordinateInfo],
     pub inputs: &'static [InputInfo],
     pub outputs: &'static [OutputInfo],
-    pub parameters: &'static [ParameterInfo],
-    /// Index into [`ModelInfo::parameters`] of the running speed (m/s), if the model has one.
-    pub running_speed: Option<usize>,
-    pub groups: &'static [GroupInfo],
-    pub places: &'static [PlaceInfo],
-    pub reports: &'static [ReportInfo],
-    /// The non-zero entries of every matrix, symbolically, as the generator derived them.
-    pub symbolic: &'static [SymbolicEntry],
+    /// The non-zero entries of every matrix, symbolically, as the generator derived them, one
+    /// `MATRIX ROW COL EXPRESSION` text each; [`ModelInfo::symbolic`] reads them.
+    pub symbolic_text: &'static [&'static str],
+    /// The parameters in the model's order; [`ModelInfo::parameters`] reads them.
+    pub parameter_data: &'static [ParameterData],
 }
 
 impl ModelInfo {
+    /// The number of parameters.
+    pub fn parameter_count(&self) -> usize {
+        self.parameter_data.len()
+    }
+
+    /// Parameter `index`.
+    ///
+    /// # Panics
+    /// If `index` is not the index of a parameter.
+    pub fn parameter(&self, index: usize) -> ParameterInfo {
+        ParameterInfo::of(&self.parameter_data[index])
+    }
+
+    /// The parameters in the model's order.
+    pub fn parameters(&self) -> impl ExactSizeIterator<Item = ParameterInfo> + '_ {
+        self.parameter_data.iter().map(ParameterInfo::of)
+    }
+
     /// Index of the named parameter.
     pub fn parameter_index(&self, name: &str) -> Option<usize> {
-        self.parameters.iter().position(|p| p.name == name)
+        self.parameter_data.iter().position(|p| p.1.1 == name)
+    }
+
+    /// The index of the running-speed parameter, if any.
+    pub fn running_speed(&self) -> Option<usize> {
+        self.declarations.running_speed
+    }
+
+    /// The non-zero symbolic entries of every matrix.
+    pub fn symbolic(&self) -> impl Iterator<Item = SymbolicEntry> + '_ {
+        self.symbolic_text
+            .iter()
+            .filter_map(|text| SymbolicEntry::parse(text))
     }
 
     /// The named study group.
     pub fn group(&self, name: &str) -> Option<&'static GroupInfo> {
-        self.groups.iter().find(|g| g.name == name)
+        self.declarations.groups.iter().find(|g| g.name == name)
     }
 
     /// The names of the rows or columns of a matrix along `axis`.
@@ -131,16 +224,26 @@ impl ModelInfo {
     }
 }
 
-/// What a generated model module provides: metadata and the assembly of its matrices.
+/// Sets the entries of the derivatives with respect to one parameter that depend on the
+/// parameter values (the first argument, SI, in the model's order).
+pub type DerivativeFunction = fn(&[f64], &mut Derivatives);
+
+/// What a generated model module provides: metadata, the assembly of its matrices and their
+/// derivatives with respect to each parameter.
 #[derive(Debug)]
 pub struct Definition {
     pub info: ModelInfo,
-    /// The matrices at parameter values in SI units, in the order of
-    /// [`ModelInfo::parameters`]; [`Model`] always passes exactly that many values.
-    pub matrices: fn(&[f64]) -> Matrices,
-    /// The derivatives of the matrices with respect to the parameter of the given index, at the
-    /// given values; zero for an index out of range.
-    pub derivatives: fn(&[f64], usize) -> Derivatives,
+    /// For each parameter, the constant entries of the derivatives with respect to it, as text:
+    /// `KIND ROW COL VALUE` separated by `; ` (`x` for an input position, column 0).
+    pub derivative_constants: &'static [&'static str],
+    /// For each parameter, the function that sets the entries of the derivatives with respect to
+    /// it that depend on the parameters, at the given values; `None`, or an empty table, when
+    /// all are constant.
+    pub derivative_functions: &'static [Option<DerivativeFunction>],
+    /// Sets the non-zero entries of the matrices at parameter values in SI units (in the order
+    /// of [`ModelInfo::parameters`]; [`Model`] always passes exactly that many) in zeroed
+    /// [`Matrices`].
+    pub matrices: fn(&[f64], &mut Matrices),
 }
 
 /// The linear model at one set of parameter values:
@@ -165,7 +268,53 @@ pub struct Matrices {
     pub input_positions: Vec<f64>,
 }
 
+/// Why a set of matrices cannot be analysed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum MatrixError {
+    /// A matrix has the wrong shape.
+    #[error("{name} is {rows}×{cols}, expected {expected_rows}×{expected_cols}")]
+    Shape {
+        name: &'static str,
+        rows: usize,
+        cols: usize,
+        expected_rows: usize,
+        expected_cols: usize,
+    },
+    /// A matrix holds NaN or an infinity.
+    #[error("matrix {name} has an entry that is not a finite number")]
+    NotFinite { name: &'static str },
+}
+
 impl Matrices {
+    /// Checks that the shapes agree and every entry is finite; returns (n, r, o): coordinates,
+    /// inputs, outputs.
+    pub fn check(&self) -> Result<(usize, usize, usize), MatrixError> {
+        let (n, r, o) = (self.m.nrows(), self.ku.ncols(), self.co.nrows());
+        for (name, matrix, rows, cols) in [
+            ("M", &self.m, n, n),
+            ("C", &self.c, n, n),
+            ("K", &self.k, n, n),
+            ("Ku", &self.ku, n, r),
+            ("Cu", &self.cu, n, r),
+            ("Co", &self.co, o, n),
+        ] {
+            if matrix.shape() != (rows, cols) {
+                return Err(MatrixError::Shape {
+                    name,
+                    rows: matrix.nrows(),
+                    cols: matrix.ncols(),
+                    expected_rows: rows,
+                    expected_cols: cols,
+                });
+            }
+            if matrix.iter().any(|x| !x.is_finite()) {
+                return Err(MatrixError::NotFinite { name });
+            }
+        }
+        Ok((n, r, o))
+    }
+
     /// All zero, for n coordinates, r inputs and o outputs.
     pub fn zeros(n: usize, r: usize, o: usize) -> Matrices {
         Matrices {
@@ -208,6 +357,50 @@ pub struct Derivatives {
 }
 
 impl Derivatives {
+    /// Sets the entries (kind, row, column, value): a generated model lists each parameter's
+    /// derivatives this way.
+    pub fn set(&mut self, entries: &[(MatrixKind, usize, usize, f64)]) {
+        for &(kind, i, j, value) in entries {
+            let matrix = match kind {
+                MatrixKind::M => &mut self.m,
+                MatrixKind::C => &mut self.c,
+                MatrixKind::K => &mut self.k,
+                MatrixKind::Ku => &mut self.ku,
+                MatrixKind::Cu => &mut self.cu,
+                MatrixKind::Co => &mut self.co,
+                // The static load has no parameter derivatives.
+                MatrixKind::StaticLoad => continue,
+            };
+            matrix[(i, j)] = value;
+        }
+    }
+
+    /// Sets one entry written as `KIND ROW COL VALUE` (`x` for an input position); text that
+    /// does not read so is left out, which the tests of every generated model rule out.
+    fn set_text(&mut self, entry: &str) {
+        let mut parts = entry.split(' ');
+        let (Some(symbol), Some(i), Some(j), Some(value)) =
+            (parts.next(), parts.next(), parts.next(), parts.next())
+        else {
+            return;
+        };
+        let (Ok(i), Ok(j), Ok(value)) = (i.parse(), j.parse(), value.parse()) else {
+            return;
+        };
+        match MatrixKind::ALL.into_iter().find(|k| k.symbol() == symbol) {
+            Some(kind) => self.set(&[(kind, i, j, value)]),
+            None if symbol == "x" => self.set_positions(&[(i, value)]),
+            None => {}
+        }
+    }
+
+    /// Sets the derivatives (input, value) of input positions.
+    pub fn set_positions(&mut self, entries: &[(usize, f64)]) {
+        for &(k, value) in entries {
+            self.input_positions[k] = value;
+        }
+    }
+
     /// All zero, for n coordinates, r inputs and o outputs.
     pub fn zeros(n: usize, r: usize, o: usize) -> Derivatives {
         Derivatives {
@@ -259,12 +452,7 @@ pub struct Model {
 impl Model {
     /// The model with the values of its model file.
     pub fn new(definition: &'static Definition) -> Model {
-        let values = definition
-            .info
-            .parameters
-            .iter()
-            .map(|p| p.default)
-            .collect();
+        let values = definition.info.parameters().map(|p| p.default).collect();
         Model { definition, values }
     }
 
@@ -275,10 +463,10 @@ impl Model {
         values: &[f64],
     ) -> Result<Model, ParameterError> {
         let info = &definition.info;
-        if values.len() != info.parameters.len() {
+        if values.len() != info.parameter_count() {
             return Err(ParameterError::Count {
                 model: info.name,
-                expected: info.parameters.len(),
+                expected: info.parameter_count(),
                 found: values.len(),
             });
         }
@@ -320,7 +508,7 @@ impl Model {
     /// # Panics
     /// If `index` is not the index of a parameter.
     pub fn set_index(&mut self, index: usize, value: f64) -> Result<(), ParameterError> {
-        let p = &self.info().parameters[index];
+        let p = self.info().parameter(index);
         if !p.range.contains(value) {
             return Err(ParameterError::OutOfRange {
                 name: p.name,
@@ -335,12 +523,12 @@ impl Model {
 
     /// The running speed, m/s, if the model has one.
     pub fn speed(&self) -> Option<f64> {
-        self.info().running_speed.map(|i| self.values[i])
+        self.info().running_speed().map(|i| self.values[i])
     }
 
     /// Sets the running speed, m/s.
     pub fn set_speed(&mut self, speed: f64) -> Result<(), ParameterError> {
-        match self.info().running_speed {
+        match self.info().running_speed() {
             Some(index) => self.set_index(index, speed),
             None => Err(ParameterError::NoRunningSpeed {
                 model: self.info().name,
@@ -350,12 +538,37 @@ impl Model {
 
     /// Assembles the matrices at the current values.
     pub fn matrices(&self) -> Matrices {
-        (self.definition.matrices)(&self.values)
+        let info = self.info();
+        let mut out = Matrices::zeros(
+            info.coordinates.len(),
+            info.inputs.len(),
+            info.outputs.len(),
+        );
+        (self.definition.matrices)(&self.values, &mut out);
+        out
     }
 
-    /// The derivatives of the matrices with respect to parameter `index` at the current values.
+    /// The derivatives of the matrices with respect to parameter `index` at the current values;
+    /// zero for a parameter that no entry depends on or an index out of range.
     pub fn derivatives(&self, index: usize) -> Derivatives {
-        (self.definition.derivatives)(&self.values, index)
+        let info = self.info();
+        let mut d = Derivatives::zeros(
+            info.coordinates.len(),
+            info.inputs.len(),
+            info.outputs.len(),
+        );
+        let constants = self.definition.derivative_constants.get(index).copied();
+        for entry in constants
+            .unwrap_or("")
+            .split("; ")
+            .filter(|e| !e.is_empty())
+        {
+            d.set_text(entry);
+        }
+        if let Some(Some(set)) = self.definition.derivative_functions.get(index) {
+            set(&self.values, &mut d);
+        }
+        d
     }
 }
 
@@ -385,58 +598,43 @@ pub(crate) mod tests {
                 description: "mass displacement",
                 direction: Direction::Vertical,
             }],
-            parameters: &[
-                ParameterInfo {
-                    name: "m",
-                    default: 2.0,
-                    unit: "kg",
-                    written: "2 kg",
-                    range: Interval::new(0.0, false, f64::INFINITY, false),
-                    description: "mass",
-                    source: "test",
-                },
-                ParameterInfo {
-                    name: "k",
-                    default: 8.0,
-                    unit: "N/m",
-                    written: "8 N/m",
-                    range: Interval::new(0.0, true, f64::INFINITY, false),
-                    description: "stiffness",
-                    source: "test",
-                },
-                ParameterInfo {
-                    name: "v",
-                    default: 10.0,
-                    unit: "m/s",
-                    written: "10 m/s",
-                    range: Interval::new(0.0, false, f64::INFINITY, false),
-                    description: "speed",
-                    source: "test",
-                },
+            declarations: Declarations {
+                running_speed: Some(2),
+                ..Declarations::NONE
+            },
+            symbolic_text: &["M 0 0 m", "K 0 0 k", "Ku 0 0 k", "Co 0 0 1"],
+            parameter_data: &[
+                (
+                    "test",
+                    (0, "m"),
+                    (2.0, "kg"),
+                    Interval::POSITIVE,
+                    ("2 kg", "mass"),
+                ),
+                (
+                    "test",
+                    (1, "k"),
+                    (8.0, "N/m"),
+                    Interval::NON_NEGATIVE,
+                    ("8 N/m", "stiffness"),
+                ),
+                (
+                    "test",
+                    (2, "v"),
+                    (10.0, "m/s"),
+                    Interval::POSITIVE,
+                    ("10 m/s", "speed"),
+                ),
             ],
-            running_speed: Some(2),
-            groups: &[],
-            places: &[],
-            reports: &[],
-            symbolic: &[],
         },
-        matrices: |p| {
-            let mut out = Matrices::zeros(1, 1, 1);
+        matrices: |p, out| {
             out.m[(0, 0)] = p[0];
             out.k[(0, 0)] = p[1];
             out.ku[(0, 0)] = p[1];
             out.co[(0, 0)] = 1.0;
-            out
         },
-        derivatives: |_, index| {
-            let mut d = Derivatives::zeros(1, 1, 1);
-            match index {
-                0 => d.m[(0, 0)] = 1.0,
-                1 => (d.k[(0, 0)], d.ku[(0, 0)]) = (1.0, 1.0),
-                _ => {}
-            }
-            d
-        },
+        derivative_constants: &["M 0 0 1", "K 0 0 1; Ku 0 0 1", ""],
+        derivative_functions: &[],
     };
 
     #[test]
@@ -473,6 +671,19 @@ pub(crate) mod tests {
         assert!(Model::with_values(&ONE_MASS, &[1.0, -2.0, 1.0]).is_err());
         let model = Model::with_values(&ONE_MASS, &[3.0, 5.0, 20.0]).unwrap();
         assert_eq!(model.speed(), Some(20.0));
+        let info = model.info();
+        assert_eq!(info.parameter(1).description, "stiffness");
+        let entries: Vec<SymbolicEntry> = info.symbolic().collect();
+        assert_eq!(entries.len(), 4);
+        assert_eq!(
+            entries[2],
+            SymbolicEntry {
+                matrix: MatrixKind::Ku,
+                row: 0,
+                col: 0,
+                expression: "k"
+            }
+        );
         assert_eq!(model.matrices().k[(0, 0)], 5.0);
         assert_eq!(model.derivatives(1).ku[(0, 0)], 1.0);
     }

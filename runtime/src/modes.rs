@@ -10,7 +10,7 @@ use nalgebra::{DMatrix, DVector, Dyn, LU};
 use num_complex::Complex64;
 
 use crate::linalg::{self, DecompositionError};
-use crate::model::{Matrices, ModelInfo};
+use crate::model::{Matrices, MatrixError, ModelInfo};
 
 /// Relative tolerance of the stability test: a mode is stable when Re λ ≤ `STABILITY_TOLERANCE`·|λ|
 /// (or when λ is a zero eigenvalue, see [`ZERO_EIGENVALUE_TOLERANCE`]).
@@ -34,18 +34,9 @@ pub const DOMINANCE_THRESHOLD: f64 = 0.2;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum ModeError {
-    /// A matrix has the wrong shape for the model's number of coordinates.
-    #[error("matrix {name} is {rows}×{cols}, expected {expected_rows}×{expected_cols}")]
-    Shape {
-        name: &'static str,
-        rows: usize,
-        cols: usize,
-        expected_rows: usize,
-        expected_cols: usize,
-    },
-    /// A matrix holds NaN or an infinity.
-    #[error("matrix {name} has an entry that is not a finite number")]
-    NotFinite { name: &'static str },
+    /// A matrix has the wrong shape or an entry that is not finite.
+    #[error(transparent)]
+    Matrix(#[from] MatrixError),
     /// The mass matrix is (numerically) singular, so the first-order system does not exist.
     #[error("the mass matrix is singular (coordinate {coordinate} has no independent inertia)")]
     SingularMass { coordinate: usize },
@@ -98,26 +89,6 @@ pub struct Mode {
     pub dominant: Vec<Participation>,
 }
 
-/// Checks that M, C and K are n × n with finite entries and returns n.
-fn check_dynamics(matrices: &Matrices) -> Result<usize, ModeError> {
-    let n = matrices.m.nrows();
-    for (name, matrix) in [("M", &matrices.m), ("C", &matrices.c), ("K", &matrices.k)] {
-        if matrix.shape() != (n, n) {
-            return Err(ModeError::Shape {
-                name,
-                rows: matrix.nrows(),
-                cols: matrix.ncols(),
-                expected_rows: n,
-                expected_cols: n,
-            });
-        }
-        if matrix.iter().any(|x| !x.is_finite()) {
-            return Err(ModeError::NotFinite { name });
-        }
-    }
-    Ok(n)
-}
-
 /// Factors M = P·L·U, failing when a pivot is below n·ε·max|M_ij| (a numerically singular M).
 pub(crate) fn mass_lu(m: &DMatrix<f64>) -> Result<LU<f64, Dyn, Dyn>, ModeError> {
     let n = m.nrows();
@@ -134,7 +105,7 @@ pub(crate) fn mass_lu(m: &DMatrix<f64>) -> Result<LU<f64, Dyn, Dyn>, ModeError> 
 /// Assembles the first-order state matrix A = [[0, I], [−M⁻¹K, −M⁻¹C]] (2n × 2n, 1/s and 1/s²)
 /// of the state x = [q; q̇].
 pub fn state_matrix(matrices: &Matrices) -> Result<DMatrix<f64>, ModeError> {
-    let n = check_dynamics(matrices)?;
+    let (n, _, _) = matrices.check()?;
     let lu = mass_lu(&matrices.m)?;
     let mut a = DMatrix::zeros(2 * n, 2 * n);
     a.view_mut((0, n), (n, n)).fill_with_identity();
@@ -593,7 +564,7 @@ mod tests {
         wrong.k = DMatrix::zeros(2, 2);
         assert!(matches!(
             modes(&wrong),
-            Err(ModeError::Shape { name: "K", .. })
+            Err(ModeError::Matrix(MatrixError::Shape { name: "K", .. }))
         ));
         assert!(matches!(
             modes(&one_dof(0.0, 1.0, 1.0)),
@@ -601,7 +572,7 @@ mod tests {
         ));
         assert!(matches!(
             modes(&one_dof(1.0, f64::NAN, 1.0)),
-            Err(ModeError::NotFinite { name: "C" })
+            Err(ModeError::Matrix(MatrixError::NotFinite { name: "C" }))
         ));
     }
 

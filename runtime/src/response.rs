@@ -23,7 +23,7 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
 use crate::linalg::{self, ComplexLu};
-use crate::model::{Direction, Matrices, ModelInfo};
+use crate::model::{Direction, Matrices, MatrixError, ModelInfo};
 use crate::modes::{self, ModeError};
 use crate::spectra::TemporalSpectrum;
 
@@ -39,18 +39,9 @@ pub const MAX_EIGEN_RESIDUAL: f64 = 1e-8;
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum ResponseError {
-    /// A matrix has the wrong shape.
-    #[error("{name} is {rows}×{cols}, expected {expected_rows}×{expected_cols}")]
-    Shape {
-        name: &'static str,
-        rows: usize,
-        cols: usize,
-        expected_rows: usize,
-        expected_cols: usize,
-    },
-    /// A matrix holds NaN or an infinity.
-    #[error("matrix {name} has an entry that is not a finite number")]
-    NotFinite { name: &'static str },
+    /// A matrix has the wrong shape or an entry that is not finite.
+    #[error(transparent)]
+    Matrix(#[from] MatrixError),
     /// A frequency is NaN or infinite.
     #[error("frequency {frequency} Hz is not a finite number")]
     BadFrequency { frequency: f64 },
@@ -83,35 +74,6 @@ pub enum ResponseError {
         frequency: f64,
         value: f64,
     },
-}
-
-/// Checks every matrix's shape and entries and returns (n, r, o): coordinates, inputs, outputs.
-fn check_matrices(matrices: &Matrices) -> Result<(usize, usize, usize), ResponseError> {
-    let n = matrices.m.nrows();
-    let r = matrices.ku.ncols();
-    let o = matrices.co.nrows();
-    for (name, matrix, rows, cols) in [
-        ("M", &matrices.m, n, n),
-        ("C", &matrices.c, n, n),
-        ("K", &matrices.k, n, n),
-        ("Ku", &matrices.ku, n, r),
-        ("Cu", &matrices.cu, n, r),
-        ("Co", &matrices.co, o, n),
-    ] {
-        if matrix.shape() != (rows, cols) {
-            return Err(ResponseError::Shape {
-                name,
-                rows: matrix.nrows(),
-                cols: matrix.ncols(),
-                expected_rows: rows,
-                expected_cols: cols,
-            });
-        }
-        if matrix.iter().any(|x| !x.is_finite()) {
-            return Err(ResponseError::NotFinite { name });
-        }
-    }
-    Ok((n, r, o))
 }
 
 /// Where the inputs are and when they see the track: each input's direction and delay
@@ -506,7 +468,7 @@ impl FrequencyResponse {
         speed: f64,
         method: Method,
     ) -> Result<FrequencyResponse, ResponseError> {
-        let (_, _, outputs) = check_matrices(matrices)?;
+        let (_, _, outputs) = matrices.check()?;
         let geometry = InputGeometry::of(info, matrices, speed)?;
         let solvers = subsystems(matrices)
             .into_iter()
@@ -577,7 +539,7 @@ pub fn sweep(
     method: Method,
     reuse: Option<&Sweep>,
 ) -> Result<Sweep, ResponseError> {
-    let (_, _, outputs) = check_matrices(matrices)?;
+    let (_, _, outputs) = matrices.check()?;
     let geometry = InputGeometry::of(info, matrices, speed)?;
     check_frequencies(frequencies)?;
     let reuse = reuse.filter(|r| r.frequencies == frequencies && r.outputs == outputs);
@@ -994,7 +956,7 @@ fn direct_responses(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::InputInfo;
+    use crate::model::{Declarations, InputInfo};
     use crate::spectra::TrackSpectrum;
 
     fn scalar(x: f64) -> DMatrix<f64> {
@@ -1005,15 +967,12 @@ mod tests {
         ModelInfo {
             name: "test",
             description: "test",
+            declarations: Declarations::NONE,
             coordinates: &[],
             inputs,
             outputs: &[],
-            parameters: &[],
-            running_speed: None,
-            groups: &[],
-            places: &[],
-            reports: &[],
-            symbolic: &[],
+            symbolic_text: &[],
+            parameter_data: &[],
         }
     }
 
@@ -1171,13 +1130,13 @@ mod tests {
         model.cu = DMatrix::zeros(1, 2);
         assert!(matches!(
             sweep(&info, &model, 1.0, &[1.0], Method::Auto, None),
-            Err(ResponseError::Shape { name: "Cu", .. })
+            Err(ResponseError::Matrix(MatrixError::Shape { name: "Cu", .. }))
         ));
         let mut model = base_excited(1.0, 1.0, 1.0);
         model.k[(0, 0)] = f64::INFINITY;
         assert!(matches!(
             sweep(&info, &model, 1.0, &[1.0], Method::Auto, None),
-            Err(ResponseError::NotFinite { name: "K" })
+            Err(ResponseError::Matrix(MatrixError::NotFinite { name: "K" }))
         ));
         let model = base_excited(1.0, 1.0, 1.0);
         assert!(matches!(

@@ -128,7 +128,7 @@ pub(crate) fn with_reports(
 ) -> (Vec<f64>, Vec<(usize, std::ops::Range<usize>)>) {
     let mut all = frequencies.to_vec();
     let mut ranges = Vec::new();
-    for (index, report) in info.reports.iter().enumerate() {
+    for (index, report) in info.declarations.reports.iter().enumerate() {
         if outputs.contains(&report.output) {
             let start = all.len();
             all.extend_from_slice(report.frequencies);
@@ -160,7 +160,7 @@ pub fn analyse(
     let reports = report_ranges
         .into_iter()
         .map(|(index, range)| {
-            let report = &info.reports[index];
+            let report = &info.declarations.reports[index];
             ReportValues {
                 output: report.output,
                 frequencies: report.frequencies.to_vec(),
@@ -183,7 +183,8 @@ pub fn analyse(
 
 /// The N_MV estimate of every place of the model that has a lateral and a vertical output.
 fn place_comfort(info: &ModelInfo, outputs: &[OutputRide]) -> Vec<PlaceComfort> {
-    info.places
+    info.declarations
+        .places
         .iter()
         .filter_map(|place| {
             let weighted = |direction: Direction| {

@@ -135,7 +135,7 @@ fn figures(
         out.psd.push(column);
         let report = reports
             .iter()
-            .find(|(index, _)| info.reports[*index].output == k)
+            .find(|(index, _)| info.declarations.reports[*index].output == k)
             .map(|(_, range)| spectra.output(slot)[range.clone()].to_vec());
         out.report_psd.push(report.unwrap_or_default());
     }
@@ -271,7 +271,7 @@ pub fn psd_derivatives(model: &Model, spec: &StudySpec) -> Result<Vec<Vec<Vec<f6
         .collect();
     // ∂V/∂p is one for the running speed itself.
     let speed_derivative = |a: usize| {
-        if info.running_speed == Some(spec.parameters[a]) {
+        if info.running_speed() == Some(spec.parameters[a]) {
             1.0
         } else {
             0.0

@@ -10,7 +10,7 @@ use clap::ValueEnum;
 use railride::runtime::{Axis, MatrixKind, Model, ModelInfo};
 use serde::Serialize;
 
-use super::{Failure, ModelArgs, load_model, print_json};
+use super::{Failure, ModelArgs, emit, load_model, print_json};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Format {
@@ -72,18 +72,14 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     let model = load_model(&args.model)?;
     let tables = tables(&model, args.symbolic);
     match args.format {
-        Format::Text => print!(
-            "{}",
-            Listing {
-                info: model.info(),
-                tables: &tables,
-                symbolic: args.symbolic
-            }
-        ),
-        Format::Json => print_json(&Export::of(&model, &tables))?,
-        Format::Csv => print!("{}", csv(&tables)?),
+        Format::Text => emit(Listing {
+            info: model.info(),
+            tables: &tables,
+            symbolic: args.symbolic,
+        }),
+        Format::Json => print_json(&Export::of(&model, &tables)),
+        Format::Csv => emit(csv(&tables)?),
     }
-    Ok(())
 }
 
 fn tables(model: &Model, symbolic: bool) -> Vec<Table> {
@@ -96,7 +92,7 @@ fn tables(model: &Model, symbolic: bool) -> Vec<Table> {
             let (rows, cols) = (info.axis_names(row_axis), info.axis_names(col_axis));
             let mut cells = vec![vec![Cell::Symbol("0".into()); cols.len()]; rows.len()];
             if symbolic {
-                for e in info.symbolic.iter().filter(|e| e.matrix == kind) {
+                for e in info.symbolic().filter(|e| e.matrix == kind) {
                     cells[e.row][e.col] = Cell::Symbol(e.expression.to_string());
                 }
             } else {
@@ -205,8 +201,7 @@ impl Export {
             inputs: info.axis_names(Axis::Inputs),
             outputs: info.axis_names(Axis::Outputs),
             parameters: info
-                .parameters
-                .iter()
+                .parameters()
                 .zip(model.values())
                 .map(|(p, &v)| (p.name, v))
                 .collect(),

@@ -8,7 +8,7 @@ use railride::models;
 use railride::runtime::ModelInfo;
 use serde::Serialize;
 
-use super::{Failure, definition, print_json};
+use super::{Failure, definition, emit, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -29,13 +29,11 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         let list: Vec<Listing> = chosen.into_iter().map(Listing::of).collect();
         return print_json(&list);
     }
-    for (k, info) in chosen.into_iter().enumerate() {
-        if k > 0 {
-            println!();
-        }
-        print!("{}", Listing::of(info));
-    }
-    Ok(())
+    let listings: Vec<String> = chosen
+        .into_iter()
+        .map(|info| Listing::of(info).to_string())
+        .collect();
+    emit(listings.join("\n"))
 }
 
 /// One model as `models` shows it.
@@ -130,8 +128,7 @@ impl Listing {
                 })
                 .collect(),
             parameters: m
-                .parameters
-                .iter()
+                .parameters()
                 .map(|p| Parameter {
                     name: p.name,
                     value: p.default,
@@ -142,17 +139,19 @@ impl Listing {
                     source: p.source,
                 })
                 .collect(),
-            running_speed: m.running_speed.map(|i| m.parameters[i].name),
+            running_speed: m.running_speed().map(|i| m.parameter(i).name),
             groups: m
+                .declarations
                 .groups
                 .iter()
                 .map(|g| Members {
                     name: g.name,
                     description: g.description,
-                    members: g.parameters.iter().map(|&i| m.parameters[i].name).collect(),
+                    members: g.parameters.iter().map(|&i| m.parameter(i).name).collect(),
                 })
                 .collect(),
             places: m
+                .declarations
                 .places
                 .iter()
                 .map(|p| Members {
@@ -162,6 +161,7 @@ impl Listing {
                 })
                 .collect(),
             reports: m
+                .declarations
                 .reports
                 .iter()
                 .map(|r| Report {

@@ -10,7 +10,7 @@ use railride::runtime::modes::{Mode, critical_speed, modes};
 use railride::runtime::{Model, ModelInfo};
 use serde::Serialize;
 
-use super::{Failure, KMH, ModelArgs, SpeedArgs, load_model, print_json};
+use super::{Failure, KMH, ModelArgs, SpeedArgs, emit, load_model, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -47,8 +47,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     if args.json {
         print_json(&report)
     } else {
-        print!("{report}");
-        Ok(())
+        emit(report)
     }
 }
 
@@ -249,7 +248,6 @@ fn critical(model: &mut Model, speeds_kmh: &[f64], json: bool) -> Result<(), Fai
     if json {
         print_json(&report)
     } else {
-        print!("{report}");
-        Ok(())
+        emit(report)
     }
 }

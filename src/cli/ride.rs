@@ -13,25 +13,13 @@ use railride::runtime::ride::{self, OutputRide, RideAnalysis};
 use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
-use super::{
-    Failure, GridArgs, KMH, ModelArgs, OutputArgs, RunArgs, apply_speed, load_model, write_file,
-};
+use super::{Failure, KMH, apply_speed, load_model, write_file};
 use crate::charts::{self, Series, Style};
 
 /// The analysis band of `ride` unless `--fmin`/`--fmax` say otherwise, Hz.
 const BAND: (f64, f64) = (0.5, 100.0);
 
-#[derive(clap::Args)]
-pub struct Args {
-    #[command(flatten)]
-    model: ModelArgs,
-    #[command(flatten)]
-    run: RunArgs,
-    #[command(flatten)]
-    grid: GridArgs,
-    #[command(flatten)]
-    output: OutputArgs,
-}
+pub use super::AnalysisArgs as Args;
 
 pub fn run(args: &Args) -> Result<(), Failure> {
     let mut model = load_model(&args.model)?;
@@ -290,24 +278,29 @@ impl RideReport<'_> {
             "\nAcceleration PSD, (m/s²)²/Hz, at the frequencies of {}:",
             descriptions.join(" and ")
         )?;
-        for r in &self.reports {
-            let heading = format!("{} ({})", r.direction.unwrap_or(""), r.output);
-            write!(f, "  {heading:<30}")?;
-        }
-        writeln!(f)?;
-        for _ in &self.reports {
-            write!(f, "  {:>7}  {:<20}", "f, Hz", "PSD")?;
-        }
-        writeln!(f)?;
+        let line = |cells: Vec<String>| cells.concat().trim_end().to_string();
+        let headings = self.reports.iter().map(|r| {
+            format!(
+                "  {:<30}",
+                format!("{} ({})", r.direction.unwrap_or(""), r.output)
+            )
+        });
+        writeln!(f, "{}", line(headings.collect()))?;
+        let titles = self
+            .reports
+            .iter()
+            .map(|_| format!("  {:>7}  {:<20}", "f, Hz", "PSD"));
+        writeln!(f, "{}", line(titles.collect()))?;
         let rows = self.reports.iter().map(|r| r.psd.len()).max().unwrap_or(0);
         for i in 0..rows {
-            for r in &self.reports {
-                match (r.frequencies_hz.get(i), r.psd.get(i)) {
-                    (Some(freq), Some(p)) => write!(f, "  {freq:>7}  {:<20}", format!("{p:.4e}"))?,
-                    _ => write!(f, "  {:>7}  {:<20}", "", "")?,
-                }
-            }
-            writeln!(f)?;
+            let cells =
+                self.reports
+                    .iter()
+                    .map(|r| match (r.frequencies_hz.get(i), r.psd.get(i)) {
+                        (Some(freq), Some(p)) => format!("  {freq:>7}  {:<20}", format!("{p:.4e}")),
+                        _ => format!("  {:>7}  {:<20}", "", ""),
+                    });
+            writeln!(f, "{}", line(cells.collect()))?;
         }
         Ok(())
     }

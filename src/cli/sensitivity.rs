@@ -15,9 +15,7 @@ use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
 use super::ride::csv_writer;
-use super::{
-    Failure, GridArgs, KMH, ModelArgs, OutputArgs, RunArgs, apply_speed, load_model, write_file,
-};
+use super::{AnalysisArgs, Failure, KMH, apply_speed, load_model, write_file};
 use crate::charts::{self, Bar, Series, Style};
 
 /// The study band of the paper unless `--fmin`/`--fmax` say otherwise, Hz.
@@ -28,8 +26,6 @@ const NEGLIGIBLE: f64 = 0.005;
 
 #[derive(clap::Args)]
 pub struct Args {
-    #[command(flatten)]
-    model: ModelArgs,
     /// Parameters to vary, comma-separated (default: every group of the model file).
     #[arg(long, value_delimiter = ',', conflicts_with = "group")]
     params: Vec<String>,
@@ -46,11 +42,7 @@ pub struct Args {
     )]
     steps: Vec<f64>,
     #[command(flatten)]
-    run: RunArgs,
-    #[command(flatten)]
-    grid: GridArgs,
-    #[command(flatten)]
-    output: OutputArgs,
+    analysis: AnalysisArgs,
 }
 
 fn step_percent(text: &str) -> Result<f64, String> {
@@ -70,10 +62,10 @@ fn chosen_parameters(info: &ModelInfo, args: &Args) -> Result<Vec<usize>, Failur
             Some(g) => g
                 .parameters
                 .iter()
-                .map(|&i| info.parameters[i].name.to_string())
+                .map(|&i| info.parameter(i).name.to_string())
                 .collect(),
             None => {
-                let known: Vec<&str> = info.groups.iter().map(|g| g.name).collect();
+                let known: Vec<&str> = info.declarations.groups.iter().map(|g| g.name).collect();
                 return Err(Failure::Usage(if known.is_empty() {
                     format!("model {} declares no parameter groups", info.name)
                 } else {
@@ -86,16 +78,17 @@ fn chosen_parameters(info: &ModelInfo, args: &Args) -> Result<Vec<usize>, Failur
             }
         },
         (None, false) => args.params.iter().map(|p| p.trim().to_string()).collect(),
-        (None, true) if info.groups.is_empty() => {
-            info.parameters.iter().map(|p| p.name.to_string()).collect()
+        (None, true) if info.declarations.groups.is_empty() => {
+            info.parameters().map(|p| p.name.to_string()).collect()
         }
         (None, true) => info
+            .declarations
             .groups
             .iter()
             .flat_map(|g| {
                 g.parameters
                     .iter()
-                    .map(|&i| info.parameters[i].name.to_string())
+                    .map(|&i| info.parameter(i).name.to_string())
             })
             .collect(),
     };
@@ -118,9 +111,10 @@ fn chosen_parameters(info: &ModelInfo, args: &Args) -> Result<Vec<usize>, Failur
 }
 
 pub fn run(args: &Args) -> Result<(), Failure> {
-    let mut model = load_model(&args.model)?;
-    let speed = apply_speed(&mut model, &args.run.speed)?;
-    let frequencies = args.grid.frequencies(BAND)?;
+    let a = &args.analysis;
+    let mut model = load_model(&a.model)?;
+    let speed = apply_speed(&mut model, &a.run.speed)?;
+    let frequencies = a.grid.frequencies(BAND)?;
     let info = model.info();
     let parameters = chosen_parameters(info, args)?;
     let mut steps: Vec<f64> = args.steps.iter().map(|s| s / 100.0).collect();
@@ -136,13 +130,13 @@ pub fn run(args: &Args) -> Result<(), Failure> {
             info.name
         )));
     }
-    let dir = args.output.folder()?;
+    let dir = a.output.folder()?;
     let spec = StudySpec {
         parameters,
         steps,
         outputs,
         speed,
-        track: args.run.track,
+        track: a.run.track,
         frequencies,
     };
     let study = one_at_a_time(&model, &spec).map_err(|e| match e {
@@ -157,7 +151,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     if let Some(dir) = dir {
         report.write_files(dir)?;
     }
-    args.output.print(&report)
+    a.output.print(&report)
 }
 
 struct Report<'a> {
@@ -176,13 +170,14 @@ impl Report<'_> {
     }
 
     fn parameter_name(&self, s: &ParameterStudy) -> &'static str {
-        self.info.parameters[s.parameter].name
+        self.info.parameter(s.parameter).name
     }
 
     /// The report frequencies of a studied output, Hz (none when the model reports none).
     fn report_frequencies(&self, slot: usize) -> &'static [f64] {
         let output = self.spec.outputs[slot];
         self.info
+            .declarations
             .reports
             .iter()
             .find(|r| r.output == output)
@@ -426,7 +421,7 @@ impl fmt::Display for Report<'_> {
             steps.join(", ")
         )?;
         for p in &self.study.studies {
-            let info = &self.info.parameters[p.parameter];
+            let info = self.info.parameter(p.parameter);
             writeln!(
                 f,
                 "\n{} — {} (base {} {})",

@@ -1,0 +1,50 @@
+//! Running the `railride` program as a user does, for the integration tests: its output, its
+//! JSON, and the check that bad input is a one-line error with exit code 2.
+
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+pub fn railride(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_railride"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// Standard output of a run that must succeed.
+pub fn stdout(args: &[&str]) -> String {
+    let out = railride(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// The JSON object of a run that must succeed.
+pub fn json(args: &[&str]) -> serde_json::Value {
+    serde_json::from_str(&stdout(args)).unwrap()
+}
+
+/// Asserts that the run fails with exit code 2 and a one-line message, and returns the message.
+pub fn usage_error(args: &[&str]) -> String {
+    let out = railride(args);
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+    assert!(
+        err.contains("error") && !err.contains("panicked"),
+        "{args:?}: {err}"
+    );
+    err
+}
+
+/// A fresh folder for a test's files, named after the test and this process.
+pub fn scratch_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("railride-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
