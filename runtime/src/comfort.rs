@@ -342,12 +342,6 @@ impl fmt::Display for SperlingGrade {
     }
 }
 
-/// The Sperling index targeted for ICF/LHB coaches in India (2.5).
-pub const SPERLING_ICF_LHB_TARGET: f64 = 2.5;
-
-/// The commonly quoted Indian Sperling limits (3.25 and 3.5). **Unconfirmed**.
-pub const SPERLING_INDIAN_LIMITS: [f64; 2] = [3.25, 3.5];
-
 /// An **estimate** of the EN 12299 mean comfort index, N ≈ 6·√(a_wx² + a_wy² + a_wz²) from weighted
 /// rms accelerations in m/s² of a stationary PSD.
 ///

@@ -21,7 +21,7 @@ pub enum DecompositionError {
 
 /// LU factors P·A = L·U of a complex n × n matrix, refactored in place for each new matrix.
 /// Work space is allocated once, so a frequency sweep allocates nothing per frequency.
-pub struct ComplexLu {
+pub(crate) struct ComplexLu {
     n: usize,
     /// The factors, column-major: L below the diagonal (unit diagonal implied), U on and above.
     factors: Vec<Complex64>,
@@ -34,7 +34,7 @@ pub struct ComplexLu {
 
 impl ComplexLu {
     /// Work space for n × n matrices and right-hand sides of up to `columns` columns.
-    pub fn new(n: usize, columns: usize) -> ComplexLu {
+    pub(crate) fn new(n: usize, columns: usize) -> ComplexLu {
         ComplexLu {
             n,
             factors: vec![Complex64::default(); n * n],
@@ -60,7 +60,7 @@ impl ComplexLu {
     /// Factors the matrix with entries `entry(i, j)`. Returns false when it is numerically
     /// singular: a pivot of modulus at most n·ε·max|a_ij|, so that a solution would be
     /// rounding noise.
-    pub fn factor(&mut self, mut entry: impl FnMut(usize, usize) -> Complex64) -> bool {
+    pub(crate) fn factor(&mut self, mut entry: impl FnMut(usize, usize) -> Complex64) -> bool {
         let n = self.n;
         let mut scale: f64 = 0.0;
         for j in 0..n {
@@ -85,7 +85,7 @@ impl ComplexLu {
     }
 
     /// Solves A·X = B in place of B (n × `columns`, column-major).
-    pub fn solve_in_place(&mut self, b: &mut [Complex64], columns: usize) {
+    pub(crate) fn solve_in_place(&mut self, b: &mut [Complex64], columns: usize) {
         self.reserve(columns);
         let n = self.n;
         let factors = MatRef::from_column_major_slice(&self.factors, n, n);
@@ -102,7 +102,7 @@ impl ComplexLu {
     }
 
     /// Solves Aᴴ·X = B in place of B (n × `columns`, column-major).
-    pub fn solve_adjoint_in_place(&mut self, b: &mut [Complex64], columns: usize) {
+    pub(crate) fn solve_adjoint_in_place(&mut self, b: &mut [Complex64], columns: usize) {
         self.reserve(columns);
         let n = self.n;
         let factors = MatRef::from_column_major_slice(&self.factors, n, n);
@@ -130,7 +130,7 @@ impl ComplexLu {
     /// An estimate of ‖A⁻¹‖₁ from the factors, by Hager's method as refined by Higham
     /// (LAPACK's xLACON): a few solves with A and Aᴴ instead of forming A⁻¹. It is a lower bound,
     /// in practice within a small factor of the true norm. faer has no condition estimator.
-    pub fn inverse_one_norm_estimate(&mut self) -> f64 {
+    pub(crate) fn inverse_one_norm_estimate(&mut self) -> f64 {
         let n = self.n;
         if n == 0 {
             return 0.0;
@@ -173,7 +173,7 @@ impl ComplexLu {
 }
 
 /// The largest column sum of moduli, ‖X‖₁.
-pub fn one_norm(x: &DMatrix<Complex64>) -> f64 {
+pub(crate) fn one_norm(x: &DMatrix<Complex64>) -> f64 {
     x.column_iter()
         .map(|col| col.iter().map(|v| v.norm()).sum::<f64>())
         .fold(0.0, f64::max)

@@ -40,9 +40,34 @@ pub enum ModeError {
     /// The mass matrix is (numerically) singular, so the first-order system does not exist.
     #[error("the mass matrix is singular (coordinate {coordinate} has no independent inertia)")]
     SingularMass { coordinate: usize },
+    /// [`ModeError::SingularMass`] with the coordinate named.
+    #[error(
+        "the mass matrix is singular: coordinate `{coordinate}` ({description}) has no independent inertia; is a mass or an inertia zero?"
+    )]
+    NoInertia {
+        coordinate: &'static str,
+        description: &'static str,
+    },
     /// The eigenvalue iteration did not converge.
     #[error("the eigen-decomposition of the state matrix did not converge")]
     NoConvergence,
+}
+
+impl ModeError {
+    /// This error with the coordinate of a singular mass matrix named from `info` (the index
+    /// must be the model's, not a subsystem's).
+    pub fn named(self, info: &ModelInfo) -> ModeError {
+        match self {
+            ModeError::SingularMass { coordinate } => match info.coordinates.get(coordinate) {
+                Some(c) => ModeError::NoInertia {
+                    coordinate: c.name,
+                    description: c.description,
+                },
+                None => self,
+            },
+            other => other,
+        }
+    }
 }
 
 impl From<DecompositionError> for ModeError {

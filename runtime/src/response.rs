@@ -76,6 +76,24 @@ pub enum ResponseError {
     },
 }
 
+impl ResponseError {
+    /// This error with the coordinate of a singular mass matrix named from `info`.
+    pub fn named(self, info: &ModelInfo) -> ResponseError {
+        match self {
+            ResponseError::Eigen(e) => ResponseError::Eigen(e.named(info)),
+            other => other,
+        }
+    }
+}
+
+/// The checks before any subsystem is solved: shapes and finite entries, and a mass matrix
+/// that can be inverted, so that a singular one is reported at the model's coordinate.
+fn check_model(matrices: &Matrices) -> Result<usize, ResponseError> {
+    let (_, _, outputs) = matrices.check()?;
+    modes::mass_lu(&matrices.m)?;
+    Ok(outputs)
+}
+
 /// Where the inputs are and when they see the track: each input's direction and delay
 /// τ_k = (x_lead − x_k)/V, x_lead the foremost position among the inputs of its direction.
 #[derive(Clone, Debug, PartialEq)]
@@ -468,7 +486,7 @@ impl FrequencyResponse {
         speed: f64,
         method: Method,
     ) -> Result<FrequencyResponse, ResponseError> {
-        let (_, _, outputs) = matrices.check()?;
+        let outputs = check_model(matrices)?;
         let geometry = InputGeometry::of(info, matrices, speed)?;
         let solvers = subsystems(matrices)
             .into_iter()
@@ -539,7 +557,7 @@ pub fn sweep(
     method: Method,
     reuse: Option<&Sweep>,
 ) -> Result<Sweep, ResponseError> {
-    let (_, _, outputs) = matrices.check()?;
+    let outputs = check_model(matrices)?;
     let geometry = InputGeometry::of(info, matrices, speed)?;
     check_frequencies(frequencies)?;
     let reuse = reuse.filter(|r| r.frequencies == frequencies && r.outputs == outputs);

@@ -98,14 +98,16 @@ pub fn acceleration_psd(
     track: &TrackSpectrum,
     frequencies: &[f64],
 ) -> Result<(Spectra, bool), RideError> {
+    let info = model.info();
     let swept = sweep(
-        model.info(),
+        info,
         &model.matrices(),
         speed,
         frequencies,
         Method::Auto,
         None,
-    )?;
+    )
+    .map_err(|e| e.named(info))?;
     Ok((acceleration(&swept, track, speed)?, swept.is_modal()))
 }
 
@@ -149,7 +151,8 @@ pub fn analyse(
     let info = model.info();
     let every_output: Vec<usize> = (0..info.outputs.len()).collect();
     let (all, report_ranges) = with_reports(info, &every_output, frequencies);
-    let swept = sweep(info, &model.matrices(), speed, &all, Method::Auto, None)?;
+    let swept = sweep(info, &model.matrices(), speed, &all, Method::Auto, None)
+        .map_err(|e| e.named(info))?;
     let spectra = acceleration(&swept, track, speed)?;
     let grid = spectra.select(0..frequencies.len());
     let mut outputs = Vec::new();
@@ -276,5 +279,39 @@ mod tests {
             assert!((actual - expected).abs() <= 1e-10 * expected, "{f} Hz");
         }
         assert!(analysis.reports.is_empty() && analysis.places.is_empty());
+    }
+
+    #[test]
+    fn a_mass_set_to_zero_is_an_error_naming_its_coordinate() {
+        use crate::model::{Declarations, Definition, Interval, Matrices, ModelInfo};
+        // A model that leaves its mass unbounded, so that 0 is accepted and M becomes singular.
+        static FREE: Definition = Definition {
+            info: ModelInfo {
+                parameter_data: &[(
+                    "test",
+                    (0, "m"),
+                    (1.0, "kg"),
+                    Interval::ANY,
+                    ("1 kg", "mass"),
+                )],
+                declarations: Declarations::NONE,
+                ..ONE_MASS.info
+            },
+            derivative_constants: &[],
+            derivative_functions: &[],
+            matrices: |p, out: &mut Matrices| {
+                out.m[(0, 0)] = p[0];
+                out.k[(0, 0)] = 1.0;
+                out.ku[(0, 0)] = 1.0;
+                out.co[(0, 0)] = 1.0;
+            },
+        };
+        let model = Model::with_values(&FREE, &[0.0]).unwrap();
+        let error = analyse(&model, 10.0, &TrackSpectrum::default(), &[1.0, 2.0]).unwrap_err();
+        let text = error.to_string();
+        assert!(
+            text.contains("coordinate `z` (mass displacement) has no independent inertia"),
+            "{text}"
+        );
     }
 }

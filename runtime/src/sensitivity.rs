@@ -118,7 +118,8 @@ fn figures(
     matrices.co = matrices.co.select_rows(&spec.outputs);
     let f = &spec.frequencies;
     let (all, reports) = with_reports(info, &spec.outputs, f);
-    let swept = sweep(info, &matrices, speed, &all, Method::Auto, reuse)?;
+    let swept =
+        sweep(info, &matrices, speed, &all, Method::Auto, reuse).map_err(|e| e.named(info))?;
     let spectra = acceleration(&swept, &spec.track, speed)?;
     let mut out = Figures {
         psd: Vec::new(),

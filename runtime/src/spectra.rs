@@ -51,14 +51,6 @@ pub const ERRI_OMEGA_C: f64 = 0.8246;
 /// The ERRI B176 low-frequency break Ω_r in rad/m.
 pub const ERRI_OMEGA_R: f64 = 0.0206;
 
-/// The ERRI B176 cross-level break frequency Ω_s in rad/m (not used: cross-level of ERRI is not
-/// provided).
-pub const ERRI_OMEGA_S: f64 = 0.438;
-
-/// Half the ERRI B176 lateral distance between wheel–rail contact points, b, in m (not used: cross-level
-/// of ERRI is not provided).
-pub const ERRI_B: f64 = 0.75;
-
 /// Why a track spectrum could not be parsed, built or evaluated.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -211,14 +203,6 @@ impl ErriLevel {
         match self {
             ErriLevel::Low => 2.119e-7,
             ErriLevel::High => 6.125e-7,
-        }
-    }
-
-    /// Gauge roughness A_g in m·rad: 0.532e-7 (low) or 1.032e-7 (high); listed for completeness.
-    pub fn a_g(self) -> f64 {
-        match self {
-            ErriLevel::Low => 0.532e-7,
-            ErriLevel::High => 1.032e-7,
         }
     }
 

@@ -36,9 +36,9 @@ pub fn run(args: &Args) -> Result<(), Failure> {
             .set_speed(kmh / KMH)
             .map_err(|e| Failure::Usage(format!("--speed: {e}")))?;
     }
-    let found = modes(&model.matrices())
-        .map_err(|e| anyhow!("eigenmodes of {}: {e}", model.info().name))?;
     let info = model.info();
+    let found = modes(&model.matrices())
+        .map_err(|e| anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
     let report = ModesReport {
         model: info.name,
         speed_kmh: model.speed().map(|v| v * KMH),

@@ -1,0 +1,136 @@
+//! The declarations a model makes for the analyses — parameter ranges, the running speed, study
+//! groups, output places and report frequencies — as the resolver reads them, and each mistake
+//! in them as a diagnostic at its file:line:col.
+
+use model_dsl::{Direction, Interval, parse_model};
+
+/// A two-coordinate model to which each test adds declarations.
+const BASE: &str = "model car \"test\"
+param m = 2 kg in (0, inf) \"mass\"
+param k = 3 kN/m in [0, inf) \"stiffness\"
+param mu = 0.5 in [0, 1] \"a fraction\"
+param v = 72 km/h in (0, 500] \"running speed\"
+param w = 1 m \"a length, any value\"
+body b \"body\"
+coord z vertical of b \"z\"
+coord y lateral of b \"y\"
+kinetic 1/2*m*(der(z)^2 + der(y)^2)
+spring 1/2*k*(z^2 + y^2)
+output body_vertical vertical = z \"z\"
+output body_lateral lateral = y \"y\"
+output nose_vertical vertical = z + w*y \"z at the nose\"
+";
+
+/// The rendered diagnostics of `source`, which must not resolve.
+fn errors(source: &str) -> String {
+    match parse_model("models/car.lag", source) {
+        Ok(_) => panic!("accepted:\n{source}"),
+        Err(d) => d.render(),
+    }
+}
+
+fn assert_reported(report: &str, line: usize, col: usize, message: &str) {
+    assert!(
+        report.contains(&format!("models/car.lag:{line}:{col}")),
+        "no {line}:{col} in\n{report}"
+    );
+    assert!(report.contains(message), "no `{message}` in\n{report}");
+}
+
+#[test]
+fn declarations_resolve_to_indices_and_si_values() {
+    let source = format!(
+        "{BASE}running_speed v
+group suspension = k, m \"the suspension\"
+place body = body_lateral, body_vertical \"at the c.g.\"
+report body_vertical at 1, 2.5 Hz \"two frequencies\"
+report body_lateral at 30 1/min \"in another unit\"
+"
+    );
+    let model = parse_model("models/car.lag", &source).unwrap();
+    assert_eq!(model.params[0].range, Interval::POSITIVE);
+    assert_eq!(model.params[1].range, Interval::NON_NEGATIVE);
+    assert_eq!(model.params[2].range, Interval::new(0.0, true, 1.0, true));
+    // Bounds are in the unit of the value: 500 km/h.
+    let speed = model.params[3].range;
+    assert!((speed.upper - 500.0 / 3.6).abs() < 1e-12 && speed.upper_closed);
+    assert_eq!(model.params[4].range, Interval::ANY);
+    assert_eq!(model.running_speed, Some(3));
+    assert_eq!(model.groups[0].name, "suspension");
+    assert_eq!(model.groups[0].params, vec![1, 0]);
+    // `body` is a keyword, but places and groups have names of their own.
+    assert_eq!(model.places[0].name, "body");
+    let directions: Vec<Direction> = model.places[0]
+        .outputs
+        .iter()
+        .map(|&o| model.outputs[o].direction)
+        .collect();
+    assert_eq!(directions, [Direction::Lateral, Direction::Vertical]);
+    assert_eq!(model.reports[0].frequencies, vec![1.0, 2.5]);
+    assert_eq!(model.reports[1].output, 1);
+    assert!((model.reports[1].frequencies[0] - 0.5).abs() < 1e-12);
+}
+
+#[test]
+fn a_default_outside_its_range_is_an_error_at_the_value() {
+    let report = errors(&BASE.replace("param mu = 0.5", "param mu = 1.5"));
+    assert_reported(&report, 4, 12, "the value of `mu` is outside its range");
+    assert!(report.contains("`mu` must be in [0, 1]"), "{report}");
+    assert!(report.contains("the range is given here"), "{report}");
+}
+
+#[test]
+fn malformed_and_empty_ranges_are_errors() {
+    let report = errors(&BASE.replace("in [0, 1]", "in [1, 0]"));
+    assert_reported(&report, 4, 19, "the interval is empty");
+    let report = errors(&BASE.replace("in [0, 1]", "in [0 1]"));
+    assert_reported(&report, 4, 22, "expected `,` between the bounds");
+    let report = errors(&BASE.replace("in [0, 1]", "in [0, big]"));
+    assert_reported(&report, 4, 23, "expected a number or `inf`");
+}
+
+#[test]
+fn the_running_speed_must_be_one_speed_parameter() {
+    let report = errors(&format!("{BASE}running_speed k\n"));
+    assert_reported(&report, 15, 15, "the running speed `k` must be a speed");
+    let report = errors(&format!("{BASE}running_speed z\n"));
+    assert_reported(&report, 15, 15, "`z` is a coordinate, not a parameter");
+    let report = errors(&format!("{BASE}running_speed v\nrunning_speed v\n"));
+    assert_reported(&report, 16, 1, "a second `running_speed`");
+}
+
+#[test]
+fn group_members_must_be_parameters_listed_once() {
+    let report = errors(&format!("{BASE}group g = k, z \"x\"\n"));
+    assert_reported(&report, 15, 14, "`z` is a coordinate, not a parameter");
+    let report = errors(&format!("{BASE}group g = k, k \"x\"\n"));
+    assert_reported(&report, 15, 14, "listed twice");
+    let report = errors(&format!("{BASE}group g = k \"x\"\ngroup g = m \"y\"\n"));
+    assert_reported(&report, 16, 7, "duplicate name `g`");
+    let report = errors(&format!("{BASE}group g = kk \"x\"\n"));
+    assert_reported(&report, 15, 11, "unknown name `kk`");
+}
+
+#[test]
+fn a_place_has_one_output_per_direction() {
+    let report = errors(&format!(
+        "{BASE}place p = body_vertical, nose_vertical \"x\"\n"
+    ));
+    assert_reported(&report, 15, 26, "a second vertical output in place `p`");
+    let report = errors(&format!("{BASE}place p = m \"x\"\n"));
+    assert_reported(&report, 15, 11, "`m` is a parameter, not an output");
+}
+
+#[test]
+fn report_frequencies_are_positive_frequencies_of_an_output() {
+    let report = errors(&format!("{BASE}report body_vertical at 1, 2 m \"x\"\n"));
+    assert_reported(&report, 15, 30, "report frequencies are in Hz, not `m`");
+    let report = errors(&format!("{BASE}report body_vertical at 1, 0 Hz \"x\"\n"));
+    assert_reported(&report, 15, 28, "a report frequency must be positive");
+    let report = errors(&format!("{BASE}report k at 1 Hz \"x\"\n"));
+    assert_reported(&report, 15, 8, "`k` is a parameter, not an output");
+    let report = errors(&format!(
+        "{BASE}report body_vertical at 1 Hz \"x\"\nreport body_vertical at 2 Hz \"y\"\n"
+    ));
+    assert_reported(&report, 16, 8, "a second `report` of this output");
+}
