@@ -12,7 +12,7 @@ use timing::{ms, time};
 use railride::models::rajdhani37;
 use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
-use railride::runtime::response::{FrequencyResponse, Method};
+use railride::runtime::response::{FrequencyResponse, IfUnstable, Method};
 use railride::runtime::spectra::TrackSpectrum;
 
 fn main() {
@@ -33,7 +33,8 @@ fn main() {
         black_box(swept.displacement_psd(&track).unwrap());
     };
 
-    let modal = FrequencyResponse::new(info, &matrices, speed, Method::Auto).unwrap();
+    let modal =
+        FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail).unwrap();
     assert!(modal.is_modal());
     let (min, median) = time(50, || run(&modal));
     println!(
@@ -42,14 +43,18 @@ fn main() {
         ms(median)
     );
     let (min, median) = time(20, || {
-        run(&FrequencyResponse::new(info, &matrices, speed, Method::Auto).unwrap())
+        run(
+            &FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail)
+                .unwrap(),
+        )
     });
     println!(
         "eigen-decomposition + modal sweep: min {:7.3} ms, median {:7.3} ms",
         ms(min),
         ms(median)
     );
-    let direct = FrequencyResponse::new(info, &matrices, speed, Method::Direct).unwrap();
+    let direct =
+        FrequencyResponse::new(info, &matrices, speed, Method::Direct, IfUnstable::Fail).unwrap();
     let (min, median) = time(5, || run(&direct));
     println!(
         "baseline, direct LU per frequency: min {:7.3} ms, median {:7.3} ms",

@@ -11,6 +11,7 @@ use timing::{ms, time};
 use railride::models::rajdhani37;
 use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
+use railride::runtime::response::IfUnstable;
 use railride::runtime::sensitivity::{StudySpec, psd_derivatives, step_figures};
 use railride::runtime::spectra::TrackSpectrum;
 
@@ -30,6 +31,7 @@ fn main() {
         speed: model.speed().unwrap(),
         track: TrackSpectrum::default(),
         frequencies: log_spaced(1.1, 15.0, 2000).unwrap(),
+        if_unstable: IfUnstable::Fail,
     };
     let threads = rayon::current_num_threads();
     println!(

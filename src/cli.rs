@@ -15,8 +15,10 @@ use std::str::FromStr;
 use anyhow::Context;
 use railride::models as compiled;
 use railride::runtime::bands::log_spaced;
+use railride::runtime::modes::{Mode, Stability, not_stable};
+use railride::runtime::response::IfUnstable;
 use railride::runtime::spectra::TrackSpectrum;
-use railride::runtime::{Definition, Model};
+use railride::runtime::{Definition, Model, ModelInfo};
 use serde::Serialize;
 
 /// km/h per m/s.
@@ -150,6 +152,81 @@ pub struct AnalysisArgs {
     pub grid: GridArgs,
     #[command(flatten)]
     pub output: OutputArgs,
+    /// Analyse a vehicle that is unstable or only marginally stable at this speed instead of
+    /// failing; every result then says that it describes a response that never settles.
+    #[arg(long)]
+    pub allow_unstable: bool,
+}
+
+impl AnalysisArgs {
+    /// What the analysis does with a vehicle that is not stable.
+    pub fn if_unstable(&self) -> IfUnstable {
+        if self.allow_unstable {
+            IfUnstable::Proceed
+        } else {
+            IfUnstable::Fail
+        }
+    }
+}
+
+/// The failure of an analysis: `what` failed because of `error`; a vehicle refused for not being
+/// stable is told how to analyse it anyway.
+pub fn analysis_failure(what: String, error: impl std::fmt::Display, not_stable: bool) -> Failure {
+    let hint = if not_stable {
+        "; `--allow-unstable` analyses it anyway"
+    } else {
+        ""
+    };
+    Failure::Run(anyhow::anyhow!("{what}: {error}{hint}"))
+}
+
+/// One mode as the commands report it.
+#[derive(Serialize)]
+pub struct ModeJson {
+    pub name: String,
+    /// Undamped natural frequency |λ|/2π, Hz.
+    pub frequency_hz: f64,
+    pub damping_ratio: f64,
+    /// Re λ, 1/s.
+    pub real: f64,
+    /// Im λ, rad/s.
+    pub imag: f64,
+    pub dominant: Vec<&'static str>,
+    /// Whether the mode decays (`stability` is "stable").
+    pub stable: bool,
+    /// "stable", "marginal" or "unstable".
+    pub stability: &'static str,
+    pub aperiodic: bool,
+}
+
+impl ModeJson {
+    pub fn of(info: &ModelInfo, m: &Mode) -> ModeJson {
+        ModeJson {
+            name: m.name(info),
+            frequency_hz: m.natural_frequency,
+            damping_ratio: m.damping_ratio,
+            real: m.eigenvalue.re,
+            imag: m.eigenvalue.im,
+            dominant: m
+                .dominant
+                .iter()
+                .map(|p| info.coordinates[p.coordinate].name)
+                .collect(),
+            stable: m.stability == Stability::Stable,
+            stability: m.stability.word(),
+            aperiodic: m.is_aperiodic(),
+        }
+    }
+}
+
+/// The first line of the text of an analysis that was allowed to go on with a vehicle that is
+/// not stable at speed V (m/s); `None` for a stable one.
+pub fn instability_warning(info: &ModelInfo, speed: f64, mode: Option<&Mode>) -> Option<String> {
+    let mode = mode.filter(|m| m.stability != Stability::Stable)?;
+    Some(format!(
+        "WARNING (--allow-unstable): {}. The figures below are those of a response that never settles; they describe no real ride.\n",
+        not_stable(speed, mode, &mode.name(info))
+    ))
 }
 
 /// Where the results go besides the text report.

@@ -82,12 +82,20 @@ fn models_lists_parameters_with_units_and_sources() {
 }
 
 #[test]
+fn an_undamped_mode_is_marginal_never_stable() {
+    // The pendulum without pivot damping: Re λ = 0 exactly.
+    let text = stdout(&["modes", "--model", "pendulum", "--set", "c=0"]);
+    assert!(text.contains("MARGINAL: 1 mode neither decays"), "{text}");
+    assert!(!text.contains("stable: every mode decays"), "{text}");
+    let v = json(&["modes", "--model", "pendulum", "--set", "c=0", "--json"]);
+    assert_eq!(v["modes"][0]["stability"], "marginal");
+    assert_eq!(v["modes"][0]["stable"], false);
+}
+
+#[test]
 fn modes_at_130_kmh_are_stable_with_body_bounce_near_1_2_hz() {
     let text = stdout(&["modes", "--speed", "130"]);
-    assert!(
-        text.contains("stable: every eigenvalue has a negative real part"),
-        "{text}"
-    );
+    assert!(text.contains("stable: every mode decays"), "{text}");
     let v = json(&["modes", "--json"]);
     assert_eq!(v["speed_kmh"].as_f64().unwrap().round(), 130.0);
     let modes = v["modes"].as_array().unwrap();

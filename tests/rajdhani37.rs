@@ -3,7 +3,7 @@
 //! specification lists, and the modes at the paper's running speed.
 
 use railride::models::rajdhani37::{self, Params};
-use railride::runtime::modes::modes;
+use railride::runtime::modes::{Stability, modes};
 use railride::runtime::{Matrices, Model};
 
 /// The coach's matrices at `p`.
@@ -271,7 +271,10 @@ fn stable_at_130_kmh_with_body_bounce_near_the_rough_estimate() {
     let p = Params::DEFAULTS;
     assert!((p.speed * 3.6 - 130.0).abs() < 1e-9);
     let found = modes(&matrices(&p)).unwrap();
-    assert!(found.iter().all(|m| m.stable), "unstable mode at 130 km/h");
+    assert!(
+        found.iter().all(|m| m.stability == Stability::Stable),
+        "a mode at 130 km/h is not stable"
+    );
     // 8 secondary and 16 primary springs in series carry the sprung mass.
     let k_series = 1.0 / (1.0 / (8.0 * p.k_bbf_z) + 1.0 / (16.0 * p.k_bfwa_z));
     let sprung = p.m_c + 2.0 * p.m_b;

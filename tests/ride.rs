@@ -6,11 +6,11 @@ use std::f64::consts::PI;
 
 #[path = "support/cli.rs"]
 mod support;
-use support::{json, scratch_dir, stdout, usage_error};
+use support::{json, run_error, scratch_dir, stdout, usage_error};
 
 use railride::models::{one_dof, rajdhani37};
 use railride::runtime::bands::log_spaced;
-use railride::runtime::response::{Method, sweep};
+use railride::runtime::response::{IfUnstable, Method, sweep};
 use railride::runtime::ride;
 use railride::runtime::spectra::{FraClass, TrackSpectrum};
 use railride::runtime::{Direction, Model};
@@ -25,7 +25,16 @@ fn modal_sweep_equals_the_direct_solve_on_the_coach() {
         .unwrap();
     let frequencies = log_spaced(0.3, 100.0, 400).unwrap();
     let psd = |method| {
-        let swept = sweep(info, &matrices, speed, &frequencies, method, None).unwrap();
+        let swept = sweep(
+            info,
+            &matrices,
+            speed,
+            &frequencies,
+            method,
+            IfUnstable::Fail,
+            None,
+        )
+        .unwrap();
         assert_eq!(swept.is_modal(), method == Method::Auto);
         swept.displacement_psd(&temporal).unwrap()
     };
@@ -155,11 +164,64 @@ fn ride_json_has_the_documented_shape() {
 }
 
 #[test]
-fn a_removed_damper_rides_and_changes_the_lateral_ride() {
+fn a_softer_damper_changes_the_lateral_ride_and_a_removed_one_is_refused() {
     let base = json(&["ride", "--json", "--points", "200"]);
-    let without = json(&["ride", "--json", "--points", "200", "--set", "c_bbf_y=0"]);
+    let softer = json(&["ride", "--json", "--points", "200", "--set", "c_bbf_y=5e3"]);
     let rms = |v: &serde_json::Value| v["outputs"]["body_lateral"]["rms"].as_f64().unwrap();
-    assert!(rms(&without).is_finite() && rms(&without) != rms(&base));
+    assert!(rms(&softer).is_finite() && rms(&softer) != rms(&base));
+    assert_eq!(softer["stable"], true);
+    // Without its secondary lateral dampers the car body yaws unstably at 130 km/h.
+    let error = run_error(&["ride", "--points", "200", "--set", "c_bbf_y=0"]);
+    assert!(
+        error.contains("unstable") && error.contains("car body yaw"),
+        "{error}"
+    );
+}
+
+#[test]
+fn above_the_critical_speed_the_ride_is_refused_unless_allowed() {
+    // The coach's critical speed is 169.8 km/h; at 200 km/h the car body yaw mode grows.
+    for command in ["ride", "sensitivity"] {
+        let error = run_error(&[command, "--speed", "200", "--points", "100"]);
+        assert!(
+            error.contains("the vehicle is unstable")
+                && error.contains("200.0 km/h")
+                && error.contains("mode `car body yaw`")
+                && error.contains("Hz")
+                && error.contains("--allow-unstable"),
+            "{command}: {error}"
+        );
+        let allowed = json(&[
+            command,
+            "--speed",
+            "200",
+            "--points",
+            "100",
+            "--allow-unstable",
+            "--json",
+        ]);
+        assert_eq!(allowed["stable"], false, "{command}");
+        assert_eq!(allowed["stability"], "unstable", "{command}");
+        assert_eq!(allowed["least_damped"]["name"], "car body yaw", "{command}");
+        assert!(allowed["least_damped"]["real"].as_f64().unwrap() > 0.0);
+        let text = stdout(&[
+            command,
+            "--speed",
+            "200",
+            "--points",
+            "100",
+            "--allow-unstable",
+        ]);
+        let first = text.lines().next().unwrap_or_default();
+        assert!(
+            first.contains("WARNING") && first.contains("unstable"),
+            "{command}: {text}"
+        );
+    }
+    let stable = json(&["ride", "--points", "100", "--json"]);
+    assert_eq!(stable["stable"], true);
+    assert_eq!(stable["stability"], "stable");
+    assert!(stable["least_damped"]["damping_ratio"].as_f64().unwrap() > 0.0);
 }
 
 #[test]

@@ -4,6 +4,7 @@
 use railride::models::rajdhani37;
 use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
+use railride::runtime::response::IfUnstable;
 use railride::runtime::ride;
 use railride::runtime::sensitivity::{StudySpec, one_at_a_time};
 use railride::runtime::spectra::TrackSpectrum;
@@ -22,6 +23,7 @@ fn spec(model: &Model, parameters: &[&str], steps: Vec<f64>) -> StudySpec {
         speed: model.speed().unwrap(),
         track: TrackSpectrum::default(),
         frequencies: log_spaced(1.1, 15.0, 600).unwrap(),
+        if_unstable: IfUnstable::Fail,
     }
 }
 
@@ -43,7 +45,7 @@ fn exact_elasticities_agree_with_central_differences() {
             );
             let fd_rms = (up.rms[o] - down.rms[o]) / (2.0 * h * base.rms[o]);
             let fd_wz = (up.sperling_wz[o] - down.sperling_wz[o]) / (2.0 * h * base.sperling_wz[o]);
-            let (e_rms, e_wz) = (s.elasticity_rms[o], s.elasticity_wz[o]);
+            let (e_rms, e_wz) = (s.elasticity_rms[o].unwrap(), s.elasticity_wz[o].unwrap());
             assert!(
                 (e_rms - fd_rms).abs() <= 1e-3 * fd_rms.abs().max(0.01),
                 "{name}, output {o}: rms elasticity exact {e_rms}, central difference {fd_rms}"
@@ -61,7 +63,14 @@ fn the_zero_step_is_the_ride_analysis() {
     let model = Model::new(&rajdhani37::DEFINITION);
     let spec = spec(&model, &["k_bbf_z"], vec![-0.2, 0.0, 0.2]);
     let study = one_at_a_time(&model, &spec).unwrap();
-    let analysis = ride::analyse(&model, spec.speed, &spec.track, &spec.frequencies).unwrap();
+    let analysis = ride::analyse(
+        &model,
+        spec.speed,
+        &spec.track,
+        &spec.frequencies,
+        IfUnstable::Fail,
+    )
+    .unwrap();
     let zero = &study.studies[0].steps[1];
     assert_eq!(zero.relative, 0.0);
     for o in 0..2 {

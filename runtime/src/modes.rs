@@ -12,19 +12,57 @@ use num_complex::Complex64;
 use crate::linalg::{self, DecompositionError};
 use crate::model::{Matrices, MatrixError, ModelInfo};
 
-/// Relative tolerance of the stability test: a mode is stable when Re λ ≤ `STABILITY_TOLERANCE`·|λ|
-/// (or when λ is a zero eigenvalue, see [`ZERO_EIGENVALUE_TOLERANCE`]).
+/// A mode whose growth rate |Re λ| is at most this (1/s) is marginal: neither decaying nor
+/// growing to the precision that matters for a vehicle (a time constant above 10⁶ s, 11 days).
 ///
-/// It absorbs the rounding of undamped modes, whose computed Re λ is a few ε·|λ| either side of 0.
-pub const STABILITY_TOLERANCE: f64 = 1e-9;
+/// An absolute bound, so a mode is judged by how fast it grows, whatever the other modes of
+/// the system; it is far above the rounding of an undamped mode's Re λ (a few ε·‖A‖).
+pub const MARGINAL_GROWTH_RATE: f64 = 1e-6;
 
-/// An eigenvalue with |λ| ≤ `ZERO_EIGENVALUE_TOLERANCE`·ρ, ρ the largest |λ| of the system, counts
-/// as a zero (rigid-body) eigenvalue and so as stable.
+/// An eigenvalue with |λ| ≤ `ZERO_EIGENVALUE_TOLERANCE`·ρ, ρ the largest |λ| of the system, is a
+/// zero (rigid-body) eigenvalue to rounding, and so marginal.
 ///
 /// A rigid-body mode without stiffness or damping is a double zero eigenvalue, which rounding
 /// splits into ±√(ε)·ρ ≈ ±1.5e-8·ρ, so one of the two would otherwise look unstable. The price: a
-/// real eigenvalue crossing zero (a divergence) is reported only once it exceeds this bound.
+/// real eigenvalue crossing zero (a divergence) is reported as marginal until it exceeds this
+/// bound, never as stable.
 pub const ZERO_EIGENVALUE_TOLERANCE: f64 = 1e-7;
+
+/// Whether a mode, or a whole system, decays.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Stability {
+    /// Re λ < −[`MARGINAL_GROWTH_RATE`]: every free motion decays.
+    Stable,
+    /// |Re λ| ≤ [`MARGINAL_GROWTH_RATE`], or λ is zero to rounding: an undamped or rigid-body
+    /// mode, whose free motion neither decays nor grows.
+    Marginal,
+    /// Re λ > [`MARGINAL_GROWTH_RATE`]: a free motion grows without bound (hunting, divergence).
+    Unstable,
+}
+
+impl Stability {
+    /// "stable", "marginal" or "unstable".
+    pub fn word(self) -> &'static str {
+        match self {
+            Stability::Stable => "stable",
+            Stability::Marginal => "marginal",
+            Stability::Unstable => "unstable",
+        }
+    }
+
+    /// The stability of an eigenvalue λ of a system with spectral radius ρ.
+    pub fn of(lambda: Complex64, spectral_radius: f64) -> Stability {
+        if lambda.norm() <= ZERO_EIGENVALUE_TOLERANCE * spectral_radius
+            || lambda.re.abs() <= MARGINAL_GROWTH_RATE
+        {
+            Stability::Marginal
+        } else if lambda.re < 0.0 {
+            Stability::Stable
+        } else {
+            Stability::Unstable
+        }
+    }
+}
 
 /// A coordinate is listed as dominant in a mode when its energy share is at least this fraction of
 /// the largest share in that mode.
@@ -97,11 +135,10 @@ pub struct Mode {
     /// Damped frequency Im λ/2π, Hz (0 for a real eigenvalue).
     pub damped_frequency: f64,
     /// Damping ratio −Re λ/|λ| (negative for an unstable mode, 1 for a real decaying one, 0 for
-    /// λ = 0).
+    /// a zero eigenvalue).
     pub damping_ratio: f64,
-    /// Whether Re λ ≤ [`STABILITY_TOLERANCE`]·|λ|, or λ is a zero eigenvalue
-    /// (|λ| ≤ [`ZERO_EIGENVALUE_TOLERANCE`]·ρ).
-    pub stable: bool,
+    /// Whether the mode decays, see [`Stability::of`].
+    pub stability: Stability,
     /// The mode shape over q (the first n components of the eigenvector), scaled so that the
     /// coordinate with the largest energy share is exactly 1.
     pub shape: DVector<Complex64>,
@@ -152,23 +189,26 @@ pub fn state_eigen(matrices: &Matrices) -> Result<linalg::Eigen, ModeError> {
     Ok(linalg::eigen(&state_matrix(matrices)?)?)
 }
 
-/// Whether Re λ ≤ [`STABILITY_TOLERANCE`]·|λ| or |λ| ≤ [`ZERO_EIGENVALUE_TOLERANCE`]·ρ, ρ the
-/// spectral radius.
-fn is_stable(lambda: Complex64, spectral_radius: f64) -> bool {
-    let modulus = lambda.norm();
-    lambda.re <= STABILITY_TOLERANCE * modulus
-        || modulus <= ZERO_EIGENVALUE_TOLERANCE * spectral_radius
-}
-
 /// Computes the modes of the model — one per eigenvalue of A with Im λ ≥ 0 — sorted by natural
 /// frequency |λ|/2π (Hz), then by damped frequency.
 pub fn modes(matrices: &Matrices) -> Result<Vec<Mode>, ModeError> {
     let eigen = state_eigen(matrices)?;
-    let n = matrices.m.nrows();
-    let spectral_radius = eigen.values.iter().map(|v| v.norm()).fold(0.0, f64::max);
-    let mass_diagonal: Vec<f64> = (0..n).map(|i| matrices.m[(i, i)].abs()).collect();
+    let mut modes = modes_of(&eigen, &matrices.m);
+    modes.sort_by(|a, b| {
+        a.natural_frequency
+            .total_cmp(&b.natural_frequency)
+            .then(a.damped_frequency.total_cmp(&b.damped_frequency))
+    });
+    Ok(modes)
+}
 
-    let mut modes: Vec<Mode> = eigen
+/// The modes of a first-order system from its eigen-decomposition, in the eigenvalues' order;
+/// `mass` (M) weighs the coordinates' energy shares.
+pub(crate) fn modes_of(eigen: &linalg::Eigen, mass: &DMatrix<f64>) -> Vec<Mode> {
+    let n = mass.nrows();
+    let spectral_radius = eigen.values.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let mass_diagonal: Vec<f64> = (0..n).map(|i| mass[(i, i)].abs()).collect();
+    eigen
         .values
         .iter()
         .enumerate()
@@ -179,13 +219,18 @@ pub fn modes(matrices: &Matrices) -> Result<Vec<Mode>, ModeError> {
             let shape = eigen.vectors.view((0, j), (n, 1)).column(0).into_owned();
             mode_from(lambda, shape, &mass_diagonal, spectral_radius)
         })
-        .collect();
-    modes.sort_by(|a, b| {
-        a.natural_frequency
-            .total_cmp(&b.natural_frequency)
-            .then(a.damped_frequency.total_cmp(&b.damped_frequency))
-    });
-    Ok(modes)
+        .collect()
+}
+
+/// The mode that decides a system's stability: the least stable one (unstable before marginal
+/// before stable) and, among those, the one with the smallest damping ratio. For a stable
+/// system it is the least-damped mode, whose resonance a ride spectrum shows sharpest.
+pub fn least_damped<'a>(modes: impl IntoIterator<Item = &'a Mode>) -> Option<&'a Mode> {
+    modes.into_iter().max_by(|a, b| {
+        a.stability
+            .cmp(&b.stability)
+            .then(b.damping_ratio.total_cmp(&a.damping_ratio))
+    })
 }
 
 /// Builds a [`Mode`] from an eigenvalue and the q-part of its eigenvector.
@@ -231,16 +276,15 @@ fn mode_from(
         });
     }
 
+    let stability = Stability::of(lambda, spectral_radius);
+    let zero = modulus <= ZERO_EIGENVALUE_TOLERANCE * spectral_radius;
     Mode {
         eigenvalue: lambda,
         natural_frequency: modulus / (2.0 * PI),
         damped_frequency: lambda.im / (2.0 * PI),
-        damping_ratio: if modulus > 0.0 {
-            -lambda.re / modulus
-        } else {
-            0.0
-        },
-        stable: is_stable(lambda, spectral_radius),
+        // A zero eigenvalue's ratio would be the sign of its rounding.
+        damping_ratio: if zero { 0.0 } else { -lambda.re / modulus },
+        stability,
         shape,
         dominant,
     }
@@ -251,9 +295,9 @@ impl Mode {
     /// of the dominant coordinate, and of the second one when it carries at least half as much
     /// energy; "—" for a mode without shape.
     pub fn name(&self, info: &ModelInfo) -> String {
-        let describe = |i: usize| {
-            let c = &info.coordinates[i];
-            format!("{} {}", c.body, c.motion.mode_word())
+        let describe = |i: usize| match info.coordinates.get(i) {
+            Some(c) => format!("{} {}", c.body, c.motion.mode_word()),
+            None => format!("coordinate {i}"),
         };
         let Some(first) = self.dominant.first() else {
             return "—".to_string();
@@ -262,25 +306,65 @@ impl Mode {
         if let Some(second) = self.dominant.get(1)
             && second.share >= 0.5 * first.share
         {
-            let c1 = &info.coordinates[first.coordinate];
-            let c2 = &info.coordinates[second.coordinate];
-            if c1.body == c2.body {
-                name = format!(
+            let (c1, c2) = (
+                info.coordinates.get(first.coordinate),
+                info.coordinates.get(second.coordinate),
+            );
+            name = match (c1, c2) {
+                (Some(c1), Some(c2)) if c1.body == c2.body => format!(
                     "{} {} and {}",
                     c1.body,
                     c1.motion.mode_word(),
                     c2.motion.mode_word()
-                );
-            } else {
-                name = format!("{name} with {}", describe(second.coordinate));
-            }
+                ),
+                _ => format!("{name} with {}", describe(second.coordinate)),
+            };
         }
         name
+    }
+
+    /// This mode of a subsystem made of the model's `coordinates` (in the subsystem's order) as a
+    /// mode of the whole model with `n` coordinates: zero shape elsewhere, indices the model's.
+    pub(crate) fn embedded(mut self, coordinates: &[usize], n: usize) -> Mode {
+        let mut shape = DVector::zeros(n);
+        for (local, &global) in coordinates.iter().enumerate() {
+            shape[global] = self.shape[local];
+        }
+        self.shape = shape;
+        for p in &mut self.dominant {
+            p.coordinate = coordinates[p.coordinate];
+        }
+        self
     }
 
     /// Whether λ is real to rounding: the mode decays (or grows) without oscillating.
     pub fn is_aperiodic(&self) -> bool {
         self.eigenvalue.im.abs() <= 1e-9 * self.eigenvalue.norm()
+    }
+}
+
+/// What a vehicle that is not stable at speed V (m/s) is, from its least-damped `mode` and
+/// the mode's `name`: "the vehicle is unstable: at … m/s (… km/h), mode `…` (… Hz, Re λ = …
+/// 1/s, damping ratio …) grows without bound, so no steady-state response to the track exists".
+pub fn not_stable(speed: f64, mode: &Mode, name: &str) -> String {
+    let kmh = speed * 3.6;
+    let kmh = if kmh >= 0.1 {
+        format!("{kmh:.1}")
+    } else {
+        format!("{kmh:.3e}")
+    };
+    let at = format!(
+        "at {kmh} km/h, mode `{name}` ({:.4} Hz, Re λ = {:+.4e} 1/s, damping ratio {:.4})",
+        mode.natural_frequency, mode.eigenvalue.re, mode.damping_ratio
+    );
+    match mode.stability {
+        Stability::Stable => format!("the vehicle is stable: {at} is its least-damped mode"),
+        Stability::Marginal => format!(
+            "the vehicle is only marginally stable: {at} neither decays nor grows to the precision of the computation (|Re λ| ≤ {MARGINAL_GROWTH_RATE:e} 1/s, or |λ| zero to rounding: an undamped or a rigid-body mode), so its response to the track has no steady state"
+        ),
+        Stability::Unstable => format!(
+            "the vehicle is unstable: {at} grows without bound, so no steady-state response to the track exists"
+        ),
     }
 }
 
@@ -290,8 +374,8 @@ pub struct CriticalSpeed {
     /// The lowest speed seen with an unstable mode, in the unit the assembly closure takes (m/s
     /// for railride's models); the true critical speed lies in `stable_below..=speed`.
     pub speed: f64,
-    /// The highest speed seen below `speed` at which every mode was stable; `None` when the
-    /// first scanned speed is already unstable.
+    /// The highest speed seen below `speed` at which no mode was unstable (marginal modes
+    /// allowed); `None` when the first scanned speed is already unstable.
     pub stable_below: Option<f64>,
     /// The unstable mode at `speed` with the largest growth rate Re λ.
     pub mode: Mode,
@@ -326,7 +410,7 @@ pub enum CriticalSpeedError<E> {
     },
 }
 
-/// Finds the lowest speed at which some mode has Re λ > 0: scans `speeds` (ascending) and bisects
+/// Finds the lowest speed at which some mode is [`Stability::Unstable`]: scans `speeds` (ascending) and bisects
 /// between the last stable and the first unstable one until they are `tolerance` apart.
 ///
 /// A stability change that starts and ends between two scanned speeds is not seen, so the scan
@@ -357,7 +441,7 @@ pub fn critical_speed<E>(
         });
     }
 
-    // The least stable unstable mode at a speed, or None when all modes are stable there.
+    // The unstable mode with the largest growth rate at a speed, or None when none is unstable.
     let mut unstable_at = |speed: f64| -> Result<Option<Mode>, CriticalSpeedError<E>> {
         let matrices =
             assemble(speed).map_err(|source| CriticalSpeedError::Assemble { speed, source })?;
@@ -365,7 +449,7 @@ pub fn critical_speed<E>(
             modes(&matrices).map_err(|source| CriticalSpeedError::Modes { speed, source })?;
         Ok(modes
             .into_iter()
-            .filter(|m| !m.stable)
+            .filter(|m| m.stability == Stability::Unstable)
             .max_by(|a, b| a.eigenvalue.re.total_cmp(&b.eigenvalue.re)))
     };
 
@@ -447,7 +531,7 @@ mod tests {
         assert!(close(mode.damping_ratio, zeta, 1e-10));
         let damped = omega_n * (1.0 - zeta * zeta).sqrt() / (2.0 * PI);
         assert!(close(mode.damped_frequency, damped, 1e-12));
-        assert!(mode.stable);
+        assert_eq!(mode.stability, Stability::Stable);
         assert_eq!(mode.dominant.len(), 1);
         assert_eq!(mode.dominant[0].coordinate, 0);
         assert!(close(mode.dominant[0].share, 1.0, 1e-12));
@@ -477,7 +561,7 @@ mod tests {
             );
             assert!(close(mode.natural_frequency, omega / (2.0 * PI), 1e-12));
             assert!(close(mode.damping_ratio, zeta, 1e-10));
-            assert!(mode.stable);
+            assert_eq!(mode.stability, Stability::Stable);
             // Equal amplitude in both coordinates: both dominant, half the energy each.
             assert_eq!(mode.dominant.len(), 2);
             for p in &mode.dominant {
@@ -496,23 +580,49 @@ mod tests {
     fn negative_damping_is_unstable() {
         let modes = modes(&one_dof(1.0, -0.2, 4.0)).unwrap();
         assert_eq!(modes.len(), 1);
-        assert!(!modes[0].stable);
+        assert_eq!(modes[0].stability, Stability::Unstable);
         assert!(modes[0].damping_ratio < 0.0);
         assert!(close(modes[0].damping_ratio, -0.2 / (2.0 * 2.0), 1e-10));
     }
 
     #[test]
-    fn undamped_and_rigid_modes_are_stable() {
-        assert!(modes(&one_dof(2.0, 0.0, 8.0)).unwrap()[0].stable);
-        // A free mass: a double zero eigenvalue.
+    fn undamped_and_rigid_modes_are_marginal_never_stable() {
+        let undamped = modes(&one_dof(2.0, 0.0, 8.0)).unwrap();
+        assert_eq!(undamped[0].stability, Stability::Marginal);
+        // A free mass: a double zero eigenvalue, which rounding may split either way.
         let free = modes(&one_dof(2.0, 0.0, 0.0)).unwrap();
-        assert!(free.iter().all(|m| m.stable), "{free:?}");
-        // A damped free mass: λ = 0 and λ = −c/m.
+        assert!(
+            free.iter().all(|m| m.stability == Stability::Marginal),
+            "{free:?}"
+        );
+        assert!(free.iter().all(|m| m.damping_ratio == 0.0));
+        // A damped free mass: λ = 0 (marginal) and λ = −c/m (stable).
         let damped = modes(&one_dof(2.0, 3.0, 0.0)).unwrap();
         assert_eq!(damped.len(), 2);
-        assert!(damped.iter().all(|m| m.stable));
+        assert_eq!(damped[0].stability, Stability::Marginal);
+        assert_eq!(damped[1].stability, Stability::Stable);
+        assert_eq!(
+            least_damped(&damped).map(|m| m.stability),
+            Some(Stability::Marginal)
+        );
         assert!(damped[0].natural_frequency.abs() < 1e-12);
         assert!(close(damped[1].natural_frequency, 1.5 / (2.0 * PI), 1e-12));
+    }
+
+    #[test]
+    fn growth_is_judged_by_an_absolute_rate() {
+        // Re λ = −c/2m = +2e-6 1/s beside |λ| = 1e4 rad/s: slow, but it grows. A tolerance
+        // relative to |λ| (1e-9·|λ| = 1e-5) called it stable.
+        let slow = modes(&one_dof(1.0, -4e-6, 1e8)).unwrap();
+        assert!(close(slow[0].eigenvalue.re, 2e-6, 1e-6), "{slow:?}");
+        assert_eq!(slow[0].stability, Stability::Unstable);
+        // Re λ = +5e-7 1/s lies inside the marginal band.
+        let marginal = modes(&one_dof(1.0, -1e-6, 1e8)).unwrap();
+        assert_eq!(marginal[0].stability, Stability::Marginal);
+        assert_eq!(
+            Stability::of(Complex64::new(-2e-6, 3.0), 3.0),
+            Stability::Stable
+        );
     }
 
     #[test]
@@ -526,7 +636,7 @@ mod tests {
             assert_eq!(mode.damped_frequency, 0.0);
             assert!(close(mode.damping_ratio, 1.0, 1e-12));
             assert!(close(mode.natural_frequency, rate / (2.0 * PI), 1e-12));
-            assert!(mode.stable);
+            assert_eq!(mode.stability, Stability::Stable);
         }
     }
 
@@ -611,15 +721,14 @@ mod tests {
     fn critical_speed_of_falling_damping() {
         let speeds: Vec<f64> = (0..=20).map(|i| 7.0 * i as f64).collect();
         let found = critical_speed(toy, &speeds, 1e-6).unwrap().unwrap();
-        // The bisection tolerance plus the shift by STABILITY_TOLERANCE (Re λ = 0.125·ΔV must
-        // exceed 1e-9·20 1/s, ΔV ≥ 1.6e-7).
+        // The bisection tolerance plus the marginal band (Re λ = 0.125·ΔV must exceed
+        // MARGINAL_GROWTH_RATE = 1e-6 1/s, ΔV ≥ 8e-6).
         let low = found.stable_below.unwrap();
-        assert!(low <= 48.0 && found.speed > 48.0, "{found:?}");
-        assert!(
-            found.speed - 48.0 <= 1.2e-6 && found.speed - low <= 1e-6,
-            "{found:?}"
-        );
-        assert!(!found.mode.stable);
+        // Re λ = (α·V − c₀)/2m = 0.125·(V − 48) passes the marginal band at 48 + 8e-6.
+        let crossing = 48.0 + MARGINAL_GROWTH_RATE / 0.125;
+        assert!(low <= crossing && found.speed >= crossing, "{found:?}");
+        assert!(found.speed - low <= 1e-6, "{found:?}");
+        assert_eq!(found.mode.stability, Stability::Unstable);
         assert!(close(found.mode.natural_frequency, 20.0 / (2.0 * PI), 1e-9));
     }
 

@@ -24,7 +24,7 @@ use num_complex::Complex64;
 
 use crate::linalg::{self, ComplexLu};
 use crate::model::{Direction, Matrices, MatrixError, ModelInfo};
-use crate::modes::{self, ModeError};
+use crate::modes::{self, Mode, ModeError, Stability};
 use crate::spectra::TemporalSpectrum;
 
 /// A modal basis is refused when the 1-norm condition number ‖Φ‖₁·‖Φ⁻¹‖₁ of its eigenvectors
@@ -67,6 +67,16 @@ pub enum ResponseError {
     /// The speed is not a positive finite number.
     #[error("the speed must be positive and finite, not {speed} m/s")]
     BadSpeed { speed: f64 },
+    /// The model has an unstable or a marginal mode, so no steady-state response exists.
+    #[error("{}", modes::not_stable(*.speed, .mode, .name))]
+    NotStable {
+        /// m/s.
+        speed: f64,
+        /// The least-damped mode, in the model's coordinates.
+        mode: Box<Mode>,
+        /// Its name ("car body bounce").
+        name: String,
+    },
     /// A track PSD value is negative or not finite.
     #[error("the {direction} track PSD at {frequency} Hz is {value}, not a non-negative number")]
     BadPsd {
@@ -77,6 +87,11 @@ pub enum ResponseError {
 }
 
 impl ResponseError {
+    /// Whether the model was refused for not being stable.
+    pub fn is_not_stable(&self) -> bool {
+        matches!(self, ResponseError::NotStable { .. })
+    }
+
     /// This error with the coordinate of a singular mass matrix named from `info`.
     pub fn named(self, info: &ModelInfo) -> ResponseError {
         match self {
@@ -331,50 +346,59 @@ pub fn acceleration_factor(frequency: f64) -> f64 {
 /// kept, so indices stay the model's).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Subsystem {
+    /// The model's coordinates in the subsystem, ascending.
+    pub coordinates: Vec<usize>,
     pub inputs: Vec<usize>,
     pub outputs: Vec<usize>,
     pub matrices: Matrices,
 }
 
-/// The driven and observed subsystems of a model; their responses add up to the model's.
+impl Subsystem {
+    /// Whether an input drives it and an output sees it, so that it adds to the responses.
+    pub fn is_driven(&self) -> bool {
+        !self.inputs.is_empty() && !self.outputs.is_empty()
+    }
+}
+
+/// Every subsystem of a model, driven or not; the responses of the driven ones add up to the
+/// model's, and the modes of all of them are the model's.
 pub fn subsystems(matrices: &Matrices) -> Vec<Subsystem> {
     let (r, o) = (matrices.ku.ncols(), matrices.co.nrows());
     let all_inputs: Vec<usize> = (0..r).collect();
     let all_outputs: Vec<usize> = (0..o).collect();
-    let mut out = Vec::new();
-    for coords in coupled_sets(matrices) {
-        let inputs: Vec<usize> = (0..r)
-            .filter(|&k| {
-                coords
-                    .iter()
-                    .any(|&i| matrices.ku[(i, k)] != 0.0 || matrices.cu[(i, k)] != 0.0)
-            })
-            .collect();
-        let outputs: Vec<usize> = (0..o)
-            .filter(|&y| coords.iter().any(|&i| matrices.co[(y, i)] != 0.0))
-            .collect();
-        if inputs.is_empty() || outputs.is_empty() {
-            continue;
-        }
-        out.push(Subsystem {
-            inputs,
-            outputs,
-            matrices: Matrices {
-                m: matrices.m.select_rows(&coords).select_columns(&coords),
-                c: matrices.c.select_rows(&coords).select_columns(&coords),
-                k: matrices.k.select_rows(&coords).select_columns(&coords),
-                ku: matrices.ku.select_rows(&coords).select_columns(&all_inputs),
-                cu: matrices.cu.select_rows(&coords).select_columns(&all_inputs),
-                static_load: DVector::zeros(coords.len()),
-                co: matrices
-                    .co
-                    .select_rows(&all_outputs)
-                    .select_columns(&coords),
-                input_positions: matrices.input_positions.clone(),
-            },
-        });
-    }
-    out
+    coupled_sets(matrices)
+        .into_iter()
+        .map(|coords| {
+            let inputs: Vec<usize> = (0..r)
+                .filter(|&k| {
+                    coords
+                        .iter()
+                        .any(|&i| matrices.ku[(i, k)] != 0.0 || matrices.cu[(i, k)] != 0.0)
+                })
+                .collect();
+            let outputs: Vec<usize> = (0..o)
+                .filter(|&y| coords.iter().any(|&i| matrices.co[(y, i)] != 0.0))
+                .collect();
+            Subsystem {
+                inputs,
+                outputs,
+                matrices: Matrices {
+                    m: matrices.m.select_rows(&coords).select_columns(&coords),
+                    c: matrices.c.select_rows(&coords).select_columns(&coords),
+                    k: matrices.k.select_rows(&coords).select_columns(&coords),
+                    ku: matrices.ku.select_rows(&coords).select_columns(&all_inputs),
+                    cu: matrices.cu.select_rows(&coords).select_columns(&all_inputs),
+                    static_load: DVector::zeros(coords.len()),
+                    co: matrices
+                        .co
+                        .select_rows(&all_outputs)
+                        .select_columns(&coords),
+                    input_positions: matrices.input_positions.clone(),
+                },
+                coordinates: coords,
+            }
+        })
+        .collect()
 }
 
 /// The sets of coordinates that M, C and K couple (connected components of their sparsity
@@ -413,34 +437,69 @@ fn coupled_sets(matrices: &Matrices) -> Vec<Vec<usize>> {
     sets
 }
 
-/// A model's frequency response at one speed, ready to be evaluated at any frequencies: each
-/// subsystem decomposed (or set up for the direct solve) once.
+/// What a sweep does with a model that is not stable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum IfUnstable {
+    /// Fail with [`ResponseError::NotStable`] before computing any response: a model with an
+    /// unstable or a marginal mode has no steady-state response to a random track.
+    Fail,
+    /// Compute the responses anyway (the frequency-response function still exists off the
+    /// resonances); [`Sweep::stability`] tells what they are.
+    Proceed,
+}
+
+/// A model's frequency response at one speed, ready to be evaluated at any frequencies: the
+/// modes of every subsystem found and checked, and each driven one decomposed (or set up for
+/// the direct solve) once.
 #[derive(Clone, Debug)]
 pub struct FrequencyResponse {
     geometry: InputGeometry,
     outputs: usize,
+    least_damped: Option<Mode>,
     solvers: Vec<Solver>,
 }
 
-/// One subsystem and how it is solved.
+/// One subsystem and how its responses are found.
 #[derive(Clone, Debug)]
-struct Solver {
-    subsystem: Subsystem,
-    /// `None`: the direct solve.
-    modal: Option<ModalSweep>,
+enum Solver {
+    /// Swept before at the same frequencies and speed, with the same matrices.
+    Known(Part),
+    New {
+        subsystem: Subsystem,
+        /// In the model's coordinates.
+        least_damped: Option<Mode>,
+        /// `None`: the direct solve (or nothing, for a subsystem that is not driven).
+        modal: Option<ModalSweep>,
+    },
 }
 
 impl Solver {
+    /// Finds the subsystem's modes and prepares the solve of a driven one by `method`.
     fn new(
         subsystem: Subsystem,
+        n: usize,
         geometry: &InputGeometry,
         method: Method,
     ) -> Result<Solver, ResponseError> {
+        let eigen = modes::state_eigen(&subsystem.matrices)?;
+        let least_damped = modes::least_damped(&modes::modes_of(&eigen, &subsystem.matrices.m))
+            .map(|m| m.clone().embedded(&subsystem.coordinates, n));
         let modal = match method {
-            Method::Auto => ModalSweep::new(&subsystem, geometry)?,
-            Method::Direct => None,
+            Method::Auto if subsystem.is_driven() => ModalSweep::new(&subsystem, geometry, &eigen)?,
+            _ => None,
         };
-        Ok(Solver { subsystem, modal })
+        Ok(Solver::New {
+            subsystem,
+            least_damped,
+            modal,
+        })
+    }
+
+    fn least_damped(&self) -> Option<&Mode> {
+        match self {
+            Solver::Known(part) => part.least_damped.as_ref(),
+            Solver::New { least_damped, .. } => least_damped.as_ref(),
+        }
     }
 
     fn part(
@@ -449,24 +508,31 @@ impl Solver {
         frequencies: &[f64],
         outputs: usize,
     ) -> Result<Part, ResponseError> {
+        let (subsystem, least_damped, modal) = match self {
+            Solver::Known(part) => return Ok(part.clone()),
+            Solver::New {
+                subsystem,
+                least_damped,
+                modal,
+            } => (subsystem, least_damped, modal),
+        };
+        let responses = match modal {
+            _ if !subsystem.is_driven() => None,
+            Some(m) => Some(m.responses(frequencies, outputs)),
+            None => Some(direct_responses(
+                &subsystem.matrices,
+                geometry,
+                frequencies,
+                outputs,
+            )?),
+        };
         Ok(Part {
             speed: geometry.speed(),
-            modal: self.modal.is_some(),
-            subsystem: self.subsystem.clone(),
-            responses: self.responses(geometry, frequencies, outputs)?,
+            modal: modal.is_some(),
+            subsystem: subsystem.clone(),
+            least_damped: least_damped.clone(),
+            responses,
         })
-    }
-
-    fn responses(
-        &self,
-        geometry: &InputGeometry,
-        frequencies: &[f64],
-        outputs: usize,
-    ) -> Result<Responses, ResponseError> {
-        match &self.modal {
-            Some(m) => Ok(m.responses(frequencies, outputs)),
-            None => direct_responses(&self.subsystem.matrices, geometry, frequencies, outputs),
-        }
     }
 }
 
@@ -478,30 +544,76 @@ fn check_frequencies(frequencies: &[f64]) -> Result<(), ResponseError> {
 }
 
 impl FrequencyResponse {
-    /// Splits the model (`info`, `matrices`) at speed V (m/s) into subsystems and prepares each
-    /// by `method`.
+    /// Splits the model (`info`, `matrices`) at speed V (m/s) into subsystems, finds the modes
+    /// of each, checks the model's stability as `if_unstable` says, and prepares each driven
+    /// subsystem by `method`.
     pub fn new(
         info: &ModelInfo,
         matrices: &Matrices,
         speed: f64,
         method: Method,
+        if_unstable: IfUnstable,
+    ) -> Result<FrequencyResponse, ResponseError> {
+        Self::reusing(info, matrices, speed, method, if_unstable, &[])
+    }
+
+    /// [`FrequencyResponse::new`], taking every subsystem equal (in matrices and speed) to the
+    /// one of a part of `known` from there.
+    fn reusing(
+        info: &ModelInfo,
+        matrices: &Matrices,
+        speed: f64,
+        method: Method,
+        if_unstable: IfUnstable,
+        known: &[Part],
     ) -> Result<FrequencyResponse, ResponseError> {
         let outputs = check_model(matrices)?;
         let geometry = InputGeometry::of(info, matrices, speed)?;
-        let solvers = subsystems(matrices)
+        let n = matrices.m.nrows();
+        let solvers: Vec<Solver> = subsystems(matrices)
             .into_iter()
-            .map(|s| Solver::new(s, &geometry, method))
+            .map(|subsystem| {
+                match known
+                    .iter()
+                    .find(|p| p.subsystem == subsystem && p.speed == speed)
+                {
+                    Some(part) => Ok(Solver::Known(part.clone())),
+                    None => Solver::new(subsystem, n, &geometry, method),
+                }
+            })
             .collect::<Result<_, _>>()?;
+        let least_damped = modes::least_damped(solvers.iter().filter_map(Solver::least_damped));
+        if let Some(mode) = least_damped
+            && if_unstable == IfUnstable::Fail
+            && mode.stability != Stability::Stable
+        {
+            return Err(ResponseError::NotStable {
+                speed,
+                name: mode.name(info),
+                mode: Box::new(mode.clone()),
+            });
+        }
         Ok(FrequencyResponse {
+            least_damped: least_damped.cloned(),
             geometry,
             outputs,
             solvers,
         })
     }
 
-    /// Whether every subsystem is solved by modal superposition.
+    /// Whether every driven subsystem is solved by modal superposition.
     pub fn is_modal(&self) -> bool {
-        self.solvers.iter().all(|s| s.modal.is_some())
+        self.solvers.iter().all(|s| match s {
+            Solver::Known(part) => part.modal || part.responses.is_none(),
+            Solver::New {
+                subsystem, modal, ..
+            } => modal.is_some() || !subsystem.is_driven(),
+        })
+    }
+
+    /// The model's least-damped mode (see [`modes::least_damped`]).
+    pub fn least_damped(&self) -> Option<&Mode> {
+        self.least_damped.as_ref()
     }
 
     /// The responses at `frequencies` (Hz).
@@ -515,6 +627,7 @@ impl FrequencyResponse {
         Ok(Sweep {
             frequencies: frequencies.to_vec(),
             outputs: self.outputs,
+            least_damped: self.least_damped.clone(),
             parts,
         })
     }
@@ -529,11 +642,13 @@ pub enum Method {
     Direct,
 }
 
-/// The responses of a model over a list of frequencies, subsystem by subsystem.
+/// The responses of a model over a list of frequencies, subsystem by subsystem, and its
+/// least-damped mode.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sweep {
     frequencies: Vec<f64>,
     outputs: usize,
+    least_damped: Option<Mode>,
     parts: Vec<Part>,
 }
 
@@ -542,46 +657,31 @@ struct Part {
     subsystem: Subsystem,
     speed: f64,
     modal: bool,
-    responses: Responses,
+    /// The subsystem's least-damped mode, in the model's coordinates.
+    least_damped: Option<Mode>,
+    /// `None` for a subsystem that is not driven.
+    responses: Option<Responses>,
 }
 
-/// The responses of a model (`info`, `matrices`) at speed V (m/s) and `frequencies` (Hz). Every
-/// subsystem equal, in matrices and speed, to one of `reuse` (swept at the same frequencies) is
-/// taken from there instead of being solved again, for studies that change one parameter at a
-/// time.
+/// The responses of a model (`info`, `matrices`) at speed V (m/s) and `frequencies` (Hz), after
+/// its stability is checked as `if_unstable` says. Every subsystem equal, in matrices and
+/// speed, to one of `reuse` (swept at the same frequencies) is taken from there instead of
+/// being solved again, for studies that change one parameter at a time.
 pub fn sweep(
     info: &ModelInfo,
     matrices: &Matrices,
     speed: f64,
     frequencies: &[f64],
     method: Method,
+    if_unstable: IfUnstable,
     reuse: Option<&Sweep>,
 ) -> Result<Sweep, ResponseError> {
-    let outputs = check_model(matrices)?;
-    let geometry = InputGeometry::of(info, matrices, speed)?;
     check_frequencies(frequencies)?;
-    let reuse = reuse.filter(|r| r.frequencies == frequencies && r.outputs == outputs);
-    let mut parts = Vec::new();
-    for subsystem in subsystems(matrices) {
-        let known = reuse.and_then(|r| {
-            r.parts
-                .iter()
-                .find(|p| p.subsystem == subsystem && p.speed == speed)
-        });
-        match known {
-            Some(part) => parts.push(part.clone()),
-            None => parts.push(Solver::new(subsystem, &geometry, method)?.part(
-                &geometry,
-                frequencies,
-                outputs,
-            )?),
-        }
-    }
-    Ok(Sweep {
-        frequencies: frequencies.to_vec(),
-        outputs,
-        parts,
-    })
+    let known = reuse
+        .filter(|r| r.frequencies == frequencies && r.outputs == matrices.co.nrows())
+        .map_or(&[][..], |r| &r.parts);
+    FrequencyResponse::reusing(info, matrices, speed, method, if_unstable, known)?
+        .sweep(frequencies)
 }
 
 impl Sweep {
@@ -590,16 +690,29 @@ impl Sweep {
         &self.frequencies
     }
 
-    /// Whether every subsystem was solved by modal superposition.
+    /// Whether every driven subsystem was solved by modal superposition.
     pub fn is_modal(&self) -> bool {
-        self.parts.iter().all(|p| p.modal)
+        self.parts.iter().all(|p| p.modal || p.responses.is_none())
+    }
+
+    /// The model's least-damped mode: the one that decides its stability (see
+    /// [`modes::least_damped`]); `None` only for a model without coordinates.
+    pub fn least_damped(&self) -> Option<&Mode> {
+        self.least_damped.as_ref()
+    }
+
+    /// The stability of the model: that of its least-damped mode.
+    pub fn stability(&self) -> Stability {
+        self.least_damped
+            .as_ref()
+            .map_or(Stability::Stable, |m| m.stability)
     }
 
     /// The model's responses, all subsystems added.
     pub fn responses(&self) -> Responses {
         let mut total = Responses::zeros(self.frequencies.len(), self.outputs);
-        for part in &self.parts {
-            total.add(&part.responses);
+        for responses in self.parts.iter().filter_map(|p| p.responses.as_ref()) {
+            total.add(responses);
         }
         total
     }
@@ -683,11 +796,11 @@ impl ModalSweep {
     fn new(
         subsystem: &Subsystem,
         geometry: &InputGeometry,
+        eigen: &linalg::Eigen,
     ) -> Result<Option<ModalSweep>, ResponseError> {
         let matrices = &subsystem.matrices;
         let n = matrices.m.nrows();
         let r = matrices.ku.ncols();
-        let eigen = modes::state_eigen(matrices)?;
         if eigen.residual > MAX_EIGEN_RESIDUAL {
             return Ok(None);
         }
@@ -1082,7 +1195,16 @@ mod tests {
         let info = info(&ONE_VERTICAL);
         let frequencies: Vec<f64> = (0..=400).map(|i| 0.05 * i as f64).collect();
         for method in [Method::Auto, Method::Direct] {
-            let s = sweep(&info, &model, 10.0, &frequencies, method, None).unwrap();
+            let s = sweep(
+                &info,
+                &model,
+                10.0,
+                &frequencies,
+                method,
+                IfUnstable::Fail,
+                None,
+            )
+            .unwrap();
             assert_eq!(s.is_modal(), method == Method::Auto);
             for (i, &f) in frequencies.iter().enumerate() {
                 let w = 2.0 * PI * f;
@@ -1103,7 +1225,7 @@ mod tests {
             crate::modes::modes(&model)
                 .unwrap()
                 .iter()
-                .all(|m| m.stable),
+                .all(|m| m.stability == Stability::Stable),
             "the test system must be stable"
         );
         let info = info(&THREE_INPUTS);
@@ -1111,8 +1233,26 @@ mod tests {
             .map(|i| 0.005 * i as f64)
             .chain([10.0, 100.0, 1e3])
             .collect();
-        let modal = sweep(&info, &model, 15.0, &frequencies, Method::Auto, None).unwrap();
-        let direct = sweep(&info, &model, 15.0, &frequencies, Method::Direct, None).unwrap();
+        let modal = sweep(
+            &info,
+            &model,
+            15.0,
+            &frequencies,
+            Method::Auto,
+            IfUnstable::Fail,
+            None,
+        )
+        .unwrap();
+        let direct = sweep(
+            &info,
+            &model,
+            15.0,
+            &frequencies,
+            Method::Direct,
+            IfUnstable::Fail,
+            None,
+        )
+        .unwrap();
         assert!(modal.is_modal() && !direct.is_modal());
         let (a, b) = (modal.responses(), direct.responses());
         for d in Direction::ALL {
@@ -1135,10 +1275,42 @@ mod tests {
         model.cu = scalar(0.0);
         let info = info(&ONE_VERTICAL);
         assert_eq!(
-            sweep(&info, &model, 1.0, &[1.4, 1.5], Method::Direct, None),
+            sweep(
+                &info,
+                &model,
+                1.0,
+                &[1.4, 1.5],
+                Method::Direct,
+                IfUnstable::Proceed,
+                None
+            ),
             Err(ResponseError::Singular { frequency: 1.5 })
         );
-        assert!(sweep(&info, &model, 1.0, &[1.4], Method::Direct, None).is_ok());
+        assert!(
+            sweep(
+                &info,
+                &model,
+                1.0,
+                &[1.4],
+                Method::Direct,
+                IfUnstable::Proceed,
+                None
+            )
+            .is_ok()
+        );
+        // Without leave, the undamped mode is refused before any frequency is solved.
+        assert!(matches!(
+            sweep(
+                &info,
+                &model,
+                1.0,
+                &[1.4],
+                Method::Direct,
+                IfUnstable::Fail,
+                None
+            ),
+            Err(ResponseError::NotStable { .. })
+        ));
     }
 
     #[test]
@@ -1147,22 +1319,54 @@ mod tests {
         let mut model = base_excited(1.0, 1.0, 1.0);
         model.cu = DMatrix::zeros(1, 2);
         assert!(matches!(
-            sweep(&info, &model, 1.0, &[1.0], Method::Auto, None),
+            sweep(
+                &info,
+                &model,
+                1.0,
+                &[1.0],
+                Method::Auto,
+                IfUnstable::Fail,
+                None
+            ),
             Err(ResponseError::Matrix(MatrixError::Shape { name: "Cu", .. }))
         ));
         let mut model = base_excited(1.0, 1.0, 1.0);
         model.k[(0, 0)] = f64::INFINITY;
         assert!(matches!(
-            sweep(&info, &model, 1.0, &[1.0], Method::Auto, None),
+            sweep(
+                &info,
+                &model,
+                1.0,
+                &[1.0],
+                Method::Auto,
+                IfUnstable::Fail,
+                None
+            ),
             Err(ResponseError::Matrix(MatrixError::NotFinite { name: "K" }))
         ));
         let model = base_excited(1.0, 1.0, 1.0);
         assert!(matches!(
-            sweep(&info, &model, 0.0, &[1.0], Method::Auto, None),
+            sweep(
+                &info,
+                &model,
+                0.0,
+                &[1.0],
+                Method::Auto,
+                IfUnstable::Fail,
+                None
+            ),
             Err(ResponseError::BadSpeed { .. })
         ));
         assert!(matches!(
-            sweep(&info, &model, 1.0, &[f64::NAN], Method::Auto, None),
+            sweep(
+                &info,
+                &model,
+                1.0,
+                &[f64::NAN],
+                Method::Auto,
+                IfUnstable::Fail,
+                None
+            ),
             Err(ResponseError::BadFrequency { .. })
         ));
         assert!(matches!(
@@ -1172,6 +1376,7 @@ mod tests {
                 1.0,
                 &[1.0],
                 Method::Auto,
+                IfUnstable::Fail,
                 None
             ),
             Err(ResponseError::Eigen(ModeError::SingularMass { .. }))
@@ -1184,8 +1389,26 @@ mod tests {
         let model = base_excited(1.0, 4.0, 4.0);
         let info = info(&ONE_VERTICAL);
         let frequencies = [0.0, 0.1, 0.3, 1.0, 3.0];
-        let auto = sweep(&info, &model, 1.0, &frequencies, Method::Auto, None).unwrap();
-        let direct = sweep(&info, &model, 1.0, &frequencies, Method::Direct, None).unwrap();
+        let auto = sweep(
+            &info,
+            &model,
+            1.0,
+            &frequencies,
+            Method::Auto,
+            IfUnstable::Fail,
+            None,
+        )
+        .unwrap();
+        let direct = sweep(
+            &info,
+            &model,
+            1.0,
+            &frequencies,
+            Method::Direct,
+            IfUnstable::Fail,
+            None,
+        )
+        .unwrap();
         for (i, f) in frequencies.iter().enumerate() {
             let (a, d) = (gain(&auto, i), gain(&direct, i));
             assert!((a - d).abs() <= 1e-6 * d, "{f} Hz: {a} vs {d}");
@@ -1238,10 +1461,18 @@ mod tests {
         let speed = 15.0;
         let frequencies: Vec<f64> = (1..120).map(|i| 0.03 * i as f64).collect();
         let track = TrackSpectrum::default().at_speed(speed).unwrap();
-        let psd = sweep(&info, &model, speed, &frequencies, Method::Auto, None)
-            .unwrap()
-            .displacement_psd(&track)
-            .unwrap();
+        let psd = sweep(
+            &info,
+            &model,
+            speed,
+            &frequencies,
+            Method::Auto,
+            IfUnstable::Fail,
+            None,
+        )
+        .unwrap()
+        .displacement_psd(&track)
+        .unwrap();
         let geometry = InputGeometry::of(&info, &model, speed).unwrap();
         for (i, &f) in frequencies.iter().enumerate() {
             let w = 2.0 * PI * f;
@@ -1293,7 +1524,16 @@ mod tests {
         let cancel = speed / (2.0 * length);
         let frequencies = [cancel, 2.0 * cancel];
         for method in [Method::Auto, Method::Direct] {
-            let s = sweep(&info, &model, speed, &frequencies, method, None).unwrap();
+            let s = sweep(
+                &info,
+                &model,
+                speed,
+                &frequencies,
+                method,
+                IfUnstable::Fail,
+                None,
+            )
+            .unwrap();
             let w = 2.0 * PI * 2.0 * cancel;
             let single = (4.0 * k * k + (2.0 * c * w).powi(2))
                 / ((2.0 * k - m * w * w).powi(2) + (2.0 * c * w).powi(2));
@@ -1309,7 +1549,16 @@ mod tests {
         let model = base_excited(m, c, k);
         let info = info(&ONE_VERTICAL);
         let frequencies = crate::bands::log_spaced(1e-4, 1e6, 40_000).unwrap();
-        let s = sweep(&info, &model, 10.0, &frequencies, Method::Auto, None).unwrap();
+        let s = sweep(
+            &info,
+            &model,
+            10.0,
+            &frequencies,
+            Method::Auto,
+            IfUnstable::Fail,
+            None,
+        )
+        .unwrap();
         let psd: Vec<f64> = (0..frequencies.len()).map(|i| s0 * gain(&s, i)).collect();
         let sampled = crate::bands::SampledPsd::new(&frequencies, &psd).unwrap();
         // The parts below 1e-4 Hz (|H| = 1) and above 1e6 Hz (|H|² ≈ c²/(m²ω²)) in closed form.
@@ -1343,7 +1592,16 @@ mod tests {
         };
         let info = info(&TWO);
         let frequencies = [0.5, 1.0, 2.0];
-        let base = sweep(&info, &model, 5.0, &frequencies, Method::Auto, None).unwrap();
+        let base = sweep(
+            &info,
+            &model,
+            5.0,
+            &frequencies,
+            Method::Auto,
+            IfUnstable::Fail,
+            None,
+        )
+        .unwrap();
         assert_eq!(base.parts.len(), 2);
         let mut changed = model.clone();
         changed.k[(1, 1)] = 100.0;
@@ -1353,12 +1611,22 @@ mod tests {
             5.0,
             &frequencies,
             Method::Auto,
+            IfUnstable::Fail,
             Some(&base),
         )
         .unwrap();
         assert_eq!(step.parts[0], base.parts[0]);
         assert_ne!(step.parts[1], base.parts[1]);
-        let fresh = sweep(&info, &changed, 5.0, &frequencies, Method::Auto, None).unwrap();
+        let fresh = sweep(
+            &info,
+            &changed,
+            5.0,
+            &frequencies,
+            Method::Auto,
+            IfUnstable::Fail,
+            None,
+        )
+        .unwrap();
         assert_eq!(step.responses(), fresh.responses());
     }
 }

@@ -7,7 +7,8 @@
 use crate::bands::{Band, BandError, Peak, SampledPsd, third_octave_bands};
 use crate::comfort::{self, Weighting};
 use crate::model::{Direction, Model, ModelInfo};
-use crate::response::{Method, ResponseError, Spectra, Sweep, sweep};
+use crate::modes::{Mode, Stability};
+use crate::response::{IfUnstable, Method, ResponseError, Spectra, Sweep, sweep};
 use crate::spectra::{SpectrumError, TrackSpectrum};
 
 /// Why a ride analysis could not be made.
@@ -20,6 +21,13 @@ pub enum RideError {
     Spectrum(#[from] SpectrumError),
     #[error(transparent)]
     Band(#[from] BandError),
+}
+
+impl RideError {
+    /// Whether the vehicle was refused for not being stable.
+    pub fn is_not_stable(&self) -> bool {
+        matches!(self, RideError::Response(e) if e.is_not_stable())
+    }
 }
 
 /// One band of one output.
@@ -88,10 +96,15 @@ pub struct RideAnalysis {
     /// Whether every subsystem was solved by modal superposition (false: the direct solve,
     /// after an ill-conditioned basis).
     pub modal: bool,
+    /// Whether the vehicle is stable at this speed; anything else only with
+    /// [`IfUnstable::Proceed`], and then the figures are those of a response that never settles.
+    pub stability: Stability,
+    /// The mode that decides the stability (see [`crate::modes::least_damped`]).
+    pub least_damped: Option<Mode>,
 }
 
 /// The acceleration PSDs of a model's outputs at speed V (m/s) over `track`, at `frequencies`,
-/// and whether every subsystem was solved modally.
+/// and whether every subsystem was solved modally; an error for a vehicle that is not stable.
 pub fn acceleration_psd(
     model: &Model,
     speed: f64,
@@ -105,6 +118,7 @@ pub fn acceleration_psd(
         speed,
         frequencies,
         Method::Auto,
+        IfUnstable::Fail,
         None,
     )
     .map_err(|e| e.named(info))?;
@@ -141,18 +155,27 @@ pub(crate) fn with_reports(
 }
 
 /// Runs the ride analysis of a model at speed V (m/s) over `track` at `frequencies` (Hz,
-/// strictly increasing).
+/// strictly increasing), after checking its stability as `if_unstable` says.
 pub fn analyse(
     model: &Model,
     speed: f64,
     track: &TrackSpectrum,
     frequencies: &[f64],
+    if_unstable: IfUnstable,
 ) -> Result<RideAnalysis, RideError> {
     let info = model.info();
     let every_output: Vec<usize> = (0..info.outputs.len()).collect();
     let (all, report_ranges) = with_reports(info, &every_output, frequencies);
-    let swept = sweep(info, &model.matrices(), speed, &all, Method::Auto, None)
-        .map_err(|e| e.named(info))?;
+    let swept = sweep(
+        info,
+        &model.matrices(),
+        speed,
+        &all,
+        Method::Auto,
+        if_unstable,
+        None,
+    )
+    .map_err(|e| e.named(info))?;
     let spectra = acceleration(&swept, track, speed)?;
     let grid = spectra.select(0..frequencies.len());
     let mut outputs = Vec::new();
@@ -181,6 +204,8 @@ pub fn analyse(
         reports,
         places,
         modal: swept.is_modal(),
+        stability: swept.stability(),
+        least_damped: swept.least_damped().cloned(),
     })
 }
 
@@ -264,12 +289,22 @@ mod tests {
 
     #[test]
     fn one_mass_acceleration_psd_has_the_closed_form_and_reports_nothing_extra() {
-        // M = m, K = k, Ku = k: |H|² = k²/(k − ω²m)².
+        // M = m, K = k, Ku = k: |H|² = k²/(k − ω²m)². Undamped, so marginal: refused unless
+        // asked for, and then said to be marginal.
         let model = Model::new(&ONE_MASS);
         let (m, k) = (2.0, 8.0);
         let track = TrackSpectrum::default();
         let frequencies = [0.1, 0.2, 0.3, 0.5, 1.0];
-        let analysis = analyse(&model, 10.0, &track, &frequencies).unwrap();
+        let refused = analyse(&model, 10.0, &track, &frequencies, IfUnstable::Fail).unwrap_err();
+        assert!(
+            refused.to_string().contains("only marginally stable")
+                && refused
+                    .to_string()
+                    .contains("mode `mass bounce` (0.3183 Hz"),
+            "{refused}"
+        );
+        let analysis = analyse(&model, 10.0, &track, &frequencies, IfUnstable::Proceed).unwrap();
+        assert_eq!(analysis.stability, Stability::Marginal);
         let temporal = track.at_speed(10.0).unwrap();
         for (i, &f) in frequencies.iter().enumerate() {
             let w = 2.0 * PI * f;
@@ -307,7 +342,14 @@ mod tests {
             },
         };
         let model = Model::with_values(&FREE, &[0.0]).unwrap();
-        let error = analyse(&model, 10.0, &TrackSpectrum::default(), &[1.0, 2.0]).unwrap_err();
+        let error = analyse(
+            &model,
+            10.0,
+            &TrackSpectrum::default(),
+            &[1.0, 2.0],
+            IfUnstable::Fail,
+        )
+        .unwrap_err();
         let text = error.to_string();
         assert!(
             text.contains("coordinate `z` (mass displacement) has no independent inertia"),

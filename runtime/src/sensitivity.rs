@@ -15,8 +15,10 @@ use rayon::prelude::*;
 use crate::bands::SampledPsd;
 use crate::comfort::{sperling_index, sperling_weight};
 use crate::model::{Model, ParameterError};
+use crate::modes::Mode;
 use crate::response::{
-    DirectSolve, InputGeometry, Method, ResponseError, Sweep, acceleration_factor, sweep,
+    DirectSolve, FrequencyResponse, IfUnstable, InputGeometry, Method, ResponseError, Sweep,
+    acceleration_factor, sweep,
 };
 use crate::ride::{RideError, acceleration, with_reports};
 use crate::spectra::TrackSpectrum;
@@ -34,6 +36,25 @@ pub enum StudyError {
         #[source]
         source: ParameterError,
     },
+    /// The analysis at one step failed (e.g. the vehicle is unstable there).
+    #[error("at step {step:+} % of {parameter}: {source}")]
+    AtStep {
+        parameter: &'static str,
+        step: f64,
+        #[source]
+        source: Box<StudyError>,
+    },
+}
+
+impl StudyError {
+    /// Whether the vehicle was refused for not being stable at the base or at a step.
+    pub fn is_not_stable(&self) -> bool {
+        match self {
+            StudyError::Ride(e) => e.is_not_stable(),
+            StudyError::AtStep { source, .. } => source.is_not_stable(),
+            StudyError::Step { .. } => false,
+        }
+    }
 }
 
 impl From<ResponseError> for StudyError {
@@ -57,6 +78,8 @@ pub struct StudySpec {
     pub track: TrackSpectrum,
     /// Analysis frequencies, Hz, strictly increasing.
     pub frequencies: Vec<f64>,
+    /// What a step (or the base) at which the vehicle is not stable does.
+    pub if_unstable: IfUnstable,
 }
 
 impl StudySpec {
@@ -76,6 +99,10 @@ pub struct Figures {
     /// rms acceleration over the study range, m/s².
     pub rms: Vec<f64>,
     pub sperling_wz: Vec<f64>,
+    /// The running speed, m/s (a step of the running-speed parameter changes it).
+    pub speed: f64,
+    /// The mode that decides the vehicle's stability at this parameter set.
+    pub least_damped: Option<Mode>,
 }
 
 /// One step of one parameter.
@@ -91,10 +118,12 @@ pub struct ParameterStudy {
     pub parameter: usize,
     pub base_value: f64,
     pub steps: Vec<Step>,
-    /// Exact elasticity of the rms acceleration of each studied output: (p/rms)·∂rms/∂p.
-    pub elasticity_rms: Vec<f64>,
-    /// Exact elasticity of Sperling's Wz of each studied output.
-    pub elasticity_wz: Vec<f64>,
+    /// Exact elasticity of the rms acceleration of each studied output: (p/rms)·∂rms/∂p;
+    /// `None` (undefined) for an output without response, rms = 0.
+    pub elasticity_rms: Vec<Option<f64>>,
+    /// Exact elasticity of Sperling's Wz of each studied output; `None` (undefined) for an
+    /// output without response.
+    pub elasticity_wz: Vec<Option<f64>>,
 }
 
 /// A whole study.
@@ -118,14 +147,24 @@ fn figures(
     matrices.co = matrices.co.select_rows(&spec.outputs);
     let f = &spec.frequencies;
     let (all, reports) = with_reports(info, &spec.outputs, f);
-    let swept =
-        sweep(info, &matrices, speed, &all, Method::Auto, reuse).map_err(|e| e.named(info))?;
+    let swept = sweep(
+        info,
+        &matrices,
+        speed,
+        &all,
+        Method::Auto,
+        spec.if_unstable,
+        reuse,
+    )
+    .map_err(|e| e.named(info))?;
     let spectra = acceleration(&swept, &spec.track, speed)?;
     let mut out = Figures {
         psd: Vec::new(),
         report_psd: Vec::new(),
         rms: Vec::new(),
         sperling_wz: Vec::new(),
+        speed,
+        least_damped: swept.least_damped().cloned(),
     };
     for (slot, &k) in spec.outputs.iter().enumerate() {
         let column = spectra.output(slot)[..f.len()].to_vec();
@@ -177,7 +216,13 @@ pub fn step_figures(
         .par_iter()
         .map(|&(p, step)| {
             let moved = stepped(model, p, step)?;
-            figures(&moved, spec, Some(&swept)).map(|(figures, _)| figures)
+            figures(&moved, spec, Some(&swept))
+                .map(|(figures, _)| figures)
+                .map_err(|e| StudyError::AtStep {
+                    parameter: model.info().parameter(p).name,
+                    step: step * 100.0,
+                    source: Box::new(e),
+                })
         })
         .collect::<Result<_, _>>()?;
     let mut next = results.into_iter();
@@ -226,9 +271,12 @@ pub fn one_at_a_time(model: &Model, spec: &StudySpec) -> Result<Study, StudyErro
                 trapezoid(f, |i| weight(i) * g[i]),
                 trapezoid(f, |i| weight(i) * dg[i]),
             );
-            // rms = √∫G: e = p·∫∂G/(2∫G); Wz ∝ (∫B²G)^0.15: e = 0.15·p·∫B²∂G/∫B²G.
-            elasticity_rms.push(value * d_total / (2.0 * total));
-            elasticity_wz.push(0.15 * value * d_weighted / weighted);
+            // rms = √∫G: e = p·∫∂G/(2∫G); Wz ∝ (∫B²G)^0.15: e = 0.15·p·∫B²∂G/∫B²G. Neither
+            // exists for an output that does not respond.
+            let defined =
+                |e: f64, denominator: f64| (denominator > 0.0 && e.is_finite()).then_some(e);
+            elasticity_rms.push(defined(value * d_total / (2.0 * total), total));
+            elasticity_wz.push(defined(0.15 * value * d_weighted / weighted, weighted));
         }
         studies.push(ParameterStudy {
             parameter: p,
@@ -264,6 +312,9 @@ pub fn psd_derivatives(model: &Model, spec: &StudySpec) -> Result<Vec<Vec<Vec<f6
     let info = model.info();
     let matrices = model.matrices();
     let speed = spec.speed_of(model);
+    // The derivatives of a response that never settles mean nothing either.
+    FrequencyResponse::new(info, &matrices, speed, Method::Direct, spec.if_unstable)
+        .map_err(|e| e.named(info))?;
     let geometry = InputGeometry::of(info, &matrices, speed)?;
     let derivatives: Vec<_> = spec
         .parameters

@@ -6,11 +6,13 @@
 use std::fmt;
 
 use anyhow::anyhow;
-use railride::runtime::modes::{Mode, critical_speed, modes};
-use railride::runtime::{Model, ModelInfo};
+use railride::runtime::Model;
+use railride::runtime::modes::{
+    MARGINAL_GROWTH_RATE, ZERO_EIGENVALUE_TOLERANCE, critical_speed, modes,
+};
 use serde::Serialize;
 
-use super::{Failure, KMH, ModelArgs, SpeedArgs, emit, load_model, print_json};
+use super::{Failure, KMH, ModeJson, ModelArgs, SpeedArgs, emit, load_model, print_json};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -51,45 +53,12 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     }
 }
 
-/// One mode as `modes` reports it.
-#[derive(Serialize)]
-struct ModeJson {
-    name: String,
-    /// Undamped natural frequency |λ|/2π, Hz.
-    frequency_hz: f64,
-    damping_ratio: f64,
-    /// Re λ, 1/s.
-    real: f64,
-    /// Im λ, rad/s.
-    imag: f64,
-    dominant: Vec<&'static str>,
-    stable: bool,
-    aperiodic: bool,
-}
-
-impl ModeJson {
-    fn of(info: &ModelInfo, m: &Mode) -> ModeJson {
-        ModeJson {
-            name: m.name(info),
-            frequency_hz: m.natural_frequency,
-            damping_ratio: m.damping_ratio,
-            real: m.eigenvalue.re,
-            imag: m.eigenvalue.im,
-            dominant: m
-                .dominant
-                .iter()
-                .map(|p| info.coordinates[p.coordinate].name)
-                .collect(),
-            stable: m.stable,
-            aperiodic: m.is_aperiodic(),
-        }
-    }
-}
-
 /// The modes at one speed.
 #[derive(Serialize)]
 struct ModesReport {
     model: &'static str,
+    /// Absent for a model without a running speed.
+    #[serde(skip_serializing_if = "Option::is_none")]
     speed_kmh: Option<f64>,
     modes: Vec<ModeJson>,
 }
@@ -112,29 +81,60 @@ impl fmt::Display for ModesReport {
         writeln!(f, "        Hz      ratio       1/s        rad/s")?;
         for (k, m) in self.modes.iter().enumerate() {
             let mut flag = if m.aperiodic { " [aperiodic]" } else { "" }.to_string();
-            if !m.stable {
-                flag.push_str("  UNSTABLE");
+            match m.stability {
+                "unstable" => flag.push_str("  UNSTABLE"),
+                "marginal" => flag.push_str("  MARGINAL"),
+                _ => {}
             }
             writeln!(
                 f,
-                "{:>3}  {:>9.3}  {:>7.4}  {:>10.3}  {:>10.3}  {} ({}){flag}",
+                "{:>3}  {:>9}  {:>7.4}  {:>10}  {:>10}  {} ({}){flag}",
                 k + 1,
-                m.frequency_hz,
+                fixed(m.frequency_hz, 3),
                 m.damping_ratio,
-                m.real,
-                m.imag,
+                fixed(m.real, 3),
+                fixed(m.imag, 3),
                 m.name,
                 m.dominant.join(", ")
             )?;
         }
-        match self.modes.iter().filter(|m| !m.stable).count() {
-            0 => writeln!(f, "\nstable: every eigenvalue has a negative real part"),
-            n => writeln!(
+        let count = |word: &str| self.modes.iter().filter(|m| m.stability == word).count();
+        let plural = |n: usize| if n == 1 { "" } else { "s" };
+        let radius = self
+            .modes
+            .iter()
+            .map(|m| m.real.hypot(m.imag))
+            .fold(0.0, f64::max);
+        match (count("unstable"), count("marginal")) {
+            (0, 0) => writeln!(
                 f,
-                "\nUNSTABLE: {n} mode{} with a positive real part",
-                if n == 1 { "" } else { "s" }
+                "\nstable: every mode decays (Re λ < −{MARGINAL_GROWTH_RATE:e} 1/s)"
+            ),
+            (0, n) => writeln!(
+                f,
+                "\nMARGINAL: {n} mode{} neither decay{} nor grow{} to the precision of the computation: |Re λ| ≤ {MARGINAL_GROWTH_RATE:e} 1/s, or |λ| ≤ {ZERO_EIGENVALUE_TOLERANCE:e}·{radius:.3e} 1/s (the largest |λ|), zero to rounding; no mode grows",
+                plural(n),
+                if n == 1 { "s" } else { "" },
+                if n == 1 { "s" } else { "" },
+            ),
+            (n, _) => writeln!(
+                f,
+                "\nUNSTABLE: {n} mode{} grow{} (Re λ > {MARGINAL_GROWTH_RATE:e} 1/s)",
+                plural(n),
+                if n == 1 { "s" } else { "" },
             ),
         }
+    }
+}
+
+/// `value` with `decimals` decimals, or in exponent form where that would print more than ten
+/// digits before the point or nothing but zeros.
+fn fixed(value: f64, decimals: usize) -> String {
+    let magnitude = value.abs();
+    if magnitude == 0.0 || (1e-3..1e10).contains(&magnitude) {
+        format!("{value:.decimals$}")
+    } else {
+        format!("{value:.3e}")
     }
 }
 

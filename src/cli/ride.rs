@@ -7,13 +7,17 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::path::Path;
 
-use anyhow::{Context, anyhow};
+use anyhow::Context;
 use railride::runtime::comfort::{self, SperlingGrade};
+use railride::runtime::modes::Stability;
 use railride::runtime::ride::{self, OutputRide, RideAnalysis};
 use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
-use super::{Failure, KMH, apply_speed, load_model, write_file};
+use super::{
+    Failure, KMH, ModeJson, analysis_failure, apply_speed, instability_warning, load_model,
+    write_file,
+};
 use crate::charts::{self, Series, Style};
 
 /// The analysis band of `ride` unless `--fmin`/`--fmax` say otherwise, Hz.
@@ -26,8 +30,18 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     let speed = apply_speed(&mut model, &args.run.speed)?;
     let frequencies = args.grid.frequencies(BAND)?;
     let dir = args.output.folder()?;
-    let analysis = ride::analyse(&model, speed, &args.run.track, &frequencies)
-        .map_err(|e| anyhow!("ride analysis of {}: {e}", model.info().name))?;
+    let info = model.info();
+    let analysis = ride::analyse(
+        &model,
+        speed,
+        &args.run.track,
+        &frequencies,
+        args.if_unstable(),
+    )
+    .map_err(|e| {
+        let not_stable = e.is_not_stable();
+        analysis_failure(format!("ride analysis of {}", info.name), e, not_stable)
+    })?;
     let report = RideReport::of(model.info(), &analysis);
     if let Some(dir) = dir {
         write_files(dir, &analysis)?;
@@ -51,6 +65,15 @@ struct RideReport<'a> {
     en12299_n_mv_estimate: BTreeMap<&'static str, f64>,
     /// Whether every subsystem was solved by modal superposition.
     modal: bool,
+    /// Whether the vehicle is stable at this speed (only with --allow-unstable can it be false).
+    stable: bool,
+    /// "stable", "marginal" or "unstable".
+    stability: &'static str,
+    /// The mode that decides the stability: the least stable, and among those the least damped.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    least_damped: Option<ModeJson>,
+    #[serde(skip)]
+    warning: Option<String>,
     #[serde(skip)]
     analysis: &'a RideAnalysis,
 }
@@ -74,7 +97,10 @@ struct OutputJson<'a> {
 struct BandJson {
     fc_hz: f64,
     nominal_hz: f64,
-    /// m/s²; `null` for a band outside the analysed range.
+    /// Whether the band lies inside the analysed range, so that it has an `rms`.
+    in_range: bool,
+    /// m/s²; absent for a band outside the analysed range.
+    #[serde(skip_serializing_if = "Option::is_none")]
     rms: Option<f64>,
     limit_8h: f64,
     exceeds: bool,
@@ -93,7 +119,9 @@ struct ReportJson<'a> {
 
 #[derive(Serialize)]
 struct Table2<'a> {
+    #[serde(skip_serializing_if = "Option::is_none")]
     vertical: Option<ReportJson<'a>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     lateral: Option<ReportJson<'a>>,
 }
 
@@ -113,6 +141,7 @@ impl<'a> RideReport<'a> {
                         .map(|b| BandJson {
                             fc_hz: b.band.centre,
                             nominal_hz: b.band.nominal,
+                            in_range: b.rms.is_some(),
                             rms: b.rms,
                             limit_8h: b.limit_8h,
                             exceeds: b.exceeds,
@@ -168,6 +197,10 @@ impl<'a> RideReport<'a> {
                 .map(|p| (p.place, p.n_mv_estimate))
                 .collect(),
             modal: a.modal,
+            stable: a.stability == Stability::Stable,
+            stability: a.stability.word(),
+            least_damped: a.least_damped.as_ref().map(|m| ModeJson::of(info, m)),
+            warning: instability_warning(info, a.speed, a.least_damped.as_ref()),
             analysis: a,
         }
     }
@@ -176,6 +209,9 @@ impl<'a> RideReport<'a> {
 impl fmt::Display for RideReport<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let a = self.analysis;
+        if let Some(warning) = &self.warning {
+            writeln!(f, "{warning}")?;
+        }
         let (first, last) = (a.frequencies[0], a.frequencies[a.frequencies.len() - 1]);
         writeln!(
             f,
@@ -187,6 +223,13 @@ impl fmt::Display for RideReport<'_> {
             "{} frequencies, {first:.3}–{last:.1} Hz; accelerations in SI",
             a.frequencies.len()
         )?;
+        if let Some(m) = &self.least_damped {
+            writeln!(
+                f,
+                "{}; least-damped mode: {} at {:.3} Hz, damping ratio {:.4}",
+                self.stability, m.name, m.frequency_hz, m.damping_ratio
+            )?;
+        }
         self.write_reports(f)?;
         writeln!(f, "\nPSD peaks (highest first):")?;
         for o in &a.outputs {

@@ -9,13 +9,19 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::path::Path;
 
-use anyhow::{Context, anyhow};
-use railride::runtime::sensitivity::{ParameterStudy, Step, Study, StudySpec, one_at_a_time};
+use anyhow::Context;
+use railride::runtime::modes::Stability;
+use railride::runtime::sensitivity::{
+    Figures, ParameterStudy, Step, Study, StudyError, StudySpec, one_at_a_time,
+};
 use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
 use super::ride::csv_writer;
-use super::{AnalysisArgs, Failure, KMH, apply_speed, load_model, write_file};
+use super::{
+    AnalysisArgs, Failure, KMH, ModeJson, analysis_failure, apply_speed, instability_warning,
+    load_model, write_file,
+};
 use crate::charts::{self, Bar, Series, Style};
 
 /// The study band of the paper unless `--fmin`/`--fmax` say otherwise, Hz.
@@ -138,10 +144,18 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         speed,
         track: a.run.track,
         frequencies,
+        if_unstable: a.if_unstable(),
     };
     let study = one_at_a_time(&model, &spec).map_err(|e| match e {
-        railride::runtime::sensitivity::StudyError::Step { .. } => Failure::Usage(e.to_string()),
-        other => Failure::Run(anyhow!("sensitivity study of {}: {other}", info.name)),
+        StudyError::Step { .. } => Failure::Usage(e.to_string()),
+        other => {
+            let not_stable = other.is_not_stable();
+            analysis_failure(
+                format!("sensitivity study of {}", info.name),
+                other,
+                not_stable,
+            )
+        }
     })?;
     let report = Report {
         info,
@@ -160,6 +174,14 @@ struct Report<'a> {
     study: &'a Study,
 }
 
+/// The stability of the vehicle at one parameter set.
+fn stability(figures: &Figures) -> Stability {
+    figures
+        .least_damped
+        .as_ref()
+        .map_or(Stability::Stable, |m| m.stability)
+}
+
 impl Report<'_> {
     fn output_name(&self, slot: usize) -> &'static str {
         self.info.outputs[self.spec.outputs[slot]].name
@@ -167,6 +189,14 @@ impl Report<'_> {
 
     fn direction(&self, slot: usize) -> Direction {
         self.info.outputs[self.spec.outputs[slot]].direction
+    }
+
+    /// The studied outputs without response at the base values.
+    fn no_response(&self) -> Vec<&'static str> {
+        (0..self.spec.outputs.len())
+            .filter(|&slot| self.study.base.rms[slot] == 0.0)
+            .map(|slot| self.output_name(slot))
+            .collect()
     }
 
     fn parameter_name(&self, s: &ParameterStudy) -> &'static str {
@@ -184,15 +214,35 @@ impl Report<'_> {
             .map_or(&[], |r| r.frequencies)
     }
 
-    /// The studies by |elasticity of the rms| of output `slot`, largest first.
-    fn ranking(&self, slot: usize) -> Vec<&ParameterStudy> {
-        let mut ranked: Vec<&ParameterStudy> = self.study.studies.iter().collect();
-        ranked.sort_by(|a, b| {
-            b.elasticity_rms[slot]
-                .abs()
-                .total_cmp(&a.elasticity_rms[slot].abs())
-        });
+    /// The studies with a defined elasticity of the rms of output `slot`, by its modulus,
+    /// largest first, with that elasticity.
+    fn ranking(&self, slot: usize) -> Vec<(&ParameterStudy, f64)> {
+        let mut ranked: Vec<(&ParameterStudy, f64)> = self
+            .study
+            .studies
+            .iter()
+            .filter_map(|p| p.elasticity_rms[slot].map(|e| (p, e)))
+            .collect();
+        ranked.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
         ranked
+    }
+
+    /// Every analysed parameter set that is not stable, worst first: its label ("base" or
+    /// "k_s +20 %") and figures.
+    fn not_stable(&self) -> Vec<(String, &Figures)> {
+        let base = std::iter::once(("base".to_string(), &self.study.base));
+        let steps = self.study.studies.iter().flat_map(|p| {
+            p.steps.iter().filter(|s| s.relative != 0.0).map(move |s| {
+                let label = format!("{} {:+.0} %", self.parameter_name(p), s.relative * 100.0);
+                (label, &s.figures)
+            })
+        });
+        let mut found: Vec<(String, &Figures)> = base
+            .chain(steps)
+            .filter(|(_, f)| stability(f) != Stability::Stable)
+            .collect();
+        found.sort_by_key(|(_, f)| std::cmp::Reverse(stability(f)));
+        found
     }
 
     fn write_files(&self, dir: &Path) -> Result<(), Failure> {
@@ -237,6 +287,7 @@ impl Report<'_> {
                             sperling_wz: step.figures.sperling_wz[slot],
                             elasticity_rms: p.elasticity_rms[slot],
                             elasticity_wz: p.elasticity_wz[slot],
+                            stable: stability(&step.figures) == Stability::Stable,
                         })
                         .context("summary.csv")?;
                 }
@@ -280,7 +331,7 @@ impl Report<'_> {
             let bars: Vec<Bar> = self
                 .ranking(slot)
                 .iter()
-                .map(|p| Bar {
+                .map(|(p, _)| Bar {
                     label: self.parameter_name(p).to_string(),
                     low: change(p.steps.first()),
                     high: change(p.steps.last()),
@@ -309,8 +360,10 @@ struct SummaryRow<'a> {
     output: &'a str,
     rms_m_s2: f64,
     sperling_wz: f64,
-    elasticity_rms: f64,
-    elasticity_wz: f64,
+    /// Empty where undefined (an output without response).
+    elasticity_rms: Option<f64>,
+    elasticity_wz: Option<f64>,
+    stable: bool,
 }
 
 /// The JSON of `sensitivity --json`.
@@ -322,6 +375,15 @@ struct StudyJson<'a> {
     outputs: Vec<&'static str>,
     frequencies_hz: &'a [f64],
     studies: Vec<ParameterJson<'a>>,
+    /// Whether the vehicle is stable at the base and at every step.
+    stable: bool,
+    /// The worst of "stable", "marginal", "unstable" over the base and the steps.
+    stability: &'static str,
+    /// The base's least-damped mode.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    least_damped: Option<ModeJson>,
+    /// Outputs without response to the track, whose elasticities are undefined (and absent).
+    no_response: Vec<&'static str>,
 }
 
 #[derive(Serialize)]
@@ -329,7 +391,7 @@ struct ParameterJson<'a> {
     parameter: &'static str,
     base_value: f64,
     steps: Vec<StepJson<'a>>,
-    /// Output → exact elasticity of its rms acceleration.
+    /// Output → exact elasticity of its rms acceleration (absent where undefined).
     elasticity: BTreeMap<&'static str, f64>,
     elasticity_wz: BTreeMap<&'static str, f64>,
 }
@@ -342,6 +404,8 @@ struct StepJson<'a> {
     report_psd: BTreeMap<&'static str, &'a [f64]>,
     rms: BTreeMap<&'static str, f64>,
     sperling_wz: BTreeMap<&'static str, f64>,
+    stable: bool,
+    stability: &'static str,
 }
 
 impl Serialize for Report<'_> {
@@ -352,6 +416,18 @@ impl Serialize for Report<'_> {
         let per_output = |values: &[f64]| -> BTreeMap<&'static str, f64> {
             names.iter().copied().zip(values.iter().copied()).collect()
         };
+        let defined = |values: &[Option<f64>]| -> BTreeMap<&'static str, f64> {
+            names
+                .iter()
+                .copied()
+                .zip(values.iter().copied())
+                .filter_map(|(name, e)| Some((name, e?)))
+                .collect()
+        };
+        let worst = self
+            .not_stable()
+            .first()
+            .map_or(Stability::Stable, |(_, f)| stability(f));
         let studies = self
             .study
             .studies
@@ -377,10 +453,12 @@ impl Serialize for Report<'_> {
                             .collect(),
                         rms: per_output(&step.figures.rms),
                         sperling_wz: per_output(&step.figures.sperling_wz),
+                        stable: stability(&step.figures) == Stability::Stable,
+                        stability: stability(&step.figures).word(),
                     })
                     .collect(),
-                elasticity: per_output(&p.elasticity_rms),
-                elasticity_wz: per_output(&p.elasticity_wz),
+                elasticity: defined(&p.elasticity_rms),
+                elasticity_wz: defined(&p.elasticity_wz),
             })
             .collect();
         StudyJson {
@@ -390,6 +468,15 @@ impl Serialize for Report<'_> {
             outputs: names.clone(),
             frequencies_hz: &self.spec.frequencies,
             studies,
+            stable: worst == Stability::Stable,
+            stability: worst.word(),
+            least_damped: self
+                .study
+                .base
+                .least_damped
+                .as_ref()
+                .map(|m| ModeJson::of(self.info, m)),
+            no_response: self.no_response(),
         }
         .serialize(serializer)
     }
@@ -404,6 +491,12 @@ impl fmt::Display for Report<'_> {
             .iter()
             .map(|v| format!("{:+.0} %", v * 100.0))
             .collect();
+        if let Some((label, figures)) = self.not_stable().first() {
+            let warning =
+                instability_warning(self.info, figures.speed, figures.least_damped.as_ref())
+                    .unwrap_or_default();
+            writeln!(f, "{label}: {warning}")?;
+        }
         writeln!(
             f,
             "{} at {:.1} km/h on {}",
@@ -444,14 +537,28 @@ impl fmt::Display for Report<'_> {
                     for v in &step.figures.report_psd[slot] {
                         write!(f, " {v:>9.3e}")?;
                     }
-                    let d_rms = 100.0 * (step.figures.rms[slot] / base.rms[slot] - 1.0);
                     let d_wz = step.figures.sperling_wz[slot] - base.sperling_wz[slot];
-                    writeln!(f, "     {d_rms:>+6.2} % {d_wz:>+7.3}")?;
+                    if base.rms[slot] > 0.0 {
+                        let d_rms = 100.0 * (step.figures.rms[slot] / base.rms[slot] - 1.0);
+                        write!(f, "     {d_rms:>+6.2} %")?;
+                    } else {
+                        write!(f, "     {:>6}  ", "—")?;
+                    }
+                    let mark = match stability(&step.figures) {
+                        Stability::Stable => "",
+                        Stability::Marginal => "  MARGINAL",
+                        Stability::Unstable => "  UNSTABLE",
+                    };
+                    writeln!(f, " {d_wz:>+7.3}{mark}")?;
                 }
+                let show = |e: Option<f64>| {
+                    e.map_or("undefined (no response)".into(), |e| format!("{e:+.4}"))
+                };
                 writeln!(
                     f,
-                    "    elasticity: rms {:+.4}, Wz {:+.4}",
-                    p.elasticity_rms[slot], p.elasticity_wz[slot]
+                    "    elasticity: rms {}, Wz {}",
+                    show(p.elasticity_rms[slot]),
+                    show(p.elasticity_wz[slot])
                 )?;
             }
         }
@@ -461,8 +568,15 @@ impl fmt::Display for Report<'_> {
                 "\nRanking by influence on {} ride ({name}), by |elasticity of the rms acceleration|:",
                 self.direction(slot)
             )?;
-            for (rank, p) in self.ranking(slot).iter().enumerate() {
-                let e = p.elasticity_rms[slot];
+            let ranking = self.ranking(slot);
+            if ranking.is_empty() {
+                writeln!(
+                    f,
+                    "  none: {name} does not respond to the track, so no elasticity is defined"
+                )?;
+            }
+            for (rank, (p, e)) in ranking.iter().enumerate() {
+                let e = *e;
                 let advice = if e.abs() < NEGLIGIBLE {
                     "negligible"
                 } else if e > 0.0 {
@@ -470,12 +584,12 @@ impl fmt::Display for Report<'_> {
                 } else {
                     "increase it to improve"
                 };
+                let wz = p.elasticity_wz[slot].map_or("undefined".into(), |e| format!("{e:+8.4}"));
                 writeln!(
                     f,
-                    "  {:>2}. {:<10} {e:>+8.4}  (Wz {:>+8.4})  {advice}",
+                    "  {:>2}. {:<10} {e:>+8.4}  (Wz {wz:>8})  {advice}",
                     rank + 1,
                     self.parameter_name(p),
-                    p.elasticity_wz[slot]
                 )?;
             }
         }

@@ -1,5 +1,6 @@
 //! Running the `railride` program as a user does, for the integration tests: its output, its
-//! JSON, and the check that bad input is a one-line error with exit code 2.
+//! JSON, and the checks that bad input is a one-line error with exit code 2 and a failed
+//! analysis one with exit code 1.
 
 #![allow(dead_code)]
 
@@ -34,6 +35,20 @@ pub fn usage_error(args: &[&str]) -> String {
     let out = railride(args);
     let err = String::from_utf8_lossy(&out.stderr).to_string();
     assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
+    assert!(
+        err.contains("error") && !err.contains("panicked"),
+        "{args:?}: {err}"
+    );
+    err
+}
+
+/// Asserts that the run fails with exit code 1 (a failed analysis) and a one-line message, and
+/// returns the message.
+pub fn run_error(args: &[&str]) -> String {
+    let out = railride(args);
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
     assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
     assert!(
         err.contains("error") && !err.contains("panicked"),
