@@ -13,6 +13,7 @@ use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
 use anyhow::Context;
+use model_dsl::units::Dimension;
 use railride::models as compiled;
 use railride::runtime::bands::log_spaced;
 use railride::runtime::modes::{Mode, Stability, not_stable};
@@ -45,7 +46,12 @@ impl From<anyhow::Error> for Failure {
 #[derive(Clone, Debug)]
 pub struct Setting {
     pub name: String,
+    /// SI.
     pub value: f64,
+    /// The dimension of the unit written; `None` for a bare number (taken as SI).
+    pub dimension: Option<Dimension>,
+    /// The value as written.
+    pub written: String,
 }
 
 impl FromStr for Setting {
@@ -59,10 +65,13 @@ impl FromStr for Setting {
         if name.is_empty() {
             return Err(format!("no parameter name in `{s}`"));
         }
-        let value = model_dsl::parse_quantity(value.trim()).map_err(|e| format!("`{s}`: {e}"))?;
+        let quantity =
+            model_dsl::parse_quantity(value.trim()).map_err(|e| format!("`{s}`: {e}"))?;
         Ok(Setting {
             name: name.to_string(),
-            value,
+            value: quantity.value,
+            dimension: quantity.dimension,
+            written: value.trim().to_string(),
         })
     }
 }
@@ -307,10 +316,39 @@ pub fn definition(name: &str) -> Result<&'static Definition, Failure> {
     })
 }
 
-/// The model of `args` with its settings applied, each checked against its parameter's range.
+/// The model of `args` with its settings applied, each checked against its parameter's unit and
+/// range.
 pub fn load_model(args: &ModelArgs) -> Result<Model, Failure> {
     let mut model = Model::new(definition(&args.model)?);
     for s in &args.set {
+        let parameter = model
+            .info()
+            .parameter_index(&s.name)
+            .map(|i| model.info().parameter(i));
+        if let (Some(p), Some(written)) = (parameter, s.dimension) {
+            let expected = model_dsl::unit_dimension(p.unit).map_err(|e| {
+                Failure::Run(anyhow::anyhow!(
+                    "the unit `{}` of parameter {} is not understood: {e}",
+                    p.unit,
+                    p.name
+                ))
+            })?;
+            if written != expected {
+                let expected = match expected.name() {
+                    Some(name) => format!("{name} ({})", p.unit),
+                    None => expected.describe(),
+                };
+                return Err(Failure::Usage(format!(
+                    "--set {}={}: `{}` is a {}, but {} ({}) is a {expected}",
+                    s.name,
+                    s.written,
+                    s.written,
+                    written.describe(),
+                    p.name,
+                    p.description,
+                )));
+            }
+        }
         model.set(&s.name, s.value).map_err(|e| {
             Failure::Usage(format!(
                 "--set {}: {e}; `railride models` lists them",
@@ -345,6 +383,8 @@ mod tests {
     fn settings_take_si_values_or_units() {
         let s: Setting = "k_s=25kN/m".parse().unwrap();
         assert_eq!((s.name.as_str(), s.value), ("k_s", 25e3));
+        assert_eq!(s.dimension, model_dsl::unit_dimension("N/m").ok());
+        assert_eq!("k_s=3".parse::<Setting>().unwrap().dimension, None);
         assert!("k_s".parse::<Setting>().is_err());
         assert!("=3".parse::<Setting>().is_err());
         assert!("k=3 parsecs".parse::<Setting>().is_err());

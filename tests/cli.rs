@@ -117,6 +117,45 @@ fn modes_at_130_kmh_are_stable_with_body_bounce_near_1_2_hz() {
 }
 
 #[test]
+fn a_value_in_a_unit_of_another_dimension_is_refused() {
+    for (model, setting, written, expected) in [
+        ("quarter_car", "m_s=5m", "a length (m)", "a mass (kg)"),
+        ("rajdhani37", "speed=50m", "a length (m)", "a speed (m/s)"),
+        (
+            "rajdhani37",
+            "k_cb_z=5kg",
+            "a mass (kg)",
+            "a stiffness (N/m)",
+        ),
+        (
+            "rajdhani37",
+            "c_bbf_y=3kN/m",
+            "a stiffness",
+            "a damping coefficient (N*s/m)",
+        ),
+    ] {
+        let error = usage_error(&["matrices", "--model", model, "--set", setting]);
+        assert!(
+            error.contains(written) && error.contains(expected),
+            "{setting}: {error}"
+        );
+    }
+    // The same dimension in other units, or a bare SI number, is taken.
+    let v = json(&[
+        "matrices",
+        "--model",
+        "quarter_car",
+        "--set",
+        "m_s=0.3t",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["parameters"]["m_s"], 300.0);
+    let v = json(&["matrices", "--set", "speed=100km/h", "--format", "json"]);
+    assert!((v["parameters"]["speed"].as_f64().unwrap() - 100.0 / 3.6).abs() < 1e-12);
+}
+
+#[test]
 fn bad_input_is_a_one_line_error_with_exit_code_2() {
     for args in [
         vec!["matrices", "--model", "nonesuch"],

@@ -44,8 +44,15 @@ pub fn parse_model(file: &str, source: &str) -> Result<Model, Diagnostics> {
     }
 }
 
+/// A value in SI and the dimension of the unit it was written with; `None` for a bare number.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Quantity {
+    pub value: f64,
+    pub dimension: Option<units::Dimension>,
+}
+
 /// Converts a value with an optional unit, such as `25 kN/m` or `160 km/h`, to SI.
-pub fn parse_quantity(text: &str) -> Result<f64, String> {
+pub fn parse_quantity(text: &str) -> Result<Quantity, String> {
     let mut diagnostics = Vec::new();
     let tokens = lexer::lex(text, &mut diagnostics);
     let parsed = parser::parse_quantity(&tokens, &mut diagnostics);
@@ -56,20 +63,43 @@ pub fn parse_quantity(text: &str) -> Result<f64, String> {
     let Some((value, unit)) = parsed else {
         return Err("expected a number with an optional unit".to_string());
     };
-    let scale = match unit {
-        None => 1.0,
-        Some(u) => units::convert(&u).map_err(|d| first_error(&d))?.scale,
-    };
-    Ok(value * scale)
+    match unit {
+        None => Ok(Quantity {
+            value,
+            dimension: None,
+        }),
+        Some(u) => {
+            let c = units::convert(&u).map_err(|d| first_error(&d))?;
+            Ok(Quantity {
+                value: value * c.scale,
+                dimension: Some(c.dimension),
+            })
+        }
+    }
+}
+
+/// The dimension of a unit written as in a model file (`N*s/m`, `kg*m^2`; empty for a pure
+/// number).
+pub fn unit_dimension(unit: &str) -> Result<units::Dimension, String> {
+    if unit.trim().is_empty() {
+        return Ok(units::Dimension::default());
+    }
+    let quantity = parse_quantity(&format!("1 {unit}"))?;
+    Ok(quantity.dimension.unwrap_or_default())
 }
 
 #[cfg(test)]
 mod tests {
     #[test]
     fn quantities_convert_to_si() {
-        assert_eq!(super::parse_quantity("25 kN/m"), Ok(25e3));
-        assert!((super::parse_quantity("144km/h").unwrap() - 40.0).abs() < 1e-12);
-        assert_eq!(super::parse_quantity("-0.5"), Ok(-0.5));
+        let value = |text: &str| super::parse_quantity(text).map(|q| q.value);
+        assert_eq!(value("25 kN/m"), Ok(25e3));
+        assert!((value("144km/h").unwrap() - 40.0).abs() < 1e-12);
+        assert_eq!(super::parse_quantity("-0.5").unwrap().dimension, None);
+        assert_eq!(
+            super::parse_quantity("25 kN/m").unwrap().dimension,
+            super::unit_dimension("kg/s^2").ok()
+        );
         assert_eq!(
             super::parse_quantity("2 furlong"),
             Err("unknown unit `furlong`".to_string())

@@ -258,6 +258,7 @@ impl Resolver {
                     None => Ok(units::Conversion {
                         scale: 1.0,
                         si: String::new(),
+                        dimension: units::Dimension::default(),
                     }),
                     Some(u) => units::convert(u),
                 };

@@ -1,34 +1,106 @@
 //! Units of parameter values and their conversion to SI. A unit is a product of known unit
 //! symbols with integer powers (`kg*m^2`, `MN/m`, `kN*s/m`, `km/h`, `N*m^2`); its value is the
 //! product of the symbols' SI scales, and its SI spelling keeps the written shape with every
-//! symbol replaced by its SI base (`MN/m` → `N/m`, `km/h` → `m/s`).
+//! symbol replaced by its SI base (`MN/m` → `N/m`, `km/h` → `m/s`). Its dimension, the powers
+//! of mass, length and time (radians count as a pure number), tells a stiffness from a mass.
 
 use crate::ast::Unit;
 use crate::diagnostic::Diagnostic;
 
-/// Known unit symbols: (symbol, SI scale, SI symbol).
-const UNITS: &[(&str, f64, &str)] = &[
-    ("kg", 1.0, "kg"),
-    ("g", 1e-3, "kg"),
-    ("t", 1e3, "kg"),
-    ("m", 1.0, "m"),
-    ("mm", 1e-3, "m"),
-    ("cm", 1e-2, "m"),
-    ("km", 1e3, "m"),
-    ("s", 1.0, "s"),
-    ("ms", 1e-3, "s"),
-    ("min", 60.0, "s"),
-    ("h", 3600.0, "s"),
-    ("N", 1.0, "N"),
-    ("kN", 1e3, "N"),
-    ("MN", 1e6, "N"),
-    ("Pa", 1.0, "Pa"),
-    ("kPa", 1e3, "Pa"),
-    ("MPa", 1e6, "Pa"),
-    ("rad", 1.0, "rad"),
-    ("deg", std::f64::consts::PI / 180.0, "rad"),
-    ("Hz", 1.0, "Hz"),
-    ("1", 1.0, "1"),
+/// The powers of mass, length and time of a quantity.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Dimension {
+    pub mass: i32,
+    pub length: i32,
+    pub time: i32,
+}
+
+const fn dim(mass: i32, length: i32, time: i32) -> Dimension {
+    Dimension { mass, length, time }
+}
+
+/// The dimensions a vehicle model's parameters have, by name.
+const NAMES: &[(Dimension, &str)] = &[
+    (dim(0, 0, 0), "pure number"),
+    (dim(1, 0, 0), "mass"),
+    (dim(0, 1, 0), "length"),
+    (dim(0, 0, 1), "time"),
+    (dim(0, 1, -1), "speed"),
+    (dim(0, 1, -2), "acceleration"),
+    (dim(0, 0, -1), "frequency"),
+    (dim(1, 1, -2), "force"),
+    (dim(1, 0, -2), "stiffness"),
+    (dim(1, 0, -1), "damping coefficient"),
+    (dim(1, 2, 0), "moment of inertia"),
+    (dim(1, 2, -2), "torque or rotational stiffness"),
+    (dim(1, 2, -1), "rotational damping"),
+    (dim(1, 3, -2), "force times area"),
+    (dim(1, -1, -2), "pressure"),
+    (dim(0, 2, 0), "area"),
+];
+
+impl Dimension {
+    /// "stiffness", "length": the name of a dimension a vehicle model uses, if it is one.
+    pub fn name(self) -> Option<&'static str> {
+        NAMES
+            .iter()
+            .find(|(d, _)| *d == self)
+            .map(|(_, name)| *name)
+    }
+
+    /// "stiffness (kg/s²)", "length (m)", or the powers for a dimension without a name.
+    pub fn describe(self) -> String {
+        let mut powers = Vec::new();
+        for (symbol, power) in [("kg", self.mass), ("m", self.length), ("s", self.time)] {
+            match power {
+                0 => {}
+                1 => powers.push(symbol.to_string()),
+                p => powers.push(format!("{symbol}^{p}")),
+            }
+        }
+        let base = if powers.is_empty() {
+            "1".to_string()
+        } else {
+            powers.join("·")
+        };
+        match self.name() {
+            Some(name) => format!("{name} ({base})"),
+            None => format!("quantity in {base}"),
+        }
+    }
+
+    fn add(self, other: Dimension, power: i32) -> Dimension {
+        dim(
+            self.mass + power * other.mass,
+            self.length + power * other.length,
+            self.time + power * other.time,
+        )
+    }
+}
+
+/// Known unit symbols: (symbol, SI scale, SI symbol, dimension).
+const UNITS: &[(&str, f64, &str, Dimension)] = &[
+    ("kg", 1.0, "kg", dim(1, 0, 0)),
+    ("g", 1e-3, "kg", dim(1, 0, 0)),
+    ("t", 1e3, "kg", dim(1, 0, 0)),
+    ("m", 1.0, "m", dim(0, 1, 0)),
+    ("mm", 1e-3, "m", dim(0, 1, 0)),
+    ("cm", 1e-2, "m", dim(0, 1, 0)),
+    ("km", 1e3, "m", dim(0, 1, 0)),
+    ("s", 1.0, "s", dim(0, 0, 1)),
+    ("ms", 1e-3, "s", dim(0, 0, 1)),
+    ("min", 60.0, "s", dim(0, 0, 1)),
+    ("h", 3600.0, "s", dim(0, 0, 1)),
+    ("N", 1.0, "N", dim(1, 1, -2)),
+    ("kN", 1e3, "N", dim(1, 1, -2)),
+    ("MN", 1e6, "N", dim(1, 1, -2)),
+    ("Pa", 1.0, "Pa", dim(1, -1, -2)),
+    ("kPa", 1e3, "Pa", dim(1, -1, -2)),
+    ("MPa", 1e6, "Pa", dim(1, -1, -2)),
+    ("rad", 1.0, "rad", dim(0, 0, 0)),
+    ("deg", std::f64::consts::PI / 180.0, "rad", dim(0, 0, 0)),
+    ("Hz", 1.0, "Hz", dim(0, 0, -1)),
+    ("1", 1.0, "1", dim(0, 0, 0)),
 ];
 
 /// A unit converted: multiply a written value by `scale` to get SI; `si` is how SI is spelled.
@@ -36,16 +108,18 @@ const UNITS: &[(&str, f64, &str)] = &[
 pub struct Conversion {
     pub scale: f64,
     pub si: String,
+    pub dimension: Dimension,
 }
 
 /// Converts a written unit; unknown symbols are diagnostics, one per symbol.
 pub fn convert(unit: &Unit) -> Result<Conversion, Vec<Diagnostic>> {
     let mut scale = 1.0;
+    let mut dimension = Dimension::default();
     let mut numerator = Vec::new();
     let mut denominator = Vec::new();
     let mut errors = Vec::new();
     for f in &unit.factors {
-        let Some(&(_, s, si)) = UNITS.iter().find(|(sym, _, _)| *sym == f.symbol) else {
+        let Some(&(_, s, si, d)) = UNITS.iter().find(|u| u.0 == f.symbol) else {
             let known: Vec<&str> = UNITS.iter().map(|u| u.0).filter(|u| *u != "1").collect();
             errors.push(
                 Diagnostic::new(f.span, format!("unknown unit `{}`", f.symbol))
@@ -55,6 +129,7 @@ pub fn convert(unit: &Unit) -> Result<Conversion, Vec<Diagnostic>> {
             continue;
         };
         scale *= s.powi(f.power);
+        dimension = dimension.add(d, f.power);
         let spelled = match f.power.abs() {
             1 => si.to_string(),
             p => format!("{si}^{p}"),
@@ -79,7 +154,11 @@ pub fn convert(unit: &Unit) -> Result<Conversion, Vec<Diagnostic>> {
         si.push('/');
         si.push_str(&d);
     }
-    Ok(Conversion { scale, si })
+    Ok(Conversion {
+        scale,
+        si,
+        dimension,
+    })
 }
 
 #[cfg(test)]
@@ -126,6 +205,20 @@ mod tests {
         check(&[("Hz", 1)], 1.0, "Hz");
         check(&[("m", 1), ("s", -2)], 1.0, "m/s^2");
         check(&[("1", 1), ("s", -1)], 1.0, "1/s");
+    }
+
+    #[test]
+    fn dimensions_tell_a_stiffness_from_a_mass() {
+        let of = |factors: &[(&str, i32)]| convert(&unit(factors)).unwrap().dimension;
+        assert_eq!(of(&[("MN", 1), ("m", -1)]), of(&[("kg", 1), ("s", -2)]));
+        assert_eq!(
+            of(&[("kN", 1), ("s", 1), ("m", -1)]).describe(),
+            "damping coefficient (kg·s^-1)"
+        );
+        assert_eq!(of(&[("km", 1), ("h", -1)]).describe(), "speed (m·s^-1)");
+        assert_eq!(of(&[("m", 1)]).describe(), "length (m)");
+        assert_eq!(of(&[("deg", 1)]).describe(), "pure number (1)");
+        assert_eq!(of(&[("kg", 2)]).describe(), "quantity in kg^2");
     }
 
     #[test]
