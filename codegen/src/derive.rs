@@ -6,8 +6,9 @@
 //!
 //! - M_ij = ∂²T/∂q̇_i∂q̇_j
 //! - C_ij = ∂²T/∂q̇_i∂q_j − ∂²T/∂q_i∂q̇_j + ∂²E_D/∂q̇_i∂q̇_j − ∂Q_i/∂q̇_j
-//! - K_ij = −∂²T/∂q_i∂q_j + ∂²V_g/∂q_i∂q_j + ∂²E_p/∂q_i∂q_j − ∂Q_i/∂q_j
-//! - Ku_ir = −∂²E_p/∂q_i∂u_r + ∂Q_i/∂u_r,  Cu_ir = −∂²E_D/∂q̇_i∂u̇_r + ∂Q_i/∂u̇_r
+//! - K_ij = −∂²T/∂q_i∂q_j + ∂²V_g/∂q_i∂q_j + ∂²E_p/∂q_i∂q_j + ∂²E_D/∂q̇_i∂q_j − ∂Q_i/∂q_j
+//! - Ku_ir = −∂²E_p/∂q_i∂u_r − ∂²E_D/∂q̇_i∂u_r + ∂Q_i/∂u_r
+//! - Cu_ir = −∂²E_D/∂q̇_i∂u̇_r + ∂Q_i/∂u̇_r
 //! - F0_i = −∂T/∂q_i + ∂V_g/∂q_i + ∂E_p/∂q_i + ∂E_D/∂q̇_i − Q_i, at rest.
 //!
 //! Only this module and [`lower`](crate::lower) call Symbolica, always on the Symbolica thread.
@@ -114,6 +115,14 @@ pub fn derive(model: &Model) -> Result<Linear, String> {
                     (EnergyKind::Spring, Role::Q(i), Role::U(j)) => (MatrixKind::Ku, i, j, true),
                     (EnergyKind::Dissipation, Role::V(i), Role::V(j)) => {
                         (MatrixKind::C, i, j, false)
+                    }
+                    // ∂E_D/∂q̇_i of a velocity–displacement term is a force ∝ q_j (a damper
+                    // across a moving point), of a velocity–input term one ∝ u_r.
+                    (EnergyKind::Dissipation, Role::V(i), Role::Q(j)) => {
+                        (MatrixKind::K, i, j, false)
+                    }
+                    (EnergyKind::Dissipation, Role::V(i), Role::U(j)) => {
+                        (MatrixKind::Ku, i, j, true)
                     }
                     (EnergyKind::Dissipation, Role::V(i), Role::W(j)) => {
                         (MatrixKind::Cu, i, j, true)

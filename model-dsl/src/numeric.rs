@@ -72,6 +72,8 @@ pub fn linearise(model: &Model, params: &[f64]) -> Linearised {
                     }
                     (EnergyKind::Spring, Var::Q(i), Var::U(j)) => (&mut out.ku, i, j, -1.0),
                     (EnergyKind::Dissipation, Var::V(i), Var::V(j)) => (&mut out.c, i, j, 1.0),
+                    (EnergyKind::Dissipation, Var::V(i), Var::Q(j)) => (&mut out.k, i, j, 1.0),
+                    (EnergyKind::Dissipation, Var::V(i), Var::U(j)) => (&mut out.ku, i, j, -1.0),
                     (EnergyKind::Dissipation, Var::V(i), Var::W(j)) => (&mut out.cu, i, j, -1.0),
                     _ => continue,
                 };
