@@ -20,7 +20,7 @@ pub mod wheelset {
     generated!("wheelset.rs");
 }
 /// Every compiled model, sorted by name.
-pub static ALL: [&runtime::Definition; 5] = [
+pub static ALL: [&::runtime::Definition; 5] = [
     &one_dof::DEFINITION,
     &pendulum::DEFINITION,
     &quarter_car::DEFINITION,

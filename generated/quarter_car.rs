@@ -1,14 +1,14 @@
 // @generated from models/quarter_car.lag by railride's codegen — do not edit
-use runtime::CoordinateInfo;
-use runtime::Definition;
-use runtime::Direction;
-use runtime::InputInfo;
-use runtime::Interval;
-use runtime::Matrices;
-use runtime::ModelInfo;
-use runtime::Declarations;
-use runtime::Motion;
-use runtime::OutputInfo;
+use ::runtime::CoordinateInfo;
+use ::runtime::Definition;
+use ::runtime::Direction;
+use ::runtime::InputInfo;
+use ::runtime::Interval;
+use ::runtime::Matrices;
+use ::runtime::ModelInfo;
+use ::runtime::Declarations;
+use ::runtime::Motion;
+use ::runtime::OutputInfo;
 /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
 pub static DEFINITION: Definition = Definition {
     matrices,

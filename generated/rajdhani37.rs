@@ -1,19 +1,19 @@
 // @generated from models/rajdhani37.lag by railride's codegen — do not edit
-use runtime::CoordinateInfo;
-use runtime::Definition;
-use runtime::Derivatives;
-use runtime::Direction;
-use runtime::GroupInfo;
-use runtime::InputInfo;
-use runtime::Interval;
-use runtime::Matrices;
-use runtime::MatrixKind;
-use runtime::ModelInfo;
-use runtime::Declarations;
-use runtime::Motion;
-use runtime::OutputInfo;
-use runtime::PlaceInfo;
-use runtime::ReportInfo;
+use ::runtime::CoordinateInfo;
+use ::runtime::Definition;
+use ::runtime::Derivatives;
+use ::runtime::Direction;
+use ::runtime::GroupInfo;
+use ::runtime::InputInfo;
+use ::runtime::Interval;
+use ::runtime::Matrices;
+use ::runtime::MatrixKind;
+use ::runtime::ModelInfo;
+use ::runtime::Declarations;
+use ::runtime::Motion;
+use ::runtime::OutputInfo;
+use ::runtime::PlaceInfo;
+use ::runtime::ReportInfo;
 /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
 pub static DEFINITION: Definition = Definition {
     matrices,

@@ -1,16 +1,16 @@
 // @generated from models/wheelset.lag by railride's codegen — do not edit
-use runtime::CoordinateInfo;
-use runtime::Definition;
-use runtime::Derivatives;
-use runtime::Direction;
-use runtime::InputInfo;
-use runtime::Interval;
-use runtime::Matrices;
-use runtime::MatrixKind;
-use runtime::ModelInfo;
-use runtime::Declarations;
-use runtime::Motion;
-use runtime::OutputInfo;
+use ::runtime::CoordinateInfo;
+use ::runtime::Definition;
+use ::runtime::Derivatives;
+use ::runtime::Direction;
+use ::runtime::InputInfo;
+use ::runtime::Interval;
+use ::runtime::Matrices;
+use ::runtime::MatrixKind;
+use ::runtime::ModelInfo;
+use ::runtime::Declarations;
+use ::runtime::Motion;
+use ::runtime::OutputInfo;
 /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
 pub static DEFINITION: Definition = Definition {
     matrices,

@@ -22,6 +22,35 @@ macro_rules! generated {
 generated!("models.rs");
 
 /// The definition of the compiled model called `name`.
-pub fn by_name(name: &str) -> Option<&'static runtime::Definition> {
+pub fn by_name(name: &str) -> Option<&'static ::runtime::Definition> {
     ALL.iter().copied().find(|d| d.info.name == name)
+}
+
+/// The generator's edge cases of tests/models/ (a model named `runtime`, names that are Rust
+/// keywords, a model without parameters), compiled into the unit tests so that the generated
+/// code of each must compile.
+#[cfg(all(test, feature = "codegen"))]
+#[allow(dead_code)]
+mod edge_cases {
+    macro_rules! generated {
+        ($file:literal) => {
+            include!(concat!(env!("OUT_DIR"), "/edge/", $file));
+        };
+    }
+
+    generated!("models.rs");
+
+    #[test]
+    fn every_edge_case_assembles_finite_matrices() {
+        assert_eq!(ALL.len(), 3);
+        for definition in ALL {
+            let model = ::runtime::Model::new(definition);
+            let matrices = model.matrices();
+            assert!(matrices.check().is_ok(), "{}", definition.info.name);
+            assert_eq!(matrices.m.nrows(), 1, "{}", definition.info.name);
+        }
+        let keywords = runtime::Params::DEFAULTS;
+        assert_eq!((keywords.r#gen, keywords.r#type), (2.0, 3000.0));
+        assert!(no_parameters::Params::DEFAULTS.values().is_empty());
+    }
 }

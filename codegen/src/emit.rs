@@ -28,7 +28,7 @@ pub fn model_module(model: &Model, linear: &Linear, source_path: &str) -> Result
     let definition = definition(model, linear, functions, constants);
     // One `use` per name: each line then reads as an import, not as code.
     let tokens = quote! {
-        #(use runtime::#imports;)*
+        #(use ::runtime::#imports;)*
 
         #definition
         #params
@@ -45,7 +45,8 @@ pub fn index(models: &[(String, String)]) -> Result<String, String> {
         let ident = ident(name);
         let file = format!("{name}.rs");
         let doc = format!(" {description} (`models/{name}.lag`).");
-        quote! { #[doc = #doc] pub mod #ident { generated!(#file); } }
+        let allow = allow_case(name);
+        quote! { #[doc = #doc] #allow pub mod #ident { generated!(#file); } }
     });
     let definitions = models.iter().map(|(name, _)| {
         let ident = ident(name);
@@ -56,7 +57,7 @@ pub fn index(models: &[(String, String)]) -> Result<String, String> {
         #(#modules)*
 
         /// Every compiled model, sorted by name.
-        pub static ALL: [&runtime::Definition; #count] = [#(#definitions),*];
+        pub static ALL: [&::runtime::Definition; #count] = [#(#definitions),*];
     };
     pretty(tokens, "models/*.lag")
 }
@@ -226,9 +227,16 @@ fn params_struct(model: &Model) -> TokenStream {
         let ident = ident(&p.name);
         quote! { self.#ident }
     });
+    let allow = model
+        .params
+        .iter()
+        .map(|p| allow_case(&p.name))
+        .find(|a| !a.is_empty())
+        .unwrap_or_default();
     quote! {
         /// Parameter values in SI units, for tests and programs that set them by name.
         #[derive(Clone, Debug, PartialEq)]
+        #allow
         pub struct Params {
             #(#fields),*
         }
@@ -353,6 +361,7 @@ fn derivative_parts(
         if !positions.is_empty() {
             calls.push(quote! { d.set_positions(&[#(#positions),*]); });
         }
+        let allow = allow_case(&model.params[index].name);
         let name = format_ident!("d_{}", model.params[index].name);
         let doc = format!(
             " The entries of ∂/∂{} that depend on the parameters, at `p`.",
@@ -360,6 +369,7 @@ fn derivative_parts(
         );
         functions.push(quote! {
             #[doc = #doc]
+            #allow
             pub fn #name(#p: &[f64], d: &mut Derivatives) {
                 #(#lets)*
                 #(#calls)*
@@ -402,6 +412,16 @@ const RUST_KEYWORDS: &[&str] = &[
     "abstract", "become", "box", "do", "final", "gen", "macro", "override", "priv", "try",
     "typeof", "unsized", "virtual", "yield",
 ];
+
+/// `#[allow(non_snake_case)]` for an item named after a model name with capitals (`K_s`), which
+/// the model language allows; nothing otherwise.
+fn allow_case(name: &str) -> TokenStream {
+    if name.chars().any(|c| c.is_ascii_uppercase()) {
+        quote! { #[allow(non_snake_case)] }
+    } else {
+        TokenStream::new()
+    }
+}
 
 /// A Rust identifier for a model name: raw if it is a Rust keyword.
 fn ident(name: &str) -> Ident {

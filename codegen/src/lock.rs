@@ -28,6 +28,12 @@ fn worker() -> &'static Mutex<Sender<Job>> {
         std::thread::Builder::new()
             .name("symbolica".into())
             .spawn(move || {
+                // Symbolica reports what it cannot compute (0⁻¹, 0⁰) as tracing warnings; they
+                // go to standard error, so that standard output carries only what the program
+                // prints. Another subscriber set before this one is kept.
+                let _ = tracing_subscriber::fmt()
+                    .with_writer(std::io::stderr)
+                    .try_init();
                 // Held, not dropped, for the life of the process: Symbolica's thread allowance
                 // stays in use while this thread lives.
                 let _lock = take_file_lock();

@@ -148,3 +148,72 @@ fn model_name_must_match_the_file() {
         "the model is named `other`",
     );
 }
+
+#[test]
+fn a_term_undefined_at_rest_is_located_and_the_rest_of_its_line_kept_apart() {
+    // The case: the tilt helper divides by its zero arm, which used to empty K silently.
+    let report = error_of(&format!(
+        "{BASE}coord ph pitch of b \"ph\"\nkinetic 1/2*m*der(ph)^2\ndef tilt(d, arm) = d/arm\nspring 1/2*k*z^2 + 1/2*k*(ph - tilt(z, 0))^2\n"
+    ));
+    assert_points_at(
+        &report,
+        10,
+        20,
+        "spring 1/2*k*z^2 + 1/2*k*(ph - tilt(z, 0))^2",
+        "this term of the spring energy is not defined at rest: division by zero",
+    );
+    assert!(
+        report.contains("`0` is zero at the default parameter values"),
+        "{report}"
+    );
+    for (term, message) in [
+        ("1/2*k/(k-k)*z^2", "division by zero"),
+        ("1/2*k*0^0*z^2", "0^0 is undefined"),
+        ("k*sqrt(z)", "the square root of zero at rest"),
+        ("k*ln(z)", "the logarithm of zero at rest"),
+        ("k/z", "division by zero at rest"),
+        ("k*z^0.5", "a fractional power of zero at rest"),
+        ("k*(1 - sin(z)/z)", "0/0 at rest"),
+    ] {
+        let report = error_of(&format!("{BASE}spring 1/2*k*z^2 + {term}\n"));
+        assert_points_at(
+            &report,
+            7,
+            20,
+            &format!("spring 1/2*k*z^2 + {term}"),
+            message,
+        );
+        assert!(!report.contains("internal error"), "{report}");
+    }
+}
+
+#[test]
+fn a_matrix_entry_that_is_not_finite_at_the_defaults_is_an_error() {
+    // Each term is finite; their sum overflows.
+    let report = error_of(&format!("{BASE}spring 1e308*z^2 + 1e308*z^2\n"));
+    assert!(
+        report.contains("K[z][z] is inf at the default parameter values"),
+        "{report}"
+    );
+}
+
+#[test]
+fn a_hyphen_in_a_name_is_named() {
+    let report = error_of(&BASE.replace("coord z ", "coord my-z "));
+    assert_points_at(
+        &report,
+        5,
+        7,
+        "coord my-z vertical of b \"z\"",
+        "`my-z` is not a name: `-` is not allowed in names",
+    );
+    assert!(report.contains("write `my_z` instead"), "{report}");
+}
+
+#[test]
+fn a_byte_order_mark_is_not_an_error() {
+    let with_bom = format!("\u{feff}{BASE}");
+    assert!(codegen::generate("models/bad.lag", &with_bom).is_ok());
+    let report = error_of(&format!("\u{feff}{BASE}spring 1/2*kk*z^2\n"));
+    assert_points_at(&report, 7, 12, "spring 1/2*kk*z^2", "unknown name `kk`");
+}

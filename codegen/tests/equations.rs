@@ -74,3 +74,29 @@ fn the_numeric_linearisation_agrees_on_mixed_dissipation() {
     assert_eq!(numeric.ku[0][0], -2.0 * c);
     assert_eq!(numeric.k[1][1], 0.0);
 }
+
+#[test]
+fn literals_beyond_machine_integers_are_exact() {
+    // 1e40, 1e-40 and 2^200 do not fit an i128 (nor, the last two, a u64 fraction); each entry
+    // is exact: K[z][z] = k + 1e40, K[y][y] = 1e-40·k + 2^200.
+    let (linear, p) = derived(&format!(
+        "{TWO_MASSES}spring 1/2*(300 + 1e40)*z^2 + 1/2*(1e-40*300 + 2^200)*y^2\n"
+    ));
+    let k = entries(&linear, &p, MatrixKind::K);
+    assert_eq!(
+        k,
+        [(0, 0, 300.0 + 1e40), (1, 1, 1e-40 * 300.0 + 2f64.powi(200))]
+    );
+}
+
+#[test]
+fn a_huge_power_of_a_parameter_is_not_cut_to_a_machine_integer() {
+    // b^4294967298 with b = 1 is 1, but at b = 1/2 it is 0, not (1/2)^2 as a cast to i32 gave.
+    let (linear, mut p) = derived(&format!(
+        "{TWO_MASSES}param base = 1 \"base\"\nspring 1/2*c*base^4294967298*z^2\n"
+    ));
+    assert_eq!(entries(&linear, &p, MatrixKind::K), [(0, 0, 300.0)]);
+    let b = p.len() - 1;
+    p[b] = 0.5;
+    assert_eq!(entries(&linear, &p, MatrixKind::K), [(0, 0, 0.0)]);
+}

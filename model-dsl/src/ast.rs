@@ -8,6 +8,9 @@ use crate::span::Span;
 #[derive(Clone, Debug, PartialEq)]
 pub struct File {
     pub items: Vec<Item>,
+    /// Whether a `model` line was written, even one with a syntax error (so that its absence
+    /// is not reported as well).
+    pub has_model_keyword: bool,
 }
 
 /// A name as written, possibly with `{var}` template parts.

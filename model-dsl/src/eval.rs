@@ -249,9 +249,10 @@ fn powi<N: Scalar>(x: N, n: i32) -> N {
 mod tests {
     use super::*;
     use crate::model::Number;
+    use std::sync::Arc;
 
-    fn num(v: f64) -> Box<Expr> {
-        Box::new(Expr::Number(Number {
+    fn num(v: f64) -> Arc<Expr> {
+        Arc::new(Expr::Number(Number {
             value: v,
             text: v.to_string(),
         }))
@@ -260,9 +261,9 @@ mod tests {
     #[test]
     fn der_is_the_chain_rule_along_the_velocities() {
         // der(q0^2 * cos(q1)) = 2 q0 v0 cos(q1) - q0^2 sin(q1) v1
-        let e = Expr::Der(Box::new(Expr::Mul(
-            Box::new(Expr::Pow(Box::new(Expr::Coord(0)), num(2.0))),
-            Box::new(Expr::Call(Function::Cos, Box::new(Expr::Coord(1)))),
+        let e = Expr::Der(Arc::new(Expr::Mul(
+            Arc::new(Expr::Pow(Arc::new(Expr::Coord(0)), num(2.0))),
+            Arc::new(Expr::Call(Function::Cos, Arc::new(Expr::Coord(1)))),
         )));
         let (q0, q1, v0, v1) = (0.3, 0.7, 1.1, -0.4);
         let s = State {

@@ -102,7 +102,8 @@ fn is_name_char(c: char) -> bool {
 pub fn lex(source: &str, diagnostics: &mut Vec<Diagnostic>) -> Vec<Token> {
     let bytes = source.as_bytes();
     let mut tokens = Vec::new();
-    let mut i = 0;
+    // A UTF-8 byte-order mark, as some editors write, is not part of the model.
+    let mut i = if source.starts_with('\u{feff}') { 3 } else { 0 };
     while i < source.len() {
         let c = source[i..].chars().next().unwrap_or('\0');
         let start = i;
@@ -149,15 +150,34 @@ pub fn lex(source: &str, diagnostics: &mut Vec<Diagnostic>) -> Vec<Token> {
         if c.is_ascii_digit() || (c == '.' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit)) {
             i = lex_number(source, i);
             let text = &source[start..i];
-            match text.parse::<f64>() {
-                Ok(v) if v.is_finite() => tokens.push(Token {
-                    kind: TokenKind::Number(v, text.to_string()),
-                    span: Span::new(start, i),
-                }),
-                _ => diagnostics.push(
-                    Diagnostic::new(Span::new(start, i), format!("malformed number `{text}`"))
-                        .with_label("not a finite decimal number"),
+            let span = Span::new(start, i);
+            let refused = match text.parse::<f64>() {
+                _ if exact_digits(text) > MAX_LITERAL_DIGITS => Some(
+                    Diagnostic::new(span, format!("number `{text}` is too long")).with_label(
+                        format!(
+                            "its exact value needs more than {MAX_LITERAL_DIGITS} digits; write at most about 1e300"
+                        ),
+                    ),
                 ),
+                Ok(v) if v.is_finite() => {
+                    tokens.push(Token {
+                        kind: TokenKind::Number(v, text.to_string()),
+                        span,
+                    });
+                    None
+                }
+                _ => Some(
+                    Diagnostic::new(span, format!("number `{text}` is too large"))
+                        .with_label("beyond the range of double precision (about 1.8e308)"),
+                ),
+            };
+            if let Some(d) = refused {
+                diagnostics.push(d);
+                // A stand-in, so that the parser goes on without errors of its own here.
+                tokens.push(Token {
+                    kind: TokenKind::Number(0.0, "0".into()),
+                    span,
+                });
             }
             continue;
         }
@@ -196,6 +216,37 @@ pub fn lex(source: &str, diagnostics: &mut Vec<Diagnostic>) -> Vec<Token> {
         span: Span::new(source.len(), source.len()),
     });
     tokens
+}
+
+/// Most decimal digits the exact fraction of a number literal may have (numerator or
+/// denominator): enough for any value a double holds, and a guard against `0e999999999`.
+pub const MAX_LITERAL_DIGITS: u64 = 700;
+
+/// The digits of the larger of numerator and denominator of a literal's exact fraction
+/// (`1.5e3` = 1500/1: 4; `2.5e-2` = 25/1000: 4), saturating.
+fn exact_digits(text: &str) -> u64 {
+    let text = text.to_ascii_lowercase();
+    let (mantissa, exponent) = match text.split_once('e') {
+        Some((m, e)) => {
+            let (negative, digits) = match e.strip_prefix('-') {
+                Some(d) => (true, d),
+                None => (false, e.strip_prefix('+').unwrap_or(e)),
+            };
+            // Saturates: an exponent of more than 18 digits is too long either way.
+            let magnitude = digits.parse::<i64>().unwrap_or(i64::MAX);
+            (m, if negative { -magnitude } else { magnitude })
+        }
+        None => (text.as_str(), 0),
+    };
+    let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    if !int.chars().chain(frac.chars()).any(|c| c != '0') {
+        return 1;
+    }
+    let digits = (int.len() + frac.len()) as i64;
+    let scale = exponent.saturating_sub(frac.len() as i64);
+    let numerator = digits.saturating_add(scale.max(0));
+    let denominator = scale.min(0).saturating_neg().saturating_add(1);
+    numerator.max(denominator) as u64
 }
 
 /// Scans digits, an optional fraction and an optional exponent; returns the end offset.
@@ -333,6 +384,29 @@ mod tests {
         assert_eq!(k[0], TokenKind::Number(1.5e-3, "1.5e-3".into()));
         assert_eq!(k[1], TokenKind::Str("a \"b\"".into()));
         assert_eq!(k[2], TokenKind::Number(2.0, "2".into()));
+    }
+
+    #[test]
+    fn literals_of_any_size_within_double_precision_are_taken() {
+        assert_eq!(exact_digits("1.5e3"), 4);
+        assert_eq!(exact_digits("2.5e-2"), 4);
+        assert_eq!(exact_digits("0e999999999"), 1);
+        assert_eq!(exact_digits("1e999999999999999999999"), i64::MAX as u64);
+        assert_eq!(kinds("1e40")[0], TokenKind::Number(1e40, "1e40".into()));
+        assert_eq!(
+            kinds("1e-300")[0],
+            TokenKind::Number(1e-300, "1e-300".into())
+        );
+        let mut d = Vec::new();
+        lex("1e-999999999 1e400", &mut d);
+        assert_eq!(d.len(), 2, "{d:?}");
+        assert_eq!(d[0].message, "number `1e-999999999` is too long");
+        assert_eq!(d[1].message, "number `1e400` is too large");
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_skipped() {
+        assert_eq!(kinds("\u{feff}model"), kinds("model"));
     }
 
     #[test]

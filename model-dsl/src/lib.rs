@@ -1,7 +1,8 @@
 //! The energy DSL of railride: a model written as kinetic, gravitational and spring energy,
 //! Rayleigh dissipation and generalised forces. This crate lexes, parses and resolves a model
-//! file into a [`Model`] (names bound, loops and helpers expanded, units in SI) and reports
-//! every problem of a file at once as [`Diagnostics`] with file:line:col. It knows no computer
+//! file into a [`Model`] (names bound, loops and helpers expanded, units in SI), checks that
+//! every term is defined at rest ([`rest`]), and reports every problem of a file at once as
+//! [`Diagnostics`] with file:line:col. It knows no computer
 //! algebra; [`numeric`] linearises a model with dual numbers as an independent check.
 //!
 //! The language is described in `docs/dsl.md`.
@@ -14,6 +15,7 @@ pub mod model;
 pub mod numeric;
 pub mod parser;
 pub mod resolve;
+pub mod rest;
 pub mod span;
 pub mod units;
 pub mod vocabulary;
@@ -31,6 +33,9 @@ pub fn parse_model(file: &str, source: &str) -> Result<Model, Diagnostics> {
     let ast = parser::parse(&tokens, &mut diagnostics);
     // Resolution runs even after syntax errors, so unknown names etc. are reported together.
     let model = resolve::resolve(&ast, &mut diagnostics);
+    if diagnostics.is_empty() {
+        diagnostics = rest::check(&model);
+    }
     if diagnostics.is_empty() {
         Ok(model)
     } else {

@@ -2,6 +2,9 @@
 //! declaration. This is what the generator differentiates and what the numeric checker
 //! evaluates. Quantities are in SI units.
 
+use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
+
 use crate::ast::EnergyKind;
 use crate::span::Span;
 use crate::vocabulary::{Direction, Interval, Motion};
@@ -116,6 +119,16 @@ pub struct Output {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Energy {
     pub kind: EnergyKind,
+    /// The sum of the terms.
+    pub value: Expr,
+    /// The terms as written (`a + b - c`: `a`, `b`, `-c`), for messages about one of them.
+    pub terms: Vec<EnergyTerm>,
+    pub span: Span,
+}
+
+/// One term of an energy.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnergyTerm {
     pub value: Expr,
     pub span: Span,
 }
@@ -182,6 +195,9 @@ impl Number {
             None => (text.clone(), 0),
         };
         let (int, frac) = mantissa.split_once('.').unwrap_or((&mantissa, ""));
+        if !int.chars().chain(frac.chars()).any(|c| c != '0') {
+            return ("0".into(), "1".into());
+        }
         let mut digits = format!("{int}{frac}");
         let mut scale = exponent - frac.len() as i64;
         let trimmed = digits.trim_start_matches('0');
@@ -199,7 +215,9 @@ impl Number {
     }
 }
 
-/// A resolved scalar expression.
+/// A resolved scalar expression. Sub-expressions are shared (`Arc`), so a `let` used many times
+/// or a helper's argument is one node however often it appears: the tree it stands for may be
+/// far larger than the memory it takes (see [`Expr::size`]).
 #[derive(Clone, Debug, PartialEq)]
 pub enum Expr {
     Number(Number),
@@ -210,32 +228,73 @@ pub enum Expr {
     /// Index into [`Model::inputs`]: a prescribed displacement.
     Input(usize),
     /// The time derivative of a sub-expression (velocities by the chain rule).
-    Der(Box<Expr>),
-    Neg(Box<Expr>),
-    Add(Box<Expr>, Box<Expr>),
-    Sub(Box<Expr>, Box<Expr>),
-    Mul(Box<Expr>, Box<Expr>),
-    Div(Box<Expr>, Box<Expr>),
-    Pow(Box<Expr>, Box<Expr>),
-    Call(Function, Box<Expr>),
+    Der(Arc<Expr>),
+    Neg(Arc<Expr>),
+    Add(Arc<Expr>, Arc<Expr>),
+    Sub(Arc<Expr>, Arc<Expr>),
+    Mul(Arc<Expr>, Arc<Expr>),
+    Div(Arc<Expr>, Arc<Expr>),
+    Pow(Arc<Expr>, Arc<Expr>),
+    Call(Function, Arc<Expr>),
 }
 
 impl Expr {
-    /// Calls `f` on this node and every node below it.
+    /// Calls `f` on this node and every distinct node below it: a shared sub-expression is
+    /// visited once, however often it appears.
     pub fn visit(&self, f: &mut impl FnMut(&Expr)) {
-        f(self);
-        match self {
-            Expr::Number(_) | Expr::Param(_) | Expr::Coord(_) | Expr::Input(_) => {}
-            Expr::Der(e) | Expr::Neg(e) | Expr::Call(_, e) => e.visit(f),
-            Expr::Add(a, b)
-            | Expr::Sub(a, b)
-            | Expr::Mul(a, b)
-            | Expr::Div(a, b)
-            | Expr::Pow(a, b) => {
-                a.visit(f);
-                b.visit(f);
+        fn walk(e: &Expr, f: &mut impl FnMut(&Expr), seen: &mut HashSet<*const Expr>) {
+            f(e);
+            let mut child = |c: &Arc<Expr>| {
+                if seen.insert(Arc::as_ptr(c)) {
+                    walk(c, f, seen);
+                }
+            };
+            match e {
+                Expr::Number(_) | Expr::Param(_) | Expr::Coord(_) | Expr::Input(_) => {}
+                Expr::Der(a) | Expr::Neg(a) | Expr::Call(_, a) => child(a),
+                Expr::Add(a, b)
+                | Expr::Sub(a, b)
+                | Expr::Mul(a, b)
+                | Expr::Div(a, b)
+                | Expr::Pow(a, b) => {
+                    child(a);
+                    child(b);
+                }
             }
         }
+        walk(self, f, &mut HashSet::new());
+    }
+
+    /// The number of nodes of the expression written out as a tree, every shared sub-expression
+    /// counted as often as it appears; saturates at `u64::MAX`. Takes time in proportion to the
+    /// distinct nodes, not to the size.
+    pub fn size(&self) -> u64 {
+        fn walk(e: &Expr, memo: &mut HashMap<*const Expr, u64>) -> u64 {
+            let children: Vec<&Arc<Expr>> = match e {
+                Expr::Number(_) | Expr::Param(_) | Expr::Coord(_) | Expr::Input(_) => vec![],
+                Expr::Der(a) | Expr::Neg(a) | Expr::Call(_, a) => vec![a],
+                Expr::Add(a, b)
+                | Expr::Sub(a, b)
+                | Expr::Mul(a, b)
+                | Expr::Div(a, b)
+                | Expr::Pow(a, b) => vec![a, b],
+            };
+            let mut total: u64 = 1;
+            for child in children {
+                let key = Arc::as_ptr(child);
+                let size = match memo.get(&key) {
+                    Some(&s) => s,
+                    None => {
+                        let s = walk(child, memo);
+                        memo.insert(key, s);
+                        s
+                    }
+                };
+                total = total.saturating_add(size);
+            }
+            total
+        }
+        walk(self, &mut HashMap::new())
     }
 
     /// Whether any node satisfies `p`.
@@ -266,5 +325,7 @@ mod tests {
         assert_eq!(frac("7.5848e6"), ("7584800".into(), "1".into()));
         assert_eq!(frac("2.5E-2"), ("25".into(), "1000".into()));
         assert_eq!(frac("0"), ("0".into(), "1".into()));
+        assert_eq!(frac("0e300"), ("0".into(), "1".into()));
+        assert_eq!(frac("1e-40"), ("1".into(), format!("1{}", "0".repeat(40))));
     }
 }

@@ -63,7 +63,11 @@ pub fn parse(tokens: &[Token], diagnostics: &mut Vec<Diagnostic>) -> File {
         diagnostics,
     };
     let items = p.items(false);
-    File { items }
+    let has_model_keyword = tokens.iter().any(|t| t.plain_name() == Some("model"));
+    File {
+        items,
+        has_model_keyword,
+    }
 }
 
 /// Parses a quantity such as `25 kN/m`, `160km/h` or `0.5`: a number and an optional unit.
@@ -699,6 +703,7 @@ impl Parser<'_> {
                     );
                 }
                 self.bump();
+                self.no_hyphen(t.span)?;
                 Ok(Name {
                     parts: parts.clone(),
                     span: t.span,
@@ -706,6 +711,33 @@ impl Parser<'_> {
             }
             _ => self.expected(what),
         }
+    }
+
+    /// Refuses a declared name written with a hyphen (`my-model`): the lexer reads it as a name,
+    /// `-` and more, which would otherwise give a confusing error further on.
+    fn no_hyphen(&mut self, name: Span) -> PResult<()> {
+        let mut end = name.end;
+        let mut at = self.pos;
+        while let (Some(minus), Some(next)) = (self.tokens.get(at), self.tokens.get(at + 1))
+            && minus.kind == TokenKind::Minus
+            && minus.span.start == end
+            && next.span.start == minus.span.end
+            && matches!(next.kind, TokenKind::Name(_) | TokenKind::Number(..))
+        {
+            end = next.span.end;
+            at += 2;
+        }
+        if end == name.end {
+            return Ok(());
+        }
+        let span = Span::new(name.start, end);
+        let written = self.source_text(span);
+        self.pos = at;
+        self.error(
+            span,
+            format!("`{written}` is not a name: `-` is not allowed in names"),
+            &format!("write `{}` instead", written.replace('-', "_")),
+        )
     }
 
     /// The name of a group or place: any plain identifier, keywords included, since these names

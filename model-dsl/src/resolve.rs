@@ -4,6 +4,7 @@
 //! kinetic energy, names declared once and before use). Every problem is collected.
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 use crate::ast::{self, EnergyKind, ExprKind, Item, Iter, Value};
 use crate::diagnostic::Diagnostic;
@@ -15,6 +16,15 @@ use crate::vocabulary::{Direction, Interval, Motion};
 
 /// Most iterations one loop or sum may make; guards against `1..=1000000000` typos.
 const MAX_ITERATIONS: i64 = 10_000;
+/// Most iterations all loops and sums of a file may make together, so nested loops cannot
+/// multiply past what a model needs (a 10 000-coordinate chain takes a few times 10 000).
+const MAX_TOTAL_ITERATIONS: u64 = 100_000;
+/// Most operations one expression may have once its `let`s and helpers are written out: far
+/// above any vehicle model (the 37-coordinate coach's largest has 159), far below what would
+/// exhaust the computer algebra.
+pub const MAX_EXPRESSION_SIZE: u64 = 1_000_000;
+/// Most operations all energies, forces and outputs of a model may have together.
+pub const MAX_MODEL_SIZE: u64 = 5_000_000;
 /// Deepest chain of helper calls; guards against a helper that calls itself.
 const MAX_CALL_DEPTH: usize = 64;
 
@@ -24,6 +34,8 @@ enum Global {
     Model,
     Param(usize),
     Let(Expr),
+    /// A `let` whose value was refused (already reported): uses of it report nothing more.
+    Refused,
     Def(usize),
     Body(usize),
     Coord(usize),
@@ -36,7 +48,7 @@ impl Global {
         match self {
             Global::Model => "the model's name",
             Global::Param(_) => "a parameter",
-            Global::Let(_) => "a derived quantity",
+            Global::Let(_) | Global::Refused => "a derived quantity",
             Global::Def(_) => "a helper definition",
             Global::Body(_) => "a body",
             Global::Coord(_) => "a coordinate",
@@ -84,6 +96,10 @@ struct Resolver {
     defs: Vec<DefInfo>,
     scope: Scope,
     diagnostics: Vec<Diagnostic>,
+    /// Iterations of every loop and sum so far, against [`MAX_TOTAL_ITERATIONS`].
+    iterations: u64,
+    /// Operations of every energy, force and output so far, against [`MAX_MODEL_SIZE`].
+    size: u64,
 }
 
 /// Resolves a parsed file into a model; `diagnostics` receives every problem found.
@@ -110,11 +126,13 @@ pub fn resolve(file: &ast::File, diagnostics: &mut Vec<Diagnostic>) -> Model {
         defs: Vec::new(),
         scope: Vec::new(),
         diagnostics: Vec::new(),
+        iterations: 0,
+        size: 0,
     };
     for item in &file.items {
         r.item(item);
     }
-    if !r.has_model_line {
+    if !r.has_model_line && !file.has_model_keyword {
         r.diagnostics.push(
             Diagnostic::new(Span::new(0, 0), "the file has no `model` line")
                 .with_label("expected `model NAME \"description\"`"),
@@ -340,9 +358,10 @@ impl Resolver {
             Item::Let { name, value } => {
                 let Some(n) = self.name(name) else { return };
                 let ctx = Context::plain();
-                if let Some(e) = self.expr(value, ctx) {
-                    self.declare(n, Global::Let(e), name.span);
-                }
+                let e = self
+                    .expr(value, ctx)
+                    .and_then(|e| self.bounded(e, value.span, false));
+                self.declare(n, e.map_or(Global::Refused, Global::Let), name.span);
             }
             Item::Def { name, params, body } => {
                 let Some(n) = self.name(name) else { return };
@@ -385,7 +404,9 @@ impl Resolver {
                     params_only: true,
                     ..Context::plain()
                 };
-                let position = self.expr(position, ctx);
+                let position = self
+                    .expr(position, ctx)
+                    .and_then(|e| self.bounded(e, position.span, false));
                 let (Some(direction), Some(position)) = (direction, position) else {
                     return;
                 };
@@ -414,7 +435,9 @@ impl Resolver {
                     in_der: true,
                     ..Context::plain()
                 };
-                let value = self.expr(value, ctx);
+                let value = self
+                    .expr(value, ctx)
+                    .and_then(|e| self.bounded(e, value.span, true));
                 let (Some(direction), Some(value)) = (direction, value) else {
                     return;
                 };
@@ -442,10 +465,31 @@ impl Resolver {
                     no_inputs: matches!(kind, EnergyKind::Kinetic | EnergyKind::Gravity),
                     ..Context::plain()
                 };
-                if let Some(e) = self.expr(value, ctx) {
+                // Resolved term by term, so a term that fails later (undefined at rest, too
+                // large) is reported where it is written.
+                let mut terms = Vec::new();
+                let mut ok = true;
+                for (negated, term) in top_level_terms(value) {
+                    let resolved = self
+                        .expr(term, ctx)
+                        .and_then(|e| self.bounded(e, term.span, true));
+                    match resolved {
+                        Some(e) if negated => terms.push(EnergyTerm {
+                            value: Expr::Neg(Arc::new(e)),
+                            span: term.span,
+                        }),
+                        Some(e) => terms.push(EnergyTerm {
+                            value: e,
+                            span: term.span,
+                        }),
+                        None => ok = false,
+                    }
+                }
+                if ok {
                     self.model.energies.push(Energy {
                         kind: *kind,
-                        value: e,
+                        value: balanced_sum(terms.iter().map(|t| t.value.clone()).collect()),
+                        terms,
                         span: keyword.to(value.span),
                     });
                 }
@@ -468,7 +512,9 @@ impl Resolver {
                         None
                     }
                 };
-                let value_expr = self.expr(value, Context::plain());
+                let value_expr = self
+                    .expr(value, Context::plain())
+                    .and_then(|e| self.bounded(e, value.span, true));
                 if let (Some(coord_index), Some(e)) = (target, value_expr) {
                     self.model.forces.push(Force {
                         coord: coord_index,
@@ -802,8 +848,64 @@ impl Resolver {
         best.map(|(_, n)| n.clone())
     }
 
+    /// `e` if it is within [`MAX_EXPRESSION_SIZE`] (and, for a part of the equations of motion,
+    /// within what is left of [`MAX_MODEL_SIZE`]); else `None` after an error at `span`.
+    fn bounded(&mut self, e: Expr, span: Span, counts: bool) -> Option<Expr> {
+        let size = e.size();
+        if size > MAX_EXPRESSION_SIZE {
+            self.error(
+                span,
+                "expression too large",
+                format!(
+                    "{} operations once its `let`s and helpers are written out; at most {MAX_EXPRESSION_SIZE}",
+                    if size == u64::MAX {
+                        "more than 10^19".to_string()
+                    } else {
+                        size.to_string()
+                    }
+                ),
+            );
+            return None;
+        }
+        if counts {
+            self.size += size;
+            if self.size > MAX_MODEL_SIZE {
+                if self.size - size <= MAX_MODEL_SIZE {
+                    self.error(
+                        span,
+                        "the model is too large",
+                        format!(
+                            "its energies, forces and outputs pass {MAX_MODEL_SIZE} operations here"
+                        ),
+                    );
+                }
+                return None;
+            }
+        }
+        Some(e)
+    }
+
     /// The rows of values a loop or sum runs over.
     fn iterate(&mut self, iter: &Iter, arity: usize) -> Option<Vec<Vec<Local>>> {
+        let (count, span) = match iter {
+            Iter::Range { from, to, span } => (to.saturating_sub(*from).saturating_add(1), *span),
+            Iter::List { elements, span } => (elements.len() as i64, *span),
+        };
+        let before = self.iterations;
+        self.iterations = self.iterations.saturating_add(count.max(0) as u64);
+        if self.iterations > MAX_TOTAL_ITERATIONS {
+            // Reported once, at the loop that passes the budget; later loops just stop.
+            if before <= MAX_TOTAL_ITERATIONS {
+                self.error(
+                    span,
+                    "too many loop iterations",
+                    format!(
+                        "the loops and sums of this file would run more than {MAX_TOTAL_ITERATIONS} times in all"
+                    ),
+                );
+            }
+            return None;
+        }
         match iter {
             Iter::Range { from, to, span } => {
                 if to.saturating_sub(*from) >= MAX_ITERATIONS {
@@ -860,7 +962,7 @@ impl Resolver {
         let bin = |r: &mut Self, a: &ast::Expr, b: &ast::Expr| {
             let a = r.expr(a, ctx);
             let b = r.expr(b, ctx);
-            Some((Box::new(a?), Box::new(b?)))
+            Some((Arc::new(a?), Arc::new(b?)))
         };
         Some(match &e.kind {
             ExprKind::Number(v, text) => Expr::Number(Number {
@@ -868,7 +970,7 @@ impl Resolver {
                 text: text.clone(),
             }),
             ExprKind::Name(name) => return self.name_expr(name, ctx),
-            ExprKind::Neg(inner) => Expr::Neg(Box::new(self.expr(inner, ctx)?)),
+            ExprKind::Neg(inner) => Expr::Neg(Arc::new(self.expr(inner, ctx)?)),
             ExprKind::Binary(op, a, b) => {
                 let (a, b) = bin(self, a, b)?;
                 match op {
@@ -912,7 +1014,7 @@ impl Resolver {
                     in_der: true,
                     ..ctx
                 };
-                Expr::Der(Box::new(self.expr(inner, inner_ctx)?))
+                Expr::Der(Arc::new(self.expr(inner, inner_ctx)?))
             }
             ExprKind::Call(name, args) => return self.call(e.span, name, args, ctx),
             ExprKind::Sum { var, iter, body } => {
@@ -968,6 +1070,7 @@ impl Resolver {
         let e = match global {
             Global::Param(i) => Expr::Param(i),
             Global::Let(e) => e,
+            Global::Refused => return None,
             Global::Coord(i) => Expr::Coord(i),
             Global::Input(i) => Expr::Input(i),
             other => {
@@ -1039,7 +1142,7 @@ impl Resolver {
                 );
                 return None;
             }
-            return Some(Expr::Call(*f, Box::new(self.expr(&args[0], ctx)?)));
+            return Some(Expr::Call(*f, Arc::new(self.expr(&args[0], ctx)?)));
         }
         let index = match self.globals.get(&n) {
             Some((Global::Def(i), _)) => *i,
@@ -1129,6 +1232,23 @@ fn is_identifier(name: &str) -> bool {
         && !matches!(name, "_" | "self" | "Self" | "super" | "crate")
 }
 
+/// The terms of a sum as written, `a + b - c` → `a`, `b`, `-c` (with whether each is negated).
+fn top_level_terms(e: &ast::Expr) -> Vec<(bool, &ast::Expr)> {
+    match &e.kind {
+        ExprKind::Binary(ast::BinOp::Add, a, b) => {
+            let mut terms = top_level_terms(a);
+            terms.extend(top_level_terms(b));
+            terms
+        }
+        ExprKind::Binary(ast::BinOp::Sub, a, b) => {
+            let mut terms = top_level_terms(a);
+            terms.extend(top_level_terms(b).into_iter().map(|(n, t)| (!n, t)));
+            terms
+        }
+        _ => vec![(false, e)],
+    }
+}
+
 /// The sum of `terms` as a balanced tree, so a long `sum` does not make a deep expression.
 fn balanced_sum(mut terms: Vec<Expr>) -> Expr {
     match terms.len() {
@@ -1136,7 +1256,7 @@ fn balanced_sum(mut terms: Vec<Expr>) -> Expr {
         1 => terms.pop().unwrap_or(Expr::Number(Number::integer(0))),
         n => {
             let right = terms.split_off(n / 2);
-            Expr::Add(Box::new(balanced_sum(terms)), Box::new(balanced_sum(right)))
+            Expr::Add(Arc::new(balanced_sum(terms)), Arc::new(balanced_sum(right)))
         }
     }
 }
