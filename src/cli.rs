@@ -279,10 +279,35 @@ impl OutputArgs {
     }
 }
 
-/// Prints one JSON object.
+/// Prints one JSON object, refusing one that holds `null`: every key of railride's JSON holds a
+/// value, and serde writes a NaN or an infinity as `null`, so a `null` is a figure that does not
+/// exist and must not reach a script as if it did.
 pub fn print_json(value: &impl Serialize) -> Result<(), Failure> {
+    // Checked on a tree, printed from the value itself so the keys keep their order.
+    let tree = serde_json::to_value(value).context("cannot write JSON")?;
+    if let Some(path) = null_at(&tree, "") {
+        return Err(Failure::Run(anyhow::anyhow!(
+            "the result has no finite value at `{path}`; nothing was written"
+        )));
+    }
     let text = serde_json::to_string_pretty(value).context("cannot write JSON")?;
     emit(format!("{text}\n"))
+}
+
+/// The path of the first `null` in a JSON value, if any.
+fn null_at(value: &serde_json::Value, path: &str) -> Option<String> {
+    use serde_json::Value;
+    match value {
+        Value::Null => Some(if path.is_empty() { "." } else { path }.to_string()),
+        Value::Array(items) => items
+            .iter()
+            .enumerate()
+            .find_map(|(i, v)| null_at(v, &format!("{path}[{i}]"))),
+        Value::Object(map) => map
+            .iter()
+            .find_map(|(k, v)| null_at(v, &format!("{path}.{k}"))),
+        _ => None,
+    }
 }
 
 /// Writes `text` to standard output; a closed pipe (`railride ride | head`) ends the output

@@ -281,9 +281,49 @@ pub enum MatrixError {
         expected_rows: usize,
         expected_cols: usize,
     },
-    /// A matrix holds NaN or an infinity.
-    #[error("matrix {name} has an entry that is not a finite number")]
-    NotFinite { name: &'static str },
+    /// A matrix holds NaN or an infinity (row and column indices of the matrix; the column is
+    /// 0 for the static load).
+    #[error("{name}[{row}][{col}] is {value}, not a finite number")]
+    NotFinite {
+        name: &'static str,
+        row: usize,
+        col: usize,
+        value: f64,
+    },
+}
+
+impl MatrixError {
+    /// The message with the rows and columns named from `info`: "C[y][y] is inf, …".
+    pub fn describe(&self, info: &ModelInfo) -> String {
+        match self {
+            MatrixError::NotFinite {
+                name,
+                row,
+                col,
+                value,
+            } => {
+                let kind = MatrixKind::ALL.into_iter().find(|k| k.symbol() == *name);
+                let at = match kind.map(MatrixKind::axes) {
+                    Some((rows, Axis::One)) => {
+                        let names = info.axis_names(rows);
+                        names.get(*row).map(|r| r.to_string())
+                    }
+                    Some((rows, cols)) => {
+                        let (r, c) = (info.axis_names(rows), info.axis_names(cols));
+                        r.get(*row)
+                            .zip(c.get(*col))
+                            .map(|(r, c)| format!("{r}][{c}"))
+                    }
+                    None => None,
+                };
+                match at {
+                    Some(at) => format!("{name}[{at}] is {value}, not a finite number"),
+                    None => self.to_string(),
+                }
+            }
+            other => other.to_string(),
+        }
+    }
 }
 
 impl Matrices {
@@ -308,9 +348,28 @@ impl Matrices {
                     expected_cols: cols,
                 });
             }
-            if matrix.iter().any(|x| !x.is_finite()) {
-                return Err(MatrixError::NotFinite { name });
+            // nalgebra stores by column, so position k is row k % rows of column k / rows.
+            if let Some((k, &value)) = matrix.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+                return Err(MatrixError::NotFinite {
+                    name,
+                    row: k % rows.max(1),
+                    col: k / rows.max(1),
+                    value,
+                });
             }
+        }
+        if let Some((row, &value)) = self
+            .static_load
+            .iter()
+            .enumerate()
+            .find(|(_, x)| !x.is_finite())
+        {
+            return Err(MatrixError::NotFinite {
+                name: "static_load",
+                row,
+                col: 0,
+                value,
+            });
         }
         Ok((n, r, o))
     }

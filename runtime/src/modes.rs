@@ -707,7 +707,7 @@ mod tests {
         ));
         assert!(matches!(
             modes(&one_dof(1.0, f64::NAN, 1.0)),
-            Err(ModeError::Matrix(MatrixError::NotFinite { name: "C" }))
+            Err(ModeError::Matrix(MatrixError::NotFinite { name: "C", .. }))
         ));
     }
 

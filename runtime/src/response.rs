@@ -1342,7 +1342,10 @@ mod tests {
                 IfUnstable::Fail,
                 None
             ),
-            Err(ResponseError::Matrix(MatrixError::NotFinite { name: "K" }))
+            Err(ResponseError::Matrix(MatrixError::NotFinite {
+                name: "K",
+                ..
+            }))
         ));
         let model = base_excited(1.0, 1.0, 1.0);
         assert!(matches!(

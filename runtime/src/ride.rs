@@ -21,6 +21,16 @@ pub enum RideError {
     Spectrum(#[from] SpectrumError),
     #[error(transparent)]
     Band(#[from] BandError),
+    /// A figure came out infinite or NaN (a track level or a parameter beyond what double
+    /// precision holds).
+    #[error(
+        "{quantity} of output `{output}` is {value}, not a finite number; is the track level or a parameter out of scale?"
+    )]
+    NotFinite {
+        quantity: String,
+        output: &'static str,
+        value: f64,
+    },
 }
 
 impl RideError {
@@ -266,12 +276,41 @@ fn judge(
     let weighting = Weighting::for_direction(direction);
     let mut peaks = sampled.peaks();
     peaks.truncate(5);
+    let finite = |quantity: &str, value: f64| {
+        if value.is_finite() {
+            Ok(())
+        } else {
+            Err(RideError::NotFinite {
+                quantity: quantity.to_string(),
+                output: name,
+                value,
+            })
+        }
+    };
+    if let Some((i, &value)) = psd.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        finite(
+            &format!("the acceleration PSD at {} Hz", frequencies[i]),
+            value,
+        )?;
+    }
+    let rms = sampled.overall_rms();
+    let sperling_wz = comfort::sperling_index(&sampled, direction);
+    let weighted_rms = comfort::weighted_rms(&sampled, weighting);
+    finite("the rms acceleration", rms)?;
+    finite("Sperling's Wz", sperling_wz)?;
+    finite("the ISO 2631-1 weighted rms", weighted_rms)?;
+    for b in &bands {
+        finite(
+            &format!("the {} Hz band rms", b.band.label),
+            b.rms.unwrap_or(0.0),
+        )?;
+    }
     Ok(OutputRide {
         name,
         direction,
-        rms: sampled.overall_rms(),
-        sperling_wz: comfort::sperling_index(&sampled, direction),
-        weighted_rms: comfort::weighted_rms(&sampled, weighting),
+        rms,
+        sperling_wz,
+        weighted_rms,
         weighting,
         peaks,
         bands,

@@ -169,9 +169,21 @@ fn figures(
     for (slot, &k) in spec.outputs.iter().enumerate() {
         let column = spectra.output(slot)[..f.len()].to_vec();
         let sampled = SampledPsd::new(f, &column).map_err(RideError::from)?;
-        out.rms.push(sampled.overall_rms());
-        out.sperling_wz
-            .push(sperling_index(&sampled, info.outputs[k].direction));
+        let (rms, wz) = (
+            sampled.overall_rms(),
+            sperling_index(&sampled, info.outputs[k].direction),
+        );
+        for (quantity, value) in [("the rms acceleration", rms), ("Sperling's Wz", wz)] {
+            if !value.is_finite() {
+                return Err(StudyError::Ride(RideError::NotFinite {
+                    quantity: quantity.to_string(),
+                    output: info.outputs[k].name,
+                    value,
+                }));
+            }
+        }
+        out.rms.push(rms);
+        out.sperling_wz.push(wz);
         out.psd.push(column);
         let report = reports
             .iter()

@@ -70,6 +70,15 @@ struct Table {
 
 pub fn run(args: &Args) -> Result<(), Failure> {
     let model = load_model(&args.model)?;
+    if !args.symbolic
+        && let Err(e) = model.matrices().check()
+    {
+        return Err(Failure::Run(anyhow::anyhow!(
+            "the matrices of {} at these parameter values: {}",
+            model.info().name,
+            e.describe(model.info())
+        )));
+    }
     let tables = tables(&model, args.symbolic);
     match args.format {
         Format::Text => emit(Listing {

@@ -46,6 +46,8 @@ struct Listing {
     outputs: Vec<Signal>,
     parameters: Vec<Parameter>,
     /// The name of the running-speed parameter, if any.
+    /// Absent for a model without a running-speed parameter.
+    #[serde(skip_serializing_if = "Option::is_none")]
     running_speed: Option<&'static str>,
     groups: Vec<Members>,
     places: Vec<Members>,
