@@ -15,7 +15,7 @@ use std::str::FromStr;
 use anyhow::Context;
 use model_dsl::units::Dimension;
 use railride::models as compiled;
-use railride::runtime::bands::log_spaced;
+use railride::runtime::bands::{CoarseGrid, log_spaced};
 use railride::runtime::modes::{Mode, Stability, not_stable};
 use railride::runtime::response::IfUnstable;
 use railride::runtime::spectra::TrackSpectrum;
@@ -176,6 +176,15 @@ impl AnalysisArgs {
             IfUnstable::Fail
         }
     }
+}
+
+/// A grid too coarse for the analysis (`place`: "" or "at step … of …: "): bad command-line
+/// input, with the `--points` that passes.
+pub fn coarse_grid(place: &str, grid: &CoarseGrid) -> Failure {
+    Failure::Usage(format!(
+        "{place}the frequency grid is too coarse: {}; give --points {} or more (or a narrower --fmin/--fmax)",
+        grid.reason, grid.needed
+    ))
 }
 
 /// The failure of an analysis: `what` failed because of `error`; a vehicle refused for not being

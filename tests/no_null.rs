@@ -61,7 +61,7 @@ fn every_commands_json_for_every_model_is_complete() {
             "--model",
             name,
             "--points",
-            "40",
+            "100",
             "--allow-unstable",
             "--json",
         ]);

@@ -182,7 +182,7 @@ fn a_softer_damper_changes_the_lateral_ride_and_a_removed_one_is_refused() {
 fn above_the_critical_speed_the_ride_is_refused_unless_allowed() {
     // The coach's critical speed is 169.8 km/h; at 200 km/h the car body yaw mode grows.
     for command in ["ride", "sensitivity"] {
-        let error = run_error(&[command, "--speed", "200", "--points", "100"]);
+        let error = run_error(&[command, "--speed", "200", "--points", "300"]);
         assert!(
             error.contains("the vehicle is unstable")
                 && error.contains("200.0 km/h")
@@ -196,7 +196,7 @@ fn above_the_critical_speed_the_ride_is_refused_unless_allowed() {
             "--speed",
             "200",
             "--points",
-            "100",
+            "300",
             "--allow-unstable",
             "--json",
         ]);
@@ -209,7 +209,7 @@ fn above_the_critical_speed_the_ride_is_refused_unless_allowed() {
             "--speed",
             "200",
             "--points",
-            "100",
+            "300",
             "--allow-unstable",
         ]);
         let first = text.lines().next().unwrap_or_default();
@@ -218,7 +218,7 @@ fn above_the_critical_speed_the_ride_is_refused_unless_allowed() {
             "{command}: {text}"
         );
     }
-    let stable = json(&["ride", "--points", "100", "--json"]);
+    let stable = json(&["ride", "--points", "300", "--json"]);
     assert_eq!(stable["stable"], true);
     assert_eq!(stable["stability"], "stable");
     assert!(stable["least_damped"]["damping_ratio"].as_f64().unwrap() > 0.0);
@@ -263,4 +263,38 @@ fn bad_ride_input_is_a_one_line_error_with_exit_code_2() {
         usage_error(&args);
     }
     std::fs::remove_file(&file).unwrap();
+}
+
+#[test]
+fn a_grid_too_coarse_for_the_resonances_or_bands_is_refused_with_the_points_needed() {
+    // 16 points from 0.5 Hz to 1 GHz gave an rms 19 % off and another comfort verdict.
+    for model in ["quarter_car", "rajdhani37"] {
+        let error = usage_error(&["ride", "--model", model, "--fmax", "1e9", "--points", "16"]);
+        assert!(error.contains("too coarse"), "{error}");
+        let needed = error
+            .split("--points ")
+            .nth(1)
+            .and_then(|rest| rest.split_whitespace().next())
+            .and_then(|n| n.parse::<u32>().ok())
+            .unwrap_or_else(|| panic!("no --points in {error}"));
+        let points = needed.to_string();
+        let v = json(&[
+            "ride", "--model", model, "--fmax", "1e9", "--points", &points, "--json",
+        ]);
+        assert!(!v["outputs"].as_object().unwrap().is_empty());
+    }
+    // A lightly damped resonance needs two frequencies per half-power width 2ζ·f_n: the
+    // quarter car's body mode (1.08 Hz, ζ = 0.228) over 0.5–100 Hz needs 24 (ratio 1.228).
+    let error = usage_error(&[
+        "sensitivity",
+        "--model",
+        "quarter_car",
+        "--fmin",
+        "0.5",
+        "--fmax",
+        "100",
+        "--points",
+        "20",
+    ]);
+    assert!(error.contains("the resonance at 1.0"), "{error}");
 }

@@ -1,6 +1,7 @@
 //! One-third-octave bands (IEC 61260, base 10) from 1 to 80 Hz and the integrals of a sampled
-//! power spectral density over them: band rms, overall rms, weighted integrals, peaks, and
-//! log-spaced frequency grids to sample on.
+//! power spectral density over them: band rms, overall rms, weighted integrals, peaks,
+//! log-spaced frequency grids to sample on, and the check that a grid resolves the resonances
+//! and bands it is used for.
 //!
 //! A PSD here is one-sided, sampled at strictly increasing frequencies in Hz (any spacing), and
 //! integrated by the trapezoid rule of its piecewise-linear interpolant. For an acceleration PSD
@@ -59,6 +60,96 @@ pub enum BandError {
     /// A log-spaced grid needs at least two points.
     #[error("a log-spaced grid needs at least two points, got {0}")]
     BadCount(usize),
+}
+
+/// Frequencies a grid needs per half-power width 2ζ·f_n of a resonance: the trapezoid rule
+/// then integrates the resonance to within 0.4 % in variance (0.2 % in rms) wherever the grid
+/// falls on it; with one it errs by up to 8 %.
+pub const POINTS_PER_HALF_POWER_WIDTH: f64 = 2.0;
+
+/// Frequencies a grid needs inside each one-third-octave band whose rms is reported.
+pub const POINTS_PER_BAND: usize = 3;
+
+/// A frequency grid too coarse for what is computed on it.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error(
+    "the frequency grid is too coarse: {reason}; a log-spaced grid over {start}–{stop} Hz needs at least {needed} frequencies"
+)]
+pub struct CoarseGrid {
+    pub reason: String,
+    /// Hz.
+    pub start: f64,
+    pub stop: f64,
+    /// The least number of log-spaced frequencies over `start`–`stop` that pass.
+    pub needed: usize,
+}
+
+/// Checks that `frequencies` (Hz, increasing, at least two) resolve every resonance
+/// (natural frequency Hz, damping ratio ζ) inside their range with
+/// [`POINTS_PER_HALF_POWER_WIDTH`] and, with `bands`, hold [`POINTS_PER_BAND`] inside every
+/// one-third-octave band that lies within the range.
+pub fn check_resolution(
+    frequencies: &[f64],
+    resonances: impl IntoIterator<Item = (f64, f64)>,
+    bands: bool,
+) -> Result<(), CoarseGrid> {
+    let (Some(&start), Some(&stop)) = (frequencies.first(), frequencies.last()) else {
+        return Ok(());
+    };
+    // The most demanding failure: the largest ratio between neighbours that would pass, and why.
+    let mut worst: Option<(f64, String)> = None;
+    let mut demand = |ratio: f64, reason: String| {
+        if worst.as_ref().is_none_or(|(r, _)| ratio < *r) {
+            worst = Some((ratio, reason));
+        }
+    };
+    for (f_n, zeta) in resonances {
+        if !(start..=stop).contains(&f_n) || zeta <= 0.0 {
+            continue;
+        }
+        let i = frequencies
+            .partition_point(|&f| f <= f_n)
+            .clamp(1, frequencies.len() - 1);
+        let gap = frequencies[i] - frequencies[i - 1];
+        let width = 2.0 * zeta * f_n;
+        if gap > width / POINTS_PER_HALF_POWER_WIDTH {
+            demand(
+                1.0 + width / POINTS_PER_HALF_POWER_WIDTH / f_n,
+                format!(
+                    "the resonance at {f_n:.4} Hz (damping ratio {zeta:.4}, half-power width {width:.4} Hz) lies between frequencies {gap:.4} Hz apart, and needs {POINTS_PER_HALF_POWER_WIDTH} per half-power width"
+                ),
+            );
+        }
+    }
+    if bands {
+        for band in third_octave_bands() {
+            if band.lower < start || band.upper > stop {
+                continue;
+            }
+            let inside = frequencies
+                .iter()
+                .filter(|&&f| f >= band.lower && f <= band.upper)
+                .count();
+            if inside < POINTS_PER_BAND {
+                demand(
+                    (band.upper / band.lower).powf(1.0 / POINTS_PER_BAND as f64),
+                    format!(
+                        "the {} Hz one-third-octave band holds {inside} of the frequencies and needs {POINTS_PER_BAND}",
+                        band.label
+                    ),
+                );
+            }
+        }
+    }
+    match worst {
+        None => Ok(()),
+        Some((ratio, reason)) => Err(CoarseGrid {
+            reason,
+            start,
+            stop,
+            needed: ((stop / start).ln() / ratio.ln()).ceil() as usize + 1,
+        }),
+    }
 }
 
 /// One IEC 61260 base-10 one-third-octave band: centre f_c = 10^(n/10) Hz, edges f_c·10^(±1/20) Hz.
@@ -334,6 +425,42 @@ impl<'a> SampledPsd<'a> {
         }
         let t = (x - f[i - 1]) / (f[i] - f[i - 1]);
         g[i - 1] + t * (g[i] - g[i - 1])
+    }
+}
+
+#[cfg(test)]
+mod resolution_tests {
+    use super::*;
+
+    #[test]
+    fn a_resonance_needs_two_frequencies_per_half_power_width() {
+        // ζ = 0.01 at 1 Hz: width 0.02 Hz, so neighbours at most 1 % apart.
+        let coarse = log_spaced(0.1, 10.0, 200).unwrap(); // ratio 1.0234
+        let error = check_resolution(&coarse, [(1.0, 0.01)], false).unwrap_err();
+        assert!(
+            error.reason.contains("the resonance at 1.0000 Hz"),
+            "{error}"
+        );
+        let needed = error.needed;
+        // ln(100)/ln(1.01) = 462.8: 464 frequencies.
+        assert_eq!(needed, 464);
+        let fine = log_spaced(0.1, 10.0, needed).unwrap();
+        assert_eq!(check_resolution(&fine, [(1.0, 0.01)], false), Ok(()));
+        // Outside the range, or heavily damped, it asks for nothing.
+        assert_eq!(
+            check_resolution(&coarse, [(20.0, 0.01), (1.0, 0.5)], false),
+            Ok(())
+        );
+    }
+
+    #[test]
+    fn a_reported_band_needs_three_frequencies() {
+        let coarse = log_spaced(0.5, 100.0, 40).unwrap();
+        let error = check_resolution(&coarse, [], true).unwrap_err();
+        assert!(error.reason.contains("one-third-octave band"), "{error}");
+        let fine = log_spaced(0.5, 100.0, error.needed).unwrap();
+        assert_eq!(check_resolution(&fine, [], true), Ok(()));
+        assert_eq!(check_resolution(&coarse, [], false), Ok(()));
     }
 }
 

@@ -468,6 +468,7 @@ enum Solver {
         subsystem: Subsystem,
         /// In the model's coordinates.
         least_damped: Option<Mode>,
+        resonances: Vec<(f64, f64)>,
         /// `None`: the direct solve (or nothing, for a subsystem that is not driven).
         modal: Option<ModalSweep>,
     },
@@ -482,8 +483,17 @@ impl Solver {
         method: Method,
     ) -> Result<Solver, ResponseError> {
         let eigen = modes::state_eigen(&subsystem.matrices)?;
-        let least_damped = modes::least_damped(&modes::modes_of(&eigen, &subsystem.matrices.m))
-            .map(|m| m.clone().embedded(&subsystem.coordinates, n));
+        let all = modes::modes_of(&eigen, &subsystem.matrices.m);
+        let least_damped =
+            modes::least_damped(&all).map(|m| m.clone().embedded(&subsystem.coordinates, n));
+        let resonances = if subsystem.is_driven() {
+            all.iter()
+                .filter(|m| m.damping_ratio < 1.0 && !m.is_aperiodic())
+                .map(|m| (m.natural_frequency, m.damping_ratio))
+                .collect()
+        } else {
+            Vec::new()
+        };
         let modal = match method {
             Method::Auto if subsystem.is_driven() => ModalSweep::new(&subsystem, geometry, &eigen)?,
             _ => None,
@@ -491,6 +501,7 @@ impl Solver {
         Ok(Solver::New {
             subsystem,
             least_damped,
+            resonances,
             modal,
         })
     }
@@ -508,13 +519,14 @@ impl Solver {
         frequencies: &[f64],
         outputs: usize,
     ) -> Result<Part, ResponseError> {
-        let (subsystem, least_damped, modal) = match self {
+        let (subsystem, least_damped, resonances, modal) = match self {
             Solver::Known(part) => return Ok(part.clone()),
             Solver::New {
                 subsystem,
                 least_damped,
+                resonances,
                 modal,
-            } => (subsystem, least_damped, modal),
+            } => (subsystem, least_damped, resonances, modal),
         };
         let responses = match modal {
             _ if !subsystem.is_driven() => None,
@@ -531,6 +543,7 @@ impl Solver {
             modal: modal.is_some(),
             subsystem: subsystem.clone(),
             least_damped: least_damped.clone(),
+            resonances: resonances.clone(),
             responses,
         })
     }
@@ -659,6 +672,9 @@ struct Part {
     modal: bool,
     /// The subsystem's least-damped mode, in the model's coordinates.
     least_damped: Option<Mode>,
+    /// (natural frequency Hz, damping ratio) of each oscillatory mode of a driven subsystem,
+    /// whose resonance the responses show.
+    resonances: Vec<(f64, f64)>,
     /// `None` for a subsystem that is not driven.
     responses: Option<Responses>,
 }
@@ -699,6 +715,12 @@ impl Sweep {
     /// [`modes::least_damped`]); `None` only for a model without coordinates.
     pub fn least_damped(&self) -> Option<&Mode> {
         self.least_damped.as_ref()
+    }
+
+    /// (natural frequency Hz, damping ratio) of every oscillatory mode that the inputs drive and
+    /// the outputs see: the resonances the spectra show.
+    pub fn resonances(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
+        self.parts.iter().flat_map(|p| p.resonances.iter().copied())
     }
 
     /// The stability of the model: that of its least-damped mode.

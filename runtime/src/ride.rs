@@ -4,7 +4,9 @@
 //! report frequencies, and the EN 12299 estimate of each output place. The spectra come from one
 //! [`sweep`] over the analysis and report frequencies together.
 
-use crate::bands::{Band, BandError, Peak, SampledPsd, third_octave_bands};
+use crate::bands::{
+    Band, BandError, CoarseGrid, Peak, SampledPsd, check_resolution, third_octave_bands,
+};
 use crate::comfort::{self, Weighting};
 use crate::model::{Direction, Model, ModelInfo};
 use crate::modes::{Mode, Stability};
@@ -21,6 +23,9 @@ pub enum RideError {
     Spectrum(#[from] SpectrumError),
     #[error(transparent)]
     Band(#[from] BandError),
+    /// The frequencies do not resolve a resonance or a band of the analysis.
+    #[error(transparent)]
+    Grid(#[from] CoarseGrid),
     /// A figure came out infinite or NaN (a track level or a parameter beyond what double
     /// precision holds).
     #[error(
@@ -186,6 +191,7 @@ pub fn analyse(
         None,
     )
     .map_err(|e| e.named(info))?;
+    check_resolution(frequencies, swept.resonances(), true)?;
     let spectra = acceleration(&swept, track, speed)?;
     let grid = spectra.select(0..frequencies.len());
     let mut outputs = Vec::new();

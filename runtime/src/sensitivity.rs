@@ -12,7 +12,7 @@ use std::f64::consts::PI;
 use num_complex::Complex64;
 use rayon::prelude::*;
 
-use crate::bands::SampledPsd;
+use crate::bands::{SampledPsd, check_resolution};
 use crate::comfort::{sperling_index, sperling_weight};
 use crate::model::{Model, ParameterError};
 use crate::modes::Mode;
@@ -47,6 +47,21 @@ pub enum StudyError {
 }
 
 impl StudyError {
+    /// The grid that was too coarse, with where ("" at the base, "at step +20 % of k: ").
+    pub fn coarse_grid(&self) -> Option<(String, &crate::bands::CoarseGrid)> {
+        match self {
+            StudyError::Ride(RideError::Grid(grid)) => Some((String::new(), grid)),
+            StudyError::AtStep {
+                parameter,
+                step,
+                source,
+            } => source
+                .coarse_grid()
+                .map(|(_, grid)| (format!("at step {step:+} % of {parameter}: "), grid)),
+            _ => None,
+        }
+    }
+
     /// Whether the vehicle was refused for not being stable at the base or at a step.
     pub fn is_not_stable(&self) -> bool {
         match self {
@@ -157,6 +172,7 @@ fn figures(
         reuse,
     )
     .map_err(|e| e.named(info))?;
+    check_resolution(f, swept.resonances(), false).map_err(RideError::from)?;
     let spectra = acceleration(&swept, &spec.track, speed)?;
     let mut out = Figures {
         psd: Vec::new(),

@@ -15,8 +15,8 @@ use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
 use super::{
-    Failure, KMH, ModeJson, analysis_failure, apply_speed, instability_warning, load_model,
-    write_file,
+    Failure, KMH, ModeJson, analysis_failure, apply_speed, coarse_grid, instability_warning,
+    load_model, write_file,
 };
 use crate::charts::{self, Series, Style};
 
@@ -38,9 +38,12 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         &frequencies,
         args.if_unstable(),
     )
-    .map_err(|e| {
-        let not_stable = e.is_not_stable();
-        analysis_failure(format!("ride analysis of {}", info.name), e, not_stable)
+    .map_err(|e| match &e {
+        ride::RideError::Grid(grid) => coarse_grid("", grid),
+        _ => {
+            let not_stable = e.is_not_stable();
+            analysis_failure(format!("ride analysis of {}", info.name), e, not_stable)
+        }
     })?;
     let report = RideReport::of(model.info(), &analysis);
     if let Some(dir) = dir {

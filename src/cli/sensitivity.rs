@@ -19,8 +19,8 @@ use serde::Serialize;
 
 use super::ride::csv_writer;
 use super::{
-    AnalysisArgs, Failure, KMH, ModeJson, analysis_failure, apply_speed, instability_warning,
-    load_model, write_file,
+    AnalysisArgs, Failure, KMH, ModeJson, analysis_failure, apply_speed, coarse_grid,
+    instability_warning, load_model, write_file,
 };
 use crate::charts::{self, Bar, Series, Style};
 
@@ -146,9 +146,10 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         frequencies,
         if_unstable: a.if_unstable(),
     };
-    let study = one_at_a_time(&model, &spec).map_err(|e| match e {
-        StudyError::Step { .. } => Failure::Usage(e.to_string()),
-        other => {
+    let study = one_at_a_time(&model, &spec).map_err(|e| match (&e, e.coarse_grid()) {
+        (StudyError::Step { .. }, _) => Failure::Usage(e.to_string()),
+        (_, Some((place, grid))) => coarse_grid(&place, grid),
+        (other, None) => {
             let not_stable = other.is_not_stable();
             analysis_failure(
                 format!("sensitivity study of {}", info.name),
