@@ -191,27 +191,20 @@ fn above_the_critical_speed_the_ride_is_refused_unless_allowed() {
                 && error.contains("--allow-unstable"),
             "{command}: {error}"
         );
-        let allowed = json(&[
+        let args = [
             command,
             "--speed",
             "200",
             "--points",
             "300",
             "--allow-unstable",
-            "--json",
-        ]);
+        ];
+        let allowed = json(&[&args[..], &["--json"]].concat());
         assert_eq!(allowed["stable"], false, "{command}");
         assert_eq!(allowed["stability"], "unstable", "{command}");
         assert_eq!(allowed["least_damped"]["name"], "car body yaw", "{command}");
         assert!(allowed["least_damped"]["real"].as_f64().unwrap() > 0.0);
-        let text = stdout(&[
-            command,
-            "--speed",
-            "200",
-            "--points",
-            "300",
-            "--allow-unstable",
-        ]);
+        let text = stdout(&args);
         let first = text.lines().next().unwrap_or_default();
         assert!(
             first.contains("WARNING") && first.contains("unstable"),

@@ -1153,6 +1153,26 @@ mod tests {
         }
     }
 
+    /// The sweep of a stable model (its stability checked) at `frequencies`.
+    fn solved(
+        info: &ModelInfo,
+        model: &Matrices,
+        speed: f64,
+        frequencies: &[f64],
+        method: Method,
+    ) -> Sweep {
+        sweep(
+            info,
+            model,
+            speed,
+            frequencies,
+            method,
+            IfUnstable::Fail,
+            None,
+        )
+        .unwrap()
+    }
+
     /// |y|² of the single output to a unit vertical profile.
     fn gain(sweep: &Sweep, i: usize) -> f64 {
         sweep
@@ -1217,16 +1237,7 @@ mod tests {
         let info = info(&ONE_VERTICAL);
         let frequencies: Vec<f64> = (0..=400).map(|i| 0.05 * i as f64).collect();
         for method in [Method::Auto, Method::Direct] {
-            let s = sweep(
-                &info,
-                &model,
-                10.0,
-                &frequencies,
-                method,
-                IfUnstable::Fail,
-                None,
-            )
-            .unwrap();
+            let s = solved(&info, &model, 10.0, &frequencies, method);
             assert_eq!(s.is_modal(), method == Method::Auto);
             for (i, &f) in frequencies.iter().enumerate() {
                 let w = 2.0 * PI * f;
@@ -1255,26 +1266,8 @@ mod tests {
             .map(|i| 0.005 * i as f64)
             .chain([10.0, 100.0, 1e3])
             .collect();
-        let modal = sweep(
-            &info,
-            &model,
-            15.0,
-            &frequencies,
-            Method::Auto,
-            IfUnstable::Fail,
-            None,
-        )
-        .unwrap();
-        let direct = sweep(
-            &info,
-            &model,
-            15.0,
-            &frequencies,
-            Method::Direct,
-            IfUnstable::Fail,
-            None,
-        )
-        .unwrap();
+        let modal = solved(&info, &model, 15.0, &frequencies, Method::Auto);
+        let direct = solved(&info, &model, 15.0, &frequencies, Method::Direct);
         assert!(modal.is_modal() && !direct.is_modal());
         let (a, b) = (modal.responses(), direct.responses());
         for d in Direction::ALL {
@@ -1296,41 +1289,25 @@ mod tests {
         let mut model = base_excited(1.0, 0.0, omega * omega);
         model.cu = scalar(0.0);
         let info = info(&ONE_VERTICAL);
-        assert_eq!(
+        let direct = |frequencies: &[f64], if_unstable| {
             sweep(
                 &info,
                 &model,
                 1.0,
-                &[1.4, 1.5],
+                frequencies,
                 Method::Direct,
-                IfUnstable::Proceed,
-                None
-            ),
+                if_unstable,
+                None,
+            )
+        };
+        assert_eq!(
+            direct(&[1.4, 1.5], IfUnstable::Proceed),
             Err(ResponseError::Singular { frequency: 1.5 })
         );
-        assert!(
-            sweep(
-                &info,
-                &model,
-                1.0,
-                &[1.4],
-                Method::Direct,
-                IfUnstable::Proceed,
-                None
-            )
-            .is_ok()
-        );
+        assert!(direct(&[1.4], IfUnstable::Proceed).is_ok());
         // Without leave, the undamped mode is refused before any frequency is solved.
         assert!(matches!(
-            sweep(
-                &info,
-                &model,
-                1.0,
-                &[1.4],
-                Method::Direct,
-                IfUnstable::Fail,
-                None
-            ),
+            direct(&[1.4], IfUnstable::Fail),
             Err(ResponseError::NotStable { .. })
         ));
     }
@@ -1338,32 +1315,27 @@ mod tests {
     #[test]
     fn shapes_values_speeds_and_frequencies_are_checked() {
         let info = info(&ONE_VERTICAL);
+        let attempt = |model: &Matrices, speed: f64, frequencies: &[f64]| {
+            sweep(
+                &info,
+                model,
+                speed,
+                frequencies,
+                Method::Auto,
+                IfUnstable::Fail,
+                None,
+            )
+        };
         let mut model = base_excited(1.0, 1.0, 1.0);
         model.cu = DMatrix::zeros(1, 2);
         assert!(matches!(
-            sweep(
-                &info,
-                &model,
-                1.0,
-                &[1.0],
-                Method::Auto,
-                IfUnstable::Fail,
-                None
-            ),
+            attempt(&model, 1.0, &[1.0]),
             Err(ResponseError::Matrix(MatrixError::Shape { name: "Cu", .. }))
         ));
         let mut model = base_excited(1.0, 1.0, 1.0);
         model.k[(0, 0)] = f64::INFINITY;
         assert!(matches!(
-            sweep(
-                &info,
-                &model,
-                1.0,
-                &[1.0],
-                Method::Auto,
-                IfUnstable::Fail,
-                None
-            ),
+            attempt(&model, 1.0, &[1.0]),
             Err(ResponseError::Matrix(MatrixError::NotFinite {
                 name: "K",
                 ..
@@ -1371,39 +1343,15 @@ mod tests {
         ));
         let model = base_excited(1.0, 1.0, 1.0);
         assert!(matches!(
-            sweep(
-                &info,
-                &model,
-                0.0,
-                &[1.0],
-                Method::Auto,
-                IfUnstable::Fail,
-                None
-            ),
+            attempt(&model, 0.0, &[1.0]),
             Err(ResponseError::BadSpeed { .. })
         ));
         assert!(matches!(
-            sweep(
-                &info,
-                &model,
-                1.0,
-                &[f64::NAN],
-                Method::Auto,
-                IfUnstable::Fail,
-                None
-            ),
+            attempt(&model, 1.0, &[f64::NAN]),
             Err(ResponseError::BadFrequency { .. })
         ));
         assert!(matches!(
-            sweep(
-                &info,
-                &base_excited(0.0, 1.0, 1.0),
-                1.0,
-                &[1.0],
-                Method::Auto,
-                IfUnstable::Fail,
-                None
-            ),
+            attempt(&base_excited(0.0, 1.0, 1.0), 1.0, &[1.0]),
             Err(ResponseError::Eigen(ModeError::SingularMass { .. }))
         ));
     }
@@ -1414,26 +1362,8 @@ mod tests {
         let model = base_excited(1.0, 4.0, 4.0);
         let info = info(&ONE_VERTICAL);
         let frequencies = [0.0, 0.1, 0.3, 1.0, 3.0];
-        let auto = sweep(
-            &info,
-            &model,
-            1.0,
-            &frequencies,
-            Method::Auto,
-            IfUnstable::Fail,
-            None,
-        )
-        .unwrap();
-        let direct = sweep(
-            &info,
-            &model,
-            1.0,
-            &frequencies,
-            Method::Direct,
-            IfUnstable::Fail,
-            None,
-        )
-        .unwrap();
+        let auto = solved(&info, &model, 1.0, &frequencies, Method::Auto);
+        let direct = solved(&info, &model, 1.0, &frequencies, Method::Direct);
         for (i, f) in frequencies.iter().enumerate() {
             let (a, d) = (gain(&auto, i), gain(&direct, i));
             assert!((a - d).abs() <= 1e-6 * d, "{f} Hz: {a} vs {d}");
@@ -1486,18 +1416,9 @@ mod tests {
         let speed = 15.0;
         let frequencies: Vec<f64> = (1..120).map(|i| 0.03 * i as f64).collect();
         let track = TrackSpectrum::default().at_speed(speed).unwrap();
-        let psd = sweep(
-            &info,
-            &model,
-            speed,
-            &frequencies,
-            Method::Auto,
-            IfUnstable::Fail,
-            None,
-        )
-        .unwrap()
-        .displacement_psd(&track)
-        .unwrap();
+        let psd = solved(&info, &model, speed, &frequencies, Method::Auto)
+            .displacement_psd(&track)
+            .unwrap();
         let geometry = InputGeometry::of(&info, &model, speed).unwrap();
         for (i, &f) in frequencies.iter().enumerate() {
             let w = 2.0 * PI * f;
@@ -1549,16 +1470,7 @@ mod tests {
         let cancel = speed / (2.0 * length);
         let frequencies = [cancel, 2.0 * cancel];
         for method in [Method::Auto, Method::Direct] {
-            let s = sweep(
-                &info,
-                &model,
-                speed,
-                &frequencies,
-                method,
-                IfUnstable::Fail,
-                None,
-            )
-            .unwrap();
+            let s = solved(&info, &model, speed, &frequencies, method);
             let w = 2.0 * PI * 2.0 * cancel;
             let single = (4.0 * k * k + (2.0 * c * w).powi(2))
                 / ((2.0 * k - m * w * w).powi(2) + (2.0 * c * w).powi(2));
@@ -1574,16 +1486,7 @@ mod tests {
         let model = base_excited(m, c, k);
         let info = info(&ONE_VERTICAL);
         let frequencies = crate::bands::log_spaced(1e-4, 1e6, 40_000).unwrap();
-        let s = sweep(
-            &info,
-            &model,
-            10.0,
-            &frequencies,
-            Method::Auto,
-            IfUnstable::Fail,
-            None,
-        )
-        .unwrap();
+        let s = solved(&info, &model, 10.0, &frequencies, Method::Auto);
         let psd: Vec<f64> = (0..frequencies.len()).map(|i| s0 * gain(&s, i)).collect();
         let sampled = crate::bands::SampledPsd::new(&frequencies, &psd).unwrap();
         // The parts below 1e-4 Hz (|H| = 1) and above 1e6 Hz (|H|² ≈ c²/(m²ω²)) in closed form.
@@ -1617,16 +1520,7 @@ mod tests {
         };
         let info = info(&TWO);
         let frequencies = [0.5, 1.0, 2.0];
-        let base = sweep(
-            &info,
-            &model,
-            5.0,
-            &frequencies,
-            Method::Auto,
-            IfUnstable::Fail,
-            None,
-        )
-        .unwrap();
+        let base = solved(&info, &model, 5.0, &frequencies, Method::Auto);
         assert_eq!(base.parts.len(), 2);
         let mut changed = model.clone();
         changed.k[(1, 1)] = 100.0;
@@ -1642,16 +1536,7 @@ mod tests {
         .unwrap();
         assert_eq!(step.parts[0], base.parts[0]);
         assert_ne!(step.parts[1], base.parts[1]);
-        let fresh = sweep(
-            &info,
-            &changed,
-            5.0,
-            &frequencies,
-            Method::Auto,
-            IfUnstable::Fail,
-            None,
-        )
-        .unwrap();
+        let fresh = solved(&info, &changed, 5.0, &frequencies, Method::Auto);
         assert_eq!(step.responses(), fresh.responses());
     }
 }

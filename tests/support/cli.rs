@@ -30,25 +30,22 @@ pub fn json(args: &[&str]) -> serde_json::Value {
     serde_json::from_str(&stdout(args)).unwrap()
 }
 
-/// Asserts that the run fails with exit code 2 and a one-line message, and returns the message.
+/// Asserts that the run fails with exit code 2 (bad input) and a one-line message, and returns
+/// the message.
 pub fn usage_error(args: &[&str]) -> String {
-    let out = railride(args);
-    let err = String::from_utf8_lossy(&out.stderr).to_string();
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-    assert!(
-        err.contains("error") && !err.contains("panicked"),
-        "{args:?}: {err}"
-    );
-    err
+    failure(args, 2)
 }
 
 /// Asserts that the run fails with exit code 1 (a failed analysis) and a one-line message, and
 /// returns the message.
 pub fn run_error(args: &[&str]) -> String {
+    failure(args, 1)
+}
+
+fn failure(args: &[&str], code: i32) -> String {
     let out = railride(args);
     let err = String::from_utf8_lossy(&out.stderr).to_string();
-    assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+    assert_eq!(out.status.code(), Some(code), "{args:?}: {err}");
     assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
     assert!(
         err.contains("error") && !err.contains("panicked"),
