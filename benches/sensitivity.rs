@@ -31,7 +31,9 @@ fn main() {
         speed: model.speed().unwrap(),
         track: TrackSpectrum::default(),
         frequencies: log_spaced(1.1, 15.0, 2000).unwrap(),
-        if_unstable: IfUnstable::Fail,
+        // The −20 % wheelbase step is unstable at 130 km/h; the benchmark times the whole
+        // study as before, that step included.
+        if_unstable: IfUnstable::Proceed,
     };
     let threads = rayon::current_num_threads();
     println!(

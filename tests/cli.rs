@@ -90,6 +90,14 @@ fn an_undamped_mode_is_marginal_never_stable() {
     let v = json(&["modes", "--model", "pendulum", "--set", "c=0", "--json"]);
     assert_eq!(v["modes"][0]["stability"], "marginal");
     assert_eq!(v["modes"][0]["stable"], false);
+    // At 1e-300 km/h the creep damping ∝ 1/V makes |λ| reach 1e304 1/s, and the coach's own
+    // modes (Re λ up to +3e296 among them) are zero to rounding beside it: not stable.
+    let text = stdout(&["modes", "--model", "wheelset", "--speed", "1e-300"]);
+    assert!(!text.contains("stable: every mode decays"), "{text}");
+    assert!(
+        text.contains("MARGINAL") || text.contains("UNSTABLE"),
+        "{text}"
+    );
 }
 
 #[test]
