@@ -121,13 +121,17 @@ fn ride_writes_csv_and_svg_files() {
     }
     let psd = std::fs::read_to_string(dir.join("psd.csv")).unwrap();
     assert_eq!(psd.lines().count(), 301);
+    assert!(psd.lines().next().unwrap().ends_with(",stable"), "{psd}");
+    assert!(psd.lines().nth(1).unwrap().ends_with(",true"), "{psd}");
     assert!(
         psd.starts_with("frequency_hz,body_vertical_psd_m2s4_per_hz,"),
         "{psd}"
     );
     let bands = std::fs::read_to_string(dir.join("bands.csv")).unwrap();
     assert!(
-        bands.starts_with("output,direction,fc_hz,nominal_hz,rms_m_s2,limit_8h_m_s2,exceeds\n"),
+        bands.starts_with(
+            "output,direction,fc_hz,nominal_hz,rms_m_s2,limit_8h_m_s2,exceeds,stable\n"
+        ),
         "{bands}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
@@ -211,6 +215,27 @@ fn above_the_critical_speed_the_ride_is_refused_unless_allowed() {
             "{command}: {text}"
         );
     }
+    // The files say so too.
+    let dir = scratch_dir("unstable-files");
+    let path = dir.to_str().unwrap();
+    stdout(&[
+        "ride",
+        "--speed",
+        "200",
+        "--points",
+        "300",
+        "--allow-unstable",
+        "--out",
+        path,
+    ]);
+    let bands = std::fs::read_to_string(dir.join("bands.csv")).unwrap();
+    assert!(
+        bands.lines().skip(1).all(|l| l.ends_with(",false")),
+        "{bands}"
+    );
+    let chart = std::fs::read_to_string(dir.join("vertical_psd.svg")).unwrap();
+    assert!(chart.contains("UNSTABLE, no steady state"));
+    std::fs::remove_dir_all(&dir).unwrap();
     let stable = json(&["ride", "--points", "300", "--json"]);
     assert_eq!(stable["stable"], true);
     assert_eq!(stable["stability"], "stable");

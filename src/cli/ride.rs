@@ -412,7 +412,7 @@ fn write_files(dir: &Path, a: &RideAnalysis) -> Result<(), Failure> {
             })
             .collect();
         let chart = charts::log_log(
-            &format!("{word} acceleration PSD"),
+            &titled(a, format!("{word} acceleration PSD")),
             "frequency (Hz)",
             "acceleration PSD ((m/s²)²/Hz)",
             &series,
@@ -440,8 +440,11 @@ fn write_files(dir: &Path, a: &RideAnalysis) -> Result<(), Failure> {
             style: Style::Dashed,
         });
         let chart = charts::log_log(
-            &format!(
-                "{word} one-third-octave band rms against the ISO 2631 8-hour reduced comfort boundary"
+            &titled(
+                a,
+                format!(
+                    "{word} one-third-octave band rms against the ISO 2631 8-hour reduced comfort boundary"
+                ),
             ),
             "band centre frequency (Hz)",
             "rms acceleration (m/s²)",
@@ -452,6 +455,14 @@ fn write_files(dir: &Path, a: &RideAnalysis) -> Result<(), Failure> {
     Ok(())
 }
 
+/// A chart title, which says first when the vehicle is not stable (with --allow-unstable).
+fn titled(a: &RideAnalysis, title: String) -> String {
+    match a.stability {
+        Stability::Stable => title,
+        other => format!("{}, no steady state: {title}", other.word().to_uppercase()),
+    }
+}
+
 /// A CSV writer into memory with `\n` line ends.
 pub fn csv_writer() -> csv::Writer<Vec<u8>> {
     csv::WriterBuilder::new()
@@ -459,18 +470,22 @@ pub fn csv_writer() -> csv::Writer<Vec<u8>> {
         .from_writer(Vec::new())
 }
 
-/// `frequency_hz,<output>_psd_m2s4_per_hz...`: the acceleration PSD of every output.
+/// `frequency_hz,<output>_psd_m2s4_per_hz...,stable`: the acceleration PSD of every output.
 fn psd_csv(a: &RideAnalysis) -> Result<Vec<u8>, Failure> {
     let mut w = csv_writer();
-    let header = std::iter::once("frequency_hz".to_string()).chain(
-        a.outputs
-            .iter()
-            .map(|o| format!("{}_psd_m2s4_per_hz", o.name)),
-    );
+    let header = std::iter::once("frequency_hz".to_string())
+        .chain(
+            a.outputs
+                .iter()
+                .map(|o| format!("{}_psd_m2s4_per_hz", o.name)),
+        )
+        .chain(["stable".to_string()]);
     w.write_record(header).context("psd.csv")?;
+    let stable = (a.stability == Stability::Stable).to_string();
     for (i, freq) in a.frequencies.iter().enumerate() {
         let row = std::iter::once(freq.to_string())
-            .chain(a.outputs.iter().map(|o| format!("{:e}", o.psd[i])));
+            .chain(a.outputs.iter().map(|o| format!("{:e}", o.psd[i])))
+            .chain([stable.clone()]);
         w.write_record(row).context("psd.csv")?;
     }
     Ok(w.into_inner().context("psd.csv")?)
@@ -487,6 +502,8 @@ struct BandRow<'a> {
     rms_m_s2: Option<f64>,
     limit_8h_m_s2: f64,
     exceeds: bool,
+    /// Whether the vehicle is stable (false only with --allow-unstable).
+    stable: bool,
 }
 
 fn bands_csv(a: &RideAnalysis) -> Result<Vec<u8>, Failure> {
@@ -501,6 +518,7 @@ fn bands_csv(a: &RideAnalysis) -> Result<Vec<u8>, Failure> {
                 rms_m_s2: b.rms,
                 limit_8h_m_s2: b.limit_8h,
                 exceeds: b.exceeds,
+                stable: a.stability == Stability::Stable,
             })
             .context("bands.csv")?;
         }

@@ -312,8 +312,22 @@ impl Report<'_> {
                     })
                     .collect();
                 let direction = self.direction(slot).word();
+                let unstable: Vec<String> = p
+                    .steps
+                    .iter()
+                    .filter(|step| stability(&step.figures) != Stability::Stable)
+                    .map(|step| format!("{:+.0} %", step.relative * 100.0))
+                    .collect();
+                let mut title =
+                    format!("sensitivity of the {direction} acceleration PSD to {name}");
+                if !unstable.is_empty() {
+                    title.push_str(&format!(
+                        " (NOT STABLE at {}: no steady state)",
+                        unstable.join(", ")
+                    ));
+                }
                 let chart = charts::log_log(
-                    &format!("sensitivity of the {direction} acceleration PSD to {name}"),
+                    &title,
                     "frequency (Hz)",
                     &format!("{} PSD ((m/s²)²/Hz)", self.output_name(slot)),
                     &series,
@@ -339,14 +353,14 @@ impl Report<'_> {
                 })
                 .collect();
             let direction = self.direction(slot).word();
-            let chart = charts::tornado(
-                &format!(
-                    "{direction} ride: change of {} rms, steps {lo:+.0} % (blue) and {hi:+.0} % (orange)",
-                    self.output_name(slot)
-                ),
-                "change of rms acceleration (%)",
-                &bars,
-            )?;
+            let mut title = format!(
+                "{direction} ride: change of {} rms, steps {lo:+.0} % (blue) and {hi:+.0} % (orange)",
+                self.output_name(slot)
+            );
+            if !self.not_stable().is_empty() {
+                title.push_str(" (some steps NOT STABLE, see summary.csv)");
+            }
+            let chart = charts::tornado(&title, "change of rms acceleration (%)", &bars)?;
             write_file(dir, &format!("tornado_{direction}.svg"), chart.as_bytes())?;
         }
         Ok(())
