@@ -74,7 +74,7 @@ fn every_commands_json_for_every_model_is_complete() {
         "200",
         "--allow-unstable",
         "--points",
-        "100",
+        "300",
         "--json",
     ]);
     assert_complete(&["ride", "--track", "erri:high", "--points", "100", "--json"]);

@@ -285,21 +285,49 @@ fn bad_ride_input_is_a_one_line_error_with_exit_code_2() {
 
 #[test]
 fn a_grid_too_coarse_for_the_resonances_or_bands_is_refused_with_the_points_needed() {
-    // 16 points from 0.5 Hz to 1 GHz gave an rms 19 % off and another comfort verdict.
-    for model in ["quarter_car", "rajdhani37"] {
-        let error = usage_error(&["ride", "--model", model, "--fmax", "1e9", "--points", "16"]);
-        assert!(error.contains("too coarse"), "{error}");
-        let needed = error
+    // 16 points from 0.5 Hz to 1 GHz gave an rms 19 % (quarter car) and 37 % (coach) off and
+    // another comfort verdict. Now it is refused with the points needed; following the advice
+    // (at most three times) gives an rms within 1 % of a grid of 20 000.
+    let needed_in = |error: &str| {
+        error
             .split("--points ")
             .nth(1)
             .and_then(|rest| rest.split_whitespace().next())
             .and_then(|n| n.parse::<u32>().ok())
-            .unwrap_or_else(|| panic!("no --points in {error}"));
-        let points = needed.to_string();
-        let v = json(&[
-            "ride", "--model", model, "--fmax", "1e9", "--points", &points, "--json",
-        ]);
-        assert!(!v["outputs"].as_object().unwrap().is_empty());
+            .unwrap_or_else(|| panic!("no --points in {error}"))
+    };
+    for model in ["quarter_car", "rajdhani37"] {
+        let run = |points: u32| {
+            let points = points.to_string();
+            let args = [
+                "ride", "--model", model, "--fmax", "1e9", "--points", &points, "--json",
+            ];
+            let out = support::railride(&args);
+            match out.status.code() {
+                Some(0) => Ok(serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()),
+                _ => Err(usage_error(&args)),
+            }
+        };
+        let mut points = 16;
+        let mut result = run(points);
+        for _ in 0..3 {
+            let Err(error) = &result else { break };
+            assert!(error.contains("too coarse"), "{error}");
+            points = needed_in(error);
+            result = run(points);
+        }
+        let coarse = result.unwrap_or_else(|e| panic!("{model} at {points} points: {e}"));
+        let fine = run(20_000).unwrap();
+        for (name, output) in fine["outputs"].as_object().unwrap() {
+            let (a, b) = (
+                coarse["outputs"][name]["rms"].as_f64().unwrap(),
+                output["rms"].as_f64().unwrap(),
+            );
+            assert!(
+                (a / b - 1.0).abs() < 0.01,
+                "{model} {name}: {a} vs {b} at {points} points"
+            );
+        }
     }
     // A lightly damped resonance needs two frequencies per half-power width 2ζ·f_n: the
     // quarter car's body mode (1.08 Hz, ζ = 0.228) over 0.5–100 Hz needs 24 (ratio 1.228).

@@ -70,6 +70,74 @@ pub const POINTS_PER_HALF_POWER_WIDTH: f64 = 2.0;
 /// Frequencies a grid needs inside each one-third-octave band whose rms is reported.
 pub const POINTS_PER_BAND: usize = 3;
 
+/// Largest relative change of an rms value that adding the midpoints to a grid may make: 1 %.
+pub const RMS_TOLERANCE: f64 = 0.01;
+
+/// The geometric midpoint √(f_i·f_{i+1}) of each pair of neighbours of a grid (Hz): the grid
+/// [`check_refinement`] compares with.
+pub fn midpoints(frequencies: &[f64]) -> Vec<f64> {
+    frequencies
+        .windows(2)
+        .map(|w| (w[0] * w[1]).sqrt())
+        .collect()
+}
+
+/// Checks a grid a posteriori: the rms of each spectrum on `frequencies` against its rms on
+/// the grid with every midpoint added (`psd` on the grid, `at_midpoints` on [`midpoints`]),
+/// which catches what no rule above foresees, such as the ripple that the delays between
+/// inputs put into a spectrum. A change above [`RMS_TOLERANCE`] is too coarse a grid.
+pub fn check_refinement<'a>(
+    frequencies: &[f64],
+    spectra: impl IntoIterator<Item = (&'a str, &'a [f64], &'a [f64])>,
+) -> Result<(), CoarseGrid> {
+    let n = frequencies.len();
+    if n < 2 {
+        return Ok(());
+    }
+    let mids = midpoints(frequencies);
+    let mut worst: Option<(f64, &str)> = None;
+    for (name, psd, at_midpoints) in spectra {
+        let coarse = SampledPsd::new(frequencies, psd).map(|s| s.total());
+        let mut f = Vec::with_capacity(2 * n - 1);
+        let mut v = Vec::with_capacity(2 * n - 1);
+        for i in 0..n {
+            f.push(frequencies[i]);
+            v.push(psd[i]);
+            if i + 1 < n {
+                f.push(mids[i]);
+                v.push(at_midpoints[i]);
+            }
+        }
+        let fine = SampledPsd::new(&f, &v).map(|s| s.total());
+        let (Ok(coarse), Ok(fine)) = (coarse, fine) else {
+            continue;
+        };
+        if fine.is_nan() || fine <= 0.0 {
+            continue;
+        }
+        let change = ((coarse / fine).sqrt() - 1.0).abs();
+        if change > RMS_TOLERANCE && worst.is_none_or(|(w, _)| change > w) {
+            worst = Some((change, name));
+        }
+    }
+    let Some((change, name)) = worst else {
+        return Ok(());
+    };
+    // The trapezoid rule errs as the square of the spacing once the grid resolves the
+    // spectrum; until then, twice the grid is the least that can be asked.
+    let estimate = (n as f64 * (change / RMS_TOLERANCE).sqrt() * 1.25).ceil() as usize;
+    Err(CoarseGrid {
+        reason: format!(
+            "the rms of {name} changes by {:.2} % when a frequency is added between each two (at most {:.0} %)",
+            100.0 * change,
+            100.0 * RMS_TOLERANCE
+        ),
+        start: frequencies[0],
+        stop: frequencies[n - 1],
+        needed: estimate.max(2 * n - 1),
+    })
+}
+
 /// A frequency grid too coarse for what is computed on it.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error(
@@ -87,7 +155,8 @@ pub struct CoarseGrid {
 /// Checks that `frequencies` (Hz, increasing, at least two) resolve every resonance
 /// (natural frequency Hz, damping ratio ζ) inside their range with
 /// [`POINTS_PER_HALF_POWER_WIDTH`] and, with `bands`, hold [`POINTS_PER_BAND`] inside every
-/// one-third-octave band that lies within the range.
+/// one-third-octave band that lies within the range: the rules known before any spectrum is
+/// computed.
 pub fn check_resolution(
     frequencies: &[f64],
     resonances: impl IntoIterator<Item = (f64, f64)>,
@@ -449,6 +518,33 @@ mod resolution_tests {
         // Outside the range, or heavily damped, it asks for nothing.
         assert_eq!(
             check_resolution(&coarse, [(20.0, 0.01), (1.0, 0.5)], false),
+            Ok(())
+        );
+    }
+
+    #[test]
+    fn a_spectrum_that_midpoints_change_is_too_coarse() {
+        // A ripple of period 0.1 Hz sampled 0.1 Hz apart is seen as flat; the midpoints, at its
+        // troughs, show it. Sampled 20 times finer, the midpoints change nothing.
+        let ripple = |f: &[f64]| -> Vec<f64> {
+            f.iter()
+                .map(|&x| 1.0 + 0.9 * (2.0 * std::f64::consts::PI * x / 0.1).cos())
+                .collect()
+        };
+        let coarse = log_spaced(1.0, 1.0 + 0.1 * 99.0, 100).unwrap();
+        let mids = midpoints(&coarse);
+        let (psd, at_mids) = (ripple(&coarse), ripple(&mids));
+        let error = check_refinement(&coarse, [("the test", &psd[..], &at_mids[..])]).unwrap_err();
+        assert!(
+            error.reason.contains("the rms of the test changes"),
+            "{error}"
+        );
+        assert!(error.needed >= 199, "{error}");
+        let fine = log_spaced(1.0, 10.9, 4000).unwrap();
+        let mids = midpoints(&fine);
+        let (psd, at_mids) = (ripple(&fine), ripple(&mids));
+        assert_eq!(
+            check_refinement(&fine, [("the test", &psd[..], &at_mids[..])]),
             Ok(())
         );
     }

@@ -5,7 +5,8 @@
 //! [`sweep`] over the analysis and report frequencies together.
 
 use crate::bands::{
-    Band, BandError, CoarseGrid, Peak, SampledPsd, check_resolution, third_octave_bands,
+    Band, BandError, CoarseGrid, Peak, SampledPsd, check_refinement, check_resolution, midpoints,
+    third_octave_bands,
 };
 use crate::comfort::{self, Weighting};
 use crate::model::{Direction, Model, ModelInfo};
@@ -150,6 +151,31 @@ pub(crate) fn acceleration(
     Ok(swept.acceleration_psd(&temporal)?)
 }
 
+/// Checks that a grid resolves what is computed on it (for a stable vehicle): the sweep's resonances and, with
+/// `bands`, the one-third-octave bands (before any spectrum), then that adding the midpoints
+/// changes no output's rms by more than [`crate::bands::RMS_TOLERANCE`]. `spectra` holds the
+/// acceleration PSDs on the grid, `at_midpoints` on its [`midpoints`]; `names` the outputs'.
+pub(crate) fn check_grid(
+    swept: &Sweep,
+    spectra: &Spectra,
+    at_midpoints: &Spectra,
+    names: &[&str],
+    bands: bool,
+) -> Result<(), RideError> {
+    // The spectra of a vehicle that is not stable (analysed on request) converge to nothing.
+    if swept.stability() != Stability::Stable {
+        return Ok(());
+    }
+    let f = &spectra.frequencies;
+    check_resolution(f, swept.resonances(), bands)?;
+    let outputs: Vec<(&str, &[f64], &[f64])> = names
+        .iter()
+        .enumerate()
+        .map(|(o, name)| (*name, spectra.output(o), at_midpoints.output(o)))
+        .collect();
+    Ok(check_refinement(f, outputs)?)
+}
+
 /// The frequencies of every report of the given outputs, appended to `frequencies`, with the
 /// range of each report's frequencies in the combined list.
 pub(crate) fn with_reports(
@@ -180,7 +206,10 @@ pub fn analyse(
 ) -> Result<RideAnalysis, RideError> {
     let info = model.info();
     let every_output: Vec<usize> = (0..info.outputs.len()).collect();
-    let (all, report_ranges) = with_reports(info, &every_output, frequencies);
+    let (mut all, report_ranges) = with_reports(info, &every_output, frequencies);
+    // The midpoints of the grid too, for the check that the grid is fine enough.
+    let mids = all.len()..all.len() + frequencies.len().saturating_sub(1);
+    all.extend(midpoints(frequencies));
     let swept = sweep(
         info,
         &model.matrices(),
@@ -191,9 +220,10 @@ pub fn analyse(
         None,
     )
     .map_err(|e| e.named(info))?;
-    check_resolution(frequencies, swept.resonances(), true)?;
     let spectra = acceleration(&swept, track, speed)?;
     let grid = spectra.select(0..frequencies.len());
+    let names: Vec<&str> = info.outputs.iter().map(|o| o.name).collect();
+    check_grid(&swept, &grid, &spectra.select(mids), &names, true)?;
     let mut outputs = Vec::new();
     for (k, output) in info.outputs.iter().enumerate() {
         let psd = grid.output(k).to_vec();

@@ -12,15 +12,15 @@ use std::f64::consts::PI;
 use num_complex::Complex64;
 use rayon::prelude::*;
 
-use crate::bands::{SampledPsd, check_resolution};
+use crate::bands::{SampledPsd, check_resolution, midpoints};
 use crate::comfort::{sperling_index, sperling_weight};
 use crate::model::{Model, ParameterError};
-use crate::modes::Mode;
+use crate::modes::{Mode, Stability};
 use crate::response::{
     DirectSolve, FrequencyResponse, IfUnstable, InputGeometry, Method, ResponseError, Sweep,
     acceleration_factor, sweep,
 };
-use crate::ride::{RideError, acceleration, with_reports};
+use crate::ride::{RideError, acceleration, check_grid, with_reports};
 use crate::spectra::TrackSpectrum;
 
 /// Why a study could not be made.
@@ -155,6 +155,17 @@ fn figures(
     spec: &StudySpec,
     reuse: Option<&Sweep>,
 ) -> Result<(Figures, Sweep), StudyError> {
+    figures_checked(model, spec, reuse, false)
+}
+
+/// [`figures`], checking the grid against its midpoints too when `refine` (for the base: one
+/// extra sweep of the midpoints; the steps check the resonances only).
+fn figures_checked(
+    model: &Model,
+    spec: &StudySpec,
+    reuse: Option<&Sweep>,
+    refine: bool,
+) -> Result<(Figures, Sweep), StudyError> {
     let info = model.info();
     let speed = spec.speed_of(model);
     // Only the studied outputs' rows of Co, so the sweep computes nothing else.
@@ -172,8 +183,31 @@ fn figures(
         reuse,
     )
     .map_err(|e| e.named(info))?;
-    check_resolution(f, swept.resonances(), false).map_err(RideError::from)?;
     let spectra = acceleration(&swept, &spec.track, speed)?;
+    let grid = spectra.select(0..f.len());
+    if refine && swept.stability() == Stability::Stable {
+        let mids = midpoints(f);
+        let at_mids = sweep(
+            info,
+            &matrices,
+            speed,
+            &mids,
+            Method::Auto,
+            IfUnstable::Proceed,
+            None,
+        )
+        .map_err(|e| e.named(info))?;
+        let names: Vec<&str> = spec.outputs.iter().map(|&k| info.outputs[k].name).collect();
+        check_grid(
+            &swept,
+            &grid,
+            &acceleration(&at_mids, &spec.track, speed)?,
+            &names,
+            false,
+        )?;
+    } else if swept.stability() == Stability::Stable {
+        check_resolution(f, swept.resonances(), false).map_err(RideError::from)?;
+    }
     let mut out = Figures {
         psd: Vec::new(),
         report_psd: Vec::new(),
@@ -229,7 +263,7 @@ pub fn step_figures(
     model: &Model,
     spec: &StudySpec,
 ) -> Result<(Figures, Vec<Vec<Figures>>), StudyError> {
-    let (base, swept) = figures(model, spec, None)?;
+    let (base, swept) = figures_checked(model, spec, None, true)?;
     let tasks: Vec<(usize, f64)> = spec
         .parameters
         .iter()
