@@ -1,6 +1,7 @@
 //! The syntax tree of a model file, as written: loops, templates and helper definitions are
 //! still present (resolution expands them). Every node carries the byte span it came from.
 
+use crate::integer::IntExpr;
 use crate::lexer::NamePart;
 use crate::span::Span;
 
@@ -97,6 +98,13 @@ pub enum Item {
     },
     /// `let NAME = EXPR`
     Let { name: Name, value: Expr },
+    /// `const NAME = INTEGER-EXPRESSION`: an integer for loop bounds, name templates and
+    /// expressions.
+    Const {
+        name: Name,
+        value: IntExpr,
+        span: Span,
+    },
     /// `def NAME(a, b) = EXPR`
     Def {
         name: Name,
@@ -161,8 +169,12 @@ pub struct Param {
 /// What a loop or a sum runs over.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Iter {
-    /// `A..=B`, integers, inclusive.
-    Range { from: i64, to: i64, span: Span },
+    /// `A..=B`, inclusive; the bounds are integer expressions of constants and loop variables.
+    Range {
+        from: IntExpr,
+        to: IntExpr,
+        span: Span,
+    },
     /// `[e1, e2, ...]`; each element is a tuple when the loop binds several names.
     List {
         elements: Vec<Vec<Value>>,

@@ -1,11 +1,14 @@
-//! The lexer: model text to tokens with byte spans. Names may carry `{var}` parts
-//! (`y{k}`, written without spaces) that loops fill in. Comments run from `//` to the end of the
+//! The lexer: model text to tokens with byte spans. Names may carry `{…}` parts (`y{k}`,
+//! `z1_{c+1}`, written without spaces): integer expressions of loop variables and constants
+//! that loops fill in. Comments run from `//` to the end of the
 //! line. Bad characters become diagnostics and are skipped, so lexing always finishes.
 
 use crate::diagnostic::Diagnostic;
+use crate::integer::IntExpr;
 use crate::span::Span;
 
-/// A piece of a name: literal text, or a loop variable to substitute (`{k}`).
+/// A piece of a name: literal text, or a template part to substitute (`{k}`, `{c+1}`): its text,
+/// an [`IntExpr`](crate::integer::IntExpr), or the name of a string loop variable.
 #[derive(Clone, Debug, PartialEq)]
 pub enum NamePart {
     Text(String),
@@ -291,32 +294,36 @@ fn lex_name(
             text.push(b[i] as char);
             i += 1;
         }
-        // `{` glued to a name is a template part only if a simple `{ident}` follows.
+        // `{` glued to a name is a template part only if `{…}` follows without spaces; what is
+        // inside must be an integer expression (letters, digits, `_`, `+`, `-`, `*`, brackets).
         if i < b.len() && b[i] == b'{' {
             let open = i;
+            let template_char =
+                |c: u8| !c.is_ascii_whitespace() && !matches!(c, b'{' | b'}' | b'"');
             let mut j = i + 1;
-            while j < b.len() && is_name_char(b[j] as char) {
+            while j < b.len() && template_char(b[j]) {
                 j += 1;
-            }
-            if j > open + 1 && j < b.len() && b[j] == b'}' && is_name_start(b[open + 1] as char) {
-                if !text.is_empty() {
-                    parts.push(NamePart::Text(std::mem::take(&mut text)));
-                }
-                parts.push(NamePart::Var(
-                    source[open + 1..j].to_string(),
-                    Span::new(open, j + 1),
-                ));
-                i = j + 1;
-                continue;
             }
             if j == open + 1 || j >= b.len() || b[j] != b'}' {
                 // A brace after a name, as in `for k in list{`, is left to the parser.
                 break;
             }
-            diagnostics.push(Diagnostic::new(
-                Span::new(open, j + 1),
-                "a name template part must be a loop variable, like `{k}`",
-            ));
+            let inner = &source[open + 1..j];
+            if !text.is_empty() {
+                parts.push(NamePart::Text(std::mem::take(&mut text)));
+            }
+            if IntExpr::parse(inner).is_none() {
+                diagnostics.push(
+                    Diagnostic::new(
+                        Span::new(open, j + 1),
+                        format!("`{{{inner}}}` is not a name template part"),
+                    )
+                    .with_label(
+                        "a template part is a loop variable or an integer expression, like `{k}` or `{c+1}`",
+                    ),
+                );
+            }
+            parts.push(NamePart::Var(inner.to_string(), Span::new(open, j + 1)));
             i = j + 1;
             continue;
         }

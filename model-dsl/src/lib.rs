@@ -10,6 +10,7 @@
 pub mod ast;
 pub mod diagnostic;
 pub mod eval;
+pub mod integer;
 pub mod lexer;
 pub mod model;
 pub mod numeric;

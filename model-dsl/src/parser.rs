@@ -4,12 +4,14 @@
 
 use crate::ast::*;
 use crate::diagnostic::Diagnostic;
+use crate::integer::IntExpr;
 use crate::lexer::{NamePart, Token, TokenKind, describe};
 use crate::span::Span;
 
 /// Words that start an item; after a syntax error the parser resumes at the next one.
 const ITEM_KEYWORDS: &[&str] = &[
     "model",
+    "const",
     "param",
     "running_speed",
     "group",
@@ -263,6 +265,14 @@ impl Parser<'_> {
                 self.expect(TokenKind::Eq, "`=`")?;
                 let value = self.expr()?;
                 Ok(Item::Let { name, value })
+            }
+            "const" => {
+                let start = self.bump().span;
+                let name = self.name("a constant's name")?;
+                self.expect(TokenKind::Eq, "`=`")?;
+                let value = self.int_expr()?;
+                let span = start.to(self.tokens[self.pos.saturating_sub(1)].span);
+                Ok(Item::Const { name, value, span })
             }
             "def" => {
                 self.bump();
@@ -610,13 +620,68 @@ impl Parser<'_> {
         Ok(())
     }
 
+    /// An integer expression of integers, constants and loop variables with `+`, `-`, `*` and
+    /// parentheses, as range bounds and `const` take it.
+    fn int_expr(&mut self) -> PResult<IntExpr> {
+        self.enter()?;
+        let mut e = self.int_product()?;
+        while let TokenKind::Plus | TokenKind::Minus = self.peek().kind {
+            let plus = self.bump().kind == TokenKind::Plus;
+            let rhs = Box::new(self.int_product()?);
+            e = if plus {
+                IntExpr::Add(Box::new(e), rhs)
+            } else {
+                IntExpr::Sub(Box::new(e), rhs)
+            };
+        }
+        self.depth -= 1;
+        Ok(e)
+    }
+
+    fn int_product(&mut self) -> PResult<IntExpr> {
+        let mut e = self.int_factor()?;
+        while self.at(&TokenKind::Star) {
+            self.bump();
+            e = IntExpr::Mul(Box::new(e), Box::new(self.int_factor()?));
+        }
+        Ok(e)
+    }
+
+    fn int_factor(&mut self) -> PResult<IntExpr> {
+        let t = self.peek().clone();
+        match &t.kind {
+            TokenKind::Minus => {
+                self.bump();
+                self.enter()?;
+                let e = self.int_factor();
+                self.depth -= 1;
+                Ok(IntExpr::Neg(Box::new(e?)))
+            }
+            TokenKind::LParen => {
+                self.bump();
+                let e = self.int_expr()?;
+                self.expect(TokenKind::RParen, "`)`")?;
+                Ok(e)
+            }
+            TokenKind::Number(..) => Ok(IntExpr::Literal(self.integer()?)),
+            TokenKind::Name(_) => match t.plain_name() {
+                Some(n) if !is_keyword(n) => {
+                    self.bump();
+                    Ok(IntExpr::Name(n.to_string()))
+                }
+                _ => self.expected("an integer, a constant or a loop variable"),
+            },
+            _ => self.expected("an integer, a constant or a loop variable"),
+        }
+    }
+
     /// `A..=B` or `[v, ...]`, each element a tuple of `arity` values.
     fn iter(&mut self, arity: usize) -> PResult<Iter> {
         let t = self.peek().clone();
-        if let TokenKind::Number(..) | TokenKind::Minus = t.kind {
-            let from = self.integer()?;
+        if t.kind != TokenKind::LBracket {
+            let from = self.int_expr()?;
             self.expect(TokenKind::DotDotEq, "`..=`")?;
-            let to = self.integer()?;
+            let to = self.int_expr()?;
             let span = t.span.to(self.tokens[self.pos.saturating_sub(1)].span);
             if arity != 1 {
                 return self.error(

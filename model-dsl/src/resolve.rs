@@ -8,6 +8,7 @@ use std::sync::Arc;
 
 use crate::ast::{self, EnergyKind, ExprKind, Item, Iter, Value};
 use crate::diagnostic::Diagnostic;
+use crate::integer::{IntError, IntExpr};
 use crate::lexer::NamePart;
 use crate::model::*;
 use crate::span::Span;
@@ -34,6 +35,8 @@ enum Global {
     Model,
     Param(usize),
     Let(Expr),
+    /// A `const`: an integer.
+    Const(i64),
     /// A `let` whose value was refused (already reported): uses of it report nothing more.
     Refused,
     Def(usize),
@@ -49,6 +52,7 @@ impl Global {
             Global::Model => "the model's name",
             Global::Param(_) => "a parameter",
             Global::Let(_) | Global::Refused => "a derived quantity",
+            Global::Const(_) => "a constant",
             Global::Def(_) => "a helper definition",
             Global::Body(_) => "a body",
             Global::Coord(_) => "a coordinate",
@@ -100,6 +104,10 @@ struct Resolver {
     iterations: u64,
     /// Operations of every energy, force and output so far, against [`MAX_MODEL_SIZE`].
     size: u64,
+    /// The values of the enclosing loops' variables ("c = 2"), innermost last.
+    iteration: Vec<String>,
+    /// For each name declared inside a loop, the iteration that declared it.
+    declared_in: HashMap<String, String>,
 }
 
 /// Resolves a parsed file into a model; `diagnostics` receives every problem found.
@@ -128,6 +136,8 @@ pub fn resolve(file: &ast::File, diagnostics: &mut Vec<Diagnostic>) -> Model {
         diagnostics: Vec::new(),
         iterations: 0,
         size: 0,
+        iteration: Vec::new(),
+        declared_in: HashMap::new(),
     };
     for item in &file.items {
         r.item(item);
@@ -156,16 +166,72 @@ impl Resolver {
             .map(|(_, v)| v)
     }
 
+    /// The integer value of a loop variable, an integer helper argument or a `const`.
+    fn integer_of(&self, name: &str) -> Option<i64> {
+        match self.lookup_local(name) {
+            Some(Local::Int(i)) => Some(*i),
+            Some(_) => None,
+            None => match self.globals.get(name) {
+                Some((Global::Const(i), _)) => Some(*i),
+                _ => None,
+            },
+        }
+    }
+
+    /// The value of an integer expression here; `None` after an error at `span`.
+    fn integer(&mut self, e: &IntExpr, span: Span) -> Option<i64> {
+        match e.eval(&|n: &str| self.integer_of(n)) {
+            Ok(i) => Some(i),
+            Err(IntError::Unknown(n)) => {
+                self.error(
+                    span,
+                    format!("`{n}` is not an integer here"),
+                    "integer expressions take integers, `const`s and integer loop variables",
+                );
+                None
+            }
+            Err(IntError::Overflow) => {
+                self.error(span, format!("`{e}` overflows"), "beyond ±9.2e18");
+                None
+            }
+        }
+    }
+
+    /// The value of an expression of the file if it is an integer expression of integers,
+    /// constants and integer loop variables, as a helper's argument that builds names.
+    fn integer_argument(&self, e: &ast::Expr) -> Option<i64> {
+        match &e.kind {
+            ExprKind::Number(..) => integer_literal(e),
+            ExprKind::Name(name) => match name.parts.as_slice() {
+                [NamePart::Text(n)] => self.integer_of(n),
+                _ => None,
+            },
+            ExprKind::Neg(a) => self.integer_argument(a)?.checked_neg(),
+            ExprKind::Binary(op, a, b) => {
+                let (x, y) = (self.integer_argument(a)?, self.integer_argument(b)?);
+                match op {
+                    ast::BinOp::Add => x.checked_add(y),
+                    ast::BinOp::Sub => x.checked_sub(y),
+                    ast::BinOp::Mul => x.checked_mul(y),
+                    _ => None,
+                }
+            }
+            _ => None,
+        }
+    }
+
     /// The concrete text of a possibly templated name.
     fn name(&mut self, name: &ast::Name) -> Option<String> {
         let mut out = String::new();
         for part in &name.parts {
             match part {
                 NamePart::Text(t) => out.push_str(t),
-                NamePart::Var(v, span) => match self.lookup_local(v).cloned() {
-                    Some(Local::Int(i)) => out.push_str(&i.to_string()),
-                    Some(Local::Text(t)) => out.push_str(&t),
-                    Some(Local::Expr(_)) => {
+                NamePart::Var(v, span) => {
+                    if let Some(Local::Text(t)) = self.lookup_local(v) {
+                        out.push_str(t);
+                        continue;
+                    }
+                    if let Some(Local::Expr(_)) = self.lookup_local(v) {
                         self.error(
                             *span,
                             format!("`{v}` is an expression and cannot be part of a name"),
@@ -173,15 +239,10 @@ impl Resolver {
                         );
                         return None;
                     }
-                    None => {
-                        self.error(
-                            *span,
-                            format!("unknown loop variable `{v}` in a name"),
-                            "not bound by an enclosing `for`",
-                        );
-                        return None;
-                    }
-                },
+                    // A part that does not parse was reported by the lexer.
+                    let e = IntExpr::parse(v)?;
+                    out.push_str(&self.integer(&e, *span)?.to_string());
+                }
             }
         }
         Some(out)
@@ -199,9 +260,11 @@ impl Resolver {
                 return out;
             };
             let var = &after[..close];
-            match self.lookup_local(var).cloned() {
-                Some(Local::Int(i)) => out.push_str(&i.to_string()),
-                Some(Local::Text(t)) => out.push_str(&t),
+            let value =
+                IntExpr::parse(var).and_then(|e| e.eval(&|n: &str| self.integer_of(n)).ok());
+            match (self.lookup_local(var).cloned(), value) {
+                (Some(Local::Text(t)), _) => out.push_str(&t),
+                (_, Some(i)) => out.push_str(&i.to_string()),
                 _ => {
                     self.error(
                         text.span,
@@ -222,17 +285,25 @@ impl Resolver {
             self.error(
                 span,
                 format!("`{name}` is not a valid name"),
-                "names are letters, digits and `_`, not starting with a digit, and not a reserved word of Rust",
+                "names are letters, digits and `_`, not starting with a digit, and not `_`, `self`, `Self`, `super` or `crate`",
             );
             return false;
         }
         if let Some((first, first_span)) = self.globals.get(&name) {
             let what = first.what();
             let first_span = *first_span;
+            let label = match self.iteration.is_empty() {
+                true => "declared again here".to_string(),
+                false => format!("declared again here, at {}", self.iteration.join(", ")),
+            };
+            let first = match self.declared_in.get(&name) {
+                Some(at) => format!("first declared here as {what}, at {at}"),
+                None => format!("first declared here as {what}"),
+            };
             self.diagnostics.push(
                 Diagnostic::new(span, format!("duplicate name `{name}`"))
-                    .with_label("declared again here")
-                    .with_note(Some(first_span), format!("first declared here as {what}")),
+                    .with_label(label)
+                    .with_note(Some(first_span), first),
             );
             return false;
         }
@@ -243,6 +314,10 @@ impl Resolver {
                 "choose another name",
             );
             return false;
+        }
+        if !self.iteration.is_empty() {
+            self.declared_in
+                .insert(name.clone(), self.iteration.join(", "));
         }
         self.globals.insert(name, (global, span));
         true
@@ -362,6 +437,12 @@ impl Resolver {
                     .expr(value, ctx)
                     .and_then(|e| self.bounded(e, value.span, false));
                 self.declare(n, e.map_or(Global::Refused, Global::Let), name.span);
+            }
+            Item::Const { name, value, span } => {
+                let Some(n) = self.name(name) else { return };
+                if let Some(i) = self.integer(value, *span) {
+                    self.declare(n, Global::Const(i), name.span);
+                }
             }
             Item::Def { name, params, body } => {
                 let Some(n) = self.name(name) else { return };
@@ -531,6 +612,16 @@ impl Resolver {
                 };
                 for row in rows {
                     let depth = self.scope.len();
+                    let label: Vec<String> = vars
+                        .iter()
+                        .zip(&row)
+                        .map(|(var, value)| match value {
+                            Local::Int(i) => format!("{} = {i}", var.text),
+                            Local::Text(t) => format!("{} = \"{t}\"", var.text),
+                            Local::Expr(_) => format!("{} = …", var.text),
+                        })
+                        .collect();
+                    self.iteration.push(label.join(", "));
                     for (var, value) in vars.iter().zip(row) {
                         self.scope.push((var.text.clone(), value));
                     }
@@ -538,6 +629,7 @@ impl Resolver {
                         self.item(item);
                     }
                     self.scope.truncate(depth);
+                    self.iteration.pop();
                 }
             }
         }
@@ -888,7 +980,10 @@ impl Resolver {
     /// The rows of values a loop or sum runs over.
     fn iterate(&mut self, iter: &Iter, arity: usize) -> Option<Vec<Vec<Local>>> {
         let (count, span) = match iter {
-            Iter::Range { from, to, span } => (to.saturating_sub(*from).saturating_add(1), *span),
+            Iter::Range { from, to, span } => {
+                let (from, to) = (self.integer(from, *span)?, self.integer(to, *span)?);
+                (to.saturating_sub(from).saturating_add(1), *span)
+            }
             Iter::List { elements, span } => (elements.len() as i64, *span),
         };
         let before = self.iterations;
@@ -907,8 +1002,8 @@ impl Resolver {
             return None;
         }
         match iter {
-            Iter::Range { from, to, span } => {
-                if to.saturating_sub(*from) >= MAX_ITERATIONS {
+            Iter::Range { from, span, .. } => {
+                if count > MAX_ITERATIONS {
                     self.error(
                         *span,
                         "range too long",
@@ -916,7 +1011,12 @@ impl Resolver {
                     );
                     return None;
                 }
-                Some((*from..=*to).map(|i| vec![Local::Int(i)]).collect())
+                let from = self.integer(from, *span)?;
+                Some(
+                    (0..count.max(0))
+                        .map(|i| vec![Local::Int(from + i)])
+                        .collect(),
+                )
             }
             Iter::List { elements, span } => {
                 if elements.len() as i64 > MAX_ITERATIONS {
@@ -1071,6 +1171,7 @@ impl Resolver {
             Global::Param(i) => Expr::Param(i),
             Global::Let(e) => e,
             Global::Refused => return None,
+            Global::Const(i) => Expr::Number(Number::integer(i)),
             Global::Coord(i) => Expr::Coord(i),
             Global::Input(i) => Expr::Input(i),
             other => {
@@ -1187,7 +1288,8 @@ impl Resolver {
         }
         let mut bound = Vec::new();
         for (param, arg) in self.defs[index].params.clone().into_iter().zip(args) {
-            let value = match integer_literal(arg) {
+            // An integer argument stays an integer, so that the body can build names from it.
+            let value = match self.integer_argument(arg) {
                 Some(i) => Local::Int(i),
                 None => Local::Expr(self.expr(arg, ctx)?),
             };
