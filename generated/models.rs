@@ -15,15 +15,20 @@ pub mod quarter_car {
 pub mod rajdhani37 {
     generated!("rajdhani37.rs");
 }
+/// Rake of three Rajdhani coaches with couplers (`models/train3.lag`).
+pub mod train3 {
+    generated!("train3.rs");
+}
 /// One wheel axle on primary springs to a fixed frame, with linear creep (`models/wheelset.lag`).
 pub mod wheelset {
     generated!("wheelset.rs");
 }
 /// Every compiled model, sorted by name.
-pub static ALL: [&::runtime::Definition; 5] = [
+pub static ALL: [&::runtime::Definition; 6] = [
     &one_dof::DEFINITION,
     &pendulum::DEFINITION,
     &quarter_car::DEFINITION,
     &rajdhani37::DEFINITION,
+    &train3::DEFINITION,
     &wheelset::DEFINITION,
 ];

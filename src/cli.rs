@@ -215,6 +215,8 @@ pub struct ModeJson {
     /// "stable", "marginal" or "unstable".
     pub stability: &'static str,
     pub aperiodic: bool,
+    /// How many modes share this eigenvalue (1: a simple one).
+    pub multiplicity: usize,
 }
 
 impl ModeJson {
@@ -233,6 +235,7 @@ impl ModeJson {
             stable: m.stability == Stability::Stable,
             stability: m.stability.word(),
             aperiodic: m.is_aperiodic(),
+            multiplicity: m.multiplicity,
         }
     }
 }

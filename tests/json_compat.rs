@@ -2,7 +2,11 @@
 //! `sensitivity --json` and `matrices --format json` must carry every key of the committed
 //! samples in tests/samples/ with the same value (numbers to rounding). New keys may be added.
 //! The samples were written by the release before the redesign of the model interface, with the
-//! commands in [`CASES`].
+//! commands in [`CASES`]. modes.json was written again with the repaired eigenvectors (issue
+//! 10): the old release counted the double real eigenvalue −14.79 1/s of the two bogie frames'
+//! pitch as one complex mode with Im λ = 1.4e-12 rad/s where there are two, gave repeated modes
+//! arbitrary shapes, and named symmetric pairs alike; every other eigenvalue of the new sample
+//! agrees with the old one to 1e-8 of itself (the Im of the 0.9955-damped roll mode to 1.1e-8).
 
 use std::process::Command;
 
@@ -30,8 +34,12 @@ const CASES: [(&str, &[&str]); 4] = [
 ];
 
 /// Relative tolerance of a number, against the number itself or, inside an array of numbers,
-/// against the largest of the array (a PSD's notches carry no relative accuracy).
-const TOLERANCE: f64 = 1e-9;
+/// against the largest of the array (a PSD's notches carry no relative accuracy). The samples'
+/// spectra were computed from faer's eigenvectors, whose residual was 2.8e-9 for rajdhani37;
+/// the repaired modal basis, the Hessenberg solve and the direct solve agree with each other to
+/// 1.5e-9 and differ from the samples by up to 3e-9 of a spectrum's peak (1.2e-8 of a small
+/// band's rms).
+const TOLERANCE: f64 = 3e-8;
 
 /// Collects every difference between the sample `expected` and `actual` at `path`.
 fn compare(path: &str, expected: &Value, actual: &Value, scale: f64, problems: &mut Vec<String>) {

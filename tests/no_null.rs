@@ -54,14 +54,15 @@ fn every_commands_json_for_every_model_is_complete() {
             "--symbolic",
         ]);
         assert_complete(&["modes", "--model", name, "--json"]);
-        assert_complete(&["ride", "--model", name, "--points", "100", "--json"]);
+        // 200 points resolve the least-damped resonance of every model (train3's 1.79 Hz).
+        assert_complete(&["ride", "--model", name, "--points", "200", "--json"]);
         // --allow-unstable: a −20 % wheelbase makes the coach hunt at 130 km/h.
         assert_complete(&[
             "sensitivity",
             "--model",
             name,
             "--points",
-            "100",
+            "200",
             "--allow-unstable",
             "--json",
         ]);

@@ -1,7 +1,8 @@
 //! The decompositions every analysis uses, from faer and nalgebra: a complex LU with partial
 //! pivoting that factors a new matrix in place without allocating (one per frequency), an
-//! estimate of the 1-norm of its inverse, and the eigen-decomposition of a real matrix checked
-//! by its residual.
+//! estimate of the 1-norm of its inverse, the eigen-decomposition of a real matrix checked by
+//! its residual (its eigenvectors at repeated eigenvalues computed again), and the Hessenberg
+//! form with the O(n²) LU of its shifts.
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
@@ -191,7 +192,19 @@ pub struct Eigen {
     pub residual: f64,
 }
 
-/// The eigenvalues and right eigenvectors of `a`, by faer, with their residual.
+/// An eigenvector whose relative residual ‖Aφ − λφ‖/(‖A‖_F·‖φ‖) exceeds this is computed again
+/// (faer's are wrong at repeated eigenvalues, as symmetric vehicles and trains have).
+pub const MAX_VECTOR_RESIDUAL: f64 = 1e-11;
+
+/// Eigenvalues closer than this, relative to the largest |λ|, are computed again together, as
+/// one cluster, so that their eigenvectors come out independent; they are one repeated
+/// eigenvalue to the precision of the decomposition.
+pub(crate) const CLUSTER: f64 = 1e-8;
+
+/// The eigenvalues and right eigenvectors of `a`, by faer, with their residual. Eigenvectors
+/// that fail [`MAX_VECTOR_RESIDUAL`] are computed again by inverse iteration on the Hessenberg
+/// form of `a`, one cluster of (nearly) equal eigenvalues at a time, its vectors orthonormal,
+/// which is exact for the semi-simple repeated eigenvalues of symmetric systems.
 pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, DecompositionError> {
     let size = a.nrows();
     let a_faer = MatRef::from_column_major_slice(a.as_slice(), size, a.ncols());
@@ -199,21 +212,49 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, DecompositionError> {
         .map_err(|_| DecompositionError::NoConvergence)?;
     let u = eigen.U();
     let s = eigen.S().column_vector();
-    let values: Vec<Complex64> = (0..size).map(|j| s[j]).collect();
-    let vectors = DMatrix::from_fn(size, size, |i, j| u[(i, j)]);
+    let mut values: Vec<Complex64> = (0..size).map(|j| s[j]).collect();
+    let radius = values.iter().map(|v| v.norm()).fold(0.0, f64::max).max(1.0);
+    // A conjugate pair that rounding split off a double real eigenvalue (two identical bogies
+    // pitching, aperiodically) is that real eigenvalue twice: two modes, not one oscillation at
+    // 1e-12 rad/s. Its vectors are repaired below, as a cluster.
+    for value in &mut values {
+        if value.im.abs() <= CLUSTER * radius {
+            value.im = 0.0;
+        }
+    }
+    let mut vectors = DMatrix::from_fn(size, size, |i, j| u[(i, j)]);
     if values.iter().any(|v| !v.is_finite()) || vectors.iter().any(|v| !v.is_finite()) {
         return Err(DecompositionError::NoConvergence);
     }
-    let complex_a = a.map(|x| Complex64::new(x, 0.0));
-    let mut defect = &complex_a * &vectors;
-    for (j, lambda) in values.iter().enumerate() {
-        for i in 0..size {
-            defect[(i, j)] -= vectors[(i, j)] * lambda;
+    // Unit columns, so that the residual and the condition of Φ measure directions only.
+    for mut column in vectors.column_iter_mut() {
+        let length = column.norm();
+        if length > 0.0 {
+            column /= Complex64::new(length, 0.0);
         }
     }
-    let scale = a.norm() * (size.max(1) as f64).sqrt();
+    let norm = a.norm();
+    // Repaired: the vectors that fail their residual, and every vector of a cluster of close
+    // eigenvalues, whose vectors faer returns nearly parallel even where each passes.
+    let mut clustered = vec![false; size];
+    for cluster in clusters(&values, (0..size).collect(), CLUSTER * radius) {
+        if cluster.len() > 1 {
+            cluster.iter().for_each(|&j| clustered[j] = true);
+        }
+    }
+    let defects = column_defects(a, &values, &vectors);
+    let bad: Vec<usize> = (0..size)
+        .filter(|&j| clustered[j] || defects[j] > MAX_VECTOR_RESIDUAL * norm)
+        .collect();
+    let defects = if bad.is_empty() {
+        defects
+    } else {
+        repair(a, &values, &mut vectors, &bad);
+        column_defects(a, &values, &vectors)
+    };
+    let scale = norm * (size.max(1) as f64).sqrt();
     let residual = if scale > 0.0 {
-        defect.norm() / scale
+        defects.iter().map(|d| d * d).sum::<f64>().sqrt() / scale
     } else {
         0.0
     };
@@ -222,6 +263,417 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, DecompositionError> {
         vectors,
         residual,
     })
+}
+
+/// The real matrix `a` times the complex matrix `x`, by two real products (faer's kernels).
+pub(crate) fn real_times_complex(a: &DMatrix<f64>, x: &DMatrix<Complex64>) -> DMatrix<Complex64> {
+    let (n, k, m) = (a.nrows(), a.ncols(), x.ncols());
+    let a = MatRef::from_column_major_slice(a.as_slice(), n, k);
+    let part = |f: fn(&Complex64) -> f64| {
+        let source = faer::Mat::<f64>::from_fn(k, m, |i, j| f(&x[(i, j)]));
+        let mut product = faer::Mat::<f64>::zeros(n, m);
+        faer::linalg::matmul::matmul(
+            product.as_mut(),
+            faer::Accum::Replace,
+            a,
+            source.as_ref(),
+            1.0,
+            Par::Seq,
+        );
+        product
+    };
+    let (re, im) = (part(|z| z.re), part(|z| z.im));
+    DMatrix::from_fn(n, m, |i, j| Complex64::new(re[(i, j)], im[(i, j)]))
+}
+
+/// ‖A·φ_j − λ_j·φ_j‖ of every column.
+fn column_defects(
+    a: &DMatrix<f64>,
+    values: &[Complex64],
+    vectors: &DMatrix<Complex64>,
+) -> Vec<f64> {
+    let product = real_times_complex(a, vectors);
+    (0..vectors.ncols())
+        .map(|j| {
+            product
+                .column(j)
+                .iter()
+                .zip(vectors.column(j).iter())
+                .map(|(p, v)| (p - v * values[j]).norm_sqr())
+                .sum::<f64>()
+                .sqrt()
+        })
+        .collect()
+}
+
+/// Computes the eigenvectors `bad` again: the clusters of their eigenvalues (with Im λ ≥ 0; the
+/// conjugate columns follow), each by inverse iteration on the Hessenberg form with one vector
+/// per eigenvalue, orthonormalised, and a Rayleigh–Ritz step inside the cluster.
+fn repair(a: &DMatrix<f64>, values: &[Complex64], vectors: &mut DMatrix<Complex64>, bad: &[usize]) {
+    let n = a.nrows();
+    let radius = values.iter().map(|v| v.norm()).fold(0.0, f64::max).max(1.0);
+    let form = Hessenberg::of(a);
+    // The eigenvalues to repair with Im λ ≥ 0, grouped into clusters.
+    let mut upper: Vec<usize> = bad
+        .iter()
+        .copied()
+        .filter(|&j| values[j].im >= 0.0)
+        .collect();
+    // A conjugate column whose partner is fine is repaired through the partner too.
+    for &j in bad.iter().filter(|&&j| values[j].im < 0.0) {
+        if let Some(k) = (0..n).find(|&k| values[k] == values[j].conj())
+            && !upper.contains(&k)
+        {
+            upper.push(k);
+        }
+    }
+    let clusters = clusters(values, upper, CLUSTER * radius);
+    let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+    // The repaired vectors in the Hessenberg basis, one column each, and where they go.
+    let mut reduced = DMatrix::<Complex64>::zeros(n, clusters.iter().map(Vec::len).sum());
+    let mut targets: Vec<usize> = Vec::new();
+    for cluster in clusters {
+        let m = cluster.len();
+        let centre = cluster.iter().map(|&j| values[j]).sum::<Complex64>() / m as f64;
+        // A shift just off the cluster, so that the shifted matrix is not exactly singular.
+        let sigma = centre + Complex64::new(1.0, 1.0) * (1e-13 * radius);
+        let mut x: Vec<Complex64> = (0..n * m)
+            .map(|_| {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                Complex64::new(
+                    (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5,
+                    (seed & 0xffff) as f64 / 65536.0 - 0.5,
+                )
+            })
+            .collect();
+        let lu = form.shifted_lu(sigma);
+        for _ in 0..3 {
+            for col in x.chunks_mut(n) {
+                lu.solve(col);
+            }
+            orthonormalise(&mut x, n, m);
+        }
+        // Rayleigh–Ritz: S = Xᴴ·H·X, diagonalised when the cluster's eigenvalues differ.
+        let coefficients = ritz(&form.h, &x, n, m, &cluster, values);
+        for (slot, &j) in cluster.iter().enumerate() {
+            let mut y = vec![Complex64::default(); n];
+            for (c, coefficient) in coefficients[slot].iter().enumerate() {
+                for i in 0..n {
+                    y[i] += x[c * n + i] * coefficient;
+                }
+            }
+            for i in 0..n {
+                reduced[(i, targets.len())] = y[i];
+            }
+            targets.push(j);
+        }
+    }
+    // φ = Q·y for every repaired vector at once, unit length; conjugates follow.
+    let reduced = reduced.columns(0, targets.len()).into_owned();
+    let full = real_times_complex(&form.q, &reduced);
+    for (c, &j) in targets.iter().enumerate() {
+        let length = full.column(c).norm();
+        for i in 0..n {
+            vectors[(i, j)] = full[(i, c)] / length;
+        }
+        if values[j].im > 0.0
+            && let Some(k) = (0..n).find(|&k| values[k] == values[j].conj())
+        {
+            for i in 0..n {
+                vectors[(i, k)] = vectors[(i, j)].conj();
+            }
+        }
+    }
+}
+
+/// The eigenvalues `indices` grouped into clusters: chains of eigenvalues less than `tolerance`
+/// apart, found among neighbours in the order of Re λ.
+pub(crate) fn clusters(
+    values: &[Complex64],
+    mut indices: Vec<usize>,
+    tolerance: f64,
+) -> Vec<Vec<usize>> {
+    indices.sort_by(|&x, &y| values[x].re.total_cmp(&values[y].re));
+    let mut parent: Vec<usize> = (0..indices.len()).collect();
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    for a in 0..indices.len() {
+        for b in a + 1..indices.len() {
+            let (x, y) = (values[indices[a]], values[indices[b]]);
+            if y.re - x.re > tolerance {
+                break;
+            }
+            if (x - y).norm() <= tolerance {
+                let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
+                parent[ra.max(rb)] = ra.min(rb);
+            }
+        }
+    }
+    let mut groups: std::collections::BTreeMap<usize, Vec<usize>> = Default::default();
+    for (a, &index) in indices.iter().enumerate() {
+        let r = root(&mut parent, a);
+        groups.entry(r).or_default().push(index);
+    }
+    groups.into_values().collect()
+}
+
+/// Modified Gram–Schmidt, twice, on the m columns of length n of `x`.
+fn orthonormalise(x: &mut [Complex64], n: usize, m: usize) {
+    for _ in 0..2 {
+        for c in 0..m {
+            for p in 0..c {
+                let (before, after) = x.split_at_mut(c * n);
+                let (prev, col) = (&before[p * n..(p + 1) * n], &mut after[..n]);
+                let dot: Complex64 = prev.iter().zip(col.iter()).map(|(u, v)| u.conj() * v).sum();
+                for (v, u) in col.iter_mut().zip(prev) {
+                    *v -= dot * u;
+                }
+            }
+            let col = &mut x[c * n..(c + 1) * n];
+            let length = col.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+            if length > 0.0 {
+                col.iter_mut().for_each(|v| *v /= length);
+            }
+        }
+    }
+}
+
+/// For each eigenvalue of the cluster, the coefficients over the orthonormal basis `x` (m
+/// columns) of its eigenvector: the basis itself when S = Xᴴ·H·X is scalar to rounding (a
+/// semi-simple repeated eigenvalue), else the eigenvectors of S by faer.
+fn ritz(
+    h: &DMatrix<f64>,
+    x: &[Complex64],
+    n: usize,
+    m: usize,
+    cluster: &[usize],
+    values: &[Complex64],
+) -> Vec<Vec<Complex64>> {
+    let identity = || -> Vec<Vec<Complex64>> {
+        (0..m)
+            .map(|slot| {
+                (0..m)
+                    .map(|c| Complex64::new(if c == slot { 1.0 } else { 0.0 }, 0.0))
+                    .collect()
+            })
+            .collect()
+    };
+    if m == 1 {
+        return identity();
+    }
+    let mut hx = vec![Complex64::default(); n * m];
+    for c in 0..m {
+        for k in 0..n {
+            let v = x[c * n + k];
+            if v == Complex64::default() {
+                continue;
+            }
+            for i in 0..(k + 2).min(n) {
+                hx[c * n + i] += v * h[(i, k)];
+            }
+        }
+    }
+    let s = faer::Mat::<faer::c64>::from_fn(m, m, |r, c| {
+        let value: Complex64 = (0..n).map(|i| x[r * n + i].conj() * hx[c * n + i]).sum();
+        faer::c64::new(value.re, value.im)
+    });
+    let scale = cluster
+        .iter()
+        .map(|&j| values[j].norm())
+        .fold(0.0, f64::max)
+        .max(1.0);
+    let off_diagonal = (0..m)
+        .flat_map(|r| (0..m).map(move |c| (r, c)))
+        .filter(|&(r, c)| r != c)
+        .map(|(r, c)| s[(r, c)].norm())
+        .fold(0.0, f64::max);
+    if off_diagonal <= 1e-12 * scale {
+        return identity();
+    }
+    match faer::linalg::solvers::Eigen::new(s.as_ref()) {
+        Ok(e) => {
+            let (u, ritz) = (e.U(), e.S().column_vector());
+            // Each eigenvalue of the cluster takes the Ritz vector of the nearest Ritz value.
+            let mut free: Vec<usize> = (0..m).collect();
+            cluster
+                .iter()
+                .map(|&j| {
+                    let (at, _) = free
+                        .iter()
+                        .enumerate()
+                        .map(|(at, &r)| {
+                            let theta = Complex64::new(ritz[r].re, ritz[r].im);
+                            (at, (theta - values[j]).norm())
+                        })
+                        .fold(
+                            (0, f64::INFINITY),
+                            |best, c| if c.1 < best.1 { c } else { best },
+                        );
+                    let r = free.remove(at);
+                    (0..m)
+                        .map(|c| Complex64::new(u[(c, r)].re, u[(c, r)].im))
+                        .collect()
+                })
+                .collect()
+        }
+        Err(_) => identity(),
+    }
+}
+
+/// The Hessenberg form A = Q·H·Qᵀ of a real square matrix (H zero below its first
+/// subdiagonal, Q orthogonal), by faer.
+pub(crate) struct Hessenberg {
+    pub(crate) h: DMatrix<f64>,
+    pub(crate) q: DMatrix<f64>,
+}
+
+impl Hessenberg {
+    pub(crate) fn of(a: &DMatrix<f64>) -> Hessenberg {
+        use faer::linalg::evd::hessenberg;
+        use faer::linalg::householder;
+        let n = a.nrows();
+        if n <= 2 {
+            return Hessenberg {
+                h: a.clone(),
+                q: DMatrix::identity(n, n),
+            };
+        }
+        let block =
+            faer::linalg::qr::no_pivoting::factor::recommended_block_size::<f64>(n - 1, n - 1);
+        let mut h = faer::Mat::<f64>::from_fn(n, n, |i, j| a[(i, j)]);
+        let mut reflectors = faer::Mat::<f64>::zeros(block, n - 1);
+        let mut memory = MemBuffer::new(StackReq::any_of(&[
+            hessenberg::hessenberg_in_place_scratch::<f64>(n, block, Par::Seq, Default::default()),
+            householder::apply_block_householder_sequence_on_the_right_in_place_scratch::<f64>(
+                n - 1,
+                block,
+                n - 1,
+            ),
+        ]));
+        hessenberg::hessenberg_in_place(
+            h.as_mut(),
+            reflectors.as_mut(),
+            Par::Seq,
+            MemStack::new(&mut memory),
+            Default::default(),
+        );
+        let mut q = faer::Mat::<f64>::identity(n, n);
+        householder::apply_block_householder_sequence_on_the_right_in_place_with_conj(
+            h.as_ref().submatrix(1, 0, n - 1, n - 1),
+            reflectors.as_ref(),
+            Conj::No,
+            q.as_mut().submatrix_mut(1, 1, n - 1, n - 1),
+            Par::Seq,
+            MemStack::new(&mut memory),
+        );
+        Hessenberg {
+            h: DMatrix::from_fn(n, n, |i, j| if i > j + 1 { 0.0 } else { h[(i, j)] }),
+            q: DMatrix::from_fn(n, n, |i, j| q[(i, j)]),
+        }
+    }
+
+    /// The LU factors of H − σI (see [`HessenbergLu::factor`]), tiny pivots replaced by ε·‖H‖
+    /// as inverse iteration wants.
+    pub(crate) fn shifted_lu(&self, sigma: Complex64) -> HessenbergLu {
+        let mut lu = HessenbergLu::new(self.h.nrows());
+        lu.factor(&self.h, sigma);
+        lu
+    }
+}
+
+/// LU factors of a shifted Hessenberg matrix H − σI, for O(n²) factorisations and solves:
+/// Gaussian elimination with row interchanges between neighbours, since H has one subdiagonal.
+/// Stored by rows, so that the elimination and the back substitution run along memory.
+pub(crate) struct HessenbergLu {
+    n: usize,
+    /// U by rows (entry (i, j) at i·n + j; zero below the diagonal).
+    u: Vec<Complex64>,
+    swaps: Vec<bool>,
+    multipliers: Vec<Complex64>,
+}
+
+impl HessenbergLu {
+    /// Work space for n × n matrices, factored again and again without allocating.
+    pub(crate) fn new(n: usize) -> HessenbergLu {
+        HessenbergLu {
+            n,
+            u: vec![Complex64::default(); n * n],
+            swaps: vec![false; n],
+            multipliers: vec![Complex64::default(); n],
+        }
+    }
+
+    /// Factors H − σI. A pivot below ε·‖H‖_F is replaced by that value (inverse iteration needs
+    /// a solve however singular the matrix); returns false when one was, i.e. when σ is an
+    /// eigenvalue of H to rounding and a solve would be noise.
+    pub(crate) fn factor(&mut self, h: &DMatrix<f64>, sigma: Complex64) -> bool {
+        let n = self.n;
+        let tiny = f64::EPSILON * h.norm().max(f64::MIN_POSITIVE);
+        let u = &mut self.u;
+        for i in 0..n {
+            let row = &mut u[i * n..(i + 1) * n];
+            for (j, v) in row.iter_mut().enumerate() {
+                *v = if j + 1 < i {
+                    Complex64::default()
+                } else {
+                    Complex64::new(h[(i, j)], 0.0)
+                };
+            }
+            row[i] -= sigma;
+        }
+        let mut regular = true;
+        for k in 0..n {
+            if k + 1 < n {
+                let (above, below) = u[k * n..(k + 2) * n].split_at_mut(n);
+                self.swaps[k] = below[k].norm() > above[k].norm();
+                if self.swaps[k] {
+                    above[k..].swap_with_slice(&mut below[k..]);
+                }
+            }
+            if u[k * n + k].norm() < tiny {
+                u[k * n + k] = Complex64::new(tiny, 0.0);
+                regular = false;
+            }
+            if k + 1 < n {
+                let (above, below) = u[k * n..(k + 2) * n].split_at_mut(n);
+                let l = below[k] / above[k];
+                self.multipliers[k] = l;
+                below[k] = Complex64::default();
+                for (b, a) in below[k + 1..].iter_mut().zip(&above[k + 1..]) {
+                    *b -= l * a;
+                }
+            }
+        }
+        regular
+    }
+
+    /// Solves (H − σI)·x = b in place.
+    pub(crate) fn solve(&self, b: &mut [Complex64]) {
+        let n = self.n;
+        for k in 0..n.saturating_sub(1) {
+            if self.swaps[k] {
+                b.swap(k, k + 1);
+            }
+            let v = b[k];
+            b[k + 1] -= self.multipliers[k] * v;
+        }
+        for k in (0..n).rev() {
+            let row = &self.u[k * n..(k + 1) * n];
+            let known: Complex64 = row[k + 1..]
+                .iter()
+                .zip(&b[k + 1..])
+                .map(|(u, x)| u * x)
+                .sum();
+            b[k] = (b[k] - known) / row[k];
+        }
+    }
 }
 
 #[cfg(test)]
@@ -272,5 +724,59 @@ mod tests {
         assert!(e.residual < 1e-14, "residual {}", e.residual);
         let trace: Complex64 = e.values.iter().sum();
         assert!((trace.re + 2.4).abs() < 1e-12 && trace.im.abs() < 1e-12);
+    }
+
+    /// A 6 × 6 non-symmetric matrix with entries spread in [−1, 1].
+    fn scattered(n: usize) -> DMatrix<f64> {
+        DMatrix::from_fn(n, n, |i, j| {
+            ((i * 7 + j * 3) as f64 * 0.618_033_988_749_895).fract() * 2.0 - 1.0
+        })
+    }
+
+    #[test]
+    fn hessenberg_form_is_similar_and_its_shifted_lu_solves() {
+        let a = scattered(6);
+        let form = Hessenberg::of(&a);
+        let back = &form.q * &form.h * form.q.transpose();
+        assert!((back - &a).norm() < 1e-13 * a.norm());
+        assert!((form.q.transpose() * &form.q - DMatrix::identity(6, 6)).norm() < 1e-14);
+        assert!((0..6).all(|j| (j + 2..6).all(|i| form.h[(i, j)] == 0.0)));
+        // (H − σI)·x = b against the product, for a complex shift.
+        let sigma = Complex64::new(0.3, 2.0);
+        let x: Vec<Complex64> = (0..6)
+            .map(|i| Complex64::new(i as f64 - 2.0, 1.0 / (i as f64 + 1.0)))
+            .collect();
+        let mut b: Vec<Complex64> = (0..6)
+            .map(|i| (0..6).map(|j| x[j] * form.h[(i, j)]).sum::<Complex64>() - sigma * x[i])
+            .collect();
+        let mut lu = HessenbergLu::new(6);
+        assert!(lu.factor(&form.h, sigma));
+        lu.solve(&mut b);
+        for i in 0..6 {
+            assert!((b[i] - x[i]).norm() < 1e-13, "{i}: {} vs {}", b[i], x[i]);
+        }
+        // An exactly singular shift is reported (and its pivot replaced).
+        let singular = DMatrix::from_row_slice(2, 2, &[1.0, 2.0, 2.0, 4.0]);
+        let mut lu = HessenbergLu::new(2);
+        assert!(!lu.factor(&singular, Complex64::default()));
+    }
+
+    #[test]
+    fn eigenvectors_of_an_exactly_repeated_eigenvalue_are_independent() {
+        // Two identical uncoupled oscillators, and a third coupled to both alike: x'' = −K·x
+        // with K symmetric under swapping 0 and 1, so one eigenvalue pair repeats exactly.
+        let k = DMatrix::from_row_slice(3, 3, &[3.0, 0.0, -1.0, 0.0, 3.0, -1.0, -1.0, -1.0, 2.5]);
+        let c = &k * 0.01;
+        let mut a = DMatrix::zeros(6, 6);
+        a.view_mut((0, 3), (3, 3)).fill_with_identity();
+        a.view_mut((3, 0), (3, 3)).copy_from(&(-&k));
+        a.view_mut((3, 3), (3, 3)).copy_from(&(-&c));
+        let e = eigen(&a).unwrap();
+        assert!(e.residual < 1e-14, "residual {}", e.residual);
+        let phi = faer::Mat::<faer::c64>::from_fn(6, 6, |i, j| {
+            faer::c64::new(e.vectors[(i, j)].re, e.vectors[(i, j)].im)
+        });
+        let sv = phi.singular_values().unwrap();
+        assert!(sv[0] / sv[5] < 1e3, "condition {}", sv[0] / sv[5]);
     }
 }

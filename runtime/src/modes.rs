@@ -68,6 +68,12 @@ impl Stability {
 /// the largest share in that mode.
 pub const DOMINANCE_THRESHOLD: f64 = 0.2;
 
+/// Eigenvalues closer than this, relative to the largest |λ| of their system, are one repeated
+/// eigenvalue: rounding splits an exactly repeated one by some ε·‖A‖ (1.5e-14·ρ for the two
+/// bogie frames' pitch of rajdhani37), while the nearly equal modes of weakly coupled coaches
+/// differ by 1e-9·ρ and more.
+pub const REPEATED: f64 = 1e-10;
+
 /// Why the modes of a model could not be computed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -149,6 +155,10 @@ pub struct Mode {
     /// (m, kg) compare by the energy they carry rather than by their numbers, and the ranking does
     /// not change when a coordinate's unit does.
     pub dominant: Vec<Participation>,
+    /// How many modes share this eigenvalue (to [`REPEATED`]): 1 for a simple one, 2 for the pitch of two identical, uncoupled
+    /// bogie frames. The shapes of repeated modes are any basis of their common space; they are
+    /// given as the one that moves the fewest coordinates (see [`localised`]).
+    pub multiplicity: usize,
 }
 
 /// Factors M = P·L·U, failing when a pivot is below n·ε·max|M_ij| (a numerically singular M).
@@ -190,10 +200,21 @@ pub fn state_eigen(matrices: &Matrices) -> Result<linalg::Eigen, ModeError> {
 }
 
 /// Computes the modes of the model — one per eigenvalue of A with Im λ ≥ 0 — sorted by natural
-/// frequency |λ|/2π (Hz), then by damped frequency.
+/// frequency |λ|/2π (Hz), then by damped frequency. Each set of coordinates that M, C and K
+/// couple is decomposed on its own (a vehicle's vertical and lateral motions, say), which is
+/// exact and, the cost growing as the cube of the size, much cheaper.
 pub fn modes(matrices: &Matrices) -> Result<Vec<Mode>, ModeError> {
-    let eigen = state_eigen(matrices)?;
-    let mut modes = modes_of(&eigen, &matrices.m);
+    let (n, _, _) = matrices.check()?;
+    mass_lu(&matrices.m)?;
+    let mut modes = Vec::new();
+    for subsystem in crate::response::subsystems(matrices) {
+        let eigen = state_eigen(&subsystem.matrices)?;
+        modes.extend(
+            modes_of(&eigen, &subsystem.matrices.m)
+                .into_iter()
+                .map(|m| m.embedded(&subsystem.coordinates, n)),
+        );
+    }
     modes.sort_by(|a, b| {
         a.natural_frequency
             .total_cmp(&b.natural_frequency)
@@ -202,24 +223,78 @@ pub fn modes(matrices: &Matrices) -> Result<Vec<Mode>, ModeError> {
     Ok(modes)
 }
 
-/// The modes of a first-order system from its eigen-decomposition, in the eigenvalues' order;
+/// The modes of a first-order system from its eigen-decomposition, in the order of Re λ;
 /// `mass` (M) weighs the coordinates' energy shares.
 pub(crate) fn modes_of(eigen: &linalg::Eigen, mass: &DMatrix<f64>) -> Vec<Mode> {
     let n = mass.nrows();
     let spectral_radius = eigen.values.iter().map(|v| v.norm()).fold(0.0, f64::max);
     let mass_diagonal: Vec<f64> = (0..n).map(|i| mass[(i, i)].abs()).collect();
-    eigen
-        .values
+    // Conjugate pairs have exactly opposite imaginary parts, so this keeps one of each pair and
+    // every real eigenvalue.
+    let kept: Vec<usize> = (0..eigen.values.len())
+        .filter(|&j| eigen.values[j].im >= 0.0)
+        .collect();
+    let tolerance = REPEATED * spectral_radius.max(1.0);
+    let mut modes = Vec::with_capacity(kept.len());
+    for cluster in linalg::clusters(&eigen.values, kept, tolerance) {
+        let shapes = DMatrix::from_fn(n, cluster.len(), |i, c| eigen.vectors[(i, cluster[c])]);
+        let shapes = if cluster.len() > 1 {
+            localised(shapes, &mass_diagonal)
+        } else {
+            shapes
+        };
+        for (c, &j) in cluster.iter().enumerate() {
+            let shape = shapes.column(c).into_owned();
+            let mut mode = mode_from(eigen.values[j], shape, &mass_diagonal, spectral_radius);
+            mode.multiplicity = cluster.len();
+            modes.push(mode);
+        }
+    }
+    modes
+}
+
+/// The basis of the space spanned by the columns of `shapes` (modes of one repeated eigenvalue)
+/// that moves the fewest coordinates: Gauss–Jordan elimination with complete pivoting on the
+/// energy-weighted components √m_ii·φ_i, so that each new shape has its own pivot coordinate,
+/// where it is 1 and every other shape 0. Two uncoupled identical bogie frames come out as
+/// "front frame pitch" and "rear frame pitch", a body whose roll and pitch repeat as roll and
+/// pitch; the shapes are ordered by their pivot coordinate.
+fn localised(mut shapes: DMatrix<Complex64>, mass_diagonal: &[f64]) -> DMatrix<Complex64> {
+    let (n, m) = shapes.shape();
+    let weight: Vec<f64> = mass_diagonal.iter().map(|w| w.sqrt()).collect();
+    let mut pivots: Vec<(usize, usize)> = Vec::with_capacity(m);
+    for _ in 0..m {
+        let free = (0..m).filter(|c| pivots.iter().all(|&(_, p)| p != *c));
+        let Some((row, column, size)) = free
+            .flat_map(|c| (0..n).map(move |i| (i, c)))
+            .map(|(i, c)| (i, c, weight[i] * shapes[(i, c)].norm()))
+            .max_by(|a, b| a.2.total_cmp(&b.2))
+        else {
+            break;
+        };
+        if size == 0.0 {
+            break;
+        }
+        let pivot = shapes[(row, column)];
+        for i in 0..n {
+            shapes[(i, column)] /= pivot;
+        }
+        for c in (0..m).filter(|&c| c != column) {
+            let factor = shapes[(row, c)];
+            for i in 0..n {
+                let v = shapes[(i, column)];
+                shapes[(i, c)] -= factor * v;
+            }
+        }
+        pivots.push((row, column));
+    }
+    pivots.sort();
+    let order: Vec<usize> = pivots
         .iter()
-        .enumerate()
-        // faer returns conjugate pairs with exactly opposite imaginary parts, so this keeps one
-        // of each pair and every real eigenvalue.
-        .filter(|(_, lambda)| lambda.im >= 0.0)
-        .map(|(j, &lambda)| {
-            let shape = eigen.vectors.view((0, j), (n, 1)).column(0).into_owned();
-            mode_from(lambda, shape, &mass_diagonal, spectral_radius)
-        })
-        .collect()
+        .map(|&(_, c)| c)
+        .chain((0..m).filter(|c| pivots.iter().all(|&(_, p)| p != *c)))
+        .collect();
+    DMatrix::from_fn(n, m, |i, c| shapes[(i, order[c])])
 }
 
 /// The mode that decides a system's stability: the least stable one (unstable before marginal
@@ -287,13 +362,16 @@ fn mode_from(
         stability,
         shape,
         dominant,
+        multiplicity: 1,
     }
 }
 
 impl Mode {
     /// "car body bounce", "front bogie frame yaw with wheel axle 1 lateral": the body and motion
     /// of the dominant coordinate, and of the second one when it carries at least half as much
-    /// energy; "—" for a mode without shape.
+    /// energy; "—" for a mode without shape. Where the two are the same motion of two bodies
+    /// (the bounce of two bogie frames), the name says whether they move in phase or in
+    /// anti-phase, which tells a symmetric pair's two modes apart.
     pub fn name(&self, info: &ModelInfo) -> String {
         let describe = |i: usize| match info.coordinates.get(i) {
             Some(c) => format!("{} {}", c.body, c.motion.mode_word()),
@@ -317,6 +395,18 @@ impl Mode {
                     c1.motion.mode_word(),
                     c2.motion.mode_word()
                 ),
+                (Some(c1), Some(c2)) if c1.motion == c2.motion => {
+                    let ratio = self.shape[second.coordinate] / self.shape[first.coordinate];
+                    let phase = ratio.arg().abs().to_degrees();
+                    let relation = if phase <= 45.0 {
+                        ", in phase"
+                    } else if phase >= 135.0 {
+                        ", in anti-phase"
+                    } else {
+                        ""
+                    };
+                    format!("{name} with {}{relation}", describe(second.coordinate))
+                }
                 _ => format!("{name} with {}", describe(second.coordinate)),
             };
         }

@@ -1,5 +1,5 @@
 //! The frequency-response engine: the complex responses of a model's outputs to the track, by
-//! modal superposition or by a direct solve per frequency, sharing one input geometry. Every
+//! modal superposition or by a solve per frequency, sharing one input geometry. Every
 //! analysis that needs a steady-state spectrum (ride, sensitivity) goes through [`sweep`].
 //!
 //! All inputs of one direction see one track profile, each delayed by its position: input k at
@@ -12,7 +12,7 @@
 //! motions) form separate subsystems, solved separately and added: exact, and cheaper. A
 //! subsystem is solved by modal superposition of its first-order system, one eigen-decomposition
 //! and then O(modes·(inputs + outputs)) per frequency, or, where its eigenvectors are
-//! ill-conditioned, by a complex LU per frequency.
+//! ill-conditioned or inexact, on the Hessenberg form of its state matrix, O(n²) per frequency.
 //!
 //! Frequencies are in Hz (ω = 2πf in rad/s), positions in m, speeds in m/s, delays in s, and
 //! one-sided PSDs in m²/Hz (acceleration PSD in (m/s²)²/Hz).
@@ -29,7 +29,8 @@ use crate::spectra::TemporalSpectrum;
 
 /// A modal basis is refused when the 1-norm condition number ‖Φ‖₁·‖Φ⁻¹‖₁ of its eigenvectors
 /// exceeds this, because the modal result would lose about log₁₀ of it in significant digits (a
-/// nearly defective state matrix, e.g. a critically damped mode); the direct solve is used then.
+/// nearly defective state matrix, e.g. a critically damped mode); the solve on the Hessenberg
+/// form is used then.
 pub const MAX_EIGENVECTOR_CONDITION: f64 = 1e8;
 
 /// A modal basis is refused when the relative residual of its eigen-decomposition exceeds this.
@@ -449,8 +450,8 @@ pub enum IfUnstable {
 }
 
 /// A model's frequency response at one speed, ready to be evaluated at any frequencies: the
-/// modes of every subsystem found and checked, and each driven one decomposed (or set up for
-/// the direct solve) once.
+/// modes of every subsystem found and checked, and each driven one decomposed (into its modal
+/// basis, or its Hessenberg form) once.
 #[derive(Clone, Debug)]
 pub struct FrequencyResponse {
     geometry: InputGeometry,
@@ -469,9 +470,20 @@ enum Solver {
         /// In the model's coordinates.
         least_damped: Option<Mode>,
         resonances: Vec<(f64, f64)>,
-        /// `None`: the direct solve (or nothing, for a subsystem that is not driven).
-        modal: Option<ModalSweep>,
+        solve: Solve,
     },
+}
+
+/// How the responses of one new subsystem are computed.
+#[derive(Clone, Debug)]
+enum Solve {
+    /// Not driven: no response.
+    Nothing,
+    Modal(ModalSweep),
+    /// The modal basis was refused: the solve on the Hessenberg form.
+    Hessenberg(HessenbergSweep),
+    /// [`Method::Direct`]: a dense LU at every frequency.
+    Direct,
 }
 
 impl Solver {
@@ -494,15 +506,20 @@ impl Solver {
         } else {
             Vec::new()
         };
-        let modal = match method {
-            Method::Auto if subsystem.is_driven() => ModalSweep::new(&subsystem, geometry, &eigen)?,
-            _ => None,
+        let solve = match method {
+            _ if !subsystem.is_driven() => Solve::Nothing,
+            Method::Direct => Solve::Direct,
+            Method::Hessenberg => Solve::Hessenberg(HessenbergSweep::new(&subsystem, geometry)?),
+            Method::Auto => match ModalSweep::new(&subsystem, geometry, &eigen)? {
+                Some(modal) => Solve::Modal(modal),
+                None => Solve::Hessenberg(HessenbergSweep::new(&subsystem, geometry)?),
+            },
         };
         Ok(Solver::New {
             subsystem,
             least_damped,
             resonances,
-            modal,
+            solve,
         })
     }
 
@@ -519,19 +536,20 @@ impl Solver {
         frequencies: &[f64],
         outputs: usize,
     ) -> Result<Part, ResponseError> {
-        let (subsystem, least_damped, resonances, modal) = match self {
+        let (subsystem, least_damped, resonances, solve) = match self {
             Solver::Known(part) => return Ok(part.clone()),
             Solver::New {
                 subsystem,
                 least_damped,
                 resonances,
-                modal,
-            } => (subsystem, least_damped, resonances, modal),
+                solve,
+            } => (subsystem, least_damped, resonances, solve),
         };
-        let responses = match modal {
-            _ if !subsystem.is_driven() => None,
-            Some(m) => Some(m.responses(frequencies, outputs)),
-            None => Some(direct_responses(
+        let responses = match solve {
+            Solve::Nothing => None,
+            Solve::Modal(m) => Some(m.responses(frequencies, outputs)),
+            Solve::Hessenberg(h) => Some(h.responses(geometry, frequencies, outputs)?),
+            Solve::Direct => Some(direct_responses(
                 &subsystem.matrices,
                 geometry,
                 frequencies,
@@ -540,7 +558,7 @@ impl Solver {
         };
         Ok(Part {
             speed: geometry.speed(),
-            modal: modal.is_some(),
+            modal: matches!(solve, Solve::Modal(_)),
             subsystem: subsystem.clone(),
             least_damped: least_damped.clone(),
             resonances: resonances.clone(),
@@ -618,9 +636,7 @@ impl FrequencyResponse {
     pub fn is_modal(&self) -> bool {
         self.solvers.iter().all(|s| match s {
             Solver::Known(part) => part.modal || part.responses.is_none(),
-            Solver::New {
-                subsystem, modal, ..
-            } => modal.is_some() || !subsystem.is_driven(),
+            Solver::New { solve, .. } => matches!(solve, Solve::Modal(_) | Solve::Nothing),
         })
     }
 
@@ -649,9 +665,13 @@ impl FrequencyResponse {
 /// How a subsystem is solved.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Method {
-    /// Modal superposition, or the direct solve where the modal basis is ill-conditioned.
+    /// Modal superposition, or the solve on the Hessenberg form where the modal basis is
+    /// refused (ill-conditioned or inexact).
     Auto,
-    /// The direct solve at every frequency (the reference, and the benchmark's baseline).
+    /// The solve on the Hessenberg form of the state matrix at every frequency, O(n²) each.
+    Hessenberg,
+    /// A dense complex LU of K − ω²M + iωC at every frequency, O(n³) each (the reference, and
+    /// the benchmarks' baseline).
     Direct,
 }
 
@@ -1026,6 +1046,100 @@ fn dot(c_re: &[f64], c_im: &[f64], e_re: &[f64], e_im: &[f64]) -> (f64, f64) {
     (re.iter().sum(), im.iter().sum())
 }
 
+/// The solve on the Hessenberg form of a subsystem's state matrix, where its modal basis is
+/// refused: A = Q·H·Qᵀ once (Q orthogonal, so nothing is amplified), then at each frequency
+/// (H − iωI)·z_d = −Qᵀ·b_d(ω) by elimination between neighbouring rows, and y_d = Co·Q_q·z_d
+/// with Q_q the coordinate rows of Q (Laub's method). O(n²) per frequency and direction, where
+/// a dense LU is O(n³), and as backward stable.
+#[derive(Clone, Debug)]
+struct HessenbergSweep {
+    h: DMatrix<f64>,
+    /// Qᵀ·[0; M⁻¹·Ku] and Qᵀ·[0; M⁻¹·Cu], 2n × inputs: the state equation's inputs.
+    qt_b0: DMatrix<f64>,
+    qt_b1: DMatrix<f64>,
+    /// Co·Q_q, outputs × 2n.
+    co_q: DMatrix<f64>,
+    /// The subsystem's inputs of each direction.
+    groups: Vec<(Direction, Vec<usize>)>,
+    outputs: Vec<usize>,
+}
+
+impl HessenbergSweep {
+    fn new(
+        subsystem: &Subsystem,
+        geometry: &InputGeometry,
+    ) -> Result<HessenbergSweep, ResponseError> {
+        let matrices = &subsystem.matrices;
+        let n = matrices.m.nrows();
+        let form = linalg::Hessenberg::of(&modes::state_matrix(matrices)?);
+        let mass = modes::mass_lu(&matrices.m)?;
+        let singular = ModeError::SingularMass { coordinate: 0 };
+        let lower = |b: DMatrix<f64>| {
+            let mut state = DMatrix::zeros(2 * n, b.ncols());
+            state.rows_mut(n, n).copy_from(&b);
+            form.q.tr_mul(&state)
+        };
+        let qt_b0 = lower(mass.solve(&matrices.ku).ok_or(singular.clone())?);
+        let qt_b1 = lower(mass.solve(&matrices.cu).ok_or(singular)?);
+        let groups = geometry
+            .groups()
+            .into_iter()
+            .map(|(d, members)| {
+                let members: Vec<usize> = members
+                    .into_iter()
+                    .filter(|k| subsystem.inputs.contains(k))
+                    .collect();
+                (d, members)
+            })
+            .filter(|(_, members)| !members.is_empty())
+            .collect();
+        Ok(HessenbergSweep {
+            co_q: &matrices.co * form.q.rows(0, n),
+            h: form.h,
+            qt_b0,
+            qt_b1,
+            groups,
+            outputs: subsystem.outputs.clone(),
+        })
+    }
+
+    fn responses(
+        &self,
+        geometry: &InputGeometry,
+        frequencies: &[f64],
+        outputs: usize,
+    ) -> Result<Responses, ResponseError> {
+        let size = self.h.nrows();
+        let mut out = Responses::zeros(frequencies.len(), outputs);
+        let mut lu = linalg::HessenbergLu::new(size);
+        let mut z = vec![Complex64::default(); size];
+        for (i, &frequency) in frequencies.iter().enumerate() {
+            let iw = Complex64::new(0.0, 2.0 * PI * frequency);
+            if !lu.factor(&self.h, iw) {
+                return Err(ResponseError::Singular { frequency });
+            }
+            for (direction, members) in &self.groups {
+                z.fill(Complex64::default());
+                for &k in members {
+                    let p = -geometry.phase(k, frequency);
+                    let (b0, b1) = (self.qt_b0.column(k), self.qt_b1.column(k));
+                    for (j, v) in z.iter_mut().enumerate() {
+                        *v += (b0[j] + iw * b1[j]) * p;
+                    }
+                }
+                lu.solve(&mut z);
+                for &o in &self.outputs {
+                    let y: Complex64 = (0..size).map(|j| z[j] * self.co_q[(o, j)]).sum();
+                    let at = out.at(*direction, o, i);
+                    out.re[at] += y.re;
+                    out.im[at] += y.im;
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
 /// The direct solve, one frequency at a time: D(ω) = K − ω²M + iωC factored, and the coordinate
 /// responses q_d = D⁻¹·F_d to a unit profile of each direction that has inputs.
 pub(crate) struct DirectSolve<'a> {
@@ -1236,7 +1350,7 @@ mod tests {
         let model = base_excited(m, c, k);
         let info = info(&ONE_VERTICAL);
         let frequencies: Vec<f64> = (0..=400).map(|i| 0.05 * i as f64).collect();
-        for method in [Method::Auto, Method::Direct] {
+        for method in [Method::Auto, Method::Hessenberg, Method::Direct] {
             let s = solved(&info, &model, 10.0, &frequencies, method);
             assert_eq!(s.is_modal(), method == Method::Auto);
             for (i, &f) in frequencies.iter().enumerate() {
@@ -1266,18 +1380,20 @@ mod tests {
             .map(|i| 0.005 * i as f64)
             .chain([10.0, 100.0, 1e3])
             .collect();
-        let modal = solved(&info, &model, 15.0, &frequencies, Method::Auto);
         let direct = solved(&info, &model, 15.0, &frequencies, Method::Direct);
-        assert!(modal.is_modal() && !direct.is_modal());
-        let (a, b) = (modal.responses(), direct.responses());
-        for d in Direction::ALL {
-            for o in 0..2 {
-                for (i, f) in frequencies.iter().enumerate() {
-                    let (x, y) = (a.value(d, o, i), b.value(d, o, i));
-                    assert!(
-                        (x - y).norm() <= 1e-9 * y.norm().max(1e-12),
-                        "{d} output {o} at {f} Hz: {x} vs {y}"
-                    );
+        for method in [Method::Auto, Method::Hessenberg] {
+            let other = solved(&info, &model, 15.0, &frequencies, method);
+            assert!(other.is_modal() == (method == Method::Auto) && !direct.is_modal());
+            let (a, b) = (other.responses(), direct.responses());
+            for d in Direction::ALL {
+                for o in 0..2 {
+                    for (i, f) in frequencies.iter().enumerate() {
+                        let (x, y) = (a.value(d, o, i), b.value(d, o, i));
+                        assert!(
+                            (x - y).norm() <= 1e-9 * y.norm().max(1e-12),
+                            "{method:?}: {d} output {o} at {f} Hz: {x} vs {y}"
+                        );
+                    }
                 }
             }
         }
@@ -1289,27 +1405,22 @@ mod tests {
         let mut model = base_excited(1.0, 0.0, omega * omega);
         model.cu = scalar(0.0);
         let info = info(&ONE_VERTICAL);
-        let direct = |frequencies: &[f64], if_unstable| {
-            sweep(
-                &info,
-                &model,
-                1.0,
-                frequencies,
-                Method::Direct,
-                if_unstable,
-                None,
-            )
-        };
-        assert_eq!(
-            direct(&[1.4, 1.5], IfUnstable::Proceed),
-            Err(ResponseError::Singular { frequency: 1.5 })
-        );
-        assert!(direct(&[1.4], IfUnstable::Proceed).is_ok());
-        // Without leave, the undamped mode is refused before any frequency is solved.
-        assert!(matches!(
-            direct(&[1.4], IfUnstable::Fail),
-            Err(ResponseError::NotStable { .. })
-        ));
+        for method in [Method::Hessenberg, Method::Direct] {
+            let direct = |frequencies: &[f64], if_unstable| {
+                sweep(&info, &model, 1.0, frequencies, method, if_unstable, None)
+            };
+            assert_eq!(
+                direct(&[1.4, 1.5], IfUnstable::Proceed),
+                Err(ResponseError::Singular { frequency: 1.5 }),
+                "{method:?}"
+            );
+            assert!(direct(&[1.4], IfUnstable::Proceed).is_ok());
+            // Without leave, the undamped mode is refused before any frequency is solved.
+            assert!(matches!(
+                direct(&[1.4], IfUnstable::Fail),
+                Err(ResponseError::NotStable { .. })
+            ));
+        }
     }
 
     #[test]
@@ -1358,7 +1469,8 @@ mod tests {
 
     #[test]
     fn critically_damped_mode_falls_back_or_stays_accurate() {
-        // c = 2√(km) makes A defective; the sweep either takes the direct path or stays close to it.
+        // c = 2√(km) makes A defective; the sweep either takes the Hessenberg path or stays
+        // close to the direct one.
         let model = base_excited(1.0, 4.0, 4.0);
         let info = info(&ONE_VERTICAL);
         let frequencies = [0.0, 0.1, 0.3, 1.0, 3.0];

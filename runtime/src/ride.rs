@@ -109,8 +109,8 @@ pub struct RideAnalysis {
     pub outputs: Vec<OutputRide>,
     pub reports: Vec<ReportValues>,
     pub places: Vec<PlaceComfort>,
-    /// Whether every subsystem was solved by modal superposition (false: the direct solve,
-    /// after an ill-conditioned basis).
+    /// Whether every subsystem was solved by modal superposition (false: the solve on the
+    /// Hessenberg form, after an ill-conditioned or inexact basis).
     pub modal: bool,
     /// Whether the vehicle is stable at this speed; anything else only with
     /// [`IfUnstable::Proceed`], and then the figures are those of a response that never settles.

@@ -173,30 +173,33 @@ fn figures_checked(
     matrices.co = matrices.co.select_rows(&spec.outputs);
     let f = &spec.frequencies;
     let (all, reports) = with_reports(info, &spec.outputs, f);
-    let swept = sweep(
-        info,
-        &matrices,
-        speed,
-        &all,
-        Method::Auto,
-        spec.if_unstable,
-        reuse,
-    )
-    .map_err(|e| e.named(info))?;
-    let spectra = acceleration(&swept, &spec.track, speed)?;
-    let grid = spectra.select(0..f.len());
-    if refine && swept.stability() == Stability::Stable {
-        let mids = midpoints(f);
-        let at_mids = sweep(
+    // The base is decomposed once for the grid and, when `refine`, for its midpoints too.
+    let (swept, at_mids) = if refine {
+        let response =
+            FrequencyResponse::new(info, &matrices, speed, Method::Auto, spec.if_unstable)
+                .map_err(|e| e.named(info))?;
+        let swept = response.sweep(&all).map_err(|e| e.named(info))?;
+        let at_mids = match swept.stability() {
+            Stability::Stable => Some(response.sweep(&midpoints(f)).map_err(|e| e.named(info))?),
+            _ => None,
+        };
+        (swept, at_mids)
+    } else {
+        let swept = sweep(
             info,
             &matrices,
             speed,
-            &mids,
+            &all,
             Method::Auto,
-            IfUnstable::Proceed,
-            None,
+            spec.if_unstable,
+            reuse,
         )
         .map_err(|e| e.named(info))?;
+        (swept, None)
+    };
+    let spectra = acceleration(&swept, &spec.track, speed)?;
+    let grid = spectra.select(0..f.len());
+    if let Some(at_mids) = at_mids {
         let names: Vec<&str> = spec.outputs.iter().map(|&k| info.outputs[k].name).collect();
         check_grid(
             &swept,
@@ -310,7 +313,8 @@ pub fn step_figures(
 /// Runs the one-at-a-time study: [`step_figures`] plus the exact elasticities at the base values.
 pub fn one_at_a_time(model: &Model, spec: &StudySpec) -> Result<Study, StudyError> {
     let (base, per_parameter) = step_figures(model, spec)?;
-    let derivatives = psd_derivatives(model, spec)?;
+    // step_figures checked the base's stability as the study asks.
+    let derivatives = derivatives_at_checked_base(model, spec)?;
     let mut studies = Vec::new();
     for ((index, &p), figures) in spec.parameters.iter().enumerate().zip(per_parameter) {
         let steps = spec
@@ -372,11 +376,27 @@ struct SparseEntry {
 /// values.
 pub fn psd_derivatives(model: &Model, spec: &StudySpec) -> Result<Vec<Vec<Vec<f64>>>, StudyError> {
     let info = model.info();
+    // The derivatives of a response that never settles mean nothing either.
+    FrequencyResponse::new(
+        info,
+        &model.matrices(),
+        spec.speed_of(model),
+        Method::Direct,
+        spec.if_unstable,
+    )
+    .map_err(|e| e.named(info))?;
+    derivatives_at_checked_base(model, spec)
+}
+
+/// [`psd_derivatives`] of a model whose stability at the study's speed is already checked (by
+/// the base figures of a study), so that it is not decomposed again.
+fn derivatives_at_checked_base(
+    model: &Model,
+    spec: &StudySpec,
+) -> Result<Vec<Vec<Vec<f64>>>, StudyError> {
+    let info = model.info();
     let matrices = model.matrices();
     let speed = spec.speed_of(model);
-    // The derivatives of a response that never settles mean nothing either.
-    FrequencyResponse::new(info, &matrices, speed, Method::Direct, spec.if_unstable)
-        .map_err(|e| e.named(info))?;
     let geometry = InputGeometry::of(info, &matrices, speed)?;
     let derivatives: Vec<_> = spec
         .parameters

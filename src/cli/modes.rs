@@ -81,6 +81,9 @@ impl fmt::Display for ModesReport {
         writeln!(f, "        Hz      ratio       1/s        rad/s")?;
         for (k, m) in self.modes.iter().enumerate() {
             let mut flag = if m.aperiodic { " [aperiodic]" } else { "" }.to_string();
+            if m.multiplicity > 1 {
+                flag.push_str(&format!(" [one of {} at this eigenvalue]", m.multiplicity));
+            }
             match m.stability {
                 "unstable" => flag.push_str("  UNSTABLE"),
                 "marginal" => flag.push_str("  MARGINAL"),

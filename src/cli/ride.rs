@@ -300,7 +300,7 @@ impl fmt::Display for RideReport<'_> {
         if !a.modal {
             writeln!(
                 f,
-                "note: an ill-conditioned modal basis was replaced by the direct solve at every frequency."
+                "note: an ill-conditioned modal basis was replaced by the solve on the Hessenberg form at every frequency."
             )?;
         }
         writeln!(
