@@ -1,7 +1,7 @@
 //! Benchmark of the ride analysis's frequency sweep: rajdhani37 (37 coordinates, 8 inputs,
 //! 6 outputs) over 2000 frequencies, by modal superposition (the fast path, with and without
-//! its one eigen-decomposition) and, in the same run, by a direct complex LU solve at every
-//! frequency (the baseline). One thread. Run with `cargo bench --bench ride_sweep`.
+//! its one eigen-decomposition), by its fallback on the Hessenberg form and, in the same run, by
+//! a direct complex LU solve at every frequency (the baseline). One thread. Run with `cargo bench --bench ride_sweep`.
 
 use std::hint::black_box;
 
@@ -50,6 +50,15 @@ fn main() {
     });
     println!(
         "eigen-decomposition + modal sweep: min {:7.3} ms, median {:7.3} ms",
+        ms(min),
+        ms(median)
+    );
+    let hessenberg =
+        FrequencyResponse::new(info, &matrices, speed, Method::Hessenberg, IfUnstable::Fail)
+            .unwrap();
+    let (min, median) = time(5, || run(&hessenberg));
+    println!(
+        "the fallback, Hessenberg solve:    min {:7.3} ms, median {:7.3} ms",
         ms(min),
         ms(median)
     );

@@ -1,6 +1,9 @@
 //! Benchmark of long trains: rides and modes of rakes of rajdhani37 coaches assembled from the
 //! coach's matrices (tests/support/train.rs), up to 16 coaches (592 coordinates, 128 inputs),
-//! with the coach itself as the baseline in the same run. Run with `cargo bench --bench train`.
+//! each beside its baselines in the same run: the modes beside faer's decomposition of the whole
+//! state matrix (what `modes` did before), the ride sweep (modal, with its decompositions)
+//! beside the Hessenberg solve (its fallback) and the dense LU per frequency. Run with
+//! `cargo bench --bench train`.
 
 use std::hint::black_box;
 
@@ -14,7 +17,7 @@ use train::{COUPLER, CarBody, train};
 use railride::models::rajdhani37;
 use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
-use railride::runtime::modes::modes;
+use railride::runtime::modes::{modes, state_matrix};
 use railride::runtime::response::{FrequencyResponse, IfUnstable, Method, subsystems};
 
 fn main() {
@@ -34,29 +37,52 @@ fn main() {
     };
     let speed = coach.speed().unwrap();
     let frequencies = log_spaced(0.5, 100.0, 2000).unwrap();
+    println!("2000 frequencies; times in ms, the best of the runs after a warm-up; one thread\n");
+    println!(
+        "coaches  coordinates  subsystems   modes  faer eig (baseline)   ride sweep  Hessenberg sweep  direct LU (baseline)"
+    );
     for coaches in [1, 2, 4, 8, 16] {
         let (info, matrices) = train(info, &coach.matrices(), body, coaches, COUPLER);
         let sizes: Vec<usize> = subsystems(&matrices)
             .iter()
             .map(|s| s.coordinates.len())
             .collect();
-        let (min, _) = time(1, || {
+        let (modes_time, _) = time(1, || {
             black_box(modes(&matrices).unwrap());
         });
-        let response =
-            FrequencyResponse::new(&info, &matrices, speed, Method::Auto, IfUnstable::Fail)
-                .unwrap();
-        let (sweep, _) = time(1, || {
-            let r = FrequencyResponse::new(&info, &matrices, speed, Method::Auto, IfUnstable::Fail)
-                .unwrap();
-            black_box(r.sweep(black_box(&frequencies)).unwrap());
+        // The baseline of `modes`: faer's eigen-decomposition of the whole state matrix, as
+        // `modes` did before (with wrong vectors at repeated eigenvalues).
+        let a = state_matrix(&matrices).unwrap();
+        let n = a.nrows();
+        let (faer_time, _) = time(1, || {
+            let view = faer::MatRef::from_column_major_slice(a.as_slice(), n, n);
+            black_box(faer::linalg::solvers::Eigen::new_from_real(view).unwrap());
         });
+        let sweep = |method| {
+            let (best, _) = time(1, || {
+                let r = FrequencyResponse::new(&info, &matrices, speed, method, IfUnstable::Fail)
+                    .unwrap();
+                assert_eq!(r.is_modal(), method == Method::Auto);
+                black_box(r.sweep(black_box(&frequencies)).unwrap());
+            });
+            best
+        };
+        let ride = sweep(Method::Auto);
+        let hessenberg = sweep(Method::Hessenberg);
+        // The dense LU grows as the cube of the size: 78 s at 16 coaches.
+        let direct = if coaches <= 4 {
+            format!("{:10.1}", ms(sweep(Method::Direct)))
+        } else {
+            "  (not run)".to_string()
+        };
         println!(
-            "{coaches:>2} coaches ({} coordinates, subsystems {sizes:?}): modes {:8.1} ms, ride sweep {:8.1} ms, modal {}",
+            "{coaches:>7}  {:>11}  {:>10}  {:6.1}  {:19.1}  {:11.1}  {:16.1}  {direct:>20}",
             matrices.m.nrows(),
-            ms(min),
-            ms(sweep),
-            response.is_modal()
+            format!("{sizes:?}"),
+            ms(modes_time),
+            ms(faer_time),
+            ms(ride),
+            ms(hessenberg),
         );
     }
 }
