@@ -106,13 +106,17 @@ impl Params {
         vec![self.m, self.k, self.c, self.g]
     }
 }
-/// Sets the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 1), the static load, Co (1 × 1) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
-pub fn matrices(p: &[f64], out: &mut Matrices) {
-    out.static_load[0] = p[0] * p[3];
-    out.co[(0, 0)] = 1.0;
-    out.m[(0, 0)] = p[0];
-    out.c[(0, 0)] = p[2];
-    out.k[(0, 0)] = p[1];
-    out.ku[(0, 0)] = p[1];
-    out.cu[(0, 0)] = p[2];
+mod part_matrices {
+    use super::*;
+    /// Sets the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 1), the static load, Co (1 × 1) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
+    pub fn matrices(p: &[f64], out: &mut Matrices) {
+        out.static_load[0] = p[0] * p[3];
+        out.co[(0, 0)] = 1.0;
+        out.m[(0, 0)] = p[0];
+        out.c[(0, 0)] = p[2];
+        out.k[(0, 0)] = p[1];
+        out.ku[(0, 0)] = p[1];
+        out.cu[(0, 0)] = p[2];
+    }
 }
+pub use part_matrices::matrices;

@@ -93,26 +93,51 @@ impl Params {
         vec![self.m, self.l, self.c, self.g]
     }
 }
-/// The entries of ∂/∂m that depend on the parameters, at `p`.
-pub fn d_m(p: &[f64], d: &mut Derivatives) {
-    d.set(
-        &[(MatrixKind::M, 0, 0, f64::powi(p[1], 2)), (MatrixKind::K, 0, 0, p[1] * p[3])],
-    );
+#[allow(non_snake_case)]
+mod part_d_m {
+    use super::*;
+    /// The entries of ∂/∂m that depend on the parameters, at `p`.
+    pub fn d_m(p: &[f64], d: &mut Derivatives) {
+        d.set(
+            &[
+                (MatrixKind::M, 0, 0, f64::powi(p[1], 2)),
+                (MatrixKind::K, 0, 0, p[1] * p[3]),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂l that depend on the parameters, at `p`.
-pub fn d_l(p: &[f64], d: &mut Derivatives) {
-    d.set(
-        &[(MatrixKind::M, 0, 0, 2.0 * p[0] * p[1]), (MatrixKind::K, 0, 0, p[0] * p[3])],
-    );
+pub use part_d_m::d_m;
+#[allow(non_snake_case)]
+mod part_d_l {
+    use super::*;
+    /// The entries of ∂/∂l that depend on the parameters, at `p`.
+    pub fn d_l(p: &[f64], d: &mut Derivatives) {
+        d.set(
+            &[
+                (MatrixKind::M, 0, 0, 2.0 * p[0] * p[1]),
+                (MatrixKind::K, 0, 0, p[0] * p[3]),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂g that depend on the parameters, at `p`.
-pub fn d_g(p: &[f64], d: &mut Derivatives) {
-    d.set(&[(MatrixKind::K, 0, 0, p[0] * p[1])]);
+pub use part_d_l::d_l;
+#[allow(non_snake_case)]
+mod part_d_g {
+    use super::*;
+    /// The entries of ∂/∂g that depend on the parameters, at `p`.
+    pub fn d_g(p: &[f64], d: &mut Derivatives) {
+        d.set(&[(MatrixKind::K, 0, 0, p[0] * p[1])]);
+    }
 }
-/// Sets the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 0), the static load, Co (1 × 1) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
-pub fn matrices(p: &[f64], out: &mut Matrices) {
-    out.co[(0, 0)] = p[1];
-    out.m[(0, 0)] = p[0] * f64::powi(p[1], 2);
-    out.c[(0, 0)] = p[2];
-    out.k[(0, 0)] = p[0] * p[1] * p[3];
+pub use part_d_g::d_g;
+mod part_matrices {
+    use super::*;
+    /// Sets the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 0), the static load, Co (1 × 1) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
+    pub fn matrices(p: &[f64], out: &mut Matrices) {
+        out.co[(0, 0)] = p[1];
+        out.m[(0, 0)] = p[0] * f64::powi(p[1], 2);
+        out.c[(0, 0)] = p[2];
+        out.k[(0, 0)] = p[0] * p[1] * p[3];
+    }
 }
+pub use part_matrices::matrices;

@@ -158,23 +158,27 @@ impl Params {
         vec![self.m_s, self.m_u, self.k_s, self.c_s, self.k_t, self.c_t, self.g]
     }
 }
-/// Sets the non-zero entries of M, C, K (2 × 2), Ku, Cu (2 × 1), the static load, Co (1 × 2) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
-pub fn matrices(p: &[f64], out: &mut Matrices) {
-    let t0 = -p[3];
-    let t1 = -p[2];
-    out.static_load[0] = p[0] * p[6];
-    out.static_load[1] = p[1] * p[6];
-    out.co[(0, 0)] = 1.0;
-    out.m[(0, 0)] = p[0];
-    out.m[(1, 1)] = p[1];
-    out.c[(0, 0)] = p[3];
-    out.c[(0, 1)] = t0;
-    out.c[(1, 0)] = t0;
-    out.c[(1, 1)] = p[3] + p[5];
-    out.k[(0, 0)] = p[2];
-    out.k[(0, 1)] = t1;
-    out.k[(1, 0)] = t1;
-    out.k[(1, 1)] = p[2] + p[4];
-    out.ku[(1, 0)] = p[4];
-    out.cu[(1, 0)] = p[5];
+mod part_matrices {
+    use super::*;
+    /// Sets the non-zero entries of M, C, K (2 × 2), Ku, Cu (2 × 1), the static load, Co (1 × 2) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
+    pub fn matrices(p: &[f64], out: &mut Matrices) {
+        let t0 = -p[3];
+        let t1 = -p[2];
+        out.static_load[0] = p[0] * p[6];
+        out.static_load[1] = p[1] * p[6];
+        out.co[(0, 0)] = 1.0;
+        out.m[(0, 0)] = p[0];
+        out.m[(1, 1)] = p[1];
+        out.c[(0, 0)] = p[3];
+        out.c[(0, 1)] = t0;
+        out.c[(1, 0)] = t0;
+        out.c[(1, 1)] = p[3] + p[5];
+        out.k[(0, 0)] = p[2];
+        out.k[(0, 1)] = t1;
+        out.k[(1, 0)] = t1;
+        out.k[(1, 1)] = p[2] + p[4];
+        out.ku[(1, 0)] = p[4];
+        out.cu[(1, 0)] = p[5];
+    }
 }
+pub use part_matrices::matrices;

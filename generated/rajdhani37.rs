@@ -1409,1769 +1409,1979 @@ impl Params {
         ]
     }
 }
-/// The entries of ∂/∂m_c that depend on the parameters, at `p`.
-pub fn d_m_c(p: &[f64], d: &mut Derivatives) {
-    let t0 = p[36] * p[43] / 4.0 / p[35];
-    let t1 = -(p[35] * p[36] * p[43] / 4.0);
-    d.set(
-        &[
-            (MatrixKind::K, 21, 21, t0),
-            (MatrixKind::K, 24, 24, t1),
-            (MatrixKind::K, 25, 25, t0),
-            (MatrixKind::K, 28, 28, t1),
-            (MatrixKind::K, 29, 29, t0),
-            (MatrixKind::K, 32, 32, t1),
-            (MatrixKind::K, 33, 33, t0),
-            (MatrixKind::K, 36, 36, t1),
-            (MatrixKind::Ku, 21, 4, t0),
-            (MatrixKind::Ku, 25, 5, t0),
-            (MatrixKind::Ku, 29, 6, t0),
-            (MatrixKind::Ku, 33, 7, t0),
-        ],
-    );
+#[allow(non_snake_case)]
+mod part_d_m_c {
+    use super::*;
+    /// The entries of ∂/∂m_c that depend on the parameters, at `p`.
+    pub fn d_m_c(p: &[f64], d: &mut Derivatives) {
+        let t0 = p[36] * p[43] / 4.0 / p[35];
+        let t1 = -(p[35] * p[36] * p[43] / 4.0);
+        d.set(
+            &[
+                (MatrixKind::K, 21, 21, t0),
+                (MatrixKind::K, 24, 24, t1),
+                (MatrixKind::K, 25, 25, t0),
+                (MatrixKind::K, 28, 28, t1),
+                (MatrixKind::K, 29, 29, t0),
+                (MatrixKind::K, 32, 32, t1),
+                (MatrixKind::K, 33, 33, t0),
+                (MatrixKind::K, 36, 36, t1),
+                (MatrixKind::Ku, 21, 4, t0),
+                (MatrixKind::Ku, 25, 5, t0),
+                (MatrixKind::Ku, 29, 6, t0),
+                (MatrixKind::Ku, 33, 7, t0),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂m_b that depend on the parameters, at `p`.
-pub fn d_m_b(p: &[f64], d: &mut Derivatives) {
-    let t0 = p[36] * p[43] / 2.0 / p[35];
-    let t1 = -(p[35] * p[36] * p[43] / 2.0);
-    d.set(
-        &[
-            (MatrixKind::K, 21, 21, t0),
-            (MatrixKind::K, 24, 24, t1),
-            (MatrixKind::K, 25, 25, t0),
-            (MatrixKind::K, 28, 28, t1),
-            (MatrixKind::K, 29, 29, t0),
-            (MatrixKind::K, 32, 32, t1),
-            (MatrixKind::K, 33, 33, t0),
-            (MatrixKind::K, 36, 36, t1),
-            (MatrixKind::Ku, 21, 4, t0),
-            (MatrixKind::Ku, 25, 5, t0),
-            (MatrixKind::Ku, 29, 6, t0),
-            (MatrixKind::Ku, 33, 7, t0),
-        ],
-    );
+pub use part_d_m_c::d_m_c;
+#[allow(non_snake_case)]
+mod part_d_m_b {
+    use super::*;
+    /// The entries of ∂/∂m_b that depend on the parameters, at `p`.
+    pub fn d_m_b(p: &[f64], d: &mut Derivatives) {
+        let t0 = p[36] * p[43] / 2.0 / p[35];
+        let t1 = -(p[35] * p[36] * p[43] / 2.0);
+        d.set(
+            &[
+                (MatrixKind::K, 21, 21, t0),
+                (MatrixKind::K, 24, 24, t1),
+                (MatrixKind::K, 25, 25, t0),
+                (MatrixKind::K, 28, 28, t1),
+                (MatrixKind::K, 29, 29, t0),
+                (MatrixKind::K, 32, 32, t1),
+                (MatrixKind::K, 33, 33, t0),
+                (MatrixKind::K, 36, 36, t1),
+                (MatrixKind::Ku, 21, 4, t0),
+                (MatrixKind::Ku, 25, 5, t0),
+                (MatrixKind::Ku, 29, 6, t0),
+                (MatrixKind::Ku, 33, 7, t0),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂m_bf that depend on the parameters, at `p`.
-pub fn d_m_bf(p: &[f64], d: &mut Derivatives) {
-    let t0 = p[36] * p[43] / 2.0 / p[35];
-    let t1 = -(p[35] * p[36] * p[43] / 2.0);
-    d.set(
-        &[
-            (MatrixKind::K, 21, 21, t0),
-            (MatrixKind::K, 24, 24, t1),
-            (MatrixKind::K, 25, 25, t0),
-            (MatrixKind::K, 28, 28, t1),
-            (MatrixKind::K, 29, 29, t0),
-            (MatrixKind::K, 32, 32, t1),
-            (MatrixKind::K, 33, 33, t0),
-            (MatrixKind::K, 36, 36, t1),
-            (MatrixKind::Ku, 21, 4, t0),
-            (MatrixKind::Ku, 25, 5, t0),
-            (MatrixKind::Ku, 29, 6, t0),
-            (MatrixKind::Ku, 33, 7, t0),
-        ],
-    );
+pub use part_d_m_b::d_m_b;
+#[allow(non_snake_case)]
+mod part_d_m_bf {
+    use super::*;
+    /// The entries of ∂/∂m_bf that depend on the parameters, at `p`.
+    pub fn d_m_bf(p: &[f64], d: &mut Derivatives) {
+        let t0 = p[36] * p[43] / 2.0 / p[35];
+        let t1 = -(p[35] * p[36] * p[43] / 2.0);
+        d.set(
+            &[
+                (MatrixKind::K, 21, 21, t0),
+                (MatrixKind::K, 24, 24, t1),
+                (MatrixKind::K, 25, 25, t0),
+                (MatrixKind::K, 28, 28, t1),
+                (MatrixKind::K, 29, 29, t0),
+                (MatrixKind::K, 32, 32, t1),
+                (MatrixKind::K, 33, 33, t0),
+                (MatrixKind::K, 36, 36, t1),
+                (MatrixKind::Ku, 21, 4, t0),
+                (MatrixKind::Ku, 25, 5, t0),
+                (MatrixKind::Ku, 29, 6, t0),
+                (MatrixKind::Ku, 33, 7, t0),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂m_w that depend on the parameters, at `p`.
-pub fn d_m_w(p: &[f64], d: &mut Derivatives) {
-    let t0 = p[36] * p[43] / p[35];
-    let t1 = -(p[35] * p[36] * p[43]);
-    d.set(
-        &[
-            (MatrixKind::K, 21, 21, t0),
-            (MatrixKind::K, 24, 24, t1),
-            (MatrixKind::K, 25, 25, t0),
-            (MatrixKind::K, 28, 28, t1),
-            (MatrixKind::K, 29, 29, t0),
-            (MatrixKind::K, 32, 32, t1),
-            (MatrixKind::K, 33, 33, t0),
-            (MatrixKind::K, 36, 36, t1),
-            (MatrixKind::Ku, 21, 4, t0),
-            (MatrixKind::Ku, 25, 5, t0),
-            (MatrixKind::Ku, 29, 6, t0),
-            (MatrixKind::Ku, 33, 7, t0),
-        ],
-    );
+pub use part_d_m_bf::d_m_bf;
+#[allow(non_snake_case)]
+mod part_d_m_w {
+    use super::*;
+    /// The entries of ∂/∂m_w that depend on the parameters, at `p`.
+    pub fn d_m_w(p: &[f64], d: &mut Derivatives) {
+        let t0 = p[36] * p[43] / p[35];
+        let t1 = -(p[35] * p[36] * p[43]);
+        d.set(
+            &[
+                (MatrixKind::K, 21, 21, t0),
+                (MatrixKind::K, 24, 24, t1),
+                (MatrixKind::K, 25, 25, t0),
+                (MatrixKind::K, 28, 28, t1),
+                (MatrixKind::K, 29, 29, t0),
+                (MatrixKind::K, 32, 32, t1),
+                (MatrixKind::K, 33, 33, t0),
+                (MatrixKind::K, 36, 36, t1),
+                (MatrixKind::Ku, 21, 4, t0),
+                (MatrixKind::Ku, 25, 5, t0),
+                (MatrixKind::Ku, 29, 6, t0),
+                (MatrixKind::Ku, 33, 7, t0),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂i_wy that depend on the parameters, at `p`.
-pub fn d_i_wy(p: &[f64], d: &mut Derivatives) {
-    let t0 = p[41] / p[42];
-    let t1 = -t0;
-    d.set(
-        &[
-            (MatrixKind::C, 23, 24, t1),
-            (MatrixKind::C, 24, 23, t0),
-            (MatrixKind::C, 27, 28, t1),
-            (MatrixKind::C, 28, 27, t0),
-            (MatrixKind::C, 31, 32, t1),
-            (MatrixKind::C, 32, 31, t0),
-            (MatrixKind::C, 35, 36, t1),
-            (MatrixKind::C, 36, 35, t0),
-        ],
-    );
+pub use part_d_m_w::d_m_w;
+#[allow(non_snake_case)]
+mod part_d_i_wy {
+    use super::*;
+    /// The entries of ∂/∂i_wy that depend on the parameters, at `p`.
+    pub fn d_i_wy(p: &[f64], d: &mut Derivatives) {
+        let t0 = p[41] / p[42];
+        let t1 = -t0;
+        d.set(
+            &[
+                (MatrixKind::C, 23, 24, t1),
+                (MatrixKind::C, 24, 23, t0),
+                (MatrixKind::C, 27, 28, t1),
+                (MatrixKind::C, 28, 27, t0),
+                (MatrixKind::C, 31, 32, t1),
+                (MatrixKind::C, 32, 31, t0),
+                (MatrixKind::C, 35, 36, t1),
+                (MatrixKind::C, 36, 35, t0),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂k_cb_z that depend on the parameters, at `p`.
-pub fn d_k_cb_z(p: &[f64], d: &mut Derivatives) {
-    let t0 = f64::powi(p[26], 2);
-    let t1 = 2.0 * t0;
-    let t2 = -t1;
-    let t3 = 2.0 * p[32];
-    let t4 = -t3;
-    d.set(
-        &[
-            (MatrixKind::K, 2, 2, 4.0 * t0),
-            (MatrixKind::K, 2, 7, t2),
-            (MatrixKind::K, 2, 10, t2),
-            (MatrixKind::K, 3, 3, 4.0 * f64::powi(p[32], 2)),
-            (MatrixKind::K, 3, 6, t3),
-            (MatrixKind::K, 3, 9, t4),
-            (MatrixKind::K, 6, 3, t3),
-            (MatrixKind::K, 7, 2, t2),
-            (MatrixKind::K, 7, 7, t1),
-            (MatrixKind::K, 9, 3, t4),
-            (MatrixKind::K, 10, 2, t2),
-            (MatrixKind::K, 10, 10, t1),
-        ],
-    );
+pub use part_d_i_wy::d_i_wy;
+#[allow(non_snake_case)]
+mod part_d_k_cb_z {
+    use super::*;
+    /// The entries of ∂/∂k_cb_z that depend on the parameters, at `p`.
+    pub fn d_k_cb_z(p: &[f64], d: &mut Derivatives) {
+        let t0 = f64::powi(p[26], 2);
+        let t1 = 2.0 * t0;
+        let t2 = -t1;
+        let t3 = 2.0 * p[32];
+        let t4 = -t3;
+        d.set(
+            &[
+                (MatrixKind::K, 2, 2, 4.0 * t0),
+                (MatrixKind::K, 2, 7, t2),
+                (MatrixKind::K, 2, 10, t2),
+                (MatrixKind::K, 3, 3, 4.0 * f64::powi(p[32], 2)),
+                (MatrixKind::K, 3, 6, t3),
+                (MatrixKind::K, 3, 9, t4),
+                (MatrixKind::K, 6, 3, t3),
+                (MatrixKind::K, 7, 2, t2),
+                (MatrixKind::K, 7, 7, t1),
+                (MatrixKind::K, 9, 3, t4),
+                (MatrixKind::K, 10, 2, t2),
+                (MatrixKind::K, 10, 10, t1),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂k_cb_y that depend on the parameters, at `p`.
-pub fn d_k_cb_y(p: &[f64], d: &mut Derivatives) {
-    let t0 = 4.0 * p[29];
-    let t1 = -(2.0 * p[29]);
-    let t2 = 2.0 * p[32];
-    let t3 = -t2;
-    d.set(
-        &[
-            (MatrixKind::K, 0, 2, t0),
-            (MatrixKind::K, 2, 0, t0),
-            (MatrixKind::K, 2, 2, 4.0 * f64::powi(p[29], 2)),
-            (MatrixKind::K, 2, 5, t1),
-            (MatrixKind::K, 2, 8, t1),
-            (MatrixKind::K, 4, 4, 4.0 * f64::powi(p[32], 2)),
-            (MatrixKind::K, 4, 5, t3),
-            (MatrixKind::K, 4, 8, t2),
-            (MatrixKind::K, 5, 2, t1),
-            (MatrixKind::K, 5, 4, t3),
-            (MatrixKind::K, 8, 2, t1),
-            (MatrixKind::K, 8, 4, t2),
-        ],
-    );
+pub use part_d_k_cb_z::d_k_cb_z;
+#[allow(non_snake_case)]
+mod part_d_k_cb_y {
+    use super::*;
+    /// The entries of ∂/∂k_cb_y that depend on the parameters, at `p`.
+    pub fn d_k_cb_y(p: &[f64], d: &mut Derivatives) {
+        let t0 = 4.0 * p[29];
+        let t1 = -(2.0 * p[29]);
+        let t2 = 2.0 * p[32];
+        let t3 = -t2;
+        d.set(
+            &[
+                (MatrixKind::K, 0, 2, t0),
+                (MatrixKind::K, 2, 0, t0),
+                (MatrixKind::K, 2, 2, 4.0 * f64::powi(p[29], 2)),
+                (MatrixKind::K, 2, 5, t1),
+                (MatrixKind::K, 2, 8, t1),
+                (MatrixKind::K, 4, 4, 4.0 * f64::powi(p[32], 2)),
+                (MatrixKind::K, 4, 5, t3),
+                (MatrixKind::K, 4, 8, t2),
+                (MatrixKind::K, 5, 2, t1),
+                (MatrixKind::K, 5, 4, t3),
+                (MatrixKind::K, 8, 2, t1),
+                (MatrixKind::K, 8, 4, t2),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂c_cb_z that depend on the parameters, at `p`.
-pub fn d_c_cb_z(p: &[f64], d: &mut Derivatives) {
-    let t0 = f64::powi(p[26], 2);
-    let t1 = 2.0 * t0;
-    let t2 = -t1;
-    let t3 = 2.0 * p[32];
-    let t4 = -t3;
-    d.set(
-        &[
-            (MatrixKind::C, 2, 2, 4.0 * t0),
-            (MatrixKind::C, 2, 7, t2),
-            (MatrixKind::C, 2, 10, t2),
-            (MatrixKind::C, 3, 3, 4.0 * f64::powi(p[32], 2)),
-            (MatrixKind::C, 3, 6, t3),
-            (MatrixKind::C, 3, 9, t4),
-            (MatrixKind::C, 6, 3, t3),
-            (MatrixKind::C, 7, 2, t2),
-            (MatrixKind::C, 7, 7, t1),
-            (MatrixKind::C, 9, 3, t4),
-            (MatrixKind::C, 10, 2, t2),
-            (MatrixKind::C, 10, 10, t1),
-        ],
-    );
+pub use part_d_k_cb_y::d_k_cb_y;
+#[allow(non_snake_case)]
+mod part_d_c_cb_z {
+    use super::*;
+    /// The entries of ∂/∂c_cb_z that depend on the parameters, at `p`.
+    pub fn d_c_cb_z(p: &[f64], d: &mut Derivatives) {
+        let t0 = f64::powi(p[26], 2);
+        let t1 = 2.0 * t0;
+        let t2 = -t1;
+        let t3 = 2.0 * p[32];
+        let t4 = -t3;
+        d.set(
+            &[
+                (MatrixKind::C, 2, 2, 4.0 * t0),
+                (MatrixKind::C, 2, 7, t2),
+                (MatrixKind::C, 2, 10, t2),
+                (MatrixKind::C, 3, 3, 4.0 * f64::powi(p[32], 2)),
+                (MatrixKind::C, 3, 6, t3),
+                (MatrixKind::C, 3, 9, t4),
+                (MatrixKind::C, 6, 3, t3),
+                (MatrixKind::C, 7, 2, t2),
+                (MatrixKind::C, 7, 7, t1),
+                (MatrixKind::C, 9, 3, t4),
+                (MatrixKind::C, 10, 2, t2),
+                (MatrixKind::C, 10, 10, t1),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂c_cb_y that depend on the parameters, at `p`.
-pub fn d_c_cb_y(p: &[f64], d: &mut Derivatives) {
-    let t0 = 4.0 * p[29];
-    let t1 = -(2.0 * p[29]);
-    let t2 = 2.0 * p[32];
-    let t3 = -t2;
-    d.set(
-        &[
-            (MatrixKind::C, 0, 2, t0),
-            (MatrixKind::C, 2, 0, t0),
-            (MatrixKind::C, 2, 2, 4.0 * f64::powi(p[29], 2)),
-            (MatrixKind::C, 2, 5, t1),
-            (MatrixKind::C, 2, 8, t1),
-            (MatrixKind::C, 4, 4, 4.0 * f64::powi(p[32], 2)),
-            (MatrixKind::C, 4, 5, t3),
-            (MatrixKind::C, 4, 8, t2),
-            (MatrixKind::C, 5, 2, t1),
-            (MatrixKind::C, 5, 4, t3),
-            (MatrixKind::C, 8, 2, t1),
-            (MatrixKind::C, 8, 4, t2),
-        ],
-    );
+pub use part_d_c_cb_z::d_c_cb_z;
+#[allow(non_snake_case)]
+mod part_d_c_cb_y {
+    use super::*;
+    /// The entries of ∂/∂c_cb_y that depend on the parameters, at `p`.
+    pub fn d_c_cb_y(p: &[f64], d: &mut Derivatives) {
+        let t0 = 4.0 * p[29];
+        let t1 = -(2.0 * p[29]);
+        let t2 = 2.0 * p[32];
+        let t3 = -t2;
+        d.set(
+            &[
+                (MatrixKind::C, 0, 2, t0),
+                (MatrixKind::C, 2, 0, t0),
+                (MatrixKind::C, 2, 2, 4.0 * f64::powi(p[29], 2)),
+                (MatrixKind::C, 2, 5, t1),
+                (MatrixKind::C, 2, 8, t1),
+                (MatrixKind::C, 4, 4, 4.0 * f64::powi(p[32], 2)),
+                (MatrixKind::C, 4, 5, t3),
+                (MatrixKind::C, 4, 8, t2),
+                (MatrixKind::C, 5, 2, t1),
+                (MatrixKind::C, 5, 4, t3),
+                (MatrixKind::C, 8, 2, t1),
+                (MatrixKind::C, 8, 4, t2),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂k_bbf_z that depend on the parameters, at `p`.
-pub fn d_k_bbf_z(p: &[f64], d: &mut Derivatives) {
-    let t0 = f64::powi(p[27], 2);
-    let t1 = 4.0 * t0;
-    let t2 = -t1;
-    d.set(
-        &[
-            (MatrixKind::K, 7, 7, t1),
-            (MatrixKind::K, 7, 13, t2),
-            (MatrixKind::K, 10, 10, t1),
-            (MatrixKind::K, 10, 18, t2),
-            (MatrixKind::K, 13, 7, t2),
-            (MatrixKind::K, 13, 13, t1),
-            (MatrixKind::K, 18, 10, t2),
-            (MatrixKind::K, 18, 18, t1),
-        ],
-    );
+pub use part_d_c_cb_y::d_c_cb_y;
+#[allow(non_snake_case)]
+mod part_d_k_bbf_z {
+    use super::*;
+    /// The entries of ∂/∂k_bbf_z that depend on the parameters, at `p`.
+    pub fn d_k_bbf_z(p: &[f64], d: &mut Derivatives) {
+        let t0 = f64::powi(p[27], 2);
+        let t1 = 4.0 * t0;
+        let t2 = -t1;
+        d.set(
+            &[
+                (MatrixKind::K, 7, 7, t1),
+                (MatrixKind::K, 7, 13, t2),
+                (MatrixKind::K, 10, 10, t1),
+                (MatrixKind::K, 10, 18, t2),
+                (MatrixKind::K, 13, 7, t2),
+                (MatrixKind::K, 13, 13, t1),
+                (MatrixKind::K, 18, 10, t2),
+                (MatrixKind::K, 18, 18, t1),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂k_bbf_y that depend on the parameters, at `p`.
-pub fn d_k_bbf_y(p: &[f64], d: &mut Derivatives) {
-    let t0 = f64::powi(p[27], 2);
-    let t1 = 2.0 * t0;
-    let t2 = -t1;
-    let t3 = 2.0 * p[30];
-    let t4 = -t3;
-    let t5 = f64::powi(p[30], 2);
-    let t6 = 2.0 * t5;
-    d.set(
-        &[
-            (MatrixKind::K, 4, 4, 4.0 * t0),
-            (MatrixKind::K, 4, 15, t2),
-            (MatrixKind::K, 4, 20, t2),
-            (MatrixKind::K, 5, 13, t3),
-            (MatrixKind::K, 8, 18, t3),
-            (MatrixKind::K, 11, 13, t4),
-            (MatrixKind::K, 13, 5, t3),
-            (MatrixKind::K, 13, 11, t4),
-            (MatrixKind::K, 13, 13, t6),
-            (MatrixKind::K, 15, 4, t2),
-            (MatrixKind::K, 15, 15, t1),
-            (MatrixKind::K, 16, 18, t4),
-            (MatrixKind::K, 18, 8, t3),
-            (MatrixKind::K, 18, 16, t4),
-            (MatrixKind::K, 18, 18, t6),
-            (MatrixKind::K, 20, 4, t2),
-            (MatrixKind::K, 20, 20, t1),
-        ],
-    );
+pub use part_d_k_bbf_z::d_k_bbf_z;
+#[allow(non_snake_case)]
+mod part_d_k_bbf_y {
+    use super::*;
+    /// The entries of ∂/∂k_bbf_y that depend on the parameters, at `p`.
+    pub fn d_k_bbf_y(p: &[f64], d: &mut Derivatives) {
+        let t0 = f64::powi(p[27], 2);
+        let t1 = 2.0 * t0;
+        let t2 = -t1;
+        let t3 = 2.0 * p[30];
+        let t4 = -t3;
+        let t5 = f64::powi(p[30], 2);
+        let t6 = 2.0 * t5;
+        d.set(
+            &[
+                (MatrixKind::K, 4, 4, 4.0 * t0),
+                (MatrixKind::K, 4, 15, t2),
+                (MatrixKind::K, 4, 20, t2),
+                (MatrixKind::K, 5, 13, t3),
+                (MatrixKind::K, 8, 18, t3),
+                (MatrixKind::K, 11, 13, t4),
+                (MatrixKind::K, 13, 5, t3),
+                (MatrixKind::K, 13, 11, t4),
+                (MatrixKind::K, 13, 13, t6),
+                (MatrixKind::K, 15, 4, t2),
+                (MatrixKind::K, 15, 15, t1),
+                (MatrixKind::K, 16, 18, t4),
+                (MatrixKind::K, 18, 8, t3),
+                (MatrixKind::K, 18, 16, t4),
+                (MatrixKind::K, 18, 18, t6),
+                (MatrixKind::K, 20, 4, t2),
+                (MatrixKind::K, 20, 20, t1),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂c_bbf_z that depend on the parameters, at `p`.
-pub fn d_c_bbf_z(p: &[f64], d: &mut Derivatives) {
-    let t0 = f64::powi(p[27], 2);
-    let t1 = 2.0 * t0;
-    let t2 = -t1;
-    d.set(
-        &[
-            (MatrixKind::C, 7, 7, t1),
-            (MatrixKind::C, 7, 13, t2),
-            (MatrixKind::C, 10, 10, t1),
-            (MatrixKind::C, 10, 18, t2),
-            (MatrixKind::C, 13, 7, t2),
-            (MatrixKind::C, 13, 13, t1),
-            (MatrixKind::C, 18, 10, t2),
-            (MatrixKind::C, 18, 18, t1),
-        ],
-    );
+pub use part_d_k_bbf_y::d_k_bbf_y;
+#[allow(non_snake_case)]
+mod part_d_c_bbf_z {
+    use super::*;
+    /// The entries of ∂/∂c_bbf_z that depend on the parameters, at `p`.
+    pub fn d_c_bbf_z(p: &[f64], d: &mut Derivatives) {
+        let t0 = f64::powi(p[27], 2);
+        let t1 = 2.0 * t0;
+        let t2 = -t1;
+        d.set(
+            &[
+                (MatrixKind::C, 7, 7, t1),
+                (MatrixKind::C, 7, 13, t2),
+                (MatrixKind::C, 10, 10, t1),
+                (MatrixKind::C, 10, 18, t2),
+                (MatrixKind::C, 13, 7, t2),
+                (MatrixKind::C, 13, 13, t1),
+                (MatrixKind::C, 18, 10, t2),
+                (MatrixKind::C, 18, 18, t1),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂c_bbf_y that depend on the parameters, at `p`.
-pub fn d_c_bbf_y(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 * p[30];
-    let t1 = -t0;
-    let t2 = f64::powi(p[30], 2);
-    let t3 = 2.0 * t2;
-    d.set(
-        &[
-            (MatrixKind::C, 5, 13, t0),
-            (MatrixKind::C, 8, 18, t0),
-            (MatrixKind::C, 11, 13, t1),
-            (MatrixKind::C, 13, 5, t0),
-            (MatrixKind::C, 13, 11, t1),
-            (MatrixKind::C, 13, 13, t3),
-            (MatrixKind::C, 16, 18, t1),
-            (MatrixKind::C, 18, 8, t0),
-            (MatrixKind::C, 18, 16, t1),
-            (MatrixKind::C, 18, 18, t3),
-        ],
-    );
+pub use part_d_c_bbf_z::d_c_bbf_z;
+#[allow(non_snake_case)]
+mod part_d_c_bbf_y {
+    use super::*;
+    /// The entries of ∂/∂c_bbf_y that depend on the parameters, at `p`.
+    pub fn d_c_bbf_y(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 * p[30];
+        let t1 = -t0;
+        let t2 = f64::powi(p[30], 2);
+        let t3 = 2.0 * t2;
+        d.set(
+            &[
+                (MatrixKind::C, 5, 13, t0),
+                (MatrixKind::C, 8, 18, t0),
+                (MatrixKind::C, 11, 13, t1),
+                (MatrixKind::C, 13, 5, t0),
+                (MatrixKind::C, 13, 11, t1),
+                (MatrixKind::C, 13, 13, t3),
+                (MatrixKind::C, 16, 18, t1),
+                (MatrixKind::C, 18, 8, t0),
+                (MatrixKind::C, 18, 16, t1),
+                (MatrixKind::C, 18, 18, t3),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂k_bfwa_z that depend on the parameters, at `p`.
-pub fn d_k_bfwa_z(p: &[f64], d: &mut Derivatives) {
-    let t0 = f64::powi(p[28], 2);
-    let t1 = 8.0 * t0;
-    let t2 = 4.0 * t0;
-    let t3 = -t2;
-    let t4 = f64::powi(p[33], 2);
-    let t5 = 8.0 * t4;
-    let t6 = f64::powi(p[34], 2);
-    let t7 = 8.0 * t6;
-    let t8 = t5 + t7;
-    let t9 = 4.0 * p[33];
-    let t10 = -t9;
-    d.set(
-        &[
-            (MatrixKind::K, 13, 13, t1),
-            (MatrixKind::K, 13, 23, t3),
-            (MatrixKind::K, 13, 27, t3),
-            (MatrixKind::K, 14, 14, t8),
-            (MatrixKind::K, 14, 22, t9),
-            (MatrixKind::K, 14, 26, t10),
-            (MatrixKind::K, 18, 18, t1),
-            (MatrixKind::K, 18, 31, t3),
-            (MatrixKind::K, 18, 35, t3),
-            (MatrixKind::K, 19, 19, t8),
-            (MatrixKind::K, 19, 30, t9),
-            (MatrixKind::K, 19, 34, t10),
-            (MatrixKind::K, 22, 14, t9),
-            (MatrixKind::K, 23, 13, t3),
-            (MatrixKind::K, 23, 23, t2),
-            (MatrixKind::K, 26, 14, t10),
-            (MatrixKind::K, 27, 13, t3),
-            (MatrixKind::K, 27, 27, t2),
-            (MatrixKind::K, 30, 19, t9),
-            (MatrixKind::K, 31, 18, t3),
-            (MatrixKind::K, 31, 31, t2),
-            (MatrixKind::K, 34, 19, t10),
-            (MatrixKind::K, 35, 18, t3),
-            (MatrixKind::K, 35, 35, t2),
-        ],
-    );
+pub use part_d_c_bbf_y::d_c_bbf_y;
+#[allow(non_snake_case)]
+mod part_d_k_bfwa_z {
+    use super::*;
+    /// The entries of ∂/∂k_bfwa_z that depend on the parameters, at `p`.
+    pub fn d_k_bfwa_z(p: &[f64], d: &mut Derivatives) {
+        let t0 = f64::powi(p[28], 2);
+        let t1 = 8.0 * t0;
+        let t2 = 4.0 * t0;
+        let t3 = -t2;
+        let t4 = f64::powi(p[33], 2);
+        let t5 = 8.0 * t4;
+        let t6 = f64::powi(p[34], 2);
+        let t7 = 8.0 * t6;
+        let t8 = t5 + t7;
+        let t9 = 4.0 * p[33];
+        let t10 = -t9;
+        d.set(
+            &[
+                (MatrixKind::K, 13, 13, t1),
+                (MatrixKind::K, 13, 23, t3),
+                (MatrixKind::K, 13, 27, t3),
+                (MatrixKind::K, 14, 14, t8),
+                (MatrixKind::K, 14, 22, t9),
+                (MatrixKind::K, 14, 26, t10),
+                (MatrixKind::K, 18, 18, t1),
+                (MatrixKind::K, 18, 31, t3),
+                (MatrixKind::K, 18, 35, t3),
+                (MatrixKind::K, 19, 19, t8),
+                (MatrixKind::K, 19, 30, t9),
+                (MatrixKind::K, 19, 34, t10),
+                (MatrixKind::K, 22, 14, t9),
+                (MatrixKind::K, 23, 13, t3),
+                (MatrixKind::K, 23, 23, t2),
+                (MatrixKind::K, 26, 14, t10),
+                (MatrixKind::K, 27, 13, t3),
+                (MatrixKind::K, 27, 27, t2),
+                (MatrixKind::K, 30, 19, t9),
+                (MatrixKind::K, 31, 18, t3),
+                (MatrixKind::K, 31, 31, t2),
+                (MatrixKind::K, 34, 19, t10),
+                (MatrixKind::K, 35, 18, t3),
+                (MatrixKind::K, 35, 35, t2),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂k_bfwa_y that depend on the parameters, at `p`.
-pub fn d_k_bfwa_y(p: &[f64], d: &mut Derivatives) {
-    let t0 = 4.0 * p[31];
-    let t1 = f64::powi(p[31], 2);
-    let t2 = 4.0 * t1;
-    let t3 = -(2.0 * p[31]);
-    let t4 = f64::powi(p[28], 2);
-    let t5 = 4.0 * t4;
-    let t6 = f64::powi(p[33], 2);
-    let t7 = 4.0 * t6;
-    let t8 = t5 + t7;
-    let t9 = 2.0 * p[33];
-    let t10 = -t9;
-    let t11 = 2.0 * t4;
-    let t12 = -t11;
-    d.set(
-        &[
-            (MatrixKind::K, 11, 13, t0),
-            (MatrixKind::K, 13, 11, t0),
-            (MatrixKind::K, 13, 13, t2),
-            (MatrixKind::K, 13, 21, t3),
-            (MatrixKind::K, 13, 25, t3),
-            (MatrixKind::K, 15, 15, t8),
-            (MatrixKind::K, 15, 21, t10),
-            (MatrixKind::K, 15, 24, t12),
-            (MatrixKind::K, 15, 25, t9),
-            (MatrixKind::K, 15, 28, t12),
-            (MatrixKind::K, 16, 18, t0),
-            (MatrixKind::K, 18, 16, t0),
-            (MatrixKind::K, 18, 18, t2),
-            (MatrixKind::K, 18, 29, t3),
-            (MatrixKind::K, 18, 33, t3),
-            (MatrixKind::K, 20, 20, t8),
-            (MatrixKind::K, 20, 29, t10),
-            (MatrixKind::K, 20, 32, t12),
-            (MatrixKind::K, 20, 33, t9),
-            (MatrixKind::K, 20, 36, t12),
-            (MatrixKind::K, 21, 13, t3),
-            (MatrixKind::K, 21, 15, t10),
-            (MatrixKind::K, 24, 15, t12),
-            (MatrixKind::K, 24, 24, t11),
-            (MatrixKind::K, 25, 13, t3),
-            (MatrixKind::K, 25, 15, t9),
-            (MatrixKind::K, 28, 15, t12),
-            (MatrixKind::K, 28, 28, t11),
-            (MatrixKind::K, 29, 18, t3),
-            (MatrixKind::K, 29, 20, t10),
-            (MatrixKind::K, 32, 20, t12),
-            (MatrixKind::K, 32, 32, t11),
-            (MatrixKind::K, 33, 18, t3),
-            (MatrixKind::K, 33, 20, t9),
-            (MatrixKind::K, 36, 20, t12),
-            (MatrixKind::K, 36, 36, t11),
-        ],
-    );
+pub use part_d_k_bfwa_z::d_k_bfwa_z;
+#[allow(non_snake_case)]
+mod part_d_k_bfwa_y {
+    use super::*;
+    /// The entries of ∂/∂k_bfwa_y that depend on the parameters, at `p`.
+    pub fn d_k_bfwa_y(p: &[f64], d: &mut Derivatives) {
+        let t0 = 4.0 * p[31];
+        let t1 = f64::powi(p[31], 2);
+        let t2 = 4.0 * t1;
+        let t3 = -(2.0 * p[31]);
+        let t4 = f64::powi(p[28], 2);
+        let t5 = 4.0 * t4;
+        let t6 = f64::powi(p[33], 2);
+        let t7 = 4.0 * t6;
+        let t8 = t5 + t7;
+        let t9 = 2.0 * p[33];
+        let t10 = -t9;
+        let t11 = 2.0 * t4;
+        let t12 = -t11;
+        d.set(
+            &[
+                (MatrixKind::K, 11, 13, t0),
+                (MatrixKind::K, 13, 11, t0),
+                (MatrixKind::K, 13, 13, t2),
+                (MatrixKind::K, 13, 21, t3),
+                (MatrixKind::K, 13, 25, t3),
+                (MatrixKind::K, 15, 15, t8),
+                (MatrixKind::K, 15, 21, t10),
+                (MatrixKind::K, 15, 24, t12),
+                (MatrixKind::K, 15, 25, t9),
+                (MatrixKind::K, 15, 28, t12),
+                (MatrixKind::K, 16, 18, t0),
+                (MatrixKind::K, 18, 16, t0),
+                (MatrixKind::K, 18, 18, t2),
+                (MatrixKind::K, 18, 29, t3),
+                (MatrixKind::K, 18, 33, t3),
+                (MatrixKind::K, 20, 20, t8),
+                (MatrixKind::K, 20, 29, t10),
+                (MatrixKind::K, 20, 32, t12),
+                (MatrixKind::K, 20, 33, t9),
+                (MatrixKind::K, 20, 36, t12),
+                (MatrixKind::K, 21, 13, t3),
+                (MatrixKind::K, 21, 15, t10),
+                (MatrixKind::K, 24, 15, t12),
+                (MatrixKind::K, 24, 24, t11),
+                (MatrixKind::K, 25, 13, t3),
+                (MatrixKind::K, 25, 15, t9),
+                (MatrixKind::K, 28, 15, t12),
+                (MatrixKind::K, 28, 28, t11),
+                (MatrixKind::K, 29, 18, t3),
+                (MatrixKind::K, 29, 20, t10),
+                (MatrixKind::K, 32, 20, t12),
+                (MatrixKind::K, 32, 32, t11),
+                (MatrixKind::K, 33, 18, t3),
+                (MatrixKind::K, 33, 20, t9),
+                (MatrixKind::K, 36, 20, t12),
+                (MatrixKind::K, 36, 36, t11),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂c_bfwa_z that depend on the parameters, at `p`.
-pub fn d_c_bfwa_z(p: &[f64], d: &mut Derivatives) {
-    let t0 = f64::powi(p[28], 2);
-    let t1 = 8.0 * t0;
-    let t2 = 4.0 * t0;
-    let t3 = -t2;
-    let t4 = f64::powi(p[33], 2);
-    let t5 = 8.0 * t4;
-    let t6 = f64::powi(p[34], 2);
-    let t7 = 8.0 * t6;
-    let t8 = t5 + t7;
-    let t9 = 4.0 * p[33];
-    let t10 = -t9;
-    d.set(
-        &[
-            (MatrixKind::C, 13, 13, t1),
-            (MatrixKind::C, 13, 23, t3),
-            (MatrixKind::C, 13, 27, t3),
-            (MatrixKind::C, 14, 14, t8),
-            (MatrixKind::C, 14, 22, t9),
-            (MatrixKind::C, 14, 26, t10),
-            (MatrixKind::C, 18, 18, t1),
-            (MatrixKind::C, 18, 31, t3),
-            (MatrixKind::C, 18, 35, t3),
-            (MatrixKind::C, 19, 19, t8),
-            (MatrixKind::C, 19, 30, t9),
-            (MatrixKind::C, 19, 34, t10),
-            (MatrixKind::C, 22, 14, t9),
-            (MatrixKind::C, 23, 13, t3),
-            (MatrixKind::C, 23, 23, t2),
-            (MatrixKind::C, 26, 14, t10),
-            (MatrixKind::C, 27, 13, t3),
-            (MatrixKind::C, 27, 27, t2),
-            (MatrixKind::C, 30, 19, t9),
-            (MatrixKind::C, 31, 18, t3),
-            (MatrixKind::C, 31, 31, t2),
-            (MatrixKind::C, 34, 19, t10),
-            (MatrixKind::C, 35, 18, t3),
-            (MatrixKind::C, 35, 35, t2),
-        ],
-    );
+pub use part_d_k_bfwa_y::d_k_bfwa_y;
+#[allow(non_snake_case)]
+mod part_d_c_bfwa_z {
+    use super::*;
+    /// The entries of ∂/∂c_bfwa_z that depend on the parameters, at `p`.
+    pub fn d_c_bfwa_z(p: &[f64], d: &mut Derivatives) {
+        let t0 = f64::powi(p[28], 2);
+        let t1 = 8.0 * t0;
+        let t2 = 4.0 * t0;
+        let t3 = -t2;
+        let t4 = f64::powi(p[33], 2);
+        let t5 = 8.0 * t4;
+        let t6 = f64::powi(p[34], 2);
+        let t7 = 8.0 * t6;
+        let t8 = t5 + t7;
+        let t9 = 4.0 * p[33];
+        let t10 = -t9;
+        d.set(
+            &[
+                (MatrixKind::C, 13, 13, t1),
+                (MatrixKind::C, 13, 23, t3),
+                (MatrixKind::C, 13, 27, t3),
+                (MatrixKind::C, 14, 14, t8),
+                (MatrixKind::C, 14, 22, t9),
+                (MatrixKind::C, 14, 26, t10),
+                (MatrixKind::C, 18, 18, t1),
+                (MatrixKind::C, 18, 31, t3),
+                (MatrixKind::C, 18, 35, t3),
+                (MatrixKind::C, 19, 19, t8),
+                (MatrixKind::C, 19, 30, t9),
+                (MatrixKind::C, 19, 34, t10),
+                (MatrixKind::C, 22, 14, t9),
+                (MatrixKind::C, 23, 13, t3),
+                (MatrixKind::C, 23, 23, t2),
+                (MatrixKind::C, 26, 14, t10),
+                (MatrixKind::C, 27, 13, t3),
+                (MatrixKind::C, 27, 27, t2),
+                (MatrixKind::C, 30, 19, t9),
+                (MatrixKind::C, 31, 18, t3),
+                (MatrixKind::C, 31, 31, t2),
+                (MatrixKind::C, 34, 19, t10),
+                (MatrixKind::C, 35, 18, t3),
+                (MatrixKind::C, 35, 35, t2),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂c_bfwa_y that depend on the parameters, at `p`.
-pub fn d_c_bfwa_y(p: &[f64], d: &mut Derivatives) {
-    let t0 = 4.0 * p[31];
-    let t1 = f64::powi(p[31], 2);
-    let t2 = 4.0 * t1;
-    let t3 = -(2.0 * p[31]);
-    let t4 = f64::powi(p[33], 2);
-    let t5 = 4.0 * t4;
-    let t6 = 2.0 * p[33];
-    let t7 = -t6;
-    d.set(
-        &[
-            (MatrixKind::C, 11, 13, t0),
-            (MatrixKind::C, 13, 11, t0),
-            (MatrixKind::C, 13, 13, t2),
-            (MatrixKind::C, 13, 21, t3),
-            (MatrixKind::C, 13, 25, t3),
-            (MatrixKind::C, 15, 15, t5),
-            (MatrixKind::C, 15, 21, t7),
-            (MatrixKind::C, 15, 25, t6),
-            (MatrixKind::C, 16, 18, t0),
-            (MatrixKind::C, 18, 16, t0),
-            (MatrixKind::C, 18, 18, t2),
-            (MatrixKind::C, 18, 29, t3),
-            (MatrixKind::C, 18, 33, t3),
-            (MatrixKind::C, 20, 20, t5),
-            (MatrixKind::C, 20, 29, t7),
-            (MatrixKind::C, 20, 33, t6),
-            (MatrixKind::C, 21, 13, t3),
-            (MatrixKind::C, 21, 15, t7),
-            (MatrixKind::C, 25, 13, t3),
-            (MatrixKind::C, 25, 15, t6),
-            (MatrixKind::C, 29, 18, t3),
-            (MatrixKind::C, 29, 20, t7),
-            (MatrixKind::C, 33, 18, t3),
-            (MatrixKind::C, 33, 20, t6),
-        ],
-    );
+pub use part_d_c_bfwa_z::d_c_bfwa_z;
+#[allow(non_snake_case)]
+mod part_d_c_bfwa_y {
+    use super::*;
+    /// The entries of ∂/∂c_bfwa_y that depend on the parameters, at `p`.
+    pub fn d_c_bfwa_y(p: &[f64], d: &mut Derivatives) {
+        let t0 = 4.0 * p[31];
+        let t1 = f64::powi(p[31], 2);
+        let t2 = 4.0 * t1;
+        let t3 = -(2.0 * p[31]);
+        let t4 = f64::powi(p[33], 2);
+        let t5 = 4.0 * t4;
+        let t6 = 2.0 * p[33];
+        let t7 = -t6;
+        d.set(
+            &[
+                (MatrixKind::C, 11, 13, t0),
+                (MatrixKind::C, 13, 11, t0),
+                (MatrixKind::C, 13, 13, t2),
+                (MatrixKind::C, 13, 21, t3),
+                (MatrixKind::C, 13, 25, t3),
+                (MatrixKind::C, 15, 15, t5),
+                (MatrixKind::C, 15, 21, t7),
+                (MatrixKind::C, 15, 25, t6),
+                (MatrixKind::C, 16, 18, t0),
+                (MatrixKind::C, 18, 16, t0),
+                (MatrixKind::C, 18, 18, t2),
+                (MatrixKind::C, 18, 29, t3),
+                (MatrixKind::C, 18, 33, t3),
+                (MatrixKind::C, 20, 20, t5),
+                (MatrixKind::C, 20, 29, t7),
+                (MatrixKind::C, 20, 33, t6),
+                (MatrixKind::C, 21, 13, t3),
+                (MatrixKind::C, 21, 15, t7),
+                (MatrixKind::C, 25, 13, t3),
+                (MatrixKind::C, 25, 15, t6),
+                (MatrixKind::C, 29, 18, t3),
+                (MatrixKind::C, 29, 20, t7),
+                (MatrixKind::C, 33, 18, t3),
+                (MatrixKind::C, 33, 20, t6),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂t_c that depend on the parameters, at `p`.
-pub fn d_t_c(p: &[f64], d: &mut Derivatives) {
-    let t0 = 4.0 * p[16] * p[26];
-    let t1 = -t0;
-    let t2 = 4.0 * p[14] * p[26];
-    let t3 = -t2;
-    d.set(
-        &[
-            (MatrixKind::C, 2, 2, 8.0 * p[16] * p[26]),
-            (MatrixKind::C, 2, 7, t1),
-            (MatrixKind::C, 2, 10, t1),
-            (MatrixKind::C, 7, 2, t1),
-            (MatrixKind::C, 7, 7, t0),
-            (MatrixKind::C, 10, 2, t1),
-            (MatrixKind::C, 10, 10, t0),
-            (MatrixKind::K, 2, 2, 8.0 * p[14] * p[26]),
-            (MatrixKind::K, 2, 7, t3),
-            (MatrixKind::K, 2, 10, t3),
-            (MatrixKind::K, 7, 2, t3),
-            (MatrixKind::K, 7, 7, t2),
-            (MatrixKind::K, 10, 2, t3),
-            (MatrixKind::K, 10, 10, t2),
-        ],
-    );
+pub use part_d_c_bfwa_y::d_c_bfwa_y;
+#[allow(non_snake_case)]
+mod part_d_t_c {
+    use super::*;
+    /// The entries of ∂/∂t_c that depend on the parameters, at `p`.
+    pub fn d_t_c(p: &[f64], d: &mut Derivatives) {
+        let t0 = 4.0 * p[16] * p[26];
+        let t1 = -t0;
+        let t2 = 4.0 * p[14] * p[26];
+        let t3 = -t2;
+        d.set(
+            &[
+                (MatrixKind::C, 2, 2, 8.0 * p[16] * p[26]),
+                (MatrixKind::C, 2, 7, t1),
+                (MatrixKind::C, 2, 10, t1),
+                (MatrixKind::C, 7, 2, t1),
+                (MatrixKind::C, 7, 7, t0),
+                (MatrixKind::C, 10, 2, t1),
+                (MatrixKind::C, 10, 10, t0),
+                (MatrixKind::K, 2, 2, 8.0 * p[14] * p[26]),
+                (MatrixKind::K, 2, 7, t3),
+                (MatrixKind::K, 2, 10, t3),
+                (MatrixKind::K, 7, 2, t3),
+                (MatrixKind::K, 7, 7, t2),
+                (MatrixKind::K, 10, 2, t3),
+                (MatrixKind::K, 10, 10, t2),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂t_b that depend on the parameters, at `p`.
-pub fn d_t_b(p: &[f64], d: &mut Derivatives) {
-    let t0 = 4.0 * p[20] * p[27];
-    let t1 = -t0;
-    let t2 = 4.0 * p[19] * p[27];
-    let t3 = -t2;
-    let t4 = 8.0 * p[18] * p[27];
-    let t5 = -t4;
-    d.set(
-        &[
-            (MatrixKind::C, 7, 7, t0),
-            (MatrixKind::C, 7, 13, t1),
-            (MatrixKind::C, 10, 10, t0),
-            (MatrixKind::C, 10, 18, t1),
-            (MatrixKind::C, 13, 7, t1),
-            (MatrixKind::C, 13, 13, t0),
-            (MatrixKind::C, 18, 10, t1),
-            (MatrixKind::C, 18, 18, t0),
-            (MatrixKind::K, 4, 4, 8.0 * p[19] * p[27]),
-            (MatrixKind::K, 4, 15, t3),
-            (MatrixKind::K, 4, 20, t3),
-            (MatrixKind::K, 7, 7, t4),
-            (MatrixKind::K, 7, 13, t5),
-            (MatrixKind::K, 10, 10, t4),
-            (MatrixKind::K, 10, 18, t5),
-            (MatrixKind::K, 13, 7, t5),
-            (MatrixKind::K, 13, 13, t4),
-            (MatrixKind::K, 15, 4, t3),
-            (MatrixKind::K, 15, 15, t2),
-            (MatrixKind::K, 18, 10, t5),
-            (MatrixKind::K, 18, 18, t4),
-            (MatrixKind::K, 20, 4, t3),
-            (MatrixKind::K, 20, 20, t2),
-        ],
-    );
+pub use part_d_t_c::d_t_c;
+#[allow(non_snake_case)]
+mod part_d_t_b {
+    use super::*;
+    /// The entries of ∂/∂t_b that depend on the parameters, at `p`.
+    pub fn d_t_b(p: &[f64], d: &mut Derivatives) {
+        let t0 = 4.0 * p[20] * p[27];
+        let t1 = -t0;
+        let t2 = 4.0 * p[19] * p[27];
+        let t3 = -t2;
+        let t4 = 8.0 * p[18] * p[27];
+        let t5 = -t4;
+        d.set(
+            &[
+                (MatrixKind::C, 7, 7, t0),
+                (MatrixKind::C, 7, 13, t1),
+                (MatrixKind::C, 10, 10, t0),
+                (MatrixKind::C, 10, 18, t1),
+                (MatrixKind::C, 13, 7, t1),
+                (MatrixKind::C, 13, 13, t0),
+                (MatrixKind::C, 18, 10, t1),
+                (MatrixKind::C, 18, 18, t0),
+                (MatrixKind::K, 4, 4, 8.0 * p[19] * p[27]),
+                (MatrixKind::K, 4, 15, t3),
+                (MatrixKind::K, 4, 20, t3),
+                (MatrixKind::K, 7, 7, t4),
+                (MatrixKind::K, 7, 13, t5),
+                (MatrixKind::K, 10, 10, t4),
+                (MatrixKind::K, 10, 18, t5),
+                (MatrixKind::K, 13, 7, t5),
+                (MatrixKind::K, 13, 13, t4),
+                (MatrixKind::K, 15, 4, t3),
+                (MatrixKind::K, 15, 15, t2),
+                (MatrixKind::K, 18, 10, t5),
+                (MatrixKind::K, 18, 18, t4),
+                (MatrixKind::K, 20, 4, t3),
+                (MatrixKind::K, 20, 20, t2),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂t_w that depend on the parameters, at `p`.
-pub fn d_t_w(p: &[f64], d: &mut Derivatives) {
-    let t0 = 16.0 * p[24] * p[28];
-    let t1 = 8.0 * p[24] * p[28];
-    let t2 = -t1;
-    let t3 = 16.0 * p[22] * p[28];
-    let t4 = 8.0 * p[22] * p[28];
-    let t5 = -t4;
-    let t6 = 8.0 * p[23] * p[28];
-    let t7 = 4.0 * p[23] * p[28];
-    let t8 = -t7;
-    d.set(
-        &[
-            (MatrixKind::C, 13, 13, t0),
-            (MatrixKind::C, 13, 23, t2),
-            (MatrixKind::C, 13, 27, t2),
-            (MatrixKind::C, 18, 18, t0),
-            (MatrixKind::C, 18, 31, t2),
-            (MatrixKind::C, 18, 35, t2),
-            (MatrixKind::C, 23, 13, t2),
-            (MatrixKind::C, 23, 23, t1),
-            (MatrixKind::C, 27, 13, t2),
-            (MatrixKind::C, 27, 27, t1),
-            (MatrixKind::C, 31, 18, t2),
-            (MatrixKind::C, 31, 31, t1),
-            (MatrixKind::C, 35, 18, t2),
-            (MatrixKind::C, 35, 35, t1),
-            (MatrixKind::K, 13, 13, t3),
-            (MatrixKind::K, 13, 23, t5),
-            (MatrixKind::K, 13, 27, t5),
-            (MatrixKind::K, 15, 15, t6),
-            (MatrixKind::K, 15, 24, t8),
-            (MatrixKind::K, 15, 28, t8),
-            (MatrixKind::K, 18, 18, t3),
-            (MatrixKind::K, 18, 31, t5),
-            (MatrixKind::K, 18, 35, t5),
-            (MatrixKind::K, 20, 20, t6),
-            (MatrixKind::K, 20, 32, t8),
-            (MatrixKind::K, 20, 36, t8),
-            (MatrixKind::K, 23, 13, t5),
-            (MatrixKind::K, 23, 23, t4),
-            (MatrixKind::K, 24, 15, t8),
-            (MatrixKind::K, 24, 24, t7),
-            (MatrixKind::K, 27, 13, t5),
-            (MatrixKind::K, 27, 27, t4),
-            (MatrixKind::K, 28, 15, t8),
-            (MatrixKind::K, 28, 28, t7),
-            (MatrixKind::K, 31, 18, t5),
-            (MatrixKind::K, 31, 31, t4),
-            (MatrixKind::K, 32, 20, t8),
-            (MatrixKind::K, 32, 32, t7),
-            (MatrixKind::K, 35, 18, t5),
-            (MatrixKind::K, 35, 35, t4),
-            (MatrixKind::K, 36, 20, t8),
-            (MatrixKind::K, 36, 36, t7),
-        ],
-    );
+pub use part_d_t_b::d_t_b;
+#[allow(non_snake_case)]
+mod part_d_t_w {
+    use super::*;
+    /// The entries of ∂/∂t_w that depend on the parameters, at `p`.
+    pub fn d_t_w(p: &[f64], d: &mut Derivatives) {
+        let t0 = 16.0 * p[24] * p[28];
+        let t1 = 8.0 * p[24] * p[28];
+        let t2 = -t1;
+        let t3 = 16.0 * p[22] * p[28];
+        let t4 = 8.0 * p[22] * p[28];
+        let t5 = -t4;
+        let t6 = 8.0 * p[23] * p[28];
+        let t7 = 4.0 * p[23] * p[28];
+        let t8 = -t7;
+        d.set(
+            &[
+                (MatrixKind::C, 13, 13, t0),
+                (MatrixKind::C, 13, 23, t2),
+                (MatrixKind::C, 13, 27, t2),
+                (MatrixKind::C, 18, 18, t0),
+                (MatrixKind::C, 18, 31, t2),
+                (MatrixKind::C, 18, 35, t2),
+                (MatrixKind::C, 23, 13, t2),
+                (MatrixKind::C, 23, 23, t1),
+                (MatrixKind::C, 27, 13, t2),
+                (MatrixKind::C, 27, 27, t1),
+                (MatrixKind::C, 31, 18, t2),
+                (MatrixKind::C, 31, 31, t1),
+                (MatrixKind::C, 35, 18, t2),
+                (MatrixKind::C, 35, 35, t1),
+                (MatrixKind::K, 13, 13, t3),
+                (MatrixKind::K, 13, 23, t5),
+                (MatrixKind::K, 13, 27, t5),
+                (MatrixKind::K, 15, 15, t6),
+                (MatrixKind::K, 15, 24, t8),
+                (MatrixKind::K, 15, 28, t8),
+                (MatrixKind::K, 18, 18, t3),
+                (MatrixKind::K, 18, 31, t5),
+                (MatrixKind::K, 18, 35, t5),
+                (MatrixKind::K, 20, 20, t6),
+                (MatrixKind::K, 20, 32, t8),
+                (MatrixKind::K, 20, 36, t8),
+                (MatrixKind::K, 23, 13, t5),
+                (MatrixKind::K, 23, 23, t4),
+                (MatrixKind::K, 24, 15, t8),
+                (MatrixKind::K, 24, 24, t7),
+                (MatrixKind::K, 27, 13, t5),
+                (MatrixKind::K, 27, 27, t4),
+                (MatrixKind::K, 28, 15, t8),
+                (MatrixKind::K, 28, 28, t7),
+                (MatrixKind::K, 31, 18, t5),
+                (MatrixKind::K, 31, 31, t4),
+                (MatrixKind::K, 32, 20, t8),
+                (MatrixKind::K, 32, 32, t7),
+                (MatrixKind::K, 35, 18, t5),
+                (MatrixKind::K, 35, 35, t4),
+                (MatrixKind::K, 36, 20, t8),
+                (MatrixKind::K, 36, 36, t7),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂z12 that depend on the parameters, at `p`.
-pub fn d_z12(p: &[f64], d: &mut Derivatives) {
-    let t0 = 4.0 * p[17];
-    let t1 = -(2.0 * p[17]);
-    let t2 = 4.0 * p[15];
-    let t3 = -(2.0 * p[15]);
-    d.set(
-        &[
-            (MatrixKind::C, 0, 2, t0),
-            (MatrixKind::C, 2, 0, t0),
-            (MatrixKind::C, 2, 2, 8.0 * p[17] * p[29]),
-            (MatrixKind::C, 2, 5, t1),
-            (MatrixKind::C, 2, 8, t1),
-            (MatrixKind::C, 5, 2, t1),
-            (MatrixKind::C, 8, 2, t1),
-            (MatrixKind::K, 0, 2, t2),
-            (MatrixKind::K, 2, 0, t2),
-            (MatrixKind::K, 2, 2, 8.0 * p[15] * p[29]),
-            (MatrixKind::K, 2, 5, t3),
-            (MatrixKind::K, 2, 8, t3),
-            (MatrixKind::K, 5, 2, t3),
-            (MatrixKind::K, 8, 2, t3),
-        ],
-    );
+pub use part_d_t_w::d_t_w;
+#[allow(non_snake_case)]
+mod part_d_z12 {
+    use super::*;
+    /// The entries of ∂/∂z12 that depend on the parameters, at `p`.
+    pub fn d_z12(p: &[f64], d: &mut Derivatives) {
+        let t0 = 4.0 * p[17];
+        let t1 = -(2.0 * p[17]);
+        let t2 = 4.0 * p[15];
+        let t3 = -(2.0 * p[15]);
+        d.set(
+            &[
+                (MatrixKind::C, 0, 2, t0),
+                (MatrixKind::C, 2, 0, t0),
+                (MatrixKind::C, 2, 2, 8.0 * p[17] * p[29]),
+                (MatrixKind::C, 2, 5, t1),
+                (MatrixKind::C, 2, 8, t1),
+                (MatrixKind::C, 5, 2, t1),
+                (MatrixKind::C, 8, 2, t1),
+                (MatrixKind::K, 0, 2, t2),
+                (MatrixKind::K, 2, 0, t2),
+                (MatrixKind::K, 2, 2, 8.0 * p[15] * p[29]),
+                (MatrixKind::K, 2, 5, t3),
+                (MatrixKind::K, 2, 8, t3),
+                (MatrixKind::K, 5, 2, t3),
+                (MatrixKind::K, 8, 2, t3),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂z24 that depend on the parameters, at `p`.
-pub fn d_z24(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 * p[21];
-    let t1 = -t0;
-    let t2 = 4.0 * p[21] * p[30];
-    let t3 = 2.0 * p[19];
-    let t4 = -t3;
-    let t5 = 4.0 * p[19] * p[30];
-    d.set(
-        &[
-            (MatrixKind::C, 5, 13, t0),
-            (MatrixKind::C, 8, 18, t0),
-            (MatrixKind::C, 11, 13, t1),
-            (MatrixKind::C, 13, 5, t0),
-            (MatrixKind::C, 13, 11, t1),
-            (MatrixKind::C, 13, 13, t2),
-            (MatrixKind::C, 16, 18, t1),
-            (MatrixKind::C, 18, 8, t0),
-            (MatrixKind::C, 18, 16, t1),
-            (MatrixKind::C, 18, 18, t2),
-            (MatrixKind::K, 5, 13, t3),
-            (MatrixKind::K, 8, 18, t3),
-            (MatrixKind::K, 11, 13, t4),
-            (MatrixKind::K, 13, 5, t3),
-            (MatrixKind::K, 13, 11, t4),
-            (MatrixKind::K, 13, 13, t5),
-            (MatrixKind::K, 16, 18, t4),
-            (MatrixKind::K, 18, 8, t3),
-            (MatrixKind::K, 18, 16, t4),
-            (MatrixKind::K, 18, 18, t5),
-        ],
-    );
+pub use part_d_z12::d_z12;
+#[allow(non_snake_case)]
+mod part_d_z24 {
+    use super::*;
+    /// The entries of ∂/∂z24 that depend on the parameters, at `p`.
+    pub fn d_z24(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 * p[21];
+        let t1 = -t0;
+        let t2 = 4.0 * p[21] * p[30];
+        let t3 = 2.0 * p[19];
+        let t4 = -t3;
+        let t5 = 4.0 * p[19] * p[30];
+        d.set(
+            &[
+                (MatrixKind::C, 5, 13, t0),
+                (MatrixKind::C, 8, 18, t0),
+                (MatrixKind::C, 11, 13, t1),
+                (MatrixKind::C, 13, 5, t0),
+                (MatrixKind::C, 13, 11, t1),
+                (MatrixKind::C, 13, 13, t2),
+                (MatrixKind::C, 16, 18, t1),
+                (MatrixKind::C, 18, 8, t0),
+                (MatrixKind::C, 18, 16, t1),
+                (MatrixKind::C, 18, 18, t2),
+                (MatrixKind::K, 5, 13, t3),
+                (MatrixKind::K, 8, 18, t3),
+                (MatrixKind::K, 11, 13, t4),
+                (MatrixKind::K, 13, 5, t3),
+                (MatrixKind::K, 13, 11, t4),
+                (MatrixKind::K, 13, 13, t5),
+                (MatrixKind::K, 16, 18, t4),
+                (MatrixKind::K, 18, 8, t3),
+                (MatrixKind::K, 18, 16, t4),
+                (MatrixKind::K, 18, 18, t5),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂z46 that depend on the parameters, at `p`.
-pub fn d_z46(p: &[f64], d: &mut Derivatives) {
-    let t0 = 4.0 * p[25];
-    let t1 = 8.0 * p[25] * p[31];
-    let t2 = -(2.0 * p[25]);
-    let t3 = 4.0 * p[23];
-    let t4 = 8.0 * p[23] * p[31];
-    let t5 = -(2.0 * p[23]);
-    d.set(
-        &[
-            (MatrixKind::C, 11, 13, t0),
-            (MatrixKind::C, 13, 11, t0),
-            (MatrixKind::C, 13, 13, t1),
-            (MatrixKind::C, 13, 21, t2),
-            (MatrixKind::C, 13, 25, t2),
-            (MatrixKind::C, 16, 18, t0),
-            (MatrixKind::C, 18, 16, t0),
-            (MatrixKind::C, 18, 18, t1),
-            (MatrixKind::C, 18, 29, t2),
-            (MatrixKind::C, 18, 33, t2),
-            (MatrixKind::C, 21, 13, t2),
-            (MatrixKind::C, 25, 13, t2),
-            (MatrixKind::C, 29, 18, t2),
-            (MatrixKind::C, 33, 18, t2),
-            (MatrixKind::K, 11, 13, t3),
-            (MatrixKind::K, 13, 11, t3),
-            (MatrixKind::K, 13, 13, t4),
-            (MatrixKind::K, 13, 21, t5),
-            (MatrixKind::K, 13, 25, t5),
-            (MatrixKind::K, 16, 18, t3),
-            (MatrixKind::K, 18, 16, t3),
-            (MatrixKind::K, 18, 18, t4),
-            (MatrixKind::K, 18, 29, t5),
-            (MatrixKind::K, 18, 33, t5),
-            (MatrixKind::K, 21, 13, t5),
-            (MatrixKind::K, 25, 13, t5),
-            (MatrixKind::K, 29, 18, t5),
-            (MatrixKind::K, 33, 18, t5),
-        ],
-    );
+pub use part_d_z24::d_z24;
+#[allow(non_snake_case)]
+mod part_d_z46 {
+    use super::*;
+    /// The entries of ∂/∂z46 that depend on the parameters, at `p`.
+    pub fn d_z46(p: &[f64], d: &mut Derivatives) {
+        let t0 = 4.0 * p[25];
+        let t1 = 8.0 * p[25] * p[31];
+        let t2 = -(2.0 * p[25]);
+        let t3 = 4.0 * p[23];
+        let t4 = 8.0 * p[23] * p[31];
+        let t5 = -(2.0 * p[23]);
+        d.set(
+            &[
+                (MatrixKind::C, 11, 13, t0),
+                (MatrixKind::C, 13, 11, t0),
+                (MatrixKind::C, 13, 13, t1),
+                (MatrixKind::C, 13, 21, t2),
+                (MatrixKind::C, 13, 25, t2),
+                (MatrixKind::C, 16, 18, t0),
+                (MatrixKind::C, 18, 16, t0),
+                (MatrixKind::C, 18, 18, t1),
+                (MatrixKind::C, 18, 29, t2),
+                (MatrixKind::C, 18, 33, t2),
+                (MatrixKind::C, 21, 13, t2),
+                (MatrixKind::C, 25, 13, t2),
+                (MatrixKind::C, 29, 18, t2),
+                (MatrixKind::C, 33, 18, t2),
+                (MatrixKind::K, 11, 13, t3),
+                (MatrixKind::K, 13, 11, t3),
+                (MatrixKind::K, 13, 13, t4),
+                (MatrixKind::K, 13, 21, t5),
+                (MatrixKind::K, 13, 25, t5),
+                (MatrixKind::K, 16, 18, t3),
+                (MatrixKind::K, 18, 16, t3),
+                (MatrixKind::K, 18, 18, t4),
+                (MatrixKind::K, 18, 29, t5),
+                (MatrixKind::K, 18, 33, t5),
+                (MatrixKind::K, 21, 13, t5),
+                (MatrixKind::K, 25, 13, t5),
+                (MatrixKind::K, 29, 18, t5),
+                (MatrixKind::K, 33, 18, t5),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂x12 that depend on the parameters, at `p`.
-pub fn d_x12(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 * p[16];
-    let t1 = -t0;
-    let t2 = 2.0 * p[17];
-    let t3 = -t2;
-    let t4 = 2.0 * p[14];
-    let t5 = -t4;
-    let t6 = 2.0 * p[15];
-    let t7 = -t6;
-    d.set(
-        &[
-            (MatrixKind::C, 3, 3, 8.0 * p[16] * p[32]),
-            (MatrixKind::C, 3, 6, t0),
-            (MatrixKind::C, 3, 9, t1),
-            (MatrixKind::C, 4, 4, 8.0 * p[17] * p[32]),
-            (MatrixKind::C, 4, 5, t3),
-            (MatrixKind::C, 4, 8, t2),
-            (MatrixKind::C, 5, 4, t3),
-            (MatrixKind::C, 6, 3, t0),
-            (MatrixKind::C, 8, 4, t2),
-            (MatrixKind::C, 9, 3, t1),
-            (MatrixKind::K, 3, 3, 8.0 * p[14] * p[32]),
-            (MatrixKind::K, 3, 6, t4),
-            (MatrixKind::K, 3, 9, t5),
-            (MatrixKind::K, 4, 4, 8.0 * p[15] * p[32]),
-            (MatrixKind::K, 4, 5, t7),
-            (MatrixKind::K, 4, 8, t6),
-            (MatrixKind::K, 5, 4, t7),
-            (MatrixKind::K, 6, 3, t4),
-            (MatrixKind::K, 8, 4, t6),
-            (MatrixKind::K, 9, 3, t5),
-        ],
-    );
+pub use part_d_z46::d_z46;
+#[allow(non_snake_case)]
+mod part_d_x12 {
+    use super::*;
+    /// The entries of ∂/∂x12 that depend on the parameters, at `p`.
+    pub fn d_x12(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 * p[16];
+        let t1 = -t0;
+        let t2 = 2.0 * p[17];
+        let t3 = -t2;
+        let t4 = 2.0 * p[14];
+        let t5 = -t4;
+        let t6 = 2.0 * p[15];
+        let t7 = -t6;
+        d.set(
+            &[
+                (MatrixKind::C, 3, 3, 8.0 * p[16] * p[32]),
+                (MatrixKind::C, 3, 6, t0),
+                (MatrixKind::C, 3, 9, t1),
+                (MatrixKind::C, 4, 4, 8.0 * p[17] * p[32]),
+                (MatrixKind::C, 4, 5, t3),
+                (MatrixKind::C, 4, 8, t2),
+                (MatrixKind::C, 5, 4, t3),
+                (MatrixKind::C, 6, 3, t0),
+                (MatrixKind::C, 8, 4, t2),
+                (MatrixKind::C, 9, 3, t1),
+                (MatrixKind::K, 3, 3, 8.0 * p[14] * p[32]),
+                (MatrixKind::K, 3, 6, t4),
+                (MatrixKind::K, 3, 9, t5),
+                (MatrixKind::K, 4, 4, 8.0 * p[15] * p[32]),
+                (MatrixKind::K, 4, 5, t7),
+                (MatrixKind::K, 4, 8, t6),
+                (MatrixKind::K, 5, 4, t7),
+                (MatrixKind::K, 6, 3, t4),
+                (MatrixKind::K, 8, 4, t6),
+                (MatrixKind::K, 9, 3, t5),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂x46 that depend on the parameters, at `p`.
-pub fn d_x46(p: &[f64], d: &mut Derivatives) {
-    let t0 = 16.0 * p[24] * p[33];
-    let t1 = 4.0 * p[24];
-    let t2 = -t1;
-    let t3 = 8.0 * p[25] * p[33];
-    let t4 = 2.0 * p[25];
-    let t5 = -t4;
-    let t6 = 16.0 * p[22] * p[33];
-    let t7 = 4.0 * p[22];
-    let t8 = -t7;
-    let t9 = 8.0 * p[23] * p[33];
-    let t10 = 2.0 * p[23];
-    let t11 = -t10;
-    d.set(
-        &[
-            (MatrixKind::C, 14, 14, t0),
-            (MatrixKind::C, 14, 22, t1),
-            (MatrixKind::C, 14, 26, t2),
-            (MatrixKind::C, 15, 15, t3),
-            (MatrixKind::C, 15, 21, t5),
-            (MatrixKind::C, 15, 25, t4),
-            (MatrixKind::C, 19, 19, t0),
-            (MatrixKind::C, 19, 30, t1),
-            (MatrixKind::C, 19, 34, t2),
-            (MatrixKind::C, 20, 20, t3),
-            (MatrixKind::C, 20, 29, t5),
-            (MatrixKind::C, 20, 33, t4),
-            (MatrixKind::C, 21, 15, t5),
-            (MatrixKind::C, 22, 14, t1),
-            (MatrixKind::C, 25, 15, t4),
-            (MatrixKind::C, 26, 14, t2),
-            (MatrixKind::C, 29, 20, t5),
-            (MatrixKind::C, 30, 19, t1),
-            (MatrixKind::C, 33, 20, t4),
-            (MatrixKind::C, 34, 19, t2),
-            (MatrixKind::K, 14, 14, t6),
-            (MatrixKind::K, 14, 22, t7),
-            (MatrixKind::K, 14, 26, t8),
-            (MatrixKind::K, 15, 15, t9),
-            (MatrixKind::K, 15, 21, t11),
-            (MatrixKind::K, 15, 25, t10),
-            (MatrixKind::K, 19, 19, t6),
-            (MatrixKind::K, 19, 30, t7),
-            (MatrixKind::K, 19, 34, t8),
-            (MatrixKind::K, 20, 20, t9),
-            (MatrixKind::K, 20, 29, t11),
-            (MatrixKind::K, 20, 33, t10),
-            (MatrixKind::K, 21, 15, t11),
-            (MatrixKind::K, 22, 14, t7),
-            (MatrixKind::K, 25, 15, t10),
-            (MatrixKind::K, 26, 14, t8),
-            (MatrixKind::K, 29, 20, t11),
-            (MatrixKind::K, 30, 19, t7),
-            (MatrixKind::K, 33, 20, t10),
-            (MatrixKind::K, 34, 19, t8),
-        ],
-    );
+pub use part_d_x12::d_x12;
+#[allow(non_snake_case)]
+mod part_d_x46 {
+    use super::*;
+    /// The entries of ∂/∂x46 that depend on the parameters, at `p`.
+    pub fn d_x46(p: &[f64], d: &mut Derivatives) {
+        let t0 = 16.0 * p[24] * p[33];
+        let t1 = 4.0 * p[24];
+        let t2 = -t1;
+        let t3 = 8.0 * p[25] * p[33];
+        let t4 = 2.0 * p[25];
+        let t5 = -t4;
+        let t6 = 16.0 * p[22] * p[33];
+        let t7 = 4.0 * p[22];
+        let t8 = -t7;
+        let t9 = 8.0 * p[23] * p[33];
+        let t10 = 2.0 * p[23];
+        let t11 = -t10;
+        d.set(
+            &[
+                (MatrixKind::C, 14, 14, t0),
+                (MatrixKind::C, 14, 22, t1),
+                (MatrixKind::C, 14, 26, t2),
+                (MatrixKind::C, 15, 15, t3),
+                (MatrixKind::C, 15, 21, t5),
+                (MatrixKind::C, 15, 25, t4),
+                (MatrixKind::C, 19, 19, t0),
+                (MatrixKind::C, 19, 30, t1),
+                (MatrixKind::C, 19, 34, t2),
+                (MatrixKind::C, 20, 20, t3),
+                (MatrixKind::C, 20, 29, t5),
+                (MatrixKind::C, 20, 33, t4),
+                (MatrixKind::C, 21, 15, t5),
+                (MatrixKind::C, 22, 14, t1),
+                (MatrixKind::C, 25, 15, t4),
+                (MatrixKind::C, 26, 14, t2),
+                (MatrixKind::C, 29, 20, t5),
+                (MatrixKind::C, 30, 19, t1),
+                (MatrixKind::C, 33, 20, t4),
+                (MatrixKind::C, 34, 19, t2),
+                (MatrixKind::K, 14, 14, t6),
+                (MatrixKind::K, 14, 22, t7),
+                (MatrixKind::K, 14, 26, t8),
+                (MatrixKind::K, 15, 15, t9),
+                (MatrixKind::K, 15, 21, t11),
+                (MatrixKind::K, 15, 25, t10),
+                (MatrixKind::K, 19, 19, t6),
+                (MatrixKind::K, 19, 30, t7),
+                (MatrixKind::K, 19, 34, t8),
+                (MatrixKind::K, 20, 20, t9),
+                (MatrixKind::K, 20, 29, t11),
+                (MatrixKind::K, 20, 33, t10),
+                (MatrixKind::K, 21, 15, t11),
+                (MatrixKind::K, 22, 14, t7),
+                (MatrixKind::K, 25, 15, t10),
+                (MatrixKind::K, 26, 14, t8),
+                (MatrixKind::K, 29, 20, t11),
+                (MatrixKind::K, 30, 19, t7),
+                (MatrixKind::K, 33, 20, t10),
+                (MatrixKind::K, 34, 19, t8),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂l_a that depend on the parameters, at `p`.
-pub fn d_l_a(p: &[f64], d: &mut Derivatives) {
-    let t0 = 16.0 * p[24] * p[34];
-    let t1 = 16.0 * p[22] * p[34];
-    d.set(
-        &[
-            (MatrixKind::C, 14, 14, t0),
-            (MatrixKind::C, 19, 19, t0),
-            (MatrixKind::K, 14, 14, t1),
-            (MatrixKind::K, 19, 19, t1),
-        ],
-    );
+pub use part_d_x46::d_x46;
+#[allow(non_snake_case)]
+mod part_d_l_a {
+    use super::*;
+    /// The entries of ∂/∂l_a that depend on the parameters, at `p`.
+    pub fn d_l_a(p: &[f64], d: &mut Derivatives) {
+        let t0 = 16.0 * p[24] * p[34];
+        let t1 = 16.0 * p[22] * p[34];
+        d.set(
+            &[
+                (MatrixKind::C, 14, 14, t0),
+                (MatrixKind::C, 19, 19, t0),
+                (MatrixKind::K, 14, 14, t1),
+                (MatrixKind::K, 19, 19, t1),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂a that depend on the parameters, at `p`.
-pub fn d_a(p: &[f64], d: &mut Derivatives) {
-    let t0 = 1.0 / f64::powi(p[47], 1);
-    let t1 = 1.0 / f64::powi(p[48], 1);
-    let t2 = 1.0 / f64::powi(p[49], 1);
-    let t3 = t0 + t1 + t2;
-    let t4 = 4.0 * p[35] / t3;
-    let t5 = 4.0 * p[35] * p[40] / p[41];
-    let t6 = -p[3] * p[36] * p[43] / f64::powi(p[35], 2)
-        - p[1] * p[36] * p[43] / 2.0 / f64::powi(p[35], 2)
-        - p[2] * p[36] * p[43] / 2.0 / f64::powi(p[35], 2)
-        - p[0] * p[36] * p[43] / 4.0 / f64::powi(p[35], 2);
-    let t7 = 1.0 / f64::powi(p[44], 1);
-    let t8 = 1.0 / f64::powi(p[45], 1);
-    let t9 = 1.0 / f64::powi(p[46], 1);
-    let t10 = t7 + t8 + t9;
-    let t11 = 4.0 * p[35] / t10;
-    let t12 = 2.0 * p[36] * p[40] / p[42];
-    let t13 = -p[3] * p[36] * p[43] - p[1] * p[36] * p[43] / 2.0
-        - p[2] * p[36] * p[43] / 2.0 - p[0] * p[36] * p[43] / 4.0;
-    d.set(
-        &[
-            (MatrixKind::C, 23, 23, t4),
-            (MatrixKind::C, 24, 24, t5),
-            (MatrixKind::C, 27, 27, t4),
-            (MatrixKind::C, 28, 28, t5),
-            (MatrixKind::C, 31, 31, t4),
-            (MatrixKind::C, 32, 32, t5),
-            (MatrixKind::C, 35, 35, t4),
-            (MatrixKind::C, 36, 36, t5),
-            (MatrixKind::K, 21, 21, t6),
-            (MatrixKind::K, 23, 23, t11),
-            (MatrixKind::K, 24, 21, t12),
-            (MatrixKind::K, 24, 24, t13),
-            (MatrixKind::K, 25, 25, t6),
-            (MatrixKind::K, 27, 27, t11),
-            (MatrixKind::K, 28, 25, t12),
-            (MatrixKind::K, 28, 28, t13),
-            (MatrixKind::K, 29, 29, t6),
-            (MatrixKind::K, 31, 31, t11),
-            (MatrixKind::K, 32, 29, t12),
-            (MatrixKind::K, 32, 32, t13),
-            (MatrixKind::K, 33, 33, t6),
-            (MatrixKind::K, 35, 35, t11),
-            (MatrixKind::K, 36, 33, t12),
-            (MatrixKind::K, 36, 36, t13),
-            (MatrixKind::Ku, 21, 4, t6),
-            (MatrixKind::Ku, 24, 4, t12),
-            (MatrixKind::Ku, 25, 5, t6),
-            (MatrixKind::Ku, 28, 5, t12),
-            (MatrixKind::Ku, 29, 6, t6),
-            (MatrixKind::Ku, 32, 6, t12),
-            (MatrixKind::Ku, 33, 7, t6),
-            (MatrixKind::Ku, 36, 7, t12),
-        ],
-    );
+pub use part_d_l_a::d_l_a;
+#[allow(non_snake_case)]
+mod part_d_a {
+    use super::*;
+    /// The entries of ∂/∂a that depend on the parameters, at `p`.
+    pub fn d_a(p: &[f64], d: &mut Derivatives) {
+        let t0 = 1.0 / f64::powi(p[47], 1);
+        let t1 = 1.0 / f64::powi(p[48], 1);
+        let t2 = 1.0 / f64::powi(p[49], 1);
+        let t3 = t0 + t1 + t2;
+        let t4 = 4.0 * p[35] / t3;
+        let t5 = 4.0 * p[35] * p[40] / p[41];
+        let t6 = -p[3] * p[36] * p[43] / f64::powi(p[35], 2)
+            - p[1] * p[36] * p[43] / 2.0 / f64::powi(p[35], 2)
+            - p[2] * p[36] * p[43] / 2.0 / f64::powi(p[35], 2)
+            - p[0] * p[36] * p[43] / 4.0 / f64::powi(p[35], 2);
+        let t7 = 1.0 / f64::powi(p[44], 1);
+        let t8 = 1.0 / f64::powi(p[45], 1);
+        let t9 = 1.0 / f64::powi(p[46], 1);
+        let t10 = t7 + t8 + t9;
+        let t11 = 4.0 * p[35] / t10;
+        let t12 = 2.0 * p[36] * p[40] / p[42];
+        let t13 = -p[3] * p[36] * p[43] - p[1] * p[36] * p[43] / 2.0
+            - p[2] * p[36] * p[43] / 2.0 - p[0] * p[36] * p[43] / 4.0;
+        d.set(
+            &[
+                (MatrixKind::C, 23, 23, t4),
+                (MatrixKind::C, 24, 24, t5),
+                (MatrixKind::C, 27, 27, t4),
+                (MatrixKind::C, 28, 28, t5),
+                (MatrixKind::C, 31, 31, t4),
+                (MatrixKind::C, 32, 32, t5),
+                (MatrixKind::C, 35, 35, t4),
+                (MatrixKind::C, 36, 36, t5),
+                (MatrixKind::K, 21, 21, t6),
+                (MatrixKind::K, 23, 23, t11),
+                (MatrixKind::K, 24, 21, t12),
+                (MatrixKind::K, 24, 24, t13),
+                (MatrixKind::K, 25, 25, t6),
+                (MatrixKind::K, 27, 27, t11),
+                (MatrixKind::K, 28, 25, t12),
+                (MatrixKind::K, 28, 28, t13),
+                (MatrixKind::K, 29, 29, t6),
+                (MatrixKind::K, 31, 31, t11),
+                (MatrixKind::K, 32, 29, t12),
+                (MatrixKind::K, 32, 32, t13),
+                (MatrixKind::K, 33, 33, t6),
+                (MatrixKind::K, 35, 35, t11),
+                (MatrixKind::K, 36, 33, t12),
+                (MatrixKind::K, 36, 36, t13),
+                (MatrixKind::Ku, 21, 4, t6),
+                (MatrixKind::Ku, 24, 4, t12),
+                (MatrixKind::Ku, 25, 5, t6),
+                (MatrixKind::Ku, 28, 5, t12),
+                (MatrixKind::Ku, 29, 6, t6),
+                (MatrixKind::Ku, 32, 6, t12),
+                (MatrixKind::Ku, 33, 7, t6),
+                (MatrixKind::Ku, 36, 7, t12),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂conicity that depend on the parameters, at `p`.
-pub fn d_conicity(p: &[f64], d: &mut Derivatives) {
-    let t0 = p[1] * p[43] / 2.0 / p[35];
-    let t1 = p[2] * p[43] / 2.0 / p[35];
-    let t2 = p[0] * p[43] / 4.0 / p[35];
-    let t3 = p[3] * p[43] / p[35];
-    let t4 = t0 + t1 + t2 + t3;
-    let t5 = 2.0 * p[35] * p[40] / p[42];
-    let t6 = -p[3] * p[35] * p[43] - p[1] * p[35] * p[43] / 2.0
-        - p[2] * p[35] * p[43] / 2.0 - p[0] * p[35] * p[43] / 4.0;
-    d.set(
-        &[
-            (MatrixKind::K, 21, 21, t4),
-            (MatrixKind::K, 24, 21, t5),
-            (MatrixKind::K, 24, 24, t6),
-            (MatrixKind::K, 25, 25, t4),
-            (MatrixKind::K, 28, 25, t5),
-            (MatrixKind::K, 28, 28, t6),
-            (MatrixKind::K, 29, 29, t4),
-            (MatrixKind::K, 32, 29, t5),
-            (MatrixKind::K, 32, 32, t6),
-            (MatrixKind::K, 33, 33, t4),
-            (MatrixKind::K, 36, 33, t5),
-            (MatrixKind::K, 36, 36, t6),
-            (MatrixKind::Ku, 21, 4, t4),
-            (MatrixKind::Ku, 24, 4, t5),
-            (MatrixKind::Ku, 25, 5, t4),
-            (MatrixKind::Ku, 28, 5, t5),
-            (MatrixKind::Ku, 29, 6, t4),
-            (MatrixKind::Ku, 32, 6, t5),
-            (MatrixKind::Ku, 33, 7, t4),
-            (MatrixKind::Ku, 36, 7, t5),
-        ],
-    );
+pub use part_d_a::d_a;
+#[allow(non_snake_case)]
+mod part_d_conicity {
+    use super::*;
+    /// The entries of ∂/∂conicity that depend on the parameters, at `p`.
+    pub fn d_conicity(p: &[f64], d: &mut Derivatives) {
+        let t0 = p[1] * p[43] / 2.0 / p[35];
+        let t1 = p[2] * p[43] / 2.0 / p[35];
+        let t2 = p[0] * p[43] / 4.0 / p[35];
+        let t3 = p[3] * p[43] / p[35];
+        let t4 = t0 + t1 + t2 + t3;
+        let t5 = 2.0 * p[35] * p[40] / p[42];
+        let t6 = -p[3] * p[35] * p[43] - p[1] * p[35] * p[43] / 2.0
+            - p[2] * p[35] * p[43] / 2.0 - p[0] * p[35] * p[43] / 4.0;
+        d.set(
+            &[
+                (MatrixKind::K, 21, 21, t4),
+                (MatrixKind::K, 24, 21, t5),
+                (MatrixKind::K, 24, 24, t6),
+                (MatrixKind::K, 25, 25, t4),
+                (MatrixKind::K, 28, 25, t5),
+                (MatrixKind::K, 28, 28, t6),
+                (MatrixKind::K, 29, 29, t4),
+                (MatrixKind::K, 32, 29, t5),
+                (MatrixKind::K, 32, 32, t6),
+                (MatrixKind::K, 33, 33, t4),
+                (MatrixKind::K, 36, 33, t5),
+                (MatrixKind::K, 36, 36, t6),
+                (MatrixKind::Ku, 21, 4, t4),
+                (MatrixKind::Ku, 24, 4, t5),
+                (MatrixKind::Ku, 25, 5, t4),
+                (MatrixKind::Ku, 28, 5, t5),
+                (MatrixKind::Ku, 29, 6, t4),
+                (MatrixKind::Ku, 32, 6, t5),
+                (MatrixKind::Ku, 33, 7, t4),
+                (MatrixKind::Ku, 36, 7, t5),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂f11 that depend on the parameters, at `p`.
-pub fn d_f11(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 / p[41];
-    d.set(
-        &[
-            (MatrixKind::C, 21, 21, t0),
-            (MatrixKind::C, 25, 25, t0),
-            (MatrixKind::C, 29, 29, t0),
-            (MatrixKind::C, 33, 33, t0),
-            (MatrixKind::Cu, 21, 4, t0),
-            (MatrixKind::Cu, 25, 5, t0),
-            (MatrixKind::Cu, 29, 6, t0),
-            (MatrixKind::Cu, 33, 7, t0),
-        ],
-    );
+pub use part_d_conicity::d_conicity;
+#[allow(non_snake_case)]
+mod part_d_f11 {
+    use super::*;
+    /// The entries of ∂/∂f11 that depend on the parameters, at `p`.
+    pub fn d_f11(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 / p[41];
+        d.set(
+            &[
+                (MatrixKind::C, 21, 21, t0),
+                (MatrixKind::C, 25, 25, t0),
+                (MatrixKind::C, 29, 29, t0),
+                (MatrixKind::C, 33, 33, t0),
+                (MatrixKind::Cu, 21, 4, t0),
+                (MatrixKind::Cu, 25, 5, t0),
+                (MatrixKind::Cu, 29, 6, t0),
+                (MatrixKind::Cu, 33, 7, t0),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂f12 that depend on the parameters, at `p`.
-pub fn d_f12(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 / p[41];
-    let t1 = -t0;
-    d.set(
-        &[
-            (MatrixKind::C, 21, 24, t0),
-            (MatrixKind::C, 24, 21, t1),
-            (MatrixKind::C, 25, 28, t0),
-            (MatrixKind::C, 28, 25, t1),
-            (MatrixKind::C, 29, 32, t0),
-            (MatrixKind::C, 32, 29, t1),
-            (MatrixKind::C, 33, 36, t0),
-            (MatrixKind::C, 36, 33, t1),
-            (MatrixKind::Cu, 24, 4, t1),
-            (MatrixKind::Cu, 28, 5, t1),
-            (MatrixKind::Cu, 32, 6, t1),
-            (MatrixKind::Cu, 36, 7, t1),
-        ],
-    );
+pub use part_d_f11::d_f11;
+#[allow(non_snake_case)]
+mod part_d_f12 {
+    use super::*;
+    /// The entries of ∂/∂f12 that depend on the parameters, at `p`.
+    pub fn d_f12(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 / p[41];
+        let t1 = -t0;
+        d.set(
+            &[
+                (MatrixKind::C, 21, 24, t0),
+                (MatrixKind::C, 24, 21, t1),
+                (MatrixKind::C, 25, 28, t0),
+                (MatrixKind::C, 28, 25, t1),
+                (MatrixKind::C, 29, 32, t0),
+                (MatrixKind::C, 32, 29, t1),
+                (MatrixKind::C, 33, 36, t0),
+                (MatrixKind::C, 36, 33, t1),
+                (MatrixKind::Cu, 24, 4, t1),
+                (MatrixKind::Cu, 28, 5, t1),
+                (MatrixKind::Cu, 32, 6, t1),
+                (MatrixKind::Cu, 36, 7, t1),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂f22 that depend on the parameters, at `p`.
-pub fn d_f22(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 / p[41];
-    d.set(
-        &[
-            (MatrixKind::C, 24, 24, t0),
-            (MatrixKind::C, 28, 28, t0),
-            (MatrixKind::C, 32, 32, t0),
-            (MatrixKind::C, 36, 36, t0),
-        ],
-    );
+pub use part_d_f12::d_f12;
+#[allow(non_snake_case)]
+mod part_d_f22 {
+    use super::*;
+    /// The entries of ∂/∂f22 that depend on the parameters, at `p`.
+    pub fn d_f22(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 / p[41];
+        d.set(
+            &[
+                (MatrixKind::C, 24, 24, t0),
+                (MatrixKind::C, 28, 28, t0),
+                (MatrixKind::C, 32, 32, t0),
+                (MatrixKind::C, 36, 36, t0),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂f33 that depend on the parameters, at `p`.
-pub fn d_f33(p: &[f64], d: &mut Derivatives) {
-    let t0 = f64::powi(p[35], 2);
-    let t1 = 2.0 * t0 / p[41];
-    let t2 = 2.0 * p[35] * p[36] / p[42];
-    d.set(
-        &[
-            (MatrixKind::C, 24, 24, t1),
-            (MatrixKind::C, 28, 28, t1),
-            (MatrixKind::C, 32, 32, t1),
-            (MatrixKind::C, 36, 36, t1),
-            (MatrixKind::K, 24, 21, t2),
-            (MatrixKind::K, 28, 25, t2),
-            (MatrixKind::K, 32, 29, t2),
-            (MatrixKind::K, 36, 33, t2),
-            (MatrixKind::Ku, 24, 4, t2),
-            (MatrixKind::Ku, 28, 5, t2),
-            (MatrixKind::Ku, 32, 6, t2),
-            (MatrixKind::Ku, 36, 7, t2),
-        ],
-    );
+pub use part_d_f22::d_f22;
+#[allow(non_snake_case)]
+mod part_d_f33 {
+    use super::*;
+    /// The entries of ∂/∂f33 that depend on the parameters, at `p`.
+    pub fn d_f33(p: &[f64], d: &mut Derivatives) {
+        let t0 = f64::powi(p[35], 2);
+        let t1 = 2.0 * t0 / p[41];
+        let t2 = 2.0 * p[35] * p[36] / p[42];
+        d.set(
+            &[
+                (MatrixKind::C, 24, 24, t1),
+                (MatrixKind::C, 28, 28, t1),
+                (MatrixKind::C, 32, 32, t1),
+                (MatrixKind::C, 36, 36, t1),
+                (MatrixKind::K, 24, 21, t2),
+                (MatrixKind::K, 28, 25, t2),
+                (MatrixKind::K, 32, 29, t2),
+                (MatrixKind::K, 36, 33, t2),
+                (MatrixKind::Ku, 24, 4, t2),
+                (MatrixKind::Ku, 28, 5, t2),
+                (MatrixKind::Ku, 32, 6, t2),
+                (MatrixKind::Ku, 36, 7, t2),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂speed that depend on the parameters, at `p`.
-pub fn d_speed(p: &[f64], d: &mut Derivatives) {
-    let t0 = -(2.0 * p[37] / f64::powi(p[41], 2));
-    let t1 = 2.0 * p[38] / f64::powi(p[41], 2);
-    let t2 = -t1;
-    let t3 = p[12] / p[42];
-    let t4 = -t3;
-    let t5 = f64::powi(p[35], 2);
-    let t6 = -2.0 * p[39] / f64::powi(p[41], 2) - 2.0 * p[40] * t5 / f64::powi(p[41], 2);
-    d.set(
-        &[
-            (MatrixKind::C, 21, 21, t0),
-            (MatrixKind::C, 21, 24, t2),
-            (MatrixKind::C, 23, 24, t4),
-            (MatrixKind::C, 24, 21, t1),
-            (MatrixKind::C, 24, 23, t3),
-            (MatrixKind::C, 24, 24, t6),
-            (MatrixKind::C, 25, 25, t0),
-            (MatrixKind::C, 25, 28, t2),
-            (MatrixKind::C, 27, 28, t4),
-            (MatrixKind::C, 28, 25, t1),
-            (MatrixKind::C, 28, 27, t3),
-            (MatrixKind::C, 28, 28, t6),
-            (MatrixKind::C, 29, 29, t0),
-            (MatrixKind::C, 29, 32, t2),
-            (MatrixKind::C, 31, 32, t4),
-            (MatrixKind::C, 32, 29, t1),
-            (MatrixKind::C, 32, 31, t3),
-            (MatrixKind::C, 32, 32, t6),
-            (MatrixKind::C, 33, 33, t0),
-            (MatrixKind::C, 33, 36, t2),
-            (MatrixKind::C, 35, 36, t4),
-            (MatrixKind::C, 36, 33, t1),
-            (MatrixKind::C, 36, 35, t3),
-            (MatrixKind::C, 36, 36, t6),
-            (MatrixKind::Cu, 21, 4, t0),
-            (MatrixKind::Cu, 24, 4, t1),
-            (MatrixKind::Cu, 25, 5, t0),
-            (MatrixKind::Cu, 28, 5, t1),
-            (MatrixKind::Cu, 29, 6, t0),
-            (MatrixKind::Cu, 32, 6, t1),
-            (MatrixKind::Cu, 33, 7, t0),
-            (MatrixKind::Cu, 36, 7, t1),
-        ],
-    );
+pub use part_d_f33::d_f33;
+#[allow(non_snake_case)]
+mod part_d_speed {
+    use super::*;
+    /// The entries of ∂/∂speed that depend on the parameters, at `p`.
+    pub fn d_speed(p: &[f64], d: &mut Derivatives) {
+        let t0 = -(2.0 * p[37] / f64::powi(p[41], 2));
+        let t1 = 2.0 * p[38] / f64::powi(p[41], 2);
+        let t2 = -t1;
+        let t3 = p[12] / p[42];
+        let t4 = -t3;
+        let t5 = f64::powi(p[35], 2);
+        let t6 = -2.0 * p[39] / f64::powi(p[41], 2)
+            - 2.0 * p[40] * t5 / f64::powi(p[41], 2);
+        d.set(
+            &[
+                (MatrixKind::C, 21, 21, t0),
+                (MatrixKind::C, 21, 24, t2),
+                (MatrixKind::C, 23, 24, t4),
+                (MatrixKind::C, 24, 21, t1),
+                (MatrixKind::C, 24, 23, t3),
+                (MatrixKind::C, 24, 24, t6),
+                (MatrixKind::C, 25, 25, t0),
+                (MatrixKind::C, 25, 28, t2),
+                (MatrixKind::C, 27, 28, t4),
+                (MatrixKind::C, 28, 25, t1),
+                (MatrixKind::C, 28, 27, t3),
+                (MatrixKind::C, 28, 28, t6),
+                (MatrixKind::C, 29, 29, t0),
+                (MatrixKind::C, 29, 32, t2),
+                (MatrixKind::C, 31, 32, t4),
+                (MatrixKind::C, 32, 29, t1),
+                (MatrixKind::C, 32, 31, t3),
+                (MatrixKind::C, 32, 32, t6),
+                (MatrixKind::C, 33, 33, t0),
+                (MatrixKind::C, 33, 36, t2),
+                (MatrixKind::C, 35, 36, t4),
+                (MatrixKind::C, 36, 33, t1),
+                (MatrixKind::C, 36, 35, t3),
+                (MatrixKind::C, 36, 36, t6),
+                (MatrixKind::Cu, 21, 4, t0),
+                (MatrixKind::Cu, 24, 4, t1),
+                (MatrixKind::Cu, 25, 5, t0),
+                (MatrixKind::Cu, 28, 5, t1),
+                (MatrixKind::Cu, 29, 6, t0),
+                (MatrixKind::Cu, 32, 6, t1),
+                (MatrixKind::Cu, 33, 7, t0),
+                (MatrixKind::Cu, 36, 7, t1),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂r0 that depend on the parameters, at `p`.
-pub fn d_r0(p: &[f64], d: &mut Derivatives) {
-    let t0 = p[12] * p[41] / f64::powi(p[42], 2);
-    let t1 = -t0;
-    let t2 = -(2.0 * p[35] * p[36] * p[40] / f64::powi(p[42], 2));
-    d.set(
-        &[
-            (MatrixKind::C, 23, 24, t0),
-            (MatrixKind::C, 24, 23, t1),
-            (MatrixKind::C, 27, 28, t0),
-            (MatrixKind::C, 28, 27, t1),
-            (MatrixKind::C, 31, 32, t0),
-            (MatrixKind::C, 32, 31, t1),
-            (MatrixKind::C, 35, 36, t0),
-            (MatrixKind::C, 36, 35, t1),
-            (MatrixKind::K, 24, 21, t2),
-            (MatrixKind::K, 28, 25, t2),
-            (MatrixKind::K, 32, 29, t2),
-            (MatrixKind::K, 36, 33, t2),
-            (MatrixKind::Ku, 24, 4, t2),
-            (MatrixKind::Ku, 28, 5, t2),
-            (MatrixKind::Ku, 32, 6, t2),
-            (MatrixKind::Ku, 36, 7, t2),
-        ],
-    );
+pub use part_d_speed::d_speed;
+#[allow(non_snake_case)]
+mod part_d_r0 {
+    use super::*;
+    /// The entries of ∂/∂r0 that depend on the parameters, at `p`.
+    pub fn d_r0(p: &[f64], d: &mut Derivatives) {
+        let t0 = p[12] * p[41] / f64::powi(p[42], 2);
+        let t1 = -t0;
+        let t2 = -(2.0 * p[35] * p[36] * p[40] / f64::powi(p[42], 2));
+        d.set(
+            &[
+                (MatrixKind::C, 23, 24, t0),
+                (MatrixKind::C, 24, 23, t1),
+                (MatrixKind::C, 27, 28, t0),
+                (MatrixKind::C, 28, 27, t1),
+                (MatrixKind::C, 31, 32, t0),
+                (MatrixKind::C, 32, 31, t1),
+                (MatrixKind::C, 35, 36, t0),
+                (MatrixKind::C, 36, 35, t1),
+                (MatrixKind::K, 24, 21, t2),
+                (MatrixKind::K, 28, 25, t2),
+                (MatrixKind::K, 32, 29, t2),
+                (MatrixKind::K, 36, 33, t2),
+                (MatrixKind::Ku, 24, 4, t2),
+                (MatrixKind::Ku, 28, 5, t2),
+                (MatrixKind::Ku, 32, 6, t2),
+                (MatrixKind::Ku, 36, 7, t2),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂g that depend on the parameters, at `p`.
-pub fn d_g(p: &[f64], d: &mut Derivatives) {
-    let t0 = p[1] * p[36] / 2.0 / p[35];
-    let t1 = p[2] * p[36] / 2.0 / p[35];
-    let t2 = p[0] * p[36] / 4.0 / p[35];
-    let t3 = p[3] * p[36] / p[35];
-    let t4 = t0 + t1 + t2 + t3;
-    let t5 = -p[3] * p[35] * p[36] - p[1] * p[35] * p[36] / 2.0
-        - p[2] * p[35] * p[36] / 2.0 - p[0] * p[35] * p[36] / 4.0;
-    d.set(
-        &[
-            (MatrixKind::K, 21, 21, t4),
-            (MatrixKind::K, 24, 24, t5),
-            (MatrixKind::K, 25, 25, t4),
-            (MatrixKind::K, 28, 28, t5),
-            (MatrixKind::K, 29, 29, t4),
-            (MatrixKind::K, 32, 32, t5),
-            (MatrixKind::K, 33, 33, t4),
-            (MatrixKind::K, 36, 36, t5),
-            (MatrixKind::Ku, 21, 4, t4),
-            (MatrixKind::Ku, 25, 5, t4),
-            (MatrixKind::Ku, 29, 6, t4),
-            (MatrixKind::Ku, 33, 7, t4),
-        ],
-    );
+pub use part_d_r0::d_r0;
+#[allow(non_snake_case)]
+mod part_d_g {
+    use super::*;
+    /// The entries of ∂/∂g that depend on the parameters, at `p`.
+    pub fn d_g(p: &[f64], d: &mut Derivatives) {
+        let t0 = p[1] * p[36] / 2.0 / p[35];
+        let t1 = p[2] * p[36] / 2.0 / p[35];
+        let t2 = p[0] * p[36] / 4.0 / p[35];
+        let t3 = p[3] * p[36] / p[35];
+        let t4 = t0 + t1 + t2 + t3;
+        let t5 = -p[3] * p[35] * p[36] - p[1] * p[35] * p[36] / 2.0
+            - p[2] * p[35] * p[36] / 2.0 - p[0] * p[35] * p[36] / 4.0;
+        d.set(
+            &[
+                (MatrixKind::K, 21, 21, t4),
+                (MatrixKind::K, 24, 24, t5),
+                (MatrixKind::K, 25, 25, t4),
+                (MatrixKind::K, 28, 28, t5),
+                (MatrixKind::K, 29, 29, t4),
+                (MatrixKind::K, 32, 32, t5),
+                (MatrixKind::K, 33, 33, t4),
+                (MatrixKind::K, 36, 36, t5),
+                (MatrixKind::Ku, 21, 4, t4),
+                (MatrixKind::Ku, 25, 5, t4),
+                (MatrixKind::Ku, 29, 6, t4),
+                (MatrixKind::Ku, 33, 7, t4),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂k_pad that depend on the parameters, at `p`.
-pub fn d_k_pad(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 / p[44] / p[45];
-    let t1 = 2.0 / p[44] / p[46];
-    let t2 = 2.0 / p[45] / p[46];
-    let t3 = 1.0 / f64::powi(p[44], 2);
-    let t4 = 1.0 / f64::powi(p[45], 2);
-    let t5 = 1.0 / f64::powi(p[46], 2);
-    let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-    let t7 = 2.0 / f64::powi(p[44], 2) / t6;
-    let t8 = f64::powi(p[35], 2);
-    let t9 = 2.0 * t8 / f64::powi(p[44], 2) / t6;
-    d.set(
-        &[
-            (MatrixKind::K, 22, 22, t7),
-            (MatrixKind::K, 23, 23, t9),
-            (MatrixKind::K, 26, 26, t7),
-            (MatrixKind::K, 27, 27, t9),
-            (MatrixKind::K, 30, 30, t7),
-            (MatrixKind::K, 31, 31, t9),
-            (MatrixKind::K, 34, 34, t7),
-            (MatrixKind::K, 35, 35, t9),
-            (MatrixKind::Ku, 22, 0, t7),
-            (MatrixKind::Ku, 26, 1, t7),
-            (MatrixKind::Ku, 30, 2, t7),
-            (MatrixKind::Ku, 34, 3, t7),
-        ],
-    );
+pub use part_d_g::d_g;
+#[allow(non_snake_case)]
+mod part_d_k_pad {
+    use super::*;
+    /// The entries of ∂/∂k_pad that depend on the parameters, at `p`.
+    pub fn d_k_pad(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 / p[44] / p[45];
+        let t1 = 2.0 / p[44] / p[46];
+        let t2 = 2.0 / p[45] / p[46];
+        let t3 = 1.0 / f64::powi(p[44], 2);
+        let t4 = 1.0 / f64::powi(p[45], 2);
+        let t5 = 1.0 / f64::powi(p[46], 2);
+        let t6 = t0 + t1 + t2 + t3 + t4 + t5;
+        let t7 = 2.0 / f64::powi(p[44], 2) / t6;
+        let t8 = f64::powi(p[35], 2);
+        let t9 = 2.0 * t8 / f64::powi(p[44], 2) / t6;
+        d.set(
+            &[
+                (MatrixKind::K, 22, 22, t7),
+                (MatrixKind::K, 23, 23, t9),
+                (MatrixKind::K, 26, 26, t7),
+                (MatrixKind::K, 27, 27, t9),
+                (MatrixKind::K, 30, 30, t7),
+                (MatrixKind::K, 31, 31, t9),
+                (MatrixKind::K, 34, 34, t7),
+                (MatrixKind::K, 35, 35, t9),
+                (MatrixKind::Ku, 22, 0, t7),
+                (MatrixKind::Ku, 26, 1, t7),
+                (MatrixKind::Ku, 30, 2, t7),
+                (MatrixKind::Ku, 34, 3, t7),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂k_ballast that depend on the parameters, at `p`.
-pub fn d_k_ballast(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 / p[44] / p[45];
-    let t1 = 2.0 / p[44] / p[46];
-    let t2 = 2.0 / p[45] / p[46];
-    let t3 = 1.0 / f64::powi(p[44], 2);
-    let t4 = 1.0 / f64::powi(p[45], 2);
-    let t5 = 1.0 / f64::powi(p[46], 2);
-    let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-    let t7 = 2.0 / f64::powi(p[45], 2) / t6;
-    let t8 = f64::powi(p[35], 2);
-    let t9 = 2.0 * t8 / f64::powi(p[45], 2) / t6;
-    d.set(
-        &[
-            (MatrixKind::K, 22, 22, t7),
-            (MatrixKind::K, 23, 23, t9),
-            (MatrixKind::K, 26, 26, t7),
-            (MatrixKind::K, 27, 27, t9),
-            (MatrixKind::K, 30, 30, t7),
-            (MatrixKind::K, 31, 31, t9),
-            (MatrixKind::K, 34, 34, t7),
-            (MatrixKind::K, 35, 35, t9),
-            (MatrixKind::Ku, 22, 0, t7),
-            (MatrixKind::Ku, 26, 1, t7),
-            (MatrixKind::Ku, 30, 2, t7),
-            (MatrixKind::Ku, 34, 3, t7),
-        ],
-    );
+pub use part_d_k_pad::d_k_pad;
+#[allow(non_snake_case)]
+mod part_d_k_ballast {
+    use super::*;
+    /// The entries of ∂/∂k_ballast that depend on the parameters, at `p`.
+    pub fn d_k_ballast(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 / p[44] / p[45];
+        let t1 = 2.0 / p[44] / p[46];
+        let t2 = 2.0 / p[45] / p[46];
+        let t3 = 1.0 / f64::powi(p[44], 2);
+        let t4 = 1.0 / f64::powi(p[45], 2);
+        let t5 = 1.0 / f64::powi(p[46], 2);
+        let t6 = t0 + t1 + t2 + t3 + t4 + t5;
+        let t7 = 2.0 / f64::powi(p[45], 2) / t6;
+        let t8 = f64::powi(p[35], 2);
+        let t9 = 2.0 * t8 / f64::powi(p[45], 2) / t6;
+        d.set(
+            &[
+                (MatrixKind::K, 22, 22, t7),
+                (MatrixKind::K, 23, 23, t9),
+                (MatrixKind::K, 26, 26, t7),
+                (MatrixKind::K, 27, 27, t9),
+                (MatrixKind::K, 30, 30, t7),
+                (MatrixKind::K, 31, 31, t9),
+                (MatrixKind::K, 34, 34, t7),
+                (MatrixKind::K, 35, 35, t9),
+                (MatrixKind::Ku, 22, 0, t7),
+                (MatrixKind::Ku, 26, 1, t7),
+                (MatrixKind::Ku, 30, 2, t7),
+                (MatrixKind::Ku, 34, 3, t7),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂k_subgrade that depend on the parameters, at `p`.
-pub fn d_k_subgrade(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 / p[44] / p[45];
-    let t1 = 2.0 / p[44] / p[46];
-    let t2 = 2.0 / p[45] / p[46];
-    let t3 = 1.0 / f64::powi(p[44], 2);
-    let t4 = 1.0 / f64::powi(p[45], 2);
-    let t5 = 1.0 / f64::powi(p[46], 2);
-    let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-    let t7 = 2.0 / f64::powi(p[46], 2) / t6;
-    let t8 = f64::powi(p[35], 2);
-    let t9 = 2.0 * t8 / f64::powi(p[46], 2) / t6;
-    d.set(
-        &[
-            (MatrixKind::K, 22, 22, t7),
-            (MatrixKind::K, 23, 23, t9),
-            (MatrixKind::K, 26, 26, t7),
-            (MatrixKind::K, 27, 27, t9),
-            (MatrixKind::K, 30, 30, t7),
-            (MatrixKind::K, 31, 31, t9),
-            (MatrixKind::K, 34, 34, t7),
-            (MatrixKind::K, 35, 35, t9),
-            (MatrixKind::Ku, 22, 0, t7),
-            (MatrixKind::Ku, 26, 1, t7),
-            (MatrixKind::Ku, 30, 2, t7),
-            (MatrixKind::Ku, 34, 3, t7),
-        ],
-    );
+pub use part_d_k_ballast::d_k_ballast;
+#[allow(non_snake_case)]
+mod part_d_k_subgrade {
+    use super::*;
+    /// The entries of ∂/∂k_subgrade that depend on the parameters, at `p`.
+    pub fn d_k_subgrade(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 / p[44] / p[45];
+        let t1 = 2.0 / p[44] / p[46];
+        let t2 = 2.0 / p[45] / p[46];
+        let t3 = 1.0 / f64::powi(p[44], 2);
+        let t4 = 1.0 / f64::powi(p[45], 2);
+        let t5 = 1.0 / f64::powi(p[46], 2);
+        let t6 = t0 + t1 + t2 + t3 + t4 + t5;
+        let t7 = 2.0 / f64::powi(p[46], 2) / t6;
+        let t8 = f64::powi(p[35], 2);
+        let t9 = 2.0 * t8 / f64::powi(p[46], 2) / t6;
+        d.set(
+            &[
+                (MatrixKind::K, 22, 22, t7),
+                (MatrixKind::K, 23, 23, t9),
+                (MatrixKind::K, 26, 26, t7),
+                (MatrixKind::K, 27, 27, t9),
+                (MatrixKind::K, 30, 30, t7),
+                (MatrixKind::K, 31, 31, t9),
+                (MatrixKind::K, 34, 34, t7),
+                (MatrixKind::K, 35, 35, t9),
+                (MatrixKind::Ku, 22, 0, t7),
+                (MatrixKind::Ku, 26, 1, t7),
+                (MatrixKind::Ku, 30, 2, t7),
+                (MatrixKind::Ku, 34, 3, t7),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂c_pad that depend on the parameters, at `p`.
-pub fn d_c_pad(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 / p[47] / p[48];
-    let t1 = 2.0 / p[47] / p[49];
-    let t2 = 2.0 / p[48] / p[49];
-    let t3 = 1.0 / f64::powi(p[47], 2);
-    let t4 = 1.0 / f64::powi(p[48], 2);
-    let t5 = 1.0 / f64::powi(p[49], 2);
-    let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-    let t7 = 2.0 / f64::powi(p[47], 2) / t6;
-    let t8 = f64::powi(p[35], 2);
-    let t9 = 2.0 * t8 / f64::powi(p[47], 2) / t6;
-    d.set(
-        &[
-            (MatrixKind::C, 22, 22, t7),
-            (MatrixKind::C, 23, 23, t9),
-            (MatrixKind::C, 26, 26, t7),
-            (MatrixKind::C, 27, 27, t9),
-            (MatrixKind::C, 30, 30, t7),
-            (MatrixKind::C, 31, 31, t9),
-            (MatrixKind::C, 34, 34, t7),
-            (MatrixKind::C, 35, 35, t9),
-            (MatrixKind::Cu, 22, 0, t7),
-            (MatrixKind::Cu, 26, 1, t7),
-            (MatrixKind::Cu, 30, 2, t7),
-            (MatrixKind::Cu, 34, 3, t7),
-        ],
-    );
+pub use part_d_k_subgrade::d_k_subgrade;
+#[allow(non_snake_case)]
+mod part_d_c_pad {
+    use super::*;
+    /// The entries of ∂/∂c_pad that depend on the parameters, at `p`.
+    pub fn d_c_pad(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 / p[47] / p[48];
+        let t1 = 2.0 / p[47] / p[49];
+        let t2 = 2.0 / p[48] / p[49];
+        let t3 = 1.0 / f64::powi(p[47], 2);
+        let t4 = 1.0 / f64::powi(p[48], 2);
+        let t5 = 1.0 / f64::powi(p[49], 2);
+        let t6 = t0 + t1 + t2 + t3 + t4 + t5;
+        let t7 = 2.0 / f64::powi(p[47], 2) / t6;
+        let t8 = f64::powi(p[35], 2);
+        let t9 = 2.0 * t8 / f64::powi(p[47], 2) / t6;
+        d.set(
+            &[
+                (MatrixKind::C, 22, 22, t7),
+                (MatrixKind::C, 23, 23, t9),
+                (MatrixKind::C, 26, 26, t7),
+                (MatrixKind::C, 27, 27, t9),
+                (MatrixKind::C, 30, 30, t7),
+                (MatrixKind::C, 31, 31, t9),
+                (MatrixKind::C, 34, 34, t7),
+                (MatrixKind::C, 35, 35, t9),
+                (MatrixKind::Cu, 22, 0, t7),
+                (MatrixKind::Cu, 26, 1, t7),
+                (MatrixKind::Cu, 30, 2, t7),
+                (MatrixKind::Cu, 34, 3, t7),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂c_ballast that depend on the parameters, at `p`.
-pub fn d_c_ballast(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 / p[47] / p[48];
-    let t1 = 2.0 / p[47] / p[49];
-    let t2 = 2.0 / p[48] / p[49];
-    let t3 = 1.0 / f64::powi(p[47], 2);
-    let t4 = 1.0 / f64::powi(p[48], 2);
-    let t5 = 1.0 / f64::powi(p[49], 2);
-    let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-    let t7 = 2.0 / f64::powi(p[48], 2) / t6;
-    let t8 = f64::powi(p[35], 2);
-    let t9 = 2.0 * t8 / f64::powi(p[48], 2) / t6;
-    d.set(
-        &[
-            (MatrixKind::C, 22, 22, t7),
-            (MatrixKind::C, 23, 23, t9),
-            (MatrixKind::C, 26, 26, t7),
-            (MatrixKind::C, 27, 27, t9),
-            (MatrixKind::C, 30, 30, t7),
-            (MatrixKind::C, 31, 31, t9),
-            (MatrixKind::C, 34, 34, t7),
-            (MatrixKind::C, 35, 35, t9),
-            (MatrixKind::Cu, 22, 0, t7),
-            (MatrixKind::Cu, 26, 1, t7),
-            (MatrixKind::Cu, 30, 2, t7),
-            (MatrixKind::Cu, 34, 3, t7),
-        ],
-    );
+pub use part_d_c_pad::d_c_pad;
+#[allow(non_snake_case)]
+mod part_d_c_ballast {
+    use super::*;
+    /// The entries of ∂/∂c_ballast that depend on the parameters, at `p`.
+    pub fn d_c_ballast(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 / p[47] / p[48];
+        let t1 = 2.0 / p[47] / p[49];
+        let t2 = 2.0 / p[48] / p[49];
+        let t3 = 1.0 / f64::powi(p[47], 2);
+        let t4 = 1.0 / f64::powi(p[48], 2);
+        let t5 = 1.0 / f64::powi(p[49], 2);
+        let t6 = t0 + t1 + t2 + t3 + t4 + t5;
+        let t7 = 2.0 / f64::powi(p[48], 2) / t6;
+        let t8 = f64::powi(p[35], 2);
+        let t9 = 2.0 * t8 / f64::powi(p[48], 2) / t6;
+        d.set(
+            &[
+                (MatrixKind::C, 22, 22, t7),
+                (MatrixKind::C, 23, 23, t9),
+                (MatrixKind::C, 26, 26, t7),
+                (MatrixKind::C, 27, 27, t9),
+                (MatrixKind::C, 30, 30, t7),
+                (MatrixKind::C, 31, 31, t9),
+                (MatrixKind::C, 34, 34, t7),
+                (MatrixKind::C, 35, 35, t9),
+                (MatrixKind::Cu, 22, 0, t7),
+                (MatrixKind::Cu, 26, 1, t7),
+                (MatrixKind::Cu, 30, 2, t7),
+                (MatrixKind::Cu, 34, 3, t7),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂c_subgrade that depend on the parameters, at `p`.
-pub fn d_c_subgrade(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 / p[47] / p[48];
-    let t1 = 2.0 / p[47] / p[49];
-    let t2 = 2.0 / p[48] / p[49];
-    let t3 = 1.0 / f64::powi(p[47], 2);
-    let t4 = 1.0 / f64::powi(p[48], 2);
-    let t5 = 1.0 / f64::powi(p[49], 2);
-    let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-    let t7 = 2.0 / f64::powi(p[49], 2) / t6;
-    let t8 = f64::powi(p[35], 2);
-    let t9 = 2.0 * t8 / f64::powi(p[49], 2) / t6;
-    d.set(
-        &[
-            (MatrixKind::C, 22, 22, t7),
-            (MatrixKind::C, 23, 23, t9),
-            (MatrixKind::C, 26, 26, t7),
-            (MatrixKind::C, 27, 27, t9),
-            (MatrixKind::C, 30, 30, t7),
-            (MatrixKind::C, 31, 31, t9),
-            (MatrixKind::C, 34, 34, t7),
-            (MatrixKind::C, 35, 35, t9),
-            (MatrixKind::Cu, 22, 0, t7),
-            (MatrixKind::Cu, 26, 1, t7),
-            (MatrixKind::Cu, 30, 2, t7),
-            (MatrixKind::Cu, 34, 3, t7),
-        ],
-    );
+pub use part_d_c_ballast::d_c_ballast;
+#[allow(non_snake_case)]
+mod part_d_c_subgrade {
+    use super::*;
+    /// The entries of ∂/∂c_subgrade that depend on the parameters, at `p`.
+    pub fn d_c_subgrade(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 / p[47] / p[48];
+        let t1 = 2.0 / p[47] / p[49];
+        let t2 = 2.0 / p[48] / p[49];
+        let t3 = 1.0 / f64::powi(p[47], 2);
+        let t4 = 1.0 / f64::powi(p[48], 2);
+        let t5 = 1.0 / f64::powi(p[49], 2);
+        let t6 = t0 + t1 + t2 + t3 + t4 + t5;
+        let t7 = 2.0 / f64::powi(p[49], 2) / t6;
+        let t8 = f64::powi(p[35], 2);
+        let t9 = 2.0 * t8 / f64::powi(p[49], 2) / t6;
+        d.set(
+            &[
+                (MatrixKind::C, 22, 22, t7),
+                (MatrixKind::C, 23, 23, t9),
+                (MatrixKind::C, 26, 26, t7),
+                (MatrixKind::C, 27, 27, t9),
+                (MatrixKind::C, 30, 30, t7),
+                (MatrixKind::C, 31, 31, t9),
+                (MatrixKind::C, 34, 34, t7),
+                (MatrixKind::C, 35, 35, t9),
+                (MatrixKind::Cu, 22, 0, t7),
+                (MatrixKind::Cu, 26, 1, t7),
+                (MatrixKind::Cu, 30, 2, t7),
+                (MatrixKind::Cu, 34, 3, t7),
+            ],
+        );
+    }
 }
-/// Sets the non-zero entries of M, C, K (37 × 37), Ku, Cu (37 × 8), the static load, Co (6 × 37) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
-pub fn matrices(p: &[f64], out: &mut Matrices) {
-    let t0 = p[1] * p[43];
-    let t1 = p[2] * p[43];
-    let t2 = p[3] * p[43];
-    let t3 = -p[32];
-    let t4 = 4.0 * p[17] * p[29];
-    let t5 = 2.0 * p[17];
-    let t6 = -t5;
-    let t7 = 2.0 * p[16];
-    let t8 = -t7;
-    let t9 = f64::powi(p[26], 2);
-    let t10 = f64::powi(p[29], 2);
-    let t11 = -(2.0 * p[17] * p[29]);
-    let t12 = 2.0 * p[16] * t9;
-    let t13 = -t12;
-    let t14 = f64::powi(p[32], 2);
-    let t15 = 2.0 * p[16] * p[32];
-    let t16 = -t15;
-    let t17 = 2.0 * p[17] * p[32];
-    let t18 = -t17;
-    let t19 = 2.0 * p[21];
-    let t20 = t5 + t19;
-    let t21 = -t19;
-    let t22 = 2.0 * p[21] * p[30];
-    let t23 = 2.0 * p[20];
-    let t24 = t7 + t23;
-    let t25 = -t23;
-    let t26 = f64::powi(p[27], 2);
-    let t27 = 2.0 * p[20] * t26;
-    let t28 = t12 + t27;
-    let t29 = -t27;
-    let t30 = 4.0 * p[25];
-    let t31 = t19 + t30;
-    let t32 = 4.0 * p[25] * p[31];
-    let t33 = -t22 + t32;
-    let t34 = 2.0 * p[25];
-    let t35 = -t34;
-    let t36 = 8.0 * p[24];
-    let t37 = t23 + t36;
-    let t38 = 4.0 * p[24];
-    let t39 = -t38;
-    let t40 = f64::powi(p[30], 2);
-    let t41 = 2.0 * p[21] * t40;
-    let t42 = f64::powi(p[31], 2);
-    let t43 = 4.0 * p[25] * t42;
-    let t44 = f64::powi(p[28], 2);
-    let t45 = 8.0 * p[24] * t44;
-    let t46 = t27 + t41 + t43 + t45;
-    let t47 = -(2.0 * p[25] * p[31]);
-    let t48 = 4.0 * p[24] * t44;
-    let t49 = -t48;
-    let t50 = f64::powi(p[33], 2);
-    let t51 = 8.0 * p[24] * t50;
-    let t52 = f64::powi(p[34], 2);
-    let t53 = 8.0 * p[24] * t52;
-    let t54 = t51 + t53;
-    let t55 = 4.0 * p[24] * p[33];
-    let t56 = -t55;
-    let t57 = 4.0 * p[25] * t50;
-    let t58 = 2.0 * p[25] * p[33];
-    let t59 = -t58;
-    let t60 = 2.0 * p[37] / p[41];
-    let t61 = t34 + t60;
-    let t62 = 2.0 * p[38] / p[41];
-    let t63 = 1.0 / f64::powi(p[47], 1);
-    let t64 = 1.0 / f64::powi(p[48], 1);
-    let t65 = 1.0 / f64::powi(p[49], 1);
-    let t66 = t63 + t64 + t65;
-    let t67 = 2.0 / t66;
-    let t68 = t67 + t38;
-    let t69 = f64::powi(p[35], 2);
-    let t70 = 2.0 * t69 / t66;
-    let t71 = t70 + t48;
-    let t72 = p[12] * p[41] / p[42];
-    let t73 = -t72;
-    let t74 = -t62;
-    let t75 = 2.0 * p[39] / p[41];
-    let t76 = 2.0 * p[40] * t69 / p[41];
-    let t77 = t75 + t76;
-    let t78 = 4.0 * p[15] * p[29];
-    let t79 = 2.0 * p[15];
-    let t80 = -t79;
-    let t81 = 2.0 * p[14];
-    let t82 = -t81;
-    let t83 = -(2.0 * p[15] * p[29]);
-    let t84 = 2.0 * p[14] * t9;
-    let t85 = -t84;
-    let t86 = 2.0 * p[14] * p[32];
-    let t87 = -t86;
-    let t88 = 2.0 * p[15] * p[32];
-    let t89 = -t88;
-    let t90 = 2.0 * p[19] * t26;
-    let t91 = -t90;
-    let t92 = 2.0 * p[19];
-    let t93 = t79 + t92;
-    let t94 = -t92;
-    let t95 = 2.0 * p[19] * p[30];
-    let t96 = 4.0 * p[18];
-    let t97 = t81 + t96;
-    let t98 = -t96;
-    let t99 = 4.0 * p[18] * t26;
-    let t100 = t84 + t99;
-    let t101 = -t99;
-    let t102 = 4.0 * p[23];
-    let t103 = t92 + t102;
-    let t104 = 4.0 * p[23] * p[31];
-    let t105 = -t95 + t104;
-    let t106 = 2.0 * p[23];
-    let t107 = -t106;
-    let t108 = 8.0 * p[22];
-    let t109 = t96 + t108;
-    let t110 = 4.0 * p[22];
-    let t111 = -t110;
-    let t112 = 2.0 * p[19] * t40;
-    let t113 = 4.0 * p[23] * t42;
-    let t114 = 8.0 * p[22] * t44;
-    let t115 = t112 + t99 + t113 + t114;
-    let t116 = -(2.0 * p[23] * p[31]);
-    let t117 = 4.0 * p[22] * t44;
-    let t118 = -t117;
-    let t119 = 8.0 * p[22] * t50;
-    let t120 = 8.0 * p[22] * t52;
-    let t121 = t119 + t120;
-    let t122 = 4.0 * p[22] * p[33];
-    let t123 = -t122;
-    let t124 = 4.0 * p[23] * t44;
-    let t125 = 4.0 * p[23] * t50;
-    let t126 = t90 + t124 + t125;
-    let t127 = 2.0 * p[23] * p[33];
-    let t128 = -t127;
-    let t129 = 2.0 * p[23] * t44;
-    let t130 = -t129;
-    let t131 = p[1] * p[36] * p[43] / 2.0 / p[35];
-    let t132 = p[2] * p[36] * p[43] / 2.0 / p[35];
-    let t133 = p[0] * p[36] * p[43] / 4.0 / p[35];
-    let t134 = p[3] * p[36] * p[43] / p[35];
-    let t135 = t131 + t132 + t133 + t106 + t134;
-    let t136 = -(2.0 * p[37]);
-    let t137 = 1.0 / f64::powi(p[44], 1);
-    let t138 = 1.0 / f64::powi(p[45], 1);
-    let t139 = 1.0 / f64::powi(p[46], 1);
-    let t140 = t137 + t138 + t139;
-    let t141 = 2.0 / t140;
-    let t142 = t141 + t110;
-    let t143 = 2.0 * t69 / t140;
-    let t144 = t143 + t117;
-    let t145 = 2.0 * p[35] * p[36] * p[40] / p[42];
-    let t146 = 2.0 * p[38];
-    let t147 = -p[3] * p[35] * p[36] * p[43] - p[1] * p[35] * p[36] * p[43] / 2.0
-        - p[2] * p[35] * p[36] * p[43] / 2.0 - p[0] * p[35] * p[36] * p[43] / 4.0 + t129
-        + t146;
-    let t148 = t131 + t132 + t133 + t134;
-    let t149 = p[32] + p[33];
-    let t150 = p[32] - p[33];
-    let t151 = p[33] - p[32];
-    let t152 = -p[32] - p[33];
-    out.static_load[1] = p[0] * p[43];
-    out.static_load[6] = t0;
-    out.static_load[9] = t0;
-    out.static_load[12] = t1;
-    out.static_load[17] = t1;
-    out.static_load[22] = t2;
-    out.static_load[26] = t2;
-    out.static_load[30] = t2;
-    out.static_load[34] = t2;
-    out.co[(0, 1)] = 1.0;
-    out.co[(1, 0)] = 1.0;
-    out.co[(2, 1)] = 1.0;
-    out.co[(2, 3)] = t3;
-    out.co[(3, 0)] = 1.0;
-    out.co[(3, 4)] = p[32];
-    out.co[(4, 1)] = 1.0;
-    out.co[(4, 3)] = p[32];
-    out.co[(5, 0)] = 1.0;
-    out.co[(5, 4)] = t3;
-    out.m[(0, 0)] = p[0];
-    out.m[(1, 1)] = p[0];
-    out.m[(2, 2)] = p[4];
-    out.m[(3, 3)] = p[5];
-    out.m[(4, 4)] = p[6];
-    out.m[(5, 5)] = p[1];
-    out.m[(6, 6)] = p[1];
-    out.m[(7, 7)] = p[7];
-    out.m[(8, 8)] = p[1];
-    out.m[(9, 9)] = p[1];
-    out.m[(10, 10)] = p[7];
-    out.m[(11, 11)] = p[2];
-    out.m[(12, 12)] = p[2];
-    out.m[(13, 13)] = p[8];
-    out.m[(14, 14)] = p[9];
-    out.m[(15, 15)] = p[10];
-    out.m[(16, 16)] = p[2];
-    out.m[(17, 17)] = p[2];
-    out.m[(18, 18)] = p[8];
-    out.m[(19, 19)] = p[9];
-    out.m[(20, 20)] = p[10];
-    out.m[(21, 21)] = p[3];
-    out.m[(22, 22)] = p[3];
-    out.m[(23, 23)] = p[11];
-    out.m[(24, 24)] = p[13];
-    out.m[(25, 25)] = p[3];
-    out.m[(26, 26)] = p[3];
-    out.m[(27, 27)] = p[11];
-    out.m[(28, 28)] = p[13];
-    out.m[(29, 29)] = p[3];
-    out.m[(30, 30)] = p[3];
-    out.m[(31, 31)] = p[11];
-    out.m[(32, 32)] = p[13];
-    out.m[(33, 33)] = p[3];
-    out.m[(34, 34)] = p[3];
-    out.m[(35, 35)] = p[11];
-    out.m[(36, 36)] = p[13];
-    out.c[(0, 0)] = 4.0 * p[17];
-    out.c[(0, 2)] = t4;
-    out.c[(0, 5)] = t6;
-    out.c[(0, 8)] = t6;
-    out.c[(1, 1)] = 4.0 * p[16];
-    out.c[(1, 6)] = t8;
-    out.c[(1, 9)] = t8;
-    out.c[(2, 0)] = t4;
-    out.c[(2, 2)] = 4.0 * p[16] * t9 + 4.0 * p[17] * t10;
-    out.c[(2, 5)] = t11;
-    out.c[(2, 7)] = t13;
-    out.c[(2, 8)] = t11;
-    out.c[(2, 10)] = t13;
-    out.c[(3, 3)] = 4.0 * p[16] * t14;
-    out.c[(3, 6)] = t15;
-    out.c[(3, 9)] = t16;
-    out.c[(4, 4)] = 4.0 * p[17] * t14;
-    out.c[(4, 5)] = t18;
-    out.c[(4, 8)] = t17;
-    out.c[(5, 0)] = t6;
-    out.c[(5, 2)] = t11;
-    out.c[(5, 4)] = t18;
-    out.c[(5, 5)] = t20;
-    out.c[(5, 11)] = t21;
-    out.c[(5, 13)] = t22;
-    out.c[(6, 1)] = t8;
-    out.c[(6, 3)] = t15;
-    out.c[(6, 6)] = t24;
-    out.c[(6, 12)] = t25;
-    out.c[(7, 2)] = t13;
-    out.c[(7, 7)] = t28;
-    out.c[(7, 13)] = t29;
-    out.c[(8, 0)] = t6;
-    out.c[(8, 2)] = t11;
-    out.c[(8, 4)] = t17;
-    out.c[(8, 8)] = t20;
-    out.c[(8, 16)] = t21;
-    out.c[(8, 18)] = t22;
-    out.c[(9, 1)] = t8;
-    out.c[(9, 3)] = t16;
-    out.c[(9, 9)] = t24;
-    out.c[(9, 17)] = t25;
-    out.c[(10, 2)] = t13;
-    out.c[(10, 10)] = t28;
-    out.c[(10, 18)] = t29;
-    out.c[(11, 5)] = t21;
-    out.c[(11, 11)] = t31;
-    out.c[(11, 13)] = t33;
-    out.c[(11, 21)] = t35;
-    out.c[(11, 25)] = t35;
-    out.c[(12, 6)] = t25;
-    out.c[(12, 12)] = t37;
-    out.c[(12, 22)] = t39;
-    out.c[(12, 26)] = t39;
-    out.c[(13, 5)] = t22;
-    out.c[(13, 7)] = t29;
-    out.c[(13, 11)] = t33;
-    out.c[(13, 13)] = t46;
-    out.c[(13, 21)] = t47;
-    out.c[(13, 23)] = t49;
-    out.c[(13, 25)] = t47;
-    out.c[(13, 27)] = t49;
-    out.c[(14, 14)] = t54;
-    out.c[(14, 22)] = t55;
-    out.c[(14, 26)] = t56;
-    out.c[(15, 15)] = t57;
-    out.c[(15, 21)] = t59;
-    out.c[(15, 25)] = t58;
-    out.c[(16, 8)] = t21;
-    out.c[(16, 16)] = t31;
-    out.c[(16, 18)] = t33;
-    out.c[(16, 29)] = t35;
-    out.c[(16, 33)] = t35;
-    out.c[(17, 9)] = t25;
-    out.c[(17, 17)] = t37;
-    out.c[(17, 30)] = t39;
-    out.c[(17, 34)] = t39;
-    out.c[(18, 8)] = t22;
-    out.c[(18, 10)] = t29;
-    out.c[(18, 16)] = t33;
-    out.c[(18, 18)] = t46;
-    out.c[(18, 29)] = t47;
-    out.c[(18, 31)] = t49;
-    out.c[(18, 33)] = t47;
-    out.c[(18, 35)] = t49;
-    out.c[(19, 19)] = t54;
-    out.c[(19, 30)] = t55;
-    out.c[(19, 34)] = t56;
-    out.c[(20, 20)] = t57;
-    out.c[(20, 29)] = t59;
-    out.c[(20, 33)] = t58;
-    out.c[(21, 11)] = t35;
-    out.c[(21, 13)] = t47;
-    out.c[(21, 15)] = t59;
-    out.c[(21, 21)] = t61;
-    out.c[(21, 24)] = t62;
-    out.c[(22, 12)] = t39;
-    out.c[(22, 14)] = t55;
-    out.c[(22, 22)] = t68;
-    out.c[(23, 13)] = t49;
-    out.c[(23, 23)] = t71;
-    out.c[(23, 24)] = t73;
-    out.c[(24, 21)] = t74;
-    out.c[(24, 23)] = t72;
-    out.c[(24, 24)] = t77;
-    out.c[(25, 11)] = t35;
-    out.c[(25, 13)] = t47;
-    out.c[(25, 15)] = t58;
-    out.c[(25, 25)] = t61;
-    out.c[(25, 28)] = t62;
-    out.c[(26, 12)] = t39;
-    out.c[(26, 14)] = t56;
-    out.c[(26, 26)] = t68;
-    out.c[(27, 13)] = t49;
-    out.c[(27, 27)] = t71;
-    out.c[(27, 28)] = t73;
-    out.c[(28, 25)] = t74;
-    out.c[(28, 27)] = t72;
-    out.c[(28, 28)] = t77;
-    out.c[(29, 16)] = t35;
-    out.c[(29, 18)] = t47;
-    out.c[(29, 20)] = t59;
-    out.c[(29, 29)] = t61;
-    out.c[(29, 32)] = t62;
-    out.c[(30, 17)] = t39;
-    out.c[(30, 19)] = t55;
-    out.c[(30, 30)] = t68;
-    out.c[(31, 18)] = t49;
-    out.c[(31, 31)] = t71;
-    out.c[(31, 32)] = t73;
-    out.c[(32, 29)] = t74;
-    out.c[(32, 31)] = t72;
-    out.c[(32, 32)] = t77;
-    out.c[(33, 16)] = t35;
-    out.c[(33, 18)] = t47;
-    out.c[(33, 20)] = t58;
-    out.c[(33, 33)] = t61;
-    out.c[(33, 36)] = t62;
-    out.c[(34, 17)] = t39;
-    out.c[(34, 19)] = t56;
-    out.c[(34, 34)] = t68;
-    out.c[(35, 18)] = t49;
-    out.c[(35, 35)] = t71;
-    out.c[(35, 36)] = t73;
-    out.c[(36, 33)] = t74;
-    out.c[(36, 35)] = t72;
-    out.c[(36, 36)] = t77;
-    out.k[(0, 0)] = 4.0 * p[15];
-    out.k[(0, 2)] = t78;
-    out.k[(0, 5)] = t80;
-    out.k[(0, 8)] = t80;
-    out.k[(1, 1)] = 4.0 * p[14];
-    out.k[(1, 6)] = t82;
-    out.k[(1, 9)] = t82;
-    out.k[(2, 0)] = t78;
-    out.k[(2, 2)] = 4.0 * p[14] * t9 + 4.0 * p[15] * t10;
-    out.k[(2, 5)] = t83;
-    out.k[(2, 7)] = t85;
-    out.k[(2, 8)] = t83;
-    out.k[(2, 10)] = t85;
-    out.k[(3, 3)] = 4.0 * p[14] * t14;
-    out.k[(3, 6)] = t86;
-    out.k[(3, 9)] = t87;
-    out.k[(4, 4)] = 4.0 * p[15] * t14 + 4.0 * p[19] * t26;
-    out.k[(4, 5)] = t89;
-    out.k[(4, 8)] = t88;
-    out.k[(4, 15)] = t91;
-    out.k[(4, 20)] = t91;
-    out.k[(5, 0)] = t80;
-    out.k[(5, 2)] = t83;
-    out.k[(5, 4)] = t89;
-    out.k[(5, 5)] = t93;
-    out.k[(5, 11)] = t94;
-    out.k[(5, 13)] = t95;
-    out.k[(6, 1)] = t82;
-    out.k[(6, 3)] = t86;
-    out.k[(6, 6)] = t97;
-    out.k[(6, 12)] = t98;
-    out.k[(7, 2)] = t85;
-    out.k[(7, 7)] = t100;
-    out.k[(7, 13)] = t101;
-    out.k[(8, 0)] = t80;
-    out.k[(8, 2)] = t83;
-    out.k[(8, 4)] = t88;
-    out.k[(8, 8)] = t93;
-    out.k[(8, 16)] = t94;
-    out.k[(8, 18)] = t95;
-    out.k[(9, 1)] = t82;
-    out.k[(9, 3)] = t87;
-    out.k[(9, 9)] = t97;
-    out.k[(9, 17)] = t98;
-    out.k[(10, 2)] = t85;
-    out.k[(10, 10)] = t100;
-    out.k[(10, 18)] = t101;
-    out.k[(11, 5)] = t94;
-    out.k[(11, 11)] = t103;
-    out.k[(11, 13)] = t105;
-    out.k[(11, 21)] = t107;
-    out.k[(11, 25)] = t107;
-    out.k[(12, 6)] = t98;
-    out.k[(12, 12)] = t109;
-    out.k[(12, 22)] = t111;
-    out.k[(12, 26)] = t111;
-    out.k[(13, 5)] = t95;
-    out.k[(13, 7)] = t101;
-    out.k[(13, 11)] = t105;
-    out.k[(13, 13)] = t115;
-    out.k[(13, 21)] = t116;
-    out.k[(13, 23)] = t118;
-    out.k[(13, 25)] = t116;
-    out.k[(13, 27)] = t118;
-    out.k[(14, 14)] = t121;
-    out.k[(14, 22)] = t122;
-    out.k[(14, 26)] = t123;
-    out.k[(15, 4)] = t91;
-    out.k[(15, 15)] = t126;
-    out.k[(15, 21)] = t128;
-    out.k[(15, 24)] = t130;
-    out.k[(15, 25)] = t127;
-    out.k[(15, 28)] = t130;
-    out.k[(16, 8)] = t94;
-    out.k[(16, 16)] = t103;
-    out.k[(16, 18)] = t105;
-    out.k[(16, 29)] = t107;
-    out.k[(16, 33)] = t107;
-    out.k[(17, 9)] = t98;
-    out.k[(17, 17)] = t109;
-    out.k[(17, 30)] = t111;
-    out.k[(17, 34)] = t111;
-    out.k[(18, 8)] = t95;
-    out.k[(18, 10)] = t101;
-    out.k[(18, 16)] = t105;
-    out.k[(18, 18)] = t115;
-    out.k[(18, 29)] = t116;
-    out.k[(18, 31)] = t118;
-    out.k[(18, 33)] = t116;
-    out.k[(18, 35)] = t118;
-    out.k[(19, 19)] = t121;
-    out.k[(19, 30)] = t122;
-    out.k[(19, 34)] = t123;
-    out.k[(20, 4)] = t91;
-    out.k[(20, 20)] = t126;
-    out.k[(20, 29)] = t128;
-    out.k[(20, 32)] = t130;
-    out.k[(20, 33)] = t127;
-    out.k[(20, 36)] = t130;
-    out.k[(21, 11)] = t107;
-    out.k[(21, 13)] = t116;
-    out.k[(21, 15)] = t128;
-    out.k[(21, 21)] = t135;
-    out.k[(21, 24)] = t136;
-    out.k[(22, 12)] = t111;
-    out.k[(22, 14)] = t122;
-    out.k[(22, 22)] = t142;
-    out.k[(23, 13)] = t118;
-    out.k[(23, 23)] = t144;
-    out.k[(24, 15)] = t130;
-    out.k[(24, 21)] = t145;
-    out.k[(24, 24)] = t147;
-    out.k[(25, 11)] = t107;
-    out.k[(25, 13)] = t116;
-    out.k[(25, 15)] = t127;
-    out.k[(25, 25)] = t135;
-    out.k[(25, 28)] = t136;
-    out.k[(26, 12)] = t111;
-    out.k[(26, 14)] = t123;
-    out.k[(26, 26)] = t142;
-    out.k[(27, 13)] = t118;
-    out.k[(27, 27)] = t144;
-    out.k[(28, 15)] = t130;
-    out.k[(28, 25)] = t145;
-    out.k[(28, 28)] = t147;
-    out.k[(29, 16)] = t107;
-    out.k[(29, 18)] = t116;
-    out.k[(29, 20)] = t128;
-    out.k[(29, 29)] = t135;
-    out.k[(29, 32)] = t136;
-    out.k[(30, 17)] = t111;
-    out.k[(30, 19)] = t122;
-    out.k[(30, 30)] = t142;
-    out.k[(31, 18)] = t118;
-    out.k[(31, 31)] = t144;
-    out.k[(32, 20)] = t130;
-    out.k[(32, 29)] = t145;
-    out.k[(32, 32)] = t147;
-    out.k[(33, 16)] = t107;
-    out.k[(33, 18)] = t116;
-    out.k[(33, 20)] = t127;
-    out.k[(33, 33)] = t135;
-    out.k[(33, 36)] = t136;
-    out.k[(34, 17)] = t111;
-    out.k[(34, 19)] = t123;
-    out.k[(34, 34)] = t142;
-    out.k[(35, 18)] = t118;
-    out.k[(35, 35)] = t144;
-    out.k[(36, 20)] = t130;
-    out.k[(36, 33)] = t145;
-    out.k[(36, 36)] = t147;
-    out.ku[(21, 4)] = t148;
-    out.ku[(22, 0)] = t141;
-    out.ku[(24, 4)] = t145;
-    out.ku[(25, 5)] = t148;
-    out.ku[(26, 1)] = t141;
-    out.ku[(28, 5)] = t145;
-    out.ku[(29, 6)] = t148;
-    out.ku[(30, 2)] = t141;
-    out.ku[(32, 6)] = t145;
-    out.ku[(33, 7)] = t148;
-    out.ku[(34, 3)] = t141;
-    out.ku[(36, 7)] = t145;
-    out.cu[(21, 4)] = t60;
-    out.cu[(22, 0)] = t67;
-    out.cu[(24, 4)] = t74;
-    out.cu[(25, 5)] = t60;
-    out.cu[(26, 1)] = t67;
-    out.cu[(28, 5)] = t74;
-    out.cu[(29, 6)] = t60;
-    out.cu[(30, 2)] = t67;
-    out.cu[(32, 6)] = t74;
-    out.cu[(33, 7)] = t60;
-    out.cu[(34, 3)] = t67;
-    out.cu[(36, 7)] = t74;
-    out.input_positions[0] = t149;
-    out.input_positions[1] = t150;
-    out.input_positions[2] = t151;
-    out.input_positions[3] = t152;
-    out.input_positions[4] = t149;
-    out.input_positions[5] = t150;
-    out.input_positions[6] = t151;
-    out.input_positions[7] = t152;
+pub use part_d_c_subgrade::d_c_subgrade;
+mod part_matrices {
+    use super::*;
+    /// Sets the non-zero entries of M, C, K (37 × 37), Ku, Cu (37 × 8), the static load, Co (6 × 37) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
+    pub fn matrices(p: &[f64], out: &mut Matrices) {
+        let t0 = p[1] * p[43];
+        let t1 = p[2] * p[43];
+        let t2 = p[3] * p[43];
+        let t3 = -p[32];
+        let t4 = 4.0 * p[17] * p[29];
+        let t5 = 2.0 * p[17];
+        let t6 = -t5;
+        let t7 = 2.0 * p[16];
+        let t8 = -t7;
+        let t9 = f64::powi(p[26], 2);
+        let t10 = f64::powi(p[29], 2);
+        let t11 = -(2.0 * p[17] * p[29]);
+        let t12 = 2.0 * p[16] * t9;
+        let t13 = -t12;
+        let t14 = f64::powi(p[32], 2);
+        let t15 = 2.0 * p[16] * p[32];
+        let t16 = -t15;
+        let t17 = 2.0 * p[17] * p[32];
+        let t18 = -t17;
+        let t19 = 2.0 * p[21];
+        let t20 = t5 + t19;
+        let t21 = -t19;
+        let t22 = 2.0 * p[21] * p[30];
+        let t23 = 2.0 * p[20];
+        let t24 = t7 + t23;
+        let t25 = -t23;
+        let t26 = f64::powi(p[27], 2);
+        let t27 = 2.0 * p[20] * t26;
+        let t28 = t12 + t27;
+        let t29 = -t27;
+        let t30 = 4.0 * p[25];
+        let t31 = t19 + t30;
+        let t32 = 4.0 * p[25] * p[31];
+        let t33 = -t22 + t32;
+        let t34 = 2.0 * p[25];
+        let t35 = -t34;
+        let t36 = 8.0 * p[24];
+        let t37 = t23 + t36;
+        let t38 = 4.0 * p[24];
+        let t39 = -t38;
+        let t40 = f64::powi(p[30], 2);
+        let t41 = 2.0 * p[21] * t40;
+        let t42 = f64::powi(p[31], 2);
+        let t43 = 4.0 * p[25] * t42;
+        let t44 = f64::powi(p[28], 2);
+        let t45 = 8.0 * p[24] * t44;
+        let t46 = t27 + t41 + t43 + t45;
+        let t47 = -(2.0 * p[25] * p[31]);
+        let t48 = 4.0 * p[24] * t44;
+        let t49 = -t48;
+        let t50 = f64::powi(p[33], 2);
+        let t51 = 8.0 * p[24] * t50;
+        let t52 = f64::powi(p[34], 2);
+        let t53 = 8.0 * p[24] * t52;
+        let t54 = t51 + t53;
+        let t55 = 4.0 * p[24] * p[33];
+        let t56 = -t55;
+        let t57 = 4.0 * p[25] * t50;
+        let t58 = 2.0 * p[25] * p[33];
+        let t59 = -t58;
+        let t60 = 2.0 * p[37] / p[41];
+        let t61 = t34 + t60;
+        let t62 = 2.0 * p[38] / p[41];
+        let t63 = 1.0 / f64::powi(p[47], 1);
+        let t64 = 1.0 / f64::powi(p[48], 1);
+        let t65 = 1.0 / f64::powi(p[49], 1);
+        let t66 = t63 + t64 + t65;
+        let t67 = 2.0 / t66;
+        let t68 = t67 + t38;
+        let t69 = f64::powi(p[35], 2);
+        let t70 = 2.0 * t69 / t66;
+        let t71 = t70 + t48;
+        let t72 = p[12] * p[41] / p[42];
+        let t73 = -t72;
+        let t74 = -t62;
+        let t75 = 2.0 * p[39] / p[41];
+        let t76 = 2.0 * p[40] * t69 / p[41];
+        let t77 = t75 + t76;
+        let t78 = 4.0 * p[15] * p[29];
+        let t79 = 2.0 * p[15];
+        let t80 = -t79;
+        let t81 = 2.0 * p[14];
+        let t82 = -t81;
+        let t83 = -(2.0 * p[15] * p[29]);
+        let t84 = 2.0 * p[14] * t9;
+        let t85 = -t84;
+        let t86 = 2.0 * p[14] * p[32];
+        let t87 = -t86;
+        let t88 = 2.0 * p[15] * p[32];
+        let t89 = -t88;
+        let t90 = 2.0 * p[19] * t26;
+        let t91 = -t90;
+        let t92 = 2.0 * p[19];
+        let t93 = t79 + t92;
+        let t94 = -t92;
+        let t95 = 2.0 * p[19] * p[30];
+        let t96 = 4.0 * p[18];
+        let t97 = t81 + t96;
+        let t98 = -t96;
+        let t99 = 4.0 * p[18] * t26;
+        let t100 = t84 + t99;
+        let t101 = -t99;
+        let t102 = 4.0 * p[23];
+        let t103 = t92 + t102;
+        let t104 = 4.0 * p[23] * p[31];
+        let t105 = -t95 + t104;
+        let t106 = 2.0 * p[23];
+        let t107 = -t106;
+        let t108 = 8.0 * p[22];
+        let t109 = t96 + t108;
+        let t110 = 4.0 * p[22];
+        let t111 = -t110;
+        let t112 = 2.0 * p[19] * t40;
+        let t113 = 4.0 * p[23] * t42;
+        let t114 = 8.0 * p[22] * t44;
+        let t115 = t112 + t99 + t113 + t114;
+        let t116 = -(2.0 * p[23] * p[31]);
+        let t117 = 4.0 * p[22] * t44;
+        let t118 = -t117;
+        let t119 = 8.0 * p[22] * t50;
+        let t120 = 8.0 * p[22] * t52;
+        let t121 = t119 + t120;
+        let t122 = 4.0 * p[22] * p[33];
+        let t123 = -t122;
+        let t124 = 4.0 * p[23] * t44;
+        let t125 = 4.0 * p[23] * t50;
+        let t126 = t90 + t124 + t125;
+        let t127 = 2.0 * p[23] * p[33];
+        let t128 = -t127;
+        let t129 = 2.0 * p[23] * t44;
+        let t130 = -t129;
+        let t131 = p[1] * p[36] * p[43] / 2.0 / p[35];
+        let t132 = p[2] * p[36] * p[43] / 2.0 / p[35];
+        let t133 = p[0] * p[36] * p[43] / 4.0 / p[35];
+        let t134 = p[3] * p[36] * p[43] / p[35];
+        let t135 = t131 + t132 + t133 + t106 + t134;
+        let t136 = -(2.0 * p[37]);
+        let t137 = 1.0 / f64::powi(p[44], 1);
+        let t138 = 1.0 / f64::powi(p[45], 1);
+        let t139 = 1.0 / f64::powi(p[46], 1);
+        let t140 = t137 + t138 + t139;
+        let t141 = 2.0 / t140;
+        let t142 = t141 + t110;
+        let t143 = 2.0 * t69 / t140;
+        let t144 = t143 + t117;
+        let t145 = 2.0 * p[35] * p[36] * p[40] / p[42];
+        let t146 = 2.0 * p[38];
+        let t147 = -p[3] * p[35] * p[36] * p[43] - p[1] * p[35] * p[36] * p[43] / 2.0
+            - p[2] * p[35] * p[36] * p[43] / 2.0 - p[0] * p[35] * p[36] * p[43] / 4.0
+            + t129 + t146;
+        let t148 = t131 + t132 + t133 + t134;
+        let t149 = p[32] + p[33];
+        let t150 = p[32] - p[33];
+        let t151 = p[33] - p[32];
+        let t152 = -p[32] - p[33];
+        out.static_load[1] = p[0] * p[43];
+        out.static_load[6] = t0;
+        out.static_load[9] = t0;
+        out.static_load[12] = t1;
+        out.static_load[17] = t1;
+        out.static_load[22] = t2;
+        out.static_load[26] = t2;
+        out.static_load[30] = t2;
+        out.static_load[34] = t2;
+        out.co[(0, 1)] = 1.0;
+        out.co[(1, 0)] = 1.0;
+        out.co[(2, 1)] = 1.0;
+        out.co[(2, 3)] = t3;
+        out.co[(3, 0)] = 1.0;
+        out.co[(3, 4)] = p[32];
+        out.co[(4, 1)] = 1.0;
+        out.co[(4, 3)] = p[32];
+        out.co[(5, 0)] = 1.0;
+        out.co[(5, 4)] = t3;
+        out.m[(0, 0)] = p[0];
+        out.m[(1, 1)] = p[0];
+        out.m[(2, 2)] = p[4];
+        out.m[(3, 3)] = p[5];
+        out.m[(4, 4)] = p[6];
+        out.m[(5, 5)] = p[1];
+        out.m[(6, 6)] = p[1];
+        out.m[(7, 7)] = p[7];
+        out.m[(8, 8)] = p[1];
+        out.m[(9, 9)] = p[1];
+        out.m[(10, 10)] = p[7];
+        out.m[(11, 11)] = p[2];
+        out.m[(12, 12)] = p[2];
+        out.m[(13, 13)] = p[8];
+        out.m[(14, 14)] = p[9];
+        out.m[(15, 15)] = p[10];
+        out.m[(16, 16)] = p[2];
+        out.m[(17, 17)] = p[2];
+        out.m[(18, 18)] = p[8];
+        out.m[(19, 19)] = p[9];
+        out.m[(20, 20)] = p[10];
+        out.m[(21, 21)] = p[3];
+        out.m[(22, 22)] = p[3];
+        out.m[(23, 23)] = p[11];
+        out.m[(24, 24)] = p[13];
+        out.m[(25, 25)] = p[3];
+        out.m[(26, 26)] = p[3];
+        out.m[(27, 27)] = p[11];
+        out.m[(28, 28)] = p[13];
+        out.m[(29, 29)] = p[3];
+        out.m[(30, 30)] = p[3];
+        out.m[(31, 31)] = p[11];
+        out.m[(32, 32)] = p[13];
+        out.m[(33, 33)] = p[3];
+        out.m[(34, 34)] = p[3];
+        out.m[(35, 35)] = p[11];
+        out.m[(36, 36)] = p[13];
+        out.c[(0, 0)] = 4.0 * p[17];
+        out.c[(0, 2)] = t4;
+        out.c[(0, 5)] = t6;
+        out.c[(0, 8)] = t6;
+        out.c[(1, 1)] = 4.0 * p[16];
+        out.c[(1, 6)] = t8;
+        out.c[(1, 9)] = t8;
+        out.c[(2, 0)] = t4;
+        out.c[(2, 2)] = 4.0 * p[16] * t9 + 4.0 * p[17] * t10;
+        out.c[(2, 5)] = t11;
+        out.c[(2, 7)] = t13;
+        out.c[(2, 8)] = t11;
+        out.c[(2, 10)] = t13;
+        out.c[(3, 3)] = 4.0 * p[16] * t14;
+        out.c[(3, 6)] = t15;
+        out.c[(3, 9)] = t16;
+        out.c[(4, 4)] = 4.0 * p[17] * t14;
+        out.c[(4, 5)] = t18;
+        out.c[(4, 8)] = t17;
+        out.c[(5, 0)] = t6;
+        out.c[(5, 2)] = t11;
+        out.c[(5, 4)] = t18;
+        out.c[(5, 5)] = t20;
+        out.c[(5, 11)] = t21;
+        out.c[(5, 13)] = t22;
+        out.c[(6, 1)] = t8;
+        out.c[(6, 3)] = t15;
+        out.c[(6, 6)] = t24;
+        out.c[(6, 12)] = t25;
+        out.c[(7, 2)] = t13;
+        out.c[(7, 7)] = t28;
+        out.c[(7, 13)] = t29;
+        out.c[(8, 0)] = t6;
+        out.c[(8, 2)] = t11;
+        out.c[(8, 4)] = t17;
+        out.c[(8, 8)] = t20;
+        out.c[(8, 16)] = t21;
+        out.c[(8, 18)] = t22;
+        out.c[(9, 1)] = t8;
+        out.c[(9, 3)] = t16;
+        out.c[(9, 9)] = t24;
+        out.c[(9, 17)] = t25;
+        out.c[(10, 2)] = t13;
+        out.c[(10, 10)] = t28;
+        out.c[(10, 18)] = t29;
+        out.c[(11, 5)] = t21;
+        out.c[(11, 11)] = t31;
+        out.c[(11, 13)] = t33;
+        out.c[(11, 21)] = t35;
+        out.c[(11, 25)] = t35;
+        out.c[(12, 6)] = t25;
+        out.c[(12, 12)] = t37;
+        out.c[(12, 22)] = t39;
+        out.c[(12, 26)] = t39;
+        out.c[(13, 5)] = t22;
+        out.c[(13, 7)] = t29;
+        out.c[(13, 11)] = t33;
+        out.c[(13, 13)] = t46;
+        out.c[(13, 21)] = t47;
+        out.c[(13, 23)] = t49;
+        out.c[(13, 25)] = t47;
+        out.c[(13, 27)] = t49;
+        out.c[(14, 14)] = t54;
+        out.c[(14, 22)] = t55;
+        out.c[(14, 26)] = t56;
+        out.c[(15, 15)] = t57;
+        out.c[(15, 21)] = t59;
+        out.c[(15, 25)] = t58;
+        out.c[(16, 8)] = t21;
+        out.c[(16, 16)] = t31;
+        out.c[(16, 18)] = t33;
+        out.c[(16, 29)] = t35;
+        out.c[(16, 33)] = t35;
+        out.c[(17, 9)] = t25;
+        out.c[(17, 17)] = t37;
+        out.c[(17, 30)] = t39;
+        out.c[(17, 34)] = t39;
+        out.c[(18, 8)] = t22;
+        out.c[(18, 10)] = t29;
+        out.c[(18, 16)] = t33;
+        out.c[(18, 18)] = t46;
+        out.c[(18, 29)] = t47;
+        out.c[(18, 31)] = t49;
+        out.c[(18, 33)] = t47;
+        out.c[(18, 35)] = t49;
+        out.c[(19, 19)] = t54;
+        out.c[(19, 30)] = t55;
+        out.c[(19, 34)] = t56;
+        out.c[(20, 20)] = t57;
+        out.c[(20, 29)] = t59;
+        out.c[(20, 33)] = t58;
+        out.c[(21, 11)] = t35;
+        out.c[(21, 13)] = t47;
+        out.c[(21, 15)] = t59;
+        out.c[(21, 21)] = t61;
+        out.c[(21, 24)] = t62;
+        out.c[(22, 12)] = t39;
+        out.c[(22, 14)] = t55;
+        out.c[(22, 22)] = t68;
+        out.c[(23, 13)] = t49;
+        out.c[(23, 23)] = t71;
+        out.c[(23, 24)] = t73;
+        out.c[(24, 21)] = t74;
+        out.c[(24, 23)] = t72;
+        out.c[(24, 24)] = t77;
+        out.c[(25, 11)] = t35;
+        out.c[(25, 13)] = t47;
+        out.c[(25, 15)] = t58;
+        out.c[(25, 25)] = t61;
+        out.c[(25, 28)] = t62;
+        out.c[(26, 12)] = t39;
+        out.c[(26, 14)] = t56;
+        out.c[(26, 26)] = t68;
+        out.c[(27, 13)] = t49;
+        out.c[(27, 27)] = t71;
+        out.c[(27, 28)] = t73;
+        out.c[(28, 25)] = t74;
+        out.c[(28, 27)] = t72;
+        out.c[(28, 28)] = t77;
+        out.c[(29, 16)] = t35;
+        out.c[(29, 18)] = t47;
+        out.c[(29, 20)] = t59;
+        out.c[(29, 29)] = t61;
+        out.c[(29, 32)] = t62;
+        out.c[(30, 17)] = t39;
+        out.c[(30, 19)] = t55;
+        out.c[(30, 30)] = t68;
+        out.c[(31, 18)] = t49;
+        out.c[(31, 31)] = t71;
+        out.c[(31, 32)] = t73;
+        out.c[(32, 29)] = t74;
+        out.c[(32, 31)] = t72;
+        out.c[(32, 32)] = t77;
+        out.c[(33, 16)] = t35;
+        out.c[(33, 18)] = t47;
+        out.c[(33, 20)] = t58;
+        out.c[(33, 33)] = t61;
+        out.c[(33, 36)] = t62;
+        out.c[(34, 17)] = t39;
+        out.c[(34, 19)] = t56;
+        out.c[(34, 34)] = t68;
+        out.c[(35, 18)] = t49;
+        out.c[(35, 35)] = t71;
+        out.c[(35, 36)] = t73;
+        out.c[(36, 33)] = t74;
+        out.c[(36, 35)] = t72;
+        out.c[(36, 36)] = t77;
+        out.k[(0, 0)] = 4.0 * p[15];
+        out.k[(0, 2)] = t78;
+        out.k[(0, 5)] = t80;
+        out.k[(0, 8)] = t80;
+        out.k[(1, 1)] = 4.0 * p[14];
+        out.k[(1, 6)] = t82;
+        out.k[(1, 9)] = t82;
+        out.k[(2, 0)] = t78;
+        out.k[(2, 2)] = 4.0 * p[14] * t9 + 4.0 * p[15] * t10;
+        out.k[(2, 5)] = t83;
+        out.k[(2, 7)] = t85;
+        out.k[(2, 8)] = t83;
+        out.k[(2, 10)] = t85;
+        out.k[(3, 3)] = 4.0 * p[14] * t14;
+        out.k[(3, 6)] = t86;
+        out.k[(3, 9)] = t87;
+        out.k[(4, 4)] = 4.0 * p[15] * t14 + 4.0 * p[19] * t26;
+        out.k[(4, 5)] = t89;
+        out.k[(4, 8)] = t88;
+        out.k[(4, 15)] = t91;
+        out.k[(4, 20)] = t91;
+        out.k[(5, 0)] = t80;
+        out.k[(5, 2)] = t83;
+        out.k[(5, 4)] = t89;
+        out.k[(5, 5)] = t93;
+        out.k[(5, 11)] = t94;
+        out.k[(5, 13)] = t95;
+        out.k[(6, 1)] = t82;
+        out.k[(6, 3)] = t86;
+        out.k[(6, 6)] = t97;
+        out.k[(6, 12)] = t98;
+        out.k[(7, 2)] = t85;
+        out.k[(7, 7)] = t100;
+        out.k[(7, 13)] = t101;
+        out.k[(8, 0)] = t80;
+        out.k[(8, 2)] = t83;
+        out.k[(8, 4)] = t88;
+        out.k[(8, 8)] = t93;
+        out.k[(8, 16)] = t94;
+        out.k[(8, 18)] = t95;
+        out.k[(9, 1)] = t82;
+        out.k[(9, 3)] = t87;
+        out.k[(9, 9)] = t97;
+        out.k[(9, 17)] = t98;
+        out.k[(10, 2)] = t85;
+        out.k[(10, 10)] = t100;
+        out.k[(10, 18)] = t101;
+        out.k[(11, 5)] = t94;
+        out.k[(11, 11)] = t103;
+        out.k[(11, 13)] = t105;
+        out.k[(11, 21)] = t107;
+        out.k[(11, 25)] = t107;
+        out.k[(12, 6)] = t98;
+        out.k[(12, 12)] = t109;
+        out.k[(12, 22)] = t111;
+        out.k[(12, 26)] = t111;
+        out.k[(13, 5)] = t95;
+        out.k[(13, 7)] = t101;
+        out.k[(13, 11)] = t105;
+        out.k[(13, 13)] = t115;
+        out.k[(13, 21)] = t116;
+        out.k[(13, 23)] = t118;
+        out.k[(13, 25)] = t116;
+        out.k[(13, 27)] = t118;
+        out.k[(14, 14)] = t121;
+        out.k[(14, 22)] = t122;
+        out.k[(14, 26)] = t123;
+        out.k[(15, 4)] = t91;
+        out.k[(15, 15)] = t126;
+        out.k[(15, 21)] = t128;
+        out.k[(15, 24)] = t130;
+        out.k[(15, 25)] = t127;
+        out.k[(15, 28)] = t130;
+        out.k[(16, 8)] = t94;
+        out.k[(16, 16)] = t103;
+        out.k[(16, 18)] = t105;
+        out.k[(16, 29)] = t107;
+        out.k[(16, 33)] = t107;
+        out.k[(17, 9)] = t98;
+        out.k[(17, 17)] = t109;
+        out.k[(17, 30)] = t111;
+        out.k[(17, 34)] = t111;
+        out.k[(18, 8)] = t95;
+        out.k[(18, 10)] = t101;
+        out.k[(18, 16)] = t105;
+        out.k[(18, 18)] = t115;
+        out.k[(18, 29)] = t116;
+        out.k[(18, 31)] = t118;
+        out.k[(18, 33)] = t116;
+        out.k[(18, 35)] = t118;
+        out.k[(19, 19)] = t121;
+        out.k[(19, 30)] = t122;
+        out.k[(19, 34)] = t123;
+        out.k[(20, 4)] = t91;
+        out.k[(20, 20)] = t126;
+        out.k[(20, 29)] = t128;
+        out.k[(20, 32)] = t130;
+        out.k[(20, 33)] = t127;
+        out.k[(20, 36)] = t130;
+        out.k[(21, 11)] = t107;
+        out.k[(21, 13)] = t116;
+        out.k[(21, 15)] = t128;
+        out.k[(21, 21)] = t135;
+        out.k[(21, 24)] = t136;
+        out.k[(22, 12)] = t111;
+        out.k[(22, 14)] = t122;
+        out.k[(22, 22)] = t142;
+        out.k[(23, 13)] = t118;
+        out.k[(23, 23)] = t144;
+        out.k[(24, 15)] = t130;
+        out.k[(24, 21)] = t145;
+        out.k[(24, 24)] = t147;
+        out.k[(25, 11)] = t107;
+        out.k[(25, 13)] = t116;
+        out.k[(25, 15)] = t127;
+        out.k[(25, 25)] = t135;
+        out.k[(25, 28)] = t136;
+        out.k[(26, 12)] = t111;
+        out.k[(26, 14)] = t123;
+        out.k[(26, 26)] = t142;
+        out.k[(27, 13)] = t118;
+        out.k[(27, 27)] = t144;
+        out.k[(28, 15)] = t130;
+        out.k[(28, 25)] = t145;
+        out.k[(28, 28)] = t147;
+        out.k[(29, 16)] = t107;
+        out.k[(29, 18)] = t116;
+        out.k[(29, 20)] = t128;
+        out.k[(29, 29)] = t135;
+        out.k[(29, 32)] = t136;
+        out.k[(30, 17)] = t111;
+        out.k[(30, 19)] = t122;
+        out.k[(30, 30)] = t142;
+        out.k[(31, 18)] = t118;
+        out.k[(31, 31)] = t144;
+        out.k[(32, 20)] = t130;
+        out.k[(32, 29)] = t145;
+        out.k[(32, 32)] = t147;
+        out.k[(33, 16)] = t107;
+        out.k[(33, 18)] = t116;
+        out.k[(33, 20)] = t127;
+        out.k[(33, 33)] = t135;
+        out.k[(33, 36)] = t136;
+        out.k[(34, 17)] = t111;
+        out.k[(34, 19)] = t123;
+        out.k[(34, 34)] = t142;
+        out.k[(35, 18)] = t118;
+        out.k[(35, 35)] = t144;
+        out.k[(36, 20)] = t130;
+        out.k[(36, 33)] = t145;
+        out.k[(36, 36)] = t147;
+        out.ku[(21, 4)] = t148;
+        out.ku[(22, 0)] = t141;
+        out.ku[(24, 4)] = t145;
+        out.ku[(25, 5)] = t148;
+        out.ku[(26, 1)] = t141;
+        out.ku[(28, 5)] = t145;
+        out.ku[(29, 6)] = t148;
+        out.ku[(30, 2)] = t141;
+        out.ku[(32, 6)] = t145;
+        out.ku[(33, 7)] = t148;
+        out.ku[(34, 3)] = t141;
+        out.ku[(36, 7)] = t145;
+        out.cu[(21, 4)] = t60;
+        out.cu[(22, 0)] = t67;
+        out.cu[(24, 4)] = t74;
+        out.cu[(25, 5)] = t60;
+        out.cu[(26, 1)] = t67;
+        out.cu[(28, 5)] = t74;
+        out.cu[(29, 6)] = t60;
+        out.cu[(30, 2)] = t67;
+        out.cu[(32, 6)] = t74;
+        out.cu[(33, 7)] = t60;
+        out.cu[(34, 3)] = t67;
+        out.cu[(36, 7)] = t74;
+        out.input_positions[0] = t149;
+        out.input_positions[1] = t150;
+        out.input_positions[2] = t151;
+        out.input_positions[3] = t152;
+        out.input_positions[4] = t149;
+        out.input_positions[5] = t150;
+        out.input_positions[6] = t151;
+        out.input_positions[7] = t152;
+    }
 }
+pub use part_matrices::matrices;

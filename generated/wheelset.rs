@@ -389,185 +389,272 @@ impl Params {
         ]
     }
 }
-/// The entries of ∂/∂i_wy that depend on the parameters, at `p`.
-pub fn d_i_wy(p: &[f64], d: &mut Derivatives) {
-    d.set(
-        &[(MatrixKind::C, 2, 3, -(p[20] / p[11])), (MatrixKind::C, 3, 2, p[20] / p[11])],
-    );
+#[allow(non_snake_case)]
+mod part_d_i_wy {
+    use super::*;
+    /// The entries of ∂/∂i_wy that depend on the parameters, at `p`.
+    pub fn d_i_wy(p: &[f64], d: &mut Derivatives) {
+        d.set(
+            &[
+                (MatrixKind::C, 2, 3, -(p[20] / p[11])),
+                (MatrixKind::C, 3, 2, p[20] / p[11]),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂k_z that depend on the parameters, at `p`.
-pub fn d_k_z(p: &[f64], d: &mut Derivatives) {
-    d.set(&[(MatrixKind::K, 2, 2, 4.0 * f64::powi(p[9], 2))]);
+pub use part_d_i_wy::d_i_wy;
+#[allow(non_snake_case)]
+mod part_d_k_z {
+    use super::*;
+    /// The entries of ∂/∂k_z that depend on the parameters, at `p`.
+    pub fn d_k_z(p: &[f64], d: &mut Derivatives) {
+        d.set(&[(MatrixKind::K, 2, 2, 4.0 * f64::powi(p[9], 2))]);
+    }
 }
-/// The entries of ∂/∂c_z that depend on the parameters, at `p`.
-pub fn d_c_z(p: &[f64], d: &mut Derivatives) {
-    d.set(&[(MatrixKind::C, 2, 2, 4.0 * f64::powi(p[9], 2))]);
+pub use part_d_k_z::d_k_z;
+#[allow(non_snake_case)]
+mod part_d_c_z {
+    use super::*;
+    /// The entries of ∂/∂c_z that depend on the parameters, at `p`.
+    pub fn d_c_z(p: &[f64], d: &mut Derivatives) {
+        d.set(&[(MatrixKind::C, 2, 2, 4.0 * f64::powi(p[9], 2))]);
+    }
 }
-/// The entries of ∂/∂k_x that depend on the parameters, at `p`.
-pub fn d_k_x(p: &[f64], d: &mut Derivatives) {
-    d.set(&[(MatrixKind::K, 3, 3, 2.0 * f64::powi(p[9], 2))]);
+pub use part_d_c_z::d_c_z;
+#[allow(non_snake_case)]
+mod part_d_k_x {
+    use super::*;
+    /// The entries of ∂/∂k_x that depend on the parameters, at `p`.
+    pub fn d_k_x(p: &[f64], d: &mut Derivatives) {
+        d.set(&[(MatrixKind::K, 3, 3, 2.0 * f64::powi(p[9], 2))]);
+    }
 }
-/// The entries of ∂/∂t_w that depend on the parameters, at `p`.
-pub fn d_t_w(p: &[f64], d: &mut Derivatives) {
-    d.set(
-        &[
-            (MatrixKind::C, 2, 2, 8.0 * p[5] * p[9]),
-            (MatrixKind::K, 2, 2, 8.0 * p[4] * p[9]),
-            (MatrixKind::K, 3, 3, 4.0 * p[8] * p[9]),
-        ],
-    );
+pub use part_d_k_x::d_k_x;
+#[allow(non_snake_case)]
+mod part_d_t_w {
+    use super::*;
+    /// The entries of ∂/∂t_w that depend on the parameters, at `p`.
+    pub fn d_t_w(p: &[f64], d: &mut Derivatives) {
+        d.set(
+            &[
+                (MatrixKind::C, 2, 2, 8.0 * p[5] * p[9]),
+                (MatrixKind::K, 2, 2, 8.0 * p[4] * p[9]),
+                (MatrixKind::K, 3, 3, 4.0 * p[8] * p[9]),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂a that depend on the parameters, at `p`.
-pub fn d_a(p: &[f64], d: &mut Derivatives) {
-    let t0 = -(p[12] * p[19] / f64::powi(p[10], 2));
-    let t1 = 2.0 * p[12] * p[16] / p[11];
-    d.set(
-        &[
-            (MatrixKind::C, 2, 2, 4.0 * p[10] * p[18]),
-            (MatrixKind::C, 3, 3, 4.0 * p[10] * p[16] / p[20]),
-            (MatrixKind::K, 0, 0, t0),
-            (MatrixKind::K, 2, 2, 4.0 * p[10] * p[17]),
-            (MatrixKind::K, 3, 0, t1),
-            (MatrixKind::K, 3, 3, -(p[12] * p[19])),
-            (MatrixKind::Ku, 0, 1, t0),
-            (MatrixKind::Ku, 3, 1, t1),
-        ],
-    );
+pub use part_d_t_w::d_t_w;
+#[allow(non_snake_case)]
+mod part_d_a {
+    use super::*;
+    /// The entries of ∂/∂a that depend on the parameters, at `p`.
+    pub fn d_a(p: &[f64], d: &mut Derivatives) {
+        let t0 = -(p[12] * p[19] / f64::powi(p[10], 2));
+        let t1 = 2.0 * p[12] * p[16] / p[11];
+        d.set(
+            &[
+                (MatrixKind::C, 2, 2, 4.0 * p[10] * p[18]),
+                (MatrixKind::C, 3, 3, 4.0 * p[10] * p[16] / p[20]),
+                (MatrixKind::K, 0, 0, t0),
+                (MatrixKind::K, 2, 2, 4.0 * p[10] * p[17]),
+                (MatrixKind::K, 3, 0, t1),
+                (MatrixKind::K, 3, 3, -(p[12] * p[19])),
+                (MatrixKind::Ku, 0, 1, t0),
+                (MatrixKind::Ku, 3, 1, t1),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂r0 that depend on the parameters, at `p`.
-pub fn d_r0(p: &[f64], d: &mut Derivatives) {
-    let t0 = -(2.0 * p[10] * p[12] * p[16] / f64::powi(p[11], 2));
-    d.set(
-        &[
-            (MatrixKind::C, 2, 3, p[2] * p[20] / f64::powi(p[11], 2)),
-            (MatrixKind::C, 3, 2, -(p[2] * p[20] / f64::powi(p[11], 2))),
-            (MatrixKind::K, 3, 0, t0),
-            (MatrixKind::Ku, 3, 1, t0),
-        ],
-    );
+pub use part_d_a::d_a;
+#[allow(non_snake_case)]
+mod part_d_r0 {
+    use super::*;
+    /// The entries of ∂/∂r0 that depend on the parameters, at `p`.
+    pub fn d_r0(p: &[f64], d: &mut Derivatives) {
+        let t0 = -(2.0 * p[10] * p[12] * p[16] / f64::powi(p[11], 2));
+        d.set(
+            &[
+                (MatrixKind::C, 2, 3, p[2] * p[20] / f64::powi(p[11], 2)),
+                (MatrixKind::C, 3, 2, -(p[2] * p[20] / f64::powi(p[11], 2))),
+                (MatrixKind::K, 3, 0, t0),
+                (MatrixKind::Ku, 3, 1, t0),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂conicity that depend on the parameters, at `p`.
-pub fn d_conicity(p: &[f64], d: &mut Derivatives) {
-    let t0 = p[19] / p[10];
-    let t1 = 2.0 * p[10] * p[16] / p[11];
-    d.set(
-        &[
-            (MatrixKind::K, 0, 0, t0),
-            (MatrixKind::K, 3, 0, t1),
-            (MatrixKind::K, 3, 3, -(p[10] * p[19])),
-            (MatrixKind::Ku, 0, 1, t0),
-            (MatrixKind::Ku, 3, 1, t1),
-        ],
-    );
+pub use part_d_r0::d_r0;
+#[allow(non_snake_case)]
+mod part_d_conicity {
+    use super::*;
+    /// The entries of ∂/∂conicity that depend on the parameters, at `p`.
+    pub fn d_conicity(p: &[f64], d: &mut Derivatives) {
+        let t0 = p[19] / p[10];
+        let t1 = 2.0 * p[10] * p[16] / p[11];
+        d.set(
+            &[
+                (MatrixKind::K, 0, 0, t0),
+                (MatrixKind::K, 3, 0, t1),
+                (MatrixKind::K, 3, 3, -(p[10] * p[19])),
+                (MatrixKind::Ku, 0, 1, t0),
+                (MatrixKind::Ku, 3, 1, t1),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂f11 that depend on the parameters, at `p`.
-pub fn d_f11(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 / p[20];
-    d.set(&[(MatrixKind::C, 0, 0, t0), (MatrixKind::Cu, 0, 1, t0)]);
+pub use part_d_conicity::d_conicity;
+#[allow(non_snake_case)]
+mod part_d_f11 {
+    use super::*;
+    /// The entries of ∂/∂f11 that depend on the parameters, at `p`.
+    pub fn d_f11(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 / p[20];
+        d.set(&[(MatrixKind::C, 0, 0, t0), (MatrixKind::Cu, 0, 1, t0)]);
+    }
 }
-/// The entries of ∂/∂f12 that depend on the parameters, at `p`.
-pub fn d_f12(p: &[f64], d: &mut Derivatives) {
-    let t0 = -(2.0 / p[20]);
-    d.set(
-        &[
-            (MatrixKind::C, 0, 3, 2.0 / p[20]),
-            (MatrixKind::C, 3, 0, t0),
-            (MatrixKind::Cu, 3, 1, t0),
-        ],
-    );
+pub use part_d_f11::d_f11;
+#[allow(non_snake_case)]
+mod part_d_f12 {
+    use super::*;
+    /// The entries of ∂/∂f12 that depend on the parameters, at `p`.
+    pub fn d_f12(p: &[f64], d: &mut Derivatives) {
+        let t0 = -(2.0 / p[20]);
+        d.set(
+            &[
+                (MatrixKind::C, 0, 3, 2.0 / p[20]),
+                (MatrixKind::C, 3, 0, t0),
+                (MatrixKind::Cu, 3, 1, t0),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂f22 that depend on the parameters, at `p`.
-pub fn d_f22(p: &[f64], d: &mut Derivatives) {
-    d.set(&[(MatrixKind::C, 3, 3, 2.0 / p[20])]);
+pub use part_d_f12::d_f12;
+#[allow(non_snake_case)]
+mod part_d_f22 {
+    use super::*;
+    /// The entries of ∂/∂f22 that depend on the parameters, at `p`.
+    pub fn d_f22(p: &[f64], d: &mut Derivatives) {
+        d.set(&[(MatrixKind::C, 3, 3, 2.0 / p[20])]);
+    }
 }
-/// The entries of ∂/∂f33 that depend on the parameters, at `p`.
-pub fn d_f33(p: &[f64], d: &mut Derivatives) {
-    let t0 = 2.0 * p[10] * p[12] / p[11];
-    d.set(
-        &[
-            (MatrixKind::C, 3, 3, 2.0 * f64::powi(p[10], 2) / p[20]),
-            (MatrixKind::K, 3, 0, t0),
-            (MatrixKind::Ku, 3, 1, t0),
-        ],
-    );
+pub use part_d_f22::d_f22;
+#[allow(non_snake_case)]
+mod part_d_f33 {
+    use super::*;
+    /// The entries of ∂/∂f33 that depend on the parameters, at `p`.
+    pub fn d_f33(p: &[f64], d: &mut Derivatives) {
+        let t0 = 2.0 * p[10] * p[12] / p[11];
+        d.set(
+            &[
+                (MatrixKind::C, 3, 3, 2.0 * f64::powi(p[10], 2) / p[20]),
+                (MatrixKind::K, 3, 0, t0),
+                (MatrixKind::Ku, 3, 1, t0),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂k_t that depend on the parameters, at `p`.
-pub fn d_k_t(p: &[f64], d: &mut Derivatives) {
-    d.set(&[(MatrixKind::K, 2, 2, 2.0 * f64::powi(p[10], 2))]);
+pub use part_d_f33::d_f33;
+#[allow(non_snake_case)]
+mod part_d_k_t {
+    use super::*;
+    /// The entries of ∂/∂k_t that depend on the parameters, at `p`.
+    pub fn d_k_t(p: &[f64], d: &mut Derivatives) {
+        d.set(&[(MatrixKind::K, 2, 2, 2.0 * f64::powi(p[10], 2))]);
+    }
 }
-/// The entries of ∂/∂c_t that depend on the parameters, at `p`.
-pub fn d_c_t(p: &[f64], d: &mut Derivatives) {
-    d.set(&[(MatrixKind::C, 2, 2, 2.0 * f64::powi(p[10], 2))]);
+pub use part_d_k_t::d_k_t;
+#[allow(non_snake_case)]
+mod part_d_c_t {
+    use super::*;
+    /// The entries of ∂/∂c_t that depend on the parameters, at `p`.
+    pub fn d_c_t(p: &[f64], d: &mut Derivatives) {
+        d.set(&[(MatrixKind::C, 2, 2, 2.0 * f64::powi(p[10], 2))]);
+    }
 }
-/// The entries of ∂/∂axle_load that depend on the parameters, at `p`.
-pub fn d_axle_load(p: &[f64], d: &mut Derivatives) {
-    let t0 = p[12] / p[10];
-    d.set(
-        &[
-            (MatrixKind::K, 0, 0, t0),
-            (MatrixKind::K, 3, 3, -(p[10] * p[12])),
-            (MatrixKind::Ku, 0, 1, t0),
-        ],
-    );
+pub use part_d_c_t::d_c_t;
+#[allow(non_snake_case)]
+mod part_d_axle_load {
+    use super::*;
+    /// The entries of ∂/∂axle_load that depend on the parameters, at `p`.
+    pub fn d_axle_load(p: &[f64], d: &mut Derivatives) {
+        let t0 = p[12] / p[10];
+        d.set(
+            &[
+                (MatrixKind::K, 0, 0, t0),
+                (MatrixKind::K, 3, 3, -(p[10] * p[12])),
+                (MatrixKind::Ku, 0, 1, t0),
+            ],
+        );
+    }
 }
-/// The entries of ∂/∂speed that depend on the parameters, at `p`.
-pub fn d_speed(p: &[f64], d: &mut Derivatives) {
-    let t0 = -(2.0 * p[13] / f64::powi(p[20], 2));
-    let t1 = 2.0 * p[14] / f64::powi(p[20], 2);
-    d.set(
-        &[
-            (MatrixKind::C, 0, 0, t0),
-            (MatrixKind::C, 0, 3, -t1),
-            (MatrixKind::C, 2, 3, -(p[2] / p[11])),
-            (MatrixKind::C, 3, 0, t1),
-            (MatrixKind::C, 3, 2, p[2] / p[11]),
-            (
-                MatrixKind::C,
-                3,
-                3,
-                -2.0 * p[15] / f64::powi(p[20], 2)
-                    - 2.0 * p[16] * f64::powi(p[10], 2) / f64::powi(p[20], 2),
-            ),
-            (MatrixKind::Cu, 0, 1, t0),
-            (MatrixKind::Cu, 3, 1, t1),
-        ],
-    );
+pub use part_d_axle_load::d_axle_load;
+#[allow(non_snake_case)]
+mod part_d_speed {
+    use super::*;
+    /// The entries of ∂/∂speed that depend on the parameters, at `p`.
+    pub fn d_speed(p: &[f64], d: &mut Derivatives) {
+        let t0 = -(2.0 * p[13] / f64::powi(p[20], 2));
+        let t1 = 2.0 * p[14] / f64::powi(p[20], 2);
+        d.set(
+            &[
+                (MatrixKind::C, 0, 0, t0),
+                (MatrixKind::C, 0, 3, -t1),
+                (MatrixKind::C, 2, 3, -(p[2] / p[11])),
+                (MatrixKind::C, 3, 0, t1),
+                (MatrixKind::C, 3, 2, p[2] / p[11]),
+                (
+                    MatrixKind::C,
+                    3,
+                    3,
+                    -2.0 * p[15] / f64::powi(p[20], 2)
+                        - 2.0 * p[16] * f64::powi(p[10], 2) / f64::powi(p[20], 2),
+                ),
+                (MatrixKind::Cu, 0, 1, t0),
+                (MatrixKind::Cu, 3, 1, t1),
+            ],
+        );
+    }
 }
-/// Sets the non-zero entries of M, C, K (4 × 4), Ku, Cu (4 × 2), the static load, Co (2 × 4) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
-pub fn matrices(p: &[f64], out: &mut Matrices) {
-    let t0 = 2.0 * p[13] / p[20];
-    let t1 = 2.0 * p[18];
-    let t2 = f64::powi(p[10], 2);
-    let t3 = f64::powi(p[9], 2);
-    let t4 = -(2.0 * p[14] / p[20]);
-    let t5 = p[12] * p[19] / p[10];
-    let t6 = 2.0 * p[17];
-    let t7 = 2.0 * p[10] * p[12] * p[16] / p[11];
-    out.static_load[1] = p[0] * p[21];
-    out.co[(0, 0)] = 1.0;
-    out.co[(1, 1)] = 1.0;
-    out.m[(0, 0)] = p[0];
-    out.m[(1, 1)] = p[0];
-    out.m[(2, 2)] = p[1];
-    out.m[(3, 3)] = p[3];
-    out.c[(0, 0)] = 2.0 * p[7] + t0;
-    out.c[(0, 3)] = 2.0 * p[14] / p[20];
-    out.c[(1, 1)] = t1 + 4.0 * p[5];
-    out.c[(2, 2)] = 2.0 * p[18] * t2 + 4.0 * p[5] * t3;
-    out.c[(2, 3)] = -(p[2] * p[20] / p[11]);
-    out.c[(3, 0)] = t4;
-    out.c[(3, 2)] = p[2] * p[20] / p[11];
-    out.c[(3, 3)] = 2.0 * p[15] / p[20] + 2.0 * p[16] * t2 / p[20];
-    out.k[(0, 0)] = 2.0 * p[6] + t5;
-    out.k[(0, 3)] = -(2.0 * p[13]);
-    out.k[(1, 1)] = t6 + 4.0 * p[4];
-    out.k[(2, 2)] = 2.0 * p[17] * t2 + 4.0 * p[4] * t3;
-    out.k[(3, 0)] = t7;
-    out.k[(3, 3)] = -p[10] * p[12] * p[19] + 2.0 * p[8] * t3 + 2.0 * p[14];
-    out.ku[(0, 1)] = t5;
-    out.ku[(1, 0)] = t6;
-    out.ku[(3, 1)] = t7;
-    out.cu[(0, 1)] = t0;
-    out.cu[(1, 0)] = t1;
-    out.cu[(3, 1)] = t4;
+pub use part_d_speed::d_speed;
+mod part_matrices {
+    use super::*;
+    /// Sets the non-zero entries of M, C, K (4 × 4), Ku, Cu (4 × 2), the static load, Co (2 × 4) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
+    pub fn matrices(p: &[f64], out: &mut Matrices) {
+        let t0 = 2.0 * p[13] / p[20];
+        let t1 = 2.0 * p[18];
+        let t2 = f64::powi(p[10], 2);
+        let t3 = f64::powi(p[9], 2);
+        let t4 = -(2.0 * p[14] / p[20]);
+        let t5 = p[12] * p[19] / p[10];
+        let t6 = 2.0 * p[17];
+        let t7 = 2.0 * p[10] * p[12] * p[16] / p[11];
+        out.static_load[1] = p[0] * p[21];
+        out.co[(0, 0)] = 1.0;
+        out.co[(1, 1)] = 1.0;
+        out.m[(0, 0)] = p[0];
+        out.m[(1, 1)] = p[0];
+        out.m[(2, 2)] = p[1];
+        out.m[(3, 3)] = p[3];
+        out.c[(0, 0)] = 2.0 * p[7] + t0;
+        out.c[(0, 3)] = 2.0 * p[14] / p[20];
+        out.c[(1, 1)] = t1 + 4.0 * p[5];
+        out.c[(2, 2)] = 2.0 * p[18] * t2 + 4.0 * p[5] * t3;
+        out.c[(2, 3)] = -(p[2] * p[20] / p[11]);
+        out.c[(3, 0)] = t4;
+        out.c[(3, 2)] = p[2] * p[20] / p[11];
+        out.c[(3, 3)] = 2.0 * p[15] / p[20] + 2.0 * p[16] * t2 / p[20];
+        out.k[(0, 0)] = 2.0 * p[6] + t5;
+        out.k[(0, 3)] = -(2.0 * p[13]);
+        out.k[(1, 1)] = t6 + 4.0 * p[4];
+        out.k[(2, 2)] = 2.0 * p[17] * t2 + 4.0 * p[4] * t3;
+        out.k[(3, 0)] = t7;
+        out.k[(3, 3)] = -p[10] * p[12] * p[19] + 2.0 * p[8] * t3 + 2.0 * p[14];
+        out.ku[(0, 1)] = t5;
+        out.ku[(1, 0)] = t6;
+        out.ku[(3, 1)] = t7;
+        out.cu[(0, 1)] = t0;
+        out.cu[(1, 0)] = t1;
+        out.cu[(3, 1)] = t4;
+    }
 }
+pub use part_matrices::matrices;

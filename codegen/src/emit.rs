@@ -294,12 +294,17 @@ fn matrices_fn(model: &Model, linear: &Linear) -> Result<TokenStream, String> {
         r = model.inputs.len(),
         o = model.outputs.len()
     );
+    // In a module of its own, like each derivative function (see `derivative_parts`).
     Ok(quote! {
-        #[doc = #doc]
-        pub fn matrices(#p: &[f64], out: &mut Matrices) {
-            #(#lets)*
-            #(#assignments)*
+        mod part_matrices {
+            use super::*;
+            #[doc = #doc]
+            pub fn matrices(#p: &[f64], out: &mut Matrices) {
+                #(#lets)*
+                #(#assignments)*
+            }
         }
+        pub use part_matrices::matrices;
     })
 }
 
@@ -367,13 +372,22 @@ fn derivative_parts(
             " The entries of ∂/∂{} that depend on the parameters, at `p`.",
             model.params[index].name
         );
+        // Each function in a module of its own: rustc's incremental release build compiles a
+        // module as one unit, so an edit recompiles only the functions that changed, and the
+        // units compile in parallel (a 16-coach train: 5 s after an edit instead of 30 s).
+        let module = format_ident!("part_d_{}", model.params[index].name);
         functions.push(quote! {
-            #[doc = #doc]
-            #allow
-            pub fn #name(#p: &[f64], d: &mut Derivatives) {
-                #(#lets)*
-                #(#calls)*
+            #[allow(non_snake_case)]
+            mod #module {
+                use super::*;
+                #[doc = #doc]
+                #allow
+                pub fn #name(#p: &[f64], d: &mut Derivatives) {
+                    #(#lets)*
+                    #(#calls)*
+                }
             }
+            pub use #module::#name;
         });
         table.push(quote! { Some(#name) });
     }
