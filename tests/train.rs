@@ -1,6 +1,6 @@
 //! Trains and other exactly symmetric vehicles, whose eigenvalues repeat: the eigenvectors must
-//! be right (‖AΦ − ΦΛ‖/‖A‖ ≤ 1e-10, and independent) and the modal sweep must equal the direct
-//! one to 1e-8, for a square table on four identical legs, rajdhani37 (two identical bogies)
+//! be right (‖AΦ − ΦΛ‖/‖A‖ ≤ 1e-10, and independent) and the modal sweep, and the Hessenberg
+//! solve, must equal the direct one to 1e-8, for a square table on four identical legs, rajdhani37 (two identical bogies)
 //! and a rake of four coaches; and models/train3.lag must be what it says: one coach of it
 //! rajdhani37 exactly, and three coaches the coach's matrices coupled by the hand-derived
 //! couplers of tests/support/train.rs.
@@ -32,6 +32,10 @@ fn residual_and_condition(a: &DMatrix<f64>) -> (f64, f64) {
 fn check_symmetric(what: &str, info: &ModelInfo, matrices: &Matrices, speed: f64) {
     for s in subsystems(matrices) {
         let (residual, condition) = residual_and_condition(&state_matrix(&s.matrices).unwrap());
+        println!(
+            "{what}, subsystem of {} coordinates: residual {residual:.1e}, eigenvector condition {condition:.1e}",
+            s.coordinates.len()
+        );
         assert!(residual <= 1e-10, "{what}: residual {residual:e}");
         assert!(
             condition <= 1e6,
@@ -50,22 +54,36 @@ fn check_symmetric(what: &str, info: &ModelInfo, matrices: &Matrices, speed: f64
             .sweep(&frequencies)
             .unwrap()
     };
-    let (modal, direct) = (solve(Method::Auto), solve(Method::Direct));
-    assert!(modal.is_modal(), "{what}: the modal basis was refused");
-    let (a, b) = (modal.responses(), direct.responses());
-    for d in Direction::ALL {
-        for o in 0..matrices.co.nrows() {
-            let scale = (0..frequencies.len())
-                .map(|i| b.value(d, o, i).norm())
-                .fold(0.0, f64::max);
-            for (i, f) in frequencies.iter().enumerate() {
-                let (x, y) = (a.value(d, o, i), b.value(d, o, i));
-                assert!(
-                    (x - y).norm() <= 1e-8 * scale,
-                    "{what}, {d} output {o} at {f} Hz: modal {x}, direct {y}"
-                );
+    let direct = solve(Method::Direct);
+    let b = direct.responses();
+    // The modal superposition, and the Hessenberg solve that replaces it where it is refused.
+    for method in [Method::Auto, Method::Hessenberg] {
+        let other = solve(method);
+        assert_eq!(
+            other.is_modal(),
+            method == Method::Auto,
+            "{what}: {method:?}"
+        );
+        let a = other.responses();
+        let mut worst: f64 = 0.0;
+        for d in Direction::ALL {
+            for o in 0..matrices.co.nrows() {
+                let scale = (0..frequencies.len())
+                    .map(|i| b.value(d, o, i).norm())
+                    .fold(0.0, f64::max);
+                for (i, f) in frequencies.iter().enumerate() {
+                    let (x, y) = (a.value(d, o, i), b.value(d, o, i));
+                    worst = worst.max((x - y).norm() / scale.max(f64::MIN_POSITIVE));
+                    assert!(
+                        (x - y).norm() <= 1e-8 * scale,
+                        "{what}, {d} output {o} at {f} Hz: {method:?} {x}, direct {y}"
+                    );
+                }
             }
         }
+        println!(
+            "{what}: {method:?} against the direct solve, largest difference {worst:.1e} of the peak"
+        );
     }
 }
 

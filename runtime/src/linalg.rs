@@ -201,6 +201,22 @@ pub const MAX_VECTOR_RESIDUAL: f64 = 1e-11;
 /// eigenvalue to the precision of the decomposition.
 pub(crate) const CLUSTER: f64 = 1e-8;
 
+/// A conjugate pair whose imaginary parts are within this of zero, relative to the largest |λ|,
+/// is a double real eigenvalue that rounding split: it splits an exactly repeated one by some
+/// ε·‖A‖ (2.3e-16·ρ for the two bogie frames' pitch of rajdhani37, 8e-15·ρ in a train), while a
+/// real oscillation this slow would not show in any ride.
+const SPLIT: f64 = 1e-10;
+
+/// The column of the complex conjugate of eigenvalue `j`: its neighbour, where faer puts it, or
+/// else the first column with that value.
+fn partner(values: &[Complex64], j: usize) -> Option<usize> {
+    let conjugate = values[j].conj();
+    [j.wrapping_sub(1), j + 1]
+        .into_iter()
+        .find(|&k| values.get(k) == Some(&conjugate))
+        .or_else(|| (0..values.len()).find(|&k| k != j && values[k] == conjugate))
+}
+
 /// The eigenvalues and right eigenvectors of `a`, by faer, with their residual. Eigenvectors
 /// that fail [`MAX_VECTOR_RESIDUAL`] are computed again by inverse iteration on the Hessenberg
 /// form of `a`, one cluster of (nearly) equal eigenvalues at a time, its vectors orthonormal,
@@ -218,7 +234,7 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, DecompositionError> {
     // pitching, aperiodically) is that real eigenvalue twice: two modes, not one oscillation at
     // 1e-12 rad/s. Its vectors are repaired below, as a cluster.
     for value in &mut values {
-        if value.im.abs() <= CLUSTER * radius {
+        if value.im.abs() <= SPLIT * radius {
             value.im = 0.0;
         }
     }
@@ -249,7 +265,15 @@ pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, DecompositionError> {
     let defects = if bad.is_empty() {
         defects
     } else {
+        let computed = vectors.clone();
         repair(a, &values, &mut vectors, &bad);
+        // The repair is a refinement: where it overflows (|λ| near the range of f64, as at a
+        // speed of 1e-300 km/h), faer's vector stays, and the residual says what it is worth.
+        for j in 0..size {
+            if vectors.column(j).iter().any(|v| !v.is_finite()) {
+                vectors.set_column(j, &computed.column(j));
+            }
+        }
         column_defects(a, &values, &vectors)
     };
     let scale = norm * (size.max(1) as f64).sqrt();
@@ -321,7 +345,7 @@ fn repair(a: &DMatrix<f64>, values: &[Complex64], vectors: &mut DMatrix<Complex6
         .collect();
     // A conjugate column whose partner is fine is repaired through the partner too.
     for &j in bad.iter().filter(|&&j| values[j].im < 0.0) {
-        if let Some(k) = (0..n).find(|&k| values[k] == values[j].conj())
+        if let Some(k) = partner(values, j)
             && !upper.contains(&k)
         {
             upper.push(k);
@@ -374,12 +398,13 @@ fn repair(a: &DMatrix<f64>, values: &[Complex64], vectors: &mut DMatrix<Complex6
     let reduced = reduced.columns(0, targets.len()).into_owned();
     let full = real_times_complex(&form.q, &reduced);
     for (c, &j) in targets.iter().enumerate() {
-        let length = full.column(c).norm();
+        // A zero vector (nothing survived the iteration) is left for the residual to judge.
+        let length = full.column(c).norm().max(f64::MIN_POSITIVE);
         for i in 0..n {
             vectors[(i, j)] = full[(i, c)] / length;
         }
         if values[j].im > 0.0
-            && let Some(k) = (0..n).find(|&k| values[k] == values[j].conj())
+            && let Some(k) = partner(values, j)
         {
             for i in 0..n {
                 vectors[(i, k)] = vectors[(i, j)].conj();
@@ -446,8 +471,10 @@ fn orthonormalise(x: &mut [Complex64], n: usize, m: usize) {
 }
 
 /// For each eigenvalue of the cluster, the coefficients over the orthonormal basis `x` (m
-/// columns) of its eigenvector: the basis itself when S = Xᴴ·H·X is scalar to rounding (a
-/// semi-simple repeated eigenvalue), else the eigenvectors of S by faer.
+/// columns) of its eigenvector, from S = Xᴴ·H·X: the basis vectors themselves when S is diagonal
+/// to rounding (a semi-simple repeated eigenvalue, or values the iteration already separated),
+/// else the eigenvectors of S by faer. Each eigenvalue takes the vector of the nearest Ritz
+/// value (a diagonal entry of S, or an eigenvalue of S), so twins are never swapped.
 fn ritz(
     h: &DMatrix<f64>,
     x: &[Complex64],
@@ -456,17 +483,13 @@ fn ritz(
     cluster: &[usize],
     values: &[Complex64],
 ) -> Vec<Vec<Complex64>> {
-    let identity = || -> Vec<Vec<Complex64>> {
+    let unit = |slot: usize| -> Vec<Complex64> {
         (0..m)
-            .map(|slot| {
-                (0..m)
-                    .map(|c| Complex64::new(if c == slot { 1.0 } else { 0.0 }, 0.0))
-                    .collect()
-            })
+            .map(|c| Complex64::new(if c == slot { 1.0 } else { 0.0 }, 0.0))
             .collect()
     };
     if m == 1 {
-        return identity();
+        return vec![unit(0)];
     }
     let mut hx = vec![Complex64::default(); n * m];
     for c in 0..m {
@@ -494,37 +517,50 @@ fn ritz(
         .filter(|&(r, c)| r != c)
         .map(|(r, c)| s[(r, c)].norm())
         .fold(0.0, f64::max);
-    if off_diagonal <= 1e-12 * scale {
-        return identity();
-    }
-    match faer::linalg::solvers::Eigen::new(s.as_ref()) {
-        Ok(e) => {
-            let (u, ritz) = (e.U(), e.S().column_vector());
-            // Each eigenvalue of the cluster takes the Ritz vector of the nearest Ritz value.
-            let mut free: Vec<usize> = (0..m).collect();
-            cluster
-                .iter()
-                .map(|&j| {
-                    let (at, _) = free
-                        .iter()
-                        .enumerate()
-                        .map(|(at, &r)| {
-                            let theta = Complex64::new(ritz[r].re, ritz[r].im);
-                            (at, (theta - values[j]).norm())
-                        })
-                        .fold(
-                            (0, f64::INFINITY),
-                            |best, c| if c.1 < best.1 { c } else { best },
-                        );
-                    let r = free.remove(at);
-                    (0..m)
-                        .map(|c| Complex64::new(u[(c, r)].re, u[(c, r)].im))
-                        .collect()
-                })
-                .collect()
+    // (Ritz value, its coefficient vector) pairs.
+    let candidates: Vec<(Complex64, Vec<Complex64>)> = if off_diagonal <= 1e-12 * scale {
+        (0..m)
+            .map(|r| (Complex64::new(s[(r, r)].re, s[(r, r)].im), unit(r)))
+            .collect()
+    } else {
+        match faer::linalg::solvers::Eigen::new(s.as_ref()) {
+            Ok(e) => {
+                let (u, theta) = (e.U(), e.S().column_vector());
+                (0..m)
+                    .map(|r| {
+                        let vector = (0..m)
+                            .map(|c| Complex64::new(u[(c, r)].re, u[(c, r)].im))
+                            .collect();
+                        (Complex64::new(theta[r].re, theta[r].im), vector)
+                    })
+                    .collect()
+            }
+            Err(_) => (0..m)
+                .map(|r| (Complex64::new(s[(r, r)].re, s[(r, r)].im), unit(r)))
+                .collect(),
         }
-        Err(_) => identity(),
-    }
+    };
+    let mut free: Vec<Option<(Complex64, Vec<Complex64>)>> =
+        candidates.into_iter().map(Some).collect();
+    cluster
+        .iter()
+        .map(|&j| {
+            let nearest = (0..m)
+                .filter(|&r| free[r].is_some())
+                .min_by(|&a, &b| {
+                    let distance = |r: usize| {
+                        free[r]
+                            .as_ref()
+                            .map_or(f64::INFINITY, |(t, _)| (t - values[j]).norm())
+                    };
+                    distance(a).total_cmp(&distance(b))
+                })
+                .unwrap_or(0);
+            free[nearest]
+                .take()
+                .map_or_else(|| unit(0), |(_, vector)| vector)
+        })
+        .collect()
 }
 
 /// The Hessenberg form A = Q·H·Qᵀ of a real square matrix (H zero below its first
@@ -579,54 +615,67 @@ impl Hessenberg {
         }
     }
 
-    /// The LU factors of H − σI (see [`HessenbergLu::factor`]), tiny pivots replaced by ε·‖H‖
-    /// as inverse iteration wants.
+    /// The LU factors of H − σI (see [`HessenbergLu::factor`]), tiny pivots replaced as inverse
+    /// iteration wants.
     pub(crate) fn shifted_lu(&self, sigma: Complex64) -> HessenbergLu {
-        let mut lu = HessenbergLu::new(self.h.nrows());
-        lu.factor(&self.h, sigma);
+        let mut lu = HessenbergLu::new(&self.h);
+        lu.factor(sigma);
         lu
     }
 }
 
 /// LU factors of a shifted Hessenberg matrix H − σI, for O(n²) factorisations and solves:
 /// Gaussian elimination with row interchanges between neighbours, since H has one subdiagonal.
-/// Stored by rows, so that the elimination and the back substitution run along memory.
+/// H and the factors are stored by rows, so that the elimination and the back substitution run
+/// along memory, and H is kept, so that a sweep factors H − iωI at every frequency without
+/// allocating.
 pub(crate) struct HessenbergLu {
     n: usize,
-    /// U by rows (entry (i, j) at i·n + j; zero below the diagonal).
+    /// H by rows (entry (i, j) at i·n + j).
+    h: Vec<f64>,
+    /// ε·‖H‖_F: a smaller pivot is replaced by this.
+    tiny: f64,
+    /// n·ε·‖H‖_F: a pivot at most this makes H − σI singular to rounding.
+    singular: f64,
+    /// U by rows (zero below the diagonal).
     u: Vec<Complex64>,
     swaps: Vec<bool>,
     multipliers: Vec<Complex64>,
 }
 
 impl HessenbergLu {
-    /// Work space for n × n matrices, factored again and again without allocating.
-    pub(crate) fn new(n: usize) -> HessenbergLu {
+    /// Work space for the shifts of the upper Hessenberg matrix `h` (its entries below the
+    /// subdiagonal are taken as zero).
+    pub(crate) fn new(h: &DMatrix<f64>) -> HessenbergLu {
+        let n = h.nrows();
+        let norm = h.norm().max(f64::MIN_POSITIVE);
         HessenbergLu {
             n,
+            h: (0..n * n)
+                .map(|k| {
+                    let (i, j) = (k / n, k % n);
+                    if j + 1 < i { 0.0 } else { h[(i, j)] }
+                })
+                .collect(),
+            tiny: f64::EPSILON * norm,
+            singular: n as f64 * f64::EPSILON * norm,
             u: vec![Complex64::default(); n * n],
             swaps: vec![false; n],
             multipliers: vec![Complex64::default(); n],
         }
     }
 
-    /// Factors H − σI. A pivot below ε·‖H‖_F is replaced by that value (inverse iteration needs
-    /// a solve however singular the matrix); returns false when one was, i.e. when σ is an
-    /// eigenvalue of H to rounding and a solve would be noise.
-    pub(crate) fn factor(&mut self, h: &DMatrix<f64>, sigma: Complex64) -> bool {
+    /// Factors H − σI. Returns false when a pivot is at most n·ε·‖H‖_F (or not a number): σ is
+    /// an eigenvalue of H to rounding, and a solve would be noise. A pivot below ε·‖H‖_F is
+    /// replaced by that value, since inverse iteration needs a solve however singular.
+    pub(crate) fn factor(&mut self, sigma: Complex64) -> bool {
         let n = self.n;
-        let tiny = f64::EPSILON * h.norm().max(f64::MIN_POSITIVE);
         let u = &mut self.u;
+        for (v, &h) in u.iter_mut().zip(&self.h) {
+            *v = Complex64::new(h, 0.0);
+        }
         for i in 0..n {
-            let row = &mut u[i * n..(i + 1) * n];
-            for (j, v) in row.iter_mut().enumerate() {
-                *v = if j + 1 < i {
-                    Complex64::default()
-                } else {
-                    Complex64::new(h[(i, j)], 0.0)
-                };
-            }
-            row[i] -= sigma;
+            u[i * n + i] -= sigma;
         }
         let mut regular = true;
         for k in 0..n {
@@ -637,9 +686,13 @@ impl HessenbergLu {
                     above[k..].swap_with_slice(&mut below[k..]);
                 }
             }
-            if u[k * n + k].norm() < tiny {
-                u[k * n + k] = Complex64::new(tiny, 0.0);
+            let pivot = u[k * n + k].norm();
+            // A NaN pivot counts as singular and is replaced too.
+            if pivot.is_nan() || pivot <= self.singular {
                 regular = false;
+            }
+            if pivot.is_nan() || pivot < self.tiny {
+                u[k * n + k] = Complex64::new(self.tiny, 0.0);
             }
             if k + 1 < n {
                 let (above, below) = u[k * n..(k + 2) * n].split_at_mut(n);
@@ -726,7 +779,7 @@ mod tests {
         assert!((trace.re + 2.4).abs() < 1e-12 && trace.im.abs() < 1e-12);
     }
 
-    /// A 6 × 6 non-symmetric matrix with entries spread in [−1, 1].
+    /// An n × n non-symmetric matrix with entries spread in [−1, 1].
     fn scattered(n: usize) -> DMatrix<f64> {
         DMatrix::from_fn(n, n, |i, j| {
             ((i * 7 + j * 3) as f64 * 0.618_033_988_749_895).fract() * 2.0 - 1.0
@@ -749,29 +802,33 @@ mod tests {
         let mut b: Vec<Complex64> = (0..6)
             .map(|i| (0..6).map(|j| x[j] * form.h[(i, j)]).sum::<Complex64>() - sigma * x[i])
             .collect();
-        let mut lu = HessenbergLu::new(6);
-        assert!(lu.factor(&form.h, sigma));
+        let mut lu = HessenbergLu::new(&form.h);
+        assert!(lu.factor(sigma));
         lu.solve(&mut b);
         for i in 0..6 {
             assert!((b[i] - x[i]).norm() < 1e-13, "{i}: {} vs {}", b[i], x[i]);
         }
         // An exactly singular shift is reported (and its pivot replaced).
         let singular = DMatrix::from_row_slice(2, 2, &[1.0, 2.0, 2.0, 4.0]);
-        let mut lu = HessenbergLu::new(2);
-        assert!(!lu.factor(&singular, Complex64::default()));
+        let mut lu = HessenbergLu::new(&singular);
+        assert!(!lu.factor(Complex64::default()));
     }
 
     #[test]
     fn eigenvectors_of_an_exactly_repeated_eigenvalue_are_independent() {
-        // Two identical uncoupled oscillators, and a third coupled to both alike: x'' = −K·x
-        // with K symmetric under swapping 0 and 1, so one eigenvalue pair repeats exactly.
-        let k = DMatrix::from_row_slice(3, 3, &[3.0, 0.0, -1.0, 0.0, 3.0, -1.0, -1.0, -1.0, 2.5]);
+        // Three identical masses, each coupled to the other two alike: x'' = −K·x − C·x' with
+        // K = 4I − J (J all ones, eigenvalues 1, 4, 4) and C ∝ K, so a complex pair repeats.
+        let k = DMatrix::from_row_slice(3, 3, &[3.0, -1.0, -1.0, -1.0, 3.0, -1.0, -1.0, -1.0, 3.0]);
         let c = &k * 0.01;
         let mut a = DMatrix::zeros(6, 6);
         a.view_mut((0, 3), (3, 3)).fill_with_identity();
         a.view_mut((3, 0), (3, 3)).copy_from(&(-&k));
         a.view_mut((3, 3), (3, 3)).copy_from(&(-&c));
         let e = eigen(&a).unwrap();
+        let repeated = (0..6)
+            .filter(|&i| (0..6).any(|j| j != i && (e.values[i] - e.values[j]).norm() < 1e-12))
+            .count();
+        assert_eq!(repeated, 4, "{:?}", e.values);
         assert!(e.residual < 1e-14, "residual {}", e.residual);
         let phi = faer::Mat::<faer::c64>::from_fn(6, 6, |i, j| {
             faer::c64::new(e.vectors[(i, j)].re, e.vectors[(i, j)].im)

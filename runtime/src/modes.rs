@@ -155,9 +155,11 @@ pub struct Mode {
     /// (m, kg) compare by the energy they carry rather than by their numbers, and the ranking does
     /// not change when a coordinate's unit does.
     pub dominant: Vec<Participation>,
-    /// How many modes share this eigenvalue (to [`REPEATED`]): 1 for a simple one, 2 for the pitch of two identical, uncoupled
-    /// bogie frames. The shapes of repeated modes are any basis of their common space; they are
-    /// given as the one that moves the fewest coordinates (see [`localised`]).
+    /// How many modes of its subsystem share this eigenvalue (to [`REPEATED`]): 1 for a simple
+    /// one, 2 for the pitch of rajdhani37's two identical bogie frames. The shapes of repeated
+    /// modes are any basis of their common space; they are given as the one that moves the
+    /// fewest coordinates (see [`localised`]). Equal eigenvalues of two subsystems that nothing
+    /// couples are counted apart.
     pub multiplicity: usize,
 }
 
@@ -261,6 +263,8 @@ pub(crate) fn modes_of(eigen: &linalg::Eigen, mass: &DMatrix<f64>) -> Vec<Mode> 
 /// pitch; the shapes are ordered by their pivot coordinate.
 fn localised(mut shapes: DMatrix<Complex64>, mass_diagonal: &[f64]) -> DMatrix<Complex64> {
     let (n, m) = shapes.shape();
+    let original = shapes.clone();
+    let mut first_pivot = None;
     let weight: Vec<f64> = mass_diagonal.iter().map(|w| w.sqrt()).collect();
     let mut pivots: Vec<(usize, usize)> = Vec::with_capacity(m);
     for _ in 0..m {
@@ -272,7 +276,10 @@ fn localised(mut shapes: DMatrix<Complex64>, mass_diagonal: &[f64]) -> DMatrix<C
         else {
             break;
         };
-        if size == 0.0 {
+        // Shapes that are (nearly) dependent on those already pivoted, as at a defective
+        // eigenvalue, would come out as rounding noise: they keep their computed shapes.
+        let first = *first_pivot.get_or_insert(size);
+        if size.is_nan() || size <= 1e-10 * first {
             break;
         }
         let pivot = shapes[(row, column)];
@@ -289,12 +296,20 @@ fn localised(mut shapes: DMatrix<Complex64>, mass_diagonal: &[f64]) -> DMatrix<C
         pivots.push((row, column));
     }
     pivots.sort();
+    let pivoted = |c: usize| pivots.iter().any(|&(_, p)| p == c);
     let order: Vec<usize> = pivots
         .iter()
         .map(|&(_, c)| c)
-        .chain((0..m).filter(|c| pivots.iter().all(|&(_, p)| p != *c)))
+        .chain((0..m).filter(|&c| !pivoted(c)))
         .collect();
-    DMatrix::from_fn(n, m, |i, c| shapes[(i, order[c])])
+    DMatrix::from_fn(n, m, |i, c| {
+        let column = order[c];
+        if pivoted(column) {
+            shapes[(i, column)]
+        } else {
+            original[(i, column)]
+        }
+    })
 }
 
 /// The mode that decides a system's stability: the least stable one (unstable before marginal

@@ -1057,7 +1057,7 @@ struct HessenbergSweep {
     /// Qᵀ·[0; M⁻¹·Ku] and Qᵀ·[0; M⁻¹·Cu], 2n × inputs: the state equation's inputs.
     qt_b0: DMatrix<f64>,
     qt_b1: DMatrix<f64>,
-    /// Co·Q_q, outputs × 2n.
+    /// (Co·Q_q)ᵀ, 2n × outputs: an output's row is one column, along memory.
     co_q: DMatrix<f64>,
     /// The subsystem's inputs of each direction.
     groups: Vec<(Direction, Vec<usize>)>,
@@ -1094,7 +1094,7 @@ impl HessenbergSweep {
             .filter(|(_, members)| !members.is_empty())
             .collect();
         Ok(HessenbergSweep {
-            co_q: &matrices.co * form.q.rows(0, n),
+            co_q: (&matrices.co * form.q.rows(0, n)).transpose(),
             h: form.h,
             qt_b0,
             qt_b1,
@@ -1111,11 +1111,11 @@ impl HessenbergSweep {
     ) -> Result<Responses, ResponseError> {
         let size = self.h.nrows();
         let mut out = Responses::zeros(frequencies.len(), outputs);
-        let mut lu = linalg::HessenbergLu::new(size);
+        let mut lu = linalg::HessenbergLu::new(&self.h);
         let mut z = vec![Complex64::default(); size];
         for (i, &frequency) in frequencies.iter().enumerate() {
             let iw = Complex64::new(0.0, 2.0 * PI * frequency);
-            if !lu.factor(&self.h, iw) {
+            if !lu.factor(iw) {
                 return Err(ResponseError::Singular { frequency });
             }
             for (direction, members) in &self.groups {
@@ -1129,7 +1129,8 @@ impl HessenbergSweep {
                 }
                 lu.solve(&mut z);
                 for &o in &self.outputs {
-                    let y: Complex64 = (0..size).map(|j| z[j] * self.co_q[(o, j)]).sum();
+                    let row = self.co_q.column(o);
+                    let y: Complex64 = z.iter().zip(row.iter()).map(|(z, c)| z * c).sum();
                     let at = out.at(*direction, o, i);
                     out.re[at] += y.re;
                     out.im[at] += y.im;
