@@ -80,8 +80,13 @@ impl WeightingFilter {
         let s = Complex64::new(0.0, w(frequency));
         let q12 = std::f64::consts::FRAC_1_SQRT_2;
         let (w1, w2, w3, w4) = (w(self.f1), w(self.f2), w(self.f3), w(self.f4));
-        // H_h is written over a common denominator so that f = 0 gives 0 instead of 0/0.
-        let hh = s * s / (s * s + s * (w1 / q12) + w1 * w1);
+        // H_h is written over a common denominator so that f = 0 gives 0 instead of 0/0; f1 = 0
+        // means no high-pass (Wp).
+        let hh = if self.f1 == 0.0 {
+            Complex64::new(1.0, 0.0)
+        } else {
+            s * s / (s * s + s * (w1 / q12) + w1 * w1)
+        };
         let hl = w2 * w2 / (s * s + s * (w2 / q12) + w2 * w2);
         let ht = self.k * (1.0 + s / w3) / (1.0 + s / (self.q4 * w4) + (s / w4) * (s / w4));
         let hs = match (self.f5, self.f6) {
@@ -98,13 +103,19 @@ impl WeightingFilter {
     }
 }
 
-/// The ISO 2631-1:1997 frequency weightings used here.
+/// The frequency weightings of ISO 2631-1:1997 and EN 12299 used here.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Weighting {
-    /// Vertical (z) acceleration, seated or standing.
+    /// ISO 2631-1: vertical (z) acceleration, seated or standing.
     Wk,
-    /// Horizontal (x, y) acceleration.
+    /// ISO 2631-1 and EN 12299 (the same curve): horizontal (x, y) acceleration.
     Wd,
+    /// EN 12299: vertical acceleration, for cc(t) and N_MV.
+    Wb,
+    /// EN 12299: longitudinal acceleration at the seat back.
+    Wc,
+    /// EN 12299: lateral acceleration for P_CT and P_DE (no high-pass).
+    Wp,
 }
 
 impl Weighting {
@@ -118,8 +129,34 @@ impl Weighting {
 
     /// The filter constants: Wk f1 0.4, f2 100, f3 = f4 12.5, Q4 0.63, f5 2.37, Q5 0.91, f6 3.35,
     /// Q6 0.91, K 1; Wd f1 0.4, f2 100, f3 = f4 2.0, Q4 0.63, no shelf, K 1 (frequencies in Hz).
+    /// EN 12299 (ride-analysis §7; the Wb values are those of public EN 12299 implementations,
+    /// not BS 6841's): Wb f1 0.4, f2 100, f3 = f4 16, Q4 0.63, f5 2.5, Q5 0.8, f6 4.0, Q6 0.8 and
+    /// gain 0.4 on the shelf without its (ω5/ω6)² factor, i.e. K = 0.4·(4/2.5)² here; Wc f3 = f4
+    /// 8; Wp as Wd without the high-pass.
     pub fn filter(self) -> WeightingFilter {
+        let transition = |f1: f64, f34: f64| WeightingFilter {
+            f1,
+            f2: 100.0,
+            f3: f34,
+            f4: f34,
+            q4: 0.63,
+            f5: None,
+            q5: 1.0,
+            f6: None,
+            q6: 1.0,
+            k: 1.0,
+        };
         match self {
+            Weighting::Wb => WeightingFilter {
+                f5: Some(2.5),
+                q5: 0.8,
+                f6: Some(4.0),
+                q6: 0.8,
+                k: 0.4 * (4.0_f64 / 2.5).powi(2),
+                ..transition(0.4, 16.0)
+            },
+            Weighting::Wc => transition(0.4, 8.0),
+            Weighting::Wp => transition(0.0, 2.0),
             Weighting::Wk => WeightingFilter {
                 f1: 0.4,
                 f2: 100.0,
@@ -162,6 +199,9 @@ impl Weighting {
         match self {
             Weighting::Wk => "Wk",
             Weighting::Wd => "Wd",
+            Weighting::Wb => "Wb",
+            Weighting::Wc => "Wc",
+            Weighting::Wp => "Wp",
         }
     }
 }
@@ -377,6 +417,24 @@ mod tests {
         for (f, e) in centres().into_iter().zip(expected) {
             assert_printed(Weighting::Wd.magnitude(f), e);
         }
+    }
+
+    /// EN 12299 check values of ride-analysis §7 at 1, 1.995, 5.012, 7.943 and 15.85 Hz.
+    #[test]
+    fn en12299_magnitudes_match_reference() {
+        for (w, expected) in [
+            (Weighting::Wb, ["0.3911", "0.4362", "0.9581", "1.0557", "0.9227"]),
+            (Weighting::Wd, ["1.011", "0.8913", "0.4081", "0.2550", "0.1266"]),
+            (Weighting::Wc, ["0.9910", "1.0117", "1.0126", "0.8941", "0.5166"]),
+        ] {
+            for (f, e) in centres().into_iter().zip(expected) {
+                assert_printed(w.magnitude(f), e);
+            }
+        }
+        // Wp is Wd without its high-pass: equal above a few hertz, 1 at 0 Hz.
+        assert!((Weighting::Wp.magnitude(0.0) - 1.0).abs() < 1e-12);
+        let ratio = Weighting::Wp.magnitude(20.0) / Weighting::Wd.magnitude(20.0);
+        assert!((ratio - 1.0).abs() < 1e-3, "{ratio}");
     }
 
     #[test]
