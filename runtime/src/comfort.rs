@@ -423,9 +423,18 @@ mod tests {
     #[test]
     fn en12299_magnitudes_match_reference() {
         for (w, expected) in [
-            (Weighting::Wb, ["0.3911", "0.4362", "0.9581", "1.0557", "0.9227"]),
-            (Weighting::Wd, ["1.011", "0.8913", "0.4081", "0.2550", "0.1266"]),
-            (Weighting::Wc, ["0.9910", "1.0117", "1.0126", "0.8941", "0.5166"]),
+            (
+                Weighting::Wb,
+                ["0.3911", "0.4362", "0.9581", "1.0557", "0.9227"],
+            ),
+            (
+                Weighting::Wd,
+                ["1.011", "0.8913", "0.4081", "0.2550", "0.1266"],
+            ),
+            (
+                Weighting::Wc,
+                ["0.9910", "1.0117", "1.0126", "0.8941", "0.5166"],
+            ),
         ] {
             for (f, e) in centres().into_iter().zip(expected) {
                 assert_printed(w.magnitude(f), e);

@@ -9,6 +9,7 @@ pub mod modes;
 pub mod response;
 pub mod ride;
 pub mod sensitivity;
+pub mod signal;
 pub mod spectra;
 #[cfg(test)]
 mod testing;
