@@ -6,6 +6,7 @@ pub mod comfort;
 pub mod linalg;
 pub mod model;
 pub mod modes;
+pub mod realisation;
 pub mod response;
 pub mod ride;
 pub mod sensitivity;

@@ -1,0 +1,307 @@
+//! Track realisations for the time domain: seeded random profiles of the vertical profile and
+//! the alignment whose spectrum is a [`TemporalSpectrum`], as each input of a model sees them
+//! in time (ride-analysis §7).
+//!
+//! Harmonic superposition on the frequency grid of the record: over a record of N samples at
+//! `rate` Hz (period P = N/rate), component j at f_j = j/P with fmin ≤ f_j ≤ fmax has the
+//! amplitude A_j = √(2·S_t(f_j)·Δf), Δf = 1/P, and a phase φ_j uniform on [0, 2π) drawn from
+//! the seed, one set of phases per track component (vertical, lateral). Input k of direction d,
+//! delayed by τ_k behind the foremost input of d, sees
+//!
+//!     u_k(t) = Σ_j A_j·cos(2π·f_j·(t − τ_k) + φ_j),  u̇_k(t) = −Σ_j 2π·f_j·A_j·sin(…),
+//!
+//! evaluated for all samples at once by one inverse real FFT per input, so the delays between
+//! axles are exact (no interpolation of a sampled profile) and u̇ is the exact derivative. The
+//! amplitudes are not random, so the mean square of every realisation is exactly
+//! Σ A_j²/2 = Σ S_t(f_j)·Δf, the spectrum's integral over the band by the rectangle rule; the
+//! profile repeats after P, the whole record.
+
+use std::f64::consts::PI;
+
+use num_complex::Complex64;
+use realfft::RealFftPlanner;
+
+use crate::Direction;
+use crate::response::InputGeometry;
+use crate::spectra::TemporalSpectrum;
+
+/// Why a realisation could not be made.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum RealisationError {
+    /// The band is not 0 < fmin < fmax ≤ rate/2.
+    #[error(
+        "the band {fmin}–{fmax} Hz must be positive, increasing and at most half the rate {rate} Hz"
+    )]
+    BadBand { fmin: f64, fmax: f64, rate: f64 },
+    /// The record is too short to hold a component in the band.
+    #[error(
+        "a record of {seconds} s has no frequency of its grid (every {step} Hz) in {fmin}–{fmax} Hz"
+    )]
+    EmptyBand {
+        seconds: f64,
+        step: f64,
+        fmin: f64,
+        fmax: f64,
+    },
+    /// The spectrum is not finite somewhere in the band.
+    #[error("the track spectrum is {value} at {frequency} Hz, inside the band")]
+    NotFinite { frequency: f64, value: f64 },
+}
+
+/// The inputs of a model over one realisation of the track, sample by sample.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrackInputs {
+    /// The sampling rate, Hz; sample n is at t = n/rate s.
+    pub rate: f64,
+    /// u_k(t_n), m: `displacement[k][n]`.
+    pub displacement: Vec<Vec<f64>>,
+    /// u̇_k(t_n), m/s.
+    pub velocity: Vec<Vec<f64>>,
+    /// The number of harmonic components of each track component.
+    pub components: usize,
+}
+
+/// SplitMix64 (Steele, Lea and Flood 2014): a small generator whose sequence for a seed is
+/// fixed here, so that a seed names the same realisation in every release.
+struct SplitMix64(u64);
+
+impl SplitMix64 {
+    fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform on [0, 1), from the 53 high bits.
+    fn uniform(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// The inputs of a model (`geometry`: each input's direction and delay) over `samples` samples
+/// at `rate` Hz of one realisation of `track` between `fmin` and `fmax` Hz, drawn from `seed`.
+pub fn track_inputs(
+    geometry: &InputGeometry,
+    track: &TemporalSpectrum,
+    fmin: f64,
+    fmax: f64,
+    rate: f64,
+    samples: usize,
+    seed: u64,
+) -> Result<TrackInputs, RealisationError> {
+    if !(fmin > 0.0 && fmin < fmax && fmax <= rate / 2.0 && rate.is_finite()) {
+        return Err(RealisationError::BadBand { fmin, fmax, rate });
+    }
+    let step = rate / samples.max(1) as f64;
+    let bins: Vec<usize> = (1..=samples / 2)
+        .filter(|&j| (fmin..=fmax).contains(&(j as f64 * step)))
+        .collect();
+    if bins.is_empty() {
+        return Err(RealisationError::EmptyBand {
+            seconds: samples as f64 / rate,
+            step,
+            fmin,
+            fmax,
+        });
+    }
+    let mut random = SplitMix64(seed);
+    // Amplitudes and phases of each direction's components, in the order of `bins`.
+    let mut components = Vec::new();
+    for direction in Direction::ALL {
+        let mut amplitudes = Vec::with_capacity(bins.len());
+        let mut phases = Vec::with_capacity(bins.len());
+        for &j in &bins {
+            let frequency = j as f64 * step;
+            let value = track.psd(direction, frequency);
+            if !value.is_finite() || value < 0.0 {
+                return Err(RealisationError::NotFinite { frequency, value });
+            }
+            amplitudes.push((2.0 * value * step).sqrt());
+            phases.push(2.0 * PI * random.uniform());
+        }
+        components.push((direction, amplitudes, phases));
+    }
+    let mut planner = RealFftPlanner::<f64>::new();
+    let inverse = planner.plan_fft_inverse(samples);
+    let mut spectrum = inverse.make_input_vec();
+    let mut output = inverse.make_output_vec();
+    let mut transform = |coefficient: &dyn Fn(usize) -> Complex64| {
+        spectrum.fill(Complex64::default());
+        for (slot, &j) in bins.iter().enumerate() {
+            spectrum[j] = coefficient(slot);
+        }
+        // A Nyquist bin of an even record must be real; its component is cos(π·n + φ − …).
+        if samples.is_multiple_of(2) && bins.last() == Some(&(samples / 2)) {
+            let last = samples / 2;
+            spectrum[last] = Complex64::new(spectrum[last].re * 2.0, 0.0);
+        }
+        inverse
+            .process(&mut spectrum, &mut output)
+            .expect("buffer lengths of the planned transform");
+        output.clone()
+    };
+    let mut displacement = Vec::new();
+    let mut velocity = Vec::new();
+    for (k, &direction) in geometry.directions().iter().enumerate() {
+        let (_, amplitudes, phases) = components
+            .iter()
+            .find(|(d, _, _)| *d == direction)
+            .expect("every direction has components");
+        let tau = geometry.delays()[k];
+        // The inverse FFT sums X_j·e^{2πijn/N} over both halves of the spectrum, so X_j = A_j/2·
+        // e^{i(φ_j − 2π·f_j·τ)} gives Σ A_j·cos(2π·f_j·(t − τ) + φ_j).
+        let coefficient = |slot: usize| {
+            let frequency = bins[slot] as f64 * step;
+            Complex64::from_polar(
+                0.5 * amplitudes[slot],
+                phases[slot] - 2.0 * PI * frequency * tau,
+            )
+        };
+        displacement.push(transform(&coefficient));
+        let derivative = |slot: usize| {
+            let frequency = bins[slot] as f64 * step;
+            coefficient(slot) * Complex64::new(0.0, 2.0 * PI * frequency)
+        };
+        velocity.push(transform(&derivative));
+    }
+    Ok(TrackInputs {
+        rate,
+        displacement,
+        velocity,
+        components: bins.len(),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::signal::welch;
+    use crate::spectra::TrackSpectrum;
+
+    const RATE: f64 = 200.0;
+
+    fn setup() -> (InputGeometry, TemporalSpectrum) {
+        // Two vertical inputs 2.5 m apart and one lateral, at 20 m/s.
+        let geometry = InputGeometry::new(
+            &[Direction::Vertical, Direction::Vertical, Direction::Lateral],
+            &[1.25, -1.25, 0.0],
+            20.0,
+        )
+        .unwrap();
+        let track = "fra:4"
+            .parse::<TrackSpectrum>()
+            .unwrap()
+            .at_speed(20.0)
+            .unwrap();
+        (geometry, track)
+    }
+
+    #[test]
+    fn the_mean_square_is_the_spectrum_integral_and_the_delays_exact() {
+        let (geometry, track) = setup();
+        let samples = 40_000;
+        let inputs = track_inputs(&geometry, &track, 0.5, 40.0, RATE, samples, 7).unwrap();
+        let step = RATE / samples as f64;
+        let integral: f64 = (1..=samples / 2)
+            .map(|j| j as f64 * step)
+            .filter(|f| (0.5..=40.0).contains(f))
+            .map(|f| track.psd(Direction::Vertical, f) * step)
+            .sum();
+        let mean_square =
+            inputs.displacement[0].iter().map(|u| u * u).sum::<f64>() / samples as f64;
+        assert!(
+            (mean_square / integral - 1.0).abs() < 1e-10,
+            "{mean_square} vs {integral}"
+        );
+        // The rear input sees the front one's profile 2.5 m / 20 m/s later; compare with the
+        // harmonic sum evaluated directly at a few samples.
+        let delay = geometry.delays()[1];
+        assert!((delay - 0.125).abs() < 1e-15);
+        let lag = (delay * RATE).round() as usize;
+        for n in [lag, 1000, 12_345, samples - 1] {
+            let (front, rear) = (inputs.displacement[0][n - lag], inputs.displacement[1][n]);
+            assert!(
+                (front - rear).abs() < 1e-9 * mean_square.sqrt(),
+                "{n}: {front} vs {rear}"
+            );
+        }
+        // The velocity is the derivative: central differences of a densely sampled record.
+        let u = &inputs.displacement[2];
+        let v = &inputs.velocity[2];
+        let scale = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let mut worst: f64 = 0.0;
+        for n in 1..samples - 1 {
+            let difference = (u[n + 1] - u[n - 1]) * RATE / 2.0;
+            worst = worst.max((difference - v[n]).abs());
+        }
+        // The central difference errs by (ω·Δt)²/6 at 40 Hz: 10 %.
+        assert!(worst < 0.2 * scale, "{worst} of {scale}");
+        // The same seed gives the same record; another seed another one.
+        let again = track_inputs(&geometry, &track, 0.5, 40.0, RATE, samples, 7).unwrap();
+        assert_eq!(again, inputs);
+        let other = track_inputs(&geometry, &track, 0.5, 40.0, RATE, samples, 8).unwrap();
+        assert_ne!(other.displacement[0], inputs.displacement[0]);
+    }
+
+    #[test]
+    fn the_welch_psd_of_a_realisation_reproduces_the_spectrum() {
+        let (geometry, track) = setup();
+        let samples = 120_000;
+        let inputs = track_inputs(&geometry, &track, 0.5, 40.0, RATE, samples, 11).unwrap();
+        for (k, direction) in [(0, Direction::Vertical), (2, Direction::Lateral)] {
+            // Segments of 40 s, so that the Hann window's leakage from the steeper spectrum
+            // below an octave stays small (3 % in 1–2 Hz; 10 % with 10-s segments).
+            let (f, psd) = welch(&inputs.displacement[k], RATE, 8000).unwrap();
+            // Over octaves inside the band, the estimate's integral against the spectrum's.
+            for (low, high) in [
+                (1.0, 2.0),
+                (2.0, 4.0),
+                (4.0, 8.0),
+                (8.0, 16.0),
+                (16.0, 32.0),
+            ] {
+                let estimate: f64 = (0..f.len())
+                    .filter(|&i| f[i] >= low && f[i] < high)
+                    .map(|i| psd[i] * (f[1] - f[0]))
+                    .sum();
+                let exact: f64 = (0..1000)
+                    .map(|i| {
+                        let x = low + (high - low) * (i as f64 + 0.5) / 1000.0;
+                        track.psd(direction, x) * (high - low) / 1000.0
+                    })
+                    .sum();
+                assert!(
+                    (estimate / exact - 1.0).abs() < 0.05,
+                    "{direction} {low}–{high} Hz: {estimate} vs {exact}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn bad_bands_are_errors() {
+        let (geometry, track) = setup();
+        let make =
+            |fmin, fmax, samples| track_inputs(&geometry, &track, fmin, fmax, RATE, samples, 1);
+        assert!(matches!(
+            make(0.0, 40.0, 1000),
+            Err(RealisationError::BadBand { .. })
+        ));
+        assert!(matches!(
+            make(5.0, 4.0, 1000),
+            Err(RealisationError::BadBand { .. })
+        ));
+        assert!(matches!(
+            make(1.0, 150.0, 1000),
+            Err(RealisationError::BadBand { .. })
+        ));
+        // 1 s of record: its grid (1 Hz) has nothing between 0.2 and 0.8 Hz.
+        assert!(matches!(
+            make(0.2, 0.8, 200),
+            Err(RealisationError::EmptyBand { .. })
+        ));
+    }
+}
