@@ -11,6 +11,7 @@ pub mod response;
 pub mod ride;
 pub mod sensitivity;
 pub mod signal;
+pub mod simulate;
 pub mod spectra;
 #[cfg(test)]
 mod testing;

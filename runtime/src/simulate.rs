@@ -1,0 +1,302 @@
+//! Simulation of a linear model M·q̈ + C·q̇ + K·q = Ku·u + Cu·u̇ in time, by the exact
+//! discretisation of its first-order system with a first-order hold of the inputs.
+//!
+//! With the state x = [q; q̇] and the inputs w = [u; u̇] (both known at every sample, u̇ exactly
+//! from the track realisation), ẋ = A·x + B·w with A = [[0, I], [−M⁻¹K, −M⁻¹C]] and
+//! B = [[0, 0], [M⁻¹Ku, M⁻¹Cu]]. Between samples w is taken as linear (first-order hold), so one
+//! step of Δt is exactly x_{n+1} = Φ·x_n + Γ₀·w_n + Γ₁·(w_{n+1} − w_n), with Φ = e^{AΔt},
+//! Γ₀ = ∫₀^Δt e^{Aσ} dσ·B and Γ₁ = (1/Δt)·∫₀^Δt (Δt − σ)·e^{Aσ} dσ·B, all three read off one
+//! matrix exponential of [[A, B, 0], [0, 0, I/Δt], [0, 0, 0]]·Δt (Van Loan). The scheme is
+//! unconditionally stable and exact for piecewise-linear inputs, whatever the stiffness of the
+//! model; its only error is the hold's between samples (a factor sinc²(f·Δt) on an input
+//! component of frequency f).
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::model::{Matrices, MatrixError};
+use crate::modes::{self, ModeError, Stability};
+use crate::realisation::TrackInputs;
+
+/// Why a simulation could not be run.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SimulationError {
+    #[error(transparent)]
+    Matrix(#[from] MatrixError),
+    #[error(transparent)]
+    Modes(#[from] ModeError),
+    /// The inputs do not match the model.
+    #[error("the model has {model} inputs, the track record {given}")]
+    InputCount { model: usize, given: usize },
+    /// The rate is not a positive number.
+    #[error("the sampling rate must be a positive number of hertz, not {rate}")]
+    BadRate { rate: f64 },
+    /// A response grew beyond the range of f64.
+    #[error("the response is not finite at sample {sample}: is the model stable?")]
+    NotFinite { sample: usize },
+}
+
+/// The responses of every output of a model, sample by sample at `rate` Hz.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TimeResponse {
+    pub rate: f64,
+    /// Co·q, m (or rad): `displacement[output][sample]`.
+    pub displacement: Vec<Vec<f64>>,
+    /// Co·q̇, m/s.
+    pub velocity: Vec<Vec<f64>>,
+    /// Co·q̈, m/s².
+    pub acceleration: Vec<Vec<f64>>,
+}
+
+/// The one-step matrices of the exact discretisation at step Δt = `step` s.
+struct Discretisation {
+    phi: DMatrix<f64>,
+    gamma0: DMatrix<f64>,
+    gamma1: DMatrix<f64>,
+    /// ẋ = A·x + B·w, for the accelerations.
+    a: DMatrix<f64>,
+    b: DMatrix<f64>,
+}
+
+impl Discretisation {
+    fn new(matrices: &Matrices, step: f64) -> Result<Discretisation, SimulationError> {
+        let (n, r, _) = matrices.check()?;
+        let a = modes::state_matrix(matrices)?;
+        let mass = modes::mass_lu(&matrices.m)?;
+        let singular = ModeError::SingularMass { coordinate: 0 };
+        let mut b = DMatrix::zeros(2 * n, 2 * r);
+        b.view_mut((n, 0), (n, r))
+            .copy_from(&mass.solve(&matrices.ku).ok_or(singular.clone())?);
+        b.view_mut((n, r), (n, r))
+            .copy_from(&mass.solve(&matrices.cu).ok_or(singular)?);
+        let (s, w) = (2 * n, 2 * r);
+        let mut augmented = DMatrix::zeros(s + 2 * w, s + 2 * w);
+        augmented.view_mut((0, 0), (s, s)).copy_from(&(&a * step));
+        augmented.view_mut((0, s), (s, w)).copy_from(&(&b * step));
+        augmented.view_mut((s, s + w), (w, w)).fill_with_identity();
+        let e = augmented.exp();
+        Ok(Discretisation {
+            phi: e.view((0, 0), (s, s)).into_owned(),
+            gamma0: e.view((0, s), (s, w)).into_owned(),
+            gamma1: e.view((0, s + w), (s, w)).into_owned(),
+            a,
+            b,
+        })
+    }
+}
+
+/// The time for the slowest decaying mode of a stable model to fall to 1e-6 of its start,
+/// ln(10⁶)/min|Re λ| s: the warm-up a simulation from rest discards before its record. `None`
+/// for a model that is not stable (no warm-up ends its start).
+pub fn warm_up(matrices: &Matrices) -> Result<Option<f64>, SimulationError> {
+    let found = modes::modes(matrices)?;
+    if found.iter().any(|m| m.stability != Stability::Stable) {
+        return Ok(None);
+    }
+    let slowest = found
+        .iter()
+        .map(|m| -m.eigenvalue.re)
+        .fold(f64::INFINITY, f64::min);
+    Ok(Some(if slowest.is_finite() {
+        1e6_f64.ln() / slowest
+    } else {
+        0.0
+    }))
+}
+
+/// Simulates the model from rest under the track `inputs` (one sample per step of 1/rate s),
+/// keeping every `every`-th sample (at least 1) from sample `skip` on: the displacements,
+/// velocities and accelerations of every output.
+pub fn simulate(
+    matrices: &Matrices,
+    inputs: &TrackInputs,
+    skip: usize,
+    every: usize,
+) -> Result<TimeResponse, SimulationError> {
+    let (n, r, o) = matrices.check()?;
+    if inputs.displacement.len() != r || inputs.velocity.len() != r {
+        return Err(SimulationError::InputCount {
+            model: r,
+            given: inputs.displacement.len(),
+        });
+    }
+    if !(inputs.rate.is_finite() && inputs.rate > 0.0) {
+        return Err(SimulationError::BadRate { rate: inputs.rate });
+    }
+    let every = every.max(1);
+    let samples = inputs.displacement.first().map_or(0, Vec::len);
+    let d = Discretisation::new(matrices, 1.0 / inputs.rate)?;
+    // The output rows: y = Co·q, Co·q̇, and Co·q̈ = Co·(A·x + B·w) over the velocity rows.
+    let co = &matrices.co;
+    // Every output row over the state: displacements, velocities and accelerations stacked.
+    let mut rows = DMatrix::zeros(3 * o, 2 * n);
+    rows.view_mut((0, 0), (o, n)).copy_from(co);
+    rows.view_mut((o, n), (o, n)).copy_from(co);
+    rows.view_mut((2 * o, 0), (o, 2 * n))
+        .copy_from(&(co * d.a.rows(n, n)));
+    let mut input_rows = DMatrix::zeros(3 * o, 2 * r);
+    input_rows
+        .view_mut((2 * o, 0), (o, 2 * r))
+        .copy_from(&(co * d.b.rows(n, n)));
+    let input_into = |k: usize, w: &mut DVector<f64>| {
+        for i in 0..r {
+            w[i] = inputs.displacement[i][k];
+            w[r + i] = inputs.velocity[i][k];
+        }
+    };
+    let kept = (skip..samples).step_by(every).count();
+    let mut out = TimeResponse {
+        rate: inputs.rate / every as f64,
+        displacement: vec![Vec::with_capacity(kept); o],
+        velocity: vec![Vec::with_capacity(kept); o],
+        acceleration: vec![Vec::with_capacity(kept); o],
+    };
+    let mut x = DVector::<f64>::zeros(2 * n);
+    let mut next = DVector::<f64>::zeros(2 * n);
+    let (mut w, mut following) = (DVector::zeros(2 * r), DVector::zeros(2 * r));
+    let mut y = DVector::<f64>::zeros(3 * o);
+    if samples > 0 {
+        input_into(0, &mut w);
+    }
+    // Γ₀ − Γ₁ multiplies w_n and Γ₁ multiplies w_{n+1}.
+    let hold = &d.gamma0 - &d.gamma1;
+    for k in 0..samples {
+        if k >= skip && (k - skip).is_multiple_of(every) {
+            if x.iter().any(|v| !v.is_finite()) {
+                return Err(SimulationError::NotFinite { sample: k });
+            }
+            y.gemv(1.0, &rows, &x, 0.0);
+            y.gemv(1.0, &input_rows, &w, 1.0);
+            for j in 0..o {
+                out.displacement[j].push(y[j]);
+                out.velocity[j].push(y[o + j]);
+                out.acceleration[j].push(y[2 * o + j]);
+            }
+        }
+        if k + 1 < samples {
+            input_into(k + 1, &mut following);
+            next.gemv(1.0, &d.phi, &x, 0.0);
+            next.gemv(1.0, &hold, &w, 1.0);
+            next.gemv(1.0, &d.gamma1, &following, 1.0);
+            std::mem::swap(&mut x, &mut next);
+            std::mem::swap(&mut w, &mut following);
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::PI;
+
+    /// A mass m on a spring k and damper c to a base that moves as u, one output q.
+    fn one_dof(m: f64, c: f64, k: f64, cu: f64) -> Matrices {
+        let one = |x: f64| DMatrix::from_element(1, 1, x);
+        Matrices {
+            m: one(m),
+            c: one(c),
+            k: one(k),
+            ku: one(k),
+            cu: one(cu),
+            static_load: DVector::zeros(1),
+            co: one(1.0),
+            input_positions: vec![0.0],
+        }
+    }
+
+    fn record(rate: f64, samples: usize, u: impl Fn(f64) -> (f64, f64)) -> TrackInputs {
+        let (displacement, velocity): (Vec<f64>, Vec<f64>) =
+            (0..samples).map(|n| u(n as f64 / rate)).unzip();
+        TrackInputs {
+            rate,
+            displacement: vec![displacement],
+            velocity: vec![velocity],
+            components: 1,
+        }
+    }
+
+    #[test]
+    fn harmonic_steady_state_equals_the_frequency_response() {
+        let (m, c, k) = (400.0, 1500.0, 2.0e5);
+        let model = one_dof(m, c, k, c);
+        let (f, rate) = (1.5, 10_000.0);
+        let w = 2.0 * PI * f;
+        let warm = warm_up(&model).unwrap().unwrap();
+        assert!((warm - 1e6_f64.ln() / (c / (2.0 * m))).abs() < 1e-9 * warm);
+        let samples = ((warm + 4.0) * rate) as usize;
+        let inputs = record(rate, samples, |t| ((w * t).sin(), w * (w * t).cos()));
+        let skip = (warm * rate).ceil() as usize;
+        let response = simulate(&model, &inputs, skip, 1).unwrap();
+        // q = Re(H·e^{iωt})/i with H = (k + icω)/(k − mω² + icω): fit a·sin + b·cos.
+        let h = num_complex::Complex64::new(k, c * w)
+            / num_complex::Complex64::new(k - m * w * w, c * w);
+        let y = &response.displacement[0];
+        let mut worst: f64 = 0.0;
+        for (i, value) in y.iter().enumerate() {
+            let t = (skip + i) as f64 / rate;
+            let exact = (h * num_complex::Complex64::from_polar(1.0, w * t)).im;
+            worst = worst.max((value - exact).abs());
+        }
+        assert!(worst <= 1e-6 * h.norm(), "{worst:e} of {}", h.norm());
+        // The acceleration is −ω² times the displacement in the steady state. It is computed
+        // from the equation of motion, where q's error enters times k/m, 5.6·ω² here.
+        let a = &response.acceleration[0];
+        for (i, value) in a.iter().enumerate().step_by(997) {
+            let t = (skip + i) as f64 / rate;
+            let exact = -w * w * (h * num_complex::Complex64::from_polar(1.0, w * t)).im;
+            assert!(
+                (value - exact).abs() <= 1e-5 * w * w * h.norm(),
+                "{value} vs {exact}"
+            );
+        }
+    }
+
+    #[test]
+    fn impulse_response_is_the_velocity_of_the_step_response() {
+        // A unit base step through the spring alone (Cu = 0) is a step force k: held exactly by
+        // the first-order hold. Its velocity is k·h(t), h the impulse response
+        // e^{−ζω_n·t}·sin(ω_d·t)/(m·ω_d), and its displacement 1 − e^{−ζω_n·t}·(cos ω_d·t +
+        // ζ/√(1 − ζ²)·sin ω_d·t).
+        let (m, c, k) = (2.0, 1.2, 800.0);
+        let model = one_dof(m, c, k, 0.0);
+        let rate = 1000.0;
+        let inputs = record(rate, 3000, |_| (1.0, 0.0));
+        let response = simulate(&model, &inputs, 0, 1).unwrap();
+        let wn = (k / m).sqrt();
+        let zeta = c / (2.0 * (k * m).sqrt());
+        let wd = wn * (1.0 - zeta * zeta).sqrt();
+        let mut worst: f64 = 0.0;
+        for n in 0..3000 {
+            let t = n as f64 / rate;
+            let decay = (-zeta * wn * t).exp();
+            let impulse = k * decay * (wd * t).sin() / (m * wd);
+            let step =
+                1.0 - decay * ((wd * t).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * t).sin());
+            let peak = k / (m * wd);
+            worst = worst.max((response.velocity[0][n] - impulse).abs() / peak);
+            worst = worst.max((response.displacement[0][n] - step).abs());
+        }
+        assert!(worst <= 1e-6, "{worst:e}");
+    }
+
+    #[test]
+    fn decimation_skip_and_errors() {
+        let model = one_dof(1.0, 1.0, 100.0, 0.0);
+        let inputs = record(100.0, 1000, |_| (1.0, 0.0));
+        let all = simulate(&model, &inputs, 0, 1).unwrap();
+        let some = simulate(&model, &inputs, 10, 3).unwrap();
+        assert_eq!(some.rate, 100.0 / 3.0);
+        assert_eq!(some.displacement[0].len(), (10..1000).step_by(3).count());
+        assert_eq!(some.displacement[0][1], all.displacement[0][13]);
+        let mut wrong = inputs.clone();
+        wrong.displacement.push(vec![0.0; 1000]);
+        wrong.velocity.push(vec![0.0; 1000]);
+        assert!(matches!(
+            simulate(&model, &wrong, 0, 1),
+            Err(SimulationError::InputCount { .. })
+        ));
+        // Negative damping: no warm-up ends.
+        assert_eq!(warm_up(&one_dof(1.0, -1.0, 100.0, 0.0)).unwrap(), None);
+    }
+}
