@@ -1,6 +1,6 @@
 //! SVG charts of the analyses, drawn with plotters' SVG backend, which writes text as SVG text
-//! elements, so no font files are needed: spectra and band values on log–log axes, and tornado
-//! charts of a parameter study.
+//! elements, so no font files are needed: spectra and band values on log–log axes, time
+//! histories on linear axes, and tornado charts of a parameter study.
 
 use anyhow::{Context, anyhow};
 use plotters::prelude::*;
@@ -94,6 +94,80 @@ pub fn log_log(
             };
             let drawn = match s.style {
                 Style::Line => chart.draw_series(LineSeries::new(visible, colour.stroke_width(2))),
+                Style::Dashed => {
+                    chart.draw_series(DashedLineSeries::new(visible, 8, 5, colour.stroke_width(2)))
+                }
+                Style::Markers => {
+                    chart.draw_series(visible.map(move |p| Circle::new(p, 4, colour.filled())))
+                }
+            }
+            .map_err(|e| anyhow!("{e}"))?;
+            drawn.label(s.label.as_str()).legend(legend);
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(|e| anyhow!("{e}"))?;
+        root.present().map_err(|e| anyhow!("{e}"))?;
+    }
+    Ok(svg)
+}
+
+/// A chart of `series` against time on linear axes (accelerations, cc(t)).
+pub fn linear(
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+) -> anyhow::Result<String> {
+    let points = || {
+        series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+    };
+    let (x0, x1) = points().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+        (a.min(p.0), b.max(p.0))
+    });
+    let (y0, y1) = points().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+        (a.min(p.1), b.max(p.1))
+    });
+    if x0.partial_cmp(&x1) != Some(std::cmp::Ordering::Less) {
+        return Err(anyhow!("nothing to plot: fewer than two times"));
+    }
+    let pad = ((y1 - y0) * 0.05).max(1e-12);
+    let (y0, y1) = (y0 - pad, y1 + pad);
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| anyhow!("{e}"))?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 18))
+            .margin(12)
+            .x_label_area_size(45)
+            .y_label_area_size(80)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(|e| anyhow!("{e}"))?;
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .y_desc(y_label)
+            .draw()
+            .map_err(|e| anyhow!("{e}"))?;
+        for (i, s) in series.iter().enumerate() {
+            let colour = color(i);
+            let visible = s
+                .points
+                .iter()
+                .copied()
+                .filter(|p| p.0.is_finite() && p.1.is_finite());
+            let legend = move |(x, y): (i32, i32)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+            };
+            let drawn = match s.style {
+                Style::Line => chart.draw_series(LineSeries::new(visible, colour.stroke_width(1))),
                 Style::Dashed => {
                     chart.draw_series(DashedLineSeries::new(visible, 8, 5, colour.stroke_width(2)))
                 }
@@ -219,5 +293,26 @@ mod tests {
         ];
         let svg = tornado("ride", "change (%)", &bars).unwrap();
         assert!(svg.contains("m_c") && svg.contains("x46") && svg.contains("<rect"));
+    }
+
+    #[test]
+    fn time_charts_hold_their_series_and_refuse_a_single_time() {
+        let series = [Series {
+            label: "body_vertical".into(),
+            points: (0..100)
+                .map(|n| (n as f64 * 0.01, (n as f64).sin()))
+                .collect(),
+            style: Style::Line,
+        }];
+        let svg = linear("acceleration", "time (s)", "acceleration (m/s²)", &series).unwrap();
+        for text in ["acceleration", "time (s)", "body_vertical"] {
+            assert!(svg.contains(text), "no {text}");
+        }
+        let single = [Series {
+            label: "x".into(),
+            points: vec![(1.0, 1.0)],
+            style: Style::Line,
+        }];
+        assert!(linear("t", "x", "y", &single).is_err());
     }
 }

@@ -8,6 +8,7 @@ pub mod models;
 pub mod modes;
 pub mod ride;
 pub mod sensitivity;
+pub mod simulate;
 
 use std::path::{Path, PathBuf};
 use std::str::FromStr;

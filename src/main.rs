@@ -32,6 +32,9 @@ enum Command {
     Ride(cli::ride::Args),
     /// One-at-a-time parameter study of the ride with exact elasticities and a ranking.
     Sensitivity(cli::sensitivity::Args),
+    /// A run in time over one seeded track realisation: rms, ISO 2631-1 a_w, MTVV, VDV,
+    /// Sperling's Wz and the EN 12299 N_MV by the standard's method.
+    Simulate(cli::simulate::Args),
 }
 
 fn main() -> ExitCode {
@@ -57,6 +60,7 @@ fn main() -> ExitCode {
         Command::Modes(args) => cli::modes::run(&args),
         Command::Ride(args) => cli::ride::run(&args),
         Command::Sensitivity(args) => cli::sensitivity::run(&args),
+        Command::Simulate(args) => cli::simulate::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,9 +1,9 @@
 //! The `railride` command line as a user runs it: outputs of `models`, `matrices` and `modes`,
-//! and exit code 2 with a one-line message for bad input.
+//! `simulate`, and exit code 2 with a one-line message for bad input.
 
 #[path = "support/cli.rs"]
 mod support;
-use support::{json, stdout, usage_error};
+use support::{json, run_error, stdout, usage_error};
 
 #[test]
 fn matrices_json_has_the_documented_shape() {
@@ -246,4 +246,65 @@ fn models_lists_ranges_groups_places_and_reports() {
         text.contains("> 0 kg") && text.contains("≥ 0 N/m"),
         "{text}"
     );
+}
+
+#[test]
+fn simulate_reports_the_record_beside_the_psd_and_repeats_with_its_seed() {
+    // A short, coarse run, for the speed of the test build.
+    let args = ["simulate", "--duration", "20", "--rate", "50", "--json"];
+    let v = json(&args);
+    assert_eq!(v["model"], "rajdhani37");
+    assert_eq!(v["seed"], 1);
+    assert_eq!(v["band_hz"][1].as_f64(), Some(25.0));
+    assert!(v["warm_up_s"].as_f64().unwrap() > 10.0);
+    for (name, o) in v["outputs"].as_object().unwrap() {
+        for key in [
+            "rms",
+            "rms_psd",
+            "a_w",
+            "mtvv",
+            "vdv",
+            "crest_factor",
+            "sperling_wz",
+        ] {
+            let x = o[key].as_f64().unwrap();
+            assert!(x > 0.0 && x.is_finite(), "{name}.{key} = {x}");
+        }
+    }
+    let body = &v["en12299"]["body"];
+    assert_eq!(body["complete"], false);
+    assert!(body["n_mv"][0].as_f64().unwrap() > 0.0);
+    assert_eq!(json(&args), v, "the same seed gives the same run");
+    let other = json(&[
+        "simulate",
+        "--duration",
+        "20",
+        "--rate",
+        "50",
+        "--seed",
+        "2",
+        "--json",
+    ]);
+    assert_ne!(other["outputs"], v["outputs"]);
+    let text = stdout(&["simulate", "--duration", "20", "--rate", "50"]);
+    assert!(text.contains("EN 12299 mean comfort N_MV"), "{text}");
+    assert!(text.contains("not the standard's figure"), "{text}");
+    for bad in [
+        &["simulate", "--duration", "0"][..],
+        &["simulate", "--duration", "-3"],
+        &["simulate", "--rate", "1"],
+        &["simulate", "--seed", "x"],
+    ] {
+        usage_error(bad);
+    }
+    let refused = run_error(&[
+        "simulate",
+        "--speed",
+        "300",
+        "--duration",
+        "5",
+        "--rate",
+        "20",
+    ]);
+    assert!(refused.contains("unstable"), "{refused}");
 }

@@ -79,6 +79,8 @@ fn every_commands_json_for_every_model_is_complete() {
         "--json",
     ]);
     assert_complete(&["ride", "--track", "erri:high", "--points", "100", "--json"]);
+    // A short, coarse run in time (the simulation's cost in the test build).
+    assert_complete(&["simulate", "--duration", "10", "--rate", "20", "--json"]);
 }
 
 #[test]

@@ -386,8 +386,8 @@ impl fmt::Display for SperlingGrade {
 /// rms accelerations in m/s² of a stationary PSD.
 ///
 /// This is not the standard method, which takes the 95th percentile of 5-second rms values of
-/// time histories; EN 12299 also weights x and y with Wd and z with Wb (Wb is not provided here, so
-/// a Wk-weighted a_wz makes the estimate rougher still). Report it as an estimate.
+/// time histories (`railride simulate`, [`crate::signal::mean_comfort`]); EN 12299 also weights z
+/// with Wb, where the estimate takes ISO 2631-1's Wk-weighted a_wz. Report it as an estimate.
 pub fn n_mv_estimate(a_wx: f64, a_wy: f64, a_wz: f64) -> f64 {
     6.0 * (a_wx * a_wx + a_wy * a_wy + a_wz * a_wz).sqrt()
 }

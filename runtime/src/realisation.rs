@@ -8,7 +8,9 @@
 //! the seed, one set of phases per track component (vertical, lateral). Input k of direction d,
 //! delayed by τ_k behind the foremost input of d, sees
 //!
-//!     u_k(t) = Σ_j A_j·cos(2π·f_j·(t − τ_k) + φ_j),  u̇_k(t) = −Σ_j 2π·f_j·A_j·sin(…),
+//! ```text
+//! u_k(t) = Σ_j A_j·cos(2π·f_j·(t − τ_k) + φ_j),  u̇_k(t) = −Σ_j 2π·f_j·A_j·sin(…),
+//! ```
 //!
 //! evaluated for all samples at once by one inverse real FFT per input, so the delays between
 //! axles are exact (no interpolation of a sampled profile) and u̇ is the exact derivative. The

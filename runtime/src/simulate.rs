@@ -13,9 +13,12 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use crate::Direction;
+use crate::comfort::Weighting;
 use crate::model::{Matrices, MatrixError};
 use crate::modes::{self, ModeError, Stability};
 use crate::realisation::TrackInputs;
+use crate::signal::{self, ComfortBlock, WeightedFigures, weighted_figures};
 
 /// Why a simulation could not be run.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -183,6 +186,197 @@ pub fn simulate(
         }
     }
     Ok(out)
+}
+
+/// The rate of the simulation's steps relative to its records: the first-order hold then
+/// attenuates the highest frequency of a record (half its rate) by sinc²(1/10), 3 %, and the
+/// car body's band (below 20 Hz at 200 Hz) by less than 0.2 %.
+pub const STEPS_PER_SAMPLE: usize = 5;
+
+/// The lowest frequency of the track realisations, Hz: that of the ride analysis.
+pub const BAND_START: f64 = 0.5;
+
+/// A simulated run of a model over one realisation of a track, with the time-domain figures of
+/// every output and the EN 12299 mean comfort of every place.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimulatedRide {
+    /// The record's rate, Hz, and the realisation's band (fmin, fmax), Hz.
+    pub rate: f64,
+    pub band: (f64, f64),
+    /// The discarded start from rest, s (see [`warm_up`]).
+    pub warm_up: f64,
+    pub seed: u64,
+    /// The accelerations of the outputs over the record, m/s².
+    pub response: TimeResponse,
+    pub outputs: Vec<SimulatedOutput>,
+    pub places: Vec<SimulatedPlace>,
+}
+
+/// The figures of one output's simulated acceleration.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimulatedOutput {
+    /// The rms of the record, m/s², and the rms the PSD predicts over the same band and
+    /// frequency grid.
+    pub rms: f64,
+    pub rms_psd: f64,
+    /// The ISO 2631-1 weighting used (Wk vertical, Wd lateral) and the figures of the weighted
+    /// record.
+    pub weighting: Weighting,
+    pub weighted: WeightedFigures,
+    /// Sperling's Wz from the record's Welch PSD.
+    pub sperling_wz: f64,
+}
+
+/// The EN 12299 mean comfort of one place (its vertical output weighted by Wb, its lateral one by
+/// Wd, no longitudinal one: x = 0).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SimulatedPlace {
+    pub blocks: Vec<ComfortBlock>,
+    /// The mean of the blocks' N_MV.
+    pub n_mv_mean: f64,
+    /// `ride`'s estimate 6·√(a_wy² + a_wz²) from the PSD's ISO 2631-1 weighted rms over the same
+    /// band, to compare.
+    pub n_mv_estimate: f64,
+}
+
+/// Simulates `model` at speed V (m/s) over `duration` s of one realisation of `track` drawn
+/// from `seed`, recorded at `rate` Hz after the warm-up, and analyses the record; the
+/// realisation spans [`BAND_START`] to min(100 Hz, rate/2).
+pub fn simulated_ride(
+    model: &crate::Model,
+    speed: f64,
+    track: &crate::spectra::TrackSpectrum,
+    duration: f64,
+    seed: u64,
+    rate: f64,
+) -> Result<SimulatedRide, SimulatedRideError> {
+    use crate::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
+    let info = model.info();
+    let matrices = model.matrices();
+    let temporal = track.at_speed(speed)?;
+    let geometry = InputGeometry::of(info, &matrices, speed)?;
+    // Refuses a vehicle that is not stable before any work: its run never settles.
+    let response = FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail)
+        .map_err(|e| e.named(info))?;
+    let warm = warm_up(&matrices)?.unwrap_or(0.0);
+    let step_rate = rate * STEPS_PER_SAMPLE as f64;
+    let band = (BAND_START, (rate / 2.0).min(100.0));
+    let samples = ((warm + duration) * step_rate).ceil() as usize;
+    let skip = (warm * step_rate).ceil() as usize;
+    let inputs = crate::realisation::track_inputs(
+        &geometry, &temporal, band.0, band.1, step_rate, samples, seed,
+    )?;
+    let record = simulate(&matrices, &inputs, skip, STEPS_PER_SAMPLE)?;
+    // The prediction on the realisation's own grid, so that both sum the same components.
+    let spacing = step_rate / samples as f64;
+    let grid: Vec<f64> = (1..=samples / 2)
+        .map(|j| j as f64 * spacing)
+        .filter(|f| (band.0..=band.1).contains(f))
+        .collect();
+    let predicted = response
+        .sweep(&grid)
+        .map_err(|e| e.named(info))?
+        .acceleration_psd(&temporal)?;
+    let segment = ((10.0 * rate) as usize).min(record.acceleration[0].len());
+    // The ISO 2631-1 weighted rms each output's PSD predicts, for the N_MV estimate.
+    let psd_weighted: Vec<f64> = info
+        .outputs
+        .iter()
+        .enumerate()
+        .map(|(o, output)| {
+            let w = Weighting::for_direction(output.direction);
+            let sum: f64 = grid
+                .iter()
+                .zip(predicted.output(o))
+                .map(|(&f, g)| w.magnitude(f).powi(2) * g)
+                .sum();
+            (sum * spacing).sqrt()
+        })
+        .collect();
+    let mut outputs = Vec::new();
+    for (o, output) in info.outputs.iter().enumerate() {
+        let a = &record.acceleration[o];
+        let weighting = Weighting::for_direction(output.direction);
+        let weighted =
+            weighted_figures(&signal::weighted(a, record.rate, weighting)?, record.rate)?;
+        let (f, psd) = signal::welch(a, record.rate, segment)?;
+        let (f, psd) = (&f[1..], &psd[1..]);
+        let sampled = crate::bands::SampledPsd::new(f, psd)?;
+        outputs.push(SimulatedOutput {
+            rms: (a.iter().map(|v| v * v).sum::<f64>() / a.len() as f64).sqrt(),
+            rms_psd: (predicted.output(o).iter().sum::<f64>() * spacing).sqrt(),
+            weighting,
+            weighted,
+            sperling_wz: crate::comfort::sperling_index(&sampled, output.direction),
+        });
+    }
+    let mut places = Vec::new();
+    for place in info.declarations.places {
+        let of = |direction: Direction, weighting: Weighting| {
+            place
+                .outputs
+                .iter()
+                .find(|&&o| info.outputs[o].direction == direction)
+                .map(|&o| signal::weighted(&record.acceleration[o], record.rate, weighting))
+                .transpose()
+        };
+        let zero = vec![0.0; record.acceleration[0].len()];
+        let y = of(Direction::Lateral, Weighting::Wd)?.unwrap_or_else(|| zero.clone());
+        let z = of(Direction::Vertical, Weighting::Wb)?.unwrap_or(zero);
+        let blocks = signal::mean_comfort(None, &y, &z, record.rate)?;
+        let n_mv_mean = blocks.iter().map(|b| b.n_mv).sum::<f64>() / blocks.len() as f64;
+        let estimated = |direction: Direction| {
+            place
+                .outputs
+                .iter()
+                .find(|&&o| info.outputs[o].direction == direction)
+                .map_or(0.0, |&o| psd_weighted[o])
+        };
+        let n_mv_estimate = crate::comfort::n_mv_estimate(
+            0.0,
+            estimated(Direction::Lateral),
+            estimated(Direction::Vertical),
+        );
+        places.push(SimulatedPlace {
+            blocks,
+            n_mv_mean,
+            n_mv_estimate,
+        });
+    }
+    Ok(SimulatedRide {
+        rate: record.rate,
+        band,
+        warm_up: warm,
+        seed,
+        response: record,
+        outputs,
+        places,
+    })
+}
+
+/// Why a simulated ride could not be run.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SimulatedRideError {
+    #[error(transparent)]
+    Simulation(#[from] SimulationError),
+    #[error(transparent)]
+    Response(#[from] crate::response::ResponseError),
+    #[error(transparent)]
+    Spectrum(#[from] crate::spectra::SpectrumError),
+    #[error(transparent)]
+    Realisation(#[from] crate::realisation::RealisationError),
+    #[error(transparent)]
+    Signal(#[from] signal::SignalError),
+    #[error(transparent)]
+    Band(#[from] crate::bands::BandError),
+}
+
+impl SimulatedRideError {
+    /// Whether the run was refused because the vehicle is not stable.
+    pub fn is_not_stable(&self) -> bool {
+        matches!(self, SimulatedRideError::Response(e) if e.is_not_stable())
+    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,303 @@
+//! `railride simulate`: a run of the vehicle over one seeded realisation of the track, in time,
+//! as an accelerometer on the floor would record it; per output the rms of the record beside
+//! the rms the PSD predicts, the ISO 2631-1 figures, Sperling's Wz, and per place the EN 12299
+//! mean comfort N_MV by the standard's method beside `ride`'s estimate.
+
+use std::collections::BTreeMap;
+use std::fmt;
+use std::path::Path;
+
+use railride::runtime::ModelInfo;
+use railride::runtime::signal::{COMFORT_WINDOW, running_rms, weighted};
+use railride::runtime::simulate::{SimulatedRide, simulated_ride};
+use serde::Serialize;
+
+use super::{
+    Failure, KMH, ModelArgs, OutputArgs, RunArgs, analysis_failure, apply_speed, load_model,
+    positive, write_file,
+};
+use crate::charts::{self, Series, Style};
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    model: ModelArgs,
+    #[command(flatten)]
+    run: RunArgs,
+    /// Length of the record, s, after a warm-up from rest that is discarded (its length is
+    /// ln(10⁶) over the slowest mode's decay rate, printed).
+    #[arg(long, value_name = "S", default_value_t = 300.0, value_parser = positive,
+          allow_negative_numbers = true)]
+    duration: f64,
+    /// Seed of the track realisation: the same seed gives the same run.
+    #[arg(long, value_name = "N", default_value_t = 1)]
+    seed: u64,
+    /// Rate of the recorded time histories, Hz; the simulation steps five times as fast and
+    /// the track holds frequencies from 0.5 Hz to min(100 Hz, rate/2).
+    #[arg(long, value_name = "HZ", default_value_t = 200.0, value_parser = positive,
+          allow_negative_numbers = true)]
+    rate: f64,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+pub fn run(args: &Args) -> Result<(), Failure> {
+    let mut model = load_model(&args.model)?;
+    let speed = apply_speed(&mut model, &args.run.speed)?;
+    if args.rate < 2.0 {
+        return Err(Failure::Usage(format!(
+            "--rate {} Hz: the record must hold the 0.5 Hz start of the track's band, so at least 2 Hz",
+            args.rate
+        )));
+    }
+    let dir = args.output.folder()?;
+    let info = model.info();
+    let run = simulated_ride(
+        &model,
+        speed,
+        &args.run.track,
+        args.duration,
+        args.seed,
+        args.rate,
+    )
+    // A vehicle that is not stable has no run to record: its response grows without bound.
+    .map_err(|e| analysis_failure(format!("simulation of {}", info.name), e, false))?;
+    let report = SimulateReport::of(info, speed, args, &run);
+    if let Some(dir) = dir {
+        write_files(dir, info, &run)?;
+    }
+    args.output.print(&report)
+}
+
+/// The JSON of `simulate --json`; its text form is the report `simulate` prints.
+#[derive(Serialize)]
+struct SimulateReport {
+    model: &'static str,
+    speed_kmh: f64,
+    track: String,
+    track_description: String,
+    seed: u64,
+    duration_s: f64,
+    rate_hz: f64,
+    /// The frequencies the track realisation holds, Hz.
+    band_hz: [f64; 2],
+    /// The discarded start from rest, s.
+    warm_up_s: f64,
+    outputs: BTreeMap<&'static str, OutputJson>,
+    en12299: BTreeMap<&'static str, PlaceJson>,
+}
+
+#[derive(Serialize)]
+struct OutputJson {
+    direction: &'static str,
+    /// The rms acceleration of the record, m/s².
+    rms: f64,
+    /// The rms the PSD predicts over the same band, m/s².
+    rms_psd: f64,
+    /// The ISO 2631-1 weighting of the following figures.
+    weighting: &'static str,
+    a_w: f64,
+    mtvv: f64,
+    /// m/s^1.75.
+    vdv: f64,
+    crest_factor: f64,
+    sperling_wz: f64,
+}
+
+#[derive(Serialize)]
+struct PlaceJson {
+    /// N_MV of each 5-minute block (the standard method).
+    n_mv: Vec<f64>,
+    n_mv_mean: f64,
+    /// Whether the blocks are whole 5-minute blocks; a shorter record gives one value over all
+    /// of it, which is not the standard's figure.
+    complete: bool,
+    /// What the x (longitudinal) term is: the models have no longitudinal output.
+    x: &'static str,
+    /// `ride`'s estimate from the PSD over the same band.
+    n_mv_estimate: f64,
+}
+
+impl SimulateReport {
+    fn of(info: &ModelInfo, speed: f64, args: &Args, run: &SimulatedRide) -> SimulateReport {
+        let outputs = info
+            .outputs
+            .iter()
+            .zip(&run.outputs)
+            .map(|(o, s)| {
+                (
+                    o.name,
+                    OutputJson {
+                        direction: o.direction.word(),
+                        rms: s.rms,
+                        rms_psd: s.rms_psd,
+                        weighting: s.weighting.as_str(),
+                        a_w: s.weighted.a_w,
+                        mtvv: s.weighted.mtvv,
+                        vdv: s.weighted.vdv,
+                        crest_factor: s.weighted.crest_factor,
+                        sperling_wz: s.sperling_wz,
+                    },
+                )
+            })
+            .collect();
+        let en12299 = info
+            .declarations
+            .places
+            .iter()
+            .zip(&run.places)
+            .map(|(p, s)| {
+                (
+                    p.name,
+                    PlaceJson {
+                        n_mv: s.blocks.iter().map(|b| b.n_mv).collect(),
+                        n_mv_mean: s.n_mv_mean,
+                        complete: s.blocks.iter().all(|b| b.complete),
+                        x: "no longitudinal output: a_XP95 = 0",
+                        n_mv_estimate: s.n_mv_estimate,
+                    },
+                )
+            })
+            .collect();
+        SimulateReport {
+            model: info.name,
+            speed_kmh: speed * KMH,
+            track: args.run.track.to_string(),
+            track_description: args.run.track.describe(),
+            seed: run.seed,
+            duration_s: args.duration,
+            rate_hz: run.rate,
+            band_hz: [run.band.0, run.band.1],
+            warm_up_s: run.warm_up,
+            outputs,
+            en12299,
+        }
+    }
+}
+
+impl fmt::Display for SimulateReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "{} at {:.1} km/h on {}: {:.0} s simulated at {} Hz, seed {}",
+            self.model, self.speed_kmh, self.track, self.duration_s, self.rate_hz, self.seed
+        )?;
+        writeln!(f, "track: {}", self.track_description)?;
+        writeln!(
+            f,
+            "realisation {:.1}–{:.1} Hz; warm-up from rest {:.1} s, discarded\n",
+            self.band_hz[0], self.band_hz[1], self.warm_up_s
+        )?;
+        writeln!(
+            f,
+            "{:<24} {:>10} {:>10} {:>4} {:>9} {:>9} {:>10} {:>6} {:>6}",
+            "output", "rms", "rms (PSD)", "W", "a_w", "MTVV", "VDV", "crest", "Wz"
+        )?;
+        writeln!(
+            f,
+            "{:<24} {:>10} {:>10} {:>4} {:>9} {:>9} {:>10} {:>6} {:>6}",
+            "", "m/s²", "m/s²", "", "m/s²", "m/s²", "m/s^1.75", "", ""
+        )?;
+        for (name, o) in &self.outputs {
+            writeln!(
+                f,
+                "{name:<24} {:>10.4} {:>10.4} {:>4} {:>9.4} {:>9.4} {:>10.4} {:>6.2} {:>6.2}",
+                o.rms, o.rms_psd, o.weighting, o.a_w, o.mtvv, o.vdv, o.crest_factor, o.sperling_wz
+            )?;
+        }
+        if !self.en12299.is_empty() {
+            writeln!(
+                f,
+                "\nEN 12299 mean comfort N_MV (standard method: 95th percentiles of 5-s rms, Wd lateral, Wb vertical, no longitudinal output so a_XP95 = 0)"
+            )?;
+            for (place, p) in &self.en12299 {
+                let blocks: Vec<String> = p.n_mv.iter().map(|v| format!("{v:.3}")).collect();
+                let whole = if p.complete {
+                    ""
+                } else {
+                    " (record shorter than 5 minutes: one value over all of it, not the standard's figure)"
+                };
+                writeln!(
+                    f,
+                    "{place:<16} per block {}, mean {:.3}{whole}; ride's estimate from the PSD {:.3}",
+                    blocks.join(", "),
+                    p.n_mv_mean,
+                    p.n_mv_estimate
+                )?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// acceleration.csv (time_s, one column per output), an acceleration chart per output and a
+/// cc(t) chart per place.
+fn write_files(dir: &Path, info: &ModelInfo, run: &SimulatedRide) -> Result<(), Failure> {
+    let r = &run.response;
+    let samples = r.acceleration.first().map_or(0, Vec::len);
+    let time = |n: usize| n as f64 / r.rate;
+    let mut csv = super::ride::csv_writer();
+    let mut header = vec!["time_s".to_string()];
+    header.extend(info.outputs.iter().map(|o| format!("{}_m_s2", o.name)));
+    csv.write_record(&header).map_err(anyhow::Error::from)?;
+    for n in 0..samples {
+        let mut row = vec![format!("{}", time(n))];
+        row.extend(r.acceleration.iter().map(|a| format!("{:e}", a[n])));
+        csv.write_record(&row).map_err(anyhow::Error::from)?;
+    }
+    let bytes = csv.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
+    write_file(dir, "acceleration.csv", &bytes)?;
+    for (o, output) in info.outputs.iter().enumerate() {
+        let series = [Series {
+            label: output.name.to_string(),
+            points: (0..samples)
+                .map(|n| (time(n), r.acceleration[o][n]))
+                .collect(),
+            style: Style::Line,
+        }];
+        let chart = charts::linear(
+            &format!("{} acceleration, seed {}", output.name, run.seed),
+            "time (s)",
+            "acceleration (m/s²)",
+            &series,
+        )?;
+        write_file(
+            dir,
+            &format!("acceleration_{}.svg", output.name),
+            chart.as_bytes(),
+        )?;
+    }
+    for place in info.declarations.places {
+        let mut series = Vec::new();
+        for &o in place.outputs {
+            let output = &info.outputs[o];
+            let weighting = match output.direction {
+                railride::runtime::Direction::Vertical => railride::runtime::comfort::Weighting::Wb,
+                railride::runtime::Direction::Lateral => railride::runtime::comfort::Weighting::Wd,
+            };
+            let w = weighted(&r.acceleration[o], r.rate, weighting).map_err(anyhow::Error::from)?;
+            let cc = running_rms(&w, r.rate, COMFORT_WINDOW).map_err(anyhow::Error::from)?;
+            let start = COMFORT_WINDOW - 1.0 / r.rate;
+            series.push(Series {
+                label: format!("cc {} ({})", output.name, weighting.as_str()),
+                points: cc
+                    .iter()
+                    .enumerate()
+                    .map(|(n, &v)| (start + time(n), v))
+                    .collect(),
+                style: Style::Line,
+            });
+        }
+        let chart = charts::linear(
+            &format!(
+                "EN 12299 continuous comfort cc(t) at {}, seed {}",
+                place.name, run.seed
+            ),
+            "time (s)",
+            "5-s rms of the weighted acceleration (m/s²)",
+            &series,
+        )?;
+        write_file(dir, &format!("cc_{}.svg", place.name), chart.as_bytes())?;
+    }
+    Ok(())
+}
