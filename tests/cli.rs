@@ -260,7 +260,7 @@ fn simulate_reports_the_record_beside_the_psd_and_repeats_with_its_seed() {
     for (name, o) in v["outputs"].as_object().unwrap() {
         for key in [
             "rms",
-            "rms_psd",
+            "rms_from_psd",
             "a_w",
             "mtvv",
             "vdv",

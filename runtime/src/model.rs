@@ -293,7 +293,7 @@ pub enum MatrixError {
 }
 
 impl MatrixError {
-    /// The message with the rows and columns named from `info`: "C[y][y] is inf, …".
+    /// The message with the rows and columns named from `info`: "C\[y\]\[y\] is inf, …".
     pub fn describe(&self, info: &ModelInfo) -> String {
         match self {
             MatrixError::NotFinite {

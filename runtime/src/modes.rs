@@ -158,7 +158,7 @@ pub struct Mode {
     /// How many modes of its subsystem share this eigenvalue (to [`REPEATED`]): 1 for a simple
     /// one, 2 for the pitch of rajdhani37's two identical bogie frames. The shapes of repeated
     /// modes are any basis of their common space; they are given as the one that moves the
-    /// fewest coordinates (see [`localised`]). Equal eigenvalues of two subsystems that nothing
+    /// fewest coordinates (Gauss–Jordan elimination with complete pivoting on the energy-weighted shapes). Equal eigenvalues of two subsystems that nothing
     /// couples are counted apart.
     pub multiplicity: usize,
 }

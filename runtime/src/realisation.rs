@@ -60,8 +60,29 @@ pub struct TrackInputs {
     pub displacement: Vec<Vec<f64>>,
     /// u̇_k(t_n), m/s.
     pub velocity: Vec<Vec<f64>>,
-    /// The number of harmonic components of each track component.
-    pub components: usize,
+    /// The harmonic components the records are made of.
+    pub harmonics: Harmonics,
+}
+
+/// The harmonic components of a realisation: each track component d is
+/// z_d(t) = Σ_j 2·Re(Z_dj·e^{2πi·f_j·t}), f_j = bins(j)·rate/samples, so Z_dj = A_j/2·e^{iφ_j}.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Harmonics {
+    /// The grid index j of each component: f_j = j·rate/samples, below the Nyquist frequency.
+    pub bins: Vec<usize>,
+    pub frequencies: Vec<f64>,
+    /// Z_dj of each direction, in the order of `bins`.
+    pub amplitudes: Vec<(Direction, Vec<Complex64>)>,
+}
+
+impl Harmonics {
+    /// The complex amplitudes of direction `d`.
+    pub fn of(&self, d: Direction) -> &[Complex64] {
+        self.amplitudes
+            .iter()
+            .find(|(direction, _)| *direction == d)
+            .map_or(&[], |(_, z)| z)
+    }
 }
 
 /// SplitMix64 (Steele, Lea and Flood 2014): a small generator whose sequence for a seed is
@@ -98,7 +119,8 @@ pub fn track_inputs(
         return Err(RealisationError::BadBand { fmin, fmax, rate });
     }
     let step = rate / samples.max(1) as f64;
-    let bins: Vec<usize> = (1..=samples / 2)
+    // Below the Nyquist frequency: a component there would have no phase of its own.
+    let bins: Vec<usize> = (1..samples.div_ceil(2))
         .filter(|&j| (fmin..=fmax).contains(&(j as f64 * step)))
         .collect();
     if bins.is_empty() {
@@ -135,11 +157,6 @@ pub fn track_inputs(
         for (slot, &j) in bins.iter().enumerate() {
             spectrum[j] = coefficient(slot);
         }
-        // A Nyquist bin of an even record must be real; its component is cos(π·n + φ − …).
-        if samples.is_multiple_of(2) && bins.last() == Some(&(samples / 2)) {
-            let last = samples / 2;
-            spectrum[last] = Complex64::new(spectrum[last].re * 2.0, 0.0);
-        }
         inverse
             .process(&mut spectrum, &mut output)
             .expect("buffer lengths of the planned transform");
@@ -169,11 +186,27 @@ pub fn track_inputs(
         };
         velocity.push(transform(&derivative));
     }
+    let frequencies: Vec<f64> = bins.iter().map(|&j| j as f64 * step).collect();
+    let amplitudes = components
+        .into_iter()
+        .map(|(d, a, p)| {
+            let z = a
+                .iter()
+                .zip(&p)
+                .map(|(&a, &p)| Complex64::from_polar(0.5 * a, p))
+                .collect();
+            (d, z)
+        })
+        .collect();
     Ok(TrackInputs {
         rate,
         displacement,
         velocity,
-        components: bins.len(),
+        harmonics: Harmonics {
+            bins,
+            frequencies,
+            amplitudes,
+        },
     })
 }
 

@@ -1,23 +1,34 @@
-//! Simulation of a linear model M·q̈ + C·q̇ + K·q = Ku·u + Cu·u̇ in time, by the exact
-//! discretisation of its first-order system with a first-order hold of the inputs.
+//! Simulation of a linear model M·q̈ + C·q̇ + K·q = Ku·u + Cu·u̇ in time, from rest, two ways.
 //!
 //! With the state x = [q; q̇] and the inputs w = [u; u̇] (both known at every sample, u̇ exactly
 //! from the track realisation), ẋ = A·x + B·w with A = [[0, I], [−M⁻¹K, −M⁻¹C]] and
-//! B = [[0, 0], [M⁻¹Ku, M⁻¹Cu]]. Between samples w is taken as linear (first-order hold), so one
-//! step of Δt is exactly x_{n+1} = Φ·x_n + Γ₀·w_n + Γ₁·(w_{n+1} − w_n), with Φ = e^{AΔt},
-//! Γ₀ = ∫₀^Δt e^{Aσ} dσ·B and Γ₁ = (1/Δt)·∫₀^Δt (Δt − σ)·e^{Aσ} dσ·B, all three read off one
-//! matrix exponential of [[A, B, 0], [0, 0, I/Δt], [0, 0, 0]]·Δt (Van Loan). The scheme is
-//! unconditionally stable and exact for piecewise-linear inputs, whatever the stiffness of the
-//! model; its only error is the hold's between samples (a factor sinc²(f·Δt) on an input
-//! component of frequency f).
+//! B = [[0, 0], [M⁻¹Ku, M⁻¹Cu]].
+//!
+//! - [`simulate_modal`], used by `railride simulate`: in the modal basis x = Φ·η each mode is
+//!   η' = λ·η + g(t), and since the track inputs are sums of known harmonics, the step
+//!   η_{n+1} = e^{λΔt}·η_n + ∫₀^Δt e^{λ(Δt−s)}·g(t_n + s) ds is integrated in closed form, for
+//!   all steps of a mode by one inverse FFT: exact at any step, O(modes) per step plus the
+//!   FFTs. It needs the modal basis that the frequency response accepts.
+//! - [`simulate`], the fallback and the reference: the exact discretisation of the
+//!   first-order system with a first-order hold of w. Between samples w is taken as linear, so one
+//!   step of Δt is exactly x_{n+1} = Φ·x_n + Γ₀·w_n + Γ₁·(w_{n+1} − w_n), with Φ = e^{AΔt},
+//!   Γ₀ = ∫₀^Δt e^{Aσ} dσ·B and Γ₁ = (1/Δt)·∫₀^Δt (Δt − σ)·e^{Aσ} dσ·B, all three read off one
+//!   matrix exponential of [[A, B, 0], [0, 0, I/Δt], [0, 0, 0]]·Δt (Van Loan). The scheme is
+//!   unconditionally stable and exact for piecewise-linear inputs, whatever the stiffness of the
+//!   model; its only error is the hold's between samples (a factor sinc²(f·Δt) on an input
+//!   component of frequency f), so it steps [`STEPS_PER_SAMPLE`] times per recorded sample.
+
+use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
 
 use crate::Direction;
 use crate::comfort::Weighting;
 use crate::model::{Matrices, MatrixError};
 use crate::modes::{self, ModeError, Stability};
 use crate::realisation::TrackInputs;
+use crate::response::InputGeometry;
 use crate::signal::{self, ComfortBlock, WeightedFigures, weighted_figures};
 
 /// Why a simulation could not be run.
@@ -188,9 +199,243 @@ pub fn simulate(
     Ok(out)
 }
 
-/// The rate of the simulation's steps relative to its records: the first-order hold then
-/// attenuates the highest frequency of a record (half its rate) by sinc²(1/10), 3 %, and the
-/// car body's band (below 20 Hz at 200 Hz) by less than 0.2 %.
+/// A subsystem decomposed for the exact modal simulation: its eigenvalues, the projections of
+/// its inputs onto the modes (Φ⁻¹·B), its outputs' rows over the modes, and the direct part of
+/// its outputs' accelerations.
+struct ModalSystem {
+    values: Vec<Complex64>,
+    /// Φ⁻¹·[0; M⁻¹Ku] and Φ⁻¹·[0; M⁻¹Cu], modes × inputs.
+    beta0: DMatrix<Complex64>,
+    beta1: DMatrix<Complex64>,
+    /// Co·Φ_q and Co·Φ_v, outputs × modes.
+    co_q: DMatrix<Complex64>,
+    co_v: DMatrix<Complex64>,
+    /// Co·M⁻¹·Ku and Co·M⁻¹·Cu, outputs × inputs: the accelerations' direct part.
+    direct0: DMatrix<f64>,
+    direct1: DMatrix<f64>,
+    outputs: Vec<usize>,
+}
+
+impl ModalSystem {
+    /// The subsystem in its modal basis, or `None` where the basis is refused (its residual or
+    /// condition, as for the modal frequency response).
+    fn new(
+        subsystem: &crate::response::Subsystem,
+        eigen: &crate::linalg::Eigen,
+    ) -> Result<Option<ModalSystem>, SimulationError> {
+        use crate::linalg::{ComplexLu, one_norm};
+        use crate::response::{MAX_EIGEN_RESIDUAL, MAX_EIGENVECTOR_CONDITION};
+        let m = &subsystem.matrices;
+        let (n, r) = (m.m.nrows(), m.ku.ncols());
+        if eigen.residual > MAX_EIGEN_RESIDUAL {
+            return Ok(None);
+        }
+        let phi = &eigen.vectors;
+        let mut lu = ComplexLu::new(2 * n, 2 * r);
+        if !lu.factor(|i, j| phi[(i, j)]) {
+            return Ok(None);
+        }
+        let condition = one_norm(phi) * lu.inverse_one_norm_estimate();
+        if condition.is_nan() || condition > MAX_EIGENVECTOR_CONDITION {
+            return Ok(None);
+        }
+        let mass = modes::mass_lu(&m.m)?;
+        let singular = ModeError::SingularMass { coordinate: 0 };
+        let minv_ku = mass.solve(&m.ku).ok_or(singular.clone())?;
+        let minv_cu = mass.solve(&m.cu).ok_or(singular)?;
+        let mut beta = DMatrix::<Complex64>::zeros(2 * n, 2 * r);
+        for i in 0..n {
+            for k in 0..r {
+                beta[(n + i, k)] = Complex64::new(minv_ku[(i, k)], 0.0);
+                beta[(n + i, r + k)] = Complex64::new(minv_cu[(i, k)], 0.0);
+            }
+        }
+        lu.solve_in_place(beta.as_mut_slice(), 2 * r);
+        let co = m.co.map(|x| Complex64::new(x, 0.0));
+        Ok(Some(ModalSystem {
+            values: eigen.values.clone(),
+            beta0: beta.columns(0, r).into_owned(),
+            beta1: beta.columns(r, r).into_owned(),
+            co_q: &co * phi.rows(0, n),
+            co_v: &co * phi.rows(n, n),
+            direct0: &m.co * minv_ku,
+            direct1: &m.co * minv_cu,
+            outputs: subsystem.outputs.clone(),
+        }))
+    }
+
+    /// Adds this subsystem's responses to `out`, exactly: each mode η' = λ·η + g(t), from rest,
+    /// stepped by η_{n+1} = e^{λΔt}·η_n + ∫ e^{λ(Δt−s)}·g(t_n + s) ds, the integral summed over
+    /// the harmonics of g in closed form by one inverse FFT per mode, since the inputs are the
+    /// realisation's harmonics. Modes with Im λ < 0 are the conjugates of those with Im λ > 0 and
+    /// are counted through them.
+    fn add_responses(
+        &self,
+        geometry: &InputGeometry,
+        inputs: &TrackInputs,
+        skip: usize,
+        out: &mut TimeResponse,
+    ) {
+        let samples = inputs.displacement.first().map_or(0, Vec::len);
+        let step = 1.0 / inputs.rate;
+        let h = &inputs.harmonics;
+        let r = geometry.directions().len();
+        // U_kj = Z_{d(k)j}·e^{−iω_j·τ_k}, the spectrum of input k, and V_kj = iω_j·U_kj, that of
+        // its rate.
+        let spectra: Vec<Vec<Complex64>> = (0..r)
+            .map(|k| {
+                let z = h.of(geometry.directions()[k]);
+                let tau = geometry.delays()[k];
+                z.iter()
+                    .zip(&h.frequencies)
+                    .map(|(z, f)| z * Complex64::from_polar(1.0, -2.0 * PI * f * tau))
+                    .collect()
+            })
+            .collect();
+        let rates: Vec<Vec<Complex64>> = spectra
+            .iter()
+            .map(|u| {
+                u.iter()
+                    .zip(&h.frequencies)
+                    .map(|(u, f)| u * Complex64::new(0.0, 2.0 * PI * f))
+                    .collect()
+            })
+            .collect();
+        let bins = h.bins.len();
+        let (mut p, mut q) = (
+            vec![Complex64::default(); bins],
+            vec![Complex64::default(); bins],
+        );
+        let mut planner = rustfft::FftPlanner::<f64>::new();
+        let inverse = planner.plan_fft_inverse(samples);
+        let mut x = vec![Complex64::default(); samples];
+        let recorded = samples.saturating_sub(skip);
+        let (mut eta_re, mut eta_im) = (vec![0.0; recorded], vec![0.0; recorded]);
+        // e^{±iω_j·Δt} of every harmonic, the same for every mode.
+        let turns: Vec<Complex64> = h
+            .frequencies
+            .iter()
+            .map(|f| Complex64::from_polar(1.0, 2.0 * PI * f * step))
+            .collect();
+        for (mode, &lambda) in self.values.iter().enumerate() {
+            if lambda.im < 0.0 {
+                continue;
+            }
+            let weight = if lambda.im > 0.0 { 2.0 } else { 1.0 };
+            let decay = (lambda * step).exp();
+            // ∫₀^Δt e^{λ(Δt−s)}·e^{iν(t_n+s)} ds = e^{iν·t_n}·(e^{iνΔt} − e^{λΔt})/(iν − λ).
+            let kernel =
+                |nu: f64, turn: Complex64| (turn - decay) / (Complex64::new(0.0, nu) - lambda);
+            // The mode's forcing at +ω_j, P = Σ_k β₀·U + β₁·V, and at −ω_j, Q = Σ_k β₀·Ū + β₁·V̄
+            // (the input k along memory, for the vector units).
+            p.fill(Complex64::default());
+            q.fill(Complex64::default());
+            for (k, (u, v)) in spectra.iter().zip(&rates).enumerate() {
+                let (b0, b1) = (self.beta0[(mode, k)], self.beta1[(mode, k)]);
+                if b0 == Complex64::default() && b1 == Complex64::default() {
+                    continue;
+                }
+                for (((p, q), u), v) in p.iter_mut().zip(q.iter_mut()).zip(u).zip(v) {
+                    *p += b0 * u + b1 * v;
+                    *q += b0 * u.conj() + b1 * v.conj();
+                }
+            }
+            x.fill(Complex64::default());
+            for (slot, (&bin, &f)) in h.bins.iter().zip(&h.frequencies).enumerate() {
+                let w = 2.0 * PI * f;
+                let turn = turns[slot];
+                x[bin] = p[slot] * kernel(w, turn);
+                x[samples - bin] = q[slot] * kernel(-w, turn.conj());
+            }
+            inverse.process(&mut x);
+            // The recursion alone, then each output's share in passes along memory.
+            let mut eta = Complex64::default();
+            for (n, increment) in x.iter().enumerate() {
+                if n >= skip {
+                    let at = n - skip;
+                    (eta_re[at], eta_im[at]) = (eta.re, eta.im);
+                }
+                eta = decay * eta + increment;
+            }
+            for &o in &self.outputs {
+                let (cq, cv) = (self.co_q[(o, mode)], self.co_v[(o, mode)]);
+                for (series, c) in [
+                    (&mut out.displacement[o], cq),
+                    (&mut out.velocity[o], cv),
+                    (&mut out.acceleration[o], cv * lambda),
+                ] {
+                    // Re(c·η) = c.re·η.re − c.im·η.im.
+                    let (a, b) = (weight * c.re, -weight * c.im);
+                    for ((y, re), im) in series.iter_mut().zip(&eta_re).zip(&eta_im) {
+                        *y += a * re + b * im;
+                    }
+                }
+            }
+        }
+        // The accelerations' direct part Co·M⁻¹·(Ku·u + Cu·u̇).
+        for &o in &self.outputs {
+            for k in 0..r {
+                let (d0, d1) = (self.direct0[(o, k)], self.direct1[(o, k)]);
+                if d0 == 0.0 && d1 == 0.0 {
+                    continue;
+                }
+                let (u, v) = (&inputs.displacement[k], &inputs.velocity[k]);
+                for (at, a) in out.acceleration[o].iter_mut().enumerate() {
+                    *a += d0 * u[skip + at] + d1 * v[skip + at];
+                }
+            }
+        }
+    }
+}
+
+/// Simulates the model exactly in its modal basis, subsystem by subsystem (see
+/// the module documentation), under `inputs` whose harmonics are known, recording every
+/// sample from `skip` on; `None` when a subsystem's modal basis is refused.
+pub fn simulate_modal(
+    matrices: &Matrices,
+    geometry: &InputGeometry,
+    inputs: &TrackInputs,
+    skip: usize,
+) -> Result<Option<TimeResponse>, SimulationError> {
+    let (_, r, o) = matrices.check()?;
+    if inputs.displacement.len() != r {
+        return Err(SimulationError::InputCount {
+            model: r,
+            given: inputs.displacement.len(),
+        });
+    }
+    let samples = inputs.displacement.first().map_or(0, Vec::len);
+    let kept = samples.saturating_sub(skip);
+    let mut out = TimeResponse {
+        rate: inputs.rate,
+        displacement: vec![vec![0.0; kept]; o],
+        velocity: vec![vec![0.0; kept]; o],
+        acceleration: vec![vec![0.0; kept]; o],
+    };
+    for subsystem in crate::response::subsystems(matrices) {
+        if !subsystem.is_driven() {
+            continue;
+        }
+        let eigen = modes::state_eigen(&subsystem.matrices)?;
+        match ModalSystem::new(&subsystem, &eigen)? {
+            Some(system) => system.add_responses(geometry, inputs, skip, &mut out),
+            None => return Ok(None),
+        }
+    }
+    if let Some(sample) = out
+        .acceleration
+        .iter()
+        .chain(&out.displacement)
+        .find_map(|a| a.iter().position(|v| !v.is_finite()))
+    {
+        return Err(SimulationError::NotFinite { sample });
+    }
+    Ok(Some(out))
+}
+
+/// The steps per recorded sample of the first-order-hold simulation, where the exact modal one
+/// is refused: the hold then attenuates the highest frequency of a record (half its rate) by
+/// sinc²(1/10), 3 %, and the car body's band (below 20 Hz at 200 Hz) by less than 0.2 %.
 pub const STEPS_PER_SAMPLE: usize = 5;
 
 /// The lowest frequency of the track realisations, Hz: that of the ride analysis.
@@ -259,16 +504,38 @@ pub fn simulated_ride(
     let response = FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail)
         .map_err(|e| e.named(info))?;
     let warm = warm_up(&matrices)?.unwrap_or(0.0);
-    let step_rate = rate * STEPS_PER_SAMPLE as f64;
     let band = (BAND_START, (rate / 2.0).min(100.0));
-    let samples = ((warm + duration) * step_rate).ceil() as usize;
-    let skip = (warm * step_rate).ceil() as usize;
-    let inputs = crate::realisation::track_inputs(
-        &geometry, &temporal, band.0, band.1, step_rate, samples, seed,
-    )?;
-    let record = simulate(&matrices, &inputs, skip, STEPS_PER_SAMPLE)?;
+    // The record's samples, and before them at least the warm-up, in all a length whose
+    // factors are 2, 3 and 5 only, for the FFTs of the realisation and of the modes.
+    let recorded = (duration * rate).round().max(1.0) as usize;
+    let samples = fft_friendly(recorded + (warm * rate).ceil() as usize);
+    let skip = samples - recorded;
+    let warm = skip as f64 / rate;
+    let realise = |steps: usize| {
+        crate::realisation::track_inputs(
+            &geometry,
+            &temporal,
+            band.0,
+            band.1,
+            rate * steps as f64,
+            samples * steps,
+            seed,
+        )
+    };
+    let inputs = realise(1)?;
+    // Exact in the modal basis; where a basis is refused, the first-order hold at five steps
+    // per sample of the same realisation (the same harmonics on a finer time grid).
+    let record = match simulate_modal(&matrices, &geometry, &inputs, skip)? {
+        Some(record) => record,
+        None => simulate(
+            &matrices,
+            &realise(STEPS_PER_SAMPLE)?,
+            skip * STEPS_PER_SAMPLE,
+            STEPS_PER_SAMPLE,
+        )?,
+    };
     // The prediction on the realisation's own grid, so that both sum the same components.
-    let spacing = step_rate / samples as f64;
+    let spacing = rate / samples as f64;
     let grid: Vec<f64> = (1..=samples / 2)
         .map(|j| j as f64 * spacing)
         .filter(|f| (band.0..=band.1).contains(f))
@@ -354,6 +621,21 @@ pub fn simulated_ride(
     })
 }
 
+/// The smallest n' ≥ n whose prime factors are 2, 3 and 5 (an FFT of that length is fast).
+fn fft_friendly(n: usize) -> usize {
+    (n.max(1)..)
+        .find(|&m| {
+            let mut m = m;
+            for p in [2, 3, 5] {
+                while m % p == 0 {
+                    m /= p;
+                }
+            }
+            m == 1
+        })
+        .unwrap_or(n)
+}
+
 /// Why a simulated ride could not be run.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -406,7 +688,11 @@ mod tests {
             rate,
             displacement: vec![displacement],
             velocity: vec![velocity],
-            components: 1,
+            harmonics: crate::realisation::Harmonics {
+                bins: Vec::new(),
+                frequencies: Vec::new(),
+                amplitudes: Vec::new(),
+            },
         }
     }
 
@@ -492,5 +778,92 @@ mod tests {
         ));
         // Negative damping: no warm-up ends.
         assert_eq!(warm_up(&one_dof(1.0, -1.0, 100.0, 0.0)).unwrap(), None);
+    }
+
+    #[test]
+    fn the_modal_simulation_is_exact_for_harmonic_inputs() {
+        // One harmonic of a 1-DOF base excitation, stepped at only 20 samples per period: the
+        // modal recursion integrates it exactly, so the steady state is the frequency
+        // response to rounding.
+        let (m, c, k) = (400.0, 1500.0, 2.0e5);
+        let model = one_dof(m, c, k, c);
+        let (rate, samples, bin) = (100.0, 4000, 200);
+        let f = bin as f64 * rate / samples as f64;
+        let w = 2.0 * PI * f;
+        let z = num_complex::Complex64::from_polar(0.5, 0.3);
+        let geometry = InputGeometry::new(&[crate::Direction::Vertical], &[0.0], 10.0).unwrap();
+        let mut inputs = record(rate, samples, |t| {
+            let e = z * num_complex::Complex64::from_polar(2.0, w * t);
+            (e.re, (num_complex::Complex64::new(0.0, w) * e).re)
+        });
+        inputs.harmonics = crate::realisation::Harmonics {
+            bins: vec![bin],
+            frequencies: vec![f],
+            amplitudes: vec![(crate::Direction::Vertical, vec![z])],
+        };
+        let skip = 3000;
+        let response = simulate_modal(&model, &geometry, &inputs, skip)
+            .unwrap()
+            .unwrap();
+        let h = num_complex::Complex64::new(k, c * w)
+            / num_complex::Complex64::new(k - m * w * w, c * w);
+        for (i, q) in response.displacement[0].iter().enumerate() {
+            let t = (skip + i) as f64 / rate;
+            let exact = (h * z * num_complex::Complex64::from_polar(2.0, w * t)).re;
+            assert!((q - exact).abs() <= 1e-9 * h.norm(), "{q} vs {exact}");
+            let a = response.acceleration[0][i];
+            assert!((a + w * w * exact).abs() <= 1e-8 * w * w * h.norm(), "{a}");
+        }
+    }
+
+    #[test]
+    fn the_modal_simulation_equals_the_dense_one() {
+        // A two-mass model under a realisation: the exact modal recursion at 200 Hz against the
+        // first-order hold at 4 kHz, whose error is (ω·Δt)²/12 at most.
+        let model = Matrices {
+            m: DMatrix::from_diagonal(&DVector::from_vec(vec![400.0, 40.0])),
+            c: DMatrix::from_row_slice(2, 2, &[1500.0, -1500.0, -1500.0, 1550.0]),
+            k: DMatrix::from_row_slice(2, 2, &[2e4, -2e4, -2e4, 2e5]),
+            ku: DMatrix::from_row_slice(2, 1, &[0.0, 1.8e5]),
+            cu: DMatrix::from_row_slice(2, 1, &[0.0, 50.0]),
+            static_load: DVector::zeros(2),
+            co: DMatrix::from_row_slice(1, 2, &[1.0, 0.0]),
+            input_positions: vec![0.0],
+        };
+        let geometry = InputGeometry::new(&[crate::Direction::Vertical], &[0.0], 20.0).unwrap();
+        let track = "fra:4"
+            .parse::<crate::spectra::TrackSpectrum>()
+            .unwrap()
+            .at_speed(20.0)
+            .unwrap();
+        let (seconds, coarse, fine) = (40.0, 200.0, 4000.0);
+        let realise = |rate: f64| {
+            crate::realisation::track_inputs(
+                &geometry,
+                &track,
+                0.5,
+                10.0,
+                rate,
+                (seconds * rate) as usize,
+                3,
+            )
+            .unwrap()
+        };
+        let (slow, fast) = (realise(coarse), realise(fine));
+        let modal = simulate_modal(&model, &geometry, &slow, 2000)
+            .unwrap()
+            .unwrap();
+        let every = (fine / coarse) as usize;
+        let dense = simulate(&model, &fast, 2000 * every, every).unwrap();
+        let a = &modal.acceleration[0];
+        let b = &dense.acceleration[0];
+        assert_eq!(a.len(), b.len());
+        let rms = (b.iter().map(|v| v * v).sum::<f64>() / b.len() as f64).sqrt();
+        let worst = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        assert!(worst <= 1e-3 * rms, "{worst:e} of rms {rms:e}");
     }
 }

@@ -93,7 +93,7 @@ struct OutputJson {
     /// The rms acceleration of the record, m/s².
     rms: f64,
     /// The rms the PSD predicts over the same band, m/s².
-    rms_psd: f64,
+    rms_from_psd: f64,
     /// The ISO 2631-1 weighting of the following figures.
     weighting: &'static str,
     a_w: f64,
@@ -130,7 +130,7 @@ impl SimulateReport {
                     OutputJson {
                         direction: o.direction.word(),
                         rms: s.rms,
-                        rms_psd: s.rms_psd,
+                        rms_from_psd: s.rms_psd,
                         weighting: s.weighting.as_str(),
                         a_w: s.weighted.a_w,
                         mtvv: s.weighted.mtvv,
@@ -202,7 +202,14 @@ impl fmt::Display for SimulateReport {
             writeln!(
                 f,
                 "{name:<24} {:>10.4} {:>10.4} {:>4} {:>9.4} {:>9.4} {:>10.4} {:>6.2} {:>6.2}",
-                o.rms, o.rms_psd, o.weighting, o.a_w, o.mtvv, o.vdv, o.crest_factor, o.sperling_wz
+                o.rms,
+                o.rms_from_psd,
+                o.weighting,
+                o.a_w,
+                o.mtvv,
+                o.vdv,
+                o.crest_factor,
+                o.sperling_wz
             )?;
         }
         if !self.en12299.is_empty() {

@@ -1,0 +1,68 @@
+//! Benchmark of the time domain: 300 s of running for rajdhani37 (74 states, 8 inputs and
+//! their rates, 6 outputs, 60 000 recorded steps at 200 Hz after the warm-up) — the track
+//! realisation, the exact modal simulation, and the whole `simulate` analysis — beside the
+//! baseline in the same run: the dense discretised recursion x ← Φ·x + Γ₀·w + Γ₁·Δw at the same
+//! rate over the same realisation. One thread. Run with `cargo bench --bench simulate`.
+
+use std::hint::black_box;
+
+#[path = "support/timing.rs"]
+mod timing;
+use timing::{ms, time};
+
+use railride::models::rajdhani37;
+use railride::runtime::Model;
+use railride::runtime::realisation::track_inputs;
+use railride::runtime::response::InputGeometry;
+use railride::runtime::simulate::{simulate, simulate_modal, simulated_ride, warm_up};
+use railride::runtime::spectra::TrackSpectrum;
+
+fn main() {
+    let model = Model::new(&rajdhani37::DEFINITION);
+    let (info, matrices) = (model.info(), model.matrices());
+    let speed = model.speed().expect("rajdhani37 has a running speed");
+    let track = TrackSpectrum::default();
+    let temporal = track.at_speed(speed).unwrap();
+    let geometry = InputGeometry::of(info, &matrices, speed).unwrap();
+    let rate = 200.0;
+    let warm = warm_up(&matrices).unwrap().unwrap();
+    // 2^4·3·5^4 = 75 000 samples: the warm-up (66.8 s) and 300 s, an FFT-friendly length.
+    let samples = 75_000;
+    let skip = samples - 60_000;
+    assert!(skip as f64 / rate >= warm);
+    let (realise, _) = time(5, || {
+        black_box(track_inputs(&geometry, &temporal, 0.5, 100.0, rate, samples, 1).unwrap());
+    });
+    let inputs = track_inputs(&geometry, &temporal, 0.5, 100.0, rate, samples, 1).unwrap();
+    let (modal, _) = time(5, || {
+        black_box(simulate_modal(&matrices, &geometry, &inputs, skip).unwrap());
+    });
+    let (dense, _) = time(3, || {
+        black_box(simulate(&matrices, &inputs, skip, 1).unwrap());
+    });
+    let (whole, median) = time(5, || {
+        black_box(simulated_ride(&model, speed, &track, 300.0, 1, rate).unwrap());
+    });
+    println!("rajdhani37, 300 s at 200 Hz (75 000 steps with the warm-up), one thread:");
+    println!(
+        "track realisation (16 inverse FFTs):            {:8.1} ms",
+        ms(realise)
+    );
+    println!(
+        "exact modal simulation:                         {:8.1} ms",
+        ms(modal)
+    );
+    println!(
+        "baseline, dense discretised recursion:          {:8.1} ms",
+        ms(dense)
+    );
+    println!(
+        "ratio baseline / modal:                         {:8.2}",
+        dense.as_secs_f64() / modal.as_secs_f64()
+    );
+    println!(
+        "whole simulate analysis (realise, simulate, predict, weight, Welch, N_MV): min {:.1} ms, median {:.1} ms",
+        ms(whole),
+        ms(median)
+    );
+}
