@@ -53,6 +53,44 @@ fn log_range(values: impl Iterator<Item = f64>, margin: f64) -> Option<(f64, f64
     Some((lo / margin, hi * margin))
 }
 
+/// Draws `series` on `chart` (lines `width` pixels wide) with their legend, keeping the points
+/// that pass `shown`.
+fn draw<'a, DB: DrawingBackend + 'a, CT: CoordTranslate<From = (f64, f64)>>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    series: &[Series],
+    width: u32,
+    shown: impl Fn(&(f64, f64)) -> bool + Copy,
+) -> anyhow::Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    for (i, s) in series.iter().enumerate() {
+        let colour = color(i);
+        let visible = s.points.iter().copied().filter(shown);
+        let legend = move |(x, y): (i32, i32)| {
+            PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+        };
+        let drawn = match s.style {
+            Style::Line => chart.draw_series(LineSeries::new(visible, colour.stroke_width(width))),
+            Style::Dashed => {
+                chart.draw_series(DashedLineSeries::new(visible, 8, 5, colour.stroke_width(2)))
+            }
+            Style::Markers => {
+                chart.draw_series(visible.map(move |p| Circle::new(p, 4, colour.filled())))
+            }
+        }
+        .map_err(|e| anyhow!("{e}"))?;
+        drawn.label(s.label.as_str()).legend(legend);
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+        .map_err(|e| anyhow!("{e}"))?;
+    Ok(())
+}
+
 /// A chart of `series` on log–log axes; points with a non-positive coordinate are left out,
 /// since a logarithmic axis cannot show them.
 pub fn log_log(
@@ -82,34 +120,10 @@ pub fn log_log(
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .draw()
             .map_err(|e| anyhow!("{e}"))?;
-        for (i, s) in series.iter().enumerate() {
-            let colour = color(i);
-            let visible = s
-                .points
-                .iter()
-                .copied()
-                .filter(|&(a, b)| a > 0.0 && b > 0.0 && a.is_finite() && b.is_finite());
-            let legend = move |(x, y): (i32, i32)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-            };
-            let drawn = match s.style {
-                Style::Line => chart.draw_series(LineSeries::new(visible, colour.stroke_width(2))),
-                Style::Dashed => {
-                    chart.draw_series(DashedLineSeries::new(visible, 8, 5, colour.stroke_width(2)))
-                }
-                Style::Markers => {
-                    chart.draw_series(visible.map(move |p| Circle::new(p, 4, colour.filled())))
-                }
-            }
-            .map_err(|e| anyhow!("{e}"))?;
-            drawn.label(s.label.as_str()).legend(legend);
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(|e| anyhow!("{e}"))?;
+        // A logarithmic axis cannot show a point with a non-positive coordinate.
+        draw(&mut chart, series, 2, |&(a, b)| {
+            a > 0.0 && b > 0.0 && a.is_finite() && b.is_finite()
+        })?;
         root.present().map_err(|e| anyhow!("{e}"))?;
     }
     Ok(svg)
@@ -156,34 +170,9 @@ pub fn linear(
             .y_desc(y_label)
             .draw()
             .map_err(|e| anyhow!("{e}"))?;
-        for (i, s) in series.iter().enumerate() {
-            let colour = color(i);
-            let visible = s
-                .points
-                .iter()
-                .copied()
-                .filter(|p| p.0.is_finite() && p.1.is_finite());
-            let legend = move |(x, y): (i32, i32)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
-            };
-            let drawn = match s.style {
-                Style::Line => chart.draw_series(LineSeries::new(visible, colour.stroke_width(1))),
-                Style::Dashed => {
-                    chart.draw_series(DashedLineSeries::new(visible, 8, 5, colour.stroke_width(2)))
-                }
-                Style::Markers => {
-                    chart.draw_series(visible.map(move |p| Circle::new(p, 4, colour.filled())))
-                }
-            }
-            .map_err(|e| anyhow!("{e}"))?;
-            drawn.label(s.label.as_str()).legend(legend);
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(|e| anyhow!("{e}"))?;
+        draw(&mut chart, series, 1, |p| {
+            p.0.is_finite() && p.1.is_finite()
+        })?;
         root.present().map_err(|e| anyhow!("{e}"))?;
     }
     Ok(svg)

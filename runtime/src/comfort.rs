@@ -169,18 +169,7 @@ impl Weighting {
                 q6: 0.91,
                 k: 1.0,
             },
-            Weighting::Wd => WeightingFilter {
-                f1: 0.4,
-                f2: 100.0,
-                f3: 2.0,
-                f4: 2.0,
-                q4: 0.63,
-                f5: None,
-                q5: 1.0,
-                f6: None,
-                q6: 1.0,
-                k: 1.0,
-            },
+            Weighting::Wd => transition(0.4, 2.0),
         }
     }
 
