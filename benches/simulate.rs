@@ -1,8 +1,10 @@
 //! Benchmark of the time domain: 300 s of running for rajdhani37 (74 states, 8 inputs and
 //! their rates, 6 outputs, 60 000 recorded steps at 200 Hz after the warm-up) — the track
-//! realisation, the exact modal simulation, and the whole `simulate` analysis — beside the
+//! realisation, the exact simulation (the frequency response at the realisation's harmonics, the
+//! periodic steady state and the start from rest), and the whole `simulate` analysis — beside the
 //! baseline in the same run: the dense discretised recursion x ← Φ·x + Γ₀·w + Γ₁·Δw at the same
-//! rate over the same realisation. One thread. Run with `cargo bench --bench simulate`.
+//! rate over the same realisation, with its inputs sampled. One thread. Run with
+//! `cargo bench --bench simulate`.
 
 use std::hint::black_box;
 
@@ -12,9 +14,9 @@ use timing::{ms, time};
 
 use railride::models::rajdhani37;
 use railride::runtime::Model;
-use railride::runtime::realisation::track_inputs;
-use railride::runtime::response::InputGeometry;
-use railride::runtime::simulate::{simulate, simulate_modal, simulated_ride, warm_up};
+use railride::runtime::realisation::track_harmonics;
+use railride::runtime::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
+use railride::runtime::simulate::{simulate, simulate_exact, simulated_ride, warm_up};
 use railride::runtime::spectra::TrackSpectrum;
 
 fn main() {
@@ -30,38 +32,47 @@ fn main() {
     let samples = 75_000;
     let skip = samples - 60_000;
     assert!(skip as f64 / rate >= warm);
-    let (realise, _) = time(5, || {
-        black_box(track_inputs(&geometry, &temporal, 0.5, 100.0, rate, samples, 1).unwrap());
+    let realise = || track_harmonics(&temporal, 0.5, 100.0, rate, samples, 1).unwrap();
+    let (realisation, _) = time(5, || {
+        black_box(realise());
     });
-    let inputs = track_inputs(&geometry, &temporal, 0.5, 100.0, rate, samples, 1).unwrap();
-    let (modal, _) = time(5, || {
-        black_box(simulate_modal(&matrices, &geometry, &inputs, skip).unwrap());
+    let harmonics = realise();
+    let (exact, _) = time(5, || {
+        let response =
+            FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail).unwrap();
+        let sweep = response.sweep(&harmonics.frequencies).unwrap();
+        black_box(
+            simulate_exact(&matrices, &geometry, &harmonics, &sweep.responses(), skip)
+                .unwrap()
+                .unwrap(),
+        );
     });
     let (dense, _) = time(3, || {
+        let inputs = harmonics.inputs(&geometry, 1);
         black_box(simulate(&matrices, &inputs, skip, 1).unwrap());
     });
     let (whole, median) = time(5, || {
         black_box(simulated_ride(&model, speed, &track, 300.0, 1, rate).unwrap());
     });
-    println!("rajdhani37, 300 s at 200 Hz (75 000 steps with the warm-up), one thread:");
+    println!("rajdhani37, 300 s at 200 Hz (75 000 samples with the warm-up), one thread:");
     println!(
-        "track realisation (16 inverse FFTs):            {:8.1} ms",
-        ms(realise)
+        "track realisation (harmonics):                            {:8.1} ms",
+        ms(realisation)
     );
     println!(
-        "exact modal simulation:                         {:8.1} ms",
-        ms(modal)
+        "exact simulation (decomposition, sweep, steady state, start from rest): {:8.1} ms",
+        ms(exact)
     );
     println!(
-        "baseline, dense discretised recursion:          {:8.1} ms",
+        "baseline, inputs sampled and the dense discretised recursion: {:8.1} ms",
         ms(dense)
     );
     println!(
-        "ratio baseline / modal:                         {:8.2}",
-        dense.as_secs_f64() / modal.as_secs_f64()
+        "ratio baseline / exact:                                   {:8.2}",
+        dense.as_secs_f64() / exact.as_secs_f64()
     );
     println!(
-        "whole simulate analysis (realise, simulate, predict, weight, Welch, N_MV): min {:.1} ms, median {:.1} ms",
+        "whole simulate analysis (realise, simulate, predict, weight, Welch, bands, N_MV): min {:.1} ms, median {:.1} ms",
         ms(whole),
         ms(median)
     );

@@ -20,6 +20,22 @@ pub enum DecompositionError {
     NoConvergence,
 }
 
+/// Clears the upper halves of the AVX registers, after every call into faer (and pulp's
+/// dispatched kernels). Some of faer's kernels (its matrix products among them) return with
+/// those halves in use; until they are cleared, every legacy-SSE instruction, which is what
+/// all the scalar floating point of a default x86-64 build compiles to, pays a transition
+/// penalty on Intel cores. Measured: one 74 × 74 product made a loop of sines, cosines and
+/// square roots 6–7 times slower for the rest of the process.
+pub(crate) fn clear_upper_vector_state() {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx") {
+        // SAFETY: VZEROUPPER exists on this processor (checked above), touches no memory and
+        // changes no register that compiled code expects to keep across the call: the upper
+        // halves are not preserved across calls in any x86-64 calling convention.
+        unsafe { std::arch::x86_64::_mm256_zeroupper() };
+    }
+}
+
 /// LU factors P·A = L·U of a complex n × n matrix, refactored in place for each new matrix.
 /// Work space is allocated once, so a frequency sweep allocates nothing per frequency.
 pub(crate) struct ComplexLu {
@@ -80,6 +96,7 @@ impl ComplexLu {
             MemStack::new(&mut self.memory),
             Default::default(),
         );
+        clear_upper_vector_state();
         let threshold = n as f64 * f64::EPSILON * scale;
         // A NaN pivot fails the comparison too.
         (0..n).all(|i| self.factors[i * n + i].norm() > threshold)
@@ -100,6 +117,7 @@ impl ComplexLu {
             Par::Seq,
             MemStack::new(&mut self.memory),
         );
+        clear_upper_vector_state();
     }
 
     /// Solves Aᴴ·X = B in place of B (n × `columns`, column-major).
@@ -118,6 +136,7 @@ impl ComplexLu {
             Par::Seq,
             MemStack::new(&mut self.memory),
         );
+        clear_upper_vector_state();
     }
 
     /// Grows the work space for `columns` right-hand sides (only the first time they are more).
@@ -224,8 +243,9 @@ fn partner(values: &[Complex64], j: usize) -> Option<usize> {
 pub fn eigen(a: &DMatrix<f64>) -> Result<Eigen, DecompositionError> {
     let size = a.nrows();
     let a_faer = MatRef::from_column_major_slice(a.as_slice(), size, a.ncols());
-    let eigen = faer::linalg::solvers::Eigen::new_from_real(a_faer)
-        .map_err(|_| DecompositionError::NoConvergence)?;
+    let eigen = faer::linalg::solvers::Eigen::new_from_real(a_faer);
+    clear_upper_vector_state();
+    let eigen = eigen.map_err(|_| DecompositionError::NoConvergence)?;
     let u = eigen.U();
     let s = eigen.S().column_vector();
     let mut values: Vec<Complex64> = (0..size).map(|j| s[j]).collect();
@@ -304,6 +324,7 @@ pub(crate) fn real_times_complex(a: &DMatrix<f64>, x: &DMatrix<Complex64>) -> DM
             1.0,
             Par::Seq,
         );
+        clear_upper_vector_state();
         product
     };
     let (re, im) = (part(|z| z.re), part(|z| z.im));
@@ -523,7 +544,9 @@ fn ritz(
             .map(|r| (Complex64::new(s[(r, r)].re, s[(r, r)].im), unit(r)))
             .collect()
     } else {
-        match faer::linalg::solvers::Eigen::new(s.as_ref()) {
+        let eigen = faer::linalg::solvers::Eigen::new(s.as_ref());
+        clear_upper_vector_state();
+        match eigen {
             Ok(e) => {
                 let (u, theta) = (e.U(), e.S().column_vector());
                 (0..m)
@@ -609,6 +632,7 @@ impl Hessenberg {
             Par::Seq,
             MemStack::new(&mut memory),
         );
+        clear_upper_vector_state();
         Hessenberg {
             h: DMatrix::from_fn(n, n, |i, j| if i > j + 1 { 0.0 } else { h[(i, j)] }),
             q: DMatrix::from_fn(n, n, |i, j| q[(i, j)]),

@@ -12,8 +12,9 @@
 //! u_k(t) = Σ_j A_j·cos(2π·f_j·(t − τ_k) + φ_j),  u̇_k(t) = −Σ_j 2π·f_j·A_j·sin(…),
 //! ```
 //!
-//! evaluated for all samples at once by one inverse real FFT per input, so the delays between
-//! axles are exact (no interpolation of a sampled profile) and u̇ is the exact derivative. The
+//! evaluated for all samples at once by one inverse real FFT per input ([`Harmonics::inputs`]),
+//! so the delays between axles are exact (no interpolation of a sampled profile) and u̇ is the
+//! exact derivative; the exact simulation takes the harmonics themselves. The
 //! amplitudes are not random, so the mean square of every realisation is exactly
 //! Σ A_j²/2 = Σ S_t(f_j)·Δf, the spectrum's integral over the band by the rectangle rule; the
 //! profile repeats after P, the whole record.
@@ -60,14 +61,15 @@ pub struct TrackInputs {
     pub displacement: Vec<Vec<f64>>,
     /// u̇_k(t_n), m/s.
     pub velocity: Vec<Vec<f64>>,
-    /// The harmonic components the records are made of.
-    pub harmonics: Harmonics,
 }
 
-/// The harmonic components of a realisation: each track component d is
+/// One realisation of a track as its harmonic components: each track component d is
 /// z_d(t) = Σ_j 2·Re(Z_dj·e^{2πi·f_j·t}), f_j = bins(j)·rate/samples, so Z_dj = A_j/2·e^{iφ_j}.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Harmonics {
+    /// The record the realisation is made for: `samples` samples at `rate` Hz, one period.
+    pub rate: f64,
+    pub samples: usize,
     /// The grid index j of each component: f_j = j·rate/samples, below the Nyquist frequency.
     pub bins: Vec<usize>,
     pub frequencies: Vec<f64>,
@@ -82,6 +84,52 @@ impl Harmonics {
             .iter()
             .find(|(direction, _)| *direction == d)
             .map_or(&[], |(_, z)| z)
+    }
+
+    /// What each input of a model (`geometry`: each input's direction and delay) sees,
+    /// sampled `steps` times per sample of the record (at least once): one inverse real FFT
+    /// per input and per rate, so the delays between axles are exact and u̇ the exact
+    /// derivative.
+    pub fn inputs(&self, geometry: &InputGeometry, steps: usize) -> TrackInputs {
+        let steps = steps.max(1);
+        let length = self.samples * steps;
+        let mut planner = RealFftPlanner::<f64>::new();
+        let inverse = planner.plan_fft_inverse(length);
+        let mut spectrum = inverse.make_input_vec();
+        let mut output = inverse.make_output_vec();
+        let mut transform = |coefficient: &dyn Fn(usize) -> Complex64| {
+            spectrum.fill(Complex64::default());
+            for (slot, &j) in self.bins.iter().enumerate() {
+                spectrum[j] = coefficient(slot);
+            }
+            inverse
+                .process(&mut spectrum, &mut output)
+                .expect("buffer lengths of the planned transform");
+            output.clone()
+        };
+        let mut displacement = Vec::new();
+        let mut velocity = Vec::new();
+        for (k, &direction) in geometry.directions().iter().enumerate() {
+            let z = self.of(direction);
+            let tau = geometry.delays()[k];
+            // The inverse FFT sums X_j·e^{2πijn/N} over both halves of the spectrum, so
+            // X_j = Z_j·e^{−2πi·f_j·τ} gives Σ A_j·cos(2π·f_j·(t − τ) + φ_j).
+            let coefficient = |slot: usize| {
+                let frequency = self.frequencies[slot];
+                z.get(slot).copied().unwrap_or_default()
+                    * Complex64::from_polar(1.0, -2.0 * PI * frequency * tau)
+            };
+            displacement.push(transform(&coefficient));
+            let derivative = |slot: usize| {
+                coefficient(slot) * Complex64::new(0.0, 2.0 * PI * self.frequencies[slot])
+            };
+            velocity.push(transform(&derivative));
+        }
+        TrackInputs {
+            rate: self.rate * steps as f64,
+            displacement,
+            velocity,
+        }
     }
 }
 
@@ -104,17 +152,16 @@ impl SplitMix64 {
     }
 }
 
-/// The inputs of a model (`geometry`: each input's direction and delay) over `samples` samples
-/// at `rate` Hz of one realisation of `track` between `fmin` and `fmax` Hz, drawn from `seed`.
-pub fn track_inputs(
-    geometry: &InputGeometry,
+/// One realisation of `track` between `fmin` and `fmax` Hz for a record of `samples` samples
+/// at `rate` Hz, drawn from `seed`.
+pub fn track_harmonics(
     track: &TemporalSpectrum,
     fmin: f64,
     fmax: f64,
     rate: f64,
     samples: usize,
     seed: u64,
-) -> Result<TrackInputs, RealisationError> {
+) -> Result<Harmonics, RealisationError> {
     if !(fmin > 0.0 && fmin < fmax && fmax <= rate / 2.0 && rate.is_finite()) {
         return Err(RealisationError::BadBand { fmin, fmax, rate });
     }
@@ -131,83 +178,46 @@ pub fn track_inputs(
             fmax,
         });
     }
+    let frequencies: Vec<f64> = bins.iter().map(|&j| j as f64 * step).collect();
     let mut random = SplitMix64(seed);
-    // Amplitudes and phases of each direction's components, in the order of `bins`.
-    let mut components = Vec::new();
+    let mut amplitudes = Vec::new();
     for direction in Direction::ALL {
-        let mut amplitudes = Vec::with_capacity(bins.len());
-        let mut phases = Vec::with_capacity(bins.len());
-        for &j in &bins {
-            let frequency = j as f64 * step;
+        let mut z = Vec::with_capacity(bins.len());
+        for &frequency in &frequencies {
             let value = track.psd(direction, frequency);
             if !value.is_finite() || value < 0.0 {
                 return Err(RealisationError::NotFinite { frequency, value });
             }
-            amplitudes.push((2.0 * value * step).sqrt());
-            phases.push(2.0 * PI * random.uniform());
+            let amplitude = (2.0 * value * step).sqrt();
+            z.push(Complex64::from_polar(
+                0.5 * amplitude,
+                2.0 * PI * random.uniform(),
+            ));
         }
-        components.push((direction, amplitudes, phases));
+        amplitudes.push((direction, z));
     }
-    let mut planner = RealFftPlanner::<f64>::new();
-    let inverse = planner.plan_fft_inverse(samples);
-    let mut spectrum = inverse.make_input_vec();
-    let mut output = inverse.make_output_vec();
-    let mut transform = |coefficient: &dyn Fn(usize) -> Complex64| {
-        spectrum.fill(Complex64::default());
-        for (slot, &j) in bins.iter().enumerate() {
-            spectrum[j] = coefficient(slot);
-        }
-        inverse
-            .process(&mut spectrum, &mut output)
-            .expect("buffer lengths of the planned transform");
-        output.clone()
-    };
-    let mut displacement = Vec::new();
-    let mut velocity = Vec::new();
-    for (k, &direction) in geometry.directions().iter().enumerate() {
-        let (_, amplitudes, phases) = components
-            .iter()
-            .find(|(d, _, _)| *d == direction)
-            .expect("every direction has components");
-        let tau = geometry.delays()[k];
-        // The inverse FFT sums X_j·e^{2πijn/N} over both halves of the spectrum, so X_j = A_j/2·
-        // e^{i(φ_j − 2π·f_j·τ)} gives Σ A_j·cos(2π·f_j·(t − τ) + φ_j).
-        let coefficient = |slot: usize| {
-            let frequency = bins[slot] as f64 * step;
-            Complex64::from_polar(
-                0.5 * amplitudes[slot],
-                phases[slot] - 2.0 * PI * frequency * tau,
-            )
-        };
-        displacement.push(transform(&coefficient));
-        let derivative = |slot: usize| {
-            let frequency = bins[slot] as f64 * step;
-            coefficient(slot) * Complex64::new(0.0, 2.0 * PI * frequency)
-        };
-        velocity.push(transform(&derivative));
-    }
-    let frequencies: Vec<f64> = bins.iter().map(|&j| j as f64 * step).collect();
-    let amplitudes = components
-        .into_iter()
-        .map(|(d, a, p)| {
-            let z = a
-                .iter()
-                .zip(&p)
-                .map(|(&a, &p)| Complex64::from_polar(0.5 * a, p))
-                .collect();
-            (d, z)
-        })
-        .collect();
-    Ok(TrackInputs {
+    Ok(Harmonics {
         rate,
-        displacement,
-        velocity,
-        harmonics: Harmonics {
-            bins,
-            frequencies,
-            amplitudes,
-        },
+        samples,
+        bins,
+        frequencies,
+        amplitudes,
     })
+}
+
+/// The inputs of a model (`geometry`) over `samples` samples at `rate` Hz of one realisation
+/// of `track` between `fmin` and `fmax` Hz, drawn from `seed`: [`track_harmonics`] sampled by
+/// [`Harmonics::inputs`].
+pub fn track_inputs(
+    geometry: &InputGeometry,
+    track: &TemporalSpectrum,
+    fmin: f64,
+    fmax: f64,
+    rate: f64,
+    samples: usize,
+    seed: u64,
+) -> Result<TrackInputs, RealisationError> {
+    Ok(track_harmonics(track, fmin, fmax, rate, samples, seed)?.inputs(geometry, 1))
 }
 
 #[cfg(test)]

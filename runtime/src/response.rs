@@ -273,6 +273,16 @@ impl Responses {
         }
     }
 
+    /// The number of frequencies.
+    pub fn frequencies(&self) -> usize {
+        self.frequencies
+    }
+
+    /// The number of outputs.
+    pub fn outputs(&self) -> usize {
+        self.outputs
+    }
+
     /// y_od at frequency index i.
     pub fn value(&self, direction: Direction, output: usize, frequency: usize) -> Complex64 {
         let at = self.at(direction, output, frequency);
@@ -928,11 +938,13 @@ impl ModalSweep {
     fn responses(&self, frequencies: &[f64], outputs: usize) -> Responses {
         // Compiled again for the SIMD features the processor has (AVX2 on current x86), chosen
         // at run time; the arithmetic and its order are the same on every path.
-        pulp::Arch::new().dispatch(Kernel {
+        let responses = pulp::Arch::new().dispatch(Kernel {
             sweep: self,
             frequencies,
             outputs,
-        })
+        });
+        crate::linalg::clear_upper_vector_state();
+        responses
     }
 
     #[inline(always)]

@@ -4,11 +4,17 @@
 //! from the track realisation), ẋ = A·x + B·w with A = [[0, I], [−M⁻¹K, −M⁻¹C]] and
 //! B = [[0, 0], [M⁻¹Ku, M⁻¹Cu]].
 //!
-//! - [`simulate_modal`], used by `railride simulate`: in the modal basis x = Φ·η each mode is
-//!   η' = λ·η + g(t), and since the track inputs are sums of known harmonics, the step
-//!   η_{n+1} = e^{λΔt}·η_n + ∫₀^Δt e^{λ(Δt−s)}·g(t_n + s) ds is integrated in closed form, for
-//!   all steps of a mode by one inverse FFT: exact at any step, O(modes) per step plus the
-//!   FFTs. It needs the modal basis that the frequency response accepts.
+//! - [`simulate_exact`], used by `railride simulate`: the exact solution. A realisation is a
+//!   finite sum of harmonics that repeats over the record, so the response is its periodic
+//!   steady state plus the free vibration that makes it start from rest. The steady state of
+//!   output o is Σ_j 2·Re(D_oj·e^{iω_j·t}), D_oj = Σ_d y_od(f_j)·Z_dj, from the frequency
+//!   response y_od (any method of [`crate::response`]) and the realisation's amplitudes Z_dj,
+//!   by one inverse FFT per output and per derivative. The free vibration is found mode by
+//!   mode in the modal basis x = Φ·η: each mode η' = λ·η + g(t) from rest is
+//!   η(t) = η_p(t) − η_p(0)·e^{λt}, η_p its periodic solution, whose value at t = 0 is a sum over
+//!   the harmonics. No step is taken, so nothing is approximated at any rate: the cost is
+//!   O(outputs·N·log N) for N samples, plus O(harmonics·inputs) for each mode still alive after
+//!   the warm-up. It needs the modal basis that the modal frequency response accepts.
 //! - [`simulate`], the fallback and the reference: the exact discretisation of the
 //!   first-order system with a first-order hold of w. Between samples w is taken as linear, so one
 //!   step of Δt is exactly x_{n+1} = Φ·x_n + Γ₀·w_n + Γ₁·(w_{n+1} − w_n), with Φ = e^{AΔt},
@@ -22,13 +28,14 @@ use std::f64::consts::PI;
 
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
+use realfft::RealFftPlanner;
 
 use crate::Direction;
 use crate::comfort::Weighting;
 use crate::model::{Matrices, MatrixError};
 use crate::modes::{self, ModeError, Stability};
-use crate::realisation::TrackInputs;
-use crate::response::InputGeometry;
+use crate::realisation::{Harmonics, TrackInputs};
+use crate::response::{InputGeometry, Responses};
 use crate::signal::{self, ComfortBlock, WeightedFigures, weighted_figures};
 
 /// Why a simulation could not be run.
@@ -45,6 +52,14 @@ pub enum SimulationError {
     /// The rate is not a positive number.
     #[error("the sampling rate must be a positive number of hertz, not {rate}")]
     BadRate { rate: f64 },
+    /// The responses given are not those of the realisation's frequencies or of every output.
+    #[error(
+        "the responses are at {frequencies} frequencies, the realisation has {harmonics} harmonics"
+    )]
+    ResponseGrid {
+        frequencies: usize,
+        harmonics: usize,
+    },
     /// A response grew beyond the range of f64.
     #[error("the response is not finite at sample {sample}: is the model stable?")]
     NotFinite { sample: usize },
@@ -199,9 +214,8 @@ pub fn simulate(
     Ok(out)
 }
 
-/// A subsystem decomposed for the exact modal simulation: its eigenvalues, the projections of
-/// its inputs onto the modes (Φ⁻¹·B), its outputs' rows over the modes, and the direct part of
-/// its outputs' accelerations.
+/// A subsystem decomposed for the start from rest: its eigenvalues, the projections of its
+/// inputs onto the modes (Φ⁻¹·B) and its outputs' rows over the modes.
 struct ModalSystem {
     values: Vec<Complex64>,
     /// Φ⁻¹·[0; M⁻¹Ku] and Φ⁻¹·[0; M⁻¹Cu], modes × inputs.
@@ -210,23 +224,18 @@ struct ModalSystem {
     /// Co·Φ_q and Co·Φ_v, outputs × modes.
     co_q: DMatrix<Complex64>,
     co_v: DMatrix<Complex64>,
-    /// Co·M⁻¹·Ku and Co·M⁻¹·Cu, outputs × inputs: the accelerations' direct part.
-    direct0: DMatrix<f64>,
-    direct1: DMatrix<f64>,
     outputs: Vec<usize>,
 }
 
 impl ModalSystem {
     /// The subsystem in its modal basis, or `None` where the basis is refused (its residual or
     /// condition, as for the modal frequency response).
-    fn new(
-        subsystem: &crate::response::Subsystem,
-        eigen: &crate::linalg::Eigen,
-    ) -> Result<Option<ModalSystem>, SimulationError> {
+    fn new(subsystem: &crate::response::Subsystem) -> Result<Option<ModalSystem>, SimulationError> {
         use crate::linalg::{ComplexLu, one_norm};
         use crate::response::{MAX_EIGEN_RESIDUAL, MAX_EIGENVECTOR_CONDITION};
         let m = &subsystem.matrices;
         let (n, r) = (m.m.nrows(), m.ku.ncols());
+        let eigen = modes::state_eigen(m)?;
         if eigen.residual > MAX_EIGEN_RESIDUAL {
             return Ok(None);
         }
@@ -258,105 +267,70 @@ impl ModalSystem {
             beta1: beta.columns(r, r).into_owned(),
             co_q: &co * phi.rows(0, n),
             co_v: &co * phi.rows(n, n),
-            direct0: &m.co * minv_ku,
-            direct1: &m.co * minv_cu,
             outputs: subsystem.outputs.clone(),
         }))
     }
 
-    /// Adds this subsystem's responses to `out`, exactly: each mode η' = λ·η + g(t), from rest,
-    /// stepped by η_{n+1} = e^{λΔt}·η_n + ∫ e^{λ(Δt−s)}·g(t_n + s) ds, the integral summed over
-    /// the harmonics of g in closed form by one inverse FFT per mode, since the inputs are the
-    /// realisation's harmonics. Modes with Im λ < 0 are the conjugates of those with Im λ > 0 and
-    /// are counted through them.
-    fn add_responses(
+    /// Adds to `out`, which holds the periodic steady state from sample `skip` on, the free
+    /// vibration that starts this subsystem from rest: each mode η' = λ·η + g(t) has the
+    /// periodic solution η_p(t) = Σ_j P_j·e^{iω_j·t}/(iω_j − λ) + Q_j·e^{−iω_j·t}/(−iω_j − λ),
+    /// with P_j and Q_j its forcing at ±ω_j, so from rest η(t) = η_p(t) − η_p(0)·e^{λt}. Modes
+    /// with Im λ < 0 are the conjugates of those with Im λ > 0 and are counted through them; a
+    /// mode whose e^{Re λ·t} is below [`NEGLIGIBLE`] at the first recorded sample is left out.
+    fn add_start_from_rest(
         &self,
         geometry: &InputGeometry,
-        inputs: &TrackInputs,
+        harmonics: &Harmonics,
         skip: usize,
         out: &mut TimeResponse,
     ) {
-        let samples = inputs.displacement.first().map_or(0, Vec::len);
-        let step = 1.0 / inputs.rate;
-        let h = &inputs.harmonics;
+        let step = 1.0 / harmonics.rate;
+        let recorded = harmonics.samples.saturating_sub(skip);
         let r = geometry.directions().len();
-        // U_kj = Z_{d(k)j}·e^{−iω_j·τ_k}, the spectrum of input k, and V_kj = iω_j·U_kj, that of
-        // its rate.
-        let spectra: Vec<Vec<Complex64>> = (0..r)
-            .map(|k| {
-                let z = h.of(geometry.directions()[k]);
-                let tau = geometry.delays()[k];
-                z.iter()
-                    .zip(&h.frequencies)
-                    .map(|(z, f)| z * Complex64::from_polar(1.0, -2.0 * PI * f * tau))
-                    .collect()
-            })
-            .collect();
-        let rates: Vec<Vec<Complex64>> = spectra
-            .iter()
-            .map(|u| {
-                u.iter()
-                    .zip(&h.frequencies)
-                    .map(|(u, f)| u * Complex64::new(0.0, 2.0 * PI * f))
-                    .collect()
-            })
-            .collect();
-        let bins = h.bins.len();
-        let (mut p, mut q) = (
-            vec![Complex64::default(); bins],
-            vec![Complex64::default(); bins],
-        );
-        let mut planner = rustfft::FftPlanner::<f64>::new();
-        let inverse = planner.plan_fft_inverse(samples);
-        let mut x = vec![Complex64::default(); samples];
-        let recorded = samples.saturating_sub(skip);
-        let (mut eta_re, mut eta_im) = (vec![0.0; recorded], vec![0.0; recorded]);
-        // e^{±iω_j·Δt} of every harmonic, the same for every mode.
-        let turns: Vec<Complex64> = h
-            .frequencies
-            .iter()
-            .map(|f| Complex64::from_polar(1.0, 2.0 * PI * f * step))
-            .collect();
+        // U_kj = Z_{d(k)j}·e^{−iω_j·τ_k}, the spectrum of input k, made when a mode needs it.
+        let mut spectra: Option<Vec<Vec<Complex64>>> = None;
         for (mode, &lambda) in self.values.iter().enumerate() {
-            if lambda.im < 0.0 {
+            let start = (lambda * (skip as f64 * step)).exp();
+            if lambda.im < 0.0 || start.norm() < NEGLIGIBLE {
                 continue;
             }
+            let spectra = spectra.get_or_insert_with(|| {
+                (0..r)
+                    .map(|k| {
+                        let z = harmonics.of(geometry.directions()[k]);
+                        harmonics
+                            .frequencies
+                            .iter()
+                            .enumerate()
+                            .map(|(j, &f)| {
+                                z.get(j).copied().unwrap_or_default() * geometry.phase(k, f)
+                            })
+                            .collect()
+                    })
+                    .collect()
+            });
+            // η_p(0): the forcing P_j = Σ_k (β₀ + iω·β₁)·U_kj at +ω_j and
+            // Q_j = Σ_k (β₀ − iω·β₁)·Ū_kj at −ω_j, over the harmonics.
+            let mut periodic = Complex64::default();
+            for (j, &f) in harmonics.frequencies.iter().enumerate() {
+                let iw = Complex64::new(0.0, 2.0 * PI * f);
+                let (mut p, mut q) = (Complex64::default(), Complex64::default());
+                for (k, u) in spectra.iter().enumerate() {
+                    let (b0, b1) = (self.beta0[(mode, k)], self.beta1[(mode, k)]);
+                    p += (b0 + iw * b1) * u[j];
+                    q += (b0 - iw * b1) * u[j].conj();
+                }
+                periodic += p / (iw - lambda) + q / (-iw - lambda);
+            }
+            // The free vibration −η_p(0)·e^{λt} over the samples where it is not negligible.
             let weight = if lambda.im > 0.0 { 2.0 } else { 1.0 };
             let decay = (lambda * step).exp();
-            // ∫₀^Δt e^{λ(Δt−s)}·e^{iν(t_n+s)} ds = e^{iν·t_n}·(e^{iνΔt} − e^{λΔt})/(iν − λ).
-            let kernel =
-                |nu: f64, turn: Complex64| (turn - decay) / (Complex64::new(0.0, nu) - lambda);
-            // The mode's forcing at +ω_j, P = Σ_k β₀·U + β₁·V, and at −ω_j, Q = Σ_k β₀·Ū + β₁·V̄
-            // (the input k along memory, for the vector units).
-            p.fill(Complex64::default());
-            q.fill(Complex64::default());
-            for (k, (u, v)) in spectra.iter().zip(&rates).enumerate() {
-                let (b0, b1) = (self.beta0[(mode, k)], self.beta1[(mode, k)]);
-                if b0 == Complex64::default() && b1 == Complex64::default() {
-                    continue;
-                }
-                for (((p, q), u), v) in p.iter_mut().zip(q.iter_mut()).zip(u).zip(v) {
-                    *p += b0 * u + b1 * v;
-                    *q += b0 * u.conj() + b1 * v.conj();
-                }
-            }
-            x.fill(Complex64::default());
-            for (slot, (&bin, &f)) in h.bins.iter().zip(&h.frequencies).enumerate() {
-                let w = 2.0 * PI * f;
-                let turn = turns[slot];
-                x[bin] = p[slot] * kernel(w, turn);
-                x[samples - bin] = q[slot] * kernel(-w, turn.conj());
-            }
-            inverse.process(&mut x);
-            // The recursion alone, then each output's share in passes along memory.
-            let mut eta = Complex64::default();
-            for (n, increment) in x.iter().enumerate() {
-                if n >= skip {
-                    let at = n - skip;
-                    (eta_re[at], eta_im[at]) = (eta.re, eta.im);
-                }
-                eta = decay * eta + increment;
-            }
+            let lasting = if lambda.re < 0.0 {
+                let samples = (NEGLIGIBLE / start.norm()).ln() / (lambda.re * step);
+                (samples.ceil() as usize).min(recorded)
+            } else {
+                recorded
+            };
             for &o in &self.outputs {
                 let (cq, cv) = (self.co_q[(o, mode)], self.co_v[(o, mode)]);
                 for (series, c) in [
@@ -364,61 +338,95 @@ impl ModalSystem {
                     (&mut out.velocity[o], cv),
                     (&mut out.acceleration[o], cv * lambda),
                 ] {
-                    // Re(c·η) = c.re·η.re − c.im·η.im.
-                    let (a, b) = (weight * c.re, -weight * c.im);
-                    for ((y, re), im) in series.iter_mut().zip(&eta_re).zip(&eta_im) {
-                        *y += a * re + b * im;
+                    let mut z = -weight * c * periodic * start;
+                    for y in series.iter_mut().take(lasting) {
+                        *y += z.re;
+                        z *= decay;
                     }
-                }
-            }
-        }
-        // The accelerations' direct part Co·M⁻¹·(Ku·u + Cu·u̇).
-        for &o in &self.outputs {
-            for k in 0..r {
-                let (d0, d1) = (self.direct0[(o, k)], self.direct1[(o, k)]);
-                if d0 == 0.0 && d1 == 0.0 {
-                    continue;
-                }
-                let (u, v) = (&inputs.displacement[k], &inputs.velocity[k]);
-                for (at, a) in out.acceleration[o].iter_mut().enumerate() {
-                    *a += d0 * u[skip + at] + d1 * v[skip + at];
                 }
             }
         }
     }
 }
 
-/// Simulates the model exactly in its modal basis, subsystem by subsystem (see
-/// the module documentation), under `inputs` whose harmonics are known, recording every
-/// sample from `skip` on; `None` when a subsystem's modal basis is refused.
-pub fn simulate_modal(
+/// The factor e^{Re λ·t} below which a mode's free vibration is left out of a record: its share
+/// is below rounding.
+const NEGLIGIBLE: f64 = 1e-17;
+
+/// The periodic steady state of every output under the realisation `harmonics`, from sample
+/// `skip` on: output o's displacement is Σ_j 2·Re(D_oj·e^{iω_j·t}) with D_oj = Σ_d y_od(f_j)·Z_dj
+/// (`responses` at the harmonics' frequencies), its velocity and acceleration those of iω·D and
+/// −ω²·D; one inverse real FFT of each.
+fn periodic_response(harmonics: &Harmonics, responses: &Responses, skip: usize) -> TimeResponse {
+    let outputs = responses.outputs();
+    let samples = harmonics.samples;
+    let mut planner = RealFftPlanner::<f64>::new();
+    let inverse = planner.plan_fft_inverse(samples);
+    let mut spectrum = inverse.make_input_vec();
+    let mut series = inverse.make_output_vec();
+    let mut out = TimeResponse {
+        rate: harmonics.rate,
+        displacement: Vec::with_capacity(outputs),
+        velocity: Vec::with_capacity(outputs),
+        acceleration: Vec::with_capacity(outputs),
+    };
+    let mut d = vec![Complex64::default(); harmonics.bins.len()];
+    for o in 0..outputs {
+        d.fill(Complex64::default());
+        for (direction, z) in &harmonics.amplitudes {
+            for (j, (d, z)) in d.iter_mut().zip(z).enumerate() {
+                *d += responses.value(*direction, o, j) * z;
+            }
+        }
+        for (power, target) in [
+            (0, &mut out.displacement),
+            (1, &mut out.velocity),
+            (2, &mut out.acceleration),
+        ] {
+            spectrum.fill(Complex64::default());
+            for ((&bin, &f), d) in harmonics.bins.iter().zip(&harmonics.frequencies).zip(&d) {
+                spectrum[bin] = d * Complex64::new(0.0, 2.0 * PI * f).powi(power);
+            }
+            inverse
+                .process(&mut spectrum, &mut series)
+                .expect("buffer lengths of the planned transform");
+            target.push(series[skip.min(samples)..].to_vec());
+        }
+    }
+    out
+}
+
+/// Simulates the model exactly from rest under the realisation `harmonics`, given its
+/// `responses` at the harmonics' frequencies (a [`crate::response::Sweep`] by any method),
+/// recording every sample from `skip` on (see the module documentation); `None` where a
+/// subsystem's modal basis, which the start from rest needs, is refused.
+pub fn simulate_exact(
     matrices: &Matrices,
     geometry: &InputGeometry,
-    inputs: &TrackInputs,
+    harmonics: &Harmonics,
+    responses: &Responses,
     skip: usize,
 ) -> Result<Option<TimeResponse>, SimulationError> {
     let (_, r, o) = matrices.check()?;
-    if inputs.displacement.len() != r {
+    if geometry.directions().len() != r {
         return Err(SimulationError::InputCount {
             model: r,
-            given: inputs.displacement.len(),
+            given: geometry.directions().len(),
         });
     }
-    let samples = inputs.displacement.first().map_or(0, Vec::len);
-    let kept = samples.saturating_sub(skip);
-    let mut out = TimeResponse {
-        rate: inputs.rate,
-        displacement: vec![vec![0.0; kept]; o],
-        velocity: vec![vec![0.0; kept]; o],
-        acceleration: vec![vec![0.0; kept]; o],
-    };
+    if responses.frequencies() != harmonics.frequencies.len() || responses.outputs() != o {
+        return Err(SimulationError::ResponseGrid {
+            frequencies: responses.frequencies(),
+            harmonics: harmonics.frequencies.len(),
+        });
+    }
+    let mut out = periodic_response(harmonics, responses, skip);
     for subsystem in crate::response::subsystems(matrices) {
-        if !subsystem.is_driven() {
+        if !subsystem.is_driven() || subsystem.outputs.is_empty() {
             continue;
         }
-        let eigen = modes::state_eigen(&subsystem.matrices)?;
-        match ModalSystem::new(&subsystem, &eigen)? {
-            Some(system) => system.add_responses(geometry, inputs, skip, &mut out),
+        match ModalSystem::new(&subsystem)? {
+            Some(system) => system.add_start_from_rest(geometry, harmonics, skip, &mut out),
             None => return Ok(None),
         }
     }
@@ -511,39 +519,27 @@ pub fn simulated_ride(
     let samples = fft_friendly(recorded + (warm * rate).ceil() as usize);
     let skip = samples - recorded;
     let warm = skip as f64 / rate;
-    let realise = |steps: usize| {
-        crate::realisation::track_inputs(
-            &geometry,
-            &temporal,
-            band.0,
-            band.1,
-            rate * steps as f64,
-            samples * steps,
-            seed,
-        )
-    };
-    let inputs = realise(1)?;
-    // Exact in the modal basis; where a basis is refused, the first-order hold at five steps
-    // per sample of the same realisation (the same harmonics on a finer time grid).
-    let record = match simulate_modal(&matrices, &geometry, &inputs, skip)? {
+    let harmonics =
+        crate::realisation::track_harmonics(&temporal, band.0, band.1, rate, samples, seed)?;
+    // The responses at the realisation's own frequencies: the steady state of the run, and the
+    // prediction, so that both sum the same components.
+    let sweep = response
+        .sweep(&harmonics.frequencies)
+        .map_err(|e| e.named(info))?;
+    // Exact; where a modal basis is refused, the first-order hold at five steps per sample of
+    // the same realisation (the same harmonics on a finer time grid).
+    let record = match simulate_exact(&matrices, &geometry, &harmonics, &sweep.responses(), skip)? {
         Some(record) => record,
         None => simulate(
             &matrices,
-            &realise(STEPS_PER_SAMPLE)?,
+            &harmonics.inputs(&geometry, STEPS_PER_SAMPLE),
             skip * STEPS_PER_SAMPLE,
             STEPS_PER_SAMPLE,
         )?,
     };
-    // The prediction on the realisation's own grid, so that both sum the same components.
     let spacing = rate / samples as f64;
-    let grid: Vec<f64> = (1..=samples / 2)
-        .map(|j| j as f64 * spacing)
-        .filter(|f| (band.0..=band.1).contains(f))
-        .collect();
-    let predicted = response
-        .sweep(&grid)
-        .map_err(|e| e.named(info))?
-        .acceleration_psd(&temporal)?;
+    let grid = &harmonics.frequencies;
+    let predicted = sweep.acceleration_psd(&temporal)?;
     let segment = ((10.0 * rate) as usize).min(record.acceleration[0].len());
     // The ISO 2631-1 weighted rms each output's PSD predicts, for the N_MV estimate.
     let psd_weighted: Vec<f64> = info
@@ -688,12 +684,37 @@ mod tests {
             rate,
             displacement: vec![displacement],
             velocity: vec![velocity],
-            harmonics: crate::realisation::Harmonics {
-                bins: Vec::new(),
-                frequencies: Vec::new(),
-                amplitudes: Vec::new(),
-            },
         }
+    }
+
+    static VERTICAL: [crate::model::InputInfo; 1] = [crate::model::InputInfo {
+        name: "u",
+        description: "",
+        direction: crate::Direction::Vertical,
+    }];
+
+    /// [`simulate_exact`] of a model with one vertical input at 10 m/s, its responses swept at
+    /// the harmonics' frequencies.
+    fn exact(model: &Matrices, harmonics: &Harmonics, skip: usize) -> TimeResponse {
+        use crate::response::{FrequencyResponse, IfUnstable, Method};
+        let info = crate::model::ModelInfo {
+            name: "test",
+            description: "test",
+            declarations: crate::model::Declarations::NONE,
+            coordinates: &[],
+            inputs: &VERTICAL,
+            outputs: &[],
+            symbolic_text: &[],
+            parameter_data: &[],
+        };
+        let geometry = InputGeometry::of(&info, model, 10.0).unwrap();
+        let sweep = FrequencyResponse::new(&info, model, 10.0, Method::Auto, IfUnstable::Fail)
+            .unwrap()
+            .sweep(&harmonics.frequencies)
+            .unwrap();
+        simulate_exact(model, &geometry, harmonics, &sweep.responses(), skip)
+            .unwrap()
+            .unwrap()
     }
 
     #[test]
@@ -781,35 +802,28 @@ mod tests {
     }
 
     #[test]
-    fn the_modal_simulation_is_exact_for_harmonic_inputs() {
-        // One harmonic of a 1-DOF base excitation, stepped at only 20 samples per period: the
-        // modal recursion integrates it exactly, so the steady state is the frequency
-        // response to rounding.
+    fn the_exact_simulation_has_the_harmonic_steady_state() {
+        // One harmonic of a 1-DOF base excitation at only 20 samples per period: the record
+        // after the warm-up is the frequency response's steady state to rounding.
         let (m, c, k) = (400.0, 1500.0, 2.0e5);
         let model = one_dof(m, c, k, c);
         let (rate, samples, bin) = (100.0, 4000, 200);
         let f = bin as f64 * rate / samples as f64;
         let w = 2.0 * PI * f;
-        let z = num_complex::Complex64::from_polar(0.5, 0.3);
-        let geometry = InputGeometry::new(&[crate::Direction::Vertical], &[0.0], 10.0).unwrap();
-        let mut inputs = record(rate, samples, |t| {
-            let e = z * num_complex::Complex64::from_polar(2.0, w * t);
-            (e.re, (num_complex::Complex64::new(0.0, w) * e).re)
-        });
-        inputs.harmonics = crate::realisation::Harmonics {
+        let z = Complex64::from_polar(0.5, 0.3);
+        let harmonics = Harmonics {
+            rate,
+            samples,
             bins: vec![bin],
             frequencies: vec![f],
             amplitudes: vec![(crate::Direction::Vertical, vec![z])],
         };
         let skip = 3000;
-        let response = simulate_modal(&model, &geometry, &inputs, skip)
-            .unwrap()
-            .unwrap();
-        let h = num_complex::Complex64::new(k, c * w)
-            / num_complex::Complex64::new(k - m * w * w, c * w);
+        let response = exact(&model, &harmonics, skip);
+        let h = Complex64::new(k, c * w) / Complex64::new(k - m * w * w, c * w);
         for (i, q) in response.displacement[0].iter().enumerate() {
             let t = (skip + i) as f64 / rate;
-            let exact = (h * z * num_complex::Complex64::from_polar(2.0, w * t)).re;
+            let exact = (h * z * Complex64::from_polar(2.0, w * t)).re;
             assert!((q - exact).abs() <= 1e-9 * h.norm(), "{q} vs {exact}");
             let a = response.acceleration[0][i];
             assert!((a + w * w * exact).abs() <= 1e-8 * w * w * h.norm(), "{a}");
@@ -817,9 +831,10 @@ mod tests {
     }
 
     #[test]
-    fn the_modal_simulation_equals_the_dense_one() {
-        // A two-mass model under a realisation: the exact modal recursion at 200 Hz against the
-        // first-order hold at 4 kHz, whose error is (ω·Δt)²/12 at most.
+    fn the_exact_simulation_starts_from_rest_as_the_dense_one() {
+        // A two-mass model under a realisation, from the first sample on (no warm-up, so the
+        // free vibration of the start from rest is all in the record): the exact solution at
+        // 200 Hz against the first-order hold at 4 kHz, whose error is (ω·Δt)²/12 at most.
         let model = Matrices {
             m: DMatrix::from_diagonal(&DVector::from_vec(vec![400.0, 40.0])),
             c: DMatrix::from_row_slice(2, 2, &[1500.0, -1500.0, -1500.0, 1550.0]),
@@ -830,40 +845,40 @@ mod tests {
             co: DMatrix::from_row_slice(1, 2, &[1.0, 0.0]),
             input_positions: vec![0.0],
         };
-        let geometry = InputGeometry::new(&[crate::Direction::Vertical], &[0.0], 20.0).unwrap();
         let track = "fra:4"
             .parse::<crate::spectra::TrackSpectrum>()
             .unwrap()
-            .at_speed(20.0)
+            .at_speed(10.0)
             .unwrap();
         let (seconds, coarse, fine) = (40.0, 200.0, 4000.0);
-        let realise = |rate: f64| {
-            crate::realisation::track_inputs(
-                &geometry,
-                &track,
-                0.5,
-                10.0,
-                rate,
-                (seconds * rate) as usize,
-                3,
-            )
-            .unwrap()
-        };
-        let (slow, fast) = (realise(coarse), realise(fine));
-        let modal = simulate_modal(&model, &geometry, &slow, 2000)
-            .unwrap()
-            .unwrap();
+        let harmonics = crate::realisation::track_harmonics(
+            &track,
+            0.5,
+            10.0,
+            coarse,
+            (seconds * coarse) as usize,
+            3,
+        )
+        .unwrap();
+        let geometry = InputGeometry::new(&[crate::Direction::Vertical], &[0.0], 10.0).unwrap();
         let every = (fine / coarse) as usize;
-        let dense = simulate(&model, &fast, 2000 * every, every).unwrap();
-        let a = &modal.acceleration[0];
-        let b = &dense.acceleration[0];
-        assert_eq!(a.len(), b.len());
-        let rms = (b.iter().map(|v| v * v).sum::<f64>() / b.len() as f64).sqrt();
-        let worst = a
-            .iter()
-            .zip(b)
-            .map(|(x, y)| (x - y).abs())
-            .fold(0.0, f64::max);
-        assert!(worst <= 1e-3 * rms, "{worst:e} of rms {rms:e}");
+        let dense = simulate(&model, &harmonics.inputs(&geometry, every), 0, every).unwrap();
+        let modal = exact(&model, &harmonics, 0);
+        for (a, b) in [
+            (&modal.displacement[0], &dense.displacement[0]),
+            (&modal.velocity[0], &dense.velocity[0]),
+            (&modal.acceleration[0], &dense.acceleration[0]),
+        ] {
+            assert_eq!(a.len(), b.len());
+            let rms = (b.iter().map(|v| v * v).sum::<f64>() / b.len() as f64).sqrt();
+            let worst = a
+                .iter()
+                .zip(b)
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f64::max);
+            assert!(worst <= 1e-3 * rms, "{worst:e} of rms {rms:e}");
+            // From rest: nothing at t = 0, although the steady state is not zero there.
+            assert!(a[0].abs() <= 1e-12 * rms, "{:e}", a[0]);
+        }
     }
 }
