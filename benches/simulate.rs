@@ -16,7 +16,7 @@ use railride::models::rajdhani37;
 use railride::runtime::Model;
 use railride::runtime::realisation::track_harmonics;
 use railride::runtime::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
-use railride::runtime::simulate::{simulate, simulate_exact, simulated_ride, warm_up};
+use railride::runtime::simulate::{RunSettings, simulate, simulate_exact, simulated_ride, warm_up};
 use railride::runtime::spectra::TrackSpectrum;
 
 fn main() {
@@ -52,7 +52,8 @@ fn main() {
         black_box(simulate(&matrices, &inputs, skip, 1).unwrap());
     });
     let (whole, median) = time(5, || {
-        black_box(simulated_ride(&model, speed, &track, 300.0, 1, rate).unwrap());
+        let settings = RunSettings::default();
+        black_box(simulated_ride(&model, speed, &track, &settings, &mut |_| {}).unwrap());
     });
     println!("rajdhani37, 300 s at 200 Hz (75 000 samples with the warm-up), one thread:");
     println!(

@@ -4,6 +4,7 @@
 
 mod charts;
 mod cli;
+mod progress;
 
 use std::process::ExitCode;
 

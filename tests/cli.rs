@@ -271,6 +271,44 @@ fn simulate_reports_the_record_beside_the_psd_and_repeats_with_its_seed() {
             assert!(x > 0.0 && x.is_finite(), "{name}.{key} = {x}");
         }
     }
+    // The record's Welch PSD (10-s segments: 0.1 Hz apart) and its bands: inside the record's
+    // 0.5–25 Hz, the bands' mean squares add up to at most the record's.
+    for (name, o) in v["outputs"].as_object().unwrap() {
+        let f = o["psd"]["frequencies_hz"].as_array().unwrap();
+        assert!((f[1].as_f64().unwrap() - f[0].as_f64().unwrap() - 0.1).abs() < 1e-12);
+        let bands = o["bands"].as_array().unwrap();
+        assert_eq!(bands.len(), 20);
+        let sum: f64 = bands
+            .iter()
+            .filter_map(|b| b["rms"].as_f64())
+            .map(|r| r * r)
+            .sum();
+        let rms = o["rms"].as_f64().unwrap();
+        assert!(
+            sum > 0.3 * rms * rms && sum <= rms * rms,
+            "{name}: {sum} of {}",
+            rms * rms
+        );
+        assert!(
+            bands.iter().any(|b| b["in_range"] == false),
+            "{name}: 25 Hz and above"
+        );
+    }
+    let coarse = json(&[
+        "simulate",
+        "--duration",
+        "20",
+        "--rate",
+        "50",
+        "--segment",
+        "4",
+        "--json",
+    ]);
+    let f = coarse["outputs"]["body_vertical"]["psd"]["frequencies_hz"]
+        .as_array()
+        .unwrap();
+    assert_eq!(f[0].as_f64(), Some(0.25));
+    assert_eq!(coarse["welch_segment_s"].as_f64(), Some(4.0));
     let body = &v["en12299"]["body"];
     assert_eq!(body["complete"], false);
     assert!(body["n_mv"][0].as_f64().unwrap() > 0.0);
@@ -294,6 +332,7 @@ fn simulate_reports_the_record_beside_the_psd_and_repeats_with_its_seed() {
         &["simulate", "--duration", "-3"],
         &["simulate", "--rate", "1"],
         &["simulate", "--seed", "x"],
+        &["simulate", "--segment", "0"],
     ] {
         usage_error(bad);
     }

@@ -13,7 +13,7 @@ use std::fmt;
 use num_complex::Complex64;
 
 use crate::Direction;
-use crate::bands::{Band, SampledPsd};
+use crate::bands::{Band, SampledPsd, third_octave_bands};
 
 /// The ISO 2631 (1985) fatigue-decreased-proficiency boundary for 8 hours, in m/s² rms per
 /// one-third-octave band at `frequency` Hz; `None` outside the standard's 1–80 Hz.
@@ -52,6 +52,34 @@ pub fn band_reduced_comfort_boundary_8h(direction: Direction, band: &Band) -> f6
 /// Whether a band rms (m/s²) exceeds the 8-hour reduced comfort boundary of that band.
 pub fn exceeds_reduced_comfort_8h(direction: Direction, band: &Band, rms: f64) -> bool {
     rms > band_reduced_comfort_boundary_8h(direction, band)
+}
+
+/// One one-third-octave band of an acceleration PSD against the 8-hour boundary.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BandValue {
+    pub band: Band,
+    /// Band rms acceleration, m/s²; `None` when the band is not inside the sampled range.
+    pub rms: Option<f64>,
+    /// ISO 2631 (1985) 8-hour reduced comfort boundary at the band, m/s² (unconfirmed values).
+    pub limit_8h: f64,
+    pub exceeds: bool,
+}
+
+/// The rms of each of the 20 one-third-octave bands from 1 to 80 Hz of the acceleration PSD
+/// `psd` in `direction`, each beside its 8-hour reduced comfort boundary.
+pub fn band_values(direction: Direction, psd: &SampledPsd<'_>) -> Vec<BandValue> {
+    third_octave_bands()
+        .iter()
+        .map(|band| {
+            let rms = psd.band_rms(band);
+            BandValue {
+                band: *band,
+                rms,
+                limit_8h: band_reduced_comfort_boundary_8h(direction, band),
+                exceeds: rms.is_some_and(|a| exceeds_reduced_comfort_8h(direction, band, a)),
+            }
+        })
+        .collect()
 }
 
 /// The corner frequencies (Hz), quality factors and gain of an ISO 2631-1 / ISO 8041 weighting

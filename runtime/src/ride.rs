@@ -5,10 +5,9 @@
 //! [`sweep`] over the analysis and report frequencies together.
 
 use crate::bands::{
-    Band, BandError, CoarseGrid, Peak, SampledPsd, check_refinement, check_resolution, midpoints,
-    third_octave_bands,
+    BandError, CoarseGrid, Peak, SampledPsd, check_refinement, check_resolution, midpoints,
 };
-use crate::comfort::{self, Weighting};
+use crate::comfort::{self, BandValue, Weighting};
 use crate::model::{Direction, Model, ModelInfo};
 use crate::modes::{Mode, Stability};
 use crate::response::{IfUnstable, Method, ResponseError, Spectra, Sweep, sweep};
@@ -44,17 +43,6 @@ impl RideError {
     pub fn is_not_stable(&self) -> bool {
         matches!(self, RideError::Response(e) if e.is_not_stable())
     }
-}
-
-/// One band of one output.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BandValue {
-    pub band: Band,
-    /// Band rms acceleration, m/s²; `None` when the band is not inside the analysed range.
-    pub rms: Option<f64>,
-    /// ISO 2631 (1985) 8-hour reduced comfort boundary at the band, m/s² (unconfirmed values).
-    pub limit_8h: f64,
-    pub exceeds: bool,
 }
 
 /// The ride of one output.
@@ -288,20 +276,7 @@ fn judge(
     psd: Vec<f64>,
 ) -> Result<OutputRide, RideError> {
     let sampled = SampledPsd::new(frequencies, &psd)?;
-    let bands: Vec<BandValue> = third_octave_bands()
-        .iter()
-        .map(|band| {
-            let rms = sampled.band_rms(band);
-            let limit_8h = comfort::band_reduced_comfort_boundary_8h(direction, band);
-            BandValue {
-                band: *band,
-                rms,
-                limit_8h,
-                exceeds: rms
-                    .is_some_and(|a| comfort::exceeds_reduced_comfort_8h(direction, band, a)),
-            }
-        })
-        .collect();
+    let bands = comfort::band_values(direction, &sampled);
     let mut uncomfortable: Vec<(f64, f64)> = Vec::new();
     for b in bands.iter().filter(|b| b.exceeds) {
         match uncomfortable.last_mut() {

@@ -12,7 +12,9 @@ use std::f64::consts::PI;
 use num_complex::Complex64;
 use realfft::RealFftPlanner;
 
-use crate::comfort::Weighting;
+use crate::Direction;
+use crate::bands::{BandError, SampledPsd};
+use crate::comfort::{BandValue, Weighting, band_values, sperling_index};
 
 /// Why a record could not be analysed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -36,6 +38,8 @@ pub enum SignalError {
         "a Welch segment of {segment} samples does not fit a record of {samples} (at least 8, at most the record)"
     )]
     BadSegment { segment: usize, samples: usize },
+    #[error(transparent)]
+    Band(#[from] BandError),
 }
 
 /// The memory of the weighting filters, s: their impulse responses have decayed below 1e-15 of
@@ -328,6 +332,59 @@ pub fn welch(
     Ok((frequencies, psd))
 }
 
+/// The default Welch segment, s: 0.1 Hz resolution, 60 segments (averaged as 119 with the
+/// overlap) in a 5-minute record.
+pub const WELCH_SEGMENT: f64 = 10.0;
+
+/// The figures of one acceleration record in one direction, the same for a simulated and a
+/// measured one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChannelFigures {
+    /// The rms of the record, m/s².
+    pub rms: f64,
+    /// The ISO 2631-1 weighting of the direction (Wk vertical, Wd lateral) and the figures of
+    /// the weighted record.
+    pub weighting: Weighting,
+    pub weighted: WeightedFigures,
+    /// Welch's PSD of the record (see [`welch`]) from its first non-zero frequency, Hz and
+    /// (m/s²)²/Hz.
+    pub frequencies: Vec<f64>,
+    pub psd: Vec<f64>,
+    /// The one-third-octave band rms from the Welch PSD, against the ISO 2631 8-hour boundary.
+    pub bands: Vec<BandValue>,
+    /// Sperling's Wz from the Welch PSD.
+    pub sperling_wz: f64,
+}
+
+/// The figures of the acceleration record `samples` (m/s², `rate` Hz) in `direction`, its
+/// Welch PSD over segments of `segment` samples.
+pub fn channel_figures(
+    samples: &[f64],
+    rate: f64,
+    direction: Direction,
+    segment: usize,
+) -> Result<ChannelFigures, SignalError> {
+    check(samples, rate)?;
+    let weighting = Weighting::for_direction(direction);
+    let weighted = weighted_figures(&weighted(samples, rate, weighting)?, rate)?;
+    let (mut frequencies, mut psd) = welch(samples, rate, segment)?;
+    // The zero frequency, where the mean was removed, is not part of the spectrum.
+    frequencies.remove(0);
+    psd.remove(0);
+    let sampled = SampledPsd::new(&frequencies, &psd)?;
+    let bands = band_values(direction, &sampled);
+    let sperling_wz = sperling_index(&sampled, direction);
+    Ok(ChannelFigures {
+        rms: (samples.iter().map(|v| v * v).sum::<f64>() / samples.len() as f64).sqrt(),
+        weighting,
+        weighted,
+        bands,
+        sperling_wz,
+        frequencies,
+        psd,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -518,5 +575,32 @@ mod tests {
             welch(&noise, RATE, 4),
             Err(SignalError::BadSegment { .. })
         ));
+    }
+
+    #[test]
+    fn channel_figures_of_a_sine_put_its_rms_in_its_band() {
+        // 0.3 m/s² at 5.01 Hz (the centre of the 5 Hz band) for 60 s at 200 Hz: the record's
+        // rms, the band's rms from the Welch PSD and the weighted rms are A/√2 and A·|W|/√2.
+        let (amplitude, frequency) = (0.3, 10f64.powf(0.7));
+        let record = sine(amplitude, frequency, 60.0);
+        let figures =
+            channel_figures(&record, RATE, Direction::Vertical, (10.0 * RATE) as usize).unwrap();
+        let rms = amplitude / 2f64.sqrt();
+        assert!((figures.rms / rms - 1.0).abs() < 1e-3, "{}", figures.rms);
+        assert_eq!(figures.weighting, Weighting::Wk);
+        let weighted = rms * Weighting::Wk.magnitude(frequency);
+        // The first 20 s are the filter's start from rest, whose transient is part of a_w.
+        assert!((figures.weighted.a_w / weighted - 1.0).abs() < 0.02);
+        assert!((figures.frequencies[0] - 0.1).abs() < 1e-12);
+        for b in &figures.bands {
+            let r = b.rms.unwrap_or(0.0);
+            if b.band.nominal == 5.0 {
+                assert!((r / rms - 1.0).abs() < 0.005, "{r} vs {rms}");
+            } else {
+                assert!(r < 1e-3 * rms, "{} Hz: {r}", b.band.nominal);
+            }
+        }
+        // The 80 Hz band ends at 89.1 Hz, inside the 100 Hz of the record.
+        assert!(figures.bands.iter().all(|b| b.rms.is_some()));
     }
 }

@@ -36,7 +36,7 @@ use crate::model::{Matrices, MatrixError};
 use crate::modes::{self, ModeError, Stability};
 use crate::realisation::{Harmonics, TrackInputs};
 use crate::response::{InputGeometry, Responses};
-use crate::signal::{self, ComfortBlock, WeightedFigures, weighted_figures};
+use crate::signal::{self, ChannelFigures, ComfortBlock};
 
 /// Why a simulation could not be run.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -468,16 +468,10 @@ pub struct SimulatedRide {
 /// The figures of one output's simulated acceleration.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SimulatedOutput {
-    /// The rms of the record, m/s², and the rms the PSD predicts over the same band and
-    /// frequency grid.
-    pub rms: f64,
+    /// The rms the PSD predicts over the band and frequency grid of the realisation, m/s².
     pub rms_psd: f64,
-    /// The ISO 2631-1 weighting used (Wk vertical, Wd lateral) and the figures of the weighted
-    /// record.
-    pub weighting: Weighting,
-    pub weighted: WeightedFigures,
-    /// Sperling's Wz from the record's Welch PSD.
-    pub sperling_wz: f64,
+    /// The record's figures, as of a measured one.
+    pub figures: ChannelFigures,
 }
 
 /// The EN 12299 mean comfort of one place (its vertical output weighted by Wb, its lateral one by
@@ -492,18 +486,51 @@ pub struct SimulatedPlace {
     pub n_mv_estimate: f64,
 }
 
-/// Simulates `model` at speed V (m/s) over `duration` s of one realisation of `track` drawn
-/// from `seed`, recorded at `rate` Hz after the warm-up, and analyses the record; the
-/// realisation spans [`BAND_START`] to min(100 Hz, rate/2).
+/// What a simulated run records and how its record is analysed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunSettings {
+    /// The record after the warm-up, s.
+    pub duration: f64,
+    /// The seed of the track realisation.
+    pub seed: u64,
+    /// The record's rate, Hz.
+    pub rate: f64,
+    /// The Welch segment, s (shortened to the record where it is longer).
+    pub segment: f64,
+}
+
+impl Default for RunSettings {
+    /// 300 s (one EN 12299 block) at 200 Hz, seed 1, 10-s Welch segments.
+    fn default() -> RunSettings {
+        RunSettings {
+            duration: 300.0,
+            seed: 1,
+            rate: 200.0,
+            segment: signal::WELCH_SEGMENT,
+        }
+    }
+}
+
+/// Simulates `model` at speed V (m/s) over one realisation of `track`, as `settings` say, and
+/// analyses the record; the realisation spans [`BAND_START`] to min(100 Hz, rate/2).
+/// `progress` is told the fraction of the work done, between 0 and 1, after each stage.
 pub fn simulated_ride(
     model: &crate::Model,
     speed: f64,
     track: &crate::spectra::TrackSpectrum,
-    duration: f64,
-    seed: u64,
-    rate: f64,
+    settings: &RunSettings,
+    progress: &mut dyn FnMut(f64),
 ) -> Result<SimulatedRide, SimulatedRideError> {
     use crate::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
+    let RunSettings {
+        duration,
+        seed,
+        rate,
+        segment,
+    } = *settings;
+    if !(rate.is_finite() && rate > 0.0) {
+        return Err(SimulationError::BadRate { rate }.into());
+    }
     let info = model.info();
     let matrices = model.matrices();
     let temporal = track.at_speed(speed)?;
@@ -514,7 +541,7 @@ pub fn simulated_ride(
     let warm = warm_up(&matrices)?.unwrap_or(0.0);
     let band = (BAND_START, (rate / 2.0).min(100.0));
     // The record's samples, and before them at least the warm-up, in all a length whose
-    // factors are 2, 3 and 5 only, for the FFTs of the realisation and of the modes.
+    // factors are 2, 3 and 5 only, for the FFTs.
     let recorded = (duration * rate).round().max(1.0) as usize;
     let samples = fft_friendly(recorded + (warm * rate).ceil() as usize);
     let skip = samples - recorded;
@@ -526,6 +553,9 @@ pub fn simulated_ride(
     let sweep = response
         .sweep(&harmonics.frequencies)
         .map_err(|e| e.named(info))?;
+    // The stages' shares of the work, roughly as measured on rajdhani37: the sweep a quarter,
+    // the record a quarter, the analysis of outputs and places the rest.
+    progress(0.25);
     // Exact; where a modal basis is refused, the first-order hold at five steps per sample of
     // the same realisation (the same harmonics on a finer time grid).
     let record = match simulate_exact(&matrices, &geometry, &harmonics, &sweep.responses(), skip)? {
@@ -537,10 +567,11 @@ pub fn simulated_ride(
             STEPS_PER_SAMPLE,
         )?,
     };
+    progress(0.5);
     let spacing = rate / samples as f64;
     let grid = &harmonics.frequencies;
     let predicted = sweep.acceleration_psd(&temporal)?;
-    let segment = ((10.0 * rate) as usize).min(record.acceleration[0].len());
+    let segment = ((segment * rate).round() as usize).min(recorded);
     // The ISO 2631-1 weighted rms each output's PSD predicts, for the N_MV estimate.
     let psd_weighted: Vec<f64> = info
         .outputs
@@ -556,22 +587,21 @@ pub fn simulated_ride(
             (sum * spacing).sqrt()
         })
         .collect();
+    let stages = (info.outputs.len() + info.declarations.places.len()).max(1) as f64;
+    let mut done = 0.0;
     let mut outputs = Vec::new();
     for (o, output) in info.outputs.iter().enumerate() {
-        let a = &record.acceleration[o];
-        let weighting = Weighting::for_direction(output.direction);
-        let weighted =
-            weighted_figures(&signal::weighted(a, record.rate, weighting)?, record.rate)?;
-        let (f, psd) = signal::welch(a, record.rate, segment)?;
-        let (f, psd) = (&f[1..], &psd[1..]);
-        let sampled = crate::bands::SampledPsd::new(f, psd)?;
         outputs.push(SimulatedOutput {
-            rms: (a.iter().map(|v| v * v).sum::<f64>() / a.len() as f64).sqrt(),
             rms_psd: (predicted.output(o).iter().sum::<f64>() * spacing).sqrt(),
-            weighting,
-            weighted,
-            sperling_wz: crate::comfort::sperling_index(&sampled, output.direction),
+            figures: signal::channel_figures(
+                &record.acceleration[o],
+                record.rate,
+                output.direction,
+                segment,
+            )?,
         });
+        done += 1.0;
+        progress(0.5 + 0.5 * done / stages);
     }
     let mut places = Vec::new();
     for place in info.declarations.places {
@@ -605,6 +635,8 @@ pub fn simulated_ride(
             n_mv_mean,
             n_mv_estimate,
         });
+        done += 1.0;
+        progress(0.5 + 0.5 * done / stages);
     }
     Ok(SimulatedRide {
         rate: record.rate,

@@ -8,9 +8,9 @@ use std::fmt;
 use std::path::Path;
 
 use anyhow::Context;
-use railride::runtime::comfort::{self, SperlingGrade};
+use railride::runtime::comfort::{self, BandValue, SperlingGrade};
 use railride::runtime::modes::Stability;
-use railride::runtime::ride::{self, OutputRide, RideAnalysis};
+use railride::runtime::ride::{self, RideAnalysis};
 use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
@@ -96,8 +96,23 @@ struct OutputJson<'a> {
     weighting: &'static str,
 }
 
+/// The JSON of every band of one output.
+pub fn band_json(bands: &[BandValue]) -> Vec<BandJson> {
+    bands
+        .iter()
+        .map(|b| BandJson {
+            fc_hz: b.band.centre,
+            nominal_hz: b.band.nominal,
+            in_range: b.rms.is_some(),
+            rms: b.rms,
+            limit_8h: b.limit_8h,
+            exceeds: b.exceeds,
+        })
+        .collect()
+}
+
 #[derive(Serialize)]
-struct BandJson {
+pub struct BandJson {
     fc_hz: f64,
     nominal_hz: f64,
     /// Whether the band lies inside the analysed range, so that it has an `rms`.
@@ -138,18 +153,7 @@ impl<'a> RideReport<'a> {
                     direction: o.direction.word(),
                     psd: &o.psd,
                     rms: o.rms,
-                    bands: o
-                        .bands
-                        .iter()
-                        .map(|b| BandJson {
-                            fc_hz: b.band.centre,
-                            nominal_hz: b.band.nominal,
-                            in_range: b.rms.is_some(),
-                            rms: b.rms,
-                            limit_8h: b.limit_8h,
-                            exceeds: b.exceeds,
-                        })
-                        .collect(),
+                    bands: band_json(&o.bands),
                     uncomfortable_hz: o.uncomfortable.iter().map(|&(lo, hi)| [lo, hi]).collect(),
                     peaks_hz: o.peaks.iter().map(|p| p.frequency).collect(),
                     sperling_wz: o.sperling_wz,
@@ -244,7 +248,7 @@ impl fmt::Display for RideReport<'_> {
                 .collect();
             writeln!(f, "  {:<22} {}", o.name, peaks.join(", "))?;
         }
-        write_bands(f, &a.outputs)?;
+        write_bands(f, &spectra(a))?;
         writeln!(
             f,
             "\nJudged uncomfortable (band rms above the ISO 2631 8-hour reduced comfort boundary):"
@@ -352,8 +356,30 @@ impl RideReport<'_> {
     }
 }
 
+/// One output's acceleration PSD and its band values, as `ride` and `simulate` write them.
+pub struct Spectrum<'a> {
+    pub name: &'a str,
+    pub direction: Direction,
+    /// (m/s²)²/Hz at the frequencies written beside.
+    pub psd: &'a [f64],
+    pub bands: &'a [BandValue],
+}
+
+/// The spectra of a ride analysis.
+fn spectra(a: &RideAnalysis) -> Vec<Spectrum<'_>> {
+    a.outputs
+        .iter()
+        .map(|o| Spectrum {
+            name: o.name,
+            direction: o.direction,
+            psd: &o.psd,
+            bands: &o.bands,
+        })
+        .collect()
+}
+
 /// The band rms of every output next to the 8-hour boundary; `*` marks a band above it.
-fn write_bands(f: &mut fmt::Formatter<'_>, outputs: &[OutputRide]) -> fmt::Result {
+pub fn write_bands(f: &mut fmt::Formatter<'_>, outputs: &[Spectrum]) -> fmt::Result {
     writeln!(
         f,
         "\nOne-third-octave band rms acceleration, m/s², against the ISO 2631 8-hour reduced comfort boundary (* above it):"
@@ -386,11 +412,29 @@ fn write_bands(f: &mut fmt::Formatter<'_>, outputs: &[OutputRide]) -> fmt::Resul
 
 /// psd.csv, bands.csv and, per direction, the PSD and band charts.
 fn write_files(dir: &Path, a: &RideAnalysis) -> Result<(), Failure> {
-    write_file(dir, "psd.csv", &psd_csv(a)?)?;
-    write_file(dir, "bands.csv", &bands_csv(a)?)?;
+    let title = |t: String| titled(a, t);
+    write_spectrum_files(
+        dir,
+        &a.frequencies,
+        &spectra(a),
+        a.stability == Stability::Stable,
+        &title,
+    )
+}
+
+/// psd.csv, bands.csv and, per direction, the PSD and band charts of `outputs` at
+/// `frequencies` (Hz), whose titles `title` completes.
+pub fn write_spectrum_files(
+    dir: &Path,
+    frequencies: &[f64],
+    outputs: &[Spectrum],
+    stable: bool,
+    title: &dyn Fn(String) -> String,
+) -> Result<(), Failure> {
+    write_file(dir, "psd.csv", &psd_csv(frequencies, outputs, stable)?)?;
+    write_file(dir, "bands.csv", &bands_csv(outputs, stable)?)?;
     for direction in Direction::ALL {
-        let chosen: Vec<&OutputRide> = a
-            .outputs
+        let chosen: Vec<&Spectrum> = outputs
             .iter()
             .filter(|o| o.direction == direction)
             .collect();
@@ -402,8 +446,7 @@ fn write_files(dir: &Path, a: &RideAnalysis) -> Result<(), Failure> {
             .iter()
             .map(|o| Series {
                 label: o.name.to_string(),
-                points: a
-                    .frequencies
+                points: frequencies
                     .iter()
                     .copied()
                     .zip(o.psd.iter().copied())
@@ -412,7 +455,7 @@ fn write_files(dir: &Path, a: &RideAnalysis) -> Result<(), Failure> {
             })
             .collect();
         let chart = charts::log_log(
-            &titled(a, format!("{word} acceleration PSD")),
+            &title(format!("{word} acceleration PSD")),
             "frequency (Hz)",
             "acceleration PSD ((m/s²)²/Hz)",
             &series,
@@ -440,12 +483,9 @@ fn write_files(dir: &Path, a: &RideAnalysis) -> Result<(), Failure> {
             style: Style::Dashed,
         });
         let chart = charts::log_log(
-            &titled(
-                a,
-                format!(
-                    "{word} one-third-octave band rms against the ISO 2631 8-hour reduced comfort boundary"
-                ),
-            ),
+            &title(format!(
+                "{word} one-third-octave band rms against the ISO 2631 8-hour reduced comfort boundary"
+            )),
             "band centre frequency (Hz)",
             "rms acceleration (m/s²)",
             &series,
@@ -471,20 +511,20 @@ pub fn csv_writer() -> csv::Writer<Vec<u8>> {
 }
 
 /// `frequency_hz,<output>_psd_m2s4_per_hz...,stable`: the acceleration PSD of every output.
-fn psd_csv(a: &RideAnalysis) -> Result<Vec<u8>, Failure> {
+fn psd_csv(frequencies: &[f64], outputs: &[Spectrum], stable: bool) -> Result<Vec<u8>, Failure> {
     let mut w = csv_writer();
     let header = std::iter::once("frequency_hz".to_string())
         .chain(
-            a.outputs
+            outputs
                 .iter()
                 .map(|o| format!("{}_psd_m2s4_per_hz", o.name)),
         )
         .chain(["stable".to_string()]);
     w.write_record(header).context("psd.csv")?;
-    let stable = (a.stability == Stability::Stable).to_string();
-    for (i, freq) in a.frequencies.iter().enumerate() {
+    let stable = stable.to_string();
+    for (i, freq) in frequencies.iter().enumerate() {
         let row = std::iter::once(freq.to_string())
-            .chain(a.outputs.iter().map(|o| format!("{:e}", o.psd[i])))
+            .chain(outputs.iter().map(|o| format!("{:e}", o.psd[i])))
             .chain([stable.clone()]);
         w.write_record(row).context("psd.csv")?;
     }
@@ -506,10 +546,10 @@ struct BandRow<'a> {
     stable: bool,
 }
 
-fn bands_csv(a: &RideAnalysis) -> Result<Vec<u8>, Failure> {
+fn bands_csv(outputs: &[Spectrum], stable: bool) -> Result<Vec<u8>, Failure> {
     let mut w = csv_writer();
-    for o in &a.outputs {
-        for b in &o.bands {
+    for o in outputs {
+        for b in o.bands {
             w.serialize(BandRow {
                 output: o.name,
                 direction: o.direction.word(),
@@ -518,7 +558,7 @@ fn bands_csv(a: &RideAnalysis) -> Result<Vec<u8>, Failure> {
                 rms_m_s2: b.rms,
                 limit_8h_m_s2: b.limit_8h,
                 exceeds: b.exceeds,
-                stable: a.stability == Stability::Stable,
+                stable,
             })
             .context("bands.csv")?;
         }

@@ -8,15 +8,17 @@ use std::fmt;
 use std::path::Path;
 
 use railride::runtime::ModelInfo;
-use railride::runtime::signal::{COMFORT_WINDOW, running_rms, weighted};
-use railride::runtime::simulate::{SimulatedRide, simulated_ride};
+use railride::runtime::signal::{COMFORT_WINDOW, WELCH_SEGMENT, running_rms, weighted};
+use railride::runtime::simulate::{RunSettings, SimulatedRide, simulated_ride};
 use serde::Serialize;
 
+use super::ride::{BandJson, Spectrum, band_json, write_bands, write_spectrum_files};
 use super::{
     Failure, KMH, ModelArgs, OutputArgs, RunArgs, analysis_failure, apply_speed, load_model,
     positive, write_file,
 };
 use crate::charts::{self, Series, Style};
+use crate::progress::Progress;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -32,11 +34,16 @@ pub struct Args {
     /// Seed of the track realisation: the same seed gives the same run.
     #[arg(long, value_name = "N", default_value_t = 1)]
     seed: u64,
-    /// Rate of the recorded time histories, Hz; the simulation steps five times as fast and
-    /// the track holds frequencies from 0.5 Hz to min(100 Hz, rate/2).
+    /// Rate of the recorded time histories, Hz; the track holds frequencies from 0.5 Hz to
+    /// min(100 Hz, rate/2).
     #[arg(long, value_name = "HZ", default_value_t = 200.0, value_parser = positive,
           allow_negative_numbers = true)]
     rate: f64,
+    /// Length of the Welch PSD's Hann segments, s (50 % overlap; the resolution is 1/S Hz), of
+    /// the record's PSD, its one-third-octave bands and Sperling's Wz.
+    #[arg(long, value_name = "S", default_value_t = WELCH_SEGMENT, value_parser = positive,
+          allow_negative_numbers = true)]
+    segment: f64,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -52,16 +59,19 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     }
     let dir = args.output.folder()?;
     let info = model.info();
-    let run = simulated_ride(
-        &model,
-        speed,
-        &args.run.track,
-        args.duration,
-        args.seed,
-        args.rate,
-    )
+    let settings = RunSettings {
+        duration: args.duration,
+        seed: args.seed,
+        rate: args.rate,
+        segment: args.segment,
+    };
+    let progress = Progress::new("simulating");
+    let run = simulated_ride(&model, speed, &args.run.track, &settings, &mut |done| {
+        progress.update(done)
+    })
     // A vehicle that is not stable has no run to record: its response grows without bound.
     .map_err(|e| analysis_failure(format!("simulation of {}", info.name), e, false))?;
+    drop(progress);
     let report = SimulateReport::of(info, speed, args, &run);
     if let Some(dir) = dir {
         write_files(dir, info, &run)?;
@@ -71,7 +81,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
 
 /// The JSON of `simulate --json`; its text form is the report `simulate` prints.
 #[derive(Serialize)]
-struct SimulateReport {
+struct SimulateReport<'a> {
     model: &'static str,
     speed_kmh: f64,
     track: String,
@@ -83,12 +93,16 @@ struct SimulateReport {
     band_hz: [f64; 2],
     /// The discarded start from rest, s.
     warm_up_s: f64,
-    outputs: BTreeMap<&'static str, OutputJson>,
+    /// The Hann segment of the record's Welch PSD, s.
+    welch_segment_s: f64,
+    outputs: BTreeMap<&'static str, OutputJson<'a>>,
     en12299: BTreeMap<&'static str, PlaceJson>,
+    #[serde(skip)]
+    spectra: Vec<Spectrum<'a>>,
 }
 
 #[derive(Serialize)]
-struct OutputJson {
+struct OutputJson<'a> {
     direction: &'static str,
     /// The rms acceleration of the record, m/s².
     rms: f64,
@@ -102,6 +116,16 @@ struct OutputJson {
     vdv: f64,
     crest_factor: f64,
     sperling_wz: f64,
+    /// The record's Welch PSD, (m/s²)²/Hz.
+    psd: PsdJson<'a>,
+    /// Its one-third-octave band rms against the ISO 2631 8-hour boundary.
+    bands: Vec<BandJson>,
+}
+
+#[derive(Serialize)]
+struct PsdJson<'a> {
+    frequencies_hz: &'a [f64],
+    psd: &'a [f64],
 }
 
 #[derive(Serialize)]
@@ -118,25 +142,31 @@ struct PlaceJson {
     n_mv_estimate: f64,
 }
 
-impl SimulateReport {
-    fn of(info: &ModelInfo, speed: f64, args: &Args, run: &SimulatedRide) -> SimulateReport {
+impl<'a> SimulateReport<'a> {
+    fn of(info: &ModelInfo, speed: f64, args: &Args, run: &'a SimulatedRide) -> SimulateReport<'a> {
         let outputs = info
             .outputs
             .iter()
             .zip(&run.outputs)
             .map(|(o, s)| {
+                let c = &s.figures;
                 (
                     o.name,
                     OutputJson {
                         direction: o.direction.word(),
-                        rms: s.rms,
+                        rms: c.rms,
                         rms_from_psd: s.rms_psd,
-                        weighting: s.weighting.as_str(),
-                        a_w: s.weighted.a_w,
-                        mtvv: s.weighted.mtvv,
-                        vdv: s.weighted.vdv,
-                        crest_factor: s.weighted.crest_factor,
-                        sperling_wz: s.sperling_wz,
+                        weighting: c.weighting.as_str(),
+                        a_w: c.weighted.a_w,
+                        mtvv: c.weighted.mtvv,
+                        vdv: c.weighted.vdv,
+                        crest_factor: c.weighted.crest_factor,
+                        sperling_wz: c.sperling_wz,
+                        psd: PsdJson {
+                            frequencies_hz: &c.frequencies,
+                            psd: &c.psd,
+                        },
+                        bands: band_json(&c.bands),
                     },
                 )
             })
@@ -169,13 +199,29 @@ impl SimulateReport {
             rate_hz: run.rate,
             band_hz: [run.band.0, run.band.1],
             warm_up_s: run.warm_up,
+            welch_segment_s: args.segment,
             outputs,
             en12299,
+            spectra: spectra(info, run),
         }
     }
 }
 
-impl fmt::Display for SimulateReport {
+/// The record's Welch PSD and bands of every output.
+fn spectra<'a>(info: &ModelInfo, run: &'a SimulatedRide) -> Vec<Spectrum<'a>> {
+    info.outputs
+        .iter()
+        .zip(&run.outputs)
+        .map(|(o, s)| Spectrum {
+            name: o.name,
+            direction: o.direction,
+            psd: &s.figures.psd,
+            bands: &s.figures.bands,
+        })
+        .collect()
+}
+
+impl fmt::Display for SimulateReport<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
@@ -212,6 +258,7 @@ impl fmt::Display for SimulateReport {
                 o.sperling_wz
             )?;
         }
+        write_bands(f, &self.spectra)?;
         if !self.en12299.is_empty() {
             writeln!(
                 f,
@@ -254,6 +301,12 @@ fn write_files(dir: &Path, info: &ModelInfo, run: &SimulatedRide) -> Result<(), 
     }
     let bytes = csv.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
     write_file(dir, "acceleration.csv", &bytes)?;
+    let frequencies = run
+        .outputs
+        .first()
+        .map_or(&[][..], |o| &o.figures.frequencies);
+    let title = |t: String| format!("{t} of the simulated record, seed {}", run.seed);
+    write_spectrum_files(dir, frequencies, &spectra(info, run), true, &title)?;
     for (o, output) in info.outputs.iter().enumerate() {
         let series = [Series {
             label: output.name.to_string(),
@@ -293,6 +346,20 @@ fn write_files(dir: &Path, info: &ModelInfo, run: &SimulatedRide) -> Result<(), 
                     .map(|(n, &v)| (start + time(n), v))
                     .collect(),
                 style: Style::Line,
+            });
+        }
+        // The N_MV scale, where one direction alone would reach it: N = 6·cc.
+        let end = time(samples);
+        for (n, below) in [
+            (1.0, "very comfortable"),
+            (2.0, "comfortable"),
+            (4.0, "medium"),
+            (5.0, "uncomfortable"),
+        ] {
+            series.push(Series {
+                label: format!("6·cc = {n}: N_MV scale, {below} below"),
+                points: vec![(0.0, n / 6.0), (end, n / 6.0)],
+                style: Style::Dashed,
             });
         }
         let chart = charts::linear(
