@@ -2,13 +2,15 @@
 //! track spectrum (runtime::realisation) and simulated (runtime::simulate) must have, output by
 //! output, the mean-square acceleration that the integral of its PSD (runtime::response)
 //! predicts over the same band: over 20 seeds of 300 s within 3 %, and one seed within the
-//! statistical bound of its record length.
+//! statistical bound of its record length. The quarter car by the first-order hold (steps in
+//! time) and by the exact solution; rajdhani37's six outputs by `simulated_ride`, the path of
+//! `railride simulate`.
 
 use railride::models::quarter_car;
 use railride::runtime::Model;
-use railride::runtime::realisation::track_inputs;
+use railride::runtime::realisation::track_harmonics;
 use railride::runtime::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
-use railride::runtime::simulate::{simulate, warm_up};
+use railride::runtime::simulate::{simulate, simulate_exact, warm_up};
 use railride::runtime::spectra::TrackSpectrum;
 
 #[test]
@@ -32,12 +34,12 @@ fn simulated_mean_squares_agree_with_the_psd() {
         .map(|j| j as f64 * step)
         .filter(|f| (fmin..=fmax).contains(f))
         .collect();
-    let psd = FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail)
+    let sweep = FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail)
         .unwrap()
         .sweep(&grid)
-        .unwrap()
-        .acceleration_psd(&track)
         .unwrap();
+    let psd = sweep.acceleration_psd(&track).unwrap();
+    let responses = sweep.responses();
     let outputs = info.outputs.len();
     let predicted: Vec<f64> = (0..outputs)
         .map(|o| psd.output(o).iter().sum::<f64>() * step)
@@ -53,33 +55,130 @@ fn simulated_mean_squares_agree_with_the_psd() {
         })
         .collect();
     let seeds = 20;
-    let mut mean = vec![0.0; outputs];
+    // Each seed by the first-order hold (time steps, independent of the frequency response)
+    // and by the exact solution `railride simulate` uses.
+    let mut mean = [vec![0.0; outputs], vec![0.0; outputs]];
     for seed in 0..seeds {
-        let inputs = track_inputs(&geometry, &track, fmin, fmax, rate, samples, seed).unwrap();
-        let response = simulate(&matrices, &inputs, skip, 1).unwrap();
+        let harmonics = track_harmonics(&track, fmin, fmax, rate, samples, seed).unwrap();
+        assert_eq!(harmonics.frequencies, grid, "the prediction's grid");
+        let stepped = simulate(&matrices, &harmonics.inputs(&geometry, 1), skip, 1).unwrap();
+        let exact = simulate_exact(&matrices, &geometry, &harmonics, &responses, skip)
+            .unwrap()
+            .unwrap();
+        for (method, response) in [stepped, exact].iter().enumerate() {
+            for o in 0..outputs {
+                let a = &response.acceleration[o];
+                let ms = a.iter().map(|x| x * x).sum::<f64>() / a.len() as f64;
+                let error = ms / predicted[o] - 1.0;
+                assert!(
+                    error.abs() <= 3.0 * scatter[o],
+                    "seed {seed}, method {method}, {}: mean square {ms:e} against {:e} ({error:+.3}, bound ±{:.3})",
+                    info.outputs[o].name,
+                    predicted[o],
+                    3.0 * scatter[o]
+                );
+                mean[method][o] += ms / seeds as f64;
+            }
+        }
+    }
+    for (method, mean) in ["first-order hold", "exact"].iter().zip(&mean) {
         for o in 0..outputs {
-            let a = &response.acceleration[o];
-            let ms = a.iter().map(|x| x * x).sum::<f64>() / a.len() as f64;
-            let error = ms / predicted[o] - 1.0;
-            assert!(
-                error.abs() <= 3.0 * scatter[o],
-                "seed {seed}, {}: mean square {ms:e} against {:e} ({error:+.3}, bound ±{:.3})",
+            let error = mean[o] / predicted[o] - 1.0;
+            println!(
+                "{method}, {}: mean square over {seeds} seeds {:e}, PSD integral {:e}, {error:+.4} (one seed: ±{:.3})",
                 info.outputs[o].name,
+                mean[o],
                 predicted[o],
                 3.0 * scatter[o]
             );
+            assert!(
+                error.abs() <= 0.03,
+                "{method}, {}: {error:+.4}",
+                info.outputs[o].name
+            );
+        }
+    }
+}
+
+#[test]
+fn rajdhani37_simulated_mean_squares_agree_with_the_psd() {
+    // Every output of the coach, by the path of `railride simulate` (300 s at 200 Hz), against
+    // the integral of its PSD over the realisation's band and grid.
+    use railride::models::rajdhani37;
+    use railride::runtime::simulate::{RunSettings, simulated_ride};
+    let model = Model::new(&rajdhani37::DEFINITION);
+    let speed = model.speed().unwrap();
+    let track = TrackSpectrum::default();
+    let seeds = 20;
+    let outputs = model.info().outputs.len();
+    let mut mean = vec![0.0; outputs];
+    let mut predicted = vec![0.0; outputs];
+    let mut scatter = Vec::new();
+    for seed in 0..seeds {
+        let settings = RunSettings {
+            seed,
+            ..RunSettings::default()
+        };
+        let run = simulated_ride(&model, speed, &track, &settings, &mut |_| {}).unwrap();
+        if scatter.is_empty() {
+            // The statistical bandwidth of each output's PSD on the run's own grid (the record
+            // and its warm-up are one period of the realisation), as for the quarter car.
+            let period = ((run.warm_up + settings.duration) * settings.rate).round() as usize;
+            let grid = track_harmonics(
+                &track.at_speed(speed).unwrap(),
+                run.band.0,
+                run.band.1,
+                settings.rate,
+                period,
+                seed,
+            )
+            .unwrap()
+            .frequencies;
+            let (info, matrices) = (model.info(), model.matrices());
+            let psd =
+                FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail)
+                    .unwrap()
+                    .sweep(&grid)
+                    .unwrap()
+                    .acceleration_psd(&track.at_speed(speed).unwrap())
+                    .unwrap();
+            let step = grid[1] - grid[0];
+            scatter = (0..outputs)
+                .map(|o| {
+                    let g = psd.output(o);
+                    let bandwidth =
+                        g.iter().sum::<f64>().powi(2) * step / g.iter().map(|v| v * v).sum::<f64>();
+                    1.0 / (bandwidth * settings.duration).sqrt()
+                })
+                .collect();
+        }
+        for (o, output) in run.outputs.iter().enumerate() {
+            let ms = output.figures.rms.powi(2);
+            let expected = output.rms_psd.powi(2);
+            let error = ms / expected - 1.0;
+            assert!(
+                error.abs() <= 3.0 * scatter[o],
+                "seed {seed}, {}: {error:+.3}, bound ±{:.3}",
+                model.info().outputs[o].name,
+                3.0 * scatter[o]
+            );
             mean[o] += ms / seeds as f64;
+            predicted[o] = expected;
         }
     }
     for o in 0..outputs {
         let error = mean[o] / predicted[o] - 1.0;
         println!(
-            "{}: mean square over {seeds} seeds {:e}, PSD integral {:e}, {error:+.4} (one seed: ±{:.3})",
-            info.outputs[o].name,
+            "rajdhani37 {}: mean square over {seeds} seeds {:e}, PSD integral {:e}, {error:+.4} (one seed: ±{:.3})",
+            model.info().outputs[o].name,
             mean[o],
             predicted[o],
             3.0 * scatter[o]
         );
-        assert!(error.abs() <= 0.03, "{}: {error:+.4}", info.outputs[o].name);
+        assert!(
+            error.abs() <= 0.03,
+            "{}: {error:+.4}",
+            model.info().outputs[o].name
+        );
     }
 }
