@@ -4,6 +4,7 @@
 pub mod bands;
 pub mod comfort;
 pub mod linalg;
+pub mod measured;
 pub mod model;
 pub mod modes;
 pub mod realisation;

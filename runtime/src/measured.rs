@@ -1,0 +1,819 @@
+//! Measured acceleration records read from text: data-logger exports and phone recordings, with
+//! comma, semicolon, tab or whitespace between the values, a header line or named columns, a
+//! time column in seconds, a column of the time since the previous sample in milliseconds, or a
+//! stated rate. A record comes out as uniform samples in m/s² with each channel's mean removed,
+//! ready for [`crate::signal`], the same analysis as a simulated record's.
+//!
+//! - **Separator**: tab if the first line holds one, else semicolon, else comma, else runs of
+//!   whitespace. With a semicolon, tab or whitespace separator a decimal comma is read as a
+//!   point (`0,125`). Empty lines and lines starting with `#` are skipped.
+//! - **Irregular times** (phones, whose steps jitter) are resampled to a uniform rate: the rate
+//!   asked, or else 1/median step rounded to the hertz. A record whose steps all lie within
+//!   [`UNIFORM`] of their mean is taken as uniform, at 1/mean step, and not resampled. Resampling
+//!   is by cubic Hermite interpolation with the slopes of the parabola through each sample and
+//!   its neighbours (exact for cubics on any spacing); where the new rate is below
+//!   0.99 × the mean rate, the record is first interpolated at its mean rate and low-passed
+//!   there by a Hann-windowed sinc at 0.45 × the new rate, so that nothing above the new
+//!   Nyquist frequency folds back.
+//! - **Offsets**: gravity on a channel and any sensor offset are removed as the channel's mean
+//!   over the record after `start`/`end`; the removed means are kept ([`Channel::offset`]). A
+//!   slow drift is left to the weightings' 0.4 Hz high-pass and the Welch segments' own means.
+//!
+//! Nothing is dropped silently: a malformed number, a missing value, a NaN, time that does not
+//! increase, all are errors naming the file and line, unless [`ReadSettings::skip_bad`] asks to
+//! skip such rows, and then they are counted.
+
+use std::f64::consts::PI;
+use std::fmt;
+use std::str::FromStr;
+
+/// The largest spread of the steps, as a fraction of their mean, of a record taken as uniform:
+/// the rounding of times printed to 4 significant digits of a step.
+pub const UNIFORM: f64 = 1e-3;
+
+/// The unit of the acceleration columns.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Units {
+    #[default]
+    MetresPerSecondSquared,
+    /// Standard gravity, 9.806 65 m/s².
+    G,
+    MillimetresPerSecondSquared,
+}
+
+impl Units {
+    /// m/s² per unit.
+    pub fn factor(self) -> f64 {
+        match self {
+            Units::MetresPerSecondSquared => 1.0,
+            Units::G => 9.806_65,
+            Units::MillimetresPerSecondSquared => 1e-3,
+        }
+    }
+
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Units::MetresPerSecondSquared => "m/s2",
+            Units::G => "g",
+            Units::MillimetresPerSecondSquared => "mm/s2",
+        }
+    }
+}
+
+impl FromStr for Units {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Units, String> {
+        match s {
+            "m/s2" | "m/s^2" | "m/s²" => Ok(Units::MetresPerSecondSquared),
+            "g" => Ok(Units::G),
+            "mm/s2" | "mm/s^2" | "mm/s²" => Ok(Units::MillimetresPerSecondSquared),
+            _ => Err(format!("unknown unit `{s}`: m/s2, g or mm/s2")),
+        }
+    }
+}
+
+impl fmt::Display for Units {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// What one column of a record holds.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Column {
+    /// The time of the sample, s.
+    Time,
+    /// The time since the previous sample, ms.
+    StepMs,
+    /// An acceleration channel: `x` (longitudinal), `y` (lateral), `z` (vertical), or a model
+    /// output's name.
+    Channel(String),
+    /// Not read.
+    Ignored,
+}
+
+impl Column {
+    /// The column a header or `--columns` name means, among the model outputs `outputs`:
+    /// `time`, `t`, `time_s`; `dt_ms`; `x`, `ax`, `acc_x`, `a_x`, `accel_x`, `x_m_s2` (and the
+    /// same for y and z); an output's name, also with the `_m_s2` of `railride simulate`'s
+    /// CSV; `-`. `None` for any other name.
+    pub fn named(name: &str, outputs: &[String]) -> Option<Column> {
+        let lower = name.trim().to_ascii_lowercase();
+        let bare = lower.strip_suffix("_m_s2").unwrap_or(&lower);
+        match bare {
+            "time" | "t" | "time_s" => return Some(Column::Time),
+            "dt_ms" => return Some(Column::StepMs),
+            "-" => return Some(Column::Ignored),
+            _ => {}
+        }
+        for axis in ["x", "y", "z"] {
+            let names = [
+                axis.to_string(),
+                format!("a{axis}"),
+                format!("acc_{axis}"),
+                format!("a_{axis}"),
+                format!("accel_{axis}"),
+            ];
+            if names.iter().any(|n| n == bare) {
+                return Some(Column::Channel(axis.to_string()));
+            }
+        }
+        let trimmed = name.trim();
+        let output = trimmed.strip_suffix("_m_s2").unwrap_or(trimmed);
+        outputs
+            .iter()
+            .find(|o| o.as_str() == output)
+            .map(|o| Column::Channel(o.clone()))
+    }
+}
+
+/// How to read a record.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ReadSettings {
+    /// The columns in order; `None` to read them from the header line.
+    pub columns: Option<Vec<Column>>,
+    /// The rate, Hz: required without a time column, the rate to resample to with one.
+    pub rate: Option<f64>,
+    pub units: Units,
+    /// The part of the record kept, s, in the record's own times (from 0 without a time column).
+    pub start: Option<f64>,
+    pub end: Option<f64>,
+    /// Skip the rows that would be errors, and count them.
+    pub skip_bad: bool,
+    /// The model outputs a header may name.
+    pub outputs: Vec<String>,
+}
+
+/// One channel of a record: uniform samples in m/s², its mean removed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Channel {
+    /// `x`, `y`, `z` or a model output's name.
+    pub name: String,
+    pub samples: Vec<f64>,
+    /// The mean removed, m/s² (gravity on a vertical channel).
+    pub offset: f64,
+}
+
+/// How a record with irregular steps was made uniform.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Resampling {
+    /// The mean rate of the file, Hz, and the largest deviation of a step from the mean step,
+    /// as a fraction of it.
+    pub mean_rate: f64,
+    pub jitter: f64,
+    /// Whether the record was low-passed first, the new rate being below its mean rate.
+    pub anti_aliased: bool,
+}
+
+/// A record read from a file, uniform at `rate`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Record {
+    pub rate: f64,
+    /// The time of the first kept sample, s.
+    pub start: f64,
+    pub channels: Vec<Channel>,
+    /// The data rows read (after `start`/`end`).
+    pub rows: usize,
+    /// The lines of the rows skipped by [`ReadSettings::skip_bad`].
+    pub skipped: Vec<usize>,
+    /// `None` where the file was uniform already.
+    pub resampled: Option<Resampling>,
+}
+
+impl Record {
+    /// The duration, s.
+    pub fn duration(&self) -> f64 {
+        self.channels
+            .first()
+            .map_or(0.0, |c| c.samples.len() as f64)
+            / self.rate
+    }
+
+    /// The channel named `name`.
+    pub fn channel(&self, name: &str) -> Option<&Channel> {
+        self.channels.iter().find(|c| c.name == name)
+    }
+}
+
+/// Why a record could not be read; every variant names the file, and the line where there is
+/// one.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum RecordError {
+    #[error("{file}: no data lines")]
+    Empty { file: String },
+    #[error(
+        "{file}:{line}: column `{name}` is not known: name the columns time (s), t or time_s; dt_ms (ms since the previous sample); x, y, z (or ax, acc_x, …); a model output; or - to ignore one, in the header or with --columns"
+    )]
+    UnknownColumn {
+        file: String,
+        line: usize,
+        name: String,
+    },
+    #[error(
+        "{file}:{line}: the first line holds numbers, not column names: say what the columns are with --columns, e.g. --columns time,x,y,z (time s, dt_ms, x, y, z, a model output, -)"
+    )]
+    NoHeader { file: String, line: usize },
+    #[error("{file}: {what}")]
+    BadColumns { file: String, what: String },
+    #[error("{file}:{line}: {found} values, but the columns name {expected}")]
+    MissingColumn {
+        file: String,
+        line: usize,
+        expected: usize,
+        found: usize,
+    },
+    #[error("{file}:{line}: `{text}` in column {column} is not a number")]
+    BadNumber {
+        file: String,
+        line: usize,
+        column: String,
+        text: String,
+    },
+    #[error("{file}:{line}: column {column} is {value}, not a finite value")]
+    NotFinite {
+        file: String,
+        line: usize,
+        column: String,
+        value: f64,
+    },
+    #[error("{file}:{line}: the time {time} s does not follow {previous} s: time must increase")]
+    TimeBackwards {
+        file: String,
+        line: usize,
+        previous: f64,
+        time: f64,
+    },
+    #[error(
+        "{file}: the record has no time column (time or dt_ms): give its sampling rate with --rate"
+    )]
+    NoRate { file: String },
+    #[error("{file}: the rate must be a positive number of hertz, not {rate}")]
+    BadRate { file: String, rate: f64 },
+    #[error("{file}: {rows} samples between {start} and {end} s: too few to analyse")]
+    TooShort {
+        file: String,
+        rows: usize,
+        start: f64,
+        end: f64,
+    },
+}
+
+/// The separator of a record's values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Separator {
+    Byte(char),
+    Whitespace,
+}
+
+impl Separator {
+    fn of(line: &str) -> Separator {
+        ['\t', ';', ',']
+            .into_iter()
+            .find(|c| line.contains(*c))
+            .map_or(Separator::Whitespace, Separator::Byte)
+    }
+
+    /// The fields of `line`, trimmed; a trailing separator adds no field.
+    fn split<'a>(self, line: &'a str, fields: &mut Vec<&'a str>) {
+        fields.clear();
+        match self {
+            Separator::Whitespace => fields.extend(line.split_whitespace()),
+            Separator::Byte(c) => {
+                fields.extend(line.split(c).map(str::trim));
+                if fields.len() > 1 && fields.last() == Some(&"") {
+                    fields.pop();
+                }
+            }
+        }
+    }
+
+    /// Whether a comma in a value is a decimal comma.
+    fn decimal_comma(self) -> bool {
+        self != Separator::Byte(',')
+    }
+}
+
+/// Reads the record `text` of the file `file` (named in errors), as `settings` say.
+pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, RecordError> {
+    let file_name = || file.to_string();
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim()))
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
+        .peekable();
+    let &(first_line, first) = lines
+        .peek()
+        .ok_or(RecordError::Empty { file: file_name() })?;
+    let separator = Separator::of(first);
+    let mut fields = Vec::new();
+    separator.split(first, &mut fields);
+    let is_header = fields.iter().any(|f| parse(f, separator).is_err());
+    let columns = match (&settings.columns, is_header) {
+        (Some(columns), _) => columns.clone(),
+        (None, true) => fields
+            .iter()
+            .map(|name| {
+                Column::named(name, &settings.outputs).ok_or_else(|| RecordError::UnknownColumn {
+                    file: file_name(),
+                    line: first_line,
+                    name: name.to_string(),
+                })
+            })
+            .collect::<Result<_, _>>()?,
+        (None, false) => {
+            return Err(RecordError::NoHeader {
+                file: file_name(),
+                line: first_line,
+            });
+        }
+    };
+    if is_header {
+        lines.next();
+    }
+    let (time, step, names) = check_columns(&columns).map_err(|what| RecordError::BadColumns {
+        file: file_name(),
+        what,
+    })?;
+    if time.is_none() && step.is_none() {
+        match settings.rate {
+            None => return Err(RecordError::NoRate { file: file_name() }),
+            Some(rate) if !(rate.is_finite() && rate > 0.0) => {
+                return Err(RecordError::BadRate {
+                    file: file_name(),
+                    rate,
+                });
+            }
+            Some(_) => {}
+        }
+    }
+    let factor = settings.units.factor();
+    let label = |j: usize| match &columns[j] {
+        Column::Time => "time".to_string(),
+        Column::StepMs => "dt_ms".to_string(),
+        Column::Channel(name) => name.clone(),
+        Column::Ignored => format!("{}", j + 1),
+    };
+    let mut times: Vec<f64> = Vec::new();
+    let mut values: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
+    let mut skipped = Vec::new();
+    let mut row = vec![0.0; columns.len()];
+    let mut clock = 0.0;
+    // Rows read without error, inside `start`/`end` or not.
+    let mut accepted = 0usize;
+    // `seen` counts the bad rows too: with a stated rate each row is one sample slot.
+    for (seen, (line, text)) in lines.enumerate() {
+        separator.split(text, &mut fields);
+        let parsed = (|| {
+            if fields.len() != columns.len() {
+                return Err(RecordError::MissingColumn {
+                    file: file_name(),
+                    line,
+                    expected: columns.len(),
+                    found: fields.len(),
+                });
+            }
+            for (j, (field, column)) in fields.iter().zip(&columns).enumerate() {
+                if *column == Column::Ignored {
+                    continue;
+                }
+                let value = parse(field, separator).map_err(|_| RecordError::BadNumber {
+                    file: file_name(),
+                    line,
+                    column: label(j),
+                    text: field.to_string(),
+                })?;
+                if !value.is_finite() {
+                    return Err(RecordError::NotFinite {
+                        file: file_name(),
+                        line,
+                        column: label(j),
+                        value,
+                    });
+                }
+                row[j] = value;
+            }
+            let t = match (time, step) {
+                (Some(j), _) => row[j],
+                (None, Some(j)) if accepted > 0 => clock + row[j] / 1000.0,
+                (None, Some(_)) => 0.0,
+                (None, None) => seen as f64 / settings.rate.unwrap_or(1.0),
+            };
+            // Both times are finite here, so this is "does not increase".
+            if accepted > 0 && t <= clock {
+                return Err(RecordError::TimeBackwards {
+                    file: file_name(),
+                    line,
+                    previous: clock,
+                    time: t,
+                });
+            }
+            Ok(t)
+        })();
+        let t = match parsed {
+            Ok(t) => t,
+            Err(_) if settings.skip_bad => {
+                skipped.push(line);
+                continue;
+            }
+            Err(e) => return Err(e),
+        };
+        clock = t;
+        accepted += 1;
+        if settings.start.is_some_and(|s| t < s) || settings.end.is_some_and(|e| t > e) {
+            continue;
+        }
+        times.push(t);
+        for (k, &j) in names.iter().enumerate() {
+            values[k].push(row[j] * factor);
+        }
+    }
+    let rows = times.len();
+    if rows < 8 {
+        return Err(RecordError::TooShort {
+            file: file_name(),
+            rows,
+            start: times.first().copied().unwrap_or(f64::NAN),
+            end: times.last().copied().unwrap_or(f64::NAN),
+        });
+    }
+    let (rate, resampled, values) = uniform(&times, values, settings.rate);
+    let channels = names
+        .iter()
+        .zip(values)
+        .map(|(&j, mut samples)| {
+            let offset = samples.iter().sum::<f64>() / samples.len() as f64;
+            samples.iter_mut().for_each(|v| *v -= offset);
+            Channel {
+                name: label(j),
+                samples,
+                offset,
+            }
+        })
+        .collect();
+    Ok(Record {
+        rate,
+        start: times[0],
+        channels,
+        rows,
+        skipped,
+        resampled,
+    })
+}
+
+/// A number, with a decimal comma where the separator allows one.
+fn parse(field: &str, separator: Separator) -> Result<f64, std::num::ParseFloatError> {
+    if separator.decimal_comma() && field.contains(',') {
+        field.replace(',', ".").parse()
+    } else {
+        field.parse()
+    }
+}
+
+/// The indices of the time and step columns and of the channels; an error for a record with
+/// both a time and a step column, two of either, the same channel twice, or no channel.
+type ColumnRoles = (Option<usize>, Option<usize>, Vec<usize>);
+
+fn check_columns(columns: &[Column]) -> Result<ColumnRoles, String> {
+    let find = |c: &Column| -> Result<Option<usize>, String> {
+        let all: Vec<usize> = (0..columns.len()).filter(|&j| columns[j] == *c).collect();
+        match all.len() {
+            0 => Ok(None),
+            1 => Ok(Some(all[0])),
+            _ => Err(format!("{} columns of the same kind", all.len())),
+        }
+    };
+    let (time, step) = (find(&Column::Time)?, find(&Column::StepMs)?);
+    if time.is_some() && step.is_some() {
+        return Err("both a time and a dt_ms column: keep one (the other as -)".into());
+    }
+    let names: Vec<usize> = (0..columns.len())
+        .filter(|&j| matches!(columns[j], Column::Channel(_)))
+        .collect();
+    for (a, &j) in names.iter().enumerate() {
+        if names[a + 1..].iter().any(|&k| columns[k] == columns[j]) {
+            return Err(format!("two columns are channel {:?}", columns[j]));
+        }
+    }
+    if names.is_empty() {
+        return Err("no acceleration column (x, y, z or a model output)".into());
+    }
+    Ok((time, step, names))
+}
+
+/// The channels on a uniform grid: as they are where the steps are uniform (and no other rate
+/// is asked), else resampled (see the module documentation). Returns (rate, how, channels).
+fn uniform(
+    times: &[f64],
+    values: Vec<Vec<f64>>,
+    asked: Option<f64>,
+) -> (f64, Option<Resampling>, Vec<Vec<f64>>) {
+    let n = times.len();
+    let mean_step = (times[n - 1] - times[0]) / (n - 1) as f64;
+    let jitter = times
+        .windows(2)
+        .map(|w| ((w[1] - w[0]) - mean_step).abs() / mean_step)
+        .fold(0.0, f64::max);
+    let mean_rate = 1.0 / mean_step;
+    let target = asked.unwrap_or_else(|| {
+        let mut steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+        steps.sort_by(f64::total_cmp);
+        let median = steps[steps.len() / 2];
+        (1.0 / median).round().max(1.0)
+    });
+    if jitter <= UNIFORM && (target / mean_rate - 1.0).abs() <= UNIFORM {
+        return (mean_rate, None, values);
+    }
+    let anti_aliased = target < 0.99 * mean_rate;
+    let resampled = values
+        .into_iter()
+        .map(|v| {
+            if anti_aliased {
+                // At the mean rate first, where the low-pass is a convolution.
+                let (grid, on_grid) = interpolate(times, &v, mean_rate);
+                let smooth = low_pass(&on_grid, mean_rate, 0.45 * target);
+                interpolate(&grid, &smooth, target).1
+            } else {
+                interpolate(times, &v, target).1
+            }
+        })
+        .collect();
+    (
+        target,
+        Some(Resampling {
+            mean_rate,
+            jitter,
+            anti_aliased,
+        }),
+        resampled,
+    )
+}
+
+/// `values` at `times`, interpolated at t₀ + k/rate up to the last time, by cubic Hermite
+/// interpolation with each sample's slope that of the parabola through it and its neighbours
+/// (at the ends, through the first or last three).
+/// Returns (the new times, the new values).
+fn interpolate(times: &[f64], values: &[f64], rate: f64) -> (Vec<f64>, Vec<f64>) {
+    let n = times.len();
+    // The slope at sample i of the parabola through samples j − 1, j, j + 1 (j = i inside,
+    // the nearest inner sample at the ends; a straight line for two samples).
+    let slope = |i: usize| -> f64 {
+        if n == 2 {
+            return (values[1] - values[0]) / (times[1] - times[0]);
+        }
+        let j = i.clamp(1, n - 2);
+        let (h0, h1) = (times[j] - times[j - 1], times[j + 1] - times[j]);
+        let (d0, d1) = (
+            (values[j] - values[j - 1]) / h0,
+            (values[j + 1] - values[j]) / h1,
+        );
+        // The parabola's slope is linear in t: d0 at the middle of the first step, d1 at the
+        // middle of the second.
+        let (m0, m1) = (times[j] - h0 / 2.0, times[j] + h1 / 2.0);
+        d0 + (d1 - d0) * (times[i] - m0) / (m1 - m0)
+    };
+    let count = ((times[n - 1] - times[0]) * rate).floor() as usize + 1;
+    let mut grid = Vec::with_capacity(count);
+    let mut out = Vec::with_capacity(count);
+    let mut i = 0;
+    for k in 0..count {
+        let t = times[0] + k as f64 / rate;
+        while i + 2 < n && times[i + 1] <= t {
+            i += 1;
+        }
+        let h = times[i + 1] - times[i];
+        let s = ((t - times[i]) / h).clamp(0.0, 1.0);
+        let (s2, s3) = (s * s, s * s * s);
+        let value = (2.0 * s3 - 3.0 * s2 + 1.0) * values[i]
+            + (s3 - 2.0 * s2 + s) * h * slope(i)
+            + (-2.0 * s3 + 3.0 * s2) * values[i + 1]
+            + (s3 - s2) * h * slope(i + 1);
+        grid.push(t);
+        out.push(value);
+    }
+    (grid, out)
+}
+
+/// `samples` at `rate` Hz low-passed at `cutoff` Hz by a Hann-windowed sinc of ±4 periods of
+/// the cutoff (unit gain at 0 Hz); the ends see the record extended by its end values.
+fn low_pass(samples: &[f64], rate: f64, cutoff: f64) -> Vec<f64> {
+    let half = (4.0 * rate / cutoff).ceil() as usize;
+    let fc = cutoff / rate;
+    let mut kernel: Vec<f64> = (0..=2 * half)
+        .map(|m| {
+            let k = m as f64 - half as f64;
+            let sinc = if k == 0.0 {
+                2.0 * fc
+            } else {
+                (2.0 * PI * fc * k).sin() / (PI * k)
+            };
+            let window = 0.5 + 0.5 * (PI * k / (half as f64 + 1.0)).cos();
+            sinc * window
+        })
+        .collect();
+    let sum: f64 = kernel.iter().sum();
+    kernel.iter_mut().for_each(|k| *k /= sum);
+    let n = samples.len() as isize;
+    (0..n)
+        .map(|i| {
+            kernel
+                .iter()
+                .enumerate()
+                .map(|(m, k)| {
+                    let j = (i + m as isize - half as isize).clamp(0, n - 1);
+                    k * samples[j as usize]
+                })
+                .sum()
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn settings() -> ReadSettings {
+        ReadSettings::default()
+    }
+
+    fn error(text: &str, settings: &ReadSettings) -> String {
+        read(text, "rec.txt", settings).unwrap_err().to_string()
+    }
+
+    /// `rows` rows of a time column and a 2 Hz sine on z at 100 Hz, with `sep` between them.
+    fn table(rows: usize, sep: &str) -> String {
+        let mut text = format!("time{sep}z\n");
+        for n in 0..rows {
+            let t = n as f64 / 100.0;
+            text += &format!("{t}{sep}{}\n", (2.0 * PI * 2.0 * t).sin());
+        }
+        text
+    }
+
+    #[test]
+    fn every_separator_and_header_reads_the_same_record() {
+        let reference = read(&table(500, ","), "a", &settings()).unwrap();
+        assert_eq!(reference.rate, 100.0);
+        assert!(reference.resampled.is_none());
+        assert_eq!(reference.channels[0].name, "z");
+        for sep in [";", "\t", " ", "   "] {
+            let record = read(&table(500, sep), "a", &settings()).unwrap();
+            assert_eq!(record.channels, reference.channels, "separator {sep:?}");
+        }
+        // A decimal comma with semicolons, a comment, a blank line and a trailing separator.
+        let text = table(500, ";")
+            .replace('.', ",")
+            .replace("time;z\n", "# logger\n\nt;acc_z;\n");
+        let record = read(&text, "a", &settings()).unwrap();
+        assert_eq!(record.channels[0].name, "z");
+        let worst = record.channels[0]
+            .samples
+            .iter()
+            .zip(&reference.channels[0].samples)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < 1e-12);
+    }
+
+    #[test]
+    fn columns_rate_units_offsets_and_window() {
+        // No header: the columns named, no time column: the rate given; values in g about 1 g.
+        let text: String = (0..400)
+            .map(|n| format!("{} 7 {}\n", 1.0 + 0.01 * (n % 4) as f64, n))
+            .collect();
+        let columns = Some(vec![
+            Column::Channel("z".into()),
+            Column::Ignored,
+            Column::Channel("y".into()),
+        ]);
+        let s = ReadSettings {
+            columns: columns.clone(),
+            rate: Some(50.0),
+            units: Units::G,
+            start: Some(1.0),
+            end: Some(5.0),
+            ..settings()
+        };
+        let record = read(&text, "a", &s).unwrap();
+        assert_eq!(record.rate, 50.0);
+        assert_eq!(record.start, 1.0);
+        assert_eq!(record.rows, 201);
+        let z = record.channel("z").unwrap();
+        assert!((z.offset - 1.015 * 9.806_65).abs() < 1e-3, "{}", z.offset);
+        assert!(z.samples.iter().sum::<f64>().abs() < 1e-9);
+        assert!(record.channel("y").is_some());
+        // A phone's dt_ms column, and simulate's own CSV header with output names.
+        let text = "x y z dt_ms\n0 0 9.81 0\n1 2 9.91 5\n0 1 9.71 5\n1 0 9.81 5\n2 1 9.8 5\n0 0 9.8 5\n1 1 9.8 5\n0 1 9.8 5\n";
+        let record = read(text, "a", &settings()).unwrap();
+        assert_eq!(record.rate, 200.0);
+        assert_eq!(record.channels.len(), 3);
+        assert_eq!(
+            Column::named("body_vertical_m_s2", &["body_vertical".to_string()]),
+            Some(Column::Channel("body_vertical".into()))
+        );
+        assert_eq!(
+            Column::named("Acc_X", &[]),
+            Some(Column::Channel("x".into()))
+        );
+        assert_eq!(Column::named("speed", &[]), None);
+    }
+
+    #[test]
+    fn every_error_names_the_file_and_line() {
+        let good = table(20, ",");
+        let bad_number = good.replacen("0.05,", "0.05x,", 1);
+        assert!(
+            error(&bad_number, &settings()).starts_with("rec.txt:7: `0.05x` in column time"),
+            "{}",
+            error(&bad_number, &settings())
+        );
+        let backwards = good.replacen("0.05,", "0.01,", 1);
+        let e = error(&backwards, &settings());
+        assert!(
+            e.starts_with("rec.txt:7: the time 0.01 s does not follow 0.04 s"),
+            "{e}"
+        );
+        let missing = good.replacen("0.05,", "0.05\n#", 1);
+        let e = error(&missing, &settings());
+        assert!(
+            e.starts_with("rec.txt:7: 1 values, but the columns name 2"),
+            "{e}"
+        );
+        let nan = good.replacen("0.05,", "0.05,NaN\n#", 1);
+        let e = error(&nan, &settings());
+        assert!(e.starts_with("rec.txt:7: column z is NaN"), "{e}");
+        let unknown = good.replacen("time,z", "time,speed", 1);
+        let e = error(&unknown, &settings());
+        assert!(
+            e.starts_with("rec.txt:1: column `speed` is not known"),
+            "{e}"
+        );
+        let headless = good.replacen("time,z\n", "", 1);
+        let e = error(&headless, &settings());
+        assert!(e.contains("rec.txt:1: the first line holds numbers"), "{e}");
+        let no_rate = "z\n1\n2\n3\n";
+        assert!(error(no_rate, &settings()).contains("give its sampling rate with --rate"));
+        assert!(error("# nothing\n\n", &settings()).contains("no data lines"));
+        // Skipped rows are counted, and only with --skip-bad.
+        let s = ReadSettings {
+            skip_bad: true,
+            ..settings()
+        };
+        let both = bad_number.replacen("0.1,", "0.1,nan\n#", 1);
+        let record = read(&both, "rec.txt", &s).unwrap();
+        assert_eq!(record.skipped, vec![7, 12]);
+        assert_eq!(record.rows, 18);
+    }
+
+    #[test]
+    fn jittered_steps_are_resampled_exactly_for_cubics_and_band_limited_signals() {
+        // A parabola in time at jittered steps (5 ms ± 1 ms): the slopes of the parabola through
+        // each sample and its neighbours are exact for it, and cubic Hermite interpolation with
+        // exact slopes reproduces it to the rounding of the printed values.
+        let mut t = 0.0;
+        let mut text = String::from("t,z\n");
+        let mut state = 12345u64;
+        for _ in 0..2000 {
+            text += &format!("{t:.9},{:.12}\n", 3.0 + 2.0 * t - 0.5 * t * t);
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let jitter = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            t += 0.005 + 0.002 * jitter;
+        }
+        let record = read(&text, "a", &settings()).unwrap();
+        assert_eq!(record.rate, 200.0);
+        let how = record.resampled.unwrap();
+        assert!(how.jitter > 0.1 && !how.anti_aliased);
+        let z = record.channel("z").unwrap();
+        for (k, v) in z.samples.iter().enumerate() {
+            let t = k as f64 / 200.0;
+            let exact = 3.0 + 2.0 * t - 0.5 * t * t - z.offset;
+            // The times are printed to 1 ns, where the parabola's slope is about 3/s.
+            assert!((v - exact).abs() < 2e-8, "{k}: {v} vs {exact}");
+        }
+        // Down to 50 Hz from a 1 kHz sine sum: the 5 Hz part stays, the 40 Hz part (above the
+        // new 25 Hz Nyquist) is removed rather than folded to 10 Hz.
+        let mut text = String::from("time;z\n");
+        for n in 0..20_000 {
+            let t = n as f64 / 1000.0;
+            let z = (2.0 * PI * 5.0 * t).sin() + (2.0 * PI * 40.0 * t).sin();
+            text += &format!("{t};{z}\n");
+        }
+        let s = ReadSettings {
+            rate: Some(50.0),
+            ..settings()
+        };
+        let record = read(&text, "a", &s).unwrap();
+        assert!(record.resampled.unwrap().anti_aliased);
+        let z = &record.channel("z").unwrap().samples;
+        let inner = &z[100..z.len() - 100];
+        let ms = inner.iter().map(|v| v * v).sum::<f64>() / inner.len() as f64;
+        assert!(
+            (ms - 0.5).abs() < 0.01,
+            "mean square {ms}, 0.5 for the 5 Hz part alone"
+        );
+    }
+}
