@@ -36,6 +36,9 @@ enum Command {
     /// A run in time over one seeded track realisation: rms, ISO 2631-1 a_w, MTVV, VDV,
     /// Sperling's Wz and the EN 12299 N_MV by the standard's method.
     Simulate(cli::simulate::Args),
+    /// A measured acceleration record (a data logger's or a phone's text file) analysed like a
+    /// simulated one: rms, a_w, MTVV, VDV, Wz, Welch PSD, band rms, EN 12299 N_MV.
+    Measured(cli::measured::Args),
 }
 
 fn main() -> ExitCode {
@@ -62,6 +65,7 @@ fn main() -> ExitCode {
         Command::Ride(args) => cli::ride::run(&args),
         Command::Sensitivity(args) => cli::sensitivity::run(&args),
         Command::Simulate(args) => cli::simulate::run(&args),
+        Command::Measured(args) => cli::measured::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

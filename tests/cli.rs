@@ -1,9 +1,9 @@
 //! The `railride` command line as a user runs it: outputs of `models`, `matrices` and `modes`,
-//! `simulate`, and exit code 2 with a one-line message for bad input.
+//! `simulate`, `measured`, and exit code 2 with a one-line message for bad input.
 
 #[path = "support/cli.rs"]
 mod support;
-use support::{json, run_error, stdout, usage_error};
+use support::{json, run_error, scratch_dir, stdout, usage_error};
 
 #[test]
 fn matrices_json_has_the_documented_shape() {
@@ -346,4 +346,143 @@ fn simulate_reports_the_record_beside_the_psd_and_repeats_with_its_seed() {
         "20",
     ]);
     assert!(refused.contains("unstable"), "{refused}");
+}
+
+#[test]
+fn measured_reads_simulates_own_csv_and_a_phone_file_and_names_each_bad_line() {
+    let dir = scratch_dir("measured");
+    let out = dir.join("run");
+    let out_text = out.to_str().unwrap();
+    // simulate's CSV read back: the same rms as the run's.
+    let run = json(&[
+        "simulate",
+        "--duration",
+        "20",
+        "--rate",
+        "50",
+        "--out",
+        out_text,
+        "--json",
+    ]);
+    let csv = out.join("acceleration.csv");
+    let v = json(&["measured", csv.to_str().unwrap(), "--json"]);
+    assert_eq!(v["rate_hz"].as_f64(), Some(50.0));
+    assert_eq!(v["resampled"], false);
+    for (name, c) in v["channels"].as_object().unwrap() {
+        let expected = run["outputs"][name]["rms"].as_f64().unwrap();
+        let rms = c["rms"].as_f64().unwrap();
+        // The record's mean is removed on reading; a simulated one has nearly none.
+        assert!(
+            (rms / expected - 1.0).abs() < 1e-3,
+            "{name}: {rms} vs {expected}"
+        );
+        assert_eq!(c["bands"].as_array().unwrap().len(), 20);
+    }
+    assert!(v.get("en12299").is_none(), "no x, y, z channels");
+    // A phone-style file: whitespace, x y z dt_ms, gravity on z, irregular steps.
+    let mut phone = String::from("x y z dt_ms\n");
+    let mut t = 0.0;
+    for n in 0..4000 {
+        let dt = if n == 0 {
+            0.0
+        } else {
+            5.0 + (n % 3) as f64 - 1.0
+        };
+        t += dt / 1000.0;
+        let w = 2.0 * std::f64::consts::PI;
+        phone += &format!(
+            "{:.5} {:.5} {:.5} {dt}\n",
+            0.01 * (w * 0.7 * t).sin(),
+            0.1 * (w * 1.3 * t).sin(),
+            9.81 + 0.2 * (w * 5.0 * t).sin()
+        );
+    }
+    let file = dir.join("phone.txt");
+    std::fs::write(&file, &phone).unwrap();
+    let path = file.to_str().unwrap();
+    let v = json(&[
+        "measured",
+        path,
+        "--json",
+        "--out",
+        dir.join("phone").to_str().unwrap(),
+    ]);
+    assert_eq!(v["rate_hz"].as_f64(), Some(200.0));
+    assert_eq!(v["resampled"], true);
+    assert!((v["channels"]["z"]["offset"].as_f64().unwrap() - 9.81).abs() < 1e-3);
+    let z_rms = v["channels"]["z"]["rms"].as_f64().unwrap();
+    assert!((z_rms / (0.2 / 2f64.sqrt()) - 1.0).abs() < 0.01, "{z_rms}");
+    assert_eq!(v["en12299"]["complete"], false);
+    assert!(v["en12299"]["n_mv"][0].as_f64().unwrap() > 0.0);
+    assert!(dir.join("phone").join("cc.svg").exists());
+    let text = stdout(&["measured", path]);
+    assert!(text.contains("resampled from irregular steps"), "{text}");
+    // Every bad file is a one-line error naming the file and line, exit code 2.
+    let write = |name: &str, text: &str| {
+        let file = dir.join(name);
+        std::fs::write(&file, text).unwrap();
+        file.to_str().unwrap().to_string()
+    };
+    let lines: Vec<&str> = phone.lines().collect();
+    let with = |line: usize, replacement: &str| {
+        let mut copy = lines.clone();
+        copy[line - 1] = replacement;
+        copy.join("\n")
+    };
+    for (name, text, expected) in [
+        (
+            "number.txt",
+            with(5, "0.1 0.2 9.8x 5"),
+            ":5: `9.8x` in column z is not a number",
+        ),
+        (
+            "short.txt",
+            with(6, "0.1 0.2 9.8"),
+            ":6: 3 values, but the columns name 4",
+        ),
+        ("nan.txt", with(7, "0.1 NaN 9.8 5"), ":7: column y is NaN"),
+        (
+            "unknown.txt",
+            with(1, "x y speed dt_ms"),
+            ":1: column `speed` is not known",
+        ),
+        ("back.txt", with(8, "0.1 0.2 9.8 -5"), ":8: the time"),
+    ] {
+        let file = write(name, &text);
+        let e = usage_error(&["measured", &file]);
+        assert!(e.contains(&format!("{file}{expected}")), "{name}: {e}");
+    }
+    let headless = write("headless.txt", &lines[1..].join("\n"));
+    let e = usage_error(&["measured", &headless]);
+    assert!(e.contains("--columns"), "{e}");
+    let e = usage_error(&["measured", &headless, "--columns", "x,y,z", "--rate", "200"]);
+    assert!(e.contains("4 values, but the columns name 3"), "{e}");
+    let no_rate = write("rate.txt", "z\n1\n2\n3\n4\n5\n6\n7\n8\n9\n");
+    let e = usage_error(&["measured", &no_rate]);
+    assert!(e.contains("give its sampling rate with --rate"), "{e}");
+    let v = json(&[
+        "measured",
+        &no_rate,
+        "--rate",
+        "4",
+        "--json",
+        "--segment",
+        "2",
+    ]);
+    assert_eq!(v["samples"], 9);
+    // --skip-bad skips and counts.
+    let bad = write("bad.txt", &with(5, "0.1 0.2 9.8x 5"));
+    let v = json(&["measured", &bad, "--skip-bad", "--json"]);
+    assert_eq!(v["skipped_rows"], 1);
+    assert_eq!(v["skipped_lines"][0], 5);
+    for args in [
+        &["measured", "/nonexistent/file.txt"][..],
+        &["measured", path, "--units", "furlongs"],
+        &["measured", path, "--columns", "x,y,speed,dt_ms"],
+        &["measured", path, "--start", "5", "--end", "2"],
+        &["measured", path, "--rate", "0"],
+    ] {
+        usage_error(args);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -328,7 +328,7 @@ fn write_files(dir: &Path, info: &ModelInfo, run: &SimulatedRide) -> Result<(), 
         )?;
     }
     for place in info.declarations.places {
-        let mut series = Vec::new();
+        let mut channels = Vec::new();
         for &o in place.outputs {
             let output = &info.outputs[o];
             let weighting = match output.direction {
@@ -336,42 +336,61 @@ fn write_files(dir: &Path, info: &ModelInfo, run: &SimulatedRide) -> Result<(), 
                 railride::runtime::Direction::Lateral => railride::runtime::comfort::Weighting::Wd,
             };
             let w = weighted(&r.acceleration[o], r.rate, weighting).map_err(anyhow::Error::from)?;
-            let cc = running_rms(&w, r.rate, COMFORT_WINDOW).map_err(anyhow::Error::from)?;
-            let start = COMFORT_WINDOW - 1.0 / r.rate;
-            series.push(Series {
-                label: format!("cc {} ({})", output.name, weighting.as_str()),
-                points: cc
-                    .iter()
-                    .enumerate()
-                    .map(|(n, &v)| (start + time(n), v))
-                    .collect(),
-                style: Style::Line,
-            });
+            channels.push((format!("cc {} ({})", output.name, weighting.as_str()), w));
         }
-        // The N_MV scale, where one direction alone would reach it: N = 6·cc.
-        let end = time(samples);
-        for (n, below) in [
-            (1.0, "very comfortable"),
-            (2.0, "comfortable"),
-            (4.0, "medium"),
-            (5.0, "uncomfortable"),
-        ] {
-            series.push(Series {
-                label: format!("6·cc = {n}: N_MV scale, {below} below"),
-                points: vec![(0.0, n / 6.0), (end, n / 6.0)],
-                style: Style::Dashed,
-            });
-        }
-        let chart = charts::linear(
+        let chart = cc_chart(
             &format!(
                 "EN 12299 continuous comfort cc(t) at {}, seed {}",
                 place.name, run.seed
             ),
-            "time (s)",
-            "5-s rms of the weighted acceleration (m/s²)",
-            &series,
+            &channels,
+            r.rate,
         )?;
         write_file(dir, &format!("cc_{}.svg", place.name), chart.as_bytes())?;
     }
     Ok(())
+}
+
+/// The chart of cc(t), the 5-s running rms of each weighted record of `channels` (label,
+/// samples at `rate` Hz), with the N_MV scale's limits where one direction alone reaches them.
+pub fn cc_chart(
+    title: &str,
+    channels: &[(String, Vec<f64>)],
+    rate: f64,
+) -> Result<String, Failure> {
+    let mut series = Vec::new();
+    let mut end: f64 = 0.0;
+    for (label, weighted) in channels {
+        let cc = running_rms(weighted, rate, COMFORT_WINDOW).map_err(anyhow::Error::from)?;
+        let start = COMFORT_WINDOW - 1.0 / rate;
+        end = end.max(weighted.len() as f64 / rate);
+        series.push(Series {
+            label: label.clone(),
+            points: cc
+                .iter()
+                .enumerate()
+                .map(|(n, &v)| (start + n as f64 / rate, v))
+                .collect(),
+            style: Style::Line,
+        });
+    }
+    // The N_MV scale, where one direction alone would reach it: N = 6·cc.
+    for (n, below) in [
+        (1.0, "very comfortable"),
+        (2.0, "comfortable"),
+        (4.0, "medium"),
+        (5.0, "uncomfortable"),
+    ] {
+        series.push(Series {
+            label: format!("6·cc = {n}: N_MV scale, {below} below"),
+            points: vec![(0.0, n / 6.0), (end, n / 6.0)],
+            style: Style::Dashed,
+        });
+    }
+    Ok(charts::linear(
+        title,
+        "time (s)",
+        "5-s rms of the weighted acceleration (m/s²)",
+        &series,
+    )?)
 }

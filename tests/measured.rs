@@ -1,0 +1,110 @@
+//! Measured records against the same signal sampled uniformly: a phone-style record made here
+//! (columns x y z dt_ms separated by spaces, gravity on z, steps of 5 ms jittered by ±1 ms,
+//! values to 6 significant digits) from a simulated run of rajdhani37, read by
+//! `runtime::measured` (resampled to 200 Hz, gravity removed), gives the EN 12299 N_MV and the
+//! rms of the uniform 200 Hz record of the same run within 2 %.
+
+use railride::models::rajdhani37;
+use railride::runtime::Model;
+use railride::runtime::comfort::Weighting;
+use railride::runtime::measured::{ReadSettings, read};
+use railride::runtime::signal::{mean_comfort, weighted};
+use railride::runtime::simulate::{RunSettings, simulated_ride};
+use railride::runtime::spectra::TrackSpectrum;
+
+/// The value at time `t` (s) of a record sampled at `rate` Hz, by cubic interpolation through
+/// its four nearest samples (Catmull–Rom): the phone's sample between the simulation's.
+fn at(record: &[f64], rate: f64, t: f64) -> f64 {
+    let x = t * rate;
+    let i = (x.floor() as usize).clamp(1, record.len() - 3);
+    let s = x - i as f64;
+    let (p0, p1, p2, p3) = (record[i - 1], record[i], record[i + 1], record[i + 2]);
+    p1 + 0.5
+        * s
+        * (p2 - p0 + s * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3 + s * (3.0 * (p1 - p2) + p3 - p0)))
+}
+
+/// The N_MV of one block from uniform y and z records at `rate` Hz.
+fn n_mv(y: &[f64], z: &[f64], rate: f64) -> f64 {
+    let y = weighted(y, rate, Weighting::Wd).unwrap();
+    let z = weighted(z, rate, Weighting::Wb).unwrap();
+    mean_comfort(None, &y, &z, rate).unwrap()[0].n_mv
+}
+
+#[test]
+fn a_phone_record_gives_the_n_mv_of_the_uniform_one() {
+    let model = Model::new(&rajdhani37::DEFINITION);
+    let speed = model.speed().unwrap();
+    // The car body at 1 kHz, so that the phone's samples between are interpolated closely.
+    let fine = 1000.0;
+    let settings = RunSettings {
+        rate: fine,
+        duration: 300.0,
+        ..RunSettings::default()
+    };
+    let run = simulated_ride(
+        &model,
+        speed,
+        &TrackSpectrum::default(),
+        &settings,
+        &mut |_| {},
+    )
+    .unwrap();
+    let name = |n: &str| {
+        let o = model
+            .info()
+            .outputs
+            .iter()
+            .position(|o| o.name == n)
+            .unwrap();
+        &run.response.acceleration[o]
+    };
+    let (lateral, vertical) = (name("body_lateral"), name("body_vertical"));
+    // The uniform record at 200 Hz: every fifth sample.
+    let uniform = |r: &[f64]| r.iter().step_by(5).copied().collect::<Vec<f64>>();
+    let (y, z) = (uniform(lateral), uniform(vertical));
+    let reference = n_mv(&y, &z, 200.0);
+    // The phone's record.
+    let mut text = String::from("x y z dt_ms\n");
+    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let (mut t, mut dt) = (0.0, 0.0);
+    let last = (lateral.len() - 4) as f64 / fine;
+    while t < last {
+        text += &format!(
+            "{:.6e} {:.6e} {:.6e} {:.3}\n",
+            0.02 * (t * 7.0).sin(),
+            at(lateral, fine, t),
+            9.81 + at(vertical, fine, t),
+            1000.0 * dt
+        );
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        let jitter = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+        dt = 0.005 + 0.002 * jitter;
+        t += dt;
+    }
+    let record = read(&text, "phone.txt", &ReadSettings::default()).unwrap();
+    assert_eq!(record.rate, 200.0);
+    assert!(record.resampled.unwrap().jitter > 0.15);
+    let z_phone = record.channel("z").unwrap();
+    assert!(
+        (z_phone.offset - 9.81).abs() < 1e-3,
+        "gravity {}",
+        z_phone.offset
+    );
+    let y_phone = &record.channel("y").unwrap().samples;
+    let phone = n_mv(y_phone, &z_phone.samples, record.rate);
+    let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+    println!(
+        "N_MV phone {phone:.4}, uniform {reference:.4} ({:+.3} %); rms z {:.5} vs {:.5}, y {:.5} vs {:.5}",
+        100.0 * (phone / reference - 1.0),
+        rms(&z_phone.samples),
+        rms(&z),
+        rms(y_phone),
+        rms(&y)
+    );
+    assert!((phone / reference - 1.0).abs() <= 0.02);
+    assert!((rms(&z_phone.samples) / rms(&z) - 1.0).abs() <= 0.02);
+    assert!((rms(y_phone) / rms(&y) - 1.0).abs() <= 0.02);
+}
