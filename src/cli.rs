@@ -3,6 +3,7 @@
 //! parameters' ranges, the frequency grid, writing files, and the two kinds of failure (bad
 //! input, exit code 2; failed run, exit code 1).
 
+pub mod compare;
 pub mod matrices;
 pub mod measured;
 pub mod models;

@@ -39,6 +39,9 @@ enum Command {
     /// A measured acceleration record (a data logger's or a phone's text file) analysed like a
     /// simulated one: rms, a_w, MTVV, VDV, Wz, Welch PSD, band rms, EN 12299 N_MV.
     Measured(cli::measured::Args),
+    /// A measured record against the model's prediction: both PSDs, band rms and their ratio,
+    /// and the misfit (rms of log10 of the PSD ratio).
+    Compare(cli::compare::Args),
 }
 
 fn main() -> ExitCode {
@@ -66,6 +69,7 @@ fn main() -> ExitCode {
         Command::Sensitivity(args) => cli::sensitivity::run(&args),
         Command::Simulate(args) => cli::simulate::run(&args),
         Command::Measured(args) => cli::measured::run(&args),
+        Command::Compare(args) => cli::compare::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

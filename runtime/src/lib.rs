@@ -2,6 +2,7 @@
 //! model; it works from the generic [`Model`] over each generated module's [`Definition`].
 
 pub mod bands;
+pub mod calibrate;
 pub mod comfort;
 pub mod linalg;
 pub mod measured;
