@@ -4,6 +4,7 @@
 //! input, exit code 2; failed run, exit code 1).
 
 pub mod compare;
+pub mod fit;
 pub mod matrices;
 pub mod measured;
 pub mod models;

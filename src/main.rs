@@ -42,6 +42,9 @@ enum Command {
     /// A measured record against the model's prediction: both PSDs, band rms and their ratio,
     /// and the misfit (rms of log10 of the PSD ratio).
     Compare(cli::compare::Args),
+    /// Calibrates parameters (and the track level) on a measured record by Levenberg–Marquardt
+    /// on the exact derivatives: fitted values, standard errors, correlation, misfit.
+    Fit(cli::fit::Args),
 }
 
 fn main() -> ExitCode {
@@ -70,6 +73,7 @@ fn main() -> ExitCode {
         Command::Simulate(args) => cli::simulate::run(&args),
         Command::Measured(args) => cli::measured::run(&args),
         Command::Compare(args) => cli::compare::run(&args),
+        Command::Fit(args) => cli::fit::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

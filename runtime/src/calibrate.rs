@@ -208,6 +208,318 @@ pub fn band_indices(
     Ok(inside)
 }
 
+/// What to fit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FitSpec {
+    /// Indices of the parameters to fit (order of the model's parameters).
+    pub parameters: Vec<usize>,
+    /// Each parameter's bounds, SI.
+    pub bounds: Vec<(f64, f64)>,
+    /// Fit the level of the track spectrum too: a factor on its PSD.
+    pub fit_track_level: bool,
+    /// The model outputs measured, and their measured Welch PSDs `[output][frequency]` at
+    /// `frequencies` (consecutive bins of `window`).
+    pub outputs: Vec<usize>,
+    pub measured: Vec<Vec<f64>>,
+    pub frequencies: Vec<f64>,
+    pub window: WelchWindow,
+    /// The running speed, m/s (for a model without a running-speed parameter), and the track.
+    pub speed: f64,
+    pub track: TrackSpectrum,
+}
+
+/// One fitted parameter.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FittedParameter {
+    pub index: usize,
+    pub initial: f64,
+    pub fitted: f64,
+    /// The standard error from the Jacobian at the fit (see [`Fit`]).
+    pub std_error: f64,
+    pub lower: f64,
+    pub upper: f64,
+}
+
+/// The result of a fit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fit {
+    pub parameters: Vec<FittedParameter>,
+    /// The fitted factor on the track spectrum's PSD and its standard error, if fitted.
+    pub track_level: Option<(f64, f64)>,
+    /// The correlation of the fitted variables (the parameters, then the track level), from
+    /// the same covariance as the standard errors.
+    pub correlation: Vec<Vec<f64>>,
+    /// The misfit (rms of log10 of the PSD ratio over every output and frequency) at the start
+    /// and at the fit.
+    pub misfit_before: f64,
+    pub misfit_after: f64,
+    /// Accepted Levenberg–Marquardt steps, and trial points refused because the vehicle was not
+    /// stable there or its matrices singular.
+    pub iterations: usize,
+    pub refused: usize,
+}
+
+/// The lags, in Welch bins, over which the residuals of a fit are taken as correlated: the Hann
+/// window's main lobe is ±2 bins.
+const CORRELATED_BINS: usize = 4;
+
+/// The covariance of the fitted variables, (JᵀJ)⁻¹·S·(JᵀJ)⁻¹ (a sandwich): S sums the products
+/// of the residuals' scores g_f = Σ_o J_{o,f}ᵀ·r_{o,f}, one per frequency f, over lags up to
+/// [`CORRELATED_BINS`] with Bartlett's weights (Newey and West 1987). The residuals of one
+/// frequency are correlated across outputs (the same track drives them) and those of
+/// neighbouring frequencies through the Welch window; S counts both, where s²·JᵀJ would take
+/// every residual as independent and understate the errors. `None` where JᵀJ is singular: a
+/// variable the record does not move at all.
+fn robust_covariance(
+    j: &nalgebra::DMatrix<f64>,
+    residuals: &[f64],
+    bins: usize,
+) -> Option<nalgebra::DMatrix<f64>> {
+    use nalgebra::{DMatrix, DVector};
+    let k = j.ncols();
+    let outputs = residuals.len() / bins.max(1);
+    let scores: Vec<DVector<f64>> = (0..bins)
+        .map(|f| {
+            let mut g = DVector::zeros(k);
+            for o in 0..outputs {
+                let row = o * bins + f;
+                g += j.row(row).transpose() * residuals[row];
+            }
+            g
+        })
+        .collect();
+    let mut s = DMatrix::zeros(k, k);
+    for (f, g) in scores.iter().enumerate() {
+        s += g * g.transpose();
+        for lag in 1..=CORRELATED_BINS.min(bins.saturating_sub(f + 1)) {
+            let weight = 1.0 - lag as f64 / (CORRELATED_BINS + 1) as f64;
+            let h = &scores[f + lag];
+            s += (g * h.transpose() + h * g.transpose()) * weight;
+        }
+    }
+    let inverse = (j.transpose() * j).try_inverse()?;
+    Some(&inverse * s * &inverse)
+}
+
+/// The most Levenberg–Marquardt trials of a fit.
+const MAX_TRIALS: usize = 200;
+
+/// The residuals r = log10(measured) − log10(level·predicted) over every output and frequency,
+/// and, with `jacobian`, ∂r/∂θ for θ = (ln p_j …, ln level).
+struct Evaluation {
+    residuals: Vec<f64>,
+    jacobian: Option<nalgebra::DMatrix<f64>>,
+}
+
+/// Fits the parameters of `spec` (and the track level) of `model` to the measured PSDs by
+/// Levenberg–Marquardt on the misfit's residuals, each parameter moved by factors
+/// (θ = ln(p/p₀)) inside its bounds, on the exact derivatives of the generated code seen
+/// through the Welch window. A trial point where the vehicle is not stable, or that cannot be
+/// solved, is stepped back from like one that raises the misfit. The standard errors and the
+/// correlation come from the Jacobian at the fit and the residuals there, counting their
+/// correlation across outputs and neighbouring frequencies (see [`robust_covariance`]).
+pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
+    use nalgebra::{DMatrix, DVector};
+    let info = model.info();
+    let initial: Vec<f64> = spec.parameters.iter().map(|&i| model.values()[i]).collect();
+    for (&i, &value) in spec.parameters.iter().zip(&initial) {
+        if !(value > 0.0 && value.is_finite()) {
+            return Err(CalibrationError::NotPositiveParameter {
+                name: info.parameter(i).name.to_string(),
+                value,
+            });
+        }
+    }
+    for (o, m) in spec.outputs.iter().zip(&spec.measured) {
+        log_misfit(info.outputs[*o].name, &spec.frequencies, m, m)?;
+    }
+    let k = spec.parameters.len() + usize::from(spec.fit_track_level);
+    let bounds: Vec<(f64, f64)> = spec
+        .bounds
+        .iter()
+        .zip(&initial)
+        .map(|(&(lo, hi), &p0)| ((lo / p0).ln(), (hi / p0).ln()))
+        .chain(
+            spec.fit_track_level
+                .then_some((-f64::INFINITY, f64::INFINITY)),
+        )
+        .collect();
+    let fine = spec.window.fine_frequencies(&spec.frequencies)?;
+    let evaluate = |theta: &[f64], jacobian: bool| -> Result<Evaluation, CalibrationError> {
+        let mut trial = model.clone();
+        for ((&i, &p0), &t) in spec.parameters.iter().zip(&initial).zip(theta) {
+            trial
+                .set_index(i, p0 * t.exp())
+                .map_err(|e| CalibrationError::Start(e.to_string()))?;
+        }
+        let level = if spec.fit_track_level {
+            theta[k - 1].exp()
+        } else {
+            1.0
+        };
+        let speed = trial.speed().unwrap_or(spec.speed);
+        let g = predicted_psd(&trial, speed, &spec.track, &spec.outputs, &fine)?;
+        let g: Vec<Vec<f64>> = g
+            .iter()
+            .map(|g| spec.window.smooth(g, spec.frequencies.len()))
+            .collect();
+        let mut residuals = Vec::with_capacity(spec.outputs.len() * spec.frequencies.len());
+        for (o, (m, g)) in spec.outputs.iter().zip(spec.measured.iter().zip(&g)) {
+            for (i, (&m, &g)) in m.iter().zip(g).enumerate() {
+                if !(g > 0.0 && g.is_finite()) {
+                    return Err(CalibrationError::NotPositive {
+                        which: "predicted",
+                        output: info.outputs[*o].name.to_string(),
+                        frequency: spec.frequencies[i],
+                        value: g,
+                    });
+                }
+                residuals.push((m / (level * g)).log10());
+            }
+        }
+        let jacobian = if jacobian {
+            let study = crate::sensitivity::StudySpec {
+                parameters: spec.parameters.clone(),
+                steps: Vec::new(),
+                outputs: spec.outputs.clone(),
+                speed,
+                track: spec.track,
+                frequencies: fine.clone(),
+                if_unstable: IfUnstable::Fail,
+            };
+            let dg = crate::sensitivity::psd_derivatives(&trial, &study)?;
+            let bins = spec.frequencies.len();
+            let mut j = DMatrix::zeros(residuals.len(), k);
+            for (a, (&i, &p0)) in spec.parameters.iter().zip(&initial).enumerate() {
+                let p = trial.values()[i];
+                debug_assert!((p / p0 - theta[a].exp()).abs() < 1e-9);
+                for (slot, (dg, g)) in dg[a].iter().zip(&g).enumerate() {
+                    let smooth = spec.window.smooth(dg, bins);
+                    for (f, (d, g)) in smooth.iter().zip(g).enumerate() {
+                        // r = log10 m − log10 g: ∂r/∂ln p = −p·∂g/∂p/(g·ln 10).
+                        j[(slot * bins + f, a)] = -p * d / (g * std::f64::consts::LN_10);
+                    }
+                }
+            }
+            if spec.fit_track_level {
+                j.column_mut(k - 1).fill(-1.0 / std::f64::consts::LN_10);
+            }
+            Some(j)
+        } else {
+            None
+        };
+        Ok(Evaluation {
+            residuals,
+            jacobian,
+        })
+    };
+    let cost = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
+    let mut theta = vec![0.0; k];
+    let mut current = evaluate(&theta, true).map_err(|e| CalibrationError::Start(e.to_string()))?;
+    let n = current.residuals.len();
+    let misfit_before = (cost(&current.residuals) / n as f64).sqrt();
+    let (mut mu, mut iterations, mut refused) = (1e-3, 0, 0);
+    for _ in 0..MAX_TRIALS {
+        let j = current
+            .jacobian
+            .as_ref()
+            .expect("accepted points carry their Jacobian");
+        let r = DVector::from_column_slice(&current.residuals);
+        let jtj = j.transpose() * j;
+        let gradient = j.transpose() * &r;
+        let mut damped = jtj.clone();
+        for d in 0..k {
+            damped[(d, d)] += mu * jtj[(d, d)].max(1e-12);
+        }
+        let Some(step) = damped.lu().solve(&(-gradient)) else {
+            mu *= 10.0;
+            continue;
+        };
+        let trial: Vec<f64> = theta
+            .iter()
+            .zip(step.iter())
+            .zip(&bounds)
+            .map(|((t, s), &(lo, hi))| (t + s).clamp(lo, hi))
+            .collect();
+        let moved = trial
+            .iter()
+            .zip(&theta)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        if moved < 1e-9 {
+            break;
+        }
+        match evaluate(&trial, false) {
+            Ok(e) if cost(&e.residuals) < cost(&current.residuals) => {
+                let before = cost(&current.residuals);
+                let after = cost(&e.residuals);
+                theta = trial;
+                current = evaluate(&theta, true)?;
+                iterations += 1;
+                mu = (mu / 3.0).max(1e-12);
+                if (before - after) <= 1e-10 * before {
+                    break;
+                }
+            }
+            Ok(_) => mu *= 3.0,
+            Err(CalibrationError::Response(_) | CalibrationError::Study(_)) => {
+                refused += 1;
+                mu *= 3.0;
+            }
+            Err(e) => return Err(e),
+        }
+        if mu > 1e12 {
+            break;
+        }
+    }
+    let j = current
+        .jacobian
+        .as_ref()
+        .expect("accepted points carry their Jacobian");
+    let residual_cost = cost(&current.residuals);
+    let covariance = robust_covariance(j, &current.residuals, spec.frequencies.len())
+        .unwrap_or_else(|| DMatrix::from_element(k, k, f64::INFINITY));
+    let sd = |d: usize| covariance[(d, d)].max(0.0).sqrt();
+    let correlation = (0..k)
+        .map(|a| {
+            (0..k)
+                .map(|b| {
+                    let c = covariance[(a, b)] / (sd(a) * sd(b));
+                    if c.is_finite() { c } else { f64::NAN }
+                })
+                .collect()
+        })
+        .collect();
+    let parameters = spec
+        .parameters
+        .iter()
+        .enumerate()
+        .map(|(a, &index)| {
+            let fitted = initial[a] * theta[a].exp();
+            FittedParameter {
+                index,
+                initial: initial[a],
+                fitted,
+                // The delta method: p = p₀·e^θ, so σ_p = p·σ_θ.
+                std_error: fitted * sd(a),
+                lower: spec.bounds[a].0,
+                upper: spec.bounds[a].1,
+            }
+        })
+        .collect();
+    Ok(Fit {
+        parameters,
+        track_level: spec
+            .fit_track_level
+            .then(|| (theta[k - 1].exp(), theta[k - 1].exp() * sd(k - 1))),
+        correlation,
+        misfit_before,
+        misfit_after: (residual_cost / n as f64).sqrt(),
+        iterations,
+        refused,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

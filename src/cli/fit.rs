@@ -1,0 +1,358 @@
+//! `railride fit --measured FILE --params P1,P2,…`: the model calibrated on a measured record:
+//! the chosen parameters, and with `--fit-track-level` the track spectrum's level, moved to
+//! minimise the misfit of `compare` by Levenberg–Marquardt on the exact parameter derivatives of
+//! the generated code; the fitted values with their standard errors and correlation, the misfit
+//! before and after, the iterations and the time.
+
+use std::fmt;
+use std::time::Instant;
+
+use railride::runtime::ModelInfo;
+use railride::runtime::calibrate::{CalibrationError, Fit, FitSpec, fit};
+use serde::Serialize;
+
+use super::compare::MeasuredArgs;
+use super::{Failure, KMH, ModelArgs, RunArgs, analysis_failure, apply_speed, load_model};
+
+/// Default bounds of a fitted parameter, as factors on its starting value.
+const DEFAULT_FACTOR: f64 = 10.0;
+
+/// A parameter's bounds: NAME=LO:HI, SI or with a unit.
+#[derive(Clone, Debug)]
+pub struct Bound {
+    name: String,
+    lower: model_dsl::Quantity,
+    upper: model_dsl::Quantity,
+}
+
+impl std::str::FromStr for Bound {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Bound, String> {
+        let (name, range) = s
+            .split_once('=')
+            .ok_or_else(|| format!("expected NAME=LO:HI, found `{s}`"))?;
+        let (lo, hi) = range
+            .split_once(':')
+            .ok_or_else(|| format!("expected NAME=LO:HI, found `{s}`"))?;
+        let quantity =
+            |t: &str| model_dsl::parse_quantity(t.trim()).map_err(|e| format!("`{s}`: {e}"));
+        Ok(Bound {
+            name: name.trim().to_string(),
+            lower: quantity(lo)?,
+            upper: quantity(hi)?,
+        })
+    }
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    measured: MeasuredArgs,
+    #[command(flatten)]
+    model: ModelArgs,
+    #[command(flatten)]
+    run: RunArgs,
+    /// The parameters to fit, comma-separated (see `railride models`).
+    #[arg(long, value_name = "P1,P2,...", value_delimiter = ',', required = true)]
+    params: Vec<String>,
+    /// Bounds of a fitted parameter, NAME=LO:HI in SI or with units; repeatable [default: a
+    /// factor 10 either side of the starting value, inside the parameter's range].
+    #[arg(long = "bounds", value_name = "P=LO:HI")]
+    bounds: Vec<Bound>,
+    /// Fit the level of the track spectrum too (a factor on its PSD).
+    #[arg(long)]
+    fit_track_level: bool,
+    /// One JSON object on standard output instead of the text report.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(args: &Args) -> Result<(), Failure> {
+    let mut model = load_model(&args.model)?;
+    let speed = apply_speed(&mut model, &args.run.speed)?;
+    let info = model.info();
+    let mut parameters = Vec::new();
+    for name in &args.params {
+        let index = info.parameter_index(name.trim()).ok_or_else(|| {
+            Failure::Usage(format!(
+                "--params: {} has no parameter `{}` (see `railride models --model {}`)",
+                info.name, name, info.name
+            ))
+        })?;
+        if parameters.contains(&index) {
+            return Err(Failure::Usage(format!("--params: `{name}` twice")));
+        }
+        parameters.push(index);
+    }
+    let bounds = bounds(info, &model, &parameters, &args.bounds)?;
+    let spectra = args.measured.spectra(info)?;
+    let spec = FitSpec {
+        parameters,
+        bounds,
+        fit_track_level: args.fit_track_level,
+        outputs: spectra.matched.iter().map(|&(_, o)| o).collect(),
+        measured: spectra.psd.clone(),
+        frequencies: spectra.frequencies.clone(),
+        window: spectra.window.clone(),
+        speed,
+        track: args.run.track,
+    };
+    let start = Instant::now();
+    let result = fit(&model, &spec).map_err(|e| match e {
+        CalibrationError::LowBand { .. } => Failure::Usage(format!("--fmin: {e}")),
+        e => analysis_failure(format!("fit of {}", info.name), e, false),
+    })?;
+    let report = FitReport::of(
+        info,
+        speed,
+        args,
+        &spec,
+        &result,
+        start.elapsed().as_secs_f64(),
+    );
+    if args.json {
+        super::print_json(&report)
+    } else {
+        super::emit(&report)
+    }
+}
+
+/// Each parameter's bounds: those given, else a factor 10 either side of its value; inside its
+/// admissible range, and around its value.
+fn bounds(
+    info: &ModelInfo,
+    model: &railride::runtime::Model,
+    parameters: &[usize],
+    given: &[Bound],
+) -> Result<Vec<(f64, f64)>, Failure> {
+    for b in given {
+        let known = parameters.iter().any(|&i| info.parameter(i).name == b.name);
+        if !known {
+            return Err(Failure::Usage(format!(
+                "--bounds {}: not one of --params",
+                b.name
+            )));
+        }
+    }
+    parameters
+        .iter()
+        .map(|&i| {
+            let p = info.parameter(i);
+            let value = model.values()[i];
+            let (lo, hi) = match given.iter().find(|b| b.name == p.name) {
+                Some(b) => {
+                    let expected = model_dsl::unit_dimension(p.unit).ok();
+                    for q in [&b.lower, &b.upper] {
+                        if let (Some(written), Some(expected)) = (q.dimension, expected)
+                            && written != expected
+                        {
+                            return Err(Failure::Usage(format!(
+                                "--bounds {}: a {} is not a {} ({})",
+                                p.name,
+                                written.describe(),
+                                expected.describe(),
+                                p.unit
+                            )));
+                        }
+                    }
+                    (b.lower.value, b.upper.value)
+                }
+                None => (value / DEFAULT_FACTOR, value * DEFAULT_FACTOR),
+            };
+            if !(lo > 0.0 && lo <= value && value <= hi && hi.is_finite()) {
+                return Err(Failure::Usage(format!(
+                    "--bounds {}: {lo}:{hi} must be positive and hold the starting value {value} {}",
+                    p.name, p.unit
+                )));
+            }
+            if !(p.range.contains(lo) && p.range.contains(hi)) {
+                return Err(Failure::Usage(format!(
+                    "--bounds {}: {lo}:{hi} leaves the parameter's range {}",
+                    p.name, p.range
+                )));
+            }
+            Ok((lo, hi))
+        })
+        .collect()
+}
+
+/// The JSON of `fit --json`; its text form is the report `fit` prints.
+#[derive(Serialize)]
+struct FitReport {
+    model: &'static str,
+    speed_kmh: f64,
+    track: String,
+    measured: String,
+    fmin_hz: f64,
+    fmax_hz: f64,
+    /// Frequencies × outputs fitted.
+    residuals: usize,
+    parameters: Vec<ParameterJson>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    track_level: Option<LevelJson>,
+    /// Of the fitted variables in the order of `parameters`, then the track level; absent
+    /// where a variable is not identified at all.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    correlation: Option<Vec<Vec<f64>>>,
+    misfit_before: f64,
+    misfit_after: f64,
+    iterations: usize,
+    /// Trial points stepped back from: not stable, or not solvable.
+    refused: usize,
+    seconds: f64,
+    #[serde(skip)]
+    units: Vec<&'static str>,
+}
+
+#[derive(Serialize)]
+struct ParameterJson {
+    name: &'static str,
+    initial: f64,
+    fitted: f64,
+    /// Absent where the record does not identify the parameter at all.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    std_error: Option<f64>,
+    lower: f64,
+    upper: f64,
+    /// Whether the fit ended on a bound.
+    at_bound: bool,
+}
+
+#[derive(Serialize)]
+struct LevelJson {
+    /// The factor on the track spectrum's PSD.
+    factor: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    std_error: Option<f64>,
+}
+
+impl FitReport {
+    fn of(
+        info: &ModelInfo,
+        speed: f64,
+        args: &Args,
+        spec: &FitSpec,
+        result: &Fit,
+        seconds: f64,
+    ) -> FitReport {
+        let finite = |v: f64| v.is_finite().then_some(v);
+        let parameters = result
+            .parameters
+            .iter()
+            .map(|p| ParameterJson {
+                name: info.parameter(p.index).name,
+                initial: p.initial,
+                fitted: p.fitted,
+                std_error: finite(p.std_error),
+                lower: p.lower,
+                upper: p.upper,
+                at_bound: (p.fitted / p.lower - 1.0).abs() < 1e-9
+                    || (p.fitted / p.upper - 1.0).abs() < 1e-9,
+            })
+            .collect();
+        let correlation = result
+            .correlation
+            .iter()
+            .all(|row| row.iter().all(|c| c.is_finite()))
+            .then(|| result.correlation.clone());
+        FitReport {
+            model: info.name,
+            speed_kmh: speed * KMH,
+            track: args.run.track.to_string(),
+            measured: args.measured.measured.display().to_string(),
+            fmin_hz: args.measured.fmin,
+            fmax_hz: args.measured.fmax,
+            residuals: spec.outputs.len() * spec.frequencies.len(),
+            parameters,
+            track_level: result.track_level.map(|(factor, sd)| LevelJson {
+                factor,
+                std_error: finite(sd),
+            }),
+            correlation,
+            misfit_before: result.misfit_before,
+            misfit_after: result.misfit_after,
+            iterations: result.iterations,
+            refused: result.refused,
+            seconds,
+            units: result
+                .parameters
+                .iter()
+                .map(|p| info.parameter(p.index).unit)
+                .collect(),
+        }
+    }
+}
+
+impl fmt::Display for FitReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "{} fitted to {} at {:.1} km/h on {}, {}–{} Hz ({} residuals)\n",
+            self.model,
+            self.measured,
+            self.speed_kmh,
+            self.track,
+            self.fmin_hz,
+            self.fmax_hz,
+            self.residuals
+        )?;
+        writeln!(
+            f,
+            "{:<14} {:>12} {:>12} {:>12} {:>8}  {:<10} bounds",
+            "parameter", "initial", "fitted", "std error", "change", "unit"
+        )?;
+        for (p, unit) in self.parameters.iter().zip(&self.units) {
+            let sd = p.std_error.map_or("not identified".to_string(), |s| {
+                if s > p.fitted {
+                    format!("{s:.4e} (not identified)")
+                } else {
+                    format!("{s:.4e}")
+                }
+            });
+            writeln!(
+                f,
+                "{:<14} {:>12.4e} {:>12.4e} {:>12} {:>+7.1}%  {:<10} {:.4e}–{:.4e}{}",
+                p.name,
+                p.initial,
+                p.fitted,
+                sd,
+                100.0 * (p.fitted / p.initial - 1.0),
+                unit,
+                p.lower,
+                p.upper,
+                if p.at_bound { " (at a bound)" } else { "" }
+            )?;
+        }
+        if let Some(level) = &self.track_level {
+            writeln!(
+                f,
+                "{:<14} {:>12} {:>12.4} {:>12}",
+                "track level",
+                "1",
+                level.factor,
+                level
+                    .std_error
+                    .map_or("—".to_string(), |s| format!("{s:.4}"))
+            )?;
+        }
+        if let Some(c) = &self.correlation
+            && c.len() > 1
+        {
+            writeln!(f, "\ncorrelation of the fitted variables:")?;
+            for row in c {
+                let cells: Vec<String> = row.iter().map(|v| format!("{v:+.3}")).collect();
+                writeln!(f, "  {}", cells.join("  "))?;
+            }
+        }
+        writeln!(
+            f,
+            "\nmisfit (rms of log10 PSD ratio) {:.4} before, {:.4} after; {} iterations, {} trial points refused (unstable or singular), {:.2} s",
+            self.misfit_before, self.misfit_after, self.iterations, self.refused, self.seconds
+        )?;
+        writeln!(
+            f,
+            "note: standard errors from the Jacobian and the residuals at the fit, with their correlation across outputs and neighbouring frequencies (Newey–West, 4 bins)."
+        )
+    }
+}
