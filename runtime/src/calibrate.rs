@@ -318,6 +318,11 @@ struct Evaluation {
 /// solved, is stepped back from like one that raises the misfit. The standard errors and the
 /// correlation come from the Jacobian at the fit and the residuals there, counting their
 /// correlation across outputs and neighbouring frequencies (see [`robust_covariance`]).
+///
+/// Hand-written rather than argmin's: argmin offers Gauss–Newton and unconstrained trust-region
+/// methods, but no Levenberg–Marquardt and no bounds, and here a trial point that cannot be
+/// analysed (an unstable vehicle) must be a refused step, not an error that ends the run. The
+/// damped normal equations are a few lines on nalgebra.
 pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
     use nalgebra::{DMatrix, DVector};
     let info = model.info();
