@@ -259,6 +259,121 @@ pub struct Fit {
     pub refused: usize,
 }
 
+/// Why a trial point of a descent has no residuals.
+enum Trial {
+    /// It cannot be analysed (the vehicle is not stable there, or not solvable): the step is
+    /// refused and a shorter one tried.
+    Refused,
+    /// Anything else ends the fit.
+    Failed(CalibrationError),
+}
+
+/// The residuals at θ, with their Jacobian when asked.
+type Objective<'a> = dyn FnMut(&[f64], bool) -> Result<Evaluation, Trial> + 'a;
+
+/// Where a descent ended.
+struct Descent {
+    theta: Vec<f64>,
+    /// The residuals and the Jacobian there.
+    at: Evaluation,
+    /// The sum of squares at the start.
+    start_cost: f64,
+    iterations: usize,
+    refused: usize,
+}
+
+fn cost(residuals: &[f64]) -> f64 {
+    residuals.iter().map(|v| v * v).sum()
+}
+
+/// Levenberg–Marquardt from θ = 0 inside `bounds` (a step is clipped to them): the damped
+/// normal equations (JᵀJ + μ·diag JᵀJ)·δ = −Jᵀr, μ divided by 3 after a step that lowers the
+/// sum of squares and multiplied by 3 after one that does not or that is [`Trial::Refused`].
+/// Ends when a step lowers the sum by less than 1e-10 of itself, moves no variable by 1e-9, μ
+/// passes 1e12, or after [`MAX_TRIALS`] trials.
+fn levenberg_marquardt(
+    evaluate: &mut Objective<'_>,
+    bounds: &[(f64, f64)],
+) -> Result<Descent, CalibrationError> {
+    use nalgebra::DVector;
+    let k = bounds.len();
+    let mut theta = vec![0.0; k];
+    let mut current = evaluate(&theta, true).map_err(|e| match e {
+        Trial::Refused => CalibrationError::Start("the vehicle is not stable there".into()),
+        Trial::Failed(e) => CalibrationError::Start(e.to_string()),
+    })?;
+    let start_cost = cost(&current.residuals);
+    let (mut mu, mut iterations, mut refused) = (1e-3, 0, 0);
+    for _ in 0..MAX_TRIALS {
+        let j = current
+            .jacobian
+            .as_ref()
+            .expect("accepted points carry their Jacobian");
+        let r = DVector::from_column_slice(&current.residuals);
+        let jtj = j.transpose() * j;
+        let gradient = j.transpose() * &r;
+        let mut damped = jtj.clone();
+        for d in 0..k {
+            damped[(d, d)] += mu * jtj[(d, d)].max(1e-12);
+        }
+        let Some(step) = damped.lu().solve(&(-gradient)) else {
+            mu *= 10.0;
+            continue;
+        };
+        let trial: Vec<f64> = theta
+            .iter()
+            .zip(step.iter())
+            .zip(bounds)
+            .map(|((t, s), &(lo, hi))| (t + s).clamp(lo, hi))
+            .collect();
+        let moved = trial
+            .iter()
+            .zip(&theta)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        if moved < 1e-9 {
+            break;
+        }
+        match evaluate(&trial, false) {
+            Ok(e) if cost(&e.residuals) < cost(&current.residuals) => {
+                let (before, after) = (cost(&current.residuals), cost(&e.residuals));
+                current = match evaluate(&trial, true) {
+                    Ok(at) => at,
+                    Err(Trial::Failed(e)) => return Err(e),
+                    // Its residuals were found; only its Jacobian was not: refused all the same.
+                    Err(Trial::Refused) => {
+                        refused += 1;
+                        mu *= 3.0;
+                        continue;
+                    }
+                };
+                theta = trial;
+                iterations += 1;
+                mu = (mu / 3.0).max(1e-12);
+                if (before - after) <= 1e-10 * before {
+                    break;
+                }
+            }
+            Ok(_) => mu *= 3.0,
+            Err(Trial::Refused) => {
+                refused += 1;
+                mu *= 3.0;
+            }
+            Err(Trial::Failed(e)) => return Err(e),
+        }
+        if mu > 1e12 {
+            break;
+        }
+    }
+    Ok(Descent {
+        theta,
+        at: current,
+        start_cost,
+        iterations,
+        refused,
+    })
+}
+
 /// The lags, in Welch bins, over which the residuals of a fit are taken as correlated: the Hann
 /// window's main lobe is ±2 bins.
 const CORRELATED_BINS: usize = 4;
@@ -324,7 +439,7 @@ struct Evaluation {
 /// analysed (an unstable vehicle) must be a refused step, not an error that ends the run. The
 /// damped normal equations are a few lines on nalgebra.
 pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
-    use nalgebra::{DMatrix, DVector};
+    use nalgebra::DMatrix;
     let info = model.info();
     let initial: Vec<f64> = spec.parameters.iter().map(|&i| model.values()[i]).collect();
     for (&i, &value) in spec.parameters.iter().zip(&initial) {
@@ -418,65 +533,21 @@ pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
             jacobian,
         })
     };
-    let cost = |r: &[f64]| r.iter().map(|v| v * v).sum::<f64>();
-    let mut theta = vec![0.0; k];
-    let mut current = evaluate(&theta, true).map_err(|e| CalibrationError::Start(e.to_string()))?;
+    let mut trial_point = |theta: &[f64], jacobian: bool| {
+        evaluate(theta, jacobian).map_err(|e| match e {
+            CalibrationError::Response(_) | CalibrationError::Study(_) => Trial::Refused,
+            e => Trial::Failed(e),
+        })
+    };
+    let Descent {
+        theta,
+        at: current,
+        start_cost,
+        iterations,
+        refused,
+    } = levenberg_marquardt(&mut trial_point, &bounds)?;
     let n = current.residuals.len();
-    let misfit_before = (cost(&current.residuals) / n as f64).sqrt();
-    let (mut mu, mut iterations, mut refused) = (1e-3, 0, 0);
-    for _ in 0..MAX_TRIALS {
-        let j = current
-            .jacobian
-            .as_ref()
-            .expect("accepted points carry their Jacobian");
-        let r = DVector::from_column_slice(&current.residuals);
-        let jtj = j.transpose() * j;
-        let gradient = j.transpose() * &r;
-        let mut damped = jtj.clone();
-        for d in 0..k {
-            damped[(d, d)] += mu * jtj[(d, d)].max(1e-12);
-        }
-        let Some(step) = damped.lu().solve(&(-gradient)) else {
-            mu *= 10.0;
-            continue;
-        };
-        let trial: Vec<f64> = theta
-            .iter()
-            .zip(step.iter())
-            .zip(&bounds)
-            .map(|((t, s), &(lo, hi))| (t + s).clamp(lo, hi))
-            .collect();
-        let moved = trial
-            .iter()
-            .zip(&theta)
-            .map(|(a, b)| (a - b).abs())
-            .fold(0.0, f64::max);
-        if moved < 1e-9 {
-            break;
-        }
-        match evaluate(&trial, false) {
-            Ok(e) if cost(&e.residuals) < cost(&current.residuals) => {
-                let before = cost(&current.residuals);
-                let after = cost(&e.residuals);
-                theta = trial;
-                current = evaluate(&theta, true)?;
-                iterations += 1;
-                mu = (mu / 3.0).max(1e-12);
-                if (before - after) <= 1e-10 * before {
-                    break;
-                }
-            }
-            Ok(_) => mu *= 3.0,
-            Err(CalibrationError::Response(_) | CalibrationError::Study(_)) => {
-                refused += 1;
-                mu *= 3.0;
-            }
-            Err(e) => return Err(e),
-        }
-        if mu > 1e12 {
-            break;
-        }
-    }
+    let misfit_before = (start_cost / n as f64).sqrt();
     let j = current
         .jacobian
         .as_ref()
@@ -545,6 +616,42 @@ mod tests {
         );
         assert_eq!(band_indices(&f, 1.5, 3.5).unwrap(), vec![1, 2]);
         assert!(band_indices(&f, 5.0, 6.0).is_err());
+    }
+
+    #[test]
+    fn the_descent_steps_back_from_points_it_cannot_analyse() {
+        // r(θ) = atan(θ − 5): Gauss–Newton from 0 overshoots to θ ≈ 36, inside a region
+        // (θ > 10) taken as unanalysable, like an unstable vehicle; the descent must refuse
+        // those trials, shorten its steps, and still end at θ = 5.
+        let mut evaluate = |theta: &[f64], jacobian: bool| {
+            if theta[0] > 10.0 {
+                return Err(Trial::Refused);
+            }
+            let x = theta[0] - 5.0;
+            Ok(Evaluation {
+                residuals: vec![x.atan()],
+                jacobian: jacobian
+                    .then(|| nalgebra::DMatrix::from_element(1, 1, 1.0 / (1.0 + x * x))),
+            })
+        };
+        let descent =
+            levenberg_marquardt(&mut evaluate, &[(-f64::INFINITY, f64::INFINITY)]).unwrap();
+        assert!(descent.refused >= 1, "{} refused", descent.refused);
+        assert!(
+            (descent.theta[0] - 5.0).abs() < 1e-6,
+            "{}",
+            descent.theta[0]
+        );
+        assert!(cost(&descent.at.residuals) < 1e-12 * descent.start_cost);
+        // Bounds clip the steps: the best inside [0, 3] is its end.
+        let descent = levenberg_marquardt(&mut evaluate, &[(0.0, 3.0)]).unwrap();
+        assert!((descent.theta[0] - 3.0).abs() < 1e-9);
+        // A start that cannot be analysed is an error, not a fit.
+        let mut never = |_: &[f64], _: bool| -> Result<Evaluation, Trial> { Err(Trial::Refused) };
+        assert!(matches!(
+            levenberg_marquardt(&mut never, &[(-1.0, 1.0)]),
+            Err(CalibrationError::Start(_))
+        ));
     }
 
     #[test]
