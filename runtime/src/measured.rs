@@ -251,12 +251,12 @@ pub enum RecordError {
     NoRate { file: String },
     #[error("{file}: the rate must be a positive number of hertz, not {rate}")]
     BadRate { file: String, rate: f64 },
-    #[error("{file}: {rows} samples between {start} and {end} s: too few to analyse")]
+    #[error("{file}: {rows} samples{within}: at least 8 are needed")]
     TooShort {
         file: String,
         rows: usize,
-        start: f64,
-        end: f64,
+        /// Where they lie, or that the --start/--end window is empty.
+        within: String,
     },
 }
 
@@ -298,6 +298,8 @@ impl Separator {
 /// Reads the record `text` of the file `file` (named in errors), as `settings` say.
 pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, RecordError> {
     let file_name = || file.to_string();
+    // A byte-order mark (spreadsheet and phone exports) is not part of the first name.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut lines = text
         .lines()
         .enumerate()
@@ -432,11 +434,17 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
     }
     let rows = times.len();
     if rows < 8 {
+        let within = match (times.first(), times.last()) {
+            (Some(a), Some(b)) => format!(" between {a} and {b} s"),
+            _ if settings.start.is_some() || settings.end.is_some() => {
+                " inside --start/--end".to_string()
+            }
+            _ => " after the header".to_string(),
+        };
         return Err(RecordError::TooShort {
             file: file_name(),
             rows,
-            start: times.first().copied().unwrap_or(f64::NAN),
-            end: times.last().copied().unwrap_or(f64::NAN),
+            within,
         });
     }
     let (rate, resampled, values) = uniform(&times, values, settings.rate);
@@ -444,7 +452,11 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
         .iter()
         .zip(values)
         .map(|(&j, mut samples)| {
-            let offset = samples.iter().sum::<f64>() / samples.len() as f64;
+            // A running mean, which cannot overflow where the samples do not.
+            let offset = samples
+                .iter()
+                .enumerate()
+                .fold(0.0, |mean, (i, v)| mean + (v - mean) / (i + 1) as f64);
             samples.iter_mut().for_each(|v| *v -= offset);
             Channel {
                 name: label(j),
@@ -666,7 +678,7 @@ mod tests {
         let text = table(500, ";")
             .replace('.', ",")
             .replace("time;z\n", "# logger\n\nt;acc_z;\n");
-        let record = read(&text, "a", &settings()).unwrap();
+        let record = read(&format!("\u{feff}{text}"), "a", &settings()).unwrap();
         assert_eq!(record.channels[0].name, "z");
         let worst = record.channels[0]
             .samples
