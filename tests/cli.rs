@@ -379,6 +379,15 @@ fn measured_reads_simulates_own_csv_and_a_phone_file_and_names_each_bad_line() {
         assert_eq!(c["bands"].as_array().unwrap().len(), 20);
     }
     assert!(v.get("en12299").is_none(), "no x, y, z channels");
+    // simulate's outputs are a place's: the same N_MV as the run's.
+    for place in ["body", "front_pivot", "rear_pivot"] {
+        let read = v["en12299_places"][place]["n_mv"][0].as_f64().unwrap();
+        let simulated = run["en12299"][place]["n_mv"][0].as_f64().unwrap();
+        assert!(
+            (read / simulated - 1.0).abs() < 1e-3,
+            "{place}: {read} vs {simulated}"
+        );
+    }
     // A phone-style file: whitespace, x y z dt_ms, gravity on z, irregular steps.
     let mut phone = String::from("x y z dt_ms\n");
     let mut t = 0.0;

@@ -140,6 +140,9 @@ pub struct Analysis {
     pub channels: Vec<(String, Direction, ChannelFigures)>,
     /// `None` without both a y and a z channel.
     pub comfort: Option<Vec<ComfortBlock>>,
+    /// The mean comfort of each output place of the model whose lateral and vertical outputs
+    /// are both channels of the record (a record of `simulate`'s, or named so).
+    pub places: Vec<(&'static str, Vec<ComfortBlock>)>,
 }
 
 pub fn analyse(
@@ -171,7 +174,27 @@ pub fn analyse(
         }
         _ => None,
     };
-    Ok(Analysis { channels, comfort })
+    let mut places = Vec::new();
+    for place in info.declarations.places {
+        let of = |direction: Direction| {
+            place
+                .outputs
+                .iter()
+                .map(|&o| &info.outputs[o])
+                .find(|o| o.direction == direction)
+                .and_then(|o| record.channel(o.name))
+        };
+        if let (Some(y), Some(z)) = (of(Direction::Lateral), of(Direction::Vertical)) {
+            let y = signal::weighted(&y.samples, record.rate, Weighting::Wd)?;
+            let z = signal::weighted(&z.samples, record.rate, Weighting::Wb)?;
+            places.push((place.name, signal::mean_comfort(None, &y, &z, record.rate)?));
+        }
+    }
+    Ok(Analysis {
+        channels,
+        comfort,
+        places,
+    })
 }
 
 /// The JSON of `measured --json`; its text form is the report `measured` prints.
@@ -193,6 +216,9 @@ struct MeasuredReport<'a> {
     channels: BTreeMap<String, ChannelJson<'a>>,
     #[serde(skip_serializing_if = "Option::is_none")]
     en12299: Option<ComfortJson>,
+    /// Per output place of the model whose lateral and vertical outputs are channels.
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    en12299_places: BTreeMap<&'static str, ComfortJson>,
     #[serde(skip)]
     spectra: Vec<Spectrum<'a>>,
 }
@@ -274,16 +300,27 @@ impl<'a> MeasuredReport<'a> {
                 )
             })
             .collect();
-        let en12299 = analysis.comfort.as_ref().map(|blocks| ComfortJson {
+        let comfort = |blocks: &[ComfortBlock], x: &'static str| ComfortJson {
             n_mv: blocks.iter().map(|b| b.n_mv).collect(),
             n_mv_mean: blocks.iter().map(|b| b.n_mv).sum::<f64>() / blocks.len() as f64,
             complete: blocks.iter().all(|b| b.complete),
-            x: if record.channel("x").is_some() {
-                "the x channel, Wd"
-            } else {
-                "no x channel: a_XP95 = 0"
-            },
+            x,
+        };
+        let en12299 = analysis.comfort.as_ref().map(|blocks| {
+            comfort(
+                blocks,
+                if record.channel("x").is_some() {
+                    "the x channel, Wd"
+                } else {
+                    "no x channel: a_XP95 = 0"
+                },
+            )
         });
+        let en12299_places = analysis
+            .places
+            .iter()
+            .map(|(name, blocks)| (*name, comfort(blocks, "no longitudinal output: a_XP95 = 0")))
+            .collect();
         MeasuredReport {
             file: file.display().to_string(),
             rate_hz: record.rate,
@@ -300,6 +337,7 @@ impl<'a> MeasuredReport<'a> {
             welch_segment_s: segment,
             channels,
             en12299,
+            en12299_places,
             spectra: spectra(analysis),
         }
     }
@@ -382,11 +420,33 @@ impl fmt::Display for MeasuredReport<'_> {
                     }
                 )
             }
-            None => writeln!(
+            None if self.en12299_places.is_empty() => writeln!(
                 f,
-                "\nEN 12299 mean comfort: needs a y and a z channel (x optional)."
+                "\nEN 12299 mean comfort: needs a y and a z channel (x optional), or a place's lateral and vertical outputs."
             ),
+            None => Ok(()),
+        }?;
+        if !self.en12299_places.is_empty() {
+            writeln!(
+                f,
+                "\nEN 12299 mean comfort N_MV per output place (standard method, Wd lateral, Wb vertical, no longitudinal output so a_XP95 = 0)"
+            )?;
         }
+        for (place, c) in &self.en12299_places {
+            let blocks: Vec<String> = c.n_mv.iter().map(|v| format!("{v:.3}")).collect();
+            writeln!(
+                f,
+                "{place:<16} per block {}, mean {:.3}{}",
+                blocks.join(", "),
+                c.n_mv_mean,
+                if c.complete {
+                    ""
+                } else {
+                    " (record shorter than 5 minutes: not the standard's figure)"
+                }
+            )?;
+        }
+        Ok(())
     }
 }
 
