@@ -257,6 +257,10 @@ pub struct Fit {
     /// stable there or its matrices singular.
     pub iterations: usize,
     pub refused: usize,
+    /// Whether the descent ended because the misfit stopped falling (a step changed it by less
+    /// than 1e-10 of itself, or moved no variable by 1e-9), not at its limit of trials or of
+    /// damping.
+    pub converged: bool,
 }
 
 /// Why a trial point of a descent has no residuals.
@@ -280,6 +284,7 @@ struct Descent {
     start_cost: f64,
     iterations: usize,
     refused: usize,
+    converged: bool,
 }
 
 fn cost(residuals: &[f64]) -> f64 {
@@ -303,7 +308,7 @@ fn levenberg_marquardt(
         Trial::Failed(e) => CalibrationError::Start(e.to_string()),
     })?;
     let start_cost = cost(&current.residuals);
-    let (mut mu, mut iterations, mut refused) = (1e-3, 0, 0);
+    let (mut mu, mut iterations, mut refused, mut converged) = (1e-3, 0, 0, false);
     for _ in 0..MAX_TRIALS {
         let j = current
             .jacobian
@@ -332,6 +337,7 @@ fn levenberg_marquardt(
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
         if moved < 1e-9 {
+            converged = true;
             break;
         }
         match evaluate(&trial, false) {
@@ -351,6 +357,7 @@ fn levenberg_marquardt(
                 iterations += 1;
                 mu = (mu / 3.0).max(1e-12);
                 if (before - after) <= 1e-10 * before {
+                    converged = true;
                     break;
                 }
             }
@@ -371,6 +378,7 @@ fn levenberg_marquardt(
         start_cost,
         iterations,
         refused,
+        converged,
     })
 }
 
@@ -453,6 +461,11 @@ pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
     for (o, m) in spec.outputs.iter().zip(&spec.measured) {
         log_misfit(info.outputs[*o].name, &spec.frequencies, m, m)?;
     }
+    assert_eq!(
+        spec.bounds.len(),
+        spec.parameters.len(),
+        "one pair of bounds per fitted parameter"
+    );
     let k = spec.parameters.len() + usize::from(spec.fit_track_level);
     let bounds: Vec<(f64, f64)> = spec
         .bounds
@@ -467,9 +480,16 @@ pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
     let fine = spec.window.fine_frequencies(&spec.frequencies)?;
     let evaluate = |theta: &[f64], jacobian: bool| -> Result<Evaluation, CalibrationError> {
         let mut trial = model.clone();
-        for ((&i, &p0), &t) in spec.parameters.iter().zip(&initial).zip(theta) {
+        for (((&i, &p0), &t), &(lo, hi)) in spec
+            .parameters
+            .iter()
+            .zip(&initial)
+            .zip(theta)
+            .zip(&spec.bounds)
+        {
+            // Clamped: p₀·e^{ln(hi/p₀)} may round a few ulps past hi.
             trial
-                .set_index(i, p0 * t.exp())
+                .set_index(i, (p0 * t.exp()).clamp(lo, hi))
                 .map_err(|e| CalibrationError::Start(e.to_string()))?;
         }
         let level = if spec.fit_track_level {
@@ -545,6 +565,7 @@ pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
         start_cost,
         iterations,
         refused,
+        converged,
     } = levenberg_marquardt(&mut trial_point, &bounds)?;
     let n = current.residuals.len();
     let misfit_before = (start_cost / n as f64).sqrt();
@@ -593,6 +614,7 @@ pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
         misfit_after: (residual_cost / n as f64).sqrt(),
         iterations,
         refused,
+        converged,
     })
 }
 
@@ -637,6 +659,7 @@ mod tests {
         let descent =
             levenberg_marquardt(&mut evaluate, &[(-f64::INFINITY, f64::INFINITY)]).unwrap();
         assert!(descent.refused >= 1, "{} refused", descent.refused);
+        assert!(descent.converged);
         assert!(
             (descent.theta[0] - 5.0).abs() < 1e-6,
             "{}",

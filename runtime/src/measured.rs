@@ -11,7 +11,7 @@
 //!   asked, or else 1/median step rounded to the hertz. A record whose steps all lie within
 //!   [`UNIFORM`] of their mean is taken as uniform, at 1/mean step, and not resampled. Resampling
 //!   is by cubic Hermite interpolation with the slopes of the parabola through each sample and
-//!   its neighbours (exact for cubics on any spacing); where the new rate is below
+//!   its neighbours (exact for parabolas on any spacing); where the new rate is below
 //!   0.99 × the mean rate, the record is first interpolated at its mean rate and low-passed
 //!   there by a Hann-windowed sinc at 0.45 × the new rate, so that nothing above the new
 //!   Nyquist frequency folds back.
@@ -339,17 +339,16 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
         file: file_name(),
         what,
     })?;
-    if time.is_none() && step.is_none() {
-        match settings.rate {
-            None => return Err(RecordError::NoRate { file: file_name() }),
-            Some(rate) if !(rate.is_finite() && rate > 0.0) => {
-                return Err(RecordError::BadRate {
-                    file: file_name(),
-                    rate,
-                });
-            }
-            Some(_) => {}
-        }
+    if let Some(rate) = settings.rate
+        && !(rate.is_finite() && rate > 0.0)
+    {
+        return Err(RecordError::BadRate {
+            file: file_name(),
+            rate,
+        });
+    }
+    if time.is_none() && step.is_none() && settings.rate.is_none() {
+        return Err(RecordError::NoRate { file: file_name() });
     }
     let factor = settings.units.factor();
     let label = |j: usize| match &columns[j] {
@@ -365,6 +364,8 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
     let mut clock = 0.0;
     // Rows read without error, inside `start`/`end` or not.
     let mut accepted = 0usize;
+    // The steps of dt_ms rows skipped since the last good row, s: their time still passed.
+    let mut pending = 0.0;
     // `seen` counts the bad rows too: with a stated rate each row is one sample slot.
     for (seen, (line, text)) in lines.enumerate() {
         separator.split(text, &mut fields);
@@ -399,7 +400,7 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
             }
             let t = match (time, step) {
                 (Some(j), _) => row[j],
-                (None, Some(j)) if accepted > 0 => clock + row[j] / 1000.0,
+                (None, Some(j)) if accepted > 0 => clock + pending + row[j] / 1000.0,
                 (None, Some(_)) => 0.0,
                 (None, None) => seen as f64 / settings.rate.unwrap_or(1.0),
             };
@@ -418,11 +419,21 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
             Ok(t) => t,
             Err(_) if settings.skip_bad => {
                 skipped.push(line);
+                // A bad row of a dt_ms record still took its step, where that can be read.
+                if let Some(j) = step
+                    && accepted > 0
+                    && let Some(Ok(dt)) = fields.get(j).map(|f| parse(f, separator))
+                    && dt.is_finite()
+                    && dt > 0.0
+                {
+                    pending += dt / 1000.0;
+                }
                 continue;
             }
             Err(e) => return Err(e),
         };
         clock = t;
+        pending = 0.0;
         accepted += 1;
         if settings.start.is_some_and(|s| t < s) || settings.end.is_some_and(|e| t > e) {
             continue;
@@ -447,7 +458,14 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
             within,
         });
     }
-    let (rate, resampled, values) = uniform(&times, values, settings.rate);
+    let (rate, resampled, values) = uniform(&times, values, settings.rate, file)?;
+    if values.first().is_none_or(|v| v.len() < 8) {
+        return Err(RecordError::TooShort {
+            file: file_name(),
+            rows: values.first().map_or(0, Vec::len),
+            within: format!(" at {rate} Hz"),
+        });
+    }
     let channels = names
         .iter()
         .zip(values)
@@ -515,13 +533,17 @@ fn check_columns(columns: &[Column]) -> Result<ColumnRoles, String> {
     Ok((time, step, names))
 }
 
+/// A record made uniform: its rate, how (`None` where it was already), its channels.
+type Uniform = (f64, Option<Resampling>, Vec<Vec<f64>>);
+
 /// The channels on a uniform grid: as they are where the steps are uniform (and no other rate
 /// is asked), else resampled (see the module documentation). Returns (rate, how, channels).
 fn uniform(
     times: &[f64],
     values: Vec<Vec<f64>>,
     asked: Option<f64>,
-) -> (f64, Option<Resampling>, Vec<Vec<f64>>) {
+    file: &str,
+) -> Result<Uniform, RecordError> {
     let n = times.len();
     let mean_step = (times[n - 1] - times[0]) / (n - 1) as f64;
     let jitter = times
@@ -529,14 +551,33 @@ fn uniform(
         .map(|w| ((w[1] - w[0]) - mean_step).abs() / mean_step)
         .fold(0.0, f64::max);
     let mean_rate = 1.0 / mean_step;
-    let target = asked.unwrap_or_else(|| {
-        let mut steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-        steps.sort_by(f64::total_cmp);
-        let median = steps[steps.len() / 2];
-        (1.0 / median).round().max(1.0)
-    });
-    if jitter <= UNIFORM && (target / mean_rate - 1.0).abs() <= UNIFORM {
-        return (mean_rate, None, values);
+    let mut steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    steps.sort_by(f64::total_cmp);
+    let median = steps[steps.len() / 2];
+    if asked.is_none() && median > 0.5 {
+        return Err(RecordError::BadColumns {
+            file: file.to_string(),
+            what: format!(
+                "the median step is {median} s, not a ride record's: are the times in ms or ns? Name a ms step column dt_ms, or give --rate"
+            ),
+        });
+    }
+    if jitter <= UNIFORM && asked.is_none_or(|a| (a / mean_rate - 1.0).abs() <= UNIFORM) {
+        // Uniform: at the rate stated, where one is, not its rounding.
+        return Ok((asked.unwrap_or(mean_rate), None, values));
+    }
+    let target = asked.unwrap_or((1.0 / median).round());
+    // A grid that would hold far more samples than the file: a rate or a time unit mistaken.
+    let count = (times[n - 1] - times[0]) * target;
+    // `count` is finite here: the times are, and the rate was checked.
+    if count >= 16.0 * n as f64 + 1000.0 {
+        return Err(RecordError::BadColumns {
+            file: file.to_string(),
+            what: format!(
+                "{} s at {target} Hz would be {count:.0} samples from {n}: is the time column in seconds, and the rate meant?",
+                times[n - 1] - times[0]
+            ),
+        });
     }
     let anti_aliased = target < 0.99 * mean_rate;
     let resampled = values
@@ -552,7 +593,7 @@ fn uniform(
             }
         })
         .collect();
-    (
+    Ok((
         target,
         Some(Resampling {
             mean_rate,
@@ -560,7 +601,7 @@ fn uniform(
             anti_aliased,
         }),
         resampled,
-    )
+    ))
 }
 
 /// `values` at `times`, interpolated at t₀ + k/rate up to the last time, by cubic Hermite
@@ -827,5 +868,43 @@ mod tests {
             (ms - 0.5).abs() < 0.01,
             "mean square {ms}, 0.5 for the 5 Hz part alone"
         );
+    }
+
+    #[test]
+    fn mistaken_time_units_and_skipped_steps() {
+        // Times in ns read as seconds, and a rate a million times the file's: errors, not a
+        // grid of 1e11 samples.
+        let ns: String = std::iter::once("time,z\n".to_string())
+            .chain((0..100).map(|n| format!("{},{}\n", n as u64 * 5_000_000, n % 3)))
+            .collect();
+        let e = error(&ns, &settings());
+        assert!(e.contains("are the times in ms or ns"), "{e}");
+        let s = ReadSettings {
+            rate: Some(1e9),
+            ..settings()
+        };
+        let e = error(&table(100, ","), &s);
+        assert!(e.contains("would be"), "{e}");
+        // A skipped dt_ms row still took its 5 ms: the record stays uniform at 200 Hz, with
+        // its gap filled, not compressed.
+        let mut text = String::from("z dt_ms\n");
+        for n in 0..100 {
+            let dt = if n == 0 { 0 } else { 5 };
+            let z = if n == 40 {
+                "bad".to_string()
+            } else {
+                format!("{}", n % 4)
+            };
+            text += &format!("{z} {dt}\n");
+        }
+        let s = ReadSettings {
+            skip_bad: true,
+            ..settings()
+        };
+        let record = read(&text, "a", &s).unwrap();
+        assert_eq!(record.skipped, vec![42]);
+        assert_eq!(record.rate, 200.0);
+        // 99 rows over 0.495 s: 100 samples on the grid, the skipped one interpolated.
+        assert_eq!(record.channels[0].samples.len(), 100);
     }
 }

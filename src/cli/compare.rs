@@ -31,6 +31,16 @@ use crate::charts::{self, Series, Style};
 /// frequencies where sensors' noise and their mounting dominate a floor record.
 pub const BAND: (f64, f64) = (0.5, 40.0);
 
+/// The highest `--fmax` as a fraction of the record's rate: near the Nyquist frequency a Welch
+/// estimate is not the PSD (its last bin counts once, and a prediction seen through the window
+/// reaches past rate/2).
+const HIGHEST: f64 = 0.45;
+
+/// The default `--fmax` of a resampled record as a fraction of the file's own mean rate: the
+/// interpolation of jittered steps keeps 95 % of the PSD up to a fifth of that rate, less
+/// above.
+const RESAMPLED: f64 = 0.2;
+
 /// A measured record and the model it is compared with: shared by `compare` and `fit`.
 #[derive(clap::Args)]
 pub struct MeasuredArgs {
@@ -46,9 +56,11 @@ pub struct MeasuredArgs {
     /// Lowest frequency compared, Hz.
     #[arg(long, value_name = "HZ", default_value_t = BAND.0, value_parser = positive)]
     pub fmin: f64,
-    /// Highest frequency compared, Hz.
-    #[arg(long, value_name = "HZ", default_value_t = BAND.1, value_parser = positive)]
-    pub fmax: f64,
+    /// Highest frequency compared, Hz, at most 0.45 × the record's rate [default: 40, or
+    /// 0.4 × the rate below 100 Hz, or 0.2 × the file's mean rate for a resampled record,
+    /// whichever is least].
+    #[arg(long, value_name = "HZ", value_parser = positive)]
+    pub fmax: Option<f64>,
     /// Length of the Welch PSD's Hann segments, s (the resolution is 1/S Hz).
     #[arg(long, value_name = "S", default_value_t = WELCH_SEGMENT, value_parser = positive,
           allow_negative_numbers = true)]
@@ -58,8 +70,10 @@ pub struct MeasuredArgs {
 /// The measured PSDs of the record's channels matched to model outputs, at the record's Welch
 /// frequencies inside the band.
 pub struct MeasuredSpectra {
-    /// The record's length, s.
+    /// The record's length, s, the band compared, Hz, and the Welch segment, s.
     pub duration: f64,
+    pub band: (f64, f64),
+    pub segment: f64,
     /// (channel name, output index) of each matched channel.
     pub matched: Vec<(String, usize)>,
     pub frequencies: Vec<f64>,
@@ -73,13 +87,30 @@ impl MeasuredArgs {
     /// Reads the record, matches its channels to the outputs of `info`, and takes their Welch
     /// PSDs inside the band.
     pub fn spectra(&self, info: &ModelInfo) -> Result<MeasuredSpectra, Failure> {
-        if self.fmin >= self.fmax {
+        let record = self.read.read(&self.measured, info)?;
+        let fmax = match self.fmax {
+            Some(f) if f > HIGHEST * record.rate => {
+                return Err(Failure::Usage(format!(
+                    "--fmax {f} Hz: at most {} Hz for a record at {} Hz (near the Nyquist frequency a Welch estimate is not the PSD)",
+                    HIGHEST * record.rate,
+                    record.rate
+                )));
+            }
+            Some(f) => f,
+            None => {
+                let mut f = BAND.1.min(0.4 * record.rate);
+                if let Some(r) = record.resampled {
+                    f = f.min(RESAMPLED * r.mean_rate);
+                }
+                f
+            }
+        };
+        if self.fmin >= fmax {
             return Err(Failure::Usage(format!(
-                "--fmin {} Hz is not below --fmax {} Hz",
-                self.fmin, self.fmax
+                "--fmin {} Hz is not below --fmax {fmax} Hz",
+                self.fmin
             )));
         }
-        let record = self.read.read(&self.measured, info)?;
         let matched = self.matched(&record, info)?;
         let samples = record.channels[0].samples.len();
         let segment = ((self.segment * record.rate).round() as usize).min(samples);
@@ -89,13 +120,15 @@ impl MeasuredArgs {
             let channel = record.channel(name).expect("matched channels exist");
             let (f, g) = signal::welch(&channel.samples, record.rate, segment)
                 .map_err(|e| Failure::Usage(format!("{}: {e}", self.measured.display())))?;
-            let inside = band_indices(&f, self.fmin, self.fmax)
+            let inside = band_indices(&f, self.fmin, fmax)
                 .map_err(|e| Failure::Usage(format!("{}: {e}", self.measured.display())))?;
             frequencies = inside.iter().map(|&i| f[i]).collect();
             psd.push(inside.iter().map(|&i| g[i]).collect());
         }
         Ok(MeasuredSpectra {
             duration: record.duration(),
+            band: (self.fmin, fmax),
+            segment: segment as f64 / record.rate,
             matched,
             frequencies,
             psd,
@@ -144,6 +177,14 @@ impl MeasuredArgs {
                 name => info.outputs.iter().position(|o| o.name == name),
             };
             if let Some(o) = output {
+                if let Some((other, _)) = matched.iter().find(|(_, m)| *m == o) {
+                    return Err(Failure::Usage(format!(
+                        "{}: columns {other} and {} are both output {}: keep one (the other as -)",
+                        self.measured.display(),
+                        channel.name,
+                        info.outputs[o].name
+                    )));
+                }
                 matched.push((channel.name.clone(), o));
             }
         }
@@ -301,10 +342,10 @@ impl CompareReport {
             speed_kmh: speed * KMH,
             track: args.run.track.to_string(),
             measured: args.measured.measured.display().to_string(),
-            fmin_hz: args.measured.fmin,
-            fmax_hz: args.measured.fmax,
+            fmin_hz: spectra.band.0,
+            fmax_hz: spectra.band.1,
             duration_s: spectra.duration,
-            welch_segment_s: args.measured.segment,
+            welch_segment_s: spectra.segment,
             outputs,
         })
     }

@@ -107,6 +107,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         info,
         speed,
         args,
+        &spectra,
         &spec,
         &result,
         start.elapsed().as_secs_f64(),
@@ -158,7 +159,23 @@ fn bounds(
                     }
                     (b.lower.value, b.upper.value)
                 }
-                None => (value / DEFAULT_FACTOR, value * DEFAULT_FACTOR),
+                // Inside the parameter's range, a hair inside an open end.
+                None => {
+                    let r = p.range;
+                    let inside = |v: f64, end: f64, closed: bool, up: bool| {
+                        if (up && v <= end) || (!up && v >= end) {
+                            v
+                        } else if closed {
+                            end
+                        } else {
+                            end + if up { -1e-9 } else { 1e-9 } * end.abs().max(value)
+                        }
+                    };
+                    (
+                        inside(value / DEFAULT_FACTOR, r.lower, r.lower_closed, false),
+                        inside(value * DEFAULT_FACTOR, r.upper, r.upper_closed, true),
+                    )
+                }
             };
             if !(lo > 0.0 && lo <= value && value <= hi && hi.is_finite()) {
                 return Err(Failure::Usage(format!(
@@ -200,6 +217,9 @@ struct FitReport {
     iterations: usize,
     /// Trial points stepped back from: not stable, or not solvable.
     refused: usize,
+    /// Whether the misfit stopped falling; false where the fit ended at its limit of trials or
+    /// of damping.
+    converged: bool,
     seconds: f64,
     #[serde(skip)]
     units: Vec<&'static str>,
@@ -232,6 +252,7 @@ impl FitReport {
         info: &ModelInfo,
         speed: f64,
         args: &Args,
+        spectra: &super::compare::MeasuredSpectra,
         spec: &FitSpec,
         result: &Fit,
         seconds: f64,
@@ -261,8 +282,8 @@ impl FitReport {
             speed_kmh: speed * KMH,
             track: args.run.track.to_string(),
             measured: args.measured.measured.display().to_string(),
-            fmin_hz: args.measured.fmin,
-            fmax_hz: args.measured.fmax,
+            fmin_hz: spectra.band.0,
+            fmax_hz: spectra.band.1,
             residuals: spec.outputs.len() * spec.frequencies.len(),
             parameters,
             track_level: result.track_level.map(|(factor, sd)| LevelJson {
@@ -274,6 +295,7 @@ impl FitReport {
             misfit_after: result.misfit_after,
             iterations: result.iterations,
             refused: result.refused,
+            converged: result.converged,
             seconds,
             units: result
                 .parameters
@@ -350,6 +372,12 @@ impl fmt::Display for FitReport {
             "\nmisfit (rms of log10 PSD ratio) {:.4} before, {:.4} after; {} iterations, {} trial points refused (unstable or singular), {:.2} s",
             self.misfit_before, self.misfit_after, self.iterations, self.refused, self.seconds
         )?;
+        if !self.converged {
+            writeln!(
+                f,
+                "warning: the fit ended at its limit of trials or of damping, not because the misfit stopped falling."
+            )?;
+        }
         writeln!(
             f,
             "note: standard errors from the Jacobian and the residuals at the fit, with their correlation across outputs and neighbouring frequencies (Newey–West, 4 bins)."

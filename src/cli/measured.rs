@@ -114,7 +114,10 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     let record = args.read.read(&args.file, info)?;
     let analysis = analyse(&record, info, args.segment)
         .map_err(|e| Failure::Run(anyhow::anyhow!("{}: {e}", args.file.display())))?;
-    let report = MeasuredReport::of(&args.file, &record, &analysis, args.segment);
+    // The segment as used: no longer than the record.
+    let samples = record.channels.first().map_or(0, |c| c.samples.len());
+    let segment = ((args.segment * record.rate).round() as usize).min(samples) as f64 / record.rate;
+    let report = MeasuredReport::of(&args.file, &record, &analysis, segment);
     if let Some(dir) = dir {
         write_files(dir, &record, &analysis)?;
     }
@@ -167,10 +170,15 @@ pub fn analyse(
             .map(|c| signal::weighted(&c.samples, record.rate, weighting))
             .transpose()
     };
+    // A record shorter than one 5-s value has no mean comfort; the other figures stand.
+    let short = |r: Result<Vec<ComfortBlock>, signal::SignalError>| match r {
+        Err(signal::SignalError::TooShort { .. }) => Ok(None),
+        r => r.map(Some),
+    };
     let comfort = match (weighted("y", Weighting::Wd)?, weighted("z", Weighting::Wb)?) {
         (Some(y), Some(z)) => {
             let x = weighted("x", Weighting::Wd)?;
-            Some(signal::mean_comfort(x.as_deref(), &y, &z, record.rate)?)
+            short(signal::mean_comfort(x.as_deref(), &y, &z, record.rate))?
         }
         _ => None,
     };
@@ -187,7 +195,9 @@ pub fn analyse(
         if let (Some(y), Some(z)) = (of(Direction::Lateral), of(Direction::Vertical)) {
             let y = signal::weighted(&y.samples, record.rate, Weighting::Wd)?;
             let z = signal::weighted(&z.samples, record.rate, Weighting::Wb)?;
-            places.push((place.name, signal::mean_comfort(None, &y, &z, record.rate)?));
+            if let Some(blocks) = short(signal::mean_comfort(None, &y, &z, record.rate))? {
+                places.push((place.name, blocks));
+            }
         }
     }
     Ok(Analysis {
