@@ -135,6 +135,17 @@ fn fit_recovers_perturbed_dampers_and_stiffnesses_from_a_simulated_record() {
             "--fmin",
             "0.1",
         ],
+        &[
+            "fit",
+            "--measured",
+            csv,
+            "--params",
+            "c_bbf_z",
+            "--bounds",
+            "c_bbf_z=1e4:1e5",
+            "--bounds",
+            "c_bbf_z=2e4:1e5",
+        ],
     ] {
         usage_error(args);
     }

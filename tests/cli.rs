@@ -426,6 +426,27 @@ fn measured_reads_simulates_own_csv_and_a_phone_file_and_names_each_bad_line() {
     assert!(dir.join("phone").join("cc.svg").exists());
     let text = stdout(&["measured", path]);
     assert!(text.contains("resampled from irregular steps"), "{text}");
+    assert!(!text.contains("warning"), "{text}");
+    // A pause of 2 s in the phone's record is bridged, and said.
+    let paused: Vec<String> = phone
+        .lines()
+        .enumerate()
+        .map(|(i, l)| {
+            if i == 2000 {
+                l.rsplit_once(' ')
+                    .map_or(l.to_string(), |(a, _)| format!("{a} 2000"))
+            } else {
+                l.to_string()
+            }
+        })
+        .collect();
+    let gap = dir.join("gap.txt");
+    std::fs::write(&gap, paused.join("\n")).unwrap();
+    let text = stdout(&["measured", gap.to_str().unwrap()]);
+    assert!(
+        text.contains("warning: the longest step is 2.000 s"),
+        "{text}"
+    );
     // Every bad file is a one-line error naming the file and line, exit code 2.
     let write = |name: &str, text: &str| {
         let file = dir.join(name);

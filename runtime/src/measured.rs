@@ -162,6 +162,8 @@ pub struct Resampling {
     /// as a fraction of it.
     pub mean_rate: f64,
     pub jitter: f64,
+    /// The longest step, s: a pause in a phone's record, bridged by the interpolation.
+    pub longest_step: f64,
     /// Whether the record was low-passed first, the new rate being below its mean rate.
     pub anti_aliased: bool,
 }
@@ -312,7 +314,13 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
     let separator = Separator::of(first);
     let mut fields = Vec::new();
     separator.split(first, &mut fields);
-    let is_header = fields.iter().any(|f| parse(f, separator).is_err());
+    // Without --columns a line with a name in it is the header; with them, only a line of
+    // names, so that a malformed first data row is reported, not dropped.
+    let is_header = if settings.columns.is_some() {
+        fields.iter().all(|f| parse(f, separator).is_err())
+    } else {
+        fields.iter().any(|f| parse(f, separator).is_err())
+    };
     let columns = match (&settings.columns, is_header) {
         (Some(columns), _) => columns.clone(),
         (None, true) => fields
@@ -598,6 +606,7 @@ fn uniform(
         Some(Resampling {
             mean_rate,
             jitter,
+            longest_step: steps[steps.len() - 1],
             anti_aliased,
         }),
         resampled,
@@ -806,6 +815,16 @@ mod tests {
         let headless = good.replacen("time,z\n", "", 1);
         let e = error(&headless, &settings());
         assert!(e.contains("rec.txt:1: the first line holds numbers"), "{e}");
+        // With --columns, a malformed first data row is reported, not taken for a header.
+        let s = ReadSettings {
+            columns: Some(vec![Column::Time, Column::Channel("z".into())]),
+            ..settings()
+        };
+        let e = error("0.0,9.8x\n0.01,2\n", &s);
+        assert!(
+            e.starts_with("rec.txt:1: `9.8x` in column z is not a number"),
+            "{e}"
+        );
         let no_rate = "z\n1\n2\n3\n";
         assert!(error(no_rate, &settings()).contains("give its sampling rate with --rate"));
         assert!(error("# nothing\n\n", &settings()).contains("no data lines"));

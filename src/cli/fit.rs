@@ -127,7 +127,10 @@ fn bounds(
     parameters: &[usize],
     given: &[Bound],
 ) -> Result<Vec<(f64, f64)>, Failure> {
-    for b in given {
+    for (a, b) in given.iter().enumerate() {
+        if given[..a].iter().any(|other| other.name == b.name) {
+            return Err(Failure::Usage(format!("--bounds {}: given twice", b.name)));
+        }
         let known = parameters.iter().any(|&i| info.parameter(i).name == b.name);
         if !known {
             return Err(Failure::Usage(format!(

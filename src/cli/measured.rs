@@ -238,6 +238,8 @@ struct ResamplingJson {
     /// The file's mean rate, Hz, and its largest step deviation as a fraction of the mean step.
     mean_rate_hz: f64,
     jitter: f64,
+    /// The longest step of the file, s, bridged by the interpolation.
+    longest_step_s: f64,
     anti_aliased: bool,
 }
 
@@ -340,6 +342,7 @@ impl<'a> MeasuredReport<'a> {
             resampling: record.resampled.map(|r| ResamplingJson {
                 mean_rate_hz: r.mean_rate,
                 jitter: r.jitter,
+                longest_step_s: r.longest_step,
                 anti_aliased: r.anti_aliased,
             }),
             skipped_rows: record.skipped.len(),
@@ -385,6 +388,15 @@ impl fmt::Display for MeasuredReport<'_> {
                     ""
                 }
             )?;
+            // A pause of several steps is bridged by a smooth curve that was never measured.
+            if r.longest_step_s > 5.0 / r.mean_rate_hz {
+                writeln!(
+                    f,
+                    "warning: the longest step is {:.3} s ({:.0} mean steps): a pause in the record, bridged by interpolation; cut it out with --start/--end",
+                    r.longest_step_s,
+                    r.longest_step_s * r.mean_rate_hz
+                )?;
+            }
         }
         if self.skipped_rows > 0 {
             let lines: Vec<String> = self.skipped_lines.iter().map(|l| l.to_string()).collect();
