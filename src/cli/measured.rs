@@ -14,8 +14,8 @@ use railride::runtime::signal::{self, ChannelFigures, ComfortBlock, WELCH_SEGMEN
 use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
-use super::ride::{BandJson, Spectrum, band_json, write_bands, write_spectrum_files};
-use super::simulate::cc_chart;
+use super::ride::{Spectrum, write_bands, write_spectrum_files};
+use super::simulate::{FiguresJson, cc_chart};
 use super::{Failure, OutputArgs, definition, positive, write_file};
 
 /// How to read a record: shared by `measured`, `compare` and `fit`.
@@ -248,21 +248,8 @@ struct ChannelJson<'a> {
     direction: &'static str,
     /// The mean removed (gravity, sensor offset), m/s².
     offset: f64,
-    rms: f64,
-    weighting: &'static str,
-    a_w: f64,
-    mtvv: f64,
-    vdv: f64,
-    crest_factor: f64,
-    sperling_wz: f64,
-    psd: PsdJson<'a>,
-    bands: Vec<BandJson>,
-}
-
-#[derive(Serialize)]
-struct PsdJson<'a> {
-    frequencies_hz: &'a [f64],
-    psd: &'a [f64],
+    #[serde(flatten)]
+    figures: FiguresJson<'a>,
 }
 
 #[derive(Serialize)]
@@ -296,18 +283,7 @@ impl<'a> MeasuredReport<'a> {
                     ChannelJson {
                         direction: d.word(),
                         offset: offsets[name.as_str()],
-                        rms: c.rms,
-                        weighting: c.weighting.as_str(),
-                        a_w: c.weighted.a_w,
-                        mtvv: c.weighted.mtvv,
-                        vdv: c.weighted.vdv,
-                        crest_factor: c.weighted.crest_factor,
-                        sperling_wz: c.sperling_wz,
-                        psd: PsdJson {
-                            frequencies_hz: &c.frequencies,
-                            psd: &c.psd,
-                        },
-                        bands: band_json(&c.bands),
+                        figures: FiguresJson::of(c),
                     },
                 )
             })
@@ -422,7 +398,14 @@ impl fmt::Display for MeasuredReport<'_> {
             writeln!(
                 f,
                 "{name:<24} {:>9.4} {:>10.4} {:>4} {:>9.4} {:>9.4} {:>10.4} {:>6.2} {:>6.2}",
-                c.offset, c.rms, c.weighting, c.a_w, c.mtvv, c.vdv, c.crest_factor, c.sperling_wz
+                c.offset,
+                c.figures.rms,
+                c.figures.weighting,
+                c.figures.a_w,
+                c.figures.mtvv,
+                c.figures.vdv,
+                c.figures.crest_factor,
+                c.figures.sperling_wz
             )?;
         }
         write_bands(f, &self.spectra)?;

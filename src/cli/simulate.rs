@@ -8,7 +8,9 @@ use std::fmt;
 use std::path::Path;
 
 use railride::runtime::ModelInfo;
-use railride::runtime::signal::{COMFORT_WINDOW, WELCH_SEGMENT, running_rms, weighted};
+use railride::runtime::signal::{
+    COMFORT_WINDOW, ChannelFigures, WELCH_SEGMENT, running_rms, weighted,
+};
 use railride::runtime::simulate::{RunSettings, SimulatedRide, simulated_ride};
 use serde::Serialize;
 
@@ -104,26 +106,52 @@ struct SimulateReport<'a> {
 #[derive(Serialize)]
 struct OutputJson<'a> {
     direction: &'static str,
-    /// The rms acceleration of the record, m/s².
-    rms: f64,
     /// The rms the PSD predicts over the same band, m/s².
     rms_from_psd: f64,
+    #[serde(flatten)]
+    figures: FiguresJson<'a>,
+}
+
+/// The figures of one record's channel, simulated or measured.
+#[derive(Serialize)]
+pub struct FiguresJson<'a> {
+    /// The rms acceleration of the record, m/s².
+    pub rms: f64,
     /// The ISO 2631-1 weighting of the following figures.
-    weighting: &'static str,
-    a_w: f64,
-    mtvv: f64,
+    pub weighting: &'static str,
+    pub a_w: f64,
+    pub mtvv: f64,
     /// m/s^1.75.
-    vdv: f64,
-    crest_factor: f64,
-    sperling_wz: f64,
+    pub vdv: f64,
+    pub crest_factor: f64,
+    pub sperling_wz: f64,
     /// The record's Welch PSD, (m/s²)²/Hz.
-    psd: PsdJson<'a>,
+    pub psd: PsdJson<'a>,
     /// Its one-third-octave band rms against the ISO 2631 8-hour boundary.
-    bands: Vec<BandJson>,
+    pub bands: Vec<BandJson>,
+}
+
+impl<'a> FiguresJson<'a> {
+    pub fn of(c: &'a ChannelFigures) -> FiguresJson<'a> {
+        FiguresJson {
+            rms: c.rms,
+            weighting: c.weighting.as_str(),
+            a_w: c.weighted.a_w,
+            mtvv: c.weighted.mtvv,
+            vdv: c.weighted.vdv,
+            crest_factor: c.weighted.crest_factor,
+            sperling_wz: c.sperling_wz,
+            psd: PsdJson {
+                frequencies_hz: &c.frequencies,
+                psd: &c.psd,
+            },
+            bands: band_json(&c.bands),
+        }
+    }
 }
 
 #[derive(Serialize)]
-struct PsdJson<'a> {
+pub struct PsdJson<'a> {
     frequencies_hz: &'a [f64],
     psd: &'a [f64],
 }
@@ -149,24 +177,12 @@ impl<'a> SimulateReport<'a> {
             .iter()
             .zip(&run.outputs)
             .map(|(o, s)| {
-                let c = &s.figures;
                 (
                     o.name,
                     OutputJson {
                         direction: o.direction.word(),
-                        rms: c.rms,
                         rms_from_psd: s.rms_psd,
-                        weighting: c.weighting.as_str(),
-                        a_w: c.weighted.a_w,
-                        mtvv: c.weighted.mtvv,
-                        vdv: c.weighted.vdv,
-                        crest_factor: c.weighted.crest_factor,
-                        sperling_wz: c.sperling_wz,
-                        psd: PsdJson {
-                            frequencies_hz: &c.frequencies,
-                            psd: &c.psd,
-                        },
-                        bands: band_json(&c.bands),
+                        figures: FiguresJson::of(&s.figures),
                     },
                 )
             })
@@ -245,17 +261,18 @@ impl fmt::Display for SimulateReport<'_> {
             "", "m/s²", "m/s²", "", "m/s²", "m/s²", "m/s^1.75", "", ""
         )?;
         for (name, o) in &self.outputs {
+            let c = &o.figures;
             writeln!(
                 f,
                 "{name:<24} {:>10.4} {:>10.4} {:>4} {:>9.4} {:>9.4} {:>10.4} {:>6.2} {:>6.2}",
-                o.rms,
+                c.rms,
                 o.rms_from_psd,
-                o.weighting,
-                o.a_w,
-                o.mtvv,
-                o.vdv,
-                o.crest_factor,
-                o.sperling_wz
+                c.weighting,
+                c.a_w,
+                c.mtvv,
+                c.vdv,
+                c.crest_factor,
+                c.sperling_wz
             )?;
         }
         write_bands(f, &self.spectra)?;
