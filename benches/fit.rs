@@ -18,12 +18,12 @@ use railride::runtime::response::IfUnstable;
 use railride::runtime::sensitivity::{StudySpec, psd_derivatives};
 use railride::runtime::signal::welch;
 use railride::runtime::simulate::{RunSettings, simulated_ride};
-use railride::runtime::spectra::TrackSpectrum;
+use railride::runtime::spectra::Track;
 
 fn main() {
     let model = Model::new(&rajdhani37::DEFINITION);
     let speed = model.speed().unwrap();
-    let track = TrackSpectrum::default();
+    let track = Track::default();
     let mut perturbed = model.clone();
     perturbed
         .set("c_bbf_z", 0.7 * model.value("c_bbf_z").unwrap())

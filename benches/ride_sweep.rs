@@ -12,14 +12,15 @@ use timing::{ms, time};
 use railride::models::rajdhani37;
 use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
-use railride::runtime::response::{FrequencyResponse, IfUnstable, Method};
-use railride::runtime::spectra::TrackSpectrum;
+use railride::runtime::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
+use railride::runtime::spectra::Track;
 
 fn main() {
     let model = Model::new(&rajdhani37::DEFINITION);
     let (info, matrices) = (model.info(), model.matrices());
     let speed = model.speed().expect("rajdhani37 has a running speed");
-    let track = TrackSpectrum::default().at_speed(speed).unwrap();
+    let geometry = InputGeometry::of(info, &matrices, speed, &Track::default()).unwrap();
+    let track = Track::default().at_speed(speed).unwrap();
     let frequencies = log_spaced(0.5, 100.0, 2000).unwrap();
     println!(
         "rajdhani37: {} coordinates, {} inputs, {} outputs, {} frequencies",
@@ -34,7 +35,7 @@ fn main() {
     };
 
     let modal =
-        FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail).unwrap();
+        FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail).unwrap();
     assert!(modal.is_modal());
     let (min, median) = time(50, || run(&modal));
     println!(
@@ -44,7 +45,7 @@ fn main() {
     );
     let (min, median) = time(20, || {
         run(
-            &FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail)
+            &FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail)
                 .unwrap(),
         )
     });
@@ -53,9 +54,14 @@ fn main() {
         ms(min),
         ms(median)
     );
-    let hessenberg =
-        FrequencyResponse::new(info, &matrices, speed, Method::Hessenberg, IfUnstable::Fail)
-            .unwrap();
+    let hessenberg = FrequencyResponse::new(
+        info,
+        &matrices,
+        &geometry,
+        Method::Hessenberg,
+        IfUnstable::Fail,
+    )
+    .unwrap();
     let (min, median) = time(5, || run(&hessenberg));
     println!(
         "the fallback, Hessenberg solve:    min {:7.3} ms, median {:7.3} ms",
@@ -63,7 +69,8 @@ fn main() {
         ms(median)
     );
     let direct =
-        FrequencyResponse::new(info, &matrices, speed, Method::Direct, IfUnstable::Fail).unwrap();
+        FrequencyResponse::new(info, &matrices, &geometry, Method::Direct, IfUnstable::Fail)
+            .unwrap();
     let (min, median) = time(5, || run(&direct));
     println!(
         "baseline, direct LU per frequency: min {:7.3} ms, median {:7.3} ms",

@@ -13,7 +13,7 @@ use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
 use railride::runtime::response::IfUnstable;
 use railride::runtime::sensitivity::{StudySpec, psd_derivatives, step_figures};
-use railride::runtime::spectra::TrackSpectrum;
+use railride::runtime::spectra::Track;
 
 fn main() {
     let model = Model::new(&rajdhani37::DEFINITION);
@@ -29,7 +29,7 @@ fn main() {
         steps: vec![-0.2, -0.1, 0.0, 0.1, 0.2],
         outputs: vec![0, 1],
         speed: model.speed().unwrap(),
-        track: TrackSpectrum::default(),
+        track: Track::default(),
         frequencies: log_spaced(1.1, 15.0, 2000).unwrap(),
         // The −20 % wheelbase step is unstable at 130 km/h; the benchmark times the whole
         // study as before, that step included.

@@ -17,29 +17,30 @@ use railride::runtime::Model;
 use railride::runtime::realisation::track_harmonics;
 use railride::runtime::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
 use railride::runtime::simulate::{RunSettings, simulate, simulate_exact, simulated_ride, warm_up};
-use railride::runtime::spectra::TrackSpectrum;
+use railride::runtime::spectra::Track;
 
 fn main() {
     let model = Model::new(&rajdhani37::DEFINITION);
     let (info, matrices) = (model.info(), model.matrices());
     let speed = model.speed().expect("rajdhani37 has a running speed");
-    let track = TrackSpectrum::default();
+    let track = Track::default();
     let temporal = track.at_speed(speed).unwrap();
-    let geometry = InputGeometry::of(info, &matrices, speed).unwrap();
+    let geometry = InputGeometry::of(info, &matrices, speed, &track).unwrap();
     let rate = 200.0;
     let warm = warm_up(&matrices).unwrap().unwrap();
     // 2^4·3·5^4 = 75 000 samples: the warm-up (66.8 s) and 300 s, an FFT-friendly length.
     let samples = 75_000;
     let skip = samples - 60_000;
     assert!(skip as f64 / rate >= warm);
-    let realise = || track_harmonics(&temporal, 0.5, 100.0, rate, samples, 1).unwrap();
+    let realise = || track_harmonics(&temporal, &geometry, 0.5, 100.0, rate, samples, 1).unwrap();
     let (realisation, _) = time(5, || {
         black_box(realise());
     });
     let harmonics = realise();
     let (exact, _) = time(5, || {
         let response =
-            FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail).unwrap();
+            FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail)
+                .unwrap();
         let sweep = response.sweep(&harmonics.frequencies).unwrap();
         black_box(
             simulate_exact(&matrices, &geometry, &harmonics, &sweep.responses(), skip)

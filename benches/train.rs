@@ -18,7 +18,10 @@ use railride::models::rajdhani37;
 use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
 use railride::runtime::modes::{modes, state_matrix};
-use railride::runtime::response::{FrequencyResponse, IfUnstable, Method, subsystems};
+use railride::runtime::response::{
+    FrequencyResponse, IfUnstable, InputGeometry, Method, subsystems,
+};
+use railride::runtime::spectra::Track;
 
 fn main() {
     let coach = Model::new(&rajdhani37::DEFINITION);
@@ -43,6 +46,7 @@ fn main() {
     );
     for coaches in [1, 2, 4, 8, 16] {
         let (info, matrices) = train(info, &coach.matrices(), body, coaches, COUPLER);
+        let geometry = InputGeometry::of(&info, &matrices, speed, &Track::default()).unwrap();
         let sizes: Vec<usize> = subsystems(&matrices)
             .iter()
             .map(|s| s.coordinates.len())
@@ -60,8 +64,9 @@ fn main() {
         });
         let sweep = |method| {
             let (best, _) = time(1, || {
-                let r = FrequencyResponse::new(&info, &matrices, speed, method, IfUnstable::Fail)
-                    .unwrap();
+                let r =
+                    FrequencyResponse::new(&info, &matrices, &geometry, method, IfUnstable::Fail)
+                        .unwrap();
                 assert_eq!(r.is_modal(), method == Method::Auto);
                 black_box(r.sweep(black_box(&frequencies)).unwrap());
             });

@@ -15,6 +15,10 @@ pub mod quarter_car {
 pub mod rajdhani37 {
     generated!("rajdhani37.rs");
 }
+/// Rigid axle on a spring and damper under each of two rails (`models/roll_axle.lag`).
+pub mod roll_axle {
+    generated!("roll_axle.rs");
+}
 /// Rake of three Rajdhani coaches with couplers (`models/train3.lag`).
 pub mod train3 {
     generated!("train3.rs");
@@ -24,11 +28,12 @@ pub mod wheelset {
     generated!("wheelset.rs");
 }
 /// Every compiled model, sorted by name.
-pub static ALL: [&::runtime::Definition; 6] = [
+pub static ALL: [&::runtime::Definition; 7] = [
     &one_dof::DEFINITION,
     &pendulum::DEFINITION,
     &quarter_car::DEFINITION,
     &rajdhani37::DEFINITION,
+    &roll_axle::DEFINITION,
     &train3::DEFINITION,
     &wheelset::DEFINITION,
 ];

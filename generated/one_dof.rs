@@ -9,6 +9,7 @@ use ::runtime::ModelInfo;
 use ::runtime::Declarations;
 use ::runtime::Motion;
 use ::runtime::OutputInfo;
+use ::runtime::TrackInput;
 /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
 pub static DEFINITION: Definition = Definition {
     matrices,
@@ -29,7 +30,7 @@ pub static DEFINITION: Definition = Definition {
             InputInfo {
                 name: "z_b",
                 description: "vertical displacement of the base",
-                direction: Direction::Vertical,
+                kind: TrackInput::Vertical,
             },
         ],
         outputs: &[

@@ -14,6 +14,7 @@ use ::runtime::Motion;
 use ::runtime::OutputInfo;
 use ::runtime::PlaceInfo;
 use ::runtime::ReportInfo;
+use ::runtime::TrackInput;
 /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
 pub static DEFINITION: Definition = Definition {
     matrices,
@@ -352,44 +353,64 @@ pub static DEFINITION: Definition = Definition {
         ],
         inputs: &[
             InputInfo {
-                name: "zr1",
-                description: "vertical track irregularity under axle 1",
-                direction: Direction::Vertical,
+                name: "zr1_left",
+                description: "left rail vertical irregularity under axle 1",
+                kind: TrackInput::VerticalLeft,
             },
             InputInfo {
-                name: "zr2",
-                description: "vertical track irregularity under axle 2",
-                direction: Direction::Vertical,
+                name: "zr1_right",
+                description: "right rail vertical irregularity under axle 1",
+                kind: TrackInput::VerticalRight,
             },
             InputInfo {
-                name: "zr3",
-                description: "vertical track irregularity under axle 3",
-                direction: Direction::Vertical,
+                name: "zr2_left",
+                description: "left rail vertical irregularity under axle 2",
+                kind: TrackInput::VerticalLeft,
             },
             InputInfo {
-                name: "zr4",
-                description: "vertical track irregularity under axle 4",
-                direction: Direction::Vertical,
+                name: "zr2_right",
+                description: "right rail vertical irregularity under axle 2",
+                kind: TrackInput::VerticalRight,
+            },
+            InputInfo {
+                name: "zr3_left",
+                description: "left rail vertical irregularity under axle 3",
+                kind: TrackInput::VerticalLeft,
+            },
+            InputInfo {
+                name: "zr3_right",
+                description: "right rail vertical irregularity under axle 3",
+                kind: TrackInput::VerticalRight,
+            },
+            InputInfo {
+                name: "zr4_left",
+                description: "left rail vertical irregularity under axle 4",
+                kind: TrackInput::VerticalLeft,
+            },
+            InputInfo {
+                name: "zr4_right",
+                description: "right rail vertical irregularity under axle 4",
+                kind: TrackInput::VerticalRight,
             },
             InputInfo {
                 name: "yr1",
                 description: "lateral track irregularity (alignment) under axle 1",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
                 name: "yr2",
                 description: "lateral track irregularity (alignment) under axle 2",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
                 name: "yr3",
                 description: "lateral track irregularity (alignment) under axle 3",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
                 name: "yr4",
                 description: "lateral track irregularity (alignment) under axle 4",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
         ],
         outputs: &[
@@ -760,30 +781,54 @@ pub static DEFINITION: Definition = Definition {
             "K 36 20 -2*k_bfwa_y*t_w^2",
             "K 36 33 2*a*conicity*f33/r0",
             "K 36 36 -m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
-            "Ku 21 4 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 22 0 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 24 4 2*a*conicity*f33/r0",
-            "Ku 25 5 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 26 1 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 28 5 2*a*conicity*f33/r0",
-            "Ku 29 6 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 30 2 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 32 6 2*a*conicity*f33/r0",
-            "Ku 33 7 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 34 3 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 36 7 2*a*conicity*f33/r0",
-            "Cu 21 4 2*f11/speed",
-            "Cu 22 0 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 24 4 -2*f12/speed",
-            "Cu 25 5 2*f11/speed",
-            "Cu 26 1 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 28 5 -2*f12/speed",
-            "Cu 29 6 2*f11/speed",
-            "Cu 30 2 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 32 6 -2*f12/speed",
-            "Cu 33 7 2*f11/speed",
-            "Cu 34 3 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 36 7 -2*f12/speed",
+            "Ku 21 8 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 22 0 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 22 1 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 23 0 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 23 1 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 24 8 2*a*conicity*f33/r0",
+            "Ku 25 9 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 26 2 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 26 3 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 27 2 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 27 3 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 28 9 2*a*conicity*f33/r0",
+            "Ku 29 10 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 30 4 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 30 5 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 31 4 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 31 5 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 32 10 2*a*conicity*f33/r0",
+            "Ku 33 11 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 34 6 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 34 7 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 35 6 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 35 7 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 36 11 2*a*conicity*f33/r0",
+            "Cu 21 8 2*f11/speed",
+            "Cu 22 0 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 22 1 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 23 0 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 23 1 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 24 8 -2*f12/speed",
+            "Cu 25 9 2*f11/speed",
+            "Cu 26 2 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 26 3 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 27 2 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 27 3 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 28 9 -2*f12/speed",
+            "Cu 29 10 2*f11/speed",
+            "Cu 30 4 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 30 5 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 31 4 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 31 5 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 32 10 -2*f12/speed",
+            "Cu 33 11 2*f11/speed",
+            "Cu 34 6 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 34 7 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 35 6 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 35 7 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 36 11 -2*f12/speed",
             "static_load 1 0 m_c*g",
             "static_load 6 0 m_b*g",
             "static_load 9 0 m_b*g",
@@ -1217,8 +1262,8 @@ pub static DEFINITION: Definition = Definition {
         "",
         "",
         "",
-        "Co 2 3 -1; Co 3 4 1; Co 4 3 1; Co 5 4 -1; x 0 0 1; x 1 0 1; x 2 0 -1; x 3 0 -1; x 4 0 1; x 5 0 1; x 6 0 -1; x 7 0 -1",
-        "x 0 0 1; x 1 0 -1; x 2 0 1; x 3 0 -1; x 4 0 1; x 5 0 -1; x 6 0 1; x 7 0 -1",
+        "Co 2 3 -1; Co 3 4 1; Co 4 3 1; Co 5 4 -1; x 0 0 1; x 1 0 1; x 2 0 1; x 3 0 1; x 4 0 -1; x 5 0 -1; x 6 0 -1; x 7 0 -1; x 8 0 1; x 9 0 1; x 10 0 -1; x 11 0 -1",
+        "x 0 0 1; x 1 0 1; x 2 0 -1; x 3 0 -1; x 4 0 1; x 5 0 1; x 6 0 -1; x 7 0 -1; x 8 0 1; x 9 0 -1; x 10 0 1; x 11 0 -1",
         "",
         "",
         "",
@@ -1426,10 +1471,10 @@ mod part_d_m_c {
                 (MatrixKind::K, 32, 32, t1),
                 (MatrixKind::K, 33, 33, t0),
                 (MatrixKind::K, 36, 36, t1),
-                (MatrixKind::Ku, 21, 4, t0),
-                (MatrixKind::Ku, 25, 5, t0),
-                (MatrixKind::Ku, 29, 6, t0),
-                (MatrixKind::Ku, 33, 7, t0),
+                (MatrixKind::Ku, 21, 8, t0),
+                (MatrixKind::Ku, 25, 9, t0),
+                (MatrixKind::Ku, 29, 10, t0),
+                (MatrixKind::Ku, 33, 11, t0),
             ],
         );
     }
@@ -1452,10 +1497,10 @@ mod part_d_m_b {
                 (MatrixKind::K, 32, 32, t1),
                 (MatrixKind::K, 33, 33, t0),
                 (MatrixKind::K, 36, 36, t1),
-                (MatrixKind::Ku, 21, 4, t0),
-                (MatrixKind::Ku, 25, 5, t0),
-                (MatrixKind::Ku, 29, 6, t0),
-                (MatrixKind::Ku, 33, 7, t0),
+                (MatrixKind::Ku, 21, 8, t0),
+                (MatrixKind::Ku, 25, 9, t0),
+                (MatrixKind::Ku, 29, 10, t0),
+                (MatrixKind::Ku, 33, 11, t0),
             ],
         );
     }
@@ -1478,10 +1523,10 @@ mod part_d_m_bf {
                 (MatrixKind::K, 32, 32, t1),
                 (MatrixKind::K, 33, 33, t0),
                 (MatrixKind::K, 36, 36, t1),
-                (MatrixKind::Ku, 21, 4, t0),
-                (MatrixKind::Ku, 25, 5, t0),
-                (MatrixKind::Ku, 29, 6, t0),
-                (MatrixKind::Ku, 33, 7, t0),
+                (MatrixKind::Ku, 21, 8, t0),
+                (MatrixKind::Ku, 25, 9, t0),
+                (MatrixKind::Ku, 29, 10, t0),
+                (MatrixKind::Ku, 33, 11, t0),
             ],
         );
     }
@@ -1504,10 +1549,10 @@ mod part_d_m_w {
                 (MatrixKind::K, 32, 32, t1),
                 (MatrixKind::K, 33, 33, t0),
                 (MatrixKind::K, 36, 36, t1),
-                (MatrixKind::Ku, 21, 4, t0),
-                (MatrixKind::Ku, 25, 5, t0),
-                (MatrixKind::Ku, 29, 6, t0),
-                (MatrixKind::Ku, 33, 7, t0),
+                (MatrixKind::Ku, 21, 8, t0),
+                (MatrixKind::Ku, 25, 9, t0),
+                (MatrixKind::Ku, 29, 10, t0),
+                (MatrixKind::Ku, 33, 11, t0),
             ],
         );
     }
@@ -2349,6 +2394,10 @@ mod part_d_a {
         let t12 = 2.0 * p[36] * p[40] / p[42];
         let t13 = -p[3] * p[36] * p[43] - p[1] * p[36] * p[43] / 2.0
             - p[2] * p[36] * p[43] / 2.0 - p[0] * p[36] * p[43] / 4.0;
+        let t14 = 1.0 / f64::powi(t10, 1);
+        let t15 = -t14;
+        let t16 = 1.0 / f64::powi(t3, 1);
+        let t17 = -t16;
         d.set(
             &[
                 (MatrixKind::C, 23, 23, t4),
@@ -2375,14 +2424,30 @@ mod part_d_a {
                 (MatrixKind::K, 35, 35, t11),
                 (MatrixKind::K, 36, 33, t12),
                 (MatrixKind::K, 36, 36, t13),
-                (MatrixKind::Ku, 21, 4, t6),
-                (MatrixKind::Ku, 24, 4, t12),
-                (MatrixKind::Ku, 25, 5, t6),
-                (MatrixKind::Ku, 28, 5, t12),
-                (MatrixKind::Ku, 29, 6, t6),
-                (MatrixKind::Ku, 32, 6, t12),
-                (MatrixKind::Ku, 33, 7, t6),
-                (MatrixKind::Ku, 36, 7, t12),
+                (MatrixKind::Ku, 21, 8, t6),
+                (MatrixKind::Ku, 23, 0, t14),
+                (MatrixKind::Ku, 23, 1, t15),
+                (MatrixKind::Ku, 24, 8, t12),
+                (MatrixKind::Ku, 25, 9, t6),
+                (MatrixKind::Ku, 27, 2, t14),
+                (MatrixKind::Ku, 27, 3, t15),
+                (MatrixKind::Ku, 28, 9, t12),
+                (MatrixKind::Ku, 29, 10, t6),
+                (MatrixKind::Ku, 31, 4, t14),
+                (MatrixKind::Ku, 31, 5, t15),
+                (MatrixKind::Ku, 32, 10, t12),
+                (MatrixKind::Ku, 33, 11, t6),
+                (MatrixKind::Ku, 35, 6, t14),
+                (MatrixKind::Ku, 35, 7, t15),
+                (MatrixKind::Ku, 36, 11, t12),
+                (MatrixKind::Cu, 23, 0, t16),
+                (MatrixKind::Cu, 23, 1, t17),
+                (MatrixKind::Cu, 27, 2, t16),
+                (MatrixKind::Cu, 27, 3, t17),
+                (MatrixKind::Cu, 31, 4, t16),
+                (MatrixKind::Cu, 31, 5, t17),
+                (MatrixKind::Cu, 35, 6, t16),
+                (MatrixKind::Cu, 35, 7, t17),
             ],
         );
     }
@@ -2415,14 +2480,14 @@ mod part_d_conicity {
                 (MatrixKind::K, 33, 33, t4),
                 (MatrixKind::K, 36, 33, t5),
                 (MatrixKind::K, 36, 36, t6),
-                (MatrixKind::Ku, 21, 4, t4),
-                (MatrixKind::Ku, 24, 4, t5),
-                (MatrixKind::Ku, 25, 5, t4),
-                (MatrixKind::Ku, 28, 5, t5),
-                (MatrixKind::Ku, 29, 6, t4),
-                (MatrixKind::Ku, 32, 6, t5),
-                (MatrixKind::Ku, 33, 7, t4),
-                (MatrixKind::Ku, 36, 7, t5),
+                (MatrixKind::Ku, 21, 8, t4),
+                (MatrixKind::Ku, 24, 8, t5),
+                (MatrixKind::Ku, 25, 9, t4),
+                (MatrixKind::Ku, 28, 9, t5),
+                (MatrixKind::Ku, 29, 10, t4),
+                (MatrixKind::Ku, 32, 10, t5),
+                (MatrixKind::Ku, 33, 11, t4),
+                (MatrixKind::Ku, 36, 11, t5),
             ],
         );
     }
@@ -2440,10 +2505,10 @@ mod part_d_f11 {
                 (MatrixKind::C, 25, 25, t0),
                 (MatrixKind::C, 29, 29, t0),
                 (MatrixKind::C, 33, 33, t0),
-                (MatrixKind::Cu, 21, 4, t0),
-                (MatrixKind::Cu, 25, 5, t0),
-                (MatrixKind::Cu, 29, 6, t0),
-                (MatrixKind::Cu, 33, 7, t0),
+                (MatrixKind::Cu, 21, 8, t0),
+                (MatrixKind::Cu, 25, 9, t0),
+                (MatrixKind::Cu, 29, 10, t0),
+                (MatrixKind::Cu, 33, 11, t0),
             ],
         );
     }
@@ -2466,10 +2531,10 @@ mod part_d_f12 {
                 (MatrixKind::C, 32, 29, t1),
                 (MatrixKind::C, 33, 36, t0),
                 (MatrixKind::C, 36, 33, t1),
-                (MatrixKind::Cu, 24, 4, t1),
-                (MatrixKind::Cu, 28, 5, t1),
-                (MatrixKind::Cu, 32, 6, t1),
-                (MatrixKind::Cu, 36, 7, t1),
+                (MatrixKind::Cu, 24, 8, t1),
+                (MatrixKind::Cu, 28, 9, t1),
+                (MatrixKind::Cu, 32, 10, t1),
+                (MatrixKind::Cu, 36, 11, t1),
             ],
         );
     }
@@ -2510,10 +2575,10 @@ mod part_d_f33 {
                 (MatrixKind::K, 28, 25, t2),
                 (MatrixKind::K, 32, 29, t2),
                 (MatrixKind::K, 36, 33, t2),
-                (MatrixKind::Ku, 24, 4, t2),
-                (MatrixKind::Ku, 28, 5, t2),
-                (MatrixKind::Ku, 32, 6, t2),
-                (MatrixKind::Ku, 36, 7, t2),
+                (MatrixKind::Ku, 24, 8, t2),
+                (MatrixKind::Ku, 28, 9, t2),
+                (MatrixKind::Ku, 32, 10, t2),
+                (MatrixKind::Ku, 36, 11, t2),
             ],
         );
     }
@@ -2558,14 +2623,14 @@ mod part_d_speed {
                 (MatrixKind::C, 36, 33, t1),
                 (MatrixKind::C, 36, 35, t3),
                 (MatrixKind::C, 36, 36, t6),
-                (MatrixKind::Cu, 21, 4, t0),
-                (MatrixKind::Cu, 24, 4, t1),
-                (MatrixKind::Cu, 25, 5, t0),
-                (MatrixKind::Cu, 28, 5, t1),
-                (MatrixKind::Cu, 29, 6, t0),
-                (MatrixKind::Cu, 32, 6, t1),
-                (MatrixKind::Cu, 33, 7, t0),
-                (MatrixKind::Cu, 36, 7, t1),
+                (MatrixKind::Cu, 21, 8, t0),
+                (MatrixKind::Cu, 24, 8, t1),
+                (MatrixKind::Cu, 25, 9, t0),
+                (MatrixKind::Cu, 28, 9, t1),
+                (MatrixKind::Cu, 29, 10, t0),
+                (MatrixKind::Cu, 32, 10, t1),
+                (MatrixKind::Cu, 33, 11, t0),
+                (MatrixKind::Cu, 36, 11, t1),
             ],
         );
     }
@@ -2593,10 +2658,10 @@ mod part_d_r0 {
                 (MatrixKind::K, 28, 25, t2),
                 (MatrixKind::K, 32, 29, t2),
                 (MatrixKind::K, 36, 33, t2),
-                (MatrixKind::Ku, 24, 4, t2),
-                (MatrixKind::Ku, 28, 5, t2),
-                (MatrixKind::Ku, 32, 6, t2),
-                (MatrixKind::Ku, 36, 7, t2),
+                (MatrixKind::Ku, 24, 8, t2),
+                (MatrixKind::Ku, 28, 9, t2),
+                (MatrixKind::Ku, 32, 10, t2),
+                (MatrixKind::Ku, 36, 11, t2),
             ],
         );
     }
@@ -2624,10 +2689,10 @@ mod part_d_g {
                 (MatrixKind::K, 32, 32, t5),
                 (MatrixKind::K, 33, 33, t4),
                 (MatrixKind::K, 36, 36, t5),
-                (MatrixKind::Ku, 21, 4, t4),
-                (MatrixKind::Ku, 25, 5, t4),
-                (MatrixKind::Ku, 29, 6, t4),
-                (MatrixKind::Ku, 33, 7, t4),
+                (MatrixKind::Ku, 21, 8, t4),
+                (MatrixKind::Ku, 25, 9, t4),
+                (MatrixKind::Ku, 29, 10, t4),
+                (MatrixKind::Ku, 33, 11, t4),
             ],
         );
     }
@@ -2648,6 +2713,9 @@ mod part_d_k_pad {
         let t7 = 2.0 / f64::powi(p[44], 2) / t6;
         let t8 = f64::powi(p[35], 2);
         let t9 = 2.0 * t8 / f64::powi(p[44], 2) / t6;
+        let t10 = 1.0 / f64::powi(p[44], 2) / t6;
+        let t11 = p[35] / f64::powi(p[44], 2) / t6;
+        let t12 = -t11;
         d.set(
             &[
                 (MatrixKind::K, 22, 22, t7),
@@ -2658,10 +2726,22 @@ mod part_d_k_pad {
                 (MatrixKind::K, 31, 31, t9),
                 (MatrixKind::K, 34, 34, t7),
                 (MatrixKind::K, 35, 35, t9),
-                (MatrixKind::Ku, 22, 0, t7),
-                (MatrixKind::Ku, 26, 1, t7),
-                (MatrixKind::Ku, 30, 2, t7),
-                (MatrixKind::Ku, 34, 3, t7),
+                (MatrixKind::Ku, 22, 0, t10),
+                (MatrixKind::Ku, 22, 1, t10),
+                (MatrixKind::Ku, 23, 0, t11),
+                (MatrixKind::Ku, 23, 1, t12),
+                (MatrixKind::Ku, 26, 2, t10),
+                (MatrixKind::Ku, 26, 3, t10),
+                (MatrixKind::Ku, 27, 2, t11),
+                (MatrixKind::Ku, 27, 3, t12),
+                (MatrixKind::Ku, 30, 4, t10),
+                (MatrixKind::Ku, 30, 5, t10),
+                (MatrixKind::Ku, 31, 4, t11),
+                (MatrixKind::Ku, 31, 5, t12),
+                (MatrixKind::Ku, 34, 6, t10),
+                (MatrixKind::Ku, 34, 7, t10),
+                (MatrixKind::Ku, 35, 6, t11),
+                (MatrixKind::Ku, 35, 7, t12),
             ],
         );
     }
@@ -2682,6 +2762,9 @@ mod part_d_k_ballast {
         let t7 = 2.0 / f64::powi(p[45], 2) / t6;
         let t8 = f64::powi(p[35], 2);
         let t9 = 2.0 * t8 / f64::powi(p[45], 2) / t6;
+        let t10 = 1.0 / f64::powi(p[45], 2) / t6;
+        let t11 = p[35] / f64::powi(p[45], 2) / t6;
+        let t12 = -t11;
         d.set(
             &[
                 (MatrixKind::K, 22, 22, t7),
@@ -2692,10 +2775,22 @@ mod part_d_k_ballast {
                 (MatrixKind::K, 31, 31, t9),
                 (MatrixKind::K, 34, 34, t7),
                 (MatrixKind::K, 35, 35, t9),
-                (MatrixKind::Ku, 22, 0, t7),
-                (MatrixKind::Ku, 26, 1, t7),
-                (MatrixKind::Ku, 30, 2, t7),
-                (MatrixKind::Ku, 34, 3, t7),
+                (MatrixKind::Ku, 22, 0, t10),
+                (MatrixKind::Ku, 22, 1, t10),
+                (MatrixKind::Ku, 23, 0, t11),
+                (MatrixKind::Ku, 23, 1, t12),
+                (MatrixKind::Ku, 26, 2, t10),
+                (MatrixKind::Ku, 26, 3, t10),
+                (MatrixKind::Ku, 27, 2, t11),
+                (MatrixKind::Ku, 27, 3, t12),
+                (MatrixKind::Ku, 30, 4, t10),
+                (MatrixKind::Ku, 30, 5, t10),
+                (MatrixKind::Ku, 31, 4, t11),
+                (MatrixKind::Ku, 31, 5, t12),
+                (MatrixKind::Ku, 34, 6, t10),
+                (MatrixKind::Ku, 34, 7, t10),
+                (MatrixKind::Ku, 35, 6, t11),
+                (MatrixKind::Ku, 35, 7, t12),
             ],
         );
     }
@@ -2716,6 +2811,9 @@ mod part_d_k_subgrade {
         let t7 = 2.0 / f64::powi(p[46], 2) / t6;
         let t8 = f64::powi(p[35], 2);
         let t9 = 2.0 * t8 / f64::powi(p[46], 2) / t6;
+        let t10 = 1.0 / f64::powi(p[46], 2) / t6;
+        let t11 = p[35] / f64::powi(p[46], 2) / t6;
+        let t12 = -t11;
         d.set(
             &[
                 (MatrixKind::K, 22, 22, t7),
@@ -2726,10 +2824,22 @@ mod part_d_k_subgrade {
                 (MatrixKind::K, 31, 31, t9),
                 (MatrixKind::K, 34, 34, t7),
                 (MatrixKind::K, 35, 35, t9),
-                (MatrixKind::Ku, 22, 0, t7),
-                (MatrixKind::Ku, 26, 1, t7),
-                (MatrixKind::Ku, 30, 2, t7),
-                (MatrixKind::Ku, 34, 3, t7),
+                (MatrixKind::Ku, 22, 0, t10),
+                (MatrixKind::Ku, 22, 1, t10),
+                (MatrixKind::Ku, 23, 0, t11),
+                (MatrixKind::Ku, 23, 1, t12),
+                (MatrixKind::Ku, 26, 2, t10),
+                (MatrixKind::Ku, 26, 3, t10),
+                (MatrixKind::Ku, 27, 2, t11),
+                (MatrixKind::Ku, 27, 3, t12),
+                (MatrixKind::Ku, 30, 4, t10),
+                (MatrixKind::Ku, 30, 5, t10),
+                (MatrixKind::Ku, 31, 4, t11),
+                (MatrixKind::Ku, 31, 5, t12),
+                (MatrixKind::Ku, 34, 6, t10),
+                (MatrixKind::Ku, 34, 7, t10),
+                (MatrixKind::Ku, 35, 6, t11),
+                (MatrixKind::Ku, 35, 7, t12),
             ],
         );
     }
@@ -2750,6 +2860,9 @@ mod part_d_c_pad {
         let t7 = 2.0 / f64::powi(p[47], 2) / t6;
         let t8 = f64::powi(p[35], 2);
         let t9 = 2.0 * t8 / f64::powi(p[47], 2) / t6;
+        let t10 = 1.0 / f64::powi(p[47], 2) / t6;
+        let t11 = p[35] / f64::powi(p[47], 2) / t6;
+        let t12 = -t11;
         d.set(
             &[
                 (MatrixKind::C, 22, 22, t7),
@@ -2760,10 +2873,22 @@ mod part_d_c_pad {
                 (MatrixKind::C, 31, 31, t9),
                 (MatrixKind::C, 34, 34, t7),
                 (MatrixKind::C, 35, 35, t9),
-                (MatrixKind::Cu, 22, 0, t7),
-                (MatrixKind::Cu, 26, 1, t7),
-                (MatrixKind::Cu, 30, 2, t7),
-                (MatrixKind::Cu, 34, 3, t7),
+                (MatrixKind::Cu, 22, 0, t10),
+                (MatrixKind::Cu, 22, 1, t10),
+                (MatrixKind::Cu, 23, 0, t11),
+                (MatrixKind::Cu, 23, 1, t12),
+                (MatrixKind::Cu, 26, 2, t10),
+                (MatrixKind::Cu, 26, 3, t10),
+                (MatrixKind::Cu, 27, 2, t11),
+                (MatrixKind::Cu, 27, 3, t12),
+                (MatrixKind::Cu, 30, 4, t10),
+                (MatrixKind::Cu, 30, 5, t10),
+                (MatrixKind::Cu, 31, 4, t11),
+                (MatrixKind::Cu, 31, 5, t12),
+                (MatrixKind::Cu, 34, 6, t10),
+                (MatrixKind::Cu, 34, 7, t10),
+                (MatrixKind::Cu, 35, 6, t11),
+                (MatrixKind::Cu, 35, 7, t12),
             ],
         );
     }
@@ -2784,6 +2909,9 @@ mod part_d_c_ballast {
         let t7 = 2.0 / f64::powi(p[48], 2) / t6;
         let t8 = f64::powi(p[35], 2);
         let t9 = 2.0 * t8 / f64::powi(p[48], 2) / t6;
+        let t10 = 1.0 / f64::powi(p[48], 2) / t6;
+        let t11 = p[35] / f64::powi(p[48], 2) / t6;
+        let t12 = -t11;
         d.set(
             &[
                 (MatrixKind::C, 22, 22, t7),
@@ -2794,10 +2922,22 @@ mod part_d_c_ballast {
                 (MatrixKind::C, 31, 31, t9),
                 (MatrixKind::C, 34, 34, t7),
                 (MatrixKind::C, 35, 35, t9),
-                (MatrixKind::Cu, 22, 0, t7),
-                (MatrixKind::Cu, 26, 1, t7),
-                (MatrixKind::Cu, 30, 2, t7),
-                (MatrixKind::Cu, 34, 3, t7),
+                (MatrixKind::Cu, 22, 0, t10),
+                (MatrixKind::Cu, 22, 1, t10),
+                (MatrixKind::Cu, 23, 0, t11),
+                (MatrixKind::Cu, 23, 1, t12),
+                (MatrixKind::Cu, 26, 2, t10),
+                (MatrixKind::Cu, 26, 3, t10),
+                (MatrixKind::Cu, 27, 2, t11),
+                (MatrixKind::Cu, 27, 3, t12),
+                (MatrixKind::Cu, 30, 4, t10),
+                (MatrixKind::Cu, 30, 5, t10),
+                (MatrixKind::Cu, 31, 4, t11),
+                (MatrixKind::Cu, 31, 5, t12),
+                (MatrixKind::Cu, 34, 6, t10),
+                (MatrixKind::Cu, 34, 7, t10),
+                (MatrixKind::Cu, 35, 6, t11),
+                (MatrixKind::Cu, 35, 7, t12),
             ],
         );
     }
@@ -2818,6 +2958,9 @@ mod part_d_c_subgrade {
         let t7 = 2.0 / f64::powi(p[49], 2) / t6;
         let t8 = f64::powi(p[35], 2);
         let t9 = 2.0 * t8 / f64::powi(p[49], 2) / t6;
+        let t10 = 1.0 / f64::powi(p[49], 2) / t6;
+        let t11 = p[35] / f64::powi(p[49], 2) / t6;
+        let t12 = -t11;
         d.set(
             &[
                 (MatrixKind::C, 22, 22, t7),
@@ -2828,10 +2971,22 @@ mod part_d_c_subgrade {
                 (MatrixKind::C, 31, 31, t9),
                 (MatrixKind::C, 34, 34, t7),
                 (MatrixKind::C, 35, 35, t9),
-                (MatrixKind::Cu, 22, 0, t7),
-                (MatrixKind::Cu, 26, 1, t7),
-                (MatrixKind::Cu, 30, 2, t7),
-                (MatrixKind::Cu, 34, 3, t7),
+                (MatrixKind::Cu, 22, 0, t10),
+                (MatrixKind::Cu, 22, 1, t10),
+                (MatrixKind::Cu, 23, 0, t11),
+                (MatrixKind::Cu, 23, 1, t12),
+                (MatrixKind::Cu, 26, 2, t10),
+                (MatrixKind::Cu, 26, 3, t10),
+                (MatrixKind::Cu, 27, 2, t11),
+                (MatrixKind::Cu, 27, 3, t12),
+                (MatrixKind::Cu, 30, 4, t10),
+                (MatrixKind::Cu, 30, 5, t10),
+                (MatrixKind::Cu, 31, 4, t11),
+                (MatrixKind::Cu, 31, 5, t12),
+                (MatrixKind::Cu, 34, 6, t10),
+                (MatrixKind::Cu, 34, 7, t10),
+                (MatrixKind::Cu, 35, 6, t11),
+                (MatrixKind::Cu, 35, 7, t12),
             ],
         );
     }
@@ -2839,7 +2994,7 @@ mod part_d_c_subgrade {
 pub use part_d_c_subgrade::d_c_subgrade;
 mod part_matrices {
     use super::*;
-    /// Sets the non-zero entries of M, C, K (37 × 37), Ku, Cu (37 × 8), the static load, Co (6 × 37) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
+    /// Sets the non-zero entries of M, C, K (37 × 37), Ku, Cu (37 × 12), the static load, Co (6 × 37) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
     pub fn matrices(p: &[f64], out: &mut Matrices) {
         let t0 = p[1] * p[43];
         let t1 = p[2] * p[43];
@@ -2992,10 +3147,16 @@ mod part_matrices {
             - p[2] * p[35] * p[36] * p[43] / 2.0 - p[0] * p[35] * p[36] * p[43] / 4.0
             + t129 + t146;
         let t148 = t131 + t132 + t133 + t134;
-        let t149 = p[32] + p[33];
-        let t150 = p[32] - p[33];
-        let t151 = p[33] - p[32];
-        let t152 = -p[32] - p[33];
+        let t149 = 1.0 / f64::powi(t140, 1);
+        let t150 = p[35] / t140;
+        let t151 = -t150;
+        let t152 = 1.0 / f64::powi(t66, 1);
+        let t153 = p[35] / t66;
+        let t154 = -t153;
+        let t155 = p[32] + p[33];
+        let t156 = p[32] - p[33];
+        let t157 = p[33] - p[32];
+        let t158 = -p[32] - p[33];
         out.static_load[1] = p[0] * p[43];
         out.static_load[6] = t0;
         out.static_load[9] = t0;
@@ -3350,38 +3511,66 @@ mod part_matrices {
         out.k[(36, 20)] = t130;
         out.k[(36, 33)] = t145;
         out.k[(36, 36)] = t147;
-        out.ku[(21, 4)] = t148;
-        out.ku[(22, 0)] = t141;
-        out.ku[(24, 4)] = t145;
-        out.ku[(25, 5)] = t148;
-        out.ku[(26, 1)] = t141;
-        out.ku[(28, 5)] = t145;
-        out.ku[(29, 6)] = t148;
-        out.ku[(30, 2)] = t141;
-        out.ku[(32, 6)] = t145;
-        out.ku[(33, 7)] = t148;
-        out.ku[(34, 3)] = t141;
-        out.ku[(36, 7)] = t145;
-        out.cu[(21, 4)] = t60;
-        out.cu[(22, 0)] = t67;
-        out.cu[(24, 4)] = t74;
-        out.cu[(25, 5)] = t60;
-        out.cu[(26, 1)] = t67;
-        out.cu[(28, 5)] = t74;
-        out.cu[(29, 6)] = t60;
-        out.cu[(30, 2)] = t67;
-        out.cu[(32, 6)] = t74;
-        out.cu[(33, 7)] = t60;
-        out.cu[(34, 3)] = t67;
-        out.cu[(36, 7)] = t74;
-        out.input_positions[0] = t149;
-        out.input_positions[1] = t150;
-        out.input_positions[2] = t151;
-        out.input_positions[3] = t152;
-        out.input_positions[4] = t149;
-        out.input_positions[5] = t150;
-        out.input_positions[6] = t151;
-        out.input_positions[7] = t152;
+        out.ku[(21, 8)] = t148;
+        out.ku[(22, 0)] = t149;
+        out.ku[(22, 1)] = t149;
+        out.ku[(23, 0)] = t150;
+        out.ku[(23, 1)] = t151;
+        out.ku[(24, 8)] = t145;
+        out.ku[(25, 9)] = t148;
+        out.ku[(26, 2)] = t149;
+        out.ku[(26, 3)] = t149;
+        out.ku[(27, 2)] = t150;
+        out.ku[(27, 3)] = t151;
+        out.ku[(28, 9)] = t145;
+        out.ku[(29, 10)] = t148;
+        out.ku[(30, 4)] = t149;
+        out.ku[(30, 5)] = t149;
+        out.ku[(31, 4)] = t150;
+        out.ku[(31, 5)] = t151;
+        out.ku[(32, 10)] = t145;
+        out.ku[(33, 11)] = t148;
+        out.ku[(34, 6)] = t149;
+        out.ku[(34, 7)] = t149;
+        out.ku[(35, 6)] = t150;
+        out.ku[(35, 7)] = t151;
+        out.ku[(36, 11)] = t145;
+        out.cu[(21, 8)] = t60;
+        out.cu[(22, 0)] = t152;
+        out.cu[(22, 1)] = t152;
+        out.cu[(23, 0)] = t153;
+        out.cu[(23, 1)] = t154;
+        out.cu[(24, 8)] = t74;
+        out.cu[(25, 9)] = t60;
+        out.cu[(26, 2)] = t152;
+        out.cu[(26, 3)] = t152;
+        out.cu[(27, 2)] = t153;
+        out.cu[(27, 3)] = t154;
+        out.cu[(28, 9)] = t74;
+        out.cu[(29, 10)] = t60;
+        out.cu[(30, 4)] = t152;
+        out.cu[(30, 5)] = t152;
+        out.cu[(31, 4)] = t153;
+        out.cu[(31, 5)] = t154;
+        out.cu[(32, 10)] = t74;
+        out.cu[(33, 11)] = t60;
+        out.cu[(34, 6)] = t152;
+        out.cu[(34, 7)] = t152;
+        out.cu[(35, 6)] = t153;
+        out.cu[(35, 7)] = t154;
+        out.cu[(36, 11)] = t74;
+        out.input_positions[0] = t155;
+        out.input_positions[1] = t155;
+        out.input_positions[2] = t156;
+        out.input_positions[3] = t156;
+        out.input_positions[4] = t157;
+        out.input_positions[5] = t157;
+        out.input_positions[6] = t158;
+        out.input_positions[7] = t158;
+        out.input_positions[8] = t155;
+        out.input_positions[9] = t156;
+        out.input_positions[10] = t157;
+        out.input_positions[11] = t158;
     }
 }
 pub use part_matrices::matrices;

@@ -14,6 +14,7 @@ use ::runtime::Motion;
 use ::runtime::OutputInfo;
 use ::runtime::PlaceInfo;
 use ::runtime::ReportInfo;
+use ::runtime::TrackInput;
 /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
 pub static DEFINITION: Definition = Definition {
     matrices,
@@ -831,124 +832,184 @@ pub static DEFINITION: Definition = Definition {
         ],
         inputs: &[
             InputInfo {
-                name: "zr1_1",
-                description: "vertical track irregularity under axle 1 of coach 1",
-                direction: Direction::Vertical,
+                name: "zr1_left_1",
+                description: "left rail vertical irregularity under axle 1 of coach 1",
+                kind: TrackInput::VerticalLeft,
             },
             InputInfo {
-                name: "zr2_1",
-                description: "vertical track irregularity under axle 2 of coach 1",
-                direction: Direction::Vertical,
+                name: "zr1_right_1",
+                description: "right rail vertical irregularity under axle 1 of coach 1",
+                kind: TrackInput::VerticalRight,
             },
             InputInfo {
-                name: "zr3_1",
-                description: "vertical track irregularity under axle 3 of coach 1",
-                direction: Direction::Vertical,
+                name: "zr2_left_1",
+                description: "left rail vertical irregularity under axle 2 of coach 1",
+                kind: TrackInput::VerticalLeft,
             },
             InputInfo {
-                name: "zr4_1",
-                description: "vertical track irregularity under axle 4 of coach 1",
-                direction: Direction::Vertical,
+                name: "zr2_right_1",
+                description: "right rail vertical irregularity under axle 2 of coach 1",
+                kind: TrackInput::VerticalRight,
+            },
+            InputInfo {
+                name: "zr3_left_1",
+                description: "left rail vertical irregularity under axle 3 of coach 1",
+                kind: TrackInput::VerticalLeft,
+            },
+            InputInfo {
+                name: "zr3_right_1",
+                description: "right rail vertical irregularity under axle 3 of coach 1",
+                kind: TrackInput::VerticalRight,
+            },
+            InputInfo {
+                name: "zr4_left_1",
+                description: "left rail vertical irregularity under axle 4 of coach 1",
+                kind: TrackInput::VerticalLeft,
+            },
+            InputInfo {
+                name: "zr4_right_1",
+                description: "right rail vertical irregularity under axle 4 of coach 1",
+                kind: TrackInput::VerticalRight,
             },
             InputInfo {
                 name: "yr1_1",
                 description: "lateral track irregularity under axle 1 of coach 1",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
                 name: "yr2_1",
                 description: "lateral track irregularity under axle 2 of coach 1",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
                 name: "yr3_1",
                 description: "lateral track irregularity under axle 3 of coach 1",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
                 name: "yr4_1",
                 description: "lateral track irregularity under axle 4 of coach 1",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
-                name: "zr1_2",
-                description: "vertical track irregularity under axle 1 of coach 2",
-                direction: Direction::Vertical,
+                name: "zr1_left_2",
+                description: "left rail vertical irregularity under axle 1 of coach 2",
+                kind: TrackInput::VerticalLeft,
             },
             InputInfo {
-                name: "zr2_2",
-                description: "vertical track irregularity under axle 2 of coach 2",
-                direction: Direction::Vertical,
+                name: "zr1_right_2",
+                description: "right rail vertical irregularity under axle 1 of coach 2",
+                kind: TrackInput::VerticalRight,
             },
             InputInfo {
-                name: "zr3_2",
-                description: "vertical track irregularity under axle 3 of coach 2",
-                direction: Direction::Vertical,
+                name: "zr2_left_2",
+                description: "left rail vertical irregularity under axle 2 of coach 2",
+                kind: TrackInput::VerticalLeft,
             },
             InputInfo {
-                name: "zr4_2",
-                description: "vertical track irregularity under axle 4 of coach 2",
-                direction: Direction::Vertical,
+                name: "zr2_right_2",
+                description: "right rail vertical irregularity under axle 2 of coach 2",
+                kind: TrackInput::VerticalRight,
+            },
+            InputInfo {
+                name: "zr3_left_2",
+                description: "left rail vertical irregularity under axle 3 of coach 2",
+                kind: TrackInput::VerticalLeft,
+            },
+            InputInfo {
+                name: "zr3_right_2",
+                description: "right rail vertical irregularity under axle 3 of coach 2",
+                kind: TrackInput::VerticalRight,
+            },
+            InputInfo {
+                name: "zr4_left_2",
+                description: "left rail vertical irregularity under axle 4 of coach 2",
+                kind: TrackInput::VerticalLeft,
+            },
+            InputInfo {
+                name: "zr4_right_2",
+                description: "right rail vertical irregularity under axle 4 of coach 2",
+                kind: TrackInput::VerticalRight,
             },
             InputInfo {
                 name: "yr1_2",
                 description: "lateral track irregularity under axle 1 of coach 2",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
                 name: "yr2_2",
                 description: "lateral track irregularity under axle 2 of coach 2",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
                 name: "yr3_2",
                 description: "lateral track irregularity under axle 3 of coach 2",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
                 name: "yr4_2",
                 description: "lateral track irregularity under axle 4 of coach 2",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
-                name: "zr1_3",
-                description: "vertical track irregularity under axle 1 of coach 3",
-                direction: Direction::Vertical,
+                name: "zr1_left_3",
+                description: "left rail vertical irregularity under axle 1 of coach 3",
+                kind: TrackInput::VerticalLeft,
             },
             InputInfo {
-                name: "zr2_3",
-                description: "vertical track irregularity under axle 2 of coach 3",
-                direction: Direction::Vertical,
+                name: "zr1_right_3",
+                description: "right rail vertical irregularity under axle 1 of coach 3",
+                kind: TrackInput::VerticalRight,
             },
             InputInfo {
-                name: "zr3_3",
-                description: "vertical track irregularity under axle 3 of coach 3",
-                direction: Direction::Vertical,
+                name: "zr2_left_3",
+                description: "left rail vertical irregularity under axle 2 of coach 3",
+                kind: TrackInput::VerticalLeft,
             },
             InputInfo {
-                name: "zr4_3",
-                description: "vertical track irregularity under axle 4 of coach 3",
-                direction: Direction::Vertical,
+                name: "zr2_right_3",
+                description: "right rail vertical irregularity under axle 2 of coach 3",
+                kind: TrackInput::VerticalRight,
+            },
+            InputInfo {
+                name: "zr3_left_3",
+                description: "left rail vertical irregularity under axle 3 of coach 3",
+                kind: TrackInput::VerticalLeft,
+            },
+            InputInfo {
+                name: "zr3_right_3",
+                description: "right rail vertical irregularity under axle 3 of coach 3",
+                kind: TrackInput::VerticalRight,
+            },
+            InputInfo {
+                name: "zr4_left_3",
+                description: "left rail vertical irregularity under axle 4 of coach 3",
+                kind: TrackInput::VerticalLeft,
+            },
+            InputInfo {
+                name: "zr4_right_3",
+                description: "right rail vertical irregularity under axle 4 of coach 3",
+                kind: TrackInput::VerticalRight,
             },
             InputInfo {
                 name: "yr1_3",
                 description: "lateral track irregularity under axle 1 of coach 3",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
                 name: "yr2_3",
                 description: "lateral track irregularity under axle 2 of coach 3",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
                 name: "yr3_3",
                 description: "lateral track irregularity under axle 3 of coach 3",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
             InputInfo {
                 name: "yr4_3",
                 description: "lateral track irregularity under axle 4 of coach 3",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
         ],
         outputs: &[
@@ -2129,78 +2190,150 @@ pub static DEFINITION: Definition = Definition {
             "K 110 94 -2*k_bfwa_y*t_w^2",
             "K 110 107 2*a*conicity*f33/r0",
             "K 110 110 -m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
-            "Ku 21 4 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 22 0 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 24 4 2*a*conicity*f33/r0",
-            "Ku 25 5 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 26 1 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 28 5 2*a*conicity*f33/r0",
-            "Ku 29 6 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 30 2 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 32 6 2*a*conicity*f33/r0",
-            "Ku 33 7 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 34 3 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 36 7 2*a*conicity*f33/r0",
-            "Ku 58 12 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 59 8 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 61 12 2*a*conicity*f33/r0",
-            "Ku 62 13 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 63 9 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 65 13 2*a*conicity*f33/r0",
-            "Ku 66 14 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 67 10 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 69 14 2*a*conicity*f33/r0",
-            "Ku 70 15 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 71 11 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 73 15 2*a*conicity*f33/r0",
-            "Ku 95 20 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 96 16 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 98 20 2*a*conicity*f33/r0",
-            "Ku 99 21 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 100 17 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 102 21 2*a*conicity*f33/r0",
-            "Ku 103 22 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 104 18 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 106 22 2*a*conicity*f33/r0",
-            "Ku 107 23 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 108 19 2/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 110 23 2*a*conicity*f33/r0",
-            "Cu 21 4 2*f11/speed",
-            "Cu 22 0 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 24 4 -2*f12/speed",
-            "Cu 25 5 2*f11/speed",
-            "Cu 26 1 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 28 5 -2*f12/speed",
-            "Cu 29 6 2*f11/speed",
-            "Cu 30 2 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 32 6 -2*f12/speed",
-            "Cu 33 7 2*f11/speed",
-            "Cu 34 3 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 36 7 -2*f12/speed",
-            "Cu 58 12 2*f11/speed",
-            "Cu 59 8 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 61 12 -2*f12/speed",
-            "Cu 62 13 2*f11/speed",
-            "Cu 63 9 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 65 13 -2*f12/speed",
-            "Cu 66 14 2*f11/speed",
-            "Cu 67 10 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 69 14 -2*f12/speed",
-            "Cu 70 15 2*f11/speed",
-            "Cu 71 11 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 73 15 -2*f12/speed",
-            "Cu 95 20 2*f11/speed",
-            "Cu 96 16 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 98 20 -2*f12/speed",
-            "Cu 99 21 2*f11/speed",
-            "Cu 100 17 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 102 21 -2*f12/speed",
-            "Cu 103 22 2*f11/speed",
-            "Cu 104 18 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 106 22 -2*f12/speed",
-            "Cu 107 23 2*f11/speed",
-            "Cu 108 19 2/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 110 23 -2*f12/speed",
+            "Ku 21 8 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 22 0 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 22 1 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 23 0 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 23 1 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 24 8 2*a*conicity*f33/r0",
+            "Ku 25 9 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 26 2 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 26 3 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 27 2 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 27 3 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 28 9 2*a*conicity*f33/r0",
+            "Ku 29 10 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 30 4 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 30 5 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 31 4 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 31 5 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 32 10 2*a*conicity*f33/r0",
+            "Ku 33 11 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 34 6 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 34 7 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 35 6 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 35 7 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 36 11 2*a*conicity*f33/r0",
+            "Ku 58 20 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 59 12 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 59 13 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 60 12 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 60 13 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 61 20 2*a*conicity*f33/r0",
+            "Ku 62 21 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 63 14 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 63 15 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 64 14 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 64 15 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 65 21 2*a*conicity*f33/r0",
+            "Ku 66 22 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 67 16 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 67 17 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 68 16 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 68 17 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 69 22 2*a*conicity*f33/r0",
+            "Ku 70 23 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 71 18 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 71 19 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 72 18 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 72 19 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 73 23 2*a*conicity*f33/r0",
+            "Ku 95 32 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 96 24 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 96 25 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 97 24 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 97 25 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 98 32 2*a*conicity*f33/r0",
+            "Ku 99 33 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 100 26 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 100 27 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 101 26 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 101 27 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 102 33 2*a*conicity*f33/r0",
+            "Ku 103 34 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 104 28 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 104 29 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 105 28 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 105 29 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 106 34 2*a*conicity*f33/r0",
+            "Ku 107 35 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+            "Ku 108 30 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 108 31 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 109 30 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 109 31 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+            "Ku 110 35 2*a*conicity*f33/r0",
+            "Cu 21 8 2*f11/speed",
+            "Cu 22 0 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 22 1 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 23 0 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 23 1 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 24 8 -2*f12/speed",
+            "Cu 25 9 2*f11/speed",
+            "Cu 26 2 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 26 3 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 27 2 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 27 3 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 28 9 -2*f12/speed",
+            "Cu 29 10 2*f11/speed",
+            "Cu 30 4 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 30 5 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 31 4 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 31 5 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 32 10 -2*f12/speed",
+            "Cu 33 11 2*f11/speed",
+            "Cu 34 6 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 34 7 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 35 6 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 35 7 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 36 11 -2*f12/speed",
+            "Cu 58 20 2*f11/speed",
+            "Cu 59 12 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 59 13 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 60 12 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 60 13 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 61 20 -2*f12/speed",
+            "Cu 62 21 2*f11/speed",
+            "Cu 63 14 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 63 15 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 64 14 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 64 15 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 65 21 -2*f12/speed",
+            "Cu 66 22 2*f11/speed",
+            "Cu 67 16 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 67 17 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 68 16 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 68 17 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 69 22 -2*f12/speed",
+            "Cu 70 23 2*f11/speed",
+            "Cu 71 18 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 71 19 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 72 18 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 72 19 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 73 23 -2*f12/speed",
+            "Cu 95 32 2*f11/speed",
+            "Cu 96 24 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 96 25 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 97 24 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 97 25 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 98 32 -2*f12/speed",
+            "Cu 99 33 2*f11/speed",
+            "Cu 100 26 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 100 27 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 101 26 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 101 27 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 102 33 -2*f12/speed",
+            "Cu 103 34 2*f11/speed",
+            "Cu 104 28 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 104 29 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 105 28 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 105 29 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 106 34 -2*f12/speed",
+            "Cu 107 35 2*f11/speed",
+            "Cu 108 30 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 108 31 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 109 30 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 109 31 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+            "Cu 110 35 -2*f12/speed",
             "static_load 1 0 m_c*g",
             "static_load 6 0 m_b*g",
             "static_load 9 0 m_b*g",
@@ -2707,8 +2840,8 @@ pub static DEFINITION: Definition = Definition {
         "",
         "",
         "",
-        "Co 2 3 -1; Co 3 4 1; Co 4 3 1; Co 5 4 -1; Co 8 40 -1; Co 9 41 1; Co 10 40 1; Co 11 41 -1; Co 14 77 -1; Co 15 78 1; Co 16 77 1; Co 17 78 -1; x 0 0 1; x 1 0 1; x 2 0 -1; x 3 0 -1; x 4 0 1; x 5 0 1; x 6 0 -1; x 7 0 -1; x 8 0 1; x 9 0 1; x 10 0 -1; x 11 0 -1; x 12 0 1; x 13 0 1; x 14 0 -1; x 15 0 -1; x 16 0 1; x 17 0 1; x 18 0 -1; x 19 0 -1; x 20 0 1; x 21 0 1; x 22 0 -1; x 23 0 -1",
-        "x 0 0 1; x 1 0 -1; x 2 0 1; x 3 0 -1; x 4 0 1; x 5 0 -1; x 6 0 1; x 7 0 -1; x 8 0 1; x 9 0 -1; x 10 0 1; x 11 0 -1; x 12 0 1; x 13 0 -1; x 14 0 1; x 15 0 -1; x 16 0 1; x 17 0 -1; x 18 0 1; x 19 0 -1; x 20 0 1; x 21 0 -1; x 22 0 1; x 23 0 -1",
+        "Co 2 3 -1; Co 3 4 1; Co 4 3 1; Co 5 4 -1; Co 8 40 -1; Co 9 41 1; Co 10 40 1; Co 11 41 -1; Co 14 77 -1; Co 15 78 1; Co 16 77 1; Co 17 78 -1; x 0 0 1; x 1 0 1; x 2 0 1; x 3 0 1; x 4 0 -1; x 5 0 -1; x 6 0 -1; x 7 0 -1; x 8 0 1; x 9 0 1; x 10 0 -1; x 11 0 -1; x 12 0 1; x 13 0 1; x 14 0 1; x 15 0 1; x 16 0 -1; x 17 0 -1; x 18 0 -1; x 19 0 -1; x 20 0 1; x 21 0 1; x 22 0 -1; x 23 0 -1; x 24 0 1; x 25 0 1; x 26 0 1; x 27 0 1; x 28 0 -1; x 29 0 -1; x 30 0 -1; x 31 0 -1; x 32 0 1; x 33 0 1; x 34 0 -1; x 35 0 -1",
+        "x 0 0 1; x 1 0 1; x 2 0 -1; x 3 0 -1; x 4 0 1; x 5 0 1; x 6 0 -1; x 7 0 -1; x 8 0 1; x 9 0 -1; x 10 0 1; x 11 0 -1; x 12 0 1; x 13 0 1; x 14 0 -1; x 15 0 -1; x 16 0 1; x 17 0 1; x 18 0 -1; x 19 0 -1; x 20 0 1; x 21 0 -1; x 22 0 1; x 23 0 -1; x 24 0 1; x 25 0 1; x 26 0 -1; x 27 0 -1; x 28 0 1; x 29 0 1; x 30 0 -1; x 31 0 -1; x 32 0 1; x 33 0 -1; x 34 0 1; x 35 0 -1",
         "",
         "",
         "",
@@ -2723,7 +2856,7 @@ pub static DEFINITION: Definition = Definition {
         "K 0 0 1; K 0 37 -1; K 37 0 -1; K 37 37 2; K 37 74 -1; K 74 37 -1; K 74 74 1",
         "C 1 1 1; C 1 38 -1; C 38 1 -1; C 38 38 2; C 38 75 -1; C 75 38 -1; C 75 75 1",
         "C 0 0 1; C 0 37 -1; C 37 0 -1; C 37 37 2; C 37 74 -1; C 74 37 -1; C 74 74 1",
-        "x 8 0 -2; x 9 0 -2; x 10 0 -2; x 11 0 -2; x 12 0 -2; x 13 0 -2; x 14 0 -2; x 15 0 -2; x 16 0 -4; x 17 0 -4; x 18 0 -4; x 19 0 -4; x 20 0 -4; x 21 0 -4; x 22 0 -4; x 23 0 -4",
+        "x 12 0 -2; x 13 0 -2; x 14 0 -2; x 15 0 -2; x 16 0 -2; x 17 0 -2; x 18 0 -2; x 19 0 -2; x 20 0 -2; x 21 0 -2; x 22 0 -2; x 23 0 -2; x 24 0 -4; x 25 0 -4; x 26 0 -4; x 27 0 -4; x 28 0 -4; x 29 0 -4; x 30 0 -4; x 31 0 -4; x 32 0 -4; x 33 0 -4; x 34 0 -4; x 35 0 -4",
         "",
         "",
         "",
@@ -2953,18 +3086,18 @@ mod part_d_m_c {
                 (MatrixKind::K, 106, 106, t1),
                 (MatrixKind::K, 107, 107, t0),
                 (MatrixKind::K, 110, 110, t1),
-                (MatrixKind::Ku, 21, 4, t0),
-                (MatrixKind::Ku, 25, 5, t0),
-                (MatrixKind::Ku, 29, 6, t0),
-                (MatrixKind::Ku, 33, 7, t0),
-                (MatrixKind::Ku, 58, 12, t0),
-                (MatrixKind::Ku, 62, 13, t0),
-                (MatrixKind::Ku, 66, 14, t0),
-                (MatrixKind::Ku, 70, 15, t0),
-                (MatrixKind::Ku, 95, 20, t0),
-                (MatrixKind::Ku, 99, 21, t0),
-                (MatrixKind::Ku, 103, 22, t0),
-                (MatrixKind::Ku, 107, 23, t0),
+                (MatrixKind::Ku, 21, 8, t0),
+                (MatrixKind::Ku, 25, 9, t0),
+                (MatrixKind::Ku, 29, 10, t0),
+                (MatrixKind::Ku, 33, 11, t0),
+                (MatrixKind::Ku, 58, 20, t0),
+                (MatrixKind::Ku, 62, 21, t0),
+                (MatrixKind::Ku, 66, 22, t0),
+                (MatrixKind::Ku, 70, 23, t0),
+                (MatrixKind::Ku, 95, 32, t0),
+                (MatrixKind::Ku, 99, 33, t0),
+                (MatrixKind::Ku, 103, 34, t0),
+                (MatrixKind::Ku, 107, 35, t0),
             ],
         );
     }
@@ -3003,18 +3136,18 @@ mod part_d_m_b {
                 (MatrixKind::K, 106, 106, t1),
                 (MatrixKind::K, 107, 107, t0),
                 (MatrixKind::K, 110, 110, t1),
-                (MatrixKind::Ku, 21, 4, t0),
-                (MatrixKind::Ku, 25, 5, t0),
-                (MatrixKind::Ku, 29, 6, t0),
-                (MatrixKind::Ku, 33, 7, t0),
-                (MatrixKind::Ku, 58, 12, t0),
-                (MatrixKind::Ku, 62, 13, t0),
-                (MatrixKind::Ku, 66, 14, t0),
-                (MatrixKind::Ku, 70, 15, t0),
-                (MatrixKind::Ku, 95, 20, t0),
-                (MatrixKind::Ku, 99, 21, t0),
-                (MatrixKind::Ku, 103, 22, t0),
-                (MatrixKind::Ku, 107, 23, t0),
+                (MatrixKind::Ku, 21, 8, t0),
+                (MatrixKind::Ku, 25, 9, t0),
+                (MatrixKind::Ku, 29, 10, t0),
+                (MatrixKind::Ku, 33, 11, t0),
+                (MatrixKind::Ku, 58, 20, t0),
+                (MatrixKind::Ku, 62, 21, t0),
+                (MatrixKind::Ku, 66, 22, t0),
+                (MatrixKind::Ku, 70, 23, t0),
+                (MatrixKind::Ku, 95, 32, t0),
+                (MatrixKind::Ku, 99, 33, t0),
+                (MatrixKind::Ku, 103, 34, t0),
+                (MatrixKind::Ku, 107, 35, t0),
             ],
         );
     }
@@ -3053,18 +3186,18 @@ mod part_d_m_bf {
                 (MatrixKind::K, 106, 106, t1),
                 (MatrixKind::K, 107, 107, t0),
                 (MatrixKind::K, 110, 110, t1),
-                (MatrixKind::Ku, 21, 4, t0),
-                (MatrixKind::Ku, 25, 5, t0),
-                (MatrixKind::Ku, 29, 6, t0),
-                (MatrixKind::Ku, 33, 7, t0),
-                (MatrixKind::Ku, 58, 12, t0),
-                (MatrixKind::Ku, 62, 13, t0),
-                (MatrixKind::Ku, 66, 14, t0),
-                (MatrixKind::Ku, 70, 15, t0),
-                (MatrixKind::Ku, 95, 20, t0),
-                (MatrixKind::Ku, 99, 21, t0),
-                (MatrixKind::Ku, 103, 22, t0),
-                (MatrixKind::Ku, 107, 23, t0),
+                (MatrixKind::Ku, 21, 8, t0),
+                (MatrixKind::Ku, 25, 9, t0),
+                (MatrixKind::Ku, 29, 10, t0),
+                (MatrixKind::Ku, 33, 11, t0),
+                (MatrixKind::Ku, 58, 20, t0),
+                (MatrixKind::Ku, 62, 21, t0),
+                (MatrixKind::Ku, 66, 22, t0),
+                (MatrixKind::Ku, 70, 23, t0),
+                (MatrixKind::Ku, 95, 32, t0),
+                (MatrixKind::Ku, 99, 33, t0),
+                (MatrixKind::Ku, 103, 34, t0),
+                (MatrixKind::Ku, 107, 35, t0),
             ],
         );
     }
@@ -3103,18 +3236,18 @@ mod part_d_m_w {
                 (MatrixKind::K, 106, 106, t1),
                 (MatrixKind::K, 107, 107, t0),
                 (MatrixKind::K, 110, 110, t1),
-                (MatrixKind::Ku, 21, 4, t0),
-                (MatrixKind::Ku, 25, 5, t0),
-                (MatrixKind::Ku, 29, 6, t0),
-                (MatrixKind::Ku, 33, 7, t0),
-                (MatrixKind::Ku, 58, 12, t0),
-                (MatrixKind::Ku, 62, 13, t0),
-                (MatrixKind::Ku, 66, 14, t0),
-                (MatrixKind::Ku, 70, 15, t0),
-                (MatrixKind::Ku, 95, 20, t0),
-                (MatrixKind::Ku, 99, 21, t0),
-                (MatrixKind::Ku, 103, 22, t0),
-                (MatrixKind::Ku, 107, 23, t0),
+                (MatrixKind::Ku, 21, 8, t0),
+                (MatrixKind::Ku, 25, 9, t0),
+                (MatrixKind::Ku, 29, 10, t0),
+                (MatrixKind::Ku, 33, 11, t0),
+                (MatrixKind::Ku, 58, 20, t0),
+                (MatrixKind::Ku, 62, 21, t0),
+                (MatrixKind::Ku, 66, 22, t0),
+                (MatrixKind::Ku, 70, 23, t0),
+                (MatrixKind::Ku, 95, 32, t0),
+                (MatrixKind::Ku, 99, 33, t0),
+                (MatrixKind::Ku, 103, 34, t0),
+                (MatrixKind::Ku, 107, 35, t0),
             ],
         );
     }
@@ -4804,6 +4937,10 @@ mod part_d_a {
         let t12 = 2.0 * p[36] * p[40] / p[42];
         let t13 = -p[3] * p[36] * p[43] - p[1] * p[36] * p[43] / 2.0
             - p[2] * p[36] * p[43] / 2.0 - p[0] * p[36] * p[43] / 4.0;
+        let t14 = 1.0 / f64::powi(t10, 1);
+        let t15 = -t14;
+        let t16 = 1.0 / f64::powi(t3, 1);
+        let t17 = -t16;
         d.set(
             &[
                 (MatrixKind::C, 23, 23, t4),
@@ -4878,30 +5015,78 @@ mod part_d_a {
                 (MatrixKind::K, 109, 109, t11),
                 (MatrixKind::K, 110, 107, t12),
                 (MatrixKind::K, 110, 110, t13),
-                (MatrixKind::Ku, 21, 4, t6),
-                (MatrixKind::Ku, 24, 4, t12),
-                (MatrixKind::Ku, 25, 5, t6),
-                (MatrixKind::Ku, 28, 5, t12),
-                (MatrixKind::Ku, 29, 6, t6),
-                (MatrixKind::Ku, 32, 6, t12),
-                (MatrixKind::Ku, 33, 7, t6),
-                (MatrixKind::Ku, 36, 7, t12),
-                (MatrixKind::Ku, 58, 12, t6),
-                (MatrixKind::Ku, 61, 12, t12),
-                (MatrixKind::Ku, 62, 13, t6),
-                (MatrixKind::Ku, 65, 13, t12),
-                (MatrixKind::Ku, 66, 14, t6),
-                (MatrixKind::Ku, 69, 14, t12),
-                (MatrixKind::Ku, 70, 15, t6),
-                (MatrixKind::Ku, 73, 15, t12),
-                (MatrixKind::Ku, 95, 20, t6),
-                (MatrixKind::Ku, 98, 20, t12),
-                (MatrixKind::Ku, 99, 21, t6),
-                (MatrixKind::Ku, 102, 21, t12),
-                (MatrixKind::Ku, 103, 22, t6),
-                (MatrixKind::Ku, 106, 22, t12),
-                (MatrixKind::Ku, 107, 23, t6),
-                (MatrixKind::Ku, 110, 23, t12),
+                (MatrixKind::Ku, 21, 8, t6),
+                (MatrixKind::Ku, 23, 0, t14),
+                (MatrixKind::Ku, 23, 1, t15),
+                (MatrixKind::Ku, 24, 8, t12),
+                (MatrixKind::Ku, 25, 9, t6),
+                (MatrixKind::Ku, 27, 2, t14),
+                (MatrixKind::Ku, 27, 3, t15),
+                (MatrixKind::Ku, 28, 9, t12),
+                (MatrixKind::Ku, 29, 10, t6),
+                (MatrixKind::Ku, 31, 4, t14),
+                (MatrixKind::Ku, 31, 5, t15),
+                (MatrixKind::Ku, 32, 10, t12),
+                (MatrixKind::Ku, 33, 11, t6),
+                (MatrixKind::Ku, 35, 6, t14),
+                (MatrixKind::Ku, 35, 7, t15),
+                (MatrixKind::Ku, 36, 11, t12),
+                (MatrixKind::Ku, 58, 20, t6),
+                (MatrixKind::Ku, 60, 12, t14),
+                (MatrixKind::Ku, 60, 13, t15),
+                (MatrixKind::Ku, 61, 20, t12),
+                (MatrixKind::Ku, 62, 21, t6),
+                (MatrixKind::Ku, 64, 14, t14),
+                (MatrixKind::Ku, 64, 15, t15),
+                (MatrixKind::Ku, 65, 21, t12),
+                (MatrixKind::Ku, 66, 22, t6),
+                (MatrixKind::Ku, 68, 16, t14),
+                (MatrixKind::Ku, 68, 17, t15),
+                (MatrixKind::Ku, 69, 22, t12),
+                (MatrixKind::Ku, 70, 23, t6),
+                (MatrixKind::Ku, 72, 18, t14),
+                (MatrixKind::Ku, 72, 19, t15),
+                (MatrixKind::Ku, 73, 23, t12),
+                (MatrixKind::Ku, 95, 32, t6),
+                (MatrixKind::Ku, 97, 24, t14),
+                (MatrixKind::Ku, 97, 25, t15),
+                (MatrixKind::Ku, 98, 32, t12),
+                (MatrixKind::Ku, 99, 33, t6),
+                (MatrixKind::Ku, 101, 26, t14),
+                (MatrixKind::Ku, 101, 27, t15),
+                (MatrixKind::Ku, 102, 33, t12),
+                (MatrixKind::Ku, 103, 34, t6),
+                (MatrixKind::Ku, 105, 28, t14),
+                (MatrixKind::Ku, 105, 29, t15),
+                (MatrixKind::Ku, 106, 34, t12),
+                (MatrixKind::Ku, 107, 35, t6),
+                (MatrixKind::Ku, 109, 30, t14),
+                (MatrixKind::Ku, 109, 31, t15),
+                (MatrixKind::Ku, 110, 35, t12),
+                (MatrixKind::Cu, 23, 0, t16),
+                (MatrixKind::Cu, 23, 1, t17),
+                (MatrixKind::Cu, 27, 2, t16),
+                (MatrixKind::Cu, 27, 3, t17),
+                (MatrixKind::Cu, 31, 4, t16),
+                (MatrixKind::Cu, 31, 5, t17),
+                (MatrixKind::Cu, 35, 6, t16),
+                (MatrixKind::Cu, 35, 7, t17),
+                (MatrixKind::Cu, 60, 12, t16),
+                (MatrixKind::Cu, 60, 13, t17),
+                (MatrixKind::Cu, 64, 14, t16),
+                (MatrixKind::Cu, 64, 15, t17),
+                (MatrixKind::Cu, 68, 16, t16),
+                (MatrixKind::Cu, 68, 17, t17),
+                (MatrixKind::Cu, 72, 18, t16),
+                (MatrixKind::Cu, 72, 19, t17),
+                (MatrixKind::Cu, 97, 24, t16),
+                (MatrixKind::Cu, 97, 25, t17),
+                (MatrixKind::Cu, 101, 26, t16),
+                (MatrixKind::Cu, 101, 27, t17),
+                (MatrixKind::Cu, 105, 28, t16),
+                (MatrixKind::Cu, 105, 29, t17),
+                (MatrixKind::Cu, 109, 30, t16),
+                (MatrixKind::Cu, 109, 31, t17),
             ],
         );
     }
@@ -4958,30 +5143,30 @@ mod part_d_conicity {
                 (MatrixKind::K, 107, 107, t4),
                 (MatrixKind::K, 110, 107, t5),
                 (MatrixKind::K, 110, 110, t6),
-                (MatrixKind::Ku, 21, 4, t4),
-                (MatrixKind::Ku, 24, 4, t5),
-                (MatrixKind::Ku, 25, 5, t4),
-                (MatrixKind::Ku, 28, 5, t5),
-                (MatrixKind::Ku, 29, 6, t4),
-                (MatrixKind::Ku, 32, 6, t5),
-                (MatrixKind::Ku, 33, 7, t4),
-                (MatrixKind::Ku, 36, 7, t5),
-                (MatrixKind::Ku, 58, 12, t4),
-                (MatrixKind::Ku, 61, 12, t5),
-                (MatrixKind::Ku, 62, 13, t4),
-                (MatrixKind::Ku, 65, 13, t5),
-                (MatrixKind::Ku, 66, 14, t4),
-                (MatrixKind::Ku, 69, 14, t5),
-                (MatrixKind::Ku, 70, 15, t4),
-                (MatrixKind::Ku, 73, 15, t5),
-                (MatrixKind::Ku, 95, 20, t4),
-                (MatrixKind::Ku, 98, 20, t5),
-                (MatrixKind::Ku, 99, 21, t4),
-                (MatrixKind::Ku, 102, 21, t5),
-                (MatrixKind::Ku, 103, 22, t4),
-                (MatrixKind::Ku, 106, 22, t5),
-                (MatrixKind::Ku, 107, 23, t4),
-                (MatrixKind::Ku, 110, 23, t5),
+                (MatrixKind::Ku, 21, 8, t4),
+                (MatrixKind::Ku, 24, 8, t5),
+                (MatrixKind::Ku, 25, 9, t4),
+                (MatrixKind::Ku, 28, 9, t5),
+                (MatrixKind::Ku, 29, 10, t4),
+                (MatrixKind::Ku, 32, 10, t5),
+                (MatrixKind::Ku, 33, 11, t4),
+                (MatrixKind::Ku, 36, 11, t5),
+                (MatrixKind::Ku, 58, 20, t4),
+                (MatrixKind::Ku, 61, 20, t5),
+                (MatrixKind::Ku, 62, 21, t4),
+                (MatrixKind::Ku, 65, 21, t5),
+                (MatrixKind::Ku, 66, 22, t4),
+                (MatrixKind::Ku, 69, 22, t5),
+                (MatrixKind::Ku, 70, 23, t4),
+                (MatrixKind::Ku, 73, 23, t5),
+                (MatrixKind::Ku, 95, 32, t4),
+                (MatrixKind::Ku, 98, 32, t5),
+                (MatrixKind::Ku, 99, 33, t4),
+                (MatrixKind::Ku, 102, 33, t5),
+                (MatrixKind::Ku, 103, 34, t4),
+                (MatrixKind::Ku, 106, 34, t5),
+                (MatrixKind::Ku, 107, 35, t4),
+                (MatrixKind::Ku, 110, 35, t5),
             ],
         );
     }
@@ -5007,18 +5192,18 @@ mod part_d_f11 {
                 (MatrixKind::C, 99, 99, t0),
                 (MatrixKind::C, 103, 103, t0),
                 (MatrixKind::C, 107, 107, t0),
-                (MatrixKind::Cu, 21, 4, t0),
-                (MatrixKind::Cu, 25, 5, t0),
-                (MatrixKind::Cu, 29, 6, t0),
-                (MatrixKind::Cu, 33, 7, t0),
-                (MatrixKind::Cu, 58, 12, t0),
-                (MatrixKind::Cu, 62, 13, t0),
-                (MatrixKind::Cu, 66, 14, t0),
-                (MatrixKind::Cu, 70, 15, t0),
-                (MatrixKind::Cu, 95, 20, t0),
-                (MatrixKind::Cu, 99, 21, t0),
-                (MatrixKind::Cu, 103, 22, t0),
-                (MatrixKind::Cu, 107, 23, t0),
+                (MatrixKind::Cu, 21, 8, t0),
+                (MatrixKind::Cu, 25, 9, t0),
+                (MatrixKind::Cu, 29, 10, t0),
+                (MatrixKind::Cu, 33, 11, t0),
+                (MatrixKind::Cu, 58, 20, t0),
+                (MatrixKind::Cu, 62, 21, t0),
+                (MatrixKind::Cu, 66, 22, t0),
+                (MatrixKind::Cu, 70, 23, t0),
+                (MatrixKind::Cu, 95, 32, t0),
+                (MatrixKind::Cu, 99, 33, t0),
+                (MatrixKind::Cu, 103, 34, t0),
+                (MatrixKind::Cu, 107, 35, t0),
             ],
         );
     }
@@ -5057,18 +5242,18 @@ mod part_d_f12 {
                 (MatrixKind::C, 106, 103, t1),
                 (MatrixKind::C, 107, 110, t0),
                 (MatrixKind::C, 110, 107, t1),
-                (MatrixKind::Cu, 24, 4, t1),
-                (MatrixKind::Cu, 28, 5, t1),
-                (MatrixKind::Cu, 32, 6, t1),
-                (MatrixKind::Cu, 36, 7, t1),
-                (MatrixKind::Cu, 61, 12, t1),
-                (MatrixKind::Cu, 65, 13, t1),
-                (MatrixKind::Cu, 69, 14, t1),
-                (MatrixKind::Cu, 73, 15, t1),
-                (MatrixKind::Cu, 98, 20, t1),
-                (MatrixKind::Cu, 102, 21, t1),
-                (MatrixKind::Cu, 106, 22, t1),
-                (MatrixKind::Cu, 110, 23, t1),
+                (MatrixKind::Cu, 24, 8, t1),
+                (MatrixKind::Cu, 28, 9, t1),
+                (MatrixKind::Cu, 32, 10, t1),
+                (MatrixKind::Cu, 36, 11, t1),
+                (MatrixKind::Cu, 61, 20, t1),
+                (MatrixKind::Cu, 65, 21, t1),
+                (MatrixKind::Cu, 69, 22, t1),
+                (MatrixKind::Cu, 73, 23, t1),
+                (MatrixKind::Cu, 98, 32, t1),
+                (MatrixKind::Cu, 102, 33, t1),
+                (MatrixKind::Cu, 106, 34, t1),
+                (MatrixKind::Cu, 110, 35, t1),
             ],
         );
     }
@@ -5133,18 +5318,18 @@ mod part_d_f33 {
                 (MatrixKind::K, 102, 99, t2),
                 (MatrixKind::K, 106, 103, t2),
                 (MatrixKind::K, 110, 107, t2),
-                (MatrixKind::Ku, 24, 4, t2),
-                (MatrixKind::Ku, 28, 5, t2),
-                (MatrixKind::Ku, 32, 6, t2),
-                (MatrixKind::Ku, 36, 7, t2),
-                (MatrixKind::Ku, 61, 12, t2),
-                (MatrixKind::Ku, 65, 13, t2),
-                (MatrixKind::Ku, 69, 14, t2),
-                (MatrixKind::Ku, 73, 15, t2),
-                (MatrixKind::Ku, 98, 20, t2),
-                (MatrixKind::Ku, 102, 21, t2),
-                (MatrixKind::Ku, 106, 22, t2),
-                (MatrixKind::Ku, 110, 23, t2),
+                (MatrixKind::Ku, 24, 8, t2),
+                (MatrixKind::Ku, 28, 9, t2),
+                (MatrixKind::Ku, 32, 10, t2),
+                (MatrixKind::Ku, 36, 11, t2),
+                (MatrixKind::Ku, 61, 20, t2),
+                (MatrixKind::Ku, 65, 21, t2),
+                (MatrixKind::Ku, 69, 22, t2),
+                (MatrixKind::Ku, 73, 23, t2),
+                (MatrixKind::Ku, 98, 32, t2),
+                (MatrixKind::Ku, 102, 33, t2),
+                (MatrixKind::Ku, 106, 34, t2),
+                (MatrixKind::Ku, 110, 35, t2),
             ],
         );
     }
@@ -5237,30 +5422,30 @@ mod part_d_speed {
                 (MatrixKind::C, 110, 107, t1),
                 (MatrixKind::C, 110, 109, t3),
                 (MatrixKind::C, 110, 110, t6),
-                (MatrixKind::Cu, 21, 4, t0),
-                (MatrixKind::Cu, 24, 4, t1),
-                (MatrixKind::Cu, 25, 5, t0),
-                (MatrixKind::Cu, 28, 5, t1),
-                (MatrixKind::Cu, 29, 6, t0),
-                (MatrixKind::Cu, 32, 6, t1),
-                (MatrixKind::Cu, 33, 7, t0),
-                (MatrixKind::Cu, 36, 7, t1),
-                (MatrixKind::Cu, 58, 12, t0),
-                (MatrixKind::Cu, 61, 12, t1),
-                (MatrixKind::Cu, 62, 13, t0),
-                (MatrixKind::Cu, 65, 13, t1),
-                (MatrixKind::Cu, 66, 14, t0),
-                (MatrixKind::Cu, 69, 14, t1),
-                (MatrixKind::Cu, 70, 15, t0),
-                (MatrixKind::Cu, 73, 15, t1),
-                (MatrixKind::Cu, 95, 20, t0),
-                (MatrixKind::Cu, 98, 20, t1),
-                (MatrixKind::Cu, 99, 21, t0),
-                (MatrixKind::Cu, 102, 21, t1),
-                (MatrixKind::Cu, 103, 22, t0),
-                (MatrixKind::Cu, 106, 22, t1),
-                (MatrixKind::Cu, 107, 23, t0),
-                (MatrixKind::Cu, 110, 23, t1),
+                (MatrixKind::Cu, 21, 8, t0),
+                (MatrixKind::Cu, 24, 8, t1),
+                (MatrixKind::Cu, 25, 9, t0),
+                (MatrixKind::Cu, 28, 9, t1),
+                (MatrixKind::Cu, 29, 10, t0),
+                (MatrixKind::Cu, 32, 10, t1),
+                (MatrixKind::Cu, 33, 11, t0),
+                (MatrixKind::Cu, 36, 11, t1),
+                (MatrixKind::Cu, 58, 20, t0),
+                (MatrixKind::Cu, 61, 20, t1),
+                (MatrixKind::Cu, 62, 21, t0),
+                (MatrixKind::Cu, 65, 21, t1),
+                (MatrixKind::Cu, 66, 22, t0),
+                (MatrixKind::Cu, 69, 22, t1),
+                (MatrixKind::Cu, 70, 23, t0),
+                (MatrixKind::Cu, 73, 23, t1),
+                (MatrixKind::Cu, 95, 32, t0),
+                (MatrixKind::Cu, 98, 32, t1),
+                (MatrixKind::Cu, 99, 33, t0),
+                (MatrixKind::Cu, 102, 33, t1),
+                (MatrixKind::Cu, 103, 34, t0),
+                (MatrixKind::Cu, 106, 34, t1),
+                (MatrixKind::Cu, 107, 35, t0),
+                (MatrixKind::Cu, 110, 35, t1),
             ],
         );
     }
@@ -5312,18 +5497,18 @@ mod part_d_r0 {
                 (MatrixKind::K, 102, 99, t2),
                 (MatrixKind::K, 106, 103, t2),
                 (MatrixKind::K, 110, 107, t2),
-                (MatrixKind::Ku, 24, 4, t2),
-                (MatrixKind::Ku, 28, 5, t2),
-                (MatrixKind::Ku, 32, 6, t2),
-                (MatrixKind::Ku, 36, 7, t2),
-                (MatrixKind::Ku, 61, 12, t2),
-                (MatrixKind::Ku, 65, 13, t2),
-                (MatrixKind::Ku, 69, 14, t2),
-                (MatrixKind::Ku, 73, 15, t2),
-                (MatrixKind::Ku, 98, 20, t2),
-                (MatrixKind::Ku, 102, 21, t2),
-                (MatrixKind::Ku, 106, 22, t2),
-                (MatrixKind::Ku, 110, 23, t2),
+                (MatrixKind::Ku, 24, 8, t2),
+                (MatrixKind::Ku, 28, 9, t2),
+                (MatrixKind::Ku, 32, 10, t2),
+                (MatrixKind::Ku, 36, 11, t2),
+                (MatrixKind::Ku, 61, 20, t2),
+                (MatrixKind::Ku, 65, 21, t2),
+                (MatrixKind::Ku, 69, 22, t2),
+                (MatrixKind::Ku, 73, 23, t2),
+                (MatrixKind::Ku, 98, 32, t2),
+                (MatrixKind::Ku, 102, 33, t2),
+                (MatrixKind::Ku, 106, 34, t2),
+                (MatrixKind::Ku, 110, 35, t2),
             ],
         );
     }
@@ -5367,18 +5552,18 @@ mod part_d_g {
                 (MatrixKind::K, 106, 106, t5),
                 (MatrixKind::K, 107, 107, t4),
                 (MatrixKind::K, 110, 110, t5),
-                (MatrixKind::Ku, 21, 4, t4),
-                (MatrixKind::Ku, 25, 5, t4),
-                (MatrixKind::Ku, 29, 6, t4),
-                (MatrixKind::Ku, 33, 7, t4),
-                (MatrixKind::Ku, 58, 12, t4),
-                (MatrixKind::Ku, 62, 13, t4),
-                (MatrixKind::Ku, 66, 14, t4),
-                (MatrixKind::Ku, 70, 15, t4),
-                (MatrixKind::Ku, 95, 20, t4),
-                (MatrixKind::Ku, 99, 21, t4),
-                (MatrixKind::Ku, 103, 22, t4),
-                (MatrixKind::Ku, 107, 23, t4),
+                (MatrixKind::Ku, 21, 8, t4),
+                (MatrixKind::Ku, 25, 9, t4),
+                (MatrixKind::Ku, 29, 10, t4),
+                (MatrixKind::Ku, 33, 11, t4),
+                (MatrixKind::Ku, 58, 20, t4),
+                (MatrixKind::Ku, 62, 21, t4),
+                (MatrixKind::Ku, 66, 22, t4),
+                (MatrixKind::Ku, 70, 23, t4),
+                (MatrixKind::Ku, 95, 32, t4),
+                (MatrixKind::Ku, 99, 33, t4),
+                (MatrixKind::Ku, 103, 34, t4),
+                (MatrixKind::Ku, 107, 35, t4),
             ],
         );
     }
@@ -5627,6 +5812,9 @@ mod part_d_k_pad {
         let t7 = 2.0 / f64::powi(p[49], 2) / t6;
         let t8 = f64::powi(p[35], 2);
         let t9 = 2.0 * t8 / f64::powi(p[49], 2) / t6;
+        let t10 = 1.0 / f64::powi(p[49], 2) / t6;
+        let t11 = p[35] / f64::powi(p[49], 2) / t6;
+        let t12 = -t11;
         d.set(
             &[
                 (MatrixKind::K, 22, 22, t7),
@@ -5653,18 +5841,54 @@ mod part_d_k_pad {
                 (MatrixKind::K, 105, 105, t9),
                 (MatrixKind::K, 108, 108, t7),
                 (MatrixKind::K, 109, 109, t9),
-                (MatrixKind::Ku, 22, 0, t7),
-                (MatrixKind::Ku, 26, 1, t7),
-                (MatrixKind::Ku, 30, 2, t7),
-                (MatrixKind::Ku, 34, 3, t7),
-                (MatrixKind::Ku, 59, 8, t7),
-                (MatrixKind::Ku, 63, 9, t7),
-                (MatrixKind::Ku, 67, 10, t7),
-                (MatrixKind::Ku, 71, 11, t7),
-                (MatrixKind::Ku, 96, 16, t7),
-                (MatrixKind::Ku, 100, 17, t7),
-                (MatrixKind::Ku, 104, 18, t7),
-                (MatrixKind::Ku, 108, 19, t7),
+                (MatrixKind::Ku, 22, 0, t10),
+                (MatrixKind::Ku, 22, 1, t10),
+                (MatrixKind::Ku, 23, 0, t11),
+                (MatrixKind::Ku, 23, 1, t12),
+                (MatrixKind::Ku, 26, 2, t10),
+                (MatrixKind::Ku, 26, 3, t10),
+                (MatrixKind::Ku, 27, 2, t11),
+                (MatrixKind::Ku, 27, 3, t12),
+                (MatrixKind::Ku, 30, 4, t10),
+                (MatrixKind::Ku, 30, 5, t10),
+                (MatrixKind::Ku, 31, 4, t11),
+                (MatrixKind::Ku, 31, 5, t12),
+                (MatrixKind::Ku, 34, 6, t10),
+                (MatrixKind::Ku, 34, 7, t10),
+                (MatrixKind::Ku, 35, 6, t11),
+                (MatrixKind::Ku, 35, 7, t12),
+                (MatrixKind::Ku, 59, 12, t10),
+                (MatrixKind::Ku, 59, 13, t10),
+                (MatrixKind::Ku, 60, 12, t11),
+                (MatrixKind::Ku, 60, 13, t12),
+                (MatrixKind::Ku, 63, 14, t10),
+                (MatrixKind::Ku, 63, 15, t10),
+                (MatrixKind::Ku, 64, 14, t11),
+                (MatrixKind::Ku, 64, 15, t12),
+                (MatrixKind::Ku, 67, 16, t10),
+                (MatrixKind::Ku, 67, 17, t10),
+                (MatrixKind::Ku, 68, 16, t11),
+                (MatrixKind::Ku, 68, 17, t12),
+                (MatrixKind::Ku, 71, 18, t10),
+                (MatrixKind::Ku, 71, 19, t10),
+                (MatrixKind::Ku, 72, 18, t11),
+                (MatrixKind::Ku, 72, 19, t12),
+                (MatrixKind::Ku, 96, 24, t10),
+                (MatrixKind::Ku, 96, 25, t10),
+                (MatrixKind::Ku, 97, 24, t11),
+                (MatrixKind::Ku, 97, 25, t12),
+                (MatrixKind::Ku, 100, 26, t10),
+                (MatrixKind::Ku, 100, 27, t10),
+                (MatrixKind::Ku, 101, 26, t11),
+                (MatrixKind::Ku, 101, 27, t12),
+                (MatrixKind::Ku, 104, 28, t10),
+                (MatrixKind::Ku, 104, 29, t10),
+                (MatrixKind::Ku, 105, 28, t11),
+                (MatrixKind::Ku, 105, 29, t12),
+                (MatrixKind::Ku, 108, 30, t10),
+                (MatrixKind::Ku, 108, 31, t10),
+                (MatrixKind::Ku, 109, 30, t11),
+                (MatrixKind::Ku, 109, 31, t12),
             ],
         );
     }
@@ -5685,6 +5909,9 @@ mod part_d_k_ballast {
         let t7 = 2.0 / f64::powi(p[50], 2) / t6;
         let t8 = f64::powi(p[35], 2);
         let t9 = 2.0 * t8 / f64::powi(p[50], 2) / t6;
+        let t10 = 1.0 / f64::powi(p[50], 2) / t6;
+        let t11 = p[35] / f64::powi(p[50], 2) / t6;
+        let t12 = -t11;
         d.set(
             &[
                 (MatrixKind::K, 22, 22, t7),
@@ -5711,18 +5938,54 @@ mod part_d_k_ballast {
                 (MatrixKind::K, 105, 105, t9),
                 (MatrixKind::K, 108, 108, t7),
                 (MatrixKind::K, 109, 109, t9),
-                (MatrixKind::Ku, 22, 0, t7),
-                (MatrixKind::Ku, 26, 1, t7),
-                (MatrixKind::Ku, 30, 2, t7),
-                (MatrixKind::Ku, 34, 3, t7),
-                (MatrixKind::Ku, 59, 8, t7),
-                (MatrixKind::Ku, 63, 9, t7),
-                (MatrixKind::Ku, 67, 10, t7),
-                (MatrixKind::Ku, 71, 11, t7),
-                (MatrixKind::Ku, 96, 16, t7),
-                (MatrixKind::Ku, 100, 17, t7),
-                (MatrixKind::Ku, 104, 18, t7),
-                (MatrixKind::Ku, 108, 19, t7),
+                (MatrixKind::Ku, 22, 0, t10),
+                (MatrixKind::Ku, 22, 1, t10),
+                (MatrixKind::Ku, 23, 0, t11),
+                (MatrixKind::Ku, 23, 1, t12),
+                (MatrixKind::Ku, 26, 2, t10),
+                (MatrixKind::Ku, 26, 3, t10),
+                (MatrixKind::Ku, 27, 2, t11),
+                (MatrixKind::Ku, 27, 3, t12),
+                (MatrixKind::Ku, 30, 4, t10),
+                (MatrixKind::Ku, 30, 5, t10),
+                (MatrixKind::Ku, 31, 4, t11),
+                (MatrixKind::Ku, 31, 5, t12),
+                (MatrixKind::Ku, 34, 6, t10),
+                (MatrixKind::Ku, 34, 7, t10),
+                (MatrixKind::Ku, 35, 6, t11),
+                (MatrixKind::Ku, 35, 7, t12),
+                (MatrixKind::Ku, 59, 12, t10),
+                (MatrixKind::Ku, 59, 13, t10),
+                (MatrixKind::Ku, 60, 12, t11),
+                (MatrixKind::Ku, 60, 13, t12),
+                (MatrixKind::Ku, 63, 14, t10),
+                (MatrixKind::Ku, 63, 15, t10),
+                (MatrixKind::Ku, 64, 14, t11),
+                (MatrixKind::Ku, 64, 15, t12),
+                (MatrixKind::Ku, 67, 16, t10),
+                (MatrixKind::Ku, 67, 17, t10),
+                (MatrixKind::Ku, 68, 16, t11),
+                (MatrixKind::Ku, 68, 17, t12),
+                (MatrixKind::Ku, 71, 18, t10),
+                (MatrixKind::Ku, 71, 19, t10),
+                (MatrixKind::Ku, 72, 18, t11),
+                (MatrixKind::Ku, 72, 19, t12),
+                (MatrixKind::Ku, 96, 24, t10),
+                (MatrixKind::Ku, 96, 25, t10),
+                (MatrixKind::Ku, 97, 24, t11),
+                (MatrixKind::Ku, 97, 25, t12),
+                (MatrixKind::Ku, 100, 26, t10),
+                (MatrixKind::Ku, 100, 27, t10),
+                (MatrixKind::Ku, 101, 26, t11),
+                (MatrixKind::Ku, 101, 27, t12),
+                (MatrixKind::Ku, 104, 28, t10),
+                (MatrixKind::Ku, 104, 29, t10),
+                (MatrixKind::Ku, 105, 28, t11),
+                (MatrixKind::Ku, 105, 29, t12),
+                (MatrixKind::Ku, 108, 30, t10),
+                (MatrixKind::Ku, 108, 31, t10),
+                (MatrixKind::Ku, 109, 30, t11),
+                (MatrixKind::Ku, 109, 31, t12),
             ],
         );
     }
@@ -5743,6 +6006,9 @@ mod part_d_k_subgrade {
         let t7 = 2.0 / f64::powi(p[51], 2) / t6;
         let t8 = f64::powi(p[35], 2);
         let t9 = 2.0 * t8 / f64::powi(p[51], 2) / t6;
+        let t10 = 1.0 / f64::powi(p[51], 2) / t6;
+        let t11 = p[35] / f64::powi(p[51], 2) / t6;
+        let t12 = -t11;
         d.set(
             &[
                 (MatrixKind::K, 22, 22, t7),
@@ -5769,18 +6035,54 @@ mod part_d_k_subgrade {
                 (MatrixKind::K, 105, 105, t9),
                 (MatrixKind::K, 108, 108, t7),
                 (MatrixKind::K, 109, 109, t9),
-                (MatrixKind::Ku, 22, 0, t7),
-                (MatrixKind::Ku, 26, 1, t7),
-                (MatrixKind::Ku, 30, 2, t7),
-                (MatrixKind::Ku, 34, 3, t7),
-                (MatrixKind::Ku, 59, 8, t7),
-                (MatrixKind::Ku, 63, 9, t7),
-                (MatrixKind::Ku, 67, 10, t7),
-                (MatrixKind::Ku, 71, 11, t7),
-                (MatrixKind::Ku, 96, 16, t7),
-                (MatrixKind::Ku, 100, 17, t7),
-                (MatrixKind::Ku, 104, 18, t7),
-                (MatrixKind::Ku, 108, 19, t7),
+                (MatrixKind::Ku, 22, 0, t10),
+                (MatrixKind::Ku, 22, 1, t10),
+                (MatrixKind::Ku, 23, 0, t11),
+                (MatrixKind::Ku, 23, 1, t12),
+                (MatrixKind::Ku, 26, 2, t10),
+                (MatrixKind::Ku, 26, 3, t10),
+                (MatrixKind::Ku, 27, 2, t11),
+                (MatrixKind::Ku, 27, 3, t12),
+                (MatrixKind::Ku, 30, 4, t10),
+                (MatrixKind::Ku, 30, 5, t10),
+                (MatrixKind::Ku, 31, 4, t11),
+                (MatrixKind::Ku, 31, 5, t12),
+                (MatrixKind::Ku, 34, 6, t10),
+                (MatrixKind::Ku, 34, 7, t10),
+                (MatrixKind::Ku, 35, 6, t11),
+                (MatrixKind::Ku, 35, 7, t12),
+                (MatrixKind::Ku, 59, 12, t10),
+                (MatrixKind::Ku, 59, 13, t10),
+                (MatrixKind::Ku, 60, 12, t11),
+                (MatrixKind::Ku, 60, 13, t12),
+                (MatrixKind::Ku, 63, 14, t10),
+                (MatrixKind::Ku, 63, 15, t10),
+                (MatrixKind::Ku, 64, 14, t11),
+                (MatrixKind::Ku, 64, 15, t12),
+                (MatrixKind::Ku, 67, 16, t10),
+                (MatrixKind::Ku, 67, 17, t10),
+                (MatrixKind::Ku, 68, 16, t11),
+                (MatrixKind::Ku, 68, 17, t12),
+                (MatrixKind::Ku, 71, 18, t10),
+                (MatrixKind::Ku, 71, 19, t10),
+                (MatrixKind::Ku, 72, 18, t11),
+                (MatrixKind::Ku, 72, 19, t12),
+                (MatrixKind::Ku, 96, 24, t10),
+                (MatrixKind::Ku, 96, 25, t10),
+                (MatrixKind::Ku, 97, 24, t11),
+                (MatrixKind::Ku, 97, 25, t12),
+                (MatrixKind::Ku, 100, 26, t10),
+                (MatrixKind::Ku, 100, 27, t10),
+                (MatrixKind::Ku, 101, 26, t11),
+                (MatrixKind::Ku, 101, 27, t12),
+                (MatrixKind::Ku, 104, 28, t10),
+                (MatrixKind::Ku, 104, 29, t10),
+                (MatrixKind::Ku, 105, 28, t11),
+                (MatrixKind::Ku, 105, 29, t12),
+                (MatrixKind::Ku, 108, 30, t10),
+                (MatrixKind::Ku, 108, 31, t10),
+                (MatrixKind::Ku, 109, 30, t11),
+                (MatrixKind::Ku, 109, 31, t12),
             ],
         );
     }
@@ -5801,6 +6103,9 @@ mod part_d_c_pad {
         let t7 = 2.0 / f64::powi(p[52], 2) / t6;
         let t8 = f64::powi(p[35], 2);
         let t9 = 2.0 * t8 / f64::powi(p[52], 2) / t6;
+        let t10 = 1.0 / f64::powi(p[52], 2) / t6;
+        let t11 = p[35] / f64::powi(p[52], 2) / t6;
+        let t12 = -t11;
         d.set(
             &[
                 (MatrixKind::C, 22, 22, t7),
@@ -5827,18 +6132,54 @@ mod part_d_c_pad {
                 (MatrixKind::C, 105, 105, t9),
                 (MatrixKind::C, 108, 108, t7),
                 (MatrixKind::C, 109, 109, t9),
-                (MatrixKind::Cu, 22, 0, t7),
-                (MatrixKind::Cu, 26, 1, t7),
-                (MatrixKind::Cu, 30, 2, t7),
-                (MatrixKind::Cu, 34, 3, t7),
-                (MatrixKind::Cu, 59, 8, t7),
-                (MatrixKind::Cu, 63, 9, t7),
-                (MatrixKind::Cu, 67, 10, t7),
-                (MatrixKind::Cu, 71, 11, t7),
-                (MatrixKind::Cu, 96, 16, t7),
-                (MatrixKind::Cu, 100, 17, t7),
-                (MatrixKind::Cu, 104, 18, t7),
-                (MatrixKind::Cu, 108, 19, t7),
+                (MatrixKind::Cu, 22, 0, t10),
+                (MatrixKind::Cu, 22, 1, t10),
+                (MatrixKind::Cu, 23, 0, t11),
+                (MatrixKind::Cu, 23, 1, t12),
+                (MatrixKind::Cu, 26, 2, t10),
+                (MatrixKind::Cu, 26, 3, t10),
+                (MatrixKind::Cu, 27, 2, t11),
+                (MatrixKind::Cu, 27, 3, t12),
+                (MatrixKind::Cu, 30, 4, t10),
+                (MatrixKind::Cu, 30, 5, t10),
+                (MatrixKind::Cu, 31, 4, t11),
+                (MatrixKind::Cu, 31, 5, t12),
+                (MatrixKind::Cu, 34, 6, t10),
+                (MatrixKind::Cu, 34, 7, t10),
+                (MatrixKind::Cu, 35, 6, t11),
+                (MatrixKind::Cu, 35, 7, t12),
+                (MatrixKind::Cu, 59, 12, t10),
+                (MatrixKind::Cu, 59, 13, t10),
+                (MatrixKind::Cu, 60, 12, t11),
+                (MatrixKind::Cu, 60, 13, t12),
+                (MatrixKind::Cu, 63, 14, t10),
+                (MatrixKind::Cu, 63, 15, t10),
+                (MatrixKind::Cu, 64, 14, t11),
+                (MatrixKind::Cu, 64, 15, t12),
+                (MatrixKind::Cu, 67, 16, t10),
+                (MatrixKind::Cu, 67, 17, t10),
+                (MatrixKind::Cu, 68, 16, t11),
+                (MatrixKind::Cu, 68, 17, t12),
+                (MatrixKind::Cu, 71, 18, t10),
+                (MatrixKind::Cu, 71, 19, t10),
+                (MatrixKind::Cu, 72, 18, t11),
+                (MatrixKind::Cu, 72, 19, t12),
+                (MatrixKind::Cu, 96, 24, t10),
+                (MatrixKind::Cu, 96, 25, t10),
+                (MatrixKind::Cu, 97, 24, t11),
+                (MatrixKind::Cu, 97, 25, t12),
+                (MatrixKind::Cu, 100, 26, t10),
+                (MatrixKind::Cu, 100, 27, t10),
+                (MatrixKind::Cu, 101, 26, t11),
+                (MatrixKind::Cu, 101, 27, t12),
+                (MatrixKind::Cu, 104, 28, t10),
+                (MatrixKind::Cu, 104, 29, t10),
+                (MatrixKind::Cu, 105, 28, t11),
+                (MatrixKind::Cu, 105, 29, t12),
+                (MatrixKind::Cu, 108, 30, t10),
+                (MatrixKind::Cu, 108, 31, t10),
+                (MatrixKind::Cu, 109, 30, t11),
+                (MatrixKind::Cu, 109, 31, t12),
             ],
         );
     }
@@ -5859,6 +6200,9 @@ mod part_d_c_ballast {
         let t7 = 2.0 / f64::powi(p[53], 2) / t6;
         let t8 = f64::powi(p[35], 2);
         let t9 = 2.0 * t8 / f64::powi(p[53], 2) / t6;
+        let t10 = 1.0 / f64::powi(p[53], 2) / t6;
+        let t11 = p[35] / f64::powi(p[53], 2) / t6;
+        let t12 = -t11;
         d.set(
             &[
                 (MatrixKind::C, 22, 22, t7),
@@ -5885,18 +6229,54 @@ mod part_d_c_ballast {
                 (MatrixKind::C, 105, 105, t9),
                 (MatrixKind::C, 108, 108, t7),
                 (MatrixKind::C, 109, 109, t9),
-                (MatrixKind::Cu, 22, 0, t7),
-                (MatrixKind::Cu, 26, 1, t7),
-                (MatrixKind::Cu, 30, 2, t7),
-                (MatrixKind::Cu, 34, 3, t7),
-                (MatrixKind::Cu, 59, 8, t7),
-                (MatrixKind::Cu, 63, 9, t7),
-                (MatrixKind::Cu, 67, 10, t7),
-                (MatrixKind::Cu, 71, 11, t7),
-                (MatrixKind::Cu, 96, 16, t7),
-                (MatrixKind::Cu, 100, 17, t7),
-                (MatrixKind::Cu, 104, 18, t7),
-                (MatrixKind::Cu, 108, 19, t7),
+                (MatrixKind::Cu, 22, 0, t10),
+                (MatrixKind::Cu, 22, 1, t10),
+                (MatrixKind::Cu, 23, 0, t11),
+                (MatrixKind::Cu, 23, 1, t12),
+                (MatrixKind::Cu, 26, 2, t10),
+                (MatrixKind::Cu, 26, 3, t10),
+                (MatrixKind::Cu, 27, 2, t11),
+                (MatrixKind::Cu, 27, 3, t12),
+                (MatrixKind::Cu, 30, 4, t10),
+                (MatrixKind::Cu, 30, 5, t10),
+                (MatrixKind::Cu, 31, 4, t11),
+                (MatrixKind::Cu, 31, 5, t12),
+                (MatrixKind::Cu, 34, 6, t10),
+                (MatrixKind::Cu, 34, 7, t10),
+                (MatrixKind::Cu, 35, 6, t11),
+                (MatrixKind::Cu, 35, 7, t12),
+                (MatrixKind::Cu, 59, 12, t10),
+                (MatrixKind::Cu, 59, 13, t10),
+                (MatrixKind::Cu, 60, 12, t11),
+                (MatrixKind::Cu, 60, 13, t12),
+                (MatrixKind::Cu, 63, 14, t10),
+                (MatrixKind::Cu, 63, 15, t10),
+                (MatrixKind::Cu, 64, 14, t11),
+                (MatrixKind::Cu, 64, 15, t12),
+                (MatrixKind::Cu, 67, 16, t10),
+                (MatrixKind::Cu, 67, 17, t10),
+                (MatrixKind::Cu, 68, 16, t11),
+                (MatrixKind::Cu, 68, 17, t12),
+                (MatrixKind::Cu, 71, 18, t10),
+                (MatrixKind::Cu, 71, 19, t10),
+                (MatrixKind::Cu, 72, 18, t11),
+                (MatrixKind::Cu, 72, 19, t12),
+                (MatrixKind::Cu, 96, 24, t10),
+                (MatrixKind::Cu, 96, 25, t10),
+                (MatrixKind::Cu, 97, 24, t11),
+                (MatrixKind::Cu, 97, 25, t12),
+                (MatrixKind::Cu, 100, 26, t10),
+                (MatrixKind::Cu, 100, 27, t10),
+                (MatrixKind::Cu, 101, 26, t11),
+                (MatrixKind::Cu, 101, 27, t12),
+                (MatrixKind::Cu, 104, 28, t10),
+                (MatrixKind::Cu, 104, 29, t10),
+                (MatrixKind::Cu, 105, 28, t11),
+                (MatrixKind::Cu, 105, 29, t12),
+                (MatrixKind::Cu, 108, 30, t10),
+                (MatrixKind::Cu, 108, 31, t10),
+                (MatrixKind::Cu, 109, 30, t11),
+                (MatrixKind::Cu, 109, 31, t12),
             ],
         );
     }
@@ -5917,6 +6297,9 @@ mod part_d_c_subgrade {
         let t7 = 2.0 / f64::powi(p[54], 2) / t6;
         let t8 = f64::powi(p[35], 2);
         let t9 = 2.0 * t8 / f64::powi(p[54], 2) / t6;
+        let t10 = 1.0 / f64::powi(p[54], 2) / t6;
+        let t11 = p[35] / f64::powi(p[54], 2) / t6;
+        let t12 = -t11;
         d.set(
             &[
                 (MatrixKind::C, 22, 22, t7),
@@ -5943,18 +6326,54 @@ mod part_d_c_subgrade {
                 (MatrixKind::C, 105, 105, t9),
                 (MatrixKind::C, 108, 108, t7),
                 (MatrixKind::C, 109, 109, t9),
-                (MatrixKind::Cu, 22, 0, t7),
-                (MatrixKind::Cu, 26, 1, t7),
-                (MatrixKind::Cu, 30, 2, t7),
-                (MatrixKind::Cu, 34, 3, t7),
-                (MatrixKind::Cu, 59, 8, t7),
-                (MatrixKind::Cu, 63, 9, t7),
-                (MatrixKind::Cu, 67, 10, t7),
-                (MatrixKind::Cu, 71, 11, t7),
-                (MatrixKind::Cu, 96, 16, t7),
-                (MatrixKind::Cu, 100, 17, t7),
-                (MatrixKind::Cu, 104, 18, t7),
-                (MatrixKind::Cu, 108, 19, t7),
+                (MatrixKind::Cu, 22, 0, t10),
+                (MatrixKind::Cu, 22, 1, t10),
+                (MatrixKind::Cu, 23, 0, t11),
+                (MatrixKind::Cu, 23, 1, t12),
+                (MatrixKind::Cu, 26, 2, t10),
+                (MatrixKind::Cu, 26, 3, t10),
+                (MatrixKind::Cu, 27, 2, t11),
+                (MatrixKind::Cu, 27, 3, t12),
+                (MatrixKind::Cu, 30, 4, t10),
+                (MatrixKind::Cu, 30, 5, t10),
+                (MatrixKind::Cu, 31, 4, t11),
+                (MatrixKind::Cu, 31, 5, t12),
+                (MatrixKind::Cu, 34, 6, t10),
+                (MatrixKind::Cu, 34, 7, t10),
+                (MatrixKind::Cu, 35, 6, t11),
+                (MatrixKind::Cu, 35, 7, t12),
+                (MatrixKind::Cu, 59, 12, t10),
+                (MatrixKind::Cu, 59, 13, t10),
+                (MatrixKind::Cu, 60, 12, t11),
+                (MatrixKind::Cu, 60, 13, t12),
+                (MatrixKind::Cu, 63, 14, t10),
+                (MatrixKind::Cu, 63, 15, t10),
+                (MatrixKind::Cu, 64, 14, t11),
+                (MatrixKind::Cu, 64, 15, t12),
+                (MatrixKind::Cu, 67, 16, t10),
+                (MatrixKind::Cu, 67, 17, t10),
+                (MatrixKind::Cu, 68, 16, t11),
+                (MatrixKind::Cu, 68, 17, t12),
+                (MatrixKind::Cu, 71, 18, t10),
+                (MatrixKind::Cu, 71, 19, t10),
+                (MatrixKind::Cu, 72, 18, t11),
+                (MatrixKind::Cu, 72, 19, t12),
+                (MatrixKind::Cu, 96, 24, t10),
+                (MatrixKind::Cu, 96, 25, t10),
+                (MatrixKind::Cu, 97, 24, t11),
+                (MatrixKind::Cu, 97, 25, t12),
+                (MatrixKind::Cu, 100, 26, t10),
+                (MatrixKind::Cu, 100, 27, t10),
+                (MatrixKind::Cu, 101, 26, t11),
+                (MatrixKind::Cu, 101, 27, t12),
+                (MatrixKind::Cu, 104, 28, t10),
+                (MatrixKind::Cu, 104, 29, t10),
+                (MatrixKind::Cu, 105, 28, t11),
+                (MatrixKind::Cu, 105, 29, t12),
+                (MatrixKind::Cu, 108, 30, t10),
+                (MatrixKind::Cu, 108, 31, t10),
+                (MatrixKind::Cu, 109, 30, t11),
+                (MatrixKind::Cu, 109, 31, t12),
             ],
         );
     }
@@ -5962,7 +6381,7 @@ mod part_d_c_subgrade {
 pub use part_d_c_subgrade::d_c_subgrade;
 mod part_matrices {
     use super::*;
-    /// Sets the non-zero entries of M, C, K (111 × 111), Ku, Cu (111 × 24), the static load, Co (18 × 111) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
+    /// Sets the non-zero entries of M, C, K (111 × 111), Ku, Cu (111 × 36), the static load, Co (18 × 111) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
     pub fn matrices(p: &[f64], out: &mut Matrices) {
         let t0 = p[0] * p[43];
         let t1 = p[1] * p[43];
@@ -6156,18 +6575,24 @@ mod part_matrices {
             - p[2] * p[35] * p[36] * p[43] / 2.0 - p[0] * p[35] * p[36] * p[43] / 4.0
             + t170 + t187;
         let t189 = t172 + t173 + t174 + t175;
-        let t190 = p[32] + p[33];
-        let t191 = p[32] - p[33];
-        let t192 = p[33] - p[32];
-        let t193 = -p[32] - p[33];
-        let t194 = p[32] + p[33] - 2.0 * p[48];
-        let t195 = p[32] - 2.0 * p[48] - p[33];
-        let t196 = p[33] - 2.0 * p[48] - p[32];
-        let t197 = -2.0 * p[48] - p[32] - p[33];
-        let t198 = p[32] + p[33] - 4.0 * p[48];
-        let t199 = p[32] - 4.0 * p[48] - p[33];
-        let t200 = p[33] - 4.0 * p[48] - p[32];
-        let t201 = -4.0 * p[48] - p[32] - p[33];
+        let t190 = 1.0 / f64::powi(t181, 1);
+        let t191 = p[35] / t181;
+        let t192 = -t191;
+        let t193 = 1.0 / f64::powi(t87, 1);
+        let t194 = p[35] / t87;
+        let t195 = -t194;
+        let t196 = p[32] + p[33];
+        let t197 = p[32] - p[33];
+        let t198 = p[33] - p[32];
+        let t199 = -p[32] - p[33];
+        let t200 = p[32] + p[33] - 2.0 * p[48];
+        let t201 = p[32] - 2.0 * p[48] - p[33];
+        let t202 = p[33] - 2.0 * p[48] - p[32];
+        let t203 = -2.0 * p[48] - p[32] - p[33];
+        let t204 = p[32] + p[33] - 4.0 * p[48];
+        let t205 = p[32] - 4.0 * p[48] - p[33];
+        let t206 = p[33] - 4.0 * p[48] - p[32];
+        let t207 = -4.0 * p[48] - p[32] - p[33];
         out.static_load[1] = t0;
         out.static_load[6] = t1;
         out.static_load[9] = t1;
@@ -7310,102 +7735,186 @@ mod part_matrices {
         out.k[(110, 94)] = t171;
         out.k[(110, 107)] = t186;
         out.k[(110, 110)] = t188;
-        out.ku[(21, 4)] = t189;
-        out.ku[(22, 0)] = t182;
-        out.ku[(24, 4)] = t186;
-        out.ku[(25, 5)] = t189;
-        out.ku[(26, 1)] = t182;
-        out.ku[(28, 5)] = t186;
-        out.ku[(29, 6)] = t189;
-        out.ku[(30, 2)] = t182;
-        out.ku[(32, 6)] = t186;
-        out.ku[(33, 7)] = t189;
-        out.ku[(34, 3)] = t182;
-        out.ku[(36, 7)] = t186;
-        out.ku[(58, 12)] = t189;
-        out.ku[(59, 8)] = t182;
-        out.ku[(61, 12)] = t186;
-        out.ku[(62, 13)] = t189;
-        out.ku[(63, 9)] = t182;
-        out.ku[(65, 13)] = t186;
-        out.ku[(66, 14)] = t189;
-        out.ku[(67, 10)] = t182;
-        out.ku[(69, 14)] = t186;
-        out.ku[(70, 15)] = t189;
-        out.ku[(71, 11)] = t182;
-        out.ku[(73, 15)] = t186;
-        out.ku[(95, 20)] = t189;
-        out.ku[(96, 16)] = t182;
-        out.ku[(98, 20)] = t186;
-        out.ku[(99, 21)] = t189;
-        out.ku[(100, 17)] = t182;
-        out.ku[(102, 21)] = t186;
-        out.ku[(103, 22)] = t189;
-        out.ku[(104, 18)] = t182;
-        out.ku[(106, 22)] = t186;
-        out.ku[(107, 23)] = t189;
-        out.ku[(108, 19)] = t182;
-        out.ku[(110, 23)] = t186;
-        out.cu[(21, 4)] = t81;
-        out.cu[(22, 0)] = t88;
-        out.cu[(24, 4)] = t95;
-        out.cu[(25, 5)] = t81;
-        out.cu[(26, 1)] = t88;
-        out.cu[(28, 5)] = t95;
-        out.cu[(29, 6)] = t81;
-        out.cu[(30, 2)] = t88;
-        out.cu[(32, 6)] = t95;
-        out.cu[(33, 7)] = t81;
-        out.cu[(34, 3)] = t88;
-        out.cu[(36, 7)] = t95;
-        out.cu[(58, 12)] = t81;
-        out.cu[(59, 8)] = t88;
-        out.cu[(61, 12)] = t95;
-        out.cu[(62, 13)] = t81;
-        out.cu[(63, 9)] = t88;
-        out.cu[(65, 13)] = t95;
-        out.cu[(66, 14)] = t81;
-        out.cu[(67, 10)] = t88;
-        out.cu[(69, 14)] = t95;
-        out.cu[(70, 15)] = t81;
-        out.cu[(71, 11)] = t88;
-        out.cu[(73, 15)] = t95;
-        out.cu[(95, 20)] = t81;
-        out.cu[(96, 16)] = t88;
-        out.cu[(98, 20)] = t95;
-        out.cu[(99, 21)] = t81;
-        out.cu[(100, 17)] = t88;
-        out.cu[(102, 21)] = t95;
-        out.cu[(103, 22)] = t81;
-        out.cu[(104, 18)] = t88;
-        out.cu[(106, 22)] = t95;
-        out.cu[(107, 23)] = t81;
-        out.cu[(108, 19)] = t88;
-        out.cu[(110, 23)] = t95;
-        out.input_positions[0] = t190;
-        out.input_positions[1] = t191;
-        out.input_positions[2] = t192;
-        out.input_positions[3] = t193;
-        out.input_positions[4] = t190;
-        out.input_positions[5] = t191;
-        out.input_positions[6] = t192;
-        out.input_positions[7] = t193;
-        out.input_positions[8] = t194;
-        out.input_positions[9] = t195;
-        out.input_positions[10] = t196;
-        out.input_positions[11] = t197;
-        out.input_positions[12] = t194;
-        out.input_positions[13] = t195;
-        out.input_positions[14] = t196;
-        out.input_positions[15] = t197;
-        out.input_positions[16] = t198;
-        out.input_positions[17] = t199;
-        out.input_positions[18] = t200;
-        out.input_positions[19] = t201;
-        out.input_positions[20] = t198;
-        out.input_positions[21] = t199;
-        out.input_positions[22] = t200;
-        out.input_positions[23] = t201;
+        out.ku[(21, 8)] = t189;
+        out.ku[(22, 0)] = t190;
+        out.ku[(22, 1)] = t190;
+        out.ku[(23, 0)] = t191;
+        out.ku[(23, 1)] = t192;
+        out.ku[(24, 8)] = t186;
+        out.ku[(25, 9)] = t189;
+        out.ku[(26, 2)] = t190;
+        out.ku[(26, 3)] = t190;
+        out.ku[(27, 2)] = t191;
+        out.ku[(27, 3)] = t192;
+        out.ku[(28, 9)] = t186;
+        out.ku[(29, 10)] = t189;
+        out.ku[(30, 4)] = t190;
+        out.ku[(30, 5)] = t190;
+        out.ku[(31, 4)] = t191;
+        out.ku[(31, 5)] = t192;
+        out.ku[(32, 10)] = t186;
+        out.ku[(33, 11)] = t189;
+        out.ku[(34, 6)] = t190;
+        out.ku[(34, 7)] = t190;
+        out.ku[(35, 6)] = t191;
+        out.ku[(35, 7)] = t192;
+        out.ku[(36, 11)] = t186;
+        out.ku[(58, 20)] = t189;
+        out.ku[(59, 12)] = t190;
+        out.ku[(59, 13)] = t190;
+        out.ku[(60, 12)] = t191;
+        out.ku[(60, 13)] = t192;
+        out.ku[(61, 20)] = t186;
+        out.ku[(62, 21)] = t189;
+        out.ku[(63, 14)] = t190;
+        out.ku[(63, 15)] = t190;
+        out.ku[(64, 14)] = t191;
+        out.ku[(64, 15)] = t192;
+        out.ku[(65, 21)] = t186;
+        out.ku[(66, 22)] = t189;
+        out.ku[(67, 16)] = t190;
+        out.ku[(67, 17)] = t190;
+        out.ku[(68, 16)] = t191;
+        out.ku[(68, 17)] = t192;
+        out.ku[(69, 22)] = t186;
+        out.ku[(70, 23)] = t189;
+        out.ku[(71, 18)] = t190;
+        out.ku[(71, 19)] = t190;
+        out.ku[(72, 18)] = t191;
+        out.ku[(72, 19)] = t192;
+        out.ku[(73, 23)] = t186;
+        out.ku[(95, 32)] = t189;
+        out.ku[(96, 24)] = t190;
+        out.ku[(96, 25)] = t190;
+        out.ku[(97, 24)] = t191;
+        out.ku[(97, 25)] = t192;
+        out.ku[(98, 32)] = t186;
+        out.ku[(99, 33)] = t189;
+        out.ku[(100, 26)] = t190;
+        out.ku[(100, 27)] = t190;
+        out.ku[(101, 26)] = t191;
+        out.ku[(101, 27)] = t192;
+        out.ku[(102, 33)] = t186;
+        out.ku[(103, 34)] = t189;
+        out.ku[(104, 28)] = t190;
+        out.ku[(104, 29)] = t190;
+        out.ku[(105, 28)] = t191;
+        out.ku[(105, 29)] = t192;
+        out.ku[(106, 34)] = t186;
+        out.ku[(107, 35)] = t189;
+        out.ku[(108, 30)] = t190;
+        out.ku[(108, 31)] = t190;
+        out.ku[(109, 30)] = t191;
+        out.ku[(109, 31)] = t192;
+        out.ku[(110, 35)] = t186;
+        out.cu[(21, 8)] = t81;
+        out.cu[(22, 0)] = t193;
+        out.cu[(22, 1)] = t193;
+        out.cu[(23, 0)] = t194;
+        out.cu[(23, 1)] = t195;
+        out.cu[(24, 8)] = t95;
+        out.cu[(25, 9)] = t81;
+        out.cu[(26, 2)] = t193;
+        out.cu[(26, 3)] = t193;
+        out.cu[(27, 2)] = t194;
+        out.cu[(27, 3)] = t195;
+        out.cu[(28, 9)] = t95;
+        out.cu[(29, 10)] = t81;
+        out.cu[(30, 4)] = t193;
+        out.cu[(30, 5)] = t193;
+        out.cu[(31, 4)] = t194;
+        out.cu[(31, 5)] = t195;
+        out.cu[(32, 10)] = t95;
+        out.cu[(33, 11)] = t81;
+        out.cu[(34, 6)] = t193;
+        out.cu[(34, 7)] = t193;
+        out.cu[(35, 6)] = t194;
+        out.cu[(35, 7)] = t195;
+        out.cu[(36, 11)] = t95;
+        out.cu[(58, 20)] = t81;
+        out.cu[(59, 12)] = t193;
+        out.cu[(59, 13)] = t193;
+        out.cu[(60, 12)] = t194;
+        out.cu[(60, 13)] = t195;
+        out.cu[(61, 20)] = t95;
+        out.cu[(62, 21)] = t81;
+        out.cu[(63, 14)] = t193;
+        out.cu[(63, 15)] = t193;
+        out.cu[(64, 14)] = t194;
+        out.cu[(64, 15)] = t195;
+        out.cu[(65, 21)] = t95;
+        out.cu[(66, 22)] = t81;
+        out.cu[(67, 16)] = t193;
+        out.cu[(67, 17)] = t193;
+        out.cu[(68, 16)] = t194;
+        out.cu[(68, 17)] = t195;
+        out.cu[(69, 22)] = t95;
+        out.cu[(70, 23)] = t81;
+        out.cu[(71, 18)] = t193;
+        out.cu[(71, 19)] = t193;
+        out.cu[(72, 18)] = t194;
+        out.cu[(72, 19)] = t195;
+        out.cu[(73, 23)] = t95;
+        out.cu[(95, 32)] = t81;
+        out.cu[(96, 24)] = t193;
+        out.cu[(96, 25)] = t193;
+        out.cu[(97, 24)] = t194;
+        out.cu[(97, 25)] = t195;
+        out.cu[(98, 32)] = t95;
+        out.cu[(99, 33)] = t81;
+        out.cu[(100, 26)] = t193;
+        out.cu[(100, 27)] = t193;
+        out.cu[(101, 26)] = t194;
+        out.cu[(101, 27)] = t195;
+        out.cu[(102, 33)] = t95;
+        out.cu[(103, 34)] = t81;
+        out.cu[(104, 28)] = t193;
+        out.cu[(104, 29)] = t193;
+        out.cu[(105, 28)] = t194;
+        out.cu[(105, 29)] = t195;
+        out.cu[(106, 34)] = t95;
+        out.cu[(107, 35)] = t81;
+        out.cu[(108, 30)] = t193;
+        out.cu[(108, 31)] = t193;
+        out.cu[(109, 30)] = t194;
+        out.cu[(109, 31)] = t195;
+        out.cu[(110, 35)] = t95;
+        out.input_positions[0] = t196;
+        out.input_positions[1] = t196;
+        out.input_positions[2] = t197;
+        out.input_positions[3] = t197;
+        out.input_positions[4] = t198;
+        out.input_positions[5] = t198;
+        out.input_positions[6] = t199;
+        out.input_positions[7] = t199;
+        out.input_positions[8] = t196;
+        out.input_positions[9] = t197;
+        out.input_positions[10] = t198;
+        out.input_positions[11] = t199;
+        out.input_positions[12] = t200;
+        out.input_positions[13] = t200;
+        out.input_positions[14] = t201;
+        out.input_positions[15] = t201;
+        out.input_positions[16] = t202;
+        out.input_positions[17] = t202;
+        out.input_positions[18] = t203;
+        out.input_positions[19] = t203;
+        out.input_positions[20] = t200;
+        out.input_positions[21] = t201;
+        out.input_positions[22] = t202;
+        out.input_positions[23] = t203;
+        out.input_positions[24] = t204;
+        out.input_positions[25] = t204;
+        out.input_positions[26] = t205;
+        out.input_positions[27] = t205;
+        out.input_positions[28] = t206;
+        out.input_positions[29] = t206;
+        out.input_positions[30] = t207;
+        out.input_positions[31] = t207;
+        out.input_positions[32] = t204;
+        out.input_positions[33] = t205;
+        out.input_positions[34] = t206;
+        out.input_positions[35] = t207;
     }
 }
 pub use part_matrices::matrices;

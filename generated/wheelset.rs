@@ -11,6 +11,7 @@ use ::runtime::ModelInfo;
 use ::runtime::Declarations;
 use ::runtime::Motion;
 use ::runtime::OutputInfo;
+use ::runtime::TrackInput;
 /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
 pub static DEFINITION: Definition = Definition {
     matrices,
@@ -75,12 +76,12 @@ pub static DEFINITION: Definition = Definition {
             InputInfo {
                 name: "zr",
                 description: "vertical track irregularity",
-                direction: Direction::Vertical,
+                kind: TrackInput::Vertical,
             },
             InputInfo {
                 name: "yr",
                 description: "lateral track irregularity (alignment)",
-                direction: Direction::Lateral,
+                kind: TrackInput::Lateral,
             },
         ],
         outputs: &[

@@ -22,7 +22,7 @@ use railride::models as compiled;
 use railride::runtime::bands::{CoarseGrid, log_spaced};
 use railride::runtime::modes::{Mode, Stability, not_stable};
 use railride::runtime::response::IfUnstable;
-use railride::runtime::spectra::TrackSpectrum;
+use railride::runtime::spectra::{AxleCoherence, ComponentSet, Track, TrackSpectrum};
 use railride::runtime::{Definition, Model, ModelInfo};
 use serde::Serialize;
 
@@ -110,8 +110,20 @@ pub struct SpeedArgs {
 }
 
 pub const TRACK_HELP: &str = "Track irregularity spectrum: `default` (power law S(Ω) = Csp·Ω^-N \
-with Csp = 8.475e-7 m²·rad/m, N = 2, assumed), `power:CSP:N` (e.g. power:8.475e-7:2, Csp in \
-m²·rad/m), `fra:1` … `fra:6` (US FRA classes), `erri:low` or `erri:high` (ERRI B176)";
+with Csp = 8.475e-7 m²·rad/m, N = 2, assumed; vertical profile and alignment), `power:CSP:N` \
+(e.g. power:8.475e-7:2, Csp in m²·rad/m) or `power:CSP:N:CSP_C:N_C` (with a cross-level power \
+law), `fra:1` … `fra:6` (US FRA classes: vertical profile, alignment, cross-level, gauge), \
+`erri:low` or `erri:high` (ERRI B176: the same four; the cross-level angle converted with its \
+1.5 m rail spacing)";
+
+const COMPONENTS_HELP: &str = "Track components that enter, comma-separated: vertical \
+(profile), cross-level, alignment, gauge [default: all that the spectrum defines]. A model's \
+inputs take them by kind: a left or right rail input sees vertical ± cross-level/2, an input of \
+both rails the vertical profile only";
+
+const COHERENCE_HELP: &str = "How the inputs of successive axles are related: `full` (one track, \
+each axle delayed by its position: the physics), `in-phase` (no delays: the bogies bounce \
+together) or `independent` (each axle its own profile of the spectrum)";
 
 /// The speed and the track of a ride analysis.
 #[derive(clap::Args)]
@@ -120,6 +132,51 @@ pub struct RunArgs {
     pub speed: SpeedArgs,
     #[arg(long, value_name = "SPEC", default_value = "default", help = TRACK_HELP)]
     pub track: TrackSpectrum,
+    #[arg(long, value_name = "LIST", help = COMPONENTS_HELP)]
+    pub components: Option<ComponentSet>,
+    #[arg(long, value_name = "HOW", default_value = "full", help = COHERENCE_HELP)]
+    pub axle_coherence: AxleCoherence,
+}
+
+impl RunArgs {
+    /// The track the options describe; a component the spectrum does not define is a usage
+    /// error.
+    pub fn track(&self) -> Result<Track, Failure> {
+        Track::new(self.track, self.components, self.axle_coherence)
+            .map_err(|e| Failure::Usage(format!("--components: {e}")))
+    }
+}
+
+/// The track of a run as the JSON reports give it.
+#[derive(Serialize)]
+pub struct TrackJson {
+    /// The spectrum's spec string.
+    pub track: String,
+    pub track_description: String,
+    /// The track components that enter.
+    pub components: Vec<&'static str>,
+    pub axle_coherence: &'static str,
+}
+
+impl TrackJson {
+    /// The spec with the components and the coherence: `fra:5 (vertical, alignment; full)`.
+    pub fn short(&self) -> String {
+        format!(
+            "{} ({}; {} axle coherence)",
+            self.track,
+            self.components.join(", "),
+            self.axle_coherence
+        )
+    }
+
+    pub fn of(track: &Track) -> TrackJson {
+        TrackJson {
+            track: track.spectrum().to_string(),
+            track_description: track.describe(),
+            components: track.components().iter().map(|c| c.word()).collect(),
+            axle_coherence: track.coherence().word(),
+        }
+    }
 }
 
 /// The analysis frequencies; each command has its own default band.

@@ -11,7 +11,10 @@ fn matrices_json_has_the_documented_shape() {
     assert_eq!(v["model"], "rajdhani37");
     assert_eq!(v["coordinates"].as_array().unwrap().len(), 37);
     assert_eq!(v["coordinates"][0], "y1");
-    assert_eq!(v["inputs"][4], "yr1");
+    // A rail input under each wheel, then one alignment input per axle.
+    assert_eq!(v["inputs"][0], "zr1_left");
+    assert_eq!(v["inputs"][1], "zr1_right");
+    assert_eq!(v["inputs"][8], "yr1");
     for name in ["M", "C", "K"] {
         let rows = v[name].as_array().unwrap();
         assert_eq!(rows.len(), 37, "{name}");
@@ -23,7 +26,7 @@ fn matrices_json_has_the_documented_shape() {
     for name in ["Ku", "Cu"] {
         let rows = v[name].as_array().unwrap();
         assert!(
-            rows.len() == 37 && rows.iter().all(|r| r.as_array().unwrap().len() == 8),
+            rows.len() == 37 && rows.iter().all(|r| r.as_array().unwrap().len() == 12),
             "{name}"
         );
     }
@@ -515,4 +518,91 @@ fn measured_reads_simulates_own_csv_and_a_phone_file_and_names_each_bad_line() {
         usage_error(args);
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_track_components_and_the_axle_coherence_are_options_recorded_in_the_report() {
+    let args = [
+        "ride",
+        "--track",
+        "fra:5",
+        "--components",
+        "vertical,alignment",
+        "--axle-coherence",
+        "in-phase",
+        "--points",
+        "100",
+        "--json",
+    ];
+    let v = json(&args);
+    assert_eq!(v["track"], "fra:5");
+    assert_eq!(
+        v["components"],
+        serde_json::json!(["vertical", "alignment"])
+    );
+    assert_eq!(v["axle_coherence"], "in-phase");
+    let line = stdout(&args[..args.len() - 1]);
+    let first = line.lines().next().unwrap();
+    assert!(
+        first.contains("vertical profile and alignment") && first.contains("(in-phase)"),
+        "{first}"
+    );
+    // By default every component the spectrum defines, and full coherence.
+    let v = json(&["ride", "--track", "erri:high", "--points", "100", "--json"]);
+    assert_eq!(
+        v["components"],
+        serde_json::json!(["vertical", "alignment", "cross-level", "gauge"])
+    );
+    assert_eq!(v["axle_coherence"], "full");
+    let v = json(&["ride", "--points", "100", "--json"]);
+    assert_eq!(
+        v["components"],
+        serde_json::json!(["vertical", "alignment"])
+    );
+    // A power law with a cross-level law of its own.
+    let v = json(&[
+        "ride",
+        "--track",
+        "power:8.475e-7:2:3e-7:2",
+        "--points",
+        "100",
+        "--json",
+    ]);
+    assert_eq!(
+        v["components"],
+        serde_json::json!(["vertical", "alignment", "cross-level"])
+    );
+    // A component the spectrum does not define, or a word that is none, is a usage error.
+    let error = usage_error(&["ride", "--components", "cross-level"]);
+    assert!(error.contains("defines no cross-level"), "{error}");
+    let error = usage_error(&["ride", "--track", "fra:5", "--components", "vertical,roll"]);
+    assert!(error.contains("unknown track component `roll`"), "{error}");
+    let error = usage_error(&["simulate", "--axle-coherence", "partial"]);
+    assert!(error.contains("full, in-phase or independent"), "{error}");
+    usage_error(&["sensitivity", "--components", ""]);
+    // The coherence reaches the other commands' JSON too.
+    let v = json(&[
+        "simulate",
+        "--duration",
+        "20",
+        "--axle-coherence",
+        "independent",
+        "--json",
+    ]);
+    assert_eq!(v["axle_coherence"], "independent");
+}
+
+#[test]
+fn models_lists_each_inputs_kind() {
+    let v = json(&["models", "--json"]);
+    let coach = v
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["model"] == "rajdhani37")
+        .unwrap();
+    assert_eq!(coach["inputs"][0]["kind"], "vertical left");
+    assert_eq!(coach["inputs"][0]["direction"], "vertical");
+    assert_eq!(coach["inputs"][8]["kind"], "lateral");
+    assert!(stdout(&["models"]).contains("vertical right"));
 }

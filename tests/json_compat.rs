@@ -7,6 +7,11 @@
 //! pitch as one complex mode with Im λ = 1.4e-12 rad/s where there are two, gave repeated modes
 //! arbitrary shapes, and named symmetric pairs alike; every other eigenvalue of the new sample
 //! agrees with the old one to 1e-8 of itself (the Im of the 0.9955-damped roll mode to 1.1e-8).
+//! When rajdhani37 got a rail input under each wheel (issue 13), matrices.json's `inputs`,
+//! `input_positions_m`, `Ku` and `Cu` were written again (12 inputs where there were 8; the
+//! new columns are checked against hand-derived values in tests/rajdhani37.rs), and ride.json's
+//! `track_description`, which now names the components and the axle coherence; every number of
+//! ride.json and sensitivity.json is still the old release's.
 
 use std::process::Command;
 

@@ -10,7 +10,7 @@ use railride::runtime::comfort::Weighting;
 use railride::runtime::measured::{ReadSettings, read};
 use railride::runtime::signal::{mean_comfort, weighted};
 use railride::runtime::simulate::{RunSettings, simulated_ride};
-use railride::runtime::spectra::TrackSpectrum;
+use railride::runtime::spectra::Track;
 
 /// The value at time `t` (s) of a record sampled at `rate` Hz, by cubic interpolation through
 /// its four nearest samples (Catmull–Rom): the phone's sample between the simulation's.
@@ -42,14 +42,7 @@ fn a_phone_record_gives_the_n_mv_of_the_uniform_one() {
         duration: 300.0,
         ..RunSettings::default()
     };
-    let run = simulated_ride(
-        &model,
-        speed,
-        &TrackSpectrum::default(),
-        &settings,
-        &mut |_| {},
-    )
-    .unwrap();
+    let run = simulated_ride(&model, speed, &Track::default(), &settings, &mut |_| {}).unwrap();
     let name = |n: &str| {
         let o = model
             .info()

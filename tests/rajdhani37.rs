@@ -15,7 +15,8 @@ fn matrices(p: &Params) -> Matrices {
 
 const COORDINATES: &str = "y1 z1 th1 ph1 ps1 y2 z2 th2 y3 z3 th3 y4 z4 th4 ph4 ps4 y5 z5 th5 ph5 ps5 \
      y6 z6 th6 ps6 y7 z7 th7 ps7 y8 z8 th8 ps8 y9 z9 th9 ps9";
-const INPUTS: &str = "zr1 zr2 zr3 zr4 yr1 yr2 yr3 yr4";
+const INPUTS: &str = "zr1_left zr1_right zr2_left zr2_right zr3_left zr3_right zr4_left zr4_right \
+     yr1 yr2 yr3 yr4";
 const OUTPUTS: &str = "body_vertical body_lateral front_pivot_vertical front_pivot_lateral \
      rear_pivot_vertical rear_pivot_lateral";
 
@@ -83,7 +84,7 @@ fn names_and_order_are_the_interface() {
     let x = matrices(&Params::DEFAULTS);
     assert_eq!(
         (x.m.shape(), x.k.shape(), x.ku.shape(), x.co.shape()),
-        ((37, 37), (37, 37), (37, 8), (6, 37))
+        ((37, 37), (37, 37), (37, 12), (6, 37))
     );
 }
 
@@ -143,22 +144,33 @@ fn hand_derived_stiffness_and_damping_entries() {
     // Axle: four primary springs, two wheels on the track in series (pad, ballast, subgrade).
     let k_t = 1.0 / (1.0 / p.k_pad + 1.0 / p.k_ballast + 1.0 / p.k_subgrade);
     let c_t = 1.0 / (1.0 / p.c_pad + 1.0 / p.c_ballast + 1.0 / p.c_subgrade);
-    for (z, zr) in [("z6", "zr1"), ("z7", "zr2"), ("z8", "zr3"), ("z9", "zr4")] {
+    for (n, (z, th)) in [("z6", "th6"), ("z7", "th7"), ("z8", "th8"), ("z9", "th9")]
+        .into_iter()
+        .enumerate()
+    {
         close(
             k[(at(z), at(z))],
             4.0 * p.k_bfwa_z + 2.0 * k_t,
             &format!("K[{z}][{z}]"),
         );
-        close(
-            x.ku[(at(z), input(zr))],
-            2.0 * k_t,
-            &format!("Ku[{z}][{zr}]"),
-        );
-        close(
-            x.cu[(at(z), input(zr))],
-            2.0 * c_t,
-            &format!("Cu[{z}][{zr}]"),
-        );
+        // Each wheel on its own rail: the left one (at +a) lifts and rolls the axle by +a, the
+        // right one by −a.
+        for (rail, sign) in [("left", 1.0), ("right", -1.0)] {
+            let zr = format!("zr{}_{rail}", n + 1);
+            let u = input(&zr);
+            close(x.ku[(at(z), u)], k_t, &format!("Ku[{z}][{zr}]"));
+            close(x.cu[(at(z), u)], c_t, &format!("Cu[{z}][{zr}]"));
+            close(
+                x.ku[(at(th), u)],
+                sign * k_t * p.a,
+                &format!("Ku[{th}][{zr}]"),
+            );
+            close(
+                x.cu[(at(th), u)],
+                sign * c_t * p.a,
+                &format!("Cu[{th}][{zr}]"),
+            );
+        }
     }
     // Roll and bounce of an axle do not couple: the wheels and springs sit symmetrically.
     for (th, z) in [
@@ -231,8 +243,10 @@ fn inputs_sit_at_the_axles() {
     let p = params();
     let x = matrices(&p);
     let axles = [p.x12 + p.x46, p.x12 - p.x46, -p.x12 + p.x46, -p.x12 - p.x46];
+    // Two rail inputs per axle, then one alignment input per axle.
     for (k, position) in x.input_positions.iter().enumerate() {
-        close(*position, axles[k % 4], &format!("input {k} position"));
+        let axle = if k < 8 { k / 2 } else { k - 8 };
+        close(*position, axles[axle], &format!("input {k} position"));
     }
 }
 

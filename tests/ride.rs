@@ -10,10 +10,11 @@ use support::{json, run_error, scratch_dir, stdout, usage_error};
 
 use railride::models::{one_dof, rajdhani37};
 use railride::runtime::bands::log_spaced;
+use railride::runtime::response::InputGeometry;
 use railride::runtime::response::{IfUnstable, Method, sweep};
 use railride::runtime::ride;
-use railride::runtime::spectra::{FraClass, TrackSpectrum};
-use railride::runtime::{Direction, Model};
+use railride::runtime::spectra::{FraClass, Track, TrackSpectrum};
+use railride::runtime::{Component, Model};
 
 #[test]
 fn modal_sweep_equals_the_direct_solve_on_the_coach() {
@@ -25,10 +26,11 @@ fn modal_sweep_equals_the_direct_solve_on_the_coach() {
         .unwrap();
     let frequencies = log_spaced(0.3, 100.0, 400).unwrap();
     let psd = |method| {
+        let geometry = InputGeometry::of(info, &matrices, speed, &temporal.track()).unwrap();
         let swept = sweep(
             info,
             &matrices,
-            speed,
+            &geometry,
             &frequencies,
             method,
             IfUnstable::Fail,
@@ -62,7 +64,7 @@ fn one_dof_acceleration_psd_has_the_closed_form() {
         g: 9.81,
     };
     let model = Model::with_values(&one_dof::DEFINITION, &p.values()).unwrap();
-    let track = TrackSpectrum::default();
+    let track = Track::default();
     let speed = 30.0;
     let frequencies = [0.3, 1.0, 1.59, 3.0, 10.0, 40.0];
     let (spectra, modal) = ride::acceleration_psd(&model, speed, &track, &frequencies).unwrap();
@@ -73,7 +75,7 @@ fn one_dof_acceleration_psd_has_the_closed_form() {
         let w = 2.0 * PI * f;
         let h2 =
             (p.k * p.k + (p.c * w).powi(2)) / ((p.k - p.m * w * w).powi(2) + (p.c * w).powi(2));
-        let expected = w.powi(4) * h2 * temporal.psd(Direction::Vertical, f);
+        let expected = w.powi(4) * h2 * temporal.psd(Component::Vertical, f);
         assert!(
             (values[i] - expected).abs() <= 1e-10 * expected,
             "{f} Hz: {} vs {expected}",

@@ -7,7 +7,7 @@ use railride::runtime::bands::log_spaced;
 use railride::runtime::response::IfUnstable;
 use railride::runtime::ride;
 use railride::runtime::sensitivity::{StudySpec, one_at_a_time};
-use railride::runtime::spectra::TrackSpectrum;
+use railride::runtime::spectra::Track;
 
 #[path = "support/cli.rs"]
 mod support;
@@ -21,7 +21,7 @@ fn spec(model: &Model, parameters: &[&str], steps: Vec<f64>) -> StudySpec {
         steps,
         outputs: vec![0, 1],
         speed: model.speed().unwrap(),
-        track: TrackSpectrum::default(),
+        track: Track::default(),
         frequencies: log_spaced(1.1, 15.0, 600).unwrap(),
         if_unstable: IfUnstable::Fail,
     }

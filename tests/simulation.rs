@@ -11,7 +11,7 @@ use railride::runtime::Model;
 use railride::runtime::realisation::track_harmonics;
 use railride::runtime::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
 use railride::runtime::simulate::{simulate, simulate_exact, warm_up};
-use railride::runtime::spectra::TrackSpectrum;
+use railride::runtime::spectra::{Track, TrackSpectrum};
 
 #[test]
 fn simulated_mean_squares_agree_with_the_psd() {
@@ -23,7 +23,7 @@ fn simulated_mean_squares_agree_with_the_psd() {
         .unwrap()
         .at_speed(speed)
         .unwrap();
-    let geometry = InputGeometry::of(info, &matrices, speed).unwrap();
+    let geometry = InputGeometry::of(info, &matrices, speed, &Track::default()).unwrap();
     let (fmin, fmax, rate, record) = (0.5, 40.0, 400.0, 300.0);
     let warm = warm_up(&matrices).unwrap().unwrap();
     let samples = ((warm + record) * rate).ceil() as usize;
@@ -34,7 +34,7 @@ fn simulated_mean_squares_agree_with_the_psd() {
         .map(|j| j as f64 * step)
         .filter(|f| (fmin..=fmax).contains(f))
         .collect();
-    let sweep = FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail)
+    let sweep = FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail)
         .unwrap()
         .sweep(&grid)
         .unwrap();
@@ -59,7 +59,8 @@ fn simulated_mean_squares_agree_with_the_psd() {
     // and by the exact solution `railride simulate` uses.
     let mut mean = [vec![0.0; outputs], vec![0.0; outputs]];
     for seed in 0..seeds {
-        let harmonics = track_harmonics(&track, fmin, fmax, rate, samples, seed).unwrap();
+        let harmonics =
+            track_harmonics(&track, &geometry, fmin, fmax, rate, samples, seed).unwrap();
         assert_eq!(harmonics.frequencies, grid, "the prediction's grid");
         let stepped = simulate(&matrices, &harmonics.inputs(&geometry, 1), skip, 1).unwrap();
         let exact = simulate_exact(&matrices, &geometry, &harmonics, &responses, skip)
@@ -108,7 +109,7 @@ fn rajdhani37_simulated_mean_squares_agree_with_the_psd() {
     use railride::runtime::simulate::{RunSettings, simulated_ride};
     let model = Model::new(&rajdhani37::DEFINITION);
     let speed = model.speed().unwrap();
-    let track = TrackSpectrum::default();
+    let track = Track::default();
     let seeds = 20;
     let outputs = model.info().outputs.len();
     let mut mean = vec![0.0; outputs];
@@ -124,8 +125,11 @@ fn rajdhani37_simulated_mean_squares_agree_with_the_psd() {
             // The statistical bandwidth of each output's PSD on the run's own grid (the record
             // and its warm-up are one period of the realisation), as for the quarter car.
             let period = ((run.warm_up + settings.duration) * settings.rate).round() as usize;
+            let (info, matrices) = (model.info(), model.matrices());
+            let geometry = InputGeometry::of(info, &matrices, speed, &track).unwrap();
             let grid = track_harmonics(
                 &track.at_speed(speed).unwrap(),
+                &geometry,
                 run.band.0,
                 run.band.1,
                 settings.rate,
@@ -134,9 +138,8 @@ fn rajdhani37_simulated_mean_squares_agree_with_the_psd() {
             )
             .unwrap()
             .frequencies;
-            let (info, matrices) = (model.info(), model.matrices());
             let psd =
-                FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail)
+                FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail)
                     .unwrap()
                     .sweep(&grid)
                     .unwrap()

@@ -12,8 +12,11 @@ use num_complex::Complex64;
 use railride::models::{rajdhani37, train3};
 use railride::runtime::modes::{modes, state_matrix};
 use railride::runtime::nalgebra::DMatrix;
-use railride::runtime::response::{FrequencyResponse, IfUnstable, Method, subsystems};
-use railride::runtime::{Declarations, Direction, InputInfo, Matrices, Model, ModelInfo, linalg};
+use railride::runtime::response::{
+    FrequencyResponse, IfUnstable, InputGeometry, Method, subsystems,
+};
+use railride::runtime::spectra::Track;
+use railride::runtime::{Declarations, InputInfo, Matrices, Model, ModelInfo, TrackInput, linalg};
 use train::{CarBody, Coupler, square_table, train};
 
 /// ‖AΦ − ΦΛ‖_F/‖A‖_F of the unit-norm eigenvectors, and the 2-norm condition of Φ.
@@ -49,10 +52,16 @@ fn check_symmetric(what: &str, info: &ModelInfo, matrices: &Matrices, speed: f64
     );
     let frequencies: Vec<f64> = (1..=400).map(|i| 0.25 * i as f64).collect();
     let solve = |method| {
-        FrequencyResponse::new(info, matrices, speed, method, IfUnstable::Fail)
-            .unwrap()
-            .sweep(&frequencies)
-            .unwrap()
+        FrequencyResponse::new(
+            info,
+            matrices,
+            &InputGeometry::of(info, matrices, speed, &Track::default()).unwrap(),
+            method,
+            IfUnstable::Fail,
+        )
+        .unwrap()
+        .sweep(&frequencies)
+        .unwrap()
     };
     let direct = solve(Method::Direct);
     let b = direct.responses();
@@ -66,7 +75,7 @@ fn check_symmetric(what: &str, info: &ModelInfo, matrices: &Matrices, speed: f64
         );
         let a = other.responses();
         let mut worst: f64 = 0.0;
-        for d in Direction::ALL {
+        for d in 0..b.components().len() {
             for o in 0..matrices.co.nrows() {
                 let scale = (0..frequencies.len())
                     .map(|i| b.value(d, o, i).norm())
@@ -91,22 +100,22 @@ static LEGS: [InputInfo; 4] = [
     InputInfo {
         name: "u1",
         description: "under leg 1",
-        direction: Direction::Vertical,
+        kind: TrackInput::Vertical,
     },
     InputInfo {
         name: "u2",
         description: "under leg 2",
-        direction: Direction::Vertical,
+        kind: TrackInput::Vertical,
     },
     InputInfo {
         name: "u3",
         description: "under leg 3",
-        direction: Direction::Vertical,
+        kind: TrackInput::Vertical,
     },
     InputInfo {
         name: "u4",
         description: "under leg 4",
-        direction: Direction::Vertical,
+        kind: TrackInput::Vertical,
     },
 ];
 

@@ -85,10 +85,7 @@ fn imports(model: &Model, linear: &Linear) -> Vec<Ident> {
         ("CoordinateInfo", !model.coords.is_empty()),
         ("Definition", true),
         ("Derivatives", varying),
-        (
-            "Direction",
-            !model.inputs.is_empty() || !model.outputs.is_empty(),
-        ),
+        ("Direction", !model.outputs.is_empty()),
         ("GroupInfo", !model.groups.is_empty()),
         ("InputInfo", !model.inputs.is_empty()),
         ("Interval", !model.params.is_empty()),
@@ -100,6 +97,7 @@ fn imports(model: &Model, linear: &Linear) -> Vec<Ident> {
         ("OutputInfo", !model.outputs.is_empty()),
         ("PlaceInfo", !model.places.is_empty()),
         ("ReportInfo", !model.reports.is_empty()),
+        ("TrackInput", !model.inputs.is_empty()),
     ]
     .into_iter()
     .filter(|(_, used)| *used)
@@ -123,8 +121,8 @@ fn definition(
     });
     let inputs = model.inputs.iter().map(|i| {
         let (name, description) = (&i.name, &i.description);
-        let direction = variant(&format!("{:?}", i.direction));
-        quote! { InputInfo { name: #name, description: #description, direction: Direction::#direction } }
+        let kind = variant(&format!("{:?}", i.kind));
+        quote! { InputInfo { name: #name, description: #description, kind: TrackInput::#kind } }
     });
     let outputs = model.outputs.iter().map(|o| {
         let (name, description) = (&o.name, &o.description);

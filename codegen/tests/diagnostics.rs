@@ -217,3 +217,36 @@ fn a_byte_order_mark_is_not_an_error() {
     let report = error_of(&format!("\u{feff}{BASE}spring 1/2*kk*z^2\n"));
     assert_points_at(&report, 7, 12, "spring 1/2*kk*z^2", "unknown name `kk`");
 }
+
+#[test]
+fn input_kinds_and_rails() {
+    let with = |line: &str| error_of(&format!("{BASE}{line}\nspring 1/2*k*(z - u)^2\n"));
+    let report = with("input u sideways at 0 \"u\"");
+    assert_points_at(
+        &report,
+        7,
+        9,
+        "input u sideways at 0 \"u\"",
+        "unknown input kind `sideways`",
+    );
+    assert!(
+        report.contains("vertical, lateral, cross_level, gauge"),
+        "{report}"
+    );
+    let report = with("input u vertical middle at 0 \"u\"");
+    assert_points_at(
+        &report,
+        7,
+        18,
+        "input u vertical middle at 0 \"u\"",
+        "unknown rail `middle`",
+    );
+    let report = with("input u cross_level left at 0 \"u\"");
+    assert_points_at(
+        &report,
+        7,
+        21,
+        "input u cross_level left at 0 \"u\"",
+        "a cross_level input has no rail",
+    );
+}

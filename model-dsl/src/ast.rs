@@ -120,10 +120,11 @@ pub enum Item {
         body: Name,
         description: Text,
     },
-    /// `input NAME DIRECTION at EXPR "description"`
+    /// `input NAME KIND [RAIL] at EXPR "description"`
     Input {
         name: Name,
-        direction: Word,
+        kind: Word,
+        rail: Option<Word>,
         position: Expr,
         description: Text,
     },

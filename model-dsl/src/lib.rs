@@ -25,7 +25,7 @@ pub use ast::EnergyKind;
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use model::*;
 pub use span::Span;
-pub use vocabulary::{Axis, Direction, Interval, MatrixKind, Motion};
+pub use vocabulary::{Axis, Component, Direction, Interval, MatrixKind, Motion, TrackInput};
 
 /// Parses and resolves one model file; `file` is the name used in diagnostics.
 pub fn parse_model(file: &str, source: &str) -> Result<Model, Diagnostics> {

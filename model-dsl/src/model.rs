@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use crate::ast::EnergyKind;
 use crate::span::Span;
-use crate::vocabulary::{Direction, Interval, Motion};
+use crate::vocabulary::{Direction, Interval, Motion, TrackInput};
 
 /// A model with all names resolved.
 #[derive(Clone, Debug, PartialEq)]
@@ -98,7 +98,8 @@ pub struct Coord {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Input {
     pub name: String,
-    pub direction: Direction,
+    /// A rail's displacement or a track component.
+    pub kind: TrackInput,
     /// Longitudinal position along the vehicle (m, forward positive): an expression of parameters.
     pub position: Expr,
     pub description: String,

@@ -311,13 +311,20 @@ impl Parser<'_> {
             "input" => {
                 self.bump();
                 let name = self.name("an input name")?;
-                let direction = self.word("`vertical` or `lateral`")?;
+                let kind = self.word("`vertical`, `lateral`, `cross_level` or `gauge`")?;
+                // An optional rail word between the kind and `at`.
+                let rail = if self.at_keyword("at") {
+                    None
+                } else {
+                    Some(self.word("`left`, `right` or `at`")?)
+                };
                 self.expect_keyword("at")?;
                 let position = self.expr()?;
                 let description = self.text("a description string")?;
                 Ok(Item::Input {
                     name,
-                    direction,
+                    kind,
+                    rail,
                     position,
                     description,
                 })

@@ -13,7 +13,7 @@ use crate::lexer::NamePart;
 use crate::model::*;
 use crate::span::Span;
 use crate::units;
-use crate::vocabulary::{Direction, Interval, Motion};
+use crate::vocabulary::{Direction, Interval, Motion, TrackInput};
 
 /// Most iterations one loop or sum may make; guards against `1..=1000000000` typos.
 const MAX_ITERATIONS: i64 = 10_000;
@@ -475,12 +475,13 @@ impl Resolver {
             } => self.coord(name, motion, body, description),
             Item::Input {
                 name,
-                direction,
+                kind,
+                rail,
                 position,
                 description,
             } => {
                 let Some(n) = self.name(name) else { return };
-                let direction = self.direction(direction);
+                let kind = self.track_input(kind, rail.as_ref());
                 let ctx = Context {
                     params_only: true,
                     ..Context::plain()
@@ -488,7 +489,7 @@ impl Resolver {
                 let position = self
                     .expr(position, ctx)
                     .and_then(|e| self.bounded(e, position.span, false));
-                let (Some(direction), Some(position)) = (direction, position) else {
+                let (Some(kind), Some(position)) = (kind, position) else {
                     return;
                 };
                 let index = self.model.inputs.len();
@@ -496,7 +497,7 @@ impl Resolver {
                     let description = self.text(description);
                     self.model.inputs.push(Input {
                         name: n,
-                        direction,
+                        kind,
                         position,
                         description,
                         span: name.span,
@@ -680,6 +681,45 @@ impl Resolver {
                 span: name.span,
             });
         }
+    }
+
+    /// The kind of an input from its kind word and optional rail word; only `vertical` and
+    /// `lateral` sit under one rail, since the cross-level and the gauge are differences of both.
+    fn track_input(&mut self, kind: &ast::Word, rail: Option<&ast::Word>) -> Option<TrackInput> {
+        let kinds = ["vertical", "lateral", "cross_level", "gauge"];
+        if !kinds.contains(&kind.text.as_str()) {
+            self.error(
+                kind.span,
+                format!("unknown input kind `{}`", kind.text),
+                format!("expected one of {}", kinds.join(", ")),
+            );
+            return None;
+        }
+        if let Some(rail) = rail
+            && !["left", "right"].contains(&rail.text.as_str())
+        {
+            self.error(
+                rail.span,
+                format!("unknown rail `{}`", rail.text),
+                "expected `left`, `right` or `at`".to_string(),
+            );
+            return None;
+        }
+        let found = TrackInput::from_words(&kind.text, rail.map(|r| r.text.as_str()));
+        if found.is_none()
+            && let Some(rail) = rail
+        {
+            self.error(
+                rail.span,
+                format!("a {} input has no rail", kind.text),
+                format!(
+                    "the {} is a difference between the rails; write `{} at ...`",
+                    kind.text.replace('_', "-"),
+                    kind.text
+                ),
+            );
+        }
+        found
     }
 
     fn direction(&mut self, word: &ast::Word) -> Option<Direction> {

@@ -1,6 +1,7 @@
 //! The words that the model language, the generator and the runtime share: the direction of an
-//! input or output, the motion a coordinate describes, the kinds of matrix that Lagrange's
-//! equation yields, and the admissible interval of a parameter. They are defined here once; the
+//! input or output, the track components and what an input is of them, the motion a coordinate
+//! describes, the kinds of matrix that Lagrange's equation yields, and the admissible interval of
+//! a parameter. They are defined here once; the
 //! runtime re-exports them and generated code names them through the runtime.
 
 use std::fmt;
@@ -41,6 +42,154 @@ impl Direction {
 impl fmt::Display for Direction {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.word())
+    }
+}
+
+/// One of the four components of track geometry, defined from the two rails' displacements: the
+/// vertical profile z_v = (z_L + z_R)/2, the cross-level z_c = z_L − z_R (a height difference),
+/// the alignment y_a = (y_L + y_R)/2 and the gauge variation y_g = y_L − y_R (L the left rail, at
+/// +y). Each has its own spectrum, and they are taken as uncorrelated with each other.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Component {
+    Vertical,
+    Alignment,
+    CrossLevel,
+    Gauge,
+}
+
+impl Component {
+    /// Every component, in the order realisations draw their phases: the vertical profile and
+    /// the alignment first, the two components of earlier releases, so that a seed keeps naming
+    /// the same profiles.
+    pub const ALL: [Component; 4] = [
+        Component::Vertical,
+        Component::Alignment,
+        Component::CrossLevel,
+        Component::Gauge,
+    ];
+
+    /// The word used on the command line, in tables and in JSON.
+    pub fn word(self) -> &'static str {
+        match self {
+            Component::Vertical => "vertical",
+            Component::Alignment => "alignment",
+            Component::CrossLevel => "cross-level",
+            Component::Gauge => "gauge",
+        }
+    }
+
+    /// The component a command line's word names.
+    pub fn from_word(word: &str) -> Option<Component> {
+        Component::ALL.into_iter().find(|c| c.word() == word)
+    }
+
+    /// The direction in which the component displaces the rails.
+    pub fn direction(self) -> Direction {
+        match self {
+            Component::Vertical | Component::CrossLevel => Direction::Vertical,
+            Component::Alignment | Component::Gauge => Direction::Lateral,
+        }
+    }
+
+    /// A phrase for printed lines: "vertical profile", "cross-level", ...
+    pub fn phrase(self) -> &'static str {
+        match self {
+            Component::Vertical => "vertical profile",
+            Component::Alignment => "alignment",
+            Component::CrossLevel => "cross-level",
+            Component::Gauge => "gauge",
+        }
+    }
+}
+
+impl fmt::Display for Component {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.word())
+    }
+}
+
+/// What a prescribed track input of a model is: the displacement of one rail, or one track
+/// component (the vertical profile and the alignment are what both rails share).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum TrackInput {
+    /// The vertical profile z_v, the same under both rails.
+    Vertical,
+    /// The height of the left rail, z_L = z_v + z_c/2.
+    VerticalLeft,
+    /// The height of the right rail, z_R = z_v − z_c/2.
+    VerticalRight,
+    /// The cross-level z_c = z_L − z_R, m.
+    CrossLevel,
+    /// The alignment y_a, the same under both rails.
+    Lateral,
+    /// The lateral position of the left rail, y_L = y_a + y_g/2.
+    LateralLeft,
+    /// The lateral position of the right rail, y_R = y_a − y_g/2.
+    LateralRight,
+    /// The gauge variation y_g = y_L − y_R, m.
+    Gauge,
+}
+
+impl TrackInput {
+    /// Every kind of input.
+    pub const ALL: [TrackInput; 8] = [
+        TrackInput::Vertical,
+        TrackInput::VerticalLeft,
+        TrackInput::VerticalRight,
+        TrackInput::CrossLevel,
+        TrackInput::Lateral,
+        TrackInput::LateralLeft,
+        TrackInput::LateralRight,
+        TrackInput::Gauge,
+    ];
+
+    /// The input as a sum of track components: u = Σ w_c·z_c, as (component, w_c).
+    pub fn components(self) -> &'static [(Component, f64)] {
+        use Component::{Alignment, CrossLevel, Gauge, Vertical};
+        match self {
+            TrackInput::Vertical => &[(Vertical, 1.0)],
+            TrackInput::VerticalLeft => &[(Vertical, 1.0), (CrossLevel, 0.5)],
+            TrackInput::VerticalRight => &[(Vertical, 1.0), (CrossLevel, -0.5)],
+            TrackInput::CrossLevel => &[(CrossLevel, 1.0)],
+            TrackInput::Lateral => &[(Alignment, 1.0)],
+            TrackInput::LateralLeft => &[(Alignment, 1.0), (Gauge, 0.5)],
+            TrackInput::LateralRight => &[(Alignment, 1.0), (Gauge, -0.5)],
+            TrackInput::Gauge => &[(Gauge, 1.0)],
+        }
+    }
+
+    /// The direction in which the input displaces the wheels.
+    pub fn direction(self) -> Direction {
+        self.components()[0].0.direction()
+    }
+
+    /// The words of a model file's `input` line: `vertical`, `vertical left`, `cross_level`, ...
+    pub fn words(self) -> &'static str {
+        match self {
+            TrackInput::Vertical => "vertical",
+            TrackInput::VerticalLeft => "vertical left",
+            TrackInput::VerticalRight => "vertical right",
+            TrackInput::CrossLevel => "cross_level",
+            TrackInput::Lateral => "lateral",
+            TrackInput::LateralLeft => "lateral left",
+            TrackInput::LateralRight => "lateral right",
+            TrackInput::Gauge => "gauge",
+        }
+    }
+
+    /// The input a model file's kind word and optional rail word (`left`, `right`) name.
+    pub fn from_words(kind: &str, rail: Option<&str>) -> Option<TrackInput> {
+        let words = match rail {
+            Some(rail) => format!("{kind} {rail}"),
+            None => kind.to_string(),
+        };
+        TrackInput::ALL.into_iter().find(|t| t.words() == words)
+    }
+}
+
+impl fmt::Display for TrackInput {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.words())
     }
 }
 
@@ -260,6 +409,46 @@ mod tests {
         assert_eq!(Motion::Vertical.mode_word(), "bounce");
         assert_eq!(Motion::Yaw.mode_word(), "yaw");
         assert_eq!(Direction::from_word("sideways"), None);
+        for c in Component::ALL {
+            assert_eq!(Component::from_word(c.word()), Some(c));
+        }
+        for t in TrackInput::ALL {
+            let (kind, rail) = match t.words().split_once(' ') {
+                Some((kind, rail)) => (kind, Some(rail)),
+                None => (t.words(), None),
+            };
+            assert_eq!(TrackInput::from_words(kind, rail), Some(t));
+        }
+        assert_eq!(TrackInput::from_words("gauge", Some("left")), None);
+    }
+
+    #[test]
+    fn a_rail_is_its_mean_and_half_its_difference() {
+        // z_L + z_R = 2·z_v and z_L − z_R = z_c, from the weights.
+        let weight = |t: TrackInput, c: Component| {
+            t.components()
+                .iter()
+                .find(|(k, _)| *k == c)
+                .map_or(0.0, |(_, w)| *w)
+        };
+        for (left, right, mean, difference) in [
+            (
+                TrackInput::VerticalLeft,
+                TrackInput::VerticalRight,
+                Component::Vertical,
+                Component::CrossLevel,
+            ),
+            (
+                TrackInput::LateralLeft,
+                TrackInput::LateralRight,
+                Component::Alignment,
+                Component::Gauge,
+            ),
+        ] {
+            assert_eq!(weight(left, mean) + weight(right, mean), 2.0);
+            assert_eq!(weight(left, difference) - weight(right, difference), 1.0);
+            assert_eq!(left.direction(), mean.direction());
+        }
     }
 
     #[test]

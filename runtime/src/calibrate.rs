@@ -9,8 +9,9 @@ use std::f64::consts::PI;
 use num_complex::Complex64;
 
 use crate::Model;
+use crate::response::InputGeometry;
 use crate::response::{FrequencyResponse, IfUnstable, Method, ResponseError};
-use crate::spectra::TrackSpectrum;
+use crate::spectra::Track;
 
 /// Why a comparison or a fit could not be made.
 #[derive(Debug, thiserror::Error)]
@@ -55,14 +56,15 @@ pub enum CalibrationError {
 pub fn predicted_psd(
     model: &Model,
     speed: f64,
-    track: &TrackSpectrum,
+    track: &Track,
     outputs: &[usize],
     frequencies: &[f64],
 ) -> Result<Vec<Vec<f64>>, CalibrationError> {
     let info = model.info();
     let matrices = model.matrices();
     let temporal = track.at_speed(speed)?;
-    let psd = FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail)
+    let geometry = InputGeometry::of(info, &matrices, speed, track).map_err(|e| e.named(info))?;
+    let psd = FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail)
         .map_err(|e| e.named(info))?
         .sweep(frequencies)
         .map_err(|e| e.named(info))?
@@ -156,7 +158,7 @@ impl WelchWindow {
 pub fn predicted_welch_psd(
     model: &Model,
     speed: f64,
-    track: &TrackSpectrum,
+    track: &Track,
     outputs: &[usize],
     frequencies: &[f64],
     window: &WelchWindow,
@@ -225,7 +227,7 @@ pub struct FitSpec {
     pub window: WelchWindow,
     /// The running speed, m/s (for a model without a running-speed parameter), and the track.
     pub speed: f64,
-    pub track: TrackSpectrum,
+    pub track: Track,
 }
 
 /// One fitted parameter.

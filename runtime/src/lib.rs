@@ -19,9 +19,9 @@ pub mod spectra;
 mod testing;
 
 pub use model::{
-    Axis, CoordinateInfo, Declarations, Definition, Derivatives, Direction, GroupInfo, InputInfo,
-    Interval, Matrices, MatrixError, MatrixKind, Model, ModelInfo, Motion, OutputInfo,
-    ParameterData, ParameterError, ParameterInfo, PlaceInfo, ReportInfo, SymbolicEntry,
+    Axis, Component, CoordinateInfo, Declarations, Definition, Derivatives, Direction, GroupInfo,
+    InputInfo, Interval, Matrices, MatrixError, MatrixKind, Model, ModelInfo, Motion, OutputInfo,
+    ParameterData, ParameterError, ParameterInfo, PlaceInfo, ReportInfo, SymbolicEntry, TrackInput,
 };
 /// Re-exported so generated model code needs no dependency of its own.
 pub use nalgebra;

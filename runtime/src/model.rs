@@ -7,7 +7,9 @@
 
 use nalgebra::{DMatrix, DVector};
 
-pub use model_dsl::vocabulary::{Axis, Direction, Interval, MatrixKind, Motion};
+pub use model_dsl::vocabulary::{
+    Axis, Component, Direction, Interval, MatrixKind, Motion, TrackInput,
+};
 
 /// A generalised coordinate: one row and column of M, C and K.
 #[derive(Clone, Debug, PartialEq)]
@@ -24,7 +26,8 @@ pub struct CoordinateInfo {
 pub struct InputInfo {
     pub name: &'static str,
     pub description: &'static str,
-    pub direction: Direction,
+    /// A rail's displacement or a track component.
+    pub kind: TrackInput,
 }
 
 /// An output: a linear combination of coordinates whose acceleration is judged.
@@ -650,7 +653,7 @@ pub(crate) mod tests {
             inputs: &[InputInfo {
                 name: "u",
                 description: "base",
-                direction: Direction::Vertical,
+                kind: TrackInput::Vertical,
             }],
             outputs: &[OutputInfo {
                 name: "mass",

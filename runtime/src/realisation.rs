@@ -1,15 +1,16 @@
-//! Track realisations for the time domain: seeded random profiles of the vertical profile and
-//! the alignment whose spectrum is a [`TemporalSpectrum`], as each input of a model sees them
-//! in time (ride-analysis §7).
+//! Track realisations for the time domain: seeded random profiles of the track components
+//! (vertical profile, alignment, cross-level, gauge) whose spectra are a [`TemporalSpectrum`],
+//! as each input of a model sees them in time (ride-analysis §7).
 //!
 //! Harmonic superposition on the frequency grid of the record: over a record of N samples at
-//! `rate` Hz (period P = N/rate), component j at f_j = j/P with fmin ≤ f_j ≤ fmax has the
-//! amplitude A_j = √(2·S_t(f_j)·Δf), Δf = 1/P, and a phase φ_j uniform on [0, 2π) drawn from
-//! the seed, one set of phases per track component (vertical, lateral). Input k of direction d,
-//! delayed by τ_k behind the foremost input of d, sees
+//! `rate` Hz (period P = N/rate), harmonic j at f_j = j/P with fmin ≤ f_j ≤ fmax has the
+//! amplitude A_ej = √(2·S_c(e)(f_j)·Δf), Δf = 1/P, and a phase φ_ej uniform on [0, 2π) drawn
+//! from the seed, one set of phases per excitation e of the model's [`InputGeometry`] (one per
+//! component, or with independent axles per component and axle). Input k, the sum of its
+//! components with weights w_ke and delayed by τ_k, sees
 //!
 //! ```text
-//! u_k(t) = Σ_j A_j·cos(2π·f_j·(t − τ_k) + φ_j),  u̇_k(t) = −Σ_j 2π·f_j·A_j·sin(…),
+//! u_k(t) = Σ_e w_ke·Σ_j A_ej·cos(2π·f_j·(t − τ_k) + φ_ej),  u̇_k(t) its exact derivative,
 //! ```
 //!
 //! evaluated for all samples at once by one inverse real FFT per input ([`Harmonics::inputs`]),
@@ -24,7 +25,7 @@ use std::f64::consts::PI;
 use num_complex::Complex64;
 use realfft::RealFftPlanner;
 
-use crate::Direction;
+use crate::model::Component;
 use crate::response::InputGeometry;
 use crate::spectra::TemporalSpectrum;
 
@@ -63,8 +64,8 @@ pub struct TrackInputs {
     pub velocity: Vec<Vec<f64>>,
 }
 
-/// One realisation of a track as its harmonic components: each track component d is
-/// z_d(t) = Σ_j 2·Re(Z_dj·e^{2πi·f_j·t}), f_j = bins(j)·rate/samples, so Z_dj = A_j/2·e^{iφ_j}.
+/// One realisation of a track as its harmonics: the profile of each excitation e is
+/// z_e(t) = Σ_j 2·Re(Z_ej·e^{2πi·f_j·t}), f_j = bins(j)·rate/samples, so Z_ej = A_ej/2·e^{iφ_ej}.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Harmonics {
     /// The record the realisation is made for: `samples` samples at `rate` Hz, one period.
@@ -73,20 +74,32 @@ pub struct Harmonics {
     /// The grid index j of each component: f_j = j·rate/samples, below the Nyquist frequency.
     pub bins: Vec<usize>,
     pub frequencies: Vec<f64>,
-    /// Z_dj of each direction, in the order of `bins`.
-    pub amplitudes: Vec<(Direction, Vec<Complex64>)>,
+    /// The component of each excitation of the geometry the realisation was made for, and its
+    /// Z_ej in the order of `bins`.
+    pub amplitudes: Vec<(Component, Vec<Complex64>)>,
 }
 
 impl Harmonics {
-    /// The complex amplitudes of direction `d`.
-    pub fn of(&self, d: Direction) -> &[Complex64] {
-        self.amplitudes
-            .iter()
-            .find(|(direction, _)| *direction == d)
-            .map_or(&[], |(_, z)| z)
+    /// The spectrum U_kj = Σ_e w_ke·Z_ej·e^{−iω_j·τ_k} of input k of `geometry` (the one the
+    /// realisation was made for) at each harmonic.
+    pub fn input_spectrum(&self, geometry: &InputGeometry, input: usize) -> Vec<Complex64> {
+        let mut u = vec![Complex64::default(); self.frequencies.len()];
+        for (excitation, (_, z)) in geometry.excitations().iter().zip(&self.amplitudes) {
+            for &(k, w) in &excitation.inputs {
+                if k == input {
+                    for (u, z) in u.iter_mut().zip(z) {
+                        *u += w * z;
+                    }
+                }
+            }
+        }
+        for (u, &f) in u.iter_mut().zip(&self.frequencies) {
+            *u *= geometry.phase(input, f);
+        }
+        u
     }
 
-    /// What each input of a model (`geometry`: each input's direction and delay) sees,
+    /// What each input of a model (`geometry`, the one the realisation was made for) sees,
     /// sampled `steps` times per sample of the record (at least once): one inverse real FFT
     /// per input and per rate, so the delays between axles are exact and u̇ the exact
     /// derivative.
@@ -109,16 +122,11 @@ impl Harmonics {
         };
         let mut displacement = Vec::new();
         let mut velocity = Vec::new();
-        for (k, &direction) in geometry.directions().iter().enumerate() {
-            let z = self.of(direction);
-            let tau = geometry.delays()[k];
+        for k in 0..geometry.kinds().len() {
             // The inverse FFT sums X_j·e^{2πijn/N} over both halves of the spectrum, so
             // X_j = Z_j·e^{−2πi·f_j·τ} gives Σ A_j·cos(2π·f_j·(t − τ) + φ_j).
-            let coefficient = |slot: usize| {
-                let frequency = self.frequencies[slot];
-                z.get(slot).copied().unwrap_or_default()
-                    * Complex64::from_polar(1.0, -2.0 * PI * frequency * tau)
-            };
+            let u = self.input_spectrum(geometry, k);
+            let coefficient = |slot: usize| u[slot];
             displacement.push(transform(&coefficient));
             let derivative = |slot: usize| {
                 coefficient(slot) * Complex64::new(0.0, 2.0 * PI * self.frequencies[slot])
@@ -152,10 +160,15 @@ impl SplitMix64 {
     }
 }
 
-/// One realisation of `track` between `fmin` and `fmax` Hz for a record of `samples` samples
-/// at `rate` Hz, drawn from `seed`.
+/// One realisation of `track` for the excitations of `geometry`, between `fmin` and `fmax` Hz
+/// for a record of `samples` samples at `rate` Hz, drawn from `seed`.
+///
+/// The phases are drawn place by place (see [`crate::response::Excitation::place`]) and, at
+/// each, for every component in the order of [`Component::ALL`] whether it enters or not, so
+/// that the vertical profile and the alignment of a seed stay those of earlier releases.
 pub fn track_harmonics(
     track: &TemporalSpectrum,
+    geometry: &InputGeometry,
     fmin: f64,
     fmax: f64,
     rate: f64,
@@ -180,21 +193,32 @@ pub fn track_harmonics(
     }
     let frequencies: Vec<f64> = bins.iter().map(|&j| j as f64 * step).collect();
     let mut random = SplitMix64(seed);
-    let mut amplitudes = Vec::new();
-    for direction in Direction::ALL {
-        let mut z = Vec::with_capacity(bins.len());
-        for &frequency in &frequencies {
-            let value = track.psd(direction, frequency);
-            if !value.is_finite() || value < 0.0 {
-                return Err(RealisationError::NotFinite { frequency, value });
+    let excitations = geometry.excitations();
+    let mut amplitudes = vec![(Component::Vertical, Vec::new()); excitations.len()];
+    let places = excitations.iter().map(|e| e.place + 1).max().unwrap_or(0);
+    for place in 0..places {
+        for component in Component::ALL {
+            let phases: Vec<f64> = frequencies
+                .iter()
+                .map(|_| 2.0 * PI * random.uniform())
+                .collect();
+            let Some(e) = excitations
+                .iter()
+                .position(|e| e.place == place && e.component == component)
+            else {
+                continue;
+            };
+            let mut z = Vec::with_capacity(bins.len());
+            for (&frequency, &phase) in frequencies.iter().zip(&phases) {
+                let value = track.psd(component, frequency);
+                if !value.is_finite() || value < 0.0 {
+                    return Err(RealisationError::NotFinite { frequency, value });
+                }
+                let amplitude = (2.0 * value * step).sqrt();
+                z.push(Complex64::from_polar(0.5 * amplitude, phase));
             }
-            let amplitude = (2.0 * value * step).sqrt();
-            z.push(Complex64::from_polar(
-                0.5 * amplitude,
-                2.0 * PI * random.uniform(),
-            ));
+            amplitudes[e] = (component, z);
         }
-        amplitudes.push((direction, z));
     }
     Ok(Harmonics {
         rate,
@@ -217,31 +241,38 @@ pub fn track_inputs(
     samples: usize,
     seed: u64,
 ) -> Result<TrackInputs, RealisationError> {
-    Ok(track_harmonics(track, fmin, fmax, rate, samples, seed)?.inputs(geometry, 1))
+    Ok(track_harmonics(track, geometry, fmin, fmax, rate, samples, seed)?.inputs(geometry, 1))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::TrackInput;
     use crate::signal::welch;
-    use crate::spectra::TrackSpectrum;
+    use crate::spectra::{AxleCoherence, ComponentSet, Track, TrackSpectrum};
 
     const RATE: f64 = 200.0;
 
+    fn fra4() -> Track {
+        Track::from("fra:4".parse::<TrackSpectrum>().unwrap())
+    }
+
     fn setup() -> (InputGeometry, TemporalSpectrum) {
         // Two vertical inputs 2.5 m apart and one lateral, at 20 m/s.
+        let track = fra4();
         let geometry = InputGeometry::new(
-            &[Direction::Vertical, Direction::Vertical, Direction::Lateral],
+            &[
+                TrackInput::Vertical,
+                TrackInput::Vertical,
+                TrackInput::Lateral,
+            ],
             &[1.25, -1.25, 0.0],
             20.0,
+            track.components(),
+            track.coherence(),
         )
         .unwrap();
-        let track = "fra:4"
-            .parse::<TrackSpectrum>()
-            .unwrap()
-            .at_speed(20.0)
-            .unwrap();
-        (geometry, track)
+        (geometry, track.at_speed(20.0).unwrap())
     }
 
     #[test]
@@ -253,7 +284,7 @@ mod tests {
         let integral: f64 = (1..=samples / 2)
             .map(|j| j as f64 * step)
             .filter(|f| (0.5..=40.0).contains(f))
-            .map(|f| track.psd(Direction::Vertical, f) * step)
+            .map(|f| track.psd(Component::Vertical, f) * step)
             .sum();
         let mean_square =
             inputs.displacement[0].iter().map(|u| u * u).sum::<f64>() / samples as f64;
@@ -296,7 +327,7 @@ mod tests {
         let (geometry, track) = setup();
         let samples = 120_000;
         let inputs = track_inputs(&geometry, &track, 0.5, 40.0, RATE, samples, 11).unwrap();
-        for (k, direction) in [(0, Direction::Vertical), (2, Direction::Lateral)] {
+        for (k, component) in [(0, Component::Vertical), (2, Component::Alignment)] {
             // Segments of 40 s, so that the Hann window's leakage from the steeper spectrum
             // below an octave stays small (3 % in 1–2 Hz; 10 % with 10-s segments).
             let (f, psd) = welch(&inputs.displacement[k], RATE, 8000).unwrap();
@@ -315,15 +346,70 @@ mod tests {
                 let exact: f64 = (0..1000)
                     .map(|i| {
                         let x = low + (high - low) * (i as f64 + 0.5) / 1000.0;
-                        track.psd(direction, x) * (high - low) / 1000.0
+                        track.psd(component, x) * (high - low) / 1000.0
                     })
                     .sum();
                 assert!(
                     (estimate / exact - 1.0).abs() < 0.05,
-                    "{direction} {low}–{high} Hz: {estimate} vs {exact}"
+                    "{component} {low}–{high} Hz: {estimate} vs {exact}"
                 );
             }
         }
+    }
+
+    #[test]
+    fn two_rails_are_their_mean_and_their_difference() {
+        // The rails of one axle: their mean is the vertical profile that a `vertical` input of
+        // the same seed sees (so adding the cross-level keeps a seed's profile), and their
+        // difference has the cross-level's mean square.
+        let track = fra4();
+        let rails = [TrackInput::VerticalLeft, TrackInput::VerticalRight];
+        let geometry = |kinds: &[TrackInput], components| {
+            InputGeometry::new(
+                kinds,
+                &[0.0; 2][..kinds.len()],
+                20.0,
+                components,
+                track.coherence(),
+            )
+            .unwrap()
+        };
+        let temporal = track.at_speed(20.0).unwrap();
+        let samples = 40_000;
+        let two = geometry(&rails, track.components());
+        let u = track_inputs(&two, &temporal, 0.5, 40.0, RATE, samples, 3).unwrap();
+        let profile = ComponentSet::of([Component::Vertical, Component::Alignment]);
+        let one = geometry(&[TrackInput::Vertical], profile);
+        let only_profile = Track::new(track.spectrum(), Some(profile), AxleCoherence::Full)
+            .unwrap()
+            .at_speed(20.0)
+            .unwrap();
+        let v = track_inputs(&one, &only_profile, 0.5, 40.0, RATE, samples, 3).unwrap();
+        let step = RATE / samples as f64;
+        let integral = |component| -> f64 {
+            (1..samples / 2)
+                .map(|j| j as f64 * step)
+                .filter(|f| (0.5..=40.0).contains(f))
+                .map(|f| temporal.psd(component, f) * step)
+                .sum()
+        };
+        let (left, right) = (&u.displacement[0], &u.displacement[1]);
+        let scale = integral(Component::Vertical).sqrt();
+        for n in 0..samples {
+            let mean = 0.5 * (left[n] + right[n]);
+            assert!((mean - v.displacement[0][n]).abs() < 1e-12 * scale, "{n}");
+        }
+        let difference: f64 = left
+            .iter()
+            .zip(right)
+            .map(|(l, r)| (l - r).powi(2))
+            .sum::<f64>()
+            / samples as f64;
+        let cross_level = integral(Component::CrossLevel);
+        assert!(
+            (difference / cross_level - 1.0).abs() < 1e-10,
+            "{difference} vs {cross_level}"
+        );
     }
 
     #[test]

@@ -2,11 +2,15 @@
 //! modal superposition or by a solve per frequency, sharing one input geometry. Every
 //! analysis that needs a steady-state spectrum (ride, sensitivity) goes through [`sweep`].
 //!
-//! All inputs of one direction see one track profile, each delayed by its position: input k at
-//! x_k sees at time t what the foremost input of its direction saw at t − τ_k,
-//! τ_k = (x_lead − x_k)/V. So the output displacement PSD is
-//! S_o(f) = Σ_d S_d(f)·|y_od(f)|², with y_od the output's complex response to a unit profile of
-//! direction d: y_d = Co·D⁻¹·F_d, D = K − ω²M + iωC, F_d = Σ_{k∈d} (Ku_k + iωCu_k)·e^{−iωτ_k}.
+//! The track drives the inputs through independent random profiles, the excitations e: one per
+//! track component c(e) (vertical profile, alignment, cross-level, gauge) that enters, or with
+//! independent axles one per component and input position. Input k is the sum Σ_c w_kc·z_c of
+//! the components (a rail's height is z_v ± z_c/2, see [`TrackInput`]) and, with full coherence,
+//! sees at time t what the foremost input saw at t − τ_k, τ_k = (x_lead − x_k)/V (in phase and
+//! independent: τ_k = 0). So the output displacement PSD is
+//! S_o(f) = Σ_e S_c(e)(f)·|y_oe(f)|², with y_oe the output's complex response to a unit profile
+//! of excitation e: y_e = Co·D⁻¹·F_e, D = K − ω²M + iωC,
+//! F_e = Σ_{k∈e} w_kc·(Ku_k + iωCu_k)·e^{−iωτ_k}.
 //!
 //! Coordinates that no entry of M, C or K couples (a symmetric vehicle's vertical and lateral
 //! motions) form separate subsystems, solved separately and added: exact, and cheaper. A
@@ -23,9 +27,9 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
 use crate::linalg::{self, ComplexLu};
-use crate::model::{Direction, Matrices, MatrixError, ModelInfo};
+use crate::model::{Component, Matrices, MatrixError, ModelInfo, TrackInput};
 use crate::modes::{self, Mode, ModeError, Stability};
-use crate::spectra::TemporalSpectrum;
+use crate::spectra::{AxleCoherence, ComponentSet, TemporalSpectrum, Track};
 
 /// A modal basis is refused when the 1-norm condition number ‖Φ‖₁·‖Φ⁻¹‖₁ of its eigenvectors
 /// exceeds this, because the modal result would lose about log₁₀ of it in significant digits (a
@@ -55,10 +59,10 @@ pub enum ResponseError {
     /// The first-order eigen-decomposition failed.
     #[error("eigen-decomposition of the first-order system: {0}")]
     Eigen(#[from] ModeError),
-    /// The model's inputs, their directions and their positions do not have the same count.
-    #[error("{directions} input directions, {positions} input positions and {inputs} inputs")]
+    /// The model's inputs, their kinds and their positions do not have the same count.
+    #[error("{kinds} input kinds, {positions} input positions and {inputs} inputs")]
     InputCount {
-        directions: usize,
+        kinds: usize,
         positions: usize,
         inputs: usize,
     },
@@ -79,9 +83,9 @@ pub enum ResponseError {
         name: String,
     },
     /// A track PSD value is negative or not finite.
-    #[error("the {direction} track PSD at {frequency} Hz is {value}, not a non-negative number")]
+    #[error("the {component} track PSD at {frequency} Hz is {value}, not a non-negative number")]
     BadPsd {
-        direction: Direction,
+        component: Component,
         frequency: f64,
         value: f64,
     },
@@ -110,31 +114,48 @@ fn check_model(matrices: &Matrices) -> Result<usize, ResponseError> {
     Ok(outputs)
 }
 
-/// Where the inputs are and when they see the track: each input's direction and delay
-/// τ_k = (x_lead − x_k)/V, x_lead the foremost position among the inputs of its direction.
+/// One independent random profile that drives the model: a track component, and the inputs
+/// it reaches with each one's weight w_kc (u_k = Σ_c w_kc·z_c).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Excitation {
+    pub component: Component,
+    /// The set of inputs that share the profile: 0 for all of them, or with independent axles
+    /// the rank of their position, foremost first.
+    pub place: usize,
+    /// (input k, w_kc), in input order.
+    pub inputs: Vec<(usize, f64)>,
+}
+
+/// Where the inputs are and when they see the track: each input's kind and delay τ_k, and the
+/// excitations that drive them. With full coherence τ_k = (x_lead − x_k)/V, x_lead the foremost
+/// input position; in phase and with independent axles τ_k = 0.
 #[derive(Clone, Debug, PartialEq)]
 pub struct InputGeometry {
-    directions: Vec<Direction>,
+    kinds: Vec<TrackInput>,
     positions: Vec<f64>,
     speed: f64,
+    coherence: AxleCoherence,
     delays: Vec<f64>,
-    /// For each input, the index of the foremost input of its direction.
-    lead: Vec<usize>,
+    /// The foremost input, whose position the delays count from (full coherence only).
+    lead: Option<usize>,
+    excitations: Vec<Excitation>,
 }
 
 impl InputGeometry {
-    /// The geometry of inputs with the given directions and longitudinal positions x_k (m,
-    /// positive forward) at speed V (m/s).
+    /// The geometry of inputs of the given kinds and longitudinal positions x_k (m, positive
+    /// forward) at speed V (m/s), driven by the track `components` related as `coherence` says.
     pub fn new(
-        directions: &[Direction],
+        kinds: &[TrackInput],
         positions: &[f64],
         speed: f64,
+        components: ComponentSet,
+        coherence: AxleCoherence,
     ) -> Result<InputGeometry, ResponseError> {
-        if directions.len() != positions.len() {
+        if kinds.len() != positions.len() {
             return Err(ResponseError::InputCount {
-                directions: directions.len(),
+                kinds: kinds.len(),
                 positions: positions.len(),
-                inputs: directions.len(),
+                inputs: kinds.len(),
             });
         }
         if !(speed > 0.0 && speed.is_finite()) {
@@ -144,51 +165,97 @@ impl InputGeometry {
         {
             return Err(ResponseError::BadPosition { input, position });
         }
-        let lead: Vec<usize> = directions
-            .iter()
-            .map(|&d| {
-                (0..directions.len())
-                    .filter(|&k| directions[k] == d)
-                    .fold(None, |best: Option<usize>, k| match best {
-                        Some(b) if positions[b] >= positions[k] => Some(b),
-                        _ => Some(k),
-                    })
-                    .unwrap_or(0)
+        let lead = (coherence == AxleCoherence::Full)
+            .then(|| {
+                (0..positions.len()).fold(None, |best: Option<usize>, k| match best {
+                    Some(b) if positions[b] >= positions[k] => Some(b),
+                    _ => Some(k),
+                })
             })
+            .flatten();
+        let delays = (0..kinds.len())
+            .map(|k| lead.map_or(0.0, |lead| (positions[lead] - positions[k]) / speed))
             .collect();
-        let delays = (0..directions.len())
-            .map(|k| (positions[lead[k]] - positions[k]) / speed)
-            .collect();
+        // The sets of inputs that share one profile of a component: all of them, or with
+        // independent axles those at one position (one axle's wheels), foremost first.
+        let sets: Vec<Vec<usize>> = match coherence {
+            AxleCoherence::Full | AxleCoherence::InPhase => vec![(0..kinds.len()).collect()],
+            AxleCoherence::Independent => {
+                let mut places: Vec<f64> = Vec::new();
+                for &x in positions {
+                    if !places.contains(&x) {
+                        places.push(x);
+                    }
+                }
+                places.sort_by(|a, b| b.total_cmp(a));
+                places
+                    .iter()
+                    .map(|&x| (0..kinds.len()).filter(|&k| positions[k] == x).collect())
+                    .collect()
+            }
+        };
+        let mut excitations = Vec::new();
+        for (place, set) in sets.iter().enumerate() {
+            for component in components.iter() {
+                let inputs: Vec<(usize, f64)> = set
+                    .iter()
+                    .filter_map(|&k| {
+                        kinds[k]
+                            .components()
+                            .iter()
+                            .find(|(c, _)| *c == component)
+                            .map(|&(_, w)| (k, w))
+                    })
+                    .collect();
+                if !inputs.is_empty() {
+                    excitations.push(Excitation {
+                        component,
+                        place,
+                        inputs,
+                    });
+                }
+            }
+        }
         Ok(InputGeometry {
-            directions: directions.to_vec(),
+            kinds: kinds.to_vec(),
             positions: positions.to_vec(),
             speed,
+            coherence,
             delays,
             lead,
+            excitations,
         })
     }
 
-    /// The geometry of a model's inputs: directions from `info`, positions from `matrices`.
+    /// The geometry of a model's inputs on `track`: kinds from `info`, positions from
+    /// `matrices`, components and coherence from `track`.
     pub fn of(
         info: &ModelInfo,
         matrices: &Matrices,
         speed: f64,
+        track: &Track,
     ) -> Result<InputGeometry, ResponseError> {
-        let directions: Vec<Direction> = info.inputs.iter().map(|i| i.direction).collect();
+        let kinds: Vec<TrackInput> = info.inputs.iter().map(|i| i.kind).collect();
         let inputs = matrices.ku.ncols();
-        if directions.len() != inputs || matrices.input_positions.len() != inputs {
+        if kinds.len() != inputs || matrices.input_positions.len() != inputs {
             return Err(ResponseError::InputCount {
-                directions: directions.len(),
+                kinds: kinds.len(),
                 positions: matrices.input_positions.len(),
                 inputs,
             });
         }
-        InputGeometry::new(&directions, &matrices.input_positions, speed)
+        InputGeometry::new(
+            &kinds,
+            &matrices.input_positions,
+            speed,
+            track.components(),
+            track.coherence(),
+        )
     }
 
-    /// Each input's direction.
-    pub fn directions(&self) -> &[Direction] {
-        &self.directions
+    /// Each input's kind.
+    pub fn kinds(&self) -> &[TrackInput] {
+        &self.kinds
     }
 
     /// Each input's delay τ_k, s.
@@ -201,18 +268,19 @@ impl InputGeometry {
         self.speed
     }
 
-    /// The directions that have inputs, with the indices of their inputs.
-    pub fn groups(&self) -> Vec<(Direction, Vec<usize>)> {
-        Direction::ALL
-            .into_iter()
-            .map(|d| {
-                let members: Vec<usize> = (0..self.directions.len())
-                    .filter(|&k| self.directions[k] == d)
-                    .collect();
-                (d, members)
-            })
-            .filter(|(_, members)| !members.is_empty())
-            .collect()
+    /// How the axles' inputs are related.
+    pub fn coherence(&self) -> AxleCoherence {
+        self.coherence
+    }
+
+    /// The independent profiles that drive the inputs.
+    pub fn excitations(&self) -> &[Excitation] {
+        &self.excitations
+    }
+
+    /// The component of each excitation.
+    pub fn components(&self) -> Vec<Component> {
+        self.excitations.iter().map(|e| e.component).collect()
     }
 
     /// The phase factor e^{−iωτ_k} of input k at frequency f (Hz).
@@ -221,47 +289,53 @@ impl InputGeometry {
     }
 
     /// ∂τ_k/∂p of every delay for a parameter that moves the inputs by ∂x/∂p (m per unit) and
-    /// changes the speed by ∂V/∂p: ∂τ_k = (∂x_lead − ∂x_k)/V − τ_k·∂V/V.
+    /// changes the speed by ∂V/∂p: ∂τ_k = (∂x_lead − ∂x_k)/V − τ_k·∂V/V (0 without delays).
     pub fn delay_derivatives(
         &self,
         position_derivatives: &[f64],
         speed_derivative: f64,
     ) -> Vec<f64> {
         (0..self.delays.len())
-            .map(|k| {
-                let dx = position_derivatives[self.lead[k]] - position_derivatives[k];
-                dx / self.speed - self.delays[k] * speed_derivative / self.speed
+            .map(|k| match self.lead {
+                Some(lead) => {
+                    let dx = position_derivatives[lead] - position_derivatives[k];
+                    dx / self.speed - self.delays[k] * speed_derivative / self.speed
+                }
+                None => 0.0,
             })
             .collect()
     }
 }
 
-/// The complex responses y_od(f) of every output o to a unit-PSD track profile of each
-/// direction d, at a list of frequencies, so that S_o(f) = Σ_d S_d(f)·|y_od(f)|². The
-/// responses of decoupled subsystems add before the magnitude is taken, since the same profiles
-/// drive them all.
+/// The complex responses y_oe(f) of every output o to a unit-PSD profile of each excitation e
+/// (see [`InputGeometry::excitations`]), at a list of frequencies, so that
+/// S_o(f) = Σ_e S_c(e)(f)·|y_oe(f)|². The responses of decoupled subsystems add before the
+/// magnitude is taken, since the same profiles drive them all.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Responses {
     frequencies: usize,
     outputs: usize,
-    /// Re and Im of y, indexed [(d·outputs + o)·frequencies + i].
+    /// The component of each excitation.
+    components: Vec<Component>,
+    /// Re and Im of y, indexed [(e·outputs + o)·frequencies + i].
     re: Vec<f64>,
     im: Vec<f64>,
 }
 
 impl Responses {
-    fn zeros(frequencies: usize, outputs: usize) -> Responses {
-        let len = Direction::ALL.len() * outputs * frequencies;
+    fn zeros(components: Vec<Component>, frequencies: usize, outputs: usize) -> Responses {
+        let len = components.len() * outputs * frequencies;
         Responses {
             frequencies,
             outputs,
+            components,
             re: vec![0.0; len],
             im: vec![0.0; len],
         }
     }
 
-    fn at(&self, direction: Direction, output: usize, frequency: usize) -> usize {
-        (direction.index() * self.outputs + output) * self.frequencies + frequency
+    fn at(&self, excitation: usize, output: usize, frequency: usize) -> usize {
+        (excitation * self.outputs + output) * self.frequencies + frequency
     }
 
     fn add(&mut self, other: &Responses) {
@@ -283,9 +357,14 @@ impl Responses {
         self.outputs
     }
 
-    /// y_od at frequency index i.
-    pub fn value(&self, direction: Direction, output: usize, frequency: usize) -> Complex64 {
-        let at = self.at(direction, output, frequency);
+    /// The component of each excitation, in excitation order.
+    pub fn components(&self) -> &[Component] {
+        &self.components
+    }
+
+    /// y_oe of excitation e and output o at frequency index i.
+    pub fn value(&self, excitation: usize, output: usize, frequency: usize) -> Complex64 {
+        let at = self.at(excitation, output, frequency);
         Complex64::new(self.re[at], self.im[at])
     }
 }
@@ -557,7 +636,7 @@ impl Solver {
         };
         let responses = match solve {
             Solve::Nothing => None,
-            Solve::Modal(m) => Some(m.responses(frequencies, outputs)),
+            Solve::Modal(m) => Some(m.responses(geometry, frequencies, outputs)),
             Solve::Hessenberg(h) => Some(h.responses(geometry, frequencies, outputs)?),
             Solve::Direct => Some(direct_responses(
                 &subsystem.matrices,
@@ -567,7 +646,7 @@ impl Solver {
             )?),
         };
         Ok(Part {
-            speed: geometry.speed(),
+            geometry: geometry.clone(),
             modal: matches!(solve, Solve::Modal(_)),
             subsystem: subsystem.clone(),
             least_damped: least_damped.clone(),
@@ -585,41 +664,50 @@ fn check_frequencies(frequencies: &[f64]) -> Result<(), ResponseError> {
 }
 
 impl FrequencyResponse {
-    /// Splits the model (`info`, `matrices`) at speed V (m/s) into subsystems, finds the modes
-    /// of each, checks the model's stability as `if_unstable` says, and prepares each driven
+    /// Splits the model (`info`, `matrices`) with its inputs' `geometry` (speed, track
+    /// components, coherence; see [`InputGeometry::of`]) into subsystems, finds the modes of
+    /// each, checks the model's stability as `if_unstable` says, and prepares each driven
     /// subsystem by `method`.
     pub fn new(
         info: &ModelInfo,
         matrices: &Matrices,
-        speed: f64,
+        geometry: &InputGeometry,
         method: Method,
         if_unstable: IfUnstable,
     ) -> Result<FrequencyResponse, ResponseError> {
-        Self::reusing(info, matrices, speed, method, if_unstable, &[])
+        Self::reusing(info, matrices, geometry, method, if_unstable, &[])
     }
 
-    /// [`FrequencyResponse::new`], taking every subsystem equal (in matrices and speed) to the
-    /// one of a part of `known` from there.
+    /// [`FrequencyResponse::new`], taking every subsystem equal (in matrices and geometry) to
+    /// the one of a part of `known` from there.
     fn reusing(
         info: &ModelInfo,
         matrices: &Matrices,
-        speed: f64,
+        geometry: &InputGeometry,
         method: Method,
         if_unstable: IfUnstable,
         known: &[Part],
     ) -> Result<FrequencyResponse, ResponseError> {
         let outputs = check_model(matrices)?;
-        let geometry = InputGeometry::of(info, matrices, speed)?;
+        if geometry.kinds().len() != matrices.ku.ncols() || info.inputs.len() != matrices.ku.ncols()
+        {
+            return Err(ResponseError::InputCount {
+                kinds: geometry.kinds().len(),
+                positions: matrices.input_positions.len(),
+                inputs: matrices.ku.ncols(),
+            });
+        }
+        let speed = geometry.speed();
         let n = matrices.m.nrows();
         let solvers: Vec<Solver> = subsystems(matrices)
             .into_iter()
             .map(|subsystem| {
                 match known
                     .iter()
-                    .find(|p| p.subsystem == subsystem && p.speed == speed)
+                    .find(|p| p.subsystem == subsystem && p.geometry == *geometry)
                 {
                     Some(part) => Ok(Solver::Known(part.clone())),
-                    None => Solver::new(subsystem, n, &geometry, method),
+                    None => Solver::new(subsystem, n, geometry, method),
                 }
             })
             .collect::<Result<_, _>>()?;
@@ -636,7 +724,7 @@ impl FrequencyResponse {
         }
         Ok(FrequencyResponse {
             least_damped: least_damped.cloned(),
-            geometry,
+            geometry: geometry.clone(),
             outputs,
             solvers,
         })
@@ -666,6 +754,7 @@ impl FrequencyResponse {
         Ok(Sweep {
             frequencies: frequencies.to_vec(),
             outputs: self.outputs,
+            components: self.geometry.components(),
             least_damped: self.least_damped.clone(),
             parts,
         })
@@ -691,6 +780,8 @@ pub enum Method {
 pub struct Sweep {
     frequencies: Vec<f64>,
     outputs: usize,
+    /// The component of each excitation.
+    components: Vec<Component>,
     least_damped: Option<Mode>,
     parts: Vec<Part>,
 }
@@ -698,7 +789,7 @@ pub struct Sweep {
 #[derive(Clone, Debug, PartialEq)]
 struct Part {
     subsystem: Subsystem,
-    speed: f64,
+    geometry: InputGeometry,
     modal: bool,
     /// The subsystem's least-damped mode, in the model's coordinates.
     least_damped: Option<Mode>,
@@ -709,14 +800,14 @@ struct Part {
     responses: Option<Responses>,
 }
 
-/// The responses of a model (`info`, `matrices`) at speed V (m/s) and `frequencies` (Hz), after
-/// its stability is checked as `if_unstable` says. Every subsystem equal, in matrices and
-/// speed, to one of `reuse` (swept at the same frequencies) is taken from there instead of
-/// being solved again, for studies that change one parameter at a time.
+/// The responses of a model (`info`, `matrices`) with its inputs' `geometry` at `frequencies`
+/// (Hz), after its stability is checked as `if_unstable` says. Every subsystem equal, in
+/// matrices and geometry, to one of `reuse` (swept at the same frequencies) is taken from there
+/// instead of being solved again, for studies that change one parameter at a time.
 pub fn sweep(
     info: &ModelInfo,
     matrices: &Matrices,
-    speed: f64,
+    geometry: &InputGeometry,
     frequencies: &[f64],
     method: Method,
     if_unstable: IfUnstable,
@@ -726,7 +817,7 @@ pub fn sweep(
     let known = reuse
         .filter(|r| r.frequencies == frequencies && r.outputs == matrices.co.nrows())
         .map_or(&[][..], |r| &r.parts);
-    FrequencyResponse::reusing(info, matrices, speed, method, if_unstable, known)?
+    FrequencyResponse::reusing(info, matrices, geometry, method, if_unstable, known)?
         .sweep(frequencies)
 }
 
@@ -762,7 +853,11 @@ impl Sweep {
 
     /// The model's responses, all subsystems added.
     pub fn responses(&self) -> Responses {
-        let mut total = Responses::zeros(self.frequencies.len(), self.outputs);
+        let mut total = Responses::zeros(
+            self.components.clone(),
+            self.frequencies.len(),
+            self.outputs,
+        );
         for responses in self.parts.iter().filter_map(|p| p.responses.as_ref()) {
             total.add(responses);
         }
@@ -774,18 +869,18 @@ impl Sweep {
         let y = self.responses();
         let nf = self.frequencies.len();
         let mut values = vec![0.0; self.outputs * nf];
-        for direction in Direction::ALL {
+        for (e, &component) in self.components.iter().enumerate() {
             for (i, &f) in self.frequencies.iter().enumerate() {
-                let level = track.psd(direction, f);
+                let level = track.psd(component, f);
                 if !(level >= 0.0 && level.is_finite()) {
                     return Err(ResponseError::BadPsd {
-                        direction,
+                        component,
                         frequency: f,
                         value: level,
                     });
                 }
                 for o in 0..self.outputs {
-                    values[o * nf + i] += level * y.value(direction, o, i).norm_sqr();
+                    values[o * nf + i] += level * y.value(e, o, i).norm_sqr();
                 }
             }
         }
@@ -802,19 +897,21 @@ impl Sweep {
     }
 }
 
-/// One decoupled subsystem driven by the inputs of one direction: its modes, the projections of
-/// those inputs and of the outputs it reaches. Parts are stored as separate real and imaginary
+/// One decoupled subsystem driven by one excitation: its modes, the projections of the
+/// excitation's inputs (summed, with their weights, over inputs of one delay) and of the outputs
+/// it reaches. Parts are stored as separate real and imaginary
 /// `f64`s, input-major (`[k·size + j]`) and output-major (`[slot·size + j]`), so the inner loops
 /// over the modes j run over contiguous memory and vectorise.
 #[derive(Clone, Debug)]
 struct Block {
-    direction: Direction,
+    /// The index of the excitation.
+    excitation: usize,
     /// Re and Im of the eigenvalues λ_j.
     lambda_re: Vec<f64>,
     lambda_im: Vec<f64>,
-    /// For each input of the block, the index of its delay in [`ModalSweep::delays`].
+    /// For each column of the block, the index of its delay in [`ModalSweep::delays`].
     delays: Vec<usize>,
-    /// Re and Im of (Φ⁻¹B₀)_jk and (Φ⁻¹B₁)_jk.
+    /// Re and Im of Σ_k w_k·(Φ⁻¹B₀)_jk and Σ_k w_k·(Φ⁻¹B₁)_jk over the inputs k of each delay.
     b0_re: Vec<f64>,
     b0_im: Vec<f64>,
     b1_re: Vec<f64>,
@@ -833,7 +930,7 @@ impl Block {
 
 /// Modal superposition of a subsystem's first-order system x = [q; q̇],
 /// ẋ = A·x + B₀·u + B₁·u̇ with A = Φ·diag(λ)·Φ⁻¹, B₀ = [0; M⁻¹Ku], B₁ = [0; M⁻¹Cu]:
-/// y_d(ω) = Σ_j (CoΦ)_j·g_dj(ω)/(iω − λ_j), g_dj = Σ_{k∈d} (Φ⁻¹(B₀ + iωB₁))_jk·e^{−iωτ_k}.
+/// y_e(ω) = Σ_j (CoΦ)_j·g_ej(ω)/(iω − λ_j), g_ej = Σ_{k∈e} w_k·(Φ⁻¹(B₀ + iωB₁))_jk·e^{−iωτ_k}.
 /// The Cu term enters exactly, as u̇ = iω·u. Accurate to about ε·cond(Φ) relative.
 #[derive(Clone, Debug)]
 struct ModalSweep {
@@ -891,20 +988,33 @@ impl ModalSweep {
             }
         };
         let mut blocks = Vec::new();
-        for direction in Direction::ALL {
-            let members: Vec<usize> = subsystem
-                .inputs
-                .iter()
-                .copied()
-                .filter(|&k| geometry.directions()[k] == direction)
-                .collect();
-            if members.is_empty() {
+        for (e, excitation) in geometry.excitations().iter().enumerate() {
+            // The excitation's inputs in the subsystem, in columns of one delay each: inputs at
+            // one place (one axle's two wheels) share a phase, so their weighted columns add.
+            let mut columns: Vec<(usize, Vec<(usize, f64)>)> = Vec::new();
+            for &(k, w) in &excitation.inputs {
+                if !subsystem.inputs.contains(&k) {
+                    continue;
+                }
+                let delay = delay_index(geometry.delays()[k]);
+                match columns.iter_mut().find(|(d, _)| *d == delay) {
+                    Some((_, inputs)) => inputs.push((k, w)),
+                    None => columns.push((delay, vec![(k, w)])),
+                }
+            }
+            if columns.is_empty() {
                 continue;
             }
             let gather = |offset: usize, part: fn(&Complex64) -> f64| {
-                members
+                columns
                     .iter()
-                    .flat_map(|&k| (0..size).map(move |j| part(&psi[(j, offset + k)])))
+                    .flat_map(|(_, inputs)| {
+                        (0..size).map(move |j| {
+                            let sum: Complex64 =
+                                inputs.iter().map(|&(k, w)| psi[(j, offset + k)] * w).sum();
+                            part(&sum)
+                        })
+                    })
                     .collect()
             };
             let rows = |part: fn(&Complex64) -> f64| {
@@ -915,13 +1025,10 @@ impl ModalSweep {
                     .collect()
             };
             blocks.push(Block {
-                direction,
+                excitation: e,
                 lambda_re: eigen.values.iter().map(|l| l.re).collect(),
                 lambda_im: eigen.values.iter().map(|l| l.im).collect(),
-                delays: members
-                    .iter()
-                    .map(|&k| delay_index(geometry.delays()[k]))
-                    .collect(),
+                delays: columns.iter().map(|(d, _)| *d).collect(),
                 b0_re: gather(0, |z| z.re),
                 b0_im: gather(0, |z| z.im),
                 b1_re: gather(r, |z| z.re),
@@ -935,11 +1042,17 @@ impl ModalSweep {
     }
 
     /// The responses of the model's `outputs` outputs at `frequencies`.
-    fn responses(&self, frequencies: &[f64], outputs: usize) -> Responses {
+    fn responses(
+        &self,
+        geometry: &InputGeometry,
+        frequencies: &[f64],
+        outputs: usize,
+    ) -> Responses {
         // Compiled again for the SIMD features the processor has (AVX2 on current x86), chosen
         // at run time; the arithmetic and its order are the same on every path.
         let responses = pulp::Arch::new().dispatch(Kernel {
             sweep: self,
+            components: geometry.components(),
             frequencies,
             outputs,
         });
@@ -948,9 +1061,14 @@ impl ModalSweep {
     }
 
     #[inline(always)]
-    fn responses_inline(&self, frequencies: &[f64], outputs: usize) -> Responses {
+    fn responses_inline(
+        &self,
+        components: Vec<Component>,
+        frequencies: &[f64],
+        outputs: usize,
+    ) -> Responses {
         let widest = self.blocks.iter().map(Block::size).max().unwrap_or(0);
-        let mut out = Responses::zeros(frequencies.len(), outputs);
+        let mut out = Responses::zeros(components, frequencies.len(), outputs);
         // Scratch, allocated once per sweep: modal inputs g_j and modal responses η_j.
         let (mut g_re, mut g_im) = (vec![0.0; widest], vec![0.0; widest]);
         let (mut e_re, mut e_im) = (vec![0.0; widest], vec![0.0; widest]);
@@ -1004,7 +1122,7 @@ impl ModalSweep {
                     let c_re = &block.co_phi_re[slot * size..(slot + 1) * size];
                     let c_im = &block.co_phi_im[slot * size..(slot + 1) * size];
                     let (re, im) = dot(c_re, c_im, e_re, e_im);
-                    let at = out.at(block.direction, o, i);
+                    let at = out.at(block.excitation, o, i);
                     out.re[at] += re;
                     out.im[at] += im;
                 }
@@ -1017,6 +1135,7 @@ impl ModalSweep {
 /// [`ModalSweep::responses`] as a kernel for pulp's run-time SIMD dispatch.
 struct Kernel<'a> {
     sweep: &'a ModalSweep,
+    components: Vec<Component>,
     frequencies: &'a [f64],
     outputs: usize,
 }
@@ -1026,7 +1145,8 @@ impl pulp::WithSimd for Kernel<'_> {
 
     #[inline(always)]
     fn with_simd<S: pulp::Simd>(self, _simd: S) -> Responses {
-        self.sweep.responses_inline(self.frequencies, self.outputs)
+        self.sweep
+            .responses_inline(self.components, self.frequencies, self.outputs)
     }
 }
 
@@ -1071,8 +1191,8 @@ struct HessenbergSweep {
     qt_b1: DMatrix<f64>,
     /// (Co·Q_q)ᵀ, 2n × outputs: an output's row is one column, along memory.
     co_q: DMatrix<f64>,
-    /// The subsystem's inputs of each direction.
-    groups: Vec<(Direction, Vec<usize>)>,
+    /// For each excitation, its inputs in the subsystem with their weights.
+    groups: Vec<Vec<(usize, f64)>>,
     outputs: Vec<usize>,
 }
 
@@ -1093,18 +1213,7 @@ impl HessenbergSweep {
         };
         let qt_b0 = lower(mass.solve(&matrices.ku).ok_or(singular.clone())?);
         let qt_b1 = lower(mass.solve(&matrices.cu).ok_or(singular)?);
-        let groups = geometry
-            .groups()
-            .into_iter()
-            .map(|(d, members)| {
-                let members: Vec<usize> = members
-                    .into_iter()
-                    .filter(|k| subsystem.inputs.contains(k))
-                    .collect();
-                (d, members)
-            })
-            .filter(|(_, members)| !members.is_empty())
-            .collect();
+        let groups = excitation_inputs(geometry, &subsystem.inputs);
         Ok(HessenbergSweep {
             co_q: (&matrices.co * form.q.rows(0, n)).transpose(),
             h: form.h,
@@ -1122,7 +1231,7 @@ impl HessenbergSweep {
         outputs: usize,
     ) -> Result<Responses, ResponseError> {
         let size = self.h.nrows();
-        let mut out = Responses::zeros(frequencies.len(), outputs);
+        let mut out = Responses::zeros(geometry.components(), frequencies.len(), outputs);
         let mut lu = linalg::HessenbergLu::new(&self.h);
         let mut z = vec![Complex64::default(); size];
         for (i, &frequency) in frequencies.iter().enumerate() {
@@ -1130,10 +1239,13 @@ impl HessenbergSweep {
             if !lu.factor(iw) {
                 return Err(ResponseError::Singular { frequency });
             }
-            for (direction, members) in &self.groups {
+            for (e, members) in self.groups.iter().enumerate() {
+                if members.is_empty() {
+                    continue;
+                }
                 z.fill(Complex64::default());
-                for &k in members {
-                    let p = -geometry.phase(k, frequency);
+                for &(k, w) in members {
+                    let p = -geometry.phase(k, frequency) * w;
                     let (b0, b1) = (self.qt_b0.column(k), self.qt_b1.column(k));
                     for (j, v) in z.iter_mut().enumerate() {
                         *v += (b0[j] + iw * b1[j]) * p;
@@ -1143,7 +1255,7 @@ impl HessenbergSweep {
                 for &o in &self.outputs {
                     let row = self.co_q.column(o);
                     let y: Complex64 = z.iter().zip(row.iter()).map(|(z, c)| z * c).sum();
-                    let at = out.at(*direction, o, i);
+                    let at = out.at(e, o, i);
                     out.re[at] += y.re;
                     out.im[at] += y.im;
                 }
@@ -1153,21 +1265,39 @@ impl HessenbergSweep {
     }
 }
 
+/// For each excitation of `geometry`, those of its inputs (with their weights) that are among
+/// `inputs`.
+fn excitation_inputs(geometry: &InputGeometry, inputs: &[usize]) -> Vec<Vec<(usize, f64)>> {
+    geometry
+        .excitations()
+        .iter()
+        .map(|e| {
+            e.inputs
+                .iter()
+                .copied()
+                .filter(|(k, _)| inputs.contains(k))
+                .collect()
+        })
+        .collect()
+}
+
 /// The direct solve, one frequency at a time: D(ω) = K − ω²M + iωC factored, and the coordinate
-/// responses q_d = D⁻¹·F_d to a unit profile of each direction that has inputs.
+/// responses q_e = D⁻¹·F_e to a unit profile of each excitation.
 pub(crate) struct DirectSolve<'a> {
     matrices: &'a Matrices,
     geometry: &'a InputGeometry,
-    groups: Vec<(Direction, Vec<usize>)>,
+    /// For each excitation, its inputs with their weights.
+    groups: Vec<Vec<(usize, f64)>>,
     pub(crate) lu: ComplexLu,
-    /// q_d for the directions of `groups`, n × groups, column-major.
+    /// q_e for the excitations, n × excitations, column-major.
     pub(crate) q: Vec<Complex64>,
 }
 
 impl<'a> DirectSolve<'a> {
     pub(crate) fn new(matrices: &'a Matrices, geometry: &'a InputGeometry) -> DirectSolve<'a> {
         let n = matrices.m.nrows();
-        let groups = geometry.groups();
+        let all: Vec<usize> = (0..matrices.ku.ncols()).collect();
+        let groups = excitation_inputs(geometry, &all);
         DirectSolve {
             matrices,
             geometry,
@@ -1177,8 +1307,8 @@ impl<'a> DirectSolve<'a> {
         }
     }
 
-    /// The directions with inputs and their inputs, in the column order of `q`.
-    pub(crate) fn groups(&self) -> &[(Direction, Vec<usize>)] {
+    /// Each excitation's inputs with their weights, in the column order of `q`.
+    pub(crate) fn groups(&self) -> &[Vec<(usize, f64)>] {
         &self.groups
     }
 
@@ -1195,9 +1325,9 @@ impl<'a> DirectSolve<'a> {
             return Err(ResponseError::Singular { frequency });
         }
         self.q.fill(Complex64::default());
-        for (g, (_, members)) in self.groups.iter().enumerate() {
-            for &k in members {
-                let p = self.geometry.phase(k, frequency);
+        for (g, members) in self.groups.iter().enumerate() {
+            for &(k, w) in members {
+                let p = self.geometry.phase(k, frequency) * w;
                 for i in 0..n {
                     self.q[g * n + i] += (m.ku[(i, k)] + iw * m.cu[(i, k)]) * p;
                 }
@@ -1217,14 +1347,14 @@ fn direct_responses(
 ) -> Result<Responses, ResponseError> {
     let n = matrices.m.nrows();
     let mut solve = DirectSolve::new(matrices, geometry);
-    let mut out = Responses::zeros(frequencies.len(), outputs);
+    let mut out = Responses::zeros(geometry.components(), frequencies.len(), outputs);
     for (i, &f) in frequencies.iter().enumerate() {
         solve.solve(f)?;
-        for (g, (direction, _)) in solve.groups().iter().enumerate() {
+        for g in 0..solve.groups().len() {
             let q = &solve.q[g * n..(g + 1) * n];
             for o in 0..outputs {
                 let y: Complex64 = (0..n).map(|c| q[c] * matrices.co[(o, c)]).sum();
-                let at = out.at(*direction, o, i);
+                let at = out.at(g, o, i);
                 out.re[at] += y.re;
                 out.im[at] += y.im;
             }
@@ -1238,6 +1368,7 @@ mod tests {
     use super::*;
     use crate::model::{Declarations, InputInfo};
     use crate::spectra::TrackSpectrum;
+    use TrackInput::{Lateral, Vertical, VerticalLeft, VerticalRight};
 
     fn scalar(x: f64) -> DMatrix<f64> {
         DMatrix::from_element(1, 1, x)
@@ -1256,15 +1387,20 @@ mod tests {
         }
     }
 
-    const fn input(name: &'static str, direction: Direction) -> InputInfo {
+    const fn input(name: &'static str, kind: TrackInput) -> InputInfo {
         InputInfo {
             name,
             description: "",
-            direction,
+            kind,
         }
     }
 
-    static ONE_VERTICAL: [InputInfo; 1] = [input("u", Direction::Vertical)];
+    static ONE_VERTICAL: [InputInfo; 1] = [input("u", Vertical)];
+
+    /// FRA class 5: all four components.
+    fn fra5() -> Track {
+        Track::from("fra:5".parse::<TrackSpectrum>().unwrap())
+    }
 
     /// A mass m on a spring k and damper c whose other ends follow the one input.
     fn base_excited(m: f64, c: f64, k: f64) -> Matrices {
@@ -1280,7 +1416,8 @@ mod tests {
         }
     }
 
-    /// The sweep of a stable model (its stability checked) at `frequencies`.
+    /// The sweep of a stable model (its stability checked) on the default track at
+    /// `frequencies`.
     fn solved(
         info: &ModelInfo,
         model: &Matrices,
@@ -1288,10 +1425,23 @@ mod tests {
         frequencies: &[f64],
         method: Method,
     ) -> Sweep {
+        solved_on(info, model, speed, &Track::default(), frequencies, method)
+    }
+
+    /// The sweep of a stable model on `track`.
+    fn solved_on(
+        info: &ModelInfo,
+        model: &Matrices,
+        speed: f64,
+        track: &Track,
+        frequencies: &[f64],
+        method: Method,
+    ) -> Sweep {
+        let geometry = InputGeometry::of(info, model, speed, track).unwrap();
         sweep(
             info,
             model,
-            speed,
+            &geometry,
             frequencies,
             method,
             IfUnstable::Fail,
@@ -1300,12 +1450,9 @@ mod tests {
         .unwrap()
     }
 
-    /// |y|² of the single output to a unit vertical profile.
+    /// |y|² of the single output to the first excitation (a unit vertical profile).
     fn gain(sweep: &Sweep, i: usize) -> f64 {
-        sweep
-            .responses()
-            .value(Direction::Vertical, 0, i)
-            .norm_sqr()
+        sweep.responses().value(0, 0, i).norm_sqr()
     }
 
     /// A deterministic generator of numbers in [−1, 1] (xorshift64), so the tests need no crate.
@@ -1325,13 +1472,13 @@ mod tests {
     }
 
     static THREE_INPUTS: [InputInfo; 3] = [
-        input("v1", Direction::Vertical),
-        input("l1", Direction::Lateral),
-        input("v2", Direction::Vertical),
+        input("v1", VerticalLeft),
+        input("l1", Lateral),
+        input("v2", VerticalRight),
     ];
 
     /// A 6-DOF model with full M, dissipative plus gyroscopic C, and symmetric plus circulatory
-    /// (non-symmetric) K; 3 inputs (two vertical 5 m apart, one lateral), 2 outputs.
+    /// (non-symmetric) K; 3 inputs (a left and a right rail 5 m apart, one lateral), 2 outputs.
     fn random_model() -> Matrices {
         let n = 6;
         let mut g = Numbers(0x9e37_79b9_7f4a_7c15);
@@ -1393,19 +1540,24 @@ mod tests {
             .map(|i| 0.005 * i as f64)
             .chain([10.0, 100.0, 1e3])
             .collect();
-        let direct = solved(&info, &model, 15.0, &frequencies, Method::Direct);
-        for method in [Method::Auto, Method::Hessenberg] {
-            let other = solved(&info, &model, 15.0, &frequencies, method);
-            assert!(other.is_modal() == (method == Method::Auto) && !direct.is_modal());
-            let (a, b) = (other.responses(), direct.responses());
-            for d in Direction::ALL {
-                for o in 0..2 {
-                    for (i, f) in frequencies.iter().enumerate() {
-                        let (x, y) = (a.value(d, o, i), b.value(d, o, i));
-                        assert!(
-                            (x - y).norm() <= 1e-9 * y.norm().max(1e-12),
-                            "{method:?}: {d} output {o} at {f} Hz: {x} vs {y}"
-                        );
+        for coherence in AxleCoherence::ALL {
+            let track = fra5().with_coherence(coherence);
+            let direct = solved_on(&info, &model, 15.0, &track, &frequencies, Method::Direct);
+            for method in [Method::Auto, Method::Hessenberg] {
+                let other = solved_on(&info, &model, 15.0, &track, &frequencies, method);
+                assert!(other.is_modal() == (method == Method::Auto) && !direct.is_modal());
+                let (a, b) = (other.responses(), direct.responses());
+                assert_eq!(a.components(), b.components());
+                for e in 0..a.components().len() {
+                    for o in 0..2 {
+                        for (i, f) in frequencies.iter().enumerate() {
+                            let (x, y) = (a.value(e, o, i), b.value(e, o, i));
+                            assert!(
+                                (x - y).norm() <= 1e-9 * y.norm().max(1e-12),
+                                "{method:?} {coherence}: excitation {e} output {o} at {f} Hz: \
+                                 {x} vs {y}"
+                            );
+                        }
                     }
                 }
             }
@@ -1419,8 +1571,17 @@ mod tests {
         model.cu = scalar(0.0);
         let info = info(&ONE_VERTICAL);
         for method in [Method::Hessenberg, Method::Direct] {
+            let geometry = InputGeometry::of(&info, &model, 1.0, &Track::default()).unwrap();
             let direct = |frequencies: &[f64], if_unstable| {
-                sweep(&info, &model, 1.0, frequencies, method, if_unstable, None)
+                sweep(
+                    &info,
+                    &model,
+                    &geometry,
+                    frequencies,
+                    method,
+                    if_unstable,
+                    None,
+                )
             };
             assert_eq!(
                 direct(&[1.4, 1.5], IfUnstable::Proceed),
@@ -1440,10 +1601,11 @@ mod tests {
     fn shapes_values_speeds_and_frequencies_are_checked() {
         let info = info(&ONE_VERTICAL);
         let attempt = |model: &Matrices, speed: f64, frequencies: &[f64]| {
+            let geometry = InputGeometry::of(&info, model, speed, &Track::default())?;
             sweep(
                 &info,
                 model,
-                speed,
+                &geometry,
                 frequencies,
                 Method::Auto,
                 IfUnstable::Fail,
@@ -1496,55 +1658,104 @@ mod tests {
     }
 
     #[test]
-    fn delays_follow_the_leading_input_of_each_direction() {
-        use Direction::{Lateral, Vertical};
+    fn delays_and_excitations_follow_the_coherence() {
         let speed = 36.0;
-        let geometry = InputGeometry::new(
-            &[Vertical, Vertical, Lateral, Lateral],
-            &[9.0, -9.0, 7.25, -10.75],
-            speed,
-        )
-        .unwrap();
-        assert_eq!(geometry.delays(), &[0.0, 0.5, 0.0, 0.5]);
+        let kinds = [
+            VerticalLeft,
+            VerticalRight,
+            VerticalLeft,
+            VerticalRight,
+            Lateral,
+            Lateral,
+        ];
+        let positions = [9.0, 9.0, -9.0, -9.0, 9.0, -9.0];
+        let all = fra5().components();
+        let geometry =
+            |coherence| InputGeometry::new(&kinds, &positions, speed, all, coherence).unwrap();
+        let full = geometry(AxleCoherence::Full);
+        assert_eq!(full.delays(), &[0.0, 0.0, 0.5, 0.5, 0.0, 0.5]);
         let expected = Complex64::from_polar(1.0, -2.0 * PI * 0.4 * 0.5);
-        assert!((geometry.phase(3, 0.4) - expected).norm() < 1e-15);
+        assert!((full.phase(3, 0.4) - expected).norm() < 1e-15);
+        let excitation = |component, place, inputs: &[(usize, f64)]| Excitation {
+            component,
+            place,
+            inputs: inputs.to_vec(),
+        };
+        use Component::{Alignment, CrossLevel};
+        // z_L = z_v + z_c/2, z_R = z_v − z_c/2; the alignment under both rails; no gauge input.
         assert_eq!(
-            geometry.groups(),
-            vec![(Vertical, vec![0, 1]), (Lateral, vec![2, 3])]
+            full.excitations(),
+            &[
+                excitation(
+                    Component::Vertical,
+                    0,
+                    &[(0, 1.0), (1, 1.0), (2, 1.0), (3, 1.0)]
+                ),
+                excitation(Alignment, 0, &[(4, 1.0), (5, 1.0)]),
+                excitation(CrossLevel, 0, &[(0, 0.5), (1, -0.5), (2, 0.5), (3, -0.5)]),
+            ]
         );
+        let in_phase = geometry(AxleCoherence::InPhase);
+        assert_eq!(in_phase.delays(), &[0.0; 6]);
+        assert_eq!(in_phase.excitations(), full.excitations());
+        // Independent axles: one profile per component and position, the foremost first.
+        let independent = geometry(AxleCoherence::Independent);
+        assert_eq!(independent.delays(), &[0.0; 6]);
+        assert_eq!(
+            independent.excitations(),
+            &[
+                excitation(Component::Vertical, 0, &[(0, 1.0), (1, 1.0)]),
+                excitation(Alignment, 0, &[(4, 1.0)]),
+                excitation(CrossLevel, 0, &[(0, 0.5), (1, -0.5)]),
+                excitation(Component::Vertical, 1, &[(2, 1.0), (3, 1.0)]),
+                excitation(Alignment, 1, &[(5, 1.0)]),
+                excitation(CrossLevel, 1, &[(2, 0.5), (3, -0.5)]),
+            ]
+        );
+        // Without cross-level in the track, no cross-level excitation.
+        let profile = ComponentSet::of([Component::Vertical, Component::Alignment]);
+        let without =
+            InputGeometry::new(&kinds, &positions, speed, profile, AxleCoherence::Full).unwrap();
+        assert_eq!(without.excitations(), &full.excitations()[..2]);
         // Moving the rear inputs back by 1 m per unit delays them by 1/V more; a faster run
-        // shortens every delay in proportion.
-        let d = geometry.delay_derivatives(&[0.0, -1.0, 0.0, -1.0], 0.0);
-        assert_eq!(d, vec![0.0, 1.0 / speed, 0.0, 1.0 / speed]);
-        let d = geometry.delay_derivatives(&[0.0; 4], 1.0);
-        assert!((d[1] + 0.5 / speed).abs() < 1e-15);
+        // shortens every delay in proportion; without delays nothing moves.
+        let back = [0.0, 0.0, -1.0, -1.0, 0.0, -1.0];
+        let d = full.delay_derivatives(&back, 0.0);
+        let late = 1.0 / speed;
+        assert_eq!(d, vec![0.0, 0.0, late, late, 0.0, late]);
+        let d = full.delay_derivatives(&[0.0; 6], 1.0);
+        assert!((d[2] + 0.5 / speed).abs() < 1e-15);
+        assert_eq!(in_phase.delay_derivatives(&back, 1.0), vec![0.0; 6]);
+        let coherence = AxleCoherence::Full;
         assert!(matches!(
-            InputGeometry::new(&[Vertical], &[0.0], 0.0),
+            InputGeometry::new(&[Vertical], &[0.0], 0.0, all, coherence),
             Err(ResponseError::BadSpeed { .. })
         ));
         assert!(matches!(
-            InputGeometry::new(&[Vertical], &[0.0, 1.0], 1.0),
+            InputGeometry::new(&[Vertical], &[0.0, 1.0], 1.0, all, coherence),
             Err(ResponseError::InputCount { .. })
         ));
         assert!(matches!(
-            InputGeometry::new(&[Vertical], &[f64::NAN], 1.0),
+            InputGeometry::new(&[Vertical], &[f64::NAN], 1.0, all, coherence),
             Err(ResponseError::BadPosition { input: 0, .. })
         ));
     }
 
     #[test]
-    fn psd_by_directions_equals_the_full_cross_spectral_product() {
-        // S_yy = H·S_uu·Hᴴ with S_uu,jk = S_d·p_j·p̄_k for inputs j, k of one direction d (zero
-        // across directions), formed in full from the direct receptance H = Co·D⁻¹·(Ku + iωCu).
+    fn psd_of_the_excitations_equals_the_rails_cross_spectral_product() {
+        // S_yy = H·S_uu·Hᴴ with the inputs' cross-spectral matrix from the two rails' standard
+        // relations, S_LL = S_RR = S_v + S_c/4 and S_LR = S_v − S_c/4, and S_a for the lateral
+        // input (uncorrelated with the vertical ones), each pair delayed by p_j·p̄_k; formed in
+        // full from the direct receptance H = Co·D⁻¹·(Ku + iωCu).
         let model = random_model();
         let info = info(&THREE_INPUTS);
         let speed = 15.0;
         let frequencies: Vec<f64> = (1..120).map(|i| 0.03 * i as f64).collect();
-        let track = TrackSpectrum::default().at_speed(speed).unwrap();
-        let psd = solved(&info, &model, speed, &frequencies, Method::Auto)
+        let track = fra5().at_speed(speed).unwrap();
+        let psd = solved_on(&info, &model, speed, &fra5(), &frequencies, Method::Auto)
             .displacement_psd(&track)
             .unwrap();
-        let geometry = InputGeometry::of(&info, &model, speed).unwrap();
+        let geometry = InputGeometry::of(&info, &model, speed, &fra5()).unwrap();
         for (i, &f) in frequencies.iter().enumerate() {
             let w = 2.0 * PI * f;
             let d = DMatrix::from_fn(6, 6, |a, b| {
@@ -1557,12 +1768,19 @@ mod tests {
                 Complex64::new(model.ku[(a, k)], w * model.cu[(a, k)])
             });
             let h = model.co.map(|x| Complex64::new(x, 0.0)) * d.lu().solve(&b).unwrap();
+            let (s_v, s_c) = (
+                track.psd(Component::Vertical, f),
+                track.psd(Component::CrossLevel, f),
+            );
+            let s_a = track.psd(Component::Alignment, f);
+            let level = |j: usize, k: usize| match (j, k) {
+                (0, 0) | (2, 2) => s_v + s_c / 4.0,
+                (0, 2) | (2, 0) => s_v - s_c / 4.0,
+                (1, 1) => s_a,
+                _ => 0.0,
+            };
             let s_uu = DMatrix::from_fn(3, 3, |j, k| {
-                let (dj, dk) = (geometry.directions()[j], geometry.directions()[k]);
-                if dj != dk {
-                    return Complex64::default();
-                }
-                geometry.phase(j, f) * geometry.phase(k, f).conj() * track.psd(dj, f)
+                geometry.phase(j, f) * geometry.phase(k, f).conj() * level(j, k)
             });
             let s_yy = &h * s_uu * h.adjoint();
             for o in 0..2 {
@@ -1578,20 +1796,51 @@ mod tests {
         }
     }
 
-    #[test]
-    fn inputs_half_a_wavelength_apart_cancel() {
-        // One mass on two identical legs L apart: the response to u₁ and u₂ = u₁ delayed by L/V
-        // cancels at f = V/(2L) and is the single-input response at f = V/L.
-        static TWO: [InputInfo; 2] = [
-            input("front", Direction::Vertical),
-            input("rear", Direction::Vertical),
-        ];
-        let (m, c, k, length, speed) = (50.0, 100.0, 2e4, 2.0, 20.0);
+    static TWO_LEGS: [InputInfo; 2] = [input("front", Vertical), input("rear", Vertical)];
+
+    /// A mass m on two legs L apart, each a spring k and a damper c on its own input.
+    fn two_legs(m: f64, c: f64, k: f64, length: f64) -> Matrices {
         let mut model = base_excited(m, 2.0 * c, 2.0 * k);
         model.ku = DMatrix::from_row_slice(1, 2, &[k, k]);
         model.cu = DMatrix::from_row_slice(1, 2, &[c, c]);
         model.input_positions = vec![length / 2.0, -length / 2.0];
-        let info = info(&TWO);
+        model
+    }
+
+    #[test]
+    fn independent_axles_add_their_powers_and_in_phase_ones_their_amplitudes() {
+        // One mass on two legs L apart: with independent inputs the PSD is the sum of the two
+        // single-leg PSDs, in phase it is |H₁ + H₂|²·S, at the frequency where the delayed
+        // inputs cancel.
+        let (m, c, k, length, speed) = (50.0, 100.0, 2e4, 2.0, 20.0);
+        let model = two_legs(m, c, k, length);
+        let info = info(&TWO_LEGS);
+        let f = speed / (2.0 * length);
+        let w = 2.0 * PI * f;
+        let leg = Complex64::new(k, c * w) / Complex64::new(2.0 * k - m * w * w, 2.0 * c * w);
+        let track = Track::default();
+        let s = track.at_speed(speed).unwrap().psd(Component::Vertical, f);
+        let psd = |coherence| {
+            let track = track.with_coherence(coherence);
+            solved_on(&info, &model, speed, &track, &[f], Method::Auto)
+                .displacement_psd(&track.at_speed(speed).unwrap())
+                .unwrap()
+                .output(0)[0]
+        };
+        let independent = psd(AxleCoherence::Independent);
+        assert!((independent - 2.0 * leg.norm_sqr() * s).abs() < 1e-12 * independent);
+        let in_phase = psd(AxleCoherence::InPhase);
+        assert!((in_phase - 4.0 * leg.norm_sqr() * s).abs() < 1e-12 * in_phase);
+        assert!(psd(AxleCoherence::Full) < 1e-20 * in_phase);
+    }
+
+    #[test]
+    fn inputs_half_a_wavelength_apart_cancel() {
+        // One mass on two identical legs L apart: the response to u₁ and u₂ = u₁ delayed by L/V
+        // cancels at f = V/(2L) and is the single-input response at f = V/L.
+        let (m, c, k, length, speed) = (50.0, 100.0, 2e4, 2.0, 20.0);
+        let model = two_legs(m, c, k, length);
+        let info = info(&TWO_LEGS);
         let cancel = speed / (2.0 * length);
         let frequencies = [cancel, 2.0 * cancel];
         for method in [Method::Auto, Method::Direct] {
@@ -1629,10 +1878,7 @@ mod tests {
     fn reused_subsystems_are_taken_not_solved_again() {
         // Two uncoupled masses, each on its own input: changing the second leaves the first's
         // subsystem, and so its responses, untouched.
-        static TWO: [InputInfo; 2] = [
-            input("a", Direction::Vertical),
-            input("b", Direction::Lateral),
-        ];
+        static TWO: [InputInfo; 2] = [input("a", Vertical), input("b", Lateral)];
         let model = Matrices {
             m: DMatrix::from_diagonal(&DVector::from_vec(vec![1.0, 2.0])),
             c: DMatrix::from_diagonal(&DVector::from_vec(vec![0.3, 0.5])),
@@ -1649,10 +1895,11 @@ mod tests {
         assert_eq!(base.parts.len(), 2);
         let mut changed = model.clone();
         changed.k[(1, 1)] = 100.0;
+        let geometry = InputGeometry::of(&info, &changed, 5.0, &Track::default()).unwrap();
         let step = sweep(
             &info,
             &changed,
-            5.0,
+            &geometry,
             &frequencies,
             Method::Auto,
             IfUnstable::Fail,

@@ -10,8 +10,8 @@ use crate::bands::{
 use crate::comfort::{self, BandValue, Weighting};
 use crate::model::{Direction, Model, ModelInfo};
 use crate::modes::{Mode, Stability};
-use crate::response::{IfUnstable, Method, ResponseError, Spectra, Sweep, sweep};
-use crate::spectra::{SpectrumError, TrackSpectrum};
+use crate::response::{IfUnstable, InputGeometry, Method, ResponseError, Spectra, Sweep, sweep};
+use crate::spectra::{SpectrumError, Track};
 
 /// Why a ride analysis could not be made.
 #[derive(Debug, thiserror::Error)]
@@ -92,7 +92,7 @@ pub struct PlaceComfort {
 pub struct RideAnalysis {
     /// Speed, m/s.
     pub speed: f64,
-    pub track: TrackSpectrum,
+    pub track: Track,
     pub frequencies: Vec<f64>,
     pub outputs: Vec<OutputRide>,
     pub reports: Vec<ReportValues>,
@@ -112,14 +112,16 @@ pub struct RideAnalysis {
 pub fn acceleration_psd(
     model: &Model,
     speed: f64,
-    track: &TrackSpectrum,
+    track: &Track,
     frequencies: &[f64],
 ) -> Result<(Spectra, bool), RideError> {
     let info = model.info();
+    let matrices = model.matrices();
+    let geometry = InputGeometry::of(info, &matrices, speed, track)?;
     let swept = sweep(
         info,
-        &model.matrices(),
-        speed,
+        &matrices,
+        &geometry,
         frequencies,
         Method::Auto,
         IfUnstable::Fail,
@@ -130,11 +132,7 @@ pub fn acceleration_psd(
 }
 
 /// The acceleration PSDs of a sweep for `track` at speed V, m/s.
-pub(crate) fn acceleration(
-    swept: &Sweep,
-    track: &TrackSpectrum,
-    speed: f64,
-) -> Result<Spectra, RideError> {
+pub(crate) fn acceleration(swept: &Sweep, track: &Track, speed: f64) -> Result<Spectra, RideError> {
     let temporal = track.at_speed(speed)?;
     Ok(swept.acceleration_psd(&temporal)?)
 }
@@ -188,7 +186,7 @@ pub(crate) fn with_reports(
 pub fn analyse(
     model: &Model,
     speed: f64,
-    track: &TrackSpectrum,
+    track: &Track,
     frequencies: &[f64],
     if_unstable: IfUnstable,
 ) -> Result<RideAnalysis, RideError> {
@@ -198,10 +196,12 @@ pub fn analyse(
     // The midpoints of the grid too, for the check that the grid is fine enough.
     let mids = all.len()..all.len() + frequencies.len().saturating_sub(1);
     all.extend(midpoints(frequencies));
+    let matrices = model.matrices();
+    let geometry = InputGeometry::of(info, &matrices, speed, track)?;
     let swept = sweep(
         info,
-        &model.matrices(),
-        speed,
+        &matrices,
+        &geometry,
         &all,
         Method::Auto,
         if_unstable,
@@ -343,7 +343,7 @@ mod tests {
         // asked for, and then said to be marginal.
         let model = Model::new(&ONE_MASS);
         let (m, k) = (2.0, 8.0);
-        let track = TrackSpectrum::default();
+        let track = Track::default();
         let frequencies = [0.1, 0.2, 0.3, 0.5, 1.0];
         let refused = analyse(&model, 10.0, &track, &frequencies, IfUnstable::Fail).unwrap_err();
         assert!(
@@ -358,8 +358,8 @@ mod tests {
         let temporal = track.at_speed(10.0).unwrap();
         for (i, &f) in frequencies.iter().enumerate() {
             let w = 2.0 * PI * f;
-            let expected =
-                w.powi(4) * k * k / (k - m * w * w).powi(2) * temporal.psd(Direction::Vertical, f);
+            let expected = w.powi(4) * k * k / (k - m * w * w).powi(2)
+                * temporal.psd(crate::model::Component::Vertical, f);
             let actual = analysis.outputs[0].psd[i];
             assert!((actual - expected).abs() <= 1e-10 * expected, "{f} Hz");
         }
@@ -395,7 +395,7 @@ mod tests {
         let error = analyse(
             &model,
             10.0,
-            &TrackSpectrum::default(),
+            &Track::default(),
             &[1.0, 2.0],
             IfUnstable::Fail,
         )

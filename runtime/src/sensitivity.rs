@@ -21,7 +21,7 @@ use crate::response::{
     acceleration_factor, sweep,
 };
 use crate::ride::{RideError, acceleration, check_grid, with_reports};
-use crate::spectra::TrackSpectrum;
+use crate::spectra::Track;
 
 /// Why a study could not be made.
 #[derive(Debug, thiserror::Error)]
@@ -90,7 +90,7 @@ pub struct StudySpec {
     /// Running speed, m/s, for a model without a running-speed parameter; a model with one runs
     /// at its parameter's value (which a step of that parameter changes).
     pub speed: f64,
-    pub track: TrackSpectrum,
+    pub track: Track,
     /// Analysis frequencies, Hz, strictly increasing.
     pub frequencies: Vec<f64>,
     /// What a step (or the base) at which the vehicle is not stable does.
@@ -174,9 +174,10 @@ fn figures_checked(
     let f = &spec.frequencies;
     let (all, reports) = with_reports(info, &spec.outputs, f);
     // The base is decomposed once for the grid and, when `refine`, for its midpoints too.
+    let geometry = InputGeometry::of(info, &matrices, speed, &spec.track)?;
     let (swept, at_mids) = if refine {
         let response =
-            FrequencyResponse::new(info, &matrices, speed, Method::Auto, spec.if_unstable)
+            FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, spec.if_unstable)
                 .map_err(|e| e.named(info))?;
         let swept = response.sweep(&all).map_err(|e| e.named(info))?;
         let at_mids = match swept.stability() {
@@ -188,7 +189,7 @@ fn figures_checked(
         let swept = sweep(
             info,
             &matrices,
-            speed,
+            &geometry,
             &all,
             Method::Auto,
             spec.if_unstable,
@@ -377,14 +378,10 @@ struct SparseEntry {
 pub fn psd_derivatives(model: &Model, spec: &StudySpec) -> Result<Vec<Vec<Vec<f64>>>, StudyError> {
     let info = model.info();
     // The derivatives of a response that never settles mean nothing either.
-    FrequencyResponse::new(
-        info,
-        &model.matrices(),
-        spec.speed_of(model),
-        Method::Direct,
-        spec.if_unstable,
-    )
-    .map_err(|e| e.named(info))?;
+    let matrices = model.matrices();
+    let geometry = InputGeometry::of(info, &matrices, spec.speed_of(model), &spec.track)?;
+    FrequencyResponse::new(info, &matrices, &geometry, Method::Direct, spec.if_unstable)
+        .map_err(|e| e.named(info))?;
     derivatives_at_checked_base(model, spec)
 }
 
@@ -397,7 +394,8 @@ fn derivatives_at_checked_base(
     let info = model.info();
     let matrices = model.matrices();
     let speed = spec.speed_of(model);
-    let geometry = InputGeometry::of(info, &matrices, speed)?;
+    let geometry = InputGeometry::of(info, &matrices, speed, &spec.track)?;
+    let components = geometry.components();
     let derivatives: Vec<_> = spec
         .parameters
         .iter()
@@ -447,14 +445,14 @@ fn derivatives_at_checked_base(
                 let iw = Complex64::new(0.0, w);
                 let groups = solve.groups().to_vec();
                 let columns = groups.len() * derivatives.len();
-                // The right-hand sides ∂F − ∂D·q for every (parameter, direction).
+                // The right-hand sides ∂F − ∂D·q for every (parameter, excitation).
                 rhs.clear();
                 rhs.resize(n * columns, zero);
                 for (a, der) in derivatives.iter().enumerate() {
-                    for (g, (_, members)) in groups.iter().enumerate() {
+                    for (g, members) in groups.iter().enumerate() {
                         let column = &mut rhs[(a * groups.len() + g) * n..][..n];
-                        for &k in members {
-                            let p = geometry.phase(k, f);
+                        for &(k, weight) in members {
+                            let p = geometry.phase(k, f) * weight;
                             let dphase = -iw * dtau[a][k] * p;
                             for (i, value) in column.iter_mut().enumerate() {
                                 let b = matrices.ku[(i, k)] + iw * matrices.cu[(i, k)];
@@ -472,13 +470,13 @@ fn derivatives_at_checked_base(
                 let factor = acceleration_factor(f);
                 let mut out = vec![0.0; derivatives.len() * o];
                 for (a, der) in derivatives.iter().enumerate() {
-                    for (g, (direction, _)) in groups.iter().enumerate() {
-                        let level = temporal.psd(*direction, f);
+                    for (g, &component) in components.iter().enumerate() {
+                        let level = temporal.psd(component, f);
                         let d_level = if speed_derivative(a) != 0.0 {
                             // The track PSD depends on the speed too; central difference of its
                             // closed form.
                             let h = 1e-6 * speed;
-                            let at = |v: f64| spec.track.temporal_psd(*direction, f, v);
+                            let at = |v: f64| spec.track.at_speed(v).map(|t| t.psd(component, f));
                             match (at(speed + h), at(speed - h)) {
                                 (Ok(up), Ok(down)) => (up - down) / (2.0 * h),
                                 _ => 0.0,

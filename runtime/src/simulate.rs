@@ -7,8 +7,8 @@
 //! - [`simulate_exact`], used by `railride simulate`: the exact solution. A realisation is a
 //!   finite sum of harmonics that repeats over the record, so the response is its periodic
 //!   steady state plus the free vibration that makes it start from rest. The steady state of
-//!   output o is Σ_j 2·Re(D_oj·e^{iω_j·t}), D_oj = Σ_d y_od(f_j)·Z_dj, from the frequency
-//!   response y_od (any method of [`crate::response`]) and the realisation's amplitudes Z_dj,
+//!   output o is Σ_j 2·Re(D_oj·e^{iω_j·t}), D_oj = Σ_e y_oe(f_j)·Z_ej, from the frequency
+//!   response y_oe (any method of [`crate::response`]) and the realisation's amplitudes Z_ej,
 //!   by one inverse FFT per output and per derivative. The free vibration is found mode by
 //!   mode in the modal basis x = Φ·η: each mode η' = λ·η + g(t) from rest is
 //!   η(t) = η_p(t) − η_p(0)·e^{λt}, η_p its periodic solution, whose value at t = 0 is a sum over
@@ -52,6 +52,11 @@ pub enum SimulationError {
     /// The rate is not a positive number.
     #[error("the sampling rate must be a positive number of hertz, not {rate}")]
     BadRate { rate: f64 },
+    /// The realisation, the responses and the geometry do not have the same excitations.
+    #[error(
+        "the realisation's track components are not those of the responses and the input geometry"
+    )]
+    Excitations,
     /// The responses given are not those of the realisation's frequencies or of every output.
     #[error(
         "the responses are at {frequencies} frequencies, the realisation has {harmonics} harmonics"
@@ -286,8 +291,8 @@ impl ModalSystem {
     ) {
         let step = 1.0 / harmonics.rate;
         let recorded = harmonics.samples.saturating_sub(skip);
-        let r = geometry.directions().len();
-        // U_kj = Z_{d(k)j}·e^{−iω_j·τ_k}, the spectrum of input k, made when a mode needs it.
+        let r = geometry.kinds().len();
+        // U_kj = Σ_e w_ke·Z_ej·e^{−iω_j·τ_k}, the spectrum of input k, made when a mode needs it.
         let mut spectra: Option<Vec<Vec<Complex64>>> = None;
         for (mode, &lambda) in self.values.iter().enumerate() {
             let start = (lambda * (skip as f64 * step)).exp();
@@ -296,17 +301,7 @@ impl ModalSystem {
             }
             let spectra = spectra.get_or_insert_with(|| {
                 (0..r)
-                    .map(|k| {
-                        let z = harmonics.of(geometry.directions()[k]);
-                        harmonics
-                            .frequencies
-                            .iter()
-                            .enumerate()
-                            .map(|(j, &f)| {
-                                z.get(j).copied().unwrap_or_default() * geometry.phase(k, f)
-                            })
-                            .collect()
-                    })
+                    .map(|k| harmonics.input_spectrum(geometry, k))
                     .collect()
             });
             // η_p(0): the forcing P_j = Σ_k (β₀ + iω·β₁)·U_kj at +ω_j and
@@ -354,7 +349,7 @@ impl ModalSystem {
 const NEGLIGIBLE: f64 = 1e-17;
 
 /// The periodic steady state of every output under the realisation `harmonics`, from sample
-/// `skip` on: output o's displacement is Σ_j 2·Re(D_oj·e^{iω_j·t}) with D_oj = Σ_d y_od(f_j)·Z_dj
+/// `skip` on: output o's displacement is Σ_j 2·Re(D_oj·e^{iω_j·t}) with D_oj = Σ_e y_oe(f_j)·Z_ej
 /// (`responses` at the harmonics' frequencies), its velocity and acceleration those of iω·D and
 /// −ω²·D; one inverse real FFT of each.
 fn periodic_response(harmonics: &Harmonics, responses: &Responses, skip: usize) -> TimeResponse {
@@ -373,9 +368,9 @@ fn periodic_response(harmonics: &Harmonics, responses: &Responses, skip: usize) 
     let mut d = vec![Complex64::default(); harmonics.bins.len()];
     for o in 0..outputs {
         d.fill(Complex64::default());
-        for (direction, z) in &harmonics.amplitudes {
+        for (e, (_, z)) in harmonics.amplitudes.iter().enumerate() {
             for (j, (d, z)) in d.iter_mut().zip(z).enumerate() {
-                *d += responses.value(*direction, o, j) * z;
+                *d += responses.value(e, o, j) * z;
             }
         }
         for (power, target) in [
@@ -408,11 +403,15 @@ pub fn simulate_exact(
     skip: usize,
 ) -> Result<Option<TimeResponse>, SimulationError> {
     let (_, r, o) = matrices.check()?;
-    if geometry.directions().len() != r {
+    if geometry.kinds().len() != r {
         return Err(SimulationError::InputCount {
             model: r,
-            given: geometry.directions().len(),
+            given: geometry.kinds().len(),
         });
+    }
+    let components: Vec<_> = harmonics.amplitudes.iter().map(|(c, _)| *c).collect();
+    if components != geometry.components() || responses.components() != components {
+        return Err(SimulationError::Excitations);
     }
     if responses.frequencies() != harmonics.frequencies.len() || responses.outputs() != o {
         return Err(SimulationError::ResponseGrid {
@@ -517,7 +516,7 @@ impl Default for RunSettings {
 pub fn simulated_ride(
     model: &crate::Model,
     speed: f64,
-    track: &crate::spectra::TrackSpectrum,
+    track: &crate::spectra::Track,
     settings: &RunSettings,
     progress: &mut dyn FnMut(f64),
 ) -> Result<SimulatedRide, SimulatedRideError> {
@@ -534,10 +533,11 @@ pub fn simulated_ride(
     let info = model.info();
     let matrices = model.matrices();
     let temporal = track.at_speed(speed)?;
-    let geometry = InputGeometry::of(info, &matrices, speed)?;
+    let geometry = InputGeometry::of(info, &matrices, speed, track)?;
     // Refuses a vehicle that is not stable before any work: its run never settles.
-    let response = FrequencyResponse::new(info, &matrices, speed, Method::Auto, IfUnstable::Fail)
-        .map_err(|e| e.named(info))?;
+    let response =
+        FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail)
+            .map_err(|e| e.named(info))?;
     let warm = warm_up(&matrices)?.unwrap_or(0.0);
     let band = (BAND_START, (rate / 2.0).min(100.0));
     // The record's samples, and before them at least the warm-up, in all a length whose
@@ -546,8 +546,9 @@ pub fn simulated_ride(
     let samples = fft_friendly(recorded + (warm * rate).ceil() as usize);
     let skip = samples - recorded;
     let warm = skip as f64 / rate;
-    let harmonics =
-        crate::realisation::track_harmonics(&temporal, band.0, band.1, rate, samples, seed)?;
+    let harmonics = crate::realisation::track_harmonics(
+        &temporal, &geometry, band.0, band.1, rate, samples, seed,
+    )?;
     // The responses at the realisation's own frequencies: the steady state of the run, and the
     // prediction, so that both sum the same components.
     let sweep = response
@@ -722,7 +723,7 @@ mod tests {
     static VERTICAL: [crate::model::InputInfo; 1] = [crate::model::InputInfo {
         name: "u",
         description: "",
-        direction: crate::Direction::Vertical,
+        kind: crate::TrackInput::Vertical,
     }];
 
     /// [`simulate_exact`] of a model with one vertical input at 10 m/s, its responses swept at
@@ -739,8 +740,9 @@ mod tests {
             symbolic_text: &[],
             parameter_data: &[],
         };
-        let geometry = InputGeometry::of(&info, model, 10.0).unwrap();
-        let sweep = FrequencyResponse::new(&info, model, 10.0, Method::Auto, IfUnstable::Fail)
+        let track = crate::spectra::Track::default();
+        let geometry = InputGeometry::of(&info, model, 10.0, &track).unwrap();
+        let sweep = FrequencyResponse::new(&info, model, &geometry, Method::Auto, IfUnstable::Fail)
             .unwrap()
             .sweep(&harmonics.frequencies)
             .unwrap();
@@ -848,7 +850,7 @@ mod tests {
             samples,
             bins: vec![bin],
             frequencies: vec![f],
-            amplitudes: vec![(crate::Direction::Vertical, vec![z])],
+            amplitudes: vec![(crate::Component::Vertical, vec![z])],
         };
         let skip = 3000;
         let response = exact(&model, &harmonics, skip);
@@ -882,9 +884,19 @@ mod tests {
             .unwrap()
             .at_speed(10.0)
             .unwrap();
+        let profile = crate::spectra::Track::default();
+        let geometry = InputGeometry::new(
+            &[crate::TrackInput::Vertical],
+            &[0.0],
+            10.0,
+            profile.components(),
+            profile.coherence(),
+        )
+        .unwrap();
         let (seconds, coarse, fine) = (40.0, 200.0, 4000.0);
         let harmonics = crate::realisation::track_harmonics(
             &track,
+            &geometry,
             0.5,
             10.0,
             coarse,
@@ -892,7 +904,6 @@ mod tests {
             3,
         )
         .unwrap();
-        let geometry = InputGeometry::new(&[crate::Direction::Vertical], &[0.0], 10.0).unwrap();
         let every = (fine / coarse) as usize;
         let dense = simulate(&model, &harmonics.inputs(&geometry, every), 0, every).unwrap();
         let modal = exact(&model, &harmonics, 0);

@@ -1,17 +1,20 @@
 //! Track irregularity spectra: the power law of the paper, the US FRA classes 1–6 and the ERRI B176
-//! low and high disturbance spectra, as spatial PSDs S(Ω) in m²/(rad/m) of the vertical profile and
-//! the alignment, and their one-sided temporal PSDs S_t(f) in m²/Hz at a running speed. A spectrum
-//! is named by a short spec string (`fra:6`, `erri:low`, `power:8.475e-7:2`, `default`) that
-//! [`TrackSpectrum`] parses and prints.
+//! low and high disturbance spectra, as spatial PSDs S(Ω) in m²/(rad/m) of the four track
+//! components (vertical profile, alignment, cross-level and gauge, ride-analysis §2), and their
+//! one-sided temporal PSDs S_t(f) in m²/Hz at a running speed. A spectrum is named by a short spec
+//! string (`fra:6`, `erri:low`, `power:8.475e-7:2`, `default`) that [`TrackSpectrum`] parses and
+//! prints; a [`Track`] adds which components enter and how the axles' inputs are related
+//! ([`AxleCoherence`]).
 //!
 //! Ω is the spatial angular frequency in rad/m, V the speed in m/s and f the temporal frequency in
-//! Hz; Ω = 2πf/V.
+//! Hz; Ω = 2πf/V. The cross-level is a height difference z_L − z_R in m (an angle spectrum is
+//! converted with the rail spacing it states), the gauge a difference y_L − y_R in m.
 
 use std::f64::consts::PI;
 use std::fmt;
 use std::str::FromStr;
 
-use crate::Direction;
+pub use crate::model::Component;
 
 /// Roughness constant Csp of the default power law, in m²·rad/m.
 ///
@@ -51,6 +54,13 @@ pub const ERRI_OMEGA_C: f64 = 0.8246;
 /// The ERRI B176 low-frequency break Ω_r in rad/m.
 pub const ERRI_OMEGA_R: f64 = 0.0206;
 
+/// The ERRI B176 cross-level and gauge break Ω_s in rad/m.
+pub const ERRI_OMEGA_S: f64 = 0.438;
+
+/// Half the rail spacing b that the ERRI B176 cross-level spectrum (an angle) states, m: the
+/// height difference is the angle × 2b.
+pub const ERRI_HALF_SPACING: f64 = 0.75;
+
 /// Why a track spectrum could not be parsed, built or evaluated.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -74,8 +84,11 @@ pub enum SpectrumError {
     /// `default` followed by more fields.
     #[error("the default track spectrum takes no fields, got `{0}`")]
     DefaultWithFields(String),
-    /// `power` not followed by exactly two fields.
-    #[error("power-law spec `{0}` must have the form power:CSP:N, e.g. power:8.475e-7:2")]
+    /// `power` not followed by two or four fields.
+    #[error(
+        "power-law spec `{0}` must have the form power:CSP:N or power:CSP:N:CSP_C:N_C, \
+         e.g. power:8.475e-7:2"
+    )]
     BadPowerShape(String),
     /// A power-law field that is not a number.
     #[error("power-law {field} `{text}` is not a number")]
@@ -86,6 +99,24 @@ pub enum SpectrumError {
     /// A running speed that is zero, negative, NaN or infinite.
     #[error("speed must be finite and positive (m/s), got {0}")]
     BadSpeed(f64),
+    /// A component was asked for that the spectrum does not define.
+    #[error("the track spectrum {spectrum} defines no {component} spectrum (it defines {defined})")]
+    UndefinedComponent {
+        component: Component,
+        spectrum: String,
+        defined: String,
+    },
+    /// A component word that is not one of the four.
+    #[error("unknown track component `{0}`; expected vertical, cross-level, alignment or gauge")]
+    UnknownComponent(String),
+    /// An empty list of components.
+    #[error(
+        "no track component selected; name at least one of vertical, cross-level, alignment, gauge"
+    )]
+    NoComponents,
+    /// An axle-coherence word that is not one of the three.
+    #[error("unknown axle coherence `{0}`; expected full, in-phase or independent")]
+    UnknownCoherence(String),
 }
 
 /// A power-law spectrum S(Ω) = Csp·Ω^(−N), the same for the vertical profile and the alignment.
@@ -206,6 +237,14 @@ impl ErriLevel {
         }
     }
 
+    /// Gauge roughness A_g in m·rad: 0.532e-7 (low) or 1.032e-7 (high).
+    pub fn a_g(self) -> f64 {
+        match self {
+            ErriLevel::Low => 0.532e-7,
+            ErriLevel::High => 1.032e-7,
+        }
+    }
+
     /// The word used in spec strings.
     pub fn as_str(self) -> &'static str {
         match self {
@@ -215,123 +254,165 @@ impl ErriLevel {
     }
 }
 
-/// A track irregularity spectrum: one spatial PSD for the vertical profile and one for the
-/// alignment.
+/// A track irregularity spectrum: a spatial PSD for each track component it defines.
 ///
-/// The spec string form is `fra:1`…`fra:6`, `erri:low`, `erri:high`, `power:CSP:N` or `default`
-/// (the default power law); [`Display`](fmt::Display) prints a spec that parses back to the same
-/// value.
+/// The spec string form is `fra:1`…`fra:6`, `erri:low`, `erri:high`, `power:CSP:N`,
+/// `power:CSP:N:CSP_C:N_C` or `default` (the default power law); [`Display`](fmt::Display) prints
+/// a spec that parses back to the same value.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum TrackSpectrum {
-    /// S(Ω) = Csp·Ω^(−N) for both directions.
-    PowerLaw(PowerLaw),
-    /// S_v = k·A_v·Ω_c²/(Ω²·(Ω² + Ω_c²)), S_a likewise with A_a.
+    /// S(Ω) = Csp·Ω^(−N) for the vertical profile and the alignment, and optionally a power law
+    /// of its own for the cross-level; no gauge.
+    PowerLaw {
+        profile: PowerLaw,
+        cross_level: Option<PowerLaw>,
+    },
+    /// S_v = k·A_v·Ω_c²/(Ω²·(Ω² + Ω_c²)), S_a likewise with A_a;
+    /// S_c = 4k·A_v·Ω_c²/((Ω² + Ω_c²)(Ω² + Ω_s²)), S_g likewise with A_g = A_v.
     Fra(FraClass),
-    /// S_v = A_v·Ω_c²/((Ω² + Ω_r²)·(Ω² + Ω_c²)), S_a likewise with A_a.
+    /// S_v = A_v·Ω_c²/((Ω² + Ω_r²)·(Ω² + Ω_c²)), S_a likewise with A_a;
+    /// S_c = (2b)²·(A_v/b²)·Ω_c²·Ω²/((Ω² + Ω_r²)(Ω² + Ω_c²)(Ω² + Ω_s²)), S_g likewise with A_g
+    /// (without the (2b)²/b²).
     Erri(ErriLevel),
 }
 
 impl Default for TrackSpectrum {
-    /// The default power law, Csp = 8.475e-7 m²·rad/m and N = 2 (an **assumption**).
+    /// The default power law, Csp = 8.475e-7 m²·rad/m and N = 2 (an **assumption**), without
+    /// cross-level.
     fn default() -> Self {
-        TrackSpectrum::PowerLaw(PowerLaw::DEFAULT)
+        TrackSpectrum::PowerLaw {
+            profile: PowerLaw::DEFAULT,
+            cross_level: None,
+        }
     }
 }
 
 impl TrackSpectrum {
-    /// The spatial PSD S(Ω) in m²/(rad/m) at Ω rad/m: the vertical profile for
-    /// [`Direction::Vertical`], the alignment for [`Direction::Lateral`].
+    /// Whether the spectrum defines a PSD for `component`.
+    pub fn defines(&self, component: Component) -> bool {
+        match *self {
+            TrackSpectrum::PowerLaw { cross_level, .. } => match component {
+                Component::Vertical | Component::Alignment => true,
+                Component::CrossLevel => cross_level.is_some(),
+                Component::Gauge => false,
+            },
+            TrackSpectrum::Fra(_) | TrackSpectrum::Erri(_) => true,
+        }
+    }
+
+    /// The components the spectrum defines.
+    pub fn components(&self) -> ComponentSet {
+        ComponentSet::of(Component::ALL.into_iter().filter(|&c| self.defines(c)))
+    }
+
+    /// The spatial PSD S(Ω) of `component` in m²/(rad/m) at Ω rad/m; 0 for a component the
+    /// spectrum does not define (see [`TrackSpectrum::defines`]).
     ///
-    /// Every form is even in Ω, so |Ω| is used; the power-law and FRA forms are infinite at Ω = 0.
-    pub fn spatial_psd(&self, direction: Direction, omega: f64) -> f64 {
+    /// Every form is even in Ω, so |Ω| is used; the power-law and FRA forms of the vertical
+    /// profile and the alignment are infinite at Ω = 0.
+    pub fn spatial_psd(&self, component: Component, omega: f64) -> f64 {
         let w2 = omega * omega;
         match *self {
-            TrackSpectrum::PowerLaw(p) => p.csp * omega.abs().powf(-p.n),
-            TrackSpectrum::Fra(class) => {
-                let a = match direction {
-                    Direction::Vertical => class.a_v(),
-                    Direction::Lateral => class.a_a(),
+            TrackSpectrum::PowerLaw {
+                profile,
+                cross_level,
+            } => {
+                let law = match component {
+                    Component::Vertical | Component::Alignment => Some(profile),
+                    Component::CrossLevel => cross_level,
+                    Component::Gauge => None,
                 };
-                let wc2 = FRA_OMEGA_C * FRA_OMEGA_C;
-                FRA_K * a * wc2 / (w2 * (w2 + wc2))
+                law.map_or(0.0, |p| p.csp * omega.abs().powf(-p.n))
             }
-            TrackSpectrum::Erri(level) => {
-                let a = match direction {
-                    Direction::Vertical => level.a_v(),
-                    Direction::Lateral => level.a_a(),
-                };
-                let wc2 = ERRI_OMEGA_C * ERRI_OMEGA_C;
-                let wr2 = ERRI_OMEGA_R * ERRI_OMEGA_R;
-                a * wc2 / ((w2 + wr2) * (w2 + wc2))
-            }
-        }
-    }
-
-    /// The cross-level PSD S_c(Ω) = 4k·A_v·Ω_c²/((Ω² + Ω_c²)(Ω² + Ω_s²)) in m²/(rad/m), for FRA
-    /// classes only (`None` otherwise); Ω_s of classes 1–5 is **unconfirmed**.
-    pub fn cross_level_psd(&self, omega: f64) -> Option<f64> {
-        match *self {
             TrackSpectrum::Fra(class) => {
-                let w2 = omega * omega;
                 let wc2 = FRA_OMEGA_C * FRA_OMEGA_C;
                 let ws2 = class.omega_s() * class.omega_s();
-                Some(4.0 * FRA_K * class.a_v() * wc2 / ((w2 + wc2) * (w2 + ws2)))
+                match component {
+                    Component::Vertical => FRA_K * class.a_v() * wc2 / (w2 * (w2 + wc2)),
+                    Component::Alignment => FRA_K * class.a_a() * wc2 / (w2 * (w2 + wc2)),
+                    // The gauge takes A_g = A_v, a common choice (**unconfirmed**).
+                    Component::CrossLevel | Component::Gauge => {
+                        4.0 * FRA_K * class.a_v() * wc2 / ((w2 + wc2) * (w2 + ws2))
+                    }
+                }
             }
-            TrackSpectrum::PowerLaw(_) | TrackSpectrum::Erri(_) => None,
+            TrackSpectrum::Erri(level) => {
+                let wc2 = ERRI_OMEGA_C * ERRI_OMEGA_C;
+                let wr2 = ERRI_OMEGA_R * ERRI_OMEGA_R;
+                let ws2 = ERRI_OMEGA_S * ERRI_OMEGA_S;
+                let difference = wc2 * w2 / ((w2 + wr2) * (w2 + wc2) * (w2 + ws2));
+                let b = ERRI_HALF_SPACING;
+                match component {
+                    Component::Vertical => level.a_v() * wc2 / ((w2 + wr2) * (w2 + wc2)),
+                    Component::Alignment => level.a_a() * wc2 / ((w2 + wr2) * (w2 + wc2)),
+                    // An angle spectrum (A_v/b²·…, rad²/(rad/m)) times (2b)², a height
+                    // difference.
+                    Component::CrossLevel => (2.0 * b).powi(2) * level.a_v() / (b * b) * difference,
+                    Component::Gauge => level.a_g() * difference,
+                }
+            }
         }
     }
 
-    /// This spectrum as seen at speed V m/s; V must be finite and positive.
+    /// The cross-level PSD S_c(Ω) in m²/(rad/m), or `None` where the spectrum defines none.
+    pub fn cross_level_psd(&self, omega: f64) -> Option<f64> {
+        self.defines(Component::CrossLevel)
+            .then(|| self.spatial_psd(Component::CrossLevel, omega))
+    }
+
+    /// This spectrum, with every component it defines and the axles fully coherent, as seen at
+    /// speed V m/s; V must be finite and positive.
     pub fn at_speed(&self, speed: f64) -> Result<TemporalSpectrum, SpectrumError> {
-        if speed.is_finite() && speed > 0.0 {
-            Ok(TemporalSpectrum {
-                spectrum: *self,
-                speed,
-            })
-        } else {
-            Err(SpectrumError::BadSpeed(speed))
-        }
+        Track::from(*self).at_speed(speed)
     }
 
-    /// The one-sided temporal PSD S_t(f) = (2π/V)·S(2πf/V) in m²/Hz at f Hz and speed V m/s.
+    /// The one-sided temporal PSD S_t(f) = (2π/V)·S(2πf/V) of `component` in m²/Hz at f Hz and
+    /// speed V m/s.
     pub fn temporal_psd(
         &self,
-        direction: Direction,
+        component: Component,
         frequency: f64,
         speed: f64,
     ) -> Result<f64, SpectrumError> {
-        Ok(self.at_speed(speed)?.psd(direction, frequency))
+        Ok(self.at_speed(speed)?.psd(component, frequency))
     }
 
     /// Whether this is the default power law, whose constants are an assumption.
     pub fn is_assumed_default(&self) -> bool {
-        matches!(self, TrackSpectrum::PowerLaw(p) if p.is_default())
+        *self == TrackSpectrum::default()
     }
 
-    /// One human-readable line naming the spectrum and, for the default power law, saying that its
-    /// constants are assumed.
+    /// One human-readable phrase naming the spectrum and, for the default power law, saying that
+    /// its constants are assumed; [`Track::describe`] adds the components and the coherence.
     pub fn describe(&self) -> String {
         match *self {
-            TrackSpectrum::PowerLaw(p) if p.is_default() => format!(
-                "power law S(Ω) = {:e}·Ω^-{} m²/(rad/m), vertical and lateral \
-                 (default, assumed: the paper prints no Csp or N; Csp is the FRA class 6 asymptote)",
-                p.csp, p.n
-            ),
-            TrackSpectrum::PowerLaw(p) => format!(
-                "power law S(Ω) = {:e}·Ω^-{} m²/(rad/m), vertical and lateral",
-                p.csp, p.n
-            ),
+            TrackSpectrum::PowerLaw {
+                profile,
+                cross_level,
+            } => {
+                let mut text = format!(
+                    "power law S(Ω) = {:e}·Ω^-{} m²/(rad/m)",
+                    profile.csp, profile.n
+                );
+                if let Some(c) = cross_level {
+                    text += &format!(", cross-level {:e}·Ω^-{} m²/(rad/m)", c.csp, c.n);
+                }
+                if self.is_assumed_default() {
+                    text += " (default, assumed: the paper prints no Csp or N; Csp is the FRA \
+                             class 6 asymptote)";
+                }
+                text
+            }
             TrackSpectrum::Fra(class) if class.number() == 6 => {
-                "US FRA class 6 track, vertical profile and alignment".to_string()
+                "US FRA class 6 track (gauge roughness A_g = A_v unconfirmed)".to_string()
             }
             TrackSpectrum::Fra(class) => format!(
-                "US FRA class {} track, vertical profile and alignment (alignment roughness unconfirmed)",
+                "US FRA class {} track (alignment roughness, Ω_s and gauge roughness unconfirmed)",
                 class.number()
             ),
-            TrackSpectrum::Erri(level) => format!(
-                "ERRI B176 {} disturbance track, vertical profile and alignment",
-                level.as_str()
-            ),
+            TrackSpectrum::Erri(level) => {
+                format!("ERRI B176 {} disturbance track", level.as_str())
+            }
         }
     }
 }
@@ -341,7 +422,16 @@ impl fmt::Display for TrackSpectrum {
     /// to the same number, so the output parses to an equal value.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            TrackSpectrum::PowerLaw(p) => write!(f, "power:{:e}:{}", p.csp, p.n),
+            TrackSpectrum::PowerLaw {
+                profile,
+                cross_level,
+            } => {
+                write!(f, "power:{:e}:{}", profile.csp, profile.n)?;
+                match cross_level {
+                    Some(c) => write!(f, ":{:e}:{}", c.csp, c.n),
+                    None => Ok(()),
+                }
+            }
             TrackSpectrum::Fra(class) => write!(f, "fra:{}", class.number()),
             TrackSpectrum::Erri(level) => write!(f, "erri:{}", level.as_str()),
         }
@@ -383,12 +473,38 @@ impl FromStr for TrackSpectrum {
             }
             ("power", rest) => {
                 let fields: Vec<&str> = rest.map(|r| r.split(':').collect()).unwrap_or_default();
-                let [csp, n] = fields.as_slice() else {
-                    return Err(SpectrumError::BadPowerShape(spec.to_string()));
+                let law = |csp: &str, n: &str, csp_field, n_field| {
+                    let csp = parse_number(csp_field, csp)?;
+                    let n = parse_number(n_field, n)?;
+                    PowerLaw::new(csp, n).map_err(|e| match e {
+                        SpectrumError::OutOfRange { field, value } => SpectrumError::OutOfRange {
+                            field: if field == "exponent N" {
+                                n_field
+                            } else {
+                                csp_field
+                            },
+                            value,
+                        },
+                        other => other,
+                    })
                 };
-                let csp = parse_number("coefficient CSP", csp)?;
-                let n = parse_number("exponent N", n)?;
-                Ok(TrackSpectrum::PowerLaw(PowerLaw::new(csp, n)?))
+                let (profile, cross_level) = match fields.as_slice() {
+                    [csp, n] => (law(csp, n, "coefficient CSP", "exponent N")?, None),
+                    [csp, n, csp_c, n_c] => (
+                        law(csp, n, "coefficient CSP", "exponent N")?,
+                        Some(law(
+                            csp_c,
+                            n_c,
+                            "cross-level coefficient CSP_C",
+                            "cross-level exponent N_C",
+                        )?),
+                    ),
+                    _ => return Err(SpectrumError::BadPowerShape(spec.to_string())),
+                };
+                Ok(TrackSpectrum::PowerLaw {
+                    profile,
+                    cross_level,
+                })
             }
             _ => Err(SpectrumError::UnknownKind(kind.to_string())),
         }
@@ -403,19 +519,264 @@ fn parse_number(field: &'static str, text: &str) -> Result<f64, SpectrumError> {
     })
 }
 
-/// A track spectrum seen at a fixed, validated speed: temporal PSDs in m²/Hz.
+/// A set of track components.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub struct ComponentSet(u8);
+
+impl ComponentSet {
+    /// The set of these components.
+    pub fn of(components: impl IntoIterator<Item = Component>) -> ComponentSet {
+        ComponentSet(
+            components
+                .into_iter()
+                .fold(0, |bits, c| bits | 1 << c as u8),
+        )
+    }
+
+    /// Whether `component` is in the set.
+    pub fn contains(self, component: Component) -> bool {
+        self.0 & (1 << component as u8) != 0
+    }
+
+    /// The components of the set, in the order of [`Component::ALL`].
+    pub fn iter(self) -> impl Iterator<Item = Component> {
+        Component::ALL
+            .into_iter()
+            .filter(move |&c| self.contains(c))
+    }
+
+    /// Whether the set is empty.
+    pub fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+
+    /// The words, comma-separated: `vertical,alignment,cross-level`.
+    pub fn words(self) -> String {
+        self.iter()
+            .map(Component::word)
+            .collect::<Vec<_>>()
+            .join(",")
+    }
+
+    /// The phrases in a sentence: "vertical profile, alignment and cross-level".
+    pub fn phrase(self) -> String {
+        let phrases: Vec<&str> = self.iter().map(Component::phrase).collect();
+        match phrases.split_last() {
+            None => "no component".to_string(),
+            Some((last, [])) => last.to_string(),
+            Some((last, rest)) => format!("{} and {last}", rest.join(", ")),
+        }
+    }
+}
+
+impl FromStr for ComponentSet {
+    type Err = SpectrumError;
+
+    /// Parses a comma-separated list of `vertical`, `cross-level`, `alignment`, `gauge`.
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        let mut components = Vec::new();
+        for word in text.split(',').map(str::trim).filter(|w| !w.is_empty()) {
+            let word = word.to_ascii_lowercase();
+            let component = Component::from_word(&word.replace('_', "-"))
+                .ok_or(SpectrumError::UnknownComponent(word))?;
+            components.push(component);
+        }
+        let set = ComponentSet::of(components);
+        if set.is_empty() {
+            return Err(SpectrumError::NoComponents);
+        }
+        Ok(set)
+    }
+}
+
+/// How the inputs of successive axles are related.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub enum AxleCoherence {
+    /// Every axle runs over the same track: the leading axle's profile, delayed by the time the
+    /// vehicle takes to cover the distance, τ_k = (x_lead − x_k)/V. The physics.
+    #[default]
+    Full,
+    /// Every axle sees the same profile at the same time (no delays): the bogies bounce in phase.
+    InPhase,
+    /// The axles see independent profiles of the same spectrum (inputs at one position, one
+    /// axle's wheels, still share theirs).
+    Independent,
+}
+
+impl AxleCoherence {
+    /// Every option.
+    pub const ALL: [AxleCoherence; 3] = [
+        AxleCoherence::Full,
+        AxleCoherence::InPhase,
+        AxleCoherence::Independent,
+    ];
+
+    /// The word used on the command line and in JSON.
+    pub fn word(self) -> &'static str {
+        match self {
+            AxleCoherence::Full => "full",
+            AxleCoherence::InPhase => "in-phase",
+            AxleCoherence::Independent => "independent",
+        }
+    }
+
+    /// A phrase for the printed track line.
+    pub fn phrase(self) -> &'static str {
+        match self {
+            AxleCoherence::Full => "each axle delayed by its position (full coherence)",
+            AxleCoherence::InPhase => "all axles in phase, without delays (in-phase)",
+            AxleCoherence::Independent => "the axles' profiles independent (independent)",
+        }
+    }
+}
+
+impl fmt::Display for AxleCoherence {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.word())
+    }
+}
+
+impl FromStr for AxleCoherence {
+    type Err = SpectrumError;
+
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        let word = text.trim().to_ascii_lowercase();
+        AxleCoherence::ALL
+            .into_iter()
+            .find(|c| c.word() == word.replace('_', "-"))
+            .ok_or(SpectrumError::UnknownCoherence(word))
+    }
+}
+
+/// The track a vehicle runs on, as its analyses see it: a spectrum, the components of it that
+/// enter, and how the axles' inputs are related.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Track {
+    spectrum: TrackSpectrum,
+    components: ComponentSet,
+    coherence: AxleCoherence,
+}
+
+impl Default for Track {
+    /// The default power law (vertical profile and alignment), full coherence: the paper's
+    /// configuration.
+    fn default() -> Self {
+        Track::from(TrackSpectrum::default())
+    }
+}
+
+impl From<TrackSpectrum> for Track {
+    /// Every component the spectrum defines, full coherence.
+    fn from(spectrum: TrackSpectrum) -> Self {
+        Track {
+            spectrum,
+            components: spectrum.components(),
+            coherence: AxleCoherence::Full,
+        }
+    }
+}
+
+impl Track {
+    /// The track of `spectrum` with the `components` that enter (`None`: every component the
+    /// spectrum defines) and the axles' `coherence`; a component the spectrum does not define
+    /// is an error.
+    pub fn new(
+        spectrum: TrackSpectrum,
+        components: Option<ComponentSet>,
+        coherence: AxleCoherence,
+    ) -> Result<Track, SpectrumError> {
+        let components = match components {
+            None => spectrum.components(),
+            Some(set) => {
+                if set.is_empty() {
+                    return Err(SpectrumError::NoComponents);
+                }
+                if let Some(component) = set.iter().find(|&c| !spectrum.defines(c)) {
+                    return Err(SpectrumError::UndefinedComponent {
+                        component,
+                        spectrum: spectrum.to_string(),
+                        defined: spectrum.components().phrase(),
+                    });
+                }
+                set
+            }
+        };
+        Ok(Track {
+            spectrum,
+            components,
+            coherence,
+        })
+    }
+
+    /// The spectrum.
+    pub fn spectrum(&self) -> TrackSpectrum {
+        self.spectrum
+    }
+
+    /// The components that enter.
+    pub fn components(&self) -> ComponentSet {
+        self.components
+    }
+
+    /// How the axles' inputs are related.
+    pub fn coherence(&self) -> AxleCoherence {
+        self.coherence
+    }
+
+    /// This track with another coherence.
+    pub fn with_coherence(self, coherence: AxleCoherence) -> Track {
+        Track { coherence, ..self }
+    }
+
+    /// Whether the spectrum is the default power law, whose constants are an assumption.
+    pub fn is_assumed_default(&self) -> bool {
+        self.spectrum.is_assumed_default()
+    }
+
+    /// This track as seen at speed V m/s; V must be finite and positive.
+    pub fn at_speed(&self, speed: f64) -> Result<TemporalSpectrum, SpectrumError> {
+        if speed.is_finite() && speed > 0.0 {
+            Ok(TemporalSpectrum {
+                track: *self,
+                speed,
+            })
+        } else {
+            Err(SpectrumError::BadSpeed(speed))
+        }
+    }
+
+    /// One line for reports: the spectrum, the components that enter, and the coherence.
+    pub fn describe(&self) -> String {
+        format!(
+            "{}; {}; {}",
+            self.spectrum.describe(),
+            self.components.phrase(),
+            self.coherence.phrase()
+        )
+    }
+}
+
+/// A track seen at a fixed, validated speed: temporal PSDs in m²/Hz.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TemporalSpectrum {
-    spectrum: TrackSpectrum,
+    track: Track,
     speed: f64,
 }
 
 impl TemporalSpectrum {
-    /// The one-sided temporal PSD S_t(f) = (2π/V)·S(2πf/V) in m²/Hz at f Hz, which conserves the
-    /// variance: ∫S_t df over [f1, f2] equals ∫S dΩ over [2πf1/V, 2πf2/V].
-    pub fn psd(&self, direction: Direction, frequency: f64) -> f64 {
+    /// The one-sided temporal PSD S_t(f) = (2π/V)·S(2πf/V) of `component` in m²/Hz at f Hz,
+    /// which conserves the variance: ∫S_t df over [f1, f2] equals ∫S dΩ over
+    /// [2πf1/V, 2πf2/V]. 0 for a component that does not enter.
+    pub fn psd(&self, component: Component, frequency: f64) -> f64 {
+        if !self.track.components.contains(component) {
+            return 0.0;
+        }
         let scale = 2.0 * PI / self.speed;
-        scale * self.spectrum.spatial_psd(direction, scale * frequency)
+        scale
+            * self
+                .track
+                .spectrum
+                .spatial_psd(component, scale * frequency)
     }
 
     /// The speed V in m/s.
@@ -425,7 +786,12 @@ impl TemporalSpectrum {
 
     /// The underlying spatial spectrum.
     pub fn spectrum(&self) -> TrackSpectrum {
-        self.spectrum
+        self.track.spectrum
+    }
+
+    /// The track: spectrum, components and coherence.
+    pub fn track(&self) -> Track {
+        self.track
     }
 }
 
@@ -455,24 +821,24 @@ mod tests {
     #[test]
     fn fra_class_6_vertical_matches_reference() {
         let s = spec("fra:6");
-        assert_printed(s.spatial_psd(Direction::Vertical, 0.1), "8.352e-5");
-        assert_printed(s.spatial_psd(Direction::Vertical, 1.0), "3.430e-7");
-        assert_printed(s.spatial_psd(Direction::Vertical, 10.0), "5.722e-11");
+        assert_printed(s.spatial_psd(Component::Vertical, 0.1), "8.352e-5");
+        assert_printed(s.spatial_psd(Component::Vertical, 1.0), "3.430e-7");
+        assert_printed(s.spatial_psd(Component::Vertical, 10.0), "5.722e-11");
     }
 
     #[test]
     fn erri_low_vertical_matches_reference() {
         let s = spec("erri:low");
-        assert_printed(s.spatial_psd(Direction::Vertical, 0.1), "3.812e-5");
-        assert_printed(s.spatial_psd(Direction::Vertical, 1.0), "1.631e-7");
-        assert_printed(s.spatial_psd(Direction::Vertical, 10.0), "2.723e-11");
+        assert_printed(s.spatial_psd(Component::Vertical, 0.1), "3.812e-5");
+        assert_printed(s.spatial_psd(Component::Vertical, 1.0), "1.631e-7");
+        assert_printed(s.spatial_psd(Component::Vertical, 10.0), "2.723e-11");
     }
 
     #[test]
     fn temporal_psd_at_130_kmh_matches_reference() {
         let s = spec("fra:6");
         let v = 130.0 / 3.6;
-        let at = |f| s.temporal_psd(Direction::Vertical, f, v).unwrap();
+        let at = |f| s.temporal_psd(Component::Vertical, f, v).unwrap();
         assert_printed(at(1.0), "4.66e-6");
         assert_printed(at(5.0), "9.22e-8");
         assert_printed(at(10.0), "8.93e-9");
@@ -486,16 +852,16 @@ mod tests {
         let power = spec("default");
         let omega = 1e-3;
         assert_rel(
-            fra.spatial_psd(Direction::Vertical, omega),
-            power.spatial_psd(Direction::Vertical, omega),
+            fra.spatial_psd(Component::Vertical, omega),
+            power.spatial_psd(Component::Vertical, omega),
             1e-5,
         );
         assert_eq!(
-            power.spatial_psd(Direction::Vertical, 0.3),
-            power.spatial_psd(Direction::Lateral, 0.3)
+            power.spatial_psd(Component::Vertical, 0.3),
+            power.spatial_psd(Component::Alignment, 0.3)
         );
         assert_rel(
-            power.spatial_psd(Direction::Lateral, 2.0),
+            power.spatial_psd(Component::Alignment, 2.0),
             8.475e-7 / 4.0,
             1e-12,
         );
@@ -506,21 +872,135 @@ mod tests {
         let fra1 = spec("fra:1");
         let wc2 = 0.8245f64 * 0.8245;
         let expected = 0.25 * 3.3634e-4 * wc2 / (1.0 * (1.0 + wc2));
-        assert_rel(fra1.spatial_psd(Direction::Lateral, 1.0), expected, 1e-12);
+        assert_rel(fra1.spatial_psd(Component::Alignment, 1.0), expected, 1e-12);
         let erri = spec("erri:high");
         let wc2 = 0.8246f64 * 0.8246;
         let expected = 6.125e-7 * wc2 / ((1.0 + 0.0206 * 0.0206) * (1.0 + wc2));
-        assert_rel(erri.spatial_psd(Direction::Lateral, 1.0), expected, 1e-12);
+        assert_rel(erri.spatial_psd(Component::Alignment, 1.0), expected, 1e-12);
     }
 
     #[test]
-    fn cross_level_only_for_fra() {
+    fn fra_cross_level_and_gauge() {
         let c = spec("fra:6").cross_level_psd(1.0).unwrap();
         let wc2 = 0.8245f64 * 0.8245;
         let expected = 4.0 * 0.25 * 0.0339e-4 * wc2 / ((1.0 + wc2) * (1.0 + 0.438 * 0.438));
         assert_rel(c, expected, 1e-12);
-        assert_eq!(spec("erri:low").cross_level_psd(1.0), None);
         assert_eq!(spec("default").cross_level_psd(1.0), None);
+        // The printed check value, and the gauge with A_g = A_v the same curve.
+        assert_printed(c, "1.151e-6");
+        let fra6 = spec("fra:6");
+        assert_eq!(
+            fra6.spatial_psd(Component::Gauge, 0.7),
+            fra6.spatial_psd(Component::CrossLevel, 0.7)
+        );
+    }
+
+    #[test]
+    fn erri_cross_level_is_the_angle_spectrum_times_the_spacing_squared() {
+        let low = spec("erri:low");
+        assert_printed(low.spatial_psd(Component::Alignment, 1.0), "8.573e-8");
+        let (wc2, wr2, ws2) = (0.8246f64.powi(2), 0.0206f64.powi(2), 0.438f64.powi(2));
+        let omega: f64 = 0.3;
+        let w2 = omega * omega;
+        let shape = wc2 * w2 / ((w2 + wr2) * (w2 + wc2) * (w2 + ws2));
+        // The angle spectrum (A_v/b²)·shape in rad²/(rad/m), × (2b)² = 2.25 m² for metres.
+        let angle = 4.032e-7 / (0.75 * 0.75) * shape;
+        assert_rel(
+            low.spatial_psd(Component::CrossLevel, omega),
+            angle * 1.5 * 1.5,
+            1e-12,
+        );
+        assert_rel(
+            low.spatial_psd(Component::Gauge, omega),
+            0.532e-7 * shape,
+            1e-12,
+        );
+        let high = spec("erri:high");
+        assert_rel(
+            high.spatial_psd(Component::Gauge, omega),
+            1.032e-7 * shape,
+            1e-12,
+        );
+        // Both vanish at Ω = 0 (a difference of the rails has no mean slope).
+        assert_eq!(low.spatial_psd(Component::CrossLevel, 0.0), 0.0);
+    }
+
+    #[test]
+    fn components_defined_and_selected() {
+        let all = ComponentSet::of(Component::ALL);
+        assert_eq!(spec("fra:3").components(), all);
+        assert_eq!(spec("erri:high").components(), all);
+        let profile = ComponentSet::of([Component::Vertical, Component::Alignment]);
+        assert_eq!(spec("default").components(), profile);
+        let power = spec("power:1e-6:2:4e-7:2.5");
+        assert!(power.defines(Component::CrossLevel) && !power.defines(Component::Gauge));
+        assert_rel(
+            power.spatial_psd(Component::CrossLevel, 2.0),
+            4e-7 * 2f64.powf(-2.5),
+            1e-12,
+        );
+        assert_rel(
+            power.spatial_psd(Component::Alignment, 2.0),
+            1e-6 / 4.0,
+            1e-12,
+        );
+        assert_eq!(spec("default").spatial_psd(Component::Gauge, 1.0), 0.0);
+        // Parsing a list, in any order and case, with `_` for `-`.
+        let set: ComponentSet = "Cross_Level, vertical".parse().unwrap();
+        assert_eq!(
+            set,
+            ComponentSet::of([Component::CrossLevel, Component::Vertical])
+        );
+        assert_eq!(set.words(), "vertical,cross-level");
+        assert_eq!(
+            all.phrase(),
+            "vertical profile, alignment, cross-level and gauge"
+        );
+        assert_eq!(
+            "vertical,roll".parse::<ComponentSet>(),
+            Err(SpectrumError::UnknownComponent("roll".into()))
+        );
+        assert_eq!(
+            " , ".parse::<ComponentSet>(),
+            Err(SpectrumError::NoComponents)
+        );
+        // A track selects among what its spectrum defines.
+        let coherence = AxleCoherence::Full;
+        let track = Track::new(spec("fra:5"), Some(profile), coherence).unwrap();
+        assert_eq!(track.components(), profile);
+        let temporal = track.at_speed(30.0).unwrap();
+        assert_eq!(temporal.psd(Component::CrossLevel, 2.0), 0.0);
+        assert!(temporal.psd(Component::Vertical, 2.0) > 0.0);
+        let err = Track::new(spec("default"), Some(all), coherence).unwrap_err();
+        assert!(err.to_string().contains("defines no cross-level"), "{err}");
+        assert_eq!(
+            Track::new(spec("fra:5"), None, coherence)
+                .unwrap()
+                .components(),
+            all
+        );
+        assert_eq!(Track::default().components(), profile);
+        let line = Track::from(spec("fra:5")).describe();
+        assert!(
+            line.contains("cross-level and gauge") && line.contains("full coherence"),
+            "{line}"
+        );
+    }
+
+    #[test]
+    fn coherence_words() {
+        for c in AxleCoherence::ALL {
+            assert_eq!(c.word().parse::<AxleCoherence>(), Ok(c));
+        }
+        assert_eq!(
+            "In_Phase".parse::<AxleCoherence>(),
+            Ok(AxleCoherence::InPhase)
+        );
+        assert!(matches!(
+            "partial".parse::<AxleCoherence>(),
+            Err(SpectrumError::UnknownCoherence(_))
+        ));
+        assert_eq!(AxleCoherence::default(), AxleCoherence::Full);
     }
 
     #[test]
@@ -531,7 +1011,7 @@ mod tests {
         for s in ["fra:6", "fra:2", "erri:low", "erri:high", "power:3e-7:2.5"] {
             let s = spec(s);
             let t = s.at_speed(v).unwrap();
-            for dir in [Direction::Vertical, Direction::Lateral] {
+            for dir in s.components().iter() {
                 let temporal = integrate_log(|f| t.psd(dir, f), f1, f2, 20_000);
                 let spatial = integrate_log(|w| s.spatial_psd(dir, w), w1, w2, 20_000);
                 assert_rel(temporal, spatial, 1e-6);
@@ -539,7 +1019,7 @@ mod tests {
         }
         // The power law with N = 2 also has a closed form: Csp·(1/Ω1 − 1/Ω2).
         let t = spec("default").at_speed(v).unwrap();
-        let temporal = integrate_log(|f| t.psd(Direction::Vertical, f), f1, f2, 20_000);
+        let temporal = integrate_log(|f| t.psd(Component::Vertical, f), f1, f2, 20_000);
         assert_rel(temporal, 8.475e-7 * (1.0 / w1 - 1.0 / w2), 1e-6);
     }
 
@@ -559,7 +1039,10 @@ mod tests {
         let p = spec("power:1.5e-6:2.5");
         assert_eq!(
             p,
-            TrackSpectrum::PowerLaw(PowerLaw::new(1.5e-6, 2.5).unwrap())
+            TrackSpectrum::PowerLaw {
+                profile: PowerLaw::new(1.5e-6, 2.5).unwrap(),
+                cross_level: None
+            }
         );
     }
 
@@ -574,6 +1057,7 @@ mod tests {
             "power:8.475e-7:2",
             "power:1.234567890123e-6:1.75",
             "power:0.1:3",
+            "power:8.475e-7:2:1e-7:2.5",
         ];
         for text in cases {
             let s = spec(text);
@@ -591,7 +1075,7 @@ mod tests {
         let explicit = spec("power:1e-6:2").describe();
         assert!(!explicit.contains("assumed"), "{explicit}");
         assert!(spec("fra:3").describe().contains("unconfirmed"));
-        assert!(!spec("fra:6").describe().contains("unconfirmed"));
+        assert!(!spec("fra:6").describe().contains("alignment roughness"));
         assert!(spec("erri:low").describe().contains("ERRI"));
     }
 
@@ -627,6 +1111,13 @@ mod tests {
             err("power:1e-7:2:3"),
             SpectrumError::BadPowerShape("power:1e-7:2:3".into())
         );
+        assert!(matches!(
+            err("power:1e-7:2:-1:2"),
+            SpectrumError::OutOfRange {
+                field: "cross-level coefficient CSP_C",
+                ..
+            }
+        ));
         assert_eq!(
             err("power:abc:2"),
             SpectrumError::NotANumber {
@@ -678,7 +1169,7 @@ mod tests {
         let s = TrackSpectrum::default();
         for v in [0.0, -1.0, f64::NAN, f64::INFINITY] {
             assert!(matches!(
-                s.temporal_psd(Direction::Vertical, 1.0, v),
+                s.temporal_psd(Component::Vertical, 1.0, v),
                 Err(SpectrumError::BadSpeed(_))
             ));
         }

@@ -22,8 +22,8 @@ use serde::Serialize;
 
 use super::measured::ReadArgs;
 use super::{
-    Failure, KMH, ModelArgs, OutputArgs, RunArgs, analysis_failure, apply_speed, load_model,
-    positive, write_file,
+    Failure, KMH, ModelArgs, OutputArgs, RunArgs, TrackJson, analysis_failure, apply_speed,
+    load_model, positive, write_file,
 };
 use crate::charts::{self, Series, Style};
 
@@ -225,7 +225,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     let predicted = predicted_welch_psd(
         &model,
         speed,
-        &args.run.track,
+        &args.run.track()?,
         &outputs,
         &spectra.frequencies,
         &spectra.window,
@@ -246,7 +246,8 @@ pub fn run(args: &Args) -> Result<(), Failure> {
 struct CompareReport {
     model: &'static str,
     speed_kmh: f64,
-    track: String,
+    #[serde(flatten)]
+    track: TrackJson,
     measured: String,
     fmin_hz: f64,
     fmax_hz: f64,
@@ -340,7 +341,7 @@ impl CompareReport {
         Ok(CompareReport {
             model: info.name,
             speed_kmh: speed * KMH,
-            track: args.run.track.to_string(),
+            track: TrackJson::of(&args.run.track()?),
             measured: args.measured.measured.display().to_string(),
             fmin_hz: spectra.band.0,
             fmax_hz: spectra.band.1,
@@ -359,7 +360,7 @@ impl fmt::Display for CompareReport {
             self.measured,
             self.model,
             self.speed_kmh,
-            self.track,
+            self.track.short(),
             self.fmin_hz,
             self.fmax_hz,
             self.welch_segment_s

@@ -12,7 +12,9 @@ use railride::runtime::calibrate::{CalibrationError, Fit, FitSpec, fit};
 use serde::Serialize;
 
 use super::compare::MeasuredArgs;
-use super::{Failure, KMH, ModelArgs, RunArgs, analysis_failure, apply_speed, load_model};
+use super::{
+    Failure, KMH, ModelArgs, RunArgs, TrackJson, analysis_failure, apply_speed, load_model,
+};
 
 /// Default bounds of a fitted parameter, as factors on its starting value.
 const DEFAULT_FACTOR: f64 = 10.0;
@@ -96,7 +98,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         frequencies: spectra.frequencies.clone(),
         window: spectra.window.clone(),
         speed,
-        track: args.run.track,
+        track: args.run.track()?,
     };
     let start = Instant::now();
     let result = fit(&model, &spec).map_err(|e| match e {
@@ -202,7 +204,8 @@ fn bounds(
 struct FitReport {
     model: &'static str,
     speed_kmh: f64,
-    track: String,
+    #[serde(flatten)]
+    track: TrackJson,
     measured: String,
     fmin_hz: f64,
     fmax_hz: f64,
@@ -283,7 +286,7 @@ impl FitReport {
         FitReport {
             model: info.name,
             speed_kmh: speed * KMH,
-            track: args.run.track.to_string(),
+            track: TrackJson::of(&spec.track),
             measured: args.measured.measured.display().to_string(),
             fmin_hz: spectra.band.0,
             fmax_hz: spectra.band.1,
@@ -317,7 +320,7 @@ impl fmt::Display for FitReport {
             self.model,
             self.measured,
             self.speed_kmh,
-            self.track,
+            self.track.short(),
             self.fmin_hz,
             self.fmax_hz,
             self.residuals

@@ -67,6 +67,9 @@ struct Signal {
     name: &'static str,
     description: &'static str,
     direction: &'static str,
+    /// An input's kind: `vertical left`, `cross_level`, ... (as the model file writes it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    kind: Option<&'static str>,
 }
 
 #[derive(Serialize)]
@@ -117,7 +120,8 @@ impl Listing {
                 .map(|i| Signal {
                     name: i.name,
                     description: i.description,
-                    direction: i.direction.word(),
+                    direction: i.kind.direction().word(),
+                    kind: Some(i.kind.words()),
                 })
                 .collect(),
             outputs: m
@@ -127,6 +131,7 @@ impl Listing {
                     name: o.name,
                     description: o.description,
                     direction: o.direction.word(),
+                    kind: None,
                 })
                 .collect(),
             parameters: m
@@ -190,7 +195,8 @@ impl fmt::Display for Listing {
         for (what, list) in [("inputs", &self.inputs), ("outputs", &self.outputs)] {
             writeln!(f, "  {what} ({}):", list.len())?;
             for s in list {
-                writeln!(f, "    {:<22} {:<9} {}", s.name, s.direction, s.description)?;
+                let kind = s.kind.unwrap_or(s.direction);
+                writeln!(f, "    {:<22} {:<14} {}", s.name, kind, s.description)?;
             }
         }
         writeln!(

@@ -15,8 +15,8 @@ use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
 use super::{
-    Failure, KMH, ModeJson, analysis_failure, apply_speed, coarse_grid, instability_warning,
-    load_model, write_file,
+    Failure, KMH, ModeJson, TrackJson, analysis_failure, apply_speed, coarse_grid,
+    instability_warning, load_model, write_file,
 };
 use crate::charts::{self, Series, Style};
 
@@ -34,7 +34,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     let analysis = ride::analyse(
         &model,
         speed,
-        &args.run.track,
+        &args.run.track()?,
         &frequencies,
         args.if_unstable(),
     )
@@ -57,8 +57,8 @@ pub fn run(args: &Args) -> Result<(), Failure> {
 struct RideReport<'a> {
     model: &'static str,
     speed_kmh: f64,
-    track: String,
-    track_description: String,
+    #[serde(flatten)]
+    track: TrackJson,
     frequencies_hz: &'a [f64],
     outputs: BTreeMap<&'static str, OutputJson<'a>>,
     /// The acceleration PSD at each report of the model.
@@ -189,8 +189,7 @@ impl<'a> RideReport<'a> {
         RideReport {
             model: info.name,
             speed_kmh: a.speed * KMH,
-            track: a.track.to_string(),
-            track_description: a.track.describe(),
+            track: TrackJson::of(&a.track),
             frequencies_hz: &a.frequencies,
             outputs,
             table2: Table2 {
@@ -223,7 +222,7 @@ impl fmt::Display for RideReport<'_> {
         writeln!(
             f,
             "{} at {:.1} km/h on {}",
-            self.model, self.speed_kmh, self.track_description
+            self.model, self.speed_kmh, self.track.track_description
         )?;
         writeln!(
             f,

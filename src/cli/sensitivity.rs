@@ -19,7 +19,7 @@ use serde::Serialize;
 
 use super::ride::csv_writer;
 use super::{
-    AnalysisArgs, Failure, KMH, ModeJson, analysis_failure, apply_speed, coarse_grid,
+    AnalysisArgs, Failure, KMH, ModeJson, TrackJson, analysis_failure, apply_speed, coarse_grid,
     instability_warning, load_model, write_file,
 };
 use crate::charts::{self, Bar, Series, Style};
@@ -142,7 +142,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         steps,
         outputs,
         speed,
-        track: a.run.track,
+        track: a.run.track()?,
         frequencies,
         if_unstable: a.if_unstable(),
     };
@@ -386,7 +386,8 @@ struct SummaryRow<'a> {
 struct StudyJson<'a> {
     model: &'static str,
     speed_kmh: f64,
-    track: String,
+    #[serde(flatten)]
+    track: TrackJson,
     outputs: Vec<&'static str>,
     frequencies_hz: &'a [f64],
     studies: Vec<ParameterJson<'a>>,
@@ -479,7 +480,7 @@ impl Serialize for Report<'_> {
         StudyJson {
             model: self.info.name,
             speed_kmh: self.spec.speed * KMH,
-            track: self.spec.track.to_string(),
+            track: TrackJson::of(&self.spec.track),
             outputs: names.clone(),
             frequencies_hz: &self.spec.frequencies,
             studies,

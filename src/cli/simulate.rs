@@ -12,12 +12,13 @@ use railride::runtime::signal::{
     COMFORT_WINDOW, ChannelFigures, WELCH_SEGMENT, running_rms, weighted,
 };
 use railride::runtime::simulate::{RunSettings, SimulatedRide, simulated_ride};
+use railride::runtime::spectra::Track;
 use serde::Serialize;
 
 use super::ride::{BandJson, Spectrum, band_json, write_bands, write_spectrum_files};
 use super::{
-    Failure, KMH, ModelArgs, OutputArgs, RunArgs, analysis_failure, apply_speed, load_model,
-    positive, write_file,
+    Failure, KMH, ModelArgs, OutputArgs, RunArgs, TrackJson, analysis_failure, apply_speed,
+    load_model, positive, write_file,
 };
 use crate::charts::{self, Series, Style};
 use crate::progress::Progress;
@@ -68,13 +69,14 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         segment: args.segment,
     };
     let progress = Progress::new("simulating");
-    let run = simulated_ride(&model, speed, &args.run.track, &settings, &mut |done| {
+    let track = args.run.track()?;
+    let run = simulated_ride(&model, speed, &track, &settings, &mut |done| {
         progress.update(done)
     })
     // A vehicle that is not stable has no run to record: its response grows without bound.
     .map_err(|e| analysis_failure(format!("simulation of {}", info.name), e, false))?;
     drop(progress);
-    let report = SimulateReport::of(info, speed, args, &run);
+    let report = SimulateReport::of(info, speed, &track, args, &run);
     if let Some(dir) = dir {
         write_files(dir, info, &run)?;
     }
@@ -86,8 +88,8 @@ pub fn run(args: &Args) -> Result<(), Failure> {
 struct SimulateReport<'a> {
     model: &'static str,
     speed_kmh: f64,
-    track: String,
-    track_description: String,
+    #[serde(flatten)]
+    track: TrackJson,
     seed: u64,
     duration_s: f64,
     rate_hz: f64,
@@ -171,7 +173,13 @@ struct PlaceJson {
 }
 
 impl<'a> SimulateReport<'a> {
-    fn of(info: &ModelInfo, speed: f64, args: &Args, run: &'a SimulatedRide) -> SimulateReport<'a> {
+    fn of(
+        info: &ModelInfo,
+        speed: f64,
+        track: &Track,
+        args: &Args,
+        run: &'a SimulatedRide,
+    ) -> SimulateReport<'a> {
         let outputs = info
             .outputs
             .iter()
@@ -208,8 +216,7 @@ impl<'a> SimulateReport<'a> {
         SimulateReport {
             model: info.name,
             speed_kmh: speed * KMH,
-            track: args.run.track.to_string(),
-            track_description: args.run.track.describe(),
+            track: TrackJson::of(track),
             seed: run.seed,
             duration_s: args.duration,
             rate_hz: run.rate,
@@ -242,9 +249,9 @@ impl fmt::Display for SimulateReport<'_> {
         writeln!(
             f,
             "{} at {:.1} km/h on {}: {:.0} s simulated at {} Hz, seed {}",
-            self.model, self.speed_kmh, self.track, self.duration_s, self.rate_hz, self.seed
+            self.model, self.speed_kmh, self.track.track, self.duration_s, self.rate_hz, self.seed
         )?;
-        writeln!(f, "track: {}", self.track_description)?;
+        writeln!(f, "track: {}", self.track.track_description)?;
         writeln!(
             f,
             "realisation {:.1}–{:.1} Hz; warm-up from rest {:.1} s, discarded\n",
