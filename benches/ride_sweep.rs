@@ -13,7 +13,7 @@ use railride::models::rajdhani37;
 use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
 use railride::runtime::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
-use railride::runtime::spectra::Track;
+use railride::runtime::spectra::{Track, TrackSpectrum};
 
 fn main() {
     let model = Model::new(&rajdhani37::DEFINITION);
@@ -40,6 +40,27 @@ fn main() {
     let (min, median) = time(50, || run(&modal));
     println!(
         "modal sweep only:                  min {:7.3} ms, median {:7.3} ms",
+        ms(min),
+        ms(median)
+    );
+    // Both rails: FRA class 5 with its four components, the cross-level a third excitation.
+    let both: Track = Track::from("fra:5".parse::<TrackSpectrum>().unwrap());
+    let both_geometry = InputGeometry::of(info, &matrices, speed, &both).unwrap();
+    let both_track = both.at_speed(speed).unwrap();
+    let both_rails = FrequencyResponse::new(
+        info,
+        &matrices,
+        &both_geometry,
+        Method::Auto,
+        IfUnstable::Fail,
+    )
+    .unwrap();
+    let (min, median) = time(50, || {
+        let swept = both_rails.sweep(black_box(&frequencies)).unwrap();
+        black_box(swept.displacement_psd(&both_track).unwrap());
+    });
+    println!(
+        "modal sweep, with cross-level:     min {:7.3} ms, median {:7.3} ms",
         ms(min),
         ms(median)
     );

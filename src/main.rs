@@ -14,6 +14,14 @@ use clap::{Parser, Subcommand};
 ///
 /// Models are written as energies in models/*.lag and compiled into the program by
 /// `cargo build`. All values are SI unless a unit is written: `--set k_s=25kN/m`.
+///
+/// The track has four components, each with its spectrum (`--track`): vertical profile,
+/// cross-level, alignment and gauge (`--components` chooses which enter). A model's inputs sit
+/// under the left or the right rail or take one component; rajdhani37 has a rail input under
+/// each wheel and one alignment input per axle, so without a cross-level spectrum (the default
+/// track) it is the paper's model. `--axle-coherence full|in-phase|independent` says whether
+/// successive axles see one track delayed by their spacing (the default), in phase, or
+/// independent profiles.
 #[derive(Parser)]
 #[command(name = "railride", version)]
 struct Cli {

@@ -7,7 +7,7 @@ use railride::runtime::bands::log_spaced;
 use railride::runtime::response::IfUnstable;
 use railride::runtime::ride;
 use railride::runtime::sensitivity::{StudySpec, one_at_a_time};
-use railride::runtime::spectra::Track;
+use railride::runtime::spectra::{AxleCoherence, Track, TrackSpectrum};
 
 #[path = "support/cli.rs"]
 mod support;
@@ -33,8 +33,24 @@ fn exact_elasticities_agree_with_central_differences() {
     let names = [
         "m_c", "k_bbf_z", "c_bbf_y", "k_bfwa_y", "x46", "i_cz", "speed",
     ];
+    check_elasticities(&model, &names, Track::default());
+    // Both rails (the cross-level weights ±½ on the rail inputs), with and without the delays
+    // that the wheelbase and the speed move.
+    let fra5: TrackSpectrum = "fra:5".parse().unwrap();
+    for coherence in [AxleCoherence::Full, AxleCoherence::InPhase] {
+        let names = ["k_bfwa_z", "c_bbf_y", "x46", "speed"];
+        check_elasticities(&model, &names, Track::from(fra5).with_coherence(coherence));
+    }
+}
+
+/// The exact elasticities of `names` on `track` against central differences of ±1e-4.
+fn check_elasticities(model: &Model, names: &[&str], track: Track) {
     let h = 1e-4;
-    let study = one_at_a_time(&model, &spec(&model, &names, vec![-h, 0.0, h])).unwrap();
+    let spec = StudySpec {
+        track,
+        ..spec(model, names, vec![-h, 0.0, h])
+    };
+    let study = one_at_a_time(model, &spec).unwrap();
     for s in &study.studies {
         let name = model.info().parameter(s.parameter).name;
         for o in 0..2 {
@@ -48,11 +64,13 @@ fn exact_elasticities_agree_with_central_differences() {
             let (e_rms, e_wz) = (s.elasticity_rms[o].unwrap(), s.elasticity_wz[o].unwrap());
             assert!(
                 (e_rms - fd_rms).abs() <= 1e-3 * fd_rms.abs().max(0.01),
-                "{name}, output {o}: rms elasticity exact {e_rms}, central difference {fd_rms}"
+                "{name}, output {o} ({}): rms elasticity exact {e_rms}, central difference {fd_rms}",
+                track.coherence()
             );
             assert!(
                 (e_wz - fd_wz).abs() <= 1e-3 * fd_wz.abs().max(0.01),
-                "{name}, output {o}: Wz elasticity exact {e_wz}, central difference {fd_wz}"
+                "{name}, output {o} ({}): Wz elasticity exact {e_wz}, central difference {fd_wz}",
+                track.coherence()
             );
         }
     }

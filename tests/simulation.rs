@@ -11,7 +11,7 @@ use railride::runtime::Model;
 use railride::runtime::realisation::track_harmonics;
 use railride::runtime::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
 use railride::runtime::simulate::{simulate, simulate_exact, warm_up};
-use railride::runtime::spectra::{Track, TrackSpectrum};
+use railride::runtime::spectra::{AxleCoherence, Track, TrackSpectrum};
 
 #[test]
 fn simulated_mean_squares_agree_with_the_psd() {
@@ -104,13 +104,24 @@ fn simulated_mean_squares_agree_with_the_psd() {
 #[test]
 fn rajdhani37_simulated_mean_squares_agree_with_the_psd() {
     // Every output of the coach, by the path of `railride simulate` (300 s at 200 Hz), against
-    // the integral of its PSD over the realisation's band and grid.
+    // the integral of its PSD over the realisation's band and grid: on the default track over
+    // 20 seeds, and on both rails (FRA class 5 with cross-level and gauge), with the axles'
+    // profiles delayed or independent, over 3.
+    check_rajdhani37(&Track::default(), 20, 0.03);
+    let fra5: TrackSpectrum = "fra:5".parse().unwrap();
+    for coherence in [AxleCoherence::Full, AxleCoherence::Independent] {
+        check_rajdhani37(&Track::from(fra5).with_coherence(coherence), 3, 0.06);
+    }
+}
+
+/// Simulates rajdhani37 on `track` for `seeds` seeds: each seed's mean square within three
+/// times its statistical scatter of the PSD's integral, their mean within `tolerance`.
+fn check_rajdhani37(track: &Track, seeds: u64, tolerance: f64) {
     use railride::models::rajdhani37;
     use railride::runtime::simulate::{RunSettings, simulated_ride};
     let model = Model::new(&rajdhani37::DEFINITION);
     let speed = model.speed().unwrap();
-    let track = Track::default();
-    let seeds = 20;
+    let track = *track;
     let outputs = model.info().outputs.len();
     let mut mean = vec![0.0; outputs];
     let mut predicted = vec![0.0; outputs];
@@ -172,14 +183,17 @@ fn rajdhani37_simulated_mean_squares_agree_with_the_psd() {
     for o in 0..outputs {
         let error = mean[o] / predicted[o] - 1.0;
         println!(
-            "rajdhani37 {}: mean square over {seeds} seeds {:e}, PSD integral {:e}, {error:+.4} (one seed: ±{:.3})",
+            "rajdhani37 on {} ({}), {}: mean square over {seeds} seeds {:e}, PSD integral {:e}, \
+             {error:+.4} (one seed: ±{:.3})",
+            track.spectrum(),
+            track.coherence(),
             model.info().outputs[o].name,
             mean[o],
             predicted[o],
             3.0 * scatter[o]
         );
         assert!(
-            error.abs() <= 0.03,
+            error.abs() <= tolerance,
             "{}: {error:+.4}",
             model.info().outputs[o].name
         );

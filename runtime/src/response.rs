@@ -989,19 +989,11 @@ impl ModalSweep {
         };
         let mut blocks = Vec::new();
         for (e, excitation) in geometry.excitations().iter().enumerate() {
-            // The excitation's inputs in the subsystem, in columns of one delay each: inputs at
-            // one place (one axle's two wheels) share a phase, so their weighted columns add.
-            let mut columns: Vec<(usize, Vec<(usize, f64)>)> = Vec::new();
-            for &(k, w) in &excitation.inputs {
-                if !subsystem.inputs.contains(&k) {
-                    continue;
-                }
-                let delay = delay_index(geometry.delays()[k]);
-                match columns.iter_mut().find(|(d, _)| *d == delay) {
-                    Some((_, inputs)) => inputs.push((k, w)),
-                    None => columns.push((delay, vec![(k, w)])),
-                }
-            }
+            let columns: Vec<(usize, Vec<(usize, f64)>)> =
+                columns_by_delay(subsystem, geometry, excitation)
+                    .into_iter()
+                    .map(|(tau, inputs)| (delay_index(tau), inputs))
+                    .collect();
             if columns.is_empty() {
                 continue;
             }
@@ -1213,7 +1205,16 @@ impl HessenbergSweep {
         };
         let qt_b0 = lower(mass.solve(&matrices.ku).ok_or(singular.clone())?);
         let qt_b1 = lower(mass.solve(&matrices.cu).ok_or(singular)?);
-        let groups = excitation_inputs(geometry, &subsystem.inputs);
+        let groups = geometry
+            .excitations()
+            .iter()
+            .map(|e| {
+                columns_by_delay(subsystem, geometry, e)
+                    .into_iter()
+                    .flat_map(|(_, inputs)| inputs)
+                    .collect()
+            })
+            .collect();
         Ok(HessenbergSweep {
             co_q: (&matrices.co * form.q.rows(0, n)).transpose(),
             h: form.h,
@@ -1263,6 +1264,37 @@ impl HessenbergSweep {
         }
         Ok(out)
     }
+}
+
+/// The inputs (with their weights) of `excitation` that drive `subsystem`, in groups of one
+/// delay τ each: inputs at one place (one axle's two wheels) share a phase, so their weighted
+/// columns of Ku and Cu add. A group whose columns add to exactly zero in the subsystem is left
+/// out: the vertical profile under both rails of an axle lifts it but does not roll it, so it
+/// does not drive the roll–sway subsystem, which the rail inputs reach.
+fn columns_by_delay(
+    subsystem: &Subsystem,
+    geometry: &InputGeometry,
+    excitation: &Excitation,
+) -> Vec<(f64, Vec<(usize, f64)>)> {
+    let mut columns: Vec<(f64, Vec<(usize, f64)>)> = Vec::new();
+    for &(k, w) in &excitation.inputs {
+        if !subsystem.inputs.contains(&k) {
+            continue;
+        }
+        let tau = geometry.delays()[k];
+        match columns.iter_mut().find(|(d, _)| *d == tau) {
+            Some((_, inputs)) => inputs.push((k, w)),
+            None => columns.push((tau, vec![(k, w)])),
+        }
+    }
+    let (ku, cu) = (&subsystem.matrices.ku, &subsystem.matrices.cu);
+    columns.retain(|(_, inputs)| {
+        (0..ku.nrows()).any(|i| {
+            let sum = |m: &DMatrix<f64>| inputs.iter().map(|&(k, w)| w * m[(i, k)]).sum::<f64>();
+            sum(ku) != 0.0 || sum(cu) != 0.0
+        })
+    });
+    columns
 }
 
 /// For each excitation of `geometry`, those of its inputs (with their weights) that are among
