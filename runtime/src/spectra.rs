@@ -139,17 +139,15 @@ impl PowerLaw {
 
     /// Builds S(Ω) = Csp·Ω^(−N); both numbers must be finite and positive.
     pub fn new(csp: f64, n: f64) -> Result<Self, SpectrumError> {
-        if !(csp.is_finite() && csp > 0.0) {
-            return Err(SpectrumError::OutOfRange {
-                field: "coefficient CSP",
-                value: csp,
-            });
-        }
-        if !(n.is_finite() && n > 0.0) {
-            return Err(SpectrumError::OutOfRange {
-                field: "exponent N",
-                value: n,
-            });
+        Self::checked(csp, n, ["coefficient CSP", "exponent N"])
+    }
+
+    /// [`PowerLaw::new`], naming the two numbers `fields` in its error.
+    fn checked(csp: f64, n: f64, fields: [&'static str; 2]) -> Result<Self, SpectrumError> {
+        for (field, value) in fields.into_iter().zip([csp, n]) {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(SpectrumError::OutOfRange { field, value });
+            }
         }
         Ok(PowerLaw { csp, n })
     }
@@ -473,32 +471,15 @@ impl FromStr for TrackSpectrum {
             }
             ("power", rest) => {
                 let fields: Vec<&str> = rest.map(|r| r.split(':').collect()).unwrap_or_default();
-                let law = |csp: &str, n: &str, csp_field, n_field| {
-                    let csp = parse_number(csp_field, csp)?;
-                    let n = parse_number(n_field, n)?;
-                    PowerLaw::new(csp, n).map_err(|e| match e {
-                        SpectrumError::OutOfRange { field, value } => SpectrumError::OutOfRange {
-                            field: if field == "exponent N" {
-                                n_field
-                            } else {
-                                csp_field
-                            },
-                            value,
-                        },
-                        other => other,
-                    })
+                let law = |csp: &str, n: &str, names: [&'static str; 2]| {
+                    let (csp, n) = (parse_number(names[0], csp)?, parse_number(names[1], n)?);
+                    PowerLaw::checked(csp, n, names)
                 };
+                let profile = ["coefficient CSP", "exponent N"];
+                let cross = ["cross-level coefficient CSP_C", "cross-level exponent N_C"];
                 let (profile, cross_level) = match fields.as_slice() {
-                    [csp, n] => (law(csp, n, "coefficient CSP", "exponent N")?, None),
-                    [csp, n, csp_c, n_c] => (
-                        law(csp, n, "coefficient CSP", "exponent N")?,
-                        Some(law(
-                            csp_c,
-                            n_c,
-                            "cross-level coefficient CSP_C",
-                            "cross-level exponent N_C",
-                        )?),
-                    ),
+                    [csp, n] => (law(csp, n, profile)?, None),
+                    [csp, n, csp_c, n_c] => (law(csp, n, profile)?, Some(law(csp_c, n_c, cross)?)),
                     _ => return Err(SpectrumError::BadPowerShape(spec.to_string())),
                 };
                 Ok(TrackSpectrum::PowerLaw {
