@@ -572,6 +572,38 @@ fn the_track_components_and_the_axle_coherence_are_options_recorded_in_the_repor
         v["components"],
         serde_json::json!(["vertical", "alignment", "cross-level"])
     );
+    // The cross-level alone reaches no vertical output, and the report says so.
+    let v = json(&[
+        "ride",
+        "--track",
+        "fra:5",
+        "--components",
+        "cross-level",
+        "--points",
+        "100",
+        "--json",
+    ]);
+    assert_eq!(
+        v["no_response"],
+        serde_json::json!([
+            "body_vertical",
+            "front_pivot_vertical",
+            "rear_pivot_vertical"
+        ])
+    );
+    let text = stdout(&[
+        "ride",
+        "--track",
+        "fra:5",
+        "--components",
+        "cross-level",
+        "--points",
+        "100",
+    ]);
+    assert!(
+        text.contains("do not respond to the track components that enter"),
+        "{text}"
+    );
     // A component the spectrum does not define, or a word that is none, is a usage error.
     let error = usage_error(&["ride", "--components", "cross-level"]);
     assert!(error.contains("defines no cross-level"), "{error}");

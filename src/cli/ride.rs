@@ -66,6 +66,8 @@ struct RideReport<'a> {
     /// The first vertical and the first lateral report, under the key of the first release.
     table2: Table2<'a>,
     en12299_n_mv_estimate: BTreeMap<&'static str, f64>,
+    /// The outputs that do not respond to the track components that enter (every figure 0).
+    no_response: Vec<&'static str>,
     /// Whether every subsystem was solved by modal superposition.
     modal: bool,
     /// Whether the vehicle is stable at this speed (only with --allow-unstable can it be false).
@@ -202,6 +204,12 @@ impl<'a> RideReport<'a> {
                 .iter()
                 .map(|p| (p.place, p.n_mv_estimate))
                 .collect(),
+            no_response: a
+                .outputs
+                .iter()
+                .filter(|o| o.rms == 0.0)
+                .map(|o| o.name)
+                .collect(),
             modal: a.modal,
             stable: a.stability == Stability::Stable,
             stability: a.stability.word(),
@@ -298,6 +306,15 @@ impl fmt::Display for RideReport<'_> {
             writeln!(
                 f,
                 "\nnote: the default track spectrum is an assumption (the paper prints no Csp or N)."
+            )?;
+        }
+        if !self.no_response.is_empty() {
+            writeln!(
+                f,
+                "\nnote: {} do not respond to the track components that enter ({}): their \
+                 figures are 0, not a judgement of their ride.",
+                self.no_response.join(", "),
+                a.track.components().phrase()
             )?;
         }
         if !a.modal {
