@@ -118,8 +118,9 @@ law), `fra:1` … `fra:6` (US FRA classes: vertical profile, alignment, cross-le
 
 const COMPONENTS_HELP: &str = "Track components that enter, comma-separated: vertical \
 (profile), cross-level, alignment, gauge [default: all that the spectrum defines]. A model's \
-inputs take them by kind: a left or right rail input sees vertical ± cross-level/2, an input of \
-both rails the vertical profile only";
+inputs take them by kind (docs/dsl.md §4.7): a left or right rail's height is vertical ± \
+cross-level/2, its lateral position alignment ± gauge/2; an input under both rails takes the \
+vertical profile or the alignment alone, a cross_level or gauge input that component";
 
 const COHERENCE_HELP: &str = "How the inputs of successive axles are related: `full` (one track, \
 each axle delayed by its position: the physics), `in-phase` (no delays: the bogies bounce \
@@ -142,8 +143,12 @@ impl RunArgs {
     /// The track the options describe; a component the spectrum does not define is a usage
     /// error.
     pub fn track(&self) -> Result<Track, Failure> {
-        Track::new(self.track, self.components, self.axle_coherence)
-            .map_err(|e| Failure::Usage(format!("--components: {e}")))
+        Track::new(self.track, self.components, self.axle_coherence).map_err(|e| {
+            Failure::Usage(format!(
+                "--components: {e}; choose a --track that defines it: fra:1 … fra:6, erri:low, \
+                 erri:high, or power:CSP:N:CSP_C:N_C for a cross-level"
+            ))
+        })
     }
 }
 
@@ -159,7 +164,8 @@ pub struct TrackJson {
 }
 
 impl TrackJson {
-    /// The spec with the components and the coherence: `fra:5 (vertical, alignment; full)`.
+    /// The spec with the components and the coherence:
+    /// `fra:5 (vertical, alignment; full axle coherence)`.
     pub fn short(&self) -> String {
         format!(
             "{} ({}; {} axle coherence)",

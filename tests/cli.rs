@@ -604,9 +604,18 @@ fn the_track_components_and_the_axle_coherence_are_options_recorded_in_the_repor
         text.contains("do not respond to the track components that enter"),
         "{text}"
     );
+    // A run or a comparison of outputs that the chosen components do not reach is refused.
+    let error = usage_error(&["simulate", "--components", "alignment", "--duration", "20"]);
+    assert!(
+        error.contains("body_vertical, front_pivot_vertical, rear_pivot_vertical do not respond"),
+        "{error}"
+    );
     // A component the spectrum does not define, or a word that is none, is a usage error.
     let error = usage_error(&["ride", "--components", "cross-level"]);
-    assert!(error.contains("defines no cross-level"), "{error}");
+    assert!(
+        error.contains("defines no cross-level") && error.contains("(the default track)"),
+        "{error}"
+    );
     let error = usage_error(&["ride", "--track", "fra:5", "--components", "vertical,roll"]);
     assert!(error.contains("unknown track component `roll`"), "{error}");
     let error = usage_error(&["simulate", "--axle-coherence", "partial"]);

@@ -33,6 +33,12 @@ pub enum CalibrationError {
         frequency: f64,
         value: f64,
     },
+    /// A compared output that the track components that enter do not reach.
+    #[error(
+        "{output} does not respond to the track components that enter ({components}): there is \
+         no prediction to compare with; add components that reach it (--components)"
+    )]
+    NoResponse { output: String, components: String },
     /// A band that starts too low for the Welch window around its first frequency.
     #[error(
         "the band starts at {fmin} Hz, where the Welch window reaches 0 Hz: start at {least} Hz or more, or take longer segments"
@@ -69,6 +75,15 @@ pub fn predicted_psd(
         .sweep(frequencies)
         .map_err(|e| e.named(info))?
         .acceleration_psd(&temporal)?;
+    if let Some(&o) = outputs
+        .iter()
+        .find(|&&o| psd.output(o).iter().all(|&g| g == 0.0))
+    {
+        return Err(CalibrationError::NoResponse {
+            output: info.outputs[o].name.to_string(),
+            components: track.components().phrase(),
+        });
+    }
     Ok(outputs.iter().map(|&o| psd.output(o).to_vec()).collect())
 }
 

@@ -165,7 +165,9 @@ impl SplitMix64 {
 ///
 /// The phases are drawn place by place (see [`crate::response::Excitation::place`]) and, at
 /// each, for every component in the order of [`Component::ALL`] whether it enters or not, so
-/// that the vertical profile and the alignment of a seed stay those of earlier releases.
+/// that the vertical profile and the alignment of a seed stay those of earlier releases (for
+/// models whose foremost vertical and lateral inputs share a position, as every shipped one: the
+/// delays now count from the foremost input of all).
 pub fn track_harmonics(
     track: &TemporalSpectrum,
     geometry: &InputGeometry,

@@ -66,6 +66,9 @@ pub enum ResponseError {
         positions: usize,
         inputs: usize,
     },
+    /// The input geometry was made for other input positions than the model's.
+    #[error("the input geometry was made for other input positions than the model's")]
+    OtherGeometry,
     /// An input position is NaN or infinite.
     #[error("position {position} m of input {input} is not a finite number")]
     BadPosition { input: usize, position: f64 },
@@ -113,6 +116,9 @@ fn check_model(matrices: &Matrices) -> Result<usize, ResponseError> {
     modes::mass_lu(&matrices.m)?;
     Ok(outputs)
 }
+
+/// Input positions closer than this, m, are one place (one axle) for independent axles.
+pub const SAME_PLACE: f64 = 1e-9;
 
 /// One independent random profile that drives the model: a track component, and the inputs
 /// it reaches with each one's weight w_kc (u_k = Σ_c w_kc·z_c).
@@ -181,16 +187,23 @@ impl InputGeometry {
         let sets: Vec<Vec<usize>> = match coherence {
             AxleCoherence::Full | AxleCoherence::InPhase => vec![(0..kinds.len()).collect()],
             AxleCoherence::Independent => {
+                // Positions within SAME_PLACE of each other are one place, so that two rails
+                // written as different expressions of one axle's position stay one axle.
+                let same = |a: f64, b: f64| (a - b).abs() <= SAME_PLACE;
                 let mut places: Vec<f64> = Vec::new();
                 for &x in positions {
-                    if !places.contains(&x) {
+                    if !places.iter().any(|&p| same(p, x)) {
                         places.push(x);
                     }
                 }
                 places.sort_by(|a, b| b.total_cmp(a));
                 places
                     .iter()
-                    .map(|&x| (0..kinds.len()).filter(|&k| positions[k] == x).collect())
+                    .map(|&x| {
+                        (0..kinds.len())
+                            .filter(|&k| same(positions[k], x))
+                            .collect()
+                    })
                     .collect()
             }
         };
@@ -692,10 +705,13 @@ impl FrequencyResponse {
         if geometry.kinds().len() != matrices.ku.ncols() || info.inputs.len() != matrices.ku.ncols()
         {
             return Err(ResponseError::InputCount {
-                kinds: geometry.kinds().len(),
-                positions: matrices.input_positions.len(),
+                kinds: info.inputs.len(),
+                positions: geometry.positions.len(),
                 inputs: matrices.ku.ncols(),
             });
+        }
+        if geometry.positions != matrices.input_positions {
+            return Err(ResponseError::OtherGeometry);
         }
         let speed = geometry.speed();
         let n = matrices.m.nrows();
@@ -1172,8 +1188,8 @@ fn dot(c_re: &[f64], c_im: &[f64], e_re: &[f64], e_im: &[f64]) -> (f64, f64) {
 
 /// The solve on the Hessenberg form of a subsystem's state matrix, where its modal basis is
 /// refused: A = Q·H·Qᵀ once (Q orthogonal, so nothing is amplified), then at each frequency
-/// (H − iωI)·z_d = −Qᵀ·b_d(ω) by elimination between neighbouring rows, and y_d = Co·Q_q·z_d
-/// with Q_q the coordinate rows of Q (Laub's method). O(n²) per frequency and direction, where
+/// (H − iωI)·z_e = −Qᵀ·b_e(ω) by elimination between neighbouring rows, and y_e = Co·Q_q·z_e
+/// with Q_q the coordinate rows of Q (Laub's method). O(n²) per frequency and excitation, where
 /// a dense LU is O(n³), and as backward stable.
 #[derive(Clone, Debug)]
 struct HessenbergSweep {

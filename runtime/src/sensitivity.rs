@@ -3,9 +3,10 @@
 //! sensitivities from the symbolic derivatives of the matrices, reported as elasticities
 //! (% change of a ride figure per % change of the parameter).
 //!
-//! The exact derivative of an output PSD S_o = Σ_d S_d·|y_od|² with y_d = Co·D⁻¹·F_d,
-//! D = K − ω²M + iωC, F_d = Σ_{k∈d} (Ku_k + iωCu_k)·e^{−iωτ_k}, is
-//! ∂S_o = Σ_d ∂S_d·|y_od|² + 2·S_d·Re(ȳ_od·∂y_od) with ∂y = ∂Co·q + Co·D⁻¹·(∂F − ∂D·q).
+//! The exact derivative of an output PSD S_o = Σ_e S_c(e)·|y_oe|² over the excitations e (see
+//! [`crate::response`]) with y_e = Co·D⁻¹·F_e, D = K − ω²M + iωC,
+//! F_e = Σ_{k∈e} w_kc·(Ku_k + iωCu_k)·e^{−iωτ_k}, is
+//! ∂S_o = Σ_e ∂S_c(e)·|y_oe|² + 2·S_c(e)·Re(ȳ_oe·∂y_oe) with ∂y = ∂Co·q + Co·D⁻¹·(∂F − ∂D·q).
 
 use std::f64::consts::PI;
 

@@ -588,6 +588,16 @@ pub fn simulated_ride(
             (sum * spacing).sqrt()
         })
         .collect();
+    let silent: Vec<&str> = (0..info.outputs.len())
+        .filter(|&o| predicted.output(o).iter().all(|&g| g == 0.0))
+        .map(|o| info.outputs[o].name)
+        .collect();
+    if !silent.is_empty() {
+        return Err(SimulatedRideError::NoResponse {
+            outputs: silent.join(", "),
+            components: track.components().phrase(),
+        });
+    }
     let stages = (info.outputs.len() + info.declarations.places.len()).max(1) as f64;
     let mut done = 0.0;
     let mut outputs = Vec::new();
@@ -681,6 +691,13 @@ pub enum SimulatedRideError {
     Signal(#[from] signal::SignalError),
     #[error(transparent)]
     Band(#[from] crate::bands::BandError),
+    /// Outputs that the track components that enter do not reach: their records are zero, and
+    /// a zero record has no crest factor, no N_MV share worth a word.
+    #[error(
+        "{outputs} do not respond to the track components that enter ({components}): a run has \
+         nothing to record for them; add components that reach them (--components)"
+    )]
+    NoResponse { outputs: String, components: String },
 }
 
 impl SimulatedRideError {

@@ -119,7 +119,8 @@ pub enum SpectrumError {
     UnknownCoherence(String),
 }
 
-/// A power-law spectrum S(Ω) = Csp·Ω^(−N), the same for the vertical profile and the alignment.
+/// A power-law spectrum S(Ω) = Csp·Ω^(−N): of the vertical profile and the alignment together,
+/// or of the cross-level.
 ///
 /// Csp is in m²·(rad/m)^(N−1) (m²·rad/m for N = 2) and N is dimensionless; both are finite and
 /// positive by construction.
@@ -395,7 +396,7 @@ impl TrackSpectrum {
                 if let Some(c) = cross_level {
                     text += &format!(", cross-level {:e}·Ω^-{} m²/(rad/m)", c.csp, c.n);
                 }
-                if self.is_assumed_default() {
+                if profile.is_default() {
                     text += " (default, assumed: the paper prints no Csp or N; Csp is the FRA \
                              class 6 asymptote)";
                 }
@@ -675,7 +676,11 @@ impl Track {
                 if let Some(component) = set.iter().find(|&c| !spectrum.defines(c)) {
                     return Err(SpectrumError::UndefinedComponent {
                         component,
-                        spectrum: spectrum.to_string(),
+                        spectrum: if spectrum.is_assumed_default() {
+                            format!("{spectrum} (the default track)")
+                        } else {
+                            spectrum.to_string()
+                        },
                         defined: spectrum.components().phrase(),
                     });
                 }

@@ -232,6 +232,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     )
     .map_err(|e| match e {
         CalibrationError::LowBand { .. } => Failure::Usage(format!("--fmin: {e}")),
+        CalibrationError::NoResponse { .. } => Failure::Usage(e.to_string()),
         e => analysis_failure(format!("prediction of {}", info.name), e, false),
     })?;
     let report = CompareReport::of(info, speed, args, &spectra, &predicted)?;

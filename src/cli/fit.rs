@@ -103,6 +103,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     let start = Instant::now();
     let result = fit(&model, &spec).map_err(|e| match e {
         CalibrationError::LowBand { .. } => Failure::Usage(format!("--fmin: {e}")),
+        CalibrationError::NoResponse { .. } => Failure::Usage(e.to_string()),
         e => analysis_failure(format!("fit of {}", info.name), e, false),
     })?;
     let report = FitReport::of(

@@ -11,7 +11,7 @@ use railride::runtime::ModelInfo;
 use railride::runtime::signal::{
     COMFORT_WINDOW, ChannelFigures, WELCH_SEGMENT, running_rms, weighted,
 };
-use railride::runtime::simulate::{RunSettings, SimulatedRide, simulated_ride};
+use railride::runtime::simulate::{RunSettings, SimulatedRide, SimulatedRideError, simulated_ride};
 use railride::runtime::spectra::Track;
 use serde::Serialize;
 
@@ -74,7 +74,10 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         progress.update(done)
     })
     // A vehicle that is not stable has no run to record: its response grows without bound.
-    .map_err(|e| analysis_failure(format!("simulation of {}", info.name), e, false))?;
+    .map_err(|e| match e {
+        SimulatedRideError::NoResponse { .. } => Failure::Usage(e.to_string()),
+        e => analysis_failure(format!("simulation of {}", info.name), e, false),
+    })?;
     drop(progress);
     let report = SimulateReport::of(info, speed, &track, args, &run);
     if let Some(dir) = dir {
