@@ -573,7 +573,7 @@ fn the_track_components_and_the_axle_coherence_are_options_recorded_in_the_repor
         serde_json::json!(["vertical", "alignment", "cross-level"])
     );
     // The cross-level alone reaches no vertical output, and the report says so.
-    let v = json(&[
+    let cross_level = [
         "ride",
         "--track",
         "fra:5",
@@ -582,7 +582,8 @@ fn the_track_components_and_the_axle_coherence_are_options_recorded_in_the_repor
         "--points",
         "100",
         "--json",
-    ]);
+    ];
+    let v = json(&cross_level);
     assert_eq!(
         v["no_response"],
         serde_json::json!([
@@ -591,15 +592,7 @@ fn the_track_components_and_the_axle_coherence_are_options_recorded_in_the_repor
             "rear_pivot_vertical"
         ])
     );
-    let text = stdout(&[
-        "ride",
-        "--track",
-        "fra:5",
-        "--components",
-        "cross-level",
-        "--points",
-        "100",
-    ]);
+    let text = stdout(&cross_level[..cross_level.len() - 1]);
     assert!(
         text.contains("do not respond to the track components that enter"),
         "{text}"

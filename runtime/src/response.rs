@@ -140,7 +140,6 @@ pub struct InputGeometry {
     kinds: Vec<TrackInput>,
     positions: Vec<f64>,
     speed: f64,
-    coherence: AxleCoherence,
     delays: Vec<f64>,
     /// The foremost input, whose position the delays count from (full coherence only).
     lead: Option<usize>,
@@ -233,7 +232,6 @@ impl InputGeometry {
             kinds: kinds.to_vec(),
             positions: positions.to_vec(),
             speed,
-            coherence,
             delays,
             lead,
             excitations,
@@ -279,11 +277,6 @@ impl InputGeometry {
     /// The speed V, m/s.
     pub fn speed(&self) -> f64 {
         self.speed
-    }
-
-    /// How the axles' inputs are related.
-    pub fn coherence(&self) -> AxleCoherence {
-        self.coherence
     }
 
     /// The independent profiles that drive the inputs.
@@ -1313,29 +1306,11 @@ fn columns_by_delay(
     columns
 }
 
-/// For each excitation of `geometry`, those of its inputs (with their weights) that are among
-/// `inputs`.
-fn excitation_inputs(geometry: &InputGeometry, inputs: &[usize]) -> Vec<Vec<(usize, f64)>> {
-    geometry
-        .excitations()
-        .iter()
-        .map(|e| {
-            e.inputs
-                .iter()
-                .copied()
-                .filter(|(k, _)| inputs.contains(k))
-                .collect()
-        })
-        .collect()
-}
-
 /// The direct solve, one frequency at a time: D(ω) = K − ω²M + iωC factored, and the coordinate
 /// responses q_e = D⁻¹·F_e to a unit profile of each excitation.
 pub(crate) struct DirectSolve<'a> {
     matrices: &'a Matrices,
     geometry: &'a InputGeometry,
-    /// For each excitation, its inputs with their weights.
-    groups: Vec<Vec<(usize, f64)>>,
     pub(crate) lu: ComplexLu,
     /// q_e for the excitations, n × excitations, column-major.
     pub(crate) q: Vec<Complex64>,
@@ -1343,24 +1318,16 @@ pub(crate) struct DirectSolve<'a> {
 
 impl<'a> DirectSolve<'a> {
     pub(crate) fn new(matrices: &'a Matrices, geometry: &'a InputGeometry) -> DirectSolve<'a> {
-        let n = matrices.m.nrows();
-        let all: Vec<usize> = (0..matrices.ku.ncols()).collect();
-        let groups = excitation_inputs(geometry, &all);
+        let (n, excitations) = (matrices.m.nrows(), geometry.excitations().len());
         DirectSolve {
             matrices,
             geometry,
-            lu: ComplexLu::new(n, groups.len()),
-            q: vec![Complex64::default(); n * groups.len()],
-            groups,
+            lu: ComplexLu::new(n, excitations),
+            q: vec![Complex64::default(); n * excitations],
         }
     }
 
-    /// Each excitation's inputs with their weights, in the column order of `q`.
-    pub(crate) fn groups(&self) -> &[Vec<(usize, f64)>] {
-        &self.groups
-    }
-
-    /// Factors D(2πf) and solves for q_d.
+    /// Factors D(2πf) and solves for q_e.
     pub(crate) fn solve(&mut self, frequency: f64) -> Result<(), ResponseError> {
         let m = self.matrices;
         let n = m.m.nrows();
@@ -1373,15 +1340,16 @@ impl<'a> DirectSolve<'a> {
             return Err(ResponseError::Singular { frequency });
         }
         self.q.fill(Complex64::default());
-        for (g, members) in self.groups.iter().enumerate() {
-            for &(k, w) in members {
+        let excitations = self.geometry.excitations();
+        for (g, excitation) in excitations.iter().enumerate() {
+            for &(k, w) in &excitation.inputs {
                 let p = self.geometry.phase(k, frequency) * w;
                 for i in 0..n {
                     self.q[g * n + i] += (m.ku[(i, k)] + iw * m.cu[(i, k)]) * p;
                 }
             }
         }
-        self.lu.solve_in_place(&mut self.q, self.groups.len());
+        self.lu.solve_in_place(&mut self.q, excitations.len());
         Ok(())
     }
 }
@@ -1398,7 +1366,7 @@ fn direct_responses(
     let mut out = Responses::zeros(geometry.components(), frequencies.len(), outputs);
     for (i, &f) in frequencies.iter().enumerate() {
         solve.solve(f)?;
-        for g in 0..solve.groups().len() {
+        for g in 0..geometry.excitations().len() {
             let q = &solve.q[g * n..(g + 1) * n];
             for o in 0..outputs {
                 let y: Complex64 = (0..n).map(|c| q[c] * matrices.co[(o, c)]).sum();

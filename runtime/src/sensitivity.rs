@@ -444,15 +444,15 @@ fn derivatives_at_checked_base(
                 solve.solve(f)?;
                 let w = 2.0 * PI * f;
                 let iw = Complex64::new(0.0, w);
-                let groups = solve.groups().to_vec();
+                let groups = geometry.excitations();
                 let columns = groups.len() * derivatives.len();
                 // The right-hand sides ∂F − ∂D·q for every (parameter, excitation).
                 rhs.clear();
                 rhs.resize(n * columns, zero);
                 for (a, der) in derivatives.iter().enumerate() {
-                    for (g, members) in groups.iter().enumerate() {
+                    for (g, excitation) in groups.iter().enumerate() {
                         let column = &mut rhs[(a * groups.len() + g) * n..][..n];
-                        for &(k, weight) in members {
+                        for &(k, weight) in &excitation.inputs {
                             let p = geometry.phase(k, f) * weight;
                             let dphase = -iw * dtau[a][k] * p;
                             for (i, value) in column.iter_mut().enumerate() {

@@ -353,27 +353,10 @@ impl TrackSpectrum {
         }
     }
 
-    /// The cross-level PSD S_c(Ω) in m²/(rad/m), or `None` where the spectrum defines none.
-    pub fn cross_level_psd(&self, omega: f64) -> Option<f64> {
-        self.defines(Component::CrossLevel)
-            .then(|| self.spatial_psd(Component::CrossLevel, omega))
-    }
-
     /// This spectrum, with every component it defines and the axles fully coherent, as seen at
     /// speed V m/s; V must be finite and positive.
     pub fn at_speed(&self, speed: f64) -> Result<TemporalSpectrum, SpectrumError> {
         Track::from(*self).at_speed(speed)
-    }
-
-    /// The one-sided temporal PSD S_t(f) = (2π/V)·S(2πf/V) of `component` in m²/Hz at f Hz and
-    /// speed V m/s.
-    pub fn temporal_psd(
-        &self,
-        component: Component,
-        frequency: f64,
-        speed: f64,
-    ) -> Result<f64, SpectrumError> {
-        Ok(self.at_speed(speed)?.psd(component, frequency))
     }
 
     /// Whether this is the default power law, whose constants are an assumption.
@@ -824,7 +807,8 @@ mod tests {
     fn temporal_psd_at_130_kmh_matches_reference() {
         let s = spec("fra:6");
         let v = 130.0 / 3.6;
-        let at = |f| s.temporal_psd(Component::Vertical, f, v).unwrap();
+        let t = s.at_speed(v).unwrap();
+        let at = |f| t.psd(Component::Vertical, f);
         assert_printed(at(1.0), "4.66e-6");
         assert_printed(at(5.0), "9.22e-8");
         assert_printed(at(10.0), "8.93e-9");
@@ -867,11 +851,11 @@ mod tests {
 
     #[test]
     fn fra_cross_level_and_gauge() {
-        let c = spec("fra:6").cross_level_psd(1.0).unwrap();
+        let c = spec("fra:6").spatial_psd(Component::CrossLevel, 1.0);
         let wc2 = 0.8245f64 * 0.8245;
         let expected = 4.0 * 0.25 * 0.0339e-4 * wc2 / ((1.0 + wc2) * (1.0 + 0.438 * 0.438));
         assert_rel(c, expected, 1e-12);
-        assert_eq!(spec("default").cross_level_psd(1.0), None);
+        assert!(!spec("default").defines(Component::CrossLevel));
         // The printed check value, and the gauge with A_g = A_v the same curve.
         assert_printed(c, "1.151e-6");
         let fra6 = spec("fra:6");
@@ -1154,10 +1138,7 @@ mod tests {
     fn bad_speed_is_an_error() {
         let s = TrackSpectrum::default();
         for v in [0.0, -1.0, f64::NAN, f64::INFINITY] {
-            assert!(matches!(
-                s.temporal_psd(Component::Vertical, 1.0, v),
-                Err(SpectrumError::BadSpeed(_))
-            ));
+            assert!(matches!(s.at_speed(v), Err(SpectrumError::BadSpeed(_))));
         }
         assert_eq!(s.at_speed(30.0).unwrap().speed(), 30.0);
         assert_eq!(s.at_speed(30.0).unwrap().spectrum(), s);

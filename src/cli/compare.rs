@@ -17,6 +17,7 @@ use railride::runtime::calibrate::{
 use railride::runtime::comfort::{BandValue, band_values};
 use railride::runtime::measured::Record;
 use railride::runtime::signal::{self, WELCH_SEGMENT};
+use railride::runtime::spectra::Track;
 use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
@@ -222,10 +223,11 @@ pub fn run(args: &Args) -> Result<(), Failure> {
     let info = model.info();
     let spectra = args.measured.spectra(info)?;
     let outputs: Vec<usize> = spectra.matched.iter().map(|&(_, o)| o).collect();
+    let track = args.run.track()?;
     let predicted = predicted_welch_psd(
         &model,
         speed,
-        &args.run.track()?,
+        &track,
         &outputs,
         &spectra.frequencies,
         &spectra.window,
@@ -235,7 +237,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         CalibrationError::NoResponse { .. } => Failure::Usage(e.to_string()),
         e => analysis_failure(format!("prediction of {}", info.name), e, false),
     })?;
-    let report = CompareReport::of(info, speed, args, &spectra, &predicted)?;
+    let report = CompareReport::of(info, speed, &track, args, &spectra, &predicted)?;
     if let Some(dir) = dir {
         write_files(dir, &report)?;
     }
@@ -292,6 +294,7 @@ impl CompareReport {
     fn of(
         info: &ModelInfo,
         speed: f64,
+        track: &Track,
         args: &Args,
         spectra: &MeasuredSpectra,
         predicted: &[Vec<f64>],
@@ -342,7 +345,7 @@ impl CompareReport {
         Ok(CompareReport {
             model: info.name,
             speed_kmh: speed * KMH,
-            track: TrackJson::of(&args.run.track()?),
+            track: TrackJson::of(track),
             measured: args.measured.measured.display().to_string(),
             fmin_hz: spectra.band.0,
             fmax_hz: spectra.band.1,
