@@ -22,7 +22,7 @@ use railride::runtime::spectra::Track;
 
 fn main() {
     let model = Model::new(&rajdhani37::DEFINITION);
-    let speed = model.speed().unwrap();
+    let speed = model.speed();
     let track = Track::default();
     let mut perturbed = model.clone();
     perturbed
@@ -104,7 +104,7 @@ fn main() {
     for p in &result.parameters {
         println!(
             "  {:<10} {:.4e} -> {:.4e} ± {:.2e}",
-            model.info().parameter(p.index).name,
+            model.info().parameters[p.index].name,
             p.initial,
             p.fitted,
             p.std_error

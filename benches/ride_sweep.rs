@@ -18,7 +18,7 @@ use railride::runtime::spectra::{Track, TrackSpectrum};
 fn main() {
     let model = Model::new(&rajdhani37::DEFINITION);
     let (info, matrices) = (model.info(), model.matrices());
-    let speed = model.speed().expect("rajdhani37 has a running speed");
+    let speed = model.speed();
     let geometry = InputGeometry::of(info, &matrices, speed, &Track::default()).unwrap();
     let track = Track::default().at_speed(speed).unwrap();
     let frequencies = log_spaced(0.5, 100.0, 2000).unwrap();

@@ -28,7 +28,7 @@ fn main() {
             .collect(),
         steps: vec![-0.2, -0.1, 0.0, 0.1, 0.2],
         outputs: vec![0, 1],
-        speed: model.speed().unwrap(),
+        speed: model.speed(),
         track: Track::default(),
         frequencies: log_spaced(1.1, 15.0, 2000).unwrap(),
         // The −20 % wheelbase step is unstable at 130 km/h; the benchmark times the whole

@@ -22,7 +22,7 @@ use railride::runtime::spectra::Track;
 fn main() {
     let model = Model::new(&rajdhani37::DEFINITION);
     let (info, matrices) = (model.info(), model.matrices());
-    let speed = model.speed().expect("rajdhani37 has a running speed");
+    let speed = model.speed();
     let track = Track::default();
     let temporal = track.at_speed(speed).unwrap();
     let geometry = InputGeometry::of(info, &matrices, speed, &track).unwrap();

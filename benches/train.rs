@@ -38,7 +38,7 @@ fn main() {
         ph: index("ph1"),
         ps: index("ps1"),
     };
-    let speed = coach.speed().unwrap();
+    let speed = coach.speed();
     let frequencies = log_spaced(0.5, 100.0, 2000).unwrap();
     println!("2000 frequencies; times in ms, the best of the runs after a warm-up; one thread\n");
     println!(

@@ -28,7 +28,7 @@ pub mod wheelset {
     generated!("wheelset.rs");
 }
 /// Every compiled model, sorted by name.
-pub static ALL: [&::runtime::Definition; 7] = [
+pub static ALL: [&::model_abi::Definition; 7] = [
     &one_dof::DEFINITION,
     &pendulum::DEFINITION,
     &quarter_car::DEFINITION,

@@ -1,19 +1,23 @@
 // @generated from models/one_dof.lag by railride's codegen — do not edit
-use ::runtime::CoordinateInfo;
-use ::runtime::Definition;
-use ::runtime::Direction;
-use ::runtime::InputInfo;
-use ::runtime::Interval;
-use ::runtime::Matrices;
-use ::runtime::ModelInfo;
-use ::runtime::Declarations;
-use ::runtime::Motion;
-use ::runtime::OutputInfo;
-use ::runtime::TrackInput;
-/// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
+use ::model_abi::CoordinateInfo;
+use ::model_abi::Declarations;
+use ::model_abi::Definition;
+use ::model_abi::DerivativeEntry;
+use ::model_abi::Dimension;
+use ::model_abi::Direction;
+use ::model_abi::Entry;
+use ::model_abi::InputInfo;
+use ::model_abi::Interval;
+use ::model_abi::MatrixKind;
+use ::model_abi::ModelInfo;
+use ::model_abi::Motion;
+use ::model_abi::OutputInfo;
+use ::model_abi::ParameterDerivatives;
+use ::model_abi::ParameterInfo;
+use ::model_abi::Target;
+use ::model_abi::TrackInput;
+/// The model as the runtime's `Model` uses it: metadata, entries and their derivatives.
 pub static DEFINITION: Definition = Definition {
-    matrices,
-    derivative_functions: &[],
     info: ModelInfo {
         name: "one_dof",
         description: "Mass on a spring and damper over a moving base",
@@ -40,48 +44,90 @@ pub static DEFINITION: Definition = Definition {
                 direction: Direction::Vertical,
             },
         ],
-        symbolic_text: &[
-            "M 0 0 m",
-            "C 0 0 c",
-            "K 0 0 k",
-            "Ku 0 0 k",
-            "Cu 0 0 c",
-            "static_load 0 0 m*g",
-            "Co 0 0 1",
-        ],
-        parameter_data: &[
-            (
-                "validation model",
-                (0, "m"),
-                (100.0, "kg"),
-                Interval::POSITIVE,
-                ("100 kg", "mass"),
-            ),
-            (
-                "validation model",
-                (1, "k"),
-                (10000.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                ("10 kN/m", "spring stiffness"),
-            ),
-            (
-                "validation model",
-                (2, "c"),
-                (200.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                ("200 N*s/m", "damping coefficient"),
-            ),
-            (
-                "standard gravity",
-                (3, "g"),
-                (9.81, "m/s^2"),
-                Interval::NON_NEGATIVE,
-                ("9.81 m/s^2", "gravitational acceleration"),
-            ),
-        ],
+        parameters: &PARAMETERS,
     },
-    derivative_constants: &["M 0 0 1", "K 0 0 1; Ku 0 0 1", "C 0 0 1; Cu 0 0 1", ""],
+    entries: &[
+        Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m"),
+        Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "c"),
+        Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "k"),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 0, 0), "k"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 0, 0), "c"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 0, 0), "m*g"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
+    ],
+    assemble,
+    derivatives: &[
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 0, 0), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 0, 0), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives::NONE,
+    ],
 };
+/// The parameters in the model's order (the order of `p` in every function), as the model
+/// file declares them.
+pub const PARAMETERS: [ParameterInfo; 4] = [
+    ParameterInfo {
+        name: "m",
+        default: 100.0,
+        unit: "kg",
+        dimension: Dimension::new(1, 0, 0),
+        written: "100 kg",
+        written_unit: "kg",
+        range: Interval::POSITIVE,
+        description: "mass",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "k",
+        default: 10000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "10 kN/m",
+        written_unit: "kN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "spring stiffness",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "c",
+        default: 200.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "200 N*s/m",
+        written_unit: "N*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "damping coefficient",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "g",
+        default: 9.81,
+        unit: "m/s^2",
+        dimension: Dimension::new(0, 1, -2),
+        written: "9.81 m/s^2",
+        written_unit: "m/s^2",
+        range: Interval::NON_NEGATIVE,
+        description: "gravitational acceleration",
+        source: "standard gravity",
+    },
+];
 /// Parameter values in SI units, for tests and programs that set them by name.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
@@ -97,27 +143,26 @@ pub struct Params {
 impl Params {
     /// The values of the model file.
     pub const DEFAULTS: Params = Params {
-        m: 100.0,
-        k: 10000.0,
-        c: 200.0,
-        g: 9.81,
+        m: PARAMETERS[0].default,
+        k: PARAMETERS[1].default,
+        c: PARAMETERS[2].default,
+        g: PARAMETERS[3].default,
     };
     /// The values in the model's order, as `runtime::Model::with_values` takes them.
     pub fn values(&self) -> Vec<f64> {
         vec![self.m, self.k, self.c, self.g]
     }
 }
-mod part_matrices {
-    use super::*;
-    /// Sets the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 1), the static load, Co (1 × 1) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
-    pub fn matrices(p: &[f64], out: &mut Matrices) {
-        out.static_load[0] = p[0] * p[3];
-        out.co[(0, 0)] = 1.0;
-        out.m[(0, 0)] = p[0];
-        out.c[(0, 0)] = p[2];
-        out.k[(0, 0)] = p[1];
-        out.ku[(0, 0)] = p[1];
-        out.cu[(0, 0)] = p[2];
+mod part_assemble {
+    /// Sets the values of the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 1), the static load, Co (1 × 1) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    pub fn assemble(p: &[f64], values: &mut [f64]) {
+        values[0] = p[0];
+        values[1] = p[2];
+        values[2] = p[1];
+        values[3] = p[1];
+        values[4] = p[2];
+        values[5] = p[0] * p[3];
+        values[6] = 1.0;
     }
 }
-pub use part_matrices::matrices;
+pub use part_assemble::assemble;

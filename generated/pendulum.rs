@@ -1,19 +1,21 @@
 // @generated from models/pendulum.lag by railride's codegen — do not edit
-use ::runtime::CoordinateInfo;
-use ::runtime::Definition;
-use ::runtime::Derivatives;
-use ::runtime::Direction;
-use ::runtime::Interval;
-use ::runtime::Matrices;
-use ::runtime::MatrixKind;
-use ::runtime::ModelInfo;
-use ::runtime::Declarations;
-use ::runtime::Motion;
-use ::runtime::OutputInfo;
-/// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
+use ::model_abi::CoordinateInfo;
+use ::model_abi::Declarations;
+use ::model_abi::Definition;
+use ::model_abi::DerivativeEntry;
+use ::model_abi::Dimension;
+use ::model_abi::Direction;
+use ::model_abi::Entry;
+use ::model_abi::Interval;
+use ::model_abi::MatrixKind;
+use ::model_abi::ModelInfo;
+use ::model_abi::Motion;
+use ::model_abi::OutputInfo;
+use ::model_abi::ParameterDerivatives;
+use ::model_abi::ParameterInfo;
+use ::model_abi::Target;
+/// The model as the runtime's `Model` uses it: metadata, entries and their derivatives.
 pub static DEFINITION: Definition = Definition {
-    matrices,
-    derivative_functions: &[Some(d_m), Some(d_l), None, Some(d_g)],
     info: ModelInfo {
         name: "pendulum",
         description: "Pendulum under gravity",
@@ -34,40 +36,93 @@ pub static DEFINITION: Definition = Definition {
                 direction: Direction::Lateral,
             },
         ],
-        symbolic_text: &["M 0 0 m*l^2", "C 0 0 c", "K 0 0 m*l*g", "Co 0 0 l"],
-        parameter_data: &[
-            (
-                "validation model",
-                (0, "m"),
-                (2.0, "kg"),
-                Interval::POSITIVE,
-                ("2 kg", "bob mass"),
-            ),
-            (
-                "validation model",
-                (1, "l"),
-                (0.5, "m"),
-                Interval::POSITIVE,
-                ("0.5 m", "pendulum length"),
-            ),
-            (
-                "validation model",
-                (2, "c"),
-                (0.05, "N*m*s"),
-                Interval::NON_NEGATIVE,
-                ("0.05 N*m*s", "rotational damping at the pivot"),
-            ),
-            (
-                "standard gravity",
-                (3, "g"),
-                (9.81, "m/s^2"),
-                Interval::NON_NEGATIVE,
-                ("9.81 m/s^2", "gravitational acceleration"),
-            ),
-        ],
+        parameters: &PARAMETERS,
     },
-    derivative_constants: &["", "Co 0 0 1", "C 0 0 1", ""],
+    entries: &[
+        Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m*l^2"),
+        Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "c"),
+        Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "m*l*g"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "l"),
+    ],
+    assemble,
+    derivatives: &[
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::M, 0, 0), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 1),
+            ],
+            compute: Some(d_m),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::M, 0, 0), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 1),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Co, 0, 0), 1.0),
+            ],
+            compute: Some(d_l),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 0),
+            ],
+            compute: Some(d_g),
+        },
+    ],
 };
+/// The parameters in the model's order (the order of `p` in every function), as the model
+/// file declares them.
+pub const PARAMETERS: [ParameterInfo; 4] = [
+    ParameterInfo {
+        name: "m",
+        default: 2.0,
+        unit: "kg",
+        dimension: Dimension::new(1, 0, 0),
+        written: "2 kg",
+        written_unit: "kg",
+        range: Interval::POSITIVE,
+        description: "bob mass",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "l",
+        default: 0.5,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "0.5 m",
+        written_unit: "m",
+        range: Interval::POSITIVE,
+        description: "pendulum length",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "c",
+        default: 0.05,
+        unit: "N*m*s",
+        dimension: Dimension::new(1, 2, -1),
+        written: "0.05 N*m*s",
+        written_unit: "N*m*s",
+        range: Interval::NON_NEGATIVE,
+        description: "rotational damping at the pivot",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "g",
+        default: 9.81,
+        unit: "m/s^2",
+        dimension: Dimension::new(0, 1, -2),
+        written: "9.81 m/s^2",
+        written_unit: "m/s^2",
+        range: Interval::NON_NEGATIVE,
+        description: "gravitational acceleration",
+        source: "standard gravity",
+    },
+];
 /// Parameter values in SI units, for tests and programs that set them by name.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
@@ -83,10 +138,10 @@ pub struct Params {
 impl Params {
     /// The values of the model file.
     pub const DEFAULTS: Params = Params {
-        m: 2.0,
-        l: 0.5,
-        c: 0.05,
-        g: 9.81,
+        m: PARAMETERS[0].default,
+        l: PARAMETERS[1].default,
+        c: PARAMETERS[2].default,
+        g: PARAMETERS[3].default,
     };
     /// The values in the model's order, as `runtime::Model::with_values` takes them.
     pub fn values(&self) -> Vec<f64> {
@@ -95,49 +150,37 @@ impl Params {
 }
 #[allow(non_snake_case)]
 mod part_d_m {
-    use super::*;
-    /// The entries of ∂/∂m that depend on the parameters, at `p`.
-    pub fn d_m(p: &[f64], d: &mut Derivatives) {
-        d.set(
-            &[
-                (MatrixKind::M, 0, 0, f64::powi(p[1], 2)),
-                (MatrixKind::K, 0, 0, p[1] * p[3]),
-            ],
-        );
+    /// The entries of ∂/∂m that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_m(p: &[f64], values: &mut [f64]) {
+        values[0] = f64::powi(p[1], 2);
+        values[1] = p[1] * p[3];
     }
 }
 pub use part_d_m::d_m;
 #[allow(non_snake_case)]
 mod part_d_l {
-    use super::*;
-    /// The entries of ∂/∂l that depend on the parameters, at `p`.
-    pub fn d_l(p: &[f64], d: &mut Derivatives) {
-        d.set(
-            &[
-                (MatrixKind::M, 0, 0, 2.0 * p[0] * p[1]),
-                (MatrixKind::K, 0, 0, p[0] * p[3]),
-            ],
-        );
+    /// The entries of ∂/∂l that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_l(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 * p[0] * p[1];
+        values[1] = p[0] * p[3];
     }
 }
 pub use part_d_l::d_l;
 #[allow(non_snake_case)]
 mod part_d_g {
-    use super::*;
-    /// The entries of ∂/∂g that depend on the parameters, at `p`.
-    pub fn d_g(p: &[f64], d: &mut Derivatives) {
-        d.set(&[(MatrixKind::K, 0, 0, p[0] * p[1])]);
+    /// The entries of ∂/∂g that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_g(p: &[f64], values: &mut [f64]) {
+        values[0] = p[0] * p[1];
     }
 }
 pub use part_d_g::d_g;
-mod part_matrices {
-    use super::*;
-    /// Sets the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 0), the static load, Co (1 × 1) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
-    pub fn matrices(p: &[f64], out: &mut Matrices) {
-        out.co[(0, 0)] = p[1];
-        out.m[(0, 0)] = p[0] * f64::powi(p[1], 2);
-        out.c[(0, 0)] = p[2];
-        out.k[(0, 0)] = p[0] * p[1] * p[3];
+mod part_assemble {
+    /// Sets the values of the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 0), the static load, Co (1 × 1) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    pub fn assemble(p: &[f64], values: &mut [f64]) {
+        values[0] = p[0] * f64::powi(p[1], 2);
+        values[1] = p[2];
+        values[2] = p[0] * p[1] * p[3];
+        values[3] = p[1];
     }
 }
-pub use part_matrices::matrices;
+pub use part_assemble::assemble;

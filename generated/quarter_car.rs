@@ -1,19 +1,23 @@
 // @generated from models/quarter_car.lag by railride's codegen — do not edit
-use ::runtime::CoordinateInfo;
-use ::runtime::Definition;
-use ::runtime::Direction;
-use ::runtime::InputInfo;
-use ::runtime::Interval;
-use ::runtime::Matrices;
-use ::runtime::ModelInfo;
-use ::runtime::Declarations;
-use ::runtime::Motion;
-use ::runtime::OutputInfo;
-use ::runtime::TrackInput;
-/// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
+use ::model_abi::CoordinateInfo;
+use ::model_abi::Declarations;
+use ::model_abi::Definition;
+use ::model_abi::DerivativeEntry;
+use ::model_abi::Dimension;
+use ::model_abi::Direction;
+use ::model_abi::Entry;
+use ::model_abi::InputInfo;
+use ::model_abi::Interval;
+use ::model_abi::MatrixKind;
+use ::model_abi::ModelInfo;
+use ::model_abi::Motion;
+use ::model_abi::OutputInfo;
+use ::model_abi::ParameterDerivatives;
+use ::model_abi::ParameterInfo;
+use ::model_abi::Target;
+use ::model_abi::TrackInput;
+/// The model as the runtime's `Model` uses it: metadata, entries and their derivatives.
 pub static DEFINITION: Definition = Definition {
-    matrices,
-    derivative_functions: &[],
     info: ModelInfo {
         name: "quarter_car",
         description: "Quarter car on a road profile",
@@ -46,85 +50,155 @@ pub static DEFINITION: Definition = Definition {
                 direction: Direction::Vertical,
             },
         ],
-        symbolic_text: &[
-            "M 0 0 m_s",
-            "M 1 1 m_u",
-            "C 0 0 c_s",
-            "C 0 1 -c_s",
-            "C 1 0 -c_s",
-            "C 1 1 c_s + c_t",
-            "K 0 0 k_s",
-            "K 0 1 -k_s",
-            "K 1 0 -k_s",
-            "K 1 1 k_s + k_t",
-            "Ku 1 0 k_t",
-            "Cu 1 0 c_t",
-            "static_load 0 0 m_s*g",
-            "static_load 1 0 m_u*g",
-            "Co 0 0 1",
-        ],
-        parameter_data: &[
-            (
-                "validation model",
-                (0, "m_s"),
-                (400.0, "kg"),
-                Interval::POSITIVE,
-                ("400 kg", "sprung (body) mass"),
-            ),
-            (
-                "validation model",
-                (1, "m_u"),
-                (40.0, "kg"),
-                Interval::POSITIVE,
-                ("40 kg", "unsprung (wheel) mass"),
-            ),
-            (
-                "validation model",
-                (2, "k_s"),
-                (20000.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                ("20 kN/m", "suspension stiffness"),
-            ),
-            (
-                "validation model",
-                (3, "c_s"),
-                (1500.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                ("1.5 kN*s/m", "suspension damping"),
-            ),
-            (
-                "validation model",
-                (4, "k_t"),
-                (180000.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                ("180 kN/m", "tyre stiffness"),
-            ),
-            (
-                "validation model",
-                (5, "c_t"),
-                (50.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                ("50 N*s/m", "tyre damping"),
-            ),
-            (
-                "standard gravity",
-                (6, "g"),
-                (9.81, "m/s^2"),
-                Interval::NON_NEGATIVE,
-                ("9.81 m/s^2", "gravitational acceleration"),
-            ),
-        ],
+        parameters: &PARAMETERS,
     },
-    derivative_constants: &[
-        "M 0 0 1",
-        "M 1 1 1",
-        "K 0 0 1; K 0 1 -1; K 1 0 -1; K 1 1 1",
-        "C 0 0 1; C 0 1 -1; C 1 0 -1; C 1 1 1",
-        "K 1 1 1; Ku 1 0 1",
-        "C 1 1 1; Cu 1 0 1",
-        "",
+    entries: &[
+        Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m_s"),
+        Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "m_u"),
+        Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "c_s"),
+        Entry::new(Target::Matrix(MatrixKind::C, 0, 1), "-c_s"),
+        Entry::new(Target::Matrix(MatrixKind::C, 1, 0), "-c_s"),
+        Entry::new(Target::Matrix(MatrixKind::C, 1, 1), "c_s + c_t"),
+        Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "k_s"),
+        Entry::new(Target::Matrix(MatrixKind::K, 0, 1), "-k_s"),
+        Entry::new(Target::Matrix(MatrixKind::K, 1, 0), "-k_s"),
+        Entry::new(Target::Matrix(MatrixKind::K, 1, 1), "k_s + k_t"),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 1, 0), "k_t"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 1, 0), "c_t"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 0, 0), "m_s*g"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 1, 0), "m_u*g"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
+    ],
+    assemble,
+    derivatives: &[
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 1, 1), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 1), -1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 0), -1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 1), -1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 0), -1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 1, 0), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 1, 0), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives::NONE,
     ],
 };
+/// The parameters in the model's order (the order of `p` in every function), as the model
+/// file declares them.
+pub const PARAMETERS: [ParameterInfo; 7] = [
+    ParameterInfo {
+        name: "m_s",
+        default: 400.0,
+        unit: "kg",
+        dimension: Dimension::new(1, 0, 0),
+        written: "400 kg",
+        written_unit: "kg",
+        range: Interval::POSITIVE,
+        description: "sprung (body) mass",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "m_u",
+        default: 40.0,
+        unit: "kg",
+        dimension: Dimension::new(1, 0, 0),
+        written: "40 kg",
+        written_unit: "kg",
+        range: Interval::POSITIVE,
+        description: "unsprung (wheel) mass",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "k_s",
+        default: 20000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "20 kN/m",
+        written_unit: "kN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "suspension stiffness",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "c_s",
+        default: 1500.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "1.5 kN*s/m",
+        written_unit: "kN*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "suspension damping",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "k_t",
+        default: 180000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "180 kN/m",
+        written_unit: "kN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "tyre stiffness",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "c_t",
+        default: 50.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "50 N*s/m",
+        written_unit: "N*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "tyre damping",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "g",
+        default: 9.81,
+        unit: "m/s^2",
+        dimension: Dimension::new(0, 1, -2),
+        written: "9.81 m/s^2",
+        written_unit: "m/s^2",
+        range: Interval::NON_NEGATIVE,
+        description: "gravitational acceleration",
+        source: "standard gravity",
+    },
+];
 /// Parameter values in SI units, for tests and programs that set them by name.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
@@ -146,40 +220,39 @@ pub struct Params {
 impl Params {
     /// The values of the model file.
     pub const DEFAULTS: Params = Params {
-        m_s: 400.0,
-        m_u: 40.0,
-        k_s: 20000.0,
-        c_s: 1500.0,
-        k_t: 180000.0,
-        c_t: 50.0,
-        g: 9.81,
+        m_s: PARAMETERS[0].default,
+        m_u: PARAMETERS[1].default,
+        k_s: PARAMETERS[2].default,
+        c_s: PARAMETERS[3].default,
+        k_t: PARAMETERS[4].default,
+        c_t: PARAMETERS[5].default,
+        g: PARAMETERS[6].default,
     };
     /// The values in the model's order, as `runtime::Model::with_values` takes them.
     pub fn values(&self) -> Vec<f64> {
         vec![self.m_s, self.m_u, self.k_s, self.c_s, self.k_t, self.c_t, self.g]
     }
 }
-mod part_matrices {
-    use super::*;
-    /// Sets the non-zero entries of M, C, K (2 × 2), Ku, Cu (2 × 1), the static load, Co (1 × 2) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
-    pub fn matrices(p: &[f64], out: &mut Matrices) {
+mod part_assemble {
+    /// Sets the values of the non-zero entries of M, C, K (2 × 2), Ku, Cu (2 × 1), the static load, Co (1 × 2) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    pub fn assemble(p: &[f64], values: &mut [f64]) {
         let t0 = -p[3];
         let t1 = -p[2];
-        out.static_load[0] = p[0] * p[6];
-        out.static_load[1] = p[1] * p[6];
-        out.co[(0, 0)] = 1.0;
-        out.m[(0, 0)] = p[0];
-        out.m[(1, 1)] = p[1];
-        out.c[(0, 0)] = p[3];
-        out.c[(0, 1)] = t0;
-        out.c[(1, 0)] = t0;
-        out.c[(1, 1)] = p[3] + p[5];
-        out.k[(0, 0)] = p[2];
-        out.k[(0, 1)] = t1;
-        out.k[(1, 0)] = t1;
-        out.k[(1, 1)] = p[2] + p[4];
-        out.ku[(1, 0)] = p[4];
-        out.cu[(1, 0)] = p[5];
+        values[0] = p[0];
+        values[1] = p[1];
+        values[2] = p[3];
+        values[3] = t0;
+        values[4] = t0;
+        values[5] = p[3] + p[5];
+        values[6] = p[2];
+        values[7] = t1;
+        values[8] = t1;
+        values[9] = p[2] + p[4];
+        values[10] = p[4];
+        values[11] = p[5];
+        values[12] = p[0] * p[6];
+        values[13] = p[1] * p[6];
+        values[14] = 1.0;
     }
 }
-pub use part_matrices::matrices;
+pub use part_assemble::assemble;

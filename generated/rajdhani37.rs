@@ -1,75 +1,26 @@
 // @generated from models/rajdhani37.lag by railride's codegen — do not edit
-use ::runtime::CoordinateInfo;
-use ::runtime::Definition;
-use ::runtime::Derivatives;
-use ::runtime::Direction;
-use ::runtime::GroupInfo;
-use ::runtime::InputInfo;
-use ::runtime::Interval;
-use ::runtime::Matrices;
-use ::runtime::MatrixKind;
-use ::runtime::ModelInfo;
-use ::runtime::Declarations;
-use ::runtime::Motion;
-use ::runtime::OutputInfo;
-use ::runtime::PlaceInfo;
-use ::runtime::ReportInfo;
-use ::runtime::TrackInput;
-/// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
+use ::model_abi::CoordinateInfo;
+use ::model_abi::Declarations;
+use ::model_abi::Definition;
+use ::model_abi::DerivativeEntry;
+use ::model_abi::Dimension;
+use ::model_abi::Direction;
+use ::model_abi::Entry;
+use ::model_abi::GroupInfo;
+use ::model_abi::InputInfo;
+use ::model_abi::Interval;
+use ::model_abi::MatrixKind;
+use ::model_abi::ModelInfo;
+use ::model_abi::Motion;
+use ::model_abi::OutputInfo;
+use ::model_abi::ParameterDerivatives;
+use ::model_abi::ParameterInfo;
+use ::model_abi::PlaceInfo;
+use ::model_abi::ReportInfo;
+use ::model_abi::Target;
+use ::model_abi::TrackInput;
+/// The model as the runtime's `Model` uses it: metadata, entries and their derivatives.
 pub static DEFINITION: Definition = Definition {
-    matrices,
-    derivative_functions: &[
-        Some(d_m_c),
-        Some(d_m_b),
-        Some(d_m_bf),
-        Some(d_m_w),
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        None,
-        Some(d_i_wy),
-        None,
-        Some(d_k_cb_z),
-        Some(d_k_cb_y),
-        Some(d_c_cb_z),
-        Some(d_c_cb_y),
-        Some(d_k_bbf_z),
-        Some(d_k_bbf_y),
-        Some(d_c_bbf_z),
-        Some(d_c_bbf_y),
-        Some(d_k_bfwa_z),
-        Some(d_k_bfwa_y),
-        Some(d_c_bfwa_z),
-        Some(d_c_bfwa_y),
-        Some(d_t_c),
-        Some(d_t_b),
-        Some(d_t_w),
-        Some(d_z12),
-        Some(d_z24),
-        Some(d_z46),
-        Some(d_x12),
-        Some(d_x46),
-        Some(d_l_a),
-        Some(d_a),
-        Some(d_conicity),
-        Some(d_f11),
-        Some(d_f12),
-        Some(d_f22),
-        Some(d_f33),
-        Some(d_speed),
-        Some(d_r0),
-        Some(d_g),
-        Some(d_k_pad),
-        Some(d_k_ballast),
-        Some(d_k_subgrade),
-        Some(d_c_pad),
-        Some(d_c_ballast),
-        Some(d_c_subgrade),
-    ],
     info: ModelInfo {
         name: "rajdhani37",
         description: "Rajdhani coach, 37 degrees of freedom, on a flexible track with linear creep",
@@ -445,843 +396,2456 @@ pub static DEFINITION: Definition = Definition {
                 direction: Direction::Lateral,
             },
         ],
-        symbolic_text: &[
-            "M 0 0 m_c",
-            "M 1 1 m_c",
-            "M 2 2 i_cx",
-            "M 3 3 i_cy",
-            "M 4 4 i_cz",
-            "M 5 5 m_b",
-            "M 6 6 m_b",
-            "M 7 7 i_bx",
-            "M 8 8 m_b",
-            "M 9 9 m_b",
-            "M 10 10 i_bx",
-            "M 11 11 m_bf",
-            "M 12 12 m_bf",
-            "M 13 13 i_bfx",
-            "M 14 14 i_bfy",
-            "M 15 15 i_bfz",
-            "M 16 16 m_bf",
-            "M 17 17 m_bf",
-            "M 18 18 i_bfx",
-            "M 19 19 i_bfy",
-            "M 20 20 i_bfz",
-            "M 21 21 m_w",
-            "M 22 22 m_w",
-            "M 23 23 i_wx",
-            "M 24 24 i_wz",
-            "M 25 25 m_w",
-            "M 26 26 m_w",
-            "M 27 27 i_wx",
-            "M 28 28 i_wz",
-            "M 29 29 m_w",
-            "M 30 30 m_w",
-            "M 31 31 i_wx",
-            "M 32 32 i_wz",
-            "M 33 33 m_w",
-            "M 34 34 m_w",
-            "M 35 35 i_wx",
-            "M 36 36 i_wz",
-            "C 0 0 4*c_cb_y",
-            "C 0 2 4*c_cb_y*z12",
-            "C 0 5 -2*c_cb_y",
-            "C 0 8 -2*c_cb_y",
-            "C 1 1 4*c_cb_z",
-            "C 1 6 -2*c_cb_z",
-            "C 1 9 -2*c_cb_z",
-            "C 2 0 4*c_cb_y*z12",
-            "C 2 2 4*c_cb_z*t_c^2 + 4*c_cb_y*z12^2",
-            "C 2 5 -2*c_cb_y*z12",
-            "C 2 7 -2*c_cb_z*t_c^2",
-            "C 2 8 -2*c_cb_y*z12",
-            "C 2 10 -2*c_cb_z*t_c^2",
-            "C 3 3 4*c_cb_z*x12^2",
-            "C 3 6 2*c_cb_z*x12",
-            "C 3 9 -2*c_cb_z*x12",
-            "C 4 4 4*c_cb_y*x12^2",
-            "C 4 5 -2*c_cb_y*x12",
-            "C 4 8 2*c_cb_y*x12",
-            "C 5 0 -2*c_cb_y",
-            "C 5 2 -2*c_cb_y*z12",
-            "C 5 4 -2*c_cb_y*x12",
-            "C 5 5 2*c_cb_y + 2*c_bbf_y",
-            "C 5 11 -2*c_bbf_y",
-            "C 5 13 2*c_bbf_y*z24",
-            "C 6 1 -2*c_cb_z",
-            "C 6 3 2*c_cb_z*x12",
-            "C 6 6 2*c_cb_z + 2*c_bbf_z",
-            "C 6 12 -2*c_bbf_z",
-            "C 7 2 -2*c_cb_z*t_c^2",
-            "C 7 7 2*c_cb_z*t_c^2 + 2*c_bbf_z*t_b^2",
-            "C 7 13 -2*c_bbf_z*t_b^2",
-            "C 8 0 -2*c_cb_y",
-            "C 8 2 -2*c_cb_y*z12",
-            "C 8 4 2*c_cb_y*x12",
-            "C 8 8 2*c_cb_y + 2*c_bbf_y",
-            "C 8 16 -2*c_bbf_y",
-            "C 8 18 2*c_bbf_y*z24",
-            "C 9 1 -2*c_cb_z",
-            "C 9 3 -2*c_cb_z*x12",
-            "C 9 9 2*c_cb_z + 2*c_bbf_z",
-            "C 9 17 -2*c_bbf_z",
-            "C 10 2 -2*c_cb_z*t_c^2",
-            "C 10 10 2*c_cb_z*t_c^2 + 2*c_bbf_z*t_b^2",
-            "C 10 18 -2*c_bbf_z*t_b^2",
-            "C 11 5 -2*c_bbf_y",
-            "C 11 11 2*c_bbf_y + 4*c_bfwa_y",
-            "C 11 13 -2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
-            "C 11 21 -2*c_bfwa_y",
-            "C 11 25 -2*c_bfwa_y",
-            "C 12 6 -2*c_bbf_z",
-            "C 12 12 2*c_bbf_z + 8*c_bfwa_z",
-            "C 12 22 -4*c_bfwa_z",
-            "C 12 26 -4*c_bfwa_z",
-            "C 13 5 2*c_bbf_y*z24",
-            "C 13 7 -2*c_bbf_z*t_b^2",
-            "C 13 11 -2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
-            "C 13 13 2*c_bbf_z*t_b^2 + 2*c_bbf_y*z24^2 + 4*c_bfwa_y*z46^2 + 8*c_bfwa_z*t_w^2",
-            "C 13 21 -2*c_bfwa_y*z46",
-            "C 13 23 -4*c_bfwa_z*t_w^2",
-            "C 13 25 -2*c_bfwa_y*z46",
-            "C 13 27 -4*c_bfwa_z*t_w^2",
-            "C 14 14 8*c_bfwa_z*x46^2 + 8*c_bfwa_z*l_a^2",
-            "C 14 22 4*c_bfwa_z*x46",
-            "C 14 26 -4*c_bfwa_z*x46",
-            "C 15 15 4*c_bfwa_y*x46^2",
-            "C 15 21 -2*c_bfwa_y*x46",
-            "C 15 25 2*c_bfwa_y*x46",
-            "C 16 8 -2*c_bbf_y",
-            "C 16 16 2*c_bbf_y + 4*c_bfwa_y",
-            "C 16 18 -2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
-            "C 16 29 -2*c_bfwa_y",
-            "C 16 33 -2*c_bfwa_y",
-            "C 17 9 -2*c_bbf_z",
-            "C 17 17 2*c_bbf_z + 8*c_bfwa_z",
-            "C 17 30 -4*c_bfwa_z",
-            "C 17 34 -4*c_bfwa_z",
-            "C 18 8 2*c_bbf_y*z24",
-            "C 18 10 -2*c_bbf_z*t_b^2",
-            "C 18 16 -2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
-            "C 18 18 2*c_bbf_z*t_b^2 + 2*c_bbf_y*z24^2 + 4*c_bfwa_y*z46^2 + 8*c_bfwa_z*t_w^2",
-            "C 18 29 -2*c_bfwa_y*z46",
-            "C 18 31 -4*c_bfwa_z*t_w^2",
-            "C 18 33 -2*c_bfwa_y*z46",
-            "C 18 35 -4*c_bfwa_z*t_w^2",
-            "C 19 19 8*c_bfwa_z*x46^2 + 8*c_bfwa_z*l_a^2",
-            "C 19 30 4*c_bfwa_z*x46",
-            "C 19 34 -4*c_bfwa_z*x46",
-            "C 20 20 4*c_bfwa_y*x46^2",
-            "C 20 29 -2*c_bfwa_y*x46",
-            "C 20 33 2*c_bfwa_y*x46",
-            "C 21 11 -2*c_bfwa_y",
-            "C 21 13 -2*c_bfwa_y*z46",
-            "C 21 15 -2*c_bfwa_y*x46",
-            "C 21 21 2*c_bfwa_y + 2*f11/speed",
-            "C 21 24 2*f12/speed",
-            "C 22 12 -4*c_bfwa_z",
-            "C 22 14 4*c_bfwa_z*x46",
-            "C 22 22 2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
-            "C 23 13 -4*c_bfwa_z*t_w^2",
-            "C 23 23 2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
-            "C 23 24 -i_wy*speed/r0",
-            "C 24 21 -2*f12/speed",
-            "C 24 23 i_wy*speed/r0",
-            "C 24 24 2*f22/speed + 2*f33*a^2/speed",
-            "C 25 11 -2*c_bfwa_y",
-            "C 25 13 -2*c_bfwa_y*z46",
-            "C 25 15 2*c_bfwa_y*x46",
-            "C 25 25 2*c_bfwa_y + 2*f11/speed",
-            "C 25 28 2*f12/speed",
-            "C 26 12 -4*c_bfwa_z",
-            "C 26 14 -4*c_bfwa_z*x46",
-            "C 26 26 2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
-            "C 27 13 -4*c_bfwa_z*t_w^2",
-            "C 27 27 2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
-            "C 27 28 -i_wy*speed/r0",
-            "C 28 25 -2*f12/speed",
-            "C 28 27 i_wy*speed/r0",
-            "C 28 28 2*f22/speed + 2*f33*a^2/speed",
-            "C 29 16 -2*c_bfwa_y",
-            "C 29 18 -2*c_bfwa_y*z46",
-            "C 29 20 -2*c_bfwa_y*x46",
-            "C 29 29 2*c_bfwa_y + 2*f11/speed",
-            "C 29 32 2*f12/speed",
-            "C 30 17 -4*c_bfwa_z",
-            "C 30 19 4*c_bfwa_z*x46",
-            "C 30 30 2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
-            "C 31 18 -4*c_bfwa_z*t_w^2",
-            "C 31 31 2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
-            "C 31 32 -i_wy*speed/r0",
-            "C 32 29 -2*f12/speed",
-            "C 32 31 i_wy*speed/r0",
-            "C 32 32 2*f22/speed + 2*f33*a^2/speed",
-            "C 33 16 -2*c_bfwa_y",
-            "C 33 18 -2*c_bfwa_y*z46",
-            "C 33 20 2*c_bfwa_y*x46",
-            "C 33 33 2*c_bfwa_y + 2*f11/speed",
-            "C 33 36 2*f12/speed",
-            "C 34 17 -4*c_bfwa_z",
-            "C 34 19 -4*c_bfwa_z*x46",
-            "C 34 34 2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
-            "C 35 18 -4*c_bfwa_z*t_w^2",
-            "C 35 35 2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
-            "C 35 36 -i_wy*speed/r0",
-            "C 36 33 -2*f12/speed",
-            "C 36 35 i_wy*speed/r0",
-            "C 36 36 2*f22/speed + 2*f33*a^2/speed",
-            "K 0 0 4*k_cb_y",
-            "K 0 2 4*k_cb_y*z12",
-            "K 0 5 -2*k_cb_y",
-            "K 0 8 -2*k_cb_y",
-            "K 1 1 4*k_cb_z",
-            "K 1 6 -2*k_cb_z",
-            "K 1 9 -2*k_cb_z",
-            "K 2 0 4*k_cb_y*z12",
-            "K 2 2 4*k_cb_z*t_c^2 + 4*k_cb_y*z12^2",
-            "K 2 5 -2*k_cb_y*z12",
-            "K 2 7 -2*k_cb_z*t_c^2",
-            "K 2 8 -2*k_cb_y*z12",
-            "K 2 10 -2*k_cb_z*t_c^2",
-            "K 3 3 4*k_cb_z*x12^2",
-            "K 3 6 2*k_cb_z*x12",
-            "K 3 9 -2*k_cb_z*x12",
-            "K 4 4 4*k_cb_y*x12^2 + 4*k_bbf_y*t_b^2",
-            "K 4 5 -2*k_cb_y*x12",
-            "K 4 8 2*k_cb_y*x12",
-            "K 4 15 -2*k_bbf_y*t_b^2",
-            "K 4 20 -2*k_bbf_y*t_b^2",
-            "K 5 0 -2*k_cb_y",
-            "K 5 2 -2*k_cb_y*z12",
-            "K 5 4 -2*k_cb_y*x12",
-            "K 5 5 2*k_cb_y + 2*k_bbf_y",
-            "K 5 11 -2*k_bbf_y",
-            "K 5 13 2*k_bbf_y*z24",
-            "K 6 1 -2*k_cb_z",
-            "K 6 3 2*k_cb_z*x12",
-            "K 6 6 2*k_cb_z + 4*k_bbf_z",
-            "K 6 12 -4*k_bbf_z",
-            "K 7 2 -2*k_cb_z*t_c^2",
-            "K 7 7 2*k_cb_z*t_c^2 + 4*k_bbf_z*t_b^2",
-            "K 7 13 -4*k_bbf_z*t_b^2",
-            "K 8 0 -2*k_cb_y",
-            "K 8 2 -2*k_cb_y*z12",
-            "K 8 4 2*k_cb_y*x12",
-            "K 8 8 2*k_cb_y + 2*k_bbf_y",
-            "K 8 16 -2*k_bbf_y",
-            "K 8 18 2*k_bbf_y*z24",
-            "K 9 1 -2*k_cb_z",
-            "K 9 3 -2*k_cb_z*x12",
-            "K 9 9 2*k_cb_z + 4*k_bbf_z",
-            "K 9 17 -4*k_bbf_z",
-            "K 10 2 -2*k_cb_z*t_c^2",
-            "K 10 10 2*k_cb_z*t_c^2 + 4*k_bbf_z*t_b^2",
-            "K 10 18 -4*k_bbf_z*t_b^2",
-            "K 11 5 -2*k_bbf_y",
-            "K 11 11 2*k_bbf_y + 4*k_bfwa_y",
-            "K 11 13 -2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
-            "K 11 21 -2*k_bfwa_y",
-            "K 11 25 -2*k_bfwa_y",
-            "K 12 6 -4*k_bbf_z",
-            "K 12 12 4*k_bbf_z + 8*k_bfwa_z",
-            "K 12 22 -4*k_bfwa_z",
-            "K 12 26 -4*k_bfwa_z",
-            "K 13 5 2*k_bbf_y*z24",
-            "K 13 7 -4*k_bbf_z*t_b^2",
-            "K 13 11 -2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
-            "K 13 13 2*k_bbf_y*z24^2 + 4*k_bbf_z*t_b^2 + 4*k_bfwa_y*z46^2 + 8*k_bfwa_z*t_w^2",
-            "K 13 21 -2*k_bfwa_y*z46",
-            "K 13 23 -4*k_bfwa_z*t_w^2",
-            "K 13 25 -2*k_bfwa_y*z46",
-            "K 13 27 -4*k_bfwa_z*t_w^2",
-            "K 14 14 8*k_bfwa_z*x46^2 + 8*k_bfwa_z*l_a^2",
-            "K 14 22 4*k_bfwa_z*x46",
-            "K 14 26 -4*k_bfwa_z*x46",
-            "K 15 4 -2*k_bbf_y*t_b^2",
-            "K 15 15 2*k_bbf_y*t_b^2 + 4*k_bfwa_y*t_w^2 + 4*k_bfwa_y*x46^2",
-            "K 15 21 -2*k_bfwa_y*x46",
-            "K 15 24 -2*k_bfwa_y*t_w^2",
-            "K 15 25 2*k_bfwa_y*x46",
-            "K 15 28 -2*k_bfwa_y*t_w^2",
-            "K 16 8 -2*k_bbf_y",
-            "K 16 16 2*k_bbf_y + 4*k_bfwa_y",
-            "K 16 18 -2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
-            "K 16 29 -2*k_bfwa_y",
-            "K 16 33 -2*k_bfwa_y",
-            "K 17 9 -4*k_bbf_z",
-            "K 17 17 4*k_bbf_z + 8*k_bfwa_z",
-            "K 17 30 -4*k_bfwa_z",
-            "K 17 34 -4*k_bfwa_z",
-            "K 18 8 2*k_bbf_y*z24",
-            "K 18 10 -4*k_bbf_z*t_b^2",
-            "K 18 16 -2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
-            "K 18 18 2*k_bbf_y*z24^2 + 4*k_bbf_z*t_b^2 + 4*k_bfwa_y*z46^2 + 8*k_bfwa_z*t_w^2",
-            "K 18 29 -2*k_bfwa_y*z46",
-            "K 18 31 -4*k_bfwa_z*t_w^2",
-            "K 18 33 -2*k_bfwa_y*z46",
-            "K 18 35 -4*k_bfwa_z*t_w^2",
-            "K 19 19 8*k_bfwa_z*x46^2 + 8*k_bfwa_z*l_a^2",
-            "K 19 30 4*k_bfwa_z*x46",
-            "K 19 34 -4*k_bfwa_z*x46",
-            "K 20 4 -2*k_bbf_y*t_b^2",
-            "K 20 20 2*k_bbf_y*t_b^2 + 4*k_bfwa_y*t_w^2 + 4*k_bfwa_y*x46^2",
-            "K 20 29 -2*k_bfwa_y*x46",
-            "K 20 32 -2*k_bfwa_y*t_w^2",
-            "K 20 33 2*k_bfwa_y*x46",
-            "K 20 36 -2*k_bfwa_y*t_w^2",
-            "K 21 11 -2*k_bfwa_y",
-            "K 21 13 -2*k_bfwa_y*z46",
-            "K 21 15 -2*k_bfwa_y*x46",
-            "K 21 21 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
-            "K 21 24 -2*f11",
-            "K 22 12 -4*k_bfwa_z",
-            "K 22 14 4*k_bfwa_z*x46",
-            "K 22 22 2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
-            "K 23 13 -4*k_bfwa_z*t_w^2",
-            "K 23 23 2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
-            "K 24 15 -2*k_bfwa_y*t_w^2",
-            "K 24 21 2*a*conicity*f33/r0",
-            "K 24 24 -m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
-            "K 25 11 -2*k_bfwa_y",
-            "K 25 13 -2*k_bfwa_y*z46",
-            "K 25 15 2*k_bfwa_y*x46",
-            "K 25 25 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
-            "K 25 28 -2*f11",
-            "K 26 12 -4*k_bfwa_z",
-            "K 26 14 -4*k_bfwa_z*x46",
-            "K 26 26 2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
-            "K 27 13 -4*k_bfwa_z*t_w^2",
-            "K 27 27 2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
-            "K 28 15 -2*k_bfwa_y*t_w^2",
-            "K 28 25 2*a*conicity*f33/r0",
-            "K 28 28 -m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
-            "K 29 16 -2*k_bfwa_y",
-            "K 29 18 -2*k_bfwa_y*z46",
-            "K 29 20 -2*k_bfwa_y*x46",
-            "K 29 29 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
-            "K 29 32 -2*f11",
-            "K 30 17 -4*k_bfwa_z",
-            "K 30 19 4*k_bfwa_z*x46",
-            "K 30 30 2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
-            "K 31 18 -4*k_bfwa_z*t_w^2",
-            "K 31 31 2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
-            "K 32 20 -2*k_bfwa_y*t_w^2",
-            "K 32 29 2*a*conicity*f33/r0",
-            "K 32 32 -m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
-            "K 33 16 -2*k_bfwa_y",
-            "K 33 18 -2*k_bfwa_y*z46",
-            "K 33 20 2*k_bfwa_y*x46",
-            "K 33 33 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
-            "K 33 36 -2*f11",
-            "K 34 17 -4*k_bfwa_z",
-            "K 34 19 -4*k_bfwa_z*x46",
-            "K 34 34 2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
-            "K 35 18 -4*k_bfwa_z*t_w^2",
-            "K 35 35 2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
-            "K 36 20 -2*k_bfwa_y*t_w^2",
-            "K 36 33 2*a*conicity*f33/r0",
-            "K 36 36 -m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
-            "Ku 21 8 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 22 0 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 22 1 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 23 0 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 23 1 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 24 8 2*a*conicity*f33/r0",
-            "Ku 25 9 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 26 2 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 26 3 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 27 2 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 27 3 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 28 9 2*a*conicity*f33/r0",
-            "Ku 29 10 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 30 4 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 30 5 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 31 4 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 31 5 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 32 10 2*a*conicity*f33/r0",
-            "Ku 33 11 m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
-            "Ku 34 6 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 34 7 1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 35 6 a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 35 7 -a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
-            "Ku 36 11 2*a*conicity*f33/r0",
-            "Cu 21 8 2*f11/speed",
-            "Cu 22 0 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 22 1 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 23 0 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 23 1 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 24 8 -2*f12/speed",
-            "Cu 25 9 2*f11/speed",
-            "Cu 26 2 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 26 3 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 27 2 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 27 3 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 28 9 -2*f12/speed",
-            "Cu 29 10 2*f11/speed",
-            "Cu 30 4 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 30 5 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 31 4 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 31 5 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 32 10 -2*f12/speed",
-            "Cu 33 11 2*f11/speed",
-            "Cu 34 6 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 34 7 1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 35 6 a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 35 7 -a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
-            "Cu 36 11 -2*f12/speed",
-            "static_load 1 0 m_c*g",
-            "static_load 6 0 m_b*g",
-            "static_load 9 0 m_b*g",
-            "static_load 12 0 m_bf*g",
-            "static_load 17 0 m_bf*g",
-            "static_load 22 0 m_w*g",
-            "static_load 26 0 m_w*g",
-            "static_load 30 0 m_w*g",
-            "static_load 34 0 m_w*g",
-            "Co 0 1 1",
-            "Co 1 0 1",
-            "Co 2 1 1",
-            "Co 2 3 -x12",
-            "Co 3 0 1",
-            "Co 3 4 x12",
-            "Co 4 1 1",
-            "Co 4 3 x12",
-            "Co 5 0 1",
-            "Co 5 4 -x12",
-        ],
-        parameter_data: &[
-            (
-                "Table 1",
-                (0, "m_c"),
-                (33740.0, "kg"),
-                Interval::POSITIVE,
-                ("33740 kg", "car body mass"),
-            ),
-            (
-                "Table 1",
-                (1, "m_b"),
-                (400.0, "kg"),
-                Interval::POSITIVE,
-                ("400 kg", "bolster mass"),
-            ),
-            (
-                "Table 1",
-                (2, "m_bf"),
-                (2600.0, "kg"),
-                Interval::POSITIVE,
-                ("2600 kg", "bogie frame mass"),
-            ),
-            (
-                "Table 1",
-                (3, "m_w"),
-                (1600.0, "kg"),
-                Interval::POSITIVE,
-                ("1600 kg", "wheel axle mass"),
-            ),
-            (
-                "Table 1",
-                (4, "i_cx"),
-                (56932.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("56932 kg*m^2", "car body roll inertia"),
-            ),
-            (
-                "Table 1",
-                (5, "i_cy"),
-                (1307220.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("1307220 kg*m^2", "car body pitch inertia"),
-            ),
-            (
-                "Table 1",
-                (6, "i_cz"),
-                (1309744.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("1309744 kg*m^2", "car body yaw inertia"),
-            ),
-            (
-                "Table 1",
-                (7, "i_bx"),
-                (307.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("307 kg*m^2", "bolster roll inertia"),
-            ),
-            (
-                "Table 1",
-                (8, "i_bfx"),
-                (1713.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("1713 kg*m^2", "bogie frame roll inertia"),
-            ),
-            (
-                "Table 1",
-                (9, "i_bfy"),
-                (3206.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("3206 kg*m^2", "bogie frame pitch inertia"),
-            ),
-            (
-                "Table 1",
-                (10, "i_bfz"),
-                (4763.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("4763 kg*m^2", "bogie frame yaw inertia"),
-            ),
-            (
-                "Table 1",
-                (11, "i_wx"),
-                (1271.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("1271 kg*m^2", "wheel axle roll inertia"),
-            ),
-            (
-                "Table 1",
-                (12, "i_wy"),
-                (117.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("117 kg*m^2", "wheel axle spin inertia"),
-            ),
-            (
-                "Table 1",
-                (13, "i_wz"),
-                (1271.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("1271 kg*m^2", "wheel axle yaw inertia"),
-            ),
-            (
-                "Table 1",
-                (14, "k_cb_z"),
-                (35000000.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                (
-                    "35 MN/m",
-                    "car body-bolster vertical stiffness, each of 2 side bearers per bolster",
-                ),
-            ),
-            (
-                "Table 1",
-                (15, "k_cb_y"),
-                (17500000.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                (
-                    "17.5 MN/m",
-                    "car body-bolster lateral stiffness, each of 2 per bolster",
-                ),
-            ),
-            (
-                "Table 1",
-                (16, "c_cb_z"),
-                (31100.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                (
-                    "0.0311 MN*s/m",
-                    "car body-bolster vertical damping, each of 2 side bearers per bolster",
-                ),
-            ),
-            (
-                "Table 1",
-                (17, "c_cb_y"),
-                (15600.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                (
-                    "0.0156 MN*s/m",
-                    "car body-bolster lateral damping, each of 2 per bolster",
-                ),
-            ),
-            (
-                "Table 1",
-                (18, "k_bbf_z"),
-                (457100.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                (
-                    "0.4571 MN/m",
-                    "secondary vertical stiffness, each of 4 springs per bogie",
-                ),
-            ),
-            (
-                "Table 1",
-                (19, "k_bbf_y"),
-                (206600.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                (
-                    "0.2066 MN/m",
-                    "secondary lateral stiffness, each of 2 per bogie (also longitudinal, per side)",
-                ),
-            ),
-            (
-                "Table 1",
-                (20, "c_bbf_z"),
-                (58900.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                (
-                    "0.0589 MN*s/m",
-                    "secondary vertical damping, each of 2 dampers per bogie",
-                ),
-            ),
-            (
-                "Table 1",
-                (21, "c_bbf_y"),
-                (1000000.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                ("1 MN*s/m", "secondary lateral damping, each of 2 per bogie"),
-            ),
-            (
-                "Table 1",
-                (22, "k_bfwa_z"),
-                (264540.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                (
-                    "0.26454 MN/m",
-                    "primary vertical stiffness, each of 4 springs per axle",
-                ),
-            ),
-            (
-                "Table 1",
-                (23, "k_bfwa_y"),
-                (11500000.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                (
-                    "11.5 MN/m",
-                    "primary lateral stiffness, each of 2 per axle (also longitudinal)",
-                ),
-            ),
-            (
-                "Table 1",
-                (24, "c_bfwa_z"),
-                (20600.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                ("0.0206 MN*s/m", "primary vertical damping, each of 4 per axle"),
-            ),
-            (
-                "Table 1",
-                (25, "c_bfwa_y"),
-                (500000.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                ("0.5 MN*s/m", "primary lateral damping, each of 2 per axle"),
-            ),
-            (
-                "Table 1",
-                (26, "t_c"),
-                (0.8, "m"),
-                Interval::POSITIVE,
-                ("0.8 m", "lateral arm of the side bearers"),
-            ),
-            (
-                "Table 1",
-                (27, "t_b"),
-                (1.127, "m"),
-                Interval::POSITIVE,
-                ("1.127 m", "lateral arm of the secondary springs"),
-            ),
-            (
-                "Table 1",
-                (28, "t_w"),
-                (1.079, "m"),
-                Interval::POSITIVE,
-                ("1.079 m", "lateral arm of the primary springs"),
-            ),
-            (
-                "Table 1",
-                (29, "z12"),
-                (1.286, "m"),
-                Interval::NON_NEGATIVE,
-                ("1.286 m", "vertical distance car body c.g. to bolster c.g."),
-            ),
-            (
-                "Table 1",
-                (30, "z24"),
-                (0.1435, "m"),
-                Interval::NON_NEGATIVE,
-                ("0.1435 m", "vertical distance bolster c.g. to bogie frame c.g."),
-            ),
-            (
-                "Table 1",
-                (31, "z46"),
-                (0.209, "m"),
-                Interval::NON_NEGATIVE,
-                ("0.209 m", "vertical distance bogie frame c.g. to axle centre"),
-            ),
-            (
-                "Table 1",
-                (32, "x12"),
-                (7.3915, "m"),
-                Interval::POSITIVE,
-                ("7.3915 m", "half distance between bogie centres"),
-            ),
-            (
-                "Table 1",
-                (33, "x46"),
-                (1.448, "m"),
-                Interval::POSITIVE,
-                ("1.448 m", "half wheelbase of a bogie"),
-            ),
-            (
-                "Table 1",
-                (34, "l_a"),
-                (0.285, "m"),
-                Interval::NON_NEGATIVE,
-                ("0.285 m", "longitudinal offset of the primary springs from the axle"),
-            ),
-            (
-                "Table 1",
-                (35, "a"),
-                (0.871, "m"),
-                Interval::POSITIVE,
-                ("0.871 m", "half contact-point spacing"),
-            ),
-            (
-                "Table 1",
-                (36, "conicity"),
-                (0.15, ""),
-                Interval::NON_NEGATIVE,
-                ("0.15", "effective conicity"),
-            ),
-            (
-                "Table 1",
-                (37, "f11"),
-                (7584800.0, "N"),
-                Interval::NON_NEGATIVE,
-                ("7.5848e6 N", "lateral creep coefficient"),
-            ),
-            (
-                "Table 1",
-                (38, "f12"),
-                (15334.0, "N*m"),
-                Interval::NON_NEGATIVE,
-                ("1.5334e4 N*m", "lateral/spin creep coefficient"),
-            ),
-            (
-                "Table 1",
-                (39, "f22"),
-                (61.56, "N*m^2"),
-                Interval::NON_NEGATIVE,
-                ("61.56 N*m^2", "spin creep coefficient"),
-            ),
-            (
-                "Table 1",
-                (40, "f33"),
-                (8660500.0, "N"),
-                Interval::NON_NEGATIVE,
-                ("8.6605e6 N", "longitudinal creep coefficient"),
-            ),
-            (
-                "assumed: the paper's running speed",
-                (41, "speed"),
-                (36.111111111111114, "m/s"),
-                Interval::POSITIVE,
-                ("130 km/h", "running speed"),
-            ),
-            (
-                "assumed: new ICF wheel, 915 mm diameter",
-                (42, "r0"),
-                (0.4575, "m"),
-                Interval::POSITIVE,
-                ("0.4575 m", "wheel rolling radius"),
-            ),
-            (
-                "assumed: standard gravity",
-                (43, "g"),
-                (9.81, "m/s^2"),
-                Interval::NON_NEGATIVE,
-                ("9.81 m/s^2", "gravitational acceleration"),
-            ),
-            (
-                "assumed: standard ballasted-track values (Zhai)",
-                (44, "k_pad"),
-                (60000000.0, "N/m"),
-                Interval::POSITIVE,
-                ("60 MN/m", "rail pad stiffness under one wheel"),
-            ),
-            (
-                "assumed: standard ballasted-track values (Zhai)",
-                (45, "k_ballast"),
-                (240000000.0, "N/m"),
-                Interval::POSITIVE,
-                ("240 MN/m", "ballast stiffness under one wheel"),
-            ),
-            (
-                "assumed: standard ballasted-track values (Zhai)",
-                (46, "k_subgrade"),
-                (65000000.0, "N/m"),
-                Interval::POSITIVE,
-                ("65 MN/m", "subgrade stiffness under one wheel"),
-            ),
-            (
-                "assumed: standard ballasted-track values (Zhai)",
-                (47, "c_pad"),
-                (50000.0, "N*s/m"),
-                Interval::POSITIVE,
-                ("50 kN*s/m", "rail pad damping under one wheel"),
-            ),
-            (
-                "assumed: standard ballasted-track values (Zhai)",
-                (48, "c_ballast"),
-                (58800.0, "N*s/m"),
-                Interval::POSITIVE,
-                ("58.8 kN*s/m", "ballast damping under one wheel"),
-            ),
-            (
-                "assumed: standard ballasted-track values (Zhai)",
-                (49, "c_subgrade"),
-                (31000.0, "N*s/m"),
-                Interval::POSITIVE,
-                ("31 kN*s/m", "subgrade damping under one wheel"),
-            ),
-        ],
+        parameters: &PARAMETERS,
     },
-    derivative_constants: &[
-        "M 0 0 1; M 1 1 1",
-        "M 5 5 1; M 6 6 1; M 8 8 1; M 9 9 1",
-        "M 11 11 1; M 12 12 1; M 16 16 1; M 17 17 1",
-        "M 21 21 1; M 22 22 1; M 25 25 1; M 26 26 1; M 29 29 1; M 30 30 1; M 33 33 1; M 34 34 1",
-        "M 2 2 1",
-        "M 3 3 1",
-        "M 4 4 1",
-        "M 7 7 1; M 10 10 1",
-        "M 13 13 1; M 18 18 1",
-        "M 14 14 1; M 19 19 1",
-        "M 15 15 1; M 20 20 1",
-        "M 23 23 1; M 27 27 1; M 31 31 1; M 35 35 1",
-        "",
-        "M 24 24 1; M 28 28 1; M 32 32 1; M 36 36 1",
-        "K 1 1 4; K 1 6 -2; K 1 9 -2; K 6 1 -2; K 6 6 2; K 9 1 -2; K 9 9 2",
-        "K 0 0 4; K 0 5 -2; K 0 8 -2; K 5 0 -2; K 5 5 2; K 8 0 -2; K 8 8 2",
-        "C 1 1 4; C 1 6 -2; C 1 9 -2; C 6 1 -2; C 6 6 2; C 9 1 -2; C 9 9 2",
-        "C 0 0 4; C 0 5 -2; C 0 8 -2; C 5 0 -2; C 5 5 2; C 8 0 -2; C 8 8 2",
-        "K 6 6 4; K 6 12 -4; K 9 9 4; K 9 17 -4; K 12 6 -4; K 12 12 4; K 17 9 -4; K 17 17 4",
-        "K 5 5 2; K 5 11 -2; K 8 8 2; K 8 16 -2; K 11 5 -2; K 11 11 2; K 16 8 -2; K 16 16 2",
-        "C 6 6 2; C 6 12 -2; C 9 9 2; C 9 17 -2; C 12 6 -2; C 12 12 2; C 17 9 -2; C 17 17 2",
-        "C 5 5 2; C 5 11 -2; C 8 8 2; C 8 16 -2; C 11 5 -2; C 11 11 2; C 16 8 -2; C 16 16 2",
-        "K 12 12 8; K 12 22 -4; K 12 26 -4; K 17 17 8; K 17 30 -4; K 17 34 -4; K 22 12 -4; K 22 22 4; K 26 12 -4; K 26 26 4; K 30 17 -4; K 30 30 4; K 34 17 -4; K 34 34 4",
-        "K 11 11 4; K 11 21 -2; K 11 25 -2; K 16 16 4; K 16 29 -2; K 16 33 -2; K 21 11 -2; K 21 21 2; K 25 11 -2; K 25 25 2; K 29 16 -2; K 29 29 2; K 33 16 -2; K 33 33 2",
-        "C 12 12 8; C 12 22 -4; C 12 26 -4; C 17 17 8; C 17 30 -4; C 17 34 -4; C 22 12 -4; C 22 22 4; C 26 12 -4; C 26 26 4; C 30 17 -4; C 30 30 4; C 34 17 -4; C 34 34 4",
-        "C 11 11 4; C 11 21 -2; C 11 25 -2; C 16 16 4; C 16 29 -2; C 16 33 -2; C 21 11 -2; C 21 21 2; C 25 11 -2; C 25 25 2; C 29 16 -2; C 29 29 2; C 33 16 -2; C 33 33 2",
-        "",
-        "",
-        "",
-        "",
-        "",
-        "",
-        "Co 2 3 -1; Co 3 4 1; Co 4 3 1; Co 5 4 -1; x 0 0 1; x 1 0 1; x 2 0 1; x 3 0 1; x 4 0 -1; x 5 0 -1; x 6 0 -1; x 7 0 -1; x 8 0 1; x 9 0 1; x 10 0 -1; x 11 0 -1",
-        "x 0 0 1; x 1 0 1; x 2 0 -1; x 3 0 -1; x 4 0 1; x 5 0 1; x 6 0 -1; x 7 0 -1; x 8 0 1; x 9 0 -1; x 10 0 1; x 11 0 -1",
-        "",
-        "",
-        "",
-        "K 21 24 -2; K 25 28 -2; K 29 32 -2; K 33 36 -2",
-        "K 24 24 2; K 28 28 2; K 32 32 2; K 36 36 2",
-        "",
-        "",
-        "",
-        "",
-        "",
-        "",
-        "",
-        "",
-        "",
-        "",
-        "",
+    entries: &[
+        Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m_c"),
+        Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "m_c"),
+        Entry::new(Target::Matrix(MatrixKind::M, 2, 2), "i_cx"),
+        Entry::new(Target::Matrix(MatrixKind::M, 3, 3), "i_cy"),
+        Entry::new(Target::Matrix(MatrixKind::M, 4, 4), "i_cz"),
+        Entry::new(Target::Matrix(MatrixKind::M, 5, 5), "m_b"),
+        Entry::new(Target::Matrix(MatrixKind::M, 6, 6), "m_b"),
+        Entry::new(Target::Matrix(MatrixKind::M, 7, 7), "i_bx"),
+        Entry::new(Target::Matrix(MatrixKind::M, 8, 8), "m_b"),
+        Entry::new(Target::Matrix(MatrixKind::M, 9, 9), "m_b"),
+        Entry::new(Target::Matrix(MatrixKind::M, 10, 10), "i_bx"),
+        Entry::new(Target::Matrix(MatrixKind::M, 11, 11), "m_bf"),
+        Entry::new(Target::Matrix(MatrixKind::M, 12, 12), "m_bf"),
+        Entry::new(Target::Matrix(MatrixKind::M, 13, 13), "i_bfx"),
+        Entry::new(Target::Matrix(MatrixKind::M, 14, 14), "i_bfy"),
+        Entry::new(Target::Matrix(MatrixKind::M, 15, 15), "i_bfz"),
+        Entry::new(Target::Matrix(MatrixKind::M, 16, 16), "m_bf"),
+        Entry::new(Target::Matrix(MatrixKind::M, 17, 17), "m_bf"),
+        Entry::new(Target::Matrix(MatrixKind::M, 18, 18), "i_bfx"),
+        Entry::new(Target::Matrix(MatrixKind::M, 19, 19), "i_bfy"),
+        Entry::new(Target::Matrix(MatrixKind::M, 20, 20), "i_bfz"),
+        Entry::new(Target::Matrix(MatrixKind::M, 21, 21), "m_w"),
+        Entry::new(Target::Matrix(MatrixKind::M, 22, 22), "m_w"),
+        Entry::new(Target::Matrix(MatrixKind::M, 23, 23), "i_wx"),
+        Entry::new(Target::Matrix(MatrixKind::M, 24, 24), "i_wz"),
+        Entry::new(Target::Matrix(MatrixKind::M, 25, 25), "m_w"),
+        Entry::new(Target::Matrix(MatrixKind::M, 26, 26), "m_w"),
+        Entry::new(Target::Matrix(MatrixKind::M, 27, 27), "i_wx"),
+        Entry::new(Target::Matrix(MatrixKind::M, 28, 28), "i_wz"),
+        Entry::new(Target::Matrix(MatrixKind::M, 29, 29), "m_w"),
+        Entry::new(Target::Matrix(MatrixKind::M, 30, 30), "m_w"),
+        Entry::new(Target::Matrix(MatrixKind::M, 31, 31), "i_wx"),
+        Entry::new(Target::Matrix(MatrixKind::M, 32, 32), "i_wz"),
+        Entry::new(Target::Matrix(MatrixKind::M, 33, 33), "m_w"),
+        Entry::new(Target::Matrix(MatrixKind::M, 34, 34), "m_w"),
+        Entry::new(Target::Matrix(MatrixKind::M, 35, 35), "i_wx"),
+        Entry::new(Target::Matrix(MatrixKind::M, 36, 36), "i_wz"),
+        Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "4*c_cb_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 0, 2), "4*c_cb_y*z12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 0, 5), "-2*c_cb_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 0, 8), "-2*c_cb_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 1, 1), "4*c_cb_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 1, 6), "-2*c_cb_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 1, 9), "-2*c_cb_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 2, 0), "4*c_cb_y*z12"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 2, 2),
+            "4*c_cb_z*t_c^2 + 4*c_cb_y*z12^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 2, 5), "-2*c_cb_y*z12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 2, 7), "-2*c_cb_z*t_c^2"),
+        Entry::new(Target::Matrix(MatrixKind::C, 2, 8), "-2*c_cb_y*z12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 2, 10), "-2*c_cb_z*t_c^2"),
+        Entry::new(Target::Matrix(MatrixKind::C, 3, 3), "4*c_cb_z*x12^2"),
+        Entry::new(Target::Matrix(MatrixKind::C, 3, 6), "2*c_cb_z*x12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 3, 9), "-2*c_cb_z*x12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 4, 4), "4*c_cb_y*x12^2"),
+        Entry::new(Target::Matrix(MatrixKind::C, 4, 5), "-2*c_cb_y*x12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 4, 8), "2*c_cb_y*x12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 5, 0), "-2*c_cb_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 5, 2), "-2*c_cb_y*z12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 5, 4), "-2*c_cb_y*x12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 5, 5), "2*c_cb_y + 2*c_bbf_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 5, 11), "-2*c_bbf_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 5, 13), "2*c_bbf_y*z24"),
+        Entry::new(Target::Matrix(MatrixKind::C, 6, 1), "-2*c_cb_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 6, 3), "2*c_cb_z*x12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 6, 6), "2*c_cb_z + 2*c_bbf_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 6, 12), "-2*c_bbf_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 7, 2), "-2*c_cb_z*t_c^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 7, 7),
+            "2*c_cb_z*t_c^2 + 2*c_bbf_z*t_b^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 7, 13), "-2*c_bbf_z*t_b^2"),
+        Entry::new(Target::Matrix(MatrixKind::C, 8, 0), "-2*c_cb_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 8, 2), "-2*c_cb_y*z12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 8, 4), "2*c_cb_y*x12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 8, 8), "2*c_cb_y + 2*c_bbf_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 8, 16), "-2*c_bbf_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 8, 18), "2*c_bbf_y*z24"),
+        Entry::new(Target::Matrix(MatrixKind::C, 9, 1), "-2*c_cb_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 9, 3), "-2*c_cb_z*x12"),
+        Entry::new(Target::Matrix(MatrixKind::C, 9, 9), "2*c_cb_z + 2*c_bbf_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 9, 17), "-2*c_bbf_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 10, 2), "-2*c_cb_z*t_c^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 10, 10),
+            "2*c_cb_z*t_c^2 + 2*c_bbf_z*t_b^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 10, 18), "-2*c_bbf_z*t_b^2"),
+        Entry::new(Target::Matrix(MatrixKind::C, 11, 5), "-2*c_bbf_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 11, 11), "2*c_bbf_y + 4*c_bfwa_y"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 11, 13),
+            "-2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 11, 21), "-2*c_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 11, 25), "-2*c_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 12, 6), "-2*c_bbf_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 12, 12), "2*c_bbf_z + 8*c_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 12, 22), "-4*c_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 12, 26), "-4*c_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 13, 5), "2*c_bbf_y*z24"),
+        Entry::new(Target::Matrix(MatrixKind::C, 13, 7), "-2*c_bbf_z*t_b^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 13, 11),
+            "-2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 13, 13),
+            "2*c_bbf_z*t_b^2 + 2*c_bbf_y*z24^2 + 4*c_bfwa_y*z46^2 + 8*c_bfwa_z*t_w^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 13, 21), "-2*c_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 13, 23), "-4*c_bfwa_z*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::C, 13, 25), "-2*c_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 13, 27), "-4*c_bfwa_z*t_w^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 14, 14),
+            "8*c_bfwa_z*x46^2 + 8*c_bfwa_z*l_a^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 14, 22), "4*c_bfwa_z*x46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 14, 26), "-4*c_bfwa_z*x46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 15, 15), "4*c_bfwa_y*x46^2"),
+        Entry::new(Target::Matrix(MatrixKind::C, 15, 21), "-2*c_bfwa_y*x46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 15, 25), "2*c_bfwa_y*x46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 16, 8), "-2*c_bbf_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 16, 16), "2*c_bbf_y + 4*c_bfwa_y"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 16, 18),
+            "-2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 16, 29), "-2*c_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 16, 33), "-2*c_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 17, 9), "-2*c_bbf_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 17, 17), "2*c_bbf_z + 8*c_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 17, 30), "-4*c_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 17, 34), "-4*c_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 18, 8), "2*c_bbf_y*z24"),
+        Entry::new(Target::Matrix(MatrixKind::C, 18, 10), "-2*c_bbf_z*t_b^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 18, 16),
+            "-2*c_bbf_y*z24 + 4*c_bfwa_y*z46",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 18, 18),
+            "2*c_bbf_z*t_b^2 + 2*c_bbf_y*z24^2 + 4*c_bfwa_y*z46^2 + 8*c_bfwa_z*t_w^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 18, 29), "-2*c_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 18, 31), "-4*c_bfwa_z*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::C, 18, 33), "-2*c_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 18, 35), "-4*c_bfwa_z*t_w^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 19, 19),
+            "8*c_bfwa_z*x46^2 + 8*c_bfwa_z*l_a^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 19, 30), "4*c_bfwa_z*x46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 19, 34), "-4*c_bfwa_z*x46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 20, 20), "4*c_bfwa_y*x46^2"),
+        Entry::new(Target::Matrix(MatrixKind::C, 20, 29), "-2*c_bfwa_y*x46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 20, 33), "2*c_bfwa_y*x46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 21, 11), "-2*c_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 21, 13), "-2*c_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 21, 15), "-2*c_bfwa_y*x46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 21, 21), "2*c_bfwa_y + 2*f11/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 21, 24), "2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 22, 12), "-4*c_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 22, 14), "4*c_bfwa_z*x46"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 22, 22),
+            "2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 23, 13), "-4*c_bfwa_z*t_w^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 23, 23),
+            "2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 23, 24), "-i_wy*speed/r0"),
+        Entry::new(Target::Matrix(MatrixKind::C, 24, 21), "-2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 24, 23), "i_wy*speed/r0"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 24, 24),
+            "2*f22/speed + 2*f33*a^2/speed",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 25, 11), "-2*c_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 25, 13), "-2*c_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 25, 15), "2*c_bfwa_y*x46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 25, 25), "2*c_bfwa_y + 2*f11/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 25, 28), "2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 26, 12), "-4*c_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 26, 14), "-4*c_bfwa_z*x46"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 26, 26),
+            "2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 27, 13), "-4*c_bfwa_z*t_w^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 27, 27),
+            "2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 27, 28), "-i_wy*speed/r0"),
+        Entry::new(Target::Matrix(MatrixKind::C, 28, 25), "-2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 28, 27), "i_wy*speed/r0"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 28, 28),
+            "2*f22/speed + 2*f33*a^2/speed",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 29, 16), "-2*c_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 29, 18), "-2*c_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 29, 20), "-2*c_bfwa_y*x46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 29, 29), "2*c_bfwa_y + 2*f11/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 29, 32), "2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 30, 17), "-4*c_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 30, 19), "4*c_bfwa_z*x46"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 30, 30),
+            "2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 31, 18), "-4*c_bfwa_z*t_w^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 31, 31),
+            "2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 31, 32), "-i_wy*speed/r0"),
+        Entry::new(Target::Matrix(MatrixKind::C, 32, 29), "-2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 32, 31), "i_wy*speed/r0"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 32, 32),
+            "2*f22/speed + 2*f33*a^2/speed",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 33, 16), "-2*c_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::C, 33, 18), "-2*c_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 33, 20), "2*c_bfwa_y*x46"),
+        Entry::new(Target::Matrix(MatrixKind::C, 33, 33), "2*c_bfwa_y + 2*f11/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 33, 36), "2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 34, 17), "-4*c_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 34, 19), "-4*c_bfwa_z*x46"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 34, 34),
+            "2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 35, 18), "-4*c_bfwa_z*t_w^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 35, 35),
+            "2*a^2/(1/c_pad + 1/c_ballast + 1/c_subgrade) + 4*c_bfwa_z*t_w^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::C, 35, 36), "-i_wy*speed/r0"),
+        Entry::new(Target::Matrix(MatrixKind::C, 36, 33), "-2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 36, 35), "i_wy*speed/r0"),
+        Entry::new(
+            Target::Matrix(MatrixKind::C, 36, 36),
+            "2*f22/speed + 2*f33*a^2/speed",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "4*k_cb_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 0, 2), "4*k_cb_y*z12"),
+        Entry::new(Target::Matrix(MatrixKind::K, 0, 5), "-2*k_cb_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 0, 8), "-2*k_cb_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 1, 1), "4*k_cb_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 1, 6), "-2*k_cb_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 1, 9), "-2*k_cb_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 2, 0), "4*k_cb_y*z12"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 2, 2),
+            "4*k_cb_z*t_c^2 + 4*k_cb_y*z12^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 2, 5), "-2*k_cb_y*z12"),
+        Entry::new(Target::Matrix(MatrixKind::K, 2, 7), "-2*k_cb_z*t_c^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 2, 8), "-2*k_cb_y*z12"),
+        Entry::new(Target::Matrix(MatrixKind::K, 2, 10), "-2*k_cb_z*t_c^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 3, 3), "4*k_cb_z*x12^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 3, 6), "2*k_cb_z*x12"),
+        Entry::new(Target::Matrix(MatrixKind::K, 3, 9), "-2*k_cb_z*x12"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 4, 4),
+            "4*k_cb_y*x12^2 + 4*k_bbf_y*t_b^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 4, 5), "-2*k_cb_y*x12"),
+        Entry::new(Target::Matrix(MatrixKind::K, 4, 8), "2*k_cb_y*x12"),
+        Entry::new(Target::Matrix(MatrixKind::K, 4, 15), "-2*k_bbf_y*t_b^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 4, 20), "-2*k_bbf_y*t_b^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 5, 0), "-2*k_cb_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 5, 2), "-2*k_cb_y*z12"),
+        Entry::new(Target::Matrix(MatrixKind::K, 5, 4), "-2*k_cb_y*x12"),
+        Entry::new(Target::Matrix(MatrixKind::K, 5, 5), "2*k_cb_y + 2*k_bbf_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 5, 11), "-2*k_bbf_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 5, 13), "2*k_bbf_y*z24"),
+        Entry::new(Target::Matrix(MatrixKind::K, 6, 1), "-2*k_cb_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 6, 3), "2*k_cb_z*x12"),
+        Entry::new(Target::Matrix(MatrixKind::K, 6, 6), "2*k_cb_z + 4*k_bbf_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 6, 12), "-4*k_bbf_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 7, 2), "-2*k_cb_z*t_c^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 7, 7),
+            "2*k_cb_z*t_c^2 + 4*k_bbf_z*t_b^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 7, 13), "-4*k_bbf_z*t_b^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 8, 0), "-2*k_cb_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 8, 2), "-2*k_cb_y*z12"),
+        Entry::new(Target::Matrix(MatrixKind::K, 8, 4), "2*k_cb_y*x12"),
+        Entry::new(Target::Matrix(MatrixKind::K, 8, 8), "2*k_cb_y + 2*k_bbf_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 8, 16), "-2*k_bbf_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 8, 18), "2*k_bbf_y*z24"),
+        Entry::new(Target::Matrix(MatrixKind::K, 9, 1), "-2*k_cb_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 9, 3), "-2*k_cb_z*x12"),
+        Entry::new(Target::Matrix(MatrixKind::K, 9, 9), "2*k_cb_z + 4*k_bbf_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 9, 17), "-4*k_bbf_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 10, 2), "-2*k_cb_z*t_c^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 10, 10),
+            "2*k_cb_z*t_c^2 + 4*k_bbf_z*t_b^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 10, 18), "-4*k_bbf_z*t_b^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 11, 5), "-2*k_bbf_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 11, 11), "2*k_bbf_y + 4*k_bfwa_y"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 11, 13),
+            "-2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 11, 21), "-2*k_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 11, 25), "-2*k_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 12, 6), "-4*k_bbf_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 12, 12), "4*k_bbf_z + 8*k_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 12, 22), "-4*k_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 12, 26), "-4*k_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 13, 5), "2*k_bbf_y*z24"),
+        Entry::new(Target::Matrix(MatrixKind::K, 13, 7), "-4*k_bbf_z*t_b^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 13, 11),
+            "-2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 13, 13),
+            "2*k_bbf_y*z24^2 + 4*k_bbf_z*t_b^2 + 4*k_bfwa_y*z46^2 + 8*k_bfwa_z*t_w^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 13, 21), "-2*k_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 13, 23), "-4*k_bfwa_z*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 13, 25), "-2*k_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 13, 27), "-4*k_bfwa_z*t_w^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 14, 14),
+            "8*k_bfwa_z*x46^2 + 8*k_bfwa_z*l_a^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 14, 22), "4*k_bfwa_z*x46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 14, 26), "-4*k_bfwa_z*x46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 15, 4), "-2*k_bbf_y*t_b^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 15, 15),
+            "2*k_bbf_y*t_b^2 + 4*k_bfwa_y*t_w^2 + 4*k_bfwa_y*x46^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 15, 21), "-2*k_bfwa_y*x46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 15, 24), "-2*k_bfwa_y*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 15, 25), "2*k_bfwa_y*x46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 15, 28), "-2*k_bfwa_y*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 16, 8), "-2*k_bbf_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 16, 16), "2*k_bbf_y + 4*k_bfwa_y"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 16, 18),
+            "-2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 16, 29), "-2*k_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 16, 33), "-2*k_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 17, 9), "-4*k_bbf_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 17, 17), "4*k_bbf_z + 8*k_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 17, 30), "-4*k_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 17, 34), "-4*k_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 18, 8), "2*k_bbf_y*z24"),
+        Entry::new(Target::Matrix(MatrixKind::K, 18, 10), "-4*k_bbf_z*t_b^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 18, 16),
+            "-2*k_bbf_y*z24 + 4*k_bfwa_y*z46",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 18, 18),
+            "2*k_bbf_y*z24^2 + 4*k_bbf_z*t_b^2 + 4*k_bfwa_y*z46^2 + 8*k_bfwa_z*t_w^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 18, 29), "-2*k_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 18, 31), "-4*k_bfwa_z*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 18, 33), "-2*k_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 18, 35), "-4*k_bfwa_z*t_w^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 19, 19),
+            "8*k_bfwa_z*x46^2 + 8*k_bfwa_z*l_a^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 19, 30), "4*k_bfwa_z*x46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 19, 34), "-4*k_bfwa_z*x46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 20, 4), "-2*k_bbf_y*t_b^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 20, 20),
+            "2*k_bbf_y*t_b^2 + 4*k_bfwa_y*t_w^2 + 4*k_bfwa_y*x46^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 20, 29), "-2*k_bfwa_y*x46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 20, 32), "-2*k_bfwa_y*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 20, 33), "2*k_bfwa_y*x46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 20, 36), "-2*k_bfwa_y*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 21, 11), "-2*k_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 21, 13), "-2*k_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 21, 15), "-2*k_bfwa_y*x46"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 21, 21),
+            "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 21, 24), "-2*f11"),
+        Entry::new(Target::Matrix(MatrixKind::K, 22, 12), "-4*k_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 22, 14), "4*k_bfwa_z*x46"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 22, 22),
+            "2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 23, 13), "-4*k_bfwa_z*t_w^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 23, 23),
+            "2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 24, 15), "-2*k_bfwa_y*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 24, 21), "2*a*conicity*f33/r0"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 24, 24),
+            "-m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 25, 11), "-2*k_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 25, 13), "-2*k_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 25, 15), "2*k_bfwa_y*x46"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 25, 25),
+            "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 25, 28), "-2*f11"),
+        Entry::new(Target::Matrix(MatrixKind::K, 26, 12), "-4*k_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 26, 14), "-4*k_bfwa_z*x46"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 26, 26),
+            "2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 27, 13), "-4*k_bfwa_z*t_w^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 27, 27),
+            "2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 28, 15), "-2*k_bfwa_y*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 28, 25), "2*a*conicity*f33/r0"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 28, 28),
+            "-m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 29, 16), "-2*k_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 29, 18), "-2*k_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 29, 20), "-2*k_bfwa_y*x46"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 29, 29),
+            "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 29, 32), "-2*f11"),
+        Entry::new(Target::Matrix(MatrixKind::K, 30, 17), "-4*k_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 30, 19), "4*k_bfwa_z*x46"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 30, 30),
+            "2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 31, 18), "-4*k_bfwa_z*t_w^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 31, 31),
+            "2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 32, 20), "-2*k_bfwa_y*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 32, 29), "2*a*conicity*f33/r0"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 32, 32),
+            "-m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 33, 16), "-2*k_bfwa_y"),
+        Entry::new(Target::Matrix(MatrixKind::K, 33, 18), "-2*k_bfwa_y*z46"),
+        Entry::new(Target::Matrix(MatrixKind::K, 33, 20), "2*k_bfwa_y*x46"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 33, 33),
+            "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + 2*k_bfwa_y + m_w*conicity*g/a",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 33, 36), "-2*f11"),
+        Entry::new(Target::Matrix(MatrixKind::K, 34, 17), "-4*k_bfwa_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 34, 19), "-4*k_bfwa_z*x46"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 34, 34),
+            "2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 35, 18), "-4*k_bfwa_z*t_w^2"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 35, 35),
+            "2*a^2/(1/k_pad + 1/k_ballast + 1/k_subgrade) + 4*k_bfwa_z*t_w^2",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::K, 36, 20), "-2*k_bfwa_y*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 36, 33), "2*a*conicity*f33/r0"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 36, 36),
+            "-m_w*a*conicity*g - m_b*a*conicity*g/2 - m_bf*a*conicity*g/2 - m_c*a*conicity*g/4 + 2*k_bfwa_y*t_w^2 + 2*f12",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 21, 8),
+            "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 22, 0),
+            "1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 22, 1),
+            "1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 23, 0),
+            "a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 23, 1),
+            "-a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 24, 8), "2*a*conicity*f33/r0"),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 25, 9),
+            "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 26, 2),
+            "1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 26, 3),
+            "1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 27, 2),
+            "a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 27, 3),
+            "-a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 28, 9), "2*a*conicity*f33/r0"),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 29, 10),
+            "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 30, 4),
+            "1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 30, 5),
+            "1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 31, 4),
+            "a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 31, 5),
+            "-a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 32, 10), "2*a*conicity*f33/r0"),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 33, 11),
+            "m_b*conicity*g/(2*a) + m_bf*conicity*g/(2*a) + m_c*conicity*g/(4*a) + m_w*conicity*g/a",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 34, 6),
+            "1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 34, 7),
+            "1/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 35, 6),
+            "a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Ku, 35, 7),
+            "-a/(1/k_pad + 1/k_ballast + 1/k_subgrade)",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 36, 11), "2*a*conicity*f33/r0"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 21, 8), "2*f11/speed"),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 22, 0),
+            "1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 22, 1),
+            "1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 23, 0),
+            "a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 23, 1),
+            "-a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 24, 8), "-2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 25, 9), "2*f11/speed"),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 26, 2),
+            "1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 26, 3),
+            "1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 27, 2),
+            "a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 27, 3),
+            "-a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 28, 9), "-2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 29, 10), "2*f11/speed"),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 30, 4),
+            "1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 30, 5),
+            "1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 31, 4),
+            "a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 31, 5),
+            "-a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 32, 10), "-2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 33, 11), "2*f11/speed"),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 34, 6),
+            "1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 34, 7),
+            "1/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 35, 6),
+            "a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(
+            Target::Matrix(MatrixKind::Cu, 35, 7),
+            "-a/(1/c_pad + 1/c_ballast + 1/c_subgrade)",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 36, 11), "-2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 1, 0), "m_c*g"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 6, 0), "m_b*g"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 9, 0), "m_b*g"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 12, 0), "m_bf*g"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 17, 0), "m_bf*g"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 22, 0), "m_w*g"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 26, 0), "m_w*g"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 30, 0), "m_w*g"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 34, 0), "m_w*g"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 0, 1), "1"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 1, 0), "1"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 2, 1), "1"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 2, 3), "-x12"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 3, 0), "1"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 3, 4), "x12"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 4, 1), "1"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 4, 3), "x12"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 5, 0), "1"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 5, 4), "-x12"),
+        Entry::new(Target::InputPosition(0), "x12 + x46"),
+        Entry::new(Target::InputPosition(1), "x12 + x46"),
+        Entry::new(Target::InputPosition(2), "x12 - x46"),
+        Entry::new(Target::InputPosition(3), "x12 - x46"),
+        Entry::new(Target::InputPosition(4), "x46 - x12"),
+        Entry::new(Target::InputPosition(5), "x46 - x12"),
+        Entry::new(Target::InputPosition(6), "-x12 - x46"),
+        Entry::new(Target::InputPosition(7), "-x12 - x46"),
+        Entry::new(Target::InputPosition(8), "x12 + x46"),
+        Entry::new(Target::InputPosition(9), "x12 - x46"),
+        Entry::new(Target::InputPosition(10), "x46 - x12"),
+        Entry::new(Target::InputPosition(11), "-x12 - x46"),
+    ],
+    assemble,
+    derivatives: &[
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 1, 1), 1.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 21, 21), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 24), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 25, 25), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 28), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 29, 29), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 32), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 33, 33), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 36), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 21, 8), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 25, 9), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 29, 10), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 33, 11), 0),
+            ],
+            compute: Some(d_m_c),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 5, 5), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 6, 6), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 8, 8), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 9, 9), 1.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 21, 21), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 24), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 25, 25), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 28), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 29, 29), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 32), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 33, 33), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 36), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 21, 8), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 25, 9), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 29, 10), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 33, 11), 0),
+            ],
+            compute: Some(d_m_b),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 11, 11), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 12, 12), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 16, 16), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 17, 17), 1.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 21, 21), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 24), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 25, 25), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 28), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 29, 29), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 32), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 33, 33), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 36), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 21, 8), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 25, 9), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 29, 10), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 33, 11), 0),
+            ],
+            compute: Some(d_m_bf),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 21, 21), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 22, 22), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 25, 25), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 26, 26), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 29, 29), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 30, 30), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 33, 33), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 34, 34), 1.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 21, 21), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 24), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 25, 25), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 28), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 29, 29), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 32), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 33, 33), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 36), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 21, 8), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 25, 9), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 29, 10), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 33, 11), 0),
+            ],
+            compute: Some(d_m_w),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 2, 2), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 3, 3), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 4, 4), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 7, 7), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 10, 10), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 13, 13), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 18, 18), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 14, 14), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 19, 19), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 15, 15), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 20, 20), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 23, 23), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 27, 27), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 31, 31), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 35, 35), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 23, 24), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 24, 23), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 27, 28), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 28, 27), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 31, 32), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 32, 31), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 35, 36), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 36, 35), 1),
+            ],
+            compute: Some(d_i_wy),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 24, 24), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 28, 28), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 32, 32), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 36, 36), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 4.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 6), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 9), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 7), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 10), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 6), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 9), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 6, 1), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 6, 3), 3),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 6, 6), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 7, 2), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 7, 7), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 9, 1), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 9, 3), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 9, 9), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 10, 2), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 10, 10), 5),
+            ],
+            compute: Some(d_k_cb_z),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 2), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 5), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 8), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 0), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 5), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 8), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 4, 4), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 4, 5), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 4, 8), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 5, 0), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 5, 2), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 5, 4), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 5, 5), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 8, 0), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 8, 2), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 8, 4), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 8, 8), 2.0),
+            ],
+            compute: Some(d_k_cb_y),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 4.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 6), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 9), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 7), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 10), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 6), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 9), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 6, 1), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 6, 3), 3),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 6, 6), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 7, 2), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 7, 7), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 9, 1), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 9, 3), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 9, 9), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 10, 2), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 10, 10), 5),
+            ],
+            compute: Some(d_c_cb_z),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 2), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 5), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 8), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 0), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 5), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 8), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 4, 4), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 4, 5), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 4, 8), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 5, 0), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 5, 2), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 5, 4), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 5, 5), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 8, 0), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 8, 2), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 8, 4), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 8, 8), 2.0),
+            ],
+            compute: Some(d_c_cb_y),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 6, 6), 4.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 6, 12), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 7, 7), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 7, 13), 1),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 9, 9), 4.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 9, 17), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 10, 10), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 10, 18), 1),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 12, 6), -4.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 12, 12), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 7), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 13), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 17, 9), -4.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 17, 17), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 10), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 18), 0),
+            ],
+            compute: Some(d_k_bbf_z),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 4, 4), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 4, 15), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 4, 20), 1),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 5, 5), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 5, 11), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 5, 13), 2),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 8, 8), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 8, 16), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 8, 18), 2),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 11, 5), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 11, 11), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 11, 13), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 5), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 11), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 13), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 4), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 15), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 16, 8), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 16, 16), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 16, 18), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 8), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 16), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 18), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 4), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 20), 5),
+            ],
+            compute: Some(d_k_bbf_y),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 6, 6), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 6, 12), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 7, 7), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 7, 13), 1),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 9, 9), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 9, 17), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 10, 10), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 10, 18), 1),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 12, 6), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 12, 12), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 7), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 13), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 17, 9), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 17, 17), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 10), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 18), 0),
+            ],
+            compute: Some(d_c_bbf_z),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 5, 5), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 5, 11), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 5, 13), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 8, 8), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 8, 16), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 8, 18), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 11, 5), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 11, 11), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 11, 13), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 5), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 11), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 13), 2),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 16, 8), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 16, 16), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 16, 18), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 8), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 16), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 18), 2),
+            ],
+            compute: Some(d_c_bbf_y),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 12, 12), 8.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 12, 22), -4.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 12, 26), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 13), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 23), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 27), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 14, 14), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 14, 22), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 14, 26), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 17, 17), 8.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 17, 30), -4.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 17, 34), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 18), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 31), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 35), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 19, 19), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 19, 30), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 19, 34), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 22, 12), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 22, 14), 3),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 22, 22), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 23, 13), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 23, 23), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 26, 12), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 26, 14), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 26, 26), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 27, 13), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 27, 27), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 30, 17), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 30, 19), 3),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 30, 30), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 31, 18), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 31, 31), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 34, 17), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 34, 19), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 34, 34), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 35, 18), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 35, 35), 5),
+            ],
+            compute: Some(d_k_bfwa_z),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 11, 11), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 11, 13), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 11, 21), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 11, 25), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 11), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 13), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 21), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 25), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 15), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 21), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 24), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 25), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 28), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 16, 16), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 16, 18), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 16, 29), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 16, 33), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 16), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 18), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 29), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 33), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 20), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 29), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 32), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 33), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 36), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 21, 11), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 21, 13), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 21, 15), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 21, 21), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 15), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 24), 7),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 25, 11), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 25, 13), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 25, 15), 6),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 25, 25), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 15), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 28), 7),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 29, 16), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 29, 18), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 29, 20), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 29, 29), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 20), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 32), 7),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 33, 16), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 33, 18), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 33, 20), 6),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 33, 33), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 20), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 36), 7),
+            ],
+            compute: Some(d_k_bfwa_y),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 12, 12), 8.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 12, 22), -4.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 12, 26), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 13), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 23), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 27), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 14, 14), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 14, 22), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 14, 26), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 17, 17), 8.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 17, 30), -4.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 17, 34), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 18), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 31), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 35), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 19, 19), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 19, 30), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 19, 34), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 22, 12), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 22, 14), 3),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 22, 22), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 23, 13), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 23, 23), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 26, 12), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 26, 14), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 26, 26), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 27, 13), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 27, 27), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 30, 17), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 30, 19), 3),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 30, 30), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 31, 18), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 31, 31), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 34, 17), -4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 34, 19), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 34, 34), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 35, 18), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 35, 35), 5),
+            ],
+            compute: Some(d_c_bfwa_z),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 11, 11), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 11, 13), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 11, 21), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 11, 25), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 11), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 13), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 21), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 25), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 15, 15), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 15, 21), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 15, 25), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 16, 16), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 16, 18), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 16, 29), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 16, 33), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 16), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 18), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 29), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 33), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 20, 20), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 20, 29), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 20, 33), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 21, 11), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 21, 13), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 21, 15), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 21, 21), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 25, 11), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 25, 13), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 25, 15), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 25, 25), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 29, 16), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 29, 18), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 29, 20), 4),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 29, 29), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 33, 16), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 33, 18), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 33, 20), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 33, 33), 2.0),
+            ],
+            compute: Some(d_c_bfwa_y),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 7), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 10), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 7, 2), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 7, 7), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 10, 2), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 10, 10), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 7), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 10), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 7, 2), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 7, 7), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 10, 2), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 10, 10), 5),
+            ],
+            compute: Some(d_t_c),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 7, 7), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 7, 13), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 10, 10), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 10, 18), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 7), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 13), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 10), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 18), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 4, 4), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 4, 15), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 4, 20), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 7, 7), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 7, 13), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 10, 10), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 10, 18), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 7), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 13), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 4), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 15), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 10), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 18), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 4), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 20), 6),
+            ],
+            compute: Some(d_t_b),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 13), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 23), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 27), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 18), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 31), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 35), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 23, 13), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 23, 23), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 27, 13), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 27, 27), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 31, 18), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 31, 31), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 35, 18), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 35, 35), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 13), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 23), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 27), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 15), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 24), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 28), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 18), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 31), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 35), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 20), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 32), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 36), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 23, 13), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 23, 23), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 15), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 24), 8),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 27, 13), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 27, 27), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 15), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 28), 8),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 31, 18), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 31, 31), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 20), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 32), 8),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 35, 18), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 35, 35), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 20), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 36), 8),
+            ],
+            compute: Some(d_t_w),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 2), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 0), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 5), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 8), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 5, 2), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 8, 2), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 2), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 0), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 5), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 8), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 5, 2), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 8, 2), 5),
+            ],
+            compute: Some(d_z12),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 5, 13), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 8, 18), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 11, 13), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 5), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 11), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 13), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 16, 18), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 8), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 16), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 18), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 5, 13), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 8, 18), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 11, 13), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 5), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 11), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 13), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 16, 18), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 8), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 16), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 18), 5),
+            ],
+            compute: Some(d_z24),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 11, 13), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 11), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 13), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 21), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 13, 25), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 16, 18), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 16), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 18), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 29), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 18, 33), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 21, 13), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 25, 13), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 29, 18), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 33, 18), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 11, 13), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 11), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 13), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 21), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 13, 25), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 16, 18), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 16), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 18), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 29), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 18, 33), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 21, 13), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 25, 13), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 29, 18), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 33, 18), 5),
+            ],
+            compute: Some(d_z46),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 6), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 9), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 4, 4), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 4, 5), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 4, 8), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 5, 4), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 6, 3), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 8, 4), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 9, 3), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 6), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 9), 8),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 4, 4), 9),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 4, 5), 10),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 4, 8), 11),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 5, 4), 10),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 6, 3), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 8, 4), 11),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 9, 3), 8),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Co, 2, 3), -1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Co, 3, 4), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Co, 4, 3), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Co, 5, 4), -1.0),
+                DerivativeEntry::constant(Target::InputPosition(0), 1.0),
+                DerivativeEntry::constant(Target::InputPosition(1), 1.0),
+                DerivativeEntry::constant(Target::InputPosition(2), 1.0),
+                DerivativeEntry::constant(Target::InputPosition(3), 1.0),
+                DerivativeEntry::constant(Target::InputPosition(4), -1.0),
+                DerivativeEntry::constant(Target::InputPosition(5), -1.0),
+                DerivativeEntry::constant(Target::InputPosition(6), -1.0),
+                DerivativeEntry::constant(Target::InputPosition(7), -1.0),
+                DerivativeEntry::constant(Target::InputPosition(8), 1.0),
+                DerivativeEntry::constant(Target::InputPosition(9), 1.0),
+                DerivativeEntry::constant(Target::InputPosition(10), -1.0),
+                DerivativeEntry::constant(Target::InputPosition(11), -1.0),
+            ],
+            compute: Some(d_x12),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 14, 14), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 14, 22), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 14, 26), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 15, 15), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 15, 21), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 15, 25), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 19, 19), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 19, 30), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 19, 34), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 20, 20), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 20, 29), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 20, 33), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 21, 15), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 22, 14), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 25, 15), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 26, 14), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 29, 20), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 30, 19), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 33, 20), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 34, 19), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 14, 14), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 14, 22), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 14, 26), 8),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 15), 9),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 21), 10),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 15, 25), 11),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 19, 19), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 19, 30), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 19, 34), 8),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 20), 9),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 29), 10),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 20, 33), 11),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 21, 15), 10),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 22, 14), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 25, 15), 11),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 26, 14), 8),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 29, 20), 10),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 30, 19), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 33, 20), 11),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 34, 19), 8),
+                DerivativeEntry::constant(Target::InputPosition(0), 1.0),
+                DerivativeEntry::constant(Target::InputPosition(1), 1.0),
+                DerivativeEntry::constant(Target::InputPosition(2), -1.0),
+                DerivativeEntry::constant(Target::InputPosition(3), -1.0),
+                DerivativeEntry::constant(Target::InputPosition(4), 1.0),
+                DerivativeEntry::constant(Target::InputPosition(5), 1.0),
+                DerivativeEntry::constant(Target::InputPosition(6), -1.0),
+                DerivativeEntry::constant(Target::InputPosition(7), -1.0),
+                DerivativeEntry::constant(Target::InputPosition(8), 1.0),
+                DerivativeEntry::constant(Target::InputPosition(9), -1.0),
+                DerivativeEntry::constant(Target::InputPosition(10), 1.0),
+                DerivativeEntry::constant(Target::InputPosition(11), -1.0),
+            ],
+            compute: Some(d_x46),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 14, 14), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 19, 19), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 14, 14), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 19, 19), 1),
+            ],
+            compute: Some(d_l_a),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 23, 23), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 24, 24), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 27, 27), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 28, 28), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 31, 31), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 32, 32), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 35, 35), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 36, 36), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 21, 21), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 23, 23), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 21), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 24), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 25, 25), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 27, 27), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 25), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 28), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 29, 29), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 31, 31), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 29), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 32), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 33, 33), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 35, 35), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 33), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 36), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 21, 8), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 23, 0), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 23, 1), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 24, 8), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 25, 9), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 27, 2), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 27, 3), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 28, 9), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 29, 10), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 31, 4), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 31, 5), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 32, 10), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 33, 11), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 35, 6), 6),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 35, 7), 7),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 36, 11), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 23, 0), 8),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 23, 1), 9),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 27, 2), 8),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 27, 3), 9),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 31, 4), 8),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 31, 5), 9),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 35, 6), 8),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 35, 7), 9),
+            ],
+            compute: Some(d_a),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 21, 21), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 21), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 24), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 25, 25), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 25), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 28), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 29, 29), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 29), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 32), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 33, 33), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 33), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 36), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 21, 8), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 24, 8), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 25, 9), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 28, 9), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 29, 10), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 32, 10), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 33, 11), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 36, 11), 1),
+            ],
+            compute: Some(d_conicity),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 21, 21), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 25, 25), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 29, 29), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 33, 33), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 21, 24), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 25, 28), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 29, 32), -2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 33, 36), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 21, 8), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 25, 9), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 29, 10), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 33, 11), 0),
+            ],
+            compute: Some(d_f11),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 21, 24), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 24, 21), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 25, 28), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 28, 25), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 29, 32), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 32, 29), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 33, 36), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 36, 33), 1),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 24, 24), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 28, 28), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 32, 32), 2.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 36, 36), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 24, 8), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 28, 9), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 32, 10), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 36, 11), 1),
+            ],
+            compute: Some(d_f12),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 24, 24), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 28, 28), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 32, 32), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 36, 36), 0),
+            ],
+            compute: Some(d_f22),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 24, 24), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 28, 28), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 32, 32), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 36, 36), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 21), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 25), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 29), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 33), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 24, 8), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 28, 9), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 32, 10), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 36, 11), 1),
+            ],
+            compute: Some(d_f33),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 21, 21), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 21, 24), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 23, 24), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 24, 21), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 24, 23), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 24, 24), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 25, 25), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 25, 28), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 27, 28), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 28, 25), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 28, 27), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 28, 28), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 29, 29), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 29, 32), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 31, 32), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 32, 29), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 32, 31), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 32, 32), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 33, 33), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 33, 36), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 35, 36), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 36, 33), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 36, 35), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 36, 36), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 21, 8), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 24, 8), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 25, 9), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 28, 9), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 29, 10), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 32, 10), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 33, 11), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 36, 11), 3),
+            ],
+            compute: Some(d_speed),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 23, 24), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 24, 23), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 27, 28), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 28, 27), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 31, 32), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 32, 31), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 35, 36), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 36, 35), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 21), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 25), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 29), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 33), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 24, 8), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 28, 9), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 32, 10), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 36, 11), 2),
+            ],
+            compute: Some(d_r0),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 21, 21), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 24, 24), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 25, 25), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 28, 28), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 29, 29), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 32, 32), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 33, 33), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 36, 36), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 21, 8), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 25, 9), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 29, 10), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 33, 11), 0),
+            ],
+            compute: Some(d_g),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 22, 22), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 23, 23), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 26, 26), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 27, 27), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 30, 30), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 31, 31), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 34, 34), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 35, 35), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 22, 0), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 22, 1), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 23, 0), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 23, 1), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 26, 2), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 26, 3), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 27, 2), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 27, 3), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 30, 4), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 30, 5), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 31, 4), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 31, 5), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 34, 6), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 34, 7), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 35, 6), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 35, 7), 4),
+            ],
+            compute: Some(d_k_pad),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 22, 22), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 23, 23), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 26, 26), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 27, 27), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 30, 30), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 31, 31), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 34, 34), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 35, 35), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 22, 0), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 22, 1), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 23, 0), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 23, 1), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 26, 2), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 26, 3), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 27, 2), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 27, 3), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 30, 4), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 30, 5), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 31, 4), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 31, 5), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 34, 6), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 34, 7), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 35, 6), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 35, 7), 4),
+            ],
+            compute: Some(d_k_ballast),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 22, 22), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 23, 23), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 26, 26), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 27, 27), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 30, 30), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 31, 31), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 34, 34), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 35, 35), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 22, 0), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 22, 1), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 23, 0), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 23, 1), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 26, 2), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 26, 3), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 27, 2), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 27, 3), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 30, 4), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 30, 5), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 31, 4), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 31, 5), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 34, 6), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 34, 7), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 35, 6), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 35, 7), 4),
+            ],
+            compute: Some(d_k_subgrade),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 22, 22), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 23, 23), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 26, 26), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 27, 27), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 30, 30), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 31, 31), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 34, 34), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 35, 35), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 22, 0), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 22, 1), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 23, 0), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 23, 1), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 26, 2), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 26, 3), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 27, 2), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 27, 3), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 30, 4), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 30, 5), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 31, 4), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 31, 5), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 34, 6), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 34, 7), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 35, 6), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 35, 7), 4),
+            ],
+            compute: Some(d_c_pad),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 22, 22), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 23, 23), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 26, 26), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 27, 27), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 30, 30), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 31, 31), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 34, 34), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 35, 35), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 22, 0), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 22, 1), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 23, 0), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 23, 1), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 26, 2), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 26, 3), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 27, 2), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 27, 3), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 30, 4), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 30, 5), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 31, 4), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 31, 5), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 34, 6), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 34, 7), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 35, 6), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 35, 7), 4),
+            ],
+            compute: Some(d_c_ballast),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 22, 22), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 23, 23), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 26, 26), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 27, 27), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 30, 30), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 31, 31), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 34, 34), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 35, 35), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 22, 0), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 22, 1), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 23, 0), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 23, 1), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 26, 2), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 26, 3), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 27, 2), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 27, 3), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 30, 4), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 30, 5), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 31, 4), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 31, 5), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 34, 6), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 34, 7), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 35, 6), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 35, 7), 4),
+            ],
+            compute: Some(d_c_subgrade),
+        },
     ],
 };
+/// The parameters in the model's order (the order of `p` in every function), as the model
+/// file declares them.
+pub const PARAMETERS: [ParameterInfo; 50] = [
+    ParameterInfo {
+        name: "m_c",
+        default: 33740.0,
+        unit: "kg",
+        dimension: Dimension::new(1, 0, 0),
+        written: "33740 kg",
+        written_unit: "kg",
+        range: Interval::POSITIVE,
+        description: "car body mass",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "m_b",
+        default: 400.0,
+        unit: "kg",
+        dimension: Dimension::new(1, 0, 0),
+        written: "400 kg",
+        written_unit: "kg",
+        range: Interval::POSITIVE,
+        description: "bolster mass",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "m_bf",
+        default: 2600.0,
+        unit: "kg",
+        dimension: Dimension::new(1, 0, 0),
+        written: "2600 kg",
+        written_unit: "kg",
+        range: Interval::POSITIVE,
+        description: "bogie frame mass",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "m_w",
+        default: 1600.0,
+        unit: "kg",
+        dimension: Dimension::new(1, 0, 0),
+        written: "1600 kg",
+        written_unit: "kg",
+        range: Interval::POSITIVE,
+        description: "wheel axle mass",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_cx",
+        default: 56932.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "56932 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "car body roll inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_cy",
+        default: 1307220.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "1307220 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "car body pitch inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_cz",
+        default: 1309744.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "1309744 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "car body yaw inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_bx",
+        default: 307.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "307 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "bolster roll inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_bfx",
+        default: 1713.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "1713 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "bogie frame roll inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_bfy",
+        default: 3206.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "3206 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "bogie frame pitch inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_bfz",
+        default: 4763.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "4763 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "bogie frame yaw inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_wx",
+        default: 1271.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "1271 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "wheel axle roll inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_wy",
+        default: 117.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "117 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "wheel axle spin inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_wz",
+        default: 1271.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "1271 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "wheel axle yaw inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "k_cb_z",
+        default: 35000000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "35 MN/m",
+        written_unit: "MN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "car body-bolster vertical stiffness, each of 2 side bearers per bolster",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "k_cb_y",
+        default: 17500000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "17.5 MN/m",
+        written_unit: "MN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "car body-bolster lateral stiffness, each of 2 per bolster",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "c_cb_z",
+        default: 31100.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "0.0311 MN*s/m",
+        written_unit: "MN*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "car body-bolster vertical damping, each of 2 side bearers per bolster",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "c_cb_y",
+        default: 15600.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "0.0156 MN*s/m",
+        written_unit: "MN*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "car body-bolster lateral damping, each of 2 per bolster",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "k_bbf_z",
+        default: 457100.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "0.4571 MN/m",
+        written_unit: "MN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "secondary vertical stiffness, each of 4 springs per bogie",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "k_bbf_y",
+        default: 206600.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "0.2066 MN/m",
+        written_unit: "MN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "secondary lateral stiffness, each of 2 per bogie (also longitudinal, per side)",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "c_bbf_z",
+        default: 58900.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "0.0589 MN*s/m",
+        written_unit: "MN*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "secondary vertical damping, each of 2 dampers per bogie",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "c_bbf_y",
+        default: 1000000.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "1 MN*s/m",
+        written_unit: "MN*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "secondary lateral damping, each of 2 per bogie",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "k_bfwa_z",
+        default: 264540.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "0.26454 MN/m",
+        written_unit: "MN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "primary vertical stiffness, each of 4 springs per axle",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "k_bfwa_y",
+        default: 11500000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "11.5 MN/m",
+        written_unit: "MN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "primary lateral stiffness, each of 2 per axle (also longitudinal)",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "c_bfwa_z",
+        default: 20600.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "0.0206 MN*s/m",
+        written_unit: "MN*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "primary vertical damping, each of 4 per axle",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "c_bfwa_y",
+        default: 500000.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "0.5 MN*s/m",
+        written_unit: "MN*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "primary lateral damping, each of 2 per axle",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "t_c",
+        default: 0.8,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "0.8 m",
+        written_unit: "m",
+        range: Interval::POSITIVE,
+        description: "lateral arm of the side bearers",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "t_b",
+        default: 1.127,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "1.127 m",
+        written_unit: "m",
+        range: Interval::POSITIVE,
+        description: "lateral arm of the secondary springs",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "t_w",
+        default: 1.079,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "1.079 m",
+        written_unit: "m",
+        range: Interval::POSITIVE,
+        description: "lateral arm of the primary springs",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "z12",
+        default: 1.286,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "1.286 m",
+        written_unit: "m",
+        range: Interval::NON_NEGATIVE,
+        description: "vertical distance car body c.g. to bolster c.g.",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "z24",
+        default: 0.1435,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "0.1435 m",
+        written_unit: "m",
+        range: Interval::NON_NEGATIVE,
+        description: "vertical distance bolster c.g. to bogie frame c.g.",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "z46",
+        default: 0.209,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "0.209 m",
+        written_unit: "m",
+        range: Interval::NON_NEGATIVE,
+        description: "vertical distance bogie frame c.g. to axle centre",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "x12",
+        default: 7.3915,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "7.3915 m",
+        written_unit: "m",
+        range: Interval::POSITIVE,
+        description: "half distance between bogie centres",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "x46",
+        default: 1.448,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "1.448 m",
+        written_unit: "m",
+        range: Interval::POSITIVE,
+        description: "half wheelbase of a bogie",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "l_a",
+        default: 0.285,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "0.285 m",
+        written_unit: "m",
+        range: Interval::NON_NEGATIVE,
+        description: "longitudinal offset of the primary springs from the axle",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "a",
+        default: 0.871,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "0.871 m",
+        written_unit: "m",
+        range: Interval::POSITIVE,
+        description: "half contact-point spacing",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "conicity",
+        default: 0.15,
+        unit: "",
+        dimension: Dimension::new(0, 0, 0),
+        written: "0.15",
+        written_unit: "",
+        range: Interval::NON_NEGATIVE,
+        description: "effective conicity",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "f11",
+        default: 7584800.0,
+        unit: "N",
+        dimension: Dimension::new(1, 1, -2),
+        written: "7.5848e6 N",
+        written_unit: "N",
+        range: Interval::NON_NEGATIVE,
+        description: "lateral creep coefficient",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "f12",
+        default: 15334.0,
+        unit: "N*m",
+        dimension: Dimension::new(1, 2, -2),
+        written: "1.5334e4 N*m",
+        written_unit: "N*m",
+        range: Interval::NON_NEGATIVE,
+        description: "lateral/spin creep coefficient",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "f22",
+        default: 61.56,
+        unit: "N*m^2",
+        dimension: Dimension::new(1, 3, -2),
+        written: "61.56 N*m^2",
+        written_unit: "N*m^2",
+        range: Interval::NON_NEGATIVE,
+        description: "spin creep coefficient",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "f33",
+        default: 8660500.0,
+        unit: "N",
+        dimension: Dimension::new(1, 1, -2),
+        written: "8.6605e6 N",
+        written_unit: "N",
+        range: Interval::NON_NEGATIVE,
+        description: "longitudinal creep coefficient",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "speed",
+        default: 36.111111111111114,
+        unit: "m/s",
+        dimension: Dimension::new(0, 1, -1),
+        written: "130 km/h",
+        written_unit: "km/h",
+        range: Interval::POSITIVE,
+        description: "running speed",
+        source: "assumed: the paper's running speed",
+    },
+    ParameterInfo {
+        name: "r0",
+        default: 0.4575,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "0.4575 m",
+        written_unit: "m",
+        range: Interval::POSITIVE,
+        description: "wheel rolling radius",
+        source: "assumed: new ICF wheel, 915 mm diameter",
+    },
+    ParameterInfo {
+        name: "g",
+        default: 9.81,
+        unit: "m/s^2",
+        dimension: Dimension::new(0, 1, -2),
+        written: "9.81 m/s^2",
+        written_unit: "m/s^2",
+        range: Interval::NON_NEGATIVE,
+        description: "gravitational acceleration",
+        source: "assumed: standard gravity",
+    },
+    ParameterInfo {
+        name: "k_pad",
+        default: 60000000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "60 MN/m",
+        written_unit: "MN/m",
+        range: Interval::POSITIVE,
+        description: "rail pad stiffness under one wheel",
+        source: "assumed: standard ballasted-track values (Zhai)",
+    },
+    ParameterInfo {
+        name: "k_ballast",
+        default: 240000000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "240 MN/m",
+        written_unit: "MN/m",
+        range: Interval::POSITIVE,
+        description: "ballast stiffness under one wheel",
+        source: "assumed: standard ballasted-track values (Zhai)",
+    },
+    ParameterInfo {
+        name: "k_subgrade",
+        default: 65000000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "65 MN/m",
+        written_unit: "MN/m",
+        range: Interval::POSITIVE,
+        description: "subgrade stiffness under one wheel",
+        source: "assumed: standard ballasted-track values (Zhai)",
+    },
+    ParameterInfo {
+        name: "c_pad",
+        default: 50000.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "50 kN*s/m",
+        written_unit: "kN*s/m",
+        range: Interval::POSITIVE,
+        description: "rail pad damping under one wheel",
+        source: "assumed: standard ballasted-track values (Zhai)",
+    },
+    ParameterInfo {
+        name: "c_ballast",
+        default: 58800.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "58.8 kN*s/m",
+        written_unit: "kN*s/m",
+        range: Interval::POSITIVE,
+        description: "ballast damping under one wheel",
+        source: "assumed: standard ballasted-track values (Zhai)",
+    },
+    ParameterInfo {
+        name: "c_subgrade",
+        default: 31000.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "31 kN*s/m",
+        written_unit: "kN*s/m",
+        range: Interval::POSITIVE,
+        description: "subgrade damping under one wheel",
+        source: "assumed: standard ballasted-track values (Zhai)",
+    },
+];
 /// Parameter values in SI units, for tests and programs that set them by name.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
@@ -1389,56 +2953,56 @@ pub struct Params {
 impl Params {
     /// The values of the model file.
     pub const DEFAULTS: Params = Params {
-        m_c: 33740.0,
-        m_b: 400.0,
-        m_bf: 2600.0,
-        m_w: 1600.0,
-        i_cx: 56932.0,
-        i_cy: 1307220.0,
-        i_cz: 1309744.0,
-        i_bx: 307.0,
-        i_bfx: 1713.0,
-        i_bfy: 3206.0,
-        i_bfz: 4763.0,
-        i_wx: 1271.0,
-        i_wy: 117.0,
-        i_wz: 1271.0,
-        k_cb_z: 35000000.0,
-        k_cb_y: 17500000.0,
-        c_cb_z: 31100.0,
-        c_cb_y: 15600.0,
-        k_bbf_z: 457100.0,
-        k_bbf_y: 206600.0,
-        c_bbf_z: 58900.0,
-        c_bbf_y: 1000000.0,
-        k_bfwa_z: 264540.0,
-        k_bfwa_y: 11500000.0,
-        c_bfwa_z: 20600.0,
-        c_bfwa_y: 500000.0,
-        t_c: 0.8,
-        t_b: 1.127,
-        t_w: 1.079,
-        z12: 1.286,
-        z24: 0.1435,
-        z46: 0.209,
-        x12: 7.3915,
-        x46: 1.448,
-        l_a: 0.285,
-        a: 0.871,
-        conicity: 0.15,
-        f11: 7584800.0,
-        f12: 15334.0,
-        f22: 61.56,
-        f33: 8660500.0,
-        speed: 36.111111111111114,
-        r0: 0.4575,
-        g: 9.81,
-        k_pad: 60000000.0,
-        k_ballast: 240000000.0,
-        k_subgrade: 65000000.0,
-        c_pad: 50000.0,
-        c_ballast: 58800.0,
-        c_subgrade: 31000.0,
+        m_c: PARAMETERS[0].default,
+        m_b: PARAMETERS[1].default,
+        m_bf: PARAMETERS[2].default,
+        m_w: PARAMETERS[3].default,
+        i_cx: PARAMETERS[4].default,
+        i_cy: PARAMETERS[5].default,
+        i_cz: PARAMETERS[6].default,
+        i_bx: PARAMETERS[7].default,
+        i_bfx: PARAMETERS[8].default,
+        i_bfy: PARAMETERS[9].default,
+        i_bfz: PARAMETERS[10].default,
+        i_wx: PARAMETERS[11].default,
+        i_wy: PARAMETERS[12].default,
+        i_wz: PARAMETERS[13].default,
+        k_cb_z: PARAMETERS[14].default,
+        k_cb_y: PARAMETERS[15].default,
+        c_cb_z: PARAMETERS[16].default,
+        c_cb_y: PARAMETERS[17].default,
+        k_bbf_z: PARAMETERS[18].default,
+        k_bbf_y: PARAMETERS[19].default,
+        c_bbf_z: PARAMETERS[20].default,
+        c_bbf_y: PARAMETERS[21].default,
+        k_bfwa_z: PARAMETERS[22].default,
+        k_bfwa_y: PARAMETERS[23].default,
+        c_bfwa_z: PARAMETERS[24].default,
+        c_bfwa_y: PARAMETERS[25].default,
+        t_c: PARAMETERS[26].default,
+        t_b: PARAMETERS[27].default,
+        t_w: PARAMETERS[28].default,
+        z12: PARAMETERS[29].default,
+        z24: PARAMETERS[30].default,
+        z46: PARAMETERS[31].default,
+        x12: PARAMETERS[32].default,
+        x46: PARAMETERS[33].default,
+        l_a: PARAMETERS[34].default,
+        a: PARAMETERS[35].default,
+        conicity: PARAMETERS[36].default,
+        f11: PARAMETERS[37].default,
+        f12: PARAMETERS[38].default,
+        f22: PARAMETERS[39].default,
+        f33: PARAMETERS[40].default,
+        speed: PARAMETERS[41].default,
+        r0: PARAMETERS[42].default,
+        g: PARAMETERS[43].default,
+        k_pad: PARAMETERS[44].default,
+        k_ballast: PARAMETERS[45].default,
+        k_subgrade: PARAMETERS[46].default,
+        c_pad: PARAMETERS[47].default,
+        c_ballast: PARAMETERS[48].default,
+        c_subgrade: PARAMETERS[49].default,
     };
     /// The values in the model's order, as `runtime::Model::with_values` takes them.
     pub fn values(&self) -> Vec<f64> {
@@ -1456,1253 +3020,449 @@ impl Params {
 }
 #[allow(non_snake_case)]
 mod part_d_m_c {
-    use super::*;
-    /// The entries of ∂/∂m_c that depend on the parameters, at `p`.
-    pub fn d_m_c(p: &[f64], d: &mut Derivatives) {
-        let t0 = p[36] * p[43] / 4.0 / p[35];
-        let t1 = -(p[35] * p[36] * p[43] / 4.0);
-        d.set(
-            &[
-                (MatrixKind::K, 21, 21, t0),
-                (MatrixKind::K, 24, 24, t1),
-                (MatrixKind::K, 25, 25, t0),
-                (MatrixKind::K, 28, 28, t1),
-                (MatrixKind::K, 29, 29, t0),
-                (MatrixKind::K, 32, 32, t1),
-                (MatrixKind::K, 33, 33, t0),
-                (MatrixKind::K, 36, 36, t1),
-                (MatrixKind::Ku, 21, 8, t0),
-                (MatrixKind::Ku, 25, 9, t0),
-                (MatrixKind::Ku, 29, 10, t0),
-                (MatrixKind::Ku, 33, 11, t0),
-            ],
-        );
+    /// The entries of ∂/∂m_c that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_m_c(p: &[f64], values: &mut [f64]) {
+        values[0] = p[36] * p[43] / 4.0 / p[35];
+        values[1] = -(p[35] * p[36] * p[43] / 4.0);
     }
 }
 pub use part_d_m_c::d_m_c;
 #[allow(non_snake_case)]
 mod part_d_m_b {
-    use super::*;
-    /// The entries of ∂/∂m_b that depend on the parameters, at `p`.
-    pub fn d_m_b(p: &[f64], d: &mut Derivatives) {
-        let t0 = p[36] * p[43] / 2.0 / p[35];
-        let t1 = -(p[35] * p[36] * p[43] / 2.0);
-        d.set(
-            &[
-                (MatrixKind::K, 21, 21, t0),
-                (MatrixKind::K, 24, 24, t1),
-                (MatrixKind::K, 25, 25, t0),
-                (MatrixKind::K, 28, 28, t1),
-                (MatrixKind::K, 29, 29, t0),
-                (MatrixKind::K, 32, 32, t1),
-                (MatrixKind::K, 33, 33, t0),
-                (MatrixKind::K, 36, 36, t1),
-                (MatrixKind::Ku, 21, 8, t0),
-                (MatrixKind::Ku, 25, 9, t0),
-                (MatrixKind::Ku, 29, 10, t0),
-                (MatrixKind::Ku, 33, 11, t0),
-            ],
-        );
+    /// The entries of ∂/∂m_b that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_m_b(p: &[f64], values: &mut [f64]) {
+        values[0] = p[36] * p[43] / 2.0 / p[35];
+        values[1] = -(p[35] * p[36] * p[43] / 2.0);
     }
 }
 pub use part_d_m_b::d_m_b;
 #[allow(non_snake_case)]
 mod part_d_m_bf {
-    use super::*;
-    /// The entries of ∂/∂m_bf that depend on the parameters, at `p`.
-    pub fn d_m_bf(p: &[f64], d: &mut Derivatives) {
-        let t0 = p[36] * p[43] / 2.0 / p[35];
-        let t1 = -(p[35] * p[36] * p[43] / 2.0);
-        d.set(
-            &[
-                (MatrixKind::K, 21, 21, t0),
-                (MatrixKind::K, 24, 24, t1),
-                (MatrixKind::K, 25, 25, t0),
-                (MatrixKind::K, 28, 28, t1),
-                (MatrixKind::K, 29, 29, t0),
-                (MatrixKind::K, 32, 32, t1),
-                (MatrixKind::K, 33, 33, t0),
-                (MatrixKind::K, 36, 36, t1),
-                (MatrixKind::Ku, 21, 8, t0),
-                (MatrixKind::Ku, 25, 9, t0),
-                (MatrixKind::Ku, 29, 10, t0),
-                (MatrixKind::Ku, 33, 11, t0),
-            ],
-        );
+    /// The entries of ∂/∂m_bf that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_m_bf(p: &[f64], values: &mut [f64]) {
+        values[0] = p[36] * p[43] / 2.0 / p[35];
+        values[1] = -(p[35] * p[36] * p[43] / 2.0);
     }
 }
 pub use part_d_m_bf::d_m_bf;
 #[allow(non_snake_case)]
 mod part_d_m_w {
-    use super::*;
-    /// The entries of ∂/∂m_w that depend on the parameters, at `p`.
-    pub fn d_m_w(p: &[f64], d: &mut Derivatives) {
-        let t0 = p[36] * p[43] / p[35];
-        let t1 = -(p[35] * p[36] * p[43]);
-        d.set(
-            &[
-                (MatrixKind::K, 21, 21, t0),
-                (MatrixKind::K, 24, 24, t1),
-                (MatrixKind::K, 25, 25, t0),
-                (MatrixKind::K, 28, 28, t1),
-                (MatrixKind::K, 29, 29, t0),
-                (MatrixKind::K, 32, 32, t1),
-                (MatrixKind::K, 33, 33, t0),
-                (MatrixKind::K, 36, 36, t1),
-                (MatrixKind::Ku, 21, 8, t0),
-                (MatrixKind::Ku, 25, 9, t0),
-                (MatrixKind::Ku, 29, 10, t0),
-                (MatrixKind::Ku, 33, 11, t0),
-            ],
-        );
+    /// The entries of ∂/∂m_w that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_m_w(p: &[f64], values: &mut [f64]) {
+        values[0] = p[36] * p[43] / p[35];
+        values[1] = -(p[35] * p[36] * p[43]);
     }
 }
 pub use part_d_m_w::d_m_w;
 #[allow(non_snake_case)]
 mod part_d_i_wy {
-    use super::*;
-    /// The entries of ∂/∂i_wy that depend on the parameters, at `p`.
-    pub fn d_i_wy(p: &[f64], d: &mut Derivatives) {
-        let t0 = p[41] / p[42];
-        let t1 = -t0;
-        d.set(
-            &[
-                (MatrixKind::C, 23, 24, t1),
-                (MatrixKind::C, 24, 23, t0),
-                (MatrixKind::C, 27, 28, t1),
-                (MatrixKind::C, 28, 27, t0),
-                (MatrixKind::C, 31, 32, t1),
-                (MatrixKind::C, 32, 31, t0),
-                (MatrixKind::C, 35, 36, t1),
-                (MatrixKind::C, 36, 35, t0),
-            ],
-        );
+    /// The entries of ∂/∂i_wy that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_i_wy(p: &[f64], values: &mut [f64]) {
+        values[0] = -(p[41] / p[42]);
+        values[1] = p[41] / p[42];
     }
 }
 pub use part_d_i_wy::d_i_wy;
 #[allow(non_snake_case)]
 mod part_d_k_cb_z {
-    use super::*;
-    /// The entries of ∂/∂k_cb_z that depend on the parameters, at `p`.
-    pub fn d_k_cb_z(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂k_cb_z that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k_cb_z(p: &[f64], values: &mut [f64]) {
         let t0 = f64::powi(p[26], 2);
-        let t1 = 2.0 * t0;
-        let t2 = -t1;
-        let t3 = 2.0 * p[32];
-        let t4 = -t3;
-        d.set(
-            &[
-                (MatrixKind::K, 2, 2, 4.0 * t0),
-                (MatrixKind::K, 2, 7, t2),
-                (MatrixKind::K, 2, 10, t2),
-                (MatrixKind::K, 3, 3, 4.0 * f64::powi(p[32], 2)),
-                (MatrixKind::K, 3, 6, t3),
-                (MatrixKind::K, 3, 9, t4),
-                (MatrixKind::K, 6, 3, t3),
-                (MatrixKind::K, 7, 2, t2),
-                (MatrixKind::K, 7, 7, t1),
-                (MatrixKind::K, 9, 3, t4),
-                (MatrixKind::K, 10, 2, t2),
-                (MatrixKind::K, 10, 10, t1),
-            ],
-        );
+        values[0] = 4.0 * t0;
+        values[1] = -(2.0 * t0);
+        values[2] = 4.0 * f64::powi(p[32], 2);
+        values[3] = 2.0 * p[32];
+        values[4] = -(2.0 * p[32]);
+        values[5] = 2.0 * t0;
     }
 }
 pub use part_d_k_cb_z::d_k_cb_z;
 #[allow(non_snake_case)]
 mod part_d_k_cb_y {
-    use super::*;
-    /// The entries of ∂/∂k_cb_y that depend on the parameters, at `p`.
-    pub fn d_k_cb_y(p: &[f64], d: &mut Derivatives) {
-        let t0 = 4.0 * p[29];
-        let t1 = -(2.0 * p[29]);
-        let t2 = 2.0 * p[32];
-        let t3 = -t2;
-        d.set(
-            &[
-                (MatrixKind::K, 0, 2, t0),
-                (MatrixKind::K, 2, 0, t0),
-                (MatrixKind::K, 2, 2, 4.0 * f64::powi(p[29], 2)),
-                (MatrixKind::K, 2, 5, t1),
-                (MatrixKind::K, 2, 8, t1),
-                (MatrixKind::K, 4, 4, 4.0 * f64::powi(p[32], 2)),
-                (MatrixKind::K, 4, 5, t3),
-                (MatrixKind::K, 4, 8, t2),
-                (MatrixKind::K, 5, 2, t1),
-                (MatrixKind::K, 5, 4, t3),
-                (MatrixKind::K, 8, 2, t1),
-                (MatrixKind::K, 8, 4, t2),
-            ],
-        );
+    /// The entries of ∂/∂k_cb_y that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k_cb_y(p: &[f64], values: &mut [f64]) {
+        values[0] = 4.0 * p[29];
+        values[1] = 4.0 * f64::powi(p[29], 2);
+        values[2] = -(2.0 * p[29]);
+        values[3] = 4.0 * f64::powi(p[32], 2);
+        values[4] = -(2.0 * p[32]);
+        values[5] = 2.0 * p[32];
     }
 }
 pub use part_d_k_cb_y::d_k_cb_y;
 #[allow(non_snake_case)]
 mod part_d_c_cb_z {
-    use super::*;
-    /// The entries of ∂/∂c_cb_z that depend on the parameters, at `p`.
-    pub fn d_c_cb_z(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂c_cb_z that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_c_cb_z(p: &[f64], values: &mut [f64]) {
         let t0 = f64::powi(p[26], 2);
-        let t1 = 2.0 * t0;
-        let t2 = -t1;
-        let t3 = 2.0 * p[32];
-        let t4 = -t3;
-        d.set(
-            &[
-                (MatrixKind::C, 2, 2, 4.0 * t0),
-                (MatrixKind::C, 2, 7, t2),
-                (MatrixKind::C, 2, 10, t2),
-                (MatrixKind::C, 3, 3, 4.0 * f64::powi(p[32], 2)),
-                (MatrixKind::C, 3, 6, t3),
-                (MatrixKind::C, 3, 9, t4),
-                (MatrixKind::C, 6, 3, t3),
-                (MatrixKind::C, 7, 2, t2),
-                (MatrixKind::C, 7, 7, t1),
-                (MatrixKind::C, 9, 3, t4),
-                (MatrixKind::C, 10, 2, t2),
-                (MatrixKind::C, 10, 10, t1),
-            ],
-        );
+        values[0] = 4.0 * t0;
+        values[1] = -(2.0 * t0);
+        values[2] = 4.0 * f64::powi(p[32], 2);
+        values[3] = 2.0 * p[32];
+        values[4] = -(2.0 * p[32]);
+        values[5] = 2.0 * t0;
     }
 }
 pub use part_d_c_cb_z::d_c_cb_z;
 #[allow(non_snake_case)]
 mod part_d_c_cb_y {
-    use super::*;
-    /// The entries of ∂/∂c_cb_y that depend on the parameters, at `p`.
-    pub fn d_c_cb_y(p: &[f64], d: &mut Derivatives) {
-        let t0 = 4.0 * p[29];
-        let t1 = -(2.0 * p[29]);
-        let t2 = 2.0 * p[32];
-        let t3 = -t2;
-        d.set(
-            &[
-                (MatrixKind::C, 0, 2, t0),
-                (MatrixKind::C, 2, 0, t0),
-                (MatrixKind::C, 2, 2, 4.0 * f64::powi(p[29], 2)),
-                (MatrixKind::C, 2, 5, t1),
-                (MatrixKind::C, 2, 8, t1),
-                (MatrixKind::C, 4, 4, 4.0 * f64::powi(p[32], 2)),
-                (MatrixKind::C, 4, 5, t3),
-                (MatrixKind::C, 4, 8, t2),
-                (MatrixKind::C, 5, 2, t1),
-                (MatrixKind::C, 5, 4, t3),
-                (MatrixKind::C, 8, 2, t1),
-                (MatrixKind::C, 8, 4, t2),
-            ],
-        );
+    /// The entries of ∂/∂c_cb_y that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_c_cb_y(p: &[f64], values: &mut [f64]) {
+        values[0] = 4.0 * p[29];
+        values[1] = 4.0 * f64::powi(p[29], 2);
+        values[2] = -(2.0 * p[29]);
+        values[3] = 4.0 * f64::powi(p[32], 2);
+        values[4] = -(2.0 * p[32]);
+        values[5] = 2.0 * p[32];
     }
 }
 pub use part_d_c_cb_y::d_c_cb_y;
 #[allow(non_snake_case)]
 mod part_d_k_bbf_z {
-    use super::*;
-    /// The entries of ∂/∂k_bbf_z that depend on the parameters, at `p`.
-    pub fn d_k_bbf_z(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂k_bbf_z that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k_bbf_z(p: &[f64], values: &mut [f64]) {
         let t0 = f64::powi(p[27], 2);
-        let t1 = 4.0 * t0;
-        let t2 = -t1;
-        d.set(
-            &[
-                (MatrixKind::K, 7, 7, t1),
-                (MatrixKind::K, 7, 13, t2),
-                (MatrixKind::K, 10, 10, t1),
-                (MatrixKind::K, 10, 18, t2),
-                (MatrixKind::K, 13, 7, t2),
-                (MatrixKind::K, 13, 13, t1),
-                (MatrixKind::K, 18, 10, t2),
-                (MatrixKind::K, 18, 18, t1),
-            ],
-        );
+        values[0] = 4.0 * t0;
+        values[1] = -(4.0 * t0);
     }
 }
 pub use part_d_k_bbf_z::d_k_bbf_z;
 #[allow(non_snake_case)]
 mod part_d_k_bbf_y {
-    use super::*;
-    /// The entries of ∂/∂k_bbf_y that depend on the parameters, at `p`.
-    pub fn d_k_bbf_y(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂k_bbf_y that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k_bbf_y(p: &[f64], values: &mut [f64]) {
         let t0 = f64::powi(p[27], 2);
-        let t1 = 2.0 * t0;
-        let t2 = -t1;
-        let t3 = 2.0 * p[30];
-        let t4 = -t3;
-        let t5 = f64::powi(p[30], 2);
-        let t6 = 2.0 * t5;
-        d.set(
-            &[
-                (MatrixKind::K, 4, 4, 4.0 * t0),
-                (MatrixKind::K, 4, 15, t2),
-                (MatrixKind::K, 4, 20, t2),
-                (MatrixKind::K, 5, 13, t3),
-                (MatrixKind::K, 8, 18, t3),
-                (MatrixKind::K, 11, 13, t4),
-                (MatrixKind::K, 13, 5, t3),
-                (MatrixKind::K, 13, 11, t4),
-                (MatrixKind::K, 13, 13, t6),
-                (MatrixKind::K, 15, 4, t2),
-                (MatrixKind::K, 15, 15, t1),
-                (MatrixKind::K, 16, 18, t4),
-                (MatrixKind::K, 18, 8, t3),
-                (MatrixKind::K, 18, 16, t4),
-                (MatrixKind::K, 18, 18, t6),
-                (MatrixKind::K, 20, 4, t2),
-                (MatrixKind::K, 20, 20, t1),
-            ],
-        );
+        values[0] = 4.0 * t0;
+        values[1] = -(2.0 * t0);
+        values[2] = 2.0 * p[30];
+        values[3] = -(2.0 * p[30]);
+        values[4] = 2.0 * f64::powi(p[30], 2);
+        values[5] = 2.0 * t0;
     }
 }
 pub use part_d_k_bbf_y::d_k_bbf_y;
 #[allow(non_snake_case)]
 mod part_d_c_bbf_z {
-    use super::*;
-    /// The entries of ∂/∂c_bbf_z that depend on the parameters, at `p`.
-    pub fn d_c_bbf_z(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂c_bbf_z that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_c_bbf_z(p: &[f64], values: &mut [f64]) {
         let t0 = f64::powi(p[27], 2);
-        let t1 = 2.0 * t0;
-        let t2 = -t1;
-        d.set(
-            &[
-                (MatrixKind::C, 7, 7, t1),
-                (MatrixKind::C, 7, 13, t2),
-                (MatrixKind::C, 10, 10, t1),
-                (MatrixKind::C, 10, 18, t2),
-                (MatrixKind::C, 13, 7, t2),
-                (MatrixKind::C, 13, 13, t1),
-                (MatrixKind::C, 18, 10, t2),
-                (MatrixKind::C, 18, 18, t1),
-            ],
-        );
+        values[0] = 2.0 * t0;
+        values[1] = -(2.0 * t0);
     }
 }
 pub use part_d_c_bbf_z::d_c_bbf_z;
 #[allow(non_snake_case)]
 mod part_d_c_bbf_y {
-    use super::*;
-    /// The entries of ∂/∂c_bbf_y that depend on the parameters, at `p`.
-    pub fn d_c_bbf_y(p: &[f64], d: &mut Derivatives) {
-        let t0 = 2.0 * p[30];
-        let t1 = -t0;
-        let t2 = f64::powi(p[30], 2);
-        let t3 = 2.0 * t2;
-        d.set(
-            &[
-                (MatrixKind::C, 5, 13, t0),
-                (MatrixKind::C, 8, 18, t0),
-                (MatrixKind::C, 11, 13, t1),
-                (MatrixKind::C, 13, 5, t0),
-                (MatrixKind::C, 13, 11, t1),
-                (MatrixKind::C, 13, 13, t3),
-                (MatrixKind::C, 16, 18, t1),
-                (MatrixKind::C, 18, 8, t0),
-                (MatrixKind::C, 18, 16, t1),
-                (MatrixKind::C, 18, 18, t3),
-            ],
-        );
+    /// The entries of ∂/∂c_bbf_y that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_c_bbf_y(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 * p[30];
+        values[1] = -(2.0 * p[30]);
+        values[2] = 2.0 * f64::powi(p[30], 2);
     }
 }
 pub use part_d_c_bbf_y::d_c_bbf_y;
 #[allow(non_snake_case)]
 mod part_d_k_bfwa_z {
-    use super::*;
-    /// The entries of ∂/∂k_bfwa_z that depend on the parameters, at `p`.
-    pub fn d_k_bfwa_z(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂k_bfwa_z that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k_bfwa_z(p: &[f64], values: &mut [f64]) {
         let t0 = f64::powi(p[28], 2);
-        let t1 = 8.0 * t0;
-        let t2 = 4.0 * t0;
-        let t3 = -t2;
-        let t4 = f64::powi(p[33], 2);
-        let t5 = 8.0 * t4;
-        let t6 = f64::powi(p[34], 2);
-        let t7 = 8.0 * t6;
-        let t8 = t5 + t7;
-        let t9 = 4.0 * p[33];
-        let t10 = -t9;
-        d.set(
-            &[
-                (MatrixKind::K, 13, 13, t1),
-                (MatrixKind::K, 13, 23, t3),
-                (MatrixKind::K, 13, 27, t3),
-                (MatrixKind::K, 14, 14, t8),
-                (MatrixKind::K, 14, 22, t9),
-                (MatrixKind::K, 14, 26, t10),
-                (MatrixKind::K, 18, 18, t1),
-                (MatrixKind::K, 18, 31, t3),
-                (MatrixKind::K, 18, 35, t3),
-                (MatrixKind::K, 19, 19, t8),
-                (MatrixKind::K, 19, 30, t9),
-                (MatrixKind::K, 19, 34, t10),
-                (MatrixKind::K, 22, 14, t9),
-                (MatrixKind::K, 23, 13, t3),
-                (MatrixKind::K, 23, 23, t2),
-                (MatrixKind::K, 26, 14, t10),
-                (MatrixKind::K, 27, 13, t3),
-                (MatrixKind::K, 27, 27, t2),
-                (MatrixKind::K, 30, 19, t9),
-                (MatrixKind::K, 31, 18, t3),
-                (MatrixKind::K, 31, 31, t2),
-                (MatrixKind::K, 34, 19, t10),
-                (MatrixKind::K, 35, 18, t3),
-                (MatrixKind::K, 35, 35, t2),
-            ],
-        );
+        values[0] = 8.0 * t0;
+        values[1] = -(4.0 * t0);
+        values[2] = 8.0 * f64::powi(p[33], 2) + 8.0 * f64::powi(p[34], 2);
+        values[3] = 4.0 * p[33];
+        values[4] = -(4.0 * p[33]);
+        values[5] = 4.0 * t0;
     }
 }
 pub use part_d_k_bfwa_z::d_k_bfwa_z;
 #[allow(non_snake_case)]
 mod part_d_k_bfwa_y {
-    use super::*;
-    /// The entries of ∂/∂k_bfwa_y that depend on the parameters, at `p`.
-    pub fn d_k_bfwa_y(p: &[f64], d: &mut Derivatives) {
-        let t0 = 4.0 * p[31];
-        let t1 = f64::powi(p[31], 2);
-        let t2 = 4.0 * t1;
-        let t3 = -(2.0 * p[31]);
-        let t4 = f64::powi(p[28], 2);
-        let t5 = 4.0 * t4;
-        let t6 = f64::powi(p[33], 2);
-        let t7 = 4.0 * t6;
-        let t8 = t5 + t7;
-        let t9 = 2.0 * p[33];
-        let t10 = -t9;
-        let t11 = 2.0 * t4;
-        let t12 = -t11;
-        d.set(
-            &[
-                (MatrixKind::K, 11, 13, t0),
-                (MatrixKind::K, 13, 11, t0),
-                (MatrixKind::K, 13, 13, t2),
-                (MatrixKind::K, 13, 21, t3),
-                (MatrixKind::K, 13, 25, t3),
-                (MatrixKind::K, 15, 15, t8),
-                (MatrixKind::K, 15, 21, t10),
-                (MatrixKind::K, 15, 24, t12),
-                (MatrixKind::K, 15, 25, t9),
-                (MatrixKind::K, 15, 28, t12),
-                (MatrixKind::K, 16, 18, t0),
-                (MatrixKind::K, 18, 16, t0),
-                (MatrixKind::K, 18, 18, t2),
-                (MatrixKind::K, 18, 29, t3),
-                (MatrixKind::K, 18, 33, t3),
-                (MatrixKind::K, 20, 20, t8),
-                (MatrixKind::K, 20, 29, t10),
-                (MatrixKind::K, 20, 32, t12),
-                (MatrixKind::K, 20, 33, t9),
-                (MatrixKind::K, 20, 36, t12),
-                (MatrixKind::K, 21, 13, t3),
-                (MatrixKind::K, 21, 15, t10),
-                (MatrixKind::K, 24, 15, t12),
-                (MatrixKind::K, 24, 24, t11),
-                (MatrixKind::K, 25, 13, t3),
-                (MatrixKind::K, 25, 15, t9),
-                (MatrixKind::K, 28, 15, t12),
-                (MatrixKind::K, 28, 28, t11),
-                (MatrixKind::K, 29, 18, t3),
-                (MatrixKind::K, 29, 20, t10),
-                (MatrixKind::K, 32, 20, t12),
-                (MatrixKind::K, 32, 32, t11),
-                (MatrixKind::K, 33, 18, t3),
-                (MatrixKind::K, 33, 20, t9),
-                (MatrixKind::K, 36, 20, t12),
-                (MatrixKind::K, 36, 36, t11),
-            ],
-        );
+    /// The entries of ∂/∂k_bfwa_y that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k_bfwa_y(p: &[f64], values: &mut [f64]) {
+        let t0 = f64::powi(p[28], 2);
+        values[0] = 4.0 * p[31];
+        values[1] = 4.0 * f64::powi(p[31], 2);
+        values[2] = -(2.0 * p[31]);
+        values[3] = 4.0 * t0 + 4.0 * f64::powi(p[33], 2);
+        values[4] = -(2.0 * p[33]);
+        values[5] = -(2.0 * t0);
+        values[6] = 2.0 * p[33];
+        values[7] = 2.0 * t0;
     }
 }
 pub use part_d_k_bfwa_y::d_k_bfwa_y;
 #[allow(non_snake_case)]
 mod part_d_c_bfwa_z {
-    use super::*;
-    /// The entries of ∂/∂c_bfwa_z that depend on the parameters, at `p`.
-    pub fn d_c_bfwa_z(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂c_bfwa_z that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_c_bfwa_z(p: &[f64], values: &mut [f64]) {
         let t0 = f64::powi(p[28], 2);
-        let t1 = 8.0 * t0;
-        let t2 = 4.0 * t0;
-        let t3 = -t2;
-        let t4 = f64::powi(p[33], 2);
-        let t5 = 8.0 * t4;
-        let t6 = f64::powi(p[34], 2);
-        let t7 = 8.0 * t6;
-        let t8 = t5 + t7;
-        let t9 = 4.0 * p[33];
-        let t10 = -t9;
-        d.set(
-            &[
-                (MatrixKind::C, 13, 13, t1),
-                (MatrixKind::C, 13, 23, t3),
-                (MatrixKind::C, 13, 27, t3),
-                (MatrixKind::C, 14, 14, t8),
-                (MatrixKind::C, 14, 22, t9),
-                (MatrixKind::C, 14, 26, t10),
-                (MatrixKind::C, 18, 18, t1),
-                (MatrixKind::C, 18, 31, t3),
-                (MatrixKind::C, 18, 35, t3),
-                (MatrixKind::C, 19, 19, t8),
-                (MatrixKind::C, 19, 30, t9),
-                (MatrixKind::C, 19, 34, t10),
-                (MatrixKind::C, 22, 14, t9),
-                (MatrixKind::C, 23, 13, t3),
-                (MatrixKind::C, 23, 23, t2),
-                (MatrixKind::C, 26, 14, t10),
-                (MatrixKind::C, 27, 13, t3),
-                (MatrixKind::C, 27, 27, t2),
-                (MatrixKind::C, 30, 19, t9),
-                (MatrixKind::C, 31, 18, t3),
-                (MatrixKind::C, 31, 31, t2),
-                (MatrixKind::C, 34, 19, t10),
-                (MatrixKind::C, 35, 18, t3),
-                (MatrixKind::C, 35, 35, t2),
-            ],
-        );
+        values[0] = 8.0 * t0;
+        values[1] = -(4.0 * t0);
+        values[2] = 8.0 * f64::powi(p[33], 2) + 8.0 * f64::powi(p[34], 2);
+        values[3] = 4.0 * p[33];
+        values[4] = -(4.0 * p[33]);
+        values[5] = 4.0 * t0;
     }
 }
 pub use part_d_c_bfwa_z::d_c_bfwa_z;
 #[allow(non_snake_case)]
 mod part_d_c_bfwa_y {
-    use super::*;
-    /// The entries of ∂/∂c_bfwa_y that depend on the parameters, at `p`.
-    pub fn d_c_bfwa_y(p: &[f64], d: &mut Derivatives) {
-        let t0 = 4.0 * p[31];
-        let t1 = f64::powi(p[31], 2);
-        let t2 = 4.0 * t1;
-        let t3 = -(2.0 * p[31]);
-        let t4 = f64::powi(p[33], 2);
-        let t5 = 4.0 * t4;
-        let t6 = 2.0 * p[33];
-        let t7 = -t6;
-        d.set(
-            &[
-                (MatrixKind::C, 11, 13, t0),
-                (MatrixKind::C, 13, 11, t0),
-                (MatrixKind::C, 13, 13, t2),
-                (MatrixKind::C, 13, 21, t3),
-                (MatrixKind::C, 13, 25, t3),
-                (MatrixKind::C, 15, 15, t5),
-                (MatrixKind::C, 15, 21, t7),
-                (MatrixKind::C, 15, 25, t6),
-                (MatrixKind::C, 16, 18, t0),
-                (MatrixKind::C, 18, 16, t0),
-                (MatrixKind::C, 18, 18, t2),
-                (MatrixKind::C, 18, 29, t3),
-                (MatrixKind::C, 18, 33, t3),
-                (MatrixKind::C, 20, 20, t5),
-                (MatrixKind::C, 20, 29, t7),
-                (MatrixKind::C, 20, 33, t6),
-                (MatrixKind::C, 21, 13, t3),
-                (MatrixKind::C, 21, 15, t7),
-                (MatrixKind::C, 25, 13, t3),
-                (MatrixKind::C, 25, 15, t6),
-                (MatrixKind::C, 29, 18, t3),
-                (MatrixKind::C, 29, 20, t7),
-                (MatrixKind::C, 33, 18, t3),
-                (MatrixKind::C, 33, 20, t6),
-            ],
-        );
+    /// The entries of ∂/∂c_bfwa_y that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_c_bfwa_y(p: &[f64], values: &mut [f64]) {
+        values[0] = 4.0 * p[31];
+        values[1] = 4.0 * f64::powi(p[31], 2);
+        values[2] = -(2.0 * p[31]);
+        values[3] = 4.0 * f64::powi(p[33], 2);
+        values[4] = -(2.0 * p[33]);
+        values[5] = 2.0 * p[33];
     }
 }
 pub use part_d_c_bfwa_y::d_c_bfwa_y;
 #[allow(non_snake_case)]
 mod part_d_t_c {
-    use super::*;
-    /// The entries of ∂/∂t_c that depend on the parameters, at `p`.
-    pub fn d_t_c(p: &[f64], d: &mut Derivatives) {
-        let t0 = 4.0 * p[16] * p[26];
-        let t1 = -t0;
-        let t2 = 4.0 * p[14] * p[26];
-        let t3 = -t2;
-        d.set(
-            &[
-                (MatrixKind::C, 2, 2, 8.0 * p[16] * p[26]),
-                (MatrixKind::C, 2, 7, t1),
-                (MatrixKind::C, 2, 10, t1),
-                (MatrixKind::C, 7, 2, t1),
-                (MatrixKind::C, 7, 7, t0),
-                (MatrixKind::C, 10, 2, t1),
-                (MatrixKind::C, 10, 10, t0),
-                (MatrixKind::K, 2, 2, 8.0 * p[14] * p[26]),
-                (MatrixKind::K, 2, 7, t3),
-                (MatrixKind::K, 2, 10, t3),
-                (MatrixKind::K, 7, 2, t3),
-                (MatrixKind::K, 7, 7, t2),
-                (MatrixKind::K, 10, 2, t3),
-                (MatrixKind::K, 10, 10, t2),
-            ],
-        );
+    /// The entries of ∂/∂t_c that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_t_c(p: &[f64], values: &mut [f64]) {
+        values[0] = 8.0 * p[16] * p[26];
+        values[1] = -(4.0 * p[16] * p[26]);
+        values[2] = 4.0 * p[16] * p[26];
+        values[3] = 8.0 * p[14] * p[26];
+        values[4] = -(4.0 * p[14] * p[26]);
+        values[5] = 4.0 * p[14] * p[26];
     }
 }
 pub use part_d_t_c::d_t_c;
 #[allow(non_snake_case)]
 mod part_d_t_b {
-    use super::*;
-    /// The entries of ∂/∂t_b that depend on the parameters, at `p`.
-    pub fn d_t_b(p: &[f64], d: &mut Derivatives) {
-        let t0 = 4.0 * p[20] * p[27];
-        let t1 = -t0;
-        let t2 = 4.0 * p[19] * p[27];
-        let t3 = -t2;
-        let t4 = 8.0 * p[18] * p[27];
-        let t5 = -t4;
-        d.set(
-            &[
-                (MatrixKind::C, 7, 7, t0),
-                (MatrixKind::C, 7, 13, t1),
-                (MatrixKind::C, 10, 10, t0),
-                (MatrixKind::C, 10, 18, t1),
-                (MatrixKind::C, 13, 7, t1),
-                (MatrixKind::C, 13, 13, t0),
-                (MatrixKind::C, 18, 10, t1),
-                (MatrixKind::C, 18, 18, t0),
-                (MatrixKind::K, 4, 4, 8.0 * p[19] * p[27]),
-                (MatrixKind::K, 4, 15, t3),
-                (MatrixKind::K, 4, 20, t3),
-                (MatrixKind::K, 7, 7, t4),
-                (MatrixKind::K, 7, 13, t5),
-                (MatrixKind::K, 10, 10, t4),
-                (MatrixKind::K, 10, 18, t5),
-                (MatrixKind::K, 13, 7, t5),
-                (MatrixKind::K, 13, 13, t4),
-                (MatrixKind::K, 15, 4, t3),
-                (MatrixKind::K, 15, 15, t2),
-                (MatrixKind::K, 18, 10, t5),
-                (MatrixKind::K, 18, 18, t4),
-                (MatrixKind::K, 20, 4, t3),
-                (MatrixKind::K, 20, 20, t2),
-            ],
-        );
+    /// The entries of ∂/∂t_b that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_t_b(p: &[f64], values: &mut [f64]) {
+        values[0] = 4.0 * p[20] * p[27];
+        values[1] = -(4.0 * p[20] * p[27]);
+        values[2] = 8.0 * p[19] * p[27];
+        values[3] = -(4.0 * p[19] * p[27]);
+        values[4] = 8.0 * p[18] * p[27];
+        values[5] = -(8.0 * p[18] * p[27]);
+        values[6] = 4.0 * p[19] * p[27];
     }
 }
 pub use part_d_t_b::d_t_b;
 #[allow(non_snake_case)]
 mod part_d_t_w {
-    use super::*;
-    /// The entries of ∂/∂t_w that depend on the parameters, at `p`.
-    pub fn d_t_w(p: &[f64], d: &mut Derivatives) {
-        let t0 = 16.0 * p[24] * p[28];
-        let t1 = 8.0 * p[24] * p[28];
-        let t2 = -t1;
-        let t3 = 16.0 * p[22] * p[28];
-        let t4 = 8.0 * p[22] * p[28];
-        let t5 = -t4;
-        let t6 = 8.0 * p[23] * p[28];
-        let t7 = 4.0 * p[23] * p[28];
-        let t8 = -t7;
-        d.set(
-            &[
-                (MatrixKind::C, 13, 13, t0),
-                (MatrixKind::C, 13, 23, t2),
-                (MatrixKind::C, 13, 27, t2),
-                (MatrixKind::C, 18, 18, t0),
-                (MatrixKind::C, 18, 31, t2),
-                (MatrixKind::C, 18, 35, t2),
-                (MatrixKind::C, 23, 13, t2),
-                (MatrixKind::C, 23, 23, t1),
-                (MatrixKind::C, 27, 13, t2),
-                (MatrixKind::C, 27, 27, t1),
-                (MatrixKind::C, 31, 18, t2),
-                (MatrixKind::C, 31, 31, t1),
-                (MatrixKind::C, 35, 18, t2),
-                (MatrixKind::C, 35, 35, t1),
-                (MatrixKind::K, 13, 13, t3),
-                (MatrixKind::K, 13, 23, t5),
-                (MatrixKind::K, 13, 27, t5),
-                (MatrixKind::K, 15, 15, t6),
-                (MatrixKind::K, 15, 24, t8),
-                (MatrixKind::K, 15, 28, t8),
-                (MatrixKind::K, 18, 18, t3),
-                (MatrixKind::K, 18, 31, t5),
-                (MatrixKind::K, 18, 35, t5),
-                (MatrixKind::K, 20, 20, t6),
-                (MatrixKind::K, 20, 32, t8),
-                (MatrixKind::K, 20, 36, t8),
-                (MatrixKind::K, 23, 13, t5),
-                (MatrixKind::K, 23, 23, t4),
-                (MatrixKind::K, 24, 15, t8),
-                (MatrixKind::K, 24, 24, t7),
-                (MatrixKind::K, 27, 13, t5),
-                (MatrixKind::K, 27, 27, t4),
-                (MatrixKind::K, 28, 15, t8),
-                (MatrixKind::K, 28, 28, t7),
-                (MatrixKind::K, 31, 18, t5),
-                (MatrixKind::K, 31, 31, t4),
-                (MatrixKind::K, 32, 20, t8),
-                (MatrixKind::K, 32, 32, t7),
-                (MatrixKind::K, 35, 18, t5),
-                (MatrixKind::K, 35, 35, t4),
-                (MatrixKind::K, 36, 20, t8),
-                (MatrixKind::K, 36, 36, t7),
-            ],
-        );
+    /// The entries of ∂/∂t_w that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_t_w(p: &[f64], values: &mut [f64]) {
+        values[0] = 16.0 * p[24] * p[28];
+        values[1] = -(8.0 * p[24] * p[28]);
+        values[2] = 8.0 * p[24] * p[28];
+        values[3] = 16.0 * p[22] * p[28];
+        values[4] = -(8.0 * p[22] * p[28]);
+        values[5] = 8.0 * p[23] * p[28];
+        values[6] = -(4.0 * p[23] * p[28]);
+        values[7] = 8.0 * p[22] * p[28];
+        values[8] = 4.0 * p[23] * p[28];
     }
 }
 pub use part_d_t_w::d_t_w;
 #[allow(non_snake_case)]
 mod part_d_z12 {
-    use super::*;
-    /// The entries of ∂/∂z12 that depend on the parameters, at `p`.
-    pub fn d_z12(p: &[f64], d: &mut Derivatives) {
-        let t0 = 4.0 * p[17];
-        let t1 = -(2.0 * p[17]);
-        let t2 = 4.0 * p[15];
-        let t3 = -(2.0 * p[15]);
-        d.set(
-            &[
-                (MatrixKind::C, 0, 2, t0),
-                (MatrixKind::C, 2, 0, t0),
-                (MatrixKind::C, 2, 2, 8.0 * p[17] * p[29]),
-                (MatrixKind::C, 2, 5, t1),
-                (MatrixKind::C, 2, 8, t1),
-                (MatrixKind::C, 5, 2, t1),
-                (MatrixKind::C, 8, 2, t1),
-                (MatrixKind::K, 0, 2, t2),
-                (MatrixKind::K, 2, 0, t2),
-                (MatrixKind::K, 2, 2, 8.0 * p[15] * p[29]),
-                (MatrixKind::K, 2, 5, t3),
-                (MatrixKind::K, 2, 8, t3),
-                (MatrixKind::K, 5, 2, t3),
-                (MatrixKind::K, 8, 2, t3),
-            ],
-        );
+    /// The entries of ∂/∂z12 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_z12(p: &[f64], values: &mut [f64]) {
+        values[0] = 4.0 * p[17];
+        values[1] = 8.0 * p[17] * p[29];
+        values[2] = -(2.0 * p[17]);
+        values[3] = 4.0 * p[15];
+        values[4] = 8.0 * p[15] * p[29];
+        values[5] = -(2.0 * p[15]);
     }
 }
 pub use part_d_z12::d_z12;
 #[allow(non_snake_case)]
 mod part_d_z24 {
-    use super::*;
-    /// The entries of ∂/∂z24 that depend on the parameters, at `p`.
-    pub fn d_z24(p: &[f64], d: &mut Derivatives) {
-        let t0 = 2.0 * p[21];
-        let t1 = -t0;
-        let t2 = 4.0 * p[21] * p[30];
-        let t3 = 2.0 * p[19];
-        let t4 = -t3;
-        let t5 = 4.0 * p[19] * p[30];
-        d.set(
-            &[
-                (MatrixKind::C, 5, 13, t0),
-                (MatrixKind::C, 8, 18, t0),
-                (MatrixKind::C, 11, 13, t1),
-                (MatrixKind::C, 13, 5, t0),
-                (MatrixKind::C, 13, 11, t1),
-                (MatrixKind::C, 13, 13, t2),
-                (MatrixKind::C, 16, 18, t1),
-                (MatrixKind::C, 18, 8, t0),
-                (MatrixKind::C, 18, 16, t1),
-                (MatrixKind::C, 18, 18, t2),
-                (MatrixKind::K, 5, 13, t3),
-                (MatrixKind::K, 8, 18, t3),
-                (MatrixKind::K, 11, 13, t4),
-                (MatrixKind::K, 13, 5, t3),
-                (MatrixKind::K, 13, 11, t4),
-                (MatrixKind::K, 13, 13, t5),
-                (MatrixKind::K, 16, 18, t4),
-                (MatrixKind::K, 18, 8, t3),
-                (MatrixKind::K, 18, 16, t4),
-                (MatrixKind::K, 18, 18, t5),
-            ],
-        );
+    /// The entries of ∂/∂z24 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_z24(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 * p[21];
+        values[1] = -(2.0 * p[21]);
+        values[2] = 4.0 * p[21] * p[30];
+        values[3] = 2.0 * p[19];
+        values[4] = -(2.0 * p[19]);
+        values[5] = 4.0 * p[19] * p[30];
     }
 }
 pub use part_d_z24::d_z24;
 #[allow(non_snake_case)]
 mod part_d_z46 {
-    use super::*;
-    /// The entries of ∂/∂z46 that depend on the parameters, at `p`.
-    pub fn d_z46(p: &[f64], d: &mut Derivatives) {
-        let t0 = 4.0 * p[25];
-        let t1 = 8.0 * p[25] * p[31];
-        let t2 = -(2.0 * p[25]);
-        let t3 = 4.0 * p[23];
-        let t4 = 8.0 * p[23] * p[31];
-        let t5 = -(2.0 * p[23]);
-        d.set(
-            &[
-                (MatrixKind::C, 11, 13, t0),
-                (MatrixKind::C, 13, 11, t0),
-                (MatrixKind::C, 13, 13, t1),
-                (MatrixKind::C, 13, 21, t2),
-                (MatrixKind::C, 13, 25, t2),
-                (MatrixKind::C, 16, 18, t0),
-                (MatrixKind::C, 18, 16, t0),
-                (MatrixKind::C, 18, 18, t1),
-                (MatrixKind::C, 18, 29, t2),
-                (MatrixKind::C, 18, 33, t2),
-                (MatrixKind::C, 21, 13, t2),
-                (MatrixKind::C, 25, 13, t2),
-                (MatrixKind::C, 29, 18, t2),
-                (MatrixKind::C, 33, 18, t2),
-                (MatrixKind::K, 11, 13, t3),
-                (MatrixKind::K, 13, 11, t3),
-                (MatrixKind::K, 13, 13, t4),
-                (MatrixKind::K, 13, 21, t5),
-                (MatrixKind::K, 13, 25, t5),
-                (MatrixKind::K, 16, 18, t3),
-                (MatrixKind::K, 18, 16, t3),
-                (MatrixKind::K, 18, 18, t4),
-                (MatrixKind::K, 18, 29, t5),
-                (MatrixKind::K, 18, 33, t5),
-                (MatrixKind::K, 21, 13, t5),
-                (MatrixKind::K, 25, 13, t5),
-                (MatrixKind::K, 29, 18, t5),
-                (MatrixKind::K, 33, 18, t5),
-            ],
-        );
+    /// The entries of ∂/∂z46 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_z46(p: &[f64], values: &mut [f64]) {
+        values[0] = 4.0 * p[25];
+        values[1] = 8.0 * p[25] * p[31];
+        values[2] = -(2.0 * p[25]);
+        values[3] = 4.0 * p[23];
+        values[4] = 8.0 * p[23] * p[31];
+        values[5] = -(2.0 * p[23]);
     }
 }
 pub use part_d_z46::d_z46;
 #[allow(non_snake_case)]
 mod part_d_x12 {
-    use super::*;
-    /// The entries of ∂/∂x12 that depend on the parameters, at `p`.
-    pub fn d_x12(p: &[f64], d: &mut Derivatives) {
-        let t0 = 2.0 * p[16];
-        let t1 = -t0;
-        let t2 = 2.0 * p[17];
-        let t3 = -t2;
-        let t4 = 2.0 * p[14];
-        let t5 = -t4;
-        let t6 = 2.0 * p[15];
-        let t7 = -t6;
-        d.set(
-            &[
-                (MatrixKind::C, 3, 3, 8.0 * p[16] * p[32]),
-                (MatrixKind::C, 3, 6, t0),
-                (MatrixKind::C, 3, 9, t1),
-                (MatrixKind::C, 4, 4, 8.0 * p[17] * p[32]),
-                (MatrixKind::C, 4, 5, t3),
-                (MatrixKind::C, 4, 8, t2),
-                (MatrixKind::C, 5, 4, t3),
-                (MatrixKind::C, 6, 3, t0),
-                (MatrixKind::C, 8, 4, t2),
-                (MatrixKind::C, 9, 3, t1),
-                (MatrixKind::K, 3, 3, 8.0 * p[14] * p[32]),
-                (MatrixKind::K, 3, 6, t4),
-                (MatrixKind::K, 3, 9, t5),
-                (MatrixKind::K, 4, 4, 8.0 * p[15] * p[32]),
-                (MatrixKind::K, 4, 5, t7),
-                (MatrixKind::K, 4, 8, t6),
-                (MatrixKind::K, 5, 4, t7),
-                (MatrixKind::K, 6, 3, t4),
-                (MatrixKind::K, 8, 4, t6),
-                (MatrixKind::K, 9, 3, t5),
-            ],
-        );
+    /// The entries of ∂/∂x12 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_x12(p: &[f64], values: &mut [f64]) {
+        values[0] = 8.0 * p[16] * p[32];
+        values[1] = 2.0 * p[16];
+        values[2] = -(2.0 * p[16]);
+        values[3] = 8.0 * p[17] * p[32];
+        values[4] = -(2.0 * p[17]);
+        values[5] = 2.0 * p[17];
+        values[6] = 8.0 * p[14] * p[32];
+        values[7] = 2.0 * p[14];
+        values[8] = -(2.0 * p[14]);
+        values[9] = 8.0 * p[15] * p[32];
+        values[10] = -(2.0 * p[15]);
+        values[11] = 2.0 * p[15];
     }
 }
 pub use part_d_x12::d_x12;
 #[allow(non_snake_case)]
 mod part_d_x46 {
-    use super::*;
-    /// The entries of ∂/∂x46 that depend on the parameters, at `p`.
-    pub fn d_x46(p: &[f64], d: &mut Derivatives) {
-        let t0 = 16.0 * p[24] * p[33];
-        let t1 = 4.0 * p[24];
-        let t2 = -t1;
-        let t3 = 8.0 * p[25] * p[33];
-        let t4 = 2.0 * p[25];
-        let t5 = -t4;
-        let t6 = 16.0 * p[22] * p[33];
-        let t7 = 4.0 * p[22];
-        let t8 = -t7;
-        let t9 = 8.0 * p[23] * p[33];
-        let t10 = 2.0 * p[23];
-        let t11 = -t10;
-        d.set(
-            &[
-                (MatrixKind::C, 14, 14, t0),
-                (MatrixKind::C, 14, 22, t1),
-                (MatrixKind::C, 14, 26, t2),
-                (MatrixKind::C, 15, 15, t3),
-                (MatrixKind::C, 15, 21, t5),
-                (MatrixKind::C, 15, 25, t4),
-                (MatrixKind::C, 19, 19, t0),
-                (MatrixKind::C, 19, 30, t1),
-                (MatrixKind::C, 19, 34, t2),
-                (MatrixKind::C, 20, 20, t3),
-                (MatrixKind::C, 20, 29, t5),
-                (MatrixKind::C, 20, 33, t4),
-                (MatrixKind::C, 21, 15, t5),
-                (MatrixKind::C, 22, 14, t1),
-                (MatrixKind::C, 25, 15, t4),
-                (MatrixKind::C, 26, 14, t2),
-                (MatrixKind::C, 29, 20, t5),
-                (MatrixKind::C, 30, 19, t1),
-                (MatrixKind::C, 33, 20, t4),
-                (MatrixKind::C, 34, 19, t2),
-                (MatrixKind::K, 14, 14, t6),
-                (MatrixKind::K, 14, 22, t7),
-                (MatrixKind::K, 14, 26, t8),
-                (MatrixKind::K, 15, 15, t9),
-                (MatrixKind::K, 15, 21, t11),
-                (MatrixKind::K, 15, 25, t10),
-                (MatrixKind::K, 19, 19, t6),
-                (MatrixKind::K, 19, 30, t7),
-                (MatrixKind::K, 19, 34, t8),
-                (MatrixKind::K, 20, 20, t9),
-                (MatrixKind::K, 20, 29, t11),
-                (MatrixKind::K, 20, 33, t10),
-                (MatrixKind::K, 21, 15, t11),
-                (MatrixKind::K, 22, 14, t7),
-                (MatrixKind::K, 25, 15, t10),
-                (MatrixKind::K, 26, 14, t8),
-                (MatrixKind::K, 29, 20, t11),
-                (MatrixKind::K, 30, 19, t7),
-                (MatrixKind::K, 33, 20, t10),
-                (MatrixKind::K, 34, 19, t8),
-            ],
-        );
+    /// The entries of ∂/∂x46 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_x46(p: &[f64], values: &mut [f64]) {
+        values[0] = 16.0 * p[24] * p[33];
+        values[1] = 4.0 * p[24];
+        values[2] = -(4.0 * p[24]);
+        values[3] = 8.0 * p[25] * p[33];
+        values[4] = -(2.0 * p[25]);
+        values[5] = 2.0 * p[25];
+        values[6] = 16.0 * p[22] * p[33];
+        values[7] = 4.0 * p[22];
+        values[8] = -(4.0 * p[22]);
+        values[9] = 8.0 * p[23] * p[33];
+        values[10] = -(2.0 * p[23]);
+        values[11] = 2.0 * p[23];
     }
 }
 pub use part_d_x46::d_x46;
 #[allow(non_snake_case)]
 mod part_d_l_a {
-    use super::*;
-    /// The entries of ∂/∂l_a that depend on the parameters, at `p`.
-    pub fn d_l_a(p: &[f64], d: &mut Derivatives) {
-        let t0 = 16.0 * p[24] * p[34];
-        let t1 = 16.0 * p[22] * p[34];
-        d.set(
-            &[
-                (MatrixKind::C, 14, 14, t0),
-                (MatrixKind::C, 19, 19, t0),
-                (MatrixKind::K, 14, 14, t1),
-                (MatrixKind::K, 19, 19, t1),
-            ],
-        );
+    /// The entries of ∂/∂l_a that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_l_a(p: &[f64], values: &mut [f64]) {
+        values[0] = 16.0 * p[24] * p[34];
+        values[1] = 16.0 * p[22] * p[34];
     }
 }
 pub use part_d_l_a::d_l_a;
 #[allow(non_snake_case)]
 mod part_d_a {
-    use super::*;
-    /// The entries of ∂/∂a that depend on the parameters, at `p`.
-    pub fn d_a(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂a that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_a(p: &[f64], values: &mut [f64]) {
         let t0 = 1.0 / f64::powi(p[47], 1);
         let t1 = 1.0 / f64::powi(p[48], 1);
         let t2 = 1.0 / f64::powi(p[49], 1);
         let t3 = t0 + t1 + t2;
-        let t4 = 4.0 * p[35] / t3;
-        let t5 = 4.0 * p[35] * p[40] / p[41];
-        let t6 = -p[3] * p[36] * p[43] / f64::powi(p[35], 2)
+        let t4 = 1.0 / f64::powi(p[44], 1);
+        let t5 = 1.0 / f64::powi(p[45], 1);
+        let t6 = 1.0 / f64::powi(p[46], 1);
+        let t7 = t4 + t5 + t6;
+        let t8 = 1.0 / f64::powi(t7, 1);
+        let t9 = 1.0 / f64::powi(t3, 1);
+        values[0] = 4.0 * p[35] / t3;
+        values[1] = 4.0 * p[35] * p[40] / p[41];
+        values[2] = -p[3] * p[36] * p[43] / f64::powi(p[35], 2)
             - p[1] * p[36] * p[43] / 2.0 / f64::powi(p[35], 2)
             - p[2] * p[36] * p[43] / 2.0 / f64::powi(p[35], 2)
             - p[0] * p[36] * p[43] / 4.0 / f64::powi(p[35], 2);
-        let t7 = 1.0 / f64::powi(p[44], 1);
-        let t8 = 1.0 / f64::powi(p[45], 1);
-        let t9 = 1.0 / f64::powi(p[46], 1);
-        let t10 = t7 + t8 + t9;
-        let t11 = 4.0 * p[35] / t10;
-        let t12 = 2.0 * p[36] * p[40] / p[42];
-        let t13 = -p[3] * p[36] * p[43] - p[1] * p[36] * p[43] / 2.0
+        values[3] = 4.0 * p[35] / t7;
+        values[4] = 2.0 * p[36] * p[40] / p[42];
+        values[5] = -p[3] * p[36] * p[43] - p[1] * p[36] * p[43] / 2.0
             - p[2] * p[36] * p[43] / 2.0 - p[0] * p[36] * p[43] / 4.0;
-        let t14 = 1.0 / f64::powi(t10, 1);
-        let t15 = -t14;
-        let t16 = 1.0 / f64::powi(t3, 1);
-        let t17 = -t16;
-        d.set(
-            &[
-                (MatrixKind::C, 23, 23, t4),
-                (MatrixKind::C, 24, 24, t5),
-                (MatrixKind::C, 27, 27, t4),
-                (MatrixKind::C, 28, 28, t5),
-                (MatrixKind::C, 31, 31, t4),
-                (MatrixKind::C, 32, 32, t5),
-                (MatrixKind::C, 35, 35, t4),
-                (MatrixKind::C, 36, 36, t5),
-                (MatrixKind::K, 21, 21, t6),
-                (MatrixKind::K, 23, 23, t11),
-                (MatrixKind::K, 24, 21, t12),
-                (MatrixKind::K, 24, 24, t13),
-                (MatrixKind::K, 25, 25, t6),
-                (MatrixKind::K, 27, 27, t11),
-                (MatrixKind::K, 28, 25, t12),
-                (MatrixKind::K, 28, 28, t13),
-                (MatrixKind::K, 29, 29, t6),
-                (MatrixKind::K, 31, 31, t11),
-                (MatrixKind::K, 32, 29, t12),
-                (MatrixKind::K, 32, 32, t13),
-                (MatrixKind::K, 33, 33, t6),
-                (MatrixKind::K, 35, 35, t11),
-                (MatrixKind::K, 36, 33, t12),
-                (MatrixKind::K, 36, 36, t13),
-                (MatrixKind::Ku, 21, 8, t6),
-                (MatrixKind::Ku, 23, 0, t14),
-                (MatrixKind::Ku, 23, 1, t15),
-                (MatrixKind::Ku, 24, 8, t12),
-                (MatrixKind::Ku, 25, 9, t6),
-                (MatrixKind::Ku, 27, 2, t14),
-                (MatrixKind::Ku, 27, 3, t15),
-                (MatrixKind::Ku, 28, 9, t12),
-                (MatrixKind::Ku, 29, 10, t6),
-                (MatrixKind::Ku, 31, 4, t14),
-                (MatrixKind::Ku, 31, 5, t15),
-                (MatrixKind::Ku, 32, 10, t12),
-                (MatrixKind::Ku, 33, 11, t6),
-                (MatrixKind::Ku, 35, 6, t14),
-                (MatrixKind::Ku, 35, 7, t15),
-                (MatrixKind::Ku, 36, 11, t12),
-                (MatrixKind::Cu, 23, 0, t16),
-                (MatrixKind::Cu, 23, 1, t17),
-                (MatrixKind::Cu, 27, 2, t16),
-                (MatrixKind::Cu, 27, 3, t17),
-                (MatrixKind::Cu, 31, 4, t16),
-                (MatrixKind::Cu, 31, 5, t17),
-                (MatrixKind::Cu, 35, 6, t16),
-                (MatrixKind::Cu, 35, 7, t17),
-            ],
-        );
+        values[6] = t8;
+        values[7] = -t8;
+        values[8] = t9;
+        values[9] = -t9;
     }
 }
 pub use part_d_a::d_a;
 #[allow(non_snake_case)]
 mod part_d_conicity {
-    use super::*;
-    /// The entries of ∂/∂conicity that depend on the parameters, at `p`.
-    pub fn d_conicity(p: &[f64], d: &mut Derivatives) {
-        let t0 = p[1] * p[43] / 2.0 / p[35];
-        let t1 = p[2] * p[43] / 2.0 / p[35];
-        let t2 = p[0] * p[43] / 4.0 / p[35];
-        let t3 = p[3] * p[43] / p[35];
-        let t4 = t0 + t1 + t2 + t3;
-        let t5 = 2.0 * p[35] * p[40] / p[42];
-        let t6 = -p[3] * p[35] * p[43] - p[1] * p[35] * p[43] / 2.0
+    /// The entries of ∂/∂conicity that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_conicity(p: &[f64], values: &mut [f64]) {
+        values[0] = p[1] * p[43] / 2.0 / p[35] + p[2] * p[43] / 2.0 / p[35]
+            + p[0] * p[43] / 4.0 / p[35] + p[3] * p[43] / p[35];
+        values[1] = 2.0 * p[35] * p[40] / p[42];
+        values[2] = -p[3] * p[35] * p[43] - p[1] * p[35] * p[43] / 2.0
             - p[2] * p[35] * p[43] / 2.0 - p[0] * p[35] * p[43] / 4.0;
-        d.set(
-            &[
-                (MatrixKind::K, 21, 21, t4),
-                (MatrixKind::K, 24, 21, t5),
-                (MatrixKind::K, 24, 24, t6),
-                (MatrixKind::K, 25, 25, t4),
-                (MatrixKind::K, 28, 25, t5),
-                (MatrixKind::K, 28, 28, t6),
-                (MatrixKind::K, 29, 29, t4),
-                (MatrixKind::K, 32, 29, t5),
-                (MatrixKind::K, 32, 32, t6),
-                (MatrixKind::K, 33, 33, t4),
-                (MatrixKind::K, 36, 33, t5),
-                (MatrixKind::K, 36, 36, t6),
-                (MatrixKind::Ku, 21, 8, t4),
-                (MatrixKind::Ku, 24, 8, t5),
-                (MatrixKind::Ku, 25, 9, t4),
-                (MatrixKind::Ku, 28, 9, t5),
-                (MatrixKind::Ku, 29, 10, t4),
-                (MatrixKind::Ku, 32, 10, t5),
-                (MatrixKind::Ku, 33, 11, t4),
-                (MatrixKind::Ku, 36, 11, t5),
-            ],
-        );
     }
 }
 pub use part_d_conicity::d_conicity;
 #[allow(non_snake_case)]
 mod part_d_f11 {
-    use super::*;
-    /// The entries of ∂/∂f11 that depend on the parameters, at `p`.
-    pub fn d_f11(p: &[f64], d: &mut Derivatives) {
-        let t0 = 2.0 / p[41];
-        d.set(
-            &[
-                (MatrixKind::C, 21, 21, t0),
-                (MatrixKind::C, 25, 25, t0),
-                (MatrixKind::C, 29, 29, t0),
-                (MatrixKind::C, 33, 33, t0),
-                (MatrixKind::Cu, 21, 8, t0),
-                (MatrixKind::Cu, 25, 9, t0),
-                (MatrixKind::Cu, 29, 10, t0),
-                (MatrixKind::Cu, 33, 11, t0),
-            ],
-        );
+    /// The entries of ∂/∂f11 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_f11(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 / p[41];
     }
 }
 pub use part_d_f11::d_f11;
 #[allow(non_snake_case)]
 mod part_d_f12 {
-    use super::*;
-    /// The entries of ∂/∂f12 that depend on the parameters, at `p`.
-    pub fn d_f12(p: &[f64], d: &mut Derivatives) {
-        let t0 = 2.0 / p[41];
-        let t1 = -t0;
-        d.set(
-            &[
-                (MatrixKind::C, 21, 24, t0),
-                (MatrixKind::C, 24, 21, t1),
-                (MatrixKind::C, 25, 28, t0),
-                (MatrixKind::C, 28, 25, t1),
-                (MatrixKind::C, 29, 32, t0),
-                (MatrixKind::C, 32, 29, t1),
-                (MatrixKind::C, 33, 36, t0),
-                (MatrixKind::C, 36, 33, t1),
-                (MatrixKind::Cu, 24, 8, t1),
-                (MatrixKind::Cu, 28, 9, t1),
-                (MatrixKind::Cu, 32, 10, t1),
-                (MatrixKind::Cu, 36, 11, t1),
-            ],
-        );
+    /// The entries of ∂/∂f12 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_f12(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 / p[41];
+        values[1] = -(2.0 / p[41]);
     }
 }
 pub use part_d_f12::d_f12;
 #[allow(non_snake_case)]
 mod part_d_f22 {
-    use super::*;
-    /// The entries of ∂/∂f22 that depend on the parameters, at `p`.
-    pub fn d_f22(p: &[f64], d: &mut Derivatives) {
-        let t0 = 2.0 / p[41];
-        d.set(
-            &[
-                (MatrixKind::C, 24, 24, t0),
-                (MatrixKind::C, 28, 28, t0),
-                (MatrixKind::C, 32, 32, t0),
-                (MatrixKind::C, 36, 36, t0),
-            ],
-        );
+    /// The entries of ∂/∂f22 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_f22(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 / p[41];
     }
 }
 pub use part_d_f22::d_f22;
 #[allow(non_snake_case)]
 mod part_d_f33 {
-    use super::*;
-    /// The entries of ∂/∂f33 that depend on the parameters, at `p`.
-    pub fn d_f33(p: &[f64], d: &mut Derivatives) {
-        let t0 = f64::powi(p[35], 2);
-        let t1 = 2.0 * t0 / p[41];
-        let t2 = 2.0 * p[35] * p[36] / p[42];
-        d.set(
-            &[
-                (MatrixKind::C, 24, 24, t1),
-                (MatrixKind::C, 28, 28, t1),
-                (MatrixKind::C, 32, 32, t1),
-                (MatrixKind::C, 36, 36, t1),
-                (MatrixKind::K, 24, 21, t2),
-                (MatrixKind::K, 28, 25, t2),
-                (MatrixKind::K, 32, 29, t2),
-                (MatrixKind::K, 36, 33, t2),
-                (MatrixKind::Ku, 24, 8, t2),
-                (MatrixKind::Ku, 28, 9, t2),
-                (MatrixKind::Ku, 32, 10, t2),
-                (MatrixKind::Ku, 36, 11, t2),
-            ],
-        );
+    /// The entries of ∂/∂f33 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_f33(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 * f64::powi(p[35], 2) / p[41];
+        values[1] = 2.0 * p[35] * p[36] / p[42];
     }
 }
 pub use part_d_f33::d_f33;
 #[allow(non_snake_case)]
 mod part_d_speed {
-    use super::*;
-    /// The entries of ∂/∂speed that depend on the parameters, at `p`.
-    pub fn d_speed(p: &[f64], d: &mut Derivatives) {
-        let t0 = -(2.0 * p[37] / f64::powi(p[41], 2));
-        let t1 = 2.0 * p[38] / f64::powi(p[41], 2);
-        let t2 = -t1;
-        let t3 = p[12] / p[42];
-        let t4 = -t3;
-        let t5 = f64::powi(p[35], 2);
-        let t6 = -2.0 * p[39] / f64::powi(p[41], 2)
-            - 2.0 * p[40] * t5 / f64::powi(p[41], 2);
-        d.set(
-            &[
-                (MatrixKind::C, 21, 21, t0),
-                (MatrixKind::C, 21, 24, t2),
-                (MatrixKind::C, 23, 24, t4),
-                (MatrixKind::C, 24, 21, t1),
-                (MatrixKind::C, 24, 23, t3),
-                (MatrixKind::C, 24, 24, t6),
-                (MatrixKind::C, 25, 25, t0),
-                (MatrixKind::C, 25, 28, t2),
-                (MatrixKind::C, 27, 28, t4),
-                (MatrixKind::C, 28, 25, t1),
-                (MatrixKind::C, 28, 27, t3),
-                (MatrixKind::C, 28, 28, t6),
-                (MatrixKind::C, 29, 29, t0),
-                (MatrixKind::C, 29, 32, t2),
-                (MatrixKind::C, 31, 32, t4),
-                (MatrixKind::C, 32, 29, t1),
-                (MatrixKind::C, 32, 31, t3),
-                (MatrixKind::C, 32, 32, t6),
-                (MatrixKind::C, 33, 33, t0),
-                (MatrixKind::C, 33, 36, t2),
-                (MatrixKind::C, 35, 36, t4),
-                (MatrixKind::C, 36, 33, t1),
-                (MatrixKind::C, 36, 35, t3),
-                (MatrixKind::C, 36, 36, t6),
-                (MatrixKind::Cu, 21, 8, t0),
-                (MatrixKind::Cu, 24, 8, t1),
-                (MatrixKind::Cu, 25, 9, t0),
-                (MatrixKind::Cu, 28, 9, t1),
-                (MatrixKind::Cu, 29, 10, t0),
-                (MatrixKind::Cu, 32, 10, t1),
-                (MatrixKind::Cu, 33, 11, t0),
-                (MatrixKind::Cu, 36, 11, t1),
-            ],
-        );
+    /// The entries of ∂/∂speed that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_speed(p: &[f64], values: &mut [f64]) {
+        values[0] = -(2.0 * p[37] / f64::powi(p[41], 2));
+        values[1] = -(2.0 * p[38] / f64::powi(p[41], 2));
+        values[2] = -(p[12] / p[42]);
+        values[3] = 2.0 * p[38] / f64::powi(p[41], 2);
+        values[4] = p[12] / p[42];
+        values[5] = -2.0 * p[39] / f64::powi(p[41], 2)
+            - 2.0 * p[40] * f64::powi(p[35], 2) / f64::powi(p[41], 2);
     }
 }
 pub use part_d_speed::d_speed;
 #[allow(non_snake_case)]
 mod part_d_r0 {
-    use super::*;
-    /// The entries of ∂/∂r0 that depend on the parameters, at `p`.
-    pub fn d_r0(p: &[f64], d: &mut Derivatives) {
-        let t0 = p[12] * p[41] / f64::powi(p[42], 2);
-        let t1 = -t0;
-        let t2 = -(2.0 * p[35] * p[36] * p[40] / f64::powi(p[42], 2));
-        d.set(
-            &[
-                (MatrixKind::C, 23, 24, t0),
-                (MatrixKind::C, 24, 23, t1),
-                (MatrixKind::C, 27, 28, t0),
-                (MatrixKind::C, 28, 27, t1),
-                (MatrixKind::C, 31, 32, t0),
-                (MatrixKind::C, 32, 31, t1),
-                (MatrixKind::C, 35, 36, t0),
-                (MatrixKind::C, 36, 35, t1),
-                (MatrixKind::K, 24, 21, t2),
-                (MatrixKind::K, 28, 25, t2),
-                (MatrixKind::K, 32, 29, t2),
-                (MatrixKind::K, 36, 33, t2),
-                (MatrixKind::Ku, 24, 8, t2),
-                (MatrixKind::Ku, 28, 9, t2),
-                (MatrixKind::Ku, 32, 10, t2),
-                (MatrixKind::Ku, 36, 11, t2),
-            ],
-        );
+    /// The entries of ∂/∂r0 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_r0(p: &[f64], values: &mut [f64]) {
+        values[0] = p[12] * p[41] / f64::powi(p[42], 2);
+        values[1] = -(p[12] * p[41] / f64::powi(p[42], 2));
+        values[2] = -(2.0 * p[35] * p[36] * p[40] / f64::powi(p[42], 2));
     }
 }
 pub use part_d_r0::d_r0;
 #[allow(non_snake_case)]
 mod part_d_g {
-    use super::*;
-    /// The entries of ∂/∂g that depend on the parameters, at `p`.
-    pub fn d_g(p: &[f64], d: &mut Derivatives) {
-        let t0 = p[1] * p[36] / 2.0 / p[35];
-        let t1 = p[2] * p[36] / 2.0 / p[35];
-        let t2 = p[0] * p[36] / 4.0 / p[35];
-        let t3 = p[3] * p[36] / p[35];
-        let t4 = t0 + t1 + t2 + t3;
-        let t5 = -p[3] * p[35] * p[36] - p[1] * p[35] * p[36] / 2.0
+    /// The entries of ∂/∂g that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_g(p: &[f64], values: &mut [f64]) {
+        values[0] = p[1] * p[36] / 2.0 / p[35] + p[2] * p[36] / 2.0 / p[35]
+            + p[0] * p[36] / 4.0 / p[35] + p[3] * p[36] / p[35];
+        values[1] = -p[3] * p[35] * p[36] - p[1] * p[35] * p[36] / 2.0
             - p[2] * p[35] * p[36] / 2.0 - p[0] * p[35] * p[36] / 4.0;
-        d.set(
-            &[
-                (MatrixKind::K, 21, 21, t4),
-                (MatrixKind::K, 24, 24, t5),
-                (MatrixKind::K, 25, 25, t4),
-                (MatrixKind::K, 28, 28, t5),
-                (MatrixKind::K, 29, 29, t4),
-                (MatrixKind::K, 32, 32, t5),
-                (MatrixKind::K, 33, 33, t4),
-                (MatrixKind::K, 36, 36, t5),
-                (MatrixKind::Ku, 21, 8, t4),
-                (MatrixKind::Ku, 25, 9, t4),
-                (MatrixKind::Ku, 29, 10, t4),
-                (MatrixKind::Ku, 33, 11, t4),
-            ],
-        );
     }
 }
 pub use part_d_g::d_g;
 #[allow(non_snake_case)]
 mod part_d_k_pad {
-    use super::*;
-    /// The entries of ∂/∂k_pad that depend on the parameters, at `p`.
-    pub fn d_k_pad(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂k_pad that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k_pad(p: &[f64], values: &mut [f64]) {
         let t0 = 2.0 / p[44] / p[45];
         let t1 = 2.0 / p[44] / p[46];
         let t2 = 2.0 / p[45] / p[46];
@@ -2710,48 +3470,18 @@ mod part_d_k_pad {
         let t4 = 1.0 / f64::powi(p[45], 2);
         let t5 = 1.0 / f64::powi(p[46], 2);
         let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-        let t7 = 2.0 / f64::powi(p[44], 2) / t6;
-        let t8 = f64::powi(p[35], 2);
-        let t9 = 2.0 * t8 / f64::powi(p[44], 2) / t6;
-        let t10 = 1.0 / f64::powi(p[44], 2) / t6;
-        let t11 = p[35] / f64::powi(p[44], 2) / t6;
-        let t12 = -t11;
-        d.set(
-            &[
-                (MatrixKind::K, 22, 22, t7),
-                (MatrixKind::K, 23, 23, t9),
-                (MatrixKind::K, 26, 26, t7),
-                (MatrixKind::K, 27, 27, t9),
-                (MatrixKind::K, 30, 30, t7),
-                (MatrixKind::K, 31, 31, t9),
-                (MatrixKind::K, 34, 34, t7),
-                (MatrixKind::K, 35, 35, t9),
-                (MatrixKind::Ku, 22, 0, t10),
-                (MatrixKind::Ku, 22, 1, t10),
-                (MatrixKind::Ku, 23, 0, t11),
-                (MatrixKind::Ku, 23, 1, t12),
-                (MatrixKind::Ku, 26, 2, t10),
-                (MatrixKind::Ku, 26, 3, t10),
-                (MatrixKind::Ku, 27, 2, t11),
-                (MatrixKind::Ku, 27, 3, t12),
-                (MatrixKind::Ku, 30, 4, t10),
-                (MatrixKind::Ku, 30, 5, t10),
-                (MatrixKind::Ku, 31, 4, t11),
-                (MatrixKind::Ku, 31, 5, t12),
-                (MatrixKind::Ku, 34, 6, t10),
-                (MatrixKind::Ku, 34, 7, t10),
-                (MatrixKind::Ku, 35, 6, t11),
-                (MatrixKind::Ku, 35, 7, t12),
-            ],
-        );
+        values[0] = 2.0 / f64::powi(p[44], 2) / t6;
+        values[1] = 2.0 * f64::powi(p[35], 2) / f64::powi(p[44], 2) / t6;
+        values[2] = 1.0 / f64::powi(p[44], 2) / t6;
+        values[3] = p[35] / f64::powi(p[44], 2) / t6;
+        values[4] = -(p[35] / f64::powi(p[44], 2) / t6);
     }
 }
 pub use part_d_k_pad::d_k_pad;
 #[allow(non_snake_case)]
 mod part_d_k_ballast {
-    use super::*;
-    /// The entries of ∂/∂k_ballast that depend on the parameters, at `p`.
-    pub fn d_k_ballast(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂k_ballast that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k_ballast(p: &[f64], values: &mut [f64]) {
         let t0 = 2.0 / p[44] / p[45];
         let t1 = 2.0 / p[44] / p[46];
         let t2 = 2.0 / p[45] / p[46];
@@ -2759,48 +3489,18 @@ mod part_d_k_ballast {
         let t4 = 1.0 / f64::powi(p[45], 2);
         let t5 = 1.0 / f64::powi(p[46], 2);
         let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-        let t7 = 2.0 / f64::powi(p[45], 2) / t6;
-        let t8 = f64::powi(p[35], 2);
-        let t9 = 2.0 * t8 / f64::powi(p[45], 2) / t6;
-        let t10 = 1.0 / f64::powi(p[45], 2) / t6;
-        let t11 = p[35] / f64::powi(p[45], 2) / t6;
-        let t12 = -t11;
-        d.set(
-            &[
-                (MatrixKind::K, 22, 22, t7),
-                (MatrixKind::K, 23, 23, t9),
-                (MatrixKind::K, 26, 26, t7),
-                (MatrixKind::K, 27, 27, t9),
-                (MatrixKind::K, 30, 30, t7),
-                (MatrixKind::K, 31, 31, t9),
-                (MatrixKind::K, 34, 34, t7),
-                (MatrixKind::K, 35, 35, t9),
-                (MatrixKind::Ku, 22, 0, t10),
-                (MatrixKind::Ku, 22, 1, t10),
-                (MatrixKind::Ku, 23, 0, t11),
-                (MatrixKind::Ku, 23, 1, t12),
-                (MatrixKind::Ku, 26, 2, t10),
-                (MatrixKind::Ku, 26, 3, t10),
-                (MatrixKind::Ku, 27, 2, t11),
-                (MatrixKind::Ku, 27, 3, t12),
-                (MatrixKind::Ku, 30, 4, t10),
-                (MatrixKind::Ku, 30, 5, t10),
-                (MatrixKind::Ku, 31, 4, t11),
-                (MatrixKind::Ku, 31, 5, t12),
-                (MatrixKind::Ku, 34, 6, t10),
-                (MatrixKind::Ku, 34, 7, t10),
-                (MatrixKind::Ku, 35, 6, t11),
-                (MatrixKind::Ku, 35, 7, t12),
-            ],
-        );
+        values[0] = 2.0 / f64::powi(p[45], 2) / t6;
+        values[1] = 2.0 * f64::powi(p[35], 2) / f64::powi(p[45], 2) / t6;
+        values[2] = 1.0 / f64::powi(p[45], 2) / t6;
+        values[3] = p[35] / f64::powi(p[45], 2) / t6;
+        values[4] = -(p[35] / f64::powi(p[45], 2) / t6);
     }
 }
 pub use part_d_k_ballast::d_k_ballast;
 #[allow(non_snake_case)]
 mod part_d_k_subgrade {
-    use super::*;
-    /// The entries of ∂/∂k_subgrade that depend on the parameters, at `p`.
-    pub fn d_k_subgrade(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂k_subgrade that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k_subgrade(p: &[f64], values: &mut [f64]) {
         let t0 = 2.0 / p[44] / p[45];
         let t1 = 2.0 / p[44] / p[46];
         let t2 = 2.0 / p[45] / p[46];
@@ -2808,48 +3508,18 @@ mod part_d_k_subgrade {
         let t4 = 1.0 / f64::powi(p[45], 2);
         let t5 = 1.0 / f64::powi(p[46], 2);
         let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-        let t7 = 2.0 / f64::powi(p[46], 2) / t6;
-        let t8 = f64::powi(p[35], 2);
-        let t9 = 2.0 * t8 / f64::powi(p[46], 2) / t6;
-        let t10 = 1.0 / f64::powi(p[46], 2) / t6;
-        let t11 = p[35] / f64::powi(p[46], 2) / t6;
-        let t12 = -t11;
-        d.set(
-            &[
-                (MatrixKind::K, 22, 22, t7),
-                (MatrixKind::K, 23, 23, t9),
-                (MatrixKind::K, 26, 26, t7),
-                (MatrixKind::K, 27, 27, t9),
-                (MatrixKind::K, 30, 30, t7),
-                (MatrixKind::K, 31, 31, t9),
-                (MatrixKind::K, 34, 34, t7),
-                (MatrixKind::K, 35, 35, t9),
-                (MatrixKind::Ku, 22, 0, t10),
-                (MatrixKind::Ku, 22, 1, t10),
-                (MatrixKind::Ku, 23, 0, t11),
-                (MatrixKind::Ku, 23, 1, t12),
-                (MatrixKind::Ku, 26, 2, t10),
-                (MatrixKind::Ku, 26, 3, t10),
-                (MatrixKind::Ku, 27, 2, t11),
-                (MatrixKind::Ku, 27, 3, t12),
-                (MatrixKind::Ku, 30, 4, t10),
-                (MatrixKind::Ku, 30, 5, t10),
-                (MatrixKind::Ku, 31, 4, t11),
-                (MatrixKind::Ku, 31, 5, t12),
-                (MatrixKind::Ku, 34, 6, t10),
-                (MatrixKind::Ku, 34, 7, t10),
-                (MatrixKind::Ku, 35, 6, t11),
-                (MatrixKind::Ku, 35, 7, t12),
-            ],
-        );
+        values[0] = 2.0 / f64::powi(p[46], 2) / t6;
+        values[1] = 2.0 * f64::powi(p[35], 2) / f64::powi(p[46], 2) / t6;
+        values[2] = 1.0 / f64::powi(p[46], 2) / t6;
+        values[3] = p[35] / f64::powi(p[46], 2) / t6;
+        values[4] = -(p[35] / f64::powi(p[46], 2) / t6);
     }
 }
 pub use part_d_k_subgrade::d_k_subgrade;
 #[allow(non_snake_case)]
 mod part_d_c_pad {
-    use super::*;
-    /// The entries of ∂/∂c_pad that depend on the parameters, at `p`.
-    pub fn d_c_pad(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂c_pad that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_c_pad(p: &[f64], values: &mut [f64]) {
         let t0 = 2.0 / p[47] / p[48];
         let t1 = 2.0 / p[47] / p[49];
         let t2 = 2.0 / p[48] / p[49];
@@ -2857,48 +3527,18 @@ mod part_d_c_pad {
         let t4 = 1.0 / f64::powi(p[48], 2);
         let t5 = 1.0 / f64::powi(p[49], 2);
         let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-        let t7 = 2.0 / f64::powi(p[47], 2) / t6;
-        let t8 = f64::powi(p[35], 2);
-        let t9 = 2.0 * t8 / f64::powi(p[47], 2) / t6;
-        let t10 = 1.0 / f64::powi(p[47], 2) / t6;
-        let t11 = p[35] / f64::powi(p[47], 2) / t6;
-        let t12 = -t11;
-        d.set(
-            &[
-                (MatrixKind::C, 22, 22, t7),
-                (MatrixKind::C, 23, 23, t9),
-                (MatrixKind::C, 26, 26, t7),
-                (MatrixKind::C, 27, 27, t9),
-                (MatrixKind::C, 30, 30, t7),
-                (MatrixKind::C, 31, 31, t9),
-                (MatrixKind::C, 34, 34, t7),
-                (MatrixKind::C, 35, 35, t9),
-                (MatrixKind::Cu, 22, 0, t10),
-                (MatrixKind::Cu, 22, 1, t10),
-                (MatrixKind::Cu, 23, 0, t11),
-                (MatrixKind::Cu, 23, 1, t12),
-                (MatrixKind::Cu, 26, 2, t10),
-                (MatrixKind::Cu, 26, 3, t10),
-                (MatrixKind::Cu, 27, 2, t11),
-                (MatrixKind::Cu, 27, 3, t12),
-                (MatrixKind::Cu, 30, 4, t10),
-                (MatrixKind::Cu, 30, 5, t10),
-                (MatrixKind::Cu, 31, 4, t11),
-                (MatrixKind::Cu, 31, 5, t12),
-                (MatrixKind::Cu, 34, 6, t10),
-                (MatrixKind::Cu, 34, 7, t10),
-                (MatrixKind::Cu, 35, 6, t11),
-                (MatrixKind::Cu, 35, 7, t12),
-            ],
-        );
+        values[0] = 2.0 / f64::powi(p[47], 2) / t6;
+        values[1] = 2.0 * f64::powi(p[35], 2) / f64::powi(p[47], 2) / t6;
+        values[2] = 1.0 / f64::powi(p[47], 2) / t6;
+        values[3] = p[35] / f64::powi(p[47], 2) / t6;
+        values[4] = -(p[35] / f64::powi(p[47], 2) / t6);
     }
 }
 pub use part_d_c_pad::d_c_pad;
 #[allow(non_snake_case)]
 mod part_d_c_ballast {
-    use super::*;
-    /// The entries of ∂/∂c_ballast that depend on the parameters, at `p`.
-    pub fn d_c_ballast(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂c_ballast that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_c_ballast(p: &[f64], values: &mut [f64]) {
         let t0 = 2.0 / p[47] / p[48];
         let t1 = 2.0 / p[47] / p[49];
         let t2 = 2.0 / p[48] / p[49];
@@ -2906,48 +3546,18 @@ mod part_d_c_ballast {
         let t4 = 1.0 / f64::powi(p[48], 2);
         let t5 = 1.0 / f64::powi(p[49], 2);
         let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-        let t7 = 2.0 / f64::powi(p[48], 2) / t6;
-        let t8 = f64::powi(p[35], 2);
-        let t9 = 2.0 * t8 / f64::powi(p[48], 2) / t6;
-        let t10 = 1.0 / f64::powi(p[48], 2) / t6;
-        let t11 = p[35] / f64::powi(p[48], 2) / t6;
-        let t12 = -t11;
-        d.set(
-            &[
-                (MatrixKind::C, 22, 22, t7),
-                (MatrixKind::C, 23, 23, t9),
-                (MatrixKind::C, 26, 26, t7),
-                (MatrixKind::C, 27, 27, t9),
-                (MatrixKind::C, 30, 30, t7),
-                (MatrixKind::C, 31, 31, t9),
-                (MatrixKind::C, 34, 34, t7),
-                (MatrixKind::C, 35, 35, t9),
-                (MatrixKind::Cu, 22, 0, t10),
-                (MatrixKind::Cu, 22, 1, t10),
-                (MatrixKind::Cu, 23, 0, t11),
-                (MatrixKind::Cu, 23, 1, t12),
-                (MatrixKind::Cu, 26, 2, t10),
-                (MatrixKind::Cu, 26, 3, t10),
-                (MatrixKind::Cu, 27, 2, t11),
-                (MatrixKind::Cu, 27, 3, t12),
-                (MatrixKind::Cu, 30, 4, t10),
-                (MatrixKind::Cu, 30, 5, t10),
-                (MatrixKind::Cu, 31, 4, t11),
-                (MatrixKind::Cu, 31, 5, t12),
-                (MatrixKind::Cu, 34, 6, t10),
-                (MatrixKind::Cu, 34, 7, t10),
-                (MatrixKind::Cu, 35, 6, t11),
-                (MatrixKind::Cu, 35, 7, t12),
-            ],
-        );
+        values[0] = 2.0 / f64::powi(p[48], 2) / t6;
+        values[1] = 2.0 * f64::powi(p[35], 2) / f64::powi(p[48], 2) / t6;
+        values[2] = 1.0 / f64::powi(p[48], 2) / t6;
+        values[3] = p[35] / f64::powi(p[48], 2) / t6;
+        values[4] = -(p[35] / f64::powi(p[48], 2) / t6);
     }
 }
 pub use part_d_c_ballast::d_c_ballast;
 #[allow(non_snake_case)]
 mod part_d_c_subgrade {
-    use super::*;
-    /// The entries of ∂/∂c_subgrade that depend on the parameters, at `p`.
-    pub fn d_c_subgrade(p: &[f64], d: &mut Derivatives) {
+    /// The entries of ∂/∂c_subgrade that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_c_subgrade(p: &[f64], values: &mut [f64]) {
         let t0 = 2.0 / p[47] / p[48];
         let t1 = 2.0 / p[47] / p[49];
         let t2 = 2.0 / p[48] / p[49];
@@ -2955,622 +3565,592 @@ mod part_d_c_subgrade {
         let t4 = 1.0 / f64::powi(p[48], 2);
         let t5 = 1.0 / f64::powi(p[49], 2);
         let t6 = t0 + t1 + t2 + t3 + t4 + t5;
-        let t7 = 2.0 / f64::powi(p[49], 2) / t6;
-        let t8 = f64::powi(p[35], 2);
-        let t9 = 2.0 * t8 / f64::powi(p[49], 2) / t6;
-        let t10 = 1.0 / f64::powi(p[49], 2) / t6;
-        let t11 = p[35] / f64::powi(p[49], 2) / t6;
-        let t12 = -t11;
-        d.set(
-            &[
-                (MatrixKind::C, 22, 22, t7),
-                (MatrixKind::C, 23, 23, t9),
-                (MatrixKind::C, 26, 26, t7),
-                (MatrixKind::C, 27, 27, t9),
-                (MatrixKind::C, 30, 30, t7),
-                (MatrixKind::C, 31, 31, t9),
-                (MatrixKind::C, 34, 34, t7),
-                (MatrixKind::C, 35, 35, t9),
-                (MatrixKind::Cu, 22, 0, t10),
-                (MatrixKind::Cu, 22, 1, t10),
-                (MatrixKind::Cu, 23, 0, t11),
-                (MatrixKind::Cu, 23, 1, t12),
-                (MatrixKind::Cu, 26, 2, t10),
-                (MatrixKind::Cu, 26, 3, t10),
-                (MatrixKind::Cu, 27, 2, t11),
-                (MatrixKind::Cu, 27, 3, t12),
-                (MatrixKind::Cu, 30, 4, t10),
-                (MatrixKind::Cu, 30, 5, t10),
-                (MatrixKind::Cu, 31, 4, t11),
-                (MatrixKind::Cu, 31, 5, t12),
-                (MatrixKind::Cu, 34, 6, t10),
-                (MatrixKind::Cu, 34, 7, t10),
-                (MatrixKind::Cu, 35, 6, t11),
-                (MatrixKind::Cu, 35, 7, t12),
-            ],
-        );
+        values[0] = 2.0 / f64::powi(p[49], 2) / t6;
+        values[1] = 2.0 * f64::powi(p[35], 2) / f64::powi(p[49], 2) / t6;
+        values[2] = 1.0 / f64::powi(p[49], 2) / t6;
+        values[3] = p[35] / f64::powi(p[49], 2) / t6;
+        values[4] = -(p[35] / f64::powi(p[49], 2) / t6);
     }
 }
 pub use part_d_c_subgrade::d_c_subgrade;
-mod part_matrices {
-    use super::*;
-    /// Sets the non-zero entries of M, C, K (37 × 37), Ku, Cu (37 × 12), the static load, Co (6 × 37) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
-    pub fn matrices(p: &[f64], out: &mut Matrices) {
-        let t0 = p[1] * p[43];
-        let t1 = p[2] * p[43];
-        let t2 = p[3] * p[43];
-        let t3 = -p[32];
-        let t4 = 4.0 * p[17] * p[29];
-        let t5 = 2.0 * p[17];
-        let t6 = -t5;
-        let t7 = 2.0 * p[16];
-        let t8 = -t7;
-        let t9 = f64::powi(p[26], 2);
-        let t10 = f64::powi(p[29], 2);
-        let t11 = -(2.0 * p[17] * p[29]);
-        let t12 = 2.0 * p[16] * t9;
-        let t13 = -t12;
-        let t14 = f64::powi(p[32], 2);
-        let t15 = 2.0 * p[16] * p[32];
-        let t16 = -t15;
-        let t17 = 2.0 * p[17] * p[32];
-        let t18 = -t17;
-        let t19 = 2.0 * p[21];
-        let t20 = t5 + t19;
+mod part_assemble {
+    /// Sets the values of the non-zero entries of M, C, K (37 × 37), Ku, Cu (37 × 12), the static load, Co (6 × 37) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    pub fn assemble(p: &[f64], values: &mut [f64]) {
+        let t0 = 4.0 * p[17] * p[29];
+        let t1 = 2.0 * p[17];
+        let t2 = -t1;
+        let t3 = 2.0 * p[16];
+        let t4 = -t3;
+        let t5 = f64::powi(p[26], 2);
+        let t6 = f64::powi(p[29], 2);
+        let t7 = -(2.0 * p[17] * p[29]);
+        let t8 = 2.0 * p[16] * t5;
+        let t9 = -t8;
+        let t10 = f64::powi(p[32], 2);
+        let t11 = 2.0 * p[16] * p[32];
+        let t12 = -t11;
+        let t13 = 2.0 * p[17] * p[32];
+        let t14 = -t13;
+        let t15 = 2.0 * p[21];
+        let t16 = t1 + t15;
+        let t17 = -t15;
+        let t18 = 2.0 * p[21] * p[30];
+        let t19 = 2.0 * p[20];
+        let t20 = t3 + t19;
         let t21 = -t19;
-        let t22 = 2.0 * p[21] * p[30];
-        let t23 = 2.0 * p[20];
-        let t24 = t7 + t23;
+        let t22 = f64::powi(p[27], 2);
+        let t23 = 2.0 * p[20] * t22;
+        let t24 = t8 + t23;
         let t25 = -t23;
-        let t26 = f64::powi(p[27], 2);
-        let t27 = 2.0 * p[20] * t26;
-        let t28 = t12 + t27;
-        let t29 = -t27;
-        let t30 = 4.0 * p[25];
-        let t31 = t19 + t30;
-        let t32 = 4.0 * p[25] * p[31];
-        let t33 = -t22 + t32;
-        let t34 = 2.0 * p[25];
+        let t26 = 4.0 * p[25];
+        let t27 = t15 + t26;
+        let t28 = 4.0 * p[25] * p[31];
+        let t29 = -t18 + t28;
+        let t30 = 2.0 * p[25];
+        let t31 = -t30;
+        let t32 = 8.0 * p[24];
+        let t33 = t19 + t32;
+        let t34 = 4.0 * p[24];
         let t35 = -t34;
-        let t36 = 8.0 * p[24];
-        let t37 = t23 + t36;
-        let t38 = 4.0 * p[24];
-        let t39 = -t38;
-        let t40 = f64::powi(p[30], 2);
-        let t41 = 2.0 * p[21] * t40;
-        let t42 = f64::powi(p[31], 2);
-        let t43 = 4.0 * p[25] * t42;
-        let t44 = f64::powi(p[28], 2);
-        let t45 = 8.0 * p[24] * t44;
-        let t46 = t27 + t41 + t43 + t45;
-        let t47 = -(2.0 * p[25] * p[31]);
-        let t48 = 4.0 * p[24] * t44;
-        let t49 = -t48;
-        let t50 = f64::powi(p[33], 2);
-        let t51 = 8.0 * p[24] * t50;
-        let t52 = f64::powi(p[34], 2);
-        let t53 = 8.0 * p[24] * t52;
-        let t54 = t51 + t53;
-        let t55 = 4.0 * p[24] * p[33];
-        let t56 = -t55;
-        let t57 = 4.0 * p[25] * t50;
-        let t58 = 2.0 * p[25] * p[33];
-        let t59 = -t58;
-        let t60 = 2.0 * p[37] / p[41];
-        let t61 = t34 + t60;
-        let t62 = 2.0 * p[38] / p[41];
-        let t63 = 1.0 / f64::powi(p[47], 1);
-        let t64 = 1.0 / f64::powi(p[48], 1);
-        let t65 = 1.0 / f64::powi(p[49], 1);
-        let t66 = t63 + t64 + t65;
-        let t67 = 2.0 / t66;
-        let t68 = t67 + t38;
-        let t69 = f64::powi(p[35], 2);
-        let t70 = 2.0 * t69 / t66;
-        let t71 = t70 + t48;
-        let t72 = p[12] * p[41] / p[42];
-        let t73 = -t72;
-        let t74 = -t62;
-        let t75 = 2.0 * p[39] / p[41];
-        let t76 = 2.0 * p[40] * t69 / p[41];
-        let t77 = t75 + t76;
-        let t78 = 4.0 * p[15] * p[29];
-        let t79 = 2.0 * p[15];
-        let t80 = -t79;
-        let t81 = 2.0 * p[14];
-        let t82 = -t81;
-        let t83 = -(2.0 * p[15] * p[29]);
-        let t84 = 2.0 * p[14] * t9;
+        let t36 = f64::powi(p[30], 2);
+        let t37 = 2.0 * p[21] * t36;
+        let t38 = f64::powi(p[31], 2);
+        let t39 = 4.0 * p[25] * t38;
+        let t40 = f64::powi(p[28], 2);
+        let t41 = 8.0 * p[24] * t40;
+        let t42 = t23 + t37 + t39 + t41;
+        let t43 = -(2.0 * p[25] * p[31]);
+        let t44 = 4.0 * p[24] * t40;
+        let t45 = -t44;
+        let t46 = f64::powi(p[33], 2);
+        let t47 = 8.0 * p[24] * t46;
+        let t48 = f64::powi(p[34], 2);
+        let t49 = 8.0 * p[24] * t48;
+        let t50 = t47 + t49;
+        let t51 = 4.0 * p[24] * p[33];
+        let t52 = -t51;
+        let t53 = 4.0 * p[25] * t46;
+        let t54 = 2.0 * p[25] * p[33];
+        let t55 = -t54;
+        let t56 = 2.0 * p[37] / p[41];
+        let t57 = t30 + t56;
+        let t58 = 2.0 * p[38] / p[41];
+        let t59 = 1.0 / f64::powi(p[47], 1);
+        let t60 = 1.0 / f64::powi(p[48], 1);
+        let t61 = 1.0 / f64::powi(p[49], 1);
+        let t62 = t59 + t60 + t61;
+        let t63 = 2.0 / t62;
+        let t64 = t63 + t34;
+        let t65 = f64::powi(p[35], 2);
+        let t66 = 2.0 * t65 / t62;
+        let t67 = t66 + t44;
+        let t68 = p[12] * p[41] / p[42];
+        let t69 = -t68;
+        let t70 = -t58;
+        let t71 = 2.0 * p[39] / p[41];
+        let t72 = 2.0 * p[40] * t65 / p[41];
+        let t73 = t71 + t72;
+        let t74 = 4.0 * p[15] * p[29];
+        let t75 = 2.0 * p[15];
+        let t76 = -t75;
+        let t77 = 2.0 * p[14];
+        let t78 = -t77;
+        let t79 = -(2.0 * p[15] * p[29]);
+        let t80 = 2.0 * p[14] * t5;
+        let t81 = -t80;
+        let t82 = 2.0 * p[14] * p[32];
+        let t83 = -t82;
+        let t84 = 2.0 * p[15] * p[32];
         let t85 = -t84;
-        let t86 = 2.0 * p[14] * p[32];
+        let t86 = 2.0 * p[19] * t22;
         let t87 = -t86;
-        let t88 = 2.0 * p[15] * p[32];
-        let t89 = -t88;
-        let t90 = 2.0 * p[19] * t26;
-        let t91 = -t90;
-        let t92 = 2.0 * p[19];
-        let t93 = t79 + t92;
+        let t88 = 2.0 * p[19];
+        let t89 = t75 + t88;
+        let t90 = -t88;
+        let t91 = 2.0 * p[19] * p[30];
+        let t92 = 4.0 * p[18];
+        let t93 = t77 + t92;
         let t94 = -t92;
-        let t95 = 2.0 * p[19] * p[30];
-        let t96 = 4.0 * p[18];
-        let t97 = t81 + t96;
-        let t98 = -t96;
-        let t99 = 4.0 * p[18] * t26;
-        let t100 = t84 + t99;
-        let t101 = -t99;
-        let t102 = 4.0 * p[23];
-        let t103 = t92 + t102;
-        let t104 = 4.0 * p[23] * p[31];
-        let t105 = -t95 + t104;
-        let t106 = 2.0 * p[23];
+        let t95 = 4.0 * p[18] * t22;
+        let t96 = t80 + t95;
+        let t97 = -t95;
+        let t98 = 4.0 * p[23];
+        let t99 = t88 + t98;
+        let t100 = 4.0 * p[23] * p[31];
+        let t101 = -t91 + t100;
+        let t102 = 2.0 * p[23];
+        let t103 = -t102;
+        let t104 = 8.0 * p[22];
+        let t105 = t92 + t104;
+        let t106 = 4.0 * p[22];
         let t107 = -t106;
-        let t108 = 8.0 * p[22];
-        let t109 = t96 + t108;
-        let t110 = 4.0 * p[22];
-        let t111 = -t110;
-        let t112 = 2.0 * p[19] * t40;
-        let t113 = 4.0 * p[23] * t42;
-        let t114 = 8.0 * p[22] * t44;
-        let t115 = t112 + t99 + t113 + t114;
-        let t116 = -(2.0 * p[23] * p[31]);
-        let t117 = 4.0 * p[22] * t44;
-        let t118 = -t117;
-        let t119 = 8.0 * p[22] * t50;
-        let t120 = 8.0 * p[22] * t52;
-        let t121 = t119 + t120;
-        let t122 = 4.0 * p[22] * p[33];
-        let t123 = -t122;
-        let t124 = 4.0 * p[23] * t44;
-        let t125 = 4.0 * p[23] * t50;
-        let t126 = t90 + t124 + t125;
-        let t127 = 2.0 * p[23] * p[33];
-        let t128 = -t127;
-        let t129 = 2.0 * p[23] * t44;
-        let t130 = -t129;
-        let t131 = p[1] * p[36] * p[43] / 2.0 / p[35];
-        let t132 = p[2] * p[36] * p[43] / 2.0 / p[35];
-        let t133 = p[0] * p[36] * p[43] / 4.0 / p[35];
-        let t134 = p[3] * p[36] * p[43] / p[35];
-        let t135 = t131 + t132 + t133 + t106 + t134;
-        let t136 = -(2.0 * p[37]);
-        let t137 = 1.0 / f64::powi(p[44], 1);
-        let t138 = 1.0 / f64::powi(p[45], 1);
-        let t139 = 1.0 / f64::powi(p[46], 1);
-        let t140 = t137 + t138 + t139;
-        let t141 = 2.0 / t140;
-        let t142 = t141 + t110;
-        let t143 = 2.0 * t69 / t140;
-        let t144 = t143 + t117;
-        let t145 = 2.0 * p[35] * p[36] * p[40] / p[42];
-        let t146 = 2.0 * p[38];
-        let t147 = -p[3] * p[35] * p[36] * p[43] - p[1] * p[35] * p[36] * p[43] / 2.0
+        let t108 = 2.0 * p[19] * t36;
+        let t109 = 4.0 * p[23] * t38;
+        let t110 = 8.0 * p[22] * t40;
+        let t111 = t108 + t95 + t109 + t110;
+        let t112 = -(2.0 * p[23] * p[31]);
+        let t113 = 4.0 * p[22] * t40;
+        let t114 = -t113;
+        let t115 = 8.0 * p[22] * t46;
+        let t116 = 8.0 * p[22] * t48;
+        let t117 = t115 + t116;
+        let t118 = 4.0 * p[22] * p[33];
+        let t119 = -t118;
+        let t120 = 4.0 * p[23] * t40;
+        let t121 = 4.0 * p[23] * t46;
+        let t122 = t86 + t120 + t121;
+        let t123 = 2.0 * p[23] * p[33];
+        let t124 = -t123;
+        let t125 = 2.0 * p[23] * t40;
+        let t126 = -t125;
+        let t127 = p[1] * p[36] * p[43] / 2.0 / p[35];
+        let t128 = p[2] * p[36] * p[43] / 2.0 / p[35];
+        let t129 = p[0] * p[36] * p[43] / 4.0 / p[35];
+        let t130 = p[3] * p[36] * p[43] / p[35];
+        let t131 = t127 + t128 + t129 + t102 + t130;
+        let t132 = -(2.0 * p[37]);
+        let t133 = 1.0 / f64::powi(p[44], 1);
+        let t134 = 1.0 / f64::powi(p[45], 1);
+        let t135 = 1.0 / f64::powi(p[46], 1);
+        let t136 = t133 + t134 + t135;
+        let t137 = 2.0 / t136;
+        let t138 = t137 + t106;
+        let t139 = 2.0 * t65 / t136;
+        let t140 = t139 + t113;
+        let t141 = 2.0 * p[35] * p[36] * p[40] / p[42];
+        let t142 = 2.0 * p[38];
+        let t143 = -p[3] * p[35] * p[36] * p[43] - p[1] * p[35] * p[36] * p[43] / 2.0
             - p[2] * p[35] * p[36] * p[43] / 2.0 - p[0] * p[35] * p[36] * p[43] / 4.0
-            + t129 + t146;
-        let t148 = t131 + t132 + t133 + t134;
-        let t149 = 1.0 / f64::powi(t140, 1);
-        let t150 = p[35] / t140;
-        let t151 = -t150;
-        let t152 = 1.0 / f64::powi(t66, 1);
-        let t153 = p[35] / t66;
-        let t154 = -t153;
+            + t125 + t142;
+        let t144 = t127 + t128 + t129 + t130;
+        let t145 = 1.0 / f64::powi(t136, 1);
+        let t146 = p[35] / t136;
+        let t147 = -t146;
+        let t148 = 1.0 / f64::powi(t62, 1);
+        let t149 = p[35] / t62;
+        let t150 = -t149;
+        let t151 = p[1] * p[43];
+        let t152 = p[2] * p[43];
+        let t153 = p[3] * p[43];
+        let t154 = -p[32];
         let t155 = p[32] + p[33];
         let t156 = p[32] - p[33];
         let t157 = p[33] - p[32];
         let t158 = -p[32] - p[33];
-        out.static_load[1] = p[0] * p[43];
-        out.static_load[6] = t0;
-        out.static_load[9] = t0;
-        out.static_load[12] = t1;
-        out.static_load[17] = t1;
-        out.static_load[22] = t2;
-        out.static_load[26] = t2;
-        out.static_load[30] = t2;
-        out.static_load[34] = t2;
-        out.co[(0, 1)] = 1.0;
-        out.co[(1, 0)] = 1.0;
-        out.co[(2, 1)] = 1.0;
-        out.co[(2, 3)] = t3;
-        out.co[(3, 0)] = 1.0;
-        out.co[(3, 4)] = p[32];
-        out.co[(4, 1)] = 1.0;
-        out.co[(4, 3)] = p[32];
-        out.co[(5, 0)] = 1.0;
-        out.co[(5, 4)] = t3;
-        out.m[(0, 0)] = p[0];
-        out.m[(1, 1)] = p[0];
-        out.m[(2, 2)] = p[4];
-        out.m[(3, 3)] = p[5];
-        out.m[(4, 4)] = p[6];
-        out.m[(5, 5)] = p[1];
-        out.m[(6, 6)] = p[1];
-        out.m[(7, 7)] = p[7];
-        out.m[(8, 8)] = p[1];
-        out.m[(9, 9)] = p[1];
-        out.m[(10, 10)] = p[7];
-        out.m[(11, 11)] = p[2];
-        out.m[(12, 12)] = p[2];
-        out.m[(13, 13)] = p[8];
-        out.m[(14, 14)] = p[9];
-        out.m[(15, 15)] = p[10];
-        out.m[(16, 16)] = p[2];
-        out.m[(17, 17)] = p[2];
-        out.m[(18, 18)] = p[8];
-        out.m[(19, 19)] = p[9];
-        out.m[(20, 20)] = p[10];
-        out.m[(21, 21)] = p[3];
-        out.m[(22, 22)] = p[3];
-        out.m[(23, 23)] = p[11];
-        out.m[(24, 24)] = p[13];
-        out.m[(25, 25)] = p[3];
-        out.m[(26, 26)] = p[3];
-        out.m[(27, 27)] = p[11];
-        out.m[(28, 28)] = p[13];
-        out.m[(29, 29)] = p[3];
-        out.m[(30, 30)] = p[3];
-        out.m[(31, 31)] = p[11];
-        out.m[(32, 32)] = p[13];
-        out.m[(33, 33)] = p[3];
-        out.m[(34, 34)] = p[3];
-        out.m[(35, 35)] = p[11];
-        out.m[(36, 36)] = p[13];
-        out.c[(0, 0)] = 4.0 * p[17];
-        out.c[(0, 2)] = t4;
-        out.c[(0, 5)] = t6;
-        out.c[(0, 8)] = t6;
-        out.c[(1, 1)] = 4.0 * p[16];
-        out.c[(1, 6)] = t8;
-        out.c[(1, 9)] = t8;
-        out.c[(2, 0)] = t4;
-        out.c[(2, 2)] = 4.0 * p[16] * t9 + 4.0 * p[17] * t10;
-        out.c[(2, 5)] = t11;
-        out.c[(2, 7)] = t13;
-        out.c[(2, 8)] = t11;
-        out.c[(2, 10)] = t13;
-        out.c[(3, 3)] = 4.0 * p[16] * t14;
-        out.c[(3, 6)] = t15;
-        out.c[(3, 9)] = t16;
-        out.c[(4, 4)] = 4.0 * p[17] * t14;
-        out.c[(4, 5)] = t18;
-        out.c[(4, 8)] = t17;
-        out.c[(5, 0)] = t6;
-        out.c[(5, 2)] = t11;
-        out.c[(5, 4)] = t18;
-        out.c[(5, 5)] = t20;
-        out.c[(5, 11)] = t21;
-        out.c[(5, 13)] = t22;
-        out.c[(6, 1)] = t8;
-        out.c[(6, 3)] = t15;
-        out.c[(6, 6)] = t24;
-        out.c[(6, 12)] = t25;
-        out.c[(7, 2)] = t13;
-        out.c[(7, 7)] = t28;
-        out.c[(7, 13)] = t29;
-        out.c[(8, 0)] = t6;
-        out.c[(8, 2)] = t11;
-        out.c[(8, 4)] = t17;
-        out.c[(8, 8)] = t20;
-        out.c[(8, 16)] = t21;
-        out.c[(8, 18)] = t22;
-        out.c[(9, 1)] = t8;
-        out.c[(9, 3)] = t16;
-        out.c[(9, 9)] = t24;
-        out.c[(9, 17)] = t25;
-        out.c[(10, 2)] = t13;
-        out.c[(10, 10)] = t28;
-        out.c[(10, 18)] = t29;
-        out.c[(11, 5)] = t21;
-        out.c[(11, 11)] = t31;
-        out.c[(11, 13)] = t33;
-        out.c[(11, 21)] = t35;
-        out.c[(11, 25)] = t35;
-        out.c[(12, 6)] = t25;
-        out.c[(12, 12)] = t37;
-        out.c[(12, 22)] = t39;
-        out.c[(12, 26)] = t39;
-        out.c[(13, 5)] = t22;
-        out.c[(13, 7)] = t29;
-        out.c[(13, 11)] = t33;
-        out.c[(13, 13)] = t46;
-        out.c[(13, 21)] = t47;
-        out.c[(13, 23)] = t49;
-        out.c[(13, 25)] = t47;
-        out.c[(13, 27)] = t49;
-        out.c[(14, 14)] = t54;
-        out.c[(14, 22)] = t55;
-        out.c[(14, 26)] = t56;
-        out.c[(15, 15)] = t57;
-        out.c[(15, 21)] = t59;
-        out.c[(15, 25)] = t58;
-        out.c[(16, 8)] = t21;
-        out.c[(16, 16)] = t31;
-        out.c[(16, 18)] = t33;
-        out.c[(16, 29)] = t35;
-        out.c[(16, 33)] = t35;
-        out.c[(17, 9)] = t25;
-        out.c[(17, 17)] = t37;
-        out.c[(17, 30)] = t39;
-        out.c[(17, 34)] = t39;
-        out.c[(18, 8)] = t22;
-        out.c[(18, 10)] = t29;
-        out.c[(18, 16)] = t33;
-        out.c[(18, 18)] = t46;
-        out.c[(18, 29)] = t47;
-        out.c[(18, 31)] = t49;
-        out.c[(18, 33)] = t47;
-        out.c[(18, 35)] = t49;
-        out.c[(19, 19)] = t54;
-        out.c[(19, 30)] = t55;
-        out.c[(19, 34)] = t56;
-        out.c[(20, 20)] = t57;
-        out.c[(20, 29)] = t59;
-        out.c[(20, 33)] = t58;
-        out.c[(21, 11)] = t35;
-        out.c[(21, 13)] = t47;
-        out.c[(21, 15)] = t59;
-        out.c[(21, 21)] = t61;
-        out.c[(21, 24)] = t62;
-        out.c[(22, 12)] = t39;
-        out.c[(22, 14)] = t55;
-        out.c[(22, 22)] = t68;
-        out.c[(23, 13)] = t49;
-        out.c[(23, 23)] = t71;
-        out.c[(23, 24)] = t73;
-        out.c[(24, 21)] = t74;
-        out.c[(24, 23)] = t72;
-        out.c[(24, 24)] = t77;
-        out.c[(25, 11)] = t35;
-        out.c[(25, 13)] = t47;
-        out.c[(25, 15)] = t58;
-        out.c[(25, 25)] = t61;
-        out.c[(25, 28)] = t62;
-        out.c[(26, 12)] = t39;
-        out.c[(26, 14)] = t56;
-        out.c[(26, 26)] = t68;
-        out.c[(27, 13)] = t49;
-        out.c[(27, 27)] = t71;
-        out.c[(27, 28)] = t73;
-        out.c[(28, 25)] = t74;
-        out.c[(28, 27)] = t72;
-        out.c[(28, 28)] = t77;
-        out.c[(29, 16)] = t35;
-        out.c[(29, 18)] = t47;
-        out.c[(29, 20)] = t59;
-        out.c[(29, 29)] = t61;
-        out.c[(29, 32)] = t62;
-        out.c[(30, 17)] = t39;
-        out.c[(30, 19)] = t55;
-        out.c[(30, 30)] = t68;
-        out.c[(31, 18)] = t49;
-        out.c[(31, 31)] = t71;
-        out.c[(31, 32)] = t73;
-        out.c[(32, 29)] = t74;
-        out.c[(32, 31)] = t72;
-        out.c[(32, 32)] = t77;
-        out.c[(33, 16)] = t35;
-        out.c[(33, 18)] = t47;
-        out.c[(33, 20)] = t58;
-        out.c[(33, 33)] = t61;
-        out.c[(33, 36)] = t62;
-        out.c[(34, 17)] = t39;
-        out.c[(34, 19)] = t56;
-        out.c[(34, 34)] = t68;
-        out.c[(35, 18)] = t49;
-        out.c[(35, 35)] = t71;
-        out.c[(35, 36)] = t73;
-        out.c[(36, 33)] = t74;
-        out.c[(36, 35)] = t72;
-        out.c[(36, 36)] = t77;
-        out.k[(0, 0)] = 4.0 * p[15];
-        out.k[(0, 2)] = t78;
-        out.k[(0, 5)] = t80;
-        out.k[(0, 8)] = t80;
-        out.k[(1, 1)] = 4.0 * p[14];
-        out.k[(1, 6)] = t82;
-        out.k[(1, 9)] = t82;
-        out.k[(2, 0)] = t78;
-        out.k[(2, 2)] = 4.0 * p[14] * t9 + 4.0 * p[15] * t10;
-        out.k[(2, 5)] = t83;
-        out.k[(2, 7)] = t85;
-        out.k[(2, 8)] = t83;
-        out.k[(2, 10)] = t85;
-        out.k[(3, 3)] = 4.0 * p[14] * t14;
-        out.k[(3, 6)] = t86;
-        out.k[(3, 9)] = t87;
-        out.k[(4, 4)] = 4.0 * p[15] * t14 + 4.0 * p[19] * t26;
-        out.k[(4, 5)] = t89;
-        out.k[(4, 8)] = t88;
-        out.k[(4, 15)] = t91;
-        out.k[(4, 20)] = t91;
-        out.k[(5, 0)] = t80;
-        out.k[(5, 2)] = t83;
-        out.k[(5, 4)] = t89;
-        out.k[(5, 5)] = t93;
-        out.k[(5, 11)] = t94;
-        out.k[(5, 13)] = t95;
-        out.k[(6, 1)] = t82;
-        out.k[(6, 3)] = t86;
-        out.k[(6, 6)] = t97;
-        out.k[(6, 12)] = t98;
-        out.k[(7, 2)] = t85;
-        out.k[(7, 7)] = t100;
-        out.k[(7, 13)] = t101;
-        out.k[(8, 0)] = t80;
-        out.k[(8, 2)] = t83;
-        out.k[(8, 4)] = t88;
-        out.k[(8, 8)] = t93;
-        out.k[(8, 16)] = t94;
-        out.k[(8, 18)] = t95;
-        out.k[(9, 1)] = t82;
-        out.k[(9, 3)] = t87;
-        out.k[(9, 9)] = t97;
-        out.k[(9, 17)] = t98;
-        out.k[(10, 2)] = t85;
-        out.k[(10, 10)] = t100;
-        out.k[(10, 18)] = t101;
-        out.k[(11, 5)] = t94;
-        out.k[(11, 11)] = t103;
-        out.k[(11, 13)] = t105;
-        out.k[(11, 21)] = t107;
-        out.k[(11, 25)] = t107;
-        out.k[(12, 6)] = t98;
-        out.k[(12, 12)] = t109;
-        out.k[(12, 22)] = t111;
-        out.k[(12, 26)] = t111;
-        out.k[(13, 5)] = t95;
-        out.k[(13, 7)] = t101;
-        out.k[(13, 11)] = t105;
-        out.k[(13, 13)] = t115;
-        out.k[(13, 21)] = t116;
-        out.k[(13, 23)] = t118;
-        out.k[(13, 25)] = t116;
-        out.k[(13, 27)] = t118;
-        out.k[(14, 14)] = t121;
-        out.k[(14, 22)] = t122;
-        out.k[(14, 26)] = t123;
-        out.k[(15, 4)] = t91;
-        out.k[(15, 15)] = t126;
-        out.k[(15, 21)] = t128;
-        out.k[(15, 24)] = t130;
-        out.k[(15, 25)] = t127;
-        out.k[(15, 28)] = t130;
-        out.k[(16, 8)] = t94;
-        out.k[(16, 16)] = t103;
-        out.k[(16, 18)] = t105;
-        out.k[(16, 29)] = t107;
-        out.k[(16, 33)] = t107;
-        out.k[(17, 9)] = t98;
-        out.k[(17, 17)] = t109;
-        out.k[(17, 30)] = t111;
-        out.k[(17, 34)] = t111;
-        out.k[(18, 8)] = t95;
-        out.k[(18, 10)] = t101;
-        out.k[(18, 16)] = t105;
-        out.k[(18, 18)] = t115;
-        out.k[(18, 29)] = t116;
-        out.k[(18, 31)] = t118;
-        out.k[(18, 33)] = t116;
-        out.k[(18, 35)] = t118;
-        out.k[(19, 19)] = t121;
-        out.k[(19, 30)] = t122;
-        out.k[(19, 34)] = t123;
-        out.k[(20, 4)] = t91;
-        out.k[(20, 20)] = t126;
-        out.k[(20, 29)] = t128;
-        out.k[(20, 32)] = t130;
-        out.k[(20, 33)] = t127;
-        out.k[(20, 36)] = t130;
-        out.k[(21, 11)] = t107;
-        out.k[(21, 13)] = t116;
-        out.k[(21, 15)] = t128;
-        out.k[(21, 21)] = t135;
-        out.k[(21, 24)] = t136;
-        out.k[(22, 12)] = t111;
-        out.k[(22, 14)] = t122;
-        out.k[(22, 22)] = t142;
-        out.k[(23, 13)] = t118;
-        out.k[(23, 23)] = t144;
-        out.k[(24, 15)] = t130;
-        out.k[(24, 21)] = t145;
-        out.k[(24, 24)] = t147;
-        out.k[(25, 11)] = t107;
-        out.k[(25, 13)] = t116;
-        out.k[(25, 15)] = t127;
-        out.k[(25, 25)] = t135;
-        out.k[(25, 28)] = t136;
-        out.k[(26, 12)] = t111;
-        out.k[(26, 14)] = t123;
-        out.k[(26, 26)] = t142;
-        out.k[(27, 13)] = t118;
-        out.k[(27, 27)] = t144;
-        out.k[(28, 15)] = t130;
-        out.k[(28, 25)] = t145;
-        out.k[(28, 28)] = t147;
-        out.k[(29, 16)] = t107;
-        out.k[(29, 18)] = t116;
-        out.k[(29, 20)] = t128;
-        out.k[(29, 29)] = t135;
-        out.k[(29, 32)] = t136;
-        out.k[(30, 17)] = t111;
-        out.k[(30, 19)] = t122;
-        out.k[(30, 30)] = t142;
-        out.k[(31, 18)] = t118;
-        out.k[(31, 31)] = t144;
-        out.k[(32, 20)] = t130;
-        out.k[(32, 29)] = t145;
-        out.k[(32, 32)] = t147;
-        out.k[(33, 16)] = t107;
-        out.k[(33, 18)] = t116;
-        out.k[(33, 20)] = t127;
-        out.k[(33, 33)] = t135;
-        out.k[(33, 36)] = t136;
-        out.k[(34, 17)] = t111;
-        out.k[(34, 19)] = t123;
-        out.k[(34, 34)] = t142;
-        out.k[(35, 18)] = t118;
-        out.k[(35, 35)] = t144;
-        out.k[(36, 20)] = t130;
-        out.k[(36, 33)] = t145;
-        out.k[(36, 36)] = t147;
-        out.ku[(21, 8)] = t148;
-        out.ku[(22, 0)] = t149;
-        out.ku[(22, 1)] = t149;
-        out.ku[(23, 0)] = t150;
-        out.ku[(23, 1)] = t151;
-        out.ku[(24, 8)] = t145;
-        out.ku[(25, 9)] = t148;
-        out.ku[(26, 2)] = t149;
-        out.ku[(26, 3)] = t149;
-        out.ku[(27, 2)] = t150;
-        out.ku[(27, 3)] = t151;
-        out.ku[(28, 9)] = t145;
-        out.ku[(29, 10)] = t148;
-        out.ku[(30, 4)] = t149;
-        out.ku[(30, 5)] = t149;
-        out.ku[(31, 4)] = t150;
-        out.ku[(31, 5)] = t151;
-        out.ku[(32, 10)] = t145;
-        out.ku[(33, 11)] = t148;
-        out.ku[(34, 6)] = t149;
-        out.ku[(34, 7)] = t149;
-        out.ku[(35, 6)] = t150;
-        out.ku[(35, 7)] = t151;
-        out.ku[(36, 11)] = t145;
-        out.cu[(21, 8)] = t60;
-        out.cu[(22, 0)] = t152;
-        out.cu[(22, 1)] = t152;
-        out.cu[(23, 0)] = t153;
-        out.cu[(23, 1)] = t154;
-        out.cu[(24, 8)] = t74;
-        out.cu[(25, 9)] = t60;
-        out.cu[(26, 2)] = t152;
-        out.cu[(26, 3)] = t152;
-        out.cu[(27, 2)] = t153;
-        out.cu[(27, 3)] = t154;
-        out.cu[(28, 9)] = t74;
-        out.cu[(29, 10)] = t60;
-        out.cu[(30, 4)] = t152;
-        out.cu[(30, 5)] = t152;
-        out.cu[(31, 4)] = t153;
-        out.cu[(31, 5)] = t154;
-        out.cu[(32, 10)] = t74;
-        out.cu[(33, 11)] = t60;
-        out.cu[(34, 6)] = t152;
-        out.cu[(34, 7)] = t152;
-        out.cu[(35, 6)] = t153;
-        out.cu[(35, 7)] = t154;
-        out.cu[(36, 11)] = t74;
-        out.input_positions[0] = t155;
-        out.input_positions[1] = t155;
-        out.input_positions[2] = t156;
-        out.input_positions[3] = t156;
-        out.input_positions[4] = t157;
-        out.input_positions[5] = t157;
-        out.input_positions[6] = t158;
-        out.input_positions[7] = t158;
-        out.input_positions[8] = t155;
-        out.input_positions[9] = t156;
-        out.input_positions[10] = t157;
-        out.input_positions[11] = t158;
+        values[0] = p[0];
+        values[1] = p[0];
+        values[2] = p[4];
+        values[3] = p[5];
+        values[4] = p[6];
+        values[5] = p[1];
+        values[6] = p[1];
+        values[7] = p[7];
+        values[8] = p[1];
+        values[9] = p[1];
+        values[10] = p[7];
+        values[11] = p[2];
+        values[12] = p[2];
+        values[13] = p[8];
+        values[14] = p[9];
+        values[15] = p[10];
+        values[16] = p[2];
+        values[17] = p[2];
+        values[18] = p[8];
+        values[19] = p[9];
+        values[20] = p[10];
+        values[21] = p[3];
+        values[22] = p[3];
+        values[23] = p[11];
+        values[24] = p[13];
+        values[25] = p[3];
+        values[26] = p[3];
+        values[27] = p[11];
+        values[28] = p[13];
+        values[29] = p[3];
+        values[30] = p[3];
+        values[31] = p[11];
+        values[32] = p[13];
+        values[33] = p[3];
+        values[34] = p[3];
+        values[35] = p[11];
+        values[36] = p[13];
+        values[37] = 4.0 * p[17];
+        values[38] = t0;
+        values[39] = t2;
+        values[40] = t2;
+        values[41] = 4.0 * p[16];
+        values[42] = t4;
+        values[43] = t4;
+        values[44] = t0;
+        values[45] = 4.0 * p[16] * t5 + 4.0 * p[17] * t6;
+        values[46] = t7;
+        values[47] = t9;
+        values[48] = t7;
+        values[49] = t9;
+        values[50] = 4.0 * p[16] * t10;
+        values[51] = t11;
+        values[52] = t12;
+        values[53] = 4.0 * p[17] * t10;
+        values[54] = t14;
+        values[55] = t13;
+        values[56] = t2;
+        values[57] = t7;
+        values[58] = t14;
+        values[59] = t16;
+        values[60] = t17;
+        values[61] = t18;
+        values[62] = t4;
+        values[63] = t11;
+        values[64] = t20;
+        values[65] = t21;
+        values[66] = t9;
+        values[67] = t24;
+        values[68] = t25;
+        values[69] = t2;
+        values[70] = t7;
+        values[71] = t13;
+        values[72] = t16;
+        values[73] = t17;
+        values[74] = t18;
+        values[75] = t4;
+        values[76] = t12;
+        values[77] = t20;
+        values[78] = t21;
+        values[79] = t9;
+        values[80] = t24;
+        values[81] = t25;
+        values[82] = t17;
+        values[83] = t27;
+        values[84] = t29;
+        values[85] = t31;
+        values[86] = t31;
+        values[87] = t21;
+        values[88] = t33;
+        values[89] = t35;
+        values[90] = t35;
+        values[91] = t18;
+        values[92] = t25;
+        values[93] = t29;
+        values[94] = t42;
+        values[95] = t43;
+        values[96] = t45;
+        values[97] = t43;
+        values[98] = t45;
+        values[99] = t50;
+        values[100] = t51;
+        values[101] = t52;
+        values[102] = t53;
+        values[103] = t55;
+        values[104] = t54;
+        values[105] = t17;
+        values[106] = t27;
+        values[107] = t29;
+        values[108] = t31;
+        values[109] = t31;
+        values[110] = t21;
+        values[111] = t33;
+        values[112] = t35;
+        values[113] = t35;
+        values[114] = t18;
+        values[115] = t25;
+        values[116] = t29;
+        values[117] = t42;
+        values[118] = t43;
+        values[119] = t45;
+        values[120] = t43;
+        values[121] = t45;
+        values[122] = t50;
+        values[123] = t51;
+        values[124] = t52;
+        values[125] = t53;
+        values[126] = t55;
+        values[127] = t54;
+        values[128] = t31;
+        values[129] = t43;
+        values[130] = t55;
+        values[131] = t57;
+        values[132] = t58;
+        values[133] = t35;
+        values[134] = t51;
+        values[135] = t64;
+        values[136] = t45;
+        values[137] = t67;
+        values[138] = t69;
+        values[139] = t70;
+        values[140] = t68;
+        values[141] = t73;
+        values[142] = t31;
+        values[143] = t43;
+        values[144] = t54;
+        values[145] = t57;
+        values[146] = t58;
+        values[147] = t35;
+        values[148] = t52;
+        values[149] = t64;
+        values[150] = t45;
+        values[151] = t67;
+        values[152] = t69;
+        values[153] = t70;
+        values[154] = t68;
+        values[155] = t73;
+        values[156] = t31;
+        values[157] = t43;
+        values[158] = t55;
+        values[159] = t57;
+        values[160] = t58;
+        values[161] = t35;
+        values[162] = t51;
+        values[163] = t64;
+        values[164] = t45;
+        values[165] = t67;
+        values[166] = t69;
+        values[167] = t70;
+        values[168] = t68;
+        values[169] = t73;
+        values[170] = t31;
+        values[171] = t43;
+        values[172] = t54;
+        values[173] = t57;
+        values[174] = t58;
+        values[175] = t35;
+        values[176] = t52;
+        values[177] = t64;
+        values[178] = t45;
+        values[179] = t67;
+        values[180] = t69;
+        values[181] = t70;
+        values[182] = t68;
+        values[183] = t73;
+        values[184] = 4.0 * p[15];
+        values[185] = t74;
+        values[186] = t76;
+        values[187] = t76;
+        values[188] = 4.0 * p[14];
+        values[189] = t78;
+        values[190] = t78;
+        values[191] = t74;
+        values[192] = 4.0 * p[14] * t5 + 4.0 * p[15] * t6;
+        values[193] = t79;
+        values[194] = t81;
+        values[195] = t79;
+        values[196] = t81;
+        values[197] = 4.0 * p[14] * t10;
+        values[198] = t82;
+        values[199] = t83;
+        values[200] = 4.0 * p[15] * t10 + 4.0 * p[19] * t22;
+        values[201] = t85;
+        values[202] = t84;
+        values[203] = t87;
+        values[204] = t87;
+        values[205] = t76;
+        values[206] = t79;
+        values[207] = t85;
+        values[208] = t89;
+        values[209] = t90;
+        values[210] = t91;
+        values[211] = t78;
+        values[212] = t82;
+        values[213] = t93;
+        values[214] = t94;
+        values[215] = t81;
+        values[216] = t96;
+        values[217] = t97;
+        values[218] = t76;
+        values[219] = t79;
+        values[220] = t84;
+        values[221] = t89;
+        values[222] = t90;
+        values[223] = t91;
+        values[224] = t78;
+        values[225] = t83;
+        values[226] = t93;
+        values[227] = t94;
+        values[228] = t81;
+        values[229] = t96;
+        values[230] = t97;
+        values[231] = t90;
+        values[232] = t99;
+        values[233] = t101;
+        values[234] = t103;
+        values[235] = t103;
+        values[236] = t94;
+        values[237] = t105;
+        values[238] = t107;
+        values[239] = t107;
+        values[240] = t91;
+        values[241] = t97;
+        values[242] = t101;
+        values[243] = t111;
+        values[244] = t112;
+        values[245] = t114;
+        values[246] = t112;
+        values[247] = t114;
+        values[248] = t117;
+        values[249] = t118;
+        values[250] = t119;
+        values[251] = t87;
+        values[252] = t122;
+        values[253] = t124;
+        values[254] = t126;
+        values[255] = t123;
+        values[256] = t126;
+        values[257] = t90;
+        values[258] = t99;
+        values[259] = t101;
+        values[260] = t103;
+        values[261] = t103;
+        values[262] = t94;
+        values[263] = t105;
+        values[264] = t107;
+        values[265] = t107;
+        values[266] = t91;
+        values[267] = t97;
+        values[268] = t101;
+        values[269] = t111;
+        values[270] = t112;
+        values[271] = t114;
+        values[272] = t112;
+        values[273] = t114;
+        values[274] = t117;
+        values[275] = t118;
+        values[276] = t119;
+        values[277] = t87;
+        values[278] = t122;
+        values[279] = t124;
+        values[280] = t126;
+        values[281] = t123;
+        values[282] = t126;
+        values[283] = t103;
+        values[284] = t112;
+        values[285] = t124;
+        values[286] = t131;
+        values[287] = t132;
+        values[288] = t107;
+        values[289] = t118;
+        values[290] = t138;
+        values[291] = t114;
+        values[292] = t140;
+        values[293] = t126;
+        values[294] = t141;
+        values[295] = t143;
+        values[296] = t103;
+        values[297] = t112;
+        values[298] = t123;
+        values[299] = t131;
+        values[300] = t132;
+        values[301] = t107;
+        values[302] = t119;
+        values[303] = t138;
+        values[304] = t114;
+        values[305] = t140;
+        values[306] = t126;
+        values[307] = t141;
+        values[308] = t143;
+        values[309] = t103;
+        values[310] = t112;
+        values[311] = t124;
+        values[312] = t131;
+        values[313] = t132;
+        values[314] = t107;
+        values[315] = t118;
+        values[316] = t138;
+        values[317] = t114;
+        values[318] = t140;
+        values[319] = t126;
+        values[320] = t141;
+        values[321] = t143;
+        values[322] = t103;
+        values[323] = t112;
+        values[324] = t123;
+        values[325] = t131;
+        values[326] = t132;
+        values[327] = t107;
+        values[328] = t119;
+        values[329] = t138;
+        values[330] = t114;
+        values[331] = t140;
+        values[332] = t126;
+        values[333] = t141;
+        values[334] = t143;
+        values[335] = t144;
+        values[336] = t145;
+        values[337] = t145;
+        values[338] = t146;
+        values[339] = t147;
+        values[340] = t141;
+        values[341] = t144;
+        values[342] = t145;
+        values[343] = t145;
+        values[344] = t146;
+        values[345] = t147;
+        values[346] = t141;
+        values[347] = t144;
+        values[348] = t145;
+        values[349] = t145;
+        values[350] = t146;
+        values[351] = t147;
+        values[352] = t141;
+        values[353] = t144;
+        values[354] = t145;
+        values[355] = t145;
+        values[356] = t146;
+        values[357] = t147;
+        values[358] = t141;
+        values[359] = t56;
+        values[360] = t148;
+        values[361] = t148;
+        values[362] = t149;
+        values[363] = t150;
+        values[364] = t70;
+        values[365] = t56;
+        values[366] = t148;
+        values[367] = t148;
+        values[368] = t149;
+        values[369] = t150;
+        values[370] = t70;
+        values[371] = t56;
+        values[372] = t148;
+        values[373] = t148;
+        values[374] = t149;
+        values[375] = t150;
+        values[376] = t70;
+        values[377] = t56;
+        values[378] = t148;
+        values[379] = t148;
+        values[380] = t149;
+        values[381] = t150;
+        values[382] = t70;
+        values[383] = p[0] * p[43];
+        values[384] = t151;
+        values[385] = t151;
+        values[386] = t152;
+        values[387] = t152;
+        values[388] = t153;
+        values[389] = t153;
+        values[390] = t153;
+        values[391] = t153;
+        values[392] = 1.0;
+        values[393] = 1.0;
+        values[394] = 1.0;
+        values[395] = t154;
+        values[396] = 1.0;
+        values[397] = p[32];
+        values[398] = 1.0;
+        values[399] = p[32];
+        values[400] = 1.0;
+        values[401] = t154;
+        values[402] = t155;
+        values[403] = t155;
+        values[404] = t156;
+        values[405] = t156;
+        values[406] = t157;
+        values[407] = t157;
+        values[408] = t158;
+        values[409] = t158;
+        values[410] = t155;
+        values[411] = t156;
+        values[412] = t157;
+        values[413] = t158;
     }
 }
-pub use part_matrices::matrices;
+pub use part_assemble::assemble;

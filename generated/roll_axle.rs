@@ -1,21 +1,23 @@
 // @generated from models/roll_axle.lag by railride's codegen — do not edit
-use ::runtime::CoordinateInfo;
-use ::runtime::Definition;
-use ::runtime::Derivatives;
-use ::runtime::Direction;
-use ::runtime::InputInfo;
-use ::runtime::Interval;
-use ::runtime::Matrices;
-use ::runtime::MatrixKind;
-use ::runtime::ModelInfo;
-use ::runtime::Declarations;
-use ::runtime::Motion;
-use ::runtime::OutputInfo;
-use ::runtime::TrackInput;
-/// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
+use ::model_abi::CoordinateInfo;
+use ::model_abi::Declarations;
+use ::model_abi::Definition;
+use ::model_abi::DerivativeEntry;
+use ::model_abi::Dimension;
+use ::model_abi::Direction;
+use ::model_abi::Entry;
+use ::model_abi::InputInfo;
+use ::model_abi::Interval;
+use ::model_abi::MatrixKind;
+use ::model_abi::ModelInfo;
+use ::model_abi::Motion;
+use ::model_abi::OutputInfo;
+use ::model_abi::ParameterDerivatives;
+use ::model_abi::ParameterInfo;
+use ::model_abi::Target;
+use ::model_abi::TrackInput;
+/// The model as the runtime's `Model` uses it: metadata, entries and their derivatives.
 pub static DEFINITION: Definition = Definition {
-    matrices,
-    derivative_functions: &[None, None, Some(d_a), Some(d_k), Some(d_c), None],
     info: ModelInfo {
         name: "roll_axle",
         description: "Rigid axle on a spring and damper under each of two rails",
@@ -58,79 +60,148 @@ pub static DEFINITION: Definition = Definition {
                 direction: Direction::Vertical,
             },
         ],
-        symbolic_text: &[
-            "M 0 0 m",
-            "M 1 1 i_x",
-            "C 0 0 2*c",
-            "C 1 1 2*c*a^2",
-            "K 0 0 2*k",
-            "K 1 1 2*k*a^2",
-            "Ku 0 0 k",
-            "Ku 0 1 k",
-            "Ku 1 0 a*k",
-            "Ku 1 1 -a*k",
-            "Cu 0 0 c",
-            "Cu 0 1 c",
-            "Cu 1 0 a*c",
-            "Cu 1 1 -a*c",
-            "static_load 0 0 m*g",
-            "Co 0 0 1",
-            "Co 1 1 a",
-        ],
-        parameter_data: &[
-            (
-                "validation model",
-                (0, "m"),
-                (1500.0, "kg"),
-                Interval::POSITIVE,
-                ("1500 kg", "axle mass"),
-            ),
-            (
-                "validation model",
-                (1, "i_x"),
-                (800.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("800 kg*m^2", "axle roll inertia"),
-            ),
-            (
-                "validation model",
-                (2, "a"),
-                (0.75, "m"),
-                Interval::POSITIVE,
-                ("0.75 m", "half the distance between the wheels' contact points"),
-            ),
-            (
-                "validation model",
-                (3, "k"),
-                (2000000.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                ("2 MN/m", "stiffness under one wheel"),
-            ),
-            (
-                "validation model",
-                (4, "c"),
-                (20000.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                ("20 kN*s/m", "damping under one wheel"),
-            ),
-            (
-                "standard gravity",
-                (5, "g"),
-                (9.81, "m/s^2"),
-                Interval::NON_NEGATIVE,
-                ("9.81 m/s^2", "gravitational acceleration"),
-            ),
-        ],
+        parameters: &PARAMETERS,
     },
-    derivative_constants: &[
-        "M 0 0 1",
-        "M 1 1 1",
-        "Co 1 1 1",
-        "K 0 0 2; Ku 0 0 1; Ku 0 1 1",
-        "C 0 0 2; Cu 0 0 1; Cu 0 1 1",
-        "",
+    entries: &[
+        Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m"),
+        Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "i_x"),
+        Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "2*c"),
+        Entry::new(Target::Matrix(MatrixKind::C, 1, 1), "2*c*a^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "2*k"),
+        Entry::new(Target::Matrix(MatrixKind::K, 1, 1), "2*k*a^2"),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 0, 0), "k"),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 0, 1), "k"),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 1, 0), "a*k"),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 1, 1), "-a*k"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 0, 0), "c"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 0, 1), "c"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 1, 0), "a*c"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 1, 1), "-a*c"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 0, 0), "m*g"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 1, 1), "a"),
+    ],
+    assemble,
+    derivatives: &[
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 1, 1), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 1, 1), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 1, 1), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 1, 0), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 1, 1), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 1, 0), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 1, 1), 5),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Co, 1, 1), 1.0),
+            ],
+            compute: Some(d_a),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 1, 1), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 0, 0), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 0, 1), 1.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 1, 0), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 1, 1), 2),
+            ],
+            compute: Some(d_k),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 1, 1), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 0, 0), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 0, 1), 1.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 1, 0), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 1, 1), 2),
+            ],
+            compute: Some(d_c),
+        },
+        ParameterDerivatives::NONE,
     ],
 };
+/// The parameters in the model's order (the order of `p` in every function), as the model
+/// file declares them.
+pub const PARAMETERS: [ParameterInfo; 6] = [
+    ParameterInfo {
+        name: "m",
+        default: 1500.0,
+        unit: "kg",
+        dimension: Dimension::new(1, 0, 0),
+        written: "1500 kg",
+        written_unit: "kg",
+        range: Interval::POSITIVE,
+        description: "axle mass",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "i_x",
+        default: 800.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "800 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "axle roll inertia",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "a",
+        default: 0.75,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "0.75 m",
+        written_unit: "m",
+        range: Interval::POSITIVE,
+        description: "half the distance between the wheels' contact points",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "k",
+        default: 2000000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "2 MN/m",
+        written_unit: "MN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "stiffness under one wheel",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "c",
+        default: 20000.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "20 kN*s/m",
+        written_unit: "kN*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "damping under one wheel",
+        source: "validation model",
+    },
+    ParameterInfo {
+        name: "g",
+        default: 9.81,
+        unit: "m/s^2",
+        dimension: Dimension::new(0, 1, -2),
+        written: "9.81 m/s^2",
+        written_unit: "m/s^2",
+        range: Interval::NON_NEGATIVE,
+        description: "gravitational acceleration",
+        source: "standard gravity",
+    },
+];
 /// Parameter values in SI units, for tests and programs that set them by name.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
@@ -150,12 +221,12 @@ pub struct Params {
 impl Params {
     /// The values of the model file.
     pub const DEFAULTS: Params = Params {
-        m: 1500.0,
-        i_x: 800.0,
-        a: 0.75,
-        k: 2000000.0,
-        c: 20000.0,
-        g: 9.81,
+        m: PARAMETERS[0].default,
+        i_x: PARAMETERS[1].default,
+        a: PARAMETERS[2].default,
+        k: PARAMETERS[3].default,
+        c: PARAMETERS[4].default,
+        g: PARAMETERS[5].default,
     };
     /// The values in the model's order, as `runtime::Model::with_values` takes them.
     pub fn values(&self) -> Vec<f64> {
@@ -164,74 +235,58 @@ impl Params {
 }
 #[allow(non_snake_case)]
 mod part_d_a {
-    use super::*;
-    /// The entries of ∂/∂a that depend on the parameters, at `p`.
-    pub fn d_a(p: &[f64], d: &mut Derivatives) {
-        d.set(
-            &[
-                (MatrixKind::C, 1, 1, 4.0 * p[2] * p[4]),
-                (MatrixKind::K, 1, 1, 4.0 * p[2] * p[3]),
-                (MatrixKind::Ku, 1, 0, p[3]),
-                (MatrixKind::Ku, 1, 1, -p[3]),
-                (MatrixKind::Cu, 1, 0, p[4]),
-                (MatrixKind::Cu, 1, 1, -p[4]),
-            ],
-        );
+    /// The entries of ∂/∂a that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_a(p: &[f64], values: &mut [f64]) {
+        values[0] = 4.0 * p[2] * p[4];
+        values[1] = 4.0 * p[2] * p[3];
+        values[2] = p[3];
+        values[3] = -p[3];
+        values[4] = p[4];
+        values[5] = -p[4];
     }
 }
 pub use part_d_a::d_a;
 #[allow(non_snake_case)]
 mod part_d_k {
-    use super::*;
-    /// The entries of ∂/∂k that depend on the parameters, at `p`.
-    pub fn d_k(p: &[f64], d: &mut Derivatives) {
-        d.set(
-            &[
-                (MatrixKind::K, 1, 1, 2.0 * f64::powi(p[2], 2)),
-                (MatrixKind::Ku, 1, 0, p[2]),
-                (MatrixKind::Ku, 1, 1, -p[2]),
-            ],
-        );
+    /// The entries of ∂/∂k that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 * f64::powi(p[2], 2);
+        values[1] = p[2];
+        values[2] = -p[2];
     }
 }
 pub use part_d_k::d_k;
 #[allow(non_snake_case)]
 mod part_d_c {
-    use super::*;
-    /// The entries of ∂/∂c that depend on the parameters, at `p`.
-    pub fn d_c(p: &[f64], d: &mut Derivatives) {
-        d.set(
-            &[
-                (MatrixKind::C, 1, 1, 2.0 * f64::powi(p[2], 2)),
-                (MatrixKind::Cu, 1, 0, p[2]),
-                (MatrixKind::Cu, 1, 1, -p[2]),
-            ],
-        );
+    /// The entries of ∂/∂c that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_c(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 * f64::powi(p[2], 2);
+        values[1] = p[2];
+        values[2] = -p[2];
     }
 }
 pub use part_d_c::d_c;
-mod part_matrices {
-    use super::*;
-    /// Sets the non-zero entries of M, C, K (2 × 2), Ku, Cu (2 × 2), the static load, Co (2 × 2) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
-    pub fn matrices(p: &[f64], out: &mut Matrices) {
+mod part_assemble {
+    /// Sets the values of the non-zero entries of M, C, K (2 × 2), Ku, Cu (2 × 2), the static load, Co (2 × 2) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    pub fn assemble(p: &[f64], values: &mut [f64]) {
         let t0 = f64::powi(p[2], 2);
-        out.static_load[0] = p[0] * p[5];
-        out.co[(0, 0)] = 1.0;
-        out.co[(1, 1)] = p[2];
-        out.m[(0, 0)] = p[0];
-        out.m[(1, 1)] = p[1];
-        out.c[(0, 0)] = 2.0 * p[4];
-        out.c[(1, 1)] = 2.0 * p[4] * t0;
-        out.k[(0, 0)] = 2.0 * p[3];
-        out.k[(1, 1)] = 2.0 * p[3] * t0;
-        out.ku[(0, 0)] = p[3];
-        out.ku[(0, 1)] = p[3];
-        out.ku[(1, 0)] = p[2] * p[3];
-        out.ku[(1, 1)] = -(p[2] * p[3]);
-        out.cu[(0, 0)] = p[4];
-        out.cu[(0, 1)] = p[4];
-        out.cu[(1, 0)] = p[2] * p[4];
-        out.cu[(1, 1)] = -(p[2] * p[4]);
+        values[0] = p[0];
+        values[1] = p[1];
+        values[2] = 2.0 * p[4];
+        values[3] = 2.0 * p[4] * t0;
+        values[4] = 2.0 * p[3];
+        values[5] = 2.0 * p[3] * t0;
+        values[6] = p[3];
+        values[7] = p[3];
+        values[8] = p[2] * p[3];
+        values[9] = -(p[2] * p[3]);
+        values[10] = p[4];
+        values[11] = p[4];
+        values[12] = p[2] * p[4];
+        values[13] = -(p[2] * p[4]);
+        values[14] = p[0] * p[5];
+        values[15] = 1.0;
+        values[16] = p[2];
     }
 }
-pub use part_matrices::matrices;
+pub use part_assemble::assemble;

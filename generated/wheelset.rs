@@ -1,44 +1,23 @@
 // @generated from models/wheelset.lag by railride's codegen — do not edit
-use ::runtime::CoordinateInfo;
-use ::runtime::Definition;
-use ::runtime::Derivatives;
-use ::runtime::Direction;
-use ::runtime::InputInfo;
-use ::runtime::Interval;
-use ::runtime::Matrices;
-use ::runtime::MatrixKind;
-use ::runtime::ModelInfo;
-use ::runtime::Declarations;
-use ::runtime::Motion;
-use ::runtime::OutputInfo;
-use ::runtime::TrackInput;
-/// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
+use ::model_abi::CoordinateInfo;
+use ::model_abi::Declarations;
+use ::model_abi::Definition;
+use ::model_abi::DerivativeEntry;
+use ::model_abi::Dimension;
+use ::model_abi::Direction;
+use ::model_abi::Entry;
+use ::model_abi::InputInfo;
+use ::model_abi::Interval;
+use ::model_abi::MatrixKind;
+use ::model_abi::ModelInfo;
+use ::model_abi::Motion;
+use ::model_abi::OutputInfo;
+use ::model_abi::ParameterDerivatives;
+use ::model_abi::ParameterInfo;
+use ::model_abi::Target;
+use ::model_abi::TrackInput;
+/// The model as the runtime's `Model` uses it: metadata, entries and their derivatives.
 pub static DEFINITION: Definition = Definition {
-    matrices,
-    derivative_functions: &[
-        None,
-        None,
-        Some(d_i_wy),
-        None,
-        Some(d_k_z),
-        Some(d_c_z),
-        None,
-        None,
-        Some(d_k_x),
-        Some(d_t_w),
-        Some(d_a),
-        Some(d_r0),
-        Some(d_conicity),
-        Some(d_f11),
-        Some(d_f12),
-        Some(d_f22),
-        Some(d_f33),
-        Some(d_k_t),
-        Some(d_c_t),
-        Some(d_axle_load),
-        Some(d_speed),
-        None,
-    ],
     info: ModelInfo {
         name: "wheelset",
         description: "One wheel axle on primary springs to a fixed frame, with linear creep",
@@ -96,217 +75,457 @@ pub static DEFINITION: Definition = Definition {
                 direction: Direction::Vertical,
             },
         ],
-        symbolic_text: &[
-            "M 0 0 m_w",
-            "M 1 1 m_w",
-            "M 2 2 i_wx",
-            "M 3 3 i_wz",
-            "C 0 0 2*c_y + 2*f11/speed",
-            "C 0 3 2*f12/speed",
-            "C 1 1 2*c_t + 4*c_z",
-            "C 2 2 2*c_t*a^2 + 4*c_z*t_w^2",
-            "C 2 3 -i_wy*speed/r0",
-            "C 3 0 -2*f12/speed",
-            "C 3 2 i_wy*speed/r0",
-            "C 3 3 2*f22/speed + 2*f33*a^2/speed",
-            "K 0 0 2*k_y + conicity*axle_load/a",
-            "K 0 3 -2*f11",
-            "K 1 1 2*k_t + 4*k_z",
-            "K 2 2 2*k_t*a^2 + 4*k_z*t_w^2",
-            "K 3 0 2*a*conicity*f33/r0",
-            "K 3 3 -a*conicity*axle_load + 2*k_x*t_w^2 + 2*f12",
-            "Ku 0 1 conicity*axle_load/a",
-            "Ku 1 0 2*k_t",
-            "Ku 3 1 2*a*conicity*f33/r0",
-            "Cu 0 1 2*f11/speed",
-            "Cu 1 0 2*c_t",
-            "Cu 3 1 -2*f12/speed",
-            "static_load 1 0 m_w*g",
-            "Co 0 0 1",
-            "Co 1 1 1",
-        ],
-        parameter_data: &[
-            (
-                "Table 1",
-                (0, "m_w"),
-                (1600.0, "kg"),
-                Interval::POSITIVE,
-                ("1600 kg", "wheel axle mass"),
-            ),
-            (
-                "Table 1",
-                (1, "i_wx"),
-                (1271.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("1271 kg*m^2", "wheel axle roll inertia"),
-            ),
-            (
-                "Table 1",
-                (2, "i_wy"),
-                (117.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("117 kg*m^2", "wheel axle spin inertia"),
-            ),
-            (
-                "Table 1",
-                (3, "i_wz"),
-                (1271.0, "kg*m^2"),
-                Interval::POSITIVE,
-                ("1271 kg*m^2", "wheel axle yaw inertia"),
-            ),
-            (
-                "Table 1",
-                (4, "k_z"),
-                (264540.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                ("0.26454 MN/m", "primary vertical stiffness, each of four"),
-            ),
-            (
-                "Table 1",
-                (5, "c_z"),
-                (20600.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                ("0.0206 MN*s/m", "primary vertical damping, each of four"),
-            ),
-            (
-                "Table 1",
-                (6, "k_y"),
-                (11500000.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                ("11.5 MN/m", "primary lateral stiffness, each of two"),
-            ),
-            (
-                "Table 1",
-                (7, "c_y"),
-                (500000.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                ("0.5 MN*s/m", "primary lateral damping, each of two"),
-            ),
-            (
-                "assumed: coil springs shear alike in x and y",
-                (8, "k_x"),
-                (11500000.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                ("11.5 MN/m", "primary longitudinal stiffness, each of two"),
-            ),
-            (
-                "Table 1",
-                (9, "t_w"),
-                (1.079, "m"),
-                Interval::POSITIVE,
-                ("1.079 m", "lateral arm of the primary springs"),
-            ),
-            (
-                "Table 1",
-                (10, "a"),
-                (0.871, "m"),
-                Interval::POSITIVE,
-                ("0.871 m", "half contact-point spacing"),
-            ),
-            (
-                "assumed: new 915 mm wheel",
-                (11, "r0"),
-                (0.4575, "m"),
-                Interval::POSITIVE,
-                ("0.4575 m", "rolling radius"),
-            ),
-            (
-                "Table 1",
-                (12, "conicity"),
-                (0.15, ""),
-                Interval::NON_NEGATIVE,
-                ("0.15", "effective conicity"),
-            ),
-            (
-                "Table 1",
-                (13, "f11"),
-                (7584800.0, "N"),
-                Interval::NON_NEGATIVE,
-                ("7.5848e6 N", "lateral creep coefficient"),
-            ),
-            (
-                "Table 1",
-                (14, "f12"),
-                (15334.0, "N*m"),
-                Interval::NON_NEGATIVE,
-                ("1.5334e4 N*m", "lateral/spin creep coefficient"),
-            ),
-            (
-                "Table 1",
-                (15, "f22"),
-                (61.56, "N*m^2"),
-                Interval::NON_NEGATIVE,
-                ("61.56 N*m^2", "spin creep coefficient"),
-            ),
-            (
-                "Table 1",
-                (16, "f33"),
-                (8660500.0, "N"),
-                Interval::NON_NEGATIVE,
-                ("8.6605e6 N", "longitudinal creep coefficient"),
-            ),
-            (
-                "assumed: pad, ballast and subgrade in series",
-                (17, "k_t"),
-                (31200000.0, "N/m"),
-                Interval::NON_NEGATIVE,
-                ("31.2 MN/m", "track vertical stiffness under one wheel"),
-            ),
-            (
-                "assumed: pad, ballast and subgrade in series",
-                (18, "c_t"),
-                (14100.0, "N*s/m"),
-                Interval::NON_NEGATIVE,
-                ("14.1 kN*s/m", "track vertical damping under one wheel"),
-            ),
-            (
-                "assumed: a quarter of the Rajdhani coach",
-                (19, "axle_load"),
-                (113000.0, "N"),
-                Interval::NON_NEGATIVE,
-                ("113 kN", "vertical load on the axle"),
-            ),
-            (
-                "the paper's running speed",
-                (20, "speed"),
-                (36.111111111111114, "m/s"),
-                Interval::POSITIVE,
-                ("130 km/h", "running speed"),
-            ),
-            (
-                "standard gravity",
-                (21, "g"),
-                (9.81, "m/s^2"),
-                Interval::NON_NEGATIVE,
-                ("9.81 m/s^2", "gravitational acceleration"),
-            ),
-        ],
+        parameters: &PARAMETERS,
     },
-    derivative_constants: &[
-        "M 0 0 1; M 1 1 1",
-        "M 2 2 1",
-        "",
-        "M 3 3 1",
-        "K 1 1 4",
-        "C 1 1 4",
-        "K 0 0 2",
-        "C 0 0 2",
-        "",
-        "",
-        "",
-        "",
-        "",
-        "K 0 3 -2",
-        "K 3 3 2",
-        "",
-        "",
-        "K 1 1 2; Ku 1 0 2",
-        "C 1 1 2; Cu 1 0 2",
-        "",
-        "",
-        "",
+    entries: &[
+        Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m_w"),
+        Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "m_w"),
+        Entry::new(Target::Matrix(MatrixKind::M, 2, 2), "i_wx"),
+        Entry::new(Target::Matrix(MatrixKind::M, 3, 3), "i_wz"),
+        Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "2*c_y + 2*f11/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 0, 3), "2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 1, 1), "2*c_t + 4*c_z"),
+        Entry::new(Target::Matrix(MatrixKind::C, 2, 2), "2*c_t*a^2 + 4*c_z*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::C, 2, 3), "-i_wy*speed/r0"),
+        Entry::new(Target::Matrix(MatrixKind::C, 3, 0), "-2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::C, 3, 2), "i_wy*speed/r0"),
+        Entry::new(Target::Matrix(MatrixKind::C, 3, 3), "2*f22/speed + 2*f33*a^2/speed"),
+        Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "2*k_y + conicity*axle_load/a"),
+        Entry::new(Target::Matrix(MatrixKind::K, 0, 3), "-2*f11"),
+        Entry::new(Target::Matrix(MatrixKind::K, 1, 1), "2*k_t + 4*k_z"),
+        Entry::new(Target::Matrix(MatrixKind::K, 2, 2), "2*k_t*a^2 + 4*k_z*t_w^2"),
+        Entry::new(Target::Matrix(MatrixKind::K, 3, 0), "2*a*conicity*f33/r0"),
+        Entry::new(
+            Target::Matrix(MatrixKind::K, 3, 3),
+            "-a*conicity*axle_load + 2*k_x*t_w^2 + 2*f12",
+        ),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 0, 1), "conicity*axle_load/a"),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 1, 0), "2*k_t"),
+        Entry::new(Target::Matrix(MatrixKind::Ku, 3, 1), "2*a*conicity*f33/r0"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 0, 1), "2*f11/speed"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 1, 0), "2*c_t"),
+        Entry::new(Target::Matrix(MatrixKind::Cu, 3, 1), "-2*f12/speed"),
+        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 1, 0), "m_w*g"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
+        Entry::new(Target::Matrix(MatrixKind::Co, 1, 1), "1"),
+    ],
+    assemble,
+    derivatives: &[
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 1, 1), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 2, 2), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 3), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 2), 1),
+            ],
+            compute: Some(d_i_wy),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 3, 3), 1.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 0),
+            ],
+            compute: Some(d_k_z),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 4.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
+            ],
+            compute: Some(d_c_z),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 2.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 2.0),
+            ],
+            compute: None,
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 0),
+            ],
+            compute: Some(d_k_x),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 2),
+            ],
+            compute: Some(d_t_w),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 0), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 0, 1), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 3, 1), 4),
+            ],
+            compute: Some(d_a),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 3), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 2), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 0), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 3, 1), 2),
+            ],
+            compute: Some(d_r0),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 0), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 0, 1), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 3, 1), 1),
+            ],
+            compute: Some(d_conicity),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 0), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 3), -2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 0, 1), 0),
+            ],
+            compute: Some(d_f11),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 3), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 0), 1),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 3, 3), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 3, 1), 1),
+            ],
+            compute: Some(d_f12),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 0),
+            ],
+            compute: Some(d_f22),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 0), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 3, 1), 1),
+            ],
+            compute: Some(d_f33),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 1, 0), 2.0),
+            ],
+            compute: Some(d_k_t),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 2.0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
+                DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 1, 0), 2.0),
+            ],
+            compute: Some(d_c_t),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 0, 1), 0),
+            ],
+            compute: Some(d_axle_load),
+        },
+        ParameterDerivatives {
+            entries: &[
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 0), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 3), 1),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 3), 2),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 0), 3),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 2), 4),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 5),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 0, 1), 0),
+                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 3, 1), 3),
+            ],
+            compute: Some(d_speed),
+        },
+        ParameterDerivatives::NONE,
     ],
 };
+/// The parameters in the model's order (the order of `p` in every function), as the model
+/// file declares them.
+pub const PARAMETERS: [ParameterInfo; 22] = [
+    ParameterInfo {
+        name: "m_w",
+        default: 1600.0,
+        unit: "kg",
+        dimension: Dimension::new(1, 0, 0),
+        written: "1600 kg",
+        written_unit: "kg",
+        range: Interval::POSITIVE,
+        description: "wheel axle mass",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_wx",
+        default: 1271.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "1271 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "wheel axle roll inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_wy",
+        default: 117.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "117 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "wheel axle spin inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "i_wz",
+        default: 1271.0,
+        unit: "kg*m^2",
+        dimension: Dimension::new(1, 2, 0),
+        written: "1271 kg*m^2",
+        written_unit: "kg*m^2",
+        range: Interval::POSITIVE,
+        description: "wheel axle yaw inertia",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "k_z",
+        default: 264540.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "0.26454 MN/m",
+        written_unit: "MN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "primary vertical stiffness, each of four",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "c_z",
+        default: 20600.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "0.0206 MN*s/m",
+        written_unit: "MN*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "primary vertical damping, each of four",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "k_y",
+        default: 11500000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "11.5 MN/m",
+        written_unit: "MN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "primary lateral stiffness, each of two",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "c_y",
+        default: 500000.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "0.5 MN*s/m",
+        written_unit: "MN*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "primary lateral damping, each of two",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "k_x",
+        default: 11500000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "11.5 MN/m",
+        written_unit: "MN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "primary longitudinal stiffness, each of two",
+        source: "assumed: coil springs shear alike in x and y",
+    },
+    ParameterInfo {
+        name: "t_w",
+        default: 1.079,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "1.079 m",
+        written_unit: "m",
+        range: Interval::POSITIVE,
+        description: "lateral arm of the primary springs",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "a",
+        default: 0.871,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "0.871 m",
+        written_unit: "m",
+        range: Interval::POSITIVE,
+        description: "half contact-point spacing",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "r0",
+        default: 0.4575,
+        unit: "m",
+        dimension: Dimension::new(0, 1, 0),
+        written: "0.4575 m",
+        written_unit: "m",
+        range: Interval::POSITIVE,
+        description: "rolling radius",
+        source: "assumed: new 915 mm wheel",
+    },
+    ParameterInfo {
+        name: "conicity",
+        default: 0.15,
+        unit: "",
+        dimension: Dimension::new(0, 0, 0),
+        written: "0.15",
+        written_unit: "",
+        range: Interval::NON_NEGATIVE,
+        description: "effective conicity",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "f11",
+        default: 7584800.0,
+        unit: "N",
+        dimension: Dimension::new(1, 1, -2),
+        written: "7.5848e6 N",
+        written_unit: "N",
+        range: Interval::NON_NEGATIVE,
+        description: "lateral creep coefficient",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "f12",
+        default: 15334.0,
+        unit: "N*m",
+        dimension: Dimension::new(1, 2, -2),
+        written: "1.5334e4 N*m",
+        written_unit: "N*m",
+        range: Interval::NON_NEGATIVE,
+        description: "lateral/spin creep coefficient",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "f22",
+        default: 61.56,
+        unit: "N*m^2",
+        dimension: Dimension::new(1, 3, -2),
+        written: "61.56 N*m^2",
+        written_unit: "N*m^2",
+        range: Interval::NON_NEGATIVE,
+        description: "spin creep coefficient",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "f33",
+        default: 8660500.0,
+        unit: "N",
+        dimension: Dimension::new(1, 1, -2),
+        written: "8.6605e6 N",
+        written_unit: "N",
+        range: Interval::NON_NEGATIVE,
+        description: "longitudinal creep coefficient",
+        source: "Table 1",
+    },
+    ParameterInfo {
+        name: "k_t",
+        default: 31200000.0,
+        unit: "N/m",
+        dimension: Dimension::new(1, 0, -2),
+        written: "31.2 MN/m",
+        written_unit: "MN/m",
+        range: Interval::NON_NEGATIVE,
+        description: "track vertical stiffness under one wheel",
+        source: "assumed: pad, ballast and subgrade in series",
+    },
+    ParameterInfo {
+        name: "c_t",
+        default: 14100.0,
+        unit: "N*s/m",
+        dimension: Dimension::new(1, 0, -1),
+        written: "14.1 kN*s/m",
+        written_unit: "kN*s/m",
+        range: Interval::NON_NEGATIVE,
+        description: "track vertical damping under one wheel",
+        source: "assumed: pad, ballast and subgrade in series",
+    },
+    ParameterInfo {
+        name: "axle_load",
+        default: 113000.0,
+        unit: "N",
+        dimension: Dimension::new(1, 1, -2),
+        written: "113 kN",
+        written_unit: "kN",
+        range: Interval::NON_NEGATIVE,
+        description: "vertical load on the axle",
+        source: "assumed: a quarter of the Rajdhani coach",
+    },
+    ParameterInfo {
+        name: "speed",
+        default: 36.111111111111114,
+        unit: "m/s",
+        dimension: Dimension::new(0, 1, -1),
+        written: "130 km/h",
+        written_unit: "km/h",
+        range: Interval::POSITIVE,
+        description: "running speed",
+        source: "the paper's running speed",
+    },
+    ParameterInfo {
+        name: "g",
+        default: 9.81,
+        unit: "m/s^2",
+        dimension: Dimension::new(0, 1, -2),
+        written: "9.81 m/s^2",
+        written_unit: "m/s^2",
+        range: Interval::NON_NEGATIVE,
+        description: "gravitational acceleration",
+        source: "standard gravity",
+    },
+];
 /// Parameter values in SI units, for tests and programs that set them by name.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Params {
@@ -358,28 +577,28 @@ pub struct Params {
 impl Params {
     /// The values of the model file.
     pub const DEFAULTS: Params = Params {
-        m_w: 1600.0,
-        i_wx: 1271.0,
-        i_wy: 117.0,
-        i_wz: 1271.0,
-        k_z: 264540.0,
-        c_z: 20600.0,
-        k_y: 11500000.0,
-        c_y: 500000.0,
-        k_x: 11500000.0,
-        t_w: 1.079,
-        a: 0.871,
-        r0: 0.4575,
-        conicity: 0.15,
-        f11: 7584800.0,
-        f12: 15334.0,
-        f22: 61.56,
-        f33: 8660500.0,
-        k_t: 31200000.0,
-        c_t: 14100.0,
-        axle_load: 113000.0,
-        speed: 36.111111111111114,
-        g: 9.81,
+        m_w: PARAMETERS[0].default,
+        i_wx: PARAMETERS[1].default,
+        i_wy: PARAMETERS[2].default,
+        i_wz: PARAMETERS[3].default,
+        k_z: PARAMETERS[4].default,
+        c_z: PARAMETERS[5].default,
+        k_y: PARAMETERS[6].default,
+        c_y: PARAMETERS[7].default,
+        k_x: PARAMETERS[8].default,
+        t_w: PARAMETERS[9].default,
+        a: PARAMETERS[10].default,
+        r0: PARAMETERS[11].default,
+        conicity: PARAMETERS[12].default,
+        f11: PARAMETERS[13].default,
+        f12: PARAMETERS[14].default,
+        f22: PARAMETERS[15].default,
+        f33: PARAMETERS[16].default,
+        k_t: PARAMETERS[17].default,
+        c_t: PARAMETERS[18].default,
+        axle_load: PARAMETERS[19].default,
+        speed: PARAMETERS[20].default,
+        g: PARAMETERS[21].default,
     };
     /// The values in the model's order, as `runtime::Model::with_values` takes them.
     pub fn values(&self) -> Vec<f64> {
@@ -392,235 +611,156 @@ impl Params {
 }
 #[allow(non_snake_case)]
 mod part_d_i_wy {
-    use super::*;
-    /// The entries of ∂/∂i_wy that depend on the parameters, at `p`.
-    pub fn d_i_wy(p: &[f64], d: &mut Derivatives) {
-        d.set(
-            &[
-                (MatrixKind::C, 2, 3, -(p[20] / p[11])),
-                (MatrixKind::C, 3, 2, p[20] / p[11]),
-            ],
-        );
+    /// The entries of ∂/∂i_wy that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_i_wy(p: &[f64], values: &mut [f64]) {
+        values[0] = -(p[20] / p[11]);
+        values[1] = p[20] / p[11];
     }
 }
 pub use part_d_i_wy::d_i_wy;
 #[allow(non_snake_case)]
 mod part_d_k_z {
-    use super::*;
-    /// The entries of ∂/∂k_z that depend on the parameters, at `p`.
-    pub fn d_k_z(p: &[f64], d: &mut Derivatives) {
-        d.set(&[(MatrixKind::K, 2, 2, 4.0 * f64::powi(p[9], 2))]);
+    /// The entries of ∂/∂k_z that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k_z(p: &[f64], values: &mut [f64]) {
+        values[0] = 4.0 * f64::powi(p[9], 2);
     }
 }
 pub use part_d_k_z::d_k_z;
 #[allow(non_snake_case)]
 mod part_d_c_z {
-    use super::*;
-    /// The entries of ∂/∂c_z that depend on the parameters, at `p`.
-    pub fn d_c_z(p: &[f64], d: &mut Derivatives) {
-        d.set(&[(MatrixKind::C, 2, 2, 4.0 * f64::powi(p[9], 2))]);
+    /// The entries of ∂/∂c_z that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_c_z(p: &[f64], values: &mut [f64]) {
+        values[0] = 4.0 * f64::powi(p[9], 2);
     }
 }
 pub use part_d_c_z::d_c_z;
 #[allow(non_snake_case)]
 mod part_d_k_x {
-    use super::*;
-    /// The entries of ∂/∂k_x that depend on the parameters, at `p`.
-    pub fn d_k_x(p: &[f64], d: &mut Derivatives) {
-        d.set(&[(MatrixKind::K, 3, 3, 2.0 * f64::powi(p[9], 2))]);
+    /// The entries of ∂/∂k_x that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k_x(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 * f64::powi(p[9], 2);
     }
 }
 pub use part_d_k_x::d_k_x;
 #[allow(non_snake_case)]
 mod part_d_t_w {
-    use super::*;
-    /// The entries of ∂/∂t_w that depend on the parameters, at `p`.
-    pub fn d_t_w(p: &[f64], d: &mut Derivatives) {
-        d.set(
-            &[
-                (MatrixKind::C, 2, 2, 8.0 * p[5] * p[9]),
-                (MatrixKind::K, 2, 2, 8.0 * p[4] * p[9]),
-                (MatrixKind::K, 3, 3, 4.0 * p[8] * p[9]),
-            ],
-        );
+    /// The entries of ∂/∂t_w that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_t_w(p: &[f64], values: &mut [f64]) {
+        values[0] = 8.0 * p[5] * p[9];
+        values[1] = 8.0 * p[4] * p[9];
+        values[2] = 4.0 * p[8] * p[9];
     }
 }
 pub use part_d_t_w::d_t_w;
 #[allow(non_snake_case)]
 mod part_d_a {
-    use super::*;
-    /// The entries of ∂/∂a that depend on the parameters, at `p`.
-    pub fn d_a(p: &[f64], d: &mut Derivatives) {
-        let t0 = -(p[12] * p[19] / f64::powi(p[10], 2));
-        let t1 = 2.0 * p[12] * p[16] / p[11];
-        d.set(
-            &[
-                (MatrixKind::C, 2, 2, 4.0 * p[10] * p[18]),
-                (MatrixKind::C, 3, 3, 4.0 * p[10] * p[16] / p[20]),
-                (MatrixKind::K, 0, 0, t0),
-                (MatrixKind::K, 2, 2, 4.0 * p[10] * p[17]),
-                (MatrixKind::K, 3, 0, t1),
-                (MatrixKind::K, 3, 3, -(p[12] * p[19])),
-                (MatrixKind::Ku, 0, 1, t0),
-                (MatrixKind::Ku, 3, 1, t1),
-            ],
-        );
+    /// The entries of ∂/∂a that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_a(p: &[f64], values: &mut [f64]) {
+        values[0] = 4.0 * p[10] * p[18];
+        values[1] = 4.0 * p[10] * p[16] / p[20];
+        values[2] = -(p[12] * p[19] / f64::powi(p[10], 2));
+        values[3] = 4.0 * p[10] * p[17];
+        values[4] = 2.0 * p[12] * p[16] / p[11];
+        values[5] = -(p[12] * p[19]);
     }
 }
 pub use part_d_a::d_a;
 #[allow(non_snake_case)]
 mod part_d_r0 {
-    use super::*;
-    /// The entries of ∂/∂r0 that depend on the parameters, at `p`.
-    pub fn d_r0(p: &[f64], d: &mut Derivatives) {
-        let t0 = -(2.0 * p[10] * p[12] * p[16] / f64::powi(p[11], 2));
-        d.set(
-            &[
-                (MatrixKind::C, 2, 3, p[2] * p[20] / f64::powi(p[11], 2)),
-                (MatrixKind::C, 3, 2, -(p[2] * p[20] / f64::powi(p[11], 2))),
-                (MatrixKind::K, 3, 0, t0),
-                (MatrixKind::Ku, 3, 1, t0),
-            ],
-        );
+    /// The entries of ∂/∂r0 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_r0(p: &[f64], values: &mut [f64]) {
+        values[0] = p[2] * p[20] / f64::powi(p[11], 2);
+        values[1] = -(p[2] * p[20] / f64::powi(p[11], 2));
+        values[2] = -(2.0 * p[10] * p[12] * p[16] / f64::powi(p[11], 2));
     }
 }
 pub use part_d_r0::d_r0;
 #[allow(non_snake_case)]
 mod part_d_conicity {
-    use super::*;
-    /// The entries of ∂/∂conicity that depend on the parameters, at `p`.
-    pub fn d_conicity(p: &[f64], d: &mut Derivatives) {
-        let t0 = p[19] / p[10];
-        let t1 = 2.0 * p[10] * p[16] / p[11];
-        d.set(
-            &[
-                (MatrixKind::K, 0, 0, t0),
-                (MatrixKind::K, 3, 0, t1),
-                (MatrixKind::K, 3, 3, -(p[10] * p[19])),
-                (MatrixKind::Ku, 0, 1, t0),
-                (MatrixKind::Ku, 3, 1, t1),
-            ],
-        );
+    /// The entries of ∂/∂conicity that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_conicity(p: &[f64], values: &mut [f64]) {
+        values[0] = p[19] / p[10];
+        values[1] = 2.0 * p[10] * p[16] / p[11];
+        values[2] = -(p[10] * p[19]);
     }
 }
 pub use part_d_conicity::d_conicity;
 #[allow(non_snake_case)]
 mod part_d_f11 {
-    use super::*;
-    /// The entries of ∂/∂f11 that depend on the parameters, at `p`.
-    pub fn d_f11(p: &[f64], d: &mut Derivatives) {
-        let t0 = 2.0 / p[20];
-        d.set(&[(MatrixKind::C, 0, 0, t0), (MatrixKind::Cu, 0, 1, t0)]);
+    /// The entries of ∂/∂f11 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_f11(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 / p[20];
     }
 }
 pub use part_d_f11::d_f11;
 #[allow(non_snake_case)]
 mod part_d_f12 {
-    use super::*;
-    /// The entries of ∂/∂f12 that depend on the parameters, at `p`.
-    pub fn d_f12(p: &[f64], d: &mut Derivatives) {
-        let t0 = -(2.0 / p[20]);
-        d.set(
-            &[
-                (MatrixKind::C, 0, 3, 2.0 / p[20]),
-                (MatrixKind::C, 3, 0, t0),
-                (MatrixKind::Cu, 3, 1, t0),
-            ],
-        );
+    /// The entries of ∂/∂f12 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_f12(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 / p[20];
+        values[1] = -(2.0 / p[20]);
     }
 }
 pub use part_d_f12::d_f12;
 #[allow(non_snake_case)]
 mod part_d_f22 {
-    use super::*;
-    /// The entries of ∂/∂f22 that depend on the parameters, at `p`.
-    pub fn d_f22(p: &[f64], d: &mut Derivatives) {
-        d.set(&[(MatrixKind::C, 3, 3, 2.0 / p[20])]);
+    /// The entries of ∂/∂f22 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_f22(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 / p[20];
     }
 }
 pub use part_d_f22::d_f22;
 #[allow(non_snake_case)]
 mod part_d_f33 {
-    use super::*;
-    /// The entries of ∂/∂f33 that depend on the parameters, at `p`.
-    pub fn d_f33(p: &[f64], d: &mut Derivatives) {
-        let t0 = 2.0 * p[10] * p[12] / p[11];
-        d.set(
-            &[
-                (MatrixKind::C, 3, 3, 2.0 * f64::powi(p[10], 2) / p[20]),
-                (MatrixKind::K, 3, 0, t0),
-                (MatrixKind::Ku, 3, 1, t0),
-            ],
-        );
+    /// The entries of ∂/∂f33 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_f33(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 * f64::powi(p[10], 2) / p[20];
+        values[1] = 2.0 * p[10] * p[12] / p[11];
     }
 }
 pub use part_d_f33::d_f33;
 #[allow(non_snake_case)]
 mod part_d_k_t {
-    use super::*;
-    /// The entries of ∂/∂k_t that depend on the parameters, at `p`.
-    pub fn d_k_t(p: &[f64], d: &mut Derivatives) {
-        d.set(&[(MatrixKind::K, 2, 2, 2.0 * f64::powi(p[10], 2))]);
+    /// The entries of ∂/∂k_t that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_k_t(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 * f64::powi(p[10], 2);
     }
 }
 pub use part_d_k_t::d_k_t;
 #[allow(non_snake_case)]
 mod part_d_c_t {
-    use super::*;
-    /// The entries of ∂/∂c_t that depend on the parameters, at `p`.
-    pub fn d_c_t(p: &[f64], d: &mut Derivatives) {
-        d.set(&[(MatrixKind::C, 2, 2, 2.0 * f64::powi(p[10], 2))]);
+    /// The entries of ∂/∂c_t that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_c_t(p: &[f64], values: &mut [f64]) {
+        values[0] = 2.0 * f64::powi(p[10], 2);
     }
 }
 pub use part_d_c_t::d_c_t;
 #[allow(non_snake_case)]
 mod part_d_axle_load {
-    use super::*;
-    /// The entries of ∂/∂axle_load that depend on the parameters, at `p`.
-    pub fn d_axle_load(p: &[f64], d: &mut Derivatives) {
-        let t0 = p[12] / p[10];
-        d.set(
-            &[
-                (MatrixKind::K, 0, 0, t0),
-                (MatrixKind::K, 3, 3, -(p[10] * p[12])),
-                (MatrixKind::Ku, 0, 1, t0),
-            ],
-        );
+    /// The entries of ∂/∂axle_load that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_axle_load(p: &[f64], values: &mut [f64]) {
+        values[0] = p[12] / p[10];
+        values[1] = -(p[10] * p[12]);
     }
 }
 pub use part_d_axle_load::d_axle_load;
 #[allow(non_snake_case)]
 mod part_d_speed {
-    use super::*;
-    /// The entries of ∂/∂speed that depend on the parameters, at `p`.
-    pub fn d_speed(p: &[f64], d: &mut Derivatives) {
-        let t0 = -(2.0 * p[13] / f64::powi(p[20], 2));
-        let t1 = 2.0 * p[14] / f64::powi(p[20], 2);
-        d.set(
-            &[
-                (MatrixKind::C, 0, 0, t0),
-                (MatrixKind::C, 0, 3, -t1),
-                (MatrixKind::C, 2, 3, -(p[2] / p[11])),
-                (MatrixKind::C, 3, 0, t1),
-                (MatrixKind::C, 3, 2, p[2] / p[11]),
-                (
-                    MatrixKind::C,
-                    3,
-                    3,
-                    -2.0 * p[15] / f64::powi(p[20], 2)
-                        - 2.0 * p[16] * f64::powi(p[10], 2) / f64::powi(p[20], 2),
-                ),
-                (MatrixKind::Cu, 0, 1, t0),
-                (MatrixKind::Cu, 3, 1, t1),
-            ],
-        );
+    /// The entries of ∂/∂speed that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
+    pub fn d_speed(p: &[f64], values: &mut [f64]) {
+        values[0] = -(2.0 * p[13] / f64::powi(p[20], 2));
+        values[1] = -(2.0 * p[14] / f64::powi(p[20], 2));
+        values[2] = -(p[2] / p[11]);
+        values[3] = 2.0 * p[14] / f64::powi(p[20], 2);
+        values[4] = p[2] / p[11];
+        values[5] = -2.0 * p[15] / f64::powi(p[20], 2)
+            - 2.0 * p[16] * f64::powi(p[10], 2) / f64::powi(p[20], 2);
     }
 }
 pub use part_d_speed::d_speed;
-mod part_matrices {
-    use super::*;
-    /// Sets the non-zero entries of M, C, K (4 × 4), Ku, Cu (4 × 2), the static load, Co (2 × 4) and the input positions in zeroed `out`, at the parameter values `p` (SI, in the order of `Params`).
-    pub fn matrices(p: &[f64], out: &mut Matrices) {
+mod part_assemble {
+    /// Sets the values of the non-zero entries of M, C, K (4 × 4), Ku, Cu (4 × 2), the static load, Co (2 × 4) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    pub fn assemble(p: &[f64], values: &mut [f64]) {
         let t0 = 2.0 * p[13] / p[20];
         let t1 = 2.0 * p[18];
         let t2 = f64::powi(p[10], 2);
@@ -629,33 +769,33 @@ mod part_matrices {
         let t5 = p[12] * p[19] / p[10];
         let t6 = 2.0 * p[17];
         let t7 = 2.0 * p[10] * p[12] * p[16] / p[11];
-        out.static_load[1] = p[0] * p[21];
-        out.co[(0, 0)] = 1.0;
-        out.co[(1, 1)] = 1.0;
-        out.m[(0, 0)] = p[0];
-        out.m[(1, 1)] = p[0];
-        out.m[(2, 2)] = p[1];
-        out.m[(3, 3)] = p[3];
-        out.c[(0, 0)] = 2.0 * p[7] + t0;
-        out.c[(0, 3)] = 2.0 * p[14] / p[20];
-        out.c[(1, 1)] = t1 + 4.0 * p[5];
-        out.c[(2, 2)] = 2.0 * p[18] * t2 + 4.0 * p[5] * t3;
-        out.c[(2, 3)] = -(p[2] * p[20] / p[11]);
-        out.c[(3, 0)] = t4;
-        out.c[(3, 2)] = p[2] * p[20] / p[11];
-        out.c[(3, 3)] = 2.0 * p[15] / p[20] + 2.0 * p[16] * t2 / p[20];
-        out.k[(0, 0)] = 2.0 * p[6] + t5;
-        out.k[(0, 3)] = -(2.0 * p[13]);
-        out.k[(1, 1)] = t6 + 4.0 * p[4];
-        out.k[(2, 2)] = 2.0 * p[17] * t2 + 4.0 * p[4] * t3;
-        out.k[(3, 0)] = t7;
-        out.k[(3, 3)] = -p[10] * p[12] * p[19] + 2.0 * p[8] * t3 + 2.0 * p[14];
-        out.ku[(0, 1)] = t5;
-        out.ku[(1, 0)] = t6;
-        out.ku[(3, 1)] = t7;
-        out.cu[(0, 1)] = t0;
-        out.cu[(1, 0)] = t1;
-        out.cu[(3, 1)] = t4;
+        values[0] = p[0];
+        values[1] = p[0];
+        values[2] = p[1];
+        values[3] = p[3];
+        values[4] = 2.0 * p[7] + t0;
+        values[5] = 2.0 * p[14] / p[20];
+        values[6] = t1 + 4.0 * p[5];
+        values[7] = 2.0 * p[18] * t2 + 4.0 * p[5] * t3;
+        values[8] = -(p[2] * p[20] / p[11]);
+        values[9] = t4;
+        values[10] = p[2] * p[20] / p[11];
+        values[11] = 2.0 * p[15] / p[20] + 2.0 * p[16] * t2 / p[20];
+        values[12] = 2.0 * p[6] + t5;
+        values[13] = -(2.0 * p[13]);
+        values[14] = t6 + 4.0 * p[4];
+        values[15] = 2.0 * p[17] * t2 + 4.0 * p[4] * t3;
+        values[16] = t7;
+        values[17] = -p[10] * p[12] * p[19] + 2.0 * p[8] * t3 + 2.0 * p[14];
+        values[18] = t5;
+        values[19] = t6;
+        values[20] = t7;
+        values[21] = t0;
+        values[22] = t1;
+        values[23] = t4;
+        values[24] = p[0] * p[21];
+        values[25] = 1.0;
+        values[26] = 1.0;
     }
 }
-pub use part_matrices::matrices;
+pub use part_assemble::assemble;

@@ -29,9 +29,6 @@ use serde::Serialize;
 /// km/h per m/s.
 pub const KMH: f64 = 3.6;
 
-/// The running speed of a model without a running-speed parameter, km/h.
-pub const DEFAULT_SPEED_KMH: f64 = 130.0;
-
 /// Why a command failed.
 pub enum Failure {
     /// The command line asks for something that does not exist or is out of range.
@@ -428,7 +425,7 @@ pub fn load_model(args: &ModelArgs) -> Result<Model, Failure> {
         let parameter = model
             .info()
             .parameter_index(&s.name)
-            .map(|i| model.info().parameter(i));
+            .map(|i| model.info().parameters[i]);
         if let (Some(p), Some(written)) = (parameter, s.dimension) {
             let expected = model_dsl::unit_dimension(p.unit).map_err(|e| {
                 Failure::Run(anyhow::anyhow!(
@@ -466,17 +463,12 @@ pub fn load_model(args: &ModelArgs) -> Result<Model, Failure> {
 /// Sets the running speed from `--speed` (km/h) and returns the speed of the analysis, m/s: the
 /// model's running speed, or 130 km/h for a model without one.
 pub fn apply_speed(model: &mut Model, speed: &SpeedArgs) -> Result<f64, Failure> {
-    match (speed.speed, model.speed()) {
-        (Some(kmh), Some(_)) => {
-            model
-                .set_speed(kmh / KMH)
-                .map_err(|e| Failure::Usage(format!("--speed: {e}")))?;
-            Ok(kmh / KMH)
-        }
-        (Some(kmh), None) => Ok(kmh / KMH),
-        (None, Some(v)) => Ok(v),
-        (None, None) => Ok(DEFAULT_SPEED_KMH / KMH),
+    if let Some(kmh) = speed.speed {
+        model
+            .set_speed(kmh / KMH)
+            .map_err(|e| Failure::Usage(format!("--speed: {e}")))?;
     }
+    Ok(model.speed())
 }
 
 #[cfg(test)]

@@ -150,7 +150,7 @@ fn the_coach_on_two_rails_is_the_papers_without_cross_level_and_rolls_with_it() 
     // Each wheel on its own rail: the rail inputs of an axle are half of the old one each, and
     // roll the axle by ±a.
     let (paper_info, paper) = one_input_per_axle(&coach);
-    let speed = coach.speed().unwrap();
+    let speed = coach.speed();
     let frequencies = log_spaced(0.5, 100.0, 1000).unwrap();
     let profile = [Component::Vertical, Component::Alignment];
     for coherence in AxleCoherence::ALL {
@@ -248,7 +248,7 @@ fn the_coach_on_two_rails_is_the_papers_without_cross_level_and_rolls_with_it() 
 fn in_phase_bogies_show_the_car_body_bounce() {
     let coach = Model::new(&rajdhani37::DEFINITION);
     let (info, matrices) = (coach.info(), coach.matrices());
-    let speed = coach.speed().unwrap();
+    let speed = coach.speed();
     let bounce = modes(&matrices)
         .unwrap()
         .into_iter()
@@ -285,7 +285,7 @@ fn in_phase_bogies_show_the_car_body_bounce() {
 fn independent_axles_are_the_sum_of_the_single_axles() {
     let coach = Model::new(&rajdhani37::DEFINITION);
     let (info, matrices) = (coach.info(), coach.matrices());
-    let speed = coach.speed().unwrap();
+    let speed = coach.speed();
     let frequencies = log_spaced(0.5, 100.0, 600).unwrap();
     let track = track(None, AxleCoherence::Independent);
     let independent = psd(info, &matrices, speed, &track, &frequencies);

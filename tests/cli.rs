@@ -174,7 +174,6 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
         vec!["matrices", "--model", "quarter_car", "--set", "k_s=fast"],
         vec!["matrices", "--model", "quarter_car", "--format", "xml"],
         vec!["modes", "--speed", "-5"],
-        vec!["modes", "--model", "quarter_car", "--speed", "100"],
         vec!["modes", "--speeds", "100:50:10"],
         vec!["modes", "--speeds", "a:b"],
         vec!["frobnicate"],

@@ -4,8 +4,8 @@
 //! matrices and their parameter derivatives must agree entry by entry.
 
 use railride::models;
-use railride::runtime::Model;
 use railride::runtime::nalgebra::DMatrix;
+use railride::runtime::{Matrices, Model};
 
 /// A scale factor in [0.5, 1.5) for parameter `index` at test point `point`, from the fractional
 /// parts of multiples of the golden ratio: spread out, and the same on every run.
@@ -58,7 +58,8 @@ fn generated_matrices_equal_the_numeric_linearisation() {
         for point in 0..3 {
             // The defaults first, then each parameter scaled by a random factor in [0.5, 1.5].
             let values: Vec<f64> = info
-                .parameters()
+                .parameters
+                .iter()
                 .enumerate()
                 .map(|(i, p)| {
                     if point == 0 {
@@ -110,7 +111,7 @@ fn generated_derivatives_equal_central_differences_of_the_numeric_linearisation(
         let source = std::fs::read_to_string(&path).unwrap();
         let parsed = model_dsl::parse_model(&path, &source).unwrap();
         let model = Model::new(definition);
-        for (index, p) in info.parameters().enumerate() {
+        for (index, p) in info.parameters.iter().enumerate() {
             let h = 1e-5 * p.default.abs().max(1e-3);
             let mut up = model.values().to_vec();
             let mut down = up.clone();
@@ -120,7 +121,12 @@ fn generated_derivatives_equal_central_differences_of_the_numeric_linearisation(
                 model_dsl::numeric::linearise(&parsed, &up),
                 model_dsl::numeric::linearise(&parsed, &down),
             );
-            let d = model.derivatives(index);
+            let zeros = Matrices::zeros(
+                info.coordinates.len(),
+                info.inputs.len(),
+                info.outputs.len(),
+            );
+            let d = model.derivatives(index).dense(zeros);
             let what = format!("{} ∂/∂{}", info.name, p.name);
             // The difference loses about ε·|X|/h to rounding in X itself.
             let check =

@@ -34,7 +34,7 @@ fn n_mv(y: &[f64], z: &[f64], rate: f64) -> f64 {
 #[test]
 fn a_phone_record_gives_the_n_mv_of_the_uniform_one() {
     let model = Model::new(&rajdhani37::DEFINITION);
-    let speed = model.speed().unwrap();
+    let speed = model.speed();
     // The car body at 1 kHz, so that the phone's samples between are interpolated closely.
     let fine = 1000.0;
     let settings = RunSettings {

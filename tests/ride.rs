@@ -20,7 +20,7 @@ use railride::runtime::{Component, Model};
 fn modal_sweep_equals_the_direct_solve_on_the_coach() {
     let model = Model::new(&rajdhani37::DEFINITION);
     let (info, matrices) = (model.info(), model.matrices());
-    let speed = model.speed().unwrap();
+    let speed = model.speed();
     let temporal = TrackSpectrum::Fra(FraClass::new(4).unwrap())
         .at_speed(speed)
         .unwrap();

@@ -20,7 +20,7 @@ fn spec(model: &Model, parameters: &[&str], steps: Vec<f64>) -> StudySpec {
         parameters: parameters.iter().map(|p| index(p)).collect(),
         steps,
         outputs: vec![0, 1],
-        speed: model.speed().unwrap(),
+        speed: model.speed(),
         track: Track::default(),
         frequencies: log_spaced(1.1, 15.0, 600).unwrap(),
         if_unstable: IfUnstable::Fail,
@@ -52,7 +52,7 @@ fn check_elasticities(model: &Model, names: &[&str], track: Track) {
     };
     let study = one_at_a_time(model, &spec).unwrap();
     for s in &study.studies {
-        let name = model.info().parameter(s.parameter).name;
+        let name = model.info().parameters[s.parameter].name;
         for o in 0..2 {
             let (down, base, up) = (
                 &s.steps[0].figures,

@@ -120,7 +120,7 @@ fn check_rajdhani37(track: &Track, seeds: u64, tolerance: f64) {
     use railride::models::rajdhani37;
     use railride::runtime::simulate::{RunSettings, simulated_ride};
     let model = Model::new(&rajdhani37::DEFINITION);
-    let speed = model.speed().unwrap();
+    let speed = model.speed();
     let track = *track;
     let outputs = model.info().outputs.len();
     let mut mean = vec![0.0; outputs];

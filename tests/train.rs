@@ -128,8 +128,7 @@ fn a_square_table_on_four_identical_legs() {
         coordinates: &[],
         inputs: &LEGS,
         outputs: &[],
-        symbolic_text: &[],
-        parameter_data: &[],
+        parameters: &[],
     };
     let table = square_table();
     check_symmetric("square table", &info, &table, 10.0);
@@ -146,12 +145,7 @@ fn a_square_table_on_four_identical_legs() {
 #[test]
 fn rajdhani37_with_its_two_identical_bogies() {
     let coach = Model::new(&rajdhani37::DEFINITION);
-    check_symmetric(
-        "rajdhani37",
-        coach.info(),
-        &coach.matrices(),
-        coach.speed().unwrap(),
-    );
+    check_symmetric("rajdhani37", coach.info(), &coach.matrices(), coach.speed());
 }
 
 /// The car body's coordinates in rajdhani37.
@@ -180,7 +174,7 @@ fn a_rake_of_four_coaches() {
         4,
         train::COUPLER,
     );
-    check_symmetric("four coaches", &info, &matrices, coach.speed().unwrap());
+    check_symmetric("four coaches", &info, &matrices, coach.speed());
 }
 
 /// Compares two matrices entry by entry, to 1e-12 of the larger's largest entry.
@@ -240,7 +234,7 @@ fn one_coach_of_train3_is_rajdhani37() {
         names(info.outputs.iter().map(|c| c.name).collect())
     );
     // rajdhani37's parameters take train3's values, which must be its defaults.
-    for p in info.parameters() {
+    for p in info.parameters.iter() {
         let q = parsed.params.iter().find(|q| q.name == p.name).unwrap();
         assert_eq!(q.value, p.default, "{}", p.name);
     }
@@ -269,7 +263,11 @@ fn train3_is_three_coaches_and_the_hand_derived_couplers() {
         assert_eq!(c.name, expected);
     }
     let value = |name: &str| {
-        let k = rake_info.parameters().position(|p| p.name == name).unwrap();
+        let k = rake_info
+            .parameters
+            .iter()
+            .position(|p| p.name == name)
+            .unwrap();
         rake.values()[k]
     };
     let coupler = Coupler {

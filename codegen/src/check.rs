@@ -24,7 +24,7 @@ pub fn check(model: &Model, linear: &Linear) -> Vec<Diagnostic> {
         None => d.with_note(None, "the model has no `kinetic` energy"),
     };
     for kind in MatrixKind::ALL {
-        for (&(i, j), t) in linear.entries(kind) {
+        for (&(i, j), t) in linear.matrix(kind) {
             let value = t.eval(&params);
             if !value.is_finite() {
                 let (rows, cols) = kind.axes();
@@ -54,7 +54,7 @@ pub fn check(model: &Model, linear: &Linear) -> Vec<Diagnostic> {
     if !problems.is_empty() {
         return problems;
     }
-    let mass = linear.entries(MatrixKind::M);
+    let mass = linear.matrix(MatrixKind::M);
     let mut has_inertia = vec![false; n];
     for &(i, _) in mass.keys() {
         has_inertia[i] = true;

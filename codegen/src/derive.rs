@@ -37,9 +37,37 @@ pub struct Linear {
 
 impl Linear {
     /// The non-zero entries of one kind of matrix.
-    pub fn entries(&self, kind: MatrixKind) -> &Entries {
+    pub fn matrix(&self, kind: MatrixKind) -> &Entries {
         static EMPTY: Entries = Entries::new();
         self.matrices.get(&kind).unwrap_or(&EMPTY)
+    }
+
+    /// Every non-zero entry, of the matrices in the order of [`MatrixKind::ALL`] and then of
+    /// the input positions: (kind, or `None` for an input position; (row, column), or
+    /// (input, 0); the entry).
+    pub fn entries_at(&self) -> impl Iterator<Item = (Option<MatrixKind>, (usize, usize), &Term)> {
+        let matrices = MatrixKind::ALL.into_iter().flat_map(|kind| {
+            self.matrix(kind)
+                .iter()
+                .map(move |(&at, t)| (Some(kind), at, t))
+        });
+        let positions = self
+            .input_positions
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| !matches!(t, Term::Num(r) if r.value() == 0.0))
+            .map(|(k, t)| (None, (k, 0), t));
+        matrices.chain(positions)
+    }
+
+    /// Every non-zero entry's kind (`None` for an input position) and value.
+    pub fn entries(&self) -> impl Iterator<Item = (Option<MatrixKind>, &Term)> {
+        self.entries_at().map(|(kind, _, t)| (kind, t))
+    }
+
+    /// Whether no entry is non-zero.
+    pub fn is_empty(&self) -> bool {
+        self.entries().next().is_none()
     }
 }
 
@@ -55,6 +83,21 @@ pub struct Derivatives {
 impl Derivatives {
     pub fn is_empty(&self) -> bool {
         self.matrices.values().all(BTreeMap::is_empty) && self.input_positions.is_empty()
+    }
+
+    /// Every non-zero entry, as [`Linear::entries_at`] lists them.
+    pub fn entries_at(&self) -> impl Iterator<Item = (Option<MatrixKind>, (usize, usize), &Term)> {
+        let matrices = self
+            .matrices
+            .iter()
+            .flat_map(|(&kind, e)| e.iter().map(move |(&at, t)| (Some(kind), at, t)));
+        let positions = self.input_positions.iter().map(|(&at, t)| (None, at, t));
+        matrices.chain(positions)
+    }
+
+    /// Every non-zero entry's kind (`None` for an input position) and value.
+    pub fn entries(&self) -> impl Iterator<Item = (Option<MatrixKind>, &Term)> {
+        self.entries_at().map(|(kind, _, t)| (kind, t))
     }
 }
 

@@ -1,9 +1,11 @@
-//! Emission of a model's generated Rust module. The module is data and two functions: one static
-//! `DEFINITION` (the metadata the runtime's generic model reads), a typed `Params` struct for
-//! tests, `matrices`, which sets only the non-zero entries of every matrix, and `derivatives`,
-//! one match arm per parameter. Subexpressions used more than once in a function are hoisted
-//! into `let` bindings. Tokens are built with `quote!`, checked by parsing them as a `syn::File`,
-//! and printed by prettyplease.
+//! Emission of a model's generated Rust module. The module is typed data and functions over the
+//! interface crate `model_abi`: the parameters (`PARAMETERS`, each default written once), the
+//! static `DEFINITION` (metadata, every non-zero matrix entry with its symbolic text, and each
+//! parameter's derivative entries, constant or computed), `assemble`, which computes the values
+//! of the entries, one function per parameter for the derivative entries that depend on the
+//! parameters, and a typed `Params` struct for tests. Subexpressions used more than once in a
+//! function are hoisted into `let` bindings. Tokens are built with `quote!`, checked by parsing
+//! them as a `syn::File`, and printed by prettyplease.
 
 use std::collections::{HashMap, HashSet};
 
@@ -11,7 +13,7 @@ use model_dsl::{Interval, MatrixKind, Model};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::derive::{Entries, Linear};
+use crate::derive::Linear;
 use crate::term::{Func, Number, Term};
 
 /// The first line of every generated file.
@@ -21,19 +23,21 @@ pub fn header(source_path: &str) -> String {
 
 /// The module text for one model; `source_path` is how the header names the model file.
 pub fn model_module(model: &Model, linear: &Linear, source_path: &str) -> Result<String, String> {
+    let parameters = parameters(model);
     let params = params_struct(model);
-    let matrices = matrices_fn(model, linear)?;
-    let (derivatives, functions, constants) = derivative_parts(model, linear)?;
+    let (entries, assemble) = assemble_fn(model, linear)?;
+    let (derivatives, functions) = derivative_parts(model, linear)?;
     let imports = imports(model, linear);
-    let definition = definition(model, linear, functions, constants);
+    let definition = definition(model, entries, derivatives);
     // One `use` per name: each line then reads as an import, not as code.
     let tokens = quote! {
-        #(use ::runtime::#imports;)*
+        #(use ::model_abi::#imports;)*
 
         #definition
+        #parameters
         #params
-        #derivatives
-        #matrices
+        #functions
+        #assemble
     };
     pretty(tokens, source_path)
 }
@@ -57,7 +61,7 @@ pub fn index(models: &[(String, String)]) -> Result<String, String> {
         #(#modules)*
 
         /// Every compiled model, sorted by name.
-        pub static ALL: [&::runtime::Definition; #count] = [#(#definitions),*];
+        pub static ALL: [&::model_abi::Definition; #count] = [#(#definitions),*];
     };
     pretty(tokens, "models/*.lag")
 }
@@ -72,31 +76,46 @@ fn pretty(tokens: TokenStream, source_path: &str) -> Result<String, String> {
     ))
 }
 
-/// The runtime's names that the module uses (importing one it does not use would warn).
+/// The interface's names that the module uses (importing one it does not use would warn).
 fn imports(model: &Model, linear: &Linear) -> Vec<Ident> {
-    // Derivatives and MatrixKind appear in the functions of derivatives that are not constant.
-    let varying = linear.derivatives.iter().any(|d| {
-        d.matrices
-            .values()
-            .flat_map(|e| e.values())
-            .any(|t| !matches!(t, Term::Num(_)))
-    });
+    let computed = linear
+        .derivatives
+        .iter()
+        .any(|d| d.entries().any(|(_, t)| !is_number(t)));
+    let constant = linear
+        .derivatives
+        .iter()
+        .any(|d| d.entries().any(|(_, t)| is_number(t)));
+    let matrix = linear.entries().any(|(target, _)| target.is_some())
+        || linear
+            .derivatives
+            .iter()
+            .any(|d| d.entries().any(|(target, _)| target.is_some()));
+    let position = linear.entries().any(|(target, _)| target.is_none())
+        || linear
+            .derivatives
+            .iter()
+            .any(|d| d.entries().any(|(target, _)| target.is_none()));
     [
         ("CoordinateInfo", !model.coords.is_empty()),
+        ("Declarations", true),
         ("Definition", true),
-        ("Derivatives", varying),
+        ("DerivativeEntry", constant || computed),
+        ("Dimension", !model.params.is_empty()),
         ("Direction", !model.outputs.is_empty()),
+        ("Entry", !linear.is_empty()),
         ("GroupInfo", !model.groups.is_empty()),
         ("InputInfo", !model.inputs.is_empty()),
         ("Interval", !model.params.is_empty()),
-        ("Matrices", true),
-        ("MatrixKind", varying),
+        ("MatrixKind", matrix),
         ("ModelInfo", true),
-        ("Declarations", true),
         ("Motion", !model.coords.is_empty()),
         ("OutputInfo", !model.outputs.is_empty()),
+        ("ParameterDerivatives", !model.params.is_empty()),
+        ("ParameterInfo", !model.params.is_empty()),
         ("PlaceInfo", !model.places.is_empty()),
         ("ReportInfo", !model.reports.is_empty()),
+        ("Target", matrix || position),
         ("TrackInput", !model.inputs.is_empty()),
     ]
     .into_iter()
@@ -105,39 +124,24 @@ fn imports(model: &Model, linear: &Linear) -> Vec<Ident> {
     .collect()
 }
 
-/// `pub static DEFINITION`: the model's metadata and its two functions.
-fn definition(
-    model: &Model,
-    linear: &Linear,
-    functions: TokenStream,
-    constants: TokenStream,
-) -> TokenStream {
+/// `pub static DEFINITION`: the model's metadata, its entries and their derivatives.
+fn definition(model: &Model, entries: TokenStream, derivatives: TokenStream) -> TokenStream {
     let (name, description) = (&model.name, &model.description);
     let coordinates = model.coords.iter().map(|c| {
         let (name, description) = (&c.name, &c.description);
         let body = &model.bodies[c.body].description;
-        let motion = variant(&format!("{:?}", c.motion));
+        let motion = variant(c.motion.variant());
         quote! { CoordinateInfo { name: #name, description: #description, body: #body, motion: Motion::#motion } }
     });
     let inputs = model.inputs.iter().map(|i| {
         let (name, description) = (&i.name, &i.description);
-        let kind = variant(&format!("{:?}", i.kind));
+        let kind = variant(i.kind.variant());
         quote! { InputInfo { name: #name, description: #description, kind: TrackInput::#kind } }
     });
     let outputs = model.outputs.iter().map(|o| {
         let (name, description) = (&o.name, &o.description);
-        let direction = variant(&format!("{:?}", o.direction));
+        let direction = variant(o.direction.variant());
         quote! { OutputInfo { name: #name, description: #description, direction: Direction::#direction } }
-    });
-    // One compact tuple per parameter, (source, (index, name), (default, unit), range,
-    // (written, description)): the index shows which `p[i]` the functions read.
-    let parameters = model.params.iter().enumerate().map(|(i, p)| {
-        let (name, unit, written, description) = (&p.name, &p.unit, &p.written, &p.description);
-        let source = p.source.clone().unwrap_or_default();
-        let default = float(p.value);
-        let range = interval(&p.range);
-        let i = Literal::usize_unsuffixed(i);
-        quote! { (#source, (#i, #name), (#default, #unit), #range, (#written, #description)) }
     });
     let mut declared = Vec::new();
     if let Some(i) = model.running_speed {
@@ -160,14 +164,6 @@ fn definition(
         let frequencies = r.frequencies.iter().map(|&f| float(f));
         quote! { ReportInfo { output: #output, frequencies: &[#(#frequencies),*], description: #description } }
     });
-    // Each entry as `MATRIX ROW COL EXPRESSION`, the text `ModelInfo::symbolic` reads.
-    let names: Vec<String> = model.params.iter().map(|p| p.name.clone()).collect();
-    let symbolic = MatrixKind::ALL.into_iter().flat_map(|kind| {
-        let names = &names;
-        linear.entries(kind).iter().map(move |(&(row, col), t)| {
-            format!("{} {row} {col} {}", kind.symbol(), t.display(names))
-        })
-    });
     if !model.groups.is_empty() {
         declared.push(quote! { groups: &[#(#groups),*], });
     }
@@ -184,10 +180,8 @@ fn definition(
         _ => quote! { Declarations { #(#declared)* ..Declarations::NONE } },
     };
     quote! {
-        /// The model as the runtime's `Model` uses it: metadata, matrices and their derivatives.
+        /// The model as the runtime's `Model` uses it: metadata, entries and their derivatives.
         pub static DEFINITION: Definition = Definition {
-            matrices,
-            derivative_functions: #functions,
             info: ModelInfo {
                 name: #name,
                 description: #description,
@@ -195,16 +189,60 @@ fn definition(
                 coordinates: &[#(#coordinates),*],
                 inputs: &[#(#inputs),*],
                 outputs: &[#(#outputs),*],
-                symbolic_text: &[#(#symbolic),*],
-                parameter_data: &[#(#parameters),*],
+                parameters: &PARAMETERS,
             },
-            derivative_constants: #constants,
+            entries: #entries,
+            assemble,
+            derivatives: #derivatives,
         };
     }
 }
 
+/// `PARAMETERS`: every parameter as the model file declares it, its default in SI written here
+/// once (`Params::DEFAULTS` reads it from here).
+fn parameters(model: &Model) -> TokenStream {
+    let count = Literal::usize_unsuffixed(model.params.len());
+    let parameters = model.params.iter().map(|p| {
+        let (name, unit, written, description) = (&p.name, &p.unit, &p.written, &p.description);
+        let written_unit = &p.written_unit;
+        let source = p.source.clone().unwrap_or_default();
+        let default = float(p.value);
+        let range = interval(&p.range);
+        let d = p.dimension;
+        let (mass, length, time) = (
+            Literal::i32_unsuffixed(d.mass),
+            Literal::i32_unsuffixed(d.length),
+            Literal::i32_unsuffixed(d.time),
+        );
+        quote! {
+            ParameterInfo {
+                name: #name,
+                default: #default,
+                unit: #unit,
+                dimension: Dimension::new(#mass, #length, #time),
+                written: #written,
+                written_unit: #written_unit,
+                range: #range,
+                description: #description,
+                source: #source,
+            }
+        }
+    });
+    let ty = if model.params.is_empty() {
+        quote! { [::model_abi::ParameterInfo; 0] }
+    } else {
+        quote! { [ParameterInfo; #count] }
+    };
+    quote! {
+        /// The parameters in the model's order (the order of `p` in every function), as the model
+        /// file declares them.
+        pub const PARAMETERS: #ty = [#(#parameters),*];
+    }
+}
+
 /// The typed parameter struct: a documented field per parameter in SI units, `DEFAULTS` = the
-/// model file's values, and the list of values the runtime's `Model` takes.
+/// model file's values (read from `PARAMETERS`), and the list of values the runtime's `Model`
+/// takes.
 fn params_struct(model: &Model) -> TokenStream {
     let fields = model.params.iter().map(|p| {
         let ident = ident(&p.name);
@@ -216,10 +254,10 @@ fn params_struct(model: &Model) -> TokenStream {
         doc.push(')');
         quote! { #[doc = #doc] pub #ident: f64 }
     });
-    let defaults = model.params.iter().map(|p| {
+    let defaults = model.params.iter().enumerate().map(|(i, p)| {
         let ident = ident(&p.name);
-        let value = float(p.value);
-        quote! { #ident: #value }
+        let i = Literal::usize_unsuffixed(i);
+        quote! { #ident: PARAMETERS[#i].default }
     });
     let getters = model.params.iter().map(|p| {
         let ident = ident(&p.name);
@@ -251,123 +289,116 @@ fn params_struct(model: &Model) -> TokenStream {
     }
 }
 
-/// `matrices(p)`: every non-zero entry of every matrix and the input positions.
-fn matrices_fn(model: &Model, linear: &Linear) -> Result<TokenStream, String> {
-    // The static load and the output rows first, then the matrices of the motion.
-    let mut order = MatrixKind::ALL.to_vec();
-    order.sort_by_key(|&kind| !matches!(kind, MatrixKind::StaticLoad | MatrixKind::Co));
-    let kinds: Vec<(MatrixKind, &Entries)> = order
-        .into_iter()
-        .map(|kind| (kind, linear.entries(kind)))
-        .collect();
-    let terms: Vec<&Term> = kinds
-        .iter()
-        .flat_map(|(_, e)| e.values())
-        .chain(&linear.input_positions)
-        .collect();
-    let mut emitter = Emitter::new(&terms);
-    let mut assignments = Vec::new();
-    for (kind, entries) in kinds {
-        for (&(i, j), t) in entries {
-            let value = emitter.expr(t, Prec::Sum, false);
-            assignments.push(assignment(quote! { out }, kind, (i, j), value));
+/// The tokens of where an entry goes: `Target::Matrix(MatrixKind::K, 0, 1)` or
+/// `Target::InputPosition(2)` (`kind` is `None` for an input position).
+fn target(kind: Option<MatrixKind>, (i, j): (usize, usize)) -> TokenStream {
+    let (i, j) = (Literal::usize_unsuffixed(i), Literal::usize_unsuffixed(j));
+    match kind {
+        Some(kind) => {
+            let kind = variant(kind.variant());
+            quote! { Target::Matrix(MatrixKind::#kind, #i, #j) }
         }
+        None => quote! { Target::InputPosition(#i) },
     }
-    // `Matrices::zeros` starts every position at 0.
-    for (k, t) in linear.input_positions.iter().enumerate() {
-        if matches!(t, Term::Num(r) if r.value() == 0.0) {
-            continue;
-        }
+}
+
+/// The table of every non-zero entry with its symbolic text, and `assemble(p, values)`, which
+/// sets their values in the same order.
+fn assemble_fn(model: &Model, linear: &Linear) -> Result<(TokenStream, TokenStream), String> {
+    let names: Vec<String> = model.params.iter().map(|p| p.name.clone()).collect();
+    let terms: Vec<&Term> = linear.entries().map(|(_, t)| t).collect();
+    let mut emitter = Emitter::new(&terms);
+    let mut table = Vec::new();
+    let mut assignments = Vec::new();
+    for (k, (kind, at, t)) in linear.entries_at().enumerate() {
         let value = emitter.expr(t, Prec::Sum, false);
         let k = Literal::usize_unsuffixed(k);
-        assignments.push(quote! { out.input_positions[#k] = #value; });
+        assignments.push(quote! { values[#k] = #value; });
+        let target = target(kind, at);
+        let symbolic = t.display(&names);
+        table.push(quote! { Entry::new(#target, #symbolic) });
     }
     let lets = emitter.finish()?;
     let p = emitter.param_ident();
+    let values = if assignments.is_empty() {
+        format_ident!("_values")
+    } else {
+        format_ident!("values")
+    };
     let doc = format!(
-        " Sets the non-zero entries of M, C, K ({n} × {n}), Ku, Cu ({n} × {r}), the static load, Co \
-         ({o} × {n}) and the input positions in zeroed `out`, at the parameter values `p` (SI, in \
-         the order of `Params`).",
+        " Sets the values of the non-zero entries of M, C, K ({n} × {n}), Ku, Cu ({n} × {r}), the \
+         static load, Co ({o} × {n}) and the input positions, in the order of \
+         `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).",
         n = model.coords.len(),
         r = model.inputs.len(),
         o = model.outputs.len()
     );
     // In a module of its own, like each derivative function (see `derivative_parts`).
-    Ok(quote! {
-        mod part_matrices {
-            use super::*;
+    let assemble = quote! {
+        mod part_assemble {
             #[doc = #doc]
-            pub fn matrices(#p: &[f64], out: &mut Matrices) {
+            pub fn assemble(#p: &[f64], #values: &mut [f64]) {
                 #(#lets)*
                 #(#assignments)*
             }
         }
-        pub use part_matrices::matrices;
-    })
+        pub use part_assemble::assemble;
+    };
+    Ok((quote! { &[#(#table),*] }, assemble))
 }
 
-/// The derivatives with respect to each parameter, in two parts: its constant entries as text
-/// (`KIND ROW COL VALUE`, `;`-separated, `x` for an input position; the pattern in which the
-/// parameter enters, most derivatives being ±1 or ±2), and a function for its entries that
-/// depend on the parameters. Returns the functions, the table of them (`&[]` when there are
-/// none) and the table of constant texts.
-fn derivative_parts(
-    model: &Model,
-    linear: &Linear,
-) -> Result<(TokenStream, TokenStream, TokenStream), String> {
+/// The derivatives with respect to each parameter: a table of its non-zero entries, each a
+/// constant (most derivatives are ±1 or ±2 times a pattern) or a slot of the values that the
+/// parameter's function computes (one function per parameter with such entries). Returns the
+/// table of every parameter's derivatives and the functions.
+fn derivative_parts(model: &Model, linear: &Linear) -> Result<(TokenStream, TokenStream), String> {
     let mut functions = Vec::new();
     let mut table = Vec::new();
-    let mut constants = Vec::new();
     for (index, d) in linear.derivatives.iter().enumerate() {
-        let mut text = Vec::new();
-        let mut varying: Vec<(Option<MatrixKind>, (usize, usize), &Term)> = Vec::new();
-        let entries = d
-            .matrices
-            .iter()
-            .flat_map(|(&kind, e)| e.iter().map(move |(&at, t)| (Some(kind), at, t)))
-            .chain(d.input_positions.iter().map(|(&at, t)| (None, at, t)));
-        for (kind, (i, j), t) in entries {
-            let symbol = kind.map_or("x", MatrixKind::symbol);
-            match t {
+        let mut entries = Vec::new();
+        let mut computed: Vec<&Term> = Vec::new();
+        for (kind, at, t) in d.entries_at() {
+            let target = target(kind, at);
+            entries.push(match t {
                 Term::Num(r) if r.value().is_finite() => {
-                    text.push(format!("{symbol} {i} {j} {}", r.value()))
+                    let value = float(r.value());
+                    quote! { DerivativeEntry::constant(#target, #value) }
                 }
                 Term::Num(r) => return Err(format!("the number {r} is beyond the range of f64")),
-                _ => varying.push((kind, (i, j), t)),
-            }
+                // Entries of one value (a pattern repeated over symmetric bodies) share a slot.
+                _ => {
+                    let slot = computed.iter().position(|c| *c == t).unwrap_or_else(|| {
+                        computed.push(t);
+                        computed.len() - 1
+                    });
+                    let slot = Literal::usize_unsuffixed(slot);
+                    quote! { DerivativeEntry::computed(#target, #slot) }
+                }
+            });
         }
-        constants.push(text.join("; "));
-        if varying.is_empty() {
-            table.push(quote! { None });
+        if entries.is_empty() {
+            table.push(quote! { ParameterDerivatives::NONE });
             continue;
         }
-        let terms: Vec<&Term> = varying.iter().map(|(_, _, t)| *t).collect();
-        let mut emitter = Emitter::new(&terms);
-        let (mut entries, mut positions) = (Vec::new(), Vec::new());
-        for (kind, (i, j), t) in varying {
+        if computed.is_empty() {
+            table
+                .push(quote! { ParameterDerivatives { entries: &[#(#entries),*], compute: None } });
+            continue;
+        }
+        let mut emitter = Emitter::new(&computed);
+        let mut assignments = Vec::new();
+        for (slot, t) in computed.iter().enumerate() {
             let value = emitter.expr(t, Prec::Sum, false);
-            let (i, j) = (Literal::usize_unsuffixed(i), Literal::usize_unsuffixed(j));
-            match kind {
-                Some(kind) => {
-                    let kind = variant(&format!("{kind:?}"));
-                    entries.push(quote! { (MatrixKind::#kind, #i, #j, #value) });
-                }
-                None => positions.push(quote! { (#i, #value) }),
-            }
+            let slot = Literal::usize_unsuffixed(slot);
+            assignments.push(quote! { values[#slot] = #value; });
         }
         let lets = emitter.finish()?;
         let p = emitter.param_ident();
-        let mut calls = Vec::new();
-        if !entries.is_empty() {
-            calls.push(quote! { d.set(&[#(#entries),*]); });
-        }
-        if !positions.is_empty() {
-            calls.push(quote! { d.set_positions(&[#(#positions),*]); });
-        }
         let allow = allow_case(&model.params[index].name);
         let name = format_ident!("d_{}", model.params[index].name);
         let doc = format!(
-            " The entries of ∂/∂{} that depend on the parameters, at `p`.",
+            " The entries of ∂/∂{} that depend on the parameters, at `p`, in the slots of their \
+             `DerivativeEntry::computed`.",
             model.params[index].name
         );
         // Each function in a module of its own: rustc's incremental release build compiles a
@@ -377,43 +408,25 @@ fn derivative_parts(
         functions.push(quote! {
             #[allow(non_snake_case)]
             mod #module {
-                use super::*;
                 #[doc = #doc]
                 #allow
-                pub fn #name(#p: &[f64], d: &mut Derivatives) {
+                pub fn #name(#p: &[f64], values: &mut [f64]) {
                     #(#lets)*
-                    #(#calls)*
+                    #(#assignments)*
                 }
             }
             pub use #module::#name;
         });
-        table.push(quote! { Some(#name) });
+        table.push(quote! {
+            ParameterDerivatives { entries: &[#(#entries),*], compute: Some(#name) }
+        });
     }
-    let table = if functions.is_empty() {
-        quote! { &[] }
-    } else {
-        quote! { &[#(#table),*] }
-    };
-    Ok((
-        quote! { #(#functions)* },
-        table,
-        quote! { &[#(#constants),*] },
-    ))
+    Ok((quote! { &[#(#table),*] }, quote! { #(#functions)* }))
 }
 
-/// `target.m[(i, j)] = value;`, or `target.static_load[i] = value;`.
-fn assignment(
-    target: TokenStream,
-    kind: MatrixKind,
-    (i, j): (usize, usize),
-    value: TokenStream,
-) -> TokenStream {
-    let field = format_ident!("{}", kind.symbol().to_lowercase());
-    let (i, j) = (Literal::usize_unsuffixed(i), Literal::usize_unsuffixed(j));
-    match kind {
-        MatrixKind::StaticLoad => quote! { #target.static_load[#i] = #value; },
-        _ => quote! { #target.#field[(#i, #j)] = #value; },
-    }
+/// Whether a term is a number.
+fn is_number(t: &Term) -> bool {
+    matches!(t, Term::Num(_))
 }
 
 /// The words of Rust (strict, reserved, and `gen` of edition 2024) that a name must not be.

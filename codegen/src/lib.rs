@@ -145,7 +145,7 @@ pub fn report(g: &Generated) -> String {
     );
     for kind in MatrixKind::ALL {
         let (rows, cols) = kind.axes();
-        let entries = g.linear.entries(kind);
+        let entries = g.linear.matrix(kind);
         let name = kind.symbol();
         out.push_str(&format!("\n{name}: {} non-zero\n", entries.len()));
         for (&(i, j), t) in entries {

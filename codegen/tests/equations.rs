@@ -16,7 +16,7 @@ fn derived(source: &str) -> (Linear, Vec<f64>) {
 /// Every non-zero entry of one matrix, as (row, column, value).
 fn entries(linear: &Linear, params: &[f64], kind: MatrixKind) -> Vec<(usize, usize, f64)> {
     linear
-        .entries(kind)
+        .matrix(kind)
         .iter()
         .map(|(&(i, j), t)| (i, j, t.eval(params)))
         .collect()

@@ -27,7 +27,7 @@ output o vertical = z10000 \"last mass\"
     assert_eq!(g.model.coords.len(), 10_000);
     let params: Vec<f64> = g.model.params.iter().map(|p| p.value).collect();
     for kind in [MatrixKind::M, MatrixKind::C, MatrixKind::K, MatrixKind::Ku] {
-        let entries = g.linear.entries(kind);
+        let entries = g.linear.matrix(kind);
         assert_eq!(entries.len(), 10_000, "{kind:?}");
         let expected = match kind {
             MatrixKind::M => 1.0,

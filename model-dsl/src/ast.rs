@@ -159,6 +159,8 @@ pub struct Param {
     pub value: f64,
     /// The value and unit exactly as written.
     pub written: String,
+    /// The unit as written (`MN/m`); empty for a bare number.
+    pub written_unit: String,
     pub value_span: Span,
     pub unit: Option<Unit>,
     /// The admissible values, in the unit of the value.

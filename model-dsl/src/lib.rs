@@ -19,13 +19,14 @@ pub mod resolve;
 pub mod rest;
 pub mod span;
 pub mod units;
-pub mod vocabulary;
 
 pub use ast::EnergyKind;
 pub use diagnostic::{Diagnostic, Diagnostics};
 pub use model::*;
+pub use model_abi::vocabulary::{
+    self, Axis, Component, Direction, Interval, MatrixKind, Motion, TrackInput,
+};
 pub use span::Span;
-pub use vocabulary::{Axis, Component, Direction, Interval, MatrixKind, Motion, TrackInput};
 
 /// Parses and resolves one model file; `file` is the name used in diagnostics.
 pub fn parse_model(file: &str, source: &str) -> Result<Model, Diagnostics> {

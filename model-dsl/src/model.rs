@@ -7,6 +7,7 @@ use std::sync::Arc;
 
 use crate::ast::EnergyKind;
 use crate::span::Span;
+use crate::units::Dimension;
 use crate::vocabulary::{Direction, Interval, Motion, TrackInput};
 
 /// A model with all names resolved.
@@ -37,8 +38,12 @@ pub struct Param {
     pub value: f64,
     /// The SI unit, e.g. `N/m`; empty for a pure number.
     pub unit: String,
+    /// The dimension of the unit.
+    pub dimension: Dimension,
     /// Value and unit as written, e.g. `0.4571 MN/m`.
     pub written: String,
+    /// The unit as written, e.g. `MN/m`; empty for a bare number.
+    pub written_unit: String,
     /// The admissible values in SI units; [`Interval::ANY`] when the file states none.
     pub range: Interval,
     pub description: String,

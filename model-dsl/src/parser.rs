@@ -398,6 +398,9 @@ impl Parser<'_> {
         };
         let value_span = start.to(unit.as_ref().map_or(t.span, |u| u.span));
         let written = self.source_text(value_span);
+        let written_unit = unit
+            .as_ref()
+            .map_or(String::new(), |u| self.source_text(u.span));
         let range = if self.at_keyword("in") {
             self.bump();
             Some(self.range()?)
@@ -415,6 +418,7 @@ impl Parser<'_> {
             name,
             value,
             written,
+            written_unit,
             value_span,
             unit,
             range,

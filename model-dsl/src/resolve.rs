@@ -343,6 +343,7 @@ impl Resolver {
                     name,
                     value,
                     written,
+                    written_unit,
                     value_span,
                     ..
                 } = param;
@@ -405,7 +406,9 @@ impl Resolver {
                         name: n,
                         value: si,
                         unit,
+                        dimension: conversion.dimension,
                         written: written.clone(),
+                        written_unit: written_unit.clone(),
                         range: interval,
                         description,
                         source,

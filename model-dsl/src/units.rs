@@ -1,81 +1,17 @@
 //! Units of parameter values and their conversion to SI. A unit is a product of known unit
 //! symbols with integer powers (`kg*m^2`, `MN/m`, `kN*s/m`, `km/h`, `N*m^2`); its value is the
 //! product of the symbols' SI scales, and its SI spelling keeps the written shape with every
-//! symbol replaced by its SI base (`MN/m` → `N/m`, `km/h` → `m/s`). Its dimension, the powers
-//! of mass, length and time (radians count as a pure number), tells a stiffness from a mass.
+//! symbol replaced by its SI base (`MN/m` → `N/m`, `km/h` → `m/s`). Its [`Dimension`], the
+//! powers of mass, length and time (radians count as a pure number), tells a stiffness from a
+//! mass.
 
 use crate::ast::Unit;
 use crate::diagnostic::Diagnostic;
 
-/// The powers of mass, length and time of a quantity.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub struct Dimension {
-    pub mass: i32,
-    pub length: i32,
-    pub time: i32,
-}
+pub use model_abi::Dimension;
 
 const fn dim(mass: i32, length: i32, time: i32) -> Dimension {
-    Dimension { mass, length, time }
-}
-
-/// The dimensions a vehicle model's parameters have, by name.
-const NAMES: &[(Dimension, &str)] = &[
-    (dim(0, 0, 0), "pure number"),
-    (dim(1, 0, 0), "mass"),
-    (dim(0, 1, 0), "length"),
-    (dim(0, 0, 1), "time"),
-    (dim(0, 1, -1), "speed"),
-    (dim(0, 1, -2), "acceleration"),
-    (dim(0, 0, -1), "frequency"),
-    (dim(1, 1, -2), "force"),
-    (dim(1, 0, -2), "stiffness"),
-    (dim(1, 0, -1), "damping coefficient"),
-    (dim(1, 2, 0), "moment of inertia"),
-    (dim(1, 2, -2), "torque or rotational stiffness"),
-    (dim(1, 2, -1), "rotational damping"),
-    (dim(1, 3, -2), "force times area"),
-    (dim(1, -1, -2), "pressure"),
-    (dim(0, 2, 0), "area"),
-];
-
-impl Dimension {
-    /// "stiffness", "length": the name of a dimension a vehicle model uses, if it is one.
-    pub fn name(self) -> Option<&'static str> {
-        NAMES
-            .iter()
-            .find(|(d, _)| *d == self)
-            .map(|(_, name)| *name)
-    }
-
-    /// "stiffness (kg/s²)", "length (m)", or the powers for a dimension without a name.
-    pub fn describe(self) -> String {
-        let mut powers = Vec::new();
-        for (symbol, power) in [("kg", self.mass), ("m", self.length), ("s", self.time)] {
-            match power {
-                0 => {}
-                1 => powers.push(symbol.to_string()),
-                p => powers.push(format!("{symbol}^{p}")),
-            }
-        }
-        let base = if powers.is_empty() {
-            "1".to_string()
-        } else {
-            powers.join("·")
-        };
-        match self.name() {
-            Some(name) => format!("{name} ({base})"),
-            None => format!("quantity in {base}"),
-        }
-    }
-
-    fn add(self, other: Dimension, power: i32) -> Dimension {
-        dim(
-            self.mass + power * other.mass,
-            self.length + power * other.length,
-            self.time + power * other.time,
-        )
-    }
+    Dimension::new(mass, length, time)
 }
 
 /// Known unit symbols: (symbol, SI scale, SI symbol, dimension).
@@ -129,7 +65,7 @@ pub fn convert(unit: &Unit) -> Result<Conversion, Vec<Diagnostic>> {
             continue;
         };
         scale *= s.powi(f.power);
-        dimension = dimension.add(d, f.power);
+        dimension = dimension.times(d, f.power);
         let spelled = match f.power.abs() {
             1 => si.to_string(),
             p => format!("{si}^{p}"),

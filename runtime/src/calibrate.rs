@@ -470,7 +470,7 @@ pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
     for (&i, &value) in spec.parameters.iter().zip(&initial) {
         if !(value > 0.0 && value.is_finite()) {
             return Err(CalibrationError::NotPositiveParameter {
-                name: info.parameter(i).name.to_string(),
+                name: info.parameters[i].name.to_string(),
                 value,
             });
         }
@@ -514,7 +514,7 @@ pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
         } else {
             1.0
         };
-        let speed = trial.speed().unwrap_or(spec.speed);
+        let speed = trial.speed();
         let g = predicted_psd(&trial, speed, &spec.track, &spec.outputs, &fine)?;
         let g: Vec<Vec<f64>> = g
             .iter()

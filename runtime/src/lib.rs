@@ -19,9 +19,10 @@ pub mod spectra;
 mod testing;
 
 pub use model::{
-    Axis, Component, CoordinateInfo, Declarations, Definition, Derivatives, Direction, GroupInfo,
-    InputInfo, Interval, Matrices, MatrixError, MatrixKind, Model, ModelInfo, Motion, OutputInfo,
-    ParameterData, ParameterError, ParameterInfo, PlaceInfo, ReportInfo, SymbolicEntry, TrackInput,
+    Axis, Component, CoordinateInfo, DEFAULT_RUNNING_SPEED, Declarations, Definition, Derivatives,
+    Dimension, Direction, Entry, GroupInfo, InputInfo, Interval, Matrices, MatrixError, MatrixKind,
+    Model, ModelInfo, Motion, OutputInfo, ParameterError, ParameterInfo, PlaceInfo, ReportInfo,
+    Target, TrackInput,
 };
 /// Re-exported so generated model code needs no dependency of its own.
 pub use nalgebra;

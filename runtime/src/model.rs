@@ -1,253 +1,20 @@
-//! The model interface of the analyses. Each generated model module provides one static
-//! [`Definition`]: its metadata (coordinates, inputs, outputs, parameters with their ranges,
-//! study groups, output places, report frequencies, the symbolic entries) and the functions that
-//! assemble `M q̈ + C q̇ + K q = Ku u + Cu u̇` and its parameter derivatives. [`Model`] is the one
-//! model type of the runtime: a definition with parameter values, every value checked against
-//! its parameter's range.
+//! The one model type of the runtime: [`Model`], a generated [`Definition`] with parameter
+//! values, every value checked against its parameter's range, and the running speed, which
+//! every model has (a model file that declares none runs at [`DEFAULT_RUNNING_SPEED`], which no
+//! matrix reads). It assembles the generated entries into [`Matrices`] of
+//! `M q̈ + C q̇ + K q = Ku u + Cu u̇` and their parameter derivatives into sparse [`Derivatives`].
 
 use nalgebra::{DMatrix, DVector};
 
-pub use model_dsl::vocabulary::{
-    Axis, Component, Direction, Interval, MatrixKind, Motion, TrackInput,
+pub use model_abi::{
+    Axis, Component, CoordinateInfo, Declarations, Definition, DerivativeEntry, DerivativeValue,
+    Dimension, Direction, Entry, GroupInfo, InputInfo, Interval, MatrixKind, ModelInfo, Motion,
+    OutputInfo, ParameterDerivatives, ParameterInfo, PlaceInfo, ReportInfo, Target, TrackInput,
 };
 
-/// A generalised coordinate: one row and column of M, C and K.
-#[derive(Clone, Debug, PartialEq)]
-pub struct CoordinateInfo {
-    pub name: &'static str,
-    pub description: &'static str,
-    /// The description of the body the coordinate belongs to ("car body", "front bogie frame").
-    pub body: &'static str,
-    pub motion: Motion,
-}
-
-/// A prescribed input (a track irregularity): one column of Ku and Cu.
-#[derive(Clone, Debug, PartialEq)]
-pub struct InputInfo {
-    pub name: &'static str,
-    pub description: &'static str,
-    /// A rail's displacement or a track component.
-    pub kind: TrackInput,
-}
-
-/// An output: a linear combination of coordinates whose acceleration is judged.
-#[derive(Clone, Debug, PartialEq)]
-pub struct OutputInfo {
-    pub name: &'static str,
-    pub description: &'static str,
-    pub direction: Direction,
-}
-
-/// A model parameter as generated code lists it, compactly: (source, (index, name),
-/// (default in SI, SI unit), range, (value as written, description)). [`ModelInfo::parameter`]
-/// gives it as a [`ParameterInfo`].
-pub type ParameterData = (
-    &'static str,
-    (usize, &'static str),
-    (f64, &'static str),
-    Interval,
-    (&'static str, &'static str),
-);
-
-/// A model parameter as written in the model file.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ParameterInfo {
-    pub name: &'static str,
-    /// The value converted to SI units.
-    pub default: f64,
-    /// The SI unit of the value, e.g. `N/m`, `kg*m^2`, or empty for a pure number.
-    pub unit: &'static str,
-    /// The value and unit as written in the model file, e.g. `0.4571 MN/m`.
-    pub written: &'static str,
-    /// The values the parameter may take, SI.
-    pub range: Interval,
-    pub description: &'static str,
-    /// Where the value comes from (a table of a paper, or an assumption and its reason).
-    pub source: &'static str,
-}
-
-/// Parameters that a study varies together (`group` in the model file).
-#[derive(Clone, Debug, PartialEq)]
-pub struct GroupInfo {
-    pub name: &'static str,
-    pub description: &'static str,
-    /// Indices into [`ModelInfo::parameters`].
-    pub parameters: &'static [usize],
-}
-
-/// Outputs at one point of the vehicle, at most one per direction (`place`).
-#[derive(Clone, Debug, PartialEq)]
-pub struct PlaceInfo {
-    pub name: &'static str,
-    pub description: &'static str,
-    /// Indices into [`ModelInfo::outputs`].
-    pub outputs: &'static [usize],
-}
-
-/// Frequencies at which the analyses print an output's spectrum (`report`).
-#[derive(Clone, Debug, PartialEq)]
-pub struct ReportInfo {
-    /// Index into [`ModelInfo::outputs`].
-    pub output: usize,
-    /// Hz.
-    pub frequencies: &'static [f64],
-    pub description: &'static str,
-}
-
-impl ParameterInfo {
-    fn of(data: &ParameterData) -> ParameterInfo {
-        let &(source, (_, name), (default, unit), range, (written, description)) = data;
-        ParameterInfo {
-            name,
-            default,
-            unit,
-            written,
-            range,
-            description,
-            source,
-        }
-    }
-}
-
-/// What a model file declares for the analyses besides its physics: the running speed, study
-/// groups, output places and report frequencies; each may be absent.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Declarations {
-    /// Index of the running-speed parameter (m/s), if the model has one.
-    pub running_speed: Option<usize>,
-    pub groups: &'static [GroupInfo],
-    pub places: &'static [PlaceInfo],
-    pub reports: &'static [ReportInfo],
-}
-
-impl Declarations {
-    /// A model that declares none of them.
-    pub const NONE: Declarations = Declarations {
-        running_speed: None,
-        groups: &[],
-        places: &[],
-        reports: &[],
-    };
-}
-
-/// One non-zero entry of a generated matrix as a symbolic expression of the parameters.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SymbolicEntry {
-    pub matrix: MatrixKind,
-    pub row: usize,
-    /// 0 for the static load.
-    pub col: usize,
-    /// The entry in the parameters' names, e.g. `2*k_bbf_z*t_b^2`.
-    pub expression: &'static str,
-}
-
-impl SymbolicEntry {
-    /// Reads an entry as generated code lists it, `MATRIX ROW COL EXPRESSION` (`K 0 1 -k_s`).
-    fn parse(text: &'static str) -> Option<SymbolicEntry> {
-        let mut parts = text.splitn(4, ' ');
-        let symbol = parts.next()?;
-        let matrix = MatrixKind::ALL.into_iter().find(|k| k.symbol() == symbol)?;
-        let row = parts.next()?.parse().ok()?;
-        let col = parts.next()?.parse().ok()?;
-        let expression = parts.next()?;
-        Some(SymbolicEntry {
-            matrix,
-            row,
-            col,
-            expression,
-        })
-    }
-}
-
-/// Everything about a model that does not depend on its parameter values.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ModelInfo {
-    pub name: &'static str,
-    pub description: &'static str,
-    pub declarations: Declarations,
-    pub coordinates: &'static [CoordinateInfo],
-    pub inputs: &'static [InputInfo],
-    pub outputs: &'static [OutputInfo],
-    /// The non-zero entries of every matrix, symbolically, as the generator derived them, one
-    /// `MATRIX ROW COL EXPRESSION` text each; [`ModelInfo::symbolic`] reads them.
-    pub symbolic_text: &'static [&'static str],
-    /// The parameters in the model's order; [`ModelInfo::parameters`] reads them.
-    pub parameter_data: &'static [ParameterData],
-}
-
-impl ModelInfo {
-    /// The number of parameters.
-    pub fn parameter_count(&self) -> usize {
-        self.parameter_data.len()
-    }
-
-    /// Parameter `index`.
-    ///
-    /// # Panics
-    /// If `index` is not the index of a parameter.
-    pub fn parameter(&self, index: usize) -> ParameterInfo {
-        ParameterInfo::of(&self.parameter_data[index])
-    }
-
-    /// The parameters in the model's order.
-    pub fn parameters(&self) -> impl ExactSizeIterator<Item = ParameterInfo> + '_ {
-        self.parameter_data.iter().map(ParameterInfo::of)
-    }
-
-    /// Index of the named parameter.
-    pub fn parameter_index(&self, name: &str) -> Option<usize> {
-        self.parameter_data.iter().position(|p| p.1.1 == name)
-    }
-
-    /// The index of the running-speed parameter, if any.
-    pub fn running_speed(&self) -> Option<usize> {
-        self.declarations.running_speed
-    }
-
-    /// The non-zero symbolic entries of every matrix.
-    pub fn symbolic(&self) -> impl Iterator<Item = SymbolicEntry> + '_ {
-        self.symbolic_text
-            .iter()
-            .filter_map(|text| SymbolicEntry::parse(text))
-    }
-
-    /// The named study group.
-    pub fn group(&self, name: &str) -> Option<&'static GroupInfo> {
-        self.declarations.groups.iter().find(|g| g.name == name)
-    }
-
-    /// The names of the rows or columns of a matrix along `axis`.
-    pub fn axis_names(&self, axis: Axis) -> Vec<&'static str> {
-        match axis {
-            Axis::Coordinates => self.coordinates.iter().map(|c| c.name).collect(),
-            Axis::Inputs => self.inputs.iter().map(|i| i.name).collect(),
-            Axis::Outputs => self.outputs.iter().map(|o| o.name).collect(),
-            Axis::One => vec!["value"],
-        }
-    }
-}
-
-/// Sets the entries of the derivatives with respect to one parameter that depend on the
-/// parameter values (the first argument, SI, in the model's order).
-pub type DerivativeFunction = fn(&[f64], &mut Derivatives);
-
-/// What a generated model module provides: metadata, the assembly of its matrices and their
-/// derivatives with respect to each parameter.
-#[derive(Debug)]
-pub struct Definition {
-    pub info: ModelInfo,
-    /// For each parameter, the constant entries of the derivatives with respect to it, as text:
-    /// `KIND ROW COL VALUE` separated by `; ` (`x` for an input position, column 0).
-    pub derivative_constants: &'static [&'static str],
-    /// For each parameter, the function that sets the entries of the derivatives with respect to
-    /// it that depend on the parameters, at the given values; `None`, or an empty table, when
-    /// all are constant.
-    pub derivative_functions: &'static [Option<DerivativeFunction>],
-    /// Sets the non-zero entries of the matrices at parameter values in SI units (in the order
-    /// of [`ModelInfo::parameters`]; [`Model`] always passes exactly that many) in zeroed
-    /// [`Matrices`].
-    pub matrices: fn(&[f64], &mut Matrices),
-}
+/// The running speed of a model whose file declares none, m/s (130 km/h, the paper's): the
+/// speed its track is seen at. No matrix of such a model reads it.
+pub const DEFAULT_RUNNING_SPEED: f64 = 130.0 / 3.6;
 
 /// The linear model at one set of parameter values:
 /// `M q̈ + C q̇ + K q = Ku u + Cu u̇`, outputs `y = Co q`.
@@ -391,6 +158,25 @@ impl Matrices {
         }
     }
 
+    /// Sets the entry at `target` (column 0 of the static load; an input position).
+    pub fn set(&mut self, target: Target, value: f64) {
+        match target {
+            Target::Matrix(MatrixKind::StaticLoad, i, _) => self.static_load[i] = value,
+            Target::Matrix(kind, i, j) => {
+                let matrix = match kind {
+                    MatrixKind::M => &mut self.m,
+                    MatrixKind::C => &mut self.c,
+                    MatrixKind::K => &mut self.k,
+                    MatrixKind::Ku => &mut self.ku,
+                    MatrixKind::Cu => &mut self.cu,
+                    MatrixKind::Co | MatrixKind::StaticLoad => &mut self.co,
+                };
+                matrix[(i, j)] = value;
+            }
+            Target::InputPosition(k) => self.input_positions[k] = value,
+        }
+    }
+
     /// The entry (i, j) of the matrix of the given kind (j = 0 for the static load).
     pub fn entry(&self, kind: MatrixKind, i: usize, j: usize) -> f64 {
         match kind {
@@ -405,75 +191,60 @@ impl Matrices {
     }
 }
 
-/// The derivatives of a linear model with respect to one parameter p: ∂M/∂p, ∂C/∂p, ∂K/∂p,
-/// ∂Ku/∂p, ∂Cu/∂p, ∂Co/∂p and ∂x_k/∂p of the input positions, derived symbolically.
-#[derive(Clone, Debug, PartialEq)]
+/// The derivatives of a linear model with respect to one parameter p, sparse: the non-zero
+/// entries of ∂M/∂p, ∂C/∂p, ∂K/∂p, ∂Ku/∂p, ∂Cu/∂p, ∂Co/∂p and ∂x_k/∂p of the input positions,
+/// derived symbolically by the generator (the static load has none).
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Derivatives {
-    pub m: DMatrix<f64>,
-    pub c: DMatrix<f64>,
-    pub k: DMatrix<f64>,
-    pub ku: DMatrix<f64>,
-    pub cu: DMatrix<f64>,
-    pub co: DMatrix<f64>,
-    pub input_positions: Vec<f64>,
+    entries: Vec<(Target, f64)>,
 }
 
 impl Derivatives {
-    /// Sets the entries (kind, row, column, value): a generated model lists each parameter's
-    /// derivatives this way.
-    pub fn set(&mut self, entries: &[(MatrixKind, usize, usize, f64)]) {
-        for &(kind, i, j, value) in entries {
-            let matrix = match kind {
-                MatrixKind::M => &mut self.m,
-                MatrixKind::C => &mut self.c,
-                MatrixKind::K => &mut self.k,
-                MatrixKind::Ku => &mut self.ku,
-                MatrixKind::Cu => &mut self.cu,
-                MatrixKind::Co => &mut self.co,
-                // The static load has no parameter derivatives.
-                MatrixKind::StaticLoad => continue,
-            };
-            matrix[(i, j)] = value;
-        }
+    /// Every non-zero entry.
+    pub fn entries(&self) -> &[(Target, f64)] {
+        &self.entries
     }
 
-    /// Sets one entry written as `KIND ROW COL VALUE` (`x` for an input position); text that
-    /// does not read so is left out, which the tests of every generated model rule out.
-    fn set_text(&mut self, entry: &str) {
-        let mut parts = entry.split(' ');
-        let (Some(symbol), Some(i), Some(j), Some(value)) =
-            (parts.next(), parts.next(), parts.next(), parts.next())
-        else {
-            return;
-        };
-        let (Ok(i), Ok(j), Ok(value)) = (i.parse(), j.parse(), value.parse()) else {
-            return;
-        };
-        match MatrixKind::ALL.into_iter().find(|k| k.symbol() == symbol) {
-            Some(kind) => self.set(&[(kind, i, j, value)]),
-            None if symbol == "x" => self.set_positions(&[(i, value)]),
-            None => {}
-        }
+    /// The non-zero entries (row, column, value) of the derivative of one kind of matrix.
+    pub fn matrix(&self, kind: MatrixKind) -> impl Iterator<Item = (usize, usize, f64)> + '_ {
+        self.entries
+            .iter()
+            .filter_map(move |&(target, value)| match target {
+                Target::Matrix(k, i, j) if k == kind => Some((i, j, value)),
+                _ => None,
+            })
     }
 
-    /// Sets the derivatives (input, value) of input positions.
-    pub fn set_positions(&mut self, entries: &[(usize, f64)]) {
-        for &(k, value) in entries {
-            self.input_positions[k] = value;
-        }
+    /// The non-zero derivatives (input, value) of the input positions, m per unit of p.
+    pub fn input_positions(&self) -> impl Iterator<Item = (usize, f64)> + '_ {
+        self.entries
+            .iter()
+            .filter_map(|&(target, value)| match target {
+                Target::InputPosition(k) => Some((k, value)),
+                Target::Matrix(..) => None,
+            })
     }
 
-    /// All zero, for n coordinates, r inputs and o outputs.
-    pub fn zeros(n: usize, r: usize, o: usize) -> Derivatives {
-        Derivatives {
-            m: DMatrix::zeros(n, n),
-            c: DMatrix::zeros(n, n),
-            k: DMatrix::zeros(n, n),
-            ku: DMatrix::zeros(n, r),
-            cu: DMatrix::zeros(n, r),
-            co: DMatrix::zeros(o, n),
-            input_positions: vec![0.0; r],
+    /// The derivative of every input position (0 where it does not move), m per unit of p.
+    pub fn input_position_vector(&self, inputs: usize) -> Vec<f64> {
+        let mut out = vec![0.0; inputs];
+        for (k, value) in self.input_positions() {
+            out[k] = value;
         }
+        out
+    }
+
+    /// Whether nothing depends on the parameter.
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+
+    /// The derivatives as dense matrices of the shapes of `zeros` (the static load stays 0).
+    pub fn dense(&self, mut zeros: Matrices) -> Matrices {
+        for &(target, value) in &self.entries {
+            zeros.set(target, value);
+        }
+        zeros
     }
 }
 
@@ -499,23 +270,32 @@ pub enum ParameterError {
         expected: usize,
         found: usize,
     },
-    /// The model declares no `running_speed`.
-    #[error("model {model} has no running speed parameter")]
-    NoRunningSpeed { model: &'static str },
 }
 
-/// A model with parameter values: a [`Definition`] and one admissible value per parameter.
+/// A model with parameter values: a [`Definition`], one admissible value per parameter and the
+/// running speed.
 #[derive(Clone, Debug)]
 pub struct Model {
     definition: &'static Definition,
     values: Vec<f64>,
+    /// The running speed, m/s, of a model that declares no running-speed parameter.
+    undeclared_speed: f64,
 }
 
 impl Model {
     /// The model with the values of its model file.
     pub fn new(definition: &'static Definition) -> Model {
-        let values = definition.info.parameters().map(|p| p.default).collect();
-        Model { definition, values }
+        let values = definition
+            .info
+            .parameters
+            .iter()
+            .map(|p| p.default)
+            .collect();
+        Model {
+            definition,
+            values,
+            undeclared_speed: DEFAULT_RUNNING_SPEED,
+        }
     }
 
     /// The model with the given values (SI, in the order of [`ModelInfo::parameters`]), each
@@ -525,10 +305,10 @@ impl Model {
         values: &[f64],
     ) -> Result<Model, ParameterError> {
         let info = &definition.info;
-        if values.len() != info.parameter_count() {
+        if values.len() != info.parameters.len() {
             return Err(ParameterError::Count {
                 model: info.name,
-                expected: info.parameter_count(),
+                expected: info.parameters.len(),
                 found: values.len(),
             });
         }
@@ -541,6 +321,11 @@ impl Model {
 
     pub fn info(&self) -> &'static ModelInfo {
         &self.definition.info
+    }
+
+    /// The generated definition: metadata, entries and their derivatives.
+    pub fn definition(&self) -> &'static Definition {
+        self.definition
     }
 
     /// The parameter values, SI, in the order of [`ModelInfo::parameters`].
@@ -570,7 +355,7 @@ impl Model {
     /// # Panics
     /// If `index` is not the index of a parameter.
     pub fn set_index(&mut self, index: usize, value: f64) -> Result<(), ParameterError> {
-        let p = self.info().parameter(index);
+        let p = &self.info().parameters[index];
         if !p.range.contains(value) {
             return Err(ParameterError::OutOfRange {
                 name: p.name,
@@ -583,17 +368,29 @@ impl Model {
         Ok(())
     }
 
-    /// The running speed, m/s, if the model has one.
-    pub fn speed(&self) -> Option<f64> {
-        self.info().running_speed().map(|i| self.values[i])
+    /// The running speed V, m/s: the value of the model's running-speed parameter, or, for a
+    /// model that declares none, [`DEFAULT_RUNNING_SPEED`] until it is set.
+    pub fn speed(&self) -> f64 {
+        match self.info().running_speed() {
+            Some(index) => self.values[index],
+            None => self.undeclared_speed,
+        }
     }
 
-    /// Sets the running speed, m/s.
+    /// Sets the running speed, m/s, after checking it against the range of the running-speed
+    /// parameter (a model that declares none takes any positive finite speed).
     pub fn set_speed(&mut self, speed: f64) -> Result<(), ParameterError> {
         match self.info().running_speed() {
             Some(index) => self.set_index(index, speed),
-            None => Err(ParameterError::NoRunningSpeed {
-                model: self.info().name,
+            None if Interval::POSITIVE.contains(speed) => {
+                self.undeclared_speed = speed;
+                Ok(())
+            }
+            None => Err(ParameterError::OutOfRange {
+                name: "running speed",
+                value: speed,
+                unit: "m/s",
+                range: Interval::POSITIVE,
             }),
         }
     }
@@ -606,31 +403,46 @@ impl Model {
             info.inputs.len(),
             info.outputs.len(),
         );
-        (self.definition.matrices)(&self.values, &mut out);
+        let entries = self.definition.entries;
+        let mut values = vec![0.0; entries.len()];
+        (self.definition.assemble)(&self.values, &mut values);
+        for (entry, &value) in entries.iter().zip(&values) {
+            out.set(entry.target, value);
+        }
         out
     }
 
     /// The derivatives of the matrices with respect to parameter `index` at the current values;
-    /// zero for a parameter that no entry depends on or an index out of range.
+    /// empty for a parameter that no entry depends on or an index out of range.
     pub fn derivatives(&self, index: usize) -> Derivatives {
-        let info = self.info();
-        let mut d = Derivatives::zeros(
-            info.coordinates.len(),
-            info.inputs.len(),
-            info.outputs.len(),
-        );
-        let constants = self.definition.derivative_constants.get(index).copied();
-        for entry in constants
-            .unwrap_or("")
-            .split("; ")
-            .filter(|e| !e.is_empty())
-        {
-            d.set_text(entry);
+        let Some(d) = self.definition.derivatives.get(index) else {
+            return Derivatives::default();
+        };
+        let slots = d
+            .entries
+            .iter()
+            .filter_map(|e| match e.value {
+                DerivativeValue::Computed(slot) => Some(slot + 1),
+                DerivativeValue::Constant(_) => None,
+            })
+            .max()
+            .unwrap_or(0);
+        let mut computed = vec![0.0; slots];
+        if let Some(compute) = d.compute {
+            compute(&self.values, &mut computed);
         }
-        if let Some(Some(set)) = self.definition.derivative_functions.get(index) {
-            set(&self.values, &mut d);
-        }
-        d
+        let entries = d
+            .entries
+            .iter()
+            .map(|e| {
+                let value = match e.value {
+                    DerivativeValue::Constant(v) => v,
+                    DerivativeValue::Computed(slot) => computed[slot],
+                };
+                (e.target, value)
+            })
+            .collect();
+        Derivatives { entries }
     }
 }
 
@@ -638,8 +450,34 @@ impl Model {
 pub(crate) mod tests {
     use super::*;
 
+    const MASS: Target = Target::Matrix(MatrixKind::M, 0, 0);
+    const STIFFNESS: Target = Target::Matrix(MatrixKind::K, 0, 0);
+    const INPUT_STIFFNESS: Target = Target::Matrix(MatrixKind::Ku, 0, 0);
+    const OUTPUT: Target = Target::Matrix(MatrixKind::Co, 0, 0);
+
+    /// A parameter of the test models: SI unit and range.
+    const fn parameter(
+        name: &'static str,
+        default: f64,
+        unit: &'static str,
+        dimension: Dimension,
+        range: Interval,
+    ) -> ParameterInfo {
+        ParameterInfo {
+            name,
+            default,
+            unit,
+            dimension,
+            written: "",
+            written_unit: unit,
+            range,
+            description: name,
+            source: "test",
+        }
+    }
+
     /// A mass m on a spring k to the ground with an input u through the spring, written by
-    /// hand: parameters m ∈ (0, ∞), k ∈ [0, ∞) and a speed.
+    /// hand: parameters m ∈ (0, ∞), k ∈ [0, ∞) and a running speed v.
     pub(crate) static ONE_MASS: Definition = Definition {
         info: ModelInfo {
             name: "one_mass",
@@ -664,39 +502,66 @@ pub(crate) mod tests {
                 running_speed: Some(2),
                 ..Declarations::NONE
             },
-            symbolic_text: &["M 0 0 m", "K 0 0 k", "Ku 0 0 k", "Co 0 0 1"],
-            parameter_data: &[
-                (
-                    "test",
-                    (0, "m"),
-                    (2.0, "kg"),
-                    Interval::POSITIVE,
-                    ("2 kg", "mass"),
-                ),
-                (
-                    "test",
-                    (1, "k"),
-                    (8.0, "N/m"),
+            parameters: &[
+                parameter("m", 2.0, "kg", Dimension::new(1, 0, 0), Interval::POSITIVE),
+                parameter(
+                    "k",
+                    8.0,
+                    "N/m",
+                    Dimension::new(1, 0, -2),
                     Interval::NON_NEGATIVE,
-                    ("8 N/m", "stiffness"),
                 ),
-                (
-                    "test",
-                    (2, "v"),
-                    (10.0, "m/s"),
-                    Interval::POSITIVE,
-                    ("10 m/s", "speed"),
-                ),
+                parameter("v", 10.0, "m/s", Dimension::SPEED, Interval::POSITIVE),
             ],
         },
-        matrices: |p, out| {
-            out.m[(0, 0)] = p[0];
-            out.k[(0, 0)] = p[1];
-            out.ku[(0, 0)] = p[1];
-            out.co[(0, 0)] = 1.0;
+        entries: &[
+            Entry {
+                target: MASS,
+                symbolic: "m",
+            },
+            Entry {
+                target: STIFFNESS,
+                symbolic: "k",
+            },
+            Entry {
+                target: INPUT_STIFFNESS,
+                symbolic: "k",
+            },
+            Entry {
+                target: OUTPUT,
+                symbolic: "1",
+            },
+        ],
+        assemble: |p, values| {
+            values[0] = p[0];
+            values[1] = p[1];
+            values[2] = p[1];
+            values[3] = 1.0;
         },
-        derivative_constants: &["M 0 0 1", "K 0 0 1; Ku 0 0 1", ""],
-        derivative_functions: &[],
+        derivatives: &[
+            ParameterDerivatives {
+                entries: &[DerivativeEntry {
+                    target: MASS,
+                    value: DerivativeValue::Constant(1.0),
+                }],
+                compute: None,
+            },
+            ParameterDerivatives {
+                entries: &[
+                    DerivativeEntry {
+                        target: STIFFNESS,
+                        value: DerivativeValue::Constant(1.0),
+                    },
+                    DerivativeEntry {
+                        target: INPUT_STIFFNESS,
+                        value: DerivativeValue::Computed(0),
+                    },
+                ],
+                // A computed slot, as the generator writes for entries that depend on values.
+                compute: Some(|_, values| values[0] = 1.0),
+            },
+            ParameterDerivatives::NONE,
+        ],
     };
 
     #[test]
@@ -732,21 +597,39 @@ pub(crate) mod tests {
         );
         assert!(Model::with_values(&ONE_MASS, &[1.0, -2.0, 1.0]).is_err());
         let model = Model::with_values(&ONE_MASS, &[3.0, 5.0, 20.0]).unwrap();
-        assert_eq!(model.speed(), Some(20.0));
-        let info = model.info();
-        assert_eq!(info.parameter(1).description, "stiffness");
-        let entries: Vec<SymbolicEntry> = info.symbolic().collect();
-        assert_eq!(entries.len(), 4);
+        assert_eq!(model.speed(), 20.0);
+        assert_eq!(model.info().parameters[1].name, "k");
+        let matrices = model.matrices();
         assert_eq!(
-            entries[2],
-            SymbolicEntry {
-                matrix: MatrixKind::Ku,
-                row: 0,
-                col: 0,
-                expression: "k"
-            }
+            (matrices.m[(0, 0)], matrices.k[(0, 0)], matrices.ku[(0, 0)]),
+            (3.0, 5.0, 5.0)
         );
-        assert_eq!(model.matrices().k[(0, 0)], 5.0);
-        assert_eq!(model.derivatives(1).ku[(0, 0)], 1.0);
+        assert_eq!(matrices.co[(0, 0)], 1.0);
+        let d = model.derivatives(1);
+        assert_eq!(d.entries(), &[(STIFFNESS, 1.0), (INPUT_STIFFNESS, 1.0)]);
+        assert_eq!(d.matrix(MatrixKind::Ku).collect::<Vec<_>>(), [(0, 0, 1.0)]);
+        assert!(model.derivatives(2).is_empty() && model.derivatives(7).is_empty());
+    }
+
+    #[test]
+    fn a_model_without_a_running_speed_has_the_default_one() {
+        static NO_SPEED: Definition = Definition {
+            info: ModelInfo {
+                declarations: Declarations::NONE,
+                ..ONE_MASS.info
+            },
+            entries: ONE_MASS.entries,
+            assemble: ONE_MASS.assemble,
+            derivatives: ONE_MASS.derivatives,
+        };
+        let mut model = Model::new(&NO_SPEED);
+        assert_eq!(model.speed(), DEFAULT_RUNNING_SPEED);
+        assert_eq!(model.values()[2], 10.0, "no parameter is the speed");
+        model.set_speed(44.0).unwrap();
+        assert_eq!((model.speed(), model.values()[2]), (44.0, 10.0));
+        assert!(model.set_speed(0.0).is_err() && model.set_speed(f64::NAN).is_err());
+        let mut declared = Model::new(&ONE_MASS);
+        declared.set_speed(12.0).unwrap();
+        assert_eq!(declared.values()[2], 12.0);
     }
 }

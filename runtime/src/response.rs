@@ -1398,8 +1398,7 @@ mod tests {
             coordinates: &[],
             inputs,
             outputs: &[],
-            symbolic_text: &[],
-            parameter_data: &[],
+            parameters: &[],
         }
     }
 

@@ -368,28 +368,27 @@ mod tests {
 
     #[test]
     fn a_mass_set_to_zero_is_an_error_naming_its_coordinate() {
-        use crate::model::{Declarations, Definition, Interval, Matrices, ModelInfo};
-        // A model that leaves its mass unbounded, so that 0 is accepted and M becomes singular.
+        use crate::model::{Declarations, Definition, Interval, ModelInfo, ParameterInfo};
+        // A model that leaves its mass unbounded, so that 0 is accepted and M becomes singular;
+        // its stiffness, input and output are ONE_MASS's with k = 1.
         static FREE: Definition = Definition {
             info: ModelInfo {
-                parameter_data: &[(
-                    "test",
-                    (0, "m"),
-                    (1.0, "kg"),
-                    Interval::ANY,
-                    ("1 kg", "mass"),
-                )],
+                parameters: &[ParameterInfo {
+                    range: Interval::ANY,
+                    default: 1.0,
+                    ..ONE_MASS.info.parameters[0]
+                }],
                 declarations: Declarations::NONE,
                 ..ONE_MASS.info
             },
-            derivative_constants: &[],
-            derivative_functions: &[],
-            matrices: |p, out: &mut Matrices| {
-                out.m[(0, 0)] = p[0];
-                out.k[(0, 0)] = 1.0;
-                out.ku[(0, 0)] = 1.0;
-                out.co[(0, 0)] = 1.0;
+            derivatives: &[],
+            assemble: |p, values| {
+                values[0] = p[0];
+                values[1] = 1.0;
+                values[2] = 1.0;
+                values[3] = 1.0;
             },
+            ..ONE_MASS
         };
         let model = Model::with_values(&FREE, &[0.0]).unwrap();
         let error = analyse(

@@ -100,7 +100,8 @@ pub struct StudySpec {
 
 impl StudySpec {
     fn speed_of(&self, model: &Model) -> f64 {
-        model.speed().unwrap_or(self.speed)
+        let _ = self.speed;
+        model.speed()
     }
 }
 
@@ -286,7 +287,7 @@ pub fn step_figures(
             figures(&moved, spec, Some(&swept))
                 .map(|(figures, _)| figures)
                 .map_err(|e| StudyError::AtStep {
-                    parameter: model.info().parameter(p).name,
+                    parameter: model.info().parameters[p].name,
                     step: step * 100.0,
                     source: Box::new(e),
                 })
@@ -400,7 +401,12 @@ fn derivatives_at_checked_base(
     let derivatives: Vec<_> = spec
         .parameters
         .iter()
-        .map(|&p| model.derivatives(p))
+        .map(|&p| {
+            let (n, r, o) = (matrices.m.nrows(), matrices.ku.ncols(), matrices.co.nrows());
+            model
+                .derivatives(p)
+                .dense(crate::model::Matrices::zeros(n, r, o))
+        })
         .collect();
     // ∂V/∂p is one for the running speed itself.
     let speed_derivative = |a: usize| {

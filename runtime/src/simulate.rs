@@ -754,8 +754,7 @@ mod tests {
             coordinates: &[],
             inputs: &VERTICAL,
             outputs: &[],
-            symbolic_text: &[],
-            parameter_data: &[],
+            parameters: &[],
         };
         let track = crate::spectra::Track::default();
         let geometry = InputGeometry::of(&info, model, 10.0, &track).unwrap();

@@ -134,7 +134,9 @@ fn bounds(
         if given[..a].iter().any(|other| other.name == b.name) {
             return Err(Failure::Usage(format!("--bounds {}: given twice", b.name)));
         }
-        let known = parameters.iter().any(|&i| info.parameter(i).name == b.name);
+        let known = parameters
+            .iter()
+            .any(|&i| info.parameters[i].name == b.name);
         if !known {
             return Err(Failure::Usage(format!(
                 "--bounds {}: not one of --params",
@@ -145,7 +147,7 @@ fn bounds(
     parameters
         .iter()
         .map(|&i| {
-            let p = info.parameter(i);
+            let p = info.parameters[i];
             let value = model.values()[i];
             let (lo, hi) = match given.iter().find(|b| b.name == p.name) {
                 Some(b) => {
@@ -269,7 +271,7 @@ impl FitReport {
             .parameters
             .iter()
             .map(|p| ParameterJson {
-                name: info.parameter(p.index).name,
+                name: info.parameters[p.index].name,
                 initial: p.initial,
                 fitted: p.fitted,
                 std_error: finite(p.std_error),
@@ -307,7 +309,7 @@ impl FitReport {
             units: result
                 .parameters
                 .iter()
-                .map(|p| info.parameter(p.index).unit)
+                .map(|p| info.parameters[p.index].unit)
                 .collect(),
         }
     }

@@ -7,7 +7,7 @@ use std::fmt;
 
 use anyhow::Context;
 use clap::ValueEnum;
-use railride::runtime::{Axis, MatrixKind, Model, ModelInfo};
+use railride::runtime::{Axis, MatrixKind, Model, ModelInfo, Target};
 use serde::Serialize;
 
 use super::{Failure, ModelArgs, emit, load_model, print_json};
@@ -101,8 +101,12 @@ fn tables(model: &Model, symbolic: bool) -> Vec<Table> {
             let (rows, cols) = (info.axis_names(row_axis), info.axis_names(col_axis));
             let mut cells = vec![vec![Cell::Symbol("0".into()); cols.len()]; rows.len()];
             if symbolic {
-                for e in info.symbolic().filter(|e| e.matrix == kind) {
-                    cells[e.row][e.col] = Cell::Symbol(e.expression.to_string());
+                for e in model.definition().entries {
+                    if let Target::Matrix(k, i, j) = e.target
+                        && k == kind
+                    {
+                        cells[i][j] = Cell::Symbol(e.symbolic.to_string());
+                    }
                 }
             } else {
                 for (i, row) in cells.iter_mut().enumerate() {
@@ -210,7 +214,8 @@ impl Export {
             inputs: info.axis_names(Axis::Inputs),
             outputs: info.axis_names(Axis::Outputs),
             parameters: info
-                .parameters()
+                .parameters
+                .iter()
                 .zip(model.values())
                 .map(|(p, &v)| (p.name, v))
                 .collect(),

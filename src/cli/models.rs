@@ -121,7 +121,7 @@ impl Listing {
                     name: i.name,
                     description: i.description,
                     direction: i.kind.direction().word(),
-                    kind: Some(i.kind.words()),
+                    kind: Some(i.kind.word()),
                 })
                 .collect(),
             outputs: m
@@ -135,7 +135,8 @@ impl Listing {
                 })
                 .collect(),
             parameters: m
-                .parameters()
+                .parameters
+                .iter()
                 .map(|p| Parameter {
                     name: p.name,
                     value: p.default,
@@ -146,7 +147,7 @@ impl Listing {
                     source: p.source,
                 })
                 .collect(),
-            running_speed: m.running_speed().map(|i| m.parameter(i).name),
+            running_speed: m.running_speed().map(|i| m.parameters[i].name),
             groups: m
                 .declarations
                 .groups
@@ -154,7 +155,7 @@ impl Listing {
                 .map(|g| Members {
                     name: g.name,
                     description: g.description,
-                    members: g.parameters.iter().map(|&i| m.parameter(i).name).collect(),
+                    members: g.parameters.iter().map(|&i| m.parameters[i].name).collect(),
                 })
                 .collect(),
             places: m

@@ -43,7 +43,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
         .map_err(|e| anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
     let report = ModesReport {
         model: info.name,
-        speed_kmh: model.speed().map(|v| v * KMH),
+        speed_kmh: info.running_speed().map(|_| model.speed() * KMH),
         modes: found.iter().map(|m| ModeJson::of(info, m)).collect(),
     };
     if args.json {
@@ -221,7 +221,7 @@ impl fmt::Display for CriticalReport {
 }
 
 fn critical(model: &mut Model, speeds_kmh: &[f64], json: bool) -> Result<(), Failure> {
-    if model.speed().is_none() {
+    if model.info().running_speed().is_none() {
         return Err(Failure::Usage(format!(
             "model {} has no running speed parameter",
             model.info().name

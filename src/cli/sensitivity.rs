@@ -68,7 +68,7 @@ fn chosen_parameters(info: &ModelInfo, args: &Args) -> Result<Vec<usize>, Failur
             Some(g) => g
                 .parameters
                 .iter()
-                .map(|&i| info.parameter(i).name.to_string())
+                .map(|&i| info.parameters[i].name.to_string())
                 .collect(),
             None => {
                 let known: Vec<&str> = info.declarations.groups.iter().map(|g| g.name).collect();
@@ -85,7 +85,7 @@ fn chosen_parameters(info: &ModelInfo, args: &Args) -> Result<Vec<usize>, Failur
         },
         (None, false) => args.params.iter().map(|p| p.trim().to_string()).collect(),
         (None, true) if info.declarations.groups.is_empty() => {
-            info.parameters().map(|p| p.name.to_string()).collect()
+            info.parameters.iter().map(|p| p.name.to_string()).collect()
         }
         (None, true) => info
             .declarations
@@ -94,7 +94,7 @@ fn chosen_parameters(info: &ModelInfo, args: &Args) -> Result<Vec<usize>, Failur
             .flat_map(|g| {
                 g.parameters
                     .iter()
-                    .map(|&i| info.parameter(i).name.to_string())
+                    .map(|&i| info.parameters[i].name.to_string())
             })
             .collect(),
     };
@@ -201,7 +201,7 @@ impl Report<'_> {
     }
 
     fn parameter_name(&self, s: &ParameterStudy) -> &'static str {
-        self.info.parameter(s.parameter).name
+        self.info.parameters[s.parameter].name
     }
 
     /// The report frequencies of a studied output, Hz (none when the model reports none).
@@ -530,7 +530,7 @@ impl fmt::Display for Report<'_> {
             steps.join(", ")
         )?;
         for p in &self.study.studies {
-            let info = self.info.parameter(p.parameter);
+            let info = self.info.parameters[p.parameter];
             writeln!(
                 f,
                 "\n{} — {} (base {} {})",

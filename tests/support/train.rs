@@ -104,8 +104,7 @@ pub fn train(
         coordinates: &[],
         inputs: Box::leak(inputs.into_boxed_slice()),
         outputs: Box::leak(outputs.into_boxed_slice()),
-        symbolic_text: &[],
-        parameter_data: &[],
+        parameters: &[],
     };
     (train_info, t)
 }

@@ -1,88 +1,93 @@
-//! The words that the model language, the generator and the runtime share: the direction of an
-//! input or output, the track components and what an input is of them, the motion a coordinate
-//! describes, the kinds of matrix that Lagrange's equation yields, and the admissible interval of
-//! a parameter. They are defined here once; the
-//! runtime re-exports them and generated code names them through the runtime.
+//! The words that the model language, the generator, the runtime and the command line share:
+//! the direction of an input or output, the track components and what an input is of them, the
+//! motion a coordinate describes, the kinds of matrix that Lagrange's equation yields, and the
+//! admissible interval of a parameter. Each enumeration is declared once with its words, so that
+//! the word a model file or a command line writes, the list of all values and the name generated
+//! code writes for a value cannot disagree.
 
 use std::fmt;
 
-/// Which way a track input acts or an output is judged: it chooses the track spectrum of an input
-/// and the comfort curves and weightings of an output.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Direction {
-    /// Along z, up.
-    Vertical,
-    /// Along y, to the left.
-    Lateral,
-}
-
-impl Direction {
-    /// Every direction, in the order analyses visit them.
-    pub const ALL: [Direction; 2] = [Direction::Vertical, Direction::Lateral];
-
-    /// The lower-case word used in model files, tables and JSON.
-    pub fn word(self) -> &'static str {
-        match self {
-            Direction::Vertical => "vertical",
-            Direction::Lateral => "lateral",
+/// Declares an enumeration of words: the enum, `ALL` (every value in declaration order),
+/// `word` (the word files, tables and JSON use), `from_word`, `variant` (the variant's name, as
+/// generated code writes it) and `Display` (the word).
+macro_rules! words {
+    (
+        $(#[$meta:meta])*
+        pub enum $name:ident {
+            $($(#[$variant_meta:meta])* $variant:ident => $word:literal,)*
         }
-    }
+    ) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum $name {
+            $($(#[$variant_meta])* $variant,)*
+        }
 
-    /// The direction a model file's word names.
-    pub fn from_word(word: &str) -> Option<Direction> {
-        Direction::ALL.into_iter().find(|d| d.word() == word)
-    }
+        impl $name {
+            /// Every value, in the order of the declaration.
+            pub const ALL: [$name; [$(stringify!($variant)),*].len()] = [$($name::$variant),*];
 
-    /// The position of this direction in [`Direction::ALL`].
-    pub fn index(self) -> usize {
-        self as usize
+            /// The word used in model files, on the command line, in tables and in JSON.
+            pub fn word(self) -> &'static str {
+                match self {
+                    $($name::$variant => $word,)*
+                }
+            }
+
+            /// The value a word names.
+            pub fn from_word(word: &str) -> Option<$name> {
+                $name::ALL.into_iter().find(|v| v.word() == word)
+            }
+
+            /// The name of the variant in Rust (`Vertical`), as generated code writes it.
+            pub fn variant(self) -> &'static str {
+                match self {
+                    $($name::$variant => stringify!($variant),)*
+                }
+            }
+
+            /// The position of the value in [`Self::ALL`].
+            pub fn index(self) -> usize {
+                self as usize
+            }
+        }
+
+        impl fmt::Display for $name {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str(self.word())
+            }
+        }
+    };
+}
+
+words! {
+    /// Which way a track input acts or an output is judged: it chooses the track spectrum of an
+    /// input and the comfort curves and weightings of an output.
+    pub enum Direction {
+        /// Along z, up.
+        Vertical => "vertical",
+        /// Along y, to the left.
+        Lateral => "lateral",
     }
 }
 
-impl fmt::Display for Direction {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.word())
+words! {
+    /// One of the four components of track geometry, defined from the two rails' displacements:
+    /// the vertical profile z_v = (z_L + z_R)/2, the cross-level z_c = z_L − z_R (a height
+    /// difference), the alignment y_a = (y_L + y_R)/2 and the gauge variation y_g = y_L − y_R (L
+    /// the left rail, at +y). Each has its own spectrum, and they are taken as uncorrelated with
+    /// each other. `ALL` is the order realisations draw their phases: the vertical profile and
+    /// the alignment first, the two components of earlier releases, so that a seed keeps naming
+    /// the same profiles.
+    pub enum Component {
+        Vertical => "vertical",
+        Alignment => "alignment",
+        CrossLevel => "cross-level",
+        Gauge => "gauge",
     }
-}
-
-/// One of the four components of track geometry, defined from the two rails' displacements: the
-/// vertical profile z_v = (z_L + z_R)/2, the cross-level z_c = z_L − z_R (a height difference),
-/// the alignment y_a = (y_L + y_R)/2 and the gauge variation y_g = y_L − y_R (L the left rail, at
-/// +y). Each has its own spectrum, and they are taken as uncorrelated with each other.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Component {
-    Vertical,
-    Alignment,
-    CrossLevel,
-    Gauge,
 }
 
 impl Component {
-    /// Every component, in the order realisations draw their phases: the vertical profile and
-    /// the alignment first, the two components of earlier releases, so that a seed keeps naming
-    /// the same profiles.
-    pub const ALL: [Component; 4] = [
-        Component::Vertical,
-        Component::Alignment,
-        Component::CrossLevel,
-        Component::Gauge,
-    ];
-
-    /// The word used on the command line, in tables and in JSON.
-    pub fn word(self) -> &'static str {
-        match self {
-            Component::Vertical => "vertical",
-            Component::Alignment => "alignment",
-            Component::CrossLevel => "cross-level",
-            Component::Gauge => "gauge",
-        }
-    }
-
-    /// The component a command line's word names.
-    pub fn from_word(word: &str) -> Option<Component> {
-        Component::ALL.into_iter().find(|c| c.word() == word)
-    }
-
     /// The direction in which the component displaces the rails.
     pub fn direction(self) -> Direction {
         match self {
@@ -95,54 +100,36 @@ impl Component {
     pub fn phrase(self) -> &'static str {
         match self {
             Component::Vertical => "vertical profile",
-            Component::Alignment => "alignment",
-            Component::CrossLevel => "cross-level",
-            Component::Gauge => "gauge",
+            other => other.word(),
         }
     }
 }
 
-impl fmt::Display for Component {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.word())
+words! {
+    /// What a prescribed track input of a model is: the displacement of one rail, or one track
+    /// component (the vertical profile and the alignment are what both rails share). The word
+    /// is the kind and rail of a model file's `input` line.
+    pub enum TrackInput {
+        /// The vertical profile z_v, the same under both rails.
+        Vertical => "vertical",
+        /// The height of the left rail, z_L = z_v + z_c/2.
+        VerticalLeft => "vertical left",
+        /// The height of the right rail, z_R = z_v − z_c/2.
+        VerticalRight => "vertical right",
+        /// The cross-level z_c = z_L − z_R, m.
+        CrossLevel => "cross_level",
+        /// The alignment y_a, the same under both rails.
+        Lateral => "lateral",
+        /// The lateral position of the left rail, y_L = y_a + y_g/2.
+        LateralLeft => "lateral left",
+        /// The lateral position of the right rail, y_R = y_a − y_g/2.
+        LateralRight => "lateral right",
+        /// The gauge variation y_g = y_L − y_R, m.
+        Gauge => "gauge",
     }
 }
 
-/// What a prescribed track input of a model is: the displacement of one rail, or one track
-/// component (the vertical profile and the alignment are what both rails share).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum TrackInput {
-    /// The vertical profile z_v, the same under both rails.
-    Vertical,
-    /// The height of the left rail, z_L = z_v + z_c/2.
-    VerticalLeft,
-    /// The height of the right rail, z_R = z_v − z_c/2.
-    VerticalRight,
-    /// The cross-level z_c = z_L − z_R, m.
-    CrossLevel,
-    /// The alignment y_a, the same under both rails.
-    Lateral,
-    /// The lateral position of the left rail, y_L = y_a + y_g/2.
-    LateralLeft,
-    /// The lateral position of the right rail, y_R = y_a − y_g/2.
-    LateralRight,
-    /// The gauge variation y_g = y_L − y_R, m.
-    Gauge,
-}
-
 impl TrackInput {
-    /// Every kind of input.
-    pub const ALL: [TrackInput; 8] = [
-        TrackInput::Vertical,
-        TrackInput::VerticalLeft,
-        TrackInput::VerticalRight,
-        TrackInput::CrossLevel,
-        TrackInput::Lateral,
-        TrackInput::LateralLeft,
-        TrackInput::LateralRight,
-        TrackInput::Gauge,
-    ];
-
     /// The input as a sum of track components: u = Σ w_c·z_c, as (component, w_c).
     pub fn components(self) -> &'static [(Component, f64)] {
         use Component::{Alignment, CrossLevel, Gauge, Vertical};
@@ -158,90 +145,49 @@ impl TrackInput {
         }
     }
 
+    /// The weight w_c of `component` in this input; `None` when it takes none of it.
+    pub fn weight(self, component: Component) -> Option<f64> {
+        self.components()
+            .iter()
+            .find(|(c, _)| *c == component)
+            .map(|&(_, w)| w)
+    }
+
     /// The direction in which the input displaces the wheels.
     pub fn direction(self) -> Direction {
         self.components()[0].0.direction()
     }
 
-    /// The words of a model file's `input` line: `vertical`, `vertical left`, `cross_level`, ...
-    pub fn words(self) -> &'static str {
-        match self {
-            TrackInput::Vertical => "vertical",
-            TrackInput::VerticalLeft => "vertical left",
-            TrackInput::VerticalRight => "vertical right",
-            TrackInput::CrossLevel => "cross_level",
-            TrackInput::Lateral => "lateral",
-            TrackInput::LateralLeft => "lateral left",
-            TrackInput::LateralRight => "lateral right",
-            TrackInput::Gauge => "gauge",
-        }
-    }
-
     /// The input a model file's kind word and optional rail word (`left`, `right`) name.
     pub fn from_words(kind: &str, rail: Option<&str>) -> Option<TrackInput> {
-        let words = match rail {
-            Some(rail) => format!("{kind} {rail}"),
-            None => kind.to_string(),
-        };
-        TrackInput::ALL.into_iter().find(|t| t.words() == words)
+        match rail {
+            Some(rail) => TrackInput::from_word(&format!("{kind} {rail}")),
+            None => TrackInput::from_word(kind),
+        }
     }
 }
 
-impl fmt::Display for TrackInput {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.words())
+words! {
+    /// The kind of motion a generalised coordinate describes, used to name modes.
+    pub enum Motion {
+        /// Translation along x.
+        Longitudinal => "longitudinal",
+        /// Translation along y.
+        Lateral => "lateral",
+        /// Translation along z ("bounce" in mode names).
+        Vertical => "vertical",
+        /// Rotation about x.
+        Roll => "roll",
+        /// Rotation about y.
+        Pitch => "pitch",
+        /// Rotation about z.
+        Yaw => "yaw",
+        /// Anything else (a generic coordinate of a validation model).
+        Other => "other",
     }
-}
-
-/// The kind of motion a generalised coordinate describes, used to name modes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Motion {
-    /// Translation along x.
-    Longitudinal,
-    /// Translation along y.
-    Lateral,
-    /// Translation along z ("bounce" in mode names).
-    Vertical,
-    /// Rotation about x.
-    Roll,
-    /// Rotation about y.
-    Pitch,
-    /// Rotation about z.
-    Yaw,
-    /// Anything else (a generic coordinate of a validation model).
-    Other,
 }
 
 impl Motion {
-    /// Every motion.
-    pub const ALL: [Motion; 7] = [
-        Motion::Longitudinal,
-        Motion::Lateral,
-        Motion::Vertical,
-        Motion::Roll,
-        Motion::Pitch,
-        Motion::Yaw,
-        Motion::Other,
-    ];
-
-    /// The word of a model file's `coord` line.
-    pub fn word(self) -> &'static str {
-        match self {
-            Motion::Longitudinal => "longitudinal",
-            Motion::Lateral => "lateral",
-            Motion::Vertical => "vertical",
-            Motion::Roll => "roll",
-            Motion::Pitch => "pitch",
-            Motion::Yaw => "yaw",
-            Motion::Other => "other",
-        }
-    }
-
-    /// The motion a model file's word names.
-    pub fn from_word(word: &str) -> Option<Motion> {
-        Motion::ALL.into_iter().find(|m| m.word() == word)
-    }
-
     /// The word a ride engineer uses for this motion in a mode name ("bounce", "yaw", ...).
     pub fn mode_word(self) -> &'static str {
         match self {
@@ -252,49 +198,32 @@ impl Motion {
     }
 }
 
-/// The matrices of the linear model `M q̈ + C q̇ + K q = Ku u + Cu u̇ − F0`, `y = Co q`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum MatrixKind {
-    /// Mass matrix M, coordinates × coordinates.
-    M,
-    /// Damping matrix C, coordinates × coordinates.
-    C,
-    /// Stiffness matrix K, coordinates × coordinates.
-    K,
-    /// Input stiffness matrix Ku, coordinates × inputs.
-    Ku,
-    /// Input damping matrix Cu, coordinates × inputs.
-    Cu,
-    /// Generalised forces at rest F0 (gravity), one column.
-    StaticLoad,
-    /// Output matrix Co, outputs × coordinates.
-    Co,
+words! {
+    /// The matrices of the linear model `M q̈ + C q̇ + K q = Ku u + Cu u̇ − F0`, `y = Co q`; the
+    /// word is the name used in listings, JSON keys and CSV headings.
+    pub enum MatrixKind {
+        /// Mass matrix M, coordinates × coordinates.
+        M => "M",
+        /// Damping matrix C, coordinates × coordinates.
+        C => "C",
+        /// Stiffness matrix K, coordinates × coordinates.
+        K => "K",
+        /// Input stiffness matrix Ku, coordinates × inputs.
+        Ku => "Ku",
+        /// Input damping matrix Cu, coordinates × inputs.
+        Cu => "Cu",
+        /// Generalised forces at rest F0 (gravity), one column.
+        StaticLoad => "static_load",
+        /// Output matrix Co, outputs × coordinates.
+        Co => "Co",
+    }
 }
 
 impl MatrixKind {
-    /// Every kind, in the order they are listed and exported.
-    pub const ALL: [MatrixKind; 7] = [
-        MatrixKind::M,
-        MatrixKind::C,
-        MatrixKind::K,
-        MatrixKind::Ku,
-        MatrixKind::Cu,
-        MatrixKind::StaticLoad,
-        MatrixKind::Co,
-    ];
-
     /// The name used in listings, JSON keys and CSV headings: `M`, `C`, `K`, `Ku`, `Cu`,
     /// `static_load`, `Co`.
     pub fn symbol(self) -> &'static str {
-        match self {
-            MatrixKind::M => "M",
-            MatrixKind::C => "C",
-            MatrixKind::K => "K",
-            MatrixKind::Ku => "Ku",
-            MatrixKind::Cu => "Cu",
-            MatrixKind::StaticLoad => "static_load",
-            MatrixKind::Co => "Co",
-        }
+        self.word()
     }
 
     /// What the rows and the columns of this kind stand for.
@@ -413,24 +342,23 @@ mod tests {
             assert_eq!(Component::from_word(c.word()), Some(c));
         }
         for t in TrackInput::ALL {
-            let (kind, rail) = match t.words().split_once(' ') {
+            let (kind, rail) = match t.word().split_once(' ') {
                 Some((kind, rail)) => (kind, Some(rail)),
-                None => (t.words(), None),
+                None => (t.word(), None),
             };
             assert_eq!(TrackInput::from_words(kind, rail), Some(t));
         }
         assert_eq!(TrackInput::from_words("gauge", Some("left")), None);
+        assert_eq!(MatrixKind::StaticLoad.variant(), "StaticLoad");
+        assert_eq!(MatrixKind::StaticLoad.symbol(), "static_load");
+        assert_eq!(TrackInput::VerticalLeft.variant(), "VerticalLeft");
+        assert_eq!(Component::ALL.len(), 4);
     }
 
     #[test]
     fn a_rail_is_its_mean_and_half_its_difference() {
         // z_L + z_R = 2·z_v and z_L − z_R = z_c, from the weights.
-        let weight = |t: TrackInput, c: Component| {
-            t.components()
-                .iter()
-                .find(|(k, _)| *k == c)
-                .map_or(0.0, |(_, w)| *w)
-        };
+        let weight = |t: TrackInput, c: Component| t.weight(c).unwrap_or(0.0);
         for (left, right, mean, difference) in [
             (
                 TrackInput::VerticalLeft,
