@@ -12,18 +12,18 @@ mod timing;
 use timing::{ms, time};
 
 use railride::models::rajdhani37;
-use railride::runtime::Model;
 use railride::runtime::calibrate::{FitSpec, WelchWindow, band_indices, fit, predicted_psd};
 use railride::runtime::response::IfUnstable;
 use railride::runtime::sensitivity::{StudySpec, psd_derivatives};
 use railride::runtime::signal::welch;
 use railride::runtime::simulate::{RunSettings, simulated_ride};
 use railride::runtime::spectra::Track;
+use railride::runtime::{Model, OperatingPoint};
 
 fn main() {
     let model = Model::new(&rajdhani37::DEFINITION);
-    let speed = model.speed();
     let track = Track::default();
+    let point = OperatingPoint::new(model.clone(), track).unwrap();
     let mut perturbed = model.clone();
     perturbed
         .set("c_bbf_z", 0.7 * model.value("c_bbf_z").unwrap())
@@ -35,7 +35,8 @@ fn main() {
         duration: 1200.0,
         ..RunSettings::default()
     };
-    let run = simulated_ride(&perturbed, speed, &track, &settings, &mut |_| {}).unwrap();
+    let perturbed = OperatingPoint::new(perturbed, track).unwrap();
+    let run = simulated_ride(&perturbed, &settings, &mut |_| {}).unwrap();
     let segment = (50.0 * settings.rate) as usize;
     let outputs: Vec<usize> = (0..model.info().outputs.len()).collect();
     let mut frequencies = Vec::new();
@@ -66,12 +67,10 @@ fn main() {
         measured,
         frequencies: frequencies.clone(),
         window: window.clone(),
-        speed,
-        track,
     };
     let mut result = None;
     let (whole, median) = time(3, || {
-        result = Some(black_box(fit(&model, &spec).unwrap()));
+        result = Some(black_box(fit(&point, &spec).unwrap()));
     });
     let result = result.unwrap();
     let fine = window.fine_frequencies(&frequencies).unwrap();
@@ -79,20 +78,19 @@ fn main() {
         parameters: parameters.clone(),
         steps: Vec::new(),
         outputs: outputs.clone(),
-        speed,
-        track,
         frequencies: fine.clone(),
         if_unstable: IfUnstable::Fail,
     };
     let (exact, _) = time(3, || {
-        black_box(psd_derivatives(&model, &study).unwrap());
+        black_box(psd_derivatives(&point, &study).unwrap());
     });
     let (differences, _) = time(3, || {
         for &i in &parameters {
             for factor in [1.0 + 1e-6, 1.0 - 1e-6] {
                 let mut stepped = model.clone();
                 stepped.set_index(i, model.values()[i] * factor).unwrap();
-                black_box(predicted_psd(&stepped, speed, &track, &outputs, &fine).unwrap());
+                let stepped = point.with_model(stepped).unwrap();
+                black_box(predicted_psd(&stepped, &outputs, &fine).unwrap());
             }
         }
     });

@@ -9,7 +9,7 @@ use std::hint::black_box;
 mod timing;
 use timing::{ms, time};
 
-use railride::runtime::measured::{ReadSettings, read};
+use railride::record::{ReadSettings, read};
 
 fn main() {
     let rows = 720_000;

@@ -10,17 +10,15 @@ mod timing;
 use timing::{ms, time};
 
 use railride::models::rajdhani37;
-use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
-use railride::runtime::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
+use railride::runtime::response::{FrequencyResponse, IfUnstable, Method};
 use railride::runtime::spectra::{Track, TrackSpectrum};
+use railride::runtime::{Model, OperatingPoint};
 
 fn main() {
     let model = Model::new(&rajdhani37::DEFINITION);
-    let (info, matrices) = (model.info(), model.matrices());
-    let speed = model.speed();
-    let geometry = InputGeometry::of(info, &matrices, speed, &Track::default()).unwrap();
-    let track = Track::default().at_speed(speed).unwrap();
+    let point = OperatingPoint::new(model.clone(), Track::default()).unwrap();
+    let (system, matrices, track) = (point.system(), point.matrices(), point.spectrum());
     let frequencies = log_spaced(0.5, 100.0, 2000).unwrap();
     println!(
         "rajdhani37: {} coordinates, {} inputs, {} outputs, {} frequencies",
@@ -31,11 +29,10 @@ fn main() {
     );
     let run = |response: &FrequencyResponse| {
         let swept = response.sweep(black_box(&frequencies)).unwrap();
-        black_box(swept.displacement_psd(&track).unwrap());
+        black_box(swept.displacement_psd(track).unwrap());
     };
 
-    let modal =
-        FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail).unwrap();
+    let modal = FrequencyResponse::new(system, Method::Auto, IfUnstable::Fail).unwrap();
     assert!(modal.is_modal());
     let (min, median) = time(50, || run(&modal));
     println!(
@@ -45,19 +42,11 @@ fn main() {
     );
     // Both rails: FRA class 5 with its four components, the cross-level a third excitation.
     let both: Track = Track::from("fra:5".parse::<TrackSpectrum>().unwrap());
-    let both_geometry = InputGeometry::of(info, &matrices, speed, &both).unwrap();
-    let both_track = both.at_speed(speed).unwrap();
-    let both_rails = FrequencyResponse::new(
-        info,
-        &matrices,
-        &both_geometry,
-        Method::Auto,
-        IfUnstable::Fail,
-    )
-    .unwrap();
+    let both = OperatingPoint::new(model, both).unwrap();
+    let both_rails = both.response(Method::Auto, IfUnstable::Fail).unwrap();
     let (min, median) = time(50, || {
         let swept = both_rails.sweep(black_box(&frequencies)).unwrap();
-        black_box(swept.displacement_psd(&both_track).unwrap());
+        black_box(swept.displacement_psd(both.spectrum()).unwrap());
     });
     println!(
         "modal sweep, with cross-level:     min {:7.3} ms, median {:7.3} ms",
@@ -65,33 +54,21 @@ fn main() {
         ms(median)
     );
     let (min, median) = time(20, || {
-        run(
-            &FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail)
-                .unwrap(),
-        )
+        run(&FrequencyResponse::new(system, Method::Auto, IfUnstable::Fail).unwrap())
     });
     println!(
         "eigen-decomposition + modal sweep: min {:7.3} ms, median {:7.3} ms",
         ms(min),
         ms(median)
     );
-    let hessenberg = FrequencyResponse::new(
-        info,
-        &matrices,
-        &geometry,
-        Method::Hessenberg,
-        IfUnstable::Fail,
-    )
-    .unwrap();
+    let hessenberg = FrequencyResponse::new(system, Method::Hessenberg, IfUnstable::Fail).unwrap();
     let (min, median) = time(5, || run(&hessenberg));
     println!(
         "the fallback, Hessenberg solve:    min {:7.3} ms, median {:7.3} ms",
         ms(min),
         ms(median)
     );
-    let direct =
-        FrequencyResponse::new(info, &matrices, &geometry, Method::Direct, IfUnstable::Fail)
-            .unwrap();
+    let direct = FrequencyResponse::new(system, Method::Direct, IfUnstable::Fail).unwrap();
     let (min, median) = time(5, || run(&direct));
     println!(
         "baseline, direct LU per frequency: min {:7.3} ms, median {:7.3} ms",

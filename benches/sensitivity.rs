@@ -9,11 +9,11 @@ mod timing;
 use timing::{ms, time};
 
 use railride::models::rajdhani37;
-use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
 use railride::runtime::response::IfUnstable;
 use railride::runtime::sensitivity::{StudySpec, psd_derivatives, step_figures};
 use railride::runtime::spectra::Track;
+use railride::runtime::{Model, OperatingPoint};
 
 fn main() {
     let model = Model::new(&rajdhani37::DEFINITION);
@@ -28,13 +28,12 @@ fn main() {
             .collect(),
         steps: vec![-0.2, -0.1, 0.0, 0.1, 0.2],
         outputs: vec![0, 1],
-        speed: model.speed(),
-        track: Track::default(),
         frequencies: log_spaced(1.1, 15.0, 2000).unwrap(),
         // The −20 % wheelbase step is unstable at 130 km/h; the benchmark times the whole
         // study as before, that step included.
         if_unstable: IfUnstable::Proceed,
     };
+    let point = OperatingPoint::new(model.clone(), Track::default()).unwrap();
     let threads = rayon::current_num_threads();
     println!(
         "rajdhani37 default study: {} parameters × {} steps × {} frequencies, {threads} threads",
@@ -43,7 +42,7 @@ fn main() {
         spec.frequencies.len()
     );
     let (min, median) = time(20, || {
-        black_box(step_figures(&model, black_box(&spec)).unwrap());
+        black_box(step_figures(&point, black_box(&spec)).unwrap());
     });
     println!(
         "step study, all cores:       min {:7.2} ms, median {:7.2} ms",
@@ -56,7 +55,7 @@ fn main() {
         .unwrap();
     let (min, median) = single.install(|| {
         time(10, || {
-            black_box(step_figures(&model, black_box(&spec)).unwrap());
+            black_box(step_figures(&point, black_box(&spec)).unwrap());
         })
     });
     println!(
@@ -65,7 +64,7 @@ fn main() {
         ms(median)
     );
     let (min, median) = time(5, || {
-        black_box(psd_derivatives(&model, black_box(&spec)).unwrap());
+        black_box(psd_derivatives(&point, black_box(&spec)).unwrap());
     });
     println!(
         "exact elasticities, all cores: min {:7.2} ms, median {:7.2} ms",

@@ -13,48 +13,43 @@ mod timing;
 use timing::{ms, time};
 
 use railride::models::rajdhani37;
-use railride::runtime::Model;
 use railride::runtime::realisation::track_harmonics;
-use railride::runtime::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
+use railride::runtime::response::{IfUnstable, Method};
 use railride::runtime::simulate::{RunSettings, simulate, simulate_exact, simulated_ride, warm_up};
 use railride::runtime::spectra::Track;
+use railride::runtime::{Model, OperatingPoint};
 
 fn main() {
     let model = Model::new(&rajdhani37::DEFINITION);
-    let (info, matrices) = (model.info(), model.matrices());
-    let speed = model.speed();
-    let track = Track::default();
-    let temporal = track.at_speed(speed).unwrap();
-    let geometry = InputGeometry::of(info, &matrices, speed, &track).unwrap();
+    let point = OperatingPoint::new(model, Track::default()).unwrap();
+    let (matrices, geometry, temporal) = (point.matrices(), point.geometry(), point.spectrum());
     let rate = 200.0;
-    let warm = warm_up(&matrices).unwrap().unwrap();
+    let warm = warm_up(matrices).unwrap().unwrap();
     // 2^4·3·5^4 = 75 000 samples: the warm-up (66.8 s) and 300 s, an FFT-friendly length.
     let samples = 75_000;
     let skip = samples - 60_000;
     assert!(skip as f64 / rate >= warm);
-    let realise = || track_harmonics(&temporal, &geometry, 0.5, 100.0, rate, samples, 1).unwrap();
+    let realise = || track_harmonics(temporal, geometry, 0.5, 100.0, rate, samples, 1).unwrap();
     let (realisation, _) = time(5, || {
         black_box(realise());
     });
     let harmonics = realise();
     let (exact, _) = time(5, || {
-        let response =
-            FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail)
-                .unwrap();
+        let response = point.response(Method::Auto, IfUnstable::Fail).unwrap();
         let sweep = response.sweep(&harmonics.frequencies).unwrap();
         black_box(
-            simulate_exact(&matrices, &geometry, &harmonics, &sweep.responses(), skip)
+            simulate_exact(&response, geometry, &harmonics, &sweep.responses(), skip)
                 .unwrap()
                 .unwrap(),
         );
     });
     let (dense, _) = time(3, || {
-        let inputs = harmonics.inputs(&geometry, 1);
-        black_box(simulate(&matrices, &inputs, skip, 1).unwrap());
+        let inputs = harmonics.inputs(geometry, 1);
+        black_box(simulate(matrices, &inputs, skip, 1).unwrap());
     });
     let (whole, median) = time(5, || {
         let settings = RunSettings::default();
-        black_box(simulated_ride(&model, speed, &track, &settings, &mut |_| {}).unwrap());
+        black_box(simulated_ride(&point, &settings, &mut |_| {}).unwrap());
     });
     println!("rajdhani37, 300 s at 200 Hz (75 000 samples with the warm-up), one thread:");
     println!(

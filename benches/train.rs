@@ -1,5 +1,5 @@
 //! Benchmark of long trains: rides and modes of rakes of rajdhani37 coaches assembled from the
-//! coach's matrices (tests/support/train.rs), up to 16 coaches (592 coordinates, 128 inputs),
+//! coach's matrices (tests/integration/support/train.rs), up to 16 coaches (592 coordinates, 128 inputs),
 //! each beside its baselines in the same run: the modes beside faer's decomposition of the whole
 //! state matrix (what `modes` did before), the ride sweep (modal, with its decompositions)
 //! beside the Hessenberg solve (its fallback) and the dense LU per frequency. Run with
@@ -9,19 +9,19 @@ use std::hint::black_box;
 
 #[path = "support/timing.rs"]
 mod timing;
-#[path = "../tests/support/train.rs"]
+#[path = "../tests/integration/support/train.rs"]
 mod train;
 use timing::{ms, time};
 use train::{COUPLER, CarBody, train};
 
 use railride::models::rajdhani37;
+use railride::runtime::LinearSystem;
 use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
 use railride::runtime::modes::{modes, state_matrix};
-use railride::runtime::response::{
-    FrequencyResponse, IfUnstable, InputGeometry, Method, subsystems,
-};
+use railride::runtime::response::{FrequencyResponse, IfUnstable, Method};
 use railride::runtime::spectra::Track;
+use railride::runtime::subsystem::subsystems;
 
 fn main() {
     let coach = Model::new(&rajdhani37::DEFINITION);
@@ -46,7 +46,7 @@ fn main() {
     );
     for coaches in [1, 2, 4, 8, 16] {
         let (info, matrices) = train(info, &coach.matrices(), body, coaches, COUPLER);
-        let geometry = InputGeometry::of(&info, &matrices, speed, &Track::default()).unwrap();
+        let system = LinearSystem::new(&info, matrices.clone(), speed, &Track::default()).unwrap();
         let sizes: Vec<usize> = subsystems(&matrices)
             .iter()
             .map(|s| s.coordinates.len())
@@ -64,9 +64,7 @@ fn main() {
         });
         let sweep = |method| {
             let (best, _) = time(1, || {
-                let r =
-                    FrequencyResponse::new(&info, &matrices, &geometry, method, IfUnstable::Fail)
-                        .unwrap();
+                let r = FrequencyResponse::new(&system, method, IfUnstable::Fail).unwrap();
                 assert_eq!(r.is_modal(), method == Method::Auto);
                 black_box(r.sweep(black_box(&frequencies)).unwrap());
             });

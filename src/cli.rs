@@ -1,7 +1,8 @@
-//! What the subcommands share: the command-line options several of them take (defined once and
-//! flattened into each), loading a model with `--set NAME=VALUE` changes checked against the
-//! parameters' ranges, the frequency grid, writing files, and the two kinds of failure (bad
-//! input, exit code 2; failed run, exit code 1).
+//! What the subcommands share: the option groups several of them take (defined once and
+//! flattened into each), the one skeleton every command runs through ([`Command`], [`execute`]:
+//! check the output folder, run, deliver the report as text, JSON or files), loading a model
+//! with `--set NAME=VALUE` and `--speed` checked against the parameters' units and ranges, and
+//! the two kinds of failure (bad input, exit code 2; failed run, exit code 1).
 
 pub mod compare;
 pub mod fit;
@@ -17,14 +18,18 @@ use std::path::{Path, PathBuf};
 use std::str::FromStr;
 
 use anyhow::Context;
-use model_dsl::units::Dimension;
+use model_dsl::Quantity;
 use railride::models as compiled;
+use railride::record::{self, Column, ReadSettings, Record, Units};
 use railride::runtime::bands::{CoarseGrid, log_spaced};
-use railride::runtime::modes::{Mode, Stability, not_stable};
+use railride::runtime::calibrate::{WelchWindow, band_indices};
+use railride::runtime::channels;
 use railride::runtime::response::IfUnstable;
+use railride::runtime::signal::{self, WELCH_SEGMENT};
 use railride::runtime::spectra::{AxleCoherence, ComponentSet, Track, TrackSpectrum};
-use railride::runtime::{Definition, Model, ModelInfo};
-use serde::Serialize;
+use railride::runtime::{Definition, Dimension, Model, ModelInfo, OperatingPoint};
+
+use crate::report::Report;
 
 /// km/h per m/s.
 pub const KMH: f64 = 3.6;
@@ -43,14 +48,61 @@ impl From<anyhow::Error> for Failure {
     }
 }
 
+/// A subcommand: its options, what it runs and where its report goes.
+pub trait Command {
+    type Report: Report;
+
+    /// Where the report goes.
+    fn output(&self) -> &OutputArgs;
+
+    /// Whether the report goes out as JSON.
+    fn json(&self) -> bool {
+        self.output().json
+    }
+
+    /// The model and its `--set` changes, whose reading the text report notes.
+    fn model(&self) -> Option<&ModelArgs> {
+        None
+    }
+
+    /// The analysis, from the options to the report.
+    fn run(&self) -> Result<Self::Report, Failure>;
+}
+
+/// Runs `command`: checks that the output folder can be written before any work, runs it, and
+/// delivers its report as JSON (`--json`) or text, and its files into the folder (`--out`).
+pub fn execute(command: &impl Command) -> Result<(), Failure> {
+    let output = command.output();
+    let folder = output.folder()?;
+    let notes = match command.model() {
+        Some(model) => model.notes()?,
+        None => Vec::new(),
+    };
+    let report = command.run()?;
+    if let Some(dir) = folder {
+        for file in report.files()? {
+            write_file(dir, &file.name, &file.contents)?;
+        }
+    }
+    if command.json() {
+        return print_json(&report);
+    }
+    emit(&report)?;
+    for note in notes {
+        emit(format!("note: {note}\n"))?;
+    }
+    match &output.out {
+        Some(dir) => emit(format!("\nwrote {}\n", dir.display())),
+        None => Ok(()),
+    }
+}
+
 /// `NAME=VALUE`, the value in SI or with a unit (`k_s=25kN/m`, `speed=160km/h`).
 #[derive(Clone, Debug)]
 pub struct Setting {
     pub name: String,
-    /// SI.
-    pub value: f64,
-    /// The dimension of the unit written; `None` for a bare number (taken as SI).
-    pub dimension: Option<Dimension>,
+    /// SI, and the dimension of the unit written (`None` for a bare number).
+    pub value: Quantity,
     /// The value as written.
     pub written: String,
 }
@@ -66,23 +118,36 @@ impl FromStr for Setting {
         if name.is_empty() {
             return Err(format!("no parameter name in `{s}`"));
         }
-        let quantity =
-            model_dsl::parse_quantity(value.trim()).map_err(|e| format!("`{s}`: {e}"))?;
         Ok(Setting {
             name: name.to_string(),
-            value: quantity.value,
-            dimension: quantity.dimension,
+            value: model_dsl::parse_quantity(value.trim()).map_err(|e| format!("`{s}`: {e}"))?,
             written: value.trim().to_string(),
         })
     }
 }
 
-/// A positive, finite number (a speed or a frequency).
+/// A positive, finite number (a rate, a duration or a frequency).
 fn positive(text: &str) -> Result<f64, String> {
     match text.trim().parse::<f64>() {
         Ok(v) if v > 0.0 && v.is_finite() => Ok(v),
         Ok(v) => Err(format!("must be a positive number, not {v}")),
         Err(_) => Err(format!("`{text}` is not a number")),
+    }
+}
+
+/// A running speed, m/s: a bare number in km/h (`160`), or a speed with its unit (`160km/h`,
+/// `44.4m/s`).
+fn speed(text: &str) -> Result<f64, String> {
+    let q = model_dsl::parse_quantity(text.trim()).map_err(|e| format!("`{text}`: {e}"))?;
+    let value = match q.dimension {
+        None => q.value / KMH,
+        Some(d) if d == Dimension::SPEED => q.value,
+        Some(d) => return Err(format!("`{text}` is a {}, not a speed", d.describe())),
+    };
+    if value > 0.0 && value.is_finite() {
+        Ok(value)
+    } else {
+        Err(format!("a speed must be positive, not `{text}`"))
     }
 }
 
@@ -93,17 +158,105 @@ pub struct ModelArgs {
     #[arg(long, default_value = "rajdhani37")]
     pub model: String,
     /// Change a parameter: NAME=VALUE in SI units or with a unit (`c_bbf_z=50kN*s/m`); each
-    /// value is checked against the parameter's range. Repeatable.
+    /// value is checked against the parameter's unit and range. The running speed takes a unit
+    /// (`speed=160km/h`) or `--speed`. Repeatable.
     #[arg(long = "set", value_name = "PARAM=VALUE")]
     pub set: Vec<Setting>,
+}
+
+impl ModelArgs {
+    /// The model with its settings applied, each checked against its parameter's unit and
+    /// range.
+    pub fn load(&self) -> Result<Model, Failure> {
+        let mut model = Model::new(definition(&self.model)?);
+        let info = model.info();
+        for s in &self.set {
+            let index = info.parameter_index(&s.name).ok_or_else(|| {
+                Failure::Usage(format!(
+                    "--set {}: unknown parameter `{}` of model {}; `railride models` lists them",
+                    s.name, s.name, info.name
+                ))
+            })?;
+            let p = &info.parameters[index];
+            match s.value.dimension {
+                // A bare running speed would be m/s here and km/h after --speed: refused.
+                None if info.running_speed() == Some(index) => {
+                    return Err(Failure::Usage(format!(
+                        "--set {}={}: the running speed needs its unit; write `--speed {}` (km/h) or `--set {}={}km/h`",
+                        s.name, s.written, s.written, s.name, s.written
+                    )));
+                }
+                Some(written) if written != p.dimension => {
+                    let expected = match p.dimension.name() {
+                        Some(name) => format!("{name} ({})", p.unit),
+                        None => p.dimension.describe(),
+                    };
+                    return Err(Failure::Usage(format!(
+                        "--set {}={}: `{}` is a {}, but {} ({}) is a {expected}",
+                        s.name,
+                        s.written,
+                        s.written,
+                        written.describe(),
+                        p.name,
+                        p.description,
+                    )));
+                }
+                _ => {}
+            }
+            model
+                .set_index(index, s.value.value)
+                .map_err(|e| Failure::Usage(format!("--set {}: {e}", s.name)))?;
+        }
+        Ok(model)
+    }
+
+    /// How bare `--set` numbers were read where the model file writes that parameter in
+    /// another unit: "c_bbf_z = 41230 read as N*s/m; the model writes MN*s/m".
+    pub fn notes(&self) -> Result<Vec<String>, Failure> {
+        let info = &definition(&self.model)?.info;
+        Ok(self
+            .set
+            .iter()
+            .filter(|s| s.value.dimension.is_none())
+            .filter_map(|s| info.parameters.iter().find(|p| p.name == s.name))
+            .filter(|p| !p.written_unit.is_empty() && p.written_unit != p.unit)
+            .map(|p| {
+                let unit = if p.unit.is_empty() {
+                    "a pure number"
+                } else {
+                    p.unit
+                };
+                let written = self.set.iter().rev().find(|s| s.name == p.name);
+                format!(
+                    "{} = {} read as {unit}; the model writes {}",
+                    p.name,
+                    written.map_or("", |s| s.written.as_str()),
+                    p.written_unit
+                )
+            })
+            .collect())
+    }
 }
 
 /// The running speed.
 #[derive(clap::Args)]
 pub struct SpeedArgs {
-    /// Running speed in km/h; default: the model's running speed, else 130.
-    #[arg(long, value_name = "KMH", value_parser = positive, allow_negative_numbers = true)]
+    /// Running speed: a number in km/h, or with its unit (`160km/h`, `44.4m/s`) [default: the
+    /// model's running speed, or 130 km/h for a model that declares none].
+    #[arg(long, value_name = "SPEED", value_parser = speed, allow_negative_numbers = true)]
     pub speed: Option<f64>,
+}
+
+impl SpeedArgs {
+    /// Sets the model's running speed from `--speed`, if given.
+    pub fn apply(&self, model: &mut Model) -> Result<(), Failure> {
+        if let Some(v) = self.speed {
+            model
+                .set_speed(v)
+                .map_err(|e| Failure::Usage(format!("--speed: {e}")))?;
+        }
+        Ok(())
+    }
 }
 
 pub const TRACK_HELP: &str = "Track irregularity spectrum: `default` (power law S(Ω) = Csp·Ω^-N \
@@ -123,7 +276,7 @@ const COHERENCE_HELP: &str = "How the inputs of successive axles are related: `f
 each axle delayed by its position: the physics), `in-phase` (no delays: the bogies bounce \
 together) or `independent` (each axle its own profile of the spectrum)";
 
-/// The speed and the track of a ride analysis.
+/// The speed and the track of an analysis.
 #[derive(clap::Args)]
 pub struct RunArgs {
     #[command(flatten)]
@@ -147,38 +300,14 @@ impl RunArgs {
             ))
         })
     }
-}
 
-/// The track of a run as the JSON reports give it.
-#[derive(Serialize)]
-pub struct TrackJson {
-    /// The spectrum's spec string.
-    pub track: String,
-    pub track_description: String,
-    /// The track components that enter.
-    pub components: Vec<&'static str>,
-    pub axle_coherence: &'static str,
-}
-
-impl TrackJson {
-    /// The spec with the components and the coherence:
-    /// `fra:5 (vertical, alignment; full axle coherence)`.
-    pub fn short(&self) -> String {
-        format!(
-            "{} ({}; {} axle coherence)",
-            self.track,
-            self.components.join(", "),
-            self.axle_coherence
-        )
-    }
-
-    pub fn of(track: &Track) -> TrackJson {
-        TrackJson {
-            track: track.spectrum().to_string(),
-            track_description: track.describe(),
-            components: track.components().iter().map(|c| c.word()).collect(),
-            axle_coherence: track.coherence().word(),
-        }
+    /// The operating point of `model` (its `--set` changes applied) at `--speed` on the track.
+    pub fn point(&self, model: &ModelArgs) -> Result<OperatingPoint, Failure> {
+        let mut model = model.load()?;
+        self.speed.apply(&mut model)?;
+        let name = model.info().name;
+        OperatingPoint::new(model, self.track()?)
+            .map_err(|e| Failure::Run(anyhow::anyhow!("the model {name}: {e}")))
     }
 }
 
@@ -242,6 +371,261 @@ impl AnalysisArgs {
     }
 }
 
+/// Where the results go besides the text report.
+#[derive(clap::Args)]
+pub struct OutputArgs {
+    /// Also write CSV files and SVG plots into this folder.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// One JSON object on standard output instead of the text report.
+    #[arg(long)]
+    pub json: bool,
+}
+
+impl OutputArgs {
+    /// Creates the output folder, if any, and checks that a file can be written there.
+    fn folder(&self) -> Result<Option<&Path>, Failure> {
+        let Some(dir) = self.out.as_deref() else {
+            return Ok(None);
+        };
+        let unwritable =
+            |e: std::io::Error| Failure::Usage(format!("--out {}: {e}", dir.display()));
+        std::fs::create_dir_all(dir).map_err(unwritable)?;
+        let probe = dir.join(".railride-write-test");
+        std::fs::write(&probe, b"").map_err(unwritable)?;
+        std::fs::remove_file(&probe).map_err(unwritable)?;
+        Ok(Some(dir))
+    }
+}
+
+/// How to read a record: shared by `measured`, `compare` and `fit`.
+#[derive(clap::Args)]
+pub struct ReadArgs {
+    /// The columns in order, comma-separated: time (s), dt_ms (ms since the previous sample),
+    /// x (longitudinal), y (lateral), z (vertical), a model output's name, or - (ignored)
+    /// [default: the names of the header line].
+    #[arg(long, value_name = "SPEC")]
+    pub columns: Option<String>,
+    /// The sampling rate, Hz: required without a time column; with one, the rate to resample
+    /// to [default: the file's, 1/median step rounded to the hertz].
+    #[arg(long, value_name = "HZ", value_parser = positive, allow_negative_numbers = true)]
+    pub rate: Option<f64>,
+    /// The unit of the accelerations: m/s2, g or mm/s2.
+    #[arg(long, value_name = "UNIT", default_value = "m/s2")]
+    pub units: Units,
+    /// Keep the record from this time on, s (the file's times; from 0 without a time column).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub start: Option<f64>,
+    /// Keep the record up to this time, s.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub end: Option<f64>,
+    /// Skip the rows that cannot be read (a bad number, a missing value, a NaN, a time that does
+    /// not increase) and say how many, instead of stopping at the first.
+    #[arg(long)]
+    pub skip_bad: bool,
+}
+
+impl ReadArgs {
+    /// Reads `file`, whose columns may name the outputs of `info`. A file that cannot be read
+    /// or holds a bad row is bad input: a one-line error naming the file and line, exit code 2.
+    pub fn read(&self, file: &Path, info: &ModelInfo) -> Result<Record, Failure> {
+        let outputs: Vec<String> = info.outputs.iter().map(|o| o.name.to_string()).collect();
+        let columns = match &self.columns {
+            None => None,
+            Some(spec) => Some(
+                spec.split(',')
+                    .map(|name| {
+                        Column::named(name, &outputs).ok_or_else(|| {
+                            Failure::Usage(format!(
+                                "--columns: `{}` is not a column: time, dt_ms, x, y, z, an output of {} ({}), or -",
+                                name.trim(),
+                                info.name,
+                                outputs.join(", ")
+                            ))
+                        })
+                    })
+                    .collect::<Result<Vec<_>, _>>()?,
+            ),
+        };
+        if let (Some(start), Some(end)) = (self.start, self.end)
+            && start >= end
+        {
+            return Err(Failure::Usage(format!(
+                "--start {start} s is not before --end {end} s"
+            )));
+        }
+        let text = std::fs::read_to_string(file)
+            .map_err(|e| Failure::Usage(format!("cannot read {}: {e}", file.display())))?;
+        let settings = ReadSettings {
+            columns,
+            rate: self.rate,
+            units: self.units,
+            start: self.start,
+            end: self.end,
+            skip_bad: self.skip_bad,
+            outputs,
+        };
+        record::read(&text, &file.display().to_string(), &settings)
+            .map_err(|e| Failure::Usage(e.to_string()))
+    }
+}
+
+/// The band compared unless `--fmin`/`--fmax` say otherwise, Hz: the car body's band, below the
+/// frequencies where sensors' noise and their mounting dominate a floor record.
+pub const COMPARED_BAND: (f64, f64) = (0.5, 40.0);
+
+/// The highest `--fmax` as a fraction of the record's rate: near the Nyquist frequency a Welch
+/// estimate is not the PSD (its last bin counts once, and a prediction seen through the window
+/// reaches past rate/2).
+const HIGHEST: f64 = 0.45;
+
+/// The default `--fmax` of a resampled record as a fraction of the file's own mean rate: the
+/// interpolation of jittered steps keeps 95 % of the PSD up to a fifth of that rate, less
+/// above.
+const RESAMPLED: f64 = 0.2;
+
+/// A measured record and how it is compared with the model: shared by `compare` and `fit`.
+#[derive(clap::Args)]
+pub struct MeasuredArgs {
+    /// The measured record: a text file of accelerations (see --columns).
+    #[arg(long, value_name = "FILE")]
+    pub measured: PathBuf,
+    #[command(flatten)]
+    pub read: ReadArgs,
+    /// The output place whose lateral and vertical outputs x/y/z columns are (y lateral,
+    /// z vertical; x has no output) [default: the model's first place].
+    #[arg(long, value_name = "NAME")]
+    pub place: Option<String>,
+    /// Lowest frequency compared, Hz.
+    #[arg(long, value_name = "HZ", default_value_t = COMPARED_BAND.0, value_parser = positive)]
+    pub fmin: f64,
+    /// Highest frequency compared, Hz, at most 0.45 × the record's rate [default: 40, or
+    /// 0.4 × the rate below 100 Hz, or 0.2 × the file's mean rate for a resampled record,
+    /// whichever is least].
+    #[arg(long, value_name = "HZ", value_parser = positive)]
+    pub fmax: Option<f64>,
+    /// Length of the Welch PSD's Hann segments, s (the resolution is 1/S Hz).
+    #[arg(long, value_name = "S", default_value_t = WELCH_SEGMENT, value_parser = positive,
+          allow_negative_numbers = true)]
+    pub segment: f64,
+}
+
+/// The measured PSDs of the record's channels matched to model outputs, at the record's Welch
+/// frequencies inside the band.
+pub struct MeasuredSpectra {
+    /// The record's length, s, the band compared, Hz, and the Welch segment, s.
+    pub duration: f64,
+    pub band: (f64, f64),
+    pub segment: f64,
+    /// (channel name, output index) of each matched channel.
+    pub matched: Vec<(String, usize)>,
+    pub frequencies: Vec<f64>,
+    /// `[matched][frequency]`, (m/s²)²/Hz.
+    pub psd: Vec<Vec<f64>>,
+    /// The window of the Welch estimate, through which a prediction is seen.
+    pub window: WelchWindow,
+}
+
+impl MeasuredArgs {
+    /// Reads the record, matches its channels to the outputs of `info`, and takes their Welch
+    /// PSDs inside the band.
+    pub fn spectra(&self, info: &ModelInfo) -> Result<MeasuredSpectra, Failure> {
+        let record = self.read.read(&self.measured, info)?;
+        let fmax = match self.fmax {
+            Some(f) if f > HIGHEST * record.rate => {
+                return Err(Failure::Usage(format!(
+                    "--fmax {f} Hz: at most {} Hz for a record at {} Hz (near the Nyquist frequency a Welch estimate is not the PSD)",
+                    HIGHEST * record.rate,
+                    record.rate
+                )));
+            }
+            Some(f) => f,
+            None => {
+                let mut f = COMPARED_BAND.1.min(0.4 * record.rate);
+                if let Some(r) = record.resampled {
+                    f = f.min(RESAMPLED * r.mean_rate);
+                }
+                f
+            }
+        };
+        if self.fmin >= fmax {
+            return Err(Failure::Usage(format!(
+                "--fmin {} Hz is not below --fmax {fmax} Hz",
+                self.fmin
+            )));
+        }
+        let matched = self.matched(&record, info)?;
+        let samples = record.channels[0].samples.len();
+        let segment = ((self.segment * record.rate).round() as usize).min(samples);
+        let file = self.measured.display();
+        let mut frequencies = Vec::new();
+        let mut psd = Vec::new();
+        for (name, _) in &matched {
+            let channel = record
+                .channel(name)
+                .ok_or_else(|| anyhow::anyhow!("{file}: no channel {name}"))?;
+            let (f, g) = signal::welch(&channel.samples, record.rate, segment)
+                .map_err(|e| Failure::Usage(format!("{file}: {e}")))?;
+            let inside = band_indices(&f, self.fmin, fmax)
+                .map_err(|e| Failure::Usage(format!("{file}: {e}")))?;
+            frequencies = inside.iter().map(|&i| f[i]).collect();
+            psd.push(inside.iter().map(|&i| g[i]).collect());
+        }
+        Ok(MeasuredSpectra {
+            duration: record.duration(),
+            band: (self.fmin, fmax),
+            segment: segment as f64 / record.rate,
+            matched,
+            frequencies,
+            psd,
+            window: WelchWindow::new(segment, record.rate),
+        })
+    }
+
+    /// Each channel that is an output, by name, or y/z of the place; an error naming what the
+    /// record and the model have where nothing matches.
+    fn matched(&self, record: &Record, info: &ModelInfo) -> Result<Vec<(String, usize)>, Failure> {
+        let place = match &self.place {
+            Some(name) => Some(info.place(name).ok_or_else(|| {
+                let known: Vec<&str> = info.declarations.places.iter().map(|p| p.name).collect();
+                Failure::Usage(format!(
+                    "--place {name}: {} has the places {}",
+                    info.name,
+                    known.join(", ")
+                ))
+            })?),
+            None => info.declarations.places.first(),
+        };
+        let mut matched: Vec<(String, usize)> = Vec::new();
+        for channel in &record.channels {
+            let Some(o) = channels::output_of(&channel.name, info, place) else {
+                continue;
+            };
+            if let Some((other, _)) = matched.iter().find(|(_, m)| *m == o) {
+                return Err(Failure::Usage(format!(
+                    "{}: columns {other} and {} are both output {}: keep one (the other as -)",
+                    self.measured.display(),
+                    channel.name,
+                    info.outputs[o].name
+                )));
+            }
+            matched.push((channel.name.clone(), o));
+        }
+        if matched.is_empty() {
+            let names: Vec<&str> = record.channels.iter().map(|c| c.name.as_str()).collect();
+            let outputs: Vec<&str> = info.outputs.iter().map(|o| o.name).collect();
+            return Err(Failure::Usage(format!(
+                "{}: no column ({}) is an output of {} ({}) or y/z of a place",
+                self.measured.display(),
+                names.join(", "),
+                info.name,
+                outputs.join(", ")
+            )));
+        }
+        Ok(matched)
+    }
+}
+
 /// A grid too coarse for the analysis (`place`: "" or "at step … of …: "): bad command-line
 /// input, with the `--points` that passes.
 pub fn coarse_grid(place: &str, grid: &CoarseGrid) -> Failure {
@@ -262,103 +646,18 @@ pub fn analysis_failure(what: String, error: impl std::fmt::Display, not_stable:
     Failure::Run(anyhow::anyhow!("{what}: {error}{hint}"))
 }
 
-/// One mode as the commands report it.
-#[derive(Serialize)]
-pub struct ModeJson {
-    pub name: String,
-    /// Undamped natural frequency |λ|/2π, Hz.
-    pub frequency_hz: f64,
-    pub damping_ratio: f64,
-    /// Re λ, 1/s.
-    pub real: f64,
-    /// Im λ, rad/s.
-    pub imag: f64,
-    pub dominant: Vec<&'static str>,
-    /// Whether the mode decays (`stability` is "stable").
-    pub stable: bool,
-    /// "stable", "marginal" or "unstable".
-    pub stability: &'static str,
-    pub aperiodic: bool,
-    /// How many modes share this eigenvalue (1: a simple one).
-    pub multiplicity: usize,
-}
-
-impl ModeJson {
-    pub fn of(info: &ModelInfo, m: &Mode) -> ModeJson {
-        ModeJson {
-            name: m.name(info),
-            frequency_hz: m.natural_frequency,
-            damping_ratio: m.damping_ratio,
-            real: m.eigenvalue.re,
-            imag: m.eigenvalue.im,
-            dominant: m
-                .dominant
-                .iter()
-                .map(|p| info.coordinates[p.coordinate].name)
-                .collect(),
-            stable: m.stability == Stability::Stable,
-            stability: m.stability.word(),
-            aperiodic: m.is_aperiodic(),
-            multiplicity: m.multiplicity,
-        }
-    }
-}
-
-/// The first line of the text of an analysis that was allowed to go on with a vehicle that is
-/// not stable at speed V (m/s); `None` for a stable one.
-pub fn instability_warning(info: &ModelInfo, speed: f64, mode: Option<&Mode>) -> Option<String> {
-    let mode = mode.filter(|m| m.stability != Stability::Stable)?;
-    Some(format!(
-        "WARNING (--allow-unstable): {}. The figures below are those of a response that never settles; they describe no real ride.\n",
-        not_stable(speed, mode, &mode.name(info))
+/// The usage error of outputs that the track components that enter do not reach, with the
+/// option that changes that.
+pub fn no_response(error: impl std::fmt::Display) -> Failure {
+    Failure::Usage(format!(
+        "{error}; add components that reach them (--components)"
     ))
-}
-
-/// Where the results go besides the text report.
-#[derive(clap::Args)]
-pub struct OutputArgs {
-    /// Also write CSV files and SVG plots into this folder.
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
-    /// One JSON object on standard output instead of the text report.
-    #[arg(long)]
-    pub json: bool,
-}
-
-impl OutputArgs {
-    /// Creates the output folder, if any, and checks that a file can be written there, before
-    /// any work.
-    pub fn folder(&self) -> Result<Option<&Path>, Failure> {
-        let Some(dir) = self.out.as_deref() else {
-            return Ok(None);
-        };
-        let unwritable =
-            |e: std::io::Error| Failure::Usage(format!("--out {}: {e}", dir.display()));
-        std::fs::create_dir_all(dir).map_err(unwritable)?;
-        let probe = dir.join(".railride-write-test");
-        std::fs::write(&probe, b"").map_err(unwritable)?;
-        std::fs::remove_file(&probe).map_err(unwritable)?;
-        Ok(Some(dir))
-    }
-
-    /// Prints `report` as JSON with `--json`, else as text, and names the folder written.
-    pub fn print<R: Serialize + std::fmt::Display>(&self, report: &R) -> Result<(), Failure> {
-        if self.json {
-            print_json(report)
-        } else {
-            emit(report)?;
-            match &self.out {
-                Some(dir) => emit(format!("\nwrote {}\n", dir.display())),
-                None => Ok(()),
-            }
-        }
-    }
 }
 
 /// Prints one JSON object, refusing one that holds `null`: every key of railride's JSON holds a
 /// value, and serde writes a NaN or an infinity as `null`, so a `null` is a figure that does not
 /// exist and must not reach a script as if it did.
-pub fn print_json(value: &impl Serialize) -> Result<(), Failure> {
+pub fn print_json(value: &impl serde::Serialize) -> Result<(), Failure> {
     // Checked on a tree, printed from the value itself so the keys keep their order.
     let tree = serde_json::to_value(value).context("cannot write JSON")?;
     if let Some(path) = null_at(&tree, "") {
@@ -400,7 +699,7 @@ pub fn emit(text: impl std::fmt::Display) -> Result<(), Failure> {
 }
 
 /// Writes one file of `dir`.
-pub fn write_file(dir: &Path, name: &str, contents: &[u8]) -> Result<(), Failure> {
+fn write_file(dir: &Path, name: &str, contents: &[u8]) -> Result<(), Failure> {
     let path = dir.join(name);
     std::fs::write(&path, contents).with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
@@ -417,70 +716,16 @@ pub fn definition(name: &str) -> Result<&'static Definition, Failure> {
     })
 }
 
-/// The model of `args` with its settings applied, each checked against its parameter's unit and
-/// range.
-pub fn load_model(args: &ModelArgs) -> Result<Model, Failure> {
-    let mut model = Model::new(definition(&args.model)?);
-    for s in &args.set {
-        let parameter = model
-            .info()
-            .parameter_index(&s.name)
-            .map(|i| model.info().parameters[i]);
-        if let (Some(p), Some(written)) = (parameter, s.dimension) {
-            let expected = model_dsl::unit_dimension(p.unit).map_err(|e| {
-                Failure::Run(anyhow::anyhow!(
-                    "the unit `{}` of parameter {} is not understood: {e}",
-                    p.unit,
-                    p.name
-                ))
-            })?;
-            if written != expected {
-                let expected = match expected.name() {
-                    Some(name) => format!("{name} ({})", p.unit),
-                    None => expected.describe(),
-                };
-                return Err(Failure::Usage(format!(
-                    "--set {}={}: `{}` is a {}, but {} ({}) is a {expected}",
-                    s.name,
-                    s.written,
-                    s.written,
-                    written.describe(),
-                    p.name,
-                    p.description,
-                )));
-            }
-        }
-        model.set(&s.name, s.value).map_err(|e| {
-            Failure::Usage(format!(
-                "--set {}: {e}; `railride models` lists them",
-                s.name
-            ))
-        })?;
-    }
-    Ok(model)
-}
-
-/// Sets the running speed from `--speed` (km/h) and returns the speed of the analysis, m/s: the
-/// model's running speed, or 130 km/h for a model without one.
-pub fn apply_speed(model: &mut Model, speed: &SpeedArgs) -> Result<f64, Failure> {
-    if let Some(kmh) = speed.speed {
-        model
-            .set_speed(kmh / KMH)
-            .map_err(|e| Failure::Usage(format!("--speed: {e}")))?;
-    }
-    Ok(model.speed())
-}
-
 #[cfg(test)]
 mod tests {
-    use super::{Setting, positive};
+    use super::{Setting, positive, speed};
 
     #[test]
     fn settings_take_si_values_or_units() {
         let s: Setting = "k_s=25kN/m".parse().unwrap();
-        assert_eq!((s.name.as_str(), s.value), ("k_s", 25e3));
-        assert_eq!(s.dimension, model_dsl::unit_dimension("N/m").ok());
-        assert_eq!("k_s=3".parse::<Setting>().unwrap().dimension, None);
+        assert_eq!((s.name.as_str(), s.value.value), ("k_s", 25e3));
+        assert_eq!(s.value.dimension, model_dsl::unit_dimension("N/m").ok());
+        assert_eq!("k_s=3".parse::<Setting>().unwrap().value.dimension, None);
         assert!("k_s".parse::<Setting>().is_err());
         assert!("=3".parse::<Setting>().is_err());
         assert!("k=3 parsecs".parse::<Setting>().is_err());
@@ -491,5 +736,15 @@ mod tests {
         assert_eq!(positive("12.5"), Ok(12.5));
         assert!(positive("0").is_err() && positive("-3").is_err());
         assert!(positive("inf").is_err() && positive("fast").is_err());
+    }
+
+    #[test]
+    fn speeds_are_km_per_hour_or_carry_their_unit() {
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b;
+        assert!(close(speed("160").unwrap(), 160.0 / 3.6));
+        assert!(close(speed("160km/h").unwrap(), 160.0 / 3.6));
+        assert!(close(speed("44.4 m/s").unwrap(), 44.4));
+        assert!(speed("160 kg").unwrap_err().contains("not a speed"));
+        assert!(speed("0").is_err() && speed("-5").is_err() && speed("fast").is_err());
     }
 }

@@ -1,7 +1,8 @@
 //! railride: ride analysis of railway vehicles from Lagrangian energy models. The models of
 //! models/ are compiled into [`models`]; the analyses live in the `runtime` crate, re-exported
-//! here as [`runtime`].
+//! here as [`runtime`]; [`record`] reads measured acceleration records from text.
 
 pub mod models;
+pub mod record;
 
 pub use runtime;

@@ -5,6 +5,7 @@
 mod charts;
 mod cli;
 mod progress;
+mod report;
 
 use std::process::ExitCode;
 
@@ -72,16 +73,16 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let result = match cli.command {
-        Command::Models(args) => cli::models::run(&args),
-        Command::Matrices(args) => cli::matrices::run(&args),
-        Command::Modes(args) => cli::modes::run(&args),
-        Command::Ride(args) => cli::ride::run(&args),
-        Command::Sensitivity(args) => cli::sensitivity::run(&args),
-        Command::Simulate(args) => cli::simulate::run(&args),
-        Command::Measured(args) => cli::measured::run(&args),
-        Command::Compare(args) => cli::compare::run(&args),
-        Command::Fit(args) => cli::fit::run(&args),
+    let result = match &cli.command {
+        Command::Models(args) => cli::execute(args),
+        Command::Matrices(args) => cli::execute(args),
+        Command::Modes(args) => cli::execute(args),
+        Command::Ride(args) => cli::execute(args),
+        Command::Sensitivity(args) => cli::execute(args),
+        Command::Simulate(args) => cli::execute(args),
+        Command::Measured(args) => cli::execute(args),
+        Command::Compare(args) => cli::execute(args),
+        Command::Fit(args) => cli::execute(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

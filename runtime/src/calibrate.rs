@@ -8,10 +8,10 @@ use std::f64::consts::PI;
 
 use num_complex::Complex64;
 
-use crate::Model;
-use crate::response::InputGeometry;
-use crate::response::{FrequencyResponse, IfUnstable, Method, ResponseError};
-use crate::spectra::Track;
+use crate::operating_point::OperatingPoint;
+use crate::response::{IfUnstable, Method, ResponseError};
+use crate::spectra::ComponentSet;
+use crate::system::SystemError;
 
 /// Why a comparison or a fit could not be made.
 #[derive(Debug, thiserror::Error)]
@@ -20,7 +20,7 @@ pub enum CalibrationError {
     #[error(transparent)]
     Response(#[from] ResponseError),
     #[error(transparent)]
-    Spectrum(#[from] crate::spectra::SpectrumError),
+    System(#[from] SystemError),
     #[error(transparent)]
     Study(#[from] crate::sensitivity::StudyError),
     /// A PSD that is not positive where its logarithm is taken.
@@ -35,10 +35,14 @@ pub enum CalibrationError {
     },
     /// A compared output that the track components that enter do not reach.
     #[error(
-        "{output} does not respond to the track components that enter ({components}): there is \
-         no prediction to compare with; add components that reach it (--components)"
+        "{output} does not respond to the track components that enter ({}): there is no \
+         prediction to compare with",
+        components.phrase()
     )]
-    NoResponse { output: String, components: String },
+    NoResponse {
+        output: &'static str,
+        components: ComponentSet,
+    },
     /// A band that starts too low for the Welch window around its first frequency.
     #[error(
         "the band starts at {fmin} Hz, where the Welch window reaches 0 Hz: start at {least} Hz or more, or take longer segments"
@@ -56,34 +60,24 @@ pub enum CalibrationError {
     Start(String),
 }
 
-/// The acceleration PSD of each of `outputs` of `model` at speed V (m/s) on `track` at
-/// `frequencies` (Hz), `[output][frequency]`, (m/s²)²/Hz; an error for a vehicle that is not
-/// stable, which has no steady-state spectrum to compare.
+/// The acceleration PSD of each of `outputs` at `point` at `frequencies` (Hz),
+/// `[output][frequency]`, (m/s²)²/Hz; an error for a vehicle that is not stable, which has no
+/// steady-state spectrum to compare, and for an output that the track does not reach.
 pub fn predicted_psd(
-    model: &Model,
-    speed: f64,
-    track: &Track,
+    point: &OperatingPoint,
     outputs: &[usize],
     frequencies: &[f64],
 ) -> Result<Vec<Vec<f64>>, CalibrationError> {
-    let info = model.info();
-    let matrices = model.matrices();
-    let temporal = track.at_speed(speed)?;
-    let geometry = InputGeometry::of(info, &matrices, speed, track).map_err(|e| e.named(info))?;
-    let psd = FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail)
-        .map_err(|e| e.named(info))?
-        .sweep(frequencies)
-        .map_err(|e| e.named(info))?
-        .acceleration_psd(&temporal)?;
-    if let Some(&o) = outputs
-        .iter()
-        .find(|&&o| psd.output(o).iter().all(|&g| g == 0.0))
-    {
+    if let Some(&o) = outputs.iter().find(|o| point.silent_outputs().contains(o)) {
         return Err(CalibrationError::NoResponse {
-            output: info.outputs[o].name.to_string(),
-            components: track.components().phrase(),
+            output: point.info().outputs[o].name,
+            components: point.track().components(),
         });
     }
+    let swept = point
+        .response(Method::Auto, IfUnstable::Fail)?
+        .sweep(frequencies)?;
+    let psd = point.acceleration_psd(&swept)?;
     Ok(outputs.iter().map(|&o| psd.output(o).to_vec()).collect())
 }
 
@@ -171,15 +165,13 @@ impl WelchWindow {
 /// The PSDs [`predicted_psd`] expects a Welch estimate of segments of `segment` samples at
 /// `rate` Hz to show at its `frequencies` (see [`WelchWindow`]).
 pub fn predicted_welch_psd(
-    model: &Model,
-    speed: f64,
-    track: &Track,
+    point: &OperatingPoint,
     outputs: &[usize],
     frequencies: &[f64],
     window: &WelchWindow,
 ) -> Result<Vec<Vec<f64>>, CalibrationError> {
     let fine = window.fine_frequencies(frequencies)?;
-    Ok(predicted_psd(model, speed, track, outputs, &fine)?
+    Ok(predicted_psd(point, outputs, &fine)?
         .iter()
         .map(|g| window.smooth(g, frequencies.len()))
         .collect())
@@ -240,9 +232,6 @@ pub struct FitSpec {
     pub measured: Vec<Vec<f64>>,
     pub frequencies: Vec<f64>,
     pub window: WelchWindow,
-    /// The running speed, m/s (for a model without a running-speed parameter), and the track.
-    pub speed: f64,
-    pub track: Track,
 }
 
 /// One fitted parameter.
@@ -463,8 +452,9 @@ struct Evaluation {
 /// methods, but no Levenberg–Marquardt and no bounds, and here a trial point that cannot be
 /// analysed (an unstable vehicle) must be a refused step, not an error that ends the run. The
 /// damped normal equations are a few lines on nalgebra.
-pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
+pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationError> {
     use nalgebra::DMatrix;
+    let model = point.model();
     let info = model.info();
     let initial: Vec<f64> = spec.parameters.iter().map(|&i| model.values()[i]).collect();
     for (&i, &value) in spec.parameters.iter().zip(&initial) {
@@ -514,8 +504,8 @@ pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
         } else {
             1.0
         };
-        let speed = trial.speed();
-        let g = predicted_psd(&trial, speed, &spec.track, &spec.outputs, &fine)?;
+        let trial = point.with_model(trial)?;
+        let g = predicted_psd(&trial, &spec.outputs, &fine)?;
         let g: Vec<Vec<f64>> = g
             .iter()
             .map(|g| spec.window.smooth(g, spec.frequencies.len()))
@@ -539,8 +529,6 @@ pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
                 parameters: spec.parameters.clone(),
                 steps: Vec::new(),
                 outputs: spec.outputs.clone(),
-                speed,
-                track: spec.track,
                 frequencies: fine.clone(),
                 if_unstable: IfUnstable::Fail,
             };
@@ -548,7 +536,7 @@ pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
             let bins = spec.frequencies.len();
             let mut j = DMatrix::zeros(residuals.len(), k);
             for (a, (&i, &p0)) in spec.parameters.iter().zip(&initial).enumerate() {
-                let p = trial.values()[i];
+                let p = trial.model().values()[i];
                 debug_assert!((p / p0 - theta[a].exp()).abs() < 1e-9);
                 for (slot, (dg, g)) in dg[a].iter().zip(&g).enumerate() {
                     let smooth = spec.window.smooth(dg, bins);
@@ -572,7 +560,9 @@ pub fn fit(model: &Model, spec: &FitSpec) -> Result<Fit, CalibrationError> {
     };
     let mut trial_point = |theta: &[f64], jacobian: bool| {
         evaluate(theta, jacobian).map_err(|e| match e {
-            CalibrationError::Response(_) | CalibrationError::Study(_) => Trial::Refused,
+            CalibrationError::Response(_)
+            | CalibrationError::Study(_)
+            | CalibrationError::System(_) => Trial::Refused,
             e => Trial::Failed(e),
         })
     };

@@ -3,11 +3,16 @@
 
 pub mod bands;
 pub mod calibrate;
+pub mod channels;
 pub mod comfort;
+pub mod first_order;
+pub mod geometry;
 pub mod linalg;
-pub mod measured;
+pub mod modal_basis;
 pub mod model;
 pub mod modes;
+pub mod operating_point;
+mod partition;
 pub mod realisation;
 pub mod response;
 pub mod ride;
@@ -15,6 +20,8 @@ pub mod sensitivity;
 pub mod signal;
 pub mod simulate;
 pub mod spectra;
+pub mod subsystem;
+pub mod system;
 #[cfg(test)]
 mod testing;
 
@@ -24,5 +31,7 @@ pub use model::{
     Model, ModelInfo, Motion, OutputInfo, ParameterError, ParameterInfo, PlaceInfo, ReportInfo,
     Target, TrackInput,
 };
-/// Re-exported so generated model code needs no dependency of its own.
+/// Re-exported so that programs that assemble matrices need no dependency of their own.
 pub use nalgebra;
+pub use operating_point::OperatingPoint;
+pub use system::LinearSystem;

@@ -6,11 +6,13 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::{DMatrix, DVector, Dyn, LU};
+use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
+use crate::first_order::{self, SingularMass};
 use crate::linalg::{self, DecompositionError};
 use crate::model::{Matrices, MatrixError, ModelInfo};
+use crate::subsystem::subsystems;
 
 /// A mode whose growth rate |Re λ| is at most this (1/s) is marginal: neither decaying nor
 /// growing to the precision that matters for a vehicle (a time constant above 10⁶ s, 11 days).
@@ -114,6 +116,14 @@ impl ModeError {
     }
 }
 
+impl From<SingularMass> for ModeError {
+    fn from(e: SingularMass) -> ModeError {
+        ModeError::SingularMass {
+            coordinate: e.coordinate,
+        }
+    }
+}
+
 impl From<DecompositionError> for ModeError {
     fn from(e: DecompositionError) -> ModeError {
         match e {
@@ -163,36 +173,11 @@ pub struct Mode {
     pub multiplicity: usize,
 }
 
-/// Factors M = P·L·U, failing when a pivot is below n·ε·max|M_ij| (a numerically singular M).
-pub(crate) fn mass_lu(m: &DMatrix<f64>) -> Result<LU<f64, Dyn, Dyn>, ModeError> {
-    let n = m.nrows();
-    let scale = m.amax();
-    let lu = m.clone().lu();
-    let threshold = n as f64 * f64::EPSILON * scale;
-    let u = lu.u();
-    if let Some(coordinate) = (0..n).find(|&i| u[(i, i)].abs() <= threshold || u[(i, i)].is_nan()) {
-        return Err(ModeError::SingularMass { coordinate });
-    }
-    Ok(lu)
-}
-
 /// Assembles the first-order state matrix A = [[0, I], [−M⁻¹K, −M⁻¹C]] (2n × 2n, 1/s and 1/s²)
 /// of the state x = [q; q̇].
 pub fn state_matrix(matrices: &Matrices) -> Result<DMatrix<f64>, ModeError> {
-    let (n, _, _) = matrices.check()?;
-    let lu = mass_lu(&matrices.m)?;
-    let mut a = DMatrix::zeros(2 * n, 2 * n);
-    a.view_mut((0, n), (n, n)).fill_with_identity();
-    // The pivots were checked above, so these solves cannot fail.
-    let minv_k = lu
-        .solve(&matrices.k)
-        .ok_or(ModeError::SingularMass { coordinate: 0 })?;
-    let minv_c = lu
-        .solve(&matrices.c)
-        .ok_or(ModeError::SingularMass { coordinate: 0 })?;
-    a.view_mut((n, 0), (n, n)).copy_from(&(-minv_k));
-    a.view_mut((n, n), (n, n)).copy_from(&(-minv_c));
-    Ok(a)
+    matrices.check()?;
+    Ok(first_order::state_matrix(matrices)?)
 }
 
 /// The eigenvalues λ and right eigenvectors Φ of the state matrix A, so A·Φ = Φ·diag(λ); rows
@@ -207,9 +192,9 @@ pub fn state_eigen(matrices: &Matrices) -> Result<linalg::Eigen, ModeError> {
 /// exact and, the cost growing as the cube of the size, much cheaper.
 pub fn modes(matrices: &Matrices) -> Result<Vec<Mode>, ModeError> {
     let (n, _, _) = matrices.check()?;
-    mass_lu(&matrices.m)?;
+    first_order::check_mass(matrices)?;
     let mut modes = Vec::new();
-    for subsystem in crate::response::subsystems(matrices) {
+    for subsystem in subsystems(matrices) {
         let eigen = state_eigen(&subsystem.matrices)?;
         modes.extend(
             modes_of(&eigen, &subsystem.matrices.m)

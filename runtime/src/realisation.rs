@@ -25,8 +25,8 @@ use std::f64::consts::PI;
 use num_complex::Complex64;
 use realfft::RealFftPlanner;
 
+use crate::geometry::InputGeometry;
 use crate::model::Component;
-use crate::response::InputGeometry;
 use crate::spectra::TemporalSpectrum;
 
 /// Why a realisation could not be made.

@@ -1,17 +1,18 @@
 //! The ride analysis of the paper: a model running at speed V over a random track, its output
 //! acceleration spectra, one-third-octave band rms against the ISO 2631 8-hour reduced comfort
 //! boundary, ride indices (ISO 2631-1 weighted rms, Sperling's Wz), the spectra at the model's
-//! report frequencies, and the EN 12299 estimate of each output place. The spectra come from one
-//! [`sweep`] over the analysis and report frequencies together.
+//! report frequencies, and the EN 12299 estimate of each output place, at one
+//! [`OperatingPoint`]. The spectra come from one sweep over the analysis and report frequencies
+//! together.
 
 use crate::bands::{
     BandError, CoarseGrid, Peak, SampledPsd, check_refinement, check_resolution, midpoints,
 };
 use crate::comfort::{self, BandValue, Weighting};
-use crate::model::{Direction, Model, ModelInfo};
+use crate::model::{Direction, ModelInfo};
 use crate::modes::{Mode, Stability};
-use crate::response::{IfUnstable, InputGeometry, Method, ResponseError, Spectra, Sweep, sweep};
-use crate::spectra::{SpectrumError, Track};
+use crate::operating_point::OperatingPoint;
+use crate::response::{IfUnstable, Method, ResponseError, Spectra, Sweep};
 
 /// Why a ride analysis could not be made.
 #[derive(Debug, thiserror::Error)]
@@ -19,8 +20,6 @@ use crate::spectra::{SpectrumError, Track};
 pub enum RideError {
     #[error(transparent)]
     Response(#[from] ResponseError),
-    #[error(transparent)]
-    Spectrum(#[from] SpectrumError),
     #[error(transparent)]
     Band(#[from] BandError),
     /// The frequencies do not resolve a resonance or a band of the analysis.
@@ -87,12 +86,9 @@ pub struct PlaceComfort {
     pub n_mv_estimate: f64,
 }
 
-/// The whole analysis.
+/// The whole analysis of one operating point.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RideAnalysis {
-    /// Speed, m/s.
-    pub speed: f64,
-    pub track: Track,
     pub frequencies: Vec<f64>,
     pub outputs: Vec<OutputRide>,
     pub reports: Vec<ReportValues>,
@@ -107,34 +103,16 @@ pub struct RideAnalysis {
     pub least_damped: Option<Mode>,
 }
 
-/// The acceleration PSDs of a model's outputs at speed V (m/s) over `track`, at `frequencies`,
-/// and whether every subsystem was solved modally; an error for a vehicle that is not stable.
+/// The acceleration PSDs of the outputs at `point`, at `frequencies`, and whether every
+/// subsystem was solved modally; an error for a vehicle that is not stable.
 pub fn acceleration_psd(
-    model: &Model,
-    speed: f64,
-    track: &Track,
+    point: &OperatingPoint,
     frequencies: &[f64],
 ) -> Result<(Spectra, bool), RideError> {
-    let info = model.info();
-    let matrices = model.matrices();
-    let geometry = InputGeometry::of(info, &matrices, speed, track)?;
-    let swept = sweep(
-        info,
-        &matrices,
-        &geometry,
-        frequencies,
-        Method::Auto,
-        IfUnstable::Fail,
-        None,
-    )
-    .map_err(|e| e.named(info))?;
-    Ok((acceleration(&swept, track, speed)?, swept.is_modal()))
-}
-
-/// The acceleration PSDs of a sweep for `track` at speed V, m/s.
-pub(crate) fn acceleration(swept: &Sweep, track: &Track, speed: f64) -> Result<Spectra, RideError> {
-    let temporal = track.at_speed(speed)?;
-    Ok(swept.acceleration_psd(&temporal)?)
+    let swept = point
+        .response(Method::Auto, IfUnstable::Fail)?
+        .sweep(frequencies)?;
+    Ok((point.acceleration_psd(&swept)?, swept.is_modal()))
 }
 
 /// Checks that a grid resolves what is computed on it (for a stable vehicle): the sweep's resonances and, with
@@ -181,34 +159,21 @@ pub(crate) fn with_reports(
     (all, ranges)
 }
 
-/// Runs the ride analysis of a model at speed V (m/s) over `track` at `frequencies` (Hz,
-/// strictly increasing), after checking its stability as `if_unstable` says.
+/// Runs the ride analysis of `point` at `frequencies` (Hz, strictly increasing), after checking
+/// its stability as `if_unstable` says.
 pub fn analyse(
-    model: &Model,
-    speed: f64,
-    track: &Track,
+    point: &OperatingPoint,
     frequencies: &[f64],
     if_unstable: IfUnstable,
 ) -> Result<RideAnalysis, RideError> {
-    let info = model.info();
+    let info = point.info();
     let every_output: Vec<usize> = (0..info.outputs.len()).collect();
     let (mut all, report_ranges) = with_reports(info, &every_output, frequencies);
     // The midpoints of the grid too, for the check that the grid is fine enough.
     let mids = all.len()..all.len() + frequencies.len().saturating_sub(1);
     all.extend(midpoints(frequencies));
-    let matrices = model.matrices();
-    let geometry = InputGeometry::of(info, &matrices, speed, track)?;
-    let swept = sweep(
-        info,
-        &matrices,
-        &geometry,
-        &all,
-        Method::Auto,
-        if_unstable,
-        None,
-    )
-    .map_err(|e| e.named(info))?;
-    let spectra = acceleration(&swept, track, speed)?;
+    let swept = point.response(Method::Auto, if_unstable)?.sweep(&all)?;
+    let spectra = point.acceleration_psd(&swept)?;
     let grid = spectra.select(0..frequencies.len());
     let names: Vec<&str> = info.outputs.iter().map(|o| o.name).collect();
     check_grid(&swept, &grid, &spectra.select(mids), &names, true)?;
@@ -231,8 +196,6 @@ pub fn analyse(
         .collect();
     let places = place_comfort(info, &outputs);
     Ok(RideAnalysis {
-        speed,
-        track: *track,
         frequencies: frequencies.to_vec(),
         outputs,
         reports,
@@ -249,12 +212,9 @@ fn place_comfort(info: &ModelInfo, outputs: &[OutputRide]) -> Vec<PlaceComfort> 
         .places
         .iter()
         .filter_map(|place| {
-            let weighted = |direction: Direction| {
-                place
-                    .outputs
-                    .iter()
-                    .find(|&&o| outputs[o].direction == direction)
-                    .map(|&o| outputs[o].weighted_rms)
+            let weighted = |direction| {
+                info.place_output(place, direction)
+                    .map(|o| outputs[o].weighted_rms)
             };
             let (a_wy, a_wz) = (
                 weighted(Direction::Lateral)?,
@@ -335,17 +295,18 @@ mod tests {
     use std::f64::consts::PI;
 
     use super::*;
+    use crate::model::Model;
     use crate::model::tests::ONE_MASS;
+    use crate::spectra::Track;
 
     #[test]
     fn one_mass_acceleration_psd_has_the_closed_form_and_reports_nothing_extra() {
         // M = m, K = k, Ku = k: |H|² = k²/(k − ω²m)². Undamped, so marginal: refused unless
         // asked for, and then said to be marginal.
-        let model = Model::new(&ONE_MASS);
+        let point = OperatingPoint::new(Model::new(&ONE_MASS), Track::default()).unwrap();
         let (m, k) = (2.0, 8.0);
-        let track = Track::default();
         let frequencies = [0.1, 0.2, 0.3, 0.5, 1.0];
-        let refused = analyse(&model, 10.0, &track, &frequencies, IfUnstable::Fail).unwrap_err();
+        let refused = analyse(&point, &frequencies, IfUnstable::Fail).unwrap_err();
         assert!(
             refused.to_string().contains("only marginally stable")
                 && refused
@@ -353,9 +314,9 @@ mod tests {
                     .contains("mode `mass bounce` (0.3183 Hz"),
             "{refused}"
         );
-        let analysis = analyse(&model, 10.0, &track, &frequencies, IfUnstable::Proceed).unwrap();
+        let analysis = analyse(&point, &frequencies, IfUnstable::Proceed).unwrap();
         assert_eq!(analysis.stability, Stability::Marginal);
-        let temporal = track.at_speed(10.0).unwrap();
+        let temporal = Track::default().at_speed(10.0).unwrap();
         for (i, &f) in frequencies.iter().enumerate() {
             let w = 2.0 * PI * f;
             let expected = w.powi(4) * k * k / (k - m * w * w).powi(2)
@@ -391,14 +352,7 @@ mod tests {
             ..ONE_MASS
         };
         let model = Model::with_values(&FREE, &[0.0]).unwrap();
-        let error = analyse(
-            &model,
-            10.0,
-            &Track::default(),
-            &[1.0, 2.0],
-            IfUnstable::Fail,
-        )
-        .unwrap_err();
+        let error = OperatingPoint::new(model, Track::default()).unwrap_err();
         let text = error.to_string();
         assert!(
             text.contains("coordinate `z` (mass displacement) has no independent inertia"),

@@ -15,14 +15,14 @@ use rayon::prelude::*;
 
 use crate::bands::{SampledPsd, check_resolution, midpoints};
 use crate::comfort::{sperling_index, sperling_weight};
-use crate::model::{Model, ParameterError};
+use crate::model::{MatrixKind, Model, ParameterError, Target};
 use crate::modes::{Mode, Stability};
+use crate::operating_point::OperatingPoint;
 use crate::response::{
-    DirectSolve, FrequencyResponse, IfUnstable, InputGeometry, Method, ResponseError, Sweep,
-    acceleration_factor, sweep,
+    DirectSolve, IfUnstable, Method, ResponseError, Sweep, acceleration_factor, sweep,
 };
-use crate::ride::{RideError, acceleration, check_grid, with_reports};
-use crate::spectra::Track;
+use crate::ride::{RideError, check_grid, with_reports};
+use crate::system::SystemError;
 
 /// Why a study could not be made.
 #[derive(Debug, thiserror::Error)]
@@ -79,6 +79,12 @@ impl From<ResponseError> for StudyError {
     }
 }
 
+impl From<SystemError> for StudyError {
+    fn from(e: SystemError) -> StudyError {
+        ResponseError::System(e).into()
+    }
+}
+
 /// What to study.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StudySpec {
@@ -88,21 +94,10 @@ pub struct StudySpec {
     pub steps: Vec<f64>,
     /// Indices of the outputs to judge.
     pub outputs: Vec<usize>,
-    /// Running speed, m/s, for a model without a running-speed parameter; a model with one runs
-    /// at its parameter's value (which a step of that parameter changes).
-    pub speed: f64,
-    pub track: Track,
     /// Analysis frequencies, Hz, strictly increasing.
     pub frequencies: Vec<f64>,
     /// What a step (or the base) at which the vehicle is not stable does.
     pub if_unstable: IfUnstable,
-}
-
-impl StudySpec {
-    fn speed_of(&self, model: &Model) -> f64 {
-        let _ = self.speed;
-        model.speed()
-    }
 }
 
 /// The ride figures of the studied outputs at one parameter set.
@@ -116,7 +111,8 @@ pub struct Figures {
     /// rms acceleration over the study range, m/s².
     pub rms: Vec<f64>,
     pub sperling_wz: Vec<f64>,
-    /// The running speed, m/s (a step of the running-speed parameter changes it).
+    /// The running speed of this parameter set, m/s (a step of the running-speed parameter
+    /// changes it).
     pub speed: f64,
     /// The mode that decides the vehicle's stability at this parameter set.
     pub least_damped: Option<Mode>,
@@ -150,67 +146,46 @@ pub struct Study {
     pub studies: Vec<ParameterStudy>,
 }
 
-/// The ride figures of the studied outputs of `model`, taking the responses of every subsystem
+/// The ride figures of the studied outputs at `point`, taking the responses of every subsystem
 /// it leaves unchanged from `reuse`; also returns its sweep, for reuse by later calls.
 fn figures(
-    model: &Model,
+    point: &OperatingPoint,
     spec: &StudySpec,
     reuse: Option<&Sweep>,
 ) -> Result<(Figures, Sweep), StudyError> {
-    figures_checked(model, spec, reuse, false)
+    figures_checked(point, spec, reuse, false)
 }
 
 /// [`figures`], checking the grid against its midpoints too when `refine` (for the base: one
 /// extra sweep of the midpoints; the steps check the resonances only).
 fn figures_checked(
-    model: &Model,
+    point: &OperatingPoint,
     spec: &StudySpec,
     reuse: Option<&Sweep>,
     refine: bool,
 ) -> Result<(Figures, Sweep), StudyError> {
-    let info = model.info();
-    let speed = spec.speed_of(model);
-    // Only the studied outputs' rows of Co, so the sweep computes nothing else.
-    let mut matrices = model.matrices();
-    matrices.co = matrices.co.select_rows(&spec.outputs);
+    let info = point.info();
     let f = &spec.frequencies;
     let (all, reports) = with_reports(info, &spec.outputs, f);
     // The base is decomposed once for the grid and, when `refine`, for its midpoints too.
-    let geometry = InputGeometry::of(info, &matrices, speed, &spec.track)?;
     let (swept, at_mids) = if refine {
-        let response =
-            FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, spec.if_unstable)
-                .map_err(|e| e.named(info))?;
-        let swept = response.sweep(&all).map_err(|e| e.named(info))?;
+        let response = point.response(Method::Auto, spec.if_unstable)?;
+        let swept = response.sweep(&all)?;
         let at_mids = match swept.stability() {
-            Stability::Stable => Some(response.sweep(&midpoints(f)).map_err(|e| e.named(info))?),
+            Stability::Stable => Some(response.sweep(&midpoints(f))?),
             _ => None,
         };
         (swept, at_mids)
     } else {
-        let swept = sweep(
-            info,
-            &matrices,
-            &geometry,
-            &all,
-            Method::Auto,
-            spec.if_unstable,
-            reuse,
-        )
-        .map_err(|e| e.named(info))?;
+        let swept = sweep(point.system(), &all, Method::Auto, spec.if_unstable, reuse)?;
         (swept, None)
     };
-    let spectra = acceleration(&swept, &spec.track, speed)?;
+    let spectra = point.acceleration_psd(&swept)?;
     let grid = spectra.select(0..f.len());
     if let Some(at_mids) = at_mids {
-        let names: Vec<&str> = spec.outputs.iter().map(|&k| info.outputs[k].name).collect();
-        check_grid(
-            &swept,
-            &grid,
-            &acceleration(&at_mids, &spec.track, speed)?,
-            &names,
-            false,
-        )?;
+        let names: Vec<&str> = info.outputs.iter().map(|o| o.name).collect();
+        let at_mids = point.acceleration_psd(&at_mids)?;
+        check_grid(&swept, &grid, &at_mids, &names, false)?;
     } else if swept.stability() == Stability::Stable {
         check_resolution(f, swept.resonances(), false).map_err(RideError::from)?;
     }
@@ -219,11 +194,11 @@ fn figures_checked(
         report_psd: Vec::new(),
         rms: Vec::new(),
         sperling_wz: Vec::new(),
-        speed,
+        speed: point.speed(),
         least_damped: swept.least_damped().cloned(),
     };
-    for (slot, &k) in spec.outputs.iter().enumerate() {
-        let column = spectra.output(slot)[..f.len()].to_vec();
+    for &k in &spec.outputs {
+        let column = grid.output(k).to_vec();
         let sampled = SampledPsd::new(f, &column).map_err(RideError::from)?;
         let (rms, wz) = (
             sampled.overall_rms(),
@@ -244,7 +219,7 @@ fn figures_checked(
         let report = reports
             .iter()
             .find(|(index, _)| info.declarations.reports[*index].output == k)
-            .map(|(_, range)| spectra.output(slot)[range.clone()].to_vec());
+            .map(|(_, range)| spectra.output(k)[range.clone()].to_vec());
         out.report_psd.push(report.unwrap_or_default());
     }
     Ok((out, swept))
@@ -266,10 +241,10 @@ fn stepped(model: &Model, p: usize, step: f64) -> Result<Model, StudyError> {
 /// step) once, then the other steps in parallel over all cores, each reusing the base's
 /// responses of the subsystems its parameter does not touch.
 pub fn step_figures(
-    model: &Model,
+    point: &OperatingPoint,
     spec: &StudySpec,
 ) -> Result<(Figures, Vec<Vec<Figures>>), StudyError> {
-    let (base, swept) = figures_checked(model, spec, None, true)?;
+    let (base, swept) = figures_checked(point, spec, None, true)?;
     let tasks: Vec<(usize, f64)> = spec
         .parameters
         .iter()
@@ -280,17 +255,19 @@ pub fn step_figures(
                 .map(move |&s| (p, s))
         })
         .collect();
+    let model = point.model();
     let results: Vec<Figures> = tasks
         .par_iter()
         .map(|&(p, step)| {
             let moved = stepped(model, p, step)?;
-            figures(&moved, spec, Some(&swept))
-                .map(|(figures, _)| figures)
-                .map_err(|e| StudyError::AtStep {
-                    parameter: model.info().parameters[p].name,
-                    step: step * 100.0,
-                    source: Box::new(e),
-                })
+            let at_step = || -> Result<Figures, StudyError> {
+                Ok(figures(&point.with_model(moved)?, spec, Some(&swept))?.0)
+            };
+            at_step().map_err(|e| StudyError::AtStep {
+                parameter: model.info().parameters[p].name,
+                step: step * 100.0,
+                source: Box::new(e),
+            })
         })
         .collect::<Result<_, _>>()?;
     let mut next = results.into_iter();
@@ -314,10 +291,11 @@ pub fn step_figures(
 }
 
 /// Runs the one-at-a-time study: [`step_figures`] plus the exact elasticities at the base values.
-pub fn one_at_a_time(model: &Model, spec: &StudySpec) -> Result<Study, StudyError> {
-    let (base, per_parameter) = step_figures(model, spec)?;
+pub fn one_at_a_time(point: &OperatingPoint, spec: &StudySpec) -> Result<Study, StudyError> {
+    let (base, per_parameter) = step_figures(point, spec)?;
     // step_figures checked the base's stability as the study asks.
-    let derivatives = derivatives_at_checked_base(model, spec)?;
+    let derivatives = derivatives_at_checked_base(point, spec)?;
+    let model = point.model();
     let mut studies = Vec::new();
     for ((index, &p), figures) in spec.parameters.iter().enumerate().zip(per_parameter) {
         let steps = spec
@@ -365,141 +343,169 @@ fn trapezoid(f: &[f64], y: impl Fn(usize) -> f64) -> f64 {
         .sum()
 }
 
-/// A non-zero entry (i, j) of ∂K/∂p, ∂M/∂p and ∂C/∂p.
-struct SparseEntry {
-    i: usize,
-    j: usize,
-    k: f64,
-    m: f64,
-    c: f64,
+/// The non-zero entries of the derivatives of the matrices with respect to one parameter, as
+/// the exact derivative of a response uses them: ∂D = ∂K − ω²∂M + iω∂C by entry, ∂Ku and ∂Cu
+/// by entry, ∂Co by entry, and ∂x_k of every input position.
+struct Sparse {
+    /// (i, j, ∂K, ∂M, ∂C).
+    dynamic: Vec<(usize, usize, f64, f64, f64)>,
+    /// (i, input k, ∂Ku, ∂Cu).
+    inputs: Vec<(usize, usize, f64, f64)>,
+    /// (output o, coordinate i, ∂Co).
+    outputs: Vec<(usize, usize, f64)>,
+    /// ∂x_k/∂p, m per unit of p.
+    positions: Vec<f64>,
+}
+
+impl Sparse {
+    fn of(model: &Model, parameter: usize) -> Sparse {
+        use std::collections::BTreeMap;
+        let d = model.derivatives(parameter);
+        let mut dynamic: BTreeMap<(usize, usize), (f64, f64, f64)> = BTreeMap::new();
+        let mut inputs: BTreeMap<(usize, usize), (f64, f64)> = BTreeMap::new();
+        let mut outputs = Vec::new();
+        for &(target, value) in d.entries() {
+            let Target::Matrix(kind, i, j) = target else {
+                continue;
+            };
+            match kind {
+                MatrixKind::K => dynamic.entry((i, j)).or_default().0 = value,
+                MatrixKind::M => dynamic.entry((i, j)).or_default().1 = value,
+                MatrixKind::C => dynamic.entry((i, j)).or_default().2 = value,
+                MatrixKind::Ku => inputs.entry((i, j)).or_default().0 = value,
+                MatrixKind::Cu => inputs.entry((i, j)).or_default().1 = value,
+                MatrixKind::Co => outputs.push((i, j, value)),
+                MatrixKind::StaticLoad => {}
+            }
+        }
+        Sparse {
+            dynamic: dynamic
+                .into_iter()
+                .map(|((i, j), (k, m, c))| (i, j, k, m, c))
+                .collect(),
+            inputs: inputs
+                .into_iter()
+                .map(|((i, k), (ku, cu))| (i, k, ku, cu))
+                .collect(),
+            outputs,
+            positions: d.input_position_vector(model.info().inputs.len()),
+        }
+    }
 }
 
 /// Exact ∂G_o/∂p of the acceleration PSD of each studied output for each studied parameter,
-/// `[parameter][output][frequency]`, in (m/s²)²/Hz per unit of the parameter, at the model's
-/// values.
-pub fn psd_derivatives(model: &Model, spec: &StudySpec) -> Result<Vec<Vec<Vec<f64>>>, StudyError> {
-    let info = model.info();
-    // The derivatives of a response that never settles mean nothing either.
-    let matrices = model.matrices();
-    let geometry = InputGeometry::of(info, &matrices, spec.speed_of(model), &spec.track)?;
-    FrequencyResponse::new(info, &matrices, &geometry, Method::Direct, spec.if_unstable)
-        .map_err(|e| e.named(info))?;
-    derivatives_at_checked_base(model, spec)
-}
-
-/// [`psd_derivatives`] of a model whose stability at the study's speed is already checked (by
-/// the base figures of a study), so that it is not decomposed again.
-fn derivatives_at_checked_base(
-    model: &Model,
+/// `[parameter][output][frequency]`, in (m/s²)²/Hz per unit of the parameter, at `point`.
+pub fn psd_derivatives(
+    point: &OperatingPoint,
     spec: &StudySpec,
 ) -> Result<Vec<Vec<Vec<f64>>>, StudyError> {
-    let info = model.info();
-    let matrices = model.matrices();
-    let speed = spec.speed_of(model);
-    let geometry = InputGeometry::of(info, &matrices, speed, &spec.track)?;
-    let components = geometry.components();
-    let derivatives: Vec<_> = spec
+    // The derivatives of a response that never settles mean nothing either.
+    point.response(Method::Direct, spec.if_unstable)?;
+    derivatives_at_checked_base(point, spec)
+}
+
+/// [`psd_derivatives`] at a point whose stability is already checked (by the base figures of a
+/// study), so that it is not decomposed again.
+fn derivatives_at_checked_base(
+    point: &OperatingPoint,
+    spec: &StudySpec,
+) -> Result<Vec<Vec<Vec<f64>>>, StudyError> {
+    let info = point.info();
+    let (matrices, geometry, spectrum) = (point.matrices(), point.geometry(), point.spectrum());
+    let excitations = geometry.excitations();
+    let sparse: Vec<Sparse> = spec
         .parameters
         .iter()
-        .map(|&p| {
-            let (n, r, o) = (matrices.m.nrows(), matrices.ku.ncols(), matrices.co.nrows());
-            model
-                .derivatives(p)
-                .dense(crate::model::Matrices::zeros(n, r, o))
-        })
+        .map(|&p| Sparse::of(point.model(), p))
         .collect();
-    // ∂V/∂p is one for the running speed itself.
-    let speed_derivative = |a: usize| {
-        if info.running_speed() == Some(spec.parameters[a]) {
-            1.0
-        } else {
-            0.0
-        }
-    };
-    let dtau: Vec<Vec<f64>> = derivatives
+    // ∂V/∂p is one for the running speed itself: it moves the delays and the spectrum.
+    let moves_speed: Vec<bool> = spec
+        .parameters
         .iter()
-        .enumerate()
-        .map(|(a, d)| geometry.delay_derivatives(&d.input_positions, speed_derivative(a)))
+        .map(|&p| info.running_speed() == Some(p))
+        .collect();
+    let dtau: Vec<Vec<f64>> = sparse
+        .iter()
+        .zip(&moves_speed)
+        .map(|(d, &v)| geometry.delay_derivatives(&d.positions, if v { 1.0 } else { 0.0 }))
+        .collect();
+    // The weight of every input in every excitation (0 where it takes none).
+    let r = matrices.ku.ncols();
+    let weights: Vec<Vec<f64>> = excitations
+        .iter()
+        .map(|e| {
+            let mut w = vec![0.0; r];
+            e.inputs.iter().for_each(|&(k, weight)| w[k] = weight);
+            w
+        })
         .collect();
     let n = matrices.m.nrows();
-    // The derivatives are sparse: keep each parameter's non-zero entries of K, M and C.
-    let sparse: Vec<Vec<SparseEntry>> = derivatives
-        .iter()
-        .map(|der| {
-            let mut entries = Vec::new();
-            for i in 0..n {
-                for j in 0..n {
-                    let (k, m, c) = (der.k[(i, j)], der.m[(i, j)], der.c[(i, j)]);
-                    if k != 0.0 || m != 0.0 || c != 0.0 {
-                        entries.push(SparseEntry { i, j, k, m, c });
-                    }
-                }
-            }
-            entries
-        })
-        .collect();
-    let temporal = spec.track.at_speed(speed).map_err(RideError::from)?;
     let o = spec.outputs.len();
     let zero = Complex64::new(0.0, 0.0);
     let per_frequency: Vec<Vec<f64>> = spec
         .frequencies
         .par_iter()
         .map_init(
-            || (DirectSolve::new(&matrices, &geometry), Vec::new()),
+            || (DirectSolve::new(matrices, geometry), Vec::new()),
             |(solve, rhs), &f| {
                 solve.solve(f)?;
                 let w = 2.0 * PI * f;
                 let iw = Complex64::new(0.0, w);
-                let groups = geometry.excitations();
-                let columns = groups.len() * derivatives.len();
+                let columns = excitations.len() * sparse.len();
                 // The right-hand sides ∂F − ∂D·q for every (parameter, excitation).
                 rhs.clear();
                 rhs.resize(n * columns, zero);
-                for (a, der) in derivatives.iter().enumerate() {
-                    for (g, excitation) in groups.iter().enumerate() {
-                        let column = &mut rhs[(a * groups.len() + g) * n..][..n];
+                for (a, d) in sparse.iter().enumerate() {
+                    for (g, excitation) in excitations.iter().enumerate() {
+                        let column = &mut rhs[(a * excitations.len() + g) * n..][..n];
+                        // F_e moves with its delays: ∂e^{−iωτ} = −iω·∂τ·e^{−iωτ}.
                         for &(k, weight) in &excitation.inputs {
-                            let p = geometry.phase(k, f) * weight;
-                            let dphase = -iw * dtau[a][k] * p;
+                            if dtau[a][k] == 0.0 {
+                                continue;
+                            }
+                            let dphase = -iw * dtau[a][k] * geometry.phase(k, f) * weight;
                             for (i, value) in column.iter_mut().enumerate() {
-                                let b = matrices.ku[(i, k)] + iw * matrices.cu[(i, k)];
-                                let db = der.ku[(i, k)] + iw * der.cu[(i, k)];
-                                *value += db * p + b * dphase;
+                                *value += (matrices.ku[(i, k)] + iw * matrices.cu[(i, k)]) * dphase;
                             }
                         }
-                        for e in &sparse[a] {
-                            column[e.i] -=
-                                Complex64::new(e.k - w * w * e.m, w * e.c) * solve.q[g * n + e.j];
+                        for &(i, k, dku, dcu) in &d.inputs {
+                            let weight = weights[g][k];
+                            if weight != 0.0 {
+                                column[i] +=
+                                    Complex64::new(dku, w * dcu) * geometry.phase(k, f) * weight;
+                            }
+                        }
+                        let q = solve.coordinates(g);
+                        for &(i, j, dk, dm, dc) in &d.dynamic {
+                            column[i] -= Complex64::new(dk - w * w * dm, w * dc) * q[j];
                         }
                     }
                 }
-                solve.lu.solve_in_place(rhs, columns);
+                solve.solve_more(rhs, columns);
                 let factor = acceleration_factor(f);
-                let mut out = vec![0.0; derivatives.len() * o];
-                for (a, der) in derivatives.iter().enumerate() {
-                    for (g, &component) in components.iter().enumerate() {
-                        let level = temporal.psd(component, f);
-                        let d_level = if speed_derivative(a) != 0.0 {
-                            // The track PSD depends on the speed too; central difference of its
-                            // closed form.
-                            let h = 1e-6 * speed;
-                            let at = |v: f64| spec.track.at_speed(v).map(|t| t.psd(component, f));
-                            match (at(speed + h), at(speed - h)) {
-                                (Ok(up), Ok(down)) => (up - down) / (2.0 * h),
-                                _ => 0.0,
-                            }
+                let mut out = vec![0.0; sparse.len() * o];
+                for (a, d) in sparse.iter().enumerate() {
+                    for (g, excitation) in excitations.iter().enumerate() {
+                        let component = excitation.component;
+                        let level = spectrum.psd(component, f);
+                        let d_level = if moves_speed[a] {
+                            spectrum.speed_derivative(component, f)
                         } else {
                             0.0
                         };
-                        let q = &solve.q[g * n..(g + 1) * n];
-                        let dq = &rhs[(a * groups.len() + g) * n..][..n];
-                        for (slot, &out_index) in spec.outputs.iter().enumerate() {
+                        let q = solve.coordinates(g);
+                        let dq = &rhs[(a * excitations.len() + g) * n..][..n];
+                        for (slot, &output) in spec.outputs.iter().enumerate() {
                             let mut y = zero;
                             let mut dy = zero;
                             for i in 0..n {
-                                y += matrices.co[(out_index, i)] * q[i];
-                                dy += der.co[(out_index, i)] * q[i]
-                                    + matrices.co[(out_index, i)] * dq[i];
+                                y += matrices.co[(output, i)] * q[i];
+                                dy += matrices.co[(output, i)] * dq[i];
+                            }
+                            for &(row, i, dco) in &d.outputs {
+                                if row == output {
+                                    dy += dco * q[i];
+                                }
                             }
                             let ds = d_level * y.norm_sqr() + 2.0 * level * (y.conj() * dy).re;
                             out[a * o + slot] += factor * ds;
@@ -510,7 +516,7 @@ fn derivatives_at_checked_base(
             },
         )
         .collect::<Result<_, ResponseError>>()?;
-    Ok((0..derivatives.len())
+    Ok((0..sparse.len())
         .map(|a| {
             (0..o)
                 .map(|slot| per_frequency.iter().map(|row| row[a * o + slot]).collect())

@@ -30,13 +30,17 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 use realfft::RealFftPlanner;
 
-use crate::Direction;
 use crate::comfort::Weighting;
-use crate::model::{Matrices, MatrixError};
+use crate::first_order::input_matrices;
+use crate::geometry::InputGeometry;
+use crate::modal_basis::ModalBasis;
+use crate::model::{Direction, Matrices, MatrixError};
 use crate::modes::{self, ModeError, Stability};
+use crate::operating_point::OperatingPoint;
 use crate::realisation::{Harmonics, TrackInputs};
-use crate::response::{InputGeometry, Responses};
+use crate::response::{FrequencyResponse, IfUnstable, Method, Responses};
 use crate::signal::{self, ChannelFigures, ComfortBlock};
+use crate::spectra::ComponentSet;
 
 /// Why a simulation could not be run.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -96,13 +100,10 @@ impl Discretisation {
     fn new(matrices: &Matrices, step: f64) -> Result<Discretisation, SimulationError> {
         let (n, r, _) = matrices.check()?;
         let a = modes::state_matrix(matrices)?;
-        let mass = modes::mass_lu(&matrices.m)?;
-        let singular = ModeError::SingularMass { coordinate: 0 };
+        let (minv_ku, minv_cu) = input_matrices(matrices).map_err(ModeError::from)?;
         let mut b = DMatrix::zeros(2 * n, 2 * r);
-        b.view_mut((n, 0), (n, r))
-            .copy_from(&mass.solve(&matrices.ku).ok_or(singular.clone())?);
-        b.view_mut((n, r), (n, r))
-            .copy_from(&mass.solve(&matrices.cu).ok_or(singular)?);
+        b.view_mut((n, 0), (n, r)).copy_from(&minv_ku);
+        b.view_mut((n, r), (n, r)).copy_from(&minv_cu);
         let (s, w) = (2 * n, 2 * r);
         let mut augmented = DMatrix::zeros(s + 2 * w, s + 2 * w);
         augmented.view_mut((0, 0), (s, s)).copy_from(&(&a * step));
@@ -219,125 +220,69 @@ pub fn simulate(
     Ok(out)
 }
 
-/// A subsystem decomposed for the start from rest: its eigenvalues, the projections of its
-/// inputs onto the modes (Φ⁻¹·B) and its outputs' rows over the modes.
-struct ModalSystem {
-    values: Vec<Complex64>,
-    /// Φ⁻¹·[0; M⁻¹Ku] and Φ⁻¹·[0; M⁻¹Cu], modes × inputs.
-    beta0: DMatrix<Complex64>,
-    beta1: DMatrix<Complex64>,
-    /// Co·Φ_q and Co·Φ_v, outputs × modes.
-    co_q: DMatrix<Complex64>,
-    co_v: DMatrix<Complex64>,
-    outputs: Vec<usize>,
-}
-
-impl ModalSystem {
-    /// The subsystem in its modal basis, or `None` where the basis is refused (its residual or
-    /// condition, as for the modal frequency response).
-    fn new(subsystem: &crate::response::Subsystem) -> Result<Option<ModalSystem>, SimulationError> {
-        use crate::linalg::{ComplexLu, one_norm};
-        use crate::response::{MAX_EIGEN_RESIDUAL, MAX_EIGENVECTOR_CONDITION};
-        let m = &subsystem.matrices;
-        let (n, r) = (m.m.nrows(), m.ku.ncols());
-        let eigen = modes::state_eigen(m)?;
-        if eigen.residual > MAX_EIGEN_RESIDUAL {
-            return Ok(None);
+/// Adds to `out`, which holds the periodic steady state from sample `skip` on, the free
+/// vibration that starts one subsystem (its modal `basis` and its `outputs`) from rest: each mode
+/// η' = λ·η + g(t) has the periodic solution
+/// η_p(t) = Σ_j P_j·e^{iω_j·t}/(iω_j − λ) + Q_j·e^{−iω_j·t}/(−iω_j − λ), with P_j and Q_j its
+/// forcing at ±ω_j, so from rest η(t) = η_p(t) − η_p(0)·e^{λt}. Modes with Im λ < 0 are the
+/// conjugates of those with Im λ > 0 and are counted through them; a mode whose e^{Re λ·t} is
+/// below [`NEGLIGIBLE`] at the first recorded sample is left out.
+fn add_start_from_rest(
+    basis: &ModalBasis,
+    outputs: &[usize],
+    geometry: &InputGeometry,
+    harmonics: &Harmonics,
+    skip: usize,
+    out: &mut TimeResponse,
+) {
+    let step = 1.0 / harmonics.rate;
+    let recorded = harmonics.samples.saturating_sub(skip);
+    let r = geometry.kinds().len();
+    // U_kj = Σ_e w_ke·Z_ej·e^{−iω_j·τ_k}, the spectrum of input k, made when a mode needs it.
+    let mut spectra: Option<Vec<Vec<Complex64>>> = None;
+    for (mode, &lambda) in basis.values.iter().enumerate() {
+        let start = (lambda * (skip as f64 * step)).exp();
+        if lambda.im < 0.0 || start.norm() < NEGLIGIBLE {
+            continue;
         }
-        let phi = &eigen.vectors;
-        let mut lu = ComplexLu::new(2 * n, 2 * r);
-        if !lu.factor(|i, j| phi[(i, j)]) {
-            return Ok(None);
-        }
-        let condition = one_norm(phi) * lu.inverse_one_norm_estimate();
-        if condition.is_nan() || condition > MAX_EIGENVECTOR_CONDITION {
-            return Ok(None);
-        }
-        let mass = modes::mass_lu(&m.m)?;
-        let singular = ModeError::SingularMass { coordinate: 0 };
-        let minv_ku = mass.solve(&m.ku).ok_or(singular.clone())?;
-        let minv_cu = mass.solve(&m.cu).ok_or(singular)?;
-        let mut beta = DMatrix::<Complex64>::zeros(2 * n, 2 * r);
-        for i in 0..n {
-            for k in 0..r {
-                beta[(n + i, k)] = Complex64::new(minv_ku[(i, k)], 0.0);
-                beta[(n + i, r + k)] = Complex64::new(minv_cu[(i, k)], 0.0);
+        let spectra = spectra.get_or_insert_with(|| {
+            (0..r)
+                .map(|k| harmonics.input_spectrum(geometry, k))
+                .collect()
+        });
+        // η_p(0): the forcing P_j = Σ_k (β₀ + iω·β₁)·U_kj at +ω_j and
+        // Q_j = Σ_k (β₀ − iω·β₁)·Ū_kj at −ω_j, over the harmonics.
+        let mut periodic = Complex64::default();
+        for (j, &f) in harmonics.frequencies.iter().enumerate() {
+            let iw = Complex64::new(0.0, 2.0 * PI * f);
+            let (mut p, mut q) = (Complex64::default(), Complex64::default());
+            for (k, u) in spectra.iter().enumerate() {
+                let (b0, b1) = (basis.b0[(mode, k)], basis.b1[(mode, k)]);
+                p += (b0 + iw * b1) * u[j];
+                q += (b0 - iw * b1) * u[j].conj();
             }
+            periodic += p / (iw - lambda) + q / (-iw - lambda);
         }
-        lu.solve_in_place(beta.as_mut_slice(), 2 * r);
-        let co = m.co.map(|x| Complex64::new(x, 0.0));
-        Ok(Some(ModalSystem {
-            values: eigen.values.clone(),
-            beta0: beta.columns(0, r).into_owned(),
-            beta1: beta.columns(r, r).into_owned(),
-            co_q: &co * phi.rows(0, n),
-            co_v: &co * phi.rows(n, n),
-            outputs: subsystem.outputs.clone(),
-        }))
-    }
-
-    /// Adds to `out`, which holds the periodic steady state from sample `skip` on, the free
-    /// vibration that starts this subsystem from rest: each mode η' = λ·η + g(t) has the
-    /// periodic solution η_p(t) = Σ_j P_j·e^{iω_j·t}/(iω_j − λ) + Q_j·e^{−iω_j·t}/(−iω_j − λ),
-    /// with P_j and Q_j its forcing at ±ω_j, so from rest η(t) = η_p(t) − η_p(0)·e^{λt}. Modes
-    /// with Im λ < 0 are the conjugates of those with Im λ > 0 and are counted through them; a
-    /// mode whose e^{Re λ·t} is below [`NEGLIGIBLE`] at the first recorded sample is left out.
-    fn add_start_from_rest(
-        &self,
-        geometry: &InputGeometry,
-        harmonics: &Harmonics,
-        skip: usize,
-        out: &mut TimeResponse,
-    ) {
-        let step = 1.0 / harmonics.rate;
-        let recorded = harmonics.samples.saturating_sub(skip);
-        let r = geometry.kinds().len();
-        // U_kj = Σ_e w_ke·Z_ej·e^{−iω_j·τ_k}, the spectrum of input k, made when a mode needs it.
-        let mut spectra: Option<Vec<Vec<Complex64>>> = None;
-        for (mode, &lambda) in self.values.iter().enumerate() {
-            let start = (lambda * (skip as f64 * step)).exp();
-            if lambda.im < 0.0 || start.norm() < NEGLIGIBLE {
-                continue;
-            }
-            let spectra = spectra.get_or_insert_with(|| {
-                (0..r)
-                    .map(|k| harmonics.input_spectrum(geometry, k))
-                    .collect()
-            });
-            // η_p(0): the forcing P_j = Σ_k (β₀ + iω·β₁)·U_kj at +ω_j and
-            // Q_j = Σ_k (β₀ − iω·β₁)·Ū_kj at −ω_j, over the harmonics.
-            let mut periodic = Complex64::default();
-            for (j, &f) in harmonics.frequencies.iter().enumerate() {
-                let iw = Complex64::new(0.0, 2.0 * PI * f);
-                let (mut p, mut q) = (Complex64::default(), Complex64::default());
-                for (k, u) in spectra.iter().enumerate() {
-                    let (b0, b1) = (self.beta0[(mode, k)], self.beta1[(mode, k)]);
-                    p += (b0 + iw * b1) * u[j];
-                    q += (b0 - iw * b1) * u[j].conj();
-                }
-                periodic += p / (iw - lambda) + q / (-iw - lambda);
-            }
-            // The free vibration −η_p(0)·e^{λt} over the samples where it is not negligible.
-            let weight = if lambda.im > 0.0 { 2.0 } else { 1.0 };
-            let decay = (lambda * step).exp();
-            let lasting = if lambda.re < 0.0 {
-                let samples = (NEGLIGIBLE / start.norm()).ln() / (lambda.re * step);
-                (samples.ceil() as usize).min(recorded)
-            } else {
-                recorded
-            };
-            for &o in &self.outputs {
-                let (cq, cv) = (self.co_q[(o, mode)], self.co_v[(o, mode)]);
-                for (series, c) in [
-                    (&mut out.displacement[o], cq),
-                    (&mut out.velocity[o], cv),
-                    (&mut out.acceleration[o], cv * lambda),
-                ] {
-                    let mut z = -weight * c * periodic * start;
-                    for y in series.iter_mut().take(lasting) {
-                        *y += z.re;
-                        z *= decay;
-                    }
+        // The free vibration −η_p(0)·e^{λt} over the samples where it is not negligible.
+        let weight = if lambda.im > 0.0 { 2.0 } else { 1.0 };
+        let decay = (lambda * step).exp();
+        let lasting = if lambda.re < 0.0 {
+            let samples = (NEGLIGIBLE / start.norm()).ln() / (lambda.re * step);
+            (samples.ceil() as usize).min(recorded)
+        } else {
+            recorded
+        };
+        for &o in outputs {
+            let (cq, cv) = (basis.co_q[(o, mode)], basis.co_v[(o, mode)]);
+            for (series, c) in [
+                (&mut out.displacement[o], cq),
+                (&mut out.velocity[o], cv),
+                (&mut out.acceleration[o], cv * lambda),
+            ] {
+                let mut z = -weight * c * periodic * start;
+                for y in series.iter_mut().take(lasting) {
+                    *y += z.re;
+                    z *= decay;
                 }
             }
         }
@@ -391,43 +336,40 @@ fn periodic_response(harmonics: &Harmonics, responses: &Responses, skip: usize) 
     out
 }
 
-/// Simulates the model exactly from rest under the realisation `harmonics`, given its
-/// `responses` at the harmonics' frequencies (a [`crate::response::Sweep`] by any method),
-/// recording every sample from `skip` on (see the module documentation); `None` where a
-/// subsystem's modal basis, which the start from rest needs, is refused.
+/// Simulates a model exactly from rest under the realisation `harmonics`, given its frequency
+/// `response` (whose modal bases start it from rest) and its `responses` at the harmonics'
+/// frequencies, recording every sample from `skip` on (see the module documentation); `None`
+/// where a subsystem's modal basis was refused.
 pub fn simulate_exact(
-    matrices: &Matrices,
+    response: &FrequencyResponse,
     geometry: &InputGeometry,
     harmonics: &Harmonics,
     responses: &Responses,
     skip: usize,
 ) -> Result<Option<TimeResponse>, SimulationError> {
-    let (_, r, o) = matrices.check()?;
-    if geometry.kinds().len() != r {
-        return Err(SimulationError::InputCount {
-            model: r,
-            given: geometry.kinds().len(),
-        });
-    }
     let components: Vec<_> = harmonics.amplitudes.iter().map(|(c, _)| *c).collect();
     if components != geometry.components() || responses.components() != components {
         return Err(SimulationError::Excitations);
     }
-    if responses.frequencies() != harmonics.frequencies.len() || responses.outputs() != o {
+    if responses.frequencies() != harmonics.frequencies.len() {
         return Err(SimulationError::ResponseGrid {
             frequencies: responses.frequencies(),
             harmonics: harmonics.frequencies.len(),
         });
     }
+    let Some(bases) = response.modal_bases() else {
+        return Ok(None);
+    };
     let mut out = periodic_response(harmonics, responses, skip);
-    for subsystem in crate::response::subsystems(matrices) {
-        if !subsystem.is_driven() || subsystem.outputs.is_empty() {
-            continue;
-        }
-        match ModalSystem::new(&subsystem)? {
-            Some(system) => system.add_start_from_rest(geometry, harmonics, skip, &mut out),
-            None => return Ok(None),
-        }
+    for (subsystem, basis) in bases {
+        add_start_from_rest(
+            basis,
+            &subsystem.outputs,
+            geometry,
+            harmonics,
+            skip,
+            &mut out,
+        );
     }
     if let Some(sample) = out
         .acceleration
@@ -510,17 +452,14 @@ impl Default for RunSettings {
     }
 }
 
-/// Simulates `model` at speed V (m/s) over one realisation of `track`, as `settings` say, and
-/// analyses the record; the realisation spans [`BAND_START`] to min(100 Hz, rate/2).
-/// `progress` is told the fraction of the work done, between 0 and 1, after each stage.
+/// Simulates `point` over one realisation of its track, as `settings` say, and analyses the
+/// record; the realisation spans [`BAND_START`] to min(100 Hz, rate/2). `progress` is told the
+/// fraction of the work done, between 0 and 1, after each stage.
 pub fn simulated_ride(
-    model: &crate::Model,
-    speed: f64,
-    track: &crate::spectra::Track,
+    point: &OperatingPoint,
     settings: &RunSettings,
     progress: &mut dyn FnMut(f64),
 ) -> Result<SimulatedRide, SimulatedRideError> {
-    use crate::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
     let RunSettings {
         duration,
         seed,
@@ -530,15 +469,20 @@ pub fn simulated_ride(
     if !(rate.is_finite() && rate > 0.0) {
         return Err(SimulationError::BadRate { rate }.into());
     }
-    let info = model.info();
-    let matrices = model.matrices();
-    let temporal = track.at_speed(speed)?;
-    let geometry = InputGeometry::of(info, &matrices, speed, track)?;
+    let info = point.info();
+    // An output that the track does not reach has a zero record: no crest factor, no share of
+    // N_MV worth a word.
+    let silent = point.silent_outputs();
+    if !silent.is_empty() {
+        return Err(SimulatedRideError::NoResponse {
+            outputs: point.output_names(silent),
+            components: point.track().components(),
+        });
+    }
+    let (matrices, geometry) = (point.matrices(), point.geometry());
     // Refuses a vehicle that is not stable before any work: its run never settles.
-    let response =
-        FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail)
-            .map_err(|e| e.named(info))?;
-    let warm = warm_up(&matrices)?.unwrap_or(0.0);
+    let response = point.response(Method::Auto, IfUnstable::Fail)?;
+    let warm = warm_up(matrices)?.unwrap_or(0.0);
     let band = (BAND_START, (rate / 2.0).min(100.0));
     // The record's samples, and before them at least the warm-up, in all a length whose
     // factors are 2, 3 and 5 only, for the FFTs.
@@ -547,23 +491,28 @@ pub fn simulated_ride(
     let skip = samples - recorded;
     let warm = skip as f64 / rate;
     let harmonics = crate::realisation::track_harmonics(
-        &temporal, &geometry, band.0, band.1, rate, samples, seed,
+        point.spectrum(),
+        geometry,
+        band.0,
+        band.1,
+        rate,
+        samples,
+        seed,
     )?;
     // The responses at the realisation's own frequencies: the steady state of the run, and the
     // prediction, so that both sum the same components.
-    let sweep = response
-        .sweep(&harmonics.frequencies)
-        .map_err(|e| e.named(info))?;
+    let sweep = response.sweep(&harmonics.frequencies)?;
     // The stages' shares of the work, roughly as measured on rajdhani37: the sweep a quarter,
     // the record a quarter, the analysis of outputs and places the rest.
     progress(0.25);
     // Exact; where a modal basis is refused, the first-order hold at five steps per sample of
     // the same realisation (the same harmonics on a finer time grid).
-    let record = match simulate_exact(&matrices, &geometry, &harmonics, &sweep.responses(), skip)? {
+    let exact = simulate_exact(&response, geometry, &harmonics, &sweep.responses(), skip)?;
+    let record = match exact {
         Some(record) => record,
         None => simulate(
-            &matrices,
-            &harmonics.inputs(&geometry, STEPS_PER_SAMPLE),
+            matrices,
+            &harmonics.inputs(geometry, STEPS_PER_SAMPLE),
             skip * STEPS_PER_SAMPLE,
             STEPS_PER_SAMPLE,
         )?,
@@ -571,7 +520,7 @@ pub fn simulated_ride(
     progress(0.5);
     let spacing = rate / samples as f64;
     let grid = &harmonics.frequencies;
-    let predicted = sweep.acceleration_psd(&temporal)?;
+    let predicted = point.acceleration_psd(&sweep)?;
     let segment = ((segment * rate).round() as usize).min(recorded);
     // The ISO 2631-1 weighted rms each output's PSD predicts, for the N_MV estimate.
     let psd_weighted: Vec<f64> = info
@@ -588,16 +537,6 @@ pub fn simulated_ride(
             (sum * spacing).sqrt()
         })
         .collect();
-    let silent: Vec<&str> = (0..info.outputs.len())
-        .filter(|&o| predicted.output(o).iter().all(|&g| g == 0.0))
-        .map(|o| info.outputs[o].name)
-        .collect();
-    if !silent.is_empty() {
-        return Err(SimulatedRideError::NoResponse {
-            outputs: silent.join(", "),
-            components: track.components().phrase(),
-        });
-    }
     let stages = (info.outputs.len() + info.declarations.places.len()).max(1) as f64;
     let mut done = 0.0;
     let mut outputs = Vec::new();
@@ -617,11 +556,8 @@ pub fn simulated_ride(
     let mut places = Vec::new();
     for place in info.declarations.places {
         let of = |direction: Direction, weighting: Weighting| {
-            place
-                .outputs
-                .iter()
-                .find(|&&o| info.outputs[o].direction == direction)
-                .map(|&o| signal::weighted(&record.acceleration[o], record.rate, weighting))
+            info.place_output(place, direction)
+                .map(|o| signal::weighted(&record.acceleration[o], record.rate, weighting))
                 .transpose()
         };
         let zero = vec![0.0; record.acceleration[0].len()];
@@ -629,12 +565,9 @@ pub fn simulated_ride(
         let z = of(Direction::Vertical, Weighting::Wb)?.unwrap_or(zero);
         let blocks = signal::mean_comfort(None, &y, &z, record.rate)?;
         let n_mv_mean = blocks.iter().map(|b| b.n_mv).sum::<f64>() / blocks.len() as f64;
-        let estimated = |direction: Direction| {
-            place
-                .outputs
-                .iter()
-                .find(|&&o| info.outputs[o].direction == direction)
-                .map_or(0.0, |&o| psd_weighted[o])
+        let estimated = |direction| {
+            info.place_output(place, direction)
+                .map_or(0.0, |o| psd_weighted[o])
         };
         let n_mv_estimate = crate::comfort::n_mv_estimate(
             0.0,
@@ -684,8 +617,6 @@ pub enum SimulatedRideError {
     #[error(transparent)]
     Response(#[from] crate::response::ResponseError),
     #[error(transparent)]
-    Spectrum(#[from] crate::spectra::SpectrumError),
-    #[error(transparent)]
     Realisation(#[from] crate::realisation::RealisationError),
     #[error(transparent)]
     Signal(#[from] signal::SignalError),
@@ -694,10 +625,15 @@ pub enum SimulatedRideError {
     /// Outputs that the track components that enter do not reach: their records are zero, and
     /// a zero record has no crest factor, no N_MV share worth a word.
     #[error(
-        "{outputs} do not respond to the track components that enter ({components}): a run has \
-         nothing to record for them; add components that reach them (--components)"
+        "{} do not respond to the track components that enter ({}): a run has nothing to \
+         record for them",
+        outputs.join(", "),
+        components.phrase()
     )]
-    NoResponse { outputs: String, components: String },
+    NoResponse {
+        outputs: Vec<&'static str>,
+        components: ComponentSet,
+    },
 }
 
 impl SimulatedRideError {
@@ -746,7 +682,6 @@ mod tests {
     /// [`simulate_exact`] of a model with one vertical input at 10 m/s, its responses swept at
     /// the harmonics' frequencies.
     fn exact(model: &Matrices, harmonics: &Harmonics, skip: usize) -> TimeResponse {
-        use crate::response::{FrequencyResponse, IfUnstable, Method};
         let info = crate::model::ModelInfo {
             name: "test",
             description: "test",
@@ -757,14 +692,18 @@ mod tests {
             parameters: &[],
         };
         let track = crate::spectra::Track::default();
-        let geometry = InputGeometry::of(&info, model, 10.0, &track).unwrap();
-        let sweep = FrequencyResponse::new(&info, model, &geometry, Method::Auto, IfUnstable::Fail)
-            .unwrap()
-            .sweep(&harmonics.frequencies)
-            .unwrap();
-        simulate_exact(model, &geometry, harmonics, &sweep.responses(), skip)
-            .unwrap()
-            .unwrap()
+        let system = crate::system::LinearSystem::new(&info, model.clone(), 10.0, &track).unwrap();
+        let response = FrequencyResponse::new(&system, Method::Auto, IfUnstable::Fail).unwrap();
+        let sweep = response.sweep(&harmonics.frequencies).unwrap();
+        simulate_exact(
+            &response,
+            system.geometry(),
+            harmonics,
+            &sweep.responses(),
+            skip,
+        )
+        .unwrap()
+        .unwrap()
     }
 
     #[test]

@@ -310,7 +310,17 @@ impl TrackSpectrum {
     /// Every form is even in Ω, so |Ω| is used; the power-law and FRA forms of the vertical
     /// profile and the alignment are infinite at Ω = 0.
     pub fn spatial_psd(&self, component: Component, omega: f64) -> f64 {
-        let w2 = omega * omega;
+        self.shape(component).value(omega)
+    }
+
+    /// The logarithmic slope d ln S/d ln Ω of `component`'s spatial PSD at Ω rad/m, in closed
+    /// form (−N for a power law); 0 for a component the spectrum does not define.
+    pub fn log_slope(&self, component: Component, omega: f64) -> f64 {
+        self.shape(component).log_slope(omega)
+    }
+
+    /// The closed form of one component's spatial PSD.
+    fn shape(&self, component: Component) -> Shape {
         match *self {
             TrackSpectrum::PowerLaw {
                 profile,
@@ -321,33 +331,41 @@ impl TrackSpectrum {
                     Component::CrossLevel => cross_level,
                     Component::Gauge => None,
                 };
-                law.map_or(0.0, |p| p.csp * omega.abs().powf(-p.n))
+                law.map_or(Shape::None, |p| Shape::Power { csp: p.csp, n: p.n })
             }
             TrackSpectrum::Fra(class) => {
                 let wc2 = FRA_OMEGA_C * FRA_OMEGA_C;
-                let ws2 = class.omega_s() * class.omega_s();
                 match component {
-                    Component::Vertical => FRA_K * class.a_v() * wc2 / (w2 * (w2 + wc2)),
-                    Component::Alignment => FRA_K * class.a_a() * wc2 / (w2 * (w2 + wc2)),
-                    // The gauge takes A_g = A_v, a common choice (**unconfirmed**).
-                    Component::CrossLevel | Component::Gauge => {
-                        4.0 * FRA_K * class.a_v() * wc2 / ((w2 + wc2) * (w2 + ws2))
+                    Component::Vertical => {
+                        Shape::rational(FRA_K * class.a_v() * wc2, -2, &[FRA_OMEGA_C])
                     }
+                    Component::Alignment => {
+                        Shape::rational(FRA_K * class.a_a() * wc2, -2, &[FRA_OMEGA_C])
+                    }
+                    // The gauge takes A_g = A_v, a common choice (**unconfirmed**).
+                    Component::CrossLevel | Component::Gauge => Shape::rational(
+                        4.0 * FRA_K * class.a_v() * wc2,
+                        0,
+                        &[FRA_OMEGA_C, class.omega_s()],
+                    ),
                 }
             }
             TrackSpectrum::Erri(level) => {
                 let wc2 = ERRI_OMEGA_C * ERRI_OMEGA_C;
-                let wr2 = ERRI_OMEGA_R * ERRI_OMEGA_R;
-                let ws2 = ERRI_OMEGA_S * ERRI_OMEGA_S;
-                let difference = wc2 * w2 / ((w2 + wr2) * (w2 + wc2) * (w2 + ws2));
+                let profile = [ERRI_OMEGA_R, ERRI_OMEGA_C];
+                let difference = [ERRI_OMEGA_R, ERRI_OMEGA_C, ERRI_OMEGA_S];
                 let b = ERRI_HALF_SPACING;
                 match component {
-                    Component::Vertical => level.a_v() * wc2 / ((w2 + wr2) * (w2 + wc2)),
-                    Component::Alignment => level.a_a() * wc2 / ((w2 + wr2) * (w2 + wc2)),
+                    Component::Vertical => Shape::rational(level.a_v() * wc2, 0, &profile),
+                    Component::Alignment => Shape::rational(level.a_a() * wc2, 0, &profile),
                     // An angle spectrum (A_v/b²·…, rad²/(rad/m)) times (2b)², a height
                     // difference.
-                    Component::CrossLevel => (2.0 * b).powi(2) * level.a_v() / (b * b) * difference,
-                    Component::Gauge => level.a_g() * difference,
+                    Component::CrossLevel => Shape::rational(
+                        (2.0 * b).powi(2) * level.a_v() / (b * b) * wc2,
+                        2,
+                        &difference,
+                    ),
+                    Component::Gauge => Shape::rational(level.a_g() * wc2, 2, &difference),
                 }
             }
         }
@@ -394,6 +412,74 @@ impl TrackSpectrum {
             ),
             TrackSpectrum::Erri(level) => {
                 format!("ERRI B176 {} disturbance track", level.as_str())
+            }
+        }
+    }
+}
+
+/// The closed form of a spatial PSD: Csp·|Ω|^−N, or scale·|Ω|^p/Π_k(Ω² + Ω_k²) with up to three
+/// break frequencies Ω_k (rad/m), the form of every FRA and ERRI component.
+#[derive(Clone, Copy, Debug)]
+enum Shape {
+    None,
+    Power {
+        csp: f64,
+        n: f64,
+    },
+    Rational {
+        scale: f64,
+        power: i32,
+        breaks: [f64; 3],
+        count: usize,
+    },
+}
+
+impl Shape {
+    fn rational(scale: f64, power: i32, breaks: &[f64]) -> Shape {
+        let mut all = [0.0; 3];
+        all[..breaks.len()].copy_from_slice(breaks);
+        Shape::Rational {
+            scale,
+            power,
+            breaks: all,
+            count: breaks.len(),
+        }
+    }
+
+    fn value(self, omega: f64) -> f64 {
+        let w2 = omega * omega;
+        match self {
+            Shape::None => 0.0,
+            Shape::Power { csp, n } => csp * omega.abs().powf(-n),
+            Shape::Rational {
+                scale,
+                power,
+                breaks,
+                count,
+            } => {
+                let denominator: f64 = breaks[..count].iter().map(|b| w2 + b * b).product();
+                scale * omega.abs().powi(power) / denominator
+            }
+        }
+    }
+
+    /// d ln S/d ln Ω = p − Σ_k 2Ω²/(Ω² + Ω_k²), or −N.
+    fn log_slope(self, omega: f64) -> f64 {
+        let w2 = omega * omega;
+        match self {
+            Shape::None => 0.0,
+            Shape::Power { n, .. } => -n,
+            Shape::Rational {
+                power,
+                breaks,
+                count,
+                ..
+            } => {
+                let poles: f64 = breaks[..count]
+                    .iter()
+                    .map(|b| 2.0 * w2 / (w2 + b * b))
+                    .sum();
+                f64::from(power) - poles
             }
         }
     }
@@ -746,6 +832,17 @@ impl TemporalSpectrum {
                 .track
                 .spectrum
                 .spatial_psd(component, scale * frequency)
+    }
+
+    /// ∂S_t/∂V of `component` at f Hz, (m²/Hz)/(m/s), in closed form: with Ω = 2πf/V,
+    /// ∂S_t/∂V = −(S_t/V)·(1 + d ln S/d ln Ω). 0 for a component that does not enter.
+    pub fn speed_derivative(&self, component: Component, frequency: f64) -> f64 {
+        let level = self.psd(component, frequency);
+        if level == 0.0 {
+            return 0.0;
+        }
+        let omega = 2.0 * PI * frequency / self.speed;
+        -level / self.speed * (1.0 + self.track.spectrum.log_slope(component, omega))
     }
 
     /// The speed V in m/s.
@@ -1142,6 +1239,49 @@ mod tests {
         }
         assert_eq!(s.at_speed(30.0).unwrap().speed(), 30.0);
         assert_eq!(s.at_speed(30.0).unwrap().spectrum(), s);
+    }
+
+    #[test]
+    fn speed_derivatives_equal_central_differences() {
+        // ∂S_t/∂V in closed form against (S_t(V + h) − S_t(V − h))/2h of every component of
+        // every kind of spectrum, h = 1e-5·V: a truncation error of order 1e-10 relative.
+        let v = 36.0;
+        let h = 1e-5 * v;
+        for text in [
+            "default",
+            "power:2e-7:2.5:1e-7:3",
+            "fra:2",
+            "fra:6",
+            "erri:low",
+            "erri:high",
+        ] {
+            let spectrum = spec(text);
+            let (at, up, down) = (
+                spectrum.at_speed(v).unwrap(),
+                spectrum.at_speed(v + h).unwrap(),
+                spectrum.at_speed(v - h).unwrap(),
+            );
+            for c in Component::ALL {
+                for f in [0.05, 0.5, 1.1, 4.0, 20.0, 90.0] {
+                    let exact = at.speed_derivative(c, f);
+                    let difference = (up.psd(c, f) - down.psd(c, f)) / (2.0 * h);
+                    let scale = at.psd(c, f) / v;
+                    assert!(
+                        (exact - difference).abs() <= 1e-8 * scale.max(f64::MIN_POSITIVE),
+                        "{text} {c} at {f} Hz: {exact} vs {difference}"
+                    );
+                    if !spectrum.defines(c) {
+                        assert_eq!(exact, 0.0);
+                    }
+                }
+            }
+        }
+        // A power law S ∝ Ω^−N gives S_t ∝ V^(N−1).
+        let law = spec("power:1e-6:3").at_speed(v).unwrap();
+        let f = 2.0;
+        let elasticity =
+            law.speed_derivative(Component::Vertical, f) * v / law.psd(Component::Vertical, f);
+        assert_rel(elasticity, 2.0, 1e-14);
     }
 
     #[test]

@@ -7,14 +7,16 @@
 use std::fmt;
 use std::time::Instant;
 
-use railride::runtime::ModelInfo;
+use anyhow::Context;
 use railride::runtime::calibrate::{CalibrationError, Fit, FitSpec, fit};
+use railride::runtime::{Model, ModelInfo, OperatingPoint};
 use serde::Serialize;
 
-use super::compare::MeasuredArgs;
 use super::{
-    Failure, KMH, ModelArgs, RunArgs, TrackJson, analysis_failure, apply_speed, load_model,
+    Command, Failure, KMH, MeasuredArgs, MeasuredSpectra, ModelArgs, OutputArgs, RunArgs,
+    analysis_failure, no_response,
 };
+use crate::report::{File, Report, TrackJson, csv_file, csv_writer};
 
 /// Default bounds of a fitted parameter, as factors on its starting value.
 const DEFAULT_FACTOR: f64 = 10.0;
@@ -65,60 +67,58 @@ pub struct Args {
     /// Fit the level of the track spectrum too (a factor on its PSD).
     #[arg(long)]
     fit_track_level: bool,
-    /// One JSON object on standard output instead of the text report.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    output: OutputArgs,
 }
 
-pub fn run(args: &Args) -> Result<(), Failure> {
-    let mut model = load_model(&args.model)?;
-    let speed = apply_speed(&mut model, &args.run.speed)?;
-    let info = model.info();
-    let mut parameters = Vec::new();
-    for name in &args.params {
-        let index = info.parameter_index(name.trim()).ok_or_else(|| {
-            Failure::Usage(format!(
-                "--params: {} has no parameter `{}` (see `railride models --model {}`)",
-                info.name, name, info.name
-            ))
-        })?;
-        if parameters.contains(&index) {
-            return Err(Failure::Usage(format!("--params: `{name}` twice")));
-        }
-        parameters.push(index);
+impl Command for Args {
+    type Report = FitReport;
+
+    fn output(&self) -> &OutputArgs {
+        &self.output
     }
-    let bounds = bounds(info, &model, &parameters, &args.bounds)?;
-    let spectra = args.measured.spectra(info)?;
-    let spec = FitSpec {
-        parameters,
-        bounds,
-        fit_track_level: args.fit_track_level,
-        outputs: spectra.matched.iter().map(|&(_, o)| o).collect(),
-        measured: spectra.psd.clone(),
-        frequencies: spectra.frequencies.clone(),
-        window: spectra.window.clone(),
-        speed,
-        track: args.run.track()?,
-    };
-    let start = Instant::now();
-    let result = fit(&model, &spec).map_err(|e| match e {
-        CalibrationError::LowBand { .. } => Failure::Usage(format!("--fmin: {e}")),
-        CalibrationError::NoResponse { .. } => Failure::Usage(e.to_string()),
-        e => analysis_failure(format!("fit of {}", info.name), e, false),
-    })?;
-    let report = FitReport::of(
-        info,
-        speed,
-        args,
-        &spectra,
-        &spec,
-        &result,
-        start.elapsed().as_secs_f64(),
-    );
-    if args.json {
-        super::print_json(&report)
-    } else {
-        super::emit(&report)
+
+    fn model(&self) -> Option<&ModelArgs> {
+        Some(&self.model)
+    }
+
+    fn run(&self) -> Result<FitReport, Failure> {
+        let point = self.run.point(&self.model)?;
+        let info = point.info();
+        let mut parameters = Vec::new();
+        for name in &self.params {
+            let index = info.parameter_index(name.trim()).ok_or_else(|| {
+                Failure::Usage(format!(
+                    "--params: {} has no parameter `{}` (see `railride models --model {}`)",
+                    info.name, name, info.name
+                ))
+            })?;
+            if parameters.contains(&index) {
+                return Err(Failure::Usage(format!("--params: `{name}` twice")));
+            }
+            parameters.push(index);
+        }
+        let bounds = bounds(info, point.model(), &parameters, &self.bounds)?;
+        let spectra = self.measured.spectra(info)?;
+        let spec = FitSpec {
+            parameters,
+            bounds,
+            fit_track_level: self.fit_track_level,
+            outputs: spectra.matched.iter().map(|&(_, o)| o).collect(),
+            measured: spectra.psd.clone(),
+            frequencies: spectra.frequencies.clone(),
+            window: spectra.window.clone(),
+        };
+        let start = Instant::now();
+        let result = fit(&point, &spec).map_err(|e| match e {
+            CalibrationError::LowBand { .. } => Failure::Usage(format!("--fmin: {e}")),
+            CalibrationError::NoResponse { .. } => no_response(e),
+            e => analysis_failure(format!("fit of {}", info.name), e, false),
+        })?;
+        let seconds = start.elapsed().as_secs_f64();
+        Ok(FitReport::of(
+            &point, self, &spectra, &spec, &result, seconds,
+        ))
     }
 }
 
@@ -126,7 +126,7 @@ pub fn run(args: &Args) -> Result<(), Failure> {
 /// admissible range, and around its value.
 fn bounds(
     info: &ModelInfo,
-    model: &railride::runtime::Model,
+    model: &Model,
     parameters: &[usize],
     given: &[Bound],
 ) -> Result<Vec<(f64, f64)>, Failure> {
@@ -151,16 +151,15 @@ fn bounds(
             let value = model.values()[i];
             let (lo, hi) = match given.iter().find(|b| b.name == p.name) {
                 Some(b) => {
-                    let expected = model_dsl::unit_dimension(p.unit).ok();
                     for q in [&b.lower, &b.upper] {
-                        if let (Some(written), Some(expected)) = (q.dimension, expected)
-                            && written != expected
+                        if let Some(written) = q.dimension
+                            && written != p.dimension
                         {
                             return Err(Failure::Usage(format!(
                                 "--bounds {}: a {} is not a {} ({})",
                                 p.name,
                                 written.describe(),
-                                expected.describe(),
+                                p.dimension.describe(),
                                 p.unit
                             )));
                         }
@@ -202,9 +201,9 @@ fn bounds(
         .collect()
 }
 
-/// The JSON of `fit --json`; its text form is the report `fit` prints.
+/// The report of `fit`: its JSON (`--json`), its text and its file.
 #[derive(Serialize)]
-struct FitReport {
+pub struct FitReport {
     model: &'static str,
     speed_kmh: f64,
     #[serde(flatten)]
@@ -230,13 +229,13 @@ struct FitReport {
     /// of damping.
     converged: bool,
     seconds: f64,
-    #[serde(skip)]
-    units: Vec<&'static str>,
 }
 
 #[derive(Serialize)]
 struct ParameterJson {
     name: &'static str,
+    /// The SI unit of the values.
+    unit: &'static str,
     initial: f64,
     fitted: f64,
     /// Absent where the record does not identify the parameter at all.
@@ -258,20 +257,21 @@ struct LevelJson {
 
 impl FitReport {
     fn of(
-        info: &ModelInfo,
-        speed: f64,
+        point: &OperatingPoint,
         args: &Args,
-        spectra: &super::compare::MeasuredSpectra,
+        spectra: &MeasuredSpectra,
         spec: &FitSpec,
         result: &Fit,
         seconds: f64,
     ) -> FitReport {
+        let info = point.info();
         let finite = |v: f64| v.is_finite().then_some(v);
         let parameters = result
             .parameters
             .iter()
             .map(|p| ParameterJson {
                 name: info.parameters[p.index].name,
+                unit: info.parameters[p.index].unit,
                 initial: p.initial,
                 fitted: p.fitted,
                 std_error: finite(p.std_error),
@@ -288,8 +288,8 @@ impl FitReport {
             .then(|| result.correlation.clone());
         FitReport {
             model: info.name,
-            speed_kmh: speed * KMH,
-            track: TrackJson::of(&spec.track),
+            speed_kmh: point.speed() * KMH,
+            track: TrackJson::of(point.track()),
             measured: args.measured.measured.display().to_string(),
             fmin_hz: spectra.band.0,
             fmax_hz: spectra.band.1,
@@ -306,11 +306,6 @@ impl FitReport {
             refused: result.refused,
             converged: result.converged,
             seconds,
-            units: result
-                .parameters
-                .iter()
-                .map(|p| info.parameters[p.index].unit)
-                .collect(),
         }
     }
 }
@@ -333,7 +328,7 @@ impl fmt::Display for FitReport {
             "{:<14} {:>12} {:>12} {:>12} {:>8}  {:<10} bounds",
             "parameter", "initial", "fitted", "std error", "change", "unit"
         )?;
-        for (p, unit) in self.parameters.iter().zip(&self.units) {
+        for p in &self.parameters {
             let sd = p.std_error.map_or("not identified".to_string(), |s| {
                 if s > p.fitted {
                     format!("{s:.4e} (not identified)")
@@ -349,7 +344,7 @@ impl fmt::Display for FitReport {
                 p.fitted,
                 sd,
                 100.0 * (p.fitted / p.initial - 1.0),
-                unit,
+                p.unit,
                 p.lower,
                 p.upper,
                 if p.at_bound { " (at a bound)" } else { "" }
@@ -391,5 +386,51 @@ impl fmt::Display for FitReport {
             f,
             "note: standard errors from the Jacobian and the residuals at the fit, with their correlation across outputs and neighbouring frequencies (Newey–West, 4 bins)."
         )
+    }
+}
+
+impl Report for FitReport {
+    /// fit.csv: each fitted variable's start, value, standard error and bounds.
+    fn files(&self) -> Result<Vec<File>, Failure> {
+        let mut w = csv_writer();
+        w.write_record([
+            "parameter",
+            "unit",
+            "initial",
+            "fitted",
+            "std_error",
+            "lower",
+            "upper",
+            "at_bound",
+        ])
+        .context("fit.csv")?;
+        let cell = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
+        for p in &self.parameters {
+            w.write_record([
+                p.name.to_string(),
+                p.unit.to_string(),
+                p.initial.to_string(),
+                p.fitted.to_string(),
+                cell(p.std_error),
+                p.lower.to_string(),
+                p.upper.to_string(),
+                p.at_bound.to_string(),
+            ])
+            .context("fit.csv")?;
+        }
+        if let Some(level) = &self.track_level {
+            w.write_record([
+                "track_level".to_string(),
+                String::new(),
+                "1".to_string(),
+                level.factor.to_string(),
+                cell(level.std_error),
+                String::new(),
+                String::new(),
+                "false".to_string(),
+            ])
+            .context("fit.csv")?;
+        }
+        Ok(vec![csv_file("fit.csv", w)?])
     }
 }

@@ -7,16 +7,17 @@ use std::fmt;
 
 use anyhow::Context;
 use clap::ValueEnum;
-use railride::runtime::{Axis, MatrixKind, Model, ModelInfo, Target};
+use railride::runtime::{Axis, MatrixKind, Model, Target};
 use serde::Serialize;
 
-use super::{Failure, ModelArgs, emit, load_model, print_json};
+use super::{Command, Failure, ModelArgs, OutputArgs};
+use crate::report::{File, Report};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Format {
     /// The non-zero entries, one per line.
     Text,
-    /// One JSON object with every matrix as an array of rows.
+    /// One JSON object with every matrix as an array of rows (as `--json`).
     Json,
     /// Each matrix as a CSV block with row and column names.
     Csv,
@@ -32,6 +33,8 @@ pub struct Args {
     /// Show the symbolic expression of each entry instead of its value.
     #[arg(long)]
     symbolic: bool,
+    #[command(flatten)]
+    output: OutputArgs,
 }
 
 /// A matrix entry: its value, or its symbolic expression.
@@ -68,26 +71,87 @@ struct Table {
     cells: Vec<Vec<Cell>>,
 }
 
-pub fn run(args: &Args) -> Result<(), Failure> {
-    let model = load_model(&args.model)?;
-    if !args.symbolic
-        && let Err(e) = model.matrices().check()
-    {
-        return Err(Failure::Run(anyhow::anyhow!(
-            "the matrices of {} at these parameter values: {}",
-            model.info().name,
-            e.describe(model.info())
-        )));
+impl Command for Args {
+    type Report = MatricesReport;
+
+    fn output(&self) -> &OutputArgs {
+        &self.output
     }
-    let tables = tables(&model, args.symbolic);
-    match args.format {
-        Format::Text => emit(Listing {
-            info: model.info(),
-            tables: &tables,
-            symbolic: args.symbolic,
-        }),
-        Format::Json => print_json(&Export::of(&model, &tables)),
-        Format::Csv => emit(csv(&tables)?),
+
+    fn json(&self) -> bool {
+        self.output.json || self.format == Format::Json
+    }
+
+    fn model(&self) -> Option<&ModelArgs> {
+        Some(&self.model)
+    }
+
+    fn run(&self) -> Result<MatricesReport, Failure> {
+        let model = self.model.load()?;
+        if !self.symbolic
+            && let Err(e) = model.matrices().check()
+        {
+            return Err(Failure::Run(anyhow::anyhow!(
+                "the matrices of {} at these parameter values: {}",
+                model.info().name,
+                e.describe(model.info())
+            )));
+        }
+        let tables = tables(&model, self.symbolic);
+        Ok(MatricesReport {
+            export: Export::of(&model, &tables),
+            csv: self.format == Format::Csv,
+            symbolic: self.symbolic,
+            description: model.info().description,
+            tables,
+        })
+    }
+}
+
+/// The report of `matrices`: the JSON object of every matrix, the text listing of their
+/// non-zero entries (or CSV blocks with `--format csv`), and one CSV file per matrix.
+#[derive(Serialize)]
+pub struct MatricesReport {
+    #[serde(flatten)]
+    export: Export,
+    #[serde(skip)]
+    tables: Vec<Table>,
+    #[serde(skip)]
+    csv: bool,
+    #[serde(skip)]
+    symbolic: bool,
+    #[serde(skip)]
+    description: &'static str,
+}
+
+impl fmt::Display for MatricesReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.csv {
+            let blocks: Result<Vec<String>, _> = self.tables.iter().map(csv_block).collect();
+            return f.write_str(&blocks.map_err(|_| fmt::Error)?.join("\n"));
+        }
+        Listing {
+            name: self.export.model,
+            description: self.description,
+            counts: (
+                self.export.coordinates.len(),
+                self.export.inputs.len(),
+                self.export.outputs.len(),
+            ),
+            tables: &self.tables,
+            symbolic: self.symbolic,
+        }
+        .fmt(f)
+    }
+}
+
+impl Report for MatricesReport {
+    /// One CSV file per matrix, `M.csv` … `Co.csv`.
+    fn files(&self) -> Result<Vec<File>, Failure> {
+        self.tables
+            .iter()
+            .map(|t| Ok(File::new(format!("{}.csv", t.kind.symbol()), csv_block(t)?)))
+            .collect()
     }
 }
 
@@ -127,21 +191,21 @@ fn tables(model: &Model, symbolic: bool) -> Vec<Table> {
 
 /// The text listing of the non-zero entries.
 struct Listing<'a> {
-    info: &'static ModelInfo,
+    name: &'static str,
+    description: &'static str,
+    /// Coordinates, inputs and outputs.
+    counts: (usize, usize, usize),
     tables: &'a [Table],
     symbolic: bool,
 }
 
 impl fmt::Display for Listing<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let info = self.info;
-        writeln!(f, "{} — {}", info.name, info.description)?;
+        writeln!(f, "{} — {}", self.name, self.description)?;
+        let (coordinates, inputs, outputs) = self.counts;
         writeln!(
             f,
-            "{} coordinates, {} inputs, {} outputs; {}",
-            info.coordinates.len(),
-            info.inputs.len(),
-            info.outputs.len(),
+            "{coordinates} coordinates, {inputs} inputs, {outputs} outputs; {}",
             if self.symbolic {
                 "symbolic entries in the parameters' names"
             } else {
@@ -234,26 +298,16 @@ impl Export {
     }
 }
 
-/// Each matrix as a CSV block: a `# NAME` line, a header of column names, one row per row name;
-/// blocks separated by a blank line.
-fn csv(tables: &[Table]) -> Result<String, Failure> {
-    let mut out = String::new();
-    for (k, t) in tables.iter().enumerate() {
-        if k > 0 {
-            out.push('\n');
-        }
-        let name = t.kind.symbol();
-        out.push_str(&format!("# {name}\n"));
-        let mut writer = csv::Writer::from_writer(Vec::new());
-        let header = std::iter::once(name).chain(t.cols.iter().copied());
-        writer.write_record(header).context("CSV")?;
-        for (row, cells) in t.rows.iter().zip(&t.cells) {
-            let record =
-                std::iter::once(row.to_string()).chain(cells.iter().map(|c| c.to_string()));
-            writer.write_record(record).context("CSV")?;
-        }
-        let bytes = writer.into_inner().context("CSV")?;
-        out.push_str(&String::from_utf8_lossy(&bytes));
+/// One matrix as a CSV block: a `# NAME` line, a header of column names, one row per row name.
+fn csv_block(t: &Table) -> Result<String, Failure> {
+    let name = t.kind.symbol();
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    let header = std::iter::once(name).chain(t.cols.iter().copied());
+    writer.write_record(header).context("CSV")?;
+    for (row, cells) in t.rows.iter().zip(&t.cells) {
+        let record = std::iter::once(row.to_string()).chain(cells.iter().map(|c| c.to_string()));
+        writer.write_record(record).context("CSV")?;
     }
-    Ok(out)
+    let bytes = writer.into_inner().context("CSV")?;
+    Ok(format!("# {name}\n{}", String::from_utf8_lossy(&bytes)))
 }

@@ -4,91 +4,21 @@
 //! one-third-octave bands against the ISO 2631 8-hour boundary; EN 12299 cc(t) and N_MV from the
 //! x, y and z channels.
 
-use std::collections::BTreeMap;
 use std::fmt;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
+use railride::record::Record;
+use railride::runtime::Direction;
+use railride::runtime::channels::{self, Channel, RecordFigures};
 use railride::runtime::comfort::Weighting;
-use railride::runtime::measured::{self, Column, ReadSettings, Record, Units};
-use railride::runtime::signal::{self, ChannelFigures, ComfortBlock, WELCH_SEGMENT};
-use railride::runtime::{Direction, ModelInfo};
+use railride::runtime::signal::{self, WELCH_SEGMENT};
 use serde::Serialize;
 
-use super::ride::{Spectrum, write_bands, write_spectrum_files};
-use super::simulate::{FiguresJson, cc_chart};
-use super::{Failure, OutputArgs, definition, positive, write_file};
-
-/// How to read a record: shared by `measured`, `compare` and `fit`.
-#[derive(clap::Args)]
-pub struct ReadArgs {
-    /// The columns in order, comma-separated: time (s), dt_ms (ms since the previous sample),
-    /// x (longitudinal), y (lateral), z (vertical), a model output's name, or - (ignored)
-    /// [default: the names of the header line].
-    #[arg(long, value_name = "SPEC")]
-    pub columns: Option<String>,
-    /// The sampling rate, Hz: required without a time column; with one, the rate to resample
-    /// to [default: the file's, 1/median step rounded to the hertz].
-    #[arg(long, value_name = "HZ", value_parser = positive, allow_negative_numbers = true)]
-    pub rate: Option<f64>,
-    /// The unit of the accelerations: m/s2, g or mm/s2.
-    #[arg(long, value_name = "UNIT", default_value = "m/s2")]
-    pub units: Units,
-    /// Keep the record from this time on, s (the file's times; from 0 without a time column).
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    pub start: Option<f64>,
-    /// Keep the record up to this time, s.
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    pub end: Option<f64>,
-    /// Skip the rows that cannot be read (a bad number, a missing value, a NaN, a time that does
-    /// not increase) and say how many, instead of stopping at the first.
-    #[arg(long)]
-    pub skip_bad: bool,
-}
-
-impl ReadArgs {
-    /// Reads `file`, whose columns may name the outputs of `info`. A file that cannot be read
-    /// or holds a bad row is bad input: a one-line error naming the file and line, exit code 2.
-    pub fn read(&self, file: &Path, info: &ModelInfo) -> Result<Record, Failure> {
-        let outputs: Vec<String> = info.outputs.iter().map(|o| o.name.to_string()).collect();
-        let columns = match &self.columns {
-            None => None,
-            Some(spec) => Some(
-                spec.split(',')
-                    .map(|name| {
-                        Column::named(name, &outputs).ok_or_else(|| {
-                            Failure::Usage(format!(
-                                "--columns: `{}` is not a column: time, dt_ms, x, y, z, an output of {} ({}), or -",
-                                name.trim(),
-                                info.name,
-                                outputs.join(", ")
-                            ))
-                        })
-                    })
-                    .collect::<Result<Vec<_>, _>>()?,
-            ),
-        };
-        if let (Some(start), Some(end)) = (self.start, self.end)
-            && start >= end
-        {
-            return Err(Failure::Usage(format!(
-                "--start {start} s is not before --end {end} s"
-            )));
-        }
-        let text = std::fs::read_to_string(file)
-            .map_err(|e| Failure::Usage(format!("cannot read {}: {e}", file.display())))?;
-        let settings = ReadSettings {
-            columns,
-            rate: self.rate,
-            units: self.units,
-            start: self.start,
-            end: self.end,
-            skip_bad: self.skip_bad,
-            outputs,
-        };
-        measured::read(&text, &file.display().to_string(), &settings)
-            .map_err(|e| Failure::Usage(e.to_string()))
-    }
-}
+use super::{Command, Failure, OutputArgs, ReadArgs, definition, positive};
+use crate::report::{
+    ComfortJson, FiguresJson, File, Keyed, Report, Spectrum, cc_chart, direction_word,
+    spectrum_files, write_bands, write_figures_heading,
+};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -108,108 +38,37 @@ pub struct Args {
     output: OutputArgs,
 }
 
-pub fn run(args: &Args) -> Result<(), Failure> {
-    let info = &definition(&args.model)?.info;
-    let dir = args.output.folder()?;
-    let record = args.read.read(&args.file, info)?;
-    let analysis = analyse(&record, info, args.segment)
-        .map_err(|e| Failure::Run(anyhow::anyhow!("{}: {e}", args.file.display())))?;
-    // The segment as used: no longer than the record.
-    let samples = record.channels.first().map_or(0, |c| c.samples.len());
-    let segment = ((args.segment * record.rate).round() as usize).min(samples) as f64 / record.rate;
-    let report = MeasuredReport::of(&args.file, &record, &analysis, segment);
-    if let Some(dir) = dir {
-        write_files(dir, &record, &analysis)?;
-    }
-    args.output.print(&report)
-}
+impl Command for Args {
+    type Report = MeasuredReport;
 
-/// The direction whose figures a channel takes: x and y horizontal (ISO 2631-1 Wd, Sperling's
-/// and the 8-hour boundary's lateral curves), z vertical, an output its own.
-pub fn direction(name: &str, info: &ModelInfo) -> Direction {
-    match name {
-        "z" => Direction::Vertical,
-        "x" | "y" => Direction::Lateral,
-        _ => info
-            .outputs
+    fn output(&self) -> &OutputArgs {
+        &self.output
+    }
+
+    fn run(&self) -> Result<MeasuredReport, Failure> {
+        let info = &definition(&self.model)?.info;
+        let record = self.read.read(&self.file, info)?;
+        // The segment as used: no longer than the record.
+        let samples = record.channels.first().map_or(0, |c| c.samples.len());
+        let segment = ((self.segment * record.rate).round() as usize).min(samples);
+        let views: Vec<Channel> = record
+            .channels
             .iter()
-            .find(|o| o.name == name)
-            .map_or(Direction::Vertical, |o| o.direction),
+            .map(|c| Channel {
+                name: &c.name,
+                samples: &c.samples,
+            })
+            .collect();
+        let figures = channels::analyse(&views, record.rate, info, segment)
+            .map_err(|e| Failure::Run(anyhow::anyhow!("{}: {e}", self.file.display())))?;
+        let segment = segment as f64 / record.rate;
+        Ok(MeasuredReport::of(self, record, figures, segment))
     }
 }
 
-/// A record's figures: each channel's, and the EN 12299 mean comfort of its x, y, z channels.
-pub struct Analysis {
-    pub channels: Vec<(String, Direction, ChannelFigures)>,
-    /// `None` without both a y and a z channel.
-    pub comfort: Option<Vec<ComfortBlock>>,
-    /// The mean comfort of each output place of the model whose lateral and vertical outputs
-    /// are both channels of the record (a record of `simulate`'s, or named so).
-    pub places: Vec<(&'static str, Vec<ComfortBlock>)>,
-}
-
-pub fn analyse(
-    record: &Record,
-    info: &ModelInfo,
-    segment: f64,
-) -> Result<Analysis, signal::SignalError> {
-    let samples = record.channels.first().map_or(0, |c| c.samples.len());
-    let segment = ((segment * record.rate).round() as usize).min(samples);
-    let channels = record
-        .channels
-        .iter()
-        .map(|c| {
-            let d = direction(&c.name, info);
-            signal::channel_figures(&c.samples, record.rate, d, segment)
-                .map(|f| (c.name.clone(), d, f))
-        })
-        .collect::<Result<_, _>>()?;
-    let weighted = |name: &str, weighting: Weighting| {
-        record
-            .channel(name)
-            .map(|c| signal::weighted(&c.samples, record.rate, weighting))
-            .transpose()
-    };
-    // A record shorter than one 5-s value has no mean comfort; the other figures stand.
-    let short = |r: Result<Vec<ComfortBlock>, signal::SignalError>| match r {
-        Err(signal::SignalError::TooShort { .. }) => Ok(None),
-        r => r.map(Some),
-    };
-    let comfort = match (weighted("y", Weighting::Wd)?, weighted("z", Weighting::Wb)?) {
-        (Some(y), Some(z)) => {
-            let x = weighted("x", Weighting::Wd)?;
-            short(signal::mean_comfort(x.as_deref(), &y, &z, record.rate))?
-        }
-        _ => None,
-    };
-    let mut places = Vec::new();
-    for place in info.declarations.places {
-        let of = |direction: Direction| {
-            place
-                .outputs
-                .iter()
-                .map(|&o| &info.outputs[o])
-                .find(|o| o.direction == direction)
-                .and_then(|o| record.channel(o.name))
-        };
-        if let (Some(y), Some(z)) = (of(Direction::Lateral), of(Direction::Vertical)) {
-            let y = signal::weighted(&y.samples, record.rate, Weighting::Wd)?;
-            let z = signal::weighted(&z.samples, record.rate, Weighting::Wb)?;
-            if let Some(blocks) = short(signal::mean_comfort(None, &y, &z, record.rate))? {
-                places.push((place.name, blocks));
-            }
-        }
-    }
-    Ok(Analysis {
-        channels,
-        comfort,
-        places,
-    })
-}
-
-/// The JSON of `measured --json`; its text form is the report `measured` prints.
+/// The report of `measured`: its JSON (`--json`), its text and its files.
 #[derive(Serialize)]
-struct MeasuredReport<'a> {
+pub struct MeasuredReport {
     file: String,
     rate_hz: f64,
     duration_s: f64,
@@ -223,14 +82,15 @@ struct MeasuredReport<'a> {
     skipped_lines: Vec<usize>,
     /// The Hann segment of the Welch PSD, s.
     welch_segment_s: f64,
-    channels: BTreeMap<String, ChannelJson<'a>>,
+    channels: Keyed<ChannelJson>,
     #[serde(skip_serializing_if = "Option::is_none")]
     en12299: Option<ComfortJson>,
     /// Per output place of the model whose lateral and vertical outputs are channels.
-    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
-    en12299_places: BTreeMap<&'static str, ComfortJson>,
+    #[serde(skip_serializing_if = "Keyed::is_empty")]
+    en12299_places: Keyed<ComfortJson>,
+    /// The record itself, whose x, y, z channels `--out` charts (cc.svg).
     #[serde(skip)]
-    spectra: Vec<Spectrum<'a>>,
+    record: Record,
 }
 
 #[derive(Serialize)]
@@ -244,73 +104,37 @@ struct ResamplingJson {
 }
 
 #[derive(Serialize)]
-struct ChannelJson<'a> {
-    direction: &'static str,
+struct ChannelJson {
+    #[serde(serialize_with = "direction_word")]
+    direction: Direction,
     /// The mean removed (gravity, sensor offset), m/s².
     offset: f64,
     #[serde(flatten)]
-    figures: FiguresJson<'a>,
+    figures: FiguresJson,
 }
 
-#[derive(Serialize)]
-struct ComfortJson {
-    n_mv: Vec<f64>,
-    n_mv_mean: f64,
-    /// False for a record shorter than 5 minutes, whose one value is not the standard's figure.
-    complete: bool,
-    /// The longitudinal term: the x channel's, or 0 without one.
-    x: &'static str,
-}
-
-impl<'a> MeasuredReport<'a> {
-    fn of(
-        file: &Path,
-        record: &Record,
-        analysis: &'a Analysis,
-        segment: f64,
-    ) -> MeasuredReport<'a> {
-        let offsets: BTreeMap<&str, f64> = record
+impl MeasuredReport {
+    fn of(args: &Args, record: Record, figures: RecordFigures, segment: f64) -> MeasuredReport {
+        let offset = |name: &str| record.channel(name).map_or(0.0, |c| c.offset);
+        let channels = figures
             .channels
-            .iter()
-            .map(|c| (c.name.as_str(), c.offset))
-            .collect();
-        let channels = analysis
-            .channels
-            .iter()
-            .map(|(name, d, c)| {
-                (
-                    name.clone(),
-                    ChannelJson {
-                        direction: d.word(),
-                        offset: offsets[name.as_str()],
-                        figures: FiguresJson::of(c),
-                    },
-                )
+            .into_iter()
+            .map(|(name, direction, c)| {
+                let json = ChannelJson {
+                    direction,
+                    offset: offset(&name),
+                    figures: FiguresJson::of(c),
+                };
+                (name, json)
             })
             .collect();
-        let comfort = |blocks: &[ComfortBlock], x: &'static str| ComfortJson {
-            n_mv: blocks.iter().map(|b| b.n_mv).collect(),
-            n_mv_mean: blocks.iter().map(|b| b.n_mv).sum::<f64>() / blocks.len() as f64,
-            complete: blocks.iter().all(|b| b.complete),
-            x,
+        let x = if record.channel("x").is_some() {
+            "the x channel, Wd"
+        } else {
+            "no x channel: a_XP95 = 0"
         };
-        let en12299 = analysis.comfort.as_ref().map(|blocks| {
-            comfort(
-                blocks,
-                if record.channel("x").is_some() {
-                    "the x channel, Wd"
-                } else {
-                    "no x channel: a_XP95 = 0"
-                },
-            )
-        });
-        let en12299_places = analysis
-            .places
-            .iter()
-            .map(|(name, blocks)| (*name, comfort(blocks, "no longitudinal output: a_XP95 = 0")))
-            .collect();
         MeasuredReport {
-            file: file.display().to_string(),
+            file: args.file.display().to_string(),
             rate_hz: record.rate,
             duration_s: record.duration(),
             samples: record.channels.first().map_or(0, |c| c.samples.len()),
@@ -324,28 +148,36 @@ impl<'a> MeasuredReport<'a> {
             skipped_rows: record.skipped.len(),
             skipped_lines: record.skipped.iter().take(10).copied().collect(),
             welch_segment_s: segment,
-            channels,
-            en12299,
-            en12299_places,
-            spectra: spectra(analysis),
+            channels: Keyed(channels),
+            en12299: figures.comfort.map(|blocks| ComfortJson::of(&blocks, x)),
+            en12299_places: Keyed(
+                figures
+                    .places
+                    .iter()
+                    .map(|(name, blocks)| {
+                        let comfort = ComfortJson::of(blocks, "no longitudinal output: a_XP95 = 0");
+                        (name.to_string(), comfort)
+                    })
+                    .collect(),
+            ),
+            record,
         }
+    }
+
+    fn spectra(&self) -> Vec<Spectrum<'_>> {
+        self.channels
+            .iter()
+            .map(|(name, c)| Spectrum {
+                name,
+                direction: c.direction,
+                psd: &c.figures.psd.psd,
+                bands: &c.figures.bands,
+            })
+            .collect()
     }
 }
 
-fn spectra(analysis: &Analysis) -> Vec<Spectrum<'_>> {
-    analysis
-        .channels
-        .iter()
-        .map(|(name, d, c)| Spectrum {
-            name,
-            direction: *d,
-            psd: &c.psd,
-            bands: &c.bands,
-        })
-        .collect()
-}
-
-impl fmt::Display for MeasuredReport<'_> {
+impl fmt::Display for MeasuredReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
@@ -384,47 +216,32 @@ impl fmt::Display for MeasuredReport<'_> {
                 if self.skipped_rows > 10 { ", …" } else { "" }
             )?;
         }
-        writeln!(
+        writeln!(f)?;
+        write_figures_heading(
             f,
-            "\n{:<24} {:>9} {:>10} {:>4} {:>9} {:>9} {:>10} {:>6} {:>6}",
-            "channel", "offset", "rms", "W", "a_w", "MTVV", "VDV", "crest", "Wz"
+            [
+                &format!("{:<24} {:>9} {:>10}", "channel", "offset", "rms"),
+                &format!("{:<24} {:>9} {:>10}", "", "m/s²", "m/s²"),
+            ],
         )?;
-        writeln!(
-            f,
-            "{:<24} {:>9} {:>10} {:>4} {:>9} {:>9} {:>10} {:>6} {:>6}",
-            "", "m/s²", "m/s²", "", "m/s²", "m/s²", "m/s^1.75", "", ""
-        )?;
-        for (name, c) in &self.channels {
-            writeln!(
-                f,
-                "{name:<24} {:>9.4} {:>10.4} {:>4} {:>9.4} {:>9.4} {:>10.4} {:>6.2} {:>6.2}",
-                c.offset,
-                c.figures.rms,
-                c.figures.weighting,
-                c.figures.a_w,
-                c.figures.mtvv,
-                c.figures.vdv,
-                c.figures.crest_factor,
-                c.figures.sperling_wz
-            )?;
+        for (name, c) in self.channels.iter() {
+            let lead = format!("{name:<24} {:>9.4} {:>10.4}", c.offset, c.figures.rms);
+            c.figures.write_row(f, &lead)?;
         }
-        write_bands(f, &self.spectra)?;
+        write_bands(f, &self.spectra())?;
         match &self.en12299 {
-            Some(c) => {
-                let blocks: Vec<String> = c.n_mv.iter().map(|v| format!("{v:.3}")).collect();
-                writeln!(
-                    f,
-                    "\nEN 12299 mean comfort N_MV (standard method: 95th percentiles of 5-s rms, Wd x and y, Wb z; {}): per block {}, mean {:.3}{}",
-                    c.x,
-                    blocks.join(", "),
-                    c.n_mv_mean,
-                    if c.complete {
-                        ""
-                    } else {
-                        " (record shorter than 5 minutes: one value over all of it, not the standard's figure)"
-                    }
-                )
-            }
+            Some(c) => writeln!(
+                f,
+                "\nEN 12299 mean comfort N_MV (standard method: 95th percentiles of 5-s rms, Wd x and y, Wb z; {}): per block {}, mean {:.3}{}",
+                c.x,
+                c.blocks(),
+                c.n_mv_mean,
+                if c.complete {
+                    ""
+                } else {
+                    " (record shorter than 5 minutes: one value over all of it, not the standard's figure)"
+                }
+            ),
             None if self.en12299_places.is_empty() => writeln!(
                 f,
                 "\nEN 12299 mean comfort: needs a y and a z channel (x optional), or a place's lateral and vertical outputs."
@@ -437,12 +254,11 @@ impl fmt::Display for MeasuredReport<'_> {
                 "\nEN 12299 mean comfort N_MV per output place (standard method, Wd lateral, Wb vertical, no longitudinal output so a_XP95 = 0)"
             )?;
         }
-        for (place, c) in &self.en12299_places {
-            let blocks: Vec<String> = c.n_mv.iter().map(|v| format!("{v:.3}")).collect();
+        for (place, c) in self.en12299_places.iter() {
             writeln!(
                 f,
                 "{place:<16} per block {}, mean {:.3}{}",
-                blocks.join(", "),
+                c.blocks(),
                 c.n_mv_mean,
                 if c.complete {
                     ""
@@ -455,33 +271,37 @@ impl fmt::Display for MeasuredReport<'_> {
     }
 }
 
-/// psd.csv, bands.csv, the PSD and band charts, and cc.svg where there is a mean comfort.
-fn write_files(dir: &Path, record: &Record, analysis: &Analysis) -> Result<(), Failure> {
-    let frequencies = analysis
-        .channels
-        .first()
-        .map_or(&[][..], |(_, _, c)| &c.frequencies);
-    let title = |t: String| format!("{t} of the measured record");
-    write_spectrum_files(dir, frequencies, &spectra(analysis), true, &title)?;
-    if analysis.comfort.is_some() {
-        let mut channels = Vec::new();
-        for (name, weighting) in [
-            ("x", Weighting::Wd),
-            ("y", Weighting::Wd),
-            ("z", Weighting::Wb),
-        ] {
-            if let Some(c) = record.channel(name) {
-                let w = signal::weighted(&c.samples, record.rate, weighting)
-                    .map_err(anyhow::Error::from)?;
-                channels.push((format!("cc {name} ({})", weighting.as_str()), w));
+impl Report for MeasuredReport {
+    /// psd.csv, bands.csv, the PSD and band charts, and cc.svg where there is a mean comfort.
+    fn files(&self) -> Result<Vec<File>, Failure> {
+        let frequencies = self
+            .channels
+            .iter()
+            .next()
+            .map_or(&[][..], |(_, c)| &c.figures.psd.frequencies_hz);
+        let title = |t: String| format!("{t} of the measured record");
+        let mut files = spectrum_files(frequencies, &self.spectra(), true, &title)?;
+        if self.en12299.is_some() {
+            let record = &self.record;
+            let mut channels = Vec::new();
+            for (name, weighting) in [
+                ("x", Weighting::Wd),
+                ("y", Weighting::Wd),
+                ("z", Weighting::Wb),
+            ] {
+                if let Some(c) = record.channel(name) {
+                    let w = signal::weighted(&c.samples, record.rate, weighting)
+                        .map_err(anyhow::Error::from)?;
+                    channels.push((format!("cc {name} ({})", weighting.as_str()), w));
+                }
             }
+            let chart = cc_chart(
+                "EN 12299 continuous comfort cc(t) of the measured record",
+                &channels,
+                record.rate,
+            )?;
+            files.push(File::new("cc.svg", chart));
         }
-        let chart = cc_chart(
-            "EN 12299 continuous comfort cc(t) of the measured record",
-            &channels,
-            record.rate,
-        )?;
-        write_file(dir, "cc.svg", chart.as_bytes())?;
+        Ok(files)
     }
-    Ok(())
 }

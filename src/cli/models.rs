@@ -4,36 +4,87 @@
 
 use std::fmt;
 
+use anyhow::Context;
 use railride::models;
 use railride::runtime::ModelInfo;
 use serde::Serialize;
 
-use super::{Failure, definition, emit, print_json};
+use super::{Command, Failure, OutputArgs, definition};
+use crate::report::{File, csv_file, csv_writer};
 
 #[derive(clap::Args)]
 pub struct Args {
     /// Only this model.
     #[arg(long)]
     model: Option<String>,
-    /// One JSON array on standard output instead of text.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    output: OutputArgs,
 }
 
-pub fn run(args: &Args) -> Result<(), Failure> {
-    let chosen: Vec<&'static ModelInfo> = match &args.model {
-        None => models::ALL.iter().map(|d| &d.info).collect(),
-        Some(name) => vec![&definition(name)?.info],
-    };
-    if args.json {
-        let list: Vec<Listing> = chosen.into_iter().map(Listing::of).collect();
-        return print_json(&list);
+impl Command for Args {
+    type Report = ModelsReport;
+
+    fn output(&self) -> &OutputArgs {
+        &self.output
     }
-    let listings: Vec<String> = chosen
-        .into_iter()
-        .map(|info| Listing::of(info).to_string())
-        .collect();
-    emit(listings.join("\n"))
+
+    fn run(&self) -> Result<ModelsReport, Failure> {
+        let chosen: Vec<&'static ModelInfo> = match &self.model {
+            None => models::ALL.iter().map(|d| &d.info).collect(),
+            Some(name) => vec![&definition(name)?.info],
+        };
+        Ok(ModelsReport(chosen.into_iter().map(Listing::of).collect()))
+    }
+}
+
+/// The report of `models`: one listing per model (JSON: an array).
+#[derive(Serialize)]
+pub struct ModelsReport(Vec<Listing>);
+
+impl fmt::Display for ModelsReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (k, listing) in self.0.iter().enumerate() {
+            if k > 0 {
+                writeln!(f)?;
+            }
+            listing.fmt(f)?;
+        }
+        Ok(())
+    }
+}
+
+impl crate::report::Report for ModelsReport {
+    /// parameters.csv: every parameter of every model listed.
+    fn files(&self) -> Result<Vec<File>, Failure> {
+        let mut w = csv_writer();
+        w.write_record([
+            "model",
+            "name",
+            "value",
+            "unit",
+            "written",
+            "range",
+            "description",
+            "source",
+        ])
+        .context("parameters.csv")?;
+        for listing in &self.0 {
+            for p in &listing.parameters {
+                w.write_record([
+                    listing.model,
+                    p.name,
+                    &p.value.to_string(),
+                    p.unit,
+                    p.written,
+                    &p.range,
+                    p.description,
+                    p.source,
+                ])
+                .context("parameters.csv")?;
+            }
+        }
+        Ok(vec![csv_file("parameters.csv", w)?])
+    }
 }
 
 /// One model as `models` shows it.

@@ -5,14 +5,15 @@
 
 use std::fmt;
 
-use anyhow::anyhow;
+use anyhow::{Context, anyhow};
 use railride::runtime::Model;
 use railride::runtime::modes::{
     MARGINAL_GROWTH_RATE, ZERO_EIGENVALUE_TOLERANCE, critical_speed, modes,
 };
 use serde::Serialize;
 
-use super::{Failure, KMH, ModeJson, ModelArgs, SpeedArgs, emit, load_model, print_json};
+use super::{Command, Failure, KMH, ModelArgs, OutputArgs, SpeedArgs};
+use crate::report::{File, ModeJson, Report, csv_file, csv_writer};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -23,39 +24,96 @@ pub struct Args {
     /// Find the critical speed: scan FROM to TO km/h in steps of STEP, then bisect to 0.1 km/h.
     #[arg(long, value_name = "FROM:TO:STEP", value_parser = parse_range, conflicts_with = "speed")]
     speeds: Option<Speeds>,
-    /// One JSON object on standard output instead of the table.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    output: OutputArgs,
 }
 
-pub fn run(args: &Args) -> Result<(), Failure> {
-    let mut model = load_model(&args.model)?;
-    if let Some(Speeds(speeds)) = &args.speeds {
-        return critical(&mut model, speeds, args.json);
+impl Command for Args {
+    type Report = ModesReport;
+
+    fn output(&self) -> &OutputArgs {
+        &self.output
     }
-    if let Some(kmh) = args.speed.speed {
-        model
-            .set_speed(kmh / KMH)
-            .map_err(|e| Failure::Usage(format!("--speed: {e}")))?;
+
+    fn model(&self) -> Option<&ModelArgs> {
+        Some(&self.model)
     }
-    let info = model.info();
-    let found = modes(&model.matrices())
-        .map_err(|e| anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
-    let report = ModesReport {
-        model: info.name,
-        speed_kmh: info.running_speed().map(|_| model.speed() * KMH),
-        modes: found.iter().map(|m| ModeJson::of(info, m)).collect(),
-    };
-    if args.json {
-        print_json(&report)
-    } else {
-        emit(report)
+
+    fn run(&self) -> Result<ModesReport, Failure> {
+        let mut model = self.model.load()?;
+        if let Some(Speeds(speeds)) = &self.speeds {
+            return critical(&mut model, speeds).map(ModesReport::Critical);
+        }
+        self.speed.apply(&mut model)?;
+        let info = model.info();
+        let found = modes(&model.matrices())
+            .map_err(|e| anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
+        Ok(ModesReport::AtSpeed(AtSpeed {
+            model: info.name,
+            speed_kmh: info.running_speed().map(|_| model.speed() * KMH),
+            modes: found
+                .iter()
+                .map(|m| ModeJson::of(info, m, model.speed()))
+                .collect(),
+        }))
+    }
+}
+
+/// The report of `modes`: the modes at one speed, or the critical speed of a range.
+#[derive(Serialize)]
+#[serde(untagged)]
+pub enum ModesReport {
+    AtSpeed(AtSpeed),
+    Critical(CriticalReport),
+}
+
+impl fmt::Display for ModesReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModesReport::AtSpeed(r) => r.fmt(f),
+            ModesReport::Critical(r) => r.fmt(f),
+        }
+    }
+}
+
+impl Report for ModesReport {
+    /// modes.csv: one row per mode (at one speed; nothing for a critical-speed search).
+    fn files(&self) -> Result<Vec<File>, Failure> {
+        let ModesReport::AtSpeed(r) = self else {
+            return Ok(Vec::new());
+        };
+        let mut w = csv_writer();
+        w.write_record([
+            "frequency_hz",
+            "damping_ratio",
+            "real_per_s",
+            "imag_rad_per_s",
+            "stability",
+            "multiplicity",
+            "name",
+            "dominant",
+        ])
+        .context("modes.csv")?;
+        for m in &r.modes {
+            w.write_record([
+                m.frequency_hz.to_string(),
+                m.damping_ratio.to_string(),
+                m.real.to_string(),
+                m.imag.to_string(),
+                m.stability.to_string(),
+                m.multiplicity.to_string(),
+                m.name.clone(),
+                m.dominant.join(" "),
+            ])
+            .context("modes.csv")?;
+        }
+        Ok(vec![csv_file("modes.csv", w)?])
     }
 }
 
 /// The modes at one speed.
 #[derive(Serialize)]
-struct ModesReport {
+pub struct AtSpeed {
     model: &'static str,
     /// Absent for a model without a running speed.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -63,7 +121,7 @@ struct ModesReport {
     modes: Vec<ModeJson>,
 }
 
-impl fmt::Display for ModesReport {
+impl fmt::Display for AtSpeed {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self.speed_kmh {
             Some(v) => writeln!(
@@ -177,7 +235,7 @@ fn parse_range(range: &str) -> Result<Speeds, String> {
 
 /// The result of a critical-speed search.
 #[derive(Serialize)]
-struct CriticalReport {
+pub struct CriticalReport {
     model: &'static str,
     range_kmh: [f64; 2],
     /// Whether a speed of the range is unstable; the other keys are present only then.
@@ -220,7 +278,8 @@ impl fmt::Display for CriticalReport {
     }
 }
 
-fn critical(model: &mut Model, speeds_kmh: &[f64], json: bool) -> Result<(), Failure> {
+/// The critical speed of `model` over the scan `speeds_kmh`, km/h.
+fn critical(model: &mut Model, speeds_kmh: &[f64]) -> Result<CriticalReport, Failure> {
     if model.info().running_speed().is_none() {
         return Err(Failure::Usage(format!(
             "model {} has no running speed parameter",
@@ -238,7 +297,7 @@ fn critical(model: &mut Model, speeds_kmh: &[f64], json: bool) -> Result<(), Fai
         0.1 / KMH,
     )
     .map_err(|e| anyhow!("critical speed of {}: {e}", info.name))?;
-    let report = CriticalReport {
+    Ok(CriticalReport {
         model: info.name,
         range_kmh: [speeds_kmh[0], speeds_kmh[speeds_kmh.len() - 1]],
         found: result.is_some(),
@@ -246,11 +305,8 @@ fn critical(model: &mut Model, speeds_kmh: &[f64], json: bool) -> Result<(), Fai
         stable_below_kmh: result
             .as_ref()
             .and_then(|c| c.stable_below.map(|v| v * KMH)),
-        mode: result.as_ref().map(|c| ModeJson::of(info, &c.mode)),
-    };
-    if json {
-        print_json(&report)
-    } else {
-        emit(report)
-    }
+        mode: result
+            .as_ref()
+            .map(|c| ModeJson::of(info, &c.mode, c.speed)),
+    })
 }

@@ -5,68 +5,69 @@
 
 use std::collections::BTreeMap;
 use std::fmt;
-use std::path::Path;
 
-use anyhow::Context;
-use railride::runtime::comfort::{self, BandValue, SperlingGrade};
+use railride::runtime::OperatingPoint;
+use railride::runtime::comfort::{self, SperlingGrade};
 use railride::runtime::modes::Stability;
 use railride::runtime::ride::{self, RideAnalysis};
 use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
 use super::{
-    Failure, KMH, ModeJson, TrackJson, analysis_failure, apply_speed, coarse_grid,
-    instability_warning, load_model, write_file,
+    AnalysisArgs, Command, Failure, KMH, ModelArgs, OutputArgs, analysis_failure, coarse_grid,
 };
-use crate::charts::{self, Series, Style};
+use crate::report::{
+    BandJson, File, Keyed, ModeJson, Report, Spectrum, TrackJson, direction_word, spectrum_files,
+    write_bands,
+};
 
 /// The analysis band of `ride` unless `--fmin`/`--fmax` say otherwise, Hz.
 const BAND: (f64, f64) = (0.5, 100.0);
 
 pub use super::AnalysisArgs as Args;
 
-pub fn run(args: &Args) -> Result<(), Failure> {
-    let mut model = load_model(&args.model)?;
-    let speed = apply_speed(&mut model, &args.run.speed)?;
-    let frequencies = args.grid.frequencies(BAND)?;
-    let dir = args.output.folder()?;
-    let info = model.info();
-    let analysis = ride::analyse(
-        &model,
-        speed,
-        &args.run.track()?,
-        &frequencies,
-        args.if_unstable(),
-    )
-    .map_err(|e| match &e {
-        ride::RideError::Grid(grid) => coarse_grid("", grid),
-        _ => {
-            let not_stable = e.is_not_stable();
-            analysis_failure(format!("ride analysis of {}", info.name), e, not_stable)
-        }
-    })?;
-    let report = RideReport::of(model.info(), &analysis);
-    if let Some(dir) = dir {
-        write_files(dir, &analysis)?;
+impl Command for AnalysisArgs {
+    type Report = RideReport;
+
+    fn output(&self) -> &OutputArgs {
+        &self.output
     }
-    args.output.print(&report)
+
+    fn model(&self) -> Option<&ModelArgs> {
+        Some(&self.model)
+    }
+
+    fn run(&self) -> Result<RideReport, Failure> {
+        let point = self.run.point(&self.model)?;
+        let frequencies = self.grid.frequencies(BAND)?;
+        let analysis =
+            ride::analyse(&point, &frequencies, self.if_unstable()).map_err(|e| match &e {
+                ride::RideError::Grid(grid) => coarse_grid("", grid),
+                _ => {
+                    let not_stable = e.is_not_stable();
+                    let what = format!("ride analysis of {}", point.info().name);
+                    analysis_failure(what, e, not_stable)
+                }
+            })?;
+        Ok(RideReport::of(&point, analysis))
+    }
 }
 
-/// The JSON of `ride --json`; its text form is the report `ride` prints.
+/// The report of `ride`: its JSON (`--json`), its text and its files.
 #[derive(Serialize)]
-struct RideReport<'a> {
+pub struct RideReport {
     model: &'static str,
     speed_kmh: f64,
     #[serde(flatten)]
     track: TrackJson,
-    frequencies_hz: &'a [f64],
-    outputs: BTreeMap<&'static str, OutputJson<'a>>,
+    frequencies_hz: Vec<f64>,
+    outputs: Keyed<OutputJson>,
     /// The acceleration PSD at each report of the model.
-    reports: Vec<ReportJson<'a>>,
+    reports: Vec<ReportJson>,
     /// The first vertical and the first lateral report, under the key of the first release.
-    table2: Table2<'a>,
+    table2: Table2,
     en12299_n_mv_estimate: BTreeMap<&'static str, f64>,
-    /// The outputs that do not respond to the track components that enter (every figure 0).
+    /// The outputs that the track components that enter do not reach (every figure 0).
     no_response: Vec<&'static str>,
     /// Whether every subsystem was solved by modal superposition.
     modal: bool,
@@ -77,260 +78,143 @@ struct RideReport<'a> {
     /// The mode that decides the stability: the least stable, and among those the least damped.
     #[serde(skip_serializing_if = "Option::is_none")]
     least_damped: Option<ModeJson>,
-    #[serde(skip)]
-    warning: Option<String>,
-    #[serde(skip)]
-    analysis: &'a RideAnalysis,
 }
 
 #[derive(Serialize)]
-struct OutputJson<'a> {
-    direction: &'static str,
+struct OutputJson {
+    #[serde(serialize_with = "direction_word")]
+    direction: Direction,
     /// (m/s²)²/Hz at `frequencies_hz`.
-    psd: &'a [f64],
+    psd: Vec<f64>,
     /// m/s².
     rms: f64,
     bands: Vec<BandJson>,
     uncomfortable_hz: Vec<[f64; 2]>,
     peaks_hz: Vec<f64>,
+    /// The local maxima of the PSD, highest first (at most five).
+    peaks: Vec<PeakJson>,
     sperling_wz: f64,
     iso2631_weighted_rms: f64,
     weighting: &'static str,
 }
 
-/// The JSON of every band of one output.
-pub fn band_json(bands: &[BandValue]) -> Vec<BandJson> {
-    bands
-        .iter()
-        .map(|b| BandJson {
-            fc_hz: b.band.centre,
-            nominal_hz: b.band.nominal,
-            in_range: b.rms.is_some(),
-            rms: b.rms,
-            limit_8h: b.limit_8h,
-            exceeds: b.exceeds,
-        })
-        .collect()
-}
-
 #[derive(Serialize)]
-pub struct BandJson {
-    fc_hz: f64,
-    nominal_hz: f64,
-    /// Whether the band lies inside the analysed range, so that it has an `rms`.
-    in_range: bool,
-    /// m/s²; absent for a band outside the analysed range.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    rms: Option<f64>,
-    limit_8h: f64,
-    exceeds: bool,
+struct PeakJson {
+    frequency_hz: f64,
+    /// (m/s²)²/Hz.
+    psd: f64,
 }
 
 #[derive(Clone, Serialize)]
-struct ReportJson<'a> {
+struct ReportJson {
     output: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
     direction: Option<&'static str>,
     #[serde(skip_serializing_if = "Option::is_none")]
     description: Option<&'static str>,
-    frequencies_hz: &'a [f64],
-    psd: &'a [f64],
+    frequencies_hz: Vec<f64>,
+    psd: Vec<f64>,
 }
 
 #[derive(Serialize)]
-struct Table2<'a> {
+struct Table2 {
     #[serde(skip_serializing_if = "Option::is_none")]
-    vertical: Option<ReportJson<'a>>,
+    vertical: Option<ReportJson>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    lateral: Option<ReportJson<'a>>,
+    lateral: Option<ReportJson>,
 }
 
-impl<'a> RideReport<'a> {
-    fn of(info: &'static ModelInfo, a: &'a RideAnalysis) -> RideReport<'a> {
-        let outputs = a
-            .outputs
-            .iter()
-            .map(|o| {
-                let value = OutputJson {
-                    direction: o.direction.word(),
-                    psd: &o.psd,
-                    rms: o.rms,
-                    bands: band_json(&o.bands),
-                    uncomfortable_hz: o.uncomfortable.iter().map(|&(lo, hi)| [lo, hi]).collect(),
-                    peaks_hz: o.peaks.iter().map(|p| p.frequency).collect(),
-                    sperling_wz: o.sperling_wz,
-                    iso2631_weighted_rms: o.weighted_rms,
-                    weighting: o.weighting.as_str(),
-                };
-                (o.name, value)
-            })
-            .collect();
-        let reports: Vec<ReportJson<'a>> = a
+impl RideReport {
+    fn of(point: &OperatingPoint, a: RideAnalysis) -> RideReport {
+        let info: &ModelInfo = point.info();
+        let reports: Vec<ReportJson> = a
             .reports
-            .iter()
+            .into_iter()
             .map(|r| ReportJson {
                 output: info.outputs[r.output].name,
                 direction: Some(info.outputs[r.output].direction.word()),
                 description: Some(r.description),
-                frequencies_hz: &r.frequencies,
-                psd: &r.psd,
+                frequencies_hz: r.frequencies,
+                psd: r.psd,
             })
             .collect();
         let first = |direction: Direction| {
-            a.reports
+            reports
                 .iter()
-                .find(|r| info.outputs[r.output].direction == direction)
+                .find(|r| r.direction == Some(direction.word()))
                 .map(|r| ReportJson {
-                    output: info.outputs[r.output].name,
                     direction: None,
                     description: None,
-                    frequencies_hz: &r.frequencies,
-                    psd: &r.psd,
+                    ..r.clone()
                 })
         };
+        let table2 = Table2 {
+            vertical: first(Direction::Vertical),
+            lateral: first(Direction::Lateral),
+        };
+        let outputs = a
+            .outputs
+            .into_iter()
+            .map(|o| {
+                let value = OutputJson {
+                    direction: o.direction,
+                    rms: o.rms,
+                    bands: BandJson::all(&o.bands),
+                    uncomfortable_hz: o.uncomfortable.iter().map(|&(lo, hi)| [lo, hi]).collect(),
+                    peaks_hz: o.peaks.iter().map(|p| p.frequency).collect(),
+                    peaks: o
+                        .peaks
+                        .iter()
+                        .map(|p| PeakJson {
+                            frequency_hz: p.frequency,
+                            psd: p.value,
+                        })
+                        .collect(),
+                    sperling_wz: o.sperling_wz,
+                    iso2631_weighted_rms: o.weighted_rms,
+                    weighting: o.weighting.as_str(),
+                    psd: o.psd,
+                };
+                (o.name.to_string(), value)
+            })
+            .collect();
         RideReport {
             model: info.name,
-            speed_kmh: a.speed * KMH,
-            track: TrackJson::of(&a.track),
-            frequencies_hz: &a.frequencies,
-            outputs,
-            table2: Table2 {
-                vertical: first(Direction::Vertical),
-                lateral: first(Direction::Lateral),
-            },
+            speed_kmh: point.speed() * KMH,
+            track: TrackJson::of(point.track()),
+            frequencies_hz: a.frequencies,
+            outputs: Keyed(outputs),
+            table2,
             reports,
             en12299_n_mv_estimate: a
                 .places
                 .iter()
                 .map(|p| (p.place, p.n_mv_estimate))
                 .collect(),
-            no_response: a
-                .outputs
-                .iter()
-                .filter(|o| o.rms == 0.0)
-                .map(|o| o.name)
-                .collect(),
+            no_response: point.output_names(point.silent_outputs()),
             modal: a.modal,
             stable: a.stability == Stability::Stable,
             stability: a.stability.word(),
-            least_damped: a.least_damped.as_ref().map(|m| ModeJson::of(info, m)),
-            warning: instability_warning(info, a.speed, a.least_damped.as_ref()),
-            analysis: a,
+            least_damped: a
+                .least_damped
+                .as_ref()
+                .map(|m| ModeJson::of(info, m, point.speed())),
         }
     }
-}
 
-impl fmt::Display for RideReport<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let a = self.analysis;
-        if let Some(warning) = &self.warning {
-            writeln!(f, "{warning}")?;
-        }
-        let (first, last) = (a.frequencies[0], a.frequencies[a.frequencies.len() - 1]);
-        writeln!(
-            f,
-            "{} at {:.1} km/h on {}",
-            self.model, self.speed_kmh, self.track.track_description
-        )?;
-        writeln!(
-            f,
-            "{} frequencies, {first:.3}–{last:.1} Hz; accelerations in SI",
-            a.frequencies.len()
-        )?;
-        if let Some(m) = &self.least_damped {
-            writeln!(
-                f,
-                "{}; least-damped mode: {} at {:.3} Hz, damping ratio {:.4}",
-                self.stability, m.name, m.frequency_hz, m.damping_ratio
-            )?;
-        }
-        self.write_reports(f)?;
-        writeln!(f, "\nPSD peaks (highest first):")?;
-        for o in &a.outputs {
-            let peaks: Vec<String> = o
-                .peaks
-                .iter()
-                .take(3)
-                .map(|p| format!("{:.2} Hz ({:.3e})", p.frequency, p.value))
-                .collect();
-            writeln!(f, "  {:<22} {}", o.name, peaks.join(", "))?;
-        }
-        write_bands(f, &spectra(a))?;
-        writeln!(
-            f,
-            "\nJudged uncomfortable (band rms above the ISO 2631 8-hour reduced comfort boundary):"
-        )?;
-        for o in &a.outputs {
-            let ranges: Vec<String> = o
-                .uncomfortable
-                .iter()
-                .map(|(lo, hi)| format!("{lo:.2}–{hi:.2} Hz"))
-                .collect();
-            let text = if ranges.is_empty() {
-                "none".to_string()
-            } else {
-                ranges.join(", ")
-            };
-            writeln!(f, "  {:<22} {text}", o.name)?;
-        }
-        writeln!(f, "\nRide indices:")?;
-        writeln!(
-            f,
-            "  {:<22} {:>9}  {:>6}  {:<24}  {:>12}  ISO 2631-1 (Annex C)",
-            "output", "rms m/s²", "Wz", "Sperling", "a_w m/s²"
-        )?;
-        for o in &a.outputs {
-            let grade = SperlingGrade::of(o.sperling_wz).map_or("—", |g| g.as_str());
-            let feel = comfort::iso2631_comfort(o.weighted_rms)
-                .map_or("—".to_string(), |c| c.to_string());
-            writeln!(
-                f,
-                "  {:<22} {:>9.4}  {:>6.2}  {grade:<24}  {:>8.4} ({})  {feel}",
-                o.name,
-                o.rms,
-                o.sperling_wz,
-                o.weighted_rms,
-                o.weighting.as_str()
-            )?;
-        }
-        if !a.places.is_empty() {
-            writeln!(
-                f,
-                "\nEN 12299 mean comfort, estimate from the stationary PSD (not the standard's method):"
-            )?;
-            for p in &a.places {
-                writeln!(f, "  {:<22} N_MV ≈ {:.2}", p.place, p.n_mv_estimate)?;
-            }
-        }
-        if a.track.is_assumed_default() {
-            writeln!(
-                f,
-                "\nnote: the default track spectrum is an assumption (the paper prints no Csp or N)."
-            )?;
-        }
-        if !self.no_response.is_empty() {
-            writeln!(
-                f,
-                "\nnote: {} do not respond to the track components that enter ({}): their \
-                 figures are 0, not a judgement of their ride.",
-                self.no_response.join(", "),
-                a.track.components().phrase()
-            )?;
-        }
-        if !a.modal {
-            writeln!(
-                f,
-                "note: an ill-conditioned modal basis was replaced by the solve on the Hessenberg form at every frequency."
-            )?;
-        }
-        writeln!(
-            f,
-            "note: the ISO 2631 (1985) boundary values and the comfort scales are unconfirmed (from the curve definitions)."
-        )
+    /// The spectra of the outputs, as the band table and the files show them.
+    fn spectra(&self) -> Vec<Spectrum<'_>> {
+        self.outputs
+            .iter()
+            .map(|(name, o)| Spectrum {
+                name,
+                direction: o.direction,
+                psd: &o.psd,
+                bands: &o.bands,
+            })
+            .collect()
     }
-}
 
-impl RideReport<'_> {
     /// The PSD at the report frequencies, one column pair per report.
     fn write_reports(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         if self.reports.is_empty() {
@@ -372,212 +256,123 @@ impl RideReport<'_> {
     }
 }
 
-/// One output's acceleration PSD and its band values, as `ride` and `simulate` write them.
-pub struct Spectrum<'a> {
-    pub name: &'a str,
-    pub direction: Direction,
-    /// (m/s²)²/Hz at the frequencies written beside.
-    pub psd: &'a [f64],
-    pub bands: &'a [BandValue],
-}
-
-/// The spectra of a ride analysis.
-fn spectra(a: &RideAnalysis) -> Vec<Spectrum<'_>> {
-    a.outputs
-        .iter()
-        .map(|o| Spectrum {
-            name: o.name,
-            direction: o.direction,
-            psd: &o.psd,
-            bands: &o.bands,
-        })
-        .collect()
-}
-
-/// The band rms of every output next to the 8-hour boundary; `*` marks a band above it.
-pub fn write_bands(f: &mut fmt::Formatter<'_>, outputs: &[Spectrum]) -> fmt::Result {
-    writeln!(
-        f,
-        "\nOne-third-octave band rms acceleration, m/s², against the ISO 2631 8-hour reduced comfort boundary (* above it):"
-    )?;
-    write!(f, "  {:>6}", "fc Hz")?;
-    for o in outputs {
-        write!(f, "  {:>22}", o.name)?;
-    }
-    writeln!(f)?;
-    write!(f, "  {:>6}", "")?;
-    for _ in outputs {
-        write!(f, "  {:>11} {:>10}", "rms", "limit")?;
-    }
-    writeln!(f)?;
-    let Some(first) = outputs.first() else {
-        return Ok(());
-    };
-    for (b, band) in first.bands.iter().enumerate() {
-        write!(f, "  {:>6}", band.band.label)?;
-        for o in outputs {
-            let value = &o.bands[b];
-            let rms = value.rms.map_or("—".to_string(), |r| format!("{r:.4}"));
-            let mark = if value.exceeds { "*" } else { " " };
-            write!(f, "  {rms:>10}{mark} {:>10.4}", value.limit_8h)?;
+impl fmt::Display for RideReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(warning) = self
+            .least_damped
+            .as_ref()
+            .and_then(|m| m.instability_warning())
+        {
+            writeln!(f, "{warning}")?;
         }
-        writeln!(f)?;
-    }
-    Ok(())
-}
-
-/// psd.csv, bands.csv and, per direction, the PSD and band charts.
-fn write_files(dir: &Path, a: &RideAnalysis) -> Result<(), Failure> {
-    let title = |t: String| titled(a, t);
-    write_spectrum_files(
-        dir,
-        &a.frequencies,
-        &spectra(a),
-        a.stability == Stability::Stable,
-        &title,
-    )
-}
-
-/// psd.csv, bands.csv and, per direction, the PSD and band charts of `outputs` at
-/// `frequencies` (Hz), whose titles `title` completes.
-pub fn write_spectrum_files(
-    dir: &Path,
-    frequencies: &[f64],
-    outputs: &[Spectrum],
-    stable: bool,
-    title: &dyn Fn(String) -> String,
-) -> Result<(), Failure> {
-    write_file(dir, "psd.csv", &psd_csv(frequencies, outputs, stable)?)?;
-    write_file(dir, "bands.csv", &bands_csv(outputs, stable)?)?;
-    for direction in Direction::ALL {
-        let chosen: Vec<&Spectrum> = outputs
-            .iter()
-            .filter(|o| o.direction == direction)
-            .collect();
-        if chosen.is_empty() {
-            continue;
+        let frequencies = &self.frequencies_hz;
+        let (first, last) = (frequencies[0], frequencies[frequencies.len() - 1]);
+        writeln!(
+            f,
+            "{} at {:.1} km/h on {}",
+            self.model, self.speed_kmh, self.track.track_description
+        )?;
+        writeln!(
+            f,
+            "{} frequencies, {first:.3}–{last:.1} Hz; accelerations in SI",
+            frequencies.len()
+        )?;
+        if let Some(m) = &self.least_damped {
+            writeln!(
+                f,
+                "{}; least-damped mode: {} at {:.3} Hz, damping ratio {:.4}",
+                self.stability, m.name, m.frequency_hz, m.damping_ratio
+            )?;
         }
-        let word = direction.word();
-        let series: Vec<Series> = chosen
-            .iter()
-            .map(|o| Series {
-                label: o.name.to_string(),
-                points: frequencies
-                    .iter()
-                    .copied()
-                    .zip(o.psd.iter().copied())
-                    .collect(),
-                style: Style::Line,
-            })
-            .collect();
-        let chart = charts::log_log(
-            &title(format!("{word} acceleration PSD")),
-            "frequency (Hz)",
-            "acceleration PSD ((m/s²)²/Hz)",
-            &series,
-        )?;
-        write_file(dir, &format!("{word}_psd.svg"), chart.as_bytes())?;
-        let mut series: Vec<Series> = chosen
-            .iter()
-            .map(|o| Series {
-                label: o.name.to_string(),
-                points: o
-                    .bands
-                    .iter()
-                    .filter_map(|b| b.rms.map(|r| (b.band.centre, r)))
-                    .collect(),
-                style: Style::Markers,
-            })
-            .collect();
-        series.push(Series {
-            label: "ISO 2631 8-h boundary".into(),
-            points: chosen[0]
-                .bands
+        self.write_reports(f)?;
+        writeln!(f, "\nPSD peaks (highest first):")?;
+        for (name, o) in self.outputs.iter() {
+            let peaks: Vec<String> = o
+                .peaks
                 .iter()
-                .map(|b| (b.band.centre, b.limit_8h))
-                .collect(),
-            style: Style::Dashed,
-        });
-        let chart = charts::log_log(
-            &title(format!(
-                "{word} one-third-octave band rms against the ISO 2631 8-hour reduced comfort boundary"
-            )),
-            "band centre frequency (Hz)",
-            "rms acceleration (m/s²)",
-            &series,
+                .take(3)
+                .map(|p| format!("{:.2} Hz ({:.3e})", p.frequency_hz, p.psd))
+                .collect();
+            writeln!(f, "  {name:<22} {}", peaks.join(", "))?;
+        }
+        write_bands(f, &self.spectra())?;
+        writeln!(
+            f,
+            "\nJudged uncomfortable (band rms above the ISO 2631 8-hour reduced comfort boundary):"
         )?;
-        write_file(dir, &format!("{word}_bands.svg"), chart.as_bytes())?;
-    }
-    Ok(())
-}
-
-/// A chart title, which says first when the vehicle is not stable (with --allow-unstable).
-fn titled(a: &RideAnalysis, title: String) -> String {
-    match a.stability {
-        Stability::Stable => title,
-        other => format!("{}, no steady state: {title}", other.word().to_uppercase()),
-    }
-}
-
-/// A CSV writer into memory with `\n` line ends.
-pub fn csv_writer() -> csv::Writer<Vec<u8>> {
-    csv::WriterBuilder::new()
-        .terminator(csv::Terminator::Any(b'\n'))
-        .from_writer(Vec::new())
-}
-
-/// `frequency_hz,<output>_psd_m2s4_per_hz...,stable`: the acceleration PSD of every output.
-fn psd_csv(frequencies: &[f64], outputs: &[Spectrum], stable: bool) -> Result<Vec<u8>, Failure> {
-    let mut w = csv_writer();
-    let header = std::iter::once("frequency_hz".to_string())
-        .chain(
-            outputs
+        for (name, o) in self.outputs.iter() {
+            let ranges: Vec<String> = o
+                .uncomfortable_hz
                 .iter()
-                .map(|o| format!("{}_psd_m2s4_per_hz", o.name)),
+                .map(|[lo, hi]| format!("{lo:.2}–{hi:.2} Hz"))
+                .collect();
+            let text = if ranges.is_empty() {
+                "none".to_string()
+            } else {
+                ranges.join(", ")
+            };
+            writeln!(f, "  {name:<22} {text}")?;
+        }
+        writeln!(f, "\nRide indices:")?;
+        writeln!(
+            f,
+            "  {:<22} {:>9}  {:>6}  {:<24}  {:>12}  ISO 2631-1 (Annex C)",
+            "output", "rms m/s²", "Wz", "Sperling", "a_w m/s²"
+        )?;
+        for (name, o) in self.outputs.iter() {
+            let grade = SperlingGrade::of(o.sperling_wz).map_or("—", |g| g.as_str());
+            let feel = comfort::iso2631_comfort(o.iso2631_weighted_rms)
+                .map_or("—".to_string(), |c| c.to_string());
+            writeln!(
+                f,
+                "  {name:<22} {:>9.4}  {:>6.2}  {grade:<24}  {:>8.4} ({})  {feel}",
+                o.rms, o.sperling_wz, o.iso2631_weighted_rms, o.weighting
+            )?;
+        }
+        if !self.en12299_n_mv_estimate.is_empty() {
+            writeln!(
+                f,
+                "\nEN 12299 mean comfort, estimate from the stationary PSD (not the standard's method):"
+            )?;
+            for (place, n_mv) in &self.en12299_n_mv_estimate {
+                writeln!(f, "  {place:<22} N_MV ≈ {n_mv:.2}")?;
+            }
+        }
+        if self.track.track_assumed {
+            writeln!(
+                f,
+                "\nnote: the default track spectrum is an assumption (the paper prints no Csp or N)."
+            )?;
+        }
+        if !self.no_response.is_empty() {
+            writeln!(
+                f,
+                "\nnote: {} do not respond to the track components that enter ({}): their \
+                 figures are 0, not a judgement of their ride.",
+                self.no_response.join(", "),
+                self.track.components.join(", ")
+            )?;
+        }
+        if !self.modal {
+            writeln!(
+                f,
+                "note: an ill-conditioned modal basis was replaced by the solve on the Hessenberg form at every frequency."
+            )?;
+        }
+        writeln!(
+            f,
+            "note: the ISO 2631 (1985) boundary values and the comfort scales are unconfirmed (from the curve definitions)."
         )
-        .chain(["stable".to_string()]);
-    w.write_record(header).context("psd.csv")?;
-    let stable = stable.to_string();
-    for (i, freq) in frequencies.iter().enumerate() {
-        let row = std::iter::once(freq.to_string())
-            .chain(outputs.iter().map(|o| format!("{:e}", o.psd[i])))
-            .chain([stable.clone()]);
-        w.write_record(row).context("psd.csv")?;
     }
-    Ok(w.into_inner().context("psd.csv")?)
 }
 
-/// One row per output and band.
-#[derive(Serialize)]
-struct BandRow<'a> {
-    output: &'a str,
-    direction: &'a str,
-    fc_hz: f64,
-    nominal_hz: &'a str,
-    /// Empty for a band outside the analysed range.
-    rms_m_s2: Option<f64>,
-    limit_8h_m_s2: f64,
-    exceeds: bool,
-    /// Whether the vehicle is stable (false only with --allow-unstable).
-    stable: bool,
-}
-
-fn bands_csv(outputs: &[Spectrum], stable: bool) -> Result<Vec<u8>, Failure> {
-    let mut w = csv_writer();
-    for o in outputs {
-        for b in o.bands {
-            w.serialize(BandRow {
-                output: o.name,
-                direction: o.direction.word(),
-                fc_hz: b.band.centre,
-                nominal_hz: b.band.label,
-                rms_m_s2: b.rms,
-                limit_8h_m_s2: b.limit_8h,
-                exceeds: b.exceeds,
-                stable,
-            })
-            .context("bands.csv")?;
-        }
+impl Report for RideReport {
+    /// psd.csv, bands.csv and, per direction, the PSD and band charts.
+    fn files(&self) -> Result<Vec<File>, Failure> {
+        let title = |t: String| match self.stable {
+            true => t,
+            false => format!("{}, no steady state: {t}", self.stability.to_uppercase()),
+        };
+        spectrum_files(&self.frequencies_hz, &self.spectra(), self.stable, &title)
     }
-    Ok(w.into_inner().context("bands.csv")?)
 }

@@ -7,22 +7,18 @@
 
 use std::collections::BTreeMap;
 use std::fmt;
-use std::path::Path;
 
 use anyhow::Context;
 use railride::runtime::modes::Stability;
-use railride::runtime::sensitivity::{
-    Figures, ParameterStudy, Step, Study, StudyError, StudySpec, one_at_a_time,
-};
-use railride::runtime::{Direction, ModelInfo};
+use railride::runtime::sensitivity::{Figures, Study, StudyError, StudySpec, one_at_a_time};
+use railride::runtime::{Direction, ModelInfo, OperatingPoint};
 use serde::Serialize;
 
-use super::ride::csv_writer;
 use super::{
-    AnalysisArgs, Failure, KMH, ModeJson, TrackJson, analysis_failure, apply_speed, coarse_grid,
-    instability_warning, load_model, write_file,
+    AnalysisArgs, Command, Failure, KMH, ModelArgs, OutputArgs, analysis_failure, coarse_grid,
 };
 use crate::charts::{self, Bar, Series, Style};
+use crate::report::{File, ModeJson, Report, TrackJson, csv_file, csv_writer};
 
 /// The study band of the paper unless `--fmin`/`--fmax` say otherwise, Hz.
 const BAND: (f64, f64) = (1.1, 15.0);
@@ -116,63 +112,54 @@ fn chosen_parameters(info: &ModelInfo, args: &Args) -> Result<Vec<usize>, Failur
     Ok(parameters)
 }
 
-pub fn run(args: &Args) -> Result<(), Failure> {
-    let a = &args.analysis;
-    let mut model = load_model(&a.model)?;
-    let speed = apply_speed(&mut model, &a.run.speed)?;
-    let frequencies = a.grid.frequencies(BAND)?;
-    let info = model.info();
-    let parameters = chosen_parameters(info, args)?;
-    let mut steps: Vec<f64> = args.steps.iter().map(|s| s / 100.0).collect();
-    steps.sort_by(f64::total_cmp);
-    steps.dedup();
-    let outputs: Vec<usize> = Direction::ALL
-        .iter()
-        .filter_map(|d| info.outputs.iter().position(|o| o.direction == *d))
-        .collect();
-    if outputs.is_empty() {
-        return Err(Failure::Usage(format!(
-            "model {} has no outputs to judge",
-            info.name
-        )));
-    }
-    let dir = a.output.folder()?;
-    let spec = StudySpec {
-        parameters,
-        steps,
-        outputs,
-        speed,
-        track: a.run.track()?,
-        frequencies,
-        if_unstable: a.if_unstable(),
-    };
-    let study = one_at_a_time(&model, &spec).map_err(|e| match (&e, e.coarse_grid()) {
-        (StudyError::Step { .. }, _) => Failure::Usage(e.to_string()),
-        (_, Some((place, grid))) => coarse_grid(&place, grid),
-        (other, None) => {
-            let not_stable = other.is_not_stable();
-            analysis_failure(
-                format!("sensitivity study of {}", info.name),
-                other,
-                not_stable,
-            )
-        }
-    })?;
-    let report = Report {
-        info,
-        spec: &spec,
-        study: &study,
-    };
-    if let Some(dir) = dir {
-        report.write_files(dir)?;
-    }
-    a.output.print(&report)
-}
+impl Command for Args {
+    type Report = SensitivityReport;
 
-struct Report<'a> {
-    info: &'static ModelInfo,
-    spec: &'a StudySpec,
-    study: &'a Study,
+    fn output(&self) -> &OutputArgs {
+        &self.analysis.output
+    }
+
+    fn model(&self) -> Option<&ModelArgs> {
+        Some(&self.analysis.model)
+    }
+
+    fn run(&self) -> Result<SensitivityReport, Failure> {
+        let a = &self.analysis;
+        let point = a.run.point(&a.model)?;
+        let frequencies = a.grid.frequencies(BAND)?;
+        let info = point.info();
+        let parameters = chosen_parameters(info, self)?;
+        let mut steps: Vec<f64> = self.steps.iter().map(|s| s / 100.0).collect();
+        steps.sort_by(f64::total_cmp);
+        steps.dedup();
+        let outputs: Vec<usize> = Direction::ALL
+            .iter()
+            .filter_map(|d| info.outputs.iter().position(|o| o.direction == *d))
+            .collect();
+        if outputs.is_empty() {
+            return Err(Failure::Usage(format!(
+                "model {} has no outputs to judge",
+                info.name
+            )));
+        }
+        let spec = StudySpec {
+            parameters,
+            steps,
+            outputs,
+            frequencies,
+            if_unstable: a.if_unstable(),
+        };
+        let study = one_at_a_time(&point, &spec).map_err(|e| match (&e, e.coarse_grid()) {
+            (StudyError::Step { .. }, _) => Failure::Usage(e.to_string()),
+            (_, Some((place, grid))) => coarse_grid(&place, grid),
+            (other, None) => {
+                let not_stable = other.is_not_stable();
+                let what = format!("sensitivity study of {}", info.name);
+                analysis_failure(what, other, not_stable)
+            }
+        })?;
+        Ok(SensitivityReport::of(&point, &spec, study))
+    }
 }
 
 /// The stability of the vehicle at one parameter set.
@@ -183,187 +170,317 @@ fn stability(figures: &Figures) -> Stability {
         .map_or(Stability::Stable, |m| m.stability)
 }
 
-impl Report<'_> {
-    fn output_name(&self, slot: usize) -> &'static str {
-        self.info.outputs[self.spec.outputs[slot]].name
-    }
+/// The report of `sensitivity`: its JSON (`--json`), its text and its files.
+#[derive(Serialize)]
+pub struct SensitivityReport {
+    model: &'static str,
+    speed_kmh: f64,
+    #[serde(flatten)]
+    track: TrackJson,
+    outputs: Vec<OutputJson>,
+    frequencies_hz: Vec<f64>,
+    /// The relative steps, in the order of each parameter's steps.
+    steps: Vec<f64>,
+    studies: Vec<ParameterJson>,
+    /// Whether the vehicle is stable at the base and at every step.
+    stable: bool,
+    /// The worst of "stable", "marginal", "unstable" over the base and the steps.
+    stability: &'static str,
+    /// The base's least-damped mode.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    least_damped: Option<ModeJson>,
+    /// Outputs without response to the track, whose elasticities are undefined (and absent).
+    no_response: Vec<&'static str>,
+    /// The parameter sets that are not stable, worst first: ("base" or "k_s +20 %", why).
+    not_stable: Vec<[String; 2]>,
+}
 
-    fn direction(&self, slot: usize) -> Direction {
-        self.info.outputs[self.spec.outputs[slot]].direction
-    }
+/// A studied output, written as its name.
+struct OutputJson {
+    name: &'static str,
+    direction: Direction,
+    /// The base's rms acceleration, m/s², and Sperling's Wz.
+    base_rms: f64,
+    base_wz: f64,
+    /// The frequencies at which the model reports its PSD, Hz (none when it reports none).
+    report_frequencies: &'static [f64],
+}
 
-    /// The studied outputs without response at the base values.
-    fn no_response(&self) -> Vec<&'static str> {
-        (0..self.spec.outputs.len())
-            .filter(|&slot| self.study.base.rms[slot] == 0.0)
-            .map(|slot| self.output_name(slot))
-            .collect()
+impl Serialize for OutputJson {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.name)
     }
+}
 
-    fn parameter_name(&self, s: &ParameterStudy) -> &'static str {
-        self.info.parameters[s.parameter].name
-    }
+#[derive(Serialize)]
+struct ParameterJson {
+    parameter: &'static str,
+    description: &'static str,
+    unit: &'static str,
+    base_value: f64,
+    steps: Vec<StepJson>,
+    /// Output → exact elasticity of its rms acceleration (absent where undefined).
+    elasticity: BTreeMap<&'static str, f64>,
+    elasticity_wz: BTreeMap<&'static str, f64>,
+}
 
-    /// The report frequencies of a studied output, Hz (none when the model reports none).
-    fn report_frequencies(&self, slot: usize) -> &'static [f64] {
-        let output = self.spec.outputs[slot];
-        self.info
-            .declarations
-            .reports
+#[derive(Serialize)]
+struct StepJson {
+    relative: f64,
+    psd: BTreeMap<&'static str, Vec<f64>>,
+    /// Output → PSD at its report frequencies (absent for outputs without a report).
+    report_psd: BTreeMap<&'static str, Vec<f64>>,
+    rms: BTreeMap<&'static str, f64>,
+    sperling_wz: BTreeMap<&'static str, f64>,
+    stable: bool,
+    stability: &'static str,
+}
+
+impl SensitivityReport {
+    fn of(point: &OperatingPoint, spec: &StudySpec, study: Study) -> SensitivityReport {
+        let info: &ModelInfo = point.info();
+        let names: Vec<&'static str> = spec.outputs.iter().map(|&o| info.outputs[o].name).collect();
+        let per_output = |values: &[f64]| -> BTreeMap<&'static str, f64> {
+            names.iter().copied().zip(values.iter().copied()).collect()
+        };
+        let defined = |values: &[Option<f64>]| -> BTreeMap<&'static str, f64> {
+            names
+                .iter()
+                .copied()
+                .zip(values.iter().copied())
+                .filter_map(|(name, e)| Some((name, e?)))
+                .collect()
+        };
+        let outputs: Vec<OutputJson> = spec
+            .outputs
             .iter()
-            .find(|r| r.output == output)
-            .map_or(&[], |r| r.frequencies)
-    }
-
-    /// The studies with a defined elasticity of the rms of output `slot`, by its modulus,
-    /// largest first, with that elasticity.
-    fn ranking(&self, slot: usize) -> Vec<(&ParameterStudy, f64)> {
-        let mut ranked: Vec<(&ParameterStudy, f64)> = self
-            .study
+            .zip(study.base.rms.iter().zip(&study.base.sperling_wz))
+            .map(|(&o, (&base_rms, &base_wz))| OutputJson {
+                name: info.outputs[o].name,
+                direction: info.outputs[o].direction,
+                base_rms,
+                base_wz,
+                report_frequencies: info
+                    .declarations
+                    .reports
+                    .iter()
+                    .find(|r| r.output == o)
+                    .map_or(&[], |r| r.frequencies),
+            })
+            .collect();
+        // Every parameter set that is not stable, worst first, with the sentence of its
+        // least-damped mode at its speed.
+        let mut not_stable: Vec<(Stability, String, String)> = Vec::new();
+        let mut note = |label: String, figures: &Figures| {
+            if let Some(m) = figures
+                .least_damped
+                .as_ref()
+                .filter(|m| m.stability != Stability::Stable)
+            {
+                let warning = ModeJson::of(info, m, figures.speed).instability_warning();
+                not_stable.push((m.stability, label, warning.unwrap_or_default()));
+            }
+        };
+        note("base".to_string(), &study.base);
+        for p in &study.studies {
+            for s in p.steps.iter().filter(|s| s.relative != 0.0) {
+                let name = info.parameters[p.parameter].name;
+                note(format!("{name} {:+.0} %", s.relative * 100.0), &s.figures);
+            }
+        }
+        not_stable.sort_by_key(|(stability, _, _)| std::cmp::Reverse(*stability));
+        let worst = not_stable
+            .first()
+            .map_or(Stability::Stable, |(stability, _, _)| *stability);
+        let studies = study
             .studies
             .iter()
-            .filter_map(|p| p.elasticity_rms[slot].map(|e| (p, e)))
+            .map(|p| {
+                let parameter = &info.parameters[p.parameter];
+                ParameterJson {
+                    parameter: parameter.name,
+                    description: parameter.description,
+                    unit: parameter.unit,
+                    base_value: p.base_value,
+                    steps: p
+                        .steps
+                        .iter()
+                        .map(|step| StepJson {
+                            relative: step.relative,
+                            psd: names
+                                .iter()
+                                .copied()
+                                .zip(step.figures.psd.iter().cloned())
+                                .collect(),
+                            report_psd: names
+                                .iter()
+                                .copied()
+                                .zip(step.figures.report_psd.iter().cloned())
+                                .filter(|(_, v)| !v.is_empty())
+                                .collect(),
+                            rms: per_output(&step.figures.rms),
+                            sperling_wz: per_output(&step.figures.sperling_wz),
+                            stable: stability(&step.figures) == Stability::Stable,
+                            stability: stability(&step.figures).word(),
+                        })
+                        .collect(),
+                    elasticity: defined(&p.elasticity_rms),
+                    elasticity_wz: defined(&p.elasticity_wz),
+                }
+            })
+            .collect();
+        SensitivityReport {
+            model: info.name,
+            speed_kmh: point.speed() * KMH,
+            track: TrackJson::of(point.track()),
+            no_response: outputs
+                .iter()
+                .filter(|o| o.base_rms == 0.0)
+                .map(|o| o.name)
+                .collect(),
+            outputs,
+            frequencies_hz: spec.frequencies.clone(),
+            steps: spec.steps.clone(),
+            studies,
+            stable: worst == Stability::Stable,
+            stability: worst.word(),
+            least_damped: study
+                .base
+                .least_damped
+                .as_ref()
+                .map(|m| ModeJson::of(info, m, study.base.speed)),
+            not_stable: not_stable
+                .into_iter()
+                .map(|(_, label, warning)| [label, warning])
+                .collect(),
+        }
+    }
+
+    /// The studies with a defined elasticity of the rms of `output`, by its modulus, largest
+    /// first, with that elasticity.
+    fn ranking(&self, output: &str) -> Vec<(&ParameterJson, f64)> {
+        let mut ranked: Vec<(&ParameterJson, f64)> = self
+            .studies
+            .iter()
+            .filter_map(|p| p.elasticity.get(output).map(|&e| (p, e)))
             .collect();
         ranked.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
         ranked
     }
+}
 
-    /// Every analysed parameter set that is not stable, worst first: its label ("base" or
-    /// "k_s +20 %") and figures.
-    fn not_stable(&self) -> Vec<(String, &Figures)> {
-        let base = std::iter::once(("base".to_string(), &self.study.base));
-        let steps = self.study.studies.iter().flat_map(|p| {
-            p.steps.iter().filter(|s| s.relative != 0.0).map(move |s| {
-                let label = format!("{} {:+.0} %", self.parameter_name(p), s.relative * 100.0);
-                (label, &s.figures)
-            })
-        });
-        let mut found: Vec<(String, &Figures)> = base
-            .chain(steps)
-            .filter(|(_, f)| stability(f) != Stability::Stable)
+impl fmt::Display for SensitivityReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let steps: Vec<String> = self
+            .steps
+            .iter()
+            .map(|v| format!("{:+.0} %", v * 100.0))
             .collect();
-        found.sort_by_key(|(_, f)| std::cmp::Reverse(stability(f)));
-        found
-    }
-
-    fn write_files(&self, dir: &Path) -> Result<(), Failure> {
-        let outputs = self.spec.outputs.len();
-        let mut summary = csv_writer();
-        for p in &self.study.studies {
-            let name = self.parameter_name(p);
-            let mut csv = csv_writer();
-            let mut header = vec!["frequency_hz".to_string()];
-            for slot in 0..outputs {
-                for step in &p.steps {
-                    header.push(format!(
-                        "{}_{:+.0}%",
-                        self.output_name(slot),
-                        step.relative * 100.0
-                    ));
-                }
-            }
-            csv.write_record(&header).context("CSV")?;
-            for (i, f) in self.spec.frequencies.iter().enumerate() {
-                let mut row = vec![f.to_string()];
-                for slot in 0..outputs {
-                    for step in &p.steps {
-                        row.push(format!("{:e}", step.figures.psd[slot][i]));
-                    }
-                }
-                csv.write_record(&row).context("CSV")?;
-            }
-            write_file(
-                dir,
-                &format!("{name}_psd.csv"),
-                &csv.into_inner().context("CSV")?,
+        if let Some([label, warning]) = self.not_stable.first() {
+            writeln!(f, "{label}: {warning}")?;
+        }
+        writeln!(
+            f,
+            "{} at {:.1} km/h on {}",
+            self.model, self.speed_kmh, self.track.track_description
+        )?;
+        let frequencies = &self.frequencies_hz;
+        let names: Vec<&str> = self.outputs.iter().map(|o| o.name).collect();
+        writeln!(
+            f,
+            "study {:.2}–{:.1} Hz, {} frequencies; outputs {}; steps {}",
+            frequencies[0],
+            frequencies[frequencies.len() - 1],
+            frequencies.len(),
+            names.join(", "),
+            steps.join(", ")
+        )?;
+        for p in &self.studies {
+            writeln!(
+                f,
+                "\n{} — {} (base {} {})",
+                p.parameter, p.description, p.base_value, p.unit
             )?;
-            for slot in 0..outputs {
+            for o in &self.outputs {
+                let name = o.name;
+                let table = o.report_frequencies;
+                if table.is_empty() {
+                    writeln!(f, "  {name}:{:>52}    Δrms     ΔWz", "")?;
+                } else {
+                    write!(f, "  {name}: acceleration PSD, (m/s²)²/Hz, at")?;
+                    for freq in table {
+                        write!(f, " {freq:>9}")?;
+                    }
+                    writeln!(f, " Hz;    Δrms     ΔWz")?;
+                }
                 for step in &p.steps {
-                    summary
-                        .serialize(SummaryRow {
-                            parameter: name,
-                            relative: step.relative,
-                            output: self.output_name(slot),
-                            rms_m_s2: step.figures.rms[slot],
-                            sperling_wz: step.figures.sperling_wz[slot],
-                            elasticity_rms: p.elasticity_rms[slot],
-                            elasticity_wz: p.elasticity_wz[slot],
-                            stable: stability(&step.figures) == Stability::Stable,
-                        })
-                        .context("summary.csv")?;
+                    write!(f, "    {:>+6.0} %{:30}", step.relative * 100.0, "")?;
+                    for v in step.report_psd.get(name).into_iter().flatten() {
+                        write!(f, " {v:>9.3e}")?;
+                    }
+                    let (rms, wz) = (step.rms[name], step.sperling_wz[name]);
+                    if o.base_rms > 0.0 {
+                        write!(f, "     {:>+6.2} %", 100.0 * (rms / o.base_rms - 1.0))?;
+                    } else {
+                        write!(f, "     {:>6}  ", "—")?;
+                    }
+                    let mark = match step.stability {
+                        "marginal" => "  MARGINAL",
+                        "unstable" => "  UNSTABLE",
+                        _ => "",
+                    };
+                    writeln!(f, " {:>+7.3}{mark}", wz - o.base_wz)?;
                 }
-                let series: Vec<Series> = p
-                    .steps
-                    .iter()
-                    .map(|step| Series {
-                        label: format!("{name} {:+.0} %", step.relative * 100.0),
-                        points: self
-                            .spec
-                            .frequencies
-                            .iter()
-                            .copied()
-                            .zip(step.figures.psd[slot].iter().copied())
-                            .collect(),
-                        style: if step.relative == 0.0 {
-                            Style::Dashed
-                        } else {
-                            Style::Line
-                        },
-                    })
-                    .collect();
-                let direction = self.direction(slot).word();
-                let unstable: Vec<String> = p
-                    .steps
-                    .iter()
-                    .filter(|step| stability(&step.figures) != Stability::Stable)
-                    .map(|step| format!("{:+.0} %", step.relative * 100.0))
-                    .collect();
-                let mut title =
-                    format!("sensitivity of the {direction} acceleration PSD to {name}");
-                if !unstable.is_empty() {
-                    title.push_str(&format!(
-                        " (NOT STABLE at {}: no steady state)",
-                        unstable.join(", ")
-                    ));
-                }
-                let chart = charts::log_log(
-                    &title,
-                    "frequency (Hz)",
-                    &format!("{} PSD ((m/s²)²/Hz)", self.output_name(slot)),
-                    &series,
+                let show = |e: Option<&f64>| {
+                    e.map_or("undefined (no response)".into(), |e| format!("{e:+.4}"))
+                };
+                writeln!(
+                    f,
+                    "    elasticity: rms {}, Wz {}",
+                    show(p.elasticity.get(name)),
+                    show(p.elasticity_wz.get(name))
                 )?;
-                write_file(dir, &format!("{name}_{direction}.svg"), chart.as_bytes())?;
             }
         }
-        write_file(dir, "summary.csv", &summary.into_inner().context("CSV")?)?;
-        let steps = &self.spec.steps;
-        let (lo, hi) = (steps[0] * 100.0, steps[steps.len() - 1] * 100.0);
-        for slot in 0..outputs {
-            let base = self.study.base.rms[slot];
-            let change = |step: Option<&Step>| {
-                step.map_or(0.0, |s| 100.0 * (s.figures.rms[slot] / base - 1.0))
-            };
-            let bars: Vec<Bar> = self
-                .ranking(slot)
-                .iter()
-                .map(|(p, _)| Bar {
-                    label: self.parameter_name(p).to_string(),
-                    low: change(p.steps.first()),
-                    high: change(p.steps.last()),
-                })
-                .collect();
-            let direction = self.direction(slot).word();
-            let mut title = format!(
-                "{direction} ride: change of {} rms, steps {lo:+.0} % (blue) and {hi:+.0} % (orange)",
-                self.output_name(slot)
-            );
-            if !self.not_stable().is_empty() {
-                title.push_str(" (some steps NOT STABLE, see summary.csv)");
+        for o in &self.outputs {
+            let name = o.name;
+            writeln!(
+                f,
+                "\nRanking by influence on {} ride ({name}), by |elasticity of the rms acceleration|:",
+                o.direction
+            )?;
+            let ranking = self.ranking(name);
+            if ranking.is_empty() {
+                writeln!(
+                    f,
+                    "  none: {name} does not respond to the track, so no elasticity is defined"
+                )?;
             }
-            let chart = charts::tornado(&title, "change of rms acceleration (%)", &bars)?;
-            write_file(dir, &format!("tornado_{direction}.svg"), chart.as_bytes())?;
+            for (rank, (p, e)) in ranking.iter().enumerate() {
+                let e = *e;
+                let advice = if e.abs() < NEGLIGIBLE {
+                    "negligible"
+                } else if e > 0.0 {
+                    "decrease it to improve"
+                } else {
+                    "increase it to improve"
+                };
+                let wz = p
+                    .elasticity_wz
+                    .get(name)
+                    .map_or("undefined".into(), |e| format!("{e:+8.4}"));
+                writeln!(
+                    f,
+                    "  {:>2}. {:<10} {e:>+8.4}  (Wz {wz:>8})  {advice}",
+                    rank + 1,
+                    p.parameter,
+                )?;
+            }
         }
-        Ok(())
+        writeln!(
+            f,
+            "\nelasticity: % change of the output's rms acceleration (or Wz) per % change of the parameter, exact at the base values"
+        )
     }
 }
 
@@ -381,237 +498,118 @@ struct SummaryRow<'a> {
     stable: bool,
 }
 
-/// The JSON of `sensitivity --json`.
-#[derive(Serialize)]
-struct StudyJson<'a> {
-    model: &'static str,
-    speed_kmh: f64,
-    #[serde(flatten)]
-    track: TrackJson,
-    outputs: Vec<&'static str>,
-    frequencies_hz: &'a [f64],
-    studies: Vec<ParameterJson<'a>>,
-    /// Whether the vehicle is stable at the base and at every step.
-    stable: bool,
-    /// The worst of "stable", "marginal", "unstable" over the base and the steps.
-    stability: &'static str,
-    /// The base's least-damped mode.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    least_damped: Option<ModeJson>,
-    /// Outputs without response to the track, whose elasticities are undefined (and absent).
-    no_response: Vec<&'static str>,
-}
-
-#[derive(Serialize)]
-struct ParameterJson<'a> {
-    parameter: &'static str,
-    base_value: f64,
-    steps: Vec<StepJson<'a>>,
-    /// Output → exact elasticity of its rms acceleration (absent where undefined).
-    elasticity: BTreeMap<&'static str, f64>,
-    elasticity_wz: BTreeMap<&'static str, f64>,
-}
-
-#[derive(Serialize)]
-struct StepJson<'a> {
-    relative: f64,
-    psd: BTreeMap<&'static str, &'a [f64]>,
-    /// Output → PSD at its report frequencies (absent for outputs without a report).
-    report_psd: BTreeMap<&'static str, &'a [f64]>,
-    rms: BTreeMap<&'static str, f64>,
-    sperling_wz: BTreeMap<&'static str, f64>,
-    stable: bool,
-    stability: &'static str,
-}
-
-impl Serialize for Report<'_> {
-    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let names: Vec<&'static str> = (0..self.spec.outputs.len())
-            .map(|k| self.output_name(k))
-            .collect();
-        let per_output = |values: &[f64]| -> BTreeMap<&'static str, f64> {
-            names.iter().copied().zip(values.iter().copied()).collect()
-        };
-        let defined = |values: &[Option<f64>]| -> BTreeMap<&'static str, f64> {
-            names
-                .iter()
-                .copied()
-                .zip(values.iter().copied())
-                .filter_map(|(name, e)| Some((name, e?)))
-                .collect()
-        };
-        let worst = self
-            .not_stable()
-            .first()
-            .map_or(Stability::Stable, |(_, f)| stability(f));
-        let studies = self
-            .study
-            .studies
-            .iter()
-            .map(|p| ParameterJson {
-                parameter: self.parameter_name(p),
-                base_value: p.base_value,
-                steps: p
+impl Report for SensitivityReport {
+    /// Per parameter its PSDs (CSV) and a chart per output, summary.csv, and a tornado chart per
+    /// output.
+    fn files(&self) -> Result<Vec<File>, Failure> {
+        let mut files = Vec::new();
+        let mut summary = csv_writer();
+        for p in &self.studies {
+            let name = p.parameter;
+            let mut csv = csv_writer();
+            let mut header = vec!["frequency_hz".to_string()];
+            for o in &self.outputs {
+                for step in &p.steps {
+                    header.push(format!("{}_{:+.0}%", o.name, step.relative * 100.0));
+                }
+            }
+            csv.write_record(&header).context("CSV")?;
+            for (i, f) in self.frequencies_hz.iter().enumerate() {
+                let mut row = vec![f.to_string()];
+                for o in &self.outputs {
+                    for step in &p.steps {
+                        row.push(format!("{:e}", step.psd[o.name][i]));
+                    }
+                }
+                csv.write_record(&row).context("CSV")?;
+            }
+            files.push(csv_file(&format!("{name}_psd.csv"), csv)?);
+            for o in &self.outputs {
+                for step in &p.steps {
+                    summary
+                        .serialize(SummaryRow {
+                            parameter: name,
+                            relative: step.relative,
+                            output: o.name,
+                            rms_m_s2: step.rms[o.name],
+                            sperling_wz: step.sperling_wz[o.name],
+                            elasticity_rms: p.elasticity.get(o.name).copied(),
+                            elasticity_wz: p.elasticity_wz.get(o.name).copied(),
+                            stable: step.stable,
+                        })
+                        .context("summary.csv")?;
+                }
+                let series: Vec<Series> = p
                     .steps
                     .iter()
-                    .map(|step| StepJson {
-                        relative: step.relative,
-                        psd: names
+                    .map(|step| Series {
+                        label: format!("{name} {:+.0} %", step.relative * 100.0),
+                        points: self
+                            .frequencies_hz
                             .iter()
                             .copied()
-                            .zip(step.figures.psd.iter().map(Vec::as_slice))
+                            .zip(step.psd[o.name].iter().copied())
                             .collect(),
-                        report_psd: names
-                            .iter()
-                            .copied()
-                            .zip(step.figures.report_psd.iter().map(Vec::as_slice))
-                            .filter(|(_, v)| !v.is_empty())
-                            .collect(),
-                        rms: per_output(&step.figures.rms),
-                        sperling_wz: per_output(&step.figures.sperling_wz),
-                        stable: stability(&step.figures) == Stability::Stable,
-                        stability: stability(&step.figures).word(),
+                        style: if step.relative == 0.0 {
+                            Style::Dashed
+                        } else {
+                            Style::Line
+                        },
                     })
-                    .collect(),
-                elasticity: defined(&p.elasticity_rms),
-                elasticity_wz: defined(&p.elasticity_wz),
-            })
-            .collect();
-        StudyJson {
-            model: self.info.name,
-            speed_kmh: self.spec.speed * KMH,
-            track: TrackJson::of(&self.spec.track),
-            outputs: names.clone(),
-            frequencies_hz: &self.spec.frequencies,
-            studies,
-            stable: worst == Stability::Stable,
-            stability: worst.word(),
-            least_damped: self
-                .study
-                .base
-                .least_damped
-                .as_ref()
-                .map(|m| ModeJson::of(self.info, m)),
-            no_response: self.no_response(),
-        }
-        .serialize(serializer)
-    }
-}
-
-impl fmt::Display for Report<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let s = self.spec;
-        let names: Vec<&str> = (0..s.outputs.len()).map(|k| self.output_name(k)).collect();
-        let steps: Vec<String> = s
-            .steps
-            .iter()
-            .map(|v| format!("{:+.0} %", v * 100.0))
-            .collect();
-        if let Some((label, figures)) = self.not_stable().first() {
-            let warning =
-                instability_warning(self.info, figures.speed, figures.least_damped.as_ref())
-                    .unwrap_or_default();
-            writeln!(f, "{label}: {warning}")?;
-        }
-        writeln!(
-            f,
-            "{} at {:.1} km/h on {}",
-            self.info.name,
-            s.speed * KMH,
-            s.track.describe()
-        )?;
-        writeln!(
-            f,
-            "study {:.2}–{:.1} Hz, {} frequencies; outputs {}; steps {}",
-            s.frequencies[0],
-            s.frequencies[s.frequencies.len() - 1],
-            s.frequencies.len(),
-            names.join(", "),
-            steps.join(", ")
-        )?;
-        for p in &self.study.studies {
-            let info = self.info.parameters[p.parameter];
-            writeln!(
-                f,
-                "\n{} — {} (base {} {})",
-                info.name, info.description, p.base_value, info.unit
-            )?;
-            for (slot, name) in names.iter().enumerate() {
-                let table = self.report_frequencies(slot);
-                if table.is_empty() {
-                    writeln!(f, "  {name}:{:>52}    Δrms     ΔWz", "")?;
-                } else {
-                    write!(f, "  {name}: acceleration PSD, (m/s²)²/Hz, at")?;
-                    for freq in table {
-                        write!(f, " {freq:>9}")?;
-                    }
-                    writeln!(f, " Hz;    Δrms     ΔWz")?;
+                    .collect();
+                let direction = o.direction.word();
+                let unstable: Vec<String> = p
+                    .steps
+                    .iter()
+                    .filter(|step| !step.stable)
+                    .map(|step| format!("{:+.0} %", step.relative * 100.0))
+                    .collect();
+                let mut title =
+                    format!("sensitivity of the {direction} acceleration PSD to {name}");
+                if !unstable.is_empty() {
+                    title.push_str(&format!(
+                        " (NOT STABLE at {}: no steady state)",
+                        unstable.join(", ")
+                    ));
                 }
-                let base = &self.study.base;
-                for step in &p.steps {
-                    write!(f, "    {:>+6.0} %{:30}", step.relative * 100.0, "")?;
-                    for v in &step.figures.report_psd[slot] {
-                        write!(f, " {v:>9.3e}")?;
-                    }
-                    let d_wz = step.figures.sperling_wz[slot] - base.sperling_wz[slot];
-                    if base.rms[slot] > 0.0 {
-                        let d_rms = 100.0 * (step.figures.rms[slot] / base.rms[slot] - 1.0);
-                        write!(f, "     {d_rms:>+6.2} %")?;
-                    } else {
-                        write!(f, "     {:>6}  ", "—")?;
-                    }
-                    let mark = match stability(&step.figures) {
-                        Stability::Stable => "",
-                        Stability::Marginal => "  MARGINAL",
-                        Stability::Unstable => "  UNSTABLE",
-                    };
-                    writeln!(f, " {d_wz:>+7.3}{mark}")?;
-                }
-                let show = |e: Option<f64>| {
-                    e.map_or("undefined (no response)".into(), |e| format!("{e:+.4}"))
-                };
-                writeln!(
-                    f,
-                    "    elasticity: rms {}, Wz {}",
-                    show(p.elasticity_rms[slot]),
-                    show(p.elasticity_wz[slot])
+                let chart = charts::log_log(
+                    &title,
+                    "frequency (Hz)",
+                    &format!("{} PSD ((m/s²)²/Hz)", o.name),
+                    &series,
                 )?;
+                files.push(File::new(format!("{name}_{direction}.svg"), chart));
             }
         }
-        for (slot, name) in names.iter().enumerate() {
-            writeln!(
-                f,
-                "\nRanking by influence on {} ride ({name}), by |elasticity of the rms acceleration|:",
-                self.direction(slot)
-            )?;
-            let ranking = self.ranking(slot);
-            if ranking.is_empty() {
-                writeln!(
-                    f,
-                    "  none: {name} does not respond to the track, so no elasticity is defined"
-                )?;
+        files.push(csv_file("summary.csv", summary)?);
+        let (lo, hi) = (
+            self.steps[0] * 100.0,
+            self.steps[self.steps.len() - 1] * 100.0,
+        );
+        for o in &self.outputs {
+            let change = |step: Option<&StepJson>| {
+                step.map_or(0.0, |s| 100.0 * (s.rms[o.name] / o.base_rms - 1.0))
+            };
+            let bars: Vec<Bar> = self
+                .ranking(o.name)
+                .iter()
+                .map(|(p, _)| Bar {
+                    label: p.parameter.to_string(),
+                    low: change(p.steps.first()),
+                    high: change(p.steps.last()),
+                })
+                .collect();
+            let direction = o.direction.word();
+            let mut title = format!(
+                "{direction} ride: change of {} rms, steps {lo:+.0} % (blue) and {hi:+.0} % (orange)",
+                o.name
+            );
+            if !self.not_stable.is_empty() {
+                title.push_str(" (some steps NOT STABLE, see summary.csv)");
             }
-            for (rank, (p, e)) in ranking.iter().enumerate() {
-                let e = *e;
-                let advice = if e.abs() < NEGLIGIBLE {
-                    "negligible"
-                } else if e > 0.0 {
-                    "decrease it to improve"
-                } else {
-                    "increase it to improve"
-                };
-                let wz = p.elasticity_wz[slot].map_or("undefined".into(), |e| format!("{e:+8.4}"));
-                writeln!(
-                    f,
-                    "  {:>2}. {:<10} {e:>+8.4}  (Wz {wz:>8})  {advice}",
-                    rank + 1,
-                    self.parameter_name(p),
-                )?;
-            }
+            let chart = charts::tornado(&title, "change of rms acceleration (%)", &bars)?;
+            files.push(File::new(format!("tornado_{direction}.svg"), chart));
         }
-        writeln!(
-            f,
-            "\nelasticity: % change of the output's rms acceleration (or Wz) per % change of the parameter, exact at the base values"
-        )
+        Ok(files)
     }
 }

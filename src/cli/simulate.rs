@@ -3,25 +3,25 @@
 //! the rms the PSD predicts, the ISO 2631-1 figures, Sperling's Wz, and per place the EN 12299
 //! mean comfort N_MV by the standard's method beside `ride`'s estimate.
 
-use std::collections::BTreeMap;
 use std::fmt;
-use std::path::Path;
 
-use railride::runtime::ModelInfo;
-use railride::runtime::signal::{
-    COMFORT_WINDOW, ChannelFigures, WELCH_SEGMENT, running_rms, weighted,
+use railride::runtime::comfort::Weighting;
+use railride::runtime::signal::{WELCH_SEGMENT, weighted};
+use railride::runtime::simulate::{
+    RunSettings, SimulatedRide, SimulatedRideError, TimeResponse, simulated_ride,
 };
-use railride::runtime::simulate::{RunSettings, SimulatedRide, SimulatedRideError, simulated_ride};
-use railride::runtime::spectra::Track;
+use railride::runtime::{Direction, ModelInfo, OperatingPoint};
 use serde::Serialize;
 
-use super::ride::{BandJson, Spectrum, band_json, write_bands, write_spectrum_files};
 use super::{
-    Failure, KMH, ModelArgs, OutputArgs, RunArgs, TrackJson, analysis_failure, apply_speed,
-    load_model, positive, write_file,
+    Command, Failure, KMH, ModelArgs, OutputArgs, RunArgs, analysis_failure, no_response, positive,
 };
 use crate::charts::{self, Series, Style};
 use crate::progress::Progress;
+use crate::report::{
+    ComfortJson, FiguresJson, File, Keyed, Report, Spectrum, TrackJson, cc_chart, csv_file,
+    csv_writer, direction_word, spectrum_files, write_bands, write_figures_heading,
+};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -51,44 +51,47 @@ pub struct Args {
     output: OutputArgs,
 }
 
-pub fn run(args: &Args) -> Result<(), Failure> {
-    let mut model = load_model(&args.model)?;
-    let speed = apply_speed(&mut model, &args.run.speed)?;
-    if args.rate < 2.0 {
-        return Err(Failure::Usage(format!(
-            "--rate {} Hz: the record must hold the 0.5 Hz start of the track's band, so at least 2 Hz",
-            args.rate
-        )));
+impl Command for Args {
+    type Report = SimulateReport;
+
+    fn output(&self) -> &OutputArgs {
+        &self.output
     }
-    let dir = args.output.folder()?;
-    let info = model.info();
-    let settings = RunSettings {
-        duration: args.duration,
-        seed: args.seed,
-        rate: args.rate,
-        segment: args.segment,
-    };
-    let progress = Progress::new("simulating");
-    let track = args.run.track()?;
-    let run = simulated_ride(&model, speed, &track, &settings, &mut |done| {
-        progress.update(done)
-    })
-    // A vehicle that is not stable has no run to record: its response grows without bound.
-    .map_err(|e| match e {
-        SimulatedRideError::NoResponse { .. } => Failure::Usage(e.to_string()),
-        e => analysis_failure(format!("simulation of {}", info.name), e, false),
-    })?;
-    drop(progress);
-    let report = SimulateReport::of(info, speed, &track, args, &run);
-    if let Some(dir) = dir {
-        write_files(dir, info, &run)?;
+
+    fn model(&self) -> Option<&ModelArgs> {
+        Some(&self.model)
     }
-    args.output.print(&report)
+
+    fn run(&self) -> Result<SimulateReport, Failure> {
+        if self.rate < 2.0 {
+            return Err(Failure::Usage(format!(
+                "--rate {} Hz: the record must hold the 0.5 Hz start of the track's band, so at least 2 Hz",
+                self.rate
+            )));
+        }
+        let point = self.run.point(&self.model)?;
+        let settings = RunSettings {
+            duration: self.duration,
+            seed: self.seed,
+            rate: self.rate,
+            segment: self.segment,
+        };
+        let progress = Progress::new("simulating");
+        let run = simulated_ride(&point, &settings, &mut |done| progress.update(done))
+            // A vehicle that is not stable has no run to record: its response grows without
+            // bound.
+            .map_err(|e| match e {
+                SimulatedRideError::NoResponse { .. } => no_response(e),
+                e => analysis_failure(format!("simulation of {}", point.info().name), e, false),
+            })?;
+        drop(progress);
+        Ok(SimulateReport::of(&point, self, run))
+    }
 }
 
-/// The JSON of `simulate --json`; its text form is the report `simulate` prints.
+/// The report of `simulate`: its JSON (`--json`), its text and its files.
 #[derive(Serialize)]
-struct SimulateReport<'a> {
+pub struct SimulateReport {
     model: &'static str,
     speed_kmh: f64,
     #[serde(flatten)]
@@ -102,100 +105,39 @@ struct SimulateReport<'a> {
     warm_up_s: f64,
     /// The Hann segment of the record's Welch PSD, s.
     welch_segment_s: f64,
-    outputs: BTreeMap<&'static str, OutputJson<'a>>,
-    en12299: BTreeMap<&'static str, PlaceJson>,
+    outputs: Keyed<OutputJson>,
+    en12299: Keyed<ComfortJson>,
+    /// The record itself, which `--out` writes (acceleration.csv, charts).
     #[serde(skip)]
-    spectra: Vec<Spectrum<'a>>,
+    record: TimeResponse,
+    #[serde(skip)]
+    info: &'static ModelInfo,
 }
 
 #[derive(Serialize)]
-struct OutputJson<'a> {
-    direction: &'static str,
+struct OutputJson {
+    #[serde(serialize_with = "direction_word")]
+    direction: Direction,
     /// The rms the PSD predicts over the same band, m/s².
     rms_from_psd: f64,
     #[serde(flatten)]
-    figures: FiguresJson<'a>,
+    figures: FiguresJson,
 }
 
-/// The figures of one record's channel, simulated or measured.
-#[derive(Serialize)]
-pub struct FiguresJson<'a> {
-    /// The rms acceleration of the record, m/s².
-    pub rms: f64,
-    /// The ISO 2631-1 weighting of the following figures.
-    pub weighting: &'static str,
-    pub a_w: f64,
-    pub mtvv: f64,
-    /// m/s^1.75.
-    pub vdv: f64,
-    pub crest_factor: f64,
-    pub sperling_wz: f64,
-    /// The record's Welch PSD, (m/s²)²/Hz.
-    pub psd: PsdJson<'a>,
-    /// Its one-third-octave band rms against the ISO 2631 8-hour boundary.
-    pub bands: Vec<BandJson>,
-}
-
-impl<'a> FiguresJson<'a> {
-    pub fn of(c: &'a ChannelFigures) -> FiguresJson<'a> {
-        FiguresJson {
-            rms: c.rms,
-            weighting: c.weighting.as_str(),
-            a_w: c.weighted.a_w,
-            mtvv: c.weighted.mtvv,
-            vdv: c.weighted.vdv,
-            crest_factor: c.weighted.crest_factor,
-            sperling_wz: c.sperling_wz,
-            psd: PsdJson {
-                frequencies_hz: &c.frequencies,
-                psd: &c.psd,
-            },
-            bands: band_json(&c.bands),
-        }
-    }
-}
-
-#[derive(Serialize)]
-pub struct PsdJson<'a> {
-    frequencies_hz: &'a [f64],
-    psd: &'a [f64],
-}
-
-#[derive(Serialize)]
-struct PlaceJson {
-    /// N_MV of each 5-minute block (the standard method).
-    n_mv: Vec<f64>,
-    n_mv_mean: f64,
-    /// Whether the blocks are whole 5-minute blocks; a shorter record gives one value over all
-    /// of it, which is not the standard's figure.
-    complete: bool,
-    /// What the x (longitudinal) term is: the models have no longitudinal output.
-    x: &'static str,
-    /// `ride`'s estimate from the PSD over the same band.
-    n_mv_estimate: f64,
-}
-
-impl<'a> SimulateReport<'a> {
-    fn of(
-        info: &ModelInfo,
-        speed: f64,
-        track: &Track,
-        args: &Args,
-        run: &'a SimulatedRide,
-    ) -> SimulateReport<'a> {
+impl SimulateReport {
+    fn of(point: &OperatingPoint, args: &Args, run: SimulatedRide) -> SimulateReport {
+        let info = point.info();
         let outputs = info
             .outputs
             .iter()
-            .zip(&run.outputs)
+            .zip(run.outputs)
             .map(|(o, s)| {
-                (
-                    o.name,
-                    OutputJson {
-                        direction: o.direction.word(),
-                        rms_from_psd: s.rms_psd,
-                        figures: FiguresJson::of(&s.figures),
-                    },
-                )
+                let value = OutputJson {
+                    direction: o.direction,
+                    rms_from_psd: s.rms_psd,
+                    figures: FiguresJson::of(s.figures),
+                };
+                (o.name.to_string(), value)
             })
             .collect();
         let en12299 = info
@@ -204,50 +146,43 @@ impl<'a> SimulateReport<'a> {
             .iter()
             .zip(&run.places)
             .map(|(p, s)| {
-                (
-                    p.name,
-                    PlaceJson {
-                        n_mv: s.blocks.iter().map(|b| b.n_mv).collect(),
-                        n_mv_mean: s.n_mv_mean,
-                        complete: s.blocks.iter().all(|b| b.complete),
-                        x: "no longitudinal output: a_XP95 = 0",
-                        n_mv_estimate: s.n_mv_estimate,
-                    },
-                )
+                let mut comfort = ComfortJson::of(&s.blocks, "no longitudinal output: a_XP95 = 0");
+                comfort.n_mv_estimate = Some(s.n_mv_estimate);
+                (p.name.to_string(), comfort)
             })
             .collect();
         SimulateReport {
             model: info.name,
-            speed_kmh: speed * KMH,
-            track: TrackJson::of(track),
+            speed_kmh: point.speed() * KMH,
+            track: TrackJson::of(point.track()),
             seed: run.seed,
             duration_s: args.duration,
             rate_hz: run.rate,
             band_hz: [run.band.0, run.band.1],
             warm_up_s: run.warm_up,
             welch_segment_s: args.segment,
-            outputs,
-            en12299,
-            spectra: spectra(info, run),
+            outputs: Keyed(outputs),
+            en12299: Keyed(en12299),
+            record: run.response,
+            info,
         }
+    }
+
+    /// The record's Welch PSD and bands of every output.
+    fn spectra(&self) -> Vec<Spectrum<'_>> {
+        self.outputs
+            .iter()
+            .map(|(name, o)| Spectrum {
+                name,
+                direction: o.direction,
+                psd: &o.figures.psd.psd,
+                bands: &o.figures.bands,
+            })
+            .collect()
     }
 }
 
-/// The record's Welch PSD and bands of every output.
-fn spectra<'a>(info: &ModelInfo, run: &'a SimulatedRide) -> Vec<Spectrum<'a>> {
-    info.outputs
-        .iter()
-        .zip(&run.outputs)
-        .map(|(o, s)| Spectrum {
-            name: o.name,
-            direction: o.direction,
-            psd: &s.figures.psd,
-            bands: &s.figures.bands,
-        })
-        .collect()
-}
-
-impl fmt::Display for SimulateReport<'_> {
+impl fmt::Display for SimulateReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
@@ -260,39 +195,27 @@ impl fmt::Display for SimulateReport<'_> {
             "realisation {:.1}–{:.1} Hz; warm-up from rest {:.1} s, discarded\n",
             self.band_hz[0], self.band_hz[1], self.warm_up_s
         )?;
-        writeln!(
+        write_figures_heading(
             f,
-            "{:<24} {:>10} {:>10} {:>4} {:>9} {:>9} {:>10} {:>6} {:>6}",
-            "output", "rms", "rms (PSD)", "W", "a_w", "MTVV", "VDV", "crest", "Wz"
+            [
+                &format!("{:<24} {:>10} {:>10}", "output", "rms", "rms (PSD)"),
+                &format!("{:<24} {:>10} {:>10}", "", "m/s²", "m/s²"),
+            ],
         )?;
-        writeln!(
-            f,
-            "{:<24} {:>10} {:>10} {:>4} {:>9} {:>9} {:>10} {:>6} {:>6}",
-            "", "m/s²", "m/s²", "", "m/s²", "m/s²", "m/s^1.75", "", ""
-        )?;
-        for (name, o) in &self.outputs {
-            let c = &o.figures;
-            writeln!(
-                f,
-                "{name:<24} {:>10.4} {:>10.4} {:>4} {:>9.4} {:>9.4} {:>10.4} {:>6.2} {:>6.2}",
-                c.rms,
-                o.rms_from_psd,
-                c.weighting,
-                c.a_w,
-                c.mtvv,
-                c.vdv,
-                c.crest_factor,
-                c.sperling_wz
-            )?;
+        for (name, o) in self.outputs.iter() {
+            let lead = format!(
+                "{name:<24} {:>10.4} {:>10.4}",
+                o.figures.rms, o.rms_from_psd
+            );
+            o.figures.write_row(f, &lead)?;
         }
-        write_bands(f, &self.spectra)?;
+        write_bands(f, &self.spectra())?;
         if !self.en12299.is_empty() {
             writeln!(
                 f,
                 "\nEN 12299 mean comfort N_MV (standard method: 95th percentiles of 5-s rms, Wd lateral, Wb vertical, no longitudinal output so a_XP95 = 0)"
             )?;
-            for (place, p) in &self.en12299 {
-                let blocks: Vec<String> = p.n_mv.iter().map(|v| format!("{v:.3}")).collect();
+            for (place, p) in self.en12299.iter() {
                 let whole = if p.complete {
                     ""
                 } else {
@@ -301,9 +224,9 @@ impl fmt::Display for SimulateReport<'_> {
                 writeln!(
                     f,
                     "{place:<16} per block {}, mean {:.3}{whole}; ride's estimate from the PSD {:.3}",
-                    blocks.join(", "),
+                    p.blocks(),
                     p.n_mv_mean,
-                    p.n_mv_estimate
+                    p.n_mv_estimate.unwrap_or_default()
                 )?;
             }
         }
@@ -311,113 +234,68 @@ impl fmt::Display for SimulateReport<'_> {
     }
 }
 
-/// acceleration.csv (time_s, one column per output), an acceleration chart per output and a
-/// cc(t) chart per place.
-fn write_files(dir: &Path, info: &ModelInfo, run: &SimulatedRide) -> Result<(), Failure> {
-    let r = &run.response;
-    let samples = r.acceleration.first().map_or(0, Vec::len);
-    let time = |n: usize| n as f64 / r.rate;
-    let mut csv = super::ride::csv_writer();
-    let mut header = vec!["time_s".to_string()];
-    header.extend(info.outputs.iter().map(|o| format!("{}_m_s2", o.name)));
-    csv.write_record(&header).map_err(anyhow::Error::from)?;
-    for n in 0..samples {
-        let mut row = vec![format!("{}", time(n))];
-        row.extend(r.acceleration.iter().map(|a| format!("{:e}", a[n])));
-        csv.write_record(&row).map_err(anyhow::Error::from)?;
-    }
-    let bytes = csv.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
-    write_file(dir, "acceleration.csv", &bytes)?;
-    let frequencies = run
-        .outputs
-        .first()
-        .map_or(&[][..], |o| &o.figures.frequencies);
-    let title = |t: String| format!("{t} of the simulated record, seed {}", run.seed);
-    write_spectrum_files(dir, frequencies, &spectra(info, run), true, &title)?;
-    for (o, output) in info.outputs.iter().enumerate() {
-        let series = [Series {
-            label: output.name.to_string(),
-            points: (0..samples)
-                .map(|n| (time(n), r.acceleration[o][n]))
-                .collect(),
-            style: Style::Line,
-        }];
-        let chart = charts::linear(
-            &format!("{} acceleration, seed {}", output.name, run.seed),
-            "time (s)",
-            "acceleration (m/s²)",
-            &series,
-        )?;
-        write_file(
-            dir,
-            &format!("acceleration_{}.svg", output.name),
-            chart.as_bytes(),
-        )?;
-    }
-    for place in info.declarations.places {
-        let mut channels = Vec::new();
-        for &o in place.outputs {
-            let output = &info.outputs[o];
-            let weighting = match output.direction {
-                railride::runtime::Direction::Vertical => railride::runtime::comfort::Weighting::Wb,
-                railride::runtime::Direction::Lateral => railride::runtime::comfort::Weighting::Wd,
-            };
-            let w = weighted(&r.acceleration[o], r.rate, weighting).map_err(anyhow::Error::from)?;
-            channels.push((format!("cc {} ({})", output.name, weighting.as_str()), w));
+impl Report for SimulateReport {
+    /// acceleration.csv (time_s, one column per output), the spectra's files, an acceleration
+    /// chart per output and a cc(t) chart per place.
+    fn files(&self) -> Result<Vec<File>, Failure> {
+        let (info, r) = (self.info, &self.record);
+        let samples = r.acceleration.first().map_or(0, Vec::len);
+        let time = |n: usize| n as f64 / r.rate;
+        let mut csv = csv_writer();
+        let mut header = vec!["time_s".to_string()];
+        header.extend(info.outputs.iter().map(|o| format!("{}_m_s2", o.name)));
+        csv.write_record(&header).map_err(anyhow::Error::from)?;
+        for n in 0..samples {
+            let mut row = vec![format!("{}", time(n))];
+            row.extend(r.acceleration.iter().map(|a| format!("{:e}", a[n])));
+            csv.write_record(&row).map_err(anyhow::Error::from)?;
         }
-        let chart = cc_chart(
-            &format!(
+        let mut files = vec![csv_file("acceleration.csv", csv)?];
+        let frequencies = self
+            .outputs
+            .iter()
+            .next()
+            .map_or(&[][..], |(_, o)| &o.figures.psd.frequencies_hz);
+        let title = |t: String| format!("{t} of the simulated record, seed {}", self.seed);
+        files.extend(spectrum_files(frequencies, &self.spectra(), true, &title)?);
+        for (o, output) in info.outputs.iter().enumerate() {
+            let series = [Series {
+                label: output.name.to_string(),
+                points: (0..samples)
+                    .map(|n| (time(n), r.acceleration[o][n]))
+                    .collect(),
+                style: Style::Line,
+            }];
+            let chart = charts::linear(
+                &format!("{} acceleration, seed {}", output.name, self.seed),
+                "time (s)",
+                "acceleration (m/s²)",
+                &series,
+            )?;
+            files.push(File::new(
+                format!("acceleration_{}.svg", output.name),
+                chart,
+            ));
+        }
+        for place in info.declarations.places {
+            let mut channels = Vec::new();
+            for &o in place.outputs {
+                let output = &info.outputs[o];
+                let weighting = match output.direction {
+                    Direction::Vertical => Weighting::Wb,
+                    Direction::Lateral => Weighting::Wd,
+                };
+                let w =
+                    weighted(&r.acceleration[o], r.rate, weighting).map_err(anyhow::Error::from)?;
+                channels.push((format!("cc {} ({})", output.name, weighting.as_str()), w));
+            }
+            let title = format!(
                 "EN 12299 continuous comfort cc(t) at {}, seed {}",
-                place.name, run.seed
-            ),
-            &channels,
-            r.rate,
-        )?;
-        write_file(dir, &format!("cc_{}.svg", place.name), chart.as_bytes())?;
+                place.name, self.seed
+            );
+            let chart = cc_chart(&title, &channels, r.rate)?;
+            files.push(File::new(format!("cc_{}.svg", place.name), chart));
+        }
+        Ok(files)
     }
-    Ok(())
-}
-
-/// The chart of cc(t), the 5-s running rms of each weighted record of `channels` (label,
-/// samples at `rate` Hz), with the N_MV scale's limits where one direction alone reaches them.
-pub fn cc_chart(
-    title: &str,
-    channels: &[(String, Vec<f64>)],
-    rate: f64,
-) -> Result<String, Failure> {
-    let mut series = Vec::new();
-    let mut end: f64 = 0.0;
-    for (label, weighted) in channels {
-        let cc = running_rms(weighted, rate, COMFORT_WINDOW).map_err(anyhow::Error::from)?;
-        let start = COMFORT_WINDOW - 1.0 / rate;
-        end = end.max(weighted.len() as f64 / rate);
-        series.push(Series {
-            label: label.clone(),
-            points: cc
-                .iter()
-                .enumerate()
-                .map(|(n, &v)| (start + n as f64 / rate, v))
-                .collect(),
-            style: Style::Line,
-        });
-    }
-    // The N_MV scale, where one direction alone would reach it: N = 6·cc.
-    for (n, below) in [
-        (1.0, "very comfortable"),
-        (2.0, "comfortable"),
-        (4.0, "medium"),
-        (5.0, "uncomfortable"),
-    ] {
-        series.push(Series {
-            label: format!("6·cc = {n}: N_MV scale, {below} below"),
-            points: vec![(0.0, n / 6.0), (end, n / 6.0)],
-            style: Style::Dashed,
-        });
-    }
-    Ok(charts::linear(
-        title,
-        "time (s)",
-        "5-s rms of the weighted acceleration (m/s²)",
-        &series,
-    )?)
 }

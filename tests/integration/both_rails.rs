@@ -10,11 +10,12 @@ use std::f64::consts::PI;
 use railride::models::{rajdhani37, roll_axle};
 use railride::runtime::bands::log_spaced;
 use railride::runtime::modes::modes;
-use railride::runtime::response::{InputGeometry, Method, Spectra, sweep};
+use railride::runtime::response::{IfUnstable, Method, Spectra, sweep};
 use railride::runtime::ride;
 use railride::runtime::spectra::{AxleCoherence, ComponentSet, Track, TrackSpectrum};
 use railride::runtime::{
-    Component, Declarations, InputInfo, Matrices, Model, ModelInfo, TrackInput,
+    Component, Declarations, InputInfo, LinearSystem, Matrices, Model, ModelInfo, OperatingPoint,
+    TrackInput,
 };
 
 fn fra5() -> TrackSpectrum {
@@ -33,19 +34,18 @@ fn track(components: Option<&[Component]>, coherence: AxleCoherence) -> Track {
 
 /// The acceleration PSDs of `matrices` with inputs `info` on `track` at `speed`.
 fn psd(info: &ModelInfo, matrices: &Matrices, speed: f64, track: &Track, f: &[f64]) -> Spectra {
-    let geometry = InputGeometry::of(info, matrices, speed, track).unwrap();
-    sweep(
-        info,
-        matrices,
-        &geometry,
-        f,
-        Method::Auto,
-        railride::runtime::response::IfUnstable::Fail,
-        None,
-    )
-    .unwrap()
-    .acceleration_psd(&track.at_speed(speed).unwrap())
-    .unwrap()
+    let system = LinearSystem::new(info, matrices.clone(), speed, track).unwrap();
+    sweep(&system, f, Method::Auto, IfUnstable::Fail, None)
+        .unwrap()
+        .acceleration_psd(&track.at_speed(speed).unwrap())
+        .unwrap()
+}
+
+/// `model` at `speed` on `track`.
+fn at(model: &Model, speed: f64, track: &Track) -> OperatingPoint {
+    let mut model = model.clone();
+    model.set_speed(speed).unwrap();
+    OperatingPoint::new(model, *track).unwrap()
 }
 
 /// The largest difference between two sets of spectra, relative to each output's peak.
@@ -76,7 +76,7 @@ fn an_axle_on_two_rails_bounces_with_the_profile_and_rolls_with_the_cross_level(
     let frequencies = log_spaced(0.5, 60.0, 300).unwrap();
     let track = track(None, AxleCoherence::Full);
     let temporal = track.at_speed(speed).unwrap();
-    let (spectra, _) = ride::acceleration_psd(&model, speed, &track, &frequencies).unwrap();
+    let (spectra, _) = ride::acceleration_psd(&at(&model, speed, &track), &frequencies).unwrap();
     for (i, &f) in frequencies.iter().enumerate() {
         let w = 2.0 * PI * f;
         let stiffness = num_complex::Complex64::new(k, w * c);
@@ -96,7 +96,7 @@ fn an_axle_on_two_rails_bounces_with_the_profile_and_rolls_with_the_cross_level(
     }
     // Without cross-level the rails are one and nothing rolls the axle.
     let profile = self::track(Some(&[Component::Vertical]), AxleCoherence::Full);
-    let (flat, _) = ride::acceleration_psd(&model, speed, &profile, &frequencies).unwrap();
+    let (flat, _) = ride::acceleration_psd(&at(&model, speed, &profile), &frequencies).unwrap();
     assert!(flat.output(1).iter().all(|&v| v == 0.0));
     assert_eq!(flat.output(0), spectra.output(0));
 }

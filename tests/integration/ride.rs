@@ -4,41 +4,26 @@
 
 use std::f64::consts::PI;
 
-#[path = "support/cli.rs"]
-mod support;
-use support::{json, run_error, scratch_dir, stdout, usage_error};
+use crate::support::cli::{json, run_error, scratch_dir, stdout, usage_error};
 
 use railride::models::{one_dof, rajdhani37};
 use railride::runtime::bands::log_spaced;
-use railride::runtime::response::InputGeometry;
 use railride::runtime::response::{IfUnstable, Method, sweep};
 use railride::runtime::ride;
 use railride::runtime::spectra::{FraClass, Track, TrackSpectrum};
-use railride::runtime::{Component, Model};
+use railride::runtime::{Component, Model, OperatingPoint};
 
 #[test]
 fn modal_sweep_equals_the_direct_solve_on_the_coach() {
     let model = Model::new(&rajdhani37::DEFINITION);
-    let (info, matrices) = (model.info(), model.matrices());
-    let speed = model.speed();
-    let temporal = TrackSpectrum::Fra(FraClass::new(4).unwrap())
-        .at_speed(speed)
-        .unwrap();
+    let info = model.info();
+    let track = Track::from(TrackSpectrum::Fra(FraClass::new(4).unwrap()));
+    let point = OperatingPoint::new(model, track).unwrap();
     let frequencies = log_spaced(0.3, 100.0, 400).unwrap();
     let psd = |method| {
-        let geometry = InputGeometry::of(info, &matrices, speed, &temporal.track()).unwrap();
-        let swept = sweep(
-            info,
-            &matrices,
-            &geometry,
-            &frequencies,
-            method,
-            IfUnstable::Fail,
-            None,
-        )
-        .unwrap();
+        let swept = sweep(point.system(), &frequencies, method, IfUnstable::Fail, None).unwrap();
         assert_eq!(swept.is_modal(), method == Method::Auto);
-        swept.displacement_psd(&temporal).unwrap()
+        swept.displacement_psd(point.spectrum()).unwrap()
     };
     let (fast, direct) = (psd(Method::Auto), psd(Method::Direct));
     for k in 0..info.outputs.len() {
@@ -63,11 +48,13 @@ fn one_dof_acceleration_psd_has_the_closed_form() {
         c: 150.0,
         g: 9.81,
     };
-    let model = Model::with_values(&one_dof::DEFINITION, &p.values()).unwrap();
+    let mut model = Model::with_values(&one_dof::DEFINITION, &p.values()).unwrap();
     let track = Track::default();
     let speed = 30.0;
+    model.set_speed(speed).unwrap();
     let frequencies = [0.3, 1.0, 1.59, 3.0, 10.0, 40.0];
-    let (spectra, modal) = ride::acceleration_psd(&model, speed, &track, &frequencies).unwrap();
+    let point = OperatingPoint::new(model, track).unwrap();
+    let (spectra, modal) = ride::acceleration_psd(&point, &frequencies).unwrap();
     assert!(modal);
     let values = spectra.output(0);
     let temporal = track.at_speed(speed).unwrap();
@@ -304,7 +291,7 @@ fn a_grid_too_coarse_for_the_resonances_or_bands_is_refused_with_the_points_need
             let args = [
                 "ride", "--model", model, "--fmax", "1e9", "--points", &points, "--json",
             ];
-            let out = support::railride(&args);
+            let out = crate::support::cli::railride(&args);
             match out.status.code() {
                 Some(0) => Ok(serde_json::from_slice::<serde_json::Value>(&out.stdout).unwrap()),
                 _ => Err(usage_error(&args)),

@@ -5,19 +5,18 @@
 //! rajdhani37 exactly, and three coaches the coach's matrices coupled by the hand-derived
 //! couplers of tests/support/train.rs.
 
-#[path = "support/train.rs"]
-mod train;
-
 use num_complex::Complex64;
 use railride::models::{rajdhani37, train3};
 use railride::runtime::modes::{modes, state_matrix};
 use railride::runtime::nalgebra::DMatrix;
-use railride::runtime::response::{
-    FrequencyResponse, IfUnstable, InputGeometry, Method, subsystems,
-};
+use railride::runtime::response::{FrequencyResponse, IfUnstable, Method};
 use railride::runtime::spectra::Track;
-use railride::runtime::{Declarations, InputInfo, Matrices, Model, ModelInfo, TrackInput, linalg};
-use train::{CarBody, Coupler, square_table, train};
+use railride::runtime::subsystem::subsystems;
+use railride::runtime::{
+    Declarations, InputInfo, LinearSystem, Matrices, Model, ModelInfo, TrackInput, linalg,
+};
+
+use crate::support::train::{CarBody, Coupler, square_table, train};
 
 /// ‖AΦ − ΦΛ‖_F/‖A‖_F of the unit-norm eigenvectors, and the 2-norm condition of Φ.
 fn residual_and_condition(a: &DMatrix<f64>) -> (f64, f64) {
@@ -51,17 +50,12 @@ fn check_symmetric(what: &str, info: &ModelInfo, matrices: &Matrices, speed: f64
         "{what}: no repeated eigenvalue, so the test shows nothing"
     );
     let frequencies: Vec<f64> = (1..=400).map(|i| 0.25 * i as f64).collect();
+    let system = LinearSystem::new(info, matrices.clone(), speed, &Track::default()).unwrap();
     let solve = |method| {
-        FrequencyResponse::new(
-            info,
-            matrices,
-            &InputGeometry::of(info, matrices, speed, &Track::default()).unwrap(),
-            method,
-            IfUnstable::Fail,
-        )
-        .unwrap()
-        .sweep(&frequencies)
-        .unwrap()
+        FrequencyResponse::new(&system, method, IfUnstable::Fail)
+            .unwrap()
+            .sweep(&frequencies)
+            .unwrap()
     };
     let direct = solve(Method::Direct);
     let b = direct.responses();
@@ -172,7 +166,7 @@ fn a_rake_of_four_coaches() {
         &coach.matrices(),
         car_body(coach.info()),
         4,
-        train::COUPLER,
+        crate::support::train::COUPLER,
     );
     check_symmetric("four coaches", &info, &matrices, coach.speed());
 }

@@ -2,7 +2,7 @@
 //! comma, semicolon, tab or whitespace between the values, a header line or named columns, a
 //! time column in seconds, a column of the time since the previous sample in milliseconds, or a
 //! stated rate. A record comes out as uniform samples in m/s² with each channel's mean removed,
-//! ready for [`crate::signal`], the same analysis as a simulated record's.
+//! ready for `runtime::signal`, the same analysis as a simulated record's.
 //!
 //! - **Separator**: tab if the first line holds one, else semicolon, else comma, else runs of
 //!   whitespace. With a semicolon, tab or whitespace separator a decimal comma is read as a

@@ -4,9 +4,7 @@
 //! that overflows) now give a word instead: an undefined elasticity, or an error naming the
 //! figure.
 
-#[path = "support/cli.rs"]
-mod support;
-use support::{json, railride, run_error, stdout};
+use crate::support::cli::{json, railride, run_error, stdout};
 
 use serde_json::Value;
 
@@ -114,7 +112,7 @@ fn figures_that_do_not_exist_are_errors_that_name_them() {
         "--model",
         "wheelset",
         "--set",
-        "speed=1e-320",
+        "speed=1e-320m/s",
         "--format",
         "json",
     ]);

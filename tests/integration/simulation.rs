@@ -7,25 +7,22 @@
 //! `railride simulate`.
 
 use railride::models::quarter_car;
-use railride::runtime::Model;
 use railride::runtime::realisation::track_harmonics;
-use railride::runtime::response::{FrequencyResponse, IfUnstable, InputGeometry, Method};
+use railride::runtime::response::{IfUnstable, Method};
 use railride::runtime::simulate::{simulate, simulate_exact, warm_up};
 use railride::runtime::spectra::{AxleCoherence, Track, TrackSpectrum};
+use railride::runtime::{Model, OperatingPoint};
 
 #[test]
 fn simulated_mean_squares_agree_with_the_psd() {
-    let model = Model::new(&quarter_car::DEFINITION);
-    let (info, matrices) = (model.info(), model.matrices());
-    let speed = 20.0;
-    let track = "fra:4"
-        .parse::<TrackSpectrum>()
-        .unwrap()
-        .at_speed(speed)
-        .unwrap();
-    let geometry = InputGeometry::of(info, &matrices, speed, &Track::default()).unwrap();
+    let mut model = Model::new(&quarter_car::DEFINITION);
+    model.set_speed(20.0).unwrap();
+    let fra4: TrackSpectrum = "fra:4".parse().unwrap();
+    let point = OperatingPoint::new(model, Track::from(fra4)).unwrap();
+    let (info, matrices) = (point.info(), point.matrices());
+    let (geometry, track) = (point.geometry(), point.spectrum());
     let (fmin, fmax, rate, record) = (0.5, 40.0, 400.0, 300.0);
-    let warm = warm_up(&matrices).unwrap().unwrap();
+    let warm = warm_up(matrices).unwrap().unwrap();
     let samples = ((warm + record) * rate).ceil() as usize;
     let skip = (warm * rate).ceil() as usize;
     // The prediction on the realisations' own frequency grid: Σ G(f_j)·Δf over the band.
@@ -34,11 +31,9 @@ fn simulated_mean_squares_agree_with_the_psd() {
         .map(|j| j as f64 * step)
         .filter(|f| (fmin..=fmax).contains(f))
         .collect();
-    let sweep = FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail)
-        .unwrap()
-        .sweep(&grid)
-        .unwrap();
-    let psd = sweep.acceleration_psd(&track).unwrap();
+    let response = point.response(Method::Auto, IfUnstable::Fail).unwrap();
+    let sweep = response.sweep(&grid).unwrap();
+    let psd = sweep.acceleration_psd(track).unwrap();
     let responses = sweep.responses();
     let outputs = info.outputs.len();
     let predicted: Vec<f64> = (0..outputs)
@@ -59,11 +54,10 @@ fn simulated_mean_squares_agree_with_the_psd() {
     // and by the exact solution `railride simulate` uses.
     let mut mean = [vec![0.0; outputs], vec![0.0; outputs]];
     for seed in 0..seeds {
-        let harmonics =
-            track_harmonics(&track, &geometry, fmin, fmax, rate, samples, seed).unwrap();
+        let harmonics = track_harmonics(track, geometry, fmin, fmax, rate, samples, seed).unwrap();
         assert_eq!(harmonics.frequencies, grid, "the prediction's grid");
-        let stepped = simulate(&matrices, &harmonics.inputs(&geometry, 1), skip, 1).unwrap();
-        let exact = simulate_exact(&matrices, &geometry, &harmonics, &responses, skip)
+        let stepped = simulate(matrices, &harmonics.inputs(geometry, 1), skip, 1).unwrap();
+        let exact = simulate_exact(&response, geometry, &harmonics, &responses, skip)
             .unwrap()
             .unwrap();
         for (method, response) in [stepped, exact].iter().enumerate() {
@@ -120,7 +114,7 @@ fn check_rajdhani37(track: &Track, seeds: u64, tolerance: f64) {
     use railride::models::rajdhani37;
     use railride::runtime::simulate::{RunSettings, simulated_ride};
     let model = Model::new(&rajdhani37::DEFINITION);
-    let speed = model.speed();
+    let point = OperatingPoint::new(model.clone(), *track).unwrap();
     let track = *track;
     let outputs = model.info().outputs.len();
     let mut mean = vec![0.0; outputs];
@@ -131,16 +125,14 @@ fn check_rajdhani37(track: &Track, seeds: u64, tolerance: f64) {
             seed,
             ..RunSettings::default()
         };
-        let run = simulated_ride(&model, speed, &track, &settings, &mut |_| {}).unwrap();
+        let run = simulated_ride(&point, &settings, &mut |_| {}).unwrap();
         if scatter.is_empty() {
             // The statistical bandwidth of each output's PSD on the run's own grid (the record
             // and its warm-up are one period of the realisation), as for the quarter car.
             let period = ((run.warm_up + settings.duration) * settings.rate).round() as usize;
-            let (info, matrices) = (model.info(), model.matrices());
-            let geometry = InputGeometry::of(info, &matrices, speed, &track).unwrap();
             let grid = track_harmonics(
-                &track.at_speed(speed).unwrap(),
-                &geometry,
+                point.spectrum(),
+                point.geometry(),
                 run.band.0,
                 run.band.1,
                 settings.rate,
@@ -149,13 +141,12 @@ fn check_rajdhani37(track: &Track, seeds: u64, tolerance: f64) {
             )
             .unwrap()
             .frequencies;
-            let psd =
-                FrequencyResponse::new(info, &matrices, &geometry, Method::Auto, IfUnstable::Fail)
-                    .unwrap()
-                    .sweep(&grid)
-                    .unwrap()
-                    .acceleration_psd(&track.at_speed(speed).unwrap())
-                    .unwrap();
+            let swept = point
+                .response(Method::Auto, IfUnstable::Fail)
+                .unwrap()
+                .sweep(&grid)
+                .unwrap();
+            let psd = point.acceleration_psd(&swept).unwrap();
             let step = grid[1] - grid[0];
             scatter = (0..outputs)
                 .map(|o| {

@@ -6,9 +6,7 @@
 //! misfit of `compare` at the true values. k_bbf_y, next to the 1 MN·s/m lateral damper, is fitted
 //! too: the record identifies it far less well, and the fit says so by its standard error.
 
-#[path = "support/cli.rs"]
-mod support;
-use support::{json, scratch_dir, usage_error};
+use crate::support::cli::{json, scratch_dir, usage_error};
 
 #[test]
 fn fit_recovers_perturbed_dampers_and_stiffnesses_from_a_simulated_record() {

@@ -1,9 +1,7 @@
 //! The `railride` command line as a user runs it: outputs of `models`, `matrices` and `modes`,
 //! `simulate`, `measured`, and exit code 2 with a one-line message for bad input.
 
-#[path = "support/cli.rs"]
-mod support;
-use support::{json, run_error, scratch_dir, stdout, usage_error};
+use crate::support::cli::{json, run_error, scratch_dir, stdout, usage_error};
 
 #[test]
 fn matrices_json_has_the_documented_shape() {

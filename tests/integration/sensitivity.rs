@@ -2,16 +2,14 @@
 //! with central finite differences of the ride analysis, and the 0 % step is the ride analysis.
 
 use railride::models::rajdhani37;
-use railride::runtime::Model;
 use railride::runtime::bands::log_spaced;
 use railride::runtime::response::IfUnstable;
 use railride::runtime::ride;
 use railride::runtime::sensitivity::{StudySpec, one_at_a_time};
 use railride::runtime::spectra::{AxleCoherence, Track, TrackSpectrum};
+use railride::runtime::{Model, OperatingPoint};
 
-#[path = "support/cli.rs"]
-mod support;
-use support::{json, scratch_dir, stdout, usage_error};
+use crate::support::cli::{json, scratch_dir, stdout, usage_error};
 
 fn spec(model: &Model, parameters: &[&str], steps: Vec<f64>) -> StudySpec {
     let info = model.info();
@@ -20,8 +18,6 @@ fn spec(model: &Model, parameters: &[&str], steps: Vec<f64>) -> StudySpec {
         parameters: parameters.iter().map(|p| index(p)).collect(),
         steps,
         outputs: vec![0, 1],
-        speed: model.speed(),
-        track: Track::default(),
         frequencies: log_spaced(1.1, 15.0, 600).unwrap(),
         if_unstable: IfUnstable::Fail,
     }
@@ -46,11 +42,9 @@ fn exact_elasticities_agree_with_central_differences() {
 /// The exact elasticities of `names` on `track` against central differences of ±1e-4.
 fn check_elasticities(model: &Model, names: &[&str], track: Track) {
     let h = 1e-4;
-    let spec = StudySpec {
-        track,
-        ..spec(model, names, vec![-h, 0.0, h])
-    };
-    let study = one_at_a_time(model, &spec).unwrap();
+    let spec = spec(model, names, vec![-h, 0.0, h]);
+    let point = OperatingPoint::new(model.clone(), track).unwrap();
+    let study = one_at_a_time(&point, &spec).unwrap();
     for s in &study.studies {
         let name = model.info().parameters[s.parameter].name;
         for o in 0..2 {
@@ -80,15 +74,9 @@ fn check_elasticities(model: &Model, names: &[&str], track: Track) {
 fn the_zero_step_is_the_ride_analysis() {
     let model = Model::new(&rajdhani37::DEFINITION);
     let spec = spec(&model, &["k_bbf_z"], vec![-0.2, 0.0, 0.2]);
-    let study = one_at_a_time(&model, &spec).unwrap();
-    let analysis = ride::analyse(
-        &model,
-        spec.speed,
-        &spec.track,
-        &spec.frequencies,
-        IfUnstable::Fail,
-    )
-    .unwrap();
+    let point = OperatingPoint::new(model, Track::default()).unwrap();
+    let study = one_at_a_time(&point, &spec).unwrap();
+    let analysis = ride::analyse(&point, &spec.frequencies, IfUnstable::Fail).unwrap();
     let zero = &study.studies[0].steps[1];
     assert_eq!(zero.relative, 0.0);
     for o in 0..2 {

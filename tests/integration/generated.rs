@@ -2,11 +2,9 @@
 //! models/ (the build script's output in $OUT_DIR). A stale snapshot fails this test, which names
 //! the command that refreshes it; the `--no-default-features` build compiles the snapshot.
 
-#![cfg(feature = "codegen")]
-
 use std::path::{Path, PathBuf};
 
-const REFRESH: &str = "UPDATE_GENERATED=1 cargo test --test generated";
+const REFRESH: &str = "UPDATE_GENERATED=1 cargo test --test integration generated";
 
 /// rust-analyzer's `ensure_file_contents`: fails unless `path` holds `expected`, or, when
 /// UPDATE_GENERATED is set, writes it.

@@ -5,12 +5,12 @@
 //! rms of the uniform 200 Hz record of the same run within 2 %.
 
 use railride::models::rajdhani37;
-use railride::runtime::Model;
+use railride::record::{ReadSettings, read};
 use railride::runtime::comfort::Weighting;
-use railride::runtime::measured::{ReadSettings, read};
 use railride::runtime::signal::{mean_comfort, weighted};
 use railride::runtime::simulate::{RunSettings, simulated_ride};
 use railride::runtime::spectra::Track;
+use railride::runtime::{Model, OperatingPoint};
 
 /// The value at time `t` (s) of a record sampled at `rate` Hz, by cubic interpolation through
 /// its four nearest samples (Catmull–Rom): the phone's sample between the simulation's.
@@ -34,7 +34,7 @@ fn n_mv(y: &[f64], z: &[f64], rate: f64) -> f64 {
 #[test]
 fn a_phone_record_gives_the_n_mv_of_the_uniform_one() {
     let model = Model::new(&rajdhani37::DEFINITION);
-    let speed = model.speed();
+    let point = OperatingPoint::new(model.clone(), Track::default()).unwrap();
     // The car body at 1 kHz, so that the phone's samples between are interpolated closely.
     let fine = 1000.0;
     let settings = RunSettings {
@@ -42,7 +42,7 @@ fn a_phone_record_gives_the_n_mv_of_the_uniform_one() {
         duration: 300.0,
         ..RunSettings::default()
     };
-    let run = simulated_ride(&model, speed, &Track::default(), &settings, &mut |_| {}).unwrap();
+    let run = simulated_ride(&point, &settings, &mut |_| {}).unwrap();
     let name = |n: &str| {
         let o = model
             .info()

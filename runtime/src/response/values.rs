@@ -1,0 +1,160 @@
+//! What the engine computes: the complex responses of every output to a unit profile of each
+//! excitation at a list of frequencies, and the one-sided PSDs of the outputs they give.
+
+use std::f64::consts::PI;
+
+use num_complex::Complex64;
+
+use crate::model::Component;
+
+/// The complex responses y_oe(f) of every output o to a unit-PSD profile of each excitation e
+/// (see [`InputGeometry::excitations`]), at a list of frequencies, so that
+/// S_o(f) = Σ_e S_c(e)(f)·|y_oe(f)|². The responses of decoupled subsystems add before the
+/// magnitude is taken, since the same profiles drive them all.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Responses {
+    frequencies: usize,
+    outputs: usize,
+    /// The component of each excitation.
+    components: Vec<Component>,
+    /// Re and Im of y, indexed [(e·outputs + o)·frequencies + i].
+    re: Vec<f64>,
+    im: Vec<f64>,
+}
+
+impl Responses {
+    pub(crate) fn zeros(
+        components: Vec<Component>,
+        frequencies: usize,
+        outputs: usize,
+    ) -> Responses {
+        let len = components.len() * outputs * frequencies;
+        Responses {
+            frequencies,
+            outputs,
+            components,
+            re: vec![0.0; len],
+            im: vec![0.0; len],
+        }
+    }
+
+    fn at(&self, excitation: usize, output: usize, frequency: usize) -> usize {
+        (excitation * self.outputs + output) * self.frequencies + frequency
+    }
+
+    /// Adds re + i·im to y_oe of excitation e and output o at frequency index i.
+    pub(crate) fn add_at(
+        &mut self,
+        excitation: usize,
+        output: usize,
+        frequency: usize,
+        re: f64,
+        im: f64,
+    ) {
+        let at = self.at(excitation, output, frequency);
+        self.re[at] += re;
+        self.im[at] += im;
+    }
+
+    pub(crate) fn add(&mut self, other: &Responses) {
+        for (a, b) in self.re.iter_mut().zip(&other.re) {
+            *a += b;
+        }
+        for (a, b) in self.im.iter_mut().zip(&other.im) {
+            *a += b;
+        }
+    }
+
+    /// The number of frequencies.
+    pub fn frequencies(&self) -> usize {
+        self.frequencies
+    }
+
+    /// The number of outputs.
+    pub fn outputs(&self) -> usize {
+        self.outputs
+    }
+
+    /// The component of each excitation, in excitation order.
+    pub fn components(&self) -> &[Component] {
+        &self.components
+    }
+
+    /// y_oe of excitation e and output o at frequency index i.
+    pub fn value(&self, excitation: usize, output: usize, frequency: usize) -> Complex64 {
+        let at = self.at(excitation, output, frequency);
+        Complex64::new(self.re[at], self.im[at])
+    }
+}
+
+/// One-sided PSDs of the outputs at a list of frequencies, output by output.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Spectra {
+    /// The frequencies, Hz.
+    pub frequencies: Vec<f64>,
+    outputs: usize,
+    /// values[o·frequencies + i]: output o at frequency i.
+    values: Vec<f64>,
+}
+
+impl Spectra {
+    /// The spectra with `values[o·frequencies + i]` of output o at frequency i.
+    pub(crate) fn new(frequencies: Vec<f64>, outputs: usize, values: Vec<f64>) -> Spectra {
+        debug_assert_eq!(values.len(), outputs * frequencies.len());
+        Spectra {
+            frequencies,
+            outputs,
+            values,
+        }
+    }
+
+    /// The PSD of output `o` at every frequency (m²/Hz for displacement, (m/s²)²/Hz for
+    /// acceleration).
+    pub fn output(&self, o: usize) -> &[f64] {
+        let nf = self.frequencies.len();
+        &self.values[o * nf..(o + 1) * nf]
+    }
+
+    /// The number of outputs.
+    pub fn outputs(&self) -> usize {
+        self.outputs
+    }
+
+    /// The acceleration PSD (2πf)⁴·S of a displacement PSD S.
+    pub fn acceleration(&self) -> Spectra {
+        let nf = self.frequencies.len();
+        let mut values = self.values.clone();
+        for chunk in values.chunks_mut(nf.max(1)) {
+            for (v, &f) in chunk.iter_mut().zip(&self.frequencies) {
+                *v *= acceleration_factor(f);
+            }
+        }
+        Spectra {
+            frequencies: self.frequencies.clone(),
+            outputs: self.outputs,
+            values,
+        }
+    }
+
+    /// The spectra at the frequencies of indices `range`.
+    pub fn select(&self, range: std::ops::Range<usize>) -> Spectra {
+        let nf = self.frequencies.len();
+        let values = (0..self.outputs)
+            .flat_map(|o| {
+                self.values[o * nf + range.start..o * nf + range.end]
+                    .iter()
+                    .copied()
+            })
+            .collect();
+        Spectra {
+            frequencies: self.frequencies[range].to_vec(),
+            outputs: self.outputs,
+            values,
+        }
+    }
+}
+
+/// (2πf)⁴, the factor from a displacement PSD to an acceleration PSD.
+pub fn acceleration_factor(frequency: f64) -> f64 {
+    (2.0 * PI * frequency).powi(4)
+}

@@ -1,0 +1,5 @@
+//! What the integration tests share: running the program as a user does, and trains assembled
+//! from one coach's matrices.
+
+pub mod cli;
+pub mod train;
