@@ -19,11 +19,13 @@
 //! one-sided PSDs in m²/Hz (acceleration PSD in (m/s²)²/Hz).
 
 pub(crate) mod direct;
+mod error;
 mod hessenberg;
 mod modal;
 mod values;
 
 pub(crate) use direct::DirectSolve;
+pub use error::ResponseError;
 pub use values::{Responses, Spectra, acceleration_factor};
 
 use crate::geometry::InputGeometry;
@@ -32,56 +34,11 @@ use crate::model::Component;
 use crate::modes::{self, Mode, ModeError, Stability};
 use crate::spectra::TemporalSpectrum;
 use crate::subsystem::Subsystem;
-use crate::system::{LinearSystem, SystemError};
+use crate::system::LinearSystem;
 
 use direct::direct_responses;
 use hessenberg::HessenbergSweep;
 use modal::ModalSweep;
-
-/// Why a response could not be computed.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[non_exhaustive]
-pub enum ResponseError {
-    /// The system could not be made (its matrices, mass matrix or input geometry).
-    #[error(transparent)]
-    System(#[from] SystemError),
-    /// A frequency is NaN or infinite.
-    #[error("frequency {frequency} Hz is not a finite number")]
-    BadFrequency { frequency: f64 },
-    /// The dynamic stiffness K − ω²M + iωC is singular: the frequency is an undamped resonance,
-    /// or ω = 0 with a rigid-body mode.
-    #[error(
-        "the system is singular at {frequency} Hz (an undamped resonance or a rigid-body mode)"
-    )]
-    Singular { frequency: f64 },
-    /// The first-order eigen-decomposition failed.
-    #[error("eigen-decomposition of the first-order system: {0}")]
-    Eigen(#[from] ModeError),
-    /// The model has an unstable or a marginal mode, so no steady-state response exists.
-    #[error("{}", modes::not_stable(*.speed, .mode, .name))]
-    NotStable {
-        /// m/s.
-        speed: f64,
-        /// The least-damped mode, in the model's coordinates.
-        mode: Box<Mode>,
-        /// Its name ("car body bounce").
-        name: String,
-    },
-    /// A track PSD value is negative or not finite.
-    #[error("the {component} track PSD at {frequency} Hz is {value}, not a non-negative number")]
-    BadPsd {
-        component: Component,
-        frequency: f64,
-        value: f64,
-    },
-}
-
-impl ResponseError {
-    /// Whether the model was refused for not being stable.
-    pub fn is_not_stable(&self) -> bool {
-        matches!(self, ResponseError::NotStable { .. })
-    }
-}
 
 /// What a sweep does with a model that is not stable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -479,6 +436,7 @@ mod tests {
     use crate::geometry::GeometryError;
     use crate::model::{Declarations, InputInfo, Matrices, MatrixError, ModelInfo, TrackInput};
     use crate::spectra::{AxleCoherence, Track, TrackSpectrum};
+    use crate::system::SystemError;
     use TrackInput::{Lateral, Vertical, VerticalLeft, VerticalRight};
 
     fn scalar(x: f64) -> DMatrix<f64> {

@@ -8,7 +8,8 @@ use std::f64::consts::PI;
 
 use num_complex::Complex64;
 
-use super::{ResponseError, Responses};
+use super::error::ResponseError;
+use super::values::Responses;
 use crate::geometry::InputGeometry;
 use crate::linalg::ComplexLu;
 use crate::model::Matrices;

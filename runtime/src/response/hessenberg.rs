@@ -7,7 +7,8 @@ use std::f64::consts::PI;
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
-use super::{ResponseError, Responses};
+use super::error::ResponseError;
+use super::values::Responses;
 use crate::first_order::{SingularMass, input_matrices, state_matrix};
 use crate::geometry::{InputGeometry, columns_by_delay};
 use crate::linalg::{Hessenberg, HessenbergLu};

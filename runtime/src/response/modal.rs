@@ -9,7 +9,7 @@ use std::f64::consts::PI;
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
-use super::Responses;
+use super::values::Responses;
 use crate::geometry::{InputGeometry, columns_by_delay};
 use crate::linalg::kernels::{self, Vectorised};
 use crate::modal_basis::ModalBasis;
