@@ -23,6 +23,7 @@
 //! increase, all are errors naming the file and line, unless [`ReadSettings::skip_bad`] asks to
 //! skip such rows, and then they are counted.
 
+use std::borrow::Cow;
 use std::f64::consts::PI;
 use std::fmt;
 use std::str::FromStr;
@@ -265,35 +266,103 @@ pub enum RecordError {
 /// The separator of a record's values.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Separator {
-    Byte(char),
+    Byte(u8),
     Whitespace,
 }
 
 impl Separator {
+    /// Tab if the line holds one, else semicolon, else comma, else runs of whitespace.
     fn of(line: &str) -> Separator {
-        ['\t', ';', ',']
+        [b'\t', b';', b',']
             .into_iter()
-            .find(|c| line.contains(*c))
+            .find(|&c| line.as_bytes().contains(&c))
             .map_or(Separator::Whitespace, Separator::Byte)
     }
 
-    /// The fields of `line`, trimmed; a trailing separator adds no field.
-    fn split<'a>(self, line: &'a str, fields: &mut Vec<&'a str>) {
-        fields.clear();
+    /// The text as the csv crate reads it, line for line so that its line numbers are the
+    /// file's: runs of whitespace become one tab, and where the separator is not a comma a
+    /// comma is a decimal comma, a point.
+    fn prepare(self, text: &str) -> Cow<'_, str> {
         match self {
-            Separator::Whitespace => fields.extend(line.split_whitespace()),
-            Separator::Byte(c) => {
-                fields.extend(line.split(c).map(str::trim));
-                if fields.len() > 1 && fields.last() == Some(&"") {
-                    fields.pop();
+            Separator::Byte(b',') => Cow::Borrowed(text),
+            Separator::Byte(_) if !text.contains(',') => Cow::Borrowed(text),
+            Separator::Byte(_) => Cow::Owned(text.replace(',', ".")),
+            Separator::Whitespace => {
+                let mut out = String::with_capacity(text.len());
+                for line in text.split('\n') {
+                    for (k, field) in line.split_whitespace().enumerate() {
+                        if k > 0 {
+                            out.push('\t');
+                        }
+                        out.extend(field.chars().map(|c| if c == ',' { '.' } else { c }));
+                    }
+                    out.push('\n');
                 }
+                Cow::Owned(out)
             }
         }
     }
 
-    /// Whether a comma in a value is a decimal comma.
-    fn decimal_comma(self) -> bool {
-        self != Separator::Byte(',')
+    /// The byte the csv crate splits at.
+    fn byte(self) -> u8 {
+        match self {
+            Separator::Byte(c) => c,
+            Separator::Whitespace => b'\t',
+        }
+    }
+}
+
+/// The data rows of a prepared text, by the csv crate: each row's line and its fields, trimmed,
+/// without blank lines, comments (`#` first), or the empty field of a trailing separator.
+struct Rows<'a> {
+    reader: csv::Reader<&'a [u8]>,
+    record: csv::StringRecord,
+}
+
+impl<'a> Rows<'a> {
+    fn new(text: &'a str, separator: Separator) -> Rows<'a> {
+        let reader = csv::ReaderBuilder::new()
+            .has_headers(false)
+            .flexible(true)
+            .delimiter(separator.byte())
+            .comment(Some(b'#'))
+            .from_reader(text.as_bytes());
+        Rows {
+            reader,
+            record: csv::StringRecord::new(),
+        }
+    }
+
+    /// The next row: its line and its field count; the fields are read with [`Rows::field`].
+    fn next(&mut self) -> Option<(usize, usize)> {
+        loop {
+            match self.reader.read_record(&mut self.record) {
+                Ok(false) => return None,
+                Ok(true) => {}
+                // A row the csv crate cannot read is a row without values at its line: an
+                // error there, or skipped with --skip-bad, never the silent end of the record.
+                Err(e) => {
+                    self.record.clear();
+                    return Some((e.position().map_or(0, |p| p.line() as usize), 0));
+                }
+            }
+            let line = self.record.position().map_or(0, |p| p.line() as usize);
+            let mut count = self.record.len();
+            // A trailing separator adds no field; a blank or commented line is no row.
+            if count > 1 && self.field(count - 1).is_empty() {
+                count -= 1;
+            }
+            let first = self.field(0);
+            if (count == 1 && first.is_empty()) || first.starts_with('#') {
+                continue;
+            }
+            return Some((line, count));
+        }
+    }
+
+    /// Field `j` of the current row, as text without the spaces around it.
+    fn field(&self, j: usize) -> &str {
+        self.record.get(j).map_or("", str::trim)
     }
 }
 
@@ -302,28 +371,28 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
     let file_name = || file.to_string();
     // A byte-order mark (spreadsheet and phone exports) is not part of the first name.
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut lines = text
+    let first = text
         .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
-        .peekable();
-    let &(first_line, first) = lines
-        .peek()
+        .map(str::trim)
+        .find(|l| !l.is_empty() && !l.starts_with('#'))
         .ok_or(RecordError::Empty { file: file_name() })?;
     let separator = Separator::of(first);
-    let mut fields = Vec::new();
-    separator.split(first, &mut fields);
+    let prepared = separator.prepare(text);
+    let mut rows = Rows::new(&prepared, separator);
+    let Some((first_line, count)) = rows.next() else {
+        return Err(RecordError::Empty { file: file_name() });
+    };
+    let first: Vec<String> = (0..count).map(|j| rows.field(j).to_string()).collect();
     // Without --columns a line with a name in it is the header; with them, only a line of
     // names, so that a malformed first data row is reported, not dropped.
     let is_header = if settings.columns.is_some() {
-        fields.iter().all(|f| parse(f, separator).is_err())
+        first.iter().all(|f| number(f).is_none())
     } else {
-        fields.iter().any(|f| parse(f, separator).is_err())
+        first.iter().any(|f| number(f).is_none())
     };
     let columns = match (&settings.columns, is_header) {
         (Some(columns), _) => columns.clone(),
-        (None, true) => fields
+        (None, true) => first
             .iter()
             .map(|name| {
                 Column::named(name, &settings.outputs).ok_or_else(|| RecordError::UnknownColumn {
@@ -340,9 +409,6 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
             });
         }
     };
-    if is_header {
-        lines.next();
-    }
     let (time, step, names) = check_columns(&columns).map_err(|what| RecordError::BadColumns {
         file: file_name(),
         what,
@@ -375,22 +441,24 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
     // The steps of dt_ms rows skipped since the last good row, s: their time still passed.
     let mut pending = 0.0;
     // `seen` counts the bad rows too: with a stated rate each row is one sample slot.
-    for (seen, (line, text)) in lines.enumerate() {
-        separator.split(text, &mut fields);
+    let mut seen = 0usize;
+    let mut current = (!is_header).then_some((first_line, count));
+    while let Some((line, count)) = current.take().or_else(|| rows.next()) {
         let parsed = (|| {
-            if fields.len() != columns.len() {
+            if count != columns.len() {
                 return Err(RecordError::MissingColumn {
                     file: file_name(),
                     line,
                     expected: columns.len(),
-                    found: fields.len(),
+                    found: count,
                 });
             }
-            for (j, (field, column)) in fields.iter().zip(&columns).enumerate() {
+            for (j, column) in columns.iter().enumerate() {
                 if *column == Column::Ignored {
                     continue;
                 }
-                let value = parse(field, separator).map_err(|_| RecordError::BadNumber {
+                let field = rows.field(j);
+                let value = number(field).ok_or_else(|| RecordError::BadNumber {
                     file: file_name(),
                     line,
                     column: label(j),
@@ -423,6 +491,7 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
             }
             Ok(t)
         })();
+        seen += 1;
         let t = match parsed {
             Ok(t) => t,
             Err(_) if settings.skip_bad => {
@@ -430,7 +499,8 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
                 // A bad row of a dt_ms record still took its step, where that can be read.
                 if let Some(j) = step
                     && accepted > 0
-                    && let Some(Ok(dt)) = fields.get(j).map(|f| parse(f, separator))
+                    && j < count
+                    && let Some(dt) = number(rows.field(j))
                     && dt.is_finite()
                     && dt > 0.0
                 {
@@ -501,13 +571,9 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
     })
 }
 
-/// A number, with a decimal comma where the separator allows one.
-fn parse(field: &str, separator: Separator) -> Result<f64, std::num::ParseFloatError> {
-    if separator.decimal_comma() && field.contains(',') {
-        field.replace(',', ".").parse()
-    } else {
-        field.parse()
-    }
+/// A number of a prepared text (its decimal commas already points); `None` for any other text.
+fn number(field: &str) -> Option<f64> {
+    field.parse().ok()
 }
 
 /// The indices of the time and step columns and of the channels; an error for a record with
@@ -560,8 +626,9 @@ fn uniform(
         .fold(0.0, f64::max);
     let mean_rate = 1.0 / mean_step;
     let mut steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    steps.sort_by(f64::total_cmp);
-    let median = steps[steps.len() / 2];
+    let longest_step = steps.iter().copied().fold(0.0, f64::max);
+    let middle = steps.len() / 2;
+    let median = *steps.select_nth_unstable_by(middle, f64::total_cmp).1;
     if asked.is_none() && median > 0.5 {
         return Err(RecordError::BadColumns {
             file: file.to_string(),
@@ -606,7 +673,7 @@ fn uniform(
         Some(Resampling {
             mean_rate,
             jitter,
-            longest_step: steps[steps.len() - 1],
+            longest_step,
             anti_aliased,
         }),
         resampled,
