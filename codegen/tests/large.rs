@@ -1,6 +1,7 @@
 //! A model of 10 000 coordinates goes through the whole generator: the checks after
 //! derivation work block by block of the mass matrix, not on a dense 10 000 × 10 000 matrix
-//! (which took more than two minutes).
+//! (which took more than two minutes); and the block-by-block check finds an indefinite block
+//! (in a chain of 100, the same code at a size that costs nothing).
 
 use model_dsl::MatrixKind;
 
@@ -38,7 +39,7 @@ output o vertical = z10000 \"last mass\"
     }
     // The mass check still finds a block that is not positive definite.
     // With M[z7][z7] = 2m, M[z8][z8] = m, M[z7][z8] = −2m the block of z7 and z8 is indefinite.
-    let broken = source.replace(
+    let broken = source.replace("10000", "100").replace(
         "kinetic sum",
         "kinetic 1/2*m*der(z7)^2 - 2*m*der(z7)*der(z8) + sum",
     );
