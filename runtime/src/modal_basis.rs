@@ -28,10 +28,10 @@ pub struct ModalBasis {
     /// Φ⁻¹·B₀ and Φ⁻¹·B₁, modes × inputs (all the model's inputs).
     pub b0: DMatrix<Complex64>,
     pub b1: DMatrix<Complex64>,
-    /// Co·Φ over the coordinate rows and over the velocity rows of Φ, outputs × modes (all the
-    /// model's outputs): a mode's displacement and velocity at each output.
+    /// Co·Φ over the coordinate rows of Φ, outputs × modes (all the model's outputs): a mode's
+    /// displacement at each output. Its velocity there is λ_j times it, since the velocity rows
+    /// of an eigenvector of the first-order system are λ_j times its coordinate rows.
     pub co_q: DMatrix<Complex64>,
-    pub co_v: DMatrix<Complex64>,
 }
 
 impl ModalBasis {
@@ -69,7 +69,6 @@ impl ModalBasis {
             b0: b.columns(0, r).into_owned(),
             b1: b.columns(r, r).into_owned(),
             co_q: &co * phi.rows(0, n),
-            co_v: &co * phi.rows(n, n),
         }))
     }
 

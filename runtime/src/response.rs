@@ -398,25 +398,35 @@ impl Sweep {
 
     /// The output displacement PSDs for the temporal track spectrum `track`.
     pub fn displacement_psd(&self, track: &TemporalSpectrum) -> Result<Spectra, ResponseError> {
-        let y = self.responses();
+        let levels = self
+            .components
+            .iter()
+            .map(|&component| {
+                let levels = self.frequencies.iter().map(|&f| track.psd(component, f));
+                levels
+                    .zip(&self.frequencies)
+                    .map(|(level, &frequency)| {
+                        if level >= 0.0 && level.is_finite() {
+                            Ok(level)
+                        } else {
+                            Err(ResponseError::BadPsd {
+                                component,
+                                frequency,
+                                value: level,
+                            })
+                        }
+                    })
+                    .collect()
+            })
+            .collect::<Result<Vec<Vec<f64>>, _>>()?;
+        let parts: Vec<&Responses> = self
+            .parts
+            .iter()
+            .filter_map(|p| p.responses.as_ref())
+            .collect();
         let nf = self.frequencies.len();
-        let mut values = vec![0.0; self.outputs * nf];
-        for (e, &component) in self.components.iter().enumerate() {
-            for (i, &f) in self.frequencies.iter().enumerate() {
-                let level = track.psd(component, f);
-                if !(level >= 0.0 && level.is_finite()) {
-                    return Err(ResponseError::BadPsd {
-                        component,
-                        frequency: f,
-                        value: level,
-                    });
-                }
-                for o in 0..self.outputs {
-                    values[o * nf + i] += level * y.value(e, o, i).norm_sqr();
-                }
-            }
-        }
-        Ok(Spectra::new(self.frequencies.clone(), self.outputs, values))
+        let power = values::output_power(&parts, &levels, self.outputs, nf);
+        Ok(Spectra::new(self.frequencies.clone(), self.outputs, power))
     }
 
     /// The output acceleration PSDs (2πf)⁴·S_o for the temporal track spectrum `track`.

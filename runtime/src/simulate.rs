@@ -273,7 +273,8 @@ fn add_start_from_rest(
             recorded
         };
         for &o in outputs {
-            let (cq, cv) = (basis.co_q[(o, mode)], basis.co_v[(o, mode)]);
+            let cq = basis.co_q[(o, mode)];
+            let cv = cq * lambda;
             for (series, c) in [
                 (&mut out.displacement[o], cq),
                 (&mut out.velocity[o], cv),

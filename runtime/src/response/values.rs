@@ -38,11 +38,13 @@ impl Responses {
         }
     }
 
+    #[inline]
     fn at(&self, excitation: usize, output: usize, frequency: usize) -> usize {
         (excitation * self.outputs + output) * self.frequencies + frequency
     }
 
     /// Adds re + i·im to y_oe of excitation e and output o at frequency index i.
+    #[inline]
     pub(crate) fn add_at(
         &mut self,
         excitation: usize,
@@ -81,10 +83,46 @@ impl Responses {
     }
 
     /// y_oe of excitation e and output o at frequency index i.
+    #[inline]
     pub fn value(&self, excitation: usize, output: usize, frequency: usize) -> Complex64 {
         let at = self.at(excitation, output, frequency);
         Complex64::new(self.re[at], self.im[at])
     }
+}
+
+/// Σ_e S_e(f_i)·|Σ_p y_oe,p(f_i)|² of every output, indexed [o·frequencies + i]: the PSDs of
+/// the outputs from the responses `parts` of decoupled subsystems (added before the magnitude
+/// is taken) and the PSD levels S_e of each excitation at the frequencies (`levels[e][i]`).
+/// Row by row through one scratch row, since the responses of one excitation and output are
+/// contiguous: no total of the parts is stored.
+pub(crate) fn output_power(
+    parts: &[&Responses],
+    levels: &[Vec<f64>],
+    outputs: usize,
+    frequencies: usize,
+) -> Vec<f64> {
+    let mut power = vec![0.0; outputs * frequencies];
+    let (mut re, mut im) = (vec![0.0; frequencies], vec![0.0; frequencies]);
+    for (e, level) in levels.iter().enumerate() {
+        for (o, total) in power.chunks_exact_mut(frequencies).enumerate() {
+            re.fill(0.0);
+            im.fill(0.0);
+            for part in parts {
+                let row = part.at(e, o, 0)..part.at(e, o, 0) + frequencies;
+                for (sum, y) in re.iter_mut().zip(&part.re[row.clone()]) {
+                    *sum += y;
+                }
+                for (sum, y) in im.iter_mut().zip(&part.im[row]) {
+                    *sum += y;
+                }
+            }
+            let y = re.iter().zip(&im);
+            for ((total, &s), (re, im)) in total.iter_mut().zip(level).zip(y) {
+                *total += s * (re * re + im * im);
+            }
+        }
+    }
+    power
 }
 
 /// One-sided PSDs of the outputs at a list of frequencies, output by output.
