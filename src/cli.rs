@@ -52,29 +52,50 @@ impl From<anyhow::Error> for Failure {
 pub trait Command {
     type Report: Report;
 
-    /// Where the report goes.
-    fn output(&self) -> &OutputArgs;
+    /// Where the report goes and, for a command that reads a model, the model.
+    fn options(&self) -> Options<'_>;
 
     /// Whether the report goes out as JSON.
     fn json(&self) -> bool {
-        self.output().json
-    }
-
-    /// The model and its `--set` changes, whose reading the text report notes.
-    fn model(&self) -> Option<&ModelArgs> {
-        None
+        self.options().output.json
     }
 
     /// The analysis, from the options to the report.
     fn run(&self) -> Result<Self::Report, Failure>;
 }
 
+/// The options that [`execute`] reads from every command.
+pub struct Options<'a> {
+    /// Where the report goes.
+    pub output: &'a OutputArgs,
+    /// The model and its `--set` changes, whose reading the text report notes.
+    pub model: Option<&'a ModelArgs>,
+}
+
+impl<'a> Options<'a> {
+    /// The options of a command that reads no model.
+    pub fn output(output: &'a OutputArgs) -> Options<'a> {
+        Options {
+            output,
+            model: None,
+        }
+    }
+
+    /// The options of a command that analyses `model`.
+    pub fn model(output: &'a OutputArgs, model: &'a ModelArgs) -> Options<'a> {
+        Options {
+            output,
+            model: Some(model),
+        }
+    }
+}
+
 /// Runs `command`: checks that the output folder can be written before any work, runs it, and
 /// delivers its report as JSON (`--json`) or text, and its files into the folder (`--out`).
 pub fn execute(command: &impl Command) -> Result<(), Failure> {
-    let output = command.output();
-    let folder = output.folder()?;
-    let notes = match command.model() {
+    let options = command.options();
+    let folder = options.output.folder()?;
+    let notes = match options.model {
         Some(model) => model.notes()?,
         None => Vec::new(),
     };
@@ -91,7 +112,7 @@ pub fn execute(command: &impl Command) -> Result<(), Failure> {
     for note in notes {
         emit(format!("note: {note}\n"))?;
     }
-    match &output.out {
+    match &options.output.out {
         Some(dir) => emit(format!("\nwrote {}\n", dir.display())),
         None => Ok(()),
     }

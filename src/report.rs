@@ -392,6 +392,16 @@ impl FiguresJson {
         }
     }
 
+    /// The channel's PSD and bands as a [`Spectrum`] named `name`.
+    pub fn spectrum<'a>(&'a self, name: &'a str, direction: Direction) -> Spectrum<'a> {
+        Spectrum {
+            name,
+            direction,
+            psd: &self.psd.psd,
+            bands: &self.bands,
+        }
+    }
+
     /// The table row of the channel's figures after its `name` (and what precedes the figures).
     pub fn write_row(&self, f: &mut fmt::Formatter<'_>, lead: &str) -> fmt::Result {
         writeln!(

@@ -15,7 +15,7 @@ use railride::runtime::comfort::{BandValue, band_values};
 use serde::Serialize;
 
 use super::{
-    Command, Failure, KMH, MeasuredArgs, MeasuredSpectra, ModelArgs, OutputArgs, RunArgs,
+    Command, Failure, KMH, MeasuredArgs, MeasuredSpectra, ModelArgs, Options, OutputArgs, RunArgs,
     analysis_failure, no_response,
 };
 use crate::charts::{self, Series, Style};
@@ -36,12 +36,8 @@ pub struct Args {
 impl Command for Args {
     type Report = CompareReport;
 
-    fn output(&self) -> &OutputArgs {
-        &self.output
-    }
-
-    fn model(&self) -> Option<&ModelArgs> {
-        Some(&self.model)
+    fn options(&self) -> Options<'_> {
+        Options::model(&self.output, &self.model)
     }
 
     fn run(&self) -> Result<CompareReport, Failure> {

@@ -13,7 +13,7 @@ use railride::runtime::{Model, ModelInfo, OperatingPoint};
 use serde::Serialize;
 
 use super::{
-    Command, Failure, KMH, MeasuredArgs, MeasuredSpectra, ModelArgs, OutputArgs, RunArgs,
+    Command, Failure, KMH, MeasuredArgs, MeasuredSpectra, ModelArgs, Options, OutputArgs, RunArgs,
     analysis_failure, no_response,
 };
 use crate::report::{File, Report, TrackJson, csv_file, csv_writer};
@@ -74,12 +74,8 @@ pub struct Args {
 impl Command for Args {
     type Report = FitReport;
 
-    fn output(&self) -> &OutputArgs {
-        &self.output
-    }
-
-    fn model(&self) -> Option<&ModelArgs> {
-        Some(&self.model)
+    fn options(&self) -> Options<'_> {
+        Options::model(&self.output, &self.model)
     }
 
     fn run(&self) -> Result<FitReport, Failure> {

@@ -10,7 +10,7 @@ use clap::ValueEnum;
 use railride::runtime::{Axis, MatrixKind, Model, Target};
 use serde::Serialize;
 
-use super::{Command, Failure, ModelArgs, OutputArgs};
+use super::{Command, Failure, ModelArgs, Options, OutputArgs};
 use crate::report::{File, Report};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -74,16 +74,12 @@ struct Table {
 impl Command for Args {
     type Report = MatricesReport;
 
-    fn output(&self) -> &OutputArgs {
-        &self.output
+    fn options(&self) -> Options<'_> {
+        Options::model(&self.output, &self.model)
     }
 
     fn json(&self) -> bool {
         self.output.json || self.format == Format::Json
-    }
-
-    fn model(&self) -> Option<&ModelArgs> {
-        Some(&self.model)
     }
 
     fn run(&self) -> Result<MatricesReport, Failure> {

@@ -14,7 +14,7 @@ use railride::runtime::comfort::Weighting;
 use railride::runtime::signal::{self, WELCH_SEGMENT};
 use serde::Serialize;
 
-use super::{Command, Failure, OutputArgs, ReadArgs, definition, positive};
+use super::{Command, Failure, Options, OutputArgs, ReadArgs, definition, positive};
 use crate::report::{
     ComfortJson, FiguresJson, File, Keyed, Report, Spectrum, cc_chart, direction_word,
     spectrum_files, write_bands, write_figures_heading,
@@ -41,8 +41,8 @@ pub struct Args {
 impl Command for Args {
     type Report = MeasuredReport;
 
-    fn output(&self) -> &OutputArgs {
-        &self.output
+    fn options(&self) -> Options<'_> {
+        Options::output(&self.output)
     }
 
     fn run(&self) -> Result<MeasuredReport, Failure> {
@@ -167,12 +167,7 @@ impl MeasuredReport {
     fn spectra(&self) -> Vec<Spectrum<'_>> {
         self.channels
             .iter()
-            .map(|(name, c)| Spectrum {
-                name,
-                direction: c.direction,
-                psd: &c.figures.psd.psd,
-                bands: &c.figures.bands,
-            })
+            .map(|(name, c)| c.figures.spectrum(name, c.direction))
             .collect()
     }
 }

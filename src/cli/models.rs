@@ -9,7 +9,7 @@ use railride::models;
 use railride::runtime::ModelInfo;
 use serde::Serialize;
 
-use super::{Command, Failure, OutputArgs, definition};
+use super::{Command, Failure, Options, OutputArgs, definition};
 use crate::report::{File, csv_file, csv_writer};
 
 #[derive(clap::Args)]
@@ -24,8 +24,8 @@ pub struct Args {
 impl Command for Args {
     type Report = ModelsReport;
 
-    fn output(&self) -> &OutputArgs {
-        &self.output
+    fn options(&self) -> Options<'_> {
+        Options::output(&self.output)
     }
 
     fn run(&self) -> Result<ModelsReport, Failure> {

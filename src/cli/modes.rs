@@ -12,7 +12,7 @@ use railride::runtime::modes::{
 };
 use serde::Serialize;
 
-use super::{Command, Failure, KMH, ModelArgs, OutputArgs, SpeedArgs};
+use super::{Command, Failure, KMH, ModelArgs, Options, OutputArgs, SpeedArgs};
 use crate::report::{File, ModeJson, Report, csv_file, csv_writer};
 
 #[derive(clap::Args)]
@@ -31,12 +31,8 @@ pub struct Args {
 impl Command for Args {
     type Report = ModesReport;
 
-    fn output(&self) -> &OutputArgs {
-        &self.output
-    }
-
-    fn model(&self) -> Option<&ModelArgs> {
-        Some(&self.model)
+    fn options(&self) -> Options<'_> {
+        Options::model(&self.output, &self.model)
     }
 
     fn run(&self) -> Result<ModesReport, Failure> {

@@ -13,9 +13,7 @@ use railride::runtime::ride::{self, RideAnalysis};
 use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
-use super::{
-    AnalysisArgs, Command, Failure, KMH, ModelArgs, OutputArgs, analysis_failure, coarse_grid,
-};
+use super::{AnalysisArgs, Command, Failure, KMH, Options, analysis_failure, coarse_grid};
 use crate::report::{
     BandJson, File, Keyed, ModeJson, Report, Spectrum, TrackJson, direction_word, spectrum_files,
     write_bands,
@@ -29,12 +27,8 @@ pub use super::AnalysisArgs as Args;
 impl Command for AnalysisArgs {
     type Report = RideReport;
 
-    fn output(&self) -> &OutputArgs {
-        &self.output
-    }
-
-    fn model(&self) -> Option<&ModelArgs> {
-        Some(&self.model)
+    fn options(&self) -> Options<'_> {
+        Options::model(&self.output, &self.model)
     }
 
     fn run(&self) -> Result<RideReport, Failure> {

@@ -14,9 +14,7 @@ use railride::runtime::sensitivity::{Figures, Study, StudyError, StudySpec, one_
 use railride::runtime::{Direction, ModelInfo, OperatingPoint};
 use serde::Serialize;
 
-use super::{
-    AnalysisArgs, Command, Failure, KMH, ModelArgs, OutputArgs, analysis_failure, coarse_grid,
-};
+use super::{AnalysisArgs, Command, Failure, KMH, Options, analysis_failure, coarse_grid};
 use crate::charts::{self, Bar, Series, Style};
 use crate::report::{File, ModeJson, Report, TrackJson, csv_file, csv_writer};
 
@@ -115,12 +113,8 @@ fn chosen_parameters(info: &ModelInfo, args: &Args) -> Result<Vec<usize>, Failur
 impl Command for Args {
     type Report = SensitivityReport;
 
-    fn output(&self) -> &OutputArgs {
-        &self.analysis.output
-    }
-
-    fn model(&self) -> Option<&ModelArgs> {
-        Some(&self.analysis.model)
+    fn options(&self) -> Options<'_> {
+        Options::model(&self.analysis.output, &self.analysis.model)
     }
 
     fn run(&self) -> Result<SensitivityReport, Failure> {

@@ -14,7 +14,8 @@ use railride::runtime::{Direction, ModelInfo, OperatingPoint};
 use serde::Serialize;
 
 use super::{
-    Command, Failure, KMH, ModelArgs, OutputArgs, RunArgs, analysis_failure, no_response, positive,
+    Command, Failure, KMH, ModelArgs, Options, OutputArgs, RunArgs, analysis_failure, no_response,
+    positive,
 };
 use crate::charts::{self, Series, Style};
 use crate::progress::Progress;
@@ -54,12 +55,8 @@ pub struct Args {
 impl Command for Args {
     type Report = SimulateReport;
 
-    fn output(&self) -> &OutputArgs {
-        &self.output
-    }
-
-    fn model(&self) -> Option<&ModelArgs> {
-        Some(&self.model)
+    fn options(&self) -> Options<'_> {
+        Options::model(&self.output, &self.model)
     }
 
     fn run(&self) -> Result<SimulateReport, Failure> {
@@ -172,12 +169,7 @@ impl SimulateReport {
     fn spectra(&self) -> Vec<Spectrum<'_>> {
         self.outputs
             .iter()
-            .map(|(name, o)| Spectrum {
-                name,
-                direction: o.direction,
-                psd: &o.figures.psd.psd,
-                bands: &o.figures.bands,
-            })
+            .map(|(name, o)| o.figures.spectrum(name, o.direction))
             .collect()
     }
 }
