@@ -46,35 +46,19 @@ pub static DEFINITION: Definition = Definition {
         ],
         parameters: &PARAMETERS,
     },
-    entries: &[
-        Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m"),
-        Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "c"),
-        Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "k"),
-        Entry::new(Target::Matrix(MatrixKind::Ku, 0, 0), "k"),
-        Entry::new(Target::Matrix(MatrixKind::Cu, 0, 0), "c"),
-        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 0, 0), "m*g"),
-        Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
-    ],
+    entries: &ENTRIES,
     assemble,
     derivatives: &[
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
-            ],
+            entries: &DERIVATIVES_0,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 0, 0), 1.0),
-            ],
+            entries: &DERIVATIVES_1,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 0, 0), 1.0),
-            ],
+            entries: &DERIVATIVES_2,
             compute: None,
         },
         ParameterDerivatives::NONE,
@@ -156,6 +140,7 @@ impl Params {
 mod part_assemble {
     /// Sets the values of the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 1), the static load, Co (1 × 1) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..7];
         values[0] = p[0];
         values[1] = p[2];
         values[2] = p[1];
@@ -166,3 +151,27 @@ mod part_assemble {
     }
 }
 pub use part_assemble::assemble;
+/// Every non-zero entry of the matrices and the input positions, with its expression.
+static ENTRIES: [Entry; 7] = [
+    Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m"),
+    Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "c"),
+    Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "k"),
+    Entry::new(Target::Matrix(MatrixKind::Ku, 0, 0), "k"),
+    Entry::new(Target::Matrix(MatrixKind::Cu, 0, 0), "c"),
+    Entry::new(Target::Matrix(MatrixKind::StaticLoad, 0, 0), "m*g"),
+    Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
+];
+/// The non-zero entries of ∂/∂m, `DEFINITION.derivatives[0]`.
+static DERIVATIVES_0: [DerivativeEntry; 1] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
+];
+/// The non-zero entries of ∂/∂k, `DEFINITION.derivatives[1]`.
+static DERIVATIVES_1: [DerivativeEntry; 2] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 0, 0), 1.0),
+];
+/// The non-zero entries of ∂/∂c, `DEFINITION.derivatives[2]`.
+static DERIVATIVES_2: [DerivativeEntry; 2] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 0, 0), 1.0),
+];

@@ -38,39 +38,23 @@ pub static DEFINITION: Definition = Definition {
         ],
         parameters: &PARAMETERS,
     },
-    entries: &[
-        Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m*l^2"),
-        Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "c"),
-        Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "m*l*g"),
-        Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "l"),
-    ],
+    entries: &ENTRIES,
     assemble,
     derivatives: &[
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::M, 0, 0), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 1),
-            ],
+            entries: &DERIVATIVES_0,
             compute: Some(d_m),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::M, 0, 0), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 1),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::Co, 0, 0), 1.0),
-            ],
+            entries: &DERIVATIVES_1,
             compute: Some(d_l),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 1.0),
-            ],
+            entries: &DERIVATIVES_2,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 0),
-            ],
+            entries: &DERIVATIVES_3,
             compute: Some(d_g),
         },
     ],
@@ -152,6 +136,7 @@ impl Params {
 mod part_d_m {
     /// The entries of ∂/∂m that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_m(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..2];
         values[0] = f64::powi(p[1], 2);
         values[1] = p[1] * p[3];
     }
@@ -161,6 +146,7 @@ pub use part_d_m::d_m;
 mod part_d_l {
     /// The entries of ∂/∂l that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_l(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..2];
         values[0] = 2.0 * p[0] * p[1];
         values[1] = p[0] * p[3];
     }
@@ -170,6 +156,7 @@ pub use part_d_l::d_l;
 mod part_d_g {
     /// The entries of ∂/∂g that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_g(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..1];
         values[0] = p[0] * p[1];
     }
 }
@@ -177,6 +164,7 @@ pub use part_d_g::d_g;
 mod part_assemble {
     /// Sets the values of the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 0), the static load, Co (1 × 1) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..4];
         values[0] = p[0] * f64::powi(p[1], 2);
         values[1] = p[2];
         values[2] = p[0] * p[1] * p[3];
@@ -184,3 +172,29 @@ mod part_assemble {
     }
 }
 pub use part_assemble::assemble;
+/// Every non-zero entry of the matrices and the input positions, with its expression.
+static ENTRIES: [Entry; 4] = [
+    Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m*l^2"),
+    Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "c"),
+    Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "m*l*g"),
+    Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "l"),
+];
+/// The non-zero entries of ∂/∂m, `DEFINITION.derivatives[0]`.
+static DERIVATIVES_0: [DerivativeEntry; 2] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::M, 0, 0), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 1),
+];
+/// The non-zero entries of ∂/∂l, `DEFINITION.derivatives[1]`.
+static DERIVATIVES_1: [DerivativeEntry; 3] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::M, 0, 0), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 1),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::Co, 0, 0), 1.0),
+];
+/// The non-zero entries of ∂/∂c, `DEFINITION.derivatives[2]`.
+static DERIVATIVES_2: [DerivativeEntry; 1] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 1.0),
+];
+/// The non-zero entries of ∂/∂g, `DEFINITION.derivatives[3]`.
+static DERIVATIVES_3: [DerivativeEntry; 1] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 0),
+];

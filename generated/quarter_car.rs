@@ -52,67 +52,31 @@ pub static DEFINITION: Definition = Definition {
         ],
         parameters: &PARAMETERS,
     },
-    entries: &[
-        Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m_s"),
-        Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "m_u"),
-        Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "c_s"),
-        Entry::new(Target::Matrix(MatrixKind::C, 0, 1), "-c_s"),
-        Entry::new(Target::Matrix(MatrixKind::C, 1, 0), "-c_s"),
-        Entry::new(Target::Matrix(MatrixKind::C, 1, 1), "c_s + c_t"),
-        Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "k_s"),
-        Entry::new(Target::Matrix(MatrixKind::K, 0, 1), "-k_s"),
-        Entry::new(Target::Matrix(MatrixKind::K, 1, 0), "-k_s"),
-        Entry::new(Target::Matrix(MatrixKind::K, 1, 1), "k_s + k_t"),
-        Entry::new(Target::Matrix(MatrixKind::Ku, 1, 0), "k_t"),
-        Entry::new(Target::Matrix(MatrixKind::Cu, 1, 0), "c_t"),
-        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 0, 0), "m_s*g"),
-        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 1, 0), "m_u*g"),
-        Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
-    ],
+    entries: &ENTRIES,
     assemble,
     derivatives: &[
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
-            ],
+            entries: &DERIVATIVES_0,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 1, 1), 1.0),
-            ],
+            entries: &DERIVATIVES_1,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 1), -1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 0), -1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 1.0),
-            ],
+            entries: &DERIVATIVES_2,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 1), -1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 0), -1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 1.0),
-            ],
+            entries: &DERIVATIVES_3,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 1, 0), 1.0),
-            ],
+            entries: &DERIVATIVES_4,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 1, 0), 1.0),
-            ],
+            entries: &DERIVATIVES_5,
             compute: None,
         },
         ParameterDerivatives::NONE,
@@ -236,6 +200,7 @@ impl Params {
 mod part_assemble {
     /// Sets the values of the non-zero entries of M, C, K (2 × 2), Ku, Cu (2 × 1), the static load, Co (1 × 2) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..15];
         let t0 = -p[3];
         let t1 = -p[2];
         values[0] = p[0];
@@ -256,3 +221,53 @@ mod part_assemble {
     }
 }
 pub use part_assemble::assemble;
+/// Every non-zero entry of the matrices and the input positions, with its expression.
+static ENTRIES: [Entry; 15] = [
+    Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m_s"),
+    Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "m_u"),
+    Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "c_s"),
+    Entry::new(Target::Matrix(MatrixKind::C, 0, 1), "-c_s"),
+    Entry::new(Target::Matrix(MatrixKind::C, 1, 0), "-c_s"),
+    Entry::new(Target::Matrix(MatrixKind::C, 1, 1), "c_s + c_t"),
+    Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "k_s"),
+    Entry::new(Target::Matrix(MatrixKind::K, 0, 1), "-k_s"),
+    Entry::new(Target::Matrix(MatrixKind::K, 1, 0), "-k_s"),
+    Entry::new(Target::Matrix(MatrixKind::K, 1, 1), "k_s + k_t"),
+    Entry::new(Target::Matrix(MatrixKind::Ku, 1, 0), "k_t"),
+    Entry::new(Target::Matrix(MatrixKind::Cu, 1, 0), "c_t"),
+    Entry::new(Target::Matrix(MatrixKind::StaticLoad, 0, 0), "m_s*g"),
+    Entry::new(Target::Matrix(MatrixKind::StaticLoad, 1, 0), "m_u*g"),
+    Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
+];
+/// The non-zero entries of ∂/∂m_s, `DEFINITION.derivatives[0]`.
+static DERIVATIVES_0: [DerivativeEntry; 1] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
+];
+/// The non-zero entries of ∂/∂m_u, `DEFINITION.derivatives[1]`.
+static DERIVATIVES_1: [DerivativeEntry; 1] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 1, 1), 1.0),
+];
+/// The non-zero entries of ∂/∂k_s, `DEFINITION.derivatives[2]`.
+static DERIVATIVES_2: [DerivativeEntry; 4] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 1), -1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 0), -1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 1.0),
+];
+/// The non-zero entries of ∂/∂c_s, `DEFINITION.derivatives[3]`.
+static DERIVATIVES_3: [DerivativeEntry; 4] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 1), -1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 0), -1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 1.0),
+];
+/// The non-zero entries of ∂/∂k_t, `DEFINITION.derivatives[4]`.
+static DERIVATIVES_4: [DerivativeEntry; 2] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 1, 0), 1.0),
+];
+/// The non-zero entries of ∂/∂c_t, `DEFINITION.derivatives[5]`.
+static DERIVATIVES_5: [DerivativeEntry; 2] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 1, 0), 1.0),
+];

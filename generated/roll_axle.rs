@@ -62,71 +62,27 @@ pub static DEFINITION: Definition = Definition {
         ],
         parameters: &PARAMETERS,
     },
-    entries: &[
-        Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m"),
-        Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "i_x"),
-        Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "2*c"),
-        Entry::new(Target::Matrix(MatrixKind::C, 1, 1), "2*c*a^2"),
-        Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "2*k"),
-        Entry::new(Target::Matrix(MatrixKind::K, 1, 1), "2*k*a^2"),
-        Entry::new(Target::Matrix(MatrixKind::Ku, 0, 0), "k"),
-        Entry::new(Target::Matrix(MatrixKind::Ku, 0, 1), "k"),
-        Entry::new(Target::Matrix(MatrixKind::Ku, 1, 0), "a*k"),
-        Entry::new(Target::Matrix(MatrixKind::Ku, 1, 1), "-a*k"),
-        Entry::new(Target::Matrix(MatrixKind::Cu, 0, 0), "c"),
-        Entry::new(Target::Matrix(MatrixKind::Cu, 0, 1), "c"),
-        Entry::new(Target::Matrix(MatrixKind::Cu, 1, 0), "a*c"),
-        Entry::new(Target::Matrix(MatrixKind::Cu, 1, 1), "-a*c"),
-        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 0, 0), "m*g"),
-        Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
-        Entry::new(Target::Matrix(MatrixKind::Co, 1, 1), "a"),
-    ],
+    entries: &ENTRIES,
     assemble,
     derivatives: &[
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
-            ],
+            entries: &DERIVATIVES_0,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 1, 1), 1.0),
-            ],
+            entries: &DERIVATIVES_1,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 1, 1), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 1, 1), 1),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 1, 0), 2),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 1, 1), 3),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 1, 0), 4),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 1, 1), 5),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::Co, 1, 1), 1.0),
-            ],
+            entries: &DERIVATIVES_2,
             compute: Some(d_a),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 2.0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 1, 1), 0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 0, 0), 1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 0, 1), 1.0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 1, 0), 1),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 1, 1), 2),
-            ],
+            entries: &DERIVATIVES_3,
             compute: Some(d_k),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 2.0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 1, 1), 0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 0, 0), 1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 0, 1), 1.0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 1, 0), 1),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 1, 1), 2),
-            ],
+            entries: &DERIVATIVES_4,
             compute: Some(d_c),
         },
         ParameterDerivatives::NONE,
@@ -237,6 +193,7 @@ impl Params {
 mod part_d_a {
     /// The entries of ∂/∂a that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_a(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..6];
         values[0] = 4.0 * p[2] * p[4];
         values[1] = 4.0 * p[2] * p[3];
         values[2] = p[3];
@@ -250,6 +207,7 @@ pub use part_d_a::d_a;
 mod part_d_k {
     /// The entries of ∂/∂k that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_k(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..3];
         values[0] = 2.0 * f64::powi(p[2], 2);
         values[1] = p[2];
         values[2] = -p[2];
@@ -260,6 +218,7 @@ pub use part_d_k::d_k;
 mod part_d_c {
     /// The entries of ∂/∂c that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_c(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..3];
         values[0] = 2.0 * f64::powi(p[2], 2);
         values[1] = p[2];
         values[2] = -p[2];
@@ -269,6 +228,7 @@ pub use part_d_c::d_c;
 mod part_assemble {
     /// Sets the values of the non-zero entries of M, C, K (2 × 2), Ku, Cu (2 × 2), the static load, Co (2 × 2) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..17];
         let t0 = f64::powi(p[2], 2);
         values[0] = p[0];
         values[1] = p[1];
@@ -290,3 +250,59 @@ mod part_assemble {
     }
 }
 pub use part_assemble::assemble;
+/// Every non-zero entry of the matrices and the input positions, with its expression.
+static ENTRIES: [Entry; 17] = [
+    Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m"),
+    Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "i_x"),
+    Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "2*c"),
+    Entry::new(Target::Matrix(MatrixKind::C, 1, 1), "2*c*a^2"),
+    Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "2*k"),
+    Entry::new(Target::Matrix(MatrixKind::K, 1, 1), "2*k*a^2"),
+    Entry::new(Target::Matrix(MatrixKind::Ku, 0, 0), "k"),
+    Entry::new(Target::Matrix(MatrixKind::Ku, 0, 1), "k"),
+    Entry::new(Target::Matrix(MatrixKind::Ku, 1, 0), "a*k"),
+    Entry::new(Target::Matrix(MatrixKind::Ku, 1, 1), "-a*k"),
+    Entry::new(Target::Matrix(MatrixKind::Cu, 0, 0), "c"),
+    Entry::new(Target::Matrix(MatrixKind::Cu, 0, 1), "c"),
+    Entry::new(Target::Matrix(MatrixKind::Cu, 1, 0), "a*c"),
+    Entry::new(Target::Matrix(MatrixKind::Cu, 1, 1), "-a*c"),
+    Entry::new(Target::Matrix(MatrixKind::StaticLoad, 0, 0), "m*g"),
+    Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
+    Entry::new(Target::Matrix(MatrixKind::Co, 1, 1), "a"),
+];
+/// The non-zero entries of ∂/∂m, `DEFINITION.derivatives[0]`.
+static DERIVATIVES_0: [DerivativeEntry; 1] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
+];
+/// The non-zero entries of ∂/∂i_x, `DEFINITION.derivatives[1]`.
+static DERIVATIVES_1: [DerivativeEntry; 1] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 1, 1), 1.0),
+];
+/// The non-zero entries of ∂/∂a, `DEFINITION.derivatives[2]`.
+static DERIVATIVES_2: [DerivativeEntry; 7] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 1, 1), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 1, 1), 1),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 1, 0), 2),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 1, 1), 3),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 1, 0), 4),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 1, 1), 5),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::Co, 1, 1), 1.0),
+];
+/// The non-zero entries of ∂/∂k, `DEFINITION.derivatives[3]`.
+static DERIVATIVES_3: [DerivativeEntry; 6] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 2.0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 1, 1), 0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 0, 0), 1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 0, 1), 1.0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 1, 0), 1),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 1, 1), 2),
+];
+/// The non-zero entries of ∂/∂c, `DEFINITION.derivatives[4]`.
+static DERIVATIVES_4: [DerivativeEntry; 6] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 2.0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 1, 1), 0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 0, 0), 1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 0, 1), 1.0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 1, 0), 1),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 1, 1), 2),
+];

@@ -77,204 +77,91 @@ pub static DEFINITION: Definition = Definition {
         ],
         parameters: &PARAMETERS,
     },
-    entries: &[
-        Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m_w"),
-        Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "m_w"),
-        Entry::new(Target::Matrix(MatrixKind::M, 2, 2), "i_wx"),
-        Entry::new(Target::Matrix(MatrixKind::M, 3, 3), "i_wz"),
-        Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "2*c_y + 2*f11/speed"),
-        Entry::new(Target::Matrix(MatrixKind::C, 0, 3), "2*f12/speed"),
-        Entry::new(Target::Matrix(MatrixKind::C, 1, 1), "2*c_t + 4*c_z"),
-        Entry::new(Target::Matrix(MatrixKind::C, 2, 2), "2*c_t*a^2 + 4*c_z*t_w^2"),
-        Entry::new(Target::Matrix(MatrixKind::C, 2, 3), "-i_wy*speed/r0"),
-        Entry::new(Target::Matrix(MatrixKind::C, 3, 0), "-2*f12/speed"),
-        Entry::new(Target::Matrix(MatrixKind::C, 3, 2), "i_wy*speed/r0"),
-        Entry::new(Target::Matrix(MatrixKind::C, 3, 3), "2*f22/speed + 2*f33*a^2/speed"),
-        Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "2*k_y + conicity*axle_load/a"),
-        Entry::new(Target::Matrix(MatrixKind::K, 0, 3), "-2*f11"),
-        Entry::new(Target::Matrix(MatrixKind::K, 1, 1), "2*k_t + 4*k_z"),
-        Entry::new(Target::Matrix(MatrixKind::K, 2, 2), "2*k_t*a^2 + 4*k_z*t_w^2"),
-        Entry::new(Target::Matrix(MatrixKind::K, 3, 0), "2*a*conicity*f33/r0"),
-        Entry::new(
-            Target::Matrix(MatrixKind::K, 3, 3),
-            "-a*conicity*axle_load + 2*k_x*t_w^2 + 2*f12",
-        ),
-        Entry::new(Target::Matrix(MatrixKind::Ku, 0, 1), "conicity*axle_load/a"),
-        Entry::new(Target::Matrix(MatrixKind::Ku, 1, 0), "2*k_t"),
-        Entry::new(Target::Matrix(MatrixKind::Ku, 3, 1), "2*a*conicity*f33/r0"),
-        Entry::new(Target::Matrix(MatrixKind::Cu, 0, 1), "2*f11/speed"),
-        Entry::new(Target::Matrix(MatrixKind::Cu, 1, 0), "2*c_t"),
-        Entry::new(Target::Matrix(MatrixKind::Cu, 3, 1), "-2*f12/speed"),
-        Entry::new(Target::Matrix(MatrixKind::StaticLoad, 1, 0), "m_w*g"),
-        Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
-        Entry::new(Target::Matrix(MatrixKind::Co, 1, 1), "1"),
-    ],
+    entries: &ENTRIES,
     assemble,
     derivatives: &[
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 1, 1), 1.0),
-            ],
+            entries: &DERIVATIVES_0,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 2, 2), 1.0),
-            ],
+            entries: &DERIVATIVES_1,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 3), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 2), 1),
-            ],
+            entries: &DERIVATIVES_2,
             compute: Some(d_i_wy),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 3, 3), 1.0),
-            ],
+            entries: &DERIVATIVES_3,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 4.0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 0),
-            ],
+            entries: &DERIVATIVES_4,
             compute: Some(d_k_z),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 4.0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
-            ],
+            entries: &DERIVATIVES_5,
             compute: Some(d_c_z),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 2.0),
-            ],
+            entries: &DERIVATIVES_6,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 2.0),
-            ],
+            entries: &DERIVATIVES_7,
             compute: None,
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 0),
-            ],
+            entries: &DERIVATIVES_8,
             compute: Some(d_k_x),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 1),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 2),
-            ],
+            entries: &DERIVATIVES_9,
             compute: Some(d_t_w),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 1),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 2),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 3),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 0), 4),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 5),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 0, 1), 2),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 3, 1), 4),
-            ],
+            entries: &DERIVATIVES_10,
             compute: Some(d_a),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 3), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 2), 1),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 0), 2),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 3, 1), 2),
-            ],
+            entries: &DERIVATIVES_11,
             compute: Some(d_r0),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 0), 1),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 2),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 0, 1), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 3, 1), 1),
-            ],
+            entries: &DERIVATIVES_12,
             compute: Some(d_conicity),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 0), 0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 3), -2.0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 0, 1), 0),
-            ],
+            entries: &DERIVATIVES_13,
             compute: Some(d_f11),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 3), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 0), 1),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 3, 3), 2.0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 3, 1), 1),
-            ],
+            entries: &DERIVATIVES_14,
             compute: Some(d_f12),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 0),
-            ],
+            entries: &DERIVATIVES_15,
             compute: Some(d_f22),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 0), 1),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 3, 1), 1),
-            ],
+            entries: &DERIVATIVES_16,
             compute: Some(d_f33),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 2.0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 1, 0), 2.0),
-            ],
+            entries: &DERIVATIVES_17,
             compute: Some(d_k_t),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 2.0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
-                DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 1, 0), 2.0),
-            ],
+            entries: &DERIVATIVES_18,
             compute: Some(d_c_t),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 1),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 0, 1), 0),
-            ],
+            entries: &DERIVATIVES_19,
             compute: Some(d_axle_load),
         },
         ParameterDerivatives {
-            entries: &[
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 0), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 3), 1),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 3), 2),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 0), 3),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 2), 4),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 5),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 0, 1), 0),
-                DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 3, 1), 3),
-            ],
+            entries: &DERIVATIVES_20,
             compute: Some(d_speed),
         },
         ParameterDerivatives::NONE,
@@ -613,6 +500,7 @@ impl Params {
 mod part_d_i_wy {
     /// The entries of ∂/∂i_wy that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_i_wy(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..2];
         values[0] = -(p[20] / p[11]);
         values[1] = p[20] / p[11];
     }
@@ -622,6 +510,7 @@ pub use part_d_i_wy::d_i_wy;
 mod part_d_k_z {
     /// The entries of ∂/∂k_z that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_k_z(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..1];
         values[0] = 4.0 * f64::powi(p[9], 2);
     }
 }
@@ -630,6 +519,7 @@ pub use part_d_k_z::d_k_z;
 mod part_d_c_z {
     /// The entries of ∂/∂c_z that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_c_z(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..1];
         values[0] = 4.0 * f64::powi(p[9], 2);
     }
 }
@@ -638,6 +528,7 @@ pub use part_d_c_z::d_c_z;
 mod part_d_k_x {
     /// The entries of ∂/∂k_x that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_k_x(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..1];
         values[0] = 2.0 * f64::powi(p[9], 2);
     }
 }
@@ -646,6 +537,7 @@ pub use part_d_k_x::d_k_x;
 mod part_d_t_w {
     /// The entries of ∂/∂t_w that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_t_w(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..3];
         values[0] = 8.0 * p[5] * p[9];
         values[1] = 8.0 * p[4] * p[9];
         values[2] = 4.0 * p[8] * p[9];
@@ -656,6 +548,7 @@ pub use part_d_t_w::d_t_w;
 mod part_d_a {
     /// The entries of ∂/∂a that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_a(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..6];
         values[0] = 4.0 * p[10] * p[18];
         values[1] = 4.0 * p[10] * p[16] / p[20];
         values[2] = -(p[12] * p[19] / f64::powi(p[10], 2));
@@ -669,6 +562,7 @@ pub use part_d_a::d_a;
 mod part_d_r0 {
     /// The entries of ∂/∂r0 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_r0(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..3];
         values[0] = p[2] * p[20] / f64::powi(p[11], 2);
         values[1] = -(p[2] * p[20] / f64::powi(p[11], 2));
         values[2] = -(2.0 * p[10] * p[12] * p[16] / f64::powi(p[11], 2));
@@ -679,6 +573,7 @@ pub use part_d_r0::d_r0;
 mod part_d_conicity {
     /// The entries of ∂/∂conicity that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_conicity(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..3];
         values[0] = p[19] / p[10];
         values[1] = 2.0 * p[10] * p[16] / p[11];
         values[2] = -(p[10] * p[19]);
@@ -689,6 +584,7 @@ pub use part_d_conicity::d_conicity;
 mod part_d_f11 {
     /// The entries of ∂/∂f11 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_f11(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..1];
         values[0] = 2.0 / p[20];
     }
 }
@@ -697,6 +593,7 @@ pub use part_d_f11::d_f11;
 mod part_d_f12 {
     /// The entries of ∂/∂f12 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_f12(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..2];
         values[0] = 2.0 / p[20];
         values[1] = -(2.0 / p[20]);
     }
@@ -706,6 +603,7 @@ pub use part_d_f12::d_f12;
 mod part_d_f22 {
     /// The entries of ∂/∂f22 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_f22(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..1];
         values[0] = 2.0 / p[20];
     }
 }
@@ -714,6 +612,7 @@ pub use part_d_f22::d_f22;
 mod part_d_f33 {
     /// The entries of ∂/∂f33 that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_f33(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..2];
         values[0] = 2.0 * f64::powi(p[10], 2) / p[20];
         values[1] = 2.0 * p[10] * p[12] / p[11];
     }
@@ -723,6 +622,7 @@ pub use part_d_f33::d_f33;
 mod part_d_k_t {
     /// The entries of ∂/∂k_t that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_k_t(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..1];
         values[0] = 2.0 * f64::powi(p[10], 2);
     }
 }
@@ -731,6 +631,7 @@ pub use part_d_k_t::d_k_t;
 mod part_d_c_t {
     /// The entries of ∂/∂c_t that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_c_t(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..1];
         values[0] = 2.0 * f64::powi(p[10], 2);
     }
 }
@@ -739,6 +640,7 @@ pub use part_d_c_t::d_c_t;
 mod part_d_axle_load {
     /// The entries of ∂/∂axle_load that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_axle_load(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..2];
         values[0] = p[12] / p[10];
         values[1] = -(p[10] * p[12]);
     }
@@ -748,6 +650,7 @@ pub use part_d_axle_load::d_axle_load;
 mod part_d_speed {
     /// The entries of ∂/∂speed that depend on the parameters, at `p`, in the slots of their `DerivativeEntry::computed`.
     pub fn d_speed(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..6];
         values[0] = -(2.0 * p[13] / f64::powi(p[20], 2));
         values[1] = -(2.0 * p[14] / f64::powi(p[20], 2));
         values[2] = -(p[2] / p[11]);
@@ -761,6 +664,7 @@ pub use part_d_speed::d_speed;
 mod part_assemble {
     /// Sets the values of the non-zero entries of M, C, K (4 × 4), Ku, Cu (4 × 2), the static load, Co (2 × 4) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
+        let values = &mut values[..27];
         let t0 = 2.0 * p[13] / p[20];
         let t1 = 2.0 * p[18];
         let t2 = f64::powi(p[10], 2);
@@ -799,3 +703,160 @@ mod part_assemble {
     }
 }
 pub use part_assemble::assemble;
+/// Every non-zero entry of the matrices and the input positions, with its expression.
+static ENTRIES: [Entry; 27] = [
+    Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m_w"),
+    Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "m_w"),
+    Entry::new(Target::Matrix(MatrixKind::M, 2, 2), "i_wx"),
+    Entry::new(Target::Matrix(MatrixKind::M, 3, 3), "i_wz"),
+    Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "2*c_y + 2*f11/speed"),
+    Entry::new(Target::Matrix(MatrixKind::C, 0, 3), "2*f12/speed"),
+    Entry::new(Target::Matrix(MatrixKind::C, 1, 1), "2*c_t + 4*c_z"),
+    Entry::new(Target::Matrix(MatrixKind::C, 2, 2), "2*c_t*a^2 + 4*c_z*t_w^2"),
+    Entry::new(Target::Matrix(MatrixKind::C, 2, 3), "-i_wy*speed/r0"),
+    Entry::new(Target::Matrix(MatrixKind::C, 3, 0), "-2*f12/speed"),
+    Entry::new(Target::Matrix(MatrixKind::C, 3, 2), "i_wy*speed/r0"),
+    Entry::new(Target::Matrix(MatrixKind::C, 3, 3), "2*f22/speed + 2*f33*a^2/speed"),
+    Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "2*k_y + conicity*axle_load/a"),
+    Entry::new(Target::Matrix(MatrixKind::K, 0, 3), "-2*f11"),
+    Entry::new(Target::Matrix(MatrixKind::K, 1, 1), "2*k_t + 4*k_z"),
+    Entry::new(Target::Matrix(MatrixKind::K, 2, 2), "2*k_t*a^2 + 4*k_z*t_w^2"),
+    Entry::new(Target::Matrix(MatrixKind::K, 3, 0), "2*a*conicity*f33/r0"),
+    Entry::new(
+        Target::Matrix(MatrixKind::K, 3, 3),
+        "-a*conicity*axle_load + 2*k_x*t_w^2 + 2*f12",
+    ),
+    Entry::new(Target::Matrix(MatrixKind::Ku, 0, 1), "conicity*axle_load/a"),
+    Entry::new(Target::Matrix(MatrixKind::Ku, 1, 0), "2*k_t"),
+    Entry::new(Target::Matrix(MatrixKind::Ku, 3, 1), "2*a*conicity*f33/r0"),
+    Entry::new(Target::Matrix(MatrixKind::Cu, 0, 1), "2*f11/speed"),
+    Entry::new(Target::Matrix(MatrixKind::Cu, 1, 0), "2*c_t"),
+    Entry::new(Target::Matrix(MatrixKind::Cu, 3, 1), "-2*f12/speed"),
+    Entry::new(Target::Matrix(MatrixKind::StaticLoad, 1, 0), "m_w*g"),
+    Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
+    Entry::new(Target::Matrix(MatrixKind::Co, 1, 1), "1"),
+];
+/// The non-zero entries of ∂/∂m_w, `DEFINITION.derivatives[0]`.
+static DERIVATIVES_0: [DerivativeEntry; 2] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 0, 0), 1.0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 1, 1), 1.0),
+];
+/// The non-zero entries of ∂/∂i_wx, `DEFINITION.derivatives[1]`.
+static DERIVATIVES_1: [DerivativeEntry; 1] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 2, 2), 1.0),
+];
+/// The non-zero entries of ∂/∂i_wy, `DEFINITION.derivatives[2]`.
+static DERIVATIVES_2: [DerivativeEntry; 2] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 3), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 2), 1),
+];
+/// The non-zero entries of ∂/∂i_wz, `DEFINITION.derivatives[3]`.
+static DERIVATIVES_3: [DerivativeEntry; 1] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::M, 3, 3), 1.0),
+];
+/// The non-zero entries of ∂/∂k_z, `DEFINITION.derivatives[4]`.
+static DERIVATIVES_4: [DerivativeEntry; 2] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 4.0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 0),
+];
+/// The non-zero entries of ∂/∂c_z, `DEFINITION.derivatives[5]`.
+static DERIVATIVES_5: [DerivativeEntry; 2] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 4.0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
+];
+/// The non-zero entries of ∂/∂k_y, `DEFINITION.derivatives[6]`.
+static DERIVATIVES_6: [DerivativeEntry; 1] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 0), 2.0),
+];
+/// The non-zero entries of ∂/∂c_y, `DEFINITION.derivatives[7]`.
+static DERIVATIVES_7: [DerivativeEntry; 1] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 0, 0), 2.0),
+];
+/// The non-zero entries of ∂/∂k_x, `DEFINITION.derivatives[8]`.
+static DERIVATIVES_8: [DerivativeEntry; 1] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 0),
+];
+/// The non-zero entries of ∂/∂t_w, `DEFINITION.derivatives[9]`.
+static DERIVATIVES_9: [DerivativeEntry; 3] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 1),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 2),
+];
+/// The non-zero entries of ∂/∂a, `DEFINITION.derivatives[10]`.
+static DERIVATIVES_10: [DerivativeEntry; 8] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 1),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 2),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 3),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 0), 4),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 5),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 0, 1), 2),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 3, 1), 4),
+];
+/// The non-zero entries of ∂/∂r0, `DEFINITION.derivatives[11]`.
+static DERIVATIVES_11: [DerivativeEntry; 4] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 3), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 2), 1),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 0), 2),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 3, 1), 2),
+];
+/// The non-zero entries of ∂/∂conicity, `DEFINITION.derivatives[12]`.
+static DERIVATIVES_12: [DerivativeEntry; 5] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 0), 1),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 2),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 0, 1), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 3, 1), 1),
+];
+/// The non-zero entries of ∂/∂f11, `DEFINITION.derivatives[13]`.
+static DERIVATIVES_13: [DerivativeEntry; 3] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 0), 0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 0, 3), -2.0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 0, 1), 0),
+];
+/// The non-zero entries of ∂/∂f12, `DEFINITION.derivatives[14]`.
+static DERIVATIVES_14: [DerivativeEntry; 4] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 3), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 0), 1),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 3, 3), 2.0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 3, 1), 1),
+];
+/// The non-zero entries of ∂/∂f22, `DEFINITION.derivatives[15]`.
+static DERIVATIVES_15: [DerivativeEntry; 1] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 0),
+];
+/// The non-zero entries of ∂/∂f33, `DEFINITION.derivatives[16]`.
+static DERIVATIVES_16: [DerivativeEntry; 3] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 0), 1),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 3, 1), 1),
+];
+/// The non-zero entries of ∂/∂k_t, `DEFINITION.derivatives[17]`.
+static DERIVATIVES_17: [DerivativeEntry; 3] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::K, 1, 1), 2.0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 2, 2), 0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::Ku, 1, 0), 2.0),
+];
+/// The non-zero entries of ∂/∂c_t, `DEFINITION.derivatives[18]`.
+static DERIVATIVES_18: [DerivativeEntry; 3] = [
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::C, 1, 1), 2.0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 2), 0),
+    DerivativeEntry::constant(Target::Matrix(MatrixKind::Cu, 1, 0), 2.0),
+];
+/// The non-zero entries of ∂/∂axle_load, `DEFINITION.derivatives[19]`.
+static DERIVATIVES_19: [DerivativeEntry; 3] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 0, 0), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::K, 3, 3), 1),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Ku, 0, 1), 0),
+];
+/// The non-zero entries of ∂/∂speed, `DEFINITION.derivatives[20]`.
+static DERIVATIVES_20: [DerivativeEntry; 8] = [
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 0), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 0, 3), 1),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 2, 3), 2),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 0), 3),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 2), 4),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::C, 3, 3), 5),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 0, 1), 0),
+    DerivativeEntry::computed(Target::Matrix(MatrixKind::Cu, 3, 1), 3),
+];

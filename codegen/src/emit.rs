@@ -5,7 +5,8 @@
 //! of the entries, one function per parameter for the derivative entries that depend on the
 //! parameters, and a typed `Params` struct for tests. Subexpressions used more than once in a
 //! function are hoisted into `let` bindings. Tokens are built with `quote!`, checked by parsing
-//! them as a `syn::File`, and printed by prettyplease.
+//! them as a `syn::File`, and printed by prettyplease; the entry tables, most of a large model's
+//! module, follow as text in the same layout (rustc checks them when it compiles the module).
 
 use std::collections::{HashMap, HashSet};
 
@@ -25,10 +26,11 @@ pub fn header(source_path: &str) -> String {
 pub fn model_module(model: &Model, linear: &Linear, source_path: &str) -> Result<String, String> {
     let parameters = parameters(model);
     let params = params_struct(model);
-    let (entries, assemble) = assemble_fn(model, linear)?;
-    let (derivatives, functions) = derivative_parts(model, linear)?;
+    let mut tables = Tables::default();
+    let assemble = assemble_fn(model, linear, &mut tables)?;
+    let (derivatives, functions) = derivative_parts(model, linear, &mut tables)?;
     let imports = imports(model, linear);
-    let definition = definition(model, entries, derivatives);
+    let definition = definition(model, derivatives);
     // One `use` per name: each line then reads as an import, not as code.
     let tokens = quote! {
         #(use ::model_abi::#imports;)*
@@ -39,7 +41,53 @@ pub fn model_module(model: &Model, linear: &Linear, source_path: &str) -> Result
         #functions
         #assemble
     };
-    pretty(tokens, source_path)
+    let mut text = pretty(tokens, source_path)?;
+    text.push_str(&tables.text);
+    Ok(text)
+}
+
+/// The entry tables of a module, written as text in the layout prettyplease gives (a test
+/// keeps it so), one entry a line: they are most of a large model's module (a 16-coach train has
+/// 24 000 entries), and building, parsing and printing them as tokens took a second and a half
+/// of every build.
+#[derive(Default)]
+struct Tables {
+    text: String,
+}
+
+/// One entry of a table: a call of `callee` with two arguments.
+struct Call {
+    callee: &'static str,
+    args: [String; 2],
+}
+
+impl Tables {
+    /// Adds `static NAME: [TYPE; n] = [...];` with `doc` and the `entries`, and returns the
+    /// static's name.
+    fn add(&mut self, name: &str, doc: &str, kind: &str, entries: &[Call]) -> Ident {
+        use std::fmt::Write;
+        let n = entries.len();
+        // Writing to a String cannot fail.
+        let _ = write!(self.text, "///{doc}\nstatic {name}: [{kind}; {n}] = [\n");
+        for Call {
+            callee,
+            args: [a, b],
+        } in entries
+        {
+            let line = format!("    {callee}({a}, {b}),");
+            // prettyplease's margin: a longer call gets one argument a line.
+            if line.chars().count() <= 89 {
+                let _ = writeln!(self.text, "{line}");
+            } else {
+                let _ = writeln!(
+                    self.text,
+                    "    {callee}(\n        {a},\n        {b},\n    ),"
+                );
+            }
+        }
+        self.text.push_str("];\n");
+        format_ident!("{name}")
+    }
 }
 
 /// The index of all models: one module each, included through the `generated!` macro of
@@ -125,7 +173,7 @@ fn imports(model: &Model, linear: &Linear) -> Vec<Ident> {
 }
 
 /// `pub static DEFINITION`: the model's metadata, its entries and their derivatives.
-fn definition(model: &Model, entries: TokenStream, derivatives: TokenStream) -> TokenStream {
+fn definition(model: &Model, derivatives: TokenStream) -> TokenStream {
     let (name, description) = (&model.name, &model.description);
     let coordinates = model.coords.iter().map(|c| {
         let (name, description) = (&c.name, &c.description);
@@ -191,7 +239,7 @@ fn definition(model: &Model, entries: TokenStream, derivatives: TokenStream) -> 
                 outputs: &[#(#outputs),*],
                 parameters: &PARAMETERS,
             },
-            entries: #entries,
+            entries: &ENTRIES,
             assemble,
             derivatives: #derivatives,
         };
@@ -289,22 +337,18 @@ fn params_struct(model: &Model) -> TokenStream {
     }
 }
 
-/// The tokens of where an entry goes: `Target::Matrix(MatrixKind::K, 0, 1)` or
+/// The text of where an entry goes: `Target::Matrix(MatrixKind::K, 0, 1)` or
 /// `Target::InputPosition(2)` (`kind` is `None` for an input position).
-fn target(kind: Option<MatrixKind>, (i, j): (usize, usize)) -> TokenStream {
-    let (i, j) = (Literal::usize_unsuffixed(i), Literal::usize_unsuffixed(j));
+fn target(kind: Option<MatrixKind>, (i, j): (usize, usize)) -> String {
     match kind {
-        Some(kind) => {
-            let kind = variant(kind.variant());
-            quote! { Target::Matrix(MatrixKind::#kind, #i, #j) }
-        }
-        None => quote! { Target::InputPosition(#i) },
+        Some(kind) => format!("Target::Matrix(MatrixKind::{}, {i}, {j})", kind.variant()),
+        None => format!("Target::InputPosition({i})"),
     }
 }
 
 /// The table of every non-zero entry with its symbolic text, and `assemble(p, values)`, which
 /// sets their values in the same order.
-fn assemble_fn(model: &Model, linear: &Linear) -> Result<(TokenStream, TokenStream), String> {
+fn assemble_fn(model: &Model, linear: &Linear, tables: &mut Tables) -> Result<TokenStream, String> {
     let names: Vec<String> = model.params.iter().map(|p| p.name.clone()).collect();
     let terms: Vec<&Term> = linear.entries().map(|(_, t)| t).collect();
     let mut emitter = Emitter::new(&terms);
@@ -314,10 +358,18 @@ fn assemble_fn(model: &Model, linear: &Linear) -> Result<(TokenStream, TokenStre
         let value = emitter.expr(t, Prec::Sum, false);
         let k = Literal::usize_unsuffixed(k);
         assignments.push(quote! { values[#k] = #value; });
-        let target = target(kind, at);
-        let symbolic = t.display(&names);
-        table.push(quote! { Entry::new(#target, #symbolic) });
+        // `{:?}` of a str is a Rust string literal that reads back to it.
+        table.push(Call {
+            callee: "Entry::new",
+            args: [target(kind, at), format!("{:?}", t.display(&names))],
+        });
     }
+    tables.add(
+        "ENTRIES",
+        " Every non-zero entry of the matrices and the input positions, with its expression.",
+        "Entry",
+        &table,
+    );
     let lets = emitter.finish()?;
     let p = emitter.param_ident();
     let values = if assignments.is_empty() {
@@ -333,25 +385,31 @@ fn assemble_fn(model: &Model, linear: &Linear) -> Result<(TokenStream, TokenStre
         r = model.inputs.len(),
         o = model.outputs.len()
     );
+    let length = known_length(assignments.len());
     // In a module of its own, like each derivative function (see `derivative_parts`).
     let assemble = quote! {
         mod part_assemble {
             #[doc = #doc]
             pub fn assemble(#p: &[f64], #values: &mut [f64]) {
+                #length
                 #(#lets)*
                 #(#assignments)*
             }
         }
         pub use part_assemble::assemble;
     };
-    Ok((quote! { &[#(#table),*] }, assemble))
+    Ok(assemble)
 }
 
 /// The derivatives with respect to each parameter: a table of its non-zero entries, each a
 /// constant (most derivatives are ±1 or ±2 times a pattern) or a slot of the values that the
 /// parameter's function computes (one function per parameter with such entries). Returns the
 /// table of every parameter's derivatives and the functions.
-fn derivative_parts(model: &Model, linear: &Linear) -> Result<(TokenStream, TokenStream), String> {
+fn derivative_parts(
+    model: &Model,
+    linear: &Linear,
+    tables: &mut Tables,
+) -> Result<(TokenStream, TokenStream), String> {
     let mut functions = Vec::new();
     let mut table = Vec::new();
     for (index, d) in linear.derivatives.iter().enumerate() {
@@ -361,8 +419,11 @@ fn derivative_parts(model: &Model, linear: &Linear) -> Result<(TokenStream, Toke
             let target = target(kind, at);
             entries.push(match t {
                 Term::Num(r) if r.value().is_finite() => {
-                    let value = float(r.value());
-                    quote! { DerivativeEntry::constant(#target, #value) }
+                    let value = Literal::f64_unsuffixed(r.value()).to_string();
+                    Call {
+                        callee: "DerivativeEntry::constant",
+                        args: [target, value],
+                    }
                 }
                 Term::Num(r) => return Err(format!("the number {r} is beyond the range of f64")),
                 // Entries of one value (a pattern repeated over symmetric bodies) share a slot.
@@ -371,8 +432,10 @@ fn derivative_parts(model: &Model, linear: &Linear) -> Result<(TokenStream, Toke
                         computed.push(t);
                         computed.len() - 1
                     });
-                    let slot = Literal::usize_unsuffixed(slot);
-                    quote! { DerivativeEntry::computed(#target, #slot) }
+                    Call {
+                        callee: "DerivativeEntry::computed",
+                        args: [target, slot.to_string()],
+                    }
                 }
             });
         }
@@ -380,9 +443,18 @@ fn derivative_parts(model: &Model, linear: &Linear) -> Result<(TokenStream, Toke
             table.push(quote! { ParameterDerivatives::NONE });
             continue;
         }
+        let doc = format!(
+            " The non-zero entries of ∂/∂{}, `DEFINITION.derivatives[{index}]`.",
+            model.params[index].name
+        );
+        let entries = tables.add(
+            &format!("DERIVATIVES_{index}"),
+            &doc,
+            "DerivativeEntry",
+            &entries,
+        );
         if computed.is_empty() {
-            table
-                .push(quote! { ParameterDerivatives { entries: &[#(#entries),*], compute: None } });
+            table.push(quote! { ParameterDerivatives { entries: &#entries, compute: None } });
             continue;
         }
         let mut emitter = Emitter::new(&computed);
@@ -394,6 +466,7 @@ fn derivative_parts(model: &Model, linear: &Linear) -> Result<(TokenStream, Toke
         }
         let lets = emitter.finish()?;
         let p = emitter.param_ident();
+        let length = known_length(assignments.len());
         let allow = allow_case(&model.params[index].name);
         let name = format_ident!("d_{}", model.params[index].name);
         let doc = format!(
@@ -411,6 +484,7 @@ fn derivative_parts(model: &Model, linear: &Linear) -> Result<(TokenStream, Toke
                 #[doc = #doc]
                 #allow
                 pub fn #name(#p: &[f64], values: &mut [f64]) {
+                    #length
                     #(#lets)*
                     #(#assignments)*
                 }
@@ -418,10 +492,21 @@ fn derivative_parts(model: &Model, linear: &Linear) -> Result<(TokenStream, Toke
             pub use #module::#name;
         });
         table.push(quote! {
-            ParameterDerivatives { entries: &[#(#entries),*], compute: Some(#name) }
+            ParameterDerivatives { entries: &#entries, compute: Some(#name) }
         });
     }
     Ok((quote! { &[#(#table),*] }, quote! { #(#functions)* }))
+}
+
+/// `let values = &mut values[..n];` for a function that sets `n` values: with the length known,
+/// the compiler drops the bounds check of every assignment, and without those thousands of
+/// branches a 16-coach train's `assemble` compiles in seconds instead of half a minute.
+fn known_length(n: usize) -> TokenStream {
+    if n == 0 {
+        return TokenStream::new();
+    }
+    let n = Literal::usize_unsuffixed(n);
+    quote! { let values = &mut values[..#n]; }
 }
 
 /// Whether a term is a number.
@@ -750,5 +835,42 @@ fn count<'t>(t: &'t Term, counts: &mut HashMap<&'t Term, usize>) {
         }
         Term::Fun(_, a) => count(a, counts),
         Term::Num(_) | Term::Param(_) => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// The entry tables skip the parse and the printing for speed: every committed module must
+    /// still be what prettyplease prints of it, so that the whole file reads as if it had been
+    /// printed from tokens, and valid Rust.
+    #[test]
+    fn generated_modules_are_as_prettyplease_prints_them() {
+        let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../generated");
+        let mut checked = 0;
+        for entry in std::fs::read_dir(&folder).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_none_or(|e| e != "rs") {
+                continue;
+            }
+            let text = std::fs::read_to_string(&path).unwrap();
+            let (header, body) = text.split_once('\n').unwrap();
+            assert!(header.starts_with("// @generated"), "{}", path.display());
+            let file = syn::parse_file(body)
+                .unwrap_or_else(|e| panic!("{} does not parse: {e}", path.display()));
+            let printed = prettyplease::unparse(&file);
+            if printed != body {
+                let line = printed
+                    .lines()
+                    .zip(body.lines())
+                    .position(|(a, b)| a != b)
+                    .map_or(0, |l| l + 2);
+                panic!(
+                    "{} differs from prettyplease at line {line}",
+                    path.display()
+                );
+            }
+            checked += 1;
+        }
+        assert!(checked >= 7, "only {checked} generated modules found");
     }
 }
