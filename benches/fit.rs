@@ -15,7 +15,7 @@ use railride::models::rajdhani37;
 use railride::runtime::calibrate::{FitSpec, WelchWindow, band_indices, fit, predicted_psd};
 use railride::runtime::response::IfUnstable;
 use railride::runtime::sensitivity::{StudySpec, psd_derivatives};
-use railride::runtime::signal::welch;
+use railride::runtime::signal::{welch, welch_degrees_of_freedom};
 use railride::runtime::simulate::{RunSettings, simulated_ride};
 use railride::runtime::spectra::Track;
 use railride::runtime::{Model, OperatingPoint};
@@ -67,6 +67,7 @@ fn main() {
         measured,
         frequencies: frequencies.clone(),
         window: window.clone(),
+        degrees_of_freedom: welch_degrees_of_freedom(run.response.acceleration[0].len(), segment),
     };
     let mut result = None;
     let (whole, median) = time(3, || {
@@ -105,7 +106,7 @@ fn main() {
             model.info().parameters[p.index].name,
             p.initial,
             p.fitted,
-            p.std_error
+            p.std_error.unwrap_or(f64::NAN)
         );
     }
     println!(

@@ -62,6 +62,12 @@ pub trait Command {
 
     /// The analysis, from the options to the report.
     fn run(&self) -> Result<Self::Report, Failure>;
+
+    /// A check of the delivered report that fails the command (exit 1) with its message, such
+    /// as fit's `--strict`; none by default.
+    fn check(&self, _report: &Self::Report) -> Option<String> {
+        None
+    }
 }
 
 /// The options that [`execute`] reads from every command.
@@ -106,14 +112,18 @@ pub fn execute(command: &impl Command) -> Result<(), Failure> {
         }
     }
     if command.json() {
-        return print_json(&report);
+        print_json(&report)?;
+    } else {
+        emit(&report)?;
+        for note in notes {
+            emit(format!("note: {note}\n"))?;
+        }
+        if let Some(dir) = &options.output.out {
+            emit(format!("\nwrote {}\n", dir.display()))?;
+        }
     }
-    emit(&report)?;
-    for note in notes {
-        emit(format!("note: {note}\n"))?;
-    }
-    match &options.output.out {
-        Some(dir) => emit(format!("\nwrote {}\n", dir.display())),
+    match command.check(&report) {
+        Some(message) => Err(Failure::Run(anyhow::anyhow!(message))),
         None => Ok(()),
     }
 }
@@ -545,6 +555,8 @@ pub struct MeasuredSpectra {
     pub psd: Vec<Vec<f64>>,
     /// The window of the Welch estimate, through which a prediction is seen.
     pub window: WelchWindow,
+    /// The estimates' equivalent degrees of freedom.
+    pub degrees_of_freedom: f64,
 }
 
 impl MeasuredArgs {
@@ -600,6 +612,7 @@ impl MeasuredArgs {
             frequencies,
             psd,
             window: WelchWindow::new(segment, record.rate),
+            degrees_of_freedom: signal::welch_degrees_of_freedom(samples, segment),
         })
     }
 

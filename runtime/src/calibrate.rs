@@ -1,12 +1,19 @@
 //! A model against a measured record, and the model calibrated on it: the acceleration PSDs the
 //! model predicts at the record's Welch frequencies, the misfit between both (the rms of
 //! log10 of their ratio over a band), and a fit of chosen parameters, and of the track
-//! spectrum's level, that minimises that misfit by Levenberg–Marquardt on the exact parameter
-//! derivatives of the generated code ([`crate::sensitivity::psd_derivatives`]).
+//! spectrum's level, by the Whittle likelihood of the Welch estimates (unbiased for any number
+//! of averaged segments), from a scan along each parameter and a descent on one-third-octave
+//! band powers, by Levenberg–Marquardt on the exact parameter derivatives of the generated code
+//! ([`crate::sensitivity::psd_derivatives`]); with what the record identifies, and whether the
+//! model explains it at all ([`statistics`]).
 
 use std::f64::consts::PI;
 
 use num_complex::Complex64;
+
+pub mod statistics;
+
+pub use statistics::{Identification, UNDETERMINED_LN, digamma, log10_welch_scatter, trigamma};
 
 use crate::operating_point::OperatingPoint;
 use crate::response::{IfUnstable, Method, ResponseError};
@@ -232,6 +239,10 @@ pub struct FitSpec {
     pub measured: Vec<Vec<f64>>,
     pub frequencies: Vec<f64>,
     pub window: WelchWindow,
+    /// The equivalent degrees of freedom of the measured estimates
+    /// ([`crate::signal::welch_degrees_of_freedom`]): they set the bias that the residuals are
+    /// corrected by and the scatter a model that explains the record leaves.
+    pub degrees_of_freedom: f64,
 }
 
 /// One fitted parameter.
@@ -240,8 +251,9 @@ pub struct FittedParameter {
     pub index: usize,
     pub initial: f64,
     pub fitted: f64,
-    /// The standard error from the Jacobian at the fit (see [`Fit`]).
-    pub std_error: f64,
+    /// The standard error from the Jacobian at the fit (see [`Fit`]); `None` where the record
+    /// does not identify the parameter (see [`Fit::determined`]).
+    pub std_error: Option<f64>,
     pub lower: f64,
     pub upper: f64,
 }
@@ -250,23 +262,57 @@ pub struct FittedParameter {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fit {
     pub parameters: Vec<FittedParameter>,
-    /// The fitted factor on the track spectrum's PSD and its standard error, if fitted.
-    pub track_level: Option<(f64, f64)>,
+    /// The fitted factor on the track spectrum's PSD and its standard error (`None` where not
+    /// identified), if fitted.
+    pub track_level: Option<(f64, Option<f64>)>,
     /// The correlation of the fitted variables (the parameters, then the track level), from
-    /// the same covariance as the standard errors.
-    pub correlation: Vec<Vec<f64>>,
+    /// the same covariance as the standard errors, in [−1, 1]; `None` for a variable that is
+    /// not identified.
+    pub correlation: Vec<Vec<Option<f64>>>,
+    /// The combinations of the variables that are not identified that the record determines:
+    /// Π v^w (variables by index as in `correlation`), their fitted value, and the standard
+    /// error of its logarithm.
+    pub determined: Vec<Combination>,
     /// The misfit (rms of log10 of the PSD ratio over every output and frequency) at the start
-    /// and at the fit.
+    /// and at the fit, and the misfit that the record's own scatter leaves where the model
+    /// explains it (from its degrees of freedom).
     pub misfit_before: f64,
     pub misfit_after: f64,
-    /// Accepted Levenberg–Marquardt steps, and trial points refused because the vehicle was not
-    /// stable there or its matrices singular.
+    pub expected_misfit: f64,
+    /// Accepted Levenberg–Marquardt steps (from the best start), trial points refused because
+    /// the vehicle was not stable there or its matrices singular, and points of the scan for a
+    /// start.
     pub iterations: usize,
     pub refused: usize,
-    /// Whether the descent ended because the misfit stopped falling (a step changed it by less
-    /// than 1e-10 of itself, or moved no variable by 1e-9), not at its limit of trials or of
-    /// damping.
+    pub scanned: usize,
+    /// Whether the fit ended at a minimum: the decrease of the sum of squares that a
+    /// Gauss–Newton step from there predicts (the gradient pointing out of the bounds left
+    /// out) is below a thousandth of one residual's variance.
     pub converged: bool,
+}
+
+impl Fit {
+    /// Whether the misfit is more than [`ADEQUATE`] times what the record's scatter leaves:
+    /// the model does not explain the record.
+    pub fn inadequate(&self) -> bool {
+        self.misfit_after > ADEQUATE * self.expected_misfit
+    }
+}
+
+/// A fit whose misfit exceeds the record's own scatter by more than this factor has a model
+/// that does not explain the record: an adequate model stays within a few per cent of it on
+/// any record of some hundred bins.
+pub const ADEQUATE: f64 = 1.5;
+
+/// A product of powers of fitted variables, Π v_a^{w_a}.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Combination {
+    /// (variable index, exponent).
+    pub exponents: Vec<(usize, f64)>,
+    /// Its value at the fit, in the variables' SI units.
+    pub value: f64,
+    /// The standard error of its natural logarithm (its relative standard error).
+    pub ln_std_error: f64,
 }
 
 /// Why a trial point of a descent has no residuals.
@@ -286,8 +332,6 @@ struct Descent {
     theta: Vec<f64>,
     /// The residuals and the Jacobian there.
     at: Evaluation,
-    /// The sum of squares at the start.
-    start_cost: f64,
     iterations: usize,
     refused: usize,
     converged: bool,
@@ -297,24 +341,111 @@ fn cost(residuals: &[f64]) -> f64 {
     residuals.iter().map(|v| v * v).sum()
 }
 
-/// Levenberg–Marquardt from θ = 0 inside `bounds` (a step is clipped to them): the damped
+impl Evaluation {
+    /// A least-squares evaluation: the cost is the sum of squares of the residuals.
+    #[cfg(test)]
+    fn least_squares(residuals: Vec<f64>, jacobian: Option<nalgebra::DMatrix<f64>>) -> Evaluation {
+        Evaluation {
+            cost: cost(&residuals),
+            misfit: 0.0,
+            residuals,
+            jacobian,
+        }
+    }
+}
+
+/// The points of the scan along each fitted parameter's bounds that looks for a start.
+const SCAN_POINTS: usize = 17;
+
+/// A start for the descent: from θ = 0, each of the first `scanned` variables in turn is set to
+/// the best of [`SCAN_POINTS`] points spread evenly (in ln) over its bounds, the others held, so
+/// that a misfit with several valleys along one parameter (the running speed moves the wheelbase
+/// filter's notches) is entered in the deepest. Returns the start and the points evaluated.
+fn scan_start(
+    evaluate: &mut Objective<'_>,
+    bounds: &[(f64, f64)],
+    scanned: usize,
+) -> Result<(Vec<f64>, usize), CalibrationError> {
+    let mut theta = vec![0.0; bounds.len()];
+    let mut best = match evaluate(&theta, false) {
+        Ok(e) => e.cost,
+        // The descent names why the start cannot be analysed.
+        Err(_) => return Ok((theta, 1)),
+    };
+    let mut points = 1;
+    for (a, &(lo, hi)) in bounds.iter().enumerate().take(scanned) {
+        if !(lo.is_finite() && hi.is_finite() && hi > lo) {
+            continue;
+        }
+        let mut trial = theta.clone();
+        for i in 0..SCAN_POINTS {
+            trial[a] = lo + (hi - lo) * i as f64 / (SCAN_POINTS - 1) as f64;
+            points += 1;
+            match evaluate(&trial, false) {
+                Ok(e) if e.cost < best => {
+                    best = e.cost;
+                    theta[a] = trial[a];
+                }
+                Ok(_) | Err(Trial::Refused) => {}
+                Err(Trial::Failed(e)) => return Err(e),
+            }
+        }
+    }
+    Ok((theta, points))
+}
+
+/// The decrease of the sum of squares that a Gauss–Newton step from `at` (θ, inside `bounds`)
+/// predicts, gᵀ·(J_FᵀJ_F)⁺·g_F with g = Jᵀr over the free variables F: those not on a bound that
+/// the gradient pushes them through.
+fn predicted_decrease(theta: &[f64], bounds: &[(f64, f64)], at: &Evaluation) -> f64 {
+    use nalgebra::DVector;
+    let j = at
+        .jacobian
+        .as_ref()
+        .expect("accepted points carry their Jacobian");
+    let g = j.transpose() * DVector::from_column_slice(&at.residuals);
+    let free: Vec<usize> = (0..theta.len())
+        .filter(|&a| {
+            let (lo, hi) = bounds[a];
+            let tolerance = 1e-9 * (1.0 + theta[a].abs());
+            // −g is the descent direction.
+            !((theta[a] <= lo + tolerance && g[a] > 0.0)
+                || (theta[a] >= hi - tolerance && g[a] < 0.0))
+        })
+        .collect();
+    if free.is_empty() {
+        return 0.0;
+    }
+    let jf = j.select_columns(&free);
+    let gf = DVector::from_iterator(free.len(), free.iter().map(|&a| g[a]));
+    let information = jf.transpose() * &jf;
+    let largest = information.diagonal().max().max(f64::MIN_POSITIVE);
+    match information.pseudo_inverse(1e-12 * largest) {
+        Ok(inverse) => (gf.transpose() * inverse * &gf)[(0, 0)].max(0.0),
+        Err(_) => f64::INFINITY,
+    }
+}
+
+/// Levenberg–Marquardt from `start` inside `bounds` (a step is clipped to them): the damped
 /// normal equations (JᵀJ + μ·diag JᵀJ)·δ = −Jᵀr, μ divided by 3 after a step that lowers the
 /// sum of squares and multiplied by 3 after one that does not or that is [`Trial::Refused`].
 /// Ends when a step lowers the sum by less than 1e-10 of itself, moves no variable by 1e-9, μ
-/// passes 1e12, or after [`MAX_TRIALS`] trials.
+/// passes 1e12, or after [`MAX_TRIALS`] trials; it has converged where the decrease a
+/// Gauss–Newton step would still bring is below 1e-3 of `scale`, one residual's variance.
 fn levenberg_marquardt(
     evaluate: &mut Objective<'_>,
+    start: &[f64],
     bounds: &[(f64, f64)],
+    scale: f64,
 ) -> Result<Descent, CalibrationError> {
     use nalgebra::DVector;
     let k = bounds.len();
-    let mut theta = vec![0.0; k];
+    let mut theta = start.to_vec();
     let mut current = evaluate(&theta, true).map_err(|e| match e {
         Trial::Refused => CalibrationError::Start("the vehicle is not stable there".into()),
         Trial::Failed(e) => CalibrationError::Start(e.to_string()),
     })?;
-    let start_cost = cost(&current.residuals);
-    let (mut mu, mut iterations, mut refused, mut converged) = (1e-3, 0, 0, false);
+    let (mut mu, mut iterations, mut refused) = (1e-3, 0, 0);
     for _ in 0..MAX_TRIALS {
         let j = current
             .jacobian
@@ -343,12 +474,11 @@ fn levenberg_marquardt(
             .map(|(a, b)| (a - b).abs())
             .fold(0.0, f64::max);
         if moved < 1e-9 {
-            converged = true;
             break;
         }
         match evaluate(&trial, false) {
-            Ok(e) if cost(&e.residuals) < cost(&current.residuals) => {
-                let (before, after) = (cost(&current.residuals), cost(&e.residuals));
+            Ok(e) if e.cost < current.cost => {
+                let (before, after) = (current.cost, e.cost);
                 current = match evaluate(&trial, true) {
                     Ok(at) => at,
                     Err(Trial::Failed(e)) => return Err(e),
@@ -363,7 +493,6 @@ fn levenberg_marquardt(
                 iterations += 1;
                 mu = (mu / 3.0).max(1e-12);
                 if (before - after) <= 1e-10 * before {
-                    converged = true;
                     break;
                 }
             }
@@ -378,10 +507,10 @@ fn levenberg_marquardt(
             break;
         }
     }
+    let converged = predicted_decrease(&theta, bounds, &current) <= 1e-3 * scale;
     Ok(Descent {
         theta,
         at: current,
-        start_cost,
         iterations,
         refused,
         converged,
@@ -392,18 +521,13 @@ fn levenberg_marquardt(
 /// window's main lobe is ±2 bins.
 const CORRELATED_BINS: usize = 4;
 
-/// The covariance of the fitted variables, (JᵀJ)⁻¹·S·(JᵀJ)⁻¹ (a sandwich): S sums the products
-/// of the residuals' scores g_f = Σ_o J_{o,f}ᵀ·r_{o,f}, one per frequency f, over lags up to
-/// [`CORRELATED_BINS`] with Bartlett's weights (Newey and West 1987). The residuals of one
+/// The middle of the sandwich covariance (JᵀJ)⁺·S·(JᵀJ)⁺ of the fitted variables: S sums the
+/// products of the residuals' scores g_f = Σ_o J_{o,f}ᵀ·r_{o,f}, one per frequency f, over lags up
+/// to [`CORRELATED_BINS`] with Bartlett's weights (Newey and West 1987). The residuals of one
 /// frequency are correlated across outputs (the same track drives them) and those of
 /// neighbouring frequencies through the Welch window; S counts both, where s²·JᵀJ would take
-/// every residual as independent and understate the errors. `None` where JᵀJ is singular: a
-/// variable the record does not move at all.
-fn robust_covariance(
-    j: &nalgebra::DMatrix<f64>,
-    residuals: &[f64],
-    bins: usize,
-) -> Option<nalgebra::DMatrix<f64>> {
+/// every residual as independent and understate the errors.
+fn score_sum(j: &nalgebra::DMatrix<f64>, residuals: &[f64], bins: usize) -> nalgebra::DMatrix<f64> {
     use nalgebra::{DMatrix, DVector};
     let k = j.ncols();
     let outputs = residuals.len() / bins.max(1);
@@ -426,27 +550,110 @@ fn robust_covariance(
             s += (g * h.transpose() + h * g.transpose()) * weight;
         }
     }
-    let inverse = (j.transpose() * j).try_inverse()?;
-    Some(&inverse * s * &inverse)
+    s
+}
+
+/// The groups of consecutive `frequencies` in one one-third-octave band (centres 10^(n/10) Hz):
+/// the band of each frequency, numbered from 0.
+fn third_octave_groups(frequencies: &[f64]) -> Vec<usize> {
+    let index = |f: f64| (10.0 * f.log10()).round() as i64;
+    let first = frequencies.first().map_or(0, |&f| index(f));
+    frequencies
+        .iter()
+        .map(|&f| (index(f) - first).max(0) as usize)
+        .collect()
+}
+
+/// The prediction at one point of a fit: level·g at every output and frequency
+/// ([output·bins + f]) and, when asked, ∂ln(level·g)/∂θ.
+struct Prediction {
+    psd: Vec<f64>,
+    log_jacobian: Option<nalgebra::DMatrix<f64>>,
+}
+
+impl Prediction {
+    /// The rms of log10 of measured/predicted.
+    fn misfit(&self, measured: &[f64]) -> f64 {
+        let sum: f64 = measured
+            .iter()
+            .zip(&self.psd)
+            .map(|(m, g)| (m / g).log10().powi(2))
+            .sum();
+        (sum / self.psd.len().max(1) as f64).sqrt()
+    }
+
+    /// The Whittle deviance Σ 2·(x − 1 − ln x) of x = m/g, whose gradient has mean zero at the
+    /// truth for any number of averaged segments (E[m] = g there, where E[ln m] ≠ ln g), with
+    /// working residuals x − 1 and their expected Jacobian −∂ln g/∂θ.
+    fn whittle(&self, measured: &[f64]) -> Evaluation {
+        let x: Vec<f64> = measured.iter().zip(&self.psd).map(|(m, g)| m / g).collect();
+        Evaluation {
+            cost: x.iter().map(|x| 2.0 * (x - 1.0 - x.ln())).sum(),
+            misfit: self.misfit(measured),
+            residuals: x.iter().map(|x| x - 1.0).collect(),
+            jacobian: self.log_jacobian.as_ref().map(|j| -j),
+        }
+    }
+
+    /// Least squares on ln of the band powers: for each output and band b (of `band_of`, over
+    /// `bins` frequencies an output), r = ln(Σ_b m/Σ_b g), ∂r/∂θ = −Σ_b g·∂ln g/∂θ/Σ_b g.
+    fn in_bands(&self, measured: &[f64], band_of: &[usize], bins: usize) -> Evaluation {
+        let bands = band_of.last().map_or(0, |b| b + 1);
+        let outputs = self.psd.len() / bins.max(1);
+        let k = self.log_jacobian.as_ref().map_or(0, |j| j.ncols());
+        let (mut m, mut g) = (vec![0.0; outputs * bands], vec![0.0; outputs * bands]);
+        let mut dg = nalgebra::DMatrix::<f64>::zeros(outputs * bands, k);
+        for o in 0..outputs {
+            for (f, &b) in band_of.iter().enumerate() {
+                let (row, bin) = (o * bands + b, o * bins + f);
+                m[row] += measured[bin];
+                g[row] += self.psd[bin];
+                if let Some(j) = &self.log_jacobian {
+                    for a in 0..k {
+                        dg[(row, a)] += self.psd[bin] * j[(bin, a)];
+                    }
+                }
+            }
+        }
+        let residuals: Vec<f64> = m.iter().zip(&g).map(|(m, g)| (m / g).ln()).collect();
+        let jacobian = self.log_jacobian.as_ref().map(|_| {
+            nalgebra::DMatrix::from_fn(outputs * bands, k, |row, a| -dg[(row, a)] / g[row])
+        });
+        Evaluation {
+            cost: cost(&residuals),
+            misfit: self.misfit(measured),
+            residuals,
+            jacobian,
+        }
+    }
 }
 
 /// The most Levenberg–Marquardt trials of a fit.
 const MAX_TRIALS: usize = 200;
 
-/// The residuals r = log10(measured) − log10(level·predicted) over every output and frequency,
-/// and, with `jacobian`, ∂r/∂θ for θ = (ln p_j …, ln level).
+/// One point of a descent: for a fit, the Whittle deviance of the measured PSDs against
+/// level·predicted over every output and frequency, the working residuals r = m/g − 1 and,
+/// with `jacobian`, their expected ∂r/∂θ for θ = (ln p_j …, ln level).
 struct Evaluation {
+    /// What the descent lowers.
+    cost: f64,
+    /// The working residuals and the (expected) Jacobian of the Gauss–Newton steps on `cost`:
+    /// ∇cost = 2·Jᵀr and ∇²cost ≈ 2·JᵀJ.
     residuals: Vec<f64>,
     jacobian: Option<nalgebra::DMatrix<f64>>,
+    /// The misfit as `compare` gives it (rms of log10 of the PSD ratio).
+    misfit: f64,
 }
 
 /// Fits the parameters of `spec` (and the track level) of `model` to the measured PSDs by
-/// Levenberg–Marquardt on the misfit's residuals, each parameter moved by factors
+/// Levenberg–Marquardt on the Whittle deviance of the Welch estimates from the start that a scan
+/// along each parameter and a descent on band powers find, each parameter moved by factors
 /// (θ = ln(p/p₀)) inside its bounds, on the exact derivatives of the generated code seen
 /// through the Welch window. A trial point where the vehicle is not stable, or that cannot be
 /// solved, is stepped back from like one that raises the misfit. The standard errors and the
 /// correlation come from the Jacobian at the fit and the residuals there, counting their
-/// correlation across outputs and neighbouring frequencies (see [`robust_covariance`]).
+/// correlation across outputs and neighbouring frequencies (Newey–West), on the directions
+/// the record determines ([`Identification`]).
 ///
 /// Hand-written rather than argmin's: argmin offers Gauss–Newton and unconstrained trust-region
 /// methods, but no Levenberg–Marquardt and no bounds, and here a trial point that cannot be
@@ -485,7 +692,13 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
         )
         .collect();
     let fine = spec.window.fine_frequencies(&spec.frequencies)?;
-    let evaluate = |theta: &[f64], jacobian: bool| -> Result<Evaluation, CalibrationError> {
+    // What the record's length lets a model that explains it leave: the bias and the scatter
+    // of a log Welch estimate, and the variance 2/ν of m/g.
+    let (bias, scatter) = log10_welch_scatter(spec.degrees_of_freedom.max(1.0));
+    let variance = 2.0 / spec.degrees_of_freedom.max(1.0);
+    let bins = spec.frequencies.len();
+    // level·g at every output and frequency ([output·bins + f]) and, with `jacobian`, ∂ln/∂θ of it.
+    let predict = |theta: &[f64], jacobian: bool| -> Result<Prediction, CalibrationError> {
         let mut trial = model.clone();
         for (((&i, &p0), &t), &(lo, hi)) in spec
             .parameters
@@ -506,25 +719,18 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
         };
         let trial = point.with_model(trial)?;
         let g = predicted_psd(&trial, &spec.outputs, &fine)?;
-        let g: Vec<Vec<f64>> = g
-            .iter()
-            .map(|g| spec.window.smooth(g, spec.frequencies.len()))
-            .collect();
-        let mut residuals = Vec::with_capacity(spec.outputs.len() * spec.frequencies.len());
-        for (o, (m, g)) in spec.outputs.iter().zip(spec.measured.iter().zip(&g)) {
-            for (i, (&m, &g)) in m.iter().zip(g).enumerate() {
-                if !(g > 0.0 && g.is_finite()) {
-                    return Err(CalibrationError::NotPositive {
-                        which: "predicted",
-                        output: info.outputs[*o].name.to_string(),
-                        frequency: spec.frequencies[i],
-                        value: g,
-                    });
-                }
-                residuals.push((m / (level * g)).log10());
+        let g: Vec<Vec<f64>> = g.iter().map(|g| spec.window.smooth(g, bins)).collect();
+        for (o, g) in spec.outputs.iter().zip(&g) {
+            if let Some(i) = g.iter().position(|&g| !(g > 0.0 && g.is_finite())) {
+                return Err(CalibrationError::NotPositive {
+                    which: "predicted",
+                    output: info.outputs[*o].name.to_string(),
+                    frequency: spec.frequencies[i],
+                    value: g[i],
+                });
             }
         }
-        let jacobian = if jacobian {
+        let log_jacobian = if jacobian {
             let study = crate::sensitivity::StudySpec {
                 parameters: spec.parameters.clone(),
                 steps: Vec::new(),
@@ -533,65 +739,99 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
                 if_unstable: IfUnstable::Fail,
             };
             let dg = crate::sensitivity::psd_derivatives(&trial, &study)?;
-            let bins = spec.frequencies.len();
-            let mut j = DMatrix::zeros(residuals.len(), k);
-            for (a, (&i, &p0)) in spec.parameters.iter().zip(&initial).enumerate() {
+            let mut j = DMatrix::zeros(spec.outputs.len() * bins, k);
+            for (a, &i) in spec.parameters.iter().enumerate() {
                 let p = trial.model().values()[i];
-                debug_assert!((p / p0 - theta[a].exp()).abs() < 1e-9);
                 for (slot, (dg, g)) in dg[a].iter().zip(&g).enumerate() {
                     let smooth = spec.window.smooth(dg, bins);
                     for (f, (d, g)) in smooth.iter().zip(g).enumerate() {
-                        // r = log10 m − log10 g: ∂r/∂ln p = −p·∂g/∂p/(g·ln 10).
-                        j[(slot * bins + f, a)] = -p * d / (g * std::f64::consts::LN_10);
+                        // ∂ln g/∂ln p = p·∂g/∂p/g.
+                        j[(slot * bins + f, a)] = p * d / g;
                     }
                 }
             }
             if spec.fit_track_level {
-                j.column_mut(k - 1).fill(-1.0 / std::f64::consts::LN_10);
+                j.column_mut(k - 1).fill(1.0);
             }
             Some(j)
         } else {
             None
         };
-        Ok(Evaluation {
-            residuals,
-            jacobian,
+        Ok(Prediction {
+            psd: g.iter().flatten().map(|g| level * g).collect(),
+            log_jacobian,
         })
     };
-    let mut trial_point = |theta: &[f64], jacobian: bool| {
-        evaluate(theta, jacobian).map_err(|e| match e {
+    let measured: Vec<f64> = spec.measured.iter().flatten().copied().collect();
+    let band_of = third_octave_groups(&spec.frequencies);
+    let objective = |theta: &[f64], jacobian: bool, bands: bool| {
+        let prediction = predict(theta, jacobian).map_err(|e| match e {
             CalibrationError::Response(_)
             | CalibrationError::Study(_)
             | CalibrationError::System(_) => Trial::Refused,
             e => Trial::Failed(e),
+        })?;
+        Ok(if bands {
+            prediction.in_bands(&measured, &band_of, bins)
+        } else {
+            prediction.whittle(&measured)
         })
     };
+    // The start: a scan along each parameter and a descent on the misfit of one-third-octave
+    // band powers, which the notches of the wheelbase filters do not make rough, then the
+    // descent on every Welch bin.
+    let (start, scanned) = scan_start(
+        &mut |theta: &[f64], jacobian: bool| objective(theta, jacobian, true),
+        &bounds,
+        spec.parameters.len(),
+    )?;
+    let start = levenberg_marquardt(
+        &mut |theta: &[f64], jacobian: bool| objective(theta, jacobian, true),
+        &start,
+        &bounds,
+        0.0,
+    )
+    .map_or(start, |d| d.theta);
+    let mut trial_point = |theta: &[f64], jacobian: bool| objective(theta, jacobian, false);
     let Descent {
         theta,
         at: current,
-        start_cost,
         iterations,
         refused,
         converged,
-    } = levenberg_marquardt(&mut trial_point, &bounds)?;
+    } = levenberg_marquardt(&mut trial_point, &start, &bounds, variance)?;
     let n = current.residuals.len();
-    let misfit_before = (start_cost / n as f64).sqrt();
+    let misfit_before = match trial_point(&vec![0.0; k], false) {
+        Ok(e) => e.misfit,
+        Err(_) => f64::NAN,
+    };
     let j = current
         .jacobian
         .as_ref()
         .expect("accepted points carry their Jacobian");
-    let residual_cost = cost(&current.residuals);
-    let covariance = robust_covariance(j, &current.residuals, spec.frequencies.len())
-        .unwrap_or_else(|| DMatrix::from_element(k, k, f64::INFINITY));
-    let sd = |d: usize| covariance[(d, d)].max(0.0).sqrt();
+    let residual_variance = cost(&current.residuals) / n.saturating_sub(k).max(1) as f64;
+    let identification = Identification::new(
+        j,
+        &score_sum(j, &current.residuals, spec.frequencies.len()),
+        residual_variance,
+    );
     let correlation = (0..k)
-        .map(|a| {
-            (0..k)
-                .map(|b| {
-                    let c = covariance[(a, b)] / (sd(a) * sd(b));
-                    if c.is_finite() { c } else { f64::NAN }
-                })
-                .collect()
+        .map(|a| (0..k).map(|b| identification.correlation(a, b)).collect())
+        .collect();
+    let value = |a: usize| {
+        if a < spec.parameters.len() {
+            initial[a] * theta[a].exp()
+        } else {
+            theta[a].exp()
+        }
+    };
+    let determined = identification
+        .determined
+        .iter()
+        .map(|w| Combination {
+            value: w.iter().map(|&(a, x)| value(a).powf(x)).product(),
+            ln_std_error: identification.combination_std_error(w),
+            exponents: w.clone(),
         })
         .collect();
     let parameters = spec
@@ -599,13 +839,13 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
         .iter()
         .enumerate()
         .map(|(a, &index)| {
-            let fitted = initial[a] * theta[a].exp();
+            let fitted = value(a);
             FittedParameter {
                 index,
                 initial: initial[a],
                 fitted,
                 // The delta method: p = p₀·e^θ, so σ_p = p·σ_θ.
-                std_error: fitted * sd(a),
+                std_error: identification.std_error(a).map(|sd| fitted * sd),
                 lower: spec.bounds[a].0,
                 upper: spec.bounds[a].1,
             }
@@ -613,14 +853,18 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
         .collect();
     Ok(Fit {
         parameters,
-        track_level: spec
-            .fit_track_level
-            .then(|| (theta[k - 1].exp(), theta[k - 1].exp() * sd(k - 1))),
+        track_level: spec.fit_track_level.then(|| {
+            let level = value(k - 1);
+            (level, identification.std_error(k - 1).map(|sd| level * sd))
+        }),
         correlation,
+        determined,
         misfit_before,
-        misfit_after: (residual_cost / n as f64).sqrt(),
+        misfit_after: current.misfit,
+        expected_misfit: (bias * bias + scatter * scatter).sqrt(),
         iterations,
         refused,
+        scanned,
         converged,
     })
 }
@@ -657,14 +901,18 @@ mod tests {
                 return Err(Trial::Refused);
             }
             let x = theta[0] - 5.0;
-            Ok(Evaluation {
-                residuals: vec![x.atan()],
-                jacobian: jacobian
-                    .then(|| nalgebra::DMatrix::from_element(1, 1, 1.0 / (1.0 + x * x))),
-            })
+            Ok(Evaluation::least_squares(
+                vec![x.atan()],
+                jacobian.then(|| nalgebra::DMatrix::from_element(1, 1, 1.0 / (1.0 + x * x))),
+            ))
         };
-        let descent =
-            levenberg_marquardt(&mut evaluate, &[(-f64::INFINITY, f64::INFINITY)]).unwrap();
+        let descent = levenberg_marquardt(
+            &mut evaluate,
+            &[0.0],
+            &[(-f64::INFINITY, f64::INFINITY)],
+            1e-6,
+        )
+        .unwrap();
         assert!(descent.refused >= 1, "{} refused", descent.refused);
         assert!(descent.converged);
         assert!(
@@ -672,14 +920,16 @@ mod tests {
             "{}",
             descent.theta[0]
         );
-        assert!(cost(&descent.at.residuals) < 1e-12 * descent.start_cost);
+        assert!(cost(&descent.at.residuals) < 1e-12 * 5f64.atan().powi(2));
         // Bounds clip the steps: the best inside [0, 3] is its end.
-        let descent = levenberg_marquardt(&mut evaluate, &[(0.0, 3.0)]).unwrap();
+        let descent = levenberg_marquardt(&mut evaluate, &[0.0], &[(0.0, 3.0)], 1e-6).unwrap();
         assert!((descent.theta[0] - 3.0).abs() < 1e-9);
+        // There the gradient pushes through the bound: a minimum within the bounds.
+        assert!(descent.converged);
         // A start that cannot be analysed is an error, not a fit.
         let mut never = |_: &[f64], _: bool| -> Result<Evaluation, Trial> { Err(Trial::Refused) };
         assert!(matches!(
-            levenberg_marquardt(&mut never, &[(-1.0, 1.0)]),
+            levenberg_marquardt(&mut never, &[0.0], &[(-1.0, 1.0)], 1e-6),
             Err(CalibrationError::Start(_))
         ));
     }

@@ -332,6 +332,37 @@ pub fn welch(
     Ok((frequencies, psd))
 }
 
+/// The equivalent degrees of freedom ν of [`welch`]'s estimate at a bin inside (0, Nyquist) of
+/// a record of `samples` samples in segments of `segment`: 2 per segment for K segments, less
+/// for the overlap of neighbouring windows (Welch 1967; Percival and Walden 1993, eq. 292b),
+/// ν = 2K/(1 + 2·Σ_{m=1}^{K−1} (1 − m/K)·ρ(m)²), where ρ(m) = Σ w_n·w_{n+m·hop}/Σ w_n² is the
+/// correlation of two windows m hops apart (1/6 for Hann windows overlapping by half).
+pub fn welch_degrees_of_freedom(samples: usize, segment: usize) -> f64 {
+    if segment == 0 || segment > samples {
+        return 0.0;
+    }
+    let hop = segment / 2;
+    let count = (samples - segment) / hop.max(1) + 1;
+    let window: Vec<f64> = (0..segment)
+        .map(|n| 0.5 - 0.5 * (2.0 * PI * n as f64 / segment as f64).cos())
+        .collect();
+    let power: f64 = window.iter().map(|w| w * w).sum();
+    let k = count as f64;
+    let mut correlated = 0.0;
+    for m in 1..count {
+        let shift = m * hop;
+        if shift >= segment {
+            break;
+        }
+        let rho: f64 = (0..segment - shift)
+            .map(|n| window[n] * window[n + shift])
+            .sum::<f64>()
+            / power;
+        correlated += (1.0 - m as f64 / k) * rho * rho;
+    }
+    2.0 * k / (1.0 + 2.0 * correlated)
+}
+
 /// The default Welch segment, s: 0.1 Hz resolution, 60 segments (averaged as 119 with the
 /// overlap) in a 5-minute record.
 pub const WELCH_SEGMENT: f64 = 10.0;
@@ -388,6 +419,50 @@ pub fn channel_figures(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_degrees_of_freedom_give_the_scatter_of_a_welch_estimate() {
+        // White noise in records of three half-overlapping segments: ln Ŝ over the interior
+        // bins of 4000 records scatters as ψ′(ν/2) with the overlap's ν ≈ 5.79, not with 2K = 6
+        // (3.7 % apart; the estimate's own error here is below 1 %).
+        let (segment, samples, records) = (64, 128, 4000);
+        let nu = welch_degrees_of_freedom(samples, segment);
+        assert!(
+            (nu - 6.0 / (1.0 + 2.0 * (2.0 / 3.0) / 36.0)).abs() < 1e-3,
+            "{nu}"
+        );
+        let mut state = 0x853c_49e6_748f_ea9b_u64;
+        let mut uniform = || {
+            state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut logs = Vec::new();
+        for _ in 0..records {
+            let x: Vec<f64> = (0..samples)
+                .map(|_| {
+                    let (u, v) = (1.0 - uniform(), uniform());
+                    (-2.0 * u.ln()).sqrt() * (2.0 * PI * v).cos()
+                })
+                .collect();
+            let (_, psd) = welch(&x, 1.0, segment).unwrap();
+            // Unit variance at rate 1 Hz: S = 2 on the one-sided bins.
+            logs.extend(psd[2..segment / 2 - 1].iter().map(|g| (g / 2.0).ln()));
+        }
+        let n = logs.len() as f64;
+        let mean = logs.iter().sum::<f64>() / n;
+        let variance = logs.iter().map(|l| (l - mean).powi(2)).sum::<f64>() / (n - 1.0);
+        let half = nu / 2.0;
+        let expected = crate::calibrate::trigamma(half);
+        assert!(
+            (variance / expected - 1.0).abs() < 0.015,
+            "{variance} vs ψ′(ν/2) = {expected}"
+        );
+        let bias = crate::calibrate::digamma(half) - half.ln();
+        assert!((mean - bias).abs() < 0.01, "{mean} vs {bias}");
+    }
 
     const RATE: f64 = 200.0;
 

@@ -67,6 +67,10 @@ pub struct Args {
     /// Fit the level of the track spectrum too (a factor on its PSD).
     #[arg(long)]
     fit_track_level: bool,
+    /// Fail (exit 1, after the report) where the model does not explain the record: a misfit
+    /// more than 1.5 times the record's own scatter.
+    #[arg(long)]
+    strict: bool,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -104,6 +108,7 @@ impl Command for Args {
             measured: spectra.psd.clone(),
             frequencies: spectra.frequencies.clone(),
             window: spectra.window.clone(),
+            degrees_of_freedom: spectra.degrees_of_freedom,
         };
         let start = Instant::now();
         let result = fit(&point, &spec).map_err(|e| match e {
@@ -115,6 +120,15 @@ impl Command for Args {
         Ok(FitReport::of(
             &point, self, &spectra, &spec, &result, seconds,
         ))
+    }
+
+    fn check(&self, report: &FitReport) -> Option<String> {
+        (self.strict && !report.adequacy.adequate).then(|| {
+            format!(
+                "--strict: the model does not explain the record (misfit {:.4}, {:.1} times the {:.4} its scatter leaves)",
+                report.misfit_after, report.adequacy.ratio, report.adequacy.expected_misfit
+            )
+        })
     }
 }
 
@@ -212,19 +226,52 @@ pub struct FitReport {
     parameters: Vec<ParameterJson>,
     #[serde(skip_serializing_if = "Option::is_none")]
     track_level: Option<LevelJson>,
-    /// Of the fitted variables in the order of `parameters`, then the track level; absent
-    /// where a variable is not identified at all.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    correlation: Option<Vec<Vec<f64>>>,
+    /// The identified variables, in the order of `parameters`, then the track level.
+    correlated: Vec<&'static str>,
+    /// Their correlation, in [−1, 1], in the order of `correlated`.
+    correlation: Vec<Vec<f64>>,
+    /// The combinations of the variables that are not identified that the record determines.
+    determined: Vec<CombinationJson>,
     misfit_before: f64,
     misfit_after: f64,
+    adequacy: AdequacyJson,
     iterations: usize,
     /// Trial points stepped back from: not stable, or not solvable.
     refused: usize,
-    /// Whether the misfit stopped falling; false where the fit ended at its limit of trials or
-    /// of damping.
+    /// Points evaluated by the scan for a start along each parameter's bounds.
+    scanned: usize,
+    /// Whether the fit ended at a minimum: a Gauss–Newton step from there would lower the sum
+    /// of squares by less than a thousandth of one residual's variance.
     converged: bool,
     seconds: f64,
+}
+
+#[derive(Serialize)]
+struct CombinationJson {
+    /// Π name^exponent, as text.
+    combination: String,
+    exponents: Vec<ExponentJson>,
+    value: f64,
+    /// The standard error of the combination relative to its value.
+    relative_std_error: f64,
+}
+
+#[derive(Serialize)]
+struct ExponentJson {
+    name: &'static str,
+    exponent: f64,
+}
+
+#[derive(Serialize)]
+struct AdequacyJson {
+    /// The misfit a model that explains the record leaves: its Welch estimates' own scatter,
+    /// from their degrees of freedom.
+    expected_misfit: f64,
+    degrees_of_freedom: f64,
+    /// misfit_after / expected_misfit.
+    ratio: f64,
+    /// Whether the ratio is at most 1.5.
+    adequate: bool,
 }
 
 #[derive(Serialize)]
@@ -234,9 +281,10 @@ struct ParameterJson {
     unit: &'static str,
     initial: f64,
     fitted: f64,
-    /// Absent where the record does not identify the parameter at all.
+    /// Absent where the record does not identify the parameter (see `determined`).
     #[serde(skip_serializing_if = "Option::is_none")]
     std_error: Option<f64>,
+    identified: bool,
     lower: f64,
     upper: f64,
     /// Whether the fit ended on a bound.
@@ -249,6 +297,7 @@ struct LevelJson {
     factor: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
     std_error: Option<f64>,
+    identified: bool,
 }
 
 impl FitReport {
@@ -261,7 +310,6 @@ impl FitReport {
         seconds: f64,
     ) -> FitReport {
         let info = point.info();
-        let finite = |v: f64| v.is_finite().then_some(v);
         let parameters = result
             .parameters
             .iter()
@@ -270,18 +318,43 @@ impl FitReport {
                 unit: info.parameters[p.index].unit,
                 initial: p.initial,
                 fitted: p.fitted,
-                std_error: finite(p.std_error),
+                std_error: p.std_error,
+                identified: p.std_error.is_some(),
                 lower: p.lower,
                 upper: p.upper,
                 at_bound: (p.fitted / p.lower - 1.0).abs() < 1e-9
                     || (p.fitted / p.upper - 1.0).abs() < 1e-9,
             })
             .collect();
-        let correlation = result
-            .correlation
+        let variable = |a: usize| match result.parameters.get(a) {
+            Some(p) => info.parameters[p.index].name,
+            None => "track_level",
+        };
+        let identified: Vec<usize> = (0..result.correlation.len())
+            .filter(|&a| result.correlation[a][a].is_some())
+            .collect();
+        let determined = result
+            .determined
             .iter()
-            .all(|row| row.iter().all(|c| c.is_finite()))
-            .then(|| result.correlation.clone());
+            .map(|c| CombinationJson {
+                combination: c
+                    .exponents
+                    .iter()
+                    .map(|&(a, w)| format!("{}^{w:.3}", variable(a)))
+                    .collect::<Vec<_>>()
+                    .join("·"),
+                exponents: c
+                    .exponents
+                    .iter()
+                    .map(|&(a, exponent)| ExponentJson {
+                        name: variable(a),
+                        exponent,
+                    })
+                    .collect(),
+                value: c.value,
+                relative_std_error: c.ln_std_error,
+            })
+            .collect();
         FitReport {
             model: info.name,
             speed_kmh: point.speed() * KMH,
@@ -291,15 +364,33 @@ impl FitReport {
             fmax_hz: spectra.band.1,
             residuals: spec.outputs.len() * spec.frequencies.len(),
             parameters,
-            track_level: result.track_level.map(|(factor, sd)| LevelJson {
+            track_level: result.track_level.map(|(factor, std_error)| LevelJson {
                 factor,
-                std_error: finite(sd),
+                std_error,
+                identified: std_error.is_some(),
             }),
-            correlation,
+            correlated: identified.iter().map(|&a| variable(a)).collect(),
+            correlation: identified
+                .iter()
+                .map(|&a| {
+                    identified
+                        .iter()
+                        .map(|&b| result.correlation[a][b].unwrap_or(0.0))
+                        .collect()
+                })
+                .collect(),
+            determined,
             misfit_before: result.misfit_before,
             misfit_after: result.misfit_after,
+            adequacy: AdequacyJson {
+                expected_misfit: result.expected_misfit,
+                degrees_of_freedom: spec.degrees_of_freedom,
+                ratio: result.misfit_after / result.expected_misfit,
+                adequate: !result.inadequate(),
+            },
             iterations: result.iterations,
             refused: result.refused,
+            scanned: result.scanned,
             converged: result.converged,
             seconds,
         }
@@ -325,13 +416,9 @@ impl fmt::Display for FitReport {
             "parameter", "initial", "fitted", "std error", "change", "unit"
         )?;
         for p in &self.parameters {
-            let sd = p.std_error.map_or("not identified".to_string(), |s| {
-                if s > p.fitted {
-                    format!("{s:.4e} (not identified)")
-                } else {
-                    format!("{s:.4e}")
-                }
-            });
+            let sd = p
+                .std_error
+                .map_or("not identified".to_string(), |s| format!("{s:.4e}"));
             writeln!(
                 f,
                 "{:<14} {:>12.4e} {:>12.4e} {:>12} {:>+7.1}%  {:<10} {:.4e}–{:.4e}{}",
@@ -358,24 +445,49 @@ impl fmt::Display for FitReport {
                     .map_or("—".to_string(), |s| format!("{s:.4}"))
             )?;
         }
-        if let Some(c) = &self.correlation
-            && c.len() > 1
-        {
-            writeln!(f, "\ncorrelation of the fitted variables:")?;
-            for row in c {
+        for c in &self.determined {
+            writeln!(
+                f,
+                "the record determines only {} = {:.4e} (± {:.1} %) of the parameters not identified",
+                c.combination,
+                c.value,
+                100.0 * c.relative_std_error
+            )?;
+        }
+        if self.correlation.len() > 1 {
+            writeln!(
+                f,
+                "\ncorrelation of the identified variables ({}):",
+                self.correlated.join(", ")
+            )?;
+            for row in &self.correlation {
                 let cells: Vec<String> = row.iter().map(|v| format!("{v:+.3}")).collect();
                 writeln!(f, "  {}", cells.join("  "))?;
             }
         }
         writeln!(
             f,
-            "\nmisfit (rms of log10 PSD ratio) {:.4} before, {:.4} after; {} iterations, {} trial points refused (unstable or singular), {:.2} s",
-            self.misfit_before, self.misfit_after, self.iterations, self.refused, self.seconds
+            "\nmisfit (rms of log10 PSD ratio) {:.4} before, {:.4} after, {:.4} expected from the record's scatter ({:.0} degrees of freedom); {} iterations, {} trial points refused (unstable or singular), {} points scanned for a start, {:.2} s",
+            self.misfit_before,
+            self.misfit_after,
+            self.adequacy.expected_misfit,
+            self.adequacy.degrees_of_freedom,
+            self.iterations,
+            self.refused,
+            self.scanned,
+            self.seconds
         )?;
+        if !self.adequacy.adequate {
+            writeln!(
+                f,
+                "warning: the model does not explain the record: the misfit is {:.1} times what the record's scatter leaves, so the fitted values and their errors describe the nearest model, not the vehicle measured.",
+                self.adequacy.ratio
+            )?;
+        }
         if !self.converged {
             writeln!(
                 f,
-                "warning: the fit ended at its limit of trials or of damping, not because the misfit stopped falling."
+                "warning: the fit did not end at a minimum: a Gauss–Newton step from there would still lower the misfit."
             )?;
         }
         writeln!(

@@ -8,6 +8,7 @@ mod support;
 mod both_rails;
 mod calibration;
 mod cli;
+mod fit_statistics;
 #[cfg(feature = "codegen")]
 mod generated;
 mod generator_check;

@@ -1,0 +1,242 @@
+//! What fit claims, checked against what it cannot know: the scatter of its results over
+//! records of different seeds (the mean within two standard errors of the truth, the reported
+//! standard error that scatter), parameters that the record cannot separate (named as not
+//! identified, with the combination it determines), a misfit with a narrow valley far from the
+//! start (the running speed), and a record that the model does not explain at all.
+
+use railride::models::rajdhani37;
+use railride::runtime::calibrate::{Fit, FitSpec, WelchWindow, band_indices, fit};
+use railride::runtime::signal::{welch, welch_degrees_of_freedom};
+use railride::runtime::simulate::{RunSettings, simulated_ride};
+use railride::runtime::spectra::Track;
+use railride::runtime::{Model, OperatingPoint};
+
+use crate::support::cli::{json, scratch_dir, stdout};
+
+/// The fit of c_bbf_z and k_bfwa_y, from 0.8 and 1.2 times their values, to a record of the
+/// default model of `duration` s at 100 Hz drawn from `seed`, over 0.5–40 Hz in 10-s segments.
+fn fit_of_seed(duration: f64, seed: u64) -> Fit {
+    let model = Model::new(&rajdhani37::DEFINITION);
+    let truth = OperatingPoint::new(model.clone(), Track::default()).unwrap();
+    // 100 Hz: the band fitted ends at 0.4 times the rate.
+    let settings = RunSettings {
+        duration,
+        seed,
+        rate: 100.0,
+        ..RunSettings::default()
+    };
+    let run = simulated_ride(&truth, &settings, &mut |_| {}).unwrap();
+    let segment = (settings.segment * settings.rate) as usize;
+    let outputs: Vec<usize> = (0..model.info().outputs.len()).collect();
+    let mut frequencies = Vec::new();
+    let measured = outputs
+        .iter()
+        .map(|&o| {
+            let (f, g) = welch(&run.response.acceleration[o], settings.rate, segment).unwrap();
+            let inside = band_indices(&f, 0.5, 40.0).unwrap();
+            frequencies = inside.iter().map(|&i| f[i]).collect();
+            inside.iter().map(|&i| g[i]).collect()
+        })
+        .collect();
+    let mut start = model.clone();
+    let parameters: Vec<usize> = [("c_bbf_z", 0.8), ("k_bfwa_y", 1.2)]
+        .iter()
+        .map(|&(name, factor)| {
+            start
+                .set(name, factor * model.value(name).unwrap())
+                .unwrap();
+            model.info().parameter_index(name).unwrap()
+        })
+        .collect();
+    let spec = FitSpec {
+        bounds: parameters
+            .iter()
+            .map(|&i| (model.values()[i] / 10.0, model.values()[i] * 10.0))
+            .collect(),
+        parameters,
+        fit_track_level: false,
+        outputs,
+        measured,
+        frequencies,
+        window: WelchWindow::new(segment, settings.rate),
+        degrees_of_freedom: welch_degrees_of_freedom(run.response.acceleration[0].len(), segment),
+    };
+    fit(
+        &OperatingPoint::new(start, Track::default()).unwrap(),
+        &spec,
+    )
+    .unwrap()
+}
+
+#[test]
+fn the_fit_is_unbiased_and_its_errors_are_its_scatter_over_seeds() {
+    let model = Model::new(&rajdhani37::DEFINITION);
+    let truths = [
+        model.value("c_bbf_z").unwrap(),
+        model.value("k_bfwa_y").unwrap(),
+    ];
+    for duration in [30.0, 300.0] {
+        let seeds: Vec<u64> = (1..=20).collect();
+        // Two threads, the seeds shared out between them.
+        let fits: Vec<Fit> = std::thread::scope(|scope| {
+            let halves: Vec<_> = seeds
+                .chunks(10)
+                .map(|chunk| {
+                    scope.spawn(move || {
+                        chunk
+                            .iter()
+                            .map(|&s| fit_of_seed(duration, s))
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            halves.into_iter().flat_map(|h| h.join().unwrap()).collect()
+        });
+        for (a, truth) in truths.iter().enumerate() {
+            let values: Vec<f64> = fits.iter().map(|f| f.parameters[a].fitted).collect();
+            let errors: Vec<f64> = fits
+                .iter()
+                .map(|f| f.parameters[a].std_error.expect("identified"))
+                .collect();
+            let n = values.len() as f64;
+            let mean = values.iter().sum::<f64>() / n;
+            let scatter =
+                (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+            let reported = (errors.iter().map(|e| e * e).sum::<f64>() / n).sqrt();
+            println!(
+                "{duration} s, {}: mean {:+.3} % of the truth ({:+.2} standard errors of the mean), scatter {:.3} %, reported {:.3} %",
+                fits[0].parameters[a].index,
+                100.0 * (mean / truth - 1.0),
+                (mean - truth) / (scatter / n.sqrt()),
+                100.0 * scatter / truth,
+                100.0 * reported / truth
+            );
+            assert!(
+                (mean - truth).abs() <= 2.0 * scatter / n.sqrt(),
+                "{duration} s: mean {mean} vs truth {truth} (scatter {scatter})"
+            );
+            assert!(
+                (reported / scatter - 1.0).abs() <= 0.3,
+                "{duration} s: reported {reported} vs scatter {scatter}"
+            );
+            for f in &fits {
+                assert!(f.converged && !f.inadequate(), "{f:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn what_the_record_cannot_tell_apart_is_named_and_a_far_speed_is_found() {
+    let dir = scratch_dir("fit_statistics");
+    let record = |speed: &str, name: &str| {
+        let out = dir.join(name);
+        json(&[
+            "simulate",
+            "--duration",
+            "120",
+            "--speed",
+            speed,
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+        ]);
+        out.join("acceleration.csv").to_str().unwrap().to_string()
+    };
+    let at_130 = record("130", "at_130");
+    // rajdhani37 has only the series stiffness of k_pad and k_ballast.
+    let v = json(&[
+        "fit",
+        "--measured",
+        &at_130,
+        "--params",
+        "k_pad,k_ballast,c_bbf_z",
+        "--json",
+    ]);
+    let parameters = v["parameters"].as_array().unwrap();
+    for p in &parameters[..2] {
+        assert_eq!(p["identified"], false, "{p}");
+        assert!(p["std_error"].is_null(), "{p}");
+    }
+    assert_eq!(parameters[2]["identified"], true);
+    let combination = &v["determined"][0];
+    let exponents = combination["exponents"].as_array().unwrap();
+    let names: Vec<&str> = exponents
+        .iter()
+        .map(|e| e["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["k_pad", "k_ballast"]);
+    // The series stiffness k_pad·k_ballast/(k_pad + k_ballast) changes with ln k_pad and
+    // ln k_ballast in the ratio k_ballast : k_pad = 4 : 1.
+    let w: Vec<f64> = exponents
+        .iter()
+        .map(|e| e["exponent"].as_f64().unwrap())
+        .collect();
+    assert!(
+        (w[0] - 0.8).abs() < 0.02 && (w[1] - 0.2).abs() < 0.02,
+        "{w:?}"
+    );
+    // Correlations only of what is identified.
+    assert_eq!(v["correlated"], serde_json::json!(["c_bbf_z"]));
+    assert_eq!(v["correlation"], serde_json::json!([[1.0]]));
+    let text = stdout(&["fit", "--measured", &at_130, "--params", "k_pad,k_ballast"]);
+    assert!(text.contains("not identified"), "{text}");
+    assert!(
+        text.contains("determines only k_pad^0.") && text.contains("k_ballast^0.2"),
+        "{text}"
+    );
+
+    // The misfit along the running speed has a valley ±1 % wide at the record's speed: from
+    // 130 km/h the fit must find 165 km/h.
+    let at_165 = record("165", "at_165");
+    let v = json(&["fit", "--measured", &at_165, "--params", "speed", "--json"]);
+    let speed = v["parameters"][0]["fitted"].as_f64().unwrap() * 3.6;
+    assert!((speed - 165.0).abs() < 1.0, "{speed} km/h");
+    assert_eq!(v["converged"], true);
+    assert_eq!(v["adequacy"]["adequate"], true);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_record_the_model_does_not_explain_is_said_to_be_so() {
+    // White noise of 0.1 m/s² in both directions: no vehicle's response.
+    let dir = scratch_dir("fit_white_noise");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("noise.csv");
+    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let mut uniform = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let mut text = String::from("time,body_vertical,body_lateral\n");
+    for i in 0..(120 * 200) {
+        text += &format!(
+            "{},{},{}\n",
+            i as f64 / 200.0,
+            0.35 * uniform(),
+            0.35 * uniform()
+        );
+    }
+    std::fs::write(&path, text).unwrap();
+    let path = path.to_str().unwrap();
+    let args = ["fit", "--measured", path, "--params", "c_bbf_z,k_bfwa_y"];
+    let v = json(&[&args[..], &["--json"]].concat());
+    assert_eq!(v["adequacy"]["adequate"], false, "{v}");
+    assert!(v["adequacy"]["ratio"].as_f64().unwrap() > 3.0);
+    let out = stdout(&args);
+    assert!(
+        out.contains("warning: the model does not explain the record"),
+        "{out}"
+    );
+    // --strict fails the command after the report.
+    let strict = std::process::Command::new(env!("CARGO_BIN_EXE_railride"))
+        .args([&args[..], &["--strict"]].concat())
+        .output()
+        .unwrap();
+    assert_eq!(strict.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&strict.stdout).contains("misfit"));
+    assert!(String::from_utf8_lossy(&strict.stderr).contains("--strict"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
