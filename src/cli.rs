@@ -63,6 +63,11 @@ pub trait Command {
     /// The analysis, from the options to the report.
     fn run(&self) -> Result<Self::Report, Failure>;
 
+    /// The files the command reads, which its output must not overwrite.
+    fn inputs(&self) -> Vec<&std::path::Path> {
+        Vec::new()
+    }
+
     /// A check of the delivered report that fails the command (exit 1) with its message, such
     /// as fit's `--strict`; none by default.
     fn check(&self, _report: &Self::Report) -> Option<String> {
@@ -107,7 +112,20 @@ pub fn execute(command: &impl Command) -> Result<(), Failure> {
     };
     let report = command.run()?;
     if let Some(dir) = folder {
-        for file in report.files()? {
+        let files = report.files()?;
+        let same = |a: &std::path::Path, b: &std::path::Path| matches!((a.canonicalize(), b.canonicalize()), (Ok(a), Ok(b)) if a == b);
+        for file in &files {
+            let target = dir.join(&file.name);
+            if let Some(input) = command.inputs().into_iter().find(|i| same(i, &target)) {
+                return Err(Failure::Usage(format!(
+                    "--out {}: {} would overwrite the input {}; write elsewhere",
+                    dir.display(),
+                    file.name,
+                    input.display()
+                )));
+            }
+        }
+        for file in files {
             write_file(dir, &file.name, &file.contents)?;
         }
     }
@@ -435,7 +453,7 @@ pub struct ReadArgs {
     /// The columns in order, comma-separated: time (s), dt_ms (ms since the previous sample),
     /// x (longitudinal), y (lateral), z (vertical), a model output's name, or - (ignored)
     /// [default: the names of the header line].
-    #[arg(long, value_name = "SPEC")]
+    #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
     pub columns: Option<String>,
     /// The sampling rate, Hz: required without a time column; with one, the rate to resample
     /// to [default: the file's, 1/median step rounded to the hertz].
@@ -588,8 +606,7 @@ impl MeasuredArgs {
             )));
         }
         let matched = self.matched(&record, info)?;
-        let samples = record.channels[0].samples.len();
-        let segment = ((self.segment * record.rate).round() as usize).min(samples);
+        let segment = ((self.segment * record.rate).round() as usize).min(record.longest_piece());
         let file = self.measured.display();
         let mut frequencies = Vec::new();
         let mut psd = Vec::new();
@@ -597,8 +614,9 @@ impl MeasuredArgs {
             let channel = record
                 .channel(name)
                 .ok_or_else(|| anyhow::anyhow!("{file}: no channel {name}"))?;
-            let (f, g) = signal::welch(&channel.samples, record.rate, segment)
-                .map_err(|e| Failure::Usage(format!("{file}: {e}")))?;
+            let (f, g) =
+                signal::welch_pieces(&channel.samples, &record.pieces, record.rate, segment)
+                    .map_err(|e| Failure::Usage(format!("{file}: {e}")))?;
             let inside = band_indices(&f, self.fmin, fmax)
                 .map_err(|e| Failure::Usage(format!("{file}: {e}")))?;
             frequencies = inside.iter().map(|&i| f[i]).collect();
@@ -612,7 +630,11 @@ impl MeasuredArgs {
             frequencies,
             psd,
             window: WelchWindow::new(segment, record.rate),
-            degrees_of_freedom: signal::welch_degrees_of_freedom(samples, segment),
+            degrees_of_freedom: record
+                .pieces
+                .iter()
+                .map(|p| signal::welch_degrees_of_freedom(p.len(), segment))
+                .sum(),
         })
     }
 

@@ -169,6 +169,17 @@ pub struct Resampling {
     pub anti_aliased: bool,
 }
 
+/// A gap in a record's times: no samples for `length` s after the one at `after` s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gap {
+    pub after: f64,
+    pub length: f64,
+}
+
+/// A step longer than this many median steps is a gap: the record is split there and nothing
+/// is invented across it.
+pub const GAP_STEPS: f64 = 5.0;
+
 /// A record read from a file, uniform at `rate`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Record {
@@ -182,6 +193,10 @@ pub struct Record {
     pub skipped: Vec<usize>,
     /// `None` where the file was uniform already.
     pub resampled: Option<Resampling>,
+    /// The samples of each piece between gaps (one piece, all of them, without gaps), and the
+    /// gaps.
+    pub pieces: Vec<std::ops::Range<usize>>,
+    pub gaps: Vec<Gap>,
 }
 
 impl Record {
@@ -196,6 +211,11 @@ impl Record {
     /// The channel named `name`.
     pub fn channel(&self, name: &str) -> Option<&Channel> {
         self.channels.iter().find(|c| c.name == name)
+    }
+
+    /// The samples of the longest piece between gaps.
+    pub fn longest_piece(&self) -> usize {
+        self.pieces.iter().map(|p| p.len()).max().unwrap_or(0)
     }
 }
 
@@ -536,7 +556,8 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
             within,
         });
     }
-    let (rate, resampled, values) = uniform(&times, values, settings.rate, file)?;
+    let (rate, resampled, values, pieces, gaps) =
+        uniform_pieces(&times, values, settings.rate, file)?;
     if values.first().is_none_or(|v| v.len() < 8) {
         return Err(RecordError::TooShort {
             file: file_name(),
@@ -568,7 +589,97 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
         rows,
         skipped,
         resampled,
+        pieces,
+        gaps,
     })
+}
+
+/// A record made uniform piece by piece between its gaps: (rate, how, channels joined, the
+/// pieces' sample ranges, the gaps).
+type Pieces = (
+    f64,
+    Option<Resampling>,
+    Vec<Vec<f64>>,
+    Vec<std::ops::Range<usize>>,
+    Vec<Gap>,
+);
+
+/// The channels on a uniform grid, each piece between gaps (steps over [`GAP_STEPS`] median
+/// steps) on its own, at one rate: the rate asked, else 1/median step where the pieces are
+/// uniform, else that rounded to the hertz; [`uniform`] where there is no gap.
+fn uniform_pieces(
+    times: &[f64],
+    values: Vec<Vec<f64>>,
+    asked: Option<f64>,
+    file: &str,
+) -> Result<Pieces, RecordError> {
+    let mut steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    let middle = steps.len() / 2;
+    let median = *steps.select_nth_unstable_by(middle, f64::total_cmp).1;
+    let breaks: Vec<usize> = (1..times.len())
+        .filter(|&i| times[i] - times[i - 1] > GAP_STEPS * median)
+        .collect();
+    if breaks.is_empty() || asked.is_none() && median > 0.5 {
+        let n = times.len();
+        let (rate, how, values) = uniform(times, values, asked, file)?;
+        let len = values.first().map_or(n, Vec::len);
+        return Ok((
+            rate,
+            how,
+            values,
+            std::iter::once(0..len).collect(),
+            Vec::new(),
+        ));
+    }
+    let gaps = breaks
+        .iter()
+        .map(|&i| Gap {
+            after: times[i - 1],
+            length: times[i] - times[i - 1],
+        })
+        .collect();
+    let bounds: Vec<(usize, usize)> = std::iter::once(0)
+        .chain(breaks.iter().copied())
+        .zip(breaks.iter().copied().chain(std::iter::once(times.len())))
+        .collect();
+    let inner = |&(a, b): &(usize, usize)| (a + 1..b).map(move |i| times[i] - times[i - 1]);
+    let even = bounds
+        .iter()
+        .flat_map(inner)
+        .all(|step| (step / median - 1.0).abs() <= UNIFORM);
+    let rate = asked.unwrap_or(if even {
+        1.0 / median
+    } else {
+        (1.0 / median).round()
+    });
+    let mut joined = vec![Vec::new(); values.len()];
+    let mut pieces = Vec::new();
+    let mut how: Option<Resampling> = None;
+    for &(a, b) in &bounds {
+        // A lone sample between two gaps has no step to be uniform at.
+        if b - a < 2 {
+            continue;
+        }
+        let part: Vec<Vec<f64>> = values.iter().map(|v| v[a..b].to_vec()).collect();
+        let (_, resampled, part) = uniform(&times[a..b], part, Some(rate), file)?;
+        let start = joined[0].len();
+        for (all, v) in joined.iter_mut().zip(part) {
+            all.extend(v);
+        }
+        pieces.push(start..joined[0].len());
+        if let Some(r) = resampled {
+            how = Some(match how {
+                None => r,
+                Some(h) => Resampling {
+                    mean_rate: h.mean_rate.min(r.mean_rate),
+                    jitter: h.jitter.max(r.jitter),
+                    longest_step: h.longest_step.max(r.longest_step),
+                    anti_aliased: h.anti_aliased || r.anti_aliased,
+                },
+            });
+        }
+    }
+    Ok((rate, how, joined, pieces, gaps))
 }
 
 /// A number of a prepared text (its decimal commas already points); `None` for any other text.

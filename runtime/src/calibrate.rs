@@ -429,14 +429,14 @@ fn predicted_decrease(theta: &[f64], bounds: &[(f64, f64)], at: &Evaluation) -> 
 /// Levenberg–Marquardt from `start` inside `bounds` (a step is clipped to them): the damped
 /// normal equations (JᵀJ + μ·diag JᵀJ)·δ = −Jᵀr, μ divided by 3 after a step that lowers the
 /// sum of squares and multiplied by 3 after one that does not or that is [`Trial::Refused`].
-/// Ends when a step lowers the sum by less than 1e-10 of itself, moves no variable by 1e-9, μ
-/// passes 1e12, or after [`MAX_TRIALS`] trials; it has converged where the decrease a
+/// Ends when a step lowers the cost by less than `tolerance` of itself, moves no variable by
+/// 1e-9, μ passes 1e12, or after [`MAX_TRIALS`] trials; it has converged where the decrease a
 /// Gauss–Newton step would still bring is below 1e-3 of `scale`, one residual's variance.
 fn levenberg_marquardt(
     evaluate: &mut Objective<'_>,
     start: &[f64],
     bounds: &[(f64, f64)],
-    scale: f64,
+    (tolerance, scale): (f64, f64),
 ) -> Result<Descent, CalibrationError> {
     use nalgebra::DVector;
     let k = bounds.len();
@@ -492,7 +492,7 @@ fn levenberg_marquardt(
                 theta = trial;
                 iterations += 1;
                 mu = (mu / 3.0).max(1e-12);
-                if (before - after) <= 1e-10 * before {
+                if (before - after) <= tolerance * before {
                     break;
                 }
             }
@@ -789,7 +789,8 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
         &mut |theta: &[f64], jacobian: bool| objective(theta, jacobian, true),
         &start,
         &bounds,
-        0.0,
+        // Only the valley is sought here; the bins place the minimum in it.
+        (1e-3, 0.0),
     )
     .map_or(start, |d| d.theta);
     let mut trial_point = |theta: &[f64], jacobian: bool| objective(theta, jacobian, false);
@@ -799,7 +800,7 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
         iterations,
         refused,
         converged,
-    } = levenberg_marquardt(&mut trial_point, &start, &bounds, variance)?;
+    } = levenberg_marquardt(&mut trial_point, &start, &bounds, (1e-10, variance))?;
     let n = current.residuals.len();
     let misfit_before = match trial_point(&vec![0.0; k], false) {
         Ok(e) => e.misfit,
@@ -910,7 +911,7 @@ mod tests {
             &mut evaluate,
             &[0.0],
             &[(-f64::INFINITY, f64::INFINITY)],
-            1e-6,
+            (1e-10, 1e-6),
         )
         .unwrap();
         assert!(descent.refused >= 1, "{} refused", descent.refused);
@@ -922,14 +923,15 @@ mod tests {
         );
         assert!(cost(&descent.at.residuals) < 1e-12 * 5f64.atan().powi(2));
         // Bounds clip the steps: the best inside [0, 3] is its end.
-        let descent = levenberg_marquardt(&mut evaluate, &[0.0], &[(0.0, 3.0)], 1e-6).unwrap();
+        let descent =
+            levenberg_marquardt(&mut evaluate, &[0.0], &[(0.0, 3.0)], (1e-10, 1e-6)).unwrap();
         assert!((descent.theta[0] - 3.0).abs() < 1e-9);
         // There the gradient pushes through the bound: a minimum within the bounds.
         assert!(descent.converged);
         // A start that cannot be analysed is an error, not a fit.
         let mut never = |_: &[f64], _: bool| -> Result<Evaluation, Trial> { Err(Trial::Refused) };
         assert!(matches!(
-            levenberg_marquardt(&mut never, &[0.0], &[(-1.0, 1.0)], 1e-6),
+            levenberg_marquardt(&mut never, &[0.0], &[(-1.0, 1.0)], (1e-10, 1e-6)),
             Err(CalibrationError::Start(_))
         ));
     }

@@ -4,6 +4,8 @@
 //! vertical outputs of an output place), every channel's figures, and the EN 12299 mean comfort
 //! of the x, y and z channels and of each output place whose outputs are channels.
 
+use std::ops::Range;
+
 use crate::comfort::Weighting;
 use crate::model::{Direction, ModelInfo, PlaceInfo};
 use crate::signal::{self, ChannelFigures, ComfortBlock, SignalError};
@@ -47,6 +49,8 @@ pub fn output_of(name: &str, info: &ModelInfo, place: Option<&PlaceInfo>) -> Opt
 pub struct RecordFigures {
     /// (name, direction, figures) of each channel, in the record's order.
     pub channels: Vec<(String, Direction, ChannelFigures)>,
+    /// The channels that do not move (every sample equal), left out.
+    pub dead: Vec<String>,
     /// `None` without both a y and a z channel, or for a record shorter than one 5-s value.
     pub comfort: Option<Vec<ComfortBlock>>,
     /// The mean comfort of each output place of the model whose lateral and vertical outputs
@@ -55,24 +59,38 @@ pub struct RecordFigures {
 }
 
 /// The figures of the `channels` of a record at `rate` Hz, whose names may be outputs of
-/// `info`, with Welch segments of `segment` samples.
+/// `info`, with Welch segments of `segment` samples, over the `pieces` of the samples between
+/// the record's gaps (one piece, the whole, for a record without).
 pub fn analyse(
     channels: &[Channel],
+    pieces: &[Range<usize>],
     rate: f64,
     info: &ModelInfo,
     segment: usize,
 ) -> Result<RecordFigures, SignalError> {
+    // A channel that does not move (a sensor not connected, a constant column) has no
+    // figures; it is named, and the others are analysed.
+    let (channels, dead): (Vec<Channel>, Vec<Channel>) = channels.iter().partition(|c| {
+        let scale = c.samples.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        scale > 0.0 && c.samples.iter().any(|v| (v / scale).abs() > 1e-12)
+    });
+    if channels.is_empty() {
+        return Err(SignalError::Dead {
+            channels: dead.iter().map(|c| c.name.to_string()).collect(),
+        });
+    }
     let figures = channels
         .iter()
         .map(|c| {
             let d = direction(c.name, info);
-            signal::channel_figures(c.samples, rate, d, segment).map(|f| (c.name.to_string(), d, f))
+            signal::channel_figures(c.samples, pieces, rate, d, segment)
+                .map(|f| (c.name.to_string(), d, f))
         })
         .collect::<Result<_, _>>()?;
     let find = |name: &str| channels.iter().find(|c| c.name == name);
     let weighted = |name: &str, weighting: Weighting| {
         find(name)
-            .map(|c| signal::weighted(c.samples, rate, weighting))
+            .map(|c| signal::weighted_pieces(c.samples, pieces, rate, weighting))
             .transpose()
     };
     // A record shorter than one 5-s value has no mean comfort; the other figures stand.
@@ -94,8 +112,8 @@ pub fn analyse(
                 .and_then(|o| find(info.outputs[o].name))
         };
         if let (Some(y), Some(z)) = (of(Direction::Lateral), of(Direction::Vertical)) {
-            let y = signal::weighted(y.samples, rate, Weighting::Wd)?;
-            let z = signal::weighted(z.samples, rate, Weighting::Wb)?;
+            let y = signal::weighted_pieces(y.samples, pieces, rate, Weighting::Wd)?;
+            let z = signal::weighted_pieces(z.samples, pieces, rate, Weighting::Wb)?;
             if let Some(blocks) = short(signal::mean_comfort(None, &y, &z, rate))? {
                 places.push((place.name, blocks));
             }
@@ -103,6 +121,7 @@ pub fn analyse(
     }
     Ok(RecordFigures {
         channels: figures,
+        dead: dead.iter().map(|c| c.name.to_string()).collect(),
         comfort,
         places,
     })

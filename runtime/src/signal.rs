@@ -8,6 +8,7 @@
 //! PSDs one-sided in (m/s²)²/Hz.
 
 use std::f64::consts::PI;
+use std::ops::Range;
 
 use num_complex::Complex64;
 use realfft::RealFftPlanner;
@@ -38,6 +39,9 @@ pub enum SignalError {
         "a Welch segment of {segment} samples does not fit a record of {samples} (at least 8, at most the record)"
     )]
     BadSegment { segment: usize, samples: usize },
+    /// Every channel of a record is constant: none has figures.
+    #[error("every channel is constant ({}): no sensor signal to analyse", channels.join(", "))]
+    Dead { channels: Vec<String> },
     #[error(transparent)]
     Band(#[from] BandError),
 }
@@ -66,6 +70,21 @@ fn check(samples: &[f64], rate: f64) -> Result<(), SignalError> {
         }),
         None => Ok(()),
     }
+}
+
+/// [`weighted`] of each of the `pieces` of a record with gaps, filtered on its own (no filter
+/// runs across a gap) and joined again.
+pub fn weighted_pieces(
+    samples: &[f64],
+    pieces: &[Range<usize>],
+    rate: f64,
+    weighting: Weighting,
+) -> Result<Vec<f64>, SignalError> {
+    let mut out = Vec::with_capacity(samples.len());
+    for piece in pieces {
+        out.extend(weighted(&samples[piece.clone()], rate, weighting)?);
+    }
+    Ok(out)
 }
 
 /// The record `samples` (m/s², `rate` Hz) weighted by `weighting`: filtered by the FIR filter
@@ -283,11 +302,29 @@ pub fn welch(
     rate: f64,
     segment: usize,
 ) -> Result<(Vec<f64>, Vec<f64>), SignalError> {
+    welch_pieces(
+        samples,
+        std::slice::from_ref(&(0..samples.len())),
+        rate,
+        segment,
+    )
+}
+
+/// [`welch`] over the `pieces` of a record with gaps: the segments lie inside the pieces, none
+/// across a gap, and their periodograms are averaged together; a piece shorter than a segment
+/// adds none.
+pub fn welch_pieces(
+    samples: &[f64],
+    pieces: &[Range<usize>],
+    rate: f64,
+    segment: usize,
+) -> Result<(Vec<f64>, Vec<f64>), SignalError> {
     check(samples, rate)?;
-    if segment < 8 || segment > samples.len() {
+    let longest = pieces.iter().map(|p| p.len()).max().unwrap_or(0);
+    if segment < 8 || segment > longest {
         return Err(SignalError::BadSegment {
             segment,
-            samples: samples.len(),
+            samples: longest,
         });
     }
     let window: Vec<f64> = (0..segment)
@@ -301,20 +338,23 @@ pub fn welch(
     let mut psd = vec![0.0; spectrum.len()];
     let hop = segment / 2;
     let mut count = 0;
-    let mut start = 0;
-    while start + segment <= samples.len() {
-        let part = &samples[start..start + segment];
-        let mean = part.iter().sum::<f64>() / segment as f64;
-        for ((b, x), w) in buffer.iter_mut().zip(part).zip(&window) {
-            *b = (x - mean) * w;
+    for piece in pieces {
+        let piece = &samples[piece.clone()];
+        let mut start = 0;
+        while start + segment <= piece.len() {
+            let part = &piece[start..start + segment];
+            let mean = part.iter().sum::<f64>() / segment as f64;
+            for ((b, x), w) in buffer.iter_mut().zip(part).zip(&window) {
+                *b = (x - mean) * w;
+            }
+            fft.process(&mut buffer, &mut spectrum)
+                .expect("buffer lengths of the planned transform");
+            for (p, x) in psd.iter_mut().zip(&spectrum) {
+                *p += x.norm_sqr();
+            }
+            count += 1;
+            start += hop;
         }
-        fft.process(&mut buffer, &mut spectrum)
-            .expect("buffer lengths of the planned transform");
-        for (p, x) in psd.iter_mut().zip(&spectrum) {
-            *p += x.norm_sqr();
-        }
-        count += 1;
-        start += hop;
     }
     let last = psd.len() - 1;
     for (k, p) in psd.iter_mut().enumerate() {
@@ -391,14 +431,15 @@ pub struct ChannelFigures {
 /// Welch PSD over segments of `segment` samples.
 pub fn channel_figures(
     samples: &[f64],
+    pieces: &[Range<usize>],
     rate: f64,
     direction: Direction,
     segment: usize,
 ) -> Result<ChannelFigures, SignalError> {
     check(samples, rate)?;
     let weighting = Weighting::for_direction(direction);
-    let weighted = weighted_figures(&weighted(samples, rate, weighting)?, rate)?;
-    let (mut frequencies, mut psd) = welch(samples, rate, segment)?;
+    let weighted = weighted_figures(&weighted_pieces(samples, pieces, rate, weighting)?, rate)?;
+    let (mut frequencies, mut psd) = welch_pieces(samples, pieces, rate, segment)?;
     // The zero frequency, where the mean was removed, is not part of the spectrum.
     frequencies.remove(0);
     psd.remove(0);
@@ -658,8 +699,14 @@ mod tests {
         // rms, the band's rms from the Welch PSD and the weighted rms are A/√2 and A·|W|/√2.
         let (amplitude, frequency) = (0.3, 10f64.powf(0.7));
         let record = sine(amplitude, frequency, 60.0);
-        let figures =
-            channel_figures(&record, RATE, Direction::Vertical, (10.0 * RATE) as usize).unwrap();
+        let figures = channel_figures(
+            &record,
+            std::slice::from_ref(&(0..record.len())),
+            RATE,
+            Direction::Vertical,
+            (10.0 * RATE) as usize,
+        )
+        .unwrap();
         let rms = amplitude / 2f64.sqrt();
         assert!((figures.rms / rms - 1.0).abs() < 1e-3, "{}", figures.rms);
         assert_eq!(figures.weighting, Weighting::Wk);

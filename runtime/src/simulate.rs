@@ -546,6 +546,7 @@ pub fn simulated_ride(
             rms_psd: (predicted.output(o).iter().sum::<f64>() * spacing).sqrt(),
             figures: signal::channel_figures(
                 &record.acceleration[o],
+                std::slice::from_ref(&(0..record.acceleration[o].len())),
                 record.rate,
                 output.direction,
                 segment,

@@ -40,6 +40,10 @@ impl Command for Args {
         Options::model(&self.output, &self.model)
     }
 
+    fn inputs(&self) -> Vec<&std::path::Path> {
+        vec![&self.measured.measured]
+    }
+
     fn run(&self) -> Result<CompareReport, Failure> {
         let point = self.run.point(&self.model)?;
         let info = point.info();

@@ -45,12 +45,15 @@ impl Command for Args {
         Options::output(&self.output)
     }
 
+    fn inputs(&self) -> Vec<&std::path::Path> {
+        vec![&self.file]
+    }
+
     fn run(&self) -> Result<MeasuredReport, Failure> {
         let info = &definition(&self.model)?.info;
         let record = self.read.read(&self.file, info)?;
         // The segment as used: no longer than the record.
-        let samples = record.channels.first().map_or(0, |c| c.samples.len());
-        let segment = ((self.segment * record.rate).round() as usize).min(samples);
+        let segment = ((self.segment * record.rate).round() as usize).min(record.longest_piece());
         let views: Vec<Channel> = record
             .channels
             .iter()
@@ -59,7 +62,7 @@ impl Command for Args {
                 samples: &c.samples,
             })
             .collect();
-        let figures = channels::analyse(&views, record.rate, info, segment)
+        let figures = channels::analyse(&views, &record.pieces, record.rate, info, segment)
             .map_err(|e| Failure::Run(anyhow::anyhow!("{}: {e}", self.file.display())))?;
         let segment = segment as f64 / record.rate;
         Ok(MeasuredReport::of(self, record, figures, segment))
@@ -77,6 +80,11 @@ pub struct MeasuredReport {
     resampled: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
     resampling: Option<ResamplingJson>,
+    /// The gaps in the times (steps over 5 median steps), where the record is split: nothing
+    /// is filled in, and `duration_s` is that of the samples that exist.
+    gaps: Vec<GapJson>,
+    /// The channels that do not move (every sample equal: a sensor not connected), left out.
+    dead_channels: Vec<String>,
     /// The rows that --skip-bad skipped, and the lines of the first ten.
     skipped_rows: usize,
     skipped_lines: Vec<usize>,
@@ -98,9 +106,16 @@ struct ResamplingJson {
     /// The file's mean rate, Hz, and its largest step deviation as a fraction of the mean step.
     mean_rate_hz: f64,
     jitter: f64,
-    /// The longest step of the file, s, bridged by the interpolation.
+    /// The longest step inside a piece, s, bridged by the interpolation (a longer one is a gap).
     longest_step_s: f64,
     anti_aliased: bool,
+}
+
+#[derive(Serialize)]
+struct GapJson {
+    /// The time of the last sample before the gap, s, and the gap's length, s.
+    after_s: f64,
+    length_s: f64,
 }
 
 #[derive(Serialize)]
@@ -145,6 +160,15 @@ impl MeasuredReport {
                 longest_step_s: r.longest_step,
                 anti_aliased: r.anti_aliased,
             }),
+            dead_channels: figures.dead.clone(),
+            gaps: record
+                .gaps
+                .iter()
+                .map(|g| GapJson {
+                    after_s: g.after,
+                    length_s: g.length,
+                })
+                .collect(),
             skipped_rows: record.skipped.len(),
             skipped_lines: record.skipped.iter().take(10).copied().collect(),
             welch_segment_s: segment,
@@ -191,15 +215,23 @@ impl fmt::Display for MeasuredReport {
                     ""
                 }
             )?;
-            // A pause of several steps is bridged by a smooth curve that was never measured.
-            if r.longest_step_s > 5.0 / r.mean_rate_hz {
-                writeln!(
-                    f,
-                    "warning: the longest step is {:.3} s ({:.0} mean steps): a pause in the record, bridged by interpolation; cut it out with --start/--end",
-                    r.longest_step_s,
-                    r.longest_step_s * r.mean_rate_hz
-                )?;
-            }
+        }
+        if !self.dead_channels.is_empty() {
+            writeln!(
+                f,
+                "warning: channel(s) {} do not move (every sample equal): left out, the others analysed",
+                self.dead_channels.join(", ")
+            )?;
+        }
+        if !self.gaps.is_empty() {
+            let longest = self.gaps.iter().map(|g| g.length_s).fold(0.0, f64::max);
+            writeln!(
+                f,
+                "the record has {} gap(s) (the longest {:.3} s): nothing is filled in; the figures are of the {:.1} s of samples that exist, each piece filtered on its own and the Welch segments inside the pieces",
+                self.gaps.len(),
+                longest,
+                self.duration_s
+            )?;
         }
         if self.skipped_rows > 0 {
             let lines: Vec<String> = self.skipped_lines.iter().map(|l| l.to_string()).collect();

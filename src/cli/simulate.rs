@@ -24,6 +24,10 @@ use crate::report::{
     csv_writer, direction_word, spectrum_files, write_bands, write_figures_heading,
 };
 
+/// The most samples of a simulated record: 4·10⁷, 55 hours at 200 Hz, about 10 GB for
+/// rajdhani37's outputs and inputs.
+const MAX_SAMPLES: f64 = 4e7;
+
 #[derive(clap::Args)]
 pub struct Args {
     #[command(flatten)]
@@ -63,6 +67,18 @@ impl Command for Args {
         if self.rate < 2.0 {
             return Err(Failure::Usage(format!(
                 "--rate {} Hz: the record must hold the 0.5 Hz start of the track's band, so at least 2 Hz",
+                self.rate
+            )));
+        }
+        // Checked before anything is allocated: the record holds displacement, velocity and
+        // acceleration of every output, and the realisation every input.
+        let samples = self.duration * self.rate;
+        if samples > MAX_SAMPLES {
+            return Err(Failure::Usage(format!(
+                "--duration {} s at --rate {} Hz is {samples:.3e} samples: at most {MAX_SAMPLES:.0e} a record (for example {:.0} s at {} Hz)",
+                self.duration,
+                self.rate,
+                MAX_SAMPLES / self.rate,
                 self.rate
             )));
         }

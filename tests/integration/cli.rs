@@ -427,7 +427,7 @@ fn measured_reads_simulates_own_csv_and_a_phone_file_and_names_each_bad_line() {
     let text = stdout(&["measured", path]);
     assert!(text.contains("resampled from irregular steps"), "{text}");
     assert!(!text.contains("warning"), "{text}");
-    // A pause of 2 s in the phone's record is bridged, and said.
+    // A pause of 2 s in the phone's record is a gap: nothing is filled in, and it is said.
     let paused: Vec<String> = phone
         .lines()
         .enumerate()
@@ -444,7 +444,7 @@ fn measured_reads_simulates_own_csv_and_a_phone_file_and_names_each_bad_line() {
     std::fs::write(&gap, paused.join("\n")).unwrap();
     let text = stdout(&["measured", gap.to_str().unwrap()]);
     assert!(
-        text.contains("warning: the longest step is 2.000 s"),
+        text.contains("the record has 1 gap(s) (the longest 2.000 s): nothing is filled in"),
         "{text}"
     );
     // Every bad file is a one-line error naming the file and line, exit code 2.

@@ -101,3 +101,43 @@ fn a_phone_record_gives_the_n_mv_of_the_uniform_one() {
     assert!((rms(&z_phone.samples) / rms(&z) - 1.0).abs() <= 0.02);
     assert!((rms(y_phone) / rms(&y) - 1.0).abs() <= 0.02);
 }
+
+#[test]
+fn a_gap_is_not_filled_in() {
+    // 60 s of three sines and a slow wave at 200 Hz, the samples from 25 to 35 s missing: the
+    // figures are of the 50 s that exist (the rms within 2 %), the gap is reported, and the
+    // Welch segments stay inside the pieces.
+    use crate::support::cli::{json, scratch_dir};
+    let dir = scratch_dir("gap");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("gap.csv");
+    let value = |t: f64| {
+        let w = 2.0 * std::f64::consts::PI;
+        0.3 * (w * 1.3 * t).sin() + 0.2 * (w * 6.1 * t).sin() + 0.1 * (w * 17.0 * t).cos()
+    };
+    let mut text = String::from("time,z\n");
+    let (mut sum, mut count) = (0.0, 0);
+    let mut kept = Vec::new();
+    for i in 0..(60 * 200) {
+        let t = i as f64 / 200.0;
+        if (25.0..35.0).contains(&t) {
+            continue;
+        }
+        text += &format!("{t},{}\n", value(t) + 9.81);
+        kept.push(value(t));
+        sum += value(t);
+        count += 1;
+    }
+    std::fs::write(&path, text).unwrap();
+    let mean = sum / count as f64;
+    let rms = (kept.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / count as f64).sqrt();
+    let v = json(&["measured", path.to_str().unwrap(), "--json"]);
+    let gaps = v["gaps"].as_array().unwrap();
+    assert_eq!(gaps.len(), 1, "{v}");
+    assert!((gaps[0]["length_s"].as_f64().unwrap() - 10.005).abs() < 1e-9);
+    assert!((v["duration_s"].as_f64().unwrap() - 50.0).abs() < 0.01);
+    let measured = v["channels"]["z"]["rms"].as_f64().unwrap();
+    assert!((measured / rms - 1.0).abs() < 0.02, "{measured} vs {rms}");
+    assert!(v["resampled"] == false, "uniform pieces are not resampled");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
