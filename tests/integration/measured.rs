@@ -141,3 +141,42 @@ fn a_gap_is_not_filled_in() {
     assert!(v["resampled"] == false, "uniform pieces are not resampled");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_dead_channel_is_named_and_the_rest_analysed_and_no_input_is_overwritten() {
+    use crate::support::cli::{json, scratch_dir, stdout, usage_error};
+    let dir = scratch_dir("dead");
+    std::fs::create_dir_all(&dir).unwrap();
+    // x stuck at 0.5 m/s² (a sensor not connected), y and z moving.
+    let mut text = String::from("time,x,y,z\n");
+    for i in 0..(40 * 200) {
+        let t = i as f64 / 200.0;
+        let w = 2.0 * std::f64::consts::PI * t;
+        text += &format!(
+            "{t},0.5,{},{}\n",
+            0.1 * (1.1 * w).sin() + 0.05 * (7.0 * w).sin(),
+            9.81 + 0.2 * (2.3 * w).sin()
+        );
+    }
+    let path = dir.join("psd.csv");
+    std::fs::write(&path, text).unwrap();
+    let file = path.to_str().unwrap();
+    let v = json(&["measured", file, "--json"]);
+    assert_eq!(v["dead_channels"], serde_json::json!(["x"]));
+    assert!(v["channels"].get("x").is_none() && v["channels"].get("y").is_some());
+    assert!(stdout(&["measured", file]).contains("channel(s) x do not move"));
+    // `-` ignores a column.
+    let v = json(&["measured", file, "--columns", "time,-,y,z", "--json"]);
+    assert_eq!(v["dead_channels"], serde_json::json!([]));
+    assert!(v["channels"].get("x").is_none());
+    // The record is called psd.csv: writing the report's psd.csv beside it is refused, and
+    // the record is left as it was.
+    let before = std::fs::read(&path).unwrap();
+    let e = usage_error(&["measured", file, "--out", dir.to_str().unwrap()]);
+    assert!(e.contains("would overwrite the input"), "{e}");
+    assert_eq!(std::fs::read(&path).unwrap(), before);
+    // A record too long to hold is refused before anything is allocated.
+    let e = usage_error(&["simulate", "--duration", "1e9"]);
+    assert!(e.contains("at most 4e7"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
