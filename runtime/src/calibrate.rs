@@ -269,6 +269,11 @@ pub struct Fit {
     /// the same covariance as the standard errors, in [−1, 1]; `None` for a variable that is
     /// not identified.
     pub correlation: Vec<Vec<Option<f64>>>,
+    /// The covariance of the variables' logarithms (θ = ln(v/v₀)), on the directions the record
+    /// determines: the prediction bands of a figure F are √(eᵀ·C·e)·F with e its elasticities.
+    pub covariance: nalgebra::DMatrix<f64>,
+    /// The directions of the variables' logarithms that the record leaves undetermined.
+    pub undetermined: Vec<Vec<f64>>,
     /// The combinations of the variables that are not identified that the record determines:
     /// Π v^w (variables by index as in `correlation`), their fitted value, and the standard
     /// error of its logarithm.
@@ -859,6 +864,8 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
             (level, identification.std_error(k - 1).map(|sd| level * sd))
         }),
         correlation,
+        covariance: identification.covariance.clone(),
+        undetermined: identification.undetermined.clone(),
         determined,
         misfit_before,
         misfit_after: current.misfit,

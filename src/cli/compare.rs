@@ -176,7 +176,7 @@ impl fmt::Display for CompareReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(
             f,
-            "{} against {} at {:.1} km/h on {}, {}–{} Hz (Welch segments of {} s)\n",
+            "{} against {} at {:.1} km/h on {}, {}–{} Hz (Welch segments of {:.3} s)\n",
             self.measured,
             self.model,
             self.speed_kmh,

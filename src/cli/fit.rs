@@ -234,6 +234,12 @@ pub struct FitReport {
     correlated: Vec<&'static str>,
     /// Their correlation, in [−1, 1], in the order of `correlated`.
     correlation: Vec<Vec<f64>>,
+    /// Every fitted variable, parameters then track level, and the covariance of their natural
+    /// logarithms over the directions the record determines, in that order; the directions it
+    /// leaves undetermined (unit vectors in that order). `ride --parameters` propagates them.
+    variables: Vec<&'static str>,
+    covariance: Vec<Vec<f64>>,
+    undetermined: Vec<Vec<f64>>,
     /// The combinations of the variables that are not identified that the record determines.
     determined: Vec<CombinationJson>,
     misfit_before: f64,
@@ -374,6 +380,15 @@ impl FitReport {
                 identified: std_error.is_some(),
             }),
             correlated: identified.iter().map(|&a| variable(a)).collect(),
+            variables: (0..result.correlation.len()).map(variable).collect(),
+            covariance: (0..result.correlation.len())
+                .map(|a| {
+                    (0..result.correlation.len())
+                        .map(|b| result.covariance[(a, b)])
+                        .collect()
+                })
+                .collect(),
+            undetermined: result.undetermined.clone(),
             correlation: identified
                 .iter()
                 .map(|&a| {
@@ -502,7 +517,8 @@ impl fmt::Display for FitReport {
 }
 
 impl Report for FitReport {
-    /// fit.csv: each fitted variable's start, value, standard error and bounds.
+    /// fit.csv: each fitted variable's start, value, standard error and bounds; fit.json: this
+    /// report as `--json` gives it, which `ride --parameters` reads.
     fn files(&self) -> Result<Vec<File>, Failure> {
         let mut w = csv_writer();
         w.write_record([
@@ -543,6 +559,13 @@ impl Report for FitReport {
             ])
             .context("fit.csv")?;
         }
-        Ok(vec![csv_file("fit.csv", w)?])
+        let json = serde_json::to_string_pretty(self).context("fit.json")?;
+        Ok(vec![
+            csv_file("fit.csv", w)?,
+            File {
+                name: "fit.json".into(),
+                contents: format!("{json}\n").into_bytes(),
+            },
+        ])
     }
 }

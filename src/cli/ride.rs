@@ -5,6 +5,7 @@
 
 use std::collections::BTreeMap;
 use std::fmt;
+use std::path::PathBuf;
 
 use railride::runtime::OperatingPoint;
 use railride::runtime::comfort::{self, SperlingGrade};
@@ -22,20 +23,49 @@ use crate::report::{
 /// The analysis band of `ride` unless `--fmin`/`--fmax` say otherwise, Hz.
 const BAND: (f64, f64) = (0.5, 100.0);
 
-pub use super::AnalysisArgs as Args;
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    analysis: AnalysisArgs,
+    /// A `fit --out` result (its fit.json): ride at the fitted values, each rms and Wz with its
+    /// standard error propagated from the fit's covariance through the exact derivatives.
+    #[arg(long, value_name = "FIT.json")]
+    parameters: Option<PathBuf>,
+}
 
-impl Command for AnalysisArgs {
+impl Command for Args {
     type Report = RideReport;
 
     fn options(&self) -> Options<'_> {
-        Options::model(&self.output, &self.model)
+        Options::model(&self.analysis.output, &self.analysis.model)
+    }
+
+    fn inputs(&self) -> Vec<&std::path::Path> {
+        self.parameters.iter().map(|p| p.as_path()).collect()
     }
 
     fn run(&self) -> Result<RideReport, Failure> {
-        let point = self.run.point(&self.model)?;
-        let frequencies = self.grid.frequencies(BAND)?;
+        let args = &self.analysis;
+        let mut point = args.run.point(&args.model)?;
+        let fitted = match &self.parameters {
+            Some(path) => {
+                let fitted = FittedFile::read(path, point.info())?;
+                let mut model = point.model().clone();
+                for &(index, value) in &fitted.values {
+                    model.set_index(index, value).map_err(|e| {
+                        Failure::Usage(format!("--parameters {}: {e}", path.display()))
+                    })?;
+                }
+                point = point
+                    .with_model(model)
+                    .map_err(|e| analysis_failure(format!("{}", path.display()), e, false))?;
+                Some(fitted)
+            }
+            None => None,
+        };
+        let frequencies = args.grid.frequencies(BAND)?;
         let analysis =
-            ride::analyse(&point, &frequencies, self.if_unstable()).map_err(|e| match &e {
+            ride::analyse(&point, &frequencies, args.if_unstable()).map_err(|e| match &e {
                 ride::RideError::Grid(grid) => coarse_grid("", grid),
                 _ => {
                     let not_stable = e.is_not_stable();
@@ -43,7 +73,174 @@ impl Command for AnalysisArgs {
                     analysis_failure(what, e, not_stable)
                 }
             })?;
-        Ok(RideReport::of(&point, analysis))
+        let mut report = RideReport::of(&point, analysis);
+        if let Some(fitted) = fitted {
+            let uncertainty = fitted
+                .propagate(&point, &frequencies, args.if_unstable())
+                .map_err(|e| analysis_failure("the prediction bands".to_string(), e, false))?;
+            for (name, o) in report.outputs.0.iter_mut() {
+                if let Some(&(rms, wz)) = uncertainty.get(name.as_str()) {
+                    o.rms_std_error = rms.map(|e| e * o.rms);
+                    o.sperling_wz_std_error = wz.map(|e| e * o.sperling_wz);
+                    o.undetermined = rms.is_none() || wz.is_none();
+                }
+            }
+            report.parameters_from = Some(fitted.file);
+        }
+        Ok(report)
+    }
+}
+
+/// The relative standard errors of rms and Wz of each output, by name; `None` where the figure
+/// changes along a direction the fit left undetermined.
+type Bands = BTreeMap<&'static str, (Option<f64>, Option<f64>)>;
+
+/// The fitted values and the covariance of their logarithms that `fit --out` writes to
+/// fit.json.
+struct FittedFile {
+    file: String,
+    /// (parameter index, fitted value, SI).
+    values: Vec<(usize, f64)>,
+    /// The variables of the covariance: a parameter index, or `None` for the track level.
+    variables: Vec<Option<usize>>,
+    covariance: Vec<Vec<f64>>,
+    /// The directions the fit left undetermined, over `variables`.
+    undetermined: Vec<Vec<f64>>,
+}
+
+#[derive(serde::Deserialize)]
+struct FitJson {
+    model: String,
+    parameters: Vec<FittedJson>,
+    variables: Vec<String>,
+    covariance: Vec<Vec<f64>>,
+    #[serde(default)]
+    undetermined: Vec<Vec<f64>>,
+}
+
+#[derive(serde::Deserialize)]
+struct FittedJson {
+    name: String,
+    fitted: f64,
+}
+
+impl FittedFile {
+    fn read(path: &std::path::Path, info: &ModelInfo) -> Result<FittedFile, Failure> {
+        let file = path.display().to_string();
+        let usage = |what: String| Failure::Usage(format!("--parameters {file}: {what}"));
+        let text = std::fs::read_to_string(path).map_err(|e| usage(e.to_string()))?;
+        let json: FitJson = serde_json::from_str(&text)
+            .map_err(|e| usage(format!("not a fit.json of `railride fit --out`: {e}")))?;
+        if json.model != info.name {
+            return Err(usage(format!(
+                "a fit of {}, not of {} (give --model {})",
+                json.model, info.name, json.model
+            )));
+        }
+        let index = |name: &str| {
+            info.parameter_index(name)
+                .ok_or_else(|| usage(format!("{} has no parameter {name}", info.name)))
+        };
+        let values = json
+            .parameters
+            .iter()
+            .map(|p| Ok((index(&p.name)?, p.fitted)))
+            .collect::<Result<Vec<_>, Failure>>()?;
+        let variables = json
+            .variables
+            .iter()
+            .map(|name| match name.as_str() {
+                "track_level" => Ok(None),
+                name => index(name).map(Some),
+            })
+            .collect::<Result<Vec<_>, Failure>>()?;
+        let k = variables.len();
+        if json.covariance.len() != k || json.covariance.iter().any(|row| row.len() != k) {
+            return Err(usage(format!(
+                "its covariance is not {k} × {k}, one row and column per variable"
+            )));
+        }
+        if json.undetermined.iter().any(|u| u.len() != k) {
+            return Err(usage(format!(
+                "an undetermined direction is not of {k} variables"
+            )));
+        }
+        Ok(FittedFile {
+            file,
+            values,
+            variables,
+            covariance: json.covariance,
+            undetermined: json.undetermined,
+        })
+    }
+
+    /// The standard errors of ln rms and ln Wz of every output, by name: √(eᵀ·C·e) with e the
+    /// exact elasticities at `point` (0.5 and 0.15 for the track level, which scales the PSD).
+    fn propagate(
+        &self,
+        point: &OperatingPoint,
+        frequencies: &[f64],
+        if_unstable: railride::runtime::response::IfUnstable,
+    ) -> Result<Bands, railride::runtime::sensitivity::StudyError> {
+        use railride::runtime::sensitivity::{StudySpec, one_at_a_time};
+        let info = point.info();
+        let parameters: Vec<usize> = self.variables.iter().flatten().copied().collect();
+        let outputs: Vec<usize> = (0..info.outputs.len()).collect();
+        let study = one_at_a_time(
+            point,
+            &StudySpec {
+                parameters: parameters.clone(),
+                steps: Vec::new(),
+                outputs: outputs.clone(),
+                frequencies: frequencies.to_vec(),
+                if_unstable,
+            },
+        )?;
+        let elasticity = |variable: Option<usize>, o: usize, wz: bool| -> f64 {
+            match variable {
+                None => {
+                    if wz {
+                        0.15
+                    } else {
+                        0.5
+                    }
+                }
+                Some(i) => {
+                    let s = &study.studies[parameters.iter().position(|&p| p == i).unwrap_or(0)];
+                    let e = if wz {
+                        s.elasticity_wz[o]
+                    } else {
+                        s.elasticity_rms[o]
+                    };
+                    e.unwrap_or(0.0)
+                }
+            }
+        };
+        let spread = |o: usize, wz: bool| {
+            let e: Vec<f64> = self
+                .variables
+                .iter()
+                .map(|&v| elasticity(v, o, wz))
+                .collect();
+            // A figure that changes along a direction the fit left undetermined has no error
+            // from it.
+            let size = e.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let along = |u: &Vec<f64>| u.iter().zip(&e).map(|(u, e)| u * e).sum::<f64>().abs();
+            if self.undetermined.iter().any(|u| along(u) > 0.01 * size) {
+                return None;
+            }
+            let mut variance = 0.0;
+            for (a, ea) in e.iter().enumerate() {
+                for (b, eb) in e.iter().enumerate() {
+                    variance += ea * self.covariance[a][b] * eb;
+                }
+            }
+            Some(variance.max(0.0).sqrt())
+        };
+        Ok(outputs
+            .iter()
+            .map(|&o| (info.outputs[o].name, (spread(o, false), spread(o, true))))
+            .collect())
     }
 }
 
@@ -72,6 +269,9 @@ pub struct RideReport {
     /// The mode that decides the stability: the least stable, and among those the least damped.
     #[serde(skip_serializing_if = "Option::is_none")]
     least_damped: Option<ModeJson>,
+    /// With --parameters: the fit.json whose values and covariance were used.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    parameters_from: Option<String>,
 }
 
 #[derive(Serialize)]
@@ -82,6 +282,15 @@ struct OutputJson {
     psd: Vec<f64>,
     /// m/s².
     rms: f64,
+    /// With --parameters: the standard errors of rms and Wz from the fit's covariance.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    rms_std_error: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    sperling_wz_std_error: Option<f64>,
+    /// With --parameters: a figure changes along a direction the fit left undetermined, so it
+    /// has no standard error from it.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    undetermined: bool,
     bands: Vec<BandJson>,
     uncomfortable_hz: Vec<[f64; 2]>,
     peaks_hz: Vec<f64>,
@@ -153,6 +362,9 @@ impl RideReport {
                 let value = OutputJson {
                     direction: o.direction,
                     rms: o.rms,
+                    rms_std_error: None,
+                    sperling_wz_std_error: None,
+                    undetermined: false,
                     bands: BandJson::all(&o.bands),
                     uncomfortable_hz: o.uncomfortable.iter().map(|&(lo, hi)| [lo, hi]).collect(),
                     peaks_hz: o.peaks.iter().map(|p| p.frequency).collect(),
@@ -193,6 +405,7 @@ impl RideReport {
                 .least_damped
                 .as_ref()
                 .map(|m| ModeJson::of(info, m, point.speed())),
+            parameters_from: None,
         }
     }
 
@@ -322,6 +535,31 @@ impl fmt::Display for RideReport {
                 "  {name:<22} {:>9.4}  {:>6.2}  {grade:<24}  {:>8.4} ({})  {feel}",
                 o.rms, o.sperling_wz, o.iso2631_weighted_rms, o.weighting
             )?;
+        }
+        if let Some(file) = &self.parameters_from {
+            writeln!(
+                f,
+                "\nAt the values fitted in {file}, with standard errors from its covariance (exact derivatives):"
+            )?;
+            for (name, o) in self.outputs.iter() {
+                let plus = |e: Option<f64>| {
+                    e.map_or("± undetermined".to_string(), |e| format!("± {e:.2e}"))
+                };
+                writeln!(
+                    f,
+                    "  {name:<22} rms {:.4} {} m/s²   Wz {:.3} {}",
+                    o.rms,
+                    plus(o.rms_std_error),
+                    o.sperling_wz,
+                    plus(o.sperling_wz_std_error)
+                )?;
+            }
+            if self.outputs.iter().any(|(_, o)| o.undetermined) {
+                writeln!(
+                    f,
+                    "  (undetermined: the figure changes along a combination of parameters that the fitted record did not determine)"
+                )?;
+            }
         }
         if !self.en12299_n_mv_estimate.is_empty() {
             writeln!(

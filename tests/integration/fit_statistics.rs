@@ -145,14 +145,32 @@ fn what_the_record_cannot_tell_apart_is_named_and_a_far_speed_is_found() {
     };
     let at_130 = record("130", "at_130");
     // rajdhani37 has only the series stiffness of k_pad and k_ballast.
+    let fitted = dir.join("fitted");
     let v = json(&[
         "fit",
         "--measured",
         &at_130,
         "--params",
         "k_pad,k_ballast,c_bbf_z",
+        "--out",
+        fitted.to_str().unwrap(),
         "--json",
     ]);
+    // Its fit.json carries the ride figures' errors: the figures depend on k_pad and
+    // k_ballast through the series stiffness the record determines, so each has one.
+    let ride = json(&[
+        "ride",
+        "--parameters",
+        fitted.join("fit.json").to_str().unwrap(),
+        "--json",
+    ]);
+    for (name, o) in ride["outputs"].as_object().unwrap() {
+        let e = o["rms_std_error"].as_f64().unwrap_or(0.0);
+        assert!(
+            e > 0.0 && e < 0.05 * o["rms"].as_f64().unwrap(),
+            "{name}: {o}"
+        );
+    }
     let parameters = v["parameters"].as_array().unwrap();
     for p in &parameters[..2] {
         assert_eq!(p["identified"], false, "{p}");

@@ -16,6 +16,7 @@ mod json_compat;
 mod measured;
 mod no_null;
 mod operating_point;
+mod prediction_bands;
 mod rajdhani37;
 mod ride;
 mod sensitivity;

@@ -72,6 +72,9 @@ pub struct Identification {
     pub determined: Vec<Vec<(usize, f64)>>,
     /// (JᵀJ)⁺, the pseudo-inverse of the information over the determined directions.
     pub inverse_information: DMatrix<f64>,
+    /// The directions the record leaves undetermined (unit vectors over the variables): a
+    /// figure that changes along one has no standard error from this fit.
+    pub undetermined: Vec<Vec<f64>>,
 }
 
 impl Identification {
@@ -121,11 +124,16 @@ impl Identification {
         } else {
             determined_combinations(&group, projector)
         };
+        let undetermined = (0..k)
+            .filter(|&i| !determined_direction[i])
+            .map(|i| eigen.eigenvectors.column(i).iter().copied().collect())
+            .collect();
         Identification {
             covariance,
             identified,
             determined,
             inverse_information: inverse,
+            undetermined,
         }
     }
     /// The standard error of variable `a` in ln units, `None` where it is not identified.
