@@ -531,7 +531,7 @@ const HIGHEST: f64 = 0.45;
 /// The default `--fmax` of a resampled record as a fraction of the file's own mean rate: the
 /// interpolation of jittered steps keeps 95 % of the PSD up to a fifth of that rate, less
 /// above.
-const RESAMPLED: f64 = 0.2;
+pub const RESAMPLED: f64 = 0.2;
 
 /// A measured record and how it is compared with the model: shared by `compare` and `fit`.
 #[derive(clap::Args)]

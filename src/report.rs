@@ -392,6 +392,18 @@ impl FiguresJson {
         }
     }
 
+    /// Leaves out the bands whose upper edge passes `fmax` Hz (a resampled record keeps its
+    /// PSD only up to there): not in range, no rms.
+    pub fn limit_bands(&mut self, fmax: f64) {
+        for b in &mut self.bands {
+            if b.fc_hz * 10f64.powf(0.05) > fmax {
+                b.in_range = false;
+                b.rms = None;
+                b.exceeds = false;
+            }
+        }
+    }
+
     /// The channel's PSD and bands as a [`Spectrum`] named `name`.
     pub fn spectrum<'a>(&'a self, name: &'a str, direction: Direction) -> Spectrum<'a> {
         Spectrum {

@@ -14,7 +14,7 @@ use railride::runtime::comfort::Weighting;
 use railride::runtime::signal::{self, WELCH_SEGMENT};
 use serde::Serialize;
 
-use super::{Command, Failure, Options, OutputArgs, ReadArgs, definition, positive};
+use super::{Command, Failure, Options, OutputArgs, RESAMPLED, ReadArgs, definition, positive};
 use crate::report::{
     ComfortJson, FiguresJson, File, Keyed, Report, Spectrum, cc_chart, direction_word,
     spectrum_files, write_bands, write_figures_heading,
@@ -108,6 +108,9 @@ struct ResamplingJson {
     jitter: f64,
     /// The longest step inside a piece, s, bridged by the interpolation (a longer one is a gap).
     longest_step_s: f64,
+    /// The highest frequency the resampling keeps, Hz (0.2 × the mean rate): the bands above
+    /// it are left out.
+    kept_up_to_hz: f64,
     anti_aliased: bool,
 }
 
@@ -131,14 +134,19 @@ struct ChannelJson {
 impl MeasuredReport {
     fn of(args: &Args, record: Record, figures: RecordFigures, segment: f64) -> MeasuredReport {
         let offset = |name: &str| record.channel(name).map_or(0.0, |c| c.offset);
+        let kept = record.resampled.map(|r| RESAMPLED * r.mean_rate);
         let channels = figures
             .channels
             .into_iter()
             .map(|(name, direction, c)| {
+                let mut figures = FiguresJson::of(c);
+                if let Some(fmax) = kept {
+                    figures.limit_bands(fmax);
+                }
                 let json = ChannelJson {
                     direction,
                     offset: offset(&name),
-                    figures: FiguresJson::of(c),
+                    figures,
                 };
                 (name, json)
             })
@@ -158,6 +166,7 @@ impl MeasuredReport {
                 mean_rate_hz: r.mean_rate,
                 jitter: r.jitter,
                 longest_step_s: r.longest_step,
+                kept_up_to_hz: RESAMPLED * r.mean_rate,
                 anti_aliased: r.anti_aliased,
             }),
             dead_channels: figures.dead.clone(),
@@ -206,14 +215,15 @@ impl fmt::Display for MeasuredReport {
         if let Some(r) = &self.resampling {
             writeln!(
                 f,
-                "resampled from irregular steps (mean rate {:.3} Hz, steps within ±{:.1} % of their mean) by cubic interpolation{}",
+                "resampled from irregular steps (mean rate {:.3} Hz, steps within ±{:.1} % of their mean) by cubic interpolation{}; it keeps the PSD up to {:.1} Hz, so the bands above are left out",
                 r.mean_rate_hz,
                 100.0 * r.jitter,
                 if r.anti_aliased {
                     ", low-passed first"
                 } else {
                     ""
-                }
+                },
+                r.kept_up_to_hz
             )?;
         }
         if !self.dead_channels.is_empty() {

@@ -180,3 +180,54 @@ fn a_dead_channel_is_named_and_the_rest_analysed_and_no_input_is_overwritten() {
     assert!(e.contains("at most 4e7"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_resampled_record_reports_only_the_bands_it_keeps() {
+    // Sines of 2, 30 and 40 Hz, sampled at steps of 5 ms jittered by ±1 ms (a phone): the
+    // resampling keeps the PSD up to 0.2 × 200 Hz = 40 Hz; each band is either within 2 % of
+    // the sine's rms or left out.
+    use crate::support::cli::{json, scratch_dir};
+    let dir = scratch_dir("resampled_bands");
+    std::fs::create_dir_all(&dir).unwrap();
+    let amplitudes = [(2.0, 0.3), (30.0, 0.1), (40.0, 0.1)];
+    let mut text = String::from("time,z\n");
+    let mut state = 0x1234_5678_9abc_def1_u64;
+    let mut t = 0.0;
+    while t < 60.0 {
+        let w = 2.0 * std::f64::consts::PI * t;
+        let z: f64 = amplitudes.iter().map(|&(f, a)| a * (f * w).sin()).sum();
+        text += &format!("{t:.6},{z:.6}\n");
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        t += 0.005 + 0.002 * ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5);
+    }
+    let path = dir.join("phone.csv");
+    std::fs::write(&path, text).unwrap();
+    let v = json(&["measured", path.to_str().unwrap(), "--json"]);
+    assert_eq!(v["resampled"], true);
+    let kept = v["resampling"]["kept_up_to_hz"].as_f64().unwrap();
+    let bands = v["channels"]["z"]["bands"].as_array().unwrap();
+    for &(f, a) in &amplitudes {
+        let band = bands
+            .iter()
+            .min_by(|x, y| {
+                let d = |b: &serde_json::Value| (b["fc_hz"].as_f64().unwrap() / f).ln().abs();
+                d(x).total_cmp(&d(y))
+            })
+            .unwrap();
+        let upper = band["fc_hz"].as_f64().unwrap() * 10f64.powf(0.05);
+        match band["rms"].as_f64() {
+            Some(rms) => {
+                assert!(upper <= kept, "{f} Hz reported above {kept} Hz");
+                let expected = a / 2f64.sqrt();
+                assert!(
+                    (rms / expected - 1.0).abs() < 0.02,
+                    "{f} Hz: {rms} vs {expected}"
+                );
+            }
+            None => assert!(upper > kept && band["in_range"] == false, "{f} Hz: {band}"),
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
