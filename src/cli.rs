@@ -219,7 +219,13 @@ impl ModelArgs {
     pub fn load(&self) -> Result<Model, Failure> {
         let mut model = Model::new(definition(&self.model)?);
         let info = model.info();
-        for s in &self.set {
+        for (a, s) in self.set.iter().enumerate() {
+            if self.set[..a].iter().any(|other| other.name == s.name) {
+                return Err(Failure::Usage(format!(
+                    "--set {}: given twice; give each parameter once",
+                    s.name
+                )));
+            }
             let index = info.parameter_index(&s.name).ok_or_else(|| {
                 Failure::Usage(format!(
                     "--set {}: unknown parameter `{}` of model {}; `railride models` lists them",
@@ -352,7 +358,17 @@ impl RunArgs {
 
     /// The operating point of `model` (its `--set` changes applied) at `--speed` on the track.
     pub fn point(&self, model: &ModelArgs) -> Result<OperatingPoint, Failure> {
-        let mut model = model.load()?;
+        let args = model;
+        let mut model = args.load()?;
+        let info = model.info();
+        if let (Some(_), Some(i)) = (self.speed.speed, info.running_speed()) {
+            let name = info.parameters[i].name;
+            if args.set.iter().any(|s| s.name == name) {
+                return Err(Failure::Usage(format!(
+                    "--speed and --set {name}=… both give the running speed: give one"
+                )));
+            }
+        }
         self.speed.apply(&mut model)?;
         let name = model.info().name;
         OperatingPoint::new(model, self.track()?)

@@ -709,7 +709,11 @@ fn check_columns(columns: &[Column]) -> Result<ColumnRoles, String> {
         .collect();
     for (a, &j) in names.iter().enumerate() {
         if names[a + 1..].iter().any(|&k| columns[k] == columns[j]) {
-            return Err(format!("two columns are channel {:?}", columns[j]));
+            if let Column::Channel(name) = &columns[j] {
+                return Err(format!(
+                    "two columns are channel {name}: keep one (the other as -)"
+                ));
+            }
         }
     }
     if names.is_empty() {

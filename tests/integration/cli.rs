@@ -637,3 +637,11 @@ fn models_lists_each_inputs_kind() {
     assert_eq!(coach["inputs"][8]["kind"], "lateral");
     assert!(stdout(&["models"]).contains("vertical right"));
 }
+
+#[test]
+fn a_setting_given_twice_is_refused_not_last_wins() {
+    let e = usage_error(&["ride", "--set", "c_bbf_z=1e4", "--set", "c_bbf_z=2e4"]);
+    assert!(e.contains("given twice"), "{e}");
+    let e = usage_error(&["ride", "--speed", "100", "--set", "speed=100km/h"]);
+    assert!(e.contains("both give the running speed"), "{e}");
+}

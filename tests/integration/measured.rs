@@ -231,3 +231,15 @@ fn a_resampled_record_reports_only_the_bands_it_keeps() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn messages_name_channels_in_words() {
+    use crate::support::cli::{scratch_dir, usage_error};
+    let dir = scratch_dir("two_z");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("two_z.csv");
+    std::fs::write(&path, "time,z,z\n0,1,2\n0.01,1,2\n").unwrap();
+    let e = usage_error(&["measured", path.to_str().unwrap()]);
+    assert!(e.contains("two columns are channel z:") && !e.contains("Channel("), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
