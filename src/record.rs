@@ -708,12 +708,12 @@ fn check_columns(columns: &[Column]) -> Result<ColumnRoles, String> {
         .filter(|&j| matches!(columns[j], Column::Channel(_)))
         .collect();
     for (a, &j) in names.iter().enumerate() {
-        if names[a + 1..].iter().any(|&k| columns[k] == columns[j]) {
-            if let Column::Channel(name) = &columns[j] {
-                return Err(format!(
-                    "two columns are channel {name}: keep one (the other as -)"
-                ));
-            }
+        if names[a + 1..].iter().any(|&k| columns[k] == columns[j])
+            && let Column::Channel(name) = &columns[j]
+        {
+            return Err(format!(
+                "two columns are channel {name}: keep one (the other as -)"
+            ));
         }
     }
     if names.is_empty() {

@@ -240,6 +240,9 @@ fn messages_name_channels_in_words() {
     let path = dir.join("two_z.csv");
     std::fs::write(&path, "time,z,z\n0,1,2\n0.01,1,2\n").unwrap();
     let e = usage_error(&["measured", path.to_str().unwrap()]);
-    assert!(e.contains("two columns are channel z:") && !e.contains("Channel("), "{e}");
+    assert!(
+        e.contains("two columns are channel z:") && !e.contains("Channel("),
+        "{e}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
