@@ -361,6 +361,22 @@ impl RunArgs {
         let args = model;
         let mut model = args.load()?;
         let info = model.info();
+        // An analysis of the ride needs a track to drive the model and something to judge.
+        let missing: Vec<&str> = [
+            (info.inputs.is_empty(), "track inputs (`input`)"),
+            (info.outputs.is_empty(), "outputs (`output`)"),
+        ]
+        .iter()
+        .filter(|(absent, _)| *absent)
+        .map(|&(_, what)| what)
+        .collect();
+        if !missing.is_empty() {
+            return Err(Failure::Usage(format!(
+                "the model {} declares no {}: this command analyses the response to the track, so it needs both (docs/dsl.md; `matrices` and `modes` need neither)",
+                info.name,
+                missing.join(" and no ")
+            )));
+        }
         if let (Some(_), Some(i)) = (self.speed.speed, info.running_speed()) {
             let name = info.parameters[i].name;
             if args.set.iter().any(|s| s.name == name) {

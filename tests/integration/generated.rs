@@ -9,8 +9,8 @@ const REFRESH: &str = "UPDATE_GENERATED=1 cargo test --test integration generate
 /// rust-analyzer's `ensure_file_contents`: fails unless `path` holds `expected`, or, when
 /// UPDATE_GENERATED is set, writes it.
 fn ensure_file_contents(path: &Path, expected: &str, stale: &mut Vec<String>) {
-    let actual = std::fs::read_to_string(path).unwrap_or_default();
-    if actual == expected {
+    let actual = std::fs::read_to_string(path).ok();
+    if actual.as_deref() == Some(expected) {
         return;
     }
     if std::env::var_os("UPDATE_GENERATED").is_some() {
@@ -18,6 +18,13 @@ fn ensure_file_contents(path: &Path, expected: &str, stale: &mut Vec<String>) {
         eprintln!("refreshed {}", path.display());
         return;
     }
+    let Some(actual) = actual else {
+        stale.push(format!(
+            "{} does not exist: a new model, whose snapshot is to be written",
+            path.display()
+        ));
+        return;
+    };
     let line = actual
         .lines()
         .zip(expected.lines())

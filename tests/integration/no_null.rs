@@ -4,7 +4,7 @@
 //! that overflows) now give a word instead: an undefined elasticity, or an error naming the
 //! figure.
 
-use crate::support::cli::{json, railride, run_error, stdout};
+use crate::support::cli::{json, railride, run_error, stdout, usage_error};
 
 use serde_json::Value;
 
@@ -52,6 +52,10 @@ fn every_commands_json_for_every_model_is_complete() {
             "--symbolic",
         ]);
         assert_complete(&["modes", "--model", name, "--json"]);
+        // A model without track inputs has no ride (refused, see below).
+        if model["inputs"].as_array().is_some_and(|i| i.is_empty()) {
+            continue;
+        }
         // 200 points resolve the least-damped resonance of every model (train3's 1.79 Hz).
         assert_complete(&["ride", "--model", name, "--points", "200", "--json"]);
         // --allow-unstable: a −20 % wheelbase makes the coach hunt at 130 km/h.
@@ -83,25 +87,31 @@ fn every_commands_json_for_every_model_is_complete() {
 
 #[test]
 fn an_output_without_response_has_undefined_elasticities_not_nan() {
-    // The pendulum's lateral output does not respond to its track input at all.
-    let text = stdout(&["sensitivity", "--model", "pendulum", "--params", "m"]);
+    // Under the cross-level alone, the symmetric car body does not move vertically.
+    let args = [
+        "sensitivity",
+        "--track",
+        "fra:5",
+        "--components",
+        "cross-level",
+        "--params",
+        "c_bbf_z",
+    ];
+    let text = stdout(&args);
     assert!(!text.contains("NaN"), "{text}");
     assert!(text.contains("undefined (no response)"), "{text}");
     assert!(
-        text.contains("none: bob_lateral does not respond to the track"),
+        text.contains("none: body_vertical does not respond to the track"),
         "{text}"
     );
-    assert!(!text.contains("increase it to improve"), "{text}");
-    let v = json(&[
-        "sensitivity",
-        "--model",
-        "pendulum",
-        "--params",
-        "m",
-        "--json",
-    ]);
-    assert_eq!(v["no_response"], serde_json::json!(["bob_lateral"]));
-    assert_eq!(v["studies"][0]["elasticity"], serde_json::json!({}));
+    let v = json(&[&args[..], &["--json"]].concat());
+    assert_eq!(v["no_response"], serde_json::json!(["body_vertical"]));
+    let elasticity = v["studies"][0]["elasticity"].as_object().unwrap();
+    assert!(!elasticity.contains_key("body_vertical") && elasticity.contains_key("body_lateral"));
+    // A model without track inputs has nothing to analyse the ride of: refused, naming what
+    // it lacks.
+    let e = usage_error(&["ride", "--model", "pendulum", "--allow-unstable"]);
+    assert!(e.contains("declares no track inputs"), "{e}");
 }
 
 #[test]
