@@ -6,10 +6,10 @@
 use std::fmt;
 
 use anyhow::{Context, anyhow};
-use railride::runtime::Model;
 use railride::runtime::modes::{
     MARGINAL_GROWTH_RATE, ZERO_EIGENVALUE_TOLERANCE, critical_speed, modes,
 };
+use railride::runtime::{Dimension, Model};
 use serde::Serialize;
 
 use super::{Command, Failure, KMH, ModelArgs, Options, OutputArgs, SpeedArgs};
@@ -24,6 +24,10 @@ pub struct Args {
     /// Find the critical speed: scan FROM to TO km/h in steps of STEP, then bisect to 0.1 km/h.
     #[arg(long, value_name = "FROM:TO:STEP", value_parser = parse_range, conflicts_with = "speed")]
     speeds: Option<Speeds>,
+    /// The undamped natural frequencies: every damper parameter (N·s/m or N·m·s) set to 0, the
+    /// creep of the wheel–rail contact left as it is.
+    #[arg(long, conflicts_with = "speeds")]
+    undamped: bool,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -42,6 +46,18 @@ impl Command for Args {
         }
         self.speed.apply(&mut model)?;
         let info = model.info();
+        let mut dampers = Vec::new();
+        if self.undamped {
+            let damping = [Dimension::new(1, 0, -1), Dimension::new(1, 2, -1)];
+            for (i, p) in info.parameters.iter().enumerate() {
+                if damping.contains(&p.dimension) {
+                    model.set_index(i, 0.0).map_err(|e| {
+                        Failure::Usage(format!("--undamped: {} cannot be 0: {e}", p.name))
+                    })?;
+                    dampers.push(p.name);
+                }
+            }
+        }
         let found = modes(&model.matrices())
             .map_err(|e| anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
         Ok(ModesReport::AtSpeed(AtSpeed {
@@ -51,6 +67,8 @@ impl Command for Args {
                 .iter()
                 .map(|m| ModeJson::of(info, m, model.speed()))
                 .collect(),
+            dampers_zeroed: dampers,
+            undamped: self.undamped,
         }))
     }
 }
@@ -115,6 +133,11 @@ pub struct AtSpeed {
     #[serde(skip_serializing_if = "Option::is_none")]
     speed_kmh: Option<f64>,
     modes: Vec<ModeJson>,
+    /// With --undamped: the damper parameters set to 0.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    undamped: bool,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    dampers_zeroed: Vec<&'static str>,
 }
 
 impl fmt::Display for AtSpeed {
@@ -140,7 +163,8 @@ impl fmt::Display for AtSpeed {
             }
             match m.stability {
                 "unstable" => flag.push_str("  UNSTABLE"),
-                "marginal" => flag.push_str("  MARGINAL"),
+                // Undamped modes are marginal by construction.
+                "marginal" if !self.undamped => flag.push_str("  MARGINAL"),
                 _ => {}
             }
             writeln!(
@@ -162,6 +186,20 @@ impl fmt::Display for AtSpeed {
             .iter()
             .map(|m| m.real.hypot(m.imag))
             .fold(0.0, f64::max);
+        if self.undamped {
+            let zeroed = if self.dampers_zeroed.is_empty() {
+                "none: the model has no damper parameter".to_string()
+            } else {
+                self.dampers_zeroed.join(", ")
+            };
+            writeln!(
+                f,
+                "\nundamped: the dampers set to 0 ({zeroed}); the creep of the contact, where the model has one, left as it is"
+            )?;
+            if count("unstable") == 0 {
+                return Ok(());
+            }
+        }
         match (count("unstable"), count("marginal")) {
             (0, 0) => writeln!(
                 f,

@@ -645,3 +645,30 @@ fn a_setting_given_twice_is_refused_not_last_wins() {
     let e = usage_error(&["ride", "--speed", "100", "--set", "speed=100km/h"]);
     assert!(e.contains("both give the running speed"), "{e}");
 }
+
+#[test]
+fn undamped_modes_are_the_closed_form_of_the_quarter_car() {
+    // Without c_s and c_t: det(K − ω²M) = 0 with M = diag(400, 40) kg and
+    // K = [[k_s, −k_s], [−k_s, k_s + k_t]], k_s = 20 kN/m, k_t = 180 kN/m.
+    let v = json(&["modes", "--model", "quarter_car", "--undamped", "--json"]);
+    assert_eq!(v["dampers_zeroed"], serde_json::json!(["c_s", "c_t"]));
+    let (m_s, m_u, k_s, k_t): (f64, f64, f64, f64) = (400.0, 40.0, 20e3, 180e3);
+    let (a, b, c) = (
+        m_s * m_u,
+        -(m_s * (k_s + k_t) + m_u * k_s),
+        k_s * (k_s + k_t) - k_s * k_s,
+    );
+    let root = (b * b - 4.0 * a * c).sqrt();
+    let expected = [(-b - root) / (2.0 * a), (-b + root) / (2.0 * a)]
+        .map(|w2: f64| w2.sqrt() / (2.0 * std::f64::consts::PI));
+    let modes = v["modes"].as_array().unwrap();
+    for (m, f) in modes.iter().zip(expected) {
+        let got = m["frequency_hz"].as_f64().unwrap();
+        assert!((got / f - 1.0).abs() < 1e-9, "{got} vs {f}");
+        assert!(m["damping_ratio"].as_f64().unwrap().abs() < 1e-9);
+    }
+    let text = stdout(&["modes", "--model", "quarter_car", "--undamped"]);
+    assert!(
+        text.contains("undamped: the dampers set to 0 (c_s, c_t)") && !text.contains("MARGINAL")
+    );
+}
