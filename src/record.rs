@@ -32,6 +32,10 @@ use std::str::FromStr;
 /// the rounding of times printed to 4 significant digits of a step.
 pub const UNIFORM: f64 = 1e-3;
 
+/// The largest acceleration a record may hold, in the file's unit: far beyond any vehicle's
+/// (10⁶ m/s² is 10⁵ g), and far below where its powers in the figures (a⁴ of the VDV) overflow.
+pub const MAX_ACCELERATION: f64 = 1e6;
+
 /// The unit of the acceleration columns.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Units {
@@ -100,6 +104,27 @@ impl Column {
     /// same for y and z); an output's name, also with the `_m_s2` of `railride simulate`'s
     /// CSV; `-`. `None` for any other name.
     pub fn named(name: &str, outputs: &[String]) -> Option<Column> {
+        // Quotes, and a unit in parentheses or brackets that is the one the column is read in
+        // (`time (s)`, `"z [m/s^2]"`), are part of many exports' headers.
+        let name = name.trim().trim_matches(|c| c == '"' || c == '\'').trim();
+        let (name, unit) = match name.find(['(', '[']) {
+            Some(i) if name.ends_with([')', ']']) => {
+                (name[..i].trim(), Some(name[i + 1..name.len() - 1].trim()))
+            }
+            _ => (name, None),
+        };
+        let column = Column::named_bare(name, outputs)?;
+        let fits = match (&column, unit) {
+            (_, None) | (Column::Ignored, _) => true,
+            (Column::Time, Some(u)) => u == "s",
+            (Column::StepMs, Some(u)) => u == "ms",
+            (Column::Channel(_), Some(u)) => ["m/s^2", "m/s²", "m/s2", "m s^-2"].contains(&u),
+        };
+        fits.then_some(column)
+    }
+
+    /// [`Column::named`] of a name without quotes or unit.
+    fn named_bare(name: &str, outputs: &[String]) -> Option<Column> {
         let lower = name.trim().to_ascii_lowercase();
         let bare = lower.strip_suffix("_m_s2").unwrap_or(&lower);
         match bare {
@@ -227,7 +252,7 @@ pub enum RecordError {
     #[error("{file}: no data lines")]
     Empty { file: String },
     #[error(
-        "{file}:{line}: column `{name}` is not known: name the columns time (s), t or time_s; dt_ms (ms since the previous sample); x, y, z (or ax, acc_x, …); a model output; or - to ignore one, in the header or with --columns"
+        "{file}:{line}: column `{name}` is not known: name the columns time, t or time_s (in s; `time (s)` too); dt_ms (ms since the previous sample); x, y, z (or ax, acc_x, …, in m/s², or in g with --units g); a model output; or - to ignore one, in the header or with --columns"
     )]
     UnknownColumn {
         file: String,
@@ -256,6 +281,15 @@ pub enum RecordError {
     },
     #[error("{file}:{line}: column {column} is {value}, not a finite value")]
     NotFinite {
+        file: String,
+        line: usize,
+        column: String,
+        value: f64,
+    },
+    #[error(
+        "{file}:{line}: column {column} is {value:e}, beyond any acceleration of a ride record (at most {MAX_ACCELERATION:e} in the file's unit)"
+    )]
+    TooLarge {
         file: String,
         line: usize,
         column: String,
@@ -486,6 +520,14 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
                 })?;
                 if !value.is_finite() {
                     return Err(RecordError::NotFinite {
+                        file: file_name(),
+                        line,
+                        column: label(j),
+                        value,
+                    });
+                }
+                if matches!(column, Column::Channel(_)) && value.abs() > MAX_ACCELERATION {
+                    return Err(RecordError::TooLarge {
                         file: file_name(),
                         line,
                         column: label(j),

@@ -246,3 +246,28 @@ fn messages_name_channels_in_words() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn headers_with_units_and_quotes_are_read_and_absurd_values_named() {
+    use crate::support::cli::{json, scratch_dir, usage_error};
+    let dir = scratch_dir("headers");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut text = String::from("time (s),\"z [m/s^2]\"\n");
+    let mut big = String::from("time,z\n");
+    for i in 0..400 {
+        let t = i as f64 / 100.0;
+        let z = (2.0 * std::f64::consts::PI * 3.0 * t).sin();
+        text += &format!("{t},{z}\n");
+        big += &format!("{t},{}\n", if i == 100 { 1e200 } else { z });
+    }
+    let with_units = dir.join("units.csv");
+    std::fs::write(&with_units, text).unwrap();
+    let v = json(&["measured", with_units.to_str().unwrap(), "--json"]);
+    assert_eq!(v["samples"], 400);
+    let absurd = dir.join("big.csv");
+    std::fs::write(&absurd, big).unwrap();
+    // Line 102: the header, then the 101st row.
+    let e = usage_error(&["measured", absurd.to_str().unwrap()]);
+    assert!(e.contains("big.csv:102: column z is 1e200"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
