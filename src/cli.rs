@@ -651,6 +651,15 @@ impl MeasuredArgs {
                     .map_err(|e| Failure::Usage(format!("{file}: {e}")))?;
             let inside = band_indices(&f, self.fmin, fmax)
                 .map_err(|e| Failure::Usage(format!("{file}: {e}")))?;
+            if inside.len() < 2 {
+                return Err(Failure::Usage(format!(
+                    "--fmin/--fmax: {}–{fmax} Hz holds {} Welch frequency ({:.3} Hz apart with {:.3}-s segments): widen the band to hold at least two",
+                    self.fmin,
+                    inside.len(),
+                    f[1] - f[0],
+                    segment as f64 / record.rate
+                )));
+            }
             frequencies = inside.iter().map(|&i| f[i]).collect();
             psd.push(inside.iter().map(|&i| g[i]).collect());
         }

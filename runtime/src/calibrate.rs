@@ -324,7 +324,7 @@ pub struct Combination {
 enum Trial {
     /// It cannot be analysed (the vehicle is not stable there, or not solvable): the step is
     /// refused and a shorter one tried.
-    Refused,
+    Refused(String),
     /// Anything else ends the fit.
     Failed(CalibrationError),
 }
@@ -391,7 +391,7 @@ fn scan_start(
                     best = e.cost;
                     theta[a] = trial[a];
                 }
-                Ok(_) | Err(Trial::Refused) => {}
+                Ok(_) | Err(Trial::Refused(_)) => {}
                 Err(Trial::Failed(e)) => return Err(e),
             }
         }
@@ -447,7 +447,7 @@ fn levenberg_marquardt(
     let k = bounds.len();
     let mut theta = start.to_vec();
     let mut current = evaluate(&theta, true).map_err(|e| match e {
-        Trial::Refused => CalibrationError::Start("the vehicle is not stable there".into()),
+        Trial::Refused(why) => CalibrationError::Start(why),
         Trial::Failed(e) => CalibrationError::Start(e.to_string()),
     })?;
     let (mut mu, mut iterations, mut refused) = (1e-3, 0, 0);
@@ -488,7 +488,7 @@ fn levenberg_marquardt(
                     Ok(at) => at,
                     Err(Trial::Failed(e)) => return Err(e),
                     // Its residuals were found; only its Jacobian was not: refused all the same.
-                    Err(Trial::Refused) => {
+                    Err(Trial::Refused(_)) => {
                         refused += 1;
                         mu *= 3.0;
                         continue;
@@ -502,7 +502,7 @@ fn levenberg_marquardt(
                 }
             }
             Ok(_) => mu *= 3.0,
-            Err(Trial::Refused) => {
+            Err(Trial::Refused(_)) => {
                 refused += 1;
                 mu *= 3.0;
             }
@@ -773,7 +773,7 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
         let prediction = predict(theta, jacobian).map_err(|e| match e {
             CalibrationError::Response(_)
             | CalibrationError::Study(_)
-            | CalibrationError::System(_) => Trial::Refused,
+            | CalibrationError::System(_) => Trial::Refused(e.to_string()),
             e => Trial::Failed(e),
         })?;
         Ok(if bands {
@@ -906,7 +906,7 @@ mod tests {
         // those trials, shorten its steps, and still end at θ = 5.
         let mut evaluate = |theta: &[f64], jacobian: bool| {
             if theta[0] > 10.0 {
-                return Err(Trial::Refused);
+                return Err(Trial::Refused("unanalysable".into()));
             }
             let x = theta[0] - 5.0;
             Ok(Evaluation::least_squares(
@@ -936,7 +936,9 @@ mod tests {
         // There the gradient pushes through the bound: a minimum within the bounds.
         assert!(descent.converged);
         // A start that cannot be analysed is an error, not a fit.
-        let mut never = |_: &[f64], _: bool| -> Result<Evaluation, Trial> { Err(Trial::Refused) };
+        let mut never = |_: &[f64], _: bool| -> Result<Evaluation, Trial> {
+            Err(Trial::Refused("never".into()))
+        };
         assert!(matches!(
             levenberg_marquardt(&mut never, &[0.0], &[(-1.0, 1.0)], (1e-10, 1e-6)),
             Err(CalibrationError::Start(_))

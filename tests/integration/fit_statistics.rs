@@ -258,3 +258,46 @@ fn a_record_the_model_does_not_explain_is_said_to_be_so() {
     assert!(String::from_utf8_lossy(&strict.stderr).contains("--strict"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_fit_that_cannot_start_says_why() {
+    use crate::support::cli::{run_error, usage_error};
+    let dir = scratch_dir("fit_start");
+    let out = dir.join("run");
+    json(&[
+        "simulate",
+        "--duration",
+        "30",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    let csv = out.join("acceleration.csv");
+    let csv = csv.to_str().unwrap();
+    // Without secondary lateral damping the car body yaws unstably at 130 km/h.
+    let e = run_error(&[
+        "fit",
+        "--measured",
+        csv,
+        "--params",
+        "c_bbf_z",
+        "--set",
+        "c_bbf_y=1",
+    ]);
+    assert!(
+        e.contains("starting point") && e.contains("car body yaw"),
+        "{e}"
+    );
+    // A band of one Welch frequency has nothing to fit.
+    let e = usage_error(&[
+        "compare",
+        "--measured",
+        csv,
+        "--fmin",
+        "10",
+        "--fmax",
+        "10.05",
+    ]);
+    assert!(e.contains("holds 1 Welch frequency"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
