@@ -355,6 +355,21 @@ fn bands_csv(outputs: &[Spectrum], stable: bool) -> Result<File, Failure> {
     csv_file("bands.csv", w)
 }
 
+/// `value` to 6 significant digits, without trailing zeros (`199.997`, `200`): for a rate or a
+/// band edge in a sentence, where the full digits of an f64 would read as noise.
+pub fn short(value: f64) -> String {
+    if value == 0.0 || !value.is_finite() {
+        return value.to_string();
+    }
+    let digits = (5 - value.abs().log10().floor() as i32).max(0) as usize;
+    let text = format!("{value:.digits$}");
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    }
+}
+
 /// The figures of one record's channel, simulated or measured.
 #[derive(Serialize)]
 pub struct FiguresJson {
@@ -552,4 +567,15 @@ impl<T: Serialize> Serialize for Keyed<T> {
 /// Serialises a direction as its word (`vertical`, `lateral`).
 pub fn direction_word<S: serde::Serializer>(d: &Direction, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_str(d.word())
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn short_numbers_keep_six_digits() {
+        assert_eq!(super::short(199.99999999), "200");
+        assert_eq!(super::short(20.023655216622803), "20.0237");
+        assert_eq!(super::short(0.5), "0.5");
+        assert_eq!(super::short(40.0), "40");
+    }
 }

@@ -16,7 +16,7 @@ use serde::Serialize;
 
 use super::{Command, Failure, Options, OutputArgs, RESAMPLED, ReadArgs, definition, positive};
 use crate::report::{
-    ComfortJson, FiguresJson, File, Keyed, Report, Spectrum, cc_chart, direction_word,
+    ComfortJson, FiguresJson, File, Keyed, Report, Spectrum, cc_chart, direction_word, short,
     spectrum_files, write_bands, write_figures_heading,
 };
 
@@ -210,7 +210,10 @@ impl fmt::Display for MeasuredReport {
         writeln!(
             f,
             "{}: {} samples at {} Hz, {:.1} s",
-            self.file, self.samples, self.rate_hz, self.duration_s
+            self.file,
+            self.samples,
+            short(self.rate_hz),
+            self.duration_s
         )?;
         if let Some(r) = &self.resampling {
             writeln!(
