@@ -398,8 +398,8 @@ impl TrackSpectrum {
                     text += &format!(", cross-level {:e}·Ω^-{} m²/(rad/m)", c.csp, c.n);
                 }
                 if profile.is_default() {
-                    text += " (default, assumed: the paper prints no Csp or N; Csp is the FRA \
-                             class 6 asymptote)";
+                    text += " (default, assumed: Csp is the FRA class 6 asymptote and N = 2; \
+                             give --track for a measured or a standard spectrum)";
                 }
                 text
             }

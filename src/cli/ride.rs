@@ -573,7 +573,7 @@ impl fmt::Display for RideReport {
         if self.track.track_assumed {
             writeln!(
                 f,
-                "\nnote: the default track spectrum is an assumption (the paper prints no Csp or N)."
+                "\nnote: the default track spectrum is an assumption (its Csp and N are not the model's data; --track gives another)."
             )?;
         }
         if !self.no_response.is_empty() {

@@ -10,8 +10,9 @@
 //! When rajdhani37 got a rail input under each wheel (issue 13), matrices.json's `inputs`,
 //! `input_positions_m`, `Ku` and `Cu` were written again (12 inputs where there were 8; the
 //! new columns are checked against hand-derived values in tests/rajdhani37.rs), and ride.json's
-//! `track_description`, which now names the components and the axle coherence; every number of
-//! ride.json and sensitivity.json is still the old release's.
+//! `track_description`, which now names the components and the axle coherence, and again when
+//! its note on the default spectrum stopped naming "the paper" for every model (issue 20); every
+//! number of ride.json and sensitivity.json is still the old release's.
 
 use std::process::Command;
 
