@@ -118,6 +118,20 @@ pub fn lex(source: &str, diagnostics: &mut Vec<Diagnostic>) -> Vec<Token> {
             i = source[i..].find('\n').map_or(source.len(), |n| i + n);
             continue;
         }
+        // A power written as in Python or Fortran: one error that says how to write it, with
+        // the tokens of `^` so that the rest of the file reads on.
+        if source[i..].starts_with("**") {
+            diagnostics.push(
+                Diagnostic::new(Span::new(start, start + 2), "`**` is not an operator here")
+                    .with_label("write a power with `^`: `x^2`"),
+            );
+            i += 2;
+            tokens.push(Token {
+                kind: TokenKind::Caret,
+                span: Span::new(start, i),
+            });
+            continue;
+        }
         let single = match c {
             '(' => Some(TokenKind::LParen),
             ')' => Some(TokenKind::RParen),
@@ -383,6 +397,17 @@ mod tests {
         );
         assert_eq!(k[5], TokenKind::DotDotEq);
         assert_eq!(k[7], TokenKind::LBrace);
+    }
+
+    #[test]
+    fn a_python_power_is_one_error_with_the_remedy() {
+        let mut d = Vec::new();
+        let t = lex("x**2 + 1", &mut d);
+        assert_eq!(d.len(), 1, "{d:?}");
+        let text = format!("{:?}", d[0]);
+        assert!(text.contains("`**`") && text.contains("`^`"), "{text}");
+        assert_eq!(t[1].kind, TokenKind::Caret);
+        assert_eq!(t.len(), kinds("x^2 + 1").len());
     }
 
     #[test]

@@ -965,7 +965,18 @@ impl Resolver {
     fn unknown(&mut self, name: &str, span: Span) {
         let mut d = Diagnostic::new(span, format!("unknown name `{name}`"))
             .with_label("not declared above this line");
-        if let Some(close) = self.closest(name) {
+        // Names that other tools know and this language does not.
+        let habit = match name {
+            "pi" | "PI" | "Pi" => Some(
+                "the language has no built-in constants: declare `const pi = 3.141592653589793`",
+            ),
+            "e" | "E" => Some("for Euler's number write `exp(1)`, or declare a `const`"),
+            "g" => Some("declare gravity as a parameter: `param g = 9.81 m/s^2 \"gravity\"`"),
+            _ => None,
+        };
+        if let Some(hint) = habit {
+            d = d.with_note(None, hint.to_string());
+        } else if let Some(close) = self.closest(name) {
             d = d.with_note(None, format!("did you mean `{close}`?"));
         }
         self.diagnostics.push(d);

@@ -134,3 +134,15 @@ fn report_frequencies_are_positive_frequencies_of_an_output() {
     ));
     assert_reported(&report, 16, 8, "a second `report` of this output");
 }
+
+#[test]
+fn habits_of_other_tools_get_a_hint() {
+    // A power as in Python, and π as a built-in: each one error at its place, with the remedy.
+    let report = errors(&format!(
+        "{BASE}output pitch vertical = z**2 + pi*y \"p\"\n"
+    ));
+    assert_reported(&report, 15, 26, "`**` is not an operator here");
+    assert!(report.contains("write a power with `^`"), "{report}");
+    assert_reported(&report, 15, 32, "unknown name `pi`");
+    assert!(report.contains("const pi = 3.141592653589793"), "{report}");
+}
