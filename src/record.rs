@@ -32,6 +32,11 @@ use std::str::FromStr;
 /// the rounding of times printed to 4 significant digits of a step.
 pub const UNIFORM: f64 = 1e-3;
 
+/// How near a stated `--rate` must be to a uniform file's mean rate to be taken as its rate
+/// (the times' rounding) rather than a rate to resample to: 10 ppm, far inside any rate a user
+/// asks for on purpose (100.05 Hz for a 100 Hz file is 500 ppm).
+pub const STATED: f64 = 1e-5;
+
 /// The largest acceleration a record may hold, in the file's unit: far beyond any vehicle's
 /// (10⁶ m/s² is 10⁵ g), and far below where its powers in the figures (a⁴ of the VDV) overflow.
 pub const MAX_ACCELERATION: f64 = 1e6;
@@ -703,7 +708,13 @@ fn uniform_pieces(
             continue;
         }
         let part: Vec<Vec<f64>> = values.iter().map(|v| v[a..b].to_vec()).collect();
-        let (_, resampled, part) = uniform(&times[a..b], part, Some(rate), file)?;
+        // Uniform pieces keep their samples (at the common rate, their steps' rounding aside).
+        let asked_of_piece = if even && asked.is_none() {
+            None
+        } else {
+            Some(rate)
+        };
+        let (_, resampled, part) = uniform(&times[a..b], part, asked_of_piece, file)?;
         let start = joined[0].len();
         for (all, v) in joined.iter_mut().zip(part) {
             all.extend(v);
@@ -794,7 +805,7 @@ fn uniform(
             ),
         });
     }
-    if jitter <= UNIFORM && asked.is_none_or(|a| (a / mean_rate - 1.0).abs() <= UNIFORM) {
+    if jitter <= UNIFORM && asked.is_none_or(|a| (a / mean_rate - 1.0).abs() <= STATED) {
         // Uniform: at the rate stated, where one is, not its rounding.
         return Ok((asked.unwrap_or(mean_rate), None, values));
     }

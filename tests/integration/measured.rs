@@ -271,3 +271,29 @@ fn headers_with_units_and_quotes_are_read_and_absurd_values_named() {
     assert!(e.contains("big.csv:102: column z is 1e200"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_rate_asked_on_purpose_is_resampled_to_not_relabelled() {
+    use crate::support::cli::{json, scratch_dir};
+    let dir = scratch_dir("rate_asked");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut text = String::from("time,z\n");
+    for i in 0..3000 {
+        let t = i as f64 / 100.0;
+        text += &format!("{t:.4},{}\n", (2.0 * std::f64::consts::PI * 3.0 * t).sin());
+    }
+    let path = dir.join("r100.csv");
+    std::fs::write(&path, text).unwrap();
+    let file = path.to_str().unwrap();
+    // 100.05 Hz is 500 ppm from the file's 100 Hz: resampled, 30 s kept as 30 s.
+    let v = json(&["measured", file, "--rate", "100.05", "--json"]);
+    assert_eq!(v["resampled"], true);
+    assert!(
+        (v["duration_s"].as_f64().unwrap() - 29.99).abs() < 0.02,
+        "{v}"
+    );
+    // The file's own rate is taken as stated.
+    let v = json(&["measured", file, "--rate", "100", "--json"]);
+    assert_eq!(v["resampled"], false);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
