@@ -70,8 +70,6 @@ pub struct Identification {
     /// determine: exponents w of Π p^w by variable index (summing to 1 where all have one
     /// sign, else the largest 1 in size).
     pub determined: Vec<Vec<(usize, f64)>>,
-    /// (JᵀJ)⁺, the pseudo-inverse of the information over the determined directions.
-    pub inverse_information: DMatrix<f64>,
     /// The directions the record leaves undetermined (unit vectors over the variables): a
     /// figure that changes along one has no standard error from this fit.
     pub undetermined: Vec<Vec<f64>>,
@@ -132,7 +130,6 @@ impl Identification {
             covariance,
             identified,
             determined,
-            inverse_information: inverse,
             undetermined,
         }
     }
