@@ -165,11 +165,12 @@ pub struct Mode {
     /// (m, kg) compare by the energy they carry rather than by their numbers, and the ranking does
     /// not change when a coordinate's unit does.
     pub dominant: Vec<Participation>,
-    /// How many modes of its subsystem share this eigenvalue (to [`REPEATED`]): 1 for a simple
-    /// one, 2 for the pitch of rajdhani37's two identical bogie frames. The shapes of repeated
+    /// How many modes of the system share this eigenvalue (to [`REPEATED`] of the largest |λ|):
+    /// 1 for a simple one, 2 for the pitch of rajdhani37's two identical bogie frames. The shapes of repeated
     /// modes are any basis of their common space; they are given as the one that moves the
     /// fewest coordinates (Gauss–Jordan elimination with complete pivoting on the energy-weighted shapes). Equal eigenvalues of two subsystems that nothing
-    /// couples are counted apart.
+    /// couples count together (the roll of two identical cars not coupled laterally), as those
+    /// of one subsystem do.
     pub multiplicity: usize,
 }
 
@@ -201,6 +202,18 @@ pub fn modes(matrices: &Matrices) -> Result<Vec<Mode>, ModeError> {
                 .into_iter()
                 .map(|m| m.embedded(&subsystem.coordinates, n)),
         );
+    }
+    // Two identical cars that nothing couples laterally have their car-body roll in two
+    // subsystems; counted per subsystem, that roll would be simple while the same cars' wheelset
+    // pairs, which share a subsystem, are tagged. So the multiplicity is counted over the whole
+    // system, with the tolerance of its largest |λ|.
+    let values: Vec<Complex64> = modes.iter().map(|m| m.eigenvalue).collect();
+    let spectral_radius = values.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let everything = (0..values.len()).collect();
+    for cluster in linalg::clusters(&values, everything, REPEATED * spectral_radius.max(1.0)) {
+        for &j in &cluster {
+            modes[j].multiplicity = cluster.len();
+        }
     }
     modes.sort_by(|a, b| {
         a.natural_frequency
@@ -664,6 +677,25 @@ mod tests {
             };
             assert!((mode.shape[other] - Complex64::new(sign, 0.0)).norm() < 1e-10);
         }
+    }
+
+    #[test]
+    fn identical_uncoupled_oscillators_are_one_repeated_eigenvalue() {
+        // Two identical mass–spring–dampers that nothing couples are two subsystems; a third,
+        // stiffer one is not their twin. Their common eigenvalue counts twice, as it would if a
+        // weightless link made them one subsystem.
+        let diagonal = |values: [f64; 3]| DMatrix::from_diagonal(&DVector::from_row_slice(&values));
+        let apart = model(
+            diagonal([3.0, 3.0, 3.0]),
+            diagonal([1.0, 1.0, 1.0]),
+            diagonal([50.0, 50.0, 80.0]),
+        );
+        assert_eq!(subsystems(&apart).len(), 3);
+        let found = modes(&apart).unwrap();
+        let twins: Vec<_> = found.iter().filter(|m| m.multiplicity == 2).collect();
+        assert_eq!(twins.len(), 2, "{found:?}");
+        let single = found.iter().find(|m| m.multiplicity == 1).unwrap();
+        assert!(single.shape[2].norm() == 1.0, "{single:?}");
     }
 
     #[test]
