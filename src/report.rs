@@ -569,6 +569,28 @@ pub fn direction_word<S: serde::Serializer>(d: &Direction, s: S) -> Result<S::Ok
     s.serialize_str(d.word())
 }
 
+/// "body_vertical does not respond" or "body_vertical, front_pivot_vertical do not respond": the
+/// subject of the note on outputs that the track components that enter do not reach.
+pub fn do_not_respond(outputs: &[&str]) -> String {
+    let verb = if outputs.len() == 1 {
+        "does not respond"
+    } else {
+        "do not respond"
+    };
+    format!("{} {verb}", outputs.join(", "))
+}
+
+/// `value` to the last digit that tells it from its neighbours (so it reads back exactly), in
+/// plain decimals between 1e-5 and 1e16 and in scientific notation outside them, where plain
+/// decimals would run to 150 digits of zeros.
+pub fn exact(value: f64) -> String {
+    if value == 0.0 || (1e-5..1e16).contains(&value.abs()) {
+        format!("{value}")
+    } else {
+        format!("{value:e}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -577,5 +599,20 @@ mod tests {
         assert_eq!(super::short(20.023655216622803), "20.0237");
         assert_eq!(super::short(0.5), "0.5");
         assert_eq!(super::short(40.0), "40");
+    }
+
+    #[test]
+    fn exact_numbers_read_back_and_stay_short() {
+        for (value, text) in [
+            (1e150, "1e150"),
+            (9.81e-300, "9.81e-300"),
+            (33740.0, "33740"),
+            (0.871, "0.871"),
+            (-2.5e-7, "-2.5e-7"),
+            (0.0, "0"),
+        ] {
+            assert_eq!(super::exact(value), text);
+            assert_eq!(super::exact(value).parse::<f64>().unwrap(), value);
+        }
     }
 }

@@ -403,8 +403,12 @@ pub struct SimulatedRide {
     pub seed: u64,
     /// The accelerations of the outputs over the record, m/s².
     pub response: TimeResponse,
-    pub outputs: Vec<SimulatedOutput>,
-    pub places: Vec<SimulatedPlace>,
+    /// Each output's figures, in the model's order; `None` for an output that the track
+    /// components that enter do not reach (its record is exactly zero).
+    pub outputs: Vec<Option<SimulatedOutput>>,
+    /// Each place's comfort, in the model's order; `None` for a place none of whose outputs
+    /// responds.
+    pub places: Vec<Option<SimulatedPlace>>,
 }
 
 /// The figures of one output's simulated acceleration.
@@ -472,9 +476,9 @@ pub fn simulated_ride(
     }
     let info = point.info();
     // An output that the track does not reach has a zero record: no crest factor, no share of
-    // N_MV worth a word.
+    // N_MV worth a word. It is left out, and a run that reaches no output is refused.
     let silent = point.silent_outputs();
-    if !silent.is_empty() {
+    if silent.len() == info.outputs.len() {
         return Err(SimulatedRideError::NoResponse {
             outputs: point.output_names(silent),
             components: point.track().components(),
@@ -542,7 +546,11 @@ pub fn simulated_ride(
     let mut done = 0.0;
     let mut outputs = Vec::new();
     for (o, output) in info.outputs.iter().enumerate() {
-        outputs.push(SimulatedOutput {
+        if silent.contains(&o) {
+            outputs.push(None);
+            continue;
+        }
+        outputs.push(Some(SimulatedOutput {
             rms_psd: (predicted.output(o).iter().sum::<f64>() * spacing).sqrt(),
             figures: signal::channel_figures(
                 &record.acceleration[o],
@@ -551,14 +559,24 @@ pub fn simulated_ride(
                 output.direction,
                 segment,
             )?,
-        });
+        }));
         done += 1.0;
         progress(0.5 + 0.5 * done / stages);
     }
     let mut places = Vec::new();
     for place in info.declarations.places {
-        let of = |direction: Direction, weighting: Weighting| {
+        // A silent output is a direction without motion, as the missing longitudinal one is;
+        // a place that the track does not reach at all has no comfort to judge.
+        let responding = |direction| {
             info.place_output(place, direction)
+                .filter(|o| !silent.contains(o))
+        };
+        if responding(Direction::Lateral).is_none() && responding(Direction::Vertical).is_none() {
+            places.push(None);
+            continue;
+        }
+        let of = |direction: Direction, weighting: Weighting| {
+            responding(direction)
                 .map(|o| signal::weighted(&record.acceleration[o], record.rate, weighting))
                 .transpose()
         };
@@ -576,11 +594,11 @@ pub fn simulated_ride(
             estimated(Direction::Lateral),
             estimated(Direction::Vertical),
         );
-        places.push(SimulatedPlace {
+        places.push(Some(SimulatedPlace {
             blocks,
             n_mv_mean,
             n_mv_estimate,
-        });
+        }));
         done += 1.0;
         progress(0.5 + 0.5 * done / stages);
     }
@@ -624,13 +642,13 @@ pub enum SimulatedRideError {
     Signal(#[from] signal::SignalError),
     #[error(transparent)]
     Band(#[from] crate::bands::BandError),
-    /// Outputs that the track components that enter do not reach: their records are zero, and
-    /// a zero record has no crest factor, no N_MV share worth a word.
+    /// No output responds to the track components that enter: every record would be zero, and
+    /// a zero record has no crest factor, no N_MV worth a word.
     #[error(
-        "{} do not respond to the track components that enter ({}): a run has nothing to \
-         record for them",
-        outputs.join(", "),
-        components.phrase()
+        "the track components that enter ({}) reach none of the outputs ({}): a run has \
+         nothing to record",
+        components.phrase(),
+        outputs.join(", ")
     )]
     NoResponse {
         outputs: Vec<&'static str>,

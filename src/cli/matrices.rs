@@ -57,7 +57,7 @@ impl Cell {
 impl fmt::Display for Cell {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Cell::Number(v) => write!(f, "{v}"),
+            Cell::Number(v) => f.write_str(&crate::report::exact(*v)),
             Cell::Symbol(s) => f.write_str(s),
         }
     }

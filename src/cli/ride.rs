@@ -16,8 +16,8 @@ use serde::Serialize;
 
 use super::{AnalysisArgs, Command, Failure, KMH, Options, analysis_failure, coarse_grid};
 use crate::report::{
-    BandJson, File, Keyed, ModeJson, Report, Spectrum, TrackJson, direction_word, spectrum_files,
-    write_bands,
+    BandJson, File, Keyed, ModeJson, Report, Spectrum, TrackJson, direction_word, do_not_respond,
+    spectrum_files, write_bands,
 };
 
 /// The analysis band of `ride` unless `--fmin`/`--fmax` say otherwise, Hz.
@@ -579,9 +579,8 @@ impl fmt::Display for RideReport {
         if !self.no_response.is_empty() {
             writeln!(
                 f,
-                "\nnote: {} do not respond to the track components that enter ({}): their \
-                 figures are 0, not a judgement of their ride.",
-                self.no_response.join(", "),
+                "\nnote: {} to the track components that enter ({}): their figures are 0, not a judgement of their ride.",
+                do_not_respond(&self.no_response),
                 self.track.components.join(", ")
             )?;
         }

@@ -6,7 +6,7 @@
 use std::fmt;
 
 use railride::runtime::comfort::Weighting;
-use railride::runtime::signal::{WELCH_SEGMENT, weighted};
+use railride::runtime::signal::{SignalError, WELCH_SEGMENT, weighted};
 use railride::runtime::simulate::{
     RunSettings, SimulatedRide, SimulatedRideError, TimeResponse, simulated_ride,
 };
@@ -21,7 +21,7 @@ use crate::charts::{self, Series, Style};
 use crate::progress::Progress;
 use crate::report::{
     ComfortJson, FiguresJson, File, Keyed, Report, Spectrum, TrackJson, cc_chart, csv_file,
-    csv_writer, direction_word, spectrum_files, write_bands, write_figures_heading,
+    csv_writer, direction_word, do_not_respond, spectrum_files, write_bands, write_figures_heading,
 };
 
 /// The most samples of a simulated record: 4·10⁷, 55 hours at 200 Hz, about 10 GB for
@@ -95,6 +95,13 @@ impl Command for Args {
             // bound.
             .map_err(|e| match e {
                 SimulatedRideError::NoResponse { .. } => no_response(e),
+                // The record's length is the command line's: too short a record is bad input.
+                SimulatedRideError::Signal(
+                    SignalError::TooShort { .. } | SignalError::BadSegment { .. },
+                ) => Failure::Usage(format!(
+                    "--duration {} s at --rate {} Hz: {e}; give a longer --duration",
+                    self.duration, self.rate
+                )),
                 e => analysis_failure(format!("simulation of {}", point.info().name), e, false),
             })?;
         drop(progress);
@@ -120,11 +127,18 @@ pub struct SimulateReport {
     welch_segment_s: f64,
     outputs: Keyed<OutputJson>,
     en12299: Keyed<ComfortJson>,
+    /// The outputs that the track components that enter do not reach: exactly zero, so
+    /// neither recorded nor judged.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    no_response: Vec<&'static str>,
     /// The record itself, which `--out` writes (acceleration.csv, charts).
     #[serde(skip)]
     record: TimeResponse,
     #[serde(skip)]
     info: &'static ModelInfo,
+    /// The outputs recorded (all but `no_response`), in the model's order.
+    #[serde(skip)]
+    recorded: Vec<usize>,
 }
 
 #[derive(Serialize)]
@@ -144,13 +158,14 @@ impl SimulateReport {
             .outputs
             .iter()
             .zip(run.outputs)
-            .map(|(o, s)| {
+            .filter_map(|(o, s)| {
+                let s = s?;
                 let value = OutputJson {
                     direction: o.direction,
                     rms_from_psd: s.rms_psd,
                     figures: FiguresJson::of(s.figures),
                 };
-                (o.name.to_string(), value)
+                Some((o.name.to_string(), value))
             })
             .collect();
         let en12299 = info
@@ -158,12 +173,14 @@ impl SimulateReport {
             .places
             .iter()
             .zip(&run.places)
-            .map(|(p, s)| {
+            .filter_map(|(p, s)| {
+                let s = s.as_ref()?;
                 let mut comfort = ComfortJson::of(&s.blocks, "no longitudinal output: a_XP95 = 0");
                 comfort.n_mv_estimate = Some(s.n_mv_estimate);
-                (p.name.to_string(), comfort)
+                Some((p.name.to_string(), comfort))
             })
             .collect();
+        let silent = point.silent_outputs();
         SimulateReport {
             model: info.name,
             speed_kmh: point.speed() * KMH,
@@ -176,8 +193,12 @@ impl SimulateReport {
             welch_segment_s: args.segment,
             outputs: Keyed(outputs),
             en12299: Keyed(en12299),
+            no_response: point.output_names(silent),
             record: run.response,
             info,
+            recorded: (0..info.outputs.len())
+                .filter(|o| !silent.contains(o))
+                .collect(),
         }
     }
 
@@ -238,6 +259,14 @@ impl fmt::Display for SimulateReport {
                 )?;
             }
         }
+        if !self.no_response.is_empty() {
+            writeln!(
+                f,
+                "\nnote: {} to the track components that enter ({}): their records are exactly zero, neither written nor judged.",
+                do_not_respond(&self.no_response),
+                self.track.components.join(", ")
+            )?;
+        }
         Ok(())
     }
 }
@@ -251,11 +280,19 @@ impl Report for SimulateReport {
         let time = |n: usize| n as f64 / r.rate;
         let mut csv = csv_writer();
         let mut header = vec!["time_s".to_string()];
-        header.extend(info.outputs.iter().map(|o| format!("{}_m_s2", o.name)));
+        header.extend(
+            self.recorded
+                .iter()
+                .map(|&o| format!("{}_m_s2", info.outputs[o].name)),
+        );
         csv.write_record(&header).map_err(anyhow::Error::from)?;
         for n in 0..samples {
             let mut row = vec![format!("{}", time(n))];
-            row.extend(r.acceleration.iter().map(|a| format!("{:e}", a[n])));
+            row.extend(
+                self.recorded
+                    .iter()
+                    .map(|&o| format!("{:e}", r.acceleration[o][n])),
+            );
             csv.write_record(&row).map_err(anyhow::Error::from)?;
         }
         let mut files = vec![csv_file("acceleration.csv", csv)?];
@@ -266,7 +303,8 @@ impl Report for SimulateReport {
             .map_or(&[][..], |(_, o)| &o.figures.psd.frequencies_hz);
         let title = |t: String| format!("{t} of the simulated record, seed {}", self.seed);
         files.extend(spectrum_files(frequencies, &self.spectra(), true, &title)?);
-        for (o, output) in info.outputs.iter().enumerate() {
+        for &o in &self.recorded {
+            let output = &info.outputs[o];
             let series = [Series {
                 label: output.name.to_string(),
                 points: (0..samples)
@@ -287,7 +325,7 @@ impl Report for SimulateReport {
         }
         for place in info.declarations.places {
             let mut channels = Vec::new();
-            for &o in place.outputs {
+            for &o in place.outputs.iter().filter(|o| self.recorded.contains(o)) {
                 let output = &info.outputs[o];
                 let weighting = match output.direction {
                     Direction::Vertical => Weighting::Wb,
@@ -296,6 +334,9 @@ impl Report for SimulateReport {
                 let w =
                     weighted(&r.acceleration[o], r.rate, weighting).map_err(anyhow::Error::from)?;
                 channels.push((format!("cc {} ({})", output.name, weighting.as_str()), w));
+            }
+            if channels.is_empty() {
+                continue;
             }
             let title = format!(
                 "EN 12299 continuous comfort cc(t) at {}, seed {}",

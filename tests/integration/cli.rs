@@ -594,10 +594,48 @@ fn the_track_components_and_the_axle_coherence_are_options_recorded_in_the_repor
         text.contains("do not respond to the track components that enter"),
         "{text}"
     );
-    // A run or a comparison of outputs that the chosen components do not reach is refused.
-    let error = usage_error(&["simulate", "--components", "alignment", "--duration", "20"]);
+    // A run records the outputs that the chosen components reach and names the others, as
+    // ride does; the cross-level alone rolls the car body, which the lateral outputs feel.
+    let run = json(&[
+        "simulate",
+        "--track",
+        "fra:5",
+        "--components",
+        "cross-level",
+        "--duration",
+        "20",
+        "--rate",
+        "100",
+        "--json",
+    ]);
+    assert_eq!(run["no_response"], v["no_response"]);
+    let recorded: Vec<&String> = run["outputs"].as_object().unwrap().keys().collect();
+    assert_eq!(
+        recorded,
+        ["body_lateral", "front_pivot_lateral", "rear_pivot_lateral"]
+    );
+    for (name, o) in run["outputs"].as_object().unwrap() {
+        let (rms, psd) = (
+            o["rms"].as_f64().unwrap(),
+            o["rms_from_psd"].as_f64().unwrap(),
+        );
+        assert!((rms / psd - 1.0).abs() < 0.25, "{name}: {rms} vs {psd}");
+    }
+    assert!(run["en12299"]["body"]["n_mv_mean"].as_f64().unwrap() > 0.0);
+    // A run that reaches no output at all is refused.
+    let error = usage_error(&[
+        "simulate",
+        "--model",
+        "quarter_car",
+        "--track",
+        "fra:5",
+        "--components",
+        "alignment",
+        "--duration",
+        "20",
+    ]);
     assert!(
-        error.contains("body_vertical, front_pivot_vertical, rear_pivot_vertical do not respond"),
+        error.contains("(alignment) reach none of the outputs (body_vertical)"),
         "{error}"
     );
     // A component the spectrum does not define, or a word that is none, is a usage error.
@@ -671,4 +709,35 @@ fn undamped_modes_are_the_closed_form_of_the_quarter_car() {
     assert!(
         text.contains("undamped: the dampers set to 0 (c_s, c_t)") && !text.contains("MARGINAL")
     );
+}
+
+#[test]
+fn option_mistakes_are_usage_errors_that_say_what_is_wrong() {
+    // A negative number is a value that its option's check names, not an unknown flag.
+    let e = usage_error(&["ride", "--fmin", "-1"]);
+    assert!(e.contains("must be a positive number, not -1"), "{e}");
+    // A missing argument is named; a misspelt one gets clap's tip.
+    let e = usage_error(&["fit", "--params", "c_bbf_z"]);
+    assert!(e.contains("not provided: --measured <FILE>"), "{e}");
+    let e = usage_error(&["ride", "--pointz", "100"]);
+    assert!(
+        e.contains("tip: a similar argument exists: '--points'"),
+        "{e}"
+    );
+    // A record too short for its figures is the command line's, not a failed analysis.
+    let e = usage_error(&["simulate", "--duration", "0.5"]);
+    assert!(
+        e.contains("too short for the 1-s running rms; give a longer --duration"),
+        "{e}"
+    );
+}
+
+#[test]
+fn matrix_entries_read_back_exactly_without_runs_of_zeros() {
+    let text = stdout(&["matrices", "--model", "one_dof", "--set", "m=1e150"]);
+    assert!(text.contains("M[z, z] = 1e150"), "{text}");
+    assert!(text.contains("static_load[z] = 9.81e150"), "{text}");
+    assert!(!text.contains("0000000000"), "{text}");
+    let text = stdout(&["matrices", "--model", "one_dof", "--set", "k=12345.678"]);
+    assert!(text.contains("K[z, z] = 12345.678"), "{text}");
 }

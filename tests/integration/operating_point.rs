@@ -122,6 +122,9 @@ fn ride_sensitivity_and_simulate_from_the_point_are_the_commands_at_160_kmh() {
         "--json",
     ]);
     for (o, output) in info.outputs.iter().zip(&run.outputs) {
+        let output = output
+            .as_ref()
+            .expect("the default track reaches every output");
         let printed = simulate["outputs"][o.name]["rms"].as_f64().unwrap();
         let rms = output.figures.rms;
         assert!((printed - rms).abs() <= 1e-12 * rms, "{}", o.name);

@@ -158,6 +158,9 @@ fn check_rajdhani37(track: &Track, seeds: u64, tolerance: f64) {
                 .collect();
         }
         for (o, output) in run.outputs.iter().enumerate() {
+            let output = output
+                .as_ref()
+                .expect("the default track reaches every output");
             let ms = output.figures.rms.powi(2);
             let expected = output.rms_psd.powi(2);
             let error = ms / expected - 1.0;
