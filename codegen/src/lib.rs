@@ -67,7 +67,40 @@ pub struct Generated {
 /// (e.g. `models/quarter_car.lag`), and the model's name must be the file's stem.
 pub fn generate(file: &str, source: &str) -> Result<Generated, Error> {
     let start = Instant::now();
+    let model = read(file, source)?;
+    generate_read(file, source, model, start.elapsed())
+}
+
+/// The model of `source` as the language reads it, its name checked against its file: every
+/// error that needs no computer algebra.
+fn read(file: &str, source: &str) -> Result<Model, Error> {
     let model = model_dsl::parse_model(file, source).map_err(Error::Model)?;
+    let stem = Path::new(file)
+        .file_stem()
+        .map(|s| s.to_string_lossy().to_string());
+    if stem.as_deref() != Some(model.name.as_str()) {
+        return Err(Error::Model(Diagnostics {
+            file: file.to_string(),
+            source: source.to_string(),
+            items: vec![
+                Diagnostic::new(
+                    model.span,
+                    format!("the model is named `{}` but its file is {file}", model.name),
+                )
+                .with_label("a model's name must be its file name without `.lag`"),
+            ],
+        }));
+    }
+    Ok(model)
+}
+
+/// Derives, checks and emits a model that [`read`] took.
+fn generate_read(
+    file: &str,
+    source: &str,
+    model: Model,
+    parse: Duration,
+) -> Result<Generated, Error> {
     let diagnostics = |items: Vec<Diagnostic>| {
         Error::Model(Diagnostics {
             file: file.to_string(),
@@ -75,20 +108,6 @@ pub fn generate(file: &str, source: &str) -> Result<Generated, Error> {
             items,
         })
     };
-    let stem = Path::new(file)
-        .file_stem()
-        .map(|s| s.to_string_lossy().to_string());
-    if stem.as_deref() != Some(model.name.as_str()) {
-        return Err(diagnostics(vec![
-            Diagnostic::new(
-                model.span,
-                format!("the model is named `{}` but its file is {file}", model.name),
-            )
-            .with_label("a model's name must be its file name without `.lag`"),
-        ]));
-    }
-    let parse = start.elapsed();
-
     let start = Instant::now();
     let owned = model.clone();
     let linear = lock::with_symbolica(move || derive::derive(&owned)).map_err(|message| {
@@ -201,14 +220,18 @@ pub fn model_files(dir: &Path) -> Result<Vec<PathBuf>, Error> {
 /// `rerun-if-changed`, or every error of every model.
 pub fn generate_dir(models_dir: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, Vec<Error>> {
     let files = model_files(models_dir).map_err(|e| vec![e])?;
+    // Every file is read before any is derived: a mistake in one model fails the build before
+    // Symbolica starts, so its errors are not mixed with Symbolica's licence notice, and every
+    // model's mistakes are reported at once.
     let mut errors = Vec::new();
-    let mut index = Vec::new();
+    let mut read_models = Vec::new();
     for path in &files {
         let name = path
             .file_name()
             .map(|n| n.to_string_lossy().to_string())
             .unwrap_or_default();
         let label = format!("models/{name}");
+        let start = Instant::now();
         let source = match std::fs::read_to_string(path) {
             Ok(s) => s,
             Err(source) => {
@@ -219,7 +242,17 @@ pub fn generate_dir(models_dir: &Path, out_dir: &Path) -> Result<Vec<PathBuf>, V
                 continue;
             }
         };
-        match generate(&label, &source) {
+        match read(&label, &source) {
+            Ok(model) => read_models.push((label, source, model, start.elapsed())),
+            Err(e) => errors.push(e),
+        }
+    }
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    let mut index = Vec::new();
+    for (label, source, model, parse) in read_models {
+        match generate_read(&label, &source, model, parse) {
             Ok(g) => {
                 let target = out_dir.join(format!("{}.rs", g.model.name));
                 if let Err(e) = write_if_changed(&target, &g.rust) {

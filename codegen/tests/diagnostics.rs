@@ -250,3 +250,31 @@ fn input_kinds_and_rails() {
         "a cross_level input has no rail",
     );
 }
+
+/// A folder with a good model and a bad one: the bad one's errors come back and nothing is
+/// written, because every file is read before any is derived (so a mistake fails the build
+/// before Symbolica starts, and its licence notice is not mixed into the errors).
+#[test]
+fn a_bad_model_fails_the_folder_before_any_model_is_derived() {
+    let dir = std::env::temp_dir().join(format!("railride-codegen-{}", std::process::id()));
+    let (models, out) = (dir.join("models"), dir.join("out"));
+    std::fs::create_dir_all(&models).unwrap();
+    std::fs::create_dir_all(&out).unwrap();
+    let good = format!("{BASE}spring 1/2*k*z^2\n").replace("model bad", "model good");
+    std::fs::write(models.join("good.lag"), good).unwrap();
+    std::fs::write(
+        models.join("zz_bad.lag"),
+        format!("{BASE}spring 1/2*k*z**2\n"),
+    )
+    .unwrap();
+    let errors = codegen::generate_dir(&models, &out).unwrap_err();
+    let text: Vec<String> = errors.iter().map(|e| e.to_string()).collect();
+    assert!(
+        text.iter()
+            .any(|t| t.contains("models/zz_bad.lag:7:15") && t.contains("`**`")),
+        "{text:?}"
+    );
+    let written: Vec<_> = std::fs::read_dir(&out).unwrap().collect();
+    assert!(written.is_empty(), "{written:?}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

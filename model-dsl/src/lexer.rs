@@ -164,6 +164,20 @@ pub fn lex(source: &str, diagnostics: &mut Vec<Diagnostic>) -> Vec<Token> {
             });
             continue;
         }
+        // Rust's half-open range: one error that says the ranges here include their end, with
+        // the token of `..=` so that the loop and its body read on.
+        if source[i..].starts_with("..") {
+            diagnostics.push(
+                Diagnostic::new(Span::new(start, start + 2), "`..` is not a range here")
+                    .with_label("a range includes both its ends: write `1..=2` for 1 and 2"),
+            );
+            i += 2;
+            tokens.push(Token {
+                kind: TokenKind::DotDotEq,
+                span: Span::new(start, i),
+            });
+            continue;
+        }
         if c.is_ascii_digit() || (c == '.' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit)) {
             i = lex_number(source, i);
             let text = &source[start..i];

@@ -386,11 +386,28 @@ impl Parser<'_> {
             false
         };
         let t = self.peek().clone();
-        let TokenKind::Number(v, _) = t.kind else {
-            return self.expected("a number (parameter values are numbers with a unit)");
+        let operator_follows = || {
+            matches!(
+                self.tokens.get(self.pos + 1).map(|t| &t.kind),
+                Some(
+                    TokenKind::Star
+                        | TokenKind::Slash
+                        | TokenKind::Plus
+                        | TokenKind::Minus
+                        | TokenKind::Caret
+                )
+            )
         };
-        self.bump();
-        let value = if negative { -v } else { v };
+        let value = match t.kind {
+            TokenKind::Number(v, _) if !operator_follows() => {
+                self.bump();
+                if negative { -v } else { v }
+            }
+            TokenKind::Number(..) | TokenKind::Name(_) | TokenKind::LParen => {
+                self.expression_as_value(start, &name)?
+            }
+            _ => return self.expected("a number (parameter values are numbers with a unit)"),
+        };
         let unit = if matches!(self.peek().kind, TokenKind::Str(_)) || self.at_keyword("in") {
             None
         } else {
@@ -425,6 +442,30 @@ impl Parser<'_> {
             description,
             source,
         }))
+    }
+
+    /// A parameter's value written as an expression (`2*500 kg`, `k/2`), a habit of scripts: one
+    /// error that names the remedies, the expression read past so that the unit, range and
+    /// description read on, and NaN as the value, which the resolver takes for a declaration
+    /// already refused (so the parameter's uses add no "unknown name").
+    fn expression_as_value(&mut self, start: Span, name: &Name) -> PResult<f64> {
+        self.expr()?;
+        let end = self.tokens[self.pos.saturating_sub(1)].span;
+        self.diagnostics.push(
+            Diagnostic::new(
+                start.to(end),
+                "a parameter's value is one number with its unit, not an expression",
+            )
+            .with_label("write the number, e.g. `1000 kg`")
+            .with_note(
+                None,
+                format!(
+                    "a value computed from other parameters is a `let`: `let {} = 2*m_half`",
+                    self.source_text(name.span)
+                ),
+            ),
+        );
+        Ok(f64::NAN)
     }
 
     /// `(a, b)`, `[a, b]`, `(a, b]` or `[a, b)`, each bound a number or `inf`, possibly negated.

@@ -3,7 +3,7 @@
 //! method that can be seen without algebra (no velocity in the spring energy, no input in the
 //! kinetic energy, names declared once and before use). Every problem is collected.
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 
 use crate::ast::{self, EnergyKind, ExprKind, Item, Iter, Value};
@@ -108,6 +108,9 @@ struct Resolver {
     iteration: Vec<String>,
     /// For each name declared inside a loop, the iteration that declared it.
     declared_in: HashMap<String, String>,
+    /// Parameters whose declaration was refused with an error: their uses are not reported
+    /// again as unknown names.
+    refused: HashSet<String>,
 }
 
 /// Resolves a parsed file into a model; `diagnostics` receives every problem found.
@@ -138,6 +141,7 @@ pub fn resolve(file: &ast::File, diagnostics: &mut Vec<Diagnostic>) -> Model {
         size: 0,
         iteration: Vec::new(),
         declared_in: HashMap::new(),
+        refused: HashSet::new(),
     };
     for item in &file.items {
         r.item(item);
@@ -348,6 +352,11 @@ impl Resolver {
                     ..
                 } = param;
                 let Some(n) = self.name(name) else { return };
+                if value.is_nan() {
+                    // The parser refused the value, with its error.
+                    self.refused.insert(n);
+                    return;
+                }
                 let conversion = match &param.unit {
                     None => Ok(units::Conversion {
                         scale: 1.0,
@@ -360,6 +369,7 @@ impl Resolver {
                     Ok(c) => c,
                     Err(mut errors) => {
                         self.diagnostics.append(&mut errors);
+                        self.refused.insert(n);
                         return;
                     }
                 };
@@ -370,6 +380,7 @@ impl Resolver {
                         "the value is not a finite number in SI units",
                         "",
                     );
+                    self.refused.insert(n);
                     return;
                 }
                 let interval = match &param.range {
@@ -963,6 +974,9 @@ impl Resolver {
     }
 
     fn unknown(&mut self, name: &str, span: Span) {
+        if self.refused.contains(name) {
+            return;
+        }
         let mut d = Diagnostic::new(span, format!("unknown name `{name}`"))
             .with_label("not declared above this line");
         // Names that other tools know and this language does not.

@@ -146,3 +146,36 @@ fn habits_of_other_tools_get_a_hint() {
     assert_reported(&report, 15, 32, "unknown name `pi`");
     assert!(report.contains("const pi = 3.141592653589793"), "{report}");
 }
+
+#[test]
+fn an_expression_as_a_parameters_value_is_one_error_naming_let() {
+    // As a script would write it: the value an expression of numbers, or of another parameter.
+    // One error each, at the expression; the parameter's uses add no "unknown name".
+    for (value, columns) in [("2*500 kg", 5), ("k/2", 3), ("(1 + 1) kg", 7)] {
+        let report = errors(&format!(
+            "{BASE}param m2 = {value} in (0, inf) \"m2\"\noutput o vertical = m2*z \"o\"\n"
+        ));
+        assert_reported(
+            &report,
+            15,
+            12,
+            "a parameter's value is one number with its unit, not an expression",
+        );
+        assert!(report.contains("`let m2 = 2*m_half`"), "{report}");
+        assert_eq!(report.matches("error:").count(), 1, "{value}: {report}");
+        assert!(report.contains(&"^".repeat(columns)), "{value}: {report}");
+    }
+}
+
+#[test]
+fn a_half_open_range_is_one_error_with_the_inclusive_form() {
+    for body in [
+        "for i in 1..2 {\nparam p{i} = 1 \"p\"\n}\n",
+        "output o vertical = sum(i in 1..2, i*z) \"o\"\n",
+    ] {
+        let report = errors(&format!("{BASE}{body}"));
+        assert!(report.contains("`..` is not a range here"), "{report}");
+        assert!(report.contains("write `1..=2` for 1 and 2"), "{report}");
+        assert_eq!(report.matches("error:").count(), 1, "{body}: {report}");
+    }
+}

@@ -321,3 +321,49 @@ fn independent_axles_are_the_sum_of_the_single_axles() {
         }
     }
 }
+
+/// The roll sign convention (docs/dsl.md §4.7): axes x forward, y left, z up, so a positive roll
+/// lifts the left side, and a cross-level z_c = z_L − z_R > 0 (the left rail higher) rolls an
+/// axle positive. Checked on rajdhani37's generated matrices by a hand solve of
+/// (K − ω²M + iωC)·q = (Ku + iωCu)·u at 0.05 Hz, far below every mode of the axles on the track,
+/// where an axle follows its rails: th ≈ z_c/(2a) and bounce ≈ 0 under the rails' difference.
+#[test]
+fn a_higher_left_rail_rolls_the_axle_positive() {
+    use num_complex::Complex64;
+    use railride::runtime::nalgebra::{DMatrix, DVector};
+    let coach = Model::new(&rajdhani37::DEFINITION);
+    let (info, x) = (coach.info(), coach.matrices());
+    let w = 2.0 * PI * 0.05;
+    let n = x.m.nrows();
+    let dynamic = DMatrix::from_fn(n, n, |i, j| {
+        Complex64::new(x.k[(i, j)] - w * w * x.m[(i, j)], w * x.c[(i, j)])
+    });
+    let column = |name: &str| info.inputs.iter().position(|i| i.name == name).unwrap();
+    let coordinate = |name: &str| {
+        info.coordinates
+            .iter()
+            .position(|c| c.name == name)
+            .unwrap()
+    };
+    let a = coach.value("a").unwrap();
+    // A cross-level of 1 mm under axle 1: the left rail 0.5 mm up, the right one 0.5 mm down.
+    let z_c = 1e-3;
+    let mut u = DVector::zeros(info.inputs.len());
+    u[column("zr1_left")] = 0.5 * z_c;
+    u[column("zr1_right")] = -0.5 * z_c;
+    let force = DVector::from_fn(n, |i, _| {
+        (0..u.len())
+            .map(|k| Complex64::new(x.ku[(i, k)], w * x.cu[(i, k)]) * u[k])
+            .sum::<Complex64>()
+    });
+    let q = dynamic.lu().solve(&force).unwrap();
+    let roll = q[coordinate("th6")];
+    let bounce = q[coordinate("z6")];
+    println!("axle 1 under a 1 mm cross-level: roll {roll:.4e} rad, bounce {bounce:.2e} m");
+    assert!(
+        (roll.re / (z_c / (2.0 * a)) - 1.0).abs() < 0.05 && roll.im.abs() < 0.05 * roll.re,
+        "roll {roll} rad, expected +{} rad",
+        z_c / (2.0 * a)
+    );
+    assert!(bounce.norm() < 1e-3 * z_c, "bounce {bounce}");
+}
