@@ -535,7 +535,9 @@ impl ReadArgs {
                 "--start {start} s is not before --end {end} s"
             )));
         }
-        let text = std::fs::read_to_string(file)
+        let bytes = std::fs::read(file)
+            .map_err(|e| Failure::Usage(format!("cannot read {}: {e}", file.display())))?;
+        let (text, encoding) = record::decode(&bytes)
             .map_err(|e| Failure::Usage(format!("cannot read {}: {e}", file.display())))?;
         let settings = ReadSettings {
             columns,
@@ -546,8 +548,10 @@ impl ReadArgs {
             skip_bad: self.skip_bad,
             outputs,
         };
-        record::read(&text, &file.display().to_string(), &settings)
-            .map_err(|e| Failure::Usage(e.to_string()))
+        let mut record = record::read(&text, &file.display().to_string(), &settings)
+            .map_err(|e| Failure::Usage(e.to_string()))?;
+        record.encoding = encoding;
+        Ok(record)
     }
 }
 

@@ -9,7 +9,7 @@ mod report;
 
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 /// Ride analysis of railway vehicles from Lagrangian energy models.
 ///
@@ -57,7 +57,13 @@ enum Command {
 }
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    // A negative number is a value (`--fmin -1`), so that its option's own check names what is
+    // wrong with it, rather than clap taking it for an unknown flag.
+    let command = Cli::command().mut_subcommands(|c| c.allow_negative_numbers(true));
+    let cli = match command
+        .try_get_matches()
+        .and_then(|matches| Cli::from_arg_matches(&matches))
+    {
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => {
             // --help and --version.
@@ -65,11 +71,18 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
         Err(e) => {
-            // clap's message, kept to its first line so bad input is a one-line error.
+            // clap's message and tips up to its usage, on one line, so bad input is a one-line
+            // error that still lists what is missing ("… not provided: --measured <FILE>").
             let text = e.render().to_string();
-            let first = text.lines().next().unwrap_or("invalid arguments");
-            let first = first.strip_prefix("error: ").unwrap_or(first);
-            eprintln!("railride: error: {first} (see `railride --help`)");
+            let message: Vec<&str> = text
+                .lines()
+                .map(str::trim)
+                .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+                .filter(|l| !l.is_empty())
+                .collect();
+            let message = message.join(" ").replace(" tip: ", "; tip: ");
+            let message = message.strip_prefix("error: ").unwrap_or(&message);
+            eprintln!("railride: error: {message} (see `railride --help`)");
             return ExitCode::from(2);
         }
     };

@@ -227,6 +227,8 @@ pub struct Record {
     /// gaps.
     pub pieces: Vec<std::ops::Range<usize>>,
     pub gaps: Vec<Gap>,
+    /// The file's encoding where it is not UTF-8 (see [`decode`]); the reader sets it.
+    pub encoding: Option<&'static str>,
 }
 
 impl Record {
@@ -246,6 +248,50 @@ impl Record {
     /// The samples of the longest piece between gaps.
     pub fn longest_piece(&self) -> usize {
         self.pieces.iter().map(|p| p.len()).max().unwrap_or(0)
+    }
+}
+
+/// The text of a record file's bytes, and the encoding it was read in where that is not UTF-8.
+///
+/// Loggers and spreadsheets on Windows write UTF-16 (with a byte-order mark, or without one,
+/// recognised by the zero bytes of ASCII text) and Latin-1 comments (`# Köln`, `m/s²`); the
+/// numbers of a record are ASCII in all of them, so each is read rather than refused, and named.
+pub fn decode(bytes: &[u8]) -> Result<(String, Option<&'static str>), String> {
+    let utf16 = |big: bool, bytes: &[u8], name| {
+        let units: Vec<u16> = bytes
+            .chunks(2)
+            .map(|c| {
+                let pair = [c[0], *c.get(1).unwrap_or(&0)];
+                if big {
+                    u16::from_be_bytes(pair)
+                } else {
+                    u16::from_le_bytes(pair)
+                }
+            })
+            .collect();
+        String::from_utf16(&units)
+            .map(|text| (text, Some(name)))
+            .map_err(|_| format!("the file starts as {name} but is not valid {name}"))
+    };
+    if let Some(rest) = bytes.strip_prefix(&[0xFF, 0xFE]) {
+        return utf16(false, rest, "UTF-16LE");
+    }
+    if let Some(rest) = bytes.strip_prefix(&[0xFE, 0xFF]) {
+        return utf16(true, rest, "UTF-16BE");
+    }
+    // ASCII in UTF-16 without a mark: every other byte of the start is zero.
+    let head = &bytes[..bytes.len().min(64) & !1];
+    let zeros = |offset: usize| head.iter().skip(offset).step_by(2).all(|&b| b == 0);
+    if head.len() >= 4 && zeros(1) {
+        return utf16(false, bytes, "UTF-16LE");
+    }
+    if head.len() >= 4 && zeros(0) {
+        return utf16(true, bytes, "UTF-16BE");
+    }
+    match std::str::from_utf8(bytes) {
+        Ok(text) => Ok((text.to_string(), None)),
+        // Every byte is a Latin-1 character.
+        Err(_) => Ok((bytes.iter().map(|&b| b as char).collect(), Some("Latin-1"))),
     }
 }
 
@@ -638,6 +684,7 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
         resampled,
         pieces,
         gaps,
+        encoding: None,
     })
 }
 
@@ -660,9 +707,7 @@ fn uniform_pieces(
     asked: Option<f64>,
     file: &str,
 ) -> Result<Pieces, RecordError> {
-    let mut steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    let middle = steps.len() / 2;
-    let median = *steps.select_nth_unstable_by(middle, f64::total_cmp).1;
+    let median = median_step(times);
     let breaks: Vec<usize> = (1..times.len())
         .filter(|&i| times[i] - times[i - 1] > GAP_STEPS * median)
         .collect();
@@ -735,6 +780,13 @@ fn uniform_pieces(
     Ok((rate, how, joined, pieces, gaps))
 }
 
+/// The median of the steps between successive times (of at least two), s.
+fn median_step(times: &[f64]) -> f64 {
+    let mut steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
+    let middle = steps.len() / 2;
+    *steps.select_nth_unstable_by(middle, f64::total_cmp).1
+}
+
 /// A number of a prepared text (its decimal commas already points); `None` for any other text.
 fn number(field: &str) -> Option<f64> {
     field.parse().ok()
@@ -793,10 +845,8 @@ fn uniform(
         .map(|w| ((w[1] - w[0]) - mean_step).abs() / mean_step)
         .fold(0.0, f64::max);
     let mean_rate = 1.0 / mean_step;
-    let mut steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    let longest_step = steps.iter().copied().fold(0.0, f64::max);
-    let middle = steps.len() / 2;
-    let median = *steps.select_nth_unstable_by(middle, f64::total_cmp).1;
+    let longest_step = times.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+    let median = median_step(times);
     if asked.is_none() && median > 0.5 {
         return Err(RecordError::BadColumns {
             file: file.to_string(),

@@ -22,7 +22,7 @@ use crate::report::{
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The record: a text file of accelerations (see --columns).
+    /// The record: a text file of accelerations (see --columns), in UTF-8, UTF-16 or Latin-1.
     #[arg(value_name = "FILE")]
     file: PathBuf,
     #[command(flatten)]
@@ -85,6 +85,9 @@ pub struct MeasuredReport {
     gaps: Vec<GapJson>,
     /// The channels that do not move (every sample equal: a sensor not connected), left out.
     dead_channels: Vec<String>,
+    /// The file's encoding where it is not UTF-8 (`UTF-16LE`, `UTF-16BE`, `Latin-1`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    encoding: Option<&'static str>,
     /// The rows that --skip-bad skipped, and the lines of the first ten.
     skipped_rows: usize,
     skipped_lines: Vec<usize>,
@@ -170,6 +173,7 @@ impl MeasuredReport {
                 anti_aliased: r.anti_aliased,
             }),
             dead_channels: figures.dead.clone(),
+            encoding: record.encoding,
             gaps: record
                 .gaps
                 .iter()
@@ -228,6 +232,9 @@ impl fmt::Display for MeasuredReport {
                 },
                 r.kept_up_to_hz
             )?;
+        }
+        if let Some(encoding) = self.encoding {
+            writeln!(f, "note: the file is not UTF-8: read as {encoding}")?;
         }
         if !self.dead_channels.is_empty() {
             writeln!(

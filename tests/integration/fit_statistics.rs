@@ -221,20 +221,14 @@ fn a_record_the_model_does_not_explain_is_said_to_be_so() {
     let dir = scratch_dir("fit_white_noise");
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("noise.csv");
-    let mut state = 0x2545_f491_4f6c_dd1d_u64;
-    let mut uniform = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-    };
+    let mut random = crate::support::random::Random::new(0x2545_f491_4f6c_dd1d);
     let mut text = String::from("time,body_vertical,body_lateral\n");
     for i in 0..(120 * 200) {
         text += &format!(
             "{},{},{}\n",
             i as f64 / 200.0,
-            0.35 * uniform(),
-            0.35 * uniform()
+            0.35 * random.centred(),
+            0.35 * random.centred()
         );
     }
     std::fs::write(&path, text).unwrap();

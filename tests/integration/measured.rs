@@ -59,7 +59,7 @@ fn a_phone_record_gives_the_n_mv_of_the_uniform_one() {
     let reference = n_mv(&y, &z, 200.0);
     // The phone's record.
     let mut text = String::from("x y z dt_ms\n");
-    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let mut random = crate::support::random::Random::new(0x2545_f491_4f6c_dd1d);
     let (mut t, mut dt) = (0.0, 0.0);
     let last = (lateral.len() - 4) as f64 / fine;
     while t < last {
@@ -70,11 +70,7 @@ fn a_phone_record_gives_the_n_mv_of_the_uniform_one() {
             9.81 + at(vertical, fine, t),
             1000.0 * dt
         );
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        let jitter = (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
-        dt = 0.005 + 0.002 * jitter;
+        dt = 0.005 + 0.002 * random.centred();
         t += dt;
     }
     let record = read(&text, "phone.txt", &ReadSettings::default()).unwrap();
@@ -191,16 +187,13 @@ fn a_resampled_record_reports_only_the_bands_it_keeps() {
     std::fs::create_dir_all(&dir).unwrap();
     let amplitudes = [(2.0, 0.3), (30.0, 0.1), (40.0, 0.1)];
     let mut text = String::from("time,z\n");
-    let mut state = 0x1234_5678_9abc_def1_u64;
+    let mut random = crate::support::random::Random::new(0x1234_5678_9abc_def1);
     let mut t = 0.0;
     while t < 60.0 {
         let w = 2.0 * std::f64::consts::PI * t;
         let z: f64 = amplitudes.iter().map(|&(f, a)| a * (f * w).sin()).sum();
         text += &format!("{t:.6},{z:.6}\n");
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        t += 0.005 + 0.002 * ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5);
+        t += 0.005 + 0.002 * random.centred();
     }
     let path = dir.join("phone.csv");
     std::fs::write(&path, text).unwrap();
@@ -295,5 +288,68 @@ fn a_rate_asked_on_purpose_is_resampled_to_not_relabelled() {
     // The file's own rate is taken as stated.
     let v = json(&["measured", file, "--rate", "100", "--json"]);
     assert_eq!(v["resampled"], false);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A Windows logger's UTF-16 (with and without its byte-order mark) and a Latin-1 comment are
+/// read, not refused, give the figures of the same record in UTF-8, and are named.
+#[test]
+fn utf16_and_latin1_files_are_read_and_named() {
+    use crate::support::cli::{json, scratch_dir};
+    let dir = scratch_dir("encodings");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut text = String::from("time,y,z\n");
+    for i in 0..1000 {
+        let t = i as f64 / 100.0;
+        let y = (2.0 * std::f64::consts::PI * 1.3 * t).sin();
+        let z = 9.81 + 0.5 * (2.0 * std::f64::consts::PI * 4.0 * t).cos();
+        text += &format!("{t},{y:.6},{z:.6}\n");
+    }
+    let utf16 = |big: bool| -> Vec<u8> {
+        text.encode_utf16()
+            .flat_map(|u| {
+                if big {
+                    u.to_be_bytes()
+                } else {
+                    u.to_le_bytes()
+                }
+            })
+            .collect()
+    };
+    let files: [(&str, Vec<u8>, Option<&str>); 5] = [
+        ("utf8.csv", text.clone().into_bytes(), None),
+        (
+            "le_bom.csv",
+            [vec![0xFF, 0xFE], utf16(false)].concat(),
+            Some("UTF-16LE"),
+        ),
+        (
+            "be_bom.csv",
+            [vec![0xFE, 0xFF], utf16(true)].concat(),
+            Some("UTF-16BE"),
+        ),
+        ("le.csv", utf16(false), Some("UTF-16LE")),
+        (
+            "latin1.csv",
+            [
+                b"# Messfahrt K\xf6ln, m/s\xb2\n".to_vec(),
+                text.clone().into_bytes(),
+            ]
+            .concat(),
+            Some("Latin-1"),
+        ),
+    ];
+    let mut reference = None;
+    for (name, bytes, encoding) in files {
+        let path = dir.join(name);
+        std::fs::write(&path, bytes).unwrap();
+        let v = json(&["measured", path.to_str().unwrap(), "--json"]);
+        assert_eq!(v["encoding"].as_str(), encoding, "{name}");
+        let figures = (
+            v["channels"]["y"]["rms"].clone(),
+            v["channels"]["z"]["rms"].clone(),
+        );
+        assert_eq!(*reference.get_or_insert(figures.clone()), figures, "{name}");
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }

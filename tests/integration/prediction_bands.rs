@@ -56,23 +56,12 @@ fn propagated_standard_errors_are_the_scatter_over_draws_from_the_covariance() {
     let l11 = sd_k;
     let l21 = rho * sd_c;
     let l22 = sd_c * (1.0 - rho * rho).sqrt();
-    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-    let mut normal = || {
-        let mut uniform = || {
-            state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-            let mut z = state;
-            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-            ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-        };
-        let (u, w) = (1.0 - uniform(), uniform());
-        (-2.0 * u.ln()).sqrt() * (2.0 * std::f64::consts::PI * w).cos()
-    };
+    let mut random = crate::support::random::Random::new(0x9e37_79b9_7f4a_7c15);
     let frequencies = log_spaced(0.5, 100.0, 400).unwrap();
     let base = Model::new(&quarter_car::DEFINITION);
     let (mut rms_values, mut wz_values) = (Vec::new(), Vec::new());
     for _ in 0..1000 {
-        let (a, b) = (normal(), normal());
+        let (a, b) = (random.normal(), random.normal());
         let mut model = base.clone();
         model.set("k_s", k_fit * (l11 * a).exp()).unwrap();
         model.set("c_s", c_fit * (l21 * a + l22 * b).exp()).unwrap();
