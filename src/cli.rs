@@ -111,6 +111,9 @@ pub fn execute(command: &impl Command) -> Result<(), Failure> {
         None => Vec::new(),
     };
     let report = command.run()?;
+    // The text and the files hold what the JSON holds: a figure that does not exist stops them
+    // all, before anything is written, as it stops the JSON.
+    finite(&report)?;
     if let Some(dir) = folder {
         let files = report.files()?;
         let same = |a: &std::path::Path, b: &std::path::Path| matches!((a.canonicalize(), b.canonicalize()), (Ok(a), Ok(b)) if a == b);
@@ -759,15 +762,21 @@ pub fn no_response(error: impl std::fmt::Display) -> Failure {
 /// value, and serde writes a NaN or an infinity as `null`, so a `null` is a figure that does not
 /// exist and must not reach a script as if it did.
 pub fn print_json(value: &impl serde::Serialize) -> Result<(), Failure> {
-    // Checked on a tree, printed from the value itself so the keys keep their order.
-    let tree = serde_json::to_value(value).context("cannot write JSON")?;
-    if let Some(path) = null_at(&tree, "") {
-        return Err(Failure::Run(anyhow::anyhow!(
-            "the result has no finite value at `{path}`; nothing was written"
-        )));
-    }
+    finite(value)?;
     let text = serde_json::to_string_pretty(value).context("cannot write JSON")?;
     emit(format!("{text}\n"))
+}
+
+/// Refuses a report whose JSON would hold a `null`, a NaN or an infinity, naming where.
+fn finite(value: &impl serde::Serialize) -> Result<(), Failure> {
+    // Checked on a tree; the JSON is printed from the value itself so the keys keep their order.
+    let tree = serde_json::to_value(value).context("cannot write JSON")?;
+    match null_at(&tree, "") {
+        Some(path) => Err(Failure::Run(anyhow::anyhow!(
+            "the result has no finite value at `{path}`; nothing was written"
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// The path of the first `null` in a JSON value, if any.
@@ -830,6 +839,28 @@ mod tests {
         assert!("k_s".parse::<Setting>().is_err());
         assert!("=3".parse::<Setting>().is_err());
         assert!("k=3 parsecs".parse::<Setting>().is_err());
+    }
+
+    #[test]
+    fn a_report_with_a_figure_that_does_not_exist_is_refused_naming_it() {
+        #[derive(serde::Serialize)]
+        struct Figures {
+            rms: f64,
+            bands: Vec<f64>,
+        }
+        let fine = Figures {
+            rms: 0.25,
+            bands: vec![0.1, 0.2],
+        };
+        assert!(super::finite(&fine).is_ok());
+        let inf = Figures {
+            rms: 0.25,
+            bands: vec![0.1, f64::INFINITY],
+        };
+        let Err(super::Failure::Run(e)) = super::finite(&inf) else {
+            panic!("an infinite band passed");
+        };
+        assert!(e.to_string().contains("`.bands[1]`"), "{e}");
     }
 
     #[test]

@@ -456,9 +456,17 @@ pub fn not_stable(speed: f64, mode: &Mode, name: &str) -> String {
     } else {
         format!("{kmh:.3e}")
     };
+    // Four decimals read well for a vehicle's modes; a model set to absurd values (a mass of
+    // 1e-300 kg) has frequencies that would print as 0.0000 or with 280 digits.
+    let hz = mode.natural_frequency;
+    let hz = if hz == 0.0 || (1e-3..1e6).contains(&hz) {
+        format!("{hz:.4}")
+    } else {
+        format!("{hz:.4e}")
+    };
     let at = format!(
-        "at {kmh} km/h, mode `{name}` ({:.4} Hz, Re λ = {:+.4e} 1/s, damping ratio {:.4})",
-        mode.natural_frequency, mode.eigenvalue.re, mode.damping_ratio
+        "at {kmh} km/h, mode `{name}` ({hz} Hz, Re λ = {:+.4e} 1/s, damping ratio {:.4})",
+        mode.eigenvalue.re, mode.damping_ratio
     );
     match mode.stability {
         Stability::Stable => format!("the vehicle is stable: {at} is its least-damped mode"),
@@ -696,6 +704,17 @@ mod tests {
         assert_eq!(twins.len(), 2, "{found:?}");
         let single = found.iter().find(|m| m.multiplicity == 1).unwrap();
         assert!(single.shape[2].norm() == 1.0, "{single:?}");
+    }
+
+    #[test]
+    fn a_mode_at_an_absurd_frequency_is_named_in_scientific_notation() {
+        // An undamped 1e-300 kg mass on 1 N/m: f = √(1e300)/2π = 1.5915e149 Hz, marginal.
+        let mode = &modes(&one_dof(1e-300, 0.0, 1.0)).unwrap()[0];
+        let message = not_stable(30.0, mode, "mass bounce");
+        assert!(message.contains("(1.5915e149 Hz,"), "{message}");
+        assert!(message.contains("only marginally stable"), "{message}");
+        let mode = &modes(&one_dof(1.0, 0.1, 4.0)).unwrap()[0];
+        assert!(not_stable(30.0, mode, "m").contains("(0.3183 Hz,"));
     }
 
     #[test]

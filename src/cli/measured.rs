@@ -63,7 +63,14 @@ impl Command for Args {
             })
             .collect();
         let figures = channels::analyse(&views, &record.pieces, record.rate, info, segment)
-            .map_err(|e| Failure::Run(anyhow::anyhow!("{}: {e}", self.file.display())))?;
+            .map_err(|e| match e {
+                // Too short a record is the input's, not a failed analysis.
+                signal::SignalError::TooShort { .. } => Failure::Usage(format!(
+                    "{}: {e}; give a longer record or a wider --start/--end",
+                    self.file.display()
+                )),
+                e => Failure::Run(anyhow::anyhow!("{}: {e}", self.file.display())),
+            })?;
         let segment = segment as f64 / record.rate;
         Ok(MeasuredReport::of(self, record, figures, segment))
     }

@@ -730,6 +730,20 @@ fn option_mistakes_are_usage_errors_that_say_what_is_wrong() {
         e.contains("too short for the 1-s running rms; give a longer --duration"),
         "{e}"
     );
+    let dir = scratch_dir("short_window");
+    std::fs::create_dir_all(&dir).unwrap();
+    let record = dir.join("record.csv");
+    let rows: String = (0..2000)
+        .map(|i| format!("{},{}\n", i as f64 / 100.0, (i as f64 * 0.3).sin()))
+        .collect();
+    std::fs::write(&record, format!("time,z\n{rows}")).unwrap();
+    let file = record.to_str().unwrap();
+    let e = usage_error(&["measured", file, "--start", "10", "--end", "10.5"]);
+    assert!(
+        e.contains("give a longer record or a wider --start/--end"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
