@@ -10,6 +10,7 @@ pub mod matrices;
 pub mod measured;
 pub mod models;
 pub mod modes;
+pub mod report;
 pub mod ride;
 pub mod sensitivity;
 pub mod simulate;
@@ -756,6 +757,23 @@ pub fn no_response(error: impl std::fmt::Display) -> Failure {
     Failure::Usage(format!(
         "{error}; add components that reach them (--components)"
     ))
+}
+
+/// clap's message and tips up to its usage, on one line, so bad input is a one-line error that
+/// still lists what is missing ("… not provided: --measured <FILE>").
+pub fn clap_message(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let lines: Vec<&str> = text
+        .lines()
+        .map(str::trim)
+        .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+        .filter(|l| !l.is_empty())
+        .collect();
+    let message = lines.join(" ").replace(" tip: ", "; tip: ");
+    message
+        .strip_prefix("error: ")
+        .unwrap_or(&message)
+        .to_string()
 }
 
 /// Prints one JSON object, refusing one that holds `null`: every key of railride's JSON holds a

@@ -54,6 +54,10 @@ enum Command {
     /// Calibrates parameters (and the track level) on a measured record by Levenberg–Marquardt
     /// on the exact derivatives: fitted values, standard errors, correlation, misfit.
     Fit(cli::fit::Args),
+    /// One self-contained HTML page of the vehicle (report/index.html): summary and verdicts,
+    /// parameters, modes with drawings, stability against speed, ride, sensitivity, and
+    /// measured records compared and fitted.
+    Report(cli::report::Args),
 }
 
 fn main() -> ExitCode {
@@ -71,18 +75,10 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
         Err(e) => {
-            // clap's message and tips up to its usage, on one line, so bad input is a one-line
-            // error that still lists what is missing ("… not provided: --measured <FILE>").
-            let text = e.render().to_string();
-            let message: Vec<&str> = text
-                .lines()
-                .map(str::trim)
-                .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
-                .filter(|l| !l.is_empty())
-                .collect();
-            let message = message.join(" ").replace(" tip: ", "; tip: ");
-            let message = message.strip_prefix("error: ").unwrap_or(&message);
-            eprintln!("railride: error: {message} (see `railride --help`)");
+            eprintln!(
+                "railride: error: {} (see `railride --help`)",
+                cli::clap_message(&e)
+            );
             return ExitCode::from(2);
         }
     };
@@ -96,6 +92,7 @@ fn main() -> ExitCode {
         Command::Measured(args) => cli::execute(args),
         Command::Compare(args) => cli::execute(args),
         Command::Fit(args) => cli::execute(args),
+        Command::Report(args) => cli::execute(&args.command()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

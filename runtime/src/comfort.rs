@@ -409,6 +409,19 @@ pub fn n_mv_estimate(a_wx: f64, a_wy: f64, a_wz: f64) -> f64 {
     6.0 * (a_wx * a_wx + a_wy * a_wy + a_wz * a_wz).sqrt()
 }
 
+/// The EN 12299 scale's word for a mean comfort index N_MV: below 1 very comfortable, 1–2
+/// comfortable, 2–4 medium, 4–5 uncomfortable, from 5 very uncomfortable.
+pub fn n_mv_comfort(n_mv: f64) -> &'static str {
+    match n_mv {
+        n if n.is_nan() => "—",
+        n if n < 1.0 => "very comfortable",
+        n if n < 2.0 => "comfortable",
+        n if n < 4.0 => "medium",
+        n if n < 5.0 => "uncomfortable",
+        _ => "very uncomfortable",
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -603,6 +616,21 @@ mod tests {
         assert_eq!(word(4.5), "not acceptable for running");
         assert_eq!(word(5.0), "dangerous");
         assert_eq!(SperlingGrade::of(f64::NAN), None);
+    }
+
+    #[test]
+    fn the_n_mv_scale_has_its_five_words() {
+        let words = [0.5, 1.0, 3.9, 4.0, 5.0].map(n_mv_comfort);
+        assert_eq!(
+            words,
+            [
+                "very comfortable",
+                "comfortable",
+                "medium",
+                "uncomfortable",
+                "very uncomfortable"
+            ]
+        );
     }
 
     #[test]

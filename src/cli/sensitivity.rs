@@ -24,6 +24,18 @@ const BAND: (f64, f64) = (1.1, 15.0);
 /// An elasticity below this is reported as negligible.
 const NEGLIGIBLE: f64 = 0.005;
 
+/// Which way to move a parameter whose elasticity of an output's rms is `elasticity`, to lower
+/// that rms.
+pub fn advice(elasticity: f64) -> &'static str {
+    if elasticity.abs() < NEGLIGIBLE {
+        "negligible"
+    } else if elasticity > 0.0 {
+        "decrease it to improve"
+    } else {
+        "increase it to improve"
+    }
+}
+
 #[derive(clap::Args)]
 pub struct Args {
     /// Parameters to vary, comma-separated (default: every group of the model file).
@@ -452,13 +464,7 @@ impl fmt::Display for SensitivityReport {
             }
             for (rank, (p, e)) in ranking.iter().enumerate() {
                 let e = *e;
-                let advice = if e.abs() < NEGLIGIBLE {
-                    "negligible"
-                } else if e > 0.0 {
-                    "decrease it to improve"
-                } else {
-                    "increase it to improve"
-                };
+                let advice = advice(e);
                 let wz = p
                     .elasticity_wz
                     .get(name)

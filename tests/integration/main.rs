@@ -18,6 +18,7 @@ mod no_null;
 mod operating_point;
 mod prediction_bands;
 mod rajdhani37;
+mod report;
 mod ride;
 mod sensitivity;
 mod simulation;

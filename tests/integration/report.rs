@@ -1,0 +1,289 @@
+//! `railride report` against the commands it gathers: the page of rajdhani37 parsed with an
+//! HTML parser has every section, each SVG is well-formed XML and each chart labels its axes
+//! with units, the indices table holds `ride --json`'s numbers, the modes table `modes
+//! --json`'s and the critical speed `modes --speeds`'s; nothing on the page points outside it.
+//! Then the same page in a real browser (Chromium, headless), where one is installed: it loads
+//! without a console error, has every section in its DOM, and gives screenshots that are not
+//! blank at 1280 px and at 390 px, at which width nothing overflows.
+
+use std::path::Path;
+use std::process::Command;
+
+use scraper::{Html, Selector};
+
+use crate::support::cli::{json, scratch_dir, stdout};
+
+const SECTIONS: [&str; 7] = [
+    "summary",
+    "parameters",
+    "modes",
+    "stability",
+    "ride",
+    "sensitivity",
+    "measured",
+];
+
+fn select(selector: &str) -> Selector {
+    Selector::parse(selector).unwrap()
+}
+
+/// The exact numbers of the cells `selector` picks in the rows of `table`, row by row.
+fn values(page: &Html, table: &str) -> Vec<Vec<f64>> {
+    let row = select(&format!("table#{table} tbody tr"));
+    let cell = select("td[data-value]");
+    page.select(&row)
+        .map(|r| {
+            r.select(&cell)
+                .map(|c| c.value().attr("data-value").unwrap().parse().unwrap())
+                .collect()
+        })
+        .collect()
+}
+
+/// Whether the page's exact value `shown` is the command's `json` value: equal to the last
+/// bit, but for the one unit in the last place that serde_json's default float parsing may be
+/// off by (the page's values are parsed exactly, by `str::parse`).
+fn same(shown: &[f64], json: &[f64]) -> bool {
+    shown.len() == json.len()
+        && shown
+            .iter()
+            .zip(json)
+            .all(|(a, b)| a == b || (a - b).abs() <= 2.0 * f64::EPSILON * b.abs())
+}
+
+/// The SVG elements of the page's text, each from `<svg` to its `</svg>`.
+fn svgs(html: &str) -> Vec<&str> {
+    let mut found = Vec::new();
+    let mut rest = html;
+    while let Some(start) = rest.find("<svg") {
+        let end = rest[start..].find("</svg>").unwrap() + start + "</svg>".len();
+        found.push(&rest[start..end]);
+        rest = &rest[end..];
+    }
+    found
+}
+
+#[test]
+fn the_report_holds_the_commands_figures_in_well_formed_sections() {
+    let dir = scratch_dir("report");
+    let out = dir.join("page");
+    let text = stdout(&["report", "--out", out.to_str().unwrap()]);
+    assert!(text.contains("index.html"), "{text}");
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    println!("the page: {} bytes", html.len());
+    assert!(html.len() < 2_000_000, "{} bytes", html.len());
+    let page = Html::parse_document(&html);
+    for id in SECTIONS {
+        let section = page.select(&select(&format!("section#{id} h2"))).count();
+        assert_eq!(section, 1, "section {id}");
+    }
+    // Nothing outside the page: no source, and only anchors inside it.
+    assert_eq!(page.select(&select("[src]")).count(), 0);
+    for a in page.select(&select("[href]")) {
+        let href = a.value().attr("href").unwrap();
+        assert!(href.starts_with('#'), "{href}");
+    }
+    for element in ["link", "script", "img", "iframe", "object", "embed"] {
+        assert_eq!(page.select(&select(element)).count(), 0, "{element}");
+    }
+    assert!(!html.contains("@import") && !html.contains("url("));
+    // Every SVG is well-formed XML; every chart (not a mode drawing) names its axes' units.
+    let all = svgs(&html);
+    let (mut charts, mut drawings) = (0, 0);
+    for svg in &all {
+        let doc = roxmltree::Document::parse(svg).unwrap_or_else(|e| panic!("{e}: {svg:.300}"));
+        if doc.root_element().attribute("role") == Some("img") {
+            drawings += 1;
+            continue;
+        }
+        charts += 1;
+        // An axis label ends with its unit in parentheses; a vertical axis's is the rotated
+        // text (a tornado chart's vertical axis lists parameters, and has none).
+        let texts = || doc.descendants().filter(|n| n.has_tag_name("text"));
+        let with_unit = |t: &str| t.contains(" (") && t.ends_with(')');
+        let labels: Vec<&str> = texts()
+            .filter_map(|n| n.text())
+            .map(str::trim)
+            .filter(|t| with_unit(t))
+            .collect();
+        assert!(!labels.is_empty(), "no axis with its unit: {svg:.200}");
+        for rotated in texts().filter(|n| {
+            n.attribute("transform")
+                .is_some_and(|t| t.contains("rotate"))
+        }) {
+            let label = rotated.text().unwrap_or_default().trim();
+            assert!(with_unit(label), "vertical axis `{label}` without a unit");
+        }
+    }
+    assert!(
+        charts >= 7 && drawings == 12,
+        "{charts} charts, {drawings} drawings"
+    );
+
+    // The indices table: ride --json's rms, Wz and a_w of every output.
+    let ride = json(&["ride", "--json"]);
+    let rows = values(&page, "indices");
+    let outputs = ride["outputs"].as_object().unwrap();
+    assert_eq!(rows.len(), outputs.len());
+    let row_selector = select("table#indices tbody tr");
+    for (row, tr) in rows.iter().zip(page.select(&row_selector)) {
+        let name = tr.value().attr("data-output").unwrap();
+        let o = &ride["outputs"][name];
+        let expected =
+            [&o["rms"], &o["sperling_wz"], &o["iso2631_weighted_rms"]].map(|v| v.as_f64().unwrap());
+        assert!(same(row, &expected), "{name}: {row:?} vs {expected:?}");
+    }
+    // The modes table: modes --json's frequency, damping ratio and eigenvalue of every mode.
+    let modes = json(&["modes", "--json"]);
+    let rows = values(&page, "modes-table");
+    let listed = modes["modes"].as_array().unwrap();
+    assert_eq!(rows.len(), listed.len());
+    for (row, m) in rows.iter().zip(listed) {
+        let expected = [
+            &m["frequency_hz"],
+            &m["damping_ratio"],
+            &m["real"],
+            &m["imag"],
+        ]
+        .map(|v| v.as_f64().unwrap());
+        assert!(
+            same(row, &expected),
+            "{}: {row:?} vs {expected:?}",
+            m["name"]
+        );
+    }
+    // The critical speed: modes --speeds' over the page's default scan.
+    let critical = json(&["modes", "--speeds", "10:400:10", "--json"]);
+    let shown: f64 = page
+        .select(&select("#critical-speed"))
+        .next()
+        .unwrap()
+        .value()
+        .attr("data-value")
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(same(
+        &[shown],
+        &[critical["critical_speed_kmh"].as_f64().unwrap()]
+    ));
+    browser_check(&out.join("index.html"), &dir);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The browser Chromium, where `RAILRIDE_BROWSER` names it or it is on the path; `.ci/run`
+/// installs it and sets the variable, so that there the check cannot be skipped.
+fn browser() -> Option<String> {
+    if let Ok(path) = std::env::var("RAILRIDE_BROWSER") {
+        return Some(path);
+    }
+    ["chromium", "chromium-browser", "google-chrome"]
+        .into_iter()
+        .find(|b| Command::new(b).arg("--version").output().is_ok())
+        .map(str::to_string)
+}
+
+/// Chromium, headless, on `args`, with the flags every run needs here.
+fn chromium(browser: &str, args: &[&str]) -> std::process::Output {
+    Command::new(browser)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--hide-scrollbars",
+            "--no-first-run",
+            "--disable-extensions",
+            "--enable-logging=stderr",
+            "--v=0",
+        ])
+        .args(args)
+        .output()
+        .unwrap_or_else(|e| panic!("{browser}: {e}"))
+}
+
+fn browser_check(page: &Path, dir: &Path) {
+    let Some(browser) = browser() else {
+        println!("no Chromium here: the browser check is left to .ci/run, which installs one");
+        return;
+    };
+    let url = format!("file://{}", page.canonicalize().unwrap().display());
+    // Loaded: every section in the DOM, and no error on the console.
+    let loaded = chromium(&browser, &["--dump-dom", &url]);
+    let dom = String::from_utf8_lossy(&loaded.stdout);
+    let log = String::from_utf8_lossy(&loaded.stderr);
+    for id in SECTIONS {
+        assert!(
+            dom.contains(&format!("id=\"{id}\"")),
+            "section {id} not in the DOM"
+        );
+    }
+    for line in log.lines() {
+        assert!(
+            !(line.contains("CONSOLE") || line.contains("Uncaught")),
+            "console: {line}"
+        );
+    }
+    // The width the page takes at a phone's 390 px. Headless Chromium's window is at least
+    // 500 px wide, so the page is shown in a frame of 390 px, in a probe page whose one line of
+    // script writes the frame's width into the DOM (the report itself has no script).
+    let probe = dir.join("probe.html");
+    let srcdoc = std::fs::read_to_string(page)
+        .unwrap()
+        .replace('&', "&amp;")
+        .replace('"', "&quot;");
+    std::fs::write(
+        &probe,
+        format!(
+            "<!DOCTYPE html><html><body style=\"margin:0\"><iframe style=\"width:390px;height:2400px;border:0\" \
+             onload=\"document.body.setAttribute('data-width', this.contentDocument.documentElement.scrollWidth)\" \
+             srcdoc=\"{srcdoc}\"></iframe></body></html>"
+        ),
+    )
+    .unwrap();
+    let probe_url = format!("file://{}", probe.canonicalize().unwrap().display());
+    let measured = chromium(
+        &browser,
+        &["--window-size=500,800", "--dump-dom", &probe_url],
+    );
+    let dom = String::from_utf8_lossy(&measured.stdout);
+    let width: f64 = dom
+        .split("data-width=\"")
+        .nth(1)
+        .and_then(|s| s.split('"').next())
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("no width in the DOM"));
+    assert!(width <= 390.0, "the page is {width} px wide at 390 px");
+    // Screenshots that are not blank, at a desk's and a phone's width.
+    // The phone's is of the probe: its frame of 390 px in the narrowest window, 500 px.
+    for (width, window, shown) in [(1280, 1280, &url), (390, 500, &probe_url)] {
+        // Kept under target/ for a person to look at.
+        let png = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("report-{width}.png"));
+        let shot = chromium(
+            &browser,
+            &[
+                &format!("--window-size={window},2400"),
+                &format!("--screenshot={}", png.display()),
+                shown,
+            ],
+        );
+        assert!(png.exists(), "{}", String::from_utf8_lossy(&shot.stderr));
+        let variance = pixel_variance(&png);
+        println!("{}: pixel variance {variance:.1}", png.display());
+        assert!(variance > 100.0, "{}: blank ({variance})", png.display());
+    }
+}
+
+/// The variance of the grey levels of a PNG's pixels.
+fn pixel_variance(path: &Path) -> f64 {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buffer).unwrap();
+    let channels = info.color_type.samples();
+    let grey: Vec<f64> = buffer[..info.buffer_size()]
+        .chunks(channels)
+        .map(|p| p.iter().take(3).map(|&v| f64::from(v)).sum::<f64>() / 3.0)
+        .collect();
+    let mean = grey.iter().sum::<f64>() / grey.len() as f64;
+    grey.iter().map(|g| (g - mean).powi(2)).sum::<f64>() / grey.len() as f64
+}
