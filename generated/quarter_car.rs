@@ -1,4 +1,5 @@
 // @generated from models/quarter_car.lag by railride's codegen — do not edit
+use ::model_abi::BodyPlace;
 use ::model_abi::CoordinateInfo;
 use ::model_abi::Declarations;
 use ::model_abi::Definition;
@@ -21,7 +22,23 @@ pub static DEFINITION: Definition = Definition {
     info: ModelInfo {
         name: "quarter_car",
         description: "Quarter car on a road profile",
-        declarations: Declarations::NONE,
+        declarations: Declarations {
+            bodies: &[
+                BodyPlace {
+                    body: "car body",
+                    centre: [0.0, 0.0, 0.9],
+                    size: Some([1.2, 1.0, 0.4]),
+                    parameters: &[],
+                },
+                BodyPlace {
+                    body: "wheel",
+                    centre: [0.0, 0.0, 0.3],
+                    size: Some([0.6, 0.25, 0.6]),
+                    parameters: &[],
+                },
+            ],
+            ..Declarations::NONE
+        },
         coordinates: &[
             CoordinateInfo {
                 name: "z_s",

@@ -1,4 +1,5 @@
 // @generated from models/rajdhani37.lag by railride's codegen — do not edit
+use ::model_abi::BodyPlace;
 use ::model_abi::CoordinateInfo;
 use ::model_abi::Declarations;
 use ::model_abi::Definition;
@@ -75,6 +76,62 @@ pub static DEFINITION: Definition = Definition {
                     output: 1,
                     frequencies: &[2.5, 4.0, 7.0, 10.0, 15.0],
                     description: "the paper's Table 2",
+                },
+            ],
+            bodies: &[
+                BodyPlace {
+                    body: "car body",
+                    centre: [0.0, 0.0, 2.096],
+                    size: Some([21.3, 3.25, 2.9]),
+                    parameters: &[29, 30, 31, 42],
+                },
+                BodyPlace {
+                    body: "front bolster",
+                    centre: [7.3915, 0.0, 0.8099999999999999],
+                    size: Some([0.6, 2.554, 0.3]),
+                    parameters: &[27, 30, 31, 32, 42],
+                },
+                BodyPlace {
+                    body: "rear bolster",
+                    centre: [-7.3915, 0.0, 0.8099999999999999],
+                    size: Some([0.6, 2.554, 0.3]),
+                    parameters: &[27, 30, 31, 32, 42],
+                },
+                BodyPlace {
+                    body: "front bogie frame",
+                    centre: [7.3915, 0.0, 0.6665],
+                    size: Some([4.096, 2.4579999999999997, 0.5]),
+                    parameters: &[28, 31, 32, 33, 42],
+                },
+                BodyPlace {
+                    body: "rear bogie frame",
+                    centre: [-7.3915, 0.0, 0.6665],
+                    size: Some([4.096, 2.4579999999999997, 0.5]),
+                    parameters: &[28, 31, 32, 33, 42],
+                },
+                BodyPlace {
+                    body: "wheel axle 1",
+                    centre: [8.8395, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42],
+                },
+                BodyPlace {
+                    body: "wheel axle 2",
+                    centre: [5.9435, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42],
+                },
+                BodyPlace {
+                    body: "wheel axle 3",
+                    centre: [-5.9435, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42],
+                },
+                BodyPlace {
+                    body: "wheel axle 4",
+                    centre: [-8.8395, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42],
                 },
             ],
         },

@@ -1,4 +1,5 @@
 // @generated from models/train3.lag by railride's codegen — do not edit
+use ::model_abi::BodyPlace;
 use ::model_abi::CoordinateInfo;
 use ::model_abi::Declarations;
 use ::model_abi::Definition;
@@ -105,6 +106,170 @@ pub static DEFINITION: Definition = Definition {
                     output: 1,
                     frequencies: &[2.5, 4.0, 7.0, 10.0, 15.0],
                     description: "the paper's Table 2",
+                },
+            ],
+            bodies: &[
+                BodyPlace {
+                    body: "car body of coach 1",
+                    centre: [0.0, 0.0, 2.096],
+                    size: Some([21.3, 3.25, 2.9]),
+                    parameters: &[29, 30, 31, 42, 48],
+                },
+                BodyPlace {
+                    body: "front bolster of coach 1",
+                    centre: [7.3915, 0.0, 0.8099999999999999],
+                    size: Some([0.6, 2.554, 0.3]),
+                    parameters: &[27, 30, 31, 32, 42, 48],
+                },
+                BodyPlace {
+                    body: "rear bolster of coach 1",
+                    centre: [-7.3915, 0.0, 0.8099999999999999],
+                    size: Some([0.6, 2.554, 0.3]),
+                    parameters: &[27, 30, 31, 32, 42, 48],
+                },
+                BodyPlace {
+                    body: "front bogie frame of coach 1",
+                    centre: [7.3915, 0.0, 0.6665],
+                    size: Some([4.096, 2.4579999999999997, 0.5]),
+                    parameters: &[28, 31, 32, 33, 42, 48],
+                },
+                BodyPlace {
+                    body: "rear bogie frame of coach 1",
+                    centre: [-7.3915, 0.0, 0.6665],
+                    size: Some([4.096, 2.4579999999999997, 0.5]),
+                    parameters: &[28, 31, 32, 33, 42, 48],
+                },
+                BodyPlace {
+                    body: "wheel axle 1 of coach 1",
+                    centre: [8.8395, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42, 48],
+                },
+                BodyPlace {
+                    body: "wheel axle 2 of coach 1",
+                    centre: [5.9435, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42, 48],
+                },
+                BodyPlace {
+                    body: "wheel axle 3 of coach 1",
+                    centre: [-5.9435, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42, 48],
+                },
+                BodyPlace {
+                    body: "wheel axle 4 of coach 1",
+                    centre: [-8.8395, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42, 48],
+                },
+                BodyPlace {
+                    body: "car body of coach 2",
+                    centre: [-22.3, 0.0, 2.096],
+                    size: Some([21.3, 3.25, 2.9]),
+                    parameters: &[29, 30, 31, 42, 48],
+                },
+                BodyPlace {
+                    body: "front bolster of coach 2",
+                    centre: [-14.9085, 0.0, 0.8099999999999999],
+                    size: Some([0.6, 2.554, 0.3]),
+                    parameters: &[27, 30, 31, 32, 42, 48],
+                },
+                BodyPlace {
+                    body: "rear bolster of coach 2",
+                    centre: [-29.6915, 0.0, 0.8099999999999999],
+                    size: Some([0.6, 2.554, 0.3]),
+                    parameters: &[27, 30, 31, 32, 42, 48],
+                },
+                BodyPlace {
+                    body: "front bogie frame of coach 2",
+                    centre: [-14.9085, 0.0, 0.6665],
+                    size: Some([4.096, 2.4579999999999997, 0.5]),
+                    parameters: &[28, 31, 32, 33, 42, 48],
+                },
+                BodyPlace {
+                    body: "rear bogie frame of coach 2",
+                    centre: [-29.6915, 0.0, 0.6665],
+                    size: Some([4.096, 2.4579999999999997, 0.5]),
+                    parameters: &[28, 31, 32, 33, 42, 48],
+                },
+                BodyPlace {
+                    body: "wheel axle 1 of coach 2",
+                    centre: [-13.460500000000001, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42, 48],
+                },
+                BodyPlace {
+                    body: "wheel axle 2 of coach 2",
+                    centre: [-16.3565, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42, 48],
+                },
+                BodyPlace {
+                    body: "wheel axle 3 of coach 2",
+                    centre: [-28.2435, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42, 48],
+                },
+                BodyPlace {
+                    body: "wheel axle 4 of coach 2",
+                    centre: [-31.139499999999998, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42, 48],
+                },
+                BodyPlace {
+                    body: "car body of coach 3",
+                    centre: [-44.6, 0.0, 2.096],
+                    size: Some([21.3, 3.25, 2.9]),
+                    parameters: &[29, 30, 31, 42, 48],
+                },
+                BodyPlace {
+                    body: "front bolster of coach 3",
+                    centre: [-37.2085, 0.0, 0.8099999999999999],
+                    size: Some([0.6, 2.554, 0.3]),
+                    parameters: &[27, 30, 31, 32, 42, 48],
+                },
+                BodyPlace {
+                    body: "rear bolster of coach 3",
+                    centre: [-51.9915, 0.0, 0.8099999999999999],
+                    size: Some([0.6, 2.554, 0.3]),
+                    parameters: &[27, 30, 31, 32, 42, 48],
+                },
+                BodyPlace {
+                    body: "front bogie frame of coach 3",
+                    centre: [-37.2085, 0.0, 0.6665],
+                    size: Some([4.096, 2.4579999999999997, 0.5]),
+                    parameters: &[28, 31, 32, 33, 42, 48],
+                },
+                BodyPlace {
+                    body: "rear bogie frame of coach 3",
+                    centre: [-51.9915, 0.0, 0.6665],
+                    size: Some([4.096, 2.4579999999999997, 0.5]),
+                    parameters: &[28, 31, 32, 33, 42, 48],
+                },
+                BodyPlace {
+                    body: "wheel axle 1 of coach 3",
+                    centre: [-35.7605, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42, 48],
+                },
+                BodyPlace {
+                    body: "wheel axle 2 of coach 3",
+                    centre: [-38.6565, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42, 48],
+                },
+                BodyPlace {
+                    body: "wheel axle 3 of coach 3",
+                    centre: [-50.5435, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42, 48],
+                },
+                BodyPlace {
+                    body: "wheel axle 4 of coach 3",
+                    centre: [-53.4395, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[32, 33, 35, 42, 48],
                 },
             ],
         },

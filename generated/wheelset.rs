@@ -1,4 +1,5 @@
 // @generated from models/wheelset.lag by railride's codegen — do not edit
+use ::model_abi::BodyPlace;
 use ::model_abi::CoordinateInfo;
 use ::model_abi::Declarations;
 use ::model_abi::Definition;
@@ -23,6 +24,14 @@ pub static DEFINITION: Definition = Definition {
         description: "One wheel axle on primary springs to a fixed frame, with linear creep",
         declarations: Declarations {
             running_speed: Some(20),
+            bodies: &[
+                BodyPlace {
+                    body: "wheel axle",
+                    centre: [0.0, 0.0, 0.4575],
+                    size: Some([0.915, 1.742, 0.915]),
+                    parameters: &[10, 11],
+                },
+            ],
             ..Declarations::NONE
         },
         coordinates: &[

@@ -23,6 +23,34 @@ pub fn check(model: &Model, linear: &Linear) -> Vec<Diagnostic> {
         Some(e) => d.with_note(Some(e.span), "the kinetic energy starts here"),
         None => d.with_note(None, "the model has no `kinetic` energy"),
     };
+    // A drawing's geometry: a finite centre and a positive size at the default values.
+    let state = model_dsl::eval::State {
+        params: &params,
+        q: &[],
+        v: &[],
+        u: &[],
+        w: &[],
+    };
+    for body in &model.bodies {
+        let value = |e: &model_dsl::Expr| model_dsl::eval::eval::<f64>(e, &state);
+        let centre = body.at.iter().flatten().all(|e| value(e).is_finite());
+        let size = body
+            .size
+            .iter()
+            .flatten()
+            .all(|e| value(e).is_finite() && value(e) > 0.0);
+        if !(centre && size) {
+            problems.push(
+                Diagnostic::new(
+                    body.span,
+                    format!("the place of body `{}` is not a drawing's", body.name),
+                )
+                .with_label(
+                    "at the default values its centre must be finite and its size positive, m",
+                ),
+            );
+        }
+    }
     for kind in MatrixKind::ALL {
         for (&(i, j), t) in linear.matrix(kind) {
             let value = t.eval(&params);

@@ -145,6 +145,7 @@ fn imports(model: &Model, linear: &Linear) -> Vec<Ident> {
             .iter()
             .any(|d| d.entries().any(|(target, _)| target.is_none()));
     [
+        ("BodyPlace", model.bodies.iter().any(|b| b.at.is_some())),
         ("CoordinateInfo", !model.coords.is_empty()),
         ("Declarations", true),
         ("Definition", true),
@@ -221,10 +222,14 @@ fn definition(model: &Model, derivatives: TokenStream) -> TokenStream {
     if !model.reports.is_empty() {
         declared.push(quote! { reports: &[#(#reports),*], });
     }
+    if model.bodies.iter().any(|b| b.at.is_some()) {
+        let bodies = model.bodies.iter().map(|b| body_place(model, b));
+        declared.push(quote! { bodies: &[#(#bodies),*], });
+    }
     // What the model does not declare stays at `Declarations::NONE`.
     let declarations = match declared.len() {
         0 => quote! { Declarations::NONE },
-        4 => quote! { Declarations { #(#declared)* } },
+        5 => quote! { Declarations { #(#declared)* } },
         _ => quote! { Declarations { #(#declared)* ..Declarations::NONE } },
     };
     quote! {
@@ -243,6 +248,47 @@ fn definition(model: &Model, derivatives: TokenStream) -> TokenStream {
             assemble,
             derivatives: #derivatives,
         };
+    }
+}
+
+/// A body's `BodyPlace`: its centre and size evaluated at the parameters' default values (a
+/// drawing's geometry, which no analysis reads), and the parameters they are written in.
+fn body_place(model: &Model, body: &model_dsl::Body) -> TokenStream {
+    let defaults: Vec<f64> = model.params.iter().map(|p| p.value).collect();
+    let state = model_dsl::eval::State {
+        params: &defaults,
+        q: &[],
+        v: &[],
+        u: &[],
+        w: &[],
+    };
+    let mut parameters = std::collections::BTreeSet::new();
+    let mut values = |three: &[model_dsl::Expr; 3]| {
+        let [x, y, z] = three.clone().map(|e| {
+            e.visit(&mut |node| {
+                if let model_dsl::Expr::Param(i) = node {
+                    parameters.insert(*i);
+                }
+            });
+            float(model_dsl::eval::eval::<f64>(&e, &state))
+        });
+        quote! { [#x, #y, #z] }
+    };
+    let description = &body.description;
+    let centre = body
+        .at
+        .as_ref()
+        .map_or(quote! { [0.0, 0.0, 0.0] }, &mut values);
+    let size = match &body.size {
+        Some(size) => {
+            let size = values(size);
+            quote! { Some(#size) }
+        }
+        None => quote! { None },
+    };
+    let parameters = parameters.into_iter().map(Literal::usize_unsuffixed);
+    quote! {
+        BodyPlace { body: #description, centre: #centre, size: #size, parameters: &[#(#parameters),*] }
     }
 }
 

@@ -111,8 +111,15 @@ pub enum Item {
         params: Vec<Word>,
         body: Expr,
     },
-    /// `body NAME "description"`
-    Body { name: Name, description: Text },
+    /// `body NAME "description" [at (x, y, z)] [size (length, width, height)]`
+    Body {
+        name: Name,
+        description: Text,
+        /// `at (x, y, z)`: the body's centre, m, and `size (length, width, height)`, m (boxed:
+        /// most bodies have neither).
+        at: Option<Box<[Expr; 3]>>,
+        size: Option<Box<[Expr; 3]>>,
+    },
     /// `coord NAME MOTION of BODY "description"`
     Coord {
         name: Name,

@@ -87,6 +87,10 @@ pub struct Report {
 pub struct Body {
     pub name: String,
     pub description: String,
+    /// The centre (x forward, y left, z up) and the size (length, width, height), m, as
+    /// expressions of parameters, where the file gives them (`at`, `size`): for drawings.
+    pub at: Option<[Expr; 3]>,
+    pub size: Option<[Expr; 3]>,
     pub span: Span,
 }
 

@@ -292,7 +292,24 @@ impl Parser<'_> {
                 self.bump();
                 let name = self.name("a body name")?;
                 let description = self.text("a description string")?;
-                Ok(Item::Body { name, description })
+                let at = if self.at_keyword("at") {
+                    self.bump();
+                    Some(Box::new(self.triple("the centre `(x, y, z)`")?))
+                } else {
+                    None
+                };
+                let size = if self.at_keyword("size") {
+                    self.bump();
+                    Some(Box::new(self.triple("the size `(length, width, height)`")?))
+                } else {
+                    None
+                };
+                Ok(Item::Body {
+                    name,
+                    description,
+                    at,
+                    size,
+                })
             }
             "coord" => {
                 self.bump();
@@ -466,6 +483,21 @@ impl Parser<'_> {
             ),
         );
         Ok(f64::NAN)
+    }
+
+    /// `(a, b, c)`: three expressions, as a body's centre or size.
+    fn triple(&mut self, what: &str) -> PResult<[Expr; 3]> {
+        if !self.at(&TokenKind::LParen) {
+            return self.expected(what);
+        }
+        self.bump();
+        let a = self.expr()?;
+        self.expect(TokenKind::Comma, "`,` between the three values")?;
+        let b = self.expr()?;
+        self.expect(TokenKind::Comma, "`,` between the three values")?;
+        let c = self.expr()?;
+        self.expect(TokenKind::RParen, "`)` after the three values")?;
+        Ok([a, b, c])
     }
 
     /// `(a, b)`, `[a, b]`, `(a, b]` or `[a, b)`, each bound a number or `inf`, possibly negated.

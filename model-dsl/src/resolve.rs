@@ -146,6 +146,7 @@ pub fn resolve(file: &ast::File, diagnostics: &mut Vec<Diagnostic>) -> Model {
     for item in &file.items {
         r.item(item);
     }
+    r.check_placed_bodies();
     if !r.has_model_line && !file.has_model_keyword {
         r.diagnostics.push(
             Diagnostic::new(Span::new(0, 0), "the file has no `model` line")
@@ -157,6 +158,39 @@ pub fn resolve(file: &ast::File, diagnostics: &mut Vec<Diagnostic>) -> Model {
 }
 
 impl Resolver {
+    /// A drawing places every body or none: a position for some bodies only, or a size
+    /// without a position, is an error at the first body that breaks the rule.
+    fn check_placed_bodies(&mut self) {
+        let placed = self.model.bodies.iter().filter(|b| b.at.is_some()).count();
+        if let Some(b) = self
+            .model
+            .bodies
+            .iter()
+            .find(|b| b.at.is_none() && b.size.is_some())
+        {
+            let span = b.span;
+            self.error(
+                span,
+                "a body with a `size` needs its position",
+                "write `at (x, y, z)` before `size (...)`",
+            );
+        } else if placed > 0 && placed < self.model.bodies.len() {
+            let missing = self
+                .model
+                .bodies
+                .iter()
+                .find(|b| b.at.is_none())
+                .map(|b| (b.span, b.name.clone()));
+            if let Some((span, name)) = missing {
+                self.error(
+                    span,
+                    format!("body `{name}` has no position, while others have"),
+                    "give every body `at (x, y, z)`, or none (the drawings then lay them out side by side)",
+                );
+            }
+        }
+    }
+
     fn error(&mut self, span: Span, message: impl Into<String>, label: impl Into<String>) {
         self.diagnostics
             .push(Diagnostic::new(span, message).with_label(label));
@@ -469,14 +503,40 @@ impl Resolver {
                     });
                 }
             }
-            Item::Body { name, description } => {
+            Item::Body {
+                name,
+                description,
+                at,
+                size,
+            } => {
                 let Some(n) = self.name(name) else { return };
+                // Lengths of parameters only, as an input's position.
+                let ctx = Context {
+                    params_only: true,
+                    ..Context::plain()
+                };
+                let mut three =
+                    |values: &Option<Box<[ast::Expr; 3]>>| -> Option<Option<[Expr; 3]>> {
+                        let Some(values) = values else {
+                            return Some(None);
+                        };
+                        let [a, b, c] = (**values).clone().map(|v| {
+                            self.expr(&v, ctx)
+                                .and_then(|e| self.bounded(e, v.span, false))
+                        });
+                        Some(Some([a?, b?, c?]))
+                    };
+                let (Some(at), Some(size)) = (three(at), three(size)) else {
+                    return;
+                };
                 let index = self.model.bodies.len();
                 if self.declare(n.clone(), Global::Body(index), name.span) {
                     let description = self.text(description);
                     self.model.bodies.push(Body {
                         name: n,
                         description,
+                        at,
+                        size,
                         span: name.span,
                     });
                 }
@@ -1258,7 +1318,7 @@ impl Resolver {
         if ctx.params_only && has_state {
             self.error(
                 span,
-                format!("`{name}` depends on the motion; an input's position is an expression of parameters"),
+                format!("`{name}` depends on the motion; a position (of an input, or a body's place and size) is an expression of parameters"),
                 "not a parameter expression",
             );
             return None;

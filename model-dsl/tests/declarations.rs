@@ -179,3 +179,43 @@ fn a_half_open_range_is_one_error_with_the_inclusive_form() {
         assert_eq!(report.matches("error:").count(), 1, "{body}: {report}");
     }
 }
+
+#[test]
+fn bodies_are_placed_for_drawings_every_one_or_none() {
+    use model_dsl::Expr;
+    // Places and sizes are expressions of parameters.
+    let two = "model car \"test\"
+param m = 2 kg in (0, inf) \"mass\"
+param k = 3 kN/m in [0, inf) \"stiffness\"
+param l = 4 m in (0, inf) \"length\"
+body b \"body\" at (l/2, 0, 1) size (l, 1, 0.5)
+body w \"wheel\" at (0, 0, 0.3)
+coord z vertical of b \"z\"
+coord zw vertical of w \"zw\"
+kinetic 1/2*m*(der(z)^2 + der(zw)^2)
+spring 1/2*k*(z - zw)^2 + 1/2*k*zw^2
+";
+    let model = parse_model("models/car.lag", two).unwrap();
+    let [x, _, _] = model.bodies[0].at.clone().unwrap();
+    assert!(matches!(x, Expr::Div(..)), "{x:?}");
+    assert!(model.bodies[1].size.is_none());
+    // A place for one body only, a size without a place, a coordinate in a place: each an
+    // error at its body.
+    let some = two.replace(" at (0, 0, 0.3)", "");
+    let report = errors(&some);
+    assert!(
+        report.contains("body `w` has no position, while others have"),
+        "{report}"
+    );
+    let sized = two
+        .replace(" at (0, 0, 0.3)", " size (1, 1, 1)")
+        .replace(" at (l/2, 0, 1) size (l, 1, 0.5)", "");
+    let report = errors(&sized);
+    assert!(
+        report.contains("a body with a `size` needs its position"),
+        "{report}"
+    );
+    let moving = format!("{BASE}body c \"c\" at (z, 0, 0)\n");
+    let report = errors(&moving);
+    assert!(report.contains("`z` depends on the motion"), "{report}");
+}

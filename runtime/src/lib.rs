@@ -26,10 +26,10 @@ pub mod system;
 mod testing;
 
 pub use model::{
-    Axis, Component, CoordinateInfo, DEFAULT_RUNNING_SPEED, Declarations, Definition, Derivatives,
-    Dimension, Direction, Entry, GroupInfo, InputInfo, Interval, Matrices, MatrixError, MatrixKind,
-    Model, ModelInfo, Motion, OutputInfo, ParameterError, ParameterInfo, PlaceInfo, ReportInfo,
-    Target, TrackInput,
+    Axis, BodyPlace, Component, CoordinateInfo, DEFAULT_RUNNING_SPEED, Declarations, Definition,
+    Derivatives, Dimension, Direction, Entry, GroupInfo, InputInfo, Interval, Matrices,
+    MatrixError, MatrixKind, Model, ModelInfo, Motion, OutputInfo, ParameterError, ParameterInfo,
+    PlaceInfo, ReportInfo, Target, TrackInput,
 };
 /// Re-exported so that programs that assemble matrices need no dependency of their own.
 pub use nalgebra;

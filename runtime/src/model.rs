@@ -7,9 +7,10 @@
 use nalgebra::{DMatrix, DVector};
 
 pub use model_abi::{
-    Axis, Component, CoordinateInfo, Declarations, Definition, DerivativeEntry, DerivativeValue,
-    Dimension, Direction, Entry, GroupInfo, InputInfo, Interval, MatrixKind, ModelInfo, Motion,
-    OutputInfo, ParameterDerivatives, ParameterInfo, PlaceInfo, ReportInfo, Target, TrackInput,
+    Axis, BodyPlace, Component, CoordinateInfo, Declarations, Definition, DerivativeEntry,
+    DerivativeValue, Dimension, Direction, Entry, GroupInfo, InputInfo, Interval, MatrixKind,
+    ModelInfo, Motion, OutputInfo, ParameterDerivatives, ParameterInfo, PlaceInfo, ReportInfo,
+    Target, TrackInput,
 };
 
 /// The running speed of a model whose file declares none, m/s (130 km/h, the paper's): the

@@ -428,12 +428,21 @@ impl Page {
         let ride_view: RideView = ride.view("ride")?;
         let modes = run::<super::modes::Args>("modes", &with(&at_speed(args), &[]))?;
         let modes_view: ModesView = modes.view("modes")?;
-        let critical = run::<super::modes::Args>(
-            "modes",
-            &with(&args.model_options(), &["--speeds", &args.speeds]),
-        )?;
-        let critical_view: CriticalView = critical.view("modes --speeds")?;
-        let sweep = stability_sweep(args, &critical_view)?;
+        // A model without a running speed has matrices that no speed changes: nothing to scan.
+        let critical_view: Option<CriticalView> = match info.running_speed() {
+            Some(_) => Some(
+                run::<super::modes::Args>(
+                    "modes",
+                    &with(&args.model_options(), &["--speeds", &args.speeds]),
+                )?
+                .view("modes --speeds")?,
+            ),
+            None => None,
+        };
+        let sweep = match &critical_view {
+            Some(critical) => stability_sweep(args, critical)?,
+            None => Vec::new(),
+        };
         // One study per group (the one asked, or each of the model's, or every parameter of a
         // model without groups). A study may fail where the others do not (a step of a
         // geometry parameter that makes the vehicle unstable): its part then says why.
@@ -501,10 +510,10 @@ impl Page {
             .map_err(|e| anyhow::anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
 
         let body = html! {
-            (summary(args, info, &model_view, &ride_view, &critical_view))
+            (summary(args, info, &model_view, &ride_view, critical_view.as_ref()))
             (parameters(args, &model_view))
-            (modes_section(info, &modes_view, &shapes, model.speed()))
-            (stability_section(&critical_view, &sweep, ride_view.speed_kmh)?)
+            (modes_section(info, &modes_view, &shapes, model.speed(), &changed_geometry(args, info)))
+            (stability_section(critical_view.as_ref(), &sweep, ride_view.speed_kmh)?)
             (ride_section(info, &ride, &ride_view))
             (sensitivity_section(info, &studies))
             (measured_section(&compared, fit.as_ref()))
@@ -520,7 +529,7 @@ impl Page {
             file: out.join("index.html").display().to_string(),
             speed_kmh: ride_view.speed_kmh,
             stability: ride_view.stability.clone(),
-            critical_speed_kmh: critical_view.critical_speed_kmh,
+            critical_speed_kmh: critical_view.as_ref().and_then(|c| c.critical_speed_kmh),
             sections: SECTIONS.iter().map(|s| s.0).collect(),
             bytes: html.len(),
             html,
@@ -659,7 +668,7 @@ fn summary(
     info: &ModelInfo,
     model: &ModelView,
     ride: &RideView,
-    critical: &CriticalView,
+    critical: Option<&CriticalView>,
 ) -> Markup {
     let places: Vec<(&str, f64)> = ride
         .en12299_n_mv_estimate
@@ -681,10 +690,15 @@ fn summary(
                     }
                 }
                 dt { "Critical speed" } dd {
-                    @match critical.critical_speed_kmh {
-                        Some(v) => { (significant(v, 4)) " km/h"
-                            @if let Some(m) = &critical.mode { " (" (m.name) ")" } }
-                        None => { "none between " (critical.range_kmh[0]) " and " (critical.range_kmh[1]) " km/h" }
+                    @match critical {
+                        None => { "none: the model declares no running speed, so no matrix depends on it" }
+                        Some(c) => {
+                            @match c.critical_speed_kmh {
+                                Some(v) => { (significant(v, 4)) " km/h"
+                                    @if let Some(m) = &c.mode { " (" (m.name) ")" } }
+                                None => { "none between " (c.range_kmh[0]) " and " (c.range_kmh[1]) " km/h" }
+                            }
+                        }
                     }
                 }
                 dt { "railride" } dd { (env!("CARGO_PKG_VERSION")) }
@@ -802,11 +816,31 @@ fn parameters(args: &Args, model: &ModelView) -> Markup {
     }
 }
 
+/// The parameters changed by `--set` that the bodies' places are written in: the drawings,
+/// made at the file's values, do not show those changes.
+fn changed_geometry(args: &Args, info: &ModelInfo) -> Vec<&'static str> {
+    let mut changed: Vec<&'static str> = info
+        .declarations
+        .bodies
+        .iter()
+        .flat_map(|b| b.parameters.iter().map(|&i| info.parameters[i].name))
+        .filter(|name| {
+            args.set
+                .iter()
+                .any(|s| s.split_once('=').is_some_and(|(n, _)| n.trim() == *name))
+        })
+        .collect();
+    changed.sort_unstable();
+    changed.dedup();
+    changed
+}
+
 fn modes_section(
     info: &ModelInfo,
     view: &ModesView,
     shapes: &[railride::runtime::modes::Mode],
     speed: f64,
+    changed_geometry: &[&str],
 ) -> Markup {
     html! {
         section id="modes" {
@@ -831,7 +865,12 @@ fn modes_section(
                 }
             } }
             h3 { "The lowest " (DRAWN_MODES.min(shapes.len())) " modes" }
-            p.note { "Each body drawn in side view (bounce, pitch), plan view (lateral, yaw) and end view (roll), displaced by the mode shape (largest motion scaled to a fixed size); grey: at rest." }
+            p.note {
+                "Each body drawn in side view (bounce, pitch), plan view (lateral, yaw) and end view (roll), displaced by the mode shape at the instant of its largest motion, which is drawn as 6 % of the vehicle's largest extent; dashed: at rest. "
+                @if info.declarations.bodies.is_empty() { "The model file places no body: a plain diagram, its bodies side by side in the file's order. " }
+                @else { "Bodies where the model file places them, at its default values. " }
+                @if !changed_geometry.is_empty() { span.bad { "Not to scale: " (changed_geometry.join(", ")) ", changed here, keep the file's values in the drawings." } }
+            }
             div.modes {
                 @for (i, (m, shape)) in view.modes.iter().zip(shapes).take(DRAWN_MODES).enumerate() {
                     figure {
@@ -845,10 +884,18 @@ fn modes_section(
 }
 
 fn stability_section(
-    critical: &CriticalView,
+    critical: Option<&CriticalView>,
     sweep: &[(f64, Vec<f64>)],
     service_kmh: f64,
 ) -> Result<Markup, Failure> {
+    let Some(critical) = critical else {
+        return Ok(html! {
+            section id="stability" {
+                h2 { "Stability" }
+                p { "The model declares no running speed (`running_speed` in its file): no matrix of it depends on the speed, and its stability, that of the modes above, is the same at every speed." }
+            }
+        });
+    };
     let ordinals = ["least-damped mode", "second", "third", "fourth"];
     let mut series: Vec<Series> = (0..FOLLOWED_MODES)
         .map(|k| Series {
@@ -1024,13 +1071,13 @@ fn measured_section(compared: &[(Ran, CompareView)], fit: Option<&FitView>) -> M
             @if compared.is_empty() && fit.is_none() {
                 p.note { "No record was given (--measured FILE, --fit FIT.json)." }
             }
-            @for (ran, view) in compared {
+            @for (k, (ran, view)) in compared.iter().enumerate() {
                 h3 { (view.measured) }
                 p { (significant(view.duration_s, 4)) " s compared over " (view.fmin_hz) "–" (view.fmax_hz) " Hz." }
-                div.scroll { table {
+                div.scroll { table id={ "compared-" (k + 1) } {
                     thead { tr { th { "output" } th { "column" } th { "misfit (rms of log10 measured/predicted)" } th { "rms measured m/s²" } th { "rms predicted m/s²" } th { "band ratios measured/predicted" } } }
                     tbody { @for (name, o) in &view.outputs {
-                        tr { td { (name) } td { (o.channel) } (number(o.misfit, 3)) (number(o.rms_measured, 4)) (number(o.rms_predicted, 4))
+                        tr data-output=(name) { td { (name) } td { (o.channel) } (number(o.misfit, 3)) (number(o.rms_measured, 4)) (number(o.rms_predicted, 4))
                             td { @for (i, b) in o.bands.iter().filter(|b| b.ratio.is_some()).enumerate() {
                                 @if i > 0 { ", " } (b.nominal_hz) ": " (significant(b.ratio.unwrap_or_default(), 3)) } } }
                     } }
@@ -1047,7 +1094,7 @@ fn measured_section(compared: &[(Ran, CompareView)], fit: Option<&FitView>) -> M
                     @if !fit.converged { "; " span.bad { "the fit did not converge" } }
                     "."
                 }
-                div.scroll { table {
+                div.scroll { table id="fitted" {
                     thead { tr { th { "parameter" } th { "initial" } th { "fitted" } th { "std error" } th { "unit" } } }
                     tbody { @for p in &fit.parameters {
                         tr { td { (p.name) } (number(p.initial, 4)) (number(p.fitted, 4))

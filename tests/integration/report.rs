@@ -287,3 +287,163 @@ fn pixel_variance(path: &Path) -> f64 {
     let mean = grey.iter().sum::<f64>() / grey.len() as f64;
     grey.iter().map(|g| (g - mean).powi(2)).sum::<f64>() / grey.len() as f64
 }
+
+/// rajdhani37's bodies where the paper's dimensions put them, computed here by hand: axle 1
+/// at x12 + x46 ahead of the centre and r0 above the rail, the front bogie frame z46 above its
+/// axles, its bolster z24 above that, the car body z12 above the bolsters.
+#[test]
+fn the_bodies_stand_where_the_model_file_places_them() {
+    use railride::models::rajdhani37;
+    let info = &rajdhani37::DEFINITION.info;
+    let value = |name: &str| {
+        let i = info.parameter_index(name).unwrap();
+        info.parameters[i].default
+    };
+    let place = |body: &str| {
+        info.declarations
+            .bodies
+            .iter()
+            .find(|b| b.body == body)
+            .unwrap_or_else(|| panic!("{body} not placed"))
+    };
+    let (x12, x46, r0) = (value("x12"), value("x46"), value("r0"));
+    let (z46, z24, z12) = (value("z46"), value("z24"), value("z12"));
+    let close = |a: [f64; 3], b: [f64; 3]| a.iter().zip(b).all(|(a, b)| (a - b).abs() < 1e-12);
+    assert!(close(place("wheel axle 1").centre, [x12 + x46, 0.0, r0]));
+    assert!(close(place("wheel axle 4").centre, [-x12 - x46, 0.0, r0]));
+    assert!(close(
+        place("front bogie frame").centre,
+        [x12, 0.0, r0 + z46]
+    ));
+    assert!(close(
+        place("rear bolster").centre,
+        [-x12, 0.0, r0 + z46 + z24]
+    ));
+    assert!(close(
+        place("car body").centre,
+        [0.0, 0.0, r0 + z46 + z24 + z12]
+    ));
+    let axle = place("wheel axle 1");
+    assert!(close(
+        axle.size.unwrap(),
+        [2.0 * r0, 2.0 * value("a"), 2.0 * r0]
+    ));
+    let x46_index = info.parameter_index("x46").unwrap();
+    assert!(place("front bogie frame").parameters.contains(&x46_index));
+    assert_eq!(info.declarations.bodies.len(), 9);
+}
+
+/// The drawings of every model come from the one function: placed models (quarter car,
+/// wheelset, train3) in their views, a model that places no body (one_dof) as a plain diagram,
+/// and a geometry changed by --set named as not drawn to scale.
+#[test]
+fn every_model_is_drawn_by_the_same_code() {
+    let dir = scratch_dir("report_models");
+    let drawings = |model: &str, extra: &[&str]| -> (usize, String) {
+        let out = dir.join(model);
+        let mut args = vec!["report", "--model", model, "--out", out.to_str().unwrap()];
+        args.extend(extra);
+        stdout(&args);
+        let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+        let count = Html::parse_document(&html)
+            .select(&select("#modes figure svg[role=img]"))
+            .count();
+        (count, html)
+    };
+    // quarter car: two modes, vertical only, so the side view alone.
+    let (count, html) = drawings("quarter_car", &[]);
+    assert_eq!(count, 2);
+    assert!(html.contains("side: bounce, pitch") && !html.contains("plan: lateral, yaw"));
+    // wheelset: lateral, vertical, roll and yaw, each view.
+    let (count, html) = drawings("wheelset", &[]);
+    assert!(count >= 2, "{count}");
+    assert!(html.contains("plan: lateral, yaw") && html.contains("front half, from ahead"));
+    // one_dof: no place in its file, a plain diagram and a word saying so.
+    let (count, html) = drawings("one_dof", &[]);
+    assert_eq!(count, 1);
+    assert!(html.contains("places no body: a plain diagram"));
+    // train3: the twelve lowest of its modes, its 27 bodies in the side and the plan view and
+    // once in the end views, but for the middle coach's car body, in both halves.
+    let (count, html) = drawings("train3", &["--group", "secondary"]);
+    assert_eq!(count, 12);
+    let page = Html::parse_document(&html);
+    let first = page
+        .select(&select("#modes figure svg[role=img]"))
+        .next()
+        .unwrap();
+    assert_eq!(first.select(&select("g rect title")).count(), 27 * 3 + 1);
+    // rajdhani37 with a longer wheelbase: drawn at the file's, and said so.
+    let (_, html) = drawings("rajdhani37", &["--set", "x46=1.6m", "--group", "secondary"]);
+    assert!(
+        html.contains("Not to scale: x46, changed here"),
+        "the note is missing"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// With a record and a fit: the comparison's misfit and rms are `compare --json`'s, and the
+/// fitted values and standard errors those of the fit.json given.
+#[test]
+fn a_record_and_a_fit_reach_the_measured_section() {
+    let dir = scratch_dir("report_measured");
+    let run = dir.join("run");
+    let fitted = dir.join("fitted");
+    stdout(&[
+        "simulate",
+        "--duration",
+        "60",
+        "--rate",
+        "100",
+        "--out",
+        run.to_str().unwrap(),
+    ]);
+    let record = run.join("acceleration.csv");
+    let record = record.to_str().unwrap();
+    stdout(&[
+        "fit",
+        "--measured",
+        record,
+        "--params",
+        "c_bbf_z",
+        "--out",
+        fitted.to_str().unwrap(),
+    ]);
+    let fit_json = fitted.join("fit.json");
+    let out = dir.join("page");
+    stdout(&[
+        "report",
+        "--measured",
+        record,
+        "--fit",
+        fit_json.to_str().unwrap(),
+        "--group",
+        "secondary",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    let page = Html::parse_document(&html);
+    let compare = json(&["compare", "--measured", record, "--json"]);
+    let rows = values(&page, "compared-1");
+    let outputs = compare["outputs"].as_object().unwrap();
+    assert_eq!(rows.len(), outputs.len());
+    let row_selector = select("table#compared-1 tbody tr");
+    for (row, tr) in rows.iter().zip(page.select(&row_selector)) {
+        let name = tr.value().attr("data-output").unwrap();
+        let o = &compare["outputs"][name];
+        let expected =
+            [&o["misfit"], &o["rms_measured"], &o["rms_predicted"]].map(|v| v.as_f64().unwrap());
+        assert!(
+            same(&row[..3], &expected),
+            "{name}: {row:?} vs {expected:?}"
+        );
+    }
+    let fit: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&fit_json).unwrap()).unwrap();
+    let rows = values(&page, "fitted");
+    let p = &fit["parameters"][0];
+    let expected = [&p["initial"], &p["fitted"], &p["std_error"]].map(|v| v.as_f64().unwrap());
+    assert!(same(&rows[0], &expected), "{:?} vs {expected:?}", rows[0]);
+    assert!(page.select(&select("#measured figure svg")).count() >= outputs.len());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -89,8 +89,23 @@ pub struct ReportInfo {
     pub description: &'static str,
 }
 
+/// Where a body is and how large, for drawings (`body NAME "…" at (x, y, z) size (l, w, h)`):
+/// metres, x forward, y left, z up, at the model file's default parameter values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodyPlace {
+    /// The body's description, as [`CoordinateInfo::body`] names it.
+    pub body: &'static str,
+    /// The centre, m.
+    pub centre: [f64; 3],
+    /// Length, width and height, m; `None` where the file gives no size.
+    pub size: Option<[f64; 3]>,
+    /// Indices into [`ModelInfo::parameters`] of the parameters the place and size are written
+    /// in: a drawing at other values of these is not to scale.
+    pub parameters: &'static [usize],
+}
+
 /// What a model file declares for the analyses besides its physics: the running speed, study
-/// groups, output places and report frequencies; each may be absent.
+/// groups, output places, report frequencies and the bodies' places; each may be absent.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Declarations {
     /// Index of the running-speed parameter (m/s), if the model declares one.
@@ -98,6 +113,8 @@ pub struct Declarations {
     pub groups: &'static [GroupInfo],
     pub places: &'static [PlaceInfo],
     pub reports: &'static [ReportInfo],
+    /// Every body's place, or none.
+    pub bodies: &'static [BodyPlace],
 }
 
 impl Declarations {
@@ -107,6 +124,7 @@ impl Declarations {
         groups: &[],
         places: &[],
         reports: &[],
+        bodies: &[],
     };
 }
 

@@ -13,9 +13,9 @@ pub mod dimension;
 pub mod vocabulary;
 
 pub use definition::{
-    Compute, CoordinateInfo, Declarations, Definition, DerivativeEntry, DerivativeValue, Entry,
-    GroupInfo, InputInfo, ModelInfo, OutputInfo, ParameterDerivatives, ParameterInfo, PlaceInfo,
-    ReportInfo, Target,
+    BodyPlace, Compute, CoordinateInfo, Declarations, Definition, DerivativeEntry, DerivativeValue,
+    Entry, GroupInfo, InputInfo, ModelInfo, OutputInfo, ParameterDerivatives, ParameterInfo,
+    PlaceInfo, ReportInfo, Target,
 };
 pub use dimension::Dimension;
 pub use vocabulary::{Axis, Component, Direction, Interval, MatrixKind, Motion, TrackInput};

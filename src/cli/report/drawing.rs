@@ -1,49 +1,71 @@
 //! The drawing of one mode for the report: each body of the model a rectangle in side view
-//! (x, z: bounce and pitch), plan view (x, y: lateral and yaw) and end view (y, z: roll),
-//! displaced by the mode's shape at the phase of its largest motion, beside its place at rest.
+//! (x, z: bounce and pitch), plan view (x, y: lateral and yaw) and end view (y, z: lateral,
+//! bounce and roll), displaced by the mode's shape at the phase of its largest motion, over its
+//! outline at rest.
 //!
-//! The drawing is generic: the bodies and what each coordinate moves come from the model's
-//! coordinates (their body and motion). The bodies are laid out side by side, one slot each, in
-//! the order the model declares them: a plain diagram of what moves how, not a scale drawing.
+//! The drawing is generic: what each coordinate moves comes from its body and motion, and where
+//! the bodies are and how large from their `at (x, y, z) size (l, w, h)` in the model file. The
+//! end view is drawn twice, for the bodies of the front half and of the rear half, which would
+//! otherwise cover each other. A model that places no body gets a plain diagram: its bodies side
+//! by side in the order the file declares them, every view a row of equal boxes.
 
 use maud::{Markup, html};
 use railride::runtime::modes::Mode;
 use railride::runtime::nalgebra::{Complex, DVector};
 use railride::runtime::{ModelInfo, Motion};
 
-type Complex64 = Complex<f64>;
+/// The drawing's width, in its own units (the SVG scales to its column).
+const WIDTH: f64 = 300.0;
 
-/// A body's slot in the diagram, and its box at rest, in drawing units.
-const SLOT: f64 = 40.0;
-const LENGTH: f64 = 30.0;
-const THICKNESS: f64 = 10.0;
+/// The largest motion of a mode is drawn as this fraction of the vehicle's largest extent.
+const AMPLITUDE: f64 = 0.06;
 
-/// The largest motion of a mode, drawn as this displacement (drawing units) of a box's end.
-const AMPLITUDE: f64 = 9.0;
-
-/// One body and the coordinates that move it, by motion.
+/// One body as drawn: its centre and size, m (or slots, for a plain diagram), and the
+/// coordinates that move it.
 struct Body {
     name: &'static str,
+    centre: [f64; 3],
+    size: [f64; 3],
     coordinates: Vec<(usize, Motion)>,
 }
 
-/// The bodies of `info`, in the order of their first coordinate.
-fn bodies(info: &ModelInfo) -> Vec<Body> {
+/// The bodies of `info`, in the order of their first coordinate, at their declared places or,
+/// where the model declares none, side by side; and whether they are placed.
+fn bodies(info: &ModelInfo) -> (Vec<Body>, bool) {
     let mut bodies: Vec<Body> = Vec::new();
     for (i, c) in info.coordinates.iter().enumerate() {
         match bodies.iter_mut().find(|b| b.name == c.body) {
             Some(b) => b.coordinates.push((i, c.motion)),
             None => bodies.push(Body {
                 name: c.body,
+                centre: [0.0; 3],
+                size: [0.0; 3],
                 coordinates: vec![(i, c.motion)],
             }),
         }
     }
-    bodies
+    let places = info.declarations.bodies;
+    let placed = !places.is_empty();
+    let count = bodies.len();
+    for (k, b) in bodies.iter_mut().enumerate() {
+        match places.iter().find(|p| p.body == b.name) {
+            Some(p) => {
+                b.centre = p.centre;
+                // A body without a size: a small box, a tenth of a metre.
+                b.size = p.size.unwrap_or([0.1; 3]);
+            }
+            None => {
+                // Side by side, first on the left: x runs to the right.
+                b.centre = [k as f64 - (count as f64 - 1.0) / 2.0, 0.0, 0.0];
+                b.size = [0.75, 0.75, 0.3];
+            }
+        }
+    }
+    (bodies, placed)
 }
 
-/// A body's displacement in a mode: translations along x, y, z and rotations about them, in
-/// drawing units and radians.
+/// A body's displacement in a mode: translations along x, y, z (the drawing's units) and the
+/// angles of roll, pitch and yaw (rad).
 #[derive(Clone, Copy, Default)]
 struct Displacement {
     x: f64,
@@ -54,22 +76,53 @@ struct Displacement {
     yaw: f64,
 }
 
+/// One view: its title, which two axes it shows (0 x, 1 y, 2 z; horizontal, then vertical, each
+/// with the sign that puts it right and up on the page), the rotation it shows (counter-
+/// clockwise on the page), and which bodies.
+struct View {
+    title: &'static str,
+    axes: [(usize, f64); 2],
+    angle: fn(&Displacement) -> f64,
+    /// Which bodies the view shows, given the vehicle's middle along x.
+    shows: fn(&Body, f64) -> bool,
+}
+
 /// The SVG drawing of mode `mode` of the model `info`.
 pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
-    let bodies = bodies(info);
+    let (bodies, placed) = bodies(info);
     let shape = in_phase(&mode.shape);
-    // A rotation counts by the motion of a box's end, half a length from its centre.
-    let half = LENGTH / 2.0;
+    // The extents of the vehicle at rest.
+    let low = |axis: usize| {
+        bodies
+            .iter()
+            .map(|b| b.centre[axis] - b.size[axis] / 2.0)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let high = |axis: usize| {
+        bodies
+            .iter()
+            .map(|b| b.centre[axis] + b.size[axis] / 2.0)
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let extent = (0..3).map(|a| high(a) - low(a)).fold(0.0, f64::max);
+    // A rotation counts by the motion of the body's end, half its length along the axis the
+    // rotation tilts.
+    let arm = |b: &Body, motion: Motion| match motion {
+        Motion::Roll => b.size[1] / 2.0,
+        Motion::Pitch | Motion::Yaw => b.size[0] / 2.0,
+        _ => 1.0,
+    };
+    let shape = &shape;
     let largest = bodies
         .iter()
-        .flat_map(|b| b.coordinates.iter())
-        .map(|&(i, motion)| match motion {
-            Motion::Roll | Motion::Pitch | Motion::Yaw => shape[i].abs() * half,
-            _ => shape[i].abs(),
+        .flat_map(|b| {
+            b.coordinates
+                .iter()
+                .map(move |&(i, m)| shape[i].abs() * arm(b, m))
         })
         .fold(0.0, f64::max);
     let scale = if largest > 0.0 {
-        AMPLITUDE / largest
+        AMPLITUDE * extent / largest
     } else {
         0.0
     };
@@ -83,7 +136,7 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
                     Motion::Longitudinal => d.x += v,
                     Motion::Lateral => d.y += v,
                     Motion::Vertical => d.z += v,
-                    // A rotation moves the box's end by v·half: the angle whose tangent is v.
+                    // Scaled as its end's motion: the angle's tangent is that over the arm.
                     Motion::Roll => d.roll += v.atan(),
                     Motion::Pitch => d.pitch += v.atan(),
                     Motion::Yaw => d.yaw += v.atan(),
@@ -93,43 +146,115 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
             d
         })
         .collect();
-    let width = SLOT * bodies.len().max(1) as f64;
-    let row = 2.6 * SLOT / 2.0;
-    let height = 3.0 * row;
-    // Each view: (title, the box's centre offset (horizontal, vertical) and angle, degrees
-    // counter-clockwise, from a body's displacement).
-    type View = fn(&Displacement) -> (f64, f64, f64);
-    let views: [(&str, View); 3] = [
-        ("side: bounce, pitch", |d| (d.x, d.z, d.pitch.to_degrees())),
-        ("plan: lateral, yaw", |d| (d.x, d.y, d.yaw.to_degrees())),
-        ("end: lateral, bounce, roll", |d| {
-            (-d.y, d.z, d.roll.to_degrees())
-        }),
+    // Seen from the right-hand side (x to the right, z up), from above (x right, y up) and
+    // from ahead (the vehicle's left, +y, on the picture's right, z up). A positive pitch (about y, to the
+    // left) lowers the front: clockwise as seen from the right, so its drawn angle is −pitch.
+    // A view is drawn where some coordinate moves in it: a quarter car has only the side view.
+    let moves = |motions: &[Motion]| {
+        bodies
+            .iter()
+            .any(|b| b.coordinates.iter().any(|(_, m)| motions.contains(m)))
+    };
+    let (side, plan, end) = (
+        moves(&[Motion::Vertical, Motion::Pitch, Motion::Longitudinal]),
+        moves(&[Motion::Lateral, Motion::Yaw, Motion::Longitudinal]),
+        moves(&[Motion::Lateral, Motion::Roll]),
+    );
+    let mut views = vec![
+        View {
+            title: "side: bounce, pitch",
+            axes: [(0, 1.0), (2, 1.0)],
+            angle: |d| -d.pitch,
+            shows: |_, _| true,
+        },
+        View {
+            title: "plan: lateral, yaw",
+            axes: [(0, 1.0), (1, 1.0)],
+            angle: |d| d.yaw,
+            shows: |_, _| true,
+        },
     ];
+    let mut keep = vec![side, plan];
+    if placed {
+        keep.extend([end, end]);
+        views.push(View {
+            title: "front half, from ahead: roll",
+            axes: [(1, 1.0), (2, 1.0)],
+            angle: |d| d.roll,
+            shows: |b, middle| b.centre[0] >= middle - 1e-9,
+        });
+        views.push(View {
+            title: "rear half, from ahead",
+            axes: [(1, 1.0), (2, 1.0)],
+            angle: |d| d.roll,
+            shows: |b, middle| b.centre[0] <= middle + 1e-9,
+        });
+    } else {
+        keep.push(end);
+        views.push(View {
+            title: "end: lateral, bounce, roll",
+            axes: [(0, 1.0), (2, 1.0)],
+            angle: |d| d.roll,
+            shows: |_, _| true,
+        });
+    }
+    let mut kept = keep.into_iter();
+    views.retain(|_| kept.next().unwrap_or(false));
+    // The views in rows: the two end views side by side, each in half the width. Each view is
+    // scaled to fit its panel, with room around it for the motion and its title.
+    let span = |axis: usize| high(axis) - low(axis);
+    let margin = 1.5 * AMPLITUDE * extent;
+    let title = 9.0;
+    let mut panels = Vec::new();
+    let mut top = 0.0;
+    let mut k = 0;
+    while k < views.len() {
+        let pair = placed && k + 1 < views.len() && views[k].axes == views[k + 1].axes;
+        let row: Vec<&View> = views[k..k + if pair { 2 } else { 1 }].iter().collect();
+        let width = WIDTH / row.len() as f64;
+        let units: Vec<f64> = row
+            .iter()
+            .map(|v| width / (span(v.axes[0].0) + 2.0 * margin))
+            .collect();
+        let height = row
+            .iter()
+            .zip(&units)
+            .map(|(v, u)| (span(v.axes[1].0) + 2.0 * margin) * u + title)
+            .fold(0.0, f64::max);
+        for (c, (view, unit)) in row.iter().zip(units).enumerate() {
+            let left = c as f64 * width;
+            panels.push((*view, left, top, width, height, unit));
+        }
+        top += height;
+        k += row.len();
+    }
+    let middle = |axis: usize| (low(axis) + high(axis)) / 2.0;
     html! {
-        svg xmlns="http://www.w3.org/2000/svg" viewBox={ "0 0 " (width) " " (height) }
-            role="img" aria-label="mode shape drawing" font-family="sans-serif" font-size="5" {
-            @for (v, (title, view)) in views.iter().enumerate() {
-                @let top = v as f64 * row;
-                @let axis = top + row / 2.0 + 3.0;
-                text x="2" y=(top + 7.0) fill="#555" { (title) }
-                @for (b, (body, d)) in bodies.iter().zip(&displaced).enumerate() {
-                    @let centre = (b as f64 + 0.5) * SLOT;
-                    @let (dx, dy, angle) = view(d);
-                    // End view: a body seen end on is as wide as thick boxes are long.
-                    @let (w, h) = if v == 2 { (THICKNESS * 2.0, THICKNESS) } else { (LENGTH, THICKNESS) };
-                    rect x=(centre - w / 2.0) y=(axis - h / 2.0) width=(w) height=(h)
-                        fill="none" stroke="#bbb" stroke-dasharray="2 1" stroke-width="0.6" {}
-                    // SVG's y runs down: an upward displacement is a negative offset, and a
-                    // counter-clockwise angle a negative rotation.
-                    g transform={ "translate(" (centre + dx) " " (axis - dy) ") rotate(" (-angle) ")" } {
-                        rect x=(-w / 2.0) y=(-h / 2.0) width=(w) height=(h)
-                            fill="#9cc3e6" fill-opacity="0.7" stroke="#246" stroke-width="0.8" {
+        svg xmlns="http://www.w3.org/2000/svg" viewBox={ "0 0 " (WIDTH) " " (top.ceil()) }
+            role="img" aria-label="mode shape drawing" font-family="sans-serif" font-size="7" {
+            @for &(view, left, top, width, height, unit) in &panels {
+                @let [(ha, hs), (va, vs)] = view.axes;
+                // The view's centre, on the page.
+                @let (cx, cy) = (left + width / 2.0, top + title + (height - title) / 2.0);
+                @let page = |h_m: f64, v_m: f64| (
+                    cx + hs * (h_m - middle(ha)) * unit,
+                    cy - vs * (v_m - middle(va)) * unit,
+                );
+                text x=(left + 2.0) y=(top + 8.0) fill="#555" { (view.title) }
+                @for (body, d) in bodies.iter().zip(&displaced).filter(|(b, _)| (view.shows)(b, middle(0))) {
+                    @let (w, hgt) = (body.size[ha] * unit, body.size[va] * unit);
+                    @let (x0, y0) = page(body.centre[ha], body.centre[va]);
+                    @let moved = [d.x, d.y, d.z];
+                    @let (x1, y1) = page(body.centre[ha] + moved[ha], body.centre[va] + moved[va]);
+                    @let angle = (view.angle)(d).to_degrees() * hs * vs;
+                    rect x=(x0 - w / 2.0) y=(y0 - hgt / 2.0) width=(w) height=(hgt)
+                        fill="none" stroke="#aaa" stroke-dasharray="2 1" stroke-width="0.5" {}
+                    // SVG's angles run clockwise on the page, where y runs down.
+                    g transform={ "translate(" (x1) " " (y1) ") rotate(" (-angle) ")" } {
+                        rect x=(-w / 2.0) y=(-hgt / 2.0) width=(w) height=(hgt)
+                            fill="#9cc3e6" fill-opacity="0.6" stroke="#246" stroke-width="0.7" {
                             title { (body.name) }
                         }
-                    }
-                    @if v == 0 {
-                        text x=(centre) y=(top + row - 2.0) text-anchor="middle" fill="#333" font-size="4" { (short(body.name)) }
                     }
                 }
             }
@@ -139,7 +264,7 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
 
 /// The shape at the phase where its largest component is real and positive, real parts only:
 /// the displacement at that instant of the motion.
-fn in_phase(shape: &DVector<Complex64>) -> Vec<f64> {
+fn in_phase(shape: &DVector<Complex<f64>>) -> Vec<f64> {
     let largest = shape
         .iter()
         .copied()
@@ -148,22 +273,7 @@ fn in_phase(shape: &DVector<Complex64>) -> Vec<f64> {
     let turn = if largest.norm() > 0.0 {
         largest.conj() / largest.norm()
     } else {
-        Complex64::new(1.0, 0.0)
+        Complex::new(1.0, 0.0)
     };
     shape.iter().map(|c| (c * turn).re).collect()
-}
-
-/// A body's name short enough for its slot: its last two words ("front bogie frame" → "bogie
-/// frame" would lose the "front", so the first letter of the others is kept: "f. bogie frame").
-fn short(name: &str) -> String {
-    let words: Vec<&str> = name.split_whitespace().collect();
-    if name.len() <= 12 || words.len() < 2 {
-        return name.to_string();
-    }
-    let (first, last) = words.split_at(words.len() - 1);
-    let initials: Vec<String> = first
-        .iter()
-        .map(|w| format!("{}.", w.chars().next().unwrap_or(' ')))
-        .collect();
-    format!("{} {}", initials.join(""), last[0])
 }
