@@ -63,6 +63,7 @@ pub static DEFINITION: Definition = Definition {
         },
         ParameterDerivatives::NONE,
     ],
+    source_sha256: "bd77d294999b3be9051c43eca20c26301abb8271cfef9e24aaaf553e1de5a426",
 };
 /// The parameters in the model's order (the order of `p` in every function), as the model
 /// file declares them.

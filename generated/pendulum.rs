@@ -58,6 +58,7 @@ pub static DEFINITION: Definition = Definition {
             compute: Some(d_g),
         },
     ],
+    source_sha256: "11faa37df991048823039d7c32100558f86f0aa279588589654b02c04f9ae62a",
 };
 /// The parameters in the model's order (the order of `p` in every function), as the model
 /// file declares them.

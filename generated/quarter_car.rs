@@ -98,6 +98,7 @@ pub static DEFINITION: Definition = Definition {
         },
         ParameterDerivatives::NONE,
     ],
+    source_sha256: "b2c572039041380d20bd39f53a707e015b35653aa3e84b55acaec8d7ade5a308",
 };
 /// The parameters in the model's order (the order of `p` in every function), as the model
 /// file declares them.

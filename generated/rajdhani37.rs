@@ -659,6 +659,7 @@ pub static DEFINITION: Definition = Definition {
             compute: Some(d_c_subgrade),
         },
     ],
+    source_sha256: "917dbc3bc9661d75666fd9c6edc14e841c8ffc3a785ac39cd27f1d35ae099698",
 };
 /// The parameters in the model's order (the order of `p` in every function), as the model
 /// file declares them.

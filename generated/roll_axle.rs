@@ -87,6 +87,7 @@ pub static DEFINITION: Definition = Definition {
         },
         ParameterDerivatives::NONE,
     ],
+    source_sha256: "b5332a5e5830cefe87750cf64af3c0b5ff812c450d7a6203d370367fca585d82",
 };
 /// The parameters in the model's order (the order of `p` in every function), as the model
 /// file declares them.

@@ -1441,6 +1441,7 @@ pub static DEFINITION: Definition = Definition {
             compute: Some(d_c_subgrade),
         },
     ],
+    source_sha256: "20536b416266a5a594b0c105b650535032bc120c6aa93af364983cedd73e33f2",
 };
 /// The parameters in the model's order (the order of `p` in every function), as the model
 /// file declares them.

@@ -175,6 +175,7 @@ pub static DEFINITION: Definition = Definition {
         },
         ParameterDerivatives::NONE,
     ],
+    source_sha256: "d7dcd1a6a433ff8bc3fe8d293b5db6c04eb8f939cfc9ebd5e9b933503ee5f8f0",
 };
 /// The parameters in the model's order (the order of `p` in every function), as the model
 /// file declares them.

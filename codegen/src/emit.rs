@@ -23,14 +23,19 @@ pub fn header(source_path: &str) -> String {
 }
 
 /// The module text for one model; `source_path` is how the header names the model file.
-pub fn model_module(model: &Model, linear: &Linear, source_path: &str) -> Result<String, String> {
+pub fn model_module(
+    model: &Model,
+    linear: &Linear,
+    source_path: &str,
+    source: &str,
+) -> Result<String, String> {
     let parameters = parameters(model);
     let params = params_struct(model);
     let mut tables = Tables::default();
     let assemble = assemble_fn(model, linear, &mut tables)?;
     let (derivatives, functions) = derivative_parts(model, linear, &mut tables)?;
     let imports = imports(model, linear);
-    let definition = definition(model, derivatives);
+    let definition = definition(model, derivatives, &sha256(source));
     // One `use` per name: each line then reads as an import, not as code.
     let tokens = quote! {
         #(use ::model_abi::#imports;)*
@@ -174,7 +179,7 @@ fn imports(model: &Model, linear: &Linear) -> Vec<Ident> {
 }
 
 /// `pub static DEFINITION`: the model's metadata, its entries and their derivatives.
-fn definition(model: &Model, derivatives: TokenStream) -> TokenStream {
+fn definition(model: &Model, derivatives: TokenStream, source_sha256: &str) -> TokenStream {
     let (name, description) = (&model.name, &model.description);
     let coordinates = model.coords.iter().map(|c| {
         let (name, description) = (&c.name, &c.description);
@@ -247,8 +252,19 @@ fn definition(model: &Model, derivatives: TokenStream) -> TokenStream {
             entries: &ENTRIES,
             assemble,
             derivatives: #derivatives,
+            source_sha256: #source_sha256,
         };
     }
+}
+
+/// The SHA-256 of a model file, in hexadecimal as `sha256sum` prints it: the report names the
+/// file its figures come from.
+fn sha256(source: &str) -> String {
+    use sha2::Digest;
+    sha2::Sha256::digest(source.as_bytes())
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }
 
 /// A body's `BodyPlace`: its centre and size evaluated at the parameters' default values (a

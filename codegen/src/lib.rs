@@ -126,10 +126,11 @@ fn generate_read(
     let check = start.elapsed();
 
     let start = Instant::now();
-    let rust = emit::model_module(&model, &linear, file).map_err(|message| Error::Internal {
-        file: file.to_string(),
-        message,
-    })?;
+    let rust =
+        emit::model_module(&model, &linear, file, source).map_err(|message| Error::Internal {
+            file: file.to_string(),
+            message,
+        })?;
     let emit = start.elapsed();
 
     Ok(Generated {

@@ -563,6 +563,7 @@ pub(crate) mod tests {
             },
             ParameterDerivatives::NONE,
         ],
+        source_sha256: "",
     };
 
     #[test]
@@ -622,6 +623,7 @@ pub(crate) mod tests {
             entries: ONE_MASS.entries,
             assemble: ONE_MASS.assemble,
             derivatives: ONE_MASS.derivatives,
+            source_sha256: "",
         };
         let mut model = Model::new(&NO_SPEED);
         assert_eq!(model.speed(), DEFAULT_RUNNING_SPEED);

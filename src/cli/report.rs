@@ -19,9 +19,9 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use clap::FromArgMatches;
 use maud::{DOCTYPE, Markup, PreEscaped, html};
-use railride::runtime::ModelInfo;
 use railride::runtime::comfort::{self, SperlingGrade};
 use railride::runtime::modes::modes as eigenmodes;
+use railride::runtime::{Definition, ModelInfo};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
@@ -510,7 +510,7 @@ impl Page {
             .map_err(|e| anyhow::anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
 
         let body = html! {
-            (summary(args, info, &model_view, &ride_view, critical_view.as_ref()))
+            (summary(args, definition(&args.model)?, &model_view, &ride_view, critical_view.as_ref()))
             (parameters(args, &model_view))
             (modes_section(info, &modes_view, &shapes, model.speed(), &changed_geometry(args, info)))
             (stability_section(critical_view.as_ref(), &sweep, ride_view.speed_kmh)?)
@@ -640,7 +640,8 @@ figcaption { font-size: 0.85rem; color: #444; }
 .modes figure { border: 1px solid #ddd; padding: 0.4rem; margin: 0; }
 dl { display: grid; grid-template-columns: max-content 1fr; gap: 0.2rem 1rem; }
 dt { font-weight: bold; }
-dd { margin: 0; }
+dd { margin: 0; overflow-wrap: anywhere; }
+code { word-break: break-all; }
 @media (max-width: 40rem) { dl { grid-template-columns: 1fr; } dd { margin-left: 1rem; } }
 ";
 
@@ -665,11 +666,12 @@ fn significant(value: f64, digits: usize) -> String {
 
 fn summary(
     args: &Args,
-    info: &ModelInfo,
+    definition: &Definition,
     model: &ModelView,
     ride: &RideView,
     critical: Option<&CriticalView>,
 ) -> Markup {
+    let info = &definition.info;
     let places: Vec<(&str, f64)> = ride
         .en12299_n_mv_estimate
         .iter()
@@ -701,6 +703,7 @@ fn summary(
                         }
                     }
                 }
+                dt { "Model file" } dd { "models/" (info.name) ".lag, SHA-256 " code id="model-sha256" { (definition.source_sha256) } }
                 dt { "railride" } dd { (env!("CARGO_PKG_VERSION")) }
                 dt { "Date" } dd { (today()) }
                 @if !args.set.is_empty() {

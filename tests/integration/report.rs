@@ -77,6 +77,18 @@ fn the_report_holds_the_commands_figures_in_well_formed_sections() {
         let section = page.select(&select(&format!("section#{id} h2"))).count();
         assert_eq!(section, 1, "section {id}");
     }
+    // The model file named by its SHA-256, as `sha256sum models/rajdhani37.lag` prints it.
+    let source =
+        std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("models/rajdhani37.lag")).unwrap();
+    let digest: String = {
+        use sha2::Digest;
+        sha2::Sha256::digest(&source)
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect()
+    };
+    let shown = page.select(&select("#model-sha256")).next().unwrap();
+    assert_eq!(shown.text().collect::<String>(), digest);
     // Nothing outside the page: no source, and only anchors inside it.
     assert_eq!(page.select(&select("[src]")).count(), 0);
     for a in page.select(&select("[href]")) {

@@ -279,4 +279,7 @@ pub struct Definition {
     pub assemble: Compute,
     /// For each parameter, in the model's order, the derivatives with respect to it.
     pub derivatives: &'static [ParameterDerivatives],
+    /// The SHA-256 of the model file this was generated from, hexadecimal (as `sha256sum`
+    /// prints it); empty for a definition written by hand.
+    pub source_sha256: &'static str,
 }
