@@ -20,6 +20,7 @@ pub mod sensitivity;
 pub mod signal;
 pub mod simulate;
 pub mod spectra;
+pub mod stability;
 pub mod subsystem;
 pub mod system;
 #[cfg(test)]

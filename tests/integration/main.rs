@@ -22,5 +22,6 @@ mod report;
 mod ride;
 mod sensitivity;
 mod simulation;
+mod stability;
 mod train;
 mod validation;
