@@ -320,6 +320,17 @@ impl<'a> SampledPsd<'a> {
     /// Checks that there are at least two samples, the frequencies are finite and strictly
     /// increasing, and the values finite and non-negative (a PSD cannot be negative).
     pub fn new(frequencies: &'a [f64], values: &'a [f64]) -> Result<Self, BandError> {
+        let psd = SampledPsd::signed(frequencies, values)?;
+        if let Some((index, &value)) = values.iter().enumerate().find(|&(_, v)| *v < 0.0) {
+            return Err(BandError::BadValue { index, value });
+        }
+        Ok(psd)
+    }
+
+    /// As [`SampledPsd::new`], but the values may be negative: the derivative of a PSD with
+    /// respect to a parameter, whose integrals (every one linear in the values) are the
+    /// derivatives of the PSD's.
+    pub fn signed(frequencies: &'a [f64], values: &'a [f64]) -> Result<Self, BandError> {
         if frequencies.len() != values.len() {
             return Err(BandError::LengthMismatch {
                 frequencies: frequencies.len(),
@@ -341,11 +352,7 @@ impl<'a> SampledPsd<'a> {
                 });
             }
         }
-        if let Some((index, &value)) = values
-            .iter()
-            .enumerate()
-            .find(|&(_, v)| !(v.is_finite() && *v >= 0.0))
-        {
+        if let Some((index, &value)) = values.iter().enumerate().find(|&(_, v)| !v.is_finite()) {
             return Err(BandError::BadValue { index, value });
         }
         Ok(SampledPsd {

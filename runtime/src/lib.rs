@@ -11,6 +11,7 @@ pub mod linalg;
 pub mod modal_basis;
 pub mod model;
 pub mod modes;
+pub mod objective;
 pub mod operating_point;
 mod partition;
 pub mod realisation;

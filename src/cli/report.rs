@@ -1078,7 +1078,7 @@ fn measured_section(compared: &[(Ran, CompareView)], fit: Option<&FitView>) -> M
                 h3 { (view.measured) }
                 p { (significant(view.duration_s, 4)) " s compared over " (view.fmin_hz) "–" (view.fmax_hz) " Hz." }
                 div.scroll { table id={ "compared-" (k + 1) } {
-                    thead { tr { th { "output" } th { "column" } th { "misfit (rms of log10 measured/predicted)" } th { "rms measured m/s²" } th { "rms predicted m/s²" } th { "band ratios measured/predicted" } } }
+                    thead { tr { th { "output" } th { "column" } th { "misfit (rms of log10 measured/predicted)" } th { "rms measured m/s²" } th { "rms predicted m/s²" } th { "band ratios measured/predicted (band Hz: ratio)" } } }
                     tbody { @for (name, o) in &view.outputs {
                         tr data-output=(name) { td { (name) } td { (o.channel) } (number(o.misfit, 3)) (number(o.rms_measured, 4)) (number(o.rms_predicted, 4))
                             td { @for (i, b) in o.bands.iter().filter(|b| b.ratio.is_some()).enumerate() {

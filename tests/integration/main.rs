@@ -15,6 +15,7 @@ mod generator_check;
 mod json_compat;
 mod measured;
 mod no_null;
+mod objective;
 mod operating_point;
 mod prediction_bands;
 mod rajdhani37;
