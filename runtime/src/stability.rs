@@ -95,6 +95,29 @@ pub fn eigenvalue_derivatives(
         .collect())
 }
 
+/// ∂ζ/∂p of the damping ratio ζ = −Re λ/|λ| of the mode of the simple eigenvalue `lambda`,
+/// for each parameter index of `parameters`, per unit of the parameter: a minimum damping of
+/// every mode is the other constraint of a suspension optimisation. With ∂|λ| = Re(λ̄·∂λ)/|λ|,
+/// ∂ζ = −(Re ∂λ·|λ| − Re λ·∂|λ|)/|λ|².
+pub fn damping_ratio_derivatives(
+    model: &Model,
+    lambda: Complex64,
+    parameters: &[usize],
+) -> Result<Vec<f64>, StabilityError> {
+    let modulus = lambda.norm();
+    if modulus == 0.0 {
+        // A rigid-body mode has no damping ratio to change.
+        return Err(StabilityError::Repeated { lambda });
+    }
+    Ok(eigenvalue_derivatives(model, lambda, parameters)?
+        .into_iter()
+        .map(|d| {
+            let d_modulus = (lambda.conj() * d).re / modulus;
+            -(d.re * modulus - lambda.re * d_modulus) / (modulus * modulus)
+        })
+        .collect())
+}
+
 /// dV*/dp of the critical speed V* (m/s) at which the mode of eigenvalue `lambda` (Re λ ≈ 0)
 /// crosses into instability, for each parameter index of `parameters`: m/s per unit of the
 /// parameter. `model` is at the critical speed.

@@ -9,7 +9,7 @@ use railride::models::rajdhani37;
 use railride::runtime::Model;
 use railride::runtime::modes::{Mode, critical_speed, modes};
 use railride::runtime::stability::{
-    StabilityError, critical_speed_derivatives, eigenvalue_derivatives,
+    StabilityError, critical_speed_derivatives, damping_ratio_derivatives, eigenvalue_derivatives,
 };
 
 /// The eigenvalue of `model` nearest `lambda`.
@@ -135,4 +135,35 @@ fn a_repeated_eigenvalue_has_no_derivative() {
         eigenvalue_derivatives(&coach, twin.eigenvalue, &[k]),
         Err(StabilityError::Repeated { .. })
     ));
+}
+
+#[test]
+fn damping_ratio_derivatives_are_central_differences_of_the_damping_ratio() {
+    // The least-damped mode's ζ, the constraint a minimum damping puts on a suspension.
+    let coach = Model::new(&rajdhani37::DEFINITION);
+    let mode = least_damped(&coach);
+    let names = ["c_bbf_y", "k_bbf_y", "c_bfwa_y"];
+    let info = coach.info();
+    let indices: Vec<usize> = names
+        .iter()
+        .map(|n| info.parameter_index(n).unwrap())
+        .collect();
+    let exact = damping_ratio_derivatives(&coach, mode.eigenvalue, &indices).unwrap();
+    for ((name, &index), exact) in names.iter().zip(&indices).zip(&exact) {
+        let p = coach.values()[index];
+        let at = |v: f64| {
+            let mut m = coach.clone();
+            m.set_index(index, v).unwrap();
+            let lambda = nearest(&m, mode.eigenvalue);
+            -lambda.re / lambda.norm()
+        };
+        let h = 1e-3 * p;
+        let difference =
+            (at(p - 2.0 * h) - at(p + 2.0 * h) + 8.0 * (at(p + h) - at(p - h))) / (12.0 * h);
+        let error = (exact - difference).abs() / exact.abs();
+        println!(
+            "∂ζ/∂{name}: exact {exact:.6e}, central difference {difference:.6e}, relative {error:.1e}"
+        );
+        assert!(error <= 1e-5, "{name}: {exact} vs {difference}");
+    }
 }
