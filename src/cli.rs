@@ -788,8 +788,12 @@ pub fn print_json(value: &impl serde::Serialize) -> Result<(), Failure> {
 /// Refuses a report whose JSON would hold a `null`, a NaN or an infinity, naming where.
 fn finite(value: &impl serde::Serialize) -> Result<(), Failure> {
     // Checked on a tree; the JSON is printed from the value itself so the keys keep their order.
-    let tree = serde_json::to_value(value).context("cannot write JSON")?;
-    match null_at(&tree, "") {
+    finite_tree(&serde_json::to_value(value).context("cannot write JSON")?)
+}
+
+/// [`finite`] of a report already written as a JSON tree.
+fn finite_tree(tree: &serde_json::Value) -> Result<(), Failure> {
+    match null_at(tree, "") {
         Some(path) => Err(Failure::Run(anyhow::anyhow!(
             "the result has no finite value at `{path}`; nothing was written"
         ))),

@@ -101,33 +101,43 @@ impl Args {
         }
     }
 
-    /// The options every analysis of the page shares, as a command line.
-    fn operating_point(&self) -> Vec<String> {
-        let mut argv = vec!["--model".to_string(), self.model.clone()];
-        for s in &self.set {
-            argv.extend(["--set".to_string(), s.clone()]);
-        }
-        let optional = [
-            ("--speed", &self.speed),
-            ("--track", &self.track),
-            ("--components", &self.components),
-            ("--axle-coherence", &self.axle_coherence),
-        ];
-        for (flag, value) in optional {
-            if let Some(v) = value {
-                argv.extend([flag.to_string(), v.clone()]);
-            }
-        }
-        argv
-    }
-
-    /// The model's options alone (`modes` takes no track).
+    /// The model's options alone (`modes --speeds` takes no speed).
     fn model_options(&self) -> Vec<String> {
         let mut argv = vec!["--model".to_string(), self.model.clone()];
         for s in &self.set {
             argv.extend(["--set".to_string(), s.clone()]);
         }
         argv
+    }
+
+    /// The model's options and the speed (`modes` takes no track).
+    fn at_speed(&self) -> Vec<String> {
+        let mut argv = self.model_options();
+        with_optional(&mut argv, &[("--speed", &self.speed)]);
+        argv
+    }
+
+    /// The options every analysis of the track shares, as a command line.
+    fn operating_point(&self) -> Vec<String> {
+        let mut argv = self.at_speed();
+        with_optional(
+            &mut argv,
+            &[
+                ("--track", &self.track),
+                ("--components", &self.components),
+                ("--axle-coherence", &self.axle_coherence),
+            ],
+        );
+        argv
+    }
+}
+
+/// `argv` with each option that has a value.
+fn with_optional(argv: &mut Vec<String>, options: &[(&str, &Option<String>)]) {
+    for (flag, value) in options {
+        if let Some(v) = value {
+            argv.extend([flag.to_string(), v.clone()]);
+        }
     }
 }
 
@@ -175,25 +185,50 @@ impl Ran {
     }
 }
 
-/// Runs the command whose arguments are `T`, parsed from `argv` by its own parser, and keeps
-/// its report.
-fn run<T>(name: &'static str, argv: &[String]) -> Result<Ran, Failure>
+/// The arguments `T` of command `name`, parsed from `argv` by their own parser.
+fn parse<T: clap::Args + FromArgMatches>(
+    name: &'static str,
+    argv: &[String],
+) -> Result<T, Failure> {
+    let parser =
+        T::augment_args(clap::Command::new(name).no_binary_name(true)).allow_negative_numbers(true);
+    parser
+        .try_get_matches_from(argv)
+        .and_then(|matches| T::from_arg_matches(&matches))
+        .map_err(|e| Failure::Usage(format!("{name}: {}", super::clap_message(&e))))
+}
+
+/// Whether the page shows a command's charts, which are then made; the sweep over speeds has
+/// none to show.
+#[derive(Clone, Copy, PartialEq)]
+enum Charts {
+    Shown,
+    None,
+}
+
+/// Runs the command whose arguments are `T`, parsed from `argv`, and keeps its report.
+fn run<T>(name: &'static str, argv: &[String], charts: Charts) -> Result<Ran, Failure>
 where
     T: clap::Args + FromArgMatches + Command,
 {
-    let parser =
-        T::augment_args(clap::Command::new(name).no_binary_name(true)).allow_negative_numbers(true);
-    let matches = parser
-        .try_get_matches_from(argv)
-        .map_err(|e| Failure::Usage(format!("{name}: {}", super::clap_message(&e))))?;
-    let args = T::from_arg_matches(&matches)
-        .map_err(|e| Failure::Usage(format!("{name}: {}", super::clap_message(&e))))?;
-    let report = args.run()?;
-    super::finite(&report)?;
-    Ok(Ran {
-        json: serde_json::to_value(&report).context("the report's JSON")?,
-        files: report.files()?,
-    })
+    let report = parse::<T>(name, argv)?.run()?;
+    let json = serde_json::to_value(&report).context("the report's JSON")?;
+    super::finite_tree(&json)?;
+    let files = match charts {
+        Charts::Shown => report.files()?,
+        Charts::None => Vec::new(),
+    };
+    Ok(Ran { json, files })
+}
+
+/// The model and speed options of the report, as `ride` reads them: for the drawings, which
+/// need the mode shapes that no report prints.
+#[derive(clap::Args)]
+struct Vehicle {
+    #[command(flatten)]
+    model: super::ModelArgs,
+    #[command(flatten)]
+    speed: super::SpeedArgs,
 }
 
 /// The page, and the summary that `--json` and the text give of it.
@@ -424,9 +459,9 @@ impl Page {
     fn make(args: &Args) -> Result<Page, Failure> {
         let info = &definition(&args.model)?.info;
         let at = args.operating_point();
-        let ride = run::<super::ride::Args>("ride", &at)?;
+        let ride = run::<super::ride::Args>("ride", &at, Charts::Shown)?;
         let ride_view: RideView = ride.view("ride")?;
-        let modes = run::<super::modes::Args>("modes", &with(&at_speed(args), &[]))?;
+        let modes = run::<super::modes::Args>("modes", &args.at_speed(), Charts::None)?;
         let modes_view: ModesView = modes.view("modes")?;
         // A model without a running speed has matrices that no speed changes: nothing to scan.
         let critical_view: Option<CriticalView> = match info.running_speed() {
@@ -434,6 +469,7 @@ impl Page {
                 run::<super::modes::Args>(
                     "modes",
                     &with(&args.model_options(), &["--speeds", &args.speeds]),
+                    Charts::None,
                 )?
                 .view("modes --speeds")?,
             ),
@@ -462,14 +498,18 @@ impl Page {
                 Some(g) => with(&at, &["--group", g]),
                 None => at.clone(),
             };
-            let study = match run::<super::sensitivity::Args>("sensitivity", &argv) {
+            let study = match run::<super::sensitivity::Args>("sensitivity", &argv, Charts::Shown) {
                 Ok(ran) => ran.view("sensitivity").map(|view| Ok((ran, view)))?,
                 Err(Failure::Run(e)) => Err(format!("{e:#}")),
                 Err(Failure::Usage(e)) => return Err(Failure::Usage(e)),
             };
             studies.push((group, study));
         }
-        let models = run::<super::models::Args>("models", &with(&[], &["--model", &args.model]))?;
+        let models = run::<super::models::Args>(
+            "models",
+            &with(&[], &["--model", &args.model]),
+            Charts::None,
+        )?;
         let model_view: Vec<ModelView> = models.view("models")?;
         let model_view = model_view
             .into_iter()
@@ -478,7 +518,7 @@ impl Page {
         let mut compared = Vec::new();
         for file in &args.measured {
             let argv = with(&at, &["--measured", &file.display().to_string()]);
-            let ran = run::<super::compare::Args>("compare", &argv)?;
+            let ran = run::<super::compare::Args>("compare", &argv, Charts::Shown)?;
             let view: CompareView = ran.view("compare")?;
             compared.push((ran, view));
         }
@@ -488,24 +528,9 @@ impl Page {
         };
         // The drawings need the shapes, which no report prints: they come from the modes of the
         // same model at the same speed, by the function `modes` runs.
-        let set = args
-            .set
-            .iter()
-            .map(|s| {
-                s.parse()
-                    .map_err(|e| Failure::Usage(format!("--set {s}: {e}")))
-            })
-            .collect::<Result<Vec<super::Setting>, Failure>>()?;
-        let mut model = super::ModelArgs {
-            model: args.model.clone(),
-            set,
-        }
-        .load()?;
-        let speed = match &args.speed {
-            Some(v) => Some(super::speed(v).map_err(|e| Failure::Usage(format!("--speed: {e}")))?),
-            None => None,
-        };
-        super::SpeedArgs { speed }.apply(&mut model)?;
+        let vehicle = parse::<Vehicle>("report", &args.at_speed())?;
+        let mut model = vehicle.model.load()?;
+        vehicle.speed.apply(&mut model)?;
         let shapes = eigenmodes(&model.matrices())
             .map_err(|e| anyhow::anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
 
@@ -545,15 +570,6 @@ fn with(argv: &[String], more: &[&str]) -> Vec<String> {
         .collect()
 }
 
-/// The model's options and the speed, for `modes` at the service speed.
-fn at_speed(args: &Args) -> Vec<String> {
-    let mut argv = args.model_options();
-    if let Some(v) = &args.speed {
-        argv.extend(["--speed".to_string(), v.clone()]);
-    }
-    argv
-}
-
 /// The damping ratios of the least-damped modes at each speed of the scan, by `modes --speed`:
 /// (speed km/h, the ratios, smallest first).
 fn stability_sweep(args: &Args, critical: &CriticalView) -> Result<Vec<(f64, Vec<f64>)>, Failure> {
@@ -563,7 +579,8 @@ fn stability_sweep(args: &Args, critical: &CriticalView) -> Result<Vec<(f64, Vec
     for i in 0..=steps {
         let v = from + (to - from) * i as f64 / steps as f64;
         let argv = with(&args.model_options(), &["--speed", &format!("{v}km/h")]);
-        let view: ModesView = run::<super::modes::Args>("modes", &argv)?.view("modes")?;
+        let view: ModesView =
+            run::<super::modes::Args>("modes", &argv, Charts::None)?.view("modes")?;
         let mut ratios: Vec<f64> = view
             .modes
             .iter()

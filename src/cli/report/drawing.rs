@@ -147,9 +147,10 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
         })
         .collect();
     // Seen from the right-hand side (x to the right, z up), from above (x right, y up) and
-    // from ahead (the vehicle's left, +y, on the picture's right, z up). A positive pitch (about y, to the
-    // left) lowers the front: clockwise as seen from the right, so its drawn angle is −pitch.
-    // A view is drawn where some coordinate moves in it: a quarter car has only the side view.
+    // from ahead (the vehicle's left, +y, on the picture's right, z up). A positive pitch
+    // (about y, to the left) lowers the front: clockwise as seen from the right, so its drawn
+    // angle is −pitch. A view is drawn where some coordinate moves in it: a quarter car has
+    // only the side view.
     let moves = |motions: &[Motion]| {
         bodies
             .iter()
@@ -160,23 +161,24 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
         moves(&[Motion::Lateral, Motion::Yaw, Motion::Longitudinal]),
         moves(&[Motion::Lateral, Motion::Roll]),
     );
-    let mut views = vec![
-        View {
+    let mut views = Vec::new();
+    if side {
+        views.push(View {
             title: "side: bounce, pitch",
             axes: [(0, 1.0), (2, 1.0)],
             angle: |d| -d.pitch,
             shows: |_, _| true,
-        },
-        View {
+        });
+    }
+    if plan {
+        views.push(View {
             title: "plan: lateral, yaw",
             axes: [(0, 1.0), (1, 1.0)],
             angle: |d| d.yaw,
             shows: |_, _| true,
-        },
-    ];
-    let mut keep = vec![side, plan];
-    if placed {
-        keep.extend([end, end]);
+        });
+    }
+    if end && placed {
         views.push(View {
             title: "front half, from ahead: roll",
             axes: [(1, 1.0), (2, 1.0)],
@@ -189,8 +191,7 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
             angle: |d| d.roll,
             shows: |b, middle| b.centre[0] <= middle + 1e-9,
         });
-    } else {
-        keep.push(end);
+    } else if end {
         views.push(View {
             title: "end: lateral, bounce, roll",
             axes: [(0, 1.0), (2, 1.0)],
@@ -198,8 +199,6 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
             shows: |_, _| true,
         });
     }
-    let mut kept = keep.into_iter();
-    views.retain(|_| kept.next().unwrap_or(false));
     // The views in rows: the two end views side by side, each in half the width. Each view is
     // scaled to fit its panel, with room around it for the motion and its title.
     let span = |axis: usize| high(axis) - low(axis);
