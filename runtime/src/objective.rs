@@ -170,6 +170,14 @@ pub struct Evaluation {
     pub gradient: Vec<f64>,
 }
 
+/// The figures of one output, as [`evaluate`] computes them.
+#[derive(Clone, Copy)]
+enum Of {
+    Wz,
+    Aw,
+    Rms(Option<(f64, f64)>),
+}
+
 /// ∫ w(f)·y(f) df over `band` (or the whole range) by the trapezoid rule of `ride`'s figures, y
 /// a PSD or its derivative with respect to a parameter (the integral is linear in y).
 fn integral(
@@ -225,7 +233,7 @@ pub fn evaluate(
             .expect("the objective's output")
     };
     // A figure of one output: its value and its derivative for each parameter.
-    let figure = |o: usize, kind: &Figure| -> Result<(f64, Vec<f64>), ObjectiveError> {
+    let figure = |o: usize, kind: Of| -> Result<(f64, Vec<f64>), ObjectiveError> {
         let g = &analysis.outputs[o].psd;
         let direction = info.outputs[o].direction;
         let name = info.outputs[o].name;
@@ -238,8 +246,8 @@ pub fn evaluate(
                 .map(|d| integral(frequencies, &d[slot(o)], weight, band))
                 .collect::<Result<Vec<f64>, ObjectiveError>>()
         };
-        match *kind {
-            Figure::Wz(_) => {
+        match kind {
+            Of::Wz => {
                 let weight = |f: f64| sperling_weight(direction, f).powi(2);
                 let integral = integral(frequencies, g, weight, None)?;
                 let wz = analysis.outputs[o].sperling_wz;
@@ -249,7 +257,7 @@ pub fn evaluate(
                 let d = derivative(&weight, None)?;
                 Ok((wz, d.iter().map(|d| 0.15 * wz * d / integral).collect()))
             }
-            Figure::Aw(_) => {
+            Of::Aw => {
                 let filter = Weighting::for_direction(direction).filter();
                 let weight = |f: f64| filter.response(f).norm_sqr();
                 let a_w = analysis.outputs[o].weighted_rms;
@@ -259,7 +267,7 @@ pub fn evaluate(
                 let d = derivative(&weight, None)?;
                 Ok((a_w, d.iter().map(|d| d / (2.0 * a_w)).collect()))
             }
-            Figure::Rms { band, .. } => {
+            Of::Rms(band) => {
                 let rms = match band {
                     None => analysis.outputs[o].rms,
                     Some(_) => integral(frequencies, g, |_| 1.0, band)?.sqrt(),
@@ -270,7 +278,6 @@ pub fn evaluate(
                 let d = derivative(&|_| 1.0, band)?;
                 Ok((rms, d.iter().map(|d| d / (2.0 * rms)).collect()))
             }
-            Figure::Nmv(_) => unreachable!("a place's figure is of two outputs"),
         }
     };
     let mut value = 0.0;
@@ -279,10 +286,12 @@ pub fn evaluate(
         let (v, d) = match *kind {
             Figure::Nmv(p) => {
                 let place = &info.declarations.places[p];
+                // A direction without an output, or whose output the track does not reach, is
+                // no motion, as the longitudinal one is.
                 let a_w = |direction| -> Result<(f64, Vec<f64>), ObjectiveError> {
                     match info.place_output(place, direction) {
-                        Some(o) => figure(o, &Figure::Aw(o)),
-                        None => Ok((0.0, vec![0.0; parameters.len()])),
+                        Some(o) if analysis.outputs[o].weighted_rms > 0.0 => figure(o, Of::Aw),
+                        _ => Ok((0.0, vec![0.0; parameters.len()])),
                     }
                 };
                 let ((ay, day), (az, daz)) = (a_w(Direction::Lateral)?, a_w(Direction::Vertical)?);
@@ -299,7 +308,9 @@ pub fn evaluate(
                     .collect();
                 (n, d)
             }
-            Figure::Wz(o) | Figure::Aw(o) | Figure::Rms { output: o, .. } => figure(o, kind)?,
+            Figure::Wz(o) => figure(o, Of::Wz)?,
+            Figure::Aw(o) => figure(o, Of::Aw)?,
+            Figure::Rms { output, band } => figure(output, Of::Rms(band))?,
         };
         value += weight * v;
         for (g, d) in gradient.iter_mut().zip(d) {
