@@ -4,23 +4,17 @@
 //! `compare` of that record. Run with `cargo bench --bench report` (the release binary).
 
 use std::path::Path;
-use std::process::Command;
 
 #[path = "support/timing.rs"]
 mod timing;
 use timing::{ms, time};
 
+#[path = "../tests/integration/support/cli.rs"]
+mod cli;
+
 /// Runs railride with `args`, which must succeed.
 fn railride(args: &[&str]) {
-    let out = Command::new(env!("CARGO_BIN_EXE_railride"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::stdout(args);
 }
 
 fn main() {

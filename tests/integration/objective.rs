@@ -3,12 +3,14 @@
 //! within 1e-5 relative, for the secondary suspension's four parameters.
 
 use railride::models::rajdhani37;
-use railride::runtime::bands::log_spaced;
+use railride::runtime::bands::{SampledPsd, log_spaced};
 use railride::runtime::objective::{Objective, evaluate};
 use railride::runtime::response::IfUnstable;
 use railride::runtime::ride;
 use railride::runtime::spectra::Track;
 use railride::runtime::{Model, OperatingPoint};
+
+use crate::support::derivative::five_point;
 
 #[test]
 fn the_objectives_gradients_are_central_differences_of_the_ride() {
@@ -44,7 +46,12 @@ fn the_objectives_gradients_are_central_differences_of_the_ride() {
                     .unwrap()
                     .n_mv_estimate
             }
-            _ => exact.value,
+            // The rms over 1–20 Hz of ride's PSD.
+            _ => SampledPsd::new(&frequencies, &o("body_vertical").psd)
+                .unwrap()
+                .integral(1.0, 20.0)
+                .unwrap()
+                .sqrt(),
         };
         assert!((exact.value - expected).abs() <= 1e-14 * expected, "{text}");
         for ((name, &p), &g) in names.iter().zip(&parameters).zip(&exact.gradient) {
@@ -59,9 +66,7 @@ fn the_objectives_gradients_are_central_differences_of_the_ride() {
             // Steps of 1 %: the five-point stencil's error is of h⁴, 1e-8, and the rounding of
             // the figures (about 1e-12 of them) costs less than 1e-7 of a weak derivative.
             let h = 1e-2 * value;
-            let difference = (at(value - 2.0 * h) - at(value + 2.0 * h)
-                + 8.0 * (at(value + h) - at(value - h)))
-                / (12.0 * h);
+            let difference = five_point(at, value, h);
             // A vertical figure does not move with a lateral parameter at all: 0 against 0.
             let error = match (g, difference) {
                 (0.0, 0.0) => 0.0,

@@ -51,6 +51,26 @@ fn same(shown: &[f64], json: &[f64]) -> bool {
             .all(|(a, b)| a == b || (a - b).abs() <= 2.0 * f64::EPSILON * b.abs())
 }
 
+/// Asserts that the rows of `table`, one per output (`data-output`), begin with the values of
+/// `keys` of that output in the command's `report`, and that every output has its row.
+fn rows_are(page: &Html, table: &str, report: &serde_json::Value, keys: &[&str]) {
+    let rows = values(page, table);
+    let outputs = report["outputs"].as_object().unwrap().len();
+    assert_eq!(rows.len(), outputs, "{table}");
+    let row_selector = select(&format!("table#{table} tbody tr"));
+    for (row, tr) in rows.iter().zip(page.select(&row_selector)) {
+        let name = tr.value().attr("data-output").unwrap();
+        let expected: Vec<f64> = keys
+            .iter()
+            .map(|k| report["outputs"][name][k].as_f64().unwrap())
+            .collect();
+        assert!(
+            same(&row[..keys.len()], &expected),
+            "{table}, {name}: {row:?} vs {expected:?}"
+        );
+    }
+}
+
 /// The SVG elements of the page's text, each from `<svg` to its `</svg>`.
 fn svgs(html: &str) -> Vec<&str> {
     let mut found = Vec::new();
@@ -134,17 +154,12 @@ fn the_report_holds_the_commands_figures_in_well_formed_sections() {
 
     // The indices table: ride --json's rms, Wz and a_w of every output.
     let ride = json(&["ride", "--json"]);
-    let rows = values(&page, "indices");
-    let outputs = ride["outputs"].as_object().unwrap();
-    assert_eq!(rows.len(), outputs.len());
-    let row_selector = select("table#indices tbody tr");
-    for (row, tr) in rows.iter().zip(page.select(&row_selector)) {
-        let name = tr.value().attr("data-output").unwrap();
-        let o = &ride["outputs"][name];
-        let expected =
-            [&o["rms"], &o["sperling_wz"], &o["iso2631_weighted_rms"]].map(|v| v.as_f64().unwrap());
-        assert!(same(row, &expected), "{name}: {row:?} vs {expected:?}");
-    }
+    rows_are(
+        &page,
+        "indices",
+        &ride,
+        &["rms", "sperling_wz", "iso2631_weighted_rms"],
+    );
     // The modes table: modes --json's frequency, damping ratio and eigenvalue of every mode.
     let modes = json(&["modes", "--json"]);
     let rows = values(&page, "modes-table");
@@ -436,26 +451,19 @@ fn a_record_and_a_fit_reach_the_measured_section() {
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     let page = Html::parse_document(&html);
     let compare = json(&["compare", "--measured", record, "--json"]);
-    let rows = values(&page, "compared-1");
-    let outputs = compare["outputs"].as_object().unwrap();
-    assert_eq!(rows.len(), outputs.len());
-    let row_selector = select("table#compared-1 tbody tr");
-    for (row, tr) in rows.iter().zip(page.select(&row_selector)) {
-        let name = tr.value().attr("data-output").unwrap();
-        let o = &compare["outputs"][name];
-        let expected =
-            [&o["misfit"], &o["rms_measured"], &o["rms_predicted"]].map(|v| v.as_f64().unwrap());
-        assert!(
-            same(&row[..3], &expected),
-            "{name}: {row:?} vs {expected:?}"
-        );
-    }
+    rows_are(
+        &page,
+        "compared-1",
+        &compare,
+        &["misfit", "rms_measured", "rms_predicted"],
+    );
     let fit: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&fit_json).unwrap()).unwrap();
     let rows = values(&page, "fitted");
     let p = &fit["parameters"][0];
     let expected = [&p["initial"], &p["fitted"], &p["std_error"]].map(|v| v.as_f64().unwrap());
     assert!(same(&rows[0], &expected), "{:?} vs {expected:?}", rows[0]);
-    assert!(page.select(&select("#measured figure svg")).count() >= outputs.len());
+    let outputs = compare["outputs"].as_object().unwrap().len();
+    assert!(page.select(&select("#measured figure svg")).count() >= outputs);
     std::fs::remove_dir_all(&dir).unwrap();
 }

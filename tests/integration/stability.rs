@@ -12,6 +12,8 @@ use railride::runtime::stability::{
     StabilityError, critical_speed_derivatives, damping_ratio_derivatives, eigenvalue_derivatives,
 };
 
+use crate::support::derivative::five_point;
+
 /// The eigenvalue of `model` nearest `lambda`.
 fn nearest(model: &Model, lambda: Complex64) -> Complex64 {
     modes(&model.matrices())
@@ -56,8 +58,7 @@ fn eigenvalue_derivatives_are_central_differences_of_the_eigenvalues() {
         // Steps of 0.1 %: the eigenvalues' rounding (about 1e-12 of the largest, 6000 1/s)
         // then costs 1e-6 of the derivative, and the five-point stencil's error is of h⁴.
         let h = 1e-3 * p;
-        let difference =
-            (at(p - 2.0 * h) - at(p + 2.0 * h) + (at(p + h) - at(p - h)) * 8.0) / (12.0 * h);
+        let difference = five_point(at, p, h);
         let error = (exact - difference).norm() / exact.norm();
         println!(
             "∂λ/∂{name}: exact {exact:.6e}, central difference {difference:.6e}, relative {error:.1e}"
@@ -109,8 +110,7 @@ fn critical_speed_derivatives_are_central_differences_of_the_critical_speed() {
         // Steps of 1 %: the bisection's 1e-9 m/s then costs 1e-6 of the change, and the
         // five-point stencil's error is of h⁴.
         let h = 1e-2 * p;
-        let difference =
-            (at(p - 2.0 * h) - at(p + 2.0 * h) + 8.0 * (at(p + h) - at(p - h))) / (12.0 * h);
+        let difference = five_point(at, p, h);
         let error = (exact - difference).abs() / exact.abs();
         println!(
             "dV*/d{name}: exact {:.6e}, central difference {:.6e} (km/h per unit), relative {error:.1e}",
@@ -158,8 +158,7 @@ fn damping_ratio_derivatives_are_central_differences_of_the_damping_ratio() {
             -lambda.re / lambda.norm()
         };
         let h = 1e-3 * p;
-        let difference =
-            (at(p - 2.0 * h) - at(p + 2.0 * h) + 8.0 * (at(p + h) - at(p - h))) / (12.0 * h);
+        let difference = five_point(at, p, h);
         let error = (exact - difference).abs() / exact.abs();
         println!(
             "∂ζ/∂{name}: exact {exact:.6e}, central difference {difference:.6e}, relative {error:.1e}"

@@ -1,6 +1,7 @@
 //! What the integration tests share: running the program as a user does, seeded random
-//! numbers, and trains assembled from one coach's matrices.
+//! numbers, the central difference of the derivative tests, and trains assembled from one coach's matrices.
 
 pub mod cli;
+pub mod derivative;
 pub mod random;
 pub mod train;
