@@ -776,16 +776,16 @@ pub fn clap_message(e: &clap::Error) -> String {
         .to_string()
 }
 
-/// Prints one JSON object, refusing one that holds `null`: every key of railride's JSON holds a
-/// value, and serde writes a NaN or an infinity as `null`, so a `null` is a figure that does not
-/// exist and must not reach a script as if it did.
-pub fn print_json(value: &impl serde::Serialize) -> Result<(), Failure> {
-    finite(value)?;
+/// Prints one JSON object, which [`execute`] has checked with [`finite`] first.
+fn print_json(value: &impl serde::Serialize) -> Result<(), Failure> {
     let text = serde_json::to_string_pretty(value).context("cannot write JSON")?;
     emit(format!("{text}\n"))
 }
 
-/// Refuses a report whose JSON would hold a `null`, a NaN or an infinity, naming where.
+/// Refuses a report whose JSON would hold a `null`, a NaN or an infinity, naming where: every
+/// key of railride's JSON holds a value, and serde writes a NaN or an infinity as `null`, so a
+/// `null` is a figure that does not exist and must not reach a script, a text or a file as if
+/// it did.
 fn finite(value: &impl serde::Serialize) -> Result<(), Failure> {
     // Checked on a tree; the JSON is printed from the value itself so the keys keep their order.
     finite_tree(&serde_json::to_value(value).context("cannot write JSON")?)
