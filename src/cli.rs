@@ -541,7 +541,7 @@ impl ReadArgs {
         }
         let bytes = std::fs::read(file)
             .map_err(|e| Failure::Usage(format!("cannot read {}: {e}", file.display())))?;
-        let (text, encoding) = record::decode(&bytes)
+        let (text, encoding) = record::decode(bytes)
             .map_err(|e| Failure::Usage(format!("cannot read {}: {e}", file.display())))?;
         let settings = ReadSettings {
             columns,

@@ -256,7 +256,7 @@ impl Record {
 /// Loggers and spreadsheets on Windows write UTF-16 (with a byte-order mark, or without one,
 /// recognised by the zero bytes of ASCII text) and Latin-1 comments (`# Köln`, `m/s²`); the
 /// numbers of a record are ASCII in all of them, so each is read rather than refused, and named.
-pub fn decode(bytes: &[u8]) -> Result<(String, Option<&'static str>), String> {
+pub fn decode(bytes: Vec<u8>) -> Result<(String, Option<&'static str>), String> {
     let utf16 = |big: bool, bytes: &[u8], name| {
         let units: Vec<u16> = bytes
             .chunks(2)
@@ -273,25 +273,40 @@ pub fn decode(bytes: &[u8]) -> Result<(String, Option<&'static str>), String> {
             .map(|text| (text, Some(name)))
             .map_err(|_| format!("the file starts as {name} but is not valid {name}"))
     };
+    // A UTF-8 file, the usual case, becomes the text without a copy.
+    let bytes = match String::from_utf8(bytes) {
+        // NUL is valid UTF-8: UTF-16 without a mark passes as UTF-8 but for its zero bytes.
+        Ok(text) if zero_half(text.as_bytes()).is_none() => return Ok((text, None)),
+        Ok(text) => text.into_bytes(),
+        Err(e) => e.into_bytes(),
+    };
     if let Some(rest) = bytes.strip_prefix(&[0xFF, 0xFE]) {
         return utf16(false, rest, "UTF-16LE");
     }
     if let Some(rest) = bytes.strip_prefix(&[0xFE, 0xFF]) {
         return utf16(true, rest, "UTF-16BE");
     }
-    // ASCII in UTF-16 without a mark: every other byte of the start is zero.
+    match zero_half(&bytes) {
+        Some(1) => utf16(false, &bytes, "UTF-16LE"),
+        Some(_) => utf16(true, &bytes, "UTF-16BE"),
+        // Every byte is a Latin-1 character.
+        None => Ok((bytes.iter().map(|&b| b as char).collect(), Some("Latin-1"))),
+    }
+}
+
+/// ASCII in UTF-16 without a mark: every other byte of the start is zero, the odd ones (`Some(1)`,
+/// little-endian) or the even ones (`Some(0)`, big-endian).
+fn zero_half(bytes: &[u8]) -> Option<usize> {
     let head = &bytes[..bytes.len().min(64) & !1];
     let zeros = |offset: usize| head.iter().skip(offset).step_by(2).all(|&b| b == 0);
-    if head.len() >= 4 && zeros(1) {
-        return utf16(false, bytes, "UTF-16LE");
-    }
-    if head.len() >= 4 && zeros(0) {
-        return utf16(true, bytes, "UTF-16BE");
-    }
-    match std::str::from_utf8(bytes) {
-        Ok(text) => Ok((text.to_string(), None)),
-        // Every byte is a Latin-1 character.
-        Err(_) => Ok((bytes.iter().map(|&b| b as char).collect(), Some("Latin-1"))),
+    if head.len() < 4 {
+        None
+    } else if zeros(1) {
+        Some(1)
+    } else if zeros(0) {
+        Some(0)
+    } else {
+        None
     }
 }
 
