@@ -10,6 +10,7 @@ pub mod matrices;
 pub mod measured;
 pub mod models;
 pub mod modes;
+pub mod optimise;
 pub mod report;
 pub mod ride;
 pub mod sensitivity;
@@ -190,7 +191,7 @@ fn positive(text: &str) -> Result<f64, String> {
 
 /// A running speed, m/s: a bare number in km/h (`160`), or a speed with its unit (`160km/h`,
 /// `44.4m/s`).
-fn speed(text: &str) -> Result<f64, String> {
+pub fn speed(text: &str) -> Result<f64, String> {
     let q = model_dsl::parse_quantity(text.trim()).map_err(|e| format!("`{text}`: {e}"))?;
     let value = match q.dimension {
         None => q.value / KMH,

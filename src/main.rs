@@ -54,6 +54,9 @@ enum Command {
     /// Calibrates parameters (and the track level) on a measured record by Levenberg–Marquardt
     /// on the exact derivatives: fitted values, standard errors, correlation, misfit.
     Fit(cli::fit::Args),
+    /// The best suspension within bounds: a ride figure minimised by SLSQP on exact gradients,
+    /// under a minimum critical speed and a minimum damping ratio, with each limit's price.
+    Optimise(cli::optimise::Args),
     /// One self-contained HTML page of the vehicle (report/index.html): summary and verdicts,
     /// parameters, modes with drawings, stability against speed, ride, sensitivity, and
     /// measured records compared and fitted.
@@ -92,6 +95,7 @@ fn main() -> ExitCode {
         Command::Measured(args) => cli::execute(args),
         Command::Compare(args) => cli::execute(args),
         Command::Fit(args) => cli::execute(args),
+        Command::Optimise(args) => cli::execute(args),
         Command::Report(args) => cli::execute(&args.command()),
     };
     match result {

@@ -13,6 +13,7 @@ pub mod model;
 pub mod modes;
 pub mod objective;
 pub mod operating_point;
+pub mod optimise;
 mod partition;
 pub mod realisation;
 pub mod response;

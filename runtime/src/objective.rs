@@ -224,8 +224,12 @@ pub fn evaluate(
         frequencies: frequencies.to_vec(),
         if_unstable: IfUnstable::Fail,
     };
-    // [parameter][slot of `outputs`][frequency]
-    let derivatives = psd_derivatives(point, &spec)?;
+    // [parameter][slot of `outputs`][frequency]; a value alone needs none.
+    let derivatives = if parameters.is_empty() {
+        Vec::new()
+    } else {
+        psd_derivatives(point, &spec)?
+    };
     let slot = |o: usize| {
         outputs
             .iter()

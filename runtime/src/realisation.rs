@@ -143,10 +143,10 @@ impl Harmonics {
 
 /// SplitMix64 (Steele, Lea and Flood 2014): a small generator whose sequence for a seed is
 /// fixed here, so that a seed names the same realisation in every release.
-struct SplitMix64(u64);
+pub(crate) struct SplitMix64(pub(crate) u64);
 
 impl SplitMix64 {
-    fn next(&mut self) -> u64 {
+    pub(crate) fn next(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
@@ -155,7 +155,7 @@ impl SplitMix64 {
     }
 
     /// Uniform on [0, 1), from the 53 high bits.
-    fn uniform(&mut self) -> f64 {
+    pub(crate) fn uniform(&mut self) -> f64 {
         (self.next() >> 11) as f64 / (1u64 << 53) as f64
     }
 }

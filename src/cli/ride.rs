@@ -10,6 +10,7 @@ use std::path::PathBuf;
 use railride::runtime::OperatingPoint;
 use railride::runtime::comfort::{self, SperlingGrade};
 use railride::runtime::modes::Stability;
+use railride::runtime::response::IfUnstable;
 use railride::runtime::ride::{self, RideAnalysis};
 use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
@@ -21,7 +22,7 @@ use crate::report::{
 };
 
 /// The analysis band of `ride` unless `--fmin`/`--fmax` say otherwise, Hz.
-const BAND: (f64, f64) = (0.5, 100.0);
+pub const BAND: (f64, f64) = (0.5, 100.0);
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -64,16 +65,7 @@ impl Command for Args {
             None => None,
         };
         let frequencies = args.grid.frequencies(BAND)?;
-        let analysis =
-            ride::analyse(&point, &frequencies, args.if_unstable()).map_err(|e| match &e {
-                ride::RideError::Grid(grid) => coarse_grid("", grid),
-                _ => {
-                    let not_stable = e.is_not_stable();
-                    let what = format!("ride analysis of {}", point.info().name);
-                    analysis_failure(what, e, not_stable)
-                }
-            })?;
-        let mut report = RideReport::of(&point, analysis);
+        let mut report = figures(&point, &frequencies, args.if_unstable())?;
         if let Some(fitted) = fitted {
             let uncertainty = fitted
                 .propagate(&point, &frequencies, args.if_unstable())
@@ -89,6 +81,23 @@ impl Command for Args {
         }
         Ok(report)
     }
+}
+
+/// `ride`'s report of `point` over `frequencies` (Hz): what `optimise` gives at its optimum.
+pub fn figures(
+    point: &OperatingPoint,
+    frequencies: &[f64],
+    if_unstable: IfUnstable,
+) -> Result<RideReport, Failure> {
+    let analysis = ride::analyse(point, frequencies, if_unstable).map_err(|e| match &e {
+        ride::RideError::Grid(grid) => coarse_grid("", grid),
+        _ => {
+            let not_stable = e.is_not_stable();
+            let what = format!("ride analysis of {}", point.info().name);
+            analysis_failure(what, e, not_stable)
+        }
+    })?;
+    Ok(RideReport::of(point, analysis))
 }
 
 /// The relative standard errors of rms and Wz of each output, by name; `None` where the figure
@@ -328,6 +337,14 @@ struct Table2 {
 }
 
 impl RideReport {
+    /// Each output's name, rms (m/s²), Sperling's Wz and ISO 2631-1 a_w (m/s²).
+    pub fn indices(&self) -> Vec<(&str, f64, f64, f64)> {
+        self.outputs
+            .iter()
+            .map(|(name, o)| (name, o.rms, o.sperling_wz, o.iso2631_weighted_rms))
+            .collect()
+    }
+
     fn of(point: &OperatingPoint, a: RideAnalysis) -> RideReport {
         let info: &ModelInfo = point.info();
         let reports: Vec<ReportJson> = a

@@ -1,0 +1,1171 @@
+//! The best suspension within limits: a ride objective ([`crate::objective`]) minimised over
+//! some parameters inside bounds, under a minimum critical speed and a minimum damping ratio of
+//! every mode at the service speed, by sequential quadratic programming (SLSQP, Kraft 1988, in
+//! the `slsqp` crate's translation of NLopt's) with the exact gradients of objective and
+//! constraints.
+//!
+//! The optimiser works in the parameters scaled to [0, 1] over their bounds, with the objective
+//! divided by its value at the start and each constraint written as a relative shortfall that
+//! must not be positive: (Q − V*)/Q for the critical speed V* and its limit Q, (ζ_min − ζ)/ζ_min
+//! for the least-damped mode, and (g − ε)/ε for a second objective g held below ε (the
+//! ε-constraint method of a Pareto front). A start that breaks a constraint is first moved to
+//! feasibility, by minimising the sum of the squared shortfalls over the bounds; when that sum
+//! cannot be brought to zero the problem is infeasible, and the least infeasible point is the
+//! answer. At the optimum the Lagrange multipliers come from the stationarity of the Lagrangian
+//! over the parameters that are not at a bound (least squares), and are given as the price of
+//! each limit: how much objective one unit more of it costs.
+//!
+//! The critical speed is the lowest speed in the searched range at which a mode grows: found by
+//! [`crate::modes::critical_speed`] (a scan and a bisection), then refined by Newton's method on
+//! the crossing mode's growth rate, Re λ(V) = 0, with the exact ∂λ/∂V, so that it is a smooth
+//! function of the parameters to rounding and its exact derivative
+//! ([`crate::stability::critical_speed_derivatives`]) is the derivative of the value the
+//! optimiser sees.
+
+use std::cell::RefCell;
+
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
+use slsqp::{FailStatus, Func, StopTols, SuccessStatus};
+
+use crate::model::{Model, ParameterError};
+use crate::modes::{self, CriticalSpeedError, ModeError, ZERO_EIGENVALUE_TOLERANCE};
+use crate::objective::{self, Objective, ObjectiveError};
+use crate::operating_point::OperatingPoint;
+use crate::realisation::SplitMix64;
+use crate::stability::{self, StabilityError};
+use crate::system::SystemError;
+
+/// The relative change of the objective below which SLSQP stops.
+pub const OBJECTIVE_TOLERANCE: f64 = 1e-10;
+
+/// The change of every scaled parameter (a fraction of its bounds' width) below which SLSQP
+/// stops.
+pub const PARAMETER_TOLERANCE: f64 = 1e-8;
+
+/// A constraint whose relative shortfall is above −this at the optimum is active.
+pub const ACTIVE: f64 = 1e-5;
+
+/// A scaled parameter this close to 0 or 1 is at its bound.
+const AT_BOUND: f64 = 1e-6;
+
+/// The relative margin by which a start moved to feasibility is moved inside the limits, so that
+/// the optimisation starts strictly feasible.
+const FEASIBILITY_MARGIN: f64 = 1e-6;
+
+/// How far inside each limit SLSQP aims (of the relative shortfall).
+const INSIDE: f64 = 1e-9;
+
+/// The step of the central differences of [`Gradients::CentralDifferences`], of the scaled
+/// parameters.
+const DIFFERENCE_STEP: f64 = 1e-5;
+
+/// The lowest critical speed allowed, and where to look for it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CriticalSpeedLimit {
+    /// Q, m/s.
+    pub minimum: f64,
+    /// The searched range of speeds, m/s: a vehicle stable all through it meets the limit.
+    pub range: (f64, f64),
+    /// The step of the scan before the bisection, m/s.
+    pub step: f64,
+}
+
+/// How the gradients are formed: the exact ones, or central differences of the values (the
+/// baseline of the benchmark, and a check).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Gradients {
+    Exact,
+    CentralDifferences,
+}
+
+/// What to minimise, over what and within which limits.
+#[derive(Clone, Debug)]
+pub struct Problem {
+    /// The operating point at the start: the model with its parameters, speed and track.
+    pub start: OperatingPoint,
+    pub objective: Objective,
+    /// The analysis frequencies of the objective, Hz.
+    pub frequencies: Vec<f64>,
+    /// The parameters varied (indices into the model's).
+    pub parameters: Vec<usize>,
+    /// Their bounds, SI, each lower < upper and inside the parameter's range.
+    pub bounds: Vec<(f64, f64)>,
+    pub critical_speed: Option<CriticalSpeedLimit>,
+    /// The smallest damping ratio allowed for any mode at the service speed.
+    pub min_damping: Option<f64>,
+    pub gradients: Gradients,
+    /// The most evaluations of the objective SLSQP may make in one optimisation.
+    pub max_evaluations: usize,
+}
+
+/// Why an optimisation could not be made.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum OptimiseError {
+    #[error(transparent)]
+    Objective(#[from] ObjectiveError),
+    #[error(transparent)]
+    Stability(#[from] StabilityError),
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    #[error(transparent)]
+    System(#[from] SystemError),
+    #[error(transparent)]
+    Modes(#[from] ModeError),
+    #[error("critical speed: {0}")]
+    CriticalSpeed(#[from] CriticalSpeedError<ParameterError>),
+    /// The crossing of the critical mode could not be refined (its growth rate does not cross
+    /// zero near the bisection's bracket).
+    #[error(
+        "the critical speed near {speed:.2} m/s could not be refined: the critical mode's growth rate does not cross zero there"
+    )]
+    Refinement { speed: f64 },
+    /// The model has no running speed, so no critical speed.
+    #[error("the model declares no running speed, so it has no critical speed to constrain")]
+    NoRunningSpeed,
+    /// The problem is not well posed (bounds, limits).
+    #[error("{0}")]
+    Problem(String),
+    /// SLSQP failed outright.
+    #[error("SLSQP failed ({0})")]
+    Solver(String),
+}
+
+/// One of the limits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ConstraintKind {
+    /// The critical speed at least the limit, m/s.
+    CriticalSpeed,
+    /// Every mode's damping ratio at the service speed at least the limit.
+    MinDamping,
+    /// A second objective at most ε (a point of a Pareto front).
+    Against,
+}
+
+/// A constraint at a point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ConstraintValue {
+    pub kind: ConstraintKind,
+    /// The constrained figure: the critical speed (m/s), the least damping ratio, or the second
+    /// objective.
+    pub value: f64,
+    /// For the critical speed: no mode grows anywhere in the searched range, whose top `value`
+    /// then is.
+    pub stable_through_range: bool,
+    pub limit: f64,
+    /// The relative shortfall, positive when the limit is broken.
+    pub shortfall: f64,
+    pub active: bool,
+    /// ∂(optimal objective)/∂(limit), objective units per unit of the limit (per m/s for the
+    /// critical speed): what one unit more of the limit costs. Zero for an inactive constraint;
+    /// `None` when the active constraints' gradients do not determine it.
+    pub multiplier: Option<f64>,
+}
+
+/// How an optimisation ended.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Termination {
+    /// SLSQP's words: "objective tolerance reached", "evaluation limit reached", ….
+    pub status: &'static str,
+    /// Whether SLSQP stopped on one of its tolerances at a point that meets every limit.
+    pub converged: bool,
+    /// Evaluations of the objective (and of the constraints at the same points).
+    pub evaluations: usize,
+    /// Evaluations of the squared shortfalls, when the start had to be moved to feasibility.
+    pub feasibility_evaluations: usize,
+}
+
+/// One evaluation of the objective during an optimisation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Step {
+    pub objective: f64,
+    /// The largest relative shortfall of a constraint there (0 when every limit is met, and
+    /// when there are none).
+    pub shortfall: f64,
+}
+
+/// A point of the parameters with its objective and constraints.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Point {
+    /// The parameters' values, SI.
+    pub values: Vec<f64>,
+    /// The objective, `None` where it does not exist (the vehicle does not settle at the
+    /// service speed); always there at an optimum.
+    pub objective: Option<f64>,
+    /// Its gradient, objective units per unit of each parameter (SI); empty without objective.
+    pub gradient: Vec<f64>,
+    pub constraints: Vec<ConstraintValue>,
+    /// Per parameter: `Some(false)` at its lower bound, `Some(true)` at its upper, `None` inside.
+    pub at_bound: Vec<Option<bool>>,
+    /// The norm of the Lagrangian's gradient over the parameters not at a bound, in objectives
+    /// at the start per width of the bounds: about 0 at an optimum, where no first-order change
+    /// of a free parameter lowers the objective within the active limits.
+    pub stationarity: f64,
+}
+
+impl Point {
+    /// Whether every limit is met.
+    pub fn feasible(&self) -> bool {
+        self.constraints.iter().all(|c| c.shortfall <= 0.0)
+    }
+
+    /// The largest relative shortfall (0 when every limit is met).
+    pub fn shortfall(&self) -> f64 {
+        self.constraints
+            .iter()
+            .map(|c| c.shortfall)
+            .fold(0.0, f64::max)
+    }
+}
+
+/// An optimisation from one start.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Outcome {
+    /// The best feasible point found.
+    Optimum {
+        point: Point,
+        termination: Termination,
+        history: Vec<Step>,
+    },
+    /// No point within the bounds meets every limit: the least infeasible one found.
+    Infeasible {
+        point: Point,
+        termination: Termination,
+    },
+}
+
+impl Outcome {
+    pub fn point(&self) -> &Point {
+        match self {
+            Outcome::Optimum { point, .. } | Outcome::Infeasible { point, .. } => point,
+        }
+    }
+
+    pub fn termination(&self) -> &Termination {
+        match self {
+            Outcome::Optimum { termination, .. } | Outcome::Infeasible { termination, .. } => {
+                termination
+            }
+        }
+    }
+}
+
+/// The optimisation from several starts.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Optimisation {
+    /// The start: the model's values, inside the bounds.
+    pub start: Point,
+    /// Each start's values and outcome; the first is the model's values.
+    pub runs: Vec<(Vec<f64>, Outcome)>,
+    /// Index into `runs` of the best: the feasible optimum with the lowest objective, or, when
+    /// none is feasible, the least infeasible point.
+    pub best: usize,
+}
+
+impl Optimisation {
+    pub fn best(&self) -> &Outcome {
+        &self.runs[self.best].1
+    }
+}
+
+/// The critical speed of a model, as the constraint reads it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CriticalSpeed {
+    /// No mode grows anywhere in the range: stable up to its top, m/s.
+    AboveRange { top: f64 },
+    /// The lowest speed at which a mode grows, m/s, that mode's eigenvalue there, and dV*/dp for
+    /// each parameter asked (m/s per unit).
+    At {
+        speed: f64,
+        eigenvalue: Complex64,
+        gradient: Vec<f64>,
+    },
+}
+
+impl CriticalSpeed {
+    pub fn speed(&self) -> f64 {
+        match *self {
+            CriticalSpeed::AboveRange { top } => top,
+            CriticalSpeed::At { speed, .. } => speed,
+        }
+    }
+}
+
+/// The critical speed of `model` within `limit`'s range, refined to rounding, with its
+/// derivatives with respect to `parameters` when `gradient`.
+pub fn critical_speed(
+    model: &Model,
+    limit: &CriticalSpeedLimit,
+    parameters: &[usize],
+    gradient: bool,
+) -> Result<CriticalSpeed, OptimiseError> {
+    let speed_index = model
+        .info()
+        .running_speed()
+        .ok_or(OptimiseError::NoRunningSpeed)?;
+    let (low, high) = limit.range;
+    let count = ((high - low) / limit.step).ceil().max(1.0) as usize;
+    let speeds: Vec<f64> = (0..=count)
+        .map(|i| (low + i as f64 * limit.step).min(high))
+        .collect();
+    let mut scan = model.clone();
+    let found = modes::critical_speed(
+        |v| {
+            scan.set_speed(v)?;
+            Ok(scan.matrices())
+        },
+        &speeds,
+        limit.step / 16.0,
+    )?;
+    let Some(found) = found else {
+        return Ok(CriticalSpeed::AboveRange { top: high });
+    };
+    // Newton's method on Re λ(V) = 0 from the first unstable speed of the bisection; the mode
+    // is followed as the eigenvalue nearest the last one.
+    let mut at = model.clone();
+    let (mut speed, mut eigenvalue) = (found.speed, found.mode.eigenvalue);
+    let bracket = (found.stable_below.unwrap_or(0.0), found.speed);
+    let refinement = OptimiseError::Refinement { speed: found.speed };
+    let mut last_step = f64::INFINITY;
+    for _ in 0..30 {
+        at.set_speed(speed)?;
+        eigenvalue = nearest_eigenvalue(&at, eigenvalue)?;
+        let rate = stability::eigenvalue_derivatives(&at, eigenvalue, &[speed_index])?[0].re;
+        let next = speed - eigenvalue.re / rate;
+        // The crossing lies between the bisection's last stable and first unstable speeds (or
+        // below the range's bottom when it is already unstable there).
+        let inside = next > bracket.0 - limit.step && next <= bracket.1 + limit.step;
+        if !(rate.is_finite() && rate > 0.0 && inside) {
+            return Err(refinement);
+        }
+        let step = (next - speed).abs();
+        speed = next;
+        // Converged, or at the eigenvalues' rounding (about 1e-12 of the largest |λ|, which
+        // moves the crossing by 1e-9 of the speed or so): the steps no longer shrink.
+        let converged = step <= 1e-10 * speed;
+        let at_rounding = step <= 1e-7 * speed && step >= 0.5 * last_step;
+        last_step = step;
+        if converged || at_rounding {
+            at.set_speed(speed)?;
+            eigenvalue = nearest_eigenvalue(&at, eigenvalue)?;
+            let gradient = if gradient {
+                stability::critical_speed_derivatives(&at, eigenvalue, parameters)?
+            } else {
+                Vec::new()
+            };
+            return Ok(CriticalSpeed::At {
+                speed,
+                eigenvalue,
+                gradient,
+            });
+        }
+    }
+    Err(refinement)
+}
+
+/// The eigenvalue of `model` nearest `lambda`.
+fn nearest_eigenvalue(model: &Model, lambda: Complex64) -> Result<Complex64, OptimiseError> {
+    modes::modes(&model.matrices())?
+        .iter()
+        .map(|m| m.eigenvalue)
+        .min_by(|a, b| (a - lambda).norm().total_cmp(&(b - lambda).norm()))
+        .ok_or_else(|| OptimiseError::Problem("the model has no modes".into()))
+}
+
+/// The least damping ratio of `model`'s modes (rigid-body modes, of zero eigenvalue, left out),
+/// with its derivatives with respect to `parameters` when `gradient`.
+pub fn least_damping(
+    model: &Model,
+    parameters: &[usize],
+    gradient: bool,
+) -> Result<(f64, Vec<f64>), OptimiseError> {
+    let modes = modes::modes(&model.matrices())?;
+    let radius = modes
+        .iter()
+        .map(|m| m.eigenvalue.norm())
+        .fold(0.0, f64::max);
+    let least = modes
+        .iter()
+        .filter(|m| m.eigenvalue.norm() > ZERO_EIGENVALUE_TOLERANCE * radius)
+        .min_by(|a, b| a.damping_ratio.total_cmp(&b.damping_ratio))
+        .ok_or_else(|| OptimiseError::Problem("the model has no modes to damp".into()))?;
+    let derivatives = if gradient {
+        stability::damping_ratio_derivatives(model, least.eigenvalue, parameters)?
+    } else {
+        Vec::new()
+    };
+    Ok((least.damping_ratio, derivatives))
+}
+
+/// A function SLSQP minimises: a value at the scaled parameters, and its gradient written into
+/// the slice when one is asked.
+type Function<'a> = dyn Fn(&[f64], Option<&mut [f64]>) -> f64 + 'a;
+
+/// A constraint at a point as the optimiser sees it: its physical value, its relative shortfall
+/// and the shortfall's gradient over the scaled parameters.
+struct Row {
+    kind: ConstraintKind,
+    value: f64,
+    shortfall: f64,
+    gradient: Vec<f64>,
+}
+
+/// A second objective held at most `epsilon`.
+#[derive(Clone, Debug)]
+struct Against {
+    objective: Objective,
+    epsilon: f64,
+}
+
+/// A value and, when asked, its gradient over the scaled parameters.
+#[derive(Clone, Debug)]
+struct Scaled {
+    value: f64,
+    gradient: Option<Vec<f64>>,
+}
+
+/// What one callback of SLSQP computes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Part {
+    Objective,
+    Constraint(ConstraintKind),
+}
+
+/// The last point a part was evaluated at, so that SLSQP's calls of the objective and the
+/// constraints at one point, with and without gradients, compute each figure once.
+#[derive(Default)]
+struct Cache {
+    entries: Vec<(Part, Vec<f64>, Result<Scaled, String>)>,
+}
+
+/// The problem as SLSQP sees it: scaled parameters, scaled objective, relative shortfalls.
+struct Scaling<'a> {
+    problem: &'a Problem,
+    objective: &'a Objective,
+    against: Option<&'a Against>,
+    /// The objective at the start of the optimisation (its scale).
+    scale: f64,
+    cache: RefCell<Cache>,
+    /// Each evaluation of the objective with its scaled parameters.
+    history: RefCell<Vec<(Step, Vec<f64>)>>,
+    evaluations: RefCell<usize>,
+}
+
+impl<'a> Scaling<'a> {
+    fn kinds(&self) -> Vec<ConstraintKind> {
+        let p = self.problem;
+        let mut kinds = Vec::new();
+        if p.critical_speed.is_some() {
+            kinds.push(ConstraintKind::CriticalSpeed);
+        }
+        if p.min_damping.is_some() {
+            kinds.push(ConstraintKind::MinDamping);
+        }
+        if self.against.is_some() {
+            kinds.push(ConstraintKind::Against);
+        }
+        kinds
+    }
+
+    /// The parameters' SI values of the scaled `u`.
+    fn values(&self, u: &[f64]) -> Vec<f64> {
+        u.iter()
+            .zip(&self.problem.bounds)
+            .map(|(&u, &(lo, hi))| (lo + u.clamp(0.0, 1.0) * (hi - lo)).clamp(lo, hi))
+            .collect()
+    }
+
+    fn unscaled(&self, values: &[f64]) -> Vec<f64> {
+        values
+            .iter()
+            .zip(&self.problem.bounds)
+            .map(|(&x, &(lo, hi))| ((x - lo) / (hi - lo)).clamp(0.0, 1.0))
+            .collect()
+    }
+
+    fn model(&self, values: &[f64]) -> Result<Model, OptimiseError> {
+        let mut model = self.problem.start.model().clone();
+        for (&p, &v) in self.problem.parameters.iter().zip(values) {
+            model.set_index(p, v)?;
+        }
+        Ok(model)
+    }
+
+    /// A part's value and physical gradient (per unit of each parameter, SI) at `values`.
+    fn physical(
+        &self,
+        part: Part,
+        values: &[f64],
+        gradient: bool,
+    ) -> Result<(f64, Vec<f64>), OptimiseError> {
+        let p = self.problem;
+        let asked: &[usize] = if gradient { &p.parameters } else { &[] };
+        let model = self.model(values)?;
+        match part {
+            Part::Objective | Part::Constraint(ConstraintKind::Against) => {
+                let objective = match part {
+                    Part::Objective => self.objective,
+                    _ => &self.against.expect("a second objective").objective,
+                };
+                let point = p.start.with_model(model)?;
+                let e = objective::evaluate(&point, objective, &p.frequencies, asked)?;
+                Ok((e.value, e.gradient))
+            }
+            Part::Constraint(ConstraintKind::CriticalSpeed) => {
+                let limit = p.critical_speed.as_ref().expect("a critical-speed limit");
+                match critical_speed(&model, limit, asked, gradient)? {
+                    CriticalSpeed::AboveRange { top } => Ok((top, vec![0.0; asked.len()])),
+                    CriticalSpeed::At {
+                        speed, gradient, ..
+                    } => Ok((speed, gradient)),
+                }
+            }
+            Part::Constraint(ConstraintKind::MinDamping) => least_damping(&model, asked, gradient),
+        }
+    }
+
+    /// The scaled value of a part from its physical value: the objective over its scale, a
+    /// constraint as its relative shortfall.
+    fn scale_of(&self, part: Part) -> (f64, f64) {
+        // value ↦ sign·(value − offset)/divisor, as (sign/divisor, offset)
+        let p = self.problem;
+        match part {
+            Part::Objective => (1.0 / self.scale, 0.0),
+            Part::Constraint(ConstraintKind::CriticalSpeed) => {
+                let q = p.critical_speed.as_ref().expect("a limit").minimum;
+                (-1.0 / q, q)
+            }
+            Part::Constraint(ConstraintKind::MinDamping) => {
+                let z = p.min_damping.expect("a limit");
+                (-1.0 / z, z)
+            }
+            Part::Constraint(ConstraintKind::Against) => {
+                let e = self.against.expect("a second objective").epsilon;
+                (1.0 / e, e)
+            }
+        }
+    }
+
+    /// A part at the scaled `u`: value and scaled gradient when asked.
+    fn scaled(&self, part: Part, u: &[f64], gradient: bool) -> Result<Scaled, OptimiseError> {
+        let values = self.values(u);
+        let (factor, offset) = self.scale_of(part);
+        let widths: Vec<f64> = self.problem.bounds.iter().map(|(l, h)| h - l).collect();
+        let exact = self.problem.gradients == Gradients::Exact;
+        let (value, physical) = self.physical(part, &values, gradient && exact)?;
+        let value = factor * (value - offset);
+        let gradient = match (gradient, exact) {
+            (false, _) => None,
+            (true, true) => Some(
+                physical
+                    .iter()
+                    .zip(&widths)
+                    .map(|(d, w)| factor * d * w)
+                    .collect(),
+            ),
+            (true, false) => {
+                let mut g = Vec::with_capacity(u.len());
+                for j in 0..u.len() {
+                    let at = |h: f64| -> Result<f64, OptimiseError> {
+                        let mut v = u.to_vec();
+                        v[j] += h;
+                        let values = self.values(&v);
+                        Ok(factor * self.physical(part, &values, false)?.0)
+                    };
+                    // One-sided at a bound, so that no step leaves it.
+                    let (up, down) = ((1.0 - u[j]).min(DIFFERENCE_STEP), u[j].min(DIFFERENCE_STEP));
+                    g.push((at(up)? - at(-down)?) / (up + down));
+                }
+                Some(g)
+            }
+        };
+        Ok(Scaled { value, gradient })
+    }
+
+    /// A part through the cache, as a callback returns it: failures (a vehicle unstable at the
+    /// service speed, a mode whose derivative does not exist) are an infinite objective or an
+    /// infinite shortfall, which SLSQP's line search backs away from.
+    fn callback(&self, part: Part, u: &[f64], gradient: Option<&mut [f64]>) -> f64 {
+        let wanted = gradient.is_some();
+        let cached = self.cache.borrow().entries.iter().find_map(|(p, x, r)| {
+            (*p == part && x == u)
+                .then(|| r.clone())
+                .filter(|r| !wanted || r.as_ref().map_or(true, |s| s.gradient.is_some()))
+        });
+        let result = match cached {
+            Some(r) => r,
+            None => {
+                let r = self.scaled(part, u, wanted).map_err(|e| e.to_string());
+                let mut cache = self.cache.borrow_mut();
+                cache.entries.retain(|(p, _, _)| *p != part);
+                cache.entries.push((part, u.to_vec(), r.clone()));
+                r
+            }
+        };
+        if part == Part::Objective {
+            *self.evaluations.borrow_mut() += 1;
+        }
+        match result {
+            Ok(s) => {
+                if let (Some(g), Some(s)) = (gradient, &s.gradient) {
+                    g.copy_from_slice(s);
+                }
+                self.record(part, u, s.value);
+                // SLSQP counts a point feasible only at a shortfall of at most 0, and converges
+                // onto an active limit to rounding either side: aiming just inside keeps its
+                // optimum feasible.
+                match part {
+                    Part::Objective => s.value,
+                    Part::Constraint(_) => s.value + INSIDE,
+                }
+            }
+            Err(_) => {
+                if let Some(g) = gradient {
+                    g.fill(0.0);
+                }
+                self.record(part, u, f64::INFINITY);
+                f64::INFINITY
+            }
+        }
+    }
+
+    /// Adds an evaluation to the history: the objective starts a step, the constraints at its
+    /// point raise its shortfall.
+    fn record(&self, part: Part, u: &[f64], value: f64) {
+        let mut history = self.history.borrow_mut();
+        match part {
+            // An objective that does not exist there is no step.
+            Part::Objective if value.is_finite() => history.push((
+                Step {
+                    objective: value * self.scale,
+                    shortfall: 0.0,
+                },
+                u.to_vec(),
+            )),
+            Part::Objective => {}
+            Part::Constraint(_) => {
+                let same = self
+                    .cache
+                    .borrow()
+                    .entries
+                    .iter()
+                    .any(|(p, x, _)| *p == Part::Objective && x == u);
+                if let (true, Some((last, at))) = (same, history.last_mut())
+                    && at == u
+                {
+                    last.shortfall = last.shortfall.max(value);
+                }
+            }
+        }
+    }
+
+    /// Every constraint at `values`, with the exact gradients when `gradient`: (kind, physical
+    /// value, scaled shortfall, scaled gradient).
+    fn constraints(&self, values: &[f64], gradient: bool) -> Result<Vec<Row>, OptimiseError> {
+        let widths: Vec<f64> = self.problem.bounds.iter().map(|(l, h)| h - l).collect();
+        self.kinds()
+            .into_iter()
+            .map(|kind| {
+                let part = Part::Constraint(kind);
+                let (value, d) = self.physical(part, values, gradient)?;
+                let (factor, offset) = self.scale_of(part);
+                Ok(Row {
+                    kind,
+                    value,
+                    shortfall: factor * (value - offset),
+                    gradient: d.iter().zip(&widths).map(|(d, w)| factor * d * w).collect(),
+                })
+            })
+            .collect()
+    }
+
+    /// The full account of a point: objective, gradient, constraints, bounds and multipliers.
+    fn point(&self, values: &[f64]) -> Result<Point, OptimiseError> {
+        let p = self.problem;
+        let u = self.unscaled(values);
+        let at_bound: Vec<Option<bool>> = u
+            .iter()
+            .map(|&u| {
+                if u <= AT_BOUND {
+                    Some(false)
+                } else if u >= 1.0 - AT_BOUND {
+                    Some(true)
+                } else {
+                    None
+                }
+            })
+            .collect();
+        let (objective, gradient) = match self.physical(Part::Objective, values, true) {
+            Ok((v, g)) => (Some(v), g),
+            Err(_) => (None, Vec::new()),
+        };
+        let constraints = self.constraints(values, true)?;
+        let widths: Vec<f64> = p.bounds.iter().map(|(l, h)| h - l).collect();
+        let scaled_gradient: Vec<f64> = gradient
+            .iter()
+            .chain(std::iter::repeat(&0.0))
+            .take(u.len())
+            .zip(&widths)
+            .map(|(d, w)| d * w / self.scale)
+            .collect();
+        // Stationarity over the free parameters: ∇F + Σ μᵢ∇Gᵢ = 0 for the active constraints.
+        let free: Vec<usize> = (0..u.len()).filter(|&j| at_bound[j].is_none()).collect();
+        let active: Vec<usize> = (0..constraints.len())
+            .filter(|&i| constraints[i].shortfall >= -ACTIVE)
+            .collect();
+        let a = DMatrix::from_fn(free.len(), active.len(), |r, c| {
+            constraints[active[c]].gradient[free[r]]
+        });
+        let b = DVector::from_fn(free.len(), |r, _| -scaled_gradient[free[r]]);
+        let (mu, determined) = if active.is_empty() {
+            (DVector::zeros(0), true)
+        } else if free.is_empty() {
+            // Every parameter at a bound: the bounds alone hold the point.
+            (DVector::zeros(active.len()), false)
+        } else {
+            let svd = a.clone().svd(true, true);
+            let largest = svd.singular_values.max();
+            let rank = svd
+                .singular_values
+                .iter()
+                .filter(|&&s| s > 1e-9 * largest.max(f64::MIN_POSITIVE))
+                .count();
+            let mu = svd
+                .solve(&b, 1e-9 * largest.max(f64::MIN_POSITIVE))
+                .unwrap_or_else(|_| DVector::zeros(active.len()));
+            (mu, rank == active.len() && objective.is_some())
+        };
+        let residual = if free.is_empty() {
+            0.0
+        } else {
+            (&a * &mu - &b).norm()
+        };
+        let stationarity = residual;
+        // A point that breaks a limit is no optimum: its multipliers price nothing.
+        let feasible = constraints.iter().all(|r| r.shortfall <= 0.0);
+        let constraints = constraints
+            .iter()
+            .enumerate()
+            .map(|(i, row)| {
+                let kind = &row.kind;
+                let (factor, _) = self.scale_of(Part::Constraint(*kind));
+                let slot = active.iter().position(|&a| a == i);
+                // ∂F*/∂limit = μ·∂G/∂limit = −μ·factor (G = factor·(value − limit)), and the
+                // objective is F·scale.
+                let multiplier = match slot {
+                    None => Some(0.0),
+                    Some(_) if !determined || !feasible => None,
+                    Some(s) => Some(-mu[s] * factor * self.scale),
+                };
+                let limit = match kind {
+                    ConstraintKind::CriticalSpeed => {
+                        p.critical_speed.as_ref().expect("a limit").minimum
+                    }
+                    ConstraintKind::MinDamping => p.min_damping.expect("a limit"),
+                    ConstraintKind::Against => self.against.expect("ε").epsilon,
+                };
+                let stable_through_range = *kind == ConstraintKind::CriticalSpeed
+                    && p.critical_speed
+                        .as_ref()
+                        .is_some_and(|l| row.value >= l.range.1);
+                ConstraintValue {
+                    kind: *kind,
+                    value: row.value,
+                    stable_through_range,
+                    limit,
+                    shortfall: row.shortfall,
+                    active: slot.is_some(),
+                    multiplier,
+                }
+            })
+            .collect();
+        Ok(Point {
+            values: values.to_vec(),
+            objective,
+            gradient,
+            constraints,
+            at_bound,
+            stationarity,
+        })
+    }
+
+    /// SLSQP from `u0` on `function` (the objective, or the squared shortfalls) under the
+    /// constraints of `constrained`.
+    fn minimise(
+        &self,
+        function: &Function<'_>,
+        u0: &[f64],
+        constrained: &[ConstraintKind],
+    ) -> Result<(&'static str, bool, Vec<f64>), OptimiseError> {
+        let bounds = vec![(0.0, 1.0); u0.len()];
+        let closures: Vec<_> = constrained
+            .iter()
+            .map(|&kind| {
+                move |u: &[f64], g: Option<&mut [f64]>, _: &mut ()| {
+                    self.callback(Part::Constraint(kind), u, g)
+                }
+            })
+            .collect();
+        let cons: Vec<&dyn Func<()>> = closures.iter().map(|c| c as &dyn Func<()>).collect();
+        let tolerances = StopTols {
+            ftol_rel: OBJECTIVE_TOLERANCE,
+            xtol_rel: 0.0,
+            xtol_abs: vec![PARAMETER_TOLERANCE; u0.len()],
+            ..StopTols::default()
+        };
+        let result = slsqp::minimize(
+            |u: &[f64], g: Option<&mut [f64]>, _: &mut ()| function(u, g),
+            u0,
+            &bounds,
+            &cons,
+            (),
+            self.problem.max_evaluations,
+            Some(tolerances),
+        );
+        match result {
+            Ok((status, u, _)) => {
+                let (word, converged) = match status {
+                    SuccessStatus::Success => ("converged", true),
+                    SuccessStatus::StopValReached => ("stop value reached", true),
+                    SuccessStatus::FtolReached => ("objective tolerance reached", true),
+                    SuccessStatus::XtolReached => ("parameter tolerance reached", true),
+                    SuccessStatus::MaxEvalReached => ("evaluation limit reached", false),
+                    SuccessStatus::MaxTimeReached => ("time limit reached", false),
+                };
+                Ok((word, converged, u))
+            }
+            // Rounding limits the last steps: the point is as good as SLSQP can make it, and the
+            // stationarity of the report says how good.
+            Err((FailStatus::RoundoffLimited, u, _)) => Ok(("limited by rounding", true, u)),
+            Err((status, _, _)) => Err(OptimiseError::Solver(format!("{status:?}"))),
+        }
+    }
+
+    /// One optimisation from the SI values `start`.
+    fn run(&self, start: &[f64]) -> Result<Outcome, OptimiseError> {
+        let kinds = self.kinds();
+        let mut u = self.unscaled(start);
+        let mut feasibility_evaluations = 0;
+        // Moved to feasibility first: the squared shortfalls (each pushed a little inside its
+        // limit) minimised over the bounds.
+        let shortfall_at = |u: &[f64], gradient: bool| -> Result<Vec<Scaled>, OptimiseError> {
+            kinds
+                .iter()
+                .map(|&k| self.scaled(Part::Constraint(k), u, gradient))
+                .collect()
+        };
+        let broken = |s: &[Scaled]| s.iter().any(|s| s.value > 0.0);
+        if !kinds.is_empty() && broken(&shortfall_at(&u, false)?) {
+            let count = RefCell::new(0usize);
+            let squared = |u: &[f64], g: Option<&mut [f64]>| -> f64 {
+                *count.borrow_mut() += 1;
+                let Ok(parts) = shortfall_at(u, g.is_some()) else {
+                    return f64::INFINITY;
+                };
+                let mut sum = 0.0;
+                let mut grad = vec![0.0; u.len()];
+                for s in &parts {
+                    let excess = (s.value + FEASIBILITY_MARGIN).max(0.0);
+                    sum += excess * excess;
+                    if let Some(d) = &s.gradient {
+                        for (g, d) in grad.iter_mut().zip(d) {
+                            *g += 2.0 * excess * d;
+                        }
+                    }
+                }
+                if let Some(g) = g {
+                    g.copy_from_slice(&grad);
+                }
+                sum
+            };
+            let (word, _, moved) = self.minimise(&squared, &u, &[])?;
+            feasibility_evaluations = *count.borrow();
+            if broken(&shortfall_at(&moved, false)?) {
+                let point = self.point(&self.values(&moved))?;
+                return Ok(Outcome::Infeasible {
+                    point,
+                    termination: Termination {
+                        status: word,
+                        converged: false,
+                        evaluations: 0,
+                        feasibility_evaluations,
+                    },
+                });
+            }
+            u = moved;
+        }
+        let objective =
+            |u: &[f64], g: Option<&mut [f64]>| -> f64 { self.callback(Part::Objective, u, g) };
+        self.history.borrow_mut().clear();
+        *self.evaluations.borrow_mut() = 0;
+        let (word, converged, returned) = self.minimise(&objective, &u, &kinds)?;
+        // SLSQP returns the best point it counts feasible, at a shortfall of at most 0 to the
+        // last bit, which rounding denies a point on an active limit; the best point of the
+        // history within the limits (each aimed just inside them) is the optimum.
+        let optimum = self
+            .history
+            .borrow()
+            .iter()
+            .filter(|(step, _)| step.shortfall <= 0.0)
+            .min_by(|a, b| a.0.objective.total_cmp(&b.0.objective))
+            .map_or(returned, |(_, u)| u.clone());
+        let point = self.point(&self.values(&optimum))?;
+        if point.objective.is_none() {
+            return Err(OptimiseError::Problem(
+                "the objective does not exist at the point SLSQP returned".into(),
+            ));
+        }
+        let termination = Termination {
+            status: word,
+            converged: converged && point.feasible(),
+            evaluations: *self.evaluations.borrow(),
+            feasibility_evaluations,
+        };
+        let history = self.history.borrow().iter().map(|(s, _)| *s).collect();
+        Ok(if point.feasible() {
+            Outcome::Optimum {
+                point,
+                termination,
+                history,
+            }
+        } else {
+            Outcome::Infeasible { point, termination }
+        })
+    }
+}
+
+impl Problem {
+    /// Checks the bounds and limits against the parameters and the model.
+    fn check(&self) -> Result<(), OptimiseError> {
+        let info = self.start.info();
+        if self.parameters.is_empty() {
+            return Err(OptimiseError::Problem("no parameters to optimise".into()));
+        }
+        if self.bounds.len() != self.parameters.len() {
+            return Err(OptimiseError::Problem(
+                "one pair of bounds per parameter".into(),
+            ));
+        }
+        for (&p, &(lo, hi)) in self.parameters.iter().zip(&self.bounds) {
+            let parameter = &info.parameters[p];
+            if !(lo < hi && parameter.range.contains(lo) && parameter.range.contains(hi)) {
+                return Err(OptimiseError::Problem(format!(
+                    "the bounds {lo}–{hi} {} of {} are not an interval inside its range",
+                    parameter.unit, parameter.name
+                )));
+            }
+        }
+        if let Some(limit) = &self.critical_speed {
+            let (lo, hi) = limit.range;
+            if !(limit.minimum > 0.0 && lo > 0.0 && lo < limit.minimum && limit.minimum < hi) {
+                return Err(OptimiseError::Problem(format!(
+                    "the critical-speed limit {} m/s must lie inside the searched range {lo}–{hi} m/s",
+                    limit.minimum
+                )));
+            }
+            if !(limit.step > 0.0 && limit.step.is_finite()) {
+                return Err(OptimiseError::Problem(
+                    "the scan step must be positive".into(),
+                ));
+            }
+        }
+        if let Some(z) = self.min_damping
+            && !(z > 0.0 && z < 1.0)
+        {
+            return Err(OptimiseError::Problem(format!(
+                "the minimum damping ratio must lie between 0 and 1, not {z}"
+            )));
+        }
+        Ok(())
+    }
+
+    /// The model's values of the parameters, moved inside the bounds.
+    pub fn start_values(&self) -> Vec<f64> {
+        self.parameters
+            .iter()
+            .zip(&self.bounds)
+            .map(|(&p, &(lo, hi))| self.start.model().values()[p].clamp(lo, hi))
+            .collect()
+    }
+
+    fn scaling<'a>(
+        &'a self,
+        objective: &'a Objective,
+        against: Option<&'a Against>,
+    ) -> Result<Scaling<'a>, OptimiseError> {
+        self.check()?;
+        let mut scaling = Scaling {
+            problem: self,
+            objective,
+            against,
+            scale: 1.0,
+            cache: RefCell::new(Cache::default()),
+            history: RefCell::new(Vec::new()),
+            evaluations: RefCell::new(0),
+        };
+        // The objective at the start scales it; a start where it does not exist (unstable at
+        // the service speed) leaves it unscaled.
+        if let Ok((value, _)) = scaling.physical(Part::Objective, &self.start_values(), false)
+            && value > 0.0
+        {
+            scaling.scale = value;
+        }
+        Ok(scaling)
+    }
+}
+
+/// `samples` points of a Latin hypercube in [0, 1]^`dimensions`, drawn from `seed`: each
+/// coordinate's `samples` strata each hold one point.
+pub fn latin_hypercube(samples: usize, dimensions: usize, seed: u64) -> Vec<Vec<f64>> {
+    let mut random = SplitMix64(seed);
+    let mut points = vec![vec![0.0; dimensions]; samples];
+    for d in 0..dimensions {
+        let mut strata: Vec<usize> = (0..samples).collect();
+        // Fisher–Yates.
+        for i in (1..samples).rev() {
+            let j = (random.next() % (i as u64 + 1)) as usize;
+            strata.swap(i, j);
+        }
+        for (point, &s) in points.iter_mut().zip(&strata) {
+            point[d] = (s as f64 + random.uniform()) / samples as f64;
+        }
+    }
+    points
+}
+
+/// Minimises the problem's objective from the model's values and from `starts − 1` more points
+/// of a Latin hypercube inside the bounds (drawn from `seed`); `progress` hears the fraction of
+/// the starts done.
+pub fn optimise(
+    problem: &Problem,
+    starts: usize,
+    seed: u64,
+    progress: &dyn Fn(f64),
+) -> Result<Optimisation, OptimiseError> {
+    let scaling = problem.scaling(&problem.objective, None)?;
+    let start_values = problem.start_values();
+    let start = scaling.point(&start_values)?;
+    let mut values = vec![start_values.clone()];
+    for u in latin_hypercube(starts.saturating_sub(1), problem.parameters.len(), seed) {
+        values.push(scaling.values(&u));
+    }
+    let mut runs = Vec::new();
+    for (i, v) in values.into_iter().enumerate() {
+        let outcome = scaling.run(&v)?;
+        runs.push((v, outcome));
+        progress((i + 1) as f64 / starts.max(1) as f64);
+    }
+    let best = best_run(&runs);
+    Ok(Optimisation { start, runs, best })
+}
+
+fn best_run(runs: &[(Vec<f64>, Outcome)]) -> usize {
+    let key = |o: &Outcome| match o {
+        Outcome::Optimum { point, .. } => (0, point.objective.unwrap_or(f64::INFINITY)),
+        Outcome::Infeasible { point, .. } => (1, point.shortfall()),
+    };
+    (0..runs.len())
+        .min_by(|&a, &b| {
+            let (ka, kb) = (key(&runs[a].1), key(&runs[b].1));
+            ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
+        })
+        .unwrap_or(0)
+}
+
+/// A point of the trade-off between the objective and a second one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParetoPoint {
+    /// The second objective's limit ε of this point.
+    pub epsilon: f64,
+    pub objective: f64,
+    pub against: f64,
+    pub values: Vec<f64>,
+    /// ∂objective/∂ε along the front (the multiplier of the ε-constraint): the objective gained
+    /// per unit of the second objective given up; `None` when not determined.
+    pub slope: Option<f64>,
+    pub converged: bool,
+}
+
+/// `count` points (at least 2) of the Pareto front between the problem's objective and
+/// `against`, by the ε-constraint method: the objective minimised with `against` at most ε, for
+/// ε evenly spaced between the least `against` can be (its own optimum) and its value at the
+/// objective's optimum `optimum` (SI values of the parameters).
+pub fn pareto(
+    problem: &Problem,
+    against: &Objective,
+    optimum: &[f64],
+    count: usize,
+    progress: &dyn Fn(f64),
+) -> Result<Vec<ParetoPoint>, OptimiseError> {
+    let count = count.max(2);
+    let first = problem.scaling(&problem.objective, None)?;
+    let (objective_at_optimum, _) = first.physical(Part::Objective, optimum, false)?;
+    // The second objective's own optimum, from the first objective's.
+    let second = Problem {
+        objective: against.clone(),
+        ..problem.clone()
+    };
+    let second = second.scaling(against, None)?;
+    let (against_at_optimum, _) = second.physical(Part::Objective, optimum, false)?;
+    let Outcome::Optimum { point: low, .. } = second.run(optimum)? else {
+        return Err(OptimiseError::Problem(
+            "no point within the limits was found for the second objective alone".into(),
+        ));
+    };
+    progress(1.0 / count as f64);
+    let lowest = low.objective.expect("an optimum's objective");
+    let highest = against_at_optimum;
+    let mut front = Vec::new();
+    let mut from = low.values.clone();
+    for j in 0..count {
+        let epsilon = lowest + (highest - lowest) * j as f64 / (count - 1) as f64;
+        if j + 1 == count || highest - lowest <= 1e-9 * highest.abs() {
+            front.push(ParetoPoint {
+                epsilon,
+                objective: objective_at_optimum,
+                against: against_at_optimum,
+                values: optimum.to_vec(),
+                slope: Some(0.0),
+                converged: true,
+            });
+            if j + 1 < count {
+                // The objectives do not conflict: one point is the whole front.
+                break;
+            }
+            continue;
+        }
+        // Just above the second objective's least value, so that its own optimum is feasible.
+        let epsilon = epsilon.max(lowest * (1.0 + 1e-6));
+        let limit = Against {
+            objective: against.clone(),
+            epsilon,
+        };
+        let scaling = problem.scaling(&problem.objective, Some(&limit))?;
+        let outcome = scaling.run(&from)?;
+        let Outcome::Optimum {
+            point, termination, ..
+        } = &outcome
+        else {
+            return Err(OptimiseError::Problem(format!(
+                "no point within the limits has the second objective at most {epsilon}"
+            )));
+        };
+        let bound = point
+            .constraints
+            .iter()
+            .find(|c| c.kind == ConstraintKind::Against)
+            .expect("the ε-constraint");
+        front.push(ParetoPoint {
+            epsilon,
+            objective: point.objective.expect("an optimum's objective"),
+            against: bound.value,
+            values: point.values.clone(),
+            slope: bound.multiplier,
+            converged: termination.converged,
+        });
+        from = point.values.clone();
+        progress((j + 2) as f64 / count as f64);
+    }
+    Ok(front)
+}
