@@ -17,6 +17,7 @@ mod measured;
 mod no_null;
 mod objective;
 mod operating_point;
+mod optimise;
 mod prediction_bands;
 mod rajdhani37;
 mod report;

@@ -8,6 +8,10 @@ use num_complex::Complex64;
 use railride::models::rajdhani37;
 use railride::runtime::Model;
 use railride::runtime::modes::{Mode, critical_speed, modes};
+use railride::runtime::optimise::{
+    CriticalSpeed as OptimiserCritical, CriticalSpeedLimit,
+    critical_speed as optimiser_critical_speed,
+};
 use railride::runtime::stability::{
     StabilityError, critical_speed_derivatives, damping_ratio_derivatives, eigenvalue_derivatives,
 };
@@ -164,5 +168,50 @@ fn damping_ratio_derivatives_are_central_differences_of_the_damping_ratio() {
             "∂ζ/∂{name}: exact {exact:.6e}, central difference {difference:.6e}, relative {error:.1e}"
         );
         assert!(error <= 1e-5, "{name}: {exact} vs {difference}");
+    }
+}
+
+#[test]
+fn the_optimisers_refined_critical_speed_has_its_exact_derivative() {
+    // optimise's critical speed (scan, bisection, then Newton on the crossing mode's growth
+    // rate) is the value the optimiser sees; its exact gradient is the derivative of that value.
+    let coach = Model::new(&rajdhani37::DEFINITION);
+    let limit = CriticalSpeedLimit {
+        minimum: 180.0 / 3.6,
+        range: (10.0 / 3.6, 270.0 / 3.6),
+        step: 10.0 / 3.6,
+    };
+    let names = ["c_bbf_y", "k_bbf_y", "k_bbf_z"];
+    let info = coach.info();
+    let indices: Vec<usize> = names
+        .iter()
+        .map(|n| info.parameter_index(n).unwrap())
+        .collect();
+    let OptimiserCritical::At {
+        speed, gradient, ..
+    } = optimiser_critical_speed(&coach, &limit, &indices, true).unwrap()
+    else {
+        panic!("rajdhani37 hunts below 270 km/h");
+    };
+    println!("refined critical speed {:.9} km/h", speed * 3.6);
+    for ((name, &index), exact) in names.iter().zip(&indices).zip(&gradient) {
+        let p = coach.values()[index];
+        let at = |v: f64| {
+            let mut m = coach.clone();
+            m.set_index(index, v).unwrap();
+            optimiser_critical_speed(&m, &limit, &[], false)
+                .unwrap()
+                .speed()
+        };
+        let difference = five_point(at, p, 1e-2 * p);
+        // k_bbf_z, a vertical spring, does not reach the lateral hunting mode.
+        let error = (exact - difference).abs() / exact.abs().max(1e-12);
+        println!(
+            "dV*/d{name}: exact {exact:.6e}, central difference {difference:.6e}, relative {error:.1e}"
+        );
+        assert!(
+            error <= 1e-5 || (exact.abs() < 1e-12 && difference.abs() < 1e-12),
+            "{name}: {exact} vs {difference}"
+        );
     }
 }
