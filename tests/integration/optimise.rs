@@ -66,13 +66,29 @@ fn with(command: &[&str], values: &[(String, f64)]) -> Value {
     json(&args)
 }
 
-/// The critical speed `modes --speeds 10:270:10` finds, km/h; `None` when stable throughout.
-fn critical_speed(values: &[(String, f64)]) -> Option<f64> {
+/// The bracket of the critical speed that `modes --speeds 10:270:10` finds, km/h: the highest
+/// speed seen stable and the lowest seen unstable, 0.1 km/h apart; `None` when stable
+/// throughout.
+fn critical_speed(values: &[(String, f64)]) -> Option<(f64, f64)> {
     let r = with(&["modes", "--speeds", "10:270:10"], values);
-    r["found"]
-        .as_bool()
-        .unwrap()
-        .then(|| r["critical_speed_kmh"].as_f64().unwrap())
+    r["found"].as_bool().unwrap().then(|| {
+        (
+            r["stable_below_kmh"].as_f64().unwrap(),
+            r["critical_speed_kmh"].as_f64().unwrap(),
+        )
+    })
+}
+
+/// Whether `modes --speeds` finds the critical speed at least 180 km/h: over 10–270 km/h, and
+/// scanned every 0.005 km/h around the limit, because the bisection's 0.1 km/h would let a step
+/// that hunts at 179.97 km/h pass, and so lower the objective by what 0.03 km/h is worth.
+fn keeps_the_limit(values: &[(String, f64)]) -> bool {
+    let coarse = critical_speed(values).is_none_or(|(_, unstable)| unstable >= 180.0);
+    let fine = with(&["modes", "--speeds", "179.5:181:0.005"], values);
+    coarse
+        && (fine["found"] == false
+            || fine["critical_speed_kmh"].as_f64().unwrap() >= 180.0
+                && fine.get("stable_below_kmh").is_some())
 }
 
 #[test]
@@ -99,7 +115,7 @@ fn no_step_of_one_percent_within_the_limits_improves_the_optimum() {
     let price = limit["multiplier"].as_f64().unwrap();
     assert!(price > 0.0, "{limit}");
     // As `modes --speeds` finds it (to its bisection's 0.1 km/h, from above).
-    let found = critical_speed(&optimum).expect("a critical speed");
+    let (_, found) = critical_speed(&optimum).expect("a critical speed");
     assert!(
         (180.0..180.1).contains(&found),
         "critical speed {found} km/h"
@@ -126,7 +142,7 @@ fn no_step_of_one_percent_within_the_limits_improves_the_optimum() {
             if values[j].1 < lower || values[j].1 > upper {
                 continue;
             }
-            if critical_speed(&values).is_some_and(|v| v < 180.0) {
+            if !keeps_the_limit(&values) {
                 over_the_limit += 1;
                 continue;
             }
@@ -146,7 +162,7 @@ fn no_step_of_one_percent_within_the_limits_improves_the_optimum() {
     }
     println!("{checked} steps checked, {over_the_limit} break the limit; price {price:e} per km/h");
     assert!(
-        checked >= 4 && over_the_limit >= 1,
+        checked >= 2 && over_the_limit >= 2,
         "{checked} {over_the_limit}"
     );
 }
@@ -302,8 +318,11 @@ fn an_infeasible_problem_shows_its_least_infeasible_point_and_exits_1() {
             )
         })
         .collect();
-    let found = critical_speed(&values).unwrap();
-    assert!((found - reached).abs() < 0.1, "{found} vs {reached}");
+    let (stable, unstable) = critical_speed(&values).unwrap();
+    assert!(
+        stable <= reached && reached <= unstable,
+        "{stable}–{unstable} vs {reached}"
+    );
 }
 
 #[test]
