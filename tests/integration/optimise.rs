@@ -198,7 +198,7 @@ fn the_damping_of_least_acceleration_over_a_white_noise_base_is_half_critical() 
         "--json",
     ];
     let report = json(&base);
-    let (m, k) = (100.0, 10e3);
+    let (m, k): (f64, f64) = (100.0, 10e3);
     let c = report["parameters"][0]["optimum"].as_f64().unwrap();
     let closed_form = (k * m).sqrt();
     println!("c* = {c} N·s/m, closed form {closed_form}");
