@@ -1169,3 +1169,22 @@ pub fn pareto(
     }
     Ok(front)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::latin_hypercube;
+
+    #[test]
+    fn a_latin_hypercube_puts_one_point_in_each_stratum_of_each_coordinate() {
+        let points = latin_hypercube(7, 3, 11);
+        assert_eq!(points.len(), 7);
+        for d in 0..3 {
+            let mut strata: Vec<usize> = points.iter().map(|p| (p[d] * 7.0) as usize).collect();
+            strata.sort_unstable();
+            assert_eq!(strata, (0..7).collect::<Vec<_>>(), "coordinate {d}");
+        }
+        // Another seed, another design; the same seed, the same.
+        assert_ne!(points, latin_hypercube(7, 3, 12));
+        assert_eq!(points, latin_hypercube(7, 3, 11));
+    }
+}

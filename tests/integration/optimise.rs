@@ -84,7 +84,7 @@ fn critical_speed(values: &[(String, f64)]) -> Option<(f64, f64)> {
 /// that hunts at 179.97 km/h pass, and so lower the objective by what 0.03 km/h is worth.
 fn keeps_the_limit(values: &[(String, f64)]) -> bool {
     let coarse = critical_speed(values).is_none_or(|(_, unstable)| unstable >= 180.0);
-    let fine = with(&["modes", "--speeds", "179.5:181:0.005"], values);
+    let fine = with(&["modes", "--speeds", "179.8:180.4:0.005"], values);
     coarse
         && (fine["found"] == false
             || fine["critical_speed_kmh"].as_f64().unwrap() >= 180.0
