@@ -15,6 +15,10 @@ pub mod quarter_car {
 pub mod rajdhani37 {
     generated!("rajdhani37.rs");
 }
+/// Rajdhani coach with a flexible car body (first and second vertical bending), 39 degrees of freedom (`models/rajdhani37_flex.lag`).
+pub mod rajdhani37_flex {
+    generated!("rajdhani37_flex.rs");
+}
 /// Rigid axle on a spring and damper under each of two rails (`models/roll_axle.lag`).
 pub mod roll_axle {
     generated!("roll_axle.rs");
@@ -23,17 +27,23 @@ pub mod roll_axle {
 pub mod train3 {
     generated!("train3.rs");
 }
+/// Free–free uniform beam on soft springs, its energies integrated along it (validation model) (`models/uniform_beam.lag`).
+pub mod uniform_beam {
+    generated!("uniform_beam.rs");
+}
 /// One wheel axle on primary springs to a fixed frame, with linear creep (`models/wheelset.lag`).
 pub mod wheelset {
     generated!("wheelset.rs");
 }
 /// Every compiled model, sorted by name.
-pub static ALL: [&::model_abi::Definition; 7] = [
+pub static ALL: [&::model_abi::Definition; 9] = [
     &one_dof::DEFINITION,
     &pendulum::DEFINITION,
     &quarter_car::DEFINITION,
     &rajdhani37::DEFINITION,
+    &rajdhani37_flex::DEFINITION,
     &roll_axle::DEFINITION,
     &train3::DEFINITION,
+    &uniform_beam::DEFINITION,
     &wheelset::DEFINITION,
 ];

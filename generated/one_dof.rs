@@ -42,6 +42,7 @@ pub static DEFINITION: Definition = Definition {
                 name: "mass_vertical",
                 description: "vertical displacement of the mass",
                 direction: Direction::Vertical,
+                position: None,
             },
         ],
         parameters: &PARAMETERS,

@@ -34,6 +34,7 @@ pub static DEFINITION: Definition = Definition {
                 name: "bob_lateral",
                 description: "lateral displacement of the bob",
                 direction: Direction::Lateral,
+                position: None,
             },
         ],
         parameters: &PARAMETERS,

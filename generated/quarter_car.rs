@@ -65,6 +65,7 @@ pub static DEFINITION: Definition = Definition {
                 name: "body_vertical",
                 description: "body vertical displacement",
                 direction: Direction::Vertical,
+                position: None,
             },
         ],
         parameters: &PARAMETERS,

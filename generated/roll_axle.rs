@@ -53,11 +53,13 @@ pub static DEFINITION: Definition = Definition {
                 name: "axle_vertical",
                 description: "axle vertical displacement at its centre",
                 direction: Direction::Vertical,
+                position: None,
             },
             OutputInfo {
                 name: "wheel_roll",
                 description: "vertical displacement of the left wheel by the roll alone",
                 direction: Direction::Vertical,
+                position: None,
             },
         ],
         parameters: &PARAMETERS,

@@ -77,11 +77,13 @@ pub static DEFINITION: Definition = Definition {
                 name: "axle_lateral",
                 description: "axle lateral displacement",
                 direction: Direction::Lateral,
+                position: None,
             },
             OutputInfo {
                 name: "axle_vertical",
                 description: "axle vertical displacement",
                 direction: Direction::Vertical,
+                position: None,
             },
         ],
         parameters: &PARAMETERS,

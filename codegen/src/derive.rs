@@ -16,7 +16,7 @@
 use std::collections::BTreeMap;
 
 use model_dsl::{EnergyKind, MatrixKind, Model};
-use symbolica::atom::{Atom, AtomCore, AtomView};
+use symbolica::atom::{Atom, AtomCore, AtomView, Symbol};
 
 use crate::lower::{Role, Symbols, lower};
 use crate::term::{Func, Number, Term};
@@ -322,7 +322,10 @@ fn state_power(f: AtomView<'_>) -> Option<(Role, usize)> {
 fn contains_state(v: AtomView<'_>) -> bool {
     match v {
         AtomView::Num(_) => false,
-        AtomView::Var(var) => !matches!(Symbols::role(var.get_symbol()), Some(Role::Param(_))),
+        AtomView::Var(var) => {
+            !is_euler(var.get_symbol())
+                && !matches!(Symbols::role(var.get_symbol()), Some(Role::Param(_)))
+        }
         AtomView::Fun(f) => f.iter().any(contains_state),
         AtomView::Pow(p) => {
             let (b, e) = p.get_base_exp();
@@ -333,10 +336,21 @@ fn contains_state(v: AtomView<'_>) -> bool {
     }
 }
 
+/// Whether `symbol` is Euler's number, the base in which Symbolica writes `exp(x)` as `𝑒^x`.
+fn is_euler(symbol: Symbol) -> bool {
+    symbol.get_stripped_name() == "𝑒"
+}
+
 /// Converts a Symbolica expression of the parameters to a [`Term`].
 fn to_term(v: AtomView<'_>) -> Result<Term, String> {
     Ok(match v {
         AtomView::Num(_) => Term::Num(number(v)?),
+        AtomView::Var(var) if is_euler(var.get_symbol()) => {
+            Term::Fun(Func::Exp, Box::new(Term::Num(Number::integer(1))))
+        }
+        AtomView::Pow(p) if matches!(p.get_base_exp().0, AtomView::Var(b) if is_euler(b.get_symbol())) => {
+            Term::Fun(Func::Exp, Box::new(to_term(p.get_base_exp().1)?))
+        }
         AtomView::Var(var) => match Symbols::role(var.get_symbol()) {
             Some(Role::Param(i)) => Term::Param(i),
             _ => {

@@ -195,7 +195,14 @@ fn definition(model: &Model, derivatives: TokenStream, source_sha256: &str) -> T
     let outputs = model.outputs.iter().map(|o| {
         let (name, description) = (&o.name, &o.description);
         let direction = variant(o.direction.variant());
-        quote! { OutputInfo { name: #name, description: #description, direction: Direction::#direction } }
+        let position = match &o.position {
+            Some(x) => {
+                let x = float(at_defaults(model, x));
+                quote! { Some(#x) }
+            }
+            None => quote! { None },
+        };
+        quote! { OutputInfo { name: #name, description: #description, direction: Direction::#direction, position: #position } }
     });
     let mut declared = Vec::new();
     if let Some(i) = model.running_speed {
@@ -270,14 +277,6 @@ fn sha256(source: &str) -> String {
 /// A body's `BodyPlace`: its centre and size evaluated at the parameters' default values (a
 /// drawing's geometry, which no analysis reads), and the parameters they are written in.
 fn body_place(model: &Model, body: &model_dsl::Body) -> TokenStream {
-    let defaults: Vec<f64> = model.params.iter().map(|p| p.value).collect();
-    let state = model_dsl::eval::State {
-        params: &defaults,
-        q: &[],
-        v: &[],
-        u: &[],
-        w: &[],
-    };
     let mut parameters = std::collections::BTreeSet::new();
     let mut values = |three: &[model_dsl::Expr; 3]| {
         let [x, y, z] = three.clone().map(|e| {
@@ -286,7 +285,7 @@ fn body_place(model: &Model, body: &model_dsl::Body) -> TokenStream {
                     parameters.insert(*i);
                 }
             });
-            float(model_dsl::eval::eval::<f64>(&e, &state))
+            float(at_defaults(model, &e))
         });
         quote! { [#x, #y, #z] }
     };
@@ -306,6 +305,19 @@ fn body_place(model: &Model, body: &model_dsl::Body) -> TokenStream {
     quote! {
         BodyPlace { body: #description, centre: #centre, size: #size, parameters: &[#(#parameters),*] }
     }
+}
+
+/// The value of an expression of parameters at their default values.
+fn at_defaults(model: &Model, e: &model_dsl::Expr) -> f64 {
+    let defaults: Vec<f64> = model.params.iter().map(|p| p.value).collect();
+    let state = model_dsl::eval::State {
+        params: &defaults,
+        q: &[],
+        v: &[],
+        u: &[],
+        w: &[],
+    };
+    model_dsl::eval::eval::<f64>(e, &state)
 }
 
 /// `PARAMETERS`: every parameter as the model file declares it, its default in SI written here

@@ -56,7 +56,9 @@ impl Symbols {
         if name == "eps" {
             return Some(Role::Eps);
         }
-        let (prefix, index) = name.split_at(1);
+        // Symbolica's own symbols (its constants among them) may start with a character of
+        // more than one byte.
+        let (prefix, index) = name.split_at_checked(1)?;
         let index: usize = index.parse().ok()?;
         Some(match prefix {
             "p" => Role::Param(index),
@@ -114,6 +116,9 @@ pub fn lower(e: &Expr, s: &Symbols) -> Atom {
                 Function::Sqrt => a.sqrt(),
                 Function::Exp => a.exp(),
                 Function::Ln => a.log(),
+                // Through exp, which Symbolica differentiates and the entries print as it is.
+                Function::Sinh => (a.exp() - (-&a).exp()) / 2,
+                Function::Cosh => (a.exp() + (-&a).exp()) / 2,
             }
         }
     }

@@ -135,10 +135,11 @@ pub enum Item {
         position: Expr,
         description: Text,
     },
-    /// `output NAME DIRECTION = EXPR "description"`
+    /// `output NAME DIRECTION [at EXPR] = EXPR "description"`
     Output {
         name: Name,
         direction: Word,
+        position: Option<Expr>,
         value: Expr,
         description: Text,
     },

@@ -218,6 +218,8 @@ fn walk<N: Scalar>(e: &Expr, s: &State<'_, N>, rec: fn(&Expr, &State<'_, N>) -> 
                 Function::Sqrt => x.sqrt(),
                 Function::Exp => x.exp(),
                 Function::Ln => x.ln(),
+                Function::Sinh => (x.exp() - (-x.clone()).exp()) * N::constant(0.5),
+                Function::Cosh => (x.exp() + (-x.clone()).exp()) * N::constant(0.5),
             }
         }
     }

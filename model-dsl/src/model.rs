@@ -121,6 +121,9 @@ pub struct Output {
     pub direction: Direction,
     /// A linear combination of coordinates with parameter coefficients.
     pub value: Expr,
+    /// Where along the vehicle (m, forward positive), an expression of parameters, where the
+    /// file gives it (`at`): for the figures along the car.
+    pub position: Option<Expr>,
     pub description: String,
     pub span: Span,
 }
@@ -161,6 +164,8 @@ pub enum Function {
     Sqrt,
     Exp,
     Ln,
+    Sinh,
+    Cosh,
 }
 
 impl Function {
@@ -171,6 +176,8 @@ impl Function {
         ("sqrt", Function::Sqrt),
         ("exp", Function::Exp),
         ("ln", Function::Ln),
+        ("sinh", Function::Sinh),
+        ("cosh", Function::Cosh),
     ];
 
     pub fn name(self) -> &'static str {

@@ -350,12 +350,20 @@ impl Parser<'_> {
                 self.bump();
                 let name = self.name("an output name")?;
                 let direction = self.word("`vertical` or `lateral`")?;
-                self.expect(TokenKind::Eq, "`=`")?;
+                // An optional place along the vehicle between the direction and `=`.
+                let position = if self.at_keyword("at") {
+                    self.bump();
+                    Some(self.expr()?)
+                } else {
+                    None
+                };
+                self.expect(TokenKind::Eq, "`=` (or `at X =`)")?;
                 let value = self.expr()?;
                 let description = self.text("a description string")?;
                 Ok(Item::Output {
                     name,
                     direction,
+                    position,
                     value,
                     description,
                 })

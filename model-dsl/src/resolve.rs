@@ -14,6 +14,7 @@ use crate::model::*;
 use crate::span::Span;
 use crate::units;
 use crate::vocabulary::{Direction, Interval, Motion, TrackInput};
+use model_abi::beam;
 
 /// Most iterations one loop or sum may make; guards against `1..=1000000000` typos.
 const MAX_ITERATIONS: i64 = 10_000;
@@ -28,6 +29,9 @@ pub const MAX_EXPRESSION_SIZE: u64 = 1_000_000;
 pub const MAX_MODEL_SIZE: u64 = 5_000_000;
 /// Deepest chain of helper calls; guards against a helper that calls itself.
 const MAX_CALL_DEPTH: usize = 64;
+
+/// The built-in function of the free–free beam's bending shapes.
+const FREE_BEAM: &str = "free_beam";
 
 /// What a declared name refers to.
 #[derive(Clone, Debug)]
@@ -345,7 +349,7 @@ impl Resolver {
             );
             return false;
         }
-        if Function::NAMES.iter().any(|(f, _)| *f == name) {
+        if name == FREE_BEAM || Function::NAMES.iter().any(|(f, _)| *f == name) {
             self.error(
                 span,
                 format!("`{name}` is an elementary function and cannot be declared"),
@@ -581,11 +585,29 @@ impl Resolver {
             Item::Output {
                 name,
                 direction,
+                position,
                 value,
                 description,
             } => {
                 let Some(n) = self.name(name) else { return };
                 let direction = self.direction(direction);
+                // Where along the vehicle: as an input's position, parameters only.
+                let position = match position {
+                    Some(p) => {
+                        let ctx = Context {
+                            params_only: true,
+                            ..Context::plain()
+                        };
+                        match self
+                            .expr(p, ctx)
+                            .and_then(|e| self.bounded(e, p.span, false))
+                        {
+                            Some(e) => Some(Some(e)),
+                            None => None,
+                        }
+                    }
+                    None => Some(None),
+                };
                 let ctx = Context {
                     no_inputs: true,
                     in_der: true,
@@ -594,7 +616,8 @@ impl Resolver {
                 let value = self
                     .expr(value, ctx)
                     .and_then(|e| self.bounded(e, value.span, true));
-                let (Some(direction), Some(value)) = (direction, value) else {
+                let (Some(direction), Some(position), Some(value)) = (direction, position, value)
+                else {
                     return;
                 };
                 let index = self.model.outputs.len();
@@ -604,6 +627,7 @@ impl Resolver {
                         name: n,
                         direction,
                         value,
+                        position,
                         description,
                         span: name.span,
                     });
@@ -958,6 +982,35 @@ impl Resolver {
                 );
                 return;
             }
+        }
+        // A place is one point: its outputs that have a position share it.
+        let defaults: Vec<f64> = self.model.params.iter().map(|p| p.value).collect();
+        let state = crate::eval::State {
+            params: &defaults,
+            q: &[],
+            v: &[],
+            u: &[],
+            w: &[],
+        };
+        let positions: Vec<(usize, f64)> = (0..outputs.len())
+            .filter_map(|k| {
+                let p = self.model.outputs[outputs[k]].position.as_ref()?;
+                Some((k, crate::eval::eval::<f64>(p, &state)))
+            })
+            .collect();
+        if let Some(&(first, x0)) = positions.first()
+            && let Some(&(k, x)) = positions.iter().find(|(_, x)| (x - x0).abs() > 1e-9)
+        {
+            let (a, b) = (
+                &self.model.outputs[outputs[first]].name,
+                &self.model.outputs[outputs[k]].name,
+            );
+            self.error(
+                members[k].span,
+                format!("`{b}` is at x = {x} m and `{a}` at x = {x0} m, but a place is one point"),
+                "give the outputs of a place one position",
+            );
+            return;
         }
         let first = self
             .model
@@ -1362,6 +1415,9 @@ impl Resolver {
         ctx: Context,
     ) -> Option<Expr> {
         let n = self.name(name)?;
+        if n == FREE_BEAM {
+            return self.free_beam(span, args, ctx);
+        }
         if let Some((_, f)) = Function::NAMES.iter().find(|(f, _)| *f == n) {
             if args.len() != 1 {
                 self.error(
@@ -1388,7 +1444,13 @@ impl Resolver {
                 let mut d = Diagnostic::new(name.span, format!("unknown function `{n}`"))
                     .with_label("not an elementary function or a `def` above this line");
                 let known: Vec<&str> = Function::NAMES.iter().map(|(f, _)| *f).collect();
-                d = d.with_note(None, format!("elementary functions: {}", known.join(", ")));
+                d = d.with_note(
+                    None,
+                    format!(
+                        "elementary functions: {}; the beam shapes: {FREE_BEAM}(n, s)",
+                        known.join(", ")
+                    ),
+                );
                 self.diagnostics.push(d);
                 return None;
             }
@@ -1435,6 +1497,60 @@ impl Resolver {
         let result = self.expr(&body, inner);
         self.scope = saved;
         result
+    }
+}
+
+impl Resolver {
+    /// `free_beam(n, s)`: the free–free beam's mode `n` (an integer, 1 … 4) at `s`, the fraction
+    /// of the length from the end where it is 2, written out as cosh, cos, sinh and sin of βₙs
+    /// so that the generator differentiates it like any expression (abi's `beam` module).
+    fn free_beam(&mut self, span: Span, args: &[ast::Expr], ctx: Context) -> Option<Expr> {
+        let [n, s] = args else {
+            self.error(
+                span,
+                format!("`{FREE_BEAM}` takes two arguments, found {}", args.len()),
+                "the mode number and the place along the beam: free_beam(1, 1/2 + x/l_c)",
+            );
+            return None;
+        };
+        let count = beam::FREE_FREE_BETA.len();
+        let (beta, sigma) = match self.integer_argument(n) {
+            Some(k) if (1..=count as i64).contains(&k) => (
+                beam::FREE_FREE_BETA[k as usize - 1],
+                beam::free_free_sigma(k as usize)?,
+            ),
+            Some(k) => {
+                self.error(
+                    n.span,
+                    format!("a free–free beam has the modes 1 to {count} here, not {k}"),
+                    "the mode number",
+                );
+                return None;
+            }
+            None => {
+                self.error(
+                    n.span,
+                    "the mode number must be an integer",
+                    "an integer, or a loop variable that holds one",
+                );
+                return None;
+            }
+        };
+        let s = Arc::new(self.expr(s, ctx)?);
+        let number = |v: f64| {
+            Arc::new(Expr::Number(Number {
+                value: v,
+                text: format!("{v}"),
+            }))
+        };
+        let bs = Arc::new(Expr::Mul(number(beta), s));
+        let call = |f: Function| Arc::new(Expr::Call(f, bs.clone()));
+        let even = Expr::Add(call(Function::Cosh), call(Function::Cos));
+        let odd = Expr::Add(call(Function::Sinh), call(Function::Sin));
+        Some(Expr::Sub(
+            Arc::new(even),
+            Arc::new(Expr::Mul(number(sigma), Arc::new(odd))),
+        ))
     }
 }
 

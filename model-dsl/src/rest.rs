@@ -333,6 +333,8 @@ impl Evaluator<'_> {
                 x.compose(t, 1.0 + t * t, 2.0 * t * (1.0 + t * t))
             }
             Function::Exp => x.compose(x0.exp(), x0.exp(), x0.exp()),
+            Function::Sinh => x.compose(x0.sinh(), x0.cosh(), x0.sinh()),
+            Function::Cosh => x.compose(x0.cosh(), x0.sinh(), x0.cosh()),
             Function::Sqrt if x0 < 0.0 => return Err(Undefined::SqrtOfNegative(self.show(e))),
             Function::Sqrt if x0 == 0.0 && x.varies() => {
                 return Err(Undefined::SqrtOfZero(self.show(e)));

@@ -498,6 +498,7 @@ pub(crate) mod tests {
                 name: "mass",
                 description: "mass displacement",
                 direction: Direction::Vertical,
+                position: None,
             }],
             declarations: Declarations {
                 running_speed: Some(2),

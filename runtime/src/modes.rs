@@ -11,7 +11,7 @@ use num_complex::Complex64;
 
 use crate::first_order::{self, SingularMass};
 use crate::linalg::{self, DecompositionError};
-use crate::model::{Matrices, MatrixError, ModelInfo};
+use crate::model::{Matrices, MatrixError, ModelInfo, Motion};
 use crate::subsystem::subsystems;
 
 /// A mode whose growth rate |Re λ| is at most this (1/s) is marginal: neither decaying nor
@@ -386,7 +386,10 @@ impl Mode {
     /// (the bounce of two bogie frames), the name says whether they move in phase or in
     /// anti-phase, which tells a symmetric pair's two modes apart.
     pub fn name(&self, info: &ModelInfo) -> String {
+        // A bending coordinate is one shape of its body's, which its description names ("car
+        // body first vertical bending"); the others are a body's motion.
         let describe = |i: usize| match info.coordinates.get(i) {
+            Some(c) if c.motion == Motion::Bending => c.description.to_string(),
             Some(c) => format!("{} {}", c.body, c.motion.mode_word()),
             None => format!("coordinate {i}"),
         };

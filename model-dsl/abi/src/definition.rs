@@ -38,6 +38,9 @@ pub struct OutputInfo {
     pub name: &'static str,
     pub description: &'static str,
     pub direction: Direction,
+    /// Where along the vehicle the output is (`output NAME DIRECTION at X = …`): x forward, m,
+    /// at the model file's default parameter values; `None` where the file gives no place.
+    pub position: Option<f64>,
 }
 
 /// A model parameter as written in the model file.

@@ -182,6 +182,8 @@ words! {
         Pitch => "pitch",
         /// Rotation about z.
         Yaw => "yaw",
+        /// The amplitude of an elastic bending mode of a flexible body (its modal coordinate).
+        Bending => "bending",
         /// Anything else (a generic coordinate of a validation model).
         Other => "other",
     }
