@@ -3,7 +3,7 @@
 //! in ε at ε = 0 picks out exactly the terms of order k in the motion: the linearisation about
 //! rest. `der(e)` becomes the chain rule Σ ∂e/∂q_i·q̇_i + Σ ∂e/∂u_r·u̇_r.
 
-use model_dsl::{Expr, Function, Model};
+use model_dsl::{Expr, Function, Model, Number};
 use symbolica::atom::{Atom, AtomCore, Symbol};
 use symbolica::{parse, symbol};
 
@@ -108,6 +108,19 @@ pub fn lower(e: &Expr, s: &Symbols) -> Atom {
         Expr::Div(a, b) => lower(a, s) / lower(b, s),
         Expr::Pow(a, b) => lower(a, s).pow(lower(b, s)),
         Expr::Call(f, a) => {
+            // An elementary function of a number is a number: folded here (to the f64 the
+            // entries are evaluated in anyway), so that Symbolica adds like terms, a beam's
+            // shape at fixed places, instead of carrying every sin(…) and exp(…) through.
+            if let Some(value) = number_value(e) {
+                let magnitude = lower(
+                    &Expr::Number(Number {
+                        value: value.abs(),
+                        text: format!("{:e}", value.abs()),
+                    }),
+                    s,
+                );
+                return if value < 0.0 { -magnitude } else { magnitude };
+            }
             let a = lower(a, s);
             match f {
                 Function::Sin => a.sin(),
@@ -122,4 +135,26 @@ pub fn lower(e: &Expr, s: &Symbols) -> Atom {
             }
         }
     }
+}
+
+/// The value of `e` where it is a finite number, with no parameter, coordinate or input in it.
+fn number_value(e: &Expr) -> Option<f64> {
+    let mut number = true;
+    e.visit(&mut |x| {
+        if matches!(x, Expr::Param(_) | Expr::Coord(_) | Expr::Input(_)) {
+            number = false;
+        }
+    });
+    if !number {
+        return None;
+    }
+    let state = model_dsl::eval::State {
+        params: &[],
+        q: &[],
+        v: &[],
+        u: &[],
+        w: &[],
+    };
+    let value = model_dsl::eval::eval::<f64>(e, &state);
+    value.is_finite().then_some(value)
 }
