@@ -2,6 +2,7 @@
 //! analyses of the runtime on them. Bad command-line input exits with code 2, a failed
 //! analysis with code 1; neither panics.
 
+mod along_car;
 mod charts;
 mod cli;
 mod progress;

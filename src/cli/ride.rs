@@ -16,6 +16,7 @@ use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
 use super::{AnalysisArgs, Command, Failure, KMH, Options, analysis_failure, coarse_grid};
+use crate::along_car::{self, Station};
 use crate::report::{
     BandJson, File, Keyed, ModeJson, Report, Spectrum, TrackJson, direction_word, do_not_respond,
     spectrum_files, write_bands,
@@ -269,6 +270,10 @@ pub struct RideReport {
     en12299_n_mv_estimate: BTreeMap<&'static str, f64>,
     /// The outputs that the track components that enter do not reach (every figure 0).
     no_response: Vec<&'static str>,
+    /// The figures at each place along the car, front first (models whose outputs have
+    /// positions).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    along_car: Vec<Station>,
     /// Whether every subsystem was solved by modal superposition.
     modal: bool,
     /// Whether the vehicle is stable at this speed (only with --allow-unstable can it be false).
@@ -372,6 +377,24 @@ impl RideReport {
             vertical: first(Direction::Vertical),
             lateral: first(Direction::Lateral),
         };
+        let silent = point.silent_outputs();
+        let along_car = along_car::stations(
+            info,
+            |o| {
+                let name = info.outputs[o].name;
+                let figures = a
+                    .outputs
+                    .iter()
+                    .find(|x| x.name == name && !silent.contains(&o))?;
+                Some((figures.sperling_wz, figures.weighted_rms))
+            },
+            |place| {
+                a.places
+                    .iter()
+                    .find(|p| p.place == place)
+                    .map(|p| p.n_mv_estimate)
+            },
+        );
         let outputs = a
             .outputs
             .into_iter()
@@ -414,7 +437,8 @@ impl RideReport {
                 .iter()
                 .map(|p| (p.place, p.n_mv_estimate))
                 .collect(),
-            no_response: point.output_names(point.silent_outputs()),
+            no_response: point.output_names(silent),
+            along_car,
             modal: a.modal,
             stable: a.stability == Stability::Stable,
             stability: a.stability.word(),
@@ -578,6 +602,7 @@ impl fmt::Display for RideReport {
                 )?;
             }
         }
+        along_car::write_table(f, "Comfort along the car", "N_MV ≈", &self.along_car)?;
         if !self.en12299_n_mv_estimate.is_empty() {
             writeln!(
                 f,
@@ -621,6 +646,8 @@ impl Report for RideReport {
             true => t,
             false => format!("{}, no steady state: {t}", self.stability.to_uppercase()),
         };
-        spectrum_files(&self.frequencies_hz, &self.spectra(), self.stable, &title)
+        let mut files = spectrum_files(&self.frequencies_hz, &self.spectra(), self.stable, &title)?;
+        files.extend(along_car::charts(&self.along_car, &title)?);
+        Ok(files)
     }
 }

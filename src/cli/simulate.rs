@@ -17,6 +17,7 @@ use super::{
     Command, Failure, KMH, ModelArgs, Options, OutputArgs, RunArgs, analysis_failure, no_response,
     positive,
 };
+use crate::along_car::{self, Station};
 use crate::charts::{self, Series, Style};
 use crate::progress::Progress;
 use crate::report::{
@@ -127,6 +128,10 @@ pub struct SimulateReport {
     welch_segment_s: f64,
     outputs: Keyed<OutputJson>,
     en12299: Keyed<ComfortJson>,
+    /// The record's figures at each place along the car, front first (models whose outputs
+    /// have positions); N_MV the standard method's mean over the blocks.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    along_car: Vec<Station>,
     /// The outputs that the track components that enter do not reach: exactly zero, so
     /// neither recorded nor judged.
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -154,7 +159,7 @@ struct OutputJson {
 impl SimulateReport {
     fn of(point: &OperatingPoint, args: &Args, run: SimulatedRide) -> SimulateReport {
         let info = point.info();
-        let outputs = info
+        let outputs: Vec<(String, OutputJson)> = info
             .outputs
             .iter()
             .zip(run.outputs)
@@ -168,7 +173,7 @@ impl SimulateReport {
                 Some((o.name.to_string(), value))
             })
             .collect();
-        let en12299 = info
+        let en12299: Vec<(String, ComfortJson)> = info
             .declarations
             .places
             .iter()
@@ -181,6 +186,20 @@ impl SimulateReport {
             })
             .collect();
         let silent = point.silent_outputs();
+        let along_car = along_car::stations(
+            info,
+            |o| {
+                let name = info.outputs[o].name;
+                let (_, output) = outputs.iter().find(|(n, _)| n == name)?;
+                Some((output.figures.sperling_wz, output.figures.a_w))
+            },
+            |place| {
+                en12299
+                    .iter()
+                    .find(|(name, _)| name == place)
+                    .map(|(_, c)| c.n_mv_mean)
+            },
+        );
         SimulateReport {
             model: info.name,
             speed_kmh: point.speed() * KMH,
@@ -193,6 +212,7 @@ impl SimulateReport {
             welch_segment_s: args.segment,
             outputs: Keyed(outputs),
             en12299: Keyed(en12299),
+            along_car,
             no_response: point.output_names(silent),
             record: run.response,
             info,
@@ -259,6 +279,12 @@ impl fmt::Display for SimulateReport {
                 )?;
             }
         }
+        along_car::write_table(
+            f,
+            "Comfort along the car, of the record",
+            "N_MV",
+            &self.along_car,
+        )?;
         if !self.no_response.is_empty() {
             writeln!(
                 f,
@@ -303,6 +329,7 @@ impl Report for SimulateReport {
             .map_or(&[][..], |(_, o)| &o.figures.psd.frequencies_hz);
         let title = |t: String| format!("{t} of the simulated record, seed {}", self.seed);
         files.extend(spectrum_files(frequencies, &self.spectra(), true, &title)?);
+        files.extend(along_car::charts(&self.along_car, &title)?);
         for &o in &self.recorded {
             let output = &info.outputs[o];
             let series = [Series {

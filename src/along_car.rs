@@ -1,0 +1,223 @@
+//! Comfort along the car: the figures of the outputs a model places along the vehicle
+//! (`output NAME DIRECTION at X = …`), one station per place, front first, as a table, as JSON
+//! (`along_car`) and as charts against the position (`along_car_wz.svg`, `along_car_aw.svg`,
+//! `along_car_nmv.svg`). `ride`, `simulate` and `report` show the same stations, each with its
+//! own figures: the PSD's in `ride`, the record's in `simulate`.
+//!
+//! A station is a place whose outputs have a position (a place is one point, which the model
+//! language checks), or an output with a position that belongs to no place. Positions are the
+//! model file's, at its default parameter values.
+
+use std::fmt;
+
+use railride::runtime::{Direction, ModelInfo};
+use serde::Serialize;
+
+use crate::charts::{self, Series, Style};
+use crate::cli::Failure;
+use crate::report::File;
+
+/// One output's figures at a station.
+#[derive(Clone, Debug, Serialize)]
+pub struct Reading {
+    pub output: &'static str,
+    pub sperling_wz: f64,
+    /// ISO 2631-1 frequency-weighted rms acceleration, m/s².
+    pub iso2631_weighted_rms: f64,
+}
+
+/// One point along the car and its figures.
+#[derive(Clone, Debug, Serialize)]
+pub struct Station {
+    /// Forward along the vehicle, m.
+    pub x_m: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub place: Option<&'static str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vertical: Option<Reading>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lateral: Option<Reading>,
+    /// EN 12299 N_MV of the place (`ride`: its estimate from the PSD).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub n_mv: Option<f64>,
+}
+
+/// The stations of `info`, front first. `figures(output)` gives an output's Sperling Wz and
+/// ISO 2631 a_w (m/s²), `None` for an output without figures (one the track does not reach);
+/// `n_mv(place)` the place's N_MV.
+pub fn stations(
+    info: &ModelInfo,
+    figures: impl Fn(usize) -> Option<(f64, f64)>,
+    n_mv: impl Fn(&str) -> Option<f64>,
+) -> Vec<Station> {
+    let reading = |o: usize| {
+        figures(o).map(|(wz, aw)| Reading {
+            output: info.outputs[o].name,
+            sperling_wz: wz,
+            iso2631_weighted_rms: aw,
+        })
+    };
+    let mut stations = Vec::new();
+    let mut placed = vec![false; info.outputs.len()];
+    for p in info.declarations.places {
+        let Some(x) = p.outputs.iter().find_map(|&o| info.outputs[o].position) else {
+            continue;
+        };
+        let mut station = Station {
+            x_m: x,
+            place: Some(p.name),
+            vertical: None,
+            lateral: None,
+            n_mv: n_mv(p.name),
+        };
+        for &o in p.outputs {
+            placed[o] = true;
+            match info.outputs[o].direction {
+                Direction::Vertical => station.vertical = reading(o),
+                Direction::Lateral => station.lateral = reading(o),
+            }
+        }
+        stations.push(station);
+    }
+    for (o, output) in info.outputs.iter().enumerate() {
+        let Some(x) = output.position.filter(|_| !placed[o]) else {
+            continue;
+        };
+        let (vertical, lateral) = match output.direction {
+            Direction::Vertical => (reading(o), None),
+            Direction::Lateral => (None, reading(o)),
+        };
+        stations.push(Station {
+            x_m: x,
+            place: None,
+            vertical,
+            lateral,
+            n_mv: None,
+        });
+    }
+    stations.sort_by(|a, b| b.x_m.total_cmp(&a.x_m));
+    stations
+}
+
+/// The table of `stations` under `heading`; nothing where there are none.
+pub fn write_table(
+    f: &mut fmt::Formatter<'_>,
+    heading: &str,
+    n_mv: &str,
+    stations: &[Station],
+) -> fmt::Result {
+    if stations.is_empty() {
+        return Ok(());
+    }
+    writeln!(
+        f,
+        "\n{heading} (x forward, m, at the model file's values; Wz Sperling, a_w ISO 2631-1 m/s²):"
+    )?;
+    let width = stations
+        .iter()
+        .map(|s| s.place.map_or(1, str::len))
+        .max()
+        .unwrap_or(1)
+        .max("place".len());
+    writeln!(
+        f,
+        "  {:>7}  {:<width$}  {:>11}  {:>10}  {:>10}  {:>11}  {:>6}",
+        "x, m", "place", "vertical Wz", "a_w", "lateral Wz", "a_w", n_mv
+    )?;
+    let cell = |r: &Option<Reading>| match r {
+        Some(r) => (
+            format!("{:.2}", r.sperling_wz),
+            format!("{:.4}", r.iso2631_weighted_rms),
+        ),
+        None => ("—".to_string(), "—".to_string()),
+    };
+    for s in stations {
+        let (vw, va) = cell(&s.vertical);
+        let (lw, la) = cell(&s.lateral);
+        let n = s.n_mv.map_or("—".to_string(), |n| format!("{n:.2}"));
+        writeln!(
+            f,
+            "  {:>7.2}  {:<width$}  {vw:>11}  {va:>10}  {lw:>10}  {la:>11}  {n:>6}",
+            s.x_m,
+            s.place.unwrap_or("—"),
+        )?;
+    }
+    Ok(())
+}
+
+/// The charts of `stations` against the position, where there are two stations or more:
+/// Wz, a_w and N_MV, each direction one series. `title` marks an unstable run's titles.
+pub fn charts(
+    stations: &[Station],
+    title: &dyn Fn(String) -> String,
+) -> Result<Vec<File>, Failure> {
+    // A chart against x needs two positions at least.
+    if !stations.iter().any(|s| s.x_m != stations[0].x_m) {
+        return Ok(Vec::new());
+    }
+    let series = |pick: fn(&Reading) -> f64| -> Vec<Series> {
+        [
+            (
+                "vertical",
+                (|s: &Station| s.vertical.as_ref()) as fn(&Station) -> Option<&Reading>,
+            ),
+            ("lateral", |s: &Station| s.lateral.as_ref()),
+        ]
+        .into_iter()
+        .map(|(label, reading)| Series {
+            label: label.to_string(),
+            points: stations
+                .iter()
+                .rev()
+                .filter_map(|s| reading(s).map(|r| (s.x_m, pick(r))))
+                .collect(),
+            style: Style::Line,
+        })
+        .filter(|s| !s.points.is_empty())
+        .collect()
+    };
+    let x_label = "position along the car, x forward (m)";
+    let mut files = Vec::new();
+    for (name, what, y_label, pick) in [
+        (
+            "along_car_wz.svg",
+            "Sperling ride index Wz",
+            "Wz",
+            (|r: &Reading| r.sperling_wz) as fn(&Reading) -> f64,
+        ),
+        (
+            "along_car_aw.svg",
+            "ISO 2631-1 weighted rms acceleration",
+            "a_w (m/s²)",
+            |r: &Reading| r.iso2631_weighted_rms,
+        ),
+    ] {
+        let chart = charts::linear(
+            &title(format!("{what} along the car")),
+            x_label,
+            y_label,
+            &series(pick),
+        )?;
+        files.push(File::new(name, chart));
+    }
+    let n_mv: Vec<(f64, f64)> = stations
+        .iter()
+        .rev()
+        .filter_map(|s| s.n_mv.map(|n| (s.x_m, n)))
+        .collect();
+    if n_mv.iter().any(|p| p.0 != n_mv[0].0) {
+        let series = [Series {
+            label: "N_MV".to_string(),
+            points: n_mv,
+            style: Style::Line,
+        }];
+        let chart = charts::linear(
+            &title("EN 12299 mean comfort N_MV along the car".to_string()),
+            x_label,
+            "N_MV",
+            &series,
+        )?;
+        files.push(File::new("along_car_nmv.svg", chart));
+    }
+    Ok(files)
+}
