@@ -5,6 +5,7 @@
 mod along_car;
 mod charts;
 mod cli;
+mod drawing;
 mod progress;
 mod report;
 

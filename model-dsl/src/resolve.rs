@@ -598,13 +598,9 @@ impl Resolver {
                             params_only: true,
                             ..Context::plain()
                         };
-                        match self
-                            .expr(p, ctx)
+                        self.expr(p, ctx)
                             .and_then(|e| self.bounded(e, p.span, false))
-                        {
-                            Some(e) => Some(Some(e)),
-                            None => None,
-                        }
+                            .map(Some)
                     }
                     None => Some(None),
                 };

@@ -34,6 +34,8 @@ pub use model::{
     MatrixError, MatrixKind, Model, ModelInfo, Motion, OutputInfo, ParameterError, ParameterInfo,
     PlaceInfo, ReportInfo, Target, TrackInput,
 };
+/// The free–free beam's bending shapes, which the drawings bend a flexible body by.
+pub use model_abi::beam::free_free_mode;
 /// Re-exported so that programs that assemble matrices need no dependency of their own.
 pub use nalgebra;
 pub use operating_point::OperatingPoint;

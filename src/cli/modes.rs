@@ -6,13 +6,15 @@
 use std::fmt;
 
 use anyhow::{Context, anyhow};
+use railride::runtime::modes::Mode;
 use railride::runtime::modes::{
     MARGINAL_GROWTH_RATE, ZERO_EIGENVALUE_TOLERANCE, critical_speed, modes,
 };
-use railride::runtime::{Dimension, Model};
+use railride::runtime::{Dimension, Model, ModelInfo};
 use serde::Serialize;
 
 use super::{Command, Failure, KMH, ModelArgs, Options, OutputArgs, SpeedArgs};
+use crate::drawing;
 use crate::report::{File, ModeJson, Report, csv_file, csv_writer};
 
 #[derive(clap::Args)]
@@ -58,6 +60,7 @@ impl Command for Args {
                 }
             }
         }
+        let info: &'static ModelInfo = model.info();
         let found = modes(&model.matrices())
             .map_err(|e| anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
         Ok(ModesReport::AtSpeed(AtSpeed {
@@ -69,6 +72,8 @@ impl Command for Args {
                 .collect(),
             dampers_zeroed: dampers,
             undamped: self.undamped,
+            shapes: found,
+            info,
         }))
     }
 }
@@ -91,7 +96,8 @@ impl fmt::Display for ModesReport {
 }
 
 impl Report for ModesReport {
-    /// modes.csv: one row per mode (at one speed; nothing for a critical-speed search).
+    /// modes.csv: one row per mode, and the drawings of the lowest modes and of the bending
+    /// modes (mode_NN.svg, NN the mode's number); nothing for a critical-speed search.
     fn files(&self) -> Result<Vec<File>, Failure> {
         let ModesReport::AtSpeed(r) = self else {
             return Ok(Vec::new());
@@ -121,7 +127,12 @@ impl Report for ModesReport {
             ])
             .context("modes.csv")?;
         }
-        Ok(vec![csv_file("modes.csv", w)?])
+        let mut files = vec![csv_file("modes.csv", w)?];
+        for i in drawing::drawn(r.info, &r.shapes) {
+            let svg = drawing::mode(r.info, &r.shapes[i]).into_string();
+            files.push(File::new(format!("mode_{:02}.svg", i + 1), svg));
+        }
+        Ok(files)
     }
 }
 
@@ -138,6 +149,11 @@ pub struct AtSpeed {
     undamped: bool,
     #[serde(skip_serializing_if = "Vec::is_empty")]
     dampers_zeroed: Vec<&'static str>,
+    /// The modes themselves, for the drawings of `--out`.
+    #[serde(skip)]
+    shapes: Vec<Mode>,
+    #[serde(skip)]
+    info: &'static ModelInfo,
 }
 
 impl fmt::Display for AtSpeed {

@@ -10,8 +10,6 @@
 //! address outside it, so that it opens anywhere and survives being mailed. Its markup comes
 //! from maud, which escapes every text by construction.
 
-mod drawing;
-
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -27,13 +25,11 @@ use serde::de::DeserializeOwned;
 
 use super::{Command, Failure, Options, OutputArgs, definition};
 use crate::charts::{self, Series, Style};
+use crate::drawing;
 use crate::report::{File, Report};
 
 /// The folder the page goes to unless `--out` says otherwise.
 const FOLDER: &str = "report";
-
-/// How many of the lowest modes are drawn.
-const DRAWN_MODES: usize = 12;
 
 /// How many of the least-damped modes the stability chart follows over speed.
 const FOLLOWED_MODES: usize = 4;
@@ -343,6 +339,24 @@ struct RideView {
     stability: String,
     #[serde(default)]
     least_damped: Option<ModeView>,
+    #[serde(default)]
+    along_car: Vec<StationView>,
+}
+
+/// One station of `ride`'s `along_car`.
+#[derive(serde::Deserialize)]
+struct StationView {
+    x_m: f64,
+    place: Option<String>,
+    vertical: Option<ReadingView>,
+    lateral: Option<ReadingView>,
+    n_mv: Option<f64>,
+}
+
+#[derive(serde::Deserialize)]
+struct ReadingView {
+    sperling_wz: f64,
+    iso2631_weighted_rms: f64,
 }
 
 #[derive(serde::Deserialize)]
@@ -862,6 +876,10 @@ fn modes_section(
     speed: f64,
     changed_geometry: &[&str],
 ) -> Markup {
+    let drawn: Vec<_> = drawing::drawn(info, shapes)
+        .into_iter()
+        .map(|i| (i, &view.modes[i], &shapes[i]))
+        .collect();
     html! {
         section id="modes" {
             h2 { "Modes" }
@@ -884,15 +902,16 @@ fn modes_section(
                     }
                 }
             } }
-            h3 { "The lowest " (DRAWN_MODES.min(shapes.len())) " modes" }
+            h3 { "The lowest " (drawing::LOWEST.min(shapes.len())) " modes"
+                @if drawn.len() > drawing::LOWEST.min(shapes.len()) { ", and the bending modes" } }
             p.note {
-                "Each body drawn in side view (bounce, pitch), plan view (lateral, yaw) and end view (roll), displaced by the mode shape at the instant of its largest motion, which is drawn as 6 % of the vehicle's largest extent; dashed: at rest. "
+                "Each body drawn in side view (bounce, pitch, bending), plan view (lateral, yaw) and end view (roll), displaced by the mode shape at the instant of its largest motion, which is drawn as 6 % of the vehicle's largest extent; dashed: at rest. "
                 @if info.declarations.bodies.is_empty() { "The model file places no body: a plain diagram, its bodies side by side in the file's order. " }
                 @else { "Bodies where the model file places them, at its default values. " }
                 @if !changed_geometry.is_empty() { span.bad { "Not to scale: " (changed_geometry.join(", ")) ", changed here, keep the file's values in the drawings." } }
             }
             div.modes {
-                @for (i, (m, shape)) in view.modes.iter().zip(shapes).take(DRAWN_MODES).enumerate() {
+                @for &(i, m, shape) in &drawn {
                     figure {
                         (drawing::mode(info, shape))
                         figcaption { (i + 1) ". " (m.name) ": " (significant(m.frequency_hz, 4)) " Hz, damping ratio " (significant(m.damping_ratio, 3)) }
@@ -1021,6 +1040,31 @@ fn ride_section(info: &ModelInfo, ride: &Ran, view: &RideView) -> Markup {
                                 ")" }
                         }
                     }
+                }
+            }
+            @if !view.along_car.is_empty() {
+                h3 { "Comfort along the car" }
+                p { "Each place along the car body, front first; x forward, m, at the model file's values." }
+                div.scroll { table id="along-car" {
+                    thead { tr { th { "x m" } th { "place" } th { "vertical Wz" } th { "vertical a_w m/s²" }
+                        th { "lateral Wz" } th { "lateral a_w m/s²" } th { "N_MV (estimate)" } } }
+                    tbody {
+                        @for station in &view.along_car {
+                            tr {
+                                (number(station.x_m, 4))
+                                td { (station.place.as_deref().unwrap_or("—")) }
+                                @for reading in [&station.vertical, &station.lateral] {
+                                    @if let Some(r) = reading {
+                                        (number(r.sperling_wz, 3)) (number(r.iso2631_weighted_rms, 4))
+                                    } @else { td { "—" } td { "—" } }
+                                }
+                                @if let Some(n) = station.n_mv { (number(n, 3)) } @else { td { "—" } }
+                            }
+                        }
+                    }
+                } }
+                @for name in ["along_car_wz.svg", "along_car_aw.svg", "along_car_nmv.svg"] {
+                    @if let Some(svg) = ride.svg(name) { figure { (svg) } }
                 }
             }
             h3 { "EN 12299 mean comfort at each place" }

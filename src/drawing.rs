@@ -1,10 +1,12 @@
-//! The drawing of one mode for the report: each body of the model a rectangle in side view
+//! The drawing of one mode, for the report and `modes --out`: each body of the model a rectangle in side view
 //! (x, z: bounce and pitch), plan view (x, y: lateral and yaw) and end view (y, z: lateral,
 //! bounce and roll), displaced by the mode's shape at the phase of its largest motion, over its
 //! outline at rest.
 //!
 //! The drawing is generic: what each coordinate moves comes from its body and motion, and where
-//! the bodies are and how large from their `at (x, y, z) size (l, w, h)` in the model file. The
+//! the bodies are and how large from their `at (x, y, z) size (l, w, h)` in the model file. A
+//! body's `bending` coordinates bend it in the side view, in their order, as the free–free beam
+//! shapes 1, 2, … over its length from its rear end (`free_beam(n, s)`, dsl.md §4.6). The
 //! end view is drawn twice, for the bodies of the front half and of the rear half, which would
 //! otherwise cover each other. A model that places no body gets a plain diagram: its bodies side
 //! by side in the order the file declares them, every view a row of equal boxes.
@@ -12,7 +14,26 @@
 use maud::{Markup, html};
 use railride::runtime::modes::Mode;
 use railride::runtime::nalgebra::{Complex, DVector};
-use railride::runtime::{ModelInfo, Motion};
+use railride::runtime::{ModelInfo, Motion, free_free_mode};
+
+/// How many of the lowest modes are drawn.
+pub const LOWEST: usize = 12;
+
+/// The indices of the modes worth drawing: the lowest [`LOWEST`] and, beyond them, each mode
+/// that is mostly a body's bending.
+pub fn drawn(info: &ModelInfo, modes: &[Mode]) -> Vec<usize> {
+    let bending = |m: &Mode| {
+        m.dominant
+            .first()
+            .is_some_and(|d| info.coordinates[d.coordinate].motion == Motion::Bending)
+    };
+    (0..modes.len())
+        .filter(|&i| i < LOWEST || bending(&modes[i]))
+        .collect()
+}
+
+/// The side view's axes: x to the right, z up.
+const SIDE: [(usize, f64); 2] = [(0, 1.0), (2, 1.0)];
 
 /// The drawing's width, in its own units (the SVG scales to its column).
 const WIDTH: f64 = 300.0;
@@ -66,7 +87,7 @@ fn bodies(info: &ModelInfo) -> (Vec<Body>, bool) {
 
 /// A body's displacement in a mode: translations along x, y, z (the drawing's units) and the
 /// angles of roll, pitch and yaw (rad).
-#[derive(Clone, Copy, Default)]
+#[derive(Clone, Default)]
 struct Displacement {
     x: f64,
     y: f64,
@@ -74,7 +95,12 @@ struct Displacement {
     roll: f64,
     pitch: f64,
     yaw: f64,
+    /// The amplitudes of the body's bending shapes, in their order (the drawing's units).
+    bending: Vec<f64>,
 }
+
+/// Points along a bent body's outline in the side view.
+const BENDING_POINTS: usize = 32;
 
 /// One view: its title, which two axes it shows (0 x, 1 y, 2 z; horizontal, then vertical, each
 /// with the sign that puts it right and up on the page), the rotation it shows (counter-
@@ -110,6 +136,8 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
     let arm = |b: &Body, motion: Motion| match motion {
         Motion::Roll => b.size[1] / 2.0,
         Motion::Pitch | Motion::Yaw => b.size[0] / 2.0,
+        // A free–free beam shape is ±2 at the ends.
+        Motion::Bending => 2.0,
         _ => 1.0,
     };
     let shape = &shape;
@@ -140,6 +168,7 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
                     Motion::Roll => d.roll += v.atan(),
                     Motion::Pitch => d.pitch += v.atan(),
                     Motion::Yaw => d.yaw += v.atan(),
+                    Motion::Bending => d.bending.push(v),
                     _ => {}
                 }
             }
@@ -157,15 +186,24 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
             .any(|b| b.coordinates.iter().any(|(_, m)| motions.contains(m)))
     };
     let (side, plan, end) = (
-        moves(&[Motion::Vertical, Motion::Pitch, Motion::Longitudinal]),
+        moves(&[
+            Motion::Vertical,
+            Motion::Pitch,
+            Motion::Longitudinal,
+            Motion::Bending,
+        ]),
         moves(&[Motion::Lateral, Motion::Yaw, Motion::Longitudinal]),
         moves(&[Motion::Lateral, Motion::Roll]),
     );
     let mut views = Vec::new();
     if side {
         views.push(View {
-            title: "side: bounce, pitch",
-            axes: [(0, 1.0), (2, 1.0)],
+            title: if moves(&[Motion::Bending]) {
+                "side: bounce, pitch, bending"
+            } else {
+                "side: bounce, pitch"
+            },
+            axes: SIDE,
             angle: |d| -d.pitch,
             shows: |_, _| true,
         });
@@ -250,15 +288,44 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
                         fill="none" stroke="#aaa" stroke-dasharray="2 1" stroke-width="0.5" {}
                     // SVG's angles run clockwise on the page, where y runs down.
                     g transform={ "translate(" (x1) " " (y1) ") rotate(" (-angle) ")" } {
-                        rect x=(-w / 2.0) y=(-hgt / 2.0) width=(w) height=(hgt)
-                            fill="#9cc3e6" fill-opacity="0.6" stroke="#246" stroke-width="0.7" {
-                            title { (body.name) }
+                        @if view.axes == SIDE && !d.bending.is_empty() {
+                            polygon points=(bent_outline(w, hgt, &d.bending, unit))
+                                fill="#9cc3e6" fill-opacity="0.6" stroke="#246" stroke-width="0.7" {
+                                title { (body.name) }
+                            }
+                        } @else {
+                            rect x=(-w / 2.0) y=(-hgt / 2.0) width=(w) height=(hgt)
+                                fill="#9cc3e6" fill-opacity="0.6" stroke="#246" stroke-width="0.7" {
+                                title { (body.name) }
+                            }
                         }
                     }
                 }
             }
         }
     }
+}
+
+/// The outline, on the page around its centre, of a body `width` long and `height` high bent
+/// by the free–free beam shapes of `amplitudes` (m of the drawing, × `unit` on the page): its
+/// top edge from the rear end (left) to the front, then its bottom edge back.
+fn bent_outline(width: f64, height: f64, amplitudes: &[f64], unit: f64) -> String {
+    let deflection = |s: f64| -> f64 {
+        amplitudes
+            .iter()
+            .enumerate()
+            .map(|(k, a)| a * free_free_mode(k + 1, s).unwrap_or(0.0))
+            .sum::<f64>()
+            * unit
+    };
+    let point = |j: usize, edge: f64| {
+        let s = j as f64 / BENDING_POINTS as f64;
+        // Up on the page is −y.
+        format!("{:.2},{:.2}", (s - 0.5) * width, edge - deflection(s))
+    };
+    let top = (0..=BENDING_POINTS).map(|j| point(j, -height / 2.0));
+    let bottom = (0..=BENDING_POINTS).rev().map(|j| point(j, height / 2.0));
+    top.chain(bottom).collect::<Vec<_>>().join(" ")
 }
 
 /// The shape at the phase where its largest component is real and positive, real parts only:
