@@ -1367,7 +1367,7 @@ impl Resolver {
         if ctx.params_only && has_state {
             self.error(
                 span,
-                format!("`{name}` depends on the motion; a position (of an input, or a body's place and size) is an expression of parameters"),
+                format!("`{name}` depends on the motion; a position (of an input or an output, or a body's place and size) is an expression of parameters"),
                 "not a parameter expression",
             );
             return None;

@@ -219,3 +219,79 @@ spring 1/2*k*(z - zw)^2 + 1/2*k*zw^2
     let report = errors(&moving);
     assert!(report.contains("`z` depends on the motion"), "{report}");
 }
+
+#[test]
+fn outputs_have_positions_of_parameters_and_a_place_is_one_point() {
+    let source = format!(
+        "{BASE}output tail_vertical vertical at -2*w = z - 2*w*y \"z at the tail\"
+place tail = tail_vertical \"the tail\"
+"
+    );
+    let model = parse_model("models/car.lag", &source).unwrap();
+    let tail = model.outputs.last().unwrap();
+    assert!(tail.position.is_some());
+    assert!(model.outputs[0].position.is_none());
+    // A position is an expression of parameters: no coordinate.
+    let report = errors(&format!(
+        "{BASE}output tail_vertical vertical at z = z \"x\"\n"
+    ));
+    assert_reported(
+        &report,
+        15,
+        34,
+        "`z` depends on the motion; a position (of an input or an output",
+    );
+    // Two outputs of one place at two positions.
+    let report = errors(&format!(
+        "{BASE}output a_vertical vertical at w = z \"a\"
+output a_lateral lateral at 2*w = y \"b\"
+place a = a_vertical, a_lateral \"a place\"
+"
+    ));
+    assert_reported(
+        &report,
+        17,
+        23,
+        "`a_lateral` is at x = 2 m and `a_vertical` at x = 1 m, but a place is one point",
+    );
+    // `at` without a position, or a position without `=`.
+    let report = errors(&format!("{BASE}output a_vertical vertical at = z \"a\"\n"));
+    assert_reported(&report, 15, 31, "expected an expression, found `=`");
+    let report = errors(&format!("{BASE}output a_vertical vertical at w z \"a\"\n"));
+    assert_reported(&report, 15, 33, "expected `=` (or `at X =`)");
+}
+
+#[test]
+fn bending_coordinates_and_the_beam_shapes() {
+    let source = format!(
+        "{BASE}coord q bending of b \"first bending\"
+kinetic 1/2*m*der(q)^2
+spring 1/2*k*q^2 + 1/2*k*(z + free_beam(1, 1/4)*q)^2 + 1/2*k*sinh(w)*cosh(w)*q^2
+"
+    );
+    let model = parse_model("models/car.lag", &source).unwrap();
+    assert_eq!(model.coords[2].motion.word(), "bending");
+    // The shapes' errors, each where it is written.
+    let report = errors(&format!("{BASE}spring 1/2*k*(free_beam(5, 1/2)*z)^2\n"));
+    assert_reported(
+        &report,
+        15,
+        25,
+        "a free–free beam has the modes 1 to 4 here, not 5",
+    );
+    let report = errors(&format!("{BASE}spring 1/2*k*(free_beam(w, 1/2)*z)^2\n"));
+    assert_reported(&report, 15, 25, "the mode number must be an integer");
+    let report = errors(&format!("{BASE}spring 1/2*k*(free_beam(1)*z)^2\n"));
+    assert_reported(&report, 15, 15, "`free_beam` takes two arguments, found 1");
+    let report = errors(&format!("{BASE}param free_beam = 1 m \"x\"\n"));
+    assert_reported(&report, 15, 7, "`free_beam` is an elementary function");
+    let report = errors(&format!("{BASE}spring 1/2*k*(sinh(w, w)*z)^2\n"));
+    assert_reported(&report, 15, 15, "`sinh` takes one argument, found 2");
+    let report = errors(&format!("{BASE}coord q bent of b \"x\"\n"));
+    assert_reported(
+        &report,
+        15,
+        9,
+        "expected one of longitudinal, lateral, vertical, roll, pitch, yaw, bending, other",
+    );
+}

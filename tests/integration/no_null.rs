@@ -56,15 +56,16 @@ fn every_commands_json_for_every_model_is_complete() {
         if model["inputs"].as_array().is_some_and(|i| i.is_empty()) {
             continue;
         }
-        // 200 points resolve the least-damped resonance of every model (train3's 1.79 Hz).
-        assert_complete(&["ride", "--model", name, "--points", "200", "--json"]);
+        // 300 points resolve the least-damped resonance of every model (train3's 1.79 Hz;
+        // rajdhani37_flex's second bending at 27.5 Hz needs 246).
+        assert_complete(&["ride", "--model", name, "--points", "300", "--json"]);
         // --allow-unstable: a −20 % wheelbase makes the coach hunt at 130 km/h.
         assert_complete(&[
             "sensitivity",
             "--model",
             name,
             "--points",
-            "200",
+            "300",
             "--allow-unstable",
             "--json",
         ]);

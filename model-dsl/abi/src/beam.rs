@@ -50,7 +50,7 @@ mod tests {
             };
             let third = |s: f64| {
                 let b = beta * s;
-                b.sinh() + b.sin() - sigma * (b.cosh() + b.cos())
+                b.sinh() + b.sin() - sigma * (b.cosh() - b.cos())
             };
             for s in [0.0, 1.0] {
                 assert!(second(s).abs() < 1e-9, "mode {n}: φ″({s}) = {}", second(s));
