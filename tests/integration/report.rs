@@ -408,6 +408,64 @@ fn every_model_is_drawn_by_the_same_code() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// The flexible coach: its bending modes drawn besides the lowest twelve, bent, and its
+/// comfort along the car the table of `ride --json`'s `along_car`, with its charts.
+#[test]
+fn the_flexible_coach_is_drawn_bent_and_judged_along_the_car() {
+    let dir = scratch_dir("report_flexible");
+    let out = dir.to_str().unwrap();
+    stdout(&[
+        "report",
+        "--model",
+        "rajdhani37_flex",
+        "--group",
+        "flexible",
+        "--out",
+        out,
+    ]);
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    let page = Html::parse_document(&html);
+    let captions: Vec<String> = page
+        .select(&select("#modes figure figcaption"))
+        .map(|c| c.text().collect())
+        .collect();
+    assert_eq!(captions.len(), 14, "{captions:?}");
+    for name in [
+        "car body first vertical bending",
+        "car body second vertical bending",
+    ] {
+        assert!(
+            captions.iter().any(|c| c.contains(name)),
+            "{name} not drawn"
+        );
+    }
+    assert!(page.select(&select("#modes figure polygon")).count() >= 2);
+    let ride = json(&["ride", "--model", "rajdhani37_flex", "--json"]);
+    let rows = values(&page, "along-car");
+    let stations = ride["along_car"].as_array().unwrap();
+    assert_eq!(rows.len(), stations.len());
+    for (row, s) in rows.iter().zip(stations) {
+        let expected: Vec<f64> = [
+            &s["x_m"],
+            &s["vertical"]["sperling_wz"],
+            &s["vertical"]["iso2631_weighted_rms"],
+            &s["lateral"]["sperling_wz"],
+            &s["lateral"]["iso2631_weighted_rms"],
+            &s["n_mv"],
+        ]
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+        assert!(same(row, &expected), "{row:?} vs {expected:?}");
+    }
+    let charts = svgs(&html)
+        .iter()
+        .filter(|svg| svg.contains("along the car"))
+        .count();
+    assert_eq!(charts, 3, "the Wz, a_w and N_MV charts along the car");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 /// With a record and a fit: the comparison's misfit and rms are `compare --json`'s, and the
 /// fitted values and standard errors those of the fit.json given.
 #[test]

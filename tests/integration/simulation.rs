@@ -11,7 +11,7 @@ use railride::runtime::realisation::track_harmonics;
 use railride::runtime::response::{IfUnstable, Method};
 use railride::runtime::simulate::{simulate, simulate_exact, warm_up};
 use railride::runtime::spectra::{AxleCoherence, Track, TrackSpectrum};
-use railride::runtime::{Model, OperatingPoint};
+use railride::runtime::{Definition, Model, OperatingPoint};
 
 #[test]
 fn simulated_mean_squares_agree_with_the_psd() {
@@ -101,19 +101,33 @@ fn rajdhani37_simulated_mean_squares_agree_with_the_psd() {
     // the integral of its PSD over the realisation's band and grid: on the default track over
     // 20 seeds, and on both rails (FRA class 5 with cross-level and gauge), with the axles'
     // profiles delayed or independent, over 3.
-    check_rajdhani37(&Track::default(), 20, 0.03);
+    use railride::models::rajdhani37::DEFINITION;
+    check_coach(&DEFINITION, &Track::default(), 20, 0.03);
     let fra5: TrackSpectrum = "fra:5".parse().unwrap();
     for coherence in [AxleCoherence::Full, AxleCoherence::Independent] {
-        check_rajdhani37(&Track::from(fra5).with_coherence(coherence), 3, 0.06);
+        check_coach(
+            &DEFINITION,
+            &Track::from(fra5).with_coherence(coherence),
+            3,
+            0.06,
+        );
     }
 }
 
-/// Simulates rajdhani37 on `track` for `seeds` seeds: each seed's mean square within three
-/// times its statistical scatter of the PSD's integral, their mean within `tolerance`.
-fn check_rajdhani37(track: &Track, seeds: u64, tolerance: f64) {
-    use railride::models::rajdhani37;
+#[test]
+fn rajdhani37_flex_simulated_mean_squares_agree_with_the_psd() {
+    // The flexible coach, whose bending at 10 and 27.5 Hz the 200-Hz record must resolve: every
+    // output over 4 seeds on the default track.
+    use railride::models::rajdhani37_flex::DEFINITION;
+    check_coach(&DEFINITION, &Track::default(), 4, 0.05);
+}
+
+/// Simulates the coach of `definition` on `track` for `seeds` seeds: each seed's mean square
+/// within three times its statistical scatter of the PSD's integral, their mean within
+/// `tolerance`.
+fn check_coach(definition: &'static Definition, track: &Track, seeds: u64, tolerance: f64) {
     use railride::runtime::simulate::{RunSettings, simulated_ride};
-    let model = Model::new(&rajdhani37::DEFINITION);
+    let model = Model::new(definition);
     let point = OperatingPoint::new(model.clone(), *track).unwrap();
     let track = *track;
     let outputs = model.info().outputs.len();
@@ -177,8 +191,9 @@ fn check_rajdhani37(track: &Track, seeds: u64, tolerance: f64) {
     for o in 0..outputs {
         let error = mean[o] / predicted[o] - 1.0;
         println!(
-            "rajdhani37 on {} ({}), {}: mean square over {seeds} seeds {:e}, PSD integral {:e}, \
+            "{} on {} ({}), {}: mean square over {seeds} seeds {:e}, PSD integral {:e}, \
              {error:+.4} (one seed: ±{:.3})",
+            model.info().name,
             track.spectrum(),
             track.coherence(),
             model.info().outputs[o].name,

@@ -6,7 +6,7 @@
 //! couplers of tests/support/train.rs.
 
 use num_complex::Complex64;
-use railride::models::{rajdhani37, train3};
+use railride::models::{rajdhani37, rajdhani37_flex, train3};
 use railride::runtime::modes::{modes, state_matrix};
 use railride::runtime::nalgebra::DMatrix;
 use railride::runtime::response::{FrequencyResponse, IfUnstable, Method};
@@ -169,6 +169,22 @@ fn a_rake_of_four_coaches() {
         crate::support::train::COUPLER,
     );
     check_symmetric("four coaches", &info, &matrices, coach.speed());
+}
+
+#[test]
+fn a_rake_of_flexible_coaches() {
+    // rajdhani37_flex coupled as the rigid coaches are (the couplers on the car bodies' rigid
+    // motion): three identical coaches, their bending modes repeated, modal and direct sweeps
+    // equal.
+    let coach = Model::new(&rajdhani37_flex::DEFINITION);
+    let (info, matrices) = train(
+        coach.info(),
+        &coach.matrices(),
+        car_body(coach.info()),
+        3,
+        crate::support::train::COUPLER,
+    );
+    check_symmetric("three flexible coaches", &info, &matrices, coach.speed());
 }
 
 /// Compares two matrices entry by entry, to 1e-12 of the larger's largest entry.
