@@ -157,7 +157,11 @@ impl ModalSweep {
         outputs: usize,
     ) -> Responses {
         let widest = self.blocks.iter().map(Block::size).max().unwrap_or(0);
-        let mut out = Responses::zeros(components, frequencies.len(), outputs);
+        let reached = self
+            .blocks
+            .iter()
+            .flat_map(|b| b.outputs.iter().map(|&o| (b.excitation, o)));
+        let mut out = Responses::reaching(components, frequencies.len(), outputs, reached);
         // Scratch, allocated once per sweep: modal inputs g_j and modal responses η_j.
         let (mut g_re, mut g_im) = (vec![0.0; widest], vec![0.0; widest]);
         let (mut e_re, mut e_im) = (vec![0.0; widest], vec![0.0; widest]);

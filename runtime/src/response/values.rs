@@ -11,36 +11,81 @@ use crate::model::Component;
 /// (see [`InputGeometry::excitations`]), at a list of frequencies, so that
 /// S_o(f) = Σ_e S_c(e)(f)·|y_oe(f)|². The responses of decoupled subsystems add before the
 /// magnitude is taken, since the same profiles drive them all.
+///
+/// A subsystem's responses hold only the rows (excitation, output) it reaches, the others being
+/// zero: a coach's vertical subsystem never sees the alignment nor moves a lateral output, and
+/// storing (and adding) the empty rows cost a sixth of a modal sweep.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Responses {
     frequencies: usize,
     outputs: usize,
     /// The component of each excitation.
     components: Vec<Component>,
-    /// Re and Im of y, indexed [(e·outputs + o)·frequencies + i].
+    /// For each (e·outputs + o), the index of its stored row; `None` for a zero row.
+    rows: Vec<Option<usize>>,
+    /// Re and Im of y, indexed [row·frequencies + i].
     re: Vec<f64>,
     im: Vec<f64>,
 }
 
 impl Responses {
+    /// Zero responses with every row stored.
     pub(crate) fn zeros(
         components: Vec<Component>,
         frequencies: usize,
         outputs: usize,
     ) -> Responses {
-        let len = components.len() * outputs * frequencies;
+        let all = components.len() * outputs;
+        Responses::with_rows(
+            components,
+            frequencies,
+            outputs,
+            (0..all).map(Some).collect(),
+        )
+    }
+
+    /// Zero responses that store only the rows `reached` (excitation, output), the others
+    /// zero for good.
+    pub(crate) fn reaching(
+        components: Vec<Component>,
+        frequencies: usize,
+        outputs: usize,
+        reached: impl IntoIterator<Item = (usize, usize)>,
+    ) -> Responses {
+        let mut rows = vec![None; components.len() * outputs];
+        let mut count = 0;
+        for (e, o) in reached {
+            let row = &mut rows[e * outputs + o];
+            if row.is_none() {
+                *row = Some(count);
+                count += 1;
+            }
+        }
+        Responses::with_rows(components, frequencies, outputs, rows)
+    }
+
+    fn with_rows(
+        components: Vec<Component>,
+        frequencies: usize,
+        outputs: usize,
+        rows: Vec<Option<usize>>,
+    ) -> Responses {
+        let len = rows.iter().flatten().count() * frequencies;
         Responses {
             frequencies,
             outputs,
             components,
+            rows,
             re: vec![0.0; len],
             im: vec![0.0; len],
         }
     }
 
+    /// The stored row of (excitation, output), as a range of `re` and `im`.
     #[inline]
-    fn at(&self, excitation: usize, output: usize, frequency: usize) -> usize {
-        (excitation * self.outputs + output) * self.frequencies + frequency
+    fn row(&self, excitation: usize, output: usize) -> Option<std::ops::Range<usize>> {
+        let row = self.rows[excitation * self.outputs + output]?;
+        Some(row * self.frequencies..(row + 1) * self.frequencies)
     }
 
     /// Adds re + i·im to y_oe of excitation e and output o at frequency index i.
@@ -53,17 +98,28 @@ impl Responses {
         re: f64,
         im: f64,
     ) {
-        let at = self.at(excitation, output, frequency);
-        self.re[at] += re;
-        self.im[at] += im;
+        let row = self
+            .row(excitation, output)
+            .expect("a response is added only where it is stored");
+        self.re[row.start + frequency] += re;
+        self.im[row.start + frequency] += im;
     }
 
+    /// Adds `other`'s stored rows to these, which store every row `other` does.
     pub(crate) fn add(&mut self, other: &Responses) {
-        for (a, b) in self.re.iter_mut().zip(&other.re) {
-            *a += b;
-        }
-        for (a, b) in self.im.iter_mut().zip(&other.im) {
-            *a += b;
+        for e in 0..self.components.len() {
+            for o in 0..self.outputs {
+                let Some(from) = other.row(e, o) else {
+                    continue;
+                };
+                let to = self.row(e, o).expect("the sum stores every row");
+                for (a, b) in self.re[to.clone()].iter_mut().zip(&other.re[from.clone()]) {
+                    *a += b;
+                }
+                for (a, b) in self.im[to].iter_mut().zip(&other.im[from]) {
+                    *a += b;
+                }
+            }
         }
     }
 
@@ -85,8 +141,13 @@ impl Responses {
     /// y_oe of excitation e and output o at frequency index i.
     #[inline]
     pub fn value(&self, excitation: usize, output: usize, frequency: usize) -> Complex64 {
-        let at = self.at(excitation, output, frequency);
-        Complex64::new(self.re[at], self.im[at])
+        match self.row(excitation, output) {
+            Some(row) => Complex64::new(
+                self.re[row.start + frequency],
+                self.im[row.start + frequency],
+            ),
+            None => Complex64::new(0.0, 0.0),
+        }
     }
 }
 
@@ -105,10 +166,16 @@ pub(crate) fn output_power(
     let (mut re, mut im) = (vec![0.0; frequencies], vec![0.0; frequencies]);
     for (e, level) in levels.iter().enumerate() {
         for (o, total) in power.chunks_exact_mut(frequencies).enumerate() {
+            // An output that no part moves under this excitation gets nothing from it.
+            if parts.iter().all(|part| part.row(e, o).is_none()) {
+                continue;
+            }
             re.fill(0.0);
             im.fill(0.0);
             for part in parts {
-                let row = part.at(e, o, 0)..part.at(e, o, 0) + frequencies;
+                let Some(row) = part.row(e, o) else {
+                    continue;
+                };
                 for (sum, y) in re.iter_mut().zip(&part.re[row.clone()]) {
                     *sum += y;
                 }
