@@ -426,37 +426,37 @@ pub static DEFINITION: Definition = Definition {
                 name: "body_vertical",
                 description: "car body vertical displacement at the c.g.",
                 direction: Direction::Vertical,
-                position: None,
+                position: Some(0.0),
             },
             OutputInfo {
                 name: "body_lateral",
                 description: "car body lateral displacement at the c.g.",
                 direction: Direction::Lateral,
-                position: None,
+                position: Some(0.0),
             },
             OutputInfo {
                 name: "front_pivot_vertical",
                 description: "car body vertical displacement above the front bogie pivot",
                 direction: Direction::Vertical,
-                position: None,
+                position: Some(7.3915),
             },
             OutputInfo {
                 name: "front_pivot_lateral",
                 description: "car body lateral displacement above the front bogie pivot",
                 direction: Direction::Lateral,
-                position: None,
+                position: Some(7.3915),
             },
             OutputInfo {
                 name: "rear_pivot_vertical",
                 description: "car body vertical displacement above the rear bogie pivot",
                 direction: Direction::Vertical,
-                position: None,
+                position: Some(-7.3915),
             },
             OutputInfo {
                 name: "rear_pivot_lateral",
                 description: "car body lateral displacement above the rear bogie pivot",
                 direction: Direction::Lateral,
-                position: None,
+                position: Some(-7.3915),
             },
         ],
         parameters: &PARAMETERS,
@@ -665,7 +665,7 @@ pub static DEFINITION: Definition = Definition {
             compute: Some(d_c_subgrade),
         },
     ],
-    source_sha256: "917dbc3bc9661d75666fd9c6edc14e841c8ffc3a785ac39cd27f1d35ae099698",
+    source_sha256: "df246c2d926a66eff06ba2ec8ac9a1ea959ca36a50029ceb9bc98d92acbcabda",
 };
 /// The parameters in the model's order (the order of `p` in every function), as the model
 /// file declares them.

@@ -182,7 +182,7 @@ pub fn charts(
         (
             "along_car_wz.svg",
             "Sperling ride index Wz",
-            "Wz",
+            "Wz (dimensionless)",
             (|r: &Reading| r.sperling_wz) as fn(&Reading) -> f64,
         ),
         (
@@ -214,7 +214,7 @@ pub fn charts(
         let chart = charts::linear(
             &title("EN 12299 mean comfort N_MV along the car".to_string()),
             x_label,
-            "N_MV",
+            "N_MV (dimensionless)",
             &series,
         )?;
         files.push(File::new("along_car_nmv.svg", chart));

@@ -346,8 +346,11 @@ fn rajdhani37_flex_rides_with_its_bending_at_the_car_centre_and_along_the_car() 
             "{chart}: no x axis"
         );
     }
-    // A model without positions has no stations.
-    assert!(rigid.get("along_car").is_none());
+    // The rigid coach's outputs have positions too: its three places. A model without
+    // positions has no stations.
+    assert_eq!(rigid["along_car"].as_array().unwrap().len(), 3);
+    let quarter_car = json(&["ride", "--model", "quarter_car", "--json"]);
+    assert!(quarter_car.get("along_car").is_none());
 }
 
 #[test]
