@@ -121,6 +121,9 @@ struct Signal {
     /// An input's kind: `vertical left`, `cross_level`, ... (as the model file writes it).
     #[serde(skip_serializing_if = "Option::is_none")]
     kind: Option<&'static str>,
+    /// An output's place along the vehicle, m forward (`output … at X`), where it has one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    position_m: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -173,6 +176,7 @@ impl Listing {
                     description: i.description,
                     direction: i.kind.direction().word(),
                     kind: Some(i.kind.word()),
+                    position_m: None,
                 })
                 .collect(),
             outputs: m
@@ -183,6 +187,7 @@ impl Listing {
                     description: o.description,
                     direction: o.direction.word(),
                     kind: None,
+                    position_m: o.position,
                 })
                 .collect(),
             parameters: m
@@ -248,7 +253,10 @@ impl fmt::Display for Listing {
             writeln!(f, "  {what} ({}):", list.len())?;
             for s in list {
                 let kind = s.kind.unwrap_or(s.direction);
-                writeln!(f, "    {:<22} {:<14} {}", s.name, kind, s.description)?;
+                let at = s
+                    .position_m
+                    .map_or(String::new(), |x| format!(" (at x = {x} m)"));
+                writeln!(f, "    {:<22} {:<14} {}{at}", s.name, kind, s.description)?;
             }
         }
         writeln!(
