@@ -484,3 +484,96 @@ fn simulate_judges_the_record_along_the_car() {
         "{text}"
     );
 }
+
+#[test]
+fn a_record_of_a_bending_body_is_explained_by_the_flexible_coach_and_fitted() {
+    // A record of the coach whose body bends at 9 Hz: the rigid coach cannot explain its car
+    // centre near the bending (the 8 and 10 Hz bands several times the prediction), the
+    // flexible one can, and `fit` finds the bending frequency and damping it was made with.
+    let dir = scratch_dir("flexible-record");
+    let run = dir.join("run");
+    stdout(&[
+        "simulate",
+        "--model",
+        "rajdhani37_flex",
+        "--set",
+        "f_bend1=9Hz",
+        "--out",
+        run.to_str().unwrap(),
+    ]);
+    let record = run.join("acceleration.csv");
+    let record = record.to_str().unwrap();
+    // The rigid coach reads the outputs it has; the others are left out (`-`).
+    let columns = "time_s,-,-,front_pivot_vertical,front_pivot_lateral,body_vertical,\
+                   body_lateral,rear_pivot_vertical,rear_pivot_lateral,-,-";
+    let rigid = json(&[
+        "compare",
+        "--model",
+        "rajdhani37",
+        "--measured",
+        record,
+        "--columns",
+        columns,
+        "--json",
+    ]);
+    let flexible = json(&[
+        "compare",
+        "--model",
+        "rajdhani37_flex",
+        "--set",
+        "f_bend1=9Hz",
+        "--measured",
+        record,
+        "--json",
+    ]);
+    let misfit = |c: &serde_json::Value| c["outputs"]["body_vertical"]["misfit"].as_f64().unwrap();
+    println!(
+        "body_vertical misfit: rigid {:.3}, flexible {:.3}",
+        misfit(&rigid),
+        misfit(&flexible)
+    );
+    assert!(misfit(&rigid) > 10.0 * misfit(&flexible));
+    let ratio = |c: &serde_json::Value, band: &str| {
+        c["outputs"]["body_vertical"]["bands"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|b| b["nominal_hz"] == band)
+            .unwrap()["ratio"]
+            .as_f64()
+            .unwrap()
+    };
+    for band in ["8", "10"] {
+        println!(
+            "{band} Hz band, measured over predicted: rigid {:.2}, flexible {:.2}",
+            ratio(&rigid, band),
+            ratio(&flexible, band)
+        );
+        assert!(ratio(&rigid, band) > 2.0);
+        assert!((ratio(&flexible, band) - 1.0).abs() < 0.3);
+    }
+    let fit = json(&[
+        "fit",
+        "--model",
+        "rajdhani37_flex",
+        "--measured",
+        record,
+        "--params",
+        "f_bend1,zeta_bend",
+        "--json",
+    ]);
+    for (p, truth) in fit["parameters"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip([9.0, 0.02])
+    {
+        let (value, error) = (
+            p["fitted"].as_f64().unwrap(),
+            p["std_error"].as_f64().unwrap(),
+        );
+        println!("{}: {value:.5} ± {error:.1e}, made with {truth}", p["name"]);
+        assert!(p["identified"].as_bool().unwrap());
+        assert!((value - truth).abs() <= 4.0 * error, "{}", p["name"]);
+    }
+}
