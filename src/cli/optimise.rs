@@ -802,13 +802,21 @@ impl fmt::Display for OptimiseReport {
                     "least infeasible point"
                 }
             )?;
+            let indices = figures.indices();
+            // The names' column as wide as the longest (rajdhani37_flex's run to 20).
+            let width = indices
+                .iter()
+                .map(|(name, ..)| name.chars().count())
+                .max()
+                .unwrap_or(0)
+                .max("output".len());
             writeln!(
                 f,
-                "{:<16} {:>22} {:>16} {:>22}",
+                "{:<width$} {:>22} {:>20} {:>22}",
                 "output", "rms m/s²", "Wz", "a_w m/s²"
             )?;
             let starts = self.start_figures.as_ref().map(|s| s.indices());
-            for (i, (name, rms, wz, aw)) in figures.indices().into_iter().enumerate() {
+            for (i, (name, rms, wz, aw)) in indices.into_iter().enumerate() {
                 let before = starts.as_ref().and_then(|s| s.get(i).copied());
                 let pair = |b: Option<f64>, a: f64| match b {
                     Some(b) => format!("{} → {}", short(b), short(a)),
@@ -816,7 +824,7 @@ impl fmt::Display for OptimiseReport {
                 };
                 writeln!(
                     f,
-                    "{name:<16} {:>22} {:>16} {:>22}",
+                    "{name:<width$} {:>22} {:>20} {:>22}",
                     pair(before.map(|b| b.1), rms),
                     pair(before.map(|b| b.2), wz),
                     pair(before.map(|b| b.3), aw)
