@@ -18,101 +18,76 @@ use railride::runtime::spectra::{Track, TrackSpectrum};
 use railride::runtime::{Model, OperatingPoint};
 
 fn main() {
-    let model = Model::new(&rajdhani37::DEFINITION);
-    let point = OperatingPoint::new(model.clone(), Track::default()).unwrap();
-    let (system, matrices, track) = (point.system(), point.matrices(), point.spectrum());
     let frequencies = log_spaced(0.5, 100.0, 2000).unwrap();
-    println!(
-        "rajdhani37: {} coordinates, {} inputs, {} outputs, {} frequencies",
-        matrices.m.nrows(),
-        matrices.ku.ncols(),
-        matrices.co.nrows(),
-        frequencies.len()
-    );
-    let run = |response: &FrequencyResponse| {
-        let swept = response.sweep(black_box(&frequencies)).unwrap();
-        black_box(swept.displacement_psd(track).unwrap());
-    };
-
-    let modal = FrequencyResponse::new(system, Method::Auto, IfUnstable::Fail).unwrap();
-    assert!(modal.is_modal());
-    let (min, median) = time(50, || run(&modal));
-    println!(
-        "modal sweep only:                  min {:7.3} ms, median {:7.3} ms",
-        ms(min),
-        ms(median)
-    );
+    let coach = Model::new(&rajdhani37::DEFINITION);
+    let point = OperatingPoint::new(coach.clone(), Track::default()).unwrap();
     // Both rails: FRA class 5 with its four components, the cross-level a third excitation.
     let both: Track = Track::from("fra:5".parse::<TrackSpectrum>().unwrap());
-    let both = OperatingPoint::new(model, both).unwrap();
-    let both_rails = both.response(Method::Auto, IfUnstable::Fail).unwrap();
-    let (min, median) = time(50, || {
-        let swept = both_rails.sweep(black_box(&frequencies)).unwrap();
-        black_box(swept.displacement_psd(both.spectrum()).unwrap());
-    });
-    println!(
-        "modal sweep, with cross-level:     min {:7.3} ms, median {:7.3} ms",
-        ms(min),
-        ms(median)
-    );
-    let (min, median) = time(20, || {
-        run(&FrequencyResponse::new(system, Method::Auto, IfUnstable::Fail).unwrap())
-    });
-    println!(
-        "eigen-decomposition + modal sweep: min {:7.3} ms, median {:7.3} ms",
-        ms(min),
-        ms(median)
-    );
-    let hessenberg = FrequencyResponse::new(system, Method::Hessenberg, IfUnstable::Fail).unwrap();
-    let (min, median) = time(5, || run(&hessenberg));
-    println!(
-        "the fallback, Hessenberg solve:    min {:7.3} ms, median {:7.3} ms",
-        ms(min),
-        ms(median)
-    );
-    let direct = FrequencyResponse::new(system, Method::Direct, IfUnstable::Fail).unwrap();
-    let (min, median) = time(5, || run(&direct));
-    println!(
-        "baseline, direct LU per frequency: min {:7.3} ms, median {:7.3} ms",
-        ms(min),
-        ms(median)
-    );
-
+    let both = OperatingPoint::new(coach, both).unwrap();
+    sweeps("rajdhani37", &point, Some(&both), &frequencies);
     let flexible = Model::new(&rajdhani37_flex::DEFINITION);
     let point = OperatingPoint::new(flexible, Track::default()).unwrap();
+    println!();
+    sweeps("rajdhani37_flex", &point, None, &frequencies);
+}
+
+/// The sweeps of `point` over `frequencies`: modal (also at `both_rails`, and by the
+/// Hessenberg fallback, where given), with its eigen-decomposition, and the direct baseline.
+fn sweeps(
+    name: &str,
+    point: &OperatingPoint,
+    both_rails: Option<&OperatingPoint>,
+    frequencies: &[f64],
+) {
     let (system, matrices, track) = (point.system(), point.matrices(), point.spectrum());
     println!(
-        "\nrajdhani37_flex: {} coordinates, {} inputs, {} outputs, {} frequencies",
+        "{name}: {} coordinates, {} inputs, {} outputs, {} frequencies",
         matrices.m.nrows(),
         matrices.ku.ncols(),
         matrices.co.nrows(),
         frequencies.len()
     );
-    let run = |response: &FrequencyResponse| {
-        let swept = response.sweep(black_box(&frequencies)).unwrap();
+    let run = |response: &FrequencyResponse, track| {
+        let swept = response.sweep(black_box(frequencies)).unwrap();
         black_box(swept.displacement_psd(track).unwrap());
+    };
+    let report = |what: &str, (min, median)| {
+        println!(
+            "{what:<35}min {:7.3} ms, median {:7.3} ms",
+            ms(min),
+            ms(median)
+        );
     };
     let modal = FrequencyResponse::new(system, Method::Auto, IfUnstable::Fail).unwrap();
     assert!(modal.is_modal());
-    let (min, median) = time(50, || run(&modal));
-    println!(
-        "modal sweep only:                  min {:7.3} ms, median {:7.3} ms",
-        ms(min),
-        ms(median)
+    report("modal sweep only:", time(50, || run(&modal, track)));
+    if let Some(both) = both_rails {
+        let response = both.response(Method::Auto, IfUnstable::Fail).unwrap();
+        report(
+            "modal sweep, with cross-level:",
+            time(50, || run(&response, both.spectrum())),
+        );
+    }
+    report(
+        "eigen-decomposition + modal sweep:",
+        time(20, || {
+            run(
+                &FrequencyResponse::new(system, Method::Auto, IfUnstable::Fail).unwrap(),
+                track,
+            )
+        }),
     );
-    let (min, median) = time(20, || {
-        run(&FrequencyResponse::new(system, Method::Auto, IfUnstable::Fail).unwrap())
-    });
-    println!(
-        "eigen-decomposition + modal sweep: min {:7.3} ms, median {:7.3} ms",
-        ms(min),
-        ms(median)
-    );
+    if both_rails.is_some() {
+        let hessenberg =
+            FrequencyResponse::new(system, Method::Hessenberg, IfUnstable::Fail).unwrap();
+        report(
+            "the fallback, Hessenberg solve:",
+            time(5, || run(&hessenberg, track)),
+        );
+    }
     let direct = FrequencyResponse::new(system, Method::Direct, IfUnstable::Fail).unwrap();
-    let (min, median) = time(5, || run(&direct));
-    println!(
-        "baseline, direct LU per frequency: min {:7.3} ms, median {:7.3} ms",
-        ms(min),
-        ms(median)
+    report(
+        "baseline, direct LU per frequency:",
+        time(5, || run(&direct, track)),
     );
 }

@@ -43,6 +43,7 @@ pub static DEFINITION: Definition = Definition {
                 description: "vertical displacement of the mass",
                 direction: Direction::Vertical,
                 position: None,
+                position_parameters: &[],
             },
         ],
         parameters: &PARAMETERS,

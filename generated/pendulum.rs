@@ -35,6 +35,7 @@ pub static DEFINITION: Definition = Definition {
                 description: "lateral displacement of the bob",
                 direction: Direction::Lateral,
                 position: None,
+                position_parameters: &[],
             },
         ],
         parameters: &PARAMETERS,

@@ -66,6 +66,7 @@ pub static DEFINITION: Definition = Definition {
                 description: "body vertical displacement",
                 direction: Direction::Vertical,
                 position: None,
+                position_parameters: &[],
             },
         ],
         parameters: &PARAMETERS,

@@ -99,12 +99,30 @@ pub fn stations(
     stations
 }
 
-/// The table of `stations` under `heading`; nothing where there are none.
+/// The parameters, changed from the model file's values in `values` (SI), that a station's
+/// position is written in: the positions stay the file's, so they are no longer where those
+/// outputs are (`--set l_c=…` on rajdhani37_flex moves its end stations).
+pub fn moved_by(info: &ModelInfo, values: &[f64]) -> Vec<&'static str> {
+    let mut moved: Vec<usize> = info
+        .outputs
+        .iter()
+        .filter(|o| o.position.is_some())
+        .flat_map(|o| o.position_parameters.iter().copied())
+        .filter(|&i| values[i] != info.parameters[i].default)
+        .collect();
+    moved.sort_unstable();
+    moved.dedup();
+    moved.iter().map(|&i| info.parameters[i].name).collect()
+}
+
+/// The table of `stations` under `heading`, with a note naming the parameters of `moved_by`;
+/// nothing where there are no stations.
 pub fn write_table(
     f: &mut fmt::Formatter<'_>,
     heading: &str,
     n_mv: &str,
     stations: &[Station],
+    moved: &[&str],
 ) -> fmt::Result {
     if stations.is_empty() {
         return Ok(());
@@ -142,19 +160,28 @@ pub fn write_table(
             s.place.unwrap_or("—"),
         )?;
     }
+    if !moved.is_empty() {
+        writeln!(
+            f,
+            "  note: the positions are the model file's; {}, changed here, would move some of them",
+            moved.join(", ")
+        )?;
+    }
     Ok(())
 }
 
-/// The charts of `stations` against the position, where there are two stations or more:
-/// Wz, a_w and N_MV, each direction one series. `title` marks an unstable run's titles.
+/// The charts of `stations` against the position: Wz, a_w and N_MV, each direction one
+/// series, each chart only where its points have two positions at least (a station without a
+/// figure, such as one the track does not reach, has no point). `title` marks an unstable
+/// run's titles.
 pub fn charts(
     stations: &[Station],
     title: &dyn Fn(String) -> String,
 ) -> Result<Vec<File>, Failure> {
-    // A chart against x needs two positions at least.
-    if !stations.iter().any(|s| s.x_m != stations[0].x_m) {
-        return Ok(Vec::new());
-    }
+    let spread = |series: &[Series]| {
+        let mut x = series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
+        x.next().is_some_and(|first| x.any(|x| x != first))
+    };
     let series = |pick: fn(&Reading) -> f64| -> Vec<Series> {
         [
             (
@@ -192,25 +219,28 @@ pub fn charts(
             |r: &Reading| r.iso2631_weighted_rms,
         ),
     ] {
+        let series = series(pick);
+        if !spread(&series) {
+            continue;
+        }
         let chart = charts::linear(
             &title(format!("{what} along the car")),
             x_label,
             y_label,
-            &series(pick),
+            &series,
         )?;
         files.push(File::new(name, chart));
     }
-    let n_mv: Vec<(f64, f64)> = stations
-        .iter()
-        .rev()
-        .filter_map(|s| s.n_mv.map(|n| (s.x_m, n)))
-        .collect();
-    if n_mv.iter().any(|p| p.0 != n_mv[0].0) {
-        let series = [Series {
-            label: "N_MV".to_string(),
-            points: n_mv,
-            style: Style::Line,
-        }];
+    let series = [Series {
+        label: "N_MV".to_string(),
+        points: stations
+            .iter()
+            .rev()
+            .filter_map(|s| s.n_mv.map(|n| (s.x_m, n)))
+            .collect(),
+        style: Style::Line,
+    }];
+    if spread(&series) {
         let chart = charts::linear(
             &title("EN 12299 mean comfort N_MV along the car".to_string()),
             x_label,

@@ -24,15 +24,8 @@ pub fn check(model: &Model, linear: &Linear) -> Vec<Diagnostic> {
         None => d.with_note(None, "the model has no `kinetic` energy"),
     };
     // A drawing's geometry: a finite centre and a positive size at the default values.
-    let state = model_dsl::eval::State {
-        params: &params,
-        q: &[],
-        v: &[],
-        u: &[],
-        w: &[],
-    };
+    let value = |e: &model_dsl::Expr| model_dsl::eval::of_parameters(e, &params);
     for body in &model.bodies {
-        let value = |e: &model_dsl::Expr| model_dsl::eval::eval::<f64>(e, &state);
         let centre = body.at.iter().flatten().all(|e| value(e).is_finite());
         let size = body
             .size
@@ -48,6 +41,23 @@ pub fn check(model: &Model, linear: &Linear) -> Vec<Diagnostic> {
                 .with_label(
                     "at the default values its centre must be finite and its size positive, m",
                 ),
+            );
+        }
+    }
+    // An output's place along the vehicle: finite at the default values.
+    for output in &model.outputs {
+        if let Some(x) = &output.position
+            && !value(x).is_finite()
+        {
+            problems.push(
+                Diagnostic::new(
+                    output.span,
+                    format!("the position of output `{}` is not finite", output.name),
+                )
+                .with_label(format!(
+                    "at the default values it is {} m; a place along the vehicle is a finite x",
+                    value(x)
+                )),
             );
         }
     }

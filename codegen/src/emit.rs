@@ -195,14 +195,23 @@ fn definition(model: &Model, derivatives: TokenStream, source_sha256: &str) -> T
     let outputs = model.outputs.iter().map(|o| {
         let (name, description) = (&o.name, &o.description);
         let direction = variant(o.direction.variant());
-        let position = match &o.position {
+        let (position, parameters) = match &o.position {
             Some(x) => {
-                let x = float(at_defaults(model, x));
-                quote! { Some(#x) }
+                let value = float(at_defaults(model, x));
+                (quote! { Some(#value) }, parameters_of(x))
             }
-            None => quote! { None },
+            None => (quote! { None }, Vec::new()),
         };
-        quote! { OutputInfo { name: #name, description: #description, direction: Direction::#direction, position: #position } }
+        let parameters = parameters.into_iter().map(Literal::usize_unsuffixed);
+        quote! {
+            OutputInfo {
+                name: #name,
+                description: #description,
+                direction: Direction::#direction,
+                position: #position,
+                position_parameters: &[#(#parameters),*],
+            }
+        }
     });
     let mut declared = Vec::new();
     if let Some(i) = model.running_speed {
@@ -280,11 +289,7 @@ fn body_place(model: &Model, body: &model_dsl::Body) -> TokenStream {
     let mut parameters = std::collections::BTreeSet::new();
     let mut values = |three: &[model_dsl::Expr; 3]| {
         let [x, y, z] = three.clone().map(|e| {
-            e.visit(&mut |node| {
-                if let model_dsl::Expr::Param(i) = node {
-                    parameters.insert(*i);
-                }
-            });
+            parameters.extend(parameters_of(&e));
             float(at_defaults(model, &e))
         });
         quote! { [#x, #y, #z] }
@@ -307,17 +312,21 @@ fn body_place(model: &Model, body: &model_dsl::Body) -> TokenStream {
     }
 }
 
+/// The parameters `e` is written in, in order.
+fn parameters_of(e: &model_dsl::Expr) -> Vec<usize> {
+    let mut parameters = std::collections::BTreeSet::new();
+    e.visit(&mut |node| {
+        if let model_dsl::Expr::Param(i) = node {
+            parameters.insert(*i);
+        }
+    });
+    parameters.into_iter().collect()
+}
+
 /// The value of an expression of parameters at their default values.
 fn at_defaults(model: &Model, e: &model_dsl::Expr) -> f64 {
     let defaults: Vec<f64> = model.params.iter().map(|p| p.value).collect();
-    let state = model_dsl::eval::State {
-        params: &defaults,
-        q: &[],
-        v: &[],
-        u: &[],
-        w: &[],
-    };
-    model_dsl::eval::eval::<f64>(e, &state)
+    model_dsl::eval::of_parameters(e, &defaults)
 }
 
 /// `PARAMETERS`: every parameter as the model file declares it, its default in SI written here

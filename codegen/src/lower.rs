@@ -148,13 +148,6 @@ fn number_value(e: &Expr) -> Option<f64> {
     if !number {
         return None;
     }
-    let state = model_dsl::eval::State {
-        params: &[],
-        q: &[],
-        v: &[],
-        u: &[],
-        w: &[],
-    };
-    let value = model_dsl::eval::eval::<f64>(e, &state);
+    let value = model_dsl::eval::of_parameters(e, &[]);
     value.is_finite().then_some(value)
 }

@@ -278,3 +278,18 @@ fn a_bad_model_fails_the_folder_before_any_model_is_derived() {
     assert!(written.is_empty(), "{written:?}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn an_output_position_that_is_not_finite() {
+    // sqrt(3000 − 4000 N/m) at the default: no place along the vehicle.
+    let report = error_of(&format!(
+        "{BASE}spring 1/2*k*z^2\noutput o vertical at sqrt(k - 4000) = z \"o\"\n"
+    ));
+    assert_points_at(
+        &report,
+        8,
+        8,
+        "output o vertical at sqrt(k - 4000) = z \"o\"",
+        "the position of output `o` is not finite",
+    );
+}

@@ -27,6 +27,8 @@ pub trait Scalar:
     fn tan(&self) -> Self {
         self.sin() / self.cos()
     }
+    fn sinh(&self) -> Self;
+    fn cosh(&self) -> Self;
 }
 
 impl Scalar for f64 {
@@ -50,6 +52,12 @@ impl Scalar for f64 {
     }
     fn ln(&self) -> f64 {
         f64::ln(*self)
+    }
+    fn sinh(&self) -> f64 {
+        f64::sinh(*self)
+    }
+    fn cosh(&self) -> f64 {
+        f64::cosh(*self)
     }
 }
 
@@ -138,6 +146,12 @@ impl<T: Scalar> Scalar for Dual<T> {
     fn ln(&self) -> Dual<T> {
         Dual::new(self.re.ln(), self.eps.clone() / self.re.clone())
     }
+    fn sinh(&self) -> Dual<T> {
+        Dual::new(self.re.sinh(), self.eps.clone() * self.re.cosh())
+    }
+    fn cosh(&self) -> Dual<T> {
+        Dual::new(self.re.cosh(), self.eps.clone() * self.re.sinh())
+    }
 }
 
 /// Values of everything an expression may refer to.
@@ -151,6 +165,19 @@ pub struct State<'a, N> {
     pub u: &'a [N],
     /// Input rates u̇.
     pub w: &'a [N],
+}
+
+/// The value at `params` (SI) of an expression of parameters alone, such as a position or a
+/// body's place, which the resolver has checked to hold no coordinate, input or rate.
+pub fn of_parameters(e: &Expr, params: &[f64]) -> f64 {
+    let state = State {
+        params,
+        q: &[],
+        v: &[],
+        u: &[],
+        w: &[],
+    };
+    eval::<f64>(e, &state)
 }
 
 /// Evaluates `e`; `der(x)` is the rate of `x` along (q̇, u̇).
@@ -218,8 +245,8 @@ fn walk<N: Scalar>(e: &Expr, s: &State<'_, N>, rec: fn(&Expr, &State<'_, N>) -> 
                 Function::Sqrt => x.sqrt(),
                 Function::Exp => x.exp(),
                 Function::Ln => x.ln(),
-                Function::Sinh => (x.exp() - (-x.clone()).exp()) * N::constant(0.5),
-                Function::Cosh => (x.exp() + (-x.clone()).exp()) * N::constant(0.5),
+                Function::Sinh => x.sinh(),
+                Function::Cosh => x.cosh(),
             }
         }
     }

@@ -981,17 +981,10 @@ impl Resolver {
         }
         // A place is one point: its outputs that have a position share it.
         let defaults: Vec<f64> = self.model.params.iter().map(|p| p.value).collect();
-        let state = crate::eval::State {
-            params: &defaults,
-            q: &[],
-            v: &[],
-            u: &[],
-            w: &[],
-        };
         let positions: Vec<(usize, f64)> = (0..outputs.len())
             .filter_map(|k| {
                 let p = self.model.outputs[outputs[k]].position.as_ref()?;
-                Some((k, crate::eval::eval::<f64>(p, &state)))
+                Some((k, crate::eval::of_parameters(p, &defaults)))
             })
             .collect();
         if let Some(&(first, x0)) = positions.first()

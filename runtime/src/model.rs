@@ -499,6 +499,7 @@ pub(crate) mod tests {
                 description: "mass displacement",
                 direction: Direction::Vertical,
                 position: None,
+                position_parameters: &[],
             }],
             declarations: Declarations {
                 running_speed: Some(2),

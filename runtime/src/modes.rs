@@ -405,6 +405,12 @@ impl Mode {
                 info.coordinates.get(second.coordinate),
             );
             name = match (c1, c2) {
+                // A bending shape keeps its own name beside the other coordinate.
+                (Some(c1), Some(c2))
+                    if c1.motion == Motion::Bending || c2.motion == Motion::Bending =>
+                {
+                    format!("{name} with {}", describe(second.coordinate))
+                }
                 (Some(c1), Some(c2)) if c1.body == c2.body => format!(
                     "{} {} and {}",
                     c1.body,

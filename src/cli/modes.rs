@@ -60,7 +60,6 @@ impl Command for Args {
                 }
             }
         }
-        let info: &'static ModelInfo = model.info();
         let found = modes(&model.matrices())
             .map_err(|e| anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
         Ok(ModesReport::AtSpeed(AtSpeed {

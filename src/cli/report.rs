@@ -341,6 +341,8 @@ struct RideView {
     least_damped: Option<ModeView>,
     #[serde(default)]
     along_car: Vec<StationView>,
+    #[serde(default)]
+    along_car_moved_by: Vec<String>,
 }
 
 /// One station of `ride`'s `along_car`.
@@ -878,7 +880,7 @@ fn modes_section(
 ) -> Markup {
     let drawn: Vec<_> = drawing::drawn(info, shapes)
         .into_iter()
-        .map(|i| (i, &view.modes[i], &shapes[i]))
+        .filter_map(|i| Some((i, view.modes.get(i)?, &shapes[i])))
         .collect();
     html! {
         section id="modes" {
@@ -1044,7 +1046,8 @@ fn ride_section(info: &ModelInfo, ride: &Ran, view: &RideView) -> Markup {
             }
             @if !view.along_car.is_empty() {
                 h3 { "Comfort along the car" }
-                p { "Each place along the car body, front first; x forward, m, at the model file's values." }
+                p { "Each place along the car body, front first; x forward, m, at the model file's values."
+                    @if !view.along_car_moved_by.is_empty() { " " span.bad { (view.along_car_moved_by.join(", ")) ", changed here, would move some of the places." } } }
                 div.scroll { table id="along-car" {
                     thead { tr { th { "x m" } th { "place" } th { "vertical Wz" } th { "vertical a_w m/s²" }
                         th { "lateral Wz" } th { "lateral a_w m/s²" } th { "N_MV (estimate)" } } }

@@ -274,6 +274,10 @@ pub struct RideReport {
     /// positions).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     along_car: Vec<Station>,
+    /// The parameters changed here that the stations' positions are written in: the positions
+    /// are the model file's.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    along_car_moved_by: Vec<&'static str>,
     /// Whether every subsystem was solved by modal superposition.
     modal: bool,
     /// Whether the vehicle is stable at this speed (only with --allow-unstable can it be false).
@@ -439,6 +443,7 @@ impl RideReport {
                 .collect(),
             no_response: point.output_names(silent),
             along_car,
+            along_car_moved_by: along_car::moved_by(info, point.model().values()),
             modal: a.modal,
             stable: a.stability == Stability::Stable,
             stability: a.stability.word(),
@@ -602,7 +607,13 @@ impl fmt::Display for RideReport {
                 )?;
             }
         }
-        along_car::write_table(f, "Comfort along the car", "N_MV ≈", &self.along_car)?;
+        along_car::write_table(
+            f,
+            "Comfort along the car",
+            "N_MV ≈",
+            &self.along_car,
+            &self.along_car_moved_by,
+        )?;
         if !self.en12299_n_mv_estimate.is_empty() {
             writeln!(
                 f,

@@ -132,6 +132,9 @@ pub struct SimulateReport {
     /// have positions); N_MV the standard method's mean over the blocks.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     along_car: Vec<Station>,
+    /// As `ride`'s: the parameters changed here that the stations' positions are written in.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    along_car_moved_by: Vec<&'static str>,
     /// The outputs that the track components that enter do not reach: exactly zero, so
     /// neither recorded nor judged.
     #[serde(skip_serializing_if = "Vec::is_empty")]
@@ -213,6 +216,7 @@ impl SimulateReport {
             outputs: Keyed(outputs),
             en12299: Keyed(en12299),
             along_car,
+            along_car_moved_by: along_car::moved_by(info, point.model().values()),
             no_response: point.output_names(silent),
             record: run.response,
             info,
@@ -284,6 +288,7 @@ impl fmt::Display for SimulateReport {
             "Comfort along the car, of the record",
             "N_MV",
             &self.along_car,
+            &self.along_car_moved_by,
         )?;
         if !self.no_response.is_empty() {
             writeln!(

@@ -300,7 +300,7 @@ fn rajdhani37_flex_rides_with_its_bending_at_the_car_centre_and_along_the_car() 
         aw(&ride),
         aw(&rigid)
     );
-    assert!(aw(&ride) > 1.2 * aw(&rigid));
+    assert!(aw(&ride) > 2.5 * aw(&rigid));
     // Five stations, front first, at the places the model file gives them.
     let stations = ride["along_car"].as_array().unwrap();
     let places: Vec<&str> = stations
@@ -325,14 +325,14 @@ fn rajdhani37_flex_rides_with_its_bending_at_the_car_centre_and_along_the_car() 
         for direction in ["vertical", "lateral"] {
             let name = format!("{place}_{direction}");
             for key in ["sperling_wz", "iso2631_weighted_rms"] {
-                assert_eq!(
-                    s[direction][key], ride["outputs"][&name][key],
-                    "{name} {key}"
-                );
+                let shown = s[direction][key].as_f64().unwrap();
+                let figure = ride["outputs"][&name][key].as_f64().unwrap();
+                assert_eq!(shown, figure, "{name} {key}");
             }
             assert_eq!(s[direction]["output"], name.as_str());
         }
-        assert_eq!(s["n_mv"], ride["en12299_n_mv_estimate"][place]);
+        let n_mv = s["n_mv"].as_f64().unwrap();
+        assert_eq!(n_mv, ride["en12299_n_mv_estimate"][place].as_f64().unwrap());
     }
     // The table and the charts.
     let text = stdout(&["ride", "--model", "rajdhani37_flex"]);
@@ -346,6 +346,17 @@ fn rajdhani37_flex_rides_with_its_bending_at_the_car_centre_and_along_the_car() 
             "{chart}: no x axis"
         );
     }
+    // The positions are the file's: a longer body is said to move some of them, a damper not.
+    let longer = json(&[
+        "ride",
+        "--model",
+        "rajdhani37_flex",
+        "--set",
+        "l_c=23m",
+        "--json",
+    ]);
+    assert_eq!(longer["along_car_moved_by"], serde_json::json!(["l_c"]));
+    assert!(ride.get("along_car_moved_by").is_none());
     // The rigid coach's outputs have positions too: its three places. A model without
     // positions has no stations.
     assert_eq!(rigid["along_car"].as_array().unwrap().len(), 3);
@@ -388,12 +399,14 @@ fn modes_draws_the_bending_modes_bent() {
             (x.parse().unwrap(), y.parse().unwrap())
         })
         .collect();
-    // The top edge, rear end to front end; page y runs down.
+    // The top edge, rear end to front end; page y runs down, so the raised ends have the
+    // smaller y (the mode is drawn at the phase where its largest component, the bending, is
+    // positive).
     let top = &points[..points.len() / 2];
     let (end, middle) = (top[0].1, top[top.len() / 2].1);
     assert!(
-        (end - middle).abs() > 1.0,
-        "the outline is not bent: {end} and {middle}"
+        end < middle - 1.0,
+        "the outline is not bent with its ends up: {end} and {middle}"
     );
     assert!(
         std::fs::read_dir(&dir).unwrap().count() >= 14,
@@ -466,16 +479,14 @@ fn simulate_judges_the_record_along_the_car() {
         let place = s["place"].as_str().unwrap();
         for direction in ["vertical", "lateral"] {
             let name = format!("{place}_{direction}");
-            assert_eq!(
-                s[direction]["iso2631_weighted_rms"],
-                run["outputs"][&name]["a_w"]
-            );
-            assert_eq!(
-                s[direction]["sperling_wz"],
-                run["outputs"][&name]["sperling_wz"]
-            );
+            let (station, output) = (&s[direction], &run["outputs"][&name]);
+            let aw = station["iso2631_weighted_rms"].as_f64().unwrap();
+            assert_eq!(aw, output["a_w"].as_f64().unwrap());
+            let wz = station["sperling_wz"].as_f64().unwrap();
+            assert_eq!(wz, output["sperling_wz"].as_f64().unwrap());
         }
-        assert_eq!(s["n_mv"], run["en12299"][place]["n_mv_mean"]);
+        let n_mv = s["n_mv"].as_f64().unwrap();
+        assert_eq!(n_mv, run["en12299"][place]["n_mv_mean"].as_f64().unwrap());
     }
     assert!(dir.join("along_car_nmv.svg").exists());
     let text = stdout(&["simulate", "--model", "rajdhani37_flex", "--duration", "30"]);

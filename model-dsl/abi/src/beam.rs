@@ -36,7 +36,9 @@ mod tests {
     use super::*;
 
     /// Each β is a root of cos β cosh β = 1, and each shape has the free ends' zero moment and
-    /// shear (φ″ = φ‴ = 0 at both ends), unit mean square and the end values ±2.
+    /// shear, φ″ = φ‴ = 0 at both ends (at s = 0 and, for φ″ at s = 1, by the form of φ and σ;
+    /// φ‴(1) = 0 only where β is a root), unit mean square by Simpson's rule, and the end
+    /// values ±2.
     #[test]
     fn the_shapes_are_the_free_free_modes() {
         for n in 1..=4 {

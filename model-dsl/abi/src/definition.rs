@@ -41,6 +41,9 @@ pub struct OutputInfo {
     /// Where along the vehicle the output is (`output NAME DIRECTION at X = …`): x forward, m,
     /// at the model file's default parameter values; `None` where the file gives no place.
     pub position: Option<f64>,
+    /// Indices into [`ModelInfo::parameters`] of the parameters the position is written in: at
+    /// other values of these it is not where the output is.
+    pub position_parameters: &'static [usize],
 }
 
 /// A model parameter as written in the model file.
