@@ -263,3 +263,44 @@ impl Spectra {
 pub fn acceleration_factor(frequency: f64) -> f64 {
     (2.0 * PI * frequency).powi(4)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A part that stores only the rows it reaches adds to another that stores them all as the
+    /// same responses stored densely would: S_o = Σ_e S_e·|Σ_parts y_oe|², a row a part lacks
+    /// counting as zero.
+    #[test]
+    fn parts_that_store_some_rows_add_as_dense_ones() {
+        let components = vec![Component::Vertical, Component::Alignment];
+        let (frequencies, outputs) = (3, 2);
+        let mut dense = Responses::zeros(components.clone(), frequencies, outputs);
+        let mut sparse = Responses::reaching(components.clone(), frequencies, outputs, [(1, 0)]);
+        let mut sparse_as_dense = Responses::zeros(components.clone(), frequencies, outputs);
+        for i in 0..frequencies {
+            for e in 0..2 {
+                for o in 0..2 {
+                    let y = (1 + e + 2 * o + 4 * i) as f64;
+                    dense.add_at(e, o, i, y, -0.5 * y);
+                }
+            }
+            sparse.add_at(1, 0, i, 0.25 * i as f64, 1.0);
+            sparse_as_dense.add_at(1, 0, i, 0.25 * i as f64, 1.0);
+        }
+        assert_eq!(sparse.value(0, 1, 2), Complex64::new(0.0, 0.0));
+        let levels = vec![vec![1.0, 2.0, 3.0], vec![0.5, 0.25, 4.0]];
+        let mixed = output_power(&[&dense, &sparse], &levels, outputs, frequencies);
+        let reference = output_power(&[&dense, &sparse_as_dense], &levels, outputs, frequencies);
+        assert_eq!(mixed, reference);
+        // By hand at output 0, frequency 2: |y_00|² S_0 + |y_10 + y'_10|² S_1.
+        let (y00, y10) = (Complex64::new(9.0, -4.5), Complex64::new(10.0, -5.0));
+        let expected = y00.norm_sqr() * 3.0 + (y10 + Complex64::new(0.5, 1.0)).norm_sqr() * 4.0;
+        assert!((mixed[2] - expected).abs() <= 1e-12 * expected);
+        // And the sum of the parts holds both.
+        let mut total = Responses::zeros(components, frequencies, outputs);
+        total.add(&dense);
+        total.add(&sparse);
+        assert_eq!(total.value(1, 0, 2), Complex64::new(10.5, -4.0));
+    }
+}
