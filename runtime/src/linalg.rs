@@ -10,6 +10,6 @@ pub(crate) mod kernels;
 pub(crate) mod lu;
 
 pub(crate) use eigen::clusters;
-pub use eigen::{DecompositionError, Eigen, MAX_VECTOR_RESIDUAL, eigen};
+pub use eigen::{DecompositionError, Eigen, MAX_VECTOR_RESIDUAL, eigen, eigenvalues};
 pub(crate) use hessenberg::{Hessenberg, HessenbergLu};
 pub(crate) use lu::{ComplexLu, one_norm};

@@ -187,6 +187,19 @@ pub fn state_eigen(matrices: &Matrices) -> Result<linalg::Eigen, ModeError> {
     Ok(linalg::eigen(&state_matrix(matrices)?)?)
 }
 
+/// The eigenvalues of the model's first-order system, both of each conjugate pair, subsystem
+/// by subsystem as [`modes`] finds them, but without shapes: what following one eigenvalue
+/// through a parameter needs (the critical speed's Newton steps).
+pub fn eigenvalues(matrices: &Matrices) -> Result<Vec<Complex64>, ModeError> {
+    matrices.check()?;
+    first_order::check_mass(matrices)?;
+    let mut values = Vec::new();
+    for subsystem in subsystems(matrices) {
+        values.extend(linalg::eigenvalues(&state_matrix(&subsystem.matrices)?)?);
+    }
+    Ok(values)
+}
+
 /// Computes the modes of the model — one per eigenvalue of A with Im λ ≥ 0 — sorted by natural
 /// frequency |λ|/2π (Hz), then by damped frequency. Each set of coordinates that M, C and K
 /// couple is decomposed on its own (a vehicle's vertical and lateral motions, say), which is
@@ -713,6 +726,34 @@ mod tests {
         assert_eq!(twins.len(), 2, "{found:?}");
         let single = found.iter().find(|m| m.multiplicity == 1).unwrap();
         assert!(single.shape[2].norm() == 1.0, "{single:?}");
+    }
+
+    #[test]
+    fn the_eigenvalues_alone_are_the_modes_and_their_conjugates() {
+        // Three uncoupled mass–spring–dampers, one overdamped: λ = −c/2m ± √((c/2m)² − k/m)
+        // each, both of each pair, as `modes` has them (one per pair, Im λ ≥ 0).
+        let diagonal = |values: [f64; 3]| DMatrix::from_diagonal(&DVector::from_row_slice(&values));
+        let (m, c, k) = ([3.0, 2.0, 1.0], [1.0, 0.5, 9.0], [50.0, 80.0, 4.0]);
+        let system = model(diagonal(m), diagonal(c), diagonal(k));
+        let mut values = eigenvalues(&system).unwrap();
+        let mut expected: Vec<Complex64> = (0..3)
+            .flat_map(|i| {
+                let half = c[i] / (2.0 * m[i]);
+                let root = Complex64::new(half * half - k[i] / m[i], 0.0).sqrt();
+                [-half + root, -half - root]
+            })
+            .collect();
+        let order =
+            |a: &Complex64, b: &Complex64| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im));
+        values.sort_by(order);
+        expected.sort_by(order);
+        assert_eq!(values.len(), 6);
+        for (v, e) in values.iter().zip(&expected) {
+            assert!((v - e).norm() <= 1e-12 * e.norm(), "{v} against {e}");
+        }
+        for mode in modes(&system).unwrap() {
+            assert!(values.iter().any(|v| (v - mode.eigenvalue).norm() <= 1e-12));
+        }
     }
 
     #[test]

@@ -366,9 +366,8 @@ pub fn critical_speed(
 
 /// The eigenvalue of `model` nearest `lambda`.
 fn nearest_eigenvalue(model: &Model, lambda: Complex64) -> Result<Complex64, OptimiseError> {
-    modes::modes(&model.matrices())?
-        .iter()
-        .map(|m| m.eigenvalue)
+    modes::eigenvalues(&model.matrices())?
+        .into_iter()
         .min_by(|a, b| (a - lambda).norm().total_cmp(&(b - lambda).norm()))
         .ok_or_else(|| OptimiseError::Problem("the model has no modes".into()))
 }

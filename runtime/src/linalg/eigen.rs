@@ -56,6 +56,16 @@ fn partner(values: &[Complex64], j: usize) -> Option<usize> {
         .or_else(|| (0..values.len()).find(|&k| k != j && values[k] == conjugate))
 }
 
+/// The eigenvalues of `a` alone, by faer, without the eigenvectors that [`eigen`] computes and
+/// checks: for following one eigenvalue as a parameter moves.
+pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex64>, DecompositionError> {
+    let values = kernels::eigenvalues_real(a).ok_or(DecompositionError::NoConvergence)?;
+    if values.iter().any(|v| !v.is_finite()) {
+        return Err(DecompositionError::NoConvergence);
+    }
+    Ok(values)
+}
+
 /// The eigenvalues and right eigenvectors of `a`, by faer, with their residual. Eigenvectors
 /// that fail [`MAX_VECTOR_RESIDUAL`] are computed again by inverse iteration on the Hessenberg
 /// form of `a`, one cluster of (nearly) equal eigenvalues at a time, its vectors orthonormal,

@@ -116,6 +116,40 @@ pub(crate) fn eigen_real(a: &DMatrix<f64>) -> Option<(Vec<Complex64>, DMatrix<Co
     })
 }
 
+/// The eigenvalues alone of a real square matrix, as faer computes them without eigenvectors
+/// (a fraction of the decomposition's work); `None` when its iteration does not converge.
+pub(crate) fn eigenvalues_real(a: &DMatrix<f64>) -> Option<Vec<Complex64>> {
+    use faer::linalg::evd::{self, ComputeEigenvectors};
+    guarded(|| {
+        let n = a.nrows();
+        let view = MatRef::from_column_major_slice(a.as_slice(), n, a.ncols());
+        let (mut re, mut im) = (
+            faer::diag::Diag::<f64>::zeros(n),
+            faer::diag::Diag::<f64>::zeros(n),
+        );
+        let mut memory = MemBuffer::new(evd::evd_scratch::<f64>(
+            n,
+            ComputeEigenvectors::No,
+            ComputeEigenvectors::No,
+            Par::Seq,
+            Default::default(),
+        ));
+        evd::evd_real(
+            view,
+            re.as_mut(),
+            im.as_mut(),
+            None,
+            None,
+            Par::Seq,
+            MemStack::new(&mut memory),
+            Default::default(),
+        )
+        .ok()?;
+        let (re, im) = (re.column_vector(), im.column_vector());
+        Some((0..n).map(|j| Complex64::new(re[j], im[j])).collect())
+    })
+}
+
 /// The eigenvalues and right eigenvectors (columns) of a complex square matrix.
 pub(crate) fn eigen_complex(
     a: &DMatrix<Complex64>,
