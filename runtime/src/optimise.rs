@@ -452,6 +452,16 @@ struct Scaling<'a> {
 }
 
 impl<'a> Scaling<'a> {
+    /// `factor` times a physical gradient over the parameters, as a gradient over the scaled
+    /// parameters (each a fraction of its bounds' width).
+    fn per_width(&self, factor: f64, physical: &[f64]) -> Vec<f64> {
+        physical
+            .iter()
+            .zip(&self.problem.bounds)
+            .map(|(d, (low, high))| factor * d * (high - low))
+            .collect()
+    }
+
     fn kinds(&self) -> Vec<ConstraintKind> {
         let p = self.problem;
         let mut kinds = Vec::new();
@@ -550,19 +560,12 @@ impl<'a> Scaling<'a> {
     fn scaled(&self, part: Part, u: &[f64], gradient: bool) -> Result<Scaled, OptimiseError> {
         let values = self.values(u);
         let (factor, offset) = self.scale_of(part);
-        let widths: Vec<f64> = self.problem.bounds.iter().map(|(l, h)| h - l).collect();
         let exact = self.problem.gradients == Gradients::Exact;
         let (value, physical) = self.physical(part, &values, gradient && exact)?;
         let value = factor * (value - offset);
         let gradient = match (gradient, exact) {
             (false, _) => None,
-            (true, true) => Some(
-                physical
-                    .iter()
-                    .zip(&widths)
-                    .map(|(d, w)| factor * d * w)
-                    .collect(),
-            ),
+            (true, true) => Some(self.per_width(factor, &physical)),
             (true, false) => {
                 let mut g = Vec::with_capacity(u.len());
                 for j in 0..u.len() {
@@ -662,7 +665,6 @@ impl<'a> Scaling<'a> {
     /// Every constraint at `values`, with the exact gradients when `gradient`: (kind, physical
     /// value, scaled shortfall, scaled gradient).
     fn constraints(&self, values: &[f64], gradient: bool) -> Result<Vec<Row>, OptimiseError> {
-        let widths: Vec<f64> = self.problem.bounds.iter().map(|(l, h)| h - l).collect();
         self.kinds()
             .into_iter()
             .map(|kind| {
@@ -673,7 +675,7 @@ impl<'a> Scaling<'a> {
                     kind,
                     value,
                     shortfall: factor * (value - offset),
-                    gradient: d.iter().zip(&widths).map(|(d, w)| factor * d * w).collect(),
+                    gradient: self.per_width(factor, &d),
                 })
             })
             .collect()
@@ -700,14 +702,11 @@ impl<'a> Scaling<'a> {
             Err(_) => (None, Vec::new()),
         };
         let constraints = self.constraints(values, true)?;
-        let widths: Vec<f64> = p.bounds.iter().map(|(l, h)| h - l).collect();
-        let scaled_gradient: Vec<f64> = gradient
-            .iter()
-            .chain(std::iter::repeat(&0.0))
-            .take(u.len())
-            .zip(&widths)
-            .map(|(d, w)| d * w / self.scale)
-            .collect();
+        // No gradient where the objective does not exist there.
+        let scaled_gradient = match gradient.is_empty() {
+            true => vec![0.0; u.len()],
+            false => self.per_width(1.0 / self.scale, &gradient),
+        };
         // Stationarity over the free parameters: ∇F + Σ μᵢ∇Gᵢ = 0 for the active constraints.
         let free: Vec<usize> = (0..u.len()).filter(|&j| at_bound[j].is_none()).collect();
         let active: Vec<usize> = (0..constraints.len())
