@@ -1157,3 +1157,6 @@ fn token_text(kind: &TokenKind) -> String {
         _ => String::new(),
     }
 }
+
+#[cfg(test)]
+mod tests;
