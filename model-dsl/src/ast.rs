@@ -120,11 +120,12 @@ pub enum Item {
         at: Option<Box<[Expr; 3]>>,
         size: Option<Box<[Expr; 3]>>,
     },
-    /// `coord NAME MOTION of BODY "description"`
+    /// `coord NAME MOTION of BODY [shape SHAPE(ARGS)] "description"`
     Coord {
         name: Name,
         motion: Word,
         body: Name,
+        shape: Option<Shape>,
         description: Text,
     },
     /// `input NAME KIND [RAIL] at EXPR "description"`
@@ -175,6 +176,16 @@ pub struct Param {
     pub range: Option<Range>,
     pub description: Text,
     pub source: Option<Text>,
+}
+
+/// `shape FUNCTION(ARGS)` after a coordinate's body: the beam shape a bending coordinate
+/// carries, as written (the resolver knows `free_beam(n)` only).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shape {
+    pub function: Word,
+    pub args: Vec<Expr>,
+    /// From `shape` to the closing parenthesis.
+    pub span: Span,
 }
 
 /// What a loop or a sum runs over.

@@ -100,6 +100,10 @@ pub struct Coord {
     pub motion: Motion,
     /// Index into [`Model::bodies`].
     pub body: usize,
+    /// The free–free beam mode (1 … 4) whose shape a bending coordinate carries, as declared
+    /// by `shape free_beam(n)`: the drawings bend its body by it. `None` where the file
+    /// declares no shape.
+    pub shape: Option<usize>,
     pub description: String,
     pub span: Span,
 }

@@ -317,11 +317,19 @@ impl Parser<'_> {
                 let motion = self.word("a motion (lateral, vertical, roll, pitch, yaw, ...)")?;
                 self.expect_keyword("of")?;
                 let body = self.name("a body name")?;
+                // `shape` is a word of this place only, not reserved: after the body a string
+                // is expected otherwise, so a name `shape` elsewhere stays unambiguous.
+                let shape = if self.at_keyword("shape") {
+                    Some(self.shape()?)
+                } else {
+                    None
+                };
                 let description = self.text("a description string")?;
                 Ok(Item::Coord {
                     name,
                     motion,
                     body,
+                    shape,
                     description,
                 })
             }
@@ -491,6 +499,28 @@ impl Parser<'_> {
             ),
         );
         Ok(f64::NAN)
+    }
+
+    /// `shape FUNCTION(ARG, ...)`: a coordinate's beam shape; which functions and arguments are
+    /// valid is the resolver's to say.
+    fn shape(&mut self) -> PResult<Shape> {
+        let start = self.bump().span;
+        let function = self.word("a shape such as `free_beam(1)`")?;
+        self.expect(TokenKind::LParen, "`(` after the shape's name")?;
+        let mut args = Vec::new();
+        while !self.at(&TokenKind::RParen) {
+            args.push(self.expr()?);
+            if !self.at(&TokenKind::Comma) {
+                break;
+            }
+            self.bump();
+        }
+        let end = self.expect(TokenKind::RParen, "`,` or `)`")?.span;
+        Ok(Shape {
+            function,
+            args,
+            span: start.to(end),
+        })
     }
 
     /// `(a, b, c)`: three expressions, as a body's centre or size.

@@ -376,8 +376,9 @@ impl Resolver {
                 name,
                 motion,
                 body,
+                shape,
                 description,
-            } => self.coord(name, motion, body, description),
+            } => self.coord(name, motion, body, shape.as_ref(), description),
             Item::Input {
                 name,
                 kind,

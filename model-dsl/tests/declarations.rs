@@ -295,3 +295,84 @@ spring 1/2*k*q^2 + 1/2*k*(z + free_beam(1, 1/4)*q)^2 + 1/2*k*sinh(w)*cosh(w)*q^2
         "expected one of longitudinal, lateral, vertical, roll, pitch, yaw, bending, other",
     );
 }
+
+#[test]
+fn a_bending_coordinate_declares_its_beam_shape() {
+    // The mode number is an integer: a literal, a constant or an integer loop variable. A
+    // bending coordinate without a shape has none, and `shape` stays usable as a name.
+    let source = format!(
+        "{BASE}coord q1 bending of b shape free_beam(1) \"first bending\"
+const second = 2
+for n in second..=second {{
+  coord q{{n}} bending of b shape free_beam(n) \"bending {{n}}\"
+}}
+coord q3 bending of b \"not drawn bent\"
+let shape = q3
+kinetic 1/2*m*(der(q1)^2 + der(q2)^2 + der(shape)^2)
+spring 1/2*k*(q1^2 + q2^2 + q3^2)
+"
+    );
+    let model = parse_model("models/car.lag", &source).unwrap();
+    let shapes: Vec<(&str, Option<usize>)> = model
+        .coords
+        .iter()
+        .map(|c| (c.name.as_str(), c.shape))
+        .collect();
+    assert_eq!(
+        shapes,
+        [
+            ("z", None),
+            ("y", None),
+            ("q1", Some(1)),
+            ("q2", Some(2)),
+            ("q3", None)
+        ]
+    );
+}
+
+#[test]
+fn a_beam_shape_belongs_to_a_bending_coordinate_and_is_a_free_beam_mode() {
+    // Each mistake is one error where it is written: the coordinate is still declared, so its
+    // use in the spring energy adds none.
+    let shaped = |coord: &str| errors(&format!("{BASE}{coord}\nspring 1/2*k*q^2\n"));
+    let report = shaped("coord q vertical of b shape free_beam(1) \"q\"");
+    assert_reported(&report, 15, 23, "a shape on the vertical coordinate `q`");
+    assert!(
+        report.contains("only a `bending` coordinate carries a beam shape"),
+        "{report}"
+    );
+    let report = shaped("coord q bending of b shape sine(1) \"q\"");
+    assert_reported(&report, 15, 28, "unknown beam shape `sine`");
+    assert!(
+        report.contains("the known shape is `free_beam(n)`"),
+        "{report}"
+    );
+    let report = shaped("coord q bending of b shape free_beam(5) \"q\"");
+    assert_reported(
+        &report,
+        15,
+        38,
+        "a free–free beam has the modes 1 to 4 here, not 5",
+    );
+    for mode in ["w", "1.0", "0.5"] {
+        let report = shaped(&format!(
+            "coord q bending of b shape free_beam({mode}) \"q\""
+        ));
+        assert_reported(&report, 15, 38, "the mode number must be an integer");
+    }
+    let report = shaped("coord q bending of b shape free_beam(1, 1/2) \"q\"");
+    assert_reported(
+        &report,
+        15,
+        22,
+        "a `free_beam` shape takes one argument, the mode number, found 2",
+    );
+    let report = shaped("coord q bending of b shape free_beam \"q\"");
+    assert_reported(&report, 15, 38, "expected `(` after the shape's name");
+    for report in [
+        shaped("coord q vertical of b shape free_beam(1) \"q\""),
+        shaped("coord q bending of b shape free_beam(0) \"q\""),
+    ] {
+        assert_eq!(report.matches("error:").count(), 1, "{report}");
+    }
+}

@@ -113,14 +113,21 @@ fn print_item(out: &mut String, item: &Item, indent: usize) {
             name,
             motion,
             body,
+            shape,
             description,
-        } => format!(
-            "coord {} {} of {} {}",
-            n(name),
-            motion.text,
-            n(body),
-            t(description)
-        ),
+        } => {
+            let shape = shape.as_ref().map_or(String::new(), |s| {
+                let args: Vec<String> = s.args.iter().map(e).collect();
+                format!(" shape {}({})", s.function.text, args.join(", "))
+            });
+            format!(
+                "coord {} {} of {}{shape} {}",
+                n(name),
+                motion.text,
+                n(body),
+                t(description)
+            )
+        }
         Item::Input {
             name,
             kind,
@@ -326,6 +333,30 @@ output f vertical at l/2 = z + l/2*th "front"
         input zl vertical left at (- x1) "left rail"
         output o vertical = z "o"
         output f vertical at (/ l 2) = (+ z (* (/ l 2) th)) "front"
+        "#,
+    );
+}
+
+#[test]
+fn a_bending_coordinate_may_name_its_shape() {
+    // `shape` is a word of this place only: elsewhere it is a name like any other. It stands
+    // between the body and the description, so after the description it starts no item.
+    check(
+        r#"coord q1 bending of car shape free_beam(1) "first bending"
+coord q{n} bending of car shape free_beam(n, 2) "more arguments are the resolver's to refuse"
+let shape = 1
+coord q bending of shape shape free_beam(2) "a body named shape"
+coord q bending of car shape (1) "no function"
+coord q bending of car "first bending" shape free_beam(1)
+"#,
+        r#"
+        coord q1 bending of car shape free_beam(1) "first bending"
+        coord q{n} bending of car shape free_beam(n, 2) "more arguments are the resolver's to refuse"
+        let shape = 1
+        coord q bending of shape shape free_beam(2) "a body named shape"
+        coord q bending of car "first bending"
+        error 5:30: expected a shape such as `free_beam(1)`, found `(`
+        error 6:40: expected an item, found `shape`
         "#,
     );
 }

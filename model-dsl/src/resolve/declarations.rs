@@ -3,7 +3,7 @@
 //! name only when they resolve, so a failed item leaves no half-made entry; a parameter or a
 //! `let` that fails is remembered as refused instead, so that its uses add no second error.
 
-use super::{Context, DefInfo, Global, Resolver};
+use super::{Context, DefInfo, FREE_BEAM, Global, Resolver};
 use crate::ast;
 use crate::diagnostic::Diagnostic;
 use crate::integer::IntExpr;
@@ -221,11 +221,13 @@ impl Resolver {
         }
     }
 
+    /// `coord NAME MOTION of BODY [shape free_beam(N)] "description"`.
     pub(super) fn coord(
         &mut self,
         name: &ast::Name,
         motion: &ast::Word,
         body: &ast::Name,
+        shape: Option<&ast::Shape>,
         description: &ast::Text,
     ) {
         let Some(n) = self.name(name) else { return };
@@ -255,6 +257,9 @@ impl Resolver {
                 return;
             }
         };
+        // A shape that fails leaves the coordinate declared without one: the shape is for the
+        // drawings only, and its uses in the equations would otherwise all be reported again.
+        let shape = shape.and_then(|s| self.shape(s, &n, m));
         let index = self.model.coords.len();
         if self.declare(n.clone(), Global::Coord(index), name.span) {
             let description = self.text(description);
@@ -262,10 +267,45 @@ impl Resolver {
                 name: n,
                 motion: m,
                 body: body_index,
+                shape,
                 description,
                 span: name.span,
             });
         }
+    }
+
+    /// The mode number of `shape free_beam(n)` on the coordinate `coord` of `motion`; `None`
+    /// after an error: a shape on a coordinate that does not bend, an unknown shape function, or
+    /// a mode number that is not an integer 1 … 4.
+    fn shape(&mut self, shape: &ast::Shape, coord: &str, motion: Motion) -> Option<usize> {
+        if motion != Motion::Bending {
+            self.error(
+                shape.span,
+                format!("a shape on the {motion} coordinate `{coord}`"),
+                "only a `bending` coordinate carries a beam shape",
+            );
+            return None;
+        }
+        if shape.function.text != FREE_BEAM {
+            self.error(
+                shape.function.span,
+                format!("unknown beam shape `{}`", shape.function.text),
+                format!("the known shape is `{FREE_BEAM}(n)`, n the free–free mode 1 to 4"),
+            );
+            return None;
+        }
+        let [n] = shape.args.as_slice() else {
+            self.error(
+                shape.span,
+                format!(
+                    "a `{FREE_BEAM}` shape takes one argument, the mode number, found {}",
+                    shape.args.len()
+                ),
+                format!("write `shape {FREE_BEAM}(1)`"),
+            );
+            return None;
+        };
+        self.beam_mode(n)
     }
 
     /// `input NAME KIND [RAIL] at EXPR "description"`.

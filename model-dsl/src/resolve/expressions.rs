@@ -285,29 +285,8 @@ impl Resolver {
             );
             return None;
         };
-        let count = beam::FREE_FREE_BETA.len();
-        let (beta, sigma) = match self.integer_argument(n) {
-            Some(k) if (1..=count as i64).contains(&k) => (
-                beam::FREE_FREE_BETA[k as usize - 1],
-                beam::free_free_sigma(k as usize)?,
-            ),
-            Some(k) => {
-                self.error(
-                    n.span,
-                    format!("a free–free beam has the modes 1 to {count} here, not {k}"),
-                    "the mode number",
-                );
-                return None;
-            }
-            None => {
-                self.error(
-                    n.span,
-                    "the mode number must be an integer",
-                    "an integer, or a loop variable that holds one",
-                );
-                return None;
-            }
-        };
+        let k = self.beam_mode(n)?;
+        let (beta, sigma) = (beam::FREE_FREE_BETA[k - 1], beam::free_free_sigma(k)?);
         let s = Arc::new(self.expr(s, ctx)?);
         let number = |v: f64| {
             Arc::new(Expr::Number(Number {
@@ -323,5 +302,31 @@ impl Resolver {
             Arc::new(even),
             Arc::new(Expr::Mul(number(sigma), Arc::new(odd))),
         ))
+    }
+
+    /// The mode number `n` of a free–free beam shape, in `free_beam(n, s)` and in a coordinate's
+    /// `shape free_beam(n)`: an integer 1 … 4 (a literal, a `const` or an integer loop
+    /// variable); `None` after an error at `n`.
+    pub(super) fn beam_mode(&mut self, n: &ast::Expr) -> Option<usize> {
+        let count = beam::FREE_FREE_BETA.len();
+        match self.integer_argument(n) {
+            Some(k) if (1..=count as i64).contains(&k) => Some(k as usize),
+            Some(k) => {
+                self.error(
+                    n.span,
+                    format!("a free–free beam has the modes 1 to {count} here, not {k}"),
+                    "the mode number",
+                );
+                None
+            }
+            None => {
+                self.error(
+                    n.span,
+                    "the mode number must be an integer",
+                    "an integer, or a loop variable that holds one",
+                );
+                None
+            }
+        }
     }
 }
