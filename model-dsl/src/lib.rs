@@ -3,11 +3,13 @@
 //! file into a [`Model`] (names bound, loops and helpers expanded, units in SI), checks that
 //! every term is defined at rest ([`rest`]), and reports every problem of a file at once as
 //! [`Diagnostics`] with file:line:col. It knows no computer
-//! algebra; [`numeric`] linearises a model with dual numbers as an independent check.
+//! algebra; [`numeric`] linearises a model with dual numbers as an independent check, and
+//! [`beam`] holds the free–free beam shapes that `free_beam` and `shape free_beam(n)` name.
 //!
 //! The language is described in `docs/dsl.md`.
 
 pub mod ast;
+pub mod beam;
 pub mod diagnostic;
 pub mod eval;
 pub mod integer;

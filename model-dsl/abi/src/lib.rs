@@ -8,7 +8,6 @@
 //! It depends on nothing, so that every crate can depend on it without pulling in the model
 //! language or the numerics.
 
-pub mod beam;
 pub mod definition;
 pub mod dimension;
 pub mod vocabulary;

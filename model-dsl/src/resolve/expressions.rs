@@ -6,10 +6,10 @@ use std::sync::Arc;
 
 use super::{Context, FREE_BEAM, Global, Local, MAX_CALL_DEPTH, Resolver, balanced_sum};
 use crate::ast::{self, EnergyKind, ExprKind};
+use crate::beam;
 use crate::diagnostic::Diagnostic;
 use crate::model::*;
 use crate::span::Span;
-use model_abi::beam;
 
 impl Resolver {
     /// Resolves an expression; `None` after reporting an error.
@@ -275,7 +275,7 @@ impl Resolver {
 
     /// `free_beam(n, s)`: the free–free beam's mode `n` (an integer, 1 … 4) at `s`, the fraction
     /// of the length from the end where it is 2, written out as cosh, cos, sinh and sin of βₙs
-    /// so that the generator differentiates it like any expression (abi's `beam` module).
+    /// so that the generator differentiates it like any expression ([`crate::beam`]).
     fn free_beam(&mut self, span: Span, args: &[ast::Expr], ctx: Context) -> Option<Expr> {
         let [n, s] = args else {
             self.error(

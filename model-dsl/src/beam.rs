@@ -1,5 +1,6 @@
-//! The free–free Euler–Bernoulli beam's bending modes, the closed-form shapes a model gives a
-//! flexible car body (`free_beam(n, s)` in the model language) and the drawings bend it by.
+//! The free–free Euler–Bernoulli beam's bending modes: the closed-form shapes a model gives a
+//! flexible car body (`free_beam(n, s)` in its energies) and that a bending coordinate declares
+//! for the drawings (`shape free_beam(n)`).
 //!
 //! Mode n of a uniform beam of length L free at both ends is
 //! φₙ(s) = cosh βₙs + cos βₙs − σₙ(sinh βₙs + sin βₙs), s = x/L ∈ [0, 1] from one end, where
