@@ -28,6 +28,7 @@ pub static DEFINITION: Definition = Definition {
                 description: "vertical displacement of the mass",
                 body: "mass",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
         ],
         inputs: &[
@@ -42,8 +43,7 @@ pub static DEFINITION: Definition = Definition {
                 name: "mass_vertical",
                 description: "vertical displacement of the mass",
                 direction: Direction::Vertical,
-                position: None,
-                position_parameters: &[],
+                placed: false,
             },
         ],
         parameters: &PARAMETERS,
@@ -141,7 +141,7 @@ impl Params {
     }
 }
 mod part_assemble {
-    /// Sets the values of the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 1), the static load, Co (1 × 1) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    /// Sets the values of the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 1), the static load, Co (1 × 1) and the input positions, and the places of the outputs and bodies, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
         let values = &mut values[..7];
         values[0] = p[0];
@@ -154,7 +154,7 @@ mod part_assemble {
     }
 }
 pub use part_assemble::assemble;
-/// Every non-zero entry of the matrices and the input positions, with its expression.
+/// Every non-zero entry of the matrices and the input positions, then the places of the outputs and bodies, with its expression.
 static ENTRIES: [Entry; 7] = [
     Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m"),
     Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "c"),

@@ -26,6 +26,7 @@ pub static DEFINITION: Definition = Definition {
                 description: "angle from the vertical",
                 body: "pendulum bob",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
         ],
         inputs: &[],
@@ -34,8 +35,7 @@ pub static DEFINITION: Definition = Definition {
                 name: "bob_lateral",
                 description: "lateral displacement of the bob",
                 direction: Direction::Lateral,
-                position: None,
-                position_parameters: &[],
+                placed: false,
             },
         ],
         parameters: &PARAMETERS,
@@ -165,7 +165,7 @@ mod part_d_g {
 }
 pub use part_d_g::d_g;
 mod part_assemble {
-    /// Sets the values of the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 0), the static load, Co (1 × 1) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    /// Sets the values of the non-zero entries of M, C, K (1 × 1), Ku, Cu (1 × 0), the static load, Co (1 × 1) and the input positions, and the places of the outputs and bodies, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
         let values = &mut values[..4];
         values[0] = p[0] * f64::powi(p[1], 2);
@@ -175,7 +175,7 @@ mod part_assemble {
     }
 }
 pub use part_assemble::assemble;
-/// Every non-zero entry of the matrices and the input positions, with its expression.
+/// Every non-zero entry of the matrices and the input positions, then the places of the outputs and bodies, with its expression.
 static ENTRIES: [Entry; 4] = [
     Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m*l^2"),
     Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "c"),

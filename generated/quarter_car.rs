@@ -26,15 +26,11 @@ pub static DEFINITION: Definition = Definition {
             bodies: &[
                 BodyPlace {
                     body: "car body",
-                    centre: [0.0, 0.0, 0.9],
-                    size: Some([1.2, 1.0, 0.4]),
-                    parameters: &[],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel",
-                    centre: [0.0, 0.0, 0.3],
-                    size: Some([0.6, 0.25, 0.6]),
-                    parameters: &[],
+                    sized: true,
                 },
             ],
             ..Declarations::NONE
@@ -45,12 +41,14 @@ pub static DEFINITION: Definition = Definition {
                 description: "body vertical displacement",
                 body: "car body",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z_u",
                 description: "wheel vertical displacement",
                 body: "wheel",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
         ],
         inputs: &[
@@ -65,8 +63,7 @@ pub static DEFINITION: Definition = Definition {
                 name: "body_vertical",
                 description: "body vertical displacement",
                 direction: Direction::Vertical,
-                position: None,
-                position_parameters: &[],
+                placed: false,
             },
         ],
         parameters: &PARAMETERS,
@@ -218,9 +215,9 @@ impl Params {
     }
 }
 mod part_assemble {
-    /// Sets the values of the non-zero entries of M, C, K (2 × 2), Ku, Cu (2 × 1), the static load, Co (1 × 2) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    /// Sets the values of the non-zero entries of M, C, K (2 × 2), Ku, Cu (2 × 1), the static load, Co (1 × 2) and the input positions, and the places of the outputs and bodies, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
-        let values = &mut values[..15];
+        let values = &mut values[..23];
         let t0 = -p[3];
         let t1 = -p[2];
         values[0] = p[0];
@@ -238,11 +235,19 @@ mod part_assemble {
         values[12] = p[0] * p[6];
         values[13] = p[1] * p[6];
         values[14] = 1.0;
+        values[15] = 0.9;
+        values[16] = 1.2;
+        values[17] = 1.0;
+        values[18] = 0.4;
+        values[19] = 0.3;
+        values[20] = 0.6;
+        values[21] = 0.25;
+        values[22] = 0.6;
     }
 }
 pub use part_assemble::assemble;
-/// Every non-zero entry of the matrices and the input positions, with its expression.
-static ENTRIES: [Entry; 15] = [
+/// Every non-zero entry of the matrices and the input positions, then the places of the outputs and bodies, with its expression.
+static ENTRIES: [Entry; 23] = [
     Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m_s"),
     Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "m_u"),
     Entry::new(Target::Matrix(MatrixKind::C, 0, 0), "c_s"),
@@ -258,6 +263,14 @@ static ENTRIES: [Entry; 15] = [
     Entry::new(Target::Matrix(MatrixKind::StaticLoad, 0, 0), "m_s*g"),
     Entry::new(Target::Matrix(MatrixKind::StaticLoad, 1, 0), "m_u*g"),
     Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
+    Entry::new(Target::BodyCentre(0, 2), "9/10"),
+    Entry::new(Target::BodySize(0, 0), "6/5"),
+    Entry::new(Target::BodySize(0, 1), "1"),
+    Entry::new(Target::BodySize(0, 2), "2/5"),
+    Entry::new(Target::BodyCentre(1, 2), "3/10"),
+    Entry::new(Target::BodySize(1, 0), "3/5"),
+    Entry::new(Target::BodySize(1, 1), "1/4"),
+    Entry::new(Target::BodySize(1, 2), "3/5"),
 ];
 /// The non-zero entries of ∂/∂m_s, `DEFINITION.derivatives[0]`.
 static DERIVATIVES_0: [DerivativeEntry; 1] = [

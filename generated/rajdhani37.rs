@@ -81,57 +81,39 @@ pub static DEFINITION: Definition = Definition {
             bodies: &[
                 BodyPlace {
                     body: "car body",
-                    centre: [0.0, 0.0, 2.096],
-                    size: Some([21.3, 3.25, 2.9]),
-                    parameters: &[29, 30, 31, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "front bolster",
-                    centre: [7.3915, 0.0, 0.8099999999999999],
-                    size: Some([0.6, 2.554, 0.3]),
-                    parameters: &[27, 30, 31, 32, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "rear bolster",
-                    centre: [-7.3915, 0.0, 0.8099999999999999],
-                    size: Some([0.6, 2.554, 0.3]),
-                    parameters: &[27, 30, 31, 32, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "front bogie frame",
-                    centre: [7.3915, 0.0, 0.6665],
-                    size: Some([4.096, 2.4579999999999997, 0.5]),
-                    parameters: &[28, 31, 32, 33, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "rear bogie frame",
-                    centre: [-7.3915, 0.0, 0.6665],
-                    size: Some([4.096, 2.4579999999999997, 0.5]),
-                    parameters: &[28, 31, 32, 33, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 1",
-                    centre: [8.8395, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 2",
-                    centre: [5.9435, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 3",
-                    centre: [-5.9435, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 4",
-                    centre: [-8.8395, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42],
+                    sized: true,
                 },
             ],
         },
@@ -141,222 +123,259 @@ pub static DEFINITION: Definition = Definition {
                 description: "car body lateral displacement",
                 body: "car body",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z1",
                 description: "car body vertical displacement",
                 body: "car body",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th1",
                 description: "car body roll angle",
                 body: "car body",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph1",
                 description: "car body pitch angle",
                 body: "car body",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps1",
                 description: "car body yaw angle",
                 body: "car body",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y2",
                 description: "front bolster lateral displacement",
                 body: "front bolster",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z2",
                 description: "front bolster vertical displacement",
                 body: "front bolster",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th2",
                 description: "front bolster roll angle",
                 body: "front bolster",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y3",
                 description: "rear bolster lateral displacement",
                 body: "rear bolster",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z3",
                 description: "rear bolster vertical displacement",
                 body: "rear bolster",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th3",
                 description: "rear bolster roll angle",
                 body: "rear bolster",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y4",
                 description: "front bogie frame lateral displacement",
                 body: "front bogie frame",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z4",
                 description: "front bogie frame vertical displacement",
                 body: "front bogie frame",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th4",
                 description: "front bogie frame roll angle",
                 body: "front bogie frame",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph4",
                 description: "front bogie frame pitch angle",
                 body: "front bogie frame",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps4",
                 description: "front bogie frame yaw angle",
                 body: "front bogie frame",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y5",
                 description: "rear bogie frame lateral displacement",
                 body: "rear bogie frame",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z5",
                 description: "rear bogie frame vertical displacement",
                 body: "rear bogie frame",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th5",
                 description: "rear bogie frame roll angle",
                 body: "rear bogie frame",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph5",
                 description: "rear bogie frame pitch angle",
                 body: "rear bogie frame",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps5",
                 description: "rear bogie frame yaw angle",
                 body: "rear bogie frame",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y6",
                 description: "wheel axle 1 lateral displacement",
                 body: "wheel axle 1",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z6",
                 description: "wheel axle 1 vertical displacement",
                 body: "wheel axle 1",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th6",
                 description: "wheel axle 1 roll angle",
                 body: "wheel axle 1",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps6",
                 description: "wheel axle 1 yaw angle",
                 body: "wheel axle 1",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y7",
                 description: "wheel axle 2 lateral displacement",
                 body: "wheel axle 2",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z7",
                 description: "wheel axle 2 vertical displacement",
                 body: "wheel axle 2",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th7",
                 description: "wheel axle 2 roll angle",
                 body: "wheel axle 2",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps7",
                 description: "wheel axle 2 yaw angle",
                 body: "wheel axle 2",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y8",
                 description: "wheel axle 3 lateral displacement",
                 body: "wheel axle 3",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z8",
                 description: "wheel axle 3 vertical displacement",
                 body: "wheel axle 3",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th8",
                 description: "wheel axle 3 roll angle",
                 body: "wheel axle 3",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps8",
                 description: "wheel axle 3 yaw angle",
                 body: "wheel axle 3",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y9",
                 description: "wheel axle 4 lateral displacement",
                 body: "wheel axle 4",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z9",
                 description: "wheel axle 4 vertical displacement",
                 body: "wheel axle 4",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th9",
                 description: "wheel axle 4 roll angle",
                 body: "wheel axle 4",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps9",
                 description: "wheel axle 4 yaw angle",
                 body: "wheel axle 4",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
         ],
         inputs: &[
@@ -426,43 +445,37 @@ pub static DEFINITION: Definition = Definition {
                 name: "body_vertical",
                 description: "car body vertical displacement at the c.g.",
                 direction: Direction::Vertical,
-                position: Some(0.0),
-                position_parameters: &[],
+                placed: true,
             },
             OutputInfo {
                 name: "body_lateral",
                 description: "car body lateral displacement at the c.g.",
                 direction: Direction::Lateral,
-                position: Some(0.0),
-                position_parameters: &[],
+                placed: true,
             },
             OutputInfo {
                 name: "front_pivot_vertical",
                 description: "car body vertical displacement above the front bogie pivot",
                 direction: Direction::Vertical,
-                position: Some(7.3915),
-                position_parameters: &[32],
+                placed: true,
             },
             OutputInfo {
                 name: "front_pivot_lateral",
                 description: "car body lateral displacement above the front bogie pivot",
                 direction: Direction::Lateral,
-                position: Some(7.3915),
-                position_parameters: &[32],
+                placed: true,
             },
             OutputInfo {
                 name: "rear_pivot_vertical",
                 description: "car body vertical displacement above the rear bogie pivot",
                 direction: Direction::Vertical,
-                position: Some(-7.3915),
-                position_parameters: &[32],
+                placed: true,
             },
             OutputInfo {
                 name: "rear_pivot_lateral",
                 description: "car body lateral displacement above the rear bogie pivot",
                 direction: Direction::Lateral,
-                position: Some(-7.3915),
-                position_parameters: &[32],
+                placed: true,
             },
         ],
         parameters: &PARAMETERS,
@@ -1996,9 +2009,9 @@ mod part_d_c_subgrade {
 }
 pub use part_d_c_subgrade::d_c_subgrade;
 mod part_assemble {
-    /// Sets the values of the non-zero entries of M, C, K (37 × 37), Ku, Cu (37 × 12), the static load, Co (6 × 37) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    /// Sets the values of the non-zero entries of M, C, K (37 × 37), Ku, Cu (37 × 12), the static load, Co (6 × 37) and the input positions, and the places of the outputs and bodies, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
-        let values = &mut values[..414];
+        let values = &mut values[..464];
         let t0 = 4.0 * p[17] * p[29];
         let t1 = 2.0 * p[17];
         let t2 = -t1;
@@ -2160,6 +2173,16 @@ mod part_assemble {
         let t156 = p[32] - p[33];
         let t157 = p[33] - p[32];
         let t158 = -p[32] - p[33];
+        let t159 = p[30] + p[31] + p[42];
+        let t160 = 2.0 * p[27];
+        let t161 = 0.3 + t160;
+        let t162 = p[31] + p[42];
+        let t163 = 2.0 * p[33];
+        let t164 = 1.2 + t163;
+        let t165 = 2.0 * p[28];
+        let t166 = 0.3 + t165;
+        let t167 = 2.0 * p[42];
+        let t168 = 2.0 * p[35];
         values[0] = p[0];
         values[1] = p[0];
         values[2] = p[4];
@@ -2574,11 +2597,61 @@ mod part_assemble {
         values[411] = t156;
         values[412] = t157;
         values[413] = t158;
+        values[414] = 0.0;
+        values[415] = 0.0;
+        values[416] = p[32];
+        values[417] = p[32];
+        values[418] = t154;
+        values[419] = t154;
+        values[420] = p[29] + p[30] + p[31] + p[42];
+        values[421] = 21.3;
+        values[422] = 3.25;
+        values[423] = 2.9;
+        values[424] = p[32];
+        values[425] = t159;
+        values[426] = 0.6;
+        values[427] = t161;
+        values[428] = 0.3;
+        values[429] = t154;
+        values[430] = t159;
+        values[431] = 0.6;
+        values[432] = t161;
+        values[433] = 0.3;
+        values[434] = p[32];
+        values[435] = t162;
+        values[436] = t164;
+        values[437] = t166;
+        values[438] = 0.5;
+        values[439] = t154;
+        values[440] = t162;
+        values[441] = t164;
+        values[442] = t166;
+        values[443] = 0.5;
+        values[444] = t155;
+        values[445] = p[42];
+        values[446] = t167;
+        values[447] = t168;
+        values[448] = t167;
+        values[449] = t156;
+        values[450] = p[42];
+        values[451] = t167;
+        values[452] = t168;
+        values[453] = t167;
+        values[454] = t157;
+        values[455] = p[42];
+        values[456] = t167;
+        values[457] = t168;
+        values[458] = t167;
+        values[459] = t158;
+        values[460] = p[42];
+        values[461] = t167;
+        values[462] = t168;
+        values[463] = t167;
     }
 }
 pub use part_assemble::assemble;
-/// Every non-zero entry of the matrices and the input positions, with its expression.
-static ENTRIES: [Entry; 414] = [
+/// Every non-zero entry of the matrices and the input positions, then the places of the outputs and bodies, with its expression.
+static ENTRIES: [Entry; 464] = [
     Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m_c"),
     Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "m_c"),
     Entry::new(Target::Matrix(MatrixKind::M, 2, 2), "i_cx"),
@@ -3209,6 +3282,56 @@ static ENTRIES: [Entry; 414] = [
     Entry::new(Target::InputPosition(9), "x12 - x46"),
     Entry::new(Target::InputPosition(10), "x46 - x12"),
     Entry::new(Target::InputPosition(11), "-x12 - x46"),
+    Entry::new(Target::OutputPosition(0), "0"),
+    Entry::new(Target::OutputPosition(1), "0"),
+    Entry::new(Target::OutputPosition(2), "x12"),
+    Entry::new(Target::OutputPosition(3), "x12"),
+    Entry::new(Target::OutputPosition(4), "-x12"),
+    Entry::new(Target::OutputPosition(5), "-x12"),
+    Entry::new(Target::BodyCentre(0, 2), "z12 + z24 + z46 + r0"),
+    Entry::new(Target::BodySize(0, 0), "213/10"),
+    Entry::new(Target::BodySize(0, 1), "13/4"),
+    Entry::new(Target::BodySize(0, 2), "29/10"),
+    Entry::new(Target::BodyCentre(1, 0), "x12"),
+    Entry::new(Target::BodyCentre(1, 2), "z24 + z46 + r0"),
+    Entry::new(Target::BodySize(1, 0), "3/5"),
+    Entry::new(Target::BodySize(1, 1), "3/10 + 2*t_b"),
+    Entry::new(Target::BodySize(1, 2), "3/10"),
+    Entry::new(Target::BodyCentre(2, 0), "-x12"),
+    Entry::new(Target::BodyCentre(2, 2), "z24 + z46 + r0"),
+    Entry::new(Target::BodySize(2, 0), "3/5"),
+    Entry::new(Target::BodySize(2, 1), "3/10 + 2*t_b"),
+    Entry::new(Target::BodySize(2, 2), "3/10"),
+    Entry::new(Target::BodyCentre(3, 0), "x12"),
+    Entry::new(Target::BodyCentre(3, 2), "z46 + r0"),
+    Entry::new(Target::BodySize(3, 0), "6/5 + 2*x46"),
+    Entry::new(Target::BodySize(3, 1), "3/10 + 2*t_w"),
+    Entry::new(Target::BodySize(3, 2), "1/2"),
+    Entry::new(Target::BodyCentre(4, 0), "-x12"),
+    Entry::new(Target::BodyCentre(4, 2), "z46 + r0"),
+    Entry::new(Target::BodySize(4, 0), "6/5 + 2*x46"),
+    Entry::new(Target::BodySize(4, 1), "3/10 + 2*t_w"),
+    Entry::new(Target::BodySize(4, 2), "1/2"),
+    Entry::new(Target::BodyCentre(5, 0), "x12 + x46"),
+    Entry::new(Target::BodyCentre(5, 2), "r0"),
+    Entry::new(Target::BodySize(5, 0), "2*r0"),
+    Entry::new(Target::BodySize(5, 1), "2*a"),
+    Entry::new(Target::BodySize(5, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(6, 0), "x12 - x46"),
+    Entry::new(Target::BodyCentre(6, 2), "r0"),
+    Entry::new(Target::BodySize(6, 0), "2*r0"),
+    Entry::new(Target::BodySize(6, 1), "2*a"),
+    Entry::new(Target::BodySize(6, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(7, 0), "x46 - x12"),
+    Entry::new(Target::BodyCentre(7, 2), "r0"),
+    Entry::new(Target::BodySize(7, 0), "2*r0"),
+    Entry::new(Target::BodySize(7, 1), "2*a"),
+    Entry::new(Target::BodySize(7, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(8, 0), "-x12 - x46"),
+    Entry::new(Target::BodyCentre(8, 2), "r0"),
+    Entry::new(Target::BodySize(8, 0), "2*r0"),
+    Entry::new(Target::BodySize(8, 1), "2*a"),
+    Entry::new(Target::BodySize(8, 2), "2*r0"),
 ];
 /// The non-zero entries of ∂/∂m_c, `DEFINITION.derivatives[0]`.
 static DERIVATIVES_0: [DerivativeEntry; 14] = [

@@ -96,57 +96,39 @@ pub static DEFINITION: Definition = Definition {
             bodies: &[
                 BodyPlace {
                     body: "car body",
-                    centre: [0.0, 0.0, 2.096],
-                    size: Some([21.3, 3.25, 2.9]),
-                    parameters: &[29, 30, 31, 42, 50],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "front bolster",
-                    centre: [7.3915, 0.0, 0.8099999999999999],
-                    size: Some([0.6, 2.554, 0.3]),
-                    parameters: &[27, 30, 31, 32, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "rear bolster",
-                    centre: [-7.3915, 0.0, 0.8099999999999999],
-                    size: Some([0.6, 2.554, 0.3]),
-                    parameters: &[27, 30, 31, 32, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "front bogie frame",
-                    centre: [7.3915, 0.0, 0.6665],
-                    size: Some([4.096, 2.4579999999999997, 0.5]),
-                    parameters: &[28, 31, 32, 33, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "rear bogie frame",
-                    centre: [-7.3915, 0.0, 0.6665],
-                    size: Some([4.096, 2.4579999999999997, 0.5]),
-                    parameters: &[28, 31, 32, 33, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 1",
-                    centre: [8.8395, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 2",
-                    centre: [5.9435, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 3",
-                    centre: [-5.9435, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 4",
-                    centre: [-8.8395, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42],
+                    sized: true,
                 },
             ],
         },
@@ -156,234 +138,341 @@ pub static DEFINITION: Definition = Definition {
                 description: "car body lateral displacement",
                 body: "car body",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z1",
                 description: "car body vertical displacement",
                 body: "car body",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th1",
                 description: "car body roll angle",
                 body: "car body",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph1",
                 description: "car body pitch angle",
                 body: "car body",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps1",
                 description: "car body yaw angle",
                 body: "car body",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "q1",
                 description: "car body first vertical bending",
                 body: "car body",
                 motion: Motion::Bending,
+                bending_shape: &[
+                    2.0,
+                    1.7095839066118632,
+                    1.419690089477371,
+                    1.1315774158599905,
+                    0.8471826187528531,
+                    0.5689829132919204,
+                    0.29986043099116033,
+                    0.0429696435734086,
+                    -0.19839085829474,
+                    -0.4209007357008736,
+                    -0.6213328566901932,
+                    -0.7966592600750286,
+                    -0.9441465957302904,
+                    -1.0614396034965163,
+                    -1.1466313325003101,
+                    -1.1983189821375886,
+                    -1.215644458832525,
+                    -1.1983189821375886,
+                    -1.1466313325003101,
+                    -1.061439603496515,
+                    -0.9441465957302917,
+                    -0.79665926007503,
+                    -0.6213328566901932,
+                    -0.4209007357008723,
+                    -0.19839085829474,
+                    0.04296964357341437,
+                    0.29986043099116344,
+                    0.5689829132919222,
+                    0.847182618752857,
+                    1.1315774158599865,
+                    1.4196900894773776,
+                    1.7095839066118685,
+                    2.0,
+                ],
             },
             CoordinateInfo {
                 name: "q2",
                 description: "car body second vertical bending",
                 body: "car body",
                 motion: Motion::Bending,
+                bending_shape: &[
+                    2.0,
+                    1.5090806171563094,
+                    1.0219478395742474,
+                    0.5472599187986051,
+                    0.09738955913259573,
+                    -0.3132904460853938,
+                    -0.6700303478667142,
+                    -0.9591841912134336,
+                    -1.1694955741928554,
+                    -1.2931396955512318,
+                    -1.3264814903020339,
+                    -1.2705219285878293,
+                    -1.1310195620946217,
+                    -0.9182910223368417,
+                    -0.6467112382971916,
+                    -0.33395049297078927,
+                    0.000000000000003552713678800501,
+                    0.3339504929708035,
+                    0.6467112382971933,
+                    0.9182910223368452,
+                    1.131019562094636,
+                    1.2705219285878258,
+                    1.3264814903020437,
+                    1.2931396955512469,
+                    1.1694955741928368,
+                    0.9591841912134669,
+                    0.6700303478667706,
+                    0.31329044608548884,
+                    -0.09738955913252312,
+                    -0.5472599187985452,
+                    -1.0219478395741817,
+                    -1.509080617156087,
+                    -1.9999999999997726,
+                ],
             },
             CoordinateInfo {
                 name: "y2",
                 description: "front bolster lateral displacement",
                 body: "front bolster",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z2",
                 description: "front bolster vertical displacement",
                 body: "front bolster",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th2",
                 description: "front bolster roll angle",
                 body: "front bolster",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y3",
                 description: "rear bolster lateral displacement",
                 body: "rear bolster",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z3",
                 description: "rear bolster vertical displacement",
                 body: "rear bolster",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th3",
                 description: "rear bolster roll angle",
                 body: "rear bolster",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y4",
                 description: "front bogie frame lateral displacement",
                 body: "front bogie frame",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z4",
                 description: "front bogie frame vertical displacement",
                 body: "front bogie frame",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th4",
                 description: "front bogie frame roll angle",
                 body: "front bogie frame",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph4",
                 description: "front bogie frame pitch angle",
                 body: "front bogie frame",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps4",
                 description: "front bogie frame yaw angle",
                 body: "front bogie frame",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y5",
                 description: "rear bogie frame lateral displacement",
                 body: "rear bogie frame",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z5",
                 description: "rear bogie frame vertical displacement",
                 body: "rear bogie frame",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th5",
                 description: "rear bogie frame roll angle",
                 body: "rear bogie frame",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph5",
                 description: "rear bogie frame pitch angle",
                 body: "rear bogie frame",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps5",
                 description: "rear bogie frame yaw angle",
                 body: "rear bogie frame",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y6",
                 description: "wheel axle 1 lateral displacement",
                 body: "wheel axle 1",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z6",
                 description: "wheel axle 1 vertical displacement",
                 body: "wheel axle 1",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th6",
                 description: "wheel axle 1 roll angle",
                 body: "wheel axle 1",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps6",
                 description: "wheel axle 1 yaw angle",
                 body: "wheel axle 1",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y7",
                 description: "wheel axle 2 lateral displacement",
                 body: "wheel axle 2",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z7",
                 description: "wheel axle 2 vertical displacement",
                 body: "wheel axle 2",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th7",
                 description: "wheel axle 2 roll angle",
                 body: "wheel axle 2",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps7",
                 description: "wheel axle 2 yaw angle",
                 body: "wheel axle 2",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y8",
                 description: "wheel axle 3 lateral displacement",
                 body: "wheel axle 3",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z8",
                 description: "wheel axle 3 vertical displacement",
                 body: "wheel axle 3",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th8",
                 description: "wheel axle 3 roll angle",
                 body: "wheel axle 3",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps8",
                 description: "wheel axle 3 yaw angle",
                 body: "wheel axle 3",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y9",
                 description: "wheel axle 4 lateral displacement",
                 body: "wheel axle 4",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z9",
                 description: "wheel axle 4 vertical displacement",
                 body: "wheel axle 4",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th9",
                 description: "wheel axle 4 roll angle",
                 body: "wheel axle 4",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps9",
                 description: "wheel axle 4 yaw angle",
                 body: "wheel axle 4",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
         ],
         inputs: &[
@@ -453,71 +542,61 @@ pub static DEFINITION: Definition = Definition {
                 name: "front_end_vertical",
                 description: "car body vertical displacement near the front end",
                 direction: Direction::Vertical,
-                position: Some(9.65),
-                position_parameters: &[50],
+                placed: true,
             },
             OutputInfo {
                 name: "front_end_lateral",
                 description: "car body lateral displacement near the front end",
                 direction: Direction::Lateral,
-                position: Some(9.65),
-                position_parameters: &[50],
+                placed: true,
             },
             OutputInfo {
                 name: "front_pivot_vertical",
                 description: "car body vertical displacement above the front bogie pivot",
                 direction: Direction::Vertical,
-                position: Some(7.3915),
-                position_parameters: &[32],
+                placed: true,
             },
             OutputInfo {
                 name: "front_pivot_lateral",
                 description: "car body lateral displacement above the front bogie pivot",
                 direction: Direction::Lateral,
-                position: Some(7.3915),
-                position_parameters: &[32],
+                placed: true,
             },
             OutputInfo {
                 name: "body_vertical",
                 description: "car body vertical displacement at the centre",
                 direction: Direction::Vertical,
-                position: Some(0.0),
-                position_parameters: &[],
+                placed: true,
             },
             OutputInfo {
                 name: "body_lateral",
                 description: "car body lateral displacement at the centre",
                 direction: Direction::Lateral,
-                position: Some(0.0),
-                position_parameters: &[],
+                placed: true,
             },
             OutputInfo {
                 name: "rear_pivot_vertical",
                 description: "car body vertical displacement above the rear bogie pivot",
                 direction: Direction::Vertical,
-                position: Some(-7.3915),
-                position_parameters: &[32],
+                placed: true,
             },
             OutputInfo {
                 name: "rear_pivot_lateral",
                 description: "car body lateral displacement above the rear bogie pivot",
                 direction: Direction::Lateral,
-                position: Some(-7.3915),
-                position_parameters: &[32],
+                placed: true,
             },
             OutputInfo {
                 name: "rear_end_vertical",
                 description: "car body vertical displacement near the rear end",
                 direction: Direction::Vertical,
-                position: Some(-9.65),
-                position_parameters: &[50],
+                placed: true,
             },
             OutputInfo {
                 name: "rear_end_lateral",
                 description: "car body lateral displacement near the rear end",
                 direction: Direction::Lateral,
-                position: Some(-9.65),
-                position_parameters: &[50],
+                placed: true,
             },
         ],
         parameters: &PARAMETERS,
@@ -738,7 +817,7 @@ pub static DEFINITION: Definition = Definition {
             compute: Some(d_zeta_bend),
         },
     ],
-    source_sha256: "6e4724f9cf5222f6da0953ea3377416aa8e148c087d982882c80fa121d87a19b",
+    source_sha256: "41cd36b1367ccbeb032a2a4f52ea967d13be9d41e01e5ebfd5ec13c4097f704a",
 };
 /// The parameters in the model's order (the order of `p` in every function), as the model
 /// file declares them.
@@ -3043,9 +3122,9 @@ mod part_d_zeta_bend {
 }
 pub use part_d_zeta_bend::d_zeta_bend;
 mod part_assemble {
-    /// Sets the values of the non-zero entries of M, C, K (39 × 39), Ku, Cu (39 × 12), the static load, Co (10 × 39) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    /// Sets the values of the non-zero entries of M, C, K (39 × 39), Ku, Cu (39 × 12), the static load, Co (10 × 39) and the input positions, and the places of the outputs and bodies, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
-        let values = &mut values[..474];
+        let values = &mut values[..528];
         let t0 = 4.0 * p[17] * p[29];
         let t1 = 2.0 * p[17];
         let t2 = -t1;
@@ -3439,6 +3518,16 @@ mod part_assemble {
         let t346 = p[32] - p[33];
         let t347 = p[33] - p[32];
         let t348 = -p[32] - p[33];
+        let t349 = p[30] + p[31] + p[42];
+        let t350 = 2.0 * p[27];
+        let t351 = 0.3 + t350;
+        let t352 = p[31] + p[42];
+        let t353 = 2.0 * p[33];
+        let t354 = 1.2 + t353;
+        let t355 = 2.0 * p[28];
+        let t356 = 0.3 + t355;
+        let t357 = 2.0 * p[42];
+        let t358 = 2.0 * p[35];
         values[0] = p[0];
         values[1] = p[0];
         values[2] = p[4];
@@ -3986,11 +4075,65 @@ mod part_assemble {
         values[471] = t346;
         values[472] = t347;
         values[473] = t348;
+        values[474] = t332;
+        values[475] = t332;
+        values[476] = p[32];
+        values[477] = p[32];
+        values[478] = 0.0;
+        values[479] = 0.0;
+        values[480] = t339;
+        values[481] = t339;
+        values[482] = t331;
+        values[483] = t331;
+        values[484] = p[29] + p[30] + p[31] + p[42];
+        values[485] = p[50];
+        values[486] = 3.25;
+        values[487] = 2.9;
+        values[488] = p[32];
+        values[489] = t349;
+        values[490] = 0.6;
+        values[491] = t351;
+        values[492] = 0.3;
+        values[493] = t339;
+        values[494] = t349;
+        values[495] = 0.6;
+        values[496] = t351;
+        values[497] = 0.3;
+        values[498] = p[32];
+        values[499] = t352;
+        values[500] = t354;
+        values[501] = t356;
+        values[502] = 0.5;
+        values[503] = t339;
+        values[504] = t352;
+        values[505] = t354;
+        values[506] = t356;
+        values[507] = 0.5;
+        values[508] = t345;
+        values[509] = p[42];
+        values[510] = t357;
+        values[511] = t358;
+        values[512] = t357;
+        values[513] = t346;
+        values[514] = p[42];
+        values[515] = t357;
+        values[516] = t358;
+        values[517] = t357;
+        values[518] = t347;
+        values[519] = p[42];
+        values[520] = t357;
+        values[521] = t358;
+        values[522] = t357;
+        values[523] = t348;
+        values[524] = p[42];
+        values[525] = t357;
+        values[526] = t358;
+        values[527] = t357;
     }
 }
 pub use part_assemble::assemble;
-/// Every non-zero entry of the matrices and the input positions, with its expression.
-static ENTRIES: [Entry; 474] = [
+/// Every non-zero entry of the matrices and the input positions, then the places of the outputs and bodies, with its expression.
+static ENTRIES: [Entry; 528] = [
     Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m_c"),
     Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "m_c"),
     Entry::new(Target::Matrix(MatrixKind::M, 2, 2), "i_cx"),
@@ -4831,6 +4974,60 @@ static ENTRIES: [Entry; 474] = [
     Entry::new(Target::InputPosition(9), "x12 - x46"),
     Entry::new(Target::InputPosition(10), "x46 - x12"),
     Entry::new(Target::InputPosition(11), "-x12 - x46"),
+    Entry::new(Target::OutputPosition(0), "-1 + l_c/2"),
+    Entry::new(Target::OutputPosition(1), "-1 + l_c/2"),
+    Entry::new(Target::OutputPosition(2), "x12"),
+    Entry::new(Target::OutputPosition(3), "x12"),
+    Entry::new(Target::OutputPosition(4), "0"),
+    Entry::new(Target::OutputPosition(5), "0"),
+    Entry::new(Target::OutputPosition(6), "-x12"),
+    Entry::new(Target::OutputPosition(7), "-x12"),
+    Entry::new(Target::OutputPosition(8), "1 - l_c/2"),
+    Entry::new(Target::OutputPosition(9), "1 - l_c/2"),
+    Entry::new(Target::BodyCentre(0, 2), "z12 + z24 + z46 + r0"),
+    Entry::new(Target::BodySize(0, 0), "l_c"),
+    Entry::new(Target::BodySize(0, 1), "13/4"),
+    Entry::new(Target::BodySize(0, 2), "29/10"),
+    Entry::new(Target::BodyCentre(1, 0), "x12"),
+    Entry::new(Target::BodyCentre(1, 2), "z24 + z46 + r0"),
+    Entry::new(Target::BodySize(1, 0), "3/5"),
+    Entry::new(Target::BodySize(1, 1), "3/10 + 2*t_b"),
+    Entry::new(Target::BodySize(1, 2), "3/10"),
+    Entry::new(Target::BodyCentre(2, 0), "-x12"),
+    Entry::new(Target::BodyCentre(2, 2), "z24 + z46 + r0"),
+    Entry::new(Target::BodySize(2, 0), "3/5"),
+    Entry::new(Target::BodySize(2, 1), "3/10 + 2*t_b"),
+    Entry::new(Target::BodySize(2, 2), "3/10"),
+    Entry::new(Target::BodyCentre(3, 0), "x12"),
+    Entry::new(Target::BodyCentre(3, 2), "z46 + r0"),
+    Entry::new(Target::BodySize(3, 0), "6/5 + 2*x46"),
+    Entry::new(Target::BodySize(3, 1), "3/10 + 2*t_w"),
+    Entry::new(Target::BodySize(3, 2), "1/2"),
+    Entry::new(Target::BodyCentre(4, 0), "-x12"),
+    Entry::new(Target::BodyCentre(4, 2), "z46 + r0"),
+    Entry::new(Target::BodySize(4, 0), "6/5 + 2*x46"),
+    Entry::new(Target::BodySize(4, 1), "3/10 + 2*t_w"),
+    Entry::new(Target::BodySize(4, 2), "1/2"),
+    Entry::new(Target::BodyCentre(5, 0), "x12 + x46"),
+    Entry::new(Target::BodyCentre(5, 2), "r0"),
+    Entry::new(Target::BodySize(5, 0), "2*r0"),
+    Entry::new(Target::BodySize(5, 1), "2*a"),
+    Entry::new(Target::BodySize(5, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(6, 0), "x12 - x46"),
+    Entry::new(Target::BodyCentre(6, 2), "r0"),
+    Entry::new(Target::BodySize(6, 0), "2*r0"),
+    Entry::new(Target::BodySize(6, 1), "2*a"),
+    Entry::new(Target::BodySize(6, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(7, 0), "x46 - x12"),
+    Entry::new(Target::BodyCentre(7, 2), "r0"),
+    Entry::new(Target::BodySize(7, 0), "2*r0"),
+    Entry::new(Target::BodySize(7, 1), "2*a"),
+    Entry::new(Target::BodySize(7, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(8, 0), "-x12 - x46"),
+    Entry::new(Target::BodyCentre(8, 2), "r0"),
+    Entry::new(Target::BodySize(8, 0), "2*r0"),
+    Entry::new(Target::BodySize(8, 1), "2*a"),
+    Entry::new(Target::BodySize(8, 2), "2*r0"),
 ];
 /// The non-zero entries of ∂/∂m_c, `DEFINITION.derivatives[0]`.
 static DERIVATIVES_0: [DerivativeEntry; 20] = [

@@ -28,12 +28,14 @@ pub static DEFINITION: Definition = Definition {
                 description: "axle vertical displacement",
                 body: "wheel axle",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th",
                 description: "axle roll angle (positive lifts the left wheel)",
                 body: "wheel axle",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
         ],
         inputs: &[
@@ -53,15 +55,13 @@ pub static DEFINITION: Definition = Definition {
                 name: "axle_vertical",
                 description: "axle vertical displacement at its centre",
                 direction: Direction::Vertical,
-                position: None,
-                position_parameters: &[],
+                placed: false,
             },
             OutputInfo {
                 name: "wheel_roll",
                 description: "vertical displacement of the left wheel by the roll alone",
                 direction: Direction::Vertical,
-                position: None,
-                position_parameters: &[],
+                placed: false,
             },
         ],
         parameters: &PARAMETERS,
@@ -231,7 +231,7 @@ mod part_d_c {
 }
 pub use part_d_c::d_c;
 mod part_assemble {
-    /// Sets the values of the non-zero entries of M, C, K (2 × 2), Ku, Cu (2 × 2), the static load, Co (2 × 2) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    /// Sets the values of the non-zero entries of M, C, K (2 × 2), Ku, Cu (2 × 2), the static load, Co (2 × 2) and the input positions, and the places of the outputs and bodies, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
         let values = &mut values[..17];
         let t0 = f64::powi(p[2], 2);
@@ -255,7 +255,7 @@ mod part_assemble {
     }
 }
 pub use part_assemble::assemble;
-/// Every non-zero entry of the matrices and the input positions, with its expression.
+/// Every non-zero entry of the matrices and the input positions, then the places of the outputs and bodies, with its expression.
 static ENTRIES: [Entry; 17] = [
     Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m"),
     Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "i_x"),

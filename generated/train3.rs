@@ -111,165 +111,111 @@ pub static DEFINITION: Definition = Definition {
             bodies: &[
                 BodyPlace {
                     body: "car body of coach 1",
-                    centre: [0.0, 0.0, 2.096],
-                    size: Some([21.3, 3.25, 2.9]),
-                    parameters: &[29, 30, 31, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "front bolster of coach 1",
-                    centre: [7.3915, 0.0, 0.8099999999999999],
-                    size: Some([0.6, 2.554, 0.3]),
-                    parameters: &[27, 30, 31, 32, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "rear bolster of coach 1",
-                    centre: [-7.3915, 0.0, 0.8099999999999999],
-                    size: Some([0.6, 2.554, 0.3]),
-                    parameters: &[27, 30, 31, 32, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "front bogie frame of coach 1",
-                    centre: [7.3915, 0.0, 0.6665],
-                    size: Some([4.096, 2.4579999999999997, 0.5]),
-                    parameters: &[28, 31, 32, 33, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "rear bogie frame of coach 1",
-                    centre: [-7.3915, 0.0, 0.6665],
-                    size: Some([4.096, 2.4579999999999997, 0.5]),
-                    parameters: &[28, 31, 32, 33, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 1 of coach 1",
-                    centre: [8.8395, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 2 of coach 1",
-                    centre: [5.9435, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 3 of coach 1",
-                    centre: [-5.9435, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 4 of coach 1",
-                    centre: [-8.8395, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "car body of coach 2",
-                    centre: [-22.3, 0.0, 2.096],
-                    size: Some([21.3, 3.25, 2.9]),
-                    parameters: &[29, 30, 31, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "front bolster of coach 2",
-                    centre: [-14.9085, 0.0, 0.8099999999999999],
-                    size: Some([0.6, 2.554, 0.3]),
-                    parameters: &[27, 30, 31, 32, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "rear bolster of coach 2",
-                    centre: [-29.6915, 0.0, 0.8099999999999999],
-                    size: Some([0.6, 2.554, 0.3]),
-                    parameters: &[27, 30, 31, 32, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "front bogie frame of coach 2",
-                    centre: [-14.9085, 0.0, 0.6665],
-                    size: Some([4.096, 2.4579999999999997, 0.5]),
-                    parameters: &[28, 31, 32, 33, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "rear bogie frame of coach 2",
-                    centre: [-29.6915, 0.0, 0.6665],
-                    size: Some([4.096, 2.4579999999999997, 0.5]),
-                    parameters: &[28, 31, 32, 33, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 1 of coach 2",
-                    centre: [-13.460500000000001, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 2 of coach 2",
-                    centre: [-16.3565, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 3 of coach 2",
-                    centre: [-28.2435, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 4 of coach 2",
-                    centre: [-31.139499999999998, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "car body of coach 3",
-                    centre: [-44.6, 0.0, 2.096],
-                    size: Some([21.3, 3.25, 2.9]),
-                    parameters: &[29, 30, 31, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "front bolster of coach 3",
-                    centre: [-37.2085, 0.0, 0.8099999999999999],
-                    size: Some([0.6, 2.554, 0.3]),
-                    parameters: &[27, 30, 31, 32, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "rear bolster of coach 3",
-                    centre: [-51.9915, 0.0, 0.8099999999999999],
-                    size: Some([0.6, 2.554, 0.3]),
-                    parameters: &[27, 30, 31, 32, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "front bogie frame of coach 3",
-                    centre: [-37.2085, 0.0, 0.6665],
-                    size: Some([4.096, 2.4579999999999997, 0.5]),
-                    parameters: &[28, 31, 32, 33, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "rear bogie frame of coach 3",
-                    centre: [-51.9915, 0.0, 0.6665],
-                    size: Some([4.096, 2.4579999999999997, 0.5]),
-                    parameters: &[28, 31, 32, 33, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 1 of coach 3",
-                    centre: [-35.7605, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 2 of coach 3",
-                    centre: [-38.6565, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 3 of coach 3",
-                    centre: [-50.5435, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42, 48],
+                    sized: true,
                 },
                 BodyPlace {
                     body: "wheel axle 4 of coach 3",
-                    centre: [-53.4395, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[32, 33, 35, 42, 48],
+                    sized: true,
                 },
             ],
         },
@@ -279,666 +225,777 @@ pub static DEFINITION: Definition = Definition {
                 description: "car body lateral displacement, coach 1",
                 body: "car body of coach 1",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z1_1",
                 description: "car body vertical displacement, coach 1",
                 body: "car body of coach 1",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th1_1",
                 description: "car body roll angle, coach 1",
                 body: "car body of coach 1",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph1_1",
                 description: "car body pitch angle, coach 1",
                 body: "car body of coach 1",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps1_1",
                 description: "car body yaw angle, coach 1",
                 body: "car body of coach 1",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y2_1",
                 description: "front bolster lateral displacement, coach 1",
                 body: "front bolster of coach 1",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z2_1",
                 description: "front bolster vertical displacement, coach 1",
                 body: "front bolster of coach 1",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th2_1",
                 description: "front bolster roll angle, coach 1",
                 body: "front bolster of coach 1",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y3_1",
                 description: "rear bolster lateral displacement, coach 1",
                 body: "rear bolster of coach 1",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z3_1",
                 description: "rear bolster vertical displacement, coach 1",
                 body: "rear bolster of coach 1",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th3_1",
                 description: "rear bolster roll angle, coach 1",
                 body: "rear bolster of coach 1",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y4_1",
                 description: "front bogie frame lateral displacement, coach 1",
                 body: "front bogie frame of coach 1",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z4_1",
                 description: "front bogie frame vertical displacement, coach 1",
                 body: "front bogie frame of coach 1",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th4_1",
                 description: "front bogie frame roll angle, coach 1",
                 body: "front bogie frame of coach 1",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph4_1",
                 description: "front bogie frame pitch angle, coach 1",
                 body: "front bogie frame of coach 1",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps4_1",
                 description: "front bogie frame yaw angle, coach 1",
                 body: "front bogie frame of coach 1",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y5_1",
                 description: "rear bogie frame lateral displacement, coach 1",
                 body: "rear bogie frame of coach 1",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z5_1",
                 description: "rear bogie frame vertical displacement, coach 1",
                 body: "rear bogie frame of coach 1",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th5_1",
                 description: "rear bogie frame roll angle, coach 1",
                 body: "rear bogie frame of coach 1",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph5_1",
                 description: "rear bogie frame pitch angle, coach 1",
                 body: "rear bogie frame of coach 1",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps5_1",
                 description: "rear bogie frame yaw angle, coach 1",
                 body: "rear bogie frame of coach 1",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y6_1",
                 description: "wheel axle 1 lateral displacement, coach 1",
                 body: "wheel axle 1 of coach 1",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z6_1",
                 description: "wheel axle 1 vertical displacement, coach 1",
                 body: "wheel axle 1 of coach 1",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th6_1",
                 description: "wheel axle 1 roll angle, coach 1",
                 body: "wheel axle 1 of coach 1",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps6_1",
                 description: "wheel axle 1 yaw angle, coach 1",
                 body: "wheel axle 1 of coach 1",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y7_1",
                 description: "wheel axle 2 lateral displacement, coach 1",
                 body: "wheel axle 2 of coach 1",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z7_1",
                 description: "wheel axle 2 vertical displacement, coach 1",
                 body: "wheel axle 2 of coach 1",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th7_1",
                 description: "wheel axle 2 roll angle, coach 1",
                 body: "wheel axle 2 of coach 1",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps7_1",
                 description: "wheel axle 2 yaw angle, coach 1",
                 body: "wheel axle 2 of coach 1",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y8_1",
                 description: "wheel axle 3 lateral displacement, coach 1",
                 body: "wheel axle 3 of coach 1",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z8_1",
                 description: "wheel axle 3 vertical displacement, coach 1",
                 body: "wheel axle 3 of coach 1",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th8_1",
                 description: "wheel axle 3 roll angle, coach 1",
                 body: "wheel axle 3 of coach 1",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps8_1",
                 description: "wheel axle 3 yaw angle, coach 1",
                 body: "wheel axle 3 of coach 1",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y9_1",
                 description: "wheel axle 4 lateral displacement, coach 1",
                 body: "wheel axle 4 of coach 1",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z9_1",
                 description: "wheel axle 4 vertical displacement, coach 1",
                 body: "wheel axle 4 of coach 1",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th9_1",
                 description: "wheel axle 4 roll angle, coach 1",
                 body: "wheel axle 4 of coach 1",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps9_1",
                 description: "wheel axle 4 yaw angle, coach 1",
                 body: "wheel axle 4 of coach 1",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y1_2",
                 description: "car body lateral displacement, coach 2",
                 body: "car body of coach 2",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z1_2",
                 description: "car body vertical displacement, coach 2",
                 body: "car body of coach 2",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th1_2",
                 description: "car body roll angle, coach 2",
                 body: "car body of coach 2",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph1_2",
                 description: "car body pitch angle, coach 2",
                 body: "car body of coach 2",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps1_2",
                 description: "car body yaw angle, coach 2",
                 body: "car body of coach 2",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y2_2",
                 description: "front bolster lateral displacement, coach 2",
                 body: "front bolster of coach 2",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z2_2",
                 description: "front bolster vertical displacement, coach 2",
                 body: "front bolster of coach 2",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th2_2",
                 description: "front bolster roll angle, coach 2",
                 body: "front bolster of coach 2",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y3_2",
                 description: "rear bolster lateral displacement, coach 2",
                 body: "rear bolster of coach 2",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z3_2",
                 description: "rear bolster vertical displacement, coach 2",
                 body: "rear bolster of coach 2",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th3_2",
                 description: "rear bolster roll angle, coach 2",
                 body: "rear bolster of coach 2",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y4_2",
                 description: "front bogie frame lateral displacement, coach 2",
                 body: "front bogie frame of coach 2",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z4_2",
                 description: "front bogie frame vertical displacement, coach 2",
                 body: "front bogie frame of coach 2",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th4_2",
                 description: "front bogie frame roll angle, coach 2",
                 body: "front bogie frame of coach 2",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph4_2",
                 description: "front bogie frame pitch angle, coach 2",
                 body: "front bogie frame of coach 2",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps4_2",
                 description: "front bogie frame yaw angle, coach 2",
                 body: "front bogie frame of coach 2",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y5_2",
                 description: "rear bogie frame lateral displacement, coach 2",
                 body: "rear bogie frame of coach 2",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z5_2",
                 description: "rear bogie frame vertical displacement, coach 2",
                 body: "rear bogie frame of coach 2",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th5_2",
                 description: "rear bogie frame roll angle, coach 2",
                 body: "rear bogie frame of coach 2",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph5_2",
                 description: "rear bogie frame pitch angle, coach 2",
                 body: "rear bogie frame of coach 2",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps5_2",
                 description: "rear bogie frame yaw angle, coach 2",
                 body: "rear bogie frame of coach 2",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y6_2",
                 description: "wheel axle 1 lateral displacement, coach 2",
                 body: "wheel axle 1 of coach 2",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z6_2",
                 description: "wheel axle 1 vertical displacement, coach 2",
                 body: "wheel axle 1 of coach 2",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th6_2",
                 description: "wheel axle 1 roll angle, coach 2",
                 body: "wheel axle 1 of coach 2",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps6_2",
                 description: "wheel axle 1 yaw angle, coach 2",
                 body: "wheel axle 1 of coach 2",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y7_2",
                 description: "wheel axle 2 lateral displacement, coach 2",
                 body: "wheel axle 2 of coach 2",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z7_2",
                 description: "wheel axle 2 vertical displacement, coach 2",
                 body: "wheel axle 2 of coach 2",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th7_2",
                 description: "wheel axle 2 roll angle, coach 2",
                 body: "wheel axle 2 of coach 2",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps7_2",
                 description: "wheel axle 2 yaw angle, coach 2",
                 body: "wheel axle 2 of coach 2",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y8_2",
                 description: "wheel axle 3 lateral displacement, coach 2",
                 body: "wheel axle 3 of coach 2",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z8_2",
                 description: "wheel axle 3 vertical displacement, coach 2",
                 body: "wheel axle 3 of coach 2",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th8_2",
                 description: "wheel axle 3 roll angle, coach 2",
                 body: "wheel axle 3 of coach 2",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps8_2",
                 description: "wheel axle 3 yaw angle, coach 2",
                 body: "wheel axle 3 of coach 2",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y9_2",
                 description: "wheel axle 4 lateral displacement, coach 2",
                 body: "wheel axle 4 of coach 2",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z9_2",
                 description: "wheel axle 4 vertical displacement, coach 2",
                 body: "wheel axle 4 of coach 2",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th9_2",
                 description: "wheel axle 4 roll angle, coach 2",
                 body: "wheel axle 4 of coach 2",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps9_2",
                 description: "wheel axle 4 yaw angle, coach 2",
                 body: "wheel axle 4 of coach 2",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y1_3",
                 description: "car body lateral displacement, coach 3",
                 body: "car body of coach 3",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z1_3",
                 description: "car body vertical displacement, coach 3",
                 body: "car body of coach 3",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th1_3",
                 description: "car body roll angle, coach 3",
                 body: "car body of coach 3",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph1_3",
                 description: "car body pitch angle, coach 3",
                 body: "car body of coach 3",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps1_3",
                 description: "car body yaw angle, coach 3",
                 body: "car body of coach 3",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y2_3",
                 description: "front bolster lateral displacement, coach 3",
                 body: "front bolster of coach 3",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z2_3",
                 description: "front bolster vertical displacement, coach 3",
                 body: "front bolster of coach 3",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th2_3",
                 description: "front bolster roll angle, coach 3",
                 body: "front bolster of coach 3",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y3_3",
                 description: "rear bolster lateral displacement, coach 3",
                 body: "rear bolster of coach 3",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z3_3",
                 description: "rear bolster vertical displacement, coach 3",
                 body: "rear bolster of coach 3",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th3_3",
                 description: "rear bolster roll angle, coach 3",
                 body: "rear bolster of coach 3",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y4_3",
                 description: "front bogie frame lateral displacement, coach 3",
                 body: "front bogie frame of coach 3",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z4_3",
                 description: "front bogie frame vertical displacement, coach 3",
                 body: "front bogie frame of coach 3",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th4_3",
                 description: "front bogie frame roll angle, coach 3",
                 body: "front bogie frame of coach 3",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph4_3",
                 description: "front bogie frame pitch angle, coach 3",
                 body: "front bogie frame of coach 3",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps4_3",
                 description: "front bogie frame yaw angle, coach 3",
                 body: "front bogie frame of coach 3",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y5_3",
                 description: "rear bogie frame lateral displacement, coach 3",
                 body: "rear bogie frame of coach 3",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z5_3",
                 description: "rear bogie frame vertical displacement, coach 3",
                 body: "rear bogie frame of coach 3",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th5_3",
                 description: "rear bogie frame roll angle, coach 3",
                 body: "rear bogie frame of coach 3",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph5_3",
                 description: "rear bogie frame pitch angle, coach 3",
                 body: "rear bogie frame of coach 3",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps5_3",
                 description: "rear bogie frame yaw angle, coach 3",
                 body: "rear bogie frame of coach 3",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y6_3",
                 description: "wheel axle 1 lateral displacement, coach 3",
                 body: "wheel axle 1 of coach 3",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z6_3",
                 description: "wheel axle 1 vertical displacement, coach 3",
                 body: "wheel axle 1 of coach 3",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th6_3",
                 description: "wheel axle 1 roll angle, coach 3",
                 body: "wheel axle 1 of coach 3",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps6_3",
                 description: "wheel axle 1 yaw angle, coach 3",
                 body: "wheel axle 1 of coach 3",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y7_3",
                 description: "wheel axle 2 lateral displacement, coach 3",
                 body: "wheel axle 2 of coach 3",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z7_3",
                 description: "wheel axle 2 vertical displacement, coach 3",
                 body: "wheel axle 2 of coach 3",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th7_3",
                 description: "wheel axle 2 roll angle, coach 3",
                 body: "wheel axle 2 of coach 3",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps7_3",
                 description: "wheel axle 2 yaw angle, coach 3",
                 body: "wheel axle 2 of coach 3",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y8_3",
                 description: "wheel axle 3 lateral displacement, coach 3",
                 body: "wheel axle 3 of coach 3",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z8_3",
                 description: "wheel axle 3 vertical displacement, coach 3",
                 body: "wheel axle 3 of coach 3",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th8_3",
                 description: "wheel axle 3 roll angle, coach 3",
                 body: "wheel axle 3 of coach 3",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps8_3",
                 description: "wheel axle 3 yaw angle, coach 3",
                 body: "wheel axle 3 of coach 3",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "y9_3",
                 description: "wheel axle 4 lateral displacement, coach 3",
                 body: "wheel axle 4 of coach 3",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z9_3",
                 description: "wheel axle 4 vertical displacement, coach 3",
                 body: "wheel axle 4 of coach 3",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th9_3",
                 description: "wheel axle 4 roll angle, coach 3",
                 body: "wheel axle 4 of coach 3",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps9_3",
                 description: "wheel axle 4 yaw angle, coach 3",
                 body: "wheel axle 4 of coach 3",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
         ],
         inputs: &[
@@ -1128,127 +1185,109 @@ pub static DEFINITION: Definition = Definition {
                 name: "body_vertical_1",
                 description: "car body vertical displacement at the c.g., coach 1",
                 direction: Direction::Vertical,
-                position: Some(0.0),
-                position_parameters: &[48],
+                placed: true,
             },
             OutputInfo {
                 name: "body_lateral_1",
                 description: "car body lateral displacement at the c.g., coach 1",
                 direction: Direction::Lateral,
-                position: Some(0.0),
-                position_parameters: &[48],
+                placed: true,
             },
             OutputInfo {
                 name: "front_pivot_vertical_1",
                 description: "car body vertical displacement above the front bogie pivot, coach 1",
                 direction: Direction::Vertical,
-                position: Some(7.3915),
-                position_parameters: &[32, 48],
+                placed: true,
             },
             OutputInfo {
                 name: "front_pivot_lateral_1",
                 description: "car body lateral displacement above the front bogie pivot, coach 1",
                 direction: Direction::Lateral,
-                position: Some(7.3915),
-                position_parameters: &[32, 48],
+                placed: true,
             },
             OutputInfo {
                 name: "rear_pivot_vertical_1",
                 description: "car body vertical displacement above the rear bogie pivot, coach 1",
                 direction: Direction::Vertical,
-                position: Some(-7.3915),
-                position_parameters: &[32, 48],
+                placed: true,
             },
             OutputInfo {
                 name: "rear_pivot_lateral_1",
                 description: "car body lateral displacement above the rear bogie pivot, coach 1",
                 direction: Direction::Lateral,
-                position: Some(-7.3915),
-                position_parameters: &[32, 48],
+                placed: true,
             },
             OutputInfo {
                 name: "body_vertical_2",
                 description: "car body vertical displacement at the c.g., coach 2",
                 direction: Direction::Vertical,
-                position: Some(-22.3),
-                position_parameters: &[48],
+                placed: true,
             },
             OutputInfo {
                 name: "body_lateral_2",
                 description: "car body lateral displacement at the c.g., coach 2",
                 direction: Direction::Lateral,
-                position: Some(-22.3),
-                position_parameters: &[48],
+                placed: true,
             },
             OutputInfo {
                 name: "front_pivot_vertical_2",
                 description: "car body vertical displacement above the front bogie pivot, coach 2",
                 direction: Direction::Vertical,
-                position: Some(-14.9085),
-                position_parameters: &[32, 48],
+                placed: true,
             },
             OutputInfo {
                 name: "front_pivot_lateral_2",
                 description: "car body lateral displacement above the front bogie pivot, coach 2",
                 direction: Direction::Lateral,
-                position: Some(-14.9085),
-                position_parameters: &[32, 48],
+                placed: true,
             },
             OutputInfo {
                 name: "rear_pivot_vertical_2",
                 description: "car body vertical displacement above the rear bogie pivot, coach 2",
                 direction: Direction::Vertical,
-                position: Some(-29.6915),
-                position_parameters: &[32, 48],
+                placed: true,
             },
             OutputInfo {
                 name: "rear_pivot_lateral_2",
                 description: "car body lateral displacement above the rear bogie pivot, coach 2",
                 direction: Direction::Lateral,
-                position: Some(-29.6915),
-                position_parameters: &[32, 48],
+                placed: true,
             },
             OutputInfo {
                 name: "body_vertical_3",
                 description: "car body vertical displacement at the c.g., coach 3",
                 direction: Direction::Vertical,
-                position: Some(-44.6),
-                position_parameters: &[48],
+                placed: true,
             },
             OutputInfo {
                 name: "body_lateral_3",
                 description: "car body lateral displacement at the c.g., coach 3",
                 direction: Direction::Lateral,
-                position: Some(-44.6),
-                position_parameters: &[48],
+                placed: true,
             },
             OutputInfo {
                 name: "front_pivot_vertical_3",
                 description: "car body vertical displacement above the front bogie pivot, coach 3",
                 direction: Direction::Vertical,
-                position: Some(-37.2085),
-                position_parameters: &[32, 48],
+                placed: true,
             },
             OutputInfo {
                 name: "front_pivot_lateral_3",
                 description: "car body lateral displacement above the front bogie pivot, coach 3",
                 direction: Direction::Lateral,
-                position: Some(-37.2085),
-                position_parameters: &[32, 48],
+                placed: true,
             },
             OutputInfo {
                 name: "rear_pivot_vertical_3",
                 description: "car body vertical displacement above the rear bogie pivot, coach 3",
                 direction: Direction::Vertical,
-                position: Some(-51.9915),
-                position_parameters: &[32, 48],
+                placed: true,
             },
             OutputInfo {
                 name: "rear_pivot_lateral_3",
                 description: "car body lateral displacement above the rear bogie pivot, coach 3",
                 direction: Direction::Lateral,
-                position: Some(-51.9915),
-                position_parameters: &[32, 48],
+                placed: true,
             },
         ],
         parameters: &PARAMETERS,
@@ -2949,9 +2988,9 @@ mod part_d_c_subgrade {
 }
 pub use part_d_c_subgrade::d_c_subgrade;
 mod part_assemble {
-    /// Sets the values of the non-zero entries of M, C, K (111 × 111), Ku, Cu (111 × 36), the static load, Co (18 × 111) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    /// Sets the values of the non-zero entries of M, C, K (111 × 111), Ku, Cu (111 × 36), the static load, Co (18 × 111) and the input positions, and the places of the outputs and bodies, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
-        let values = &mut values[..1322];
+        let values = &mut values[..1474];
         let t0 = 4.0 * p[17];
         let t1 = p[47] + t0;
         let t2 = 4.0 * p[17] * p[29];
@@ -3162,6 +3201,23 @@ mod part_assemble {
         let t205 = p[32] - 4.0 * p[48] - p[33];
         let t206 = p[33] - 4.0 * p[48] - p[32];
         let t207 = -4.0 * p[48] - p[32] - p[33];
+        let t208 = -(2.0 * p[48]);
+        let t209 = p[32] - 2.0 * p[48];
+        let t210 = -2.0 * p[48] - p[32];
+        let t211 = -(4.0 * p[48]);
+        let t212 = p[32] - 4.0 * p[48];
+        let t213 = -4.0 * p[48] - p[32];
+        let t214 = p[29] + p[30] + p[31] + p[42];
+        let t215 = p[30] + p[31] + p[42];
+        let t216 = 2.0 * p[27];
+        let t217 = 0.3 + t216;
+        let t218 = p[31] + p[42];
+        let t219 = 2.0 * p[33];
+        let t220 = 1.2 + t219;
+        let t221 = 2.0 * p[28];
+        let t222 = 0.3 + t221;
+        let t223 = 2.0 * p[42];
+        let t224 = 2.0 * p[35];
         values[0] = p[0];
         values[1] = p[0];
         values[2] = p[4];
@@ -4484,11 +4540,163 @@ mod part_assemble {
         values[1319] = t205;
         values[1320] = t206;
         values[1321] = t207;
+        values[1322] = 0.0;
+        values[1323] = 0.0;
+        values[1324] = p[32];
+        values[1325] = p[32];
+        values[1326] = t195;
+        values[1327] = t195;
+        values[1328] = t208;
+        values[1329] = t208;
+        values[1330] = t209;
+        values[1331] = t209;
+        values[1332] = t210;
+        values[1333] = t210;
+        values[1334] = t211;
+        values[1335] = t211;
+        values[1336] = t212;
+        values[1337] = t212;
+        values[1338] = t213;
+        values[1339] = t213;
+        values[1340] = t214;
+        values[1341] = 21.3;
+        values[1342] = 3.25;
+        values[1343] = 2.9;
+        values[1344] = p[32];
+        values[1345] = t215;
+        values[1346] = 0.6;
+        values[1347] = t217;
+        values[1348] = 0.3;
+        values[1349] = t195;
+        values[1350] = t215;
+        values[1351] = 0.6;
+        values[1352] = t217;
+        values[1353] = 0.3;
+        values[1354] = p[32];
+        values[1355] = t218;
+        values[1356] = t220;
+        values[1357] = t222;
+        values[1358] = 0.5;
+        values[1359] = t195;
+        values[1360] = t218;
+        values[1361] = t220;
+        values[1362] = t222;
+        values[1363] = 0.5;
+        values[1364] = t196;
+        values[1365] = p[42];
+        values[1366] = t223;
+        values[1367] = t224;
+        values[1368] = t223;
+        values[1369] = t197;
+        values[1370] = p[42];
+        values[1371] = t223;
+        values[1372] = t224;
+        values[1373] = t223;
+        values[1374] = t198;
+        values[1375] = p[42];
+        values[1376] = t223;
+        values[1377] = t224;
+        values[1378] = t223;
+        values[1379] = t199;
+        values[1380] = p[42];
+        values[1381] = t223;
+        values[1382] = t224;
+        values[1383] = t223;
+        values[1384] = t208;
+        values[1385] = t214;
+        values[1386] = 21.3;
+        values[1387] = 3.25;
+        values[1388] = 2.9;
+        values[1389] = t209;
+        values[1390] = t215;
+        values[1391] = 0.6;
+        values[1392] = t217;
+        values[1393] = 0.3;
+        values[1394] = t210;
+        values[1395] = t215;
+        values[1396] = 0.6;
+        values[1397] = t217;
+        values[1398] = 0.3;
+        values[1399] = t209;
+        values[1400] = t218;
+        values[1401] = t220;
+        values[1402] = t222;
+        values[1403] = 0.5;
+        values[1404] = t210;
+        values[1405] = t218;
+        values[1406] = t220;
+        values[1407] = t222;
+        values[1408] = 0.5;
+        values[1409] = t200;
+        values[1410] = p[42];
+        values[1411] = t223;
+        values[1412] = t224;
+        values[1413] = t223;
+        values[1414] = t201;
+        values[1415] = p[42];
+        values[1416] = t223;
+        values[1417] = t224;
+        values[1418] = t223;
+        values[1419] = t202;
+        values[1420] = p[42];
+        values[1421] = t223;
+        values[1422] = t224;
+        values[1423] = t223;
+        values[1424] = t203;
+        values[1425] = p[42];
+        values[1426] = t223;
+        values[1427] = t224;
+        values[1428] = t223;
+        values[1429] = t211;
+        values[1430] = t214;
+        values[1431] = 21.3;
+        values[1432] = 3.25;
+        values[1433] = 2.9;
+        values[1434] = t212;
+        values[1435] = t215;
+        values[1436] = 0.6;
+        values[1437] = t217;
+        values[1438] = 0.3;
+        values[1439] = t213;
+        values[1440] = t215;
+        values[1441] = 0.6;
+        values[1442] = t217;
+        values[1443] = 0.3;
+        values[1444] = t212;
+        values[1445] = t218;
+        values[1446] = t220;
+        values[1447] = t222;
+        values[1448] = 0.5;
+        values[1449] = t213;
+        values[1450] = t218;
+        values[1451] = t220;
+        values[1452] = t222;
+        values[1453] = 0.5;
+        values[1454] = t204;
+        values[1455] = p[42];
+        values[1456] = t223;
+        values[1457] = t224;
+        values[1458] = t223;
+        values[1459] = t205;
+        values[1460] = p[42];
+        values[1461] = t223;
+        values[1462] = t224;
+        values[1463] = t223;
+        values[1464] = t206;
+        values[1465] = p[42];
+        values[1466] = t223;
+        values[1467] = t224;
+        values[1468] = t223;
+        values[1469] = t207;
+        values[1470] = p[42];
+        values[1471] = t223;
+        values[1472] = t224;
+        values[1473] = t223;
     }
 }
 pub use part_assemble::assemble;
-/// Every non-zero entry of the matrices and the input positions, with its expression.
-static ENTRIES: [Entry; 1322] = [
+/// Every non-zero entry of the matrices and the input positions, then the places of the outputs and bodies, with its expression.
+static ENTRIES: [Entry; 1474] = [
     Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m_c"),
     Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "m_c"),
     Entry::new(Target::Matrix(MatrixKind::M, 2, 2), "i_cx"),
@@ -6498,6 +6706,158 @@ static ENTRIES: [Entry; 1322] = [
     Entry::new(Target::InputPosition(33), "x12 - 4*l_end - x46"),
     Entry::new(Target::InputPosition(34), "x46 - 4*l_end - x12"),
     Entry::new(Target::InputPosition(35), "-4*l_end - x12 - x46"),
+    Entry::new(Target::OutputPosition(0), "0"),
+    Entry::new(Target::OutputPosition(1), "0"),
+    Entry::new(Target::OutputPosition(2), "x12"),
+    Entry::new(Target::OutputPosition(3), "x12"),
+    Entry::new(Target::OutputPosition(4), "-x12"),
+    Entry::new(Target::OutputPosition(5), "-x12"),
+    Entry::new(Target::OutputPosition(6), "-2*l_end"),
+    Entry::new(Target::OutputPosition(7), "-2*l_end"),
+    Entry::new(Target::OutputPosition(8), "x12 - 2*l_end"),
+    Entry::new(Target::OutputPosition(9), "x12 - 2*l_end"),
+    Entry::new(Target::OutputPosition(10), "-2*l_end - x12"),
+    Entry::new(Target::OutputPosition(11), "-2*l_end - x12"),
+    Entry::new(Target::OutputPosition(12), "-4*l_end"),
+    Entry::new(Target::OutputPosition(13), "-4*l_end"),
+    Entry::new(Target::OutputPosition(14), "x12 - 4*l_end"),
+    Entry::new(Target::OutputPosition(15), "x12 - 4*l_end"),
+    Entry::new(Target::OutputPosition(16), "-4*l_end - x12"),
+    Entry::new(Target::OutputPosition(17), "-4*l_end - x12"),
+    Entry::new(Target::BodyCentre(0, 2), "z12 + z24 + z46 + r0"),
+    Entry::new(Target::BodySize(0, 0), "213/10"),
+    Entry::new(Target::BodySize(0, 1), "13/4"),
+    Entry::new(Target::BodySize(0, 2), "29/10"),
+    Entry::new(Target::BodyCentre(1, 0), "x12"),
+    Entry::new(Target::BodyCentre(1, 2), "z24 + z46 + r0"),
+    Entry::new(Target::BodySize(1, 0), "3/5"),
+    Entry::new(Target::BodySize(1, 1), "3/10 + 2*t_b"),
+    Entry::new(Target::BodySize(1, 2), "3/10"),
+    Entry::new(Target::BodyCentre(2, 0), "-x12"),
+    Entry::new(Target::BodyCentre(2, 2), "z24 + z46 + r0"),
+    Entry::new(Target::BodySize(2, 0), "3/5"),
+    Entry::new(Target::BodySize(2, 1), "3/10 + 2*t_b"),
+    Entry::new(Target::BodySize(2, 2), "3/10"),
+    Entry::new(Target::BodyCentre(3, 0), "x12"),
+    Entry::new(Target::BodyCentre(3, 2), "z46 + r0"),
+    Entry::new(Target::BodySize(3, 0), "6/5 + 2*x46"),
+    Entry::new(Target::BodySize(3, 1), "3/10 + 2*t_w"),
+    Entry::new(Target::BodySize(3, 2), "1/2"),
+    Entry::new(Target::BodyCentre(4, 0), "-x12"),
+    Entry::new(Target::BodyCentre(4, 2), "z46 + r0"),
+    Entry::new(Target::BodySize(4, 0), "6/5 + 2*x46"),
+    Entry::new(Target::BodySize(4, 1), "3/10 + 2*t_w"),
+    Entry::new(Target::BodySize(4, 2), "1/2"),
+    Entry::new(Target::BodyCentre(5, 0), "x12 + x46"),
+    Entry::new(Target::BodyCentre(5, 2), "r0"),
+    Entry::new(Target::BodySize(5, 0), "2*r0"),
+    Entry::new(Target::BodySize(5, 1), "2*a"),
+    Entry::new(Target::BodySize(5, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(6, 0), "x12 - x46"),
+    Entry::new(Target::BodyCentre(6, 2), "r0"),
+    Entry::new(Target::BodySize(6, 0), "2*r0"),
+    Entry::new(Target::BodySize(6, 1), "2*a"),
+    Entry::new(Target::BodySize(6, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(7, 0), "x46 - x12"),
+    Entry::new(Target::BodyCentre(7, 2), "r0"),
+    Entry::new(Target::BodySize(7, 0), "2*r0"),
+    Entry::new(Target::BodySize(7, 1), "2*a"),
+    Entry::new(Target::BodySize(7, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(8, 0), "-x12 - x46"),
+    Entry::new(Target::BodyCentre(8, 2), "r0"),
+    Entry::new(Target::BodySize(8, 0), "2*r0"),
+    Entry::new(Target::BodySize(8, 1), "2*a"),
+    Entry::new(Target::BodySize(8, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(9, 0), "-2*l_end"),
+    Entry::new(Target::BodyCentre(9, 2), "z12 + z24 + z46 + r0"),
+    Entry::new(Target::BodySize(9, 0), "213/10"),
+    Entry::new(Target::BodySize(9, 1), "13/4"),
+    Entry::new(Target::BodySize(9, 2), "29/10"),
+    Entry::new(Target::BodyCentre(10, 0), "x12 - 2*l_end"),
+    Entry::new(Target::BodyCentre(10, 2), "z24 + z46 + r0"),
+    Entry::new(Target::BodySize(10, 0), "3/5"),
+    Entry::new(Target::BodySize(10, 1), "3/10 + 2*t_b"),
+    Entry::new(Target::BodySize(10, 2), "3/10"),
+    Entry::new(Target::BodyCentre(11, 0), "-2*l_end - x12"),
+    Entry::new(Target::BodyCentre(11, 2), "z24 + z46 + r0"),
+    Entry::new(Target::BodySize(11, 0), "3/5"),
+    Entry::new(Target::BodySize(11, 1), "3/10 + 2*t_b"),
+    Entry::new(Target::BodySize(11, 2), "3/10"),
+    Entry::new(Target::BodyCentre(12, 0), "x12 - 2*l_end"),
+    Entry::new(Target::BodyCentre(12, 2), "z46 + r0"),
+    Entry::new(Target::BodySize(12, 0), "6/5 + 2*x46"),
+    Entry::new(Target::BodySize(12, 1), "3/10 + 2*t_w"),
+    Entry::new(Target::BodySize(12, 2), "1/2"),
+    Entry::new(Target::BodyCentre(13, 0), "-2*l_end - x12"),
+    Entry::new(Target::BodyCentre(13, 2), "z46 + r0"),
+    Entry::new(Target::BodySize(13, 0), "6/5 + 2*x46"),
+    Entry::new(Target::BodySize(13, 1), "3/10 + 2*t_w"),
+    Entry::new(Target::BodySize(13, 2), "1/2"),
+    Entry::new(Target::BodyCentre(14, 0), "x12 + x46 - 2*l_end"),
+    Entry::new(Target::BodyCentre(14, 2), "r0"),
+    Entry::new(Target::BodySize(14, 0), "2*r0"),
+    Entry::new(Target::BodySize(14, 1), "2*a"),
+    Entry::new(Target::BodySize(14, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(15, 0), "x12 - 2*l_end - x46"),
+    Entry::new(Target::BodyCentre(15, 2), "r0"),
+    Entry::new(Target::BodySize(15, 0), "2*r0"),
+    Entry::new(Target::BodySize(15, 1), "2*a"),
+    Entry::new(Target::BodySize(15, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(16, 0), "x46 - 2*l_end - x12"),
+    Entry::new(Target::BodyCentre(16, 2), "r0"),
+    Entry::new(Target::BodySize(16, 0), "2*r0"),
+    Entry::new(Target::BodySize(16, 1), "2*a"),
+    Entry::new(Target::BodySize(16, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(17, 0), "-2*l_end - x12 - x46"),
+    Entry::new(Target::BodyCentre(17, 2), "r0"),
+    Entry::new(Target::BodySize(17, 0), "2*r0"),
+    Entry::new(Target::BodySize(17, 1), "2*a"),
+    Entry::new(Target::BodySize(17, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(18, 0), "-4*l_end"),
+    Entry::new(Target::BodyCentre(18, 2), "z12 + z24 + z46 + r0"),
+    Entry::new(Target::BodySize(18, 0), "213/10"),
+    Entry::new(Target::BodySize(18, 1), "13/4"),
+    Entry::new(Target::BodySize(18, 2), "29/10"),
+    Entry::new(Target::BodyCentre(19, 0), "x12 - 4*l_end"),
+    Entry::new(Target::BodyCentre(19, 2), "z24 + z46 + r0"),
+    Entry::new(Target::BodySize(19, 0), "3/5"),
+    Entry::new(Target::BodySize(19, 1), "3/10 + 2*t_b"),
+    Entry::new(Target::BodySize(19, 2), "3/10"),
+    Entry::new(Target::BodyCentre(20, 0), "-4*l_end - x12"),
+    Entry::new(Target::BodyCentre(20, 2), "z24 + z46 + r0"),
+    Entry::new(Target::BodySize(20, 0), "3/5"),
+    Entry::new(Target::BodySize(20, 1), "3/10 + 2*t_b"),
+    Entry::new(Target::BodySize(20, 2), "3/10"),
+    Entry::new(Target::BodyCentre(21, 0), "x12 - 4*l_end"),
+    Entry::new(Target::BodyCentre(21, 2), "z46 + r0"),
+    Entry::new(Target::BodySize(21, 0), "6/5 + 2*x46"),
+    Entry::new(Target::BodySize(21, 1), "3/10 + 2*t_w"),
+    Entry::new(Target::BodySize(21, 2), "1/2"),
+    Entry::new(Target::BodyCentre(22, 0), "-4*l_end - x12"),
+    Entry::new(Target::BodyCentre(22, 2), "z46 + r0"),
+    Entry::new(Target::BodySize(22, 0), "6/5 + 2*x46"),
+    Entry::new(Target::BodySize(22, 1), "3/10 + 2*t_w"),
+    Entry::new(Target::BodySize(22, 2), "1/2"),
+    Entry::new(Target::BodyCentre(23, 0), "x12 + x46 - 4*l_end"),
+    Entry::new(Target::BodyCentre(23, 2), "r0"),
+    Entry::new(Target::BodySize(23, 0), "2*r0"),
+    Entry::new(Target::BodySize(23, 1), "2*a"),
+    Entry::new(Target::BodySize(23, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(24, 0), "x12 - 4*l_end - x46"),
+    Entry::new(Target::BodyCentre(24, 2), "r0"),
+    Entry::new(Target::BodySize(24, 0), "2*r0"),
+    Entry::new(Target::BodySize(24, 1), "2*a"),
+    Entry::new(Target::BodySize(24, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(25, 0), "x46 - 4*l_end - x12"),
+    Entry::new(Target::BodyCentre(25, 2), "r0"),
+    Entry::new(Target::BodySize(25, 0), "2*r0"),
+    Entry::new(Target::BodySize(25, 1), "2*a"),
+    Entry::new(Target::BodySize(25, 2), "2*r0"),
+    Entry::new(Target::BodyCentre(26, 0), "-4*l_end - x12 - x46"),
+    Entry::new(Target::BodyCentre(26, 2), "r0"),
+    Entry::new(Target::BodySize(26, 0), "2*r0"),
+    Entry::new(Target::BodySize(26, 1), "2*a"),
+    Entry::new(Target::BodySize(26, 2), "2*r0"),
 ];
 /// The non-zero entries of ∂/∂m_c, `DEFINITION.derivatives[0]`.
 static DERIVATIVES_0: [DerivativeEntry; 42] = [

@@ -24,9 +24,7 @@ pub static DEFINITION: Definition = Definition {
             bodies: &[
                 BodyPlace {
                     body: "beam",
-                    centre: [0.0, 0.0, 0.0],
-                    size: Some([20.0, 0.3, 0.5]),
-                    parameters: &[0],
+                    sized: true,
                 },
             ],
             ..Declarations::NONE
@@ -37,24 +35,96 @@ pub static DEFINITION: Definition = Definition {
                 description: "beam vertical displacement at its middle",
                 body: "beam",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ph",
                 description: "beam pitch angle",
                 body: "beam",
                 motion: Motion::Pitch,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "q1",
                 description: "beam first bending",
                 body: "beam",
                 motion: Motion::Bending,
+                bending_shape: &[
+                    2.0,
+                    1.7095839066118632,
+                    1.419690089477371,
+                    1.1315774158599905,
+                    0.8471826187528531,
+                    0.5689829132919204,
+                    0.29986043099116033,
+                    0.0429696435734086,
+                    -0.19839085829474,
+                    -0.4209007357008736,
+                    -0.6213328566901932,
+                    -0.7966592600750286,
+                    -0.9441465957302904,
+                    -1.0614396034965163,
+                    -1.1466313325003101,
+                    -1.1983189821375886,
+                    -1.215644458832525,
+                    -1.1983189821375886,
+                    -1.1466313325003101,
+                    -1.061439603496515,
+                    -0.9441465957302917,
+                    -0.79665926007503,
+                    -0.6213328566901932,
+                    -0.4209007357008723,
+                    -0.19839085829474,
+                    0.04296964357341437,
+                    0.29986043099116344,
+                    0.5689829132919222,
+                    0.847182618752857,
+                    1.1315774158599865,
+                    1.4196900894773776,
+                    1.7095839066118685,
+                    2.0,
+                ],
             },
             CoordinateInfo {
                 name: "q2",
                 description: "beam second bending",
                 body: "beam",
                 motion: Motion::Bending,
+                bending_shape: &[
+                    2.0,
+                    1.5090806171563094,
+                    1.0219478395742474,
+                    0.5472599187986051,
+                    0.09738955913259573,
+                    -0.3132904460853938,
+                    -0.6700303478667142,
+                    -0.9591841912134336,
+                    -1.1694955741928554,
+                    -1.2931396955512318,
+                    -1.3264814903020339,
+                    -1.2705219285878293,
+                    -1.1310195620946217,
+                    -0.9182910223368417,
+                    -0.6467112382971916,
+                    -0.33395049297078927,
+                    0.000000000000003552713678800501,
+                    0.3339504929708035,
+                    0.6467112382971933,
+                    0.9182910223368452,
+                    1.131019562094636,
+                    1.2705219285878258,
+                    1.3264814903020437,
+                    1.2931396955512469,
+                    1.1694955741928368,
+                    0.9591841912134669,
+                    0.6700303478667706,
+                    0.31329044608548884,
+                    -0.09738955913252312,
+                    -0.5472599187985452,
+                    -1.0219478395741817,
+                    -1.509080617156087,
+                    -1.9999999999997726,
+                ],
             },
         ],
         inputs: &[],
@@ -63,8 +133,7 @@ pub static DEFINITION: Definition = Definition {
                 name: "middle_vertical",
                 description: "beam vertical displacement at its middle",
                 direction: Direction::Vertical,
-                position: Some(0.0),
-                position_parameters: &[],
+                placed: true,
             },
         ],
         parameters: &PARAMETERS,
@@ -89,7 +158,7 @@ pub static DEFINITION: Definition = Definition {
             compute: Some(d_k_s),
         },
     ],
-    source_sha256: "3abb5d5f8ffd1788cf37f533108b5f582f8a3ce102ee585780a01e8ddeadb563",
+    source_sha256: "a33ad0e3f5e04d8c993f0c48eb2a327c65436e4ccd0d0d13aeec3d138c527337",
 };
 /// The parameters in the model's order (the order of `p` in every function), as the model
 /// file declares them.
@@ -228,9 +297,9 @@ mod part_d_k_s {
 }
 pub use part_d_k_s::d_k_s;
 mod part_assemble {
-    /// Sets the values of the non-zero entries of M, C, K (4 × 4), Ku, Cu (4 × 0), the static load, Co (1 × 4) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    /// Sets the values of the non-zero entries of M, C, K (4 × 4), Ku, Cu (4 × 0), the static load, Co (1 × 4) and the input positions, and the places of the outputs and bodies, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
-        let values = &mut values[..31];
+        let values = &mut values[..35];
         let t0 = -(0.00000000039386343882912594 * p[0] * p[1]);
         let t1 = 0.000000000000015212245643748063 * p[0] * p[1];
         let t2 = f64::powi(p[0], 2);
@@ -277,11 +346,15 @@ mod part_assemble {
         values[28] = 1.0;
         values[29] = -1.215644458832524;
         values[30] = 0.0000000000000023100717403087122;
+        values[31] = 0.0;
+        values[32] = p[0];
+        values[33] = 0.3;
+        values[34] = 0.5;
     }
 }
 pub use part_assemble::assemble;
-/// Every non-zero entry of the matrices and the input positions, with its expression.
-static ENTRIES: [Entry; 31] = [
+/// Every non-zero entry of the matrices and the input positions, then the places of the outputs and bodies, with its expression.
+static ENTRIES: [Entry; 35] = [
     Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "l*mu"),
     Entry::new(
         Target::Matrix(MatrixKind::M, 0, 2),
@@ -391,6 +464,10 @@ static ENTRIES: [Entry; 31] = [
         Target::Matrix(MatrixKind::Co, 0, 3),
         "11550358701543561/5000000000000000000000000000000",
     ),
+    Entry::new(Target::OutputPosition(0), "0"),
+    Entry::new(Target::BodySize(0, 0), "l"),
+    Entry::new(Target::BodySize(0, 1), "3/10"),
+    Entry::new(Target::BodySize(0, 2), "1/2"),
 ];
 /// The non-zero entries of ∂/∂l, `DEFINITION.derivatives[0]`.
 static DERIVATIVES_0: [DerivativeEntry; 23] = [

@@ -27,9 +27,7 @@ pub static DEFINITION: Definition = Definition {
             bodies: &[
                 BodyPlace {
                     body: "wheel axle",
-                    centre: [0.0, 0.0, 0.4575],
-                    size: Some([0.915, 1.742, 0.915]),
-                    parameters: &[10, 11],
+                    sized: true,
                 },
             ],
             ..Declarations::NONE
@@ -40,24 +38,28 @@ pub static DEFINITION: Definition = Definition {
                 description: "axle lateral displacement",
                 body: "wheel axle",
                 motion: Motion::Lateral,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "z",
                 description: "axle vertical displacement",
                 body: "wheel axle",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "th",
                 description: "axle roll angle",
                 body: "wheel axle",
                 motion: Motion::Roll,
+                bending_shape: &[],
             },
             CoordinateInfo {
                 name: "ps",
                 description: "axle yaw angle",
                 body: "wheel axle",
                 motion: Motion::Yaw,
+                bending_shape: &[],
             },
         ],
         inputs: &[
@@ -77,15 +79,13 @@ pub static DEFINITION: Definition = Definition {
                 name: "axle_lateral",
                 description: "axle lateral displacement",
                 direction: Direction::Lateral,
-                position: None,
-                position_parameters: &[],
+                placed: false,
             },
             OutputInfo {
                 name: "axle_vertical",
                 description: "axle vertical displacement",
                 direction: Direction::Vertical,
-                position: None,
-                position_parameters: &[],
+                placed: false,
             },
         ],
         parameters: &PARAMETERS,
@@ -676,9 +676,9 @@ mod part_d_speed {
 }
 pub use part_d_speed::d_speed;
 mod part_assemble {
-    /// Sets the values of the non-zero entries of M, C, K (4 × 4), Ku, Cu (4 × 2), the static load, Co (2 × 4) and the input positions, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
+    /// Sets the values of the non-zero entries of M, C, K (4 × 4), Ku, Cu (4 × 2), the static load, Co (2 × 4) and the input positions, and the places of the outputs and bodies, in the order of `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).
     pub fn assemble(p: &[f64], values: &mut [f64]) {
-        let values = &mut values[..27];
+        let values = &mut values[..31];
         let t0 = 2.0 * p[13] / p[20];
         let t1 = 2.0 * p[18];
         let t2 = f64::powi(p[10], 2);
@@ -687,6 +687,7 @@ mod part_assemble {
         let t5 = p[12] * p[19] / p[10];
         let t6 = 2.0 * p[17];
         let t7 = 2.0 * p[10] * p[12] * p[16] / p[11];
+        let t8 = 2.0 * p[11];
         values[0] = p[0];
         values[1] = p[0];
         values[2] = p[1];
@@ -714,11 +715,15 @@ mod part_assemble {
         values[24] = p[0] * p[21];
         values[25] = 1.0;
         values[26] = 1.0;
+        values[27] = p[11];
+        values[28] = t8;
+        values[29] = 2.0 * p[10];
+        values[30] = t8;
     }
 }
 pub use part_assemble::assemble;
-/// Every non-zero entry of the matrices and the input positions, with its expression.
-static ENTRIES: [Entry; 27] = [
+/// Every non-zero entry of the matrices and the input positions, then the places of the outputs and bodies, with its expression.
+static ENTRIES: [Entry; 31] = [
     Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m_w"),
     Entry::new(Target::Matrix(MatrixKind::M, 1, 1), "m_w"),
     Entry::new(Target::Matrix(MatrixKind::M, 2, 2), "i_wx"),
@@ -749,6 +754,10 @@ static ENTRIES: [Entry; 27] = [
     Entry::new(Target::Matrix(MatrixKind::StaticLoad, 1, 0), "m_w*g"),
     Entry::new(Target::Matrix(MatrixKind::Co, 0, 0), "1"),
     Entry::new(Target::Matrix(MatrixKind::Co, 1, 1), "1"),
+    Entry::new(Target::BodyCentre(0, 2), "r0"),
+    Entry::new(Target::BodySize(0, 0), "2*r0"),
+    Entry::new(Target::BodySize(0, 1), "2*a"),
+    Entry::new(Target::BodySize(0, 2), "2*r0"),
 ];
 /// The non-zero entries of ∂/∂m_w, `DEFINITION.derivatives[0]`.
 static DERIVATIVES_0: [DerivativeEntry; 2] = [

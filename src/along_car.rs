@@ -5,17 +5,20 @@
 //! own figures: the PSD's in `ride`, the record's in `simulate`.
 //!
 //! A station is a place whose outputs have a position (a place is one point, which the model
-//! language checks), or an output with a position that belongs to no place. Positions are the
-//! model file's, at its default parameter values.
+//! language checks), or an output with a position that belongs to no place. Positions are
+//! expressions of the parameters, evaluated at the run's values ([`Model::places`]): a longer
+//! car body moves its end stations.
+//!
+//! [`Model::places`]: railride::runtime::Model::places
 
 use std::fmt;
 
-use railride::runtime::{Direction, ModelInfo};
+use railride::runtime::{Direction, ModelInfo, Places};
 use serde::Serialize;
 
 use crate::charts::{self, Series, Style};
-use crate::cli::Failure;
-use crate::report::File;
+use crate::deliver::File;
+use crate::failure::Failure;
 
 /// One output's figures at a station.
 #[derive(Clone, Debug, Serialize)]
@@ -42,11 +45,12 @@ pub struct Station {
     pub n_mv: Option<f64>,
 }
 
-/// The stations of `info`, front first. `figures(output)` gives an output's Sperling Wz and
-/// ISO 2631 a_w (m/s²), `None` for an output without figures (one the track does not reach);
-/// `n_mv(place)` the place's N_MV.
+/// The stations of `info`, front first, where `places` puts them. `figures(output)` gives an
+/// output's Sperling Wz and ISO 2631 a_w (m/s²), `None` for an output without figures (one the
+/// track does not reach); `n_mv(place)` the place's N_MV.
 pub fn stations(
     info: &ModelInfo,
+    places: &Places,
     figures: impl Fn(usize) -> Option<(f64, f64)>,
     n_mv: impl Fn(&str) -> Option<f64>,
 ) -> Vec<Station> {
@@ -60,7 +64,7 @@ pub fn stations(
     let mut stations = Vec::new();
     let mut placed = vec![false; info.outputs.len()];
     for p in info.declarations.places {
-        let Some(x) = p.outputs.iter().find_map(|&o| info.outputs[o].position) else {
+        let Some(x) = p.outputs.iter().find_map(|&o| places.outputs[o]) else {
             continue;
         };
         let mut station = Station {
@@ -80,7 +84,7 @@ pub fn stations(
         stations.push(station);
     }
     for (o, output) in info.outputs.iter().enumerate() {
-        let Some(x) = output.position.filter(|_| !placed[o]) else {
+        let Some(x) = places.outputs[o].filter(|_| !placed[o]) else {
             continue;
         };
         let (vertical, lateral) = match output.direction {
@@ -99,37 +103,19 @@ pub fn stations(
     stations
 }
 
-/// The parameters, changed from the model file's values in `values` (SI), that a station's
-/// position is written in: the positions stay the file's, so they are no longer where those
-/// outputs are (`--set l_c=…` on rajdhani37_flex moves its end stations).
-pub fn moved_by(info: &ModelInfo, values: &[f64]) -> Vec<&'static str> {
-    let mut moved: Vec<usize> = info
-        .outputs
-        .iter()
-        .filter(|o| o.position.is_some())
-        .flat_map(|o| o.position_parameters.iter().copied())
-        .filter(|&i| values[i] != info.parameters[i].default)
-        .collect();
-    moved.sort_unstable();
-    moved.dedup();
-    moved.iter().map(|&i| info.parameters[i].name).collect()
-}
-
-/// The table of `stations` under `heading`, with a note naming the parameters of `moved_by`;
-/// nothing where there are no stations.
+/// The table of `stations` under `heading`; nothing where there are no stations.
 pub fn write_table(
     f: &mut fmt::Formatter<'_>,
     heading: &str,
     n_mv: &str,
     stations: &[Station],
-    moved: &[&str],
 ) -> fmt::Result {
     if stations.is_empty() {
         return Ok(());
     }
     writeln!(
         f,
-        "\n{heading} (x forward, m, at the model file's values; Wz Sperling, a_w ISO 2631-1 m/s²):"
+        "\n{heading} (x forward, m; Wz Sperling, a_w ISO 2631-1 m/s²):"
     )?;
     let width = stations
         .iter()
@@ -158,13 +144,6 @@ pub fn write_table(
             "  {:>7.2}  {:<width$}  {vw:>11}  {va:>10}  {lw:>10}  {la:>11}  {n:>6}",
             s.x_m,
             s.place.unwrap_or("—"),
-        )?;
-    }
-    if !moved.is_empty() {
-        writeln!(
-            f,
-            "  note: the positions are the model file's; {}, changed here, would move some of them",
-            moved.join(", ")
         )?;
     }
     Ok(())

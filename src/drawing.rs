@@ -4,9 +4,11 @@
 //! outline at rest.
 //!
 //! The drawing is generic: what each coordinate moves comes from its body and motion, and where
-//! the bodies are and how large from their `at (x, y, z) size (l, w, h)` in the model file. A
-//! body's `bending` coordinates bend it in the side view, in their order, as the free–free beam
-//! shapes 1, 2, … over its length from its rear end (`free_beam(n, s)`, dsl.md §4.6). The
+//! the bodies are and how large from their `at (x, y, z) size (l, w, h)` in the model file,
+//! evaluated at the run's values (so a longer car body is drawn longer). A body's `bending`
+//! coordinates bend it in the side view by the beam shape each declares (`shape free_beam(n)`,
+//! dsl.md §4.6), which the generator records as samples along the body from its rear end; a
+//! bending coordinate without a shape does not bend the drawing. The
 //! end view is drawn twice, for the bodies of the front half and of the rear half, which would
 //! otherwise cover each other. A model that places no body gets a plain diagram: its bodies side
 //! by side in the order the file declares them, every view a row of equal boxes.
@@ -14,7 +16,7 @@
 use maud::{Markup, html};
 use railride::runtime::modes::Mode;
 use railride::runtime::nalgebra::{Complex, DVector};
-use railride::runtime::{ModelInfo, Motion, free_free_mode};
+use railride::runtime::{ModelInfo, Motion, Places};
 
 /// How many of the lowest modes are drawn.
 pub const LOWEST: usize = 12;
@@ -50,9 +52,9 @@ struct Body {
     coordinates: Vec<(usize, Motion)>,
 }
 
-/// The bodies of `info`, in the order of their first coordinate, at their declared places or,
-/// where the model declares none, side by side; and whether they are placed.
-fn bodies(info: &ModelInfo) -> (Vec<Body>, bool) {
+/// The bodies of `info`, in the order of their first coordinate, at their `places` or, where
+/// the model declares none, side by side; and whether they are placed.
+fn bodies(info: &ModelInfo, places: &Places) -> (Vec<Body>, bool) {
     let mut bodies: Vec<Body> = Vec::new();
     for (i, c) in info.coordinates.iter().enumerate() {
         match bodies.iter_mut().find(|b| b.name == c.body) {
@@ -65,7 +67,7 @@ fn bodies(info: &ModelInfo) -> (Vec<Body>, bool) {
             }),
         }
     }
-    let places = info.declarations.bodies;
+    let places = &places.bodies;
     let placed = !places.is_empty();
     let count = bodies.len();
     for (k, b) in bodies.iter_mut().enumerate() {
@@ -95,8 +97,9 @@ struct Displacement {
     roll: f64,
     pitch: f64,
     yaw: f64,
-    /// The amplitudes of the body's bending shapes, in their order (the drawing's units).
-    bending: Vec<f64>,
+    /// The amplitudes of the body's bending shapes (the drawing's units) and the shapes, as
+    /// samples along the body from its rear end.
+    bending: Vec<(f64, &'static [f64])>,
 }
 
 /// Points along a bent body's outline in the side view.
@@ -113,9 +116,9 @@ struct View {
     shows: fn(&Body, f64) -> bool,
 }
 
-/// The SVG drawing of mode `mode` of the model `info`.
-pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
-    let (bodies, placed) = bodies(info);
+/// The SVG drawing of mode `mode` of the model `info`, its bodies at `places`.
+pub fn mode(info: &ModelInfo, places: &Places, mode: &Mode) -> Markup {
+    let (bodies, placed) = bodies(info, places);
     let shape = in_phase(&mode.shape);
     // The extents of the vehicle at rest.
     let low = |axis: usize| {
@@ -132,12 +135,14 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
     };
     let extent = (0..3).map(|a| high(a) - low(a)).fold(0.0, f64::max);
     // A rotation counts by the motion of the body's end, half its length along the axis the
-    // rotation tilts.
-    let arm = |b: &Body, motion: Motion| match motion {
+    // rotation tilts; a bending by its shape's largest deflection.
+    let arm = |b: &Body, i: usize, motion: Motion| match motion {
         Motion::Roll => b.size[1] / 2.0,
         Motion::Pitch | Motion::Yaw => b.size[0] / 2.0,
-        // A free–free beam shape is ±2 at the ends.
-        Motion::Bending => 2.0,
+        Motion::Bending => info.coordinates[i]
+            .bending_shape
+            .iter()
+            .fold(0.0, |m: f64, v| m.max(v.abs())),
         _ => 1.0,
     };
     let shape = &shape;
@@ -146,7 +151,7 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
         .flat_map(|b| {
             b.coordinates
                 .iter()
-                .map(move |&(i, m)| shape[i].abs() * arm(b, m))
+                .map(move |&(i, m)| shape[i].abs() * arm(b, i, m))
         })
         .fold(0.0, f64::max);
     let scale = if largest > 0.0 {
@@ -168,7 +173,9 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
                     Motion::Roll => d.roll += v.atan(),
                     Motion::Pitch => d.pitch += v.atan(),
                     Motion::Yaw => d.yaw += v.atan(),
-                    Motion::Bending => d.bending.push(v),
+                    Motion::Bending if !info.coordinates[i].bending_shape.is_empty() => {
+                        d.bending.push((v, info.coordinates[i].bending_shape));
+                    }
                     _ => {}
                 }
             }
@@ -307,14 +314,23 @@ pub fn mode(info: &ModelInfo, mode: &Mode) -> Markup {
 }
 
 /// The outline, on the page around its centre, of a body `width` long and `height` high bent
-/// by the free–free beam shapes of `amplitudes` (m of the drawing, × `unit` on the page): its
-/// top edge from the rear end (left) to the front, then its bottom edge back.
-fn bent_outline(width: f64, height: f64, amplitudes: &[f64], unit: f64) -> String {
+/// by `shapes` (each an amplitude, m of the drawing, × `unit` on the page, and the shape's
+/// samples at even steps from the rear end): its top edge from the rear end (left) to the
+/// front, then its bottom edge back.
+fn bent_outline(width: f64, height: f64, shapes: &[(f64, &[f64])], unit: f64) -> String {
+    // A shape between its samples, linearly.
+    let at = |samples: &[f64], s: f64| -> f64 {
+        let steps = samples.len().saturating_sub(1).max(1);
+        let x = s.clamp(0.0, 1.0) * steps as f64;
+        let k = (x.floor() as usize).min(steps - 1);
+        let t = x - k as f64;
+        let next = samples.get(k + 1).copied().unwrap_or(samples[k]);
+        samples[k] * (1.0 - t) + next * t
+    };
     let deflection = |s: f64| -> f64 {
-        amplitudes
+        shapes
             .iter()
-            .enumerate()
-            .map(|(k, a)| a * free_free_mode(k + 1, s).unwrap_or(0.0))
+            .map(|(a, samples)| a * at(samples, s))
             .sum::<f64>()
             * unit
     };

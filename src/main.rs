@@ -5,9 +5,13 @@
 mod along_car;
 mod charts;
 mod cli;
+mod deliver;
 mod drawing;
+mod failure;
+mod page;
+mod parts;
 mod progress;
-mod report;
+mod study;
 
 use std::process::ExitCode;
 
@@ -98,15 +102,15 @@ fn main() -> ExitCode {
         Command::Compare(args) => cli::execute(args),
         Command::Fit(args) => cli::execute(args),
         Command::Optimise(args) => cli::execute(args),
-        Command::Report(args) => cli::execute(&args.command()),
+        Command::Report(args) => cli::execute(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(cli::Failure::Usage(message)) => {
+        Err(failure::Failure::Usage(message)) => {
             eprintln!("railride: error: {message}");
             ExitCode::from(2)
         }
-        Err(cli::Failure::Run(error)) => {
+        Err(failure::Failure::Run(error)) => {
             eprintln!("railride: error: {error:#}");
             ExitCode::FAILURE
         }

@@ -10,11 +10,11 @@
 //! - **Irregular times** (phones, whose steps jitter) are resampled to a uniform rate: the rate
 //!   asked, or else 1/median step rounded to the hertz. A record whose steps all lie within
 //!   [`UNIFORM`] of their mean is taken as uniform, at 1/mean step, and not resampled. Resampling
-//!   is by cubic Hermite interpolation with the slopes of the parabola through each sample and
-//!   its neighbours (exact for parabolas on any spacing); where the new rate is below
-//!   0.99 × the mean rate, the record is first interpolated at its mean rate and low-passed
-//!   there by a Hann-windowed sinc at 0.45 × the new rate, so that nothing above the new
-//!   Nyquist frequency folds back.
+//!   is the runtime's ([`runtime::resample`]): cubic Hermite interpolation with the slopes of
+//!   the parabola through each sample and its neighbours (exact for parabolas on any spacing);
+//!   where the new rate is below 0.99 × the mean rate, the record is first interpolated at its
+//!   mean rate and low-passed there by a Hann-windowed sinc at 0.45 × the new rate, so that
+//!   nothing above the new Nyquist frequency folds back.
 //! - **Offsets**: gravity on a channel and any sensor offset are removed as the channel's mean
 //!   over the record after `start`/`end`; the removed means are kept ([`Channel::offset`]). A
 //!   slow drift is left to the weightings' 0.4 Hz high-pass and the Welch segments' own means.
@@ -24,9 +24,10 @@
 //! skip such rows, and then they are counted.
 
 use std::borrow::Cow;
-use std::f64::consts::PI;
 use std::fmt;
 use std::str::FromStr;
+
+use runtime::resample;
 
 /// The largest spread of the steps, as a fraction of their mean, of a record taken as uniform:
 /// the rounding of times printed to 4 significant digits of a step.
@@ -887,19 +888,10 @@ fn uniform(
             ),
         });
     }
-    let anti_aliased = target < 0.99 * mean_rate;
+    let anti_aliased = target < resample::DOWNSAMPLING * mean_rate;
     let resampled = values
-        .into_iter()
-        .map(|v| {
-            if anti_aliased {
-                // At the mean rate first, where the low-pass is a convolution.
-                let (grid, on_grid) = interpolate(times, &v, mean_rate);
-                let smooth = low_pass(&on_grid, mean_rate, 0.45 * target);
-                interpolate(&grid, &smooth, target).1
-            } else {
-                interpolate(times, &v, target).1
-            }
-        })
+        .iter()
+        .map(|v| resample::resample(times, v, target, mean_rate).0)
         .collect();
     Ok((
         target,
@@ -913,87 +905,10 @@ fn uniform(
     ))
 }
 
-/// `values` at `times`, interpolated at t₀ + k/rate up to the last time, by cubic Hermite
-/// interpolation with each sample's slope that of the parabola through it and its neighbours
-/// (at the ends, through the first or last three).
-/// Returns (the new times, the new values).
-fn interpolate(times: &[f64], values: &[f64], rate: f64) -> (Vec<f64>, Vec<f64>) {
-    let n = times.len();
-    // The slope at sample i of the parabola through samples j − 1, j, j + 1 (j = i inside,
-    // the nearest inner sample at the ends; a straight line for two samples).
-    let slope = |i: usize| -> f64 {
-        if n == 2 {
-            return (values[1] - values[0]) / (times[1] - times[0]);
-        }
-        let j = i.clamp(1, n - 2);
-        let (h0, h1) = (times[j] - times[j - 1], times[j + 1] - times[j]);
-        let (d0, d1) = (
-            (values[j] - values[j - 1]) / h0,
-            (values[j + 1] - values[j]) / h1,
-        );
-        // The parabola's slope is linear in t: d0 at the middle of the first step, d1 at the
-        // middle of the second.
-        let (m0, m1) = (times[j] - h0 / 2.0, times[j] + h1 / 2.0);
-        d0 + (d1 - d0) * (times[i] - m0) / (m1 - m0)
-    };
-    let count = ((times[n - 1] - times[0]) * rate).floor() as usize + 1;
-    let mut grid = Vec::with_capacity(count);
-    let mut out = Vec::with_capacity(count);
-    let mut i = 0;
-    for k in 0..count {
-        let t = times[0] + k as f64 / rate;
-        while i + 2 < n && times[i + 1] <= t {
-            i += 1;
-        }
-        let h = times[i + 1] - times[i];
-        let s = ((t - times[i]) / h).clamp(0.0, 1.0);
-        let (s2, s3) = (s * s, s * s * s);
-        let value = (2.0 * s3 - 3.0 * s2 + 1.0) * values[i]
-            + (s3 - 2.0 * s2 + s) * h * slope(i)
-            + (-2.0 * s3 + 3.0 * s2) * values[i + 1]
-            + (s3 - s2) * h * slope(i + 1);
-        grid.push(t);
-        out.push(value);
-    }
-    (grid, out)
-}
-
-/// `samples` at `rate` Hz low-passed at `cutoff` Hz by a Hann-windowed sinc of ±4 periods of
-/// the cutoff (unit gain at 0 Hz); the ends see the record extended by its end values.
-fn low_pass(samples: &[f64], rate: f64, cutoff: f64) -> Vec<f64> {
-    let half = (4.0 * rate / cutoff).ceil() as usize;
-    let fc = cutoff / rate;
-    let mut kernel: Vec<f64> = (0..=2 * half)
-        .map(|m| {
-            let k = m as f64 - half as f64;
-            let sinc = if k == 0.0 {
-                2.0 * fc
-            } else {
-                (2.0 * PI * fc * k).sin() / (PI * k)
-            };
-            let window = 0.5 + 0.5 * (PI * k / (half as f64 + 1.0)).cos();
-            sinc * window
-        })
-        .collect();
-    let sum: f64 = kernel.iter().sum();
-    kernel.iter_mut().for_each(|k| *k /= sum);
-    let n = samples.len() as isize;
-    (0..n)
-        .map(|i| {
-            kernel
-                .iter()
-                .enumerate()
-                .map(|(m, k)| {
-                    let j = (i + m as isize - half as isize).clamp(0, n - 1);
-                    k * samples[j as usize]
-                })
-                .sum()
-        })
-        .collect()
-}
-
 #[cfg(test)]
 mod tests {
+    use std::f64::consts::PI;
+
     use super::*;
 
     fn settings() -> ReadSettings {

@@ -15,6 +15,7 @@
 
 use std::collections::BTreeMap;
 
+use model_abi::Target;
 use model_dsl::{EnergyKind, MatrixKind, Model};
 use symbolica::atom::{Atom, AtomCore, AtomView, Symbol};
 
@@ -25,14 +26,32 @@ use symbolica::coefficient::Coefficient;
 /// Sparse symbolic entries of one matrix, keyed by (row, column).
 pub type Entries = BTreeMap<(usize, usize), Term>;
 
+/// A placed body's centre and, where the file gives it, its size, as expressions of the
+/// parameters, m.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodyGeometry {
+    pub centre: [Term; 3],
+    pub size: Option<[Term; 3]>,
+}
+
 /// The linear model as symbolic expressions of the parameters.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Linear {
     /// The non-zero entries of each kind of matrix; the static load is keyed by (row, 0).
     pub matrices: BTreeMap<MatrixKind, Entries>,
     pub input_positions: Vec<Term>,
+    /// The position along the vehicle of each output the file places (`None` for another).
+    pub output_positions: Vec<Option<Term>>,
+    /// Every body's geometry, in the model's order of bodies, where the file places any body
+    /// (empty where it places none).
+    pub bodies: Vec<BodyGeometry>,
     /// The derivatives of every matrix with respect to each parameter, in parameter order.
     pub derivatives: Vec<Derivatives>,
+}
+
+/// Whether a term is the number zero.
+fn is_zero(t: &Term) -> bool {
+    matches!(t, Term::Num(r) if r.value() == 0.0)
 }
 
 impl Linear {
@@ -42,37 +61,52 @@ impl Linear {
         self.matrices.get(&kind).unwrap_or(&EMPTY)
     }
 
-    /// Every non-zero entry, of the matrices in the order of [`MatrixKind::ALL`] and then of
-    /// the input positions: (kind, or `None` for an input position; (row, column), or
-    /// (input, 0); the entry).
-    pub fn entries_at(&self) -> impl Iterator<Item = (Option<MatrixKind>, (usize, usize), &Term)> {
+    /// Every entry the generated code sets, with its target: the non-zero entries of the
+    /// matrices in the order of [`MatrixKind::ALL`], of the input positions, then every output
+    /// position (a placed output at x = 0 included) and the bodies' non-zero centres and sizes.
+    pub fn entries(&self) -> impl Iterator<Item = (Target, &Term)> {
         let matrices = MatrixKind::ALL.into_iter().flat_map(|kind| {
             self.matrix(kind)
                 .iter()
-                .map(move |(&at, t)| (Some(kind), at, t))
+                .map(move |(&(i, j), t)| (Target::Matrix(kind, i, j), t))
         });
-        let positions = self
+        let inputs = self
             .input_positions
             .iter()
             .enumerate()
-            .filter(|(_, t)| !matches!(t, Term::Num(r) if r.value() == 0.0))
-            .map(|(k, t)| (None, (k, 0), t));
-        matrices.chain(positions)
+            .filter(|(_, t)| !is_zero(t))
+            .map(|(k, t)| (Target::InputPosition(k), t));
+        let outputs = self
+            .output_positions
+            .iter()
+            .enumerate()
+            .filter_map(|(k, t)| Some((Target::OutputPosition(k), t.as_ref()?)));
+        let bodies = self.bodies.iter().enumerate().flat_map(|(b, g)| {
+            let centre = g
+                .centre
+                .iter()
+                .enumerate()
+                .map(move |(axis, t)| (Target::BodyCentre(b, axis), t));
+            let size = g
+                .size
+                .iter()
+                .flatten()
+                .enumerate()
+                .map(move |(axis, t)| (Target::BodySize(b, axis), t));
+            centre.chain(size).filter(|(_, t)| !is_zero(t))
+        });
+        matrices.chain(inputs).chain(outputs).chain(bodies)
     }
 
-    /// Every non-zero entry's kind (`None` for an input position) and value.
-    pub fn entries(&self) -> impl Iterator<Item = (Option<MatrixKind>, &Term)> {
-        self.entries_at().map(|(kind, _, t)| (kind, t))
-    }
-
-    /// Whether no entry is non-zero.
+    /// Whether no entry is set.
     pub fn is_empty(&self) -> bool {
         self.entries().next().is_none()
     }
 }
 
 /// ∂/∂p of the matrices (all but the static load), the output rows and the input positions for
-/// one parameter p; only non-zero entries are present.
+/// one parameter p; only non-zero entries are present. (No analysis differentiates the places
+/// of outputs and bodies.)
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Derivatives {
     pub matrices: BTreeMap<MatrixKind, Entries>,
@@ -85,19 +119,17 @@ impl Derivatives {
         self.matrices.values().all(BTreeMap::is_empty) && self.input_positions.is_empty()
     }
 
-    /// Every non-zero entry, as [`Linear::entries_at`] lists them.
-    pub fn entries_at(&self) -> impl Iterator<Item = (Option<MatrixKind>, (usize, usize), &Term)> {
-        let matrices = self
-            .matrices
+    /// Every non-zero entry with its target, as [`Linear::entries`] lists them.
+    pub fn entries(&self) -> impl Iterator<Item = (Target, &Term)> {
+        let matrices = self.matrices.iter().flat_map(|(&kind, e)| {
+            e.iter()
+                .map(move |(&(i, j), t)| (Target::Matrix(kind, i, j), t))
+        });
+        let positions = self
+            .input_positions
             .iter()
-            .flat_map(|(&kind, e)| e.iter().map(move |(&at, t)| (Some(kind), at, t)));
-        let positions = self.input_positions.iter().map(|(&at, t)| (None, at, t));
+            .map(|(&(k, _), t)| (Target::InputPosition(k), t));
         matrices.chain(positions)
-    }
-
-    /// Every non-zero entry's kind (`None` for an input position) and value.
-    pub fn entries(&self) -> impl Iterator<Item = (Option<MatrixKind>, &Term)> {
-        self.entries_at().map(|(kind, _, t)| (kind, t))
     }
 }
 
@@ -212,8 +244,36 @@ pub fn derive(model: &Model) -> Result<Linear, String> {
             derivatives[index].input_positions.insert((r, 0), d);
         }
     }
+    // The places of outputs and bodies: expressions of the parameters alone (the language
+    // refuses a coordinate in them), evaluated at the run's values.
+    let place = |e: &model_dsl::Expr| -> Result<Term, String> {
+        Ok(to_term(lower(e, &s).expand().as_view())?.canonical())
+    };
+    let output_positions = model
+        .outputs
+        .iter()
+        .map(|o| o.position.as_ref().map(place).transpose())
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut bodies = Vec::new();
+    if model.bodies.iter().any(|b| b.at.is_some()) {
+        for body in &model.bodies {
+            let three = |e: &[model_dsl::Expr; 3]| -> Result<[Term; 3], String> {
+                Ok([place(&e[0])?, place(&e[1])?, place(&e[2])?])
+            };
+            let zero = || Term::Num(Number::integer(0));
+            bodies.push(BodyGeometry {
+                centre: match &body.at {
+                    Some(at) => three(at)?,
+                    None => [zero(), zero(), zero()],
+                },
+                size: body.size.as_ref().map(three).transpose()?,
+            });
+        }
+    }
     let mut linear = Linear {
         input_positions,
+        output_positions,
+        bodies,
         derivatives,
         ..Linear::default()
     };

@@ -10,7 +10,8 @@
 
 use std::collections::{HashMap, HashSet};
 
-use model_dsl::{Interval, MatrixKind, Model};
+use model_abi::Target;
+use model_dsl::{Interval, Model};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
@@ -139,16 +140,17 @@ fn imports(model: &Model, linear: &Linear) -> Vec<Ident> {
         .derivatives
         .iter()
         .any(|d| d.entries().any(|(_, t)| is_number(t)));
-    let matrix = linear.entries().any(|(target, _)| target.is_some())
+    let is_matrix = |t: &Target| matches!(t, Target::Matrix(..));
+    let matrix = linear.entries().any(|(target, _)| is_matrix(&target))
         || linear
             .derivatives
             .iter()
-            .any(|d| d.entries().any(|(target, _)| target.is_some()));
-    let position = linear.entries().any(|(target, _)| target.is_none())
+            .any(|d| d.entries().any(|(target, _)| is_matrix(&target)));
+    let other = linear.entries().any(|(target, _)| !is_matrix(&target))
         || linear
             .derivatives
             .iter()
-            .any(|d| d.entries().any(|(target, _)| target.is_none()));
+            .any(|d| d.entries().any(|(target, _)| !is_matrix(&target)));
     [
         ("BodyPlace", model.bodies.iter().any(|b| b.at.is_some())),
         ("CoordinateInfo", !model.coords.is_empty()),
@@ -169,7 +171,7 @@ fn imports(model: &Model, linear: &Linear) -> Vec<Ident> {
         ("ParameterInfo", !model.params.is_empty()),
         ("PlaceInfo", !model.places.is_empty()),
         ("ReportInfo", !model.reports.is_empty()),
-        ("Target", matrix || position),
+        ("Target", matrix || other),
         ("TrackInput", !model.inputs.is_empty()),
     ]
     .into_iter()
@@ -185,7 +187,16 @@ fn definition(model: &Model, derivatives: TokenStream, source_sha256: &str) -> T
         let (name, description) = (&c.name, &c.description);
         let body = &model.bodies[c.body].description;
         let motion = variant(c.motion.variant());
-        quote! { CoordinateInfo { name: #name, description: #description, body: #body, motion: Motion::#motion } }
+        let shape = bending_shape(c.shape);
+        quote! {
+            CoordinateInfo {
+                name: #name,
+                description: #description,
+                body: #body,
+                motion: Motion::#motion,
+                bending_shape: &[#(#shape),*],
+            }
+        }
     });
     let inputs = model.inputs.iter().map(|i| {
         let (name, description) = (&i.name, &i.description);
@@ -195,21 +206,13 @@ fn definition(model: &Model, derivatives: TokenStream, source_sha256: &str) -> T
     let outputs = model.outputs.iter().map(|o| {
         let (name, description) = (&o.name, &o.description);
         let direction = variant(o.direction.variant());
-        let (position, parameters) = match &o.position {
-            Some(x) => {
-                let value = float(at_defaults(model, x));
-                (quote! { Some(#value) }, parameters_of(x))
-            }
-            None => (quote! { None }, Vec::new()),
-        };
-        let parameters = parameters.into_iter().map(Literal::usize_unsuffixed);
+        let placed = o.position.is_some();
         quote! {
             OutputInfo {
                 name: #name,
                 description: #description,
                 direction: Direction::#direction,
-                position: #position,
-                position_parameters: &[#(#parameters),*],
+                placed: #placed,
             }
         }
     });
@@ -244,7 +247,7 @@ fn definition(model: &Model, derivatives: TokenStream, source_sha256: &str) -> T
         declared.push(quote! { reports: &[#(#reports),*], });
     }
     if model.bodies.iter().any(|b| b.at.is_some()) {
-        let bodies = model.bodies.iter().map(|b| body_place(model, b));
+        let bodies = model.bodies.iter().map(body_place);
         declared.push(quote! { bodies: &[#(#bodies),*], });
     }
     // What the model does not declare stays at `Declarations::NONE`.
@@ -283,50 +286,26 @@ fn sha256(source: &str) -> String {
         .collect()
 }
 
-/// A body's `BodyPlace`: its centre and size evaluated at the parameters' default values (a
-/// drawing's geometry, which no analysis reads), and the parameters they are written in.
-fn body_place(model: &Model, body: &model_dsl::Body) -> TokenStream {
-    let mut parameters = std::collections::BTreeSet::new();
-    let mut values = |three: &[model_dsl::Expr; 3]| {
-        let [x, y, z] = three.clone().map(|e| {
-            parameters.extend(parameters_of(&e));
-            float(at_defaults(model, &e))
-        });
-        quote! { [#x, #y, #z] }
-    };
+/// A body's `BodyPlace`: its name and whether it has a size; where it is and how large are
+/// entries (`Target::BodyCentre`, `Target::BodySize`), evaluated at the run's values.
+fn body_place(body: &model_dsl::Body) -> TokenStream {
     let description = &body.description;
-    let centre = body
-        .at
-        .as_ref()
-        .map_or(quote! { [0.0, 0.0, 0.0] }, &mut values);
-    let size = match &body.size {
-        Some(size) => {
-            let size = values(size);
-            quote! { Some(#size) }
-        }
-        None => quote! { None },
+    let sized = body.size.is_some();
+    quote! { BodyPlace { body: #description, sized: #sized } }
+}
+
+/// The samples of a bending coordinate's beam shape free_beam(n, s) at s = k/SHAPE_SAMPLES
+/// (`model_abi::SHAPE_SAMPLES`), for the drawings; none without a shape.
+fn bending_shape(mode: Option<usize>) -> Vec<TokenStream> {
+    let Some(n) = mode else {
+        return Vec::new();
     };
-    let parameters = parameters.into_iter().map(Literal::usize_unsuffixed);
-    quote! {
-        BodyPlace { body: #description, centre: #centre, size: #size, parameters: &[#(#parameters),*] }
-    }
-}
-
-/// The parameters `e` is written in, in order.
-fn parameters_of(e: &model_dsl::Expr) -> Vec<usize> {
-    let mut parameters = std::collections::BTreeSet::new();
-    e.visit(&mut |node| {
-        if let model_dsl::Expr::Param(i) = node {
-            parameters.insert(*i);
-        }
-    });
-    parameters.into_iter().collect()
-}
-
-/// The value of an expression of parameters at their default values.
-fn at_defaults(model: &Model, e: &model_dsl::Expr) -> f64 {
-    let defaults: Vec<f64> = model.params.iter().map(|p| p.value).collect();
-    model_dsl::eval::of_parameters(e, &defaults)
+    (0..=model_abi::SHAPE_SAMPLES)
+        .filter_map(|k| {
+            model_dsl::beam::free_free_mode(n, k as f64 / model_abi::SHAPE_SAMPLES as f64)
+        })
+        .map(float)
+        .collect()
 }
 
 /// `PARAMETERS`: every parameter as the model file declares it, its default in SI written here
@@ -420,12 +399,17 @@ fn params_struct(model: &Model) -> TokenStream {
     }
 }
 
-/// The text of where an entry goes: `Target::Matrix(MatrixKind::K, 0, 1)` or
-/// `Target::InputPosition(2)` (`kind` is `None` for an input position).
-fn target(kind: Option<MatrixKind>, (i, j): (usize, usize)) -> String {
-    match kind {
-        Some(kind) => format!("Target::Matrix(MatrixKind::{}, {i}, {j})", kind.variant()),
-        None => format!("Target::InputPosition({i})"),
+/// The text of where an entry goes: `Target::Matrix(MatrixKind::K, 0, 1)`,
+/// `Target::InputPosition(2)`, `Target::BodyCentre(0, 2)`, ….
+fn target(target: Target) -> String {
+    match target {
+        Target::Matrix(kind, i, j) => {
+            format!("Target::Matrix(MatrixKind::{}, {i}, {j})", kind.variant())
+        }
+        Target::InputPosition(k) => format!("Target::InputPosition({k})"),
+        Target::OutputPosition(k) => format!("Target::OutputPosition({k})"),
+        Target::BodyCentre(b, axis) => format!("Target::BodyCentre({b}, {axis})"),
+        Target::BodySize(b, axis) => format!("Target::BodySize({b}, {axis})"),
     }
 }
 
@@ -437,19 +421,20 @@ fn assemble_fn(model: &Model, linear: &Linear, tables: &mut Tables) -> Result<To
     let mut emitter = Emitter::new(&terms);
     let mut table = Vec::new();
     let mut assignments = Vec::new();
-    for (k, (kind, at, t)) in linear.entries_at().enumerate() {
+    for (k, (at, t)) in linear.entries().enumerate() {
         let value = emitter.expr(t, Prec::Sum, false);
         let k = Literal::usize_unsuffixed(k);
         assignments.push(quote! { values[#k] = #value; });
         // `{:?}` of a str is a Rust string literal that reads back to it.
         table.push(Call {
             callee: "Entry::new",
-            args: [target(kind, at), format!("{:?}", t.display(&names))],
+            args: [target(at), format!("{:?}", t.display(&names))],
         });
     }
     tables.add(
         "ENTRIES",
-        " Every non-zero entry of the matrices and the input positions, with its expression.",
+        " Every non-zero entry of the matrices and the input positions, then the places of the \
+         outputs and bodies, with its expression.",
         "Entry",
         &table,
     );
@@ -462,7 +447,8 @@ fn assemble_fn(model: &Model, linear: &Linear, tables: &mut Tables) -> Result<To
     };
     let doc = format!(
         " Sets the values of the non-zero entries of M, C, K ({n} × {n}), Ku, Cu ({n} × {r}), the \
-         static load, Co ({o} × {n}) and the input positions, in the order of \
+         static load, Co ({o} × {n}) and the input positions, and the places of the outputs and \
+         bodies, in the order of \
          `DEFINITION.entries`, at the parameter values `p` (SI, in the order of `PARAMETERS`).",
         n = model.coords.len(),
         r = model.inputs.len(),
@@ -498,8 +484,8 @@ fn derivative_parts(
     for (index, d) in linear.derivatives.iter().enumerate() {
         let mut entries = Vec::new();
         let mut computed: Vec<&Term> = Vec::new();
-        for (kind, at, t) in d.entries_at() {
-            let target = target(kind, at);
+        for (at, t) in d.entries() {
+            let target = target(at);
             entries.push(match t {
                 Term::Num(r) if r.value().is_finite() => {
                     let value = Literal::f64_unsuffixed(r.value()).to_string();

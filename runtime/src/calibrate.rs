@@ -224,6 +224,150 @@ pub fn band_indices(
     Ok(inside)
 }
 
+/// The band compared unless the caller says otherwise, Hz: the car body's band, below the
+/// frequencies where sensors' noise and their mounting dominate a floor record.
+pub const COMPARED_BAND: (f64, f64) = (0.5, 40.0);
+
+/// The highest compared frequency as a fraction of the record's rate: near the Nyquist frequency
+/// a Welch estimate is not the PSD (its last bin counts once, and a prediction seen through the
+/// window reaches past rate/2).
+pub const HIGHEST: f64 = 0.45;
+
+/// The highest compared frequency of a resampled record as a fraction of the file's own mean
+/// rate: the interpolation of jittered steps keeps 95 % of the PSD up to a fifth of that rate,
+/// less above.
+pub const RESAMPLED: f64 = 0.2;
+
+/// Why a band cannot be compared.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum BandChoiceError {
+    /// The top is too near the record's Nyquist frequency.
+    #[error(
+        "{fmax} Hz: at most {highest} Hz for a record at {rate} Hz (near the Nyquist frequency a Welch estimate is not the PSD)"
+    )]
+    AboveHighest { fmax: f64, highest: f64, rate: f64 },
+    /// The bottom is not below the top.
+    #[error("{fmin} Hz is not below {fmax} Hz")]
+    Reversed { fmin: f64, fmax: f64 },
+}
+
+/// The band compared of a record at `rate` Hz (resampled from a file at `resampled_from` Hz,
+/// if it was): from `fmin` to `fmax`, or by default to [`COMPARED_BAND`]'s top, 0.4 × the rate
+/// (below 100 Hz) or [`RESAMPLED`] × the file's mean rate, whichever is least; `fmax` at most
+/// [`HIGHEST`] × the rate.
+pub fn compared_band(
+    fmin: f64,
+    fmax: Option<f64>,
+    rate: f64,
+    resampled_from: Option<f64>,
+) -> Result<(f64, f64), BandChoiceError> {
+    let fmax = match fmax {
+        Some(f) if f > HIGHEST * rate => {
+            return Err(BandChoiceError::AboveHighest {
+                fmax: f,
+                highest: HIGHEST * rate,
+                rate,
+            });
+        }
+        Some(f) => f,
+        None => {
+            let f = COMPARED_BAND.1.min(0.4 * rate);
+            resampled_from.map_or(f, |mean| f.min(RESAMPLED * mean))
+        }
+    };
+    if fmin >= fmax {
+        return Err(BandChoiceError::Reversed { fmin, fmax });
+    }
+    Ok((fmin, fmax))
+}
+
+/// The measured PSDs of a record's channels matched to model outputs, at the record's Welch
+/// frequencies inside the band compared: what [`fit`] and a comparison take.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeasuredSpectra {
+    /// The record's length (of the samples that exist), s.
+    pub duration: f64,
+    /// The band compared, Hz.
+    pub band: (f64, f64),
+    /// The Welch segment as used (no longer than the record's longest piece), s.
+    pub segment: f64,
+    /// The output each channel is, in the channels' order.
+    pub outputs: Vec<usize>,
+    /// The Welch frequencies inside the band, Hz.
+    pub frequencies: Vec<f64>,
+    /// `[channel][frequency]`, (m/s²)²/Hz.
+    pub psd: Vec<Vec<f64>>,
+    /// The window of the Welch estimate, through which a prediction is seen.
+    pub window: WelchWindow,
+    /// The estimates' equivalent degrees of freedom.
+    pub degrees_of_freedom: f64,
+}
+
+/// Why a record's spectra could not be taken.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SpectraError {
+    #[error(transparent)]
+    Signal(#[from] crate::signal::SignalError),
+    /// No Welch frequency, or only one, in the band.
+    #[error(
+        "{fmin}–{fmax} Hz holds {count} Welch frequency ({spacing:.3} Hz apart with {segment:.3}-s segments): widen the band to hold at least two"
+    )]
+    Band {
+        fmin: f64,
+        fmax: f64,
+        count: usize,
+        spacing: f64,
+        segment: f64,
+    },
+}
+
+/// The Welch PSDs inside `band` (Hz) of `channels`, each (its samples, the output it is), of a
+/// record at `rate` Hz made of `pieces` between gaps, in Hann segments of `segment` s (at most
+/// the longest piece).
+pub fn measured_spectra(
+    channels: &[(&[f64], usize)],
+    pieces: &[std::ops::Range<usize>],
+    rate: f64,
+    band: (f64, f64),
+    segment: f64,
+) -> Result<MeasuredSpectra, SpectraError> {
+    let longest = pieces.iter().map(|p| p.len()).max().unwrap_or(0);
+    let samples = ((segment * rate).round() as usize).min(longest);
+    let (mut frequencies, mut psd) = (Vec::new(), Vec::new());
+    for (channel, _) in channels {
+        let (f, g) = crate::signal::welch_pieces(channel, pieces, rate, samples)?;
+        let inside: Vec<usize> = (0..f.len())
+            .filter(|&i| (band.0..=band.1).contains(&f[i]))
+            .collect();
+        if inside.len() < 2 {
+            return Err(SpectraError::Band {
+                fmin: band.0,
+                fmax: band.1,
+                count: inside.len(),
+                spacing: f[1] - f[0],
+                segment: samples as f64 / rate,
+            });
+        }
+        frequencies = inside.iter().map(|&i| f[i]).collect();
+        psd.push(inside.iter().map(|&i| g[i]).collect());
+    }
+    Ok(MeasuredSpectra {
+        duration: pieces.iter().map(|p| p.len()).sum::<usize>() as f64 / rate,
+        band,
+        segment: samples as f64 / rate,
+        outputs: channels.iter().map(|&(_, o)| o).collect(),
+        frequencies,
+        psd,
+        window: WelchWindow::new(samples, rate),
+        degrees_of_freedom: pieces
+            .iter()
+            .map(|p| crate::signal::welch_degrees_of_freedom(p.len(), samples))
+            .sum(),
+    })
+}
+
 /// What to fit.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FitSpec {
@@ -330,13 +474,13 @@ enum Trial {
 }
 
 /// The residuals at θ, with their Jacobian when asked.
-type Objective<'a> = dyn FnMut(&[f64], bool) -> Result<Evaluation, Trial> + 'a;
+type Cost<'a> = dyn FnMut(&[f64], bool) -> Result<DescentPoint, Trial> + 'a;
 
 /// Where a descent ended.
 struct Descent {
     theta: Vec<f64>,
     /// The residuals and the Jacobian there.
-    at: Evaluation,
+    at: DescentPoint,
     iterations: usize,
     refused: usize,
     converged: bool,
@@ -346,11 +490,14 @@ fn cost(residuals: &[f64]) -> f64 {
     residuals.iter().map(|v| v * v).sum()
 }
 
-impl Evaluation {
+impl DescentPoint {
     /// A least-squares evaluation: the cost is the sum of squares of the residuals.
     #[cfg(test)]
-    fn least_squares(residuals: Vec<f64>, jacobian: Option<nalgebra::DMatrix<f64>>) -> Evaluation {
-        Evaluation {
+    fn least_squares(
+        residuals: Vec<f64>,
+        jacobian: Option<nalgebra::DMatrix<f64>>,
+    ) -> DescentPoint {
+        DescentPoint {
             cost: cost(&residuals),
             misfit: 0.0,
             residuals,
@@ -367,7 +514,7 @@ const SCAN_POINTS: usize = 17;
 /// that a misfit with several valleys along one parameter (the running speed moves the wheelbase
 /// filter's notches) is entered in the deepest. Returns the start and the points evaluated.
 fn scan_start(
-    evaluate: &mut Objective<'_>,
+    evaluate: &mut Cost<'_>,
     bounds: &[(f64, f64)],
     scanned: usize,
 ) -> Result<(Vec<f64>, usize), CalibrationError> {
@@ -402,7 +549,7 @@ fn scan_start(
 /// The decrease of the sum of squares that a Gauss–Newton step from `at` (θ, inside `bounds`)
 /// predicts, gᵀ·(J_FᵀJ_F)⁺·g_F with g = Jᵀr over the free variables F: those not on a bound that
 /// the gradient pushes them through.
-fn predicted_decrease(theta: &[f64], bounds: &[(f64, f64)], at: &Evaluation) -> f64 {
+fn predicted_decrease(theta: &[f64], bounds: &[(f64, f64)], at: &DescentPoint) -> f64 {
     use nalgebra::DVector;
     let j = at
         .jacobian
@@ -438,7 +585,7 @@ fn predicted_decrease(theta: &[f64], bounds: &[(f64, f64)], at: &Evaluation) -> 
 /// 1e-9, μ passes 1e12, or after [`MAX_TRIALS`] trials; it has converged where the decrease a
 /// Gauss–Newton step would still bring is below 1e-3 of `scale`, one residual's variance.
 fn levenberg_marquardt(
-    evaluate: &mut Objective<'_>,
+    evaluate: &mut Cost<'_>,
     start: &[f64],
     bounds: &[(f64, f64)],
     (tolerance, scale): (f64, f64),
@@ -590,9 +737,9 @@ impl Prediction {
     /// The Whittle deviance Σ 2·(x − 1 − ln x) of x = m/g, whose gradient has mean zero at the
     /// truth for any number of averaged segments (E[m] = g there, where E[ln m] ≠ ln g), with
     /// working residuals x − 1 and their expected Jacobian −∂ln g/∂θ.
-    fn whittle(&self, measured: &[f64]) -> Evaluation {
+    fn whittle(&self, measured: &[f64]) -> DescentPoint {
         let x: Vec<f64> = measured.iter().zip(&self.psd).map(|(m, g)| m / g).collect();
-        Evaluation {
+        DescentPoint {
             cost: x.iter().map(|x| 2.0 * (x - 1.0 - x.ln())).sum(),
             misfit: self.misfit(measured),
             residuals: x.iter().map(|x| x - 1.0).collect(),
@@ -602,7 +749,7 @@ impl Prediction {
 
     /// Least squares on ln of the band powers: for each output and band b (of `band_of`, over
     /// `bins` frequencies an output), r = ln(Σ_b m/Σ_b g), ∂r/∂θ = −Σ_b g·∂ln g/∂θ/Σ_b g.
-    fn in_bands(&self, measured: &[f64], band_of: &[usize], bins: usize) -> Evaluation {
+    fn in_bands(&self, measured: &[f64], band_of: &[usize], bins: usize) -> DescentPoint {
         let bands = band_of.last().map_or(0, |b| b + 1);
         let outputs = self.psd.len() / bins.max(1);
         let k = self.log_jacobian.as_ref().map_or(0, |j| j.ncols());
@@ -624,7 +771,7 @@ impl Prediction {
         let jacobian = self.log_jacobian.as_ref().map(|_| {
             nalgebra::DMatrix::from_fn(outputs * bands, k, |row, a| -dg[(row, a)] / g[row])
         });
-        Evaluation {
+        DescentPoint {
             cost: cost(&residuals),
             misfit: self.misfit(measured),
             residuals,
@@ -639,7 +786,7 @@ const MAX_TRIALS: usize = 200;
 /// One point of a descent: for a fit, the Whittle deviance of the measured PSDs against
 /// level·predicted over every output and frequency, the working residuals r = m/g − 1 and,
 /// with `jacobian`, their expected ∂r/∂θ for θ = (ln p_j …, ln level).
-struct Evaluation {
+struct DescentPoint {
     /// What the descent lowers.
     cost: f64,
     /// The working residuals and the (expected) Jacobian of the Gauss–Newton steps on `cost`:
@@ -909,7 +1056,7 @@ mod tests {
                 return Err(Trial::Refused("unanalysable".into()));
             }
             let x = theta[0] - 5.0;
-            Ok(Evaluation::least_squares(
+            Ok(DescentPoint::least_squares(
                 vec![x.atan()],
                 jacobian.then(|| nalgebra::DMatrix::from_element(1, 1, 1.0 / (1.0 + x * x))),
             ))
@@ -936,7 +1083,7 @@ mod tests {
         // There the gradient pushes through the bound: a minimum within the bounds.
         assert!(descent.converged);
         // A start that cannot be analysed is an error, not a fit.
-        let mut never = |_: &[f64], _: bool| -> Result<Evaluation, Trial> {
+        let mut never = |_: &[f64], _: bool| -> Result<DescentPoint, Trial> {
             Err(Trial::Refused("never".into()))
         };
         assert!(matches!(

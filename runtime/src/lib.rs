@@ -5,6 +5,7 @@ pub mod bands;
 pub mod calibrate;
 pub mod channels;
 pub mod comfort;
+pub mod critical_speed;
 pub mod first_order;
 pub mod geometry;
 pub mod linalg;
@@ -15,7 +16,9 @@ pub mod objective;
 pub mod operating_point;
 pub mod optimise;
 mod partition;
+pub mod prediction;
 pub mod realisation;
+pub mod resample;
 pub mod response;
 pub mod ride;
 pub mod sensitivity;
@@ -27,15 +30,14 @@ pub mod subsystem;
 pub mod system;
 #[cfg(test)]
 mod testing;
+pub mod units;
 
 pub use model::{
-    Axis, BodyPlace, Component, CoordinateInfo, DEFAULT_RUNNING_SPEED, Declarations, Definition,
-    Derivatives, Dimension, Direction, Entry, GroupInfo, InputInfo, Interval, Matrices,
+    Axis, BodyGeometry, BodyPlace, Component, CoordinateInfo, DEFAULT_RUNNING_SPEED, Declarations,
+    Definition, Derivatives, Dimension, Direction, Entry, GroupInfo, InputInfo, Interval, Matrices,
     MatrixError, MatrixKind, Model, ModelInfo, Motion, OutputInfo, ParameterError, ParameterInfo,
-    PlaceInfo, ReportInfo, Target, TrackInput,
+    PlaceInfo, Places, ReportInfo, Target, TrackInput,
 };
-/// The free–free beam's bending shapes, which the drawings bend a flexible body by.
-pub use model_abi::beam::free_free_mode;
 /// Re-exported so that programs that assemble matrices need no dependency of their own.
 pub use nalgebra;
 pub use operating_point::OperatingPoint;

@@ -15,7 +15,7 @@ pub use model_abi::{
 
 /// The running speed of a model whose file declares none, m/s (130 km/h, the paper's): the
 /// speed its track is seen at. No matrix of such a model reads it.
-pub const DEFAULT_RUNNING_SPEED: f64 = 130.0 / 3.6;
+pub const DEFAULT_RUNNING_SPEED: f64 = crate::units::from_kmh(130.0);
 
 /// The linear model at one set of parameter values:
 /// `M q̈ + C q̇ + K q = Ku u + Cu u̇`, outputs `y = Co q`.
@@ -159,7 +159,8 @@ impl Matrices {
         }
     }
 
-    /// Sets the entry at `target` (column 0 of the static load; an input position).
+    /// Sets the entry at `target` (column 0 of the static load; an input position); the places
+    /// of outputs and bodies are not the matrices' (see [`Model::places`]).
     pub fn set(&mut self, target: Target, value: f64) {
         match target {
             Target::Matrix(MatrixKind::StaticLoad, i, _) => self.static_load[i] = value,
@@ -175,6 +176,7 @@ impl Matrices {
                 matrix[(i, j)] = value;
             }
             Target::InputPosition(k) => self.input_positions[k] = value,
+            Target::OutputPosition(_) | Target::BodyCentre(..) | Target::BodySize(..) => {}
         }
     }
 
@@ -190,6 +192,26 @@ impl Matrices {
             MatrixKind::Co => self.co[(i, j)],
         }
     }
+}
+
+/// Where the outputs and the bodies of a model are at its parameter values.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Places {
+    /// The position of each output along the vehicle, x forward, m; `None` for an output the
+    /// model file does not place.
+    pub outputs: Vec<Option<f64>>,
+    /// Every body the model file places, in the order of [`Declarations::bodies`].
+    pub bodies: Vec<BodyGeometry>,
+}
+
+/// A body's place and size, m, x forward, y left, z up.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BodyGeometry {
+    /// The body's description, as [`CoordinateInfo::body`] names it.
+    pub body: &'static str,
+    pub centre: [f64; 3],
+    /// Length, width and height; `None` where the file gives no size.
+    pub size: Option<[f64; 3]>,
 }
 
 /// The derivatives of a linear model with respect to one parameter p, sparse: the non-zero
@@ -222,7 +244,7 @@ impl Derivatives {
             .iter()
             .filter_map(|&(target, value)| match target {
                 Target::InputPosition(k) => Some((k, value)),
-                Target::Matrix(..) => None,
+                _ => None,
             })
     }
 
@@ -413,6 +435,50 @@ impl Model {
         out
     }
 
+    /// Where the outputs and the bodies are at the current values, m: the stations along the
+    /// car and the drawings' geometry follow the parameters they are written in.
+    pub fn places(&self) -> Places {
+        let info = self.info();
+        let mut places = Places {
+            outputs: info
+                .outputs
+                .iter()
+                .map(|o| o.placed.then_some(0.0))
+                .collect(),
+            bodies: info
+                .declarations
+                .bodies
+                .iter()
+                .map(|b| BodyGeometry {
+                    body: b.body,
+                    centre: [0.0; 3],
+                    size: b.sized.then_some([0.0; 3]),
+                })
+                .collect(),
+        };
+        let entries = self.definition.entries;
+        // The places come after the matrices' entries: only the tail is of interest, but the
+        // generated function computes every value at once.
+        if !entries.iter().any(|e| e.target.is_place()) {
+            return places;
+        }
+        let mut values = vec![0.0; entries.len()];
+        (self.definition.assemble)(&self.values, &mut values);
+        for (entry, &value) in entries.iter().zip(&values) {
+            match entry.target {
+                Target::OutputPosition(k) => places.outputs[k] = Some(value),
+                Target::BodyCentre(b, axis) => places.bodies[b].centre[axis] = value,
+                Target::BodySize(b, axis) => {
+                    if let Some(size) = &mut places.bodies[b].size {
+                        size[axis] = value;
+                    }
+                }
+                _ => {}
+            }
+        }
+        places
+    }
+
     /// The derivatives of the matrices with respect to parameter `index` at the current values;
     /// empty for a parameter that no entry depends on or an index out of range.
     pub fn derivatives(&self, index: usize) -> Derivatives {
@@ -488,6 +554,7 @@ pub(crate) mod tests {
                 description: "mass displacement",
                 body: "mass",
                 motion: Motion::Vertical,
+                bending_shape: &[],
             }],
             inputs: &[InputInfo {
                 name: "u",
@@ -498,8 +565,7 @@ pub(crate) mod tests {
                 name: "mass",
                 description: "mass displacement",
                 direction: Direction::Vertical,
-                position: None,
-                position_parameters: &[],
+                placed: false,
             }],
             declarations: Declarations {
                 running_speed: Some(2),

@@ -1,8 +1,8 @@
 //! Eigenmodes of a linear model: the eigen-decomposition of its first-order state matrix
 //! `A = [[0, I], [−M⁻¹K, −M⁻¹C]]` (by faer, since nalgebra has no eigenvectors for
 //! non-symmetric matrices), turned into natural frequencies, damping ratios, mode shapes with
-//! their dominant coordinates and a name a ride engineer reads ("car body bounce"), and the
-//! critical speed at which a mode first becomes unstable.
+//! their dominant coordinates and a name a ride engineer reads ("car body bounce"), and whether
+//! each decays (the critical speed is [`crate::critical_speed`]'s).
 
 use std::f64::consts::PI;
 
@@ -472,7 +472,7 @@ impl Mode {
 /// the mode's `name`: "the vehicle is unstable: at … m/s (… km/h), mode `…` (… Hz, Re λ = …
 /// 1/s, damping ratio …) grows without bound, so no steady-state response to the track exists".
 pub fn not_stable(speed: f64, mode: &Mode, name: &str) -> String {
-    let kmh = speed * 3.6;
+    let kmh = crate::units::kmh(speed);
     let kmh = if kmh >= 0.1 {
         format!("{kmh:.1}")
     } else {
@@ -501,129 +501,9 @@ pub fn not_stable(speed: f64, mode: &Mode, name: &str) -> String {
     }
 }
 
-/// The lowest speed found at which the model has an unstable mode.
-#[derive(Clone, Debug, PartialEq)]
-pub struct CriticalSpeed {
-    /// The lowest speed seen with an unstable mode, in the unit the assembly closure takes (m/s
-    /// for railride's models); the true critical speed lies in `stable_below..=speed`.
-    pub speed: f64,
-    /// The highest speed seen below `speed` at which no mode was unstable (marginal modes
-    /// allowed); `None` when the first scanned speed is already unstable.
-    pub stable_below: Option<f64>,
-    /// The unstable mode at `speed` with the largest growth rate Re λ.
-    pub mode: Mode,
-}
-
-/// Why a critical-speed search failed.
-#[derive(Debug, thiserror::Error)]
-#[non_exhaustive]
-pub enum CriticalSpeedError<E> {
-    /// No speeds were given.
-    #[error("no speeds to scan")]
-    NoSpeeds,
-    /// The speeds are not finite and strictly increasing.
-    #[error("speeds must be finite and strictly increasing, but {speed} follows {previous}")]
-    Unordered { previous: f64, speed: f64 },
-    /// The bisection tolerance is not a positive finite number.
-    #[error("the speed tolerance must be positive and finite, not {tolerance}")]
-    Tolerance { tolerance: f64 },
-    /// The assembly closure failed.
-    #[error("assembling the model at speed {speed} failed: {source}")]
-    Assemble {
-        speed: f64,
-        #[source]
-        source: E,
-    },
-    /// The modes could not be computed.
-    #[error("modes at speed {speed}: {source}")]
-    Modes {
-        speed: f64,
-        #[source]
-        source: ModeError,
-    },
-}
-
-/// Finds the lowest speed at which some mode is [`Stability::Unstable`]: scans `speeds` (ascending) and bisects
-/// between the last stable and the first unstable one until they are `tolerance` apart.
-///
-/// A stability change that starts and ends between two scanned speeds is not seen, so the scan
-/// must be fine enough for the model. Returns `Ok(None)` when every scanned speed is stable.
-pub fn critical_speed<E>(
-    mut assemble: impl FnMut(f64) -> Result<Matrices, E>,
-    speeds: &[f64],
-    tolerance: f64,
-) -> Result<Option<CriticalSpeed>, CriticalSpeedError<E>> {
-    if speeds.is_empty() {
-        return Err(CriticalSpeedError::NoSpeeds);
-    }
-    if !(tolerance > 0.0 && tolerance.is_finite()) {
-        return Err(CriticalSpeedError::Tolerance { tolerance });
-    }
-    for pair in speeds.windows(2) {
-        if pair[1] <= pair[0] || !pair[0].is_finite() || !pair[1].is_finite() {
-            return Err(CriticalSpeedError::Unordered {
-                previous: pair[0],
-                speed: pair[1],
-            });
-        }
-    }
-    if !speeds[0].is_finite() {
-        return Err(CriticalSpeedError::Unordered {
-            previous: f64::NEG_INFINITY,
-            speed: speeds[0],
-        });
-    }
-
-    // The unstable mode with the largest growth rate at a speed, or None when none is unstable.
-    let mut unstable_at = |speed: f64| -> Result<Option<Mode>, CriticalSpeedError<E>> {
-        let matrices =
-            assemble(speed).map_err(|source| CriticalSpeedError::Assemble { speed, source })?;
-        let modes =
-            modes(&matrices).map_err(|source| CriticalSpeedError::Modes { speed, source })?;
-        Ok(modes
-            .into_iter()
-            .filter(|m| m.stability == Stability::Unstable)
-            .max_by(|a, b| a.eigenvalue.re.total_cmp(&b.eigenvalue.re)))
-    };
-
-    let mut last_stable = None;
-    for &speed in speeds {
-        let Some(mode) = unstable_at(speed)? else {
-            last_stable = Some(speed);
-            continue;
-        };
-        let Some(mut low) = last_stable else {
-            return Ok(Some(CriticalSpeed {
-                speed,
-                stable_below: None,
-                mode,
-            }));
-        };
-        let (mut high, mut high_mode) = (speed, mode);
-        while high - low > tolerance {
-            let middle = 0.5 * (low + high);
-            // Stop when the interval can no longer be halved in floating point.
-            if middle <= low || middle >= high {
-                break;
-            }
-            match unstable_at(middle)? {
-                Some(mode) => (high, high_mode) = (middle, mode),
-                None => low = middle,
-            }
-        }
-        return Ok(Some(CriticalSpeed {
-            speed: high,
-            stable_below: Some(low),
-            mode: high_mode,
-        }));
-    }
-    Ok(None)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::convert::Infallible;
 
     /// A model with the given M, C, K, no inputs and every coordinate as an output.
     fn model(m: DMatrix<f64>, c: DMatrix<f64>, k: DMatrix<f64>) -> Matrices {
@@ -899,62 +779,6 @@ mod tests {
         assert!(matches!(
             modes(&one_dof(1.0, f64::NAN, 1.0)),
             Err(ModeError::Matrix(MatrixError::NotFinite { name: "C", .. }))
-        ));
-    }
-
-    /// A 1-DOF model whose damping c₀ − α·V falls with speed V and vanishes at V = c₀/α.
-    fn toy(speed: f64) -> Result<Matrices, Infallible> {
-        let (c0, alpha) = (120.0, 2.5);
-        Ok(one_dof(10.0, c0 - alpha * speed, 4000.0))
-    }
-
-    #[test]
-    fn critical_speed_of_falling_damping() {
-        let speeds: Vec<f64> = (0..=20).map(|i| 7.0 * i as f64).collect();
-        let found = critical_speed(toy, &speeds, 1e-6).unwrap().unwrap();
-        // The bisection tolerance plus the marginal band (Re λ = 0.125·ΔV must exceed
-        // MARGINAL_GROWTH_RATE = 1e-6 1/s, ΔV ≥ 8e-6).
-        let low = found.stable_below.unwrap();
-        // Re λ = (α·V − c₀)/2m = 0.125·(V − 48) passes the marginal band at 48 + 8e-6.
-        let crossing = 48.0 + MARGINAL_GROWTH_RATE / 0.125;
-        assert!(low <= crossing && found.speed >= crossing, "{found:?}");
-        assert!(found.speed - low <= 1e-6, "{found:?}");
-        assert_eq!(found.mode.stability, Stability::Unstable);
-        assert!(close(found.mode.natural_frequency, 20.0 / (2.0 * PI), 1e-9));
-    }
-
-    #[test]
-    fn critical_speed_none_or_at_the_first_speed() {
-        assert_eq!(critical_speed(toy, &[0.0, 20.0, 40.0], 1e-3).unwrap(), None);
-        let first = critical_speed(toy, &[60.0, 70.0], 1e-3).unwrap().unwrap();
-        assert_eq!(first.speed, 60.0);
-        assert_eq!(first.stable_below, None);
-    }
-
-    #[test]
-    fn critical_speed_reports_bad_arguments_and_assembly_failures() {
-        assert!(matches!(
-            critical_speed(toy, &[], 1e-3),
-            Err(CriticalSpeedError::NoSpeeds)
-        ));
-        assert!(matches!(
-            critical_speed(toy, &[10.0, 5.0], 1e-3),
-            Err(CriticalSpeedError::Unordered { .. })
-        ));
-        assert!(matches!(
-            critical_speed(toy, &[10.0], 0.0),
-            Err(CriticalSpeedError::Tolerance { .. })
-        ));
-        let failing = |speed: f64| {
-            if speed > 15.0 {
-                Err("no such speed")
-            } else {
-                toy(speed).map_err(|e| match e {})
-            }
-        };
-        assert!(matches!(
-            critical_speed(failing, &[10.0, 20.0], 1e-3),
-            Err(CriticalSpeedError::Assemble { speed, source: "no such speed" }) if speed == 20.0
         ));
     }
 }

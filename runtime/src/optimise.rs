@@ -15,21 +15,20 @@
 //! over the parameters that are not at a bound (least squares), and are given as the price of
 //! each limit: how much objective one unit more of it costs.
 //!
-//! The critical speed is the lowest speed in the searched range at which a mode grows: found by
-//! [`crate::modes::critical_speed`] (a scan and a bisection), then refined by Newton's method on
-//! the crossing mode's growth rate, Re λ(V) = 0, with the exact ∂λ/∂V, so that it is a smooth
-//! function of the parameters to rounding and its exact derivative
-//! ([`crate::stability::critical_speed_derivatives`]) is the derivative of the value the
-//! optimiser sees.
+//! The critical speed is the lowest speed in the searched range at which a mode grows, as
+//! [`crate::critical_speed::search`] finds it for every caller: a scan, a bisection and Newton's
+//! method on the crossing mode's growth rate, so that it is a smooth function of the parameters
+//! to rounding and its exact derivative ([`crate::critical_speed::derivatives`]) is the
+//! derivative of the value the optimiser sees.
 
 use std::cell::RefCell;
 
 use nalgebra::{DMatrix, DVector};
-use num_complex::Complex64;
 use slsqp::{FailStatus, Func, StopTols, SuccessStatus};
 
+use crate::critical_speed::{self, CriticalSpeed, CriticalSpeedError, SpeedScan};
 use crate::model::{Model, ParameterError};
-use crate::modes::{self, CriticalSpeedError, ModeError, ZERO_EIGENVALUE_TOLERANCE};
+use crate::modes::{self, ModeError, ZERO_EIGENVALUE_TOLERANCE};
 use crate::objective::{self, Objective, ObjectiveError};
 use crate::operating_point::OperatingPoint;
 use crate::realisation::SplitMix64;
@@ -65,10 +64,8 @@ const DIFFERENCE_STEP: f64 = 1e-5;
 pub struct CriticalSpeedLimit {
     /// Q, m/s.
     pub minimum: f64,
-    /// The searched range of speeds, m/s: a vehicle stable all through it meets the limit.
-    pub range: (f64, f64),
-    /// The step of the scan before the bisection, m/s.
-    pub step: f64,
+    /// The searched speeds: a vehicle stable all through them meets the limit.
+    pub scan: SpeedScan,
 }
 
 /// How the gradients are formed: the exact ones, or central differences of the values (the
@@ -114,16 +111,7 @@ pub enum OptimiseError {
     #[error(transparent)]
     Modes(#[from] ModeError),
     #[error("critical speed: {0}")]
-    CriticalSpeed(#[from] CriticalSpeedError<ParameterError>),
-    /// The crossing of the critical mode could not be refined (its growth rate does not cross
-    /// zero near the bisection's bracket).
-    #[error(
-        "the critical speed near {speed:.2} m/s could not be refined: the critical mode's growth rate does not cross zero there"
-    )]
-    Refinement { speed: f64 },
-    /// The model has no running speed, so no critical speed.
-    #[error("the model declares no running speed, so it has no critical speed to constrain")]
-    NoRunningSpeed,
+    CriticalSpeed(#[from] CriticalSpeedError),
     /// The problem is not well posed (bounds, limits).
     #[error("{0}")]
     Problem(String),
@@ -178,16 +166,16 @@ pub struct Termination {
 
 /// One evaluation of the objective during an optimisation.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Step {
+pub struct HistoryPoint {
     pub objective: f64,
     /// The largest relative shortfall of a constraint there (0 when every limit is met, and
     /// when there are none).
     pub shortfall: f64,
 }
 
-/// A point of the parameters with its objective and constraints.
+/// An iterate of the optimisation: a point of the parameters with its objective and constraints.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Point {
+pub struct Iterate {
     /// The parameters' values, SI.
     pub values: Vec<f64>,
     /// The objective, `None` where it does not exist (the vehicle does not settle at the
@@ -204,7 +192,7 @@ pub struct Point {
     pub stationarity: f64,
 }
 
-impl Point {
+impl Iterate {
     /// Whether every limit is met.
     pub fn feasible(&self) -> bool {
         self.constraints.iter().all(|c| c.shortfall <= 0.0)
@@ -224,19 +212,19 @@ impl Point {
 pub enum Outcome {
     /// The best feasible point found.
     Optimum {
-        point: Point,
+        point: Iterate,
         termination: Termination,
-        history: Vec<Step>,
+        history: Vec<HistoryPoint>,
     },
     /// No point within the bounds meets every limit: the least infeasible one found.
     Infeasible {
-        point: Point,
+        point: Iterate,
         termination: Termination,
     },
 }
 
 impl Outcome {
-    pub fn point(&self) -> &Point {
+    pub fn point(&self) -> &Iterate {
         match self {
             Outcome::Optimum { point, .. } | Outcome::Infeasible { point, .. } => point,
         }
@@ -255,7 +243,7 @@ impl Outcome {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Optimisation {
     /// The start: the model's values, inside the bounds.
-    pub start: Point,
+    pub start: Iterate,
     /// Each start's values and outcome; the first is the model's values.
     pub runs: Vec<(Vec<f64>, Outcome)>,
     /// Index into `runs` of the best: the feasible optimum with the lowest objective, or, when
@@ -269,107 +257,28 @@ impl Optimisation {
     }
 }
 
-/// The critical speed of a model, as the constraint reads it.
-#[derive(Clone, Debug, PartialEq)]
-pub enum CriticalSpeed {
-    /// No mode grows anywhere in the range: stable up to its top, m/s.
-    AboveRange { top: f64 },
-    /// The lowest speed at which a mode grows, m/s, that mode's eigenvalue there, and dV*/dp for
-    /// each parameter asked (m/s per unit).
-    At {
-        speed: f64,
-        eigenvalue: Complex64,
-        gradient: Vec<f64>,
-    },
-}
-
-impl CriticalSpeed {
-    pub fn speed(&self) -> f64 {
-        match *self {
-            CriticalSpeed::AboveRange { top } => top,
-            CriticalSpeed::At { speed, .. } => speed,
-        }
-    }
-}
-
-/// The critical speed of `model` within `limit`'s range, refined to rounding, with its
-/// derivatives with respect to `parameters` when `gradient`.
-pub fn critical_speed(
+/// The critical speed of `model` within `limit`'s scan, refined to rounding, and its
+/// derivatives with respect to `parameters` when `gradient` (zero when no mode grows in the
+/// scan: the limit is met through it), m/s and m/s per unit.
+fn critical_speed_of(
     model: &Model,
     limit: &CriticalSpeedLimit,
     parameters: &[usize],
     gradient: bool,
-) -> Result<CriticalSpeed, OptimiseError> {
-    let speed_index = model
-        .info()
-        .running_speed()
-        .ok_or(OptimiseError::NoRunningSpeed)?;
-    let (low, high) = limit.range;
-    let count = ((high - low) / limit.step).ceil().max(1.0) as usize;
-    let speeds: Vec<f64> = (0..=count)
-        .map(|i| (low + i as f64 * limit.step).min(high))
-        .collect();
-    let mut scan = model.clone();
-    let found = modes::critical_speed(
-        |v| {
-            scan.set_speed(v)?;
-            Ok(scan.matrices())
-        },
-        &speeds,
-        limit.step / 16.0,
-    )?;
-    let Some(found) = found else {
-        return Ok(CriticalSpeed::AboveRange { top: high });
-    };
-    // Newton's method on Re λ(V) = 0 from the first unstable speed of the bisection; the mode
-    // is followed as the eigenvalue nearest the last one.
-    let mut at = model.clone();
-    let (mut speed, mut eigenvalue) = (found.speed, found.mode.eigenvalue);
-    let bracket = (found.stable_below.unwrap_or(0.0), found.speed);
-    let refinement = OptimiseError::Refinement { speed: found.speed };
-    let mut last_step = f64::INFINITY;
-    for _ in 0..30 {
-        at.set_speed(speed)?;
-        eigenvalue = nearest_eigenvalue(&at, eigenvalue)?;
-        let rate = stability::eigenvalue_derivatives(&at, eigenvalue, &[speed_index])?[0].re;
-        let next = speed - eigenvalue.re / rate;
-        // The crossing lies between the bisection's last stable and first unstable speeds (or
-        // below the range's bottom when it is already unstable there).
-        let inside = next > bracket.0 - limit.step && next <= bracket.1 + limit.step;
-        if !(rate.is_finite() && rate > 0.0 && inside) {
-            return Err(refinement);
-        }
-        let step = (next - speed).abs();
-        speed = next;
-        // Converged, or at the eigenvalues' rounding (about 1e-12 of the largest |λ|, which
-        // moves the crossing by 1e-9 of the speed or so): the steps no longer shrink.
-        let converged = step <= 1e-10 * speed;
-        let at_rounding = step <= 1e-7 * speed && step >= 0.5 * last_step;
-        last_step = step;
-        if converged || at_rounding {
-            at.set_speed(speed)?;
-            eigenvalue = nearest_eigenvalue(&at, eigenvalue)?;
-            let gradient = if gradient {
-                stability::critical_speed_derivatives(&at, eigenvalue, parameters)?
+) -> Result<(f64, Vec<f64>), OptimiseError> {
+    match critical_speed::search(model, &limit.scan)?.critical {
+        CriticalSpeed::StableThrough { top } => Ok((top, vec![0.0; parameters.len()])),
+        CriticalSpeed::At(crossing) => {
+            let derivatives = if gradient {
+                let mut at = model.clone();
+                at.set_speed(crossing.speed)?;
+                critical_speed::derivatives(&at, crossing.eigenvalue, parameters)?
             } else {
                 Vec::new()
             };
-            return Ok(CriticalSpeed::At {
-                speed,
-                eigenvalue,
-                gradient,
-            });
+            Ok((crossing.speed, derivatives))
         }
     }
-    Err(refinement)
-}
-
-/// The eigenvalue of `model` nearest `lambda`.
-fn nearest_eigenvalue(model: &Model, lambda: Complex64) -> Result<Complex64, OptimiseError> {
-    modes::eigenvalues(&model.matrices())?
-        .into_iter()
-        .min_by(|a, b| (a - lambda).norm().total_cmp(&(b - lambda).norm()))
-        .ok_or_else(|| OptimiseError::Problem("the model has no modes".into()))
 }
 
 /// The least damping ratio of `model`'s modes (rigid-body modes, of zero eigenvalue, left out),
@@ -426,7 +335,7 @@ struct Scaled {
 
 /// What one callback of SLSQP computes.
 #[derive(Clone, Copy, Debug, PartialEq)]
-enum Part {
+enum Callback {
     Objective,
     Constraint(ConstraintKind),
 }
@@ -435,7 +344,7 @@ enum Part {
 /// constraints at one point, with and without gradients, compute each figure once.
 #[derive(Default)]
 struct Cache {
-    entries: Vec<(Part, Vec<f64>, Result<Scaled, String>)>,
+    entries: Vec<(Callback, Vec<f64>, Result<Scaled, String>)>,
 }
 
 /// The problem as SLSQP sees it: scaled parameters, scaled objective, relative shortfalls.
@@ -447,7 +356,7 @@ struct Scaling<'a> {
     scale: f64,
     cache: RefCell<Cache>,
     /// Each evaluation of the objective with its scaled parameters.
-    history: RefCell<Vec<(Step, Vec<f64>)>>,
+    history: RefCell<Vec<(HistoryPoint, Vec<f64>)>>,
     evaluations: RefCell<usize>,
 }
 
@@ -504,7 +413,7 @@ impl<'a> Scaling<'a> {
     /// A part's value and physical gradient (per unit of each parameter, SI) at `values`.
     fn physical(
         &self,
-        part: Part,
+        part: Callback,
         values: &[f64],
         gradient: bool,
     ) -> Result<(f64, Vec<f64>), OptimiseError> {
@@ -512,44 +421,41 @@ impl<'a> Scaling<'a> {
         let asked: &[usize] = if gradient { &p.parameters } else { &[] };
         let model = self.model(values)?;
         match part {
-            Part::Objective | Part::Constraint(ConstraintKind::Against) => {
+            Callback::Objective | Callback::Constraint(ConstraintKind::Against) => {
                 let objective = match part {
-                    Part::Objective => self.objective,
+                    Callback::Objective => self.objective,
                     _ => &self.against.expect("a second objective").objective,
                 };
                 let point = p.start.with_model(model)?;
                 let e = objective::evaluate(&point, objective, &p.frequencies, asked)?;
                 Ok((e.value, e.gradient))
             }
-            Part::Constraint(ConstraintKind::CriticalSpeed) => {
+            Callback::Constraint(ConstraintKind::CriticalSpeed) => {
                 let limit = p.critical_speed.as_ref().expect("a critical-speed limit");
-                match critical_speed(&model, limit, asked, gradient)? {
-                    CriticalSpeed::AboveRange { top } => Ok((top, vec![0.0; asked.len()])),
-                    CriticalSpeed::At {
-                        speed, gradient, ..
-                    } => Ok((speed, gradient)),
-                }
+                critical_speed_of(&model, limit, asked, gradient)
             }
-            Part::Constraint(ConstraintKind::MinDamping) => least_damping(&model, asked, gradient),
+            Callback::Constraint(ConstraintKind::MinDamping) => {
+                least_damping(&model, asked, gradient)
+            }
         }
     }
 
     /// The scaled value of a part from its physical value: the objective over its scale, a
     /// constraint as its relative shortfall.
-    fn scale_of(&self, part: Part) -> (f64, f64) {
+    fn scale_of(&self, part: Callback) -> (f64, f64) {
         // value ↦ sign·(value − offset)/divisor, as (sign/divisor, offset)
         let p = self.problem;
         match part {
-            Part::Objective => (1.0 / self.scale, 0.0),
-            Part::Constraint(ConstraintKind::CriticalSpeed) => {
+            Callback::Objective => (1.0 / self.scale, 0.0),
+            Callback::Constraint(ConstraintKind::CriticalSpeed) => {
                 let q = p.critical_speed.as_ref().expect("a limit").minimum;
                 (-1.0 / q, q)
             }
-            Part::Constraint(ConstraintKind::MinDamping) => {
+            Callback::Constraint(ConstraintKind::MinDamping) => {
                 let z = p.min_damping.expect("a limit");
                 (-1.0 / z, z)
             }
-            Part::Constraint(ConstraintKind::Against) => {
+            Callback::Constraint(ConstraintKind::Against) => {
                 let e = self.against.expect("a second objective").epsilon;
                 (1.0 / e, e)
             }
@@ -557,7 +463,7 @@ impl<'a> Scaling<'a> {
     }
 
     /// A part at the scaled `u`: value and scaled gradient when asked.
-    fn scaled(&self, part: Part, u: &[f64], gradient: bool) -> Result<Scaled, OptimiseError> {
+    fn scaled(&self, part: Callback, u: &[f64], gradient: bool) -> Result<Scaled, OptimiseError> {
         let values = self.values(u);
         let (factor, offset) = self.scale_of(part);
         let exact = self.problem.gradients == Gradients::Exact;
@@ -588,7 +494,7 @@ impl<'a> Scaling<'a> {
     /// A part through the cache, as a callback returns it: failures (a vehicle unstable at the
     /// service speed, a mode whose derivative does not exist) are an infinite objective or an
     /// infinite shortfall, which SLSQP's line search backs away from.
-    fn callback(&self, part: Part, u: &[f64], gradient: Option<&mut [f64]>) -> f64 {
+    fn callback(&self, part: Callback, u: &[f64], gradient: Option<&mut [f64]>) -> f64 {
         let wanted = gradient.is_some();
         let cached = self.cache.borrow().entries.iter().find_map(|(p, x, r)| {
             (*p == part && x == u)
@@ -605,7 +511,7 @@ impl<'a> Scaling<'a> {
                 r
             }
         };
-        if part == Part::Objective {
+        if part == Callback::Objective {
             *self.evaluations.borrow_mut() += 1;
         }
         match result {
@@ -618,8 +524,8 @@ impl<'a> Scaling<'a> {
                 // onto an active limit to rounding either side: aiming just inside keeps its
                 // optimum feasible.
                 match part {
-                    Part::Objective => s.value,
-                    Part::Constraint(_) => s.value + INSIDE,
+                    Callback::Objective => s.value,
+                    Callback::Constraint(_) => s.value + INSIDE,
                 }
             }
             Err(_) => {
@@ -634,25 +540,25 @@ impl<'a> Scaling<'a> {
 
     /// Adds an evaluation to the history: the objective starts a step, the constraints at its
     /// point raise its shortfall.
-    fn record(&self, part: Part, u: &[f64], value: f64) {
+    fn record(&self, part: Callback, u: &[f64], value: f64) {
         let mut history = self.history.borrow_mut();
         match part {
             // An objective that does not exist there is no step.
-            Part::Objective if value.is_finite() => history.push((
-                Step {
+            Callback::Objective if value.is_finite() => history.push((
+                HistoryPoint {
                     objective: value * self.scale,
                     shortfall: 0.0,
                 },
                 u.to_vec(),
             )),
-            Part::Objective => {}
-            Part::Constraint(_) => {
+            Callback::Objective => {}
+            Callback::Constraint(_) => {
                 let same = self
                     .cache
                     .borrow()
                     .entries
                     .iter()
-                    .any(|(p, x, _)| *p == Part::Objective && x == u);
+                    .any(|(p, x, _)| *p == Callback::Objective && x == u);
                 if let (true, Some((last, at))) = (same, history.last_mut())
                     && at == u
                 {
@@ -668,7 +574,7 @@ impl<'a> Scaling<'a> {
         self.kinds()
             .into_iter()
             .map(|kind| {
-                let part = Part::Constraint(kind);
+                let part = Callback::Constraint(kind);
                 let (value, d) = self.physical(part, values, gradient)?;
                 let (factor, offset) = self.scale_of(part);
                 Ok(Row {
@@ -682,7 +588,7 @@ impl<'a> Scaling<'a> {
     }
 
     /// The full account of a point: objective, gradient, constraints, bounds and multipliers.
-    fn point(&self, values: &[f64]) -> Result<Point, OptimiseError> {
+    fn point(&self, values: &[f64]) -> Result<Iterate, OptimiseError> {
         let p = self.problem;
         let u = self.unscaled(values);
         let at_bound: Vec<Option<bool>> = u
@@ -697,7 +603,7 @@ impl<'a> Scaling<'a> {
                 }
             })
             .collect();
-        let (objective, gradient) = match self.physical(Part::Objective, values, true) {
+        let (objective, gradient) = match self.physical(Callback::Objective, values, true) {
             Ok((v, g)) => (Some(v), g),
             Err(_) => (None, Vec::new()),
         };
@@ -747,7 +653,7 @@ impl<'a> Scaling<'a> {
             .enumerate()
             .map(|(i, row)| {
                 let kind = &row.kind;
-                let (factor, _) = self.scale_of(Part::Constraint(*kind));
+                let (factor, _) = self.scale_of(Callback::Constraint(*kind));
                 let slot = active.iter().position(|&a| a == i);
                 // ∂F*/∂limit = μ·∂G/∂limit = −μ·factor (G = factor·(value − limit)), and the
                 // objective is F·scale.
@@ -766,7 +672,7 @@ impl<'a> Scaling<'a> {
                 let stable_through_range = *kind == ConstraintKind::CriticalSpeed
                     && p.critical_speed
                         .as_ref()
-                        .is_some_and(|l| row.value >= l.range.1);
+                        .is_some_and(|l| row.value >= l.scan.high());
                 ConstraintValue {
                     kind: *kind,
                     value: row.value,
@@ -778,7 +684,7 @@ impl<'a> Scaling<'a> {
                 }
             })
             .collect();
-        Ok(Point {
+        Ok(Iterate {
             values: values.to_vec(),
             objective,
             gradient,
@@ -801,7 +707,7 @@ impl<'a> Scaling<'a> {
             .iter()
             .map(|&kind| {
                 move |u: &[f64], g: Option<&mut [f64]>, _: &mut ()| {
-                    self.callback(Part::Constraint(kind), u, g)
+                    self.callback(Callback::Constraint(kind), u, g)
                 }
             })
             .collect();
@@ -850,7 +756,7 @@ impl<'a> Scaling<'a> {
         let shortfall_at = |u: &[f64], gradient: bool| -> Result<Vec<Scaled>, OptimiseError> {
             kinds
                 .iter()
-                .map(|&k| self.scaled(Part::Constraint(k), u, gradient))
+                .map(|&k| self.scaled(Callback::Constraint(k), u, gradient))
                 .collect()
         };
         let broken = |s: &[Scaled]| s.iter().any(|s| s.value > 0.0);
@@ -894,7 +800,7 @@ impl<'a> Scaling<'a> {
             u = moved;
         }
         let objective =
-            |u: &[f64], g: Option<&mut [f64]>| -> f64 { self.callback(Part::Objective, u, g) };
+            |u: &[f64], g: Option<&mut [f64]>| -> f64 { self.callback(Callback::Objective, u, g) };
         self.history.borrow_mut().clear();
         *self.evaluations.borrow_mut() = 0;
         let (word, converged, returned) = self.minimise(&objective, &u, &kinds)?;
@@ -955,17 +861,12 @@ impl Problem {
             }
         }
         if let Some(limit) = &self.critical_speed {
-            let (lo, hi) = limit.range;
-            if !(limit.minimum > 0.0 && lo > 0.0 && lo < limit.minimum && limit.minimum < hi) {
+            let (lo, hi) = (limit.scan.low(), limit.scan.high());
+            if !(limit.minimum > 0.0 && lo < limit.minimum && limit.minimum < hi) {
                 return Err(OptimiseError::Problem(format!(
                     "the critical-speed limit {} m/s must lie inside the searched range {lo}–{hi} m/s",
                     limit.minimum
                 )));
-            }
-            if !(limit.step > 0.0 && limit.step.is_finite()) {
-                return Err(OptimiseError::Problem(
-                    "the scan step must be positive".into(),
-                ));
             }
         }
         if let Some(z) = self.min_damping
@@ -1004,7 +905,7 @@ impl Problem {
         };
         // The objective at the start scales it; a start where it does not exist (unstable at
         // the service speed) leaves it unscaled.
-        if let Ok((value, _)) = scaling.physical(Part::Objective, &self.start_values(), false)
+        if let Ok((value, _)) = scaling.physical(Callback::Objective, &self.start_values(), false)
             && value > 0.0
         {
             scaling.scale = value;
@@ -1098,14 +999,14 @@ pub fn pareto(
 ) -> Result<Vec<ParetoPoint>, OptimiseError> {
     let count = count.max(2);
     let first = problem.scaling(&problem.objective, None)?;
-    let (objective_at_optimum, _) = first.physical(Part::Objective, optimum, false)?;
+    let (objective_at_optimum, _) = first.physical(Callback::Objective, optimum, false)?;
     // The second objective's own optimum, from the first objective's.
     let second = Problem {
         objective: against.clone(),
         ..problem.clone()
     };
     let second = second.scaling(against, None)?;
-    let (against_at_optimum, _) = second.physical(Part::Objective, optimum, false)?;
+    let (against_at_optimum, _) = second.physical(Callback::Objective, optimum, false)?;
     let Outcome::Optimum { point: low, .. } = second.run(optimum)? else {
         return Err(OptimiseError::Problem(
             "no point within the limits was found for the second objective alone".into(),

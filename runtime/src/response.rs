@@ -79,7 +79,7 @@ pub struct FrequencyResponse {
 #[derive(Clone, Debug)]
 enum Solver {
     /// Swept before at the same frequencies and speed, with the same matrices.
-    Known(Part),
+    Known(SweptSubsystem),
     New {
         subsystem: Subsystem,
         /// In the model's coordinates.
@@ -166,7 +166,7 @@ impl Solver {
         geometry: &InputGeometry,
         frequencies: &[f64],
         outputs: usize,
-    ) -> Result<Part, ResponseError> {
+    ) -> Result<SweptSubsystem, ResponseError> {
         let (subsystem, least_damped, resonances, solve) = match self {
             Solver::Known(part) => return Ok(part.clone()),
             Solver::New {
@@ -187,7 +187,7 @@ impl Solver {
                 outputs,
             )?),
         };
-        Ok(Part {
+        Ok(SweptSubsystem {
             geometry: geometry.clone(),
             modal: matches!(solve, Solve::Modal(_)),
             subsystem: subsystem.clone(),
@@ -222,7 +222,7 @@ impl FrequencyResponse {
         system: &LinearSystem,
         method: Method,
         if_unstable: IfUnstable,
-        known: &[Part],
+        known: &[SweptSubsystem],
     ) -> Result<FrequencyResponse, ResponseError> {
         let geometry = system.geometry();
         let solvers: Vec<Solver> = system
@@ -318,11 +318,11 @@ pub struct Sweep {
     /// The component of each excitation.
     components: Vec<Component>,
     least_damped: Option<Mode>,
-    parts: Vec<Part>,
+    parts: Vec<SweptSubsystem>,
 }
 
 #[derive(Clone, Debug, PartialEq)]
-struct Part {
+struct SweptSubsystem {
     subsystem: Subsystem,
     geometry: InputGeometry,
     modal: bool,

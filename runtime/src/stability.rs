@@ -1,14 +1,13 @@
 //! Exact derivatives of a vehicle's stability with respect to its parameters: of a simple
-//! eigenvalue λ of `M q̈ + C q̇ + K q = 0`, and of the critical speed at which a mode's growth
-//! rate Re λ crosses zero, for an optimisation of the suspension under a hunting constraint.
+//! eigenvalue λ of `M q̈ + C q̇ + K q = 0` and of a mode's damping ratio, for an optimisation of
+//! the suspension under a hunting constraint (the critical speed's derivative,
+//! [`crate::critical_speed::derivatives`], is built on them).
 //!
 //! For the quadratic eigenproblem Q(λ)·φ = (λ²M + λC + K)·φ = 0 with the left vector ψ,
 //! ψᴴ·Q(λ) = 0 (the singular vectors of Q(λ)'s zero singular value), a change of a parameter p moves a simple eigenvalue by
 //! ∂λ/∂p = −ψᴴ(λ²∂M + λ∂C + ∂K)φ / ψᴴ(2λM + C)φ (the first-order perturbation of the
 //! eigenvalue, as of the state matrix's ψᴴ(∂A/∂p)φ / ψᴴφ without forming ∂A). ∂M, ∂C and ∂K
-//! are the generator's exact derivatives. At the critical speed V*, Re λ(V*, p) = 0, so by the
-//! implicit function theorem dV*/dp = −(∂ Re λ/∂p) / (∂ Re λ/∂V), the speed being a parameter
-//! like the others.
+//! are the generator's exact derivatives.
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
@@ -118,28 +117,6 @@ pub fn damping_ratio_derivatives(
         .collect())
 }
 
-/// dV*/dp of the critical speed V* (m/s) at which the mode of eigenvalue `lambda` (Re λ ≈ 0)
-/// crosses into instability, for each parameter index of `parameters`: m/s per unit of the
-/// parameter. `model` is at the critical speed.
-pub fn critical_speed_derivatives(
-    model: &Model,
-    lambda: Complex64,
-    parameters: &[usize],
-) -> Result<Vec<f64>, StabilityError> {
-    let speed = model
-        .info()
-        .running_speed()
-        .ok_or(StabilityError::NoRunningSpeed)?;
-    let mut asked = vec![speed];
-    asked.extend_from_slice(parameters);
-    let derivatives = eigenvalue_derivatives(model, lambda, &asked)?;
-    let rate = derivatives[0].re;
-    if !(rate.abs() > 0.0 && rate.is_finite()) {
-        return Err(StabilityError::Tangent { rate });
-    }
-    Ok(derivatives[1..].iter().map(|d| -d.re / rate).collect())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -161,10 +138,5 @@ mod tests {
         for (d, e) in d.iter().zip(expected) {
             assert!((d - e).norm() <= 1e-9 * e.norm().max(1e-3), "{d} vs {e}");
         }
-        // No growth rate changes with the speed: no finite critical-speed derivative.
-        assert!(matches!(
-            critical_speed_derivatives(&model, lambda, &[1]),
-            Err(StabilityError::Tangent { .. })
-        ));
     }
 }

@@ -1,25 +1,14 @@
 //! `railride compare --measured FILE`: a measured record against the model's prediction at the
-//! same speed on a given track. Each column is matched to a model output by its name, or, for
-//! x/y/z columns, to the lateral and vertical outputs of one output place; per output the
-//! measured Welch PSD and the predicted PSD at the same frequencies on one chart, their
-//! one-third-octave band rms side by side with the ratio, and one misfit figure: the rms of
-//! log10 of the PSD ratio over `--fmin`–`--fmax`.
+//! same speed on a given track ([`crate::study::compare`]): the record, how its columns are
+//! matched and the band compared.
 
-use std::fmt;
+use std::path::Path;
 
-use anyhow::Context;
-use railride::runtime::OperatingPoint;
-use railride::runtime::bands::SampledPsd;
-use railride::runtime::calibrate::{CalibrationError, log_misfit, predicted_welch_psd};
-use railride::runtime::comfort::{BandValue, band_values};
-use serde::Serialize;
-
-use super::{
-    Command, Failure, KMH, MeasuredArgs, MeasuredSpectra, ModelArgs, Options, OutputArgs, RunArgs,
-    analysis_failure, no_response,
-};
-use crate::charts::{self, Series, Style};
-use crate::report::{File, Keyed, Report, TrackJson, csv_file, csv_writer};
+use super::Command;
+use super::args::{ModelArgs, OutputArgs, RunArgs};
+use super::records::MeasuredArgs;
+use crate::failure::Failure;
+use crate::study::compare::{self, CompareReport};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -36,291 +25,21 @@ pub struct Args {
 impl Command for Args {
     type Report = CompareReport;
 
-    fn options(&self) -> Options<'_> {
-        Options::model(&self.output, &self.model)
+    fn output(&self) -> &OutputArgs {
+        &self.output
     }
 
-    fn inputs(&self) -> Vec<&std::path::Path> {
+    fn model(&self) -> Option<&ModelArgs> {
+        Some(&self.model)
+    }
+
+    fn inputs(&self) -> Vec<&Path> {
         vec![&self.measured.measured]
     }
 
     fn run(&self) -> Result<CompareReport, Failure> {
         let point = self.run.point(&self.model)?;
-        let info = point.info();
-        let spectra = self.measured.spectra(info)?;
-        let outputs: Vec<usize> = spectra.matched.iter().map(|&(_, o)| o).collect();
-        let predicted =
-            predicted_welch_psd(&point, &outputs, &spectra.frequencies, &spectra.window).map_err(
-                |e| match e {
-                    CalibrationError::LowBand { .. } => Failure::Usage(format!("--fmin: {e}")),
-                    CalibrationError::NoResponse { .. } => no_response(e),
-                    e => analysis_failure(format!("prediction of {}", info.name), e, false),
-                },
-            )?;
-        CompareReport::of(&point, self, &spectra, &predicted)
+        let measured = self.measured.measured(point.info())?;
+        compare::compare(&point, &measured)
     }
-}
-
-/// The report of `compare`: its JSON (`--json`), its text and its files.
-#[derive(Serialize)]
-pub struct CompareReport {
-    model: &'static str,
-    speed_kmh: f64,
-    #[serde(flatten)]
-    track: TrackJson,
-    measured: String,
-    fmin_hz: f64,
-    fmax_hz: f64,
-    /// The record's length, s, and the Welch segment of its PSD, s.
-    duration_s: f64,
-    welch_segment_s: f64,
-    outputs: Keyed<OutputCompare>,
-}
-
-#[derive(Serialize)]
-struct OutputCompare {
-    /// The record's column.
-    channel: String,
-    direction: &'static str,
-    /// rms of log10(measured/predicted PSD) over the band.
-    misfit: f64,
-    /// rms over the band, m/s².
-    rms_measured: f64,
-    rms_predicted: f64,
-    frequencies_hz: Vec<f64>,
-    measured_psd: Vec<f64>,
-    predicted_psd: Vec<f64>,
-    bands: Vec<BandCompare>,
-}
-
-#[derive(Serialize)]
-struct BandCompare {
-    fc_hz: f64,
-    nominal_hz: &'static str,
-    /// m/s², over the part of the band inside --fmin–--fmax; absent outside.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    measured: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    predicted: Option<f64>,
-    /// measured / predicted.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    ratio: Option<f64>,
-}
-
-impl CompareReport {
-    fn of(
-        point: &OperatingPoint,
-        args: &Args,
-        spectra: &MeasuredSpectra,
-        predicted: &[Vec<f64>],
-    ) -> Result<CompareReport, Failure> {
-        let info = point.info();
-        let f = &spectra.frequencies;
-        let mut outputs = Vec::new();
-        for (((channel, o), measured), predicted) in
-            spectra.matched.iter().zip(&spectra.psd).zip(predicted)
-        {
-            let output = &info.outputs[*o];
-            let misfit = log_misfit(output.name, f, measured, predicted)
-                .map_err(|e| Failure::Run(anyhow::anyhow!("{e}")))?;
-            let bands = |psd: &[f64]| -> Result<Vec<BandValue>, Failure> {
-                let sampled = SampledPsd::new(f, psd).map_err(anyhow::Error::from)?;
-                Ok(band_values(output.direction, &sampled))
-            };
-            let (m, p) = (bands(measured)?, bands(predicted)?);
-            let rms = |psd: &[f64]| {
-                SampledPsd::new(f, psd)
-                    .map(|s| s.overall_rms())
-                    .map_err(anyhow::Error::from)
-            };
-            outputs.push((
-                output.name.to_string(),
-                OutputCompare {
-                    channel: channel.clone(),
-                    direction: output.direction.word(),
-                    misfit,
-                    rms_measured: rms(measured)?,
-                    rms_predicted: rms(predicted)?,
-                    frequencies_hz: f.clone(),
-                    measured_psd: measured.clone(),
-                    predicted_psd: predicted.clone(),
-                    bands: m
-                        .iter()
-                        .zip(&p)
-                        .map(|(m, p)| BandCompare {
-                            fc_hz: m.band.centre,
-                            nominal_hz: m.band.label,
-                            measured: m.rms,
-                            predicted: p.rms,
-                            ratio: m.rms.zip(p.rms).map(|(a, b)| a / b),
-                        })
-                        .collect(),
-                },
-            ));
-        }
-        Ok(CompareReport {
-            model: info.name,
-            speed_kmh: point.speed() * KMH,
-            track: TrackJson::of(point.track()),
-            measured: args.measured.measured.display().to_string(),
-            fmin_hz: spectra.band.0,
-            fmax_hz: spectra.band.1,
-            duration_s: spectra.duration,
-            welch_segment_s: spectra.segment,
-            outputs: Keyed(outputs),
-        })
-    }
-}
-
-impl fmt::Display for CompareReport {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(
-            f,
-            "{} against {} at {:.1} km/h on {}, {}–{} Hz (Welch segments of {:.3} s)\n",
-            self.measured,
-            self.model,
-            self.speed_kmh,
-            self.track.short(),
-            self.fmin_hz,
-            self.fmax_hz,
-            self.welch_segment_s
-        )?;
-        writeln!(
-            f,
-            "{:<24} {:<24} {:>9} {:>12} {:>12}",
-            "output", "column", "misfit", "rms meas.", "rms pred."
-        )?;
-        writeln!(
-            f,
-            "{:<24} {:<24} {:>9} {:>12} {:>12}",
-            "", "", "log10", "m/s²", "m/s²"
-        )?;
-        for (name, o) in self.outputs.iter() {
-            writeln!(
-                f,
-                "{name:<24} {:<24} {:>9.3} {:>12.4} {:>12.4}",
-                o.channel, o.misfit, o.rms_measured, o.rms_predicted
-            )?;
-        }
-        writeln!(
-            f,
-            "\nOne-third-octave band rms, m/s², measured / predicted (ratio):"
-        )?;
-        write!(f, "  {:>6}", "fc Hz")?;
-        for (name, _) in self.outputs.iter() {
-            write!(f, "  {name:>30}")?;
-        }
-        writeln!(f)?;
-        let Some((_, first)) = self.outputs.iter().next() else {
-            return Ok(());
-        };
-        for (b, band) in first.bands.iter().enumerate() {
-            if self.outputs.iter().all(|(_, o)| o.bands[b].ratio.is_none()) {
-                continue;
-            }
-            write!(f, "  {:>6}", band.nominal_hz)?;
-            for (_, o) in self.outputs.iter() {
-                let cell = match (o.bands[b].measured, o.bands[b].predicted, o.bands[b].ratio) {
-                    (Some(m), Some(p), Some(r)) => format!("{m:.4} / {p:.4} ({r:.2})"),
-                    _ => "—".to_string(),
-                };
-                write!(f, "  {cell:>30}")?;
-            }
-            writeln!(f)?;
-        }
-        writeln!(
-            f,
-            "\nmisfit: the rms of log10(measured PSD / predicted PSD) over the band, the prediction seen through the Welch window; 0.1 is a factor 1.26."
-        )
-    }
-}
-
-impl Report for CompareReport {
-    /// compare.csv (the two PSDs of every output), compare_bands.csv, compare_OUTPUT.svg.
-    fn files(&self) -> Result<Vec<File>, Failure> {
-        compare_files(self)
-    }
-}
-
-fn compare_files(report: &CompareReport) -> Result<Vec<File>, Failure> {
-    let mut w = csv_writer();
-    let mut header = vec!["frequency_hz".to_string()];
-    for (name, _) in report.outputs.iter() {
-        header.push(format!("{name}_measured_psd_m2s4_per_hz"));
-        header.push(format!("{name}_predicted_psd_m2s4_per_hz"));
-    }
-    w.write_record(&header).context("compare.csv")?;
-    let f = report
-        .outputs
-        .iter()
-        .next()
-        .map_or(&[][..], |(_, o)| &o.frequencies_hz);
-    for (i, freq) in f.iter().enumerate() {
-        let mut row = vec![freq.to_string()];
-        for (_, o) in report.outputs.iter() {
-            row.push(format!("{:e}", o.measured_psd[i]));
-            row.push(format!("{:e}", o.predicted_psd[i]));
-        }
-        w.write_record(&row).context("compare.csv")?;
-    }
-    let mut files = vec![csv_file("compare.csv", w)?];
-    let mut w = csv_writer();
-    w.write_record([
-        "output",
-        "fc_hz",
-        "nominal_hz",
-        "measured_m_s2",
-        "predicted_m_s2",
-        "ratio",
-    ])
-    .context("compare_bands.csv")?;
-    for (name, o) in report.outputs.iter() {
-        for b in &o.bands {
-            let cell = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
-            w.write_record([
-                name.to_string(),
-                b.fc_hz.to_string(),
-                b.nominal_hz.to_string(),
-                cell(b.measured),
-                cell(b.predicted),
-                cell(b.ratio),
-            ])
-            .context("compare_bands.csv")?;
-        }
-    }
-    files.push(csv_file("compare_bands.csv", w)?);
-    for (name, o) in report.outputs.iter() {
-        let series = |label: String, psd: &[f64], style: Style| Series {
-            label,
-            points: o
-                .frequencies_hz
-                .iter()
-                .copied()
-                .zip(psd.iter().copied())
-                .collect(),
-            style,
-        };
-        let chart = charts::log_log(
-            &format!(
-                "{name}: measured ({}) against predicted, misfit {:.3}",
-                o.channel, o.misfit
-            ),
-            "frequency (Hz)",
-            "acceleration PSD ((m/s²)²/Hz)",
-            &[
-                series(
-                    format!("measured, {}", o.channel),
-                    &o.measured_psd,
-                    Style::Line,
-                ),
-                series(
-                    format!("predicted, {}", report.model),
-                    &o.predicted_psd,
-                    Style::Dashed,
-                ),
-            ],
-        )?;
-        files.push(File::new(format!("compare_{name}.svg"), chart));
-    }
-    Ok(files)
 }

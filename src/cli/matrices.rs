@@ -10,8 +10,10 @@ use clap::ValueEnum;
 use railride::runtime::{Axis, MatrixKind, Model, Target};
 use serde::Serialize;
 
-use super::{Command, Failure, ModelArgs, Options, OutputArgs};
-use crate::report::{File, Report};
+use super::Command;
+use super::args::{ModelArgs, OutputArgs};
+use crate::deliver::{File, Report};
+use crate::failure::Failure;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Format {
@@ -57,7 +59,7 @@ impl Cell {
 impl fmt::Display for Cell {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Cell::Number(v) => f.write_str(&crate::report::exact(*v)),
+            Cell::Number(v) => f.write_str(&crate::parts::exact(*v)),
             Cell::Symbol(s) => f.write_str(s),
         }
     }
@@ -74,8 +76,12 @@ struct Table {
 impl Command for Args {
     type Report = MatricesReport;
 
-    fn options(&self) -> Options<'_> {
-        Options::model(&self.output, &self.model)
+    fn output(&self) -> &OutputArgs {
+        &self.output
+    }
+
+    fn model(&self) -> Option<&ModelArgs> {
+        Some(&self.model)
     }
 
     fn json(&self) -> bool {

@@ -6,11 +6,13 @@ use std::fmt;
 
 use anyhow::Context;
 use railride::models;
-use railride::runtime::ModelInfo;
+use railride::runtime::{Definition, Model};
 use serde::Serialize;
 
-use super::{Command, Failure, Options, OutputArgs, definition};
-use crate::report::{File, csv_file, csv_writer};
+use super::Command;
+use super::args::{OutputArgs, definition};
+use crate::deliver::{File, csv_file, csv_writer};
+use crate::failure::Failure;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -24,14 +26,14 @@ pub struct Args {
 impl Command for Args {
     type Report = ModelsReport;
 
-    fn options(&self) -> Options<'_> {
-        Options::output(&self.output)
+    fn output(&self) -> &OutputArgs {
+        &self.output
     }
 
     fn run(&self) -> Result<ModelsReport, Failure> {
-        let chosen: Vec<&'static ModelInfo> = match &self.model {
-            None => models::ALL.iter().map(|d| &d.info).collect(),
-            Some(name) => vec![&definition(name)?.info],
+        let chosen: Vec<&'static Definition> = match &self.model {
+            None => models::ALL.to_vec(),
+            Some(name) => vec![definition(name)?],
         };
         Ok(ModelsReport(chosen.into_iter().map(Listing::of).collect()))
     }
@@ -53,7 +55,7 @@ impl fmt::Display for ModelsReport {
     }
 }
 
-impl crate::report::Report for ModelsReport {
+impl crate::deliver::Report for ModelsReport {
     /// parameters.csv: every parameter of every model listed.
     fn files(&self) -> Result<Vec<File>, Failure> {
         let mut w = csv_writer();
@@ -121,7 +123,8 @@ struct Signal {
     /// An input's kind: `vertical left`, `cross_level`, ... (as the model file writes it).
     #[serde(skip_serializing_if = "Option::is_none")]
     kind: Option<&'static str>,
-    /// An output's place along the vehicle, m forward (`output … at X`), where it has one.
+    /// An output's place along the vehicle, m forward (`output … at X`), at the model file's
+    /// values, where it has one.
     #[serde(skip_serializing_if = "Option::is_none")]
     position_m: Option<f64>,
 }
@@ -154,7 +157,9 @@ struct Report {
 }
 
 impl Listing {
-    fn of(m: &'static ModelInfo) -> Listing {
+    fn of(definition: &'static Definition) -> Listing {
+        let m = &definition.info;
+        let places = Model::new(definition).places();
         Listing {
             model: m.name,
             description: m.description,
@@ -182,12 +187,13 @@ impl Listing {
             outputs: m
                 .outputs
                 .iter()
-                .map(|o| Signal {
+                .zip(places.outputs)
+                .map(|(o, position)| Signal {
                     name: o.name,
                     description: o.description,
                     direction: o.direction.word(),
                     kind: None,
-                    position_m: o.position,
+                    position_m: position,
                 })
                 .collect(),
             parameters: m

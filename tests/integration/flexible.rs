@@ -346,17 +346,30 @@ fn rajdhani37_flex_rides_with_its_bending_at_the_car_centre_and_along_the_car() 
             "{chart}: no x axis"
         );
     }
-    // The positions are the file's: a longer body is said to move some of them, a damper not.
-    let longer = json(&[
+    // The positions follow the parameters: at l_c = 20 m the end stations are 1 m inside the
+    // ends, ±(20/2 − 1) m, the pivots' stay at ±x12, the centre at 0 (rajdhani37_flex.lag's
+    // `x_end = l_c/2 - 1`).
+    let shorter = json(&[
         "ride",
         "--model",
         "rajdhani37_flex",
         "--set",
-        "l_c=23m",
+        "l_c=20m",
         "--json",
     ]);
-    assert_eq!(longer["along_car_moved_by"], serde_json::json!(["l_c"]));
-    assert!(ride.get("along_car_moved_by").is_none());
+    let x12 = rajdhani37_flex::Params::DEFAULTS.x12;
+    let positions: Vec<f64> = shorter["along_car"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["x_m"].as_f64().unwrap())
+        .collect();
+    let expected = [9.0, x12, 0.0, -x12, -9.0];
+    assert_eq!(positions.len(), expected.len());
+    for (x, e) in positions.iter().zip(expected) {
+        assert!((x - e).abs() < 1e-12, "{positions:?} vs {expected:?}");
+    }
+    assert!(shorter.get("along_car_moved_by").is_none());
     // The rigid coach's outputs have positions too: its three places. A model without
     // positions has no stations.
     assert_eq!(rigid["along_car"].as_array().unwrap().len(), 3);

@@ -26,5 +26,6 @@ mod ride;
 mod sensitivity;
 mod simulation;
 mod stability;
+mod tidy;
 mod train;
 mod validation;

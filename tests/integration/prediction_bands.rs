@@ -24,14 +24,44 @@ fn propagated_standard_errors_are_the_scatter_over_draws_from_the_covariance() {
     let dir = scratch_dir("prediction_bands");
     std::fs::create_dir_all(&dir).unwrap();
     let fit = dir.join("fit.json");
+    // A whole fit.json, as `fit --out` writes it, with the values and covariance of the test.
+    let parameter = |name: &str, unit: &str, fitted: f64, sd: f64| {
+        serde_json::json!({
+            "name": name, "unit": unit, "initial": fitted, "fitted": fitted,
+            "std_error": sd * fitted, "identified": true, "lower": fitted / 10.0,
+            "upper": fitted * 10.0, "at_bound": false,
+        })
+    };
     let text = serde_json::json!({
         "model": "quarter_car",
+        "speed_kmh": 130.0,
+        "track": "default",
+        "track_description": "the default power law",
+        "components": ["vertical", "alignment"],
+        "axle_coherence": "full",
+        "track_assumed": true,
+        "measured": "by hand",
+        "fmin_hz": 0.5,
+        "fmax_hz": 40.0,
+        "residuals": 1000,
         "parameters": [
-            {"name": "k_s", "fitted": k_fit},
-            {"name": "c_s", "fitted": c_fit},
+            parameter("k_s", "N/m", k_fit, sd_k),
+            parameter("c_s", "N*s/m", c_fit, sd_c),
         ],
+        "correlated": ["k_s", "c_s"],
+        "correlation": [[1.0, rho], [rho, 1.0]],
         "variables": ["k_s", "c_s"],
         "covariance": covariance,
+        "undetermined": [],
+        "determined": [],
+        "misfit_before": 0.1,
+        "misfit_after": 0.05,
+        "adequacy": {"expected_misfit": 0.05, "degrees_of_freedom": 60.0, "ratio": 1.0, "adequate": true},
+        "iterations": 5,
+        "refused": 0,
+        "scanned": 10,
+        "converged": true,
+        "seconds": 0.1,
     });
     std::fs::write(&fit, text.to_string()).unwrap();
     let v = json(&[

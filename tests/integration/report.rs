@@ -321,17 +321,25 @@ fn pixel_variance(path: &Path) -> f64 {
 #[test]
 fn the_bodies_stand_where_the_model_file_places_them() {
     use railride::models::rajdhani37;
+    use railride::runtime::Model;
     let info = &rajdhani37::DEFINITION.info;
-    let value = |name: &str| {
+    // At values off the file's, so that the places are seen to follow the parameters.
+    let mut model = Model::new(&rajdhani37::DEFINITION);
+    for (name, factor) in [("x12", 1.1), ("x46", 0.9), ("r0", 1.05), ("z24", 1.2)] {
         let i = info.parameter_index(name).unwrap();
-        info.parameters[i].default
-    };
+        model
+            .set_index(i, factor * info.parameters[i].default)
+            .unwrap();
+    }
+    let value = |name: &str| model.value(name).unwrap();
+    let places = model.places();
     let place = |body: &str| {
-        info.declarations
+        places
             .bodies
             .iter()
             .find(|b| b.body == body)
             .unwrap_or_else(|| panic!("{body} not placed"))
+            .clone()
     };
     let (x12, x46, r0) = (value("x12"), value("x46"), value("r0"));
     let (z46, z24, z12) = (value("z46"), value("z24"), value("z12"));
@@ -355,14 +363,27 @@ fn the_bodies_stand_where_the_model_file_places_them() {
         axle.size.unwrap(),
         [2.0 * r0, 2.0 * value("a"), 2.0 * r0]
     ));
-    let x46_index = info.parameter_index("x46").unwrap();
-    assert!(place("front bogie frame").parameters.contains(&x46_index));
     assert_eq!(info.declarations.bodies.len(), 9);
+}
+
+/// The widths of the rectangles that draw `body` in the first drawing of a page, in the order of
+/// its views (the moving outline, which carries the body's name).
+fn drawn_widths(html: &str, body: &str) -> Vec<f64> {
+    let page = Html::parse_document(html);
+    let first = page
+        .select(&select("#modes figure svg[role=img]"))
+        .next()
+        .unwrap();
+    first
+        .select(&select("g rect"))
+        .filter(|r| r.text().collect::<String>() == body)
+        .map(|r| r.value().attr("width").unwrap().parse().unwrap())
+        .collect()
 }
 
 /// The drawings of every model come from the one function: placed models (quarter car,
 /// wheelset, train3) in their views, a model that places no body (one_dof) as a plain diagram,
-/// and a geometry changed by --set named as not drawn to scale.
+/// and a geometry changed by --set drawn to scale.
 #[test]
 fn every_model_is_drawn_by_the_same_code() {
     let dir = scratch_dir("report_models");
@@ -399,11 +420,27 @@ fn every_model_is_drawn_by_the_same_code() {
         .next()
         .unwrap();
     assert_eq!(first.select(&select("g rect title")).count(), 27 * 3 + 1);
-    // rajdhani37 with a longer wheelbase: drawn at the file's, and said so.
+    // rajdhani37 with a longer wheelbase: drawn to scale, the bogie frame (2·x46 + 1.2 m long)
+    // against the car body (21.3 m) in the side view, the first of each.
     let (_, html) = drawings("rajdhani37", &["--set", "x46=1.6m", "--group", "secondary"]);
+    let ratio = drawn_widths(&html, "front bogie frame")[0] / drawn_widths(&html, "car body")[0];
+    let expected = (2.0 * 1.6 + 1.2) / 21.3;
     assert!(
-        html.contains("Not to scale: x46, changed here"),
-        "the note is missing"
+        (ratio / expected - 1.0).abs() < 1e-3,
+        "{ratio} vs {expected}"
+    );
+    // The flexible coach with a shorter body, 20 m: the frame against the body in the plan view
+    // (the side view bends the body), at the same scale as the side view's frame.
+    let (_, html) = drawings(
+        "rajdhani37_flex",
+        &["--set", "l_c=20m", "--group", "flexible"],
+    );
+    let x46 = railride::models::rajdhani37_flex::Params::DEFAULTS.x46;
+    let ratio = drawn_widths(&html, "front bogie frame")[0] / drawn_widths(&html, "car body")[0];
+    let expected = (2.0 * x46 + 1.2) / 20.0;
+    assert!(
+        (ratio / expected - 1.0).abs() < 1e-3,
+        "{ratio} vs {expected}"
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -21,7 +21,14 @@ pub struct CoordinateInfo {
     /// The description of the body the coordinate belongs to ("car body", "front bogie frame").
     pub body: &'static str,
     pub motion: Motion,
+    /// The beam shape a `bending` coordinate carries along its body (`shape free_beam(n)` in
+    /// the model file), sampled at [`SHAPE_SAMPLES`] + 1 even steps of s from its rear end
+    /// (s = 0) to its front end (s = 1); empty for a coordinate without one.
+    pub bending_shape: &'static [f64],
 }
+
+/// The even steps along a body of [`CoordinateInfo::bending_shape`]'s samples.
+pub const SHAPE_SAMPLES: usize = 32;
 
 /// A prescribed input (a track irregularity): one column of Ku and Cu.
 #[derive(Clone, Debug, PartialEq)]
@@ -38,12 +45,10 @@ pub struct OutputInfo {
     pub name: &'static str,
     pub description: &'static str,
     pub direction: Direction,
-    /// Where along the vehicle the output is (`output NAME DIRECTION at X = …`): x forward, m,
-    /// at the model file's default parameter values; `None` where the file gives no place.
-    pub position: Option<f64>,
-    /// Indices into [`ModelInfo::parameters`] of the parameters the position is written in: at
-    /// other values of these it is not where the output is.
-    pub position_parameters: &'static [usize],
+    /// Whether the model file places the output along the vehicle (`output NAME DIRECTION at
+    /// X = …`); its position, x forward in m, is then the entry [`Target::OutputPosition`],
+    /// an expression of the parameters evaluated at the run's values.
+    pub placed: bool,
 }
 
 /// A model parameter as written in the model file.
@@ -95,19 +100,15 @@ pub struct ReportInfo {
     pub description: &'static str,
 }
 
-/// Where a body is and how large, for drawings (`body NAME "…" at (x, y, z) size (l, w, h)`):
-/// metres, x forward, y left, z up, at the model file's default parameter values.
+/// A body the drawings place (`body NAME "…" at (x, y, z) size (l, w, h)`): its centre and
+/// size, m, x forward, y left, z up, are the entries [`Target::BodyCentre`] and
+/// [`Target::BodySize`], expressions of the parameters evaluated at the run's values.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BodyPlace {
     /// The body's description, as [`CoordinateInfo::body`] names it.
     pub body: &'static str,
-    /// The centre, m.
-    pub centre: [f64; 3],
-    /// Length, width and height, m; `None` where the file gives no size.
-    pub size: Option<[f64; 3]>,
-    /// Indices into [`ModelInfo::parameters`] of the parameters the place and size are written
-    /// in: a drawing at other values of these is not to scale.
-    pub parameters: &'static [usize],
+    /// Whether the file gives its size (length, width and height).
+    pub sized: bool,
 }
 
 /// What a model file declares for the analyses besides its physics: the running speed, study
@@ -194,11 +195,25 @@ impl ModelInfo {
 }
 
 /// Where one generated value goes: an entry of a matrix (row and column; column 0 of the static
-/// load), or the longitudinal position of an input.
+/// load), the longitudinal position of an input or of an output, or one coordinate (0 x, 1 y,
+/// 2 z) of the centre or of the size of a body of [`Declarations::bodies`], m.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Target {
     Matrix(MatrixKind, usize, usize),
     InputPosition(usize),
+    OutputPosition(usize),
+    BodyCentre(usize, usize),
+    BodySize(usize, usize),
+}
+
+impl Target {
+    /// Whether the value places an output or a body, which no matrix and no derivative reads.
+    pub fn is_place(self) -> bool {
+        matches!(
+            self,
+            Target::OutputPosition(_) | Target::BodyCentre(..) | Target::BodySize(..)
+        )
+    }
 }
 
 /// One non-zero entry of the matrices or the input positions, with its expression in the
@@ -278,8 +293,9 @@ impl ParameterDerivatives {
 #[derive(Debug)]
 pub struct Definition {
     pub info: ModelInfo,
-    /// Every non-zero entry of M, C, K, Ku, Cu, the static load, Co and the input positions, in
-    /// the order in which `assemble` sets their values.
+    /// Every non-zero entry of M, C, K, Ku, Cu, the static load, Co and the input positions,
+    /// then every output position and the bodies' places, in the order in which `assemble`
+    /// sets their values.
     pub entries: &'static [Entry],
     /// Sets `values[k]` of `entries[k]` at parameter values `p`.
     pub assemble: Compute,

@@ -4,7 +4,8 @@
 //! floating point of a default x86-64 build compiles to, pays a transition penalty on Intel
 //! cores (measured: one 74 × 74 product made a loop of sines, cosines and square roots 6–7 times
 //! slower for the rest of the process). So every function here clears them before it returns
-//! (VZEROUPPER), and a test keeps this file the only one of the runtime that names faer or pulp.
+//! (VZEROUPPER), and the tidy test (tests/integration/tidy.rs) keeps this file the only one that
+//! names faer or pulp.
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::linalg::lu::partial_pivoting::{factor, solve};
@@ -244,34 +245,4 @@ pub(crate) fn vectorised<K: Vectorised>(kernel: K) -> K::Output {
         }
     }
     guarded(|| pulp::Arch::new().dispatch(Dispatch(kernel)))
-}
-
-#[cfg(test)]
-mod tests {
-    /// Every file of the runtime but this one reaches faer and pulp only through this module,
-    /// so that no call can forget to restore the vector state.
-    #[test]
-    fn faer_and_pulp_are_named_only_here() {
-        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/src");
-        let mut files = vec![std::path::PathBuf::from(root)];
-        let mut offenders = Vec::new();
-        while let Some(path) = files.pop() {
-            if path.is_dir() {
-                for entry in std::fs::read_dir(&path).unwrap() {
-                    files.push(entry.unwrap().path());
-                }
-                continue;
-            }
-            if path.ends_with("linalg/kernels.rs") || path.extension() != Some("rs".as_ref()) {
-                continue;
-            }
-            let text = std::fs::read_to_string(&path).unwrap();
-            for (line, content) in text.lines().enumerate() {
-                if content.contains("faer::") || content.contains("pulp::") {
-                    offenders.push(format!("{}:{}: {content}", path.display(), line + 1));
-                }
-            }
-        }
-        assert!(offenders.is_empty(), "{}", offenders.join("\n"));
-    }
 }

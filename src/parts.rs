@@ -1,9 +1,7 @@
-//! The presentation layer's shared parts. Every command's result is a [`Report`]: a
-//! `Serialize` struct whose JSON is `--json`, whose `Display` is the text report, both reading
-//! the same fields, and whose [`Report::files`] are what `--out DIR` writes. The parts several
-//! reports hold are defined here once: the track, a mode, band values against the ISO 2631
-//! boundary, spectra with their CSV files and charts, a record's channel figures and its EN 12299
-//! mean comfort.
+//! The parts several reports hold, defined once: the track, a mode, band values against the
+//! ISO 2631 boundary, spectra with their CSV files and charts, a record's channel figures and
+//! its EN 12299 mean comfort, values keyed by name, and the ways numbers are written in
+//! sentences.
 
 use std::fmt;
 
@@ -16,56 +14,18 @@ use railride::runtime::{Direction, ModelInfo};
 use serde::Serialize;
 
 use crate::charts::{self, Series, Style};
-use crate::cli::Failure;
-
-/// What a command delivers: JSON (`--json`), text (`Display`) and files (`--out DIR`), all from
-/// the same fields.
-pub trait Report: Serialize + fmt::Display {
-    /// The files `--out DIR` writes.
-    fn files(&self) -> Result<Vec<File>, Failure> {
-        Ok(Vec::new())
-    }
-}
-
-/// One file of `--out DIR`.
-pub struct File {
-    pub name: String,
-    pub contents: Vec<u8>,
-}
-
-impl File {
-    pub fn new(name: impl Into<String>, contents: impl Into<Vec<u8>>) -> File {
-        File {
-            name: name.into(),
-            contents: contents.into(),
-        }
-    }
-}
-
-/// A CSV writer into memory with `\n` line ends.
-pub fn csv_writer() -> csv::Writer<Vec<u8>> {
-    csv::WriterBuilder::new()
-        .terminator(csv::Terminator::Any(b'\n'))
-        .from_writer(Vec::new())
-}
-
-/// The file `name` of the CSV written into `writer`.
-pub fn csv_file(name: &str, writer: csv::Writer<Vec<u8>>) -> Result<File, Failure> {
-    let bytes = writer
-        .into_inner()
-        .map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
-    Ok(File::new(name, bytes))
-}
+use crate::deliver::{File, csv_file, csv_writer};
+use crate::failure::Failure;
 
 /// The track of a run as the reports give it.
-#[derive(Serialize)]
+#[derive(Serialize, serde::Deserialize)]
 pub struct TrackJson {
     /// The spectrum's spec string.
     pub track: String,
     pub track_description: String,
     /// The track components that enter.
-    pub components: Vec<&'static str>,
-    pub axle_coherence: &'static str,
+    pub components: Vec<String>,
+    pub axle_coherence: String,
     /// Whether the spectrum is the default power law, whose constants are assumed.
     pub track_assumed: bool,
 }
@@ -75,8 +35,12 @@ impl TrackJson {
         TrackJson {
             track: track.spectrum().to_string(),
             track_description: track.describe(),
-            components: track.components().iter().map(|c| c.word()).collect(),
-            axle_coherence: track.coherence().word(),
+            components: track
+                .components()
+                .iter()
+                .map(|c| c.word().to_string())
+                .collect(),
+            axle_coherence: track.coherence().word().to_string(),
             track_assumed: track.is_assumed_default(),
         }
     }

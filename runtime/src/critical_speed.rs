@@ -1,0 +1,548 @@
+//! The critical speed: the lowest speed at which a mode of the vehicle grows, found once for
+//! every caller (`modes --speeds`, the report's stability section, the optimiser's limit). A
+//! scan over a range of speeds, on the eigenvalues alone; a bisection of the first step from a
+//! stable to an unstable speed; then Newton's method on the growth rate of the crossing mode,
+//! Re λ(V) = 0, with the exact ∂λ/∂V of [`crate::stability::eigenvalue_derivatives`], to
+//! rounding. The value is so a smooth function of the parameters, and its derivative
+//! dV*/dp = −(∂Re λ/∂p)/(∂Re λ/∂V) (the implicit function theorem, the speed being a parameter
+//! like the others) is the derivative of the value every caller sees.
+//!
+//! One set of tolerances, [`TOLERANCES`], for every caller; a report prints them.
+
+use num_complex::Complex64;
+
+use crate::model::{Model, ParameterError};
+use crate::modes::{self, ModeError, Stability};
+use crate::stability::{self, StabilityError};
+
+/// The tolerances of every critical-speed search.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tolerances {
+    /// The bisection stops when its bracket is this fraction of the scan's step wide.
+    pub bisection_of_step: f64,
+    /// Newton's method has converged when its step is below this fraction of the speed …
+    pub newton_relative: f64,
+    /// … or when its steps stop shrinking below this fraction (the eigenvalues' rounding, about
+    /// 1e-12 of the largest |λ|, moves the crossing by 1e-9 of the speed or so).
+    pub rounding_relative: f64,
+    /// The most Newton steps.
+    pub newton_steps: usize,
+}
+
+/// The tolerances of every critical-speed search.
+pub const TOLERANCES: Tolerances = Tolerances {
+    bisection_of_step: 1.0 / 16.0,
+    newton_relative: 1e-10,
+    rounding_relative: 1e-7,
+    newton_steps: 30,
+};
+
+/// The speeds a search scans: `low`, `low + step`, … up to `high`, which is always scanned,
+/// m/s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpeedScan {
+    low: f64,
+    high: f64,
+    step: f64,
+}
+
+/// The most speeds one scan may hold.
+pub const MOST_SPEEDS: usize = 100_000;
+
+impl SpeedScan {
+    /// The scan from `low` to `high` in steps of `step`, m/s: 0 < low < high, step > 0, and at
+    /// most [`MOST_SPEEDS`] speeds.
+    pub fn new(low: f64, high: f64, step: f64) -> Result<SpeedScan, CriticalSpeedError> {
+        let bad = CriticalSpeedError::Scan { low, high, step };
+        if !(low > 0.0 && high > low && high.is_finite() && step > 0.0 && step.is_finite()) {
+            return Err(bad);
+        }
+        if (high - low) / step >= MOST_SPEEDS as f64 {
+            return Err(CriticalSpeedError::TooManySpeeds {
+                count: ((high - low) / step).floor() + 1.0,
+            });
+        }
+        Ok(SpeedScan { low, high, step })
+    }
+
+    /// The lowest speed, m/s.
+    pub fn low(&self) -> f64 {
+        self.low
+    }
+
+    /// The highest speed, m/s.
+    pub fn high(&self) -> f64 {
+        self.high
+    }
+
+    /// The step, m/s.
+    pub fn step(&self) -> f64 {
+        self.step
+    }
+
+    /// The speeds scanned, ascending, m/s.
+    pub fn speeds(&self) -> Vec<f64> {
+        let count = ((self.high - self.low) / self.step * (1.0 + 1e-12)).floor() as usize;
+        let mut speeds: Vec<f64> = (0..=count)
+            .map(|i| self.low + i as f64 * self.step)
+            .collect();
+        if speeds
+            .last()
+            .is_some_and(|&v| v < self.high * (1.0 - 1e-12))
+        {
+            speeds.push(self.high);
+        }
+        speeds
+    }
+}
+
+/// Why a critical speed could not be found.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum CriticalSpeedError {
+    /// The model declares no running speed: nothing depends on the speed.
+    #[error("the model declares no running speed, so it has no critical speed")]
+    NoRunningSpeed,
+    /// The scan is not a range of speeds.
+    #[error(
+        "a scan runs from a positive speed to a higher one in positive steps, not {low}–{high} m/s in steps of {step} m/s"
+    )]
+    Scan { low: f64, high: f64, step: f64 },
+    /// The scan holds too many speeds.
+    #[error("the scan holds {count} speeds, more than {MOST_SPEEDS}: take a larger step")]
+    TooManySpeeds { count: f64 },
+    /// A speed of the scan is outside the running speed's range.
+    #[error(transparent)]
+    Speed(#[from] ParameterError),
+    /// The eigenvalues at a speed could not be computed.
+    #[error("at {speed} m/s: {source}")]
+    Modes {
+        speed: f64,
+        #[source]
+        source: ModeError,
+    },
+    /// The crossing mode's eigenvalue has no derivative (it is repeated).
+    #[error(transparent)]
+    Stability(#[from] StabilityError),
+    /// Newton's method did not converge on a crossing near the bisection's bracket: the
+    /// crossing mode's growth rate does not cross zero there.
+    #[error(
+        "the critical speed near {speed:.2} m/s could not be refined: the crossing mode's growth rate does not cross zero there"
+    )]
+    Refinement { speed: f64 },
+}
+
+/// One speed of a scan and the eigenvalues of the vehicle there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScanPoint {
+    /// m/s.
+    pub speed: f64,
+    /// Every eigenvalue of the first-order system, both of each conjugate pair, 1/s.
+    pub eigenvalues: Vec<Complex64>,
+}
+
+impl ScanPoint {
+    /// Whether some mode grows here.
+    pub fn is_unstable(&self) -> bool {
+        unstable(&self.eigenvalues).is_some()
+    }
+
+    /// The damping ratios −Re λ/|λ| of the modes (one per conjugate pair, rigid-body modes of
+    /// zero eigenvalue left out), smallest first.
+    pub fn damping_ratios(&self) -> Vec<f64> {
+        let radius = spectral_radius(&self.eigenvalues);
+        let mut ratios: Vec<f64> = self
+            .eigenvalues
+            .iter()
+            .filter(|l| l.im >= 0.0 && l.norm() > modes::ZERO_EIGENVALUE_TOLERANCE * radius)
+            .map(|l| -l.re / l.norm())
+            .collect();
+        ratios.sort_by(f64::total_cmp);
+        ratios
+    }
+}
+
+/// Where a mode first grows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Crossing {
+    /// The critical speed V*, m/s, where the crossing mode's growth rate is zero.
+    pub speed: f64,
+    /// The crossing mode's eigenvalue at V* (Re λ zero to rounding), 1/s.
+    pub eigenvalue: Complex64,
+    /// The bisection's bracket: the highest speed seen stable below the crossing (`None` when
+    /// the lowest speed scanned is already unstable, and V* then lies below the scan) and the
+    /// lowest seen unstable, m/s.
+    pub stable_below: Option<f64>,
+    pub unstable_at: f64,
+    /// The Newton steps taken.
+    pub newton_steps: usize,
+}
+
+/// The critical speed of a scan.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CriticalSpeed {
+    /// No mode grows at any speed scanned, up to the top, m/s.
+    StableThrough { top: f64 },
+    /// A mode first grows at the crossing.
+    At(Crossing),
+}
+
+impl CriticalSpeed {
+    /// The critical speed, or the top of the scan when none was found there, m/s.
+    pub fn speed(&self) -> f64 {
+        match self {
+            CriticalSpeed::StableThrough { top } => *top,
+            CriticalSpeed::At(c) => c.speed,
+        }
+    }
+}
+
+/// A scan and the critical speed found in it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Search {
+    pub scan: Vec<ScanPoint>,
+    pub critical: CriticalSpeed,
+}
+
+/// The eigenvalues of `model` at each speed of `scan`.
+pub fn scan(model: &Model, scan: &SpeedScan) -> Result<Vec<ScanPoint>, CriticalSpeedError> {
+    model
+        .info()
+        .running_speed()
+        .ok_or(CriticalSpeedError::NoRunningSpeed)?;
+    let mut at = model.clone();
+    scan.speeds()
+        .into_iter()
+        .map(|speed| eigenvalues_at(&mut at, speed))
+        .collect()
+}
+
+/// The critical speed of `model` over `speeds`: the scan, the bisection of its first step into
+/// instability to [`Tolerances::bisection_of_step`], and Newton's method from there.
+pub fn search(model: &Model, speeds: &SpeedScan) -> Result<Search, CriticalSpeedError> {
+    let points = scan(model, speeds)?;
+    let critical = match points.iter().position(ScanPoint::is_unstable) {
+        None => CriticalSpeed::StableThrough { top: speeds.high() },
+        Some(first) => {
+            let below = first.checked_sub(1).map(|i| points[i].speed);
+            CriticalSpeed::At(crossing(
+                model,
+                below,
+                &points[first],
+                speeds.step() * TOLERANCES.bisection_of_step,
+            )?)
+        }
+    };
+    Ok(Search {
+        scan: points,
+        critical,
+    })
+}
+
+/// The crossing between the stable speed `below` (if any) and the unstable scan point `above`:
+/// bisected to `width`, then refined by Newton's method.
+fn crossing(
+    model: &Model,
+    below: Option<f64>,
+    above: &ScanPoint,
+    width: f64,
+) -> Result<Crossing, CriticalSpeedError> {
+    let mut at = model.clone();
+    let mut high = above.clone();
+    if let Some(mut low) = below {
+        while high.speed - low > width {
+            let middle = 0.5 * (low + high.speed);
+            // Stop when the bracket can no longer be halved in floating point.
+            if middle <= low || middle >= high.speed {
+                break;
+            }
+            let point = eigenvalues_at(&mut at, middle)?;
+            if point.is_unstable() {
+                high = point;
+            } else {
+                low = middle;
+            }
+        }
+        return refine(&mut at, Some(low), &high, width);
+    }
+    refine(&mut at, None, &high, width)
+}
+
+/// Newton's method on Re λ(V) = 0 from the unstable point `high`, following the mode of its
+/// largest growth rate as the eigenvalue nearest the last one. The crossing must lie within a
+/// bracket's width of [`low`, `high`] (or below `high` when there is no stable speed below).
+fn refine(
+    at: &mut Model,
+    low: Option<f64>,
+    high: &ScanPoint,
+    width: f64,
+) -> Result<Crossing, CriticalSpeedError> {
+    let speed_index = at
+        .info()
+        .running_speed()
+        .ok_or(CriticalSpeedError::NoRunningSpeed)?;
+    let refinement = CriticalSpeedError::Refinement { speed: high.speed };
+    let mut eigenvalue = unstable(&high.eigenvalues).ok_or(refinement.clone())?;
+    let mut speed = high.speed;
+    let floor = low.unwrap_or(0.0) - width;
+    let mut last_step = f64::INFINITY;
+    for step in 1..=TOLERANCES.newton_steps {
+        at.set_speed(speed)?;
+        eigenvalue = nearest(at, speed, eigenvalue)?;
+        let rate = stability::eigenvalue_derivatives(at, eigenvalue, &[speed_index])?[0].re;
+        let next = speed - eigenvalue.re / rate;
+        let inside = next > floor.max(0.0) && next <= high.speed + width;
+        if !(rate.is_finite() && rate > 0.0 && inside) {
+            return Err(refinement);
+        }
+        let size = (next - speed).abs();
+        speed = next;
+        let converged = size <= TOLERANCES.newton_relative * speed;
+        let at_rounding = size <= TOLERANCES.rounding_relative * speed && size >= 0.5 * last_step;
+        last_step = size;
+        if converged || at_rounding {
+            at.set_speed(speed)?;
+            return Ok(Crossing {
+                speed,
+                eigenvalue: nearest(at, speed, eigenvalue)?,
+                stable_below: low,
+                unstable_at: high.speed,
+                newton_steps: step,
+            });
+        }
+    }
+    Err(refinement)
+}
+
+/// dV*/dp of the critical speed V* at which the mode of eigenvalue `lambda` (Re λ ≈ 0) crosses
+/// into instability, for each parameter index of `parameters`: m/s per unit of the parameter.
+/// `model` is at the critical speed.
+pub fn derivatives(
+    model: &Model,
+    lambda: Complex64,
+    parameters: &[usize],
+) -> Result<Vec<f64>, CriticalSpeedError> {
+    let speed = model
+        .info()
+        .running_speed()
+        .ok_or(CriticalSpeedError::NoRunningSpeed)?;
+    let mut asked = vec![speed];
+    asked.extend_from_slice(parameters);
+    let derivatives = stability::eigenvalue_derivatives(model, lambda, &asked)?;
+    let rate = derivatives[0].re;
+    if !(rate.abs() > 0.0 && rate.is_finite()) {
+        return Err(StabilityError::Tangent { rate }.into());
+    }
+    Ok(derivatives[1..].iter().map(|d| -d.re / rate).collect())
+}
+
+/// The eigenvalues of `model` at `speed`.
+fn eigenvalues_at(model: &mut Model, speed: f64) -> Result<ScanPoint, CriticalSpeedError> {
+    model.set_speed(speed)?;
+    let eigenvalues = modes::eigenvalues(&model.matrices())
+        .map_err(|source| CriticalSpeedError::Modes { speed, source })?;
+    Ok(ScanPoint { speed, eigenvalues })
+}
+
+/// The eigenvalue of `model` (at `speed`) nearest `lambda`.
+fn nearest(model: &Model, speed: f64, lambda: Complex64) -> Result<Complex64, CriticalSpeedError> {
+    let values = modes::eigenvalues(&model.matrices())
+        .map_err(|source| CriticalSpeedError::Modes { speed, source })?;
+    values
+        .into_iter()
+        .min_by(|a, b| (a - lambda).norm().total_cmp(&(b - lambda).norm()))
+        .ok_or(CriticalSpeedError::Refinement { speed })
+}
+
+/// The largest |λ|.
+fn spectral_radius(eigenvalues: &[Complex64]) -> f64 {
+    eigenvalues.iter().map(|l| l.norm()).fold(0.0, f64::max)
+}
+
+/// The unstable eigenvalue with the largest growth rate, if any.
+fn unstable(eigenvalues: &[Complex64]) -> Option<Complex64> {
+    let radius = spectral_radius(eigenvalues);
+    eigenvalues
+        .iter()
+        .copied()
+        .filter(|&l| Stability::of(l, radius) == Stability::Unstable)
+        .max_by(|a, b| a.re.total_cmp(&b.re))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{
+        CoordinateInfo, Declarations, Definition, DerivativeEntry, DerivativeValue, Dimension,
+        Entry, Interval, MatrixKind, ModelInfo, Motion, ParameterDerivatives, ParameterInfo,
+        Target,
+    };
+
+    const fn parameter(name: &'static str, default: f64, dimension: Dimension) -> ParameterInfo {
+        ParameterInfo {
+            name,
+            default,
+            unit: "",
+            dimension,
+            written: "",
+            written_unit: "",
+            range: Interval::POSITIVE,
+            description: name,
+            source: "test",
+        }
+    }
+
+    const DAMPING: Target = Target::Matrix(MatrixKind::C, 0, 0);
+
+    /// One mass m = 10 kg on k = 4000 N/m whose damping c₀ − α·V (c₀ = 120 N·s/m,
+    /// α = 2.5 N·s²/m²) falls with the speed V: Re λ = (α·V − c₀)/(2m) crosses zero at
+    /// V* = c₀/α = 48 m/s, at ω = √(k/m) = 20 rad/s, and dV*/dc₀ = 1/α, dV*/dα = −c₀/α².
+    static FALLING_DAMPING: Definition = Definition {
+        info: ModelInfo {
+            name: "falling_damping",
+            description: "a mass whose damping falls with speed",
+            declarations: Declarations {
+                running_speed: Some(4),
+                ..Declarations::NONE
+            },
+            coordinates: &[CoordinateInfo {
+                name: "z",
+                description: "mass displacement",
+                body: "mass",
+                motion: Motion::Vertical,
+                bending_shape: &[],
+            }],
+            inputs: &[],
+            outputs: &[],
+            parameters: &[
+                parameter("m", 10.0, Dimension::new(1, 0, 0)),
+                parameter("k", 4000.0, Dimension::new(1, 0, -2)),
+                parameter("c0", 120.0, Dimension::new(1, 0, -1)),
+                parameter("alpha", 2.5, Dimension::new(1, -1, 0)),
+                parameter("v", 10.0, Dimension::SPEED),
+            ],
+        },
+        entries: &[
+            Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m"),
+            Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "k"),
+            Entry::new(DAMPING, "c0 - alpha*v"),
+        ],
+        assemble: |p, values| {
+            values[0] = p[0];
+            values[1] = p[1];
+            values[2] = p[2] - p[3] * p[4];
+        },
+        derivatives: &[
+            ParameterDerivatives {
+                entries: &[DerivativeEntry::constant(
+                    Target::Matrix(MatrixKind::M, 0, 0),
+                    1.0,
+                )],
+                compute: None,
+            },
+            ParameterDerivatives {
+                entries: &[DerivativeEntry::constant(
+                    Target::Matrix(MatrixKind::K, 0, 0),
+                    1.0,
+                )],
+                compute: None,
+            },
+            ParameterDerivatives {
+                entries: &[DerivativeEntry::constant(DAMPING, 1.0)],
+                compute: None,
+            },
+            ParameterDerivatives {
+                entries: &[DerivativeEntry {
+                    target: DAMPING,
+                    value: DerivativeValue::Computed(0),
+                }],
+                compute: Some(|p, values| values[0] = -p[4]),
+            },
+            ParameterDerivatives {
+                entries: &[DerivativeEntry {
+                    target: DAMPING,
+                    value: DerivativeValue::Computed(0),
+                }],
+                compute: Some(|p, values| values[0] = -p[3]),
+            },
+        ],
+        source_sha256: "",
+    };
+
+    fn scan_of(low: f64, high: f64, step: f64) -> SpeedScan {
+        SpeedScan::new(low, high, step).unwrap()
+    }
+
+    #[test]
+    fn the_crossing_of_a_falling_damping_in_closed_form() {
+        let model = Model::new(&FALLING_DAMPING);
+        let found = search(&model, &scan_of(7.0, 140.0, 7.0)).unwrap();
+        let CriticalSpeed::At(c) = &found.critical else {
+            panic!("no crossing: {found:?}");
+        };
+        assert!((c.speed - 48.0).abs() <= 1e-9 * 48.0, "{c:?}");
+        assert!(c.eigenvalue.re.abs() <= 1e-9, "{c:?}");
+        assert!((c.eigenvalue.im.abs() - 20.0).abs() <= 1e-9, "{c:?}");
+        // The bracket is the bisection's, a sixteenth of the step, around the crossing.
+        let low = c.stable_below.unwrap();
+        assert!(low < 48.0 && c.unstable_at > 48.0, "{c:?}");
+        assert!(c.unstable_at - low <= 7.0 / 16.0, "{c:?}");
+        // The scan holds every speed, the last one included.
+        assert_eq!(found.scan.len(), 20);
+        assert_eq!(found.scan[19].speed, 140.0);
+        // Damping ratio at 7 m/s: (c₀ − αV)/(2√(km)).
+        let zeta = (120.0 - 2.5 * 7.0) / (2.0 * (4000.0f64 * 10.0).sqrt());
+        assert!((found.scan[0].damping_ratios()[0] - zeta).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_derivative_of_the_crossing_in_closed_form() {
+        let mut model = Model::new(&FALLING_DAMPING);
+        model.set_speed(48.0).unwrap();
+        let lambda = Complex64::new(0.0, 20.0);
+        let d = derivatives(&model, lambda, &[2, 3, 0]).unwrap();
+        assert!((d[0] - 1.0 / 2.5).abs() < 1e-9, "{d:?}");
+        assert!((d[1] + 120.0 / 6.25).abs() < 1e-9, "{d:?}");
+        // The mass scales Re λ but not where it vanishes.
+        assert!(d[2].abs() < 1e-9, "{d:?}");
+    }
+
+    #[test]
+    fn stable_through_the_scan_or_unstable_from_its_start() {
+        let model = Model::new(&FALLING_DAMPING);
+        let stable = search(&model, &scan_of(1.0, 40.0, 10.0)).unwrap();
+        assert_eq!(stable.critical, CriticalSpeed::StableThrough { top: 40.0 });
+        // Unstable from the first speed: Newton finds the crossing below the scan.
+        let above = search(&model, &scan_of(50.0, 60.0, 5.0)).unwrap();
+        let CriticalSpeed::At(c) = above.critical else {
+            panic!("no crossing");
+        };
+        assert_eq!(c.stable_below, None);
+        assert!((c.speed - 48.0).abs() < 1e-9 * 48.0, "{c:?}");
+    }
+
+    #[test]
+    fn bad_scans_are_refused() {
+        assert!(matches!(
+            SpeedScan::new(10.0, 5.0, 1.0),
+            Err(CriticalSpeedError::Scan { .. })
+        ));
+        assert!(matches!(
+            SpeedScan::new(0.0, 5.0, 1.0),
+            Err(CriticalSpeedError::Scan { .. })
+        ));
+        assert!(matches!(
+            SpeedScan::new(1.0, 5.0, 0.0),
+            Err(CriticalSpeedError::Scan { .. })
+        ));
+        assert!(matches!(
+            SpeedScan::new(1.0, 1e9, 1e-3),
+            Err(CriticalSpeedError::TooManySpeeds { .. })
+        ));
+        assert_eq!(scan_of(10.0, 30.0, 10.0).speeds(), vec![10.0, 20.0, 30.0]);
+        assert_eq!(
+            scan_of(10.0, 35.0, 10.0).speeds(),
+            vec![10.0, 20.0, 30.0, 35.0]
+        );
+    }
+}

@@ -1,0 +1,255 @@
+//! The HTML report: one self-contained page of a vehicle for the people who read a ride study
+//! without running the tool — the summary and its verdicts, the assumptions and every
+//! parameter, the modes with a drawing of each, stability against speed, the ride, the
+//! sensitivity and, with records, the comparison and the fit.
+//!
+//! The page composes the studies: it calls the same functions the commands call, with the same
+//! typed inputs (one model, one operating point), and reads their reports' fields and charts,
+//! so a figure on the page is the command's. The page is one file: CSS and SVG inline, no
+//! script, no font and no address outside it, so that it opens anywhere and survives being
+//! mailed. Its markup comes from maud, which escapes every text by construction.
+
+mod sections;
+
+use std::fmt;
+
+use maud::{DOCTYPE, Markup, PreEscaped, html};
+use railride::runtime::bands::log_spaced;
+use railride::runtime::critical_speed::SpeedScan;
+use railride::runtime::response::IfUnstable;
+use railride::runtime::{ModelInfo, OperatingPoint};
+use serde::Serialize;
+
+use crate::deliver::{File, Report};
+use crate::failure::Failure;
+use crate::study::fit::FitReport;
+use crate::study::sensitivity::{self, STEPS, Selection, SensitivityReport};
+use crate::study::{Measured, POINTS, compare, critical_speed, modes, ride};
+
+/// What the page is made of.
+pub struct Inputs<'a> {
+    /// The vehicle, its speed and its track.
+    pub point: &'a OperatingPoint,
+    /// The parameters changed from the model file's values, as written (name, value).
+    pub changed: Vec<(String, String)>,
+    /// The speeds scanned for the critical speed and the stability chart.
+    pub scan: SpeedScan,
+    /// The groups of the sensitivity section (`None`: every parameter of a model without
+    /// groups).
+    pub groups: Vec<Option<String>>,
+    /// The records compared with the model.
+    pub measured: Vec<Measured>,
+    /// A fit to show, and the file it was read from.
+    pub fit: Option<(String, FitReport)>,
+    /// The page's file, as the summary names it.
+    pub file: String,
+}
+
+/// The page, and the summary that `--json` and the text give of it.
+#[derive(Serialize)]
+pub struct Page {
+    model: &'static str,
+    /// The page, inside the output folder.
+    file: String,
+    speed_kmh: f64,
+    stability: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    critical_speed_kmh: Option<f64>,
+    sections: Vec<&'static str>,
+    /// The page's size, bytes.
+    bytes: usize,
+    #[serde(skip)]
+    html: String,
+}
+
+impl fmt::Display for Page {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "{} at {:.1} km/h: {} ({} kB), sections {}",
+            self.model,
+            self.speed_kmh,
+            self.file,
+            self.bytes.div_ceil(1000),
+            self.sections.join(", ")
+        )?;
+        match self.critical_speed_kmh {
+            Some(v) => writeln!(f, "{}; critical speed {v:.1} km/h", self.stability),
+            None => writeln!(f, "{}", self.stability),
+        }
+    }
+}
+
+impl Report for Page {
+    fn files(&self) -> Result<Vec<File>, Failure> {
+        Ok(vec![File::new("index.html", self.html.clone())])
+    }
+}
+
+/// The sections of the page, with their anchors.
+const SECTIONS: [(&str, &str); 7] = [
+    ("summary", "Summary"),
+    ("parameters", "Assumptions and parameters"),
+    ("modes", "Modes"),
+    ("stability", "Stability"),
+    ("ride", "Ride"),
+    ("sensitivity", "Sensitivity"),
+    ("measured", "Measured"),
+];
+
+/// One study of the sensitivity section: its group (`None`: every parameter) and the study, or
+/// why it could not be made.
+type Study<'a> = (Option<&'a str>, Result<SensitivityReport, String>);
+
+/// The page of `inputs`.
+pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
+    let point = inputs.point;
+    let info = point.info();
+    let grid = |band: (f64, f64)| {
+        log_spaced(band.0, band.1, POINTS).map_err(|e| Failure::Usage(e.to_string()))
+    };
+    let ride = ride::ride(point, &grid(ride::BAND)?, IfUnstable::Fail)?;
+    let modes = modes::modes(point.model(), false)?;
+    // A model without a running speed has matrices that no speed changes: nothing to scan.
+    let critical = match info.running_speed() {
+        Some(_) => Some(critical_speed::critical_speed(point.model(), &inputs.scan)?),
+        None => None,
+    };
+    // A study may fail where the others do not (a step of a geometry parameter that makes the
+    // vehicle unstable): its part then says why.
+    let frequencies = grid(sensitivity::BAND)?;
+    let mut studies: Vec<Study<'_>> = Vec::new();
+    for group in &inputs.groups {
+        let selection = match group {
+            Some(g) => Selection::Group(g.clone()),
+            None => Selection::Everything,
+        };
+        let parameters = sensitivity::parameters(info, &selection)?;
+        let study = match sensitivity::sensitivity(
+            point,
+            parameters,
+            &STEPS,
+            frequencies.clone(),
+            IfUnstable::Fail,
+        ) {
+            Ok(report) => Ok(report),
+            Err(Failure::Run(e)) => Err(format!("{e:#}")),
+            Err(usage) => return Err(usage),
+        };
+        studies.push((group.as_deref(), study));
+    }
+    let compared = inputs
+        .measured
+        .iter()
+        .map(|m| compare::compare(point, m))
+        .collect::<Result<Vec<_>, _>>()?;
+    let body = html! {
+        (sections::summary(point, &inputs.changed, &ride, critical.as_ref()))
+        (sections::parameters(point, &inputs.changed))
+        (sections::modes(&modes))
+        (sections::stability(critical.as_ref(), ride.speed_kmh)?)
+        (sections::ride(&ride)?)
+        (sections::sensitivity(info, &studies)?)
+        (sections::measured(&compared, inputs.fit.as_ref())?)
+    };
+    let html = document(info, body).into_string();
+    Ok(Page {
+        model: info.name,
+        file: inputs.file.clone(),
+        speed_kmh: ride.speed_kmh,
+        stability: ride.stability.to_string(),
+        critical_speed_kmh: critical.as_ref().and_then(|c| c.critical_speed_kmh),
+        sections: SECTIONS.iter().map(|s| s.0).collect(),
+        bytes: html.len(),
+        html,
+    })
+}
+
+/// The page around `body`: head, style and the table of contents.
+fn document(info: &ModelInfo, body: Markup) -> Markup {
+    html! {
+        (DOCTYPE)
+        html lang="en" {
+            head {
+                meta charset="utf-8";
+                meta name="viewport" content="width=device-width, initial-scale=1";
+                title { "railride report: " (info.name) }
+                style { (PreEscaped(STYLE)) }
+            }
+            body {
+                header {
+                    h1 { (info.name) }
+                    p.description { (info.description) }
+                    nav {
+                        @for (anchor, title) in SECTIONS {
+                            a href={ "#" (anchor) } { (title) }
+                        }
+                    }
+                }
+                main { (body) }
+                footer {
+                    "railride " (env!("CARGO_PKG_VERSION"))
+                    " — every figure is the one the matching command prints (ride, modes, sensitivity, compare)."
+                }
+            }
+        }
+    }
+}
+
+/// The page's style: readable on a phone and on a desk, tables that scroll rather than
+/// overflow, charts that scale to the column.
+const STYLE: &str = "
+body { font-family: system-ui, sans-serif; margin: 0 auto; max-width: 70rem; padding: 0 1rem 2rem; color: #222; line-height: 1.4; }
+header { border-bottom: 2px solid #345; margin-bottom: 1rem; }
+h1 { margin-bottom: 0; }
+h2 { border-bottom: 1px solid #bbb; margin-top: 2.5rem; }
+nav { display: flex; flex-wrap: wrap; gap: 0.4rem 1rem; padding: 0.5rem 0; }
+nav a { color: #246; }
+.description { margin-top: 0.2rem; color: #555; }
+.scroll { overflow-x: auto; max-width: 100%; }
+table { border-collapse: collapse; margin: 0.5rem 0 1rem; font-size: 0.9rem; }
+th, td { border-bottom: 1px solid #ddd; padding: 0.2rem 0.6rem; text-align: left; vertical-align: top; }
+td.n { text-align: right; font-variant-numeric: tabular-nums; white-space: nowrap; }
+tr.set td { background: #fff3c4; }
+tr.assumed td:first-child::after { content: ' (assumed)'; color: #a60; font-size: 0.8rem; }
+.bad { color: #b00; font-weight: bold; }
+.good { color: #070; }
+.note { color: #555; font-size: 0.9rem; }
+figure { margin: 0.5rem 0 1rem; }
+figure svg { max-width: 100%; height: auto; display: block; }
+figcaption { font-size: 0.85rem; color: #444; }
+.modes { display: grid; grid-template-columns: repeat(auto-fill, minmax(18rem, 1fr)); gap: 0.8rem; }
+.modes figure { border: 1px solid #ddd; padding: 0.4rem; margin: 0; }
+dl { display: grid; grid-template-columns: max-content 1fr; gap: 0.2rem 1rem; }
+dt { font-weight: bold; }
+dd { margin: 0; overflow-wrap: anywhere; }
+code { word-break: break-all; }
+@media (max-width: 40rem) { dl { grid-template-columns: 1fr; } dd { margin-left: 1rem; } }
+";
+
+/// A number cell: its value shown to `digits` significant digits, the exact value kept in
+/// `data-value` for whoever checks it against the command's JSON.
+fn number(value: f64, digits: usize) -> Markup {
+    html! { td.n data-value=(value) { (significant(value, digits)) } }
+}
+
+/// `value` to `digits` significant digits, in plain decimals where they read well.
+fn significant(value: f64, digits: usize) -> String {
+    if value == 0.0 {
+        return "0".to_string();
+    }
+    let magnitude = value.abs().log10().floor() as i32;
+    if !(-3..6).contains(&magnitude) {
+        return format!("{value:.prec$e}", prec = digits.saturating_sub(1));
+    }
+    let decimals = (digits as i32 - 1 - magnitude).max(0) as usize;
+    format!("{value:.decimals$}")
+}
+
+/// The SVG `name` of `files`, if there is one.
+fn svg(files: &[File], name: &str) -> Option<Markup> {
+    files
+        .iter()
+        .find(|f| f.name == name)
+        .map(|f| PreEscaped(String::from_utf8_lossy(&f.contents).into_owned()))
+}
