@@ -109,7 +109,8 @@ pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
         log_spaced(band.0, band.1, POINTS).map_err(|e| Failure::Usage(e.to_string()))
     };
     let ride = ride::ride(point, &grid(ride::BAND)?, IfUnstable::Fail)?;
-    let modes = modes::modes(point.model(), false)?;
+    // The modes from the same decompositions as the ride's response.
+    let modes = modes::at_point(point)?;
     // A model without a running speed has matrices that no speed changes: nothing to scan.
     let critical = match info.running_speed() {
         Some(_) => Some(critical_speed::critical_speed(point.model(), &inputs.scan)?),

@@ -435,6 +435,21 @@ impl<'a> SampledPsd<'a> {
         sum
     }
 
+    /// ∫ w·G df over the whole sampled range with the weights `gains` at the samples, by the
+    /// trapezoid rule on the products: [`SampledPsd::weighted_integral`] with the weights known.
+    pub fn gained_integral(&self, gains: &[f64]) -> f64 {
+        let mut sum = 0.0;
+        let mut prev: Option<(f64, f64)> = None;
+        for ((&f, &g), &w) in self.frequencies.iter().zip(self.values).zip(gains) {
+            let y = w * g;
+            if let Some((f0, y0)) = prev {
+                sum += 0.5 * (y0 + y) * (f - f0);
+            }
+            prev = Some((f, y));
+        }
+        sum
+    }
+
     /// The overall rms √(∫ G df) over the sampled range.
     pub fn overall_rms(&self) -> f64 {
         self.total().sqrt()

@@ -231,6 +231,42 @@ pub fn weighted_rms(psd: &SampledPsd<'_>, weighting: Weighting) -> f64 {
         .sqrt()
 }
 
+/// The squared gains of a direction's comfort weightings at a list of frequencies: |W(f)|² of
+/// its ISO 2631-1 weighting and B²(f) of Sperling's, computed once for every output of that
+/// direction on one grid ([`weighted_rms`] and [`sperling_index`] of each give the same).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gains {
+    weighting: Vec<f64>,
+    sperling: Vec<f64>,
+}
+
+impl Gains {
+    /// The gains of `direction`'s weightings at `frequencies` (Hz).
+    pub fn new(direction: Direction, frequencies: &[f64]) -> Gains {
+        let filter = Weighting::for_direction(direction).filter();
+        Gains {
+            weighting: frequencies
+                .iter()
+                .map(|&f| filter.response(f).norm_sqr())
+                .collect(),
+            sperling: frequencies
+                .iter()
+                .map(|&f| sperling_weight(direction, f).powi(2))
+                .collect(),
+        }
+    }
+
+    /// The frequency-weighted rms a_w of `psd`, sampled at the gains' frequencies, m/s².
+    pub fn weighted_rms(&self, psd: &SampledPsd<'_>) -> f64 {
+        psd.gained_integral(&self.weighting).sqrt()
+    }
+
+    /// Sperling's Wz of `psd`, sampled at the gains' frequencies.
+    pub fn sperling_index(&self, psd: &SampledPsd<'_>) -> f64 {
+        sperling_of(psd.gained_integral(&self.sperling))
+    }
+}
+
 /// The subjective reactions of ISO 2631-1:1997 Annex C, mildest first.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum ComfortLevel {
@@ -343,8 +379,12 @@ pub fn sperling_weight(direction: Direction, frequency: f64) -> f64 {
 /// PSD given in SI, (m/s²)²/Hz, over its sampled range.
 pub fn sperling_index(psd: &SampledPsd<'_>, direction: Direction) -> f64 {
     // The index is defined on accelerations in cm/s², so the PSD is scaled by 100².
+    sperling_of(psd.weighted_integral(|f| sperling_weight(direction, f).powi(2)))
+}
+
+/// Wz from the integral ∫ B²(f)·G(f) df of a PSD in (m/s²)²/Hz.
+fn sperling_of(integral: f64) -> f64 {
     const CM_PER_M_SQUARED: f64 = 1.0e4;
-    let integral = psd.weighted_integral(|f| sperling_weight(direction, f).powi(2));
     (2.0 * CM_PER_M_SQUARED * integral).powf(0.15)
 }
 

@@ -10,6 +10,7 @@
 //! One set of tolerances, [`TOLERANCES`], for every caller; a report prints them.
 
 use num_complex::Complex64;
+use rayon::prelude::*;
 
 use crate::model::{Model, ParameterError};
 use crate::modes::{self, ModeError, Stability};
@@ -204,16 +205,15 @@ pub struct Search {
     pub critical: CriticalSpeed,
 }
 
-/// The eigenvalues of `model` at each speed of `scan`.
+/// The eigenvalues of `model` at each speed of `scan`, the speeds in parallel over the cores.
 pub fn scan(model: &Model, scan: &SpeedScan) -> Result<Vec<ScanPoint>, CriticalSpeedError> {
     model
         .info()
         .running_speed()
         .ok_or(CriticalSpeedError::NoRunningSpeed)?;
-    let mut at = model.clone();
     scan.speeds()
-        .into_iter()
-        .map(|speed| eigenvalues_at(&mut at, speed))
+        .into_par_iter()
+        .map_init(|| model.clone(), eigenvalues_at)
         .collect()
 }
 

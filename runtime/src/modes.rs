@@ -216,6 +216,12 @@ pub fn modes(matrices: &Matrices) -> Result<Vec<Mode>, ModeError> {
                 .map(|m| m.embedded(&subsystem.coordinates, n)),
         );
     }
+    Ok(sorted(modes))
+}
+
+/// `modes` with each one's multiplicity counted and sorted by natural frequency, then by
+/// damped frequency.
+pub(crate) fn sorted(mut modes: Vec<Mode>) -> Vec<Mode> {
     // Two identical cars that nothing couples laterally have their car-body roll in two
     // subsystems; counted per subsystem, that roll would be simple while the same cars' wheelset
     // pairs, which share a subsystem, are tagged. So the multiplicity is counted over the whole
@@ -233,7 +239,7 @@ pub fn modes(matrices: &Matrices) -> Result<Vec<Mode>, ModeError> {
             .total_cmp(&b.natural_frequency)
             .then(a.damped_frequency.total_cmp(&b.damped_frequency))
     });
-    Ok(modes)
+    modes
 }
 
 /// The modes of a first-order system from its eigen-decomposition, in the order of Re λ;

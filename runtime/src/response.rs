@@ -102,12 +102,9 @@ enum Solve {
 }
 
 impl Solver {
-    /// Finds the subsystem's modes and prepares the solve of a driven one by `method`.
-    fn new(
-        subsystem: &Subsystem,
-        system: &LinearSystem,
-        method: Method,
-    ) -> Result<Solver, ResponseError> {
+    /// Finds the modes of subsystem `index` and prepares the solve of a driven one by `method`.
+    fn new(index: usize, system: &LinearSystem, method: Method) -> Result<Solver, ResponseError> {
+        let subsystem = &system.subsystems()[index];
         // A subsystem's singular mass is the model's, at the subsystem's coordinate.
         let info = system.info();
         let named = |e: ModeError| match e {
@@ -117,8 +114,8 @@ impl Solver {
             .named(info),
             other => other,
         };
-        let eigen = modes::state_eigen(&subsystem.matrices).map_err(named)?;
-        let all = modes::modes_of(&eigen, &subsystem.matrices.m);
+        let eigen = system.decomposition(index).map_err(&named)?;
+        let all = modes::modes_of(eigen, &subsystem.matrices.m);
         let n = system.matrices().m.nrows();
         let least_damped =
             modes::least_damped(&all).map(|m| m.clone().embedded(&subsystem.coordinates, n));
@@ -138,7 +135,7 @@ impl Solver {
             Method::Direct => Solve::Direct,
             Method::Hessenberg => Solve::Hessenberg(hessenberg()?),
             Method::Auto => {
-                match ModalBasis::new(subsystem, &eigen).map_err(|e| named(e.into()))? {
+                match ModalBasis::new(subsystem, eigen).map_err(|e| named(e.into()))? {
                     Some(basis) => {
                         Solve::Modal(Box::new(ModalSweep::new(subsystem, geometry, basis)))
                     }
@@ -228,13 +225,14 @@ impl FrequencyResponse {
         let solvers: Vec<Solver> = system
             .subsystems()
             .iter()
-            .map(|subsystem| {
+            .enumerate()
+            .map(|(index, subsystem)| {
                 match known
                     .iter()
                     .find(|p| p.subsystem == *subsystem && p.geometry == *geometry)
                 {
                     Some(part) => Ok(Solver::Known(part.clone())),
-                    None => Solver::new(subsystem, system, method),
+                    None => Solver::new(index, system, method),
                 }
             })
             .collect::<Result<_, _>>()?;

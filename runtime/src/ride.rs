@@ -177,10 +177,20 @@ pub fn analyse(
     let grid = spectra.select(0..frequencies.len());
     let names: Vec<&str> = info.outputs.iter().map(|o| o.name).collect();
     check_grid(&swept, &grid, &spectra.select(mids), &names, true)?;
+    // The weightings' gains on the grid, once per direction.
+    let mut gains: Vec<(Direction, comfort::Gains)> = Vec::new();
     let mut outputs = Vec::new();
     for (k, output) in info.outputs.iter().enumerate() {
         let psd = grid.output(k).to_vec();
-        outputs.push(judge(output.name, output.direction, frequencies, psd)?);
+        let direction = output.direction;
+        if !gains.iter().any(|(d, _)| *d == direction) {
+            gains.push((direction, comfort::Gains::new(direction, frequencies)));
+        }
+        let (_, gains) = gains
+            .iter()
+            .find(|(d, _)| *d == direction)
+            .expect("the gains of every direction");
+        outputs.push(judge(output.name, direction, frequencies, psd, gains)?);
     }
     let reports = report_ranges
         .into_iter()
@@ -228,12 +238,14 @@ fn place_comfort(info: &ModelInfo, outputs: &[OutputRide]) -> Vec<PlaceComfort> 
         .collect()
 }
 
-/// Band values, comfort judgement and indices of one acceleration PSD.
+/// Band values, comfort judgement and indices of one acceleration PSD, with the `gains` of its
+/// direction's weightings at `frequencies`.
 fn judge(
     name: &'static str,
     direction: Direction,
     frequencies: &[f64],
     psd: Vec<f64>,
+    gains: &comfort::Gains,
 ) -> Result<OutputRide, RideError> {
     let sampled = SampledPsd::new(frequencies, &psd)?;
     let bands = comfort::band_values(direction, &sampled);
@@ -265,8 +277,8 @@ fn judge(
         )?;
     }
     let rms = sampled.overall_rms();
-    let sperling_wz = comfort::sperling_index(&sampled, direction);
-    let weighted_rms = comfort::weighted_rms(&sampled, weighting);
+    let sperling_wz = gains.sperling_index(&sampled);
+    let weighted_rms = gains.weighted_rms(&sampled);
     finite("the rms acceleration", rms)?;
     finite("Sperling's Wz", sperling_wz)?;
     finite("the ISO 2631-1 weighted rms", weighted_rms)?;

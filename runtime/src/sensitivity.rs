@@ -442,16 +442,26 @@ fn derivatives_at_checked_base(
     let n = matrices.m.nrows();
     let o = spec.outputs.len();
     let zero = Complex64::new(0.0, 0.0);
+    // D is solved in its diagonal blocks, the subsystems, at the cost of the blocks.
+    let blocks: Vec<Vec<usize>> = point
+        .system()
+        .subsystems()
+        .iter()
+        .map(|s| s.coordinates.clone())
+        .collect();
+    let columns = excitations.len() * sparse.len();
     let per_frequency: Vec<Vec<f64>> = spec
         .frequencies
         .par_iter()
         .map_init(
-            || (DirectSolve::new(matrices, geometry), Vec::new()),
+            || {
+                let solve = DirectSolve::blocked(matrices, geometry, blocks.clone(), columns);
+                (solve, Vec::new())
+            },
             |(solve, rhs), &f| {
                 solve.solve(f)?;
                 let w = 2.0 * PI * f;
                 let iw = Complex64::new(0.0, w);
-                let columns = excitations.len() * sparse.len();
                 // The right-hand sides ∂F − ∂D·q for every (parameter, excitation).
                 rhs.clear();
                 rhs.resize(n * columns, zero);

@@ -7,7 +7,10 @@
 use crate::first_order::check_mass;
 use crate::geometry::{GeometryError, InputGeometry, columns_by_delay};
 use crate::model::{Matrices, MatrixError, ModelInfo};
-use crate::modes::ModeError;
+use std::sync::OnceLock;
+
+use crate::linalg::Eigen;
+use crate::modes::{Mode, ModeError, modes_of, sorted, state_eigen};
 use crate::spectra::Track;
 use crate::subsystem::{Subsystem, subsystems};
 
@@ -27,13 +30,16 @@ pub enum SystemError {
 
 /// The linear system M·q̈ + C·q̇ + K·q = Ku·u + Cu·u̇, y = Co·q of a vehicle at speed V on a
 /// track: matrices, input geometry and subsystems, with the names of the model's coordinates,
-/// inputs and outputs.
+/// inputs and outputs, and each subsystem's eigen-decomposition once it is asked for, so that
+/// the modes of a report and its frequency response share one.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LinearSystem {
     info: ModelInfo,
     matrices: Matrices,
     geometry: InputGeometry,
     subsystems: Vec<Subsystem>,
+    /// The eigen-decomposition of each subsystem's state matrix, made on first use.
+    decompositions: Vec<OnceLock<Result<Eigen, ModeError>>>,
 }
 
 impl LinearSystem {
@@ -51,12 +57,40 @@ impl LinearSystem {
             .map_err(|e| SystemError::Matrix(e.describe(info), e))?;
         check_mass(&matrices).map_err(|e| ModeError::from(e).named(info))?;
         let geometry = InputGeometry::of(info, &matrices, speed, track)?;
+        let subsystems = subsystems(&matrices);
         Ok(LinearSystem {
             info: info.clone(),
-            subsystems: subsystems(&matrices),
+            decompositions: subsystems.iter().map(|_| OnceLock::new()).collect(),
+            subsystems,
             matrices,
             geometry,
         })
+    }
+
+    /// The modes of the system, as [`crate::modes::modes`] finds them, from the decompositions it
+    /// keeps: its frequency response shares them.
+    pub fn modes(&self) -> Result<Vec<Mode>, ModeError> {
+        let n = self.matrices.m.nrows();
+        let mut modes = Vec::new();
+        for (index, subsystem) in self.subsystems.iter().enumerate() {
+            let eigen = self.decomposition(index)?;
+            modes.extend(
+                modes_of(eigen, &subsystem.matrices.m)
+                    .into_iter()
+                    .map(|m| m.embedded(&subsystem.coordinates, n)),
+            );
+        }
+        Ok(sorted(modes))
+    }
+
+    /// The eigen-decomposition of the state matrix of subsystem `index` (of
+    /// [`LinearSystem::subsystems`]), made on first use and kept; its errors name the
+    /// subsystem's coordinates.
+    pub fn decomposition(&self, index: usize) -> Result<&Eigen, ModeError> {
+        self.decompositions[index]
+            .get_or_init(|| state_eigen(&self.subsystems[index].matrices))
+            .as_ref()
+            .map_err(Clone::clone)
     }
 
     /// The names of the model's coordinates, inputs and outputs.

@@ -7,7 +7,7 @@ use std::fmt;
 
 use anyhow::{Context, anyhow};
 use railride::runtime::modes::{MARGINAL_GROWTH_RATE, Mode, ZERO_EIGENVALUE_TOLERANCE};
-use railride::runtime::{Dimension, Model, ModelInfo, Places, modes, units};
+use railride::runtime::{Dimension, Model, ModelInfo, OperatingPoint, Places, modes, units};
 use serde::Serialize;
 
 use crate::deliver::{File, Report, csv_file, csv_writer};
@@ -34,19 +34,43 @@ pub fn modes(model: &Model, undamped: bool) -> Result<ModesReport, Failure> {
     }
     let found = modes::modes(&model.matrices())
         .map_err(|e| anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
-    Ok(ModesReport {
-        model: info.name,
-        speed_kmh: info.running_speed().map(|_| units::kmh(model.speed())),
-        modes: found
-            .iter()
-            .map(|m| ModeJson::of(info, m, model.speed()))
-            .collect(),
-        dampers_zeroed: dampers,
-        undamped,
-        shapes: found,
-        places: model.places(),
-        info,
-    })
+    Ok(ModesReport::of(&model, found, undamped, dampers))
+}
+
+/// The modes of the vehicle at `point`, from the eigen-decompositions its frequency response
+/// uses (a report that shows both decomposes the vehicle once).
+pub fn at_point(point: &OperatingPoint) -> Result<ModesReport, Failure> {
+    let info = point.info();
+    let found = point
+        .system()
+        .modes()
+        .map_err(|e| anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
+    Ok(ModesReport::of(point.model(), found, false, Vec::new()))
+}
+
+impl ModesReport {
+    /// The report of the modes `found` of `model`, `undamped` with the `dampers` set to 0.
+    fn of(
+        model: &Model,
+        found: Vec<Mode>,
+        undamped: bool,
+        dampers: Vec<&'static str>,
+    ) -> ModesReport {
+        let info = model.info();
+        ModesReport {
+            model: info.name,
+            speed_kmh: info.running_speed().map(|_| units::kmh(model.speed())),
+            modes: found
+                .iter()
+                .map(|m| ModeJson::of(info, m, model.speed()))
+                .collect(),
+            undamped,
+            dampers_zeroed: dampers,
+            shapes: found,
+            places: model.places(),
+            info,
+        }
+    }
 }
 
 /// The modes at one speed.

@@ -38,14 +38,17 @@ impl ComplexLu {
     /// rounding noise.
     pub(crate) fn factor(&mut self, mut entry: impl FnMut(usize, usize) -> Complex64) -> bool {
         let n = self.n;
+        // The largest |a_ij|, from the largest |a_ij|² (a square root once, not a hypot per
+        // entry: the entries are far from overflowing their squares).
         let mut scale: f64 = 0.0;
         for j in 0..n {
             for i in 0..n {
                 let a = entry(i, j);
-                scale = scale.max(a.norm());
+                scale = scale.max(a.norm_sqr());
                 self.factors[j * n + i] = a;
             }
         }
+        let scale = scale.sqrt();
         kernels::lu_factor(
             &mut self.factors,
             n,

@@ -2,7 +2,8 @@
 //! LU, O(n³) per frequency, and the coordinate responses q_e = D⁻¹·F_e to a unit profile of each
 //! excitation, F_e = Σ_{k∈e} w_k·(Ku_k + iωCu_k)·e^{−iωτ_k}. The reference of the faster
 //! solves, and the base of the exact parameter derivatives, which solve more right-hand sides
-//! with the same factors.
+//! with the same factors. Where D is block diagonal (the subsystems that M, C and K couple), each
+//! block is factored and solved on its own: the same solution, at the cost of the blocks.
 
 use std::f64::consts::PI;
 
@@ -14,22 +15,52 @@ use crate::geometry::InputGeometry;
 use crate::linalg::ComplexLu;
 use crate::model::Matrices;
 
-/// D(ω) factored at one frequency, and q_e for every excitation.
+/// One diagonal block of D: its coordinates, its factors, and room for its rows of the
+/// right-hand sides.
+struct FactoredBlock {
+    coordinates: Vec<usize>,
+    lu: ComplexLu,
+    rows: Vec<Complex64>,
+}
+
+/// D(ω) factored at one frequency, block by block, and q_e for every excitation.
 pub(crate) struct DirectSolve<'a> {
     matrices: &'a Matrices,
     geometry: &'a InputGeometry,
-    lu: ComplexLu,
+    blocks: Vec<FactoredBlock>,
     /// q_e for the excitations, n × excitations, column-major.
     q: Vec<Complex64>,
 }
 
 impl<'a> DirectSolve<'a> {
+    /// The solve of the whole of D as one block.
     pub(crate) fn new(matrices: &'a Matrices, geometry: &'a InputGeometry) -> DirectSolve<'a> {
+        let n = matrices.m.nrows();
+        DirectSolve::blocked(matrices, geometry, vec![(0..n).collect()], 0)
+    }
+
+    /// The solve of D in the diagonal `blocks` (each a list of coordinates; together every
+    /// coordinate once, and no entry of M, C or K between two), with room for `columns` more
+    /// right-hand sides ([`DirectSolve::solve_more`]).
+    pub(crate) fn blocked(
+        matrices: &'a Matrices,
+        geometry: &'a InputGeometry,
+        blocks: Vec<Vec<usize>>,
+        columns: usize,
+    ) -> DirectSolve<'a> {
         let (n, excitations) = (matrices.m.nrows(), geometry.excitations().len());
+        let columns = columns.max(excitations);
         DirectSolve {
             matrices,
             geometry,
-            lu: ComplexLu::new(n, excitations),
+            blocks: blocks
+                .into_iter()
+                .map(|coordinates| FactoredBlock {
+                    lu: ComplexLu::new(coordinates.len(), columns),
+                    rows: vec![Complex64::default(); coordinates.len() * columns],
+                    coordinates,
+                })
+                .collect(),
             q: vec![Complex64::default(); n * excitations],
         }
     }
@@ -40,11 +71,15 @@ impl<'a> DirectSolve<'a> {
         let n = m.m.nrows();
         let w = 2.0 * PI * frequency;
         let iw = Complex64::new(0.0, w);
-        if !self
-            .lu
-            .factor(|i, j| Complex64::new(m.k[(i, j)] - w * w * m.m[(i, j)], w * m.c[(i, j)]))
-        {
-            return Err(ResponseError::Singular { frequency });
+        for block in &mut self.blocks {
+            let c = &block.coordinates;
+            let entry = |i: usize, j: usize| {
+                let (i, j) = (c[i], c[j]);
+                Complex64::new(m.k[(i, j)] - w * w * m.m[(i, j)], w * m.c[(i, j)])
+            };
+            if !block.lu.factor(entry) {
+                return Err(ResponseError::Singular { frequency });
+            }
         }
         self.q.fill(Complex64::default());
         let excitations = self.geometry.excitations();
@@ -56,7 +91,8 @@ impl<'a> DirectSolve<'a> {
                 }
             }
         }
-        self.lu.solve_in_place(&mut self.q, excitations.len());
+        let columns = excitations.len();
+        solve_blocks(&mut self.blocks, &mut self.q, n, columns);
         Ok(())
     }
 
@@ -66,10 +102,38 @@ impl<'a> DirectSolve<'a> {
         &self.q[e * n..(e + 1) * n]
     }
 
-    /// D⁻¹·B in place of B (n × `columns`, column-major), with the factors of the frequency
-    /// last solved.
+    /// D⁻¹·B in place of B (n × `columns`, column-major, `columns` at most what
+    /// [`DirectSolve::blocked`] made room for), with the factors of the frequency last solved.
     pub(crate) fn solve_more(&mut self, b: &mut [Complex64], columns: usize) {
-        self.lu.solve_in_place(b, columns);
+        let n = self.matrices.m.nrows();
+        solve_blocks(&mut self.blocks, b, n, columns);
+    }
+}
+
+/// D⁻¹·B in place of B (n × `columns`, column-major), block by block: each block's rows of B
+/// gathered, solved with its factors and put back.
+fn solve_blocks(blocks: &mut [FactoredBlock], b: &mut [Complex64], n: usize, columns: usize) {
+    if let [block] = blocks
+        && block.coordinates.len() == n
+    {
+        // One block of every coordinate, in order: solved in place.
+        block.lu.solve_in_place(b, columns);
+        return;
+    }
+    for block in blocks {
+        let size = block.coordinates.len();
+        let rows = &mut block.rows[..size * columns];
+        for c in 0..columns {
+            for (r, &i) in block.coordinates.iter().enumerate() {
+                rows[c * size + r] = b[c * n + i];
+            }
+        }
+        block.lu.solve_in_place(rows, columns);
+        for c in 0..columns {
+            for (r, &i) in block.coordinates.iter().enumerate() {
+                b[c * n + i] = rows[c * size + r];
+            }
+        }
     }
 }
 
