@@ -32,7 +32,7 @@ pub enum SystemError {
 /// track: matrices, input geometry and subsystems, with the names of the model's coordinates,
 /// inputs and outputs, and each subsystem's eigen-decomposition once it is asked for, so that
 /// the modes of a report and its frequency response share one.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct LinearSystem {
     info: ModelInfo,
     matrices: Matrices,
@@ -40,6 +40,16 @@ pub struct LinearSystem {
     subsystems: Vec<Subsystem>,
     /// The eigen-decomposition of each subsystem's state matrix, made on first use.
     decompositions: Vec<OnceLock<Result<Eigen, ModeError>>>,
+}
+
+/// Two systems are equal when their matrices, geometry and names are, decomposed yet or not.
+impl PartialEq for LinearSystem {
+    fn eq(&self, other: &LinearSystem) -> bool {
+        self.info == other.info
+            && self.matrices == other.matrices
+            && self.geometry == other.geometry
+            && self.subsystems == other.subsystems
+    }
 }
 
 impl LinearSystem {
