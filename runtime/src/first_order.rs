@@ -58,6 +58,13 @@ pub(crate) fn state_matrix(matrices: &Matrices) -> Result<DMatrix<f64>, Singular
     Ok(a)
 }
 
+/// M⁻¹ of checked `matrices`.
+pub(crate) fn mass_inverse(matrices: &Matrices) -> Result<DMatrix<f64>, SingularMass> {
+    let n = matrices.m.nrows();
+    let [inverse] = mass_solve(matrices, [&DMatrix::identity(n, n)])?;
+    Ok(inverse)
+}
+
 /// (M⁻¹·Ku, M⁻¹·Cu), n × r each: the velocity rows of B₀ and B₁ of checked `matrices`.
 pub(crate) fn input_matrices(
     matrices: &Matrices,

@@ -6,9 +6,13 @@
 //! The exact derivative of an output PSD S_o = Σ_e S_c(e)·|y_oe|² over the excitations e (see
 //! [`crate::response`]) with y_e = Co·D⁻¹·F_e, D = K − ω²M + iωC,
 //! F_e = Σ_{k∈e} w_kc·(Ku_k + iωCu_k)·e^{−iωτ_k}, is
-//! ∂S_o = Σ_e ∂S_c(e)·|y_oe|² + 2·S_c(e)·Re(ȳ_oe·∂y_oe) with ∂y = ∂Co·q + Co·D⁻¹·(∂F − ∂D·q).
+//! ∂S_o = Σ_e ∂S_c(e)·|y_oe|² + 2·S_c(e)·Re(ȳ_oe·∂y_oe) with ∂y = ∂Co·q + Co·D⁻¹·(∂F − ∂D·q),
+//! D⁻¹ applied in the subsystems' modal bases where every one the derivatives reach has one
+//! ([`modal`]), else by a direct LU of each diagonal block of D at every frequency.
 
 use std::f64::consts::PI;
+
+mod modal;
 
 use num_complex::Complex64;
 use rayon::prelude::*;
@@ -16,7 +20,7 @@ use rayon::prelude::*;
 use crate::bands::{SampledPsd, check_resolution, midpoints};
 use crate::comfort::{sperling_index, sperling_weight};
 use crate::model::{MatrixKind, Model, ParameterError, Target};
-use crate::modes::{Mode, Stability};
+use crate::modes::{Mode, ModeError, Stability};
 use crate::operating_point::OperatingPoint;
 use crate::response::{
     DirectSolve, IfUnstable, Method, ResponseError, Sweep, acceleration_factor, sweep,
@@ -405,10 +409,23 @@ pub fn psd_derivatives(
 }
 
 /// [`psd_derivatives`] at a point whose stability is already checked (by the base figures of a
-/// study), so that it is not decomposed again.
+/// study), so that it is not decomposed again. Solved in the subsystems' modal bases where every
+/// subsystem the derivatives reach has one ([`modal`]), else by the direct solve of D, block by
+/// block.
 fn derivatives_at_checked_base(
     point: &OperatingPoint,
     spec: &StudySpec,
+) -> Result<Vec<Vec<Vec<f64>>>, StudyError> {
+    derivatives_by(point, spec, |sparse, dtau| {
+        modal_parts(point, spec, sparse, dtau)
+    })
+}
+
+/// [`derivatives_at_checked_base`], in the modal parts that `parts` gives, or directly.
+fn derivatives_by(
+    point: &OperatingPoint,
+    spec: &StudySpec,
+    parts: impl FnOnce(&[Sparse], &[Vec<f64>]) -> Result<Option<Vec<modal::ModalPart>>, StudyError>,
 ) -> Result<Vec<Vec<Vec<f64>>>, StudyError> {
     let info = point.info();
     let (matrices, geometry, spectrum) = (point.matrices(), point.geometry(), point.spectrum());
@@ -442,90 +459,168 @@ fn derivatives_at_checked_base(
     let n = matrices.m.nrows();
     let o = spec.outputs.len();
     let zero = Complex64::new(0.0, 0.0);
-    // D is solved in its diagonal blocks, the subsystems, at the cost of the blocks.
-    let blocks: Vec<Vec<usize>> = point
-        .system()
-        .subsystems()
-        .iter()
-        .map(|s| s.coordinates.clone())
-        .collect();
     let columns = excitations.len() * sparse.len();
-    let per_frequency: Vec<Vec<f64>> = spec
-        .frequencies
-        .par_iter()
-        .map_init(
-            || {
-                let solve = DirectSolve::blocked(matrices, geometry, blocks.clone(), columns);
-                (solve, Vec::new())
-            },
-            |(solve, rhs), &f| {
-                solve.solve(f)?;
-                let w = 2.0 * PI * f;
-                let iw = Complex64::new(0.0, w);
-                // The right-hand sides ∂F − ∂D·q for every (parameter, excitation).
-                rhs.clear();
-                rhs.resize(n * columns, zero);
-                for (a, d) in sparse.iter().enumerate() {
-                    for (g, excitation) in excitations.iter().enumerate() {
-                        let column = &mut rhs[(a * excitations.len() + g) * n..][..n];
-                        // F_e moves with its delays: ∂e^{−iωτ} = −iω·∂τ·e^{−iωτ}.
-                        for &(k, weight) in &excitation.inputs {
-                            if dtau[a][k] == 0.0 {
-                                continue;
+    // The right-hand side ∂F − ∂D·q of parameter `a` and excitation `g` at ω (2πf), q the
+    // coordinates' response to g.
+    let rhs_column = |a: usize, g: usize, f: f64, q: &[Complex64], column: &mut [Complex64]| {
+        let w = 2.0 * PI * f;
+        let iw = Complex64::new(0.0, w);
+        let d = &sparse[a];
+        column.fill(zero);
+        // F_e moves with its delays: ∂e^{−iωτ} = −iω·∂τ·e^{−iωτ}.
+        for &(k, weight) in &excitations[g].inputs {
+            if dtau[a][k] == 0.0 {
+                continue;
+            }
+            let dphase = -iw * dtau[a][k] * geometry.phase(k, f) * weight;
+            for (i, value) in column.iter_mut().enumerate() {
+                *value += (matrices.ku[(i, k)] + iw * matrices.cu[(i, k)]) * dphase;
+            }
+        }
+        for &(i, k, dku, dcu) in &d.inputs {
+            let weight = weights[g][k];
+            if weight != 0.0 {
+                column[i] += Complex64::new(dku, w * dcu) * geometry.phase(k, f) * weight;
+            }
+        }
+        for &(i, j, dk, dm, dc) in &d.dynamic {
+            column[i] -= Complex64::new(dk - w * w * dm, w * dc) * q[j];
+        }
+    };
+    // ∂S_o at f from the responses y and their derivatives dy of every (parameter, excitation)
+    // and studied output, `[(a·excitations + g)·o + slot]`, into `out` (`[a·o + slot]`).
+    let accumulate = |f: f64, y: &[Complex64], dy: &[Complex64], out: &mut [f64]| {
+        let factor = acceleration_factor(f);
+        for a in 0..sparse.len() {
+            for (g, excitation) in excitations.iter().enumerate() {
+                let component = excitation.component;
+                let level = spectrum.psd(component, f);
+                let d_level = if moves_speed[a] {
+                    spectrum.speed_derivative(component, f)
+                } else {
+                    0.0
+                };
+                for slot in 0..o {
+                    let (y, dy) = (y[g * o + slot], dy[(a * excitations.len() + g) * o + slot]);
+                    let ds = d_level * y.norm_sqr() + 2.0 * level * (y.conj() * dy).re;
+                    out[a * o + slot] += factor * ds;
+                }
+            }
+        }
+    };
+    // Co·q of the studied outputs, with ∂Co·q for the derivative of parameter `a`.
+    let outputs_of = |q: &[Complex64], slot: usize| -> Complex64 {
+        let output = spec.outputs[slot];
+        (0..n).map(|i| matrices.co[(output, i)] * q[i]).sum()
+    };
+    let d_outputs_of = |a: usize, q: &[Complex64], slot: usize| -> Complex64 {
+        let output = spec.outputs[slot];
+        sparse[a]
+            .outputs
+            .iter()
+            .filter(|&&(row, _, _)| row == output)
+            .map(|&(_, i, dco)| dco * q[i])
+            .sum()
+    };
+    let parts = parts(&sparse, &dtau)?;
+    let per_frequency: Vec<Vec<f64>> = match &parts {
+        Some(parts) => spec
+            .frequencies
+            .par_iter()
+            .map_init(
+                || {
+                    (
+                        modal::Scratch::new(parts, excitations.len()),
+                        vec![zero; n * excitations.len()],
+                        vec![zero; n],
+                    )
+                },
+                |(scratch, q, column), &f| {
+                    let omega = 2.0 * PI * f;
+                    let inputs: Vec<Vec<(usize, Complex64)>> = excitations
+                        .iter()
+                        .map(|e| {
+                            e.inputs
+                                .iter()
+                                .map(|&(k, w)| (k, geometry.phase(k, f) * w))
+                                .collect()
+                        })
+                        .collect();
+                    let mut y = vec![zero; excitations.len() * o];
+                    modal::responses(parts, scratch, omega, &inputs, &mut y, q);
+                    let mut dy = vec![zero; columns * o];
+                    for a in 0..sparse.len() {
+                        for g in 0..excitations.len() {
+                            let q = &q[g * n..(g + 1) * n];
+                            rhs_column(a, g, f, q, column);
+                            let at = (a * excitations.len() + g) * o;
+                            let dy = &mut dy[at..at + o];
+                            modal::output_solve(parts, scratch, column, dy);
+                            for (slot, value) in dy.iter_mut().enumerate() {
+                                *value += d_outputs_of(a, q, slot);
                             }
-                            let dphase = -iw * dtau[a][k] * geometry.phase(k, f) * weight;
-                            for (i, value) in column.iter_mut().enumerate() {
-                                *value += (matrices.ku[(i, k)] + iw * matrices.cu[(i, k)]) * dphase;
-                            }
-                        }
-                        for &(i, k, dku, dcu) in &d.inputs {
-                            let weight = weights[g][k];
-                            if weight != 0.0 {
-                                column[i] +=
-                                    Complex64::new(dku, w * dcu) * geometry.phase(k, f) * weight;
-                            }
-                        }
-                        let q = solve.coordinates(g);
-                        for &(i, j, dk, dm, dc) in &d.dynamic {
-                            column[i] -= Complex64::new(dk - w * w * dm, w * dc) * q[j];
                         }
                     }
-                }
-                solve.solve_more(rhs, columns);
-                let factor = acceleration_factor(f);
-                let mut out = vec![0.0; sparse.len() * o];
-                for (a, d) in sparse.iter().enumerate() {
-                    for (g, excitation) in excitations.iter().enumerate() {
-                        let component = excitation.component;
-                        let level = spectrum.psd(component, f);
-                        let d_level = if moves_speed[a] {
-                            spectrum.speed_derivative(component, f)
-                        } else {
-                            0.0
-                        };
-                        let q = solve.coordinates(g);
-                        let dq = &rhs[(a * excitations.len() + g) * n..][..n];
-                        for (slot, &output) in spec.outputs.iter().enumerate() {
-                            let mut y = zero;
-                            let mut dy = zero;
-                            for i in 0..n {
-                                y += matrices.co[(output, i)] * q[i];
-                                dy += matrices.co[(output, i)] * dq[i];
+                    let mut out = vec![0.0; sparse.len() * o];
+                    accumulate(f, &y, &dy, &mut out);
+                    Ok(out)
+                },
+            )
+            .collect::<Result<_, ResponseError>>()?,
+        None => {
+            // D is solved in its diagonal blocks, the subsystems, at the cost of the blocks.
+            let blocks: Vec<Vec<usize>> = point
+                .system()
+                .subsystems()
+                .iter()
+                .map(|s| s.coordinates.clone())
+                .collect();
+            spec.frequencies
+                .par_iter()
+                .map_init(
+                    || {
+                        let solve =
+                            DirectSolve::blocked(matrices, geometry, blocks.clone(), columns);
+                        (solve, Vec::new())
+                    },
+                    |(solve, rhs), &f| {
+                        solve.solve(f)?;
+                        // The right-hand sides ∂F − ∂D·q for every (parameter, excitation).
+                        rhs.clear();
+                        rhs.resize(n * columns, zero);
+                        for a in 0..sparse.len() {
+                            for g in 0..excitations.len() {
+                                let column = &mut rhs[(a * excitations.len() + g) * n..][..n];
+                                rhs_column(a, g, f, solve.coordinates(g), column);
                             }
-                            for &(row, i, dco) in &d.outputs {
-                                if row == output {
-                                    dy += dco * q[i];
+                        }
+                        solve.solve_more(rhs, columns);
+                        let y: Vec<Complex64> = (0..excitations.len())
+                            .flat_map(|g| {
+                                let q = solve.coordinates(g);
+                                (0..o).map(move |slot| outputs_of(q, slot))
+                            })
+                            .collect();
+                        let mut dy = vec![zero; columns * o];
+                        for a in 0..sparse.len() {
+                            for g in 0..excitations.len() {
+                                let q = solve.coordinates(g);
+                                let c = a * excitations.len() + g;
+                                let dq = &rhs[c * n..][..n];
+                                for slot in 0..o {
+                                    dy[c * o + slot] =
+                                        outputs_of(dq, slot) + d_outputs_of(a, q, slot);
                                 }
                             }
-                            let ds = d_level * y.norm_sqr() + 2.0 * level * (y.conj() * dy).re;
-                            out[a * o + slot] += factor * ds;
                         }
-                    }
-                }
-                Ok(out)
-            },
-        )
-        .collect::<Result<_, ResponseError>>()?;
+                        let mut out = vec![0.0; sparse.len() * o];
+                        accumulate(f, &y, &dy, &mut out);
+                        Ok(out)
+                    },
+                )
+                .collect::<Result<_, ResponseError>>()?
+        }
+    };
     Ok((0..sparse.len())
         .map(|a| {
             (0..o)
@@ -533,4 +628,108 @@ fn derivatives_at_checked_base(
                 .collect()
         })
         .collect())
+}
+
+/// The subsystems of `point` in their modal bases, as the derivatives of the parameters of
+/// `spec` use them, when every right-hand side they make lies in subsystems that have one;
+/// `None` where one does not (a basis refused as ill-conditioned, or a derivative that reaches a
+/// subsystem that no input drives).
+fn modal_parts(
+    point: &OperatingPoint,
+    spec: &StudySpec,
+    sparse: &[Sparse],
+    dtau: &[Vec<f64>],
+) -> Result<Option<Vec<modal::ModalPart>>, StudyError> {
+    let response = point.response(Method::Auto, spec.if_unstable)?;
+    let Some(bases) = response.modal_bases() else {
+        return Ok(None);
+    };
+    let system = point.system();
+    // The coordinates whose response the right-hand sides and ∂Co read.
+    let mut read: Vec<usize> = sparse
+        .iter()
+        .flat_map(|d| {
+            d.dynamic
+                .iter()
+                .map(|&(_, j, ..)| j)
+                .chain(d.outputs.iter().map(|&(_, i, _)| i))
+        })
+        .collect();
+    read.sort_unstable();
+    read.dedup();
+    let mut parts = Vec::new();
+    for (subsystem, basis) in bases {
+        let Some(index) = system
+            .subsystems()
+            .iter()
+            .position(|s| s.coordinates == subsystem.coordinates)
+        else {
+            return Ok(None);
+        };
+        let part = modal::ModalPart::new(system, index, subsystem, basis, &spec.outputs, &read)
+            .map_err(|e| RideError::Response(ResponseError::from(ModeError::from(e))))?;
+        match part {
+            Some(part) => parts.push(part),
+            None => return Ok(None),
+        }
+    }
+    // Every row a right-hand side may fill: those of ∂K, ∂M, ∂C, of ∂Ku, ∂Cu, and of Ku, Cu
+    // where a delay moves.
+    let mut covered = vec![false; point.matrices().m.nrows()];
+    for part in &parts {
+        part.coordinates.iter().for_each(|&i| covered[i] = true);
+    }
+    let (ku, cu) = (&point.matrices().ku, &point.matrices().cu);
+    for (d, dtau) in sparse.iter().zip(dtau) {
+        let mut rows: Vec<usize> = d.dynamic.iter().map(|&(i, ..)| i).collect();
+        rows.extend(d.inputs.iter().map(|&(i, ..)| i));
+        for (k, _) in dtau.iter().enumerate().filter(|(_, t)| **t != 0.0) {
+            rows.extend((0..ku.nrows()).filter(|&i| ku[(i, k)] != 0.0 || cu[(i, k)] != 0.0));
+        }
+        if rows.iter().any(|&i| !covered[i]) {
+            return Ok(None);
+        }
+    }
+    Ok(Some(parts))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::tests::ONE_MASS;
+    use crate::spectra::Track;
+
+    #[test]
+    fn the_modal_and_the_direct_derivatives_agree() {
+        // A mass on a spring over a base: ∂G/∂m and ∂G/∂k of its acceleration PSD, and of the
+        // running speed, which moves the track's spectrum, by both solves.
+        let point = OperatingPoint::new(Model::new(&ONE_MASS), Track::default()).unwrap();
+        let spec = StudySpec {
+            parameters: vec![0, 1, 2],
+            steps: Vec::new(),
+            outputs: vec![0],
+            frequencies: crate::bands::log_spaced(0.1, 10.0, 200).unwrap(),
+            if_unstable: IfUnstable::Proceed,
+        };
+        // The modal bases serve here, so the two solves are two computations.
+        let sparse: Vec<Sparse> = (0..3).map(|p| Sparse::of(point.model(), p)).collect();
+        let dtau = vec![vec![0.0]; 3];
+        assert!(
+            modal_parts(&point, &spec, &sparse, &dtau)
+                .unwrap()
+                .is_some()
+        );
+        let modal = derivatives_at_checked_base(&point, &spec).unwrap();
+        let direct = derivatives_by(&point, &spec, |_, _| Ok(None)).unwrap();
+        for (a, (m, d)) in modal.iter().zip(&direct).enumerate() {
+            let largest = d[0].iter().fold(0.0_f64, |x, v| x.max(v.abs()));
+            assert!(largest > 0.0, "parameter {a}");
+            for (x, y) in m[0].iter().zip(&d[0]) {
+                assert!(
+                    (x - y).abs() <= 1e-10 * largest,
+                    "parameter {a}: {x} vs {y}"
+                );
+            }
+        }
+    }
 }
