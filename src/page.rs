@@ -14,6 +14,7 @@ mod sections;
 use std::fmt;
 
 use maud::{DOCTYPE, Markup, PreEscaped, html};
+use rayon::prelude::*;
 use railride::runtime::bands::log_spaced;
 use railride::runtime::critical_speed::SpeedScan;
 use railride::runtime::response::IfUnstable;
@@ -25,6 +26,11 @@ use crate::failure::Failure;
 use crate::study::fit::FitReport;
 use crate::study::sensitivity::{self, STEPS, Selection, SensitivityReport};
 use crate::study::{Measured, POINTS, compare, critical_speed, modes, ride};
+
+/// The steps of the sensitivity section: the lowest and the highest of the paper's, which its
+/// tornado charts show, and the base (the elasticities are exact, at the base, whatever the
+/// steps): the steps between them would be computed for nothing.
+const PAGE_STEPS: [f64; 3] = [STEPS[0], 0.0, STEPS[STEPS.len() - 1]];
 
 /// What the page is made of.
 pub struct Inputs<'a> {
@@ -101,6 +107,33 @@ const SECTIONS: [(&str, &str); 7] = [
 /// why it could not be made.
 type Study<'a> = (Option<&'a str>, Result<SensitivityReport, String>);
 
+/// The sensitivity study of one group (`None`: every parameter) at `point` over `frequencies`,
+/// or why it could not be made: a study may fail where the others do not (a step of a geometry
+/// parameter that makes the vehicle unstable), and its part of the page then says why.
+fn study<'a>(
+    point: &OperatingPoint,
+    group: Option<&'a str>,
+    frequencies: &[f64],
+) -> Result<Study<'a>, Failure> {
+    let selection = match group {
+        Some(g) => Selection::Group(g.to_string()),
+        None => Selection::Everything,
+    };
+    let parameters = sensitivity::parameters(point.info(), &selection)?;
+    let study = match sensitivity::sensitivity(
+        point,
+        parameters,
+        &PAGE_STEPS,
+        frequencies.to_vec(),
+        IfUnstable::Fail,
+    ) {
+        Ok(report) => Ok(report),
+        Err(Failure::Run(e)) => Err(format!("{e:#}")),
+        Err(usage) => return Err(usage),
+    };
+    Ok((group, study))
+}
+
 /// The page of `inputs`.
 pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
     let point = inputs.point;
@@ -109,36 +142,31 @@ pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
         log_spaced(band.0, band.1, POINTS).map_err(|e| Failure::Usage(e.to_string()))
     };
     let ride = ride::ride(point, &grid(ride::BAND)?, IfUnstable::Fail)?;
-    // The modes from the same decompositions as the ride's response.
-    let modes = modes::at_point(point)?;
-    // A model without a running speed has matrices that no speed changes: nothing to scan.
-    let critical = match info.running_speed() {
-        Some(_) => Some(critical_speed::critical_speed(point.model(), &inputs.scan)?),
-        None => None,
-    };
-    // A study may fail where the others do not (a step of a geometry parameter that makes the
-    // vehicle unstable): its part then says why.
     let frequencies = grid(sensitivity::BAND)?;
-    let mut studies: Vec<Study<'_>> = Vec::new();
-    for group in &inputs.groups {
-        let selection = match group {
-            Some(g) => Selection::Group(g.clone()),
-            None => Selection::Everything,
-        };
-        let parameters = sensitivity::parameters(info, &selection)?;
-        let study = match sensitivity::sensitivity(
-            point,
-            parameters,
-            &STEPS,
-            frequencies.clone(),
-            IfUnstable::Fail,
-        ) {
-            Ok(report) => Ok(report),
-            Err(Failure::Run(e)) => Err(format!("{e:#}")),
-            Err(usage) => return Err(usage),
-        };
-        studies.push((group.as_deref(), study));
-    }
+    // The studies are independent of each other: the modes and the critical speed beside the
+    // sensitivity studies, on every core.
+    let (first, studies) = rayon::join(
+        || -> Result<_, Failure> {
+            // The modes from the same decompositions as the ride's response.
+            let modes = modes::at_point(point)?;
+            // A model without a running speed has matrices that no speed changes: nothing to
+            // scan.
+            let critical = match info.running_speed() {
+                Some(_) => Some(critical_speed::critical_speed(point.model(), &inputs.scan)?),
+                None => None,
+            };
+            Ok((modes, critical))
+        },
+        || {
+            inputs
+                .groups
+                .par_iter()
+                .map(|group| study(point, group.as_deref(), &frequencies))
+                .collect::<Result<Vec<Study<'_>>, Failure>>()
+        },
+    );
+    let (modes, critical) = first?;
+    let studies = studies?;
     let compared = inputs
         .measured
         .iter()
