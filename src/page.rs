@@ -14,11 +14,11 @@ mod sections;
 use std::fmt;
 
 use maud::{DOCTYPE, Markup, PreEscaped, html};
-use rayon::prelude::*;
 use railride::runtime::bands::log_spaced;
 use railride::runtime::critical_speed::SpeedScan;
 use railride::runtime::response::IfUnstable;
 use railride::runtime::{ModelInfo, OperatingPoint};
+use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::deliver::{File, Report};

@@ -28,6 +28,8 @@ pub(crate) use direct::DirectSolve;
 pub use error::ResponseError;
 pub use values::{Responses, Spectra, acceleration_factor};
 
+use rayon::prelude::*;
+
 use crate::geometry::InputGeometry;
 use crate::modal_basis::ModalBasis;
 use crate::model::Component;
@@ -175,7 +177,9 @@ impl Solver {
         };
         let responses = match solve {
             Solve::Nothing => None,
-            Solve::Modal(m) => Some(m.responses(geometry, frequencies, outputs)),
+            Solve::Modal(m) => Some(in_parallel(frequencies, |chunk| {
+                m.responses(geometry, chunk, outputs)
+            })),
             Solve::Hessenberg(h) => Some(h.responses(geometry, frequencies, outputs)?),
             Solve::Direct => Some(direct_responses(
                 &subsystem.matrices,
@@ -193,6 +197,22 @@ impl Solver {
             responses,
         })
     }
+}
+
+/// The fewest frequencies a sweep gives one core: below it the cores' start costs more than
+/// they share.
+const CHUNK: usize = 512;
+
+/// `sweep(frequencies)` in chunks of at least [`CHUNK`] frequencies on every core, the chunks'
+/// responses stitched in order: the same responses, each frequency computed alone.
+fn in_parallel(frequencies: &[f64], sweep: impl Fn(&[f64]) -> Responses + Sync) -> Responses {
+    let cores = rayon::current_num_threads().max(1);
+    let size = frequencies.len().div_ceil(cores).max(CHUNK);
+    if size >= frequencies.len() {
+        return sweep(frequencies);
+    }
+    let chunks: Vec<Responses> = frequencies.par_chunks(size).map(&sweep).collect();
+    Responses::stitched(&chunks)
 }
 
 fn check_frequencies(frequencies: &[f64]) -> Result<(), ResponseError> {
@@ -224,7 +244,7 @@ impl FrequencyResponse {
         let geometry = system.geometry();
         let solvers: Vec<Solver> = system
             .subsystems()
-            .iter()
+            .par_iter()
             .enumerate()
             .map(|(index, subsystem)| {
                 match known
@@ -294,7 +314,7 @@ impl FrequencyResponse {
         check_frequencies(frequencies)?;
         let parts = self
             .solvers
-            .iter()
+            .par_iter()
             .map(|s| s.part(&self.geometry, frequencies, self.outputs))
             .collect::<Result<_, _>>()?;
         Ok(Sweep {

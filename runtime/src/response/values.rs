@@ -81,6 +81,33 @@ impl Responses {
         }
     }
 
+    /// The responses of `chunks`, each of the same rows at consecutive frequencies, one after
+    /// the other.
+    pub(crate) fn stitched(chunks: &[Responses]) -> Responses {
+        let Some(first) = chunks.first() else {
+            return Responses::with_rows(Vec::new(), 0, 0, Vec::new());
+        };
+        let frequencies: usize = chunks.iter().map(|c| c.frequencies).sum();
+        let mut out = Responses::with_rows(
+            first.components.clone(),
+            frequencies,
+            first.outputs,
+            first.rows.clone(),
+        );
+        let stored = first.rows.iter().flatten().count();
+        let mut at = 0;
+        for chunk in chunks {
+            for row in 0..stored {
+                let (from, to) = (row * chunk.frequencies, row * frequencies + at);
+                let len = chunk.frequencies;
+                out.re[to..to + len].copy_from_slice(&chunk.re[from..from + len]);
+                out.im[to..to + len].copy_from_slice(&chunk.im[from..from + len]);
+            }
+            at += chunk.frequencies;
+        }
+        out
+    }
+
     /// The stored row of (excitation, output), as a range of `re` and `im`.
     #[inline]
     fn row(&self, excitation: usize, output: usize) -> Option<std::ops::Range<usize>> {
