@@ -127,11 +127,24 @@ fn study<'a>(
         frequencies.to_vec(),
         IfUnstable::Fail,
     ) {
-        Ok(report) => Ok(report),
+        // A study whose figures do not all exist is one that could not be made.
+        Ok(report) => match crate::deliver::finite(&report) {
+            Ok(()) => Ok(report),
+            Err(Failure::Run(e)) => Err(format!("{e:#}")),
+            Err(Failure::Usage(e)) => Err(e),
+        },
         Err(Failure::Run(e)) => Err(format!("{e:#}")),
         Err(usage) => return Err(usage),
     };
     Ok((group, study))
+}
+
+/// `report` of `what` checked to hold only figures that exist ([`crate::deliver::finite`]).
+fn finite(what: &str, report: &impl Serialize) -> Result<(), Failure> {
+    crate::deliver::finite(report).map_err(|e| match e {
+        Failure::Run(e) => Failure::Run(e.context(format!("{what} on the page"))),
+        usage => usage,
+    })
 }
 
 /// The page of `inputs`.
@@ -172,6 +185,19 @@ pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
         .iter()
         .map(|m| compare::compare(point, m))
         .collect::<Result<Vec<_>, _>>()?;
+    // Every figure the page shows exists, as every command's report is checked before it goes
+    // out: a NaN or an infinity stops the page, naming the study and where.
+    finite("the ride", &ride)?;
+    finite("the modes", &modes)?;
+    if let Some(critical) = &critical {
+        finite("the critical speed", critical)?;
+    }
+    for report in &compared {
+        finite(&format!("the comparison with {}", report.measured), report)?;
+    }
+    if let Some((file, fit)) = &inputs.fit {
+        finite(&format!("the fit of {file}"), fit)?;
+    }
     let body = html! {
         (sections::summary(point, &inputs.changed, &ride, critical.as_ref()))
         (sections::parameters(point, &inputs.changed))

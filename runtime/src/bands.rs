@@ -438,6 +438,7 @@ impl<'a> SampledPsd<'a> {
     /// ∫ w·G df over the whole sampled range with the weights `gains` at the samples, by the
     /// trapezoid rule on the products: [`SampledPsd::weighted_integral`] with the weights known.
     pub fn gained_integral(&self, gains: &[f64]) -> f64 {
+        debug_assert_eq!(gains.len(), self.frequencies.len(), "one gain per sample");
         let mut sum = 0.0;
         let mut prev: Option<(f64, f64)> = None;
         for ((&f, &g), &w) in self.frequencies.iter().zip(self.values).zip(gains) {

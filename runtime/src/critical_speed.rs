@@ -28,6 +28,9 @@ pub struct Tolerances {
     pub rounding_relative: f64,
     /// The most Newton steps.
     pub newton_steps: usize,
+    /// Where Newton's method does not converge, the bisection goes on to this fraction of the
+    /// speed.
+    pub fallback_relative: f64,
 }
 
 /// The tolerances of every critical-speed search.
@@ -36,6 +39,7 @@ pub const TOLERANCES: Tolerances = Tolerances {
     newton_relative: 1e-10,
     rounding_relative: 1e-7,
     newton_steps: 30,
+    fallback_relative: 1e-9,
 };
 
 /// The speeds a search scans: `low`, `low + step`, … up to `high`, which is always scanned,
@@ -177,6 +181,10 @@ pub struct Crossing {
     pub unstable_at: f64,
     /// The Newton steps taken.
     pub newton_steps: usize,
+    /// Whether Newton's method refined the crossing; where it did not, `speed` is the
+    /// bisection's, to [`Tolerances::fallback_relative`], and `eigenvalue` the growing mode's
+    /// there.
+    pub refined: bool,
 }
 
 /// The critical speed of a scan.
@@ -225,12 +233,7 @@ pub fn search(model: &Model, speeds: &SpeedScan) -> Result<Search, CriticalSpeed
         None => CriticalSpeed::StableThrough { top: speeds.high() },
         Some(first) => {
             let below = first.checked_sub(1).map(|i| points[i].speed);
-            CriticalSpeed::At(crossing(
-                model,
-                below,
-                &points[first],
-                speeds.step() * TOLERANCES.bisection_of_step,
-            )?)
+            CriticalSpeed::At(crossing(model, below, &points[first], speeds.step())?)
         }
     };
     Ok(Search {
@@ -239,43 +242,80 @@ pub fn search(model: &Model, speeds: &SpeedScan) -> Result<Search, CriticalSpeed
     })
 }
 
-/// The crossing between the stable speed `below` (if any) and the unstable scan point `above`:
-/// bisected to `width`, then refined by Newton's method.
+/// The crossing between the stable speed `below` (if any) and the unstable scan point `above`,
+/// `step` apart: bisected to [`Tolerances::bisection_of_step`] of the step, then refined by
+/// Newton's method; where Newton's method does not converge on a crossing there (a growth
+/// rate that bends over, two modes that cross within the bracket), bisected on to
+/// [`Tolerances::fallback_relative`] of the speed instead, and said so.
 fn crossing(
     model: &Model,
     below: Option<f64>,
     above: &ScanPoint,
-    width: f64,
+    step: f64,
 ) -> Result<Crossing, CriticalSpeedError> {
     let mut at = model.clone();
     let mut high = above.clone();
-    if let Some(mut low) = below {
-        while high.speed - low > width {
-            let middle = 0.5 * (low + high.speed);
+    let Some(mut low) = below else {
+        return match refine(&mut at, None, &high, step) {
+            Err(CriticalSpeedError::Refinement { .. }) => unrefined(None, &high),
+            result => result,
+        };
+    };
+    let bisect = |at: &mut Model, low: &mut f64, high: &mut ScanPoint, width: f64| {
+        while high.speed - *low > width {
+            let middle = 0.5 * (*low + high.speed);
             // Stop when the bracket can no longer be halved in floating point.
-            if middle <= low || middle >= high.speed {
+            if middle <= *low || middle >= high.speed {
                 break;
             }
-            let point = eigenvalues_at(&mut at, middle)?;
+            let point = eigenvalues_at(at, middle)?;
             if point.is_unstable() {
-                high = point;
+                *high = point;
             } else {
-                low = middle;
+                *low = middle;
             }
         }
-        return refine(&mut at, Some(low), &high, width);
+        Ok::<_, CriticalSpeedError>(())
+    };
+    bisect(
+        &mut at,
+        &mut low,
+        &mut high,
+        step * TOLERANCES.bisection_of_step,
+    )?;
+    match refine(&mut at, Some(low), &high, step) {
+        Err(CriticalSpeedError::Refinement { .. }) => {
+            let width = TOLERANCES.fallback_relative * high.speed;
+            bisect(&mut at, &mut low, &mut high, width)?;
+            unrefined(Some(low), &high)
+        }
+        result => result,
     }
-    refine(&mut at, None, &high, width)
+}
+
+/// The crossing as the bisection leaves it, at its unstable end `high`, where Newton's method
+/// did not refine it.
+fn unrefined(low: Option<f64>, high: &ScanPoint) -> Result<Crossing, CriticalSpeedError> {
+    let eigenvalue =
+        unstable(&high.eigenvalues).ok_or(CriticalSpeedError::Refinement { speed: high.speed })?;
+    Ok(Crossing {
+        speed: high.speed,
+        eigenvalue,
+        stable_below: low,
+        unstable_at: high.speed,
+        newton_steps: 0,
+        refined: false,
+    })
 }
 
 /// Newton's method on Re λ(V) = 0 from the unstable point `high`, following the mode of its
 /// largest growth rate as the eigenvalue nearest the last one. The crossing must lie within a
-/// bracket's width of [`low`, `high`] (or below `high` when there is no stable speed below).
+/// scan `step` of [`low`, `high`] (or below `high` when there is no stable speed below).
 fn refine(
     at: &mut Model,
     low: Option<f64>,
     high: &ScanPoint,
-    width: f64,
+    step: f64,
 ) -> Result<Crossing, CriticalSpeedError> {
     let speed_index = at
         .info()
@@ -284,14 +324,14 @@ fn refine(
     let refinement = CriticalSpeedError::Refinement { speed: high.speed };
     let mut eigenvalue = unstable(&high.eigenvalues).ok_or(refinement.clone())?;
     let mut speed = high.speed;
-    let floor = low.unwrap_or(0.0) - width;
+    let floor = low.unwrap_or(0.0) - step;
     let mut last_step = f64::INFINITY;
-    for step in 1..=TOLERANCES.newton_steps {
+    for newton_step in 1..=TOLERANCES.newton_steps {
         at.set_speed(speed)?;
         eigenvalue = nearest(at, speed, eigenvalue)?;
         let rate = stability::eigenvalue_derivatives(at, eigenvalue, &[speed_index])?[0].re;
         let next = speed - eigenvalue.re / rate;
-        let inside = next > floor.max(0.0) && next <= high.speed + width;
+        let inside = next > floor.max(0.0) && next <= high.speed + step;
         if !(rate.is_finite() && rate > 0.0 && inside) {
             return Err(refinement);
         }
@@ -307,7 +347,8 @@ fn refine(
                 eigenvalue: nearest(at, speed, eigenvalue)?,
                 stable_below: low,
                 unstable_at: high.speed,
-                newton_steps: step,
+                newton_steps: newton_step,
+                refined: true,
             });
         }
     }

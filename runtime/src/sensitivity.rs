@@ -674,10 +674,14 @@ fn modal_parts(
         }
     }
     // Every row a right-hand side may fill: those of ∂K, ∂M, ∂C, of ∂Ku, ∂Cu, and of Ku, Cu
-    // where a delay moves.
+    // where a delay moves; and every coordinate the right-hand sides and ∂Co read, whose
+    // response the parts give.
     let mut covered = vec![false; point.matrices().m.nrows()];
     for part in &parts {
         part.coordinates.iter().for_each(|&i| covered[i] = true);
+    }
+    if read.iter().any(|&i| !covered[i]) {
+        return Ok(None);
     }
     let (ku, cu) = (&point.matrices().ku, &point.matrices().cu);
     for (d, dtau) in sparse.iter().zip(dtau) {

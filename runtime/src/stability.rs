@@ -23,9 +23,6 @@ pub enum StabilityError {
         "the eigenvalue {lambda} is repeated or defective: its derivative with respect to a parameter is not defined"
     )]
     Repeated { lambda: Complex64 },
-    /// The model declares no running speed: no critical speed depends on it.
-    #[error("the model declares no running speed, so its critical speed has no derivative")]
-    NoRunningSpeed,
     /// The growth rate does not change with speed at the critical speed: the crossing is
     /// tangent, and the critical speed's derivative is not finite.
     #[error(

@@ -94,8 +94,9 @@ impl LinearSystem {
     }
 
     /// The eigen-decomposition of the state matrix of subsystem `index` (of
-    /// [`LinearSystem::subsystems`]), made on first use and kept; its errors name the
-    /// subsystem's coordinates.
+    /// [`LinearSystem::subsystems`]), made on first use and kept (the mass was found
+    /// invertible when the system was made, so only a decomposition that does not converge
+    /// fails).
     pub fn decomposition(&self, index: usize) -> Result<&Eigen, ModeError> {
         self.decompositions[index]
             .get_or_init(|| state_eigen(&self.subsystems[index].matrices))

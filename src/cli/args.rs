@@ -10,7 +10,7 @@ use std::str::FromStr;
 use model_dsl::Quantity;
 use railride::models as compiled;
 use railride::runtime::bands::log_spaced;
-use railride::runtime::critical_speed::SpeedScan;
+use railride::runtime::critical_speed::{MOST_SPEEDS, SpeedScan};
 use railride::runtime::response::IfUnstable;
 use railride::runtime::spectra::{AxleCoherence, ComponentSet, Track, TrackSpectrum};
 use railride::runtime::{Definition, Dimension, Model, OperatingPoint, units};
@@ -373,7 +373,7 @@ impl FromStr for Speeds {
             return Err(bad());
         }
         let count = ((to - from) / step).floor() + 1.0;
-        if count > 100_000.0 {
+        if count > MOST_SPEEDS as f64 {
             return Err(format!(
                 "`{range}` asks for {count} speeds; use a larger step"
             ));

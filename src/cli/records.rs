@@ -1,14 +1,13 @@
 //! How a measured record is read and compared, the option groups `measured`, `compare`, `fit`
 //! and `report` share: the columns, rate, units and window of the file (read by
 //! [`railride::record`]), the place whose outputs its x/y/z columns are, and the band and Welch
-//! segment of the comparison; and how they become a study's [`Measured`] record.
+//! segment of the comparison; and the file read into a study's [`Measured`] record.
 
 use std::path::{Path, PathBuf};
 
 use railride::record::{self, Column, ReadSettings, Record, Units};
 use railride::runtime::ModelInfo;
-use railride::runtime::calibrate::{self, BandChoiceError, COMPARED_BAND};
-use railride::runtime::channels;
+use railride::runtime::calibrate::COMPARED_BAND;
 use railride::runtime::signal::WELCH_SEGMENT;
 
 use crate::cli::args::positive;
@@ -132,9 +131,8 @@ impl MeasuredArgs {
     }
 }
 
-/// The record `file` read as `read` says, its channels matched to the outputs of `info` (x/y/z
-/// to `place`'s, by default the model's first place) and their Welch PSDs in segments of
-/// `segment` s inside the band from `band.0` to `band.1` (by default [`calibrate::compared_band`]'s).
+/// The record `file` read as `read` says, its channels matched to the outputs of `info` and
+/// their spectra taken ([`Measured::of`]).
 pub fn measured(
     file: &Path,
     read: &ReadArgs,
@@ -144,86 +142,12 @@ pub fn measured(
     info: &ModelInfo,
 ) -> Result<Measured, Failure> {
     let record = read.read(file, info)?;
-    let band = calibrate::compared_band(
-        band.0,
-        band.1,
-        record.rate,
-        record.resampled.map(|r| r.mean_rate),
+    Measured::of(
+        &record,
+        &file.display().to_string(),
+        place,
+        band,
+        segment,
+        info,
     )
-    .map_err(|e| match e {
-        BandChoiceError::Reversed { fmin, fmax } => {
-            Failure::Usage(format!("--fmin {fmin} Hz is not below --fmax {fmax} Hz"))
-        }
-        e => Failure::Usage(format!("--fmax {e}")),
-    })?;
-    let matched = matched(file, &record, place, info)?;
-    let name = file.display();
-    let mut channels = Vec::new();
-    for (channel, o) in &matched {
-        let samples = record
-            .channel(channel)
-            .ok_or_else(|| anyhow::anyhow!("{name}: no channel {channel}"))?;
-        channels.push((samples.samples.as_slice(), *o));
-    }
-    let spectra =
-        calibrate::measured_spectra(&channels, &record.pieces, record.rate, band, segment)
-            .map_err(|e| match e {
-                calibrate::SpectraError::Band { .. } => {
-                    Failure::Usage(format!("--fmin/--fmax: {e}"))
-                }
-                e => Failure::Usage(format!("{name}: {e}")),
-            })?;
-    Ok(Measured {
-        file: name.to_string(),
-        channels: matched.into_iter().map(|(c, _)| c).collect(),
-        spectra,
-    })
-}
-
-/// Each channel that is an output, by name, or y/z of the place; an error naming what the
-/// record and the model have where nothing matches.
-fn matched(
-    file: &Path,
-    record: &Record,
-    place: Option<&str>,
-    info: &ModelInfo,
-) -> Result<Vec<(String, usize)>, Failure> {
-    let place = match place {
-        Some(name) => Some(info.place(name).ok_or_else(|| {
-            let known: Vec<&str> = info.declarations.places.iter().map(|p| p.name).collect();
-            Failure::Usage(format!(
-                "--place {name}: {} has the places {}",
-                info.name,
-                known.join(", ")
-            ))
-        })?),
-        None => info.declarations.places.first(),
-    };
-    let mut matched: Vec<(String, usize)> = Vec::new();
-    for channel in &record.channels {
-        let Some(o) = channels::output_of(&channel.name, info, place) else {
-            continue;
-        };
-        if let Some((other, _)) = matched.iter().find(|(_, m)| *m == o) {
-            return Err(Failure::Usage(format!(
-                "{}: columns {other} and {} are both output {}: keep one (the other as -)",
-                file.display(),
-                channel.name,
-                info.outputs[o].name
-            )));
-        }
-        matched.push((channel.name.clone(), o));
-    }
-    if matched.is_empty() {
-        let names: Vec<&str> = record.channels.iter().map(|c| c.name.as_str()).collect();
-        let outputs: Vec<&str> = info.outputs.iter().map(|o| o.name).collect();
-        return Err(Failure::Usage(format!(
-            "{}: no column ({}) is an output of {} ({}) or y/z of a place",
-            file.display(),
-            names.join(", "),
-            info.name,
-            outputs.join(", ")
-        )));
-    }
-    Ok(matched)
 }

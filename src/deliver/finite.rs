@@ -3,8 +3,9 @@
 //! `null` anywhere in a report is refused, naming where (`.outputs.body_vertical.psd[17]`).
 //!
 //! The check is a serde serializer that reads the report without writing anything: it visits
-//! every number once and allocates only the path of a failure, so that a report of thousands of
-//! spectral values is checked in a fraction of the time its JSON takes to write.
+//! every number once and builds the path only of a failure (a map's keys, names, are kept as it
+//! goes), so that a report of thousands of spectral values is checked in a fraction of the time
+//! its JSON takes to write.
 
 use std::fmt;
 
@@ -15,6 +16,8 @@ use serde::ser::{self, Serialize};
 pub struct NotFinite {
     /// The path's segments, leaf first (each failing level adds its own on the way out).
     segments: Vec<Segment>,
+    /// The serialisation's own error, where the report could not be read at all.
+    other: Option<String>,
 }
 
 #[derive(Debug)]
@@ -47,16 +50,24 @@ impl NotFinite {
 
 impl fmt::Display for NotFinite {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "no finite value at `{}`", self.path())
+        match &self.other {
+            Some(why) => write!(
+                f,
+                "no value that can be written at `{}`: {why}",
+                self.path()
+            ),
+            None => write!(f, "no finite value at `{}`", self.path()),
+        }
     }
 }
 
 impl std::error::Error for NotFinite {}
 
 impl ser::Error for NotFinite {
-    fn custom<T: fmt::Display>(_: T) -> NotFinite {
+    fn custom<T: fmt::Display>(why: T) -> NotFinite {
         NotFinite {
             segments: Vec::new(),
+            other: Some(why.to_string()),
         }
     }
 }
@@ -72,6 +83,7 @@ struct Check;
 fn null() -> Result<(), NotFinite> {
     Err(NotFinite {
         segments: Vec::new(),
+        other: None,
     })
 }
 

@@ -76,7 +76,7 @@ pub fn summary(
                             @match c.critical_speed_kmh {
                                 Some(v) => { (significant(v, 4)) " km/h"
                                     @if let Some(m) = &c.mode { " (" (m.name) ")" } }
-                                None => { "none between " (c.range_kmh[0]) " and " (c.range_kmh[1]) " km/h" }
+                                None => { "none between " (significant(c.range_kmh[0], 4)) " and " (significant(c.range_kmh[1], 4)) " km/h" }
                             }
                         }
                     }
@@ -286,9 +286,8 @@ pub fn stability(critical: Option<&CriticalReport>, service_kmh: f64) -> Result<
                         @if let Some(below) = critical.stable_below_kmh { " (stable at " (significant(below, 4)) " km/h)" }
                         ": " (m.name) " at " (significant(m.imag / (2.0 * std::f64::consts::PI), 4)) " Hz goes unstable."
                     }
-                    _ => { "No mode goes unstable between " (critical.range_kmh[0]) " and " (critical.range_kmh[1]) " km/h." }
+                    _ => { "No mode goes unstable between " (significant(critical.range_kmh[0], 4)) " and " (significant(critical.range_kmh[1], 4)) " km/h: the scan found no critical speed." }
                 }
-                @if !critical.found { " The scan found no critical speed." }
             }
             p.note { "Search: " (critical.tolerances_text()) "." }
             figure { (PreEscaped(chart)) figcaption { "The smallest damping ratios over the modes at each of the " (scan.len()) " speeds scanned (as modes --speeds scans them); a ratio below 0 is an unstable mode. Dashed: the service and the critical speed." } }

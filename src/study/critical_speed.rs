@@ -73,11 +73,13 @@ pub fn critical_speed(model: &Model, scan: &SpeedScan) -> Result<CriticalReport,
         stable_below_kmh: crossing.and_then(|c| c.stable_below.map(units::kmh)),
         unstable_at_kmh: crossing.map(|c| units::kmh(c.unstable_at)),
         newton_steps: crossing.map(|c| c.newton_steps),
+        refined: crossing.map(|c| c.refined),
         mode,
         tolerances: TolerancesJson {
             bisection_of_step: TOLERANCES.bisection_of_step,
             newton_relative: TOLERANCES.newton_relative,
             rounding_relative: TOLERANCES.rounding_relative,
+            fallback_relative: TOLERANCES.fallback_relative,
         },
         scan: search
             .scan
@@ -116,6 +118,10 @@ pub struct CriticalReport {
     pub unstable_at_kmh: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub newton_steps: Option<usize>,
+    /// Whether Newton's method refined the crossing; false where it did not converge there, and
+    /// the critical speed is the bisection's, to `tolerances.fallback_relative` of it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub refined: Option<bool>,
     /// The crossing mode at the critical speed.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mode: Option<ModeJson>,
@@ -133,6 +139,9 @@ pub struct TolerancesJson {
     pub newton_relative: f64,
     /// … or below this fraction where the steps stop shrinking (the eigenvalues' rounding).
     pub rounding_relative: f64,
+    /// Where Newton's method does not converge, the bisection goes on to this fraction of the
+    /// speed.
+    pub fallback_relative: f64,
 }
 
 /// One speed of the scan.
@@ -187,6 +196,12 @@ impl fmt::Display for CriticalReport {
             self.model,
             short(speed)
         )?;
+        if self.refined == Some(false) {
+            writeln!(
+                f,
+                "note: Newton's method did not converge on the crossing there (a growth rate that bends over, or two modes crossing within the bracket): the speed is the bisection's"
+            )?;
+        }
         writeln!(
             f,
             "mode: {} at {:.3} Hz, Re λ = {:.3e} 1/s",

@@ -5,6 +5,9 @@
 //! - every file opens with a `//!` paragraph (generated code opens with its `@generated` line);
 //! - a command module (`pub mod NAME` of src/cli.rs) uses no other command module: what two
 //!   commands share is a study or an option group;
+//! - the binary's layers call downwards only: the command line, then the HTML page, then the
+//!   studies, then the parts they share (a study never uses the command line, nor a part a
+//!   study);
 //! - the factor between km/h and m/s, 3.6, is written only in runtime/src/units.rs;
 //! - faer and pulp are named only in runtime/src/linalg/kernels.rs, which restores the vector
 //!   state after each of their calls (benchmarks time faer itself as a baseline);
@@ -205,6 +208,13 @@ fn no_command_uses_another(files: &[Source]) -> Vec<String> {
         if !commands.iter().any(|c| c == own) {
             continue;
         }
+        // A glob of the command line's modules takes every command.
+        for (at, _) in f.code.match_indices("super::*") {
+            found.push(f.at(
+                at,
+                &format!("the command `{own}` uses every command (`super::*`)"),
+            ));
+        }
         // Every path from `super::` or `crate::cli::`, with the names of a `{…}` group.
         for prefix in ["super::", "crate::cli::"] {
             for (at, _) in f.code.match_indices(prefix) {
@@ -238,16 +248,53 @@ fn no_command_uses_another(files: &[Source]) -> Vec<String> {
 }
 
 /// The code of `f` that is not a test: a file of a tests/ folder or a `tests.rs` module has
-/// none, a file of a crate none after its `#[cfg(test)]` module (test values are computed
-/// independently, on purpose).
+/// none, a file of a crate none from its `#[cfg(test)] mod …` on (a crate's test module closes
+/// its file; test values are computed independently, on purpose). A `#[cfg(test)]` on another
+/// item (a helper function) cuts nothing.
 fn production(f: &Source) -> &str {
     if f.path.starts_with("tests/") || f.path.contains("/tests/") || f.path.ends_with("/tests.rs") {
         return "";
     }
-    match f.code.find("#[cfg(test)]") {
-        Some(end) => &f.code[..end],
+    let module = f.code.match_indices("#[cfg(test)]").find(|&(at, mark)| {
+        let rest = f.code[at + mark.len()..].trim_start();
+        rest.starts_with("mod ") || rest.starts_with("pub(crate) mod ")
+    });
+    match module {
+        Some((end, _)) => &f.code[..end],
         None => &f.code,
     }
+}
+
+/// The layer of a file of the binary, from the top (the command line, 0) down: the HTML page
+/// (1), the studies (2) and the parts they all use (3); `None` for the files above them all.
+fn layer(path: &str) -> Option<usize> {
+    if !path.starts_with("src/") || ["src/main.rs", "src/lib.rs"].contains(&path) {
+        return None;
+    }
+    [("src/cli", 0), ("src/page", 1), ("src/study", 2)]
+        .iter()
+        .find(|(prefix, _)| path.starts_with(prefix))
+        .map(|&(_, layer)| layer)
+        .or(Some(3))
+}
+
+fn layers_call_downwards(files: &[Source]) -> Vec<String> {
+    let above = ["crate::cli", "crate::page", "crate::study"];
+    let mut found = Vec::new();
+    for f in files {
+        let Some(own) = layer(&f.path) else {
+            continue;
+        };
+        for (higher, path) in above.iter().enumerate().take(own) {
+            for at in words(&f.code, path) {
+                found.push(f.at(
+                    at,
+                    &format!("`{path}` is a layer above this one (layer {higher} over {own})"),
+                ));
+            }
+        }
+    }
+    found
 }
 
 fn km_per_hour_only_in_units(files: &[Source]) -> Vec<String> {
@@ -392,9 +439,10 @@ fn nothing_left_undone(files: &[Source]) -> Vec<String> {
 type Rule = fn(&[Source]) -> Vec<String>;
 
 /// Every rule, by name.
-const RULES: [(&str, Rule); 7] = [
+const RULES: [(&str, Rule); 8] = [
     ("a `//!` paragraph first", opens_with_a_doc_paragraph),
     ("no command uses another", no_command_uses_another),
+    ("layers call downwards", layers_call_downwards),
     ("km/h only in units", km_per_hour_only_in_units),
     ("faer only in kernels", faer_only_in_kernels),
     ("Failure in its own module", failure_in_its_own_module),
@@ -496,7 +544,7 @@ fn each_rule_catches_a_planted_violation() {
     for (rule, check) in RULES {
         assert!(check(&clean()).is_empty(), "{rule}: {:?}", check(&clean()));
     }
-    let cases: [(usize, &str, &str, &str); 8] = [
+    let cases: [(usize, &str, &str, &str); 12] = [
         (0, "src/parts.rs", "use std::fmt;\n", "src/parts.rs:1:"),
         (
             1,
@@ -511,34 +559,58 @@ fn each_rule_catches_a_planted_violation() {
             "src/cli/ride.rs:3: the command `ride` uses the command `modes`",
         ),
         (
-            2,
+            3,
             "src/study/ride.rs",
             "//! The ride study.\n\nfn kmh(v: f64) -> f64 {\n    v * 3.6\n}\n",
             "src/study/ride.rs:4: 3.6 converts km/h",
         ),
         (
-            3,
+            4,
             "runtime/src/modes.rs",
             "//! Modes.\n\nuse faer::linalg::solvers::Eigen;\n",
             "runtime/src/modes.rs:3: faer is reached only through",
         ),
         (
-            4,
+            5,
             "src/cli/args.rs",
             "//! Options.\n\npub enum Failure { Usage }\n",
             "src/cli/args.rs:3: `Failure` is defined in src/failure.rs alone",
         ),
         (
-            5,
+            6,
             "runtime/src/optimise.rs",
             "//! Optimise.\n\npub struct Ride {}\n",
             "runtime/src/optimise.rs:3: the type `Ride` is defined already at runtime/src/ride.rs:6",
         ),
         (
-            6,
+            7,
             "src/study/ride.rs",
             "//! The ride study.\n\nfn f() { todo!() }\n",
             "src/study/ride.rs:3: `todo!` left in the code",
+        ),
+        (
+            3,
+            "runtime/src/modes.rs",
+            "//! Modes.\n\n#[cfg(test)]\nfn helper() {}\n\nconst KMH: f64 = 3.6;\n",
+            "runtime/src/modes.rs:6: 3.6 converts km/h",
+        ),
+        (
+            1,
+            "src/cli/ride.rs",
+            "//! ride.\n\nuse super::*;\n",
+            "src/cli/ride.rs:3: the command `ride` uses every command",
+        ),
+        (
+            2,
+            "src/study/ride.rs",
+            "//! The ride study.\n\nuse crate::cli::args::ModelArgs;\n",
+            "src/study/ride.rs:3: `crate::cli` is a layer above this one",
+        ),
+        (
+            2,
+            "src/parts.rs",
+            "//! Parts.\n\nuse crate::study::ride::RideReport;\n",
+            "src/parts.rs:3: `crate::study` is a layer above this one",
         ),
     ];
     for (rule, path, text, expected) in cases {

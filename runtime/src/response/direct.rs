@@ -40,8 +40,8 @@ impl<'a> DirectSolve<'a> {
     }
 
     /// The solve of D in the diagonal `blocks` (each a list of coordinates; together every
-    /// coordinate once, and no entry of M, C or K between two), with room for `columns` more
-    /// right-hand sides ([`DirectSolve::solve_more`]).
+    /// coordinate once, and no entry of M, C or K between two), with room for `columns`
+    /// right-hand sides at once (at least the excitations; [`DirectSolve::solve_more`]).
     pub(crate) fn blocked(
         matrices: &'a Matrices,
         geometry: &'a InputGeometry,
@@ -113,6 +113,7 @@ impl<'a> DirectSolve<'a> {
 /// D⁻¹·B in place of B (n × `columns`, column-major), block by block: each block's rows of B
 /// gathered, solved with its factors and put back.
 fn solve_blocks(blocks: &mut [FactoredBlock], b: &mut [Complex64], n: usize, columns: usize) {
+    debug_assert!(b.len() >= n * columns, "fewer right-hand sides than said");
     if let [block] = blocks
         && block.coordinates.len() == n
     {
@@ -122,6 +123,10 @@ fn solve_blocks(blocks: &mut [FactoredBlock], b: &mut [Complex64], n: usize, col
     }
     for block in blocks {
         let size = block.coordinates.len();
+        // Room for more columns than were reserved, where a caller asks for them.
+        if block.rows.len() < size * columns {
+            block.rows.resize(size * columns, Complex64::default());
+        }
         let rows = &mut block.rows[..size * columns];
         for c in 0..columns {
             for (r, &i) in block.coordinates.iter().enumerate() {
