@@ -375,6 +375,7 @@ fn rajdhani37_flex_rides_with_its_bending_at_the_car_centre_and_along_the_car() 
     assert_eq!(rigid["along_car"].as_array().unwrap().len(), 3);
     let quarter_car = json(&["ride", "--model", "quarter_car", "--json"]);
     assert!(quarter_car.get("along_car").is_none());
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -425,6 +426,7 @@ fn modes_draws_the_bending_modes_bent() {
         std::fs::read_dir(&dir).unwrap().count() >= 14,
         "modes.csv, twelve drawings and the bending's"
     );
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -507,6 +509,7 @@ fn simulate_judges_the_record_along_the_car() {
         text.contains("Comfort along the car, of the record"),
         "{text}"
     );
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
@@ -600,4 +603,5 @@ fn a_record_of_a_bending_body_is_explained_by_the_flexible_coach_and_fitted() {
         assert!(p["identified"].as_bool().unwrap());
         assert!((value - truth).abs() <= 4.0 * error, "{}", p["name"]);
     }
+    std::fs::remove_dir_all(&dir).unwrap();
 }
