@@ -510,6 +510,72 @@ mod tests {
         source_sha256: "",
     };
 
+    /// The mass of [`FALLING_DAMPING`] with the damping −κ·∛(V − 48 m/s) (κ = 10 N·s/m per
+    /// (m/s)^⅓): Re λ = κ·∛(V − 48)/(2m) crosses zero at V* = 48 m/s with an infinite slope,
+    /// where Newton's method doubles its distance from the root at every step (x − 3x = −2x).
+    static CUBE_ROOT_DAMPING: Definition = Definition {
+        info: ModelInfo {
+            name: "cube_root_damping",
+            description: "a mass whose damping goes through zero as a cube root of the speed",
+            declarations: Declarations {
+                running_speed: Some(3),
+                ..Declarations::NONE
+            },
+            coordinates: FALLING_DAMPING.info.coordinates,
+            inputs: &[],
+            outputs: &[],
+            parameters: &[
+                parameter("m", 10.0, Dimension::new(1, 0, 0)),
+                parameter("k", 4000.0, Dimension::new(1, 0, -2)),
+                parameter("kappa", 10.0, Dimension::new(1, 0, -1)),
+                parameter("v", 10.0, Dimension::SPEED),
+            ],
+        },
+        entries: &[
+            Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m"),
+            Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "k"),
+            Entry::new(DAMPING, "-kappa*cbrt(v - 48)"),
+        ],
+        assemble: |p, values| {
+            values[0] = p[0];
+            values[1] = p[1];
+            values[2] = -p[2] * (p[3] - 48.0).cbrt();
+        },
+        derivatives: &[
+            ParameterDerivatives {
+                entries: &[DerivativeEntry::constant(
+                    Target::Matrix(MatrixKind::M, 0, 0),
+                    1.0,
+                )],
+                compute: None,
+            },
+            ParameterDerivatives {
+                entries: &[DerivativeEntry::constant(
+                    Target::Matrix(MatrixKind::K, 0, 0),
+                    1.0,
+                )],
+                compute: None,
+            },
+            ParameterDerivatives {
+                entries: &[DerivativeEntry {
+                    target: DAMPING,
+                    value: DerivativeValue::Computed(0),
+                }],
+                compute: Some(|p, values| values[0] = -(p[3] - 48.0).cbrt()),
+            },
+            ParameterDerivatives {
+                entries: &[DerivativeEntry {
+                    target: DAMPING,
+                    value: DerivativeValue::Computed(0),
+                }],
+                compute: Some(|p, values| {
+                    values[0] = -p[2] / (3.0 * (p[3] - 48.0).cbrt().powi(2));
+                }),
+            },
+        ],
+        source_sha256: "",
+    };
+
     fn scan_of(low: f64, high: f64, step: f64) -> SpeedScan {
         SpeedScan::new(low, high, step).unwrap()
     }
@@ -534,6 +600,28 @@ mod tests {
         // Damping ratio at 7 m/s: (c₀ − αV)/(2√(km)).
         let zeta = (120.0 - 2.5 * 7.0) / (2.0 * (4000.0f64 * 10.0).sqrt());
         assert!((found.scan[0].damping_ratios()[0] - zeta).abs() < 1e-12);
+    }
+
+    #[test]
+    fn where_newton_cannot_refine_the_crossing_is_bisected_and_said_unrefined() {
+        let model = Model::new(&CUBE_ROOT_DAMPING);
+        let found = search(&model, &scan_of(7.0, 140.0, 7.0)).unwrap();
+        let CriticalSpeed::At(c) = &found.critical else {
+            panic!("no crossing: {found:?}");
+        };
+        assert!(!c.refined && c.newton_steps == 0, "{c:?}");
+        // The unstable end of a bracket bisected to the fallback's width around V* = 48 m/s.
+        let low = c.stable_below.unwrap();
+        assert!(low < 48.0 && 48.0 < c.unstable_at, "{c:?}");
+        assert!(
+            c.unstable_at - low <= TOLERANCES.fallback_relative * c.unstable_at,
+            "{c:?}"
+        );
+        assert_eq!(c.speed, c.unstable_at);
+        // Its eigenvalue grows, barely: κ·∛(V − 48)/(2m) at that speed.
+        let growth = 10.0 * (c.speed - 48.0).cbrt() / 20.0;
+        assert!(c.eigenvalue.re > 0.0, "{c:?}");
+        assert!((c.eigenvalue.re - growth).abs() <= 1e-6 * growth, "{c:?}");
     }
 
     #[test]
