@@ -135,6 +135,12 @@ pub enum CriticalSpeedError {
         "the critical speed near {speed:.2} m/s could not be refined: the crossing mode's growth rate does not cross zero there"
     )]
     Refinement { speed: f64 },
+    /// Unstable at the scan's lowest speed, and Newton's method found no crossing below it: the
+    /// critical speed is lower than the scan and not known.
+    #[error(
+        "the vehicle is unstable already at {speed:.2} m/s, the lowest speed scanned, and no crossing below it was found: scan from a lower speed"
+    )]
+    UnstableThroughout { speed: f64 },
 }
 
 /// One speed of a scan and the eigenvalues of the vehicle there.
@@ -255,9 +261,13 @@ fn crossing(
 ) -> Result<Crossing, CriticalSpeedError> {
     let mut at = model.clone();
     let mut high = above.clone();
+    // With no stable speed below there is no bracket to bisect: a crossing Newton's method
+    // does not find is below the scan, and its speed is not known.
     let Some(mut low) = below else {
         return match refine(&mut at, None, &high, step) {
-            Err(CriticalSpeedError::Refinement { .. }) => unrefined(None, &high),
+            Err(CriticalSpeedError::Refinement { speed }) => {
+                Err(CriticalSpeedError::UnstableThroughout { speed })
+            }
             result => result,
         };
     };
@@ -287,7 +297,7 @@ fn crossing(
         Err(CriticalSpeedError::Refinement { .. }) => {
             let width = TOLERANCES.fallback_relative * high.speed;
             bisect(&mut at, &mut low, &mut high, width)?;
-            unrefined(Some(low), &high)
+            unrefined(low, &high)
         }
         result => result,
     }
@@ -295,13 +305,13 @@ fn crossing(
 
 /// The crossing as the bisection leaves it, at its unstable end `high`, where Newton's method
 /// did not refine it.
-fn unrefined(low: Option<f64>, high: &ScanPoint) -> Result<Crossing, CriticalSpeedError> {
+fn unrefined(low: f64, high: &ScanPoint) -> Result<Crossing, CriticalSpeedError> {
     let eigenvalue =
         unstable(&high.eigenvalues).ok_or(CriticalSpeedError::Refinement { speed: high.speed })?;
     Ok(Crossing {
         speed: high.speed,
         eigenvalue,
-        stable_below: low,
+        stable_below: Some(low),
         unstable_at: high.speed,
         newton_steps: 0,
         refined: false,
@@ -435,6 +445,24 @@ mod tests {
 
     const DAMPING: Target = Target::Matrix(MatrixKind::C, 0, 0);
 
+    /// The mass and the spring of the test models below: M = m, K = k, and their derivatives.
+    const MASS: Entry = Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m");
+    const STIFFNESS: Entry = Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "k");
+    const BY_MASS: ParameterDerivatives = ParameterDerivatives {
+        entries: &[DerivativeEntry::constant(
+            Target::Matrix(MatrixKind::M, 0, 0),
+            1.0,
+        )],
+        compute: None,
+    };
+    const BY_STIFFNESS: ParameterDerivatives = ParameterDerivatives {
+        entries: &[DerivativeEntry::constant(
+            Target::Matrix(MatrixKind::K, 0, 0),
+            1.0,
+        )],
+        compute: None,
+    };
+
     /// One mass m = 10 kg on k = 4000 N/m whose damping c₀ − α·V (c₀ = 120 N·s/m,
     /// α = 2.5 N·s²/m²) falls with the speed V: Re λ = (α·V − c₀)/(2m) crosses zero at
     /// V* = c₀/α = 48 m/s, at ω = √(k/m) = 20 rad/s, and dV*/dc₀ = 1/α, dV*/dα = −c₀/α².
@@ -463,31 +491,15 @@ mod tests {
                 parameter("v", 10.0, Dimension::SPEED),
             ],
         },
-        entries: &[
-            Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m"),
-            Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "k"),
-            Entry::new(DAMPING, "c0 - alpha*v"),
-        ],
+        entries: &[MASS, STIFFNESS, Entry::new(DAMPING, "c0 - alpha*v")],
         assemble: |p, values| {
             values[0] = p[0];
             values[1] = p[1];
             values[2] = p[2] - p[3] * p[4];
         },
         derivatives: &[
-            ParameterDerivatives {
-                entries: &[DerivativeEntry::constant(
-                    Target::Matrix(MatrixKind::M, 0, 0),
-                    1.0,
-                )],
-                compute: None,
-            },
-            ParameterDerivatives {
-                entries: &[DerivativeEntry::constant(
-                    Target::Matrix(MatrixKind::K, 0, 0),
-                    1.0,
-                )],
-                compute: None,
-            },
+            BY_MASS,
+            BY_STIFFNESS,
             ParameterDerivatives {
                 entries: &[DerivativeEntry::constant(DAMPING, 1.0)],
                 compute: None,
@@ -531,31 +543,15 @@ mod tests {
                 parameter("v", 10.0, Dimension::SPEED),
             ],
         },
-        entries: &[
-            Entry::new(Target::Matrix(MatrixKind::M, 0, 0), "m"),
-            Entry::new(Target::Matrix(MatrixKind::K, 0, 0), "k"),
-            Entry::new(DAMPING, "-kappa*cbrt(v - 48)"),
-        ],
+        entries: &[MASS, STIFFNESS, Entry::new(DAMPING, "-kappa*cbrt(v - 48)")],
         assemble: |p, values| {
             values[0] = p[0];
             values[1] = p[1];
             values[2] = -p[2] * (p[3] - 48.0).cbrt();
         },
         derivatives: &[
-            ParameterDerivatives {
-                entries: &[DerivativeEntry::constant(
-                    Target::Matrix(MatrixKind::M, 0, 0),
-                    1.0,
-                )],
-                compute: None,
-            },
-            ParameterDerivatives {
-                entries: &[DerivativeEntry::constant(
-                    Target::Matrix(MatrixKind::K, 0, 0),
-                    1.0,
-                )],
-                compute: None,
-            },
+            BY_MASS,
+            BY_STIFFNESS,
             ParameterDerivatives {
                 entries: &[DerivativeEntry {
                     target: DAMPING,
@@ -622,6 +618,11 @@ mod tests {
         let growth = 10.0 * (c.speed - 48.0).cbrt() / 20.0;
         assert!(c.eigenvalue.re > 0.0, "{c:?}");
         assert!((c.eigenvalue.re - growth).abs() <= 1e-6 * growth, "{c:?}");
+        // Unstable from the scan's first speed there is no bracket: no figure, but the cause.
+        assert!(matches!(
+            search(&model, &scan_of(50.0, 60.0, 5.0)),
+            Err(CriticalSpeedError::UnstableThroughout { speed: 50.0 })
+        ));
     }
 
     #[test]
