@@ -120,19 +120,17 @@ fn study<'a>(
         None => Selection::Everything,
     };
     let parameters = sensitivity::parameters(point.info(), &selection)?;
+    // A study whose figures do not all exist is one that could not be made.
     let study = match sensitivity::sensitivity(
         point,
         parameters,
         &PAGE_STEPS,
         frequencies.to_vec(),
         IfUnstable::Fail,
-    ) {
-        // A study whose figures do not all exist is one that could not be made.
-        Ok(report) => match crate::deliver::finite(&report) {
-            Ok(()) => Ok(report),
-            Err(Failure::Run(e)) => Err(format!("{e:#}")),
-            Err(Failure::Usage(e)) => Err(e),
-        },
+    )
+    .and_then(|report| crate::deliver::finite(&report).map(|()| report))
+    {
+        Ok(report) => Ok(report),
         Err(Failure::Run(e)) => Err(format!("{e:#}")),
         Err(usage) => return Err(usage),
     };

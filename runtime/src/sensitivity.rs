@@ -529,26 +529,24 @@ fn derivatives_by(
             .par_iter()
             .map_init(
                 || {
+                    // Scratch of one core, reused from frequency to frequency.
                     (
                         modal::Scratch::new(parts, excitations.len()),
                         vec![zero; n * excitations.len()],
                         vec![zero; n],
+                        vec![Vec::new(); excitations.len()],
+                        (vec![zero; excitations.len() * o], vec![zero; columns * o]),
                     )
                 },
-                |(scratch, q, column), &f| {
+                |(scratch, q, column, inputs, (y, dy)), &f| {
                     let omega = 2.0 * PI * f;
-                    let inputs: Vec<Vec<(usize, Complex64)>> = excitations
-                        .iter()
-                        .map(|e| {
-                            e.inputs
-                                .iter()
-                                .map(|&(k, w)| (k, geometry.phase(k, f) * w))
-                                .collect()
-                        })
-                        .collect();
-                    let mut y = vec![zero; excitations.len() * o];
-                    modal::responses(parts, scratch, omega, &inputs, &mut y, q);
-                    let mut dy = vec![zero; columns * o];
+                    for (phased, e) in inputs.iter_mut().zip(excitations) {
+                        phased.clear();
+                        phased.extend(e.inputs.iter().map(|&(k, w)| (k, geometry.phase(k, f) * w)));
+                    }
+                    y.fill(zero);
+                    dy.fill(zero);
+                    modal::responses(parts, scratch, omega, inputs, y, q);
                     for a in 0..sparse.len() {
                         for g in 0..excitations.len() {
                             let q = &q[g * n..(g + 1) * n];
@@ -562,7 +560,7 @@ fn derivatives_by(
                         }
                     }
                     let mut out = vec![0.0; sparse.len() * o];
-                    accumulate(f, &y, &dy, &mut out);
+                    accumulate(f, y, dy, &mut out);
                     Ok(out)
                 },
             )
