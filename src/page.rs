@@ -25,7 +25,7 @@ use crate::deliver::{File, Report};
 use crate::failure::Failure;
 use crate::study::fit::FitReport;
 use crate::study::sensitivity::{self, STEPS, Selection, SensitivityReport};
-use crate::study::{Measured, POINTS, compare, critical_speed, modes, ride};
+use crate::study::{Measured, compare, critical_speed, modes, ride};
 
 /// The steps of the sensitivity section: the lowest and the highest of the paper's, which its
 /// tornado charts show, and the base (the elasticities are exact, at the base, whatever the
@@ -40,6 +40,10 @@ pub struct Inputs<'a> {
     pub changed: Vec<(String, String)>,
     /// The speeds scanned for the critical speed and the stability chart.
     pub scan: SpeedScan,
+    /// The number of log-spaced frequencies of the ride's and the sensitivity's grids.
+    pub points: usize,
+    /// What the ride and the sensitivity do with a vehicle that is not stable at its speed.
+    pub if_unstable: IfUnstable,
     /// The groups of the sensitivity section (`None`: every parameter of a model without
     /// groups).
     pub groups: Vec<Option<String>>,
@@ -114,6 +118,7 @@ fn study<'a>(
     point: &OperatingPoint,
     group: Option<&'a str>,
     frequencies: &[f64],
+    if_unstable: IfUnstable,
 ) -> Result<Study<'a>, Failure> {
     let selection = match group {
         Some(g) => Selection::Group(g.to_string()),
@@ -126,7 +131,7 @@ fn study<'a>(
         parameters,
         &PAGE_STEPS,
         frequencies.to_vec(),
-        IfUnstable::Fail,
+        if_unstable,
     )
     .and_then(|report| crate::deliver::finite(&report).map(|()| report))
     {
@@ -150,9 +155,9 @@ pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
     let point = inputs.point;
     let info = point.info();
     let grid = |band: (f64, f64)| {
-        log_spaced(band.0, band.1, POINTS).map_err(|e| Failure::Usage(e.to_string()))
+        log_spaced(band.0, band.1, inputs.points).map_err(|e| Failure::Usage(e.to_string()))
     };
-    let ride = ride::ride(point, &grid(ride::BAND)?, IfUnstable::Fail)?;
+    let ride = ride::ride(point, &grid(ride::BAND)?, inputs.if_unstable)?;
     let frequencies = grid(sensitivity::BAND)?;
     // The studies are independent of each other: the modes and the critical speed beside the
     // sensitivity studies, on every core.
@@ -172,7 +177,7 @@ pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
             inputs
                 .groups
                 .par_iter()
-                .map(|group| study(point, group.as_deref(), &frequencies))
+                .map(|group| study(point, group.as_deref(), &frequencies, inputs.if_unstable))
                 .collect::<Result<Vec<Study<'_>>, Failure>>()
         },
     );
@@ -203,7 +208,7 @@ pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
         (sections::stability(critical.as_ref(), ride.speed_kmh)?)
         (sections::ride(&ride)?)
         (sections::sensitivity(info, &studies)?)
-        (sections::measured(&compared, inputs.fit.as_ref())?)
+        (sections::measured(point, &compared, inputs.fit.as_ref())?)
     };
     let html = document(info, body).into_string();
     Ok(Page {

@@ -28,6 +28,17 @@ pub struct TrackJson {
     pub axle_coherence: String,
     /// Whether the spectrum is the default power law, whose constants are assumed.
     pub track_assumed: bool,
+    /// The factor on the spectrum's PSD where it is not 1: a fitted track level applied.
+    #[serde(default = "unit_level", skip_serializing_if = "is_unit_level")]
+    pub track_psd_factor: f64,
+}
+
+fn unit_level() -> f64 {
+    1.0
+}
+
+fn is_unit_level(level: &f64) -> bool {
+    *level == 1.0
 }
 
 impl TrackJson {
@@ -42,6 +53,7 @@ impl TrackJson {
                 .collect(),
             axle_coherence: track.coherence().word().to_string(),
             track_assumed: track.is_assumed_default(),
+            track_psd_factor: track.level(),
         }
     }
 

@@ -264,7 +264,7 @@ fn crossing(
     // With no stable speed below there is no bracket to bisect: a crossing Newton's method
     // does not find is below the scan, and its speed is not known.
     let Some(mut low) = below else {
-        return match refine(&mut at, None, &high, step) {
+        return match lowest(&mut at, None, &high, step) {
             Err(CriticalSpeedError::Refinement { speed }) => {
                 Err(CriticalSpeedError::UnstableThroughout { speed })
             }
@@ -293,7 +293,7 @@ fn crossing(
         &mut high,
         step * TOLERANCES.bisection_of_step,
     )?;
-    match refine(&mut at, Some(low), &high, step) {
+    match lowest(&mut at, Some(low), &high, step) {
         Err(CriticalSpeedError::Refinement { .. }) => {
             let width = TOLERANCES.fallback_relative * high.speed;
             bisect(&mut at, &mut low, &mut high, width)?;
@@ -318,21 +318,56 @@ fn unrefined(low: f64, high: &ScanPoint) -> Result<Crossing, CriticalSpeedError>
     })
 }
 
-/// Newton's method on Re λ(V) = 0 from the unstable point `high`, following the mode of its
-/// largest growth rate as the eigenvalue nearest the last one. The crossing must lie within a
-/// scan `step` of [`low`, `high`] (or below `high` when there is no stable speed below).
+/// The lowest crossing into instability below the unstable point `high`: Newton's method
+/// ([`refine`]) from each mode that grows there, since two modes may cross within one bracket
+/// and the one that grows fastest at `high` need not be the one that crossed first. The
+/// critical speed is the lowest of them; where none converges, the error of the fastest.
+fn lowest(
+    at: &mut Model,
+    low: Option<f64>,
+    high: &ScanPoint,
+    step: f64,
+) -> Result<Crossing, CriticalSpeedError> {
+    let mut growing = growing(&high.eigenvalues);
+    if growing.is_empty() {
+        return Err(CriticalSpeedError::Refinement { speed: high.speed });
+    }
+    // Fastest first, so that the error reported is that of the mode the scan saw.
+    growing.sort_by(|a, b| b.re.total_cmp(&a.re));
+    let mut first_error = None;
+    let mut best: Option<Crossing> = None;
+    for eigenvalue in growing {
+        match refine(at, low, high, step, eigenvalue) {
+            Ok(c) if best.as_ref().is_none_or(|b| c.speed < b.speed) => best = Some(c),
+            Ok(_) => {}
+            Err(e) => {
+                first_error.get_or_insert(e);
+            }
+        }
+    }
+    match (best, first_error) {
+        (Some(c), _) => Ok(c),
+        (None, Some(e)) => Err(e),
+        (None, None) => Err(CriticalSpeedError::Refinement { speed: high.speed }),
+    }
+}
+
+/// Newton's method on Re λ(V) = 0 from the unstable point `high`, following the mode of
+/// eigenvalue `eigenvalue` there as the eigenvalue nearest the last one. The crossing must lie
+/// within a scan `step` of [`low`, `high`] (or below `high` when there is no stable speed
+/// below).
 fn refine(
     at: &mut Model,
     low: Option<f64>,
     high: &ScanPoint,
     step: f64,
+    mut eigenvalue: Complex64,
 ) -> Result<Crossing, CriticalSpeedError> {
     let speed_index = at
         .info()
         .running_speed()
         .ok_or(CriticalSpeedError::NoRunningSpeed)?;
     let refinement = CriticalSpeedError::Refinement { speed: high.speed };
-    let mut eigenvalue = unstable(&high.eigenvalues).ok_or(refinement.clone())?;
     let mut speed = high.speed;
     let floor = low.unwrap_or(0.0) - step;
     let mut last_step = f64::INFINITY;
@@ -412,12 +447,19 @@ fn spectral_radius(eigenvalues: &[Complex64]) -> f64 {
 
 /// The unstable eigenvalue with the largest growth rate, if any.
 fn unstable(eigenvalues: &[Complex64]) -> Option<Complex64> {
+    growing(eigenvalues)
+        .into_iter()
+        .max_by(|a, b| a.re.total_cmp(&b.re))
+}
+
+/// The unstable eigenvalues, one of each conjugate pair (Im λ ≥ 0).
+fn growing(eigenvalues: &[Complex64]) -> Vec<Complex64> {
     let radius = spectral_radius(eigenvalues);
     eigenvalues
         .iter()
         .copied()
-        .filter(|&l| Stability::of(l, radius) == Stability::Unstable)
-        .max_by(|a, b| a.re.total_cmp(&b.re))
+        .filter(|&l| l.im >= 0.0 && Stability::of(l, radius) == Stability::Unstable)
+        .collect()
 }
 
 #[cfg(test)]
@@ -572,6 +614,117 @@ mod tests {
         source_sha256: "",
     };
 
+    /// Two uncoupled masses of 10 kg on k₁ = 4000 N/m and k₂ = 9000 N/m, damped by c₁ = c₀₁ − α₁·V
+    /// and c₂ = c₀₂ − α₂·V: the first (α₁ = 2.5 N·s²/m², c₀₁ = 120 N·s/m) crosses zero at
+    /// 48 m/s and grows slowly, Re λ₁ = α₁(V − 48)/(2m); the second (α₂ = 50, c₀₂ = 2401) at
+    /// 48.02 m/s, 20 times faster. Just above both, the second grows fastest.
+    static TWO_CROSSINGS: Definition = {
+        const fn at(kind: MatrixKind, i: usize) -> Target {
+            Target::Matrix(kind, i, i)
+        }
+        const fn computed(kind: MatrixKind, i: usize, slot: usize) -> DerivativeEntry {
+            DerivativeEntry {
+                target: at(kind, i),
+                value: DerivativeValue::Computed(slot),
+            }
+        }
+        Definition {
+            info: ModelInfo {
+                name: "two_crossings",
+                description: "two masses whose damping falls with speed, crossing zero 0.02 m/s apart",
+                declarations: Declarations {
+                    running_speed: Some(7),
+                    ..Declarations::NONE
+                },
+                coordinates: &[
+                    CoordinateInfo {
+                        name: "z1",
+                        description: "first mass displacement",
+                        body: "first",
+                        motion: Motion::Vertical,
+                        bending_shape: &[],
+                    },
+                    CoordinateInfo {
+                        name: "z2",
+                        description: "second mass displacement",
+                        body: "second",
+                        motion: Motion::Vertical,
+                        bending_shape: &[],
+                    },
+                ],
+                inputs: &[],
+                outputs: &[],
+                parameters: &[
+                    parameter("m", 10.0, Dimension::new(1, 0, 0)),
+                    parameter("k1", 4000.0, Dimension::new(1, 0, -2)),
+                    parameter("k2", 9000.0, Dimension::new(1, 0, -2)),
+                    parameter("c01", 120.0, Dimension::new(1, 0, -1)),
+                    parameter("alpha1", 2.5, Dimension::new(1, -1, 0)),
+                    parameter("c02", 2401.0, Dimension::new(1, 0, -1)),
+                    parameter("alpha2", 50.0, Dimension::new(1, -1, 0)),
+                    parameter("v", 10.0, Dimension::SPEED),
+                ],
+            },
+            entries: &[
+                Entry::new(at(MatrixKind::M, 0), "m"),
+                Entry::new(at(MatrixKind::M, 1), "m"),
+                Entry::new(at(MatrixKind::K, 0), "k1"),
+                Entry::new(at(MatrixKind::K, 1), "k2"),
+                Entry::new(at(MatrixKind::C, 0), "c01 - alpha1*v"),
+                Entry::new(at(MatrixKind::C, 1), "c02 - alpha2*v"),
+            ],
+            assemble: |p, values| {
+                values[0] = p[0];
+                values[1] = p[0];
+                values[2] = p[1];
+                values[3] = p[2];
+                values[4] = p[3] - p[4] * p[7];
+                values[5] = p[5] - p[6] * p[7];
+            },
+            derivatives: &[
+                ParameterDerivatives {
+                    entries: &[
+                        DerivativeEntry::constant(at(MatrixKind::M, 0), 1.0),
+                        DerivativeEntry::constant(at(MatrixKind::M, 1), 1.0),
+                    ],
+                    compute: None,
+                },
+                ParameterDerivatives {
+                    entries: &[DerivativeEntry::constant(at(MatrixKind::K, 0), 1.0)],
+                    compute: None,
+                },
+                ParameterDerivatives {
+                    entries: &[DerivativeEntry::constant(at(MatrixKind::K, 1), 1.0)],
+                    compute: None,
+                },
+                ParameterDerivatives {
+                    entries: &[DerivativeEntry::constant(at(MatrixKind::C, 0), 1.0)],
+                    compute: None,
+                },
+                ParameterDerivatives {
+                    entries: &[computed(MatrixKind::C, 0, 0)],
+                    compute: Some(|p, values| values[0] = -p[7]),
+                },
+                ParameterDerivatives {
+                    entries: &[DerivativeEntry::constant(at(MatrixKind::C, 1), 1.0)],
+                    compute: None,
+                },
+                ParameterDerivatives {
+                    entries: &[computed(MatrixKind::C, 1, 0)],
+                    compute: Some(|p, values| values[0] = -p[7]),
+                },
+                ParameterDerivatives {
+                    entries: &[computed(MatrixKind::C, 0, 0), computed(MatrixKind::C, 1, 1)],
+                    compute: Some(|p, values| {
+                        values[0] = -p[4];
+                        values[1] = -p[6];
+                    }),
+                },
+            ],
+            source_sha256: "",
+        }
+    };
+
     fn scan_of(low: f64, high: f64, step: f64) -> SpeedScan {
         SpeedScan::new(low, high, step).unwrap()
     }
@@ -623,6 +776,23 @@ mod tests {
             search(&model, &scan_of(50.0, 60.0, 5.0)),
             Err(CriticalSpeedError::UnstableThroughout { speed: 50.0 })
         ));
+    }
+
+    #[test]
+    fn the_critical_speed_is_the_lowest_crossing_when_a_faster_mode_crosses_just_above() {
+        let model = Model::new(&TWO_CROSSINGS);
+        // Steps of 7 m/s bisected to 7/16: both crossings in the bracket, the second mode
+        // growing fastest at its unstable end.
+        for scan in [scan_of(7.0, 140.0, 7.0), scan_of(50.0, 60.0, 5.0)] {
+            let found = search(&model, &scan).unwrap();
+            let CriticalSpeed::At(c) = &found.critical else {
+                panic!("no crossing: {found:?}");
+            };
+            assert!(c.refined, "{c:?}");
+            assert!((c.speed - 48.0).abs() <= 1e-9 * 48.0, "{c:?}");
+            // The first mode's: ω₁ = √(k₁/m) = 20 rad/s, not √(k₂/m) = 30 rad/s.
+            assert!((c.eigenvalue.im.abs() - 20.0).abs() <= 1e-9, "{c:?}");
+        }
     }
 
     #[test]

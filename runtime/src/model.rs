@@ -418,6 +418,24 @@ impl Model {
         }
     }
 
+    /// The model with every damper parameter (a dimension of N·s/m or N·m·s) at 0, and the
+    /// dampers' names: the undamped system whose natural frequencies a modal survey starts from.
+    /// A damper's range says what a damper of a running vehicle may be (`c_pad > 0`), not what
+    /// the undamped analysis may set it to, so it does not apply here; the creep coefficients of
+    /// a wheel–rail contact are not dampers and stay as they are.
+    pub fn undamped(&self) -> (Model, Vec<&'static str>) {
+        let damping = [Dimension::new(1, 0, -1), Dimension::new(1, 2, -1)];
+        let mut model = self.clone();
+        let mut dampers = Vec::new();
+        for (i, p) in self.info().parameters.iter().enumerate() {
+            if damping.contains(&p.dimension) {
+                model.values[i] = 0.0;
+                dampers.push(p.name);
+            }
+        }
+        (model, dampers)
+    }
+
     /// Assembles the matrices at the current values.
     pub fn matrices(&self) -> Matrices {
         let info = self.info();

@@ -99,6 +99,9 @@ pub enum SpectrumError {
     /// A running speed that is zero, negative, NaN or infinite.
     #[error("speed must be finite and positive (m/s), got {0}")]
     BadSpeed(f64),
+    /// A track level (a factor on the PSD) that is zero, negative, NaN or infinite.
+    #[error("a track level, a factor on the spectrum's PSD, must be finite and positive, got {0}")]
+    BadLevel(f64),
     /// A component was asked for that the spectrum does not define.
     #[error("the track spectrum {spectrum} defines no {component} spectrum (it defines {defined})")]
     UndefinedComponent {
@@ -700,12 +703,14 @@ impl FromStr for AxleCoherence {
 }
 
 /// The track a vehicle runs on, as its analyses see it: a spectrum, the components of it that
-/// enter, and how the axles' inputs are related.
+/// enter, how the axles' inputs are related, and a level: a factor on the spectrum's PSD (1 for
+/// the spectrum as named, another where a fit to a record found the track rougher or smoother).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Track {
     spectrum: TrackSpectrum,
     components: ComponentSet,
     coherence: AxleCoherence,
+    level: f64,
 }
 
 impl Default for Track {
@@ -723,6 +728,7 @@ impl From<TrackSpectrum> for Track {
             spectrum,
             components: spectrum.components(),
             coherence: AxleCoherence::Full,
+            level: 1.0,
         }
     }
 }
@@ -760,6 +766,7 @@ impl Track {
             spectrum,
             components,
             coherence,
+            level: 1.0,
         })
     }
 
@@ -783,6 +790,21 @@ impl Track {
         Track { coherence, ..self }
     }
 
+    /// The factor on the spectrum's PSD: 1 for the spectrum as named.
+    pub fn level(&self) -> f64 {
+        self.level
+    }
+
+    /// This track with its PSD `level` times the spectrum's (a fitted track level); the level
+    /// must be finite and positive.
+    pub fn with_level(self, level: f64) -> Result<Track, SpectrumError> {
+        if level.is_finite() && level > 0.0 {
+            Ok(Track { level, ..self })
+        } else {
+            Err(SpectrumError::BadLevel(level))
+        }
+    }
+
     /// Whether the spectrum is the default power law, whose constants are an assumption.
     pub fn is_assumed_default(&self) -> bool {
         self.spectrum.is_assumed_default()
@@ -800,10 +822,16 @@ impl Track {
         }
     }
 
-    /// One line for reports: the spectrum, the components that enter, and the coherence.
+    /// One line for reports: the spectrum (and its level where it is not 1), the components
+    /// that enter, and the coherence.
     pub fn describe(&self) -> String {
+        let level = if self.level == 1.0 {
+            String::new()
+        } else {
+            format!(" at {:.3} times its PSD", self.level)
+        };
         format!(
-            "{}; {}; {}",
+            "{}{level}; {}; {}",
             self.spectrum.describe(),
             self.components.phrase(),
             self.coherence.phrase()
@@ -827,7 +855,8 @@ impl TemporalSpectrum {
             return 0.0;
         }
         let scale = 2.0 * PI / self.speed;
-        scale
+        self.track.level
+            * scale
             * self
                 .track
                 .spectrum
@@ -1229,6 +1258,31 @@ mod tests {
         ));
         // Every error explains itself in words.
         assert!(err("fra:9").to_string().contains("1, 2, 3, 4, 5, 6"));
+    }
+
+    #[test]
+    fn a_track_level_scales_every_psd_and_is_named() {
+        let track = Track::new(spec("fra:4"), None, AxleCoherence::Full).unwrap();
+        let rougher = track.with_level(2.5).unwrap();
+        let (plain, scaled) = (
+            track.at_speed(40.0).unwrap(),
+            rougher.at_speed(40.0).unwrap(),
+        );
+        for component in track.components().iter() {
+            let (a, b) = (plain.psd(component, 3.0), scaled.psd(component, 3.0));
+            assert!(
+                a > 0.0 && (b / a - 2.5).abs() < 1e-14,
+                "{component:?}: {a} → {b}"
+            );
+        }
+        assert!(rougher.describe().contains("at 2.500 times its PSD"));
+        assert!(!track.describe().contains("times its PSD"));
+        for level in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(matches!(
+                track.with_level(level),
+                Err(SpectrumError::BadLevel(_))
+            ));
+        }
     }
 
     #[test]

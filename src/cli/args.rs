@@ -351,7 +351,8 @@ pub fn clap_message(e: &clap::Error) -> String {
         .to_string()
 }
 
-/// A scan of running speeds, `FROM:TO:STEP` in km/h (`--speeds 50:300:10`).
+/// A scan of running speeds, `FROM:TO:STEP`, each a number in km/h or a speed with its unit
+/// as `--speed` takes it (`--speeds 50:300:10`, `--speeds 10m/s:150m/s:0.5m/s`).
 #[derive(Clone, Copy, Debug)]
 pub struct Speeds(pub SpeedScan);
 
@@ -359,17 +360,20 @@ impl FromStr for Speeds {
     type Err = String;
 
     fn from_str(range: &str) -> Result<Speeds, String> {
-        let bad =
-            || format!("takes FROM:TO:STEP in km/h with 0 < FROM < TO and STEP > 0, not `{range}`");
+        let bad = || {
+            format!(
+                "takes FROM:TO:STEP, each in km/h or with its unit (`50:300:10`, `10m/s:150m/s:0.5m/s`), with 0 < FROM < TO and STEP > 0, not `{range}`"
+            )
+        };
         let parts: Vec<f64> = range
             .split(':')
-            .map(|p| p.trim().parse::<f64>())
+            .map(speed)
             .collect::<Result<_, _>>()
-            .map_err(|_| bad())?;
+            .map_err(|e| format!("{}: {e}", bad()))?;
         let [from, to, step] = parts[..] else {
             return Err(bad());
         };
-        if !(from > 0.0 && to > from && step > 0.0 && to.is_finite()) {
+        if to <= from {
             return Err(bad());
         }
         let count = ((to - from) / step).floor() + 1.0;
@@ -378,13 +382,9 @@ impl FromStr for Speeds {
                 "`{range}` asks for {count} speeds; use a larger step"
             ));
         }
-        SpeedScan::new(
-            units::from_kmh(from),
-            units::from_kmh(to),
-            units::from_kmh(step),
-        )
-        .map(Speeds)
-        .map_err(|e| format!("`{range}`: {e}"))
+        SpeedScan::new(from, to, step)
+            .map(Speeds)
+            .map_err(|e| format!("`{range}`: {e}"))
     }
 }
 
@@ -401,7 +401,7 @@ pub fn definition(name: &str) -> Result<&'static Definition, Failure> {
 
 #[cfg(test)]
 mod tests {
-    use super::{Setting, positive, speed};
+    use super::{Setting, Speeds, positive, speed};
 
     #[test]
     fn settings_take_si_values_or_units() {
@@ -412,6 +412,29 @@ mod tests {
         assert!("k_s".parse::<Setting>().is_err());
         assert!("=3".parse::<Setting>().is_err());
         assert!("k=3 parsecs".parse::<Setting>().is_err());
+    }
+
+    #[test]
+    fn speed_scans_take_km_per_hour_or_units() {
+        let kmh: Speeds = "36:144:3.6".parse().unwrap();
+        let si: Speeds = "10m/s:40m/s:1m/s".parse().unwrap();
+        let mixed: Speeds = "36km/h:40m/s:3.6".parse().unwrap();
+        for scan in [kmh, si, mixed] {
+            let speeds = scan.0.speeds();
+            assert_eq!(speeds.len(), 31, "{speeds:?}");
+            assert!((speeds[0] - 10.0).abs() < 1e-12 && (speeds[30] - 40.0).abs() < 1e-9);
+        }
+        for bad in [
+            "300:50:10",
+            "50:300",
+            "50:300:0",
+            "50:300:-10",
+            "5kg:300:10",
+            "a:b:c",
+        ] {
+            let e = bad.parse::<Speeds>().unwrap_err();
+            assert!(e.contains("FROM:TO:STEP"), "{bad}: {e}");
+        }
     }
 
     #[test]

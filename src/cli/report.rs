@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use railride::runtime::calibrate::COMPARED_BAND;
+use railride::runtime::response::IfUnstable;
 use railride::runtime::signal::WELCH_SEGMENT;
 
 use super::Command;
@@ -23,8 +24,8 @@ pub struct Args {
     model: ModelArgs,
     #[command(flatten)]
     run: RunArgs,
-    /// The speeds scanned for the critical speed and the stability chart, FROM:TO:STEP in
-    /// km/h, as for `modes --speeds`.
+    /// The speeds scanned for the critical speed and the stability chart, FROM:TO:STEP, each in
+    /// km/h or with its unit, as for `modes --speeds`.
     #[arg(long, value_name = "FROM:TO:STEP", default_value = "10:400:10")]
     speeds: Speeds,
     /// The parameter group of the sensitivity section [default: every group of the model, or
@@ -39,6 +40,16 @@ pub struct Args {
     /// page shows.
     #[arg(long, value_name = "FIT.json")]
     fit: Option<PathBuf>,
+    /// Number of log-spaced frequencies of the ride (0.5–100 Hz) and the sensitivity
+    /// (1.1–15 Hz).
+    #[arg(long, value_name = "N", default_value_t = crate::study::POINTS as u32,
+          value_parser = clap::value_parser!(u32).range(16..=1_000_000))]
+    points: u32,
+    /// Make the page of a vehicle that is unstable or only marginally stable at its speed
+    /// instead of failing; the ride and the sensitivity then describe a response that never
+    /// settles, and the summary says so.
+    #[arg(long)]
+    allow_unstable: bool,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -93,7 +104,19 @@ impl Command for Args {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let fit = match &self.fit {
-            Some(path) => Some((path.display().to_string(), fit::read(path, "--fit")?)),
+            Some(path) => {
+                let fit = fit::read(path, "--fit")?;
+                if fit.model != info.name {
+                    return Err(Failure::Usage(format!(
+                        "--fit {}: a fit of {}, not of {} (give --model {})",
+                        path.display(),
+                        fit.model,
+                        info.name,
+                        fit.model
+                    )));
+                }
+                Some((path.display().to_string(), fit))
+            }
             None => None,
         };
         let out = self.out().unwrap_or(Path::new(FOLDER));
@@ -106,6 +129,12 @@ impl Command for Args {
                 .map(|s| (s.name.clone(), s.written.clone()))
                 .collect(),
             scan: self.speeds.0,
+            points: self.points as usize,
+            if_unstable: if self.allow_unstable {
+                IfUnstable::Proceed
+            } else {
+                IfUnstable::Fail
+            },
             groups,
             measured,
             fit,

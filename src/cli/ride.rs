@@ -17,6 +17,10 @@ pub struct Args {
     /// standard error propagated from the fit's covariance through the exact derivatives.
     #[arg(long, value_name = "FIT.json")]
     parameters: Option<PathBuf>,
+    /// With --parameters: apply a fit made at another speed, on another track or with other
+    /// components anyway; the report names each difference.
+    #[arg(long, requires = "parameters")]
+    force: bool,
 }
 
 impl Command for Args {
@@ -42,7 +46,14 @@ impl Command for Args {
             Some(path) => {
                 let fitted = fit::read(path, "--parameters")?;
                 let file = path.display().to_string();
-                ride::ride_at_fit(&point, &frequencies, args.if_unstable(), &fitted, &file)
+                ride::ride_at_fit(
+                    &point,
+                    &frequencies,
+                    args.if_unstable(),
+                    &fitted,
+                    &file,
+                    self.force,
+                )
             }
             None => ride::ride(&point, &frequencies, args.if_unstable()),
         }

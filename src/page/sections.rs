@@ -68,6 +68,9 @@ pub fn summary(
                         "; least-damped mode " (m.name) " at " (significant(m.frequency_hz, 4))
                         " Hz, damping ratio " (significant(m.damping_ratio, 3))
                     }
+                    @if !ride.stable {
+                        ". " span.bad { "Analysed on request (--allow-unstable): the ride and the sensitivity below describe a response that never settles." }
+                    }
                 }
                 dt { "Critical speed" } dd {
                     @match critical {
@@ -421,6 +424,7 @@ pub fn sensitivity(info: &ModelInfo, studies: &[Study<'_>]) -> Result<Markup, Fa
 }
 
 pub fn measured(
+    point: &OperatingPoint,
     compared: &[CompareReport],
     fit: Option<&(String, FitReport)>,
 ) -> Result<Markup, Failure> {
@@ -451,7 +455,10 @@ pub fn measured(
             }
             @if let Some((file, fit)) = fit {
                 h3 { "Fitted to " (fit.measured) }
-                p.note { "From " (file) "." }
+                p.note { "From " (file) ": a fit of " (fit.model) " at " (significant(fit.speed_kmh, 4)) " km/h on " (fit.track.short()) "." }
+                @for difference in fit.differences(point) {
+                    p.note.bad { "Not this page's run: " (difference) "; the fitted values describe the record's conditions." }
+                }
                 p {
                     "Misfit " (significant(fit.misfit_before, 3)) " before, " (significant(fit.misfit_after, 3)) " after; the record's own scatter predicts " (significant(fit.adequacy.expected_misfit, 3)) " (ratio " (significant(fit.adequacy.ratio, 3)) "): "
                     @if fit.adequacy.adequate { span.good { "the model explains the record" } } @else { span.bad { "the model does not explain the record" } }

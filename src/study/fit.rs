@@ -11,6 +11,7 @@ use std::time::Instant;
 
 use anyhow::Context;
 use railride::runtime::calibrate::{CalibrationError, Fit, FitSpec, fit as fitted};
+use railride::runtime::spectra::TrackSpectrum;
 use railride::runtime::{OperatingPoint, units};
 use serde::{Deserialize, Serialize};
 
@@ -152,6 +153,53 @@ pub struct LevelJson {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub std_error: Option<f64>,
     pub identified: bool,
+}
+
+impl FitReport {
+    /// How the run at `point` differs from the one this fit was made at (model aside): the
+    /// speed, the track spectrum, the components that enter and the axles' coherence, each as
+    /// a phrase; empty where they agree. Fitted values carry the conditions of their record, so
+    /// whoever applies them elsewhere must say so.
+    pub fn differences(&self, point: &OperatingPoint) -> Vec<String> {
+        let run = TrackJson::of(point.track());
+        let speed = units::kmh(point.speed());
+        let mut differences = Vec::new();
+        if (self.speed_kmh / speed - 1.0).abs() > 1e-9 {
+            // To a tenth of a km/h, unless that hides the difference.
+            let (mut fit, mut run) = (format!("{:.1}", self.speed_kmh), format!("{speed:.1}"));
+            if fit == run {
+                (fit, run) = (self.speed_kmh.to_string(), speed.to_string());
+            }
+            differences.push(format!(
+                "the fit was made at {fit} km/h, this run is at {run} km/h"
+            ));
+        }
+        // As spectra, so that `default` is its power law whichever way it was written.
+        let same_spectrum = match self.track.track.parse::<TrackSpectrum>() {
+            Ok(spectrum) => spectrum == point.track().spectrum(),
+            Err(_) => self.track.track == run.track,
+        };
+        if !same_spectrum {
+            differences.push(format!(
+                "the fit was made on track {}, this run is on {}",
+                self.track.track, run.track
+            ));
+        }
+        if self.track.components != run.components {
+            differences.push(format!(
+                "the fit's track components were {}, this run's are {}",
+                self.track.components.join(", "),
+                run.components.join(", ")
+            ));
+        }
+        if self.track.axle_coherence != run.axle_coherence {
+            differences.push(format!(
+                "the fit's axle coherence was {}, this run's is {}",
+                self.track.axle_coherence, run.axle_coherence
+            ));
+        }
+        differences
+    }
 }
 
 impl FitReport {

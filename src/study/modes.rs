@@ -7,7 +7,7 @@ use std::fmt;
 
 use anyhow::{Context, anyhow};
 use railride::runtime::modes::{MARGINAL_GROWTH_RATE, Mode, ZERO_EIGENVALUE_TOLERANCE};
-use railride::runtime::{Dimension, Model, ModelInfo, OperatingPoint, Places, modes, units};
+use railride::runtime::{Model, ModelInfo, OperatingPoint, Places, modes, units};
 use serde::Serialize;
 
 use crate::deliver::{File, Report, csv_file, csv_writer};
@@ -18,20 +18,12 @@ use crate::parts::ModeJson;
 /// The modes of `model` at its speed; with `undamped`, of the model with every damper
 /// parameter (N·s/m or N·m·s) at 0, the creep of the wheel–rail contact left as it is.
 pub fn modes(model: &Model, undamped: bool) -> Result<ModesReport, Failure> {
-    let mut model = model.clone();
+    let (model, dampers) = if undamped {
+        model.undamped()
+    } else {
+        (model.clone(), Vec::new())
+    };
     let info = model.info();
-    let mut dampers = Vec::new();
-    if undamped {
-        let damping = [Dimension::new(1, 0, -1), Dimension::new(1, 2, -1)];
-        for (i, p) in info.parameters.iter().enumerate() {
-            if damping.contains(&p.dimension) {
-                model.set_index(i, 0.0).map_err(|e| {
-                    Failure::Usage(format!("--undamped: {} cannot be 0: {e}", p.name))
-                })?;
-                dampers.push(p.name);
-            }
-        }
-    }
     let found = modes::modes(&model.matrices())
         .map_err(|e| anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
     Ok(ModesReport::of(&model, found, undamped, dampers))

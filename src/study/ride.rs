@@ -46,12 +46,17 @@ pub fn ride(
 
 /// The ride at the values `fit` found (the fit.json `file`), each rms and Wz with its standard
 /// error propagated from the fit's covariance through the exact derivatives.
+///
+/// The fit's record fixed its speed and track; a run at another speed, on another track or with
+/// other components is refused, or with `force` made and named in the report. A fitted track
+/// level is the factor on the track's PSD that the ride runs at.
 pub fn ride_at_fit(
     point: &OperatingPoint,
     frequencies: &[f64],
     if_unstable: IfUnstable,
     fit: &FitReport,
     file: &str,
+    force: bool,
 ) -> Result<RideReport, Failure> {
     let info = point.info();
     let usage = |what: String| Failure::Usage(format!("--parameters {file}: {what}"));
@@ -59,6 +64,13 @@ pub fn ride_at_fit(
         return Err(usage(format!(
             "a fit of {}, not of {} (give --model {})",
             fit.model, info.name, fit.model
+        )));
+    }
+    let differences = fit.differences(point);
+    if !differences.is_empty() && !force {
+        return Err(usage(format!(
+            "{}; ride where the fit was made (--speed, --track, --components, --axle-coherence), or give --force to apply its values here anyway",
+            differences.join("; ")
         )));
     }
     let index = |name: &str| {
@@ -95,8 +107,13 @@ pub fn ride_at_fit(
         covariance: fit.covariance.clone(),
         undetermined: fit.undetermined.clone(),
     };
-    let point = point
-        .with_model(model)
+    let mut track = *point.track();
+    if let Some(level) = &fit.track_level {
+        track = track
+            .with_level(level.factor)
+            .map_err(|e| usage(format!("its track level: {e}")))?;
+    }
+    let point = OperatingPoint::new(model, track)
         .map_err(|e| analysis_failure(file.to_string(), e, false))?;
     let mut report = ride(&point, frequencies, if_unstable)?;
     let spread = prediction::propagate(&point, frequencies, if_unstable, &covariance)
@@ -107,6 +124,7 @@ pub fn ride_at_fit(
         o.undetermined = s.rms.is_none() || s.sperling_wz.is_none();
     }
     report.parameters_from = Some(file.to_string());
+    report.fit_differences = differences;
     Ok(report)
 }
 
@@ -142,6 +160,9 @@ pub struct RideReport {
     /// With --parameters: the fit.json whose values and covariance were used.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub parameters_from: Option<String>,
+    /// With --parameters and --force: how this run differs from the one the fit was made at.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub fit_differences: Vec<String>,
 }
 
 #[derive(Serialize)]
@@ -304,6 +325,7 @@ impl RideReport {
                 .as_ref()
                 .map(|m| ModeJson::of(info, m, point.speed())),
             parameters_from: None,
+            fit_differences: Vec::new(),
         }
     }
 
@@ -439,6 +461,9 @@ impl fmt::Display for RideReport {
                 f,
                 "\nAt the values fitted in {file}, with standard errors from its covariance (exact derivatives):"
             )?;
+            for difference in &self.fit_differences {
+                writeln!(f, "  note (--force): {difference}")?;
+            }
             for (name, o) in self.outputs.iter() {
                 let plus = |e: Option<f64>| {
                     e.map_or("± undetermined".to_string(), |e| format!("± {e:.2e}"))

@@ -712,6 +712,39 @@ fn undamped_modes_are_the_closed_form_of_the_quarter_car() {
 }
 
 #[test]
+fn undamped_modes_of_a_model_whose_dampers_must_be_positive() {
+    // rajdhani37's dampers are declared > 0 (c_pad among them): the undamped analysis sets them
+    // to 0 all the same. The vertical modes then have no damping at all; the creep, which is
+    // kept, still damps the wheelsets' lateral modes.
+    let v = json(&["modes", "--undamped", "--json"]);
+    let zeroed: Vec<&str> = v["dampers_zeroed"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| d.as_str().unwrap())
+        .collect();
+    assert!(
+        zeroed.contains(&"c_pad") && zeroed.contains(&"c_bbf_z"),
+        "{zeroed:?}"
+    );
+    let modes = v["modes"].as_array().unwrap();
+    let ratio = |m: &serde_json::Value| m["damping_ratio"].as_f64().unwrap();
+    let named = |word: &'static str| {
+        modes
+            .iter()
+            .filter(move |m| m["name"].as_str().unwrap().contains(word))
+    };
+    assert!(named("bounce").count() >= 5);
+    for m in named("bounce").chain(named("pitch")) {
+        assert!(ratio(m).abs() < 1e-9, "{m}");
+    }
+    assert!(
+        named("wheel axle")
+            .any(|m| m["name"].as_str().unwrap().contains("lateral") && ratio(m) > 0.5)
+    );
+}
+
+#[test]
 fn option_mistakes_are_usage_errors_that_say_what_is_wrong() {
     // A negative number is a value that its option's check names, not an unknown flag.
     let e = usage_error(&["ride", "--fmin", "-1"]);

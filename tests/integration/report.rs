@@ -11,7 +11,7 @@ use std::process::Command;
 
 use scraper::{Html, Selector};
 
-use crate::support::cli::{json, scratch_dir, stdout};
+use crate::support::cli::{json, run_error, scratch_dir, stdout, usage_error};
 
 const SECTIONS: [&str; 7] = [
     "summary",
@@ -429,6 +429,19 @@ fn every_model_is_drawn_by_the_same_code() {
         (ratio / expected - 1.0).abs() < 1e-3,
         "{ratio} vs {expected}"
     );
+    // The parameter table gives the value in use, as written and in SI.
+    let page = Html::parse_document(&html);
+    let row = page
+        .select(&select("#parameters tr.set"))
+        .find(|r| r.text().next() == Some("x46"))
+        .expect("x46 highlighted as set");
+    let cells: Vec<String> = row
+        .select(&select("td"))
+        .map(|c| c.text().collect())
+        .collect();
+    assert!(cells[1].starts_with("1.6m (file: "), "{cells:?}");
+    let si = row.select(&select("td[data-value]")).next().unwrap();
+    assert_eq!(si.value().attr("data-value"), Some("1.6"));
     // The flexible coach with a shorter body, 20 m: the frame against the body in the plan view
     // (the side view bends the body), at the same scale as the side view's frame.
     let (_, html) = drawings(
@@ -560,5 +573,48 @@ fn a_record_and_a_fit_reach_the_measured_section() {
     assert!(same(&rows[0], &expected), "{:?} vs {expected:?}", rows[0]);
     let outputs = compare["outputs"].as_object().unwrap().len();
     assert!(page.select(&select("#measured figure svg")).count() >= outputs);
+    // The page names the fit's model, speed and track; a fit of another model is refused
+    // before any analysis.
+    assert!(html.contains(
+        "a fit of rajdhani37 at 130.0 km/h on power:8.475e-7:2 (vertical, alignment; full axle coherence)"
+    ));
+    let e = usage_error(&[
+        "report",
+        "--model",
+        "quarter_car",
+        "--fit",
+        fit_json.to_str().unwrap(),
+        "--out",
+        dir.join("other").to_str().unwrap(),
+    ]);
+    assert!(e.contains("a fit of rajdhani37, not of quarter_car"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Above its critical speed (169.7 km/h) the coach is refused with the advice to give
+/// --allow-unstable, which the report then takes: the page is written and its summary says
+/// that its ride describes a response that never settles. `--points` is the report's too.
+#[test]
+fn an_unstable_vehicle_is_reported_on_request() {
+    let dir = scratch_dir("report_unstable");
+    let out = dir.join("page");
+    let args = [
+        "report",
+        "--speed",
+        "200",
+        "--group",
+        "secondary",
+        "--points",
+        "600",
+        "--out",
+    ];
+    let mut refused = args.to_vec();
+    refused.push(out.to_str().unwrap());
+    let e = run_error(&refused);
+    assert!(e.contains("`--allow-unstable` analyses it anyway"), "{e}");
+    refused.push("--allow-unstable");
+    stdout(&refused);
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(html.contains("Analysed on request (--allow-unstable)"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
