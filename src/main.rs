@@ -83,6 +83,17 @@ fn main() -> ExitCode {
             print!("{e}");
             return ExitCode::SUCCESS;
         }
+        Err(e)
+            if matches!(
+                e.kind(),
+                clap::error::ErrorKind::MissingSubcommand
+                    | clap::error::ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+            ) =>
+        {
+            // Bare `railride`: what it can do, as --help says it, but as the usage error it is.
+            eprint!("{}", Cli::command().render_help());
+            return ExitCode::from(2);
+        }
         Err(e) => {
             eprintln!(
                 "railride: error: {} (see `railride --help`)",

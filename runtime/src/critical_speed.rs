@@ -458,7 +458,11 @@ fn growing(eigenvalues: &[Complex64]) -> Vec<Complex64> {
     eigenvalues
         .iter()
         .copied()
-        .filter(|&l| l.im >= 0.0 && Stability::of(l, radius) == Stability::Unstable)
+        .filter(|&l| {
+            l.im >= 0.0
+                && Stability::of(l, modes::ZERO_EIGENVALUE_TOLERANCE * radius)
+                    == Stability::Unstable
+        })
         .collect()
 }
 

@@ -214,6 +214,23 @@ pub struct BodyGeometry {
     pub size: Option<[f64; 3]>,
 }
 
+/// A place that leaves what a flexible body's equations describe: its bending shapes are beam
+/// shapes between the body's ends, so a station, a pivot or a wheelset beyond them reads the
+/// shapes where they mean nothing (a car body shorter than its bogie spacing, say).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error(
+    "{what} at x = {x:.3} m lies beyond the ends of the {body}, {half:.3} m either side of its centre, where its bending shapes describe it; the lengths set put it there (the body's length, the bogie or the station spacing)"
+)]
+pub struct OutsideBody {
+    /// What lies outside: "output `front_end_vertical`", "front bogie frame".
+    pub what: String,
+    /// m, forward.
+    pub x: f64,
+    pub body: &'static str,
+    /// Half the body's length, m.
+    pub half: f64,
+}
+
 /// The derivatives of a linear model with respect to one parameter p, sparse: the non-zero
 /// entries of ∂M/∂p, ∂C/∂p, ∂K/∂p, ∂Ku/∂p, ∂Cu/∂p, ∂Co/∂p and ∂x_k/∂p of the input positions,
 /// derived symbolically by the generator (the static load has none).
@@ -451,6 +468,45 @@ impl Model {
             out.set(entry.target, value);
         }
         out
+    }
+
+    /// Checks that every placed output and every other body lies between the ends of each body
+    /// that bends (a bending coordinate's, with its length given), where its shapes hold.
+    pub fn check_places(&self) -> Result<(), OutsideBody> {
+        let info = self.info();
+        let bending: Vec<&str> = info
+            .coordinates
+            .iter()
+            .filter(|c| !c.bending_shape.is_empty())
+            .map(|c| c.body)
+            .collect();
+        if bending.is_empty() {
+            return Ok(());
+        }
+        let places = self.places();
+        for flexible in places.bodies.iter().filter(|b| bending.contains(&b.body)) {
+            let Some(size) = flexible.size else { continue };
+            let half = 0.5 * size[0];
+            // Rounding of the lengths' sums is not a place beyond the end.
+            let beyond = |x: f64| (x - flexible.centre[0]).abs() > half * (1.0 + 1e-9);
+            let outputs = info.outputs.iter().zip(&places.outputs);
+            let stations =
+                outputs.filter_map(|(o, x)| Some((format!("output `{}`", o.name), (*x)?)));
+            let others = places
+                .bodies
+                .iter()
+                .filter(|b| b.body != flexible.body)
+                .map(|b| (format!("the {}", b.body), b.centre[0]));
+            if let Some((what, x)) = stations.chain(others).find(|&(_, x)| beyond(x)) {
+                return Err(OutsideBody {
+                    what,
+                    x,
+                    body: flexible.body,
+                    half,
+                });
+            }
+        }
+        Ok(())
     }
 
     /// Where the outputs and the bodies are at the current values, m: the stations along the

@@ -52,11 +52,11 @@ impl Stability {
         }
     }
 
-    /// The stability of an eigenvalue λ of a system with spectral radius ρ.
-    pub fn of(lambda: Complex64, spectral_radius: f64) -> Stability {
-        if lambda.norm() <= ZERO_EIGENVALUE_TOLERANCE * spectral_radius
-            || lambda.re.abs() <= MARGINAL_GROWTH_RATE
-        {
+    /// The stability of an eigenvalue λ of a system whose eigenvalues are zero to rounding at
+    /// |λ| ≤ `zero_below` ([`zero_below`]; [`ZERO_EIGENVALUE_TOLERANCE`]·ρ where the system may
+    /// have a rigid-body mode).
+    pub fn of(lambda: Complex64, zero_below: f64) -> Stability {
+        if lambda.norm() <= zero_below || lambda.re.abs() <= MARGINAL_GROWTH_RATE {
             Stability::Marginal
         } else if lambda.re < 0.0 {
             Stability::Stable
@@ -97,6 +97,16 @@ pub enum ModeError {
     /// The eigenvalue iteration did not converge.
     #[error("the eigen-decomposition of the state matrix did not converge")]
     NoConvergence,
+    /// A mode that decays or grows is as small as rounding makes a rigid-body mode next to the
+    /// stiffest one, and the stiffness has no rigid-body mode: its stability cannot be told.
+    #[error(
+        "a mode at {frequency:.4e} Hz (Re λ = {growth_rate:.4e} 1/s) cannot be resolved beside the stiffest mode, at {top_hz:.4e} Hz: its growth rate is below the rounding of an eigen-decomposition that spans them both (100·ε·ρ², ρ the stiffest |λ|), so whether it decays is not known; the model spans more decades of frequency than double precision resolves (a stiffness far above the others, or the creep damping f/V of a vanishing running speed): lower that stiffness, or run faster"
+    )]
+    Unresolved {
+        frequency: f64,
+        growth_rate: f64,
+        top_hz: f64,
+    },
 }
 
 impl ModeError {
@@ -187,6 +197,63 @@ pub fn state_eigen(matrices: &Matrices) -> Result<linalg::Eigen, ModeError> {
     Ok(linalg::eigen(&state_matrix(matrices)?)?)
 }
 
+/// A mode's growth rate is resolved where it exceeds this many times ε·ρ², the rounding of an
+/// eigenvalue of a state matrix whose norm is of the order of ρ², the square of its largest |λ|
+/// (the stiffest mode's ω²).
+pub const RESOLVED: f64 = 100.0;
+
+/// The |λ| at or below which an eigenvalue of a system with eigenvalues `values` and stiffness
+/// `k` is zero to rounding ([`Stability::of`]). Rounding splits a rigid-body mode's double zero
+/// into ±√ε·ρ, so [`ZERO_EIGENVALUE_TOLERANCE`]·ρ is zero where the stiffness leaves a
+/// rigid-body motion free; where it leaves none, no eigenvalue is zero, and a mode below that
+/// bound that decays or grows is judged by its growth rate, if rounding resolves it
+/// ([`RESOLVED`]), or is an error that names it.
+pub fn zero_below(values: &[Complex64], k: &DMatrix<f64>) -> Result<f64, ModeError> {
+    let radius = values.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let bound = ZERO_EIGENVALUE_TOLERANCE * radius;
+    let hidden: Vec<Complex64> = values
+        .iter()
+        .copied()
+        .filter(|l| l.norm() <= bound && l.re.abs() > MARGINAL_GROWTH_RATE)
+        .collect();
+    if hidden.is_empty() || has_null_space(k) {
+        return Ok(bound);
+    }
+    let rounding = RESOLVED * f64::EPSILON * radius * radius.max(1.0);
+    match hidden
+        .iter()
+        .filter(|l| l.re.abs() <= rounding)
+        .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+    {
+        Some(l) => Err(ModeError::Unresolved {
+            frequency: l.norm() / (2.0 * PI),
+            growth_rate: l.re,
+            top_hz: radius / (2.0 * PI),
+        }),
+        None => Ok(0.0),
+    }
+}
+
+/// Whether a stiffness matrix has a null space, as a rigid-body mode needs: a coordinate on no
+/// spring, or a combination of them that the stiffness, equilibrated to a unit diagonal
+/// (D^-½·K·D^-½, D = diag|K_ii|), maps to zero within n·ε. The equilibration takes out a
+/// coordinate's own scale, so a very stiff coordinate beside soft ones does not read as
+/// singularity, while the springs' couplings that leave a rigid-body motion free keep theirs.
+fn has_null_space(k: &DMatrix<f64>) -> bool {
+    let n = k.nrows();
+    let diagonal: Vec<f64> = (0..n).map(|i| k[(i, i)].abs()).collect();
+    if diagonal.contains(&0.0) {
+        return true;
+    }
+    let equilibrated = DMatrix::from_fn(n, n, |i, j| {
+        k[(i, j)] / (diagonal[i].sqrt() * diagonal[j].sqrt())
+    });
+    let singular = equilibrated.singular_values();
+    let largest = singular.iter().copied().fold(0.0, f64::max);
+    let smallest = singular.iter().copied().fold(f64::INFINITY, f64::min);
+    smallest <= n as f64 * f64::EPSILON * largest
+}
+
 /// The eigenvalues of the model's first-order system, both of each conjugate pair, subsystem
 /// by subsystem as [`modes`] finds them, but without shapes: what following one eigenvalue
 /// through a parameter needs (the critical speed's Newton steps).
@@ -211,7 +278,7 @@ pub fn modes(matrices: &Matrices) -> Result<Vec<Mode>, ModeError> {
     for subsystem in subsystems(matrices) {
         let eigen = state_eigen(&subsystem.matrices)?;
         modes.extend(
-            modes_of(&eigen, &subsystem.matrices.m)
+            modes_of(&eigen, &subsystem.matrices)?
                 .into_iter()
                 .map(|m| m.embedded(&subsystem.coordinates, n)),
         );
@@ -243,10 +310,13 @@ pub(crate) fn sorted(mut modes: Vec<Mode>) -> Vec<Mode> {
 }
 
 /// The modes of a first-order system from its eigen-decomposition, in the order of Re λ;
-/// `mass` (M) weighs the coordinates' energy shares.
-pub(crate) fn modes_of(eigen: &linalg::Eigen, mass: &DMatrix<f64>) -> Vec<Mode> {
+/// the mass (M) of `matrices` weighs the coordinates' energy shares, and the stiffness tells
+/// which eigenvalues may be zero ([`zero_below`]).
+pub(crate) fn modes_of(eigen: &linalg::Eigen, matrices: &Matrices) -> Result<Vec<Mode>, ModeError> {
+    let mass = &matrices.m;
     let n = mass.nrows();
     let spectral_radius = eigen.values.iter().map(|v| v.norm()).fold(0.0, f64::max);
+    let zero = zero_below(&eigen.values, &matrices.k)?;
     let mass_diagonal: Vec<f64> = (0..n).map(|i| mass[(i, i)].abs()).collect();
     // Conjugate pairs have exactly opposite imaginary parts, so this keeps one of each pair and
     // every real eigenvalue.
@@ -264,12 +334,12 @@ pub(crate) fn modes_of(eigen: &linalg::Eigen, mass: &DMatrix<f64>) -> Vec<Mode> 
         };
         for (c, &j) in cluster.iter().enumerate() {
             let shape = shapes.column(c).into_owned();
-            let mut mode = mode_from(eigen.values[j], shape, &mass_diagonal, spectral_radius);
+            let mut mode = mode_from(eigen.values[j], shape, &mass_diagonal, zero);
             mode.multiplicity = cluster.len();
             modes.push(mode);
         }
     }
-    modes
+    Ok(modes)
 }
 
 /// The basis of the space spanned by the columns of `shapes` (modes of one repeated eigenvalue)
@@ -345,7 +415,7 @@ fn mode_from(
     lambda: Complex64,
     shape: DVector<Complex64>,
     mass_diagonal: &[f64],
-    spectral_radius: f64,
+    zero_below: f64,
 ) -> Mode {
     let modulus = lambda.norm();
     let energies: Vec<f64> = shape
@@ -383,8 +453,8 @@ fn mode_from(
         });
     }
 
-    let stability = Stability::of(lambda, spectral_radius);
-    let zero = modulus <= ZERO_EIGENVALUE_TOLERANCE * spectral_radius;
+    let stability = Stability::of(lambda, zero_below);
+    let zero = modulus <= zero_below;
     Mode {
         eigenvalue: lambda,
         natural_frequency: modulus / (2.0 * PI),
@@ -686,6 +756,67 @@ mod tests {
         assert!(close(damped[1].natural_frequency, 1.5 / (2.0 * PI), 1e-12));
     }
 
+    /// A soft mode (m = 1 kg, k = 1e-4 N/m, c = 2e-3 N·s/m: |λ| ≈ 0.01 rad/s, ζ ≈ 0.1) beside a
+    /// stiff one of ω rad/s, coupled by a spring of κ = 1e-6 N/m so that one decomposition
+    /// holds both (the soft mode's stiffness is then k + κ − κ²/ω² ≈ 1.01e-4 N/m).
+    fn soft_beside_stiff(omega: f64) -> Matrices {
+        let kappa = 1e-6;
+        model(
+            DMatrix::identity(2, 2),
+            DMatrix::from_diagonal(&DVector::from_vec(vec![2e-3, 0.0])),
+            DMatrix::from_row_slice(2, 2, &[1e-4 + kappa, -kappa, -kappa, omega * omega + kappa]),
+        )
+    }
+
+    #[test]
+    fn a_soft_mode_beside_a_stiff_one_is_judged_by_its_growth_rate_or_refused() {
+        // At ω = 1.5e5 rad/s the soft mode lies below 1e-7·ρ = 0.015 rad/s, where a rigid-body
+        // mode's rounding would put it; with no rigid-body mode in K it is judged by its
+        // Re λ = −1e-3 1/s, which rounding resolves (100·ε·ρ² = 5e-4 1/s): stable, with its
+        // own damping ratio.
+        let found = modes(&soft_beside_stiff(1.5e5)).unwrap();
+        let soft = &found[0];
+        assert!(soft.natural_frequency * 2.0 * PI <= ZERO_EIGENVALUE_TOLERANCE * 1.5e5);
+        assert_eq!(soft.stability, Stability::Stable, "{soft:?}");
+        let k_soft: f64 = 1.01e-4 - 1e-12 / 2.25e10;
+        // To the rounding of the decomposition, ε·ρ² = 5e-6 1/s on Re λ: 5e-4 on ζ here.
+        let zeta = 2e-3 / (2.0 * k_soft.sqrt());
+        let rounding = f64::EPSILON * 2.25e10 / k_soft.sqrt();
+        assert!((soft.damping_ratio - zeta).abs() <= rounding, "{soft:?}");
+        // At ω = 1e7 rad/s rounding (100·ε·ρ² = 2.2 1/s) hides its growth rate: an error
+        // naming it, not a verdict.
+        match modes(&soft_beside_stiff(1e7)) {
+            Err(ModeError::Unresolved {
+                frequency,
+                growth_rate,
+                top_hz,
+            }) => {
+                assert!(
+                    close(frequency, 1.01e-4f64.sqrt() / (2.0 * PI), 1e-3),
+                    "{frequency}"
+                );
+                // Rounding may have given it either sign: that is the point.
+                assert!(growth_rate.abs() < 0.1, "{growth_rate}");
+                assert!(close(top_hz, 1e7 / (2.0 * PI), 1e-2), "{top_hz}");
+            }
+            other => panic!("{other:?}"),
+        }
+        // A free mass beside the same stiff one is a rigid-body mode: marginal, as always.
+        let mut free = soft_beside_stiff(1e7);
+        free.k[(0, 0)] = 0.0;
+        let found = modes(&free).unwrap();
+        assert_eq!(found[0].stability, Stability::Marginal);
+        // And a rigid-body motion of two coupled masses, which no diagonal entry shows.
+        let mut pair = model(
+            DMatrix::identity(2, 2),
+            DMatrix::zeros(2, 2),
+            DMatrix::from_row_slice(2, 2, &[1e4, -1e4, -1e4, 1e4]),
+        );
+        pair.c[(0, 0)] = 1e-3;
+        assert!(has_null_space(&pair.k));
+        assert!(!has_null_space(&soft_beside_stiff(1e7).k));
+    }
+
     #[test]
     fn growth_is_judged_by_an_absolute_rate() {
         // Re λ = −c/2m = +2e-6 1/s beside |λ| = 1e4 rad/s: slow, but it grows. A tolerance
@@ -697,7 +828,7 @@ mod tests {
         let marginal = modes(&one_dof(1.0, -1e-6, 1e8)).unwrap();
         assert_eq!(marginal[0].stability, Stability::Marginal);
         assert_eq!(
-            Stability::of(Complex64::new(-2e-6, 3.0), 3.0),
+            Stability::of(Complex64::new(-2e-6, 3.0), ZERO_EIGENVALUE_TOLERANCE * 3.0),
             Stability::Stable
         );
     }

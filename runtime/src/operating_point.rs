@@ -3,7 +3,8 @@
 //! how the axles' inputs are related). It builds what depends on both once: the matrices at
 //! the model's values, the inputs' delays at V, the subsystems, the track's temporal spectrum at
 //! V, and which outputs the components that enter reach. The model is the only source of V, so
-//! the creep terms of the matrices, the delays and the spectrum always agree.
+//! the creep terms of the matrices, the delays and the spectrum always agree. A model whose
+//! places leave one of its flexible bodies is refused here.
 
 use crate::geometry::{GeometryError, InputGeometry};
 use crate::model::{Matrices, Model, ModelInfo};
@@ -25,6 +26,7 @@ impl OperatingPoint {
     /// `model` at its running speed on `track`: its matrices assembled and checked, its inputs'
     /// geometry and subsystems found, the track seen at the speed.
     pub fn new(model: Model, track: Track) -> Result<OperatingPoint, SystemError> {
+        model.check_places()?;
         let speed = model.speed();
         let system = LinearSystem::new(model.info(), model.matrices(), speed, &track)?;
         // The geometry accepted the speed, so the spectrum does too.

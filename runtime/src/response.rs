@@ -103,6 +103,76 @@ enum Solve {
     Direct,
 }
 
+/// Frequencies (Hz) at which the modal and the Hessenberg solves of a subsystem are checked
+/// against the direct one before a sweep uses them: across the band of the ride analyses.
+const CHECKED: [f64; 5] = [0.5, 2.0, 8.0, 32.0, 100.0];
+
+/// The largest relative difference between a fast solve and the direct one at a check
+/// frequency (over the outputs, per excitation, against the largest output there) at which the
+/// fast one is still used: a hundredth of a percent, below the fourth digit that figures are
+/// given to. The three solves agree to 1e-9–2e-6 on the compiled models; the modal solve loses
+/// digits as a coordinate stiffens far above the band (the flexible coach's body: 1e-5 at a
+/// bending frequency of 1 kHz, 1e-3 at 10 kHz, all of them at 1 MHz), the Hessenberg solve
+/// later (2e-5 at 10 kHz), and the direct solve of the dynamic stiffness keeps them until the
+/// stiffness is singular to rounding.
+const AGREEMENT: f64 = 1e-4;
+
+/// The direct solve of a subsystem at the check frequencies, where the dynamic stiffness is
+/// not singular there (an undamped resonance that falls on one is left out).
+struct Check {
+    direct: Vec<(f64, Responses)>,
+    excitations: usize,
+    outputs: usize,
+}
+
+impl Check {
+    fn new(subsystem: &Subsystem, geometry: &InputGeometry, outputs: usize) -> Check {
+        let direct = CHECKED
+            .iter()
+            .filter_map(|&f| {
+                direct_responses(&subsystem.matrices, geometry, &[f], outputs)
+                    .ok()
+                    .map(|r| (f, r))
+            })
+            .collect();
+        Check {
+            direct,
+            excitations: geometry.excitations().len(),
+            outputs,
+        }
+    }
+
+    /// Whether the direct solve succeeded at every check frequency.
+    fn complete(&self) -> bool {
+        self.direct.len() == CHECKED.len()
+    }
+
+    /// Whether `solve` (the responses at the given frequencies) agrees with the direct solve to
+    /// [`AGREEMENT`] of each excitation's largest acceleration response over the outputs and
+    /// the check frequencies (a response that the symmetry of a vehicle cancels is rounding in
+    /// both, so it is judged against the others).
+    fn agrees(&self, solve: impl Fn(&[f64]) -> Result<Responses, ResponseError>) -> bool {
+        let frequencies: Vec<f64> = self.direct.iter().map(|(f, _)| *f).collect();
+        let Ok(fast) = solve(&frequencies) else {
+            return false;
+        };
+        (0..self.excitations).all(|e| {
+            let (mut scale, mut difference) = (0.0f64, 0.0f64);
+            for (i, (f, direct)) in self.direct.iter().enumerate() {
+                // As accelerations, which the analyses judge: ω² times the displacements.
+                let to_acceleration = acceleration_factor(*f).sqrt();
+                for o in 0..self.outputs {
+                    let exact = direct.value(e, o, 0);
+                    scale = scale.max(to_acceleration * exact.norm());
+                    let error = (fast.value(e, o, i) - exact).norm();
+                    difference = difference.max(to_acceleration * error);
+                }
+            }
+            difference <= AGREEMENT * scale
+        })
+    }
+}
+
 impl Solver {
     /// Finds the modes of subsystem `index` and prepares the solve of a driven one by `method`.
     fn new(index: usize, system: &LinearSystem, method: Method) -> Result<Solver, ResponseError> {
@@ -117,7 +187,7 @@ impl Solver {
             other => other,
         };
         let eigen = system.decomposition(index).map_err(&named)?;
-        let all = modes::modes_of(eigen, &subsystem.matrices.m);
+        let all = modes::modes_of(eigen, &subsystem.matrices).map_err(&named)?;
         let n = system.matrices().m.nrows();
         let least_damped =
             modes::least_damped(&all).map(|m| m.clone().embedded(&subsystem.coordinates, n));
@@ -137,11 +207,34 @@ impl Solver {
             Method::Direct => Solve::Direct,
             Method::Hessenberg => Solve::Hessenberg(hessenberg()?),
             Method::Auto => {
-                match ModalBasis::new(subsystem, eigen).map_err(|e| named(e.into()))? {
-                    Some(basis) => {
-                        Solve::Modal(Box::new(ModalSweep::new(subsystem, geometry, basis)))
+                let outputs = system.matrices().co.nrows();
+                let check = Check::new(subsystem, geometry, outputs);
+                let modal = ModalBasis::new(subsystem, eigen)
+                    .map_err(|e| named(e.into()))?
+                    .map(|basis| ModalSweep::new(subsystem, geometry, basis))
+                    .filter(|m| check.agrees(|f| Ok(m.responses(geometry, f, outputs))));
+                match modal {
+                    Some(sweep) => Solve::Modal(Box::new(sweep)),
+                    None => {
+                        let h = hessenberg()?;
+                        if check.agrees(|f| h.responses(geometry, f, outputs)) {
+                            Solve::Hessenberg(h)
+                        } else if check.complete() {
+                            Solve::Direct
+                        } else {
+                            let top = all
+                                .iter()
+                                .max_by(|a, b| a.natural_frequency.total_cmp(&b.natural_frequency))
+                                .expect("a driven subsystem has modes");
+                            let coordinate = top.dominant.first().map_or("", |p| {
+                                info.coordinates[subsystem.coordinates[p.coordinate]].name
+                            });
+                            return Err(ResponseError::OutOfPrecision {
+                                top_hz: top.natural_frequency,
+                                coordinate: coordinate.to_string(),
+                            });
+                        }
                     }
-                    None => Solve::Hessenberg(hessenberg()?),
                 }
             }
         };

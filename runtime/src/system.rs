@@ -26,6 +26,9 @@ pub enum SystemError {
     Mass(#[from] ModeError),
     #[error(transparent)]
     Geometry(#[from] GeometryError),
+    /// A place beyond the ends of a flexible body.
+    #[error(transparent)]
+    Places(#[from] crate::model::OutsideBody),
 }
 
 /// The linear system M·q̈ + C·q̇ + K·q = Ku·u + Cu·u̇, y = Co·q of a vehicle at speed V on a
@@ -85,7 +88,7 @@ impl LinearSystem {
         for (index, subsystem) in self.subsystems.iter().enumerate() {
             let eigen = self.decomposition(index)?;
             modes.extend(
-                modes_of(eigen, &subsystem.matrices.m)
+                modes_of(eigen, &subsystem.matrices)?
                     .into_iter()
                     .map(|m| m.embedded(&subsystem.coordinates, n)),
             );

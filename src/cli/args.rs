@@ -13,6 +13,7 @@ use railride::runtime::bands::log_spaced;
 use railride::runtime::critical_speed::{MOST_SPEEDS, SpeedScan};
 use railride::runtime::response::IfUnstable;
 use railride::runtime::spectra::{AxleCoherence, ComponentSet, Track, TrackSpectrum};
+use railride::runtime::system::SystemError;
 use railride::runtime::{Definition, Dimension, Model, OperatingPoint, units};
 
 use crate::failure::Failure;
@@ -258,8 +259,11 @@ impl RunArgs {
         }
         self.speed.apply(&mut model)?;
         let name = model.info().name;
-        OperatingPoint::new(model, self.track()?)
-            .map_err(|e| Failure::Run(anyhow::anyhow!("the model {name}: {e}")))
+        OperatingPoint::new(model, self.track()?).map_err(|e| match e {
+            // The parameters given put a place where the model does not hold: bad input.
+            SystemError::Places(e) => Failure::Usage(format!("the model {name}: {e}")),
+            e => Failure::Run(anyhow::anyhow!("the model {name}: {e}")),
+        })
     }
 }
 
@@ -344,12 +348,31 @@ pub fn clap_message(e: &clap::Error) -> String {
         .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
         .filter(|l| !l.is_empty())
         .collect();
-    let message = lines.join(" ").replace(" tip: ", "; tip: ");
+    let mut message = lines.join(" ").replace(" tip: ", "; tip: ");
+    // The standard library's words for a number it could not read, in a user's.
+    for (rust, words) in RUST_PARSE_ERRORS {
+        message = message.replace(rust, words);
+    }
     message
         .strip_prefix("error: ")
         .unwrap_or(&message)
         .to_string()
 }
+
+/// The messages of Rust's integer and float parsers, and what they mean to a user.
+const RUST_PARSE_ERRORS: [(&str, &str); 5] = [
+    ("invalid digit found in string", "not a whole number"),
+    ("cannot parse integer from empty string", "no number given"),
+    (
+        "number too large to fit in target type",
+        "a number too large",
+    ),
+    (
+        "number too small to fit in target type",
+        "a number too small",
+    ),
+    ("invalid float literal", "not a number"),
+];
 
 /// A scan of running speeds, `FROM:TO:STEP`, each a number in km/h or a speed with its unit
 /// as `--speed` takes it (`--speeds 50:300:10`, `--speeds 10m/s:150m/s:0.5m/s`).

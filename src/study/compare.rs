@@ -139,7 +139,7 @@ impl CompareReport {
         }
         Ok(CompareReport {
             model: info.name,
-            speed_kmh: units::kmh(point.speed()),
+            speed_kmh: units::kmh_stated(point.speed()),
             track: TrackJson::of(point.track()),
             measured: record.file.clone(),
             fmin_hz: spectra.band.0,

@@ -259,7 +259,7 @@ impl FitReport {
             .collect();
         FitReport {
             model: info.name.to_string(),
-            speed_kmh: units::kmh(point.speed()),
+            speed_kmh: units::kmh_stated(point.speed()),
             track: TrackJson::of(point.track()),
             measured: record.file.clone(),
             fmin_hz: spectra.band.0,

@@ -24,6 +24,9 @@ pub fn modes(model: &Model, undamped: bool) -> Result<ModesReport, Failure> {
         (model.clone(), Vec::new())
     };
     let info = model.info();
+    model
+        .check_places()
+        .map_err(|e| Failure::Usage(format!("the model {}: {e}", info.name)))?;
     let found = modes::modes(&model.matrices())
         .map_err(|e| anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
     Ok(ModesReport::of(&model, found, undamped, dampers))
@@ -51,7 +54,9 @@ impl ModesReport {
         let info = model.info();
         ModesReport {
             model: info.name,
-            speed_kmh: info.running_speed().map(|_| units::kmh(model.speed())),
+            speed_kmh: info
+                .running_speed()
+                .map(|_| units::kmh_stated(model.speed())),
             modes: found
                 .iter()
                 .map(|m| ModeJson::of(info, m, model.speed()))

@@ -320,7 +320,7 @@ impl OptimiseReport {
         let termination = best.termination();
         OptimiseReport {
             model: info.name,
-            speed_kmh: units::kmh(point.speed()),
+            speed_kmh: units::kmh_stated(point.speed()),
             track: TrackJson::of(point.track()),
             objective: ObjectiveJson {
                 spec: spec.to_string(),

@@ -19,8 +19,8 @@ use crate::along_car::{self, Station};
 use crate::deliver::{File, Report};
 use crate::failure::{Failure, analysis_failure, coarse_grid};
 use crate::parts::{
-    BandJson, Keyed, ModeJson, Spectrum, TrackJson, direction_word, do_not_respond, spectrum_files,
-    write_bands,
+    BandJson, Keyed, ModeJson, Spectrum, TrackJson, direction_word, do_not_respond, short,
+    spectrum_files, write_bands,
 };
 use crate::study::fit::FitReport;
 
@@ -304,7 +304,7 @@ impl RideReport {
             .collect();
         RideReport {
             model: info.name,
-            speed_kmh: units::kmh(point.speed()),
+            speed_kmh: units::kmh_stated(point.speed()),
             track: TrackJson::of(point.track()),
             frequencies_hz: a.frequencies,
             outputs: Keyed(outputs),
@@ -401,8 +401,10 @@ impl fmt::Display for RideReport {
         )?;
         writeln!(
             f,
-            "{} frequencies, {first:.3}–{last:.1} Hz; accelerations in SI",
-            frequencies.len()
+            "{} frequencies, {}–{} Hz; accelerations in SI",
+            frequencies.len(),
+            short(first),
+            short(last)
         )?;
         if let Some(m) = &self.least_damped {
             writeln!(

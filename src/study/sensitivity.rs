@@ -317,7 +317,7 @@ impl SensitivityReport {
             .collect();
         SensitivityReport {
             model: info.name,
-            speed_kmh: units::kmh(point.speed()),
+            speed_kmh: units::kmh_stated(point.speed()),
             track: TrackJson::of(point.track()),
             no_response: outputs
                 .iter()

@@ -138,7 +138,7 @@ impl SimulateReport {
         );
         SimulateReport {
             model: info.name,
-            speed_kmh: units::kmh(point.speed()),
+            speed_kmh: units::kmh_stated(point.speed()),
             track: TrackJson::of(point.track()),
             seed: run.seed,
             duration_s: settings.duration,

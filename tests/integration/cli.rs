@@ -91,13 +91,13 @@ fn an_undamped_mode_is_marginal_never_stable() {
     let v = json(&["modes", "--model", "pendulum", "--set", "c=0", "--json"]);
     assert_eq!(v["modes"][0]["stability"], "marginal");
     assert_eq!(v["modes"][0]["stable"], false);
-    // At 1e-300 km/h the creep damping ∝ 1/V makes |λ| reach 1e304 1/s, and the coach's own
-    // modes (Re λ up to +3e296 among them) are zero to rounding beside it: not stable.
-    let text = stdout(&["modes", "--model", "wheelset", "--speed", "1e-300"]);
-    assert!(!text.contains("stable: every mode decays"), "{text}");
+    // At 1e-300 km/h the creep damping ∝ 1/V makes |λ| reach 1e304 1/s, and rounding beside
+    // it hides the wheelset's own modes' growth rates: no verdict, stable or otherwise, but
+    // the cause.
+    let e = run_error(&["modes", "--model", "wheelset", "--speed", "1e-300"]);
     assert!(
-        text.contains("MARGINAL") || text.contains("UNSTABLE"),
-        "{text}"
+        e.contains("cannot be resolved beside the stiffest mode"),
+        "{e}"
     );
 }
 
@@ -685,6 +685,20 @@ fn a_setting_given_twice_is_refused_not_last_wins() {
 }
 
 #[test]
+fn a_vanishing_speed_is_refused_with_its_cause() {
+    // At 0.001 km/h the creep damping f/V puts the fastest mode at 5.9 MHz; beside it rounding
+    // hides the slowest modes' growth rates: no verdict ("marginal", with a damping ratio of 0
+    // for a mode that decays, was one), but the cause.
+    let e = run_error(&["ride", "--speed", "1e-3"]);
+    assert!(
+        e.contains("cannot be resolved beside the stiffest mode")
+            && e.contains("vanishing running speed")
+            && !e.contains("marginal"),
+        "{e}"
+    );
+}
+
+#[test]
 fn undamped_modes_are_the_closed_form_of_the_quarter_car() {
     // Without c_s and c_t: det(K − ω²M) = 0 with M = diag(400, 40) kg and
     // K = [[k_s, −k_s], [−k_s, k_s + k_t]], k_s = 20 kN/m, k_t = 180 kN/m.
@@ -756,6 +770,20 @@ fn option_mistakes_are_usage_errors_that_say_what_is_wrong() {
     assert!(
         e.contains("tip: a similar argument exists: '--points'"),
         "{e}"
+    );
+    // A number that is not one, in words, not the Rust parser's.
+    let e = usage_error(&["ride", "--points", "12x"]);
+    assert!(
+        e.contains("'12x' for '--points <N>': not a whole number"),
+        "{e}"
+    );
+    // Bare `railride` is a usage error that shows the usage.
+    let out = crate::support::cli::railride(&[]);
+    let help = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        help.contains("Usage: railride <COMMAND>") && help.contains("ride"),
+        "{help}"
     );
     // A record too short for its figures is the command line's, not a failed analysis.
     let e = usage_error(&["simulate", "--duration", "0.5"]);

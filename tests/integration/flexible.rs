@@ -10,7 +10,7 @@ use railride::models::{rajdhani37, rajdhani37_flex, uniform_beam};
 use railride::runtime::modes::modes;
 use railride::runtime::{Matrices, Model};
 
-use crate::support::cli::{json, scratch_dir, stdout};
+use crate::support::cli::{json, run_error, scratch_dir, stdout, usage_error};
 
 /// βₙL of the free–free beam, the n-th positive root of cos β · cosh β = 1, by Newton's method
 /// from the textbook estimate (2n + 1)π/2 — found here, not taken from the program.
@@ -259,6 +259,41 @@ fn a_stiff_body_has_the_rigid_coachs_matrices_and_ride() {
             close(a, b, 1e-3, &format!("{name} {key}"));
         }
     }
+    // Stiffer still, the modal solve would lose its digits (at 1 MHz, a body rms of 90 m/s²):
+    // the solve that keeps them is taken, and the ride is the rigid coach's to the bending's
+    // own effect, (f_rigid/f_bend)²: 1e-6 at 10 kHz, rounding at 1 MHz.
+    for (bend, tolerance) in [("f_bend1=10000Hz", 1e-5), ("f_bend1=1e6Hz", 1e-8)] {
+        let stiff = json(&[
+            "ride",
+            "--model",
+            "rajdhani37_flex",
+            "--set",
+            bend,
+            "--json",
+        ]);
+        assert_eq!(stiff["modal"], false, "{bend}");
+        for (name, o) in outputs {
+            let (a, b) = (
+                stiff["outputs"][name]["rms"].as_f64().unwrap(),
+                o["rms"].as_f64().unwrap(),
+            );
+            close(a, b, tolerance, &format!("{bend}: {name} rms"));
+        }
+    }
+    // Beyond what double precision resolves the figures do not exist, and the error says why,
+    // with neither "marginal" nor a damping ratio that contradicts the growth rate.
+    for bend in ["f_bend1=5e6Hz", "f_bend1=1e8Hz"] {
+        let e = run_error(&["ride", "--model", "rajdhani37_flex", "--set", bend]);
+        assert!(
+            e.contains("cannot be resolved beside the stiffest mode") && !e.contains("marginal"),
+            "{bend}: {e}"
+        );
+    }
+    // A body shorter than its bogie spacing leaves the beam its shapes describe.
+    let e = usage_error(&["ride", "--model", "rajdhani37_flex", "--set", "l_c=10m"]);
+    assert!(e.contains("output `front_pivot_vertical` at x = 7.391 m lies beyond the ends of the car body, 5.000 m"), "{e}");
+    let e = usage_error(&["modes", "--model", "rajdhani37_flex", "--set", "l_c=1m"]);
+    assert!(e.contains("beyond the ends of the car body"), "{e}");
 }
 
 #[test]

@@ -21,6 +21,14 @@ pub enum ResponseError {
         "the system is singular at {frequency} Hz (an undamped resonance or a rigid-body mode)"
     )]
     Singular { frequency: f64 },
+    /// No solve keeps the response's digits: the modal and the Hessenberg solves disagree with
+    /// the direct one, and the dynamic stiffness is singular to rounding at a frequency of the
+    /// band, since a mode lies so far above the analysed band that the system spans more
+    /// decades than double precision holds.
+    #[error(
+        "the frequency response cannot be computed to working precision: the stiffest mode, at {top_hz:.4e} Hz (mostly `{coordinate}`), lies so far above the analysed band that the dynamic stiffness is singular to rounding there and the modal solve loses its digits; lower that stiffness, or leave the coordinate out of the model"
+    )]
+    OutOfPrecision { top_hz: f64, coordinate: String },
     /// The first-order eigen-decomposition failed.
     #[error("eigen-decomposition of the first-order system: {0}")]
     Eigen(#[from] ModeError),
