@@ -68,6 +68,52 @@ pub enum ObjectiveError {
 }
 
 impl Objective {
+    /// Checks, before any analysis, that every term can be evaluated at `point` over
+    /// `frequencies` (Hz): its output reached by the track components that enter (a figure of 0
+    /// cannot be lowered, and has no gradient), and an `rms` band inside the frequencies.
+    pub fn check(&self, point: &OperatingPoint, frequencies: &[f64]) -> Result<(), ObjectiveError> {
+        let info = point.info();
+        let silent = point.silent_outputs();
+        let (first, last) = match (frequencies.first(), frequencies.last()) {
+            (Some(&first), Some(&last)) => (first, last),
+            _ => return Ok(()),
+        };
+        for (_, figure) in &self.terms {
+            let (what, outputs): (&str, Vec<usize>) = match *figure {
+                Figure::Wz(o) => ("Wz", vec![o]),
+                Figure::Aw(o) => ("a_w", vec![o]),
+                Figure::Rms { output, band } => {
+                    if let Some((lower, upper)) = band
+                        && (lower < first || upper > last)
+                    {
+                        return Err(ObjectiveError::OutsideBand {
+                            lower,
+                            upper,
+                            first,
+                            last,
+                        });
+                    }
+                    ("rms", vec![output])
+                }
+                Figure::Nmv(place) => {
+                    let place = &info.declarations.places[place];
+                    let outputs = [Direction::Lateral, Direction::Vertical]
+                        .into_iter()
+                        .filter_map(|d| info.place_output(place, d))
+                        .collect();
+                    ("N_MV", outputs)
+                }
+            };
+            if outputs.iter().all(|o| silent.contains(o)) {
+                let names: Vec<&str> = outputs.iter().map(|&o| info.outputs[o].name).collect();
+                return Err(ObjectiveError::Zero {
+                    figure: format!("{what} of {}", names.join(" and ")),
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// Reads `text` for the model `info`: terms `[WEIGHT*]KIND:NAME[:LO:HI]` joined by `+`.
     pub fn parse(text: &str, info: &ModelInfo) -> Result<Objective, ObjectiveError> {
         let fail = |why: String| ObjectiveError::Syntax {

@@ -6,6 +6,7 @@ use model_dsl::Quantity;
 use railride::runtime::Dimension;
 use railride::runtime::ModelInfo;
 use railride::runtime::OperatingPoint;
+use railride::runtime::modes::{Stability, least_damped, not_stable};
 use railride::runtime::objective::Objective;
 use railride::runtime::optimise::{CriticalSpeedLimit, Gradients, Problem};
 
@@ -105,7 +106,7 @@ fn bound_value(text: &str, name: &str, dimension: Dimension, unit: &str) -> Resu
 }
 
 impl Args {
-    /// The indices of `--params`, each once.
+    /// The indices of `--params`; a parameter given twice is refused.
     fn parameters(&self, info: &ModelInfo) -> Result<Vec<usize>, Failure> {
         let mut indices = Vec::new();
         for name in self.params.iter().map(|p| p.trim()) {
@@ -120,9 +121,12 @@ impl Args {
                     "--params: `{name}` is the running speed, the service condition, not a design parameter; give it with --speed"
                 )));
             }
-            if !indices.contains(&index) {
-                indices.push(index);
+            if indices.contains(&index) {
+                return Err(Failure::Usage(format!(
+                    "--params: `{name}` is given twice; give each parameter once"
+                )));
             }
+            indices.push(index);
         }
         Ok(indices)
     }
@@ -252,6 +256,26 @@ impl Command for Args {
             )));
         }
         let frequencies = self.grid.frequencies(ride::BAND)?;
+        // What no optimisation can do is refused before one starts: a start whose vehicle is
+        // not stable at the service speed has no ride to improve (its figures do not exist).
+        let modes = point
+            .system()
+            .modes()
+            .map_err(|e| Failure::Run(anyhow::anyhow!("the start's modes: {e}")))?;
+        if let Some(mode) = least_damped(&modes).filter(|m| m.stability != Stability::Stable) {
+            return Err(Failure::Run(anyhow::anyhow!(
+                "the start: {}; start from a stable design (--set the parameters that make it unstable, or a lower --speed), since the ride figures do not exist where the vehicle is not stable",
+                not_stable(point.speed(), mode, &mode.name(info))
+            )));
+        }
+        objective
+            .check(&point, &frequencies)
+            .map_err(|e| Failure::Usage(format!("--objective: {e}")))?;
+        if let Some(against) = &against {
+            against
+                .check(&point, &frequencies)
+                .map_err(|e| Failure::Usage(format!("--against: {e}")))?;
+        }
         let problem = Problem {
             start: point.clone(),
             objective,

@@ -120,11 +120,18 @@ impl fmt::Display for ModesReport {
                 "marginal" if !self.undamped => flag.push_str("  MARGINAL"),
                 _ => {}
             }
+            // A real eigenvalue does not oscillate: its |λ|/2π is a rate of decay, not a
+            // frequency, which Re λ gives.
+            let frequency = if m.aperiodic {
+                "—".to_string()
+            } else {
+                fixed(m.frequency_hz, 3)
+            };
             writeln!(
                 f,
                 "{:>3}  {:>9}  {:>7.4}  {:>10}  {:>10}  {} ({}){flag}",
                 k + 1,
-                fixed(m.frequency_hz, 3),
+                frequency,
                 m.damping_ratio,
                 fixed(m.real, 3),
                 fixed(m.imag, 3),

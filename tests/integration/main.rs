@@ -21,6 +21,7 @@ mod operating_point;
 mod optimise;
 mod prediction_bands;
 mod rajdhani37;
+mod readme;
 mod report;
 mod ride;
 mod sensitivity;

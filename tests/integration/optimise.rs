@@ -6,7 +6,7 @@
 
 use serde_json::Value;
 
-use crate::support::cli::{json, railride, scratch_dir, usage_error};
+use crate::support::cli::{json, railride, run_error, scratch_dir, usage_error};
 
 /// The four secondary parameters, with bounds wide enough that the limit, not a bound, stops the
 /// lateral damping, and the objective: the car body's lateral rms over 0.5–1.5 Hz, the band of
@@ -352,6 +352,16 @@ fn bad_optimisation_options_are_usage_errors() {
             &["--params", "k_bbf_y", "--critical-range", "100:200"][..],
             "--min-critical-speed",
         ),
+        // Refused before any work: a parameter twice, an output the track components that
+        // enter do not reach, a band outside the analysed frequencies.
+        (
+            &["--params", "k_bbf_y,c_bbf_z,k_bbf_y"][..],
+            "`k_bbf_y` is given twice",
+        ),
+        (
+            &["--params", "k_bbf_y", "--components", "alignment"][..],
+            "Wz of body_vertical is 0 (its output does not respond to the track)",
+        ),
     ] {
         let mut args = base.to_vec();
         args.extend(extra);
@@ -366,4 +376,31 @@ fn bad_optimisation_options_are_usage_errors() {
         "wz:nowhere",
     ]);
     assert!(message.contains("not an output"), "{message}");
+    let message = usage_error(&[
+        "optimise",
+        "--params",
+        "k_bbf_y",
+        "--objective",
+        "rms:body_vertical:0.1:0.3",
+    ]);
+    assert!(
+        message.contains("the band 0.1–0.3 Hz is not inside the analysed 0.5–100 Hz"),
+        "{message}"
+    );
+    // Above the critical speed (169.7 km/h) the start has no ride to improve: the mode, the
+    // speed and what to do, as a failed analysis.
+    let message = run_error(&[
+        "optimise",
+        "--params",
+        "k_bbf_y",
+        "--objective",
+        "wz:body_vertical",
+        "--speed",
+        "200",
+    ]);
+    assert!(
+        message.contains("the start: the vehicle is unstable: at 200.0 km/h, mode `car body yaw`")
+            && message.contains("start from a stable design"),
+        "{message}"
+    );
 }

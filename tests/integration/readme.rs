@@ -1,0 +1,126 @@
+//! Every command line of README.md, run as its reader runs it: each `cargo run --release -- …`
+//! line (continued over `\` line ends, its `# comment` dropped, its quotes as a shell reads
+//! them) is the railride program's command line, run in one folder in which the README's
+//! files appear as its lines make them (`simulate --out run` first, then `fit --out fitted`,
+//! then the rest in the README's order). The phone export that one line reads is written here:
+//! a minute at about 100 Hz with jittered steps, in g, gravity on z. Each line must succeed.
+
+use std::path::Path;
+use std::process::Command;
+
+use crate::support::cli::scratch_dir;
+
+/// The command lines of the README, as argument lists, in the order they appear.
+fn readme_commands() -> Vec<Vec<String>> {
+    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md"))
+        .expect("README.md");
+    let mut joined = Vec::new();
+    let mut pending = String::new();
+    for line in readme.lines() {
+        let line = line.trim();
+        if pending.is_empty() && !line.starts_with("cargo run --release -- ") {
+            continue;
+        }
+        match line.strip_suffix('\\') {
+            Some(first) => pending.push_str(first),
+            None => {
+                pending.push_str(line);
+                joined.push(std::mem::take(&mut pending));
+            }
+        }
+    }
+    joined
+        .iter()
+        .map(|line| {
+            let command = line.strip_prefix("cargo run --release -- ").unwrap();
+            let command = command.split("  #").next().unwrap();
+            words(command)
+        })
+        .collect()
+}
+
+/// A command line split as a shell splits it: at spaces outside single quotes.
+fn words(line: &str) -> Vec<String> {
+    let mut words = Vec::new();
+    let (mut word, mut quoted, mut started) = (String::new(), false, false);
+    for c in line.chars() {
+        match c {
+            '\'' => {
+                quoted = !quoted;
+                started = true;
+            }
+            ' ' if !quoted => {
+                if started {
+                    words.push(std::mem::take(&mut word));
+                    started = false;
+                }
+            }
+            c => {
+                word.push(c);
+                started = true;
+            }
+        }
+    }
+    if started {
+        words.push(word);
+    }
+    words
+}
+
+/// A phone's export: x, y, z in g and the step in ms, about 100 Hz with jitter, gravity on z.
+fn write_phone_export(path: &Path) {
+    let mut random = crate::support::random::Random::new(7);
+    let mut text = String::from("x,y,z,dt_ms\n");
+    for _ in 0..6000 {
+        let step = 10.0 + 2.0 * (random.uniform() - 0.5);
+        let (x, y, z) = (
+            0.01 * random.normal(),
+            0.02 * random.normal(),
+            1.0 + 0.03 * random.normal(),
+        );
+        text.push_str(&format!("{x:.5},{y:.5},{z:.5},{step:.3}\n"));
+    }
+    std::fs::write(path, text).unwrap();
+}
+
+#[test]
+fn every_command_line_of_the_readme_runs() {
+    let commands = readme_commands();
+    assert!(commands.len() >= 30, "{} command lines", commands.len());
+    let makes =
+        |c: &Vec<String>, folder: &str| c.windows(2).any(|w| w[0] == "--out" && w[1] == folder);
+    let mut ordered: Vec<&Vec<String>> = commands.iter().filter(|c| makes(c, "run")).collect();
+    ordered.extend(commands.iter().filter(|c| makes(c, "fitted")));
+    ordered.extend(
+        commands
+            .iter()
+            .filter(|c| !makes(c, "run") && !makes(c, "fitted")),
+    );
+    let dir = scratch_dir("readme");
+    std::fs::create_dir_all(&dir).unwrap();
+    write_phone_export(&dir.join("phone.txt"));
+    for args in ordered {
+        let started = std::time::Instant::now();
+        let out = Command::new(env!("CARGO_BIN_EXE_railride"))
+            .args(args)
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "railride {}: {}",
+            args.join(" "),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        println!("{:>6.2} s  railride {}", started.elapsed().as_secs_f64(), args.join(" "));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn command_lines_are_split_as_a_shell_splits_them() {
+    assert_eq!(
+        words("ride --set 'c_bbf_y=5kN*s/m'  --out x"),
+        ["ride", "--set", "c_bbf_y=5kN*s/m", "--out", "x"]
+    );
+}
