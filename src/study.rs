@@ -32,6 +32,8 @@ pub const POINTS: usize = 2000;
 pub struct Measured {
     pub file: String,
     pub channels: Vec<String>,
+    /// The matched channels that do not move (a sensor not connected), left out and named.
+    pub dead: Vec<String>,
     pub spectra: MeasuredSpectra,
 }
 
@@ -60,14 +62,28 @@ impl Measured {
             }
             e => Failure::Usage(format!("--fmax {e}")),
         })?;
-        let matched = matched(file, record, place, info)?;
+        let mut matched = matched(file, record, place, info)?;
         let mut channels = Vec::new();
+        let mut dead = Vec::new();
         for (channel, o) in &matched {
             let samples = record
                 .channel(channel)
                 .ok_or_else(|| anyhow::anyhow!("{file}: no channel {channel}"))?;
-            channels.push((samples.samples.as_slice(), *o));
+            // A channel that does not move has no spectrum to compare: left out and named, as
+            // `measured` does, so that one dead sensor does not stop the others.
+            if channels::moves(&samples.samples) {
+                channels.push((samples.samples.as_slice(), *o));
+            } else {
+                dead.push(channel.clone());
+            }
         }
+        if channels.is_empty() {
+            return Err(Failure::Usage(format!(
+                "{file}: no channel that is an output moves (every sample equal: {})",
+                dead.join(", ")
+            )));
+        }
+        matched.retain(|(c, _)| !dead.contains(c));
         let spectra =
             calibrate::measured_spectra(&channels, &record.pieces, record.rate, band, segment)
                 .map_err(|e| match e {
@@ -79,6 +95,7 @@ impl Measured {
         Ok(Measured {
             file: file.to_string(),
             channels: matched.into_iter().map(|(c, _)| c).collect(),
+            dead,
             spectra,
         })
     }

@@ -43,6 +43,14 @@ pub fn output_of(name: &str, info: &ModelInfo, place: Option<&PlaceInfo>) -> Opt
     }
 }
 
+/// Whether a channel's samples move: not all zero, nor all equal to the rounding of the
+/// largest (a sensor not connected, a constant column, has no spectrum and no figures).
+pub fn moves(samples: &[f64]) -> bool {
+    let scale = samples.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let first = samples.first().copied().unwrap_or(0.0);
+    scale > 0.0 && samples.iter().any(|v| ((v - first) / scale).abs() > 1e-12)
+}
+
 /// A record's figures: each channel's, and the EN 12299 mean comfort of its x, y, z channels and
 /// of the output places of the model.
 #[derive(Clone, Debug, PartialEq)]
@@ -70,10 +78,8 @@ pub fn analyse(
 ) -> Result<RecordFigures, SignalError> {
     // A channel that does not move (a sensor not connected, a constant column) has no
     // figures; it is named, and the others are analysed.
-    let (channels, dead): (Vec<Channel>, Vec<Channel>) = channels.iter().partition(|c| {
-        let scale = c.samples.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        scale > 0.0 && c.samples.iter().any(|v| (v / scale).abs() > 1e-12)
-    });
+    let (channels, dead): (Vec<Channel>, Vec<Channel>) =
+        channels.iter().partition(|c| moves(c.samples));
     if channels.is_empty() {
         return Err(SignalError::Dead {
             channels: dead.iter().map(|c| c.name.to_string()).collect(),

@@ -441,6 +441,9 @@ pub fn measured(
             @for (k, (report, files)) in compared.iter().zip(&files).enumerate() {
                 h3 { (report.measured) }
                 p { (significant(report.duration_s, 4)) " s compared over " (report.fmin_hz) "–" (report.fmax_hz) " Hz." }
+                @if !report.dead_channels.is_empty() {
+                    p.note.bad { "Channels that do not move (every sample equal), left out: " (report.dead_channels.join(", ")) "." }
+                }
                 div.scroll { table id={ "compared-" (k + 1) } {
                     thead { tr { th { "output" } th { "column" } th { "misfit (rms of log10 measured/predicted)" } th { "rms measured m/s²" } th { "rms predicted m/s²" } th { "band ratios measured/predicted (band Hz: ratio)" } } }
                     tbody { @for (name, o) in report.outputs.iter() {

@@ -50,6 +50,9 @@ pub struct CompareReport {
     pub duration_s: f64,
     pub welch_segment_s: f64,
     pub outputs: Keyed<OutputCompare>,
+    /// The record's channels that are outputs but do not move (every sample equal), left out.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub dead_channels: Vec<String>,
 }
 
 #[derive(Serialize)]
@@ -147,6 +150,7 @@ impl CompareReport {
             duration_s: spectra.duration,
             welch_segment_s: spectra.segment,
             outputs: Keyed(outputs),
+            dead_channels: record.dead.clone(),
         })
     }
 }
@@ -164,6 +168,13 @@ impl fmt::Display for CompareReport {
             self.fmax_hz,
             self.welch_segment_s
         )?;
+        if !self.dead_channels.is_empty() {
+            writeln!(
+                f,
+                "warning: channel(s) {} do not move (every sample equal): left out, the others compared\n",
+                self.dead_channels.join(", ")
+            )?;
+        }
         writeln!(
             f,
             "{:<24} {:<24} {:>9} {:>12} {:>12}",

@@ -68,6 +68,9 @@ pub struct FitReport {
     #[serde(flatten)]
     pub track: TrackJson,
     pub measured: String,
+    /// The record's channels that are outputs but do not move (every sample equal), left out.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub dead_channels: Vec<String>,
     pub fmin_hz: f64,
     pub fmax_hz: f64,
     /// Frequencies × outputs fitted.
@@ -262,6 +265,7 @@ impl FitReport {
             speed_kmh: units::kmh_stated(point.speed()),
             track: TrackJson::of(point.track()),
             measured: record.file.clone(),
+            dead_channels: record.dead.clone(),
             fmin_hz: spectra.band.0,
             fmax_hz: spectra.band.1,
             residuals: spec.outputs.len() * spec.frequencies.len(),
@@ -326,6 +330,13 @@ impl fmt::Display for FitReport {
             self.fmax_hz,
             self.residuals
         )?;
+        if !self.dead_channels.is_empty() {
+            writeln!(
+                f,
+                "warning: channel(s) {} do not move (every sample equal): left out, the others fitted\n",
+                self.dead_channels.join(", ")
+            )?;
+        }
         writeln!(
             f,
             "{:<14} {:>12} {:>12} {:>12} {:>8}  {:<10} bounds",

@@ -140,6 +140,7 @@ fn a_gap_is_not_filled_in() {
 
 #[test]
 fn a_dead_channel_is_named_and_the_rest_analysed_and_no_input_is_overwritten() {
+    // `measured`, `compare` and `fit` alike (`report`'s measured section shows compare's).
     use crate::support::cli::{json, scratch_dir, stdout, usage_error};
     let dir = scratch_dir("dead");
     std::fs::create_dir_all(&dir).unwrap();
@@ -171,6 +172,47 @@ fn a_dead_channel_is_named_and_the_rest_analysed_and_no_input_is_overwritten() {
     let e = usage_error(&["measured", file, "--out", dir.to_str().unwrap()]);
     assert!(e.contains("would overwrite the input"), "{e}");
     assert_eq!(std::fs::read(&path).unwrap(), before);
+    // compare and fit leave a dead output channel out too, name it, and judge the others as
+    // a record without that column: here the coach's own record, body_lateral stuck at 0.
+    let run = dir.join("run");
+    stdout(&[
+        "simulate",
+        "--duration",
+        "60",
+        "--rate",
+        "100",
+        "--out",
+        run.to_str().unwrap(),
+    ]);
+    let csv = std::fs::read_to_string(run.join("acceleration.csv")).unwrap();
+    let (mut dead, mut without) = (String::new(), String::new());
+    for (i, line) in csv.lines().enumerate() {
+        let mut cells: Vec<&str> = line.split(',').collect();
+        // Column 2 is body_lateral_m_s2.
+        assert!(i > 0 || cells[2] == "body_lateral_m_s2", "{line}");
+        if i > 0 {
+            cells[2] = "0";
+        }
+        dead += &(cells.join(",") + "\n");
+        cells.remove(2);
+        without += &(cells.join(",") + "\n");
+    }
+    let (dead_file, without_file) = (dir.join("dead.csv"), dir.join("without.csv"));
+    std::fs::write(&dead_file, dead).unwrap();
+    std::fs::write(&without_file, without).unwrap();
+    for command in [&["compare"][..], &["fit", "--params", "c_bbf_z"][..]] {
+        let run = |file: &std::path::Path| {
+            let mut args = command.to_vec();
+            args.extend(["--measured", file.to_str().unwrap(), "--json"]);
+            json(&args)
+        };
+        let (a, b) = (run(&dead_file), run(&without_file));
+        assert_eq!(a["dead_channels"], serde_json::json!(["body_lateral"]));
+        assert!(b.get("dead_channels").is_none());
+        for key in ["outputs", "parameters", "misfit_after"] {
+            assert_eq!(a.get(key), b.get(key), "{command:?} {key}");
+        }
+    }
     // A record too long to hold is refused before anything is allocated.
     let e = usage_error(&["simulate", "--duration", "1e9"]);
     assert!(e.contains("at most 4e7"), "{e}");

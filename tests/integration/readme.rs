@@ -112,7 +112,11 @@ fn every_command_line_of_the_readme_runs() {
             args.join(" "),
             String::from_utf8_lossy(&out.stderr)
         );
-        println!("{:>6.2} s  railride {}", started.elapsed().as_secs_f64(), args.join(" "));
+        println!(
+            "{:>6.2} s  railride {}",
+            started.elapsed().as_secs_f64(),
+            args.join(" ")
+        );
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
