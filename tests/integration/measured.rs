@@ -141,7 +141,7 @@ fn a_gap_is_not_filled_in() {
 #[test]
 fn a_dead_channel_is_named_and_the_rest_analysed_and_no_input_is_overwritten() {
     // `measured`, `compare` and `fit` alike (`report`'s measured section shows compare's).
-    use crate::support::cli::{json, scratch_dir, stdout, usage_error};
+    use crate::support::cli::{json, scratch_dir, simulated_record, stdout, usage_error};
     let dir = scratch_dir("dead");
     std::fs::create_dir_all(&dir).unwrap();
     // x stuck at 0.5 m/s² (a sensor not connected), y and z moving.
@@ -174,17 +174,7 @@ fn a_dead_channel_is_named_and_the_rest_analysed_and_no_input_is_overwritten() {
     assert_eq!(std::fs::read(&path).unwrap(), before);
     // compare and fit leave a dead output channel out too, name it, and judge the others as
     // a record without that column: here the coach's own record, body_lateral stuck at 0.
-    let run = dir.join("run");
-    stdout(&[
-        "simulate",
-        "--duration",
-        "60",
-        "--rate",
-        "100",
-        "--out",
-        run.to_str().unwrap(),
-    ]);
-    let csv = std::fs::read_to_string(run.join("acceleration.csv")).unwrap();
+    let csv = std::fs::read_to_string(simulated_record(&dir)).unwrap();
     let (mut dead, mut without) = (String::new(), String::new());
     for (i, line) in csv.lines().enumerate() {
         let mut cells: Vec<&str> = line.split(',').collect();

@@ -11,7 +11,7 @@ use std::process::Command;
 
 use scraper::{Html, Selector};
 
-use crate::support::cli::{json, run_error, scratch_dir, stdout, usage_error};
+use crate::support::cli::{json, run_error, scratch_dir, simulated_record, stdout, usage_error};
 
 const SECTIONS: [&str; 7] = [
     "summary",
@@ -521,18 +521,8 @@ fn the_flexible_coach_is_drawn_bent_and_judged_along_the_car() {
 #[test]
 fn a_record_and_a_fit_reach_the_measured_section() {
     let dir = scratch_dir("report_measured");
-    let run = dir.join("run");
     let fitted = dir.join("fitted");
-    stdout(&[
-        "simulate",
-        "--duration",
-        "60",
-        "--rate",
-        "100",
-        "--out",
-        run.to_str().unwrap(),
-    ]);
-    let record = run.join("acceleration.csv");
+    let record = simulated_record(&dir);
     let record = record.to_str().unwrap();
     stdout(&[
         "fit",

@@ -60,3 +60,19 @@ pub fn scratch_dir(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     dir
 }
+
+/// The coach's own record: a minute of `simulate` at 100 Hz, written under `dir`/run; its
+/// acceleration.csv.
+pub fn simulated_record(dir: &std::path::Path) -> PathBuf {
+    let run = dir.join("run");
+    stdout(&[
+        "simulate",
+        "--duration",
+        "60",
+        "--rate",
+        "100",
+        "--out",
+        run.to_str().unwrap(),
+    ]);
+    run.join("acceleration.csv")
+}
