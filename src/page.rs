@@ -167,8 +167,16 @@ pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
             let modes = modes::at_point(point)?;
             // A model without a running speed has matrices that no speed changes: nothing to
             // scan.
+            // A search that fails (unstable from the scan's first speed, say) is said in its
+            // section, and the page is still made.
             let critical = match info.running_speed() {
-                Some(_) => Some(critical_speed::critical_speed(point.model(), &inputs.scan)?),
+                Some(_) => Some(
+                    match critical_speed::critical_speed(point.model(), &inputs.scan) {
+                        Ok(c) => Ok(c),
+                        Err(Failure::Run(e)) => Err(format!("{e:#}")),
+                        Err(usage) => return Err(usage),
+                    },
+                ),
                 None => None,
             };
             Ok((modes, critical))
@@ -192,7 +200,7 @@ pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
     // out: a NaN or an infinity stops the page, naming the study and where.
     finite("the ride", &ride)?;
     finite("the modes", &modes)?;
-    if let Some(critical) = &critical {
+    if let Some(Ok(critical)) = &critical {
         finite("the critical speed", critical)?;
     }
     for report in &compared {
@@ -216,7 +224,10 @@ pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
         file: inputs.file.clone(),
         speed_kmh: ride.speed_kmh,
         stability: ride.stability.to_string(),
-        critical_speed_kmh: critical.as_ref().and_then(|c| c.critical_speed_kmh),
+        critical_speed_kmh: critical
+            .as_ref()
+            .and_then(|c| c.as_ref().ok())
+            .and_then(|c| c.critical_speed_kmh),
         sections: SECTIONS.iter().map(|s| s.0).collect(),
         bytes: html.len(),
         html,

@@ -51,7 +51,7 @@ pub fn summary(
     point: &OperatingPoint,
     changed: &[(String, String)],
     ride: &RideReport,
-    critical: Option<&CriticalReport>,
+    critical: Option<&Result<CriticalReport, String>>,
 ) -> Markup {
     let definition = point.model().definition();
     let info = &definition.info;
@@ -75,7 +75,8 @@ pub fn summary(
                 dt { "Critical speed" } dd {
                     @match critical {
                         None => { "none: the model declares no running speed, so no matrix depends on it" }
-                        Some(c) => {
+                        Some(Err(why)) => { span.bad { "not found: " (why) } }
+                        Some(Ok(c)) => {
                             @match c.critical_speed_kmh {
                                 Some(v) => { (significant(v, 4)) " km/h"
                                     @if let Some(m) = &c.mode { " (" (m.name) ")" } }
@@ -229,14 +230,29 @@ pub fn modes(report: &ModesReport) -> Markup {
     }
 }
 
-pub fn stability(critical: Option<&CriticalReport>, service_kmh: f64) -> Result<Markup, Failure> {
-    let Some(critical) = critical else {
-        return Ok(html! {
-            section id="stability" {
-                h2 { "Stability" }
-                p { "The model declares no running speed (`running_speed` in its file): no matrix of it depends on the speed, and its stability, that of the modes above, is the same at every speed." }
-            }
-        });
+pub fn stability(
+    critical: Option<&Result<CriticalReport, String>>,
+    service_kmh: f64,
+) -> Result<Markup, Failure> {
+    let critical = match critical {
+        None => {
+            return Ok(html! {
+                section id="stability" {
+                    h2 { "Stability" }
+                    p { "The model declares no running speed (`running_speed` in its file): no matrix of it depends on the speed, and its stability, that of the modes above, is the same at every speed." }
+                }
+            });
+        }
+        // The search failed where the rest of the page did not: this section says why.
+        Some(Err(why)) => {
+            return Ok(html! {
+                section id="stability" {
+                    h2 { "Stability" }
+                    p.bad { "The critical speed could not be found: " (why) "." }
+                }
+            });
+        }
+        Some(Ok(critical)) => critical,
     };
     let ordinals = ["least-damped mode", "second", "third", "fourth"];
     let scan = &critical.scan;
