@@ -79,6 +79,22 @@ pub fn prepare(out: Option<&Path>) -> Result<(), Failure> {
     Ok(())
 }
 
+/// Whether two paths name one file: the same path once links are resolved, or, on Unix, the
+/// same inode of the same device (a hard link under another name is the input all the same).
+fn same_file(a: &Path, b: &Path) -> bool {
+    if matches!((a.canonicalize(), b.canonicalize()), (Ok(a), Ok(b)) if a == b) {
+        return true;
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        if let (Ok(a), Ok(b)) = (std::fs::metadata(a), std::fs::metadata(b)) {
+            return a.dev() == b.dev() && a.ino() == b.ino();
+        }
+    }
+    false
+}
+
 /// Checks `report` ([`finite`]), writes its files into the folder and prints its JSON or its
 /// text with the notes.
 pub fn deliver(report: &impl Report, to: &Destination<'_>) -> Result<(), Failure> {
@@ -87,10 +103,9 @@ pub fn deliver(report: &impl Report, to: &Destination<'_>) -> Result<(), Failure
     finite(report)?;
     if let Some(dir) = to.out {
         let files = report.files()?;
-        let same = |a: &Path, b: &Path| matches!((a.canonicalize(), b.canonicalize()), (Ok(a), Ok(b)) if a == b);
         for file in &files {
             let target = dir.join(&file.name);
-            if let Some(input) = to.inputs.iter().find(|i| same(i, &target)) {
+            if let Some(input) = to.inputs.iter().find(|i| same_file(i, &target)) {
                 return Err(Failure::Usage(format!(
                     "--out {}: {} would overwrite the input {}; write elsewhere",
                     dir.display(),

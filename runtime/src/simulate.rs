@@ -401,6 +401,9 @@ pub struct SimulatedRide {
     /// The discarded start from rest, s (see [`warm_up`]).
     pub warm_up: f64,
     pub seed: u64,
+    /// The Welch segment of the figures' PSDs, s: the one asked for, or the whole record where
+    /// that is shorter.
+    pub segment: f64,
     /// The accelerations of the outputs over the record, m/s².
     pub response: TimeResponse,
     /// Each output's figures, in the model's order; `None` for an output that the track
@@ -607,6 +610,7 @@ pub fn simulated_ride(
         band,
         warm_up: warm,
         seed,
+        segment: segment as f64 / record.rate,
         response: record,
         outputs,
         places,

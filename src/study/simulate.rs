@@ -19,7 +19,7 @@ use crate::deliver::{File, Report, csv_file, csv_writer};
 use crate::failure::{Failure, analysis_failure, no_response};
 use crate::parts::{
     ComfortJson, FiguresJson, Keyed, Spectrum, TrackJson, cc_chart, direction_word, do_not_respond,
-    spectrum_files, write_bands, write_figures_heading,
+    short, spectrum_files, write_bands, write_figures_heading,
 };
 
 /// The run of `point` that `settings` describe; `progress` hears the fraction done.
@@ -59,8 +59,12 @@ pub struct SimulateReport {
     band_hz: [f64; 2],
     /// The discarded start from rest, s.
     warm_up_s: f64,
-    /// The Hann segment of the record's Welch PSD, s.
+    /// The Hann segment of the record's Welch PSD, s: the one asked for, or the whole record
+    /// where that is shorter.
     welch_segment_s: f64,
+    /// The segment asked for, s, which the text names where the record was shorter.
+    #[serde(skip)]
+    segment_asked_s: f64,
     outputs: Keyed<OutputJson>,
     en12299: Keyed<ComfortJson>,
     /// The record's figures at each place along the car, front first (models whose outputs
@@ -145,7 +149,8 @@ impl SimulateReport {
             rate_hz: run.rate,
             band_hz: [run.band.0, run.band.1],
             warm_up_s: run.warm_up,
-            welch_segment_s: settings.segment,
+            welch_segment_s: run.segment,
+            segment_asked_s: settings.segment,
             outputs: Keyed(outputs),
             en12299: Keyed(en12299),
             along_car,
@@ -177,9 +182,18 @@ impl fmt::Display for SimulateReport {
         writeln!(f, "track: {}", self.track.track_description)?;
         writeln!(
             f,
-            "realisation {:.1}–{:.1} Hz; warm-up from rest {:.1} s, discarded\n",
+            "realisation {:.1}–{:.1} Hz; warm-up from rest {:.1} s, discarded",
             self.band_hz[0], self.band_hz[1], self.warm_up_s
         )?;
+        if self.welch_segment_s < self.segment_asked_s {
+            writeln!(
+                f,
+                "Welch segment {} s, the whole record (--segment {} s is longer than it)",
+                short(self.welch_segment_s),
+                short(self.segment_asked_s)
+            )?;
+        }
+        writeln!(f)?;
         write_figures_heading(
             f,
             [

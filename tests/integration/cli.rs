@@ -309,6 +309,23 @@ fn simulate_reports_the_record_beside_the_psd_and_repeats_with_its_seed() {
         .unwrap();
     assert_eq!(f[0].as_f64(), Some(0.25));
     assert_eq!(coarse["welch_segment_s"].as_f64(), Some(4.0));
+    // A segment longer than the record is the record, and said so.
+    let long = [
+        "simulate",
+        "--duration",
+        "20",
+        "--rate",
+        "50",
+        "--segment",
+        "60",
+    ];
+    let mut as_json = long.to_vec();
+    as_json.push("--json");
+    assert_eq!(json(&as_json)["welch_segment_s"].as_f64(), Some(20.0));
+    assert!(
+        stdout(&long)
+            .contains("Welch segment 20 s, the whole record (--segment 60 s is longer than it)")
+    );
     let body = &v["en12299"]["body"];
     assert_eq!(body["complete"], false);
     assert!(body["n_mv"][0].as_f64().unwrap() > 0.0);

@@ -172,6 +172,20 @@ fn a_dead_channel_is_named_and_the_rest_analysed_and_no_input_is_overwritten() {
     let e = usage_error(&["measured", file, "--out", dir.to_str().unwrap()]);
     assert!(e.contains("would overwrite the input"), "{e}");
     assert_eq!(std::fs::read(&path).unwrap(), before);
+    // So is writing it over a hard link to the record, under another name.
+    let other = dir.join("other");
+    std::fs::create_dir_all(&other).unwrap();
+    std::fs::hard_link(&path, other.join("psd.csv")).unwrap();
+    let linked = other.join("record.csv");
+    std::fs::hard_link(&path, &linked).unwrap();
+    let e = usage_error(&[
+        "measured",
+        linked.to_str().unwrap(),
+        "--out",
+        other.to_str().unwrap(),
+    ]);
+    assert!(e.contains("would overwrite the input"), "{e}");
+    assert_eq!(std::fs::read(&path).unwrap(), before);
     // compare and fit leave a dead output channel out too, name it, and judge the others as
     // a record without that column: here the coach's own record, body_lateral stuck at 0.
     let csv = std::fs::read_to_string(simulated_record(&dir)).unwrap();
