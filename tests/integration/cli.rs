@@ -294,31 +294,28 @@ fn simulate_reports_the_record_beside_the_psd_and_repeats_with_its_seed() {
             "{name}: 25 Hz and above"
         );
     }
-    let coarse = json(&[
-        "simulate",
-        "--duration",
-        "20",
-        "--rate",
-        "50",
-        "--segment",
-        "4",
-        "--json",
-    ]);
+    // 20 s at 50 Hz in Welch segments of SEGMENT s.
+    let segmented = |segment: &'static str| {
+        [
+            "simulate",
+            "--duration",
+            "20",
+            "--rate",
+            "50",
+            "--segment",
+            segment,
+        ]
+    };
+    let mut coarse_args = segmented("4").to_vec();
+    coarse_args.push("--json");
+    let coarse = json(&coarse_args);
     let f = coarse["outputs"]["body_vertical"]["psd"]["frequencies_hz"]
         .as_array()
         .unwrap();
     assert_eq!(f[0].as_f64(), Some(0.25));
     assert_eq!(coarse["welch_segment_s"].as_f64(), Some(4.0));
     // A segment longer than the record is the record, and said so.
-    let long = [
-        "simulate",
-        "--duration",
-        "20",
-        "--rate",
-        "50",
-        "--segment",
-        "60",
-    ];
+    let long = segmented("60");
     let mut as_json = long.to_vec();
     as_json.push("--json");
     assert_eq!(json(&as_json)["welch_segment_s"].as_f64(), Some(20.0));
