@@ -204,11 +204,20 @@ impl fmt::Display for MeasuredReport {
             self.duration_s
         )?;
         if let Some(r) = &self.resampling {
+            // Steps as even as a uniform record's: the rate was asked for, not found.
+            let from = if r.jitter <= railride::record::UNIFORM {
+                format!("from its uniform {} Hz", short(r.mean_rate_hz))
+            } else {
+                format!(
+                    "from irregular steps (mean rate {:.3} Hz, steps within ±{:.1} % of their mean)",
+                    r.mean_rate_hz,
+                    100.0 * r.jitter
+                )
+            };
             writeln!(
                 f,
-                "resampled from irregular steps (mean rate {:.3} Hz, steps within ±{:.1} % of their mean) by cubic interpolation{}; it keeps the PSD up to {:.1} Hz, so the bands above are left out",
-                r.mean_rate_hz,
-                100.0 * r.jitter,
+                "resampled to {} Hz {from} by cubic interpolation{}; it keeps the PSD up to {:.1} Hz, so the bands above are left out",
+                short(self.rate_hz),
                 if r.anti_aliased {
                     ", low-passed first"
                 } else {

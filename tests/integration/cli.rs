@@ -439,7 +439,7 @@ fn measured_reads_simulates_own_csv_and_a_phone_file_and_names_each_bad_line() {
     assert!(v["en12299"]["n_mv"][0].as_f64().unwrap() > 0.0);
     assert!(dir.join("phone").join("cc.svg").exists());
     let text = stdout(&["measured", path]);
-    assert!(text.contains("resampled from irregular steps"), "{text}");
+    assert!(text.contains("Hz from irregular steps"), "{text}");
     assert!(!text.contains("warning"), "{text}");
     // A pause of 2 s in the phone's record is a gap: nothing is filled in, and it is said.
     let paused: Vec<String> = phone

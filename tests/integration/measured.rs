@@ -331,6 +331,12 @@ fn a_rate_asked_on_purpose_is_resampled_to_not_relabelled() {
         (v["duration_s"].as_f64().unwrap() - 29.99).abs() < 0.02,
         "{v}"
     );
+    // The text says to what and from what: the file's steps are uniform, not irregular.
+    let text = crate::support::cli::stdout(&["measured", file, "--rate", "100.05"]);
+    assert!(
+        text.contains("resampled to 100.05 Hz from its uniform 100 Hz by cubic interpolation"),
+        "{text}"
+    );
     // The file's own rate is taken as stated.
     let v = json(&["measured", file, "--rate", "100", "--json"]);
     assert_eq!(v["resampled"], false);
