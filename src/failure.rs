@@ -47,3 +47,11 @@ pub fn no_response(error: impl std::fmt::Display) -> Failure {
         "{error}; add components that reach them (--components)"
     ))
 }
+
+/// The places of `model` checked to lie on its flexible bodies: where `--set` moved one off
+/// them, bad input that names it.
+pub fn check_places(model: &railride::runtime::Model) -> Result<(), Failure> {
+    model
+        .check_places()
+        .map_err(|e| Failure::Usage(format!("the model {}: {e}", model.info().name)))
+}

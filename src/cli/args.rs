@@ -13,7 +13,6 @@ use railride::runtime::bands::log_spaced;
 use railride::runtime::critical_speed::{MOST_SPEEDS, SpeedScan};
 use railride::runtime::response::IfUnstable;
 use railride::runtime::spectra::{AxleCoherence, ComponentSet, Track, TrackSpectrum};
-use railride::runtime::system::SystemError;
 use railride::runtime::{Definition, Dimension, Model, OperatingPoint, units};
 
 use crate::failure::Failure;
@@ -259,11 +258,10 @@ impl RunArgs {
         }
         self.speed.apply(&mut model)?;
         let name = model.info().name;
-        OperatingPoint::new(model, self.track()?).map_err(|e| match e {
-            // The parameters given put a place where the model does not hold: bad input.
-            SystemError::Places(e) => Failure::Usage(format!("the model {name}: {e}")),
-            e => Failure::Run(anyhow::anyhow!("the model {name}: {e}")),
-        })
+        // The parameters given may put a place where the model does not hold: bad input.
+        crate::failure::check_places(&model)?;
+        OperatingPoint::new(model, self.track()?)
+            .map_err(|e| Failure::Run(anyhow::anyhow!("the model {name}: {e}")))
     }
 }
 

@@ -30,9 +30,7 @@ pub const LIMIT_SCAN_STEP_KMH: f64 = 10.0;
 /// each speed scanned.
 pub fn critical_speed(model: &Model, scan: &SpeedScan) -> Result<CriticalReport, Failure> {
     let info = model.info();
-    model
-        .check_places()
-        .map_err(|e| Failure::Usage(format!("the model {}: {e}", info.name)))?;
+    crate::failure::check_places(model)?;
     if info.running_speed().is_none() {
         return Err(Failure::Usage(format!(
             "model {} has no running speed parameter",

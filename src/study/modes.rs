@@ -24,9 +24,7 @@ pub fn modes(model: &Model, undamped: bool) -> Result<ModesReport, Failure> {
         (model.clone(), Vec::new())
     };
     let info = model.info();
-    model
-        .check_places()
-        .map_err(|e| Failure::Usage(format!("the model {}: {e}", info.name)))?;
+    crate::failure::check_places(&model)?;
     let found = modes::modes(&model.matrices())
         .map_err(|e| anyhow!("eigenmodes of {}: {}", info.name, e.named(info)))?;
     Ok(ModesReport::of(&model, found, undamped, dampers))

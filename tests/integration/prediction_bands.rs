@@ -202,44 +202,24 @@ fn a_fit_made_at_another_speed_or_track_is_refused_or_named() {
     )
     .unwrap();
     let file = fit.to_str().unwrap();
-    let e = usage_error(&[
-        "ride",
-        "--model",
-        "quarter_car",
-        "--parameters",
-        file,
-        "--speed",
-        "160",
-    ]);
+    // `ride --model quarter_car --parameters FIT` and the options of the run.
+    let ride = |extra: &[&'static str]| {
+        let mut args = vec!["ride", "--model", "quarter_car", "--parameters", file];
+        args.extend(extra);
+        args
+    };
+    let e = usage_error(&ride(&["--speed", "160"]));
     assert!(
         e.contains("the fit was made at 130.0 km/h, this run is at 160.0 km/h")
             && e.contains("--force"),
         "{e}"
     );
-    let e = usage_error(&[
-        "ride",
-        "--model",
-        "quarter_car",
-        "--parameters",
-        file,
-        "--track",
-        "fra:4",
-    ]);
+    let e = usage_error(&ride(&["--track", "fra:4"]));
     assert!(
         e.contains("the fit was made on track default, this run is on fra:4"),
         "{e}"
     );
-    let v = json(&[
-        "ride",
-        "--model",
-        "quarter_car",
-        "--parameters",
-        file,
-        "--speed",
-        "160",
-        "--force",
-        "--json",
-    ]);
+    let v = json(&ride(&["--speed", "160", "--force", "--json"]));
     assert_eq!(v["speed_kmh"], 160.0);
     let notes = v["fit_differences"].as_array().unwrap();
     assert_eq!(notes.len(), 1, "{notes:?}");
