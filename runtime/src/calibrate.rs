@@ -398,6 +398,10 @@ pub struct FittedParameter {
     /// The standard error from the Jacobian at the fit (see [`Fit`]); `None` where the record
     /// does not identify the parameter (see [`Fit::determined`]).
     pub std_error: Option<f64>,
+    /// Whether the record determines the parameter too loosely for a standard error: the
+    /// deviance two standard errors away is not the one the error's linearisation predicts
+    /// ([`LINEARISATION`]), or that interval leaves the bounds.
+    pub beyond_linearisation: bool,
     pub lower: f64,
     pub upper: f64,
 }
@@ -428,6 +432,10 @@ pub struct Fit {
     pub misfit_before: f64,
     pub misfit_after: f64,
     pub expected_misfit: f64,
+    /// The Whittle deviance Σ 2·(m/g − 1 − ln(m/g)) over every output and frequency, what the
+    /// fit minimises, at the start and at the fit (NaN at a start that cannot be analysed).
+    pub deviance_before: f64,
+    pub deviance_after: f64,
     /// Accepted Levenberg–Marquardt steps (from the best start), trial points refused because
     /// the vehicle was not stable there or its matrices singular, and points of the scan for a
     /// start.
@@ -673,36 +681,124 @@ fn levenberg_marquardt(
 /// window's main lobe is ±2 bins.
 const CORRELATED_BINS: usize = 4;
 
-/// The middle of the sandwich covariance (JᵀJ)⁺·S·(JᵀJ)⁺ of the fitted variables: S sums the
-/// products of the residuals' scores g_f = Σ_o J_{o,f}ᵀ·r_{o,f}, one per frequency f, over lags up
-/// to [`CORRELATED_BINS`] with Bartlett's weights (Newey and West 1987). The residuals of one
-/// frequency are correlated across outputs (the same track drives them) and those of
-/// neighbouring frequencies through the Welch window; S counts both, where s²·JᵀJ would take
-/// every residual as independent and understate the errors.
-fn score_sum(j: &nalgebra::DMatrix<f64>, residuals: &[f64], bins: usize) -> nalgebra::DMatrix<f64> {
-    use nalgebra::{DMatrix, DVector};
+/// The half-width, in Welch bins, of the neighbourhood of a frequency whose residuals estimate
+/// the covariance of its own (see [`score_sum`]).
+const POOLED_BINS: usize = 40;
+
+/// The middle of the sandwich covariance (JᵀJ)⁺·S·(JᵀJ)⁺ of the fitted variables, with
+/// `inverse` the (JᵀJ)⁺ over the directions the record determines:
+/// S = Σ_f Σ_l w_l·J_fᵀ·C_f(l)·J_{f+l} over lags |l| ≤ [`CORRELATED_BINS`] with Bartlett's weights
+/// (Newey and West 1987), J_f the rows of frequency f's outputs and C_f(l) the covariance of
+/// their residuals with those l bins on. The residuals of one frequency are correlated across
+/// outputs (the same track drives them) and those of neighbouring frequencies through the Welch
+/// window; S counts both, where s²·JᵀJ would take every residual as independent.
+///
+/// C_f(l) is the mean of r̃_{f'}·r̃_{f'+l}ᵀ over the f' within [`POOLED_BINS`] of f, not that of f
+/// alone: a parameter that a few bins determine (a wheelset's spin inertia i_wy, about 6 of the
+/// coach's 396 between 0.5 and 40 Hz; k_bfwa_y about 30) would otherwise have its S from a few
+/// products, and an error as uncertain as they are (2-SE coverage 83–88 % over 100 seeds where
+/// it should be 95 %). The relative scatter of a Welch estimate depends on its segments, not on
+/// the spectrum's level, so the neighbours tell it. And r̃_f = (I − H_f)⁻¹·r_f with the
+/// leverage H_f = J_f·(JᵀJ)⁺·J_fᵀ restores what the fit took out of a bin's residuals where the
+/// bin carries much of a parameter's information (the jackknife's correction, MacKinnon and
+/// White 1985, by frequency).
+fn score_sum(
+    j: &nalgebra::DMatrix<f64>,
+    residuals: &[f64],
+    bins: usize,
+    inverse: &nalgebra::DMatrix<f64>,
+) -> nalgebra::DMatrix<f64> {
+    use nalgebra::{DMatrix, DVector, SymmetricEigen};
     let k = j.ncols();
     let outputs = residuals.len() / bins.max(1);
-    let scores: Vec<DVector<f64>> = (0..bins)
-        .map(|f| {
-            let mut g = DVector::zeros(k);
-            for o in 0..outputs {
-                let row = o * bins + f;
-                g += j.row(row).transpose() * residuals[row];
+    let rows: Vec<DMatrix<f64>> = (0..bins)
+        .map(|f| DMatrix::from_fn(outputs, k, |o, a| j[(o * bins + f, a)]))
+        .collect();
+    let restored: Vec<DVector<f64>> = rows
+        .iter()
+        .enumerate()
+        .map(|(f, jf)| {
+            let r = DVector::from_fn(outputs, |o, _| residuals[o * bins + f]);
+            let leverage = SymmetricEigen::new(jf * inverse * jf.transpose());
+            let mut undo = DMatrix::zeros(outputs, outputs);
+            for (h, v) in leverage
+                .eigenvalues
+                .iter()
+                .zip(leverage.eigenvectors.column_iter())
+            {
+                // A bin that alone determines a direction (H = 1) has no residual left to
+                // restore; 0.99 bounds the factor.
+                undo += v * v.transpose() / (1.0 - h.clamp(0.0, 0.99));
             }
-            g
+            undo * r
         })
         .collect();
     let mut s = DMatrix::zeros(k, k);
-    for (f, g) in scores.iter().enumerate() {
-        s += g * g.transpose();
-        for lag in 1..=CORRELATED_BINS.min(bins.saturating_sub(f + 1)) {
-            let weight = 1.0 - lag as f64 / (CORRELATED_BINS + 1) as f64;
-            let h = &scores[f + lag];
-            s += (g * h.transpose() + h * g.transpose()) * weight;
+    for lag in 0..=CORRELATED_BINS.min(bins.saturating_sub(1)) {
+        let weight = 1.0 - lag as f64 / (CORRELATED_BINS + 1) as f64;
+        let pairs = bins - lag;
+        // Running sums of the products, so that each neighbourhood's mean costs two lookups.
+        let mut sums = vec![DMatrix::zeros(outputs, outputs); pairs + 1];
+        for f in 0..pairs {
+            sums[f + 1] = &sums[f] + &restored[f] * restored[f + lag].transpose();
+        }
+        for f in 0..pairs {
+            let (low, high) = (
+                f.saturating_sub(POOLED_BINS),
+                (f + POOLED_BINS + 1).min(pairs),
+            );
+            let covariance = (&sums[high] - &sums[low]) / (high - low) as f64;
+            let term = rows[f].transpose() * covariance * &rows[f + lag];
+            if lag == 0 {
+                s += term;
+            } else {
+                s += (&term + term.transpose()) * weight;
+            }
         }
     }
     s
+}
+
+/// How far the rise of the deviance two standard errors from a fit may differ from the one its
+/// linearisation predicts, as a factor either way, for the standard error to stand.
+pub const LINEARISATION: f64 = 3.0;
+
+/// Whether the prediction is linear enough in variable `a` over its error: two standard errors
+/// either side of the fit `at` (the others held), the deviance rises within [`LINEARISATION`] of
+/// what the linearised prediction g·e^{−J·δ} gives, Σ 2·(x·(e^u − 1) − u) with x = m/g at the fit
+/// and u = J·δ. A variable whose interval leaves its bounds, or where the vehicle cannot be
+/// analysed, fails.
+fn linear_over_interval(
+    deviance_at: &mut impl FnMut(&[f64], bool) -> Result<DescentPoint, Trial>,
+    theta: &[f64],
+    at: &DescentPoint,
+    identification: &Identification,
+    a: usize,
+    bounds: &[(f64, f64)],
+) -> bool {
+    let (Some(sd), Some(j)) = (identification.std_error(a), at.jacobian.as_ref()) else {
+        return false;
+    };
+    [-2.0 * sd, 2.0 * sd].iter().all(|&step| {
+        let mut moved = theta.to_vec();
+        moved[a] += step;
+        if moved[a] < bounds[a].0 || moved[a] > bounds[a].1 {
+            return false;
+        }
+        let predicted: f64 = at
+            .residuals
+            .iter()
+            .zip(j.column(a).iter())
+            .map(|(r, d)| {
+                let u = d * step;
+                2.0 * ((1.0 + r) * u.exp_m1() - u)
+            })
+            .sum();
+        deviance_at(&moved, false).is_ok_and(|p| {
+            let rise = p.cost - at.cost;
+            rise >= predicted / LINEARISATION && rise <= predicted * LINEARISATION
+        })
+    })
 }
 
 /// The groups of consecutive `frequencies` in one one-third-octave band (centres 10^(n/10) Hz):
@@ -804,8 +900,8 @@ struct DescentPoint {
 /// through the Welch window. A trial point where the vehicle is not stable, or that cannot be
 /// solved, is stepped back from like one that raises the misfit. The standard errors and the
 /// correlation come from the Jacobian at the fit and the residuals there, counting their
-/// correlation across outputs and neighbouring frequencies (Newey–West), on the directions
-/// the record determines ([`Identification`]).
+/// correlation across outputs and neighbouring frequencies (Newey–West, [`score_sum`]), on the
+/// directions the record determines ([`Identification`]).
 ///
 /// Hand-written rather than argmin's: argmin offers Gauss–Newton and unconstrained trust-region
 /// methods, but no Levenberg–Marquardt and no bounds, and here a trial point that cannot be
@@ -954,20 +1050,40 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
         converged,
     } = levenberg_marquardt(&mut trial_point, &start, &bounds, (1e-10, variance))?;
     let n = current.residuals.len();
-    let misfit_before = match trial_point(&vec![0.0; k], false) {
-        Ok(e) => e.misfit,
-        Err(_) => f64::NAN,
+    let (misfit_before, deviance_before) = match trial_point(&vec![0.0; k], false) {
+        Ok(e) => (e.misfit, e.cost),
+        Err(_) => (f64::NAN, f64::NAN),
     };
     let j = current
         .jacobian
         .as_ref()
         .expect("accepted points carry their Jacobian");
     let residual_variance = cost(&current.residuals) / n.saturating_sub(k).max(1) as f64;
-    let identification = Identification::new(
+    let mut identification = Identification::new(
         j,
-        &score_sum(j, &current.residuals, spec.frequencies.len()),
+        |inverse| score_sum(j, &current.residuals, spec.frequencies.len(), inverse),
         residual_variance,
     );
+    // The errors rest on the linearisation of the prediction over their own interval; where the
+    // record determines a variable so loosely that it fails there, it has none.
+    let loose: Vec<bool> = (0..k)
+        .map(|a| {
+            identification.std_error(a).is_some()
+                && !linear_over_interval(
+                    &mut trial_point,
+                    &theta,
+                    &current,
+                    &identification,
+                    a,
+                    &bounds,
+                )
+        })
+        .collect();
+    for (a, &loose) in loose.iter().enumerate() {
+        if loose {
+            identification.leave_out(a);
+        }
+    }
     let correlation = (0..k)
         .map(|a| (0..k).map(|b| identification.correlation(a, b)).collect())
         .collect();
@@ -999,6 +1115,7 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
                 fitted,
                 // The delta method: p = p₀·e^θ, so σ_p = p·σ_θ.
                 std_error: identification.std_error(a).map(|sd| fitted * sd),
+                beyond_linearisation: loose[a],
                 lower: spec.bounds[a].0,
                 upper: spec.bounds[a].1,
             }
@@ -1016,6 +1133,8 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
         determined,
         misfit_before,
         misfit_after: current.misfit,
+        deviance_before,
+        deviance_after: current.cost,
         expected_misfit: (bias * bias + scatter * scatter).sqrt(),
         iterations,
         refused,
@@ -1027,6 +1146,89 @@ pub fn fit(point: &OperatingPoint, spec: &FitSpec) -> Result<Fit, CalibrationErr
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_standard_error_stands_only_where_the_deviance_is_its_quadratic() {
+        // One variable over 100 residuals of variance 0.01 at θ̂ = 0 (every x = m/g at 1):
+        // σ = 0.01, and the linearised prediction raises the deviance by
+        // 100·2·(e^0.02 − 1 − 0.02) = 0.0403 two standard errors either side.
+        let j = nalgebra::DMatrix::from_element(100, 1, 1.0);
+        let id = Identification::new(&j, |_| j.transpose() * &j * 0.01, 0.01);
+        let point = |cost: f64| DescentPoint {
+            cost,
+            residuals: vec![0.0; 100],
+            jacobian: Some(j.clone()),
+            misfit: 0.0,
+        };
+        let fit = point(0.0);
+        let linear = |deviance: &mut dyn FnMut(f64) -> Result<f64, Trial>, bounds: (f64, f64)| {
+            let mut at = |t: &[f64], _: bool| deviance(t[0]).map(point);
+            linear_over_interval(&mut at, &[0.0], &fit, &id, 0, &[bounds])
+        };
+        let wide = (-1.0, 1.0);
+        assert!(linear(&mut |t| Ok(100.0 * t * t), wide));
+        // A valley ten times flatter on one side, or a bound inside the interval: no error.
+        assert!(!linear(
+            &mut |t| Ok(if t < 0.0 { 100.0 } else { 10.0 } * t * t),
+            wide
+        ));
+        assert!(!linear(&mut |t| Ok(100.0 * t * t), (-0.01, 1.0)));
+        // Nor where the deviance cannot be had there.
+        assert!(!linear(
+            &mut |_| Err(Trial::Refused("not stable".into())),
+            wide
+        ));
+    }
+
+    #[test]
+    fn the_errors_of_a_parameter_that_few_bins_determine_are_its_scatter() {
+        use crate::realisation::SplitMix64;
+        use nalgebra::{DMatrix, DVector};
+        // Two outputs that one input moves together (their errors equal at each bin), 400 bins,
+        // errors independent from bin to bin with variance 0.1: one parameter moves every bin,
+        // the other a resonance about six bins wide. θ̂ = (JᵀJ)⁻¹Jᵀe, and the residuals r = e − Jθ̂
+        // are what the fit leaves.
+        let (bins, outputs) = (400, 2);
+        let resonance = |f: usize| 1.0 / (1.0 + ((f as f64 - 200.0) / 3.0).powi(2));
+        let j = DMatrix::from_fn(outputs * bins, 2, |row, a| {
+            let f = row % bins;
+            if a == 0 {
+                1.0 + 0.3 * (row / bins) as f64
+            } else {
+                resonance(f)
+            }
+        });
+        let inverse = (j.transpose() * &j).try_inverse().unwrap();
+        // The true covariance A·Jᵀ·Ω·J·A, Ω = 0.1 between the outputs of one bin.
+        let mut middle = DMatrix::<f64>::zeros(2, 2);
+        for f in 0..bins {
+            let g: DVector<f64> =
+                DVector::from_fn(2, |a, _| (0..outputs).map(|o| j[(o * bins + f, a)]).sum());
+            middle += &g * g.transpose() * 0.1;
+        }
+        let truth = &inverse * middle * &inverse;
+        let mut random = SplitMix64(7);
+        let mut normal = || {
+            let (u, v) = (random.uniform().max(1e-300), random.uniform());
+            (-2.0 * u.ln()).sqrt() * (2.0 * PI * v).cos()
+        };
+        let draws = 400;
+        let mut reported = [0.0; 2];
+        for _ in 0..draws {
+            let per_bin: Vec<f64> = (0..bins).map(|_| 0.1f64.sqrt() * normal()).collect();
+            let e = DVector::from_fn(outputs * bins, |row, _| per_bin[row % bins]);
+            let r = &e - &j * (&inverse * j.transpose() * &e);
+            let s = score_sum(&j, r.as_slice(), bins, &inverse);
+            let c = &inverse * s * &inverse;
+            for a in 0..2 {
+                reported[a] += c[(a, a)] / draws as f64;
+            }
+        }
+        for a in 0..2 {
+            // The Monte Carlo mean of 400 variances is good to a few per cent.
+            crate::testing::assert_rel(reported[a], truth[(a, a)], 0.1);
+        }
+    }
 
     #[test]
     fn the_misfit_is_the_rms_of_the_log_ratio() {

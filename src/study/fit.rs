@@ -92,6 +92,12 @@ pub struct FitReport {
     pub determined: Vec<CombinationJson>,
     pub misfit_before: f64,
     pub misfit_after: f64,
+    /// The Whittle deviance the fit minimises, at the start (`None` where the start cannot be
+    /// analysed) and at the fit; absent from the fit.json of an older railride.
+    #[serde(default)]
+    pub deviance_before: Option<f64>,
+    #[serde(default)]
+    pub deviance_after: Option<f64>,
     pub adequacy: AdequacyJson,
     pub iterations: usize,
     /// Trial points stepped back from: not stable, or not solvable.
@@ -143,6 +149,11 @@ pub struct ParameterJson {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub std_error: Option<f64>,
     pub identified: bool,
+    /// Whether it is not identified because the record determines it too loosely for a
+    /// standard error (the deviance two standard errors away is not the one the error's
+    /// linearisation predicts); absent from the fit.json of an older railride.
+    #[serde(default)]
+    pub beyond_linearisation: bool,
     pub lower: f64,
     pub upper: f64,
     /// Whether the fit ended on a bound.
@@ -225,6 +236,7 @@ impl FitReport {
                 fitted: p.fitted,
                 std_error: p.std_error,
                 identified: p.std_error.is_some(),
+                beyond_linearisation: p.beyond_linearisation,
                 lower: p.lower,
                 upper: p.upper,
                 at_bound: (p.fitted / p.lower - 1.0).abs() < 1e-9
@@ -302,6 +314,8 @@ impl FitReport {
             determined,
             misfit_before: result.misfit_before,
             misfit_after: result.misfit_after,
+            deviance_before: Some(result.deviance_before).filter(|d| d.is_finite()),
+            deviance_after: Some(result.deviance_after),
             adequacy: AdequacyJson {
                 expected_misfit: result.expected_misfit,
                 degrees_of_freedom: spec.degrees_of_freedom,
@@ -343,9 +357,11 @@ impl fmt::Display for FitReport {
             "parameter", "initial", "fitted", "std error", "change", "unit"
         )?;
         for p in &self.parameters {
-            let sd = p
-                .std_error
-                .map_or("not identified".to_string(), |s| format!("{s:.4e}"));
+            let sd = match p.std_error {
+                Some(s) => format!("{s:.4e}"),
+                None if p.beyond_linearisation => "too loose".to_string(),
+                None => "not identified".to_string(),
+            };
             writeln!(
                 f,
                 "{:<14} {:>12.4e} {:>12.4e} {:>12} {:>+7.1}%  {:<10} {:.4e}–{:.4e}{}",
@@ -372,6 +388,19 @@ impl fmt::Display for FitReport {
                     .map_or("—".to_string(), |s| format!("{s:.4}"))
             )?;
         }
+        let loose: Vec<&str> = self
+            .parameters
+            .iter()
+            .filter(|p| p.beyond_linearisation)
+            .map(|p| p.name.as_str())
+            .collect();
+        if !loose.is_empty() {
+            writeln!(
+                f,
+                "too loose: the record determines {} so loosely that a standard error would not hold (the misfit two standard errors away is not what the error's linearisation predicts, or that interval leaves the bounds): a longer record, or the parameter fixed, gives one",
+                loose.join(", ")
+            )?;
+        }
         for c in &self.determined {
             writeln!(
                 f,
@@ -394,11 +423,17 @@ impl fmt::Display for FitReport {
         }
         writeln!(
             f,
-            "\nmisfit (rms of log10 PSD ratio) {:.4} before, {:.4} after, {:.4} expected from the record's scatter ({:.0} degrees of freedom); {} iterations, {} trial points refused (unstable or singular), {} points scanned for a start, {:.2} s",
+            "\nmisfit (rms of log10 PSD ratio) {:.4} before, {:.4} after, {:.4} expected from the record's scatter ({:.0} degrees of freedom); Whittle deviance, which the fit minimises, {} before, {} after; {} iterations, {} trial points refused (unstable or singular), {} points scanned for a start, {:.2} s",
             self.misfit_before,
             self.misfit_after,
             self.adequacy.expected_misfit,
             self.adequacy.degrees_of_freedom,
+            self.deviance_before.map_or(
+                "not defined (the start cannot be analysed)".to_string(),
+                |d| format!("{d:.4}")
+            ),
+            self.deviance_after
+                .map_or("—".to_string(), |d| format!("{d:.4}")),
             self.iterations,
             self.refused,
             self.scanned,
@@ -419,7 +454,7 @@ impl fmt::Display for FitReport {
         }
         writeln!(
             f,
-            "note: standard errors from the Jacobian and the residuals at the fit, with their correlation across outputs and neighbouring frequencies (Newey–West, 4 bins)."
+            "note: standard errors from the Jacobian and the residuals at the fit, with their correlation across outputs and neighbouring frequencies (Newey–West, 4 bins), each bin's covariance estimated over ±40 bins."
         )
     }
 }

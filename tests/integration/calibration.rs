@@ -100,6 +100,13 @@ fn fit_recovers_perturbed_dampers_and_stiffnesses_from_a_simulated_record() {
         after >= 0.95 * scatter,
         "{after} vs {scatter}: fitted below the noise?"
     );
+    // The deviance the fit minimises falls with the misfit.
+    let deviance = |key: &str| v[key].as_f64().unwrap();
+    assert!(
+        deviance("deviance_before") > 5.0 * deviance("deviance_after")
+            && deviance("deviance_after") > 0.0,
+        "{v}"
+    );
     for key in ["correlation", "iterations", "seconds", "refused"] {
         assert!(v.get(key).is_some(), "{key}");
     }

@@ -16,6 +16,12 @@ use crate::support::cli::{json, scratch_dir, stdout};
 /// The fit of c_bbf_z and k_bfwa_y, from 0.8 and 1.2 times their values, to a record of the
 /// default model of `duration` s at 100 Hz drawn from `seed`, over 0.5–40 Hz in 10-s segments.
 fn fit_of_seed(duration: f64, seed: u64) -> Fit {
+    fit_from(duration, seed, &[("c_bbf_z", 0.8), ("k_bfwa_y", 1.2)])
+}
+
+/// The fit of the parameters `started` (each from its factor times its value) to a record of the
+/// default model of `duration` s at 100 Hz drawn from `seed`, over 0.5–40 Hz in 10-s segments.
+fn fit_from(duration: f64, seed: u64, started: &[(&str, f64)]) -> Fit {
     let model = Model::new(&rajdhani37::DEFINITION);
     let truth = OperatingPoint::new(model.clone(), Track::default()).unwrap();
     // 100 Hz: the band fitted ends at 0.4 times the rate.
@@ -39,7 +45,7 @@ fn fit_of_seed(duration: f64, seed: u64) -> Fit {
         })
         .collect();
     let mut start = model.clone();
-    let parameters: Vec<usize> = [("c_bbf_z", 0.8), ("k_bfwa_y", 1.2)]
+    let parameters: Vec<usize> = started
         .iter()
         .map(|&(name, factor)| {
             start
@@ -77,21 +83,7 @@ fn the_fit_is_unbiased_and_its_errors_are_its_scatter_over_seeds() {
     ];
     for duration in [30.0, 300.0] {
         let seeds: Vec<u64> = (1..=20).collect();
-        // Two threads, the seeds shared out between them.
-        let fits: Vec<Fit> = std::thread::scope(|scope| {
-            let halves: Vec<_> = seeds
-                .chunks(10)
-                .map(|chunk| {
-                    scope.spawn(move || {
-                        chunk
-                            .iter()
-                            .map(|&s| fit_of_seed(duration, s))
-                            .collect::<Vec<_>>()
-                    })
-                })
-                .collect();
-            halves.into_iter().flat_map(|h| h.join().unwrap()).collect()
-        });
+        let fits = fits_of_seeds(&seeds, |s| fit_of_seed(duration, s));
         for (a, truth) in truths.iter().enumerate() {
             let values: Vec<f64> = fits.iter().map(|f| f.parameters[a].fitted).collect();
             let errors: Vec<f64> = fits
@@ -122,6 +114,145 @@ fn the_fit_is_unbiased_and_its_errors_are_its_scatter_over_seeds() {
             for f in &fits {
                 assert!(f.converged && !f.inadequate(), "{f:?}");
             }
+        }
+    }
+}
+
+/// The fits of `seeds` shared out between two threads.
+fn fits_of_seeds(seeds: &[u64], fit: impl Fn(u64) -> Fit + Sync) -> Vec<Fit> {
+    let fit = &fit;
+    std::thread::scope(|scope| {
+        let halves: Vec<_> = seeds
+            .chunks(seeds.len().div_ceil(2).max(1))
+            .map(|chunk| scope.spawn(move || chunk.iter().map(|&s| fit(s)).collect::<Vec<_>>()))
+            .collect();
+        halves.into_iter().flat_map(|h| h.join().unwrap()).collect()
+    })
+}
+
+/// The coverage study of issue 31: over 100 seeds at 30 s and 300 s, how often the truth lies
+/// within two reported standard errors of the fitted c_bbf_z, k_bfwa_y and i_wy (of their
+/// logarithms, which the fit estimates), and of the lateral outputs' rms predicted at the fit.
+#[test]
+#[ignore = "a study of 200 fits (about 20 minutes): cargo test --test integration coverage -- --ignored --nocapture"]
+fn coverage_study() {
+    use railride::runtime::bands::log_spaced;
+    use railride::runtime::prediction::{Covariance, Variable, propagate};
+    use railride::runtime::response::IfUnstable;
+    let seeds: u64 = std::env::var("COVERAGE_SEEDS").map_or(100, |s| s.parse().unwrap());
+    let started = [("c_bbf_z", 0.8), ("k_bfwa_y", 1.2), ("i_wy", 1.2)];
+    let model = Model::new(&rajdhani37::DEFINITION);
+    let frequencies = log_spaced(0.5, 100.0, 2000).unwrap();
+    let true_rms: Vec<f64> = railride::runtime::ride::analyse(
+        &OperatingPoint::new(model.clone(), Track::default()).unwrap(),
+        &frequencies,
+        IfUnstable::Fail,
+    )
+    .unwrap()
+    .outputs
+    .iter()
+    .map(|o| o.rms)
+    .collect();
+    for duration in [30.0, 300.0] {
+        let seeds: Vec<u64> = (1..=seeds).collect();
+        let fits = fits_of_seeds(&seeds, |s| fit_from(duration, s, &started));
+        for (a, (name, _)) in started.iter().enumerate() {
+            let truth = model.value(name).unwrap().ln();
+            // (ln of the fitted value, the standard error of it) of the fits that identify it.
+            let identified: Vec<(f64, f64)> = fits
+                .iter()
+                .filter_map(|f| {
+                    let p = &f.parameters[a];
+                    p.std_error.map(|se| (p.fitted.ln(), se / p.fitted))
+                })
+                .collect();
+            let loose = fits
+                .iter()
+                .filter(|f| f.parameters[a].beyond_linearisation)
+                .count();
+            let n = identified.len() as f64;
+            let inside = identified
+                .iter()
+                .filter(|(v, se)| (v - truth).abs() <= 2.0 * se)
+                .count();
+            let squares: f64 = identified.iter().map(|(v, _)| (v - truth).powi(2)).sum();
+            let errors: f64 = identified.iter().map(|(_, se)| se * se).sum();
+            let mean = identified.iter().map(|(v, _)| v).sum::<f64>() / n;
+            let mut ratios: Vec<f64> = identified
+                .iter()
+                .map(|(v, se)| (v - truth).abs() / se)
+                .collect();
+            ratios.sort_by(f64::total_cmp);
+            if identified.is_empty() {
+                println!(
+                    "{duration} s, {name}: identified by none of {} fits ({loose} too loose)",
+                    fits.len()
+                );
+                continue;
+            }
+            println!(
+                "{duration} s, {name}: identified by {} of {} fits ({loose} too loose); 2-SE coverage {:.0} %, rms error / rms reported SE {:.2}, bias {:+.2} reported SE, |error|/SE median {:.2} (0.67 for a normal), largest {:.1}",
+                identified.len(),
+                fits.len(),
+                100.0 * inside as f64 / n,
+                (squares / errors).sqrt(),
+                (mean - truth) / (errors / n).sqrt(),
+                ratios[ratios.len() / 2],
+                ratios.last().unwrap(),
+            );
+        }
+        let lateral: Vec<usize> = model
+            .info()
+            .outputs
+            .iter()
+            .enumerate()
+            .filter(|(_, o)| o.name.ends_with("lateral"))
+            .map(|(i, _)| i)
+            .collect();
+        let mut inside = vec![0; lateral.len()];
+        let mut ratio = vec![(0.0, 0.0); lateral.len()];
+        let mut determined = vec![0; lateral.len()];
+        for f in &fits {
+            let mut fitted = model.clone();
+            for p in &f.parameters {
+                fitted.set_index(p.index, p.fitted).unwrap();
+            }
+            let point = OperatingPoint::new(fitted, Track::default()).unwrap();
+            let k = f.parameters.len();
+            let covariance = Covariance {
+                variables: f
+                    .parameters
+                    .iter()
+                    .map(|p| Variable::Parameter(p.index))
+                    .collect(),
+                covariance: (0..k)
+                    .map(|a| (0..k).map(|b| f.covariance[(a, b)]).collect())
+                    .collect(),
+                undetermined: f.undetermined.clone(),
+            };
+            let spread = propagate(&point, &frequencies, IfUnstable::Fail, &covariance).unwrap();
+            let rms =
+                railride::runtime::ride::analyse(&point, &frequencies, IfUnstable::Fail).unwrap();
+            for (slot, &o) in lateral.iter().enumerate() {
+                let Some(se) = spread[o].rms else {
+                    continue;
+                };
+                let error = (rms.outputs[o].rms / true_rms[o]).ln();
+                determined[slot] += 1;
+                inside[slot] += usize::from(error.abs() <= 2.0 * se);
+                ratio[slot].0 += error * error;
+                ratio[slot].1 += se * se;
+            }
+        }
+        for (slot, &o) in lateral.iter().enumerate() {
+            println!(
+                "{duration} s, rms of {}: determined by {} of {} fits; 2-SE coverage {:.0} %, rms error / rms reported SE {:.2}",
+                model.info().outputs[o].name,
+                determined[slot],
+                fits.len(),
+                100.0 * inside[slot] as f64 / determined[slot].max(1) as f64,
+                (ratio[slot].0 / ratio[slot].1).sqrt()
+            );
         }
     }
 }

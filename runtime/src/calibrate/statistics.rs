@@ -76,9 +76,14 @@ pub struct Identification {
 }
 
 impl Identification {
-    /// From the Jacobian `j` of the residuals with respect to θ, the score sum `s` of the
-    /// sandwich, and the variance `scale` of one residual.
-    pub fn new(j: &DMatrix<f64>, s: &DMatrix<f64>, scale: f64) -> Identification {
+    /// From the Jacobian `j` of the residuals with respect to θ, the score sum of the sandwich
+    /// (`score_sum` of the pseudo-inverse of JᵀJ over the directions the record determines),
+    /// and the variance `scale` of one residual.
+    pub fn new(
+        j: &DMatrix<f64>,
+        score_sum: impl FnOnce(&DMatrix<f64>) -> DMatrix<f64>,
+        scale: f64,
+    ) -> Identification {
         let k = j.ncols();
         let information = j.transpose() * j;
         let eigen = SymmetricEigen::new(information);
@@ -95,7 +100,7 @@ impl Identification {
                 inverse += v * v.transpose() / eigen.eigenvalues[i];
             }
         }
-        let covariance = &inverse * s * &inverse;
+        let covariance = &inverse * score_sum(&inverse) * &inverse;
         let share = |a: usize| -> f64 {
             (0..k)
                 .filter(|&i| !determined_direction[i])
@@ -146,6 +151,15 @@ impl Identification {
         }
         let c = self.covariance[(a, b)] / (sa * sb);
         c.is_finite().then(|| c.clamp(-1.0, 1.0))
+    }
+
+    /// Takes variable `a` as not identified after all: no standard error, and its direction
+    /// among the undetermined ones, so that no prediction band leans on it.
+    pub fn leave_out(&mut self, a: usize) {
+        self.identified[a] = false;
+        let k = self.identified.len();
+        self.undetermined
+            .push((0..k).map(|b| if b == a { 1.0 } else { 0.0 }).collect());
     }
 
     /// The standard error in ln units of the combination Π p^w.
@@ -222,7 +236,7 @@ mod tests {
             }
         });
         let s = j.transpose() * &j * 1e-4;
-        let id = Identification::new(&j, &s, 1e-4);
+        let id = Identification::new(&j, |_| s, 1e-4);
         assert_eq!(id.identified, vec![false, false, true]);
         assert_eq!(id.determined.len(), 1);
         let w = &id.determined[0];
