@@ -222,6 +222,9 @@ pub struct Record {
     pub rows: usize,
     /// The lines of the rows skipped by [`ReadSettings::skip_bad`].
     pub skipped: Vec<usize>,
+    /// The first row skipped because its time went back, and how many were: records written
+    /// one after the other into one file start again at their own time zero.
+    pub time_went_back: Option<TimeWentBack>,
     /// `None` where the file was uniform already.
     pub resampled: Option<Resampling>,
     /// The samples of each piece between gaps (one piece, all of them, without gaps), and the
@@ -252,12 +255,46 @@ impl Record {
     }
 }
 
+/// Rows that --skip-bad skipped because their time went back.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TimeWentBack {
+    /// The first such row's line, its time and the time of the row kept before it, s.
+    pub line: usize,
+    pub time: f64,
+    pub previous: f64,
+    /// How many rows were skipped for it.
+    pub rows: usize,
+}
+
+impl TimeWentBack {
+    /// Whether so many rows went back (a tenth of those read or more) that the file is more
+    /// likely several records one after the other than one with a few bad times.
+    pub fn looks_concatenated(&self, rows_read: usize) -> bool {
+        10 * self.rows >= rows_read.max(1)
+    }
+}
+
 /// The text of a record file's bytes, and the encoding it was read in where that is not UTF-8.
 ///
 /// Loggers and spreadsheets on Windows write UTF-16 (with a byte-order mark, or without one,
-/// recognised by the zero bytes of ASCII text) and Latin-1 comments (`# Köln`, `m/s²`); the
-/// numbers of a record are ASCII in all of them, so each is read rather than refused, and named.
+/// recognised by the zero bytes of ASCII text), some tools UTF-32, and Latin-1 comments
+/// (`# Köln`, `m/s²`); the numbers of a record are ASCII in all of them, so each is read rather
+/// than refused, and named. A NUL byte left in the text (a binary file, or another encoding) is
+/// an error naming its line.
 pub fn decode(bytes: Vec<u8>) -> Result<(String, Option<&'static str>), String> {
+    let (text, encoding) = decode_text(bytes)?;
+    match text.lines().position(|line| line.contains('\0')) {
+        Some(i) => Err(format!(
+            "line {}: a NUL byte: the file is not text in UTF-8, UTF-16, UTF-32 or Latin-1{}",
+            i + 1,
+            encoding.map_or(String::new(), |e| format!(" (read as {e})"))
+        )),
+        None => Ok((text, encoding)),
+    }
+}
+
+fn decode_text(bytes: Vec<u8>) -> Result<(String, Option<&'static str>), String> {
+    let invalid = |name: &str| format!("the file starts as {name} but is not valid {name}");
     let utf16 = |big: bool, bytes: &[u8], name| {
         let units: Vec<u16> = bytes
             .chunks(2)
@@ -272,40 +309,85 @@ pub fn decode(bytes: Vec<u8>) -> Result<(String, Option<&'static str>), String> 
             .collect();
         String::from_utf16(&units)
             .map(|text| (text, Some(name)))
-            .map_err(|_| format!("the file starts as {name} but is not valid {name}"))
+            .map_err(|_| invalid(name))
+    };
+    let utf32 = |big: bool, bytes: &[u8], name| {
+        bytes
+            .chunks(4)
+            .map(|c| {
+                let mut quad = [0; 4];
+                quad[..c.len()].copy_from_slice(c);
+                let unit = if big {
+                    u32::from_be_bytes(quad)
+                } else {
+                    u32::from_le_bytes(quad)
+                };
+                char::from_u32(unit)
+            })
+            .collect::<Option<String>>()
+            .map(|text| (text, Some(name)))
+            .ok_or_else(|| invalid(name))
     };
     // A UTF-8 file, the usual case, becomes the text without a copy.
     let bytes = match String::from_utf8(bytes) {
-        // NUL is valid UTF-8: UTF-16 without a mark passes as UTF-8 but for its zero bytes.
-        Ok(text) if zero_half(text.as_bytes()).is_none() => return Ok((text, None)),
+        // NUL is valid UTF-8: UTF-16 and UTF-32 without a mark pass as UTF-8 but for their zero
+        // bytes.
+        Ok(text) if zero_bytes(text.as_bytes()).is_none() => return Ok((text, None)),
         Ok(text) => text.into_bytes(),
         Err(e) => e.into_bytes(),
     };
+    // UTF-32LE's mark starts as UTF-16LE's.
+    if let Some(rest) = bytes.strip_prefix(&[0xFF, 0xFE, 0, 0]) {
+        return utf32(false, rest, "UTF-32LE");
+    }
+    if let Some(rest) = bytes.strip_prefix(&[0, 0, 0xFE, 0xFF]) {
+        return utf32(true, rest, "UTF-32BE");
+    }
     if let Some(rest) = bytes.strip_prefix(&[0xFF, 0xFE]) {
         return utf16(false, rest, "UTF-16LE");
     }
     if let Some(rest) = bytes.strip_prefix(&[0xFE, 0xFF]) {
         return utf16(true, rest, "UTF-16BE");
     }
-    match zero_half(&bytes) {
-        Some(1) => utf16(false, &bytes, "UTF-16LE"),
-        Some(_) => utf16(true, &bytes, "UTF-16BE"),
+    match zero_bytes(&bytes) {
+        Some(Unmarked::Utf32 { big }) => {
+            utf32(big, &bytes, if big { "UTF-32BE" } else { "UTF-32LE" })
+        }
+        Some(Unmarked::Utf16 { big }) => {
+            utf16(big, &bytes, if big { "UTF-16BE" } else { "UTF-16LE" })
+        }
         // Every byte is a Latin-1 character.
         None => Ok((bytes.iter().map(|&b| b as char).collect(), Some("Latin-1"))),
     }
 }
 
-/// ASCII in UTF-16 without a mark: every other byte of the start is zero, the odd ones (`Some(1)`,
-/// little-endian) or the even ones (`Some(0)`, big-endian).
-fn zero_half(bytes: &[u8]) -> Option<usize> {
-    let head = &bytes[..bytes.len().min(64) & !1];
-    let zeros = |offset: usize| head.iter().skip(offset).step_by(2).all(|&b| b == 0);
-    if head.len() < 4 {
-        None
-    } else if zeros(1) {
-        Some(1)
-    } else if zeros(0) {
-        Some(0)
+/// An encoding of ASCII text without a byte-order mark, told by its zero bytes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Unmarked {
+    Utf16 { big: bool },
+    Utf32 { big: bool },
+}
+
+/// ASCII in UTF-32 or UTF-16 without a mark: three bytes of every four of the start zero (the
+/// last three little-endian, the first three big-endian), or every other byte (the odd ones
+/// little-endian, the even ones big-endian).
+fn zero_bytes(bytes: &[u8]) -> Option<Unmarked> {
+    let head = &bytes[..bytes.len().min(64) & !3];
+    if head.len() < 8 {
+        return None;
+    }
+    let zero = |offsets: &[usize]| {
+        head.chunks(4)
+            .all(|quad| offsets.iter().all(|&i| quad[i] == 0))
+    };
+    if zero(&[1, 2, 3]) {
+        Some(Unmarked::Utf32 { big: false })
+    } else if zero(&[0, 1, 2]) {
+        Some(Unmarked::Utf32 { big: true })
+    } else if zero(&[1, 3]) {
+        Some(Unmarked::Utf16 { big: false })
+    } else if zero(&[0, 2]) {
+        Some(Unmarked::Utf16 { big: true })
     } else {
         None
     }
@@ -555,6 +637,7 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
     let mut times: Vec<f64> = Vec::new();
     let mut values: Vec<Vec<f64>> = vec![Vec::new(); names.len()];
     let mut skipped = Vec::new();
+    let mut time_went_back: Option<TimeWentBack> = None;
     let mut row = vec![0.0; columns.len()];
     let mut clock = 0.0;
     // Rows read without error, inside `start`/`end` or not.
@@ -623,8 +706,18 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
         seen += 1;
         let t = match parsed {
             Ok(t) => t,
-            Err(_) if settings.skip_bad => {
+            Err(e) if settings.skip_bad => {
                 skipped.push(line);
+                if let RecordError::TimeBackwards { previous, time, .. } = e {
+                    time_went_back
+                        .get_or_insert(TimeWentBack {
+                            line,
+                            time,
+                            previous,
+                            rows: 0,
+                        })
+                        .rows += 1;
+                }
                 // A bad row of a dt_ms record still took its step, where that can be read.
                 if let Some(j) = step
                     && accepted > 0
@@ -697,6 +790,7 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
         channels,
         rows,
         skipped,
+        time_went_back,
         resampled,
         pieces,
         gaps,

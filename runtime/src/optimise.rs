@@ -21,7 +21,7 @@
 //! to rounding and its exact derivative ([`crate::critical_speed::derivatives`]) is the
 //! derivative of the value the optimiser sees.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 use nalgebra::{DMatrix, DVector};
 use slsqp::{FailStatus, Func, StopTols, SuccessStatus};
@@ -358,6 +358,8 @@ struct Scaling<'a> {
     /// Each evaluation of the objective with its scaled parameters.
     history: RefCell<Vec<(HistoryPoint, Vec<f64>)>>,
     evaluations: RefCell<usize>,
+    /// Told of every figure computed (not taken from the cache): the progress of a long run.
+    on_evaluation: &'a dyn Fn(),
 }
 
 impl<'a> Scaling<'a> {
@@ -504,6 +506,7 @@ impl<'a> Scaling<'a> {
         let result = match cached {
             Some(r) => r,
             None => {
+                (self.on_evaluation)();
                 let r = self.scaled(part, u, wanted).map_err(|e| e.to_string());
                 let mut cache = self.cache.borrow_mut();
                 cache.entries.retain(|(p, _, _)| *p != part);
@@ -892,6 +895,7 @@ impl Problem {
         &'a self,
         objective: &'a Objective,
         against: Option<&'a Against>,
+        on_evaluation: &'a dyn Fn(),
     ) -> Result<Scaling<'a>, OptimiseError> {
         self.check()?;
         let mut scaling = Scaling {
@@ -902,6 +906,7 @@ impl Problem {
             cache: RefCell::new(Cache::default()),
             history: RefCell::new(Vec::new()),
             evaluations: RefCell::new(0),
+            on_evaluation,
         };
         // The objective at the start scales it; a start where it does not exist (unstable at
         // the service speed) leaves it unscaled.
@@ -935,14 +940,21 @@ pub fn latin_hypercube(samples: usize, dimensions: usize, seed: u64) -> Vec<Vec<
 
 /// Minimises the problem's objective from the model's values and from `starts − 1` more points
 /// of a Latin hypercube inside the bounds (drawn from `seed`); `progress` hears the fraction of
-/// the starts done.
+/// the work done, after every figure computed.
 pub fn optimise(
     problem: &Problem,
     starts: usize,
     seed: u64,
     progress: &dyn Fn(f64),
 ) -> Result<Optimisation, OptimiseError> {
-    let scaling = problem.scaling(&problem.objective, None)?;
+    let (done, in_start) = (Cell::new(0usize), Cell::new(0usize));
+    let budget = evaluation_budget(problem);
+    let tick = || {
+        in_start.set(in_start.get() + 1);
+        let within = (in_start.get() as f64 / budget).min(0.99);
+        progress((done.get() as f64 + within) / starts.max(1) as f64);
+    };
+    let scaling = problem.scaling(&problem.objective, None, &tick)?;
     let start_values = problem.start_values();
     let start = scaling.point(&start_values)?;
     let mut values = vec![start_values.clone()];
@@ -953,10 +965,21 @@ pub fn optimise(
     for (i, v) in values.into_iter().enumerate() {
         let outcome = scaling.run(&v)?;
         runs.push((v, outcome));
+        done.set(i + 1);
+        in_start.set(0);
         progress((i + 1) as f64 / starts.max(1) as f64);
     }
     let best = best_run(&runs);
     Ok(Optimisation { start, runs, best })
+}
+
+/// The figures one optimisation may compute, as its progress counts them: the objective and
+/// every limit at each of at most `max_evaluations` points, in the descent to feasibility and in
+/// the optimisation.
+fn evaluation_budget(problem: &Problem) -> f64 {
+    let limits =
+        usize::from(problem.critical_speed.is_some()) + usize::from(problem.min_damping.is_some());
+    (2 * problem.max_evaluations * (1 + limits)).max(1) as f64
 }
 
 fn best_run(runs: &[(Vec<f64>, Outcome)]) -> usize {
@@ -998,21 +1021,33 @@ pub fn pareto(
     progress: &dyn Fn(f64),
 ) -> Result<Vec<ParetoPoint>, OptimiseError> {
     let count = count.max(2);
-    let first = problem.scaling(&problem.objective, None)?;
+    let (done, in_point) = (Cell::new(0usize), Cell::new(0usize));
+    let budget = evaluation_budget(problem);
+    let tick = || {
+        in_point.set(in_point.get() + 1);
+        let within = (in_point.get() as f64 / budget).min(0.99);
+        progress((done.get() as f64 + within) / count as f64);
+    };
+    let point_done = |points: usize| {
+        done.set(points);
+        in_point.set(0);
+        progress(points as f64 / count as f64);
+    };
+    let first = problem.scaling(&problem.objective, None, &tick)?;
     let (objective_at_optimum, _) = first.physical(Callback::Objective, optimum, false)?;
     // The second objective's own optimum, from the first objective's.
     let second = Problem {
         objective: against.clone(),
         ..problem.clone()
     };
-    let second = second.scaling(against, None)?;
+    let second = second.scaling(against, None, &tick)?;
     let (against_at_optimum, _) = second.physical(Callback::Objective, optimum, false)?;
     let Outcome::Optimum { point: low, .. } = second.run(optimum)? else {
         return Err(OptimiseError::Problem(
             "no point within the limits was found for the second objective alone".into(),
         ));
     };
-    progress(1.0 / count as f64);
+    point_done(1);
     let lowest = low.objective.expect("an optimum's objective");
     let highest = against_at_optimum;
     let mut front = Vec::new();
@@ -1040,7 +1075,7 @@ pub fn pareto(
             objective: against.clone(),
             epsilon,
         };
-        let scaling = problem.scaling(&problem.objective, Some(&limit))?;
+        let scaling = problem.scaling(&problem.objective, Some(&limit), &tick)?;
         let outcome = scaling.run(&from)?;
         let Outcome::Optimum {
             point, termination, ..
@@ -1064,7 +1099,7 @@ pub fn pareto(
             converged: termination.converged,
         });
         from = point.values.clone();
-        progress((j + 2) as f64 / count as f64);
+        point_done(j + 2);
     }
     Ok(front)
 }

@@ -169,7 +169,7 @@ impl ModelArgs {
 pub struct SpeedArgs {
     /// Running speed: a number in km/h, or with its unit (`160km/h`, `44.4m/s`) [default: the
     /// model's running speed, or 130 km/h for a model that declares none].
-    #[arg(long, value_name = "SPEED", value_parser = speed, allow_negative_numbers = true)]
+    #[arg(long, value_name = "SPEED", value_parser = speed, allow_hyphen_values = true)]
     pub speed: Option<f64>,
 }
 
@@ -269,11 +269,11 @@ impl RunArgs {
 #[derive(clap::Args)]
 pub struct GridArgs {
     /// Lowest analysis frequency, Hz [default: ride 0.5, sensitivity 1.1 (the paper's)].
-    #[arg(long, value_name = "HZ", value_parser = positive)]
+    #[arg(long, value_name = "HZ", value_parser = positive, allow_hyphen_values = true)]
     pub fmin: Option<f64>,
     /// Highest analysis frequency, Hz [default: ride 100 (the 80 Hz band ends at 89.1 Hz),
     /// sensitivity 15 (the paper's)].
-    #[arg(long, value_name = "HZ", value_parser = positive)]
+    #[arg(long, value_name = "HZ", value_parser = positive, allow_hyphen_values = true)]
     pub fmax: Option<f64>,
     /// Number of log-spaced analysis frequencies.
     #[arg(long, value_name = "N", default_value_t = crate::study::POINTS as u32,

@@ -21,7 +21,12 @@ pub struct Args {
     /// Find the critical speed: scan FROM to TO in steps of STEP (each in km/h, or with its unit:
     /// `10m/s:150m/s:0.5m/s`), bisect the first step into instability, then refine the crossing
     /// by Newton's method to rounding.
-    #[arg(long, value_name = "FROM:TO:STEP", conflicts_with = "speed")]
+    #[arg(
+        long,
+        value_name = "FROM:TO:STEP",
+        conflicts_with = "speed",
+        allow_hyphen_values = true
+    )]
     speeds: Option<Speeds>,
     /// The undamped natural frequencies: every damper parameter (N·s/m or N·m·s) set to 0, the
     /// creep of the wheel–rail contact left as it is.

@@ -39,19 +39,24 @@ pub struct Args {
     /// range]. Repeatable.
     #[arg(long = "bounds", value_name = "NAME=LO:HI")]
     bounds: Vec<String>,
-    #[arg(long, value_name = "SPEC", help = OBJECTIVE_HELP)]
+    #[arg(long, value_name = "SPEC", help = OBJECTIVE_HELP, allow_hyphen_values = true)]
     objective: String,
     /// The lowest critical speed allowed: a number in km/h, or with its unit. The critical
     /// speed is the lowest speed of --critical-range at which a mode grows.
-    #[arg(long, value_name = "SPEED", value_parser = speed)]
+    #[arg(long, value_name = "SPEED", value_parser = speed, allow_hyphen_values = true)]
     min_critical_speed: Option<f64>,
     /// The speeds searched for the critical speed, LO:HI in km/h, scanned every 10 km/h and
     /// refined to rounding [default: 10 km/h to 1.5 times --min-critical-speed].
-    #[arg(long, value_name = "LO:HI", requires = "min_critical_speed")]
+    #[arg(
+        long,
+        value_name = "LO:HI",
+        requires = "min_critical_speed",
+        allow_hyphen_values = true
+    )]
     critical_range: Option<String>,
     /// The smallest damping ratio allowed for any mode at the service speed (rigid-body modes
     /// aside), e.g. 0.05.
-    #[arg(long, value_name = "ZETA")]
+    #[arg(long, value_name = "ZETA", allow_hyphen_values = true)]
     min_damping: Option<f64>,
     /// Optimisations from this many starts: the model's values and points of a Latin hypercube
     /// inside the bounds; the best is reported.
@@ -67,7 +72,12 @@ pub struct Args {
           value_parser = clap::value_parser!(u32).range(2..=100))]
     pareto: Option<u32>,
     /// The second objective of --pareto, written as --objective.
-    #[arg(long, value_name = "SPEC", requires = "pareto")]
+    #[arg(
+        long,
+        value_name = "SPEC",
+        requires = "pareto",
+        allow_hyphen_values = true
+    )]
     against: Option<String>,
     /// The most evaluations of the objective in one optimisation.
     #[arg(long, value_name = "N", default_value_t = 300,

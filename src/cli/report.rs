@@ -26,7 +26,12 @@ pub struct Args {
     run: RunArgs,
     /// The speeds scanned for the critical speed and the stability chart, FROM:TO:STEP, each in
     /// km/h or with its unit, as for `modes --speeds`.
-    #[arg(long, value_name = "FROM:TO:STEP", default_value = "10:400:10")]
+    #[arg(
+        long,
+        value_name = "FROM:TO:STEP",
+        default_value = "10:400:10",
+        allow_hyphen_values = true
+    )]
     speeds: Speeds,
     /// The parameter group of the sensitivity section [default: every group of the model, or
     /// every parameter of a model without groups].

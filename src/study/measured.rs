@@ -75,6 +75,9 @@ pub struct MeasuredReport {
     /// The rows that --skip-bad skipped, and the lines of the first ten.
     skipped_rows: usize,
     skipped_lines: Vec<usize>,
+    /// The rows skipped because their time went back, where there are any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    time_went_back: Option<TimeWentBackJson>,
     /// The Hann segment of the Welch PSD, s.
     welch_segment_s: f64,
     channels: Keyed<ChannelJson>,
@@ -99,6 +102,19 @@ struct ResamplingJson {
     /// it are left out.
     kept_up_to_hz: f64,
     anti_aliased: bool,
+}
+
+#[derive(Serialize)]
+struct TimeWentBackJson {
+    /// The first row whose time went back: its line, its time and the time before it, s.
+    line: usize,
+    time_s: f64,
+    previous_s: f64,
+    /// The rows skipped for it, of `of_rows` read (kept and skipped).
+    rows: usize,
+    of_rows: usize,
+    /// Whether they are a tenth of the rows or more: records written one after the other.
+    looks_concatenated: bool,
 }
 
 #[derive(Serialize)]
@@ -168,6 +184,14 @@ impl MeasuredReport {
                 .collect(),
             skipped_rows: record.skipped.len(),
             skipped_lines: record.skipped.iter().take(10).copied().collect(),
+            time_went_back: record.time_went_back.map(|t| TimeWentBackJson {
+                line: t.line,
+                time_s: t.time,
+                previous_s: t.previous,
+                rows: t.rows,
+                of_rows: record.rows + record.skipped.len(),
+                looks_concatenated: t.looks_concatenated(record.rows + record.skipped.len()),
+            }),
             welch_segment_s: segment,
             channels: Keyed(channels),
             en12299: figures.comfort.map(|blocks| ComfortJson::of(&blocks, x)),
@@ -254,6 +278,15 @@ impl fmt::Display for MeasuredReport {
                 self.skipped_rows,
                 lines.join(", "),
                 if self.skipped_rows > 10 { ", …" } else { "" }
+            )?;
+        }
+        if let Some(t) = &self.time_went_back
+            && t.looks_concatenated
+        {
+            writeln!(
+                f,
+                "warning: {} of the {} rows read were skipped because their time goes back, from line {} on ({} s after {} s): the file looks like records written one after the other, and the figures are of the rows before line {} only; split the file, or choose a part with --start and --end",
+                t.rows, t.of_rows, t.line, t.time_s, t.previous_s, t.line
             )?;
         }
         writeln!(f)?;

@@ -159,6 +159,10 @@ struct ParameterJson {
     /// ∂objective/∂parameter at the optimum, objective units per unit of the parameter.
     #[serde(skip_serializing_if = "Option::is_none")]
     gradient: Option<f64>,
+    /// The objective does not depend on the parameter: its derivative at the start moves it by
+    /// less than 1e-9 of itself over the bounds' width, so only the limits move the parameter.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    objective_independent: bool,
 }
 
 #[derive(Serialize)]
@@ -310,6 +314,10 @@ impl OptimiseReport {
                     at_bound: optimum.at_bound[j].is_some(),
                     bound: optimum.at_bound[j].map(|upper| if upper { "upper" } else { "lower" }),
                     gradient: optimum.gradient.get(j).copied(),
+                    objective_independent: match (start.objective, start.gradient.get(j)) {
+                        (Some(o), Some(g)) => (g * (upper - lower)).abs() <= 1e-9 * o.abs(),
+                        _ => false,
+                    },
                 }
             })
             .collect();
@@ -455,6 +463,20 @@ impl fmt::Display for OptimiseReport {
                 p.unit,
                 p.bound
                     .map_or(String::new(), |b| format!("  (at the {b} bound)")),
+            )?;
+        }
+        let independent: Vec<&str> = self
+            .parameters
+            .iter()
+            .filter(|p| p.objective_independent)
+            .map(|p| p.name)
+            .collect();
+        if !independent.is_empty() {
+            writeln!(
+                f,
+                "note: the objective does not depend on {} (its derivative at the start is zero to rounding): only the limits move {}",
+                independent.join(", "),
+                if independent.len() == 1 { "it" } else { "them" }
             )?;
         }
         if !self.constraints.is_empty() {

@@ -777,6 +777,22 @@ fn option_mistakes_are_usage_errors_that_say_what_is_wrong() {
     // A negative number is a value that its option's check names, not an unknown flag.
     let e = usage_error(&["ride", "--fmin", "-1"]);
     assert!(e.contains("must be a positive number, not -1"), "{e}");
+    // So is a negative quantity with its unit, and an objective that starts with a sign.
+    let e = usage_error(&["ride", "--speed", "-36m/s"]);
+    assert!(e.contains("a speed must be positive, not `-36m/s`"), "{e}");
+    let e = usage_error(&["modes", "--speeds", "-10:100:10"]);
+    assert!(!e.contains("unexpected argument"), "{e}");
+    let e = usage_error(&[
+        "optimise",
+        "--params",
+        "k_bbf_y",
+        "--objective",
+        "-1*wz:body_lateral",
+    ]);
+    assert!(
+        !e.contains("unexpected argument") && e.contains("-1*wz:body_lateral"),
+        "{e}"
+    );
     // A missing argument is named; a misspelt one gets clap's tip.
     let e = usage_error(&["fit", "--params", "c_bbf_z"]);
     assert!(e.contains("not provided: --measured <FILE>"), "{e}");

@@ -343,10 +343,11 @@ fn a_rate_asked_on_purpose_is_resampled_to_not_relabelled() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// A Windows logger's UTF-16 (with and without its byte-order mark) and a Latin-1 comment are
-/// read, not refused, give the figures of the same record in UTF-8, and are named.
+/// A Windows logger's UTF-16 (with and without its byte-order mark), UTF-32 and a Latin-1
+/// comment are read, not refused, give the figures of the same record in UTF-8, and are named;
+/// a NUL byte left in the text is an error naming its line.
 #[test]
-fn utf16_and_latin1_files_are_read_and_named() {
+fn utf16_utf32_and_latin1_files_are_read_and_named() {
     use crate::support::cli::{json, scratch_dir};
     let dir = scratch_dir("encodings");
     std::fs::create_dir_all(&dir).unwrap();
@@ -368,8 +369,26 @@ fn utf16_and_latin1_files_are_read_and_named() {
             })
             .collect()
     };
-    let files: [(&str, Vec<u8>, Option<&str>); 5] = [
+    let utf32 = |big: bool| -> Vec<u8> {
+        text.chars()
+            .flat_map(|c| {
+                if big {
+                    (c as u32).to_be_bytes()
+                } else {
+                    (c as u32).to_le_bytes()
+                }
+            })
+            .collect()
+    };
+    let files: [(&str, Vec<u8>, Option<&str>); 8] = [
         ("utf8.csv", text.clone().into_bytes(), None),
+        (
+            "le32_bom.csv",
+            [vec![0xFF, 0xFE, 0, 0], utf32(false)].concat(),
+            Some("UTF-32LE"),
+        ),
+        ("le32.csv", utf32(false), Some("UTF-32LE")),
+        ("be32.csv", utf32(true), Some("UTF-32BE")),
         (
             "le_bom.csv",
             [vec![0xFF, 0xFE], utf16(false)].concat(),
@@ -403,5 +422,44 @@ fn utf16_and_latin1_files_are_read_and_named() {
         );
         assert_eq!(*reference.get_or_insert(figures.clone()), figures, "{name}");
     }
+    // A NUL in the middle of a UTF-8 record: exit 2, naming the file and the line.
+    let path = dir.join("nul.csv");
+    std::fs::write(&path, text.replacen("0.01,", "0.01\0,", 1)).unwrap();
+    let error = crate::support::cli::usage_error(&["measured", path.to_str().unwrap()]);
+    assert!(error.contains("nul.csv: line 3: a NUL byte"), "{error}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Two records written one after the other into one file: with --skip-bad, the second's rows
+/// (whose time starts again at 0) are skipped, and `measured` says that the file looks
+/// concatenated and that the figures are of the first only.
+#[test]
+fn a_concatenated_file_is_warned_of() {
+    use crate::support::cli::{json, scratch_dir, stdout};
+    let dir = scratch_dir("concatenated");
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut one = String::from("time,y,z\n");
+    for i in 0..1000 {
+        let t = i as f64 / 100.0;
+        one += &format!("{t},{:.6},{:.6}\n", (7.0 * t).sin(), (3.0 * t).cos());
+    }
+    let path = dir.join("two.csv");
+    std::fs::write(&path, format!("{one}{one}")).unwrap();
+    let file = path.to_str().unwrap();
+    let v = json(&["measured", file, "--skip-bad", "--json"]);
+    let back = &v["time_went_back"];
+    assert_eq!(back["line"], 1003, "{v}");
+    assert_eq!(back["rows"], 1000, "{v}");
+    assert_eq!(back["looks_concatenated"], true, "{v}");
+    let text = stdout(&["measured", file, "--skip-bad"]);
+    assert!(
+        text.contains("1000 of the 2001 rows read were skipped because their time goes back, from line 1003 on (0 s after 9.99 s)"),
+        "{text}"
+    );
+    // A few rows out of order are bad rows, not another record.
+    let shuffled = one.replacen("0.05,", "0.5,", 1);
+    std::fs::write(&path, shuffled).unwrap();
+    let text = stdout(&["measured", file, "--skip-bad"]);
+    assert!(!text.contains("one after the other"), "{text}");
     std::fs::remove_dir_all(&dir).unwrap();
 }

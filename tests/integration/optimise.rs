@@ -403,4 +403,27 @@ fn bad_optimisation_options_are_usage_errors() {
             && message.contains("start from a stable design"),
         "{message}"
     );
+    // The coach's vertical ride does not depend on a lateral stiffness: said, not optimised.
+    let independent = [
+        "optimise",
+        "--params",
+        "k_bbf_y,c_bbf_z",
+        "--objective",
+        "wz:body_vertical",
+        "--max-evaluations",
+        "20",
+    ];
+    let text = crate::support::cli::stdout(&independent);
+    assert!(
+        text.contains("note: the objective does not depend on k_bbf_y (its derivative at the start is zero to rounding)"),
+        "{text}"
+    );
+    let v = crate::support::cli::json(&[&independent[..], &["--json"]].concat());
+    let flags: Vec<bool> = v["parameters"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["objective_independent"].as_bool().unwrap_or(false))
+        .collect();
+    assert_eq!(flags, [true, false], "{v}");
 }
