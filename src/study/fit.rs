@@ -353,7 +353,7 @@ impl fmt::Display for FitReport {
         }
         writeln!(
             f,
-            "{:<14} {:>12} {:>12} {:>12} {:>8}  {:<10} bounds",
+            "{:<14} {:>12} {:>12} {:>14} {:>8}  {:<10} bounds",
             "parameter", "initial", "fitted", "std error", "change", "unit"
         )?;
         for p in &self.parameters {
@@ -364,7 +364,7 @@ impl fmt::Display for FitReport {
             };
             writeln!(
                 f,
-                "{:<14} {:>12.4e} {:>12.4e} {:>12} {:>+7.1}%  {:<10} {:.4e}–{:.4e}{}",
+                "{:<14} {:>12.4e} {:>12.4e} {:>14} {:>+7.1}%  {:<10} {:.4e}–{:.4e}{}",
                 p.name,
                 p.initial,
                 p.fitted,
@@ -379,7 +379,7 @@ impl fmt::Display for FitReport {
         if let Some(level) = &self.track_level {
             writeln!(
                 f,
-                "{:<14} {:>12} {:>12.4} {:>12}",
+                "{:<14} {:>12} {:>12.4} {:>14}",
                 "track level",
                 "1",
                 level.factor,
