@@ -262,15 +262,16 @@ pub struct TimeWentBack {
     pub line: usize,
     pub time: f64,
     pub previous: f64,
-    /// How many rows were skipped for it.
+    /// How many rows were skipped for it, of how many read (kept and skipped).
     pub rows: usize,
+    pub of_rows: usize,
 }
 
 impl TimeWentBack {
     /// Whether so many rows went back (a tenth of those read or more) that the file is more
     /// likely several records one after the other than one with a few bad times.
-    pub fn looks_concatenated(&self, rows_read: usize) -> bool {
-        10 * self.rows >= rows_read.max(1)
+    pub fn looks_concatenated(&self) -> bool {
+        10 * self.rows >= self.of_rows.max(1)
     }
 }
 
@@ -295,7 +296,8 @@ pub fn decode(bytes: Vec<u8>) -> Result<(String, Option<&'static str>), String> 
 
 fn decode_text(bytes: Vec<u8>) -> Result<(String, Option<&'static str>), String> {
     let invalid = |name: &str| format!("the file starts as {name} but is not valid {name}");
-    let utf16 = |big: bool, bytes: &[u8], name| {
+    let utf16 = |big: bool, bytes: &[u8]| {
+        let name = if big { "UTF-16BE" } else { "UTF-16LE" };
         let units: Vec<u16> = bytes
             .chunks(2)
             .map(|c| {
@@ -311,7 +313,8 @@ fn decode_text(bytes: Vec<u8>) -> Result<(String, Option<&'static str>), String>
             .map(|text| (text, Some(name)))
             .map_err(|_| invalid(name))
     };
-    let utf32 = |big: bool, bytes: &[u8], name| {
+    let utf32 = |big: bool, bytes: &[u8]| {
+        let name = if big { "UTF-32BE" } else { "UTF-32LE" };
         bytes
             .chunks(4)
             .map(|c| {
@@ -338,24 +341,20 @@ fn decode_text(bytes: Vec<u8>) -> Result<(String, Option<&'static str>), String>
     };
     // UTF-32LE's mark starts as UTF-16LE's.
     if let Some(rest) = bytes.strip_prefix(&[0xFF, 0xFE, 0, 0]) {
-        return utf32(false, rest, "UTF-32LE");
+        return utf32(false, rest);
     }
     if let Some(rest) = bytes.strip_prefix(&[0, 0, 0xFE, 0xFF]) {
-        return utf32(true, rest, "UTF-32BE");
+        return utf32(true, rest);
     }
     if let Some(rest) = bytes.strip_prefix(&[0xFF, 0xFE]) {
-        return utf16(false, rest, "UTF-16LE");
+        return utf16(false, rest);
     }
     if let Some(rest) = bytes.strip_prefix(&[0xFE, 0xFF]) {
-        return utf16(true, rest, "UTF-16BE");
+        return utf16(true, rest);
     }
     match zero_bytes(&bytes) {
-        Some(Unmarked::Utf32 { big }) => {
-            utf32(big, &bytes, if big { "UTF-32BE" } else { "UTF-32LE" })
-        }
-        Some(Unmarked::Utf16 { big }) => {
-            utf16(big, &bytes, if big { "UTF-16BE" } else { "UTF-16LE" })
-        }
+        Some(Unmarked::Utf32 { big }) => utf32(big, &bytes),
+        Some(Unmarked::Utf16 { big }) => utf16(big, &bytes),
         // Every byte is a Latin-1 character.
         None => Ok((bytes.iter().map(|&b| b as char).collect(), Some("Latin-1"))),
     }
@@ -715,6 +714,7 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
                             time,
                             previous,
                             rows: 0,
+                            of_rows: 0,
                         })
                         .rows += 1;
                 }
@@ -789,8 +789,11 @@ pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, R
         start: times[0],
         channels,
         rows,
+        time_went_back: time_went_back.map(|t| TimeWentBack {
+            of_rows: rows + skipped.len(),
+            ..t
+        }),
         skipped,
-        time_went_back,
         resampled,
         pieces,
         gaps,

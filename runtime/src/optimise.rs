@@ -947,13 +947,8 @@ pub fn optimise(
     seed: u64,
     progress: &dyn Fn(f64),
 ) -> Result<Optimisation, OptimiseError> {
-    let (done, in_start) = (Cell::new(0usize), Cell::new(0usize));
-    let budget = evaluation_budget(problem);
-    let tick = || {
-        in_start.set(in_start.get() + 1);
-        let within = (in_start.get() as f64 / budget).min(0.99);
-        progress((done.get() as f64 + within) / starts.max(1) as f64);
-    };
+    let counted = Counted::new(problem, starts, progress);
+    let tick = || counted.evaluated();
     let scaling = problem.scaling(&problem.objective, None, &tick)?;
     let start_values = problem.start_values();
     let start = scaling.point(&start_values)?;
@@ -965,21 +960,49 @@ pub fn optimise(
     for (i, v) in values.into_iter().enumerate() {
         let outcome = scaling.run(&v)?;
         runs.push((v, outcome));
-        done.set(i + 1);
-        in_start.set(0);
-        progress((i + 1) as f64 / starts.max(1) as f64);
+        counted.finished(i + 1);
     }
     let best = best_run(&runs);
     Ok(Optimisation { start, runs, best })
 }
 
-/// The figures one optimisation may compute, as its progress counts them: the objective and
-/// every limit at each of at most `max_evaluations` points, in the descent to feasibility and in
-/// the optimisation.
-fn evaluation_budget(problem: &Problem) -> f64 {
-    let limits =
-        usize::from(problem.critical_speed.is_some()) + usize::from(problem.min_damping.is_some());
-    (2 * problem.max_evaluations * (1 + limits)).max(1) as f64
+/// The progress of a run of `runs` optimisations (starts, or points of a front), counted in
+/// the figures computed: each optimisation may compute the objective and every limit at each
+/// of at most `max_evaluations` points, in the descent to feasibility and in the optimisation.
+struct Counted<'a> {
+    runs: f64,
+    budget: f64,
+    finished: Cell<usize>,
+    in_run: Cell<usize>,
+    progress: &'a dyn Fn(f64),
+}
+
+impl<'a> Counted<'a> {
+    fn new(problem: &Problem, runs: usize, progress: &'a dyn Fn(f64)) -> Counted<'a> {
+        let limits = usize::from(problem.critical_speed.is_some())
+            + usize::from(problem.min_damping.is_some());
+        Counted {
+            runs: runs.max(1) as f64,
+            budget: (2 * problem.max_evaluations * (1 + limits)).max(1) as f64,
+            finished: Cell::new(0),
+            in_run: Cell::new(0),
+            progress,
+        }
+    }
+
+    /// One more figure computed in the current run (never past 99 % of it).
+    fn evaluated(&self) {
+        self.in_run.set(self.in_run.get() + 1);
+        let within = (self.in_run.get() as f64 / self.budget).min(0.99);
+        (self.progress)((self.finished.get() as f64 + within) / self.runs);
+    }
+
+    /// `runs` runs finished.
+    fn finished(&self, runs: usize) {
+        self.finished.set(runs);
+        self.in_run.set(0);
+        (self.progress)(runs as f64 / self.runs);
+    }
 }
 
 fn best_run(runs: &[(Vec<f64>, Outcome)]) -> usize {
@@ -1021,18 +1044,8 @@ pub fn pareto(
     progress: &dyn Fn(f64),
 ) -> Result<Vec<ParetoPoint>, OptimiseError> {
     let count = count.max(2);
-    let (done, in_point) = (Cell::new(0usize), Cell::new(0usize));
-    let budget = evaluation_budget(problem);
-    let tick = || {
-        in_point.set(in_point.get() + 1);
-        let within = (in_point.get() as f64 / budget).min(0.99);
-        progress((done.get() as f64 + within) / count as f64);
-    };
-    let point_done = |points: usize| {
-        done.set(points);
-        in_point.set(0);
-        progress(points as f64 / count as f64);
-    };
+    let counted = Counted::new(problem, count, progress);
+    let tick = || counted.evaluated();
     let first = problem.scaling(&problem.objective, None, &tick)?;
     let (objective_at_optimum, _) = first.physical(Callback::Objective, optimum, false)?;
     // The second objective's own optimum, from the first objective's.
@@ -1047,7 +1060,7 @@ pub fn pareto(
             "no point within the limits was found for the second objective alone".into(),
         ));
     };
-    point_done(1);
+    counted.finished(1);
     let lowest = low.objective.expect("an optimum's objective");
     let highest = against_at_optimum;
     let mut front = Vec::new();
@@ -1099,7 +1112,7 @@ pub fn pareto(
             converged: termination.converged,
         });
         from = point.values.clone();
-        point_done(j + 2);
+        counted.finished(j + 2);
     }
     Ok(front)
 }

@@ -781,7 +781,7 @@ fn option_mistakes_are_usage_errors_that_say_what_is_wrong() {
     let e = usage_error(&["ride", "--speed", "-36m/s"]);
     assert!(e.contains("a speed must be positive, not `-36m/s`"), "{e}");
     let e = usage_error(&["modes", "--speeds", "-10:100:10"]);
-    assert!(!e.contains("unexpected argument"), "{e}");
+    assert!(e.contains("a speed must be positive, not `-10`"), "{e}");
     let e = usage_error(&[
         "optimise",
         "--params",
