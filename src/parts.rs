@@ -7,7 +7,7 @@ use std::fmt;
 
 use anyhow::Context;
 use railride::runtime::comfort::BandValue;
-use railride::runtime::modes::{Mode, Stability, not_stable};
+use railride::runtime::modes::{self, Mode, Stability, not_stable};
 use railride::runtime::signal::{COMFORT_WINDOW, ChannelFigures, ComfortBlock, running_rms};
 use railride::runtime::spectra::Track;
 use railride::runtime::{Direction, ModelInfo};
@@ -95,9 +95,22 @@ pub struct ModeJson {
 }
 
 impl ModeJson {
-    /// `m`, a mode of the model `info` at speed V (m/s).
+    /// `m`, a mode of the model `info` at speed V (m/s), named by itself.
     pub fn of(info: &ModelInfo, m: &Mode, speed: f64) -> ModeJson {
-        let name = m.name(info);
+        ModeJson::named(info, m, m.name(info), speed)
+    }
+
+    /// The modes of a table, each with a name of its own (see [`modes::names`]).
+    pub fn all(info: &ModelInfo, found: &[Mode], speed: f64) -> Vec<ModeJson> {
+        let names = modes::names(found, info);
+        found
+            .iter()
+            .zip(names)
+            .map(|(m, name)| ModeJson::named(info, m, name, speed))
+            .collect()
+    }
+
+    fn named(info: &ModelInfo, m: &Mode, name: String, speed: f64) -> ModeJson {
         ModeJson {
             warning: (m.stability != Stability::Stable).then(|| not_stable(speed, m, &name)),
             name,

@@ -468,37 +468,45 @@ fn mode_from(
     }
 }
 
+/// "car body bounce", "car body first vertical bending": how a mode name calls coordinate `i`
+/// of `info`.
+fn coordinate_name(info: &ModelInfo, i: usize) -> String {
+    // A bending coordinate is one shape of its body's, which its description names ("car
+    // body first vertical bending"); the others are a body's motion.
+    match info.coordinates.get(i) {
+        Some(c) if c.motion == Motion::Bending => c.description.to_string(),
+        Some(c) => format!("{} {}", c.body, c.motion.mode_word()),
+        None => format!("coordinate {i}"),
+    }
+}
+
 impl Mode {
     /// "car body bounce", "front bogie frame yaw with wheel axle 1 lateral": the body and motion
     /// of the dominant coordinate, and of the second one when it carries at least half as much
     /// energy; "—" for a mode without shape. Where the two are the same motion of two bodies
     /// (the bounce of two bogie frames), the name says whether they move in phase or in
-    /// anti-phase, which tells a symmetric pair's two modes apart.
+    /// anti-phase, which tells a symmetric pair's two modes apart. An oscillating lateral mode
+    /// with a yaw among its dominant coordinates is named with that yaw ("wheel axle lateral
+    /// and yaw"), however small its share: that is how hunting looks, and what an engineer
+    /// looks for in the table.
     pub fn name(&self, info: &ModelInfo) -> String {
-        // A bending coordinate is one shape of its body's, which its description names ("car
-        // body first vertical bending"); the others are a body's motion.
-        let describe = |i: usize| match info.coordinates.get(i) {
-            Some(c) if c.motion == Motion::Bending => c.description.to_string(),
-            Some(c) => format!("{} {}", c.body, c.motion.mode_word()),
-            None => format!("coordinate {i}"),
-        };
         let Some(first) = self.dominant.first() else {
             return "—".to_string();
         };
-        let mut name = describe(first.coordinate);
-        if let Some(second) = self.dominant.get(1)
-            && second.share >= 0.5 * first.share
-        {
-            let (c1, c2) = (
-                info.coordinates.get(first.coordinate),
-                info.coordinates.get(second.coordinate),
-            );
-            name = match (c1, c2) {
+        let coordinate = |p: &Participation| info.coordinates.get(p.coordinate);
+        let second = self
+            .dominant
+            .get(1)
+            .filter(|second| second.share >= 0.5 * first.share)
+            .or_else(|| self.hunting_yaw(info));
+        let mut name = coordinate_name(info, first.coordinate);
+        if let Some(second) = second {
+            name = match (coordinate(first), coordinate(second)) {
                 // A bending shape keeps its own name beside the other coordinate.
                 (Some(c1), Some(c2))
                     if c1.motion == Motion::Bending || c2.motion == Motion::Bending =>
                 {
-                    format!("{name} with {}", describe(second.coordinate))
+                    format!("{name} with {}", coordinate_name(info, second.coordinate))
                 }
                 (Some(c1), Some(c2)) if c1.body == c2.body => format!(
                     "{} {} and {}",
@@ -516,12 +524,35 @@ impl Mode {
                     } else {
                         ""
                     };
-                    format!("{name} with {}{relation}", describe(second.coordinate))
+                    format!(
+                        "{name} with {}{relation}",
+                        coordinate_name(info, second.coordinate)
+                    )
                 }
-                _ => format!("{name} with {}", describe(second.coordinate)),
+                _ => format!("{name} with {}", coordinate_name(info, second.coordinate)),
             };
         }
         name
+    }
+
+    /// The yaw that names a hunting mode beside its lateral dominant coordinate: the largest
+    /// yaw among the dominant coordinates of an oscillating mode whose dominant coordinate is a
+    /// lateral one (the same body's first); `None` for any other mode.
+    fn hunting_yaw(&self, info: &ModelInfo) -> Option<&Participation> {
+        let motion = |p: &Participation| info.coordinates.get(p.coordinate).map(|c| c.motion);
+        let body = |p: &Participation| info.coordinates.get(p.coordinate).map(|c| c.body);
+        let first = self.dominant.first()?;
+        if self.is_aperiodic() || motion(first) != Some(Motion::Lateral) {
+            return None;
+        }
+        let yaws = || {
+            self.dominant
+                .iter()
+                .filter(|p| motion(p) == Some(Motion::Yaw))
+        };
+        yaws()
+            .find(|p| body(p) == body(first))
+            .or_else(|| yaws().next())
     }
 
     /// This mode of a subsystem made of the model's `coordinates` (in the subsystem's order) as a
@@ -542,6 +573,67 @@ impl Mode {
     pub fn is_aperiodic(&self) -> bool {
         self.eigenvalue.im.abs() <= 1e-9 * self.eigenvalue.norm()
     }
+}
+
+/// Eigenvalues closer than this, relative to |λ|, print alike in a table of four or five
+/// significant digits, so modes of one name there need more than their eigenvalue to tell them
+/// apart.
+const ALIKE: f64 = 1e-4;
+
+/// The names of `modes` as one table lists them: each one's [`Mode::name`], and where modes of
+/// (nearly) one eigenvalue would share a name (train3's wheel axle yaws, alike in every coach),
+/// the dominant coordinate that tells them apart ("…; also wheel axle 2 of coach 3 yaw"), and
+/// failing one, their order among the modes so named ("… #2 of 3"), so that no two modes of a
+/// table read alike. Modes of one name at different eigenvalues (the car body's yaw at 2.2 and
+/// 4.4 Hz) keep it: their frequencies tell them apart.
+pub fn names(modes: &[Mode], info: &ModelInfo) -> Vec<String> {
+    let mut names: Vec<String> = modes.iter().map(|m| m.name(info)).collect();
+    let close = |i: usize, j: usize| {
+        let (a, b) = (modes[i].eigenvalue, modes[j].eigenvalue);
+        (a - b).norm() <= ALIKE * a.norm().max(b.norm())
+    };
+    let alike = |names: &[String]| -> Vec<Vec<usize>> {
+        let mut groups: Vec<Vec<usize>> = Vec::new();
+        for (i, name) in names.iter().enumerate() {
+            match groups
+                .iter_mut()
+                .find(|g| names[g[0]] == *name && close(g[0], i))
+            {
+                Some(group) => group.push(i),
+                None => groups.push(vec![i]),
+            }
+        }
+        groups.retain(|g| g.len() > 1);
+        groups
+    };
+    // Each round names, for every group still alike, the first dominant coordinate in which its
+    // modes differ; a few rounds separate all but modes of the same coordinates.
+    for _ in 0..4 {
+        let groups = alike(&names);
+        if groups.is_empty() {
+            return names;
+        }
+        for group in groups {
+            let at = |i: usize, k: usize| modes[i].dominant.get(k).map(|p| p.coordinate);
+            let longest = group.iter().map(|&i| modes[i].dominant.len()).max();
+            let differs = (0..longest.unwrap_or(0))
+                .find(|&k| group.iter().any(|&i| at(i, k) != at(group[0], k)));
+            if let Some(k) = differs {
+                for &i in &group {
+                    if let Some(c) = at(i, k) {
+                        names[i] = format!("{}; also {}", names[i], coordinate_name(info, c));
+                    }
+                }
+            }
+        }
+    }
+    for group in alike(&names) {
+        let n = group.len();
+        for (j, &i) in group.iter().enumerate() {
+            names[i] = format!("{} #{} of {n}", names[i], j + 1);
+        }
+    }
+    names
 }
 
 /// What a vehicle that is not stable at speed V (m/s) is, from its least-damped `mode` and

@@ -55,10 +55,7 @@ impl ModesReport {
             speed_kmh: info
                 .running_speed()
                 .map(|_| units::kmh_stated(model.speed())),
-            modes: found
-                .iter()
-                .map(|m| ModeJson::of(info, m, model.speed()))
-                .collect(),
+            modes: ModeJson::all(info, &found, model.speed()),
             undamped,
             dampers_zeroed: dampers,
             shapes: found,

@@ -7,7 +7,7 @@
 //! that bisection and against central differences of itself.
 
 use num_complex::Complex64;
-use railride::models::rajdhani37;
+use railride::models::{rajdhani37, wheelset};
 use railride::runtime::Model;
 use railride::runtime::critical_speed::{self, CriticalSpeed, SpeedScan};
 use railride::runtime::modes::{MARGINAL_GROWTH_RATE, Mode, Stability, modes};
@@ -296,4 +296,42 @@ fn modes_the_report_and_optimise_give_one_critical_speed() {
     // The tolerances are printed with the value.
     assert!(modes["tolerances"]["newton_relative"].as_f64().unwrap() > 0.0);
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A wheelset on soft lateral and longitudinal springs and no lateral damper hunts at 300 km/h
+/// (it goes unstable near 102 km/h): its lateral displacement carries most of the mode's
+/// energy, but the mode is named with its yaw, which is what makes it hunting.
+#[test]
+fn a_hunting_mode_is_named_with_its_yaw() {
+    let mut axle = Model::new(&wheelset::DEFINITION);
+    for (name, value) in [
+        ("k_x", 0.2e6),
+        ("k_y", 0.2e6),
+        ("c_y", 0.0),
+        ("speed", 300.0 / 3.6),
+    ] {
+        axle.set(name, value).unwrap();
+    }
+    let found = modes(&axle.matrices()).unwrap();
+    let hunting = found
+        .iter()
+        .find(|m| m.stability == Stability::Unstable)
+        .expect("the wheelset hunts");
+    let info = axle.info();
+    let yaw = info
+        .coordinates
+        .iter()
+        .position(|c| c.name == "ps")
+        .unwrap();
+    let lateral = hunting.dominant[0].coordinate;
+    assert_eq!(info.coordinates[lateral].name, "y");
+    let yaw_share = hunting
+        .dominant
+        .iter()
+        .find(|p| p.coordinate == yaw)
+        .unwrap()
+        .share;
+    // Below half the lateral's share: the general rule would leave it out of the name.
+    assert!(yaw_share < 0.5 * hunting.dominant[0].share, "{yaw_share}");
+    assert_eq!(hunting.name(info), "wheel axle lateral and yaw");
 }

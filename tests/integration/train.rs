@@ -322,8 +322,26 @@ fn repeated_modes_of_train3_have_their_own_names() {
         distinct.dedup();
         assert_eq!(distinct.len(), twins.len(), "names repeat: {twins:?}");
     }
+    // Modes that the table's eigenvalues do not tell apart have names of their own: the wheel
+    // axles' yaw, alike in every coach, among them (modes 109 and 110 read alike before).
+    let names = railride::runtime::modes::names(&found, info);
+    let mut alike = 0;
+    for (i, a) in found.iter().enumerate() {
+        for (j, b) in found.iter().enumerate().skip(i + 1) {
+            if (a.eigenvalue - b.eigenvalue).norm() <= 1e-4 * a.eigenvalue.norm() {
+                alike += 1;
+                assert_ne!(
+                    names[i],
+                    names[j],
+                    "modes {} and {} read alike",
+                    i + 1,
+                    j + 1
+                );
+            }
+        }
+    }
+    assert!(alike >= 30, "{alike} pairs of modes at one eigenvalue");
     // The car bodies of coaches 1 and 3 bounce in phase and in anti-phase at two frequencies.
-    let names: Vec<String> = found.iter().map(|m| m.name(info)).collect();
     for relation in ["in phase", "in anti-phase"] {
         let name =
             format!("car body of coach 1 bounce with car body of coach 3 bounce, {relation}");
