@@ -43,6 +43,11 @@ pub struct Station {
     /// EN 12299 N_MV of the place (`ride`: its estimate from the PSD).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub n_mv: Option<f64>,
+    /// The longest body the model file places over the station (the car body, not the bogie
+    /// under a pivot): the charts join stations of one body and leave the gap between two
+    /// coaches open. `None` where no sized body covers it.
+    #[serde(skip)]
+    pub body: Option<&'static str>,
 }
 
 /// The stations of `info`, front first, where `places` puts them. `figures(output)` gives an
@@ -61,6 +66,16 @@ pub fn stations(
             iso2631_weighted_rms: aw,
         })
     };
+    // The longest sized body whose length covers x.
+    let body = |x: f64| {
+        places
+            .bodies
+            .iter()
+            .filter_map(|b| Some((b.body, b.size?[0], b.centre[0])))
+            .filter(|&(_, length, centre)| (x - centre).abs() <= 0.5 * length + 1e-9)
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(name, _, _)| name)
+    };
     let mut stations = Vec::new();
     let mut placed = vec![false; info.outputs.len()];
     for p in info.declarations.places {
@@ -73,6 +88,7 @@ pub fn stations(
             vertical: None,
             lateral: None,
             n_mv: n_mv(p.name),
+            body: body(x),
         };
         for &o in p.outputs {
             placed[o] = true;
@@ -97,6 +113,7 @@ pub fn stations(
             vertical,
             lateral,
             n_mv: None,
+            body: body(x),
         });
     }
     stations.sort_by(|a, b| b.x_m.total_cmp(&a.x_m));
@@ -158,8 +175,25 @@ pub fn charts(
     title: &dyn Fn(String) -> String,
 ) -> Result<Vec<File>, Failure> {
     let spread = |series: &[Series]| {
-        let mut x = series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
+        let mut x = series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.0).filter(|x| x.is_finite()));
         x.next().is_some_and(|first| x.any(|x| x != first))
+    };
+    // The points of `stations`' figures (rear first), a break (NaN) between two stations on
+    // different bodies: no line across the gap between two coaches.
+    let along = |figure: &dyn Fn(&Station) -> Option<f64>| -> Vec<(f64, f64)> {
+        let mut points = Vec::new();
+        let mut last: Option<Option<&str>> = None;
+        for s in stations.iter().rev() {
+            let Some(y) = figure(s) else { continue };
+            if last.is_some_and(|body| body.is_some() && s.body.is_some() && body != s.body) {
+                points.push((f64::NAN, f64::NAN));
+            }
+            last = Some(s.body);
+            points.push((s.x_m, y));
+        }
+        points
     };
     let series = |pick: fn(&Reading) -> f64| -> Vec<Series> {
         [
@@ -172,12 +206,8 @@ pub fn charts(
         .into_iter()
         .map(|(label, reading)| Series {
             label: label.to_string(),
-            points: stations
-                .iter()
-                .rev()
-                .filter_map(|s| reading(s).map(|r| (s.x_m, pick(r))))
-                .collect(),
-            style: Style::Line,
+            points: along(&|s| reading(s).map(pick)),
+            style: Style::LineMarkers,
         })
         .filter(|s| !s.points.is_empty())
         .collect()
@@ -212,12 +242,8 @@ pub fn charts(
     }
     let series = [Series {
         label: "N_MV".to_string(),
-        points: stations
-            .iter()
-            .rev()
-            .filter_map(|s| s.n_mv.map(|n| (s.x_m, n)))
-            .collect(),
-        style: Style::Line,
+        points: along(&|s| s.n_mv),
+        style: Style::LineMarkers,
     }];
     if spread(&series) {
         let chart = charts::linear(

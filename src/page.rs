@@ -13,17 +13,20 @@ mod sections;
 
 use std::fmt;
 
+use anyhow::anyhow;
 use maud::{DOCTYPE, Markup, PreEscaped, html};
 use railride::runtime::bands::log_spaced;
 use railride::runtime::critical_speed::SpeedScan;
+use railride::runtime::modes::{Stability, least_damped, not_stable};
 use railride::runtime::response::IfUnstable;
-use railride::runtime::{ModelInfo, OperatingPoint};
+use railride::runtime::{ModelInfo, OperatingPoint, units};
 use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::deliver::{File, Report};
-use crate::failure::Failure;
+use crate::failure::{Failure, analysis_failure};
 use crate::study::fit::FitReport;
+use crate::study::modes::ModesReport;
 use crate::study::sensitivity::{self, STEPS, Selection, SensitivityReport};
 use crate::study::{Measured, compare, critical_speed, modes, ride};
 
@@ -51,6 +54,9 @@ pub struct Inputs<'a> {
     pub measured: Vec<Measured>,
     /// A fit to show, and the file it was read from.
     pub fit: Option<(String, FitReport)>,
+    /// Whether the page names the records and the fit by their paths as given; by default it
+    /// names them by their file names, keeping the author's folders off a page that is mailed.
+    pub full_paths: bool,
     /// The page's file, as the summary names it.
     pub file: String,
 }
@@ -66,10 +72,21 @@ pub struct Page {
     #[serde(skip_serializing_if = "Option::is_none")]
     critical_speed_kmh: Option<f64>,
     sections: Vec<&'static str>,
+    /// The sections whose analysis or drawing failed, each with why: the page says it in their
+    /// place.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    not_made: Vec<NotMade>,
     /// The page's size, bytes.
     bytes: usize,
     #[serde(skip)]
     html: String,
+}
+
+/// A section of the page that could not be made.
+#[derive(Serialize)]
+struct NotMade {
+    section: &'static str,
+    why: String,
 }
 
 impl fmt::Display for Page {
@@ -86,7 +103,15 @@ impl fmt::Display for Page {
         match self.critical_speed_kmh {
             Some(v) => writeln!(f, "{}; critical speed {v:.1} km/h", self.stability),
             None => writeln!(f, "{}", self.stability),
+        }?;
+        for n in &self.not_made {
+            writeln!(
+                f,
+                "warning: the {} section could not be made ({}); the page says so in its place",
+                n.section, n.why
+            )?;
         }
+        Ok(())
     }
 }
 
@@ -97,7 +122,7 @@ impl Report for Page {
 }
 
 /// The sections of the page, with their anchors.
-const SECTIONS: [(&str, &str); 7] = [
+pub(crate) const SECTIONS: [(&str, &str); 7] = [
     ("summary", "Summary"),
     ("parameters", "Assumptions and parameters"),
     ("modes", "Modes"),
@@ -107,13 +132,34 @@ const SECTIONS: [(&str, &str); 7] = [
     ("measured", "Measured"),
 ];
 
+/// An analysis of the page that may fail where the others do not (a critical-speed search
+/// unstable from the scan's first speed, a step of a geometry parameter that makes the vehicle
+/// unstable): its report, or why it could not be made, which its section then says.
+type Made<T> = Result<T, String>;
+
 /// One study of the sensitivity section: its group (`None`: every parameter) and the study, or
 /// why it could not be made.
-type Study<'a> = (Option<&'a str>, Result<SensitivityReport, String>);
+type Study<'a> = (Option<&'a str>, Made<SensitivityReport>);
 
-/// The sensitivity study of one group (`None`: every parameter) at `point` over `frequencies`,
-/// or why it could not be made: a study may fail where the others do not (a step of a geometry
-/// parameter that makes the vehicle unstable), and its part of the page then says why.
+/// The analysis `what`'s `result` as a part of the page: its report, checked to hold only
+/// figures that exist, as every command's report is checked before it goes out, or why it
+/// failed. Bad input still stops the page: the user changes it.
+fn made<T: Serialize>(what: &str, result: Result<T, Failure>) -> Result<Made<T>, Failure> {
+    let checked = result.and_then(|report| {
+        crate::deliver::finite(&report).map_err(|e| match e {
+            Failure::Run(e) => Failure::Run(e.context(format!("{what} on the page"))),
+            usage => usage,
+        })?;
+        Ok(report)
+    });
+    match checked {
+        Ok(report) => Ok(Ok(report)),
+        Err(Failure::Run(e)) => Ok(Err(format!("{e:#}"))),
+        Err(usage) => Err(usage),
+    }
+}
+
+/// The sensitivity study of one group (`None`: every parameter) at `point` over `frequencies`.
 fn study<'a>(
     point: &OperatingPoint,
     group: Option<&'a str>,
@@ -125,29 +171,36 @@ fn study<'a>(
         None => Selection::Everything,
     };
     let parameters = sensitivity::parameters(point.info(), &selection)?;
-    // A study whose figures do not all exist is one that could not be made.
-    let study = match sensitivity::sensitivity(
+    let study = sensitivity::sensitivity(
         point,
         parameters,
         &PAGE_STEPS,
         frequencies.to_vec(),
         if_unstable,
-    )
-    .and_then(|report| crate::deliver::finite(&report).map(|()| report))
-    {
-        Ok(report) => Ok(report),
-        Err(Failure::Run(e)) => Err(format!("{e:#}")),
-        Err(usage) => return Err(usage),
-    };
-    Ok((group, study))
+    );
+    Ok((group, made("the sensitivity", study)?))
 }
 
-/// `report` of `what` checked to hold only figures that exist ([`crate::deliver::finite`]).
-fn finite(what: &str, report: &impl Serialize) -> Result<(), Failure> {
-    crate::deliver::finite(report).map_err(|e| match e {
-        Failure::Run(e) => Failure::Run(e.context(format!("{what} on the page"))),
-        usage => usage,
-    })
+/// A vehicle that is not stable at its speed, refused before any analysis unless the page was
+/// asked to go on (`--allow-unstable`): a page whose ride and sensitivity describe a response
+/// that never settles is made only on request.
+fn check_stable(
+    point: &OperatingPoint,
+    modes: &Made<ModesReport>,
+    if_unstable: IfUnstable,
+) -> Result<(), Failure> {
+    let Ok(modes) = modes else { return Ok(()) };
+    match least_damped(&modes.shapes) {
+        Some(mode) if if_unstable == IfUnstable::Fail && mode.stability != Stability::Stable => {
+            let name = modes.name_of(mode);
+            Err(analysis_failure(
+                format!("report of {}", modes.info.name),
+                not_stable(point.speed(), mode, &name),
+                true,
+            ))
+        }
+        _ => Ok(()),
+    }
 }
 
 /// The page of `inputs`.
@@ -157,29 +210,29 @@ pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
     let grid = |band: (f64, f64)| {
         log_spaced(band.0, band.1, inputs.points).map_err(|e| Failure::Usage(e.to_string()))
     };
-    let ride = ride::ride(point, &grid(ride::BAND)?, inputs.if_unstable)?;
-    let frequencies = grid(sensitivity::BAND)?;
-    // The studies are independent of each other: the modes and the critical speed beside the
+    let (ride_grid, frequencies) = (grid(ride::BAND)?, grid(sensitivity::BAND)?);
+    // The modes from the same decompositions as the ride's response, which they decide to
+    // make or not.
+    let modes = made("the modes", modes::at_point(point))?;
+    check_stable(point, &modes, inputs.if_unstable)?;
+    // The studies are independent of each other: the ride and the critical speed beside the
     // sensitivity studies, on every core.
     let (first, studies) = rayon::join(
         || -> Result<_, Failure> {
-            // The modes from the same decompositions as the ride's response.
-            let modes = modes::at_point(point)?;
+            let ride = made(
+                "the ride",
+                ride::ride(point, &ride_grid, inputs.if_unstable),
+            )?;
             // A model without a running speed has matrices that no speed changes: nothing to
             // scan.
-            // A search that fails (unstable from the scan's first speed, say) is said in its
-            // section, and the page is still made.
             let critical = match info.running_speed() {
-                Some(_) => Some(
-                    match critical_speed::critical_speed(point.model(), &inputs.scan) {
-                        Ok(c) => Ok(c),
-                        Err(Failure::Run(e)) => Err(format!("{e:#}")),
-                        Err(usage) => return Err(usage),
-                    },
-                ),
+                Some(_) => Some(made(
+                    "the critical speed",
+                    critical_speed::critical_speed(point.model(), &inputs.scan),
+                )?),
                 None => None,
             };
-            Ok((modes, critical))
+            Ok((ride, critical))
         },
         || {
             inputs
@@ -189,46 +242,74 @@ pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
                 .collect::<Result<Vec<Study<'_>>, Failure>>()
         },
     );
-    let (modes, critical) = first?;
+    let (ride, critical) = first?;
     let studies = studies?;
+    let shown = |path: &str| -> String {
+        let name = std::path::Path::new(path).file_name();
+        match name {
+            Some(name) if !inputs.full_paths => name.to_string_lossy().into_owned(),
+            _ => path.to_string(),
+        }
+    };
     let compared = inputs
         .measured
         .iter()
-        .map(|m| compare::compare(point, m))
-        .collect::<Result<Vec<_>, _>>()?;
-    // Every figure the page shows exists, as every command's report is checked before it goes
-    // out: a NaN or an infinity stops the page, naming the study and where.
-    finite("the ride", &ride)?;
-    finite("the modes", &modes)?;
-    if let Some(Ok(critical)) = &critical {
-        finite("the critical speed", critical)?;
-    }
-    for report in &compared {
-        finite(&format!("the comparison with {}", report.measured), report)?;
-    }
-    if let Some((file, fit)) = &inputs.fit {
-        finite(&format!("the fit of {file}"), fit)?;
-    }
+        .map(|m| {
+            let name = shown(&m.file);
+            let what = format!("the comparison with {name}");
+            Ok((name, made(&what, compare::compare(point, m))?))
+        })
+        .collect::<Result<Vec<_>, Failure>>()?;
+    let fit = match &inputs.fit {
+        Some((file, fit)) => {
+            let name = shown(file);
+            let what = format!("the fit of {name}");
+            Some((name, made(&what, Ok(fit))?))
+        }
+        None => None,
+    };
+    // A section that cannot be drawn says why in its place, and the page names it.
+    let mut not_made = Vec::new();
+    let mut section = |anchor: &'static str, made: Result<Markup, Failure>| match made {
+        Ok(markup) => Ok(markup),
+        Err(Failure::Run(e)) => {
+            let why = format!("{e:#}");
+            let markup = sections::not_made(anchor, &why);
+            not_made.push(NotMade {
+                section: anchor,
+                why,
+            });
+            Ok(markup)
+        }
+        Err(usage) => Err(usage),
+    };
+    let failed = |why: &String| Failure::Run(anyhow!("{why}"));
     let body = html! {
-        (sections::summary(point, &inputs.changed, &ride, critical.as_ref()))
+        (sections::summary(point, &inputs.changed, ride.as_ref(), modes.as_ref(), critical.as_ref()))
         (sections::parameters(point, &inputs.changed))
-        (sections::modes(&modes))
-        (sections::stability(critical.as_ref(), ride.speed_kmh)?)
-        (sections::ride(&ride)?)
-        (sections::sensitivity(info, &studies)?)
-        (sections::measured(point, &compared, inputs.fit.as_ref())?)
+        (section("modes", modes.as_ref().map_err(failed).map(sections::modes))?)
+        (section("stability", sections::stability(critical.as_ref(), units::kmh_stated(point.speed())))?)
+        (section("ride", ride.as_ref().map_err(failed).and_then(sections::ride))?)
+        (section("sensitivity", sections::sensitivity(info, &studies))?)
+        (section("measured", sections::measured(point, &compared, fit.as_ref(), &shown))?)
     };
     let html = document(info, body).into_string();
     Ok(Page {
         model: info.name,
         file: inputs.file.clone(),
-        speed_kmh: ride.speed_kmh,
-        stability: ride.stability.to_string(),
+        speed_kmh: units::kmh_stated(point.speed()),
+        stability: match &modes {
+            Ok(modes) => least_damped(&modes.shapes)
+                .map_or("stable", |m| m.stability.word())
+                .to_string(),
+            Err(_) => "not known: the modes could not be computed".to_string(),
+        },
         critical_speed_kmh: critical
             .as_ref()
             .and_then(|c| c.as_ref().ok())
             .and_then(|c| c.critical_speed_kmh),
         sections: SECTIONS.iter().map(|s| s.0).collect(),
+        not_made,
         bytes: html.len(),
         html,
     })

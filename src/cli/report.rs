@@ -55,6 +55,10 @@ pub struct Args {
     /// settles, and the summary says so.
     #[arg(long)]
     allow_unstable: bool,
+    /// Name the records and the fit on the page by their paths as given; by default the page
+    /// names them by their file names, keeping the author's folders off a page that is mailed.
+    #[arg(long)]
+    full_paths: bool,
     #[command(flatten)]
     output: OutputArgs,
 }
@@ -143,6 +147,7 @@ impl Command for Args {
             groups,
             measured,
             fit,
+            full_paths: self.full_paths,
             file: out.join("index.html").display().to_string(),
         })
     }

@@ -5,14 +5,17 @@
 use std::collections::BTreeMap;
 
 use maud::{Markup, PreEscaped, html};
+use railride::runtime::calibrate::ADEQUATE;
 use railride::runtime::comfort::{self, SperlingGrade};
-use railride::runtime::{ModelInfo, OperatingPoint};
+use railride::runtime::modes::{Stability, least_damped};
+use railride::runtime::{ModelInfo, OperatingPoint, units};
 
-use super::{Study, number, significant, svg};
+use super::{Made, SECTIONS, Study, number, significant, svg};
 use crate::charts::{self, Series, Style};
-use crate::deliver::Report;
+use crate::deliver::{File, Report};
 use crate::drawing;
 use crate::failure::Failure;
+use crate::parts::TrackJson;
 use crate::study::compare::CompareReport;
 use crate::study::critical_speed::{CriticalReport, FOLLOWED_MODES};
 use crate::study::fit::FitReport;
@@ -47,29 +50,51 @@ fn today() -> String {
     format!("{year:04}-{month:02}-{day:02}")
 }
 
+/// A section whose analysis or drawing failed where the rest of the page did not: its title
+/// and why.
+pub fn not_made(anchor: &str, why: &str) -> Markup {
+    let title = SECTIONS
+        .iter()
+        .find(|s| s.0 == anchor)
+        .map_or(anchor, |s| s.1);
+    html! {
+        section id=(anchor) {
+            h2 { (title) }
+            p.bad.not-made { "This section could not be made: " (why) "." }
+        }
+    }
+}
+
 pub fn summary(
     point: &OperatingPoint,
     changed: &[(String, String)],
-    ride: &RideReport,
-    critical: Option<&Result<CriticalReport, String>>,
+    ride: Result<&RideReport, &String>,
+    modes: Result<&ModesReport, &String>,
+    critical: Option<&Made<CriticalReport>>,
 ) -> Markup {
     let definition = point.model().definition();
     let info = &definition.info;
+    let track = TrackJson::of(point.track());
+    let least_damped = modes.map(|m| (m, least_damped(&m.shapes)));
     html! {
         section id="summary" {
             h2 { "Summary" }
             dl {
                 dt { "Model" } dd { (info.name) " — " (info.description) }
-                dt { "Speed" } dd { (significant(ride.speed_kmh, 4)) " km/h" }
-                dt { "Track" } dd { (ride.track.track) ": " (ride.track.track_description) }
+                dt { "Speed" } dd { (significant(units::kmh_stated(point.speed()), 4)) " km/h" }
+                dt { "Track" } dd { (track.track) ": " (track.track_description) }
                 dt { "Stability at this speed" } dd {
-                    span class=(if ride.stability == "stable" { "good" } else { "bad" }) { (ride.stability) }
-                    @if let Some(m) = &ride.least_damped {
-                        "; least-damped mode " (m.name) " at " (significant(m.frequency_hz, 4))
-                        " Hz, damping ratio " (significant(m.damping_ratio, 3))
-                    }
-                    @if !ride.stable {
-                        ". " span.bad { "Analysed on request (--allow-unstable): the ride and the sensitivity below describe a response that never settles." }
+                    @match least_damped {
+                        Err(why) => { span.bad { "not known: " (why) } }
+                        Ok((_, None)) => { span.good { "stable" } "; the model has no mode" }
+                        Ok((modes, Some(m))) => {
+                            span class=(if m.stability == Stability::Stable { "good" } else { "bad" }) { (m.stability.word()) }
+                            "; least-damped mode " (modes.name_of(m)) " at " (significant(m.natural_frequency, 4))
+                            " Hz, damping ratio " (significant(m.damping_ratio, 3))
+                            @if m.stability != Stability::Stable {
+                                ". " span.bad { "Analysed on request (--allow-unstable): the ride and the sensitivity below describe a response that never settles." }
+                            }
+                        }
                     }
                 }
                 dt { "Critical speed" } dd {
@@ -93,6 +118,17 @@ pub fn summary(
                     dt { "Changed" } dd { (written.join(", ")) }
                 }
             }
+            @match ride {
+                Err(why) => { p.bad { "The ride could not be computed: " (why) "." } }
+                Ok(ride) => { (verdicts(ride)) }
+            }
+        }
+    }
+}
+
+/// The summary's verdict per output and its mean comfort.
+fn verdicts(ride: &RideReport) -> Markup {
+    html! {
             h3 { "Verdict per output" }
             div.scroll { table {
                 thead { tr {
@@ -129,7 +165,6 @@ pub fn summary(
             @if !ride.no_response.is_empty() {
                 p.note { (ride.no_response.join(", ")) " do not respond to the track components that enter: their figures are 0, not a judgement of their ride." }
             }
-        }
     }
 }
 
@@ -231,7 +266,7 @@ pub fn modes(report: &ModesReport) -> Markup {
 }
 
 pub fn stability(
-    critical: Option<&Result<CriticalReport, String>>,
+    critical: Option<&Made<CriticalReport>>,
     service_kmh: f64,
 ) -> Result<Markup, Failure> {
     let critical = match critical {
@@ -439,14 +474,18 @@ pub fn sensitivity(info: &ModelInfo, studies: &[Study<'_>]) -> Result<Markup, Fa
     })
 }
 
+/// The measured section: each record (`name` as the page shows it) compared with the model, or
+/// why it could not be, and the fit read from `fit` (the file as the page names it). `shown`
+/// names a file as the page shows it.
 pub fn measured(
     point: &OperatingPoint,
-    compared: &[CompareReport],
-    fit: Option<&(String, FitReport)>,
+    compared: &[(String, Made<CompareReport>)],
+    fit: Option<&(String, Made<&FitReport>)>,
+    shown: &dyn Fn(&str) -> String,
 ) -> Result<Markup, Failure> {
     let files = compared
         .iter()
-        .map(|c| c.files())
+        .map(|(_, c)| c.as_ref().map_or(Ok(Vec::new()), |c| c.files()))
         .collect::<Result<Vec<_>, _>>()?;
     Ok(html! {
         section id="measured" {
@@ -454,51 +493,86 @@ pub fn measured(
             @if compared.is_empty() && fit.is_none() {
                 p.note { "No record was given (--measured FILE, --fit FIT.json)." }
             }
-            @for (k, (report, files)) in compared.iter().zip(&files).enumerate() {
-                h3 { (report.measured) }
-                p { (significant(report.duration_s, 4)) " s compared over " (report.fmin_hz) "–" (report.fmax_hz) " Hz." }
-                @if !report.dead_channels.is_empty() {
-                    p.note.bad { "Channels that do not move (every sample equal), left out: " (report.dead_channels.join(", ")) "." }
-                }
-                div.scroll { table id={ "compared-" (k + 1) } {
-                    thead { tr { th { "output" } th { "column" } th { "misfit (rms of log10 measured/predicted)" } th { "rms measured m/s²" } th { "rms predicted m/s²" } th { "band ratios measured/predicted (band Hz: ratio)" } } }
-                    tbody { @for (name, o) in report.outputs.iter() {
-                        tr data-output=(name) { td { (name) } td { (o.channel) } (number(o.misfit, 3)) (number(o.rms_measured, 4)) (number(o.rms_predicted, 4))
-                            td { @for (i, b) in o.bands.iter().filter(|b| b.ratio.is_some()).enumerate() {
-                                @if i > 0 { ", " } (b.nominal_hz) ": " (significant(b.ratio.unwrap_or_default(), 3)) } } }
-                    } }
-                } }
-                @for (name, _) in report.outputs.iter() {
-                    @if let Some(svg) = svg(files, &format!("compare_{name}.svg")) { figure { (svg) } }
+            @for (k, ((name, report), files)) in compared.iter().zip(&files).enumerate() {
+                h3 { (name) }
+                @match report {
+                    Err(why) => { p.bad.not-made { "Not compared: " (why) "." } }
+                    Ok(report) => { (comparison(k, report, files)) }
                 }
             }
             @if let Some((file, fit)) = fit {
-                h3 { "Fitted to " (fit.measured) }
-                p.note { "From " (file) ": a fit of " (fit.model) " at " (significant(fit.speed_kmh, 4)) " km/h on " (fit.track.short()) "." }
-                @for difference in fit.differences(point) {
-                    p.note.bad { "Not this page's run: " (difference) "; the fitted values describe the record's conditions." }
-                }
-                p {
-                    "Misfit " (significant(fit.misfit_before, 3)) " before, " (significant(fit.misfit_after, 3)) " after; the record's own scatter predicts " (significant(fit.adequacy.expected_misfit, 3)) " (ratio " (significant(fit.adequacy.ratio, 3)) "): "
-                    @if fit.adequacy.adequate { span.good { "the model explains the record" } } @else { span.bad { "the model does not explain the record" } }
-                    @if !fit.converged { "; " span.bad { "the fit did not converge" } }
-                    "."
-                }
-                div.scroll { table id="fitted" {
-                    thead { tr { th { "parameter" } th { "initial" } th { "fitted" } th { "std error" } th { "unit" } } }
-                    tbody { @for p in &fit.parameters {
-                        tr { td { (p.name) } (number(p.initial, 4)) (number(p.fitted, 4))
-                            @match (p.identified, p.std_error) {
-                                (true, Some(e)) => { (number(e, 2)) }
-                                _ => { td.bad { "not identified" } }
-                            }
-                            td { (p.unit) @if p.at_bound { " (at its bound)" } } }
-                    } }
-                } }
-                @for d in &fit.determined {
-                    p { "Only " (d.combination) " is determined, to ± " (significant(100.0 * d.relative_std_error, 2)) " %." }
+                @match fit {
+                    Err(why) => { h3 { "Fit" } p.bad.not-made { "The fit of " (file) " cannot be shown: " (why) "." } }
+                    Ok(fit) => { (fitted(point, file, fit, shown)) }
                 }
             }
         }
     })
+}
+
+/// One record's comparison, the `k`-th of the page, with the charts among its `files`.
+fn comparison(k: usize, report: &CompareReport, files: &[File]) -> Markup {
+    html! {
+        p { (significant(report.duration_s, 4)) " s compared over " (report.fmin_hz) "–" (report.fmax_hz) " Hz. "
+            "A model that explains the record leaves the misfit its own scatter gives, "
+            (significant(report.expected_misfit, 3)) " (" (significant(report.degrees_of_freedom, 3)) " degrees of freedom per bin): "
+            @if report.adequate { span.good.adequacy { "the model explains the record" } }
+            @else {
+                span.bad.adequacy { "the model does not explain the record" } " at " (report.unexplained().join(", "))
+                " (misfit above " (ADEQUATE) " times that)"
+            }
+            "." }
+        @if !report.dead_channels.is_empty() {
+            p.note.bad { "Channels that do not move (every sample equal), left out: " (report.dead_channels.join(", ")) "." }
+        }
+        div.scroll { table id={ "compared-" (k + 1) } {
+            thead { tr { th { "output" } th { "column" } th { "misfit (rms of log10 measured/predicted)" } th { "explained" } th { "rms measured m/s²" } th { "rms predicted m/s²" } th { "band ratios measured/predicted (band Hz: ratio)" } } }
+            tbody { @for (name, o) in report.outputs.iter() {
+                tr data-output=(name) { td { (name) } td { (o.channel) } (number(o.misfit, 3))
+                    td { @if o.adequate { span.good { "yes" } } @else { span.bad { "no" } } }
+                    (number(o.rms_measured, 4)) (number(o.rms_predicted, 4))
+                    td { @for (i, b) in o.bands.iter().filter(|b| b.ratio.is_some()).enumerate() {
+                        @if i > 0 { ", " } (b.nominal_hz) ": " (significant(b.ratio.unwrap_or_default(), 3)) } } }
+            } }
+        } }
+        @for (name, _) in report.outputs.iter() {
+            @if let Some(svg) = svg(files, &format!("compare_{name}.svg")) { figure { (svg) } }
+        }
+    }
+}
+
+/// The fit read from `file` (as the page names it).
+fn fitted(
+    point: &OperatingPoint,
+    file: &str,
+    fit: &FitReport,
+    shown: &dyn Fn(&str) -> String,
+) -> Markup {
+    html! {
+        h3 { "Fitted to " (shown(&fit.measured)) }
+        p.note { "From " (file) ": a fit of " (fit.model) " at " (significant(fit.speed_kmh, 4)) " km/h on " (fit.track.short()) "." }
+        @for difference in fit.differences(point) {
+            p.note.bad { "Not this page's run: " (difference) "; the fitted values describe the record's conditions." }
+        }
+        p {
+            "Misfit " (significant(fit.misfit_before, 3)) " before, " (significant(fit.misfit_after, 3)) " after; the record's own scatter predicts " (significant(fit.adequacy.expected_misfit, 3)) " (ratio " (significant(fit.adequacy.ratio, 3)) "): "
+            @if fit.adequacy.adequate { span.good { "the model explains the record" } } @else { span.bad { "the model does not explain the record" } }
+            @if !fit.converged { "; " span.bad { "the fit did not converge" } }
+            "."
+        }
+        div.scroll { table id="fitted" {
+            thead { tr { th { "parameter" } th { "initial" } th { "fitted" } th { "std error" } th { "unit" } } }
+            tbody { @for p in &fit.parameters {
+                tr { td { (p.name) } (number(p.initial, 4)) (number(p.fitted, 4))
+                    @match (p.identified, p.std_error) {
+                        (true, Some(e)) => { (number(e, 2)) }
+                        _ => { td.bad { "not identified" } }
+                    }
+                    td { (p.unit) @if p.at_bound { " (at its bound)" } } }
+            } }
+        } }
+        @for d in &fit.determined {
+            p { "Only " (d.combination) " is determined, to ± " (significant(100.0 * d.relative_std_error, 2)) " %." }
+        }
+    }
 }

@@ -7,7 +7,9 @@ use std::fmt;
 
 use anyhow::Context;
 use railride::runtime::bands::SampledPsd;
-use railride::runtime::calibrate::{CalibrationError, log_misfit, predicted_welch_psd};
+use railride::runtime::calibrate::{
+    ADEQUATE, CalibrationError, log_misfit, log10_welch_scatter, predicted_welch_psd,
+};
 use railride::runtime::comfort::{BandValue, band_values};
 use railride::runtime::{OperatingPoint, units};
 use serde::Serialize;
@@ -50,6 +52,13 @@ pub struct CompareReport {
     pub duration_s: f64,
     pub welch_segment_s: f64,
     pub outputs: Keyed<OutputCompare>,
+    /// The misfit that the record's own scatter leaves where the model explains it: the rms of
+    /// log10 of a Welch estimate of `degrees_of_freedom` against the PSD it estimates.
+    pub expected_misfit: f64,
+    pub degrees_of_freedom: f64,
+    /// Whether every output's misfit is within [`ADEQUATE`] times `expected_misfit`: the model
+    /// explains the record (as `fit` judges its fit).
+    pub adequate: bool,
     /// The record's channels that are outputs but do not move (every sample equal), left out.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub dead_channels: Vec<String>,
@@ -62,6 +71,8 @@ pub struct OutputCompare {
     pub direction: &'static str,
     /// rms of log10(measured/predicted PSD) over the band.
     pub misfit: f64,
+    /// Whether `misfit` is within [`ADEQUATE`] times the record's `expected_misfit`.
+    pub adequate: bool,
     /// rms over the band, m/s².
     pub rms_measured: f64,
     pub rms_predicted: f64,
@@ -86,6 +97,15 @@ pub struct BandCompare {
 }
 
 impl CompareReport {
+    /// The outputs whose misfit the record's scatter does not explain.
+    pub fn unexplained(&self) -> Vec<&str> {
+        self.outputs
+            .iter()
+            .filter(|(_, o)| !o.adequate)
+            .map(|(name, _)| name)
+            .collect()
+    }
+
     fn of(
         point: &OperatingPoint,
         record: &Measured,
@@ -94,6 +114,8 @@ impl CompareReport {
         let info = point.info();
         let spectra = &record.spectra;
         let f = &spectra.frequencies;
+        let (bias, scatter) = log10_welch_scatter(spectra.degrees_of_freedom.max(1.0));
+        let expected_misfit = bias.hypot(scatter);
         let mut outputs = Vec::new();
         for (((channel, o), measured), predicted) in record
             .channels
@@ -121,6 +143,7 @@ impl CompareReport {
                     channel: channel.clone(),
                     direction: output.direction.word(),
                     misfit,
+                    adequate: misfit <= ADEQUATE * expected_misfit,
                     rms_measured: rms(measured)?,
                     rms_predicted: rms(predicted)?,
                     frequencies_hz: f.clone(),
@@ -149,7 +172,10 @@ impl CompareReport {
             fmax_hz: spectra.band.1,
             duration_s: spectra.duration,
             welch_segment_s: spectra.segment,
+            adequate: outputs.iter().all(|(_, o)| o.adequate),
             outputs: Keyed(outputs),
+            expected_misfit,
+            degrees_of_freedom: spectra.degrees_of_freedom,
             dead_channels: record.dead.clone(),
         })
     }
@@ -177,21 +203,38 @@ impl fmt::Display for CompareReport {
         }
         writeln!(
             f,
-            "{:<24} {:<24} {:>9} {:>12} {:>12}",
-            "output", "column", "misfit", "rms meas.", "rms pred."
+            "{:<24} {:<24} {:>9} {:>10} {:>12} {:>12}",
+            "output", "column", "misfit", "explained", "rms meas.", "rms pred."
         )?;
         writeln!(
             f,
-            "{:<24} {:<24} {:>9} {:>12} {:>12}",
-            "", "", "log10", "m/s²", "m/s²"
+            "{:<24} {:<24} {:>9} {:>10} {:>12} {:>12}",
+            "", "", "log10", "", "m/s²", "m/s²"
         )?;
         for (name, o) in self.outputs.iter() {
             writeln!(
                 f,
-                "{name:<24} {:<24} {:>9.3} {:>12.4} {:>12.4}",
-                o.channel, o.misfit, o.rms_measured, o.rms_predicted
+                "{name:<24} {:<24} {:>9.3} {:>10} {:>12.4} {:>12.4}",
+                o.channel,
+                o.misfit,
+                if o.adequate { "yes" } else { "no" },
+                o.rms_measured,
+                o.rms_predicted
             )?;
         }
+        let verdict = if self.adequate {
+            "the model explains the record".to_string()
+        } else {
+            format!(
+                "the model does not explain the record at {} (misfit above {ADEQUATE} times that)",
+                self.unexplained().join(", ")
+            )
+        };
+        writeln!(
+            f,
+            "\nA model that explains the record leaves the misfit its scatter gives, {:.3} ({:.3} degrees of freedom per bin): {verdict}.",
+            self.expected_misfit, self.degrees_of_freedom
+        )?;
         writeln!(
             f,
             "\nOne-third-octave band rms, m/s², measured / predicted (ratio):"

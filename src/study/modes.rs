@@ -65,6 +65,17 @@ impl ModesReport {
     }
 }
 
+impl ModesReport {
+    /// The name `mode`, one of `shapes`, has in the table.
+    pub fn name_of(&self, mode: &Mode) -> String {
+        self.shapes
+            .iter()
+            .position(|m| std::ptr::eq(m, mode))
+            .and_then(|i| self.modes.get(i))
+            .map_or_else(|| mode.name(self.info), |m| m.name.clone())
+    }
+}
+
 /// The modes at one speed.
 #[derive(Serialize)]
 pub struct ModesReport {

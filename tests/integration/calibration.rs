@@ -3,7 +3,8 @@
 //! model's values on that CSV. The tolerance comes from the record: each parameter within four of
 //! the standard errors that the fit derives from the record's own residual scatter (which falls
 //! as 1/√T with the record's length T), and the misfit down to the record's own scatter, the
-//! misfit of `compare` at the true values. k_bbf_y, next to the 1 MN·s/m lateral damper, is fitted
+//! misfit of `compare` at the true values, which `compare` judges explained by the model where
+//! at the model file's values it does not. k_bbf_y, next to the 1 MN·s/m lateral damper, is fitted
 //! too: the record identifies it far less well, and the fit says so by its standard error.
 
 use crate::support::cli::{json, scratch_dir, usage_error};
@@ -94,6 +95,14 @@ fn fit_recovers_perturbed_dampers_and_stiffnesses_from_a_simulated_record() {
         v["misfit_after"].as_f64().unwrap(),
     );
     println!("misfit {before:.4} -> {after:.4}; at the true values {scatter:.4}");
+    // `compare` judges a record as the fit does: at the true values the model explains it, at
+    // the model file's values (the misfit the fit starts from) it does not.
+    assert_eq!(truth["adequate"], true, "{truth}");
+    let expected = truth["expected_misfit"].as_f64().unwrap();
+    assert!(scatter <= 1.5 * expected, "{scatter} vs {expected}");
+    let default = json(&["compare", "--measured", csv, "--json"]);
+    assert_eq!(default["adequate"], false);
+    assert_eq!(default["outputs"]["body_vertical"]["adequate"], false);
     assert!(before > 5.0 * scatter);
     assert!(after <= scatter * 1.001, "{after} vs {scatter}");
     assert!(

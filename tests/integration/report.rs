@@ -563,6 +563,18 @@ fn a_record_and_a_fit_reach_the_measured_section() {
     assert!(same(&rows[0], &expected), "{:?} vs {expected:?}", rows[0]);
     let outputs = compare["outputs"].as_object().unwrap().len();
     assert!(page.select(&select("#measured figure svg")).count() >= outputs);
+    // The record simulated from the model is explained by it, as `compare` judges it.
+    assert_eq!(compare["adequate"], true);
+    let verdict: Vec<String> = page
+        .select(&select("#measured .adequacy"))
+        .map(|e| e.text().collect())
+        .collect();
+    assert_eq!(verdict, ["the model explains the record"]);
+    // The record and the fit are named by their file names: the scratch folder, an absolute
+    // path of the author's machine, stays off the page unless --full-paths asks for it.
+    let folder = dir.to_str().unwrap();
+    assert!(!html.contains(folder), "{folder} on the page");
+    assert!(html.contains("fit.json") && html.contains("acceleration.csv"));
     // The page names the fit's model, speed and track; a fit of another model is refused
     // before any analysis.
     assert!(html.contains(
@@ -606,5 +618,55 @@ fn an_unstable_vehicle_is_reported_on_request() {
     stdout(&refused);
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
     assert!(html.contains("Analysed on request (--allow-unstable)"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A section whose analysis fails says why in its place and the page is still written: the
+/// flexible coach's first bending set to 10 MHz spans more decades than an eigen-decomposition
+/// resolves, so the modes and the ride are refused with the cause, while the parameters and the
+/// other sections stand. The summary and the JSON name the sections not made.
+#[test]
+fn a_failing_section_says_why_and_the_page_is_written() {
+    let dir = scratch_dir("report_failing");
+    let out = dir.join("page");
+    let v = json(&[
+        "report",
+        "--model",
+        "rajdhani37_flex",
+        "--set",
+        "f_bend1=1e7Hz",
+        "--group",
+        "secondary",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    let not_made: Vec<&str> = v["not_made"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n["section"].as_str().unwrap())
+        .collect();
+    assert_eq!(not_made, ["modes", "ride"], "{v}");
+    for n in v["not_made"].as_array().unwrap() {
+        assert!(
+            n["why"].as_str().unwrap().contains("cannot be resolved"),
+            "{n}"
+        );
+    }
+    let html = std::fs::read_to_string(out.join("index.html")).unwrap();
+    let page = Html::parse_document(&html);
+    for anchor in ["modes", "ride"] {
+        let said: String = page
+            .select(&select(&format!("#{anchor} .not-made")))
+            .flat_map(|e| e.text())
+            .collect();
+        assert!(
+            said.starts_with("This section could not be made: "),
+            "{said}"
+        );
+    }
+    // The parameters stand, with the value set.
+    assert!(page.select(&select("#parameters tr.set")).count() == 1);
     std::fs::remove_dir_all(&dir).unwrap();
 }

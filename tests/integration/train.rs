@@ -348,3 +348,29 @@ fn repeated_modes_of_train3_have_their_own_names() {
         assert!(names.contains(&name), "no `{name}` among {names:#?}");
     }
 }
+
+/// The charts along train3 join the stations of each coach, with a marker at each, and leave
+/// the gap between two coaches open: per direction one line for each of the three car bodies.
+#[test]
+fn the_charts_along_the_train_leave_the_gaps_between_coaches_open() {
+    let dir = crate::support::cli::scratch_dir("train_along");
+    crate::support::cli::stdout(&["ride", "--model", "train3", "--out", dir.to_str().unwrap()]);
+    let svg = std::fs::read_to_string(dir.join("along_car_wz.svg")).unwrap();
+    let document = roxmltree::Document::parse(&svg).unwrap();
+    let lines: Vec<_> = document
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline"))
+        .filter_map(|n| n.attribute("points"))
+        .map(|p| p.split_whitespace().count())
+        .collect();
+    // Three stations per coach and two directions: six lines of three points, none longer (the
+    // grid's and the legend's lines have two).
+    let data: Vec<usize> = lines.into_iter().filter(|&n| n > 2).collect();
+    assert_eq!(data, [3; 6]);
+    let markers = document
+        .descendants()
+        .filter(|n| n.has_tag_name("circle"))
+        .count();
+    assert_eq!(markers, 2 * 9 + 2);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
