@@ -9,10 +9,11 @@ use std::fmt;
 use railride::record::Record;
 use railride::runtime::Direction;
 use railride::runtime::ModelInfo;
+use railride::runtime::bands::SampledPsd;
 use railride::runtime::calibrate::RESAMPLED;
 use railride::runtime::channels::{self, Channel, RecordFigures};
-use railride::runtime::comfort::Weighting;
-use railride::runtime::signal;
+use railride::runtime::comfort::{Weighting, sperling_weight};
+use railride::runtime::signal::{self, ChannelFigures};
 use serde::Serialize;
 
 use crate::deliver::{File, Report};
@@ -130,8 +131,45 @@ struct ChannelJson {
     direction: Direction,
     /// The mean removed (gravity, sensor offset), m/s².
     offset: f64,
+    /// For a resampled record: how much of the figures comes from above the band the
+    /// resampling keeps.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    above_kept_band: Option<AboveKept>,
     #[serde(flatten)]
     figures: FiguresJson,
+}
+
+/// The shares of a resampled channel's figures that come from above the band the resampling
+/// keeps (where the cubic interpolation of jittered steps keeps less than 95 % of the PSD), from
+/// its Welch PSD: what the figures carry attenuated, not as measured.
+#[derive(Serialize)]
+struct AboveKept {
+    /// Of the mean square (the rms).
+    mean_square: f64,
+    /// Of the ISO 2631-1 weighted mean square (a_w; MTVV, VDV and the crest factor are of the
+    /// same weighted signal).
+    weighted: f64,
+    /// Of the Sperling-weighted mean square that Wz is the 0.15th power of.
+    sperling: f64,
+}
+
+impl AboveKept {
+    /// The shares of `c` (in `direction`) above `kept` Hz; `None` for a PSD that cannot be
+    /// integrated or is zero.
+    fn of(c: &ChannelFigures, direction: Direction, kept: f64) -> Option<AboveKept> {
+        let psd = SampledPsd::new(&c.frequencies, &c.psd).ok()?;
+        let filter = c.weighting.filter();
+        let share = |weight: &dyn Fn(f64) -> f64| {
+            let whole = psd.weighted_integral(weight);
+            let above = psd.weighted_integral(|f| if f > kept { weight(f) } else { 0.0 });
+            (whole > 0.0).then(|| above / whole)
+        };
+        Some(AboveKept {
+            mean_square: share(&|_| 1.0)?,
+            weighted: share(&|f| filter.response(f).norm_sqr())?,
+            sperling: share(&|f| sperling_weight(direction, f).powi(2))?,
+        })
+    }
 }
 
 impl MeasuredReport {
@@ -142,6 +180,7 @@ impl MeasuredReport {
             .channels
             .into_iter()
             .map(|(name, direction, c)| {
+                let above_kept_band = kept.and_then(|fmax| AboveKept::of(&c, direction, fmax));
                 let mut figures = FiguresJson::of(c);
                 if let Some(fmax) = kept {
                     figures.limit_bands(fmax);
@@ -149,6 +188,7 @@ impl MeasuredReport {
                 let json = ChannelJson {
                     direction,
                     offset: offset(&name),
+                    above_kept_band,
                     figures,
                 };
                 (name, json)
@@ -249,6 +289,27 @@ impl fmt::Display for MeasuredReport {
                 },
                 r.kept_up_to_hz
             )?;
+            let shares: Vec<String> = self
+                .channels
+                .iter()
+                .filter_map(|(name, c)| {
+                    let a = c.above_kept_band.as_ref()?;
+                    Some(format!(
+                        "{name} {} of its mean square ({} weighted, {} Sperling-weighted)",
+                        percent(a.mean_square),
+                        percent(a.weighted),
+                        percent(a.sperling)
+                    ))
+                })
+                .collect();
+            if !shares.is_empty() {
+                writeln!(
+                    f,
+                    "above {:.1} Hz lie {}: the rms, a_w, MTVV, VDV, crest factor and Wz carry that part as the interpolation left it (attenuated), not as measured",
+                    r.kept_up_to_hz,
+                    shares.join("; ")
+                )?;
+            }
         }
         if let Some(encoding) = self.encoding {
             writeln!(f, "note: the file is not UTF-8: read as {encoding}")?;
@@ -376,5 +437,17 @@ impl Report for MeasuredReport {
             files.push(File::new("cc.svg", chart));
         }
         Ok(files)
+    }
+}
+
+/// A share as the text gives it: `3.2 %`, `0.04 %`, `< 0.01 %`.
+fn percent(share: f64) -> String {
+    let p = 100.0 * share;
+    if p >= 1.0 {
+        format!("{p:.1} %")
+    } else if p >= 0.01 {
+        format!("{p:.2} %")
+    } else {
+        "< 0.01 %".to_string()
     }
 }

@@ -268,6 +268,23 @@ fn a_resampled_record_reports_only_the_bands_it_keeps() {
             None => assert!(upper > kept && band["in_range"] == false, "{f} Hz: {band}"),
         }
     }
+    // What the figures carry from above the kept band is said: here the 40-Hz sine, a tenth of
+    // the mean square, straddles the kept band's edge, so some of it lies above.
+    let above = &v["channels"]["z"]["above_kept_band"];
+    let share = |key: &str| above[key].as_f64().unwrap();
+    let total: f64 = amplitudes.iter().map(|&(_, a)| a * a / 2.0).sum();
+    let forty = 0.1f64.powi(2) / 2.0 / total;
+    assert!(
+        share("mean_square") > 0.2 * forty && share("mean_square") < forty,
+        "{above}"
+    );
+    // Both weightings fall above 20 Hz: less of the weighted figures lies above.
+    assert!(share("weighted") < share("mean_square") && share("sperling") < share("mean_square"));
+    let text = crate::support::cli::stdout(&["measured", path.to_str().unwrap()]);
+    assert!(
+        text.contains("above 40.0 Hz lie z ") && text.contains("not as measured"),
+        "{text}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
