@@ -92,7 +92,8 @@ pub struct Problem {
     /// The smallest damping ratio allowed for any mode at the service speed.
     pub min_damping: Option<f64>,
     pub gradients: Gradients,
-    /// The most evaluations of the objective SLSQP may make in one optimisation.
+    /// The most evaluations SLSQP may make in one optimisation: of the squared shortfalls in
+    /// the descent of an infeasible start to the limits and of the objective after it, together.
     pub max_evaluations: usize,
 }
 
@@ -698,12 +699,13 @@ impl<'a> Scaling<'a> {
     }
 
     /// SLSQP from `u0` on `function` (the objective, or the squared shortfalls) under the
-    /// constraints of `constrained`.
+    /// constraints of `constrained`, in at most `evaluations` evaluations.
     fn minimise(
         &self,
         function: &Function<'_>,
         u0: &[f64],
         constrained: &[ConstraintKind],
+        evaluations: usize,
     ) -> Result<(&'static str, bool, Vec<f64>), OptimiseError> {
         let bounds = vec![(0.0, 1.0); u0.len()];
         let closures: Vec<_> = constrained
@@ -727,7 +729,7 @@ impl<'a> Scaling<'a> {
             &bounds,
             &cons,
             (),
-            self.problem.max_evaluations,
+            evaluations,
             Some(tolerances),
         );
         match result {
@@ -759,7 +761,10 @@ impl<'a> Scaling<'a> {
         let shortfall_at = |u: &[f64], gradient: bool| -> Result<Vec<Scaled>, OptimiseError> {
             kinds
                 .iter()
-                .map(|&k| self.scaled(Callback::Constraint(k), u, gradient))
+                .map(|&k| {
+                    (self.on_evaluation)();
+                    self.scaled(Callback::Constraint(k), u, gradient)
+                })
                 .collect()
         };
         let broken = |s: &[Scaled]| s.iter().any(|s| s.value > 0.0);
@@ -786,7 +791,8 @@ impl<'a> Scaling<'a> {
                 }
                 sum
             };
-            let (word, _, moved) = self.minimise(&squared, &u, &[])?;
+            let (word, _, moved) =
+                self.minimise(&squared, &u, &[], self.problem.max_evaluations)?;
             feasibility_evaluations = *count.borrow();
             if broken(&shortfall_at(&moved, false)?) {
                 let point = self.point(&self.values(&moved))?;
@@ -806,7 +812,21 @@ impl<'a> Scaling<'a> {
             |u: &[f64], g: Option<&mut [f64]>| -> f64 { self.callback(Callback::Objective, u, g) };
         self.history.borrow_mut().clear();
         *self.evaluations.borrow_mut() = 0;
-        let (word, converged, returned) = self.minimise(&objective, &u, &kinds)?;
+        // The descent and the optimisation share one budget, so that --max-evaluations bounds
+        // the work of a start; a descent that spent it leaves its feasible point unoptimised.
+        let left = self
+            .problem
+            .max_evaluations
+            .saturating_sub(feasibility_evaluations);
+        let (word, converged, returned) = if left == 0 {
+            (
+                "evaluation limit reached in the descent to the limits",
+                false,
+                u.clone(),
+            )
+        } else {
+            self.minimise(&objective, &u, &kinds, left)?
+        };
         // SLSQP returns the best point it counts feasible, at a shortfall of at most 0 to the
         // last bit, which rounding denies a point on an active limit; the best point of the
         // history within the limits (each aimed just inside them) is the optimum.
@@ -968,7 +988,7 @@ pub fn optimise(
 
 /// The progress of a run of `runs` optimisations (starts, or points of a front), counted in
 /// the figures computed: each optimisation may compute the objective and every limit at each
-/// of at most `max_evaluations` points, in the descent to feasibility and in the optimisation.
+/// of at most `max_evaluations` points, the descent to feasibility and the optimisation together.
 struct Counted<'a> {
     runs: f64,
     budget: f64,
@@ -983,7 +1003,7 @@ impl<'a> Counted<'a> {
             + usize::from(problem.min_damping.is_some());
         Counted {
             runs: runs.max(1) as f64,
-            budget: (2 * problem.max_evaluations * (1 + limits)).max(1) as f64,
+            budget: (problem.max_evaluations * (1 + limits)).max(1) as f64,
             finished: Cell::new(0),
             in_run: Cell::new(0),
             progress,

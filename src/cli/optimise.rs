@@ -14,7 +14,7 @@ use super::Command;
 use super::args::{GridArgs, ModelArgs, OutputArgs, RunArgs, speed};
 use crate::failure::Failure;
 use crate::parts::{exact, short};
-use crate::progress::Progress;
+use crate::progress::{Progress, duration_words};
 use crate::study::critical_speed::limit_scan;
 use crate::study::optimise::{self, OptimiseReport, Pareto, default_bounds};
 use crate::study::ride;
@@ -79,7 +79,9 @@ pub struct Args {
         allow_hyphen_values = true
     )]
     against: Option<String>,
-    /// The most evaluations of the objective in one optimisation.
+    /// The most evaluations in one optimisation (one start, one point of a front), the descent
+    /// of a start that misses a limit to the limits included; each computes the objective or
+    /// the limits' shortfalls with their exact gradients.
     #[arg(long, value_name = "N", default_value_t = 300,
           value_parser = clap::value_parser!(u32).range(2..=100_000))]
     max_evaluations: u32,
@@ -305,7 +307,24 @@ impl Command for Args {
             }),
             _ => None,
         };
-        let progress = Progress::new("optimise");
+        let runs = self.starts.max(1) as usize * pareto.as_ref().map_or(1, |p| 1 + p.count);
+        let (evaluations, scan) = (problem.max_evaluations, problem.critical_speed.is_some());
+        let progress = Progress::new("optimise").advising(move |total| {
+            format!(
+                "at its pace so far this run may take up to {} ({runs} optimisation(s) of at most {evaluations} evaluations{}); --max-evaluations bounds it{}",
+                duration_words(total),
+                if scan {
+                    ", each with a scan for the critical speed"
+                } else {
+                    ""
+                },
+                if scan {
+                    ", and a narrower --critical-range shortens each scan"
+                } else {
+                    ""
+                }
+            )
+        });
         let report = optimise::optimise(
             &problem,
             &self.objective,

@@ -325,6 +325,37 @@ fn an_infeasible_problem_shows_its_least_infeasible_point_and_exits_1() {
     );
 }
 
+/// `--max-evaluations` bounds the work of a start, the descent of an infeasible start to the
+/// limits and the optimisation after it together: from the model's values (critical speed
+/// 169.7 km/h) to a limit of 172 km/h that the secondary lateral suspension can meet.
+#[test]
+fn max_evaluations_bound_the_descent_and_the_optimisation_together() {
+    for limit in [4, 12] {
+        let max = limit.to_string();
+        let out = railride(&[
+            "optimise",
+            "--params",
+            "k_bbf_y,c_bbf_y",
+            "--objective",
+            "wz:body_lateral",
+            "--min-critical-speed",
+            "172",
+            "--max-evaluations",
+            &max,
+            "--json",
+        ]);
+        let report: Value = serde_json::from_slice(&out.stdout)
+            .unwrap_or_else(|_| panic!("{}", String::from_utf8_lossy(&out.stderr)));
+        let count = |key: &str| report[key].as_u64().unwrap();
+        let (descent, optimisation) = (count("feasibility_evaluations"), count("evaluations"));
+        assert!(descent > 0, "{report}");
+        assert!(
+            descent + optimisation <= limit,
+            "{descent} + {optimisation} > {limit}"
+        );
+    }
+}
+
 #[test]
 fn bad_optimisation_options_are_usage_errors() {
     let base = ["optimise", "--objective", "wz:body_vertical"];

@@ -374,3 +374,33 @@ fn the_charts_along_the_train_leave_the_gaps_between_coaches_open() {
     assert_eq!(markers, 2 * 9 + 2);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// At one point of an optimisation of train3 (six suspension parameters, the critical speed a
+/// limit) faer's blocked Schur iteration looped for ever in its aggressive early deflation at
+/// 70 km/h; the decomposition now ends, in milliseconds. Run on a thread of its own, so that a
+/// return of the loop fails this test instead of hanging the suite.
+#[test]
+fn the_eigen_decomposition_of_a_state_matrix_that_once_looped_ends() {
+    let (done, wait) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut rake = Model::new(&train3::DEFINITION);
+        for (name, value) in [
+            ("k_bbf_y", 223537.32297813546),
+            ("c_bbf_y", 800000.0000000001),
+            ("k_bfwa_y", 9200000.0),
+            ("c_bfwa_y", 507270.31500670395),
+            ("k_bbf_z", 429766.31368202955),
+            ("c_bbf_z", 58506.92484808243),
+            ("speed", 70.0 / 3.6),
+        ] {
+            rake.set(name, value).unwrap();
+        }
+        done.send(modes(&rake.matrices()).map(|m| m.len())).ok();
+    });
+    let found = wait
+        .recv_timeout(std::time::Duration::from_secs(60))
+        .expect("the eigen-decomposition ends within a minute");
+    // One mode per real eigenvalue and per conjugate pair of the 222: at least 111.
+    let found = found.unwrap();
+    assert!((111..=222).contains(&found), "{found} modes");
+}

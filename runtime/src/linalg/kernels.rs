@@ -102,18 +102,73 @@ pub(crate) fn lu_solve(
     })
 }
 
+/// faer's eigen-decomposition settings: the Schur form by the unblocked double-shift QR
+/// iteration (LAPACK's dlahqr, with its iteration limit) at every size. faer's blocked
+/// multishift QR with aggressive early deflation, its default above 75 × 75, can loop for ever in
+/// the deflation window's sort when a 2 × 2 block's swap is refused (found on train3's 222 × 222
+/// state matrix at one point of an optimisation, which then ran for hours); at the sizes of a
+/// vehicle's state matrices the unblocked iteration costs little more.
+fn evd_params() -> faer::Spec<faer::linalg::evd::EvdParams, f64> {
+    use faer::Auto;
+    let mut params = <faer::linalg::evd::EvdParams as Auto<f64>>::auto();
+    params.schur.blocking_threshold = usize::MAX;
+    params.into()
+}
+
 /// The eigenvalues and right eigenvectors (columns) of a real square matrix, as faer computes
 /// them; `None` when its iteration does not converge.
 pub(crate) fn eigen_real(a: &DMatrix<f64>) -> Option<(Vec<Complex64>, DMatrix<Complex64>)> {
+    use faer::linalg::evd::{self, ComputeEigenvectors};
     guarded(|| {
         let n = a.nrows();
         let view = MatRef::from_column_major_slice(a.as_slice(), n, a.ncols());
-        let e = faer::linalg::solvers::Eigen::new_from_real(view).ok()?;
-        let (u, s) = (e.U(), e.S().column_vector());
-        Some((
-            (0..n).map(|j| s[j]).collect(),
-            DMatrix::from_fn(n, n, |i, j| u[(i, j)]),
-        ))
+        let (mut re, mut im) = (
+            faer::diag::Diag::<f64>::zeros(n),
+            faer::diag::Diag::<f64>::zeros(n),
+        );
+        let mut u = faer::Mat::<f64>::zeros(n, n);
+        let mut memory = MemBuffer::new(evd::evd_scratch::<f64>(
+            n,
+            ComputeEigenvectors::No,
+            ComputeEigenvectors::Yes,
+            Par::Seq,
+            evd_params(),
+        ));
+        evd::evd_real(
+            view,
+            re.as_mut(),
+            im.as_mut(),
+            None,
+            Some(u.as_mut()),
+            Par::Seq,
+            MemStack::new(&mut memory),
+            evd_params(),
+        )
+        .ok()?;
+        let (re, im) = (re.column_vector(), im.column_vector());
+        // A complex pair is stored as the real and the imaginary part of the first one's
+        // vector in two adjacent columns (LAPACK's convention).
+        let mut values = Vec::with_capacity(n);
+        let mut vectors = DMatrix::<Complex64>::zeros(n, n);
+        let mut j = 0;
+        while j < n {
+            if im[j] == 0.0 || j + 1 == n {
+                values.push(Complex64::new(re[j], 0.0));
+                for i in 0..n {
+                    vectors[(i, j)] = Complex64::new(u[(i, j)], 0.0);
+                }
+                j += 1;
+            } else {
+                values.push(Complex64::new(re[j], im[j]));
+                values.push(Complex64::new(re[j], -im[j]));
+                for i in 0..n {
+                    vectors[(i, j)] = Complex64::new(u[(i, j)], u[(i, j + 1)]);
+                    vectors[(i, j + 1)] = Complex64::new(u[(i, j)], -u[(i, j + 1)]);
+                }
+                j += 2;
+            }
+        }
+        Some((values, vectors))
     })
 }
 
@@ -133,7 +188,7 @@ pub(crate) fn eigenvalues_real(a: &DMatrix<f64>) -> Option<Vec<Complex64>> {
             ComputeEigenvectors::No,
             ComputeEigenvectors::No,
             Par::Seq,
-            Default::default(),
+            evd_params(),
         ));
         evd::evd_real(
             view,
@@ -143,7 +198,7 @@ pub(crate) fn eigenvalues_real(a: &DMatrix<f64>) -> Option<Vec<Complex64>> {
             None,
             Par::Seq,
             MemStack::new(&mut memory),
-            Default::default(),
+            evd_params(),
         )
         .ok()?;
         let (re, im) = (re.column_vector(), im.column_vector());
