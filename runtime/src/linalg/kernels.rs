@@ -115,9 +115,11 @@ fn evd_params() -> faer::Spec<faer::linalg::evd::EvdParams, f64> {
     params.into()
 }
 
-/// The eigenvalues and right eigenvectors (columns) of a real square matrix, as faer computes
-/// them; `None` when its iteration does not converge.
-pub(crate) fn eigen_real(a: &DMatrix<f64>) -> Option<(Vec<Complex64>, DMatrix<Complex64>)> {
+/// The eigenvalues of a real square matrix as faer returns them, their real and imaginary parts,
+/// and with `vectors` the right eigenvectors in LAPACK's real form (a complex pair's first
+/// vector as its real and imaginary parts in two adjacent columns); `None` when the iteration
+/// does not converge.
+fn evd_real(a: &DMatrix<f64>, vectors: bool) -> Option<(Vec<f64>, Vec<f64>, faer::Mat<f64>)> {
     use faer::linalg::evd::{self, ComputeEigenvectors};
     guarded(|| {
         let n = a.nrows();
@@ -126,11 +128,16 @@ pub(crate) fn eigen_real(a: &DMatrix<f64>) -> Option<(Vec<Complex64>, DMatrix<Co
             faer::diag::Diag::<f64>::zeros(n),
             faer::diag::Diag::<f64>::zeros(n),
         );
-        let mut u = faer::Mat::<f64>::zeros(n, n);
+        let mut u = faer::Mat::<f64>::zeros(if vectors { n } else { 0 }, n);
+        let right = if vectors {
+            ComputeEigenvectors::Yes
+        } else {
+            ComputeEigenvectors::No
+        };
         let mut memory = MemBuffer::new(evd::evd_scratch::<f64>(
             n,
             ComputeEigenvectors::No,
-            ComputeEigenvectors::Yes,
+            right,
             Par::Seq,
             evd_params(),
         ));
@@ -139,71 +146,59 @@ pub(crate) fn eigen_real(a: &DMatrix<f64>) -> Option<(Vec<Complex64>, DMatrix<Co
             re.as_mut(),
             im.as_mut(),
             None,
-            Some(u.as_mut()),
+            vectors.then(|| u.as_mut()),
             Par::Seq,
             MemStack::new(&mut memory),
             evd_params(),
         )
         .ok()?;
         let (re, im) = (re.column_vector(), im.column_vector());
-        // A complex pair is stored as the real and the imaginary part of the first one's
-        // vector in two adjacent columns (LAPACK's convention).
-        let mut values = Vec::with_capacity(n);
-        let mut vectors = DMatrix::<Complex64>::zeros(n, n);
-        let mut j = 0;
-        while j < n {
-            if im[j] == 0.0 || j + 1 == n {
-                values.push(Complex64::new(re[j], 0.0));
-                for i in 0..n {
-                    vectors[(i, j)] = Complex64::new(u[(i, j)], 0.0);
-                }
-                j += 1;
-            } else {
-                values.push(Complex64::new(re[j], im[j]));
-                values.push(Complex64::new(re[j], -im[j]));
-                for i in 0..n {
-                    vectors[(i, j)] = Complex64::new(u[(i, j)], u[(i, j + 1)]);
-                    vectors[(i, j + 1)] = Complex64::new(u[(i, j)], -u[(i, j + 1)]);
-                }
-                j += 2;
-            }
-        }
-        Some((values, vectors))
+        Some((
+            (0..n).map(|j| re[j]).collect(),
+            (0..n).map(|j| im[j]).collect(),
+            u,
+        ))
     })
+}
+
+/// The eigenvalues and right eigenvectors (columns) of a real square matrix, as faer computes
+/// them; `None` when its iteration does not converge.
+pub(crate) fn eigen_real(a: &DMatrix<f64>) -> Option<(Vec<Complex64>, DMatrix<Complex64>)> {
+    let (re, im, u) = evd_real(a, true)?;
+    let n = re.len();
+    let mut values = Vec::with_capacity(n);
+    let mut vectors = DMatrix::<Complex64>::zeros(n, n);
+    let mut j = 0;
+    while j < n {
+        if im[j] == 0.0 || j + 1 == n {
+            values.push(Complex64::new(re[j], 0.0));
+            for i in 0..n {
+                vectors[(i, j)] = Complex64::new(u[(i, j)], 0.0);
+            }
+            j += 1;
+        } else {
+            values.push(Complex64::new(re[j], im[j]));
+            values.push(Complex64::new(re[j], -im[j]));
+            for i in 0..n {
+                vectors[(i, j)] = Complex64::new(u[(i, j)], u[(i, j + 1)]);
+                vectors[(i, j + 1)] = Complex64::new(u[(i, j)], -u[(i, j + 1)]);
+            }
+            j += 2;
+        }
+    }
+    Some((values, vectors))
 }
 
 /// The eigenvalues alone of a real square matrix, as faer computes them without eigenvectors
 /// (a fraction of the decomposition's work); `None` when its iteration does not converge.
 pub(crate) fn eigenvalues_real(a: &DMatrix<f64>) -> Option<Vec<Complex64>> {
-    use faer::linalg::evd::{self, ComputeEigenvectors};
-    guarded(|| {
-        let n = a.nrows();
-        let view = MatRef::from_column_major_slice(a.as_slice(), n, a.ncols());
-        let (mut re, mut im) = (
-            faer::diag::Diag::<f64>::zeros(n),
-            faer::diag::Diag::<f64>::zeros(n),
-        );
-        let mut memory = MemBuffer::new(evd::evd_scratch::<f64>(
-            n,
-            ComputeEigenvectors::No,
-            ComputeEigenvectors::No,
-            Par::Seq,
-            evd_params(),
-        ));
-        evd::evd_real(
-            view,
-            re.as_mut(),
-            im.as_mut(),
-            None,
-            None,
-            Par::Seq,
-            MemStack::new(&mut memory),
-            evd_params(),
-        )
-        .ok()?;
-        let (re, im) = (re.column_vector(), im.column_vector());
-        Some((0..n).map(|j| Complex64::new(re[j], im[j])).collect())
-    })
+    let (re, im, _) = evd_real(a, false)?;
+    Some(
+        re.into_iter()
+            .zip(im)
+            .map(|(r, i)| Complex64::new(r, i))
+            .collect(),
+    )
 }
 
 /// The eigenvalues and right eigenvectors (columns) of a complex square matrix.
