@@ -120,7 +120,7 @@ pub enum CriticalSpeedError {
     #[error(transparent)]
     Speed(#[from] ParameterError),
     /// The eigenvalues at a speed could not be computed.
-    #[error("at {speed} m/s: {source}")]
+    #[error("at {:.1} km/h: {source}", crate::units::kmh(*speed))]
     Modes {
         speed: f64,
         #[source]

@@ -262,7 +262,11 @@ pub fn eigenvalues(matrices: &Matrices) -> Result<Vec<Complex64>, ModeError> {
     first_order::check_mass(matrices)?;
     let mut values = Vec::new();
     for subsystem in subsystems(matrices) {
-        values.extend(linalg::eigenvalues(&state_matrix(&subsystem.matrices)?)?);
+        let found = linalg::eigenvalues(&state_matrix(&subsystem.matrices)?)?;
+        // A growth rate that rounding does not resolve is an error here as in [`modes`]: a scan
+        // would otherwise read its sign as the vehicle's stability.
+        zero_below(&found, &subsystem.matrices.k)?;
+        values.extend(found);
     }
     Ok(values)
 }

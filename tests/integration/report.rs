@@ -666,6 +666,13 @@ fn a_failing_section_says_why_and_the_page_is_written() {
             "{said}"
         );
     }
+    // The critical-speed search fails for the same cause, not for a crossing that rounding
+    // made up.
+    let stability: String = page
+        .select(&select("#stability"))
+        .flat_map(|e| e.text())
+        .collect();
+    assert!(stability.contains("cannot be resolved"), "{stability}");
     // The parameters stand, with the value set.
     assert!(page.select(&select("#parameters tr.set")).count() == 1);
     std::fs::remove_dir_all(&dir).unwrap();
