@@ -13,7 +13,6 @@ mod sections;
 
 use std::fmt;
 
-use anyhow::anyhow;
 use maud::{DOCTYPE, Markup, PreEscaped, html};
 use railride::runtime::bands::log_spaced;
 use railride::runtime::critical_speed::SpeedScan;
@@ -72,8 +71,8 @@ pub struct Page {
     #[serde(skip_serializing_if = "Option::is_none")]
     critical_speed_kmh: Option<f64>,
     sections: Vec<&'static str>,
-    /// The sections whose analysis or drawing failed, each with why: the page says it in their
-    /// place.
+    /// The analyses that failed, each with its section and why: the page says it in their
+    /// place. A chart that cannot be drawn still stops the page, as it stops its command.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     not_made: Vec<NotMade>,
     /// The page's size, bytes.
@@ -107,7 +106,7 @@ impl fmt::Display for Page {
         for n in &self.not_made {
             writeln!(
                 f,
-                "warning: the {} section could not be made ({}); the page says so in its place",
+                "warning: not made, in the {} section (the page says why in its place): {}",
                 n.section, n.why
             )?;
         }
@@ -268,30 +267,54 @@ pub fn page(inputs: &Inputs<'_>) -> Result<Page, Failure> {
         }
         None => None,
     };
-    // A section that cannot be drawn says why in its place, and the page names it.
-    let mut not_made = Vec::new();
-    let mut section = |anchor: &'static str, made: Result<Markup, Failure>| match made {
-        Ok(markup) => Ok(markup),
-        Err(Failure::Run(e)) => {
-            let why = format!("{e:#}");
-            let markup = sections::not_made(anchor, &why);
-            not_made.push(NotMade {
-                section: anchor,
-                why,
-            });
-            Ok(markup)
-        }
-        Err(usage) => Err(usage),
+    // The analyses that failed where the others did not, each said in its section's place:
+    // the page names them in the order of its sections.
+    let mut not_made: Vec<NotMade> = Vec::new();
+    let mut failed = |section: &'static str, why: &str| {
+        not_made.push(NotMade {
+            section,
+            why: why.to_string(),
+        })
     };
-    let failed = |why: &String| Failure::Run(anyhow!("{why}"));
+    if let Err(why) = &modes {
+        failed("modes", why);
+    }
+    if let Some(Err(why)) = &critical {
+        failed("stability", why);
+    }
+    if let Err(why) = &ride {
+        failed("ride", why);
+    }
+    for (group, study) in &studies {
+        if let Err(why) = study {
+            failed(
+                "sensitivity",
+                &format!("{}: {why}", group.unwrap_or("every parameter")),
+            );
+        }
+    }
+    for (name, report) in &compared {
+        if let Err(why) = report {
+            failed("measured", &format!("{name}: {why}"));
+        }
+    }
+    if let Some((name, Err(why))) = &fit {
+        failed("measured", &format!("{name}: {why}"));
+    }
     let body = html! {
         (sections::summary(point, &inputs.changed, ride.as_ref(), modes.as_ref(), critical.as_ref()))
         (sections::parameters(point, &inputs.changed))
-        (section("modes", modes.as_ref().map_err(failed).map(sections::modes))?)
-        (section("stability", sections::stability(critical.as_ref(), units::kmh_stated(point.speed())))?)
-        (section("ride", ride.as_ref().map_err(failed).and_then(sections::ride))?)
-        (section("sensitivity", sections::sensitivity(info, &studies))?)
-        (section("measured", sections::measured(point, &compared, fit.as_ref(), &shown))?)
+        @match &modes {
+            Ok(modes) => { (sections::modes(modes)) }
+            Err(why) => { (sections::not_made("modes", why)) }
+        }
+        (sections::stability(critical.as_ref(), units::kmh_stated(point.speed()))?)
+        @match &ride {
+            Ok(ride) => { (sections::ride(ride)?) }
+            Err(why) => { (sections::not_made("ride", why)) }
+        }
+        (sections::sensitivity(info, &studies)?)
+        (sections::measured(point, &compared, fit.as_ref(), &shown)?)
     };
     let html = document(info, body).into_string();
     Ok(Page {

@@ -225,10 +225,14 @@ pub fn scan(model: &Model, scan: &SpeedScan) -> Result<Vec<ScanPoint>, CriticalS
         .info()
         .running_speed()
         .ok_or(CriticalSpeedError::NoRunningSpeed)?;
-    scan.speeds()
+    // Collected in order before the first error is taken, so that a failure is the lowest
+    // speed's whichever core met it first.
+    let points: Vec<_> = scan
+        .speeds()
         .into_par_iter()
         .map_init(|| model.clone(), eigenvalues_at)
-        .collect()
+        .collect();
+    points.into_iter().collect()
 }
 
 /// The critical speed of `model` over `speeds`: the scan, the bisection of its first step into

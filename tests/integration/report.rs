@@ -647,7 +647,11 @@ fn a_failing_section_says_why_and_the_page_is_written() {
         .iter()
         .map(|n| n["section"].as_str().unwrap())
         .collect();
-    assert_eq!(not_made, ["modes", "ride"], "{v}");
+    assert_eq!(
+        not_made,
+        ["modes", "stability", "ride", "sensitivity"],
+        "{v}"
+    );
     for n in v["not_made"].as_array().unwrap() {
         assert!(
             n["why"].as_str().unwrap().contains("cannot be resolved"),
