@@ -332,28 +332,89 @@ fn lowest(
     high: &ScanPoint,
     step: f64,
 ) -> Result<Crossing, CriticalSpeedError> {
-    let mut growing = growing(&high.eigenvalues);
-    if growing.is_empty() {
-        return Err(CriticalSpeedError::Refinement { speed: high.speed });
+    let (crossings, first_error) = crossings_below(at, low, high, step);
+    match (crossings.into_iter().next(), first_error) {
+        (Some(c), _) => Ok(c),
+        (None, Some(e)) => Err(e),
+        (None, None) => Err(CriticalSpeedError::Refinement { speed: high.speed }),
     }
-    // Fastest first, so that the error reported is that of the mode the scan saw.
+}
+
+/// The crossings that Newton's method finds from each mode growing at the unstable point
+/// `high`, lowest first, and the error of the fastest-growing mode whose crossing it did not
+/// find (the mode the scan saw, so the one to report where none is found).
+fn crossings_below(
+    at: &mut Model,
+    low: Option<f64>,
+    high: &ScanPoint,
+    step: f64,
+) -> (Vec<Crossing>, Option<CriticalSpeedError>) {
+    let mut growing = growing(&high.eigenvalues);
     growing.sort_by(|a, b| b.re.total_cmp(&a.re));
     let mut first_error = None;
-    let mut best: Option<Crossing> = None;
+    let mut crossings = Vec::new();
     for eigenvalue in growing {
         match refine(at, low, high, step, eigenvalue) {
-            Ok(c) if best.as_ref().is_none_or(|b| c.speed < b.speed) => best = Some(c),
-            Ok(_) => {}
+            Ok(c) => crossings.push(c),
             Err(e) => {
                 first_error.get_or_insert(e);
             }
         }
     }
-    match (best, first_error) {
-        (Some(c), _) => Ok(c),
-        (None, Some(e)) => Err(e),
-        (None, None) => Err(CriticalSpeedError::Refinement { speed: high.speed }),
+    if crossings.is_empty() && first_error.is_none() {
+        first_error = Some(CriticalSpeedError::Refinement { speed: high.speed });
     }
+    crossings.sort_by(|a, b| a.speed.total_cmp(&b.speed));
+    (crossings, first_error)
+}
+
+/// The search over `speeds` and the crossings of every mode that grows within one scan step
+/// above its critical speed, each mode once, lowest first (the critical speed's first; none
+/// when no mode grows in the scan, and the critical speed's alone when Newton's method did not
+/// refine it). Where two modes cross close together the critical speed is the lower of two
+/// smooth functions of the parameters, with a kink where they swap, and an optimiser that
+/// limits it sees both to converge there. Every crossing within a step above the critical
+/// speed is found: its mode grows at one of the two scan points above the critical speed.
+pub fn close_crossings(
+    model: &Model,
+    speeds: &SpeedScan,
+) -> Result<(Search, Vec<Crossing>), CriticalSpeedError> {
+    let found = search(model, speeds)?;
+    let CriticalSpeed::At(critical) = &found.critical else {
+        return Ok((found, Vec::new()));
+    };
+    let mut crossings = vec![critical.clone()];
+    if critical.refined {
+        let step = speeds.step();
+        let first = found
+            .scan
+            .iter()
+            .position(ScanPoint::is_unstable)
+            .expect("a crossing is found at an unstable scan point");
+        let mut at = model.clone();
+        for i in first..found.scan.len().min(first + 2) {
+            let low = i.checked_sub(1).map(|j| found.scan[j].speed);
+            for c in crossings_below(&mut at, low, &found.scan[i], step).0 {
+                // A mode that crosses at the critical speed itself may come out below it by
+                // the refinement's rounding.
+                let above = c.speed >= critical.speed * (1.0 - TOLERANCES.rounding_relative);
+                let near = above && c.speed <= critical.speed + step;
+                if near && !crossings.iter().any(|known| same_mode(known, &c)) {
+                    crossings.push(c);
+                }
+            }
+        }
+        crossings[1..].sort_by(|a, b| a.speed.total_cmp(&b.speed));
+    }
+    Ok((found, crossings))
+}
+
+/// Whether two refined crossings are one mode's: the same speed and eigenvalue to well within
+/// the refinement's rounding.
+fn same_mode(a: &Crossing, b: &Crossing) -> bool {
+    const SAME: f64 = 1e-6;
+    (a.speed - b.speed).abs() <= SAME * a.speed
+        && (a.eigenvalue - b.eigenvalue).norm() <= SAME * a.eigenvalue.norm().max(1.0)
 }
 
 /// Newton's method on Re λ(V) = 0 from the unstable point `high`, following the mode of
@@ -801,6 +862,45 @@ mod tests {
             // The first mode's: ω₁ = √(k₁/m) = 20 rad/s, not √(k₂/m) = 30 rad/s.
             assert!((c.eigenvalue.im.abs() - 20.0).abs() <= 1e-9, "{c:?}");
         }
+    }
+
+    #[test]
+    fn the_crossings_of_every_mode_within_a_step_above_the_critical_speed() {
+        let mut model = Model::new(&TWO_CROSSINGS);
+        let scan = scan_of(7.0, 140.0, 7.0);
+        // V₂* = c₀₂/α₂ for c₀₂ of 2401 (both modes grow at the first unstable speed, 49 m/s),
+        // 2500 (only at the next, 56 m/s: V₂* = 50 m/s, within a step of V₁* = 48 m/s) and
+        // 3000 (60 m/s, beyond the step: not a close crossing).
+        for (c02, second) in [(2401.0, Some(48.02)), (2500.0, Some(50.0)), (3000.0, None)] {
+            model.set_index(5, c02).unwrap();
+            let (found, crossings) = close_crossings(&model, &scan).unwrap();
+            assert_eq!(CriticalSpeed::At(crossings[0].clone()), found.critical);
+            assert!(
+                (crossings[0].speed - 48.0).abs() <= 1e-9 * 48.0,
+                "{crossings:?}"
+            );
+            let speeds: Vec<f64> = crossings[1..].iter().map(|c| c.speed).collect();
+            match second {
+                Some(v) => {
+                    assert_eq!(speeds.len(), 1, "{crossings:?}");
+                    assert!((speeds[0] - v).abs() <= 1e-9 * v, "{crossings:?}");
+                    // The second mode's, ω₂ = √(k₂/m) = 30 rad/s, and dV₂*/dc₀₂ = 1/α₂.
+                    let c = &crossings[1];
+                    assert!((c.eigenvalue.im.abs() - 30.0).abs() <= 1e-9, "{c:?}");
+                    let mut at = model.clone();
+                    at.set_speed(c.speed).unwrap();
+                    let d = derivatives(&at, c.eigenvalue, &[5, 3]).unwrap();
+                    assert!(
+                        (d[0] - 1.0 / 50.0).abs() <= 1e-9 && d[1].abs() <= 1e-9,
+                        "{d:?}"
+                    );
+                }
+                None => assert!(speeds.is_empty(), "{crossings:?}"),
+            }
+        }
+        // Stable through the scan: no crossing.
+        let stable = close_crossings(&model, &scan_of(1.0, 40.0, 10.0)).unwrap();
+        assert!(stable.1.is_empty());
     }
 
     #[test]

@@ -146,6 +146,9 @@ pub struct ConstraintValue {
     /// The relative shortfall, positive when the limit is broken.
     pub shortfall: f64,
     pub active: bool,
+    /// How many of its slots are at the limit: for the critical speed, the modes that cross at
+    /// it (two where the optimum is the kink of the two lowest crossings); 0 when inactive.
+    pub at_limit: usize,
     /// ∂(optimal objective)/∂(limit), objective units per unit of the limit (per m/s for the
     /// critical speed): what one unit more of the limit costs. Zero for an inactive constraint;
     /// `None` when the active constraints' gradients do not determine it.
@@ -258,28 +261,55 @@ impl Optimisation {
     }
 }
 
-/// The critical speed of `model` within `limit`'s scan, refined to rounding, and its
-/// derivatives with respect to `parameters` when `gradient` (zero when no mode grows in the
-/// scan: the limit is met through it), m/s and m/s per unit.
-fn critical_speed_of(
+/// The critical speed's constraints: one per crossing that may limit it, the lowest and the
+/// next mode's. Where two modes cross close together the critical speed is the lower of two
+/// smooth functions of the parameters, and an optimum on the limit is often where both reach
+/// it: with the lowest alone SLSQP sees one mode's gradient at a time and zig-zags between
+/// them without converging, while the two slots give it both and a multiplier each.
+pub const CROSSING_SLOTS: usize = 2;
+
+/// A slot of the critical speed: its value, m/s, and its derivatives, m/s per unit of each
+/// parameter (empty when not asked).
+type Slot = (f64, Vec<f64>);
+
+/// The critical speed's slots at the parameters' `values`, with their derivatives or not.
+struct SlotsAt {
+    values: Vec<f64>,
+    with_gradient: bool,
+    slots: Vec<Slot>,
+}
+
+/// The slots of the critical speed of `model` within `limit`'s scan, refined to rounding, each
+/// with its derivatives with respect to `parameters` when `gradient`, m/s and m/s per unit:
+/// the critical speed, then the crossing of the next mode within a scan step above it. With no
+/// other crossing there, the next slot is the critical speed plus that step (never active; a
+/// mode whose crossing enters the step takes its place continuously). With no mode growing in
+/// the scan, every slot is the top of the scan and its derivatives are zero: the limit is met
+/// through it.
+fn critical_speed_slots(
     model: &Model,
     limit: &CriticalSpeedLimit,
     parameters: &[usize],
     gradient: bool,
-) -> Result<(f64, Vec<f64>), OptimiseError> {
-    match critical_speed::search(model, &limit.scan)?.critical {
-        CriticalSpeed::StableThrough { top } => Ok((top, vec![0.0; parameters.len()])),
-        CriticalSpeed::At(crossing) => {
-            let derivatives = if gradient {
-                let mut at = model.clone();
-                at.set_speed(crossing.speed)?;
-                critical_speed::derivatives(&at, crossing.eigenvalue, parameters)?
-            } else {
-                Vec::new()
-            };
-            Ok((crossing.speed, derivatives))
-        }
+) -> Result<Vec<Slot>, OptimiseError> {
+    let (search, crossings) = critical_speed::close_crossings(model, &limit.scan)?;
+    if let CriticalSpeed::StableThrough { top } = search.critical {
+        return Ok(vec![(top, vec![0.0; parameters.len()]); CROSSING_SLOTS]);
     }
+    let mut slots = Vec::with_capacity(CROSSING_SLOTS);
+    for crossing in crossings.iter().take(CROSSING_SLOTS) {
+        let derivatives = if gradient {
+            let mut at = model.clone();
+            at.set_speed(crossing.speed)?;
+            critical_speed::derivatives(&at, crossing.eigenvalue, parameters)?
+        } else {
+            Vec::new()
+        };
+        slots.push((crossing.speed, derivatives));
+    }
+    let (lowest, derivatives) = slots[0].clone();
+    slots.resize(CROSSING_SLOTS, (lowest + limit.scan.step(), derivatives));
+    Ok(slots)
 }
 
 /// The least damping ratio of `model`'s modes (rigid-body modes, of zero eigenvalue, left out),
@@ -315,6 +345,7 @@ type Function<'a> = dyn Fn(&[f64], Option<&mut [f64]>) -> f64 + 'a;
 /// and the shortfall's gradient over the scaled parameters.
 struct Row {
     kind: ConstraintKind,
+    slot: usize,
     value: f64,
     shortfall: f64,
     gradient: Vec<f64>,
@@ -338,7 +369,16 @@ struct Scaled {
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Callback {
     Objective,
-    Constraint(ConstraintKind),
+    /// A limit and its slot (the critical speed has [`CROSSING_SLOTS`], the others one).
+    Constraint(ConstraintKind, usize),
+}
+
+impl Callback {
+    /// Whether this is a limit's slot after its first, whose figure the first's computation
+    /// made (not a figure of its own for the progress).
+    fn is_later_slot(self) -> bool {
+        matches!(self, Callback::Constraint(_, slot) if slot > 0)
+    }
 }
 
 /// The last point a part was evaluated at, so that SLSQP's calls of the objective and the
@@ -356,6 +396,9 @@ struct Scaling<'a> {
     /// The objective at the start of the optimisation (its scale).
     scale: f64,
     cache: RefCell<Cache>,
+    /// The critical speed's slots at the last values they were computed at, and whether with
+    /// their gradients: one search serves every slot.
+    crossings: RefCell<Option<SlotsAt>>,
     /// Each evaluation of the objective with its scaled parameters.
     history: RefCell<Vec<(HistoryPoint, Vec<f64>)>>,
     evaluations: RefCell<usize>,
@@ -374,19 +417,44 @@ impl<'a> Scaling<'a> {
             .collect()
     }
 
-    fn kinds(&self) -> Vec<ConstraintKind> {
+    /// The constraints SLSQP sees: each limit, the critical speed's in each of its slots.
+    fn limits(&self) -> Vec<Callback> {
         let p = self.problem;
-        let mut kinds = Vec::new();
+        let mut limits = Vec::new();
         if p.critical_speed.is_some() {
-            kinds.push(ConstraintKind::CriticalSpeed);
+            limits.extend(
+                (0..CROSSING_SLOTS)
+                    .map(|slot| Callback::Constraint(ConstraintKind::CriticalSpeed, slot)),
+            );
         }
         if p.min_damping.is_some() {
-            kinds.push(ConstraintKind::MinDamping);
+            limits.push(Callback::Constraint(ConstraintKind::MinDamping, 0));
         }
         if self.against.is_some() {
-            kinds.push(ConstraintKind::Against);
+            limits.push(Callback::Constraint(ConstraintKind::Against, 0));
         }
-        kinds
+        limits
+    }
+
+    /// The critical speed's slots at `values` ([`critical_speed_slots`]), computed once for all
+    /// of them.
+    fn crossing_slots(&self, values: &[f64], gradient: bool) -> Result<Vec<Slot>, OptimiseError> {
+        if let Some(known) = &*self.crossings.borrow()
+            && known.values == values
+            && (known.with_gradient || !gradient)
+        {
+            return Ok(known.slots.clone());
+        }
+        let p = self.problem;
+        let limit = p.critical_speed.as_ref().expect("a critical-speed limit");
+        let asked: &[usize] = if gradient { &p.parameters } else { &[] };
+        let slots = critical_speed_slots(&self.model(values)?, limit, asked, gradient)?;
+        *self.crossings.borrow_mut() = Some(SlotsAt {
+            values: values.to_vec(),
+            with_gradient: gradient,
+            slots: slots.clone(),
+        });
+        Ok(slots)
     }
 
     /// The parameters' SI values of the scaled `u`.
@@ -422,9 +490,12 @@ impl<'a> Scaling<'a> {
     ) -> Result<(f64, Vec<f64>), OptimiseError> {
         let p = self.problem;
         let asked: &[usize] = if gradient { &p.parameters } else { &[] };
+        if let Callback::Constraint(ConstraintKind::CriticalSpeed, slot) = part {
+            return Ok(self.crossing_slots(values, gradient)?.swap_remove(slot));
+        }
         let model = self.model(values)?;
         match part {
-            Callback::Objective | Callback::Constraint(ConstraintKind::Against) => {
+            Callback::Objective | Callback::Constraint(ConstraintKind::Against, _) => {
                 let objective = match part {
                     Callback::Objective => self.objective,
                     _ => &self.against.expect("a second objective").objective,
@@ -433,11 +504,10 @@ impl<'a> Scaling<'a> {
                 let e = objective::evaluate(&point, objective, &p.frequencies, asked)?;
                 Ok((e.value, e.gradient))
             }
-            Callback::Constraint(ConstraintKind::CriticalSpeed) => {
-                let limit = p.critical_speed.as_ref().expect("a critical-speed limit");
-                critical_speed_of(&model, limit, asked, gradient)
+            Callback::Constraint(ConstraintKind::CriticalSpeed, _) => {
+                unreachable!("the critical speed's slots are computed above")
             }
-            Callback::Constraint(ConstraintKind::MinDamping) => {
+            Callback::Constraint(ConstraintKind::MinDamping, _) => {
                 least_damping(&model, asked, gradient)
             }
         }
@@ -450,15 +520,15 @@ impl<'a> Scaling<'a> {
         let p = self.problem;
         match part {
             Callback::Objective => (1.0 / self.scale, 0.0),
-            Callback::Constraint(ConstraintKind::CriticalSpeed) => {
+            Callback::Constraint(ConstraintKind::CriticalSpeed, _) => {
                 let q = p.critical_speed.as_ref().expect("a limit").minimum;
                 (-1.0 / q, q)
             }
-            Callback::Constraint(ConstraintKind::MinDamping) => {
+            Callback::Constraint(ConstraintKind::MinDamping, _) => {
                 let z = p.min_damping.expect("a limit");
                 (-1.0 / z, z)
             }
-            Callback::Constraint(ConstraintKind::Against) => {
+            Callback::Constraint(ConstraintKind::Against, _) => {
                 let e = self.against.expect("a second objective").epsilon;
                 (1.0 / e, e)
             }
@@ -507,7 +577,9 @@ impl<'a> Scaling<'a> {
         let result = match cached {
             Some(r) => r,
             None => {
-                (self.on_evaluation)();
+                if !part.is_later_slot() {
+                    (self.on_evaluation)();
+                }
                 let r = self.scaled(part, u, wanted).map_err(|e| e.to_string());
                 let mut cache = self.cache.borrow_mut();
                 cache.entries.retain(|(p, _, _)| *p != part);
@@ -529,7 +601,7 @@ impl<'a> Scaling<'a> {
                 // optimum feasible.
                 match part {
                     Callback::Objective => s.value,
-                    Callback::Constraint(_) => s.value + INSIDE,
+                    Callback::Constraint(..) => s.value + INSIDE,
                 }
             }
             Err(_) => {
@@ -556,7 +628,7 @@ impl<'a> Scaling<'a> {
                 u.to_vec(),
             )),
             Callback::Objective => {}
-            Callback::Constraint(_) => {
+            Callback::Constraint(..) => {
                 let same = self
                     .cache
                     .borrow()
@@ -572,17 +644,20 @@ impl<'a> Scaling<'a> {
         }
     }
 
-    /// Every constraint at `values`, with the exact gradients when `gradient`: (kind, physical
-    /// value, scaled shortfall, scaled gradient).
+    /// Every constraint at `values` as SLSQP sees it (the critical speed in each of its slots),
+    /// with the exact gradients when `gradient`.
     fn constraints(&self, values: &[f64], gradient: bool) -> Result<Vec<Row>, OptimiseError> {
-        self.kinds()
+        self.limits()
             .into_iter()
-            .map(|kind| {
-                let part = Callback::Constraint(kind);
+            .map(|part| {
+                let Callback::Constraint(kind, slot) = part else {
+                    unreachable!("a limit is a constraint")
+                };
                 let (value, d) = self.physical(part, values, gradient)?;
                 let (factor, offset) = self.scale_of(part);
                 Ok(Row {
                     kind,
+                    slot,
                     value,
                     shortfall: factor * (value - offset),
                     gradient: self.per_width(factor, &d),
@@ -652,20 +727,26 @@ impl<'a> Scaling<'a> {
         let stationarity = residual;
         // A point that breaks a limit is no optimum: its multipliers price nothing.
         let feasible = constraints.iter().all(|r| r.shortfall <= 0.0);
+        // ∂F*/∂limit = μ·∂G/∂limit = −μ·factor (G = factor·(value − limit)), and the objective
+        // is F·scale; a limit of several slots (the critical speed's crossings) moves them all,
+        // so its multiplier is their sum.
+        let multiplier = |i: usize| match active.iter().position(|&a| a == i) {
+            None => Some(0.0),
+            Some(_) if !determined || !feasible => None,
+            Some(s) => {
+                let (factor, _) = self.scale_of(Callback::Constraint(constraints[i].kind, 0));
+                Some(-mu[s] * factor * self.scale)
+            }
+        };
         let constraints = constraints
             .iter()
             .enumerate()
+            .filter(|(_, row)| row.slot == 0)
             .map(|(i, row)| {
                 let kind = &row.kind;
-                let (factor, _) = self.scale_of(Callback::Constraint(*kind));
-                let slot = active.iter().position(|&a| a == i);
-                // ∂F*/∂limit = μ·∂G/∂limit = −μ·factor (G = factor·(value − limit)), and the
-                // objective is F·scale.
-                let multiplier = match slot {
-                    None => Some(0.0),
-                    Some(_) if !determined || !feasible => None,
-                    Some(s) => Some(-mu[s] * factor * self.scale),
-                };
+                let slots: Vec<usize> = (i..constraints.len())
+                    .filter(|&j| constraints[j].kind == *kind)
+                    .collect();
                 let limit = match kind {
                     ConstraintKind::CriticalSpeed => {
                         p.critical_speed.as_ref().expect("a limit").minimum
@@ -677,14 +758,16 @@ impl<'a> Scaling<'a> {
                     && p.critical_speed
                         .as_ref()
                         .is_some_and(|l| row.value >= l.scan.high());
+                let at_limit = slots.iter().filter(|j| active.contains(j)).count();
                 ConstraintValue {
                     kind: *kind,
                     value: row.value,
                     stable_through_range,
                     limit,
                     shortfall: row.shortfall,
-                    active: slot.is_some(),
-                    multiplier,
+                    active: at_limit > 0,
+                    at_limit,
+                    multiplier: slots.iter().map(|&j| multiplier(j)).sum(),
                 }
             })
             .collect();
@@ -704,16 +787,14 @@ impl<'a> Scaling<'a> {
         &self,
         function: &Function<'_>,
         u0: &[f64],
-        constrained: &[ConstraintKind],
+        constrained: &[Callback],
         evaluations: usize,
     ) -> Result<(&'static str, bool, Vec<f64>), OptimiseError> {
         let bounds = vec![(0.0, 1.0); u0.len()];
         let closures: Vec<_> = constrained
             .iter()
-            .map(|&kind| {
-                move |u: &[f64], g: Option<&mut [f64]>, _: &mut ()| {
-                    self.callback(Callback::Constraint(kind), u, g)
-                }
+            .map(|&limit| {
+                move |u: &[f64], g: Option<&mut [f64]>, _: &mut ()| self.callback(limit, u, g)
             })
             .collect();
         let cons: Vec<&dyn Func<()>> = closures.iter().map(|c| c as &dyn Func<()>).collect();
@@ -753,22 +834,24 @@ impl<'a> Scaling<'a> {
 
     /// One optimisation from the SI values `start`.
     fn run(&self, start: &[f64]) -> Result<Outcome, OptimiseError> {
-        let kinds = self.kinds();
+        let limits = self.limits();
         let mut u = self.unscaled(start);
         let mut feasibility_evaluations = 0;
         // Moved to feasibility first: the squared shortfalls (each pushed a little inside its
         // limit) minimised over the bounds.
         let shortfall_at = |u: &[f64], gradient: bool| -> Result<Vec<Scaled>, OptimiseError> {
-            kinds
+            limits
                 .iter()
-                .map(|&k| {
-                    (self.on_evaluation)();
-                    self.scaled(Callback::Constraint(k), u, gradient)
+                .map(|&limit| {
+                    if !limit.is_later_slot() {
+                        (self.on_evaluation)();
+                    }
+                    self.scaled(limit, u, gradient)
                 })
                 .collect()
         };
         let broken = |s: &[Scaled]| s.iter().any(|s| s.value > 0.0);
-        if !kinds.is_empty() && broken(&shortfall_at(&u, false)?) {
+        if !limits.is_empty() && broken(&shortfall_at(&u, false)?) {
             let count = RefCell::new(0usize);
             let squared = |u: &[f64], g: Option<&mut [f64]>| -> f64 {
                 *count.borrow_mut() += 1;
@@ -825,7 +908,7 @@ impl<'a> Scaling<'a> {
                 u.clone(),
             )
         } else {
-            self.minimise(&objective, &u, &kinds, left)?
+            self.minimise(&objective, &u, &limits, left)?
         };
         // SLSQP returns the best point it counts feasible, at a shortfall of at most 0 to the
         // last bit, which rounding denies a point on an active limit; the best point of the
@@ -924,6 +1007,7 @@ impl Problem {
             against,
             scale: 1.0,
             cache: RefCell::new(Cache::default()),
+            crossings: RefCell::new(None),
             history: RefCell::new(Vec::new()),
             evaluations: RefCell::new(0),
             on_evaluation,

@@ -177,8 +177,13 @@ struct ConstraintJson {
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     stable_through_range: bool,
     active: bool,
+    /// For the critical speed at its limit: how many modes cross there (two at the kink where
+    /// the two lowest crossings meet the limit together).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    modes_at_limit: Option<usize>,
     /// ∂(optimal objective)/∂(limit): the objective one unit more of the limit costs (per km/h
-    /// for the critical speed); 0 when inactive, absent when undetermined.
+    /// for the critical speed; where two modes cross at it, the sum of both crossings'); 0 when
+    /// inactive, absent when undetermined.
     #[serde(skip_serializing_if = "Option::is_none")]
     multiplier: Option<f64>,
     #[serde(skip_serializing_if = "std::ops::Not::not")]
@@ -199,6 +204,8 @@ impl ConstraintJson {
             limit: c.limit * scale,
             stable_through_range: c.stable_through_range,
             active: c.active,
+            modes_at_limit: (c.kind == ConstraintKind::CriticalSpeed && c.active)
+                .then_some(c.at_limit),
             multiplier: c.multiplier.map(|m| m / scale),
             multiplier_undetermined: c.multiplier.is_none(),
         }
@@ -501,6 +508,10 @@ impl fmt::Display for OptimiseReport {
                 } else {
                     format!("{}{unit}", short(c.value))
                 };
+                let crossing = match c.modes_at_limit {
+                    Some(modes) if modes > 1 => format!(" ({modes} modes cross at the limit)"),
+                    _ => String::new(),
+                };
                 let price = match (c.active, c.multiplier) {
                     (false, _) => "inactive".to_string(),
                     (true, Some(m)) => format!(
@@ -512,7 +523,7 @@ impl fmt::Display for OptimiseReport {
                 };
                 writeln!(
                     f,
-                    "  {what:<20} {value} {relation} {}{unit}: {price}",
+                    "  {what:<20} {value} {relation} {}{unit}: {price}{crossing}",
                     short(c.limit)
                 )?;
             }

@@ -325,6 +325,53 @@ fn an_infeasible_problem_shows_its_least_infeasible_point_and_exits_1() {
     );
 }
 
+/// Six suspension parameters under a critical speed of `limit` km/h, whose optimum is where two
+/// modes, the car body's yaw at 3.30 Hz and its roll and lateral at 3.62 Hz, both cross at the
+/// limit, within 1e-9 km/h of each other: the report of `optimise --json`.
+fn two_crossings_at(limit: &str) -> Value {
+    json(&[
+        "optimise",
+        "--params",
+        "k_bbf_y,c_bbf_y,k_bfwa_y,c_bfwa_y,k_bbf_z,c_bbf_z",
+        "--bounds",
+        "k_bfwa_y=2MN/m:15MN/m",
+        "--bounds",
+        "c_bfwa_y=0.1MN*s/m:1MN*s/m",
+        "--objective",
+        "wz:body_lateral",
+        "--min-critical-speed",
+        limit,
+        "--json",
+    ])
+}
+
+/// Where two modes cross at the limit, the critical speed has a kink: SLSQP sees both
+/// crossings, converges well within its evaluation limit (it stopped at 300 unconverged when
+/// it saw the lowest alone), the point is stationary, and the limit's multiplier is the sum of
+/// both: the derivative of the optimal objective with respect to the limit, as the optima at
+/// 199.5 and 200.5 km/h give it by central difference.
+#[test]
+fn an_optimum_where_two_modes_cross_at_the_limit_converges_with_both_priced() {
+    let report = two_crossings_at("200");
+    assert_eq!(report["converged"], true, "{report}");
+    let evaluations = report["evaluations"].as_u64().unwrap();
+    assert!(evaluations < 150, "{evaluations} evaluations");
+    assert!(report["stationarity"].as_f64().unwrap() < 1e-6, "{report}");
+    let limit = &report["constraints"][0];
+    assert_eq!(limit["name"], "critical_speed");
+    assert_eq!(limit["active"], true, "{limit}");
+    assert_eq!(limit["modes_at_limit"], 2, "{limit}");
+    let speed = limit["value"].as_f64().unwrap();
+    assert!((speed - 200.0).abs() < 1e-5 * 200.0, "{limit}");
+    let optimum = |r: &Value| r["objective"]["optimum"].as_f64().unwrap();
+    let slope = optimum(&two_crossings_at("200.5")) - optimum(&two_crossings_at("199.5"));
+    let multiplier = limit["multiplier"].as_f64().unwrap();
+    assert!(
+        (multiplier - slope).abs() <= 0.02 * slope,
+        "multiplier {multiplier} per km/h, central difference {slope}"
+    );
+}
+
 /// `--max-evaluations` bounds the work of a start, the descent of an infeasible start to the
 /// limits and the optimisation after it together: from the model's values (critical speed
 /// 169.7 km/h) to a limit of 172 km/h that the secondary lateral suspension can meet.
