@@ -181,6 +181,9 @@ struct ConstraintJson {
     /// the two lowest crossings meet the limit together).
     #[serde(skip_serializing_if = "Option::is_none")]
     modes_at_limit: Option<usize>,
+    /// The point misses the limit (a least infeasible point).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    broken: bool,
     /// ∂(optimal objective)/∂(limit): the objective one unit more of the limit costs (per km/h
     /// for the critical speed; where two modes cross at it, the sum of both crossings'); 0 when
     /// inactive, absent when undetermined.
@@ -204,8 +207,11 @@ impl ConstraintJson {
             limit: c.limit * scale,
             stable_through_range: c.stable_through_range,
             active: c.active,
-            modes_at_limit: (c.kind == ConstraintKind::CriticalSpeed && c.active)
+            modes_at_limit: (c.kind == ConstraintKind::CriticalSpeed
+                && c.active
+                && c.shortfall <= 0.0)
                 .then_some(c.at_limit),
+            broken: c.shortfall > 0.0,
             multiplier: c.multiplier.map(|m| m / scale),
             multiplier_undetermined: c.multiplier.is_none(),
         }
@@ -513,6 +519,7 @@ impl fmt::Display for OptimiseReport {
                     _ => String::new(),
                 };
                 let price = match (c.active, c.multiplier) {
+                    _ if c.broken => "BROKEN".to_string(),
                     (false, _) => "inactive".to_string(),
                     (true, Some(m)) => format!(
                         "active, multiplier {} objective per{}",

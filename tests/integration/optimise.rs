@@ -301,9 +301,11 @@ fn an_infeasible_problem_shows_its_least_infeasible_point_and_exits_1() {
     let limit = &report["constraints"][0];
     let reached = limit["value"].as_f64().unwrap();
     assert!(
-        reached < 180.0 && limit.get("multiplier").is_none(),
+        reached < 180.0 && limit.get("multiplier").is_none() && limit["broken"] == true,
         "{limit}"
     );
+    // Missed, the limit is not one that modes cross at, nor one with a price.
+    assert!(limit.get("modes_at_limit").is_none(), "{limit}");
     // The least infeasible point stiffens and undamps the secondary lateral suspension to its
     // bounds, which raises the critical speed, and `modes --speeds` finds what it reached.
     let parameters = report["parameters"].as_array().unwrap();
