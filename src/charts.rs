@@ -100,13 +100,18 @@ where
     Ok(())
 }
 
-/// Rows of the legend below a chart `SIZE.0` wide: the series' indices in each row, by the
-/// width their labels take in a 14-px sans-serif font (about 7.5 px a character).
+/// The width of a series' entry in the legend, px: its sample, its label in a 14-px sans-serif
+/// font (about 7.5 px a character) and the gap after it.
+fn legend_entry_width(series: &Series) -> f64 {
+    LEGEND_SAMPLE + 7.5 * series.label.chars().count() as f64 + LEGEND_GAP
+}
+
+/// Rows of the legend below a chart `SIZE.0` wide: the series' indices in each row.
 fn legend_rows(series: &[Series]) -> Vec<Vec<usize>> {
     let mut rows: Vec<Vec<usize>> = Vec::new();
     let mut used = 0.0;
     for (i, s) in series.iter().enumerate() {
-        let width = LEGEND_SAMPLE + 7.5 * s.label.chars().count() as f64 + LEGEND_GAP;
+        let width = legend_entry_width(s);
         match rows.last_mut() {
             Some(row) if used + width <= f64::from(SIZE.0) - 2.0 * LEGEND_INDENT => row.push(i),
             _ => {
@@ -177,7 +182,7 @@ where
                 font.clone(),
             ))
             .map_err(err)?;
-            x += LEGEND_SAMPLE + 7.5 * s.label.chars().count() as f64 + LEGEND_GAP;
+            x += legend_entry_width(s);
         }
     }
     Ok(())

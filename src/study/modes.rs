@@ -66,11 +66,13 @@ impl ModesReport {
 }
 
 impl ModesReport {
-    /// The name `mode`, one of `shapes`, has in the table.
+    /// The name `mode` has in the table: that of the mode of `shapes` equal to it (the one
+    /// computed there, of a name made distinct from its neighbours'), or its own where the
+    /// table has no such mode.
     pub fn name_of(&self, mode: &Mode) -> String {
         self.shapes
             .iter()
-            .position(|m| std::ptr::eq(m, mode))
+            .position(|m| m == mode)
             .and_then(|i| self.modes.get(i))
             .map_or_else(|| mode.name(self.info), |m| m.name.clone())
     }

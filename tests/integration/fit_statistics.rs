@@ -183,6 +183,8 @@ fn coverage_study() {
                 .map(|(v, se)| (v - truth).abs() / se)
                 .collect();
             ratios.sort_by(f64::total_cmp);
+            let mut errors_of_ln: Vec<f64> = identified.iter().map(|(_, se)| *se).collect();
+            errors_of_ln.sort_by(f64::total_cmp);
             if identified.is_empty() {
                 println!(
                     "{duration} s, {name}: identified by none of {} fits ({loose} too loose)",
@@ -191,9 +193,10 @@ fn coverage_study() {
                 continue;
             }
             println!(
-                "{duration} s, {name}: identified by {} of {} fits ({loose} too loose); 2-SE coverage {:.0} %, rms error / rms reported SE {:.2}, bias {:+.2} reported SE, |error|/SE median {:.2} (0.67 for a normal), largest {:.1}",
+                "{duration} s, {name}: identified by {} of {} fits ({loose} too loose), median SE of its logarithm {:.3}; 2-SE coverage {:.0} %, rms error / rms reported SE {:.2}, bias {:+.2} reported SE, |error|/SE median {:.2} (0.67 for a normal), largest {:.1}",
                 identified.len(),
                 fits.len(),
+                errors_of_ln[errors_of_ln.len() / 2],
                 100.0 * inside as f64 / n,
                 (squares / errors).sqrt(),
                 (mean - truth) / (errors / n).sqrt(),
