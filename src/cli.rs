@@ -9,6 +9,7 @@ mod args;
 mod records;
 
 pub mod compare;
+pub mod conicity;
 pub mod fit;
 pub mod matrices;
 pub mod measured;

@@ -1,8 +1,10 @@
 //! railride: ride analysis of railway vehicles from Lagrangian energy models. The models of
 //! models/ are compiled into [`models`]; the analyses live in the `runtime` crate, re-exported
-//! here as [`runtime`]; [`record`] reads measured acceleration records from text.
+//! here as [`runtime`]; [`record`] reads measured acceleration records from text, [`table`] any
+//! numeric table (a rolling-radius difference) by the same rules.
 
 pub mod models;
 pub mod record;
+pub mod table;
 
 pub use runtime;

@@ -63,6 +63,10 @@ enum Command {
     /// The best suspension within bounds: a ride figure minimised by SLSQP on exact gradients,
     /// under a minimum critical speed and a minimum damping ratio, with each limit's price.
     Optimise(cli::optimise::Args),
+    /// The equivalent conicity of EN 15302 against amplitude from a wheelset's rolling-radius
+    /// difference Δr(y), by integration of the kinematic equation, harmonic linearisation or
+    /// regression.
+    Conicity(cli::conicity::Args),
     /// One self-contained HTML page of the vehicle (report/index.html): summary and verdicts,
     /// parameters, modes with drawings, stability against speed, ride, sensitivity, and
     /// measured records compared and fitted.
@@ -114,6 +118,7 @@ fn main() -> ExitCode {
         Command::Fit(args) => cli::execute(args),
         Command::Optimise(args) => cli::execute(args),
         Command::Report(args) => cli::execute(args),
+        Command::Conicity(args) => cli::execute(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -23,11 +23,12 @@
 //! increase, all are errors naming the file and line, unless [`ReadSettings::skip_bad`] asks to
 //! skip such rows, and then they are counted.
 
-use std::borrow::Cow;
 use std::fmt;
 use std::str::FromStr;
 
 use runtime::resample;
+
+use crate::table::{Rows, Separator, number};
 
 /// The largest spread of the steps, as a fraction of their mean, of a record taken as uniform:
 /// the rounding of times printed to 4 significant digits of a step.
@@ -465,109 +466,6 @@ pub enum RecordError {
     },
 }
 
-/// The separator of a record's values.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Separator {
-    Byte(u8),
-    Whitespace,
-}
-
-impl Separator {
-    /// Tab if the line holds one, else semicolon, else comma, else runs of whitespace.
-    fn of(line: &str) -> Separator {
-        [b'\t', b';', b',']
-            .into_iter()
-            .find(|&c| line.as_bytes().contains(&c))
-            .map_or(Separator::Whitespace, Separator::Byte)
-    }
-
-    /// The text as the csv crate reads it, line for line so that its line numbers are the
-    /// file's: runs of whitespace become one tab, and where the separator is not a comma a
-    /// comma is a decimal comma, a point.
-    fn prepare(self, text: &str) -> Cow<'_, str> {
-        match self {
-            Separator::Byte(b',') => Cow::Borrowed(text),
-            Separator::Byte(_) if !text.contains(',') => Cow::Borrowed(text),
-            Separator::Byte(_) => Cow::Owned(text.replace(',', ".")),
-            Separator::Whitespace => {
-                let mut out = String::with_capacity(text.len());
-                for line in text.split('\n') {
-                    for (k, field) in line.split_whitespace().enumerate() {
-                        if k > 0 {
-                            out.push('\t');
-                        }
-                        out.extend(field.chars().map(|c| if c == ',' { '.' } else { c }));
-                    }
-                    out.push('\n');
-                }
-                Cow::Owned(out)
-            }
-        }
-    }
-
-    /// The byte the csv crate splits at.
-    fn byte(self) -> u8 {
-        match self {
-            Separator::Byte(c) => c,
-            Separator::Whitespace => b'\t',
-        }
-    }
-}
-
-/// The data rows of a prepared text, by the csv crate: each row's line and its fields, trimmed,
-/// without blank lines, comments (`#` first), or the empty field of a trailing separator.
-struct Rows<'a> {
-    reader: csv::Reader<&'a [u8]>,
-    record: csv::StringRecord,
-}
-
-impl<'a> Rows<'a> {
-    fn new(text: &'a str, separator: Separator) -> Rows<'a> {
-        let reader = csv::ReaderBuilder::new()
-            .has_headers(false)
-            .flexible(true)
-            .delimiter(separator.byte())
-            .comment(Some(b'#'))
-            .from_reader(text.as_bytes());
-        Rows {
-            reader,
-            record: csv::StringRecord::new(),
-        }
-    }
-
-    /// The next row: its line and its field count; the fields are read with [`Rows::field`].
-    fn next(&mut self) -> Option<(usize, usize)> {
-        loop {
-            match self.reader.read_record(&mut self.record) {
-                Ok(false) => return None,
-                Ok(true) => {}
-                // A row the csv crate cannot read is a row without values at its line: an
-                // error there, or skipped with --skip-bad, never the silent end of the record.
-                Err(e) => {
-                    self.record.clear();
-                    return Some((e.position().map_or(0, |p| p.line() as usize), 0));
-                }
-            }
-            let line = self.record.position().map_or(0, |p| p.line() as usize);
-            let mut count = self.record.len();
-            // A trailing separator adds no field; a blank or commented line is no row.
-            if count > 1 && self.field(count - 1).is_empty() {
-                count -= 1;
-            }
-            let first = self.field(0);
-            if (count == 1 && first.is_empty()) || first.starts_with('#') {
-                continue;
-            }
-            return Some((line, count));
-        }
-    }
-
-    /// Field `j` of the current row, as text without the spaces around it.
-    fn field(&self, j: usize) -> &str {
-        self.record.get(j).map_or("", str::trim)
-    }
-}
-
 /// Reads the record `text` of the file `file` (named in errors), as `settings` say.
 pub fn read(text: &str, file: &str, settings: &ReadSettings) -> Result<Record, RecordError> {
     let file_name = || file.to_string();
@@ -898,11 +796,6 @@ fn median_step(times: &[f64]) -> f64 {
     let mut steps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
     let middle = steps.len() / 2;
     *steps.select_nth_unstable_by(middle, f64::total_cmp).1
-}
-
-/// A number of a prepared text (its decimal commas already points); `None` for any other text.
-fn number(field: &str) -> Option<f64> {
-    field.parse().ok()
 }
 
 /// The indices of the time and step columns and of the channels; an error for a record with

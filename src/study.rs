@@ -6,6 +6,7 @@
 //! (the optimisation gives the ride at its optimum), never through a command line.
 
 pub mod compare;
+pub mod conicity;
 pub mod critical_speed;
 pub mod fit;
 pub mod measured;

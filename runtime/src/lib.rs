@@ -5,6 +5,7 @@ pub mod bands;
 pub mod calibrate;
 pub mod channels;
 pub mod comfort;
+pub mod contact;
 pub mod critical_speed;
 pub mod first_order;
 pub mod geometry;

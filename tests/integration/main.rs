@@ -8,6 +8,7 @@ mod support;
 mod both_rails;
 mod calibration;
 mod cli;
+mod conicity;
 mod fit_statistics;
 mod flexible;
 #[cfg(feature = "codegen")]

@@ -2,8 +2,9 @@
 //! line (continued over `\` line ends, its `# comment` dropped, its quotes as a shell reads
 //! them) is the railride program's command line, run in one folder in which the README's
 //! files appear as its lines make them (`simulate --out run` first, then `fit --out fitted`,
-//! then the rest in the README's order). The phone export that one line reads is written here:
-//! a minute at about 100 Hz with jittered steps, in g, gravity on z. Each line must succeed.
+//! then the rest in the README's order). The phone export that one line reads is written here
+//! (a minute at about 100 Hz with jittered steps, in g, gravity on z), and so is the Δr table
+//! that two others read. Each line must succeed.
 
 use std::path::Path;
 use std::process::Command;
@@ -83,6 +84,20 @@ fn write_phone_export(path: &Path) {
     std::fs::write(path, text).unwrap();
 }
 
+/// A wheelset's rolling-radius difference as a contact-geometry program writes it: y and
+/// Δr in mm every 0.1 mm over ±8 mm, a tread of conicity 0.15 that stiffens towards the flanges.
+fn write_delta_r(path: &Path) {
+    let mut text = String::from("y_mm,delta_r_mm\n");
+    for i in -80..=80 {
+        let y = 0.1 * i as f64;
+        text.push_str(&format!(
+            "{y:.1},{:.6}\n",
+            2.0 * 0.15 * y + 0.004 * y.powi(3)
+        ));
+    }
+    std::fs::write(path, text).unwrap();
+}
+
 #[test]
 fn every_command_line_of_the_readme_runs() {
     let commands = readme_commands();
@@ -99,6 +114,7 @@ fn every_command_line_of_the_readme_runs() {
     let dir = scratch_dir("readme");
     std::fs::create_dir_all(&dir).unwrap();
     write_phone_export(&dir.join("phone.txt"));
+    write_delta_r(&dir.join("delta_r.csv"));
     for args in ordered {
         let started = std::time::Instant::now();
         let out = Command::new(env!("CARGO_BIN_EXE_railride"))

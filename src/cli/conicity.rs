@@ -1,0 +1,127 @@
+//! `railride conicity --delta-r FILE`: the equivalent conicity of EN 15302 against amplitude from
+//! a rolling-radius difference Δr(y) read from a text file ([`crate::study::conicity`]).
+
+use std::path::{Path, PathBuf};
+
+use clap::ValueEnum;
+use railride::runtime::contact::conicity::{ConicityError, ConicityMethod, RadiusDifference};
+
+use super::Command;
+use super::args::OutputArgs;
+use crate::failure::Failure;
+use crate::study::conicity::{self, ConicityReport};
+
+/// How tanγe is computed from Δr.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// Integration of the nonlinear kinematic equation y'' = −Δr(y)/(e0·r0): the wavelength of
+    /// the oscillation of amplitude ŷ (EN 15302 Annex B).
+    Integration,
+    /// Harmonic linearisation: the first Fourier coefficient of Δr over y = y0 + ŷ·sin θ.
+    Harmonic,
+    /// Half the slope of the least-squares line through Δr over y0 ± ŷ (EN 15302 Annex C).
+    Regression,
+}
+
+impl From<MethodArg> for ConicityMethod {
+    fn from(m: MethodArg) -> ConicityMethod {
+        match m {
+            MethodArg::Integration => ConicityMethod::Integration,
+            MethodArg::Harmonic => ConicityMethod::Harmonic,
+            MethodArg::Regression => ConicityMethod::Regression,
+        }
+    }
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The rolling-radius difference: a text file of two columns, the wheelset's lateral
+    /// displacement y and Δr = r_right − r_left, both in mm, y positive towards the right rail
+    /// (so that Δr rises through its zero); comma, semicolon, tab or whitespace between them, a
+    /// header line optional, further columns ignored.
+    #[arg(long, value_name = "FILE")]
+    delta_r: PathBuf,
+    /// How tanγe is computed from Δr.
+    #[arg(long, value_enum, default_value_t = MethodArg::Integration)]
+    method: MethodArg,
+    /// The amplitudes ŷ, FROM:TO:STEP in mm (default: from 1 mm every 0.1 mm up to the largest
+    /// the data allow).
+    #[arg(long, value_name = "FROM:TO:STEP")]
+    amplitudes: Option<String>,
+    #[command(flatten)]
+    output: OutputArgs,
+}
+
+/// The amplitudes of `FROM:TO:STEP` (mm), m.
+fn amplitudes(text: &str) -> Result<Vec<f64>, Failure> {
+    let bad = || {
+        Failure::Usage(format!(
+            "--amplitudes takes FROM:TO:STEP in mm with 0 < FROM ≤ TO and STEP > 0 (`1:7.5:0.5`), not `{text}`"
+        ))
+    };
+    let parts: Vec<f64> = text
+        .split(':')
+        .map(|p| p.trim().trim_end_matches("mm").trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| bad())?;
+    let [from, to, step] = parts[..] else {
+        return Err(bad());
+    };
+    if !(from > 0.0 && to >= from && step > 0.0 && to.is_finite()) || (to - from) / step > 1e5 {
+        return Err(bad());
+    }
+    let count = ((to - from) / step * (1.0 + 1e-12)).floor() as usize + 1;
+    Ok((0..count)
+        .map(|i| 1e-3 * (from + i as f64 * step))
+        .collect())
+}
+
+impl Command for Args {
+    type Report = ConicityReport;
+
+    fn output(&self) -> &OutputArgs {
+        &self.output
+    }
+
+    fn inputs(&self) -> Vec<&Path> {
+        vec![&self.delta_r]
+    }
+
+    fn run(&self) -> Result<ConicityReport, Failure> {
+        let file = self.delta_r.display().to_string();
+        let usage = |why: String| Failure::Usage(format!("--delta-r {why}"));
+        let bytes = std::fs::read(&self.delta_r).map_err(|e| usage(format!("{file}: {e}")))?;
+        let (text, _) =
+            railride::record::decode(bytes).map_err(|e| usage(format!("{file}: {e}")))?;
+        let rows = railride::table::columns(&text, &file, 2)
+            .map_err(usage)?
+            .rows;
+        let (y, delta_r): (Vec<f64>, Vec<f64>) = rows
+            .iter()
+            .map(|r| (1e-3 * r.values[0], 1e-3 * r.values[1]))
+            .unzip();
+        let delta_r = RadiusDifference::new(y, delta_r).map_err(|e| {
+            // A point's index is its row's line in the file.
+            let line = match &e {
+                ConicityError::NotIncreasing { index, .. } | ConicityError::NotFinite { index } => {
+                    rows.get(*index).map(|r| format!(":{}", r.line))
+                }
+                _ => None,
+            };
+            let why = conicity::in_mm(&e);
+            usage(format!("{file}{}: {why}", line.unwrap_or_default()))
+        })?;
+        let method = ConicityMethod::from(self.method);
+        let amplitudes = match &self.amplitudes {
+            Some(text) => amplitudes(text)?,
+            None => conicity::default_amplitudes(delta_r.largest_amplitude(method)),
+        };
+        if amplitudes.is_empty() {
+            return Err(usage(format!(
+                "{file}: the data allow amplitudes up to {} mm only, less than the first, 1 mm",
+                crate::parts::short(1e3 * delta_r.largest_amplitude(method))
+            )));
+        }
+        conicity::conicity(&delta_r, &file, method, &amplitudes)
+    }
+}

@@ -1,0 +1,198 @@
+//! The conicity study: a wheelset's equivalent conicity tanγe against the amplitude of its
+//! kinematic oscillation, by EN 15302, from its rolling-radius difference Δr(y).
+
+use std::fmt;
+use std::fmt::Write as _;
+
+use railride::runtime::contact::conicity::{
+    ConicityError, ConicityMethod, RadiusDifference, WITHIN,
+};
+use serde::Serialize;
+
+use crate::charts::{self, Series, Style};
+use crate::deliver::{File, Report, csv_file, csv_writer};
+use crate::failure::Failure;
+use crate::parts::short;
+
+/// The amplitude at which the equivalent conicity is usually quoted (EN 15302, EN 14363), m.
+pub const CHARACTERISTIC: f64 = 3e-3;
+
+/// The default amplitudes: from 1 mm every 0.1 mm up to the largest the data allow, m.
+pub const FIRST: f64 = 1e-3;
+pub const STEP: f64 = 0.1e-3;
+
+/// tanγe of `delta_r` (read from `source`) at `amplitudes` (m) by `method`.
+pub fn conicity(
+    delta_r: &RadiusDifference,
+    source: &str,
+    method: ConicityMethod,
+    amplitudes: &[f64],
+) -> Result<ConicityReport, Failure> {
+    let usage = |e: ConicityError| Failure::Usage(format!("{source}: {}", in_mm(&e)));
+    let tan_gamma_e = delta_r.curve(amplitudes, method).map_err(usage)?;
+    let largest = delta_r.largest_amplitude(method);
+    let at_3mm = (CHARACTERISTIC <= largest)
+        .then(|| delta_r.conicity(CHARACTERISTIC, method))
+        .transpose()
+        .map_err(usage)?;
+    Ok(ConicityReport {
+        delta_r_file: source.to_string(),
+        method: method.word(),
+        method_description: method.description(),
+        centre_mm: 1e3 * delta_r.centre(),
+        largest_amplitude_mm: 1e3 * largest,
+        amplitudes_mm: amplitudes.iter().map(|a| 1e3 * a).collect(),
+        tan_gamma_e,
+        at_3mm,
+        delta_r: delta_r.points().map(|(y, d)| [1e3 * y, 1e3 * d]).collect(),
+    })
+}
+
+/// The amplitudes from [`FIRST`] every [`STEP`] up to `largest` (m); none where the data allow
+/// less than the first.
+pub fn default_amplitudes(largest: f64) -> Vec<f64> {
+    (0..)
+        .map(|i| FIRST + i as f64 * STEP)
+        .take_while(|&a| a <= largest * (1.0 + WITHIN))
+        .collect()
+}
+
+/// What is wrong with a Δr or an amplitude, in the millimetres of its file and options.
+pub fn in_mm(e: &ConicityError) -> String {
+    match e {
+        ConicityError::BeyondData {
+            amplitude,
+            largest,
+            method,
+        } => format!(
+            "an amplitude of {} mm is beyond the largest the data allow by the {method} method, {} mm (the oscillation would reach past the data's end, or over a peak of the potential ∫Δr, as at a flange)",
+            short(1e3 * amplitude),
+            short(1e3 * largest)
+        ),
+        ConicityError::NotIncreasing { y, previous, .. } => format!(
+            "y does not increase ({} mm after {} mm): the points of Δr must be in increasing y, each y once",
+            short(1e3 * y),
+            short(1e3 * previous)
+        ),
+        ConicityError::NoCentre { low, high } => format!(
+            "Δr does not pass through zero with points on both sides of it between y = {} mm and {} mm: the data hold no centred running position of the wheelset",
+            short(1e3 * low),
+            short(1e3 * high)
+        ),
+        ConicityError::NotRestoring { centre } => format!(
+            "Δr falls through zero at y = {} mm: a wheelset that its profiles restore has Δr = r_right − r_left rising with y positive towards the right rail (give Δr in that convention)",
+            short(1e3 * centre)
+        ),
+        other => other.to_string(),
+    }
+}
+
+/// The report of `conicity`: its JSON (`--json`), its text and its files.
+#[derive(Serialize)]
+pub struct ConicityReport {
+    /// The file Δr was read from.
+    pub delta_r_file: String,
+    /// `integration`, `harmonic` or `regression`.
+    pub method: &'static str,
+    #[serde(skip)]
+    pub method_description: &'static str,
+    /// The centre y0 where Δr is zero, mm.
+    pub centre_mm: f64,
+    /// The largest amplitude the data allow by the method, mm.
+    pub largest_amplitude_mm: f64,
+    pub amplitudes_mm: Vec<f64>,
+    pub tan_gamma_e: Vec<f64>,
+    /// tanγe at ŷ = 3 mm; absent where the data do not reach it (the text says so).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub at_3mm: Option<f64>,
+    /// The points of Δr read, (y, Δr) in mm.
+    #[serde(skip)]
+    pub delta_r: Vec<[f64; 2]>,
+}
+
+impl fmt::Display for ConicityReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "equivalent conicity (EN 15302) of Δr from {}: {}",
+            self.delta_r_file, self.method_description
+        )?;
+        writeln!(
+            f,
+            "centre y0 = {} mm (Δr = 0); amplitudes up to {} mm judged from these data",
+            short(self.centre_mm),
+            short(self.largest_amplitude_mm)
+        )?;
+        match self.at_3mm {
+            Some(tan) => writeln!(f, "tanγe at ŷ = 3 mm: {tan:.4}")?,
+            None => writeln!(
+                f,
+                "tanγe at ŷ = 3 mm: not known: the data allow amplitudes up to {} mm only",
+                short(self.largest_amplitude_mm)
+            )?,
+        }
+        writeln!(f)?;
+        writeln!(f, "  ŷ mm   tanγe")?;
+        for (a, tan) in self.amplitudes_mm.iter().zip(&self.tan_gamma_e) {
+            writeln!(f, "{a:6.2}  {tan:.4}")?;
+        }
+        Ok(())
+    }
+}
+
+impl Report for ConicityReport {
+    fn files(&self) -> Result<Vec<File>, Failure> {
+        let mut w = csv_writer();
+        let failed = |e: csv::Error| Failure::Run(anyhow::anyhow!("conicity.csv: {e}"));
+        w.write_record(["amplitude_mm", "tan_gamma_e"])
+            .map_err(failed)?;
+        for (a, tan) in self.amplitudes_mm.iter().zip(&self.tan_gamma_e) {
+            w.write_record([a.to_string(), tan.to_string()])
+                .map_err(failed)?;
+        }
+        let chart = |title: &str, x: &str, y: &str, label: &str, points: Vec<(f64, f64)>| {
+            charts::linear(
+                title,
+                x,
+                y,
+                &[Series {
+                    label: label.to_string(),
+                    points,
+                    style: Style::Line,
+                }],
+            )
+            .map_err(Failure::Run)
+        };
+        // The file's name, not the author's whole path, labels the curves.
+        let name = std::path::Path::new(&self.delta_r_file)
+            .file_name()
+            .map_or(self.delta_r_file.clone(), |n| {
+                n.to_string_lossy().into_owned()
+            });
+        let mut title = String::new();
+        let _ = write!(title, "Equivalent conicity, {}", self.method);
+        let conicity = chart(
+            &title,
+            "amplitude ŷ, mm",
+            "tanγe",
+            &name,
+            self.amplitudes_mm
+                .iter()
+                .copied()
+                .zip(self.tan_gamma_e.iter().copied())
+                .collect(),
+        )?;
+        let delta_r = chart(
+            "Rolling-radius difference",
+            "lateral displacement y, mm",
+            "Δr = r_right − r_left, mm",
+            &name,
+            self.delta_r.iter().map(|p| (p[0], p[1])).collect(),
+        )?;
+        Ok(vec![
+            csv_file("conicity.csv", w)?,
+            File::new("conicity.svg", conicity),
+            File::new("delta_r.svg", delta_r),
+        ])
+    }
+}
