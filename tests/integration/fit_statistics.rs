@@ -134,7 +134,7 @@ fn fits_of_seeds(seeds: &[u64], fit: impl Fn(u64) -> Fit + Sync) -> Vec<Fit> {
 /// within two reported standard errors of the fitted c_bbf_z, k_bfwa_y and i_wy (of their
 /// logarithms, which the fit estimates), and of the lateral outputs' rms predicted at the fit.
 #[test]
-#[ignore = "a study of 200 fits (5–7 minutes on two cores): cargo test --test integration coverage_study -- --ignored --nocapture"]
+#[ignore = "a study of 200 fits (1.5–7 minutes on two cores): cargo test --test integration coverage_study -- --ignored --nocapture"]
 fn coverage_study() {
     use railride::runtime::bands::log_spaced;
     use railride::runtime::prediction::{Covariance, Variable, propagate};

@@ -343,6 +343,10 @@ fn two_crossings_at(limit: &str) -> Value {
         "wz:body_lateral",
         "--min-critical-speed",
         limit,
+        // The crossings lie between 170 and 210 km/h over the bounds; a scan of 11 speeds
+        // rather than the default 30 keeps the test fast.
+        "--critical-range",
+        "150:250",
         "--json",
     ])
 }
@@ -357,7 +361,7 @@ fn an_optimum_where_two_modes_cross_at_the_limit_converges_with_both_priced() {
     let report = two_crossings_at("200");
     assert_eq!(report["converged"], true, "{report}");
     let evaluations = report["evaluations"].as_u64().unwrap();
-    assert!(evaluations < 150, "{evaluations} evaluations");
+    assert!(evaluations < 100, "{evaluations} evaluations");
     assert!(report["stationarity"].as_f64().unwrap() < 1e-6, "{report}");
     let limit = &report["constraints"][0];
     assert_eq!(limit["name"], "critical_speed");
