@@ -1,6 +1,8 @@
 //! Wheel–rail contact: what a wheelset's profiles do to its running. The equivalent conicity of
-//! EN 15302 from a rolling-radius difference Δr(y) ([`conicity`]) and Hertz's normal contact
-//! at a point of known curvatures ([`hertz`]).
+//! EN 15302 from a rolling-radius difference Δr(y) ([`conicity`]), Hertz's normal contact at a
+//! point of known curvatures ([`hertz`]) and Kalker's simplified theory of the tangential
+//! contact ([`fastsim`]).
 
 pub mod conicity;
+pub mod fastsim;
 pub mod hertz;
