@@ -1,8 +1,9 @@
 //! Wheel–rail contact: what a wheelset's profiles do to its running. The equivalent conicity of
 //! EN 15302 from a rolling-radius difference Δr(y) ([`conicity`]), Hertz's normal contact at a
-//! point of known curvatures ([`hertz`]) and Kalker's simplified theory of the tangential
-//! contact ([`fastsim`]).
+//! point of known curvatures ([`hertz`]), Kalker's simplified theory of the tangential contact
+//! ([`fastsim`]) and the creep laws behind one interface ([`creep`]).
 
 pub mod conicity;
+pub mod creep;
 pub mod fastsim;
 pub mod hertz;

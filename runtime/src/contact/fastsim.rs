@@ -19,6 +19,22 @@ pub struct Creepages {
     pub spin: f64,
 }
 
+impl Creepages {
+    /// Whether every creepage is a finite number.
+    pub fn is_finite(&self) -> bool {
+        self.longitudinal.is_finite() && self.lateral.is_finite() && self.spin.is_finite()
+    }
+}
+
+/// The first of `(what, value)` that is not positive and finite.
+pub(super) fn not_positive(
+    values: impl IntoIterator<Item = (&'static str, f64)>,
+) -> Option<(&'static str, f64)> {
+    values
+        .into_iter()
+        .find(|&(_, value)| !(value > 0.0 && value.is_finite()))
+}
+
 /// FASTSIM's flexibilities L1, L2, L3, m/Pa (L3 in m²/Pa).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Flexibility {
@@ -98,7 +114,7 @@ pub struct Forces {
 /// FASTSIM's forces of `contact` at `creepages`.
 pub fn fastsim(contact: &Contact, creepages: Creepages) -> Result<Forces, FastsimError> {
     let c = contact;
-    for (what, value) in [
+    if let Some((what, value)) = not_positive([
         ("semi-axis a", c.a),
         ("semi-axis b", c.b),
         ("normal load", c.load),
@@ -106,19 +122,17 @@ pub fn fastsim(contact: &Contact, creepages: Creepages) -> Result<Forces, Fastsi
         ("longitudinal flexibility", c.flexibility.longitudinal),
         ("lateral flexibility", c.flexibility.lateral),
         ("spin flexibility", c.flexibility.spin),
-    ] {
-        if !(value > 0.0 && value.is_finite()) {
-            return Err(FastsimError::NotPositive { what, value });
-        }
+    ]) {
+        return Err(FastsimError::NotPositive { what, value });
+    }
+    if !creepages.is_finite() {
+        return Err(FastsimError::Creepage);
     }
     let Creepages {
         longitudinal: xi,
         lateral: eta,
         spin: phi,
     } = creepages;
-    if !(xi.is_finite() && eta.is_finite() && phi.is_finite()) {
-        return Err(FastsimError::Creepage);
-    }
     let (along, across) = c.elements;
     if along == 0 || across == 0 {
         return Err(FastsimError::Elements { along, across });
