@@ -280,8 +280,9 @@ impl RadiusDifference {
     /// turning points (y1, y2), m: where the potential stops rising on one side (at the data's
     /// end or at a peak) and where it reaches that level on the other.
     fn top_level(&self) -> (f64, f64, f64) {
+        // No finite potential reaches an infinite level; one that overflowed to it has none.
         let reach = |side| match self.walk(side, f64::INFINITY) {
-            Ok(_) => unreachable!("no potential reaches an infinite level"),
+            Ok(y) => (f64::INFINITY, y),
             Err(top) => top,
         };
         let ((left, y1), (right, y2)) = (reach(Side::Left), reach(Side::Right));
