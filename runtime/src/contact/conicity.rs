@@ -228,8 +228,12 @@ impl RadiusDifference {
         loop {
             // The next point of the data on this side.
             let end = match side {
-                Side::Right => self.y.iter().copied().find(|&v| v > y),
-                Side::Left => self.y.iter().copied().rev().find(|&v| v < y),
+                Side::Right => self.y.get(self.y.partition_point(|&v| v <= y)).copied(),
+                Side::Left => self
+                    .y
+                    .partition_point(|&v| v < y)
+                    .checked_sub(1)
+                    .map(|i| self.y[i]),
             };
             let Some(end) = end else { return Err((s, y)) };
             // Along the travel t from y the potential is s + b·t + ½·m·t², b its rise per unit
@@ -508,7 +512,11 @@ mod tests {
     fn sampled(low: f64, high: f64, step: f64, f: impl Fn(f64) -> f64) -> RadiusDifference {
         // Multiples of the step, so that a range symmetric about 0 has symmetric points.
         let (first, last) = ((low / step).round() as i64, (high / step).round() as i64);
-        let y: Vec<f64> = (first..=last).map(|i| i as f64 * step).collect();
+        through((first..=last).map(|i| i as f64 * step).collect(), f)
+    }
+
+    /// Δr = f(y) at the points `y`.
+    fn through(y: Vec<f64>, f: impl Fn(f64) -> f64) -> RadiusDifference {
         let delta_r = y.iter().map(|&y| f(y)).collect();
         RadiusDifference::new(y, delta_r).unwrap()
     }
@@ -606,9 +614,8 @@ mod tests {
             (0.1e-3, 0.0, 1e-4),
         ] {
             let n = (20e-3_f64 / step).round() as usize;
-            let y: Vec<f64> = (0..=n).map(|i| -10e-3 + offset + i as f64 * step).collect();
-            let dr: Vec<f64> = y.iter().map(|&y| a * (k * y).sin()).collect();
-            let dr = RadiusDifference::new(y, dr).unwrap();
+            let y = (0..=n).map(|i| -10e-3 + offset + i as f64 * step).collect();
+            let dr = through(y, |y| a * (k * y).sin());
             for amplitude in [1e-3, 2e-3, 3e-3, 5e-3, 9e-3] {
                 let tan = dr.conicity(amplitude, ConicityMethod::Integration).unwrap();
                 assert!(

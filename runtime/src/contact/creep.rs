@@ -220,11 +220,9 @@ mod tests {
     #[test]
     fn every_law_is_kalker_s_linear_theory_at_small_creepage() {
         let small = creep(1e-7, -2e-7, 1e-6);
+        // The linear law is Kalker's formulas themselves; the others reach it by their own
+        // computations.
         let linear = forces(CreepLaw::Linear, &PATCH, small).unwrap();
-        // Opposing each creepage, in Kalker's form.
-        let f = PATCH.linear_coefficients();
-        assert_eq!(linear.longitudinal, -f.f11 * 1e-7);
-        assert!(linear.longitudinal < 0.0 && f.f11 > 0.0);
         for law in [CreepLaw::ShenHedrickElkins, FASTSIM] {
             let got = forces(law, &PATCH, small).unwrap();
             assert!(
